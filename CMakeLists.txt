@@ -1,0 +1,35 @@
+# actsee: learn the perception model of a shelf-searching robot, and plan with it.
+# One library target per folder (DESIGN.md section 2); heavy dependencies stay
+# PRIVATE to the folder that needs them.
+cmake_minimum_required(VERSION 3.22)
+project(actsee VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(ACTSEE_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(ACTSEE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(ACTSEE_WERROR "Treat warnings as errors" OFF)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(ActseeWarnings)
+include(ActseeDependencies)
+
+add_subdirectory(core)
+# Folders below are added as they get real code (never as empty stubs).
+foreach(stage datagen models train tables planner evaluate)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
+    add_subdirectory(${stage})
+  endif()
+endforeach()
+add_subdirectory(apps)
+
+if(ACTSEE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ACTSEE_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,11 @@
+// Each stage's subcommands register themselves on the `actsee` app here;
+// a subcommand's callback throws InputError for bad input (exit 1).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace actsee::apps {
+
+void AddSceneCommands(CLI::App& app);
+
+}  // namespace actsee::apps

@@ -1,0 +1,181 @@
+// Loading and validating the world's config files and scene files.
+#include "core/yaml/world_files.h"
+
+#include <sstream>
+
+#include "core/error.h"
+#include "core/yaml/yaml_fields.h"
+
+namespace actsee::yaml {
+namespace {
+
+core::ColourRegion ParseRegion(const Field& f) {
+  const std::string s = f.AsString();
+  if (s == "all") return core::ColourRegion::kAll;
+  if (s == "negative_y") return core::ColourRegion::kNegativeY;
+  if (s == "positive_y") return core::ColourRegion::kPositiveY;
+  f.Fail("unknown region '" + s + "' (expected all, negative_y or positive_y)");
+}
+
+std::array<std::uint8_t, 3> ParseRgb(const Field& f) {
+  const std::vector<Field> items = f.Items();
+  if (items.size() != 3) f.Fail("expected [r, g, b] with three integers 0..255");
+  std::array<std::uint8_t, 3> rgb{};
+  for (int c = 0; c < 3; ++c) {
+    rgb[c] = static_cast<std::uint8_t>(items[c].AsIntInRange(0, 255));
+  }
+  return rgb;
+}
+
+}  // namespace
+
+core::Catalog LoadCatalog(const std::string& path) {
+  const Field root = Root(path);
+  root.ExpectMap({"types"});
+  std::vector<core::ObjectType> types;
+  const std::vector<Field> items = root.Child("types").Items();
+  if (items.empty()) root.Child("types").Fail("at least one object type is required");
+  for (const Field& item : items) {
+    item.ExpectMap({"name", "shape", "length_cm", "width_cm", "diameter_cm",
+                    "height_cm", "colours"});
+    core::ObjectType t;
+    t.name = item.Child("name").AsString();
+    if (t.name.empty()) item.Child("name").Fail("must not be empty");
+    for (const core::ObjectType& other : types) {
+      if (other.name == t.name) item.Child("name").Fail("duplicate name '" + t.name + "'");
+    }
+    const Field shape = item.Child("shape");
+    const std::string shape_name = shape.AsString();
+    if (shape_name == "box") {
+      t.shape = core::Shape::kBox;
+      if (item.Has("diameter_cm")) item.Child("diameter_cm").Fail("a box has no diameter_cm");
+      t.length_cm = item.Child("length_cm").AsPositiveDouble();
+      t.width_cm = item.Child("width_cm").AsPositiveDouble();
+    } else if (shape_name == "cylinder") {
+      t.shape = core::Shape::kCylinder;
+      for (const char* key : {"length_cm", "width_cm"}) {
+        if (item.Has(key)) item.Child(key).Fail("a cylinder has diameter_cm instead");
+      }
+      t.length_cm = t.width_cm = item.Child("diameter_cm").AsPositiveDouble();
+    } else {
+      shape.Fail("unknown shape '" + shape_name + "' (expected box or cylinder)");
+    }
+    t.height_cm = item.Child("height_cm").AsPositiveDouble();
+    for (const Field& c : item.Child("colours").Items()) {
+      c.ExpectMap({"region", "rgb"});
+      t.colours.push_back({ParseRegion(c.Child("region")), ParseRgb(c.Child("rgb"))});
+    }
+    const std::string why = core::Catalog::Validate({t});
+    if (!why.empty()) {
+      // Report at the type's own line; drop the "types[0]" of the one-type check.
+      item.Fail(why.substr(why.find(' ') == std::string::npos ? 0 : why.find(' ') + 1));
+    }
+    types.push_back(std::move(t));
+  }
+  return core::Catalog(std::move(types));
+}
+
+core::Shelf LoadShelf(const std::string& path) {
+  const Field root = Root(path);
+  root.ExpectMap({"shelf"});
+  const Field s = root.Child("shelf");
+  s.ExpectMap({"depth_cm", "width_cm", "height_cm", "cell_cm", "cells_x", "cells_y",
+               "theta_levels"});
+  core::Shelf shelf;
+  shelf.depth_cm = s.Child("depth_cm").AsPositiveDouble();
+  shelf.width_cm = s.Child("width_cm").AsPositiveDouble();
+  shelf.height_cm = s.Child("height_cm").AsPositiveDouble();
+  shelf.cell_cm = s.Child("cell_cm").AsPositiveDouble();
+  shelf.cells_x = s.Child("cells_x").AsIntInRange(1, 1000);
+  shelf.cells_y = s.Child("cells_y").AsIntInRange(1, 1000);
+  shelf.theta_levels = s.Child("theta_levels").AsIntInRange(1, 360);
+  std::string why;
+  if (!shelf.IsValid(&why)) s.Fail(why);
+  return shelf;
+}
+
+core::Camera LoadCamera(const std::string& path) {
+  const Field root = Root(path);
+  root.ExpectMap({"camera"});
+  const Field c = root.Child("camera");
+  c.ExpectMap({"width_px", "height_px", "fx", "fy", "cx", "cy", "position_cm", "yaw_deg",
+               "pitch_deg", "min_depth_m", "max_depth_m"});
+  core::Camera cam;
+  cam.width_px = c.Child("width_px").AsIntInRange(1, 16384);
+  cam.height_px = c.Child("height_px").AsIntInRange(1, 16384);
+  cam.fx = c.Child("fx").AsPositiveDouble();
+  cam.fy = c.Child("fy").AsPositiveDouble();
+  cam.cx = c.Child("cx").AsDouble();
+  cam.cy = c.Child("cy").AsDouble();
+  const std::vector<double> p = c.Child("position_cm").AsDoubles(3);
+  cam.position_cm = {p[0], p[1], p[2]};
+  cam.yaw_deg = c.Child("yaw_deg").AsDouble();
+  cam.pitch_deg = c.Child("pitch_deg").AsDouble();
+  cam.min_depth_m = c.Child("min_depth_m").AsPositiveDouble();
+  cam.max_depth_m = c.Child("max_depth_m").AsPositiveDouble();
+  std::string why;
+  if (!cam.IsValid(&why)) c.Fail(why);
+  return cam;
+}
+
+core::Scene LoadScene(const std::string& path, const core::Catalog& catalog,
+                      const core::Shelf& shelf, double margin_cm) {
+  const Field root = Root(path);
+  root.ExpectMap({"description", "target", "objects"});
+  core::Scene scene;
+  const Field target = root.Child("target");
+  const std::string target_name = target.AsString();
+  const auto target_type = catalog.Find(target_name);
+  if (!target_type) target.Fail("unknown type '" + target_name + "'");
+  scene.target_type = *target_type;
+  const Field objects = root.Child("objects");
+  const std::vector<Field> items = objects.Items();
+  if (static_cast<int>(items.size()) > core::kMaxObjects) {
+    objects.Fail(std::to_string(items.size()) + " objects, at most " +
+                 std::to_string(core::kMaxObjects) + " fit the model");
+  }
+  for (const Field& item : items) {
+    item.ExpectMap({"type", "x", "y", "theta"});
+    core::PlacedObject o;
+    const Field type = item.Child("type");
+    const auto id = catalog.Find(type.AsString());
+    if (!id) type.Fail("unknown type '" + type.AsString() + "'");
+    o.type = *id;
+    o.pose.i = item.Child("x").AsIntInRange(0, shelf.cells_x - 1);
+    o.pose.j = item.Child("y").AsIntInRange(0, shelf.cells_y - 1);
+    o.pose.k = item.Child("theta").AsIntInRange(0, shelf.theta_levels - 1);
+    scene.objects.push_back(o);
+  }
+  const auto problems = core::FindSceneProblems(scene, catalog, shelf, margin_cm);
+  if (!problems.empty()) {
+    const core::SceneProblem& p = problems.front();
+    if (p.object >= 0) {
+      // Strip the "objects[i]: " prefix: Fail() puts the path back with the line.
+      const std::string m = p.message.substr(p.message.find(": ") + 2);
+      items[p.object].Fail(m);
+    }
+    throw InputError(path + ": " + p.message);
+  }
+  return scene;
+}
+
+std::string SceneToYaml(const core::Scene& scene, const core::Catalog& catalog,
+                        const std::string& description) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  if (!description.empty()) out << YAML::Key << "description" << YAML::Value << description;
+  out << YAML::Key << "target" << YAML::Value << catalog.type(scene.target_type).name;
+  out << YAML::Key << "objects" << YAML::Value << YAML::BeginSeq;
+  for (const core::PlacedObject& o : scene.objects) {
+    out << YAML::Flow << YAML::BeginMap;
+    out << YAML::Key << "type" << YAML::Value << catalog.type(o.type).name;
+    out << YAML::Key << "x" << YAML::Value << o.pose.i;
+    out << YAML::Key << "y" << YAML::Value << o.pose.j;
+    out << YAML::Key << "theta" << YAML::Value << o.pose.k;
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace actsee::yaml

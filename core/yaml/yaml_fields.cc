@@ -1,0 +1,151 @@
+// Strict YAML field access with file, line and field in every message.
+#include "core/yaml/yaml_fields.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace actsee::yaml {
+
+YAML::Node LoadFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open file");
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    return YAML::Load(text.str());
+  } catch (const YAML::Exception& e) {
+    throw InputError(path + ":" + std::to_string(e.mark.line + 1) +
+                     ": not valid YAML: " + e.msg);
+  }
+}
+
+Field Root(const std::string& path) { return Field(LoadFile(path), path, ""); }
+
+int Field::Line() const {
+  const YAML::Mark mark = node_.Mark();
+  return mark.line >= 0 ? mark.line + 1 : 0;
+}
+
+void Field::Fail(const std::string& message) const {
+  std::ostringstream s;
+  s << file_;
+  if (Line() > 0) s << ":" << Line();
+  s << ": " << (path_.empty() ? std::string("(top level)") : path_) << ": " << message;
+  throw InputError(s.str());
+}
+
+void Field::ExpectMap(std::initializer_list<const char*> allowed) const {
+  if (!node_.IsMap()) Fail("expected a map of keys");
+  for (const auto& item : node_) {
+    const std::string key = item.first.as<std::string>();
+    const bool known = std::any_of(allowed.begin(), allowed.end(),
+                                   [&key](const char* a) { return key == a; });
+    if (!known) {
+      std::string list;
+      for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
+      const std::string where = path_.empty() ? key : path_ + "." + key;
+      Field(item.first, file_, where).Fail("unknown key (expected one of: " + list + ")");
+    }
+  }
+}
+
+bool Field::Has(const std::string& key) const {
+  return node_.IsMap() && node_[key].IsDefined() && !node_[key].IsNull();
+}
+
+Field Field::Child(const std::string& key) const {
+  if (!node_.IsMap()) Fail("expected a map of keys");
+  const std::string where = path_.empty() ? key : path_ + "." + key;
+  if (!Has(key)) Fail("missing key '" + key + "'");
+  return Field(node_[key], file_, where);
+}
+
+std::vector<Field> Field::Items() const {
+  if (!node_.IsSequence()) Fail("expected a list");
+  std::vector<Field> items;
+  for (std::size_t i = 0; i < node_.size(); ++i) {
+    items.emplace_back(node_[i], file_, path_ + "[" + std::to_string(i) + "]");
+  }
+  return items;
+}
+
+double Field::AsDouble() const {
+  if (!node_.IsScalar()) Fail("expected a number");
+  double value = 0.0;
+  if (!YAML::convert<double>::decode(node_, value) || !std::isfinite(value)) {
+    Fail("expected a finite number, got '" + node_.Scalar() + "'");
+  }
+  return value;
+}
+
+double Field::AsPositiveDouble() const {
+  const double value = AsDouble();
+  if (!(value > 0.0)) Fail("must be > 0, got " + node_.Scalar());
+  return value;
+}
+
+int Field::AsInt() const {
+  if (!node_.IsScalar()) Fail("expected an integer");
+  const std::string& text = node_.Scalar();
+  long value = 0;
+  std::size_t used = 0;
+  try {
+    value = std::stol(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || value < -2147483647L || value > 2147483647L) {
+    Fail("expected an integer, got '" + text + "'");
+  }
+  return static_cast<int>(value);
+}
+
+int Field::AsIntInRange(int lo, int hi) const {
+  const int value = AsInt();
+  if (value < lo || value > hi) {
+    Fail(std::to_string(value) + " out of range " + std::to_string(lo) + ".." +
+         std::to_string(hi));
+  }
+  return value;
+}
+
+bool Field::AsBool() const {
+  bool value = false;
+  if (!node_.IsScalar() || !YAML::convert<bool>::decode(node_, value)) {
+    Fail("expected true or false");
+  }
+  return value;
+}
+
+std::string Field::AsString() const {
+  if (!node_.IsScalar()) Fail("expected a string");
+  return node_.Scalar();
+}
+
+std::vector<double> Field::AsDoubles(std::size_t count) const {
+  const std::vector<Field> items = Items();
+  if (items.size() != count) {
+    Fail("expected a list of " + std::to_string(count) + " numbers, got " +
+         std::to_string(items.size()));
+  }
+  std::vector<double> values;
+  for (const Field& f : items) values.push_back(f.AsDouble());
+  return values;
+}
+
+std::vector<int> Field::AsInts(std::size_t count) const {
+  const std::vector<Field> items = Items();
+  if (items.size() != count) {
+    Fail("expected a list of " + std::to_string(count) + " integers, got " +
+         std::to_string(items.size()));
+  }
+  std::vector<int> values;
+  for (const Field& f : items) values.push_back(f.AsInt());
+  return values;
+}
+
+}  // namespace actsee::yaml

@@ -1,0 +1,65 @@
+// The labelled cluster dataset every learning stage reads (DESIGN.md
+// section 4, docs/dataset.md): one row per segmented cluster, with its
+// features and labels, as written to HDF5 by datagen and read back here.
+// No HDF5 type appears in this header.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace actsee::datagen {
+
+// What the feature columns hold; stored in the file and in model manifests,
+// so that a model is never applied to features it was not trained on.
+struct FeatureSpec {
+  std::string colour_space = "HSV";
+  int hue_bins = 16;
+  int saturation_bins = 4;
+  int value_bins = 4;
+  int occupancy_nx = 8;  // voxel grid around the cluster, shelf frame
+  int occupancy_ny = 8;
+  int occupancy_nz = 8;
+  double occupancy_voxel_cm = 1.5;
+  int geometry_dims = 10;  // centroid (3), extents (3), ... point count
+
+  int histogram_size() const { return hue_bins * saturation_bins * value_bins; }
+  int occupancy_size() const { return occupancy_nx * occupancy_ny * occupancy_nz; }
+  friend bool operator==(const FeatureSpec& a, const FeatureSpec& b);
+  friend bool operator!=(const FeatureSpec& a, const FeatureSpec& b) { return !(a == b); }
+};
+
+// Column-wise table of clusters; feature matrices are row-major
+// [rows][width]. Every column has rows() entries.
+struct ClusterTable {
+  FeatureSpec spec;
+  std::vector<std::int32_t> type;             // true type (catalog index)
+  std::vector<std::int32_t> theta_level;      // 0..9
+  std::vector<std::int32_t> occlusion_level;  // model level of eq. 2, 0..9
+  std::vector<float> occlusion_ratio;         // model ratio of eq. 2
+  std::vector<float> x_cm, y_cm;              // true centre in the shelf frame
+  std::vector<float> visib_fract;             // BOP: px_count_visib / px_count_all
+  std::vector<std::int32_t> px_count_all, px_count_visib;
+  std::vector<std::int64_t> scene_id;
+  std::vector<std::uint8_t> merged;  // 1: the cluster spans two objects
+  std::vector<float> histogram;      // [rows][spec.histogram_size()], L1-normalised
+  std::vector<float> occupancy;      // [rows][spec.occupancy_size()]
+  std::vector<float> geometry;       // [rows][spec.geometry_dims]
+
+  std::size_t rows() const { return type.size(); }
+};
+
+// A dataset as read from a file: its clusters and its identity.
+struct Dataset {
+  std::string path;
+  std::string content_hash;  // hex digest of the cluster columns (identity)
+  std::uint64_t seed = 0;
+  std::string tool_version;
+  ClusterTable clusters;
+};
+
+// Reads and checks an actsee dataset. @throws InputError naming the file and
+// the missing or malformed group, dataset or attribute.
+Dataset ReadDataset(const std::string& path);
+
+}  // namespace actsee::datagen

@@ -1,0 +1,8 @@
+# actsee::planner: the embedded planner. C++17, the standard library and
+# actsee::core only, so a robot's process can embed it (DESIGN.md section 2).
+add_library(actsee_planner
+  observation_table.cc
+)
+add_library(actsee::planner ALIAS actsee_planner)
+target_link_libraries(actsee_planner PUBLIC actsee::core)
+actsee_set_warnings(actsee_planner)
