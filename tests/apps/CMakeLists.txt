@@ -1,1 +1,3 @@
-
+actsee_add_test(cli_test SOURCES cli_test.cc LIBS nlohmann_json::nlohmann_json GTest::gmock
+  LABELS integration)
+add_dependencies(cli_test actsee)

@@ -1,1 +1,29 @@
+actsee_add_test(core_test
+  SOURCES occlusion_test.cc collision_test.cc camera_test.cc catalog_test.cc
+  LIBS actsee::core GTest::gmock)
+actsee_add_test(core_yaml_test
+  SOURCES yaml/world_files_test.cc
+  LIBS actsee::core_yaml GTest::gmock)
 
+# core/ and planner/ must build with the standard library and Eigen alone
+# (plus core/ for the planner), so that the planner can be embedded:
+# (1) a configure-time check of what their targets link,
+foreach(check "actsee_core=Eigen3::Eigen" "actsee_planner=actsee::core")
+  string(REPLACE "=" ";" pair "${check}")
+  list(GET pair 0 target)
+  list(GET pair 1 allowed)
+  if(TARGET ${target})
+    get_target_property(linked ${target} LINK_LIBRARIES)
+    foreach(lib IN LISTS linked)
+      if(NOT lib STREQUAL allowed)
+        message(FATAL_ERROR "${target} links ${lib}: it may link only ${allowed}")
+      endif()
+    endforeach()
+  endif()
+endforeach()
+# (2) a test that every #include in them is the standard library, Eigen, or
+# their own headers.
+add_test(NAME core_and_planner_include_only_std_and_eigen
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.cmake)
+set_tests_properties(core_and_planner_include_only_std_and_eigen PROPERTIES LABELS unit)
