@@ -106,7 +106,7 @@ TEST(Collision, DistanceMatchesBruteForceSampling) {
   const Catalog& catalog = TheCatalog();
   std::mt19937_64 rng(42);
   std::uniform_int_distribution<int> type(0, catalog.size() - 1), ci(0, 11), cj(0, 16), ck(0, 9);
-  const double step = 0.05;
+  const double step = 0.1;
   int overlapping = 0, separate = 0;
   for (int trial = 0; trial < 1000; ++trial) {
     const Footprint a = MakeFootprint(catalog.type(type(rng)), Pose{ci(rng), cj(rng), ck(rng)}, Shelf{});

@@ -85,6 +85,8 @@ struct CatalogCase {
   std::string expected;  // substring of the message
 };
 
+void PrintTo(const CatalogCase& c, std::ostream* os) { *os << c.what; }
+
 class CatalogErrors : public ::testing::TestWithParam<CatalogCase> {};
 
 TEST_P(CatalogErrors, NameFileLineAndField) {
@@ -131,7 +133,14 @@ INSTANTIATE_TEST_SUITE_P(
                     ":3: types[0].shape: unknown shape 'cone'"},
         CatalogCase{"cylinder with length", "shape: box", "shape: cylinder",
                     "types[0].length_cm: a cylinder has diameter_cm instead"},
-        CatalogCase{"not YAML", "    colours:", "    colours: [unclosed", "not valid YAML"}));
+        CatalogCase{"not YAML", "    colours:", "    colours: [unclosed", "not valid YAML"}),
+    [](const ::testing::TestParamInfo<CatalogCase>& info) {
+      std::string name = info.param.what;
+      for (char& c : name) {
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+      }
+      return name;
+    });
 
 TEST(LoadCatalog, MissingFile) {
   EXPECT_THAT(ErrorOf([] { LoadCatalog("no/such/catalog.yaml"); }),
