@@ -2,6 +2,7 @@
 # actsee::core only, so a robot's process can embed it (DESIGN.md section 2).
 add_library(actsee_planner
   observation_table.cc
+  table_reader.cc
 )
 add_library(actsee::planner ALIAS actsee_planner)
 target_link_libraries(actsee_planner PUBLIC actsee::core)

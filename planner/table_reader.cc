@@ -1,0 +1,375 @@
+// Reader of the observation table format (tables/FORMAT.md): a bounds-checked
+// cursor over the bytes, every field validated before the table is built.
+#include "planner/table_reader.h"
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <vector>
+
+#include "core/error.h"
+
+namespace actsee::planner {
+namespace {
+
+constexpr char kMagic[8] = {'A', 'C', 'T', 'S', 'P', 'T', 'A', 'B'};
+constexpr std::uint16_t kMajorVersion = 1;
+constexpr std::size_t kHeaderBytes = 32;
+constexpr std::uint32_t kMaxTypes = 64;
+constexpr std::uint32_t kMaxThetaLevels = 360;
+constexpr std::uint32_t kMaxOcclusionLevels = 100;
+constexpr std::uint32_t kMaxProvenanceEntries = 256;
+constexpr std::size_t kMaxNameBytes = 64;
+constexpr std::uint32_t kMaxValueBytes = 65536;
+constexpr double kRowSumTolerance = 1e-4;
+
+std::uint32_t Crc32(const unsigned char* bytes, std::size_t size) {
+  static const std::array<std::uint32_t, 256> kTable = [] {
+    std::array<std::uint32_t, 256> table{};
+    for (std::uint32_t n = 0; n < 256; ++n) {
+      std::uint32_t c = n;
+      for (int k = 0; k < 8; ++k) c = (c & 1u) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+      table[n] = c;
+    }
+    return table;
+  }();
+  std::uint32_t c = 0xFFFFFFFFu;
+  for (std::size_t i = 0; i < size; ++i) c = kTable[(c ^ bytes[i]) & 0xFFu] ^ (c >> 8);
+  return c ^ 0xFFFFFFFFu;
+}
+
+std::string Hex32(std::uint32_t v) {
+  static const char* kDigits = "0123456789abcdef";
+  std::string s = "0x";
+  for (int i = 7; i >= 0; --i) s.push_back(kDigits[(v >> (4 * i)) & 0xF]);
+  return s;
+}
+
+bool IsNameChar(char c) {
+  return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' ||
+         c == '.' || c == '-';
+}
+
+bool IsKeyChar(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '.';
+}
+
+// Bounds-checked little-endian reads; every failure names the field and the
+// byte offset.
+class Cursor {
+ public:
+  Cursor(std::string_view bytes, std::size_t end, const std::string& name)
+      : bytes_(bytes), end_(end), name_(name) {}
+
+  [[noreturn]] void Fail(const std::string& what) const { FailAt(what, offset_); }
+  [[noreturn]] void FailAt(const std::string& what, std::size_t at) const {
+    throw InputError("table file '" + name_ + "': " + what + " (at byte " + std::to_string(at) +
+                     ")");
+  }
+
+  std::size_t offset() const { return offset_; }
+  std::size_t remaining() const { return end_ - offset_; }
+
+  void Need(std::size_t n, const std::string& field) const {
+    if (n > remaining()) {
+      Fail(field + ": needs " + std::to_string(n) + " bytes, only " +
+           std::to_string(remaining()) + " left before the CRC");
+    }
+  }
+  std::uint8_t U8(const std::string& field) {
+    Need(1, field);
+    return static_cast<std::uint8_t>(bytes_[offset_++]);
+  }
+  std::uint16_t U16(const std::string& field) {
+    Need(2, field);
+    std::uint16_t v = 0;
+    for (int i = 0; i < 2; ++i) {
+      v = static_cast<std::uint16_t>(v | (static_cast<std::uint8_t>(bytes_[offset_ + i]) << (8 * i)));
+    }
+    offset_ += 2;
+    return v;
+  }
+  std::uint32_t U32(const std::string& field) {
+    Need(4, field);
+    std::uint32_t v = RawU32(offset_);
+    offset_ += 4;
+    return v;
+  }
+  std::uint32_t RawU32(std::size_t at) const {
+    std::uint32_t v = 0;
+    for (int i = 0; i < 4; ++i) {
+      v |= static_cast<std::uint32_t>(static_cast<std::uint8_t>(bytes_[at + i])) << (8 * i);
+    }
+    return v;
+  }
+  std::string_view Bytes(std::size_t n, const std::string& field) {
+    Need(n, field);
+    std::string_view s = bytes_.substr(offset_, n);
+    offset_ += n;
+    return s;
+  }
+  void Skip(std::size_t n, const std::string& field) {
+    Need(n, field);
+    offset_ += n;
+  }
+
+ private:
+  std::string_view bytes_;
+  std::size_t end_;  // the CRC's offset
+  std::string name_;
+  std::size_t offset_ = 0;
+};
+
+}  // namespace
+
+ObservationTable ParseObservationTable(std::string_view bytes, const std::string& name) {
+  auto fail = [&](const std::string& what, std::size_t at) -> void {
+    throw InputError("table file '" + name + "': " + what + " (at byte " + std::to_string(at) +
+                     ")");
+  };
+  const std::size_t size = bytes.size();
+  // Magic first, on as many bytes as there are: a file that is not a table
+  // says so even when it is short.
+  const std::size_t magic_bytes = std::min(size, sizeof kMagic);
+  if (size == 0) fail("empty file, expected an observation table (magic ACTSPTAB)", 0);
+  if (std::memcmp(bytes.data(), kMagic, magic_bytes) != 0) {
+    fail("bad magic, not an actsee observation table (expected the bytes ACTSPTAB)", 0);
+  }
+  if (size < kHeaderBytes) {
+    fail("truncated: " + std::to_string(size) + " bytes, the header alone needs " +
+             std::to_string(kHeaderBytes),
+         size);
+  }
+  Cursor header(bytes, kHeaderBytes, name);
+  header.Skip(sizeof kMagic, "magic");
+  const std::uint16_t major = header.U16("major version");
+  const std::uint16_t minor = header.U16("minor version");
+  if (major != kMajorVersion) {
+    fail("version " + std::to_string(major) + "." + std::to_string(minor) +
+             " is not supported: this reader knows major version " +
+             std::to_string(kMajorVersion),
+         8);
+  }
+  const std::uint32_t declared_size = header.U32("file size");
+  if (declared_size > kMaxTableFileBytes) {
+    fail("file size field says " + std::to_string(declared_size) + " bytes, over the limit of " +
+             std::to_string(kMaxTableFileBytes),
+         12);
+  }
+  if (declared_size < kHeaderBytes + 4) {
+    fail("file size field says " + std::to_string(declared_size) +
+             " bytes, less than the header and CRC need",
+         12);
+  }
+  if (declared_size > size) {
+    fail("truncated: " + std::to_string(size) + " bytes, the header declares " +
+             std::to_string(declared_size),
+         size);
+  }
+  if (declared_size < size) {
+    fail(std::to_string(size - declared_size) + " trailing bytes after the declared end of " +
+             std::to_string(declared_size) + " bytes",
+         declared_size);
+  }
+  const std::size_t crc_at = declared_size - 4;
+  Cursor cursor(bytes, crc_at, name);
+  const std::uint32_t stored_crc = cursor.RawU32(crc_at);
+  const std::uint32_t actual_crc =
+      Crc32(reinterpret_cast<const unsigned char*>(bytes.data()), crc_at);
+  if (stored_crc != actual_crc) {
+    fail("CRC mismatch: stored " + Hex32(stored_crc) + ", computed " + Hex32(actual_crc) +
+             " (the file is corrupt)",
+         crc_at);
+  }
+
+  cursor.Skip(16, "header");
+  const std::uint32_t types = cursor.U32("number of types");
+  if (types < 1 || types > kMaxTypes) {
+    cursor.FailAt("number of types is " + std::to_string(types) + ", expected 1.." +
+                      std::to_string(kMaxTypes),
+                  16);
+  }
+  const std::uint32_t thetas = cursor.U32("theta levels");
+  if (thetas < 1 || thetas > kMaxThetaLevels) {
+    cursor.FailAt("theta levels is " + std::to_string(thetas) + ", expected 1.." +
+                      std::to_string(kMaxThetaLevels),
+                  20);
+  }
+  const std::uint32_t occls = cursor.U32("occlusion levels");
+  if (occls < 1 || occls > kMaxOcclusionLevels) {
+    cursor.FailAt("occlusion levels is " + std::to_string(occls) + ", expected 1.." +
+                      std::to_string(kMaxOcclusionLevels),
+                  24);
+  }
+  const std::uint32_t entries = cursor.U32("provenance entries");
+  if (entries > kMaxProvenanceEntries) {
+    cursor.FailAt("provenance entries is " + std::to_string(entries) + ", expected 0.." +
+                      std::to_string(kMaxProvenanceEntries),
+                  28);
+  }
+
+  std::vector<std::string> type_names;
+  type_names.reserve(types);
+  for (std::uint32_t t = 0; t < types; ++t) {
+    const std::string field = "type name " + std::to_string(t);
+    const std::size_t at = cursor.offset();
+    const std::uint8_t length = cursor.U8(field + " length");
+    if (length < 1 || length > kMaxNameBytes) {
+      cursor.FailAt(field + ": length " + std::to_string(length) + ", expected 1.." +
+                        std::to_string(kMaxNameBytes),
+                    at);
+    }
+    std::string type_name(cursor.Bytes(length, field));
+    for (char c : type_name) {
+      if (!IsNameChar(c)) {
+        cursor.FailAt(field + ": a character outside [A-Za-z0-9_.-]", at + 1);
+      }
+    }
+    for (std::uint32_t u = 0; u < t; ++u) {
+      if (type_names[u] == type_name) {
+        cursor.FailAt(field + ": '" + type_name + "' repeats type name " + std::to_string(u), at);
+      }
+    }
+    type_names.push_back(std::move(type_name));
+  }
+
+  std::map<std::string, std::string> provenance;
+  std::string previous_key;
+  for (std::uint32_t e = 0; e < entries; ++e) {
+    const std::string field = "provenance entry " + std::to_string(e);
+    const std::size_t at = cursor.offset();
+    const std::uint8_t key_length = cursor.U8(field + " key length");
+    if (key_length < 1 || key_length > kMaxNameBytes) {
+      cursor.FailAt(field + ": key length " + std::to_string(key_length) + ", expected 1.." +
+                        std::to_string(kMaxNameBytes),
+                    at);
+    }
+    std::string key(cursor.Bytes(key_length, field + " key"));
+    for (char c : key) {
+      if (!IsKeyChar(c)) cursor.FailAt(field + ": key has a character outside [a-z0-9_.]", at + 1);
+    }
+    if (e > 0 && !(previous_key < key)) {
+      cursor.FailAt(field + ": key '" + key + "' is not after '" + previous_key +
+                        "' (keys must be unique and increasing)",
+                    at + 1);
+    }
+    const std::size_t value_at = cursor.offset();
+    const std::uint32_t value_length = cursor.U32(field + " value length");
+    if (value_length > kMaxValueBytes) {
+      cursor.FailAt(field + " ('" + key + "'): value length " + std::to_string(value_length) +
+                        ", expected at most " + std::to_string(kMaxValueBytes),
+                    value_at);
+    }
+    std::string value(cursor.Bytes(value_length, field + " ('" + key + "') value"));
+    if (value.find('\0') != std::string::npos) {
+      cursor.FailAt(field + " ('" + key + "'): value holds a NUL byte", value_at + 4);
+    }
+    previous_key = key;
+    provenance.emplace(std::move(key), std::move(value));
+  }
+
+  const std::size_t extension_at = cursor.offset();
+  const std::uint32_t extension = cursor.U32("extension length");
+  if (extension > cursor.remaining()) {
+    cursor.FailAt("extension length " + std::to_string(extension) + " runs past the end",
+                  extension_at);
+  }
+  cursor.Skip(extension, "extension");
+
+  // Sizes in 64 bits: the dimension limits keep them far from overflow, and
+  // they are checked against the bytes present before anything is allocated.
+  const std::uint64_t rows = static_cast<std::uint64_t>(types) * thetas * occls;
+  const std::uint64_t probability_bytes = rows * types * 4;
+  const std::uint64_t count_bytes = rows * 4;
+  if (probability_bytes + count_bytes != cursor.remaining()) {
+    if (probability_bytes + count_bytes > cursor.remaining()) {
+      cursor.Fail("probabilities and counts need " +
+                  std::to_string(probability_bytes + count_bytes) + " bytes for " +
+                  std::to_string(types) + " x " + std::to_string(thetas) + " x " +
+                  std::to_string(occls) + " rows, only " + std::to_string(cursor.remaining()) +
+                  " left before the CRC");
+    }
+    cursor.FailAt(std::to_string(cursor.remaining() - probability_bytes - count_bytes) +
+                      " unexpected bytes between the counts and the CRC",
+                  static_cast<std::size_t>(cursor.offset() + probability_bytes + count_bytes));
+  }
+
+  std::vector<float> probabilities(static_cast<std::size_t>(rows * types));
+  for (std::size_t r = 0; r < rows; ++r) {
+    const std::size_t row_at = cursor.offset();
+    double sum = 0.0;
+    for (std::uint32_t u = 0; u < types; ++u) {
+      const std::uint32_t bits = cursor.U32("probability");
+      float p = 0.0f;
+      std::memcpy(&p, &bits, sizeof p);
+      if (!std::isfinite(p) || p < 0.0f) {
+        const std::size_t t = r / (static_cast<std::size_t>(thetas) * occls);
+        const std::size_t h = (r / occls) % thetas;
+        const std::size_t o = r % occls;
+        const std::string where = "probabilities[" + std::to_string(t) + "][" +
+                                  std::to_string(h) + "][" + std::to_string(o) + "][" +
+                                  std::to_string(u) + "]";
+        const std::string what = std::isnan(p)   ? " is NaN"
+                                 : std::isinf(p) ? " is infinite"
+                                                 : " is negative (" + std::to_string(p) + ")";
+        cursor.FailAt(where + what, cursor.offset() - 4);
+      }
+      probabilities[r * types + u] = p;
+      sum += p;
+    }
+    if (std::abs(sum - 1.0) > kRowSumTolerance) {
+      const std::size_t t = r / (static_cast<std::size_t>(thetas) * occls);
+      const std::size_t h = (r / occls) % thetas;
+      const std::size_t o = r % occls;
+      cursor.FailAt("row probabilities[" + std::to_string(t) + "][" + std::to_string(h) + "][" +
+                        std::to_string(o) + "] sums to " + std::to_string(sum) +
+                        ", expected 1 within 1e-4",
+                    row_at);
+    }
+  }
+  std::vector<std::uint32_t> counts(static_cast<std::size_t>(rows));
+  for (std::size_t r = 0; r < rows; ++r) counts[r] = cursor.U32("count");
+
+  // Every check has passed: only now is the table built.
+  ObservationTable table(std::move(type_names), static_cast<int>(thetas),
+                         static_cast<int>(occls));
+  std::vector<float> row(types);
+  for (std::uint32_t t = 0; t < types; ++t) {
+    for (std::uint32_t h = 0; h < thetas; ++h) {
+      for (std::uint32_t o = 0; o < occls; ++o) {
+        const std::size_t r = (static_cast<std::size_t>(t) * thetas + h) * occls + o;
+        std::copy(probabilities.begin() + static_cast<std::ptrdiff_t>(r * types),
+                  probabilities.begin() + static_cast<std::ptrdiff_t>((r + 1) * types),
+                  row.begin());
+        table.SetRow(static_cast<int>(t), static_cast<int>(h), static_cast<int>(o), row);
+        table.SetCount(static_cast<int>(t), static_cast<int>(h), static_cast<int>(o), counts[r]);
+      }
+    }
+  }
+  table.provenance() = std::move(provenance);
+  return table;
+}
+
+ObservationTable ReadObservationTable(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("table file '" + path + "': cannot be opened");
+  in.seekg(0, std::ios::end);
+  const std::streamoff end = in.tellg();
+  if (end < 0) throw InputError("table file '" + path + "': cannot be read (no size)");
+  if (static_cast<std::uint64_t>(end) > kMaxTableFileBytes) {
+    throw InputError("table file '" + path + "': " + std::to_string(end) +
+                     " bytes, over the limit of " + std::to_string(kMaxTableFileBytes) +
+                     " for an observation table");
+  }
+  in.seekg(0, std::ios::beg);
+  std::string bytes(static_cast<std::size_t>(end), '\0');
+  if (end > 0 && !in.read(bytes.data(), end)) {
+    throw InputError("table file '" + path + "': read failed");
+  }
+  return ParseObservationTable(bytes, path);
+}
+
+}  // namespace actsee::planner

@@ -1,0 +1,26 @@
+// Loads the binary observation table of tables/FORMAT.md (version 1.x) into
+// the planner's ObservationTable. Standard library only, so that a robot's
+// process can embed it; it trusts nothing in the file.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+#include "planner/observation_table.h"
+
+namespace actsee::planner {
+
+// The largest file the reader accepts (FORMAT.md); checked before reading.
+inline constexpr std::size_t kMaxTableFileBytes = 64u << 20;
+
+// Reads and checks a table file.
+// @throws actsee::InputError naming the file, the field, the byte offset and
+// what was expected, for every malformed file (FORMAT.md, "Reader checks");
+// never returns a partly read table.
+ObservationTable ReadObservationTable(const std::string& path);
+
+// The same checks on bytes already in memory; `name` is used in messages.
+ObservationTable ParseObservationTable(std::string_view bytes, const std::string& name);
+
+}  // namespace actsee::planner

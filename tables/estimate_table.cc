@@ -1,0 +1,72 @@
+// Cross-validation, final fit and export of the fitted table.
+#include "tables/estimate_table.h"
+
+#include <fmt/format.h>
+
+#include "core/error.h"
+#include "core/version.h"
+
+namespace actsee::tables {
+
+TableData EstimateTable(const std::vector<CalibrationCluster>& clusters,
+                        const std::vector<std::string>& type_names, int theta_levels,
+                        int occlusion_levels, const EstimateOptions& options,
+                        EstimateReport* report) {
+  TableData table = UniformTable(type_names, theta_levels, occlusion_levels);
+  const TableShape shape{table.num_types(), theta_levels, occlusion_levels};
+  ValidateClusters(clusters, shape);
+  EstimateReport local;
+  EstimateReport& out = report != nullptr ? *report : local;
+  FitOptions fit_options = options.fit;
+  if (options.cross_validate) {
+    out.cv = ChoosePriorStrengths(clusters, shape, options.fit, options.cv);
+    fit_options.priors = out.cv.best;
+  }
+  const SoftCounts counts = AccumulateSoftCounts(clusters, shape);
+  if (counts.used == 0) throw InputError("table fit: no usable (non-merged) calibration cluster");
+  out.clusters_used = counts.used;
+  out.merged_left_out = counts.merged_left_out;
+  out.fit = FitTable(counts, fit_options);
+
+  const int n = table.num_types();
+  for (std::size_t r = 0; r < table.num_rows(); ++r) {
+    double sum = 0.0;
+    for (int u = 0; u < n; ++u) {
+      table.probabilities[r * n + u] = static_cast<float>(out.fit.probabilities[r * n + u]);
+      sum += table.probabilities[r * n + u];
+    }
+    for (int u = 0; u < n; ++u) {
+      table.probabilities[r * n + u] = static_cast<float>(table.probabilities[r * n + u] / sum);
+    }
+    table.counts[r] = counts.clusters[r];
+  }
+
+  auto& p = table.provenance;
+  p["kind"] = "fit";
+  p["tool_version"] = kVersion;
+  p["fit.clusters_used"] = std::to_string(out.clusters_used);
+  p["fit.merged_left_out"] = std::to_string(out.merged_left_out);
+  p["fit.prior_occlusion"] = fmt::format("{}", fit_options.priors.occlusion);
+  p["fit.prior_theta"] = fmt::format("{}", fit_options.priors.theta);
+  p["fit.prior_pooling"] = fmt::format("{}", fit_options.priors.pooling);
+  p["fit.ridge"] = fmt::format("{}", fit_options.ridge);
+  std::string tied;
+  for (int t = 0; t < n; ++t) {
+    if (!fit_options.tie_theta.empty() && fit_options.tie_theta[t]) {
+      tied += (tied.empty() ? "" : ",") + type_names[t];
+    }
+  }
+  p["fit.theta_tied_types"] = tied;
+  p["fit.termination"] = out.fit.termination;
+  p["fit.iterations"] = std::to_string(out.fit.iterations);
+  if (options.cross_validate) {
+    p["fit.cv_folds"] = std::to_string(out.cv.folds);
+    p["fit.cv_seed"] = std::to_string(options.cv.seed);
+    p["fit.cv_fits"] = std::to_string(out.cv.fits);
+    p["fit.heldout_loglik"] = fmt::format("{:.6f}", out.cv.best_heldout);
+    p["fit.heldout_loglik_add_one"] = fmt::format("{:.6f}", out.cv.add_one_heldout);
+  }
+  return table;
+}
+
+}  // namespace actsee::tables

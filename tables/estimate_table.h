@@ -1,0 +1,39 @@
+// The whole estimation of issue 5 from plain calibration clusters: check
+// them, choose the prior strengths by cross-validation over scenes, fit the
+// table on all clusters, and return it with its provenance and a report.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "tables/soft_counts.h"
+#include "tables/table_file.h"
+#include "tables/table_fit.h"
+
+namespace actsee::tables {
+
+struct EstimateOptions {
+  FitOptions fit;                // priors here start the search
+  CrossValidationOptions cv;     // folds, seed, grids
+  bool cross_validate = true;    // false: use fit.priors as they are
+};
+
+struct EstimateReport {
+  std::size_t clusters_used = 0;
+  std::size_t merged_left_out = 0;
+  CrossValidationResult cv;      // empty when cross_validate is false
+  FitResult fit;                 // the final fit on all clusters
+};
+
+// @throws InputError for invalid clusters (ValidateClusters), or when
+// cross-validation is asked for and there are fewer than two scenes.
+// The provenance of the table holds `kind` = fit, tool_version, and fit.*
+// (priors, folds, seed, held-out log-likelihoods, termination); the caller
+// adds the calibration.* and model.* keys.
+TableData EstimateTable(const std::vector<CalibrationCluster>& clusters,
+                        const std::vector<std::string>& type_names, int theta_levels,
+                        int occlusion_levels, const EstimateOptions& options,
+                        EstimateReport* report);
+
+}  // namespace actsee::tables

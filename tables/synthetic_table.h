@@ -1,0 +1,39 @@
+// A synthetic observation table for tests and demos (not a calibration): it
+// lets the planner run from a real file before any calibration exists, and
+// gives the estimation tests a known table to recover.
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "core/catalog.h"
+#include "core/shelf.h"
+#include "tables/soft_counts.h"
+#include "tables/table_file.h"
+
+namespace actsee::tables {
+
+// p(correct) = 1 - occl / O_levels (O_levels = 10 by default), the rest spread
+// evenly over the other types; a pink_blue whose pink half faces away from
+// the camera (its local +y, blue, axis within 45 degrees of the camera's
+// direction, world +x) is read as yellow_blue with 3/4 of the correct mass.
+// `floor` mixes every row with the uniform distribution (0: none).
+// Provenance: kind = synthetic, tool_version.
+TableData SyntheticTable(const core::Catalog& catalog, const core::Shelf& shelf,
+                         int occlusion_levels = 10, double floor = 0.0);
+
+// Whether the pink half of a two-tone box at theta level k is hidden from a
+// camera looking along -x (its +y half is turned towards the camera).
+bool NegativeHalfHidden(const core::Shelf& shelf, int theta_level);
+
+// Simulated calibration clusters drawn from a known table: for each row,
+// `per_row` clusters (a Poisson number with that mean when `poisson`), each
+// with an observed type drawn from the row and a one-hot SVM probability
+// vector (so that the expected soft count is the row itself), spread over
+// `scenes` scene ids.
+std::vector<CalibrationCluster> SimulateCalibration(const TableData& truth, double per_row,
+                                                    bool poisson, int scenes,
+                                                    std::mt19937_64& rng);
+
+}  // namespace actsee::tables

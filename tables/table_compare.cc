@@ -1,0 +1,68 @@
+// Absolute and KL differences between two tables.
+#include "tables/table_compare.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "core/error.h"
+
+namespace actsee::tables {
+
+TableDifference CompareTables(const TableData& a, const TableData& b) {
+  if (a.num_types() != b.num_types() || a.theta_levels != b.theta_levels ||
+      a.occlusion_levels != b.occlusion_levels) {
+    throw InputError(fmt::format(
+        "compare: the tables have different dimensions ({} x {} x {} and {} x {} x {})",
+        a.num_types(), a.theta_levels, a.occlusion_levels, b.num_types(), b.theta_levels,
+        b.occlusion_levels));
+  }
+  for (int t = 0; t < a.num_types(); ++t) {
+    if (a.type_names[t] != b.type_names[t]) {
+      throw InputError(fmt::format("compare: type {} is '{}' in one table and '{}' in the other",
+                                   t, a.type_names[t], b.type_names[t]));
+    }
+  }
+  constexpr double kFloor = 1e-9;
+  const int n = a.num_types();
+  TableDifference out;
+  out.overall.type_name = "all";
+  double all_abs = 0.0;
+  double all_kl = 0.0;
+  for (int t = 0; t < n; ++t) {
+    TypeDifference d;
+    d.type_name = a.type_names[t];
+    double sum_abs = 0.0;
+    double sum_kl = 0.0;
+    for (int h = 0; h < a.theta_levels; ++h) {
+      for (int o = 0; o < a.occlusion_levels; ++o) {
+        const float* ra = a.Row(t, h, o);
+        const float* rb = b.Row(t, h, o);
+        double kl = 0.0;
+        for (int u = 0; u < n; ++u) {
+          const double diff = std::abs(static_cast<double>(ra[u]) - rb[u]);
+          d.max_abs = std::max(d.max_abs, diff);
+          sum_abs += diff;
+          if (ra[u] > 0.0f) {
+            kl += ra[u] * std::log(ra[u] / std::max(static_cast<double>(rb[u]), kFloor));
+          }
+        }
+        sum_kl += kl;
+      }
+    }
+    const double rows = static_cast<double>(a.theta_levels) * a.occlusion_levels;
+    d.mean_abs = sum_abs / (rows * n);
+    d.mean_kl = sum_kl / rows;
+    out.overall.max_abs = std::max(out.overall.max_abs, d.max_abs);
+    all_abs += sum_abs;
+    all_kl += sum_kl;
+    out.per_type.push_back(d);
+  }
+  const double rows = static_cast<double>(a.num_rows());
+  out.overall.mean_abs = all_abs / (rows * n);
+  out.overall.mean_kl = all_kl / rows;
+  return out;
+}
+
+}  // namespace actsee::tables

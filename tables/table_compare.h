@@ -1,0 +1,29 @@
+// Differences between two observation tables of the same shape: how far a
+// new calibration moved the table, per true type.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "tables/table_file.h"
+
+namespace actsee::tables {
+
+struct TypeDifference {
+  std::string type_name;
+  double max_abs = 0.0;   // max |a - b| over the type's rows and t'
+  double mean_abs = 0.0;  // mean |a - b| over the same entries
+  double mean_kl = 0.0;   // mean over rows of KL(a || b), nats
+};
+
+struct TableDifference {
+  std::vector<TypeDifference> per_type;
+  TypeDifference overall;  // type_name "all"
+};
+
+// The KL divergence floors b at 1e-9 so that it stays finite where b has a
+// zero that a does not. @throws InputError when the dimensions or the type
+// names differ (the message says which).
+TableDifference CompareTables(const TableData& a, const TableData& b);
+
+}  // namespace actsee::tables

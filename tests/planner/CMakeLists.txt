@@ -1,0 +1,1 @@
+actsee_add_test(table_reader_test SOURCES table_reader_test.cc LIBS actsee::planner)

@@ -1,0 +1,289 @@
+// The reader of tables/FORMAT.md against files built here byte by byte, so
+// that the test holds the reader to the document, not to the writer; every
+// malformed case must give its own message.
+#include "planner/table_reader.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+
+namespace actsee::planner {
+namespace {
+
+std::uint32_t ReferenceCrc32(const std::string& bytes) {
+  // Bitwise CRC-32 (IEEE 802.3), independent of the reader's table-driven one.
+  std::uint32_t crc = 0xFFFFFFFFu;
+  for (unsigned char b : bytes) {
+    crc ^= b;
+    for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+  }
+  return ~crc;
+}
+
+void PutU16(std::string& s, std::uint16_t v) {
+  s.push_back(static_cast<char>(v & 0xFF));
+  s.push_back(static_cast<char>(v >> 8));
+}
+void PutU32(std::string& s, std::uint32_t v) {
+  for (int i = 0; i < 4; ++i) s.push_back(static_cast<char>((v >> (8 * i)) & 0xFF));
+}
+void PutF32(std::string& s, float f) {
+  std::uint32_t bits;
+  std::memcpy(&bits, &f, 4);
+  PutU32(s, bits);
+}
+
+// A 2 types x 1 theta x 2 occlusion table by default, every field settable.
+struct Builder {
+  std::string magic = "ACTSPTAB";
+  std::uint16_t major = 1;
+  std::uint16_t minor = 0;
+  std::vector<std::string> names = {"red", "green"};
+  std::optional<std::uint32_t> types_field;
+  std::uint32_t thetas = 1;
+  std::uint32_t occls = 2;
+  std::vector<std::pair<std::string, std::string>> provenance = {{"kind", "test"},
+                                                                 {"tool_version", "0.1.0"}};
+  std::optional<std::uint32_t> entries_field;
+  std::string extension;
+  std::optional<std::uint32_t> extension_field;
+  std::vector<float> probabilities = {0.75f, 0.25f, 0.5f, 0.5f, 0.125f, 0.875f, 0.0f, 1.0f};
+  std::vector<std::uint32_t> counts = {10, 3, 0, 4000000000u};
+  std::string extra;  // bytes between the counts and the CRC
+  std::optional<std::uint32_t> size_field;
+  bool corrupt_crc = false;
+
+  std::string Build() const {
+    std::string s = magic;
+    PutU16(s, major);
+    PutU16(s, minor);
+    PutU32(s, 0);
+    PutU32(s, types_field.value_or(static_cast<std::uint32_t>(names.size())));
+    PutU32(s, thetas);
+    PutU32(s, occls);
+    PutU32(s, entries_field.value_or(static_cast<std::uint32_t>(provenance.size())));
+    for (const std::string& name : names) {
+      s.push_back(static_cast<char>(name.size()));
+      s += name;
+    }
+    for (const auto& [key, value] : provenance) {
+      s.push_back(static_cast<char>(key.size()));
+      s += key;
+      PutU32(s, static_cast<std::uint32_t>(value.size()));
+      s += value;
+    }
+    PutU32(s, extension_field.value_or(static_cast<std::uint32_t>(extension.size())));
+    s += extension;
+    for (float p : probabilities) PutF32(s, p);
+    for (std::uint32_t c : counts) PutU32(s, c);
+    s += extra;
+    const std::uint32_t size = size_field.value_or(static_cast<std::uint32_t>(s.size() + 4));
+    for (int i = 0; i < 4; ++i) s[12 + i] = static_cast<char>((size >> (8 * i)) & 0xFF);
+    PutU32(s, ReferenceCrc32(s) ^ (corrupt_crc ? 1u : 0u));
+    return s;
+  }
+};
+
+// The message of the InputError that parsing throws ("" if none is thrown).
+std::string ErrorOf(const std::string& bytes) {
+  try {
+    ParseObservationTable(bytes, "t.ptab");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+void ExpectError(const Builder& b, const std::string& fragment) {
+  const std::string message = ErrorOf(b.Build());
+  EXPECT_NE(message.find(fragment), std::string::npos)
+      << "expected '" << fragment << "' in: " << message;
+  EXPECT_NE(message.find("t.ptab"), std::string::npos) << message;
+}
+
+TEST(TableReaderTest, CrcMatchesTheStandardCheckValue) {
+  EXPECT_EQ(ReferenceCrc32("123456789"), 0xCBF43926u);
+}
+
+TEST(TableReaderTest, ReadsEveryFieldOfAHandBuiltFile) {
+  const ObservationTable table = ParseObservationTable(Builder().Build(), "t.ptab");
+  ASSERT_EQ(table.num_types(), 2);
+  EXPECT_EQ(table.type_names(), (std::vector<std::string>{"red", "green"}));
+  EXPECT_EQ(table.theta_levels(), 1);
+  EXPECT_EQ(table.occlusion_levels(), 2);
+  EXPECT_EQ(table.Probability(0, 0, 0, 0), 0.75);
+  EXPECT_EQ(table.Probability(0, 0, 1, 1), 0.5);
+  EXPECT_EQ(table.Probability(1, 0, 0, 1), 0.875);
+  EXPECT_EQ(table.Probability(1, 0, 1, 0), 0.0);
+  EXPECT_EQ(table.Count(0, 0, 0), 10u);
+  EXPECT_EQ(table.Count(1, 0, 1), 4000000000u);
+  EXPECT_EQ(table.provenance().at("kind"), "test");
+  EXPECT_EQ(table.provenance().at("tool_version"), "0.1.0");
+}
+
+TEST(TableReaderTest, ReadsANewerMinorVersionAndSkipsItsExtension) {
+  Builder b;
+  b.minor = 7;
+  b.extension = std::string("future data\0\x01\x02", 14);
+  const ObservationTable table = ParseObservationTable(b.Build(), "t.ptab");
+  EXPECT_EQ(table.Probability(0, 0, 0, 0), 0.75);
+}
+
+TEST(TableReaderTest, RejectsAnotherMajorVersion) {
+  Builder b;
+  b.major = 2;
+  ExpectError(b, "version 2.0 is not supported");
+  b.major = 0;
+  ExpectError(b, "version 0.0 is not supported");
+}
+
+TEST(TableReaderTest, RejectsBadMagicEmptyAndShortFiles) {
+  Builder b;
+  b.magic = "ACTSPTAX";
+  ExpectError(b, "bad magic");
+  EXPECT_NE(ErrorOf("").find("empty file"), std::string::npos);
+  EXPECT_NE(ErrorOf("PK\x03\x04").find("bad magic"), std::string::npos);
+  EXPECT_NE(ErrorOf("ACTSP").find("truncated"), std::string::npos);
+  EXPECT_NE(ErrorOf(Builder().Build().substr(0, 31)).find("truncated"), std::string::npos);
+}
+
+TEST(TableReaderTest, RejectsSizeFieldsThatDisagreeWithTheFile) {
+  const std::string good = Builder().Build();
+  EXPECT_NE(ErrorOf(good.substr(0, good.size() - 1)).find("truncated"), std::string::npos);
+  EXPECT_NE(ErrorOf(good + "x").find("1 trailing bytes"), std::string::npos);
+  Builder b;
+  b.size_field = 0xFFFFFFF0u;
+  ExpectError(b, "over the limit");
+  b.size_field = 20;
+  ExpectError(b, "less than the header and CRC need");
+}
+
+TEST(TableReaderTest, RejectsACrcMismatch) {
+  Builder b;
+  b.corrupt_crc = true;
+  ExpectError(b, "CRC mismatch");
+}
+
+TEST(TableReaderTest, RejectsZeroAndAbsurdDimensions) {
+  Builder b;
+  b.types_field = 0;
+  ExpectError(b, "number of types is 0");
+  b.types_field = 100000;
+  ExpectError(b, "number of types is 100000");
+  b = Builder();
+  b.thetas = 0;
+  ExpectError(b, "theta levels is 0");
+  b.thetas = 361;
+  ExpectError(b, "theta levels is 361");
+  b = Builder();
+  b.occls = 0;
+  ExpectError(b, "occlusion levels is 0");
+  b.occls = 0xFFFFFFFFu;
+  ExpectError(b, "occlusion levels is 4294967295");
+  b = Builder();
+  b.entries_field = 1u << 30;
+  ExpectError(b, "provenance entries is 1073741824");
+}
+
+TEST(TableReaderTest, RejectsDimensionsThatDisagreeWithTheData) {
+  Builder b;
+  b.thetas = 64;  // needs far more data than the file holds
+  ExpectError(b, "probabilities and counts need");
+  b = Builder();
+  b.extra = "abcd";
+  ExpectError(b, "4 unexpected bytes between the counts and the CRC");
+}
+
+TEST(TableReaderTest, RejectsBadTypeNames) {
+  Builder b;
+  b.names = {"red", ""};
+  ExpectError(b, "type name 1: length 0");
+  b.names = {"red", "gr een"};
+  ExpectError(b, "type name 1: a character outside");
+  b.names = {"red", "red"};
+  ExpectError(b, "repeats type name 0");
+  b.names = {"red", std::string(65, 'g')};
+  ExpectError(b, "type name 1: length 65");
+  b = Builder();
+  b.provenance = {};
+  b.types_field = 3;  // the third name's length is the extension length, 0
+  ExpectError(b, "type name 2: length 0");
+}
+
+TEST(TableReaderTest, RejectsBadProvenance) {
+  Builder b;
+  b.provenance = {{"tool_version", "1"}, {"kind", "x"}};
+  ExpectError(b, "keys must be unique and increasing");
+  b.provenance = {{"kind", "x"}, {"kind", "y"}};
+  ExpectError(b, "keys must be unique and increasing");
+  b.provenance = {{"Kind", "x"}};
+  ExpectError(b, "key has a character outside");
+  b.provenance = {{"kind", std::string("a\0b", 3)}};
+  ExpectError(b, "value holds a NUL byte");
+  b.provenance = {{"kind", std::string(65537, 'v')}};
+  ExpectError(b, "value length 65537");
+  b.provenance = {{"", "x"}};
+  ExpectError(b, "key length 0");
+  b = Builder();
+  b.entries_field = 200;  // more entries than the file holds
+  ExpectError(b, "provenance entry");
+}
+
+TEST(TableReaderTest, RejectsAnExtensionThatRunsPastTheEnd) {
+  Builder b;
+  b.extension_field = 1000000;
+  ExpectError(b, "extension length 1000000 runs past the end");
+}
+
+TEST(TableReaderTest, RejectsNanInfiniteNegativeAndRowsThatDoNotSumToOne) {
+  Builder b;
+  b.probabilities[2] = std::numeric_limits<float>::quiet_NaN();
+  ExpectError(b, "probabilities[0][0][1][0] is NaN");
+  b = Builder();
+  b.probabilities[5] = std::numeric_limits<float>::infinity();
+  ExpectError(b, "probabilities[1][0][0][1] is infinite");
+  b = Builder();
+  b.probabilities[6] = -0.25f;
+  b.probabilities[7] = 1.25f;
+  ExpectError(b, "probabilities[1][0][1][0] is negative");
+  b = Builder();
+  b.probabilities[0] = 0.7f;
+  ExpectError(b, "row probabilities[0][0][0] sums to 0.95");
+  b = Builder();
+  b.probabilities[0] = 0.75f + 2e-4f;
+  ExpectError(b, "sums to");
+  b = Builder();
+  b.probabilities[0] = 0.75f + 5e-5f;  // within 1e-4: accepted
+  EXPECT_EQ(ErrorOf(b.Build()), "");
+}
+
+TEST(TableReaderTest, ReadsFromDiskAndNamesAMissingFile) {
+  const std::string path = testing::TempDir() + "table_reader_test.ptab";
+  {
+    std::ofstream out(path, std::ios::binary);
+    const std::string bytes = Builder().Build();
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  }
+  EXPECT_EQ(ReadObservationTable(path).Count(0, 0, 1), 3u);
+  std::remove(path.c_str());
+  try {
+    ReadObservationTable(path);
+    FAIL() << "a missing file was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot be opened"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace actsee::planner
