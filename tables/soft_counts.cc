@@ -46,7 +46,7 @@ void ValidateClusters(const std::vector<CalibrationCluster>& clusters, const Tab
     }
     if (std::abs(sum - 1.0) > 1e-3) {
       throw InputError(fmt::format(
-          "calibration cluster {}: SVM probabilities sum to {}, expected 1 within 1e-3", i, sum));
+          "calibration cluster {}: SVM probabilities sum to {:.6g}, expected 1 within 1e-3", i, sum));
     }
   }
 }

@@ -1,0 +1,47 @@
+// Table differences against values worked out by hand.
+#include "tables/table_compare.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+
+namespace actsee::tables {
+namespace {
+
+TEST(TableCompareTest, IdenticalTablesDifferByNothing) {
+  const TableData a = UniformTable({"x", "y"}, 2, 2);
+  const TableDifference d = CompareTables(a, a);
+  EXPECT_EQ(d.overall.max_abs, 0.0);
+  EXPECT_EQ(d.overall.mean_abs, 0.0);
+  EXPECT_EQ(d.overall.mean_kl, 0.0);
+  ASSERT_EQ(d.per_type.size(), 2u);
+  EXPECT_EQ(d.per_type[1].type_name, "y");
+}
+
+TEST(TableCompareTest, OneChangedRowGivesTheHandComputedNumbers) {
+  const TableData a = UniformTable({"x", "y"}, 1, 2);
+  TableData b = a;
+  b.MutableRow(1, 0, 1)[0] = 0.25f;
+  b.MutableRow(1, 0, 1)[1] = 0.75f;
+  const TableDifference d = CompareTables(a, b);
+  EXPECT_DOUBLE_EQ(d.per_type[0].max_abs, 0.0);
+  EXPECT_DOUBLE_EQ(d.per_type[1].max_abs, 0.25);
+  // Type y: 2 rows x 2 entries, two of them off by 0.25.
+  EXPECT_DOUBLE_EQ(d.per_type[1].mean_abs, 0.125);
+  const double kl = 0.5 * std::log(0.5 / 0.25) + 0.5 * std::log(0.5 / 0.75);
+  EXPECT_NEAR(d.per_type[1].mean_kl, kl / 2.0, 1e-7);
+  EXPECT_NEAR(d.overall.mean_kl, kl / 4.0, 1e-7);
+  EXPECT_DOUBLE_EQ(d.overall.mean_abs, 0.0625);
+}
+
+TEST(TableCompareTest, RefusesTablesOfDifferentShapeOrTypes) {
+  EXPECT_THROW(CompareTables(UniformTable({"x", "y"}, 1, 2), UniformTable({"x", "y"}, 2, 2)),
+               InputError);
+  EXPECT_THROW(CompareTables(UniformTable({"x", "y"}, 1, 2), UniformTable({"x", "z"}, 1, 2)),
+               InputError);
+}
+
+}  // namespace
+}  // namespace actsee::tables
