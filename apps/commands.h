@@ -7,5 +7,6 @@
 namespace actsee::apps {
 
 void AddSceneCommands(CLI::App& app);
+void AddTablesCommands(CLI::App& app);
 
 }  // namespace actsee::apps

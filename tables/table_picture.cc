@@ -78,7 +78,7 @@ std::string TablePicturePng(const TableData& table) {
         const cv::Scalar ink = row[t] > 0.6 ? cv::Scalar(0, 0, 0) : cv::Scalar(255, 255, 255);
         cv::putText(image, fmt::format("{:.2f}", row[t]), {cell.x + 3, cell.y + 17}, font, 0.38,
                     ink, 1, cv::LINE_AA);
-        if (wrong >= 0) {
+        if (wrong >= 0 && row[wrong] > 0.0f) {
           cv::putText(image, Initials(table.type_names[wrong]), {cell.x + 3, cell.y + 36}, font,
                       0.38, ink, 1, cv::LINE_AA);
         }

@@ -1,0 +1,103 @@
+// The `actsee tables` commands end to end: the synthetic table written by
+// the CLI is shown as JSON with every cell, compared, drawn, and a corrupt
+// file gives one line and exit code 1.
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "planner/table_reader.h"
+
+namespace {
+
+struct Result {
+  int exit_code = -1;
+  std::string out;
+};
+
+Result RunActsee(const std::string& args) {
+  const std::string command = std::string(ACTSEE_BINARY) + " " + args + " 2>&1";
+  Result r;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return r;
+  char buffer[4096];
+  std::size_t n = 0;
+  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string Temp(const std::string& name) { return testing::TempDir() + "tables_cli_" + name; }
+
+TEST(TablesCommandsTest, SyntheticShowJsonCompareAndPng) {
+  const std::string a = Temp("a.ptab"), b = Temp("b.ptab"), png = Temp("a.png");
+  ASSERT_EQ(RunActsee("tables synthetic --out " + a).exit_code, 0);
+  ASSERT_EQ(RunActsee("tables synthetic --floor 0.1 --out " + b).exit_code, 0);
+  const actsee::planner::ObservationTable table = actsee::planner::ReadObservationTable(a);
+  EXPECT_EQ(table.provenance().at("kind"), "synthetic");
+
+  const Result shown = RunActsee("tables show --json " + a);
+  ASSERT_EQ(shown.exit_code, 0) << shown.out;
+  const nlohmann::json j = nlohmann::json::parse(shown.out);
+  EXPECT_EQ(j["num_types"], 6);
+  EXPECT_EQ(j["type_names"][1], "yellow_blue");
+  EXPECT_EQ(j["provenance"]["kind"], "synthetic");
+  ASSERT_EQ(j["probabilities"].size(), 6u);
+  ASSERT_EQ(j["probabilities"][0].size(), 10u);
+  ASSERT_EQ(j["probabilities"][0][7].size(), 10u);
+  ASSERT_EQ(j["probabilities"][0][7][3].size(), 6u);
+  // Every cell equals the file's float: pink_blue seen on its blue half.
+  for (int u = 0; u < 6; ++u) {
+    EXPECT_EQ(j["probabilities"][0][7][3][u].get<double>(), table.Probability(0, 7, 3, u));
+  }
+  EXPECT_EQ(j["counts"][5][9][9], 0);
+
+  const Result same = RunActsee("tables compare --json " + a + " " + a);
+  ASSERT_EQ(same.exit_code, 0) << same.out;
+  EXPECT_EQ(nlohmann::json::parse(same.out)["overall"]["max_abs"].get<double>(), 0.0);
+  const Result differ = RunActsee("tables compare --json " + a + " " + b);
+  ASSERT_EQ(differ.exit_code, 0) << differ.out;
+  EXPECT_GT(nlohmann::json::parse(differ.out)["overall"]["mean_kl"].get<double>(), 0.0);
+
+  ASSERT_EQ(RunActsee("tables show --png " + png + " " + a).exit_code, 0);
+  std::ifstream in(png, std::ios::binary);
+  std::string magic(8, '\0');
+  in.read(magic.data(), 8);
+  EXPECT_EQ(magic, "\x89PNG\r\n\x1a\n");
+  for (const std::string& f : {a, b, png}) std::remove(f.c_str());
+}
+
+TEST(TablesCommandsTest, CorruptTableGivesOneLineAndExitOne) {
+  const std::string a = Temp("c.ptab");
+  ASSERT_EQ(RunActsee("tables synthetic --out " + a).exit_code, 0);
+  std::string bytes;
+  {
+    std::ifstream in(a, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    bytes = s.str();
+  }
+  bytes[200] = static_cast<char>(bytes[200] ^ 0x10);
+  {
+    std::ofstream out(a, std::ios::binary | std::ios::trunc);
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  }
+  const Result r = RunActsee("tables show " + a);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.out.find("CRC mismatch"), std::string::npos) << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1);
+  const std::string good = Temp("good.ptab");
+  ASSERT_EQ(RunActsee("tables synthetic --out " + good).exit_code, 0);
+  const Result missing = RunActsee("tables compare " + good + " " + Temp("none.ptab"));
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.out.find("cannot be opened"), std::string::npos) << missing.out;
+  std::remove(a.c_str());
+  std::remove(good.c_str());
+}
+
+}  // namespace
