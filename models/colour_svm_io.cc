@@ -1,0 +1,128 @@
+// ColourSvm::Save / Load: the libsvm model file plus the "colour_svm"
+// section of the model directory's manifest (scaling, parameters, feature
+// spec, training data, hash of the model file).
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "models/colour_svm.h"
+#include "models/manifest.h"
+
+namespace actsee::models {
+namespace {
+
+constexpr const char* kSection = "colour_svm";
+constexpr const char* kModelFile = "colour_svm.model";
+
+}  // namespace
+
+void ColourSvm::Save(const std::string& directory, const ModelProvenance& provenance) const {
+  ACTSEE_DEMAND(trained(), "ColourSvm::Save on an untrained model");
+  if (static_cast<int>(provenance.type_names.size()) != num_types()) {
+    throw InputError(fmt::format("colour SVM: provenance.type_names: expected {} names, got {}", num_types(),
+                                 provenance.type_names.size()));
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(directory, ec);
+  if (ec) throw InputError(directory + ": cannot create the model directory (" + ec.message() + ")");
+  const std::string text = ModelText();
+  WriteFileAtomically(internal::JoinPath(directory, kModelFile), text);
+
+  const ColourSvmOptions& o = options();
+  nlohmann::json section = internal::ProvenanceToJson(provenance);
+  section["file"] = kModelFile;
+  section["file_hash"] = internal::ContentHash(text);
+  section["kernel"] = SvmKernelName(o.kernel);
+  section["log2_c"] = o.log2_c;
+  section["log2_gamma"] = o.log2_gamma;
+  section["probability"] = has_probability();
+  section["class_weights"] = o.class_weights;
+  section["tolerance"] = o.tolerance;
+  section["cache_mb"] = o.cache_mb;
+  section["seed"] = o.seed;
+  section["input_width"] = width();
+  section["support_vectors"] = num_support_vectors();
+  section["scaling"] = {{"method", "min-max to [0, 1] per column (after the square root for rbf-sqrt); "
+                                   "columns constant in training are dropped"},
+                        {"min", scaling().min},
+                        {"max", scaling().max}};
+  internal::WriteManifestSection(directory, kSection, section);
+}
+
+ColourSvm ColourSvm::Load(const std::string& directory, ModelProvenance* provenance) {
+  const nlohmann::json manifest = internal::ReadManifest(directory);
+  const std::string manifest_path = internal::JoinPath(directory, internal::kManifestFile);
+  const internal::JsonField root(manifest, manifest_path, "");
+  if (!root.Has(kSection)) {
+    throw InputError(manifest_path + ": colour_svm: missing (no colour SVM trained into this directory; run "
+                                     "`actsee train svm`)");
+  }
+  const internal::JsonField s = root.Child(kSection);
+  ModelProvenance p = internal::ProvenanceFromJson(s);
+
+  ColourSvmOptions o;
+  const internal::JsonField kernel = s.Child("kernel");
+  const auto parsed = ParseSvmKernel(kernel.AsString());
+  if (!parsed) kernel.Fail("one of rbf, linear, rbf-sqrt");
+  o.kernel = *parsed;
+  o.log2_c = s.Child("log2_c").AsDouble();
+  o.log2_gamma = s.Child("log2_gamma").AsDouble();
+  o.probability = s.Child("probability").AsBool();
+  o.class_weights = s.Child("class_weights").AsDoubles();
+  o.tolerance = s.Child("tolerance").AsDouble();
+  o.cache_mb = s.Child("cache_mb").AsDouble();
+  const internal::JsonField seed = s.Child("seed");
+  if (!seed.json().is_number_unsigned() && !(seed.json().is_number_integer() && seed.AsInt() >= 0)) {
+    seed.Fail("an integer >= 0");
+  }
+  o.seed = seed.json().get<std::uint64_t>();
+  std::string why;
+  if (!o.IsValid(&why)) throw InputError(manifest_path + ": colour_svm." + why);
+  const int num_types = static_cast<int>(p.type_names.size());
+  if (num_types < 2) s.Child("types").Fail("at least two type names");
+  if (!o.class_weights.empty() && static_cast<int>(o.class_weights.size()) != num_types) {
+    s.Child("class_weights").Fail(fmt::format("{} weights (one per type) or none", num_types));
+  }
+  const internal::JsonField width_field = s.Child("input_width");
+  const std::int64_t width = width_field.AsInt();
+  if (width <= 0 || width > 1000000) width_field.Fail("an integer in [1, 1000000]");
+  if (width != p.feature_spec.histogram_size()) {
+    width_field.Fail(fmt::format("the feature spec's histogram size {}", p.feature_spec.histogram_size()));
+  }
+  FeatureScaling scaling;
+  scaling.min = s.Child("scaling").Child("min").AsDoubles();
+  scaling.max = s.Child("scaling").Child("max").AsDoubles();
+
+  const internal::JsonField file_field = s.Child("file");
+  const std::string file_name = file_field.AsString();
+  if (file_name.empty() || file_name.find('/') != std::string::npos) file_field.Fail("a file name in the directory");
+  const std::string model_path = internal::JoinPath(directory, file_name);
+  if (!std::filesystem::exists(model_path)) throw InputError(model_path + ": missing (named by " + manifest_path + ")");
+  const std::string text = internal::ReadFileBytes(model_path);
+  const std::string expected_hash = s.Child("file_hash").AsString();
+  if (internal::ContentHash(text) != expected_hash) {
+    throw InputError(fmt::format("{}: content hash {} differs from {}'s colour_svm.file_hash {}: the file is "
+                                 "corrupt or was replaced",
+                                 model_path, internal::ContentHash(text), manifest_path, expected_hash));
+  }
+  ColourSvm svm = FromModelText(text, model_path, static_cast<int>(width), num_types, o, scaling);
+  if (o.probability && !svm.has_probability()) {
+    throw InputError(model_path + ": probA/probB: missing, but the manifest says probability: true");
+  }
+  if (provenance != nullptr) *provenance = std::move(p);
+  return svm;
+}
+
+ColourSvm ColourSvm::Load(const std::string& directory, const datagen::FeatureSpec& data_spec,
+                          ModelProvenance* provenance) {
+  ModelProvenance p;
+  ColourSvm svm = Load(directory, &p);
+  CheckFeatureSpec(p.feature_spec, data_spec,
+                   internal::JoinPath(directory, internal::kManifestFile) + ": colour_svm");
+  if (provenance != nullptr) *provenance = std::move(p);
+  return svm;
+}
+
+}  // namespace actsee::models

@@ -1,0 +1,62 @@
+// The model directory's manifest.json (internal to models/): one JSON object
+// with a section per model, each recording its feature spec, types, training
+// dataset, parameters and the hash of its model file. Strict readers name the
+// file and the field of every malformed entry.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "models/model_provenance.h"
+
+namespace actsee::models::internal {
+
+inline constexpr const char* kManifestFile = "manifest.json";
+inline constexpr const char* kManifestFormat = "actsee-models";
+inline constexpr int kManifestVersion = 1;
+
+std::string JoinPath(const std::string& directory, const std::string& name);
+// Whole file as bytes. @throws InputError naming the path when unreadable.
+std::string ReadFileBytes(const std::string& path);
+// "fnv1a64:<16 hex digits>" of the bytes: detects a corrupt or replaced file.
+std::string ContentHash(const std::string& bytes);
+
+// Reads manifest.json of a directory and checks its format and version.
+// @throws InputError naming the file and field.
+nlohmann::json ReadManifest(const std::string& directory);
+// Creates the directory if needed, then replaces (or adds) one section of the
+// manifest, keeping the others; written atomically. A manifest that exists
+// but cannot be read is an InputError (it is not overwritten).
+void WriteManifestSection(const std::string& directory, const std::string& section,
+                          const nlohmann::json& value);
+
+// Strict field access: "<file>: <path>: expected ..." on every mismatch.
+class JsonField {
+ public:
+  JsonField(const nlohmann::json& value, std::string file, std::string path)
+      : value_(value), file_(std::move(file)), path_(std::move(path)) {}
+  JsonField Child(const std::string& key) const;
+  bool Has(const std::string& key) const;
+  double AsDouble() const;
+  std::int64_t AsInt() const;
+  bool AsBool() const;
+  std::string AsString() const;
+  std::vector<double> AsDoubles() const;
+  std::vector<std::string> AsStrings() const;
+  [[noreturn]] void Fail(const std::string& expected) const;
+  const nlohmann::json& json() const { return value_; }
+  const std::string& path() const { return path_; }
+
+ private:
+  const nlohmann::json& value_;
+  std::string file_;
+  std::string path_;
+};
+
+nlohmann::json ProvenanceToJson(const ModelProvenance& provenance);
+ModelProvenance ProvenanceFromJson(const JsonField& section);
+
+}  // namespace actsee::models::internal

@@ -1,0 +1,43 @@
+// What a saved model records about where it came from (DESIGN.md section 5):
+// the feature spec it expects, the catalog's type names, the training
+// dataset's identity and the figures its training reported. Stored in the
+// model directory's manifest.json beside each model.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "datagen/dataset.h"
+
+namespace actsee::models {
+
+// Identity of a dataset: where it was read from, how many rows were used,
+// and its content hash (datagen's Dataset::content_hash).
+struct DatasetIdentity {
+  std::string path;
+  std::uint64_t rows = 0;
+  std::string content_hash;
+};
+
+struct ModelProvenance {
+  datagen::FeatureSpec feature_spec;
+  std::vector<std::string> type_names;  // index = type id of PredictProba
+  DatasetIdentity training_data;
+  // Figures of the training run, e.g. {"cv_accuracy", 0.97}, {"train_s", 3.1}.
+  std::vector<std::pair<std::string, double>> metrics;
+  std::string tool_version;  // filled by Save; read back by Load
+};
+
+// The first field in which a model's feature spec differs from the data's,
+// as "feature_spec.hue_bins: model has 16, data has 8"; empty when equal.
+std::string FeatureSpecDifference(const datagen::FeatureSpec& model,
+                                  const datagen::FeatureSpec& data);
+
+// @throws InputError "<where>: feature spec does not match the data:
+// feature_spec.hue_bins: model has 16, data has 8" when they differ.
+void CheckFeatureSpec(const datagen::FeatureSpec& model, const datagen::FeatureSpec& data,
+                      const std::string& where);
+
+}  // namespace actsee::models

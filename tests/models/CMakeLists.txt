@@ -1,0 +1,1 @@
+actsee_add_test(models_colour_svm_test SOURCES colour_svm_test.cc LIBS actsee::models)
