@@ -5,6 +5,7 @@ add_library(actsee_models
   colour_svm.cc
   colour_svm_io.cc
   manifest.cc
+  position_regressor.cc
 )
 add_library(actsee::models ALIAS actsee_models)
 target_include_directories(actsee_models PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

@@ -79,7 +79,7 @@ inline datagen::ClusterTable MakeSyntheticTable(const SyntheticOptions& o,
     // occluded side, both of which the occupancy pattern encodes.
     const double x = 3.0 + 18.0 * unit(rng);
     const double y = 3.0 + 28.0 * unit(rng);
-    const double half_depth = 1.0 + 0.5 * t;
+    const double half_depth = 1.0 + 0.5 * (t % spec.occupancy_nx);
     const int side = static_cast<int>(unit(rng) * 3) % 3 - 1;  // -1, 0, 1
     table.x_cm.push_back(static_cast<float>(x));
     table.y_cm.push_back(static_cast<float>(y));
