@@ -4,6 +4,7 @@
 // No HDF5 type appears in this header.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -49,6 +50,17 @@ struct ClusterTable {
   std::size_t rows() const { return type.size(); }
 };
 
+// One row per generated scene: what segmentation made of it.
+struct SceneTable {
+  std::vector<std::int64_t> scene_id;
+  std::vector<std::int32_t> object_count;   // objects placed
+  std::vector<std::int32_t> cluster_count;  // clusters kept (= cluster rows)
+  std::vector<std::int32_t> missed_count;   // objects that no cluster matched
+  std::vector<std::int32_t> merged_count;   // clusters flagged as merges
+
+  std::size_t rows() const { return scene_id.size(); }
+};
+
 // A dataset as read from a file: its clusters and its identity.
 struct Dataset {
   std::string path;
@@ -56,10 +68,31 @@ struct Dataset {
   std::uint64_t seed = 0;
   std::string tool_version;
   ClusterTable clusters;
+
+  // Provenance (attributes of the file's root group, docs/dataset.md).
+  std::vector<std::string> type_names;  // catalog order: type column indexes it
+  std::string catalog_json, shelf_json, camera_json;  // the world it was made in
+  std::string config_yaml;   // the datagen config, as given
+  std::string config_hash;   // hex digest of config + world + feature spec
+  std::int64_t scene_begin = 0;  // scene ids [scene_begin, scene_end)
+  std::int64_t scene_end = 0;
+  std::int64_t total_scenes = 0;  // scenes of the whole (unsharded) run
+  int shard_index = 0;
+  int shard_count = 1;
+  SceneTable scenes;
 };
+
+// Hex digest (64-bit FNV-1a over every cluster column in schema order) that
+// identifies a table's contents.
+std::string ContentHash(const ClusterTable& clusters);
 
 // Reads and checks an actsee dataset. @throws InputError naming the file and
 // the missing or malformed group, dataset or attribute.
 Dataset ReadDataset(const std::string& path);
+
+// Writes the dataset atomically (temporary name, then rename); the content
+// hash is computed here, dataset.path and dataset.content_hash are ignored.
+// Same dataset -> same bytes. @throws InputError when path cannot be written.
+void WriteDataset(const std::string& path, const Dataset& dataset);
 
 }  // namespace actsee::datagen

@@ -1,0 +1,202 @@
+// HDF5 helpers: deterministic writing (no object timestamps, fixed chunking)
+// and checked reading.
+#include "datagen/hdf5_file.h"
+
+#include <algorithm>
+
+#include "core/error.h"
+
+namespace actsee::datagen::internal {
+namespace {
+
+constexpr std::size_t kChunkRows = 4096;
+constexpr unsigned kDeflateLevel = 4;
+
+Handle ScalarSpace() { return Handle(H5Screate(H5S_SCALAR), H5Sclose); }
+
+Handle StringType(std::size_t length) {
+  Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(type.get(), std::max<std::size_t>(length, 1));
+  H5Tset_strpad(type.get(), H5T_STR_NULLPAD);
+  H5Tset_cset(type.get(), H5T_CSET_UTF8);
+  return type;
+}
+
+}  // namespace
+
+void Writer::Fail(const std::string& what) const {
+  throw InputError(file_ + ": cannot write the dataset (" + what + ")");
+}
+
+Handle Writer::CreateGroup(const std::string& name) const {
+  Handle gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
+  H5Pset_obj_track_times(gcpl.get(), false);
+  Handle g(H5Gcreate2(loc_, name.c_str(), H5P_DEFAULT, gcpl.get(), H5P_DEFAULT), H5Gclose);
+  if (!g.valid()) Fail("group " + name);
+  return g;
+}
+
+void Writer::StringAttribute(hid_t object, const std::string& name,
+                             const std::string& value) const {
+  Handle type = StringType(value.size());
+  Handle space = ScalarSpace();
+  Handle attr(H5Acreate2(object, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
+              H5Aclose);
+  if (!attr.valid()) Fail("attribute " + name);
+  std::string padded = value;
+  if (padded.empty()) padded.push_back('\0');
+  if (H5Awrite(attr.get(), type.get(), padded.data()) < 0) Fail("attribute " + name);
+}
+
+void Writer::IntAttribute(hid_t object, const std::string& name, std::int64_t value) const {
+  Handle space = ScalarSpace();
+  Handle attr(H5Acreate2(object, name.c_str(), H5T_STD_I64LE, space.get(), H5P_DEFAULT,
+                         H5P_DEFAULT),
+              H5Aclose);
+  if (!attr.valid() || H5Awrite(attr.get(), H5T_NATIVE_INT64, &value) < 0) {
+    Fail("attribute " + name);
+  }
+}
+
+void Writer::UintAttribute(hid_t object, const std::string& name, std::uint64_t value) const {
+  Handle space = ScalarSpace();
+  Handle attr(H5Acreate2(object, name.c_str(), H5T_STD_U64LE, space.get(), H5P_DEFAULT,
+                         H5P_DEFAULT),
+              H5Aclose);
+  if (!attr.valid() || H5Awrite(attr.get(), H5T_NATIVE_UINT64, &value) < 0) {
+    Fail("attribute " + name);
+  }
+}
+
+void Writer::DoubleAttribute(hid_t object, const std::string& name, double value) const {
+  Handle space = ScalarSpace();
+  Handle attr(H5Acreate2(object, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT,
+                         H5P_DEFAULT),
+              H5Aclose);
+  if (!attr.valid() || H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, &value) < 0) {
+    Fail("attribute " + name);
+  }
+}
+
+void Writer::Column(hid_t group, const std::string& name, hid_t mem_type, hid_t file_type,
+                    const void* data, std::size_t rows, std::size_t width) const {
+  const int rank = width == 0 ? 1 : 2;
+  const hsize_t dims[2] = {rows, width};
+  const hsize_t max_dims[2] = {H5S_UNLIMITED, width};
+  Handle space(H5Screate_simple(rank, dims, max_dims), H5Sclose);
+  Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  H5Pset_obj_track_times(dcpl.get(), false);
+  const hsize_t chunk_rows =
+      std::max<hsize_t>(1, std::min<hsize_t>(kChunkRows, std::max<hsize_t>(rows, 1)));
+  const hsize_t chunk[2] = {chunk_rows, width};
+  H5Pset_chunk(dcpl.get(), rank, chunk);
+  H5Pset_shuffle(dcpl.get());
+  H5Pset_deflate(dcpl.get(), kDeflateLevel);
+  Handle ds(H5Dcreate2(group, name.c_str(), file_type, space.get(), H5P_DEFAULT, dcpl.get(),
+                       H5P_DEFAULT),
+            H5Dclose);
+  if (!ds.valid()) Fail("dataset " + name);
+  if (rows > 0 && H5Dwrite(ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) {
+    Fail("dataset " + name);
+  }
+}
+
+void Reader::Fail(const std::string& field, const std::string& what) const {
+  throw InputError(file_ + ": " + field + ": " + what);
+}
+
+Handle Reader::OpenGroup(const std::string& name) const {
+  if (H5Lexists(loc_, name.c_str(), H5P_DEFAULT) <= 0) {
+    Fail(name, "missing group (not an actsee dataset?)");
+  }
+  Handle g(H5Gopen2(loc_, name.c_str(), H5P_DEFAULT), H5Gclose);
+  if (!g.valid()) Fail(name, "not a group");
+  return g;
+}
+
+bool Reader::HasAttribute(hid_t object, const std::string& name) const {
+  return H5Aexists(object, name.c_str()) > 0;
+}
+
+namespace {
+
+Handle OpenAttribute(const Reader& r, hid_t object, const std::string& field,
+                     const std::string& name, H5T_class_t expected) {
+  if (!r.HasAttribute(object, name)) r.Fail(field, "missing attribute");
+  Handle attr(H5Aopen(object, name.c_str(), H5P_DEFAULT), H5Aclose);
+  if (!attr.valid()) r.Fail(field, "cannot open attribute");
+  Handle type(H5Aget_type(attr.get()), H5Tclose);
+  Handle space(H5Aget_space(attr.get()), H5Sclose);
+  if (H5Tget_class(type.get()) != expected) r.Fail(field, "attribute has the wrong type");
+  if (H5Sget_simple_extent_npoints(space.get()) != 1) r.Fail(field, "attribute is not a scalar");
+  return attr;
+}
+
+}  // namespace
+
+std::string Reader::StringAttribute(hid_t object, const std::string& where,
+                                    const std::string& name) const {
+  const std::string field = where + "@" + name;
+  Handle attr = OpenAttribute(*this, object, field, name, H5T_STRING);
+  Handle type(H5Aget_type(attr.get()), H5Tclose);
+  if (H5Tis_variable_str(type.get()) > 0) Fail(field, "expected a fixed-length string");
+  const std::size_t size = H5Tget_size(type.get());
+  std::string value(size, '\0');
+  Handle mem = StringType(size);
+  if (H5Aread(attr.get(), mem.get(), value.data()) < 0) Fail(field, "cannot read attribute");
+  const std::size_t end = value.find('\0');
+  if (end != std::string::npos) value.resize(end);
+  return value;
+}
+
+std::int64_t Reader::IntAttribute(hid_t object, const std::string& where,
+                                  const std::string& name) const {
+  const std::string field = where + "@" + name;
+  Handle attr = OpenAttribute(*this, object, field, name, H5T_INTEGER);
+  std::int64_t v = 0;
+  if (H5Aread(attr.get(), H5T_NATIVE_INT64, &v) < 0) Fail(field, "cannot read attribute");
+  return v;
+}
+
+std::uint64_t Reader::UintAttribute(hid_t object, const std::string& where,
+                                    const std::string& name) const {
+  const std::string field = where + "@" + name;
+  Handle attr = OpenAttribute(*this, object, field, name, H5T_INTEGER);
+  std::uint64_t v = 0;
+  if (H5Aread(attr.get(), H5T_NATIVE_UINT64, &v) < 0) Fail(field, "cannot read attribute");
+  return v;
+}
+
+double Reader::DoubleAttribute(hid_t object, const std::string& where,
+                               const std::string& name) const {
+  const std::string field = where + "@" + name;
+  Handle attr = OpenAttribute(*this, object, field, name, H5T_FLOAT);
+  double v = 0;
+  if (H5Aread(attr.get(), H5T_NATIVE_DOUBLE, &v) < 0) Fail(field, "cannot read attribute");
+  return v;
+}
+
+std::size_t Reader::ColumnShape(hid_t dataset, const std::string& field, hid_t mem_type,
+                                std::size_t width) const {
+  Handle type(H5Dget_type(dataset), H5Tclose);
+  if (H5Tget_class(type.get()) != H5Tget_class(mem_type)) {
+    Fail(field, H5Tget_class(mem_type) == H5T_FLOAT ? "expected floating-point values"
+                                                    : "expected integer values");
+  }
+  Handle space(H5Dget_space(dataset), H5Sclose);
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  const int expected_rank = width == 0 ? 1 : 2;
+  if (rank != expected_rank) {
+    Fail(field, "expected rank " + std::to_string(expected_rank) + ", got " +
+                    std::to_string(rank));
+  }
+  hsize_t dims[2] = {0, 0};
+  H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+  if (width != 0 && dims[1] != width) {
+    Fail(field, "expected width " + std::to_string(width) + " (from the feature spec), got " +
+                    std::to_string(dims[1]));
+  }
+  return static_cast<std::size_t>(dims[0]);
+}
+
+}  // namespace actsee::datagen::internal

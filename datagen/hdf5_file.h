@@ -1,0 +1,125 @@
+// Thin RAII layer over the HDF5 C API for the dataset reader and writer.
+// Private to datagen (its .cc files only): no other folder sees an HDF5 type.
+// Errors from the reader become InputError naming the file and the object.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <hdf5.h>
+
+namespace actsee::datagen::internal {
+
+// Owns one HDF5 identifier and closes it with the matching H5?close.
+class Handle {
+ public:
+  using Closer = herr_t (*)(hid_t);
+  Handle() = default;
+  Handle(hid_t id, Closer closer) : id_(id), closer_(closer) {}
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  Handle(Handle&& other) noexcept : id_(other.id_), closer_(other.closer_) { other.id_ = -1; }
+  Handle& operator=(Handle&& other) noexcept {
+    if (this != &other) {
+      Reset();
+      id_ = other.id_;
+      closer_ = other.closer_;
+      other.id_ = -1;
+    }
+    return *this;
+  }
+  ~Handle() { Reset(); }
+  hid_t get() const { return id_; }
+  bool valid() const { return id_ >= 0; }
+  void Reset() {
+    if (id_ >= 0 && closer_ != nullptr) closer_(id_);
+    id_ = -1;
+  }
+
+ private:
+  hid_t id_ = -1;
+  Closer closer_ = nullptr;
+};
+
+// Silences HDF5's own error printing for the lifetime of the object (the
+// caller turns failures into InputError messages instead).
+class QuietErrors {
+ public:
+  QuietErrors() {
+    H5Eget_auto2(H5E_DEFAULT, &old_func_, &old_data_);
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
+  ~QuietErrors() { H5Eset_auto2(H5E_DEFAULT, old_func_, old_data_); }
+  QuietErrors(const QuietErrors&) = delete;
+  QuietErrors& operator=(const QuietErrors&) = delete;
+
+ private:
+  H5E_auto2_t old_func_ = nullptr;
+  void* old_data_ = nullptr;
+};
+
+// Writing (failures are reported as InputError naming `file`).
+class Writer {
+ public:
+  explicit Writer(std::string file, hid_t location) : file_(std::move(file)), loc_(location) {}
+  hid_t location() const { return loc_; }
+  Handle CreateGroup(const std::string& name) const;
+  void StringAttribute(hid_t object, const std::string& name, const std::string& value) const;
+  void IntAttribute(hid_t object, const std::string& name, std::int64_t value) const;
+  void UintAttribute(hid_t object, const std::string& name, std::uint64_t value) const;
+  void DoubleAttribute(hid_t object, const std::string& name, double value) const;
+  // A chunked, deflate-compressed dataset of rows x width (width 0: 1-D).
+  void Column(hid_t group, const std::string& name, hid_t mem_type, hid_t file_type,
+              const void* data, std::size_t rows, std::size_t width) const;
+  [[noreturn]] void Fail(const std::string& what) const;
+
+ private:
+  std::string file_;
+  hid_t loc_;
+};
+
+// Reading with schema checks (failures are InputError "<file>: <field>: ...").
+class Reader {
+ public:
+  Reader(std::string file, hid_t location) : file_(std::move(file)), loc_(location) {}
+  Handle OpenGroup(const std::string& name) const;
+  bool HasAttribute(hid_t object, const std::string& name) const;
+  std::string StringAttribute(hid_t object, const std::string& where,
+                              const std::string& name) const;
+  std::int64_t IntAttribute(hid_t object, const std::string& where, const std::string& name) const;
+  std::uint64_t UintAttribute(hid_t object, const std::string& where,
+                              const std::string& name) const;
+  double DoubleAttribute(hid_t object, const std::string& where, const std::string& name) const;
+  // Reads group/name, checking its rank (1 when width == 0, else 2), its
+  // class (integer or float, as mem_type) and, for 2-D, its width.
+  // Returns the number of rows; data is resized to rows * max(width, 1).
+  template <typename T>
+  std::size_t Column(hid_t group, const std::string& where, const std::string& name,
+                     hid_t mem_type, std::size_t width, std::vector<T>* data) const;
+  [[noreturn]] void Fail(const std::string& field, const std::string& what) const;
+
+ private:
+  std::size_t ColumnShape(hid_t dataset, const std::string& field, hid_t mem_type,
+                          std::size_t width) const;
+  std::string file_;
+  hid_t loc_;
+};
+
+template <typename T>
+std::size_t Reader::Column(hid_t group, const std::string& where, const std::string& name,
+                           hid_t mem_type, std::size_t width, std::vector<T>* data) const {
+  const std::string field = where + "/" + name;
+  if (H5Lexists(group, name.c_str(), H5P_DEFAULT) <= 0) Fail(field, "missing dataset");
+  Handle ds(H5Dopen2(group, name.c_str(), H5P_DEFAULT), H5Dclose);
+  if (!ds.valid()) Fail(field, "cannot open dataset");
+  const std::size_t rows = ColumnShape(ds.get(), field, mem_type, width);
+  data->assign(rows * (width == 0 ? 1 : width), T{});
+  if (!data->empty() &&
+      H5Dread(ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data->data()) < 0) {
+    Fail(field, "cannot read (truncated or corrupt file?)");
+  }
+  return rows;
+}
+
+}  // namespace actsee::datagen::internal
