@@ -1,5 +1,6 @@
-// `actsee tables synthetic|show|compare`: write the demo table, inspect a
-// table file (text, JSON, PNG), and compare two tables (issue 5).
+// `actsee tables fit|show|compare|synthetic`: fit a table from a calibration
+// dataset and the colour SVM, inspect a table file (text, JSON, PNG), compare
+// two tables, and write the demo table (issue 5).
 #include <iostream>
 #include <memory>
 #include <string>
@@ -9,8 +10,13 @@
 
 #include "apps/commands.h"
 #include "apps/world_options.h"
+#include "core/error.h"
 #include "core/occlusion.h"
+#include "datagen/dataset.h"
+#include "models/colour_svm.h"
 #include "planner/table_reader.h"
+#include "tables/calibration_input.h"
+#include "tables/estimate_table.h"
 #include "tables/synthetic_table.h"
 #include "tables/table_compare.h"
 #include "tables/table_file.h"
@@ -178,12 +184,108 @@ void RunSynthetic(const SyntheticArgs& args) {
                            args.out_path);
 }
 
+
+struct FitArgs {
+  WorldOptions world;
+  std::string data_path;
+  std::string models_dir;
+  std::string out_path;
+  std::uint64_t seed = 1;
+  int folds = 5;
+  bool tie_cylinder_theta = false;
+  bool no_cross_validation = false;
+};
+
+void RunFit(const FitArgs& args) {
+  const datagen::Dataset data = datagen::ReadDataset(args.data_path);
+  models::ModelProvenance model;
+  const models::ColourSvm svm = models::ColourSvm::Load(args.models_dir, data.clusters.spec, &model);
+  tables::CheckNotTrainingData(data, model);
+  if (!data.type_names.empty() && data.type_names != model.type_names) {
+    throw InputError(fmt::format("{}: the dataset's type names differ from the model's in {}",
+                                 args.data_path, args.models_dir));
+  }
+  if (!svm.has_probability()) {
+    throw InputError(fmt::format("{}: the SVM was trained without probability estimates",
+                                 args.models_dir));
+  }
+  const core::Catalog catalog = args.world.LoadCatalog();
+  const core::Shelf shelf = args.world.LoadShelf();
+  if (model.type_names != catalog.Names()) {
+    throw InputError(fmt::format("{}: the model's types are not the catalog's", args.models_dir));
+  }
+  const std::vector<tables::CalibrationCluster> clusters = tables::ClustersFromDataset(
+      data.clusters, svm.PredictProba(data.clusters), svm.num_types());
+
+  tables::EstimateOptions options;
+  options.cv.seed = args.seed;
+  options.cv.folds = args.folds;
+  options.cross_validate = !args.no_cross_validation;
+  if (args.tie_cylinder_theta) {
+    for (const core::ObjectType& type : catalog.types()) {
+      options.fit.tie_theta.push_back(type.shape == core::Shape::kCylinder);
+    }
+  }
+  tables::EstimateReport report;
+  tables::TableData table = tables::EstimateTable(clusters, catalog.Names(), shelf.theta_levels,
+                                                  core::kOcclusionLevels, options, &report);
+  auto& p = table.provenance;
+  p["calibration.path"] = args.data_path;
+  p["calibration.content_hash"] = data.content_hash;
+  p["calibration.clusters"] = std::to_string(data.clusters.rows());
+  p["calibration.merged_left_out"] = std::to_string(report.merged_left_out);
+  p["calibration.seed"] = std::to_string(data.seed);
+  p["model.directory"] = args.models_dir;
+  p["model.manifest_hash"] = tables::FileHash(args.models_dir + "/manifest.json");
+  p["model.training_content_hash"] = model.training_data.content_hash;
+  tables::WriteTableFile(args.out_path, table);
+
+  std::cout << fmt::format("{}: {} clusters, {} used, {} merged left out\n", args.data_path,
+                           data.clusters.rows(), report.clusters_used, report.merged_left_out);
+  if (options.cross_validate) {
+    std::cout << fmt::format(
+        "priors by {}-fold cross-validation over scenes ({} fits): occlusion {}, theta {}, "
+        "pooling {}\n",
+        report.cv.folds, report.cv.fits, report.cv.best.occlusion, report.cv.best.theta,
+        report.cv.best.pooling);
+    std::cout << fmt::format(
+        "held-out mean log-likelihood per cluster: fitted table {:.4f}, add-one counts {:.4f}\n",
+        report.cv.best_heldout, report.cv.add_one_heldout);
+  }
+  std::cout << fmt::format("Ceres: {} ({} iterations)\n", report.fit.termination,
+                           report.fit.iterations);
+  if (!report.fit.converged) {
+    std::cerr << "actsee: warning: the final fit stopped before convergence\n";
+  }
+  std::cout << "wrote " << args.out_path << "\n";
+}
+
 }  // namespace
 
 void AddTablesCommands(CLI::App& app) {
   CLI::App* tables = app.add_subcommand(
       "tables", "observation tables p(t'|t,theta,occl): fit, inspect, compare");
   tables->require_subcommand(1);
+
+  auto fit_args = std::make_shared<FitArgs>();
+  CLI::App* fit = tables->add_subcommand(
+      "fit",
+      "fit p(t'|t,theta,occl) from a calibration dataset (never the SVM's training set) with "
+      "the SVM's probabilities as soft counts; Ceres MAP fit with priors chosen by held-out "
+      "log-likelihood");
+  fit->add_option("--data", fit_args->data_path, "calibration dataset (HDF5)")->required();
+  fit->add_option("--models", fit_args->models_dir, "model directory holding the colour SVM")
+      ->required();
+  fit->add_option("--out", fit_args->out_path, "output table (.ptab)")->required();
+  fit->add_option("--seed", fit_args->seed, "seed of the cross-validation folds (default 1)");
+  fit->add_option("--folds", fit_args->folds, "folds over scenes (default 5)")
+      ->check(CLI::Range(2, 100));
+  fit->add_flag("--tie-cylinder-theta", fit_args->tie_cylinder_theta,
+                "one row per occlusion level for cylinders (rotationally symmetric)");
+  fit->add_flag("--no-cross-validation", fit_args->no_cross_validation,
+                "use the default prior strengths instead of choosing them");
+  fit_args->world.AddTo(*fit);
+  fit->callback([fit_args] { RunFit(*fit_args); });
 
   auto show_args = std::make_shared<ShowArgs>();
   CLI::App* show = tables->add_subcommand(

@@ -2,6 +2,7 @@
 # the Ceres MAP fit, and the writer of the binary table (tables/FORMAT.md).
 # Ceres and OpenCV stay PRIVATE here (DESIGN.md section 2).
 add_library(actsee_tables
+  calibration_input.cc
   estimate_table.cc
   soft_counts.cc
   synthetic_table.cc
@@ -12,7 +13,7 @@ add_library(actsee_tables
 )
 add_library(actsee::tables ALIAS actsee_tables)
 target_link_libraries(actsee_tables
-  PUBLIC actsee::core
+  PUBLIC actsee::core actsee::datagen actsee::models
   PRIVATE Ceres::ceres fmt::fmt opencv_core opencv_imgproc opencv_imgcodecs)
 target_include_directories(actsee_tables SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 actsee_set_warnings(actsee_tables)

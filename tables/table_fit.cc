@@ -223,10 +223,15 @@ std::vector<double> TableObjective::InitialLogits() const {
   return z;
 }
 
-FitResult FitTable(const SoftCounts& counts, const FitOptions& options) {
+FitResult FitTable(const SoftCounts& counts, const FitOptions& options,
+                   const std::vector<double>* start) {
   SilenceGlog();
   TableObjective objective(counts, options);
   std::vector<double> z = objective.InitialLogits();
+  if (start != nullptr) {
+    ACTSEE_DEMAND(start->size() == z.size(), "FitTable: start logits of another shape");
+    z = *start;
+  }
   ceres::GradientProblem problem(new CeresObjective(objective));
   ceres::GradientProblemSolver::Options solver_options;
   solver_options.line_search_direction_type = ceres::LBFGS;
@@ -250,6 +255,7 @@ FitResult FitTable(const SoftCounts& counts, const FitOptions& options) {
   result.iterations = static_cast<int>(summary.iterations.size());
   result.cost = summary.final_cost;
   result.probabilities = objective.Probabilities(z.data());
+  result.logits = std::move(z);
   return result;
 }
 
@@ -350,6 +356,8 @@ CrossValidationResult ChoosePriorStrengths(const std::vector<CalibrationCluster>
   result.add_one_heldout = add_one / static_cast<double>(heldout_clusters);
 
   std::map<std::tuple<double, double, double>, double> cache;
+  std::vector<std::vector<double>> best_logits(folds);  // per fold, at the best priors so far
+  std::vector<std::vector<double>> last_logits(folds);  // per fold, of the last fit
   auto score = [&](const PriorStrengths& priors) {
     const auto key = std::make_tuple(priors.occlusion, priors.theta, priors.pooling);
     if (auto it = cache.find(key); it != cache.end()) return it->second;
@@ -359,9 +367,11 @@ CrossValidationResult ChoosePriorStrengths(const std::vector<CalibrationCluster>
     for (int f = 0; f < folds; ++f) {
       std::size_t used = 0;
       for (std::size_t i : test[f]) used += clusters[i].merged ? 0 : 1;
-      const FitResult fit = FitTable(train_counts[f], options);
+      FitResult fit = FitTable(train_counts[f], options,
+                               best_logits[f].empty() ? nullptr : &best_logits[f]);
       total += MeanLogLikelihood(fit.probabilities, shape, clusters, test[f]) *
                static_cast<double>(used);
+      last_logits[f] = std::move(fit.logits);
       ++result.fits;
     }
     const double mean = total / static_cast<double>(heldout_clusters);
@@ -372,6 +382,7 @@ CrossValidationResult ChoosePriorStrengths(const std::vector<CalibrationCluster>
 
   PriorStrengths best = base.priors;
   double best_score = score(best);
+  best_logits = last_logits;
   for (int sweep = 0; sweep < cv.sweeps; ++sweep) {
     const PriorStrengths before = best;
     for (int axis = 0; axis < 3; ++axis) {
@@ -380,10 +391,13 @@ CrossValidationResult ChoosePriorStrengths(const std::vector<CalibrationCluster>
       for (double value : grid) {
         PriorStrengths candidate = best;
         (axis == 0 ? candidate.occlusion : axis == 1 ? candidate.theta : candidate.pooling) = value;
+        const bool seen = cache.count(std::make_tuple(candidate.occlusion, candidate.theta,
+                                                      candidate.pooling)) > 0;
         const double s = score(candidate);
         if (s > best_score) {
           best_score = s;
           best = candidate;
+          if (!seen) best_logits = last_logits;
         }
       }
     }

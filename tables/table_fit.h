@@ -32,8 +32,8 @@ struct FitOptions {
   // rotationally symmetric types, the cylinders). Empty: no tie.
   std::vector<bool> tie_theta;
   int max_iterations = 1000;
-  double function_tolerance = 1e-12;
-  double gradient_tolerance = 1e-9;
+  double function_tolerance = 1e-10;
+  double gradient_tolerance = 1e-8;
   bool IsValid(std::string* why) const;
 };
 
@@ -64,16 +64,19 @@ class TableObjective {
 
 struct FitResult {
   std::vector<double> probabilities;  // [row][t'], every row a distribution
+  std::vector<double> logits;         // the optimum (TableObjective's parameters)
   bool converged = false;
   std::string termination;  // Ceres' termination type and message
   int iterations = 0;
   double cost = 0.0;
 };
 
-// Ceres GradientProblem (L-BFGS) fit. @throws std::runtime_error if Ceres
-// reports a failure; a fit that stops on its iteration cap has converged =
-// false.
-FitResult FitTable(const SoftCounts& counts, const FitOptions& options);
+// Ceres GradientProblem (L-BFGS) fit, started from `start` (a previous
+// fit's logits of the same shape and tie) or, when null, from add-one
+// logits. @throws std::runtime_error if Ceres reports a failure; a fit that
+// stops on its iteration cap has converged = false.
+FitResult FitTable(const SoftCounts& counts, const FitOptions& options,
+                   const std::vector<double>* start = nullptr);
 
 // (n + 1) / (N + T) per row: the baseline the fit must beat.
 std::vector<double> AddOneTable(const SoftCounts& counts);
@@ -92,8 +95,8 @@ std::vector<int> AssignSceneFolds(const std::vector<CalibrationCluster>& cluster
 struct CrossValidationOptions {
   int folds = 5;
   std::uint64_t seed = 1;
-  std::vector<double> occlusion_grid = {0.0, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0};
-  std::vector<double> theta_grid = {0.0, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0};
+  std::vector<double> occlusion_grid = {0.0, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0};
+  std::vector<double> theta_grid = {0.0, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0};
   std::vector<double> pooling_grid = {0.0, 0.03, 0.1, 0.3, 1.0, 3.0};
   int sweeps = 2;  // coordinate-wise sweeps over the three grids
 };
@@ -108,7 +111,9 @@ struct CrossValidationResult {
 };
 
 // Chooses prior strengths by k-fold cross-validation over scenes (the
-// strengths in base.priors start the search). @throws InputError when there
+// strengths in base.priors start the search; a coordinate-wise search over
+// the grids, each fit warm-started from the fold's fit at the best priors so
+// far). @throws InputError when there
 // are fewer than two scenes or no usable cluster.
 CrossValidationResult ChoosePriorStrengths(const std::vector<CalibrationCluster>& clusters,
                                            const TableShape& shape, const FitOptions& base,

@@ -1,0 +1,76 @@
+// Dataset rows and SVM outputs to calibration clusters.
+#include "tables/calibration_input.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "core/error.h"
+
+namespace actsee::tables {
+
+void CheckNotTrainingData(const datagen::Dataset& calibration,
+                          const models::ModelProvenance& model) {
+  const std::string& trained_on = model.training_data.path;
+  if (!trained_on.empty()) {
+    std::error_code ec_a, ec_b;
+    const auto a = std::filesystem::weakly_canonical(calibration.path, ec_a);
+    const auto b = std::filesystem::weakly_canonical(trained_on, ec_b);
+    if (!ec_a && !ec_b && a == b) {
+      throw InputError(fmt::format(
+          "{}: this is the file the SVM was trained on; calibrate on a separate dataset "
+          "(a calibration split), never the training set",
+          calibration.path));
+    }
+  }
+  if (!calibration.content_hash.empty() &&
+      calibration.content_hash == model.training_data.content_hash) {
+    throw InputError(fmt::format(
+        "{}: content hash {} equals the SVM's training data ({}); calibrate on a separate "
+        "dataset, never the training set",
+        calibration.path, calibration.content_hash, trained_on));
+  }
+}
+
+std::vector<CalibrationCluster> ClustersFromDataset(const datagen::ClusterTable& table,
+                                                    const std::vector<double>& probabilities,
+                                                    int num_types) {
+  const std::size_t rows = table.rows();
+  if (probabilities.size() != rows * static_cast<std::size_t>(num_types)) {
+    throw InputError(fmt::format("calibration: {} SVM probabilities for {} clusters x {} types",
+                                 probabilities.size(), rows, num_types));
+  }
+  if (table.theta_level.size() != rows || table.occlusion_level.size() != rows ||
+      table.scene_id.size() != rows || table.merged.size() != rows) {
+    throw InputError("calibration: the dataset's label columns differ in length");
+  }
+  std::vector<CalibrationCluster> clusters(rows);
+  for (std::size_t r = 0; r < rows; ++r) {
+    CalibrationCluster& c = clusters[r];
+    c.true_type = table.type[r];
+    c.theta_level = table.theta_level[r];
+    c.occlusion_level = table.occlusion_level[r];
+    c.merged = table.merged[r] != 0;
+    c.scene_id = table.scene_id[r];
+    c.probabilities.assign(probabilities.begin() + static_cast<std::ptrdiff_t>(r * num_types),
+                           probabilities.begin() + static_cast<std::ptrdiff_t>((r + 1) * num_types));
+  }
+  return clusters;
+}
+
+std::string FileHash(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(fmt::format("{}: cannot be opened", path));
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : bytes.str()) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return fmt::format("fnv1a64:{:016x}", h);
+}
+
+}  // namespace actsee::tables

@@ -1,0 +1,31 @@
+// The bridge from a calibration dataset and the colour SVM to the plain
+// clusters the estimation takes (tables/soft_counts.h), with the guard that
+// keeps the SVM's own training data out of its calibration (issue 5).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "datagen/dataset.h"
+#include "models/model_provenance.h"
+#include "tables/soft_counts.h"
+
+namespace actsee::tables {
+
+// @throws InputError when the calibration dataset is the model's training
+// set: the same file (after resolving the paths), or the same content hash.
+void CheckNotTrainingData(const datagen::Dataset& calibration,
+                          const models::ModelProvenance& model);
+
+// One cluster per dataset row, with the SVM's probabilities of that row
+// (row-major [rows][num_types], as ColourSvm::PredictProba returns them).
+// @throws InputError when the sizes disagree.
+std::vector<CalibrationCluster> ClustersFromDataset(const datagen::ClusterTable& table,
+                                                    const std::vector<double>& probabilities,
+                                                    int num_types);
+
+// "fnv1a64:<16 hex digits>" of the bytes of a file (the model manifest's
+// identity in a table's provenance). @throws InputError if unreadable.
+std::string FileHash(const std::string& path);
+
+}  // namespace actsee::tables

@@ -1,0 +1,148 @@
+// `actsee tables fit` on a real HDF5 calibration file and a real saved SVM:
+// the table's provenance names both, the same inputs and seed give the same
+// bytes, and the SVM's training set is refused (same file or same content).
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "core/catalog.h"
+#include "datagen/dataset.h"
+#include "models/colour_svm.h"
+#include "planner/table_reader.h"
+#include "tests/models/synthetic.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int exit_code = -1;
+  std::string out;
+};
+
+Result RunActsee(const std::string& args) {
+  const std::string command = std::string(ACTSEE_BINARY) + " " + args + " 2>&1";
+  Result r;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return r;
+  char buffer[4096];
+  std::size_t n = 0;
+  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string ReadBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+actsee::datagen::Dataset MakeDataset(actsee::datagen::ClusterTable clusters, std::uint64_t seed) {
+  actsee::datagen::Dataset d;
+  d.seed = seed;
+  d.tool_version = "test";
+  d.type_names = actsee::core::Catalog::Default().Names();
+  d.config_yaml = "datagen: {}\n";
+  d.config_hash = "0123456789abcdef";
+  d.catalog_json = d.shelf_json = d.camera_json = "{}";
+  d.clusters = std::move(clusters);
+  std::int64_t last = 0;
+  for (std::int64_t s : d.clusters.scene_id) last = std::max(last, s);
+  d.scene_begin = 0;
+  d.scene_end = d.total_scenes = last + 1;
+  for (std::int64_t s = 0; s <= last; ++s) {
+    d.scenes.scene_id.push_back(s);
+    d.scenes.object_count.push_back(3);
+    d.scenes.cluster_count.push_back(3);
+    d.scenes.missed_count.push_back(0);
+    d.scenes.merged_count.push_back(0);
+  }
+  return d;
+}
+
+class TablesFitCommandTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(::testing::TempDir()) / "actsee_tables_fit_test";
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    const auto train = actsee::testing::Synthetic(240, 1);
+    auto calib = actsee::testing::Synthetic(1500, 2, /*noise=*/0.9);
+    for (std::size_t r = 0; r < calib.rows(); r += 50) calib.merged[r] = 1;
+    train_path_ = (dir_ / "train.h5").string();
+    calib_path_ = (dir_ / "calib.h5").string();
+    actsee::datagen::WriteDataset(train_path_, MakeDataset(train, 1));
+    actsee::datagen::WriteDataset(calib_path_, MakeDataset(calib, 2));
+    calib_hash_ = actsee::datagen::ContentHash(calib);
+    merged_ = (calib.rows() + 49) / 50;
+    rows_ = calib.rows();
+
+    const actsee::models::ColourSvm svm = actsee::models::ColourSvm::Fit(
+        train.histogram, train.spec.histogram_size(), train.type, 6, {});
+    actsee::models::ModelProvenance p;
+    p.feature_spec = train.spec;
+    p.type_names = actsee::core::Catalog::Default().Names();
+    p.training_data = {train_path_, train.rows(), actsee::datagen::ContentHash(train)};
+    models_ = (dir_ / "models").string();
+    svm.Save(models_, p);
+  }
+  void TearDown() override {
+    if (std::getenv("ACTSEE_KEEP_TEST_FILES") == nullptr) fs::remove_all(dir_);
+  }
+
+  fs::path dir_;
+  std::string train_path_, calib_path_, calib_hash_, models_;
+  std::size_t merged_ = 0, rows_ = 0;
+};
+
+TEST_F(TablesFitCommandTest, FitsAReproducibleTableWithItsProvenance) {
+  const std::string a = (dir_ / "a.ptab").string(), b = (dir_ / "b.ptab").string();
+  const std::string args = "tables fit --folds 3 --seed 4 --data " + calib_path_ + " --models " + models_;
+  const Result r = RunActsee(args + " --out " + a);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("held-out mean log-likelihood per cluster: fitted table"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find(std::to_string(merged_) + " merged left out"), std::string::npos) << r.out;
+  const actsee::planner::ObservationTable table = actsee::planner::ReadObservationTable(a);
+  EXPECT_EQ(table.provenance().at("kind"), "fit");
+  EXPECT_EQ(table.provenance().at("calibration.content_hash"), calib_hash_);
+  EXPECT_EQ(table.provenance().at("calibration.merged_left_out"), std::to_string(merged_));
+  EXPECT_EQ(table.provenance().at("fit.cv_folds"), "3");
+  EXPECT_EQ(table.provenance().at("model.manifest_hash").rfind("fnv1a64:", 0), 0u);
+  std::uint64_t counted = 0;
+  for (std::uint32_t c : table.counts()) counted += c;
+  EXPECT_EQ(counted, rows_ - merged_);
+  // The fitted held-out log-likelihood beats add-one counts, as printed.
+  EXPECT_GT(std::stod(table.provenance().at("fit.heldout_loglik")),
+            std::stod(table.provenance().at("fit.heldout_loglik_add_one")));
+
+  ASSERT_EQ(RunActsee(args + " --out " + b).exit_code, 0);
+  EXPECT_EQ(ReadBytes(a), ReadBytes(b));
+}
+
+TEST_F(TablesFitCommandTest, RefusesTheSvmsTrainingSet) {
+  const std::string out = (dir_ / "x.ptab").string();
+  const Result same = RunActsee("tables fit --data " + train_path_ + " --models " + models_ +
+                                " --out " + out);
+  EXPECT_EQ(same.exit_code, 1);
+  EXPECT_NE(same.out.find("the file the SVM was trained on"), std::string::npos) << same.out;
+  const std::string copy = (dir_ / "copy.h5").string();
+  fs::copy_file(train_path_, copy);
+  const Result copied =
+      RunActsee("tables fit --data " + copy + " --models " + models_ + " --out " + out);
+  EXPECT_EQ(copied.exit_code, 1);
+  EXPECT_NE(copied.out.find("equals the SVM's training data"), std::string::npos) << copied.out;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
