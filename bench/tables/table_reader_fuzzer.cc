@@ -1,0 +1,65 @@
+// libFuzzer target for the planner's table reader (issue 5, reader
+// hardening): any input must either parse into a valid table or throw
+// InputError; nothing else (no crash, no other exception, no sanitizer
+// report). Each input is tried twice: as given, and with its last four bytes
+// replaced by the CRC of the rest, so that the fuzzer reaches the checks
+// behind the CRC. Built with clang only; run by fuzz_table_reader.sh.
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+
+#include "core/error.h"
+#include "planner/table_reader.h"
+
+namespace {
+
+std::uint32_t Crc32(const std::string& bytes, std::size_t size) {
+  std::uint32_t crc = 0xFFFFFFFFu;
+  for (std::size_t i = 0; i < size; ++i) {
+    crc ^= static_cast<unsigned char>(bytes[i]);
+    for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+  }
+  return ~crc;
+}
+
+void Check(const std::string& bytes) {
+  try {
+    const actsee::planner::ObservationTable table =
+        actsee::planner::ParseObservationTable(bytes, "fuzz");
+    // A table that parses is whole and valid.
+    const std::size_t rows = static_cast<std::size_t>(table.num_types()) *
+                             table.theta_levels() * table.occlusion_levels();
+    if (table.probabilities().size() != rows * table.num_types() ||
+        table.counts().size() != rows) {
+      std::abort();
+    }
+    for (std::size_t r = 0; r < rows; ++r) {
+      double sum = 0.0;
+      for (int u = 0; u < table.num_types(); ++u) {
+        const float p = table.probabilities()[r * table.num_types() + u];
+        if (!std::isfinite(p) || p < 0.0f) std::abort();
+        sum += p;
+      }
+      if (std::abs(sum - 1.0) > 1e-4) std::abort();
+    }
+  } catch (const actsee::InputError&) {
+    // The expected outcome for a malformed file.
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  std::string bytes(reinterpret_cast<const char*>(data), size);
+  Check(bytes);
+  if (bytes.size() >= 8) {
+    const std::uint32_t crc = Crc32(bytes, bytes.size() - 4);
+    for (int i = 0; i < 4; ++i) {
+      bytes[bytes.size() - 4 + i] = static_cast<char>((crc >> (8 * i)) & 0xFF);
+    }
+    Check(bytes);
+  }
+  return 0;
+}
