@@ -87,6 +87,9 @@ TableObjective::TableObjective(const SoftCounts& counts, const FitOptions& optio
       static_cast<int>(options_.tie_theta.size()) != shape_.num_types) {
     throw std::invalid_argument("FitOptions: tie_theta needs one flag per type");
   }
+  ACTSEE_DEMAND(counts.soft.size() == shape_.rows() * shape_.num_types &&
+                    counts.clusters.size() == shape_.rows(),
+                "TableObjective: soft counts of another shape");
   block_of_row_.assign(shape_.rows(), 0);
   int next = 0;
   for (int t = 0; t < shape_.num_types; ++t) {

@@ -7,3 +7,6 @@ actsee_add_test(tables_commands_test SOURCES tables_commands_test.cc LIBS actsee
   LABELS integration)
 actsee_add_test(tables_fit_command_test SOURCES tables_fit_command_test.cc
   LIBS actsee::planner actsee::datagen actsee::models LABELS integration)
+# The command tests run the actsee binary.
+add_dependencies(tables_commands_test actsee)
+add_dependencies(tables_fit_command_test actsee)

@@ -73,11 +73,11 @@ TEST(TableFitTest, GradientMatchesFiniteDifferences) {
 }
 
 TEST(TableFitTest, WithoutPriorsTheFitIsTheMaximumLikelihoodRow) {
-  const TableShape shape{3, 1, 1};
+  const TableShape shape{3, 1, 1};  // three rows, one per true type
   SoftCounts counts;
   counts.shape = shape;
-  counts.soft = {60.0, 30.0, 10.0};
-  counts.clusters = {100};
+  counts.soft = {60.0, 30.0, 10.0, 5.0, 5.0, 90.0, 0.0, 0.0, 0.0};
+  counts.clusters = {100, 100, 0};
   FitOptions options;
   options.priors = {0.0, 0.0, 0.0};
   options.ridge = 1e-9;
@@ -86,6 +86,8 @@ TEST(TableFitTest, WithoutPriorsTheFitIsTheMaximumLikelihoodRow) {
   EXPECT_NEAR(fit.probabilities[0], 0.6, 1e-5);
   EXPECT_NEAR(fit.probabilities[1], 0.3, 1e-5);
   EXPECT_NEAR(fit.probabilities[2], 0.1, 1e-5);
+  EXPECT_NEAR(fit.probabilities[5], 0.9, 1e-5);
+  EXPECT_NEAR(fit.probabilities[6], 1.0 / 3.0, 1e-6);  // no data: uniform
 }
 
 TEST(TableFitTest, RecoversAKnownTableCloserAsTheSampleGrowsAndBeatsAddOne) {
