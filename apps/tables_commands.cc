@@ -5,6 +5,8 @@
 #include <memory>
 #include <string>
 
+#include <unistd.h>
+
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -221,6 +223,12 @@ void RunFit(const FitArgs& args) {
   options.cv.seed = args.seed;
   options.cv.folds = args.folds;
   options.cross_validate = !args.no_cross_validation;
+  const bool terminal = isatty(STDERR_FILENO) != 0;
+  if (terminal) {
+    options.cv.progress = [](int fits) {
+      std::cerr << "\rcross-validation over scenes: " << fits << " fits" << std::flush;
+    };
+  }
   if (args.tie_cylinder_theta) {
     for (const core::ObjectType& type : catalog.types()) {
       options.fit.tie_theta.push_back(type.shape == core::Shape::kCylinder);
@@ -229,6 +237,7 @@ void RunFit(const FitArgs& args) {
   tables::EstimateReport report;
   tables::TableData table = tables::EstimateTable(clusters, catalog.Names(), shelf.theta_levels,
                                                   core::kOcclusionLevels, options, &report);
+  if (terminal && options.cross_validate) std::cerr << "\n";
   auto& p = table.provenance;
   p["calibration.path"] = args.data_path;
   p["calibration.content_hash"] = data.content_hash;

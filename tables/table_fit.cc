@@ -376,6 +376,7 @@ CrossValidationResult ChoosePriorStrengths(const std::vector<CalibrationCluster>
                static_cast<double>(used);
       last_logits[f] = std::move(fit.logits);
       ++result.fits;
+      if (cv.progress) cv.progress(result.fits);
     }
     const double mean = total / static_cast<double>(heldout_clusters);
     cache.emplace(key, mean);

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -99,6 +100,9 @@ struct CrossValidationOptions {
   std::vector<double> theta_grid = {0.0, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0};
   std::vector<double> pooling_grid = {0.0, 0.03, 0.1, 0.3, 1.0, 3.0};
   int sweeps = 2;  // coordinate-wise sweeps over the three grids
+  // Called after every fit with the number of fits so far (for a progress
+  // line; the library itself never prints). May be empty.
+  std::function<void(int fits)> progress;
 };
 
 struct CrossValidationResult {
