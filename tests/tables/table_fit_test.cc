@@ -239,5 +239,30 @@ TEST(TableFitTest, SameInputsAndSeedGiveTheSameTableBytes) {
   EXPECT_TRUE(ValidateTable(a).empty()) << ValidateTable(a);
 }
 
+TEST(TableFitTest, EstimateWithoutCrossValidationTiesTheCylindersWhenAsked) {
+  const core::Catalog catalog = core::Catalog::Default();
+  const TableData truth = Truth();
+  std::mt19937_64 rng(17);
+  const std::vector<CalibrationCluster> clusters = SimulateCalibration(truth, 2.0, true, 1, rng);
+  EstimateOptions options;
+  options.cross_validate = false;  // one scene: no folds, the default priors
+  for (const core::ObjectType& type : catalog.types()) {
+    options.fit.tie_theta.push_back(type.shape == core::Shape::kCylinder);
+  }
+  const TableData table = EstimateTable(clusters, truth.type_names, 10, 10, options, nullptr);
+  EXPECT_EQ(table.provenance.at("fit.theta_tied_types"), "pink_cylinder,purple_cup");
+  EXPECT_EQ(table.provenance.count("fit.cv_folds"), 0u);
+  const int cup = *catalog.Find("purple_cup");
+  const int block = *catalog.Find("orange_block");
+  bool block_varies = false;
+  for (int h = 1; h < 10; ++h) {
+    for (int u = 0; u < 6; ++u) {
+      EXPECT_EQ(table.Row(cup, h, 6)[u], table.Row(cup, 0, 6)[u]);
+      block_varies = block_varies || table.Row(block, h, 6)[u] != table.Row(block, 0, 6)[u];
+    }
+  }
+  EXPECT_TRUE(block_varies);
+}
+
 }  // namespace
 }  // namespace actsee::tables
