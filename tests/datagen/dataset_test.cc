@@ -2,6 +2,7 @@
 // refusal of every malformed file with a message naming the field.
 #include "datagen/dataset.h"
 
+#include <unistd.h>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
@@ -17,7 +18,7 @@ namespace actsee::datagen {
 namespace {
 
 std::string TempPath(const std::string& name) {
-  return ::testing::TempDir() + "actsee_dataset_test_" + name;
+  return ::testing::TempDir() + "actsee_dataset_test_" + std::to_string(::getpid()) + "_" + name;
 }
 
 std::string ReadBytes(const std::string& path) {

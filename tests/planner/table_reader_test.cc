@@ -3,6 +3,7 @@
 // malformed case must give its own message.
 #include "planner/table_reader.h"
 
+#include <unistd.h>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -268,7 +269,7 @@ TEST(TableReaderTest, RejectsNanInfiniteNegativeAndRowsThatDoNotSumToOne) {
 }
 
 TEST(TableReaderTest, ReadsFromDiskAndNamesAMissingFile) {
-  const std::string path = testing::TempDir() + "table_reader_test.ptab";
+  const std::string path = testing::TempDir() + "table_reader_test_" + std::to_string(::getpid()) + ".ptab";
   {
     std::ofstream out(path, std::ios::binary);
     const std::string bytes = Builder().Build();

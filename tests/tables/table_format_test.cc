@@ -1,6 +1,7 @@
 // Writer (tables/) and reader (planner/) agree byte for byte: every field
 // survives write -> read, read -> re-write gives the same bytes, and every
 // truncation and every single-byte corruption of a small file is refused.
+#include <unistd.h>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -192,7 +193,7 @@ TEST(TableFormatTest, WriterRefusesTablesTheReaderWouldRefuse) {
 }
 
 TEST(TableFormatTest, FileWrittenAtomicallyIsReadBack) {
-  const std::string path = testing::TempDir() + "table_format_test.ptab";
+  const std::string path = testing::TempDir() + "table_format_test_" + std::to_string(::getpid()) + ".ptab";
   const TableData table = SyntheticTable(core::Catalog::Default(), core::Shelf{});
   WriteTableFile(path, table);
   ExpectSameTable(table, planner::ReadObservationTable(path));

@@ -1,6 +1,7 @@
 // The `actsee tables` commands end to end: the synthetic table written by
 // the CLI is shown as JSON with every cell, compared, drawn, and a corrupt
 // file gives one line and exit code 1.
+#include <unistd.h>
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
@@ -32,7 +33,7 @@ Result RunActsee(const std::string& args) {
   return r;
 }
 
-std::string Temp(const std::string& name) { return testing::TempDir() + "tables_cli_" + name; }
+std::string Temp(const std::string& name) { return testing::TempDir() + "tables_cli_" + std::to_string(::getpid()) + "_" + name; }
 
 TEST(TablesCommandsTest, SyntheticShowJsonCompareAndPng) {
   const std::string a = Temp("a.ptab"), b = Temp("b.ptab"), png = Temp("a.png");

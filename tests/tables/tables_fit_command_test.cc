@@ -1,6 +1,7 @@
 // `actsee tables fit` on a real HDF5 calibration file and a real saved SVM:
 // the table's provenance names both, the same inputs and seed give the same
 // bytes, and the SVM's training set is refused (same file or same content).
+#include <unistd.h>
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -72,7 +73,7 @@ actsee::datagen::Dataset MakeDataset(actsee::datagen::ClusterTable clusters, std
 class TablesFitCommandTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) / "actsee_tables_fit_test";
+    dir_ = fs::path(::testing::TempDir()) / ("actsee_tables_fit_test_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     const auto train = actsee::testing::Synthetic(240, 1);
