@@ -10,6 +10,6 @@ add_library(actsee_models
 add_library(actsee::models ALIAS actsee_models)
 target_include_directories(actsee_models PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(actsee_models
-  PUBLIC actsee::core
+  PUBLIC actsee::core actsee::datagen
   PRIVATE actsee::libsvm ${OpenCV_LIBS} nlohmann_json::nlohmann_json fmt::fmt)
 actsee_set_warnings(actsee_models)

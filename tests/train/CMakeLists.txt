@@ -1,0 +1,6 @@
+actsee_add_test(train_svm_grid_search_test SOURCES svm_grid_search_test.cc
+  LIBS actsee::train opencv_core opencv_imgcodecs nlohmann_json::nlohmann_json)
+actsee_add_test(train_svm_training_test SOURCES svm_training_test.cc
+  LIBS actsee::train nlohmann_json::nlohmann_json)
+actsee_add_test(train_position_training_test SOURCES position_training_test.cc
+  LIBS actsee::train nlohmann_json::nlohmann_json)
