@@ -4,3 +4,6 @@ actsee_add_test(train_svm_training_test SOURCES svm_training_test.cc
   LIBS actsee::train nlohmann_json::nlohmann_json)
 actsee_add_test(train_position_training_test SOURCES position_training_test.cc
   LIBS actsee::train nlohmann_json::nlohmann_json)
+actsee_add_test(train_cli_test SOURCES train_cli_test.cc
+  LIBS actsee::train actsee::datagen nlohmann_json::nlohmann_json LABELS integration)
+add_dependencies(train_cli_test actsee)

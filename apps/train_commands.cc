@@ -1,0 +1,255 @@
+// `actsee train svm|position`: fit the colour SVM (CV grid search, then a
+// probability refit) or the position trees on a datagen dataset, write them
+// into a model directory with the manifest and the reports, and print the
+// issue's targets when a held-out --test set is given.
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "apps/commands.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "datagen/dataset.h"
+#include "models/colour_svm.h"
+#include "models/position_regressor.h"
+#include "train/position_training.h"
+#include "train/svm_training.h"
+
+namespace actsee::apps {
+namespace {
+
+struct TrainArgs {
+  std::string data_path;
+  std::string out_dir;
+  std::string test_path;
+  int folds = 5;
+  std::string grid = "fine";
+  std::string kernel = "rbf";
+  std::size_t max_samples = 0;
+  std::size_t search_samples = 4000;
+  std::uint64_t seed = 1;
+  int threads = 1;
+};
+
+bool Terminal() { return ::isatty(::fileno(stderr)) != 0; }
+
+std::string Join(const std::string& dir, const std::string& name) {
+  return (std::filesystem::path(dir) / name).string();
+}
+
+// The held-out test set, read and checked before any training time is spent.
+std::optional<datagen::Dataset> ReadTestSet(const TrainArgs& args, const datagen::Dataset& train) {
+  if (args.test_path.empty()) return std::nullopt;
+  datagen::Dataset test = datagen::ReadDataset(args.test_path);
+  const std::string difference = models::FeatureSpecDifference(train.clusters.spec, test.clusters.spec);
+  if (!difference.empty()) {
+    throw InputError(args.test_path + ": feature spec differs from the training data " + args.data_path + ": " +
+                     difference);
+  }
+  if (test.type_names != train.type_names) {
+    throw InputError(args.test_path + ": type_names differ from the training data " + args.data_path);
+  }
+  return test;
+}
+
+models::ModelProvenance Provenance(const datagen::Dataset& d) {
+  models::ModelProvenance p;
+  p.feature_spec = d.clusters.spec;
+  p.type_names = d.type_names;
+  p.training_data = {d.path, d.clusters.rows(), d.content_hash};
+  return p;
+}
+
+void RunSvm(const TrainArgs& args) {
+  const auto kernel = models::ParseSvmKernel(args.kernel);
+  if (!kernel) throw InputError("--kernel: expected rbf, linear or rbf-sqrt, got " + args.kernel);
+  const datagen::Dataset data = datagen::ReadDataset(args.data_path);
+  if (data.type_names.size() < 2) {
+    throw InputError(args.data_path + ": type_names: expected the catalog's type names (at least two)");
+  }
+  const std::optional<datagen::Dataset> test = ReadTestSet(args, data);
+  const int num_types = static_cast<int>(data.type_names.size());
+
+  train::SvmTrainingOptions options;
+  options.grid.kernel = *kernel;
+  options.grid.folds = args.folds;
+  options.grid.fine = args.grid == "fine";
+  options.grid.seed = args.seed;
+  options.grid.threads = args.threads;
+  options.max_samples = args.max_samples;
+  options.search_samples = args.search_samples;
+  const bool terminal = Terminal();
+  if (terminal) {
+    options.grid.progress = [](int done, int total, const std::string& stage) {
+      std::fprintf(stderr, "\r%s grid: %d/%d fits", stage.c_str(), done, total);
+      if (done == total) std::fprintf(stderr, "\n");
+    };
+  }
+  train::SvmTrainingResult result;
+  try {
+    result = train::TrainColourSvm(data.clusters, num_types, options);
+  } catch (const InputError& e) {
+    throw InputError(args.data_path + ": " + e.what());
+  }
+
+  models::ModelProvenance p = Provenance(data);
+  p.metrics = {{"cv_accuracy", result.grid.best.cv_accuracy()},
+               {"cv_folds", result.grid.folds},
+               {"cv_rows", result.grid.rows},
+               {"rows_used", static_cast<double>(result.rows_used)},
+               {"merged_left_out", static_cast<double>(result.merged_left_out)},
+               {"search_seconds", result.search_seconds},
+               {"fit_seconds", result.fit_seconds}};
+  std::optional<train::SvmEvaluation> evaluation;
+  if (test) evaluation = train::EvaluateColourSvm(result.svm, test->clusters);
+
+  std::error_code ec;
+  std::filesystem::create_directories(args.out_dir, ec);
+  if (ec) throw InputError(args.out_dir + ": cannot create the model directory (" + ec.message() + ")");
+  WriteFileAtomically(Join(args.out_dir, "svm_cv_grid.json"), train::GridToJson(result.grid, options.grid));
+  WriteFileAtomically(Join(args.out_dir, "svm_cv_grid.png"), train::GridHeatmapPng(result.grid, *kernel));
+  nlohmann::ordered_json report = {
+      {"data", args.data_path},
+      {"kernel", args.kernel},
+      {"log2_c", result.grid.best.log2_c},
+      {"log2_gamma", result.grid.best.log2_gamma},
+      {"cv_accuracy", result.grid.best.cv_accuracy()},
+      {"cv_folds", result.grid.folds},
+      {"cv_rows", result.grid.rows},
+      {"rows_used", result.rows_used},
+      {"merged_left_out", result.merged_left_out},
+      {"class_counts", result.class_counts},
+      {"class_weights", result.class_weights},
+      {"support_vectors", result.svm.num_support_vectors()},
+      {"search_seconds", result.search_seconds},
+      {"fit_seconds", result.fit_seconds},
+      {"seed", args.seed}};
+  if (evaluation) {
+    report["test"] = nlohmann::ordered_json::parse(train::SvmEvaluationToJson(*evaluation, data.type_names));
+    report["test"]["data"] = args.test_path;
+  }
+  WriteFileAtomically(Join(args.out_dir, "svm_training.json"), report.dump(2) + "\n");
+  result.svm.Save(args.out_dir, p);
+
+  std::cout << fmt::format(
+      "colour SVM ({}): log2 C {}, log2 gamma {}, {}-fold CV accuracy {:.4f} on {} clusters\n"
+      "refit with probabilities on {} clusters ({} merged left out{}): {} support vectors\n"
+      "grid search {:.1f} s, refit {:.1f} s; wrote {}\n",
+      args.kernel, result.grid.best.log2_c, result.grid.best.log2_gamma, result.grid.folds,
+      result.grid.best.cv_accuracy(), result.grid.rows, result.rows_used, result.merged_left_out,
+      result.class_weights.empty() ? "" : ", classes weighted", result.svm.num_support_vectors(),
+      result.search_seconds, result.fit_seconds, args.out_dir);
+  if (evaluation) {
+    std::cout << "on " << args.test_path << ":\n" << train::FormatSvmTargets(*evaluation, data.type_names);
+  } else {
+    std::cout << "targets: give --test TEST.h5 (held-out data) to measure them\n";
+  }
+}
+
+void RunPosition(const TrainArgs& args) {
+  const datagen::Dataset data = datagen::ReadDataset(args.data_path);
+  const std::optional<datagen::Dataset> test = ReadTestSet(args, data);
+  train::PositionTrainingOptions options;
+  options.seed = args.seed;
+  options.threads = args.threads;
+  options.max_samples = args.max_samples;
+  if (Terminal()) {
+    options.progress = [](int done, int total) {
+      std::fprintf(stderr, "\rtree candidates: %d/%d", done, total);
+      if (done == total) std::fprintf(stderr, "\n");
+    };
+  }
+  train::PositionTrainingResult result;
+  try {
+    result = train::TrainPositionRegressor(data.clusters, options);
+  } catch (const InputError& e) {
+    throw InputError(args.data_path + ": " + e.what());
+  }
+  models::ModelProvenance p = Provenance(data);
+  p.metrics = {{"validation_error_cm", result.best.validation_error_cm},
+               {"centroid_validation_error_cm", result.centroid_validation_error_cm},
+               {"train_rows", static_cast<double>(result.train_rows)},
+               {"validation_rows", static_cast<double>(result.validation_rows)},
+               {"merged_left_out", static_cast<double>(result.merged_left_out)},
+               {"seconds", result.seconds}};
+  std::optional<train::PositionEvaluation> evaluation;
+  if (test) evaluation = train::EvaluatePositionRegressor(result.model, test->clusters);
+
+  nlohmann::ordered_json candidates = nlohmann::ordered_json::array();
+  for (const auto& c : result.candidates) {
+    candidates.push_back({{"max_depth", c.max_depth},
+                          {"min_sample_count", c.min_sample_count},
+                          {"validation_error_cm", c.validation_error_cm}});
+  }
+  nlohmann::ordered_json report = {{"data", args.data_path},
+                                   {"max_depth", result.best.max_depth},
+                                   {"min_sample_count", result.best.min_sample_count},
+                                   {"validation_error_cm", result.best.validation_error_cm},
+                                   {"centroid_validation_error_cm", result.centroid_validation_error_cm},
+                                   {"train_rows", result.train_rows},
+                                   {"validation_rows", result.validation_rows},
+                                   {"merged_left_out", result.merged_left_out},
+                                   {"seconds", result.seconds},
+                                   {"seed", args.seed},
+                                   {"candidates", candidates}};
+  if (evaluation) {
+    report["test"] = nlohmann::ordered_json::parse(train::PositionEvaluationToJson(*evaluation));
+    report["test"]["data"] = args.test_path;
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(args.out_dir, ec);
+  if (ec) throw InputError(args.out_dir + ": cannot create the model directory (" + ec.message() + ")");
+  WriteFileAtomically(Join(args.out_dir, "position_training.json"), report.dump(2) + "\n");
+  result.model.Save(args.out_dir, p);
+  std::cout << fmt::format(
+      "position trees: max depth {}, min sample count {}; validation error {:.3f} cm (centroid {:.3f} cm) on {} "
+      "clusters held out by scene; {:.1f} s; wrote {}\n",
+      result.best.max_depth, result.best.min_sample_count, result.best.validation_error_cm,
+      result.centroid_validation_error_cm, result.validation_rows, result.seconds, args.out_dir);
+  if (evaluation) {
+    std::cout << "on " << args.test_path << ":\n" << train::FormatPositionTargets(*evaluation);
+  } else {
+    std::cout << "targets: give --test TEST.h5 (held-out data) to measure them\n";
+  }
+}
+
+void AddCommon(CLI::App& cmd, TrainArgs& args) {
+  cmd.add_option("--data", args.data_path, "training dataset (HDF5, from `actsee datagen`)")->required();
+  cmd.add_option("--out", args.out_dir, "model directory to write (created if needed)")->required();
+  cmd.add_option("--test", args.test_path, "held-out dataset: report the issue's targets on it");
+  cmd.add_option("--max-samples", args.max_samples, "cap on the training rows, stratified by type (0: all)");
+  cmd.add_option("--seed", args.seed, "seed of every random choice (folds, subsamples, libsvm's shuffle)");
+  cmd.add_option("--threads", args.threads, "worker threads (results do not depend on it)")
+      ->check(CLI::PositiveNumber);
+}
+
+}  // namespace
+
+void AddTrainCommands(CLI::App& app) {
+  CLI::App* train = app.add_subcommand("train", "fit the perception models on a dataset");
+  train->require_subcommand(1);
+  auto args = std::make_shared<TrainArgs>();
+
+  CLI::App* svm = train->add_subcommand("svm", "colour-histogram SVM: CV grid search, then a probability refit");
+  AddCommon(*svm, *args);
+  svm->add_option("--folds", args->folds, "cross-validation folds")->check(CLI::Range(2, 100));
+  svm->add_option("--grid", args->grid, "coarse: the libsvm guide's grid; fine: then a finer one around the best")
+      ->check(CLI::IsMember({"coarse", "fine"}));
+  svm->add_option("--kernel", args->kernel, "rbf, linear or rbf-sqrt (RBF on the square-root histogram)")
+      ->check(CLI::IsMember({"rbf", "linear", "rbf-sqrt"}));
+  svm->add_option("--search-samples", args->search_samples,
+                  "cap on the rows of the grid search, stratified (0: all training rows)");
+  svm->callback([args] { RunSvm(*args); });
+
+  CLI::App* position = train->add_subcommand("position", "decision-tree position regressor (x, y in cm)");
+  AddCommon(*position, *args);
+  position->callback([args] { RunPosition(*args); });
+}
+
+}  // namespace actsee::apps
