@@ -1,0 +1,147 @@
+// Benchmarks of the perception models (issue 4): colour-SVM training time at
+// 20 000 clusters, prediction throughput on one thread (clusters per second),
+// model size; and the position trees. On synthetic clusters by default
+// (tests/models/synthetic.h at the default feature spec); set
+// ACTSEE_BENCH_TRAIN=TRAIN.h5 (and ACTSEE_BENCH_TEST=TEST.h5 to print the
+// issue's targets on held-out data) to measure on a datagen dataset.
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+
+#include "datagen/dataset.h"
+#include "models/colour_svm.h"
+#include "models/position_regressor.h"
+#include "tests/models/synthetic.h"
+#include "train/position_training.h"
+#include "train/svm_training.h"
+
+namespace {
+
+using namespace actsee;
+
+const datagen::ClusterTable& TrainTable() {
+  static const datagen::ClusterTable table = [] {
+    if (const char* path = std::getenv("ACTSEE_BENCH_TRAIN")) return datagen::ReadDataset(path).clusters;
+    testing::SyntheticOptions o;
+    o.rows = 20000;
+    o.noise = 0.8;  // overlapping classes: support vectors, as occluded clusters give
+    o.seed = 7;
+    return testing::MakeSyntheticTable(o, datagen::FeatureSpec{});
+  }();
+  return table;
+}
+
+models::ColourSvmOptions SvmOptions() {
+  models::ColourSvmOptions o;
+  o.log2_c = 3;
+  o.log2_gamma = -1;
+  return o;
+}
+
+std::vector<std::size_t> FirstRows(std::size_t n) {
+  std::vector<std::size_t> rows;
+  for (std::size_t r = 0; r < std::min(n, TrainTable().rows()); ++r) rows.push_back(r);
+  return rows;
+}
+
+void Gather(std::size_t n, std::vector<float>* h, std::vector<std::int32_t>* y) {
+  const auto& t = TrainTable();
+  const std::size_t w = t.spec.histogram_size();
+  n = std::min(n, t.rows());
+  h->assign(t.histogram.begin(), t.histogram.begin() + n * w);
+  y->assign(t.type.begin(), t.type.begin() + n);
+}
+
+const models::ColourSvm& TrainedSvm() {
+  static const models::ColourSvm svm = [] {
+    std::vector<float> h;
+    std::vector<std::int32_t> y;
+    Gather(20000, &h, &y);
+    return models::ColourSvm::Fit(h, TrainTable().spec.histogram_size(), y, 6, SvmOptions());
+  }();
+  return svm;
+}
+
+void BM_SvmFitWithProbabilities(benchmark::State& state) {
+  std::vector<float> h;
+  std::vector<std::int32_t> y;
+  Gather(static_cast<std::size_t>(state.range(0)), &h, &y);
+  int sv = 0;
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    const models::ColourSvm svm = models::ColourSvm::Fit(h, TrainTable().spec.histogram_size(), y, 6, SvmOptions());
+    sv = svm.num_support_vectors();
+    bytes = svm.ModelText().size();
+  }
+  state.counters["rows"] = static_cast<double>(y.size());
+  state.counters["support_vectors"] = sv;
+  state.counters["model_bytes"] = static_cast<double>(bytes);
+}
+BENCHMARK(BM_SvmFitWithProbabilities)->Arg(2000)->Arg(20000)->Unit(benchmark::kSecond)->Iterations(1);
+
+void BM_SvmPredictProba(benchmark::State& state) {
+  const models::ColourSvm& svm = TrainedSvm();
+  const auto& t = TrainTable();
+  const std::size_t w = t.spec.histogram_size();
+  std::vector<double> p(6);
+  std::size_t r = 0;
+  for (auto _ : state) {
+    svm.PredictProba(t.histogram.data() + (r++ % t.rows()) * w, p.data());
+    benchmark::DoNotOptimize(p.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["support_vectors"] = svm.num_support_vectors();
+  state.counters["model_bytes"] = static_cast<double>(svm.ModelText().size());
+}
+BENCHMARK(BM_SvmPredictProba)->Unit(benchmark::kMicrosecond);
+
+void BM_PositionFit(benchmark::State& state) {
+  models::PositionRegressorOptions o;
+  o.max_depth = 12;
+  for (auto _ : state) {
+    const auto model = models::PositionRegressor::Fit(TrainTable(), FirstRows(state.range(0)), o);
+    state.counters["model_bytes"] = static_cast<double>(model.TreesText().size());
+  }
+}
+BENCHMARK(BM_PositionFit)->Arg(20000)->Unit(benchmark::kSecond)->Iterations(1);
+
+void BM_PositionPredict(benchmark::State& state) {
+  models::PositionRegressorOptions o;
+  o.max_depth = 12;
+  static const auto model = models::PositionRegressor::Fit(TrainTable(), FirstRows(20000), o);
+  const std::vector<float> f = models::PositionRegressor::Features(TrainTable());
+  const int w = models::PositionRegressor::FeatureWidth(TrainTable().spec);
+  std::size_t r = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(model.Predict(f.data() + (r++ % TrainTable().rows()) * w));
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_PositionPredict)->Unit(benchmark::kMicrosecond);
+
+// With ACTSEE_BENCH_TEST: the issue's targets on held-out data, printed
+// before the timings (models fitted with the grid search of `train svm`).
+void PrintTargets() {
+  const char* test_path = std::getenv("ACTSEE_BENCH_TEST");
+  if (test_path == nullptr) return;
+  const datagen::Dataset test = datagen::ReadDataset(test_path);
+  train::SvmTrainingOptions o;
+  const auto svm = train::TrainColourSvm(TrainTable(), static_cast<int>(test.type_names.size()), o);
+  std::cout << "colour SVM: log2 C " << svm.grid.best.log2_c << ", log2 gamma " << svm.grid.best.log2_gamma << "\n"
+            << train::FormatSvmTargets(train::EvaluateColourSvm(svm.svm, test.clusters), test.type_names);
+  const auto position = train::TrainPositionRegressor(TrainTable(), {});
+  std::cout << train::FormatPositionTargets(train::EvaluatePositionRegressor(position.model, test.clusters));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  PrintTargets();
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
