@@ -31,6 +31,7 @@ struct TrainArgs {
   int folds = 5;
   std::string grid = "fine";
   std::string kernel = "rbf";
+  std::string scaling = "minmax";
   std::size_t max_samples = 0;
   std::size_t search_samples = 4000;
   std::uint64_t seed = 1;
@@ -78,6 +79,7 @@ void RunSvm(const TrainArgs& args) {
 
   train::SvmTrainingOptions options;
   options.grid.kernel = *kernel;
+  options.grid.min_max_scaling = args.scaling == "minmax";
   options.grid.folds = args.folds;
   options.grid.fine = args.grid == "fine";
   options.grid.seed = args.seed;
@@ -117,6 +119,7 @@ void RunSvm(const TrainArgs& args) {
   nlohmann::ordered_json report = {
       {"data", args.data_path},
       {"kernel", args.kernel},
+      {"scaling", args.scaling},
       {"log2_c", result.grid.best.log2_c},
       {"log2_gamma", result.grid.best.log2_gamma},
       {"cv_accuracy", result.grid.best.cv_accuracy()},
@@ -243,6 +246,9 @@ void AddTrainCommands(CLI::App& app) {
       ->check(CLI::IsMember({"coarse", "fine"}));
   svm->add_option("--kernel", args->kernel, "rbf, linear or rbf-sqrt (RBF on the square-root histogram)")
       ->check(CLI::IsMember({"rbf", "linear", "rbf-sqrt"}));
+  svm->add_option("--scaling", args->scaling,
+                  "minmax: each bin to [0, 1] on the training set; none: the L1-normalised histogram as is")
+      ->check(CLI::IsMember({"minmax", "none"}));
   svm->add_option("--search-samples", args->search_samples,
                   "cap on the rows of the grid search, stratified (0: all training rows)");
   svm->callback([args] { RunSvm(*args); });

@@ -251,6 +251,10 @@ ColourSvm ColourSvm::Fit(const std::vector<float>& histograms, int width,
       if (r == 0 || v > impl->scaling.max[c]) impl->scaling.max[c] = v;
     }
   }
+  if (!options.min_max_scaling) {
+    impl->scaling.min.assign(width, 0.0);
+    impl->scaling.max.assign(width, 1.0);
+  }
   impl->KeepColumns();
 
   std::vector<svm_node> storage;

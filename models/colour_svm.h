@@ -30,6 +30,10 @@ struct ColourSvmOptions {
   double log2_c = 0.0;       // C = 2^log2_c
   double log2_gamma = -3.0;  // gamma = 2^log2_gamma (ignored by kLinear)
   bool probability = true;   // fit libsvm's pairwise-coupling probabilities
+  // Min-max scale each bin to [0, 1] on the training set (the libsvm guide's
+  // advice). false: use the L1-normalised histogram as it is (a bin that is
+  // almost always empty is then not blown up to the range of the busy ones).
+  bool min_max_scaling = true;
   // Weight of C per type id (libsvm's -wi); empty: every type weighs 1.
   std::vector<double> class_weights;
   double tolerance = 1e-3;  // libsvm eps (stopping criterion)
@@ -43,7 +47,8 @@ struct ColourSvmOptions {
 };
 
 // Per-column min-max scaling to [0, 1] fitted on the training rows (after the
-// square root for kRbfSqrt). A column constant in training is dropped.
+// square root for kRbfSqrt). A column constant in training is dropped. With
+// min_max_scaling off, min is 0 and max 1 for every column.
 struct FeatureScaling {
   std::vector<double> min;
   std::vector<double> max;

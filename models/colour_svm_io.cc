@@ -38,14 +38,17 @@ void ColourSvm::Save(const std::string& directory, const ModelProvenance& proven
   section["log2_c"] = o.log2_c;
   section["log2_gamma"] = o.log2_gamma;
   section["probability"] = has_probability();
+  section["min_max_scaling"] = o.min_max_scaling;
   section["class_weights"] = o.class_weights;
   section["tolerance"] = o.tolerance;
   section["cache_mb"] = o.cache_mb;
   section["seed"] = o.seed;
   section["input_width"] = width();
   section["support_vectors"] = num_support_vectors();
-  section["scaling"] = {{"method", "min-max to [0, 1] per column (after the square root for rbf-sqrt); "
-                                   "columns constant in training are dropped"},
+  section["scaling"] = {{"method", o.min_max_scaling
+                                       ? "min-max to [0, 1] per column (after the square root for rbf-sqrt); "
+                                         "columns constant in training are dropped"
+                                       : "none (min 0, max 1 for every column)"},
                         {"min", scaling().min},
                         {"max", scaling().max}};
   internal::WriteManifestSection(directory, kSection, section);
@@ -70,6 +73,7 @@ ColourSvm ColourSvm::Load(const std::string& directory, ModelProvenance* provena
   o.log2_c = s.Child("log2_c").AsDouble();
   o.log2_gamma = s.Child("log2_gamma").AsDouble();
   o.probability = s.Child("probability").AsBool();
+  o.min_max_scaling = s.Child("min_max_scaling").AsBool();
   o.class_weights = s.Child("class_weights").AsDoubles();
   o.tolerance = s.Child("tolerance").AsDouble();
   o.cache_mb = s.Child("cache_mb").AsDouble();

@@ -126,6 +126,7 @@ SvmGridResult SearchSvmGrid(const std::vector<float>& histograms, int width, con
         o.log2_c = p.log2_c;
         o.log2_gamma = linear ? 0.0 : p.log2_gamma;
         o.probability = false;
+        o.min_max_scaling = options.min_max_scaling;
         o.class_weights = options.class_weights;
         o.tolerance = options.tolerance;
         int right = 0;
@@ -205,6 +206,7 @@ std::string GridToJson(const SvmGridResult& grid, const SvmGridOptions& options)
   }
   nlohmann::ordered_json out = {
       {"kernel", models::SvmKernelName(options.kernel)},
+      {"min_max_scaling", options.min_max_scaling},
       {"folds", grid.folds},
       {"rows", grid.rows},
       {"seed", options.seed},

@@ -18,6 +18,7 @@ namespace actsee::train {
 
 struct SvmGridOptions {
   models::SvmKernel kernel = models::SvmKernel::kRbf;
+  bool min_max_scaling = true;  // see ColourSvmOptions
   int folds = 5;
   bool fine = true;  // coarse, then fine around the best coarse point
   double log2_c_begin = -5, log2_c_end = 15, log2_c_step = 2;

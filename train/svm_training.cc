@@ -119,6 +119,7 @@ SvmTrainingResult TrainColourSvm(const datagen::ClusterTable& table, int num_typ
   fit.log2_c = result.grid.best.log2_c;
   fit.log2_gamma = result.grid.best.log2_gamma;
   fit.probability = true;
+  fit.min_max_scaling = grid.min_max_scaling;
   fit.class_weights = result.class_weights;
   fit.tolerance = grid.tolerance;
   fit.seed = options.grid.seed;

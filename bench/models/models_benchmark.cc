@@ -26,7 +26,7 @@ const datagen::ClusterTable& TrainTable() {
     if (const char* path = std::getenv("ACTSEE_BENCH_TRAIN")) return datagen::ReadDataset(path).clusters;
     testing::SyntheticOptions o;
     o.rows = 20000;
-    o.noise = 0.8;  // overlapping classes: support vectors, as occluded clusters give
+    o.noise = 0.6;  // overlapping classes: support vectors, as occluded clusters give
     o.seed = 7;
     return testing::MakeSyntheticTable(o, datagen::FeatureSpec{});
   }();

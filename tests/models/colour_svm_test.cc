@@ -127,6 +127,24 @@ TEST_F(ColourSvmTest, EveryKernelLearnsTheSeparableProblem) {
   EXPECT_FALSE(ParseSvmKernel("poly").has_value());
 }
 
+TEST_F(ColourSvmTest, UnscaledHistogramsKeepTheirValuesAndRoundTrip) {
+  const auto train = Synthetic(240, 14, 0.4);
+  const auto test = Synthetic(300, 15, 0.4);
+  ColourSvmOptions o = Opts(SvmKernel::kRbf, 5, 2);
+  o.min_max_scaling = false;
+  const ColourSvm svm = FitTable(train, o);
+  EXPECT_EQ(svm.scaling().min, std::vector<double>(32, 0.0));
+  EXPECT_EQ(svm.scaling().max, std::vector<double>(32, 1.0));
+  EXPECT_GE(Accuracy(svm, test), 0.97);
+  svm.Save(dir_.string(), Provenance(train));
+  const ColourSvm loaded = ColourSvm::Load(dir_.string());
+  EXPECT_FALSE(loaded.options().min_max_scaling);
+  EXPECT_EQ(loaded.PredictProba(test), svm.PredictProba(test));
+  // Min-max scaling differs: it maps each bin's training range onto [0, 1].
+  const ColourSvm scaled = FitTable(train, Opts(SvmKernel::kRbf, 5, 2));
+  EXPECT_NE(scaled.scaling().max, svm.scaling().max);
+}
+
 TEST_F(ColourSvmTest, TypesAbsentFromTrainingGetProbabilityZero) {
   const auto train = Synthetic(150, 5, 0.25, std::vector<int>{0, 1, 3});
   const ColourSvm svm = FitTable(train, {});

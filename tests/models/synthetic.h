@@ -64,7 +64,7 @@ inline datagen::ClusterTable MakeSyntheticTable(const SyntheticOptions& o,
     table.merged.push_back(0);
     // Colour: two type-specific peaks over a noisy floor, L1-normalised.
     std::vector<double> h(hw);
-    for (int b = 0; b < hw; ++b) h[b] = 0.02 * unit(rng);
+    for (int b = 0; b < hw; ++b) h[b] = unit(rng) < 0.1 ? 0.05 * unit(rng) : 0.0;  // sparse floor
     h[(3 * t) % hw] += 1.0 + o.noise * gauss(rng);
     h[(3 * t + 1) % hw] += 0.6 + o.noise * gauss(rng);
     h[(5 * t + 7) % hw] += 0.3 * unit(rng);

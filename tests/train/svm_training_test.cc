@@ -91,8 +91,13 @@ TEST(TrainColourSvm, WeighsUnbalancedClassesAndCapsRows) {
   EXPECT_LT(result.class_weights[0], 1.0);
   EXPECT_GT(result.class_weights[1], 1.0);
   EXPECT_EQ(result.svm.options().class_weights, result.class_weights);
-  const auto balanced = testing::Synthetic(120, 45);
-  EXPECT_TRUE(TrainColourSvm(balanced, 6, Quick()).class_weights.empty());
+  const auto balanced = testing::Synthetic(900, 45);
+  std::vector<int> counts(6);
+  for (int t : balanced.type) ++counts[t];
+  ASSERT_LT(*std::max_element(counts.begin(), counts.end()), 1.5 * *std::min_element(counts.begin(), counts.end()));
+  SvmTrainingOptions quick = Quick();
+  quick.search_samples = 150;
+  EXPECT_TRUE(TrainColourSvm(balanced, 6, quick).class_weights.empty());
 }
 
 TEST(TrainColourSvm, BadDataIsAnInputError) {
