@@ -57,6 +57,7 @@ struct SceneTable {
   std::vector<std::int32_t> cluster_count;  // clusters kept (= cluster rows)
   std::vector<std::int32_t> missed_count;   // objects that no cluster matched
   std::vector<std::int32_t> merged_count;   // clusters flagged as merges
+  std::vector<std::int32_t> spurious_count; // clusters of shelf points only (dropped)
 
   std::size_t rows() const { return scene_id.size(); }
 };

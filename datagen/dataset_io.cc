@@ -69,6 +69,7 @@ void ForEachSceneColumn(Table& t, F&& f) {
   f("cluster_count", t.cluster_count, 0);
   f("missed_count", t.missed_count, 0);
   f("merged_count", t.merged_count, 0);
+  f("spurious_count", t.spurious_count, 0);
 }
 
 void Fnv1a(const void* data, std::size_t size, std::uint64_t* h) {

@@ -73,6 +73,7 @@ Dataset RandomDataset(std::size_t rows, std::uint64_t seed) {
     d.scenes.cluster_count.push_back(2);
     d.scenes.missed_count.push_back(1);
     d.scenes.merged_count.push_back(0);
+    d.scenes.spurious_count.push_back(1);
   }
   return d;
 }

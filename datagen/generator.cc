@@ -1,0 +1,358 @@
+// The chain and the run: scenes are processed in chunks claimed by worker
+// threads; each chunk's rows go to its own slot, and the slots are joined in
+// scene order, so the output does not depend on the thread count.
+#include "datagen/generator.h"
+
+#include <algorithm>
+#include <atomic>
+#include <condition_variable>
+#include <cstdio>
+#include <map>
+#include <mutex>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+#include "core/occlusion.h"
+#include "core/version.h"
+#include "datagen/sensor_model.h"
+
+namespace actsee::datagen {
+
+SceneGenerator::SceneGenerator(const Renderer& renderer, const DatagenConfig& config)
+    : renderer_(renderer),
+      config_(config),
+      sampler_(renderer.catalog(), renderer.shelf(), config.sampler),
+      segmenter_(renderer.camera(), renderer.shelf(), config.segmentation, renderer.roi()),
+      features_(config.features) {}
+
+void SceneGenerator::Generate(std::uint64_t seed, std::int64_t scene_id, SceneSample* out) {
+  std::mt19937_64 rng(SceneSeed(seed, scene_id));
+  const core::Scene scene = sampler_.Sample(rng);
+  Process(scene, rng, out);
+}
+
+void SceneGenerator::Process(const core::Scene& scene, std::mt19937_64& rng, SceneSample* out) {
+  out->scene = scene;
+  out->lighting = SampleLighting(config_.lighting, rng);
+  renderer_.Render(scene, out->lighting, &out->frame);
+  ApplySensorModel(config_.sensor, renderer_.camera(), renderer_.roi(), rng, &out->frame);
+  segmenter_.Segment(out->frame, &out->segmentation);
+  out->occlusion_ratios = core::OcclusionRatios(scene, renderer_.catalog(), renderer_.shelf());
+
+  // Match each cluster to the object holding most of its pixels.
+  const int n = static_cast<int>(scene.objects.size());
+  std::vector<int> counts(n + 1);
+  std::vector<std::uint8_t> matched(n, 0);
+  out->cluster_object.clear();
+  out->cluster_merged.clear();
+  for (const Cluster& c : out->segmentation.clusters) {
+    std::fill(counts.begin(), counts.end(), 0);
+    for (int p : c.pixels) ++counts[out->frame.instance[p]];
+    int best = -1, best_count = 0, second_count = 0;
+    for (int k = 0; k < n; ++k) {
+      const int cnt = counts[k + 1];
+      if (cnt > best_count) {
+        second_count = best_count;
+        best_count = cnt;
+        best = k;
+      } else if (cnt > second_count) {
+        second_count = cnt;
+      }
+    }
+    // Shelf points only (or mostly): not an object.
+    if (best < 0 || best_count < counts[0]) {
+      out->cluster_object.push_back(-1);
+      out->cluster_merged.push_back(0);
+      continue;
+    }
+    const double share = static_cast<double>(second_count) / c.pixels.size();
+    out->cluster_object.push_back(best);
+    out->cluster_merged.push_back(share >= config_.segmentation.merge_fraction ? 1 : 0);
+    matched[best] = 1;
+  }
+  out->missed = static_cast<int>(std::count(matched.begin(), matched.end(), 0));
+}
+
+void SceneGenerator::AppendRows(const SceneSample& s, std::int64_t scene_id,
+                                ClusterTable* t, SceneTable* scenes) const {
+  const FeatureSpec& spec = features_.spec();
+  t->spec = spec;
+  int kept = 0, merged = 0, spurious = 0;
+  for (std::size_t c = 0; c < s.segmentation.clusters.size(); ++c) {
+    const int k = s.cluster_object[c];
+    if (k < 0) {
+      ++spurious;
+      continue;
+    }
+    ++kept;
+    merged += s.cluster_merged[c];
+    const core::PlacedObject& o = s.scene.objects[k];
+    const ObjectPixels& px = s.frame.objects[k];
+    t->type.push_back(o.type);
+    t->theta_level.push_back(o.pose.k);
+    t->occlusion_ratio.push_back(static_cast<float>(s.occlusion_ratios[k]));
+    t->occlusion_level.push_back(core::OcclusionLevel(s.occlusion_ratios[k]));
+    t->x_cm.push_back(static_cast<float>(renderer_.shelf().CellCentreXCm(o.pose.i)));
+    t->y_cm.push_back(static_cast<float>(renderer_.shelf().CellCentreYCm(o.pose.j)));
+    t->visib_fract.push_back(static_cast<float>(px.visib_fract));
+    t->px_count_all.push_back(px.px_count_all);
+    t->px_count_visib.push_back(px.px_count_visib);
+    t->scene_id.push_back(scene_id);
+    t->merged.push_back(s.cluster_merged[c]);
+    const std::size_t h0 = t->histogram.size(), o0 = t->occupancy.size(), g0 = t->geometry.size();
+    t->histogram.resize(h0 + spec.histogram_size());
+    t->occupancy.resize(o0 + spec.occupancy_size());
+    t->geometry.resize(g0 + spec.geometry_dims);
+    features_.Compute(s.frame, s.segmentation, s.segmentation.clusters[c], t->histogram.data() + h0,
+                      t->occupancy.data() + o0, t->geometry.data() + g0);
+  }
+  scenes->scene_id.push_back(scene_id);
+  scenes->object_count.push_back(static_cast<std::int32_t>(s.scene.objects.size()));
+  scenes->cluster_count.push_back(kept);
+  scenes->missed_count.push_back(s.missed);
+  scenes->merged_count.push_back(merged);
+  scenes->spurious_count.push_back(spurious);
+}
+
+std::pair<std::int64_t, std::int64_t> ShardRange(std::int64_t total, int index, int count) {
+  ACTSEE_DEMAND(count > 0 && index >= 0 && index < count && total >= 0, "bad shard");
+  return {total * index / count, total * (index + 1) / count};
+}
+
+std::pair<int, int> ParseShard(const std::string& text) {
+  int i = -1, n = -1;
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%d/%d%c", &i, &n, &tail) != 2 || n <= 0 || i < 0 || i >= n) {
+    throw InputError("--shard: expected I/N with 0 <= I < N (e.g. 0/4), got '" + text + "'");
+  }
+  return {i, n};
+}
+
+std::string CatalogJson(const core::Catalog& catalog) {
+  nlohmann::ordered_json types = nlohmann::ordered_json::array();
+  for (const core::ObjectType& t : catalog.types()) {
+    nlohmann::ordered_json colours = nlohmann::ordered_json::array();
+    for (const core::ColourPart& c : t.colours) {
+      colours.push_back({{"region", core::ColourRegionName(c.region)},
+                         {"rgb", {c.rgb[0], c.rgb[1], c.rgb[2]}}});
+    }
+    types.push_back({{"name", t.name},
+                     {"shape", core::ShapeName(t.shape)},
+                     {"length_cm", t.length_cm},
+                     {"width_cm", t.width_cm},
+                     {"height_cm", t.height_cm},
+                     {"colours", colours}});
+  }
+  return nlohmann::ordered_json{{"types", types}}.dump();
+}
+
+std::string ShelfJson(const core::Shelf& s) {
+  return nlohmann::ordered_json{{"depth_cm", s.depth_cm},   {"width_cm", s.width_cm},
+                                {"height_cm", s.height_cm}, {"cell_cm", s.cell_cm},
+                                {"cells_x", s.cells_x},     {"cells_y", s.cells_y},
+                                {"theta_levels", s.theta_levels}}
+      .dump();
+}
+
+std::string CameraJson(const core::Camera& c) {
+  return nlohmann::ordered_json{
+      {"width_px", c.width_px},
+      {"height_px", c.height_px},
+      {"fx", c.fx},
+      {"fy", c.fy},
+      {"cx", c.cx},
+      {"cy", c.cy},
+      {"position_cm", {c.position_cm.x(), c.position_cm.y(), c.position_cm.z()}},
+      {"yaw_deg", c.yaw_deg},
+      {"pitch_deg", c.pitch_deg},
+      {"min_depth_m", c.min_depth_m},
+      {"max_depth_m", c.max_depth_m}}
+      .dump();
+}
+
+namespace {
+
+std::string Fnv1aHex(const std::string& text) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 0x100000001b3ULL;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+struct Chunk {
+  ClusterTable clusters;
+  SceneTable scenes;
+};
+
+template <typename T>
+void Append(std::vector<T>* to, const std::vector<T>& from) {
+  to->insert(to->end(), from.begin(), from.end());
+}
+
+void AppendTables(ClusterTable* to, const ClusterTable& from) {
+  Append(&to->type, from.type);
+  Append(&to->theta_level, from.theta_level);
+  Append(&to->occlusion_level, from.occlusion_level);
+  Append(&to->occlusion_ratio, from.occlusion_ratio);
+  Append(&to->x_cm, from.x_cm);
+  Append(&to->y_cm, from.y_cm);
+  Append(&to->visib_fract, from.visib_fract);
+  Append(&to->px_count_all, from.px_count_all);
+  Append(&to->px_count_visib, from.px_count_visib);
+  Append(&to->scene_id, from.scene_id);
+  Append(&to->merged, from.merged);
+  Append(&to->histogram, from.histogram);
+  Append(&to->occupancy, from.occupancy);
+  Append(&to->geometry, from.geometry);
+}
+
+void AppendScenes(SceneTable* to, const SceneTable& from) {
+  Append(&to->scene_id, from.scene_id);
+  Append(&to->object_count, from.object_count);
+  Append(&to->cluster_count, from.cluster_count);
+  Append(&to->missed_count, from.missed_count);
+  Append(&to->merged_count, from.merged_count);
+  Append(&to->spurious_count, from.spurious_count);
+}
+
+}  // namespace
+
+Dataset GenerateDataset(const World& world, const DatagenConfig& config, const RunSpec& run,
+                        const std::function<void(std::int64_t, std::int64_t)>& progress) {
+  ACTSEE_DEMAND(run.threads >= 1, "threads >= 1");
+  const auto [begin, end] = ShardRange(run.total_scenes, run.shard_index, run.shard_count);
+  Dataset d;
+  d.seed = run.seed;
+  d.tool_version = kVersion;
+  d.type_names = world.catalog.Names();
+  d.catalog_json = CatalogJson(world.catalog);
+  d.shelf_json = ShelfJson(world.shelf);
+  d.camera_json = CameraJson(world.camera);
+  d.config_yaml = config.text;
+  d.config_hash = Fnv1aHex(config.text + "\n" + d.catalog_json + "\n" + d.shelf_json + "\n" +
+                           d.camera_json);
+  d.scene_begin = begin;
+  d.scene_end = end;
+  d.total_scenes = run.total_scenes;
+  d.shard_index = run.shard_index;
+  d.shard_count = run.shard_count;
+  d.clusters.spec = config.features;
+
+  const Renderer renderer(world.catalog, world.shelf, world.camera);
+  constexpr std::int64_t kChunkScenes = 16;
+  const std::int64_t n = end - begin;
+  const std::int64_t chunks = (n + kChunkScenes - 1) / kChunkScenes;
+  std::vector<Chunk> slots(static_cast<std::size_t>(chunks));
+  std::atomic<std::int64_t> next{0};
+  std::mutex mutex;
+  std::condition_variable cv;
+  std::int64_t done = 0;
+  std::exception_ptr failure;
+  auto work = [&]() {
+    try {
+      SceneGenerator gen(renderer, config);
+      SceneSample sample;
+      for (;;) {
+        const std::int64_t c = next.fetch_add(1);
+        if (c >= chunks) break;
+        Chunk& chunk = slots[static_cast<std::size_t>(c)];
+        chunk.clusters.spec = config.features;
+        const std::int64_t s0 = begin + c * kChunkScenes;
+        const std::int64_t s1 = std::min(end, s0 + kChunkScenes);
+        for (std::int64_t s = s0; s < s1; ++s) {
+          gen.Generate(run.seed, s, &sample);
+          gen.AppendRows(sample, s, &chunk.clusters, &chunk.scenes);
+        }
+        std::lock_guard<std::mutex> lock(mutex);
+        done += s1 - s0;
+        cv.notify_all();
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!failure) failure = std::current_exception();
+      next = chunks;
+      cv.notify_all();
+    }
+  };
+  const int workers = static_cast<int>(std::min<std::int64_t>(run.threads, std::max<std::int64_t>(chunks, 1)));
+  std::vector<std::thread> threads;
+  for (int t = 0; t < workers; ++t) threads.emplace_back(work);
+  {
+    std::unique_lock<std::mutex> lock(mutex);
+    std::int64_t reported = -1;
+    while (done < n && !failure) {
+      if (progress && done != reported) {
+        reported = done;
+        const std::int64_t now = done;
+        lock.unlock();
+        progress(now, n);
+        lock.lock();
+      }
+      cv.wait_for(lock, std::chrono::milliseconds(200));
+    }
+  }
+  for (std::thread& t : threads) t.join();
+  if (failure) std::rethrow_exception(failure);
+  if (progress) progress(n, n);
+  for (const Chunk& chunk : slots) {
+    AppendTables(&d.clusters, chunk.clusters);
+    AppendScenes(&d.scenes, chunk.scenes);
+  }
+  return d;
+}
+
+Dataset MergeDatasets(const std::vector<Dataset>& shards) {
+  if (shards.empty()) throw InputError("datagen merge: no input files");
+  std::vector<const Dataset*> order;
+  for (const Dataset& d : shards) order.push_back(&d);
+  std::sort(order.begin(), order.end(),
+            [](const Dataset* a, const Dataset* b) { return a->scene_begin < b->scene_begin; });
+  const Dataset& first = *order.front();
+  Dataset out;
+  out.seed = first.seed;
+  out.tool_version = first.tool_version;
+  out.type_names = first.type_names;
+  out.catalog_json = first.catalog_json;
+  out.shelf_json = first.shelf_json;
+  out.camera_json = first.camera_json;
+  out.config_yaml = first.config_yaml;
+  out.config_hash = first.config_hash;
+  out.total_scenes = first.total_scenes;
+  out.scene_begin = first.scene_begin;
+  out.scene_end = first.scene_begin;
+  out.clusters.spec = first.clusters.spec;
+  for (const Dataset* d : order) {
+    auto refuse = [&](const std::string& what) {
+      throw InputError(d->path + ": cannot merge with " + first.path + ": " + what);
+    };
+    if (d->config_hash != first.config_hash) refuse("config_hash differs (another config or world)");
+    if (d->seed != first.seed) refuse("seed differs");
+    if (d->total_scenes != first.total_scenes) refuse("total_scenes differs");
+    if (d->clusters.spec != first.clusters.spec) refuse("feature spec differs");
+    if (d->scene_begin != out.scene_end) {
+      refuse(d->scene_begin < out.scene_end
+                 ? "scene ranges overlap (the same shard twice?)"
+                 : "scenes " + std::to_string(out.scene_end) + ".." +
+                       std::to_string(d->scene_begin - 1) + " are missing (a shard is absent)");
+    }
+    AppendTables(&out.clusters, d->clusters);
+    AppendScenes(&out.scenes, d->scenes);
+    out.scene_end = d->scene_end;
+  }
+  const bool whole = out.scene_begin == 0 && out.scene_end == out.total_scenes;
+  out.shard_index = 0;
+  out.shard_count = whole ? 1 : 0;
+  if (!whole) {
+    // A partial merge stays a partial range; shard_count 0 marks it.
+    out.shard_count = 0;
+  }
+  return out;
+}
+
+}  // namespace actsee::datagen
