@@ -14,7 +14,7 @@ datagen:
     elevation_deg: [25, 70]
     intensity: [0.55, 0.85]
     ambient: [0.25, 0.4]
-    temperature_k: [3500, 7500]
+    temperature_k: [4500, 7000]   # residual cast after the camera's auto white balance
   sensor:
     enabled: true
     depth_sigma_mm: 1.2        # Kinect v1 axial sigma: 1.2 mm + 1.9 mm (z - 0.4 m)^2
@@ -24,7 +24,7 @@ datagen:
     edge_threshold_cm: 1.5
     edge_dropout: 0.6
     colour_sigma: 3
-    white_balance_sigma: 0.04
+    white_balance_sigma: 0.03
     exposure: [0.85, 1.15]
   segmentation:
     wall_margin_cm: 0.6
@@ -38,6 +38,6 @@ datagen:
   features:
     hue_bins: 16
     saturation_bins: 4
-    value_bins: 4
+    value_bins: 1             # H-S histogram: value follows the light, not the object
     occupancy: [8, 8, 8]
     occupancy_voxel_cm: 1.5

@@ -33,7 +33,7 @@ struct LightingOptions {
   Range elevation_deg{25.0, 70.0};
   Range intensity{0.55, 0.85};
   Range ambient{0.25, 0.4};
-  Range temperature_k{3500.0, 7500.0};
+  Range temperature_k{4500.0, 7000.0};
 };
 
 struct SensorOptions {
@@ -45,7 +45,7 @@ struct SensorOptions {
   double edge_threshold_cm = 1.5;          // depth jump that makes a shadow edge
   double edge_dropout = 0.6;               // probability an edge pixel is lost
   double colour_sigma = 3.0;               // per-pixel colour noise (0..255 levels)
-  double white_balance_sigma = 0.04;       // per-scene channel gain spread
+  double white_balance_sigma = 0.03;       // per-scene channel gain spread
   Range exposure{0.85, 1.15};              // per-scene exposure gain
 };
 

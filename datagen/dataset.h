@@ -17,7 +17,10 @@ struct FeatureSpec {
   std::string colour_space = "HSV";
   int hue_bins = 16;
   int saturation_bins = 4;
-  int value_bins = 4;
+  // 1: an H-S histogram. Value follows the lighting and shading, not the
+  // object; with 4 value bins nearest-centroid confuses 7 of 60 lone
+  // objects, with 1 none (docs/decisions-datagen.md).
+  int value_bins = 1;
   int occupancy_nx = 8;  // voxel grid around the cluster, shelf frame
   int occupancy_ny = 8;
   int occupancy_nz = 8;

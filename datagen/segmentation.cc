@@ -127,7 +127,7 @@ void Segmenter::Segment(const Frame& frame, Segmentation* out) {
   out->floor_plane = Eigen::Vector4f(0, 0, 1, 0);
   if (m.sparse->size() >= 3) {
     pcl::SACSegmentation<pcl::PointXYZ> sac;  // fixed internal seed: deterministic
-    sac.setOptimizeCoefficients(false);
+    sac.setOptimizeCoefficients(true);  // least squares on the inliers
     sac.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
     sac.setMethodType(pcl::SAC_RANSAC);
     sac.setAxis(Eigen::Vector3f::UnitZ());

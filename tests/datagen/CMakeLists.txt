@@ -1,1 +1,12 @@
+# datagen's suites; the default (unit) ones together stay well under a minute.
+set(DG_LIBS actsee::datagen actsee::core_yaml)
 actsee_add_test(datagen_dataset_test SOURCES dataset_test.cc LIBS actsee::datagen actsee::hdf5)
+actsee_add_test(datagen_renderer_test SOURCES renderer_test.cc LIBS ${DG_LIBS})
+actsee_add_test(datagen_scene_sampler_test SOURCES scene_sampler_test.cc LIBS ${DG_LIBS})
+actsee_add_test(datagen_sensor_model_test SOURCES sensor_model_test.cc LIBS ${DG_LIBS})
+actsee_add_test(datagen_segmentation_test SOURCES segmentation_test.cc LIBS ${DG_LIBS})
+actsee_add_test(datagen_features_test SOURCES features_test.cc LIBS ${DG_LIBS})
+actsee_add_test(datagen_generator_test SOURCES generator_test.cc LIBS ${DG_LIBS})
+actsee_add_test(datagen_config_test SOURCES config_test.cc LIBS ${DG_LIBS})
+actsee_add_test(datagen_cli_test SOURCES cli_test.cc LIBS ${DG_LIBS} LABELS integration)
+add_dependencies(datagen_cli_test actsee)
