@@ -7,6 +7,7 @@
 namespace actsee::apps {
 
 void AddSceneCommands(CLI::App& app);
+void AddDatagenCommands(CLI::App& app);
 void AddTrainCommands(CLI::App& app);
 
 }  // namespace actsee::apps
