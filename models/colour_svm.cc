@@ -31,7 +31,13 @@ std::mutex& LibsvmRandMutex() {
 
 void SilenceLibsvm() {
   static std::once_flag once;
-  std::call_once(once, [] { svm_set_print_string_function(&SilentPrint); });
+  std::call_once(once, [] {
+    // PCL's libpcl_ml exports an older libsvm under the same names; calling
+    // it with 3.24's struct layout crashes (models/CMakeLists.txt).
+    ACTSEE_DEMAND(libsvm_version == LIBSVM_VERSION,
+                  "libsvm symbols resolve to another libsvm (PCL's libpcl_ml?): link libsvm.a whole");
+    svm_set_print_string_function(&SilentPrint);
+  });
 }
 
 bool IsRbf(SvmKernel kernel) { return kernel != SvmKernel::kLinear; }
@@ -577,6 +583,7 @@ ColourSvm ColourSvm::FromModelText(const std::string& text, const std::string& f
     if (!Tokens(lines[line]).empty()) throw bad(line, "text after the last support vector");
   }
   impl->Bind();
+  SilenceLibsvm();
   ColourSvm svm;
   svm.impl_ = std::move(impl);
   return svm;
