@@ -66,6 +66,7 @@ datagen::Dataset AsDataset(datagen::ClusterTable table, std::uint64_t seed) {
     d.scenes.cluster_count.push_back(3);
     d.scenes.missed_count.push_back(0);
     d.scenes.merged_count.push_back(0);
+    d.scenes.spurious_count.push_back(0);
   }
   return d;
 }
