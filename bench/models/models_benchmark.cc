@@ -33,10 +33,12 @@ const datagen::ClusterTable& TrainTable() {
   return table;
 }
 
+// The parameters `actsee train svm` chose on the default datagen data
+// (3000 scenes, seed 11): log2 C 10, log2 gamma -4.5.
 models::ColourSvmOptions SvmOptions() {
   models::ColourSvmOptions o;
-  o.log2_c = 3;
-  o.log2_gamma = -1;
+  o.log2_c = 10;
+  o.log2_gamma = -4.5;
   return o;
 }
 
