@@ -75,6 +75,7 @@ void RunSvm(const TrainArgs& args) {
     throw InputError(args.data_path + ": type_names: expected the catalog's type names (at least two)");
   }
   const std::optional<datagen::Dataset> test = ReadTestSet(args, data);
+  models::CheckModelDirectory(args.out_dir);
   const int num_types = static_cast<int>(data.type_names.size());
 
   train::SvmTrainingOptions options;
@@ -158,6 +159,7 @@ void RunSvm(const TrainArgs& args) {
 void RunPosition(const TrainArgs& args) {
   const datagen::Dataset data = datagen::ReadDataset(args.data_path);
   const std::optional<datagen::Dataset> test = ReadTestSet(args, data);
+  models::CheckModelDirectory(args.out_dir);
   train::PositionTrainingOptions options;
   options.seed = args.seed;
   options.threads = args.threads;

@@ -44,6 +44,12 @@ void CheckFeatureSpec(const datagen::FeatureSpec& model, const datagen::FeatureS
   if (!difference.empty()) throw InputError(where + ": feature spec does not match the data: " + difference);
 }
 
+void CheckModelDirectory(const std::string& directory) {
+  if (std::filesystem::exists(internal::JoinPath(directory, internal::kManifestFile))) {
+    internal::ReadManifest(directory);
+  }
+}
+
 namespace internal {
 
 std::string JoinPath(const std::string& directory, const std::string& name) {

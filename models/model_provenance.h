@@ -40,4 +40,9 @@ std::string FeatureSpecDifference(const datagen::FeatureSpec& model,
 void CheckFeatureSpec(const datagen::FeatureSpec& model, const datagen::FeatureSpec& data,
                       const std::string& where);
 
+// Before training into `directory`: @throws InputError when it holds a
+// manifest.json that is not a readable actsee model manifest (training would
+// otherwise write its model file and then refuse to update the manifest).
+void CheckModelDirectory(const std::string& directory);
+
 }  // namespace actsee::models

@@ -158,6 +158,10 @@ TEST_F(TrainCliTest, BadInputIsOneLineAndExitOne) {
   expect_error(Svm("x", "--test " + (dir_ / "other_spec.h5").string()), "feature_spec.value_bins: model has 2, data has 4");
   EXPECT_FALSE(fs::exists(dir_ / "x" / "manifest.json"));  // nothing half-written
   expect_error(Svm("x", "--grid medium"), "--grid", 2);
+  fs::create_directories(dir_ / "y");
+  std::ofstream(dir_ / "y" / "manifest.json") << "{ not json";
+  expect_error(Svm("y"), "manifest.json: not valid JSON");
+  EXPECT_FALSE(fs::exists(dir_ / "y" / "colour_svm.model"));
   std::ofstream(dir_ / "garbage.h5") << "not hdf5";
   expect_error("train position --data " + (dir_ / "garbage.h5").string() + " --out " + (dir_ / "x").string(),
                "garbage.h5");
