@@ -10,6 +10,7 @@
 #include <thread>
 
 #include <gtest/gtest.h>
+#include <libsvm/svm.h>
 
 #include "core/error.h"
 #include "tests/models/synthetic.h"
@@ -176,6 +177,18 @@ TEST_F(ColourSvmTest, SaveThenLoadPredictsIdenticallyOnAThousandInputs) {
   for (std::size_t r = 0; r < probe.rows(); ++r) {
     ASSERT_EQ(svm.Predict(probe.histogram.data() + r * 32), loaded.Predict(probe.histogram.data() + r * 32));
   }
+}
+
+TEST_F(ColourSvmTest, LibsvmItselfReadsTheModelFile) {
+  const auto train = Synthetic(200, 16, 0.6);
+  const ColourSvm svm = FitTable(train, {});
+  svm.Save(dir_.string(), Provenance(train));
+  svm_model* model = svm_load_model((dir_ / "colour_svm.model").string().c_str());
+  ASSERT_NE(model, nullptr);
+  EXPECT_EQ(svm_get_nr_class(model), 6);
+  EXPECT_EQ(svm_get_nr_sv(model), svm.num_support_vectors());
+  EXPECT_EQ(svm_check_probability_model(model), 1);
+  svm_free_and_destroy_model(&model);
 }
 
 TEST_F(ColourSvmTest, SameSeedGivesAByteIdenticalModelFile) {
