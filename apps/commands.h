@@ -8,5 +8,7 @@ namespace actsee::apps {
 
 void AddSceneCommands(CLI::App& app);
 void AddTablesCommands(CLI::App& app);
+void AddDatagenCommands(CLI::App& app);
+void AddTrainCommands(CLI::App& app);
 
 }  // namespace actsee::apps

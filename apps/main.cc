@@ -33,6 +33,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   actsee::apps::AddSceneCommands(app);
   actsee::apps::AddTablesCommands(app);
+  actsee::apps::AddDatagenCommands(app);
+  actsee::apps::AddTrainCommands(app);
 
   try {
     app.parse(argc, argv);

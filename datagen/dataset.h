@@ -17,7 +17,10 @@ struct FeatureSpec {
   std::string colour_space = "HSV";
   int hue_bins = 16;
   int saturation_bins = 4;
-  int value_bins = 4;
+  // 1: an H-S histogram. Value follows the lighting and shading, not the
+  // object; with 4 value bins nearest-centroid confuses 7 of 60 lone
+  // objects, with 1 none (docs/decisions-datagen.md).
+  int value_bins = 1;
   int occupancy_nx = 8;  // voxel grid around the cluster, shelf frame
   int occupancy_ny = 8;
   int occupancy_nz = 8;
@@ -57,6 +60,7 @@ struct SceneTable {
   std::vector<std::int32_t> cluster_count;  // clusters kept (= cluster rows)
   std::vector<std::int32_t> missed_count;   // objects that no cluster matched
   std::vector<std::int32_t> merged_count;   // clusters flagged as merges
+  std::vector<std::int32_t> spurious_count; // clusters of shelf points only (dropped)
 
   std::size_t rows() const { return scene_id.size(); }
 };
