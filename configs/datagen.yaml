@@ -6,8 +6,8 @@ datagen:
     min_objects: 1
     max_objects: 8
     margin_cm: 3               # the paper's initial-scene separation
-    stratified_fraction: 0.7   # share of placements that are (object, occluder) pairs
-    occluder_attempts: 300
+    stratified_fraction: 0.85  # share of placements that are (object, occluder) pairs
+    occluder_attempts: 600
     placement_attempts: 200
   lighting:                    # [lo, hi] ranges, drawn uniformly per scene
     azimuth_deg: [140, 220]    # where the light comes from, about z; 180 = camera side

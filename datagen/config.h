@@ -23,8 +23,8 @@ struct SamplerOptions {
   int max_objects = core::kMaxObjects;
   double margin_cm = core::kInitialSceneMarginCm;
   // Share of placements that are (object, occluder) pairs aimed at a level.
-  double stratified_fraction = 0.7;
-  int occluder_attempts = 300;   // candidate occluder poses tried per pair
+  double stratified_fraction = 0.85;
+  int occluder_attempts = 600;   // candidate occluder poses tried per pair
   int placement_attempts = 200;  // random poses tried per object
 };
 

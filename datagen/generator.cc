@@ -300,9 +300,10 @@ Dataset GenerateDataset(const World& world, const DatagenConfig& config, const R
   for (std::thread& t : threads) t.join();
   if (failure) std::rethrow_exception(failure);
   if (progress) progress(n, n);
-  for (const Chunk& chunk : slots) {
+  for (Chunk& chunk : slots) {
     AppendTables(&d.clusters, chunk.clusters);
     AppendScenes(&d.scenes, chunk.scenes);
+    chunk = Chunk{};  // free as we go: peak memory stays near one copy
   }
   return d;
 }

@@ -61,44 +61,99 @@ bool SceneSampler::PlaceRandom(std::mt19937_64& rng,
   return false;
 }
 
-bool SceneSampler::PlacePair(std::mt19937_64& rng,
-                             std::vector<core::PlacedObject>* placed) const {
-  const int level = UniformInt(rng, 0, core::kOcclusionLevels - 1);
-  core::PlacedObject focus;
-  bool have_focus = false;
-  for (int a = 0; a < options_.placement_attempts && !have_focus; ++a) {
-    focus = RandomObject(rng, catalog_, shelf_);
-    // An occluder must fit in front: keep the focus off the front rows.
-    if (level > 0 && focus.pose.i >= shelf_.cells_x - 2) continue;
-    have_focus = Fits(*placed, focus);
-  }
-  if (!have_focus) return false;
-  std::vector<core::PlacedObject> with_focus = *placed;
-  with_focus.push_back(focus);
+namespace {
+
+int LevelOf(const std::vector<core::PlacedObject>& objects, int index,
+            const core::Catalog& catalog, const core::Shelf& shelf) {
+  core::Scene s;
+  s.objects = objects;
+  return core::OcclusionLevel(core::OcclusionRatios(s, catalog, shelf)[index]);
+}
+
+}  // namespace
+
+core::PlacedObject SceneSampler::CandidateInFront(std::mt19937_64& rng,
+                                                  const core::PlacedObject& focus,
+                                                  double min_height_cm) const {
   const core::Footprint ff = core::FootprintOf(focus, catalog_, shelf_);
-  const double reach_cells = 0.5 * ff.ExtentYCm() / shelf_.cell_cm + 4.0;
-  for (int a = 0; a < options_.occluder_attempts; ++a) {
-    core::PlacedObject occ = RandomObject(rng, catalog_, shelf_);
-    if (level > 0) {
-      if (focus.pose.i + 1 > shelf_.cells_x - 1) break;
-      occ.pose.i = UniformInt(rng, focus.pose.i + 1, shelf_.cells_x - 1);
-      const int lo = std::max(0, focus.pose.j - static_cast<int>(reach_cells));
-      const int hi = std::min(shelf_.cells_y - 1, focus.pose.j + static_cast<int>(reach_cells));
-      occ.pose.j = UniformInt(rng, lo, hi);
-    }
-    if (!Fits(with_focus, occ)) continue;
-    std::vector<core::PlacedObject> trial = with_focus;
-    trial.push_back(occ);
-    core::Scene s;
-    s.objects = trial;
-    const std::vector<double> ratios = core::OcclusionRatios(s, catalog_, shelf_);
-    if (core::OcclusionLevel(ratios[with_focus.size() - 1]) == level) {
-      *placed = std::move(trial);
-      return true;
-    }
+  const int reach = static_cast<int>(0.5 * ff.ExtentYCm() / shelf_.cell_cm + 4.0);
+  core::PlacedObject occ = RandomObject(rng, catalog_, shelf_);
+  // Only types tall enough to reach the level (when there are any).
+  std::vector<int> tall;
+  for (int t = 0; t < catalog_.size(); ++t) {
+    if (catalog_.type(t).height_cm >= min_height_cm) tall.push_back(t);
   }
-  // No occluder gave the level: keep the focus alone (it still counts).
-  *placed = std::move(with_focus);
+  if (!tall.empty()) occ.type = tall[UniformInt(rng, 0, static_cast<int>(tall.size()) - 1)];
+  occ.pose.i = UniformInt(rng, std::min(focus.pose.i + 1, shelf_.cells_x - 1), shelf_.cells_x - 1);
+  occ.pose.j = UniformInt(rng, std::max(0, focus.pose.j - reach),
+                          std::min(shelf_.cells_y - 1, focus.pose.j + reach));
+  return occ;
+}
+
+bool SceneSampler::PlacePair(std::mt19937_64& rng, int room,
+                             std::vector<core::PlacedObject>* placed) const {
+  // The cell aimed at: type, orientation, and a level of 1-9 (level 0 needs
+  // no help: random placements give plenty).
+  const int type = UniformInt(rng, 0, catalog_.size() - 1);
+  const int theta = UniformInt(rng, 0, shelf_.theta_levels - 1);
+  // Level 1 needs a sliver of overlap, which the 2 cm grid rarely gives: it
+  // is aimed at twice as often as each of levels 2-9.
+  const int draw = UniformInt(rng, 0, core::kOcclusionLevels - 1);
+  const int level = std::max(1, draw);
+  const double h = catalog_.type(type).height_cm;
+  // A single occluder must be at least this tall to reach the level.
+  const double single_min_h = 0.1 * level * h - 1e-9;
+  std::vector<core::PlacedObject> last;
+  for (int f = 0; f < kFocusTries; ++f) {
+    core::PlacedObject focus{type, core::Pose{0, 0, theta}};
+    bool have_focus = false;
+    for (int a = 0; a < options_.placement_attempts && !have_focus; ++a) {
+      // Occluders must fit in front: keep the focus off the front rows.
+      focus.pose.i = UniformInt(rng, 0, std::max(0, shelf_.cells_x - 3));
+      focus.pose.j = UniformInt(rng, 0, shelf_.cells_y - 1);
+      have_focus = Fits(*placed, focus);
+    }
+    if (!have_focus) return false;
+    std::vector<core::PlacedObject> trial = *placed;
+    trial.push_back(focus);
+    const int fi = static_cast<int>(trial.size()) - 1;
+    // One occluder.
+    for (int a = 0; a < options_.occluder_attempts / kFocusTries; ++a) {
+      const core::PlacedObject occ = CandidateInFront(rng, focus, single_min_h);
+      if (!Fits(trial, occ)) continue;
+      trial.push_back(occ);
+      if (LevelOf(trial, fi, catalog_, shelf_) == level) {
+        *placed = std::move(trial);
+        return true;
+      }
+      trial.pop_back();
+    }
+    // Two occluders side by side (wide objects at high levels need them).
+    if (room >= 3) {
+      for (int a = 0; a < options_.occluder_attempts / (4 * kFocusTries); ++a) {
+        const core::PlacedObject first = CandidateInFront(rng, focus, 0.1 * level * h - 1e-9);
+        if (!Fits(trial, first)) continue;
+        trial.push_back(first);
+        const int partial = LevelOf(trial, fi, catalog_, shelf_);
+        if (partial > 0 && partial < level) {
+          for (int b = 0; b < 16; ++b) {
+            const core::PlacedObject second = CandidateInFront(rng, focus, 0.1 * level * h - 1e-9);
+            if (!Fits(trial, second)) continue;
+            trial.push_back(second);
+            if (LevelOf(trial, fi, catalog_, shelf_) == level) {
+              *placed = std::move(trial);
+              return true;
+            }
+            trial.pop_back();
+          }
+        }
+        trial.pop_back();
+      }
+    }
+    last = std::move(trial);
+  }
+  // No occluder gave the level: keep the last focus alone (it still counts).
+  *placed = std::move(last);
   return true;
 }
 
@@ -111,7 +166,8 @@ core::Scene SceneSampler::Sample(std::mt19937_64& rng) const {
     const bool pair = n - static_cast<int>(placed.size()) >= 2 &&
                       std::uniform_real_distribution<double>(0.0, 1.0)(rng) <
                           options_.stratified_fraction;
-    const bool ok = pair ? PlacePair(rng, &placed) : PlaceRandom(rng, &placed);
+    const int room = n - static_cast<int>(placed.size());
+    const bool ok = pair ? PlacePair(rng, room, &placed) : PlaceRandom(rng, &placed);
     if (!ok) ++failures;
   }
   scene.objects = std::move(placed);

@@ -1,8 +1,9 @@
 // Random scenes for the dataset (DESIGN.md section 4): 1-8 objects of types
 // drawn with replacement, on grid poses that keep the 3 cm margin. Stratified
 // so that occlusion is common: a share of placements are pairs, an object
-// and an occluder placed in front of it, chosen so that the object's model
-// occlusion level (eq. 2) is a level drawn uniformly from 0-9.
+// and one or two occluders placed in front of it, chosen so that the
+// object's model occlusion level (eq. 2) is a level drawn uniformly from 1-9
+// (level 0 comes plentifully from the random placements).
 #pragma once
 
 #include <random>
@@ -26,7 +27,13 @@ class SceneSampler {
  private:
   bool Fits(const std::vector<core::PlacedObject>& placed, const core::PlacedObject& o) const;
   bool PlaceRandom(std::mt19937_64& rng, std::vector<core::PlacedObject>* placed) const;
-  bool PlacePair(std::mt19937_64& rng, std::vector<core::PlacedObject>* placed) const;
+  // An object and one or two occluders (at most `room` objects in all).
+  bool PlacePair(std::mt19937_64& rng, int room, std::vector<core::PlacedObject>* placed) const;
+  // A random pose in front of focus (larger x) that overlaps it in y.
+  // Only types at least min_height_cm tall, when the catalog has any.
+  core::PlacedObject CandidateInFront(std::mt19937_64& rng, const core::PlacedObject& focus,
+                                      double min_height_cm) const;
+  static constexpr int kFocusTries = 3;  // focus places tried per aimed cell
 
   core::Catalog catalog_;
   core::Shelf shelf_;

@@ -9,6 +9,7 @@
 #include <algorithm>
 
 #include <pcl/ModelCoefficients.h>
+#include <pcl/console/print.h>
 #include <pcl/PointIndices.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -45,6 +46,9 @@ struct Segmenter::Impl {
 Segmenter::Segmenter(const core::Camera& camera, const core::Shelf& shelf,
                      const SegmentationOptions& options, const PixelRect& roi)
     : impl_(std::make_unique<Impl>()) {
+  // PCL prints RANSAC failures (an empty or hidden floor) to stderr; the
+  // fallback below handles them, and library code must not print.
+  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
   Impl& m = *impl_;
   m.shelf = shelf;
   m.options = options;

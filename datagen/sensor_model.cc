@@ -85,6 +85,11 @@ void ApplySensorModel(const SensorOptions& o, const core::Camera& camera,
   const auto dropout = static_cast<float>(o.edge_dropout);
   const int w = frame->width;
   const int rw = region.width();
+  const auto sigma_a = static_cast<float>(1e-3 * o.depth_sigma_mm);
+  const auto sigma_b = static_cast<float>(1e-3 * o.depth_sigma_quadratic_mm);
+  const double fb = camera.fx * o.baseline_cm * 0.01;  // px * m
+  const auto fb_sub = static_cast<float>(fb * o.disparity_subpixel);
+  const auto fb_mm_sub = static_cast<float>(1000.0 * fb * o.disparity_subpixel);
   // Original depth of the previous row and of the current row (for the
   // edge test, which compares with unmodified neighbours).
   std::vector<float> prev(rw), cur(rw);
@@ -115,9 +120,16 @@ void ApplySensorModel(const SensorOptions& o, const core::Camera& camera,
         depth[u] = 0.0f;
         continue;
       }
-      const double noisy = z + DepthSigmaM(o, z) * n3;
-      const double q = QuantiseDepthM(o, camera.fx, noisy);
-      depth[u] = (q < min_z || q > max_z) ? 0.0f : static_cast<float>(q);
+      // Axial noise, then disparity quantisation and 1 mm steps (as
+      // QuantiseDepthM, in float with the constants hoisted).
+      const float dz = z - 0.4f;
+      const float noisy = z + (sigma_a + sigma_b * dz * dz) * n3;
+      float q = 0.0f;
+      if (noisy > 0.0f) {
+        const float steps = static_cast<float>(static_cast<int>(fb_sub / noisy + 0.5f));
+        q = steps > 0.0f ? static_cast<float>(static_cast<int>(fb_mm_sub / steps + 0.5f)) * 1e-3f : 0.0f;
+      }
+      depth[u] = (q < min_z || q > max_z) ? 0.0f : q;
     }
     std::swap(prev, cur);
   }

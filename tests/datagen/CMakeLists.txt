@@ -10,3 +10,4 @@ actsee_add_test(datagen_generator_test SOURCES generator_test.cc LIBS ${DG_LIBS}
 actsee_add_test(datagen_config_test SOURCES config_test.cc LIBS ${DG_LIBS})
 actsee_add_test(datagen_cli_test SOURCES cli_test.cc LIBS ${DG_LIBS} LABELS integration)
 add_dependencies(datagen_cli_test actsee)
+actsee_add_test(datagen_sampler_coverage_test SOURCES sampler_coverage_test.cc LIBS ${DG_LIBS} LABELS slow)
