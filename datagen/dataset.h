@@ -82,7 +82,7 @@ struct Dataset {
   std::int64_t scene_end = 0;
   std::int64_t total_scenes = 0;  // scenes of the whole (unsharded) run
   int shard_index = 0;
-  int shard_count = 1;
+  int shard_count = 1;  // 0: a partial merge of shards
   SceneTable scenes;
 };
 

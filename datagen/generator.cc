@@ -346,13 +346,11 @@ Dataset MergeDatasets(const std::vector<Dataset>& shards) {
     AppendScenes(&out.scenes, d->scenes);
     out.scene_end = d->scene_end;
   }
+  // A merge of every shard is the unsharded run (shard 0 of 1); a partial
+  // merge keeps its scene range and is marked by shard_count 0.
   const bool whole = out.scene_begin == 0 && out.scene_end == out.total_scenes;
   out.shard_index = 0;
   out.shard_count = whole ? 1 : 0;
-  if (!whole) {
-    // A partial merge stays a partial range; shard_count 0 marks it.
-    out.shard_count = 0;
-  }
   return out;
 }
 

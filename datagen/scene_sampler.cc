@@ -162,7 +162,7 @@ core::Scene SceneSampler::Sample(std::mt19937_64& rng) const {
   const int n = UniformInt(rng, options_.min_objects, options_.max_objects);
   std::vector<core::PlacedObject> placed;
   int failures = 0;
-  while (static_cast<int>(placed.size()) < n && failures < 4) {
+  while (static_cast<int>(placed.size()) < n && failures < kMaxFailures) {
     const bool pair = n - static_cast<int>(placed.size()) >= 2 &&
                       std::uniform_real_distribution<double>(0.0, 1.0)(rng) <
                           options_.stratified_fraction;

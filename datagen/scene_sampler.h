@@ -34,6 +34,7 @@ class SceneSampler {
   core::PlacedObject CandidateInFront(std::mt19937_64& rng, const core::PlacedObject& focus,
                                       double min_height_cm) const;
   static constexpr int kFocusTries = 3;  // focus places tried per aimed cell
+  static constexpr int kMaxFailures = 12;  // failed placements before a scene stops short
 
   core::Catalog catalog_;
   core::Shelf shelf_;

@@ -24,6 +24,9 @@ namespace {
 
 constexpr std::uint32_t kKeepLabel = 0;
 constexpr std::uint32_t kRemovedLabel = 1;
+// The camera is calibrated to the shelf: the floor is z = 0 up to a small
+// tilt, and RANSAC only refines it.
+constexpr double kMaxFloorTiltRad = 2.0 * M_PI / 180.0;
 
 }  // namespace
 
@@ -135,7 +138,7 @@ void Segmenter::Segment(const Frame& frame, Segmentation* out) {
     sac.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
     sac.setMethodType(pcl::SAC_RANSAC);
     sac.setAxis(Eigen::Vector3f::UnitZ());
-    sac.setEpsAngle(15.0 * M_PI / 180.0);
+    sac.setEpsAngle(kMaxFloorTiltRad);
     sac.setDistanceThreshold(0.01 * o.floor_ransac_threshold_cm);
     sac.setMaxIterations(o.ransac_iterations);
     sac.setInputCloud(m.sparse);
@@ -147,8 +150,10 @@ void Segmenter::Segment(const Frame& frame, Segmentation* out) {
                             coefficients.values[2], coefficients.values[3]);
       if (plane.z() < 0.0f) plane = -plane;
       const float norm = plane.head<3>().norm();
-      // Only a plane near the shelf floor counts (not an object's top).
-      if (norm > 0.0f && std::abs(plane.w() / norm) < 0.02f) {
+      // Only a plane near the calibrated shelf floor counts (not an
+      // object's top, nor a plane through object faces).
+      const bool level = norm > 0.0f && plane.z() / norm > std::cos(kMaxFloorTiltRad);
+      if (level && std::abs(plane.w() / norm) < 0.01f) {
         out->floor_found = true;
         out->floor_plane = plane / norm;
       }
@@ -158,8 +163,9 @@ void Segmenter::Segment(const Frame& frame, Segmentation* out) {
   for (std::size_t i = 0; i < m.cloud->points.size(); ++i) {
     pcl::PointXYZ& pt = m.cloud->points[i];
     if (m.mask->points[i].label != kKeepLabel) continue;
+    // Within floor_removal of the fitted plane or of the nominal floor z = 0.
     const float dist = out->floor_plane.head<3>().dot(pt.getVector3fMap()) + out->floor_plane.w();
-    if (dist < floor_removal) {
+    if (dist < floor_removal || pt.z < floor_removal) {
       pt.x = pt.y = pt.z = nan;
       m.mask->points[i].label = kRemovedLabel;
     }

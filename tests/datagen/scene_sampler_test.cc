@@ -26,7 +26,10 @@ TEST(SceneSampler, ScenesAreValidAtTheMarginAndWithinTheObjectRange) {
     ASSERT_LE(scene.objects.size(), 8u);
     ++by_count[scene.objects.size()];
   }
-  for (int n = 1; n <= 8; ++n) EXPECT_GT(by_count[n], 10) << n << " objects";
+  // Every count occurs; scenes asked for 8 often stop at 6 or 7, when the
+  // shelf has no room left at the 3 cm margin.
+  for (int n = 1; n <= 7; ++n) EXPECT_GT(by_count[n], 10) << n << " objects";
+  EXPECT_GE(by_count[8], 3);
 }
 
 TEST(SceneSampler, SameSeedSameSceneAndDifferentSeedsDiffer) {

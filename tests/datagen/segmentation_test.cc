@@ -64,7 +64,9 @@ TEST(Segmentation, MatchedClustersHoldMostlyTheirObjectsPixels) {
       }
       // A cluster never holds the floor: every point is above it.
       for (int p : s.segmentation.clusters[c].pixels) {
-        ASSERT_GT(s.segmentation.PointOfPixel(p, s.frame.width).z(), 0.0f);
+        ASSERT_GT(s.segmentation.PointOfPixel(p, s.frame.width).z(), 0.0f)
+            << "floor " << s.segmentation.floor_found << " plane " << s.segmentation.floor_plane.transpose()
+            << " pixel " << p << " instance " << int(s.frame.instance[p]) << " k " << k;
       }
     }
   }
