@@ -24,3 +24,11 @@ target_link_libraries(actsee_datagen
           opencv_core opencv_imgproc opencv_imgcodecs
           pcl_common pcl_search pcl_kdtree pcl_filters pcl_sample_consensus pcl_segmentation)
 actsee_set_warnings(actsee_datagen)
+
+# ASan builds: under __SANITIZE_ADDRESS__ Eigen switches to its own aligned
+# allocator, while Debian's PCL (built without ASan) frees Eigen storage with
+# free(): the mix is an invalid free. Keep glibc's malloc (16-byte aligned on
+# x86_64) on both sides.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=address")
+  target_compile_definitions(actsee_datagen PUBLIC EIGEN_MALLOC_ALREADY_ALIGNED=1)
+endif()
