@@ -1,6 +1,7 @@
 # actsee::planner: the embedded planner. C++17, the standard library and
 # actsee::core only, so a robot's process can embed it (DESIGN.md section 2).
 add_library(actsee_planner
+  despot.cc
   observation_table.cc
 )
 add_library(actsee::planner ALIAS actsee_planner)

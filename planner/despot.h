@@ -1,0 +1,524 @@
+// DESPOT, the Determinized Sparse Partially Observable Tree (Ye, Somani, Hsu,
+// Lee, "DESPOT: Online POMDP Planning with Regularization", JAIR 58, 2017),
+// over a small compile-time model interface, so that one search serves the
+// object-search POMDP of the paper (section III-C) and RockSample alike.
+//
+// The search follows the article's anytime regularised DESPOT (its
+// Algorithm 3-5, and the reference implementation's Trial/Expand/Backup):
+// K scenarios, each a start state drawn from the belief plus its own stream
+// of random numbers; trials that descend by the upper bound of the action
+// nodes and the weighted excess uncertainty (WEU) of the observation
+// branches; a default-policy lower bound and a model upper bound at each new
+// node; lambda subtracted per policy node (the regulariser); the action
+// chosen at the end by the lower bound. All node, particle and stream memory
+// is allocated when the searcher is built; a search only resets counters.
+//
+// A Model provides (see rock_sample.h for a full example):
+//   using State = ...;   copyable value type
+//   using Action = ...;  copyable value type
+//   StepResult Step(State& s, std::uint64_t random, const Action& a) const;
+//       deterministic given (s, random, a); updates s in place.
+//   double ObservationProbability(const State& next, const Action& a,
+//                                 std::uint64_t observation) const;
+//   void Actions(const ParticleView<State>& particles,
+//                std::vector<Action>* actions) const;  // actions to expand
+//   Action DefaultAction(const ParticleView<State>& particles) const;
+//       the default (rollout) policy; sees only the particle set, which the
+//       observations so far have filtered, never a hidden true state.
+//   double ParticleLowerBound(const State& s) const;  // value of a fixed
+//       blind policy from s, used where a rollout stops
+//   double ParticleUpperBound(const State& s) const;  // >= optimal value
+#pragma once
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <random>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace actsee::planner {
+
+// What one simulated step gives.
+struct StepResult {
+  double reward = 0.0;
+  std::uint64_t observation = 0;
+  bool terminal = false;
+};
+
+struct DespotOptions {
+  int num_scenarios = 500;  // K
+  int max_depth = 90;       // D, the planning horizon
+  double discount = 0.95;   // gamma
+  double xi = 0.95;         // target gap ratio of the WEU
+  double lambda = 0.01;     // regularisation: cost per policy node
+  int max_rollout_steps = 20;  // default-policy simulation length
+  // Fixed number of trials per search (reproducible); when absent, the
+  // search runs until time_per_step has passed on the steady clock.
+  std::optional<int> max_trials;
+  std::chrono::microseconds time_per_step{1000000};
+  // Capacities allocated up front. A search that fills one stops early and
+  // says so in its status.
+  int max_value_nodes = 100000;
+  int max_action_nodes = 200000;
+  int max_particles = 400000;
+
+  // True when every field is in range; otherwise false, naming the field.
+  bool IsValid(std::string* why) const;
+};
+
+// Why a search stopped. Every status comes with a usable action.
+enum class SearchStatus {
+  kBudgetSpent,   // the trials or the time ran out
+  kConverged,     // the root's gap closed
+  kMemoryFull,    // a node or particle pool filled; the tree so far is used
+  kNoActions,     // the model offered no action to expand at the root
+};
+const char* SearchStatusName(SearchStatus status);
+
+template <class Action>
+struct SearchResult {
+  Action action{};
+  SearchStatus status = SearchStatus::kBudgetSpent;
+  int trials = 0;
+  int value_nodes = 0;
+  int particles = 0;
+  double root_lower = 0.0;  // bounds on the root's value, lambda included
+  double root_upper = 0.0;
+  double elapsed_ms = 0.0;
+};
+
+// A read-only view of a set of particles: states at base[index[0..n)] (or
+// base[0..n) when index is null).
+template <class State>
+class ParticleView {
+ public:
+  ParticleView(const State* base, const int* index, int size)
+      : base_(base), index_(index), size_(size) {}
+  int size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  const State& operator[](int k) const { return index_ ? base_[index_[k]] : base_[k]; }
+
+ private:
+  const State* base_;
+  const int* index_;
+  int size_;
+};
+
+namespace internal {
+// SplitMix64 (Steele, Lea, Flood 2014): a fast, well-mixed hash used to
+// derive further random words from one scenario word.
+inline std::uint64_t SplitMix64(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ULL;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+  return x ^ (x >> 31);
+}
+// Uniform double in [0, 1) from the top 53 bits of a word.
+inline double UnitDouble(std::uint64_t word) {
+  return static_cast<double>(word >> 11) * (1.0 / 9007199254740992.0);
+}
+}  // namespace internal
+
+template <class Model>
+class Despot {
+ public:
+  using State = typename Model::State;
+  using Action = typename Model::Action;
+
+  // Allocates every pool. @pre options.IsValid(); the model outlives this.
+  Despot(const Model& model, const DespotOptions& options)
+      : model_(model), options_(options) {
+    stream_length_ = options_.max_depth + options_.max_rollout_steps + 2;
+    streams_.resize(static_cast<std::size_t>(options_.num_scenarios) * stream_length_);
+    vnodes_.resize(options_.max_value_nodes);
+    qnodes_.resize(options_.max_action_nodes);
+    states_.resize(options_.max_particles);
+    scenario_.resize(options_.max_particles);
+    const std::size_t k = options_.num_scenarios;
+    scratch_states_.resize(k);
+    scratch_scenario_.resize(k);
+    scratch_index_.resize(k);
+    scratch_obs_.resize(k);
+    scratch_keys_.resize(k);
+    step_rewards_.resize(k);
+    step_obs_.resize(k);
+    step_terminal_.resize(k);
+    step_states_.resize(k);
+    actions_.reserve(4096);
+  }
+
+  const DespotOptions& options() const { return options_; }
+
+  // Plans one action from the K start states (one per scenario, drawn from
+  // the belief by the caller); stream_seed seeds the scenarios' random
+  // streams. Same states, seed and trial budget -> same result.
+  SearchResult<Action> Search(const std::vector<State>& start_states, std::uint64_t stream_seed) {
+    const auto started = std::chrono::steady_clock::now();
+    const auto deadline = started + options_.time_per_step;
+    SearchResult<Action> result;
+    Reset(stream_seed);
+    const int k = std::min<int>(options_.num_scenarios, static_cast<int>(start_states.size()));
+    for (int s = 0; s < k; ++s) {
+      states_[s] = start_states[s];
+      scenario_[s] = s;
+    }
+    num_particles_ = k;
+    inv_k_ = k > 0 ? 1.0 / k : 0.0;
+    VNode& root = vnodes_[0];
+    root = VNode{};
+    root.first_particle = 0;
+    root.num_particles = k;
+    num_vnodes_ = 1;
+    InitBounds(0);
+    bool memory_full = false;
+    bool no_actions = false;
+    int trials = 0;
+    while (true) {
+      if (options_.max_trials) {
+        if (trials >= *options_.max_trials) break;
+      } else if (std::chrono::steady_clock::now() >= deadline) {
+        break;
+      }
+      if (Gap(0) <= 1e-9) break;
+      const TrialEnd end = Trial();
+      ++trials;
+      if (end == TrialEnd::kMemoryFull) {
+        memory_full = true;
+        break;
+      }
+      if (end == TrialEnd::kNoActions && vnodes_[0].num_q == 0) {
+        no_actions = true;
+        break;
+      }
+    }
+    result.trials = trials;
+    result.value_nodes = num_vnodes_;
+    result.particles = num_particles_;
+    result.root_lower = vnodes_[0].lower;
+    result.root_upper = vnodes_[0].upper;
+    result.action = BestAction();
+    if (no_actions) {
+      result.status = SearchStatus::kNoActions;
+    } else if (memory_full) {
+      result.status = SearchStatus::kMemoryFull;
+    } else if (Gap(0) <= 1e-9) {
+      result.status = SearchStatus::kConverged;
+    } else {
+      result.status = SearchStatus::kBudgetSpent;
+    }
+    result.elapsed_ms = std::chrono::duration<double, std::milli>(
+                            std::chrono::steady_clock::now() - started)
+                            .count();
+    return result;
+  }
+
+ private:
+  struct VNode {
+    int first_particle = 0;
+    int num_particles = 0;
+    int depth = 0;
+    int parent_q = -1;
+    int first_q = -1;
+    int num_q = 0;
+    bool expanded = false;
+    double lower = 0.0;  // bounds on gamma^depth * (1/K) * sum of values
+    double upper = 0.0;
+    double default_value = 0.0;  // the default policy's (weighted) value
+    Action default_action{};
+  };
+  struct QNode {
+    Action action{};
+    int parent_v = -1;
+    int first_child = 0;
+    int num_children = 0;
+    double step_reward = 0.0;  // weighted, discounted, minus lambda
+    double lower = 0.0;
+    double upper = 0.0;
+  };
+  enum class TrialEnd { kDone, kMemoryFull, kNoActions };
+
+  void Reset(std::uint64_t stream_seed) {
+    num_vnodes_ = 0;
+    num_qnodes_ = 0;
+    num_particles_ = 0;
+    // Scenario s's stream: its own generator, seeded from (seed, s).
+    for (int s = 0; s < options_.num_scenarios; ++s) {
+      std::mt19937_64 rng(internal::SplitMix64(stream_seed ^ internal::SplitMix64(s + 1)));
+      std::uint64_t* row = &streams_[static_cast<std::size_t>(s) * stream_length_];
+      for (int d = 0; d < stream_length_; ++d) row[d] = rng();
+    }
+  }
+
+  std::uint64_t Stream(int scenario, int depth) const {
+    return streams_[static_cast<std::size_t>(scenario) * stream_length_ +
+                    std::min(depth, stream_length_ - 1)];
+  }
+
+  double Discount(int depth) const { return std::pow(options_.discount, depth); }
+  double Gap(int v) const { return vnodes_[v].upper - vnodes_[v].lower; }
+  double Weu(int v) const {
+    return Gap(v) - options_.xi * vnodes_[v].num_particles * inv_k_ * Gap(0);
+  }
+
+  ParticleView<State> Particles(int v) const {
+    return ParticleView<State>(&states_[vnodes_[v].first_particle], nullptr,
+                               vnodes_[v].num_particles);
+  }
+
+  // Lower bound by the default policy, upper bound by the model (weighted
+  // by 1/K and discounted by gamma^depth, as the article's bounds are).
+  void InitBounds(int v) {
+    VNode& node = vnodes_[v];
+    const int n = node.num_particles;
+    for (int p = 0; p < n; ++p) {
+      scratch_states_[p] = states_[node.first_particle + p];
+      scratch_scenario_[p] = scenario_[node.first_particle + p];
+      scratch_index_[p] = p;
+    }
+    node.default_action = model_.DefaultAction(Particles(v));
+    const double rollout = Rollout(0, n, node.depth, 0, &node.default_action);
+    double upper = 0.0;
+    for (int p = 0; p < n; ++p) upper += model_.ParticleUpperBound(states_[node.first_particle + p]);
+    const double w = Discount(node.depth) * inv_k_;
+    node.default_value = w * rollout;
+    node.lower = node.default_value;
+    node.upper = std::max(w * upper, node.lower);
+  }
+
+  // Sum over the particles scratch_index_[begin, end) of the default
+  // policy's discounted value from `depth`; the states are in
+  // scratch_states_ and are stepped in place.
+  double Rollout(int begin, int end, int depth, int steps, const Action* first_action) {
+    if (begin >= end) return 0.0;
+    if (steps >= options_.max_rollout_steps || depth >= stream_length_ - 1) {
+      double total = 0.0;
+      for (int p = begin; p < end; ++p) {
+        total += model_.ParticleLowerBound(scratch_states_[scratch_index_[p]]);
+      }
+      return total;
+    }
+    const Action action =
+        first_action ? *first_action
+                     : model_.DefaultAction(ParticleView<State>(scratch_states_.data(),
+                                                                &scratch_index_[begin], end - begin));
+    double total = 0.0;
+    int kept = begin;
+    for (int p = begin; p < end; ++p) {
+      const int slot = scratch_index_[p];
+      const StepResult r =
+          model_.Step(scratch_states_[slot], Stream(scratch_scenario_[slot], depth), action);
+      total += r.reward;
+      if (!r.terminal) {
+        scratch_obs_[slot] = r.observation;
+        scratch_index_[kept++] = slot;
+      }
+    }
+    // Group the survivors by observation (ties by scenario: deterministic).
+    std::sort(scratch_index_.begin() + begin, scratch_index_.begin() + kept, [this](int a, int b) {
+      if (scratch_obs_[a] != scratch_obs_[b]) return scratch_obs_[a] < scratch_obs_[b];
+      return scratch_scenario_[a] < scratch_scenario_[b];
+    });
+    double future = 0.0;
+    int g = begin;
+    while (g < kept) {
+      int h = g + 1;
+      while (h < kept && scratch_obs_[scratch_index_[h]] == scratch_obs_[scratch_index_[g]]) ++h;
+      future += Rollout(g, h, depth + 1, steps + 1, nullptr);
+      g = h;
+    }
+    return total + options_.discount * future;
+  }
+
+  // Creates the action nodes of v and their observation children.
+  TrialEnd Expand(int v) {
+    actions_.clear();
+    model_.Actions(Particles(v), &actions_);
+    if (actions_.empty()) return TrialEnd::kNoActions;
+    const int num_actions = static_cast<int>(actions_.size());
+    if (num_qnodes_ + num_actions > options_.max_action_nodes) return TrialEnd::kMemoryFull;
+    const int n = vnodes_[v].num_particles;
+    const int depth = vnodes_[v].depth;
+    const int first_q = num_qnodes_;
+    for (int a = 0; a < num_actions; ++a) {
+      if (num_particles_ + n > options_.max_particles || num_vnodes_ + n > options_.max_value_nodes) {
+        return TrialEnd::kMemoryFull;  // v stays a leaf: nothing is linked
+      }
+      QNode q;
+      q.action = actions_[a];
+      q.parent_v = v;
+      double reward_sum = 0.0;
+      int survivors = 0;
+      for (int p = 0; p < n; ++p) {
+        const int from = vnodes_[v].first_particle + p;
+        step_states_[p] = states_[from];
+        const StepResult r =
+            model_.Step(step_states_[p], Stream(scenario_[from], depth), q.action);
+        reward_sum += r.reward;
+        step_obs_[p] = r.observation;
+        step_terminal_[p] = r.terminal;
+        if (!r.terminal) scratch_keys_[survivors++] = p;
+      }
+      std::sort(scratch_keys_.begin(), scratch_keys_.begin() + survivors, [this, v](int a2, int b2) {
+        if (step_obs_[a2] != step_obs_[b2]) return step_obs_[a2] < step_obs_[b2];
+        return scenario_[vnodes_[v].first_particle + a2] < scenario_[vnodes_[v].first_particle + b2];
+      });
+      q.first_child = num_vnodes_;
+      int g = 0;
+      while (g < survivors) {
+        int h = g + 1;
+        while (h < survivors && step_obs_[scratch_keys_[h]] == step_obs_[scratch_keys_[g]]) ++h;
+        const int child = num_vnodes_++;
+        VNode& c = vnodes_[child];
+        c = VNode{};
+        c.first_particle = num_particles_;
+        c.num_particles = h - g;
+        c.depth = depth + 1;
+        c.parent_q = first_q + a;
+        for (int m = g; m < h; ++m) {
+          const int p = scratch_keys_[m];
+          states_[num_particles_] = step_states_[p];
+          scenario_[num_particles_] = scenario_[vnodes_[v].first_particle + p];
+          ++num_particles_;
+        }
+        InitBounds(child);
+        g = h;
+      }
+      q.num_children = num_vnodes_ - q.first_child;
+      q.step_reward = Discount(depth) * inv_k_ * reward_sum - options_.lambda;
+      q.lower = q.step_reward;
+      q.upper = q.step_reward;
+      for (int c = q.first_child; c < q.first_child + q.num_children; ++c) {
+        q.lower += vnodes_[c].lower;
+        q.upper += vnodes_[c].upper;
+      }
+      qnodes_[num_qnodes_++] = q;
+    }
+    vnodes_[v].first_q = first_q;
+    vnodes_[v].num_q = num_actions;
+    vnodes_[v].expanded = true;
+    return TrialEnd::kDone;
+  }
+
+  TrialEnd Trial() {
+    int v = 0;
+    TrialEnd end = TrialEnd::kDone;
+    while (true) {
+      if (vnodes_[v].depth >= options_.max_depth) break;
+      if (Gap(v) <= 0.0) break;
+      if (!vnodes_[v].expanded) {
+        end = Expand(v);
+        if (end == TrialEnd::kNoActions) {
+          // Nothing to try here: the default policy's value is all there is.
+          vnodes_[v].upper = vnodes_[v].lower;
+        }
+        if (end != TrialEnd::kDone) break;
+      }
+      int best_q = -1;
+      double best_upper = -std::numeric_limits<double>::infinity();
+      for (int q = vnodes_[v].first_q; q < vnodes_[v].first_q + vnodes_[v].num_q; ++q) {
+        if (qnodes_[q].upper > best_upper) {
+          best_upper = qnodes_[q].upper;
+          best_q = q;
+        }
+      }
+      int next = -1;
+      double best_weu = -std::numeric_limits<double>::infinity();
+      const QNode& q = qnodes_[best_q];
+      for (int c = q.first_child; c < q.first_child + q.num_children; ++c) {
+        const double weu = Weu(c);
+        if (weu > best_weu) {
+          best_weu = weu;
+          next = c;
+        }
+      }
+      if (next < 0) break;
+      v = next;
+      if (Weu(v) <= 0.0) break;
+    }
+    Backup(v);
+    return end;
+  }
+
+  void Backup(int v) {
+    while (true) {
+      UpdateValueNode(v);
+      const int q = vnodes_[v].parent_q;
+      if (q < 0) return;
+      UpdateActionNode(q);
+      v = qnodes_[q].parent_v;
+    }
+  }
+
+  void UpdateActionNode(int q) {
+    QNode& node = qnodes_[q];
+    double lower = node.step_reward;
+    double upper = node.step_reward;
+    for (int c = node.first_child; c < node.first_child + node.num_children; ++c) {
+      lower += vnodes_[c].lower;
+      upper += vnodes_[c].upper;
+    }
+    node.lower = std::max(node.lower, lower);
+    node.upper = std::min(node.upper, upper);
+  }
+
+  void UpdateValueNode(int v) {
+    VNode& node = vnodes_[v];
+    if (!node.expanded) return;
+    double lower = node.default_value;
+    double upper = -std::numeric_limits<double>::infinity();
+    for (int q = node.first_q; q < node.first_q + node.num_q; ++q) {
+      lower = std::max(lower, qnodes_[q].lower);
+      upper = std::max(upper, qnodes_[q].upper);
+    }
+    upper = std::max(upper, lower);
+    node.lower = std::max(node.lower, lower);
+    node.upper = std::min(node.upper, upper);
+    if (node.upper < node.lower) node.upper = node.lower;
+  }
+
+  // The root's action of best lower bound (the default action when no
+  // action node beats the default policy).
+  Action BestAction() const {
+    const VNode& root = vnodes_[0];
+    Action best = root.default_action;
+    double best_value = root.default_value;
+    for (int q = root.first_q; q < root.first_q + root.num_q; ++q) {
+      if (qnodes_[q].lower > best_value) {
+        best_value = qnodes_[q].lower;
+        best = qnodes_[q].action;
+      }
+    }
+    return best;
+  }
+
+  const Model& model_;
+  DespotOptions options_;
+  int stream_length_ = 0;
+  std::vector<std::uint64_t> streams_;
+  std::vector<VNode> vnodes_;
+  std::vector<QNode> qnodes_;
+  std::vector<State> states_;
+  std::vector<int> scenario_;
+  int num_vnodes_ = 0;
+  int num_qnodes_ = 0;
+  int num_particles_ = 0;
+  double inv_k_ = 0.0;
+  // Scratch space of K entries each, for rollouts and expansion.
+  std::vector<State> scratch_states_;
+  std::vector<int> scratch_scenario_;
+  std::vector<int> scratch_index_;
+  std::vector<std::uint64_t> scratch_obs_;
+  std::vector<int> scratch_keys_;
+  std::vector<double> step_rewards_;
+  std::vector<std::uint64_t> step_obs_;
+  std::vector<char> step_terminal_;
+  std::vector<State> step_states_;
+  std::vector<Action> actions_;
+};
+
+}  // namespace actsee::planner
