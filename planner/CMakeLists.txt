@@ -2,6 +2,7 @@
 # actsee::core only, so a robot's process can embed it (DESIGN.md section 2).
 add_library(actsee_planner
   despot.cc
+  hungarian.cc
   observation_table.cc
 )
 add_library(actsee::planner ALIAS actsee_planner)

@@ -1,2 +1,3 @@
 # Tests of the embedded planner (planner/), mirroring its files.
 actsee_add_test(planner_despot_test SOURCES despot_test.cc LIBS actsee::planner)
+actsee_add_test(planner_hungarian_test SOURCES hungarian_test.cc LIBS actsee::planner)
