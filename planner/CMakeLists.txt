@@ -1,9 +1,15 @@
 # actsee::planner: the embedded planner. C++17, the standard library and
 # actsee::core only, so a robot's process can embed it (DESIGN.md section 2).
 add_library(actsee_planner
+  belief.cc
+  clairvoyant.cc
   despot.cc
+  episode.cc
   hungarian.cc
+  object_search.cc
   observation_table.cc
+  policies.cc
+  synthetic_table.cc
 )
 add_library(actsee::planner ALIAS actsee_planner)
 target_link_libraries(actsee_planner PUBLIC actsee::core)

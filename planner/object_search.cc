@@ -1,0 +1,603 @@
+// The object-search POMDP: transitions, rewards, observations, the action
+// filter and utility of section III-C2, the greedy policy and the bounds.
+#include "planner/object_search.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/error.h"
+
+namespace actsee::planner {
+namespace {
+
+constexpr int kCacheEntries = 128;
+constexpr int kNoObservation = 0xF;
+using RectArray = std::array<core::BackPlaneRect, core::kMaxObjects>;
+
+// core::OcclusionRatio on a fixed array (no allocation): the union of the
+// intersections with the rectangles strictly in front, over the own area.
+double RatioOf(const RectArray& rects, int n, int index) {
+  const core::BackPlaneRect& self = rects[index];
+  const double own_area = self.Area();
+  if (!(own_area > 0.0)) return 0.0;
+  double a[core::kMaxObjects], b[core::kMaxObjects], h[core::kMaxObjects];
+  double edges[2 * core::kMaxObjects + 2];
+  int spans = 0, num_edges = 0;
+  edges[num_edges++] = self.y_min_cm;
+  edges[num_edges++] = self.y_max_cm;
+  for (int k = 0; k < n; ++k) {
+    const core::BackPlaneRect& r = rects[k];
+    if (k == index || !(r.x_cm > self.x_cm)) continue;
+    const double lo = std::max(self.y_min_cm, r.y_min_cm);
+    const double hi = std::min(self.y_max_cm, r.y_max_cm);
+    const double height = std::min(self.height_cm, r.height_cm);
+    if (hi - lo <= core::kGeometryTolerance || height <= 0.0) continue;
+    a[spans] = lo;
+    b[spans] = hi;
+    h[spans] = height;
+    ++spans;
+    edges[num_edges++] = lo;
+    edges[num_edges++] = hi;
+  }
+  if (spans == 0) return 0.0;
+  std::sort(edges, edges + num_edges);
+  double area = 0.0;
+  for (int e = 0; e + 1 < num_edges; ++e) {
+    const double lo = edges[e], hi = edges[e + 1];
+    if (hi <= lo) continue;
+    const double mid = 0.5 * (lo + hi);
+    double tallest = 0.0;
+    for (int s = 0; s < spans; ++s) {
+      if (a[s] <= mid && mid <= b[s]) tallest = std::max(tallest, h[s]);
+    }
+    area += (hi - lo) * tallest;
+  }
+  return std::clamp(area / own_area, 0.0, 1.0);
+}
+
+// Whether rectangle `front` hides part of `back` (in front and overlapping).
+bool Occludes(const core::BackPlaneRect& front, const core::BackPlaneRect& back) {
+  if (!(front.x_cm > back.x_cm) || front.height_cm <= 0.0 || back.height_cm <= 0.0) return false;
+  return std::min(front.y_max_cm, back.y_max_cm) - std::max(front.y_min_cm, back.y_min_cm) >
+         core::kGeometryTolerance;
+}
+
+}  // namespace
+
+SearchAction MoveInside(int object, int i, int j) {
+  return {ActionKind::kMoveInside, static_cast<std::int8_t>(object), static_cast<std::int8_t>(i),
+          static_cast<std::int8_t>(j)};
+}
+SearchAction MoveOutside(int object) {
+  return {ActionKind::kMoveOutside, static_cast<std::int8_t>(object), 0, 0};
+}
+SearchAction DeclareFind(int object) {
+  return {ActionKind::kDeclareFind, static_cast<std::int8_t>(object), 0, 0};
+}
+SearchAction DeclareNone() { return {ActionKind::kDeclareNone, -1, 0, 0}; }
+
+std::string ActionName(const SearchAction& a) {
+  switch (a.kind) {
+    case ActionKind::kMoveInside:
+      return "MOVE_INSIDE(" + std::to_string(a.object) + ", " + std::to_string(a.i) + ", " +
+             std::to_string(a.j) + ")";
+    case ActionKind::kMoveOutside: return "MOVE_OUTSIDE(" + std::to_string(a.object) + ")";
+    case ActionKind::kDeclareFind: return "DECLARE_FIND(" + std::to_string(a.object) + ")";
+    case ActionKind::kDeclareNone: return "DECLARE_NONE";
+  }
+  return "?";
+}
+
+const char* MoveVerdictName(MoveVerdict verdict) {
+  switch (verdict) {
+    case MoveVerdict::kValid: return "valid";
+    case MoveVerdict::kNotMovable: return "not_movable";
+    case MoveVerdict::kCollision: return "collision";
+    case MoveVerdict::kSelfOccluded: return "self_occluded";
+    case MoveVerdict::kSamePlace: return "same_place";
+    case MoveVerdict::kAlongXOnly: return "along_x_only";
+    case MoveVerdict::kNoSuchObject: return "no_such_object";
+  }
+  return "?";
+}
+
+ObjectSearchModel::ObjectSearchModel(core::Catalog catalog, core::Shelf shelf, ObservationTable table,
+                                     int target_type, ObjectSearchOptions options)
+    : catalog_(std::move(catalog)),
+      shelf_(shelf),
+      table_(std::move(table)),
+      target_type_(target_type),
+      options_(options) {
+  if (table_.theta_levels() != shelf_.theta_levels) {
+    throw InputError("observation table: " + std::to_string(table_.theta_levels()) +
+                     " orientation levels, the shelf has " + std::to_string(shelf_.theta_levels));
+  }
+  if (table_.occlusion_levels() != core::kOcclusionLevels) {
+    throw InputError("observation table: " + std::to_string(table_.occlusion_levels()) +
+                     " occlusion levels, the planner needs " + std::to_string(core::kOcclusionLevels));
+  }
+  if (target_type_ < 0 || target_type_ >= catalog_.size()) {
+    throw InputError("target type index " + std::to_string(target_type_) + " is not in the catalog");
+  }
+  const int n = catalog_.size();
+  table_type_.assign(n, -1);
+  catalog_of_table_.assign(table_.num_types(), -1);
+  for (int t = 0; t < table_.num_types(); ++t) {
+    if (auto c = catalog_.Find(table_.type_names()[t])) {
+      table_type_[*c] = t;
+      catalog_of_table_[t] = *c;
+    }
+  }
+  if (table_type_[target_type_] < 0) {
+    throw InputError("observation table: the target type " + catalog_.type(target_type_).name +
+                     " is not in the table");
+  }
+  // Shape classes over the types the table knows.
+  shape_class_.assign(n, -1);
+  for (int t = 0; t < n; ++t) {
+    if (shape_class_[t] >= 0) continue;
+    shape_class_[t] = static_cast<int>(class_types_.size());
+    class_types_.emplace_back();
+    if (table_type_[t] >= 0) class_types_.back().push_back(t);
+    const core::ObjectType& a = catalog_.type(t);
+    for (int u = t + 1; u < n; ++u) {
+      const core::ObjectType& b = catalog_.type(u);
+      if (shape_class_[u] < 0 && a.shape == b.shape && a.length_cm == b.length_cm &&
+          a.width_cm == b.width_cm && a.height_cm == b.height_cm) {
+        shape_class_[u] = shape_class_[t];
+        if (table_type_[u] >= 0) class_types_.back().push_back(u);
+      }
+    }
+  }
+  for (int t = 0; t < n; ++t) {
+    for (int k = 0; k < shelf_.theta_levels; ++k) {
+      core::Footprint f =
+          core::MakeFootprint(catalog_.type(t), Eigen::Vector2d(0.0, 0.0), shelf_.ThetaRad(k));
+      footprints_.push_back(f);
+      extent_y_.push_back(f.ExtentYCm());
+      radius_.push_back(std::hypot(f.half_length_cm, f.half_width_cm));
+    }
+  }
+  min_move_cost_ = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < shelf_.cells_x; ++i) {
+    for (int i2 = 0; i2 < shelf_.cells_x; ++i2) {
+      for (int dj = 0; dj <= 1; ++dj) {
+        if (i == i2 && dj == 0) continue;
+        min_move_cost_ = std::min<double>(
+            min_move_cost_, core::MoveInsideCostCells({i, 0, 0}, {i2, dj, 0}, shelf_.cells_x));
+      }
+    }
+  }
+  effects_cache_.resize(kCacheEntries);
+  const std::size_t max_moves =
+      static_cast<std::size_t>(core::kMaxObjects) * (shelf_.cells_x * shelf_.cells_y + 1);
+  for (CacheEntry& e : effects_cache_) e.moves.reserve(max_moves);
+  ranking_.reserve(max_moves);
+}
+
+SearchState ObjectSearchModel::FromScene(const core::Scene& scene) const {
+  if (static_cast<int>(scene.objects.size()) > core::kMaxObjects) {
+    throw InputError("scene: more than " + std::to_string(core::kMaxObjects) + " objects");
+  }
+  SearchState s;
+  s.num_objects = static_cast<int>(scene.objects.size());
+  for (int o = 0; o < s.num_objects; ++o) {
+    const core::PlacedObject& p = scene.objects[o];
+    if (p.type < 0 || p.type >= catalog_.size() || table_type_[p.type] < 0) {
+      throw InputError("scene: objects[" + std::to_string(o) + "]: type " +
+                       (p.type >= 0 && p.type < catalog_.size() ? catalog_.type(p.type).name
+                                                                : std::to_string(p.type)) +
+                       " is not in the observation table");
+    }
+    s.objects[o] = {static_cast<std::int8_t>(p.type), static_cast<std::int8_t>(p.pose.i),
+                    static_cast<std::int8_t>(p.pose.j), static_cast<std::int8_t>(p.pose.k), true};
+  }
+  return s;
+}
+
+core::Footprint ObjectSearchModel::FootprintAt(int type, int i, int j, int k) const {
+  core::Footprint f = footprints_[static_cast<std::size_t>(type) * shelf_.theta_levels + k];
+  f.centre_cm = Eigen::Vector2d(shelf_.CellCentreXCm(i), shelf_.CellCentreYCm(j));
+  return f;
+}
+
+void ObjectSearchModel::FillRects(const SearchState& s, RectArray* rects) const {
+  for (int o = 0; o < s.num_objects; ++o) {
+    const TrackedObject& t = s.objects[o];
+    core::BackPlaneRect& r = (*rects)[o];
+    if (!t.present) {
+      r = {-1e9, 0.0, 0.0, 0.0};
+      continue;
+    }
+    const double half = 0.5 * extent_y_[static_cast<std::size_t>(t.type) * shelf_.theta_levels + t.k];
+    const double y = shelf_.CellCentreYCm(t.j);
+    r = {shelf_.CellCentreXCm(t.i), y - half, y + half, catalog_.type(t.type).height_cm};
+  }
+}
+
+void ObjectSearchModel::OcclusionRatios(const SearchState& s, double* ratios) const {
+  RectArray rects;
+  FillRects(s, &rects);
+  for (int o = 0; o < s.num_objects; ++o) ratios[o] = RatioOf(rects, s.num_objects, o);
+}
+
+core::BackPlaneRect ObjectSearchModel::RectOf(const SearchState& s, int object) const {
+  RectArray rects;
+  FillRects(s, &rects);
+  return rects.at(object);
+}
+
+bool ObjectSearchModel::IsMovable(const SearchState& s, int object) const {
+  if (object < 0 || object >= s.num_objects || !s.objects[object].present) return false;
+  RectArray rects;
+  FillRects(s, &rects);
+  return core::IsMovable(RatioOf(rects, s.num_objects, object));
+}
+
+bool ObjectSearchModel::HasTarget(const SearchState& s) const {
+  for (int o = 0; o < s.num_objects; ++o) {
+    if (s.objects[o].present && s.objects[o].type == target_type_) return true;
+  }
+  return false;
+}
+
+bool ObjectSearchModel::Collides(const SearchState& s, int object, int i, int j) const {
+  if (!shelf_.IsCellInRange(i, j)) return true;
+  const TrackedObject& m = s.objects[object];
+  const core::Footprint f = FootprintAt(m.type, i, j, m.k);
+  if (!core::InsideShelf(f, shelf_)) return true;
+  const double rm = radius_[static_cast<std::size_t>(m.type) * shelf_.theta_levels + m.k];
+  for (int o = 0; o < s.num_objects; ++o) {
+    const TrackedObject& t = s.objects[o];
+    if (o == object || !t.present) continue;
+    const double ro = radius_[static_cast<std::size_t>(t.type) * shelf_.theta_levels + t.k];
+    const double dx = shelf_.CellCentreXCm(t.i) - f.centre_cm.x();
+    const double dy = shelf_.CellCentreYCm(t.j) - f.centre_cm.y();
+    const double reach = rm + ro + options_.margin_cm + 1e-6;
+    if (dx * dx + dy * dy > reach * reach) continue;
+    if (core::Collide(f, FootprintAt(t.type, t.i, t.j, t.k), options_.margin_cm)) return true;
+  }
+  return false;
+}
+
+MoveVerdict ObjectSearchModel::ClassifyMove(const SearchState& s, int object, int i, int j) const {
+  if (object < 0 || object >= s.num_objects || !s.objects[object].present) {
+    return MoveVerdict::kNoSuchObject;
+  }
+  if (!IsMovable(s, object)) return MoveVerdict::kNotMovable;
+  const TrackedObject& m = s.objects[object];
+  if (m.i == i && m.j == j) return MoveVerdict::kSamePlace;
+  if (m.j == j) return MoveVerdict::kAlongXOnly;
+  if (Collides(s, object, i, j)) return MoveVerdict::kCollision;
+  SearchState moved = s;
+  moved.objects[object].i = static_cast<std::int8_t>(i);
+  moved.objects[object].j = static_cast<std::int8_t>(j);
+  RectArray rects;
+  FillRects(moved, &rects);
+  if (!core::IsMovable(RatioOf(rects, moved.num_objects, object))) return MoveVerdict::kSelfOccluded;
+  return MoveVerdict::kValid;
+}
+
+ObjectSearchModel::GeometryKey ObjectSearchModel::KeyOf(const SearchState& s) const {
+  GeometryKey key;
+  for (int o = 0; o < s.num_objects; ++o) {
+    const TrackedObject& t = s.objects[o];
+    // 17 bits per object: present, class (3), i (4), j (5), k (4).
+    const std::uint64_t code =
+        t.present ? (1u | (static_cast<std::uint64_t>(shape_class_[t.type] & 7) << 1) |
+                     (static_cast<std::uint64_t>(t.i & 15) << 4) |
+                     (static_cast<std::uint64_t>(t.j & 31) << 8) |
+                     (static_cast<std::uint64_t>(t.k & 15) << 13))
+                  : 0u;
+    const int bit = 17 * o;
+    key.words[bit / 64] |= code << (bit % 64);
+    if (bit % 64 > 64 - 17) key.words[bit / 64 + 1] |= code >> (64 - bit % 64);
+  }
+  key.words[2] |= static_cast<std::uint64_t>(s.num_objects) << 60;
+  return key;
+}
+
+void ObjectSearchModel::ComputeFeasibleMoves(const SearchState& s, std::vector<MoveEffect>* moves) const {
+  moves->clear();
+  const int n = s.num_objects;
+  RectArray rects;
+  FillRects(s, &rects);
+  double before[core::kMaxObjects] = {};
+  for (int o = 0; o < n; ++o) before[o] = RatioOf(rects, n, o);
+  for (int o = 0; o < n; ++o) {
+    const TrackedObject& m = s.objects[o];
+    if (!m.present || !core::IsMovable(before[o])) continue;  // kind 1
+    std::uint8_t occludes = 0;
+    for (int q = 0; q < n; ++q) {
+      if (q != o && Occludes(rects[o], rects[q])) occludes |= static_cast<std::uint8_t>(1u << q);
+    }
+    const double half_y = 0.5 * extent_y_[static_cast<std::size_t>(m.type) * shelf_.theta_levels + m.k];
+    for (int i = 0; i < shelf_.cells_x; ++i) {
+      for (int j = 0; j < shelf_.cells_y; ++j) {
+        if (j == m.j) continue;  // kinds 4 and 5: same place, along x only
+        if (Collides(s, o, i, j)) continue;  // kind 2
+        RectArray after = rects;
+        const double y = shelf_.CellCentreYCm(j);
+        after[o].x_cm = shelf_.CellCentreXCm(i);
+        after[o].y_min_cm = y - half_y;
+        after[o].y_max_cm = y + half_y;
+        if (!core::IsMovable(RatioOf(after, n, o))) continue;  // kind 3
+        MoveEffect e;
+        e.action = MoveInside(o, i, j);
+        e.reward = -core::MoveInsideCostCells({m.i, m.j, m.k}, {i, j, m.k}, shelf_.cells_x);
+        e.occludes = occludes;
+        for (int q = 0; q < n; ++q) {
+          e.reduction[q] = q == o ? 0.0f : static_cast<float>(before[q] - RatioOf(after, n, q));
+        }
+        moves->push_back(e);
+      }
+    }
+    RectArray after = rects;
+    after[o] = {-1e9, 0.0, 0.0, 0.0};
+    MoveEffect out;
+    out.action = MoveOutside(o);
+    out.reward = core::kRewardMoveOutside;
+    out.occludes = occludes;
+    for (int q = 0; q < n; ++q) {
+      out.reduction[q] = q == o ? 0.0f : static_cast<float>(before[q] - RatioOf(after, n, q));
+    }
+    moves->push_back(out);
+  }
+}
+
+const std::vector<MoveEffect>& ObjectSearchModel::FeasibleMoves(const SearchState& s) const {
+  const GeometryKey key = KeyOf(s);
+  std::uint64_t h = internal::SplitMix64(key.words[0] ^ internal::SplitMix64(key.words[1] ^
+                                                                            internal::SplitMix64(key.words[2])));
+  CacheEntry& entry = effects_cache_[h % effects_cache_.size()];
+  if (!entry.used || !(entry.key == key)) {
+    ComputeFeasibleMoves(s, &entry.moves);
+    entry.key = key;
+    entry.used = true;
+  }
+  return entry.moves;
+}
+
+double ObjectSearchModel::Utility(const MoveEffect& move, const double* p_target) const {
+  double ort = 0.0, oro = 0.0, ob = 0.0;
+  for (int q = 0; q < core::kMaxObjects; ++q) {
+    ort += p_target[q] * move.reduction[q];
+    oro += (1.0 - p_target[q]) * move.reduction[q];
+    if (move.occludes & (1u << q)) ob += p_target[q];
+  }
+  const UtilityWeights& w = options_.weights;
+  return w.w1_target_reduction * ort + w.w2_other_reduction * oro + w.w3_occluder_bonus * ob +
+         w.w4_move_cost * move.reward;
+}
+
+bool ObjectSearchModel::Apply(SearchState& s, const SearchAction& a, double* reward) const {
+  const bool exists = a.object >= 0 && a.object < s.num_objects && s.objects[a.object].present;
+  switch (a.kind) {
+    case ActionKind::kMoveInside: {
+      if (!exists || !IsMovable(s, a.object)) {
+        *reward = core::kRewardInvalid;
+        return false;
+      }
+      TrackedObject& m = s.objects[a.object];
+      if (m.i == a.i && m.j == a.j) {
+        *reward = core::kRewardSamePlace;
+        return false;
+      }
+      if (Collides(s, a.object, a.i, a.j)) {
+        *reward = core::kRewardInvalid;
+        return false;
+      }
+      *reward = -core::MoveInsideCostCells({m.i, m.j, m.k}, {a.i, a.j, m.k}, shelf_.cells_x);
+      m.i = a.i;
+      m.j = a.j;
+      return false;
+    }
+    case ActionKind::kMoveOutside:
+      if (!exists || !IsMovable(s, a.object)) {
+        *reward = core::kRewardInvalid;
+        return false;
+      }
+      s.objects[a.object].present = false;
+      *reward = core::kRewardMoveOutside;
+      return false;
+    case ActionKind::kDeclareFind:
+      if (!exists || !IsMovable(s, a.object)) {
+        *reward = core::kRewardInvalid;
+      } else {
+        *reward = s.objects[a.object].type == target_type_ ? core::kRewardFindCorrect
+                                                           : core::kRewardFindWrong;
+      }
+      return true;
+    case ActionKind::kDeclareNone:
+      *reward = HasTarget(s) ? core::kRewardNoneWrong : core::kRewardNoneCorrect;
+      return true;
+  }
+  *reward = core::kRewardInvalid;
+  return false;
+}
+
+double ObjectSearchModel::Reward(const SearchState& s, const SearchAction& a) const {
+  SearchState copy = s;
+  double reward = 0.0;
+  Apply(copy, a, &reward);
+  return reward;
+}
+
+std::vector<int> ObjectSearchModel::SampleObservedTypes(const SearchState& s,
+                                                        const std::vector<double>& u) const {
+  double ratios[core::kMaxObjects] = {};
+  OcclusionRatios(s, ratios);
+  std::vector<int> observed(s.num_objects, -1);
+  for (int o = 0; o < s.num_objects; ++o) {
+    const TrackedObject& t = s.objects[o];
+    if (!t.present) continue;
+    observed[o] = table_.Sample(table_type_[t.type], t.k, core::OcclusionLevel(ratios[o]), u.at(o));
+  }
+  return observed;
+}
+
+double ObjectSearchModel::TypeLikelihood(const SearchState& s, const double* ratios, int object,
+                                         int type, int observed_table_type) const {
+  const TrackedObject& t = s.objects[object];
+  return table_.Probability(table_type_[type], t.k, core::OcclusionLevel(ratios[object]),
+                            observed_table_type);
+}
+
+StepResult ObjectSearchModel::Step(SearchState& s, std::uint64_t random, const SearchAction& a) const {
+  StepResult r;
+  r.terminal = Apply(s, a, &r.reward);
+  if (r.terminal) return r;
+  double ratios[core::kMaxObjects] = {};
+  OcclusionRatios(s, ratios);
+  std::uint64_t key = 0;
+  for (int o = 0; o < s.num_objects; ++o) {
+    const TrackedObject& t = s.objects[o];
+    std::uint64_t code = kNoObservation;
+    if (t.present && IsAmbiguous(t.type)) {
+      const double u = internal::UnitDouble(internal::SplitMix64(random + 0x632BE59BD9B4E019ULL * (o + 1)));
+      code = static_cast<std::uint64_t>(
+          table_.Sample(table_type_[t.type], t.k, core::OcclusionLevel(ratios[o]), u));
+    }
+    key |= code << (4 * o);
+  }
+  r.observation = key;
+  return r;
+}
+
+double ObjectSearchModel::ObservationProbability(const SearchState& next, const SearchAction&,
+                                                 std::uint64_t observation) const {
+  double ratios[core::kMaxObjects] = {};
+  OcclusionRatios(next, ratios);
+  double p = 1.0;
+  for (int o = 0; o < next.num_objects; ++o) {
+    const TrackedObject& t = next.objects[o];
+    const int code = static_cast<int>((observation >> (4 * o)) & 0xF);
+    if (!(t.present && IsAmbiguous(t.type))) {
+      if (code != kNoObservation) return 0.0;
+      continue;
+    }
+    if (code >= table_.num_types()) return 0.0;
+    p *= TypeLikelihood(next, ratios, o, t.type, code);
+  }
+  return p;
+}
+
+void TargetProbabilities(const ObjectSearchModel& model, const ParticleView<SearchState>& particles,
+                         double* p_target, double* p_none) {
+  std::fill(p_target, p_target + core::kMaxObjects, 0.0);
+  *p_none = 0.0;
+  const int n = particles.size();
+  if (n == 0) return;
+  for (int p = 0; p < n; ++p) {
+    const SearchState& s = particles[p];
+    bool any = false;
+    for (int o = 0; o < s.num_objects; ++o) {
+      if (s.objects[o].present && s.objects[o].type == model.target_type()) {
+        p_target[o] += 1.0;
+        any = true;
+      }
+    }
+    if (!any) *p_none += 1.0;
+  }
+  for (int o = 0; o < core::kMaxObjects; ++o) p_target[o] /= n;
+  *p_none /= n;
+}
+
+void ObjectSearchModel::ExpandedActions(const SearchState& s, const double* p_target, double p_none,
+                                        std::vector<SearchAction>* actions) const {
+  actions->clear();
+  const std::vector<MoveEffect>& moves = FeasibleMoves(s);
+  ranking_.clear();
+  for (int m = 0; m < static_cast<int>(moves.size()); ++m) {
+    ranking_.emplace_back(Utility(moves[m], p_target), m);
+  }
+  const int top = std::min<int>(options_.max_expanded_moves, static_cast<int>(ranking_.size()));
+  std::partial_sort(ranking_.begin(), ranking_.begin() + top, ranking_.end(),
+                    [](const auto& a, const auto& b) {
+                      return a.first != b.first ? a.first > b.first : a.second < b.second;
+                    });
+  for (int m = 0; m < top; ++m) actions->push_back(moves[ranking_[m].second].action);
+  for (int o = 0; o < s.num_objects; ++o) {
+    if (p_target[o] > 0.0 && IsMovable(s, o)) actions->push_back(DeclareFind(o));
+  }
+  if (p_none > 0.0 || actions->empty()) actions->push_back(DeclareNone());
+}
+
+SearchAction ObjectSearchModel::GreedyAction(const SearchState& s, const double* p_target,
+                                             double p_none) const {
+  int best = -1;
+  for (int o = 0; o < s.num_objects; ++o) {
+    if (s.objects[o].present && p_target[o] > 0.0 && (best < 0 || p_target[o] > p_target[best])) best = o;
+  }
+  if (p_none >= options_.declare_probability) return DeclareNone();
+  const bool best_movable = best >= 0 && IsMovable(s, best);
+  if (best_movable && p_target[best] >= options_.declare_probability) return DeclareFind(best);
+  const std::vector<MoveEffect>& moves = FeasibleMoves(s);
+  if (!moves.empty()) {
+    int chosen = 0;
+    double chosen_u = Utility(moves[0], p_target);
+    for (int m = 1; m < static_cast<int>(moves.size()); ++m) {
+      const double u = Utility(moves[m], p_target);
+      if (u > chosen_u) {
+        chosen_u = u;
+        chosen = m;
+      }
+    }
+    return moves[chosen].action;
+  }
+  if (best_movable && p_target[best] >= p_none) return DeclareFind(best);
+  return DeclareNone();
+}
+
+void ObjectSearchModel::Actions(const ParticleView<SearchState>& particles,
+                                std::vector<SearchAction>* actions) const {
+  double p[core::kMaxObjects];
+  double p_none = 0.0;
+  TargetProbabilities(*this, particles, p, &p_none);
+  ExpandedActions(particles[0], p, p_none, actions);
+}
+
+SearchAction ObjectSearchModel::DefaultAction(const ParticleView<SearchState>& particles) const {
+  double p[core::kMaxObjects];
+  double p_none = 0.0;
+  TargetProbabilities(*this, particles, p, &p_none);
+  return GreedyAction(particles[0], p, p_none);
+}
+
+double ObjectSearchModel::ParticleLowerBound(const SearchState& s) const {
+  // The blind policy "DECLARE_NONE now".
+  return HasTarget(s) ? core::kRewardNoneWrong : core::kRewardNoneCorrect;
+}
+
+double ObjectSearchModel::ParticleUpperBound(const SearchState& s) const {
+  if (options_.upper_bound == UpperBoundKind::kPaper) return PaperUpperBound(s);
+  if (!HasTarget(s)) return core::kRewardNoneCorrect;
+  for (int o = 0; o < s.num_objects; ++o) {
+    if (s.objects[o].present && s.objects[o].type == target_type_ && IsMovable(s, o)) {
+      return core::kRewardFindCorrect;
+    }
+  }
+  // At least one move (>= min_move_cost_ cells) before the find.
+  return -min_move_cost_ + core::kDiscount * core::kRewardFindCorrect;
+}
+
+double ObjectSearchModel::PaperUpperBound(const SearchState& start) const {
+  SearchState s = start;
+  double p[core::kMaxObjects] = {};
+  for (int o = 0; o < s.num_objects; ++o) p[o] = s.objects[o].type == target_type_ ? 1.0 : 0.0;
+  const double p_none = HasTarget(s) ? 0.0 : 1.0;
+  double value = 0.0, discount = 1.0;
+  for (int step = 0; step < options_.paper_bound_steps; ++step) {
+    const SearchAction a = GreedyAction(s, p, p_none);
+    double reward = 0.0;
+    const bool terminal = Apply(s, a, &reward);
+    if (a.kind == ActionKind::kMoveInside && reward > core::kRewardSamePlace) reward = -1.0;
+    value += discount * reward;
+    if (terminal) return value;
+    discount *= core::kDiscount;
+  }
+  return value + discount * core::kRewardFindCorrect;
+}
+
+}  // namespace actsee::planner

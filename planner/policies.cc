@@ -1,0 +1,82 @@
+// Greedy, Out-only and the DESPOT policy.
+#include "planner/policies.h"
+
+#include <algorithm>
+
+namespace actsee::planner {
+
+SearchAction GreedyPolicy::Act(const TypeBelief& belief, const SearchState& geometry, int) {
+  const auto p = belief.TargetProbabilities();
+  return model_.GreedyAction(geometry, p.data(), belief.NoTargetProbability());
+}
+
+namespace {
+double OverlapArea(const core::BackPlaneRect& front, const core::BackPlaneRect& back) {
+  if (!(front.x_cm > back.x_cm)) return 0.0;
+  const double w = std::min(front.y_max_cm, back.y_max_cm) - std::max(front.y_min_cm, back.y_min_cm);
+  const double h = std::min(front.height_cm, back.height_cm);
+  return w > core::kGeometryTolerance && h > 0.0 ? w * h : 0.0;
+}
+}  // namespace
+
+SearchAction OutOnlyPolicy::Act(const TypeBelief& belief, const SearchState& s, int) {
+  const auto p = belief.TargetProbabilities();
+  const double p_none = belief.NoTargetProbability();
+  const double threshold = model_.options().declare_probability;
+  if (p_none >= threshold) return DeclareNone();
+  int best = -1;
+  for (int o = 0; o < s.num_objects; ++o) {
+    if (s.objects[o].present && p[o] > 0.0 && (best < 0 || p[o] > p[best])) best = o;
+  }
+  if (best < 0) return DeclareNone();
+  // The graspable object hiding most of `victim`, or -1.
+  auto worst_occluder = [&](int victim, double* area) {
+    int chosen = -1;
+    *area = 0.0;
+    const core::BackPlaneRect back = model_.RectOf(s, victim);
+    for (int o = 0; o < s.num_objects; ++o) {
+      if (o == victim || !model_.IsMovable(s, o)) continue;
+      const double a = OverlapArea(model_.RectOf(s, o), back);
+      if (a > *area) {
+        *area = a;
+        chosen = o;
+      }
+    }
+    return chosen;
+  };
+  bool any_hidden = false;
+  for (int o = 0; o < s.num_objects; ++o) {
+    if (s.objects[o].present && p[o] > 0.0 && !model_.IsMovable(s, o)) any_hidden = true;
+  }
+  if (model_.IsMovable(s, best) && (p[best] >= threshold || !any_hidden)) return DeclareFind(best);
+  double area = 0.0;
+  int chosen = worst_occluder(best, &area);
+  if (chosen < 0) {
+    double best_score = 0.0;
+    for (int v = 0; v < s.num_objects; ++v) {
+      if (!s.objects[v].present || p[v] <= 0.0) continue;
+      const int o = worst_occluder(v, &area);
+      if (o >= 0 && p[v] * area > best_score) {
+        best_score = p[v] * area;
+        chosen = o;
+      }
+    }
+  }
+  if (chosen >= 0) return MoveOutside(chosen);
+  if (model_.IsMovable(s, best)) return DeclareFind(best);
+  return DeclareNone();
+}
+
+DespotPolicy::DespotPolicy(const ObjectSearchModel& model, const DespotOptions& options, std::uint64_t seed)
+    : model_(model), despot_(model, options), seed_(seed) {}
+
+SearchAction DespotPolicy::Act(const TypeBelief& belief, const SearchState& geometry, int step) {
+  const std::uint64_t step_seed = internal::SplitMix64(seed_ ^ internal::SplitMix64(step + 1));
+  std::mt19937_64 rng(step_seed);
+  const std::vector<SearchState> particles =
+      belief.Sample(geometry, despot_.options().num_scenarios, rng);
+  last_ = despot_.Search(particles, internal::SplitMix64(step_seed));
+  return last_.action;
+}
+
+}  // namespace actsee::planner
