@@ -1,7 +1,7 @@
 # The `actsee` command line (CLI11): one binary, subcommands per stage.
-add_executable(actsee main.cc world_options.cc scene_commands.cc)
+add_executable(actsee main.cc world_options.cc scene_commands.cc plan_commands.cc)
 target_include_directories(actsee PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(actsee PRIVATE
-  actsee::core actsee::core_yaml actsee::evaluate
+  actsee::core actsee::core_yaml actsee::evaluate actsee::planner
   CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 actsee_set_warnings(actsee)

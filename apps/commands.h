@@ -7,5 +7,6 @@
 namespace actsee::apps {
 
 void AddSceneCommands(CLI::App& app);
+void AddPlanCommands(CLI::App& app);
 
 }  // namespace actsee::apps

@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("actsee ") + actsee::kVersion);
   app.require_subcommand(1);
   actsee::apps::AddSceneCommands(app);
+  actsee::apps::AddPlanCommands(app);
 
   try {
     app.parse(argc, argv);
