@@ -1,0 +1,179 @@
+// The object-search model: the action filter's five kinds of invalid move
+// on hand-built scenes, the rewards of every action kind, the utility, and
+// the observation model.
+#include "planner/object_search.h"
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "core/occlusion.h"
+#include "tests/planner/test_world.h"
+
+namespace actsee::planner {
+namespace {
+
+using namespace testing;  // NOLINT: the fixtures' names
+
+TEST(ActionFilter, EachInvalidKindIsRecognised) {
+  const ObjectSearchModel model = MakeModel();
+  const SearchState s = HiddenTarget();
+  EXPECT_EQ(model.ClassifyMove(s, 0, 1, 13), MoveVerdict::kNotMovable);   // 1: occluded target
+  EXPECT_EQ(model.ClassifyMove(s, 1, 5, 2), MoveVerdict::kCollision);     // 2: onto the green block
+  EXPECT_EQ(model.ClassifyMove(s, 1, 0, 0), MoveVerdict::kCollision);     // 2: through the wall corner
+  EXPECT_EQ(model.ClassifyMove(s, 2, 5, 10), MoveVerdict::kSelfOccluded); // 3: behind the cylinder
+  EXPECT_EQ(model.ClassifyMove(s, 1, 9, 8), MoveVerdict::kSamePlace);     // 4
+  EXPECT_EQ(model.ClassifyMove(s, 1, 5, 8), MoveVerdict::kAlongXOnly);    // 5
+  EXPECT_EQ(model.ClassifyMove(s, 1, 9, 12), MoveVerdict::kValid);
+  EXPECT_EQ(model.ClassifyMove(s, 2, 5, 14), MoveVerdict::kValid);
+  EXPECT_EQ(model.ClassifyMove(s, 6, 5, 14), MoveVerdict::kNoSuchObject);
+}
+
+TEST(ActionFilter, FeasibleMovesAreExactlyTheValidOnes) {
+  const ObjectSearchModel model = MakeModel();
+  const SearchState s = HiddenTarget();
+  const std::vector<MoveEffect>& moves = model.FeasibleMoves(s);
+  int inside = 0, outside = 0;
+  for (const MoveEffect& m : moves) {
+    if (m.action.kind == ActionKind::kMoveInside) {
+      ++inside;
+      EXPECT_EQ(model.ClassifyMove(s, m.action.object, m.action.i, m.action.j), MoveVerdict::kValid)
+          << ActionName(m.action);
+    } else {
+      ASSERT_EQ(m.action.kind, ActionKind::kMoveOutside);
+      ++outside;
+      EXPECT_TRUE(model.IsMovable(s, m.action.object));
+    }
+  }
+  int valid = 0;
+  for (int o = 0; o < s.num_objects; ++o) {
+    for (int i = 0; i < 12; ++i) {
+      for (int j = 0; j < 17; ++j) valid += model.ClassifyMove(s, o, i, j) == MoveVerdict::kValid ? 1 : 0;
+    }
+  }
+  EXPECT_EQ(inside, valid);
+  EXPECT_GT(valid, 20);        // valid moves are kept ...
+  EXPECT_LT(valid, 2 * 204);   // ... and most of the 3 x 204 are not
+  EXPECT_EQ(outside, 2);       // the cylinder and the green block
+}
+
+TEST(Rewards, EveryActionKind) {
+  const ObjectSearchModel model = MakeModel();
+  SearchState s = HiddenTarget();
+  EXPECT_EQ(model.Reward(s, MoveInside(0, 1, 13)), -10000.0);  // not movable
+  EXPECT_EQ(model.Reward(s, MoveInside(7, 1, 13)), -10000.0);  // no such object
+  EXPECT_EQ(model.Reward(s, MoveInside(1, 5, 2)), -10000.0);   // collision
+  EXPECT_EQ(model.Reward(s, MoveInside(1, 9, 8)), -20.0);      // own place
+  // |12 - 8| + |2 * 12 - 9 - 9| = 4 + 6 cells.
+  EXPECT_EQ(model.Reward(s, MoveInside(1, 9, 12)), -10.0);
+  EXPECT_EQ(model.Reward(s, MoveInside(2, 3, 14)), -(12.0 + 16.0));
+  EXPECT_EQ(model.Reward(s, MoveOutside(1)), -200.0);
+  EXPECT_EQ(model.Reward(s, MoveOutside(0)), -10000.0);
+  EXPECT_EQ(model.Reward(s, DeclareFind(2)), -10000.0);  // a green block is no target
+  EXPECT_EQ(model.Reward(s, DeclareFind(0)), -10000.0);  // hidden: cannot be grasped
+  EXPECT_EQ(model.Reward(s, DeclareNone()), -250.0);
+  double reward = 0.0;
+  EXPECT_FALSE(model.Apply(s, MoveInside(1, 9, 12), &reward));
+  EXPECT_EQ(s.objects[1].j, 12);
+  EXPECT_TRUE(model.IsMovable(s, 0));
+  EXPECT_EQ(model.Reward(s, DeclareFind(0)), 10.0);
+  EXPECT_TRUE(model.Apply(s, DeclareFind(0), &reward));
+  const SearchState no_target = MakeState({{kYellowBlue, {1, 8, 0}}, {kGreen, {5, 2, 0}}});
+  EXPECT_EQ(model.Reward(no_target, DeclareNone()), 10.0);
+  // An invalid move changes nothing.
+  SearchState t = HiddenTarget();
+  model.Apply(t, MoveInside(1, 5, 2), &reward);
+  EXPECT_EQ(t.objects[1].i, 9);
+  EXPECT_EQ(t.objects[1].j, 8);
+}
+
+TEST(Utility, HandComputedForRevealingMove) {
+  const ObjectSearchModel model = MakeModel();
+  const SearchState s = HiddenTarget();
+  double ratios[core::kMaxObjects] = {};
+  model.OcclusionRatios(s, ratios);
+  ASSERT_GT(ratios[0], 0.5);
+  double p[core::kMaxObjects] = {1.0, 0.0, 0.0};
+  for (const MoveEffect& m : model.FeasibleMoves(s)) {
+    if (m.action == MoveInside(1, 9, 12)) {
+      EXPECT_NEAR(m.reduction[0], ratios[0], 1e-6);
+      // 100 * ORT + 10 * ORO(0) + 10 * OB(occludes the target) + 1 * (-10).
+      EXPECT_NEAR(model.Utility(m, p), 100.0 * ratios[0] + 10.0 - 10.0, 1e-4);
+      return;
+    }
+  }
+  FAIL() << "MOVE_INSIDE(1, 9, 12) missing from the feasible moves";
+}
+
+TEST(Model, RatiosAgreeWithCore) {
+  const ObjectSearchModel model = MakeModel();
+  const SearchState s = HiddenTarget();
+  core::Scene scene;
+  for (int o = 0; o < s.num_objects; ++o) {
+    scene.objects.push_back({s.objects[o].type, {s.objects[o].i, s.objects[o].j, s.objects[o].k}});
+  }
+  const std::vector<double> expected = core::OcclusionRatios(scene, model.catalog(), model.shelf());
+  double ratios[core::kMaxObjects] = {};
+  model.OcclusionRatios(s, ratios);
+  for (int o = 0; o < s.num_objects; ++o) EXPECT_NEAR(ratios[o], expected[o], 1e-12);
+}
+
+TEST(Model, ObservationProbabilitiesSumToOne) {
+  const ObjectSearchModel model = MakeModel();
+  SearchState s = HiddenTarget();
+  // Only the box is ambiguous: its code is in bits 0-3, the others are 0xF.
+  double total = 0.0;
+  for (std::uint64_t t = 0; t < 6; ++t) {
+    const std::uint64_t obs = 0xFFFFFFF0ULL | t;
+    total += model.ObservationProbability(s, MoveInside(1, 9, 12), obs & 0xFFFULL);
+  }
+  EXPECT_NEAR(total, 1.0, 1e-6);
+  // Step's observations are drawn from the same distribution.
+  int read_as_yellow = 0;
+  for (std::uint64_t r = 0; r < 2000; ++r) {
+    SearchState copy = s;
+    const StepResult step = model.Step(copy, r * 7919, MoveInside(2, 5, 14));
+    EXPECT_FALSE(step.terminal);
+    EXPECT_EQ(step.observation >> 4, 0xFFULL);
+    read_as_yellow += (step.observation & 0xF) == kYellowBlue ? 1 : 0;
+  }
+  EXPECT_NEAR(read_as_yellow / 2000.0, 0.7, 0.04);  // level 7: 70 % read as yellow_blue
+}
+
+TEST(Model, ShapeClassesGroupTheTwoToneBoxes) {
+  const ObjectSearchModel model = MakeModel();
+  EXPECT_EQ(model.ShapeClass(kPinkBlue), model.ShapeClass(kYellowBlue));
+  EXPECT_NE(model.ShapeClass(kPinkBlue), model.ShapeClass(kOrange));
+  EXPECT_TRUE(model.IsAmbiguous(kYellowBlue));
+  EXPECT_FALSE(model.IsAmbiguous(kPurple));
+}
+
+TEST(Model, ExpandsTopMovesAndDeclarations) {
+  const ObjectSearchModel model = MakeModel();
+  const SearchState s = HiddenTarget();
+  double p[core::kMaxObjects] = {0.6, 0.0, 0.0};
+  std::vector<SearchAction> actions;
+  model.ExpandedActions(s, p, 0.4, &actions);
+  ASSERT_EQ(actions.size(), 11u);  // 10 moves + DECLARE_NONE (the target is hidden)
+  EXPECT_EQ(actions.back(), DeclareNone());
+  // The first is the move of highest utility; all reveal the target.
+  SearchState after = s;
+  double reward = 0.0;
+  model.Apply(after, actions[0], &reward);
+  EXPECT_TRUE(model.IsMovable(after, 0));
+}
+
+TEST(Model, RejectsTablesThatDoNotFit) {
+  const core::Catalog catalog = core::Catalog::Default();
+  const core::Shelf shelf;
+  EXPECT_THROW(ObjectSearchModel(catalog, shelf, MakeSyntheticTable(catalog, 8), kPinkBlue), actsee::InputError);
+  ObservationTable small({"green_block"}, 10, 10);
+  EXPECT_THROW(ObjectSearchModel(catalog, shelf, small, kPinkBlue), actsee::InputError);
+  core::Scene scene;
+  scene.objects.push_back({kGreen, {5, 5, 0}});
+  ObservationTable two({"pink_blue", "yellow_blue"}, 10, 10);
+  const ObjectSearchModel model(catalog, shelf, two, kPinkBlue);
+  EXPECT_THROW(model.FromScene(scene), actsee::InputError);
+}
+
+}  // namespace
+}  // namespace actsee::planner
