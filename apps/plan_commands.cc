@@ -43,8 +43,9 @@ struct PlanArgs {
   std::uint64_t seed = 1;
   std::string trials;   // parsed by hand so that a bad budget is exit 1
   std::string time_ms;
-  int scenarios = 500;
+  int scenarios = 100;
   int depth = 20;
+  int rollout = 3;
   int step_cap = 30;
   bool json = false;
   std::string trace_path;
@@ -86,10 +87,13 @@ void RunPlan(const PlanArgs& args) {
   if (args.runs < 1) throw InputError("--runs: must be >= 1, got " + std::to_string(args.runs));
   if (args.scenarios < 1) throw InputError("--scenarios: must be >= 1, got " + std::to_string(args.scenarios));
   if (args.depth < 1) throw InputError("--depth: must be >= 1, got " + std::to_string(args.depth));
+  if (args.rollout < 0) throw InputError("--rollout: must be >= 0, got " + std::to_string(args.rollout));
   if (args.step_cap < 1) throw InputError("--step-cap: must be >= 1, got " + std::to_string(args.step_cap));
   planner::DespotOptions despot_options;
   despot_options.num_scenarios = args.scenarios;
   despot_options.max_depth = args.depth;
+  despot_options.max_rollout_steps = args.rollout;
+  despot_options.max_particles = 1000000;
   if (!args.trials.empty() && !args.time_ms.empty()) {
     throw InputError("--trials and --time-ms: give one budget, not both");
   }
@@ -196,8 +200,9 @@ void AddPlanCommands(CLI::App& app) {
   plan->add_option("--seed", args->seed, "seed of the runs (default 1)");
   plan->add_option("--trials", args->trials, "DESPOT budget: trials per step (reproducible)");
   plan->add_option("--time-ms", args->time_ms, "DESPOT budget: milliseconds per step (default 1000)");
-  plan->add_option("--scenarios", args->scenarios, "DESPOT scenarios K (default 500)");
+  plan->add_option("--scenarios", args->scenarios, "DESPOT scenarios K (default 100)");
   plan->add_option("--depth", args->depth, "DESPOT search depth (default 20)");
+  plan->add_option("--rollout", args->rollout, "DESPOT default-policy steps per rollout (default 3)");
   plan->add_option("--step-cap", args->step_cap, "steps after which a run is cut off (default 30)");
   plan->add_flag("--json", args->json, "print one JSON object on stdout");
   plan->add_option("--trace", args->trace_path,

@@ -154,6 +154,22 @@ class Despot {
 
   const DespotOptions& options() const { return options_; }
 
+  // The root's actions after a search with their lower and upper bounds
+  // (for diagnostics and tests).
+  struct RootAction {
+    Action action;
+    double lower = 0.0;
+    double upper = 0.0;
+  };
+  std::vector<RootAction> RootActions() const {
+    std::vector<RootAction> out;
+    const VNode& root = vnodes_[0];
+    for (int q = root.first_q; q < root.first_q + root.num_q; ++q) {
+      out.push_back({qnodes_[q].action, qnodes_[q].lower, qnodes_[q].upper});
+    }
+    return out;
+  }
+
   // Plans one action from the K start states (one per scenario, drawn from
   // the belief by the caller); stream_seed seeds the scenarios' random
   // streams. Same states, seed and trial budget -> same result.

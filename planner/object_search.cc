@@ -11,7 +11,8 @@
 namespace actsee::planner {
 namespace {
 
-constexpr int kCacheEntries = 128;
+constexpr int kCacheEntries = 512;
+constexpr std::size_t kReservedMoves = 640;
 constexpr int kNoObservation = 0xF;
 using RectArray = std::array<core::BackPlaneRect, core::kMaxObjects>;
 
@@ -172,7 +173,7 @@ ObjectSearchModel::ObjectSearchModel(core::Catalog catalog, core::Shelf shelf, O
   effects_cache_.resize(kCacheEntries);
   const std::size_t max_moves =
       static_cast<std::size_t>(core::kMaxObjects) * (shelf_.cells_x * shelf_.cells_y + 1);
-  for (CacheEntry& e : effects_cache_) e.moves.reserve(max_moves);
+  for (CacheEntry& e : effects_cache_) e.moves.reserve(kReservedMoves);
   ranking_.reserve(max_moves);
 }
 
@@ -217,9 +218,8 @@ void ObjectSearchModel::FillRects(const SearchState& s, RectArray* rects) const 
 }
 
 void ObjectSearchModel::OcclusionRatios(const SearchState& s, double* ratios) const {
-  RectArray rects;
-  FillRects(s, &rects);
-  for (int o = 0; o < s.num_objects; ++o) ratios[o] = RatioOf(rects, s.num_objects, o);
+  const CacheEntry& entry = Entry(s);
+  for (int o = 0; o < s.num_objects; ++o) ratios[o] = entry.ratios[o];
 }
 
 core::BackPlaneRect ObjectSearchModel::RectOf(const SearchState& s, int object) const {
@@ -230,9 +230,7 @@ core::BackPlaneRect ObjectSearchModel::RectOf(const SearchState& s, int object) 
 
 bool ObjectSearchModel::IsMovable(const SearchState& s, int object) const {
   if (object < 0 || object >= s.num_objects || !s.objects[object].present) return false;
-  RectArray rects;
-  FillRects(s, &rects);
-  return core::IsMovable(RatioOf(rects, s.num_objects, object));
+  return core::IsMovable(Entry(s).ratios[object]);
 }
 
 bool ObjectSearchModel::HasTarget(const SearchState& s) const {
@@ -328,7 +326,9 @@ void ObjectSearchModel::ComputeFeasibleMoves(const SearchState& s, std::vector<M
         e.reward = -core::MoveInsideCostCells({m.i, m.j, m.k}, {i, j, m.k}, shelf_.cells_x);
         e.occludes = occludes;
         for (int q = 0; q < n; ++q) {
-          e.reduction[q] = q == o ? 0.0f : static_cast<float>(before[q] - RatioOf(after, n, q));
+          // Only objects the moved one hid before or hides now can change.
+          if (q == o || !(Occludes(rects[o], rects[q]) || Occludes(after[o], after[q]))) continue;
+          e.reduction[q] = static_cast<float>(before[q] - RatioOf(after, n, q));
         }
         moves->push_back(e);
       }
@@ -346,15 +346,27 @@ void ObjectSearchModel::ComputeFeasibleMoves(const SearchState& s, std::vector<M
   }
 }
 
-const std::vector<MoveEffect>& ObjectSearchModel::FeasibleMoves(const SearchState& s) const {
+ObjectSearchModel::CacheEntry& ObjectSearchModel::Entry(const SearchState& s) const {
   const GeometryKey key = KeyOf(s);
-  std::uint64_t h = internal::SplitMix64(key.words[0] ^ internal::SplitMix64(key.words[1] ^
-                                                                            internal::SplitMix64(key.words[2])));
+  const std::uint64_t h = internal::SplitMix64(
+      key.words[0] ^ internal::SplitMix64(key.words[1] ^ internal::SplitMix64(key.words[2])));
   CacheEntry& entry = effects_cache_[h % effects_cache_.size()];
   if (!entry.used || !(entry.key == key)) {
-    ComputeFeasibleMoves(s, &entry.moves);
     entry.key = key;
     entry.used = true;
+    entry.has_moves = false;
+    RectArray rects;
+    FillRects(s, &rects);
+    for (int o = 0; o < s.num_objects; ++o) entry.ratios[o] = RatioOf(rects, s.num_objects, o);
+  }
+  return entry;
+}
+
+const std::vector<MoveEffect>& ObjectSearchModel::FeasibleMoves(const SearchState& s) const {
+  CacheEntry& entry = Entry(s);
+  if (!entry.has_moves) {
+    ComputeFeasibleMoves(s, &entry.moves);
+    entry.has_moves = true;
   }
   return entry.moves;
 }
@@ -565,9 +577,53 @@ SearchAction ObjectSearchModel::DefaultAction(const ParticleView<SearchState>& p
   return GreedyAction(particles[0], p, p_none);
 }
 
-double ObjectSearchModel::ParticleLowerBound(const SearchState& s) const {
-  // The blind policy "DECLARE_NONE now".
-  return HasTarget(s) ? core::kRewardNoneWrong : core::kRewardNoneCorrect;
+double ObjectSearchModel::ParticleLowerBound(const SearchState& start) const {
+  // Where a rollout stops: the value, on this particle, of moving outside
+  // one graspable object at a time that hides a target (or hides what hides
+  // it) and declaring the target once it is graspable; DECLARE_NONE at once
+  // when the particle holds no target. Computed on the particle's types, as
+  // the paper computes its bounds ("based on a state instance").
+  SearchState s = start;
+  if (!HasTarget(s)) return core::kRewardNoneCorrect;
+  double value = 0.0, discount = 1.0;
+  for (int step = 0; step <= s.num_objects; ++step) {
+    RectArray rects;
+    FillRects(s, &rects);
+    int target = -1;
+    for (int o = 0; o < s.num_objects; ++o) {
+      if (s.objects[o].present && s.objects[o].type == target_type_) {
+        if (core::IsMovable(RatioOf(rects, s.num_objects, o))) return value + discount * core::kRewardFindCorrect;
+        if (target < 0) target = o;
+      }
+    }
+    // The graspable object in front of the target, else one in front of
+    // something in front of it, and so on.
+    std::uint32_t hiding = 1u << target, seen = hiding;
+    int chosen = -1;
+    while (chosen < 0 && hiding != 0) {
+      std::uint32_t next = 0;
+      for (int o = 0; o < s.num_objects && chosen < 0; ++o) {
+        if (!s.objects[o].present || (seen & (1u << o))) continue;
+        for (int v = 0; v < s.num_objects; ++v) {
+          if ((hiding & (1u << v)) && Occludes(rects[o], rects[v])) {
+            if (core::IsMovable(RatioOf(rects, s.num_objects, o))) {
+              chosen = o;
+            } else {
+              next |= 1u << o;
+            }
+            break;
+          }
+        }
+      }
+      seen |= next;
+      hiding = next;
+    }
+    if (chosen < 0) break;
+    s.objects[chosen].present = false;
+    value += discount * core::kRewardMoveOutside;
+    discount *= core::kDiscount;
+  }
+  return value + discount * core::kRewardNoneWrong;
 }
 
 double ObjectSearchModel::ParticleUpperBound(const SearchState& s) const {

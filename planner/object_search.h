@@ -223,9 +223,13 @@ class ObjectSearchModel {
   // one model per thread.
   struct CacheEntry {
     bool used = false;
+    bool has_moves = false;
     GeometryKey key;
+    std::array<double, core::kMaxObjects> ratios{};
     std::vector<MoveEffect> moves;
   };
+  // The entry of s's geometry, its ratios filled in.
+  CacheEntry& Entry(const SearchState& s) const;
   mutable std::vector<CacheEntry> effects_cache_;
   mutable std::vector<std::pair<double, int>> ranking_;  // scratch of ExpandedActions
 };
