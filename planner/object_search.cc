@@ -171,6 +171,7 @@ ObjectSearchModel::ObjectSearchModel(core::Catalog catalog, core::Shelf shelf, O
     }
   }
   effects_cache_.resize(kCacheEntries);
+  bound_cache_.resize(4096);
   const std::size_t max_moves =
       static_cast<std::size_t>(core::kMaxObjects) * (shelf_.cells_x * shelf_.cells_y + 1);
   for (CacheEntry& e : effects_cache_) e.moves.reserve(kReservedMoves);
@@ -577,7 +578,7 @@ SearchAction ObjectSearchModel::DefaultAction(const ParticleView<SearchState>& p
   return GreedyAction(particles[0], p, p_none);
 }
 
-double ObjectSearchModel::ParticleLowerBound(const SearchState& start) const {
+double ObjectSearchModel::OutOnlyValue(const SearchState& start) const {
   // Where a rollout stops: the value, on this particle, of moving outside
   // one graspable object at a time that hides a target (or hides what hides
   // it) and declaring the target once it is graspable; DECLARE_NONE at once
@@ -624,6 +625,42 @@ double ObjectSearchModel::ParticleLowerBound(const SearchState& start) const {
     discount *= core::kDiscount;
   }
   return value + discount * core::kRewardNoneWrong;
+}
+
+double ObjectSearchModel::ParticleLowerBound(const SearchState& s) const {
+  // The better of two policies run on the particle's types: out-only, and
+  // greedy knowing the target for up to paper_bound_steps moves with
+  // out-only after. Memoised by (geometry, target objects): particles of a
+  // node share their geometry.
+  if (!HasTarget(s)) return core::kRewardNoneCorrect;
+  std::uint32_t mask = 0;
+  for (int o = 0; o < s.num_objects; ++o) {
+    if (s.objects[o].present && s.objects[o].type == target_type_) mask |= 1u << o;
+  }
+  GeometryKey key = KeyOf(s);
+  const std::uint64_t h = internal::SplitMix64(key.words[0] ^ internal::SplitMix64(
+      key.words[1] ^ internal::SplitMix64(key.words[2] ^ (static_cast<std::uint64_t>(mask) << 40))));
+  BoundEntry& entry = bound_cache_[h % bound_cache_.size()];
+  if (entry.used && entry.key == key && entry.mask == mask) return entry.value;
+  double best = OutOnlyValue(s);
+  SearchState t = s;
+  double p[core::kMaxObjects] = {};
+  for (int o = 0; o < t.num_objects; ++o) p[o] = (mask >> o) & 1u ? 1.0 : 0.0;
+  double value = 0.0, discount = 1.0;
+  for (int step = 0; step < options_.paper_bound_steps; ++step) {
+    const SearchAction a = GreedyAction(t, p, 0.0);
+    double reward = 0.0;
+    const bool terminal = Apply(t, a, &reward);
+    value += discount * reward;
+    discount *= core::kDiscount;
+    if (terminal) {
+      best = std::max(best, value);
+      break;
+    }
+    best = std::max(best, value + discount * OutOnlyValue(t));
+  }
+  entry = {true, key, mask, best};
+  return best;
 }
 
 double ObjectSearchModel::ParticleUpperBound(const SearchState& s) const {

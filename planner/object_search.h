@@ -201,6 +201,14 @@ class ObjectSearchModel {
   void ComputeFeasibleMoves(const SearchState& s, std::vector<MoveEffect>* moves) const;
   void FillRects(const SearchState& s, std::array<core::BackPlaneRect, core::kMaxObjects>* rects) const;
   double PaperUpperBound(const SearchState& s) const;
+  double OutOnlyValue(const SearchState& s) const;
+  struct BoundEntry {
+    bool used = false;
+    GeometryKey key;
+    std::uint32_t mask = 0;
+    double value = 0.0;
+  };
+  mutable std::vector<BoundEntry> bound_cache_;  // memo of ParticleLowerBound
 
   core::Catalog catalog_;
   core::Shelf shelf_;

@@ -1,0 +1,66 @@
+// `actsee plan` end to end: the JSON summary, the trace, and one-line
+// errors with exit 1 for bad input.
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+struct CliResult {
+  int exit_code;
+  std::string out;
+};
+
+CliResult Actsee(const std::string& args) {
+  const std::string cmd = std::string(ACTSEE_BINARY) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  char buffer[512];
+  while (fgets(buffer, sizeof buffer, pipe)) out += buffer;
+  const int status = pclose(pipe);
+  return {WEXITSTATUS(status), out};
+}
+
+const std::string kCase2 = std::string(ACTSEE_SOURCE_DIR) + "/scenarios/case2.yaml";
+
+TEST(PlanCommand, JsonSummaryAndTrace) {
+  const std::string trace = testing::TempDir() + "plan_trace.jsonl";
+  const CliResult r = Actsee("plan --table builtin:synthetic --scenario " + kCase2 +
+                       " --planner greedy --runs 3 --seed 2 --json --trace " + trace);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  for (const char* key : {"\"planner\":\"greedy\"", "\"runs\":3", "\"mean_discounted_reward\":1.5",
+                          "\"std_discounted_reward\"", "\"success_rate\":1.0", "\"mean_steps\":2.0",
+                          "\"mean_planning_ms_per_step\"", "\"clairvoyant_value\":1.5", "\"step_cap_hits\":0"}) {
+    EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
+  }
+  std::ifstream in(trace);
+  std::string line;
+  int lines = 0;
+  while (std::getline(in, line)) {
+    ++lines;
+    EXPECT_NE(line.find("\"p_target\""), std::string::npos);
+  }
+  EXPECT_EQ(lines, 6);  // 3 runs x (one move + the declaration)
+}
+
+TEST(PlanCommand, BadInputIsOneLineAndExitOne) {
+  const std::string base = "plan --table builtin:synthetic --scenario " + kCase2;
+  for (const std::string& args :
+       {base + " --planner astar", base + " --trials -5", base + " --time-ms 0", base + " --trials 3 --time-ms 4",
+        std::string("plan --table missing.ptab --scenario ") + kCase2,
+        std::string("plan --table builtin:synthetic --scenario nowhere.yaml")}) {
+    const CliResult r = Actsee(args);
+    EXPECT_EQ(r.exit_code, 1) << args << ": " << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  }
+  EXPECT_NE(Actsee(base + " --planner astar").out.find("--planner"), std::string::npos);
+  EXPECT_NE(Actsee(std::string("plan --table missing.ptab --scenario ") + kCase2).out.find("missing.ptab"),
+            std::string::npos);
+}
+
+}  // namespace

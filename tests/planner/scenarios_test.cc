@@ -1,0 +1,134 @@
+// The paper's eight scene files: they load, and on them the planners show
+// what the cases are built for (case 4: DESPOT's first move opens the
+// chain; case 5: it declares none; 7 and 8: greedy hits the step cap), and
+// no planner beats the clairvoyant bound.
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "core/yaml/world_files.h"
+#include "planner/clairvoyant.h"
+#include "planner/episode.h"
+#include "planner/policies.h"
+#include "tests/planner/test_world.h"
+
+namespace actsee::planner {
+namespace {
+
+using namespace testing;  // NOLINT
+
+core::Scene LoadCase(int n) {
+  return yaml::LoadScene(std::string(ACTSEE_SOURCE_DIR) + "/scenarios/case" + std::to_string(n) + ".yaml",
+                         core::Catalog::Default(), core::Shelf{});
+}
+
+DespotOptions SmallBudget() {
+  DespotOptions o;
+  o.num_scenarios = 100;
+  o.max_depth = 20;
+  o.max_rollout_steps = 3;
+  o.max_trials = 100;
+  o.max_particles = 1000000;
+  return o;
+}
+
+TEST(Scenarios, AllEightLoad) {
+  for (int n = 1; n <= 8; ++n) {
+    const core::Scene scene = LoadCase(n);
+    EXPECT_GE(scene.objects.size(), 3u) << "case " << n;
+    EXPECT_EQ(scene.target_type, kPinkBlue);
+  }
+}
+
+TEST(Scenarios, Case4DespotFirstMoveOpensTheChain) {
+  const ObjectSearchModel model = MakeModel();
+  const SearchState s = model.FromScene(LoadCase(4));
+  ASSERT_FALSE(model.IsMovable(s, 1));  // the yellow_blue is blocked
+  TypeBelief belief(model, s);
+  DespotPolicy despot(model, SmallBudget(), 4);
+  const SearchAction a = despot.Act(belief, belief.MostLikely(s), 0);
+  EXPECT_EQ(a.kind, ActionKind::kMoveInside) << ActionName(a);
+  EXPECT_EQ(a.object, 2) << ActionName(a);  // the cylinder
+  SearchState after = s;
+  double reward = 0.0;
+  model.Apply(after, a, &reward);
+  EXPECT_TRUE(model.IsMovable(after, 1)) << ActionName(a);
+}
+
+TEST(Scenarios, Case5DespotDeclaresNone) {
+  const ObjectSearchModel model = MakeModel();
+  const SearchState s = model.FromScene(LoadCase(5));
+  DespotPolicy despot(model, SmallBudget(), 5);
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    despot.set_seed(seed);
+    EpisodeOptions options;
+    options.record_trace = true;
+    const EpisodeResult r = RunEpisode(model, s, despot, seed, options);
+    ASSERT_FALSE(r.trace.empty());
+    EXPECT_EQ(r.trace.back().action, DeclareNone()) << ActionName(r.trace.back().action);
+    EXPECT_TRUE(r.success);
+  }
+}
+
+TEST(Scenarios, GreedyHitsTheStepCapOnCases7And8) {
+  const ObjectSearchModel model = MakeModel();
+  GreedyPolicy greedy(model);
+  for (int n : {7, 8}) {
+    const EpisodeResult r = RunEpisode(model, model.FromScene(LoadCase(n)), greedy, 1);
+    EXPECT_TRUE(r.step_cap_hit) << "case " << n;
+    EXPECT_FALSE(r.success);
+  }
+}
+
+TEST(Scenarios, NoPlannerBeatsTheClairvoyantBound) {
+  const ObjectSearchModel model = MakeModel();
+  GreedyPolicy greedy(model);
+  OutOnlyPolicy out_only(model);
+  for (int n = 1; n <= 8; ++n) {
+    const SearchState s = model.FromScene(LoadCase(n));
+    const double bound = ClairvoyantValue(model, s).value;
+    for (SearchPolicy* p : {static_cast<SearchPolicy*>(&greedy), static_cast<SearchPolicy*>(&out_only)}) {
+      for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+        EXPECT_LE(RunEpisode(model, s, *p, seed).discounted_reward, bound + 1e-9)
+            << p->name() << " on case " << n;
+      }
+    }
+  }
+}
+
+TEST(Clairvoyant, OneMoveCaseByBruteForce) {
+  const ObjectSearchModel model = MakeModel();
+  const SearchState s = model.FromScene(LoadCase(2));
+  // Best single move that makes the target graspable, found cell by cell.
+  double best = -1e9;
+  for (int o = 0; o < s.num_objects; ++o) {
+    if (!model.IsMovable(s, o)) continue;
+    for (int i = 0; i < 12; ++i) {
+      for (int j = 0; j < 17; ++j) {
+        SearchState t = s;
+        double reward = 0.0;
+        model.Apply(t, MoveInside(o, i, j), &reward);
+        if (reward > -20.0 && model.IsMovable(t, 0)) best = std::max(best, reward + 0.95 * 10.0);
+      }
+    }
+  }
+  const ClairvoyantResult r = ClairvoyantValue(model, s);
+  EXPECT_NEAR(r.value, best, 1e-9);
+  EXPECT_EQ(r.plan.size(), 2u);
+  EXPECT_EQ(r.plan.back(), DeclareFind(0));
+  EXPECT_DOUBLE_EQ(ClairvoyantValue(model, model.FromScene(LoadCase(5))).value, 10.0);
+}
+
+TEST(DespotObjectSearch, SameSeedSameAction) {
+  const ObjectSearchModel model = MakeModel();
+  const SearchState s = model.FromScene(LoadCase(8));
+  TypeBelief belief(model, s);
+  DespotOptions o = SmallBudget();
+  o.max_trials = 30;
+  DespotPolicy a(model, o, 9), b(model, o, 9);
+  EXPECT_EQ(a.Act(belief, belief.MostLikely(s), 0), b.Act(belief, belief.MostLikely(s), 0));
+  EXPECT_EQ(a.last_result().value_nodes, b.last_result().value_nodes);
+}
+
+}  // namespace
+}  // namespace actsee::planner
