@@ -9,6 +9,7 @@ add_library(actsee_planner
   object_search.cc
   observation_table.cc
   policies.cc
+  rock_sample.cc
   synthetic_table.cc
 )
 add_library(actsee::planner ALIAS actsee_planner)

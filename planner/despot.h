@@ -335,7 +335,13 @@ class Despot {
       }
     }
     // Group the survivors by observation (ties by scenario: deterministic).
-    std::sort(scratch_index_.begin() + begin, scratch_index_.begin() + kept, [this](int a, int b) {
+    // The slots are already in scenario order, so one observation for all
+    // (the common case) needs no sort.
+    bool uniform = true;
+    for (int p = begin + 1; p < kept && uniform; ++p) {
+      uniform = scratch_obs_[scratch_index_[p]] == scratch_obs_[scratch_index_[begin]];
+    }
+    if (!uniform) std::sort(scratch_index_.begin() + begin, scratch_index_.begin() + kept, [this](int a, int b) {
       if (scratch_obs_[a] != scratch_obs_[b]) return scratch_obs_[a] < scratch_obs_[b];
       return scratch_scenario_[a] < scratch_scenario_[b];
     });
