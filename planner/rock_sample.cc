@@ -1,6 +1,7 @@
 // RockSample dynamics, observations and bounds.
 #include "planner/rock_sample.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -86,15 +87,18 @@ void RockSample::Actions(const ParticleView<RockState>&, std::vector<Action>* ac
 
 RockSample::Action RockSample::DefaultAction(const ParticleView<RockState>& particles) const {
   const RockState& s = particles[0];
+  // Majorities over the first 64 particles: a cheap, deterministic choice
+  // that depends on the particle set only.
+  const int n = std::min(particles.size(), 64);
   int good_count[32] = {};
-  for (int p = 0; p < particles.size(); ++p) {
+  for (int p = 0; p < n; ++p) {
     for (int r = 0; r < num_rocks(); ++r) good_count[r] += (particles[p].good >> r) & 1u;
   }
   const int here = RockAt(s.x, s.y);
-  if (here >= 0 && 2 * good_count[here] > particles.size()) return kSample;
+  if (here >= 0 && 2 * good_count[here] > n) return kSample;
   int best = -1, best_d = 1 << 20;
   for (int r = 0; r < num_rocks(); ++r) {
-    if (2 * good_count[r] <= particles.size()) continue;
+    if (2 * good_count[r] <= n) continue;
     const int d = std::abs(rocks_[r].first - s.x) + std::abs(rocks_[r].second - s.y);
     if (d < best_d) {
       best_d = d;

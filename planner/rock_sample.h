@@ -43,8 +43,8 @@ class RockSample {
   StepResult Step(RockState& s, std::uint64_t random, const Action& a) const;
   double ObservationProbability(const RockState& next, const Action& a, std::uint64_t obs) const;
   void Actions(const ParticleView<RockState>& particles, std::vector<Action>* actions) const;
-  // Sample a rock most particles call good when on it; else head for the
-  // nearest such rock; else go east.
+  // Sample a rock most particles (of the first 64) call good when on it;
+  // else head for the nearest such rock; else go east.
   Action DefaultAction(const ParticleView<RockState>& particles) const;
   double ParticleLowerBound(const RockState& s) const;  // go east from s
   // Each good rock's +10 discounted by its Manhattan distance, plus the exit.

@@ -1,12 +1,15 @@
-# Case 4 (paper IV-A): a blocking chain of two moves. The yellow_blue hides
-# the pink_blue completely and the pink_cylinder hides part of the
-# yellow_blue, so the yellow_blue cannot be grasped. The cylinder must go
-# first, far enough to the right that the yellow_blue then has a free,
-# unoccluded place; then the yellow_blue moves and the target is declared.
+# Case 4 (paper IV-A, Fig. 5 middle): a blocking chain of two moves. The
+# yellow_blue hides the pink_blue completely and the pink_cylinder hides
+# part of the yellow_blue, so the yellow_blue cannot be grasped. Greedy makes
+# the cheapest move that uncovers the yellow_blue (MOVE_INSIDE(2, 10, 2), 5
+# cells), which leaves the yellow_blue only an expensive free place (23
+# cells). Looking ahead, the cylinder goes further at once
+# (MOVE_INSIDE(2, 6, 1), 10 cells) and frees a cheap place for the
+# yellow_blue (MOVE_INSIDE(1, 10, 2), 11 cells); then DECLARE_FIND(0).
 description: blocking chain, cylinder then yellow_blue
 target: pink_blue
 objects:
-  - {type: pink_blue, x: 1, y: 8, theta: 0}
-  - {type: yellow_blue, x: 5, y: 8, theta: 0}
-  - {type: pink_cylinder, x: 9, y: 10, theta: 0}
-  - {type: orange_block, x: 9, y: 2, theta: 0}
+  - {type: pink_blue, x: 1, y: 5, theta: 0}
+  - {type: yellow_blue, x: 6, y: 5, theta: 0}
+  - {type: pink_cylinder, x: 10, y: 3, theta: 0}
+  - {type: orange_block, x: 9, y: 11, theta: 0}

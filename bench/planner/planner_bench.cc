@@ -55,6 +55,9 @@ std::string RockSampleRun(const RockSample& m, const std::string& name, int budg
   o.num_scenarios = 500;
   o.max_depth = 90;
   o.time_per_step = std::chrono::milliseconds(budget_ms);
+  o.max_particles = 4000000;
+  o.max_value_nodes = 400000;
+  o.max_action_nodes = 800000;
   Despot<RockSample> despot(m, o);
   std::vector<double> returns;
   double trials = 0.0, search_ms = 0.0, max_ms = 0.0;
