@@ -132,3 +132,30 @@ TEST(DespotObjectSearch, SameSeedSameAction) {
 
 }  // namespace
 }  // namespace actsee::planner
+
+namespace actsee::planner {
+namespace {
+
+TEST(Bounds, BracketTheClairvoyantValueOnEveryCase) {
+  const ObjectSearchModel model = testing::MakeModel();
+  for (int n = 1; n <= 8; ++n) {
+    const SearchState s = model.FromScene(LoadCase(n));
+    const double v = ClairvoyantValue(model, s).value;
+    EXPECT_LE(model.ParticleLowerBound(s), v + 1e-9) << "case " << n;
+    EXPECT_GE(model.ParticleUpperBound(s), v - 1e-9) << "case " << n;
+  }
+}
+
+TEST(Bounds, PaperUpperBoundChargesOnePerMove) {
+  ObjectSearchOptions options;
+  options.upper_bound = UpperBoundKind::kPaper;
+  const ObjectSearchModel paper = testing::MakeModel(options);
+  const ObjectSearchModel admissible = testing::MakeModel();
+  const SearchState s = testing::HiddenTarget();
+  // Greedy knowing the target: one revealing move (cost 1), then the find.
+  EXPECT_DOUBLE_EQ(paper.ParticleUpperBound(s), -1.0 + 0.95 * 10.0);
+  EXPECT_DOUBLE_EQ(admissible.ParticleUpperBound(s), -3.0 + 0.95 * 10.0);
+}
+
+}  // namespace
+}  // namespace actsee::planner
