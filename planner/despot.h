@@ -197,7 +197,9 @@ class Despot {
     while (true) {
       if (options_.max_trials) {
         if (trials >= *options_.max_trials) break;
-      } else if (std::chrono::steady_clock::now() >= deadline) {
+      } else if (trials > 0 && std::chrono::steady_clock::now() >= deadline) {
+        // At least one trial, so that the root is expanded whatever the
+        // clock says; a step overruns its budget by at most one trial.
         break;
       }
       if (Gap(0) <= 1e-9) break;
