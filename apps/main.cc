@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   actsee::apps::AddTablesCommands(app);
   actsee::apps::AddDatagenCommands(app);
   actsee::apps::AddTrainCommands(app);
+  actsee::apps::AddPlanCommands(app);
 
   try {
     app.parse(argc, argv);
