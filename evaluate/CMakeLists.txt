@@ -1,8 +1,16 @@
 # actsee::evaluate: reports and pictures (OpenCV stays PRIVATE here).
-add_library(actsee_evaluate scene_picture.cc)
+add_library(actsee_evaluate
+  scene_picture.cc
+  stats.cc
+  confusion_report.cc
+  position_report.cc
+  table_calibration.cc
+  plot.cc
+  report_directory.cc
+  report_files.cc)
 add_library(actsee::evaluate ALIAS actsee_evaluate)
 target_link_libraries(actsee_evaluate
-  PUBLIC actsee::core
-  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
+  PUBLIC actsee::core actsee::planner
+  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)
 target_include_directories(actsee_evaluate SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 actsee_set_warnings(actsee_evaluate)

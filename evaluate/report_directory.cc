@@ -1,0 +1,91 @@
+// Whole-or-nothing report directories.
+#include "evaluate/report_directory.h"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <system_error>
+
+#include <unistd.h>
+
+#include "core/error.h"
+
+namespace actsee::evaluate {
+namespace fs = std::filesystem;
+namespace {
+
+fs::path Parent(const fs::path& out) {
+  const fs::path parent = out.parent_path();
+  return parent.empty() ? fs::path(".") : parent;
+}
+
+fs::path Normalised(const std::string& out) {
+  fs::path p(out);
+  // "reports/x/" names the same directory as "reports/x".
+  if (!p.has_filename()) p = p.parent_path();
+  return p;
+}
+
+}  // namespace
+
+void CheckReportDirectory(const std::string& out) {
+  if (out.empty()) throw InputError("--out: an output directory is required");
+  const fs::path path = Normalised(out);
+  std::error_code ec;
+  const fs::path parent = Parent(path);
+  if (!fs::is_directory(parent, ec)) {
+    throw InputError(out + ": cannot write report (" + parent.string() + " is not a directory)");
+  }
+  if (::access(parent.c_str(), W_OK | X_OK) != 0) {
+    throw InputError(out + ": cannot write report (" + std::strerror(errno) + ")");
+  }
+  if (fs::exists(path, ec) && !fs::is_directory(path, ec)) {
+    throw InputError(out + ": cannot write report (exists and is not a directory)");
+  }
+}
+
+void WriteReportDirectory(const std::string& out, const std::vector<ReportFile>& files) {
+  CheckReportDirectory(out);
+  const fs::path path = Normalised(out);
+  const std::string pid = std::to_string(static_cast<long>(::getpid()));
+  const fs::path temp = path.string() + ".tmp-" + pid;
+  std::error_code ec;
+  fs::remove_all(temp, ec);
+  if (!fs::create_directory(temp, ec)) {
+    throw InputError(out + ": cannot write report (" + ec.message() + ")");
+  }
+  const auto abandon = [&](const std::string& why) {
+    std::error_code ignored;
+    fs::remove_all(temp, ignored);
+    throw InputError(out + ": cannot write report (" + why + ")");
+  };
+  for (const ReportFile& f : files) {
+    if (f.name.empty() || f.name.find('/') != std::string::npos || f.name == "." || f.name == "..") {
+      abandon("bad file name '" + f.name + "'");
+    }
+    std::ofstream stream(temp / f.name, std::ios::binary | std::ios::trunc);
+    stream.write(f.bytes.data(), static_cast<std::streamsize>(f.bytes.size()));
+    stream.flush();
+    if (!stream) abandon(f.name + ": write failed");
+  }
+  if (fs::exists(path, ec)) {
+    const fs::path old = path.string() + ".old-" + pid;
+    fs::remove_all(old, ec);
+    fs::rename(path, old, ec);
+    if (ec) abandon("cannot move the old report aside: " + ec.message());
+    fs::rename(temp, path, ec);
+    if (ec) {
+      std::error_code ignored;
+      fs::rename(old, path, ignored);
+      abandon(ec.message());
+    }
+    fs::remove_all(old, ec);
+    return;
+  }
+  fs::rename(temp, path, ec);
+  if (ec) abandon(ec.message());
+}
+
+}  // namespace actsee::evaluate

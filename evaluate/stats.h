@@ -1,0 +1,73 @@
+// Classification statistics for the evaluation reports (DESIGN.md section 8):
+// confusion matrices, accuracy with a Wilson interval, macro-F1 with a
+// seeded cluster bootstrap interval. Plain inputs only, so every number is
+// tested without HDF5 or libsvm.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace actsee::evaluate {
+
+// A two-sided interval [lower, upper] for a statistic.
+struct Interval {
+  double lower = 0.0;
+  double upper = 0.0;
+};
+
+// Square confusion matrix: counts[true][predicted].
+class ConfusionMatrix {
+ public:
+  explicit ConfusionMatrix(int num_types = 0);
+
+  int num_types() const { return num_types_; }
+  void Add(int true_type, int predicted_type, std::int64_t weight = 1);
+  std::int64_t Count(int true_type, int predicted_type) const;
+  std::int64_t RowTotal(int true_type) const;
+  std::int64_t ColumnTotal(int predicted_type) const;
+  std::int64_t Total() const;
+  std::int64_t Correct() const;
+
+  // counts[t][p] / RowTotal(t); a row with no samples is all zeros.
+  std::vector<double> RowNormalised() const;
+  // Share of samples on the diagonal; 0 for an empty matrix.
+  double Accuracy() const;
+  // Mean over the types that occur (as truth or as prediction) of
+  // F1 = 2 tp / (2 tp + fp + fn); types absent from both are left out, as
+  // scikit-learn does with `labels` limited to those present. 0 when empty.
+  double MacroF1() const;
+  // Per-type F1 (0 for a type that never occurs).
+  std::vector<double> PerTypeF1() const;
+
+  const std::vector<std::int64_t>& counts() const { return counts_; }
+
+ private:
+  int num_types_ = 0;
+  std::vector<std::int64_t> counts_;
+};
+
+// Wilson score interval for a binomial proportion (successes of trials) at
+// the normal quantile z (1.96: 95%). [0, 0] for zero trials.
+Interval WilsonInterval(std::int64_t successes, std::int64_t trials, double z = 1.96);
+
+// One labelled prediction, with the resampling unit it belongs to.
+struct LabelledPrediction {
+  int true_type = 0;
+  int predicted_type = 0;
+  std::int64_t group = 0;  // resampling unit (the scene id)
+};
+
+struct BootstrapOptions {
+  int replicates = 1000;
+  double confidence = 0.95;
+  std::uint64_t seed = 1;
+};
+
+// Percentile interval of macro-F1 from a cluster bootstrap: each replicate
+// draws as many groups as there are, with replacement, and takes all their
+// predictions (clusters of one scene are not independent, so scenes are the
+// unit). Deterministic for a seed. [0, 0] for no predictions.
+Interval BootstrapMacroF1(const std::vector<LabelledPrediction>& predictions, int num_types,
+                          const BootstrapOptions& options);
+
+}  // namespace actsee::evaluate
