@@ -1,5 +1,6 @@
 # The `actsee` command line (CLI11): one binary, subcommands per stage.
-add_executable(actsee main.cc world_options.cc scene_commands.cc tables_commands.cc plan_commands.cc)
+add_executable(actsee main.cc world_options.cc scene_commands.cc tables_commands.cc plan_commands.cc
+  evaluate_commands.cc)
 target_include_directories(actsee PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(actsee PRIVATE
   actsee::core actsee::core_yaml actsee::evaluate actsee::tables actsee::planner

@@ -9,5 +9,6 @@ namespace actsee::apps {
 void AddSceneCommands(CLI::App& app);
 void AddTablesCommands(CLI::App& app);
 void AddPlanCommands(CLI::App& app);
+void AddEvaluateCommands(CLI::App& app);
 
 }  // namespace actsee::apps

@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   actsee::apps::AddSceneCommands(app);
   actsee::apps::AddTablesCommands(app);
   actsee::apps::AddPlanCommands(app);
+  actsee::apps::AddEvaluateCommands(app);
 
   try {
     app.parse(argc, argv);

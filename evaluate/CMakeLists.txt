@@ -7,10 +7,13 @@ add_library(actsee_evaluate
   table_calibration.cc
   plot.cc
   report_directory.cc
-  report_files.cc)
+  report_files.cc
+  dataset_reports.cc
+  table_one.cc)
 add_library(actsee::evaluate ALIAS actsee_evaluate)
 target_link_libraries(actsee_evaluate
   PUBLIC actsee::core actsee::planner
-  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)
+  PRIVATE actsee::models actsee::datagen Threads::Threads
+    opencv_core opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)
 target_include_directories(actsee_evaluate SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 actsee_set_warnings(actsee_evaluate)

@@ -5,3 +5,10 @@ actsee_add_test(evaluate_table_calibration_test SOURCES table_calibration_test.c
 actsee_add_test(evaluate_plot_test SOURCES plot_test.cc LIBS actsee::evaluate)
 actsee_add_test(evaluate_report_files_test SOURCES report_files_test.cc report_directory_test.cc
   LIBS actsee::evaluate nlohmann_json::nlohmann_json)
+actsee_add_test(evaluate_commands_test SOURCES evaluate_commands_test.cc
+  LIBS actsee::models actsee::datagen actsee::tables nlohmann_json::nlohmann_json
+  LABELS integration)
+add_dependencies(evaluate_commands_test actsee)
+actsee_add_test(evaluate_table_one_test SOURCES table_one_test.cc
+  LIBS actsee::evaluate actsee::core_yaml nlohmann_json::nlohmann_json LABELS integration)
+add_dependencies(evaluate_table_one_test actsee)

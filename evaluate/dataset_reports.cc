@@ -1,0 +1,270 @@
+// From TEST.h5 + models/ (+ T.ptab) to a report directory.
+#include "evaluate/dataset_reports.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <thread>
+#include <vector>
+
+#include "core/error.h"
+#include "datagen/dataset.h"
+#include "evaluate/confusion_report.h"
+#include "evaluate/position_report.h"
+#include "evaluate/report_files.h"
+#include "evaluate/table_calibration.h"
+#include "models/colour_svm.h"
+#include "models/position_regressor.h"
+#include "planner/table_reader.h"
+
+namespace actsee::evaluate {
+namespace {
+
+constexpr int kThetaLevels = 10;
+constexpr int kOcclusionLevels = 10;
+
+std::string JoinNames(const std::vector<std::string>& names) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < names.size(); ++i) out += (i ? ", " : "") + names[i];
+  return out + "]";
+}
+
+std::string ManifestOf(const std::string& dir) { return dir + "/manifest.json"; }
+
+// The dataset's type names must be the models' (same order: the type column
+// indexes both).
+void CheckTypeNames(const datagen::Dataset& data, const models::ModelProvenance& model,
+                    const std::string& models_dir, const std::string& model_name) {
+  if (data.type_names != model.type_names) {
+    throw InputError(ManifestOf(models_dir) + ": " + model_name + " type names " +
+                     JoinNames(model.type_names) + " differ from " + data.path + "'s " +
+                     JoinNames(data.type_names) + ": dataset and models do not belong together");
+  }
+}
+
+// Rows that are not merges; @throws InputError when there are none.
+std::vector<std::size_t> UsableRows(const datagen::Dataset& data, std::size_t* merged) {
+  const datagen::ClusterTable& c = data.clusters;
+  std::vector<std::size_t> rows;
+  *merged = 0;
+  for (std::size_t r = 0; r < c.rows(); ++r) {
+    if (c.merged[r] != 0) {
+      ++*merged;
+    } else {
+      rows.push_back(r);
+    }
+  }
+  if (rows.empty()) {
+    throw InputError(data.path + ": clusters: the test set is empty" +
+                     (*merged > 0 ? std::string(" (every cluster is a merge)") : std::string()));
+  }
+  return rows;
+}
+
+int ThreadCount(int requested) {
+  if (requested > 0) return requested;
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+// PredictProba over the given rows, split into contiguous blocks across
+// threads; every row's result is independent of the split.
+std::vector<double> Classify(const models::ColourSvm& svm, const datagen::ClusterTable& table,
+                             const std::vector<std::size_t>& rows, int threads) {
+  const int n = svm.num_types();
+  const int width = svm.width();
+  if (table.spec.histogram_size() != width) {
+    throw InputError("histogram width " + std::to_string(table.spec.histogram_size()) +
+                     " differs from the SVM's " + std::to_string(width));
+  }
+  std::vector<double> out(rows.size() * static_cast<std::size_t>(n));
+  const std::size_t workers = std::min<std::size_t>(static_cast<std::size_t>(ThreadCount(threads)),
+                                                    std::max<std::size_t>(1, rows.size() / 64));
+  const auto work = [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      svm.PredictProba(table.histogram.data() + rows[i] * static_cast<std::size_t>(width),
+                       out.data() + i * n);
+    }
+  };
+  if (workers <= 1) {
+    work(0, rows.size());
+    return out;
+  }
+  std::vector<std::thread> pool;
+  const std::size_t block = (rows.size() + workers - 1) / workers;
+  for (std::size_t w = 0; w < workers; ++w) {
+    const std::size_t begin = w * block, end = std::min(rows.size(), begin + block);
+    if (begin < end) pool.emplace_back(work, begin, end);
+  }
+  for (std::thread& t : pool) t.join();
+  return out;
+}
+
+struct Loaded {
+  datagen::Dataset data;
+  models::ColourSvm svm;
+  models::ModelProvenance provenance;
+  std::vector<std::size_t> rows;
+  std::size_t merged = 0;
+  std::vector<double> probabilities;  // [rows.size()][num_types]
+};
+
+Loaded LoadClassified(const DatasetReportOptions& o, const std::string& data_path) {
+  Loaded l;
+  l.data = datagen::ReadDataset(data_path);
+  l.svm = models::ColourSvm::Load(o.models_dir, l.data.clusters.spec, &l.provenance);
+  CheckTypeNames(l.data, l.provenance, o.models_dir, "colour_svm");
+  if (!l.svm.has_probability()) {
+    throw InputError(ManifestOf(o.models_dir) + ": colour_svm.probability: false, but the "
+                     "reports need the SVM's probability outputs");
+  }
+  l.rows = UsableRows(l.data, &l.merged);
+  l.probabilities = Classify(l.svm, l.data.clusters, l.rows, o.threads);
+  return l;
+}
+
+Provenance BaseProvenance(const DatasetReportOptions& o, const datagen::Dataset& data) {
+  return {{"dataset", data.path},
+          {"dataset_content_hash", data.content_hash},
+          {"dataset_tool_version", data.tool_version},
+          {"models", o.models_dir}};
+}
+
+std::string Fixed(double v, int decimals = 3) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.*f", decimals, v);
+  return buffer;
+}
+
+int Argmax(const double* p, int n) { return static_cast<int>(std::max_element(p, p + n) - p); }
+
+std::vector<CalibrationSample> Samples(const Loaded& l) {
+  const int n = l.svm.num_types();
+  const datagen::ClusterTable& c = l.data.clusters;
+  std::vector<CalibrationSample> out;
+  out.reserve(l.rows.size());
+  for (std::size_t i = 0; i < l.rows.size(); ++i) {
+    const std::size_t r = l.rows[i];
+    CalibrationSample s;
+    s.true_type = c.type[r];
+    s.theta_level = c.theta_level[r];
+    s.occlusion_level = c.occlusion_level[r];
+    s.scene_id = c.scene_id[r];
+    s.probabilities.assign(l.probabilities.begin() + static_cast<std::ptrdiff_t>(i * n),
+                           l.probabilities.begin() + static_cast<std::ptrdiff_t>((i + 1) * n));
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+}  // namespace
+
+DatasetReportSummary RunConfusionReport(const DatasetReportOptions& o) {
+  CheckReportDirectory(o.out_dir);
+  const Loaded l = LoadClassified(o, o.data_path);
+  const datagen::ClusterTable& c = l.data.clusters;
+  const int n = l.svm.num_types();
+  std::vector<ClassifiedCluster> clusters;
+  clusters.reserve(l.rows.size());
+  for (std::size_t i = 0; i < l.rows.size(); ++i) {
+    const std::size_t r = l.rows[i];
+    clusters.push_back({c.type[r], Argmax(l.probabilities.data() + i * n, n), c.theta_level[r],
+                        c.occlusion_level[r], c.visib_fract[r], c.scene_id[r]});
+  }
+  ConfusionOptions options;
+  options.theta_levels = kThetaLevels;
+  options.occlusion_levels = kOcclusionLevels;
+  options.bootstrap.replicates = o.bootstrap_replicates;
+  options.bootstrap.seed = o.seed;
+  ConfusionReport report;
+  try {
+    report = MakeConfusionReport(clusters, l.provenance.type_names, options);
+  } catch (const InputError& e) {
+    throw InputError(l.data.path + ": " + e.what());
+  }
+  Provenance p = BaseProvenance(o, l.data);
+  p["merged_left_out"] = std::to_string(l.merged);
+  WriteReportDirectory(o.out_dir, ConfusionReportFiles(report, p));
+  return {l.rows.size(), l.merged,
+          "accuracy " + Fixed(report.overall.accuracy) + " [" +
+              Fixed(report.overall.accuracy_ci.lower) + ", " +
+              Fixed(report.overall.accuracy_ci.upper) + "], macro-F1 " +
+              Fixed(report.overall.macro_f1)};
+}
+
+DatasetReportSummary RunPositionReport(const DatasetReportOptions& o) {
+  CheckReportDirectory(o.out_dir);
+  const datagen::Dataset data = datagen::ReadDataset(o.data_path);
+  models::ModelProvenance provenance;
+  const models::PositionRegressor regressor =
+      models::PositionRegressor::Load(o.models_dir, data.clusters.spec, &provenance);
+  if (!provenance.type_names.empty()) {
+    CheckTypeNames(data, provenance, o.models_dir, "position_regressor");
+  }
+  std::size_t merged = 0;
+  const std::vector<std::size_t> rows = UsableRows(data, &merged);
+  const std::vector<models::PositionCm> predicted = regressor.Predict(data.clusters);
+  const datagen::ClusterTable& c = data.clusters;
+  std::vector<PositionSample> samples;
+  samples.reserve(rows.size());
+  for (std::size_t r : rows) {
+    const models::PositionCm centroid = models::PositionRegressor::Centroid(c, r);
+    PositionSample s;
+    s.occlusion_level = c.occlusion_level[r];
+    s.true_x_cm = c.x_cm[r];
+    s.true_y_cm = c.y_cm[r];
+    s.predicted_x_cm = predicted[r].x;
+    s.predicted_y_cm = predicted[r].y;
+    s.centroid_x_cm = centroid.x;
+    s.centroid_y_cm = centroid.y;
+    samples.push_back(s);
+  }
+  PositionReport report;
+  try {
+    report = MakePositionReport(samples);
+  } catch (const InputError& e) {
+    throw InputError(data.path + ": " + e.what());
+  }
+  Provenance p = BaseProvenance(o, data);
+  p["merged_left_out"] = std::to_string(merged);
+  WriteReportDirectory(o.out_dir, PositionReportFiles(report, p));
+  return {rows.size(), merged,
+          "MAE " + Fixed(report.overall.model.mae_cm, 2) + " cm (centroid " +
+              Fixed(report.overall.centroid.mae_cm, 2) + " cm), in cell " +
+              Fixed(report.overall.model.in_cell) + " (centroid " +
+              Fixed(report.overall.centroid.in_cell) + ")"};
+}
+
+DatasetReportSummary RunTablesReport(const DatasetReportOptions& o) {
+  CheckReportDirectory(o.out_dir);
+  if (o.table_path.empty()) throw InputError("--table: a table file is required");
+  const planner::ObservationTable table = planner::ReadObservationTable(o.table_path);
+  const Loaded l = LoadClassified(o, o.data_path);
+  if (table.type_names() != l.provenance.type_names) {
+    throw InputError(o.table_path + ": type names " + JoinNames(table.type_names()) +
+                     " differ from the models' " + JoinNames(l.provenance.type_names) + " (" +
+                     ManifestOf(o.models_dir) + ")");
+  }
+  const std::vector<CalibrationSample> test = Samples(l);
+  std::vector<CalibrationSample> calibration;
+  if (!o.calib_path.empty()) {
+    const Loaded calib = LoadClassified(o, o.calib_path);
+    calibration = Samples(calib);
+  }
+  TableCalibrationReport report;
+  try {
+    report = MakeTableCalibrationReport(table, test, calibration, o.folds);
+  } catch (const InputError& e) {
+    throw InputError(l.data.path + ": " + e.what());
+  }
+  Provenance p = BaseProvenance(o, l.data);
+  p["table"] = o.table_path;
+  p["merged_left_out"] = std::to_string(l.merged);
+  if (!o.calib_path.empty()) p["calibration"] = o.calib_path;
+  for (const auto& [key, value] : table.provenance()) p["table." + key] = value;
+  WriteReportDirectory(o.out_dir, TableCalibrationFiles(report, p));
+  return {l.rows.size(), l.merged,
+          "log-likelihood " + Fixed(report.table_log_likelihood, 4) + " nats (add-one " +
+              Fixed(report.add_one_log_likelihood, 4) + "), ECE " +
+              Fixed(report.reliability.expected_calibration_error, 4)};
+}
+
+}  // namespace actsee::evaluate

@@ -1,0 +1,376 @@
+// Table I: scenarios x planners x seeded runs, over a pool of threads.
+#include "evaluate/table_one.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+#include "core/version.h"
+#include "evaluate/plot.h"
+#include "evaluate/report_files.h"
+#include "planner/clairvoyant.h"
+#include "planner/episode.h"
+#include "planner/object_search.h"
+#include "planner/policies.h"
+
+namespace actsee::evaluate {
+namespace {
+
+bool KnownPlanner(const std::string& name) {
+  return name == "despot" || name == "greedy" || name == "out-only";
+}
+
+std::string DisplayName(const std::string& planner) {
+  if (planner == "despot") return "DESPOT";
+  if (planner == "greedy") return "Greedy";
+  if (planner == "out-only") return "\"Out-only\"";
+  return planner;
+}
+
+// "case3" -> 3; 0 when the name is not caseN with N in 1..8.
+int CaseNumber(const std::string& name) {
+  if (name.size() == 5 && name.compare(0, 4, "case") == 0 && name[4] >= '1' && name[4] <= '8') {
+    return name[4] - '0';
+  }
+  return 0;
+}
+
+std::string Column(const std::string& name) {
+  const int n = CaseNumber(name);
+  return n > 0 ? "(" + std::to_string(n) + ")" : name;
+}
+
+std::string Fixed(double v, int decimals = 2) {
+  char buffer[48];
+  std::snprintf(buffer, sizeof(buffer), "%.*f", decimals, v);
+  return buffer;
+}
+
+// What one worker thread owns: a model per scenario and a policy per
+// (scenario, planner), made on first use. Models hold caches, so threads
+// never share one.
+struct Worker {
+  std::vector<std::unique_ptr<planner::ObjectSearchModel>> models;
+  std::vector<planner::SearchState> truths;
+  std::vector<std::unique_ptr<planner::SearchPolicy>> policies;  // [scenario * planners + p]
+};
+
+}  // namespace
+
+std::uint64_t RunSeed(std::uint64_t seed, int run) {
+  return planner::internal::SplitMix64(seed * 1000003ULL + static_cast<std::uint64_t>(run));
+}
+
+std::uint64_t DespotSeed(std::uint64_t run_seed) { return planner::internal::SplitMix64(run_seed); }
+
+TableOneResult RunTableOne(const core::Catalog& catalog, const core::Shelf& shelf,
+                           const planner::ObservationTable& table,
+                           const std::vector<TableOneScenario>& scenarios,
+                           const TableOneOptions& options, const Progress& progress) {
+  if (scenarios.empty()) throw InputError("benchmark: no scenarios");
+  if (options.planners.empty()) throw InputError("benchmark: no planners");
+  for (const std::string& p : options.planners) {
+    if (!KnownPlanner(p)) {
+      throw InputError("--planners: unknown planner '" + p + "' (expected despot, greedy, out-only)");
+    }
+  }
+  if (options.runs < 1) throw InputError("--runs: must be >= 1");
+  if (options.step_cap < 1) throw InputError("--step-cap: must be >= 1");
+  planner::DespotOptions despot;
+  despot.num_scenarios = options.num_scenarios;
+  despot.max_depth = options.depth;
+  despot.max_trials = options.trials;
+  std::string why;
+  if (!despot.IsValid(&why)) throw InputError("despot options: " + why);
+  planner::EpisodeOptions episode;
+  episode.step_cap = options.step_cap;
+
+  const auto make_model = [&](std::size_t s) {
+    const TableOneScenario& sc = scenarios[s];
+    try {
+      return std::make_unique<planner::ObjectSearchModel>(catalog, shelf, table,
+                                                          sc.scene.target_type);
+    } catch (const InputError& e) {
+      throw InputError(sc.path + ": " + e.what());
+    }
+  };
+  // Check every scenario against the table before any thread starts.
+  for (std::size_t s = 0; s < scenarios.size(); ++s) {
+    for (std::size_t o = 0; o < scenarios[s].scene.objects.size(); ++o) {
+      const std::string& name = catalog.type(scenarios[s].scene.objects[o].type).name;
+      const auto& names = table.type_names();
+      if (std::find(names.begin(), names.end(), name) == names.end()) {
+        throw InputError(scenarios[s].path + ": objects[" + std::to_string(o) + "].type " + name +
+                         " is not in the table");
+      }
+    }
+    const auto model = make_model(s);
+    try {
+      (void)model->FromScene(scenarios[s].scene);
+    } catch (const InputError& e) {
+      throw InputError(scenarios[s].path + ": " + e.what());
+    }
+  }
+
+  const std::size_t num_s = scenarios.size(), num_p = options.planners.size();
+  const std::size_t runs = static_cast<std::size_t>(options.runs);
+  TableOneResult result;
+  result.options = options;
+  result.scenarios.resize(num_s);
+  for (std::size_t s = 0; s < num_s; ++s) {
+    result.scenarios[s].name = scenarios[s].name;
+    result.scenarios[s].rewards.assign(num_p, std::vector<double>(runs, 0.0));
+  }
+  std::vector<std::vector<std::vector<planner::EpisodeResult>>> episodes(
+      num_s, std::vector<std::vector<planner::EpisodeResult>>(
+                 num_p, std::vector<planner::EpisodeResult>(runs)));
+  // Jobs: one clairvoyant bound per scenario, then every episode; the
+  // longest (DESPOT) first so that threads finish together.
+  const long long total = static_cast<long long>(num_s + num_s * num_p * runs);
+  std::atomic<long long> next{0};
+  std::atomic<bool> failed{false};
+  std::mutex mutex;
+  std::exception_ptr error;
+  long long done = 0;
+  const auto work = [&]() {
+    Worker w;
+    w.models.resize(num_s);
+    w.truths.resize(num_s);
+    w.policies.resize(num_s * num_p);
+    const auto model_of = [&](std::size_t s) -> const planner::ObjectSearchModel& {
+      if (!w.models[s]) {
+        w.models[s] = make_model(s);
+        w.truths[s] = w.models[s]->FromScene(scenarios[s].scene);
+      }
+      return *w.models[s];
+    };
+    try {
+      for (long long job = next++; job < total && !failed; job = next++) {
+        if (job < static_cast<long long>(num_s)) {
+          const std::size_t s = static_cast<std::size_t>(job);
+          const planner::ClairvoyantResult c = planner::ClairvoyantValue(model_of(s), w.truths[s]);
+          result.scenarios[s].clairvoyant = c.value;
+          result.scenarios[s].clairvoyant_exact = c.exact;
+        } else {
+          const std::size_t e = static_cast<std::size_t>(job) - num_s;
+          const std::size_t p = e / (num_s * runs);
+          const std::size_t s = (e / runs) % num_s;
+          const int run = static_cast<int>(e % runs);
+          const planner::ObjectSearchModel& model = model_of(s);
+          std::unique_ptr<planner::SearchPolicy>& policy = w.policies[s * num_p + p];
+          const std::string& name = options.planners[p];
+          if (!policy) {
+            if (name == "despot") {
+              policy = std::make_unique<planner::DespotPolicy>(model, despot, options.seed);
+            } else if (name == "greedy") {
+              policy = std::make_unique<planner::GreedyPolicy>(model);
+            } else {
+              policy = std::make_unique<planner::OutOnlyPolicy>(model);
+            }
+          }
+          const std::uint64_t run_seed = RunSeed(options.seed, run);
+          if (auto* d = dynamic_cast<planner::DespotPolicy*>(policy.get())) {
+            d->set_seed(DespotSeed(run_seed));
+          }
+          episodes[s][p][run] = planner::RunEpisode(model, w.truths[s], *policy, run_seed, episode);
+        }
+        if (progress) {
+          std::lock_guard<std::mutex> lock(mutex);
+          progress(++done, total);
+        }
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!error) error = std::current_exception();
+      failed = true;
+    }
+  };
+  const int threads = options.threads > 0
+                          ? options.threads
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+
+  for (std::size_t s = 0; s < num_s; ++s) {
+    ScenarioResult& r = result.scenarios[s];
+    for (std::size_t p = 0; p < num_p; ++p) {
+      CellStats c;
+      c.runs = options.runs;
+      double sum = 0.0, steps = 0.0;
+      int successes = 0;
+      for (std::size_t k = 0; k < runs; ++k) {
+        const planner::EpisodeResult& e = episodes[s][p][k];
+        r.rewards[p][k] = e.discounted_reward;
+        sum += e.discounted_reward;
+        steps += e.steps;
+        successes += e.success ? 1 : 0;
+        c.step_cap_hits += e.step_cap_hit ? 1 : 0;
+      }
+      // The same arithmetic, in the same order, as `actsee plan`.
+      c.mean_reward = sum / static_cast<double>(runs);
+      double var = 0.0;
+      for (double v : r.rewards[p]) var += (v - c.mean_reward) * (v - c.mean_reward);
+      c.std_reward = runs > 1 ? std::sqrt(var / static_cast<double>(runs - 1)) : 0.0;
+      c.success_rate = static_cast<double>(successes) / static_cast<double>(runs);
+      c.mean_steps = steps / static_cast<double>(runs);
+      r.cells.push_back(c);
+    }
+  }
+  return result;
+}
+
+std::optional<PaperFigure> PaperTableOne(int case_number, const std::string& planner) {
+  // Table I of the paper, columns (1)..(8); NaN marks the paper's "-".
+  static const double kMean[3][8] = {
+      {-11.87, 0.50, -4.50, -16.25, -5.52, -190.50, -190.50, -10.50},
+      {-12.43, 0.50, -8.58, -19.66, -5.52, -190.50, NAN, NAN},
+      {-354.31, -190.50, -190.50, -380.98, -190.50, -190.50, -190.50, -190.50}};
+  static const double kStd[3][8] = {{4.41, 0.00, 0.00, 0.56, 0.00, 0.00, 0.00, 0.15},
+                                    {0.00, 0.00, 0.00, 0.0, 0.00, 0.00, NAN, NAN},
+                                    {66.09, 0.00, 0.00, 0.00, 0.00, 0.00, 0.00, 0.00}};
+  static const double kSuccess[3][8] = {{0.92, 0.97, 0.98, 0.84, 1.00, 1.00, 1.00, 0.83},
+                                        {1.00, 1.00, 1.00, 1.00, 1.00, 1.00, NAN, NAN},
+                                        {1.00, 1.00, 1.00, 1.00, 1.00, 1.00, 1.00, 1.00}};
+  if (case_number < 1 || case_number > 8) return std::nullopt;
+  int row = -1;
+  if (planner == "despot") row = 0;
+  if (planner == "greedy") row = 1;
+  if (planner == "out-only") row = 2;
+  if (row < 0 || std::isnan(kMean[row][case_number - 1])) return std::nullopt;
+  return PaperFigure{kMean[row][case_number - 1], kStd[row][case_number - 1],
+                     kSuccess[row][case_number - 1]};
+}
+
+std::vector<ReportFile> TableOneFiles(const TableOneResult& result, const std::string& table_path) {
+  const TableOneOptions& o = result.options;
+  using nlohmann::json;
+  json j;
+  j["report"] = "table1";
+  j["table"] = table_path;
+  j["tool_version"] = kVersion;
+  j["settings"] = {{"runs", o.runs},           {"seed", o.seed},
+                   {"despot_trials", o.trials}, {"despot_scenarios", o.num_scenarios},
+                   {"despot_depth", o.depth},   {"step_cap", o.step_cap},
+                   {"planners", o.planners},
+                   {"seeds", "run r: SplitMix64(seed * 1000003 + r), as actsee plan"}};
+  std::ostringstream csv;
+  csv << "scenario,planner,runs,mean_discounted_reward,std_discounted_reward,success_rate,"
+         "step_cap_hits,mean_steps,clairvoyant,paper_mean,paper_std,paper_success_rate\n";
+  for (const ScenarioResult& s : result.scenarios) {
+    json js = {{"scenario", s.name},
+               {"clairvoyant", s.clairvoyant},
+               {"clairvoyant_exact", s.clairvoyant_exact}};
+    for (std::size_t p = 0; p < o.planners.size(); ++p) {
+      const CellStats& c = s.cells[p];
+      const auto paper = PaperTableOne(CaseNumber(s.name), o.planners[p]);
+      json cell = {{"planner", o.planners[p]},
+                   {"runs", c.runs},
+                   {"mean_discounted_reward", c.mean_reward},
+                   {"std_discounted_reward", c.std_reward},
+                   {"success_rate", c.success_rate},
+                   {"step_cap_hits", c.step_cap_hits},
+                   {"mean_steps", c.mean_steps},
+                   {"discounted_rewards", s.rewards[p]}};
+      if (paper) {
+        cell["paper"] = {{"mean_discounted_reward", paper->mean_reward},
+                         {"std_discounted_reward", paper->std_reward},
+                         {"success_rate", paper->success_rate}};
+      }
+      js["planners"].push_back(cell);
+      csv << CsvField(s.name) << ',' << o.planners[p] << ',' << c.runs << ','
+          << CsvNumber(c.mean_reward) << ',' << CsvNumber(c.std_reward) << ','
+          << CsvNumber(c.success_rate) << ',' << c.step_cap_hits << ',' << CsvNumber(c.mean_steps)
+          << ',' << CsvNumber(s.clairvoyant) << ',' << (paper ? CsvNumber(paper->mean_reward) : "")
+          << ',' << (paper ? CsvNumber(paper->std_reward) : "") << ','
+          << (paper ? CsvNumber(paper->success_rate) : "") << '\n';
+    }
+    j["scenarios"].push_back(js);
+  }
+
+  // table1.md: the paper's layout, our row above the paper's for each planner.
+  std::ostringstream md;
+  md << "# Table I: comparison of POMDP planning and baseline algorithms\n\n";
+  md << "Table `" << table_path << "`; " << o.runs << " runs per cell, seed " << o.seed
+     << "; DESPOT K = " << o.num_scenarios << ", depth " << o.depth << ", " << o.trials
+     << " trials per step; step cap " << o.step_cap
+     << ". Rows marked *paper* are the figures of the paper's Table I (\"-\": the paper's "
+        "greedy loops).\n\n";
+  std::string header = "| |", rule = "|---|";
+  for (const ScenarioResult& s : result.scenarios) {
+    header += " " + Column(s.name) + " |";
+    rule += "---|";
+  }
+  const auto rows = [&](bool reward) {
+    std::string out;
+    for (std::size_t p = 0; p < o.planners.size(); ++p) {
+      std::string ours = "| " + DisplayName(o.planners[p]) + " |";
+      std::string paper_row = "| *paper* |";
+      bool any_paper = false;
+      for (const ScenarioResult& s : result.scenarios) {
+        const CellStats& c = s.cells[p];
+        ours += " " + (reward ? Fixed(c.mean_reward) + " (" + Fixed(c.std_reward) + ")"
+                              : Fixed(c.success_rate)) + " |";
+        const auto paper = PaperTableOne(CaseNumber(s.name), o.planners[p]);
+        const bool known_case = CaseNumber(s.name) > 0;
+        any_paper = any_paper || known_case;
+        paper_row += " " + (paper ? (reward ? Fixed(paper->mean_reward) + " (" +
+                                                  Fixed(paper->std_reward) + ")"
+                                            : Fixed(paper->success_rate))
+                                  : std::string(known_case ? "-" : "")) + " |";
+      }
+      out += ours + "\n";
+      if (any_paper) out += paper_row + "\n";
+    }
+    return out;
+  };
+  md << "## Average discounted reward (std)\n\n" << header << "\n" << rule << "\n" << rows(true);
+  md << "| Clairvoyant bound |";
+  for (const ScenarioResult& s : result.scenarios) {
+    md << " " << Fixed(s.clairvoyant) << (s.clairvoyant_exact ? "" : "*") << " |";
+  }
+  md << "\n\n## Success rate\n\n" << header << "\n" << rule << "\n" << rows(false);
+  md << "\nClairvoyant bound: the best discounted reward with the true types known (no planner "
+        "can beat it); * marks a bound that is not exact within its move limit.\n";
+
+  BarChartSpec bars;
+  bars.title = "Table I: mean discounted reward per scenario (error bars: std)";
+  bars.y_label = "mean discounted reward";
+  for (const ScenarioResult& s : result.scenarios) bars.categories.push_back(Column(s.name));
+  for (std::size_t p = 0; p < o.planners.size(); ++p) {
+    bars.series.push_back(o.planners[p]);
+    bars.values.emplace_back();
+    bars.errors.emplace_back();
+    for (const ScenarioResult& s : result.scenarios) {
+      bars.values.back().push_back(s.cells[p].mean_reward);
+      bars.errors.back().push_back(s.cells[p].std_reward);
+    }
+  }
+  bars.series.push_back("clairvoyant bound");
+  bars.values.emplace_back();
+  bars.errors.emplace_back();
+  for (const ScenarioResult& s : result.scenarios) {
+    bars.values.back().push_back(s.clairvoyant);
+    bars.errors.back().push_back(0.0);
+  }
+  bars.note = std::to_string(o.runs) + " runs per bar, seed " + std::to_string(o.seed) +
+              ", table " + table_path;
+  const std::vector<unsigned char> png = DrawBarChart(bars);
+  return {{"table1.md", md.str()},
+          {"table1.json", j.dump(2) + "\n"},
+          {"table1.csv", csv.str()},
+          {"table1.png", std::string(png.begin(), png.end())}};
+}
+
+}  // namespace actsee::evaluate

@@ -1,0 +1,196 @@
+// Integration tests of `actsee evaluate confusion|position|tables` on a
+// small synthetic dataset and models trained on its twin: the reports are
+// written whole, agree with the library, and every kind of bad input gets
+// one line, exit 1 and no report directory.
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "datagen/dataset.h"
+#include "models/colour_svm.h"
+#include "models/position_regressor.h"
+#include "tables/table_file.h"
+#include "tests/models/synthetic.h"
+#include "tests/support/temp_dir.h"
+
+namespace actsee::evaluate {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int exit_code = -1;
+  std::string out;
+};
+
+Result RunActsee(const std::string& args) {
+  const std::string command = std::string(ACTSEE_BINARY) + " " + args + " 2>&1";
+  Result r;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return r;
+  char buffer[4096];
+  std::size_t n = 0;
+  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+const std::vector<std::string> kNames = {"pink_blue",    "yellow_blue", "orange_block",
+                                         "pink_cylinder", "green_block", "purple_cup"};
+
+datagen::Dataset AsDataset(datagen::ClusterTable table, std::vector<std::string> names = kNames) {
+  datagen::Dataset d;
+  d.seed = 1;
+  d.tool_version = "test";
+  d.type_names = std::move(names);
+  d.config_yaml = "datagen: {}\n";
+  d.config_hash = "0123456789abcdef";
+  d.catalog_json = d.shelf_json = d.camera_json = "{}";
+  std::int64_t last = 0;
+  for (std::int64_t s : table.scene_id) last = std::max(last, s);
+  d.scene_begin = 0;
+  d.scene_end = last + 1;
+  d.total_scenes = last + 1;
+  for (std::int64_t s = 0; s <= last; ++s) {
+    d.scenes.scene_id.push_back(s);
+    d.scenes.object_count.push_back(3);
+    d.scenes.cluster_count.push_back(3);
+    d.scenes.missed_count.push_back(0);
+    d.scenes.merged_count.push_back(0);
+  }
+  d.clusters = std::move(table);
+  return d;
+}
+
+class EvaluateCommandsTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new actsee::testing::TempDir();
+    const datagen::ClusterTable train = actsee::testing::Synthetic(300, 1, 0.6);
+    models::ModelProvenance p;
+    p.feature_spec = train.spec;
+    p.type_names = kNames;
+    models::ColourSvmOptions options;
+    models::ColourSvm::Fit(train.histogram, train.spec.histogram_size(), train.type, 6, options)
+        .Save(Models(), p);
+    models::PositionRegressor::Fit(train, {}, {}).Save(Models(), p);
+    datagen::ClusterTable test = actsee::testing::Synthetic(240, 2, 0.6);
+    test.merged[5] = 1;  // one merge, to be left out
+    datagen::WriteDataset(Data(), AsDataset(test));
+    tables::WriteTableFile(Table(), tables::UniformTable(kNames, 10, 10));
+  }
+  static void TearDownTestSuite() { delete dir_; }
+
+  static std::string Models() { return dir_->File("models"); }
+  static std::string Data() { return dir_->File("test.h5"); }
+  static std::string Table() { return dir_->File("uniform.ptab"); }
+  static std::string Common() { return " --data " + Data() + " --models " + Models(); }
+
+  static actsee::testing::TempDir* dir_;
+};
+
+actsee::testing::TempDir* EvaluateCommandsTest::dir_ = nullptr;
+
+TEST_F(EvaluateCommandsTest, ConfusionWritesTheWholeReport) {
+  const std::string out = dir_->File("confusion");
+  const Result r = RunActsee("evaluate confusion --bootstrap 100" + Common() + " --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("239 clusters (1 merged left out)"), std::string::npos) << r.out;
+  const auto j = nlohmann::json::parse(actsee::testing::ReadFile(out + "/confusion.json"));
+  EXPECT_EQ(j["overall"]["samples"].get<int>(), 239);
+  EXPECT_EQ(j["type_names"].get<std::vector<std::string>>(), kNames);
+  int by_level = 0;
+  for (const auto& g : j["by_occlusion"]) by_level += g["samples"].get<int>();
+  EXPECT_EQ(by_level, 239);
+  // The SVM was trained on the same distribution: well above chance.
+  EXPECT_GT(j["overall"]["accuracy"].get<double>(), 0.5);
+  EXPECT_TRUE(fs::exists(out + "/confusion_by_occlusion.png"));
+  // Same seed: same bytes; threads do not matter.
+  const std::string again = dir_->File("confusion_again");
+  ASSERT_EQ(RunActsee("evaluate confusion --bootstrap 100 --threads 1" + Common() + " --out " + again)
+                .exit_code,
+            0);
+  EXPECT_EQ(actsee::testing::ReadFile(out + "/confusion.json"),
+            actsee::testing::ReadFile(again + "/confusion.json"));
+}
+
+TEST_F(EvaluateCommandsTest, PositionAndTablesReports) {
+  const std::string pos = dir_->File("position");
+  const Result p = RunActsee("evaluate position" + Common() + " --out " + pos);
+  ASSERT_EQ(p.exit_code, 0) << p.out;
+  const auto pj = nlohmann::json::parse(actsee::testing::ReadFile(pos + "/position.json"));
+  EXPECT_EQ(pj["overall"]["samples"].get<int>(), 239);
+  // The synthetic centroid is biased; the trees learn the bias.
+  EXPECT_LT(pj["overall"]["model"]["mae_cm"].get<double>(),
+            pj["overall"]["centroid"]["mae_cm"].get<double>());
+
+  const std::string tab = dir_->File("tables");
+  const Result t = RunActsee("evaluate tables" + Common() + " --table " + Table() + " --out " + tab);
+  ASSERT_EQ(t.exit_code, 0) << t.out;
+  const auto tj = nlohmann::json::parse(actsee::testing::ReadFile(tab + "/tables.json"));
+  // A uniform table scores exactly log(1/6) whatever the data.
+  EXPECT_NEAR(tj["log_likelihood"]["table"].get<double>(), std::log(1.0 / 6.0), 1e-6);
+  EXPECT_GT(tj["log_likelihood"]["add_one"].get<double>(), std::log(1.0 / 6.0));
+  EXPECT_TRUE(fs::exists(tab + "/reliability.png"));
+}
+
+void ExpectOneLineFailure(const Result& r, const std::string& fragment, const std::string& out) {
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  EXPECT_NE(r.out.find(fragment), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(out)) << out;
+}
+
+TEST_F(EvaluateCommandsTest, BadInputGetsOneLineAndNoReport) {
+  const std::string out = dir_->File("bad");
+  // Dataset and models that do not belong together: another feature spec.
+  datagen::FeatureSpec spec = actsee::testing::SmallSpec();
+  spec.hue_bins = 4;
+  actsee::testing::SyntheticOptions o;
+  o.rows = 30;
+  datagen::WriteDataset(dir_->File("other_spec.h5"),
+                        AsDataset(actsee::testing::MakeSyntheticTable(o, spec)));
+  ExpectOneLineFailure(RunActsee("evaluate confusion --data " + dir_->File("other_spec.h5") +
+                                 " --models " + Models() + " --out " + out),
+                       "hue_bins", out);
+  // Same spec, other type names.
+  std::vector<std::string> renamed = kNames;
+  renamed[5] = "blue_mug";
+  datagen::WriteDataset(dir_->File("renamed.h5"),
+                        AsDataset(actsee::testing::Synthetic(30, 3), renamed));
+  ExpectOneLineFailure(RunActsee("evaluate confusion --data " + dir_->File("renamed.h5") +
+                                 " --models " + Models() + " --out " + out),
+                       "type names", out);
+  // A table whose type names differ from the models'.
+  std::vector<std::string> other = kNames;
+  other[0] = "red_box";
+  tables::WriteTableFile(dir_->File("other.ptab"), tables::UniformTable(other, 10, 10));
+  ExpectOneLineFailure(RunActsee("evaluate tables" + Common() + " --table " +
+                                 dir_->File("other.ptab") + " --out " + out),
+                       "type names", out);
+  // An empty test set.
+  datagen::ClusterTable empty = actsee::testing::Synthetic(0, 4);
+  datagen::WriteDataset(dir_->File("empty.h5"), AsDataset(empty));
+  ExpectOneLineFailure(RunActsee("evaluate confusion --data " + dir_->File("empty.h5") +
+                                 " --models " + Models() + " --out " + out),
+                       "empty", out);
+  // An output directory that cannot be written (its parent is a file).
+  dir_->Write("plain_file", "x");
+  ExpectOneLineFailure(RunActsee("evaluate position" + Common() + " --out " +
+                                 dir_->File("plain_file/report")),
+                       "cannot write report", dir_->File("plain_file/report"));
+  // A missing dataset.
+  ExpectOneLineFailure(RunActsee("evaluate confusion --data " + dir_->File("none.h5") +
+                                 " --models " + Models() + " --out " + out),
+                       "none.h5", out);
+}
+
+}  // namespace
+}  // namespace actsee::evaluate
