@@ -3,6 +3,12 @@
 // object with the seconds of each report. `--out DIR` also writes the three
 // reports under DIR (to look at the pictures).
 //   evaluate_report_bench [--clusters N] [--seed S] [--out DIR]
+//   evaluate_report_bench --end-to-end [--clusters N] [--threads T]
+// --end-to-end writes an HDF5 test set with the default feature spec, trains
+// an SVM and a position regressor on 2 000 other clusters (not timed), and
+// times RunConfusionReport, RunPositionReport and RunTablesReport: reading
+// the file, the classifier, the reports and writing them, as
+// `actsee evaluate` does.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -11,7 +17,17 @@
 #include <random>
 #include <string>
 
+#include <filesystem>
+
+#include <unistd.h>
+
+#include "datagen/dataset.h"
 #include "evaluate/confusion_report.h"
+#include "evaluate/dataset_reports.h"
+#include "models/colour_svm.h"
+#include "models/position_regressor.h"
+#include "tables/table_file.h"
+#include "tests/models/synthetic.h"
 #include "evaluate/position_report.h"
 #include "evaluate/report_files.h"
 #include "evaluate/table_calibration.h"
@@ -83,18 +99,98 @@ double Seconds(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
 }
 
+actsee::datagen::Dataset AsDataset(actsee::datagen::ClusterTable table) {
+  actsee::datagen::Dataset d;
+  d.seed = 1;
+  d.tool_version = "bench";
+  d.type_names = kNames;
+  d.config_yaml = "datagen: {}\n";
+  d.config_hash = "0123456789abcdef";
+  d.catalog_json = d.shelf_json = d.camera_json = "{}";
+  std::int64_t last = 0;
+  for (std::int64_t s : table.scene_id) last = std::max(last, s);
+  d.scene_end = d.total_scenes = last + 1;
+  for (std::int64_t s = 0; s <= last; ++s) {
+    d.scenes.scene_id.push_back(s);
+    d.scenes.object_count.push_back(3);
+    d.scenes.cluster_count.push_back(3);
+    d.scenes.missed_count.push_back(0);
+    d.scenes.merged_count.push_back(0);
+  }
+  d.clusters = std::move(table);
+  return d;
+}
+
+int EndToEnd(std::size_t n, int threads) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() /
+                       ("actsee-evaluate-bench-" + std::to_string(static_cast<long>(::getpid())));
+  fs::create_directories(dir);
+  const actsee::datagen::FeatureSpec spec;  // the default: 256-bin histogram
+  actsee::testing::SyntheticOptions o;
+  o.rows = 2000;
+  o.noise = 0.6;
+  o.seed = 11;
+  const auto train = actsee::testing::MakeSyntheticTable(o, spec);
+  actsee::models::ModelProvenance p;
+  p.feature_spec = spec;
+  p.type_names = kNames;
+  const auto svm = actsee::models::ColourSvm::Fit(train.histogram, spec.histogram_size(), train.type, 6, {});
+  svm.Save((dir / "models").string(), p);
+  actsee::models::PositionRegressor::Fit(train, {}, {}).Save((dir / "models").string(), p);
+  o.rows = static_cast<int>(n);
+  o.seed = 12;
+  actsee::datagen::WriteDataset((dir / "test.h5").string(), AsDataset(actsee::testing::MakeSyntheticTable(o, spec)));
+  actsee::tables::WriteTableFile((dir / "t.ptab").string(), actsee::tables::UniformTable(kNames, 10, 10));
+
+  DatasetReportOptions options;
+  options.data_path = (dir / "test.h5").string();
+  options.models_dir = (dir / "models").string();
+  options.table_path = (dir / "t.ptab").string();
+  options.threads = threads;
+  auto start = Clock::now();
+  options.out_dir = (dir / "confusion").string();
+  RunConfusionReport(options);
+  const double confusion_s = Seconds(start);
+  start = Clock::now();
+  options.out_dir = (dir / "position").string();
+  RunPositionReport(options);
+  const double position_s = Seconds(start);
+  start = Clock::now();
+  options.out_dir = (dir / "tables").string();
+  RunTablesReport(options);
+  const double tables_s = Seconds(start);
+  std::printf(
+      "{\"benchmark\": \"evaluate_end_to_end\", \"clusters\": %zu, \"threads\": %d, "
+      "\"support_vectors\": %d, \"confusion_s\": %.3f, \"position_s\": %.3f, \"tables_s\": %.3f, "
+      "\"total_s\": %.3f}\n",
+      n, threads, svm.num_support_vectors(), confusion_s, position_s, tables_s,
+      confusion_s + position_s + tables_s);
+  fs::remove_all(dir);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::size_t n = 20000;
   std::uint64_t seed = 1;
   std::string out;
-  for (int i = 1; i + 1 < argc; i += 2) {
+  bool end_to_end = false;
+  int threads = 0;
+  for (int i = 1; i < argc; ++i) {
     const std::string flag = argv[i];
-    if (flag == "--clusters") n = std::strtoull(argv[i + 1], nullptr, 10);
-    else if (flag == "--seed") seed = std::strtoull(argv[i + 1], nullptr, 10);
-    else if (flag == "--out") out = argv[i + 1];
+    if (flag == "--end-to-end") {
+      end_to_end = true;
+      continue;
+    }
+    if (i + 1 >= argc) break;
+    if (flag == "--clusters") n = std::strtoull(argv[++i], nullptr, 10);
+    else if (flag == "--seed") seed = std::strtoull(argv[++i], nullptr, 10);
+    else if (flag == "--out") out = argv[++i];
+    else if (flag == "--threads") threads = std::atoi(argv[++i]);
   }
+  if (end_to_end) return EndToEnd(n, threads);
   const Synthetic data = Make(n, seed);
   // The table under test: add-one counts of a separate synthetic set.
   const Synthetic calib = Make(n, seed + 1);
