@@ -48,6 +48,7 @@ struct BenchmarkArgs {
   std::string scenarios_dir;
   std::string out_dir;
   std::string planners = "despot,greedy,out-only";
+  int random_scenes = 100;
   evaluate::TableOneOptions options;
 };
 
@@ -81,7 +82,11 @@ std::vector<evaluate::TableOneScenario> LoadScenarios(const std::string& dir,
   std::vector<evaluate::TableOneScenario> out;
   for (const std::string& stem : stems) {
     const std::string path = (fs::path(dir) / (stem + ".yaml")).string();
-    out.push_back({stem, path, yaml::LoadScene(path, catalog, shelf)});
+    evaluate::TableOneScenario scenario;
+    scenario.name = stem;
+    scenario.path = path;
+    scenario.scene = yaml::LoadScene(path, catalog, shelf);
+    out.push_back(std::move(scenario));
   }
   return out;
 }
@@ -100,7 +105,11 @@ void RunBenchmark(const BenchmarkArgs& args) {
   for (std::string name; std::getline(list, name, ',');) {
     if (!name.empty()) options.planners.push_back(name);
   }
-  const auto scenarios = LoadScenarios(args.scenarios_dir, catalog, shelf);
+  auto scenarios = LoadScenarios(args.scenarios_dir, catalog, shelf);
+  const std::size_t files = scenarios.size();
+  for (auto& s : evaluate::RandomScenarios(catalog, shelf, options.seed, args.random_scenes)) {
+    scenarios.push_back(std::move(s));
+  }
   const bool terminal = ::isatty(STDERR_FILENO) != 0;
   const evaluate::Progress progress = [terminal](long long done, long long total) {
     if (!terminal) return;
@@ -112,7 +121,8 @@ void RunBenchmark(const BenchmarkArgs& args) {
   const evaluate::TableOneResult result =
       evaluate::RunTableOne(catalog, shelf, table, scenarios, options, progress);
   evaluate::WriteReportDirectory(args.out_dir, evaluate::TableOneFiles(result, args.table));
-  std::cout << "benchmark: " << scenarios.size() << " scenarios x " << options.planners.size()
+  std::cout << "benchmark: " << files << " scenarios + " << args.random_scenes
+            << " random scenes x " << options.planners.size()
             << " planners x " << options.runs << " runs; wrote " << args.out_dir << "\n";
 }
 
@@ -190,6 +200,10 @@ void AddEvaluateCommands(CLI::App& app) {
       ->check(CLI::Range(1, 1000));
   benchmark->add_option("--step-cap", bench->options.step_cap, "steps before a run is cut (default 30)")
       ->check(CLI::Range(1, 100000));
+  benchmark->add_option("--random-scenes", bench->random_scenes,
+                        "seeded random scenes, one run each, pooled into one column "
+                        "(default 100; 0: none)")
+      ->check(CLI::Range(0, 1000000));
   bench->world.AddTo(*benchmark);
   benchmark->callback([bench] { RunBenchmark(*bench); });
 }

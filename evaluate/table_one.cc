@@ -16,6 +16,7 @@
 #include "core/error.h"
 #include "core/version.h"
 #include "evaluate/plot.h"
+#include "evaluate/random_scenes.h"
 #include "evaluate/report_files.h"
 #include "planner/clairvoyant.h"
 #include "planner/episode.h"
@@ -64,7 +65,50 @@ struct Worker {
   std::vector<std::unique_ptr<planner::SearchPolicy>> policies;  // [scenario * planners + p]
 };
 
+CellStats Stats(const std::vector<planner::EpisodeResult>& runs) {
+  CellStats c;
+  c.runs = static_cast<int>(runs.size());
+  double sum = 0.0, steps = 0.0;
+  int successes = 0;
+  for (const planner::EpisodeResult& e : runs) {
+    sum += e.discounted_reward;
+    steps += e.steps;
+    successes += e.success ? 1 : 0;
+    c.step_cap_hits += e.step_cap_hit ? 1 : 0;
+  }
+  // The same arithmetic, in the same order, as `actsee plan`.
+  const double n = static_cast<double>(runs.size());
+  c.mean_reward = sum / n;
+  double var = 0.0;
+  for (const planner::EpisodeResult& e : runs) {
+    var += (e.discounted_reward - c.mean_reward) * (e.discounted_reward - c.mean_reward);
+  }
+  c.std_reward = runs.size() > 1 ? std::sqrt(var / (n - 1.0)) : 0.0;
+  c.success_rate = static_cast<double>(successes) / n;
+  c.mean_steps = steps / n;
+  return c;
+}
+
 }  // namespace
+
+std::vector<TableOneScenario> RandomScenarios(const core::Catalog& catalog,
+                                              const core::Shelf& shelf, std::uint64_t seed,
+                                              int count) {
+  RandomSceneOptions options;
+  if (const auto target = catalog.Find("pink_blue")) options.target_type = *target;
+  std::vector<TableOneScenario> out;
+  for (int i = 0; i < count; ++i) {
+    TableOneScenario s;
+    s.name = "random" + std::to_string(i);
+    s.path = "random scene " + std::to_string(i) + " (seed " + std::to_string(seed) + ")";
+    s.scene = RandomScene(catalog, shelf, seed, i, options);
+    s.seed = RunSeed(seed, 1000000 + i);
+    s.runs = 1;
+    s.pool = "random";
+    out.push_back(std::move(s));
+  }
+  return out;
+}
 
 std::uint64_t RunSeed(std::uint64_t seed, int run) {
   return planner::internal::SplitMix64(seed * 1000003ULL + static_cast<std::uint64_t>(run));
@@ -122,20 +166,31 @@ TableOneResult RunTableOne(const core::Catalog& catalog, const core::Shelf& shel
   }
 
   const std::size_t num_s = scenarios.size(), num_p = options.planners.size();
-  const std::size_t runs = static_cast<std::size_t>(options.runs);
-  TableOneResult result;
-  result.options = options;
-  result.scenarios.resize(num_s);
+  const auto runs_of = [&](std::size_t s) {
+    return static_cast<std::size_t>(scenarios[s].runs.value_or(options.runs));
+  };
   for (std::size_t s = 0; s < num_s; ++s) {
-    result.scenarios[s].name = scenarios[s].name;
-    result.scenarios[s].rewards.assign(num_p, std::vector<double>(runs, 0.0));
+    if (runs_of(s) < 1) throw InputError(scenarios[s].path + ": runs must be >= 1");
   }
-  std::vector<std::vector<std::vector<planner::EpisodeResult>>> episodes(
-      num_s, std::vector<std::vector<planner::EpisodeResult>>(
-                 num_p, std::vector<planner::EpisodeResult>(runs)));
-  // Jobs: one clairvoyant bound per scenario, then every episode; the
-  // longest (DESPOT) first so that threads finish together.
-  const long long total = static_cast<long long>(num_s + num_s * num_p * runs);
+  // episodes[s][p][run]; jobs: one clairvoyant bound per scenario, then
+  // every episode.
+  std::vector<std::vector<std::vector<planner::EpisodeResult>>> episodes(num_s);
+  std::vector<double> clairvoyant(num_s, 0.0);
+  std::vector<char> clairvoyant_exact(num_s, 1);
+  struct Job {
+    std::size_t s, p;
+    int run;
+  };
+  std::vector<Job> jobs;
+  for (std::size_t s = 0; s < num_s; ++s) jobs.push_back({s, num_p, -1});
+  for (std::size_t p = 0; p < num_p; ++p) {
+    for (std::size_t s = 0; s < num_s; ++s) {
+      episodes[s].resize(num_p);
+      episodes[s][p].resize(runs_of(s));
+      for (std::size_t r = 0; r < runs_of(s); ++r) jobs.push_back({s, p, static_cast<int>(r)});
+    }
+  }
+  const long long total = static_cast<long long>(jobs.size());
   std::atomic<long long> next{0};
   std::atomic<bool> failed{false};
   std::mutex mutex;
@@ -154,34 +209,33 @@ TableOneResult RunTableOne(const core::Catalog& catalog, const core::Shelf& shel
       return *w.models[s];
     };
     try {
-      for (long long job = next++; job < total && !failed; job = next++) {
-        if (job < static_cast<long long>(num_s)) {
-          const std::size_t s = static_cast<std::size_t>(job);
-          const planner::ClairvoyantResult c = planner::ClairvoyantValue(model_of(s), w.truths[s]);
-          result.scenarios[s].clairvoyant = c.value;
-          result.scenarios[s].clairvoyant_exact = c.exact;
+      for (long long index = next++; index < total && !failed; index = next++) {
+        const Job& job = jobs[static_cast<std::size_t>(index)];
+        const std::size_t s = job.s, p = job.p;
+        const planner::ObjectSearchModel& model = model_of(s);
+        if (job.run < 0) {
+          const planner::ClairvoyantResult c = planner::ClairvoyantValue(model, w.truths[s]);
+          clairvoyant[s] = c.value;
+          clairvoyant_exact[s] = c.exact ? 1 : 0;
         } else {
-          const std::size_t e = static_cast<std::size_t>(job) - num_s;
-          const std::size_t p = e / (num_s * runs);
-          const std::size_t s = (e / runs) % num_s;
-          const int run = static_cast<int>(e % runs);
-          const planner::ObjectSearchModel& model = model_of(s);
+          const std::uint64_t seed = scenarios[s].seed.value_or(options.seed);
           std::unique_ptr<planner::SearchPolicy>& policy = w.policies[s * num_p + p];
           const std::string& name = options.planners[p];
           if (!policy) {
             if (name == "despot") {
-              policy = std::make_unique<planner::DespotPolicy>(model, despot, options.seed);
+              policy = std::make_unique<planner::DespotPolicy>(model, despot, seed);
             } else if (name == "greedy") {
               policy = std::make_unique<planner::GreedyPolicy>(model);
             } else {
               policy = std::make_unique<planner::OutOnlyPolicy>(model);
             }
           }
-          const std::uint64_t run_seed = RunSeed(options.seed, run);
+          const std::uint64_t run_seed = RunSeed(seed, job.run);
           if (auto* d = dynamic_cast<planner::DespotPolicy*>(policy.get())) {
             d->set_seed(DespotSeed(run_seed));
           }
-          episodes[s][p][run] = planner::RunEpisode(model, w.truths[s], *policy, run_seed, episode);
+          episodes[s][p][static_cast<std::size_t>(job.run)] =
+              planner::RunEpisode(model, w.truths[s], *policy, run_seed, episode);
         }
         if (progress) {
           std::lock_guard<std::mutex> lock(mutex);
@@ -203,30 +257,52 @@ TableOneResult RunTableOne(const core::Catalog& catalog, const core::Shelf& shel
   for (std::thread& t : pool) t.join();
   if (error) std::rethrow_exception(error);
 
+  TableOneResult result;
+  result.options = options;
+  std::vector<std::string> pool_names;
+  std::vector<std::vector<std::size_t>> pool_members;
   for (std::size_t s = 0; s < num_s; ++s) {
-    ScenarioResult& r = result.scenarios[s];
-    for (std::size_t p = 0; p < num_p; ++p) {
-      CellStats c;
-      c.runs = options.runs;
-      double sum = 0.0, steps = 0.0;
-      int successes = 0;
-      for (std::size_t k = 0; k < runs; ++k) {
-        const planner::EpisodeResult& e = episodes[s][p][k];
-        r.rewards[p][k] = e.discounted_reward;
-        sum += e.discounted_reward;
-        steps += e.steps;
-        successes += e.success ? 1 : 0;
-        c.step_cap_hits += e.step_cap_hit ? 1 : 0;
+    const std::string& pool_name = scenarios[s].pool;
+    if (!pool_name.empty()) {
+      const auto it = std::find(pool_names.begin(), pool_names.end(), pool_name);
+      if (it == pool_names.end()) {
+        pool_names.push_back(pool_name);
+        pool_members.push_back({s});
+      } else {
+        pool_members[static_cast<std::size_t>(it - pool_names.begin())].push_back(s);
       }
-      // The same arithmetic, in the same order, as `actsee plan`.
-      c.mean_reward = sum / static_cast<double>(runs);
-      double var = 0.0;
-      for (double v : r.rewards[p]) var += (v - c.mean_reward) * (v - c.mean_reward);
-      c.std_reward = runs > 1 ? std::sqrt(var / static_cast<double>(runs - 1)) : 0.0;
-      c.success_rate = static_cast<double>(successes) / static_cast<double>(runs);
-      c.mean_steps = steps / static_cast<double>(runs);
-      r.cells.push_back(c);
+      continue;
     }
+    ScenarioResult r;
+    r.name = scenarios[s].name;
+    r.clairvoyant = clairvoyant[s];
+    r.clairvoyant_exact = clairvoyant_exact[s] != 0;
+    for (std::size_t p = 0; p < num_p; ++p) {
+      r.cells.push_back(Stats(episodes[s][p]));
+      r.rewards.emplace_back();
+      for (const auto& e : episodes[s][p]) r.rewards.back().push_back(e.discounted_reward);
+    }
+    result.scenarios.push_back(std::move(r));
+  }
+  for (std::size_t k = 0; k < pool_names.size(); ++k) {
+    ScenarioResult r;
+    r.name = pool_names[k] + " (" + std::to_string(pool_members[k].size()) + " scenes)";
+    double bound = 0.0;
+    for (std::size_t s : pool_members[k]) {
+      bound += clairvoyant[s];
+      r.clairvoyant_exact = r.clairvoyant_exact && clairvoyant_exact[s] != 0;
+    }
+    r.clairvoyant = bound / static_cast<double>(pool_members[k].size());
+    for (std::size_t p = 0; p < num_p; ++p) {
+      std::vector<planner::EpisodeResult> pooled;
+      for (std::size_t s : pool_members[k]) {
+        pooled.insert(pooled.end(), episodes[s][p].begin(), episodes[s][p].end());
+      }
+      r.cells.push_back(Stats(pooled));
+      r.rewards.emplace_back();
+      for (const auto& e : pooled) r.rewards.back().push_back(e.discounted_reward);
+    }
+    result.pools.push_back(std::move(r));
   }
   return result;
 }
@@ -255,6 +331,8 @@ std::optional<PaperFigure> PaperTableOne(int case_number, const std::string& pla
 
 std::vector<ReportFile> TableOneFiles(const TableOneResult& result, const std::string& table_path) {
   const TableOneOptions& o = result.options;
+  std::vector<ScenarioResult> all = result.scenarios;
+  all.insert(all.end(), result.pools.begin(), result.pools.end());
   using nlohmann::json;
   json j;
   j["report"] = "table1";
@@ -268,10 +346,12 @@ std::vector<ReportFile> TableOneFiles(const TableOneResult& result, const std::s
   std::ostringstream csv;
   csv << "scenario,planner,runs,mean_discounted_reward,std_discounted_reward,success_rate,"
          "step_cap_hits,mean_steps,clairvoyant,paper_mean,paper_std,paper_success_rate\n";
-  for (const ScenarioResult& s : result.scenarios) {
+  for (std::size_t index = 0; index < all.size(); ++index) {
+    const ScenarioResult& s = all[index];
     json js = {{"scenario", s.name},
                {"clairvoyant", s.clairvoyant},
-               {"clairvoyant_exact", s.clairvoyant_exact}};
+               {"clairvoyant_exact", s.clairvoyant_exact},
+               {"pooled", index >= result.scenarios.size()}};
     for (std::size_t p = 0; p < o.planners.size(); ++p) {
       const CellStats& c = s.cells[p];
       const auto paper = PaperTableOne(CaseNumber(s.name), o.planners[p]);
@@ -308,7 +388,7 @@ std::vector<ReportFile> TableOneFiles(const TableOneResult& result, const std::s
      << ". Rows marked *paper* are the figures of the paper's Table I (\"-\": the paper's "
         "greedy loops).\n\n";
   std::string header = "| |", rule = "|---|";
-  for (const ScenarioResult& s : result.scenarios) {
+  for (const ScenarioResult& s : all) {
     header += " " + Column(s.name) + " |";
     rule += "---|";
   }
@@ -318,7 +398,7 @@ std::vector<ReportFile> TableOneFiles(const TableOneResult& result, const std::s
       std::string ours = "| " + DisplayName(o.planners[p]) + " |";
       std::string paper_row = "| *paper* |";
       bool any_paper = false;
-      for (const ScenarioResult& s : result.scenarios) {
+      for (const ScenarioResult& s : all) {
         const CellStats& c = s.cells[p];
         ours += " " + (reward ? Fixed(c.mean_reward) + " (" + Fixed(c.std_reward) + ")"
                               : Fixed(c.success_rate)) + " |";
@@ -337,9 +417,10 @@ std::vector<ReportFile> TableOneFiles(const TableOneResult& result, const std::s
   };
   md << "## Average discounted reward (std)\n\n" << header << "\n" << rule << "\n" << rows(true);
   md << "| Clairvoyant bound |";
-  for (const ScenarioResult& s : result.scenarios) {
+  for (const ScenarioResult& s : all) {
     md << " " << Fixed(s.clairvoyant) << (s.clairvoyant_exact ? "" : "*") << " |";
   }
+  if (!result.pools.empty()) md << "\n\nA pooled column (random scenes) gives the mean bound over its scenes.";
   md << "\n\n## Success rate\n\n" << header << "\n" << rule << "\n" << rows(false);
   md << "\nClairvoyant bound: the best discounted reward with the true types known (no planner "
         "can beat it); * marks a bound that is not exact within its move limit.\n";
@@ -347,12 +428,12 @@ std::vector<ReportFile> TableOneFiles(const TableOneResult& result, const std::s
   BarChartSpec bars;
   bars.title = "Table I: mean discounted reward per scenario (error bars: std)";
   bars.y_label = "mean discounted reward";
-  for (const ScenarioResult& s : result.scenarios) bars.categories.push_back(Column(s.name));
+  for (const ScenarioResult& s : all) bars.categories.push_back(Column(s.name));
   for (std::size_t p = 0; p < o.planners.size(); ++p) {
     bars.series.push_back(o.planners[p]);
     bars.values.emplace_back();
     bars.errors.emplace_back();
-    for (const ScenarioResult& s : result.scenarios) {
+    for (const ScenarioResult& s : all) {
       bars.values.back().push_back(s.cells[p].mean_reward);
       bars.errors.back().push_back(s.cells[p].std_reward);
     }
@@ -360,7 +441,7 @@ std::vector<ReportFile> TableOneFiles(const TableOneResult& result, const std::s
   bars.series.push_back("clairvoyant bound");
   bars.values.emplace_back();
   bars.errors.emplace_back();
-  for (const ScenarioResult& s : result.scenarios) {
+  for (const ScenarioResult& s : all) {
     bars.values.back().push_back(s.clairvoyant);
     bars.errors.back().push_back(0.0);
   }

@@ -25,6 +25,12 @@ struct TableOneScenario {
   std::string name;  // file stem: "case1"
   std::string path;
   core::Scene scene;
+  // Overrides of TableOneOptions::seed and ::runs for this scenario.
+  std::optional<std::uint64_t> seed;
+  std::optional<int> runs;
+  // Scenarios sharing a non-empty pool are also reported together as one
+  // column (the random scenes), their runs pooled.
+  std::string pool;
 };
 
 struct TableOneOptions {
@@ -57,8 +63,17 @@ struct ScenarioResult {
 
 struct TableOneResult {
   TableOneOptions options;
-  std::vector<ScenarioResult> scenarios;
+  std::vector<ScenarioResult> scenarios;  // the scenarios with no pool
+  // One per pool, named after it: every run of its scenarios, pooled
+  // (clairvoyant = mean bound over its scenarios).
+  std::vector<ScenarioResult> pools;
 };
+
+// `count` random scenes (evaluate/random_scenes.h) as scenarios of the pool
+// "random": scene i is RandomScene(seed, i), run once with its own seed.
+std::vector<TableOneScenario> RandomScenarios(const core::Catalog& catalog,
+                                              const core::Shelf& shelf, std::uint64_t seed,
+                                              int count);
 
 // The seed of run `run` of a cell, and the DESPOT seed set for it: the
 // scheme of `actsee plan` (apps/plan_commands.cc).

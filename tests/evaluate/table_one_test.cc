@@ -40,7 +40,11 @@ class TableOneTest : public ::testing::Test {
         table_(planner::MakeSyntheticTable(catalog_, shelf_.theta_levels)) {
     for (const char* name : {"two_occluders", "no_target"}) {
       const std::string path = std::string(ACTSEE_SOURCE_DIR) + "/scenarios/examples/" + name + ".yaml";
-      scenarios_.push_back({name, path, yaml::LoadScene(path, catalog_, shelf_)});
+      TableOneScenario scenario;
+      scenario.name = name;
+      scenario.path = path;
+      scenario.scene = yaml::LoadScene(path, catalog_, shelf_);
+      scenarios_.push_back(std::move(scenario));
     }
     options_.runs = 5;
     options_.seed = 7;
@@ -124,6 +128,29 @@ TEST_F(TableOneTest, MarkdownShowsThePapersFigures) {
   EXPECT_EQ(PaperTableOne(8, "despot")->success_rate, 0.83);
   EXPECT_FALSE(PaperTableOne(8, "greedy").has_value());
   EXPECT_FALSE(PaperTableOne(9, "despot").has_value());
+}
+
+TEST_F(TableOneTest, RandomScenesArePooledIntoOneColumn) {
+  options_.runs = 2;
+  options_.planners = {"greedy", "out-only"};
+  std::vector<TableOneScenario> all = scenarios_;
+  for (auto& s : RandomScenarios(catalog_, shelf_, 3, 4)) all.push_back(std::move(s));
+  const TableOneResult r = RunTableOne(catalog_, shelf_, table_, all, options_);
+  ASSERT_EQ(r.scenarios.size(), 2u);
+  ASSERT_EQ(r.pools.size(), 1u);
+  EXPECT_EQ(r.pools[0].name, "random (4 scenes)");
+  for (std::size_t p = 0; p < 2; ++p) {
+    EXPECT_EQ(r.pools[0].cells[p].runs, 4);  // one run per random scene
+    EXPECT_EQ(r.pools[0].rewards[p].size(), 4u);
+    EXPECT_EQ(r.scenarios[0].cells[p].runs, 2);
+  }
+  // Each pooled reward is that scene's own single run.
+  std::vector<TableOneScenario> one = {RandomScenarios(catalog_, shelf_, 3, 4)[2]};
+  one[0].pool.clear();
+  const TableOneResult alone = RunTableOne(catalog_, shelf_, table_, one, options_);
+  EXPECT_EQ(alone.scenarios[0].rewards[0][0], r.pools[0].rewards[0][2]);
+  const auto files = TableOneFiles(r, "t.ptab");
+  EXPECT_NE(files[0].bytes.find("| random (4 scenes) |"), std::string::npos) << files[0].bytes;
 }
 
 TEST_F(TableOneTest, BadInputIsRefused) {

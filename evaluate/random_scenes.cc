@@ -1,0 +1,61 @@
+// Rejection sampling of collision-free scenes on the shelf grid.
+#include "evaluate/random_scenes.h"
+
+#include <algorithm>
+#include <random>
+
+#include "core/error.h"
+
+namespace actsee::evaluate {
+namespace {
+
+std::uint64_t Mix(std::uint64_t x) {  // SplitMix64 finaliser
+  x += 0x9E3779B97F4A7C15ULL;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+  return x ^ (x >> 31);
+}
+
+}  // namespace
+
+core::Scene RandomScene(const core::Catalog& catalog, const core::Shelf& shelf,
+                        std::uint64_t seed, int index, const RandomSceneOptions& options) {
+  ACTSEE_DEMAND(options.min_objects >= 1 && options.min_objects <= options.max_objects,
+                "bad object count range");
+  ACTSEE_DEMAND(catalog.size() > 0, "empty catalog");
+  std::mt19937_64 rng(Mix(seed ^ Mix(static_cast<std::uint64_t>(index) + 1)));
+  std::uniform_int_distribution<int> count(options.min_objects, options.max_objects);
+  std::uniform_int_distribution<int> type(0, catalog.size() - 1);
+  std::uniform_int_distribution<int> ci(0, shelf.cells_x - 1), cj(0, shelf.cells_y - 1),
+      ck(0, shelf.theta_levels - 1);
+  core::Scene scene;
+  scene.target_type = options.target_type;
+  const int wanted = std::min(count(rng), static_cast<int>(core::kMaxObjects));
+  for (int n = 0; n < wanted; ++n) {
+    core::PlacedObject object;
+    object.type = type(rng);
+    for (int attempt = 0; attempt < options.tries_per_object; ++attempt) {
+      object.pose = core::Pose{ci(rng), cj(rng), ck(rng)};
+      scene.objects.push_back(object);
+      if (core::FindSceneProblems(scene, catalog, shelf, options.margin_cm).empty()) break;
+      scene.objects.pop_back();
+    }
+  }
+  if (scene.objects.empty()) {
+    // A lone object always fits somewhere; search the grid in order.
+    core::PlacedObject object;
+    object.type = type(rng);
+    for (int i = 0; i < shelf.cells_x && scene.objects.empty(); ++i) {
+      for (int j = 0; j < shelf.cells_y && scene.objects.empty(); ++j) {
+        object.pose = core::Pose{i, j, 0};
+        scene.objects.push_back(object);
+        if (!core::FindSceneProblems(scene, catalog, shelf, options.margin_cm).empty()) {
+          scene.objects.pop_back();
+        }
+      }
+    }
+  }
+  return scene;
+}
+
+}  // namespace actsee::evaluate
