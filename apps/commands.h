@@ -7,6 +7,7 @@
 namespace actsee::apps {
 
 void AddSceneCommands(CLI::App& app);
+void AddDatagenCommands(CLI::App& app);
 void AddTablesCommands(CLI::App& app);
 void AddPlanCommands(CLI::App& app);
 void AddEvaluateCommands(CLI::App& app);
