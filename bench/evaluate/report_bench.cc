@@ -116,6 +116,7 @@ actsee::datagen::Dataset AsDataset(actsee::datagen::ClusterTable table) {
     d.scenes.cluster_count.push_back(3);
     d.scenes.missed_count.push_back(0);
     d.scenes.merged_count.push_back(0);
+    d.scenes.spurious_count.push_back(0);
   }
   d.clusters = std::move(table);
   return d;

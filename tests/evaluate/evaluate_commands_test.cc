@@ -64,6 +64,7 @@ datagen::Dataset AsDataset(datagen::ClusterTable table, std::vector<std::string>
     d.scenes.cluster_count.push_back(3);
     d.scenes.missed_count.push_back(0);
     d.scenes.merged_count.push_back(0);
+    d.scenes.spurious_count.push_back(0);
   }
   d.clusters = std::move(table);
   return d;
