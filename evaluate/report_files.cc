@@ -111,8 +111,14 @@ HeatmapGridSpec ConfusionGrid(const std::string& title, const std::vector<GroupC
   const int n = static_cast<int>(names.size());
   for (const GroupConfusion& g : groups) {
     Heatmap h;
-    h.title = g.label + "  (n=" + std::to_string(g.matrix.Total()) + ", acc " +
-              (g.matrix.Total() == 0 ? std::string("-") : CsvNumber(std::round(g.accuracy * 100) / 100)) + ")";
+    // The grid's title names the breakdown; each map shows its range.
+    std::string label = g.label;
+    const std::string prefix = "visib_fract ";
+    if (label.compare(0, prefix.size(), prefix) == 0) label = label.substr(prefix.size());
+    char accuracy[16];
+    std::snprintf(accuracy, sizeof(accuracy), "%.2f", g.accuracy);
+    h.title = label + "  (n=" + std::to_string(g.matrix.Total()) + ", acc " +
+              (g.matrix.Total() == 0 ? std::string("-") : std::string(accuracy)) + ")";
     h.rows = n;
     h.cols = n;
     h.values = g.matrix.RowNormalised();
