@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   actsee::apps::AddDatagenCommands(app);
   actsee::apps::AddTrainCommands(app);
   actsee::apps::AddPlanCommands(app);
+  actsee::apps::AddEvaluateCommands(app);
 
   try {
     app.parse(argc, argv);

@@ -15,6 +15,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/yaml/world_files.h"
+#include "planner/table_reader.h"
 #include "planner/clairvoyant.h"
 #include "planner/episode.h"
 #include "planner/policies.h"
@@ -31,7 +32,7 @@ namespace {
 planner::ObservationTable LoadTableArgument(const std::string& argument, const core::Catalog& catalog,
                                             const core::Shelf& shelf) {
   if (argument == "builtin:synthetic") return planner::MakeSyntheticTable(catalog, shelf.theta_levels);
-  throw InputError(argument + ": binary table reader not built yet");
+  return planner::ReadObservationTable(argument);
 }
 
 struct PlanArgs {
