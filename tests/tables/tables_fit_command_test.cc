@@ -65,6 +65,7 @@ actsee::datagen::Dataset MakeDataset(actsee::datagen::ClusterTable clusters, std
     d.scenes.object_count.push_back(3);
     d.scenes.cluster_count.push_back(3);
     d.scenes.missed_count.push_back(0);
+    d.scenes.spurious_count.push_back(0);
     d.scenes.merged_count.push_back(0);
   }
   return d;
