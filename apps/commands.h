@@ -8,5 +8,6 @@ namespace actsee::apps {
 
 void AddSceneCommands(CLI::App& app);
 void AddDatagenCommands(CLI::App& app);
+void AddTablesCommands(CLI::App& app);
 
 }  // namespace actsee::apps

@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   actsee::apps::AddSceneCommands(app);
   actsee::apps::AddDatagenCommands(app);
+  actsee::apps::AddTablesCommands(app);
 
   try {
     app.parse(argc, argv);
