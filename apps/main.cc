@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   actsee::apps::AddSceneCommands(app);
   actsee::apps::AddDatagenCommands(app);
   actsee::apps::AddTablesCommands(app);
+  actsee::apps::AddPlanCommands(app);
 
   try {
     app.parse(argc, argv);
