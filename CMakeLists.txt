@@ -19,7 +19,7 @@ include(ActseeDependencies)
 
 add_subdirectory(core)
 # Folders below are added as they get real code (never as empty stubs).
-foreach(stage datagen models train tables planner evaluate)
+foreach(stage datagen models train tables planner evaluate perception pipeline)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
     add_subdirectory(${stage})
   endif()
