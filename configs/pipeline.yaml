@@ -1,0 +1,42 @@
+# Scale presets of `actsee pipeline` (docs/pipeline.md). The three datasets
+# are made with different seeds, so training, calibration and test never
+# share a scene. Changing a value here makes the stages that use it stale.
+seeds:
+  train: 1101
+  calibration: 2202
+  test: 3303
+  benchmark: 4404
+scales:
+  smoke:
+    train_scenes: 40
+    calibration_scenes: 40
+    test_scenes: 20
+    svm_search_samples: 400
+    svm_fine_grid: false
+    table_cross_validation: false
+    runs: 5
+    perception_runs: 2
+    despot_trials: 50
+    despot_scenarios: 100
+  default:
+    train_scenes: 300
+    calibration_scenes: 400
+    test_scenes: 150
+    svm_search_samples: 2000
+    svm_fine_grid: false
+    table_cross_validation: true
+    runs: 50
+    perception_runs: 20
+    despot_trials: 200
+    despot_scenarios: 300
+  paper:
+    train_scenes: 2000
+    calibration_scenes: 3000
+    test_scenes: 1000
+    svm_search_samples: 4000
+    svm_fine_grid: true
+    table_cross_validation: true
+    runs: 100
+    perception_runs: 100
+    despot_trials: 500
+    despot_scenarios: 500

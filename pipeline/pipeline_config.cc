@@ -1,0 +1,108 @@
+// Strict reading of configs/pipeline.yaml with core/yaml/yaml_fields.h.
+#include "pipeline/pipeline_config.h"
+
+#include "core/error.h"
+#include "core/yaml/yaml_fields.h"
+
+namespace actsee::pipeline {
+namespace {
+
+constexpr int kMaxScenes = 10000000;
+
+PipelineConfig Parse(const yaml::Field& root) {
+  root.ExpectMap({"seeds", "scales"});
+  PipelineConfig config;
+  const yaml::Field seeds = root.Child("seeds");
+  seeds.ExpectMap({"train", "calibration", "test", "benchmark"});
+  config.train_seed = static_cast<std::uint64_t>(seeds.Child("train").AsIntInRange(0, 2147483647));
+  config.calibration_seed = static_cast<std::uint64_t>(seeds.Child("calibration").AsIntInRange(0, 2147483647));
+  config.test_seed = static_cast<std::uint64_t>(seeds.Child("test").AsIntInRange(0, 2147483647));
+  config.benchmark_seed = static_cast<std::uint64_t>(seeds.Child("benchmark").AsIntInRange(0, 2147483647));
+  if (config.train_seed == config.calibration_seed || config.train_seed == config.test_seed ||
+      config.calibration_seed == config.test_seed) {
+    seeds.Fail("train, calibration and test must have different seeds");
+  }
+  const yaml::Field scales = root.Child("scales");
+  if (!scales.IsMap()) scales.Fail("expected a map of scale names");
+  for (const auto& entry : scales.node()) {
+    const std::string name = entry.first.as<std::string>();
+    const yaml::Field s = scales.Child(name);
+    s.ExpectMap({"train_scenes", "calibration_scenes", "test_scenes", "svm_search_samples", "svm_fine_grid",
+                 "table_cross_validation", "runs", "perception_runs", "despot_trials", "despot_scenarios"});
+    ScaleSettings v;
+    v.train_scenes = s.Child("train_scenes").AsIntInRange(2, kMaxScenes);
+    v.calibration_scenes = s.Child("calibration_scenes").AsIntInRange(2, kMaxScenes);
+    v.test_scenes = s.Child("test_scenes").AsIntInRange(2, kMaxScenes);
+    v.svm_search_samples = s.Child("svm_search_samples").AsIntInRange(10, kMaxScenes);
+    v.svm_fine_grid = s.Child("svm_fine_grid").AsBool();
+    v.table_cross_validation = s.Child("table_cross_validation").AsBool();
+    v.runs = s.Child("runs").AsIntInRange(1, 100000);
+    v.perception_runs = s.Child("perception_runs").AsIntInRange(0, 100000);
+    v.despot_trials = s.Child("despot_trials").AsIntInRange(1, 1000000);
+    v.despot_scenarios = s.Child("despot_scenarios").AsIntInRange(1, 100000);
+    config.scales[name] = v;
+  }
+  if (config.scales.empty()) scales.Fail("expected at least one scale");
+  return config;
+}
+
+constexpr const char* kDefaultYaml = R"(seeds:
+  train: 1101
+  calibration: 2202
+  test: 3303
+  benchmark: 4404
+scales:
+  smoke:
+    train_scenes: 40
+    calibration_scenes: 40
+    test_scenes: 20
+    svm_search_samples: 400
+    svm_fine_grid: false
+    table_cross_validation: false
+    runs: 5
+    perception_runs: 2
+    despot_trials: 50
+    despot_scenarios: 100
+  default:
+    train_scenes: 300
+    calibration_scenes: 400
+    test_scenes: 150
+    svm_search_samples: 2000
+    svm_fine_grid: false
+    table_cross_validation: true
+    runs: 50
+    perception_runs: 20
+    despot_trials: 200
+    despot_scenarios: 300
+  paper:
+    train_scenes: 2000
+    calibration_scenes: 3000
+    test_scenes: 1000
+    svm_search_samples: 4000
+    svm_fine_grid: true
+    table_cross_validation: true
+    runs: 100
+    perception_runs: 100
+    despot_trials: 500
+    despot_scenarios: 500
+)";
+
+}  // namespace
+
+PipelineConfig LoadPipelineConfig(const std::string& path) { return Parse(yaml::Root(path)); }
+
+PipelineConfig DefaultPipelineConfig() {
+  return Parse(yaml::Field(YAML::Load(kDefaultYaml), "<built-in pipeline config>", ""));
+}
+
+const ScaleSettings& ScaleOf(const PipelineConfig& config, const std::string& scale) {
+  const auto it = config.scales.find(scale);
+  if (it == config.scales.end()) {
+    std::string known;
+    for (const auto& [name, s] : config.scales) known += (known.empty() ? "" : ", ") + name;
+    throw InputError("--scale: unknown scale '" + scale + "' (known: " + known + ")");
+  }
+  return it->second;
+}
+
+}  // namespace actsee::pipeline

@@ -1,0 +1,40 @@
+// The pipeline's scale presets (configs/pipeline.yaml): how many scenes each
+// dataset gets, how hard the training searches, how many runs the benchmark
+// makes, and the seeds that keep the train, calibration and test sets apart.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+
+namespace actsee::pipeline {
+
+struct ScaleSettings {
+  int train_scenes = 0;
+  int calibration_scenes = 0;
+  int test_scenes = 0;
+  int svm_search_samples = 0;   // rows of the SVM's grid search
+  bool svm_fine_grid = false;   // a fine grid around the coarse optimum
+  bool table_cross_validation = false;  // choose the table prior by CV
+  int runs = 0;                 // table-sampled runs per case and planner
+  int perception_runs = 0;      // perception-in-the-loop runs per case and planner
+  int despot_trials = 0;        // DESPOT trials per step (reproducible budget)
+  int despot_scenarios = 0;     // DESPOT's K
+};
+
+struct PipelineConfig {
+  std::uint64_t train_seed = 0;
+  std::uint64_t calibration_seed = 0;
+  std::uint64_t test_seed = 0;
+  std::uint64_t benchmark_seed = 0;
+  std::map<std::string, ScaleSettings> scales;  // smoke, default, paper
+};
+
+// @throws InputError naming the file, line and field.
+PipelineConfig LoadPipelineConfig(const std::string& path);
+// The built-in config, identical in content to configs/pipeline.yaml.
+PipelineConfig DefaultPipelineConfig();
+// @throws InputError naming the flag and the known scales.
+const ScaleSettings& ScaleOf(const PipelineConfig& config, const std::string& scale);
+
+}  // namespace actsee::pipeline

@@ -1,0 +1,80 @@
+// configs/pipeline.yaml: the shipped file equals the built-in defaults, and
+// bad files are refused naming the field.
+#include "pipeline/pipeline_config.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+
+namespace actsee::pipeline {
+namespace {
+
+namespace fs = std::filesystem;
+
+void ExpectSame(const ScaleSettings& a, const ScaleSettings& b) {
+  EXPECT_EQ(a.train_scenes, b.train_scenes);
+  EXPECT_EQ(a.calibration_scenes, b.calibration_scenes);
+  EXPECT_EQ(a.test_scenes, b.test_scenes);
+  EXPECT_EQ(a.svm_search_samples, b.svm_search_samples);
+  EXPECT_EQ(a.svm_fine_grid, b.svm_fine_grid);
+  EXPECT_EQ(a.table_cross_validation, b.table_cross_validation);
+  EXPECT_EQ(a.runs, b.runs);
+  EXPECT_EQ(a.perception_runs, b.perception_runs);
+  EXPECT_EQ(a.despot_trials, b.despot_trials);
+  EXPECT_EQ(a.despot_scenarios, b.despot_scenarios);
+}
+
+TEST(PipelineConfigTest, ShippedFileEqualsBuiltIn) {
+  const PipelineConfig file = LoadPipelineConfig(std::string(ACTSEE_SOURCE_DIR) + "/configs/pipeline.yaml");
+  const PipelineConfig builtin = DefaultPipelineConfig();
+  EXPECT_EQ(file.train_seed, builtin.train_seed);
+  EXPECT_EQ(file.test_seed, builtin.test_seed);
+  ASSERT_EQ(file.scales.size(), 3u);
+  for (const char* name : {"smoke", "default", "paper"}) ExpectSame(ScaleOf(file, name), ScaleOf(builtin, name));
+  EXPECT_LT(ScaleOf(file, "smoke").train_scenes, ScaleOf(file, "default").train_scenes);
+  EXPECT_LT(ScaleOf(file, "default").train_scenes, ScaleOf(file, "paper").train_scenes);
+}
+
+TEST(PipelineConfigTest, UnknownScaleListsKnownOnes) {
+  try {
+    ScaleOf(DefaultPipelineConfig(), "huge");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("known: default, paper, smoke"), std::string::npos) << e.what();
+  }
+}
+
+std::string ErrorOf(const std::string& yaml) {
+  const fs::path p = fs::temp_directory_path() / "actsee_pipeline_config_test.yaml";
+  std::ofstream(p) << yaml;
+  try {
+    LoadPipelineConfig(p.string());
+  } catch (const InputError& e) {
+    fs::remove(p);
+    return e.what();
+  }
+  fs::remove(p);
+  return "";
+}
+
+TEST(PipelineConfigTest, BadFilesNameTheField) {
+  const std::string seeds = "seeds: {train: 1, calibration: 2, test: 3, benchmark: 4}\n";
+  const std::string scale =
+      "scales:\n  s:\n    train_scenes: 10\n    calibration_scenes: 10\n    test_scenes: 10\n"
+      "    svm_search_samples: 100\n    svm_fine_grid: false\n    table_cross_validation: false\n"
+      "    runs: 1\n    perception_runs: 0\n    despot_trials: 5\n    despot_scenarios: 5\n";
+  EXPECT_EQ(ErrorOf(seeds + scale), "");
+  EXPECT_NE(ErrorOf(seeds + scale + "extra: 1\n").find("extra"), std::string::npos);
+  std::string bad = scale;
+  bad.replace(bad.find("runs: 1"), 7, "runs: 0");
+  EXPECT_NE(ErrorOf(seeds + bad).find("scales.s.runs"), std::string::npos) << ErrorOf(seeds + bad);
+  EXPECT_NE(ErrorOf("seeds: {train: 1, calibration: 1, test: 3, benchmark: 4}\n" + scale).find("different seeds"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(seeds).find("scales"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace actsee::pipeline
