@@ -10,5 +10,6 @@ void AddSceneCommands(CLI::App& app);
 void AddDatagenCommands(CLI::App& app);
 void AddTablesCommands(CLI::App& app);
 void AddPlanCommands(CLI::App& app);
+void AddPipelineCommands(CLI::App& app);
 
 }  // namespace actsee::apps

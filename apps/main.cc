@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   actsee::apps::AddDatagenCommands(app);
   actsee::apps::AddTablesCommands(app);
   actsee::apps::AddPlanCommands(app);
+  actsee::apps::AddPipelineCommands(app);
 
   try {
     app.parse(argc, argv);

@@ -19,6 +19,8 @@
 #include "planner/episode.h"
 #include "planner/policies.h"
 #include "planner/synthetic_table.h"
+#include "planner/table_reader.h"
+#include "apps/perception_plan.h"
 
 namespace actsee::apps {
 namespace {
@@ -31,7 +33,7 @@ namespace {
 planner::ObservationTable LoadTableArgument(const std::string& argument, const core::Catalog& catalog,
                                             const core::Shelf& shelf) {
   if (argument == "builtin:synthetic") return planner::MakeSyntheticTable(catalog, shelf.theta_levels);
-  throw InputError(argument + ": binary table reader not built yet");
+  return planner::ReadObservationTable(argument);
 }
 
 struct PlanArgs {
@@ -48,6 +50,7 @@ struct PlanArgs {
   int step_cap = 30;
   bool json = false;
   std::string trace_path;
+  PerceptionPlanArgs perception;  // --perception models/ (apps/perception_plan.h)
 };
 
 int ParseBudget(const std::string& flag, const std::string& text) {
@@ -127,6 +130,7 @@ void RunPlan(const PlanArgs& args) {
     policy = std::make_unique<planner::OutOnlyPolicy>(model);
   }
 
+  std::unique_ptr<PerceptionPlan> perception = MakePerceptionPlan(args.perception, model, args.world);
   planner::EpisodeOptions episode_options;
   episode_options.step_cap = args.step_cap;
   episode_options.record_trace = !args.trace_path.empty();
@@ -138,7 +142,9 @@ void RunPlan(const PlanArgs& args) {
   for (int run = 0; run < args.runs; ++run) {
     const std::uint64_t run_seed = planner::internal::SplitMix64(args.seed * 1000003ULL + run);
     if (despot) despot->set_seed(planner::internal::SplitMix64(run_seed));
-    const planner::EpisodeResult r = planner::RunEpisode(model, truth, *policy, run_seed, episode_options);
+    const planner::EpisodeResult r =
+        perception ? perception->Run(model, truth, *policy, run, run_seed, episode_options)
+                   : planner::RunEpisode(model, truth, *policy, run_seed, episode_options);
     rewards.push_back(r.discounted_reward);
     successes += r.success ? 1 : 0;
     cap_hits += r.step_cap_hit ? 1 : 0;
@@ -167,6 +173,7 @@ void RunPlan(const PlanArgs& args) {
                                   {"mean_planning_ms_per_step", ms_per_step},
                                   {"clairvoyant_value", clairvoyant.value},
                                   {"step_cap_hits", cap_hits}};
+    if (perception) perception->AddToJson(&out);
     std::cout << out.dump() << "\n";
     return;
   }
@@ -177,6 +184,7 @@ void RunPlan(const PlanArgs& args) {
                            static_cast<double>(successes) / args.runs);
   std::cout << fmt::format("  mean steps {:.2f}, planning {:.2f} ms per step, step cap hit {} times\n",
                            mean_steps, ms_per_step, cap_hits);
+  if (perception) std::cout << perception->Summary();
   std::cout << fmt::format("  clairvoyant value {:.2f}{}: {}\n", clairvoyant.value,
                            clairvoyant.exact ? "" : " (not exact)", plan);
 }
@@ -202,6 +210,7 @@ void AddPlanCommands(CLI::App& app) {
   plan->add_flag("--json", args->json, "print one JSON object on stdout");
   plan->add_option("--trace", args->trace_path,
                    "write every step (action, reward, observation, P(target) per object) as JSON lines");
+  AddPerceptionPlanOptions(*plan, args->perception);
   args->world.AddTo(*plan);
   plan->callback([args] { RunPlan(*args); });
 }

@@ -12,3 +12,13 @@ target_link_libraries(actsee_pipeline
   PUBLIC actsee::core
   PRIVATE actsee::core_yaml nlohmann_json::nlohmann_json fmt::fmt)
 actsee_set_warnings(actsee_pipeline)
+
+add_library(actsee_pipeline_stages
+  benchmark.cc
+  stages.cc)
+add_library(actsee::pipeline_stages ALIAS actsee_pipeline_stages)
+target_link_libraries(actsee_pipeline_stages
+  PUBLIC actsee::pipeline actsee::perception
+  PRIVATE actsee::datagen actsee::models actsee::train actsee::tables actsee::evaluate actsee::planner
+          actsee::core_yaml nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
+actsee_set_warnings(actsee_pipeline_stages)

@@ -1,0 +1,403 @@
+// The real stages of `actsee pipeline`, each a call of its stage's library.
+#include "pipeline/stages.h"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/occlusion.h"
+#include "datagen/config.h"
+#include "datagen/dataset.h"
+#include "datagen/generator.h"
+#include "evaluate/confusion_report.h"
+#include "evaluate/position_report.h"
+#include "evaluate/report_files.h"
+#include "evaluate/table_calibration.h"
+#include "models/colour_svm.h"
+#include "models/position_regressor.h"
+#include "pipeline/benchmark.h"
+#include "pipeline/content_hash.h"
+#include "pipeline/pipeline_config.h"
+#include "pipeline/report.h"
+#include "planner/table_reader.h"
+#include "tables/estimate_table.h"
+#include "tables/table_file.h"
+#include "tables/table_picture.h"
+#include "train/position_training.h"
+#include "train/svm_grid_search.h"
+#include "train/svm_training.h"
+
+namespace actsee::pipeline {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Join(const std::string& dir, const std::string& name) { return (fs::path(dir) / name).string(); }
+
+void WriteFiles(const std::string& dir, const std::vector<evaluate::ReportFile>& files) {
+  for (const evaluate::ReportFile& f : files) WriteFileAtomically(Join(dir, f.name), f.bytes);
+}
+
+std::vector<std::string> TypeNames(const core::Catalog& catalog) {
+  std::vector<std::string> names;
+  for (const core::ObjectType& t : catalog.types()) names.push_back(t.name);
+  return names;
+}
+
+struct Context {
+  PipelineOptions options;
+  PipelineConfig config;
+  ScaleSettings scale;
+  datagen::World world;
+  datagen::DatagenConfig datagen_config;
+  std::string run_dir;
+};
+
+std::string Dir(const Context& c, const std::string& rel) { return Join(c.run_dir, rel); }
+
+Stage DatagenStage(const Context& c, const std::string& which, std::uint64_t seed, int scenes) {
+  Stage s;
+  s.name = "datagen-" + which;
+  s.output = "data/" + which;
+  s.settings = {{"scenes", std::to_string(scenes)},
+                {"seed", std::to_string(seed)},
+                {"datagen_config", HashBytes(c.datagen_config.text)}};
+  s.run = [&c, which, seed, scenes](const StageContext& sc) {
+    datagen::RunSpec run;
+    run.seed = seed;
+    run.total_scenes = scenes;
+    run.threads = c.options.threads;
+    const datagen::Dataset d = datagen::GenerateDataset(
+        c.world, c.datagen_config, run, [&sc](std::int64_t done, std::int64_t total) {
+          sc.progress(total > 0 ? static_cast<double>(done) / total : 1.0, fmt::format("{}/{} scenes", done, total));
+        });
+    datagen::WriteDataset(Join(sc.out_dir, which + ".h5"), d);
+    std::size_t merged = 0;
+    for (std::uint8_t m : d.clusters.merged) merged += m;
+    WriteFileAtomically(Join(sc.out_dir, "summary.md"),
+                        fmt::format("{} scenes (seed {}): {} clusters, {} of them merged.\n", scenes, seed,
+                                    d.clusters.rows(), merged));
+  };
+  return s;
+}
+
+Stage TrainStage(const Context& c) {
+  Stage s;
+  s.name = "train";
+  s.output = "models";
+  s.inputs = {{"train_data", Dir(c, "data/train")}};
+  s.settings = {{"svm_search_samples", std::to_string(c.scale.svm_search_samples)},
+                {"svm_fine_grid", c.scale.svm_fine_grid ? "true" : "false"},
+                {"seed", std::to_string(c.config.train_seed)}};
+  s.run = [&c](const StageContext& sc) {
+    const std::string path = Join(Dir(c, "data/train"), "train.h5");
+    const datagen::Dataset d = datagen::ReadDataset(path);
+    const int num_types = static_cast<int>(c.world.catalog.types().size());
+    train::SvmTrainingOptions so;
+    so.search_samples = static_cast<std::size_t>(c.scale.svm_search_samples);
+    so.grid.fine = c.scale.svm_fine_grid;
+    so.grid.threads = c.options.threads;
+    so.grid.seed = c.config.train_seed;
+    so.grid.progress = [&sc](int done, int total, const std::string& stage) {
+      sc.progress(0.8 * done / std::max(1, total), "SVM grid search (" + stage + ")");
+    };
+    const train::SvmTrainingResult svm = train::TrainColourSvm(d.clusters, num_types, so);
+    models::ModelProvenance mp;
+    mp.feature_spec = d.clusters.spec;
+    mp.type_names = TypeNames(c.world.catalog);
+    mp.training_data = {path, svm.rows_used, d.content_hash};
+    mp.metrics = {{"cv_accuracy", svm.grid.best.cv_accuracy()}, {"fit_s", svm.fit_seconds}};
+    svm.svm.Save(sc.out_dir, mp);
+    WriteFileAtomically(Join(sc.out_dir, "svm_grid.json"), train::GridToJson(svm.grid, so.grid));
+    WriteFileAtomically(Join(sc.out_dir, "svm_grid.png"), train::GridHeatmapPng(svm.grid, so.grid.kernel));
+
+    sc.progress(0.85, "position regressor");
+    train::PositionTrainingOptions po;
+    po.threads = c.options.threads;
+    po.seed = c.config.train_seed;
+    const train::PositionTrainingResult pos = train::TrainPositionRegressor(d.clusters, po);
+    models::ModelProvenance pp = mp;
+    pp.training_data.rows = pos.train_rows + pos.validation_rows;
+    pp.metrics = {{"validation_error_cm", pos.best.validation_error_cm},
+                  {"centroid_validation_error_cm", pos.centroid_validation_error_cm}};
+    pos.model.Save(sc.out_dir, pp);
+    WriteFileAtomically(
+        Join(sc.out_dir, "summary.md"),
+        fmt::format("Colour SVM: {} rows, CV accuracy {:.3f} at log2 C = {}, log2 gamma = {}.  \n"
+                    "Position regressor: depth {}, min count {}, validation error {:.2f} cm "
+                    "(centroid baseline {:.2f} cm).\n",
+                    svm.rows_used, svm.grid.best.cv_accuracy(), svm.grid.best.log2_c, svm.grid.best.log2_gamma,
+                    pos.best.max_depth, pos.best.min_sample_count, pos.best.validation_error_cm,
+                    pos.centroid_validation_error_cm));
+  };
+  return s;
+}
+
+Stage TablesStage(const Context& c) {
+  Stage s;
+  s.name = "tables-fit";
+  s.output = "tables";
+  s.inputs = {{"calibration_data", Dir(c, "data/calibration")}, {"models", Dir(c, "models")}};
+  s.settings = {{"cross_validation", c.scale.table_cross_validation ? "true" : "false"},
+                {"seed", std::to_string(c.config.calibration_seed)}};
+  s.run = [&c](const StageContext& sc) {
+    const std::string path = Join(Dir(c, "data/calibration"), "calibration.h5");
+    const datagen::Dataset d = datagen::ReadDataset(path);
+    const models::ColourSvm svm = models::ColourSvm::Load(Dir(c, "models"), d.clusters.spec);
+    sc.progress(0.05, "SVM over the calibration set");
+    const std::vector<double> p = svm.PredictProba(d.clusters);
+    const int k = svm.num_types();
+    std::vector<tables::CalibrationCluster> clusters(d.clusters.rows());
+    for (std::size_t r = 0; r < clusters.size(); ++r) {
+      tables::CalibrationCluster& cc = clusters[r];
+      cc.true_type = d.clusters.type[r];
+      cc.theta_level = d.clusters.theta_level[r];
+      cc.occlusion_level = d.clusters.occlusion_level[r];
+      cc.merged = d.clusters.merged[r] != 0;
+      cc.scene_id = d.clusters.scene_id[r];
+      cc.probabilities.assign(p.begin() + r * k, p.begin() + (r + 1) * k);
+    }
+    tables::EstimateOptions eo;
+    eo.cross_validate = c.scale.table_cross_validation;
+    eo.cv.seed = c.config.calibration_seed;
+    sc.progress(0.1, "Ceres fit");
+    tables::EstimateReport report;
+    tables::TableData table = tables::EstimateTable(clusters, TypeNames(c.world.catalog), c.world.shelf.theta_levels,
+                                                    core::kOcclusionLevels, eo, &report);
+    table.provenance["calibration.path"] = "data/calibration/calibration.h5";
+    table.provenance["calibration.content_hash"] = d.content_hash;
+    table.provenance["model.path"] = "models";
+    tables::WriteTableFile(Join(sc.out_dir, "table.ptab"), table);
+    tables::WriteTablePicture(Join(sc.out_dir, "table.png"), table);
+    WriteFileAtomically(Join(sc.out_dir, "summary.md"),
+                        fmt::format("Observation table fitted on {} calibration clusters ({} merged left out){}.\n",
+                                    report.clusters_used, report.merged_left_out,
+                                    eo.cross_validate ? ", prior strengths chosen by cross-validation over scenes"
+                                                      : ""));
+  };
+  return s;
+}
+
+Stage ConfusionStage(const Context& c) {
+  Stage s;
+  s.name = "evaluate-confusion";
+  s.output = "reports/confusion";
+  s.inputs = {{"test_data", Dir(c, "data/test")}, {"models", Dir(c, "models")}};
+  s.run = [&c](const StageContext& sc) {
+    const datagen::Dataset d = datagen::ReadDataset(Join(Dir(c, "data/test"), "test.h5"));
+    const models::ColourSvm svm = models::ColourSvm::Load(Dir(c, "models"), d.clusters.spec);
+    const std::vector<double> p = svm.PredictProba(d.clusters);
+    const int k = svm.num_types();
+    std::vector<evaluate::ClassifiedCluster> clusters;
+    for (std::size_t r = 0; r < d.clusters.rows(); ++r) {
+      if (d.clusters.merged[r]) continue;
+      evaluate::ClassifiedCluster cc;
+      cc.true_type = d.clusters.type[r];
+      cc.predicted_type = static_cast<int>(std::max_element(p.begin() + r * k, p.begin() + (r + 1) * k) -
+                                           (p.begin() + r * k));
+      cc.theta_level = d.clusters.theta_level[r];
+      cc.occlusion_level = d.clusters.occlusion_level[r];
+      cc.visib_fract = std::clamp(static_cast<double>(d.clusters.visib_fract[r]), 0.0, 1.0);
+      cc.scene_id = d.clusters.scene_id[r];
+      clusters.push_back(cc);
+    }
+    evaluate::ConfusionOptions co;
+    co.theta_levels = c.world.shelf.theta_levels;
+    const evaluate::ConfusionReport report = evaluate::MakeConfusionReport(clusters, TypeNames(c.world.catalog), co);
+    WriteFiles(sc.out_dir, evaluate::ConfusionReportFiles(report, {{"dataset", "data/test/test.h5"},
+                                                                   {"dataset_hash", d.content_hash},
+                                                                   {"models", "models"}}));
+    WriteFileAtomically(Join(sc.out_dir, "summary.md"),
+                        fmt::format("Test accuracy {:.3f} (macro-F1 {:.3f}) over {} clusters.\n",
+                                    report.overall.accuracy, report.overall.macro_f1, clusters.size()));
+  };
+  return s;
+}
+
+Stage PositionStage(const Context& c) {
+  Stage s;
+  s.name = "evaluate-position";
+  s.output = "reports/position";
+  s.inputs = {{"test_data", Dir(c, "data/test")}, {"models", Dir(c, "models")}};
+  s.run = [&c](const StageContext& sc) {
+    const datagen::Dataset d = datagen::ReadDataset(Join(Dir(c, "data/test"), "test.h5"));
+    const models::PositionRegressor reg = models::PositionRegressor::Load(Dir(c, "models"), d.clusters.spec);
+    const std::vector<models::PositionCm> predicted = reg.Predict(d.clusters);
+    std::vector<evaluate::PositionSample> samples;
+    for (std::size_t r = 0; r < d.clusters.rows(); ++r) {
+      if (d.clusters.merged[r]) continue;
+      evaluate::PositionSample ps;
+      ps.occlusion_level = d.clusters.occlusion_level[r];
+      ps.true_x_cm = d.clusters.x_cm[r];
+      ps.true_y_cm = d.clusters.y_cm[r];
+      ps.predicted_x_cm = predicted[r].x;
+      ps.predicted_y_cm = predicted[r].y;
+      const models::PositionCm centroid = models::PositionRegressor::Centroid(d.clusters, r);
+      ps.centroid_x_cm = centroid.x;
+      ps.centroid_y_cm = centroid.y;
+      samples.push_back(ps);
+    }
+    evaluate::PositionOptions po;
+    po.cell_cm = c.world.shelf.cell_cm;
+    const evaluate::PositionReport report = evaluate::MakePositionReport(samples, po);
+    WriteFiles(sc.out_dir, evaluate::PositionReportFiles(report, {{"dataset", "data/test/test.h5"},
+                                                                 {"dataset_hash", d.content_hash},
+                                                                 {"models", "models"}}));
+    WriteFileAtomically(Join(sc.out_dir, "summary.md"),
+                        fmt::format("Position MAE {:.2f} cm (centroid baseline {:.2f} cm), {:.0f}% in the right cell.\n",
+                                    report.overall.model.mae_cm, report.overall.centroid.mae_cm,
+                                    100.0 * report.overall.model.in_cell));
+  };
+  return s;
+}
+
+std::vector<evaluate::CalibrationSample> Samples(const datagen::Dataset& d, const models::ColourSvm& svm) {
+  const std::vector<double> p = svm.PredictProba(d.clusters);
+  const int k = svm.num_types();
+  std::vector<evaluate::CalibrationSample> out;
+  for (std::size_t r = 0; r < d.clusters.rows(); ++r) {
+    if (d.clusters.merged[r]) continue;
+    evaluate::CalibrationSample s;
+    s.true_type = d.clusters.type[r];
+    s.theta_level = d.clusters.theta_level[r];
+    s.occlusion_level = d.clusters.occlusion_level[r];
+    s.scene_id = d.clusters.scene_id[r];
+    s.probabilities.assign(p.begin() + r * k, p.begin() + (r + 1) * k);
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+Stage TableCalibrationStage(const Context& c) {
+  Stage s;
+  s.name = "evaluate-tables";
+  s.output = "reports/tables";
+  s.inputs = {{"test_data", Dir(c, "data/test")},
+              {"calibration_data", Dir(c, "data/calibration")},
+              {"models", Dir(c, "models")},
+              {"table", Dir(c, "tables")}};
+  s.run = [&c](const StageContext& sc) {
+    const datagen::Dataset test = datagen::ReadDataset(Join(Dir(c, "data/test"), "test.h5"));
+    const datagen::Dataset calib = datagen::ReadDataset(Join(Dir(c, "data/calibration"), "calibration.h5"));
+    const models::ColourSvm svm = models::ColourSvm::Load(Dir(c, "models"), test.clusters.spec);
+    const planner::ObservationTable table = planner::ReadObservationTable(Join(Dir(c, "tables"), "table.ptab"));
+    const evaluate::TableCalibrationReport report =
+        evaluate::MakeTableCalibrationReport(table, Samples(test, svm), Samples(calib, svm));
+    WriteFiles(sc.out_dir, evaluate::TableCalibrationFiles(report, {{"dataset", "data/test/test.h5"},
+                                                                   {"table", "tables/table.ptab"}}));
+    WriteFileAtomically(
+        Join(sc.out_dir, "summary.md"),
+        fmt::format("Held-out log-likelihood per cluster: fitted table {:.4f}, add-one counts {:.4f} ({} test "
+                    "clusters); expected calibration error {:.4f}.\n",
+                    report.table_log_likelihood, report.add_one_log_likelihood, report.samples,
+                    report.reliability.expected_calibration_error));
+  };
+  return s;
+}
+
+Stage BenchmarkStage(const Context& c, bool perception) {
+  Stage s;
+  s.name = perception ? "benchmark-perception" : "benchmark-table";
+  s.output = perception ? "benchmark/perception" : "benchmark/table";
+  s.inputs = {{"table", Dir(c, "tables")}, {"scenarios", c.options.scenarios_dir}};
+  const int runs = perception ? c.scale.perception_runs : c.scale.runs;
+  s.settings = {{"runs", std::to_string(runs)},
+                {"seed", std::to_string(c.config.benchmark_seed)},
+                {"despot_trials", std::to_string(c.scale.despot_trials)},
+                {"despot_scenarios", std::to_string(c.scale.despot_scenarios)}};
+  if (perception) {
+    s.inputs["models"] = Dir(c, "models");
+    s.settings["datagen_config"] = HashBytes(c.datagen_config.text);
+    s.settings["on_segmentation_failure"] = perception::FailurePolicyName(perception::PerceptionOptions{}.on_failure);
+  }
+  s.run = [&c, perception, runs](const StageContext& sc) {
+    BenchmarkOptions o;
+    o.scenarios = ScenarioFiles(c.options.scenarios_dir);
+    o.table_path = Join(Dir(c, "tables"), "table.ptab");
+    o.runs = runs;
+    o.seed = c.config.benchmark_seed;
+    o.despot_trials = c.scale.despot_trials;
+    o.despot_scenarios = c.scale.despot_scenarios;
+    o.threads = c.options.threads;
+    if (perception) {
+      o.perception_models = Dir(c, "models");
+      o.datagen_config = c.datagen_config;
+      o.pictures_dir = Join(sc.out_dir, "pictures");
+    }
+    o.progress = [&sc](int done, int total) {
+      sc.progress(static_cast<double>(done) / total, fmt::format("{}/{} case-planner pairs", done, total));
+    };
+    const std::vector<BenchmarkRow> rows = RunBenchmark(o);
+    WriteFileAtomically(Join(sc.out_dir, "table1.json"), BenchmarkJson(rows, perception));
+    WriteFileAtomically(Join(sc.out_dir, "table1.csv"), BenchmarkCsv(rows));
+    const std::string md = BenchmarkMarkdown(rows, perception);
+    WriteFileAtomically(Join(sc.out_dir, "table1.md"), md);
+    WriteFileAtomically(
+        Join(sc.out_dir, "summary.md"),
+        fmt::format("Table I, {}: {} runs per case and planner.\n\n{}", perception
+                        ? "perception in the loop (segmentation failures: recover)"
+                        : "observations sampled from the fitted table",
+                    runs, md));
+  };
+  return s;
+}
+
+}  // namespace
+
+PipelineResult RunPipeline(const PipelineOptions& options) {
+  const auto started = std::chrono::steady_clock::now();
+  if (options.out.empty()) throw InputError("--out: a run directory is required");
+  if (options.threads < 1) throw InputError("--threads: must be >= 1, got " + std::to_string(options.threads));
+  Context c;
+  c.options = options;
+  c.config = options.config_path.empty() ? DefaultPipelineConfig() : LoadPipelineConfig(options.config_path);
+  c.scale = ScaleOf(c.config, options.scale);
+  c.datagen_config = datagen::ParseDatagenConfig(datagen::DefaultConfigYaml(), "<built-in datagen config>");
+  c.run_dir = options.out;
+  ScenarioFiles(options.scenarios_dir);  // fail early on a bad folder
+  std::error_code ec;
+  fs::create_directories(c.run_dir, ec);
+  if (!fs::is_directory(c.run_dir, ec)) throw InputError(c.run_dir + ": cannot create the run directory");
+
+  std::vector<Stage> stages;
+  stages.push_back(DatagenStage(c, "train", c.config.train_seed, c.scale.train_scenes));
+  stages.push_back(DatagenStage(c, "calibration", c.config.calibration_seed, c.scale.calibration_scenes));
+  stages.push_back(DatagenStage(c, "test", c.config.test_seed, c.scale.test_scenes));
+  stages.push_back(TrainStage(c));
+  stages.push_back(TablesStage(c));
+  stages.push_back(ConfusionStage(c));
+  stages.push_back(PositionStage(c));
+  stages.push_back(TableCalibrationStage(c));
+  stages.push_back(BenchmarkStage(c, false));
+  if (c.scale.perception_runs > 0) stages.push_back(BenchmarkStage(c, true));
+
+  RunnerOptions ro;
+  ro.run_dir = c.run_dir;
+  ro.force = options.force;
+  ro.log = options.log;
+  ro.terminal = options.terminal;
+  ro.progress_out = options.progress_out;
+  StageRunner runner(ro);
+  for (std::size_t k = 0; k < stages.size(); ++k) {
+    if (options.log) *options.log << fmt::format("stage {}/{}: ", k + 1, stages.size());
+    runner.Run(stages[k]);
+  }
+  PipelineResult result;
+  result.stages = runner.reports();
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  ReportInfo info;
+  info.title = fmt::format("actsee pipeline: {} (scale {})", c.run_dir, options.scale);
+  info.notes.push_back(fmt::format("Seeds: train {}, calibration {}, test {}, benchmark {}.", c.config.train_seed,
+                                   c.config.calibration_seed, c.config.test_seed, c.config.benchmark_seed));
+  info.notes.push_back(fmt::format("This run took {:.1f} s with {} thread(s).", result.seconds, options.threads));
+  WriteReports(c.run_dir, info, result.stages);
+  result.report_md = Join(c.run_dir, "report.md");
+  result.report_html = Join(c.run_dir, "report.html");
+  return result;
+}
+
+}  // namespace actsee::pipeline

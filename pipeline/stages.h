@@ -1,0 +1,39 @@
+// `actsee pipeline`: the whole loop of DESIGN.md section 1 as stages of the
+// stage runner: datagen (train, calibration and test sets from different
+// seeds) -> train (SVM and position regressor) -> tables fit -> evaluate
+// (confusion, position, tables) -> benchmark (table-sampled, and perception
+// in the loop), then report.md and report.html.
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "pipeline/stage_runner.h"
+
+namespace actsee::pipeline {
+
+struct PipelineOptions {
+  std::string out;                 // run directory
+  std::string scale = "default";
+  std::string config_path;         // configs/pipeline.yaml; empty: the built-in presets
+  std::string scenarios_dir = "scenarios";
+  int threads = 1;                 // results do not depend on it
+  bool force = false;
+  std::ostream* log = nullptr;     // one line per stage
+  bool terminal = false;           // live progress on progress_out
+  std::ostream* progress_out = nullptr;
+};
+
+struct PipelineResult {
+  std::vector<StageReport> stages;
+  std::string report_md;    // paths of the reports
+  std::string report_html;
+  double seconds = 0;
+};
+
+// @throws InputError for a bad config, scale or scenario folder, or a stage
+// that fails on its input (the stages before it stay complete).
+PipelineResult RunPipeline(const PipelineOptions& options);
+
+}  // namespace actsee::pipeline

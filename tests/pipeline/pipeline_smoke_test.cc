@@ -1,0 +1,103 @@
+// `actsee pipeline --scale smoke` end to end from an empty directory: every
+// stage runs, every report exists and parses, and a second run skips every
+// stage; a changed scenario folder re-runs only the benchmark stages.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/support/temp_dir.h"
+
+namespace actsee {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+int Run(const std::string& args, const std::string& out) {
+  const std::string command = std::string(ACTSEE_BINARY) + " " + args + " >" + out + " 2>&1";
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+int Count(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (std::size_t p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
+  return n;
+}
+
+nlohmann::json ParseJson(const fs::path& p) {
+  EXPECT_TRUE(fs::exists(p)) << p;
+  return nlohmann::json::parse(testing::ReadFile(p.string()));
+}
+
+TEST(PipelineSmoke, EndToEndThenUpToDate) {
+  testing::TempDir dir;
+  // A copy of two scenario files, so that the test can change the folder.
+  fs::create_directories(dir.path() / "scenarios");
+  for (const char* name : {"two_in_a_row.yaml", "no_target.yaml"}) {
+    fs::copy_file(fs::path(ACTSEE_SOURCE_DIR) / "scenarios" / "examples" / name, dir.path() / "scenarios" / name);
+  }
+  const std::string run = dir.File("run");
+  const std::string args = "pipeline --scale smoke --threads 2 --out " + run + " --scenarios " + dir.File("scenarios");
+  ASSERT_EQ(Run(args, dir.File("log1")), 0) << testing::ReadFile(dir.File("log1"));
+  const std::string log1 = testing::ReadFile(dir.File("log1"));
+  EXPECT_EQ(Count(log1, "] running: no output yet"), 10) << log1;
+  EXPECT_THAT(log1, HasSubstr("report: "));
+
+  const fs::path r(run);
+  const std::string md = testing::ReadFile((r / "report.md").string());
+  const std::string html = testing::ReadFile((r / "report.html").string());
+  for (const char* file : {"benchmark/table/table1.json", "benchmark/perception/table1.json",
+                           "reports/confusion/confusion.json", "reports/position/position.json",
+                           "reports/tables/tables.json", "tables/table.png", "models/svm_grid.png"}) {
+    EXPECT_THAT(md, HasSubstr(std::string("(") + file + ")")) << file;
+    EXPECT_THAT(html, HasSubstr(std::string("href=\"") + file + "\"")) << file;
+    EXPECT_TRUE(fs::exists(r / file)) << file;
+  }
+  for (const char* file : {"reports/confusion/confusion.json", "reports/position/position.json",
+                           "reports/tables/tables.json"}) {
+    EXPECT_NO_THROW(ParseJson(r / file)) << file;
+  }
+  const nlohmann::json table1 = ParseJson(r / "benchmark/table/table1.json");
+  ASSERT_EQ(table1.at("rows").size(), 6u);  // 2 cases x 3 planners
+  for (const auto& row : table1.at("rows")) {
+    EXPECT_GE(row.at("success_rate").get<double>(), 0.0);
+    EXPECT_LE(row.at("success_rate").get<double>(), 1.0);
+  }
+  const nlohmann::json perception = ParseJson(r / "benchmark/perception/table1.json");
+  EXPECT_EQ(perception.at("mode"), "perception");
+  EXPECT_TRUE(perception.at("rows").at(0).contains("segmentation_failure_runs"));
+  EXPECT_TRUE(fs::exists(r / "benchmark/perception/pictures/two_in_a_row_despot.png"));
+  for (const char* stage : {"data/train", "models", "tables", "benchmark/perception"}) {
+    EXPECT_TRUE(fs::exists(r / stage / "provenance.json")) << stage;
+  }
+
+  // Unchanged: nothing runs.
+  ASSERT_EQ(Run(args, dir.File("log2")), 0);
+  const std::string log2 = testing::ReadFile(dir.File("log2"));
+  EXPECT_EQ(Count(log2, "up to date, skipped"), 10) << log2;
+  EXPECT_EQ(Count(log2, "] running:"), 0) << log2;
+
+  // One more scenario: only the two benchmark stages are stale.
+  fs::copy_file(fs::path(ACTSEE_SOURCE_DIR) / "scenarios" / "examples" / "two_occluders.yaml",
+                dir.path() / "scenarios" / "two_occluders.yaml");
+  ASSERT_EQ(Run(args, dir.File("log3")), 0);
+  const std::string log3 = testing::ReadFile(dir.File("log3"));
+  EXPECT_EQ(Count(log3, "] running: input 'scenarios' changed"), 2) << log3;
+  EXPECT_EQ(Count(log3, "up to date, skipped"), 8) << log3;
+  EXPECT_EQ(ParseJson(r / "benchmark/table/table1.json").at("rows").size(), 9u);
+}
+
+TEST(PipelineSmoke, BadScaleIsOneLineExitOne) {
+  testing::TempDir dir;
+  EXPECT_EQ(Run("pipeline --scale huge --out " + dir.File("run"), dir.File("log")), 1);
+  EXPECT_THAT(testing::ReadFile(dir.File("log")), HasSubstr("--scale: unknown scale 'huge'"));
+}
+
+}  // namespace
+}  // namespace actsee
