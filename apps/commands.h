@@ -11,5 +11,6 @@ void AddDatagenCommands(CLI::App& app);
 void AddTablesCommands(CLI::App& app);
 void AddPlanCommands(CLI::App& app);
 void AddPipelineCommands(CLI::App& app);
+void AddTrainCommands(CLI::App& app);
 
 }  // namespace actsee::apps

@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   actsee::apps::AddTablesCommands(app);
   actsee::apps::AddPlanCommands(app);
   actsee::apps::AddPipelineCommands(app);
+  actsee::apps::AddTrainCommands(app);
 
   try {
     app.parse(argc, argv);
