@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   actsee::apps::AddPlanCommands(app);
   actsee::apps::AddPipelineCommands(app);
   actsee::apps::AddTrainCommands(app);
+  actsee::apps::AddEvaluateCommands(app);
 
   try {
     app.parse(argc, argv);

@@ -8,9 +8,9 @@ add_library(actsee_planner
   hungarian.cc
   object_search.cc
   observation_table.cc
-  table_reader.cc
   policies.cc
   synthetic_table.cc
+  table_reader.cc
 )
 add_library(actsee::planner ALIAS actsee_planner)
 target_link_libraries(actsee_planner PUBLIC actsee::core)
