@@ -12,6 +12,7 @@
 #include <string>
 
 #include "apps/commands.h"
+#include "apps/perception_plan.h"
 #include "apps/world_options.h"
 #include "core/error.h"
 #include "core/yaml/world_files.h"
@@ -49,6 +50,7 @@ struct BenchmarkArgs {
   std::string out_dir;
   std::string planners = "despot,greedy,out-only";
   evaluate::TableOneOptions options;
+  std::string perception_models;  // --perception (apps/perception_plan.h)
 };
 
 // caseN files first, by N, then the others by name.
@@ -101,6 +103,13 @@ void RunBenchmark(const BenchmarkArgs& args) {
     if (!name.empty()) options.planners.push_back(name);
   }
   const auto scenarios = LoadScenarios(args.scenarios_dir, catalog, shelf);
+  if (!args.perception_models.empty()) {
+    std::vector<std::string> paths;
+    for (const auto& s : scenarios) paths.push_back(s.path);
+    RunPerceptionBenchmark(args.perception_models, args.table, paths, options.planners, options.runs, options.seed,
+                           options.trials, options.num_scenarios, options.threads, args.out_dir);
+    return;
+  }
   const bool terminal = ::isatty(STDERR_FILENO) != 0;
   const evaluate::Progress progress = [terminal](long long done, long long total) {
     if (!terminal) return;
@@ -190,6 +199,9 @@ void AddEvaluateCommands(CLI::App& app) {
       ->check(CLI::Range(1, 1000));
   benchmark->add_option("--step-cap", bench->options.step_cap, "steps before a run is cut (default 30)")
       ->check(CLI::Range(1, 100000));
+  benchmark->add_option("--perception", bench->perception_models,
+                         "model directory: observations made by perception in the loop; Table I then counts the "
+                         "runs with segmentation failures");
   bench->world.AddTo(*benchmark);
   benchmark->callback([bench] { RunBenchmark(*bench); });
 }

@@ -1,13 +1,20 @@
 // The perception mode of `actsee plan`.
 #include "apps/perception_plan.h"
 
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <thread>
 
 #include <fmt/format.h>
 
 #include "core/error.h"
 #include "datagen/config.h"
+#include "evaluate/report_directory.h"
 #include "perception/episode_picture.h"
+#include "pipeline/benchmark.h"
 
 namespace actsee::apps {
 
@@ -110,6 +117,43 @@ std::unique_ptr<PerceptionPlan> MakePerceptionPlan(const PerceptionPlanArgs& arg
     return nullptr;
   }
   return std::make_unique<PerceptionPlan>(args, model, world.LoadCamera());
+}
+
+void RunPerceptionBenchmark(const std::string& models, const std::string& table_path,
+                            const std::vector<std::string>& scenarios, const std::vector<std::string>& planners,
+                            int runs, std::uint64_t seed, int trials, int num_scenarios, int threads,
+                            const std::string& out_dir) {
+  if (table_path == "builtin:synthetic") throw InputError("--perception: needs a table file, not builtin:synthetic");
+  namespace fs = std::filesystem;
+  const std::string temp = out_dir + ".partial-perception";
+  std::error_code ec;
+  fs::remove_all(temp, ec);
+  pipeline::BenchmarkOptions o;
+  o.scenarios = scenarios;
+  o.planners = planners;
+  o.table_path = table_path;
+  o.perception_models = models;
+  o.datagen_config = datagen::ParseDatagenConfig(datagen::DefaultConfigYaml(), "<built-in datagen config>");
+  o.runs = runs;
+  o.seed = seed;
+  o.despot_trials = trials;
+  o.despot_scenarios = num_scenarios;
+  o.threads = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  o.pictures_dir = temp;
+  const std::vector<pipeline::BenchmarkRow> rows = pipeline::RunBenchmark(o);
+  std::vector<evaluate::ReportFile> files = {{"table1.json", pipeline::BenchmarkJson(rows, true)},
+                                             {"table1.csv", pipeline::BenchmarkCsv(rows)},
+                                             {"table1.md", pipeline::BenchmarkMarkdown(rows, true)}};
+  for (const auto& entry : fs::directory_iterator(temp, ec)) {
+    std::ifstream in(entry.path(), std::ios::binary);
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    files.push_back({"pictures_" + entry.path().filename().string(), bytes.str()});
+  }
+  fs::remove_all(temp, ec);
+  evaluate::WriteReportDirectory(out_dir, files);
+  std::cout << "benchmark (perception in the loop): " << scenarios.size() << " scenarios x " << planners.size()
+            << " planners x " << runs << " runs; wrote " << out_dir << "\n" << pipeline::BenchmarkMarkdown(rows, true);
 }
 
 }  // namespace actsee::apps

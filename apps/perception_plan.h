@@ -46,4 +46,12 @@ std::unique_ptr<PerceptionPlan> MakePerceptionPlan(const PerceptionPlanArgs& arg
                                                    const planner::ObjectSearchModel& model,
                                                    const WorldOptions& world);
 
+// `actsee benchmark --perception models/`: Table I with perception in the
+// loop (pipeline/benchmark.h), written to out_dir as table1.{json,csv,md}
+// and a Fig. 5 strip of run 0 per case and planner under pictures/.
+void RunPerceptionBenchmark(const std::string& models, const std::string& table_path,
+                            const std::vector<std::string>& scenarios, const std::vector<std::string>& planners,
+                            int runs, std::uint64_t seed, int trials, int num_scenarios, int threads,
+                            const std::string& out_dir);
+
 }  // namespace actsee::apps

@@ -17,6 +17,8 @@
 #include "evaluate/position_report.h"
 #include "evaluate/report_files.h"
 #include "evaluate/table_calibration.h"
+#include "evaluate/table_one.h"
+#include "core/yaml/world_files.h"
 #include "models/colour_svm.h"
 #include "models/position_regressor.h"
 #include "pipeline/benchmark.h"
@@ -315,33 +317,61 @@ Stage BenchmarkStage(const Context& c, bool perception) {
     s.settings["on_segmentation_failure"] = perception::FailurePolicyName(perception::PerceptionOptions{}.on_failure);
   }
   s.run = [&c, perception, runs](const StageContext& sc) {
+    const std::string table_path = Join(Dir(c, "tables"), "table.ptab");
+    const std::vector<std::string> files = ScenarioFiles(c.options.scenarios_dir);
+    if (!perception) {
+      // The evaluate stage's Table I harness (the paper's figures beside ours).
+      std::vector<evaluate::TableOneScenario> scenarios;
+      for (const std::string& f : files) {
+        scenarios.push_back({fs::path(f).stem().string(), f, yaml::LoadScene(f, c.world.catalog, c.world.shelf)});
+      }
+      evaluate::TableOneOptions o;
+      o.runs = runs;
+      o.seed = c.config.benchmark_seed;
+      o.threads = c.options.threads;
+      o.trials = c.scale.despot_trials;
+      o.num_scenarios = c.scale.despot_scenarios;
+      const evaluate::TableOneResult result = evaluate::RunTableOne(
+          c.world.catalog, c.world.shelf, planner::ReadObservationTable(table_path), scenarios, o,
+          [&sc](long long done, long long total) {
+            sc.progress(static_cast<double>(done) / total, fmt::format("{}/{} episodes", done, total));
+          });
+      const std::vector<evaluate::ReportFile> out = evaluate::TableOneFiles(result, "tables/table.ptab");
+      WriteFiles(sc.out_dir, out);
+      for (const evaluate::ReportFile& f : out) {
+        if (f.name == "table1.md") {
+          WriteFileAtomically(Join(sc.out_dir, "summary.md"),
+                              fmt::format("Table I, observations sampled from the fitted table: {} runs per case "
+                                          "and planner.\n\n{}",
+                                          runs, f.bytes));
+        }
+      }
+      return;
+    }
     BenchmarkOptions o;
-    o.scenarios = ScenarioFiles(c.options.scenarios_dir);
-    o.table_path = Join(Dir(c, "tables"), "table.ptab");
+    o.scenarios = files;
+    o.table_path = table_path;
     o.runs = runs;
     o.seed = c.config.benchmark_seed;
     o.despot_trials = c.scale.despot_trials;
     o.despot_scenarios = c.scale.despot_scenarios;
     o.threads = c.options.threads;
-    if (perception) {
-      o.perception_models = Dir(c, "models");
-      o.datagen_config = c.datagen_config;
-      o.pictures_dir = Join(sc.out_dir, "pictures");
-    }
+    o.perception_models = Dir(c, "models");
+    o.datagen_config = c.datagen_config;
+    o.pictures_dir = Join(sc.out_dir, "pictures");
     o.progress = [&sc](int done, int total) {
       sc.progress(static_cast<double>(done) / total, fmt::format("{}/{} case-planner pairs", done, total));
     };
     const std::vector<BenchmarkRow> rows = RunBenchmark(o);
-    WriteFileAtomically(Join(sc.out_dir, "table1.json"), BenchmarkJson(rows, perception));
+    WriteFileAtomically(Join(sc.out_dir, "table1.json"), BenchmarkJson(rows, true));
     WriteFileAtomically(Join(sc.out_dir, "table1.csv"), BenchmarkCsv(rows));
-    const std::string md = BenchmarkMarkdown(rows, perception);
+    const std::string md = BenchmarkMarkdown(rows, true);
     WriteFileAtomically(Join(sc.out_dir, "table1.md"), md);
-    WriteFileAtomically(
-        Join(sc.out_dir, "summary.md"),
-        fmt::format("Table I, {}: {} runs per case and planner.\n\n{}", perception
-                        ? "perception in the loop (segmentation failures: recover)"
-                        : "observations sampled from the fitted table",
-                    runs, md));
+    WriteFileAtomically(Join(sc.out_dir, "summary.md"),
+                        fmt::format("Table I, perception in the loop (segmentation failures: {}): {} runs per case "
+                                    "and planner.\n\n{}",
+                                    perception::FailurePolicyName(perception::PerceptionOptions{}.on_failure), runs,
+                                    md));
   };
   return s;
 }

@@ -100,7 +100,7 @@ TEST(PerceptionObserverTest, RefusesBadOptions) {
 TEST(PerceptionEpisodeTest, SeededEpisodeOnCase2EndsInACorrectDeclaration) {
   const datagen::World& w = Models().world;
   const core::Scene scene =
-      yaml::LoadScene(std::string(ACTSEE_SOURCE_DIR) + "/" + ACTSEE_CASE2_SCENARIO, w.catalog, w.shelf);
+      yaml::LoadScene(std::string(ACTSEE_SOURCE_DIR) + "/scenarios/case2.yaml", w.catalog, w.shelf);
   auto model = SyntheticModel(scene.target_type);
   PerceptionOptions options;
   options.keep_frame = true;

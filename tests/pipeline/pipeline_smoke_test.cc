@@ -18,7 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-int Run(const std::string& args, const std::string& out) {
+int RunActsee(const std::string& args, const std::string& out) {
   const std::string command = std::string(ACTSEE_BINARY) + " " + args + " >" + out + " 2>&1";
   const int status = std::system(command.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -44,7 +44,7 @@ TEST(PipelineSmoke, EndToEndThenUpToDate) {
   }
   const std::string run = dir.File("run");
   const std::string args = "pipeline --scale smoke --threads 2 --out " + run + " --scenarios " + dir.File("scenarios");
-  ASSERT_EQ(Run(args, dir.File("log1")), 0) << testing::ReadFile(dir.File("log1"));
+  ASSERT_EQ(RunActsee(args, dir.File("log1")), 0) << testing::ReadFile(dir.File("log1"));
   const std::string log1 = testing::ReadFile(dir.File("log1"));
   EXPECT_EQ(Count(log1, "] running: no output yet"), 10) << log1;
   EXPECT_THAT(log1, HasSubstr("report: "));
@@ -64,10 +64,13 @@ TEST(PipelineSmoke, EndToEndThenUpToDate) {
     EXPECT_NO_THROW(ParseJson(r / file)) << file;
   }
   const nlohmann::json table1 = ParseJson(r / "benchmark/table/table1.json");
-  ASSERT_EQ(table1.at("rows").size(), 6u);  // 2 cases x 3 planners
-  for (const auto& row : table1.at("rows")) {
-    EXPECT_GE(row.at("success_rate").get<double>(), 0.0);
-    EXPECT_LE(row.at("success_rate").get<double>(), 1.0);
+  ASSERT_EQ(table1.at("scenarios").size(), 2u);
+  for (const auto& scenario : table1.at("scenarios")) {
+    ASSERT_EQ(scenario.at("planners").size(), 3u);
+    for (const auto& cell : scenario.at("planners")) {
+      EXPECT_GE(cell.at("success_rate").get<double>(), 0.0);
+      EXPECT_LE(cell.at("success_rate").get<double>(), 1.0);
+    }
   }
   const nlohmann::json perception = ParseJson(r / "benchmark/perception/table1.json");
   EXPECT_EQ(perception.at("mode"), "perception");
@@ -78,7 +81,7 @@ TEST(PipelineSmoke, EndToEndThenUpToDate) {
   }
 
   // Unchanged: nothing runs.
-  ASSERT_EQ(Run(args, dir.File("log2")), 0);
+  ASSERT_EQ(RunActsee(args, dir.File("log2")), 0);
   const std::string log2 = testing::ReadFile(dir.File("log2"));
   EXPECT_EQ(Count(log2, "up to date, skipped"), 10) << log2;
   EXPECT_EQ(Count(log2, "] running:"), 0) << log2;
@@ -86,16 +89,17 @@ TEST(PipelineSmoke, EndToEndThenUpToDate) {
   // One more scenario: only the two benchmark stages are stale.
   fs::copy_file(fs::path(ACTSEE_SOURCE_DIR) / "scenarios" / "examples" / "two_occluders.yaml",
                 dir.path() / "scenarios" / "two_occluders.yaml");
-  ASSERT_EQ(Run(args, dir.File("log3")), 0);
+  ASSERT_EQ(RunActsee(args, dir.File("log3")), 0);
   const std::string log3 = testing::ReadFile(dir.File("log3"));
   EXPECT_EQ(Count(log3, "] running: input 'scenarios' changed"), 2) << log3;
   EXPECT_EQ(Count(log3, "up to date, skipped"), 8) << log3;
-  EXPECT_EQ(ParseJson(r / "benchmark/table/table1.json").at("rows").size(), 9u);
+  EXPECT_EQ(ParseJson(r / "benchmark/table/table1.json").at("scenarios").size(), 3u);
+  EXPECT_EQ(ParseJson(r / "benchmark/perception/table1.json").at("rows").size(), 9u);
 }
 
 TEST(PipelineSmoke, BadScaleIsOneLineExitOne) {
   testing::TempDir dir;
-  EXPECT_EQ(Run("pipeline --scale huge --out " + dir.File("run"), dir.File("log")), 1);
+  EXPECT_EQ(RunActsee("pipeline --scale huge --out " + dir.File("run"), dir.File("log")), 1);
   EXPECT_THAT(testing::ReadFile(dir.File("log")), HasSubstr("--scale: unknown scale 'huge'"));
 }
 
