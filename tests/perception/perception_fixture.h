@@ -22,14 +22,14 @@ struct TrainedModels {
   models::PositionRegressor position;
 };
 
-// Trains on 60 seeded scenes; the same bytes every time.
+// Trains on 150 seeded scenes; the same bytes every time.
 inline const TrainedModels& Models() {
   static const TrainedModels* trained = [] {
     auto* m = new TrainedModels;
     m->config = datagen::ParseDatagenConfig(datagen::DefaultConfigYaml(), "<default>");
     datagen::RunSpec run;
     run.seed = 77;
-    run.total_scenes = 60;
+    run.total_scenes = 150;
     run.threads = 2;
     const datagen::Dataset data = datagen::GenerateDataset(m->world, m->config, run);
     const datagen::ClusterTable& t = data.clusters;
