@@ -80,6 +80,24 @@ TEST(PipelineSmoke, EndToEndThenUpToDate) {
     EXPECT_TRUE(fs::exists(r / stage / "provenance.json")) << stage;
   }
 
+  // The run's models and table drive `actsee plan --perception --pictures`.
+  const std::string plan = "plan --table " + run + "/tables/table.ptab --scenario " + std::string(ACTSEE_SOURCE_DIR) +
+                           "/scenarios/case2.yaml --planner greedy --runs 2 --json --perception " + run +
+                           "/models --pictures " + dir.File("pictures");
+  ASSERT_EQ(RunActsee(plan, dir.File("plan")), 0) << testing::ReadFile(dir.File("plan"));
+  const std::string plan_out = testing::ReadFile(dir.File("plan"));
+  const nlohmann::json plan_json = nlohmann::json::parse(
+      plan_out.substr(plan_out.find('{'), plan_out.rfind('}') - plan_out.find('{') + 1));
+  EXPECT_TRUE(plan_json.at("perception").contains("segmentation_failure_runs"));
+  EXPECT_EQ(plan_json.at("runs"), 2);
+  EXPECT_TRUE(fs::exists(dir.path() / "pictures" / "run_000.png"));
+  EXPECT_TRUE(fs::exists(dir.path() / "pictures" / "run_001.png"));
+  EXPECT_EQ(RunActsee("plan --table builtin:synthetic --scenario " + std::string(ACTSEE_SOURCE_DIR) +
+                          "/scenarios/case2.yaml --pictures " + dir.File("p2"),
+                      dir.File("plan2")),
+            1);
+  EXPECT_THAT(testing::ReadFile(dir.File("plan2")), HasSubstr("--pictures: needs --perception"));
+
   // Unchanged: nothing runs.
   ASSERT_EQ(RunActsee(args, dir.File("log2")), 0);
   const std::string log2 = testing::ReadFile(dir.File("log2"));
