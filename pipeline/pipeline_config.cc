@@ -70,10 +70,10 @@ scales:
     svm_search_samples: 2000
     svm_fine_grid: false
     table_cross_validation: true
-    runs: 50
-    perception_runs: 20
-    despot_trials: 200
-    despot_scenarios: 300
+    runs: 20
+    perception_runs: 10
+    despot_trials: 100
+    despot_scenarios: 200
   paper:
     train_scenes: 2000
     calibration_scenes: 3000
