@@ -11,6 +11,7 @@ void AddTablesCommands(CLI::App& app);
 void AddDatagenCommands(CLI::App& app);
 void AddTrainCommands(CLI::App& app);
 void AddPlanCommands(CLI::App& app);
+void AddPipelineCommands(CLI::App& app);
 void AddEvaluateCommands(CLI::App& app);
 
 }  // namespace actsee::apps

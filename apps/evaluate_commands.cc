@@ -12,6 +12,7 @@
 #include <string>
 
 #include "apps/commands.h"
+#include "apps/perception_plan.h"
 #include "apps/world_options.h"
 #include "core/error.h"
 #include "core/yaml/world_files.h"
@@ -50,6 +51,7 @@ struct BenchmarkArgs {
   std::string planners = "despot,greedy,out-only";
   int random_scenes = 100;
   evaluate::TableOneOptions options;
+  std::string perception_models;  // --perception (apps/perception_plan.h)
 };
 
 // caseN files first, by N, then the others by name.
@@ -106,6 +108,13 @@ void RunBenchmark(const BenchmarkArgs& args) {
     if (!name.empty()) options.planners.push_back(name);
   }
   auto scenarios = LoadScenarios(args.scenarios_dir, catalog, shelf);
+  if (!args.perception_models.empty()) {
+    std::vector<std::string> paths;
+    for (const auto& s : scenarios) paths.push_back(s.path);
+    RunPerceptionBenchmark(args.perception_models, args.table, paths, options.planners, options.runs, options.seed,
+                           options.trials, options.num_scenarios, options.threads, args.out_dir);
+    return;
+  }
   const std::size_t files = scenarios.size();
   for (auto& s : evaluate::RandomScenarios(catalog, shelf, options.seed, args.random_scenes)) {
     scenarios.push_back(std::move(s));
@@ -204,6 +213,9 @@ void AddEvaluateCommands(CLI::App& app) {
                         "seeded random scenes, one run each, pooled into one column "
                         "(default 100; 0: none)")
       ->check(CLI::Range(0, 1000000));
+  benchmark->add_option("--perception", bench->perception_models,
+                         "model directory: observations made by perception in the loop; Table I then counts the "
+                         "runs with segmentation failures");
   bench->world.AddTo(*benchmark);
   benchmark->callback([bench] { RunBenchmark(*bench); });
 }
