@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/support/run_actsee.h"
 #include "datagen/dataset.h"
 #include "models/colour_svm.h"
 #include "models/position_regressor.h"
@@ -24,23 +25,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int exit_code = -1;
-  std::string out;
-};
-
-Result RunActsee(const std::string& args) {
-  const std::string command = std::string(ACTSEE_BINARY) + " " + args + " 2>&1";
-  Result r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  char buffer[4096];
-  std::size_t n = 0;
-  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using Result = ::actsee::testing::CommandResult;
+Result RunActsee(const std::string& args) { return ::actsee::testing::RunActseeMerged(args); }
 
 const std::vector<std::string> kNames = {"pink_blue",    "yellow_blue", "orange_block",
                                          "pink_cylinder", "green_block", "purple_cup"};

@@ -11,27 +11,13 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/support/run_actsee.h"
 #include "planner/table_reader.h"
 
 namespace {
 
-struct Result {
-  int exit_code = -1;
-  std::string out;
-};
-
-Result RunActsee(const std::string& args) {
-  const std::string command = std::string(ACTSEE_BINARY) + " " + args + " 2>&1";
-  Result r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  char buffer[4096];
-  std::size_t n = 0;
-  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using Result = ::actsee::testing::CommandResult;
+Result RunActsee(const std::string& args) { return ::actsee::testing::RunActseeMerged(args); }
 
 std::string Temp(const std::string& name) { return testing::TempDir() + "tables_cli_" + std::to_string(::getpid()) + "_" + name; }
 
