@@ -5,48 +5,34 @@
 
 #include <algorithm>
 #include <atomic>
-#include <exception>
 #include <map>
 #include <mutex>
 #include <random>
 #include <set>
-#include <thread>
 
 #include <fmt/format.h>
 
 #include "core/error.h"
+#include "train/workers.h"
 
 namespace actsee::train {
 namespace {
 
-// Runs fit_fold(k) for every fold on up to `threads` workers; the first
-// exception of a fold is rethrown here once every worker has stopped.
+// Runs fit_fold(k) for every fold on up to `threads` workers; a fold's
+// exception is rethrown here (internal::RunOnThreads).
 void ForEachFold(int folds, const OutOfFoldOptions& options, const std::function<void(int)>& fit_fold) {
   std::atomic<int> next{0};
   std::mutex mutex;
   int done = 0;
-  std::exception_ptr failure;
-  auto work = [&] {
+  internal::RunOnThreads(std::min(options.threads, folds), [&] {
     for (int k = next++; k < folds; k = next++) {
-      try {
-        fit_fold(k);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!failure) failure = std::current_exception();
-        next = folds;
-        return;
-      }
+      fit_fold(k);
       if (options.progress) {
         std::lock_guard<std::mutex> lock(mutex);
         options.progress(++done, folds);
       }
     }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < std::min(options.threads, folds); ++t) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
+  });
 }
 
 template <typename Prediction>

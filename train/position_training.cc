@@ -8,12 +8,12 @@
 #include <mutex>
 #include <random>
 #include <set>
-#include <thread>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "train/workers.h"
 #include "train/svm_training.h"
 
 namespace actsee::train {
@@ -128,10 +128,7 @@ PositionTrainingResult TrainPositionRegressor(const datagen::ClusterTable& table
       }
     }
   };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < options.threads; ++t) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
+  internal::RunOnThreads(options.threads, work);
   result.best = result.candidates.front();
   for (const PositionCandidate& c : result.candidates) {
     const bool better = c.validation_error_cm < result.best.validation_error_cm ||

@@ -9,12 +9,12 @@
 #include <mutex>
 #include <random>
 #include <set>
-#include <thread>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "train/workers.h"
 
 namespace actsee::train {
 namespace {
@@ -147,10 +147,7 @@ SvmGridResult SearchSvmGrid(const std::vector<float>& histograms, int width, con
         }
       }
     };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < options.threads; ++t) pool.emplace_back(work);
-    work();
-    for (auto& t : pool) t.join();
+    internal::RunOnThreads(options.threads, work);
     for (std::size_t i = 0; i < points.size(); ++i) {
       points[i].stage = stage;
       points[i].rows = result.rows;

@@ -3,6 +3,8 @@
 // the centroid baseline on held-out data.
 #include "train/position_training.h"
 
+#include <limits>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -72,6 +74,19 @@ TEST(TrainPositionRegressor, TooLittleOrBadDataIsAnInputError) {
   PositionTrainingOptions o;
   o.depths = {0};
   EXPECT_THROW(TrainPositionRegressor(testing::Synthetic(100, 55), o), InputError);
+  // Refused by the fits on worker threads: still an InputError, not std::terminate.
+  auto v = testing::Synthetic(100, 56);
+  for (std::size_t r = 0; r < v.rows(); r += 10) v.x_cm[r] = std::numeric_limits<float>::quiet_NaN();
+  PositionTrainingOptions two;
+  two.depths = {4, 6};
+  two.min_sample_counts = {2};
+  two.threads = 2;
+  try {
+    TrainPositionRegressor(v, two);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("not a finite number"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // and results do not depend on the thread count.
 #include "train/svm_grid_search.h"
 
+#include <limits>
 #include <map>
 #include <set>
 
@@ -132,6 +133,22 @@ TEST(SearchSvmGrid, JsonAndHeatmapDescribeTheGrid) {
   ASSERT_FALSE(image.empty());
   EXPECT_GT(image.cols, 22 * 28);  // 22 log2 units of C at 28 px each
   EXPECT_GT(image.rows, 20 * 28);
+}
+
+// A fit that refuses its data on a worker thread reaches the caller as an
+// InputError (it used to end the process in std::terminate).
+TEST(SearchSvmGrid, AWorkerThreadsRefusalIsAnInputError) {
+  datagen::ClusterTable t = testing::Synthetic(90, 12);
+  t.histogram[5] = std::numeric_limits<float>::quiet_NaN();
+  SvmGridOptions o = SmallGrid();
+  o.fine = false;
+  o.threads = 2;
+  try {
+    SearchSvmGrid(t.histogram, t.spec.histogram_size(), t.type, 6, o);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("not a finite number"), std::string::npos) << e.what();
+  }
 }
 
 TEST(SearchSvmGrid, BadOptionsAndDataAreInputErrors) {
