@@ -34,10 +34,13 @@
 //   double ParticleUpperBound(const State& s) const;  // >= optimal value
 // and may provide (detected at compile time; RockSample does):
 //   double DefaultPolicyValue(const ParticleView<State>& particles,
+//                             const ScenarioWords& words,
 //                             Action* first_action) const;
 //       the sum over the particles of the discounted value of a default
-//       policy that depends on the particle set only, played to the end;
-//       used instead of rollouts (the reference implementation's
+//       policy that depends on the history only (the particle set and the
+//       observations it makes itself), played to the end on the particles'
+//       scenarios (words.Word(k, t) is particle k's random word t steps
+//       on); used instead of rollouts (the reference implementation's
 //       ScenarioLowerBound) where a closed form exists.
 #pragma once
 
@@ -135,10 +138,39 @@ inline std::uint64_t SplitMix64(std::uint64_t x) {
   x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
   return x ^ (x >> 31);
 }
+// The random word at `depth` of the scenario stream whose key is `key`.
+inline std::uint64_t StreamWord(std::uint64_t key, int depth) {
+  return SplitMix64(key + static_cast<std::uint64_t>(depth) * 0xD1B54A32D192ED03ULL);
+}
 // Uniform double in [0, 1) from the top 53 bits of a word.
 inline double UnitDouble(std::uint64_t word) {
   return static_cast<double>(word >> 11) * (1.0 / 9007199254740992.0);
 }
+}  // namespace internal
+
+// The scenarios' random words for a set of particles at a node of depth
+// `depth`: Word(k, t) is what the k-th particle's scenario gives at depth
+// + t, the word Step would get there in the tree, so that a closed-form
+// default policy that senses draws the same outcomes a rollout would.
+// scratch() holds at least as many ints as there are particles.
+class ScenarioWords {
+ public:
+  ScenarioWords(const std::uint64_t* keys, const int* scenarios, const int* index, int depth, int* scratch)
+      : keys_(keys), scenarios_(scenarios), index_(index), depth_(depth), scratch_(scratch) {}
+  std::uint64_t Word(int k, int t) const {
+    return internal::StreamWord(keys_[scenarios_[index_ ? index_[k] : k]], depth_ + t);
+  }
+  int* scratch() const { return scratch_; }
+
+ private:
+  const std::uint64_t* keys_;
+  const int* scenarios_;
+  const int* index_;
+  int depth_;
+  int* scratch_;
+};
+
+namespace internal {
 // Whether Model has the optional DefaultPolicyValue hook.
 template <class Model, class = void>
 struct HasDefaultPolicyValue : std::false_type {};
@@ -146,7 +178,8 @@ template <class Model>
 struct HasDefaultPolicyValue<
     Model, std::void_t<decltype(std::declval<const Model&>().DefaultPolicyValue(
                std::declval<const ParticleView<typename Model::State>&>(),
-               std::declval<typename Model::Action*>()))>> : std::true_type {};
+               std::declval<const ScenarioWords&>(), std::declval<typename Model::Action*>()))>>
+    : std::true_type {};
 }  // namespace internal
 
 template <class Model>
@@ -159,7 +192,7 @@ class Despot {
   Despot(const Model& model, const DespotOptions& options)
       : model_(model), options_(options) {
     stream_length_ = options_.max_depth + options_.max_rollout_steps + 2;
-    streams_.resize(static_cast<std::size_t>(options_.num_scenarios) * stream_length_);
+    stream_keys_.resize(options_.num_scenarios);
     vnodes_.resize(options_.max_value_nodes);
     qnodes_.resize(options_.max_action_nodes);
     states_.resize(options_.max_particles);
@@ -300,17 +333,17 @@ class Despot {
     num_vnodes_ = 0;
     num_qnodes_ = 0;
     num_particles_ = 0;
-    // Scenario s's stream: its own generator, seeded from (seed, s).
+    // Scenario s's stream: a key drawn from (seed, s); its word at each
+    // depth is computed when asked for (internal::StreamWord), so a search
+    // starts without filling K streams, and a rollout or a closed-form
+    // default policy may look as deep as it likes.
     for (int s = 0; s < options_.num_scenarios; ++s) {
-      std::mt19937_64 rng(internal::SplitMix64(stream_seed ^ internal::SplitMix64(s + 1)));
-      std::uint64_t* row = &streams_[static_cast<std::size_t>(s) * stream_length_];
-      for (int d = 0; d < stream_length_; ++d) row[d] = rng();
+      stream_keys_[s] = internal::SplitMix64(stream_seed ^ internal::SplitMix64(s + 1));
     }
   }
 
   std::uint64_t Stream(int scenario, int depth) const {
-    return streams_[static_cast<std::size_t>(scenario) * stream_length_ +
-                    std::min(depth, stream_length_ - 1)];
+    return internal::StreamWord(stream_keys_[scenario], depth);
   }
 
   double Discount(int depth) const {
@@ -335,7 +368,8 @@ class Despot {
     const ParticleView<State> particles(base, index, n);
     double rollout = 0.0;
     if constexpr (internal::HasDefaultPolicyValue<Model>::value) {
-      rollout = model_.DefaultPolicyValue(particles, &node.default_action);
+      const ScenarioWords words(stream_keys_.data(), scenarios, index, node.depth, scratch_index_.data());
+      rollout = model_.DefaultPolicyValue(particles, words, &node.default_action);
     } else {
       for (int p = 0; p < n; ++p) {
         scratch_states_[p] = particles[p];
@@ -538,12 +572,11 @@ class Despot {
         State* to = step_states_.data();
         std::uint64_t* obs = step_obs_.data();
         int* keys = scratch_keys_.data();
-        const std::uint64_t* column = &streams_[std::min(depth, stream_length_ - 1)];
-        const std::size_t row = static_cast<std::size_t>(stream_length_);
+        const std::uint64_t* keys_of = stream_keys_.data();
         const Action action = q.action;
         for (int p = 0; p < n; ++p) {
           to[p] = from[p];
-          const StepResult r = model_.Step(to[p], column[static_cast<std::size_t>(scenario[p]) * row], action);
+          const StepResult r = model_.Step(to[p], internal::StreamWord(keys_of[scenario[p]], depth), action);
           reward_sum += r.reward;
           obs[p] = r.observation;
           if (!r.terminal) keys[survivors++] = p;
@@ -683,8 +716,8 @@ class Despot {
 
   const Model& model_;
   DespotOptions options_;
-  int stream_length_ = 0;
-  std::vector<std::uint64_t> streams_;
+  int stream_length_ = 0;  // the deepest a rollout goes, plus two
+  std::vector<std::uint64_t> stream_keys_;  // per scenario
   std::vector<VNode> vnodes_;
   std::vector<QNode> qnodes_;
   std::vector<State> states_;  // the stored particles of expanded nodes

@@ -27,9 +27,10 @@ RockSample::RockSample(int size, std::pair<int, int> start, std::vector<std::pai
       }
     }
   }
-  // Longest time any closed-form value needs: every rock visited (each walk
-  // at most 2 (size - 1) steps, plus the sample) and the exit.
-  const int horizon = (k + 1) * (2 * size_ + 1) + 2;
+  // Longest time any closed-form value needs: every rock checked and
+  // visited (each walk at most 2 (size - 1) steps, plus the sample) and the
+  // exit.
+  const int horizon = (k + 1) * (2 * size_ + 2) + 2;
   for (int t = 0; t <= horizon; ++t) discount_.push_back(std::pow(kDiscount, t));
 
   // MDP values by a dynamic programme over good sets in increasing order:
@@ -91,15 +92,14 @@ void RockSample::Actions(const ParticleView<RockState>&, std::vector<Action>* ac
   for (int a = 0; a < num_actions(); ++a) actions->push_back(a);
 }
 
-double RockSample::DefaultPolicyValue(const ParticleView<RockState>& particles, Action* first_action) const {
+void RockSample::CountGood(const ParticleView<RockState>& particles, int* good_count) const {
   const int n = particles.size();
   const int k = num_rocks();
-  // Per-rock counts of good particles, branch-free, eight rocks at a time:
-  // byte lanes of a 64-bit word count up to 255 particles each before they
-  // are flushed.
-  int good_count[32] = {};
+  // Branch-free, eight rocks at a time: byte lanes of a 64-bit word count
+  // up to 255 particles each before they are flushed.
   const RockState* base = particles.base();
   const int* index = particles.index();
+  for (int r = 0; r < k; ++r) good_count[r] = 0;
   for (int low = 0; low < k; low += 8) {
     int p = 0;
     while (p < n) {
@@ -122,44 +122,112 @@ double RockSample::DefaultPolicyValue(const ParticleView<RockState>& particles, 
       }
     }
   }
-  std::uint32_t wanted = 0;  // rocks most particles call good
-  for (int r = 0; r < k; ++r) wanted |= (2 * good_count[r] > n ? 1u : 0u) << r;
-  int x = n > 0 ? particles[0].x : start_.first;
-  int y = n > 0 ? particles[0].y : start_.second;
-  Action first = -1;
-  double value = 0.0;
-  int t = 0;
-  while (wanted != 0) {
-    int best = -1, best_d = 1 << 20;
-    for (std::uint32_t w = wanted; w != 0; w &= w - 1) {
-      const int r = __builtin_ctz(w);
-      const int d = Distance(x, y, r);
-      if (d < best_d) {
-        best_d = d;
-        best = r;
-      }
+}
+
+namespace {
+// The nearest rock of `todo` from (x, y) by Manhattan distance (ties: the
+// lowest index); -1 when todo is empty.
+template <class DistanceOf>
+int Nearest(std::uint32_t todo, DistanceOf distance, int* best_distance) {
+  int best = -1;
+  *best_distance = 1 << 20;
+  for (std::uint32_t w = todo; w != 0; w &= w - 1) {
+    const int r = __builtin_ctz(w);
+    const int d = distance(r);
+    if (d < *best_distance) {
+      *best_distance = d;
+      best = r;
     }
-    if (first < 0) {
-      const auto [rx, ry] = rocks_[best];
-      first = rx > x ? kEast : rx < x ? kWest : ry > y ? kNorth : ry < y ? kSouth : kSample;
-    }
-    t += best_d;  // the walk, then the sample at time t
-    value += Gamma(t) * 10.0 * (2 * good_count[best] - n);
-    t += 1;
-    x = rocks_[best].first;
-    y = rocks_[best].second;
-    wanted &= ~(1u << best);
   }
-  if (first < 0) first = kEast;
-  value += Gamma(t + size_ - 1 - x) * 10.0 * n;
-  if (first_action) *first_action = first;
-  return value;
+  return best;
+}
+}  // namespace
+
+RockSample::Action RockSample::FirstAction(const int* good_count, int n, int x, int y) const {
+  std::uint32_t todo = 0;
+  for (int r = 0; r < num_rocks(); ++r) todo |= (good_count[r] > 0 ? 1u : 0u) << r;
+  while (todo != 0) {
+    int d = 0;
+    const int r = Nearest(todo, [&](int rock) { return Distance(x, y, rock); }, &d);
+    todo &= ~(1u << r);
+    const double p = n > 0 ? static_cast<double>(good_count[r]) / n : 0.0;
+    const double a = CheckAccuracy(RockState{x, y, 0}, r);
+    if (1.0 - a < p && p < a) return 5 + r;
+    if (p > 0.5) {
+      const auto [rx, ry] = rocks_[r];
+      return rx > x ? kEast : rx < x ? kWest : ry > y ? kNorth : ry < y ? kSouth : kSample;
+    }
+  }
+  return kEast;
+}
+
+double RockSample::Tour(const ParticleView<RockState>& particles, const ScenarioWords& words, const double* p,
+                        int* keys, int n, int x, int y, int t, std::uint32_t todo) const {
+  if (n == 0) return 0.0;
+  double value = 0.0;
+  // Sampling rock r at time `when` in the particles keys[0, m).
+  const auto sample = [&](int r, int m, int when) {
+    int good = 0;
+    for (int i = 0; i < m; ++i) good += (particles[keys[i]].good >> r) & 1u;
+    return Gamma(when) * 10.0 * (2 * good - m);
+  };
+  while (todo != 0) {
+    int d = 0;
+    const int r = Nearest(todo, [&](int rock) { return Distance(x, y, rock); }, &d);
+    todo &= ~(1u << r);
+    const double a = CheckAccuracy(RockState{x, y, 0}, r);
+    if (1.0 - a < p[r] && p[r] < a) {
+      // Check at time t; the particles answered "good" go first, sample r
+      // at t + 1 + d and go on from it; the others go on from here at t + 1.
+      int* split = std::partition(keys, keys + n, [&](int key) {
+        const bool good = (particles[key].good >> r) & 1u;
+        const bool right = internal::UnitDouble(words.Word(key, t)) < a;
+        return good == right;
+      });
+      const int num_good = static_cast<int>(split - keys);
+      const auto [rx, ry] = rocks_[r];
+      value += sample(r, num_good, t + 1 + d);
+      value += Tour(particles, words, p, keys, num_good, rx, ry, t + 2 + d, todo);
+      value += Tour(particles, words, p, split, n - num_good, x, y, t + 1, todo);
+      return value;
+    }
+    if (p[r] > 0.5) {
+      value += sample(r, n, t + d);
+      t += d + 1;
+      x = rocks_[r].first;
+      y = rocks_[r].second;
+    }
+  }
+  return value + Gamma(t + size_ - 1 - x) * 10.0 * n;
+}
+
+double RockSample::DefaultPolicyValue(const ParticleView<RockState>& particles, const ScenarioWords& words,
+                                      Action* first_action) const {
+  const int n = particles.size();
+  const int k = num_rocks();
+  int good_count[32];
+  CountGood(particles, good_count);
+  double p[32];
+  std::uint32_t todo = 0;
+  for (int r = 0; r < k; ++r) {
+    p[r] = n > 0 ? static_cast<double>(good_count[r]) / n : 0.0;
+    todo |= (good_count[r] > 0 ? 1u : 0u) << r;
+  }
+  const int x = n > 0 ? particles[0].x : start_.first;
+  const int y = n > 0 ? particles[0].y : start_.second;
+  if (first_action) *first_action = FirstAction(good_count, n, x, y);
+  int* keys = words.scratch();
+  for (int i = 0; i < n; ++i) keys[i] = i;
+  return Tour(particles, words, p, keys, n, x, y, 0, todo);
 }
 
 RockSample::Action RockSample::DefaultAction(const ParticleView<RockState>& particles) const {
-  Action a = kEast;
-  DefaultPolicyValue(particles, &a);
-  return a;
+  const int n = particles.size();
+  int good_count[32];
+  CountGood(particles, good_count);
+  const int x = n > 0 ? particles[0].x : start_.first;
+  const int y = n > 0 ? particles[0].y : start_.second;
+  return FirstAction(good_count, n, x, y);
 }
 
 double RockSample::ParticleLowerBound(const RockState& s) const { return 10.0 * Gamma(size_ - s.x - 1); }

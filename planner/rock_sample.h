@@ -8,11 +8,14 @@
 //
 // Bounds as in the DESPOT article and its reference implementation: the
 // upper bound is the optimal value of the fully observable MDP (exact, by a
-// dynamic programme over rock subsets); the default policy samples the rock
-// it stands on if most particles call it good, else walks to the nearest
-// rock most particles call good, else exits east. That policy never checks,
-// so its value over a particle set has a closed form (DefaultPolicyValue),
-// which DESPOT uses instead of step-by-step rollouts.
+// dynamic programme over rock subsets). The default policy ("check, then
+// sample", DefaultPolicyValue) visits the rocks the particles give a chance
+// of being good, nearest first, checks each one whose check could change
+// what it does, and samples it when the answer (or, without a check, most
+// particles) says good; then it exits east. Its value over the particles'
+// scenarios is computed exactly by following each answer's group of
+// particles, which DESPOT uses instead of step-by-step rollouts
+// (docs/decisions-planner.md says why this policy).
 #pragma once
 
 #include <chrono>
@@ -56,15 +59,25 @@ class RockSample {
   StepResult Step(RockState& s, std::uint64_t random, const Action& a) const;
   double ObservationProbability(const RockState& next, const Action& a, std::uint64_t obs) const;
   void Actions(const ParticleView<RockState>& particles, std::vector<Action>* actions) const;
-  // The default policy's action: Sample when most particles call the rock
-  // here good; else a step (east/west first, then north/south) toward the
-  // nearest rock most particles call good (ties: lowest index); else East.
+  // The default policy, "check, then sample", from a particle set: p_r is
+  // the fraction of particles in which rock r is good. Rocks with p_r > 0
+  // are taken nearest first (Manhattan distance from where the rover is;
+  // ties: lowest index). For each, with a the accuracy of checking it from
+  // there: if 1 - a < p_r < a (either answer would change the decision) it
+  // checks it and, if the answer is good, walks to it (east/west first,
+  // then north/south) and samples; otherwise it walks to it and samples if
+  // p_r > 1/2, and leaves it if not. With no rock left it walks east and
+  // exits. p_r stays the particle set's: the policy depends on the
+  // particle set and its own answers only, never on a hidden state.
+  // DefaultAction is its first action.
   Action DefaultAction(const ParticleView<RockState>& particles) const;
-  // Sum over the particles of the default policy's discounted value, played
-  // to the end (the optional closed-form hook of despot.h); *first_action
-  // gets its first action. Exact: the policy never checks, so it acts the
-  // same in every particle and its rock visits are known in advance.
-  double DefaultPolicyValue(const ParticleView<RockState>& particles, Action* first_action) const;
+  // Sum over the particles of that policy's discounted value played to the
+  // end on their scenarios (the optional closed-form hook of despot.h): a
+  // check's answer in particle k comes from words.Word(k, t), as Step's
+  // would. Exact, by splitting the particles at each check by its answer;
+  // O(particles x rocks). *first_action gets the first action.
+  double DefaultPolicyValue(const ParticleView<RockState>& particles, const ScenarioWords& words,
+                            Action* first_action) const;
   double ParticleLowerBound(const RockState& s) const;  // go east from s
   // The MDP value (MdpValue) where the table is built, else the Manhattan
   // bound (each good rock's +10 discounted by its distance, plus the exit).
@@ -84,6 +97,13 @@ class RockSample {
 
  private:
   int Cell(int x, int y) const { return y * size_ + x; }
+  // The default policy's per-rock good counts over the particles.
+  void CountGood(const ParticleView<RockState>& particles, int* good_count) const;
+  Action FirstAction(const int* good_count, int n, int x, int y) const;
+  // The default policy's value from (x, y) at time t for the particles
+  // keys[0, n) (indices into `particles`), rocks `todo` still to visit.
+  double Tour(const ParticleView<RockState>& particles, const ScenarioWords& words, const double* p,
+              int* keys, int n, int x, int y, int t, std::uint32_t todo) const;
   int Distance(int x, int y, int rock) const;
   double Gamma(int t) const;
 

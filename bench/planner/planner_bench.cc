@@ -24,6 +24,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -294,10 +295,26 @@ std::string RockSampleRun(const Args& a, const RockSample& m, const std::string&
     s.max_particles = despot.max_particles_used();
     s.max_value_nodes = despot.max_value_nodes_used();
   });
-  char head[256];
-  std::snprintf(head, sizeof head, "{\"model\":\"%s\",\"budget_ms\":%s,\"trials_budget\":%s,\"episodes\":%d,\"scenarios\":%d,\"lambda\":%g,",
+  // DESPOT's default policy acting alone on the same worlds (each step
+  // its first action from K particles of the exact belief): what the
+  // search adds to it.
+  std::vector<double> alone(a.episodes);
+  ParallelFor(a.episodes, a.threads, [&](int, int e) {
+    std::mt19937_64 draw(actsee::planner::internal::SplitMix64(a.seed * 7919 + e + 1));
+    std::vector<RockState> particles;
+    alone[e] = PlayRockSample(m, a.seed * 1000003 + e, [&](int x, int y, const RockBelief& b, int) {
+                 b.Sample(x, y, a.scenarios, draw, &particles);
+                 return m.DefaultAction(ParticleView<RockState>(particles.data(), nullptr, a.scenarios));
+               }).discounted_return;
+  });
+  const MeanErr default_policy = MeanStdErr(alone);
+  char head[384];
+  std::snprintf(head, sizeof head,
+                "{\"model\":\"%s\",\"budget_ms\":%s,\"trials_budget\":%s,\"episodes\":%d,\"scenarios\":%d,\"lambda\":%g,"
+                "\"default_policy_return\":%.3f,\"default_policy_stderr\":%.3f,",
                 name.c_str(), a.trials ? "null" : std::to_string(budget_ms).c_str(),
-                a.trials ? std::to_string(*a.trials).c_str() : "null", a.episodes, a.scenarios, a.lambda);
+                a.trials ? std::to_string(*a.trials).c_str() : "null", a.episodes, a.scenarios, a.lambda,
+                default_policy.mean, default_policy.stderr_);
   return head + Summary(stats, "exit_rate") + "}";
 }
 

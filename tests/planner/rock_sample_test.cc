@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <random>
 #include <vector>
 
@@ -104,41 +105,100 @@ TEST(RockSample, MdpValueIsTheValueIterationFixedPoint) {
   EXPECT_NEAR(m.MdpValue(m.Start(0)), 10.0 * std::pow(0.95, 6), 1e-12);
 }
 
-// The closed form against playing DefaultAction step by step (it acts alike
-// in every particle: it never checks) until every particle has exited.
+// The default policy played step by step through Step in one particle: the
+// reference the closed form (which follows groups of particles) must equal.
+double PlayDefaultPolicy(const RockSample& m, RockState s, const double* p, std::uint32_t todo,
+                         const ScenarioWords& words, int k, int* first_action) {
+  double value = 0.0, discount = 1.0;
+  int t = 0;
+  const auto act = [&](int a) {
+    if (*first_action < 0) *first_action = a;
+    const StepResult r = m.Step(s, words.Word(k, t), a);
+    EXPECT_NE(r.reward, -100.0) << "the default policy never bumps or samples nothing";
+    value += discount * r.reward;
+    discount *= RockSample::kDiscount;
+    ++t;
+    return r;
+  };
+  const auto walk_and_sample = [&](int rock) {
+    const auto [rx, ry] = m.rock(rock);
+    while (s.x != rx || s.y != ry) {
+      act(rx > s.x ? RockSample::kEast : rx < s.x ? RockSample::kWest : ry > s.y ? RockSample::kNorth
+                                                                               : RockSample::kSouth);
+    }
+    act(RockSample::kSample);
+  };
+  while (todo != 0) {
+    int rock = -1, best = 1 << 20;
+    for (int r = 0; r < m.num_rocks(); ++r) {
+      const int d = std::abs(m.rock(r).first - s.x) + std::abs(m.rock(r).second - s.y);
+      if (((todo >> r) & 1u) && d < best) {
+        best = d;
+        rock = r;
+      }
+    }
+    todo &= ~(1u << rock);
+    const double a = m.CheckAccuracy(s, rock);
+    if (1.0 - a < p[rock] && p[rock] < a) {
+      if (act(5 + rock).observation == RockSample::kGood) walk_and_sample(rock);
+    } else if (p[rock] > 0.5) {
+      walk_and_sample(rock);
+    }
+  }
+  for (int guard = 0; guard < 2 * m.size(); ++guard) {
+    if (act(RockSample::kEast).terminal) return value;
+  }
+  ADD_FAILURE() << "the default policy did not exit";
+  return value;
+}
+
+// The closed form against playing the policy step by step in each particle
+// with its own scenario words, on random particle sets (skewed so that some
+// rocks are sure, some never good, and checks from near and far).
 TEST(RockSample, DefaultPolicyValueMatchesItsSimulation) {
   for (const RockSample& m : {RockSample::Standard78(), RockSample::Standard1111()}) {
     std::mt19937_64 rng(17);
-    for (int trial = 0; trial < 40; ++trial) {
+    std::vector<std::uint64_t> keys(64);
+    for (std::uint64_t& key : keys) key = rng();
+    std::vector<int> scenarios(64), scratch(64);
+    int checks_seen = 0;
+    for (int trial = 0; trial < 60; ++trial) {
       const int n = 1 + static_cast<int>(rng() % 60);
       const int x = static_cast<int>(rng() % m.size()), y = static_cast<int>(rng() % m.size());
-      const double p = (rng() % 100) / 100.0;
+      std::vector<double> p_draw(m.num_rocks());
+      for (double& q : p_draw) q = std::min(1.0, (rng() % 120) / 100.0);  // some rocks sure
       std::vector<RockState> particles(n);
-      for (RockState& s : particles) {
-        s = {x, y, 0};
-        for (int r = 0; r < m.num_rocks(); ++r) s.good |= (internal::UnitDouble(rng()) < p ? 1u : 0u) << r;
-      }
-      int first = -1;
-      const double closed = m.DefaultPolicyValue(ParticleView<RockState>(particles.data(), nullptr, n), &first);
-      EXPECT_EQ(first, m.DefaultAction(ParticleView<RockState>(particles.data(), nullptr, n)));
-      std::vector<RockState> live = particles;
-      double simulated = 0.0, discount = 1.0;
-      for (int step = 0; step < 400 && !live.empty(); ++step) {
-        const int a = m.DefaultAction(ParticleView<RockState>(live.data(), nullptr, static_cast<int>(live.size())));
-        ASSERT_LT(a, 5) << "the default policy never checks";
-        std::vector<RockState> next;
-        for (RockState s : live) {
-          const StepResult r = m.Step(s, 0, a);
-          EXPECT_NE(r.reward, -100.0) << "the default policy never bumps or samples nothing";
-          simulated += discount * r.reward;
-          if (!r.terminal) next.push_back(s);
+      for (int i = 0; i < n; ++i) {
+        particles[i] = {x, y, 0};
+        for (int r = 0; r < m.num_rocks(); ++r) {
+          particles[i].good |= (internal::UnitDouble(rng()) < p_draw[r] ? 1u : 0u) << r;
         }
-        live = next;
-        discount *= 0.95;
+        scenarios[i] = static_cast<int>(rng() % keys.size());
       }
-      ASSERT_TRUE(live.empty());
+      const int depth = static_cast<int>(rng() % 30);
+      const ScenarioWords words(keys.data(), scenarios.data(), nullptr, depth, scratch.data());
+      const ParticleView<RockState> view(particles.data(), nullptr, n);
+      int first = -1;
+      const double closed = m.DefaultPolicyValue(view, words, &first);
+      EXPECT_EQ(first, m.DefaultAction(view));
+      double p[32];
+      std::uint32_t todo = 0;
+      for (int r = 0; r < m.num_rocks(); ++r) {
+        int good = 0;
+        for (const RockState& s : particles) good += (s.good >> r) & 1u;
+        p[r] = static_cast<double>(good) / n;
+        todo |= (good > 0 ? 1u : 0u) << r;
+      }
+      double simulated = 0.0;
+      for (int i = 0; i < n; ++i) {
+        int first_here = -1;
+        simulated += PlayDefaultPolicy(m, particles[i], p, todo, words, i, &first_here);
+        EXPECT_EQ(first_here, first) << "every particle starts alike";
+        checks_seen += first_here >= 5;
+      }
       EXPECT_NEAR(closed, simulated, 1e-9) << "trial " << trial;
     }
+    EXPECT_GT(checks_seen, 0) << "the sample of particle sets exercised checks";
   }
 }
 
@@ -210,9 +270,9 @@ TEST(RockSample, DespotBeatsRandomAndEastExit) {
   // The east exit gets 7.35; DESPOT samples good rocks on the way.
   EXPECT_GT(despot_mean, 10.0 * std::pow(0.95, 6) + 6.0);
   EXPECT_GT(despot_mean, random_mean + 20.0);
-  // The search, not its default policy (-1.1 here: with every rock at
-  // P(good) = 0.5 it samples bad rocks half the time), earns the return.
-  EXPECT_GT(despot_mean, default_total / episodes + 10.0);
+  // Its default policy alone ("check, then sample", replanned each step)
+  // also beats the east exit: it checks before it samples.
+  EXPECT_GT(default_total / episodes, 10.0 * std::pow(0.95, 6) + 3.0);
   EXPECT_GT(despot.total_trials(), 0);
 }
 
