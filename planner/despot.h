@@ -152,22 +152,20 @@ inline double UnitDouble(std::uint64_t word) {
 // `depth`: Word(k, t) is what the k-th particle's scenario gives at depth
 // + t, the word Step would get there in the tree, so that a closed-form
 // default policy that senses draws the same outcomes a rollout would.
-// scratch() holds at least as many ints as there are particles.
+// Key(k) and WordOf(key, t) split Word for loops that keep the keys.
 class ScenarioWords {
  public:
-  ScenarioWords(const std::uint64_t* keys, const int* scenarios, const int* index, int depth, int* scratch)
-      : keys_(keys), scenarios_(scenarios), index_(index), depth_(depth), scratch_(scratch) {}
-  std::uint64_t Word(int k, int t) const {
-    return internal::StreamWord(keys_[scenarios_[index_ ? index_[k] : k]], depth_ + t);
-  }
-  int* scratch() const { return scratch_; }
+  ScenarioWords(const std::uint64_t* keys, const int* scenarios, const int* index, int depth)
+      : keys_(keys), scenarios_(scenarios), index_(index), depth_(depth) {}
+  std::uint64_t Word(int k, int t) const { return WordOf(Key(k), t); }
+  std::uint64_t Key(int k) const { return keys_[scenarios_[index_ ? index_[k] : k]]; }
+  std::uint64_t WordOf(std::uint64_t key, int t) const { return internal::StreamWord(key, depth_ + t); }
 
  private:
   const std::uint64_t* keys_;
   const int* scenarios_;
   const int* index_;
   int depth_;
-  int* scratch_;
 };
 
 namespace internal {
@@ -368,7 +366,7 @@ class Despot {
     const ParticleView<State> particles(base, index, n);
     double rollout = 0.0;
     if constexpr (internal::HasDefaultPolicyValue<Model>::value) {
-      const ScenarioWords words(stream_keys_.data(), scenarios, index, node.depth, scratch_index_.data());
+      const ScenarioWords words(stream_keys_.data(), scenarios, index, node.depth);
       rollout = model_.DefaultPolicyValue(particles, words, &node.default_action);
     } else {
       for (int p = 0; p < n; ++p) {

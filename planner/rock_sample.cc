@@ -161,38 +161,44 @@ RockSample::Action RockSample::FirstAction(const int* good_count, int n, int x, 
   return kEast;
 }
 
-double RockSample::Tour(const ParticleView<RockState>& particles, const ScenarioWords& words, const double* p,
-                        int* keys, int n, int x, int y, int t, std::uint32_t todo) const {
+double RockSample::Tour(const ScenarioWords& words, const double* p, TourParticle* e, TourParticle* tmp, int n,
+                        int x, int y, int t, std::uint32_t todo) const {
   if (n == 0) return 0.0;
   double value = 0.0;
-  // Sampling rock r at time `when` in the particles keys[0, m).
-  const auto sample = [&](int r, int m, int when) {
-    int good = 0;
-    for (int i = 0; i < m; ++i) good += (particles[keys[i]].good >> r) & 1u;
-    return Gamma(when) * 10.0 * (2 * good - m);
-  };
   while (todo != 0) {
     int d = 0;
     const int r = Nearest(todo, [&](int rock) { return Distance(x, y, rock); }, &d);
     todo &= ~(1u << r);
     const double a = CheckAccuracy(RockState{x, y, 0}, r);
     if (1.0 - a < p[r] && p[r] < a) {
-      // Check at time t; the particles answered "good" go first, sample r
-      // at t + 1 + d and go on from it; the others go on from here at t + 1.
-      int* split = std::partition(keys, keys + n, [&](int key) {
-        const bool good = (particles[key].good >> r) & 1u;
-        const bool right = internal::UnitDouble(words.Word(key, t)) < a;
-        return good == right;
-      });
-      const int num_good = static_cast<int>(split - keys);
+      // Check at time t. The particles answered "good" go first (counting
+      // how many are good), sample r at t + 1 + d and go on from it; the
+      // others go on from here at t + 1. UnitDouble(w) < a, in integers.
+      const std::uint64_t right_below = static_cast<std::uint64_t>(std::ceil(a * 9007199254740992.0));
+      // Branch-free (the answers are coin flips to a branch predictor):
+      // each particle is written to the front or the back of tmp.
+      int lo = 0, hi = n, good = 0;
+      for (int i = 0; i < n; ++i) {
+        const std::uint32_t is_good = (e[i].good >> r) & 1u;
+        const std::uint32_t right = (words.WordOf(e[i].key, t) >> 11) < right_below ? 1u : 0u;
+        const std::uint32_t answered_good = 1u ^ is_good ^ right;
+        const int slot = answered_good ? lo : hi - 1;
+        tmp[slot] = e[i];
+        lo += static_cast<int>(answered_good);
+        hi -= static_cast<int>(answered_good ^ 1u);
+        good += static_cast<int>(is_good & answered_good);
+      }
+      std::copy(tmp, tmp + n, e);
       const auto [rx, ry] = rocks_[r];
-      value += sample(r, num_good, t + 1 + d);
-      value += Tour(particles, words, p, keys, num_good, rx, ry, t + 2 + d, todo);
-      value += Tour(particles, words, p, split, n - num_good, x, y, t + 1, todo);
+      value += Gamma(t + 1 + d) * 10.0 * (2 * good - lo);
+      value += Tour(words, p, e, tmp, lo, rx, ry, t + 2 + d, todo);
+      value += Tour(words, p, e + lo, tmp + lo, n - lo, x, y, t + 1, todo);
       return value;
     }
     if (p[r] > 0.5) {
-      value += sample(r, n, t + d);
+      int good = 0;
+      for (int i = 0; i < n; ++i) good += static_cast<int>((e[i].good >> r) & 1u);
+      value += Gamma(t + d) * 10.0 * (2 * good - n);
       t += d + 1;
       x = rocks_[r].first;
       y = rocks_[r].second;
@@ -216,9 +222,13 @@ double RockSample::DefaultPolicyValue(const ParticleView<RockState>& particles, 
   const int x = n > 0 ? particles[0].x : start_.first;
   const int y = n > 0 ? particles[0].y : start_.second;
   if (first_action) *first_action = FirstAction(good_count, n, x, y);
-  int* keys = words.scratch();
-  for (int i = 0; i < n; ++i) keys[i] = i;
-  return Tour(particles, words, p, keys, n, x, y, 0, todo);
+  // Per-thread scratch: it grows to the largest particle set once, so a
+  // search allocates nothing after its first steps (and planners on other
+  // threads sharing this model do not share it).
+  thread_local std::vector<TourParticle> scratch;
+  if (scratch.size() < 2 * static_cast<std::size_t>(n)) scratch.resize(2 * static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) scratch[i] = {words.Key(i), particles[i].good};
+  return Tour(words, p, scratch.data(), scratch.data() + n, n, x, y, 0, todo);
 }
 
 RockSample::Action RockSample::DefaultAction(const ParticleView<RockState>& particles) const {

@@ -100,10 +100,15 @@ class RockSample {
   // The default policy's per-rock good counts over the particles.
   void CountGood(const ParticleView<RockState>& particles, int* good_count) const;
   Action FirstAction(const int* good_count, int n, int x, int y) const;
+  // One particle as the default policy's value follows it.
+  struct TourParticle {
+    std::uint64_t key;   // its scenario's stream key
+    std::uint32_t good;  // its good rocks
+  };
   // The default policy's value from (x, y) at time t for the particles
-  // keys[0, n) (indices into `particles`), rocks `todo` still to visit.
-  double Tour(const ParticleView<RockState>& particles, const ScenarioWords& words, const double* p,
-              int* keys, int n, int x, int y, int t, std::uint32_t todo) const;
+  // e[0, n), rocks `todo` still to visit; reorders e, using tmp[0, n).
+  double Tour(const ScenarioWords& words, const double* p, TourParticle* e, TourParticle* tmp, int n, int x, int y,
+              int t, std::uint32_t todo) const;
   int Distance(int x, int y, int rock) const;
   double Gamma(int t) const;
 

@@ -160,7 +160,7 @@ TEST(RockSample, DefaultPolicyValueMatchesItsSimulation) {
     std::mt19937_64 rng(17);
     std::vector<std::uint64_t> keys(64);
     for (std::uint64_t& key : keys) key = rng();
-    std::vector<int> scenarios(64), scratch(64);
+    std::vector<int> scenarios(64);
     int checks_seen = 0;
     for (int trial = 0; trial < 60; ++trial) {
       const int n = 1 + static_cast<int>(rng() % 60);
@@ -176,7 +176,7 @@ TEST(RockSample, DefaultPolicyValueMatchesItsSimulation) {
         scenarios[i] = static_cast<int>(rng() % keys.size());
       }
       const int depth = static_cast<int>(rng() % 30);
-      const ScenarioWords words(keys.data(), scenarios.data(), nullptr, depth, scratch.data());
+      const ScenarioWords words(keys.data(), scenarios.data(), nullptr, depth);
       const ParticleView<RockState> view(particles.data(), nullptr, n);
       int first = -1;
       const double closed = m.DefaultPolicyValue(view, words, &first);
