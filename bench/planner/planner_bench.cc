@@ -3,7 +3,8 @@
 // object-search cases (against the clairvoyant bound). Prints one JSON
 // object (and writes it atomically with --out):
 //  * per RockSample model and per-step budget: the mean discounted return and
-//    its standard error over the episodes, trials per step and per second,
+//    its standard error over the episodes (and those of DESPOT's default
+//    policy acting alone on the same worlds), trials per step and per second,
 //    and the search's wall time per step (mean and max) against the budget;
 //  * per case file and budget: DESPOT's mean discounted reward, its standard
 //    error, success rate, trials and wall time per step, and the clairvoyant
