@@ -17,8 +17,13 @@ using internal::Occludes;
 using internal::RatioOf;
 using internal::RectArray;
 
-constexpr int kCacheEntries = 512;
-constexpr std::size_t kReservedMoves = 640;
+// Memo sizes, powers of 2 (indexed by a mask). A geometry has some 30-100
+// feasible moves on the paper's cases (at most kMaxObjects * (cells + 1)),
+// so the ring of 2^18 moves (15 MB) holds a few thousand geometries' lists.
+constexpr int kCacheEntries = 8192;
+constexpr int kMovesEntries = 8192;
+constexpr int kBoundEntries = 8192;
+constexpr std::size_t kArenaMoves = std::size_t{1} << 18;
 constexpr int kNoObservation = 0xF;
 }  // namespace
 
@@ -74,6 +79,12 @@ ObjectSearchModel::ObjectSearchModel(core::Catalog catalog, core::Shelf shelf, O
     throw InputError("observation table: " + std::to_string(table_.occlusion_levels()) +
                      " occlusion levels, the planner needs " + std::to_string(core::kOcclusionLevels));
   }
+  if (shelf_.cells_x > 16 || shelf_.cells_y > 32 || shelf_.theta_levels > 16) {
+    // KeyOf packs a cell into 4 + 5 bits and an orientation into 4.
+    throw InputError("shelf: the planner handles at most 16 x 32 cells and 16 orientation levels, got " +
+                     std::to_string(shelf_.cells_x) + " x " + std::to_string(shelf_.cells_y) + " and " +
+                     std::to_string(shelf_.theta_levels));
+  }
   if (target_type_ < 0 || target_type_ >= catalog_.size()) {
     throw InputError("target type index " + std::to_string(target_type_) + " is not in the catalog");
   }
@@ -107,6 +118,10 @@ ObjectSearchModel::ObjectSearchModel(core::Catalog catalog, core::Shelf shelf, O
       }
     }
   }
+  if (class_types_.size() > 64) {  // KeyOf packs a class into 6 bits
+    throw InputError("catalog: the planner handles at most 64 shape classes, got " +
+                     std::to_string(class_types_.size()));
+  }
   for (int t = 0; t < n; ++t) {
     for (int k = 0; k < shelf_.theta_levels; ++k) {
       core::Footprint f =
@@ -131,6 +146,16 @@ ObjectSearchModel::ObjectSearchModel(core::Catalog catalog, core::Shelf shelf, O
     }
   }
   const std::size_t cells = static_cast<std::size_t>(shelf_.cells_x) * shelf_.cells_y;
+  mask_words_ = static_cast<int>((cells + 63) / 64);
+  outside_.resize(num_shapes_);
+  for (int shape = 0; shape < num_shapes_; ++shape) {
+    outside_[shape].assign(mask_words_, 0);
+    for (std::size_t c = 0; c < cells; ++c) {
+      if (!inside_[shape][c]) outside_[shape][c / 64] |= std::uint64_t{1} << (c % 64);
+    }
+  }
+  collision_maps_.resize(static_cast<std::size_t>(num_shapes_) * num_shapes_);
+  blocked_.resize(mask_words_);
   for (int along_x = 0; along_x < 2; ++along_x) {
     cheapest_move_[along_x].assign(num_shapes_, std::vector<double>(cells, -core::kRewardMoveOutside));
     cheapest_of_shape_[along_x].assign(num_shapes_, -core::kRewardMoveOutside);
@@ -154,10 +179,12 @@ ObjectSearchModel::ObjectSearchModel(core::Catalog catalog, core::Shelf shelf, O
     }
   }
   effects_cache_.resize(kCacheEntries);
-  bound_cache_.resize(4096);
+  moves_cache_.resize(kMovesEntries);
+  bound_cache_.resize(kBoundEntries);
   const std::size_t max_moves =
       static_cast<std::size_t>(core::kMaxObjects) * (shelf_.cells_x * shelf_.cells_y + 1);
-  for (CacheEntry& e : effects_cache_) e.moves.reserve(kReservedMoves);
+  move_arena_.resize(std::max(kArenaMoves, 2 * max_moves));
+  moves_scratch_.reserve(max_moves);
   ranking_.reserve(max_moves);
 }
 
@@ -261,6 +288,24 @@ bool ObjectSearchModel::Collides(const SearchState& s, int object, int i, int j)
   return false;
 }
 
+const std::uint64_t* ObjectSearchModel::CollisionMap(int shape_a, int shape_b, int cell_b) const {
+  std::vector<std::uint64_t>& maps = collision_maps_[static_cast<std::size_t>(shape_a) * num_shapes_ + shape_b];
+  const int cells = shelf_.cells_x * shelf_.cells_y;
+  const std::size_t stride = static_cast<std::size_t>(mask_words_) + 1;
+  if (maps.empty()) maps.assign(cells * stride, 0);
+  std::uint64_t* entry = &maps[static_cast<std::size_t>(cell_b) * stride];
+  if (entry[0] == 0) {
+    const int ib = cell_b / shelf_.cells_y, jb = cell_b % shelf_.cells_y;
+    for (int c = 0; c < cells; ++c) {
+      if (PairCollides(shape_a, shape_b, ib - c / shelf_.cells_y, jb - c % shelf_.cells_y)) {
+        entry[1 + c / 64] |= std::uint64_t{1} << (c % 64);
+      }
+    }
+    entry[0] = 1;
+  }
+  return entry + 1;
+}
+
 MoveVerdict ObjectSearchModel::ClassifyMove(const SearchState& s, int object, int i, int j) const {
   if (object < 0 || object >= s.num_objects || !s.objects[object].present) {
     return MoveVerdict::kNoSuchObject;
@@ -280,31 +325,29 @@ MoveVerdict ObjectSearchModel::ClassifyMove(const SearchState& s, int object, in
 }
 
 ObjectSearchModel::GeometryKey ObjectSearchModel::KeyOf(const SearchState& s) const {
+  // 20 bits per object, three objects a word: present (1), shape class (6),
+  // i (4), j (5), k (4) (the constructor checks that they fit); the number
+  // of objects in the top bits of the last word.
   GeometryKey key;
   for (int o = 0; o < s.num_objects; ++o) {
     const TrackedObject& t = s.objects[o];
-    // 17 bits per object: present, class (3), i (4), j (5), k (4).
-    const std::uint64_t code =
-        t.present ? (1u | (static_cast<std::uint64_t>(shape_class_[t.type] & 7) << 1) |
-                     (static_cast<std::uint64_t>(t.i & 15) << 4) |
-                     (static_cast<std::uint64_t>(t.j & 31) << 8) |
-                     (static_cast<std::uint64_t>(t.k & 15) << 13))
-                  : 0u;
-    const int bit = 17 * o;
-    key.words[bit / 64] |= code << (bit % 64);
-    if (bit % 64 > 64 - 17) key.words[bit / 64 + 1] |= code >> (64 - bit % 64);
+    if (!t.present) continue;
+    const std::uint64_t code = 1u | (static_cast<std::uint64_t>(shape_class_[t.type]) << 1) |
+                               (static_cast<std::uint64_t>(t.i & 15) << 7) |
+                               (static_cast<std::uint64_t>(t.j & 31) << 11) |
+                               (static_cast<std::uint64_t>(t.k & 15) << 16);
+    key.words[o / 3] |= code << (20 * (o % 3));
   }
   key.words[2] |= static_cast<std::uint64_t>(s.num_objects) << 60;
   return key;
 }
 
-void ObjectSearchModel::ComputeFeasibleMoves(const SearchState& s, std::vector<MoveEffect>* moves) const {
+void ObjectSearchModel::ComputeFeasibleMoves(const SearchState& s, const double* before,
+                                             std::vector<MoveEffect>* moves) const {
   moves->clear();
   const int n = s.num_objects;
   RectArray rects;
   FillRects(s, &rects);
-  double before[core::kMaxObjects] = {};
-  for (int o = 0; o < n; ++o) before[o] = RatioOf(rects, n, o);
   for (int o = 0; o < n; ++o) {
     const TrackedObject& m = s.objects[o];
     if (!m.present || !core::IsMovable(before[o])) continue;  // kind 1
@@ -312,37 +355,83 @@ void ObjectSearchModel::ComputeFeasibleMoves(const SearchState& s, std::vector<M
     for (int q = 0; q < n; ++q) {
       if (q != o && Occludes(rects[o], rects[q])) occludes |= static_cast<std::uint8_t>(1u << q);
     }
+    // The ratios with o gone (its MOVE_OUTSIDE). They are also the ratios
+    // after any MOVE_INSIDE of o for the objects it does not hide from its
+    // new cell: RatioOf skips a rectangle that does not hide the object
+    // exactly as it skips an absent one, so the sums agree to the bit.
+    RectArray after = rects;
+    after[o] = {-1e9, 0.0, 0.0, 0.0};
+    double without[core::kMaxObjects] = {};
+    for (int q = 0; q < n; ++q) without[q] = q == o ? 0.0 : RatioOf(after, n, q);
     const double half_y = 0.5 * extent_y_[static_cast<std::size_t>(m.type) * shelf_.theta_levels + m.k];
+    // Kind 2 for every cell at once: the cells where o leaves the shelf or
+    // meets another object (Collides, as bitmaps).
+    const int shape = ShapeIndex(m.type, m.k);
+    std::copy(outside_[shape].begin(), outside_[shape].end(), blocked_.begin());
+    for (int q = 0; q < n; ++q) {
+      const TrackedObject& t = s.objects[q];
+      if (q == o || !t.present) continue;
+      const std::uint64_t* map = CollisionMap(shape, ShapeIndex(t.type, t.k), t.i * shelf_.cells_y + t.j);
+      for (int w = 0; w < mask_words_; ++w) blocked_[w] |= map[w];
+    }
+    after[o].height_cm = rects[o].height_cm;
+    // Occludes(a, b) of o at cell (i, j) and another object q, split into
+    // its parts: q strictly in front of column i (or behind it), both of
+    // positive height, and their y ranges overlapping by more than the
+    // tolerance at row j (the same expressions, so the same answers).
+    std::uint32_t others = 0;
+    for (int q = 0; q < n; ++q) {
+      if (q != o && rects[q].height_cm > 0.0 && rects[o].height_cm > 0.0) others |= 1u << q;
+    }
+    std::uint32_t overlap[32];  // per row j (cells_y <= 32, checked at construction)
+    for (int j = 0; j < shelf_.cells_y; ++j) {
+      const double y = shelf_.CellCentreYCm(j);
+      const double lo = y - half_y, hi = y + half_y;
+      std::uint32_t bits = 0;
+      for (int q = 0; q < n; ++q) {
+        if (std::min(rects[q].y_max_cm, hi) - std::max(rects[q].y_min_cm, lo) > core::kGeometryTolerance) {
+          bits |= 1u << q;
+        }
+      }
+      overlap[j] = bits & others;
+    }
     for (int i = 0; i < shelf_.cells_x; ++i) {
+      const double x = shelf_.CellCentreXCm(i);
+      after[o].x_cm = x;
+      std::uint32_t in_front = 0, behind = 0;
+      for (int q = 0; q < n; ++q) {
+        if (rects[q].x_cm > x) in_front |= 1u << q;
+        if (x > rects[q].x_cm) behind |= 1u << q;
+      }
       for (int j = 0; j < shelf_.cells_y; ++j) {
         if (j == m.j) continue;  // kinds 4 and 5: same place, along x only
-        if (Collides(s, o, i, j)) continue;  // kind 2
-        RectArray after = rects;
+        const int c = i * shelf_.cells_y + j;
+        if ((blocked_[c / 64] >> (c % 64)) & 1u) continue;  // kind 2
+        if (in_front & overlap[j]) continue;  // kind 3: something hides o there (its ratio > 0)
         const double y = shelf_.CellCentreYCm(j);
-        after[o].x_cm = shelf_.CellCentreXCm(i);
         after[o].y_min_cm = y - half_y;
         after[o].y_max_cm = y + half_y;
-        if (!core::IsMovable(RatioOf(after, n, o))) continue;  // kind 3
         MoveEffect e;
         e.action = MoveInside(o, i, j);
         e.reward = -core::MoveInsideCostCells({m.i, m.j, m.k}, {i, j, m.k}, shelf_.cells_x);
         e.occludes = occludes;
-        for (int q = 0; q < n; ++q) {
-          // Only objects the moved one hid before or hides now can change.
-          if (q == o || !(Occludes(rects[o], rects[q]) || Occludes(after[o], after[q]))) continue;
-          e.reduction[q] = static_cast<float>(before[q] - RatioOf(after, n, q));
+        // Only objects the moved one hid before or hides now can change.
+        const std::uint32_t hides_now = behind & overlap[j];
+        for (std::uint32_t bits = hides_now | occludes; bits != 0; bits &= bits - 1) {
+          const int q = __builtin_ctz(bits);
+          e.reduction[q] = static_cast<float>(before[q] - ((hides_now >> q) & 1u ? RatioOf(after, n, q) : without[q]));
+          if (e.reduction[q] != 0.0f) e.changes |= static_cast<std::uint8_t>(1u << q);
         }
         moves->push_back(e);
       }
     }
-    RectArray after = rects;
-    after[o] = {-1e9, 0.0, 0.0, 0.0};
     MoveEffect out;
     out.action = MoveOutside(o);
     out.reward = core::kRewardMoveOutside;
     out.occludes = occludes;
     for (int q = 0; q < n; ++q) {
-      out.reduction[q] = q == o ? 0.0f : static_cast<float>(before[q] - RatioOf(after, n, q));
+      out.reduction[q] = q == o ? 0.0f : static_cast<float>(before[q] - without[q]);
+      if (out.reduction[q] != 0.0f) out.changes |= static_cast<std::uint8_t>(1u << q);
     }
     moves->push_back(out);
   }
@@ -350,36 +439,56 @@ void ObjectSearchModel::ComputeFeasibleMoves(const SearchState& s, std::vector<M
 
 ObjectSearchModel::CacheEntry& ObjectSearchModel::Entry(const SearchState& s) const {
   const GeometryKey key = KeyOf(s);
-  const std::uint64_t h = internal::SplitMix64(
-      key.words[0] ^ internal::SplitMix64(key.words[1] ^ internal::SplitMix64(key.words[2])));
-  CacheEntry& entry = effects_cache_[h % effects_cache_.size()];
+  CacheEntry& entry = effects_cache_[key.Hash() & (effects_cache_.size() - 1)];
   if (!entry.used || !(entry.key == key)) {
     entry.key = key;
     entry.used = true;
-    entry.has_moves = false;
     RectArray rects;
     FillRects(s, &rects);
-    for (int o = 0; o < s.num_objects; ++o) entry.ratios[o] = RatioOf(rects, s.num_objects, o);
+    for (int o = 0; o < s.num_objects; ++o) {
+      entry.ratios[o] = RatioOf(rects, s.num_objects, o);
+      entry.levels[o] = static_cast<std::int8_t>(core::OcclusionLevel(entry.ratios[o]));
+    }
   }
   return entry;
 }
 
-const std::vector<MoveEffect>& ObjectSearchModel::FeasibleMoves(const SearchState& s) const {
-  CacheEntry& entry = Entry(s);
-  if (!entry.has_moves) {
-    ComputeFeasibleMoves(s, &entry.moves);
-    entry.has_moves = true;
+MoveList ObjectSearchModel::FeasibleMoves(const SearchState& s) const {
+  const GeometryKey key = KeyOf(s);
+  MovesEntry& entry = moves_cache_[key.Hash(0x5851F42D4C957F2DULL) & (moves_cache_.size() - 1)];
+  const std::uint64_t ring = move_arena_.size();
+  if (entry.used && entry.key == key && moves_written_ - entry.start <= ring) {
+    return MoveList(&move_arena_[entry.start % ring], entry.count);
   }
-  return entry.moves;
+  ComputeFeasibleMoves(s, Entry(s).ratios.data(), &moves_scratch_);
+  const std::uint64_t count = moves_scratch_.size();
+  if (moves_written_ % ring + count > ring) moves_written_ += ring - moves_written_ % ring;  // no wrap inside a list
+  std::copy(moves_scratch_.begin(), moves_scratch_.end(), move_arena_.begin() + moves_written_ % ring);
+  entry = {true, key, moves_written_, static_cast<int>(count)};
+  moves_written_ += count;
+  return MoveList(&move_arena_[entry.start % ring], entry.count);
+}
+
+std::vector<MoveEffect> ObjectSearchModel::UncachedFeasibleMoves(const SearchState& s) const {
+  RectArray rects;
+  FillRects(s, &rects);
+  double ratios[core::kMaxObjects] = {};
+  for (int o = 0; o < s.num_objects; ++o) ratios[o] = RatioOf(rects, s.num_objects, o);
+  std::vector<MoveEffect> moves;
+  ComputeFeasibleMoves(s, ratios, &moves);
+  return moves;
 }
 
 double ObjectSearchModel::Utility(const MoveEffect& move, const double* p_target) const {
+  // The terms of the objects whose ratio the move does not change are exact
+  // zeros, and adding them changes no bit: only the `changes` bits are summed.
   double ort = 0.0, oro = 0.0, ob = 0.0;
-  for (int q = 0; q < core::kMaxObjects; ++q) {
+  for (unsigned bits = move.changes; bits != 0; bits &= bits - 1) {
+    const int q = __builtin_ctz(bits);
     ort += p_target[q] * move.reduction[q];
     oro += (1.0 - p_target[q]) * move.reduction[q];
-    if (move.occludes & (1u << q)) ob += p_target[q];
   }
+  for (unsigned bits = move.occludes; bits != 0; bits &= bits - 1) ob += p_target[__builtin_ctz(bits)];
   const UtilityWeights& w = options_.weights;
   return w.w1_target_reduction * ort + w.w2_other_reduction * oro + w.w3_occluder_bonus * ob +
          w.w4_move_cost * move.reward;
@@ -460,18 +569,43 @@ double ObjectSearchModel::TypeLikelihood(const SearchState& s, const double* rat
 
 StepResult ObjectSearchModel::Step(SearchState& s, std::uint64_t random, const SearchAction& a) const {
   StepResult r;
-  r.terminal = Apply(s, a, &r.reward);
-  if (r.terminal) return r;
-  double ratios[core::kMaxObjects] = {};
-  OcclusionRatios(s, ratios);
+  const CacheEntry* next = nullptr;
+  if (a.kind == ActionKind::kMoveInside || a.kind == ActionKind::kMoveOutside) {
+    // Moves never end the episode, and what they do is the memo's.
+    StepMemo& memo = step_memo_;
+    const GeometryKey key = KeyOf(s);
+    if (memo.used && memo.action == a && memo.key == key) {
+      r.reward = memo.reward;
+      if (memo.moved) {
+        TrackedObject& m = s.objects[a.object];
+        if (a.kind == ActionKind::kMoveInside) {
+          m.i = a.i;
+          m.j = a.j;
+        } else {
+          m.present = false;
+        }
+      }
+      if (memo.next->key == memo.next_key) next = memo.next;
+    } else {
+      const TrackedObject before = s.objects[std::clamp<int>(a.object, 0, core::kMaxObjects - 1)];
+      Apply(s, a, &r.reward);
+      const TrackedObject& after = s.objects[std::clamp<int>(a.object, 0, core::kMaxObjects - 1)];
+      next = &Entry(s);
+      memo = {true, key, a, r.reward,
+              before.i != after.i || before.j != after.j || before.present != after.present, next, next->key};
+    }
+  } else {
+    r.terminal = Apply(s, a, &r.reward);
+    if (r.terminal) return r;
+  }
+  const CacheEntry& entry = next ? *next : Entry(s);
   std::uint64_t key = 0;
   for (int o = 0; o < s.num_objects; ++o) {
     const TrackedObject& t = s.objects[o];
     std::uint64_t code = kNoObservation;
     if (t.present && IsAmbiguous(t.type)) {
       const double u = internal::UnitDouble(internal::SplitMix64(random + 0x632BE59BD9B4E019ULL * (o + 1)));
-      code = static_cast<std::uint64_t>(
-          table_.Sample(table_type_[t.type], t.k, core::OcclusionLevel(ratios[o]), u));
+      code = static_cast<std::uint64_t>(table_.Sample(table_type_[t.type], t.k, entry.levels[o], u));
     }
     key |= code << (4 * o);
   }
@@ -481,8 +615,7 @@ StepResult ObjectSearchModel::Step(SearchState& s, std::uint64_t random, const S
 
 double ObjectSearchModel::ObservationProbability(const SearchState& next, const SearchAction&,
                                                  std::uint64_t observation) const {
-  double ratios[core::kMaxObjects] = {};
-  OcclusionRatios(next, ratios);
+  const CacheEntry& entry = Entry(next);
   double p = 1.0;
   for (int o = 0; o < next.num_objects; ++o) {
     const TrackedObject& t = next.objects[o];
@@ -492,7 +625,7 @@ double ObjectSearchModel::ObservationProbability(const SearchState& next, const 
       continue;
     }
     if (code >= table_.num_types()) return 0.0;
-    p *= TypeLikelihood(next, ratios, o, t.type, code);
+    p *= table_.Probability(table_type_[t.type], t.k, entry.levels[o], code);
   }
   return p;
 }
@@ -521,7 +654,7 @@ void TargetProbabilities(const ObjectSearchModel& model, const ParticleView<Sear
 void ObjectSearchModel::ExpandedActions(const SearchState& s, const double* p_target, double p_none,
                                         std::vector<SearchAction>* actions) const {
   actions->clear();
-  const std::vector<MoveEffect>& moves = FeasibleMoves(s);
+  const MoveList moves = FeasibleMoves(s);
   ranking_.clear();
   for (int m = 0; m < static_cast<int>(moves.size()); ++m) {
     ranking_.emplace_back(Utility(moves[m], p_target), m);
@@ -548,7 +681,7 @@ SearchAction ObjectSearchModel::GreedyAction(const SearchState& s, const double*
   if (p_none >= options_.declare_probability) return DeclareNone();
   const bool best_movable = best >= 0 && IsMovable(s, best);
   if (best_movable && p_target[best] >= options_.declare_probability) return DeclareFind(best);
-  const std::vector<MoveEffect>& moves = FeasibleMoves(s);
+  const MoveList moves = FeasibleMoves(s);
   if (!moves.empty()) {
     int chosen = 0;
     double chosen_u = Utility(moves[0], p_target);

@@ -102,6 +102,30 @@ struct MoveEffect {
   double reward = 0.0;  // the move's reward: -cells or -200
   std::array<float, core::kMaxObjects> reduction{};  // ratio before - after
   std::uint8_t occludes = 0;  // bit o: the moved object occludes o now
+  // Bit q: reduction[q] != 0. Utility sums over these only (the other
+  // terms are exact zeros, so the sum is the same to the bit); set by
+  // FeasibleMoves, and to be kept in step with reduction by anyone else.
+  std::uint8_t changes = 0;
+};
+
+// A read-only view of a geometry's feasible moves (ObjectSearchModel::
+// FeasibleMoves). It points into the model's move memo: valid until the
+// model next computes the moves of a geometry not in the memo (the next
+// FeasibleMoves, GreedyAction, Actions, DefaultAction or bound call); copy
+// it (ToVector) to keep it longer.
+class MoveList {
+ public:
+  MoveList(const MoveEffect* data, std::size_t size) : data_(data), size_(size) {}
+  const MoveEffect* begin() const { return data_; }
+  const MoveEffect* end() const { return data_ + size_; }
+  std::size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  const MoveEffect& operator[](std::size_t m) const { return data_[m]; }
+  std::vector<MoveEffect> ToVector() const { return {begin(), end()}; }
+
+ private:
+  const MoveEffect* data_;
+  std::size_t size_;
 };
 
 // Why a MOVE_INSIDE is dropped by the action filter (paper section III-C2).
@@ -178,8 +202,11 @@ class ObjectSearchModel {
   bool Collides(const SearchState& s, int object, int i, int j) const;
   MoveVerdict ClassifyMove(const SearchState& s, int object, int i, int j) const;
   // Every MOVE_INSIDE the filter keeps and every MOVE_OUTSIDE of a movable
-  // object, with their effects. Cached by geometry (see effects_cache_).
-  const std::vector<MoveEffect>& FeasibleMoves(const SearchState& s) const;
+  // object, with their effects. Memoised by geometry (see moves_cache_).
+  MoveList FeasibleMoves(const SearchState& s) const;
+  // The same list computed afresh, bypassing the memo: the reference of
+  // the memo's tests.
+  std::vector<MoveEffect> UncachedFeasibleMoves(const SearchState& s) const;
   // U of a move for per-object target probabilities p_target (an array of
   // core::kMaxObjects entries, as in every function below that takes one).
   double Utility(const MoveEffect& move, const double* p_target) const;
@@ -206,6 +233,10 @@ class ObjectSearchModel {
   SearchAction DefaultAction(const ParticleView<SearchState>& particles) const;
   double ParticleLowerBound(const SearchState& s) const;
   double ParticleUpperBound(const SearchState& s) const;
+  // The same bounds computed afresh, without the memo (which the two above
+  // consult first): the reference of the memo's tests.
+  double UncachedParticleLowerBound(const SearchState& s) const;
+  double UncachedParticleUpperBound(const SearchState& s) const;
 
   // The actions a node expands for target probabilities p_target (one per
   // object) and P(no target): the feasible moves by U, best first (the top
@@ -224,20 +255,37 @@ class ObjectSearchModel {
  private:
   struct GeometryKey {
     std::array<std::uint64_t, 3> words{};
-    friend bool operator==(const GeometryKey& a, const GeometryKey& b) { return a.words == b.words; }
+    friend bool operator==(const GeometryKey& a, const GeometryKey& b) {
+      return a.words[0] == b.words[0] && a.words[1] == b.words[1] && a.words[2] == b.words[2];
+    }
+    // A multiplicative hash: where an entry lands in a memo, never a result.
+    std::uint64_t Hash(std::uint64_t salt = 0) const {
+      std::uint64_t h = (words[0] ^ salt) * 0x9E3779B97F4A7C15ULL;
+      h = (h ^ (h >> 29) ^ words[1]) * 0xBF58476D1CE4E5B9ULL;
+      h = (h ^ (h >> 32) ^ words[2]) * 0x94D049BB133111EBULL;
+      return h ^ (h >> 31);
+    }
   };
   GeometryKey KeyOf(const SearchState& s) const;
-  void ComputeFeasibleMoves(const SearchState& s, std::vector<MoveEffect>* moves) const;
+  // before: s's occlusion ratios (its cache entry's).
+  void ComputeFeasibleMoves(const SearchState& s, const double* before, std::vector<MoveEffect>* moves) const;
   void FillRects(const SearchState& s, std::array<core::BackPlaneRect, core::kMaxObjects>* rects) const;
   double PaperUpperBound(const SearchState& s) const;
   double OutOnlyValue(const SearchState& s) const;
+  // Memo of the particle bounds by (geometry, target objects): both are
+  // pure functions of the two (the particles of a node share their
+  // geometry), so the memo changes no result, only the time.
   struct BoundEntry {
     bool used = false;
+    bool has_lower = false;
+    bool has_upper = false;
     GeometryKey key;
     std::uint32_t mask = 0;
-    double value = 0.0;
+    double lower = 0.0;
+    double upper = 0.0;
   };
-  mutable std::vector<BoundEntry> bound_cache_;  // memo of ParticleLowerBound
+  BoundEntry& BoundEntryOf(const SearchState& s) const;
+  mutable std::vector<BoundEntry> bound_cache_;
 
   core::Catalog catalog_;
   core::Shelf shelf_;
@@ -265,21 +313,60 @@ class ObjectSearchModel {
   int num_shapes_ = 0;
   mutable std::vector<std::vector<std::int8_t>> pair_collides_;
   std::vector<std::vector<std::uint8_t>> inside_;
+  // The same tables as cell bitmaps (bit i * cells_y + j, mask_words_
+  // words per map), for ComputeFeasibleMoves: outside_[shape], the cells
+  // where the footprint leaves the shelf; collision_maps_[a * num_shapes_ +
+  // b], empty until the pair is first used, then per cell c of b a flag
+  // word (filled yet?) and the map of the cells where a collides with b at
+  // c, filled from PairCollides on first use, so that Collides agrees.
+  const std::uint64_t* CollisionMap(int shape_a, int shape_b, int cell_b) const;
+  int mask_words_ = 0;
+  std::vector<std::vector<std::uint64_t>> outside_;
+  mutable std::vector<std::vector<std::uint64_t>> collision_maps_;
+  mutable std::vector<std::uint64_t> blocked_;  // scratch of ComputeFeasibleMoves
 
-  // Direct-mapped cache of FeasibleMoves by geometry: a pure function of
-  // the key, so it changes no result, only the time. Not thread-safe: use
-  // one model per thread.
+  // Direct-mapped memos by geometry: each holds a pure function of the key,
+  // so they change no result, only the time. Not thread-safe: use one model
+  // per thread. effects_cache_: the occlusion ratios (and levels) of a
+  // geometry; moves_cache_: where its feasible moves lie in move_arena_, a
+  // ring of moves allocated at construction (a list is valid while the
+  // ring has not come round to it: moves_written_ - start <= ring size).
   struct CacheEntry {
     bool used = false;
-    bool has_moves = false;
     GeometryKey key;
     std::array<double, core::kMaxObjects> ratios{};
-    std::vector<MoveEffect> moves;
+    std::array<std::int8_t, core::kMaxObjects> levels{};  // core::OcclusionLevel of the ratios
+  };
+  struct MovesEntry {
+    bool used = false;
+    GeometryKey key;
+    std::uint64_t start = 0;  // absolute position in the ring
+    int count = 0;
   };
   // The entry of s's geometry, its ratios filled in.
   CacheEntry& Entry(const SearchState& s) const;
   mutable std::vector<CacheEntry> effects_cache_;
+  mutable std::vector<MovesEntry> moves_cache_;
+  mutable std::vector<MoveEffect> move_arena_;
+  mutable std::uint64_t moves_written_ = 0;
+  mutable std::vector<MoveEffect> moves_scratch_;
   mutable std::vector<std::pair<double, int>> ranking_;  // scratch of ExpandedActions
+  // One-slot memo of Step's last move: what a MOVE does (its reward,
+  // whether it moved anything) and the entry of the geometry it leads to are
+  // functions of the geometry and the move only, and DESPOT steps the
+  // particles of a node, which share their geometry, one after another with
+  // one action. `next` is checked against next_key before use (the entry
+  // may have been given to another geometry since).
+  struct StepMemo {
+    bool used = false;
+    GeometryKey key;
+    SearchAction action;
+    double reward = 0.0;
+    bool moved = false;
+    const CacheEntry* next = nullptr;
+    GeometryKey next_key;
+  };
+  mutable StepMemo step_memo_;
 };
 
 // Per-object P(target) and P(no target) of a particle set: the fraction of

@@ -64,21 +64,41 @@ double ObjectSearchModel::OutOnlyValue(const SearchState& start) const {
   return value + discount * core::kRewardNoneWrong;
 }
 
+ObjectSearchModel::BoundEntry& ObjectSearchModel::BoundEntryOf(const SearchState& s) const {
+  std::uint32_t mask = 0;
+  for (int o = 0; o < s.num_objects; ++o) {
+    if (s.objects[o].present && s.objects[o].type == target_type_) mask |= 1u << o;
+  }
+  const GeometryKey key = KeyOf(s);
+  BoundEntry& entry = bound_cache_[key.Hash(mask) & (bound_cache_.size() - 1)];  // size a power of 2
+  if (!entry.used || entry.mask != mask || !(entry.key == key)) {
+    entry = BoundEntry{};
+    entry.used = true;
+    entry.key = key;
+    entry.mask = mask;
+  }
+  return entry;
+}
+
 double ObjectSearchModel::ParticleLowerBound(const SearchState& s) const {
+  if (!HasTarget(s)) return core::kRewardNoneCorrect;
+  BoundEntry& entry = BoundEntryOf(s);
+  if (!entry.has_lower) {
+    entry.lower = UncachedParticleLowerBound(s);
+    entry.has_lower = true;
+  }
+  return entry.lower;
+}
+
+double ObjectSearchModel::UncachedParticleLowerBound(const SearchState& s) const {
   // The better of two policies run on the particle's types: out-only, and
   // greedy knowing the target for up to paper_bound_steps moves with
-  // out-only after. Memoised by (geometry, target objects): particles of a
-  // node share their geometry.
+  // out-only after.
   if (!HasTarget(s)) return core::kRewardNoneCorrect;
   std::uint32_t mask = 0;
   for (int o = 0; o < s.num_objects; ++o) {
     if (s.objects[o].present && s.objects[o].type == target_type_) mask |= 1u << o;
   }
-  GeometryKey key = KeyOf(s);
-  const std::uint64_t h = internal::SplitMix64(key.words[0] ^ internal::SplitMix64(
-      key.words[1] ^ internal::SplitMix64(key.words[2] ^ (static_cast<std::uint64_t>(mask) << 40))));
-  BoundEntry& entry = bound_cache_[h % bound_cache_.size()];
-  if (entry.used && entry.key == key && entry.mask == mask) return entry.value;
   double best = OutOnlyValue(s);
   SearchState t = s;
   double p[core::kMaxObjects] = {};
@@ -96,7 +116,6 @@ double ObjectSearchModel::ParticleLowerBound(const SearchState& s) const {
     }
     best = std::max(best, value + discount * OutOnlyValue(t));
   }
-  entry = {true, key, mask, best};
   return best;
 }
 
@@ -142,6 +161,16 @@ double ObjectSearchModel::MovingForeverBound(const SearchState& s, bool along_x)
 }
 
 double ObjectSearchModel::ParticleUpperBound(const SearchState& s) const {
+  if (!HasTarget(s)) return UncachedParticleUpperBound(s);  // 10 (either bound), no lookup
+  BoundEntry& entry = BoundEntryOf(s);
+  if (!entry.has_upper) {
+    entry.upper = UncachedParticleUpperBound(s);
+    entry.has_upper = true;
+  }
+  return entry.upper;
+}
+
+double ObjectSearchModel::UncachedParticleUpperBound(const SearchState& s) const {
   if (options_.upper_bound == UpperBoundKind::kPaper) return PaperUpperBound(s);
   return FindValueBound(s);
 }

@@ -37,7 +37,7 @@ void Exhaustive(const ObjectSearchModel& model, const SearchState& s, int depth,
   }
   *best = std::max(*best, value + discount * -250.0);
   if (depth == 0 || value + discount * 0.95 * 10.0 <= *best) return;
-  const std::vector<MoveEffect> moves = model.FeasibleMoves(s);  // a copy: the cache is reused below
+  const std::vector<MoveEffect> moves = model.FeasibleMoves(s).ToVector();  // a copy: the memo is reused below
   for (const MoveEffect& m : moves) {
     SearchState next = s;
     double reward = 0.0;

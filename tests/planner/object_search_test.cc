@@ -33,7 +33,7 @@ TEST(ActionFilter, EachInvalidKindIsRecognised) {
 TEST(ActionFilter, FeasibleMovesAreExactlyTheValidOnes) {
   const ObjectSearchModel model = MakeModel();
   const SearchState s = HiddenTarget();
-  const std::vector<MoveEffect>& moves = model.FeasibleMoves(s);
+  const MoveList moves = model.FeasibleMoves(s);
   int inside = 0, outside = 0;
   for (const MoveEffect& m : moves) {
     if (m.action.kind == ActionKind::kMoveInside) {
@@ -155,7 +155,7 @@ TEST(Model, ExpandsEveryFeasibleMoveByDefault) {
   double p[core::kMaxObjects] = {0.6, 0.0, 0.0};
   std::vector<SearchAction> actions;
   model.ExpandedActions(s, p, 0.4, &actions);
-  const std::vector<MoveEffect>& moves = model.FeasibleMoves(s);
+  const MoveList moves = model.FeasibleMoves(s);
   ASSERT_EQ(actions.size(), moves.size() + 1);  // every move + DECLARE_NONE (the target is hidden)
   EXPECT_EQ(actions.back(), DeclareNone());
   for (const MoveEffect& m : moves) {
