@@ -2,6 +2,7 @@
 // for N seeded runs, observations sampled from an observation table, and
 // prints the summary (text or one JSON object) beside the clairvoyant bound.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -43,6 +44,7 @@ struct PlanArgs {
   std::uint64_t seed = 1;
   std::string trials;   // parsed by hand so that a bad budget is exit 1
   std::string time_ms;
+  std::string max_nodes;  // DESPOT's node pools; empty: from the budget (planner::ObjectSearchNodePool)
   int scenarios = 100;
   int depth = 20;
   int rollout = 3;
@@ -51,6 +53,25 @@ struct PlanArgs {
   bool json = false;
   std::string trace_path;
   PerceptionPlanArgs perception;  // --perception models/ (apps/perception_plan.h)
+};
+
+constexpr long kMaxNodes = 20000000;  // --max-nodes at most (~2.2 GB of nodes)
+
+// DespotPolicy that counts the steps whose search filled a pool.
+class PoolWatch : public planner::SearchPolicy {
+ public:
+  explicit PoolWatch(planner::DespotPolicy& inner) : inner_(inner) {}
+  std::string name() const override { return inner_.name(); }
+  planner::SearchAction Act(const planner::TypeBelief& belief, const planner::SearchState& geometry,
+                            int step) override {
+    const planner::SearchAction a = inner_.Act(belief, geometry, step);
+    if (inner_.last_result().status == planner::SearchStatus::kMemoryFull) ++memory_full_steps;
+    return a;
+  }
+  int memory_full_steps = 0;
+
+ private:
+  planner::DespotPolicy& inner_;
 };
 
 int ParseBudget(const std::string& flag, const std::string& text) {
@@ -114,6 +135,13 @@ void RunPlan(const PlanArgs& args) {
     const int ms = args.time_ms.empty() ? 1000 : ParseBudget("--time-ms", args.time_ms);
     despot_options.time_per_step = std::chrono::milliseconds(ms);
   }
+  const int nodes = args.max_nodes.empty() ? planner::ObjectSearchNodePool(despot_options)
+                                           : ParseBudget("--max-nodes", args.max_nodes);
+  if (nodes > kMaxNodes) {
+    throw InputError("--max-nodes: at most " + std::to_string(kMaxNodes) + ", got " + args.max_nodes);
+  }
+  despot_options.max_value_nodes = nodes;
+  despot_options.max_action_nodes = nodes;
   const core::Scene scene = yaml::LoadScene(args.scenario, catalog, shelf);
   planner::ObservationTable table = LoadTableArgument(args.table, catalog, shelf);
   for (std::size_t o = 0; o < scene.objects.size(); ++o) {
@@ -134,13 +162,17 @@ void RunPlan(const PlanArgs& args) {
   const planner::ClairvoyantResult unfiltered = planner::ClairvoyantValue(model, truth, unfiltered_options);
 
   std::unique_ptr<planner::SearchPolicy> policy;
+  std::unique_ptr<planner::DespotPolicy> despot_policy;
   planner::DespotPolicy* despot = nullptr;
+  PoolWatch* pools = nullptr;
   if (args.planner == "despot") {
     std::string why;
     if (!despot_options.IsValid(&why)) throw InputError("despot options: " + why);
-    auto p = std::make_unique<planner::DespotPolicy>(model, despot_options, args.seed);
-    despot = p.get();
-    policy = std::move(p);
+    despot_policy = std::make_unique<planner::DespotPolicy>(model, despot_options, args.seed);
+    despot = despot_policy.get();
+    auto watch = std::make_unique<PoolWatch>(*despot);
+    pools = watch.get();
+    policy = std::move(watch);
   } else if (args.planner == "greedy") {
     policy = std::make_unique<planner::GreedyPolicy>(model);
   } else {
@@ -194,7 +226,9 @@ void RunPlan(const PlanArgs& args) {
                                   {"clairvoyant_plan", PlanText(clairvoyant)},
                                   {"clairvoyant_unfiltered_value", unfiltered.value},
                                   {"clairvoyant_unfiltered_exact", unfiltered.exact},
-                                  {"clairvoyant_unfiltered_plan", PlanText(unfiltered)}};
+                                  {"clairvoyant_unfiltered_plan", PlanText(unfiltered)},
+                                  {"memory_full_steps", pools ? pools->memory_full_steps : 0},
+                                  {"max_nodes", args.planner == "despot" ? despot_options.max_value_nodes : 0}};
     if (perception) perception->AddToJson(&out);
     std::cout << out.dump() << "\n";
     return;
@@ -204,6 +238,12 @@ void RunPlan(const PlanArgs& args) {
                            static_cast<double>(successes) / args.runs);
   std::cout << fmt::format("  mean steps {:.2f}, planning {:.2f} ms per step, step cap hit {} times\n",
                            mean_steps, ms_per_step, cap_hits);
+  if (pools) {
+    std::cout << fmt::format("  DESPOT node pools {} value and {} action nodes; {} of {} steps filled one{}\n",
+                             despot_options.max_value_nodes, despot_options.max_action_nodes,
+                             pools->memory_full_steps, steps,
+                             pools->memory_full_steps > 0 ? " (raise --max-nodes)" : "");
+  }
   if (perception) std::cout << perception->Summary();
   std::cout << fmt::format("  clairvoyant value {:.2f}{}: {}\n", clairvoyant.value,
                            clairvoyant.exact ? "" : " (not exact)", PlanText(clairvoyant));
@@ -226,6 +266,10 @@ void AddPlanCommands(CLI::App& app) {
   plan->add_option("--seed", args->seed, "seed of the runs (default 1)");
   plan->add_option("--trials", args->trials, "DESPOT budget: trials per step (reproducible)");
   plan->add_option("--time-ms", args->time_ms, "DESPOT budget: milliseconds per step (default 1000)");
+  plan->add_option("--max-nodes", args->max_nodes,
+                   "DESPOT value- and action-node pools, allocated up front (default from the budget: 8000 "
+                   "per trial or 3000 per ms, at least 100000; ~110 bytes a node); a step that fills one "
+                   "stops its search early and is counted in memory_full_steps");
   plan->add_option("--scenarios", args->scenarios, "DESPOT scenarios K (default 100)");
   plan->add_option("--depth", args->depth, "DESPOT search depth (default 20)");
   plan->add_option("--rollout", args->rollout, "DESPOT default-policy steps per rollout (default 3)");

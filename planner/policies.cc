@@ -2,6 +2,7 @@
 #include "planner/policies.h"
 
 #include <algorithm>
+#include <chrono>
 #include <limits>
 
 namespace actsee::planner {
@@ -66,6 +67,14 @@ SearchAction OutOnlyPolicy::Act(const TypeBelief& belief, const SearchState& s, 
   if (chosen >= 0) return MoveOutside(chosen);
   if (model_.IsMovable(s, best)) return DeclareFind(best);
   return DeclareNone();
+}
+
+int ObjectSearchNodePool(const DespotOptions& o) {
+  constexpr long kPerTrial = 8000, kPerMs = 3000, kLeast = 100000, kMost = 20000000;
+  const long wanted = o.max_trials
+                          ? kPerTrial * *o.max_trials
+                          : kPerMs * std::chrono::duration_cast<std::chrono::milliseconds>(o.time_per_step).count();
+  return static_cast<int>(std::clamp(wanted, kLeast, kMost));
 }
 
 DespotPolicy::DespotPolicy(const ObjectSearchModel& model, const DespotOptions& options, std::uint64_t seed)

@@ -48,6 +48,17 @@ class OutOnlyPolicy : public SearchPolicy {
   const ObjectSearchModel& model_;
 };
 
+// The value- and action-node pools DESPOT needs on the object-search model
+// for the budget of `options` (`actsee plan` without --max-nodes, and
+// planner_bench): a full expansion on the paper's eight cases creates up to
+// ~7 500 value nodes a trial (case 8) and a 1 s step on a 2-core x86_64 VM
+// up to ~2 000 a millisecond (case 1, ~330 trials), so 8 000 a trial with a
+// trial budget and 3 000 a millisecond with a time budget, at least
+// DespotOptions' 100 000 and at most 20 M (~110 bytes a node, allocated when
+// the searcher is built). A pool that still fills ends its step's search
+// early with SearchStatus::kMemoryFull (the tree so far is used).
+int ObjectSearchNodePool(const DespotOptions& options);
+
 // DESPOT: each step draws K scenarios from the belief with a generator
 // seeded by (seed, step) and searches.
 class DespotPolicy : public SearchPolicy {

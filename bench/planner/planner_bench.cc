@@ -353,14 +353,15 @@ std::vector<std::string> CaseRuns(const Args& a, const std::string& path) {
     o.num_scenarios = 100;
     o.max_depth = 20;
     o.max_rollout_steps = 3;
-    // Particles are stored on expansion only (a 1 s step stores < 50 000);
+    // Particles are stored on expansion only (a 1 s step stores < 60 000);
     // the node pools are what a 1 s search fills (100 000, the default,
-    // filled on cases 1, 4, 6, 7).
+    // filled on cases 1, 4, 6, 7; 1 M on case 1 since the trials got
+    // cheaper), sized from the budget as `actsee plan` sizes them.
     o.max_particles = 1000000;
-    o.max_value_nodes = 1000000;
-    o.max_action_nodes = 1000000;
     o.max_trials = a.trials;
     o.time_per_step = std::chrono::milliseconds(budget_ms);
+    o.max_value_nodes = ObjectSearchNodePool(o);
+    o.max_action_nodes = o.max_value_nodes;
     std::vector<std::unique_ptr<CountingDespot>> planners(workers);
     std::vector<EpisodeStats> stats(a.case_runs);
     ParallelFor(a.case_runs, a.threads, [&](int worker, int r) {

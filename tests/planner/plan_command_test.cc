@@ -54,6 +54,7 @@ TEST(PlanCommand, BadInputIsOneLineAndExitOne) {
   const std::string base = "plan --table builtin:synthetic --scenario " + kCase2;
   for (const std::string& args :
        {base + " --planner astar", base + " --trials -5", base + " --expand -1", base + " --time-ms 0", base + " --trials 3 --time-ms 4",
+        base + " --max-nodes 0", base + " --max-nodes 30000000", base + " --max-nodes lots",
         std::string("plan --table missing.ptab --scenario ") + kCase2,
         std::string("plan --table builtin:synthetic --scenario nowhere.yaml")}) {
     const CliResult r = Actsee(args);
@@ -76,6 +77,29 @@ TEST(PlanCommand, FilteredAndUnfilteredBoundsOnCase8) {
   EXPECT_NE(r.out.find("\"clairvoyant_plan\":\"MOVE_INSIDE(2, 6, 1) MOVE_INSIDE(1, 10, 4) DECLARE_FIND(0)\""),
             std::string::npos)
       << r.out;
+}
+
+TEST(PlanCommand, NodePoolsFollowTheBudgetAndAFilledPoolIsCounted) {
+  // Case 4 (a chain of two moves) expands some thousand value nodes a trial.
+  // The default pools (8000 a trial, at least 100 000) hold them; 400 nodes
+  // do not, and the steps that filled them are counted.
+  const std::string base = "plan --table builtin:synthetic --scenario " + std::string(ACTSEE_SOURCE_DIR) +
+                           "/scenarios/case4.yaml --runs 1 --seed 3";
+  const CliResult few = Actsee(base + " --trials 3 --json");
+  ASSERT_EQ(few.exit_code, 0) << few.out;
+  EXPECT_NE(few.out.find("\"memory_full_steps\":0"), std::string::npos) << few.out;
+  EXPECT_NE(few.out.find("\"max_nodes\":100000"), std::string::npos) << few.out;
+  const CliResult more = Actsee(base + " --trials 20 --json");
+  ASSERT_EQ(more.exit_code, 0) << more.out;
+  EXPECT_NE(more.out.find("\"memory_full_steps\":0"), std::string::npos) << more.out;
+  EXPECT_NE(more.out.find("\"max_nodes\":160000"), std::string::npos) << more.out;
+  const CliResult tight = Actsee(base + " --trials 3 --max-nodes 400 --json");
+  ASSERT_EQ(tight.exit_code, 0) << tight.out;
+  EXPECT_NE(tight.out.find("\"max_nodes\":400"), std::string::npos) << tight.out;
+  EXPECT_EQ(tight.out.find("\"memory_full_steps\":0"), std::string::npos) << tight.out;
+  const CliResult text = Actsee(base + " --trials 3 --max-nodes 400");
+  EXPECT_NE(text.out.find("(raise --max-nodes)"), std::string::npos) << text.out;
+  EXPECT_EQ(Actsee(base + " --trials 3").out.find("(raise --max-nodes)"), std::string::npos);
 }
 
 }  // namespace
