@@ -12,3 +12,4 @@ actsee_add_test(datagen_cli_test SOURCES cli_test.cc LIBS ${DG_LIBS} LABELS inte
 add_dependencies(datagen_cli_test actsee)
 actsee_add_test(datagen_sampler_coverage_test SOURCES sampler_coverage_test.cc LIBS ${DG_LIBS} LABELS slow)
 actsee_add_test(datagen_two_tone_physics_test SOURCES two_tone_physics_test.cc LIBS ${DG_LIBS})
+actsee_add_test(datagen_case1_view_test SOURCES case1_view_test.cc LIBS ${DG_LIBS})
