@@ -63,15 +63,4 @@ inline bool Occludes(const core::BackPlaneRect& front, const core::BackPlaneRect
          core::kGeometryTolerance;
 }
 
-// Whether anything on the shelf hides part of rects[index]: exactly
-// RatioOf(rects, n, index) > 0 (a rectangle strictly in front overlapping it
-// by more than the tolerance, both of positive height, is what makes that
-// ratio's area positive), without computing the area.
-inline bool IsHidden(const RectArray& rects, int n, int index) {
-  for (int k = 0; k < n; ++k) {
-    if (k != index && Occludes(rects[k], rects[index])) return true;
-  }
-  return false;
-}
-
 }  // namespace actsee::planner::internal
