@@ -15,6 +15,7 @@ option(ACTSEE_WERROR "Treat warnings as errors" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(ActseeWarnings)
+include(ActseeLibrary)
 include(ActseeDependencies)
 
 add_subdirectory(core)

@@ -76,6 +76,30 @@ void ForEachSceneColumn(Table& t, F&& f) {
   f("spurious_count", t.spurious_count, 0);
 }
 
+// The columns of either table, and the words naming its group: what the
+// per-group writing, reading and checking below share.
+template <typename Table>
+constexpr bool kIsClusterTable = std::is_same_v<std::remove_const_t<Table>, ClusterTable>;
+
+template <typename Table, typename F>
+void ForEachColumn(Table& t, F&& f) {
+  if constexpr (kIsClusterTable<Table>) {
+    ForEachClusterColumn(t, f);
+  } else {
+    ForEachSceneColumn(t, f);
+  }
+}
+
+template <typename Table>
+const char* GroupOf() {  // the HDF5 group
+  return kIsClusterTable<Table> ? "/clusters" : "/scenes";
+}
+
+template <typename Table>
+const char* ColumnKind() {  // in messages: "cluster column x"
+  return kIsClusterTable<Table> ? "cluster" : "scene";
+}
+
 // The content hash: 64-bit FNV-1a over, for each cluster column in schema
 // order, its name, its value count and its values. Fed in pieces, so a merge
 // can hash columns it never holds whole.
@@ -156,6 +180,21 @@ std::string ContentHash(const ClusterTable& clusters) {
 
 namespace {
 
+// Writes each column of the group `group` (shaped as `shape`, whose columns
+// are not looked at) with `rows` rows: fill(name, column, width, writer)
+// writes them, and must write every row.
+template <typename Table, typename Fill>
+void WriteColumns(internal::Writer& w, hid_t group, const Table& shape, std::size_t rows,
+                  Fill& fill) {
+  ForEachColumn(shape, [&](const char* name, const auto& column, std::size_t width) {
+    using T = typename std::decay_t<decltype(column)>::value_type;
+    internal::ColumnWriter cw(w, group, name, MemType<T>(), FileType<T>(), rows, width);
+    fill(name, column, width, cw);
+    ACTSEE_DEMAND(cw.written() == rows,
+                  std::string(ColumnKind<Table>()) + " column " + name + " not filled");
+  });
+}
+
 // Writes a dataset file through a temporary name: the attributes of `header`
 // (its columns are not looked at), `rows` cluster rows and `scene_rows` scene
 // rows. fill_clusters(name, column, width, writer) and fill_scenes(...) write
@@ -211,22 +250,11 @@ void WriteDatasetFile(const std::string& path, const Dataset& header, std::size_
       w.IntAttribute(g.get(), "rows", static_cast<std::int64_t>(rows));
       ClusterTable cluster_shape;
       cluster_shape.spec = spec;
-      ForEachClusterColumn(cluster_shape, [&](const char* name, const auto& column, std::size_t width) {
-        using T = typename std::decay_t<decltype(column)>::value_type;
-        internal::ColumnWriter cw(w, g.get(), name, MemType<T>(), FileType<T>(), rows, width);
-        fill_clusters(name, column, width, cw);
-        ACTSEE_DEMAND(cw.written() == rows, std::string("cluster column ") + name + " not filled");
-      });
+      WriteColumns(w, g.get(), cluster_shape, rows, fill_clusters);
 
       internal::Handle s = w.CreateGroup("scenes");
       w.IntAttribute(s.get(), "rows", static_cast<std::int64_t>(scene_rows));
-      const SceneTable scene_shape;
-      ForEachSceneColumn(scene_shape, [&](const char* name, const auto& column, std::size_t) {
-        using T = typename std::decay_t<decltype(column)>::value_type;
-        internal::ColumnWriter cw(w, s.get(), name, MemType<T>(), FileType<T>(), scene_rows, 0);
-        fill_scenes(name, column, std::size_t{0}, cw);
-        ACTSEE_DEMAND(cw.written() == scene_rows, std::string("scene column ") + name + " not filled");
-      });
+      WriteColumns(w, s.get(), SceneTable{}, scene_rows, fill_scenes);
       w.RewriteStringAttribute(r, "content_hash", content_hash());
       if (H5Fflush(file.get(), H5F_SCOPE_GLOBAL) < 0) w.Fail("flush");
     } catch (...) {
@@ -256,11 +284,7 @@ void WithColumn(const Table& t, const char* name, F&& f) {
   auto pick = [&](const char* n, const auto& column, std::size_t) {
     if (std::strcmp(n, name) == 0) f(column);
   };
-  if constexpr (std::is_same_v<Table, ClusterTable>) {
-    ForEachClusterColumn(t, pick);
-  } else {
-    ForEachSceneColumn(t, pick);
-  }
+  ForEachColumn(t, pick);
 }
 
 // The per-row checks of the cluster columns that hold ids and levels.
@@ -418,34 +442,52 @@ std::string MergeMismatch(const Dataset& first, std::int64_t scene_end, const Da
   return {};
 }
 
+// Demands that every column of t holds `rows` rows.
+template <typename Table>
+void CheckColumnLengths(const Table& t, std::size_t rows) {
+  ForEachColumn(t, [&](const char* name, const auto& column, std::size_t width) {
+    ACTSEE_DEMAND(column.size() == Values(rows, width),
+                  std::string(ColumnKind<Table>()) + " column " + name + " has the wrong length");
+  });
+}
+
+// A fill for WriteDatasetFile that writes t's own column of each name.
+template <typename Table>
+auto WriteColumnOf(const Table& t) {
+  return [&t](const char* name, const auto&, std::size_t width, internal::ColumnWriter& cw) {
+    WithColumn(t, name, [&](const auto& column) {
+      WriteInChunks(cw, column.data(), sizeof(column[0]), width);
+    });
+  };
+}
+
+// Reads every column of t (rows rows) from `file`, with the per-row checks
+// of the cluster columns.
+template <typename Table>
+void ReadColumns(const DatasetFile& file, Table& t, std::size_t rows) {
+  ForEachColumn(t, [&](const char* name, auto& column, std::size_t width) {
+    using T = typename std::decay_t<decltype(column)>::value_type;
+    const internal::Handle ds = file.OpenColumn(kIsClusterTable<Table>, name, MemType<T>(), width);
+    column.resize(Values(rows, width));
+    file.reader().ReadRows(ds.get(), std::string(GroupOf<Table>()) + "/" + name, MemType<T>(),
+                           width, 0, rows, column.data());
+    if constexpr (kIsClusterTable<Table>) {
+      CheckClusterValues(file.reader(), name, column.data(), rows, 0, file.types());
+    }
+  });
+}
+
 }  // namespace
 
 void WriteDataset(const std::string& path, const Dataset& d) {
   const ClusterTable& c = d.clusters;
   CheckSpec(c.spec, path);
   const std::size_t rows = c.rows();
-  ForEachClusterColumn(c, [&](const char* name, const auto& column, std::size_t width) {
-    ACTSEE_DEMAND(column.size() == Values(rows, width),
-                  std::string("cluster column ") + name + " has the wrong length");
-  });
   const std::size_t scene_rows = d.scenes.rows();
-  ForEachSceneColumn(d.scenes, [&](const char* name, const auto& column, std::size_t) {
-    ACTSEE_DEMAND(column.size() == scene_rows,
-                  std::string("scene column ") + name + " has the wrong length");
-  });
-  WriteDatasetFile(
-      path, d, rows, scene_rows,
-      [&](const char* name, const auto&, std::size_t width, internal::ColumnWriter& cw) {
-        WithColumn(c, name, [&](const auto& column) {
-          WriteInChunks(cw, column.data(), sizeof(column[0]), width);
-        });
-      },
-      [&](const char* name, const auto&, std::size_t, internal::ColumnWriter& cw) {
-        WithColumn(d.scenes, name, [&](const auto& column) {
-          WriteInChunks(cw, column.data(), sizeof(column[0]), 0);
-        });
-      },
-      [&] { return ContentHash(c); });
+  CheckColumnLengths(c, rows);
+  CheckColumnLengths(d.scenes, scene_rows);
+  WriteDatasetFile(path, d, rows, scene_rows, WriteColumnOf(c), WriteColumnOf(d.scenes),
+                   [&] { return ContentHash(c); });
 }
 
 Dataset ReadDataset(const std::string& path) {
@@ -454,28 +496,13 @@ Dataset ReadDataset(const std::string& path) {
   const internal::Reader& rd = file.reader();
   Dataset d = file.header();
   ClusterTable& c = d.clusters;
-  const std::size_t rows = file.rows();
-  ForEachClusterColumn(c, [&](const char* name, auto& column, std::size_t width) {
-    using T = typename std::decay_t<decltype(column)>::value_type;
-    const internal::Handle ds = file.OpenColumn(true, name, MemType<T>(), width);
-    column.resize(Values(rows, width));
-    rd.ReadRows(ds.get(), std::string("/clusters/") + name, MemType<T>(), width, 0, rows,
-                column.data());
-    CheckClusterValues(rd, name, column.data(), rows, 0, file.types());
-  });
+  ReadColumns(file, c, file.rows());
   d.content_hash = ContentHash(c);
   if (d.content_hash != file.stored_hash()) {
     rd.Fail("/@content_hash", "stored " + file.stored_hash() + " but the columns hash to " +
                                   d.content_hash + " (file corrupt or edited)");
   }
-  const std::size_t scene_rows = file.scene_rows();
-  ForEachSceneColumn(d.scenes, [&](const char* name, auto& column, std::size_t) {
-    using T = typename std::decay_t<decltype(column)>::value_type;
-    const internal::Handle ds = file.OpenColumn(false, name, MemType<T>(), 0);
-    column.resize(scene_rows);
-    rd.ReadRows(ds.get(), std::string("/scenes/") + name, MemType<T>(), 0, 0, scene_rows,
-                column.data());
-  });
+  ReadColumns(file, d.scenes, file.scene_rows());
   return d;
 }
 

@@ -1,5 +1,5 @@
 # actsee::evaluate: reports and pictures (OpenCV stays PRIVATE here).
-add_library(actsee_evaluate
+actsee_add_library(evaluate SOURCES
   scene_picture.cc
   stats.cc
   confusion_report.cc
@@ -10,11 +10,7 @@ add_library(actsee_evaluate
   report_files.cc
   dataset_reports.cc
   table_one.cc
-)
-add_library(actsee::evaluate ALIAS actsee_evaluate)
-target_link_libraries(actsee_evaluate
   PUBLIC actsee::core actsee::planner
   PRIVATE actsee::models actsee::datagen Threads::Threads
     opencv_core opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)
 target_include_directories(actsee_evaluate SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-actsee_set_warnings(actsee_evaluate)

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <functional>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -184,80 +186,104 @@ Stage TablesStage(const Context& c) {
   return s;
 }
 
-Stage ConfusionStage(const Context& c) {
+// What a test-set stage makes of the test set: its report's files and the
+// line for summary.md.
+struct TestSetReport {
+  std::vector<evaluate::ReportFile> files;
+  std::string summary;
+};
+using TestSetReportFn =
+    std::function<TestSetReport(const datagen::Dataset& test, const std::string& models_dir,
+                                const evaluate::Provenance& provenance)>;
+
+// The skeleton the stages scoring the models on the test set share: inputs
+// data/test and models, test.h5 read once, the report's files written with
+// the dataset and the models named in their provenance, then summary.md.
+Stage TestSetStage(const Context& c, const std::string& name, const std::string& output,
+                   TestSetReportFn report) {
   Stage s;
-  s.name = "evaluate-confusion";
-  s.output = "reports/confusion";
+  s.name = name;
+  s.output = output;
   s.inputs = {{"test_data", Dir(c, "data/test")}, {"models", Dir(c, "models")}};
-  s.run = [&c](const StageContext& sc) {
+  s.run = [&c, report = std::move(report)](const StageContext& sc) {
     const datagen::Dataset d = datagen::ReadDataset(Join(Dir(c, "data/test"), "test.h5"));
-    const models::ColourSvm svm = models::ColourSvm::Load(Dir(c, "models"), d.clusters.spec);
-    const std::vector<double> p = svm.PredictProba(d.clusters);
-    const int k = svm.num_types();
-    std::vector<evaluate::ClassifiedCluster> clusters;
-    for (std::size_t r = 0; r < d.clusters.rows(); ++r) {
-      if (d.clusters.merged[r]) continue;
-      evaluate::ClassifiedCluster cc;
-      cc.true_type = d.clusters.type[r];
-      cc.predicted_type = static_cast<int>(std::max_element(p.begin() + r * k, p.begin() + (r + 1) * k) -
-                                           (p.begin() + r * k));
-      cc.theta_level = d.clusters.theta_level[r];
-      cc.occlusion_level = d.clusters.occlusion_level[r];
-      cc.visib_fract = std::clamp(static_cast<double>(d.clusters.visib_fract[r]), 0.0, 1.0);
-      cc.scene_id = d.clusters.scene_id[r];
-      clusters.push_back(cc);
-    }
-    evaluate::ConfusionOptions co;
-    co.theta_levels = c.world.shelf.theta_levels;
-    const evaluate::ConfusionReport report = evaluate::MakeConfusionReport(clusters, TypeNames(c.world.catalog), co);
-    WriteFiles(sc.out_dir, evaluate::ConfusionReportFiles(report, {{"dataset", "data/test/test.h5"},
-                                                                   {"dataset_hash", d.content_hash},
-                                                                   {"models", "models"}}));
-    WriteFileAtomically(Join(sc.out_dir, "summary.md"),
-                        fmt::format("Test accuracy {:.3f} (macro-F1 {:.3f}) over {} clusters.\n",
-                                    report.overall.accuracy, report.overall.macro_f1, clusters.size()));
+    const TestSetReport r = report(
+        d, Dir(c, "models"),
+        {{"dataset", "data/test/test.h5"}, {"dataset_hash", d.content_hash}, {"models", "models"}});
+    WriteFiles(sc.out_dir, r.files);
+    WriteFileAtomically(Join(sc.out_dir, "summary.md"), r.summary);
   };
   return s;
+}
+
+Stage ConfusionStage(const Context& c) {
+  return TestSetStage(
+      c, "evaluate-confusion", "reports/confusion",
+      [&c](const datagen::Dataset& d, const std::string& models_dir,
+           const evaluate::Provenance& prov) {
+        const models::ColourSvm svm = models::ColourSvm::Load(models_dir, d.clusters.spec);
+        const std::vector<double> p = svm.PredictProba(d.clusters);
+        const int k = svm.num_types();
+        std::vector<evaluate::ClassifiedCluster> clusters;
+        for (std::size_t r = 0; r < d.clusters.rows(); ++r) {
+          if (d.clusters.merged[r]) continue;
+          evaluate::ClassifiedCluster cc;
+          cc.true_type = d.clusters.type[r];
+          cc.predicted_type = static_cast<int>(
+              std::max_element(p.begin() + r * k, p.begin() + (r + 1) * k) - (p.begin() + r * k));
+          cc.theta_level = d.clusters.theta_level[r];
+          cc.occlusion_level = d.clusters.occlusion_level[r];
+          cc.visib_fract = std::clamp(static_cast<double>(d.clusters.visib_fract[r]), 0.0, 1.0);
+          cc.scene_id = d.clusters.scene_id[r];
+          clusters.push_back(cc);
+        }
+        evaluate::ConfusionOptions co;
+        co.theta_levels = c.world.shelf.theta_levels;
+        const evaluate::ConfusionReport report =
+            evaluate::MakeConfusionReport(clusters, TypeNames(c.world.catalog), co);
+        return TestSetReport{
+            evaluate::ConfusionReportFiles(report, prov),
+            fmt::format("Test accuracy {:.3f} (macro-F1 {:.3f}) over {} clusters.\n",
+                        report.overall.accuracy, report.overall.macro_f1, clusters.size())};
+      });
 }
 
 Stage PositionStage(const Context& c) {
-  Stage s;
-  s.name = "evaluate-position";
-  s.output = "reports/position";
-  s.inputs = {{"test_data", Dir(c, "data/test")}, {"models", Dir(c, "models")}};
-  s.run = [&c](const StageContext& sc) {
-    const datagen::Dataset d = datagen::ReadDataset(Join(Dir(c, "data/test"), "test.h5"));
-    const models::PositionRegressor reg = models::PositionRegressor::Load(Dir(c, "models"), d.clusters.spec);
-    const std::vector<models::PositionCm> predicted = reg.Predict(d.clusters);
-    std::vector<evaluate::PositionSample> samples;
-    for (std::size_t r = 0; r < d.clusters.rows(); ++r) {
-      if (d.clusters.merged[r]) continue;
-      evaluate::PositionSample ps;
-      ps.occlusion_level = d.clusters.occlusion_level[r];
-      ps.true_x_cm = d.clusters.x_cm[r];
-      ps.true_y_cm = d.clusters.y_cm[r];
-      ps.predicted_x_cm = predicted[r].x;
-      ps.predicted_y_cm = predicted[r].y;
-      const models::PositionCm centroid = models::PositionRegressor::Centroid(d.clusters, r);
-      ps.centroid_x_cm = centroid.x;
-      ps.centroid_y_cm = centroid.y;
-      samples.push_back(ps);
-    }
-    evaluate::PositionOptions po;
-    po.cell_cm = c.world.shelf.cell_cm;
-    const evaluate::PositionReport report = evaluate::MakePositionReport(samples, po);
-    WriteFiles(sc.out_dir, evaluate::PositionReportFiles(report, {{"dataset", "data/test/test.h5"},
-                                                                 {"dataset_hash", d.content_hash},
-                                                                 {"models", "models"}}));
-    WriteFileAtomically(Join(sc.out_dir, "summary.md"),
-                        fmt::format("Position MAE {:.2f} cm (centroid baseline {:.2f} cm), {:.0f}% in the right cell.\n",
-                                    report.overall.model.mae_cm, report.overall.centroid.mae_cm,
-                                    100.0 * report.overall.model.in_cell));
-  };
-  return s;
+  return TestSetStage(
+      c, "evaluate-position", "reports/position",
+      [&c](const datagen::Dataset& d, const std::string& models_dir,
+           const evaluate::Provenance& prov) {
+        const models::PositionRegressor reg =
+            models::PositionRegressor::Load(models_dir, d.clusters.spec);
+        const std::vector<models::PositionCm> predicted = reg.Predict(d.clusters);
+        std::vector<evaluate::PositionSample> samples;
+        for (std::size_t r = 0; r < d.clusters.rows(); ++r) {
+          if (d.clusters.merged[r]) continue;
+          evaluate::PositionSample ps;
+          ps.occlusion_level = d.clusters.occlusion_level[r];
+          ps.true_x_cm = d.clusters.x_cm[r];
+          ps.true_y_cm = d.clusters.y_cm[r];
+          ps.predicted_x_cm = predicted[r].x;
+          ps.predicted_y_cm = predicted[r].y;
+          const models::PositionCm centroid = models::PositionRegressor::Centroid(d.clusters, r);
+          ps.centroid_x_cm = centroid.x;
+          ps.centroid_y_cm = centroid.y;
+          samples.push_back(ps);
+        }
+        evaluate::PositionOptions po;
+        po.cell_cm = c.world.shelf.cell_cm;
+        const evaluate::PositionReport report = evaluate::MakePositionReport(samples, po);
+        return TestSetReport{
+            evaluate::PositionReportFiles(report, prov),
+            fmt::format("Position MAE {:.2f} cm (centroid baseline {:.2f} cm), {:.0f}% in the "
+                        "right cell.\n",
+                        report.overall.model.mae_cm, report.overall.centroid.mae_cm,
+                        100.0 * report.overall.model.in_cell)};
+      });
 }
 
-std::vector<evaluate::CalibrationSample> Samples(const datagen::Dataset& d, const models::ColourSvm& svm) {
+std::vector<evaluate::CalibrationSample> Samples(const datagen::Dataset& d,
+                                                 const models::ColourSvm& svm) {
   const std::vector<double> p = svm.PredictProba(d.clusters);
   const int k = svm.num_types();
   std::vector<evaluate::CalibrationSample> out;
@@ -323,7 +349,11 @@ Stage BenchmarkStage(const Context& c, bool perception) {
       // The evaluate stage's Table I harness (the paper's figures beside ours).
       std::vector<evaluate::TableOneScenario> scenarios;
       for (const std::string& f : files) {
-        scenarios.push_back({fs::path(f).stem().string(), f, yaml::LoadScene(f, c.world.catalog, c.world.shelf)});
+        evaluate::TableOneScenario scenario;
+        scenario.name = fs::path(f).stem().string();
+        scenario.path = f;
+        scenario.scene = yaml::LoadScene(f, c.world.catalog, c.world.shelf);
+        scenarios.push_back(std::move(scenario));
       }
       evaluate::TableOneOptions o;
       o.runs = runs;

@@ -11,50 +11,29 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/table_format.h"
 
 namespace actsee::planner {
 namespace {
 
-constexpr char kMagic[8] = {'A', 'C', 'T', 'S', 'P', 'T', 'A', 'B'};
-constexpr std::uint16_t kMajorVersion = 1;
-constexpr std::size_t kHeaderBytes = 32;
-constexpr std::uint32_t kMaxTypes = 64;
-constexpr std::uint32_t kMaxThetaLevels = 360;
-constexpr std::uint32_t kMaxOcclusionLevels = 100;
-constexpr std::uint32_t kMaxProvenanceEntries = 256;
-constexpr std::size_t kMaxNameBytes = 64;
-constexpr std::uint32_t kMaxValueBytes = 65536;
-constexpr double kRowSumTolerance = 1e-4;
-
-std::uint32_t Crc32(const unsigned char* bytes, std::size_t size) {
-  static const std::array<std::uint32_t, 256> kTable = [] {
-    std::array<std::uint32_t, 256> table{};
-    for (std::uint32_t n = 0; n < 256; ++n) {
-      std::uint32_t c = n;
-      for (int k = 0; k < 8; ++k) c = (c & 1u) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-      table[n] = c;
-    }
-    return table;
-  }();
-  std::uint32_t c = 0xFFFFFFFFu;
-  for (std::size_t i = 0; i < size; ++i) c = kTable[(c ^ bytes[i]) & 0xFFu] ^ (c >> 8);
-  return c ^ 0xFFFFFFFFu;
-}
+using table_format::IsKeyChar;
+using table_format::IsNameChar;
+using table_format::kHeaderBytes;
+using table_format::kMagic;
+using table_format::kMajorVersion;
+using table_format::kMaxNameBytes;
+using table_format::kMaxOcclusionLevels;
+using table_format::kMaxProvenanceEntries;
+using table_format::kMaxThetaLevels;
+using table_format::kMaxTypes;
+using table_format::kMaxValueBytes;
+using table_format::kRowSumTolerance;
 
 std::string Hex32(std::uint32_t v) {
   static const char* kDigits = "0123456789abcdef";
   std::string s = "0x";
   for (int i = 7; i >= 0; --i) s.push_back(kDigits[(v >> (4 * i)) & 0xF]);
   return s;
-}
-
-bool IsNameChar(char c) {
-  return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' ||
-         c == '.' || c == '-';
-}
-
-bool IsKeyChar(char c) {
-  return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '.';
 }
 
 // Bounds-checked little-endian reads; every failure names the field and the
@@ -114,6 +93,41 @@ class Cursor {
   void Skip(std::size_t n, const std::string& field) {
     Need(n, field);
     offset_ += n;
+  }
+  // A count that must lie in lo..hi: "<field> is N, expected lo..hi".
+  std::uint32_t U32InRange(const std::string& field, std::uint32_t lo, std::uint32_t hi) {
+    const std::size_t at = offset_;
+    const std::uint32_t v = U32(field);
+    if (v < lo || v > hi) {
+      FailAt(field + " is " + std::to_string(v) + ", expected " + std::to_string(lo) + ".." +
+                 std::to_string(hi),
+             at);
+    }
+    return v;
+  }
+  // A name after its one-byte length (1..kMaxNameBytes), every character
+  // passing `ok` (`allowed` says which in messages). `what` is the name's
+  // word within `field` ("key" in a provenance entry; empty for a type name).
+  std::string Name(const std::string& field, const std::string& what, bool (*ok)(char),
+                   const char* allowed) {
+    const std::string named = what.empty() ? field : field + " " + what;
+    const std::string lead = what.empty() ? "" : what + " ";
+    const std::size_t at = offset_;
+    const std::uint8_t length = U8(named + " length");
+    if (length < 1 || length > kMaxNameBytes) {
+      FailAt(field + ": " + lead + "length " + std::to_string(length) + ", expected 1.." +
+                 std::to_string(kMaxNameBytes),
+             at);
+    }
+    std::string text(Bytes(length, named));
+    for (char c : text) {
+      if (!ok(c)) {
+        FailAt(field + ": " + (what.empty() ? "a character" : what + " has a character") +
+                   " outside " + allowed,
+               at + 1);
+      }
+    }
+    return text;
   }
 
  private:
@@ -178,7 +192,7 @@ ObservationTable ParseObservationTable(std::string_view bytes, const std::string
   Cursor cursor(bytes, crc_at, name);
   const std::uint32_t stored_crc = cursor.RawU32(crc_at);
   const std::uint32_t actual_crc =
-      Crc32(reinterpret_cast<const unsigned char*>(bytes.data()), crc_at);
+      table_format::Crc32(bytes.data(), crc_at);
   if (stored_crc != actual_crc) {
     fail("CRC mismatch: stored " + Hex32(stored_crc) + ", computed " + Hex32(actual_crc) +
              " (the file is corrupt)",
@@ -186,48 +200,17 @@ ObservationTable ParseObservationTable(std::string_view bytes, const std::string
   }
 
   cursor.Skip(16, "header");
-  const std::uint32_t types = cursor.U32("number of types");
-  if (types < 1 || types > kMaxTypes) {
-    cursor.FailAt("number of types is " + std::to_string(types) + ", expected 1.." +
-                      std::to_string(kMaxTypes),
-                  16);
-  }
-  const std::uint32_t thetas = cursor.U32("theta levels");
-  if (thetas < 1 || thetas > kMaxThetaLevels) {
-    cursor.FailAt("theta levels is " + std::to_string(thetas) + ", expected 1.." +
-                      std::to_string(kMaxThetaLevels),
-                  20);
-  }
-  const std::uint32_t occls = cursor.U32("occlusion levels");
-  if (occls < 1 || occls > kMaxOcclusionLevels) {
-    cursor.FailAt("occlusion levels is " + std::to_string(occls) + ", expected 1.." +
-                      std::to_string(kMaxOcclusionLevels),
-                  24);
-  }
-  const std::uint32_t entries = cursor.U32("provenance entries");
-  if (entries > kMaxProvenanceEntries) {
-    cursor.FailAt("provenance entries is " + std::to_string(entries) + ", expected 0.." +
-                      std::to_string(kMaxProvenanceEntries),
-                  28);
-  }
+  const std::uint32_t types = cursor.U32InRange("number of types", 1, kMaxTypes);
+  const std::uint32_t thetas = cursor.U32InRange("theta levels", 1, kMaxThetaLevels);
+  const std::uint32_t occls = cursor.U32InRange("occlusion levels", 1, kMaxOcclusionLevels);
+  const std::uint32_t entries = cursor.U32InRange("provenance entries", 0, kMaxProvenanceEntries);
 
   std::vector<std::string> type_names;
   type_names.reserve(types);
   for (std::uint32_t t = 0; t < types; ++t) {
     const std::string field = "type name " + std::to_string(t);
     const std::size_t at = cursor.offset();
-    const std::uint8_t length = cursor.U8(field + " length");
-    if (length < 1 || length > kMaxNameBytes) {
-      cursor.FailAt(field + ": length " + std::to_string(length) + ", expected 1.." +
-                        std::to_string(kMaxNameBytes),
-                    at);
-    }
-    std::string type_name(cursor.Bytes(length, field));
-    for (char c : type_name) {
-      if (!IsNameChar(c)) {
-        cursor.FailAt(field + ": a character outside [A-Za-z0-9_.-]", at + 1);
-      }
-    }
+    std::string type_name = cursor.Name(field, "", IsNameChar, "[A-Za-z0-9_.-]");
     for (std::uint32_t u = 0; u < t; ++u) {
       if (type_names[u] == type_name) {
         cursor.FailAt(field + ": '" + type_name + "' repeats type name " + std::to_string(u), at);
@@ -241,16 +224,7 @@ ObservationTable ParseObservationTable(std::string_view bytes, const std::string
   for (std::uint32_t e = 0; e < entries; ++e) {
     const std::string field = "provenance entry " + std::to_string(e);
     const std::size_t at = cursor.offset();
-    const std::uint8_t key_length = cursor.U8(field + " key length");
-    if (key_length < 1 || key_length > kMaxNameBytes) {
-      cursor.FailAt(field + ": key length " + std::to_string(key_length) + ", expected 1.." +
-                        std::to_string(kMaxNameBytes),
-                    at);
-    }
-    std::string key(cursor.Bytes(key_length, field + " key"));
-    for (char c : key) {
-      if (!IsKeyChar(c)) cursor.FailAt(field + ": key has a character outside [a-z0-9_.]", at + 1);
-    }
+    std::string key = cursor.Name(field, "key", IsKeyChar, "[a-z0-9_.]");
     if (e > 0 && !(previous_key < key)) {
       cursor.FailAt(field + ": key '" + key + "' is not after '" + previous_key +
                         "' (keys must be unique and increasing)",

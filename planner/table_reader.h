@@ -7,12 +7,13 @@
 #include <string>
 #include <string_view>
 
+#include "core/table_format.h"
 #include "planner/observation_table.h"
 
 namespace actsee::planner {
 
 // The largest file the reader accepts (FORMAT.md); checked before reading.
-inline constexpr std::size_t kMaxTableFileBytes = 64u << 20;
+inline constexpr std::size_t kMaxTableFileBytes = table_format::kMaxFileBytes;
 
 // Reads and checks a table file.
 // @throws actsee::InputError naming the file, the field, the byte offset and

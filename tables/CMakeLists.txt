@@ -1,7 +1,7 @@
 # actsee::tables: estimation of p(t'|t,theta,occl) from calibration clusters,
 # the Ceres MAP fit, and the writer of the binary table (tables/FORMAT.md).
 # Ceres and OpenCV stay PRIVATE here (DESIGN.md section 2).
-add_library(actsee_tables
+actsee_add_library(tables SOURCES
   calibration_input.cc
   estimate_table.cc
   soft_counts.cc
@@ -10,10 +10,6 @@ add_library(actsee_tables
   table_file.cc
   table_fit.cc
   table_picture.cc
-)
-add_library(actsee::tables ALIAS actsee_tables)
-target_link_libraries(actsee_tables
   PUBLIC actsee::core actsee::datagen actsee::models
   PRIVATE Ceres::ceres fmt::fmt opencv_core opencv_imgproc opencv_imgcodecs)
 target_include_directories(actsee_tables SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-actsee_set_warnings(actsee_tables)

@@ -10,27 +10,21 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/table_format.h"
 
 namespace actsee::tables {
 namespace {
 
-constexpr int kMaxTypes = 64;
-constexpr int kMaxThetaLevels = 360;
-constexpr int kMaxOcclusionLevels = 100;
-constexpr std::size_t kMaxProvenanceEntries = 256;
-constexpr std::size_t kMaxNameBytes = 64;
-constexpr std::size_t kMaxValueBytes = 65536;
-constexpr std::size_t kMaxFileBytes = 64u << 20;
-constexpr double kRowSumTolerance = 1e-4;
-
-bool IsNameChar(char c) {
-  return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' ||
-         c == '.' || c == '-';
-}
-
-bool IsKeyChar(char c) {
-  return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '.';
-}
+using table_format::IsKeyChar;
+using table_format::IsNameChar;
+using table_format::kMaxFileBytes;
+using table_format::kMaxNameBytes;
+using table_format::kMaxOcclusionLevels;
+using table_format::kMaxProvenanceEntries;
+using table_format::kMaxThetaLevels;
+using table_format::kMaxTypes;
+using table_format::kMaxValueBytes;
+using table_format::kRowSumTolerance;
 
 void PutU8(std::string& out, std::uint8_t v) { out.push_back(static_cast<char>(v)); }
 void PutU16(std::string& out, std::uint16_t v) {
@@ -48,25 +42,9 @@ void PutF32(std::string& out, float f) {
   PutU32(out, bits);
 }
 
-std::array<std::uint32_t, 256> MakeCrcTable() {
-  std::array<std::uint32_t, 256> table{};
-  for (std::uint32_t n = 0; n < 256; ++n) {
-    std::uint32_t c = n;
-    for (int k = 0; k < 8; ++k) c = (c & 1u) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-    table[n] = c;
-  }
-  return table;
-}
-
 }  // namespace
 
-std::uint32_t Crc32(const void* data, std::size_t size) {
-  static const std::array<std::uint32_t, 256> kTable = MakeCrcTable();
-  const auto* bytes = static_cast<const unsigned char*>(data);
-  std::uint32_t c = 0xFFFFFFFFu;
-  for (std::size_t i = 0; i < size; ++i) c = kTable[(c ^ bytes[i]) & 0xFFu] ^ (c >> 8);
-  return c ^ 0xFFFFFFFFu;
-}
+std::uint32_t Crc32(const void* data, std::size_t size) { return table_format::Crc32(data, size); }
 
 TableData UniformTable(std::vector<std::string> type_names, int theta_levels,
                        int occlusion_levels) {

@@ -8,11 +8,13 @@
 #include <string>
 #include <vector>
 
+#include "core/table_format.h"
+
 namespace actsee::tables {
 
-inline constexpr char kTableMagic[8] = {'A', 'C', 'T', 'S', 'P', 'T', 'A', 'B'};
-inline constexpr std::uint16_t kTableMajorVersion = 1;
-inline constexpr std::uint16_t kTableMinorVersion = 0;
+inline constexpr const char (&kTableMagic)[8] = table_format::kMagic;
+inline constexpr std::uint16_t kTableMajorVersion = table_format::kMajorVersion;
+inline constexpr std::uint16_t kTableMinorVersion = table_format::kMinorVersion;
 
 // p(t' | t, theta, occl) with the effective sample count of each row, in the
 // file's order: probabilities [t][theta][occl][t'], counts [t][theta][occl].

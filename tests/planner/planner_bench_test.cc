@@ -2,46 +2,25 @@
 // values, a fixed trial budget gives the same figures on one thread and on
 // two, and bad arguments get one line and exit 1. Speed itself is never
 // checked here (the benchmark prints it).
-#include <sys/wait.h>
-
 #include <cmath>
-#include <cstdio>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/support/run_command.h"
 #include "tests/support/temp_dir.h"
 
 namespace {
 
-struct BenchRun {
-  int exit_code = -1;
-  std::string out;  // stdout
-};
+using BenchRun = actsee::testing::CommandResult;  // out: stdout only
 
 // Runs planner_bench with args; stderr goes to err_path when given.
 BenchRun Bench(const std::string& args, const std::string& err_path = "/dev/null") {
-  const std::string command = std::string(ACTSEE_PLANNER_BENCH) + " " + args + " 2>" + err_path;
-  BenchRun r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  char buffer[4096];
-  std::size_t n = 0;
-  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return actsee::testing::RunCommand(std::string(ACTSEE_PLANNER_BENCH) + " " + args + " 2>" + err_path);
 }
 
-std::string Read(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using actsee::testing::ReadFile;
 
 const std::string kCase = std::string(ACTSEE_SOURCE_DIR) + "/scenarios/case2.yaml";
 
@@ -74,7 +53,7 @@ TEST(PlannerBench, TinyRunPrintsEveryField) {
                         out + " " + kCase);
   ASSERT_EQ(run.exit_code, 0) << run.out;
   const nlohmann::json j = nlohmann::json::parse(run.out);
-  EXPECT_EQ(nlohmann::json::parse(Read(out)), j) << "--out holds what was printed";
+  EXPECT_EQ(nlohmann::json::parse(ReadFile(out)), j) << "--out holds what was printed";
   for (const char* field : {"command", "threads", "hardware_threads", "loadavg_start", "loadavg_end", "wall_seconds"}) {
     EXPECT_TRUE(j.contains(field)) << field;
   }
@@ -137,7 +116,7 @@ TEST(PlannerBench, BadArgumentsGetOneLineAndExitOne) {
                         Case{"--models none --case-runs 1 --case-budgets-ms 1 no/such/case.yaml", "no/such/case.yaml"}}) {
     const BenchRun r = Bench(c.args, err);
     EXPECT_EQ(r.exit_code, 1) << c.args;
-    const std::string text = Read(err);
+    const std::string text = ReadFile(err);
     EXPECT_NE(text.find(c.names), std::string::npos) << c.args << ": " << text;
     EXPECT_EQ(text.find("planner_bench: "), 0u) << c.args << ": " << text;
   }

@@ -13,16 +13,6 @@ namespace {
 
 using namespace testing;  // NOLINT: the fixtures' names
 
-DespotOptions Budget() {
-  DespotOptions o;
-  o.num_scenarios = 100;
-  o.max_depth = 20;
-  o.max_rollout_steps = 3;
-  o.max_trials = 100;
-  o.max_particles = 1000000;
-  return o;
-}
-
 // The pink_blue in the open (graspable), the cylinder aside, after `looks`
 // readings of pink_blue: P(target) = 0.8^n / (0.8^n + 0.1^n).
 TypeBelief AfterLooks(const ObjectSearchModel& model, const SearchState& s, int looks) {
@@ -35,7 +25,7 @@ TEST(DespotPolicy, LooksAgainUntilAWrongFindIsRiskierThanALook) {
   const ObjectSearchModel model = MakeNoisyBoxModel();
   const SearchState s = MakeState({{kPinkBlue, {1, 8, 0}}, {kPinkCylinder, {10, 12, 0}}, {kGreen, {5, 2, 0}}});
   ASSERT_TRUE(model.IsMovable(s, 0));
-  DespotPolicy despot(model, Budget(), 1);
+  DespotPolicy despot(model, SmallBudget(), 1);
   for (int looks : {2, 3, 4}) {
     const TypeBelief belief = AfterLooks(model, s, looks);
     const double p = belief.TargetProbability(0);
@@ -61,7 +51,7 @@ TEST(DespotPolicy, DeclaresAtOnceWhenTheBeliefIsCertain) {
   TypeBelief belief(model, s);
   belief.Update(s, {model.TableType(kPinkBlue), -1});
   ASSERT_DOUBLE_EQ(belief.TargetProbability(0), 1.0);
-  DespotPolicy despot(model, Budget(), 3);
+  DespotPolicy despot(model, SmallBudget(), 3);
   EXPECT_EQ(despot.Act(belief, s, 0), DeclareFind(0));
   EXPECT_EQ(despot.last_result().trials, 0);  // the bounds meet: nothing to search
 }

@@ -33,16 +33,6 @@ std::vector<int> BoundCases() {
   return {1, 2, 3, 4, 5, 6, 7, 8};
 }
 
-DespotOptions SmallBudget() {
-  DespotOptions o;
-  o.num_scenarios = 100;
-  o.max_depth = 20;
-  o.max_rollout_steps = 3;
-  o.max_trials = 100;
-  o.max_particles = 1000000;
-  return o;
-}
-
 TEST(Scenarios, AllEightLoad) {
   for (int n = 1; n <= 8; ++n) {
     const core::Scene scene = LoadCase(n);

@@ -1,5 +1,5 @@
 // Shared fixtures of the planner tests: the default world, the synthetic
-// table and hand-built scenes.
+// table, hand-built scenes and a small DESPOT budget for object search.
 #pragma once
 
 #include <vector>
@@ -7,6 +7,7 @@
 #include "core/catalog.h"
 #include "core/scene.h"
 #include "core/shelf.h"
+#include "planner/despot.h"
 #include "planner/object_search.h"
 #include "planner/synthetic_table.h"
 
@@ -58,6 +59,18 @@ inline ObjectSearchModel MakeNoisyBoxModel() {
 // front of it, and a green block to the left.
 inline SearchState HiddenTarget() {
   return MakeState({{kPinkBlue, {1, 8, 0}}, {kPinkCylinder, {9, 8, 0}}, {kGreen, {5, 2, 0}}});
+}
+
+// A DESPOT budget small enough for a test (100 scenarios, 100 trials a
+// step) that still finds the plans the object-search tests look for.
+inline DespotOptions SmallBudget() {
+  DespotOptions o;
+  o.num_scenarios = 100;
+  o.max_depth = 20;
+  o.max_rollout_steps = 3;
+  o.max_trials = 100;
+  o.max_particles = 1000000;
+  return o;
 }
 
 }  // namespace actsee::planner::testing

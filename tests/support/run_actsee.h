@@ -1,7 +1,8 @@
 // Test support: runs the `actsee` binary (ACTSEE_BINARY, defined by
 // actsee_add_test) as a user's shell would, and returns what it printed:
-// RunActseeMerged with stdout and stderr merged, RunActsee with each on a
-// pipe of its own (neither is a terminal, as in a script or a CI log).
+// RunActseeMerged with stdout and stderr merged (on RunCommand, from
+// run_command.h), RunActsee with each on a pipe of its own (neither is a
+// terminal, as in a script or a CI log).
 #pragma once
 
 #include <poll.h>
@@ -9,27 +10,15 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstdio>
 #include <string>
+
+#include "tests/support/run_command.h"
 
 namespace actsee::testing {
 
-struct CommandResult {
-  int exit_code = -1;
-  std::string out;  // stdout and stderr, interleaved
-};
-
+// `actsee <args> 2>&1`: stdout and stderr interleaved in out.
 inline CommandResult RunActseeMerged(const std::string& args) {
-  const std::string command = std::string(ACTSEE_BINARY) + " " + args + " 2>&1";
-  CommandResult r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  char buffer[4096];
-  std::size_t n = 0;
-  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return RunCommand(std::string(ACTSEE_BINARY) + " " + args + " 2>&1");
 }
 
 struct SplitResult {

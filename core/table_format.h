@@ -1,0 +1,55 @@
+// The fixed numbers, name rules and checksum of the observation table format
+// (tables/FORMAT.md), in one place for its writer (tables/table_file.cc) and
+// its reader (planner/table_reader.cc, which may use only std and core): a
+// limit, a character rule or the CRC cannot differ between the two.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+namespace actsee::table_format {
+
+inline constexpr char kMagic[8] = {'A', 'C', 'T', 'S', 'P', 'T', 'A', 'B'};
+inline constexpr std::uint16_t kMajorVersion = 1;
+inline constexpr std::uint16_t kMinorVersion = 0;
+inline constexpr std::size_t kHeaderBytes = 32;
+
+inline constexpr int kMaxTypes = 64;
+inline constexpr int kMaxThetaLevels = 360;
+inline constexpr int kMaxOcclusionLevels = 100;
+inline constexpr std::size_t kMaxProvenanceEntries = 256;
+inline constexpr std::size_t kMaxNameBytes = 64;  // a type name or a provenance key
+inline constexpr std::size_t kMaxValueBytes = 65536;
+inline constexpr std::size_t kMaxFileBytes = 64u << 20;
+inline constexpr double kRowSumTolerance = 1e-4;
+
+// A type name's characters: [A-Za-z0-9_.-].
+inline bool IsNameChar(char c) {
+  return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' ||
+         c == '.' || c == '-';
+}
+
+// A provenance key's characters: [a-z0-9_.].
+inline bool IsKeyChar(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '.';
+}
+
+// CRC-32 (IEEE 802.3, reflected, polynomial 0xEDB88320), as zlib's crc32.
+inline std::uint32_t Crc32(const void* data, std::size_t size) {
+  static const std::array<std::uint32_t, 256> kTable = [] {
+    std::array<std::uint32_t, 256> table{};
+    for (std::uint32_t n = 0; n < 256; ++n) {
+      std::uint32_t c = n;
+      for (int k = 0; k < 8; ++k) c = (c & 1u) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+      table[n] = c;
+    }
+    return table;
+  }();
+  const auto* bytes = static_cast<const unsigned char*>(data);
+  std::uint32_t c = 0xFFFFFFFFu;
+  for (std::size_t i = 0; i < size; ++i) c = kTable[(c ^ bytes[i]) & 0xFFu] ^ (c >> 8);
+  return c ^ 0xFFFFFFFFu;
+}
+
+}  // namespace actsee::table_format
