@@ -34,12 +34,19 @@ void CheckReportDirectory(const std::string& out) {
   if (out.empty()) throw InputError("--out: an output directory is required");
   const fs::path path = Normalised(out);
   std::error_code ec;
-  const fs::path parent = Parent(path);
-  if (!fs::is_directory(parent, ec)) {
-    throw InputError(out + ": cannot write report (" + parent.string() + " is not a directory)");
+  // Missing parents are created when the report is written (as `train
+  // --out` and `pipeline --out` create theirs): what must hold now is that
+  // the nearest one that exists is a directory we may write in.
+  fs::path existing = Parent(path);
+  while (!fs::exists(existing, ec) && existing.has_relative_path() && existing != Parent(existing)) {
+    existing = Parent(existing);
   }
-  if (::access(parent.c_str(), W_OK | X_OK) != 0) {
-    throw InputError(out + ": cannot write report (" + std::strerror(errno) + ")");
+  if (!fs::is_directory(existing, ec)) {
+    throw InputError(out + ": cannot write report (" + existing.string() + " is not a directory)");
+  }
+  if (::access(existing.c_str(), W_OK | X_OK) != 0) {
+    throw InputError(out + ": cannot write report (" + existing.string() + ": " +
+                     std::strerror(errno) + ")");
   }
   if (fs::exists(path, ec) && !fs::is_directory(path, ec)) {
     throw InputError(out + ": cannot write report (exists and is not a directory)");
@@ -52,6 +59,11 @@ void WriteReportDirectory(const std::string& out, const std::vector<ReportFile>&
   const std::string pid = std::to_string(static_cast<long>(::getpid()));
   const fs::path temp = path.string() + ".tmp-" + pid;
   std::error_code ec;
+  fs::create_directories(Parent(path), ec);
+  if (ec) {
+    throw InputError(out + ": cannot write report (cannot create " + Parent(path).string() + ": " +
+                     ec.message() + ")");
+  }
   fs::remove_all(temp, ec);
   if (!fs::create_directory(temp, ec)) {
     throw InputError(out + ": cannot write report (" + ec.message() + ")");

@@ -16,13 +16,17 @@ struct ReportFile {
 // Writes the files into "<out>.tmp-<pid>" and renames that onto `out`. An
 // existing `out` directory is replaced (moved aside, then removed), so a
 // reader sees either the old report or the new one, never a mixture.
+// Missing parent directories of `out` are created first, as every command
+// whose --out is a directory does (train, render, pipeline).
 // @throws InputError naming `out` when it cannot be written, when it exists
 // and is not a directory, or when a file name has a directory part.
 void WriteReportDirectory(const std::string& out, const std::vector<ReportFile>& files);
 
-// Checks early (before a long computation) that `out` can be created: its
-// parent exists and is writable, and `out` is absent or a directory.
-// @throws InputError naming `out` otherwise.
+// Checks early (before a long computation) that `out` can be created, and
+// creates nothing: the nearest of its parents that exists is a writable
+// directory (the missing ones below it are created by WriteReportDirectory),
+// and `out` is absent or a directory.
+// @throws InputError naming `out` and the parent at fault otherwise.
 void CheckReportDirectory(const std::string& out);
 
 }  // namespace actsee::evaluate

@@ -106,6 +106,15 @@ TEST_F(EvaluateCommandsTest, PositionAndTablesReports) {
   EXPECT_TRUE(fs::exists(tab + "/reliability.png"));
 }
 
+TEST_F(EvaluateCommandsTest, MissingParentsOfOutAreCreated) {
+  // As `train --out` and `pipeline --out` do: reports/x with no reports/.
+  const std::string out = dir_->File("new_reports/x");
+  ASSERT_FALSE(fs::exists(dir_->File("new_reports")));
+  const Result r = RunActsee("evaluate position" + Common() + " --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_TRUE(fs::exists(out + "/position.json")) << r.out;
+}
+
 void ExpectOneLineFailure(const Result& r, const std::string& fragment, const std::string& out) {
   EXPECT_EQ(r.exit_code, 1) << r.out;
   EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
@@ -150,7 +159,8 @@ TEST_F(EvaluateCommandsTest, BadInputGetsOneLineAndNoReport) {
   dir_->Write("plain_file", "x");
   ExpectOneLineFailure(RunActsee("evaluate position" + Common() + " --out " +
                                  dir_->File("plain_file/report")),
-                       "cannot write report", dir_->File("plain_file/report"));
+                       dir_->File("plain_file") + " is not a directory",
+                       dir_->File("plain_file/report"));
   // A missing dataset.
   ExpectOneLineFailure(RunActsee("evaluate confusion --data " + dir_->File("none.h5") +
                                  " --models " + Models() + " --out " + out),

@@ -34,9 +34,35 @@ TEST(ReportDirectoryTest, WritesAndReplacesWhole) {
   EXPECT_EQ(Entries(tmp.path()), 1u);  // no temporary or old directory left
 }
 
+TEST(ReportDirectoryTest, MissingParentsAreCreatedOnlyWhenWriting) {
+  actsee::testing::TempDir tmp;
+  // The early check accepts the missing parents and creates nothing.
+  CheckReportDirectory(tmp.File("reports/x/report"));
+  EXPECT_FALSE(fs::exists(tmp.File("reports")));
+  WriteReportDirectory(tmp.File("reports/x/report"), {{"a.json", "{}"}});
+  EXPECT_EQ(actsee::testing::ReadFile(tmp.File("reports/x/report/a.json")), "{}");
+  EXPECT_EQ(Entries(tmp.File("reports/x")), 1u);  // no temporary left beside it
+}
+
+TEST(ReportDirectoryTest, AParentThatIsAFileIsNamed) {
+  actsee::testing::TempDir tmp;
+  const std::string file = tmp.Write("file", "x");
+  for (const std::string& out : {file + "/report", file + "/no/such/report"}) {
+    try {
+      CheckReportDirectory(out);
+      FAIL() << out;
+    } catch (const InputError& e) {
+      // The message names the file that is in the way, not a missing folder.
+      EXPECT_NE(std::string(e.what()).find(file + " is not a directory"), std::string::npos)
+          << e.what();
+    }
+    EXPECT_THROW(WriteReportDirectory(out, {{"a", "b"}}), InputError) << out;
+  }
+  EXPECT_EQ(Entries(tmp.path()), 1u);  // only the file
+}
+
 TEST(ReportDirectoryTest, FailuresLeaveNothing) {
   actsee::testing::TempDir tmp;
-  EXPECT_THROW(WriteReportDirectory(tmp.File("no/such/dir"), {{"a", "b"}}), InputError);
   EXPECT_THROW(WriteReportDirectory(tmp.File("r"), {{"../escape", "b"}}), InputError);
   EXPECT_FALSE(fs::exists(tmp.File("r")));
   tmp.Write("file", "x");
