@@ -132,7 +132,9 @@ TEST(PredictColourSvmOutOfFold, EqualsADirectRefitPerFoldWhateverTheThreads) {
     }
     const models::ColourSvm svm = models::ColourSvm::Fit(h, static_cast<int>(w), y, 6, fit);
     for (std::size_t i = 0; i < rows.size(); ++i) {
-      if (oof.fold[i] == k) EXPECT_EQ(oof.predicted[i], svm.Predict(t.histogram.data() + rows[i] * w)) << i;
+      if (oof.fold[i] == k) {
+        EXPECT_EQ(oof.predicted[i], svm.Predict(t.histogram.data() + rows[i] * w)) << i;
+      }
     }
   }
   o.threads = 1;
