@@ -340,7 +340,7 @@ void AddTrainCommands(CLI::App& app) {
 
   CLI::App* svm = train->add_subcommand("svm", "colour-histogram SVM: CV grid search, then a probability refit");
   AddCommon(*svm, *args);
-  svm->add_option("--folds", args->folds, "cross-validation folds (grid search and out-of-fold targets)")
+  svm->add_option("--folds", args->folds, "cross-validation folds, grouped by scene (grid search and out-of-fold targets)")
       ->check(CLI::Range(2, 100));
   svm->add_option("--grid", args->grid, "coarse: the libsvm guide's grid; fine: then a finer one around the best")
       ->check(CLI::IsMember({"coarse", "fine"}));

@@ -1,6 +1,7 @@
 // The grid search: every (grid point, fold) pair is one independent libsvm
 // fit without probabilities, so they run on worker threads and are gathered
-// by index, which keeps the result independent of the thread count.
+// by index, which keeps the result independent of the thread count. The
+// folds are the out-of-fold targets' scene-grouped ones (train/out_of_fold.h).
 #include "train/svm_grid_search.h"
 
 #include <algorithm>
@@ -14,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "train/out_of_fold.h"
 #include "train/workers.h"
 
 namespace actsee::train {
@@ -61,35 +63,25 @@ bool SvmGridOptions::IsValid(std::string* why) const {
   return true;
 }
 
-std::vector<int> StratifiedFolds(const std::vector<std::int32_t>& types, int folds, std::uint64_t seed) {
-  if (folds < 2) throw InputError(fmt::format("folds: must be >= 2, got {}", folds));
-  std::mt19937_64 rng(seed);
-  std::vector<int> fold(types.size(), 0);
-  std::set<std::int32_t> classes(types.begin(), types.end());
-  int next = 0;  // continue the deal across classes so fold sizes stay even
-  for (std::int32_t c : classes) {
-    std::vector<std::size_t> rows;
-    for (std::size_t r = 0; r < types.size(); ++r) {
-      if (types[r] == c) rows.push_back(r);
-    }
-    std::shuffle(rows.begin(), rows.end(), rng);
-    for (std::size_t r : rows) fold[r] = next++ % folds;
-  }
-  return fold;
-}
-
 SvmGridResult SearchSvmGrid(const std::vector<float>& histograms, int width, const std::vector<std::int32_t>& types,
-                            int num_types, const SvmGridOptions& options) {
+                            const std::vector<std::int64_t>& scene_ids, int num_types,
+                            const SvmGridOptions& options) {
   std::string why;
   if (!options.IsValid(&why)) throw InputError("SVM grid search: " + why);
   if (width <= 0 || histograms.size() != types.size() * static_cast<std::size_t>(width)) {
     throw InputError(fmt::format("SVM grid search: histogram: expected {} x {} values, got {}", types.size(), width,
                                  histograms.size()));
   }
-  if (types.size() < static_cast<std::size_t>(options.folds)) {
-    throw InputError(fmt::format("SVM grid search: {} rows cannot make {} folds", types.size(), options.folds));
+  if (scene_ids.size() != types.size()) {
+    throw InputError(fmt::format("SVM grid search: scene_id: expected one per row ({}), got {}", types.size(),
+                                 scene_ids.size()));
   }
-  const std::vector<int> fold = StratifiedFolds(types, options.folds, options.seed);
+  const std::set<std::int64_t> scenes(scene_ids.begin(), scene_ids.end());
+  if (scenes.size() < static_cast<std::size_t>(options.folds)) {
+    throw InputError(fmt::format("SVM grid search: {} scenes cannot make {} folds grouped by scene", scenes.size(),
+                                 options.folds));
+  }
+  const std::vector<int> fold = SceneGroupedFolds(scene_ids, options.folds, options.seed);
   Folds f;
   f.train_histograms.resize(options.folds);
   f.train_types.resize(options.folds);
@@ -110,6 +102,7 @@ SvmGridResult SearchSvmGrid(const std::vector<float>& histograms, int width, con
   SvmGridResult result;
   result.folds = options.folds;
   result.rows = static_cast<int>(types.size());
+  result.fold = fold;
   std::mutex progress_mutex;
 
   auto evaluate = [&](std::vector<GridPoint> points, const std::string& stage) {
@@ -205,6 +198,7 @@ std::string GridToJson(const SvmGridResult& grid, const SvmGridOptions& options)
       {"kernel", models::SvmKernelName(options.kernel)},
       {"min_max_scaling", options.min_max_scaling},
       {"folds", grid.folds},
+      {"folds_grouped_by", "scene_id"},
       {"rows", grid.rows},
       {"seed", options.seed},
       {"coarse",

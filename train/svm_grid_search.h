@@ -4,7 +4,10 @@
 // C = 2^-5 .. 2^15 and gamma = 2^-15 .. 2^3 in steps of 2^2, then a fine grid
 // around the best point. Searched without probability estimates (they cost
 // an inner 5-fold fit each and do not change the decision); deterministic
-// for a seed, whatever the thread count.
+// for a seed, whatever the thread count. The folds are grouped by scene
+// (SceneGroupedFolds, as for the out-of-fold targets): the clusters of one
+// scene share lighting, noise and occluders, and split across folds they
+// would score a point on near-copies of its training rows.
 #pragma once
 
 #include <cstdint>
@@ -28,7 +31,7 @@ struct SvmGridOptions {
   std::vector<double> class_weights;  // per type id; empty: all 1
   double tolerance = 1e-3;
   int threads = 1;
-  std::uint64_t seed = 1;  // the fold assignment
+  std::uint64_t seed = 1;  // the fold assignment (of scenes)
   // Called after each fit (from worker threads, serialised): fits done, total
   // fits of the current stage, stage name ("coarse" or "fine").
   std::function<void(int done, int total, const std::string& stage)> progress;
@@ -50,16 +53,16 @@ struct SvmGridResult {
   GridPoint best;  // highest accuracy; ties: smaller C, then smaller gamma
   int folds = 0;
   int rows = 0;
+  std::vector<int> fold;  // the held-out fold of each row
 };
 
-// Stratified fold of each row: each type's rows are shuffled (seeded) and
-// dealt round-robin to the folds. @throws InputError for folds < 2.
-std::vector<int> StratifiedFolds(const std::vector<std::int32_t>& types, int folds, std::uint64_t seed);
-
-// @throws InputError on invalid options or data (a class smaller than the
-// number of folds is allowed; a single class is not).
+// scene_ids[r] is row r's scene; every scene's rows are held out together.
+// @throws InputError on invalid options or data: fewer scenes than folds, a
+// scene id per row missing (a class smaller than the number of folds is
+// allowed; a single class is not).
 SvmGridResult SearchSvmGrid(const std::vector<float>& histograms, int width,
-                            const std::vector<std::int32_t>& types, int num_types,
+                            const std::vector<std::int32_t>& types,
+                            const std::vector<std::int64_t>& scene_ids, int num_types,
                             const SvmGridOptions& options);
 
 // The grid as JSON (every point, the best, the settings) and as a PNG

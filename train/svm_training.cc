@@ -63,6 +63,9 @@ SvmTrainingResult TrainColourSvm(const datagen::ClusterTable& table, int num_typ
   if (table.merged.size() != table.rows()) {
     throw InputError("training data: clusters/merged: expected one flag per row");
   }
+  if (table.scene_id.size() != table.rows()) {
+    throw InputError("training data: clusters/scene_id: expected one scene id per row");
+  }
   SvmTrainingResult result;
   std::vector<std::size_t> rows;
   for (std::size_t r = 0; r < table.rows(); ++r) {
@@ -110,8 +113,11 @@ SvmTrainingResult TrainColourSvm(const datagen::ClusterTable& table, int num_typ
   std::vector<float> h;
   std::vector<std::int32_t> y;
   Gather(table, search_rows, &h, &y);
+  std::vector<std::int64_t> scenes;
+  scenes.reserve(search_rows.size());
+  for (std::size_t r : search_rows) scenes.push_back(table.scene_id[r]);
   auto start = std::chrono::steady_clock::now();
-  result.grid = SearchSvmGrid(h, static_cast<int>(w), y, num_types, grid);
+  result.grid = SearchSvmGrid(h, static_cast<int>(w), y, scenes, num_types, grid);
   result.search_seconds = SecondsSince(start);
 
   Gather(table, rows, &h, &y);

@@ -1,8 +1,9 @@
 // The `actsee train svm` driver (issue 4): picks the training rows (merged
 // clusters left out, an optional stratified cap), weighs unbalanced classes,
-// runs the CV grid search on a stratified subsample, refits once with
-// probability estimates on all chosen rows, and evaluates a classifier on a
-// held-out table by occlusion level (the Targets of the issue).
+// runs the CV grid search (folds grouped by scene) on a stratified
+// subsample, refits once with probability estimates on all chosen rows, and
+// evaluates a classifier on a held-out table by occlusion level (the Targets
+// of the issue).
 #pragma once
 
 #include <cstdint>

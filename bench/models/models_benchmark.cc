@@ -3,12 +3,17 @@
 // model size; and the position trees. On synthetic clusters by default
 // (tests/models/synthetic.h at the default feature spec); set
 // ACTSEE_BENCH_TRAIN=TRAIN.h5 (and ACTSEE_BENCH_TEST=TEST.h5 to print the
-// issue's targets on held-out data) to measure on a datagen dataset.
+// issue's targets on held-out data) to measure on a datagen dataset. The SVM
+// is fitted at the parameters of a model directory when
+// ACTSEE_BENCH_MODELS=DIR names one (what `actsee train svm` chose there),
+// else at those `actsee train svm` chooses on the default datagen data.
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
+#include <exception>
 #include <iostream>
 #include <memory>
+#include <string>
 
 #include "datagen/dataset.h"
 #include "models/colour_svm.h"
@@ -33,13 +38,30 @@ const datagen::ClusterTable& TrainTable() {
   return table;
 }
 
-// The parameters `actsee train svm` chose on the default datagen data
-// (3000 scenes, seed 11): log2 C 10, log2 gamma -4.5.
+// The SVM's parameters: those of the model in ACTSEE_BENCH_MODELS (kernel,
+// C, gamma, scaling, class weights, as its manifest records them), else the
+// ones `actsee train svm` picks on the default datagen data (docs/models.md,
+// "Measured": 20 000 scenes, seed 11, grid search with scene-grouped folds).
+// Printed once, so a figure can be traced to its parameters.
+constexpr double kDefaultDataLog2C = 16.5;
+constexpr double kDefaultDataLog2Gamma = -4.0;
+
 models::ColourSvmOptions SvmOptions() {
-  models::ColourSvmOptions o;
-  o.log2_c = 10;
-  o.log2_gamma = -4.5;
-  return o;
+  static const models::ColourSvmOptions options = [] {
+    models::ColourSvmOptions o;
+    std::string from = "the default-data pick of `actsee train svm`";
+    if (const char* dir = std::getenv("ACTSEE_BENCH_MODELS")) {
+      o = models::ColourSvm::Load(dir).options();
+      from = std::string(dir) + "/manifest.json";
+    } else {
+      o.log2_c = kDefaultDataLog2C;
+      o.log2_gamma = kDefaultDataLog2Gamma;
+    }
+    o.probability = true;
+    std::cout << "SVM fits at log2 C " << o.log2_c << ", log2 gamma " << o.log2_gamma << " (" << from << ")\n";
+    return o;
+  }();
+  return options;
 }
 
 std::vector<std::size_t> FirstRows(std::size_t n) {
@@ -142,7 +164,13 @@ void PrintTargets() {
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  PrintTargets();
+  try {
+    SvmOptions();  // a bad ACTSEE_BENCH_MODELS is one line here, not a crash mid-run
+    PrintTargets();
+  } catch (const std::exception& e) {
+    std::cerr << "bench_models: " << e.what() << "\n";
+    return 1;
+  }
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

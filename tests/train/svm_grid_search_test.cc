@@ -1,10 +1,12 @@
-// The CV grid search: stratified folds, the search finds the accurate region
+// The CV grid search: folds grouped by scene (no scene on both sides of a
+// split, so near-copies cannot leak), the search finds the accurate region
 // and not the underfitting corner, the fine stage refines around the best,
 // and results do not depend on the thread count.
 #include "train/svm_grid_search.h"
 
 #include <limits>
 #include <map>
+#include <random>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -13,6 +15,7 @@
 
 #include "core/error.h"
 #include "tests/models/synthetic.h"
+#include "train/out_of_fold.h"
 
 namespace actsee::train {
 namespace {
@@ -24,36 +27,65 @@ SvmGridOptions SmallGrid() {
   return o;
 }
 
-TEST(StratifiedFolds, EachFoldGetsItsShareOfEveryClass) {
+TEST(SearchSvmGrid, FoldsAreGroupedByScene) {
+  // Scenes of 1 to 5 rows, in no order: every scene's rows share one fold,
+  // and the folds are the out-of-fold targets' (SceneGroupedFolds).
+  auto t = testing::Synthetic(150, 30, 0.5);
+  for (std::size_t r = 0; r < t.rows(); ++r) t.scene_id[r] = static_cast<std::int64_t>((r * 7) % 40);
+  SvmGridOptions o = SmallGrid();
+  o.fine = false;
+  o.log2_c_end = 3;
+  o.log2_gamma_begin = -3;
+  const SvmGridResult grid = SearchSvmGrid(t.histogram, 32, t.type, t.scene_id, 6, o);
+  ASSERT_EQ(grid.fold.size(), t.rows());
+  std::map<std::int64_t, std::set<int>> folds_of_scene;
+  for (std::size_t r = 0; r < t.rows(); ++r) folds_of_scene[t.scene_id[r]].insert(grid.fold[r]);
+  for (const auto& [scene, folds] : folds_of_scene) EXPECT_EQ(folds.size(), 1u) << "scene " << scene;
+  EXPECT_EQ(grid.fold, SceneGroupedFolds(t.scene_id, o.folds, o.seed));
+  EXPECT_EQ(std::set<int>(grid.fold.begin(), grid.fold.end()).size(), 3u);
+  o.seed = 6;
+  EXPECT_NE(SearchSvmGrid(t.histogram, 32, t.type, t.scene_id, 6, o).fold, grid.fold);
+}
+
+TEST(SearchSvmGrid, TwinRowsOfOneSceneDoNotLeakAcrossFolds) {
+  // Each scene holds two copies of one random histogram with a random type:
+  // nothing generalises from scene to scene. Split across folds, a scene's
+  // twin would be in the training fold and a small-gamma, large-C SVM would
+  // score it right nearly every time; held out together, the search can do
+  // no better than about chance (1/6).
+  std::mt19937_64 rng(3);
+  std::uniform_int_distribution<int> type(0, 5);
+  std::uniform_real_distribution<float> value(0.0f, 1.0f);
+  std::vector<float> histograms;
   std::vector<std::int32_t> types;
-  for (int i = 0; i < 100; ++i) types.push_back(i % 3 == 0 ? 0 : (i % 3 == 1 ? 1 : 2));
-  for (int i = 0; i < 11; ++i) types.push_back(3);
-  const std::vector<int> fold = StratifiedFolds(types, 5, 9);
-  std::map<std::pair<int, int>, int> count;
-  std::map<int, int> per_fold;
-  for (std::size_t r = 0; r < types.size(); ++r) {
-    ASSERT_GE(fold[r], 0);
-    ASSERT_LT(fold[r], 5);
-    ++count[{types[r], fold[r]}];
-    ++per_fold[fold[r]];
-  }
-  for (int t = 0; t < 4; ++t) {
-    int lo = 1 << 30, hi = 0;
-    for (int k = 0; k < 5; ++k) {
-      lo = std::min(lo, count[{t, k}]);
-      hi = std::max(hi, count[{t, k}]);
+  std::vector<std::int64_t> scenes;
+  for (std::int64_t s = 0; s < 60; ++s) {
+    std::vector<float> h(32);
+    for (float& v : h) v = value(rng);
+    const int y = type(rng);
+    for (int copy = 0; copy < 2; ++copy) {
+      histograms.insert(histograms.end(), h.begin(), h.end());
+      types.push_back(y);
+      scenes.push_back(s);
     }
-    EXPECT_LE(hi - lo, 1) << "type " << t;
   }
-  for (const auto& [k, n] : per_fold) EXPECT_NEAR(n, 111 / 5.0, 1.0) << k;
-  EXPECT_EQ(StratifiedFolds(types, 5, 9), fold);
-  EXPECT_NE(StratifiedFolds(types, 5, 10), fold);
-  EXPECT_THROW(StratifiedFolds(types, 1, 9), InputError);
+  SvmGridOptions o = SmallGrid();
+  o.fine = false;
+  o.threads = 2;
+  const SvmGridResult grid = SearchSvmGrid(histograms, 32, types, scenes, 6, o);
+  EXPECT_LT(grid.best.cv_accuracy(), 0.45) << "log2 C " << grid.best.log2_c << ", log2 gamma "
+                                           << grid.best.log2_gamma;
+  // The control: the same rows, each its own "scene" (folds blind to the
+  // scenes, as the stratified folds were): a row's twin is in its training
+  // folds two times in three, and the search scores about 2/3 + 1/18.
+  std::vector<std::int64_t> own(scenes.size());
+  for (std::size_t r = 0; r < own.size(); ++r) own[r] = static_cast<std::int64_t>(r);
+  EXPECT_GT(SearchSvmGrid(histograms, 32, types, own, 6, o).best.cv_accuracy(), 0.6);
 }
 
 TEST(SearchSvmGrid, FindsTheAccurateRegionAndRefinesAroundIt) {
   const auto t = testing::Synthetic(180, 31, 0.5);
-  const SvmGridResult grid = SearchSvmGrid(t.histogram, t.spec.histogram_size(), t.type, 6, SmallGrid());
+  const SvmGridResult grid = SearchSvmGrid(t.histogram, t.spec.histogram_size(), t.type, t.scene_id, 6, SmallGrid());
   int coarse = 0, fine = 0;
   const GridPoint* corner = nullptr;
   double max_accuracy = 0;
@@ -91,11 +123,11 @@ TEST(SearchSvmGrid, ResultsDoNotDependOnTheThreadCount) {
   SvmGridOptions o = SmallGrid();
   o.log2_c_end = 7;
   o.log2_gamma_begin = -7;
-  const SvmGridResult one = SearchSvmGrid(t.histogram, 32, t.type, 6, o);
+  const SvmGridResult one = SearchSvmGrid(t.histogram, 32, t.type, t.scene_id, 6, o);
   o.threads = 3;
   int calls = 0;
   o.progress = [&calls](int, int, const std::string&) { ++calls; };
-  const SvmGridResult three = SearchSvmGrid(t.histogram, 32, t.type, 6, o);
+  const SvmGridResult three = SearchSvmGrid(t.histogram, 32, t.type, t.scene_id, 6, o);
   ASSERT_EQ(one.points.size(), three.points.size());
   for (std::size_t i = 0; i < one.points.size(); ++i) {
     EXPECT_EQ(one.points[i].correct, three.points[i].correct) << i;
@@ -109,7 +141,7 @@ TEST(SearchSvmGrid, LinearKernelSearchesCOnly) {
   const auto t = testing::Synthetic(120, 33, 0.5);
   SvmGridOptions o = SmallGrid();
   o.kernel = models::SvmKernel::kLinear;
-  const SvmGridResult grid = SearchSvmGrid(t.histogram, 32, t.type, 6, o);
+  const SvmGridResult grid = SearchSvmGrid(t.histogram, 32, t.type, t.scene_id, 6, o);
   std::set<double> cs;
   for (const GridPoint& p : grid.points) {
     EXPECT_EQ(p.log2_gamma, 0.0);
@@ -123,7 +155,7 @@ TEST(SearchSvmGrid, JsonAndHeatmapDescribeTheGrid) {
   const auto t = testing::Synthetic(90, 34, 0.5);
   SvmGridOptions o = SmallGrid();
   o.fine = false;
-  const SvmGridResult grid = SearchSvmGrid(t.histogram, 32, t.type, 6, o);
+  const SvmGridResult grid = SearchSvmGrid(t.histogram, 32, t.type, t.scene_id, 6, o);
   const auto json = nlohmann::json::parse(GridToJson(grid, o));
   EXPECT_EQ(json["points"].size(), grid.points.size());
   EXPECT_EQ(json["best"]["cv_accuracy"].get<double>(), grid.best.cv_accuracy());
@@ -144,7 +176,7 @@ TEST(SearchSvmGrid, AWorkerThreadsRefusalIsAnInputError) {
   o.fine = false;
   o.threads = 2;
   try {
-    SearchSvmGrid(t.histogram, t.spec.histogram_size(), t.type, 6, o);
+    SearchSvmGrid(t.histogram, t.spec.histogram_size(), t.type, t.scene_id, 6, o);
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("not a finite number"), std::string::npos) << e.what();
@@ -155,11 +187,23 @@ TEST(SearchSvmGrid, BadOptionsAndDataAreInputErrors) {
   const auto t = testing::Synthetic(30, 35);
   SvmGridOptions o = SmallGrid();
   o.folds = 1;
-  EXPECT_THROW(SearchSvmGrid(t.histogram, 32, t.type, 6, o), InputError);
+  EXPECT_THROW(SearchSvmGrid(t.histogram, 32, t.type, t.scene_id, 6, o), InputError);
   o = SmallGrid();
-  EXPECT_THROW(SearchSvmGrid(t.histogram, 31, t.type, 6, o), InputError);
+  EXPECT_THROW(SearchSvmGrid(t.histogram, 31, t.type, t.scene_id, 6, o), InputError);
   o.folds = 50;
-  EXPECT_THROW(SearchSvmGrid(t.histogram, 32, t.type, 6, o), InputError);
+  EXPECT_THROW(SearchSvmGrid(t.histogram, 32, t.type, t.scene_id, 6, o), InputError);
+  // 30 rows but 10 scenes (synthetic: three rows a scene): 12 folds cannot
+  // be grouped by scene.
+  o.folds = 12;
+  try {
+    SearchSvmGrid(t.histogram, 32, t.type, t.scene_id, 6, o);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("10 scenes cannot make 12 folds"), std::string::npos) << e.what();
+  }
+  o = SmallGrid();
+  const std::vector<std::int64_t> short_scenes(t.scene_id.begin(), t.scene_id.end() - 1);
+  EXPECT_THROW(SearchSvmGrid(t.histogram, 32, t.type, short_scenes, 6, o), InputError);
 }
 
 }  // namespace

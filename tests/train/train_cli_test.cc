@@ -96,6 +96,8 @@ TEST_F(TrainCliTest, SvmWritesALoadableDirectoryAndTheSameSeedTheSameBytes) {
   const auto report = nlohmann::json::parse(ReadAll(dir_ / "m1" / "svm_training.json"));
   EXPECT_EQ(report["test"]["rows"].get<int>(), 300);
   EXPECT_EQ(report["targets_source"], "held_out");
+  const auto grid = nlohmann::json::parse(ReadAll(dir_ / "m1" / "svm_cv_grid.json"));
+  EXPECT_EQ(grid["folds_grouped_by"], "scene_id");
   EXPECT_NE(run.out.find("targets on the held-out test set " + (dir_ / "test.h5").string()), std::string::npos);
   EXPECT_NE(run.out.find("held-out accuracy"), std::string::npos);
   EXPECT_EQ(run.out.find("out of fold"), std::string::npos);
