@@ -16,18 +16,7 @@
 namespace actsee::planner {
 namespace {
 
-using table_format::IsKeyChar;
-using table_format::IsNameChar;
-using table_format::kHeaderBytes;
-using table_format::kMagic;
-using table_format::kMajorVersion;
-using table_format::kMaxNameBytes;
-using table_format::kMaxOcclusionLevels;
-using table_format::kMaxProvenanceEntries;
-using table_format::kMaxThetaLevels;
-using table_format::kMaxTypes;
-using table_format::kMaxValueBytes;
-using table_format::kRowSumTolerance;
+using namespace table_format;  // NOLINT: the format's limits, name rules and CRC
 
 std::string Hex32(std::uint32_t v) {
   static const char* kDigits = "0123456789abcdef";

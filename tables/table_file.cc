@@ -15,16 +15,7 @@
 namespace actsee::tables {
 namespace {
 
-using table_format::IsKeyChar;
-using table_format::IsNameChar;
-using table_format::kMaxFileBytes;
-using table_format::kMaxNameBytes;
-using table_format::kMaxOcclusionLevels;
-using table_format::kMaxProvenanceEntries;
-using table_format::kMaxThetaLevels;
-using table_format::kMaxTypes;
-using table_format::kMaxValueBytes;
-using table_format::kRowSumTolerance;
+using namespace table_format;  // NOLINT: the format's limits, name rules and CRC
 
 void PutU8(std::string& out, std::uint8_t v) { out.push_back(static_cast<char>(v)); }
 void PutU16(std::string& out, std::uint16_t v) {
