@@ -186,6 +186,19 @@ Stage TablesStage(const Context& c) {
   return s;
 }
 
+// f(r, first, last) for each cluster row r of d not flagged merged (a merged
+// cluster's label is not one object's), [first, last) the SVM's
+// probabilities per type for that row.
+template <typename F>
+void ForEachUnmergedPrediction(const datagen::Dataset& d, const models::ColourSvm& svm, F&& f) {
+  const std::vector<double> p = svm.PredictProba(d.clusters);
+  const std::size_t k = static_cast<std::size_t>(svm.num_types());
+  for (std::size_t r = 0; r < d.clusters.rows(); ++r) {
+    if (d.clusters.merged[r]) continue;
+    f(r, p.data() + r * k, p.data() + (r + 1) * k);
+  }
+}
+
 // What a test-set stage makes of the test set: its report's files and the
 // line for summary.md.
 struct TestSetReport {
@@ -222,21 +235,17 @@ Stage ConfusionStage(const Context& c) {
       [&c](const datagen::Dataset& d, const std::string& models_dir,
            const evaluate::Provenance& prov) {
         const models::ColourSvm svm = models::ColourSvm::Load(models_dir, d.clusters.spec);
-        const std::vector<double> p = svm.PredictProba(d.clusters);
-        const int k = svm.num_types();
         std::vector<evaluate::ClassifiedCluster> clusters;
-        for (std::size_t r = 0; r < d.clusters.rows(); ++r) {
-          if (d.clusters.merged[r]) continue;
+        ForEachUnmergedPrediction(d, svm, [&](std::size_t r, const double* first, const double* last) {
           evaluate::ClassifiedCluster cc;
           cc.true_type = d.clusters.type[r];
-          cc.predicted_type = static_cast<int>(
-              std::max_element(p.begin() + r * k, p.begin() + (r + 1) * k) - (p.begin() + r * k));
+          cc.predicted_type = static_cast<int>(std::max_element(first, last) - first);
           cc.theta_level = d.clusters.theta_level[r];
           cc.occlusion_level = d.clusters.occlusion_level[r];
           cc.visib_fract = std::clamp(static_cast<double>(d.clusters.visib_fract[r]), 0.0, 1.0);
           cc.scene_id = d.clusters.scene_id[r];
           clusters.push_back(cc);
-        }
+        });
         evaluate::ConfusionOptions co;
         co.theta_levels = c.world.shelf.theta_levels;
         const evaluate::ConfusionReport report =
@@ -284,19 +293,16 @@ Stage PositionStage(const Context& c) {
 
 std::vector<evaluate::CalibrationSample> Samples(const datagen::Dataset& d,
                                                  const models::ColourSvm& svm) {
-  const std::vector<double> p = svm.PredictProba(d.clusters);
-  const int k = svm.num_types();
   std::vector<evaluate::CalibrationSample> out;
-  for (std::size_t r = 0; r < d.clusters.rows(); ++r) {
-    if (d.clusters.merged[r]) continue;
+  ForEachUnmergedPrediction(d, svm, [&](std::size_t r, const double* first, const double* last) {
     evaluate::CalibrationSample s;
     s.true_type = d.clusters.type[r];
     s.theta_level = d.clusters.theta_level[r];
     s.occlusion_level = d.clusters.occlusion_level[r];
     s.scene_id = d.clusters.scene_id[r];
-    s.probabilities.assign(p.begin() + r * k, p.begin() + (r + 1) * k);
+    s.probabilities.assign(first, last);
     out.push_back(std::move(s));
-  }
+  });
   return out;
 }
 
