@@ -6,6 +6,7 @@ actsee_add_library(datagen SOURCES
   config.cc
   coverage.cc
   dataset_io.cc
+  dataset_read.cc
   features.cc
   generator.cc
   hdf5_file.cc

@@ -1,9 +1,10 @@
-// The HDF5 form of a dataset (schema in docs/dataset.md): root attributes for
-// provenance, /clusters with one dataset per column, /scenes with one row per
-// scene. Written deterministically (no timestamps), so the same rows give the
-// same bytes; read back with every group, dataset and attribute checked.
-// Merging shards streams each column chunk by chunk, so its memory does not
-// grow with the dataset, and writes the bytes WriteDataset would.
+// The HDF5 form of a dataset (schema in docs/dataset.md, in code in
+// dataset_schema.h): root attributes for provenance, /clusters with one
+// dataset per column, /scenes with one row per scene. Written
+// deterministically (no timestamps), so the same rows give the same bytes.
+// Merging shards streams each column chunk by chunk from the inputs
+// (dataset_file.h), so its memory does not grow with the dataset, and writes
+// the bytes WriteDataset would. Reading is in dataset_read.cc.
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -13,6 +14,8 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "datagen/dataset.h"
+#include "datagen/dataset_file.h"
+#include "datagen/dataset_schema.h"
 #include "datagen/hdf5_file.h"
 
 namespace actsee::datagen {
@@ -25,149 +28,7 @@ bool operator==(const FeatureSpec& a, const FeatureSpec& b) {
          a.geometry_dims == b.geometry_dims;
 }
 
-namespace {
-
-constexpr const char* kFormat = "actsee-dataset";
-constexpr std::int64_t kFormatVersion = 1;
-
-template <typename T>
-hid_t MemType() {
-  if constexpr (std::is_same_v<T, float>) return H5T_NATIVE_FLOAT;
-  if constexpr (std::is_same_v<T, std::int32_t>) return H5T_NATIVE_INT32;
-  if constexpr (std::is_same_v<T, std::int64_t>) return H5T_NATIVE_INT64;
-  if constexpr (std::is_same_v<T, std::uint8_t>) return H5T_NATIVE_UINT8;
-}
-
-template <typename T>
-hid_t FileType() {
-  if constexpr (std::is_same_v<T, float>) return H5T_IEEE_F32LE;
-  if constexpr (std::is_same_v<T, std::int32_t>) return H5T_STD_I32LE;
-  if constexpr (std::is_same_v<T, std::int64_t>) return H5T_STD_I64LE;
-  if constexpr (std::is_same_v<T, std::uint8_t>) return H5T_STD_U8LE;
-}
-
-// Every cluster column in schema order: f(name, column, width); width 0 for a
-// 1-D column. Table may be const or not.
-template <typename Table, typename F>
-void ForEachClusterColumn(Table& t, F&& f) {
-  f("type", t.type, 0);
-  f("theta_level", t.theta_level, 0);
-  f("occlusion_level", t.occlusion_level, 0);
-  f("occlusion_ratio", t.occlusion_ratio, 0);
-  f("x_cm", t.x_cm, 0);
-  f("y_cm", t.y_cm, 0);
-  f("visib_fract", t.visib_fract, 0);
-  f("px_count_all", t.px_count_all, 0);
-  f("px_count_visib", t.px_count_visib, 0);
-  f("scene_id", t.scene_id, 0);
-  f("merged", t.merged, 0);
-  f("histogram", t.histogram, static_cast<std::size_t>(t.spec.histogram_size()));
-  f("occupancy", t.occupancy, static_cast<std::size_t>(t.spec.occupancy_size()));
-  f("geometry", t.geometry, static_cast<std::size_t>(t.spec.geometry_dims));
-}
-
-template <typename Table, typename F>
-void ForEachSceneColumn(Table& t, F&& f) {
-  f("scene_id", t.scene_id, 0);
-  f("object_count", t.object_count, 0);
-  f("cluster_count", t.cluster_count, 0);
-  f("missed_count", t.missed_count, 0);
-  f("merged_count", t.merged_count, 0);
-  f("spurious_count", t.spurious_count, 0);
-}
-
-// The columns of either table, and the words naming its group: what the
-// per-group writing, reading and checking below share.
-template <typename Table>
-constexpr bool kIsClusterTable = std::is_same_v<std::remove_const_t<Table>, ClusterTable>;
-
-template <typename Table, typename F>
-void ForEachColumn(Table& t, F&& f) {
-  if constexpr (kIsClusterTable<Table>) {
-    ForEachClusterColumn(t, f);
-  } else {
-    ForEachSceneColumn(t, f);
-  }
-}
-
-template <typename Table>
-const char* GroupOf() {  // the HDF5 group
-  return kIsClusterTable<Table> ? "/clusters" : "/scenes";
-}
-
-template <typename Table>
-const char* ColumnKind() {  // in messages: "cluster column x"
-  return kIsClusterTable<Table> ? "cluster" : "scene";
-}
-
-// The content hash: 64-bit FNV-1a over, for each cluster column in schema
-// order, its name, its value count and its values. Fed in pieces, so a merge
-// can hash columns it never holds whole.
-class ContentHasher {
- public:
-  void BeginColumn(const char* name, std::uint64_t values) {
-    Add(name, std::strlen(name));
-    Add(&values, sizeof values);
-  }
-  void Add(const void* data, std::size_t size) {
-    const auto* p = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < size; ++i) {
-      h_ ^= p[i];
-      h_ *= 0x100000001b3ULL;
-    }
-  }
-  std::string Hex() const {
-    char buf[17];
-    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h_));
-    return buf;
-  }
-
- private:
-  std::uint64_t h_ = 0xcbf29ce484222325ULL;
-};
-
-// Written first and replaced once the columns are hashed: a hash has 16 hex
-// digits, so the attribute keeps its size and place in the file.
-constexpr const char* kHashPlaceholder = "0000000000000000";
-
-std::size_t Values(std::size_t rows, std::size_t width) { return rows * std::max<std::size_t>(width, 1); }
-
-void CheckSpec(const FeatureSpec& s, const std::string& where) {
-  auto bad = [&](const char* field) {
-    throw InputError(where + ": feature spec field " + field + " must be > 0");
-  };
-  if (s.hue_bins <= 0) bad("hue_bins");
-  if (s.saturation_bins <= 0) bad("saturation_bins");
-  if (s.value_bins <= 0) bad("value_bins");
-  if (s.occupancy_nx <= 0) bad("occupancy_nx");
-  if (s.occupancy_ny <= 0) bad("occupancy_ny");
-  if (s.occupancy_nz <= 0) bad("occupancy_nz");
-  if (!(s.occupancy_voxel_cm > 0.0)) bad("occupancy_voxel_cm");
-  if (s.geometry_dims <= 0) bad("geometry_dims");
-}
-
-std::string JoinNames(const std::vector<std::string>& names) {
-  std::string out;
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    if (i > 0) out += '\n';
-    out += names[i];
-  }
-  return out;
-}
-
-std::vector<std::string> SplitNames(const std::string& text) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (start <= text.size() && !text.empty()) {
-    const std::size_t end = text.find('\n', start);
-    out.push_back(text.substr(start, end == std::string::npos ? std::string::npos : end - start));
-    if (end == std::string::npos) break;
-    start = end + 1;
-  }
-  return out;
-}
-
-}  // namespace
+using namespace internal;  // NOLINT: the schema's and the HDF5 layer's names
 
 std::string ContentHash(const ClusterTable& clusters) {
   ContentHasher h;
@@ -278,152 +139,9 @@ void WriteInChunks(internal::ColumnWriter& cw, const void* data, std::size_t val
   }
 }
 
-// Calls f(column) with the column of table t named `name`.
-template <typename Table, typename F>
-void WithColumn(const Table& t, const char* name, F&& f) {
-  auto pick = [&](const char* n, const auto& column, std::size_t) {
-    if (std::strcmp(n, name) == 0) f(column);
-  };
-  ForEachColumn(t, pick);
-}
 
-// The per-row checks of the cluster columns that hold ids and levels.
-void CheckClusterValues(const internal::Reader& rd, const char* name, const std::int32_t* v,
-                        std::size_t n, std::size_t first_row, int types) {
-  const std::string cw = "/clusters";
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::string row = std::to_string(first_row + i);
-    if (std::strcmp(name, "type") == 0 && (v[i] < 0 || v[i] >= types)) {
-      rd.Fail(cw + "/type", "row " + row + ": type " + std::to_string(v[i]) + " outside 0.." +
-                                std::to_string(types - 1));
-    }
-    if (std::strcmp(name, "occlusion_level") == 0 && (v[i] < 0 || v[i] > 9)) {
-      rd.Fail(cw + "/occlusion_level", "row " + row + ": outside 0..9");
-    }
-    if (std::strcmp(name, "theta_level") == 0 && v[i] < 0) {
-      rd.Fail(cw + "/theta_level", "row " + row + " < 0");
-    }
-  }
-}
 
-template <typename T>
-void CheckClusterValues(const internal::Reader& rd, const char* name, const T* v, std::size_t n,
-                        std::size_t first_row, int types) {
-  if constexpr (std::is_same_v<T, std::int32_t>) {
-    CheckClusterValues(rd, name, static_cast<const std::int32_t*>(v), n, first_row, types);
-  } else {
-    (void)rd, (void)name, (void)v, (void)n, (void)first_row, (void)types;
-  }
-}
 
-// An open dataset file whose attributes and shape have been read and
-// checked; its columns are read by the caller (whole or in blocks).
-class DatasetFile {
- public:
-  explicit DatasetFile(const std::string& path) {
-    {
-      std::FILE* f = std::fopen(path.c_str(), "rb");
-      if (f == nullptr) throw InputError(path + ": cannot open (no such file or not readable)");
-      std::fclose(f);
-    }
-    if (H5Fis_hdf5(path.c_str()) <= 0) {
-      throw InputError(path + ": not an HDF5 file (expected an actsee dataset)");
-    }
-    file_ = internal::Handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
-    if (!file_.valid()) throw InputError(path + ": cannot open as HDF5 (truncated or corrupt?)");
-    reader_ = std::make_unique<internal::Reader>(path, file_.get());
-    const internal::Reader& rd = *reader_;
-    internal::Handle root(H5Gopen2(file_.get(), "/", H5P_DEFAULT), H5Gclose);
-    const hid_t r = root.get();
-    if (!rd.HasAttribute(r, "format") || rd.StringAttribute(r, "/", "format") != kFormat) {
-      rd.Fail("/@format", std::string("missing or not '") + kFormat +
-                              "': not an actsee dataset");
-    }
-    const std::int64_t version = rd.IntAttribute(r, "/", "format_version");
-    if (version != kFormatVersion) {
-      rd.Fail("/@format_version", "version " + std::to_string(version) +
-                                      " is not supported (expected " +
-                                      std::to_string(kFormatVersion) + ")");
-    }
-    Dataset& d = header_;
-    d.path = path;
-    d.tool_version = rd.StringAttribute(r, "/", "tool_version");
-    d.seed = rd.UintAttribute(r, "/", "seed");
-    stored_hash_ = rd.StringAttribute(r, "/", "content_hash");
-    d.config_hash = rd.StringAttribute(r, "/", "config_hash");
-    d.config_yaml = rd.StringAttribute(r, "/", "config_yaml");
-    d.catalog_json = rd.StringAttribute(r, "/", "catalog_json");
-    d.shelf_json = rd.StringAttribute(r, "/", "shelf_json");
-    d.camera_json = rd.StringAttribute(r, "/", "camera_json");
-    d.type_names = SplitNames(rd.StringAttribute(r, "/", "type_names"));
-    d.scene_begin = rd.IntAttribute(r, "/", "scene_begin");
-    d.scene_end = rd.IntAttribute(r, "/", "scene_end");
-    d.total_scenes = rd.IntAttribute(r, "/", "total_scenes");
-    d.shard_index = static_cast<int>(rd.IntAttribute(r, "/", "shard_index"));
-    d.shard_count = static_cast<int>(rd.IntAttribute(r, "/", "shard_count"));
-    if (d.type_names.empty()) rd.Fail("/@type_names", "no type names");
-    if (d.scene_begin < 0 || d.scene_end < d.scene_begin) {
-      rd.Fail("/@scene_begin", "scene range is empty or negative");
-    }
-
-    clusters_ = rd.OpenGroup("clusters");
-    FeatureSpec& spec = d.clusters.spec;
-    const std::string cw = "/clusters";
-    const hid_t g = clusters_.get();
-    auto int_attr = [&](const char* name) {
-      return static_cast<int>(rd.IntAttribute(g, cw, name));
-    };
-    spec.colour_space = rd.StringAttribute(g, cw, "colour_space");
-    spec.hue_bins = int_attr("hue_bins");
-    spec.saturation_bins = int_attr("saturation_bins");
-    spec.value_bins = int_attr("value_bins");
-    spec.occupancy_nx = int_attr("occupancy_nx");
-    spec.occupancy_ny = int_attr("occupancy_ny");
-    spec.occupancy_nz = int_attr("occupancy_nz");
-    spec.occupancy_voxel_cm = rd.DoubleAttribute(g, cw, "occupancy_voxel_cm");
-    spec.geometry_dims = int_attr("geometry_dims");
-    CheckSpec(spec, path + ": /clusters");
-    const std::int64_t rows = rd.IntAttribute(g, cw, "rows");
-    if (rows < 0) rd.Fail(cw + "@rows", "negative");
-    rows_ = static_cast<std::size_t>(rows);
-    scenes_ = rd.OpenGroup("scenes");
-    const std::int64_t scene_rows = rd.IntAttribute(scenes_.get(), "/scenes", "rows");
-    if (scene_rows < 0) rd.Fail("/scenes@rows", "negative");
-    scene_rows_ = static_cast<std::size_t>(scene_rows);
-  }
-
-  const Dataset& header() const { return header_; }  // no columns
-  const std::string& path() const { return header_.path; }
-  const std::string& stored_hash() const { return stored_hash_; }
-  std::size_t rows() const { return rows_; }
-  std::size_t scene_rows() const { return scene_rows_; }
-  const internal::Reader& reader() const { return *reader_; }
-  hid_t clusters() const { return clusters_.get(); }
-  hid_t scenes() const { return scenes_.get(); }
-  int types() const { return static_cast<int>(header_.type_names.size()); }
-
-  // Opens column `name` of /clusters (or /scenes) and checks its row count.
-  internal::Handle OpenColumn(bool cluster_column, const char* name, hid_t mem_type,
-                              std::size_t width) const {
-    const std::string where = cluster_column ? "/clusters" : "/scenes";
-    const std::size_t expected = cluster_column ? rows_ : scene_rows_;
-    std::size_t n = 0;
-    internal::Handle ds = reader_->OpenColumn(cluster_column ? clusters() : scenes(), where, name,
-                                              mem_type, width, &n);
-    if (n != expected) {
-      reader_->Fail(where + "/" + name, "has " + std::to_string(n) + " rows, expected " +
-                                            std::to_string(expected));
-    }
-    return ds;
-  }
-
- private:
-  internal::Handle file_, clusters_, scenes_;
-  std::unique_ptr<internal::Reader> reader_;
-  Dataset header_;
-  std::string stored_hash_;
-  std::size_t rows_ = 0, scene_rows_ = 0;
-};
 
 // Why shard b cannot follow the shards merged so far (first, ending at
 // scene_end); empty when it can.
@@ -461,21 +179,6 @@ auto WriteColumnOf(const Table& t) {
   };
 }
 
-// Reads every column of t (rows rows) from `file`, with the per-row checks
-// of the cluster columns.
-template <typename Table>
-void ReadColumns(const DatasetFile& file, Table& t, std::size_t rows) {
-  ForEachColumn(t, [&](const char* name, auto& column, std::size_t width) {
-    using T = typename std::decay_t<decltype(column)>::value_type;
-    const internal::Handle ds = file.OpenColumn(kIsClusterTable<Table>, name, MemType<T>(), width);
-    column.resize(Values(rows, width));
-    file.reader().ReadRows(ds.get(), std::string(GroupOf<Table>()) + "/" + name, MemType<T>(),
-                           width, 0, rows, column.data());
-    if constexpr (kIsClusterTable<Table>) {
-      CheckClusterValues(file.reader(), name, column.data(), rows, 0, file.types());
-    }
-  });
-}
 
 }  // namespace
 
@@ -490,21 +193,6 @@ void WriteDataset(const std::string& path, const Dataset& d) {
                    [&] { return ContentHash(c); });
 }
 
-Dataset ReadDataset(const std::string& path) {
-  internal::QuietErrors quiet;
-  const DatasetFile file(path);
-  const internal::Reader& rd = file.reader();
-  Dataset d = file.header();
-  ClusterTable& c = d.clusters;
-  ReadColumns(file, c, file.rows());
-  d.content_hash = ContentHash(c);
-  if (d.content_hash != file.stored_hash()) {
-    rd.Fail("/@content_hash", "stored " + file.stored_hash() + " but the columns hash to " +
-                                  d.content_hash + " (file corrupt or edited)");
-  }
-  ReadColumns(file, d.scenes, file.scene_rows());
-  return d;
-}
 
 MergeSummary MergeDatasetFiles(const std::vector<std::string>& inputs,
                                const std::string& out_path) {

@@ -1,0 +1,171 @@
+// The dataset file's schema in code (docs/dataset.md): the format's name and
+// version, every column of /clusters and /scenes in order with its HDF5
+// types, the content hash and the feature-spec checks. Private to datagen:
+// the writer and the merge (dataset_io.cc) and the reader (dataset_read.cc)
+// share it, so the three cannot disagree on a column.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "core/error.h"
+#include "datagen/dataset.h"
+#include "datagen/hdf5_file.h"
+
+namespace actsee::datagen::internal {
+
+inline constexpr const char* kFormat = "actsee-dataset";
+inline constexpr std::int64_t kFormatVersion = 1;
+
+template <typename T>
+hid_t MemType() {
+  if constexpr (std::is_same_v<T, float>) return H5T_NATIVE_FLOAT;
+  if constexpr (std::is_same_v<T, std::int32_t>) return H5T_NATIVE_INT32;
+  if constexpr (std::is_same_v<T, std::int64_t>) return H5T_NATIVE_INT64;
+  if constexpr (std::is_same_v<T, std::uint8_t>) return H5T_NATIVE_UINT8;
+}
+
+template <typename T>
+hid_t FileType() {
+  if constexpr (std::is_same_v<T, float>) return H5T_IEEE_F32LE;
+  if constexpr (std::is_same_v<T, std::int32_t>) return H5T_STD_I32LE;
+  if constexpr (std::is_same_v<T, std::int64_t>) return H5T_STD_I64LE;
+  if constexpr (std::is_same_v<T, std::uint8_t>) return H5T_STD_U8LE;
+}
+
+// Every cluster column in schema order: f(name, column, width); width 0 for a
+// 1-D column. Table may be const or not.
+template <typename Table, typename F>
+void ForEachClusterColumn(Table& t, F&& f) {
+  f("type", t.type, 0);
+  f("theta_level", t.theta_level, 0);
+  f("occlusion_level", t.occlusion_level, 0);
+  f("occlusion_ratio", t.occlusion_ratio, 0);
+  f("x_cm", t.x_cm, 0);
+  f("y_cm", t.y_cm, 0);
+  f("visib_fract", t.visib_fract, 0);
+  f("px_count_all", t.px_count_all, 0);
+  f("px_count_visib", t.px_count_visib, 0);
+  f("scene_id", t.scene_id, 0);
+  f("merged", t.merged, 0);
+  f("histogram", t.histogram, static_cast<std::size_t>(t.spec.histogram_size()));
+  f("occupancy", t.occupancy, static_cast<std::size_t>(t.spec.occupancy_size()));
+  f("geometry", t.geometry, static_cast<std::size_t>(t.spec.geometry_dims));
+}
+
+template <typename Table, typename F>
+void ForEachSceneColumn(Table& t, F&& f) {
+  f("scene_id", t.scene_id, 0);
+  f("object_count", t.object_count, 0);
+  f("cluster_count", t.cluster_count, 0);
+  f("missed_count", t.missed_count, 0);
+  f("merged_count", t.merged_count, 0);
+  f("spurious_count", t.spurious_count, 0);
+}
+
+// The columns of either table, and the words naming its group: what the
+// per-group writing, reading and checking below share.
+template <typename Table>
+inline constexpr bool kIsClusterTable = std::is_same_v<std::remove_const_t<Table>, ClusterTable>;
+
+template <typename Table, typename F>
+void ForEachColumn(Table& t, F&& f) {
+  if constexpr (kIsClusterTable<Table>) {
+    ForEachClusterColumn(t, f);
+  } else {
+    ForEachSceneColumn(t, f);
+  }
+}
+
+template <typename Table>
+const char* GroupOf() {  // the HDF5 group
+  return kIsClusterTable<Table> ? "/clusters" : "/scenes";
+}
+
+template <typename Table>
+const char* ColumnKind() {  // in messages: "cluster column x"
+  return kIsClusterTable<Table> ? "cluster" : "scene";
+}
+
+// The content hash: 64-bit FNV-1a over, for each cluster column in schema
+// order, its name, its value count and its values. Fed in pieces, so a merge
+// can hash columns it never holds whole.
+class ContentHasher {
+ public:
+  void BeginColumn(const char* name, std::uint64_t values) {
+    Add(name, std::strlen(name));
+    Add(&values, sizeof values);
+  }
+  void Add(const void* data, std::size_t size) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < size; ++i) {
+      h_ ^= p[i];
+      h_ *= 0x100000001b3ULL;
+    }
+  }
+  std::string Hex() const {
+    char buf[17];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h_));
+    return buf;
+  }
+
+ private:
+  std::uint64_t h_ = 0xcbf29ce484222325ULL;
+};
+
+// Written first and replaced once the columns are hashed: a hash has 16 hex
+// digits, so the attribute keeps its size and place in the file.
+inline constexpr const char* kHashPlaceholder = "0000000000000000";
+
+inline std::size_t Values(std::size_t rows, std::size_t width) { return rows * std::max<std::size_t>(width, 1); }
+
+inline void CheckSpec(const FeatureSpec& s, const std::string& where) {
+  auto bad = [&](const char* field) {
+    throw InputError(where + ": feature spec field " + field + " must be > 0");
+  };
+  if (s.hue_bins <= 0) bad("hue_bins");
+  if (s.saturation_bins <= 0) bad("saturation_bins");
+  if (s.value_bins <= 0) bad("value_bins");
+  if (s.occupancy_nx <= 0) bad("occupancy_nx");
+  if (s.occupancy_ny <= 0) bad("occupancy_ny");
+  if (s.occupancy_nz <= 0) bad("occupancy_nz");
+  if (!(s.occupancy_voxel_cm > 0.0)) bad("occupancy_voxel_cm");
+  if (s.geometry_dims <= 0) bad("geometry_dims");
+}
+
+inline std::string JoinNames(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) out += '\n';
+    out += names[i];
+  }
+  return out;
+}
+
+inline std::vector<std::string> SplitNames(const std::string& text) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= text.size() && !text.empty()) {
+    const std::size_t end = text.find('\n', start);
+    out.push_back(text.substr(start, end == std::string::npos ? std::string::npos : end - start));
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return out;
+}
+
+// Calls f(column) with the column of table t named `name`.
+template <typename Table, typename F>
+void WithColumn(const Table& t, const char* name, F&& f) {
+  auto pick = [&](const char* n, const auto& column, std::size_t) {
+    if (std::strcmp(n, name) == 0) f(column);
+  };
+  ForEachColumn(t, pick);
+}
+
+}  // namespace actsee::datagen::internal
