@@ -32,6 +32,8 @@
 #include <thread>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/yaml/world_files.h"
@@ -44,12 +46,6 @@
 namespace {
 
 using namespace actsee::planner;  // NOLINT
-
-constexpr char kUsage[] =
-    "usage: planner_bench [--episodes N] [--budgets-ms 10,100] [--models 7x8,11x11] [--scenarios K]\n"
-    "                     [--lambda L] [--trials N] [--case-runs N] [--case-budgets-ms 10,30,100,300,1000]\n"
-    "                     [--threads T] [--seed S] [--max-particles N] [--out FILE] [case.yaml ...]\n"
-    "  --models none skips RockSample; --trials N replaces every time budget by N trials per step.\n";
 
 struct Args {
   int episodes = 200;
@@ -73,83 +69,59 @@ struct Args {
   std::exit(1);
 }
 
-int PositiveInt(const std::string& flag, const std::string& text) {
-  std::size_t used = 0;
-  long value = 0;
-  try {
-    value = std::stol(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || value < 1 || value > 1000000000) {
-    Fail(flag + ": expected a positive integer, got '" + text + "'");
-  }
-  return static_cast<int>(value);
-}
-
-std::vector<int> PositiveList(const std::string& flag, const std::string& text) {
-  std::vector<int> out;
-  std::stringstream s(text);
-  std::string item;
-  while (std::getline(s, item, ',')) out.push_back(PositiveInt(flag, item));
-  if (out.empty()) Fail(flag + ": expected a comma-separated list of positive integers, got '" + text + "'");
-  return out;
-}
-
 Args ParseArgs(int argc, char** argv) {
   Args a;
   for (int i = 0; i < argc; ++i) a.command += (i ? " " : "") + std::string(argv[i]);
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) Fail(flag + " needs a value");
-      return argv[++i];
-    };
-    if (flag == "--episodes") {
-      a.episodes = PositiveInt(flag, value());
-    } else if (flag == "--budgets-ms") {
-      a.budgets_ms = PositiveList(flag, value());
-    } else if (flag == "--models") {
-      const std::string v = value();
-      a.models.clear();
-      if (v != "none") {
-        std::stringstream s(v);
-        std::string m;
-        while (std::getline(s, m, ',')) {
-          if (m != "7x8" && m != "11x11") Fail("--models: unknown model '" + m + "' (expected 7x8, 11x11 or none)");
-          a.models.push_back(m);
+  CLI::App app{"planner_bench: DESPOT's value and timing against its per-step budget, on RockSample and on "
+               "the paper's object-search cases (case files as positional arguments); prints one JSON object"};
+  const auto positive = CLI::Range(1, 1000000000);
+  const CLI::Validator non_negative(
+      [](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (end == text.c_str() || *end != '\0' || !std::isfinite(v) || v < 0.0) {
+          return "expected a number >= 0, got '" + text + "'";
         }
-      }
-    } else if (flag == "--scenarios") {
-      a.scenarios = PositiveInt(flag, value());
-    } else if (flag == "--lambda") {
-      const std::string v = value();
-      char* end = nullptr;
-      a.lambda = std::strtod(v.c_str(), &end);
-      if (end == v.c_str() || *end != '\0' || !(a.lambda >= 0.0) || !std::isfinite(a.lambda)) {
-        Fail("--lambda: expected a number >= 0, got '" + v + "'");
-      }
-    } else if (flag == "--trials") {
-      a.trials = PositiveInt(flag, value());
-    } else if (flag == "--case-runs") {
-      a.case_runs = PositiveInt(flag, value());
-    } else if (flag == "--case-budgets-ms") {
-      a.case_budgets_ms = PositiveList(flag, value());
-    } else if (flag == "--threads") {
-      a.threads = PositiveInt(flag, value());
-    } else if (flag == "--seed") {
-      a.seed = static_cast<std::uint64_t>(PositiveInt(flag, value()));
-    } else if (flag == "--max-particles") {
-      a.max_particles = PositiveInt(flag, value());
-    } else if (flag == "--out") {
-      a.out = value();
-    } else if (flag == "--help" || flag == "-h") {
-      std::cout << kUsage;
-      std::exit(0);
-    } else if (!flag.empty() && flag[0] == '-') {
-      Fail("unknown option '" + flag + "' (see --help)");
+        return "";
+      },
+      "NUMBER >= 0");
+  app.add_option("--episodes", a.episodes, "RockSample episodes per model and budget")->check(positive);
+  app.add_option("--budgets-ms", a.budgets_ms, "RockSample per-step budgets, ms")->delimiter(',')->check(positive);
+  std::vector<std::string> models = a.models;
+  app.add_option("--models", models, "RockSample maps: 7x8, 11x11, or none")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"7x8", "11x11", "none"}));
+  app.add_option("--scenarios", a.scenarios, "K, DESPOT's scenarios on RockSample")->check(positive);
+  app.add_option("--lambda", a.lambda, "DESPOT's regularisation on RockSample")->check(non_negative);
+  int trials = 0;
+  CLI::Option* trials_option =
+      app.add_option("--trials", trials, "a fixed number of trials per step instead of every time budget")
+          ->check(positive);
+  app.add_option("--case-runs", a.case_runs, "runs per case file and budget")->check(positive);
+  app.add_option("--case-budgets-ms", a.case_budgets_ms, "object-search per-step budgets, ms")
+      ->delimiter(',')
+      ->check(positive);
+  app.add_option("--threads", a.threads, "worker threads (each with its own planner)")->check(positive);
+  app.add_option("--seed", a.seed, "seed of every episode's seeds");
+  app.add_option("--max-particles", a.max_particles, "RockSample's particle pool; each node pool 1/6 of it")
+      ->check(positive);
+  app.add_option("--out", a.out, "also write the JSON here (atomically)");
+  app.add_option("cases", a.cases, "object-search case files (scenarios/caseN.yaml)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::cout << app.help();
+    std::exit(0);
+  } catch (const CLI::ParseError& e) {
+    Fail(e.what());
+  }
+  if (*trials_option) a.trials = trials;
+  a.models.clear();
+  for (const std::string& m : models) {
+    if (m == "none") {
+      if (models.size() > 1) Fail("--models: 'none' cannot be listed with models");
     } else {
-      a.cases.push_back(flag);
+      a.models.push_back(m);
     }
   }
   return a;
