@@ -10,7 +10,7 @@
 // nodes and the weighted excess uncertainty (WEU) of the observation
 // branches; a default-policy lower bound and a model upper bound at each new
 // node; lambda subtracted per policy node (the regulariser); the action
-// chosen at the end by the lower bound. All node, particle and stream memory
+// chosen at the end by the lower bound. All node and particle memory
 // is allocated when the searcher is built; a search only resets counters, so
 // nothing is allocated or freed inside a step's budget. A node's particles
 // are stored only when it is expanded (re-simulated from its parent's, the
@@ -50,7 +50,6 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
-#include <random>
 #include <string>
 #include <type_traits>
 #include <utility>

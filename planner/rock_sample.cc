@@ -141,6 +141,14 @@ int Nearest(std::uint32_t todo, DistanceOf distance, int* best_distance) {
   }
   return best;
 }
+// What the default policy does with a rock of P(good) p whose check from
+// here has accuracy a: check it when either answer would change the
+// decision, else sample it if it is more likely good than not, else leave it.
+enum class RockChoice { kCheck, kSample, kLeave };
+RockChoice ChooseForRock(double p, double a) {
+  if (1.0 - a < p && p < a) return RockChoice::kCheck;
+  return p > 0.5 ? RockChoice::kSample : RockChoice::kLeave;
+}
 }  // namespace
 
 RockSample::Action RockSample::FirstAction(const int* good_count, int n, int x, int y) const {
@@ -152,8 +160,9 @@ RockSample::Action RockSample::FirstAction(const int* good_count, int n, int x, 
     todo &= ~(1u << r);
     const double p = n > 0 ? static_cast<double>(good_count[r]) / n : 0.0;
     const double a = CheckAccuracy(RockState{x, y, 0}, r);
-    if (1.0 - a < p && p < a) return 5 + r;
-    if (p > 0.5) {
+    const RockChoice choice = ChooseForRock(p, a);
+    if (choice == RockChoice::kCheck) return 5 + r;
+    if (choice == RockChoice::kSample) {
       const auto [rx, ry] = rocks_[r];
       return rx > x ? kEast : rx < x ? kWest : ry > y ? kNorth : ry < y ? kSouth : kSample;
     }
@@ -170,7 +179,8 @@ double RockSample::Tour(const ScenarioWords& words, const double* p, TourParticl
     const int r = Nearest(todo, [&](int rock) { return Distance(x, y, rock); }, &d);
     todo &= ~(1u << r);
     const double a = CheckAccuracy(RockState{x, y, 0}, r);
-    if (1.0 - a < p[r] && p[r] < a) {
+    const RockChoice choice = ChooseForRock(p[r], a);
+    if (choice == RockChoice::kCheck) {
       // Check at time t. The particles answered "good" go first (counting
       // how many are good), sample r at t + 1 + d and go on from it; the
       // others go on from here at t + 1. UnitDouble(w) < a, in integers.
@@ -195,7 +205,7 @@ double RockSample::Tour(const ScenarioWords& words, const double* p, TourParticl
       value += Tour(words, p, e + lo, tmp + lo, n - lo, x, y, t + 1, todo);
       return value;
     }
-    if (p[r] > 0.5) {
+    if (choice == RockChoice::kSample) {
       int good = 0;
       for (int i = 0; i < n; ++i) good += static_cast<int>((e[i].good >> r) & 1u);
       value += Gamma(t + d) * 10.0 * (2 * good - n);
