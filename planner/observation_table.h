@@ -12,6 +12,13 @@
 
 namespace actsee::planner {
 
+// An object's reading in a step, besides a table type index t' >= 0 (issue
+// 13): kNoReading when nothing is fused for it (it left the shelf, or its
+// view was already looked at), kNotSeen when it is on the shelf but no
+// cluster showed it, an outcome the table gives a probability of.
+inline constexpr int kNoReading = -1;
+inline constexpr int kNotSeen = -2;
+
 class ObservationTable {
  public:
   ObservationTable() = default;
