@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -18,6 +19,8 @@
 #include "core/yaml/world_files.h"
 #include "evaluate/dataset_reports.h"
 #include "evaluate/table_one.h"
+#include "pipeline/benchmark.h"
+#include "planner/registry.h"
 #include "planner/synthetic_table.h"
 #include "planner/table_reader.h"
 
@@ -51,73 +54,69 @@ struct BenchmarkArgs {
   std::string planners = "despot,greedy,out-only";
   int random_scenes = 100;
   evaluate::TableOneOptions options;
-  std::string perception_models;  // --perception (apps/perception_plan.h)
+  std::string trials, time_ms, max_nodes;  // DESPOT's budget and pools (parsed by hand: a bad one is exit 1)
+  int scenarios_k = 0, depth = 0;          // 0: the registry's default
+  PerceptionPlanArgs perception;           // --perception models/ (apps/perception_plan.h)
 };
 
-// caseN files first, by N, then the others by name.
-bool ScenarioOrder(const std::string& a, const std::string& b) {
-  const auto number = [](const std::string& s) {
-    if (s.size() > 4 && s.compare(0, 4, "case") == 0 &&
-        std::all_of(s.begin() + 4, s.end(), [](char c) { return c >= '0' && c <= '9'; })) {
-      return std::stoi(s.substr(4));
-    }
-    return 1 << 30;
-  };
-  const int na = number(a), nb = number(b);
-  return na != nb ? na < nb : a < b;
-}
-
-std::vector<evaluate::TableOneScenario> LoadScenarios(const std::string& dir,
-                                                      const core::Catalog& catalog,
-                                                      const core::Shelf& shelf) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw InputError(dir + ": --scenarios: not a directory");
-  std::vector<std::string> stems;
-  for (const auto& entry : fs::directory_iterator(dir, ec)) {
-    if (entry.is_regular_file() && entry.path().extension() == ".yaml") {
-      stems.push_back(entry.path().stem().string());
-    }
+int ParseCount(const std::string& flag, const std::string& text) {
+  std::size_t used = 0;
+  long value = 0;
+  try {
+    value = std::stol(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
   }
-  if (stems.empty()) throw InputError(dir + ": --scenarios: no .yaml scene files");
-  std::sort(stems.begin(), stems.end(), ScenarioOrder);
-  std::vector<evaluate::TableOneScenario> out;
-  for (const std::string& stem : stems) {
-    const std::string path = (fs::path(dir) / (stem + ".yaml")).string();
-    evaluate::TableOneScenario scenario;
-    scenario.name = stem;
-    scenario.path = path;
-    scenario.scene = yaml::LoadScene(path, catalog, shelf);
-    out.push_back(std::move(scenario));
-  }
-  return out;
+  if (used != text.size() || text.empty()) throw InputError(flag + ": expected a whole number, got '" + text + "'");
+  if (value < 1 || value > 100000000) throw InputError(flag + ": must be between 1 and 100000000, got " + text);
+  return static_cast<int>(value);
 }
 
 void RunBenchmark(const BenchmarkArgs& args) {
   evaluate::CheckReportDirectory(args.out_dir);
   const core::Catalog catalog = args.world.LoadCatalog();
   const core::Shelf shelf = args.world.LoadShelf();
-  const planner::ObservationTable table =
-      args.table == "builtin:synthetic"
-          ? planner::MakeSyntheticTable(catalog, shelf.theta_levels)
-          : planner::ReadObservationTable(args.table);
   evaluate::TableOneOptions options = args.options;
   options.planners.clear();
   std::stringstream list(args.planners);
   for (std::string name; std::getline(list, name, ',');) {
     if (!name.empty()) options.planners.push_back(name);
   }
-  auto scenarios = LoadScenarios(args.scenarios_dir, catalog, shelf);
-  if (!args.perception_models.empty()) {
-    std::vector<std::string> paths;
-    for (const auto& s : scenarios) paths.push_back(s.path);
-    RunPerceptionBenchmark(args.perception_models, args.table, paths, options.planners, options.runs, options.seed,
-                           options.trials, options.num_scenarios, options.threads, args.out_dir);
-    return;
+  planner::DespotOptions& despot = options.policy.despot;
+  if (!args.trials.empty() && !args.time_ms.empty()) throw InputError("--trials and --time-ms: give one budget, not both");
+  if (!args.time_ms.empty()) {
+    despot.max_trials.reset();
+    despot.time_per_step = std::chrono::milliseconds(ParseCount("--time-ms", args.time_ms));
   }
+  if (!args.trials.empty()) despot.max_trials = ParseCount("--trials", args.trials);
+  if (!args.max_nodes.empty()) options.policy.max_nodes = ParseCount("--max-nodes", args.max_nodes);
+  if (args.scenarios_k > 0) despot.num_scenarios = args.scenarios_k;
+  if (args.depth > 0) despot.max_depth = args.depth;
+  std::string why;
+  if (!options.IsValid(&why)) throw InputError(why);
+  const planner::ObservationTable table =
+      args.table == "builtin:synthetic"
+          ? planner::MakeSyntheticTable(catalog, shelf.theta_levels)
+          : planner::ReadObservationTable(args.table);
+  auto scenarios = pipeline::LoadScenarios(args.scenarios_dir, catalog, shelf);
   const std::size_t files = scenarios.size();
   for (auto& s : evaluate::RandomScenarios(catalog, shelf, options.seed, args.random_scenes)) {
     scenarios.push_back(std::move(s));
+  }
+  evaluate::SourceFactory sources;
+  evaluate::TracedRuns pictures;
+  if (!args.perception.models.empty()) {
+    if (args.table == "builtin:synthetic") throw InputError("--perception: needs a table file, not builtin:synthetic");
+    options.mode = "perception";
+    pipeline::PerceptionSetup setup = PerceptionSetupOf(args.perception, args.world);
+    setup.pictures_dir = args.out_dir + ".partial-pictures";
+    std::error_code ec;
+    std::filesystem::remove_all(setup.pictures_dir, ec);
+    pipeline::CheckPerceptionSetup(setup, catalog, shelf, table, scenarios.front());
+    sources = pipeline::PerceptionSources(setup);
+    pictures = pipeline::PerceptionPictures(setup);
+  } else {
+    RefusePerceptionFlags(args.perception);
   }
   const bool terminal = ::isatty(STDERR_FILENO) != 0;
   const evaluate::Progress progress = [terminal](long long done, long long total) {
@@ -128,11 +127,13 @@ void RunBenchmark(const BenchmarkArgs& args) {
     }
   };
   const evaluate::TableOneResult result =
-      evaluate::RunTableOne(catalog, shelf, table, scenarios, options, progress);
-  evaluate::WriteReportDirectory(args.out_dir, evaluate::TableOneFiles(result, args.table));
-  std::cout << "benchmark: " << files << " scenarios + " << args.random_scenes
-            << " random scenes x " << options.planners.size()
-            << " planners x " << options.runs << " runs; wrote " << args.out_dir << "\n";
+      evaluate::RunTableOne(catalog, shelf, table, scenarios, options, progress, sources, pictures);
+  std::vector<evaluate::ReportFile> out = evaluate::TableOneFiles(result, args.table);
+  AddPictureFiles(args.out_dir + ".partial-pictures", &out);
+  evaluate::WriteReportDirectory(args.out_dir, out);
+  std::cout << "benchmark (" << options.mode << "): " << files << " scenarios + " << args.random_scenes
+            << " random scenes x " << options.planners.size() << " planners x " << options.runs << " runs; wrote "
+            << args.out_dir << "\n";
 }
 
 }  // namespace
@@ -198,14 +199,20 @@ void AddEvaluateCommands(CLI::App& app) {
   benchmark->add_option("--threads", bench->options.threads, "threads (default: all cores)")
       ->check(CLI::Range(0, 1024));
   benchmark->add_option("--planners", bench->planners,
-                        "comma-separated planners (default despot,greedy,out-only)");
-  benchmark->add_option("--trials", bench->options.trials,
-                        "DESPOT trials per step (default 300; a fixed budget is reproducible)")
-      ->check(CLI::Range(1, 100000000));
-  benchmark->add_option("--scenarios-k", bench->options.num_scenarios,
-                        "DESPOT scenarios K (default 500)")
+                        "comma-separated planners, of " + planner::PlannerNameList() + " (default all)");
+  benchmark->add_option("--trials", bench->trials,
+                        "DESPOT budget: trials per step (default " + std::to_string(planner::kDefaultTableOneTrials) +
+                            "; a fixed budget is reproducible)");
+  benchmark->add_option("--time-ms", bench->time_ms,
+                        "DESPOT budget: milliseconds per step instead of trials (depends on the machine)");
+  benchmark->add_option("--max-nodes", bench->max_nodes,
+                        "DESPOT value- and action-node pools (default from the budget, as actsee plan)");
+  benchmark->add_option("--scenarios-k", bench->scenarios_k,
+                        "DESPOT scenarios K (default " + std::to_string(planner::DefaultDespotOptions().num_scenarios) +
+                            ")")
       ->check(CLI::Range(1, 1000000));
-  benchmark->add_option("--depth", bench->options.depth, "DESPOT search depth (default 20)")
+  benchmark->add_option("--depth", bench->depth,
+                        "DESPOT search depth (default " + std::to_string(planner::DefaultDespotOptions().max_depth) + ")")
       ->check(CLI::Range(1, 1000));
   benchmark->add_option("--step-cap", bench->options.step_cap, "steps before a run is cut (default 30)")
       ->check(CLI::Range(1, 100000));
@@ -213,9 +220,7 @@ void AddEvaluateCommands(CLI::App& app) {
                         "seeded random scenes, one run each, pooled into one column "
                         "(default 100; 0: none)")
       ->check(CLI::Range(0, 1000000));
-  benchmark->add_option("--perception", bench->perception_models,
-                         "model directory: observations made by perception in the loop; Table I then counts the "
-                         "runs with segmentation failures");
+  AddPerceptionOptions(*benchmark, bench->perception, true);
   bench->world.AddTo(*benchmark);
   benchmark->callback([bench] { RunBenchmark(*bench); });
 }

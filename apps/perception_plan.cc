@@ -1,53 +1,86 @@
-// The perception mode of `actsee plan`.
+// The perception flags of plan and benchmark, and plan's perception runs.
 #include "apps/perception_plan.h"
 
-#include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <iostream>
 #include <sstream>
-#include <thread>
 
 #include <fmt/format.h>
 
 #include "core/error.h"
 #include "datagen/config.h"
-#include "evaluate/report_directory.h"
 #include "perception/episode_picture.h"
-#include "pipeline/benchmark.h"
 
 namespace actsee::apps {
 
-void AddPerceptionPlanOptions(CLI::App& plan, PerceptionPlanArgs& args) {
-  plan.add_option("--perception", args.models,
-                  "model directory (actsee train): observations made by perception in the loop (render, segment, "
-                  "classify, regress, associate) instead of sampled from the table");
-  plan.add_option("--pictures", args.pictures,
-                  "with --perception: write one PNG per run (camera image, clusters with P(target), action)");
-  plan.add_option("--datagen-config", args.datagen_config,
-                  "with --perception: datagen config of the rendering and segmentation (default: built-in)");
-  plan.add_option("--on-segmentation-failure", args.on_failure,
-                  "with --perception: recover (drop the merged cluster's observation, default) or fail (end the run "
-                  "unsuccessfully, as in the paper)");
+void AddPerceptionOptions(CLI::App& command, PerceptionPlanArgs& args, bool benchmark) {
+  command.add_option("--perception", args.models,
+                     "model directory (actsee train): each look is made by perception in the loop (the true scene "
+                     "rendered with sensor noise, segmented, each cluster classified by the SVM and placed by the "
+                     "regressor, associated with the tracked objects) instead of sampled from the table; the "
+                     "planner's own model and belief update are unchanged; segmentation failures are counted" +
+                         std::string(benchmark ? "; a Fig. 5 strip of run 0 per case and planner is written" : ""));
+  if (!benchmark) {
+    command.add_option("--pictures", args.pictures,
+                       "with --perception: write one PNG per run (camera image, clusters with P(target), action)");
+  }
+  command.add_option("--datagen-config", args.datagen_config,
+                     "with --perception: datagen config of the rendering and segmentation (default: built-in)");
+  command.add_option("--on-segmentation-failure", args.on_failure,
+                     "with --perception: recover (drop the merged cluster's observation, default) or fail (end the "
+                     "run unsuccessfully, as in the paper)");
 }
 
-PerceptionPlan::PerceptionPlan(const PerceptionPlanArgs& args, const planner::ObjectSearchModel& model,
-                               const core::Camera& camera)
-    : args_(args) {
-  perception::PerceptionOptions options;
-  if (args.on_failure == "recover") {
-    options.on_failure = perception::FailurePolicy::kRecover;
+void RefusePerceptionFlags(const PerceptionPlanArgs& args) {
+  if (!args.models.empty()) return;
+  if (!args.pictures.empty()) throw InputError("--pictures: needs --perception models/ (pictures show the camera)");
+  if (!args.datagen_config.empty()) throw InputError("--datagen-config: needs --perception models/");
+  if (!args.on_failure.empty()) throw InputError("--on-segmentation-failure: needs --perception models/");
+}
+
+pipeline::PerceptionSetup PerceptionSetupOf(const PerceptionPlanArgs& args, const WorldOptions& world) {
+  pipeline::PerceptionSetup setup;
+  setup.models_dir = args.models;
+  setup.camera = world.LoadCamera();
+  if (args.on_failure.empty() || args.on_failure == "recover") {
+    setup.options.on_failure = perception::FailurePolicy::kRecover;
   } else if (args.on_failure == "fail") {
-    options.on_failure = perception::FailurePolicy::kFail;
+    setup.options.on_failure = perception::FailurePolicy::kFail;
   } else {
     throw InputError("--on-segmentation-failure: expected recover or fail, got '" + args.on_failure + "'");
   }
+  setup.datagen_config = args.datagen_config.empty()
+                             ? datagen::ParseDatagenConfig(datagen::DefaultConfigYaml(), "<built-in datagen config>")
+                             : datagen::LoadDatagenConfig(args.datagen_config);
+  setup.pictures_dir = args.pictures;
+  return setup;
+}
+
+void AddPictureFiles(const std::string& dir, std::vector<evaluate::ReportFile>* files) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return;
+  std::vector<fs::path> paths;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) paths.push_back(entry.path());
+  std::sort(paths.begin(), paths.end());
+  for (const fs::path& path : paths) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    files->push_back({"pictures_" + path.filename().string(), bytes.str()});
+  }
+  fs::remove_all(dir, ec);
+}
+
+PerceptionPlan::PerceptionPlan(const PerceptionPlanArgs& args, const planner::ObjectSearchModel& model,
+                               const pipeline::PerceptionSetup& setup)
+    : args_(args) {
+  perception::PerceptionOptions options = setup.options;
   options.keep_frame = !args.pictures.empty();
-  datagen::DatagenConfig config =
-      args.datagen_config.empty() ? datagen::ParseDatagenConfig(datagen::DefaultConfigYaml(), "<built-in datagen config>")
-                                  : datagen::LoadDatagenConfig(args.datagen_config);
-  observer_ = std::make_unique<perception::PerceptionObserver>(
-      perception::PerceptionObserver::Load(model, camera, std::move(config), args.models, options));
+  source_ = std::make_unique<perception::PerceptionSource>(
+      std::make_unique<perception::PerceptionObserver>(perception::PerceptionObserver::Load(
+          model, setup.camera, setup.datagen_config, args.models, options)),
+      !args.pictures.empty());
   if (!args.pictures.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(args.pictures, ec);
@@ -62,8 +95,8 @@ planner::EpisodeResult PerceptionPlan::Run(const planner::ObjectSearchModel& mod
                                            const planner::EpisodeOptions& options) {
   planner::EpisodeOptions o = options;
   o.record_trace = options.record_trace || !args_.pictures.empty();
-  const perception::PerceptionEpisodeResult r =
-      perception::RunPerceptionEpisode(model, truth, policy, *observer_, seed, o);
+  planner::EpisodeResult episode = planner::RunEpisode(model, truth, policy, *source_, seed, o);
+  const perception::PerceptionEpisodeResult r = perception::PerceptionEpisode(episode, *source_);
   ++runs_;
   const bool had_failure = r.failure_steps > 0;
   failure_runs_ += had_failure ? 1 : 0;
@@ -78,18 +111,15 @@ planner::EpisodeResult PerceptionPlan::Run(const planner::ObjectSearchModel& mod
     perception::EpisodePictureOptions po;
     po.title = fmt::format("{} run {}", policy.name(), run);
     perception::WriteEpisodePicture((std::filesystem::path(args_.pictures) / fmt::format("run_{:03d}.png", run)).string(),
-                                    model, observer_->camera(), r, po);
+                                    model, source_->observer().camera(), r, po);
   }
-  planner::EpisodeResult out = r.episode;
-  if (options.record_trace) {
-    for (const perception::PerceptionStep& s : r.trace) out.trace.push_back(s.step);
-  }
-  return out;
+  if (!options.record_trace) episode.trace.clear();
+  return episode;
 }
 
 void PerceptionPlan::AddToJson(nlohmann::ordered_json* out) const {
   (*out)["perception"] = {{"models", args_.models},
-                          {"on_segmentation_failure", args_.on_failure},
+                          {"on_segmentation_failure", args_.on_failure.empty() ? "recover" : args_.on_failure},
                           {"segmentation_failure_runs", failure_runs_},
                           {"failed_runs_with_segmentation_failure", failed_with_failure_},
                           {"runs_ended_by_segmentation_failure", ended_by_failure_},
@@ -104,56 +134,16 @@ std::string PerceptionPlan::Summary() const {
   return fmt::format(
       "  perception in the loop ({}): {} of {} runs saw a segmentation failure ({} of those failed, {} ended by it); "
       "{} merges, {} splits, {} misses, {} association errors, {} merges detected\n",
-      args_.on_failure, failure_runs_, runs_, failed_with_failure_, ended_by_failure_, merges_, splits_, misses_,
-      association_errors_, detected_merges_);
+      args_.on_failure.empty() ? "recover" : args_.on_failure, failure_runs_, runs_, failed_with_failure_,
+      ended_by_failure_, merges_, splits_, misses_, association_errors_, detected_merges_);
 }
 
 std::unique_ptr<PerceptionPlan> MakePerceptionPlan(const PerceptionPlanArgs& args,
                                                    const planner::ObjectSearchModel& model,
                                                    const WorldOptions& world) {
-  if (args.models.empty()) {
-    if (!args.pictures.empty()) throw InputError("--pictures: needs --perception models/ (pictures show the camera)");
-    if (!args.datagen_config.empty()) throw InputError("--datagen-config: needs --perception models/");
-    return nullptr;
-  }
-  return std::make_unique<PerceptionPlan>(args, model, world.LoadCamera());
-}
-
-void RunPerceptionBenchmark(const std::string& models, const std::string& table_path,
-                            const std::vector<std::string>& scenarios, const std::vector<std::string>& planners,
-                            int runs, std::uint64_t seed, int trials, int num_scenarios, int threads,
-                            const std::string& out_dir) {
-  if (table_path == "builtin:synthetic") throw InputError("--perception: needs a table file, not builtin:synthetic");
-  namespace fs = std::filesystem;
-  const std::string temp = out_dir + ".partial-perception";
-  std::error_code ec;
-  fs::remove_all(temp, ec);
-  pipeline::BenchmarkOptions o;
-  o.scenarios = scenarios;
-  o.planners = planners;
-  o.table_path = table_path;
-  o.perception_models = models;
-  o.datagen_config = datagen::ParseDatagenConfig(datagen::DefaultConfigYaml(), "<built-in datagen config>");
-  o.runs = runs;
-  o.seed = seed;
-  o.despot_trials = trials;
-  o.despot_scenarios = num_scenarios;
-  o.threads = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  o.pictures_dir = temp;
-  const std::vector<pipeline::BenchmarkRow> rows = pipeline::RunBenchmark(o);
-  std::vector<evaluate::ReportFile> files = {{"table1.json", pipeline::BenchmarkJson(rows, true)},
-                                             {"table1.csv", pipeline::BenchmarkCsv(rows)},
-                                             {"table1.md", pipeline::BenchmarkMarkdown(rows, true)}};
-  for (const auto& entry : fs::directory_iterator(temp, ec)) {
-    std::ifstream in(entry.path(), std::ios::binary);
-    std::ostringstream bytes;
-    bytes << in.rdbuf();
-    files.push_back({"pictures_" + entry.path().filename().string(), bytes.str()});
-  }
-  fs::remove_all(temp, ec);
-  evaluate::WriteReportDirectory(out_dir, files);
-  std::cout << "benchmark (perception in the loop): " << scenarios.size() << " scenarios x " << planners.size()
-            << " planners x " << runs << " runs; wrote " << out_dir << "\n" << pipeline::BenchmarkMarkdown(rows, true);
+  RefusePerceptionFlags(args);
+  if (args.models.empty()) return nullptr;
+  return std::make_unique<PerceptionPlan>(args, model, PerceptionSetupOf(args, world));
 }
 
 }  // namespace actsee::apps

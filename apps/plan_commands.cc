@@ -1,5 +1,6 @@
-// `actsee plan`: runs a planner (despot, greedy, out-only) on a scene file
-// for N seeded runs, observations sampled from an observation table, and
+// `actsee plan`: runs a planner of the registry (planner/registry.h) on a
+// scene file for N seeded runs of the one episode loop, observations
+// sampled from an observation table or made by perception in the loop, and
 // prints the summary (text or one JSON object) beside the clairvoyant bound.
 #include <algorithm>
 #include <chrono>
@@ -19,6 +20,7 @@
 #include "planner/clairvoyant.h"
 #include "planner/episode.h"
 #include "planner/policies.h"
+#include "planner/registry.h"
 #include "planner/synthetic_table.h"
 #include "planner/table_reader.h"
 #include "apps/perception_plan.h"
@@ -45,33 +47,14 @@ struct PlanArgs {
   std::string trials;   // parsed by hand so that a bad budget is exit 1
   std::string time_ms;
   std::string max_nodes;  // DESPOT's node pools; empty: from the budget (planner::ObjectSearchNodePool)
-  int scenarios = 100;
-  int depth = 20;
-  int rollout = 3;
+  int scenarios = planner::DefaultDespotOptions().num_scenarios;
+  int depth = planner::DefaultDespotOptions().max_depth;
+  int rollout = planner::DefaultDespotOptions().max_rollout_steps;
   int expand = 0;  // moves a DESPOT node expands: 0 all, N the top N by utility
   int step_cap = 30;
   bool json = false;
   std::string trace_path;
   PerceptionPlanArgs perception;  // --perception models/ (apps/perception_plan.h)
-};
-
-constexpr long kMaxNodes = 20000000;  // --max-nodes at most (~2.2 GB of nodes)
-
-// DespotPolicy that counts the steps whose search filled a pool.
-class PoolWatch : public planner::SearchPolicy {
- public:
-  explicit PoolWatch(planner::DespotPolicy& inner) : inner_(inner) {}
-  std::string name() const override { return inner_.name(); }
-  planner::SearchAction Act(const planner::TypeBelief& belief, const planner::SearchState& geometry,
-                            int step) override {
-    const planner::SearchAction a = inner_.Act(belief, geometry, step);
-    if (inner_.last_result().status == planner::SearchStatus::kMemoryFull) ++memory_full_steps;
-    return a;
-  }
-  int memory_full_steps = 0;
-
- private:
-  planner::DespotPolicy& inner_;
 };
 
 int ParseBudget(const std::string& flag, const std::string& text) {
@@ -96,9 +79,11 @@ nlohmann::ordered_json TraceLine(int run, const planner::TraceStep& t, const pla
   for (int o : t.observed_types) {
     observed.push_back(o >= 0 ? nlohmann::ordered_json(table.type_names()[o]) : nlohmann::ordered_json());
   }
-  return {{"run", run},         {"step", t.step},         {"action", planner::ActionName(t.action)},
-          {"reward", t.reward}, {"observed", observed},   {"p_target", t.p_target},
-          {"planning_ms", t.planning_ms}};
+  nlohmann::ordered_json line = {{"run", run},         {"step", t.step},       {"action", planner::ActionName(t.action)},
+                                 {"reward", t.reward}, {"observed", observed}, {"p_target", t.p_target},
+                                 {"planning_ms", t.planning_ms}};
+  if (!t.search_status.empty()) line["search_status"] = t.search_status;
+  return line;
 }
 
 // "MOVE_INSIDE(1, 10, 5) DECLARE_FIND(0)"; a plan that moves forever ends
@@ -112,8 +97,8 @@ std::string PlanText(const planner::ClairvoyantResult& r) {
 void RunPlan(const PlanArgs& args) {
   const core::Catalog catalog = args.world.LoadCatalog();
   const core::Shelf shelf = args.world.LoadShelf();
-  if (args.planner != "despot" && args.planner != "greedy" && args.planner != "out-only") {
-    throw InputError("--planner: unknown planner '" + args.planner + "' (expected despot, greedy or out-only)");
+  if (!planner::IsPlannerName(args.planner)) {
+    throw InputError("--planner: unknown planner '" + args.planner + "' (expected " + planner::PlannerNameList() + ")");
   }
   if (args.runs < 1) throw InputError("--runs: must be >= 1, got " + std::to_string(args.runs));
   if (args.scenarios < 1) throw InputError("--scenarios: must be >= 1, got " + std::to_string(args.scenarios));
@@ -121,27 +106,27 @@ void RunPlan(const PlanArgs& args) {
   if (args.rollout < 0) throw InputError("--rollout: must be >= 0, got " + std::to_string(args.rollout));
   if (args.expand < 0) throw InputError("--expand: must be >= 0, got " + std::to_string(args.expand));
   if (args.step_cap < 1) throw InputError("--step-cap: must be >= 1, got " + std::to_string(args.step_cap));
-  planner::DespotOptions despot_options;
+  planner::PolicyOptions policy_options;
+  planner::DespotOptions& despot_options = policy_options.despot;
   despot_options.num_scenarios = args.scenarios;
   despot_options.max_depth = args.depth;
   despot_options.max_rollout_steps = args.rollout;
-  despot_options.max_particles = 1000000;
   if (!args.trials.empty() && !args.time_ms.empty()) {
     throw InputError("--trials and --time-ms: give one budget, not both");
   }
   if (!args.trials.empty()) {
     despot_options.max_trials = ParseBudget("--trials", args.trials);
-  } else {
-    const int ms = args.time_ms.empty() ? 1000 : ParseBudget("--time-ms", args.time_ms);
-    despot_options.time_per_step = std::chrono::milliseconds(ms);
+  } else if (!args.time_ms.empty()) {
+    despot_options.time_per_step = std::chrono::milliseconds(ParseBudget("--time-ms", args.time_ms));
   }
-  const int nodes = args.max_nodes.empty() ? planner::ObjectSearchNodePool(despot_options)
-                                           : ParseBudget("--max-nodes", args.max_nodes);
-  if (nodes > kMaxNodes) {
-    throw InputError("--max-nodes: at most " + std::to_string(kMaxNodes) + ", got " + args.max_nodes);
+  if (!args.max_nodes.empty()) {
+    const int nodes = ParseBudget("--max-nodes", args.max_nodes);
+    if (nodes > planner::kMaxNodePool) {
+      throw InputError("--max-nodes: at most " + std::to_string(planner::kMaxNodePool) + ", got " + args.max_nodes);
+    }
+    policy_options.max_nodes = nodes;
   }
-  despot_options.max_value_nodes = nodes;
-  despot_options.max_action_nodes = nodes;
+  const planner::DespotOptions effective = planner::EffectiveDespotOptions(policy_options);
   const core::Scene scene = yaml::LoadScene(args.scenario, catalog, shelf);
   planner::ObservationTable table = LoadTableArgument(args.table, catalog, shelf);
   for (std::size_t o = 0; o < scene.objects.size(); ++o) {
@@ -161,39 +146,25 @@ void RunPlan(const PlanArgs& args) {
   unfiltered_options.moves = planner::ClairvoyantMoves::kUnfiltered;
   const planner::ClairvoyantResult unfiltered = planner::ClairvoyantValue(model, truth, unfiltered_options);
 
-  std::unique_ptr<planner::SearchPolicy> policy;
-  std::unique_ptr<planner::DespotPolicy> despot_policy;
-  planner::DespotPolicy* despot = nullptr;
-  PoolWatch* pools = nullptr;
-  if (args.planner == "despot") {
-    std::string why;
-    if (!despot_options.IsValid(&why)) throw InputError("despot options: " + why);
-    despot_policy = std::make_unique<planner::DespotPolicy>(model, despot_options, args.seed);
-    despot = despot_policy.get();
-    auto watch = std::make_unique<PoolWatch>(*despot);
-    pools = watch.get();
-    policy = std::move(watch);
-  } else if (args.planner == "greedy") {
-    policy = std::make_unique<planner::GreedyPolicy>(model);
-  } else {
-    policy = std::make_unique<planner::OutOnlyPolicy>(model);
-  }
+  const std::unique_ptr<planner::SearchPolicy> policy = planner::MakePolicy(args.planner, model, policy_options);
+  const bool is_despot = args.planner == "despot";
 
   std::unique_ptr<PerceptionPlan> perception = MakePerceptionPlan(args.perception, model, args.world);
   planner::EpisodeOptions episode_options;
   episode_options.step_cap = args.step_cap;
   episode_options.record_trace = !args.trace_path.empty();
   std::vector<double> rewards;
-  int successes = 0, cap_hits = 0;
+  int successes = 0, cap_hits = 0, memory_full_steps = 0;
   long long steps = 0;
   double planning_ms = 0.0;
   std::ostringstream trace;
   for (int run = 0; run < args.runs; ++run) {
-    const std::uint64_t run_seed = planner::internal::SplitMix64(args.seed * 1000003ULL + run);
-    if (despot) despot->set_seed(planner::internal::SplitMix64(run_seed));
+    const planner::RunSeeds seeds = planner::SeedsOfRun(args.seed, run);
+    policy->Reseed(seeds.policy);
     const planner::EpisodeResult r =
-        perception ? perception->Run(model, truth, *policy, run, run_seed, episode_options)
-                   : planner::RunEpisode(model, truth, *policy, run_seed, episode_options);
+        perception ? perception->Run(model, truth, *policy, run, seeds.episode, episode_options)
+                   : planner::RunEpisode(model, truth, *policy, seeds.episode, episode_options);
+    memory_full_steps += r.memory_full_steps;
     rewards.push_back(r.discounted_reward);
     successes += r.success ? 1 : 0;
     cap_hits += r.step_cap_hit ? 1 : 0;
@@ -227,8 +198,20 @@ void RunPlan(const PlanArgs& args) {
                                   {"clairvoyant_unfiltered_value", unfiltered.value},
                                   {"clairvoyant_unfiltered_exact", unfiltered.exact},
                                   {"clairvoyant_unfiltered_plan", PlanText(unfiltered)},
-                                  {"memory_full_steps", pools ? pools->memory_full_steps : 0},
-                                  {"max_nodes", args.planner == "despot" ? despot_options.max_value_nodes : 0}};
+                                  {"memory_full_steps", memory_full_steps},
+                                  {"max_nodes", is_despot ? effective.max_value_nodes : 0}};
+    if (is_despot) {
+      out["despot"] = {{"scenarios_k", effective.num_scenarios},
+                       {"depth", effective.max_depth},
+                       {"rollout_steps", effective.max_rollout_steps}};
+      if (effective.max_trials) {
+        out["despot"]["trials_per_step"] = *effective.max_trials;
+      } else {
+        out["despot"]["ms_per_step"] =
+            std::chrono::duration_cast<std::chrono::milliseconds>(effective.time_per_step).count();
+        out["despot"]["budget_depends_on_the_machine"] = true;
+      }
+    }
     if (perception) perception->AddToJson(&out);
     std::cout << out.dump() << "\n";
     return;
@@ -238,11 +221,10 @@ void RunPlan(const PlanArgs& args) {
                            static_cast<double>(successes) / args.runs);
   std::cout << fmt::format("  mean steps {:.2f}, planning {:.2f} ms per step, step cap hit {} times\n",
                            mean_steps, ms_per_step, cap_hits);
-  if (pools) {
+  if (is_despot) {
     std::cout << fmt::format("  DESPOT node pools {} value and {} action nodes; {} of {} steps filled one{}\n",
-                             despot_options.max_value_nodes, despot_options.max_action_nodes,
-                             pools->memory_full_steps, steps,
-                             pools->memory_full_steps > 0 ? " (raise --max-nodes)" : "");
+                             effective.max_value_nodes, effective.max_action_nodes, memory_full_steps, steps,
+                             memory_full_steps > 0 ? " (raise --max-nodes)" : "");
   }
   if (perception) std::cout << perception->Summary();
   std::cout << fmt::format("  clairvoyant value {:.2f}{}: {}\n", clairvoyant.value,
@@ -256,23 +238,28 @@ void RunPlan(const PlanArgs& args) {
 void AddPlanCommands(CLI::App& app) {
   auto args = std::make_shared<PlanArgs>();
   CLI::App* plan = app.add_subcommand(
-      "plan", "run a planner on a scene for N seeded runs with observations sampled from a table");
+      "plan", "run a planner on a scene for N seeded runs, observations sampled from a table (or made by "
+              "perception in the loop with --perception)");
   plan->add_option("--table", args->table,
                    "observation table (.ptab), or builtin:synthetic for the built-in synthetic table")
       ->required();
   plan->add_option("--scenario", args->scenario, "scene file (YAML)")->required();
-  plan->add_option("--planner", args->planner, "despot, greedy or out-only (default despot)");
+  plan->add_option("--planner", args->planner, planner::PlannerNameList() + " (default despot)");
   plan->add_option("--runs", args->runs, "number of runs (default 100)");
   plan->add_option("--seed", args->seed, "seed of the runs (default 1)");
   plan->add_option("--trials", args->trials, "DESPOT budget: trials per step (reproducible)");
-  plan->add_option("--time-ms", args->time_ms, "DESPOT budget: milliseconds per step (default 1000)");
+  plan->add_option("--time-ms", args->time_ms,
+                   "DESPOT budget: milliseconds per step on the steady clock (default 1000; what that buys "
+                   "depends on the machine, so give --trials for reproducible runs)");
   plan->add_option("--max-nodes", args->max_nodes,
                    "DESPOT value- and action-node pools, allocated up front (default from the budget: 8000 "
                    "per trial or 3000 per ms, at least 100000; ~110 bytes a node); a step that fills one "
                    "stops its search early and is counted in memory_full_steps");
-  plan->add_option("--scenarios", args->scenarios, "DESPOT scenarios K (default 100)");
-  plan->add_option("--depth", args->depth, "DESPOT search depth (default 20)");
-  plan->add_option("--rollout", args->rollout, "DESPOT default-policy steps per rollout (default 3)");
+  plan->add_option("--scenarios", args->scenarios,
+                   "DESPOT scenarios K (default " + std::to_string(args->scenarios) + ")");
+  plan->add_option("--depth", args->depth, "DESPOT search depth (default " + std::to_string(args->depth) + ")");
+  plan->add_option("--rollout", args->rollout,
+                   "DESPOT default-policy steps per rollout (default " + std::to_string(args->rollout) + ")");
   plan->add_option("--expand", args->expand,
                    "moves a DESPOT node expands: 0 every feasible move (default), N the top N by utility "
                    "(10: the paper's setting)");
@@ -280,7 +267,7 @@ void AddPlanCommands(CLI::App& app) {
   plan->add_flag("--json", args->json, "print one JSON object on stdout");
   plan->add_option("--trace", args->trace_path,
                    "write every step (action, reward, observation, P(target) per object) as JSON lines");
-  AddPerceptionPlanOptions(*plan, args->perception);
+  AddPerceptionOptions(*plan, args->perception, false);
   args->world.AddTo(*plan);
   plan->callback([args] { RunPlan(*args); });
 }

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -25,10 +26,6 @@
 
 namespace actsee::evaluate {
 namespace {
-
-bool KnownPlanner(const std::string& name) {
-  return name == "despot" || name == "greedy" || name == "out-only";
-}
 
 std::string DisplayName(const std::string& planner) {
   if (planner == "despot") return "DESPOT";
@@ -56,37 +53,75 @@ std::string Fixed(double v, int decimals = 2) {
   return buffer;
 }
 
-// What one worker thread owns: a model per scenario and a policy per
-// (scenario, planner), made on first use. Models hold caches, so threads
-// never share one.
+// What one worker thread owns: a model and an observation source per
+// target type and a policy per (target type, planner), made on first use
+// (models hold caches, so threads never share one; a scene's model depends
+// on its target type only, so DESPOT's node pools are allocated once per
+// worker, not once per scene).
 struct Worker {
-  std::vector<std::unique_ptr<planner::ObjectSearchModel>> models;
-  std::vector<planner::SearchState> truths;
-  std::vector<std::unique_ptr<planner::SearchPolicy>> policies;  // [scenario * planners + p]
+  struct PerTarget {
+    int target_type = -1;
+    std::unique_ptr<planner::ObjectSearchModel> model;
+    std::unique_ptr<planner::ObservationSource> source, traced_source;
+    std::vector<std::unique_ptr<planner::SearchPolicy>> policies;  // per planner
+  };
+  std::vector<PerTarget> targets;
 };
 
-CellStats Stats(const std::vector<planner::EpisodeResult>& runs) {
-  CellStats c;
-  c.runs = static_cast<int>(runs.size());
-  double sum = 0.0, steps = 0.0;
-  int successes = 0;
-  for (const planner::EpisodeResult& e : runs) {
-    sum += e.discounted_reward;
-    steps += e.steps;
-    successes += e.success ? 1 : 0;
-    c.step_cap_hits += e.step_cap_hit ? 1 : 0;
+RunRecord RecordOf(int run, std::uint64_t seed, const planner::EpisodeResult& e) {
+  RunRecord r;
+  r.run = run;
+  r.seed = seed;
+  r.reward = e.discounted_reward;
+  r.success = e.success;
+  r.steps = e.steps;
+  r.step_cap_hit = e.step_cap_hit;
+  r.memory_full_steps = e.memory_full_steps;
+  r.planning_ms = e.planning_ms;
+  r.search_status_steps = e.search_status_steps;
+  r.source_counts = e.source_counts;
+  if (e.ended_by_source) r.source_counts.emplace_back("ended_by_source", 1);
+  return r;
+}
+
+long long CountOf(const RunRecord& r, const std::string& name) {
+  long long total = 0;
+  for (const auto& [n, v] : r.source_counts) total += n == name ? v : 0;
+  return total;
+}
+
+// DESPOT's settings as the files write them (the budget, and whether it
+// depends on the machine, included).
+nlohmann::json DespotJson(const planner::DespotOptions& d) {
+  nlohmann::json j = {{"scenarios_k", d.num_scenarios},
+                      {"depth", d.max_depth},
+                      {"rollout_steps", d.max_rollout_steps},
+                      {"lambda", d.lambda},
+                      {"xi", d.xi},
+                      {"max_value_nodes", d.max_value_nodes},
+                      {"max_action_nodes", d.max_action_nodes},
+                      {"max_particles", d.max_particles}};
+  if (d.max_trials) {
+    j["trials_per_step"] = *d.max_trials;
+  } else {
+    j["ms_per_step"] = std::chrono::duration<double, std::milli>(d.time_per_step).count();
+    j["budget_depends_on_the_machine"] = true;
   }
-  // The same arithmetic, in the same order, as `actsee plan`.
-  const double n = static_cast<double>(runs.size());
-  c.mean_reward = sum / n;
-  double var = 0.0;
-  for (const planner::EpisodeResult& e : runs) {
-    var += (e.discounted_reward - c.mean_reward) * (e.discounted_reward - c.mean_reward);
+  return j;
+}
+
+nlohmann::json StatusJson(const planner::SearchStatusCounts& counts) {
+  nlohmann::json j = nlohmann::json::object();
+  for (int k = 0; k < planner::kSearchStatusCount; ++k) {
+    j[planner::SearchStatusName(static_cast<planner::SearchStatus>(k))] = counts[k];
   }
-  c.std_reward = runs.size() > 1 ? std::sqrt(var / (n - 1.0)) : 0.0;
-  c.success_rate = static_cast<double>(successes) / n;
-  c.mean_steps = steps / n;
-  return c;
+  return j;
+}
+
+std::string BudgetText(const planner::DespotOptions& d) {
+  if (d.max_trials) return std::to_string(*d.max_trials) + " trials per step";
+  return Fixed(std::chrono::duration<double, std::milli>(d.time_per_step).count(), 0) +
+         " ms per step (depends on the machine)";
 }
 
 }  // namespace
@@ -110,58 +145,113 @@ std::vector<TableOneScenario> RandomScenarios(const core::Catalog& catalog,
   return out;
 }
 
-std::uint64_t RunSeed(std::uint64_t seed, int run) {
-  return planner::internal::SplitMix64(seed * 1000003ULL + static_cast<std::uint64_t>(run));
+std::uint64_t RunSeed(std::uint64_t seed, int run) { return planner::SeedsOfRun(seed, run).episode; }
+
+planner::PolicyOptions TableOnePolicyDefaults() {
+  planner::PolicyOptions o;
+  o.despot.max_trials = planner::kDefaultTableOneTrials;
+  return o;
 }
 
-std::uint64_t DespotSeed(std::uint64_t run_seed) { return planner::internal::SplitMix64(run_seed); }
+bool TableOneOptions::IsValid(std::string* why) const {
+  if (planners.empty()) {
+    *why = "--planners: no planners";
+    return false;
+  }
+  for (const std::string& p : planners) {
+    if (!planner::IsPlannerName(p)) {
+      *why = "--planners: unknown planner '" + p + "' (expected " + planner::PlannerNameList() + ")";
+      return false;
+    }
+  }
+  if (runs < 1) {
+    *why = "--runs: must be >= 1, got " + std::to_string(runs);
+    return false;
+  }
+  if (step_cap < 1) {
+    *why = "--step-cap: must be >= 1, got " + std::to_string(step_cap);
+    return false;
+  }
+  std::string despot_why;
+  if (!policy.IsValid(&despot_why)) {
+    *why = "despot options: " + despot_why;
+    return false;
+  }
+  return true;
+}
+
+CellStats StatsOfRuns(const std::vector<RunRecord>& runs) {
+  CellStats c;
+  c.runs = static_cast<int>(runs.size());
+  if (runs.empty()) return c;
+  double sum = 0.0, steps = 0.0, ms = 0.0;
+  int successes = 0;
+  for (const RunRecord& e : runs) {
+    sum += e.reward;
+    steps += e.steps;
+    ms += e.planning_ms;
+    successes += e.success ? 1 : 0;
+    c.step_cap_hits += e.step_cap_hit ? 1 : 0;
+    c.memory_full_steps += e.memory_full_steps;
+    for (int k = 0; k < planner::kSearchStatusCount; ++k) c.search_status_steps[k] += e.search_status_steps[k];
+    for (const auto& [name, value] : e.source_counts) {
+      auto it = std::find_if(c.source_counts.begin(), c.source_counts.end(),
+                             [&name](const auto& entry) { return entry.first == name; });
+      if (it == c.source_counts.end()) {
+        c.source_counts.emplace_back(name, value);
+      } else {
+        it->second += value;
+      }
+    }
+    const bool had_failure = CountOf(e, "segmentation_failure_steps") > 0;
+    c.runs_with_failure += had_failure ? 1 : 0;
+    c.failed_runs_with_failure += had_failure && !e.success ? 1 : 0;
+    c.runs_ended_by_source += CountOf(e, "ended_by_source") > 0 ? 1 : 0;
+  }
+  // The same arithmetic, in the same order, as `actsee plan`.
+  const double n = static_cast<double>(runs.size());
+  c.mean_reward = sum / n;
+  double var = 0.0;
+  for (const RunRecord& e : runs) var += (e.reward - c.mean_reward) * (e.reward - c.mean_reward);
+  c.std_reward = runs.size() > 1 ? std::sqrt(var / (n - 1.0)) : 0.0;
+  c.success_rate = static_cast<double>(successes) / n;
+  c.mean_steps = steps / n;
+  c.ms_per_step = steps > 0 ? ms / steps : 0.0;
+  return c;
+}
 
 TableOneResult RunTableOne(const core::Catalog& catalog, const core::Shelf& shelf,
                            const planner::ObservationTable& table,
                            const std::vector<TableOneScenario>& scenarios,
-                           const TableOneOptions& options, const Progress& progress) {
+                           const TableOneOptions& options, const Progress& progress,
+                           const SourceFactory& make_source, const TracedRuns& traced) {
   if (scenarios.empty()) throw InputError("benchmark: no scenarios");
-  if (options.planners.empty()) throw InputError("benchmark: no planners");
-  for (const std::string& p : options.planners) {
-    if (!KnownPlanner(p)) {
-      throw InputError("--planners: unknown planner '" + p + "' (expected despot, greedy, out-only)");
-    }
-  }
-  if (options.runs < 1) throw InputError("--runs: must be >= 1");
-  if (options.step_cap < 1) throw InputError("--step-cap: must be >= 1");
-  planner::DespotOptions despot;
-  despot.num_scenarios = options.num_scenarios;
-  despot.max_depth = options.depth;
-  despot.max_trials = options.trials;
   std::string why;
-  if (!despot.IsValid(&why)) throw InputError("despot options: " + why);
+  if (!options.IsValid(&why)) throw InputError(why);
   planner::EpisodeOptions episode;
   episode.step_cap = options.step_cap;
 
-  const auto make_model = [&](std::size_t s) {
-    const TableOneScenario& sc = scenarios[s];
+  const auto make_model = [&](const TableOneScenario& sc) {
     try {
-      return std::make_unique<planner::ObjectSearchModel>(catalog, shelf, table,
-                                                          sc.scene.target_type);
+      return std::make_unique<planner::ObjectSearchModel>(catalog, shelf, table, sc.scene.target_type);
     } catch (const InputError& e) {
       throw InputError(sc.path + ": " + e.what());
     }
   };
   // Check every scenario against the table before any thread starts.
-  for (std::size_t s = 0; s < scenarios.size(); ++s) {
-    for (std::size_t o = 0; o < scenarios[s].scene.objects.size(); ++o) {
-      const std::string& name = catalog.type(scenarios[s].scene.objects[o].type).name;
+  for (const TableOneScenario& sc : scenarios) {
+    for (std::size_t o = 0; o < sc.scene.objects.size(); ++o) {
+      const std::string& name = catalog.type(sc.scene.objects[o].type).name;
       const auto& names = table.type_names();
       if (std::find(names.begin(), names.end(), name) == names.end()) {
-        throw InputError(scenarios[s].path + ": objects[" + std::to_string(o) + "].type " + name +
-                         " is not in the table");
+        throw InputError(sc.path + ": objects[" + std::to_string(o) + "].type " + name + " is not in the table");
       }
     }
-    const auto model = make_model(s);
+    const auto model = make_model(sc);
     try {
-      (void)model->FromScene(scenarios[s].scene);
+      (void)model->FromScene(sc.scene);
     } catch (const InputError& e) {
-      throw InputError(scenarios[s].path + ": " + e.what());
+      throw InputError(sc.path + ": " + e.what());
     }
   }
 
@@ -172,22 +262,30 @@ TableOneResult RunTableOne(const core::Catalog& catalog, const core::Shelf& shel
   for (std::size_t s = 0; s < num_s; ++s) {
     if (runs_of(s) < 1) throw InputError(scenarios[s].path + ": runs must be >= 1");
   }
-  // episodes[s][p][run]; jobs: one clairvoyant bound per scenario, then
-  // every episode.
-  std::vector<std::vector<std::vector<planner::EpisodeResult>>> episodes(num_s);
+  // records[s][p][run]; jobs: one clairvoyant bound per scenario, then
+  // every episode, then (with traced runs) run 0 of each unpooled cell again.
+  std::vector<std::vector<std::vector<RunRecord>>> records(num_s);
   std::vector<double> clairvoyant(num_s, 0.0);
   std::vector<char> clairvoyant_exact(num_s, 1);
   struct Job {
     std::size_t s, p;
-    int run;
+    int run;  // -1: the clairvoyant bound
+    bool traced;
   };
   std::vector<Job> jobs;
-  for (std::size_t s = 0; s < num_s; ++s) jobs.push_back({s, num_p, -1});
+  for (std::size_t s = 0; s < num_s; ++s) jobs.push_back({s, num_p, -1, false});
   for (std::size_t p = 0; p < num_p; ++p) {
     for (std::size_t s = 0; s < num_s; ++s) {
-      episodes[s].resize(num_p);
-      episodes[s][p].resize(runs_of(s));
-      for (std::size_t r = 0; r < runs_of(s); ++r) jobs.push_back({s, p, static_cast<int>(r)});
+      records[s].resize(num_p);
+      records[s][p].resize(runs_of(s));
+      for (std::size_t r = 0; r < runs_of(s); ++r) jobs.push_back({s, p, static_cast<int>(r), false});
+    }
+  }
+  if (traced.on_episode) {
+    for (std::size_t p = 0; p < num_p; ++p) {
+      for (std::size_t s = 0; s < num_s; ++s) {
+        if (scenarios[s].pool.empty()) jobs.push_back({s, p, 0, true});
+      }
     }
   }
   const long long total = static_cast<long long>(jobs.size());
@@ -198,44 +296,50 @@ TableOneResult RunTableOne(const core::Catalog& catalog, const core::Shelf& shel
   long long done = 0;
   const auto work = [&]() {
     Worker w;
-    w.models.resize(num_s);
-    w.truths.resize(num_s);
-    w.policies.resize(num_s * num_p);
-    const auto model_of = [&](std::size_t s) -> const planner::ObjectSearchModel& {
-      if (!w.models[s]) {
-        w.models[s] = make_model(s);
-        w.truths[s] = w.models[s]->FromScene(scenarios[s].scene);
+    const auto target_of = [&](std::size_t s) -> Worker::PerTarget& {
+      const int target = scenarios[s].scene.target_type;
+      for (Worker::PerTarget& t : w.targets) {
+        if (t.target_type == target) return t;
       }
-      return *w.models[s];
+      Worker::PerTarget t;
+      t.target_type = target;
+      t.model = make_model(scenarios[s]);
+      t.source = make_source ? make_source(*t.model) : std::make_unique<planner::TableObservationSource>();
+      t.policies.resize(num_p);
+      w.targets.push_back(std::move(t));
+      return w.targets.back();
     };
     try {
       for (long long index = next++; index < total && !failed; index = next++) {
         const Job& job = jobs[static_cast<std::size_t>(index)];
         const std::size_t s = job.s, p = job.p;
-        const planner::ObjectSearchModel& model = model_of(s);
+        Worker::PerTarget& t = target_of(s);
+        const planner::ObjectSearchModel& model = *t.model;
+        const planner::SearchState truth = model.FromScene(scenarios[s].scene);
         if (job.run < 0) {
-          const planner::ClairvoyantResult c = planner::ClairvoyantValue(model, w.truths[s]);
+          const planner::ClairvoyantResult c = planner::ClairvoyantValue(model, truth);
           clairvoyant[s] = c.value;
           clairvoyant_exact[s] = c.exact ? 1 : 0;
         } else {
-          const std::uint64_t seed = scenarios[s].seed.value_or(options.seed);
-          std::unique_ptr<planner::SearchPolicy>& policy = w.policies[s * num_p + p];
-          const std::string& name = options.planners[p];
-          if (!policy) {
-            if (name == "despot") {
-              policy = std::make_unique<planner::DespotPolicy>(model, despot, seed);
-            } else if (name == "greedy") {
-              policy = std::make_unique<planner::GreedyPolicy>(model);
-            } else {
-              policy = std::make_unique<planner::OutOnlyPolicy>(model);
+          std::unique_ptr<planner::SearchPolicy>& policy = t.policies[p];
+          if (!policy) policy = planner::MakePolicy(options.planners[p], model, options.policy);
+          const planner::RunSeeds seeds = planner::SeedsOfRun(scenarios[s].seed.value_or(options.seed), job.run);
+          policy->Reseed(seeds.policy);
+          if (job.traced) {
+            if (!t.traced_source) {
+              t.traced_source = traced.make_source ? traced.make_source(model)
+                                                   : std::make_unique<planner::TableObservationSource>();
             }
+            planner::EpisodeOptions with_trace = episode;
+            with_trace.record_trace = true;
+            const planner::EpisodeResult e =
+                planner::RunEpisode(model, truth, *policy, *t.traced_source, seeds.episode, with_trace);
+            std::lock_guard<std::mutex> lock(mutex);
+            traced.on_episode(scenarios[s].name, options.planners[p], model, *t.traced_source, e);
+          } else {
+            const planner::EpisodeResult e = planner::RunEpisode(model, truth, *policy, *t.source, seeds.episode, episode);
+            records[s][p][static_cast<std::size_t>(job.run)] = RecordOf(job.run, seeds.episode, e);
           }
-          const std::uint64_t run_seed = RunSeed(seed, job.run);
-          if (auto* d = dynamic_cast<planner::DespotPolicy*>(policy.get())) {
-            d->set_seed(DespotSeed(run_seed));
-          }
-          episodes[s][p][static_cast<std::size_t>(job.run)] =
-              planner::RunEpisode(model, w.truths[s], *policy, run_seed, episode);
         }
         if (progress) {
           std::lock_guard<std::mutex> lock(mutex);
@@ -261,6 +365,12 @@ TableOneResult RunTableOne(const core::Catalog& catalog, const core::Shelf& shel
   result.options = options;
   std::vector<std::string> pool_names;
   std::vector<std::vector<std::size_t>> pool_members;
+  const auto add_cell = [&](ScenarioResult* r, std::vector<RunRecord> runs) {
+    r->cells.push_back(StatsOfRuns(runs));
+    r->rewards.emplace_back();
+    for (const RunRecord& e : runs) r->rewards.back().push_back(e.reward);
+    r->runs.push_back(std::move(runs));
+  };
   for (std::size_t s = 0; s < num_s; ++s) {
     const std::string& pool_name = scenarios[s].pool;
     if (!pool_name.empty()) {
@@ -277,11 +387,7 @@ TableOneResult RunTableOne(const core::Catalog& catalog, const core::Shelf& shel
     r.name = scenarios[s].name;
     r.clairvoyant = clairvoyant[s];
     r.clairvoyant_exact = clairvoyant_exact[s] != 0;
-    for (std::size_t p = 0; p < num_p; ++p) {
-      r.cells.push_back(Stats(episodes[s][p]));
-      r.rewards.emplace_back();
-      for (const auto& e : episodes[s][p]) r.rewards.back().push_back(e.discounted_reward);
-    }
+    for (std::size_t p = 0; p < num_p; ++p) add_cell(&r, records[s][p]);
     result.scenarios.push_back(std::move(r));
   }
   for (std::size_t k = 0; k < pool_names.size(); ++k) {
@@ -294,13 +400,9 @@ TableOneResult RunTableOne(const core::Catalog& catalog, const core::Shelf& shel
     }
     r.clairvoyant = bound / static_cast<double>(pool_members[k].size());
     for (std::size_t p = 0; p < num_p; ++p) {
-      std::vector<planner::EpisodeResult> pooled;
-      for (std::size_t s : pool_members[k]) {
-        pooled.insert(pooled.end(), episodes[s][p].begin(), episodes[s][p].end());
-      }
-      r.cells.push_back(Stats(pooled));
-      r.rewards.emplace_back();
-      for (const auto& e : pooled) r.rewards.back().push_back(e.discounted_reward);
+      std::vector<RunRecord> pooled;
+      for (std::size_t s : pool_members[k]) pooled.insert(pooled.end(), records[s][p].begin(), records[s][p].end());
+      add_cell(&r, std::move(pooled));
     }
     result.pools.push_back(std::move(r));
   }
@@ -338,9 +440,12 @@ std::vector<ReportFile> TableOneFiles(const TableOneResult& result, const std::s
   j["report"] = "table1";
   j["table"] = table_path;
   j["tool_version"] = kVersion;
-  j["settings"] = {{"runs", o.runs},           {"seed", o.seed},
-                   {"despot_trials", o.trials}, {"despot_scenarios", o.num_scenarios},
-                   {"despot_depth", o.depth},   {"step_cap", o.step_cap},
+  const planner::DespotOptions despot = planner::EffectiveDespotOptions(o.policy);
+  j["mode"] = o.mode;
+  j["settings"] = {{"runs", o.runs},
+                   {"seed", o.seed},
+                   {"despot", DespotJson(despot)},
+                   {"step_cap", o.step_cap},
                    {"planners", o.planners},
                    {"seeds", "run r: SplitMix64(seed * 1000003 + r), as actsee plan"}};
   std::ostringstream csv;
@@ -362,7 +467,16 @@ std::vector<ReportFile> TableOneFiles(const TableOneResult& result, const std::s
                    {"success_rate", c.success_rate},
                    {"step_cap_hits", c.step_cap_hits},
                    {"mean_steps", c.mean_steps},
+                   {"memory_full_steps", c.memory_full_steps},
+                   {"search_status_steps", StatusJson(c.search_status_steps)},
                    {"discounted_rewards", s.rewards[p]}};
+      if (!c.source_counts.empty()) {
+        json counts = json::object();
+        for (const auto& [name, value] : c.source_counts) counts[name] = value;
+        cell["source_counts"] = counts;
+        cell["runs_with_segmentation_failure"] = c.runs_with_failure;
+        cell["failed_runs_with_segmentation_failure"] = c.failed_runs_with_failure;
+      }
       if (paper) {
         cell["paper"] = {{"mean_discounted_reward", paper->mean_reward},
                          {"std_discounted_reward", paper->std_reward},
@@ -383,8 +497,8 @@ std::vector<ReportFile> TableOneFiles(const TableOneResult& result, const std::s
   std::ostringstream md;
   md << "# Table I: comparison of POMDP planning and baseline algorithms\n\n";
   md << "Table `" << table_path << "`; " << o.runs << " runs per cell, seed " << o.seed
-     << "; DESPOT K = " << o.num_scenarios << ", depth " << o.depth << ", " << o.trials
-     << " trials per step; step cap " << o.step_cap
+     << "; DESPOT K = " << despot.num_scenarios << ", depth " << despot.max_depth << ", " << BudgetText(despot)
+     << ", node pools " << despot.max_value_nodes << "; step cap " << o.step_cap
      << ". Rows marked *paper* are the figures of the paper's Table I (\"-\": the paper's "
         "greedy loops).\n\n";
   std::string header = "| |", rule = "|---|";
@@ -424,6 +538,16 @@ std::vector<ReportFile> TableOneFiles(const TableOneResult& result, const std::s
   md << "\n\n## Success rate\n\n" << header << "\n" << rule << "\n" << rows(false);
   md << "\nClairvoyant bound: the best discounted reward with the true types known (no planner "
         "can beat it); * marks a bound that is not exact within its move limit.\n";
+  if (o.mode == "perception") {
+    md << "\n## Runs with a segmentation failure (of those, failed)\n\n" << header << "\n" << rule << "\n";
+    for (std::size_t p = 0; p < o.planners.size(); ++p) {
+      md << "| " << DisplayName(o.planners[p]) << " |";
+      for (const ScenarioResult& s : all) {
+        md << " " << s.cells[p].runs_with_failure << " (" << s.cells[p].failed_runs_with_failure << ") |";
+      }
+      md << "\n";
+    }
+  }
 
   BarChartSpec bars;
   bars.title = "Table I: mean discounted reward per scenario (error bars: std)";

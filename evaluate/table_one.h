@@ -1,14 +1,18 @@
-// The harness behind the paper's Table I (section IV-B; issue 7.4): each
-// scenario x planner (DESPOT, Greedy, Out-only) run for N seeded episodes
-// with observations sampled from an observation table, reporting mean
-// discounted reward (sample std), success rate and the clairvoyant bound.
-// Run r of a cell uses exactly the seeds `actsee plan --seed S` gives its
-// run r, so a cell equals `actsee plan` for the same seed; runs are spread
-// over threads and the numbers depend on the seed only.
+// The one harness behind the paper's Table I (section IV-B; issues 7.4 and
+// 14), for `actsee benchmark`, the pipeline and the evaluate stage alike:
+// each scenario x planner (made by name, planner/registry.h) run for N
+// seeded episodes of the one episode loop (planner/episode.h), observations
+// sampled from the table or made by another ObservationSource (perception in
+// the loop), reporting mean discounted reward (sample std), success rate and
+// the clairvoyant bound. Run r of a cell uses exactly the seeds `actsee plan
+// --seed S` gives its run r (planner::SeedsOfRun), so a cell equals `actsee
+// plan` for the same seed; runs are spread over threads and the numbers
+// depend on the seed only.
 #pragma once
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,7 +21,10 @@
 #include "core/scene.h"
 #include "core/shelf.h"
 #include "evaluate/report_directory.h"
+#include "planner/episode.h"
+#include "planner/observation_source.h"
 #include "planner/observation_table.h"
+#include "planner/registry.h"
 
 namespace actsee::evaluate {
 
@@ -33,15 +40,50 @@ struct TableOneScenario {
   std::string pool;
 };
 
+// The policy options of Table I: the registry's DESPOT defaults with a
+// fixed budget of planner::kDefaultTableOneTrials trials a step.
+planner::PolicyOptions TableOnePolicyDefaults();
+
 struct TableOneOptions {
-  std::vector<std::string> planners = {"despot", "greedy", "out-only"};
+  std::vector<std::string> planners = planner::PlannerNames();
   int runs = 100;
   std::uint64_t seed = 1;
   int threads = 0;       // 0: all cores
-  int trials = 300;      // DESPOT trials per step (a fixed budget: reproducible)
-  int num_scenarios = 500;  // DESPOT K
-  int depth = 20;        // DESPOT search depth
+  // DESPOT (K, depth, trials a step, node pools from the budget).
+  planner::PolicyOptions policy = TableOnePolicyDefaults();
   int step_cap = 30;
+  // "table" or "perception": what the observation source is, for the files.
+  std::string mode = "table";
+  // @returns false naming the field (unknown planner, runs < 1, ...).
+  bool IsValid(std::string* why) const;
+};
+
+// Where a worker's observations come from. Null make_source: sampled from
+// the table. Each worker thread calls it once per model it builds (models
+// hold caches, so threads never share a source).
+using SourceFactory = std::function<std::unique_ptr<planner::ObservationSource>(const planner::ObjectSearchModel&)>;
+
+// Run 0 of every (scenario, planner) cell again with a trace, through a
+// source of its own, for pictures (the Fig. 5 strips); optional.
+struct TracedRuns {
+  SourceFactory make_source;  // e.g. perception keeping its frames
+  std::function<void(const std::string& scenario, const std::string& planner, const planner::ObjectSearchModel& model,
+                     const planner::ObservationSource& source, const planner::EpisodeResult& episode)>
+      on_episode;  // serialised by the harness
+};
+
+// One run of a cell.
+struct RunRecord {
+  int run = 0;
+  std::uint64_t seed = 0;  // the episode's seed (planner::SeedsOfRun)
+  double reward = 0.0;
+  bool success = false;
+  int steps = 0;
+  bool step_cap_hit = false;
+  int memory_full_steps = 0;
+  double planning_ms = 0.0;
+  planner::SearchStatusCounts search_status_steps{};
+  std::vector<std::pair<std::string, long long>> source_counts;
 };
 
 struct CellStats {
@@ -51,7 +93,17 @@ struct CellStats {
   double success_rate = 0.0;
   int step_cap_hits = 0;
   double mean_steps = 0.0;
+  double ms_per_step = 0.0;   // planning time
+  int memory_full_steps = 0;  // steps whose search filled a node pool
+  planner::SearchStatusCounts search_status_steps{};
+  // The source's counts summed over the runs (perception: failures), and
+  // the runs with a segmentation failure / of those the failed ones.
+  std::vector<std::pair<std::string, long long>> source_counts;
+  int runs_with_failure = 0, failed_runs_with_failure = 0, runs_ended_by_source = 0;
 };
+
+// The statistics of a cell's runs.
+CellStats StatsOfRuns(const std::vector<RunRecord>& runs);
 
 struct ScenarioResult {
   std::string name;
@@ -59,6 +111,7 @@ struct ScenarioResult {
   bool clairvoyant_exact = true;
   std::vector<CellStats> cells;  // one per options.planners, same order
   std::vector<std::vector<double>> rewards;  // [planner][run]
+  std::vector<std::vector<RunRecord>> runs;  // [planner][run]
 };
 
 struct TableOneResult {
@@ -75,10 +128,8 @@ std::vector<TableOneScenario> RandomScenarios(const core::Catalog& catalog,
                                               const core::Shelf& shelf, std::uint64_t seed,
                                               int count);
 
-// The seed of run `run` of a cell, and the DESPOT seed set for it: the
-// scheme of `actsee plan` (apps/plan_commands.cc).
+// The episode seed of run `run` of a cell (planner::SeedsOfRun).
 std::uint64_t RunSeed(std::uint64_t seed, int run);
-std::uint64_t DespotSeed(std::uint64_t run_seed);
 
 // Called after each finished episode with (done, total), from any thread
 // (serialised by the harness).
@@ -89,7 +140,8 @@ using Progress = std::function<void(long long done, long long total)>;
 TableOneResult RunTableOne(const core::Catalog& catalog, const core::Shelf& shelf,
                            const planner::ObservationTable& table,
                            const std::vector<TableOneScenario>& scenarios,
-                           const TableOneOptions& options, const Progress& progress = {});
+                           const TableOneOptions& options, const Progress& progress = {},
+                           const SourceFactory& make_source = {}, const TracedRuns& traced = {});
 
 // The paper's Table I figures for case N (1..8) and a planner; empty for
 // "-" (Greedy on cases 7 and 8, which loops).

@@ -4,7 +4,7 @@
 actsee_add_library(perception SOURCES
   episode_picture.cc
   observer.cc
-  perception_episode.cc
+  perception_source.cc
   PUBLIC actsee::core actsee::datagen actsee::models actsee::planner
   PRIVATE opencv_core opencv_imgproc opencv_imgcodecs fmt::fmt)
 target_include_directories(actsee_perception SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -51,8 +51,8 @@ cv::Mat Panel(const planner::ObjectSearchModel& model, const core::Camera& camer
     for (int p : c.pixels) mask.at<std::uint8_t>(p / image.cols, p % image.cols) = 255;
     std::vector<std::vector<cv::Point>> contours;
     cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
-    const double p_target = c.tracked >= 0 && c.tracked < static_cast<int>(s.p_target_before.size())
-                                ? s.p_target_before[c.tracked]
+    const double p_target = c.tracked >= 0 && c.tracked < static_cast<int>(s.step.p_target_before.size())
+                                ? s.step.p_target_before[c.tracked]
                                 : 0.0;
     const cv::Scalar colour = p_target >= 0.5 ? kTargetColour : kOtherColour;
     cv::drawContours(image, contours, -1, colour, 2);
@@ -65,7 +65,7 @@ cv::Mat Panel(const planner::ObjectSearchModel& model, const core::Camera& camer
   }
   // The action.
   const planner::SearchAction& a = s.step.action;
-  const planner::SearchState& w = s.world_before;
+  const planner::SearchState& w = s.step.world_before;
   if (a.object >= 0 && a.object < w.num_objects) {
     const planner::TrackedObject& o = w.objects[a.object];
     const cv::Point2d from = ImagePoint(model, camera, o.type, o.i, o.j, 1.0);

@@ -8,7 +8,7 @@
 
 #include <string>
 
-#include "perception/perception_episode.h"
+#include "perception/perception_source.h"
 
 namespace actsee::perception {
 

@@ -13,6 +13,6 @@ actsee_add_library(pipeline SOURCES
 actsee_add_library(pipeline_stages SOURCES
   benchmark.cc
   stages.cc
-  PUBLIC actsee::pipeline actsee::perception
+  PUBLIC actsee::pipeline actsee::perception actsee::evaluate
   PRIVATE actsee::datagen actsee::models actsee::train actsee::tables actsee::evaluate actsee::planner
           actsee::core_yaml nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)

@@ -1,66 +1,52 @@
-// The Table I harness of the pipeline (paper section IV-A): every scenario
-// file of a folder, each of the three planners, N seeded runs, with the
-// observations sampled from the table or made by perception in the loop.
-// Runs use common random numbers: run r of a case has the same seed for
-// every planner. The result does not depend on the thread count.
+// What Table I needs besides the one harness (evaluate/table_one.h), shared
+// by `actsee benchmark` and the pipeline's benchmark stages: the scenario
+// files of a folder in Table I's order, and perception in the loop as the
+// harness's observation source (with a Fig. 5 strip of run 0 per case and
+// planner), on the user's world (catalog, shelf, camera).
 #pragma once
 
-#include <cstdint>
-#include <functional>
 #include <string>
 #include <vector>
 
 #include "core/camera.h"
+#include "core/catalog.h"
+#include "core/shelf.h"
 #include "datagen/config.h"
+#include "evaluate/table_one.h"
 #include "perception/observer.h"
 
 namespace actsee::pipeline {
 
-struct BenchmarkOptions {
-  std::vector<std::string> scenarios;  // scene files
-  std::vector<std::string> planners = {"despot", "greedy", "out-only"};
-  std::string table_path;              // binary observation table
-  std::string perception_models;       // model directory; empty: table-sampled
-  datagen::DatagenConfig datagen_config;  // for perception
-  perception::PerceptionOptions perception;
-  int runs = 100;
-  std::uint64_t seed = 1;
-  int despot_trials = 200;
-  int despot_scenarios = 300;
-  int despot_depth = 20;
-  int step_cap = 30;
-  int threads = 1;
-  std::string pictures_dir;  // perception only: a Fig. 5 strip of run 0 per case and planner
-  std::function<void(int done, int total)> progress;
-};
-
-struct BenchmarkRow {
-  std::string scenario;  // file stem ("case2")
-  std::string planner;
-  int runs = 0;
-  double mean_reward = 0, std_reward = 0;
-  double success_rate = 0;
-  double mean_steps = 0;
-  double ms_per_step = 0;
-  int step_cap_hits = 0;
-  // Perception only (0 otherwise): runs with at least one segmentation
-  // failure (ground truth), of those the failed runs, and runs ended by
-  // FailurePolicy::kFail.
-  int failure_runs = 0;
-  int failed_runs_with_failure = 0;
-  int ended_by_failure = 0;
-};
-
-// @throws InputError for a bad scenario, table or model directory.
-std::vector<BenchmarkRow> RunBenchmark(const BenchmarkOptions& options);
-
-// table1.json, table1.csv and the markdown table (planners side by side).
-std::string BenchmarkJson(const std::vector<BenchmarkRow>& rows, bool perception);
-std::string BenchmarkCsv(const std::vector<BenchmarkRow>& rows);
-std::string BenchmarkMarkdown(const std::vector<BenchmarkRow>& rows, bool perception);
-
-// The scenario files of a folder: its *.yaml files, sorted; the files of
-// its examples/ subfolder when it has none of its own.
+// The scenario files of a folder: its *.yaml files, caseN first by N, then
+// the others by name; the files of its examples/ subfolder when it has none
+// of its own. @throws InputError naming the folder.
 std::vector<std::string> ScenarioFiles(const std::string& folder);
+
+// The scenarios of ScenarioFiles(folder), loaded on the given world.
+// @throws InputError naming the file and field of a bad scene.
+std::vector<evaluate::TableOneScenario> LoadScenarios(const std::string& folder, const core::Catalog& catalog,
+                                                      const core::Shelf& shelf);
+
+struct PerceptionSetup {
+  std::string models_dir;            // actsee train's model directory
+  core::Camera camera;               // the user's camera
+  datagen::DatagenConfig datagen_config;  // rendering, sensor, segmentation
+  perception::PerceptionOptions options;
+  std::string pictures_dir;          // empty: no pictures
+};
+
+// The harness's source: a PerceptionObserver per worker and model.
+// @throws InputError (when called) naming the model file that does not fit.
+evaluate::SourceFactory PerceptionSources(const PerceptionSetup& setup);
+
+// Run 0 of each cell again with frames kept, drawn to
+// <pictures_dir>/<case>_<planner>.png; empty without a pictures_dir.
+evaluate::TracedRuns PerceptionPictures(const PerceptionSetup& setup);
+
+// Checks before anything runs that the models fit the world and the table
+// (one observer is built on the first scenario's model).
+// @throws InputError naming the model directory and what does not fit.
+void CheckPerceptionSetup(const PerceptionSetup& setup, const core::Catalog& catalog, const core::Shelf& shelf,
+                          const planner::ObservationTable& table, const evaluate::TableOneScenario& scenario);
 
 }  // namespace actsee::pipeline

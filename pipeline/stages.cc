@@ -350,64 +350,47 @@ Stage BenchmarkStage(const Context& c, bool perception) {
   }
   s.run = [&c, perception, runs](const StageContext& sc) {
     const std::string table_path = Join(Dir(c, "tables"), "table.ptab");
-    const std::vector<std::string> files = ScenarioFiles(c.options.scenarios_dir);
-    if (!perception) {
-      // The evaluate stage's Table I harness (the paper's figures beside ours).
-      std::vector<evaluate::TableOneScenario> scenarios;
-      for (const std::string& f : files) {
-        evaluate::TableOneScenario scenario;
-        scenario.name = fs::path(f).stem().string();
-        scenario.path = f;
-        scenario.scene = yaml::LoadScene(f, c.world.catalog, c.world.shelf);
-        scenarios.push_back(std::move(scenario));
-      }
-      evaluate::TableOneOptions o;
-      o.runs = runs;
-      o.seed = c.config.benchmark_seed;
-      o.threads = c.options.threads;
-      o.trials = c.scale.despot_trials;
-      o.num_scenarios = c.scale.despot_scenarios;
-      const evaluate::TableOneResult result = evaluate::RunTableOne(
-          c.world.catalog, c.world.shelf, planner::ReadObservationTable(table_path), scenarios, o,
-          [&sc](long long done, long long total) {
-            sc.progress(static_cast<double>(done) / total, fmt::format("{}/{} episodes", done, total));
-          });
-      const std::vector<evaluate::ReportFile> out = evaluate::TableOneFiles(result, "tables/table.ptab");
-      WriteFiles(sc.out_dir, out);
-      for (const evaluate::ReportFile& f : out) {
-        if (f.name == "table1.md") {
-          WriteFileAtomically(Join(sc.out_dir, "summary.md"),
-                              fmt::format("Table I, observations sampled from the fitted table: {} runs per case "
-                                          "and planner.\n\n{}",
-                                          runs, f.bytes));
-        }
-      }
-      return;
-    }
-    BenchmarkOptions o;
-    o.scenarios = files;
-    o.table_path = table_path;
+    const planner::ObservationTable table = planner::ReadObservationTable(table_path);
+    const std::vector<evaluate::TableOneScenario> scenarios =
+        LoadScenarios(c.options.scenarios_dir, c.world.catalog, c.world.shelf);
+    // The one Table I harness (the paper's figures beside ours), its
+    // observations sampled from the table or made by perception.
+    evaluate::TableOneOptions o;
     o.runs = runs;
     o.seed = c.config.benchmark_seed;
-    o.despot_trials = c.scale.despot_trials;
-    o.despot_scenarios = c.scale.despot_scenarios;
     o.threads = c.options.threads;
-    o.perception_models = Dir(c, "models");
-    o.datagen_config = c.datagen_config;
-    o.pictures_dir = Join(sc.out_dir, "pictures");
-    o.progress = [&sc](int done, int total) {
-      sc.progress(static_cast<double>(done) / total, fmt::format("{}/{} case-planner pairs", done, total));
-    };
-    const std::vector<BenchmarkRow> rows = RunBenchmark(o);
-    WriteFileAtomically(Join(sc.out_dir, "table1.json"), BenchmarkJson(rows, true));
-    WriteFileAtomically(Join(sc.out_dir, "table1.csv"), BenchmarkCsv(rows));
-    const std::string md = BenchmarkMarkdown(rows, true);
-    WriteFileAtomically(Join(sc.out_dir, "table1.md"), md);
-    WriteFileAtomically(Join(sc.out_dir, "summary.md"),
-                        fmt::format("Table I, perception in the loop (segmentation failures: {}): {} runs per case "
-                                    "and planner.\n\n{}",
-                                    perception::FailurePolicyName(perception::PerceptionOptions{}.on_failure), runs,
-                                    md));
+    o.policy.despot.max_trials = c.scale.despot_trials;
+    o.policy.despot.num_scenarios = c.scale.despot_scenarios;
+    o.mode = perception ? "perception" : "table";
+    evaluate::SourceFactory sources;
+    evaluate::TracedRuns pictures;
+    if (perception) {
+      PerceptionSetup setup;
+      setup.models_dir = Dir(c, "models");
+      setup.camera = c.world.camera;
+      setup.datagen_config = c.datagen_config;
+      setup.pictures_dir = Join(sc.out_dir, "pictures");
+      CheckPerceptionSetup(setup, c.world.catalog, c.world.shelf, table, scenarios.front());
+      sources = PerceptionSources(setup);
+      pictures = PerceptionPictures(setup);
+    }
+    const evaluate::TableOneResult result = evaluate::RunTableOne(
+        c.world.catalog, c.world.shelf, table, scenarios, o,
+        [&sc](long long done, long long total) {
+          sc.progress(static_cast<double>(done) / total, fmt::format("{}/{} episodes", done, total));
+        },
+        sources, pictures);
+    const std::vector<evaluate::ReportFile> out = evaluate::TableOneFiles(result, "tables/table.ptab");
+    WriteFiles(sc.out_dir, out);
+    for (const evaluate::ReportFile& f : out) {
+      if (f.name != "table1.md") continue;
+      const std::string what =
+          perception ? fmt::format("perception in the loop (segmentation failures: {})",
+                                   perception::FailurePolicyName(perception::PerceptionOptions{}.on_failure))
+                     : std::string("observations sampled from the fitted table");
+      WriteFileAtomically(Join(sc.out_dir, "summary.md"),
+                          fmt::format("Table I, {}: {} runs per case and planner.\n\n{}", what, runs, f.bytes));
+    }
   };
   return s;
 }

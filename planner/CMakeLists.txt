@@ -5,12 +5,14 @@ add_library(actsee_planner
   clairvoyant.cc
   despot.cc
   episode.cc
+  observation_source.cc
   hungarian.cc
   object_search.cc
   object_search_bounds.cc
   observation_table.cc
   table_reader.cc
   policies.cc
+  registry.cc
   rock_sample.cc
   synthetic_table.cc
 )

@@ -1,94 +1,109 @@
-// The episode loop: act, apply to the hidden world, observe, associate,
-// update the belief.
+// The episode loop: look, fuse, act, apply to the hidden world, until a
+// declaration, the step cap or the source ends it.
 #include "planner/episode.h"
 
-#include <algorithm>
 #include <chrono>
-#include <numeric>
 #include <random>
-
-#include "planner/hungarian.h"
 
 namespace actsee::planner {
 namespace {
 
-// The world's clusters in a shuffled order, associated back to the tracked
-// objects; returns the observed table type of each tracked object.
-std::vector<int> Observe(const ObjectSearchModel& model, const SearchState& world, std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::vector<double> u(world.num_objects);
-  for (double& x : u) x = unit(rng);
-  const std::vector<int> types = model.SampleObservedTypes(world, u);
-  std::vector<int> present;
-  for (int o = 0; o < world.num_objects; ++o) {
-    if (world.objects[o].present) present.push_back(o);
+std::vector<double> TargetProbabilities(const TypeBelief& belief) {
+  const auto p = belief.TargetProbabilities();
+  return std::vector<double>(p.begin(), p.begin() + belief.num_objects());
+}
+
+void AddCounts(const StepObservation& seen, EpisodeResult* result) {
+  for (const auto& [name, value] : seen.counts) {
+    bool found = false;
+    for (auto& entry : result->source_counts) {
+      if (entry.first == name) {
+        entry.second += value;
+        found = true;
+      }
+    }
+    if (!found) result->source_counts.emplace_back(name, value);
   }
-  std::vector<int> order(present.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::shuffle(order.begin(), order.end(), rng);
-  const core::Shelf& shelf = model.shelf();
-  std::vector<std::pair<double, double>> tracked, clusters;
-  for (int o : present) {
-    tracked.emplace_back(shelf.CellCentreXCm(world.objects[o].i), shelf.CellCentreYCm(world.objects[o].j));
-  }
-  for (int c : order) clusters.push_back(tracked[c]);
-  const std::vector<int> cluster_of = AssociateByDistance(tracked, clusters);
-  std::vector<int> observed(world.num_objects, -1);
-  for (std::size_t t = 0; t < present.size(); ++t) {
-    observed[present[t]] = types[present[order[cluster_of[t]]]];
-  }
-  return observed;
+}
+
+void CountSearch(const SearchPolicy& policy, EpisodeResult* result, TraceStep* record) {
+  const std::optional<SearchStatus> status = policy.last_status();
+  if (!status) return;
+  ++result->search_status_steps[static_cast<int>(*status)];
+  if (*status == SearchStatus::kMemoryFull) ++result->memory_full_steps;
+  record->search_status = SearchStatusName(*status);
 }
 
 }  // namespace
 
 EpisodeResult RunEpisode(const ObjectSearchModel& model, const SearchState& truth, SearchPolicy& policy,
-                         std::uint64_t seed, const EpisodeOptions& options) {
+                         ObservationSource& source, std::uint64_t seed, const EpisodeOptions& options) {
   EpisodeResult result;
   std::mt19937_64 rng(seed);
   SearchState world = truth;
   TypeBelief belief(model, world);
-  belief.Update(world, Observe(model, world, rng));
+  source.BeginEpisode();
   double discount = 1.0;
-  for (int step = 0; step < options.step_cap; ++step) {
+  TraceStep pending;  // the last step, waiting for its look
+  bool has_pending = false;
+  for (int step = 0;; ++step) {
+    const StepObservation seen = source.Observe(model, world, step, rng);
+    AddCounts(seen, &result);
+    belief.Update(world, seen.readings);
+    if (has_pending) {
+      pending.observed_types = seen.readings;
+      pending.p_target = TargetProbabilities(belief);
+      result.trace.push_back(std::move(pending));
+      has_pending = false;
+    }
+    if (step == options.step_cap) {
+      result.step_cap_hit = true;
+      return result;
+    }
+    if (seen.end_episode) {
+      result.ended_by_source = true;
+      return result;
+    }
     const SearchState view = belief.MostLikely(world);
     const auto started = std::chrono::steady_clock::now();
     const SearchAction action = policy.Act(belief, view, step);
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+    TraceStep record;
+    CountSearch(policy, &result, &record);
+    if (options.record_trace) {
+      record.step = step;
+      record.action = action;
+      record.planning_ms = ms;
+      record.world_before = world;
+      record.p_target_before = TargetProbabilities(belief);
+    }
     double reward = 0.0;
     const bool terminal = model.Apply(world, action, &reward);
     result.discounted_reward += discount * reward;
     result.planning_ms += ms;
     result.steps = step + 1;
     discount *= core::kDiscount;
-    TraceStep record;
-    if (options.record_trace) {
-      record.step = step;
-      record.action = action;
-      record.reward = reward;
-      record.planning_ms = ms;
-    }
+    record.reward = reward;
     if (terminal) {
       result.success = reward == core::kRewardFindCorrect || reward == core::kRewardNoneCorrect;
       if (options.record_trace) {
-        const auto p = belief.TargetProbabilities();
-        record.p_target.assign(p.begin(), p.begin() + belief.num_objects());
-        result.trace.push_back(record);
+        record.p_target = TargetProbabilities(belief);
+        result.trace.push_back(std::move(record));
       }
       return result;
     }
-    const std::vector<int> observed = Observe(model, world, rng);
-    belief.Update(world, observed);
     if (options.record_trace) {
-      record.observed_types = observed;
-      const auto p = belief.TargetProbabilities();
-      record.p_target.assign(p.begin(), p.begin() + belief.num_objects());
-      result.trace.push_back(record);
+      pending = std::move(record);
+      has_pending = true;
     }
   }
-  result.step_cap_hit = true;
-  return result;
+}
+
+EpisodeResult RunEpisode(const ObjectSearchModel& model, const SearchState& truth, SearchPolicy& policy,
+                         std::uint64_t seed, const EpisodeOptions& options) {
+  TableObservationSource source;
+  return RunEpisode(model, truth, policy, source, seed, options);
 }
 
 }  // namespace actsee::planner

@@ -1,16 +1,19 @@
 // One simulated run of a planner on a scene (DESIGN.md section 7,
-// "Episodes"): the world's true types are hidden from the planner; each step
-// the world returns one cluster per object on the shelf (its position and a
-// type drawn from the table at the object's occlusion level), in a shuffled
-// order; the clusters are associated with the tracked objects by the
-// Hungarian algorithm on distance, and the belief is updated.
+// "Episodes"), the one episode loop of the toolkit (issue 14): the world's
+// true types are hidden from the planner; each step the policy acts, the
+// action is applied to the hidden world, an ObservationSource (table-sampled
+// or perception in the loop) looks at the result and the belief fuses it.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "planner/belief.h"
 #include "planner/object_search.h"
+#include "planner/observation_source.h"
 #include "planner/policies.h"
 
 namespace actsee::planner {
@@ -27,20 +30,36 @@ struct TraceStep {
   SearchAction action;
   double reward = 0.0;
   double planning_ms = 0.0;
-  std::vector<int> observed_types;  // table indices after the action; -1 when gone
+  // The policy's search status ("" for a policy without a search).
+  std::string search_status;
+  SearchState world_before;            // the true state when acting
+  std::vector<double> p_target_before;  // per object, when acting
+  std::vector<int> observed_types;  // the readings after the action (empty after the last)
   std::vector<double> p_target;     // per object, after the update
 };
+
+// Steps per SearchStatus, indexed by its value.
+using SearchStatusCounts = std::array<int, kSearchStatusCount>;
 
 struct EpisodeResult {
   double discounted_reward = 0.0;
   bool success = false;  // ended by a correct declaration
   bool step_cap_hit = false;
+  bool ended_by_source = false;  // StepObservation::end_episode
   int steps = 0;
   double planning_ms = 0.0;  // total over the steps
+  int memory_full_steps = 0;  // steps whose search filled a node pool
+  SearchStatusCounts search_status_steps{};
+  // The source's counts, summed over the looks, in the order first seen.
+  std::vector<std::pair<std::string, long long>> source_counts;
   std::vector<TraceStep> trace;
 };
 
 // @pre truth is a valid state of the model (FromScene).
+EpisodeResult RunEpisode(const ObjectSearchModel& model, const SearchState& truth, SearchPolicy& policy,
+                         ObservationSource& source, std::uint64_t seed, const EpisodeOptions& options = {});
+
+// With observations sampled from the model's table (TableObservationSource).
 EpisodeResult RunEpisode(const ObjectSearchModel& model, const SearchState& truth, SearchPolicy& policy,
                          std::uint64_t seed, const EpisodeOptions& options = {});
 

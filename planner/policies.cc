@@ -50,7 +50,9 @@ SearchAction OutOnlyPolicy::Act(const TypeBelief& belief, const SearchState& s, 
   for (int o = 0; o < s.num_objects; ++o) {
     if (s.objects[o].present && p[o] > 0.0 && !model_.IsMovable(s, o)) any_hidden = true;
   }
-  if (model_.IsMovable(s, best) && (p[best] >= threshold || !any_hidden)) return DeclareFind(best);
+  const bool none_likeliest = p_none >= p[best];
+  if (model_.IsMovable(s, best) && p[best] >= threshold) return DeclareFind(best);
+  if (!any_hidden) return none_likeliest ? DeclareNone() : DeclareFind(best);
   double area = 0.0;
   int chosen = worst_occluder(best, &area);
   if (chosen < 0) {
@@ -65,7 +67,7 @@ SearchAction OutOnlyPolicy::Act(const TypeBelief& belief, const SearchState& s, 
     }
   }
   if (chosen >= 0) return MoveOutside(chosen);
-  if (model_.IsMovable(s, best)) return DeclareFind(best);
+  if (model_.IsMovable(s, best) && !none_likeliest) return DeclareFind(best);
   return DeclareNone();
 }
 
@@ -146,6 +148,7 @@ SearchAction DespotPolicy::Act(const TypeBelief& belief, const SearchState& geom
       }
     }
   }
+  last_status_ = last_.status;
   return last_.action;
 }
 

@@ -1,8 +1,10 @@
 // The three planners an episode can run (paper section IV-A): DESPOT over
 // the object-search model, Greedy (the lower-bound policy acting alone) and
-// Out-only (move outside what hides the likeliest target most).
+// Out-only (move outside what hides the likeliest target most). They are
+// made by name through planner/registry.h.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -20,7 +22,16 @@ class SearchPolicy {
   // The action for the belief; `geometry` holds the observed poses with
   // each type set to its most probable one (the true types stay hidden).
   virtual SearchAction Act(const TypeBelief& belief, const SearchState& geometry, int step) = 0;
+  // Seeds the policy's own randomness for a run (the registry's
+  // RunSeeds::policy); a policy without randomness ignores it.
+  virtual void Reseed(std::uint64_t /*seed*/) {}
+  // How the last Act's search ended; none for a policy that does not search.
+  virtual std::optional<SearchStatus> last_status() const { return std::nullopt; }
 };
+
+// The number of SearchStatus values (despot.h), for per-status counts.
+inline constexpr int kSearchStatusCount = 4;
+static_assert(static_cast<int>(SearchStatus::kNoActions) == kSearchStatusCount - 1);
 
 // ObjectSearchModel::GreedyAction on the exact belief.
 class GreedyPolicy : public SearchPolicy {
@@ -34,10 +45,14 @@ class GreedyPolicy : public SearchPolicy {
 };
 
 // Out-only: declares NONE when P(no target) >= declare_probability; declares
-// FIND(i) for the likeliest target i once it is graspable and either
-// P(i) >= declare_probability or nothing hides any possible target; else
-// moves outside the graspable object whose back-plane rectangle overlaps i's
-// most (any graspable occluder of a possible target when none of i's is).
+// FIND(i) for the likeliest target i once it is graspable and
+// P(i) >= declare_probability; once nothing hides any possible target it
+// declares the likeliest outcome, NONE when P(no target) >= P(i) (the
+// paper's Out-only declares none when the likeliest target is absent) and
+// FIND(i) otherwise; else it moves outside the graspable object whose
+// back-plane rectangle overlaps i's most (any graspable occluder of a
+// possible target when none of i's is), and with nothing left to move it
+// declares the likeliest outcome.
 class OutOnlyPolicy : public SearchPolicy {
  public:
   explicit OutOnlyPolicy(const ObjectSearchModel& model) : model_(model) {}
@@ -66,14 +81,18 @@ class DespotPolicy : public SearchPolicy {
   DespotPolicy(const ObjectSearchModel& model, const DespotOptions& options, std::uint64_t seed);
   std::string name() const override { return "despot"; }
   SearchAction Act(const TypeBelief& belief, const SearchState& geometry, int step) override;
+  void Reseed(std::uint64_t seed) override { seed_ = seed; }
   void set_seed(std::uint64_t seed) { seed_ = seed; }
+  std::optional<SearchStatus> last_status() const override { return last_status_; }
   const SearchResult<SearchAction>& last_result() const { return last_; }
+  const DespotOptions& options() const { return despot_.options(); }
 
  private:
   const ObjectSearchModel& model_;
   Despot<ObjectSearchModel> despot_;
   std::uint64_t seed_;
   SearchResult<SearchAction> last_;
+  std::optional<SearchStatus> last_status_;
 };
 
 }  // namespace actsee::planner

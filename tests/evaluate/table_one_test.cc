@@ -48,9 +48,9 @@ class TableOneTest : public ::testing::Test {
     }
     options_.runs = 5;
     options_.seed = 7;
-    options_.trials = 30;
-    options_.num_scenarios = 50;
-    options_.depth = 10;
+    options_.policy.despot.max_trials = 30;
+    options_.policy.despot.num_scenarios = 50;
+    options_.policy.despot.max_depth = 10;
     options_.threads = 2;
   }
 

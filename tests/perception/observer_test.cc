@@ -12,7 +12,7 @@
 #include "core/error.h"
 #include "core/yaml/world_files.h"
 #include "perception/episode_picture.h"
-#include "perception/perception_episode.h"
+#include "perception/perception_source.h"
 #include "perception_fixture.h"
 #include "planner/policies.h"
 
@@ -112,8 +112,9 @@ TEST(PerceptionEpisodeTest, SeededEpisodeOnCase2EndsInACorrectDeclaration) {
   planner::DespotPolicy policy(*model, despot, 5);
   planner::EpisodeOptions episode_options;
   episode_options.record_trace = true;
-  const PerceptionEpisodeResult r =
-      RunPerceptionEpisode(*model, model->FromScene(scene), policy, observer, 2024, episode_options);
+  PerceptionSource source(observer, true);
+  const PerceptionEpisodeResult r = PerceptionEpisode(
+      planner::RunEpisode(*model, model->FromScene(scene), policy, source, 2024, episode_options), source);
   EXPECT_TRUE(r.episode.success);
   EXPECT_FALSE(r.episode.step_cap_hit);
   EXPECT_FALSE(r.ended_by_failure);

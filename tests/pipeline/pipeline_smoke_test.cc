@@ -74,7 +74,10 @@ TEST(PipelineSmoke, EndToEndThenUpToDate) {
   }
   const nlohmann::json perception = ParseJson(r / "benchmark/perception/table1.json");
   EXPECT_EQ(perception.at("mode"), "perception");
-  EXPECT_TRUE(perception.at("rows").at(0).contains("segmentation_failure_runs"));
+  // One schema in both modes; the perception cells add the source's counts.
+  EXPECT_EQ(perception.at("scenarios").size(), table1.at("scenarios").size());
+  EXPECT_TRUE(perception.at("scenarios").at(0).at("planners").at(0).contains("runs_with_segmentation_failure"));
+  EXPECT_TRUE(perception.at("scenarios").at(0).at("planners").at(0).at("source_counts").contains("misses"));
   EXPECT_TRUE(fs::exists(r / "benchmark/perception/pictures/two_in_a_row_despot.png"));
   for (const char* stage : {"data/train", "models", "tables", "benchmark/perception"}) {
     EXPECT_TRUE(fs::exists(r / stage / "provenance.json")) << stage;
@@ -112,7 +115,7 @@ TEST(PipelineSmoke, EndToEndThenUpToDate) {
   EXPECT_EQ(Count(log3, "] running: input 'scenarios' changed"), 2) << log3;
   EXPECT_EQ(Count(log3, "up to date, skipped"), 8) << log3;
   EXPECT_EQ(ParseJson(r / "benchmark/table/table1.json").at("scenarios").size(), 3u);
-  EXPECT_EQ(ParseJson(r / "benchmark/perception/table1.json").at("rows").size(), 9u);
+  EXPECT_EQ(ParseJson(r / "benchmark/perception/table1.json").at("scenarios").size(), 3u);
 }
 
 TEST(PipelineSmoke, BadScaleIsOneLineExitOne) {

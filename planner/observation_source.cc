@@ -1,0 +1,47 @@
+// The table-sampled and the fixed observation sources.
+#include "planner/observation_source.h"
+
+#include <algorithm>
+#include <numeric>
+
+#include "planner/hungarian.h"
+
+namespace actsee::planner {
+
+StepObservation TableObservationSource::Observe(const ObjectSearchModel& model, const SearchState& world, int,
+                                                std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<double> u(world.num_objects);
+  for (double& x : u) x = unit(rng);
+  const std::vector<int> types = model.SampleObservedTypes(world, u);
+  std::vector<int> present;
+  for (int o = 0; o < world.num_objects; ++o) {
+    if (world.objects[o].present) present.push_back(o);
+  }
+  std::vector<int> order(present.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::shuffle(order.begin(), order.end(), rng);
+  const core::Shelf& shelf = model.shelf();
+  std::vector<std::pair<double, double>> tracked, clusters;
+  for (int o : present) {
+    tracked.emplace_back(shelf.CellCentreXCm(world.objects[o].i), shelf.CellCentreYCm(world.objects[o].j));
+  }
+  for (int c : order) clusters.push_back(tracked[c]);
+  const std::vector<int> cluster_of = AssociateByDistance(tracked, clusters);
+  StepObservation out;
+  out.readings.assign(world.num_objects, kNoReading);
+  for (std::size_t t = 0; t < present.size(); ++t) {
+    out.readings[present[t]] = types[present[order[cluster_of[t]]]];
+  }
+  return out;
+}
+
+StepObservation FixedObservationSource::Observe(const ObjectSearchModel&, const SearchState& world, int look,
+                                                std::mt19937_64&) {
+  StepObservation out;
+  if (!looks_.empty()) out.readings = looks_[std::min<std::size_t>(look, looks_.size() - 1)];
+  out.readings.resize(world.num_objects, kNoReading);
+  return out;
+}
+
+}  // namespace actsee::planner

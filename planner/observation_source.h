@@ -1,0 +1,66 @@
+// Where an episode's observations come from (issue 14: one loop over an
+// observation source). The episode loop (planner/episode.h) asks a source
+// for each step's readings and fuses them; the table-sampled source is here,
+// the perception source (render, segment, classify) in perception/.
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "planner/object_search.h"
+#include "planner/observation_table.h"
+
+namespace actsee::planner {
+
+// One look at the world. A struct so that fields can be added without
+// touching every source and caller.
+struct StepObservation {
+  // Per tracked object: a table type index t' >= 0, or kNoReading /
+  // kNotSeen (planner/observation_table.h).
+  std::vector<int> readings;
+  // The source ends the episode here, before the next action (perception
+  // with FailurePolicy::kFail after a detected merge).
+  bool end_episode = false;
+  // Whatever the source counts (summed over the episode's looks by name in
+  // EpisodeResult::source_counts): perception's merges, misses, ...
+  std::vector<std::pair<std::string, int>> counts;
+};
+
+class ObservationSource {
+ public:
+  virtual ~ObservationSource() = default;
+  // Called by the loop before an episode's first look.
+  virtual void BeginEpisode() {}
+  // The readings of the true state `world`: the first look (look 0) and
+  // one after each action (look k after step k - 1). Deterministic for the
+  // state of `rng`, the episode's generator.
+  virtual StepObservation Observe(const ObjectSearchModel& model, const SearchState& world, int look,
+                                  std::mt19937_64& rng) = 0;
+};
+
+// Observations sampled from the model's table: one cluster per object on
+// the shelf, its type drawn at the object's occlusion level, the clusters
+// in a shuffled order associated back to the tracked objects by the
+// Hungarian algorithm on distance (DESIGN.md section 7, "Episodes").
+class TableObservationSource : public ObservationSource {
+ public:
+  StepObservation Observe(const ObjectSearchModel& model, const SearchState& world, int look,
+                          std::mt19937_64& rng) override;
+};
+
+// A fixed script of readings (tests): look k gives looks[k], the last one
+// once the script runs out.
+class FixedObservationSource : public ObservationSource {
+ public:
+  explicit FixedObservationSource(std::vector<std::vector<int>> looks) : looks_(std::move(looks)) {}
+  StepObservation Observe(const ObjectSearchModel& model, const SearchState& world, int look,
+                          std::mt19937_64& rng) override;
+
+ private:
+  std::vector<std::vector<int>> looks_;
+};
+
+}  // namespace actsee::planner
