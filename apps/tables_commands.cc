@@ -32,8 +32,13 @@ tables::TableData LoadTable(const std::string& path) {
   tables::TableData d;
   d.type_names = t.type_names();
   d.theta_levels = t.theta_levels();
-  d.occlusion_levels = t.occlusion_levels();
-  d.probabilities = t.probabilities();
+  d.occlusion_levels = t.whole_levels();
+  // Version 1 tables only (whole-object cells, P(not seen) = 0): drop the
+  // "not seen" entry of each row.
+  for (std::size_t r = 0; r < t.num_rows(); ++r) {
+    const float* row = t.probabilities().data() + r * t.row_size();
+    d.probabilities.insert(d.probabilities.end(), row, row + t.num_types());
+  }
   d.counts = t.counts();
   d.provenance = t.provenance();
   return d;

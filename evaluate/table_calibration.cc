@@ -12,9 +12,8 @@ namespace {
 
 constexpr double kFloor = 1e-12;
 
-std::size_t CellIndex(const planner::ObservationTable& t, int type, int theta, int occl) {
-  return (static_cast<std::size_t>(type) * t.theta_levels() + theta) * t.occlusion_levels() +
-         occl;
+std::size_t CellIndex(const planner::ObservationTable& t, int type, int theta, int cell) {
+  return t.RowIndex(type, theta, cell);
 }
 
 template <typename F>
@@ -44,8 +43,8 @@ void ValidateSamples(const std::vector<CalibrationSample>& samples,
     if (s.theta_level < 0 || s.theta_level >= shape.theta_levels()) {
       fail(i, "theta_level = " + std::to_string(s.theta_level) + ", outside the table");
     }
-    if (s.occlusion_level < 0 || s.occlusion_level >= shape.occlusion_levels()) {
-      fail(i, "occlusion_level = " + std::to_string(s.occlusion_level) + ", outside the table");
+    if (s.occlusion_level < 0 || s.occlusion_level >= shape.cells(s.true_type)) {
+      fail(i, "observation cell = " + std::to_string(s.occlusion_level) + ", outside the table");
     }
     if (static_cast<int>(s.probabilities.size()) != n) {
       fail(i, "probabilities has " + std::to_string(s.probabilities.size()) +
@@ -64,10 +63,9 @@ planner::ObservationTable AddOneTable(const std::vector<CalibrationSample>& samp
                                       const planner::ObservationTable& shape,
                                       const std::vector<std::size_t>* indices) {
   const int n = shape.num_types();
-  planner::ObservationTable out(shape.type_names(), shape.theta_levels(),
-                                shape.occlusion_levels());
-  const std::size_t cells = static_cast<std::size_t>(n) * shape.theta_levels() *
-                            shape.occlusion_levels();
+  planner::ObservationTable out(shape.type_names(), shape.schemes(), shape.theta_levels(),
+                                shape.whole_levels(), shape.region_levels());
+  const std::size_t cells = shape.num_rows();
   std::vector<double> soft(cells * n, 0.0);
   std::vector<std::uint32_t> clusters(cells, 0);
   ForEach(samples, indices, [&](const CalibrationSample& s) {
@@ -75,10 +73,10 @@ planner::ObservationTable AddOneTable(const std::vector<CalibrationSample>& samp
     for (int k = 0; k < n; ++k) soft[cell * n + k] += s.probabilities[k];
     ++clusters[cell];
   });
-  std::vector<float> row(n);
+  std::vector<float> row(n + 1, 0.0f);  // P(not seen) 0: the samples are clusters
   for (int t = 0; t < n; ++t) {
     for (int th = 0; th < shape.theta_levels(); ++th) {
-      for (int o = 0; o < shape.occlusion_levels(); ++o) {
+      for (int o = 0; o < shape.cells(t); ++o) {
         const std::size_t cell = CellIndex(shape, t, th, o);
         double total = 0.0;
         for (int k = 0; k < n; ++k) total += soft[cell * n + k];
@@ -88,7 +86,7 @@ planner::ObservationTable AddOneTable(const std::vector<CalibrationSample>& samp
           check += row[k];
         }
         // float rounding: put the remainder on the largest entry.
-        const auto largest = std::max_element(row.begin(), row.end());
+        const auto largest = std::max_element(row.begin(), row.begin() + n);
         *largest = static_cast<float>(*largest + (1.0 - check));
         out.SetRow(t, th, o, row);
         out.SetCount(t, th, o, clusters[cell]);
@@ -179,8 +177,7 @@ ReliabilityDiagram MakeReliabilityDiagram(const planner::ObservationTable& table
 std::vector<CellDisagreement> RankDisagreement(const planner::ObservationTable& table,
                                                const std::vector<CalibrationSample>& samples) {
   const int n = table.num_types();
-  const std::size_t cells =
-      static_cast<std::size_t>(n) * table.theta_levels() * table.occlusion_levels();
+  const std::size_t cells = table.num_rows();
   std::vector<double> soft(cells * n, 0.0);
   std::vector<std::int64_t> count(cells, 0);
   for (const CalibrationSample& s : samples) {
@@ -191,7 +188,7 @@ std::vector<CellDisagreement> RankDisagreement(const planner::ObservationTable& 
   std::vector<CellDisagreement> out;
   for (int t = 0; t < n; ++t) {
     for (int th = 0; th < table.theta_levels(); ++th) {
-      for (int o = 0; o < table.occlusion_levels(); ++o) {
+      for (int o = 0; o < table.cells(t); ++o) {
         const std::size_t cell = CellIndex(table, t, th, o);
         if (count[cell] == 0) continue;
         CellDisagreement c;

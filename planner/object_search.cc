@@ -25,6 +25,7 @@ constexpr int kMovesEntries = 8192;
 constexpr int kBoundEntries = 8192;
 constexpr std::size_t kArenaMoves = std::size_t{1} << 18;
 constexpr int kNoObservation = 0xF;
+constexpr int kNotSeenCode = 0xE;  // a reading of kNotSeen in an observation key
 }  // namespace
 
 SearchAction MoveInside(int object, int i, int j) {
@@ -75,9 +76,10 @@ ObjectSearchModel::ObjectSearchModel(core::Catalog catalog, core::Shelf shelf, O
     throw InputError("observation table: " + std::to_string(table_.theta_levels()) +
                      " orientation levels, the shelf has " + std::to_string(shelf_.theta_levels));
   }
-  if (table_.occlusion_levels() != core::kOcclusionLevels) {
-    throw InputError("observation table: " + std::to_string(table_.occlusion_levels()) +
-                     " occlusion levels, the planner needs " + std::to_string(core::kOcclusionLevels));
+  if (table_.num_types() > kNotSeenCode) {
+    throw InputError("observation table: " + std::to_string(table_.num_types()) +
+                     " types, the planner packs a reading into 4 bits and handles at most " +
+                     std::to_string(kNotSeenCode));
   }
   if (shelf_.cells_x > 16 || shelf_.cells_y > 32 || shelf_.theta_levels > 16) {
     // KeyOf packs a cell into 4 + 5 bits and an orientation into 4.
@@ -117,6 +119,11 @@ ObjectSearchModel::ObjectSearchModel(core::Catalog catalog, core::Shelf shelf, O
         if (table_type_[u] >= 0) class_types_.back().push_back(u);
       }
     }
+  }
+  for (const std::vector<int>& types : class_types_) {
+    bool regions = false;
+    for (int t : types) regions = regions || table_.scheme(table_type_[t]) == core::CellScheme::kRegions;
+    class_has_regions_.push_back(regions);
   }
   if (class_types_.size() > 64) {  // KeyOf packs a class into 6 bits
     throw InputError("catalog: the planner handles at most 64 shape classes, got " +
@@ -445,9 +452,20 @@ ObjectSearchModel::CacheEntry& ObjectSearchModel::Entry(const SearchState& s) co
     entry.used = true;
     RectArray rects;
     FillRects(s, &rects);
+    std::vector<core::BackPlaneRect> all(rects.begin(), rects.begin() + s.num_objects);
     for (int o = 0; o < s.num_objects; ++o) {
+      const TrackedObject& t = s.objects[o];
       entry.ratios[o] = RatioOf(rects, s.num_objects, o);
-      entry.levels[o] = static_cast<std::int8_t>(core::OcclusionLevel(entry.ratios[o]));
+      entry.levels[o] = static_cast<std::int8_t>(core::LevelOf(entry.ratios[o], table_.whole_levels()));
+      entry.region_cells[o] = 0;
+      if (!t.present || !class_has_regions_[shape_class_[t.type]]) continue;
+      core::RegionOcclusion occlusion;
+      const auto regions = core::RegionRects(
+          catalog_.type(t.type), Eigen::Vector2d(shelf_.CellCentreXCm(t.i), shelf_.CellCentreYCm(t.j)),
+          shelf_.ThetaRad(t.k));
+      for (int h = 0; h < 2; ++h) occlusion.region[h] = core::RegionOcclusionRatio(all, o, regions, h);
+      entry.region_cells[o] = static_cast<std::int8_t>(core::ObservationCell(
+          core::CellScheme::kRegions, occlusion, table_.whole_levels(), table_.region_levels()));
     }
   }
   return entry;
@@ -551,20 +569,29 @@ std::vector<int> ObjectSearchModel::SampleObservedTypes(const SearchState& s,
                                                         const std::vector<double>& u) const {
   double ratios[core::kMaxObjects] = {};
   OcclusionRatios(s, ratios);
-  std::vector<int> observed(s.num_objects, -1);
+  std::vector<int> observed(s.num_objects, kNoReading);
+  const CacheEntry& entry = Entry(s);
   for (int o = 0; o < s.num_objects; ++o) {
     const TrackedObject& t = s.objects[o];
     if (!t.present) continue;
-    observed[o] = table_.Sample(table_type_[t.type], t.k, core::OcclusionLevel(ratios[o]), u.at(o));
+    observed[o] = table_.Sample(table_type_[t.type], t.k, CellOf(entry, o, t.type), u.at(o));
   }
   return observed;
 }
 
-double ObjectSearchModel::TypeLikelihood(const SearchState& s, const double* ratios, int object,
-                                         int type, int observed_table_type) const {
-  const TrackedObject& t = s.objects[object];
-  return table_.Probability(table_type_[type], t.k, core::OcclusionLevel(ratios[object]),
-                            observed_table_type);
+double ObjectSearchModel::TypeLikelihood(const SearchState& s, const double*, int object, int type,
+                                         int observed_table_type) const {
+  return table_.Probability(table_type_[type], s.objects[object].k,
+                            ObservationCell(s, object, type), observed_table_type);
+}
+
+int ObjectSearchModel::ObservationCell(const SearchState& s, int object, int type) const {
+  return CellOf(Entry(s), object, type);
+}
+
+int ObjectSearchModel::CellOf(const CacheEntry& e, int object, int type) const {
+  return table_.scheme(table_type_[type]) == core::CellScheme::kRegions ? e.region_cells[object]
+                                                                         : e.levels[object];
 }
 
 StepResult ObjectSearchModel::Step(SearchState& s, std::uint64_t random, const SearchAction& a) const {
@@ -605,7 +632,8 @@ StepResult ObjectSearchModel::Step(SearchState& s, std::uint64_t random, const S
     std::uint64_t code = kNoObservation;
     if (t.present && IsAmbiguous(t.type)) {
       const double u = internal::UnitDouble(internal::SplitMix64(random + 0x632BE59BD9B4E019ULL * (o + 1)));
-      code = static_cast<std::uint64_t>(table_.Sample(table_type_[t.type], t.k, entry.levels[o], u));
+      const int reading = table_.Sample(table_type_[t.type], t.k, CellOf(entry, o, t.type), u);
+      code = static_cast<std::uint64_t>(reading == kNotSeen ? kNotSeenCode : reading);
     }
     key |= code << (4 * o);
   }
@@ -624,8 +652,9 @@ double ObjectSearchModel::ObservationProbability(const SearchState& next, const 
       if (code != kNoObservation) return 0.0;
       continue;
     }
-    if (code >= table_.num_types()) return 0.0;
-    p *= table_.Probability(table_type_[t.type], t.k, entry.levels[o], code);
+    if (code >= table_.num_types() && code != kNotSeenCode) return 0.0;
+    p *= table_.Probability(table_type_[t.type], t.k, CellOf(entry, o, t.type),
+                            code == kNotSeenCode ? kNotSeen : code);
   }
   return p;
 }

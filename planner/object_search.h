@@ -145,9 +145,10 @@ class ObjectSearchModel {
   using State = SearchState;
   using Action = SearchAction;
 
-  // @throws InputError when the table's dimensions do not match the shelf
-  // (orientation levels) and core (10 occlusion levels), or a catalog type
-  // used as target is not in the table.
+  // @throws InputError when the table's orientation levels do not match the
+  // shelf, it has more than 14 types (a reading is packed into 4 bits, 0xE
+  // being "not seen" and 0xF "no reading"), or a catalog type used as
+  // target is not in the table.
   ObjectSearchModel(core::Catalog catalog, core::Shelf shelf, ObservationTable table, int target_type,
                     ObjectSearchOptions options = {});
 
@@ -216,13 +217,22 @@ class ObjectSearchModel {
   // episode ends (the declarations end it).
   bool Apply(SearchState& s, const SearchAction& a, double* reward) const;
   double Reward(const SearchState& s, const SearchAction& a) const;
-  // The observed type of each object as a *table* index (-1 for objects no
-  // longer on the shelf) for uniform random numbers u[o].
+  // The reading of each object for uniform random numbers u[o]: a *table*
+  // type index, kNotSeen (the table's "not seen" outcome), or kNoReading
+  // for objects no longer on the shelf.
   std::vector<int> SampleObservedTypes(const SearchState& s, const std::vector<double>& u) const;
-  // p(observed table type | catalog type, theta, occlusion level) of object
-  // o of s if its type were `type`; ratios are s's occlusion ratios.
+  // p(reading | catalog type, theta, observation cell) of object o of s if
+  // its type were `type`; the reading is a table type index or kNotSeen.
+  // ratios are s's occlusion ratios (kept for the callers; the cell comes
+  // from ObservationCell).
   double TypeLikelihood(const SearchState& s, const double* ratios, int object, int type,
                         int observed_table_type) const;
+  // The table's observation cell of object o of s (on the shelf) were its
+  // type `type`: the table's cell scheme for that type decides, whole-object
+  // level or per-colour-region levels, computed from s's geometry exactly
+  // as core::RegionOcclusions computes datagen's labels (memoised by
+  // geometry).
+  int ObservationCell(const SearchState& s, int object, int type) const;
   int TableType(int type) const { return table_type_[type]; }
 
   // DESPOT model interface (despot.h).
@@ -296,6 +306,7 @@ class ObjectSearchModel {
   std::vector<std::vector<int>> class_types_;
   std::vector<int> table_type_;      // catalog index -> table index, -1 if absent
   std::vector<int> catalog_of_table_;  // table index -> catalog index, -1 if absent
+  std::vector<bool> class_has_regions_;  // shape class -> holds a type of kRegions cells
   // Footprints centred at the origin per (type, orientation), their y
   // extents and circumradii.
   std::vector<core::Footprint> footprints_;
@@ -335,8 +346,14 @@ class ObjectSearchModel {
     bool used = false;
     GeometryKey key;
     std::array<double, core::kMaxObjects> ratios{};
-    std::array<std::int8_t, core::kMaxObjects> levels{};  // core::OcclusionLevel of the ratios
+    // Observation cells: the whole-object level of the ratios (the table's
+    // kWhole cell) and the per-colour-region cell (its kRegions cell, for
+    // objects whose shape class holds a kRegions type; 0 otherwise).
+    std::array<std::int8_t, core::kMaxObjects> levels{};
+    std::array<std::int8_t, core::kMaxObjects> region_cells{};
   };
+  // The cell of object o in entry e were its type `type`.
+  int CellOf(const CacheEntry& e, int object, int type) const;
   struct MovesEntry {
     bool used = false;
     GeometryKey key;

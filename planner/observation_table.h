@@ -1,14 +1,20 @@
-// The learned observation model p(t' | t, theta, occl) of the paper's eq. 3,
-// as the planner holds it in memory: a dense table of probabilities
-// [t][theta][occl][t'] with the effective sample count of each row.
-// Standard library only; table_reader.h loads it from the binary format of
-// tables/FORMAT.md.
+// The learned observation model of the paper's eq. 3, extended by issue 13:
+// p(t' | t, theta, cell) over the observed types t' and the outcome "not
+// seen" (no cluster showed the object), as a dense table with the effective
+// sample count of each row. The cell is the object's occlusion discretised
+// by its type's core::CellScheme (core/region_occlusion.h): the whole
+// object's eq. 2 level for a single-colour type, the levels of its two
+// colour regions for a two-colour one. Standard library and core only; the
+// one table type of the toolkit (tables/ writes and fits it, table_reader.h
+// loads it from the binary format of tables/FORMAT.md).
 #pragma once
 
 #include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
+
+#include "core/region_occlusion.h"
 
 namespace actsee::planner {
 
@@ -22,31 +28,57 @@ inline constexpr int kNotSeen = -2;
 class ObservationTable {
  public:
   ObservationTable() = default;
-  // A table whose every row is uniform, with zero counts.
-  // @throws std::invalid_argument for non-positive dimensions or a name list
+  // A table whose every row is uniform over the types with P(not seen) = 0,
+  // and zero counts. Type t has core::CellCount(schemes[t], whole_levels,
+  // region_levels) cells.
+  // @throws actsee::InputError for non-positive dimensions or a scheme list
   // whose size is not the number of types.
-  ObservationTable(std::vector<std::string> type_names, int theta_levels,
-                   int occlusion_levels);
+  ObservationTable(std::vector<std::string> type_names, std::vector<core::CellScheme> schemes,
+                   int theta_levels, int whole_levels = core::kOcclusionLevels,
+                   int region_levels = core::kRegionLevels);
+
+  // The same with every type of the kWhole scheme (`whole_levels` cells).
+  ObservationTable(std::vector<std::string> type_names, int theta_levels, int whole_levels)
+      : ObservationTable(type_names,
+                         std::vector<core::CellScheme>(type_names.size(), core::CellScheme::kWhole),
+                         theta_levels, whole_levels) {}
 
   int num_types() const { return static_cast<int>(type_names_.size()); }
   int theta_levels() const { return theta_levels_; }
-  int occlusion_levels() const { return occlusion_levels_; }
+  // Cells of the kWhole scheme (eq. 2 levels) and levels per colour region
+  // of the kRegions scheme.
+  int whole_levels() const { return whole_levels_; }
+  int region_levels() const { return region_levels_; }
   const std::vector<std::string>& type_names() const { return type_names_; }
+  const std::vector<core::CellScheme>& schemes() const { return schemes_; }
+  core::CellScheme scheme(int t_true) const { return schemes_.at(t_true); }
+  // The number of observation cells of true type t (the cell axis of its rows).
+  int cells(int t_true) const;
+  // Entries per row: num_types() readings, then P(not seen).
+  int row_size() const { return num_types() + 1; }
+  std::size_t num_rows() const { return counts_.size(); }
 
-  // p(t_observed | t_true, theta, occl). Arguments are range-checked.
-  double Probability(int t_true, int theta, int occl, int t_observed) const;
-  // Pointer to the num_types() probabilities of one row.
-  const float* Row(int t_true, int theta, int occl) const;
-  // Sets a row. @throws std::invalid_argument unless it has num_types()
-  // finite non-negative entries summing to 1 within 1e-4.
-  void SetRow(int t_true, int theta, int occl, const std::vector<float>& probabilities);
-  std::uint32_t Count(int t_true, int theta, int occl) const;
-  void SetCount(int t_true, int theta, int occl, std::uint32_t count);
+  // p(observed | t_true, theta, cell); observed is a type index or
+  // kNotSeen. Arguments are range-checked (std::out_of_range).
+  double Probability(int t_true, int theta, int cell, int observed) const;
+  double NotSeenProbability(int t_true, int theta, int cell) const {
+    return Probability(t_true, theta, cell, kNotSeen);
+  }
+  // Pointer to the row_size() entries of one row.
+  const float* Row(int t_true, int theta, int cell) const;
+  // Sets a row. @throws actsee::InputError unless it has row_size() finite
+  // non-negative entries summing to 1 within 1e-4.
+  void SetRow(int t_true, int theta, int cell, const std::vector<float>& probabilities);
+  std::uint32_t Count(int t_true, int theta, int cell) const;
+  void SetCount(int t_true, int theta, int cell, std::uint32_t count);
 
-  // Samples t' for a uniform random number u in [0, 1).
-  int Sample(int t_true, int theta, int occl, double u) const;
+  // Samples a type index or kNotSeen for a uniform random number u in [0, 1).
+  int Sample(int t_true, int theta, int cell, double u) const;
 
-  // Flat storage in the file's order: [t][theta][occl][t'] and [t][theta][occl].
+  // Position of a row in the flat storage, which is the file's order: for
+  // each t, for each theta, for each of its cells(t) cells.
+  std::size_t RowIndex(int t_true, int theta, int cell) const;
+  // Flat storage: row_size() probabilities per row, and one count per row.
   const std::vector<float>& probabilities() const { return probabilities_; }
   const std::vector<std::uint32_t>& counts() const { return counts_; }
 
@@ -56,11 +88,12 @@ class ObservationTable {
   const std::map<std::string, std::string>& provenance() const { return provenance_; }
 
  private:
-  std::size_t RowIndex(int t_true, int theta, int occl) const;
-
   std::vector<std::string> type_names_;
+  std::vector<core::CellScheme> schemes_;
   int theta_levels_ = 0;
-  int occlusion_levels_ = 0;
+  int whole_levels_ = 0;
+  int region_levels_ = 0;
+  std::vector<std::size_t> first_row_;  // per type: index of its (theta 0, cell 0) row
   std::vector<float> probabilities_;
   std::vector<std::uint32_t> counts_;
   std::map<std::string, std::string> provenance_;

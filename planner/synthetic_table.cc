@@ -7,13 +7,14 @@ namespace actsee::planner {
 
 ObservationTable MakeSyntheticTable(const core::Catalog& catalog, int theta_levels) {
   const int n = catalog.size();
-  ObservationTable table(catalog.Names(), theta_levels, core::kOcclusionLevels);
+  ObservationTable table(catalog.Names(),
+                         std::vector<core::CellScheme>(n, core::CellScheme::kWhole), theta_levels);
   const auto pink_blue = catalog.Find("pink_blue");
   const auto yellow_blue = catalog.Find("yellow_blue");
   for (int t = 0; t < n; ++t) {
     for (int occl = 0; occl < core::kOcclusionLevels; ++occl) {
       const double correct = 1.0 - occl / 10.0;
-      std::vector<float> row(n, 0.0f);
+      std::vector<float> row(n + 1, 0.0f);  // the last entry, P(not seen), stays 0
       if (n == 1) {
         row[0] = 1.0f;
       } else if (pink_blue && yellow_blue && t == *pink_blue && occl >= 5) {

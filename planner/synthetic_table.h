@@ -3,7 +3,8 @@
 // with probability 1 - occl/10; the rest is spread evenly over the other
 // types, except that a pink_blue at least half hidden (occlusion level >= 5)
 // is taken to show only its blue half and is read as yellow_blue with all
-// of the rest. Orientation does not matter in this table.
+// of the rest. Orientation does not matter in this table, every type has
+// the whole-object cells (the eq. 2 levels) and P(not seen) is 0.
 #pragma once
 
 #include "core/catalog.h"

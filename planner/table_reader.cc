@@ -297,9 +297,12 @@ ObservationTable ParseObservationTable(std::string_view bytes, const std::string
   for (std::size_t r = 0; r < rows; ++r) counts[r] = cursor.U32("count");
 
   // Every check has passed: only now is the table built.
-  ObservationTable table(std::move(type_names), static_cast<int>(thetas),
-                         static_cast<int>(occls));
-  std::vector<float> row(types);
+  // Version 1 knows no cells nor "not seen": every type gets the whole-
+  // object cells (its occlusion levels) and P(not seen) = 0.
+  ObservationTable table(std::move(type_names),
+                         std::vector<core::CellScheme>(types, core::CellScheme::kWhole),
+                         static_cast<int>(thetas), static_cast<int>(occls));
+  std::vector<float> row(types + 1, 0.0f);
   for (std::uint32_t t = 0; t < types; ++t) {
     for (std::uint32_t h = 0; h < thetas; ++h) {
       for (std::uint32_t o = 0; o < occls; ++o) {

@@ -29,16 +29,18 @@ void Check(const std::string& bytes) {
     const actsee::planner::ObservationTable table =
         actsee::planner::ParseObservationTable(bytes, "fuzz");
     // A table that parses is whole and valid.
-    const std::size_t rows = static_cast<std::size_t>(table.num_types()) *
-                             table.theta_levels() * table.occlusion_levels();
-    if (table.probabilities().size() != rows * table.num_types() ||
+    std::size_t rows = 0;
+    for (int t = 0; t < table.num_types(); ++t) {
+      rows += static_cast<std::size_t>(table.theta_levels()) * table.cells(t);
+    }
+    if (table.probabilities().size() != rows * table.row_size() ||
         table.counts().size() != rows) {
       std::abort();
     }
     for (std::size_t r = 0; r < rows; ++r) {
       double sum = 0.0;
-      for (int u = 0; u < table.num_types(); ++u) {
-        const float p = table.probabilities()[r * table.num_types() + u];
+      for (int u = 0; u < table.row_size(); ++u) {
+        const float p = table.probabilities()[r * table.row_size() + u];
         if (!std::isfinite(p) || p < 0.0f) std::abort();
         sum += p;
       }

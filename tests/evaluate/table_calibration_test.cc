@@ -37,11 +37,11 @@ TEST(TableCalibrationTest, AddOneRowsAreHandWorked) {
 
 TEST(TableCalibrationTest, MeanLogLikelihoodIsTheExpectationUnderQ) {
   auto table = TwoTypes();
-  table.SetRow(0, 0, 0, {0.75f, 0.25f});
+  table.SetRow(0, 0, 0, {0.75f, 0.25f, 0.0f});
   const double expected = (3 * std::log(0.75) + 0.5 * std::log(0.75) + 0.5 * std::log(0.25)) / 4;
   EXPECT_NEAR(MeanLogLikelihood(table, FourSamples()), expected, 1e-7);
   // A zero where q has mass is floored, not -inf.
-  table.SetRow(0, 0, 0, {0.0f, 1.0f});
+  table.SetRow(0, 0, 0, {0.0f, 1.0f, 0.0f});
   EXPECT_TRUE(std::isfinite(MeanLogLikelihood(table, FourSamples())));
 }
 
@@ -57,8 +57,8 @@ TEST(TableCalibrationTest, CrossValidationScoresEachFoldOnTheOthers) {
 
 TEST(TableCalibrationTest, ReliabilityBinsAndDisagreement) {
   auto table = TwoTypes(1, 2);
-  table.SetRow(0, 0, 0, {0.75f, 0.25f});
-  table.SetRow(0, 0, 1, {1.0f, 0.0f});
+  table.SetRow(0, 0, 0, {0.75f, 0.25f, 0.0f});
+  table.SetRow(0, 0, 1, {1.0f, 0.0f, 0.0f});
   table.SetCount(0, 0, 1, 17);
   auto s = FourSamples();
   CalibrationSample exact;  // cell (0, 0, 1), q matches the table exactly
@@ -94,8 +94,9 @@ TEST(TableCalibrationTest, GeneratingTableBeatsAddOneOnSparseData) {
   for (int t = 0; t < 3; ++t) {
     for (int th = 0; th < 4; ++th) {
       for (int o = 0; o < 4; ++o) {
-        std::vector<float> row(3, 0.05f);
+        std::vector<float> row(4, 0.05f);
         row[t] = 0.9f;
+        row[3] = 0.0f;  // never "not seen"
         truth.SetRow(t, th, o, row);
       }
     }

@@ -1,4 +1,4 @@
-actsee_add_test(table_reader_test SOURCES table_reader_test.cc LIBS actsee::planner)
+actsee_add_test(table_reader_test SOURCES table_reader_test.cc observation_table_test.cc LIBS actsee::planner)
 # Tests of the embedded planner (planner/), mirroring its files.
 actsee_add_test(planner_despot_test SOURCES despot_test.cc LIBS actsee::planner)
 actsee_add_test(planner_hungarian_test SOURCES hungarian_test.cc LIBS actsee::planner)

@@ -121,7 +121,9 @@ TEST(TableReaderTest, ReadsEveryFieldOfAHandBuiltFile) {
   ASSERT_EQ(table.num_types(), 2);
   EXPECT_EQ(table.type_names(), (std::vector<std::string>{"red", "green"}));
   EXPECT_EQ(table.theta_levels(), 1);
-  EXPECT_EQ(table.occlusion_levels(), 2);
+  EXPECT_EQ(table.whole_levels(), 2);
+  EXPECT_EQ(table.cells(0), 2);
+  EXPECT_EQ(table.NotSeenProbability(0, 0, 1), 0.0);  // version 1: never "not seen"
   EXPECT_EQ(table.Probability(0, 0, 0, 0), 0.75);
   EXPECT_EQ(table.Probability(0, 0, 1, 1), 0.5);
   EXPECT_EQ(table.Probability(1, 0, 0, 1), 0.875);

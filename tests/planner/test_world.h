@@ -41,7 +41,8 @@ inline ObservationTable NoisyBoxTable() {
   const core::Shelf shelf;
   ObservationTable table = MakeSyntheticTable(catalog, shelf.theta_levels);
   for (int t : {kPinkBlue, kYellowBlue}) {
-    std::vector<float> row(catalog.size(), 0.025f);
+    std::vector<float> row(catalog.size() + 1, 0.025f);
+    row.back() = 0.0f;  // never "not seen"
     row[t] = 0.8f;
     row[t == kPinkBlue ? kYellowBlue : kPinkBlue] = 0.1f;
     for (int k = 0; k < shelf.theta_levels; ++k) {

@@ -25,8 +25,11 @@ TableData FromPlanner(const planner::ObservationTable& t) {
   TableData d;
   d.type_names = t.type_names();
   d.theta_levels = t.theta_levels();
-  d.occlusion_levels = t.occlusion_levels();
-  d.probabilities = t.probabilities();
+  d.occlusion_levels = t.whole_levels();
+  for (std::size_t r = 0; r < t.num_rows(); ++r) {
+    const float* row = t.probabilities().data() + r * t.row_size();
+    d.probabilities.insert(d.probabilities.end(), row, row + t.num_types());
+  }
   d.counts = t.counts();
   d.provenance = t.provenance();
   return d;
@@ -60,12 +63,14 @@ TableData RandomTable(std::mt19937_64& rng) {
 void ExpectSameTable(const TableData& written, const planner::ObservationTable& read) {
   EXPECT_EQ(read.type_names(), written.type_names);
   EXPECT_EQ(read.theta_levels(), written.theta_levels);
-  EXPECT_EQ(read.occlusion_levels(), written.occlusion_levels);
+  EXPECT_EQ(read.whole_levels(), written.occlusion_levels);
   EXPECT_EQ(read.provenance(), written.provenance);
-  ASSERT_EQ(read.probabilities().size(), written.probabilities.size());
+  const std::size_t n = written.type_names.size();
+  ASSERT_EQ(read.probabilities().size(), written.probabilities.size() / n * (n + 1));
   for (std::size_t i = 0; i < written.probabilities.size(); ++i) {
     // Bit for bit, not merely close.
-    ASSERT_EQ(std::memcmp(&read.probabilities()[i], &written.probabilities[i], 4), 0) << i;
+    const std::size_t at = i / n * (n + 1) + i % n;
+    ASSERT_EQ(std::memcmp(&read.probabilities()[at], &written.probabilities[i], 4), 0) << i;
   }
   EXPECT_EQ(read.counts(), written.counts);
   for (int t = 0; t < written.num_types(); ++t) {
