@@ -69,16 +69,16 @@ ObservationTable WeakBoxTable() {
   const core::Catalog catalog = core::Catalog::Default();
   const core::Shelf shelf;
   ObservationTable table = MakeSyntheticTable(catalog, shelf.theta_levels);
-  std::vector<float> pink(catalog.size(), 0.0f), yellow(catalog.size(), 0.025f);
+  // One entry per type and one for 'not seen' (never, here).
+  std::vector<float> pink(catalog.size() + 1, 0.0f), yellow(catalog.size() + 1, 0.025f);
+  yellow[catalog.size()] = 0.0f;
   pink[kPinkBlue] = 0.5f;
   pink[kYellowBlue] = 0.5f;
   yellow[kPinkBlue] = 0.0f;
   yellow[kYellowBlue] = 0.9f;
   for (int k = 0; k < shelf.theta_levels; ++k) {
-    for (int occl = 0; occl < core::kOcclusionLevels; ++occl) {
-      table.SetRow(kPinkBlue, k, occl, pink);
-      table.SetRow(kYellowBlue, k, occl, yellow);
-    }
+    for (int cell = 0; cell < table.cells(kPinkBlue); ++cell) table.SetRow(kPinkBlue, k, cell, pink);
+    for (int cell = 0; cell < table.cells(kYellowBlue); ++cell) table.SetRow(kYellowBlue, k, cell, yellow);
   }
   return table;
 }
