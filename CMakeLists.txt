@@ -2,7 +2,7 @@
 # One library target per folder (DESIGN.md section 2); heavy dependencies stay
 # PRIVATE to the folder that needs them.
 cmake_minimum_required(VERSION 3.22)
-project(actsee VERSION 0.1.0 LANGUAGES C CXX)
+project(actsee VERSION 0.2.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -12,11 +12,14 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(ACTSEE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(ACTSEE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(ACTSEE_WERROR "Treat warnings as errors" OFF)
+option(ACTSEE_BUILD_PYTHON "Build the Python module (when pybind11 and Python 3 are found)" ON)
+option(ACTSEE_INSTALL "Install rules and the CMake package (docs/embedding.md)" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(ActseeWarnings)
 include(ActseeLibrary)
 include(ActseeDependencies)
+include(ActseeInstall)
 
 add_subdirectory(core)
 # Folders below are added as they get real code (never as empty stubs).
@@ -26,6 +29,14 @@ foreach(stage datagen models train tables planner evaluate perception pipeline)
   endif()
 endforeach()
 add_subdirectory(apps)
+if(ACTSEE_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+if(ACTSEE_INSTALL)
+  install(DIRECTORY configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/actsee/configs COMPONENT data)
+  install(DIRECTORY scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/actsee/scenarios COMPONENT data)
+  actsee_write_package()
+endif()
 
 if(ACTSEE_BUILD_TESTS)
   enable_testing()

@@ -11,3 +11,6 @@ target_link_libraries(actsee PRIVATE
   actsee::tables actsee::planner actsee::perception actsee::pipeline_stages
   CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 actsee_set_warnings(actsee)
+if(ACTSEE_INSTALL)
+  install(TARGETS actsee RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT tools)
+endif()

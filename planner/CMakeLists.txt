@@ -9,6 +9,8 @@ add_library(actsee_planner
   object_search.cc
   object_search_bounds.cc
   observation_table.cc
+  plan_runs.cc
+  robot_planner.cc
   table_reader.cc
   policies.cc
   rock_sample.cc
@@ -17,3 +19,9 @@ add_library(actsee_planner
 add_library(actsee::planner ALIAS actsee_planner)
 target_link_libraries(actsee_planner PUBLIC actsee::core)
 actsee_set_warnings(actsee_planner)
+
+# The installed package's planner component: std + core only (cmake/ActseeInstall.cmake).
+set_target_properties(actsee_planner PROPERTIES POSITION_INDEPENDENT_CODE ON)
+if(ACTSEE_INSTALL)
+  actsee_install_component(planner TARGETS actsee_planner HEADER_DIRS planner REQUIRES core)
+endif()

@@ -120,7 +120,12 @@ core::Camera LoadCamera(const std::string& path) {
 
 core::Scene LoadScene(const std::string& path, const core::Catalog& catalog,
                       const core::Shelf& shelf, double margin_cm) {
-  const Field root = Root(path);
+  return SceneFromYaml(LoadFile(path), path, catalog, shelf, margin_cm);
+}
+
+core::Scene SceneFromYaml(const YAML::Node& node, const std::string& path, const core::Catalog& catalog,
+                          const core::Shelf& shelf, double margin_cm) {
+  const Field root(node, path, "");
   root.ExpectMap({"description", "target", "objects"});
   core::Scene scene;
   const Field target = root.Child("target");

@@ -5,6 +5,8 @@
 
 #include <string>
 
+#include <yaml-cpp/yaml.h>
+
 #include "core/camera.h"
 #include "core/catalog.h"
 #include "core/scene.h"
@@ -24,6 +26,11 @@ core::Camera LoadCamera(const std::string& path);
 core::Scene LoadScene(const std::string& path, const core::Catalog& catalog,
                       const core::Shelf& shelf,
                       double margin_cm = core::kInitialSceneMarginCm);
+
+// The same checks on a scene already parsed or built in memory (the Python
+// module's scene dict); `name` stands for the file in messages.
+core::Scene SceneFromYaml(const YAML::Node& root, const std::string& name, const core::Catalog& catalog,
+                          const core::Shelf& shelf, double margin_cm = core::kInitialSceneMarginCm);
 
 // Writes a scene file that LoadScene reads back to the same scene.
 std::string SceneToYaml(const core::Scene& scene, const core::Catalog& catalog,

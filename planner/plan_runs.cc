@@ -1,0 +1,110 @@
+// The runs of `actsee plan`: the model and planner made once, N seeded
+// episodes, their summary and the clairvoyant bounds.
+#include "planner/plan_runs.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+#include "planner/policies.h"
+
+namespace actsee::planner {
+
+void CheckSceneFitsTable(const core::Scene& scene, const core::Catalog& catalog, const ObservationTable& table,
+                         const std::string& scenario_name, const std::string& table_name) {
+  const auto& names = table.type_names();
+  for (std::size_t o = 0; o < scene.objects.size(); ++o) {
+    const std::string& name = catalog.type(scene.objects[o].type).name;
+    if (std::find(names.begin(), names.end(), name) == names.end()) {
+      throw InputError(scenario_name + ": objects[" + std::to_string(o) + "].type " + name + " is not in the table " +
+                       table_name);
+    }
+  }
+}
+
+bool PlanRunsOptions::IsValid(std::string* why) const {
+  auto fail = [why](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (runs < 1) return fail("runs: must be >= 1, got " + std::to_string(runs));
+  if (step_cap < 1) return fail("step_cap: must be >= 1, got " + std::to_string(step_cap));
+  return true;
+}
+
+std::string PlanText(const ClairvoyantResult& r) {
+  std::string plan;
+  for (const auto& a : r.plan) plan += (plan.empty() ? "" : " ") + ActionName(a);
+  return r.stalls ? plan + " (last two repeated forever)" : plan;
+}
+
+PlanRunsSummary RunPlanRuns(const core::Catalog& catalog, const core::Shelf& shelf, const core::Scene& scene,
+                            ObservationTable table, const RobotPlannerOptions& planner,
+                            const PlanRunsOptions& options, const std::string& scenario_name,
+                            const std::string& table_name, const EpisodeRunner& runner,
+                            const std::function<void(const ObjectSearchModel&)>& model_hook) {
+  std::string why;
+  if (!options.IsValid(&why)) throw InputError("plan options: " + why);
+  if (!planner.IsValid(&why)) throw InputError("planner options: " + why);
+  CheckSceneFitsTable(scene, catalog, table, scenario_name, table_name);
+  ObjectSearchOptions model_options;
+  model_options.max_expanded_moves = planner.expand;
+  const ObjectSearchModel model(catalog, shelf, std::move(table), scene.target_type, model_options);
+  const SearchState truth = model.FromScene(scene);
+  PlanRunsSummary summary;
+  summary.clairvoyant = ClairvoyantValue(model, truth);
+  ClairvoyantOptions unfiltered;
+  unfiltered.moves = ClairvoyantMoves::kUnfiltered;
+  summary.clairvoyant_unfiltered = ClairvoyantValue(model, truth, unfiltered);
+
+  const std::unique_ptr<SearchPolicy> policy = MakeRobotPolicy(planner, model);
+  auto* despot = dynamic_cast<DespotPolicy*>(policy.get());
+  if (model_hook) model_hook(model);
+  EpisodeOptions episode_options;
+  episode_options.step_cap = options.step_cap;
+  episode_options.record_trace = options.record_trace;
+  int successes = 0;
+  long long steps = 0;
+  double planning_ms = 0.0;
+  for (int run = 0; run < options.runs; ++run) {
+    const std::uint64_t run_seed = internal::SplitMix64(options.seed * 1000003ULL + run);
+    if (despot) despot->set_seed(internal::SplitMix64(run_seed));
+    // DESPOT's pools: count the steps that filled one, through the policy's
+    // last result after each of its steps.
+    struct Watch : SearchPolicy {
+      SearchPolicy& inner;
+      DespotPolicy* despot;
+      int full = 0;
+      Watch(SearchPolicy& p, DespotPolicy* d) : inner(p), despot(d) {}
+      std::string name() const override { return inner.name(); }
+      SearchAction Act(const TypeBelief& b, const SearchState& g, int step) override {
+        const SearchAction a = inner.Act(b, g, step);
+        if (despot && despot->last_result().status == SearchStatus::kMemoryFull) ++full;
+        return a;
+      }
+    } watch(*policy, despot);
+    EpisodeResult r = runner ? runner(model, truth, watch, run, run_seed, episode_options)
+                             : RunEpisode(model, truth, watch, run_seed, episode_options);
+    summary.memory_full_steps += watch.full;
+    successes += r.success ? 1 : 0;
+    summary.step_cap_hits += r.step_cap_hit ? 1 : 0;
+    steps += r.steps;
+    planning_ms += r.planning_ms;
+    summary.episodes.push_back(std::move(r));
+  }
+  double mean = 0.0;
+  for (const EpisodeResult& r : summary.episodes) mean += r.discounted_reward;
+  mean /= summary.episodes.size();
+  double var = 0.0;
+  for (const EpisodeResult& r : summary.episodes) var += (r.discounted_reward - mean) * (r.discounted_reward - mean);
+  summary.runs = options.runs;
+  summary.mean_discounted_reward = mean;
+  summary.std_discounted_reward = summary.episodes.size() > 1 ? std::sqrt(var / (summary.episodes.size() - 1)) : 0.0;
+  summary.success_rate = static_cast<double>(successes) / options.runs;
+  summary.mean_steps = static_cast<double>(steps) / options.runs;
+  summary.mean_planning_ms_per_step = steps > 0 ? planning_ms / steps : 0.0;
+  summary.max_nodes = despot ? ToDespotOptions(planner).max_value_nodes : 0;
+  return summary;
+}
+
+}  // namespace actsee::planner

@@ -1,0 +1,71 @@
+// The runs of `actsee plan` (and of actsee.plan in Python, which must give
+// the same numbers): N seeded episodes of one planner on one scene, their
+// summary, and the clairvoyant bounds beside it. One place, so that the
+// command line and the bindings cannot drift apart.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/catalog.h"
+#include "core/scene.h"
+#include "planner/clairvoyant.h"
+#include "planner/episode.h"
+#include "planner/object_search.h"
+#include "planner/observation_table.h"
+#include "planner/robot_planner.h"
+
+namespace actsee::planner {
+
+// @throws InputError "<scenario>: objects[2].type pink_blue is not in the
+// table <table>" for the first object whose type the table lacks.
+void CheckSceneFitsTable(const core::Scene& scene, const core::Catalog& catalog, const ObservationTable& table,
+                         const std::string& scenario_name, const std::string& table_name);
+
+struct PlanRunsOptions {
+  int runs = 100;
+  std::uint64_t seed = 1;  // run r: episode seed SplitMix64(seed * 1000003 + r), DESPOT's its SplitMix64
+  int step_cap = 30;
+  bool record_trace = false;
+  bool IsValid(std::string* why) const;  // names the field
+};
+
+struct PlanRunsSummary {
+  int runs = 0;
+  double mean_discounted_reward = 0.0;
+  double std_discounted_reward = 0.0;  // sample standard deviation (n - 1)
+  double success_rate = 0.0;
+  double mean_steps = 0.0;
+  double mean_planning_ms_per_step = 0.0;
+  int step_cap_hits = 0;
+  int memory_full_steps = 0;  // steps whose DESPOT search filled a node pool
+  int max_nodes = 0;          // DESPOT's pools (0 for greedy and out-only)
+  ClairvoyantResult clairvoyant;             // filtered: the planners' own moves
+  ClairvoyantResult clairvoyant_unfiltered;  // every move
+  std::vector<EpisodeResult> episodes;       // per run, traces when record_trace
+};
+
+// Runs one episode with the policy: the table-sampled loop (RunEpisode) by
+// default; the command line passes its perception-in-the-loop runner.
+using EpisodeRunner = std::function<EpisodeResult(const ObjectSearchModel& model, const SearchState& truth,
+                                                  SearchPolicy& policy, int run, std::uint64_t seed,
+                                                  const EpisodeOptions& options)>;
+
+// Makes the planner of `planner` on a model of the scene and runs it.
+// `model_hook`, when given, sees the model before the runs (the command line
+// builds its perception runner on it).
+// @throws InputError for invalid options (naming the field) or a table that
+// does not fit the scene (CheckSceneFitsTable, ObjectSearchModel).
+PlanRunsSummary RunPlanRuns(const core::Catalog& catalog, const core::Shelf& shelf, const core::Scene& scene,
+                            ObservationTable table, const RobotPlannerOptions& planner,
+                            const PlanRunsOptions& options, const std::string& scenario_name,
+                            const std::string& table_name, const EpisodeRunner& runner = {},
+                            const std::function<void(const ObjectSearchModel&)>& model_hook = {});
+
+// "MOVE_INSIDE(1, 10, 5) DECLARE_FIND(0)"; a plan that moves forever ends
+// with " (last two repeated forever)".
+std::string PlanText(const ClairvoyantResult& result);
+
+}  // namespace actsee::planner

@@ -1,0 +1,330 @@
+// actsee.Planner, actsee.Belief and actsee.plan: the robot-loop planner of
+// planner/robot_planner.h and the runs of `actsee plan` (planner/plan_runs.h),
+// whose dict has the keys and numbers of `actsee plan --json`.
+#include <chrono>
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include "core/error.h"
+#include "core/yaml/world_files.h"
+#include "planner/plan_runs.h"
+#include "planner/robot_planner.h"
+#include "planner/synthetic_table.h"
+#include "planner/table_reader.h"
+#include "python/bindings.h"
+
+namespace actsee::python {
+namespace {
+
+using planner::ActionKind;
+using planner::SearchAction;
+
+const char* KindName(ActionKind kind) {
+  switch (kind) {
+    case ActionKind::kMoveInside: return "move_inside";
+    case ActionKind::kMoveOutside: return "move_outside";
+    case ActionKind::kDeclareFind: return "declare_find";
+    case ActionKind::kDeclareNone: return "declare_none";
+  }
+  return "";
+}
+
+// A table argument: a Table, a path, or "builtin:synthetic" (as the command line's --table).
+PyTable TableArgument(const py::object& table, const World& world) {
+  if (py::isinstance<PyTable>(table)) return table.cast<PyTable>();
+  if (py::isinstance<py::str>(table) && table.cast<std::string>() == "builtin:synthetic") {
+    return PyTable{planner::MakeSyntheticTable(world.catalog, world.shelf.theta_levels), "builtin:synthetic"};
+  }
+  const std::string path = PathArgument(table, "table");
+  return PyTable{planner::ReadObservationTable(path), path};
+}
+
+planner::RobotPlannerOptions Options(const std::string& name, const py::object& trials, const py::object& time_ms,
+                                     int scenarios, int depth, int rollout, int expand, const py::object& max_nodes,
+                                     std::uint64_t seed) {
+  if (!trials.is_none() && !time_ms.is_none()) throw InputError("trials and time_ms: give one budget, not both");
+  planner::RobotPlannerOptions o;
+  o.planner = name;
+  if (!trials.is_none()) o.trials = trials.cast<int>();
+  if (!time_ms.is_none()) o.time_ms = time_ms.cast<int>();
+  o.scenarios = scenarios;
+  o.depth = depth;
+  o.rollout = rollout;
+  o.expand = expand;
+  if (!max_nodes.is_none()) {
+    o.max_nodes = max_nodes.cast<int>();
+    if (o.max_nodes < 1) throw InputError("max_nodes: must be between 1 and 20000000, got " + std::to_string(o.max_nodes));
+  }
+  o.seed = seed;
+  std::string why;
+  if (!o.IsValid(&why)) throw InputError(why);
+  return o;
+}
+
+// The Python object owning a RobotPlanner and the world its scene came from.
+struct PyPlanner {
+  World world;
+  std::unique_ptr<planner::RobotPlanner> planner;
+};
+
+std::vector<int> Readings(const PyPlanner& p, const py::object& readings) {
+  std::vector<int> out;
+  if (readings.is_none()) return out;
+  if (py::isinstance<py::str>(readings) || !py::hasattr(readings, "__iter__")) {
+    throw InputError("readings: expected a list with one reading per object (a type name, None or a reading code)");
+  }
+  int index = 0;
+  for (const auto& r : readings) {
+    if (r.is_none()) {
+      out.push_back(planner::kNotSeen);
+    } else if (py::isinstance<py::str>(r)) {
+      out.push_back(p.planner->ReadingOf(r.cast<std::string>()));
+    } else if (py::isinstance<py::int_>(r) && !py::isinstance<py::bool_>(r)) {
+      out.push_back(r.cast<int>());
+    } else {
+      throw InputError("readings[" + std::to_string(index) + "]: expected a type name, None or a reading code, got " +
+                       py::repr(r).cast<std::string>());
+    }
+    ++index;
+  }
+  return out;
+}
+
+py::dict TraceLine(int run, const planner::TraceStep& t, const planner::ObservationTable& table) {
+  py::list observed;
+  for (int o : t.observed_types) {
+    if (o >= 0) {
+      observed.append(table.type_names()[o]);
+    } else {
+      observed.append(py::none());
+    }
+  }
+  py::dict d;
+  d["run"] = run;
+  d["step"] = t.step;
+  d["action"] = planner::ActionName(t.action);
+  d["reward"] = t.reward;
+  d["observed"] = observed;
+  d["p_target"] = t.p_target;
+  d["planning_ms"] = t.planning_ms;
+  return d;
+}
+
+}  // namespace
+
+void BindPlanner(py::module_& m) {
+  m.attr("NOT_SEEN") = planner::kNotSeen;
+  m.attr("NO_READING") = planner::kNoReading;
+
+  py::class_<SearchAction>(m, "Action", "A planner action (the paper's section III-B2).")
+      .def_property_readonly("kind", [](const SearchAction& a) { return KindName(a.kind); },
+                             "'move_inside', 'move_outside', 'declare_find' or 'declare_none'")
+      .def_property_readonly("object", [](const SearchAction& a) { return static_cast<int>(a.object); },
+                             "the object's index in the scene; -1 for declare_none")
+      .def_property_readonly("x", [](const SearchAction& a) { return static_cast<int>(a.i); }, "move_inside's goal cell x")
+      .def_property_readonly("y", [](const SearchAction& a) { return static_cast<int>(a.j); }, "move_inside's goal cell y")
+      .def_property_readonly("name", [](const SearchAction& a) { return planner::ActionName(a); },
+                             "'MOVE_INSIDE(2, 9, 4)', 'MOVE_OUTSIDE(1)', 'DECLARE_FIND(0)' or 'DECLARE_NONE'")
+      .def_static("move_inside", &planner::MoveInside, py::arg("object"), py::arg("x"), py::arg("y"))
+      .def_static("move_outside", &planner::MoveOutside, py::arg("object"))
+      .def_static("declare_find", &planner::DeclareFind, py::arg("object"))
+      .def_static("declare_none", &planner::DeclareNone)
+      .def("__eq__", [](const SearchAction& a, const SearchAction& b) { return a == b; })
+      .def("__repr__", [](const SearchAction& a) { return "<actsee.Action " + planner::ActionName(a) + ">"; });
+
+  py::class_<planner::PlanStep>(m, "Step", "What Planner.act returns: the action and how its search went.")
+      .def_readonly("action", &planner::PlanStep::action)
+      .def_property_readonly(
+          "status",
+          [](const planner::PlanStep& s) -> py::object {
+            if (!s.status) return py::none();
+            return py::str(planner::SearchStatusName(*s.status));
+          },
+          "how DESPOT's search ended (budget_spent, converged, memory_full, no_actions); None for greedy "
+          "and out-only")
+      .def_readonly("trials", &planner::PlanStep::trials)
+      .def_readonly("value_nodes", &planner::PlanStep::value_nodes)
+      .def_readonly("root_lower", &planner::PlanStep::root_lower)
+      .def_readonly("root_upper", &planner::PlanStep::root_upper)
+      .def_readonly("planning_ms", &planner::PlanStep::planning_ms)
+      .def("__repr__", [](const planner::PlanStep& s) { return "<actsee.Step " + s.action_name + ">"; });
+
+  py::class_<planner::RobotBelief>(m, "Belief",
+                                   "The planner's belief over the objects' types, with their poses. Made by "
+                                   "Planner.new_belief.")
+      .def_property_readonly("num_objects", &planner::RobotBelief::num_objects)
+      .def_property_readonly("step", &planner::RobotBelief::step, "steps taken (update calls)")
+      .def_property_readonly("ended", &planner::RobotBelief::ended, "True once a declaration was executed")
+      .def_property_readonly(
+          "target_probabilities",
+          [](const planner::RobotBelief& b) {
+            std::vector<double> p;
+            for (int o = 0; o < b.num_objects(); ++o) p.push_back(b.TargetProbability(o));
+            return p;
+          },
+          "P(object is the target), per object; 0 once it left the shelf")
+      .def_property_readonly("no_target_probability", &planner::RobotBelief::NoTargetProbability)
+      .def_property_readonly(
+          "on_shelf",
+          [](const planner::RobotBelief& b) {
+            std::vector<bool> on;
+            for (int o = 0; o < b.num_objects(); ++o) on.push_back(b.geometry().objects[o].present);
+            return on;
+          },
+          "per object, False once it was moved outside")
+      .def_property_readonly(
+          "poses",
+          [](const planner::RobotBelief& b) {
+            std::vector<std::tuple<int, int, int>> poses;
+            for (int o = 0; o < b.num_objects(); ++o) {
+              const auto& t = b.geometry().objects[o];
+              poses.emplace_back(t.i, t.j, t.k);
+            }
+            return poses;
+          },
+          "per object (x, y, theta) as the executed moves left it");
+
+  py::class_<PyPlanner>(m, "Planner",
+                        "The embedded planner in a robot's loop (docs/embedding.md): new_belief, act, execute the\n"
+                        "action, update with one reading per object, repeat until a declaration. One thread at\n"
+                        "a time per Planner; act releases the GIL.")
+      .def(py::init([](const py::object& table, const py::object& scene, const std::string& name,
+                       const py::object& trials, const py::object& time_ms, int scenarios, int depth, int rollout,
+                       int expand, const py::object& max_nodes, std::uint64_t seed, const py::object& catalog,
+                       const py::object& shelf) {
+             const planner::RobotPlannerOptions options =
+                 Options(name, trials, time_ms, scenarios, depth, rollout, expand, max_nodes, seed);
+             PyScene s = SceneArgument(scene, LoadWorld(catalog, shelf), core::kPlannerMarginCm);
+             PyTable t = TableArgument(table, s.world);
+             auto p = std::make_unique<PyPlanner>();
+             p->world = s.world;
+             p->planner = std::make_unique<planner::RobotPlanner>(std::move(t.table), s.world.catalog,
+                                                                  s.world.shelf, s.scene, options);
+             return p;
+           }),
+           py::arg("table"), py::arg("scene"), py::arg("planner") = "despot", py::kw_only(),
+           py::arg("trials") = py::none(), py::arg("time_ms") = py::none(), py::arg("scenarios") = 100,
+           py::arg("depth") = 20, py::arg("rollout") = 3, py::arg("expand") = 0, py::arg("max_nodes") = py::none(),
+           py::arg("seed") = 1, py::arg("catalog") = py::none(), py::arg("shelf") = py::none(),
+           "table: a Table, a path or 'builtin:synthetic'; scene: a Scene, a path or a dict holding the\n"
+           "perceived poses (checked with the planner's 2 cm margin); planner: 'despot', 'greedy' or\n"
+           "'out-only'. DESPOT's budget is trials per step (reproducible) or time_ms (default 1000 ms),\n"
+           "not both. Raises actsee.Error for bad options, a scene the shelf refuses or a table that does\n"
+           "not fit the scene's types.")
+      .def(
+          "new_belief",
+          [](const PyPlanner& p, const py::object& readings) {
+            planner::RobotBelief b = p.planner->NewBelief();
+            if (!readings.is_none()) p.planner->Observe(b, Readings(p, readings));
+            return b;
+          },
+          py::arg("readings") = py::none(), py::keep_alive<0, 1>(),
+          "A uniform belief over each object's shape class at the perceived poses, with the first look's\n"
+          "readings fused when given (as in update).")
+      .def(
+          "observe",
+          [](const PyPlanner& p, planner::RobotBelief& b, const py::object& readings) {
+            p.planner->Observe(b, Readings(p, readings));
+          },
+          py::arg("belief"), py::arg("readings"), "Fuses a look made without acting (as update, no action).")
+      .def(
+          "act", [](PyPlanner& p, const planner::RobotBelief& b) { return p.planner->Act(b); }, py::arg("belief"),
+          py::call_guard<py::gil_scoped_release>(), "The next action for the belief, under the planner's budget.")
+      .def(
+          "update",
+          [](const PyPlanner& p, planner::RobotBelief& b, const SearchAction& done, const py::object& readings) {
+            p.planner->Update(b, done, Readings(p, readings));
+          },
+          py::arg("belief"), py::arg("action"), py::arg("readings") = py::none(),
+          "The robot executed `action` and then saw `readings`: one per object, a table type name, None\n"
+          "where the camera saw no cluster of it (NOT_SEEN), or NO_READING where nothing is to be fused.\n"
+          "After a declaration give no readings: the episode is over.")
+      .def(
+          "reading_of", [](const PyPlanner& p, const std::string& name) { return p.planner->ReadingOf(name); },
+          py::arg("type_name"), "The reading code (table type index) of a type name.")
+      .def_property_readonly(
+          "type_names", [](const PyPlanner& p) { return p.planner->model().table().type_names(); },
+          "the table's types: the names update accepts")
+      .def_property_readonly(
+          "max_nodes", [](const PyPlanner& p) { return p.planner->despot_options().max_value_nodes; },
+          "DESPOT's value- and action-node pools");
+
+  m.def(
+      "_time_act",
+      [](PyPlanner& p, const planner::RobotBelief& b, int steps) {
+        if (steps < 1) throw InputError("steps: must be >= 1, got " + std::to_string(steps));
+        std::vector<double> ms;
+        for (int k = 0; k < steps; ++k) {
+          const auto started = std::chrono::steady_clock::now();
+          p.planner->Act(b);
+          ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count());
+        }
+        return ms;
+      },
+      py::arg("planner"), py::arg("belief"), py::arg("steps"), py::call_guard<py::gil_scoped_release>(),
+      "For bench/python/step_overhead.py: the wall time in ms of `steps` calls of the C++ act on the belief,\n"
+      "timed in C++ (the reference a Python call of Planner.act is held against).");
+
+  m.def(
+      "plan",
+      [](const py::object& table, const py::object& scenario, const std::string& name, int runs, std::uint64_t seed,
+         const py::object& trials, const py::object& time_ms, const py::object& max_nodes, int scenarios, int depth,
+         int rollout, int expand, int step_cap, bool trace, const py::object& catalog, const py::object& shelf) {
+        const planner::RobotPlannerOptions options =
+            Options(name, trials, time_ms, scenarios, depth, rollout, expand, max_nodes, seed);
+        planner::PlanRunsOptions runs_options;
+        runs_options.runs = runs;
+        runs_options.seed = seed;
+        runs_options.step_cap = step_cap;
+        runs_options.record_trace = trace;
+        std::string why;
+        if (!runs_options.IsValid(&why)) throw InputError(why);
+        const World world = LoadWorld(catalog, shelf);
+        const std::string scenario_name = PathArgument(scenario, "scenario");
+        const core::Scene scene = yaml::LoadScene(scenario_name, world.catalog, world.shelf);
+        PyTable t = TableArgument(table, world);
+        planner::PlanRunsSummary s;
+        {
+          py::gil_scoped_release release;
+          s = planner::RunPlanRuns(world.catalog, world.shelf, scene, t.table, options, runs_options, scenario_name,
+                                   t.name);
+        }
+        py::dict out;
+        out["planner"] = name;
+        out["scenario"] = scenario_name;
+        out["runs"] = runs;
+        out["mean_discounted_reward"] = s.mean_discounted_reward;
+        out["std_discounted_reward"] = s.std_discounted_reward;
+        out["success_rate"] = s.success_rate;
+        out["mean_steps"] = s.mean_steps;
+        out["mean_planning_ms_per_step"] = s.mean_planning_ms_per_step;
+        out["clairvoyant_value"] = s.clairvoyant.value;
+        out["step_cap_hits"] = s.step_cap_hits;
+        out["clairvoyant_exact"] = s.clairvoyant.exact;
+        out["clairvoyant_plan"] = planner::PlanText(s.clairvoyant);
+        out["clairvoyant_unfiltered_value"] = s.clairvoyant_unfiltered.value;
+        out["clairvoyant_unfiltered_exact"] = s.clairvoyant_unfiltered.exact;
+        out["clairvoyant_unfiltered_plan"] = planner::PlanText(s.clairvoyant_unfiltered);
+        out["memory_full_steps"] = s.memory_full_steps;
+        out["max_nodes"] = s.max_nodes;
+        if (trace) {
+          py::list lines;
+          for (std::size_t run = 0; run < s.episodes.size(); ++run) {
+            for (const auto& step : s.episodes[run].trace) lines.append(TraceLine(static_cast<int>(run), step, t.table));
+          }
+          out["trace"] = lines;
+        }
+        return out;
+      },
+      py::arg("table"), py::arg("scenario"), py::arg("planner") = "despot", py::kw_only(), py::arg("runs") = 100,
+      py::arg("seed") = 1, py::arg("trials") = py::none(), py::arg("time_ms") = py::none(),
+      py::arg("max_nodes") = py::none(), py::arg("scenarios") = 100, py::arg("depth") = 20, py::arg("rollout") = 3,
+      py::arg("expand") = 0, py::arg("step_cap") = 30, py::arg("trace") = false, py::arg("catalog") = py::none(),
+      py::arg("shelf") = py::none(),
+      "`actsee plan --json` without the shell: the same keys and, for the same arguments and a trial\n"
+      "budget, the same numbers. table: a Table, a path or 'builtin:synthetic'; scenario: a scene file's\n"
+      "path. trace=True adds 'trace': the lines `--trace` writes, as dicts.");
+}
+
+}  // namespace actsee::python

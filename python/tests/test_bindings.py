@@ -1,0 +1,245 @@
+# The `actsee` Python module against the command line (issue 15): the same
+# numbers for the same arguments and seeds, the same one-line messages for
+# bad input, and a robot's loop through Planner.
+import os
+
+import numpy
+import pytest
+
+import actsee
+
+CASES = range(1, 9)
+
+
+def cli_error(result):
+    """The message the command line printed, without its 'actsee: ' prefix."""
+    line = result.stderr.strip()
+    assert line.startswith("actsee: ") and "\n" not in line, line
+    return line[len("actsee: "):]
+
+
+# --- plan: the same dict as `actsee plan --json`, to the last digit ---------
+
+def without_timing(d):
+    return {k: v for k, v in d.items() if k != "mean_planning_ms_per_step"}
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_plan_equals_cli_despot(cli, scenario, case):
+    args = dict(runs=3, seed=7, trials=30)
+    expected = cli.json("plan", "--table", "builtin:synthetic", "--scenario", scenario(case), "--planner",
+                        "despot", "--runs", 3, "--seed", 7, "--trials", 30, "--json")
+    got = actsee.plan("builtin:synthetic", scenario(case), "despot", **args)
+    assert list(got) == list(expected)  # same keys, same order
+    assert without_timing(got) == without_timing(expected)
+
+
+@pytest.mark.parametrize("name", ["greedy", "out-only"])
+def test_plan_equals_cli_baselines(cli, scenario, name):
+    expected = cli.json("plan", "--table", "builtin:synthetic", "--scenario", scenario(4), "--planner", name,
+                        "--runs", 5, "--seed", 2, "--json")
+    got = actsee.plan("builtin:synthetic", scenario(4), name, runs=5, seed=2)
+    assert without_timing(got) == without_timing(expected)
+
+
+def test_plan_trace_has_every_step(scenario):
+    got = actsee.plan("builtin:synthetic", scenario(2), "greedy", runs=2, seed=1, trace=True)
+    assert len(got["trace"]) == round(got["mean_steps"] * 2)
+    assert got["trace"][-1]["action"].startswith("DECLARE")
+
+
+def test_plan_with_a_table_file_equals_cli(cli, scenario, tmp_path):
+    table = tmp_path / "demo.ptab"
+    cli("tables", "synthetic", "--out", table)
+    expected = cli.json("plan", "--table", table, "--scenario", scenario(1), "--runs", 2, "--trials", 20, "--json")
+    got = actsee.plan(str(table), scenario(1), runs=2, trials=20)
+    assert without_timing(got) == without_timing(expected)
+    # A Table object in place of the path gives the same numbers.
+    again = actsee.plan(actsee.load_table(table), scenario(1), runs=2, trials=20)
+    assert without_timing(again) == without_timing(got)
+
+
+# --- tables and scenes --------------------------------------------------------
+
+def test_load_table_arrays(cli, tmp_path):
+    path = tmp_path / "demo.ptab"
+    cli("tables", "synthetic", "--out", path)
+    t = actsee.load_table(path)
+    assert t.axes == ("true_type", "theta", "occlusion", "observed_type")
+    n = len(t.type_names)
+    assert t.probabilities.shape == (n, t.theta_levels, t.occlusion_levels, n)
+    assert t.counts.shape == (n, t.theta_levels, t.occlusion_levels)
+    assert numpy.allclose(t.probabilities.sum(axis=3), 1.0, atol=1e-4)
+    shown = cli.json("tables", "show", path, "--json")
+    assert shown["type_names"] == t.type_names
+    cli_probabilities = numpy.array(shown["probabilities"], dtype=numpy.float32).reshape(t.probabilities.shape)
+    assert numpy.array_equal(cli_probabilities, t.probabilities)
+    from_memory = actsee.table_from_bytes(path.read_bytes(), "demo")
+    assert numpy.array_equal(from_memory.probabilities, t.probabilities)
+    assert numpy.array_equal(from_memory.counts, t.counts)
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_check_scene_equals_cli(cli, scenario, case):
+    expected = cli.json("scene", "check", scenario(case), "--json")
+    assert actsee.check_scene(scenario(case)) == expected
+
+
+def test_scene_from_dict_equals_file(scenario):
+    from_file = actsee.load_scene(scenario(4))
+    from_dict = actsee.load_scene(from_file.to_dict())
+    assert from_dict.to_dict() == from_file.to_dict()
+    a = actsee.check_scene(from_dict)
+    b = actsee.check_scene(from_file)
+    assert a["objects"] == b["objects"] and a["scene"] == "scene dict"
+
+
+# --- bad input: actsee.Error with the command line's message --------------
+
+def test_truncated_table_raises_the_cli_message(cli, scenario, tmp_path):
+    good = tmp_path / "demo.ptab"
+    cli("tables", "synthetic", "--out", good)
+    bad = tmp_path / "cut.ptab"
+    bad.write_bytes(good.read_bytes()[:100])
+    message = cli_error(cli("tables", "show", bad, expect=1))
+    with pytest.raises(actsee.Error) as e:
+        actsee.load_table(bad)
+    assert str(e.value) == message
+    with pytest.raises(actsee.Error) as e:
+        actsee.plan(str(bad), scenario(1), runs=1, trials=5)
+    assert str(e.value) == cli_error(cli("plan", "--table", bad, "--scenario", scenario(1), "--runs", 1,
+                                         "--trials", 5, expect=1))
+
+
+def test_scene_file_errors_raise_the_cli_message(cli, tmp_path):
+    bad = tmp_path / "off_shelf.yaml"
+    bad.write_text("target: pink_blue\nobjects:\n  - {type: pink_blue, x: 30, y: 8, theta: 0}\n")
+    message = cli_error(cli("scene", "check", bad, expect=1))
+    with pytest.raises(actsee.Error) as e:
+        actsee.check_scene(bad)
+    assert str(e.value) == message
+    unknown = tmp_path / "unknown_key.yaml"
+    unknown.write_text("target: pink_blue\nobjects:\n  - {type: pink_blue, x: 3, y: 8, theta: 0, colour: red}\n")
+    with pytest.raises(actsee.Error) as e:
+        actsee.load_scene(unknown)
+    assert str(e.value) == cli_error(cli("scene", "check", unknown, expect=1))
+
+
+def test_scene_dict_errors_name_the_field():
+    with pytest.raises(actsee.Error, match=r"^scene dict: objects\[0\]\.colour: unknown key"):
+        actsee.load_scene({"target": "pink_blue",
+                           "objects": [{"type": "pink_blue", "x": 3, "y": 8, "theta": 0, "colour": "red"}]})
+    with pytest.raises(actsee.Error, match=r"^scene dict: objects\[0\]\.x: 30 out of range 0\.\.11$"):
+        actsee.load_scene({"target": "pink_blue", "objects": [{"type": "pink_blue", "x": 30, "y": 8, "theta": 0}]})
+    with pytest.raises(actsee.Error, match=r"^scene dict: target: unknown type 'purple'"):
+        actsee.load_scene({"target": "purple", "objects": []})
+    with pytest.raises(actsee.Error, match=r"objects\[0\]\.y: expected an integer, got '2.5'"):
+        actsee.load_scene({"target": "pink_blue", "objects": [{"type": "pink_blue", "x": 3, "y": 2.5, "theta": 0}]})
+
+
+def test_budget_errors(cli, scenario):
+    for flag, kwargs in (("--trials", dict(trials=0)), ("--time-ms", dict(time_ms=-5))):
+        with pytest.raises(actsee.Error, match=r"must be between 1 and 100000000"):
+            actsee.plan("builtin:synthetic", scenario(1), runs=1, **kwargs)
+        with pytest.raises(actsee.Error, match=r"must be between 1 and 100000000"):
+            actsee.Planner("builtin:synthetic", scenario(1), **kwargs)
+        value = "0" if flag == "--trials" else "-5"
+        assert "must be between 1 and 100000000" in cli_error(
+            cli("plan", "--table", "builtin:synthetic", "--scenario", scenario(1), flag, value, expect=1))
+    with pytest.raises(actsee.Error, match="give one budget, not both"):
+        actsee.Planner("builtin:synthetic", scenario(1), trials=5, time_ms=5)
+    with pytest.raises(actsee.Error, match="unknown planner 'random'"):
+        actsee.Planner("builtin:synthetic", scenario(1), "random")
+
+
+def test_table_that_does_not_fit_the_scene(cli, scenario, source_dir, tmp_path):
+    # A catalog with a seventh type; a scene that uses it; the six-type table.
+    catalog = tmp_path / "catalog.yaml"
+    text = open(os.path.join(source_dir, "configs", "catalog.yaml")).read()
+    catalog.write_text(text.rstrip("\n") + "\n" + SEVENTH_TYPE)
+    scene = tmp_path / "scene.yaml"
+    scene.write_text("target: pink_blue\nobjects:\n  - {type: red_block, x: 9, y: 8, theta: 0}\n"
+                     "  - {type: pink_blue, x: 3, y: 8, theta: 0}\n")
+    table = tmp_path / "six.ptab"
+    cli("tables", "synthetic", "--out", table)
+    message = cli_error(cli("plan", "--catalog", catalog, "--table", table, "--scenario", scene, "--runs", 1,
+                            "--trials", 5, expect=1))
+    with pytest.raises(actsee.Error) as e:
+        actsee.plan(str(table), str(scene), runs=1, trials=5, catalog=catalog)
+    assert str(e.value) == message
+    with pytest.raises(actsee.Error, match=r"objects\[0\]\.type red_block is not in the table"):
+        actsee.Planner(str(table), str(scene), trials=5, catalog=catalog)
+
+
+SEVENTH_TYPE = """  - name: red_block
+    shape: box
+    length_cm: 4.0
+    width_cm: 4.0
+    height_cm: 8.0
+    colours:
+      - {region: all, rgb: [200, 30, 30]}
+"""
+
+
+# --- the robot's loop ------------------------------------------------------------
+
+def run_loop(planner, truth_readings, steps=30):
+    """Acts until a declaration; the readings are those of the true world (pink_blue is the target)."""
+    belief = planner.new_belief(truth_readings(None))
+    actions = []
+    while not belief.ended and belief.step < steps:
+        step = planner.act(belief)
+        actions.append(step.action.name)
+        done = step.action.kind.startswith("declare")
+        planner.update(belief, step.action, None if done else truth_readings(step.action))
+    return actions, belief
+
+
+def test_planner_loop_finds_the_target(scenario):
+    p = actsee.Planner("builtin:synthetic", scenario(2), "despot", trials=30, seed=4)
+    scene = actsee.load_scene(scenario(2)).to_dict()
+    true_types = [o["type"] for o in scene["objects"]]
+    actions, belief = run_loop(p, lambda action: true_types)
+    assert actions[-1] == "DECLARE_FIND(0)", actions
+    assert belief.ended and belief.step == len(actions)
+    again, _ = run_loop(actsee.Planner("builtin:synthetic", scenario(2), "despot", trials=30, seed=4),
+                        lambda action: true_types)
+    assert again == actions  # same seed, same trial budget: same actions
+
+
+def test_update_moves_and_removes(scenario):
+    p = actsee.Planner("builtin:synthetic", scenario(2), "greedy")
+    b = p.new_belief()
+    assert b.target_probabilities[0] == pytest.approx(0.5)  # pink_blue or yellow_blue, uniform
+    p.update(b, actsee.Action.move_outside(1), ["pink_blue", actsee.NO_READING, None])
+    assert b.on_shelf == [True, False, True]
+    assert b.target_probabilities[1] == 0.0
+    assert b.target_probabilities[0] > 0.5  # read as pink_blue
+    before = b.poses[2]
+    p.update(b, actsee.Action.move_inside(2, 5, 12), [actsee.NO_READING] * 3)
+    assert b.poses[2] == (5, 12, before[2])
+    p.update(b, actsee.Action.declare_find(0))
+    assert b.ended
+    with pytest.raises(actsee.Error, match="episode ended"):
+        p.act(b)
+
+
+def test_update_bad_input(scenario):
+    p = actsee.Planner("builtin:synthetic", scenario(2), "greedy")
+    b = p.new_belief()
+    with pytest.raises(actsee.Error, match=r"^readings: 4 readings for 3 objects"):
+        p.update(b, actsee.Action.move_outside(2), ["pink_blue"] * 4)
+    with pytest.raises(actsee.Error, match=r"type 'purple' is not in the table"):
+        p.update(b, actsee.Action.move_outside(2), ["purple", None, None])
+    with pytest.raises(actsee.Error, match=r"readings\[1\]: 9 is neither a table type"):
+        p.update(b, actsee.Action.move_outside(2), [None, 9, None])
+    with pytest.raises(actsee.Error, match="occluded, it cannot be grasped"):
+        p.update(b, actsee.Action.move_outside(0), [None] * 3)
+    with pytest.raises(actsee.Error, match="object 7 out of range"):
+        p.update(b, actsee.Action.move_outside(7), [None] * 3)
+    with pytest.raises(actsee.Error, match="collides"):
+        p.update(b, actsee.Action.move_inside(2, 9, 8), [None] * 3)  # onto the cylinder
+    other = actsee.Planner("builtin:synthetic", scenario(2), "greedy").new_belief()
+    with pytest.raises(actsee.Error, match="another planner"):
+        p.act(other)
+    assert b.step == 0 and b.on_shelf == [True, True, True]  # refused updates changed nothing

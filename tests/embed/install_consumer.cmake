@@ -1,0 +1,89 @@
+# The installed package from outside the tree (issue 15): installs the build
+# into a temporary prefix, configures and builds examples/embed/ against it
+# alone, checks that the consumer's link line names nothing but the planner's
+# and core's archives and the standard library, checks the pkg-config file,
+# and runs one seeded episode.
+#   cmake -DBUILD_DIR=<build> -DSOURCE_DIR=<repo> -DWORK_DIR=<scratch> -DGENERATOR=<gen> -P install_consumer.cmake
+foreach(var BUILD_DIR SOURCE_DIR WORK_DIR GENERATOR)
+  if(NOT DEFINED ${var})
+    message(FATAL_ERROR "install_consumer.cmake: -D${var}=... is required")
+  endif()
+endforeach()
+
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${out}\n${err}")
+  endif()
+  set(run_output "${out}" PARENT_SCOPE)
+endfunction()
+
+set(prefix ${WORK_DIR}/prefix)
+set(consumer ${WORK_DIR}/consumer)
+file(REMOVE_RECURSE ${WORK_DIR})
+foreach(component core planner)
+  run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix} --component ${component})
+endforeach()
+
+# Only the two components were installed: the consumer cannot fall back on
+# the build tree or the heavy components.
+run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples/embed -B ${consumer} -G ${GENERATOR}
+    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release -DCMAKE_FIND_PACKAGE_NO_PACKAGE_REGISTRY=ON)
+run(${CMAKE_COMMAND} --build ${consumer})
+
+# The link line: the consumer's object, actsee's two archives, nothing else
+# but the compiler's own flags (the standard library is implicit).
+# Ninja writes the libraries on a LINK_LIBRARIES line; Makefiles in link.txt.
+set(link_line "")
+if(EXISTS ${consumer}/build.ninja)
+  file(STRINGS ${consumer}/build.ninja lines REGEX "^ *LINK_LIBRARIES = ")
+  list(FILTER lines INCLUDE REGEX "libactsee_planner")
+  string(JOIN " " link_line ${lines})
+  set(link_files ${consumer}/build.ninja)
+else()
+  set(link_files ${consumer}/CMakeFiles/robot_loop.dir/link.txt)
+  file(READ ${link_files} link_line)
+endif()
+if(link_line STREQUAL "")
+  message(FATAL_ERROR "no link line naming libactsee_planner.a in ${link_files}")
+endif()
+if(NOT link_line MATCHES "libactsee_core\\.a")
+  message(FATAL_ERROR "link line lacks libactsee_core.a: ${link_line}")
+endif()
+string(REGEX MATCHALL "[^ ]+\\.(a|so)[^ ]*|-l[^ ]+" libraries "${link_line}")
+foreach(library IN LISTS libraries)
+  if(NOT library MATCHES "libactsee_(planner|core)\\.a$")
+    message(FATAL_ERROR "the consumer links ${library}, beyond actsee's planner and core: ${link_line}")
+  endif()
+endforeach()
+message(STATUS "link line: ${link_line}")
+
+# The pkg-config file gives the same two archives.
+find_program(PKG_CONFIG pkg-config)
+if(PKG_CONFIG)
+  file(GLOB_RECURSE pc_files ${prefix}/*/actsee-planner.pc)
+  list(LENGTH pc_files n)
+  if(NOT n EQUAL 1)
+    message(FATAL_ERROR "expected one actsee-planner.pc under ${prefix}, found: ${pc_files}")
+  endif()
+  get_filename_component(pc_dir ${pc_files} DIRECTORY)
+  set(ENV{PKG_CONFIG_PATH} ${pc_dir})
+  run(${PKG_CONFIG} --libs --cflags actsee-planner)
+  string(STRIP "${run_output}" flags)
+  if(NOT flags MATCHES "-lactsee_planner -lactsee_core" OR NOT flags MATCHES "-I[^ ]*/include/actsee")
+    message(FATAL_ERROR "pkg-config actsee-planner gave: ${flags}")
+  endif()
+  string(REGEX MATCH "-I([^ ]*/include/actsee)" _ "${flags}")
+  if(NOT EXISTS ${CMAKE_MATCH_1}/planner/robot_planner.h)
+    message(FATAL_ERROR "pkg-config's include folder ${CMAKE_MATCH_1} lacks planner/robot_planner.h")
+  endif()
+  message(STATUS "pkg-config: ${flags}")
+endif()
+
+# One seeded episode on case 2 ends with the find.
+run(${consumer}/robot_loop --seed 3 --trials 50)
+message(STATUS "robot_loop:\n${run_output}")
+if(NOT run_output MATCHES "DECLARE_FIND\\(0\\) reward 10")
+  message(FATAL_ERROR "the episode did not end by finding object 0:\n${run_output}")
+endif()
+file(REMOVE_RECURSE ${WORK_DIR})
