@@ -5,6 +5,7 @@ add_library(actsee_planner
   clairvoyant.cc
   despot.cc
   episode.cc
+  observation_source.cc
   hungarian.cc
   object_search.cc
   object_search_bounds.cc
@@ -13,6 +14,7 @@ add_library(actsee_planner
   robot_planner.cc
   table_reader.cc
   policies.cc
+  registry.cc
   rock_sample.cc
   synthetic_table.cc
 )

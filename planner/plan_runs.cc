@@ -7,8 +7,16 @@
 
 #include "core/error.h"
 #include "planner/policies.h"
+#include "planner/registry.h"
+#include "planner/synthetic_table.h"
+#include "planner/table_reader.h"
 
 namespace actsee::planner {
+
+ObservationTable LoadTableArgument(const std::string& argument, const core::Catalog& catalog, int theta_levels) {
+  if (argument == "builtin:synthetic") return MakeSyntheticTable(catalog, theta_levels);
+  return ReadObservationTable(argument);
+}
 
 void CheckSceneFitsTable(const core::Scene& scene, const core::Catalog& catalog, const ObservationTable& table,
                          const std::string& scenario_name, const std::string& table_name) {
@@ -58,7 +66,7 @@ PlanRunsSummary RunPlanRuns(const core::Catalog& catalog, const core::Shelf& she
   summary.clairvoyant_unfiltered = ClairvoyantValue(model, truth, unfiltered);
 
   const std::unique_ptr<SearchPolicy> policy = MakeRobotPolicy(planner, model);
-  auto* despot = dynamic_cast<DespotPolicy*>(policy.get());
+  const bool is_despot = planner.planner == "despot";
   if (model_hook) model_hook(model);
   EpisodeOptions episode_options;
   episode_options.step_cap = options.step_cap;
@@ -67,25 +75,11 @@ PlanRunsSummary RunPlanRuns(const core::Catalog& catalog, const core::Shelf& she
   long long steps = 0;
   double planning_ms = 0.0;
   for (int run = 0; run < options.runs; ++run) {
-    const std::uint64_t run_seed = internal::SplitMix64(options.seed * 1000003ULL + run);
-    if (despot) despot->set_seed(internal::SplitMix64(run_seed));
-    // DESPOT's pools: count the steps that filled one, through the policy's
-    // last result after each of its steps.
-    struct Watch : SearchPolicy {
-      SearchPolicy& inner;
-      DespotPolicy* despot;
-      int full = 0;
-      Watch(SearchPolicy& p, DespotPolicy* d) : inner(p), despot(d) {}
-      std::string name() const override { return inner.name(); }
-      SearchAction Act(const TypeBelief& b, const SearchState& g, int step) override {
-        const SearchAction a = inner.Act(b, g, step);
-        if (despot && despot->last_result().status == SearchStatus::kMemoryFull) ++full;
-        return a;
-      }
-    } watch(*policy, despot);
-    EpisodeResult r = runner ? runner(model, truth, watch, run, run_seed, episode_options)
-                             : RunEpisode(model, truth, watch, run_seed, episode_options);
-    summary.memory_full_steps += watch.full;
+    const RunSeeds seeds = SeedsOfRun(options.seed, run);
+    policy->Reseed(seeds.policy);
+    EpisodeResult r = runner ? runner(model, truth, *policy, run, seeds.episode, episode_options)
+                             : RunEpisode(model, truth, *policy, seeds.episode, episode_options);
+    summary.memory_full_steps += r.memory_full_steps;
     successes += r.success ? 1 : 0;
     summary.step_cap_hits += r.step_cap_hit ? 1 : 0;
     steps += r.steps;
@@ -103,7 +97,8 @@ PlanRunsSummary RunPlanRuns(const core::Catalog& catalog, const core::Shelf& she
   summary.success_rate = static_cast<double>(successes) / options.runs;
   summary.mean_steps = static_cast<double>(steps) / options.runs;
   summary.mean_planning_ms_per_step = steps > 0 ? planning_ms / steps : 0.0;
-  summary.max_nodes = despot ? ToDespotOptions(planner).max_value_nodes : 0;
+  summary.despot = ToDespotOptions(planner);
+  summary.is_despot = is_despot;
   return summary;
 }
 

@@ -19,6 +19,11 @@
 
 namespace actsee::planner {
 
+// The table of a --table argument: "builtin:synthetic" builds
+// synthetic_table.h's table for the catalog in memory; anything else is a
+// path read by table_reader.h (whose messages name the file and the field).
+ObservationTable LoadTableArgument(const std::string& argument, const core::Catalog& catalog, int theta_levels);
+
 // @throws InputError "<scenario>: objects[2].type pink_blue is not in the
 // table <table>" for the first object whose type the table lacks.
 void CheckSceneFitsTable(const core::Scene& scene, const core::Catalog& catalog, const ObservationTable& table,
@@ -26,7 +31,7 @@ void CheckSceneFitsTable(const core::Scene& scene, const core::Catalog& catalog,
 
 struct PlanRunsOptions {
   int runs = 100;
-  std::uint64_t seed = 1;  // run r: episode seed SplitMix64(seed * 1000003 + r), DESPOT's its SplitMix64
+  std::uint64_t seed = 1;  // run r's seeds: SeedsOfRun(seed, r) (planner/registry.h)
   int step_cap = 30;
   bool record_trace = false;
   bool IsValid(std::string* why) const;  // names the field
@@ -41,7 +46,8 @@ struct PlanRunsSummary {
   double mean_planning_ms_per_step = 0.0;
   int step_cap_hits = 0;
   int memory_full_steps = 0;  // steps whose DESPOT search filled a node pool
-  int max_nodes = 0;          // DESPOT's pools (0 for greedy and out-only)
+  bool is_despot = false;
+  DespotOptions despot;       // what DESPOT searched with (pools sized), when is_despot
   ClairvoyantResult clairvoyant;             // filtered: the planners' own moves
   ClairvoyantResult clairvoyant_unfiltered;  // every move
   std::vector<EpisodeResult> episodes;       // per run, traces when record_trace

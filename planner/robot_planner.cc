@@ -9,12 +9,12 @@
 
 #include "core/error.h"
 #include "planner/policies.h"
+#include "planner/registry.h"
 
 namespace actsee::planner {
 namespace {
 
 constexpr long kMaxBudget = 100000000;
-constexpr int kMaxNodePool = 20000000;
 
 bool Fail(std::string* why, const std::string& message) {
   if (why) *why = message;
@@ -26,8 +26,8 @@ std::string ObjectName(int object) { return "objects[" + std::to_string(object) 
 }  // namespace
 
 bool RobotPlannerOptions::IsValid(std::string* why) const {
-  if (planner != "despot" && planner != "greedy" && planner != "out-only") {
-    return Fail(why, "planner: unknown planner '" + planner + "' (expected despot, greedy or out-only)");
+  if (!IsPlannerName(planner)) {
+    return Fail(why, "planner: unknown planner '" + planner + "' (expected " + PlannerNameList() + ")");
   }
   if (trials && (*trials < 1 || *trials > kMaxBudget)) {
     return Fail(why, "trials: must be between 1 and 100000000, got " + std::to_string(*trials));
@@ -40,39 +40,34 @@ bool RobotPlannerOptions::IsValid(std::string* why) const {
   if (rollout < 0) return Fail(why, "rollout: must be >= 0, got " + std::to_string(rollout));
   if (expand < 0) return Fail(why, "expand: must be >= 0, got " + std::to_string(expand));
   if (max_nodes < 0 || max_nodes > kMaxNodePool) {
-    return Fail(why, "max_nodes: must be between 0 (from the budget) and 20000000, got " + std::to_string(max_nodes));
+    return Fail(why, "max_nodes: must be between 0 (from the budget) and " + std::to_string(kMaxNodePool) + ", got " +
+                         std::to_string(max_nodes));
   }
   return true;
 }
 
-DespotOptions ToDespotOptions(const RobotPlannerOptions& o) {
-  DespotOptions d;
-  d.num_scenarios = o.scenarios;
-  d.max_depth = o.depth;
-  d.max_rollout_steps = o.rollout;
-  d.max_particles = 1000000;
+PolicyOptions ToPolicyOptions(const RobotPlannerOptions& o) {
+  PolicyOptions p;
+  p.despot.num_scenarios = o.scenarios;
+  p.despot.max_depth = o.depth;
+  p.despot.max_rollout_steps = o.rollout;
   if (o.trials) {
-    d.max_trials = *o.trials;
+    p.despot.max_trials = *o.trials;
   } else {
-    d.time_per_step = std::chrono::milliseconds(o.time_ms);
+    p.despot.time_per_step = std::chrono::milliseconds(o.time_ms);
   }
-  const int nodes = o.max_nodes > 0 ? o.max_nodes : ObjectSearchNodePool(d);
-  d.max_value_nodes = nodes;
-  d.max_action_nodes = nodes;
-  return d;
+  p.max_nodes = o.max_nodes;
+  return p;
 }
 
-// The seam that planner/registry.h's MakePolicy replaces once it is on main.
+DespotOptions ToDespotOptions(const RobotPlannerOptions& o) { return EffectiveDespotOptions(ToPolicyOptions(o)); }
+
 std::unique_ptr<SearchPolicy> MakeRobotPolicy(const RobotPlannerOptions& options, const ObjectSearchModel& model) {
   std::string why;
   if (!options.IsValid(&why)) throw InputError("planner options: " + why);
-  if (options.planner == "despot") {
-    const DespotOptions despot = ToDespotOptions(options);
-    if (!despot.IsValid(&why)) throw InputError("planner options: " + why);
-    return std::make_unique<DespotPolicy>(model, despot, options.seed);
-  }
-  if (options.planner == "greedy") return std::make_unique<GreedyPolicy>(model);
-  return std::make_unique<OutOnlyPolicy>(model);
+  std::unique_ptr<SearchPolicy> policy = MakePolicy(options.planner, model, ToPolicyOptions(options));
+  policy->Reseed(options.seed);
+  return policy;
 }
 
 double RobotBelief::TargetProbability(int object) const {

@@ -26,6 +26,7 @@
 #include "planner/despot.h"
 #include "planner/object_search.h"
 #include "planner/observation_table.h"
+#include "planner/registry.h"
 
 namespace actsee::planner {
 
@@ -33,16 +34,16 @@ class SearchPolicy;
 class DespotPolicy;
 
 // How the planner is made and how much it may search a step: the flags of
-// `actsee plan`, with its defaults.
+// `actsee plan`, with the registry's defaults (planner/registry.h).
 struct RobotPlannerOptions {
-  std::string planner = "despot";  // despot, greedy or out-only
+  std::string planner = "despot";  // a name of the registry: despot, greedy or out-only
   // The budget of a DESPOT step: trials (reproducible) when set, else time_ms
   // milliseconds on the steady clock (depends on the machine).
   std::optional<int> trials;
-  int time_ms = 1000;
-  int scenarios = 100;  // K
-  int depth = 20;
-  int rollout = 3;      // default-policy steps per rollout
+  int time_ms = static_cast<int>(DefaultDespotOptions().time_per_step.count());
+  int scenarios = DefaultDespotOptions().num_scenarios;  // K
+  int depth = DefaultDespotOptions().max_depth;
+  int rollout = DefaultDespotOptions().max_rollout_steps;  // default-policy steps per rollout
   int expand = 0;       // moves a node expands: 0 every feasible move, N the top N by utility
   int max_nodes = 0;    // DESPOT's node pools; 0: from the budget (ObjectSearchNodePool)
   std::uint64_t seed = 1;
@@ -50,11 +51,15 @@ struct RobotPlannerOptions {
   bool IsValid(std::string* why) const;
 };
 
-// The DESPOT options of `options`: its budget, K, depth and rollout, pools
-// sized from the budget (ObjectSearchNodePool) unless max_nodes is set.
+// The registry's options for `options`: DefaultDespotOptions with its
+// budget, K, depth and rollout, and its node pools.
+PolicyOptions ToPolicyOptions(const RobotPlannerOptions& options);
+// The DESPOT options a planner of `options` searches with (pools sized:
+// EffectiveDespotOptions).
 DespotOptions ToDespotOptions(const RobotPlannerOptions& options);
-// The policy options.planner names, on `model` (which it must not outlive).
-// @throws InputError for invalid options, naming the field.
+// MakePolicy(options.planner) on `model` (which it must not outlive),
+// seeded with options.seed. @throws InputError for invalid options, naming
+// the field.
 std::unique_ptr<SearchPolicy> MakeRobotPolicy(const RobotPlannerOptions& options, const ObjectSearchModel& model);
 
 // The planner's belief over the types of the perceived objects, with their

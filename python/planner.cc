@@ -33,11 +33,8 @@ const char* KindName(ActionKind kind) {
 // A table argument: a Table, a path, or "builtin:synthetic" (as the command line's --table).
 PyTable TableArgument(const py::object& table, const World& world) {
   if (py::isinstance<PyTable>(table)) return table.cast<PyTable>();
-  if (py::isinstance<py::str>(table) && table.cast<std::string>() == "builtin:synthetic") {
-    return PyTable{planner::MakeSyntheticTable(world.catalog, world.shelf.theta_levels), "builtin:synthetic"};
-  }
-  const std::string path = PathArgument(table, "table");
-  return PyTable{planner::ReadObservationTable(path), path};
+  const std::string argument = PathArgument(table, "table");
+  return PyTable{planner::LoadTableArgument(argument, world.catalog, world.shelf.theta_levels), argument};
 }
 
 planner::RobotPlannerOptions Options(const std::string& name, const py::object& trials, const py::object& time_ms,
@@ -108,6 +105,7 @@ py::dict TraceLine(int run, const planner::TraceStep& t, const planner::Observat
   d["observed"] = observed;
   d["p_target"] = t.p_target;
   d["planning_ms"] = t.planning_ms;
+  if (!t.search_status.empty()) d["search_status"] = t.search_status;
   return d;
 }
 
@@ -307,7 +305,21 @@ void BindPlanner(py::module_& m) {
         out["clairvoyant_unfiltered_exact"] = s.clairvoyant_unfiltered.exact;
         out["clairvoyant_unfiltered_plan"] = planner::PlanText(s.clairvoyant_unfiltered);
         out["memory_full_steps"] = s.memory_full_steps;
-        out["max_nodes"] = s.max_nodes;
+        out["max_nodes"] = s.is_despot ? s.despot.max_value_nodes : 0;
+        if (s.is_despot) {
+          py::dict despot;
+          despot["scenarios_k"] = s.despot.num_scenarios;
+          despot["depth"] = s.despot.max_depth;
+          despot["rollout_steps"] = s.despot.max_rollout_steps;
+          if (s.despot.max_trials) {
+            despot["trials_per_step"] = *s.despot.max_trials;
+          } else {
+            despot["ms_per_step"] =
+                std::chrono::duration_cast<std::chrono::milliseconds>(s.despot.time_per_step).count();
+            despot["budget_depends_on_the_machine"] = true;
+          }
+          out["despot"] = despot;
+        }
         if (trace) {
           py::list lines;
           for (std::size_t run = 0; run < s.episodes.size(); ++run) {

@@ -1,10 +1,15 @@
-// actsee.load_table: an observation table (tables/FORMAT.md) as numpy arrays
-// with the names of their axes, read by planner/table_reader.h.
+// actsee.load_table: an observation table (tables/FORMAT.md) as numpy arrays,
+// one per true type, with the names of their axes; read by
+// planner/table_reader.h (never parsed here).
+#include <algorithm>
+
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
 #include "core/error.h"
+#include "core/region_occlusion.h"
 #include "core/yaml/world_files.h"
+#include "planner/plan_runs.h"
 #include "planner/synthetic_table.h"
 #include "planner/table_reader.h"
 #include "python/bindings.h"
@@ -29,56 +34,106 @@ std::string PathArgument(const py::handle& path, const std::string& what) {
 
 namespace {
 
-py::array_t<float> Probabilities(const PyTable& t) {
+// A type argument: its name or its index in the table.
+int TypeIndex(const PyTable& t, const py::object& type) {
+  const auto& names = t.table.type_names();
+  if (py::isinstance<py::str>(type)) {
+    const std::string name = type.cast<std::string>();
+    const auto it = std::find(names.begin(), names.end(), name);
+    if (it == names.end()) throw InputError(t.name + ": type '" + name + "' is not in the table");
+    return static_cast<int>(it - names.begin());
+  }
+  const int index = type.cast<int>();
+  if (index < 0 || index >= t.table.num_types()) {
+    throw InputError(t.name + ": type index " + std::to_string(index) + " out of range 0.." +
+                     std::to_string(t.table.num_types() - 1));
+  }
+  return index;
+}
+
+// [theta, cell, observed] of one true type: row_size() entries a row.
+py::array_t<float> Probabilities(const PyTable& t, const py::object& type) {
   const auto& tab = t.table;
-  const std::vector<py::ssize_t> shape = {tab.num_types(), tab.theta_levels(), tab.occlusion_levels(), tab.num_types()};
+  const int a = TypeIndex(t, type);
+  const std::vector<py::ssize_t> shape = {tab.theta_levels(), tab.cells(a), tab.row_size()};
   py::array_t<float> out(shape);
-  std::copy(tab.probabilities().begin(), tab.probabilities().end(), out.mutable_data());
+  const float* first = tab.Row(a, 0, 0);
+  std::copy(first, first + static_cast<std::size_t>(tab.theta_levels()) * tab.cells(a) * tab.row_size(),
+            out.mutable_data());
   return out;
 }
 
-py::array_t<std::uint32_t> Counts(const PyTable& t) {
+py::array_t<std::uint32_t> Counts(const PyTable& t, const py::object& type) {
   const auto& tab = t.table;
-  const std::vector<py::ssize_t> shape = {tab.num_types(), tab.theta_levels(), tab.occlusion_levels()};
+  const int a = TypeIndex(t, type);
+  const std::vector<py::ssize_t> shape = {tab.theta_levels(), tab.cells(a)};
   py::array_t<std::uint32_t> out(shape);
-  std::copy(tab.counts().begin(), tab.counts().end(), out.mutable_data());
+  const std::uint32_t* first = tab.counts().data() + tab.RowIndex(a, 0, 0);
+  std::copy(first, first + static_cast<std::size_t>(tab.theta_levels()) * tab.cells(a), out.mutable_data());
   return out;
+}
+
+std::vector<std::string> CellLabels(const PyTable& t, const py::object& type) {
+  const int a = TypeIndex(t, type);
+  std::vector<std::string> labels;
+  for (int c = 0; c < t.table.cells(a); ++c) {
+    labels.push_back(core::CellLabel(t.table.scheme(a), c, t.table.region_levels()));
+  }
+  return labels;
 }
 
 }  // namespace
 
 void BindTables(py::module_& m) {
   py::class_<PyTable>(m, "Table",
-                      "An observation table p(t' | t, theta, occl) (the paper's eq. 3; tables/FORMAT.md).")
+                      "An observation table p(t' | t, theta, cell) (the paper's eq. 3 with issue 13's cells and\n"
+                      "'not seen'; tables/FORMAT.md). Each true type has its own cells (its occlusion, by its\n"
+                      "scheme), so the arrays are per type: probabilities(t) is [theta, cell, observed].")
       .def_property_readonly("name", [](const PyTable& t) { return t.name; }, "the path it was read from, or its name")
       .def_property_readonly("type_names", [](const PyTable& t) { return t.table.type_names(); },
-                             "the table's types, in the order of its first and last axes")
-      .def_property_readonly("theta_levels", [](const PyTable& t) { return t.table.theta_levels(); })
-      .def_property_readonly("occlusion_levels", [](const PyTable& t) { return t.table.occlusion_levels(); })
+                             "the table's types (true and observed)")
       .def_property_readonly(
-          "axes", [](const PyTable&) { return py::make_tuple("true_type", "theta", "occlusion", "observed_type"); },
-          "names of the axes of `probabilities` (counts has the first three)")
-      .def_property_readonly("probabilities", &Probabilities,
-                             "float32 array [true_type, theta, occlusion, observed_type]; each row sums to 1")
-      .def_property_readonly("counts", &Counts,
-                             "uint32 array [true_type, theta, occlusion]: the effective samples behind each row")
+          "observed_names",
+          [](const PyTable& t) {
+            std::vector<std::string> names = t.table.type_names();
+            names.push_back("not_seen");
+            return names;
+          },
+          "the names of the observed axis: the types, then 'not_seen'")
+      .def_property_readonly("theta_levels", [](const PyTable& t) { return t.table.theta_levels(); })
+      .def_property_readonly(
+          "schemes",
+          [](const PyTable& t) {
+            std::vector<std::string> out;
+            for (core::CellScheme s : t.table.schemes()) out.push_back(core::CellSchemeName(s));
+            return out;
+          },
+          "per type, how its occlusion becomes a cell (core/region_occlusion.h)")
+      .def_property_readonly(
+          "axes", [](const PyTable&) { return py::make_tuple("theta", "cell", "observed"); },
+          "names of the axes of probabilities(t) (counts(t) has the first two)")
+      .def("cells", [](const PyTable& t, const py::object& type) { return t.table.cells(TypeIndex(t, type)); },
+           py::arg("type"), "the number of cells of a true type (a name or an index)")
+      .def("cell_labels", &CellLabels, py::arg("type"),
+           "the cells of a true type by name: 'o3' (whole level 3), 'n2p0' (colour regions' levels)")
+      .def("probabilities", &Probabilities, py::arg("type"),
+           "float32 array [theta, cell, observed] of a true type (a name or an index); each row sums to 1")
+      .def("counts", &Counts, py::arg("type"),
+           "uint32 array [theta, cell] of a true type: the effective samples behind each row")
       .def_property_readonly("provenance", [](const PyTable& t) { return t.table.provenance(); },
                              "free-form provenance: dataset identity, model hash, fit settings, tool version")
       .def("__repr__", [](const PyTable& t) {
         return "<actsee.Table " + t.name + ": " + std::to_string(t.table.num_types()) + " types, " +
-               std::to_string(t.table.theta_levels()) + " theta levels, " +
-               std::to_string(t.table.occlusion_levels()) + " occlusion levels>";
+               std::to_string(t.table.theta_levels()) + " theta levels, " + std::to_string(t.table.num_rows()) +
+               " rows>";
       });
 
   m.def(
       "load_table",
       [](const py::object& path, const py::object& catalog, const py::object& shelf) {
-        if (py::isinstance<py::str>(path) && path.cast<std::string>() == "builtin:synthetic") {
-          const World world = LoadWorld(catalog, shelf);
-          return PyTable{planner::MakeSyntheticTable(world.catalog, world.shelf.theta_levels), "builtin:synthetic"};
-        }
-        const std::string p = PathArgument(path, "table");
-        return PyTable{planner::ReadObservationTable(p), p};
+        const std::string argument = PathArgument(path, "table");
+        const World world = argument == "builtin:synthetic" ? LoadWorld(catalog, shelf) : World{};
+        return PyTable{planner::LoadTableArgument(argument, world.catalog, world.shelf.theta_levels), argument};
       },
       py::arg("path"), py::kw_only(), py::arg("catalog") = py::none(), py::arg("shelf") = py::none(),
       "Reads a binary observation table (.ptab). 'builtin:synthetic' builds the command line's synthetic\n"

@@ -65,18 +65,26 @@ def test_load_table_arrays(cli, tmp_path):
     path = tmp_path / "demo.ptab"
     cli("tables", "synthetic", "--out", path)
     t = actsee.load_table(path)
-    assert t.axes == ("true_type", "theta", "occlusion", "observed_type")
-    n = len(t.type_names)
-    assert t.probabilities.shape == (n, t.theta_levels, t.occlusion_levels, n)
-    assert t.counts.shape == (n, t.theta_levels, t.occlusion_levels)
-    assert numpy.allclose(t.probabilities.sum(axis=3), 1.0, atol=1e-4)
+    assert t.axes == ("theta", "cell", "observed")
+    assert t.observed_names == t.type_names + ["not_seen"]
     shown = cli.json("tables", "show", path, "--json")
     assert shown["type_names"] == t.type_names
-    cli_probabilities = numpy.array(shown["probabilities"], dtype=numpy.float32).reshape(t.probabilities.shape)
-    assert numpy.array_equal(cli_probabilities, t.probabilities)
+    n = len(t.type_names)
     from_memory = actsee.table_from_bytes(path.read_bytes(), "demo")
-    assert numpy.array_equal(from_memory.probabilities, t.probabilities)
-    assert numpy.array_equal(from_memory.counts, t.counts)
+    for a, name in enumerate(t.type_names):
+        p = t.probabilities(name)
+        assert p.dtype == numpy.float32
+        assert p.shape == (t.theta_levels, t.cells(name), n + 1)
+        assert numpy.allclose(p.sum(axis=2), 1.0, atol=1e-4)
+        assert numpy.array_equal(p, t.probabilities(a))  # by name or by index
+        assert t.counts(name).shape == p.shape[:2]
+        assert len(t.cell_labels(name)) == t.cells(name)
+        # `tables show --json` prints the readings of each row (not "not seen").
+        assert numpy.array_equal(numpy.array(shown["probabilities"][a], dtype=numpy.float32), p[:, :, :n])
+        assert numpy.array_equal(from_memory.probabilities(name), p)
+        assert numpy.array_equal(from_memory.counts(name), t.counts(name))
+    with pytest.raises(actsee.Error, match="type 'purple' is not in the table"):
+        t.probabilities("purple")
 
 
 @pytest.mark.parametrize("case", CASES)

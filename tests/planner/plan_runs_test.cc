@@ -57,7 +57,9 @@ TEST(PlanRunsTest, SummaryAggregatesTheEpisodes) {
   double var = 0.0;
   for (const EpisodeResult& e : s.episodes) var += (e.discounted_reward - mean) * (e.discounted_reward - mean);
   EXPECT_NEAR(s.std_discounted_reward, std::sqrt(var / 3), 1e-12);
-  EXPECT_EQ(s.max_nodes, ObjectSearchNodePool(ToDespotOptions(Despot())));
+  EXPECT_TRUE(s.is_despot);
+  EXPECT_EQ(s.despot.max_value_nodes, ObjectSearchNodePool(ToDespotOptions(Despot())));
+  EXPECT_EQ(*s.despot.max_trials, 20);
   // Case 2: one move uncovers the target; the bound is that move and the find.
   EXPECT_EQ(PlanText(s.clairvoyant), "MOVE_INSIDE(1, 10, 5) DECLARE_FIND(0)");
   EXPECT_TRUE(s.clairvoyant.exact);
@@ -78,7 +80,7 @@ TEST(PlanRunsTest, ReproducibleAndSeededPerRun) {
   const PlanRunsSummary b = RunCase2(Despot(), runs);
   ASSERT_EQ(seeds.size(), 3u);
   for (int run = 0; run < 3; ++run) {
-    EXPECT_EQ(seeds[run], internal::SplitMix64(5 * 1000003ULL + run));
+    EXPECT_EQ(seeds[run], SeedsOfRun(5, run).episode);
     EXPECT_EQ(a.episodes[run].discounted_reward, b.episodes[run].discounted_reward);
     EXPECT_EQ(a.episodes[run].steps, b.episodes[run].steps);
   }
