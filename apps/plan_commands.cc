@@ -1,7 +1,8 @@
 // `actsee plan`: runs a planner of the registry (planner/registry.h) on a
-// scene file for N seeded runs of the one episode loop, observations
-// sampled from an observation table or made by perception in the loop, and
-// prints the summary (text or one JSON object) beside the clairvoyant bound.
+// scene file for N seeded runs of the one episode loop (planner/plan_runs.h,
+// shared with the Python module), observations sampled from an observation
+// table or made by perception in the loop, and prints the summary (text or
+// one JSON object) beside the clairvoyant bound.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -19,6 +20,7 @@
 #include "core/yaml/world_files.h"
 #include "planner/clairvoyant.h"
 #include "planner/episode.h"
+#include "planner/plan_runs.h"
 #include "planner/policies.h"
 #include "planner/registry.h"
 #include "planner/synthetic_table.h"
@@ -27,15 +29,6 @@
 
 namespace actsee::apps {
 namespace {
-
-// The table argument: `builtin:synthetic` builds planner/synthetic_table.h's
-// table in memory; any other value is a path to a binary table, read by
-// planner/table_reader.h (whose messages name the file and the field).
-planner::ObservationTable LoadTableArgument(const std::string& argument, const core::Catalog& catalog,
-                                            const core::Shelf& shelf) {
-  if (argument == "builtin:synthetic") return planner::MakeSyntheticTable(catalog, shelf.theta_levels);
-  return planner::ReadObservationTable(argument);
-}
 
 struct PlanArgs {
   WorldOptions world;
@@ -74,24 +67,16 @@ int ParseBudget(const std::string& flag, const std::string& text) {
   return static_cast<int>(value);
 }
 
-nlohmann::ordered_json TraceLine(int run, const planner::TraceStep& t, const planner::ObservationTable& table) {
+nlohmann::ordered_json TraceLine(int run, const planner::TraceStep& t, const std::vector<std::string>& type_names) {
   nlohmann::ordered_json observed = nlohmann::ordered_json::array();
   for (int o : t.observed_types) {
-    observed.push_back(o >= 0 ? nlohmann::ordered_json(table.type_names()[o]) : nlohmann::ordered_json());
+    observed.push_back(o >= 0 ? nlohmann::ordered_json(type_names[o]) : nlohmann::ordered_json());
   }
   nlohmann::ordered_json line = {{"run", run},         {"step", t.step},       {"action", planner::ActionName(t.action)},
                                  {"reward", t.reward}, {"observed", observed}, {"p_target", t.p_target},
                                  {"planning_ms", t.planning_ms}};
   if (!t.search_status.empty()) line["search_status"] = t.search_status;
   return line;
-}
-
-// "MOVE_INSIDE(1, 10, 5) DECLARE_FIND(0)"; a plan that moves forever ends
-// with "(repeated)".
-std::string PlanText(const planner::ClairvoyantResult& r) {
-  std::string plan;
-  for (const auto& a : r.plan) plan += (plan.empty() ? "" : " ") + planner::ActionName(a);
-  return r.stalls ? plan + " (last two repeated forever)" : plan;
 }
 
 void RunPlan(const PlanArgs& args) {
@@ -106,101 +91,82 @@ void RunPlan(const PlanArgs& args) {
   if (args.rollout < 0) throw InputError("--rollout: must be >= 0, got " + std::to_string(args.rollout));
   if (args.expand < 0) throw InputError("--expand: must be >= 0, got " + std::to_string(args.expand));
   if (args.step_cap < 1) throw InputError("--step-cap: must be >= 1, got " + std::to_string(args.step_cap));
-  planner::PolicyOptions policy_options;
-  planner::DespotOptions& despot_options = policy_options.despot;
-  despot_options.num_scenarios = args.scenarios;
-  despot_options.max_depth = args.depth;
-  despot_options.max_rollout_steps = args.rollout;
+  // The runs themselves are planner/plan_runs.h's, which the Python module's
+  // actsee.plan calls too: the same numbers for the same arguments.
+  planner::RobotPlannerOptions planner_options;
+  planner_options.planner = args.planner;
+  planner_options.scenarios = args.scenarios;
+  planner_options.depth = args.depth;
+  planner_options.rollout = args.rollout;
+  planner_options.expand = args.expand;
+  planner_options.seed = args.seed;
   if (!args.trials.empty() && !args.time_ms.empty()) {
     throw InputError("--trials and --time-ms: give one budget, not both");
   }
   if (!args.trials.empty()) {
-    despot_options.max_trials = ParseBudget("--trials", args.trials);
+    planner_options.trials = ParseBudget("--trials", args.trials);
   } else if (!args.time_ms.empty()) {
-    despot_options.time_per_step = std::chrono::milliseconds(ParseBudget("--time-ms", args.time_ms));
+    planner_options.time_ms = ParseBudget("--time-ms", args.time_ms);
   }
   if (!args.max_nodes.empty()) {
     const int nodes = ParseBudget("--max-nodes", args.max_nodes);
     if (nodes > planner::kMaxNodePool) {
       throw InputError("--max-nodes: at most " + std::to_string(planner::kMaxNodePool) + ", got " + args.max_nodes);
     }
-    policy_options.max_nodes = nodes;
+    planner_options.max_nodes = nodes;
   }
-  const planner::DespotOptions effective = planner::EffectiveDespotOptions(policy_options);
+  planner::PlanRunsOptions runs_options;
+  runs_options.runs = args.runs;
+  runs_options.seed = args.seed;
+  runs_options.step_cap = args.step_cap;
+  runs_options.record_trace = !args.trace_path.empty();
   const core::Scene scene = yaml::LoadScene(args.scenario, catalog, shelf);
-  planner::ObservationTable table = LoadTableArgument(args.table, catalog, shelf);
-  for (std::size_t o = 0; o < scene.objects.size(); ++o) {
-    const std::string& name = catalog.type(scene.objects[o].type).name;
-    const auto& names = table.type_names();
-    if (std::find(names.begin(), names.end(), name) == names.end()) {
-      throw InputError(args.scenario + ": objects[" + std::to_string(o) + "].type " + name +
-                       " is not in the table " + args.table);
+  planner::ObservationTable table = planner::LoadTableArgument(args.table, catalog, shelf.theta_levels);
+  const std::vector<std::string> type_names = table.type_names();
+
+  std::unique_ptr<PerceptionPlan> perception;
+  const auto make_perception = [&](const planner::ObjectSearchModel& model) {
+    perception = MakePerceptionPlan(args.perception, model, args.world);
+  };
+  const planner::EpisodeRunner runner = [&](const planner::ObjectSearchModel& model,
+                                            const planner::SearchState& truth, planner::SearchPolicy& policy, int run,
+                                            std::uint64_t seed, const planner::EpisodeOptions& options) {
+    return perception ? perception->Run(model, truth, policy, run, seed, options)
+                      : planner::RunEpisode(model, truth, policy, seed, options);
+  };
+  const planner::PlanRunsSummary s = planner::RunPlanRuns(catalog, shelf, scene, std::move(table), planner_options,
+                                                          runs_options, args.scenario, args.table, runner,
+                                                          make_perception);
+  long long steps = 0;
+  std::ostringstream trace;
+  for (std::size_t run = 0; run < s.episodes.size(); ++run) {
+    steps += s.episodes[run].steps;
+    for (const planner::TraceStep& t : s.episodes[run].trace) {
+      trace << TraceLine(static_cast<int>(run), t, type_names).dump() << "\n";
     }
   }
-  planner::ObjectSearchOptions model_options;
-  model_options.max_expanded_moves = args.expand;
-  const planner::ObjectSearchModel model(catalog, shelf, std::move(table), scene.target_type, model_options);
-  const planner::SearchState truth = model.FromScene(scene);
-  const planner::ClairvoyantResult clairvoyant = planner::ClairvoyantValue(model, truth);
-  planner::ClairvoyantOptions unfiltered_options;
-  unfiltered_options.moves = planner::ClairvoyantMoves::kUnfiltered;
-  const planner::ClairvoyantResult unfiltered = planner::ClairvoyantValue(model, truth, unfiltered_options);
-
-  const std::unique_ptr<planner::SearchPolicy> policy = planner::MakePolicy(args.planner, model, policy_options);
-  const bool is_despot = args.planner == "despot";
-
-  std::unique_ptr<PerceptionPlan> perception = MakePerceptionPlan(args.perception, model, args.world);
-  planner::EpisodeOptions episode_options;
-  episode_options.step_cap = args.step_cap;
-  episode_options.record_trace = !args.trace_path.empty();
-  std::vector<double> rewards;
-  int successes = 0, cap_hits = 0, memory_full_steps = 0;
-  long long steps = 0;
-  double planning_ms = 0.0;
-  std::ostringstream trace;
-  for (int run = 0; run < args.runs; ++run) {
-    const planner::RunSeeds seeds = planner::SeedsOfRun(args.seed, run);
-    policy->Reseed(seeds.policy);
-    const planner::EpisodeResult r =
-        perception ? perception->Run(model, truth, *policy, run, seeds.episode, episode_options)
-                   : planner::RunEpisode(model, truth, *policy, seeds.episode, episode_options);
-    memory_full_steps += r.memory_full_steps;
-    rewards.push_back(r.discounted_reward);
-    successes += r.success ? 1 : 0;
-    cap_hits += r.step_cap_hit ? 1 : 0;
-    steps += r.steps;
-    planning_ms += r.planning_ms;
-    for (const planner::TraceStep& t : r.trace) trace << TraceLine(run, t, model.table()).dump() << "\n";
-  }
-  double mean = 0.0;
-  for (double r : rewards) mean += r;
-  mean /= rewards.size();
-  double var = 0.0;
-  for (double r : rewards) var += (r - mean) * (r - mean);
-  const double stddev = rewards.size() > 1 ? std::sqrt(var / (rewards.size() - 1)) : 0.0;
   if (!args.trace_path.empty()) WriteFileAtomically(args.trace_path, trace.str());
 
-  const double mean_steps = static_cast<double>(steps) / args.runs;
-  const double ms_per_step = steps > 0 ? planning_ms / steps : 0.0;
+  const planner::DespotOptions& effective = s.despot;
   if (args.json) {
     nlohmann::ordered_json out = {{"planner", args.planner},
                                   {"scenario", args.scenario},
                                   {"runs", args.runs},
-                                  {"mean_discounted_reward", mean},
-                                  {"std_discounted_reward", stddev},
-                                  {"success_rate", static_cast<double>(successes) / args.runs},
-                                  {"mean_steps", mean_steps},
-                                  {"mean_planning_ms_per_step", ms_per_step},
-                                  {"clairvoyant_value", clairvoyant.value},
-                                  {"step_cap_hits", cap_hits},
-                                  {"clairvoyant_exact", clairvoyant.exact},
-                                  {"clairvoyant_plan", PlanText(clairvoyant)},
-                                  {"clairvoyant_unfiltered_value", unfiltered.value},
-                                  {"clairvoyant_unfiltered_exact", unfiltered.exact},
-                                  {"clairvoyant_unfiltered_plan", PlanText(unfiltered)},
-                                  {"memory_full_steps", memory_full_steps},
-                                  {"max_nodes", is_despot ? effective.max_value_nodes : 0}};
-    if (is_despot) {
+                                  {"mean_discounted_reward", s.mean_discounted_reward},
+                                  {"std_discounted_reward", s.std_discounted_reward},
+                                  {"success_rate", s.success_rate},
+                                  {"mean_steps", s.mean_steps},
+                                  {"mean_planning_ms_per_step", s.mean_planning_ms_per_step},
+                                  {"clairvoyant_value", s.clairvoyant.value},
+                                  {"step_cap_hits", s.step_cap_hits},
+                                  {"clairvoyant_exact", s.clairvoyant.exact},
+                                  {"clairvoyant_plan", planner::PlanText(s.clairvoyant)},
+                                  {"clairvoyant_unfiltered_value", s.clairvoyant_unfiltered.value},
+                                  {"clairvoyant_unfiltered_exact", s.clairvoyant_unfiltered.exact},
+                                  {"clairvoyant_unfiltered_plan", planner::PlanText(s.clairvoyant_unfiltered)},
+                                  {"memory_full_steps", s.memory_full_steps},
+                                  {"max_nodes", s.is_despot ? effective.max_value_nodes : 0}};
+    if (s.is_despot) {
       out["despot"] = {{"scenarios_k", effective.num_scenarios},
                        {"depth", effective.max_depth},
                        {"rollout_steps", effective.max_rollout_steps}};
@@ -217,20 +183,21 @@ void RunPlan(const PlanArgs& args) {
     return;
   }
   std::cout << fmt::format("{} on {}: {} runs\n", args.planner, args.scenario, args.runs);
-  std::cout << fmt::format("  mean discounted reward {:.2f} (std {:.2f}), success rate {:.2f}\n", mean, stddev,
-                           static_cast<double>(successes) / args.runs);
+  std::cout << fmt::format("  mean discounted reward {:.2f} (std {:.2f}), success rate {:.2f}\n",
+                           s.mean_discounted_reward, s.std_discounted_reward, s.success_rate);
   std::cout << fmt::format("  mean steps {:.2f}, planning {:.2f} ms per step, step cap hit {} times\n",
-                           mean_steps, ms_per_step, cap_hits);
-  if (is_despot) {
+                           s.mean_steps, s.mean_planning_ms_per_step, s.step_cap_hits);
+  if (s.is_despot) {
     std::cout << fmt::format("  DESPOT node pools {} value and {} action nodes; {} of {} steps filled one{}\n",
-                             effective.max_value_nodes, effective.max_action_nodes, memory_full_steps, steps,
-                             memory_full_steps > 0 ? " (raise --max-nodes)" : "");
+                             effective.max_value_nodes, effective.max_action_nodes, s.memory_full_steps, steps,
+                             s.memory_full_steps > 0 ? " (raise --max-nodes)" : "");
   }
   if (perception) std::cout << perception->Summary();
-  std::cout << fmt::format("  clairvoyant value {:.2f}{}: {}\n", clairvoyant.value,
-                           clairvoyant.exact ? "" : " (not exact)", PlanText(clairvoyant));
-  std::cout << fmt::format("  clairvoyant value without the action filter {:.2f}{}: {}\n", unfiltered.value,
-                           unfiltered.exact ? "" : " (not exact)", PlanText(unfiltered));
+  std::cout << fmt::format("  clairvoyant value {:.2f}{}: {}\n", s.clairvoyant.value,
+                           s.clairvoyant.exact ? "" : " (not exact)", planner::PlanText(s.clairvoyant));
+  std::cout << fmt::format("  clairvoyant value without the action filter {:.2f}{}: {}\n",
+                           s.clairvoyant_unfiltered.value, s.clairvoyant_unfiltered.exact ? "" : " (not exact)",
+                           planner::PlanText(s.clairvoyant_unfiltered));
 }
 
 }  // namespace
