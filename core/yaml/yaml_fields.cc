@@ -4,23 +4,55 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "core/error.h"
 
 namespace actsee::yaml {
 
+namespace {
+
+// Refuses a key that a map holds twice, anywhere below node.
+void CheckUniqueKeys(const YAML::Node& node, const std::string& file, const std::string& path) {
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      CheckUniqueKeys(node[i], file, path + "[" + std::to_string(i) + "]");
+    }
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::set<std::string> seen;
+  for (const auto& item : node) {
+    const std::string key = item.first.IsScalar() ? item.first.Scalar() : std::string("(complex key)");
+    const std::string where = path.empty() ? key : path + "." + key;
+    if (!seen.insert(key).second) {
+      Field(item.first, file, where).Fail("duplicate key (given twice in the same map)");
+    }
+    CheckUniqueKeys(item.second, file, where);
+  }
+}
+
+}  // namespace
+
+YAML::Node ParseText(const std::string& text, const std::string& file_label) {
+  YAML::Node node;
+  try {
+    node = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(file_label + ":" + std::to_string(e.mark.line + 1) +
+                     ": not valid YAML: " + e.msg);
+  }
+  CheckUniqueKeys(node, file_label, "");
+  return node;
+}
+
 YAML::Node LoadFile(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open file");
   std::stringstream text;
   text << in.rdbuf();
-  try {
-    return YAML::Load(text.str());
-  } catch (const YAML::Exception& e) {
-    throw InputError(path + ":" + std::to_string(e.mark.line + 1) +
-                     ": not valid YAML: " + e.msg);
-  }
+  return ParseText(text.str(), path);
 }
 
 Field Root(const std::string& path) { return Field(LoadFile(path), path, ""); }
@@ -114,11 +146,14 @@ int Field::AsIntInRange(int lo, int hi) const {
 }
 
 bool Field::AsBool() const {
-  bool value = false;
-  if (!node_.IsScalar() || !YAML::convert<bool>::decode(node_, value)) {
-    Fail("expected true or false");
-  }
-  return value;
+  // YAML 1.2's booleans only: a quoted scalar is a string (tag "!"), and
+  // yaml-cpp's YAML 1.1 words (yes, no, on, off, y, n) are not booleans.
+  const bool plain = node_.IsScalar() && node_.Tag() != "!";
+  const std::string text = node_.IsScalar() ? node_.Scalar() : std::string();
+  if (plain && (text == "true" || text == "True" || text == "TRUE")) return true;
+  if (plain && (text == "false" || text == "False" || text == "FALSE")) return false;
+  Fail("expected true or false (a YAML boolean, unquoted), got " +
+       (node_.IsScalar() ? (plain ? text : "the string '" + text + "'") : std::string("a collection")));
 }
 
 std::string Field::AsString() const {

@@ -13,8 +13,12 @@
 namespace actsee::yaml {
 
 // Parses a whole file. @throws InputError naming the file (missing,
-// unreadable, or not YAML, with the line of the syntax error).
+// unreadable, or not YAML, with the line of the syntax error, or a map
+// that holds a key twice).
 YAML::Node LoadFile(const std::string& path);
+// Parses YAML text from `file_label` as LoadFile does: a key given twice in
+// one map is refused with its line (yaml-cpp would keep the first).
+YAML::Node ParseText(const std::string& text, const std::string& file_label);
 
 // A node with the file and field path it came from, for error messages.
 class Field {
@@ -41,7 +45,7 @@ class Field {
   double AsPositiveDouble() const;
   int AsInt() const;
   int AsIntInRange(int lo, int hi) const;
-  bool AsBool() const;
+  bool AsBool() const;  // a YAML boolean: true or false, unquoted ('yes' is refused)
   std::string AsString() const;
   std::vector<double> AsDoubles(std::size_t count) const;
   std::vector<int> AsInts(std::size_t count) const;

@@ -2,7 +2,7 @@ actsee_add_test(core_test
   SOURCES occlusion_test.cc collision_test.cc camera_test.cc catalog_test.cc random_scene_test.cc
   LIBS actsee::core GTest::gmock)
 actsee_add_test(core_yaml_test
-  SOURCES yaml/world_files_test.cc
+  SOURCES yaml/world_files_test.cc yaml/yaml_fields_test.cc
   LIBS actsee::core_yaml GTest::gmock)
 
 # core/ and planner/ must build with the standard library and Eigen alone
