@@ -12,6 +12,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/fnv1a.h"
 #include "core/version.h"
 
 namespace actsee::models {
@@ -65,14 +66,7 @@ std::string ReadFileBytes(const std::string& path) {
   return bytes.str();
 }
 
-std::string ContentHash(const std::string& bytes) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : bytes) {
-    h ^= c;
-    h *= 1099511628211ULL;
-  }
-  return fmt::format("fnv1a64:{:016x}", h);
-}
+std::string ContentHash(const std::string& bytes) { return fmt::format("fnv1a64:{:016x}", Fnv1a64(bytes)); }
 
 nlohmann::json ReadManifest(const std::string& directory) {
   const std::string path = JoinPath(directory, kManifestFile);
@@ -91,9 +85,12 @@ nlohmann::json ReadManifest(const std::string& directory) {
   if (root.Child("format").AsString() != kManifestFormat) {
     root.Child("format").Fail(std::string("\"") + kManifestFormat + "\"");
   }
-  if (root.Child("format_version").AsInt() != kManifestVersion) {
-    root.Child("format_version").Fail(std::to_string(kManifestVersion));
+  const int version = root.Child("format_version").AsInt();
+  if (version == 1) {
+    throw InputError(path + ": format_version 1: written by an older actsee whose file hashes used a "
+                            "nonstandard FNV-1a offset basis; train the models again into a fresh directory");
   }
+  if (version != kManifestVersion) root.Child("format_version").Fail(std::to_string(kManifestVersion));
   return manifest;
 }
 

@@ -16,7 +16,7 @@ namespace actsee::models::internal {
 
 inline constexpr const char* kManifestFile = "manifest.json";
 inline constexpr const char* kManifestFormat = "actsee-models";
-inline constexpr int kManifestVersion = 1;
+inline constexpr int kManifestVersion = 2;  // 2: file hashes are standard FNV-1a 64 (1 dropped a digit)
 
 std::string JoinPath(const std::string& directory, const std::string& name);
 // Whole file as bytes. @throws InputError naming the path when unreadable.

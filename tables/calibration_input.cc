@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "core/error.h"
+#include "core/fnv1a.h"
 
 namespace actsee::tables {
 
@@ -65,12 +66,7 @@ std::string FileHash(const std::string& path) {
   if (!in) throw InputError(fmt::format("{}: cannot be opened", path));
   std::ostringstream bytes;
   bytes << in.rdbuf();
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : bytes.str()) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  return fmt::format("fnv1a64:{:016x}", h);
+  return fmt::format("fnv1a64:{:016x}", Fnv1a64(bytes.str()));
 }
 
 }  // namespace actsee::tables

@@ -13,6 +13,7 @@
 #include <libsvm/svm.h>
 
 #include "core/error.h"
+#include "models/manifest.h"
 #include "tests/models/synthetic.h"
 #include "tests/support/error_of.h"
 
@@ -319,11 +320,20 @@ TEST_F(ColourSvmFileTest, MalformedManifestsNameTheField) {
   EXPECT_NE(LoadError().find("colour_svm.input_width: expected the feature spec's histogram size 32"),
             std::string::npos)
       << LoadError();
-  edit("\"format_version\": 1", "\"format_version\": 7");
-  EXPECT_NE(LoadError().find("format_version: expected 1, got 7"), std::string::npos) << LoadError();
+  edit("\"format_version\": 2", "\"format_version\": 7");
+  EXPECT_NE(LoadError().find("format_version: expected 2, got 7"), std::string::npos) << LoadError();
+  edit("\"format_version\": 2", "\"format_version\": 1");  // the nonstandard hash of version 1
+  EXPECT_NE(LoadError().find("format_version 1: written by an older actsee whose file hashes used a nonstandard"),
+            std::string::npos)
+      << LoadError();
   edit("\"rows\": 120", "\"rows\": -4");
   EXPECT_NE(LoadError().find("colour_svm.training_data.rows: expected an integer >= 0"), std::string::npos)
       << LoadError();
+}
+
+TEST(ModelFileHash, IsTheStandardFnv1a64) {
+  EXPECT_EQ(internal::ContentHash(""), "fnv1a64:cbf29ce484222325");
+  EXPECT_EQ(internal::ContentHash("a"), "fnv1a64:af63dc4c8601ec8c");
 }
 
 TEST_F(ColourSvmFileTest, AFeatureSpecMismatchNamesTheField) {

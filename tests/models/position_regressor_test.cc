@@ -126,7 +126,7 @@ TEST_F(PositionRegressorTest, BadFilesAndMismatchesAreInputErrors) {
   EXPECT_NE(ReadAll((dir_ / "manifest.json").string()).find("position_regressor"), std::string::npos);
   fs::remove_all(dir_);
   fs::create_directories(dir_);
-  std::ofstream(dir_ / "manifest.json") << R"({"format": "actsee-models", "format_version": 1})";
+  std::ofstream(dir_ / "manifest.json") << R"({"format": "actsee-models", "format_version": 2})";
   EXPECT_NE(ErrorOf([&] { PositionRegressor::Load(dir_.string()); }).find("position_regressor: missing"),
             std::string::npos);
   auto bad = train_;
