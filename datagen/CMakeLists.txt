@@ -7,6 +7,7 @@ actsee_add_library(datagen SOURCES
   coverage.cc
   dataset_io.cc
   dataset_read.cc
+  feature_spec.cc
   features.cc
   generator.cc
   hdf5_file.cc

@@ -110,6 +110,8 @@ void ParseFeatures(const Field& f, FeatureSpec* s) {
     s->occupancy_nz = items[2].AsIntInRange(1, 64);
   }
   if (f.Has("occupancy_voxel_cm")) s->occupancy_voxel_cm = f.Child("occupancy_voxel_cm").AsPositiveDouble();
+  std::string why;
+  if (!s->IsValid(&why)) f.Fail(why);
 }
 
 DatagenConfig FromRoot(const Field& root) {
@@ -128,13 +130,7 @@ DatagenConfig FromRoot(const Field& root) {
 }  // namespace
 
 DatagenConfig ParseDatagenConfig(const std::string& text, const std::string& file_label) {
-  YAML::Node node;
-  try {
-    node = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(file_label + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML (" +
-                     e.msg + ")");
-  }
+  const YAML::Node node = yaml::ParseText(text, file_label);
   DatagenConfig c = FromRoot(Field(node, file_label, ""));
   c.text = text;
   return c;

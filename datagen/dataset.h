@@ -27,11 +27,37 @@ struct FeatureSpec {
   double occupancy_voxel_cm = 1.5;
   int geometry_dims = 10;  // centroid (3), extents (3), ... point count
 
-  int histogram_size() const { return hue_bins * saturation_bins * value_bins; }
-  int occupancy_size() const { return occupancy_nx * occupancy_ny * occupancy_nz; }
+  // Upper bounds (docs/dataset.md): OpenCV's 8-bit HSV has 180 hues and 256
+  // saturations and values; a grid of at most 64 voxels a side; and at most
+  // kMaxValuesPerCluster feature values a cluster (256 KiB of float32), so
+  // that every width fits an int and a dataset's size is bounded before
+  // anything is allocated.
+  static constexpr int kMaxHueBins = 180;
+  static constexpr int kMaxSaturationBins = 256;
+  static constexpr int kMaxValueBins = 256;
+  static constexpr int kMaxOccupancyCells = 64;  // per axis
+  static constexpr int kMaxGeometryDims = 64;
+  static constexpr std::int64_t kMaxValuesPerCluster = 1 << 16;
+
+  // True when every field lies in its range and the widths together stay
+  // within kMaxValuesPerCluster; else *why names the first field that does
+  // not ("occupancy_nz: 67108872 outside 1..64"). The widths below are
+  // meaningful only for a valid spec.
+  bool IsValid(std::string* why) const;
+  // Products in 64 bits: exact for any field values (no int overflow).
+  std::int64_t histogram_values() const;
+  std::int64_t occupancy_values() const;
+  std::int64_t values_per_cluster() const;  // histogram + occupancy + geometry
+
+  int histogram_size() const { return static_cast<int>(histogram_values()); }
+  int occupancy_size() const { return static_cast<int>(occupancy_values()); }
   friend bool operator==(const FeatureSpec& a, const FeatureSpec& b);
   friend bool operator!=(const FeatureSpec& a, const FeatureSpec& b) { return !(a == b); }
 };
+
+// Scenes of one datagen run at most (--scenes; a shard holds its clusters in
+// memory, so split a run this large into shards).
+inline constexpr std::int64_t kMaxScenes = 10'000'000;
 
 // Column-wise table of clusters; feature matrices are row-major
 // [rows][width]. Every column has rows() entries.

@@ -125,17 +125,8 @@ inline constexpr const char* kHashPlaceholder = "0000000000000000";
 inline std::size_t Values(std::size_t rows, std::size_t width) { return rows * std::max<std::size_t>(width, 1); }
 
 inline void CheckSpec(const FeatureSpec& s, const std::string& where) {
-  auto bad = [&](const char* field) {
-    throw InputError(where + ": feature spec field " + field + " must be > 0");
-  };
-  if (s.hue_bins <= 0) bad("hue_bins");
-  if (s.saturation_bins <= 0) bad("saturation_bins");
-  if (s.value_bins <= 0) bad("value_bins");
-  if (s.occupancy_nx <= 0) bad("occupancy_nx");
-  if (s.occupancy_ny <= 0) bad("occupancy_ny");
-  if (s.occupancy_nz <= 0) bad("occupancy_nz");
-  if (!(s.occupancy_voxel_cm > 0.0)) bad("occupancy_voxel_cm");
-  if (s.geometry_dims <= 0) bad("geometry_dims");
+  std::string why;
+  if (!s.IsValid(&why)) throw InputError(where + ": feature spec " + why);
 }
 
 inline std::string JoinNames(const std::vector<std::string>& names) {

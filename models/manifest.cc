@@ -202,6 +202,8 @@ ModelProvenance ProvenanceFromJson(const JsonField& section) {
   p.feature_spec.occupancy_nz = positive("occupancy_nz");
   p.feature_spec.occupancy_voxel_cm = spec.Child("occupancy_voxel_cm").AsDouble();
   p.feature_spec.geometry_dims = positive("geometry_dims");
+  std::string why;
+  if (!p.feature_spec.IsValid(&why)) spec.Fail("a feature spec within its bounds (" + why + ")");
   p.type_names = section.Child("types").AsStrings();
   const JsonField data = section.Child("training_data");
   p.training_data.path = data.Child("path").AsString();

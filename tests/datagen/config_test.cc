@@ -2,6 +2,8 @@
 // with the file, line and field.
 #include "datagen/config.h"
 
+#include <cmath>
+#include <cstdint>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -62,6 +64,35 @@ TEST(DatagenConfig, RefusesImpossibleValues) {
             std::string::npos);
   EXPECT_NE(ErrorOf("datagen: [1, 2").find("cfg.yaml"), std::string::npos);
   EXPECT_NE(ErrorOf("other: {}").find("other"), std::string::npos);
+}
+
+TEST(DatagenConfig, RefusesFeatureWidthsOverTheBoundBeforeAllocating) {
+  // Each field is in range; together they would be 11.8 million bins a cluster.
+  const std::string e =
+      ErrorOf("datagen:\n  features: {hue_bins: 180, saturation_bins: 256, value_bins: 256}\n");
+  EXPECT_NE(e.find("cfg.yaml:2: datagen.features: 11796480 histogram bins"), std::string::npos) << e;
+  EXPECT_NE(e.find("over the limit of 65536"), std::string::npos) << e;
+  EXPECT_EQ(ErrorOf("datagen: {features: {hue_bins: 180, saturation_bins: 16, value_bins: 16}}"),
+            "(no error)");  // 46080 bins: inside the bound
+}
+
+TEST(FeatureSpec, WidthsAreExactIn64BitsAndBoundsNameTheField) {
+  FeatureSpec s;
+  s.occupancy_nz = 67108872;  // 8 * 8 * 67108872 wraps an int to 512
+  EXPECT_EQ(s.occupancy_values(), std::int64_t{8} * 8 * 67108872);
+  std::string why;
+  EXPECT_FALSE(s.IsValid(&why));
+  EXPECT_EQ(why, "occupancy_nz: 67108872 outside 1..64");
+  s = FeatureSpec{};
+  EXPECT_TRUE(s.IsValid(&why));
+  EXPECT_EQ(s.values_per_cluster(), 64 + 512 + 10);
+  s.hue_bins = -1;
+  EXPECT_FALSE(s.IsValid(&why));
+  EXPECT_EQ(why, "hue_bins: -1 outside 1..180");
+  s = FeatureSpec{};
+  s.occupancy_voxel_cm = std::nan("");
+  EXPECT_FALSE(s.IsValid(&why));
+  EXPECT_NE(why.find("occupancy_voxel_cm"), std::string::npos) << why;
 }
 
 TEST(DatagenConfig, MissingFileIsNamed) {

@@ -326,6 +326,11 @@ TEST_F(ColourSvmFileTest, MalformedManifestsNameTheField) {
   EXPECT_NE(LoadError().find("format_version 1: written by an older actsee whose file hashes used a nonstandard"),
             std::string::npos)
       << LoadError();
+  edit("\"occupancy_nz\": 2", "\"occupancy_nz\": 1000000");  // each field in [1, 1e6], yet out of bounds
+  EXPECT_NE(LoadError().find("feature_spec: expected a feature spec within its bounds (occupancy_nz: 1000000 "
+                             "outside 1..64)"),
+            std::string::npos)
+      << LoadError();
   edit("\"rows\": 120", "\"rows\": -4");
   EXPECT_NE(LoadError().find("colour_svm.training_data.rows: expected an integer >= 0"), std::string::npos)
       << LoadError();
