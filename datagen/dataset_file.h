@@ -7,26 +7,32 @@
 #include <cstdint>
 #include <memory>
 #include <string>
-#include <type_traits>
 
 #include "datagen/dataset.h"
 #include "datagen/hdf5_file.h"
 
 namespace actsee::datagen::internal {
 
-// The per-row checks of the cluster columns that hold ids and levels.
-void CheckClusterValues(const internal::Reader& rd, const char* name, const std::int32_t* v,
-                        std::size_t n, std::size_t first_row, int types);
+class DatasetFile;
 
-template <typename T>
-void CheckClusterValues(const internal::Reader& rd, const char* name, const T* v, std::size_t n,
-                        std::size_t first_row, int types) {
-  if constexpr (std::is_same_v<T, std::int32_t>) {
-    CheckClusterValues(rd, name, static_cast<const std::int32_t*>(v), n, first_row, types);
-  } else {
-    (void)rd, (void)name, (void)v, (void)n, (void)first_row, (void)types;
-  }
-}
+// The documented range of every column's values (docs/dataset.md), checked
+// on rows [first_row, first_row + n) of column `name` of /clusters
+// (cluster_column) or /scenes, `width` values a row (0: a 1-D column): ids,
+// levels and flags in their range, counts >= 0, scene ids inside the file's
+// scene range, floats finite and in range, histogram rows summing to 1 (or
+// 0, an empty cluster). The reader and the merge share it.
+// @throws InputError naming the file, the column, the row and the range.
+void CheckColumnValues(const DatasetFile& file, bool cluster_column, const char* name,
+                       const std::int32_t* v, std::size_t n, std::size_t width,
+                       std::size_t first_row);
+void CheckColumnValues(const DatasetFile& file, bool cluster_column, const char* name,
+                       const std::int64_t* v, std::size_t n, std::size_t width,
+                       std::size_t first_row);
+void CheckColumnValues(const DatasetFile& file, bool cluster_column, const char* name,
+                       const std::uint8_t* v, std::size_t n, std::size_t width,
+                       std::size_t first_row);
+void CheckColumnValues(const DatasetFile& file, bool cluster_column, const char* name,
+                       const float* v, std::size_t n, std::size_t width, std::size_t first_row);
 
 // An open dataset file whose attributes and shape have been read and
 // checked; its columns are read by the caller (whole or in blocks).
@@ -43,6 +49,13 @@ class DatasetFile {
   hid_t clusters() const { return clusters_.get(); }
   hid_t scenes() const { return scenes_.get(); }
   int types() const { return static_cast<int>(header_.type_names.size()); }
+  // Orientation levels of the shelf the file was made with (its shelf_json;
+  // 10 when it does not say): theta_level lies in 0..theta_levels() - 1.
+  int theta_levels() const { return theta_levels_; }
+  // The shelf's interior (shelf_json; 1e4 cm when it does not say): x_cm
+  // and y_cm lie inside it.
+  double shelf_depth_cm() const { return shelf_depth_cm_; }
+  double shelf_width_cm() const { return shelf_width_cm_; }
 
   // Opens column `name` of /clusters (or /scenes) and checks its row count.
   internal::Handle OpenColumn(bool cluster_column, const char* name, hid_t mem_type,
@@ -54,6 +67,8 @@ class DatasetFile {
   Dataset header_;
   std::string stored_hash_;
   std::size_t rows_ = 0, scene_rows_ = 0;
+  int theta_levels_ = 10;
+  double shelf_depth_cm_ = 1e4, shelf_width_cm_ = 1e4;
 };
 
 }  // namespace actsee::datagen::internal

@@ -254,8 +254,8 @@ MergeSummary MergeDatasetFiles(const std::vector<std::string>& inputs,
         const std::size_t k = std::min(n - done, buffer_rows - filled);
         T* block = buffer.data() + filled * per_row;
         f.reader().ReadRows(ds.get(), field, MemType<T>(), width, done, k, block);
+        CheckColumnValues(f, cluster_column, name, block, k, width, done);
         if (cluster_column) {
-          CheckClusterValues(f.reader(), name, block, k, done, f.types());
           input_hashes[i].Add(block, k * per_row * sizeof(T));
           merged_hash.Add(block, k * per_row * sizeof(T));
         }

@@ -1,9 +1,15 @@
 // Reading a dataset file: the checked open file (DatasetFile) that both
 // ReadDataset and the merge use, and ReadDataset itself, which reads every
 // column whole and checks the stored content hash against the columns.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <limits>
 #include <memory>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "core/error.h"
 #include "datagen/dataset.h"
@@ -14,21 +20,164 @@
 namespace actsee::datagen {
 namespace internal {
 
-void CheckClusterValues(const internal::Reader& rd, const char* name, const std::int32_t* v,
-                        std::size_t n, std::size_t first_row, int types) {
-  const std::string cw = "/clusters";
+namespace {
+
+// A value as a message shows it: "nan", "inf", "-5", "3e+38".
+std::string Shown(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+std::string RowOf(std::size_t row, std::size_t width, std::size_t i) {
+  if (width == 0) return "row " + std::to_string(row + i);
+  return "row " + std::to_string(row + i / width) + ", value " + std::to_string(i % width);
+}
+
+bool Is(const char* name, const char* column) { return std::strcmp(name, column) == 0; }
+
+// Fails unless every v[i] lies in [lo, hi] (integers).
+template <typename T>
+void CheckRange(const DatasetFile& f, const std::string& field, const T* v, std::size_t n,
+                std::size_t first_row, std::int64_t lo, std::int64_t hi, const char* what) {
   for (std::size_t i = 0; i < n; ++i) {
-    const std::string row = std::to_string(first_row + i);
-    if (std::strcmp(name, "type") == 0 && (v[i] < 0 || v[i] >= types)) {
-      rd.Fail(cw + "/type", "row " + row + ": type " + std::to_string(v[i]) + " outside 0.." +
-                                std::to_string(types - 1));
+    const std::int64_t x = static_cast<std::int64_t>(v[i]);
+    if (x < lo || x > hi) {
+      f.reader().Fail(field, RowOf(first_row, 0, i) + ": " + what + " " + std::to_string(x) +
+                                 " outside " + std::to_string(lo) + ".." + std::to_string(hi));
     }
-    if (std::strcmp(name, "occlusion_level") == 0 && (v[i] < 0 || v[i] > 9)) {
-      rd.Fail(cw + "/occlusion_level", "row " + row + ": outside 0..9");
+  }
+}
+
+// Fails unless every v[i] is finite and in [lo, hi].
+void CheckFinite(const DatasetFile& f, const std::string& field, const float* v, std::size_t n,
+                 std::size_t width, std::size_t first_row, double lo, double hi) {
+  for (std::size_t i = 0; i < n * std::max<std::size_t>(width, 1); ++i) {
+    if (!std::isfinite(v[i]) || v[i] < lo || v[i] > hi) {
+      f.reader().Fail(field, RowOf(first_row, width, i) + ": " + Shown(v[i]) +
+                                 ", expected a finite value in [" + Shown(lo) + ", " + Shown(hi) +
+                                 "]");
     }
-    if (std::strcmp(name, "theta_level") == 0 && v[i] < 0) {
-      rd.Fail(cw + "/theta_level", "row " + row + " < 0");
+  }
+}
+
+// The shelf's size and orientation levels from the file's shelf_json (the
+// documented defaults where it says nothing, as the test fixtures' "{}").
+struct ShelfBounds {
+  double depth_cm = 1e4, width_cm = 1e4;
+  int theta_levels = 10;
+};
+
+ShelfBounds BoundsOf(const internal::Reader& rd, const std::string& shelf_json) {
+  ShelfBounds b;
+  const nlohmann::json j = nlohmann::json::parse(shelf_json, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) rd.Fail("/@shelf_json", "not a JSON object");
+  auto number = [&](const char* key, double lo, double hi, double fallback) {
+    if (!j.contains(key)) return fallback;
+    if (!j[key].is_number() || !(j[key].get<double>() >= lo && j[key].get<double>() <= hi)) {
+      rd.Fail(std::string("/@shelf_json.") + key, "expected a number in [" + Shown(lo) + ", " +
+                                                      Shown(hi) + "]");
     }
+    return j[key].get<double>();
+  };
+  b.depth_cm = number("depth_cm", 1e-3, 1e4, b.depth_cm);
+  b.width_cm = number("width_cm", 1e-3, 1e4, b.width_cm);
+  b.theta_levels = static_cast<int>(number("theta_levels", 1, 360, b.theta_levels));
+  return b;
+}
+
+constexpr std::int64_t kMaxShards = 1 << 20;
+
+// An integer attribute that must lie in [lo, hi].
+int IntInRange(const internal::Reader& rd, hid_t object, const std::string& where,
+               const char* name, std::int64_t lo, std::int64_t hi) {
+  const std::int64_t v = rd.IntAttribute(object, where, name);
+  if (v < lo || v > hi) {
+    rd.Fail(where + "@" + name, std::to_string(v) + " outside " + std::to_string(lo) + ".." +
+                                    std::to_string(hi));
+  }
+  return static_cast<int>(v);
+}
+
+// The root attributes that describe the run and the file's part of it.
+void CheckProvenance(const internal::Reader& rd, const Dataset& d) {
+  if (d.type_names.empty()) rd.Fail("/@type_names", "no type names");
+  if (d.scene_begin < 0 || d.scene_end < d.scene_begin) {
+    rd.Fail("/@scene_begin", "scene range [" + std::to_string(d.scene_begin) + ", " +
+                                 std::to_string(d.scene_end) + ") is empty or negative");
+  }
+  if (d.total_scenes < d.scene_end) {
+    rd.Fail("/@total_scenes", std::to_string(d.total_scenes) +
+                                  ", expected at least scene_end " + std::to_string(d.scene_end));
+  }
+  if (d.shard_count > 0 && d.shard_index >= d.shard_count) {
+    rd.Fail("/@shard_index", std::to_string(d.shard_index) + ", expected below shard_count " +
+                                 std::to_string(d.shard_count));
+  }
+  if (d.shard_count == 0 && d.shard_index != 0) {
+    rd.Fail("/@shard_index", std::to_string(d.shard_index) +
+                                 ", expected 0 in a partial merge (shard_count 0)");
+  }
+}
+
+}  // namespace
+
+void CheckColumnValues(const DatasetFile& f, bool cluster_column, const char* name,
+                       const std::int32_t* v, std::size_t n, std::size_t, std::size_t first_row) {
+  const std::string field = std::string(cluster_column ? "/clusters/" : "/scenes/") + name;
+  const std::int64_t kMax = std::numeric_limits<std::int32_t>::max();
+  if (!cluster_column) {  // every /scenes int32 column is a count
+    CheckRange(f, field, v, n, first_row, 0, kMax, "count");
+  } else if (Is(name, "type")) {
+    CheckRange(f, field, v, n, first_row, 0, f.types() - 1, "type");
+  } else if (Is(name, "theta_level")) {
+    CheckRange(f, field, v, n, first_row, 0, f.theta_levels() - 1, "theta level");
+  } else if (Is(name, "occlusion_level")) {
+    CheckRange(f, field, v, n, first_row, 0, 9, "occlusion level");
+  } else if (Is(name, "px_count_all") || Is(name, "px_count_visib")) {
+    CheckRange(f, field, v, n, first_row, 0, kMax, "pixel count");
+  }
+}
+
+void CheckColumnValues(const DatasetFile& f, bool cluster_column, const char* name,
+                       const std::int64_t* v, std::size_t n, std::size_t, std::size_t first_row) {
+  const std::string field = std::string(cluster_column ? "/clusters/" : "/scenes/") + name;
+  if (Is(name, "scene_id")) {
+    CheckRange(f, field, v, n, first_row, f.header().scene_begin, f.header().scene_end - 1,
+               "scene id");
+  }
+}
+
+void CheckColumnValues(const DatasetFile& f, bool cluster_column, const char* name,
+                       const std::uint8_t* v, std::size_t n, std::size_t, std::size_t first_row) {
+  const std::string field = std::string(cluster_column ? "/clusters/" : "/scenes/") + name;
+  if (Is(name, "merged")) CheckRange(f, field, v, n, first_row, 0, 1, "merged flag");
+}
+
+void CheckColumnValues(const DatasetFile& f, bool cluster_column, const char* name,
+                       const float* v, std::size_t n, std::size_t width, std::size_t first_row) {
+  const std::string field = std::string(cluster_column ? "/clusters/" : "/scenes/") + name;
+  const double kHuge = std::numeric_limits<float>::max();
+  if (Is(name, "occlusion_ratio") || Is(name, "visib_fract")) {
+    CheckFinite(f, field, v, n, 0, first_row, 0.0, 1.0);
+  } else if (Is(name, "x_cm")) {
+    CheckFinite(f, field, v, n, 0, first_row, 0.0, f.shelf_depth_cm());
+  } else if (Is(name, "y_cm")) {
+    CheckFinite(f, field, v, n, 0, first_row, 0.0, f.shelf_width_cm());
+  } else if (Is(name, "occupancy")) {  // datagen writes 0/1; a soft grid is in range
+    CheckFinite(f, field, v, n, width, first_row, 0.0, 1.0);
+  } else if (Is(name, "histogram")) {
+    CheckFinite(f, field, v, n, width, first_row, 0.0, 1.0);
+    for (std::size_t r = 0; r < n; ++r) {
+      double sum = 0.0;
+      for (std::size_t k = 0; k < width; ++k) sum += v[r * width + k];
+      if (sum != 0.0 && std::abs(sum - 1.0) > 1e-3) {
+        f.reader().Fail(field, "row " + std::to_string(first_row + r) + ": sums to " + Shown(sum) +
+                                   ", expected 1 (L1-normalised) or 0 (an empty cluster)");
+      }
+    }
+  } else {  // geometry, and any float column the schema adds: finite
+    CheckFinite(f, field, v, n, width, first_row, -kHuge, kHuge);
   }
 }
 
@@ -71,20 +220,19 @@ DatasetFile::DatasetFile(const std::string& path) {
   d.scene_begin = rd.IntAttribute(r, "/", "scene_begin");
   d.scene_end = rd.IntAttribute(r, "/", "scene_end");
   d.total_scenes = rd.IntAttribute(r, "/", "total_scenes");
-  d.shard_index = static_cast<int>(rd.IntAttribute(r, "/", "shard_index"));
-  d.shard_count = static_cast<int>(rd.IntAttribute(r, "/", "shard_count"));
-  if (d.type_names.empty()) rd.Fail("/@type_names", "no type names");
-  if (d.scene_begin < 0 || d.scene_end < d.scene_begin) {
-    rd.Fail("/@scene_begin", "scene range is empty or negative");
-  }
+  d.shard_index = IntInRange(rd, r, "/", "shard_index", 0, kMaxShards - 1);
+  d.shard_count = IntInRange(rd, r, "/", "shard_count", 0, kMaxShards);
+  CheckProvenance(rd, d);
+  const ShelfBounds shelf = BoundsOf(rd, d.shelf_json);
+  theta_levels_ = shelf.theta_levels;
+  shelf_depth_cm_ = shelf.depth_cm;
+  shelf_width_cm_ = shelf.width_cm;
 
   clusters_ = rd.OpenGroup("clusters");
   FeatureSpec& spec = d.clusters.spec;
   const std::string cw = "/clusters";
   const hid_t g = clusters_.get();
-  auto int_attr = [&](const char* name) {
-    return static_cast<int>(rd.IntAttribute(g, cw, name));
-  };
+  auto int_attr = [&](const char* name) { return IntInRange(rd, g, cw, name, 1, 1 << 30); };
   spec.colour_space = rd.StringAttribute(g, cw, "colour_space");
   spec.hue_bins = int_attr("hue_bins");
   spec.saturation_bins = int_attr("saturation_bins");
@@ -134,9 +282,7 @@ void ReadColumns(const DatasetFile& file, Table& t, std::size_t rows) {
     column.resize(Values(rows, width));
     file.reader().ReadRows(ds.get(), std::string(GroupOf<Table>()) + "/" + name, MemType<T>(),
                            width, 0, rows, column.data());
-    if constexpr (kIsClusterTable<Table>) {
-      CheckClusterValues(file.reader(), name, column.data(), rows, 0, file.types());
-    }
+    CheckColumnValues(file, kIsClusterTable<Table>, name, column.data(), rows, width, 0);
   });
 }
 

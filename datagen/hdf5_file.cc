@@ -11,6 +11,14 @@ namespace {
 
 constexpr unsigned kDeflateLevel = 4;
 
+// HDF5 closes, at exit, every file still open. A file whose writes failed (a
+// full disk) stays in its list after H5Fclose fails, and that exit-time
+// close crashes (SIGSEGV in H5F_term_package, HDF5 1.10) after the command
+// has printed its error. Every file here is closed by its Handle on every
+// path, so the exit-time pass has nothing else to do: it is turned off
+// before the library starts (H5dont_atexit must precede every other call).
+const bool kNoExitTimeClose = H5dont_atexit() >= 0;
+
 Handle ScalarSpace() { return Handle(H5Screate(H5S_SCALAR), H5Sclose); }
 
 Handle StringType(std::size_t length) {
@@ -168,11 +176,27 @@ std::string Reader::StringAttribute(hid_t object, const std::string& where,
   const std::string field = where + "@" + name;
   Handle attr = OpenAttribute(*this, object, field, name, H5T_STRING);
   Handle type(H5Aget_type(attr.get()), H5Tclose);
-  if (H5Tis_variable_str(type.get()) > 0) Fail(field, "expected a fixed-length string");
+  // Read in the file's own character set: ASCII (h5py's numpy.bytes_) is a
+  // subset of the UTF-8 that actsee writes. Variable-length strings (h5py's
+  // str) are read too.
+  const H5T_cset_t cset = H5Tget_cset(type.get());
+  const std::string cannot = "cannot read attribute (expected a string, ASCII or UTF-8)";
+  if (H5Tis_variable_str(type.get()) > 0) {
+    Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
+    char* text = nullptr;
+    if (H5Tset_size(mem.get(), H5T_VARIABLE) < 0 || H5Tset_cset(mem.get(), cset) < 0 ||
+        H5Aread(attr.get(), mem.get(), &text) < 0) {
+      Fail(field, cannot);
+    }
+    std::string value = text != nullptr ? text : "";
+    H5free_memory(text);
+    return value;
+  }
   const std::size_t size = H5Tget_size(type.get());
   std::string value(size, '\0');
   Handle mem = StringType(size);
-  if (H5Aread(attr.get(), mem.get(), value.data()) < 0) Fail(field, "cannot read attribute");
+  H5Tset_cset(mem.get(), cset);
+  if (H5Aread(attr.get(), mem.get(), value.data()) < 0) Fail(field, cannot);
   const std::size_t end = value.find('\0');
   if (end != std::string::npos) value.resize(end);
   return value;

@@ -2,8 +2,17 @@
 // refusal of every malformed file with a message naming the field.
 #include "datagen/dataset.h"
 
+#include <sys/mount.h>
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <functional>
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <fstream>
 #include <iterator>
 #include <random>
@@ -64,7 +73,10 @@ Dataset RandomDataset(std::size_t rows, std::uint64_t seed) {
     c.px_count_visib.push_back(500 + t(rng));
     c.scene_id.push_back(5 + static_cast<std::int64_t>(i % 4));
     c.merged.push_back(static_cast<std::uint8_t>(i % 2));
-    for (int k = 0; k < c.spec.histogram_size(); ++k) c.histogram.push_back(u(rng));
+    std::vector<float> h(static_cast<std::size_t>(c.spec.histogram_size()));
+    float sum = 0.0f;
+    for (float& v : h) sum += (v = u(rng));
+    for (float v : h) c.histogram.push_back(v / sum);  // L1-normalised, as the schema says
     for (int k = 0; k < c.spec.occupancy_size(); ++k) c.occupancy.push_back(u(rng) > 0.5f);
     for (int k = 0; k < c.spec.geometry_dims; ++k) c.geometry.push_back(u(rng));
   }
@@ -212,6 +224,62 @@ TEST(Dataset, NamesAWidthThatDisagreesWithTheSpec) {
   EXPECT_NE(e.find("/clusters/histogram: expected width 30"), std::string::npos) << e;
 }
 
+void SetIntAttribute(hid_t f, const char* group, const char* name, std::int64_t v) {
+  hid_t g = H5Gopen2(f, group, H5P_DEFAULT);
+  hid_t a = H5Aopen(g, name, H5P_DEFAULT);
+  H5Awrite(a, H5T_NATIVE_INT64, &v);
+  H5Aclose(a);
+  H5Gclose(g);
+}
+
+TEST(Dataset, FeatureSpecThatOverflowsAnIntIsRefusedByName) {
+  // 2 x 3 x 67108872 wraps a 32-bit int; 2^33 does not fit one at all.
+  std::string e = ErrorAfterDamage("overflow.h5", [](hid_t f) {
+    SetIntAttribute(f, "/clusters", "occupancy_nz", 67108872);
+  });
+  EXPECT_NE(e.find(": /clusters: feature spec occupancy_nz: 67108872 outside 1..64"),
+            std::string::npos)
+      << e;
+  e = ErrorAfterDamage("overflow2.h5", [](hid_t f) {
+    SetIntAttribute(f, "/clusters", "hue_bins", std::int64_t{1} << 33);
+  });
+  EXPECT_NE(e.find("/clusters@hue_bins: 8589934592 outside 1.."), std::string::npos) << e;
+}
+
+// Replaces the root attribute `name` by a string attribute of another kind
+// (as h5py writes them): fixed-length ASCII, or variable-length.
+void RewriteAsForeignString(hid_t f, const char* name, const std::string& value, bool variable) {
+  H5Adelete(f, name);
+  hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, variable ? H5T_VARIABLE : value.size());
+  H5Tset_cset(type, variable ? H5T_CSET_UTF8 : H5T_CSET_ASCII);
+  hid_t space = H5Screate(H5S_SCALAR);
+  hid_t a = H5Acreate2(f, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
+  const char* text = value.c_str();
+  if (variable) {
+    H5Awrite(a, type, &text);
+  } else {
+    H5Awrite(a, type, text);
+  }
+  H5Aclose(a);
+  H5Sclose(space);
+  H5Tclose(type);
+}
+
+TEST(Dataset, ReadsAsciiAndVariableLengthStringsAsH5pyWritesThem) {
+  for (bool variable : {false, true}) {
+    const std::string e = ErrorAfterDamage("ascii.h5", [&](hid_t f) {
+      RewriteAsForeignString(f, "format", "actsee-dataset", variable);
+      RewriteAsForeignString(f, "tool_version", "h5py-edited", variable);
+    });
+    EXPECT_EQ(e, "(no error)") << (variable ? "variable-length" : "fixed-length ASCII");
+  }
+  const std::string e = ErrorAfterDamage("ascii_wrong.h5", [&](hid_t f) {
+    RewriteAsForeignString(f, "format", "something-else", false);
+  });
+  EXPECT_NE(e.find("/@format: missing or not 'actsee-dataset'"), std::string::npos) << e;
+}
+
 TEST(Dataset, DetectsEditedValues) {
   const std::string e = ErrorAfterDamage("edited.h5", [](hid_t f) {
     hid_t ds = H5Dopen2(f, "/clusters/x_cm", H5P_DEFAULT);
@@ -240,6 +308,113 @@ TEST(Dataset, TruncatedFileIsRefused) {
   const std::string e = ErrorOf(path);
   EXPECT_NE(e.find(path), std::string::npos) << e;
   std::remove(path.c_str());
+}
+
+// The reader's refusal of a file written by the project's own writer (so
+// its content hash holds) with one value outside the schema's range.
+std::string ErrorOfWritten(const std::string& name, const Dataset& d) {
+  const std::string path = TempPath(name);
+  WriteDataset(path, d);
+  const std::string e = ErrorOf(path);
+  std::remove(path.c_str());
+  return e;
+}
+
+void ExpectRefused(const std::string& e, const std::string& field, const std::string& what) {
+  EXPECT_NE(e.find(field), std::string::npos) << e;
+  EXPECT_NE(e.find(what), std::string::npos) << e;
+  EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+}
+
+TEST(DatasetValues, NanHistogramIsRefusedNamingFileColumnAndRow) {
+  Dataset d = RandomDataset(12, 3);
+  for (float& v : d.clusters.histogram) v = std::nanf("");
+  const std::string e = ErrorOfWritten("nan_hist.h5", d);
+  ExpectRefused(e, TempPath("nan_hist.h5") + ": /clusters/histogram: row 0, value 0: nan",
+                "expected a finite value in [0, 1]");
+}
+
+TEST(DatasetValues, NegativeInfiniteAndAbsurdValuesAreRefused) {
+  const std::size_t w = static_cast<std::size_t>(RandomDataset(1, 1).clusters.spec.histogram_size());
+  for (float bad : {-5.0f, 3e38f, std::numeric_limits<float>::infinity()}) {
+    Dataset d = RandomDataset(12, 3);
+    d.clusters.histogram[5 * w + 2] = bad;
+    ExpectRefused(ErrorOfWritten("bad_hist.h5", d), "/clusters/histogram: row 5, value 2:",
+                  "expected a finite value in [0, 1]");
+  }
+  Dataset d = RandomDataset(12, 3);
+  d.clusters.geometry[7] = std::nanf("");
+  ExpectRefused(ErrorOfWritten("bad_geometry.h5", d), "/clusters/geometry: row 1, value 2: nan",
+                "expected a finite value");
+  d = RandomDataset(12, 3);
+  d.clusters.occupancy[3] = 2.0f;
+  ExpectRefused(ErrorOfWritten("bad_occupancy.h5", d), "/clusters/occupancy: row 0, value 3: 2",
+                "expected a finite value in [0, 1]");
+}
+
+TEST(DatasetValues, HistogramRowsMustBeNormalised) {
+  Dataset d = RandomDataset(12, 3);
+  const std::size_t w = static_cast<std::size_t>(d.clusters.spec.histogram_size());
+  for (std::size_t k = 0; k < w; ++k) d.clusters.histogram[4 * w + k] = 0.5f;
+  ExpectRefused(ErrorOfWritten("unnormalised.h5", d), "/clusters/histogram: row 4: sums to 12",
+                "expected 1 (L1-normalised) or 0");
+  for (std::size_t k = 0; k < w; ++k) d.clusters.histogram[4 * w + k] = 0.0f;
+  EXPECT_EQ(ErrorOfWritten("empty_row.h5", d), "(no error)");  // an empty cluster
+}
+
+TEST(DatasetValues, LabelsOutsideTheirRangeAreRefused) {
+  auto with = [](auto edit) {
+    Dataset d = RandomDataset(12, 3);
+    edit(d.clusters);
+    return ErrorOfWritten("bad_label.h5", d);
+  };
+  ExpectRefused(with([](ClusterTable& c) { c.theta_level[2] = 10; }),
+                "/clusters/theta_level: row 2: theta level 10 outside 0..9", "");
+  ExpectRefused(with([](ClusterTable& c) { c.merged[3] = 2; }),
+                "/clusters/merged: row 3: merged flag 2 outside 0..1", "");
+  ExpectRefused(with([](ClusterTable& c) { c.visib_fract[1] = std::nanf(""); }),
+                "/clusters/visib_fract: row 1: nan", "[0, 1]");
+  ExpectRefused(with([](ClusterTable& c) { c.visib_fract[1] = -0.25f; }),
+                "/clusters/visib_fract: row 1: -0.25", "[0, 1]");
+  ExpectRefused(with([](ClusterTable& c) { c.occlusion_ratio[0] = 1.5f; }),
+                "/clusters/occlusion_ratio: row 0: 1.5", "[0, 1]");
+  ExpectRefused(with([](ClusterTable& c) { c.px_count_all[6] = -1; }),
+                "/clusters/px_count_all: row 6: pixel count -1 outside", "");
+  ExpectRefused(with([](ClusterTable& c) { c.scene_id[4] = 9; }),
+                "/clusters/scene_id: row 4: scene id 9 outside 5..8", "");
+  ExpectRefused(with([](ClusterTable& c) { c.scene_id[4] = 4; }),
+                "/clusters/scene_id: row 4: scene id 4 outside 5..8", "");
+}
+
+TEST(DatasetValues, SceneRowsAndProvenanceOutsideTheirRangeAreRefused) {
+  Dataset d = RandomDataset(12, 3);
+  d.scenes.missed_count[1] = -3;
+  ExpectRefused(ErrorOfWritten("bad_scene.h5", d), "/scenes/missed_count: row 1: count -3", "");
+  d = RandomDataset(12, 3);
+  d.scenes.scene_id[0] = 100;
+  ExpectRefused(ErrorOfWritten("bad_scene_id.h5", d), "/scenes/scene_id: row 0: scene id 100", "");
+  d = RandomDataset(12, 3);
+  d.shard_index = 4;  // of 4
+  ExpectRefused(ErrorOfWritten("bad_shard.h5", d), "/@shard_index: 4, expected below shard_count 4",
+                "");
+  d = RandomDataset(12, 3);
+  d.total_scenes = -5;
+  ExpectRefused(ErrorOfWritten("bad_total.h5", d), "/@total_scenes: -5", "scene_end 9");
+  d = RandomDataset(12, 3);
+  d.shard_count = -1;
+  ExpectRefused(ErrorOfWritten("neg_count.h5", d), "/@shard_count: -1 outside 0..", "");
+}
+
+TEST(DatasetValues, ThetaRangeFollowsTheShelfTheFileWasMadeWith) {
+  Dataset d = RandomDataset(12, 3);
+  d.shelf_json = R"({"depth_cm": 24, "width_cm": 34, "theta_levels": 12})";
+  d.clusters.theta_level[2] = 11;
+  EXPECT_EQ(ErrorOfWritten("theta12.h5", d), "(no error)");
+  d.clusters.theta_level[2] = 12;
+  ExpectRefused(ErrorOfWritten("theta12.h5", d), "theta level 12 outside 0..11", "");
+  d.clusters.theta_level[2] = 0;
+  d.clusters.x_cm[3] = 25.0f;
+  ExpectRefused(ErrorOfWritten("x_out.h5", d), "/clusters/x_cm: row 3: 25", "[0, 24]");
 }
 
 // A run of `scenes` scenes with a few clusters each, and its shards cut at
@@ -387,6 +562,26 @@ TEST(DatasetMerge, ChecksEveryInputAsTheReaderDoes) {
   for (const std::string& p : {a, b}) std::remove(p.c_str());
 }
 
+TEST(DatasetMerge, RefusesValuesOutsideTheSchemaAsTheReaderDoes) {
+  const Dataset run = RunRows(40, 5);
+  const std::string a = TempPath("nan_a.h5"), b = TempPath("nan_b.h5");
+  const std::string out = TempPath("nan_out.h5");
+  WriteDataset(a, Shard(run, 0, 20, 0, 2));
+  Dataset bad = Shard(run, 20, 40, 1, 2);
+  ASSERT_GT(bad.clusters.rows(), 0u);
+  for (float& v : bad.clusters.histogram) v = std::nanf("");
+  WriteDataset(b, bad);
+  std::string e = "(no error)";
+  try {
+    MergeDatasetFiles({a, b}, out);
+  } catch (const InputError& x) {
+    e = x.what();
+  }
+  EXPECT_NE(e.find(b + ": /clusters/histogram: row 0, value 0: nan"), std::string::npos) << e;
+  EXPECT_FALSE(std::ifstream(out).good());
+  for (const std::string& p : {a, b}) std::remove(p.c_str());
+}
+
 TEST(Dataset, UnwritablePathIsAnInputErrorAndLeavesNothing) {
   const std::string path = TempPath("no_such_dir/out.h5");
   try {
@@ -397,6 +592,92 @@ TEST(Dataset, UnwritablePathIsAnInputErrorAndLeavesNothing) {
   }
   std::ifstream in(path);
   EXPECT_FALSE(in.good());
+}
+
+// A 300 KB tmpfs, mounted for the test where it may (root), so that a
+// write fills the disk; unmounted at the end.
+class FullDisk {
+ public:
+  FullDisk() {
+    std::string pattern = ::testing::TempDir() + "actsee_full_disk_XXXXXX";
+    if (::mkdtemp(pattern.data()) == nullptr) {
+      why_ = "mkdtemp failed";
+      return;
+    }
+    dir_ = pattern;
+    if (::mount("tmpfs", dir_.c_str(), "tmpfs", 0, "size=300k") != 0) {
+      why_ = std::string("cannot mount a tmpfs (needs root): ") + std::strerror(errno);
+      return;
+    }
+    mounted_ = true;
+  }
+  ~FullDisk() {
+    if (mounted_) ::umount2(dir_.c_str(), MNT_DETACH);
+    if (!dir_.empty()) ::rmdir(dir_.c_str());
+  }
+  bool mounted() const { return mounted_; }
+  const std::string& why() const { return why_; }
+  std::string File(const std::string& name) const { return dir_ + "/" + name; }
+  std::size_t Entries() const {
+    std::size_t n = 0;
+    for (const auto& e : std::filesystem::directory_iterator(dir_)) n += e.exists() ? 1 : 0;
+    return n;
+  }
+
+ private:
+  std::string dir_, why_;
+  bool mounted_ = false;
+};
+
+// Runs write() in a child process that then exits as `actsee` does (exit
+// handlers included, where HDF5 closes what is left open): its exit code,
+// -signal when a signal ended it, and the InputError's message in *message.
+int ExitOfChild(const std::function<void()>& write, std::string* message) {
+  const std::string message_file = TempPath("child_message.txt");
+  std::remove(message_file.c_str());
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    int code = 0;
+    try {
+      write();
+    } catch (const InputError& e) {
+      std::ofstream(message_file) << e.what();
+      code = 1;
+    }
+    std::exit(code);
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  *message = ReadBytes(message_file);
+  std::remove(message_file.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+}
+
+TEST(DatasetFullDisk, WriteFailsWithOneLineAndLeavesNoFile) {
+  const FullDisk disk;
+  if (!disk.mounted()) GTEST_SKIP() << disk.why();
+  const Dataset d = RandomDataset(20000, 4);  // about 4 MB: cannot fit
+  const std::string path = disk.File("big.h5");
+  std::string message;
+  EXPECT_EQ(ExitOfChild([&] { WriteDataset(path, d); }, &message), 1) << message;
+  EXPECT_NE(message.find(path + ": cannot write the dataset"), std::string::npos) << message;
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  EXPECT_EQ(disk.Entries(), 0u);  // neither the file nor its temporary
+}
+
+TEST(DatasetFullDisk, MergeFailsWithOneLineAndLeavesNoFile) {
+  const FullDisk disk;
+  if (!disk.mounted()) GTEST_SKIP() << disk.why();
+  const Dataset run = RunRows(6000, 8);
+  const std::string a = TempPath("full_a.h5"), b = TempPath("full_b.h5");
+  WriteDataset(a, Shard(run, 0, 3000, 0, 2));
+  WriteDataset(b, Shard(run, 3000, 6000, 1, 2));
+  const std::string out = disk.File("merged.h5");
+  std::string message;
+  EXPECT_EQ(ExitOfChild([&] { MergeDatasetFiles({a, b}, out); }, &message), 1) << message;
+  EXPECT_NE(message.find(out + ": cannot write the dataset"), std::string::npos) << message;
+  EXPECT_EQ(disk.Entries(), 0u);
+  for (const std::string& p : {a, b}) std::remove(p.c_str());
 }
 
 }  // namespace

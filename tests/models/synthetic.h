@@ -88,7 +88,8 @@ inline datagen::ClusterTable MakeSyntheticTable(const SyntheticOptions& o,
       const int iy = (k / spec.occupancy_nx) % spec.occupancy_ny;
       double v = (ix < 1 + t % spec.occupancy_nx) ? 1.0 : 0.0;
       if ((side < 0 && iy == 0) || (side > 0 && iy == spec.occupancy_ny - 1)) v *= 0.2;
-      table.occupancy.push_back(static_cast<float>(v + 0.05 * unit(rng)));
+      // Noise towards the middle, so that values stay in the schema's [0, 1].
+      table.occupancy.push_back(static_cast<float>(std::abs(v - 0.05 * unit(rng))));
     }
     std::vector<float> g(gw, 0.0f);
     g[0] = static_cast<float>(x + 0.7 * half_depth + o.position_noise_cm * gauss(rng));

@@ -59,7 +59,8 @@ class TrainCliTest : public ::testing::Test {
                           testing::DatasetOf(testing::Synthetic(60, 63, 0.5, std::vector<int>{4}), 63));
     auto other = testing::Synthetic(60, 64, 0.5);
     other.spec.value_bins = 4;
-    other.histogram.resize(other.rows() * other.spec.histogram_size(), 0.01f);
+    other.histogram.assign(other.rows() * other.spec.histogram_size(),
+                           1.0f / static_cast<float>(other.spec.histogram_size()));  // L1-normalised
     datagen::WriteDataset((dir_ / "other_spec.h5").string(), testing::DatasetOf(other, 64));
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
