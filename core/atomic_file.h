@@ -15,7 +15,9 @@ void WriteFileAtomically(const std::string& path, std::string_view bytes);
 // Temporary name for an output that a library writes itself (HDF5, libsvm):
 // write there, then call CommitTemporary(temp, path).
 std::string TemporaryPathFor(const std::string& path);
-// Renames temp onto path. @throws InputError when the rename fails.
+// Renames temp onto path, then removes what killed runs left beside it
+// ("<path>.tmp-<pid>" files of processes that no longer exist).
+// @throws InputError when the rename fails.
 void CommitTemporary(const std::string& temp, const std::string& path);
 
 }  // namespace actsee
