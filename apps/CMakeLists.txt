@@ -1,5 +1,5 @@
 # The `actsee` command line (CLI11): one binary, subcommands per stage.
-add_executable(actsee main.cc world_options.cc scene_commands.cc datagen_commands.cc
+add_executable(actsee main.cc cli_checks.cc world_options.cc scene_commands.cc datagen_commands.cc
   train_commands.cc tables_commands.cc plan_commands.cc perception_plan.cc
   evaluate_commands.cc pipeline_commands.cc)
 target_include_directories(actsee PRIVATE ${PROJECT_SOURCE_DIR})

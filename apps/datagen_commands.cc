@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "apps/cli_checks.h"
 #include "apps/commands.h"
 #include "apps/world_options.h"
 #include "core/atomic_file.h"
@@ -84,6 +85,22 @@ void CheckWritable(const std::string& path) {
   std::remove(probe.c_str());
 }
 
+// Creates the directory and fails early (before the dataset is generated
+// and renamed into place) when a file cannot be written in it.
+void CheckWritableDirectory(const char* option, const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (!std::filesystem::is_directory(dir)) {
+    throw InputError(dir + ": " + option + ": cannot create the directory (" +
+                     (ec ? ec.message() : std::string("a file is in the way")) + ")");
+  }
+  const std::string probe = TemporaryPathFor((std::filesystem::path(dir) / "probe").string());
+  std::ofstream out(probe, std::ios::binary);
+  if (!out) throw InputError(dir + ": " + option + ": cannot write in the directory (no permission?)");
+  out.close();
+  std::remove(probe.c_str());
+}
+
 class Progress {
  public:
   explicit Progress(std::string label) : label_(std::move(label)), tty_(::isatty(2) != 0) {}
@@ -104,17 +121,20 @@ class Progress {
 };
 
 void RunDatagen(const DatagenArgs& a) {
-  if (a.config_path.empty()) throw InputError("datagen: --config is required");
-  if (a.out_path.empty()) throw InputError("datagen: --out is required");
-  if (a.scenes <= 0) throw InputError("datagen: --scenes must be > 0");
+  // Required without a subcommand only (CLI11's required() would also
+  // demand them of `datagen merge`): usage errors, exit 2, as CLI11's own.
+  if (a.config_path.empty()) throw CLI::RequiredError("--config");
+  if (a.out_path.empty()) throw CLI::RequiredError("--out");
+  if (a.scenes == 0) throw CLI::RequiredError("--scenes");
   const auto [shard_index, shard_count] = datagen::ParseShard(a.shard);
   if (shard_count > a.scenes) {
-    throw InputError(fmt::format("--shard: {} shards of {} scenes leave some empty", shard_count,
-                                 a.scenes));
+    throw CLI::ValidationError("--shard", fmt::format("{} shards of {} scenes leave some empty",
+                                                      shard_count, a.scenes));
   }
   const datagen::World world = LoadWorld(a.world);
   const datagen::DatagenConfig config = datagen::LoadDatagenConfig(a.config_path);
   CheckWritable(a.out_path);
+  if (!a.previews_dir.empty()) CheckWritableDirectory("--previews", a.previews_dir);
   datagen::RunSpec run;
   run.seed = a.seed;
   run.total_scenes = a.scenes;
@@ -138,8 +158,6 @@ void RunDatagen(const DatagenArgs& a) {
       a.out_path, d.scene_begin, d.scene_end - 1, d.total_scenes, d.clusters.rows(), merged,
       missed, seconds, seconds > 0 ? (d.scene_end - d.scene_begin) / seconds : 0.0);
   if (!a.previews_dir.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(a.previews_dir, ec);
     const datagen::Renderer renderer(world.catalog, world.shelf, world.camera);
     datagen::SceneGenerator gen(renderer, config);
     datagen::SceneSample sample;
@@ -233,11 +251,25 @@ void AddDatagenCommands(CLI::App& app) {
   auto args = std::make_shared<DatagenArgs>();
   CLI::App* cmd = app.add_subcommand(
       "datagen", "generate a labelled cluster dataset (HDF5) from random rendered scenes");
-  cmd->add_option("--config", args->config_path, "datagen config YAML (configs/datagen.yaml)");
-  cmd->add_option("--scenes", args->scenes, "scenes of the whole run (all shards together)");
-  cmd->add_option("--seed", args->seed, "seed of the run (same seed, same bytes)");
-  cmd->add_option("--out", args->out_path, "output dataset (.h5)");
-  cmd->add_option("--shard", args->shard, "I/N: generate shard I of N (0-based)");
+  cmd->add_option("--config", args->config_path,
+                  "datagen config YAML (configs/datagen.yaml); required without a subcommand")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--scenes", args->scenes,
+                  "scenes of the whole run (all shards together); required without a subcommand")
+      ->check(CLI::Range(std::int64_t{1}, datagen::kMaxScenes));
+  AddSeedOption(*cmd, args->seed, "seed of the run (same seed, same bytes)");
+  cmd->add_option("--out", args->out_path, "output dataset (.h5); required without a subcommand");
+  cmd->add_option("--shard", args->shard, "I/N: generate shard I of N (0-based)")
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            try {
+              datagen::ParseShard(text);
+            } catch (const InputError& e) {
+              return std::string(e.what()).substr(std::string("--shard: ").size());
+            }
+            return std::string();
+          },
+          "I/N"));
   cmd->add_option("--threads", args->threads, "worker threads (output does not depend on it)")
       ->check(CLI::Range(1, 256));
   cmd->add_option("--previews", args->previews_dir, "write pictures of the first scenes here");
@@ -250,7 +282,10 @@ void AddDatagenCommands(CLI::App& app) {
   CLI::App* merge = cmd->add_subcommand("merge", "merge the shards of one run into one dataset");
   merge->add_option("--out", merge_args->out_path, "merged dataset (.h5)")->required();
   merge->add_option("inputs", merge_args->inputs, "shard files")->required();
-  merge->callback([merge_args] { RunMerge(*merge_args); });
+  merge->callback([merge, merge_args] {
+    CheckOutputsApart(*merge, {"--out"});
+    RunMerge(*merge_args);
+  });
 
   auto cov_args = std::make_shared<CoverageArgs>();
   CLI::App* cov = cmd->add_subcommand(
@@ -264,6 +299,7 @@ void AddDatagenCommands(CLI::App& app) {
 
   cmd->callback([cmd, args] {
     if (!cmd->get_subcommands().empty()) return;
+    CheckOutputsApart(*cmd, {"--out", "--previews"});
     RunDatagen(*args);
   });
 
@@ -273,10 +309,13 @@ void AddDatagenCommands(CLI::App& app) {
   render->add_option("scene", render_args->scene_path, "scene file (YAML)")->required();
   render->add_option("--out", render_args->out_dir, "output directory")->required();
   render->add_option("--config", render_args->config_path, "datagen config YAML (lighting, sensor)");
-  render->add_option("--seed", render_args->seed, "seed of the lighting and sensor noise");
+  AddSeedOption(*render, render_args->seed, "seed of the lighting and sensor noise");
   render->add_flag("--no-noise", render_args->no_noise, "switch the sensor model off");
   AddWorld(*render, render_args->world);
-  render->callback([render_args] { RunRender(*render_args); });
+  render->callback([render, render_args] {
+    CheckOutputsApart(*render, {"--out"});
+    RunRender(*render_args);
+  });
 }
 
 }  // namespace actsee::apps

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 
+#include "apps/cli_checks.h"
 #include "apps/commands.h"
 #include "apps/perception_plan.h"
 #include "apps/world_options.h"
@@ -151,8 +152,9 @@ void AddEvaluateCommands(CLI::App& app) {
   confusion->add_option("--bootstrap", confusion_args->bootstrap_replicates,
                         "bootstrap replicates for the macro-F1 interval (default 1000)")
       ->check(CLI::Range(1, 100000));
-  confusion->add_option("--seed", confusion_args->seed, "bootstrap seed (default 1)");
-  confusion->callback([confusion_args] {
+  AddSeedOption(*confusion, confusion_args->seed, "bootstrap seed (default 1)");
+  confusion->callback([confusion, confusion_args] {
+    CheckOutputsApart(*confusion, {"--out"});
     Print("confusion", *confusion_args, evaluate::RunConfusionReport(*confusion_args));
   });
 
@@ -161,7 +163,8 @@ void AddEvaluateCommands(CLI::App& app) {
       "position", "MAE and RMSE (cm) of the position regressor by occlusion level against the "
                   "cluster-centroid baseline, and the share in the right grid cell");
   AddCommon(*position, *position_args);
-  position->callback([position_args] {
+  position->callback([position, position_args] {
+    CheckOutputsApart(*position, {"--out"});
     Print("position", *position_args, evaluate::RunPositionReport(*position_args));
   });
 
@@ -176,7 +179,8 @@ void AddEvaluateCommands(CLI::App& app) {
                      "cross-validation over the test scenes)");
   tables->add_option("--folds", tables_args->folds, "folds without --calib (default 5)")
       ->check(CLI::Range(2, 100));
-  tables->callback([tables_args] {
+  tables->callback([tables, tables_args] {
+    CheckOutputsApart(*tables, {"--out"});
     Print("tables", *tables_args, evaluate::RunTablesReport(*tables_args));
   });
 
@@ -194,7 +198,7 @@ void AddEvaluateCommands(CLI::App& app) {
       ->required();
   benchmark->add_option("--runs", bench->options.runs, "runs per cell (default 100)")
       ->check(CLI::Range(1, 1000000));
-  benchmark->add_option("--seed", bench->options.seed, "seed (default 1; run r as actsee plan)");
+  AddSeedOption(*benchmark, bench->options.seed, "seed (default 1; run r as actsee plan)");
   benchmark->add_option("--threads", bench->options.threads, "threads (default: all cores)")
       ->check(CLI::Range(0, 1024));
   benchmark->add_option("--planners", bench->planners,
@@ -217,7 +221,7 @@ void AddEvaluateCommands(CLI::App& app) {
                          "model directory: observations made by perception in the loop; Table I then counts the "
                          "runs with segmentation failures");
   bench->world.AddTo(*benchmark);
-  benchmark->callback([bench] { RunBenchmark(*bench); });
+  benchmark->callback([benchmark, bench] { CheckOutputsApart(*benchmark, {"--out"}), RunBenchmark(*bench); });
 }
 
 }  // namespace actsee::apps

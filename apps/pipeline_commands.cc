@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include "apps/cli_checks.h"
 #include "apps/commands.h"
 #include "pipeline/stages.h"
 
@@ -40,9 +41,12 @@ void AddPipelineCommands(CLI::App& app) {
                   "scale presets (YAML; default: the built-in copy of configs/pipeline.yaml)");
   cmd->add_option("--scenarios", args->options.scenarios_dir, "folder of the benchmark's scene files (default scenarios)");
   cmd->add_option("--threads", args->options.threads, "worker threads (results do not depend on it)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 256));
   cmd->add_flag("--force", args->options.force, "run every stage, even those up to date");
-  cmd->callback([args] { RunPipelineCommand(*args); });
+  cmd->callback([cmd, args] {
+    CheckOutputsApart(*cmd, {"--out"});
+    RunPipelineCommand(*args);
+  });
 }
 
 }  // namespace actsee::apps

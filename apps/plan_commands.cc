@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "apps/cli_checks.h"
 #include "apps/commands.h"
 #include "apps/world_options.h"
 #include "core/atomic_file.h"
@@ -263,7 +264,7 @@ void AddPlanCommands(CLI::App& app) {
   plan->add_option("--scenario", args->scenario, "scene file (YAML)")->required();
   plan->add_option("--planner", args->planner, "despot, greedy or out-only (default despot)");
   plan->add_option("--runs", args->runs, "number of runs (default 100)");
-  plan->add_option("--seed", args->seed, "seed of the runs (default 1)");
+  AddSeedOption(*plan, args->seed, "seed of the runs (default 1)");
   plan->add_option("--trials", args->trials, "DESPOT budget: trials per step (reproducible)");
   plan->add_option("--time-ms", args->time_ms, "DESPOT budget: milliseconds per step (default 1000)");
   plan->add_option("--max-nodes", args->max_nodes,
@@ -282,7 +283,10 @@ void AddPlanCommands(CLI::App& app) {
                    "write every step (action, reward, observation, P(target) per object) as JSON lines");
   AddPerceptionPlanOptions(*plan, args->perception);
   args->world.AddTo(*plan);
-  plan->callback([args] { RunPlan(*args); });
+  RequireAtLeast(*plan, 1, {"--runs", "--trials", "--time-ms", "--max-nodes", "--scenarios", "--depth", "--step-cap"});
+  RequireAtLeast(*plan, 0, {"--rollout", "--expand"});
+  RefuseDirectories(*plan, {"--table", "--scenario"});
+  plan->callback([plan, args] { CheckOutputsApart(*plan, {"--trace", "--pictures"}), RunPlan(*args); });
 }
 
 }  // namespace actsee::apps

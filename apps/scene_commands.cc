@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "apps/cli_checks.h"
 #include "apps/commands.h"
 #include "apps/world_options.h"
 #include "core/atomic_file.h"
@@ -151,18 +152,24 @@ void AddSceneCommands(CLI::App& app) {
       "draw", "draw a scene: top view beside the front projection, as a PNG");
   AddSceneInput(*draw, *draw_args);
   draw->add_option("--out", draw_args->out_path, "output PNG")->required();
-  draw->callback([draw_args] { RunDraw(*draw_args); });
+  draw->callback([draw, draw_args] {
+    CheckOutputsApart(*draw, {"--out"});
+    RunDraw(*draw_args);
+  });
 
   auto random_args = std::make_shared<RandomArgs>();
   CLI::App* random = scene->add_subcommand(
       "random", "write a valid random scene (seeded: same seed, same bytes) as a scene file");
-  random->add_option("--seed", random_args->seed, "seed of the scene (default 1)");
+  AddSeedOption(*random, random_args->seed, "seed of the scene (default 1)");
   random->add_option("--objects", random_args->objects,
                      "number of objects, 1 to 8 (default: drawn uniformly from 2 to 8)");
   random->add_option("--target", random_args->target, "target type (default pink_blue)");
   random->add_option("--out", random_args->out_path, "scene file to write (default: standard output)");
   random_args->world.AddTo(*random);
-  random->callback([random_args] { RunRandom(*random_args); });
+  random->callback([random, random_args] {
+    CheckOutputsApart(*random, {"--out"});
+    RunRandom(*random_args);
+  });
 }
 
 }  // namespace actsee::apps

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "apps/cli_checks.h"
 #include "apps/commands.h"
 #include "apps/world_options.h"
 #include "core/error.h"
@@ -286,7 +287,7 @@ void AddTablesCommands(CLI::App& app) {
   fit->add_option("--models", fit_args->models_dir, "model directory holding the colour SVM")
       ->required();
   fit->add_option("--out", fit_args->out_path, "output table (.ptab)")->required();
-  fit->add_option("--seed", fit_args->seed, "seed of the cross-validation folds (default 1)");
+  AddSeedOption(*fit, fit_args->seed, "seed of the cross-validation folds (default 1)");
   fit->add_option("--folds", fit_args->folds, "folds over scenes (default 5)")
       ->check(CLI::Range(2, 100));
   fit->add_flag("--tie-cylinder-theta", fit_args->tie_cylinder_theta,
@@ -294,7 +295,7 @@ void AddTablesCommands(CLI::App& app) {
   fit->add_flag("--no-cross-validation", fit_args->no_cross_validation,
                 "use the default prior strengths instead of choosing them");
   fit_args->world.AddTo(*fit);
-  fit->callback([fit_args] { RunFit(*fit_args); });
+  fit->callback([fit, fit_args] { CheckOutputsApart(*fit, {"--out"}), RunFit(*fit_args); });
 
   auto show_args = std::make_shared<ShowArgs>();
   CLI::App* show = tables->add_subcommand(
@@ -305,7 +306,7 @@ void AddTablesCommands(CLI::App& app) {
                  "probabilities[t][theta][occl][t'] and counts[t][theta][occl]");
   show->add_option("--png", show_args->png_path,
                    "also draw P(correct type) over theta x occlusion per true type");
-  show->callback([show_args] { RunShow(*show_args); });
+  show->callback([show, show_args] { CheckOutputsApart(*show, {"--png"}), RunShow(*show_args); });
 
   auto compare_args = std::make_shared<CompareArgs>();
   CLI::App* compare = tables->add_subcommand(
@@ -326,7 +327,9 @@ void AddTablesCommands(CLI::App& app) {
                         "mix every row with the uniform distribution by this weight (default 0)")
       ->check(CLI::Range(0.0, 1.0));
   synthetic_args->world.AddTo(*synthetic);
-  synthetic->callback([synthetic_args] { RunSynthetic(*synthetic_args); });
+  synthetic->callback([synthetic, synthetic_args] {
+    CheckOutputsApart(*synthetic, {"--out"}), RunSynthetic(*synthetic_args);
+  });
 }
 
 }  // namespace actsee::apps

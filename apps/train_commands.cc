@@ -16,9 +16,11 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "apps/cli_checks.h"
 #include "apps/commands.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/output_paths.h"
 #include "datagen/dataset.h"
 #include "models/colour_svm.h"
 #include "models/position_regressor.h"
@@ -53,6 +55,11 @@ std::string Join(const std::string& dir, const std::string& name) {
 std::optional<datagen::Dataset> ReadTestSet(const TrainArgs& args, const datagen::Dataset& train) {
   if (args.test_path.empty()) return std::nullopt;
   datagen::Dataset test = datagen::ReadDataset(args.test_path);
+  if (SameFile(args.test_path, args.data_path) || test.content_hash == train.content_hash) {
+    throw InputError(args.test_path + ": --test holds the training data " + args.data_path +
+                     " (content hash " + test.content_hash +
+                     "); held-out targets need a separate dataset (a test split)");
+  }
   const std::string difference = models::FeatureSpecDifference(train.clusters.spec, test.clusters.spec);
   if (!difference.empty()) {
     throw InputError(args.test_path + ": feature spec differs from the training data " + args.data_path + ": " +
@@ -326,9 +333,9 @@ void AddCommon(CLI::App& cmd, TrainArgs& args) {
   cmd.add_option("--test", args.test_path,
                  "held-out dataset: report the issue's targets on it (without it: out-of-fold, grouped by scene)");
   cmd.add_option("--max-samples", args.max_samples, "cap on the training rows, stratified by type (0: all)");
-  cmd.add_option("--seed", args.seed, "seed of every random choice (folds, subsamples, libsvm's shuffle)");
+  AddSeedOption(cmd, args.seed, "seed of every random choice (folds, subsamples, libsvm's shuffle)");
   cmd.add_option("--threads", args.threads, "worker threads (results do not depend on it)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 256));
 }
 
 }  // namespace
@@ -351,13 +358,19 @@ void AddTrainCommands(CLI::App& app) {
       ->check(CLI::IsMember({"minmax", "none"}));
   svm->add_option("--search-samples", args->search_samples,
                   "cap on the rows of the grid search, stratified (0: all training rows)");
-  svm->callback([args] { RunSvm(*args); });
+  svm->callback([svm, args] {
+    CheckOutputsApart(*svm, {"--out"});
+    RunSvm(*args);
+  });
 
   CLI::App* position = train->add_subcommand("position", "decision-tree position regressor (x, y in cm)");
   AddCommon(*position, *args);
   position->add_option("--folds", args->folds, "folds of the out-of-fold targets (grouped by scene)")
       ->check(CLI::Range(2, 100));
-  position->callback([args] { RunPosition(*args); });
+  position->callback([position, args] {
+    CheckOutputsApart(*position, {"--out"});
+    RunPosition(*args);
+  });
 }
 
 }  // namespace actsee::apps

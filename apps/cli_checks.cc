@@ -1,0 +1,91 @@
+// The shared --seed parser and the output-versus-input check of every
+// subcommand.
+#include "apps/cli_checks.h"
+
+#include <cctype>
+#include <charconv>
+#include <filesystem>
+#include <system_error>
+#include <vector>
+
+#include "core/output_paths.h"
+
+namespace actsee::apps {
+
+std::string ParseSeed(const std::string& text, std::uint64_t* seed) {
+  const std::string expected = "expected an integer in 0..18446744073709551615, got '" + text + "'";
+  if (text.empty() || !std::isdigit(static_cast<unsigned char>(text[0]))) return expected;
+  std::uint64_t v = 0;
+  const char* end = text.data() + text.size();
+  const auto [stop, ec] = std::from_chars(text.data(), end, v, 10);
+  if (ec != std::errc() || stop != end) return expected;
+  *seed = v;
+  return {};
+}
+
+CLI::Option* AddSeedOption(CLI::App& cmd, std::uint64_t& seed, const std::string& help) {
+  // The validator runs on the text before CLI11 converts it (with strtoull,
+  // which would wrap "-1" and saturate overflow), and hands on the plain
+  // decimal form (no leading zeros: strtoull reads "010" as octal).
+  CLI::Validator check(
+      [](std::string& text) {
+        std::uint64_t v = 0;
+        std::string why = ParseSeed(text, &v);
+        if (why.empty()) text = std::to_string(v);
+        return why;
+      },
+      "UINT64");
+  return cmd.add_option("--seed", seed, help)->transform(check);  // check() could not rewrite
+}
+
+void RequireAtLeast(CLI::App& cmd, long long lo, std::initializer_list<const char*> options) {
+  for (const char* name : options) {
+    CLI::Validator check(
+        [lo](std::string& text) {
+          const std::string why = "must be an integer >= " + std::to_string(lo) + ", got '" + text + "'";
+          long long v = 0;
+          const char* end = text.data() + text.size();
+          const auto [stop, ec] = std::from_chars(text.data(), end, v, 10);
+          if (text.empty() || ec != std::errc() || stop != end || v < lo) return why;
+          return std::string();
+        },
+        "INT");
+    cmd.get_option(name)->check(check);
+  }
+}
+
+void RefuseDirectories(CLI::App& cmd, std::initializer_list<const char*> options) {
+  for (const char* name : options) {
+    CLI::Validator check(
+        [](std::string& text) {
+          std::error_code ec;
+          if (std::filesystem::is_directory(text, ec)) return "'" + text + "' is a directory, expected a file";
+          return std::string();
+        },
+        "FILE");
+    cmd.get_option(name)->check(check);
+  }
+}
+
+void CheckOutputsApart(const CLI::App& cmd, std::initializer_list<const char*> outputs) {
+  std::vector<NamedPath> ins, outs;
+  for (const CLI::Option* opt : cmd.get_options()) {
+    if (opt->count() == 0) continue;
+    std::string name = opt->get_name();
+    if (name.empty()) name = opt->get_name(true);
+    bool is_output = false;
+    for (const char* o : outputs) is_output = is_output || name == o;
+    for (const std::string& value : opt->results()) {
+      if (value.empty()) continue;
+      if (is_output) {
+        outs.push_back({name, value});
+      } else {
+        std::error_code ec;
+        if (std::filesystem::exists(value, ec)) ins.push_back({name, value});
+      }
+    }
+  }
+  for (const NamedPath& out : outs) CheckOutputApart(out, ins);
+}
+
+}  // namespace actsee::apps

@@ -1,0 +1,41 @@
+// Checks every subcommand shares (issue 17): one parser for --seed (unsigned
+// 64-bit, out-of-range refused as a usage error), and the refusal of an
+// output that is, lies inside or contains one of the command's inputs.
+#pragma once
+
+#include <cstdint>
+#include <initializer_list>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace actsee::apps {
+
+// Adds --seed to cmd: a decimal integer in 0..2^64-1. "-1", "2^64",
+// "18446744073709551616", "0x10" and "1e3" are usage errors (exit 2) that
+// name the option; nothing wraps or saturates.
+CLI::Option* AddSeedOption(CLI::App& cmd, std::uint64_t& seed, const std::string& help);
+
+// The seed check on its own: empty when text is a valid seed (and *seed
+// holds it), else the reason.
+std::string ParseSeed(const std::string& text, std::uint64_t* seed);
+
+// Adds to each named option of cmd a check that its value is a decimal
+// integer >= lo: a usage error (exit 2) naming the option otherwise, with
+// the number as the user wrote it ("--runs: must be an integer >= 1, got
+// '0'"). For options stored as text and parsed later, too.
+void RequireAtLeast(CLI::App& cmd, long long lo, std::initializer_list<const char*> options);
+
+// Adds to each named option a check that its value is not a directory (a
+// usage error naming the option); a value that does not exist is left to
+// the command, which may give it a meaning (builtin:synthetic).
+void RefuseDirectories(CLI::App& cmd, std::initializer_list<const char*> options);
+
+// Refuses (InputError, exit 1) an output that is, lies inside or contains
+// an input (core/output_paths.h). The outputs are the options of cmd named
+// in `outputs` ("--out", "--trace"); every other option or argument given on
+// the command line whose value names an existing file or directory is an
+// input. Call it first thing in the command's callback.
+void CheckOutputsApart(const CLI::App& cmd, std::initializer_list<const char*> outputs);
+
+}  // namespace actsee::apps
