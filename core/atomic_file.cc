@@ -8,7 +8,6 @@
 #include <fstream>
 #include <system_error>
 
-#include <signal.h>
 #include <unistd.h>
 
 #include "core/error.h"
@@ -23,10 +22,13 @@ namespace {
 
 // Removes the "<path>.tmp-<pid>" files that a killed run of another
 // process left beside path: those whose process no longer exists (a live
-// one may still be writing its own). Best effort: errors are ignored.
+// one may still be writing its own). A process lives while /proc/<pid>
+// does (core stays std-only: no kill(2)); without /proc nothing is removed.
+// Best effort: errors are ignored.
 void RemoveStaleTemporaries(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
+  if (!fs::exists("/proc/self", ec)) return;
   const fs::path p(path);
   const std::string prefix = p.filename().string() + ".tmp-";
   const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
@@ -35,9 +37,8 @@ void RemoveStaleTemporaries(const std::string& path) {
     if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
     const std::string digits = name.substr(prefix.size());
     if (digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
-    const pid_t pid = static_cast<pid_t>(std::stol(digits));
-    if (pid == ::getpid() || ::kill(pid, 0) == 0 || errno != ESRCH) continue;
     std::error_code ignored;
+    if (std::stol(digits) == static_cast<long>(::getpid()) || fs::exists("/proc/" + digits, ignored)) continue;
     if (it->is_regular_file(ignored)) fs::remove(it->path(), ignored);
   }
 }

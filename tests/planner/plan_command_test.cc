@@ -53,12 +53,18 @@ TEST(PlanCommand, JsonSummaryAndTrace) {
 TEST(PlanCommand, BadInputIsOneLineAndExitOne) {
   const std::string base = "plan --table builtin:synthetic --scenario " + kCase2;
   for (const std::string& args :
-       {base + " --planner astar", base + " --trials -5", base + " --expand -1", base + " --time-ms 0", base + " --trials 3 --time-ms 4",
-        base + " --max-nodes 0", base + " --max-nodes 30000000", base + " --max-nodes lots",
+       {base + " --planner astar", base + " --trials 3 --time-ms 4", base + " --max-nodes 30000000",
         std::string("plan --table missing.ptab --scenario ") + kCase2,
         std::string("plan --table builtin:synthetic --scenario nowhere.yaml")}) {
     const CliResult r = Actsee(args);
     EXPECT_EQ(r.exit_code, 1) << args << ": " << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  }
+  // Out-of-range numbers are usage errors (exit 2, issue 17).
+  for (const std::string& args : {base + " --trials -5", base + " --expand -1", base + " --time-ms 0",
+                                  base + " --max-nodes 0", base + " --max-nodes lots"}) {
+    const CliResult r = Actsee(args);
+    EXPECT_EQ(r.exit_code, 2) << args << ": " << r.out;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
   }
   EXPECT_NE(Actsee(base + " --planner astar").out.find("--planner"), std::string::npos);
