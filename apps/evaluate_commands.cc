@@ -191,7 +191,7 @@ void AddEvaluateCommands(CLI::App& app) {
                         "directory of scene files (case1.yaml .. case8.yaml, others after)")
       ->required();
   benchmark->add_option("--out", bench->out_dir,
-                        "report directory (table1.md, .json, .csv, .png), written whole")
+                        "report directory (table1.md, .json, .csv, _runs.csv, _paired.csv, _timing.csv, .png), written whole")
       ->required();
   benchmark->add_option("--runs", bench->options.runs, "runs per cell (default 100)")
       ->check(CLI::Range(1, 1000000));

@@ -155,4 +155,52 @@ Interval BootstrapMacroF1(const std::vector<LabelledPrediction>& predictions, in
   return {quantile(alpha / 2.0), quantile(1.0 - alpha / 2.0)};
 }
 
+double StudentT975(int df) {
+  ACTSEE_DEMAND(df >= 1, "StudentT975: df must be >= 1");
+  static const double kTable[30] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
+                                    2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
+                                    2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
+  if (df <= 30) return kTable[df - 1];
+  // Cornish-Fisher expansion of t in powers of 1/df around z = 1.959964.
+  const double z = 1.959963984540054, n = df;
+  const double z3 = z * z * z, z5 = z3 * z * z, z7 = z5 * z * z;
+  return z + (z3 + z) / (4 * n) + (5 * z5 + 16 * z3 + 3 * z) / (96 * n * n) +
+         (3 * z7 + 19 * z5 + 17 * z3 - 15 * z) / (384 * n * n * n);
+}
+
+MeanInterval MeanWithInterval(const std::vector<double>& values) {
+  MeanInterval m;
+  m.n = static_cast<int>(values.size());
+  if (values.empty()) return m;
+  double sum = 0.0;
+  for (double v : values) sum += v;
+  const double n = static_cast<double>(values.size());
+  m.mean = sum / n;
+  double var = 0.0;
+  for (double v : values) var += (v - m.mean) * (v - m.mean);
+  m.sd = values.size() > 1 ? std::sqrt(var / (n - 1.0)) : 0.0;
+  const double half = values.size() > 1 ? StudentT975(m.n - 1) * m.sd / std::sqrt(n) : 0.0;
+  m.ci95 = {m.mean - half, m.mean + half};
+  return m;
+}
+
+PairedDifference PairedDifferenceOf(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size()) {
+    throw InputError("paired difference: " + std::to_string(a.size()) + " runs against " +
+                     std::to_string(b.size()) + "; the runs must be paired");
+  }
+  std::vector<double> d(a.size());
+  for (std::size_t k = 0; k < a.size(); ++k) d[k] = a[k] - b[k];
+  PairedDifference p;
+  p.difference = MeanWithInterval(d);
+  if (p.difference.ci95.lower > 0.0) {
+    p.verdict = "better";
+  } else if (p.difference.ci95.upper < 0.0) {
+    p.verdict = "worse";
+  } else {
+    p.verdict = "same";
+  }
+  return p;
+}
+
 }  // namespace actsee::evaluate

@@ -1,10 +1,12 @@
-// Classification statistics for the evaluation reports (DESIGN.md section 8):
-// confusion matrices, accuracy with a Wilson interval, macro-F1 with a
-// seeded cluster bootstrap interval. Plain inputs only, so every number is
-// tested without HDF5 or libsvm.
+// Statistics for the evaluation reports (DESIGN.md section 8): confusion
+// matrices, accuracy with a Wilson interval, macro-F1 with a seeded cluster
+// bootstrap interval, and for Table I the mean with its Student-t interval
+// and the paired difference of two planners over the same seeds. Plain
+// inputs only, so every number is tested without HDF5 or libsvm.
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace actsee::evaluate {
@@ -69,5 +71,31 @@ struct BootstrapOptions {
 // unit). Deterministic for a seed. [0, 0] for no predictions.
 Interval BootstrapMacroF1(const std::vector<LabelledPrediction>& predictions, int num_types,
                           const BootstrapOptions& options);
+
+// The 0.975 quantile of Student's t with `df` >= 1 degrees of freedom (the
+// half-width factor of a two-sided 95% interval): exact to 3 decimals from
+// a table up to 30, the Cornish-Fisher expansion beyond.
+double StudentT975(int df);
+
+// A sample's mean, its sample standard deviation (n - 1) and the two-sided
+// 95% Student-t interval of the mean. n = 1: the interval is the point
+// itself (nothing is known of the spread); n = 0: all zero.
+struct MeanInterval {
+  int n = 0;
+  double mean = 0.0;
+  double sd = 0.0;
+  Interval ci95;
+};
+MeanInterval MeanWithInterval(const std::vector<double>& values);
+
+// The paired difference a - b over the same runs (same seeds): its mean
+// and 95% interval, and the verdict "better" (interval above 0), "worse"
+// (below 0) or "same" (it holds 0). @throws InputError when the sizes
+// differ.
+struct PairedDifference {
+  MeanInterval difference;
+  std::string verdict;
+};
+PairedDifference PairedDifferenceOf(const std::vector<double>& a, const std::vector<double>& b);
 
 }  // namespace actsee::evaluate

@@ -17,6 +17,7 @@
 #include "core/error.h"
 #include "core/version.h"
 #include "evaluate/plot.h"
+#include "evaluate/stats.h"
 #include "core/random_scene.h"
 #include "evaluate/report_files.h"
 #include "planner/clairvoyant.h"
@@ -361,8 +362,21 @@ TableOneResult RunTableOne(const core::Catalog& catalog, const core::Shelf& shel
   for (std::thread& t : pool) t.join();
   if (error) std::rethrow_exception(error);
 
+  std::vector<ScenarioRuns> raw(num_s);
+  for (std::size_t s = 0; s < num_s; ++s) {
+    raw[s].name = scenarios[s].name;
+    raw[s].pool = scenarios[s].pool;
+    raw[s].clairvoyant = clairvoyant[s];
+    raw[s].clairvoyant_exact = clairvoyant_exact[s] != 0;
+    raw[s].runs = std::move(records[s]);
+  }
+  return AssembleTableOne(options, std::move(raw));
+}
+
+TableOneResult AssembleTableOne(const TableOneOptions& options, std::vector<ScenarioRuns> raw) {
   TableOneResult result;
   result.options = options;
+  const std::size_t num_p = options.planners.size();
   std::vector<std::string> pool_names;
   std::vector<std::vector<std::size_t>> pool_members;
   const auto add_cell = [&](ScenarioResult* r, std::vector<RunRecord> runs) {
@@ -371,8 +385,9 @@ TableOneResult RunTableOne(const core::Catalog& catalog, const core::Shelf& shel
     for (const RunRecord& e : runs) r->rewards.back().push_back(e.reward);
     r->runs.push_back(std::move(runs));
   };
-  for (std::size_t s = 0; s < num_s; ++s) {
-    const std::string& pool_name = scenarios[s].pool;
+  for (std::size_t s = 0; s < raw.size(); ++s) {
+    ACTSEE_DEMAND(raw[s].runs.size() == num_p, "AssembleTableOne: one run list per planner");
+    const std::string& pool_name = raw[s].pool;
     if (!pool_name.empty()) {
       const auto it = std::find(pool_names.begin(), pool_names.end(), pool_name);
       if (it == pool_names.end()) {
@@ -384,10 +399,10 @@ TableOneResult RunTableOne(const core::Catalog& catalog, const core::Shelf& shel
       continue;
     }
     ScenarioResult r;
-    r.name = scenarios[s].name;
-    r.clairvoyant = clairvoyant[s];
-    r.clairvoyant_exact = clairvoyant_exact[s] != 0;
-    for (std::size_t p = 0; p < num_p; ++p) add_cell(&r, records[s][p]);
+    r.name = raw[s].name;
+    r.clairvoyant = raw[s].clairvoyant;
+    r.clairvoyant_exact = raw[s].clairvoyant_exact;
+    for (std::size_t p = 0; p < num_p; ++p) add_cell(&r, raw[s].runs[p]);
     result.scenarios.push_back(std::move(r));
   }
   for (std::size_t k = 0; k < pool_names.size(); ++k) {
@@ -395,17 +410,18 @@ TableOneResult RunTableOne(const core::Catalog& catalog, const core::Shelf& shel
     r.name = pool_names[k] + " (" + std::to_string(pool_members[k].size()) + " scenes)";
     double bound = 0.0;
     for (std::size_t s : pool_members[k]) {
-      bound += clairvoyant[s];
-      r.clairvoyant_exact = r.clairvoyant_exact && clairvoyant_exact[s] != 0;
+      bound += raw[s].clairvoyant;
+      r.clairvoyant_exact = r.clairvoyant_exact && raw[s].clairvoyant_exact;
     }
     r.clairvoyant = bound / static_cast<double>(pool_members[k].size());
     for (std::size_t p = 0; p < num_p; ++p) {
       std::vector<RunRecord> pooled;
-      for (std::size_t s : pool_members[k]) pooled.insert(pooled.end(), records[s][p].begin(), records[s][p].end());
+      for (std::size_t s : pool_members[k]) pooled.insert(pooled.end(), raw[s].runs[p].begin(), raw[s].runs[p].end());
       add_cell(&r, std::move(pooled));
     }
     result.pools.push_back(std::move(r));
   }
+  result.raw = std::move(raw);
   return result;
 }
 
@@ -431,124 +447,11 @@ std::optional<PaperFigure> PaperTableOne(int case_number, const std::string& pla
                      kSuccess[row][case_number - 1]};
 }
 
-std::vector<ReportFile> TableOneFiles(const TableOneResult& result, const std::string& table_path) {
-  const TableOneOptions& o = result.options;
-  std::vector<ScenarioResult> all = result.scenarios;
-  all.insert(all.end(), result.pools.begin(), result.pools.end());
-  using nlohmann::json;
-  json j;
-  j["report"] = "table1";
-  j["table"] = table_path;
-  j["tool_version"] = kVersion;
-  const planner::DespotOptions despot = planner::EffectiveDespotOptions(o.policy);
-  j["mode"] = o.mode;
-  j["settings"] = {{"runs", o.runs},
-                   {"seed", o.seed},
-                   {"despot", DespotJson(despot)},
-                   {"step_cap", o.step_cap},
-                   {"planners", o.planners},
-                   {"seeds", "run r: SplitMix64(seed * 1000003 + r), as actsee plan"}};
-  std::ostringstream csv;
-  csv << "scenario,planner,runs,mean_discounted_reward,std_discounted_reward,success_rate,"
-         "step_cap_hits,mean_steps,clairvoyant,paper_mean,paper_std,paper_success_rate\n";
-  for (std::size_t index = 0; index < all.size(); ++index) {
-    const ScenarioResult& s = all[index];
-    json js = {{"scenario", s.name},
-               {"clairvoyant", s.clairvoyant},
-               {"clairvoyant_exact", s.clairvoyant_exact},
-               {"pooled", index >= result.scenarios.size()}};
-    for (std::size_t p = 0; p < o.planners.size(); ++p) {
-      const CellStats& c = s.cells[p];
-      const auto paper = PaperTableOne(CaseNumber(s.name), o.planners[p]);
-      json cell = {{"planner", o.planners[p]},
-                   {"runs", c.runs},
-                   {"mean_discounted_reward", c.mean_reward},
-                   {"std_discounted_reward", c.std_reward},
-                   {"success_rate", c.success_rate},
-                   {"step_cap_hits", c.step_cap_hits},
-                   {"mean_steps", c.mean_steps},
-                   {"memory_full_steps", c.memory_full_steps},
-                   {"search_status_steps", StatusJson(c.search_status_steps)},
-                   {"discounted_rewards", s.rewards[p]}};
-      if (!c.source_counts.empty()) {
-        json counts = json::object();
-        for (const auto& [name, value] : c.source_counts) counts[name] = value;
-        cell["source_counts"] = counts;
-        cell["runs_with_segmentation_failure"] = c.runs_with_failure;
-        cell["failed_runs_with_segmentation_failure"] = c.failed_runs_with_failure;
-      }
-      if (paper) {
-        cell["paper"] = {{"mean_discounted_reward", paper->mean_reward},
-                         {"std_discounted_reward", paper->std_reward},
-                         {"success_rate", paper->success_rate}};
-      }
-      js["planners"].push_back(cell);
-      csv << CsvField(s.name) << ',' << o.planners[p] << ',' << c.runs << ','
-          << CsvNumber(c.mean_reward) << ',' << CsvNumber(c.std_reward) << ','
-          << CsvNumber(c.success_rate) << ',' << c.step_cap_hits << ',' << CsvNumber(c.mean_steps)
-          << ',' << CsvNumber(s.clairvoyant) << ',' << (paper ? CsvNumber(paper->mean_reward) : "")
-          << ',' << (paper ? CsvNumber(paper->std_reward) : "") << ','
-          << (paper ? CsvNumber(paper->success_rate) : "") << '\n';
-    }
-    j["scenarios"].push_back(js);
-  }
+namespace {
 
-  // table1.md: the paper's layout, our row above the paper's for each planner.
-  std::ostringstream md;
-  md << "# Table I: comparison of POMDP planning and baseline algorithms\n\n";
-  md << "Table `" << table_path << "`; " << o.runs << " runs per cell, seed " << o.seed
-     << "; DESPOT K = " << despot.num_scenarios << ", depth " << despot.max_depth << ", " << BudgetText(despot)
-     << ", node pools " << despot.max_value_nodes << "; step cap " << o.step_cap
-     << ". Rows marked *paper* are the figures of the paper's Table I (\"-\": the paper's "
-        "greedy loops).\n\n";
-  std::string header = "| |", rule = "|---|";
-  for (const ScenarioResult& s : all) {
-    header += " " + Column(s.name) + " |";
-    rule += "---|";
-  }
-  const auto rows = [&](bool reward) {
-    std::string out;
-    for (std::size_t p = 0; p < o.planners.size(); ++p) {
-      std::string ours = "| " + DisplayName(o.planners[p]) + " |";
-      std::string paper_row = "| *paper* |";
-      bool any_paper = false;
-      for (const ScenarioResult& s : all) {
-        const CellStats& c = s.cells[p];
-        ours += " " + (reward ? Fixed(c.mean_reward) + " (" + Fixed(c.std_reward) + ")"
-                              : Fixed(c.success_rate)) + " |";
-        const auto paper = PaperTableOne(CaseNumber(s.name), o.planners[p]);
-        const bool known_case = CaseNumber(s.name) > 0;
-        any_paper = any_paper || known_case;
-        paper_row += " " + (paper ? (reward ? Fixed(paper->mean_reward) + " (" +
-                                                  Fixed(paper->std_reward) + ")"
-                                            : Fixed(paper->success_rate))
-                                  : std::string(known_case ? "-" : "")) + " |";
-      }
-      out += ours + "\n";
-      if (any_paper) out += paper_row + "\n";
-    }
-    return out;
-  };
-  md << "## Average discounted reward (std)\n\n" << header << "\n" << rule << "\n" << rows(true);
-  md << "| Clairvoyant bound |";
-  for (const ScenarioResult& s : all) {
-    md << " " << Fixed(s.clairvoyant) << (s.clairvoyant_exact ? "" : "*") << " |";
-  }
-  if (!result.pools.empty()) md << "\n\nA pooled column (random scenes) gives the mean bound over its scenes.";
-  md << "\n\n## Success rate\n\n" << header << "\n" << rule << "\n" << rows(false);
-  md << "\nClairvoyant bound: the best discounted reward with the true types known (no planner "
-        "can beat it); * marks a bound that is not exact within its move limit.\n";
-  if (o.mode == "perception") {
-    md << "\n## Runs with a segmentation failure (of those, failed)\n\n" << header << "\n" << rule << "\n";
-    for (std::size_t p = 0; p < o.planners.size(); ++p) {
-      md << "| " << DisplayName(o.planners[p]) << " |";
-      for (const ScenarioResult& s : all) {
-        md << " " << s.cells[p].runs_with_failure << " (" << s.cells[p].failed_runs_with_failure << ") |";
-      }
-      md << "\n";
-    }
-  }
-
+// table1.png: grouped bars with std error bars, the clairvoyant bound beside.
+std::vector<unsigned char> TableOneChart(const TableOneOptions& o, const std::vector<ScenarioResult>& all,
+                                         const std::string& table_path) {
   BarChartSpec bars;
   bars.title = "Table I: mean discounted reward per scenario (error bars: std)";
   bars.y_label = "mean discounted reward";
@@ -571,10 +474,267 @@ std::vector<ReportFile> TableOneFiles(const TableOneResult& result, const std::s
   }
   bars.note = std::to_string(o.runs) + " runs per bar, seed " + std::to_string(o.seed) +
               ", table " + table_path;
-  const std::vector<unsigned char> png = DrawBarChart(bars);
-  return {{"table1.md", md.str()},
-          {"table1.json", j.dump(2) + "\n"},
-          {"table1.csv", csv.str()},
+  return DrawBarChart(bars);
+}
+
+}  // namespace
+
+namespace {
+
+// The paired difference DESPOT - Greedy of a scenario (same seeds), when
+// both ran.
+std::optional<PairedDifference> DespotMinusGreedy(const TableOneOptions& o, const ScenarioResult& s) {
+  const auto find = [&](const std::string& name) -> int {
+    for (std::size_t p = 0; p < o.planners.size(); ++p) {
+      if (o.planners[p] == name) return static_cast<int>(p);
+    }
+    return -1;
+  };
+  const int d = find("despot"), g = find("greedy");
+  if (d < 0 || g < 0 || s.rewards.size() != o.planners.size()) return std::nullopt;
+  return PairedDifferenceOf(s.rewards[d], s.rewards[g]);
+}
+
+std::string IntervalText(const Interval& i) { return "[" + Fixed(i.lower) + ", " + Fixed(i.upper) + "]"; }
+
+nlohmann::json CellJson(const TableOneOptions& o, const ScenarioResult& s, std::size_t p) {
+  const CellStats& c = s.cells[p];
+  const MeanInterval m = MeanWithInterval(s.rewards[p]);
+  const Interval wilson = WilsonInterval(std::llround(c.success_rate * c.runs), c.runs);
+  nlohmann::json cell = {{"planner", o.planners[p]},
+                         {"runs", c.runs},
+                         {"mean_discounted_reward", c.mean_reward},
+                         {"std_discounted_reward", c.std_reward},
+                         {"mean_ci95", {m.ci95.lower, m.ci95.upper}},
+                         {"success_rate", c.success_rate},
+                         {"success_rate_wilson95", {wilson.lower, wilson.upper}},
+                         {"mean_steps", c.mean_steps},
+                         {"step_cap_hits", c.step_cap_hits},
+                         {"memory_full_steps", c.memory_full_steps},
+                         {"search_status_steps", StatusJson(c.search_status_steps)}};
+  if (o.mode == "perception") {
+    nlohmann::json counts = nlohmann::json::object();
+    for (const auto& [name, value] : c.source_counts) counts[name] = value;
+    cell["source_counts"] = counts;
+    cell["runs_with_segmentation_failure"] = c.runs_with_failure;
+    cell["failed_runs_with_segmentation_failure"] = c.failed_runs_with_failure;
+    cell["runs_ended_by_segmentation_failure"] = c.runs_ended_by_source;
+  }
+  if (const auto paper = PaperTableOne(CaseNumber(s.name), o.planners[p])) {
+    cell["paper"] = {{"mean_discounted_reward", paper->mean_reward},
+                     {"std_discounted_reward", paper->std_reward},
+                     {"success_rate", paper->success_rate}};
+  }
+  return cell;
+}
+
+nlohmann::json PairedJson(const PairedDifference& d) {
+  return {{"a", "despot"},
+          {"b", "greedy"},
+          {"runs", d.difference.n},
+          {"mean_difference", d.difference.mean},
+          {"std_difference", d.difference.sd},
+          {"ci95", {d.difference.ci95.lower, d.difference.ci95.upper}},
+          {"verdict", d.verdict}};
+}
+
+std::string TableOneJson(const TableOneResult& result, const std::vector<ScenarioResult>& all,
+                         const std::string& table_path) {
+  const TableOneOptions& o = result.options;
+  nlohmann::json j;
+  j["report"] = "table1";
+  j["schema_version"] = 2;
+  j["mode"] = o.mode;
+  j["table"] = table_path;
+  j["tool_version"] = kVersion;
+  j["settings"] = {{"runs", o.runs},
+                   {"seed", o.seed},
+                   {"despot", DespotJson(planner::EffectiveDespotOptions(o.policy))},
+                   {"step_cap", o.step_cap},
+                   {"planners", o.planners},
+                   {"seeds", "run r: SplitMix64(seed * 1000003 + r), as actsee plan, the same for every planner"}};
+  j["scenarios"] = nlohmann::json::array();
+  for (std::size_t index = 0; index < all.size(); ++index) {
+    const ScenarioResult& s = all[index];
+    nlohmann::json js = {{"scenario", s.name},
+                         {"pooled", index >= result.scenarios.size()},
+                         {"clairvoyant", s.clairvoyant},
+                         {"clairvoyant_exact", s.clairvoyant_exact}};
+    js["planners"] = nlohmann::json::array();
+    for (std::size_t p = 0; p < o.planners.size(); ++p) js["planners"].push_back(CellJson(o, s, p));
+    if (const auto d = DespotMinusGreedy(o, s)) js["paired_difference"] = PairedJson(*d);
+    j["scenarios"].push_back(js);
+  }
+  return j.dump(2) + "\n";
+}
+
+std::string TableOneCsv(const TableOneOptions& o, const std::vector<ScenarioResult>& all) {
+  std::ostringstream csv;
+  csv << "scenario,planner,runs,mean_discounted_reward,std_discounted_reward,ci95_lower,ci95_upper,success_rate,"
+         "success_wilson95_lower,success_wilson95_upper,mean_steps,step_cap_hits,memory_full_steps,clairvoyant,"
+         "paper_mean,paper_std,paper_success_rate\n";
+  for (const ScenarioResult& s : all) {
+    for (std::size_t p = 0; p < o.planners.size(); ++p) {
+      const CellStats& c = s.cells[p];
+      const MeanInterval m = MeanWithInterval(s.rewards[p]);
+      const Interval wilson = WilsonInterval(std::llround(c.success_rate * c.runs), c.runs);
+      const auto paper = PaperTableOne(CaseNumber(s.name), o.planners[p]);
+      csv << CsvField(s.name) << ',' << o.planners[p] << ',' << c.runs << ',' << CsvNumber(c.mean_reward) << ','
+          << CsvNumber(c.std_reward) << ',' << CsvNumber(m.ci95.lower) << ',' << CsvNumber(m.ci95.upper) << ','
+          << CsvNumber(c.success_rate) << ',' << CsvNumber(wilson.lower) << ',' << CsvNumber(wilson.upper) << ','
+          << CsvNumber(c.mean_steps) << ',' << c.step_cap_hits << ',' << c.memory_full_steps << ','
+          << CsvNumber(s.clairvoyant) << ',' << (paper ? CsvNumber(paper->mean_reward) : "") << ','
+          << (paper ? CsvNumber(paper->std_reward) : "") << ',' << (paper ? CsvNumber(paper->success_rate) : "")
+          << '\n';
+    }
+  }
+  return csv.str();
+}
+
+std::string RunsCsv(const TableOneOptions& o, const std::vector<ScenarioRuns>& scenarios) {
+  std::ostringstream csv;
+  csv << "scenario,planner,run,seed,reward,success,steps,step_cap_hit,memory_full_steps\n";
+  for (const ScenarioRuns& s : scenarios) {
+    for (std::size_t p = 0; p < o.planners.size() && p < s.runs.size(); ++p) {
+      for (const RunRecord& r : s.runs[p]) {
+        csv << CsvField(s.name) << ',' << o.planners[p] << ',' << r.run << ',' << r.seed << ','
+            << CsvNumber(r.reward) << ',' << (r.success ? 1 : 0) << ',' << r.steps << ',' << (r.step_cap_hit ? 1 : 0)
+            << ',' << r.memory_full_steps << '\n';
+      }
+    }
+  }
+  return csv.str();
+}
+
+std::string PairedCsv(const TableOneOptions& o, const std::vector<ScenarioResult>& all) {
+  std::ostringstream csv;
+  csv << "scenario,a,b,runs,mean_difference,std_difference,ci95_lower,ci95_upper,verdict\n";
+  for (const ScenarioResult& s : all) {
+    if (const auto d = DespotMinusGreedy(o, s)) {
+      csv << CsvField(s.name) << ",despot,greedy," << d->difference.n << ',' << CsvNumber(d->difference.mean) << ','
+          << CsvNumber(d->difference.sd) << ',' << CsvNumber(d->difference.ci95.lower) << ','
+          << CsvNumber(d->difference.ci95.upper) << ',' << d->verdict << '\n';
+    }
+  }
+  return csv.str();
+}
+
+// Planning time: wall clock, so it depends on the machine and its load
+// (the one file whose bytes differ between runs).
+std::string TimingCsv(const TableOneOptions& o, const std::vector<ScenarioResult>& all) {
+  std::ostringstream csv;
+  csv << "# planning time on the steady clock: depends on the machine and its load\n";
+  csv << "scenario,planner,steps,planning_ms,mean_planning_ms_per_step\n";
+  for (const ScenarioResult& s : all) {
+    for (std::size_t p = 0; p < o.planners.size() && p < s.runs.size(); ++p) {
+      long long steps = 0;
+      double ms = 0.0;
+      for (const RunRecord& r : s.runs[p]) {
+        steps += r.steps;
+        ms += r.planning_ms;
+      }
+      csv << CsvField(s.name) << ',' << o.planners[p] << ',' << steps << ',' << CsvNumber(ms) << ','
+          << CsvNumber(steps > 0 ? ms / static_cast<double>(steps) : 0.0) << '\n';
+    }
+  }
+  return csv.str();
+}
+
+std::string TableOneMarkdown(const TableOneOptions& o, const std::vector<ScenarioResult>& all, bool any_pool,
+                             const std::string& table_path) {
+  const planner::DespotOptions despot = planner::EffectiveDespotOptions(o.policy);
+  std::ostringstream md;
+  md << "# Table I: comparison of POMDP planning and baseline algorithms\n\n";
+  md << "Observations " << (o.mode == "perception" ? "made by perception in the loop" : "sampled from the table")
+     << "; table `" << table_path << "`; " << o.runs << " runs per cell, seed " << o.seed
+     << " (run r has the same seeds for every planner); DESPOT K = " << despot.num_scenarios << ", depth "
+     << despot.max_depth << ", " << BudgetText(despot) << ", node pools " << despot.max_value_nodes
+     << "; step cap " << o.step_cap
+     << ". Rows marked *paper* are the figures of the paper's Table I (\"-\": the paper's greedy loops).\n\n";
+  std::string header = "| |", rule = "|---|";
+  for (const ScenarioResult& s : all) {
+    header += " " + Column(s.name) + " |";
+    rule += "---|";
+  }
+  const std::string top = header + "\n" + rule + "\n";
+  // One row per planner from `text`, the paper's row below when `paper` gives one.
+  const auto rows = [&](const std::function<std::string(const ScenarioResult&, std::size_t)>& text,
+                        const std::function<std::string(const PaperFigure&)>& paper_text) {
+    std::string out;
+    for (std::size_t p = 0; p < o.planners.size(); ++p) {
+      std::string ours = "| " + DisplayName(o.planners[p]) + " |", paper_row = "| *paper* |";
+      bool any_paper = false;
+      for (const ScenarioResult& s : all) {
+        ours += " " + text(s, p) + " |";
+        const auto paper = PaperTableOne(CaseNumber(s.name), o.planners[p]);
+        const bool known_case = CaseNumber(s.name) > 0;
+        any_paper = any_paper || known_case;
+        if (paper_text) paper_row += " " + (paper ? paper_text(*paper) : std::string(known_case ? "-" : "")) + " |";
+      }
+      out += ours + "\n";
+      if (any_paper && paper_text) out += paper_row + "\n";
+    }
+    return out;
+  };
+  md << "## Average discounted reward (std)\n\n" << top
+     << rows([](const ScenarioResult& s, std::size_t p) { return Fixed(s.cells[p].mean_reward) + " (" + Fixed(s.cells[p].std_reward) + ")"; },
+             [](const PaperFigure& f) { return Fixed(f.mean_reward) + " (" + Fixed(f.std_reward) + ")"; });
+  md << "| Clairvoyant bound |";
+  for (const ScenarioResult& s : all) md << " " << Fixed(s.clairvoyant) << (s.clairvoyant_exact ? "" : "*") << " |";
+  if (any_pool) md << "\n\nA pooled column (random scenes) gives the mean bound over its scenes.";
+  md << "\n\n## 95% confidence interval of the mean (Student t)\n\n" << top
+     << rows([](const ScenarioResult& s, std::size_t p) { return IntervalText(MeanWithInterval(s.rewards[p]).ci95); },
+             {});
+  md << "\n## DESPOT - Greedy, paired over the same seeds (mean [95% interval], verdict)\n\n" << top << "| paired |";
+  for (const ScenarioResult& s : all) {
+    const auto d = DespotMinusGreedy(o, s);
+    md << " " << (d ? Fixed(d->difference.mean) + " " + IntervalText(d->difference.ci95) + " " + d->verdict : "") << " |";
+  }
+  md << "\n\n\"same\": the interval holds 0, the runs do not tell the two planners apart.\n";
+  md << "\n## Success rate [Wilson 95%]\n\n" << top
+     << rows(
+            [](const ScenarioResult& s, std::size_t p) {
+              const CellStats& c = s.cells[p];
+              return Fixed(c.success_rate) + " " +
+                     IntervalText(WilsonInterval(std::llround(c.success_rate * c.runs), c.runs));
+            },
+            [](const PaperFigure& f) { return Fixed(f.success_rate); });
+  md << "\n## Mean steps / step-cap hits / memory-full steps\n\n" << top
+     << rows(
+            [](const ScenarioResult& s, std::size_t p) {
+              const CellStats& c = s.cells[p];
+              return Fixed(c.mean_steps) + " / " + std::to_string(c.step_cap_hits) + " / " +
+                     std::to_string(c.memory_full_steps);
+            },
+            {});
+  md << "\nMemory-full steps: steps whose DESPOT search a full node pool cut short (the budget above was not all "
+        "run there). Clairvoyant bound: the best discounted reward with the true types known (no planner can beat "
+        "it); * marks a bound that is not exact within its move limit. Planning times: table1_timing.csv.\n";
+  if (o.mode == "perception") {
+    md << "\n## Runs with a segmentation failure (of those, failed)\n\n" << top
+       << rows(
+              [](const ScenarioResult& s, std::size_t p) {
+                return std::to_string(s.cells[p].runs_with_failure) + " (" +
+                       std::to_string(s.cells[p].failed_runs_with_failure) + ")";
+              },
+              {});
+  }
+  return md.str();
+}
+
+}  // namespace
+
+std::vector<ReportFile> TableOneFiles(const TableOneResult& result, const std::string& table_path) {
+  const TableOneOptions& o = result.options;
+  std::vector<ScenarioResult> all = result.scenarios;
+  all.insert(all.end(), result.pools.begin(), result.pools.end());
+  const std::vector<unsigned char> png = TableOneChart(o, all, table_path);
+  return {{"table1.md", TableOneMarkdown(o, all, !result.pools.empty(), table_path)},
+          {"table1.json", TableOneJson(result, all, table_path)},
+          {"table1.csv", TableOneCsv(o, all)},
+          {"table1_runs.csv", RunsCsv(o, result.raw)},
+          {"table1_paired.csv", PairedCsv(o, all)},
+          {"table1_timing.csv", TimingCsv(o, all)},
           {"table1.png", std::string(png.begin(), png.end())}};
 }
 

@@ -114,13 +114,28 @@ struct ScenarioResult {
   std::vector<std::vector<RunRecord>> runs;  // [planner][run]
 };
 
+// What the harness (or a shard of it) ran for one scenario file or random
+// scene: its bound and every run, [planner][run].
+struct ScenarioRuns {
+  std::string name;
+  std::string pool;  // TableOneScenario::pool
+  double clairvoyant = 0.0;
+  bool clairvoyant_exact = true;
+  std::vector<std::vector<RunRecord>> runs;
+};
+
 struct TableOneResult {
   TableOneOptions options;
+  std::vector<ScenarioRuns> raw;  // every scenario, pooled or not, in the order given
   std::vector<ScenarioResult> scenarios;  // the scenarios with no pool
   // One per pool, named after it: every run of its scenarios, pooled
   // (clairvoyant = mean bound over its scenarios).
   std::vector<ScenarioResult> pools;
 };
+
+// The result of the runs `raw` (one run list per planner of `options`):
+// cells, pools, as RunTableOne returns it (shards are merged through it).
+TableOneResult AssembleTableOne(const TableOneOptions& options, std::vector<ScenarioRuns> raw);
 
 // `count` random scenes (core/random_scene.h) as scenarios of the pool
 // "random": scene i is RandomScene(seed, i), run once with its own seed.

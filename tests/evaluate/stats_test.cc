@@ -2,9 +2,13 @@
 // published values, and coverage of both intervals over seeded repetitions.
 #include "evaluate/stats.h"
 
+#include <vector>
+
 #include <random>
 
 #include <gtest/gtest.h>
+
+#include "core/error.h"
 
 namespace actsee::evaluate {
 namespace {
@@ -132,6 +136,76 @@ TEST(BootstrapMacroF1Test, CoversTheTrueMacroF1InMostRepetitions) {
   // Coarse: a percentile bootstrap of 400 clusters is close to nominal.
   EXPECT_GE(covered, 85);
   EXPECT_LE(covered, 100);
+}
+
+TEST(StudentT975Test, MatchesPublishedQuantiles) {
+  EXPECT_NEAR(StudentT975(1), 12.706, 5e-4);
+  EXPECT_NEAR(StudentT975(9), 2.262, 5e-4);
+  EXPECT_NEAR(StudentT975(30), 2.042, 5e-4);
+  EXPECT_NEAR(StudentT975(40), 2.021, 1e-3);
+  EXPECT_NEAR(StudentT975(60), 2.000, 1e-3);
+  EXPECT_NEAR(StudentT975(120), 1.980, 1e-3);
+  EXPECT_NEAR(StudentT975(100000), 1.960, 1e-3);
+}
+
+TEST(MeanWithIntervalTest, HandWorked) {
+  const MeanInterval m = MeanWithInterval({1, 2, 3, 4});
+  EXPECT_EQ(m.n, 4);
+  EXPECT_DOUBLE_EQ(m.mean, 2.5);
+  EXPECT_NEAR(m.sd, 1.2909944, 1e-6);
+  EXPECT_NEAR(m.ci95.lower, 2.5 - 3.182 * 1.2909944 / 2, 1e-3);
+  EXPECT_NEAR(m.ci95.upper, 2.5 + 3.182 * 1.2909944 / 2, 1e-3);
+  const MeanInterval one = MeanWithInterval({-7});
+  EXPECT_EQ(one.ci95.lower, -7);
+  EXPECT_EQ(one.ci95.upper, -7);
+  EXPECT_EQ(MeanWithInterval({}).n, 0);
+}
+
+TEST(PairedDifferenceTest, PairingRemovesTheSharedNoise) {
+  // a is b plus 0.5 in every run; b varies a lot between runs (scenes that
+  // differ), so only the pairing shows the difference.
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> scene(0.0, 100.0);
+  std::vector<double> a, b;
+  for (int r = 0; r < 10; ++r) {
+    b.push_back(scene(rng));
+    a.push_back(b.back() + 0.5);
+  }
+  const PairedDifference p = PairedDifferenceOf(a, b);
+  EXPECT_NEAR(p.difference.mean, 0.5, 1e-9);
+  EXPECT_NEAR(p.difference.ci95.lower, 0.5, 1e-9);
+  EXPECT_EQ(p.verdict, "better");
+  EXPECT_EQ(PairedDifferenceOf(b, a).verdict, "worse");
+  EXPECT_EQ(PairedDifferenceOf(a, a).verdict, "same");  // zero difference: [0, 0] holds 0
+  EXPECT_THROW(PairedDifferenceOf(a, {1.0}), InputError);
+}
+
+TEST(PairedDifferenceTest, CoversTheKnownDifferenceAboutNinetyFivePercent) {
+  // Runs where the answer is known: a - b = delta + N(0, 1) noise per run,
+  // on top of a shared per-run N(0, 10) that pairing cancels.
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> shared(0.0, 10.0), noise(0.0, 1.0);
+  for (double delta : {0.0, 1.5, -1.5}) {
+    int covered = 0, same = 0, better = 0, worse = 0;
+    const int repetitions = 400;
+    for (int k = 0; k < repetitions; ++k) {
+      std::vector<double> a, b;
+      for (int r = 0; r < 20; ++r) {
+        b.push_back(shared(rng));
+        a.push_back(b.back() + delta + noise(rng));
+      }
+      const PairedDifference p = PairedDifferenceOf(a, b);
+      covered += p.difference.ci95.lower <= delta && delta <= p.difference.ci95.upper ? 1 : 0;
+      same += p.verdict == "same" ? 1 : 0;
+      better += p.verdict == "better" ? 1 : 0;
+      worse += p.verdict == "worse" ? 1 : 0;
+    }
+    EXPECT_GE(covered, 0.92 * repetitions) << delta;
+    EXPECT_LE(covered, 0.98 * repetitions) << delta;
+    if (delta == 0.0) EXPECT_EQ(same, covered);  // "same" exactly when the interval holds 0
+    if (delta > 0.0) EXPECT_EQ(better, repetitions);  // 1.5 sd over 20 runs: always separated
+    if (delta < 0.0) EXPECT_EQ(worse, repetitions);
+  }
 }
 
 }  // namespace

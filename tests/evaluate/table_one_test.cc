@@ -5,7 +5,9 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <map>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -14,6 +16,9 @@
 #include "core/error.h"
 #include "core/shelf.h"
 #include "core/yaml/world_files.h"
+#include "evaluate/stats.h"
+#include "planner/observation_source.h"
+#include "planner/registry.h"
 #include "planner/synthetic_table.h"
 
 namespace actsee::evaluate {
@@ -96,7 +101,10 @@ TEST_F(TableOneTest, ThreadCountDoesNotChangeTheNumbers) {
   // The files are the same bytes too.
   const auto a = TableOneFiles(one, "t.ptab"), b = TableOneFiles(three, "t.ptab");
   ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].bytes, b[i].bytes) << a[i].name;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i].name == "table1_timing.csv") continue;  // wall-clock planning time
+    EXPECT_EQ(a[i].bytes, b[i].bytes) << a[i].name;
+  }
 }
 
 TEST_F(TableOneTest, MarkdownShowsThePapersFigures) {
@@ -128,6 +136,84 @@ TEST_F(TableOneTest, MarkdownShowsThePapersFigures) {
   EXPECT_EQ(PaperTableOne(8, "despot")->success_rate, 0.83);
   EXPECT_FALSE(PaperTableOne(8, "greedy").has_value());
   EXPECT_FALSE(PaperTableOne(9, "despot").has_value());
+}
+
+// The two modes share one loop: a source gives the same trace through the
+// harness (what benchmark and the pipeline run, in either mode) as through
+// the episode loop called directly with plan's seeds.
+TEST_F(TableOneTest, AnySourceGivesTheSameTracesThroughTheHarnessAsThroughTheLoop) {
+  options_.runs = 2;
+  const TableOneScenario& sc = scenarios_[0];
+  const planner::ObjectSearchModel model(catalog_, shelf_, table_, sc.scene.target_type);
+  const planner::SearchState truth = model.FromScene(sc.scene);
+  std::vector<int> right(truth.num_objects);
+  for (int o = 0; o < truth.num_objects; ++o) right[o] = model.TableType(truth.objects[o].type);
+  std::vector<int> blind(truth.num_objects, planner::kNotSeen);
+  const std::vector<std::vector<int>> script = {blind, right};
+  for (const bool fixed : {true, false}) {
+    SourceFactory make = [&](const planner::ObjectSearchModel&) -> std::unique_ptr<planner::ObservationSource> {
+      if (fixed) return std::make_unique<planner::FixedObservationSource>(script);
+      return std::make_unique<planner::TableObservationSource>();
+    };
+    std::map<std::string, std::vector<planner::TraceStep>> traces;
+    TracedRuns traced;
+    traced.make_source = make;
+    traced.on_episode = [&](const std::string& scenario, const std::string& planner, const planner::ObjectSearchModel&,
+                            const planner::ObservationSource&, const planner::EpisodeResult& e) {
+      traces[scenario + "/" + planner] = e.trace;
+    };
+    const TableOneResult result = RunTableOne(catalog_, shelf_, table_, {sc}, options_, {}, make, traced);
+    for (std::size_t p = 0; p < options_.planners.size(); ++p) {
+      const std::string& name = options_.planners[p];
+      auto policy = planner::MakePolicy(name, model, options_.policy);
+      const planner::RunSeeds seeds = planner::SeedsOfRun(options_.seed, 0);
+      policy->Reseed(seeds.policy);
+      std::unique_ptr<planner::ObservationSource> source = make(model);
+      planner::EpisodeOptions e;
+      e.record_trace = true;
+      const planner::EpisodeResult direct = planner::RunEpisode(model, truth, *policy, *source, seeds.episode, e);
+      const std::vector<planner::TraceStep>& harness = traces.at(sc.name + "/" + name);
+      ASSERT_EQ(harness.size(), direct.trace.size()) << name << (fixed ? " fixed" : " table");
+      for (std::size_t k = 0; k < harness.size(); ++k) {
+        EXPECT_EQ(harness[k].action, direct.trace[k].action) << name << " step " << k;
+        EXPECT_EQ(harness[k].reward, direct.trace[k].reward);
+        EXPECT_EQ(harness[k].observed_types, direct.trace[k].observed_types);
+        EXPECT_EQ(harness[k].p_target, direct.trace[k].p_target);
+      }
+      EXPECT_EQ(result.scenarios[0].rewards[p][0], direct.discounted_reward) << name;
+      EXPECT_EQ(result.scenarios[0].runs[p][0].seed, seeds.episode);
+    }
+  }
+}
+
+TEST_F(TableOneTest, FilesCarryIntervalsThePairedDifferenceAndEveryRun) {
+  options_.runs = 4;
+  const TableOneResult r = RunTableOne(catalog_, shelf_, table_, scenarios_, options_);
+  const auto files = TableOneFiles(r, "t.ptab");
+  std::map<std::string, std::string> by_name;
+  for (const auto& f : files) by_name[f.name] = f.bytes;
+  for (const char* name : {"table1.md", "table1.json", "table1.csv", "table1_runs.csv", "table1_paired.csv",
+                           "table1_timing.csv", "table1.png"}) {
+    EXPECT_EQ(by_name.count(name), 1u) << name;
+  }
+  const nlohmann::json j = nlohmann::json::parse(by_name["table1.json"]);
+  EXPECT_EQ(j["mode"], "table");
+  const auto& s0 = j["scenarios"][0];
+  const auto& despot = s0["planners"][0];
+  EXPECT_LE(despot["mean_ci95"][0].get<double>(), despot["mean_discounted_reward"].get<double>());
+  EXPECT_GE(despot["success_rate_wilson95"][1].get<double>(), despot["success_rate"].get<double>());
+  EXPECT_EQ(despot["memory_full_steps"], 0);
+  // The paired difference is despot's rewards minus greedy's, run by run.
+  const PairedDifference d = PairedDifferenceOf(r.scenarios[0].rewards[0], r.scenarios[0].rewards[1]);
+  EXPECT_EQ(s0["paired_difference"]["mean_difference"].get<double>(), d.difference.mean);
+  EXPECT_EQ(s0["paired_difference"]["verdict"], d.verdict);
+  // One line per run: 2 scenarios x 3 planners x 4 runs, and the header.
+  const std::string& runs = by_name["table1_runs.csv"];
+  EXPECT_EQ(std::count(runs.begin(), runs.end(), '\n'), 1 + 2 * 3 * 4);
+  EXPECT_EQ(runs.rfind("scenario,planner,run,seed,reward,success,steps", 0), 0u);
+  EXPECT_NE(by_name["table1.md"].find("## DESPOT - Greedy, paired"), std::string::npos);
+  const std::string& paired = by_name["table1_paired.csv"];
+  EXPECT_EQ(std::count(paired.begin(), paired.end(), '\n'), 1 + 2);
 }
 
 TEST_F(TableOneTest, RandomScenesArePooledIntoOneColumn) {
