@@ -11,6 +11,8 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "apps/commands.h"
 #include "apps/perception_plan.h"
@@ -19,6 +21,7 @@
 #include "core/yaml/world_files.h"
 #include "evaluate/dataset_reports.h"
 #include "evaluate/table_one.h"
+#include "evaluate/table_one_shards.h"
 #include "pipeline/benchmark.h"
 #include "planner/registry.h"
 #include "planner/synthetic_table.h"
@@ -57,6 +60,12 @@ struct BenchmarkArgs {
   std::string trials, time_ms, max_nodes;  // DESPOT's budget and pools (parsed by hand: a bad one is exit 1)
   int scenarios_k = 0, depth = 0;          // 0: the registry's default
   PerceptionPlanArgs perception;           // --perception models/ (apps/perception_plan.h)
+  std::string shard;                       // "I/N", empty: all
+};
+
+struct BenchmarkMergeArgs {
+  std::string out_dir;
+  std::vector<std::string> shards;
 };
 
 int ParseCount(const std::string& flag, const std::string& text) {
@@ -70,6 +79,17 @@ int ParseCount(const std::string& flag, const std::string& text) {
   if (used != text.size() || text.empty()) throw InputError(flag + ": expected a whole number, got '" + text + "'");
   if (value < 1 || value > 100000000) throw InputError(flag + ": must be between 1 and 100000000, got " + text);
   return static_cast<int>(value);
+}
+
+// What shards of one run must share besides the harness's settings.
+evaluate::ShardContext ShardContextOf(const BenchmarkArgs& a) {
+  return {{"catalog", a.world.catalog_path},
+          {"shelf", a.world.shelf_path},
+          {"camera", a.world.camera_path},
+          {"random_scenes", std::to_string(a.random_scenes)},
+          {"perception_models", a.perception.models},
+          {"datagen_config", a.perception.datagen_config},
+          {"on_segmentation_failure", a.perception.on_failure}};
 }
 
 void RunBenchmark(const BenchmarkArgs& args) {
@@ -92,6 +112,7 @@ void RunBenchmark(const BenchmarkArgs& args) {
   if (!args.max_nodes.empty()) options.policy.max_nodes = ParseCount("--max-nodes", args.max_nodes);
   if (args.scenarios_k > 0) despot.num_scenarios = args.scenarios_k;
   if (args.depth > 0) despot.max_depth = args.depth;
+  if (!args.shard.empty()) options.shard = evaluate::ParseShard(args.shard);
   std::string why;
   if (!options.IsValid(&why)) throw InputError(why);
   const planner::ObservationTable table =
@@ -112,7 +133,7 @@ void RunBenchmark(const BenchmarkArgs& args) {
     setup.pictures_dir = args.out_dir + ".partial-pictures";
     std::error_code ec;
     std::filesystem::remove_all(setup.pictures_dir, ec);
-    pipeline::CheckPerceptionSetup(setup, catalog, shelf, table, scenarios.front());
+    pipeline::CheckPerceptionSetup(setup, catalog, shelf, table, args.table, scenarios.front().scene.target_type);
     sources = pipeline::PerceptionSources(setup);
     pictures = pipeline::PerceptionPictures(setup);
   } else {
@@ -128,12 +149,27 @@ void RunBenchmark(const BenchmarkArgs& args) {
   };
   const evaluate::TableOneResult result =
       evaluate::RunTableOne(catalog, shelf, table, scenarios, options, progress, sources, pictures);
-  std::vector<evaluate::ReportFile> out = evaluate::TableOneFiles(result, args.table);
+  std::vector<evaluate::ReportFile> out;
+  if (options.shard.count > 1) {
+    out.push_back({"shard.json", evaluate::ShardJson(result, scenarios, args.table, table, ShardContextOf(args))});
+  } else {
+    out = evaluate::TableOneFiles(result, args.table);
+  }
   AddPictureFiles(args.out_dir + ".partial-pictures", &out);
   evaluate::WriteReportDirectory(args.out_dir, out);
   std::cout << "benchmark (" << options.mode << "): " << files << " scenarios + " << args.random_scenes
-            << " random scenes x " << options.planners.size() << " planners x " << options.runs << " runs; wrote "
-            << args.out_dir << "\n";
+            << " random scenes x " << options.planners.size() << " planners x " << options.runs << " runs"
+            << (options.shard.count > 1 ? "; shard " + args.shard : std::string()) << "; wrote " << args.out_dir
+            << "\n";
+}
+
+void RunBenchmarkMerge(const BenchmarkMergeArgs& args) {
+  evaluate::CheckReportDirectory(args.out_dir);
+  evaluate::MergedShards merged = evaluate::MergeShards(args.shards);
+  std::vector<evaluate::ReportFile> out = evaluate::TableOneFiles(merged.result, merged.table_path);
+  for (evaluate::ReportFile& f : merged.pictures) out.push_back(std::move(f));
+  evaluate::WriteReportDirectory(args.out_dir, out);
+  std::cout << "benchmark merge: " << args.shards.size() << " shards; wrote " << args.out_dir << "\n";
 }
 
 }  // namespace
@@ -185,16 +221,17 @@ void AddEvaluateCommands(CLI::App& app) {
   CLI::App* benchmark = app.add_subcommand(
       "benchmark", "the paper's Table I: every scenario x planner for N seeded runs "
                    "(mean discounted reward (std), success rate, clairvoyant bound)");
-  benchmark->add_option("--table", bench->table,
-                        "observation table (.ptab), or builtin:synthetic")->required();
+  // Required unless `benchmark merge` is given (checked in the callback).
+  benchmark->add_option("--table", bench->table, "observation table (.ptab), or builtin:synthetic (required)");
   benchmark->add_option("--scenarios", bench->scenarios_dir,
-                        "directory of scene files (case1.yaml .. case8.yaml, others after)")
-      ->required();
+                        "directory of scene files (case1.yaml .. case8.yaml, others after) (required)");
   benchmark->add_option("--out", bench->out_dir,
-                        "report directory (table1.md, .json, .csv, _runs.csv, _paired.csv, _timing.csv, .png), written whole")
-      ->required();
-  benchmark->add_option("--runs", bench->options.runs, "runs per cell (default 100)")
-      ->check(CLI::Range(1, 1000000));
+                        "report directory (table1.md, .json, .csv, _runs.csv, _paired.csv, _timing.csv, .png; with "
+                        "--shard: shard.json), written whole (required)");
+  benchmark->add_option("--runs", bench->options.runs, "runs per cell (default 100)");
+  benchmark->add_option("--shard", bench->shard,
+                        "I/N: run shard I of N (1-based) of the bounds and (planner, scenario, run) cells and write "
+                        "shard.json to --out; join the N with `actsee benchmark merge`");
   benchmark->add_option("--seed", bench->options.seed, "seed (default 1; run r as actsee plan)");
   benchmark->add_option("--threads", bench->options.threads, "threads (default: all cores)")
       ->check(CLI::Range(0, 1024));
@@ -222,7 +259,24 @@ void AddEvaluateCommands(CLI::App& app) {
       ->check(CLI::Range(0, 1000000));
   AddPerceptionOptions(*benchmark, bench->perception, true);
   bench->world.AddTo(*benchmark);
-  benchmark->callback([bench] { RunBenchmark(*bench); });
+  benchmark->require_subcommand(0, 1);
+
+  auto merge_args = std::make_shared<BenchmarkMergeArgs>();
+  CLI::App* merge = benchmark->add_subcommand(
+      "merge", "join the N shard directories of one benchmark run into the files the unsharded run writes");
+  merge->add_option("--out", merge_args->out_dir, "report directory, written whole")->required();
+  merge->add_option("shards", merge_args->shards, "shard directories (each with shard.json)")->required();
+  merge->callback([merge_args] { RunBenchmarkMerge(*merge_args); });
+
+  benchmark->callback([benchmark, bench] {
+    if (!benchmark->get_subcommands().empty()) return;
+    for (const auto& [flag, value] : {std::pair<const char*, const std::string*>{"--table", &bench->table},
+                                      {"--scenarios", &bench->scenarios_dir},
+                                      {"--out", &bench->out_dir}}) {
+      if (value->empty()) throw CLI::RequiredError(flag);
+    }
+    RunBenchmark(*bench);
+  });
 }
 
 }  // namespace actsee::apps

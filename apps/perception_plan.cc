@@ -140,10 +140,12 @@ std::string PerceptionPlan::Summary() const {
 
 std::unique_ptr<PerceptionPlan> MakePerceptionPlan(const PerceptionPlanArgs& args,
                                                    const planner::ObjectSearchModel& model,
-                                                   const WorldOptions& world) {
+                                                   const WorldOptions& world, const std::string& table_path) {
   RefusePerceptionFlags(args);
   if (args.models.empty()) return nullptr;
-  return std::make_unique<PerceptionPlan>(args, model, PerceptionSetupOf(args, world));
+  const pipeline::PerceptionSetup setup = PerceptionSetupOf(args, world);
+  pipeline::CheckPerceptionSetup(setup, model.catalog(), model.shelf(), model.table(), table_path, model.target_type());
+  return std::make_unique<PerceptionPlan>(args, model, setup);
 }
 
 }  // namespace actsee::apps

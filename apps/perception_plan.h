@@ -63,6 +63,6 @@ class PerceptionPlan {
 // without --perception, a bad failure policy, or an unfit model directory.
 std::unique_ptr<PerceptionPlan> MakePerceptionPlan(const PerceptionPlanArgs& args,
                                                    const planner::ObjectSearchModel& model,
-                                                   const WorldOptions& world);
+                                                   const WorldOptions& world, const std::string& table_path);
 
 }  // namespace actsee::apps

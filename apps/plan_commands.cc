@@ -149,7 +149,7 @@ void RunPlan(const PlanArgs& args) {
   const std::unique_ptr<planner::SearchPolicy> policy = planner::MakePolicy(args.planner, model, policy_options);
   const bool is_despot = args.planner == "despot";
 
-  std::unique_ptr<PerceptionPlan> perception = MakePerceptionPlan(args.perception, model, args.world);
+  std::unique_ptr<PerceptionPlan> perception = MakePerceptionPlan(args.perception, model, args.world, args.table);
   planner::EpisodeOptions episode_options;
   episode_options.step_cap = args.step_cap;
   episode_options.record_trace = !args.trace_path.empty();

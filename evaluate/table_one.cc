@@ -173,6 +173,11 @@ bool TableOneOptions::IsValid(std::string* why) const {
     *why = "--step-cap: must be >= 1, got " + std::to_string(step_cap);
     return false;
   }
+  if (shard.count < 1 || shard.index < 1 || shard.index > shard.count) {
+    *why = "--shard: expected I/N with 1 <= I <= N, got " + std::to_string(shard.index) + "/" +
+           std::to_string(shard.count);
+    return false;
+  }
   std::string despot_why;
   if (!policy.IsValid(&despot_why)) {
     *why = "despot options: " + despot_why;
@@ -273,19 +278,36 @@ TableOneResult RunTableOne(const core::Catalog& catalog, const core::Shelf& shel
     int run;  // -1: the clairvoyant bound
     bool traced;
   };
+  // A shard I of N runs bound s when s % N == I - 1 and the k-th cell
+  // (planner, scenario, run, in this order) when k % N == I - 1.
+  const int shard = options.shard.index - 1, shards = options.shard.count;
   std::vector<Job> jobs;
-  for (std::size_t s = 0; s < num_s; ++s) jobs.push_back({s, num_p, -1, false});
+  std::vector<std::vector<std::vector<char>>> ran(num_s);
+  std::vector<char> bound_ran(num_s, 0);
+  for (std::size_t s = 0; s < num_s; ++s) {
+    if (static_cast<int>(s % shards) == shard) {
+      jobs.push_back({s, num_p, -1, false});
+      bound_ran[s] = 1;
+    }
+  }
+  long long cell = 0;
   for (std::size_t p = 0; p < num_p; ++p) {
     for (std::size_t s = 0; s < num_s; ++s) {
       records[s].resize(num_p);
       records[s][p].resize(runs_of(s));
-      for (std::size_t r = 0; r < runs_of(s); ++r) jobs.push_back({s, p, static_cast<int>(r), false});
+      ran[s].resize(num_p);
+      ran[s][p].assign(runs_of(s), 0);
+      for (std::size_t r = 0; r < runs_of(s); ++r, ++cell) {
+        if (static_cast<int>(cell % shards) != shard) continue;
+        jobs.push_back({s, p, static_cast<int>(r), false});
+        ran[s][p][r] = 1;
+      }
     }
   }
   if (traced.on_episode) {
     for (std::size_t p = 0; p < num_p; ++p) {
       for (std::size_t s = 0; s < num_s; ++s) {
-        if (scenarios[s].pool.empty()) jobs.push_back({s, p, 0, true});
+        if (scenarios[s].pool.empty() && ran[s][p][0]) jobs.push_back({s, p, 0, true});
       }
     }
   }
@@ -369,6 +391,8 @@ TableOneResult RunTableOne(const core::Catalog& catalog, const core::Shelf& shel
     raw[s].clairvoyant = clairvoyant[s];
     raw[s].clairvoyant_exact = clairvoyant_exact[s] != 0;
     raw[s].runs = std::move(records[s]);
+    raw[s].ran = std::move(ran[s]);
+    raw[s].has_bound = bound_ran[s] != 0;
   }
   return AssembleTableOne(options, std::move(raw));
 }

@@ -54,6 +54,12 @@ struct TableOneOptions {
   int step_cap = 30;
   // "table" or "perception": what the observation source is, for the files.
   std::string mode = "table";
+  // Run only shard `index` of `count` (1-based) of the bounds and the
+  // (planner, scenario, run) cells: evaluate/table_one_shards.h.
+  struct Shard {
+    int index = 1;
+    int count = 1;
+  } shard;
   // @returns false naming the field (unknown planner, runs < 1, ...).
   bool IsValid(std::string* why) const;
 };
@@ -122,8 +128,14 @@ struct ScenarioRuns {
   double clairvoyant = 0.0;
   bool clairvoyant_exact = true;
   std::vector<std::vector<RunRecord>> runs;
+  // Of a shard: the runs [planner][run] and the bound it ran (all of them
+  // without shards).
+  std::vector<std::vector<char>> ran;
+  bool has_bound = true;
 };
 
+// With options.shard.count > 1 only raw's runs marked `ran` hold results
+// (write them with evaluate/table_one_shards.h); the cells are partial.
 struct TableOneResult {
   TableOneOptions options;
   std::vector<ScenarioRuns> raw;  // every scenario, pooled or not, in the order given

@@ -9,6 +9,8 @@
 
 #include "core/error.h"
 #include "core/yaml/world_files.h"
+#include "models/colour_svm.h"
+#include "models/model_provenance.h"
 #include "perception/episode_picture.h"
 #include "perception/perception_source.h"
 
@@ -102,8 +104,29 @@ evaluate::TracedRuns PerceptionPictures(const PerceptionSetup& setup) {
 }
 
 void CheckPerceptionSetup(const PerceptionSetup& setup, const core::Catalog& catalog, const core::Shelf& shelf,
-                          const planner::ObservationTable& table, const evaluate::TableOneScenario& scenario) {
-  const planner::ObjectSearchModel model(catalog, shelf, table, scenario.scene.target_type);
+                          const planner::ObservationTable& table, const std::string& table_path,
+                          int target_type) {
+  models::ModelProvenance provenance;
+  (void)models::ColourSvm::Load(setup.models_dir, &provenance);
+  const auto join = [](const std::vector<std::string>& names) {
+    std::string out;
+    for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+    return out;
+  };
+  std::vector<std::string> catalog_names;
+  for (const auto& t : catalog.types()) catalog_names.push_back(t.name);
+  if (!provenance.type_names.empty() && provenance.type_names != catalog_names) {
+    throw InputError(setup.models_dir + ": the colour SVM's types (" + join(provenance.type_names) +
+                     ") are not the catalog's (" + join(catalog_names) + ")");
+  }
+  const std::vector<std::string>& names = table.type_names();
+  for (const std::string& name : catalog_names) {
+    if (std::find(names.begin(), names.end(), name) == names.end()) {
+      throw InputError(setup.models_dir + ": the colour SVM reads type " + name + ", which the table " + table_path +
+                       " does not have (its types: " + join(names) + ")");
+    }
+  }
+  const planner::ObjectSearchModel model(catalog, shelf, table, target_type);
   (void)MakeObserver(setup, model, false);
 }
 

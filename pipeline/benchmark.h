@@ -43,10 +43,13 @@ evaluate::SourceFactory PerceptionSources(const PerceptionSetup& setup);
 // <pictures_dir>/<case>_<planner>.png; empty without a pictures_dir.
 evaluate::TracedRuns PerceptionPictures(const PerceptionSetup& setup);
 
-// Checks before anything runs that the models fit the world and the table
-// (one observer is built on the first scenario's model).
+// Checks before anything runs that the models fit the world and the table:
+// the colour SVM's types are the catalog's and every one is in the table
+// (else its readings would be dropped unseen), and an observer builds on
+// a model of that target type.
 // @throws InputError naming the model directory and what does not fit.
 void CheckPerceptionSetup(const PerceptionSetup& setup, const core::Catalog& catalog, const core::Shelf& shelf,
-                          const planner::ObservationTable& table, const evaluate::TableOneScenario& scenario);
+                          const planner::ObservationTable& table, const std::string& table_path,
+                          int target_type);
 
 }  // namespace actsee::pipeline

@@ -370,7 +370,7 @@ Stage BenchmarkStage(const Context& c, bool perception) {
       setup.camera = c.world.camera;
       setup.datagen_config = c.datagen_config;
       setup.pictures_dir = Join(sc.out_dir, "pictures");
-      CheckPerceptionSetup(setup, c.world.catalog, c.world.shelf, table, scenarios.front());
+      CheckPerceptionSetup(setup, c.world.catalog, c.world.shelf, table, "tables/table.ptab", scenarios.front().scene.target_type);
       sources = PerceptionSources(setup);
       pictures = PerceptionPictures(setup);
     }

@@ -101,6 +101,27 @@ TEST(PipelineSmoke, EndToEndThenUpToDate) {
             1);
   EXPECT_THAT(testing::ReadFile(dir.File("plan2")), HasSubstr("--pictures: needs --perception"));
 
+  // A table of other types does not fit the run's models: one line, exit 1,
+  // before any episode runs (plan and benchmark alike).
+  std::string catalog = testing::ReadFile(std::string(ACTSEE_SOURCE_DIR) + "/configs/catalog.yaml");
+  catalog.replace(catalog.find("name: green_block"), 17, "name: lime_block");
+  const std::string other_catalog = dir.Write("catalog.yaml", catalog);
+  ASSERT_EQ(RunActsee("tables synthetic --catalog " + other_catalog + " --out " + dir.File("other.ptab"),
+                      dir.File("synthetic")),
+            0)
+      << testing::ReadFile(dir.File("synthetic"));
+  EXPECT_EQ(RunActsee("benchmark --table " + dir.File("other.ptab") + " --scenarios " + dir.File("scenarios") +
+                          " --runs 1 --random-scenes 0 --perception " + run + "/models --out " + dir.File("b"),
+                      dir.File("bad_benchmark")),
+            1);
+  EXPECT_THAT(testing::ReadFile(dir.File("bad_benchmark")), HasSubstr("reads type green_block, which the table"));
+  EXPECT_EQ(Count(testing::ReadFile(dir.File("bad_benchmark")), "\n"), 1);
+  EXPECT_EQ(RunActsee("plan --table " + dir.File("other.ptab") + " --scenario " + std::string(ACTSEE_SOURCE_DIR) +
+                          "/scenarios/case4.yaml --runs 1 --perception " + run + "/models",
+                      dir.File("bad_plan")),
+            1);
+  EXPECT_THAT(testing::ReadFile(dir.File("bad_plan")), HasSubstr("which the table"));
+
   // Unchanged: nothing runs.
   ASSERT_EQ(RunActsee(args, dir.File("log2")), 0);
   const std::string log2 = testing::ReadFile(dir.File("log2"));

@@ -1,0 +1,321 @@
+// Writing and merging Table I shards (JSON; doubles round-trip exactly).
+#include "evaluate/table_one_shards.h"
+
+#include <algorithm>
+#include <cinttypes>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+#include "core/version.h"
+
+namespace actsee::evaluate {
+namespace {
+
+using nlohmann::json;
+
+// FNV-1a over the table's names, dimensions, probabilities and counts.
+std::string TableHash(const planner::ObservationTable& table) {
+  std::uint64_t h = 1469598103934665603ULL;
+  const auto add = [&h](const void* data, std::size_t n) {
+    const auto* bytes = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < n; ++k) h = (h ^ bytes[k]) * 1099511628211ULL;
+  };
+  for (const std::string& name : table.type_names()) add(name.data(), name.size() + 1);
+  const int dims[3] = {table.num_types(), table.theta_levels(), table.occlusion_levels()};
+  add(dims, sizeof dims);
+  add(table.probabilities().data(), table.probabilities().size() * sizeof(float));
+  add(table.counts().data(), table.counts().size() * sizeof(std::uint32_t));
+  char text[17];
+  std::snprintf(text, sizeof text, "%016" PRIx64, h);
+  return text;
+}
+
+json OptionsJson(const TableOneOptions& o) {
+  const planner::DespotOptions d = planner::EffectiveDespotOptions(o.policy);
+  json despot = {{"scenarios_k", d.num_scenarios}, {"depth", d.max_depth},         {"rollout_steps", d.max_rollout_steps},
+                 {"lambda", d.lambda},             {"xi", d.xi},                  {"discount", d.discount},
+                 {"max_nodes", d.max_value_nodes}, {"max_particles", d.max_particles}};
+  if (d.max_trials) {
+    despot["trials_per_step"] = *d.max_trials;
+  } else {
+    despot["us_per_step"] = static_cast<long long>(d.time_per_step.count());
+  }
+  return {{"mode", o.mode},  {"planners", o.planners}, {"runs", o.runs},
+          {"seed", o.seed},  {"step_cap", o.step_cap}, {"despot", despot}};
+}
+
+TableOneOptions OptionsOf(const json& j) {
+  TableOneOptions o;
+  o.mode = j.at("mode").get<std::string>();
+  o.planners = j.at("planners").get<std::vector<std::string>>();
+  o.runs = j.at("runs").get<int>();
+  o.seed = j.at("seed").get<std::uint64_t>();
+  o.step_cap = j.at("step_cap").get<int>();
+  const json& d = j.at("despot");
+  planner::DespotOptions& despot = o.policy.despot;
+  despot.num_scenarios = d.at("scenarios_k").get<int>();
+  despot.max_depth = d.at("depth").get<int>();
+  despot.max_rollout_steps = d.at("rollout_steps").get<int>();
+  despot.lambda = d.at("lambda").get<double>();
+  despot.xi = d.at("xi").get<double>();
+  despot.discount = d.at("discount").get<double>();
+  despot.max_particles = d.at("max_particles").get<int>();
+  o.policy.max_nodes = d.at("max_nodes").get<int>();
+  if (d.contains("trials_per_step")) {
+    despot.max_trials = d.at("trials_per_step").get<int>();
+  } else {
+    despot.max_trials.reset();
+    despot.time_per_step = std::chrono::microseconds(d.at("us_per_step").get<long long>());
+  }
+  return o;
+}
+
+json RecordJson(std::size_t planner, const RunRecord& r) {
+  json counts = json::array();
+  for (const auto& [name, value] : r.source_counts) counts.push_back({name, value});
+  return {{"planner", planner},
+          {"run", r.run},
+          {"seed", r.seed},
+          {"reward", r.reward},
+          {"success", r.success},
+          {"steps", r.steps},
+          {"step_cap_hit", r.step_cap_hit},
+          {"memory_full_steps", r.memory_full_steps},
+          {"planning_ms", r.planning_ms},
+          {"search_status_steps", r.search_status_steps},
+          {"source_counts", counts}};
+}
+
+RunRecord RecordOf(const json& j) {
+  RunRecord r;
+  r.run = j.at("run").get<int>();
+  r.seed = j.at("seed").get<std::uint64_t>();
+  r.reward = j.at("reward").get<double>();
+  r.success = j.at("success").get<bool>();
+  r.steps = j.at("steps").get<int>();
+  r.step_cap_hit = j.at("step_cap_hit").get<bool>();
+  r.memory_full_steps = j.at("memory_full_steps").get<int>();
+  r.planning_ms = j.at("planning_ms").get<double>();
+  r.search_status_steps = j.at("search_status_steps").get<planner::SearchStatusCounts>();
+  for (const json& c : j.at("source_counts")) {
+    r.source_counts.emplace_back(c.at(0).get<std::string>(), c.at(1).get<long long>());
+  }
+  return r;
+}
+
+// The first key (a path "a.b") where two settings objects differ.
+std::string FirstDifference(const json& a, const json& b, const std::string& prefix) {
+  if (a.is_object() && b.is_object()) {
+    for (const auto& [key, value] : a.items()) {
+      const std::string path = prefix.empty() ? key : prefix + "." + key;
+      if (!b.contains(key)) return path;
+      if (value != b.at(key)) return FirstDifference(value, b.at(key), path);
+    }
+    for (const auto& [key, value] : b.items()) {
+      if (!a.contains(key)) return prefix.empty() ? key : prefix + "." + key;
+    }
+  }
+  return prefix.empty() ? "settings" : prefix;
+}
+
+struct ShardFile {
+  std::string path, dir;
+  int index = 0, count = 0;
+  json doc;
+};
+
+ShardFile ReadShard(const std::string& dir) {
+  ShardFile f;
+  f.dir = dir;
+  f.path = (std::filesystem::path(dir) / "shard.json").string();
+  std::ifstream in(f.path);
+  if (!in) throw InputError(f.path + ": cannot be read (not the output of actsee benchmark --shard?)");
+  try {
+    f.doc = json::parse(in);
+    if (f.doc.at("report").get<std::string>() != "table1-shard") {
+      throw InputError(f.path + ": report: expected table1-shard");
+    }
+    f.index = f.doc.at("shard").at("index").get<int>();
+    f.count = f.doc.at("shard").at("count").get<int>();
+    (void)f.doc.at("settings").at("options");
+  } catch (const json::exception& e) {
+    throw InputError(f.path + ": not a benchmark shard (" + e.what() + ")");
+  }
+  if (f.count < 1 || f.index < 1 || f.index > f.count) {
+    throw InputError(f.path + ": shard: expected 1 <= index <= count, got " + std::to_string(f.index) + "/" +
+                     std::to_string(f.count));
+  }
+  return f;
+}
+
+std::vector<ReportFile> PicturesOf(const std::string& dir) {
+  std::vector<std::filesystem::path> paths;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("pictures_", 0) == 0 && entry.path().extension() == ".png") paths.push_back(entry.path());
+  }
+  std::sort(paths.begin(), paths.end());
+  std::vector<ReportFile> out;
+  for (const auto& path : paths) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    out.push_back({path.filename().string(), bytes.str()});
+  }
+  return out;
+}
+
+}  // namespace
+
+TableOneOptions::Shard ParseShard(const std::string& text) {
+  const std::size_t slash = text.find('/');
+  const auto whole = [](const std::string& s, int* v) {
+    if (s.empty() || s.size() > 9 || !std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+      return false;
+    }
+    *v = std::stoi(s);
+    return true;
+  };
+  TableOneOptions::Shard shard;
+  if (slash == std::string::npos || !whole(text.substr(0, slash), &shard.index) ||
+      !whole(text.substr(slash + 1), &shard.count) || shard.count < 1 || shard.index < 1 ||
+      shard.index > shard.count) {
+    throw InputError("--shard: expected I/N with 1 <= I <= N (1-based), got '" + text + "'");
+  }
+  return shard;
+}
+
+std::string ShardJson(const TableOneResult& result, const std::vector<TableOneScenario>& scenarios,
+                      const std::string& table_path, const planner::ObservationTable& table,
+                      const ShardContext& context) {
+  const TableOneOptions& o = result.options;
+  json listed = json::array();
+  for (const TableOneScenario& s : scenarios) {
+    listed.push_back({{"name", s.name}, {"pool", s.pool}, {"runs", s.runs.value_or(o.runs)}});
+  }
+  json extra = json::object();
+  for (const auto& [key, value] : context) extra[key] = value;
+  json doc = {{"report", "table1-shard"},
+              {"tool_version", kVersion},
+              {"shard", {{"index", o.shard.index}, {"count", o.shard.count}}},
+              {"settings",
+               {{"table", table_path},
+                {"table_hash", TableHash(table)},
+                {"options", OptionsJson(o)},
+                {"scenarios", listed},
+                {"context", extra}}}};
+  json results = json::array();
+  for (const ScenarioRuns& s : result.raw) {
+    json js = {{"name", s.name}};
+    if (s.has_bound) js["clairvoyant"] = {{"value", s.clairvoyant}, {"exact", s.clairvoyant_exact}};
+    json runs = json::array();
+    for (std::size_t p = 0; p < s.runs.size(); ++p) {
+      for (std::size_t r = 0; r < s.runs[p].size(); ++r) {
+        if (s.ran[p][r]) runs.push_back(RecordJson(p, s.runs[p][r]));
+      }
+    }
+    js["runs"] = runs;
+    results.push_back(js);
+  }
+  doc["results"] = results;
+  return doc.dump(1) + "\n";
+}
+
+MergedShards MergeShards(const std::vector<std::string>& dirs) {
+  if (dirs.empty()) throw InputError("benchmark merge: no shard directories");
+  std::vector<ShardFile> shards;
+  for (const std::string& dir : dirs) shards.push_back(ReadShard(dir));
+  const ShardFile& first = shards.front();
+  std::map<int, std::string> seen;
+  for (const ShardFile& f : shards) {
+    if (f.count != first.count) {
+      throw InputError(f.path + ": shard " + std::to_string(f.index) + "/" + std::to_string(f.count) +
+                       " is of a run in " + std::to_string(f.count) + " shards, " + first.path + " of " +
+                       std::to_string(first.count));
+    }
+    if (f.doc.at("settings") != first.doc.at("settings")) {
+      throw InputError(f.path + ": settings differ from " + first.path + " (" +
+                       FirstDifference(first.doc.at("settings"), f.doc.at("settings"), "") + ")");
+    }
+    const auto [it, fresh] = seen.emplace(f.index, f.path);
+    if (!fresh) {
+      throw InputError(f.path + ": shard " + std::to_string(f.index) + "/" + std::to_string(f.count) +
+                       " given twice (also " + it->second + ")");
+    }
+  }
+  for (int k = 1; k <= first.count; ++k) {
+    if (!seen.count(k)) {
+      throw InputError("benchmark merge: shard " + std::to_string(k) + "/" + std::to_string(first.count) +
+                       " is missing (given: " + std::to_string(shards.size()) + " of " +
+                       std::to_string(first.count) + ")");
+    }
+  }
+  const json& settings = first.doc.at("settings");
+  MergedShards merged;
+  merged.table_path = settings.at("table").get<std::string>();
+  const TableOneOptions options = OptionsOf(settings.at("options"));
+  const std::size_t num_p = options.planners.size();
+  std::vector<ScenarioRuns> raw;
+  std::vector<std::vector<std::vector<char>>> filled;
+  for (const json& s : settings.at("scenarios")) {
+    ScenarioRuns r;
+    r.name = s.at("name").get<std::string>();
+    r.pool = s.at("pool").get<std::string>();
+    const int runs = s.at("runs").get<int>();
+    r.runs.assign(num_p, std::vector<RunRecord>(runs));
+    r.ran.assign(num_p, std::vector<char>(runs, 1));
+    r.has_bound = false;
+    filled.emplace_back(num_p, std::vector<char>(runs, 0));
+    raw.push_back(std::move(r));
+  }
+  std::sort(shards.begin(), shards.end(), [](const ShardFile& a, const ShardFile& b) { return a.index < b.index; });
+  for (const ShardFile& f : shards) {
+    const json& results = f.doc.at("results");
+    if (results.size() != raw.size()) throw InputError(f.path + ": results: expected one per scenario");
+    for (std::size_t s = 0; s < raw.size(); ++s) {
+      const json& js = results[s];
+      if (js.contains("clairvoyant")) {
+        if (raw[s].has_bound) throw InputError(f.path + ": " + raw[s].name + ": a second clairvoyant bound");
+        raw[s].has_bound = true;
+        raw[s].clairvoyant = js.at("clairvoyant").at("value").get<double>();
+        raw[s].clairvoyant_exact = js.at("clairvoyant").at("exact").get<bool>();
+      }
+      for (const json& jr : js.at("runs")) {
+        const std::size_t p = jr.at("planner").get<std::size_t>();
+        const RunRecord record = RecordOf(jr);
+        if (p >= num_p || record.run < 0 || record.run >= static_cast<int>(raw[s].runs[p].size()) ||
+            filled[s][p][record.run]) {
+          throw InputError(f.path + ": " + raw[s].name + ": run " + std::to_string(record.run) +
+                           " out of range or given twice");
+        }
+        filled[s][p][record.run] = 1;
+        raw[s].runs[p][record.run] = record;
+      }
+    }
+    for (ReportFile& picture : PicturesOf(f.dir)) merged.pictures.push_back(std::move(picture));
+  }
+  for (std::size_t s = 0; s < raw.size(); ++s) {
+    if (!raw[s].has_bound) throw InputError("benchmark merge: " + raw[s].name + ": no shard holds its bound");
+    for (std::size_t p = 0; p < num_p; ++p) {
+      for (std::size_t r = 0; r < filled[s][p].size(); ++r) {
+        if (!filled[s][p][r]) {
+          throw InputError("benchmark merge: " + raw[s].name + " " + options.planners[p] + " run " +
+                           std::to_string(r) + ": in no shard");
+        }
+      }
+    }
+  }
+  std::sort(merged.pictures.begin(), merged.pictures.end(),
+            [](const ReportFile& a, const ReportFile& b) { return a.name < b.name; });
+  merged.result = AssembleTableOne(options, std::move(raw));
+  return merged;
+}
+
+}  // namespace actsee::evaluate

@@ -1,0 +1,93 @@
+// `actsee benchmark --shard I/N` and `actsee benchmark merge` (issue 14):
+// three shards merged are the unsharded files byte for byte (planning time
+// aside); a missing, repeated or mismatched shard and bad shard, run and
+// planner arguments are one line, exit 1.
+#include <algorithm>
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "evaluate/table_one_shards.h"
+#include "core/error.h"
+#include "tests/support/run_actsee.h"
+#include "tests/support/temp_dir.h"
+
+namespace actsee::evaluate {
+namespace {
+
+namespace fs = std::filesystem;
+
+class Shards : public ::testing::Test {
+ protected:
+  Shards() {
+    fs::create_directories(dir_.path() / "scenes");
+    for (const char* name : {"two_occluders", "no_target"}) {
+      fs::copy_file(fs::path(ACTSEE_SOURCE_DIR) / "scenarios" / "examples" / (std::string(name) + ".yaml"),
+                    dir_.path() / "scenes" / (std::string(name) + ".yaml"));
+    }
+  }
+  testing::SplitResult Benchmark(const std::string& extra, const std::string& out, int trials = 10) {
+    return testing::RunActsee("benchmark --table builtin:synthetic --scenarios " + dir_.File("scenes") +
+                              " --runs 3 --seed 5 --trials " + std::to_string(trials) + " --random-scenes 2 " + extra +
+                              " --out " + dir_.File(out));
+  }
+  testing::SplitResult Merge(const std::string& shards, const std::string& out) {
+    return testing::RunActsee("benchmark merge --out " + dir_.File(out) + " " + shards);
+  }
+  void ExpectOneLine(const testing::SplitResult& r, int code, const std::string& text) {
+    EXPECT_EQ(r.exit_code, code) << r.err;
+    EXPECT_NE(r.err.find(text), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  testing::TempDir dir_;
+};
+
+TEST_F(Shards, ThreeShardsMergedAreTheUnshardedFiles) {
+  ASSERT_EQ(Benchmark("--threads 2", "full").exit_code, 0);
+  for (int i = 1; i <= 3; ++i) {
+    const auto r = Benchmark("--threads 1 --shard " + std::to_string(i) + "/3", "s" + std::to_string(i));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(fs::exists(dir_.path() / ("s" + std::to_string(i)) / "shard.json"));
+    EXPECT_FALSE(fs::exists(dir_.path() / ("s" + std::to_string(i)) / "table1.json"));
+  }
+  // Any order.
+  const auto m = Merge(dir_.File("s2") + " " + dir_.File("s3") + " " + dir_.File("s1"), "merged");
+  ASSERT_EQ(m.exit_code, 0) << m.err;
+  int compared = 0;
+  for (const auto& entry : fs::directory_iterator(dir_.path() / "full")) {
+    const std::string name = entry.path().filename().string();
+    if (name == "table1_timing.csv" || name == "provenance.json") continue;  // wall clock
+    EXPECT_EQ(testing::ReadFile(entry.path().string()), testing::ReadFile(dir_.File("merged/" + name))) << name;
+    ++compared;
+  }
+  EXPECT_GE(compared, 6);
+  EXPECT_TRUE(fs::exists(dir_.path() / "merged" / "table1_timing.csv"));
+
+  ExpectOneLine(Merge(dir_.File("s1") + " " + dir_.File("s3"), "m2"), 1, "shard 2/3 is missing");
+  ExpectOneLine(Merge(dir_.File("s1") + " " + dir_.File("s2") + " " + dir_.File("s2"), "m3"), 1, "given twice");
+  ASSERT_EQ(Benchmark("--shard 2/3", "other", 11).exit_code, 0);
+  ExpectOneLine(Merge(dir_.File("s1") + " " + dir_.File("other") + " " + dir_.File("s3"), "m4"), 1,
+                "settings differ from");
+  ExpectOneLine(Merge(dir_.File("s1") + " " + dir_.File("scenes"), "m5"), 1, "shard.json: cannot be read");
+  EXPECT_FALSE(fs::exists(dir_.path() / "m2"));
+}
+
+TEST_F(Shards, BadArgumentsAreOneLineExitOne) {
+  ExpectOneLine(Benchmark("--shard 0/2", "a"), 1, "--shard: expected I/N with 1 <= I <= N");
+  ExpectOneLine(Benchmark("--shard 3/2", "b"), 1, "got '3/2'");
+  ExpectOneLine(Benchmark("--shard two", "c"), 1, "--shard");
+  ExpectOneLine(testing::RunActsee("benchmark --table builtin:synthetic --scenarios " + dir_.File("scenes") +
+                                   " --runs 0 --out " + dir_.File("d")),
+                1, "--runs: must be >= 1");
+  ExpectOneLine(Benchmark("--planners despot,astar", "e"), 1, "unknown planner 'astar'");
+  EXPECT_THROW(ParseShard("1/"), InputError);
+  EXPECT_EQ(ParseShard("2/7").index, 2);
+  EXPECT_EQ(ParseShard("2/7").count, 7);
+  // Usage errors exit 2.
+  EXPECT_EQ(testing::RunActsee("benchmark merge " + dir_.File("x")).exit_code, 2);
+  EXPECT_EQ(testing::RunActsee("benchmark --table builtin:synthetic --out " + dir_.File("y")).exit_code, 2);
+}
+
+}  // namespace
+}  // namespace actsee::evaluate
