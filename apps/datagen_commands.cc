@@ -16,6 +16,7 @@
 #include "apps/world_options.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/progress.h"
 #include "core/yaml/world_files.h"
 #include "datagen/config.h"
 #include "datagen/coverage.h"
@@ -84,25 +85,6 @@ void CheckWritable(const std::string& path) {
   std::remove(probe.c_str());
 }
 
-class Progress {
- public:
-  explicit Progress(std::string label) : label_(std::move(label)), tty_(::isatty(2) != 0) {}
-  void operator()(std::int64_t done, std::int64_t total) {
-    if (!tty_) return;
-    const double s = std::chrono::duration<double>(Clock::now() - start_).count();
-    std::fprintf(stderr, "\r%s: %lld/%lld scenes (%.0f scenes/s)   ", label_.c_str(),
-                 static_cast<long long>(done), static_cast<long long>(total),
-                 s > 0.0 ? done / s : 0.0);
-    if (done == total) std::fprintf(stderr, "\n");
-  }
-
- private:
-  using Clock = std::chrono::steady_clock;
-  std::string label_;
-  bool tty_;
-  Clock::time_point start_ = Clock::now();
-};
-
 void RunDatagen(const DatagenArgs& a) {
   if (a.config_path.empty()) throw InputError("datagen: --config is required");
   if (a.out_path.empty()) throw InputError("datagen: --out is required");
@@ -121,10 +103,11 @@ void RunDatagen(const DatagenArgs& a) {
   run.shard_index = shard_index;
   run.shard_count = shard_count;
   run.threads = a.threads;
-  Progress progress("datagen");
+  core::ProgressLine progress("datagen", "scenes", &std::cerr, ::isatty(2) != 0);
   const auto start = std::chrono::steady_clock::now();
   const datagen::Dataset d = datagen::GenerateDataset(
-      world, config, run, [&progress](std::int64_t done, std::int64_t total) { progress(done, total); });
+      world, config, run, [&progress](std::int64_t done, std::int64_t total) { progress.Update(done, total); });
+  progress.Finish();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   datagen::WriteDataset(a.out_path, d);
   long long missed = 0, merged = 0;

@@ -18,6 +18,7 @@
 #include "apps/perception_plan.h"
 #include "apps/world_options.h"
 #include "core/error.h"
+#include "core/progress.h"
 #include "core/yaml/world_files.h"
 #include "evaluate/dataset_reports.h"
 #include "evaluate/table_one.h"
@@ -139,16 +140,11 @@ void RunBenchmark(const BenchmarkArgs& args) {
   } else {
     RefusePerceptionFlags(args.perception);
   }
-  const bool terminal = ::isatty(STDERR_FILENO) != 0;
-  const evaluate::Progress progress = [terminal](long long done, long long total) {
-    if (!terminal) return;
-    if (done % 10 == 0 || done == total) {
-      std::fprintf(stderr, "\rbenchmark: %lld / %lld episodes%s", done, total,
-                   done == total ? "\n" : "");
-    }
-  };
-  const evaluate::TableOneResult result =
-      evaluate::RunTableOne(catalog, shelf, table, scenarios, options, progress, sources, pictures);
+  core::ProgressLine line("benchmark", "episodes", &std::cerr, ::isatty(STDERR_FILENO) != 0);
+  const evaluate::TableOneResult result = evaluate::RunTableOne(
+      catalog, shelf, table, scenarios, options, [&line](long long done, long long total) { line.Update(done, total); },
+      sources, pictures);
+  line.Finish();
   std::vector<evaluate::ReportFile> out;
   if (options.shard.count > 1) {
     out.push_back({"shard.json", evaluate::ShardJson(result, scenarios, args.table, table, ShardContextOf(args))});

@@ -13,6 +13,7 @@
 #include "apps/commands.h"
 #include "apps/world_options.h"
 #include "core/error.h"
+#include "core/progress.h"
 #include "core/occlusion.h"
 #include "datagen/dataset.h"
 #include "models/colour_svm.h"
@@ -224,11 +225,8 @@ void RunFit(const FitArgs& args) {
   options.cv.folds = args.folds;
   options.cross_validate = !args.no_cross_validation;
   const bool terminal = isatty(STDERR_FILENO) != 0;
-  if (terminal) {
-    options.cv.progress = [](int fits) {
-      std::cerr << "\rcross-validation over scenes: " << fits << " fits" << std::flush;
-    };
-  }
+  auto line = std::make_shared<core::ProgressLine>("cross-validation over scenes", "fits", &std::cerr, terminal);
+  if (terminal) options.cv.progress = [line](int fits) { line->Update(fits, 0); };
   if (args.tie_cylinder_theta) {
     for (const core::ObjectType& type : catalog.types()) {
       options.fit.tie_theta.push_back(type.shape == core::Shape::kCylinder);
@@ -237,7 +235,7 @@ void RunFit(const FitArgs& args) {
   tables::EstimateReport report;
   tables::TableData table = tables::EstimateTable(clusters, catalog.Names(), shelf.theta_levels,
                                                   core::kOcclusionLevels, options, &report);
-  if (terminal && options.cross_validate) std::cerr << "\n";
+  line->Finish();
   auto& p = table.provenance;
   p["calibration.path"] = args.data_path;
   p["calibration.content_hash"] = data.content_hash;

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <thread>
 
@@ -19,6 +20,7 @@
 #include "apps/commands.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/progress.h"
 #include "datagen/dataset.h"
 #include "models/colour_svm.h"
 #include "models/position_regressor.h"
@@ -78,9 +80,10 @@ train::OutOfFoldOptions OutOfFoldFor(const TrainArgs& args, bool terminal) {
   o.seed = args.seed;
   o.threads = args.threads;
   if (terminal) {
-    o.progress = [](int done, int total) {
-      std::fprintf(stderr, "\rout-of-fold fits: %d/%d", done, total);
-      if (done == total) std::fprintf(stderr, "\n");
+    auto line = std::make_shared<core::ProgressLine>("out-of-fold", "fits", &std::cerr, true);
+    o.progress = [line](int done, int total) {
+      line->Update(done, total);
+      if (done == total) line->Finish();
     };
   }
   return o;
@@ -169,9 +172,10 @@ void RunSvm(const TrainArgs& args) {
   options.search_samples = args.search_samples;
   const bool terminal = Terminal();
   if (terminal) {
-    options.grid.progress = [](int done, int total, const std::string& stage) {
-      std::fprintf(stderr, "\r%s grid: %d/%d fits", stage.c_str(), done, total);
-      if (done == total) std::fprintf(stderr, "\n");
+    auto line = std::make_shared<core::ProgressLine>("SVM grid search", "fits", &std::cerr, true);
+    options.grid.progress = [line](int done, int total, const std::string& stage) {
+      line->Update(done, total, stage + " grid");
+      if (done == total) line->Finish();
     };
   }
   train::SvmTrainingResult result;
@@ -254,9 +258,10 @@ void RunPosition(const TrainArgs& args) {
   options.max_samples = args.max_samples;
   const bool terminal = Terminal();
   if (terminal) {
-    options.progress = [](int done, int total) {
-      std::fprintf(stderr, "\rtree candidates: %d/%d", done, total);
-      if (done == total) std::fprintf(stderr, "\n");
+    auto line = std::make_shared<core::ProgressLine>("position regressor", "tree candidates", &std::cerr, true);
+    options.progress = [line](int done, int total) {
+      line->Update(done, total);
+      if (done == total) line->Finish();
     };
   }
   train::PositionTrainingResult result;

@@ -8,6 +8,7 @@ actsee_add_library(core SOURCES
   error.cc
   footprint.cc
   occlusion.cc
+  progress.cc
   random_scene.cc
   scene.cc
   shelf.cc

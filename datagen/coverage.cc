@@ -116,6 +116,11 @@ std::string CoverageText(const CoverageReport& r, int min_count) {
       }
     }
   }
+  const int below = r.CellsBelow(min_count);
+  if (below > listed) {
+    s << "... and " << below - listed << " more cells under " << min_count
+      << " (the first " << listed << " listed; --json gives every cell)\n";
+  }
   return s.str();
 }
 

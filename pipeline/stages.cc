@@ -13,6 +13,7 @@
 #include "core/error.h"
 #include "core/occlusion.h"
 #include "datagen/config.h"
+#include "datagen/coverage.h"
 #include "datagen/dataset.h"
 #include "datagen/generator.h"
 #include "evaluate/confusion_report.h"
@@ -51,6 +52,10 @@ std::vector<std::string> TypeNames(const core::Catalog& catalog) {
   for (const core::ObjectType& t : catalog.types()) names.push_back(t.name);
   return names;
 }
+
+// The samples a table cell needs before its fit says more than its prior
+// (the coverage verdict of the tables-fit stage).
+constexpr int kMinCellSamples = 20;
 
 struct Context {
   PipelineOptions options;
@@ -168,6 +173,7 @@ Stage TablesStage(const Context& c) {
     tables::EstimateOptions eo;
     eo.cross_validate = c.scale.table_cross_validation;
     eo.cv.seed = c.config.calibration_seed;
+    eo.cv.progress = [&sc](int fits) { sc.progress(0.5, fmt::format("Ceres fit, cross-validation: {} fits", fits)); };
     sc.progress(0.1, "Ceres fit");
     tables::EstimateReport report;
     tables::TableData table = tables::EstimateTable(clusters, TypeNames(c.world.catalog), c.world.shelf.theta_levels,
@@ -177,11 +183,24 @@ Stage TablesStage(const Context& c) {
     table.provenance["model.path"] = "models";
     tables::WriteTableFile(Join(sc.out_dir, "table.ptab"), table);
     tables::WriteTablePicture(Join(sc.out_dir, "table.png"), table);
+    // Does the calibration set fill the cells the table fits? (issue 14)
+    const datagen::CoverageReport coverage = datagen::Coverage(d, c.world.catalog, c.world.shelf.theta_levels);
+    WriteFileAtomically(Join(sc.out_dir, "coverage.txt"), datagen::CoverageText(coverage, kMinCellSamples));
+    const int thin = coverage.CellsBelow(kMinCellSamples);
+    const std::string verdict =
+        thin == 0 ? fmt::format("Coverage: every reachable (type, theta, level) cell holds at least {} calibration "
+                                "samples (fewest {}).",
+                                kMinCellSamples, coverage.MinReachableCount())
+                  : fmt::format("**Coverage: {} reachable (type, theta, level) cells hold fewer than {} calibration "
+                                "samples** (fewest {}): there the table is mostly its prior; coverage.txt lists them. "
+                                "A larger calibration set (calibration_scenes) fills them.",
+                                thin, kMinCellSamples, coverage.MinReachableCount());
     WriteFileAtomically(Join(sc.out_dir, "summary.md"),
-                        fmt::format("Observation table fitted on {} calibration clusters ({} merged left out){}.\n",
+                        fmt::format("Observation table fitted on {} calibration clusters ({} merged left out){}.\n\n{}\n",
                                     report.clusters_used, report.merged_left_out,
                                     eo.cross_validate ? ", prior strengths chosen by cross-validation over scenes"
-                                                      : ""));
+                                                      : "",
+                                    verdict));
   };
   return s;
 }

@@ -1,5 +1,5 @@
 actsee_add_test(core_test
-  SOURCES occlusion_test.cc collision_test.cc camera_test.cc catalog_test.cc random_scene_test.cc
+  SOURCES occlusion_test.cc collision_test.cc camera_test.cc catalog_test.cc random_scene_test.cc progress_test.cc
   LIBS actsee::core GTest::gmock)
 actsee_add_test(core_yaml_test
   SOURCES yaml/world_files_test.cc
