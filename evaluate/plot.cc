@@ -325,6 +325,10 @@ std::vector<unsigned char> DrawBarChart(const BarChartSpec& spec) {
   if (!spec.errors.empty() && spec.errors.size() != ns) {
     throw InputError("bar chart: errors need one row per series");
   }
+  const auto T = [&spec](double y) {
+    if (!spec.symlog) return y;
+    return (y < 0 ? -1.0 : 1.0) * std::log10(1.0 + std::abs(y) / spec.symlog_linear);
+  };
   double lo = 0.0, hi = 0.0;
   for (std::size_t s = 0; s < ns; ++s) {
     if (spec.values[s].size() != nc) throw InputError("bar chart: series '" + spec.series[s] + "' has the wrong size");
@@ -335,21 +339,30 @@ std::vector<unsigned char> DrawBarChart(const BarChartSpec& spec) {
       const double v = spec.values[s][c];
       if (std::isnan(v)) continue;
       const double e = spec.errors.empty() || std::isnan(spec.errors[s][c]) ? 0.0 : spec.errors[s][c];
-      lo = std::min(lo, v - e);
-      hi = std::max(hi, v + e);
+      lo = std::min(lo, T(v - e));
+      hi = std::max(hi, T(v + e));
     }
   }
   if (!(hi > lo)) hi = lo + 1;
   const double pad = 0.06 * (hi - lo);
   const double ylo = lo < 0 ? lo - pad : 0.0, yhi = hi > 0 ? hi + pad : 0.0;
-  const std::vector<double> yticks = NiceTicks(ylo, yhi);
+  const std::vector<double> yticks = spec.symlog ? std::vector<double>{} : NiceTicks(ylo, yhi);
   const int group_w = std::max(60, static_cast<int>(22 * ns + 24));
   const int plot_w = std::max(480, static_cast<int>(group_w * nc));
   const int legend_w = LegendWidth(spec.series);
   cv::Mat img(580, 120 + plot_w + 30 + legend_w, CV_8UC3, kWhite);
   Axes a{cv::Rect(120, 60, plot_w, 420), 0.0, static_cast<double>(nc), ylo, yhi};
   Text(img, spec.title, {30, 36}, 0.75, Align::kLeft, kText, 2);
-  DrawAxes(img, a, {}, yticks, "", spec.y_label, false);
+  DrawAxes(img, a, {}, yticks, "", spec.y_label + (spec.symlog ? " (symmetric-log axis)" : ""), false);
+  if (spec.symlog) {
+    for (double m = 0.0; m <= 1e9; m = m == 0.0 ? spec.symlog_linear : m * 10.0) {
+      for (double y : {m, -m}) {
+        if (T(y) < ylo || T(y) > yhi || (m == 0.0 && std::signbit(y))) continue;
+        cv::line(img, {a.box.x, a.Y(T(y))}, {a.box.x + a.box.width, a.Y(T(y))}, kGrid, 1);
+        Text(img, Format(y, 0), {a.box.x - 8, a.Y(T(y)) + 5}, 0.45, Align::kRight);
+      }
+    }
+  }
   cv::line(img, {a.box.x, a.Y(0.0)}, {a.box.x + a.box.width, a.Y(0.0)}, kAxis, 1);
   const int bar_w = std::max(6, (plot_w / static_cast<int>(nc) - 20) / static_cast<int>(ns));
   for (std::size_t c = 0; c < nc; ++c) {
@@ -360,13 +373,13 @@ std::vector<unsigned char> DrawBarChart(const BarChartSpec& spec) {
       const double v = spec.values[s][c];
       if (std::isnan(v)) continue;
       const int x = gx + static_cast<int>(s) * bar_w;
-      const int y0 = a.Y(0.0), y1 = a.Y(v);
+      const int y0 = a.Y(0.0), y1 = a.Y(T(v));
       cv::rectangle(img, cv::Point(x + 1, std::min(y0, y1)), cv::Point(x + bar_w - 2, std::max(y0, y1)),
                     Palette(s), cv::FILLED);
       if (!spec.errors.empty() && !std::isnan(spec.errors[s][c]) && spec.errors[s][c] > 0) {
         const int cx = x + bar_w / 2;
-        const int ya = a.Y(std::clamp(v - spec.errors[s][c], ylo, yhi));
-        const int yb = a.Y(std::clamp(v + spec.errors[s][c], ylo, yhi));
+        const int ya = a.Y(std::clamp(T(v - spec.errors[s][c]), ylo, yhi));
+        const int yb = a.Y(std::clamp(T(v + spec.errors[s][c]), ylo, yhi));
         cv::line(img, {cx, ya}, {cx, yb}, kText, 1, cv::LINE_AA);
         cv::line(img, {cx - 3, ya}, {cx + 3, ya}, kText, 1);
         cv::line(img, {cx - 3, yb}, {cx + 3, yb}, kText, 1);

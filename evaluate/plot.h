@@ -48,6 +48,11 @@ struct BarChartSpec {
   std::vector<std::vector<double>> values;  // [series][category]
   std::vector<std::vector<double>> errors;  // [series][category] half-widths; may be empty
   std::string note;  // one line under the chart (a key to the categories)
+  // A symmetric-log value axis, sign(y) log10(1 + |y| / symlog_linear),
+  // ticked at 0, +-1, +-10, ... in the data's units: values from -10000 to
+  // 10 stay apart (Table I), where a linear axis flattens all but one.
+  bool symlog = false;
+  double symlog_linear = 1.0;
 };
 
 // Points of a reliability diagram: mean predicted against observed

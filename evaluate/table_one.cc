@@ -473,11 +473,13 @@ std::optional<PaperFigure> PaperTableOne(int case_number, const std::string& pla
 
 namespace {
 
-// table1.png: grouped bars with std error bars, the clairvoyant bound beside.
+// table1.png: grouped bars with 95% intervals of the mean, the clairvoyant
+// bound beside, on a symmetric-log axis so that a -10000 run does not
+// flatten the others.
 std::vector<unsigned char> TableOneChart(const TableOneOptions& o, const std::vector<ScenarioResult>& all,
                                          const std::string& table_path) {
   BarChartSpec bars;
-  bars.title = "Table I: mean discounted reward per scenario (error bars: std)";
+  bars.title = "Table I: mean discounted reward per scenario (error bars: 95% interval of the mean)";
   bars.y_label = "mean discounted reward";
   for (const ScenarioResult& s : all) bars.categories.push_back(Column(s.name));
   for (std::size_t p = 0; p < o.planners.size(); ++p) {
@@ -486,7 +488,8 @@ std::vector<unsigned char> TableOneChart(const TableOneOptions& o, const std::ve
     bars.errors.emplace_back();
     for (const ScenarioResult& s : all) {
       bars.values.back().push_back(s.cells[p].mean_reward);
-      bars.errors.back().push_back(s.cells[p].std_reward);
+      const Interval ci = MeanWithInterval(s.rewards[p]).ci95;
+      bars.errors.back().push_back(0.5 * (ci.upper - ci.lower));
     }
   }
   bars.series.push_back("clairvoyant bound");
@@ -496,6 +499,7 @@ std::vector<unsigned char> TableOneChart(const TableOneOptions& o, const std::ve
     bars.values.back().push_back(s.clairvoyant);
     bars.errors.back().push_back(0.0);
   }
+  bars.symlog = true;
   bars.note = std::to_string(o.runs) + " runs per bar, seed " + std::to_string(o.seed) +
               ", table " + table_path;
   return DrawBarChart(bars);

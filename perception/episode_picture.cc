@@ -44,7 +44,10 @@ cv::Mat Panel(const planner::ObjectSearchModel& model, const core::Camera& camer
     image = cv::Mat(camera.height_px, camera.width_px, CV_8UC3,
                     cv::Scalar(200, 200, 200));
   }
-  // Clusters: outline and P(target).
+  // Clusters: outline and P(target). A label whose box would overlap one
+  // already placed (objects standing in a row) moves up a line, so labels
+  // never run together.
+  std::vector<cv::Rect> placed;
   for (const PerceivedCluster& c : s.before.clusters) {
     if (c.pixels.empty()) continue;
     cv::Mat mask = cv::Mat::zeros(image.rows, image.cols, CV_8UC1);
@@ -60,8 +63,20 @@ cv::Mat Panel(const planner::ObjectSearchModel& model, const core::Camera& camer
     const std::string label =
         c.tracked >= 0 ? fmt::format("#{} P={:.2f}{}", c.tracked, p_target, c.suspected_merge ? " MERGE?" : "")
                        : std::string("unmatched");
-    cv::putText(image, label, cv::Point(box.x, std::max(12, box.y - 4)), cv::FONT_HERSHEY_SIMPLEX, 0.45, colour,
-                1, cv::LINE_AA);
+    int baseline = 0;
+    const cv::Size size = cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, 0.45, 1, &baseline);
+    cv::Rect where(std::clamp(box.x, 0, std::max(0, image.cols - size.width)), std::max(0, box.y - 4 - size.height),
+                   size.width, size.height + baseline);
+    for (int tries = 0; tries < 8; ++tries) {
+      const bool overlaps = std::any_of(placed.begin(), placed.end(),
+                                        [&where](const cv::Rect& r) { return (r & where).area() > 0; });
+      if (!overlaps) break;
+      where.y = where.y - where.height - 2 >= 0 ? where.y - where.height - 2 : where.y + 3 * where.height;
+    }
+    placed.push_back(where);
+    cv::rectangle(image, where, cv::Scalar(255, 255, 255), cv::FILLED);
+    cv::putText(image, label, cv::Point(where.x, where.y + size.height), cv::FONT_HERSHEY_SIMPLEX, 0.45, colour, 1,
+                cv::LINE_AA);
   }
   // The action.
   const planner::SearchAction& a = s.step.action;

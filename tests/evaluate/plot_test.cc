@@ -2,9 +2,12 @@
 // size, depends on its data, and inconsistent specs are refused.
 #include "evaluate/plot.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include "core/error.h"
 #include "tests/support/temp_dir.h"
@@ -77,6 +80,37 @@ TEST(PlotTest, BarChartWithErrorsAndNegativeValues) {
   EXPECT_GT(PngSize(DrawBarChart(spec)).first, 0);
   spec.values[1].pop_back();
   EXPECT_THROW(DrawBarChart(spec), InputError);
+}
+
+// Coloured (not white, grey or black) pixels in the column of category c's
+// bar of a one-series chart with three categories (plot box x from 120,
+// 480 px wide).
+int BarPixels(const std::vector<unsigned char>& png, int c) {
+  const cv::Mat img = cv::imdecode(png, cv::IMREAD_COLOR);
+  const int x = 120 + (2 * c + 1) * 80;
+  int n = 0;
+  for (int y = 60; y < 480; ++y) {
+    const cv::Vec3b p = img.at<cv::Vec3b>(y, x);
+    n += std::max({p[0], p[1], p[2]}) - std::min({p[0], p[1], p[2]}) > 40 ? 1 : 0;
+  }
+  return n;
+}
+
+TEST(PlotTest, SymmetricLogAxisKeepsSmallBarsApartFromAHugeOne) {
+  BarChartSpec spec;
+  spec.title = "t";
+  spec.categories = {"a", "b", "c"};
+  spec.series = {"s"};
+  spec.values = {{-10000.0, -12.0, -6.0}};
+  const std::vector<unsigned char> linear = DrawBarChart(spec);
+  spec.symlog = true;
+  const std::vector<unsigned char> symlog = DrawBarChart(spec);
+  // On a linear axis the -12 and -6 bars are a few pixels at most; on the
+  // symmetric-log one they are tall and the -12 one the taller.
+  EXPECT_LE(BarPixels(linear, 1), 3);
+  EXPECT_GE(BarPixels(symlog, 2), 60);
+  EXPECT_GE(BarPixels(symlog, 1), BarPixels(symlog, 2) + 10);
+  EXPECT_GE(BarPixels(symlog, 0), 300);
 }
 
 TEST(PlotTest, ReliabilityAndAtomicWrite) {
