@@ -71,7 +71,7 @@ scales:
     svm_fine_grid: false
     table_cross_validation: true
     runs: 20
-    perception_runs: 10
+    perception_runs: 20
     despot_trials: 100
     despot_scenarios: 200
   paper:
