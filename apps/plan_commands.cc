@@ -127,7 +127,7 @@ void RunPlan(const PlanArgs& args) {
 
   std::unique_ptr<PerceptionPlan> perception;
   const auto make_perception = [&](const planner::ObjectSearchModel& model) {
-    perception = MakePerceptionPlan(args.perception, model, args.world);
+    perception = MakePerceptionPlan(args.perception, model, args.world, args.table);
   };
   const planner::EpisodeRunner runner = [&](const planner::ObjectSearchModel& model,
                                             const planner::SearchState& truth, planner::SearchPolicy& policy, int run,
