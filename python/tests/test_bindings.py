@@ -146,18 +146,21 @@ def test_scene_dict_errors_name_the_field():
 
 
 def test_budget_errors(cli, scenario):
-    for flag, kwargs in (("--trials", dict(trials=0)), ("--time-ms", dict(time_ms=-5))):
-        with pytest.raises(actsee.Error, match=r"must be between 1 and 100000000"):
-            actsee.plan("builtin:synthetic", scenario(1), runs=1, **kwargs)
-        with pytest.raises(actsee.Error, match=r"must be between 1 and 100000000"):
-            actsee.Planner("builtin:synthetic", scenario(1), **kwargs)
-        value = "0" if flag == "--trials" else "-5"
-        assert "must be between 1 and 100000000" in cli_error(
-            cli("plan", "--table", "builtin:synthetic", "--scenario", scenario(1), flag, value, expect=1))
-    with pytest.raises(actsee.Error, match="give one budget, not both"):
+    # The command line refuses a budget <= 0 as a usage error (exit 2, CLI11's
+    # message naming the flag); the module raises actsee.Error naming the keyword.
+    for flag, keyword, value in (("--trials", "trials", 0), ("--time-ms", "time_ms", -5)):
+        with pytest.raises(actsee.Error, match=rf"^{keyword}: must be between 1 and 100000000, got {value}$"):
+            actsee.plan("builtin:synthetic", scenario(1), runs=1, **{keyword: value})
+        with pytest.raises(actsee.Error, match=rf"^{keyword}: must be between 1 and 100000000, got {value}$"):
+            actsee.Planner("builtin:synthetic", scenario(1), **{keyword: value})
+        r = cli("plan", "--table", "builtin:synthetic", "--scenario", scenario(1), flag, value, expect=2)
+        assert flag in r.stderr
+    with pytest.raises(actsee.Error, match="^trials and time_ms: give one budget, not both$"):
         actsee.Planner("builtin:synthetic", scenario(1), trials=5, time_ms=5)
     with pytest.raises(actsee.Error, match="unknown planner 'random'"):
         actsee.Planner("builtin:synthetic", scenario(1), "random")
+    assert "unknown planner 'random'" in cli_error(
+        cli("plan", "--table", "builtin:synthetic", "--scenario", scenario(1), "--planner", "random", expect=1))
 
 
 def test_table_that_does_not_fit_the_scene(cli, scenario, source_dir, tmp_path):
