@@ -25,7 +25,8 @@ PipelineConfig Parse(const yaml::Field& root) {
   const yaml::Field scales = root.Child("scales");
   if (!scales.IsMap()) scales.Fail("expected a map of scale names");
   for (const auto& entry : scales.node()) {
-    const std::string name = entry.first.as<std::string>();
+    if (!entry.first.IsScalar()) scales.Fail("expected scale names as keys, got a list or map as a key");
+    const std::string name = entry.first.Scalar();
     const yaml::Field s = scales.Child(name);
     s.ExpectMap({"train_scenes", "calibration_scenes", "test_scenes", "svm_search_samples", "svm_fine_grid",
                  "table_cross_validation", "runs", "perception_runs", "despot_trials", "despot_scenarios"});

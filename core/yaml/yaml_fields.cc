@@ -73,7 +73,10 @@ void Field::Fail(const std::string& message) const {
 void Field::ExpectMap(std::initializer_list<const char*> allowed) const {
   if (!node_.IsMap()) Fail("expected a map of keys");
   for (const auto& item : node_) {
-    const std::string key = item.first.as<std::string>();
+    if (!item.first.IsScalar()) {  // yaml-cpp's as<std::string> would throw its own exception
+      Field(item.first, file_, path_).Fail("expected a plain key, got a list or map used as a key");
+    }
+    const std::string key = item.first.Scalar();
     const bool known = std::any_of(allowed.begin(), allowed.end(),
                                    [&key](const char* a) { return key == a; });
     if (!known) {

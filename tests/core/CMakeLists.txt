@@ -28,3 +28,4 @@ add_test(NAME core_and_planner_include_only_std_and_eigen
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.cmake)
 set_tests_properties(core_and_planner_include_only_std_and_eigen PROPERTIES LABELS unit)
+actsee_add_test(core_yaml_scene_fuzz_test SOURCES yaml/scene_fuzz_test.cc LIBS actsee::core_yaml LABELS slow)

@@ -31,6 +31,13 @@ TEST(YamlFields, LoadFileRefusesDuplicateKeysToo) {
             path + ":2: scale: duplicate key (given twice in the same map)");
 }
 
+TEST(YamlFields, AMapUsedAsAKeyIsAnInputError) {
+  // Found by the scene fuzzer: yaml-cpp's own "bad conversion" escaped.
+  const Field root(ParseText("a: 1\n{b: 2}: 3\n", "k.yaml"), "k.yaml", "");
+  EXPECT_EQ(ErrorOf([&] { root.ExpectMap({"a"}); }),
+            "k.yaml:2: (top level): expected a plain key, got a list or map used as a key");
+}
+
 bool BoolOf(const std::string& text) {
   return Field(ParseText("v: " + text + "\n", "b.yaml"), "b.yaml", "").Child("v").AsBool();
 }
