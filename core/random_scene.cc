@@ -7,16 +7,12 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/splitmix64.h"
 
 namespace actsee::core {
 namespace {
 
-std::uint64_t Mix(std::uint64_t x) {  // SplitMix64 finaliser
-  x += 0x9E3779B97F4A7C15ULL;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-  return x ^ (x >> 31);
-}
+std::uint64_t Mix(std::uint64_t x) { return SplitMix64(x); }
 
 }  // namespace
 

@@ -10,14 +10,12 @@
 
 #include "core/collision.h"
 #include "core/occlusion.h"
+#include "core/splitmix64.h"
 
 namespace actsee::datagen {
 
 std::uint64_t SceneSeed(std::uint64_t seed, std::int64_t scene_id) {
-  std::uint64_t z = seed + 0x9e3779b97f4a7c15ULL * (static_cast<std::uint64_t>(scene_id) + 1);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
+  return SplitMix64(seed + kSplitMix64Gamma * static_cast<std::uint64_t>(scene_id));
 }
 
 double SceneStratum(std::uint64_t seed, std::int64_t scene_id) {

@@ -7,18 +7,17 @@
 #include <cmath>
 #include <vector>
 
+#include "core/splitmix64.h"
+
 namespace actsee::datagen {
 namespace {
 
 class FastNoise {
  public:
   explicit FastNoise(std::uint64_t seed) {
-    for (auto& s : s_) {
-      seed += 0x9e3779b97f4a7c15ULL;
-      std::uint64_t z = seed;
-      z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-      z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-      s = z ^ (z >> 31);
+    for (auto& s : s_) {  // xoshiro's recommended seeding: a SplitMix64 stream
+      s = SplitMix64(seed);
+      seed += kSplitMix64Gamma;
     }
   }
   std::uint64_t Next() {

@@ -56,6 +56,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/splitmix64.h"
 
 namespace actsee::planner {
 
@@ -129,14 +130,9 @@ class ParticleView {
 };
 
 namespace internal {
-// SplitMix64 (Steele, Lea, Flood 2014): a fast, well-mixed hash used to
-// derive further random words from one scenario word.
-inline std::uint64_t SplitMix64(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ULL;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-  return x ^ (x >> 31);
-}
+// SplitMix64 (core/splitmix64.h) derives further random words from one
+// scenario word.
+using ::actsee::SplitMix64;
 // The random word at `depth` of the scenario stream whose key is `key`.
 inline std::uint64_t StreamWord(std::uint64_t key, int depth) {
   return SplitMix64(key + static_cast<std::uint64_t>(depth) * 0xD1B54A32D192ED03ULL);
