@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/fnv1a.h"
 #include "datagen/dataset.h"
 #include "datagen/hdf5_file.h"
 
@@ -102,11 +103,7 @@ class ContentHasher {
     Add(&values, sizeof values);
   }
   void Add(const void* data, std::size_t size) {
-    const auto* p = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < size; ++i) {
-      h_ ^= p[i];
-      h_ *= 0x100000001b3ULL;
-    }
+    h_ = Fnv1a64(data, size, h_);
   }
   std::string Hex() const {
     char buf[17];
@@ -115,7 +112,7 @@ class ContentHasher {
   }
 
  private:
-  std::uint64_t h_ = 0xcbf29ce484222325ULL;
+  std::uint64_t h_ = kFnv1aOffsetBasis;
 };
 
 // Written first and replaced once the columns are hashed: a hash has 16 hex

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/fnv1a.h"
 #include "pipeline/provenance.h"
 
 namespace actsee::pipeline {
@@ -15,15 +16,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::uint64_t kOffset = 14695981039346656037ULL;
-constexpr std::uint64_t kPrime = 1099511628211ULL;
+constexpr std::uint64_t kOffset = kFnv1aOffsetBasis;
 
-void Mix(std::uint64_t* h, std::string_view bytes) {
-  for (unsigned char c : bytes) {
-    *h ^= c;
-    *h *= kPrime;
-  }
-}
+void Mix(std::uint64_t* h, std::string_view bytes) { *h = Fnv1a64(bytes, *h); }
 
 std::string Format(std::uint64_t h) {
   static const char* digits = "0123456789abcdef";
