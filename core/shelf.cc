@@ -26,12 +26,4 @@ bool Shelf::IsValid(std::string* why) const {
   return true;
 }
 
-int Shelf::CellOfXCm(double x_cm) const {
-  return static_cast<int>(std::floor(x_cm / cell_cm));
-}
-
-int Shelf::CellOfYCm(double y_cm) const {
-  return static_cast<int>(std::floor(y_cm / cell_cm));
-}
-
 }  // namespace actsee::core

@@ -26,9 +26,6 @@ struct Shelf {
   // Centre of cell i along x (cm): cell_cm * (i + 0.5).
   double CellCentreXCm(int i) const { return cell_cm * (i + 0.5); }
   double CellCentreYCm(int j) const { return cell_cm * (j + 0.5); }
-  // Cell holding coordinate x_cm (may be outside [0, cells_x)).
-  int CellOfXCm(double x_cm) const;
-  int CellOfYCm(double y_cm) const;
   bool IsCellInRange(int i, int j) const {
     return i >= 0 && i < cells_x && j >= 0 && j < cells_y;
   }

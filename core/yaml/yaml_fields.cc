@@ -175,15 +175,4 @@ std::vector<double> Field::AsDoubles(std::size_t count) const {
   return values;
 }
 
-std::vector<int> Field::AsInts(std::size_t count) const {
-  const std::vector<Field> items = Items();
-  if (items.size() != count) {
-    Fail("expected a list of " + std::to_string(count) + " integers, got " +
-         std::to_string(items.size()));
-  }
-  std::vector<int> values;
-  for (const Field& f : items) values.push_back(f.AsInt());
-  return values;
-}
-
 }  // namespace actsee::yaml

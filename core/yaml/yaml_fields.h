@@ -48,7 +48,6 @@ class Field {
   bool AsBool() const;  // a YAML boolean: true or false, unquoted ('yes' is refused)
   std::string AsString() const;
   std::vector<double> AsDoubles(std::size_t count) const;
-  std::vector<int> AsInts(std::size_t count) const;
 
  private:
   int Line() const;
