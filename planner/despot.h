@@ -180,9 +180,11 @@ class Despot {
   using State = typename Model::State;
   using Action = typename Model::Action;
 
-  // Allocates every pool. @pre options.IsValid(); the model outlives this.
+  // Allocates every pool; the model outlives this.
+  // @throws InputError naming the field when !options.IsValid() (too few
+  // particles for the scenarios would write past the pools).
   Despot(const Model& model, const DespotOptions& options)
-      : model_(model), options_(options) {
+      : model_(model), options_(Checked(options)) {
     stream_length_ = options_.max_depth + options_.max_rollout_steps + 2;
     stream_keys_.resize(options_.num_scenarios);
     vnodes_.resize(options_.max_value_nodes);
@@ -344,6 +346,12 @@ class Despot {
   double Gap(int v) const { return vnodes_[v].upper - vnodes_[v].lower; }
   double Weu(int v) const {
     return Gap(v) - options_.xi * vnodes_[v].num_particles * inv_k_ * Gap(0);
+  }
+
+  static const DespotOptions& Checked(const DespotOptions& options) {
+    std::string why;
+    if (!options.IsValid(&why)) throw InputError("DESPOT options: " + why);
+    return options;
   }
 
   // @pre v's particles are stored.

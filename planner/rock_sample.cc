@@ -14,10 +14,24 @@ constexpr std::size_t kMaxMdpEntries = std::size_t{1} << 21;
 
 RockSample::RockSample(int size, std::pair<int, int> start, std::vector<std::pair<int, int>> rocks)
     : size_(size), start_(start), rocks_(std::move(rocks)) {
+  auto on_grid = [this](std::pair<int, int> c) {
+    return c.first >= 0 && c.first < size_ && c.second >= 0 && c.second < size_;
+  };
+  if (size_ < 1 || size_ > 64) throw InputError("RockSample: size " + std::to_string(size_) + " outside 1..64");
+  if (rocks_.size() > 32) {
+    throw InputError("RockSample: " + std::to_string(rocks_.size()) + " rocks, at most 32 (one bit each)");
+  }
+  if (!on_grid(start_)) throw InputError("RockSample: the start is off the grid");
   const int cells = size_ * size_;
   const int k = num_rocks();
   rock_at_.assign(cells, -1);
-  for (int r = 0; r < k; ++r) rock_at_[Cell(rocks_[r].first, rocks_[r].second)] = r;
+  for (int r = 0; r < k; ++r) {
+    if (!on_grid(rocks_[r])) throw InputError("RockSample: rock " + std::to_string(r) + " is off the grid");
+    int& at = rock_at_[Cell(rocks_[r].first, rocks_[r].second)];
+    if (at >= 0) throw InputError("RockSample: rocks " + std::to_string(at) + " and " + std::to_string(r) +
+                                  " share a cell");
+    at = r;
+  }
   accuracy_.resize(static_cast<std::size_t>(cells) * k);
   for (int y = 0; y < size_; ++y) {
     for (int x = 0; x < size_; ++x) {

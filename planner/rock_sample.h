@@ -42,7 +42,8 @@ class RockSample {
   static constexpr std::uint64_t kNone = 0, kGood = 1, kBad = 2;
   static constexpr double kDiscount = 0.95;
 
-  // @pre 1 <= size, at most 32 rocks, all on distinct cells of the grid.
+  // @throws InputError unless 1 <= size <= 64, at most 32 rocks (the
+  // state's bit mask), start and rocks on the grid, rocks on distinct cells.
   RockSample(int size, std::pair<int, int> start, std::vector<std::pair<int, int>> rocks);
   static RockSample Standard78();    // RockSample(7, 8)
   static RockSample Standard1111();  // RockSample(11, 11)

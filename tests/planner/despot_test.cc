@@ -204,5 +204,17 @@ TEST(DespotOptions, InvalidFieldsAreNamed) {
   EXPECT_NE(why.find("max_trials"), std::string::npos);
 }
 
+TEST(DespotOptions, TheConstructorRefusesInvalidOptions) {
+  TigerModel model;
+  DespotOptions o = TigerOptions();
+  o.max_particles = o.num_scenarios - 1;  // would write past the particle pool
+  try {
+    Despot<TigerModel> despot(model, o);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("DESPOT options: "), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace actsee::planner

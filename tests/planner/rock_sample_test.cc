@@ -20,6 +20,17 @@ namespace {
 
 using testing::kSanitized;
 
+TEST(RockSample, TheConstructorChecksItsPreconditions) {
+  std::vector<std::pair<int, int>> rocks;
+  for (int i = 0; i < 33; ++i) rocks.emplace_back(i % 7, i / 7);
+  EXPECT_THROW(RockSample(7, {0, 0}, rocks), InputError);  // 33 rocks: over the 32-bit mask
+  rocks.resize(32);
+  EXPECT_NO_THROW(RockSample(7, {0, 0}, rocks));
+  EXPECT_THROW(RockSample(7, {0, 0}, {{1, 1}, {1, 1}}), InputError);  // one cell, two rocks
+  EXPECT_THROW(RockSample(7, {0, 0}, {{7, 1}}), InputError);          // off the grid
+  EXPECT_THROW(RockSample(0, {0, 0}, {}), InputError);
+}
+
 TEST(RockSample, DynamicsAndObservations) {
   const RockSample m = RockSample::Standard78();
   RockState s = m.Start(0b1);
