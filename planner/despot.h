@@ -56,6 +56,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/splitmix64.h"
 
 namespace actsee::planner {
 
@@ -94,7 +95,6 @@ enum class SearchStatus {
   kMemoryFull,    // a node or particle pool filled; the tree so far is used
   kNoActions,     // the model offered no action to expand at the root
 };
-const char* SearchStatusName(SearchStatus status);
 
 template <class Action>
 struct SearchResult {
@@ -129,14 +129,9 @@ class ParticleView {
 };
 
 namespace internal {
-// SplitMix64 (Steele, Lea, Flood 2014): a fast, well-mixed hash used to
-// derive further random words from one scenario word.
-inline std::uint64_t SplitMix64(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ULL;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-  return x ^ (x >> 31);
-}
+// SplitMix64 (core/splitmix64.h) derives further random words from one
+// scenario word.
+using ::actsee::SplitMix64;
 // The random word at `depth` of the scenario stream whose key is `key`.
 inline std::uint64_t StreamWord(std::uint64_t key, int depth) {
   return SplitMix64(key + static_cast<std::uint64_t>(depth) * 0xD1B54A32D192ED03ULL);
@@ -185,9 +180,11 @@ class Despot {
   using State = typename Model::State;
   using Action = typename Model::Action;
 
-  // Allocates every pool. @pre options.IsValid(); the model outlives this.
+  // Allocates every pool; the model outlives this.
+  // @throws InputError naming the field when !options.IsValid() (too few
+  // particles for the scenarios would write past the pools).
   Despot(const Model& model, const DespotOptions& options)
-      : model_(model), options_(options) {
+      : model_(model), options_(Checked(options)) {
     stream_length_ = options_.max_depth + options_.max_rollout_steps + 2;
     stream_keys_.resize(options_.num_scenarios);
     vnodes_.resize(options_.max_value_nodes);
@@ -349,6 +346,12 @@ class Despot {
   double Gap(int v) const { return vnodes_[v].upper - vnodes_[v].lower; }
   double Weu(int v) const {
     return Gap(v) - options_.xi * vnodes_[v].num_particles * inv_k_ * Gap(0);
+  }
+
+  static const DespotOptions& Checked(const DespotOptions& options) {
+    std::string why;
+    if (!options.IsValid(&why)) throw InputError("DESPOT options: " + why);
+    return options;
   }
 
   // @pre v's particles are stored.

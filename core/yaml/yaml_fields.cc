@@ -73,7 +73,10 @@ void Field::Fail(const std::string& message) const {
 void Field::ExpectMap(std::initializer_list<const char*> allowed) const {
   if (!node_.IsMap()) Fail("expected a map of keys");
   for (const auto& item : node_) {
-    const std::string key = item.first.as<std::string>();
+    if (!item.first.IsScalar()) {  // yaml-cpp's as<std::string> would throw its own exception
+      Field(item.first, file_, path_).Fail("expected a plain key, got a list or map used as a key");
+    }
+    const std::string key = item.first.Scalar();
     const bool known = std::any_of(allowed.begin(), allowed.end(),
                                    [&key](const char* a) { return key == a; });
     if (!known) {
@@ -169,17 +172,6 @@ std::vector<double> Field::AsDoubles(std::size_t count) const {
   }
   std::vector<double> values;
   for (const Field& f : items) values.push_back(f.AsDouble());
-  return values;
-}
-
-std::vector<int> Field::AsInts(std::size_t count) const {
-  const std::vector<Field> items = Items();
-  if (items.size() != count) {
-    Fail("expected a list of " + std::to_string(count) + " integers, got " +
-         std::to_string(items.size()));
-  }
-  std::vector<int> values;
-  for (const Field& f : items) values.push_back(f.AsInt());
   return values;
 }
 

@@ -1,6 +1,6 @@
 actsee_add_test(core_test
   SOURCES occlusion_test.cc region_occlusion_test.cc collision_test.cc camera_test.cc catalog_test.cc random_scene_test.cc
-    progress_test.cc fnv1a_test.cc atomic_file_test.cc output_paths_test.cc
+    progress_test.cc fnv1a_test.cc atomic_file_test.cc output_paths_test.cc splitmix64_test.cc
   LIBS actsee::core GTest::gmock)
 actsee_add_test(core_yaml_test
   SOURCES yaml/world_files_test.cc yaml/yaml_fields_test.cc
@@ -28,3 +28,4 @@ add_test(NAME core_and_planner_include_only_std_and_eigen
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.cmake)
 set_tests_properties(core_and_planner_include_only_std_and_eigen PROPERTIES LABELS unit)
+actsee_add_test(core_yaml_scene_fuzz_test SOURCES yaml/scene_fuzz_test.cc LIBS actsee::core_yaml LABELS slow)
