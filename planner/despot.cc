@@ -22,4 +22,14 @@ bool DespotOptions::IsValid(std::string* why) const {
   return true;
 }
 
+const char* SearchStatusName(SearchStatus status) {
+  switch (status) {
+    case SearchStatus::kBudgetSpent: return "budget_spent";
+    case SearchStatus::kConverged: return "converged";
+    case SearchStatus::kMemoryFull: return "memory_full";
+    case SearchStatus::kNoActions: return "no_actions";
+  }
+  return "unknown";
+}
+
 }  // namespace actsee::planner

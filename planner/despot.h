@@ -95,6 +95,7 @@ enum class SearchStatus {
   kMemoryFull,    // a node or particle pool filled; the tree so far is used
   kNoActions,     // the model offered no action to expand at the root
 };
+const char* SearchStatusName(SearchStatus status);
 
 template <class Action>
 struct SearchResult {
