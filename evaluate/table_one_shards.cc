@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "core/fnv1a.h"
 #include "core/version.h"
 
 namespace actsee::evaluate {
@@ -19,18 +20,19 @@ namespace {
 
 using nlohmann::json;
 
-// FNV-1a over the table's names, dimensions, probabilities and counts.
+// FNV-1a over the table's names, dimensions, cell schemes, probabilities and
+// counts.
 std::string TableHash(const planner::ObservationTable& table) {
-  std::uint64_t h = 1469598103934665603ULL;
-  const auto add = [&h](const void* data, std::size_t n) {
-    const auto* bytes = static_cast<const unsigned char*>(data);
-    for (std::size_t k = 0; k < n; ++k) h = (h ^ bytes[k]) * 1099511628211ULL;
-  };
-  for (const std::string& name : table.type_names()) add(name.data(), name.size() + 1);
-  const int dims[3] = {table.num_types(), table.theta_levels(), table.occlusion_levels()};
-  add(dims, sizeof dims);
-  add(table.probabilities().data(), table.probabilities().size() * sizeof(float));
-  add(table.counts().data(), table.counts().size() * sizeof(std::uint32_t));
+  std::uint64_t h = core::kFnv1aOffsetBasis;
+  for (const std::string& name : table.type_names()) h = core::Fnv1a64(name.data(), name.size() + 1, h);
+  const int dims[4] = {table.num_types(), table.theta_levels(), table.whole_levels(), table.region_levels()};
+  h = core::Fnv1a64(dims, sizeof dims, h);
+  for (const core::CellScheme scheme : table.schemes()) {
+    const auto byte = static_cast<std::uint8_t>(scheme);
+    h = core::Fnv1a64(&byte, 1, h);
+  }
+  h = core::Fnv1a64(table.probabilities().data(), table.probabilities().size() * sizeof(float), h);
+  h = core::Fnv1a64(table.counts().data(), table.counts().size() * sizeof(std::uint32_t), h);
   char text[17];
   std::snprintf(text, sizeof text, "%016" PRIx64, h);
   return text;
