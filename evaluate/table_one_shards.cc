@@ -23,16 +23,16 @@ using nlohmann::json;
 // FNV-1a over the table's names, dimensions, cell schemes, probabilities and
 // counts.
 std::string TableHash(const planner::ObservationTable& table) {
-  std::uint64_t h = core::kFnv1aOffsetBasis;
-  for (const std::string& name : table.type_names()) h = core::Fnv1a64(name.data(), name.size() + 1, h);
+  std::uint64_t h = kFnv1aOffsetBasis;
+  for (const std::string& name : table.type_names()) h = Fnv1a64(name.data(), name.size() + 1, h);
   const int dims[4] = {table.num_types(), table.theta_levels(), table.whole_levels(), table.region_levels()};
-  h = core::Fnv1a64(dims, sizeof dims, h);
+  h = Fnv1a64(dims, sizeof dims, h);
   for (const core::CellScheme scheme : table.schemes()) {
     const auto byte = static_cast<std::uint8_t>(scheme);
-    h = core::Fnv1a64(&byte, 1, h);
+    h = Fnv1a64(&byte, 1, h);
   }
-  h = core::Fnv1a64(table.probabilities().data(), table.probabilities().size() * sizeof(float), h);
-  h = core::Fnv1a64(table.counts().data(), table.counts().size() * sizeof(std::uint32_t), h);
+  h = Fnv1a64(table.probabilities().data(), table.probabilities().size() * sizeof(float), h);
+  h = Fnv1a64(table.counts().data(), table.counts().size() * sizeof(std::uint32_t), h);
   char text[17];
   std::snprintf(text, sizeof text, "%016" PRIx64, h);
   return text;
