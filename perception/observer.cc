@@ -135,7 +135,12 @@ Perception PerceptionObserver::Observe(const planner::SearchState& world, std::m
   const datagen::SceneSample& s = im.sample;
 
   Perception out;
-  out.observed_table_types.assign(world.num_objects, -1);
+  // kNotSeen for an object on the shelf until a cluster shows it, kNoReading
+  // for one off the shelf (issue 13).
+  out.observed_table_types.assign(world.num_objects, planner::kNoReading);
+  for (int o = 0; o < world.num_objects; ++o) {
+    if (world.objects[o].present) out.observed_table_types[o] = planner::kNotSeen;
+  }
   const datagen::FeatureSpec& spec = im.config.features;
   std::vector<float> histogram(spec.histogram_size());
   std::vector<float> regressor_row(spec.occupancy_size() + spec.geometry_dims);
@@ -217,8 +222,11 @@ Perception PerceptionObserver::Observe(const planner::SearchState& world, std::m
       if (pc.true_object >= 0 && pc.true_object != pc.tracked) ++out.counts.association_errors;
     }
     if (pc.suspected_merge) ++out.counts.detected_merges;
-    if (pc.tracked >= 0 && pc.observed_type >= 0 && !pc.suspected_merge) {
-      out.observed_table_types[pc.tracked] = model.TableType(pc.observed_type);
+    if (pc.tracked >= 0 && pc.observed_type >= 0) {
+      // A suspected merge's reading is thrown away (the recover rule): no
+      // reading, the object keeps its posterior this step.
+      out.observed_table_types[pc.tracked] =
+          pc.suspected_merge ? planner::kNoReading : model.TableType(pc.observed_type);
     }
   }
   for (std::size_t k = 0; k < scene.objects.size(); ++k) {

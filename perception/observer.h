@@ -73,7 +73,11 @@ struct PerceptionCounts {
 };
 
 struct Perception {
-  std::vector<int> observed_table_types;  // per tracked object; -1: not seen
+  // Per tracked object: the table type t' of its cluster; planner::kNotSeen
+  // when it is on the shelf and no cluster was matched to it;
+  // planner::kNoReading when it is off the shelf, or its cluster is a
+  // suspected merge (whose reading is thrown away).
+  std::vector<int> observed_table_types;
   std::vector<PerceivedCluster> clusters;
   PerceptionCounts counts;
   datagen::Frame frame;  // filled when options.keep_frame

@@ -45,26 +45,53 @@ double TypeBelief::DeclarationValue(const SearchState& geometry, const SearchAct
   return p * core::kRewardFindCorrect + (1.0 - p) * core::kRewardFindWrong;
 }
 
-bool TypeBelief::Update(const SearchState& geometry, const std::vector<int>& observed) {
+const char* LookOutcomeName(LookOutcome outcome) {
+  switch (outcome) {
+    case LookOutcome::kFused: return "fused";
+    case LookOutcome::kSeenView: return "seen_view";
+    case LookOutcome::kMemoryFull: return "memory_full";
+    case LookOutcome::kNoReading: return "no_reading";
+    case LookOutcome::kImpossible: return "impossible";
+    case LookOutcome::kOffShelf: return "off_shelf";
+  }
+  return "?";
+}
+
+LookOutcome TypeBelief::Fuse(const SearchState& geometry, const double* ratios, int o, int reading) {
+  if (!present_[o]) return LookOutcome::kOffShelf;
+  if (reading == kNoReading) return LookOutcome::kNoReading;
+  const ViewKey view = model_->ViewKeyOf(geometry, o);
+  const LookVerdict verdict = views_.Classify(o, view);
+  if (verdict == LookVerdict::kSeen) return LookOutcome::kSeenView;
+  if (verdict == LookVerdict::kFull) return LookOutcome::kMemoryFull;
+  std::vector<double> posterior = probabilities_[o];
+  double total = 0.0;
+  for (int t = 0; t < static_cast<int>(posterior.size()); ++t) {
+    if (posterior[t] <= 0.0) continue;
+    posterior[t] *= model_->TypeLikelihood(geometry, ratios, o, t, reading);
+    total += posterior[t];
+  }
+  if (!(total > 0.0)) return LookOutcome::kImpossible;
+  for (double& p : posterior) p /= total;
+  probabilities_[o] = std::move(posterior);
+  views_.Record(o, view);
+  views_.fresh |= static_cast<std::uint8_t>(1u << o);
+  return LookOutcome::kFused;
+}
+
+bool TypeBelief::Update(const SearchState& geometry, const std::vector<int>& readings,
+                        std::vector<LookOutcome>* outcomes) {
   double ratios[core::kMaxObjects] = {};
   model_->OcclusionRatios(geometry, ratios);
+  if (outcomes) outcomes->assign(num_objects(), LookOutcome::kNoReading);
+  views_.fresh = 0;
   bool all_possible = true;
   for (int o = 0; o < num_objects(); ++o) {
     present_[o] = geometry.objects[o].present;
-    if (!present_[o] || o >= static_cast<int>(observed.size()) || observed[o] < 0) continue;
-    std::vector<double> posterior = probabilities_[o];
-    double total = 0.0;
-    for (int t = 0; t < static_cast<int>(posterior.size()); ++t) {
-      if (posterior[t] <= 0.0) continue;
-      posterior[t] *= model_->TypeLikelihood(geometry, ratios, o, t, observed[o]);
-      total += posterior[t];
-    }
-    if (!(total > 0.0)) {
-      all_possible = false;
-      continue;
-    }
-    for (double& p : posterior) p /= total;
-    probabilities_[o] = std::move(posterior);
+    const int reading = o < static_cast<int>(readings.size()) ? readings[o] : kNoReading;
+    const LookOutcome outcome = Fuse(geometry, ratios, o, reading);
+    if (outcome == LookOutcome::kImpossible) all_possible = false;
+    if (outcomes) (*outcomes)[o] = outcome;
   }
   return all_possible;
 }
@@ -75,7 +102,10 @@ std::vector<SearchState> TypeBelief::Sample(const SearchState& geometry, int k, 
   // floor or ceil of k P(type) states (an unlikely type is neither lost nor
   // repeated by chance), the objects stay independent of each other, and
   // every state is still a draw from the posterior.
-  std::vector<SearchState> states(k, geometry);
+  SearchState start = geometry;
+  start.views = views_;
+  start.views.fresh = 0;
+  std::vector<SearchState> states(k, start);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::vector<double> strata(k);
   for (int o = 0; o < num_objects(); ++o) {
@@ -100,6 +130,8 @@ std::vector<SearchState> TypeBelief::Sample(const SearchState& geometry, int k, 
 
 SearchState TypeBelief::MostLikely(const SearchState& geometry) const {
   SearchState s = geometry;
+  s.views = views_;
+  s.views.fresh = 0;
   for (int o = 0; o < num_objects(); ++o) {
     const std::vector<double>& p = probabilities_[o];
     int best = s.objects[o].type;

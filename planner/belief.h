@@ -1,7 +1,11 @@
 // The planner's belief (DESIGN.md section 7): per tracked object, an exact
 // posterior over its type. The observation model factorises over objects
 // (paper eq. 3) and transitions are deterministic, so the posteriors stay
-// independent and exact; DESPOT samples its K scenarios from them.
+// independent and exact; DESPOT samples its K scenarios from them. One look
+// per view (object_search.h, ViewMemory): a reading at a view already fused
+// is not multiplied in again (keep-the-first). Whether a look is fused is a
+// function of the geometry alone, which is observed, so the posterior stays
+// the exact posterior given the looks it fused.
 #pragma once
 
 #include <cstdint>
@@ -11,6 +15,17 @@
 #include "planner/object_search.h"
 
 namespace actsee::planner {
+
+// What Update did with one object's reading.
+enum class LookOutcome : std::int8_t {
+  kFused,       // a fresh view: multiplied in, and the view remembered
+  kSeenView,    // a view fused before: not multiplied in again
+  kMemoryFull,  // the object's kViewSlots views are taken: not fused
+  kNoReading,   // kNoReading (or no entry): nothing to fuse
+  kImpossible,  // likelihood 0 under every type (a v1 table's kNotSeen): posterior kept
+  kOffShelf,    // the object has left the shelf
+};
+const char* LookOutcomeName(LookOutcome outcome);  // "fused", "seen_view", ...
 
 class TypeBelief {
  public:
@@ -28,11 +43,16 @@ class TypeBelief {
   // TargetProbability of every object, padded with 0 to kMaxObjects.
   std::array<double, core::kMaxObjects> TargetProbabilities() const;
 
-  // Bayes' rule with the observed table types (one per object, -1 for
-  // objects not seen) made in `geometry`, the scene after the action. An
-  // object whose observation has likelihood 0 under every type keeps its
-  // posterior (and the function returns false).
-  bool Update(const SearchState& geometry, const std::vector<int>& observed_table_types);
+  // Bayes' rule with the readings (one per object: a table type,
+  // kNotSeen, or kNoReading) made in `geometry`, the scene after the
+  // action, one look per view: an object's reading is fused only when its
+  // view (ObjectSearchModel::ViewKeyOf) is not among the views fused before
+  // and its memory has a free slot; then the view is remembered. An object
+  // whose reading has likelihood 0 under every type keeps its posterior
+  // (and the function returns false). `outcomes`, when given, receives one
+  // LookOutcome per object.
+  bool Update(const SearchState& geometry, const std::vector<int>& readings,
+              std::vector<LookOutcome>* outcomes = nullptr);
   // The exact expected reward of a declaration under the belief, in the
   // state `geometry` (whose poses decide which objects can be grasped):
   // FIND(i) P(i) 10 + (1 - P(i)) (-10000), -10000 when i cannot be grasped;
@@ -42,15 +62,23 @@ class TypeBelief {
   void Remove(int object) { present_.at(object) = false; }
 
   // K states: the geometry with each object's type drawn from its posterior,
-  // stratified per object (each type in floor or ceil of K P(type) states).
+  // stratified per object (each type in floor or ceil of K P(type) states),
+  // and the belief's view memory.
   std::vector<SearchState> Sample(const SearchState& geometry, int k, std::mt19937_64& rng) const;
-  // The geometry with each object's type set to its most probable one.
+  // The geometry with each object's type set to its most probable one, and
+  // the belief's view memory.
   SearchState MostLikely(const SearchState& geometry) const;
+  // The views fused so far (fresh: the objects fused by the last Update).
+  const ViewMemory& views() const { return views_; }
 
  private:
+  // One object's reading through the rule of Update.
+  LookOutcome Fuse(const SearchState& geometry, const double* ratios, int object, int reading);
+
   const ObjectSearchModel* model_;
   std::vector<std::vector<double>> probabilities_;  // [object][catalog type]
   std::vector<bool> present_;
+  ViewMemory views_;
 };
 
 }  // namespace actsee::planner

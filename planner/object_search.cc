@@ -24,7 +24,30 @@ constexpr int kCacheEntries = 8192;
 constexpr int kMovesEntries = 8192;
 constexpr int kBoundEntries = 8192;
 constexpr std::size_t kArenaMoves = std::size_t{1} << 18;
-constexpr int kNoObservation = 0xF;
+
+// The view keys of every object of a geometry (ViewKeyOf): SplitMix64 over
+// the object's pose and, in index order, each occluder's index and pose,
+// folded to 16 bits, 0 moved to 1.
+void ComputeViewKeys(const SearchState& s, const RectArray& rects, ViewKey* keys) {
+  const auto pose = [&s](int o) {
+    const TrackedObject& t = s.objects[o];
+    return static_cast<std::uint64_t>(t.i & 15) | (static_cast<std::uint64_t>(t.j & 31) << 4) |
+           (static_cast<std::uint64_t>(t.k & 15) << 9);
+  };
+  for (int o = 0; o < s.num_objects; ++o) {
+    keys[o] = 0;
+    if (!s.objects[o].present) continue;
+    std::uint64_t h = internal::SplitMix64(pose(o) | (std::uint64_t{1} << 20));
+    for (int q = 0; q < s.num_objects; ++q) {
+      if (q != o && Occludes(rects[q], rects[o])) {
+        h = internal::SplitMix64(h ^ (pose(q) | (static_cast<std::uint64_t>(q + 1) << 13)));
+      }
+    }
+    const auto key = static_cast<ViewKey>((h >> 48) ^ (h >> 16));
+    keys[o] = key == 0 ? ViewKey{1} : key;
+  }
+}
+
 }  // namespace
 
 SearchAction MoveInside(int object, int i, int j) {
@@ -84,6 +107,11 @@ ObjectSearchModel::ObjectSearchModel(core::Catalog catalog, core::Shelf shelf, O
     throw InputError("shelf: the planner handles at most 16 x 32 cells and 16 orientation levels, got " +
                      std::to_string(shelf_.cells_x) + " x " + std::to_string(shelf_.cells_y) + " and " +
                      std::to_string(shelf_.theta_levels));
+  }
+  if (table_.num_types() > kMaxTableTypes) {
+    // Step packs a reading into 4 bits, beside kNotSeenCode and kNoReadingCode.
+    throw InputError("observation table: " + std::to_string(table_.num_types()) +
+                     " types, the planner's observation code holds at most " + std::to_string(kMaxTableTypes));
   }
   if (target_type_ < 0 || target_type_ >= catalog_.size()) {
     throw InputError("target type index " + std::to_string(target_type_) + " is not in the catalog");
@@ -255,6 +283,11 @@ std::uint32_t ObjectSearchModel::OccluderMask(const SearchState& s, int object) 
   return mask;
 }
 
+ViewKey ObjectSearchModel::ViewKeyOf(const SearchState& s, int object) const {
+  if (object < 0 || object >= s.num_objects) return 0;
+  return Entry(s).views[object];
+}
+
 bool ObjectSearchModel::HasTarget(const SearchState& s) const {
   for (int o = 0; o < s.num_objects; ++o) {
     if (s.objects[o].present && s.objects[o].type == target_type_) return true;
@@ -417,6 +450,7 @@ void ObjectSearchModel::ComputeFeasibleMoves(const SearchState& s, const double*
         e.occludes = occludes;
         // Only objects the moved one hid before or hides now can change.
         const std::uint32_t hides_now = behind & overlap[j];
+        e.views = static_cast<std::uint8_t>((1u << o) | occludes | hides_now);
         for (std::uint32_t bits = hides_now | occludes; bits != 0; bits &= bits - 1) {
           const int q = __builtin_ctz(bits);
           e.reduction[q] = static_cast<float>(before[q] - ((hides_now >> q) & 1u ? RatioOf(after, n, q) : without[q]));
@@ -429,6 +463,7 @@ void ObjectSearchModel::ComputeFeasibleMoves(const SearchState& s, const double*
     out.action = MoveOutside(o);
     out.reward = core::kRewardMoveOutside;
     out.occludes = occludes;
+    out.views = static_cast<std::uint8_t>((1u << o) | occludes);
     for (int q = 0; q < n; ++q) {
       out.reduction[q] = q == o ? 0.0f : static_cast<float>(before[q] - without[q]);
       if (out.reduction[q] != 0.0f) out.changes |= static_cast<std::uint8_t>(1u << q);
@@ -449,6 +484,7 @@ ObjectSearchModel::CacheEntry& ObjectSearchModel::Entry(const SearchState& s) co
       entry.ratios[o] = RatioOf(rects, s.num_objects, o);
       entry.levels[o] = static_cast<std::int8_t>(core::OcclusionLevel(entry.ratios[o]));
     }
+    ComputeViewKeys(s, rects, entry.views.data());
   }
   return entry;
 }
@@ -563,6 +599,7 @@ std::vector<int> ObjectSearchModel::SampleObservedTypes(const SearchState& s,
 double ObjectSearchModel::TypeLikelihood(const SearchState& s, const double* ratios, int object,
                                          int type, int observed_table_type) const {
   const TrackedObject& t = s.objects[object];
+  if (observed_table_type == kNotSeen) return 0.0;  // a v1 table: p(not seen) = 0
   return table_.Probability(table_type_[type], t.k, core::OcclusionLevel(ratios[object]),
                             observed_table_type);
 }
@@ -600,12 +637,17 @@ StepResult ObjectSearchModel::Step(SearchState& s, std::uint64_t random, const S
   }
   const CacheEntry& entry = next ? *next : Entry(s);
   std::uint64_t key = 0;
+  s.views.fresh = 0;
   for (int o = 0; o < s.num_objects; ++o) {
     const TrackedObject& t = s.objects[o];
-    std::uint64_t code = kNoObservation;
-    if (t.present && IsAmbiguous(t.type)) {
-      const double u = internal::UnitDouble(internal::SplitMix64(random + 0x632BE59BD9B4E019ULL * (o + 1)));
-      code = static_cast<std::uint64_t>(table_.Sample(table_type_[t.type], t.k, entry.levels[o], u));
+    std::uint64_t code = kNoReadingCode;
+    if (t.present && s.views.Record(o, entry.views[o]) == LookVerdict::kFresh) {
+      s.views.fresh |= static_cast<std::uint8_t>(1u << o);
+      if (IsAmbiguous(t.type)) {
+        const double u = internal::UnitDouble(internal::SplitMix64(random + 0x632BE59BD9B4E019ULL * (o + 1)));
+        const int reading = table_.Sample(table_type_[t.type], t.k, entry.levels[o], u);
+        code = static_cast<std::uint64_t>(reading == kNotSeen ? kNotSeenCode : reading);
+      }
     }
     key |= code << (4 * o);
   }
@@ -620,12 +662,13 @@ double ObjectSearchModel::ObservationProbability(const SearchState& next, const 
   for (int o = 0; o < next.num_objects; ++o) {
     const TrackedObject& t = next.objects[o];
     const int code = static_cast<int>((observation >> (4 * o)) & 0xF);
-    if (!(t.present && IsAmbiguous(t.type))) {
-      if (code != kNoObservation) return 0.0;
+    if (!(t.present && IsAmbiguous(t.type) && ((next.views.fresh >> o) & 1u))) {
+      if (code != kNoReadingCode) return 0.0;
       continue;
     }
-    if (code >= table_.num_types()) return 0.0;
-    p *= table_.Probability(table_type_[t.type], t.k, entry.levels[o], code);
+    const int reading = code == kNotSeenCode ? kNotSeen : code;
+    if (reading >= table_.num_types() || code == kNoReadingCode) return 0.0;
+    p *= TypeLikelihood(next, entry.ratios.data(), o, t.type, reading);
   }
   return p;
 }
@@ -682,20 +725,40 @@ SearchAction ObjectSearchModel::GreedyAction(const SearchState& s, const double*
   const bool best_movable = best >= 0 && IsMovable(s, best);
   if (best_movable && p_target[best] >= options_.declare_probability) return DeclareFind(best);
   const MoveList moves = FeasibleMoves(s);
-  if (!moves.empty()) {
-    int chosen = 0;
-    double chosen_u = Utility(moves[0], p_target);
-    for (int m = 1; m < static_cast<int>(moves.size()); ++m) {
-      const double u = Utility(moves[m], p_target);
-      if (u > chosen_u) {
-        chosen_u = u;
-        chosen = m;
-      }
+  int chosen = -1;
+  double chosen_u = 0.0;
+  for (int m = 0; m < static_cast<int>(moves.size()); ++m) {
+    const double u = Utility(moves[m], p_target);
+    // WorthMaking last: it may look at the geometry the move leads to.
+    if ((chosen < 0 || u > chosen_u) && WorthMaking(s, moves[m], p_target)) {
+      chosen_u = u;
+      chosen = m;
     }
-    return moves[chosen].action;
   }
+  if (chosen >= 0) return moves[chosen].action;
   if (best_movable && p_target[best] >= p_none) return DeclareFind(best);
   return DeclareNone();
+}
+
+bool ObjectSearchModel::WorthMaking(const SearchState& s, const MoveEffect& move, const double* p_target) const {
+  for (unsigned bits = move.changes; bits != 0; bits &= bits - 1) {
+    if (move.reduction[__builtin_ctz(bits)] > 0.0f) return true;
+  }
+  unsigned open = 0;
+  for (unsigned bits = move.views; bits != 0; bits &= bits - 1) {
+    const int q = __builtin_ctz(bits);
+    if (p_target[q] > 0.0 && p_target[q] < 1.0) open |= 1u << q;
+  }
+  if (open == 0) return false;
+  SearchState next = s;
+  double reward = 0.0;
+  Apply(next, move.action, &reward);
+  const CacheEntry& entry = Entry(next);
+  for (; open != 0; open &= open - 1) {
+    const int q = __builtin_ctz(open);
+    if (next.objects[q].present && s.views.Classify(q, entry.views[q]) == LookVerdict::kFresh) return true;
+  }
+  return false;
 }
 
 void ObjectSearchModel::Actions(const ParticleView<SearchState>& particles,

@@ -35,9 +35,60 @@ struct TrackedObject {
   bool present = true;   // false once moved outside
 };
 
+// One look per view (issue 13, docs/planner.md "One look per view"). An
+// object's view is what the planner's geometry says the camera sees of it:
+// its own pose and the poses of the objects that hide it (OccluderMask).
+// At an unchanged view the camera sees the same thing up to sensor noise,
+// so the classifier's reading is nearly fixed: a look at a view already
+// fused carries no new evidence. ViewKey is a 16-bit hash of the view, never
+// 0 (0 marks an empty slot); two views that collide count as one, which can
+// only skip a look, never fuse one twice.
+using ViewKey = std::uint16_t;
+inline constexpr int kViewSlots = 4;  // views remembered per object
+
+// What a look at a view of an object is worth.
+enum class LookVerdict : std::int8_t {
+  kFresh,  // a view not fused before: the reading counts
+  kSeen,   // fused before (keep-the-first: the reading is not fused again)
+  kFull,   // the object's kViewSlots slots are taken: no further look is fused
+};
+
+// The views fused per object, in the state (geometry is observed, so every
+// particle of a DESPOT node holds the same memory), and which objects the
+// last step looked at afresh.
+struct ViewMemory {
+  std::array<std::array<ViewKey, kViewSlots>, core::kMaxObjects> keys{};
+  std::uint8_t fresh = 0;  // bit o: the last Step fused a look of object o
+
+  LookVerdict Classify(int object, ViewKey key) const {
+    for (ViewKey k : keys[object]) {
+      if (k == key) return LookVerdict::kSeen;
+      if (k == 0) return LookVerdict::kFresh;
+    }
+    return LookVerdict::kFull;
+  }
+  // Classify, and on kFresh remembers the view.
+  LookVerdict Record(int object, ViewKey key) {
+    for (ViewKey& k : keys[object]) {
+      if (k == key) return LookVerdict::kSeen;
+      if (k == 0) {
+        k = key;
+        return LookVerdict::kFresh;
+      }
+    }
+    return LookVerdict::kFull;
+  }
+  int Count(int object) const {
+    int n = 0;
+    for (ViewKey k : keys[object]) n += k != 0 ? 1 : 0;
+    return n;
+  }
+};
+
 struct SearchState {
   std::array<TrackedObject, core::kMaxObjects> objects{};
   int num_objects = 0;
+  ViewMemory views;  // not part of the geometry: the memos ignore it
 };
 
 enum class ActionKind : std::int8_t { kMoveInside, kMoveOutside, kDeclareFind, kDeclareNone };
@@ -106,6 +157,9 @@ struct MoveEffect {
   // terms are exact zeros, so the sum is the same to the bit); set by
   // FeasibleMoves, and to be kept in step with reduction by anyone else.
   std::uint8_t changes = 0;
+  // Bit q: the move changes q's view (ViewKeyOf): q is the moved object, or
+  // the moved object hides q before or after the move.
+  std::uint8_t views = 0;
 };
 
 // A read-only view of a geometry's feasible moves (ObjectSearchModel::
@@ -145,9 +199,17 @@ class ObjectSearchModel {
   using State = SearchState;
   using Action = SearchAction;
 
+  // Step's observation packs 4 bits per object: a table type 0..13, or
+  // kNotSeenCode, or kNoReadingCode (gone, unambiguous, or a view already
+  // looked at).
+  static constexpr int kMaxTableTypes = 14;
+  static constexpr int kNotSeenCode = 0xE;
+  static constexpr int kNoReadingCode = 0xF;
+
   // @throws InputError when the table's dimensions do not match the shelf
-  // (orientation levels) and core (10 occlusion levels), or a catalog type
-  // used as target is not in the table.
+  // (orientation levels) and core (10 occlusion levels), the table has more
+  // types than the observation code holds (kMaxTableTypes), or a catalog
+  // type used as target is not in the table.
   ObjectSearchModel(core::Catalog catalog, core::Shelf shelf, ObservationTable table, int target_type,
                     ObjectSearchOptions options = {});
 
@@ -177,6 +239,10 @@ class ObjectSearchModel {
   // overlapping it on the back plane); 0 for an object off the shelf.
   std::uint32_t OccluderMask(const SearchState& s, int object) const;
   bool HasTarget(const SearchState& s) const;
+  // The key of object o's view in s (ViewMemory): a hash of its pose and
+  // of the index and pose of each object in OccluderMask(s, o); 0 for an
+  // object off the shelf. Memoised with the geometry's ratios.
+  ViewKey ViewKeyOf(const SearchState& s, int object) const;
   // An admissible bound on the value of s with its types known (the
   // particle upper bound of DESPOT, and the clairvoyant search's bound):
   // 10 when a target is graspable or absent; otherwise, with R the objects
@@ -225,8 +291,15 @@ class ObjectSearchModel {
                         int observed_table_type) const;
   int TableType(int type) const { return table_type_[type]; }
 
-  // DESPOT model interface (despot.h).
+  // DESPOT model interface (despot.h). Step applies a, then looks at every
+  // object on the shelf: a fresh view (ViewMemory::Record) is remembered
+  // and, for an ambiguous object, gives a reading drawn from the table (a
+  // type, or not seen); a view already fused or a full memory gives no
+  // reading, so only moves that change a view buy information.
+  // s.views.fresh says which objects were looked at afresh.
   StepResult Step(SearchState& s, std::uint64_t random, const SearchAction& a) const;
+  // p(observation | next), next being the state Step left (its
+  // views.fresh says which objects could give a reading).
   double ObservationProbability(const SearchState& next, const SearchAction& a,
                                 std::uint64_t observation) const;
   void Actions(const ParticleView<SearchState>& particles, std::vector<SearchAction>* actions) const;
@@ -248,9 +321,16 @@ class ObjectSearchModel {
   // The greedy utility policy (the paper's lower-bound policy and its
   // Greedy baseline). It declares FIND(i) for the likeliest target i when i
   // is graspable and P(i) >= declare_probability, NONE when P(none) is;
-  // otherwise it makes the feasible move of highest U; with no feasible
-  // move it declares its best guess.
+  // otherwise it makes the move of highest U among those worth making
+  // (WorthMaking); with none, it declares its best guess (FIND(i) when i is
+  // graspable and P(i) >= P(none), else NONE).
   SearchAction GreedyAction(const SearchState& s, const double* p_target, double p_none) const;
+  // Whether a move of s buys anything under one look per view: it reduces
+  // some object's occlusion ratio, or it gives a view not yet looked at
+  // (s.views) of an object that may be the target (0 < P < 1). A move that
+  // does neither (a nudge of an unrelated block, a return to a view already
+  // fused) only costs.
+  bool WorthMaking(const SearchState& s, const MoveEffect& move, const double* p_target) const;
 
  private:
   struct GeometryKey {
@@ -336,6 +416,7 @@ class ObjectSearchModel {
     GeometryKey key;
     std::array<double, core::kMaxObjects> ratios{};
     std::array<std::int8_t, core::kMaxObjects> levels{};  // core::OcclusionLevel of the ratios
+    std::array<ViewKey, core::kMaxObjects> views{};       // ViewKeyOf each object
   };
   struct MovesEntry {
     bool used = false;

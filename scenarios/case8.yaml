@@ -6,8 +6,10 @@
 # the target completely, MOVE_INSIDE(1, 10, 4) (12 cells); then
 # DECLARE_FIND(0): -9 - 0.95 * 12 + 0.95^2 * 10 = -11.375, the optimum
 # within the action filter. Greedy prefers the orange block's partial
-# reveals to the cylinder's move and ends up shifting the green block to
-# and fro until the step cap.
+# reveals to the cylinder's move; the paper's greedy then shifted the green
+# block to and fro until the step cap, and ours, which makes no move that
+# buys nothing (one look per view, docs/planner.md), takes the orange block
+# outside.
 description: greedy loops; the cylinder must move first
 target: pink_blue
 objects:

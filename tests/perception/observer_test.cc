@@ -78,7 +78,7 @@ TEST(PerceptionObserverTest, SameSeedSameObservation) {
   }
 }
 
-TEST(PerceptionObserverTest, ObjectsMovedOutsideAreNotSeen) {
+TEST(PerceptionObserverTest, ObjectsMovedOutsideGiveNoReading) {
   auto model = SyntheticModel(0);
   PerceptionObserver observer = MakeObserver(*model);
   planner::SearchState world = model->FromScene(TwoApart());
@@ -87,7 +87,28 @@ TEST(PerceptionObserverTest, ObjectsMovedOutsideAreNotSeen) {
   const Perception p = observer.Observe(world, rng);
   ASSERT_EQ(p.clusters.size(), 1u);
   EXPECT_EQ(p.clusters[0].tracked, 0);
-  EXPECT_EQ(p.observed_table_types[1], -1);
+  EXPECT_EQ(p.observed_table_types[1], planner::kNoReading);
+}
+
+TEST(PerceptionObserverTest, AnObjectOnTheShelfWithNoClusterIsNotSeen) {
+  // The green block (8 wide, 8 high) straight behind the orange block (10
+  // wide, 10 high): no pixel of it reaches the camera, so no cluster shows it.
+  auto model = SyntheticModel(0);
+  PerceptionObserver observer = MakeObserver(*model);
+  core::Scene scene;
+  scene.objects.push_back({4, core::Pose{1, 8, 0}});  // green_block
+  scene.objects.push_back({2, core::Pose{9, 8, 0}});  // orange_block
+  const planner::SearchState world = model->FromScene(scene);
+  double ratios[core::kMaxObjects] = {};
+  model->OcclusionRatios(world, ratios);
+  ASSERT_EQ(ratios[0], 1.0);
+  std::mt19937_64 rng(3);
+  const Perception p = observer.Observe(world, rng);
+  bool box_cluster = false;
+  for (const PerceivedCluster& c : p.clusters) box_cluster = box_cluster || c.tracked == 0;
+  ASSERT_FALSE(box_cluster) << "a cluster was matched to the hidden block";
+  EXPECT_GE(p.observed_table_types[1], 0);
+  EXPECT_EQ(p.observed_table_types[0], planner::kNotSeen);
 }
 
 TEST(PerceptionObserverTest, RefusesBadOptions) {

@@ -25,8 +25,19 @@ TEST(TypeBelief, HandComputedPosterior) {
   ASSERT_TRUE(belief.Update(s, {yb, model.TableType(kPinkCylinder), model.TableType(kGreen)}));
   EXPECT_NEAR(belief.TargetProbability(0), 0.7, 1e-6);
   EXPECT_NEAR(belief.Probability(0, kYellowBlue), 0.3, 1e-6);
-  // Then seen as pink_blue: 0.3 vs 0.7 / 5 = 0.14.
-  belief.Update(s, {pb, -1, -1});
+  // The same view again: not fused (one look per view).
+  std::vector<LookOutcome> outcomes;
+  belief.Update(s, {pb, -1, -1}, &outcomes);
+  EXPECT_EQ(outcomes[0], LookOutcome::kSeenView);
+  EXPECT_NEAR(belief.TargetProbability(0), 0.7, 1e-6);
+  // The cylinder one cell nearer the camera: the box's ratio (its level 7)
+  // is the same on the back plane, but its occluder moved, so the view is
+  // new. Seen as pink_blue: 0.3 vs 0.7 / 5 = 0.14.
+  SearchState nearer = s;
+  nearer.objects[1].i = 10;
+  ASSERT_NE(model.ViewKeyOf(nearer, 0), model.ViewKeyOf(s, 0));
+  belief.Update(nearer, {pb, -1, -1}, &outcomes);
+  EXPECT_EQ(outcomes[0], LookOutcome::kFused);
   const double expected = 0.7 * 0.3 / (0.7 * 0.3 + 0.3 * 0.14);
   EXPECT_NEAR(belief.TargetProbability(0), expected, 1e-6);
   EXPECT_NEAR(belief.NoTargetProbability(), 1.0 - expected, 1e-6);
@@ -40,9 +51,95 @@ TEST(TypeBelief, UnoccludedReadingIsCertainAndImpossibleOnesAreIgnored) {
   belief.Update(s, {model.TableType(kYellowBlue)});
   EXPECT_DOUBLE_EQ(belief.TargetProbability(0), 0.0);
   EXPECT_DOUBLE_EQ(belief.NoTargetProbability(), 1.0);
-  // A purple reading has probability 0 for both box types at level 0.
-  EXPECT_FALSE(belief.Update(s, {model.TableType(kPurple)}));
-  EXPECT_DOUBLE_EQ(belief.Probability(0, kYellowBlue), 1.0);
+  // A purple reading has probability 0 for both box types at level 0: the
+  // posterior is kept and the view is not remembered, so a later reading
+  // of it is fused.
+  TypeBelief fresh(model, s);
+  std::vector<LookOutcome> outcomes;
+  EXPECT_FALSE(fresh.Update(s, {model.TableType(kPurple)}, &outcomes));
+  EXPECT_EQ(outcomes[0], LookOutcome::kImpossible);
+  EXPECT_DOUBLE_EQ(fresh.Probability(0, kYellowBlue), 0.5);
+  EXPECT_EQ(fresh.views().Count(0), 0);
+  EXPECT_TRUE(fresh.Update(s, {model.TableType(kYellowBlue)}, &outcomes));
+  EXPECT_EQ(outcomes[0], LookOutcome::kFused);
+  EXPECT_DOUBLE_EQ(fresh.Probability(0, kYellowBlue), 1.0);
+  // With a v1 table (no "not seen" column) kNotSeen is impossible too.
+  TypeBelief unseen(model, s);
+  EXPECT_FALSE(unseen.Update(s, {kNotSeen}, &outcomes));
+  EXPECT_EQ(outcomes[0], LookOutcome::kImpossible);
+  EXPECT_DOUBLE_EQ(unseen.TargetProbability(0), 0.5);
+}
+
+// The box in the open, a cylinder (the occluder) that can stand in front of
+// it at one of several cells, and a green block aside.
+SearchState BoxWithOccluderAt(int cylinder_j) {
+  return MakeState({{kPinkBlue, {1, 8, 0}}, {kPinkCylinder, {9, cylinder_j, 0}}, {kGreen, {5, 2, 0}}});
+}
+
+TEST(TypeBelief, TenLooksAtAnUnchangedViewCountAsOne) {
+  const ObjectSearchModel model = MakeNoisyBoxModel();
+  const int pb = model.TableType(kPinkBlue);
+  const SearchState s = BoxWithOccluderAt(9);
+  ASSERT_NE(model.OccluderMask(s, 0), 0u);
+  TypeBelief belief(model, s);
+  belief.Update(s, {pb, -1, -1});
+  const double one_look = belief.TargetProbability(0);
+  EXPECT_NEAR(one_look, 0.8 / 0.9, 1e-9);
+  // Nine more looks, with moves of the green block between them (it hides
+  // nothing, so the box's view is unchanged).
+  SearchState walk = s;
+  for (int n = 0; n < 9; ++n) {
+    walk.objects[2].j = static_cast<std::int8_t>(2 + n % 2);
+    ASSERT_EQ(model.ViewKeyOf(walk, 0), model.ViewKeyOf(s, 0));
+    std::vector<LookOutcome> outcomes;
+    belief.Update(walk, {pb, -1, -1}, &outcomes);
+    EXPECT_EQ(outcomes[0], LookOutcome::kSeenView);
+  }
+  EXPECT_DOUBLE_EQ(belief.TargetProbability(0), one_look);
+  // The occluder moves: a new view of the box, and its reading counts.
+  SearchState moved = walk;
+  moved.objects[1].j = 12;
+  belief.Update(moved, {pb, -1, -1});
+  EXPECT_NEAR(belief.TargetProbability(0), 0.64 / 0.65, 1e-9);
+}
+
+TEST(TypeBelief, ShufflingAnOccluderBetweenTwoCellsGivesTwoLooks) {
+  // A -> B -> A -> B: the occluder in front of the box, then aside, then
+  // back, then aside again. Only the first look at A and at B are fused.
+  const ObjectSearchModel model = MakeNoisyBoxModel();
+  const int pb = model.TableType(kPinkBlue);
+  TypeBelief belief(model, BoxWithOccluderAt(8));
+  int fused = 0;
+  for (int step = 0; step < 6; ++step) {
+    const SearchState s = BoxWithOccluderAt(step % 2 == 0 ? 8 : 12);
+    std::vector<LookOutcome> outcomes;
+    belief.Update(s, {pb, -1, -1}, &outcomes);
+    fused += outcomes[0] == LookOutcome::kFused ? 1 : 0;
+  }
+  EXPECT_EQ(fused, 2);
+  EXPECT_EQ(belief.views().Count(0), 2);
+  EXPECT_NEAR(belief.TargetProbability(0), 0.64 / 0.65, 1e-9);
+}
+
+TEST(TypeBelief, AFullViewMemoryFusesNoFurtherLook) {
+  const ObjectSearchModel model = MakeNoisyBoxModel();
+  const int pb = model.TableType(kPinkBlue);
+  // The cylinder at j = 6..10 hides part of the box at every one of them.
+  TypeBelief belief(model, BoxWithOccluderAt(6));
+  std::vector<LookOutcome> outcomes;
+  for (int view = 0; view <= kViewSlots; ++view) {
+    ASSERT_NE(model.OccluderMask(BoxWithOccluderAt(6 + view), 0), 0u);
+    belief.Update(BoxWithOccluderAt(6 + view), {pb, -1, -1}, &outcomes);
+    EXPECT_EQ(outcomes[0], view < kViewSlots ? LookOutcome::kFused : LookOutcome::kMemoryFull) << view;
+  }
+  const double p = std::pow(0.8, kViewSlots) / (std::pow(0.8, kViewSlots) + std::pow(0.1, kViewSlots));
+  EXPECT_NEAR(belief.TargetProbability(0), p, 1e-9);
+  // The samples carry the memory.
+  std::mt19937_64 rng(1);
+  for (const SearchState& x : belief.Sample(BoxWithOccluderAt(6), 5, rng)) {
+    EXPECT_EQ(x.views.Count(0), kViewSlots);
+    EXPECT_EQ(x.views.Classify(0, model.ViewKeyOf(BoxWithOccluderAt(6), 0)), LookVerdict::kSeen);
+  }
 }
 
 TEST(TypeBelief, SamplesFollowThePosterior) {
@@ -86,7 +183,9 @@ TEST(TypeBelief, DeclarationValuesAreExact) {
   TypeBelief belief(model, s);
   const int pb = model.TableType(kPinkBlue);
   belief.Update(s, {pb, -1});
-  belief.Update(s, {pb, -1});
+  SearchState aside = s;  // the pink_blue one cell along: a second view
+  aside.objects[0].j = 9;
+  belief.Update(aside, {pb, -1});
   const double p = 0.5 * 0.8 * 0.8 / (0.5 * 0.8 * 0.8 + 0.5 * 0.1 * 0.1);  // 0.9846
   EXPECT_NEAR(belief.TargetProbability(0), p, 1e-9);
   EXPECT_NEAR(belief.DeclarationValue(s, DeclareFind(0)), p * 10.0 + (1.0 - p) * -10000.0, 1e-9);
@@ -104,7 +203,9 @@ TEST(TypeBelief, SamplesAreStratifiedPerObject) {
   TypeBelief belief(model, s);
   const int pb = model.TableType(kPinkBlue), yb = model.TableType(kYellowBlue);
   belief.Update(s, {pb, yb, pb});
-  belief.Update(s, {pb, pb, yb});  // P(target): 0.9846, 0.5, 0.5
+  SearchState along = s;  // each box one cell along: new views
+  for (int o = 0; o < 3; ++o) ++along.objects[o].j;
+  belief.Update(along, {pb, pb, yb});  // P(target): 0.9846, 0.5, 0.5
   ASSERT_NEAR(belief.TargetProbability(1), 0.5, 1e-12);
   for (std::uint64_t seed = 1; seed <= 50; ++seed) {
     std::mt19937_64 rng(seed);

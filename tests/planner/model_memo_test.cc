@@ -45,10 +45,15 @@ std::vector<SearchState> RandomStates(const ObjectSearchModel& model, int scenes
   return out;
 }
 
+bool SameState(const SearchState& a, const SearchState& b) {
+  return std::memcmp(a.objects.data(), b.objects.data(), sizeof a.objects) == 0 &&
+         a.num_objects == b.num_objects && a.views.keys == b.views.keys && a.views.fresh == b.views.fresh;
+}
+
 bool SameEffect(const MoveEffect& a, const MoveEffect& b) {
   return a.action == b.action && a.action.kind == b.action.kind && a.reward == b.reward &&
          std::memcmp(a.reduction.data(), b.reduction.data(), sizeof a.reduction) == 0 &&
-         a.occludes == b.occludes && a.changes == b.changes;
+         a.occludes == b.occludes && a.changes == b.changes && a.views == b.views;
 }
 
 std::vector<double> CoreRatios(const ObjectSearchModel& model, const SearchState& s) {
@@ -170,6 +175,11 @@ TEST(ModelMemo, StepAgreesWithAModelThatNeverHitsItsMemo) {
           const std::vector<int>& types = warm.ClassTypes(warm.ShapeClass(x.objects[o].type));
           x.objects[o].type = static_cast<std::int8_t>(types[rng() % types.size()]);
         }
+        // A view memory as a belief leaves it: some objects' current
+        // views already looked at, so that Step reads some and skips some.
+        for (int o = 0; o < x.num_objects; ++o) {
+          if (rng() % 2) x.views.Record(o, warm.ViewKeyOf(x, o));
+        }
         SearchState y = x, z = other;
         const std::uint64_t random = rng();
         cold.Step(z, 1, MoveOutside(0));
@@ -178,7 +188,7 @@ TEST(ModelMemo, StepAgreesWithAModelThatNeverHitsItsMemo) {
         EXPECT_EQ(rw.reward, rc.reward) << ActionName(actions[a]);
         EXPECT_EQ(rw.observation, rc.observation) << ActionName(actions[a]);
         EXPECT_EQ(rw.terminal, rc.terminal) << ActionName(actions[a]);
-        EXPECT_EQ(std::memcmp(&x, &y, sizeof x), 0) << ActionName(actions[a]);
+        EXPECT_TRUE(SameState(x, y)) << ActionName(actions[a]);
         ++moves;
       }
     }

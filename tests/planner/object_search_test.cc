@@ -4,11 +4,15 @@
 #include "planner/object_search.h"
 
 #include <algorithm>
+#include <map>
+#include <random>
+#include <string>
 
 #include <gtest/gtest.h>
 
 #include "core/error.h"
 #include "core/occlusion.h"
+#include "core/random_scene.h"
 #include "tests/planner/test_world.h"
 
 namespace actsee::planner {
@@ -122,13 +126,26 @@ TEST(Model, RatiosAgreeWithCore) {
 TEST(Model, ObservationProbabilitiesSumToOne) {
   const ObjectSearchModel model = MakeModel();
   SearchState s = HiddenTarget();
-  // Only the box is ambiguous: its code is in bits 0-3, the others are 0xF.
+  // A first step looks at every object afresh (the memory is empty); the
+  // green block's move hides nothing, so the box keeps its level 7.
+  SearchState next = s;
+  model.Step(next, 1, MoveInside(2, 5, 14));
+  ASSERT_EQ(next.views.fresh, 0x7);
+  // Only the box is ambiguous: its code is in bits 0-3 (a type, or 0xE for
+  // not seen), the others are 0xF.
   double total = 0.0;
-  for (std::uint64_t t = 0; t < 6; ++t) {
+  for (std::uint64_t t = 0; t < 0xF; ++t) {
     const std::uint64_t obs = 0xFFFFFFF0ULL | t;
-    total += model.ObservationProbability(s, MoveInside(1, 9, 12), obs & 0xFFFULL);
+    total += model.ObservationProbability(next, MoveInside(2, 5, 14), obs & 0xFFFULL);
   }
   EXPECT_NEAR(total, 1.0, 1e-6);
+  EXPECT_EQ(model.ObservationProbability(next, MoveInside(2, 5, 14), 0xFFF), 0.0);  // a fresh look reads
+  // The same view again: no reading is the one outcome.
+  SearchState again = next;
+  model.Step(again, 2, MoveInside(2, 5, 12));
+  EXPECT_EQ(again.views.fresh, 0x4);  // only the moved block's own view is new
+  EXPECT_EQ(model.ObservationProbability(again, MoveInside(2, 5, 12), 0xFFF), 1.0);
+  EXPECT_EQ(model.ObservationProbability(again, MoveInside(2, 5, 12), 0xFF0 | kYellowBlue), 0.0);
   // Step's observations are drawn from the same distribution.
   int read_as_yellow = 0;
   for (std::uint64_t r = 0; r < 2000; ++r) {
@@ -198,6 +215,136 @@ TEST(Model, RejectsTablesThatDoNotFit) {
   ObservationTable two({"pink_blue", "yellow_blue"}, 10, 10);
   const ObjectSearchModel model(catalog, shelf, two, kPinkBlue);
   EXPECT_THROW(model.FromScene(scene), actsee::InputError);
+  // 15 types do not fit the 4-bit observation code beside "not seen" and
+  // "no reading"; 14 do.
+  std::vector<std::string> names = catalog.Names();
+  while (names.size() < 14) names.push_back("extra_" + std::to_string(names.size()));
+  EXPECT_NO_THROW(ObjectSearchModel(catalog, shelf, ObservationTable(names, 10, 10), kPinkBlue));
+  names.push_back("one_too_many");
+  try {
+    ObjectSearchModel(catalog, shelf, ObservationTable(names, 10, 10), kPinkBlue);
+    ADD_FAILURE() << "15 table types accepted";
+  } catch (const actsee::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("15 types"), std::string::npos) << e.what();
+  }
+}
+
+// One look per view in the generative model: Step reads an object only at
+// a view it has not looked at, so moving an occluder back and forth
+// (A -> B -> A -> B) reads the box twice, and a move that changes no view
+// reads nothing.
+TEST(Model, StepReadsEachViewOnce) {
+  const ObjectSearchModel model = MakeModel();
+  SearchState s = MakeState({{kPinkBlue, {1, 8, 0}}, {kPinkCylinder, {9, 8, 0}}, {kGreen, {5, 2, 0}}});
+  ASSERT_NE(model.OccluderMask(s, 0), 0u);
+  // The belief's first look (at s) is in the memory, as TypeBelief::Sample puts it there.
+  s.views.Record(0, model.ViewKeyOf(s, 0));
+  int reads = 0;
+  const SearchAction shuffle[] = {MoveInside(1, 9, 13), MoveInside(1, 9, 8), MoveInside(1, 9, 13),
+                                  MoveInside(1, 9, 8)};
+  for (const SearchAction& a : shuffle) {
+    const StepResult r = model.Step(s, 77, a);
+    ASSERT_EQ(r.reward, -(5.0 + 6.0));  // a valid move: |dj| 5, 2 * 12 - 9 - 9
+    if ((r.observation & 0xF) != ObjectSearchModel::kNoReadingCode) ++reads;
+  }
+  EXPECT_EQ(reads, 1);  // A was the belief's; B once
+  EXPECT_EQ(s.views.Count(0), 2);
+  // The green block moves where it hides nothing: no object's view but its own changes.
+  const StepResult nudge = model.Step(s, 78, MoveInside(2, 5, 3));
+  EXPECT_EQ(nudge.observation & 0xF, static_cast<std::uint64_t>(ObjectSearchModel::kNoReadingCode));
+  EXPECT_EQ(s.views.fresh, 0x4);
+}
+
+// A move's `views` bits are exactly the objects whose view key it changes.
+TEST(Model, MoveViewBitsAgreeWithViewKeys) {
+  const ObjectSearchModel model = MakeModel();
+  int checked = 0;
+  for (int n = 0; n < 40; ++n) {
+    const SearchState s = model.FromScene(core::RandomScene(model.catalog(), model.shelf(), 23, n));
+    for (const MoveEffect& m : model.UncachedFeasibleMoves(s)) {
+      SearchState after = s;
+      double reward = 0.0;
+      model.Apply(after, m.action, &reward);
+      for (int q = 0; q < s.num_objects; ++q) {
+        const bool changed = model.ViewKeyOf(after, q) != model.ViewKeyOf(s, q);
+        // A 16-bit collision can only hide a change.
+        if (changed) EXPECT_TRUE((m.views >> q) & 1u) << ActionName(m.action) << " object " << q;
+        if (!((m.views >> q) & 1u)) EXPECT_FALSE(changed);
+        checked += changed ? 1 : 0;
+      }
+    }
+  }
+  EXPECT_GT(checked, 1000);
+}
+
+// Greedy under one look per view: it does not nudge a block that changes
+// no view; it moves the likely target to a view not looked at; with its
+// views used up it declares its best guess.
+TEST(Greedy, MakesOnlyMovesWorthMaking) {
+  const ObjectSearchModel model = MakeNoisyBoxModel();
+  SearchState s = MakeState({{kPinkBlue, {9, 12, 0}}, {kGreen, {10, 2, 0}}});
+  s.views.Record(0, model.ViewKeyOf(s, 0));
+  s.views.Record(1, model.ViewKeyOf(s, 1));
+  double p[core::kMaxObjects] = {0.889};
+  const SearchAction a = model.GreedyAction(s, p, 0.111);
+  ASSERT_EQ(a.kind, ActionKind::kMoveInside) << ActionName(a);
+  EXPECT_EQ(a.object, 0) << ActionName(a);
+  SearchState after = s;
+  double reward = 0.0;
+  model.Apply(after, a, &reward);
+  EXPECT_EQ(s.views.Classify(0, model.ViewKeyOf(after, 0)), LookVerdict::kFresh);
+  for (const MoveEffect& m : model.UncachedFeasibleMoves(s)) {
+    EXPECT_EQ(model.WorthMaking(s, m, p), m.action.object == 0 && m.action.kind == ActionKind::kMoveInside)
+        << ActionName(m.action);
+  }
+  // Its memory full, the box's looks are over: FIND at P = 0.889.
+  for (int v = 1; v < kViewSlots; ++v) s.views.Record(0, static_cast<ViewKey>(1000 + v));
+  EXPECT_EQ(model.GreedyAction(s, p, 0.111), DeclareFind(0));
+}
+
+// The view key is a function of an object's pose and of the indices and
+// poses of the objects that hide it: on random scenes and walks, two
+// (state, object) pairs with the same of these have the same key, and
+// pairs that differ have different keys but for rare 16-bit collisions.
+TEST(Model, ViewKeysFollowPoseAndOccluders) {
+  const ObjectSearchModel model = MakeModel();
+  std::mt19937_64 rng(3);
+  std::map<std::vector<int>, ViewKey> key_of_view;
+  int collisions = 0, repeats = 0;
+  for (int n = 0; n < 60; ++n) {
+    SearchState s = model.FromScene(core::RandomScene(model.catalog(), model.shelf(), 17, n));
+    for (int step = 0; step < 6; ++step) {
+      for (int o = 0; o < s.num_objects; ++o) {
+        if (!s.objects[o].present) {
+          EXPECT_EQ(model.ViewKeyOf(s, o), 0);
+          continue;
+        }
+        std::vector<int> view = {s.objects[o].i, s.objects[o].j, s.objects[o].k};
+        const std::uint32_t mask = model.OccluderMask(s, o);
+        for (int q = 0; q < s.num_objects; ++q) {
+          if ((mask >> q) & 1u) view.insert(view.end(), {q, s.objects[q].i, s.objects[q].j, s.objects[q].k});
+        }
+        const ViewKey key = model.ViewKeyOf(s, o);
+        EXPECT_NE(key, 0);
+        auto [it, inserted] = key_of_view.emplace(view, key);
+        if (!inserted) {
+          ++repeats;
+          EXPECT_EQ(it->second, key);
+        }
+      }
+      const std::vector<MoveEffect> moves = model.UncachedFeasibleMoves(s);
+      if (moves.empty()) break;
+      double reward = 0.0;
+      model.Apply(s, moves[rng() % moves.size()].action, &reward);
+    }
+  }
+  std::map<ViewKey, int> views_of_key;
+  for (const auto& [view, key] : key_of_view) collisions += views_of_key[key]++ > 0 ? 1 : 0;
+  EXPECT_GT(repeats, 100);  // moves that leave views as they were
+  EXPECT_GT(key_of_view.size(), 500u);
+  // A uniform 16-bit hash collides in about n^2 / 2^17 of n views.
+  const double n = static_cast<double>(key_of_view.size());
+  EXPECT_LE(collisions, 2.0 * n * n / 131072.0 + 3.0) << n << " views";
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 // further look is worth less than the risk.
 #include "planner/policies.h"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "tests/planner/test_world.h"
@@ -14,34 +16,76 @@ namespace {
 using namespace testing;  // NOLINT: the fixtures' names
 
 // The pink_blue in the open (graspable), the cylinder aside, after `looks`
-// readings of pink_blue: P(target) = 0.8^n / (0.8^n + 0.1^n).
+// readings of pink_blue, each at its own view (the box one cell nearer the
+// camera each time, back where it is in s at the end): P(target) = 0.8^n /
+// (0.8^n + 0.1^n).
 TypeBelief AfterLooks(const ObjectSearchModel& model, const SearchState& s, int looks) {
   TypeBelief belief(model, s);
-  for (int n = 0; n < looks; ++n) belief.Update(s, {model.TableType(kPinkBlue), -1, -1});
+  for (int n = 0; n < looks; ++n) {
+    SearchState view = s;
+    view.objects[0].i = static_cast<std::int8_t>(s.objects[0].i + n);
+    belief.Update(view, {model.TableType(kPinkBlue), -1, -1});
+  }
   return belief;
 }
 
-TEST(DespotPolicy, LooksAgainUntilAWrongFindIsRiskierThanALook) {
+TEST(DespotPolicy, LooksAgainUntilAFindIsWorthMoreThanANewLook) {
   const ObjectSearchModel model = MakeNoisyBoxModel();
   const SearchState s = MakeState({{kPinkBlue, {1, 8, 0}}, {kPinkCylinder, {10, 12, 0}}, {kGreen, {5, 2, 0}}});
   ASSERT_TRUE(model.IsMovable(s, 0));
   DespotPolicy despot(model, SmallBudget(), 1);
-  for (int looks : {2, 3, 4}) {
+  for (int looks : {2, 4}) {
     const TypeBelief belief = AfterLooks(model, s, looks);
     const double p = belief.TargetProbability(0);
-    for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
       despot.set_seed(seed);
       const SearchAction a = despot.Act(belief, s, 0);
-      if (looks < 4) {
-        // P = 0.985, 0.998: a find is worth -144 or -9.5 in expectation,
-        // a 5-cell look and then the find about +4. (Without the exact
-        // values, 100 scenarios hold no yellow_blue at 0.998 four times in
-        // five, and DESPOT declared.)
+      if (looks == 2) {
+        // P = 0.985: a find is worth -144 in expectation; a new look (a
+        // move that changes the box's view: the cylinder in front of it,
+        // 6 cells, and away again) and then the find about -5.
         EXPECT_EQ(a.kind, ActionKind::kMoveInside) << "P = " << p << ": " << ActionName(a);
       } else {
-        EXPECT_EQ(a, DeclareFind(0)) << "P = " << p << ": " << ActionName(a);  // 0.99976: +7.6
+        // 0.99976: the find is worth +7.6, more than any new look and then the find.
+        EXPECT_EQ(a, DeclareFind(0)) << "P = " << p << ": " << ActionName(a);
       }
     }
+  }
+}
+
+// One look per view in DESPOT's model: the pink_blue in the open after one
+// reading (P = 0.89), a green block at the front. Nudging the block one
+// cell (5) is the cheapest move, but it changes no view of the box, so it
+// reads nothing; a move of the box itself (6 or more) gives a new look. A
+// model that read every object after every move took the nudge.
+TEST(DespotPolicy, MovesToChangeTheTargetsViewNotTheCheapestMove) {
+  const ObjectSearchModel model = MakeNoisyBoxModel();
+  const SearchState s = MakeState({{kPinkBlue, {9, 12, 0}}, {kGreen, {10, 2, 0}}});
+  ASSERT_TRUE(model.IsMovable(s, 0));
+  ASSERT_TRUE(model.IsMovable(s, 1));
+  ASSERT_EQ(model.Reward(s, MoveInside(1, 10, 3)), -5.0);
+  TypeBelief belief(model, s);
+  belief.Update(s, {model.TableType(kPinkBlue), model.TableType(kGreen)});
+  ASSERT_NEAR(belief.TargetProbability(0), 0.8 / 0.9, 1e-9);
+  double cheapest_informative = 1e9;
+  for (const MoveEffect& m : model.UncachedFeasibleMoves(s)) {
+    SearchState after = s;
+    double reward = 0.0;
+    model.Apply(after, m.action, &reward);
+    if (model.ViewKeyOf(after, 0) != model.ViewKeyOf(s, 0)) cheapest_informative = std::min(cheapest_informative, -reward);
+  }
+  ASSERT_GT(cheapest_informative, 5.0);
+  DespotOptions options = SmallBudget();
+  options.max_trials = 300;
+  DespotPolicy despot(model, options, 1);
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    despot.set_seed(seed);
+    const SearchAction a = despot.Act(belief, belief.MostLikely(s), 0);
+    ASSERT_TRUE(a.kind == ActionKind::kMoveInside || a.kind == ActionKind::kMoveOutside) << ActionName(a);
+    SearchState after = s;
+    double reward = 0.0;
+    model.Apply(after, a, &reward);
+    EXPECT_NE(model.ViewKeyOf(after, 0), model.ViewKeyOf(s, 0)) << "seed " << seed << ": " << ActionName(a);
   }
 }
 

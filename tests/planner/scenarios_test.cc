@@ -71,14 +71,26 @@ TEST(Scenarios, Case5DespotDeclaresNone) {
   }
 }
 
-TEST(Scenarios, GreedyHitsTheStepCapOnCases7And8) {
+TEST(Scenarios, GreedyHitsTheStepCapOnCase7AndTakesTheBlockOutOnCase8) {
   const ObjectSearchModel model = MakeModel();
   GreedyPolicy greedy(model);
-  for (int n : {7, 8}) {
-    const EpisodeResult r = RunEpisode(model, model.FromScene(LoadCase(n)), greedy, 1);
-    EXPECT_TRUE(r.step_cap_hit) << "case " << n;
-    EXPECT_FALSE(r.success);
-  }
+  // Case 7: moves of the green block that each reduce one object's
+  // occlusion and add to another's, to and fro until the step cap.
+  const EpisodeResult seven = RunEpisode(model, model.FromScene(LoadCase(7)), greedy, 1);
+  EXPECT_TRUE(seven.step_cap_hit);
+  EXPECT_FALSE(seven.success);
+  // Case 8: once its partial reveals are made, the moves left that buy
+  // anything (ObjectSearchModel::WorthMaking) are MOVE_OUTSIDE ones; the
+  // paper's greedy, which took a nudge for a look, shuffled until the cap.
+  EpisodeOptions options;
+  options.record_trace = true;
+  const SearchState eight = model.FromScene(LoadCase(8));
+  const EpisodeResult r = RunEpisode(model, eight, greedy, 1, options);
+  EXPECT_FALSE(r.step_cap_hit);
+  EXPECT_TRUE(r.success);
+  ASSERT_GE(r.trace.size(), 2u);
+  EXPECT_EQ(r.trace[r.trace.size() - 2].action, MoveOutside(1)) << ActionName(r.trace[r.trace.size() - 2].action);
+  EXPECT_LT(r.discounted_reward, ClairvoyantValue(model, eight).value - 100.0);
 }
 
 TEST(Scenarios, Case6EveryPlannerTakesTheOrangeBlockOutside) {
@@ -99,15 +111,25 @@ TEST(Scenarios, Case6EveryPlannerTakesTheOrangeBlockOutside) {
   }
 }
 
-TEST(Scenarios, Case8DespotFindsTheTwoMovePlan) {
+TEST(Scenarios, Case8DespotMakesRoomInsteadOfTakingTheBlockOutside) {
   // The cylinder's move that makes room has little utility; expanding every
-  // feasible move, DESPOT finds it and scores the clairvoyant value.
+  // feasible move, DESPOT finds it. The box may be a yellow_blue (P = 1/6
+  // after the first look): knowing the types, the clairvoyant plan makes
+  // room and uncovers (-11.375); DESPOT first moves the orange block to a
+  // partial reveal, a fresh look that could settle "none" at once (the
+  // cylinder's move shows nothing new of the box), then makes room and
+  // uncovers (-15.29). It never pays 200 for MOVE_OUTSIDE.
   const ObjectSearchModel model = MakeModel();
   const SearchState s = model.FromScene(LoadCase(8));
   DespotPolicy despot(model, SmallBudget(), 8);
-  const EpisodeResult r = RunEpisode(model, s, despot, 1);
+  EpisodeOptions options;
+  options.record_trace = true;
+  const EpisodeResult r = RunEpisode(model, s, despot, 1, options);
   EXPECT_TRUE(r.success);
-  EXPECT_NEAR(r.discounted_reward, ClairvoyantValue(model, s).value, 1e-9);
+  const double bound = ClairvoyantValue(model, s).value;
+  EXPECT_LE(r.discounted_reward, bound + 1e-9);
+  EXPECT_GT(r.discounted_reward, bound - 5.0);
+  for (const TraceStep& t : r.trace) EXPECT_NE(t.action.kind, ActionKind::kMoveOutside) << ActionName(t.action);
 }
 
 TEST(Scenarios, NoPlannerBeatsTheClairvoyantBound) {
