@@ -74,15 +74,54 @@ int ParseBudget(const std::string& flag, const std::string& text) {
   return static_cast<int>(value);
 }
 
-nlohmann::ordered_json TraceLine(int run, const planner::TraceStep& t, const planner::ObservationTable& table) {
-  nlohmann::ordered_json observed = nlohmann::ordered_json::array();
-  for (int o : t.observed_types) {
-    observed.push_back(o >= 0 ? nlohmann::ordered_json(table.type_names()[o]) : nlohmann::ordered_json());
+// A reading in a trace: the table type's name, "not_seen", or null (no reading).
+nlohmann::ordered_json ReadingJson(int reading, const planner::ObservationTable& table) {
+  if (reading >= 0) return table.type_names()[reading];
+  if (reading == planner::kNotSeen) return "not_seen";
+  return nullptr;
+}
+
+// What a look was and did, per object (issue 13 item 5): the reading, the
+// view key and observation cell, whether the belief fused it, the
+// classifier's probabilities (perception) and the posterior after it.
+nlohmann::ordered_json LookJson(const planner::LookRecord& look, const planner::ObjectSearchModel& model) {
+  nlohmann::ordered_json objects = nlohmann::ordered_json::array();
+  const core::Catalog& catalog = model.catalog();
+  for (std::size_t o = 0; o < look.readings.size() && o < look.outcomes.size(); ++o) {
+    nlohmann::ordered_json entry = {{"reading", ReadingJson(look.readings[o], model.table())},
+                                    {"view_key", look.view_keys[o]},
+                                    {"cell", look.cells[o]},
+                                    {"look", planner::LookOutcomeName(look.outcomes[o])}};
+    if (o < look.p_type.size() && !look.p_type[o].empty()) {
+      nlohmann::ordered_json svm = nlohmann::ordered_json::object();
+      for (std::size_t t = 0; t < look.p_type[o].size() && static_cast<int>(t) < catalog.size(); ++t) {
+        svm[catalog.type(static_cast<int>(t)).name] = look.p_type[o][t];
+      }
+      entry["svm_p"] = std::move(svm);
+    }
+    nlohmann::ordered_json posterior = nlohmann::ordered_json::object();
+    for (std::size_t t = 0; t < look.posterior[o].size(); ++t) {
+      if (look.posterior[o][t] > 0.0) posterior[catalog.type(static_cast<int>(t)).name] = look.posterior[o][t];
+    }
+    entry["posterior"] = std::move(posterior);
+    objects.push_back(std::move(entry));
   }
+  return objects;
+}
+
+// The run's first line: the prior and the first look, before any action.
+nlohmann::ordered_json InitialTraceLine(int run, const planner::EpisodeResult& r, const planner::ObjectSearchModel& model) {
+  return {{"run", run}, {"step", nullptr}, {"prior", r.prior}, {"look", LookJson(r.first_look, model)}};
+}
+
+nlohmann::ordered_json TraceLine(int run, const planner::TraceStep& t, const planner::ObjectSearchModel& model) {
+  nlohmann::ordered_json observed = nlohmann::ordered_json::array();
+  for (int o : t.observed_types) observed.push_back(ReadingJson(o, model.table()));
   nlohmann::ordered_json line = {{"run", run},         {"step", t.step},       {"action", planner::ActionName(t.action)},
                                  {"reward", t.reward}, {"observed", observed}, {"p_target", t.p_target},
                                  {"planning_ms", t.planning_ms}};
   if (!t.search_status.empty()) line["search_status"] = t.search_status;
+  if (!t.look.outcomes.empty()) line["look"] = LookJson(t.look, model);
   return line;
 }
 
@@ -170,7 +209,8 @@ void RunPlan(const PlanArgs& args) {
     cap_hits += r.step_cap_hit ? 1 : 0;
     steps += r.steps;
     planning_ms += r.planning_ms;
-    for (const planner::TraceStep& t : r.trace) trace << TraceLine(run, t, model.table()).dump() << "\n";
+    if (episode_options.record_trace) trace << InitialTraceLine(run, r, model).dump() << "\n";
+    for (const planner::TraceStep& t : r.trace) trace << TraceLine(run, t, model).dump() << "\n";
   }
   double mean = 0.0;
   for (double r : rewards) mean += r;

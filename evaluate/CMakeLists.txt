@@ -10,6 +10,7 @@ actsee_add_library(evaluate SOURCES
   report_files.cc
   dataset_reports.cc
   table_one.cc
+  posterior_calibration.cc
   PUBLIC actsee::core actsee::planner
   PRIVATE actsee::models actsee::datagen Threads::Threads
     opencv_core opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)

@@ -390,7 +390,7 @@ std::vector<unsigned char> DrawReliability(const ReliabilitySpec& spec) {
   Axes a{cv::Rect(110, 60, 560, 460), 0.0, 1.0, 0.0, 1.0};
   const std::vector<double> ticks = NiceTicks(0.0, 1.0, 5);
   Text(img, spec.title, {30, 36}, 0.75, Align::kLeft, kText, 2);
-  DrawAxes(img, a, ticks, ticks, "predicted p(t' | t, theta, occl)", "observed frequency");
+  DrawAxes(img, a, ticks, ticks, spec.x_label, spec.y_label);
   cv::line(img, a.P(0, 0), a.P(1, 1), cv::Scalar(150, 150, 150), 1, cv::LINE_AA);
   Text(img, "perfect calibration", a.P(0.62, 0.70), 0.42, Align::kLeft, cv::Scalar(120, 120, 120));
   std::optional<cv::Point> last;

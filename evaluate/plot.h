@@ -54,6 +54,8 @@ struct BarChartSpec {
 // frequency, and how many pairs each bin holds.
 struct ReliabilitySpec {
   std::string title;
+  std::string x_label = "predicted p(t' | t, theta, occl)";
+  std::string y_label = "observed frequency";
   std::vector<double> lower, upper;  // bin bounds
   std::vector<double> mean_predicted, mean_observed;
   std::vector<long long> counts;

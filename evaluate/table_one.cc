@@ -230,6 +230,9 @@ TableOneResult RunTableOne(const core::Catalog& catalog, const core::Shelf& shel
   if (!options.IsValid(&why)) throw InputError(why);
   planner::EpisodeOptions episode;
   episode.step_cap = options.step_cap;
+  // Perception mode reports the posterior's calibration, from the traces.
+  const bool calibration = options.mode == "perception";
+  episode.record_trace = calibration;
 
   const auto make_model = [&](const TableOneScenario& sc) {
     try {
@@ -338,7 +341,9 @@ TableOneResult RunTableOne(const core::Catalog& catalog, const core::Shelf& shel
             traced.on_episode(scenarios[s].name, options.planners[p], model, *t.traced_source, e);
           } else {
             const planner::EpisodeResult e = planner::RunEpisode(model, truth, *policy, *t.source, seeds.episode, episode);
-            records[s][p][static_cast<std::size_t>(job.run)] = RecordOf(job.run, seeds.episode, e);
+            RunRecord& record = records[s][p][static_cast<std::size_t>(job.run)];
+            record = RecordOf(job.run, seeds.episode, e);
+            if (calibration) AddEpisode(model, e, &record.posterior);
           }
         }
         if (progress) {
@@ -572,10 +577,29 @@ std::vector<ReportFile> TableOneFiles(const TableOneResult& result, const std::s
   bars.note = std::to_string(o.runs) + " runs per bar, seed " + std::to_string(o.seed) +
               ", table " + table_path;
   const std::vector<unsigned char> png = DrawBarChart(bars);
-  return {{"table1.md", md.str()},
-          {"table1.json", j.dump(2) + "\n"},
-          {"table1.csv", csv.str()},
-          {"table1.png", std::string(png.begin(), png.end())}};
+  std::vector<ReportFile> files = {{"table1.md", md.str()},
+                                   {"table1.json", j.dump(2) + "\n"},
+                                   {"table1.csv", csv.str()},
+                                   {"table1.png", std::string(png.begin(), png.end())}};
+  if (o.mode == "perception") {
+    // The posterior's calibration over every run of every scenario and
+    // planner, in (scenario, planner, run) order.
+    PosteriorRecords posterior;
+    for (const ScenarioResult& sr : all) {
+      for (const std::vector<RunRecord>& cell : sr.runs) {
+        for (const RunRecord& run : cell) {
+          posterior.pairs.insert(posterior.pairs.end(), run.posterior.pairs.begin(), run.posterior.pairs.end());
+          posterior.declarations.insert(posterior.declarations.end(), run.posterior.declarations.begin(),
+                                        run.posterior.declarations.end());
+        }
+      }
+    }
+    for (ReportFile& f : PosteriorCalibrationFiles(ComputePosteriorCalibration(posterior),
+                                                   "posterior calibration, perception in the loop")) {
+      files.push_back(std::move(f));
+    }
+  }
+  return files;
 }
 
 }  // namespace actsee::evaluate

@@ -20,6 +20,7 @@
 #include "core/catalog.h"
 #include "core/scene.h"
 #include "core/shelf.h"
+#include "evaluate/posterior_calibration.h"
 #include "evaluate/report_directory.h"
 #include "planner/episode.h"
 #include "planner/observation_source.h"
@@ -84,6 +85,9 @@ struct RunRecord {
   double planning_ms = 0.0;
   planner::SearchStatusCounts search_status_steps{};
   std::vector<std::pair<std::string, long long>> source_counts;
+  // In perception mode: the posterior at each step and the declaration
+  // (evaluate/posterior_calibration.h).
+  PosteriorRecords posterior;
 };
 
 struct CellStats {

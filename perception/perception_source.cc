@@ -11,6 +11,10 @@ planner::StepObservation PerceptionSource::Observe(const planner::ObjectSearchMo
   Perception seen = observer_.Observe(world, rng);
   planner::StepObservation out;
   out.readings = seen.observed_table_types;
+  out.p_type.assign(world.num_objects, {});
+  for (const PerceivedCluster& c : seen.clusters) {
+    if (c.tracked >= 0) out.p_type[c.tracked] = c.p_type;
+  }
   const PerceptionCounts& c = seen.counts;
   out.counts = {{"segmentation_failure_steps", c.any_failure() ? 1 : 0},
                 {"merges", c.merges},

@@ -26,6 +26,27 @@ void AddCounts(const StepObservation& seen, EpisodeResult* result) {
   }
 }
 
+// Fuses a look into the belief; with `record`, says per object what it was and did.
+void Fuse(const ObjectSearchModel& model, const SearchState& world, const StepObservation& seen,
+          TypeBelief* belief, LookRecord* record) {
+  if (!record) {
+    belief->Update(world, seen.readings);
+    return;
+  }
+  belief->Update(world, seen.readings, &record->outcomes);
+  record->readings = seen.readings;
+  record->p_type = seen.p_type;
+  const int n = belief->num_objects();
+  for (int o = 0; o < n; ++o) {
+    const TrackedObject& t = world.objects[o];
+    record->view_keys.push_back(model.ViewKeyOf(world, o));
+    record->cells.push_back(t.present ? model.ObservationCell(world, o, t.type) : -1);
+    std::vector<double> p(model.catalog().size());
+    for (int type = 0; type < static_cast<int>(p.size()); ++type) p[type] = belief->Probability(o, type);
+    record->posterior.push_back(std::move(p));
+  }
+}
+
 void CountSearch(const SearchPolicy& policy, EpisodeResult* result, TraceStep* record) {
   const std::optional<SearchStatus> status = policy.last_status();
   if (!status) return;
@@ -46,10 +67,13 @@ EpisodeResult RunEpisode(const ObjectSearchModel& model, const SearchState& trut
   double discount = 1.0;
   TraceStep pending;  // the last step, waiting for its look
   bool has_pending = false;
+  if (options.record_trace) result.prior = TargetProbabilities(belief);
   for (int step = 0;; ++step) {
     const StepObservation seen = source.Observe(model, world, step, rng);
     AddCounts(seen, &result);
-    belief.Update(world, seen.readings);
+    LookRecord* look = nullptr;
+    if (options.record_trace) look = has_pending ? &pending.look : &result.first_look;
+    Fuse(model, world, seen, &belief, look);
     if (has_pending) {
       pending.observed_types = seen.readings;
       pending.p_target = TargetProbabilities(belief);

@@ -25,6 +25,16 @@ struct EpisodeOptions {
   bool record_trace = false;
 };
 
+// What one look did, for traces (issue 13 item 5): per tracked object.
+struct LookRecord {
+  std::vector<int> readings;            // as the source gave them (a table type, kNotSeen, kNoReading)
+  std::vector<ViewKey> view_keys;       // ObjectSearchModel::ViewKeyOf (0: off the shelf)
+  std::vector<int> cells;               // ObservationCell at the object's true type (-1: off the shelf)
+  std::vector<LookOutcome> outcomes;    // what the belief did with each reading
+  std::vector<std::vector<double>> p_type;     // the source's classifier distribution (empty: none)
+  std::vector<std::vector<double>> posterior;  // P(catalog type) per object after the fusion
+};
+
 struct TraceStep {
   int step = 0;
   SearchAction action;
@@ -36,6 +46,7 @@ struct TraceStep {
   std::vector<double> p_target_before;  // per object, when acting
   std::vector<int> observed_types;  // the readings after the action (empty after the last)
   std::vector<double> p_target;     // per object, after the update
+  LookRecord look;                  // the look after the action (empty after the last)
 };
 
 // Steps per SearchStatus, indexed by its value.
@@ -53,6 +64,10 @@ struct EpisodeResult {
   // The source's counts, summed over the looks, in the order first seen.
   std::vector<std::pair<std::string, long long>> source_counts;
   std::vector<TraceStep> trace;
+  // With record_trace: P(target) per object before any look (the prior),
+  // and the first look (before the first action).
+  std::vector<double> prior;
+  LookRecord first_look;
 };
 
 // @pre truth is a valid state of the model (FromScene).

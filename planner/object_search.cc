@@ -26,23 +26,60 @@ constexpr int kBoundEntries = 8192;
 constexpr std::size_t kArenaMoves = std::size_t{1} << 18;
 
 // The view keys of every object of a geometry (ViewKeyOf): SplitMix64 over
-// the object's pose and, in index order, each occluder's index and pose,
-// folded to 16 bits, 0 moved to 1.
-void ComputeViewKeys(const SearchState& s, const RectArray& rects, ViewKey* keys) {
-  const auto pose = [&s](int o) {
-    const TrackedObject& t = s.objects[o];
-    return static_cast<std::uint64_t>(t.i & 15) | (static_cast<std::uint64_t>(t.j & 31) << 4) |
-           (static_cast<std::uint64_t>(t.k & 15) << 9);
-  };
+// the object's shape class and pose and its hidden profile on the back plane, the union of
+// the rectangles in front of it clipped to its own as maximal spans of one
+// height (each edge and height in 1e-4 cm), folded to 16 bits, 0 moved to 1.
+void ComputeViewKeys(const SearchState& s, const RectArray& rects, const std::vector<int>& shape_class,
+                     ViewKey* keys) {
+  const auto quantum = [](double cm) { return static_cast<std::uint64_t>(std::llround(cm * 1e4)); };
   for (int o = 0; o < s.num_objects; ++o) {
     keys[o] = 0;
-    if (!s.objects[o].present) continue;
-    std::uint64_t h = internal::SplitMix64(pose(o) | (std::uint64_t{1} << 20));
+    const TrackedObject& t = s.objects[o];
+    if (!t.present) continue;
+    std::uint64_t h = internal::SplitMix64(static_cast<std::uint64_t>(t.i & 15) |
+                                           (static_cast<std::uint64_t>(t.j & 31) << 4) |
+                                           (static_cast<std::uint64_t>(t.k & 15) << 9) |
+                                           (static_cast<std::uint64_t>(shape_class[t.type]) << 13) |
+                                           (std::uint64_t{1} << 20));
+    const core::BackPlaneRect& self = rects[o];
+    double edges[2 * core::kMaxObjects + 2];
+    int num_edges = 0;
+    edges[num_edges++] = self.y_min_cm;
+    edges[num_edges++] = self.y_max_cm;
+    std::uint32_t hiding = 0;
     for (int q = 0; q < s.num_objects; ++q) {
-      if (q != o && Occludes(rects[q], rects[o])) {
-        h = internal::SplitMix64(h ^ (pose(q) | (static_cast<std::uint64_t>(q + 1) << 13)));
+      if (q == o || !Occludes(rects[q], self)) continue;
+      hiding |= 1u << q;
+      edges[num_edges++] = std::max(self.y_min_cm, rects[q].y_min_cm);
+      edges[num_edges++] = std::min(self.y_max_cm, rects[q].y_max_cm);
+    }
+    std::sort(edges, edges + num_edges);
+    double span_lo = 0.0, span_height = 0.0;
+    bool open = false;
+    const auto close = [&](double hi) {
+      if (open && span_height > 0.0) {
+        h = internal::SplitMix64(h ^ quantum(span_lo));
+        h = internal::SplitMix64(h ^ quantum(hi));
+        h = internal::SplitMix64(h ^ quantum(span_height));
+      }
+    };
+    for (int e = 0; e + 1 < num_edges; ++e) {
+      const double lo = edges[e], hi = edges[e + 1];
+      if (!(hi > lo)) continue;
+      const double mid = 0.5 * (lo + hi);
+      double tallest = 0.0;
+      for (unsigned bits = hiding; bits != 0; bits &= bits - 1) {
+        const core::BackPlaneRect& r = rects[__builtin_ctz(bits)];
+        if (r.y_min_cm <= mid && mid <= r.y_max_cm) tallest = std::max(tallest, std::min(r.height_cm, self.height_cm));
+      }
+      if (!open || tallest != span_height) {
+        close(lo);
+        span_lo = lo;
+        span_height = tallest;
+        open = true;
       }
     }
+    close(self.y_max_cm);
     const auto key = static_cast<ViewKey>((h >> 48) ^ (h >> 16));
     keys[o] = key == 0 ? ViewKey{1} : key;
   }
@@ -496,7 +533,7 @@ ObjectSearchModel::CacheEntry& ObjectSearchModel::Entry(const SearchState& s) co
       entry.region_cells[o] = static_cast<std::int8_t>(core::ObservationCell(
           core::CellScheme::kRegions, occlusion, table_.whole_levels(), table_.region_levels()));
     }
-    ComputeViewKeys(s, rects, entry.views.data());
+    ComputeViewKeys(s, rects, shape_class_, entry.views.data());
   }
   return entry;
 }

@@ -37,7 +37,7 @@ struct TrackedObject {
 
 // One look per view (issue 13, docs/planner.md "One look per view"). An
 // object's view is what the planner's geometry says the camera sees of it:
-// its own pose and the poses of the objects that hide it (OccluderMask).
+// its own pose and which part of it the objects in front hide.
 // At an unchanged view the camera sees the same thing up to sensor noise,
 // so the classifier's reading is nearly fixed: a look at a view already
 // fused carries no new evidence. ViewKey is a 16-bit hash of the view, never
@@ -240,7 +240,8 @@ class ObjectSearchModel {
   std::uint32_t OccluderMask(const SearchState& s, int object) const;
   bool HasTarget(const SearchState& s) const;
   // The key of object o's view in s (ViewMemory): a hash of its pose and
-  // of the index and pose of each object in OccluderMask(s, o); 0 for an
+  // of its hidden profile, the part of its back-plane rectangle that the
+  // objects in front hide (OccluderMask), as spans of one height; 0 for an
   // object off the shelf. Memoised with the geometry's ratios.
   ViewKey ViewKeyOf(const SearchState& s, int object) const;
   // An admissible bound on the value of s with its types known (the

@@ -27,6 +27,9 @@ struct StepObservation {
   // Whatever the source counts (summed over the episode's looks by name in
   // EpisodeResult::source_counts): perception's merges, misses, ...
   std::vector<std::pair<std::string, int>> counts;
+  // Per tracked object, the classifier's distribution over catalog types
+  // behind its reading (perception), for traces; empty when the source has none.
+  std::vector<std::vector<double>> p_type;
 };
 
 class ObservationSource {

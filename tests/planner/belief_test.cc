@@ -30,11 +30,11 @@ TEST(TypeBelief, HandComputedPosterior) {
   belief.Update(s, {pb, -1, -1}, &outcomes);
   EXPECT_EQ(outcomes[0], LookOutcome::kSeenView);
   EXPECT_NEAR(belief.TargetProbability(0), 0.7, 1e-6);
-  // The cylinder one cell nearer the camera: the box's ratio (its level 7)
-  // is the same on the back plane, but its occluder moved, so the view is
-  // new. Seen as pink_blue: 0.3 vs 0.7 / 5 = 0.14.
+  // The box one cell nearer the camera: its ratio (its level 7) is the same
+  // on the back plane, but it moved, so the view is new. Seen as
+  // pink_blue: 0.3 vs 0.7 / 5 = 0.14.
   SearchState nearer = s;
-  nearer.objects[1].i = 10;
+  nearer.objects[0].i = 2;
   ASSERT_NE(model.ViewKeyOf(nearer, 0), model.ViewKeyOf(s, 0));
   belief.Update(nearer, {pb, -1, -1}, &outcomes);
   EXPECT_EQ(outcomes[0], LookOutcome::kFused);

@@ -4,6 +4,7 @@
 #include "planner/object_search.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <random>
 #include <string>
@@ -302,15 +303,18 @@ TEST(Greedy, MakesOnlyMovesWorthMaking) {
   EXPECT_EQ(model.GreedyAction(s, p, 0.111), DeclareFind(0));
 }
 
-// The view key is a function of an object's pose and of the indices and
-// poses of the objects that hide it: on random scenes and walks, two
-// (state, object) pairs with the same of these have the same key, and
-// pairs that differ have different keys but for rare 16-bit collisions.
-TEST(Model, ViewKeysFollowPoseAndOccluders) {
+// The view key is a function of an object's shape, pose and the part of it
+// the objects in front hide on the back plane (the hidden profile: here a
+// list of (y, height) steps at every edge, in 1e-4 cm): on random scenes and
+// walks, two (state, object) pairs with the same shape, pose and profile
+// have the same key, and pairs that differ have different keys but for
+// rare 16-bit collisions.
+TEST(Model, ViewKeysFollowPoseAndHiddenProfile) {
   const ObjectSearchModel model = MakeModel();
   std::mt19937_64 rng(3);
-  std::map<std::vector<int>, ViewKey> key_of_view;
-  int collisions = 0, repeats = 0;
+  std::map<std::vector<long long>, ViewKey> key_of_view;
+  int collisions = 0, repeats = 0, same_profile_other_occluders = 0;
+  std::map<std::vector<long long>, std::vector<int>> occluders_of_view;
   for (int n = 0; n < 60; ++n) {
     SearchState s = model.FromScene(core::RandomScene(model.catalog(), model.shelf(), 17, n));
     for (int step = 0; step < 6; ++step) {
@@ -319,17 +323,44 @@ TEST(Model, ViewKeysFollowPoseAndOccluders) {
           EXPECT_EQ(model.ViewKeyOf(s, o), 0);
           continue;
         }
-        std::vector<int> view = {s.objects[o].i, s.objects[o].j, s.objects[o].k};
+        std::vector<long long> view = {model.ShapeClass(s.objects[o].type), s.objects[o].i, s.objects[o].j,
+                                       s.objects[o].k};
+        const core::BackPlaneRect self = model.RectOf(s, o);
         const std::uint32_t mask = model.OccluderMask(s, o);
+        std::vector<int> occluders;
+        std::vector<double> ys = {self.y_min_cm, self.y_max_cm};
         for (int q = 0; q < s.num_objects; ++q) {
-          if ((mask >> q) & 1u) view.insert(view.end(), {q, s.objects[q].i, s.objects[q].j, s.objects[q].k});
+          if (!((mask >> q) & 1u)) continue;
+          const core::BackPlaneRect r = model.RectOf(s, q);
+          ys.push_back(std::clamp(r.y_min_cm, self.y_min_cm, self.y_max_cm));
+          ys.push_back(std::clamp(r.y_max_cm, self.y_min_cm, self.y_max_cm));
+        }
+        std::sort(ys.begin(), ys.end());
+        double last = -1.0;
+        for (std::size_t e = 0; e + 1 < ys.size(); ++e) {
+          if (!(ys[e + 1] > ys[e])) continue;
+          const double y = 0.5 * (ys[e] + ys[e + 1]);
+          double hidden = 0.0;
+          for (int q = 0; q < s.num_objects; ++q) {
+            const core::BackPlaneRect r = model.RectOf(s, q);
+            if (((mask >> q) & 1u) && r.y_min_cm <= y && y <= r.y_max_cm) {
+              hidden = std::max(hidden, std::min(r.height_cm, self.height_cm));
+            }
+          }
+          if (hidden != last) view.insert(view.end(), {std::llround(ys[e] * 1e4), std::llround(hidden * 1e4)});
+          last = hidden;
+        }
+        for (int q = 0; q < s.num_objects; ++q) {
+          if ((mask >> q) & 1u) occluders.insert(occluders.end(), {q, s.objects[q].i, s.objects[q].j, s.objects[q].k});
         }
         const ViewKey key = model.ViewKeyOf(s, o);
         EXPECT_NE(key, 0);
         auto [it, inserted] = key_of_view.emplace(view, key);
+        auto [seen, first] = occluders_of_view.emplace(view, occluders);
         if (!inserted) {
           ++repeats;
           EXPECT_EQ(it->second, key);
+          same_profile_other_occluders += seen->second != occluders ? 1 : 0;
         }
       }
       const std::vector<MoveEffect> moves = model.UncachedFeasibleMoves(s);
@@ -341,6 +372,7 @@ TEST(Model, ViewKeysFollowPoseAndOccluders) {
   std::map<ViewKey, int> views_of_key;
   for (const auto& [view, key] : key_of_view) collisions += views_of_key[key]++ > 0 ? 1 : 0;
   EXPECT_GT(repeats, 100);  // moves that leave views as they were
+  EXPECT_GT(same_profile_other_occluders, 0);  // an occluder moved without changing what it hides
   EXPECT_GT(key_of_view.size(), 500u);
   // A uniform 16-bit hash collides in about n^2 / 2^17 of n views.
   const double n = static_cast<double>(key_of_view.size());

@@ -42,12 +42,28 @@ TEST(PlanCommand, JsonSummaryAndTrace) {
   }
   std::ifstream in(trace);
   std::string line;
-  int lines = 0;
+  int lines = 0, initial = 0, looks = 0;
   while (std::getline(in, line)) {
     ++lines;
+    if (line.find("\"prior\"") != std::string::npos) {
+      // The run's first line: the prior and the first look.
+      ++initial;
+      EXPECT_NE(line.find("\"prior\":[0.5,0.0,0.0"), std::string::npos) << line;
+      EXPECT_NE(line.find("\"look\":\"fused\""), std::string::npos) << line;
+      continue;
+    }
     EXPECT_NE(line.find("\"p_target\""), std::string::npos);
+    if (line.find("\"look\":[") != std::string::npos) {
+      // The move's look: each object's view key, cell and what the belief did.
+      ++looks;
+      for (const char* key : {"\"view_key\":", "\"cell\":", "\"posterior\":{"}) {
+        EXPECT_NE(line.find(key), std::string::npos) << key << " in " << line;
+      }
+    }
   }
-  EXPECT_EQ(lines, 6);  // 3 runs x (one move + the declaration)
+  EXPECT_EQ(initial, 3);
+  EXPECT_EQ(looks, 3);  // the move's; the declaration has none
+  EXPECT_EQ(lines, 9);  // 3 runs x (the first look, one move, the declaration)
 }
 
 TEST(PlanCommand, BadInputIsOneLineAndExitOne) {

@@ -112,7 +112,9 @@ ObservationTable WeakBoxTable() {
   const core::Catalog catalog = core::Catalog::Default();
   const core::Shelf shelf;
   ObservationTable table = MakeSyntheticTable(catalog, shelf.theta_levels);
-  std::vector<float> pink(catalog.size(), 0.0f), yellow(catalog.size(), 0.025f);
+  // One entry per type and a last one for "not seen" (never).
+  std::vector<float> pink(catalog.size() + 1, 0.0f), yellow(catalog.size() + 1, 0.025f);
+  yellow.back() = 0.0f;
   pink[kPinkBlue] = 0.5f;
   pink[kYellowBlue] = 0.5f;
   yellow[kPinkBlue] = 0.0f;

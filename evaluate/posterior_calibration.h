@@ -1,0 +1,92 @@
+// Calibration of the planner's posterior in the loop (issue 13 item 4): a
+// posterior the planner trusts must be right as often as it says. From the
+// per-step records of the episode loop: binned P(target) at decision time
+// against how often that object was the target (a reliability table and
+// diagram), and, for every declaration made at P >= p, how often it was right.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "evaluate/report_directory.h"
+#include "evaluate/stats.h"
+#include "planner/episode.h"
+#include "planner/object_search.h"
+
+namespace actsee::evaluate {
+
+struct PosteriorCalibrationOptions {
+  int bins = 10;  // equal-width bins of P(target) over [0, 1]
+  // Declarations are counted at P >= each of these.
+  std::vector<double> thresholds{0.5, 0.9, 0.95, 0.99, 0.999};
+  bool IsValid(std::string* why) const;  // names the violated field
+};
+
+// One object's P(target) when the policy acted, and whether it was the target.
+struct PosteriorPair {
+  double p = 0.0;
+  bool target = false;
+};
+
+// One declaration: FIND(i) at P(i), or NONE at P(no target), and whether it
+// was right.
+struct DeclarationRecord {
+  bool none = false;
+  double p = 0.0;
+  bool correct = false;
+};
+
+// What the calibration is computed from; Add* append to it.
+struct PosteriorRecords {
+  std::vector<PosteriorPair> pairs;
+  std::vector<DeclarationRecord> declarations;
+};
+
+// The records of one episode's trace (EpisodeOptions::record_trace): per
+// step, one pair per object on the shelf whose shape class holds the target
+// type (the others are certain not to be it), and the declaration that
+// ended the episode, if any. @pre the trace's p_target_before and
+// world_before are filled (they are when the trace is recorded).
+void AddEpisode(const planner::ObjectSearchModel& model, const planner::EpisodeResult& episode,
+                PosteriorRecords* records);
+
+struct PosteriorBin {
+  double lower = 0.0, upper = 0.0;
+  long long pairs = 0;
+  double mean_p = 0.0;     // mean P(target) of the bin's pairs
+  double frequency = 0.0;  // fraction of them that were the target
+  Interval interval;       // Wilson 95% interval of the frequency
+};
+
+struct DeclarationRow {
+  double threshold = 0.0;
+  std::string kind;  // "find", "none" or "all"
+  long long declarations = 0;
+  long long right = 0;
+  double rate = 0.0;  // right / declarations; 0 when there are none
+  Interval interval;  // Wilson 95%
+};
+
+struct PosteriorCalibration {
+  std::vector<PosteriorBin> bins;
+  std::vector<DeclarationRow> declarations;  // per threshold: find, none, all
+  long long pairs = 0;
+  double brier = 0.0;  // mean (P - target)^2 over the pairs; 0 when there are none
+  // Expected calibration error: sum over bins of pairs / total |mean_p - frequency|.
+  double ece = 0.0;
+};
+
+// @throws InputError when the options are invalid or a record's P is not in [0, 1].
+PosteriorCalibration ComputePosteriorCalibration(const PosteriorRecords& records,
+                                                 const PosteriorCalibrationOptions& options = {});
+
+// CSV texts (a header line, then one row per bin or declaration row).
+std::string PosteriorReliabilityCsv(const PosteriorCalibration& c);
+std::string PosteriorDeclarationsCsv(const PosteriorCalibration& c);
+
+// posterior_reliability.csv, posterior_declarations.csv and
+// posterior_reliability.png (its title `title`), for a report directory.
+std::vector<ReportFile> PosteriorCalibrationFiles(const PosteriorCalibration& c, const std::string& title);
+
+}  // namespace actsee::evaluate
