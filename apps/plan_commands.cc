@@ -68,15 +68,56 @@ int ParseBudget(const std::string& flag, const std::string& text) {
   return static_cast<int>(value);
 }
 
-nlohmann::ordered_json TraceLine(int run, const planner::TraceStep& t, const std::vector<std::string>& type_names) {
-  nlohmann::ordered_json observed = nlohmann::ordered_json::array();
-  for (int o : t.observed_types) {
-    observed.push_back(o >= 0 ? nlohmann::ordered_json(type_names[o]) : nlohmann::ordered_json());
+// A reading in a trace: the table type's name, "not_seen", or null (no reading).
+nlohmann::ordered_json ReadingJson(int reading, const planner::ObservationTable& table) {
+  if (reading >= 0) return table.type_names()[reading];
+  if (reading == planner::kNotSeen) return "not_seen";
+  return nullptr;
+}
+
+// What a look was and did, per object (issue 13 item 5): the reading, the
+// view key and observation cell, whether the belief fused it, the
+// classifier's probabilities (perception) and the posterior after it.
+nlohmann::ordered_json LookJson(const planner::LookRecord& look, const core::Catalog& catalog,
+                                const planner::ObservationTable& table) {
+  nlohmann::ordered_json objects = nlohmann::ordered_json::array();
+  for (std::size_t o = 0; o < look.readings.size() && o < look.outcomes.size(); ++o) {
+    nlohmann::ordered_json entry = {{"reading", ReadingJson(look.readings[o], table)},
+                                    {"view_key", look.view_keys[o]},
+                                    {"cell", look.cells[o]},
+                                    {"look", planner::LookOutcomeName(look.outcomes[o])}};
+    if (o < look.p_type.size() && !look.p_type[o].empty()) {
+      nlohmann::ordered_json svm = nlohmann::ordered_json::object();
+      for (std::size_t t = 0; t < look.p_type[o].size() && static_cast<int>(t) < catalog.size(); ++t) {
+        svm[catalog.type(static_cast<int>(t)).name] = look.p_type[o][t];
+      }
+      entry["svm_p"] = std::move(svm);
+    }
+    nlohmann::ordered_json posterior = nlohmann::ordered_json::object();
+    for (std::size_t t = 0; t < look.posterior[o].size(); ++t) {
+      if (look.posterior[o][t] > 0.0) posterior[catalog.type(static_cast<int>(t)).name] = look.posterior[o][t];
+    }
+    entry["posterior"] = std::move(posterior);
+    objects.push_back(std::move(entry));
   }
+  return objects;
+}
+
+// The run's first line: the prior and the first look, before any action.
+nlohmann::ordered_json InitialTraceLine(int run, const planner::EpisodeResult& r, const core::Catalog& catalog,
+                                        const planner::ObservationTable& table) {
+  return {{"run", run}, {"step", nullptr}, {"prior", r.prior}, {"look", LookJson(r.first_look, catalog, table)}};
+}
+
+nlohmann::ordered_json TraceLine(int run, const planner::TraceStep& t, const core::Catalog& catalog,
+                                 const planner::ObservationTable& table) {
+  nlohmann::ordered_json observed = nlohmann::ordered_json::array();
+  for (int o : t.observed_types) observed.push_back(ReadingJson(o, table));
   nlohmann::ordered_json line = {{"run", run},         {"step", t.step},       {"action", planner::ActionName(t.action)},
                                  {"reward", t.reward}, {"observed", observed}, {"p_target", t.p_target},
                                  {"planning_ms", t.planning_ms}};
   if (!t.search_status.empty()) line["search_status"] = t.search_status;
+  if (!t.look.outcomes.empty()) line["look"] = LookJson(t.look, catalog, table);
   return line;
 }
 
@@ -123,7 +164,7 @@ void RunPlan(const PlanArgs& args) {
   runs_options.record_trace = !args.trace_path.empty();
   const core::Scene scene = yaml::LoadScene(args.scenario, catalog, shelf);
   planner::ObservationTable table = planner::LoadTableArgument(args.table, catalog, shelf.theta_levels);
-  const std::vector<std::string> type_names = table.type_names();
+  const planner::ObservationTable trace_table = table;  // the trace names readings after RunPlanRuns has the table
 
   std::unique_ptr<PerceptionPlan> perception;
   const auto make_perception = [&](const planner::ObjectSearchModel& model) {
@@ -142,8 +183,11 @@ void RunPlan(const PlanArgs& args) {
   std::ostringstream trace;
   for (std::size_t run = 0; run < s.episodes.size(); ++run) {
     steps += s.episodes[run].steps;
+    if (runs_options.record_trace) {
+      trace << InitialTraceLine(static_cast<int>(run), s.episodes[run], catalog, trace_table).dump() << "\n";
+    }
     for (const planner::TraceStep& t : s.episodes[run].trace) {
-      trace << TraceLine(static_cast<int>(run), t, type_names).dump() << "\n";
+      trace << TraceLine(static_cast<int>(run), t, catalog, trace_table).dump() << "\n";
     }
   }
   if (!args.trace_path.empty()) WriteFileAtomically(args.trace_path, trace.str());

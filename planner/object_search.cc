@@ -24,8 +24,67 @@ constexpr int kCacheEntries = 8192;
 constexpr int kMovesEntries = 8192;
 constexpr int kBoundEntries = 8192;
 constexpr std::size_t kArenaMoves = std::size_t{1} << 18;
-constexpr int kNoObservation = 0xF;
-constexpr int kNotSeenCode = 0xE;  // a reading of kNotSeen in an observation key
+
+// The view keys of every object of a geometry (ViewKeyOf): SplitMix64 over
+// the object's shape class and pose and its hidden profile on the back plane, the union of
+// the rectangles in front of it clipped to its own as maximal spans of one
+// height (each edge and height in 1e-4 cm), folded to 16 bits, 0 moved to 1.
+void ComputeViewKeys(const SearchState& s, const RectArray& rects, const std::vector<int>& shape_class,
+                     ViewKey* keys) {
+  const auto quantum = [](double cm) { return static_cast<std::uint64_t>(std::llround(cm * 1e4)); };
+  for (int o = 0; o < s.num_objects; ++o) {
+    keys[o] = 0;
+    const TrackedObject& t = s.objects[o];
+    if (!t.present) continue;
+    std::uint64_t h = internal::SplitMix64(static_cast<std::uint64_t>(t.i & 15) |
+                                           (static_cast<std::uint64_t>(t.j & 31) << 4) |
+                                           (static_cast<std::uint64_t>(t.k & 15) << 9) |
+                                           (static_cast<std::uint64_t>(shape_class[t.type]) << 13) |
+                                           (std::uint64_t{1} << 20));
+    const core::BackPlaneRect& self = rects[o];
+    double edges[2 * core::kMaxObjects + 2];
+    int num_edges = 0;
+    edges[num_edges++] = self.y_min_cm;
+    edges[num_edges++] = self.y_max_cm;
+    std::uint32_t hiding = 0;
+    for (int q = 0; q < s.num_objects; ++q) {
+      if (q == o || !Occludes(rects[q], self)) continue;
+      hiding |= 1u << q;
+      edges[num_edges++] = std::max(self.y_min_cm, rects[q].y_min_cm);
+      edges[num_edges++] = std::min(self.y_max_cm, rects[q].y_max_cm);
+    }
+    std::sort(edges, edges + num_edges);
+    double span_lo = 0.0, span_height = 0.0;
+    bool open = false;
+    const auto close = [&](double hi) {
+      if (open && span_height > 0.0) {
+        h = internal::SplitMix64(h ^ quantum(span_lo));
+        h = internal::SplitMix64(h ^ quantum(hi));
+        h = internal::SplitMix64(h ^ quantum(span_height));
+      }
+    };
+    for (int e = 0; e + 1 < num_edges; ++e) {
+      const double lo = edges[e], hi = edges[e + 1];
+      if (!(hi > lo)) continue;
+      const double mid = 0.5 * (lo + hi);
+      double tallest = 0.0;
+      for (unsigned bits = hiding; bits != 0; bits &= bits - 1) {
+        const core::BackPlaneRect& r = rects[__builtin_ctz(bits)];
+        if (r.y_min_cm <= mid && mid <= r.y_max_cm) tallest = std::max(tallest, std::min(r.height_cm, self.height_cm));
+      }
+      if (!open || tallest != span_height) {
+        close(lo);
+        span_lo = lo;
+        span_height = tallest;
+        open = true;
+      }
+    }
+    close(self.y_max_cm);
+    const auto key = static_cast<ViewKey>((h >> 48) ^ (h >> 16));
+    keys[o] = key == 0 ? ViewKey{1} : key;
+  }
+}
+
 }  // namespace
 
 SearchAction MoveInside(int object, int i, int j) {
@@ -76,10 +135,10 @@ ObjectSearchModel::ObjectSearchModel(core::Catalog catalog, core::Shelf shelf, O
     throw InputError("observation table: " + std::to_string(table_.theta_levels()) +
                      " orientation levels, the shelf has " + std::to_string(shelf_.theta_levels));
   }
-  if (table_.num_types() > kNotSeenCode) {
+  if (table_.num_types() > kMaxTableTypes) {
     throw InputError("observation table: " + std::to_string(table_.num_types()) +
                      " types, the planner packs a reading into 4 bits and handles at most " +
-                     std::to_string(kNotSeenCode));
+                     std::to_string(kMaxTableTypes));
   }
   if (shelf_.cells_x > 16 || shelf_.cells_y > 32 || shelf_.theta_levels > 16) {
     // KeyOf packs a cell into 4 + 5 bits and an orientation into 4.
@@ -262,6 +321,11 @@ std::uint32_t ObjectSearchModel::OccluderMask(const SearchState& s, int object) 
   return mask;
 }
 
+ViewKey ObjectSearchModel::ViewKeyOf(const SearchState& s, int object) const {
+  if (object < 0 || object >= s.num_objects) return 0;
+  return Entry(s).views[object];
+}
+
 bool ObjectSearchModel::HasTarget(const SearchState& s) const {
   for (int o = 0; o < s.num_objects; ++o) {
     if (s.objects[o].present && s.objects[o].type == target_type_) return true;
@@ -424,6 +488,7 @@ void ObjectSearchModel::ComputeFeasibleMoves(const SearchState& s, const double*
         e.occludes = occludes;
         // Only objects the moved one hid before or hides now can change.
         const std::uint32_t hides_now = behind & overlap[j];
+        e.views = static_cast<std::uint8_t>((1u << o) | occludes | hides_now);
         for (std::uint32_t bits = hides_now | occludes; bits != 0; bits &= bits - 1) {
           const int q = __builtin_ctz(bits);
           e.reduction[q] = static_cast<float>(before[q] - ((hides_now >> q) & 1u ? RatioOf(after, n, q) : without[q]));
@@ -436,6 +501,7 @@ void ObjectSearchModel::ComputeFeasibleMoves(const SearchState& s, const double*
     out.action = MoveOutside(o);
     out.reward = core::kRewardMoveOutside;
     out.occludes = occludes;
+    out.views = static_cast<std::uint8_t>((1u << o) | occludes);
     for (int q = 0; q < n; ++q) {
       out.reduction[q] = q == o ? 0.0f : static_cast<float>(before[q] - without[q]);
       if (out.reduction[q] != 0.0f) out.changes |= static_cast<std::uint8_t>(1u << q);
@@ -467,6 +533,7 @@ ObjectSearchModel::CacheEntry& ObjectSearchModel::Entry(const SearchState& s) co
       entry.region_cells[o] = static_cast<std::int8_t>(core::ObservationCell(
           core::CellScheme::kRegions, occlusion, table_.whole_levels(), table_.region_levels()));
     }
+    ComputeViewKeys(s, rects, shape_class_, entry.views.data());
   }
   return entry;
 }
@@ -627,13 +694,17 @@ StepResult ObjectSearchModel::Step(SearchState& s, std::uint64_t random, const S
   }
   const CacheEntry& entry = next ? *next : Entry(s);
   std::uint64_t key = 0;
+  s.views.fresh = 0;
   for (int o = 0; o < s.num_objects; ++o) {
     const TrackedObject& t = s.objects[o];
-    std::uint64_t code = kNoObservation;
-    if (t.present && IsAmbiguous(t.type)) {
-      const double u = internal::UnitDouble(internal::SplitMix64(random + 0x632BE59BD9B4E019ULL * (o + 1)));
-      const int reading = table_.Sample(table_type_[t.type], t.k, CellOf(entry, o, t.type), u);
-      code = static_cast<std::uint64_t>(reading == kNotSeen ? kNotSeenCode : reading);
+    std::uint64_t code = kNoReadingCode;
+    if (t.present && s.views.Record(o, entry.views[o]) == LookVerdict::kFresh) {
+      s.views.fresh |= static_cast<std::uint8_t>(1u << o);
+      if (IsAmbiguous(t.type)) {
+        const double u = internal::UnitDouble(internal::SplitMix64(random + 0x632BE59BD9B4E019ULL * (o + 1)));
+        const int reading = table_.Sample(table_type_[t.type], t.k, CellOf(entry, o, t.type), u);
+        code = static_cast<std::uint64_t>(reading == kNotSeen ? kNotSeenCode : reading);
+      }
     }
     key |= code << (4 * o);
   }
@@ -648,11 +719,11 @@ double ObjectSearchModel::ObservationProbability(const SearchState& next, const 
   for (int o = 0; o < next.num_objects; ++o) {
     const TrackedObject& t = next.objects[o];
     const int code = static_cast<int>((observation >> (4 * o)) & 0xF);
-    if (!(t.present && IsAmbiguous(t.type))) {
-      if (code != kNoObservation) return 0.0;
+    if (!(t.present && IsAmbiguous(t.type) && ((next.views.fresh >> o) & 1u))) {
+      if (code != kNoReadingCode) return 0.0;
       continue;
     }
-    if (code >= table_.num_types() && code != kNotSeenCode) return 0.0;
+    if (code == kNoReadingCode || (code >= table_.num_types() && code != kNotSeenCode)) return 0.0;
     p *= table_.Probability(table_type_[t.type], t.k, CellOf(entry, o, t.type),
                             code == kNotSeenCode ? kNotSeen : code);
   }
@@ -711,20 +782,40 @@ SearchAction ObjectSearchModel::GreedyAction(const SearchState& s, const double*
   const bool best_movable = best >= 0 && IsMovable(s, best);
   if (best_movable && p_target[best] >= options_.declare_probability) return DeclareFind(best);
   const MoveList moves = FeasibleMoves(s);
-  if (!moves.empty()) {
-    int chosen = 0;
-    double chosen_u = Utility(moves[0], p_target);
-    for (int m = 1; m < static_cast<int>(moves.size()); ++m) {
-      const double u = Utility(moves[m], p_target);
-      if (u > chosen_u) {
-        chosen_u = u;
-        chosen = m;
-      }
+  int chosen = -1;
+  double chosen_u = 0.0;
+  for (int m = 0; m < static_cast<int>(moves.size()); ++m) {
+    const double u = Utility(moves[m], p_target);
+    // WorthMaking last: it may look at the geometry the move leads to.
+    if ((chosen < 0 || u > chosen_u) && WorthMaking(s, moves[m], p_target)) {
+      chosen_u = u;
+      chosen = m;
     }
-    return moves[chosen].action;
   }
+  if (chosen >= 0) return moves[chosen].action;
   if (best_movable && p_target[best] >= p_none) return DeclareFind(best);
   return DeclareNone();
+}
+
+bool ObjectSearchModel::WorthMaking(const SearchState& s, const MoveEffect& move, const double* p_target) const {
+  for (unsigned bits = move.changes; bits != 0; bits &= bits - 1) {
+    if (move.reduction[__builtin_ctz(bits)] > 0.0f) return true;
+  }
+  unsigned open = 0;
+  for (unsigned bits = move.views; bits != 0; bits &= bits - 1) {
+    const int q = __builtin_ctz(bits);
+    if (p_target[q] > 0.0 && p_target[q] < 1.0) open |= 1u << q;
+  }
+  if (open == 0) return false;
+  SearchState next = s;
+  double reward = 0.0;
+  Apply(next, move.action, &reward);
+  const CacheEntry& entry = Entry(next);
+  for (; open != 0; open &= open - 1) {
+    const int q = __builtin_ctz(open);
+    if (next.objects[q].present && s.views.Classify(q, entry.views[q]) == LookVerdict::kFresh) return true;
+  }
+  return false;
 }
 
 void ObjectSearchModel::Actions(const ParticleView<SearchState>& particles,
