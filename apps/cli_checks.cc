@@ -8,6 +8,7 @@
 #include <system_error>
 #include <vector>
 
+#include "core/error.h"
 #include "core/output_paths.h"
 
 namespace actsee::apps {
@@ -86,6 +87,23 @@ void CheckOutputsApart(const CLI::App& cmd, std::initializer_list<const char*> o
     }
   }
   for (const NamedPath& out : outs) CheckOutputApart(out, ins);
+}
+
+int ParseBudgetCount(const std::string& flag, const std::string& text) {
+  std::size_t used = 0;
+  long value = 0;
+  try {
+    value = std::stol(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || text.empty()) {
+    throw InputError(flag + ": expected a whole number, got '" + text + "'");
+  }
+  if (value < 1 || value > 100000000) {
+    throw InputError(flag + ": must be between 1 and 100000000, got " + text);
+  }
+  return static_cast<int>(value);
 }
 
 }  // namespace actsee::apps

@@ -38,4 +38,9 @@ void RefuseDirectories(CLI::App& cmd, std::initializer_list<const char*> options
 // input. Call it first thing in the command's callback.
 void CheckOutputsApart(const CLI::App& cmd, std::initializer_list<const char*> outputs);
 
+// A budget or pool size given as text (--trials, --time-ms, --max-nodes of
+// plan and benchmark): a whole number in 1..100000000.
+// @throws InputError naming the flag and the text.
+int ParseBudgetCount(const std::string& flag, const std::string& text);
+
 }  // namespace actsee::apps

@@ -70,19 +70,6 @@ struct BenchmarkMergeArgs {
   std::vector<std::string> shards;
 };
 
-int ParseCount(const std::string& flag, const std::string& text) {
-  std::size_t used = 0;
-  long value = 0;
-  try {
-    value = std::stol(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || text.empty()) throw InputError(flag + ": expected a whole number, got '" + text + "'");
-  if (value < 1 || value > 100000000) throw InputError(flag + ": must be between 1 and 100000000, got " + text);
-  return static_cast<int>(value);
-}
-
 // What shards of one run must share besides the harness's settings.
 evaluate::ShardContext ShardContextOf(const BenchmarkArgs& a) {
   return {{"catalog", a.world.catalog_path},
@@ -108,10 +95,10 @@ void RunBenchmark(const BenchmarkArgs& args) {
   if (!args.trials.empty() && !args.time_ms.empty()) throw InputError("--trials and --time-ms: give one budget, not both");
   if (!args.time_ms.empty()) {
     despot.max_trials.reset();
-    despot.time_per_step = std::chrono::milliseconds(ParseCount("--time-ms", args.time_ms));
+    despot.time_per_step = std::chrono::milliseconds(ParseBudgetCount("--time-ms", args.time_ms));
   }
-  if (!args.trials.empty()) despot.max_trials = ParseCount("--trials", args.trials);
-  if (!args.max_nodes.empty()) options.policy.max_nodes = ParseCount("--max-nodes", args.max_nodes);
+  if (!args.trials.empty()) despot.max_trials = ParseBudgetCount("--trials", args.trials);
+  if (!args.max_nodes.empty()) options.policy.max_nodes = ParseBudgetCount("--max-nodes", args.max_nodes);
   if (args.scenarios_k > 0) despot.num_scenarios = args.scenarios_k;
   if (args.depth > 0) despot.max_depth = args.depth;
   if (!args.shard.empty()) options.shard = evaluate::ParseShard(args.shard);

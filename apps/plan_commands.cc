@@ -51,23 +51,6 @@ struct PlanArgs {
   PerceptionPlanArgs perception;  // --perception models/ (apps/perception_plan.h)
 };
 
-int ParseBudget(const std::string& flag, const std::string& text) {
-  std::size_t used = 0;
-  long value = 0;
-  try {
-    value = std::stol(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || text.empty()) {
-    throw InputError(flag + ": expected a whole number, got '" + text + "'");
-  }
-  if (value < 1 || value > 100000000) {
-    throw InputError(flag + ": must be between 1 and 100000000, got " + text);
-  }
-  return static_cast<int>(value);
-}
-
 nlohmann::ordered_json TraceLine(int run, const planner::TraceStep& t, const std::vector<std::string>& type_names) {
   nlohmann::ordered_json observed = nlohmann::ordered_json::array();
   for (int o : t.observed_types) {
@@ -105,12 +88,12 @@ void RunPlan(const PlanArgs& args) {
     throw InputError("--trials and --time-ms: give one budget, not both");
   }
   if (!args.trials.empty()) {
-    planner_options.trials = ParseBudget("--trials", args.trials);
+    planner_options.trials = ParseBudgetCount("--trials", args.trials);
   } else if (!args.time_ms.empty()) {
-    planner_options.time_ms = ParseBudget("--time-ms", args.time_ms);
+    planner_options.time_ms = ParseBudgetCount("--time-ms", args.time_ms);
   }
   if (!args.max_nodes.empty()) {
-    const int nodes = ParseBudget("--max-nodes", args.max_nodes);
+    const int nodes = ParseBudgetCount("--max-nodes", args.max_nodes);
     if (nodes > planner::kMaxNodePool) {
       throw InputError("--max-nodes: at most " + std::to_string(planner::kMaxNodePool) + ", got " + args.max_nodes);
     }
