@@ -25,17 +25,15 @@ constexpr int kMovesEntries = 8192;
 constexpr int kBoundEntries = 8192;
 constexpr std::size_t kArenaMoves = std::size_t{1} << 18;
 
-// The view keys of every object of a geometry (ViewKeyOf): SplitMix64 over
+// The view key of object o in a geometry (ViewKeyOf; 0 when o is gone): SplitMix64 over
 // the object's shape class and pose and its hidden profile on the back plane, the union of
 // the rectangles in front of it clipped to its own as maximal spans of one
 // height (each edge and height in 1e-4 cm), folded to 16 bits, 0 moved to 1.
-void ComputeViewKeys(const SearchState& s, const RectArray& rects, const std::vector<int>& shape_class,
-                     ViewKey* keys) {
+ViewKey ObjectViewKey(const SearchState& s, const RectArray& rects, const std::vector<int>& shape_class, int o) {
   const auto quantum = [](double cm) { return static_cast<std::uint64_t>(std::llround(cm * 1e4)); };
-  for (int o = 0; o < s.num_objects; ++o) {
-    keys[o] = 0;
+  {
     const TrackedObject& t = s.objects[o];
-    if (!t.present) continue;
+    if (!t.present) return 0;
     std::uint64_t h = internal::SplitMix64(static_cast<std::uint64_t>(t.i & 15) |
                                            (static_cast<std::uint64_t>(t.j & 31) << 4) |
                                            (static_cast<std::uint64_t>(t.k & 15) << 9) |
@@ -81,8 +79,13 @@ void ComputeViewKeys(const SearchState& s, const RectArray& rects, const std::ve
     }
     close(self.y_max_cm);
     const auto key = static_cast<ViewKey>((h >> 48) ^ (h >> 16));
-    keys[o] = key == 0 ? ViewKey{1} : key;
+    return key == 0 ? ViewKey{1} : key;
   }
+}
+
+void ComputeViewKeys(const SearchState& s, const RectArray& rects, const std::vector<int>& shape_class,
+                     ViewKey* keys) {
+  for (int o = 0; o < s.num_objects; ++o) keys[o] = ObjectViewKey(s, rects, shape_class, o);
 }
 
 }  // namespace
@@ -413,6 +416,20 @@ ObjectSearchModel::GeometryKey ObjectSearchModel::KeyOf(const SearchState& s) co
   return key;
 }
 
+void ObjectSearchModel::RecordNextViews(const SearchState& s, MoveEffect* move) const {
+  // The geometry after the move, built the way Step builds it (Apply, then
+  // FillRects), so that these keys are Entry(next).views to the bit.
+  SearchState next = s;
+  double reward = 0.0;
+  Apply(next, move->action, &reward);
+  RectArray rects;
+  FillRects(next, &rects);
+  for (unsigned bits = move->views; bits != 0; bits &= bits - 1) {
+    const int q = __builtin_ctz(bits);
+    move->next_views[q] = ObjectViewKey(next, rects, shape_class_, q);
+  }
+}
+
 void ObjectSearchModel::ComputeFeasibleMoves(const SearchState& s, const double* before,
                                              std::vector<MoveEffect>* moves) const {
   moves->clear();
@@ -494,6 +511,7 @@ void ObjectSearchModel::ComputeFeasibleMoves(const SearchState& s, const double*
           e.reduction[q] = static_cast<float>(before[q] - ((hides_now >> q) & 1u ? RatioOf(after, n, q) : without[q]));
           if (e.reduction[q] != 0.0f) e.changes |= static_cast<std::uint8_t>(1u << q);
         }
+        RecordNextViews(s, &e);
         moves->push_back(e);
       }
     }
@@ -506,6 +524,7 @@ void ObjectSearchModel::ComputeFeasibleMoves(const SearchState& s, const double*
       out.reduction[q] = q == o ? 0.0f : static_cast<float>(before[q] - without[q]);
       if (out.reduction[q] != 0.0f) out.changes |= static_cast<std::uint8_t>(1u << q);
     }
+    RecordNextViews(s, &out);
     moves->push_back(out);
   }
 }
@@ -801,19 +820,13 @@ bool ObjectSearchModel::WorthMaking(const SearchState& s, const MoveEffect& move
   for (unsigned bits = move.changes; bits != 0; bits &= bits - 1) {
     if (move.reduction[__builtin_ctz(bits)] > 0.0f) return true;
   }
-  unsigned open = 0;
+  // A view the move changes buys a look only if it is new to the memory
+  // and the object's type is still open. next_views is 0 for an object the
+  // move takes off the shelf (no look).
   for (unsigned bits = move.views; bits != 0; bits &= bits - 1) {
     const int q = __builtin_ctz(bits);
-    if (p_target[q] > 0.0 && p_target[q] < 1.0) open |= 1u << q;
-  }
-  if (open == 0) return false;
-  SearchState next = s;
-  double reward = 0.0;
-  Apply(next, move.action, &reward);
-  const CacheEntry& entry = Entry(next);
-  for (; open != 0; open &= open - 1) {
-    const int q = __builtin_ctz(open);
-    if (next.objects[q].present && s.views.Classify(q, entry.views[q]) == LookVerdict::kFresh) return true;
+    if (!(p_target[q] > 0.0 && p_target[q] < 1.0) || move.next_views[q] == 0) continue;
+    if (s.views.Classify(q, move.next_views[q]) == LookVerdict::kFresh) return true;
   }
   return false;
 }

@@ -160,6 +160,10 @@ struct MoveEffect {
   // Bit q: the move changes q's view (ViewKeyOf): q is the moved object, or
   // the moved object hides q before or after the move.
   std::uint8_t views = 0;
+  // For each bit q of views: q's view key after the move (ViewKeyOf of the
+  // geometry the move leads to; 0 if q leaves the shelf), so that asking
+  // whether a move buys a fresh look needs no geometry (WorthMaking).
+  std::array<ViewKey, core::kMaxObjects> next_views{};
 };
 
 // A read-only view of a geometry's feasible moves (ObjectSearchModel::
@@ -360,6 +364,7 @@ class ObjectSearchModel {
   // before: s's occlusion ratios (its cache entry's).
   void ComputeFeasibleMoves(const SearchState& s, const double* before, std::vector<MoveEffect>* moves) const;
   void FillRects(const SearchState& s, std::array<core::BackPlaneRect, core::kMaxObjects>* rects) const;
+  void RecordNextViews(const SearchState& s, MoveEffect* move) const;
   double PaperUpperBound(const SearchState& s) const;
   double OutOnlyValue(const SearchState& s) const;
   // Memo of the particle bounds by (geometry, target objects): both are

@@ -1,6 +1,6 @@
 // The object-search model's memos and shortcuts change only the time, never
 // a result: on random scenes and random walks from them, the memoised
-// feasible moves equal the ones computed afresh and the action filter's
+// feasible moves (with the view keys they lead to) equal the ones computed afresh and the action filter's
 // verdicts cell by cell; the utility equals the plain sum over every object;
 // the memoised bounds equal their values computed afresh; and Step, whose
 // last move is memoised, agrees with a model that never hits its memo.
@@ -53,7 +53,7 @@ bool SameState(const SearchState& a, const SearchState& b) {
 bool SameEffect(const MoveEffect& a, const MoveEffect& b) {
   return a.action == b.action && a.action.kind == b.action.kind && a.reward == b.reward &&
          std::memcmp(a.reduction.data(), b.reduction.data(), sizeof a.reduction) == 0 &&
-         a.occludes == b.occludes && a.changes == b.changes && a.views == b.views;
+         a.occludes == b.occludes && a.changes == b.changes && a.views == b.views && a.next_views == b.next_views;
 }
 
 std::vector<double> CoreRatios(const ObjectSearchModel& model, const SearchState& s) {
@@ -107,6 +107,19 @@ TEST(ModelMemo, FeasibleMovesEqualTheFilterAndCoresRatiosOnRandomScenes) {
       double reward = 0.0;
       model.Apply(after, e.action, &reward);
       EXPECT_EQ(e.reward, reward);
+      // The view keys the move records are those of the geometry it leads
+      // to (0 for an object it takes off the shelf), and every view the move
+      // changes is among them.
+      for (int q = 0; q < s.num_objects; ++q) {
+        const bool listed = (e.views >> q) & 1u;
+        if (listed) {
+          EXPECT_EQ(e.next_views[q], after.objects[q].present ? model.ViewKeyOf(after, q) : ViewKey{0})
+              << ActionName(e.action) << " object " << q;
+        } else {
+          EXPECT_EQ(e.next_views[q], ViewKey{0});
+          if (s.objects[q].present) EXPECT_EQ(model.ViewKeyOf(after, q), model.ViewKeyOf(s, q)) << q;
+        }
+      }
       const std::vector<double> ratios = CoreRatios(model, after);
       for (int q = 0; q < core::kMaxObjects; ++q) {
         const double expected_reduction = q == e.action.object ? 0.0 : before[q] - ratios[q];
