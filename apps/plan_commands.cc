@@ -256,8 +256,8 @@ void AddPlanCommands(CLI::App& app) {
   plan->add_option("--rollout", args->rollout,
                    "DESPOT default-policy steps per rollout (default " + std::to_string(args->rollout) + ")");
   plan->add_option("--expand", args->expand,
-                   "moves a DESPOT node expands: 0 every feasible move (default), N the top N by utility "
-                   "(10: the paper's setting)");
+                   "moves a DESPOT node expands: 0 every feasible move at the root and the top 10 worth making "
+                   "below it (default), N the top N by utility at every node (10: the paper's setting)");
   plan->add_option("--step-cap", args->step_cap, "steps after which a run is cut off (default 30)");
   plan->add_flag("--json", args->json, "print one JSON object on stdout");
   plan->add_option("--trace", args->trace_path,

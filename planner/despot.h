@@ -26,6 +26,9 @@
 //                                 std::uint64_t observation) const;
 //   void Actions(const ParticleView<State>& particles,
 //                std::vector<Action>* actions) const;  // actions to expand
+//       (or, detected at compile time, the same with the node's depth:
+//       Actions(particles, depth, actions), so that a model may expand
+//       the root more widely than the nodes below it)
 //   Action DefaultAction(const ParticleView<State>& particles) const;
 //       the default (rollout) policy; sees only the particle set, which the
 //       observations so far have filtered, never a hidden true state.
@@ -173,6 +176,14 @@ struct HasDefaultPolicyValue<
                std::declval<const ParticleView<typename Model::State>&>(),
                std::declval<const ScenarioWords&>(), std::declval<typename Model::Action*>()))>>
     : std::true_type {};
+// Whether Model has the optional Actions(particles, depth, actions).
+template <class Model, class = void>
+struct HasDepthActions : std::false_type {};
+template <class Model>
+struct HasDepthActions<
+    Model, std::void_t<decltype(std::declval<const Model&>().Actions(
+               std::declval<const ParticleView<typename Model::State>&>(), 0,
+               std::declval<std::vector<typename Model::Action>*>()))>> : std::true_type {};
 }  // namespace internal
 
 template <class Model>
@@ -548,7 +559,11 @@ class Despot {
   TrialEnd Expand(int v) {
     if (!StoreParticles(v)) return TrialEnd::kMemoryFull;
     actions_.clear();
-    model_.Actions(Particles(v), &actions_);
+    if constexpr (internal::HasDepthActions<Model>::value) {
+      model_.Actions(Particles(v), vnodes_[v].depth, &actions_);
+    } else {
+      model_.Actions(Particles(v), &actions_);
+    }
     if (actions_.empty()) return TrialEnd::kNoActions;
     const int num_actions = static_cast<int>(actions_.size());
     if (num_qnodes_ + num_actions > options_.max_action_nodes) return TrialEnd::kMemoryFull;

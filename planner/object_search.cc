@@ -134,6 +134,11 @@ ObjectSearchModel::ObjectSearchModel(core::Catalog catalog, core::Shelf shelf, O
       table_(std::move(table)),
       target_type_(target_type),
       options_(options) {
+  if (options_.max_expanded_moves < 0 || options_.max_expanded_moves_below_root < 0) {
+    throw InputError("planner options: max_expanded_moves and max_expanded_moves_below_root must be >= 0, got " +
+                     std::to_string(options_.max_expanded_moves) + " and " +
+                     std::to_string(options_.max_expanded_moves_below_root));
+  }
   if (table_.theta_levels() != shelf_.theta_levels) {
     throw InputError("observation table: " + std::to_string(table_.theta_levels()) +
                      " orientation levels, the shelf has " + std::to_string(shelf_.theta_levels));
@@ -772,14 +777,29 @@ void TargetProbabilities(const ObjectSearchModel& model, const ParticleView<Sear
 
 void ObjectSearchModel::ExpandedActions(const SearchState& s, const double* p_target, double p_none,
                                         std::vector<SearchAction>* actions) const {
+  RankedActions(s, p_target, p_none, options_.max_expanded_moves, false, actions);
+}
+
+void ObjectSearchModel::ExpandedActionsBelowRoot(const SearchState& s, const double* p_target, double p_none,
+                                                 std::vector<SearchAction>* actions) const {
+  if (options_.max_expanded_moves > 0 || options_.max_expanded_moves_below_root == 0) {
+    RankedActions(s, p_target, p_none, options_.max_expanded_moves, false, actions);
+  } else {
+    RankedActions(s, p_target, p_none, options_.max_expanded_moves_below_root, true, actions);
+  }
+}
+
+void ObjectSearchModel::RankedActions(const SearchState& s, const double* p_target, double p_none, int max_moves,
+                                      bool worth_making_only, std::vector<SearchAction>* actions) const {
   actions->clear();
   const MoveList moves = FeasibleMoves(s);
   ranking_.clear();
   for (int m = 0; m < static_cast<int>(moves.size()); ++m) {
+    if (worth_making_only && !WorthMaking(s, moves[m], p_target)) continue;
     ranking_.emplace_back(Utility(moves[m], p_target), m);
   }
   const int all = static_cast<int>(ranking_.size());
-  const int top = options_.max_expanded_moves > 0 ? std::min(options_.max_expanded_moves, all) : all;
+  const int top = max_moves > 0 ? std::min(max_moves, all) : all;
   std::partial_sort(ranking_.begin(), ranking_.begin() + top, ranking_.end(),
                     [](const auto& a, const auto& b) {
                       return a.first != b.first ? a.first > b.first : a.second < b.second;
@@ -837,6 +857,18 @@ void ObjectSearchModel::Actions(const ParticleView<SearchState>& particles,
   double p_none = 0.0;
   TargetProbabilities(*this, particles, p, &p_none);
   ExpandedActions(particles[0], p, p_none, actions);
+}
+
+void ObjectSearchModel::Actions(const ParticleView<SearchState>& particles, int depth,
+                                std::vector<SearchAction>* actions) const {
+  if (depth == 0) {
+    Actions(particles, actions);
+    return;
+  }
+  double p[core::kMaxObjects];
+  double p_none = 0.0;
+  TargetProbabilities(*this, particles, p, &p_none);
+  ExpandedActionsBelowRoot(particles[0], p, p_none, actions);
 }
 
 SearchAction ObjectSearchModel::DefaultAction(const ParticleView<SearchState>& particles) const {

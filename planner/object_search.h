@@ -138,6 +138,16 @@ struct ObjectSearchOptions {
   // the one the clairvoyant bound searches; 10 is the paper's setting,
   // docs/decisions-planner.md).
   int max_expanded_moves = 0;
+  // Moves a node below DESPOT's root expands: the top N by U among the
+  // moves worth making (WorthMaking: they reduce an occlusion or give an
+  // open object a fresh view), or what max_expanded_moves says when that is
+  // > 0; 0 here expands every feasible move at every depth. The root, whose
+  // action is the one played, keeps the whole action space (so a move that
+  // only makes room, case 8's first, is still tried); below it a node
+  // expands the few moves that can change its belief or its geometry's
+  // occlusions, which is what makes a search affordable once repeated looks
+  // are worth nothing (docs/decisions-planner.md).
+  int max_expanded_moves_below_root = 10;
   UtilityWeights weights;
   // The greedy policy declares an object the target (or that there is
   // none) once that is this probable.
@@ -317,6 +327,9 @@ class ObjectSearchModel {
   double ObservationProbability(const SearchState& next, const SearchAction& a,
                                 std::uint64_t observation) const;
   void Actions(const ParticleView<SearchState>& particles, std::vector<SearchAction>* actions) const;
+  // The same at a node of the given depth (0: DESPOT's root):
+  // max_expanded_moves_below_root applies below the root.
+  void Actions(const ParticleView<SearchState>& particles, int depth, std::vector<SearchAction>* actions) const;
   SearchAction DefaultAction(const ParticleView<SearchState>& particles) const;
   double ParticleLowerBound(const SearchState& s) const;
   double ParticleUpperBound(const SearchState& s) const;
@@ -332,6 +345,11 @@ class ObjectSearchModel {
   // target) > 0 (or when nothing else is left).
   void ExpandedActions(const SearchState& s, const double* p_target, double p_none,
                        std::vector<SearchAction>* actions) const;
+  // The same below the root: the top max_expanded_moves_below_root moves
+  // by U among those worth making (every feasible move when it is 0, the top
+  // max_expanded_moves when that is > 0).
+  void ExpandedActionsBelowRoot(const SearchState& s, const double* p_target, double p_none,
+                                std::vector<SearchAction>* actions) const;
   // The greedy utility policy (the paper's lower-bound policy and its
   // Greedy baseline). It declares FIND(i) for the likeliest target i when i
   // is graspable and P(i) >= declare_probability, NONE when P(none) is;
@@ -365,6 +383,8 @@ class ObjectSearchModel {
   void ComputeFeasibleMoves(const SearchState& s, const double* before, std::vector<MoveEffect>* moves) const;
   void FillRects(const SearchState& s, std::array<core::BackPlaneRect, core::kMaxObjects>* rects) const;
   void RecordNextViews(const SearchState& s, MoveEffect* move) const;
+  void RankedActions(const SearchState& s, const double* p_target, double p_none, int max_moves,
+                     bool worth_making_only, std::vector<SearchAction>* actions) const;
   double PaperUpperBound(const SearchState& s) const;
   double OutOnlyValue(const SearchState& s) const;
   // Memo of the particle bounds by (geometry, target objects): both are

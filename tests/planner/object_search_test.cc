@@ -188,6 +188,54 @@ TEST(Model, ExpandsEveryFeasibleMoveByDefault) {
   }
 }
 
+TEST(Model, BelowTheRootExpandsTheBestMovesWorthMaking) {
+  const ObjectSearchModel model = MakeModel();
+  ASSERT_EQ(model.options().max_expanded_moves_below_root, 10);
+  const SearchState s = HiddenTarget();
+  double p[core::kMaxObjects] = {0.6, 0.0, 0.0};
+  const MoveList moves = model.FeasibleMoves(s);
+  std::vector<const MoveEffect*> worth;
+  for (const MoveEffect& m : moves) {
+    if (model.WorthMaking(s, m, p)) worth.push_back(&m);
+  }
+  ASSERT_GT(moves.size(), worth.size());  // some moves buy nothing here
+  ASSERT_GT(worth.size(), 10u);           // and more than ten do
+  std::vector<SearchAction> below;
+  model.ExpandedActionsBelowRoot(s, p, 0.4, &below);
+  ASSERT_EQ(below.size(), 11u);  // the ten best worth making + DECLARE_NONE
+  EXPECT_EQ(below.back(), DeclareNone());
+  // Exactly the ten of highest utility among the moves worth making.
+  std::vector<double> utilities;
+  for (const MoveEffect* m : worth) utilities.push_back(model.Utility(*m, p));
+  std::sort(utilities.rbegin(), utilities.rend());
+  for (std::size_t a = 0; a < 10; ++a) {
+    const auto it = std::find_if(moves.begin(), moves.end(), [&](const MoveEffect& m) { return m.action == below[a]; });
+    ASSERT_NE(it, moves.end());
+    EXPECT_TRUE(model.WorthMaking(s, *it, p)) << ActionName(below[a]);
+    EXPECT_EQ(model.Utility(*it, p), utilities[a]) << a;
+  }
+  // The root (depth 0) keeps every feasible move; a node below it gets the
+  // short list; 0 restores every move at every depth.
+  const std::vector<SearchState> one = {s};
+  const ParticleView<SearchState> particles(one.data(), nullptr, 1);
+  std::vector<SearchAction> root, deep;
+  model.Actions(particles, 0, &root);
+  model.Actions(particles, 3, &deep);
+  const auto count_moves = [](const std::vector<SearchAction>& actions) {
+    return std::count_if(actions.begin(), actions.end(), [](const SearchAction& a) {
+      return a.kind == ActionKind::kMoveInside || a.kind == ActionKind::kMoveOutside;
+    });
+  };
+  EXPECT_EQ(count_moves(root), static_cast<long>(moves.size()));
+  EXPECT_GT(count_moves(deep), 0);
+  EXPECT_LE(count_moves(deep), 10);
+  ObjectSearchOptions all;
+  all.max_expanded_moves_below_root = 0;
+  std::vector<SearchAction> every;
+  MakeModel(all).Actions(particles, 3, &every);
+  EXPECT_EQ(every, root);
+}
+
 TEST(Model, ExpandsTopMovesAndDeclarationsWithThePapersLimit) {
   ObjectSearchOptions options;
   options.max_expanded_moves = 10;

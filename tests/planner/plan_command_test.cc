@@ -102,9 +102,10 @@ TEST(PlanCommand, FilteredAndUnfilteredBoundsOnCase8) {
 }
 
 TEST(PlanCommand, NodePoolsFollowTheBudgetAndAFilledPoolIsCounted) {
-  // Case 4 (a chain of two moves) expands some thousand value nodes a trial.
-  // The default pools (8000 a trial, at least 100 000) hold them; 400 nodes
-  // do not, and the steps that filled them are counted.
+  // Case 4 (a chain of two moves): the root alone expands every feasible
+  // move, some fifty action nodes. The default pools (8000 a trial, at
+  // least 100 000) hold a search; 40 nodes do not, and the steps that
+  // filled them are counted.
   const std::string base = "plan --table builtin:synthetic --scenario " + std::string(ACTSEE_SOURCE_DIR) +
                            "/scenarios/case4.yaml --runs 1 --seed 3";
   const CliResult few = Actsee(base + " --trials 3 --json");
@@ -115,11 +116,11 @@ TEST(PlanCommand, NodePoolsFollowTheBudgetAndAFilledPoolIsCounted) {
   ASSERT_EQ(more.exit_code, 0) << more.out;
   EXPECT_NE(more.out.find("\"memory_full_steps\":0"), std::string::npos) << more.out;
   EXPECT_NE(more.out.find("\"max_nodes\":160000"), std::string::npos) << more.out;
-  const CliResult tight = Actsee(base + " --trials 3 --max-nodes 400 --json");
+  const CliResult tight = Actsee(base + " --trials 3 --max-nodes 40 --json");
   ASSERT_EQ(tight.exit_code, 0) << tight.out;
-  EXPECT_NE(tight.out.find("\"max_nodes\":400"), std::string::npos) << tight.out;
+  EXPECT_NE(tight.out.find("\"max_nodes\":40"), std::string::npos) << tight.out;
   EXPECT_EQ(tight.out.find("\"memory_full_steps\":0"), std::string::npos) << tight.out;
-  const CliResult text = Actsee(base + " --trials 3 --max-nodes 400");
+  const CliResult text = Actsee(base + " --trials 3 --max-nodes 40");
   EXPECT_NE(text.out.find("(raise --max-nodes)"), std::string::npos) << text.out;
   EXPECT_EQ(Actsee(base + " --trials 3").out.find("(raise --max-nodes)"), std::string::npos);
 }
