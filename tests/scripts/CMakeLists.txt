@@ -1,0 +1,7 @@
+# The scripts under scripts/ that a test can run without their outside
+# world: scripts/slurm through the array's SLURM_* variables and a stand-in
+# sbatch (no cluster).
+add_test(NAME scripts_slurm_table1
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_table1_test.sh $<TARGET_FILE:actsee> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/slurm_table1)
+set_tests_properties(scripts_slurm_table1 PROPERTIES LABELS integration TIMEOUT 300)
