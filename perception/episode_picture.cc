@@ -1,4 +1,5 @@
-// Drawing of the Fig. 5 strip with OpenCV.
+// Drawing of the Fig. 5 strip with OpenCV. Each panel is cropped to the
+// shelf, so the objects, not the room around the shelf, fill it.
 #include "perception/episode_picture.h"
 
 #include <algorithm>
@@ -33,6 +34,33 @@ cv::Point2d ImagePoint(const planner::ObjectSearchModel& model, const core::Came
   return {px.x(), px.y()};
 }
 
+// The part of the image the shelf takes: the bounding box of its interior
+// box's corners as the camera sees them, with a margin of 4% of its size
+// on each side, so the shelf fills the panel (the camera sees the room
+// around it too). The whole image when no corner projects.
+cv::Rect ShelfCrop(const planner::ObjectSearchModel& model, const core::Camera& camera, const cv::Size& image) {
+  const core::Shelf& shelf = model.shelf();
+  double u0 = image.width, v0 = image.height, u1 = 0, v1 = 0;
+  for (int corner = 0; corner < 8; ++corner) {
+    const Eigen::Vector3d p((corner & 1) ? shelf.depth_cm : 0.0, (corner & 2) ? shelf.width_cm : 0.0,
+                            (corner & 4) ? shelf.height_cm : 0.0);
+    Eigen::Vector2d px;
+    double depth = 0;
+    if (!camera.Project(p, &px, &depth)) continue;
+    u0 = std::min(u0, px.x());
+    v0 = std::min(v0, px.y());
+    u1 = std::max(u1, px.x());
+    v1 = std::max(v1, px.y());
+  }
+  const cv::Rect all(0, 0, image.width, image.height);
+  if (!(u1 > u0 && v1 > v0)) return all;
+  const double margin = 0.04 * std::max(u1 - u0, v1 - v0);
+  const cv::Rect box(cv::Point(static_cast<int>(std::floor(u0 - margin)), static_cast<int>(std::floor(v0 - margin))),
+                     cv::Point(static_cast<int>(std::ceil(u1 + margin)), static_cast<int>(std::ceil(v1 + margin))));
+  const cv::Rect crop = box & all;
+  return crop.area() > 0 ? crop : all;
+}
+
 cv::Mat Panel(const planner::ObjectSearchModel& model, const core::Camera& camera, const PerceptionStep& s,
               int panel_width) {
   const datagen::Frame& f = s.before.frame;
@@ -44,6 +72,7 @@ cv::Mat Panel(const planner::ObjectSearchModel& model, const core::Camera& camer
     image = cv::Mat(camera.height_px, camera.width_px, CV_8UC3,
                     cv::Scalar(200, 200, 200));
   }
+  const cv::Rect crop = ShelfCrop(model, camera, image.size());
   // Clusters: outline and P(target). A label whose box would overlap one
   // already placed (objects standing in a row) moves up a line, so labels
   // never run together.
@@ -65,13 +94,13 @@ cv::Mat Panel(const planner::ObjectSearchModel& model, const core::Camera& camer
                        : std::string("unmatched");
     int baseline = 0;
     const cv::Size size = cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, 0.45, 1, &baseline);
-    cv::Rect where(std::clamp(box.x, 0, std::max(0, image.cols - size.width)), std::max(0, box.y - 4 - size.height),
-                   size.width, size.height + baseline);
+    cv::Rect where(std::clamp(box.x, crop.x, std::max(crop.x, crop.x + crop.width - size.width)),
+                   std::max(crop.y, box.y - 4 - size.height), size.width, size.height + baseline);
     for (int tries = 0; tries < 8; ++tries) {
       const bool overlaps = std::any_of(placed.begin(), placed.end(),
                                         [&where](const cv::Rect& r) { return (r & where).area() > 0; });
       if (!overlaps) break;
-      where.y = where.y - where.height - 2 >= 0 ? where.y - where.height - 2 : where.y + 3 * where.height;
+      where.y = where.y - where.height - 2 >= crop.y ? where.y - where.height - 2 : where.y + 3 * where.height;
     }
     placed.push_back(where);
     cv::rectangle(image, where, cv::Scalar(255, 255, 255), cv::FILLED);
@@ -88,18 +117,20 @@ cv::Mat Panel(const planner::ObjectSearchModel& model, const core::Camera& camer
       const cv::Point2d to = ImagePoint(model, camera, o.type, a.i, a.j, 1.0);
       cv::arrowedLine(image, from, to, kActionColour, 3, cv::LINE_AA, 0, 0.2);
     } else if (a.kind == planner::ActionKind::kMoveOutside) {
-      cv::arrowedLine(image, from, cv::Point2d(from.x, image.rows - 10), kActionColour, 3, cv::LINE_AA, 0, 0.1);
-      cv::putText(image, "OUT", cv::Point2d(from.x + 6, image.rows - 16), cv::FONT_HERSHEY_SIMPLEX, 0.7,
+      const double bottom = crop.y + crop.height;
+      cv::arrowedLine(image, from, cv::Point2d(from.x, bottom - 10), kActionColour, 3, cv::LINE_AA, 0, 0.1);
+      cv::putText(image, "OUT", cv::Point2d(from.x + 6, bottom - 16), cv::FONT_HERSHEY_SIMPLEX, 0.7,
                   kActionColour, 2, cv::LINE_AA);
     } else if (a.kind == planner::ActionKind::kDeclareFind) {
       cv::circle(image, from, 18, kActionColour, 3, cv::LINE_AA);
     }
   }
-  // Scale to the panel width and add the caption.
+  // Crop to the shelf, scale to the panel width and add the caption.
+  const cv::Mat shelf_part = image(crop);
   cv::Mat scaled;
-  const double scale = static_cast<double>(panel_width) / image.cols;
-  cv::resize(image, scaled, cv::Size(panel_width, static_cast<int>(std::lround(image.rows * scale))), 0, 0,
-             cv::INTER_AREA);
+  const double scale = static_cast<double>(panel_width) / shelf_part.cols;
+  cv::resize(shelf_part, scaled, cv::Size(panel_width, std::max(1, static_cast<int>(std::lround(shelf_part.rows * scale)))),
+             0, 0, scale < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
   cv::Mat panel(scaled.rows + 40, panel_width, CV_8UC3, cv::Scalar(255, 255, 255));
   scaled.copyTo(panel(cv::Rect(0, 40, scaled.cols, scaled.rows)));
   cv::putText(panel, fmt::format("step {}: {}", s.step.step, planner::ActionName(a)), cv::Point(6, 17),

@@ -1,9 +1,9 @@
 // Pictures of a perception episode in the manner of the paper's Fig. 5: a
 // strip with one panel per step, each the camera image the planner acted
-// on, its clusters outlined and labelled with P(target) of the tracked
-// object they were associated with, and the action drawn (an arrow to the
-// new place, an arrow out of the shelf, or the declaration). No OpenCV type
-// appears here.
+// on cropped to the shelf, its clusters outlined and labelled with P(target)
+// of the tracked object they were associated with, and the action drawn (an
+// arrow to the new place, an arrow out of the shelf, or the declaration). No
+// OpenCV type appears here.
 #pragma once
 
 #include <string>
