@@ -66,7 +66,7 @@ scales:
     despot_scenarios: 100
   default:
     train_scenes: 300
-    calibration_scenes: 400
+    calibration_scenes: 20000
     test_scenes: 150
     svm_search_samples: 2000
     svm_fine_grid: false
@@ -77,7 +77,7 @@ scales:
     despot_scenarios: 200
   paper:
     train_scenes: 2000
-    calibration_scenes: 3000
+    calibration_scenes: 40000
     test_scenes: 1000
     svm_search_samples: 4000
     svm_fine_grid: true

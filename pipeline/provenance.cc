@@ -93,7 +93,7 @@ Provenance ParseProvenance(const std::string& text, const std::string& file) {
 
 std::string StaleReason(const Provenance& wanted, const std::string& out_dir) {
   std::error_code ec;
-  if (!fs::is_directory(out_dir, ec)) return "no output yet";
+  if (!fs::is_directory(out_dir, ec)) return "first run";
   const std::string file = (fs::path(out_dir) / kProvenanceFile).string();
   std::ifstream in(file, std::ios::binary);
   if (!in) return "no provenance record in " + out_dir + " (written by hand, or by an older tool)";

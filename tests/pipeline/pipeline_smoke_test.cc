@@ -46,7 +46,7 @@ TEST(PipelineSmoke, EndToEndThenUpToDate) {
   const std::string args = "pipeline --scale smoke --threads 2 --out " + run + " --scenarios " + dir.File("scenarios");
   ASSERT_EQ(RunActsee(args, dir.File("log1")), 0) << testing::ReadFile(dir.File("log1"));
   const std::string log1 = testing::ReadFile(dir.File("log1"));
-  EXPECT_EQ(Count(log1, "] running: no output yet"), 10) << log1;
+  EXPECT_EQ(Count(log1, "] running: first run"), 10) << log1;
   EXPECT_THAT(log1, HasSubstr("report: "));
 
   const fs::path r(run);

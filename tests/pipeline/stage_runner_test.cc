@@ -94,7 +94,7 @@ TEST_F(StageRunnerTest, FirstRunRunsEveryStageAndWritesProvenance) {
   const StageReport a = runner.Run(Sum(1));
   const StageReport b = runner.Run(Double());
   EXPECT_TRUE(a.ran);
-  EXPECT_EQ(a.reason, "no output yet");
+  EXPECT_EQ(a.reason, "first run");
   EXPECT_TRUE(b.ran);
   EXPECT_EQ(Read(dir_ / "out" / "double" / "double.txt"), "24");
   const Provenance p = ParseProvenance(Read(dir_ / "out" / "sum" / kProvenanceFile), "p");
@@ -143,7 +143,7 @@ TEST_F(StageRunnerTest, ChangedSettingSaysWhichAndHow) {
   EXPECT_TRUE(again.Run(Sum(3)).ran);
   EXPECT_EQ(Read(dir_ / "out" / "sum" / "sum.txt"), "36");
   // The setting's stage changed its output; the next stage sees that.
-  EXPECT_EQ(Runner().StaleReasonOf(Double()), "no output yet");
+  EXPECT_EQ(Runner().StaleReasonOf(Double()), "first run");
 }
 
 TEST_F(StageRunnerTest, OlderToolVersionIsStale) {
