@@ -16,6 +16,6 @@ job_file="${1:-}"
 source "$job_file"
 cd "$SUBMIT_DIR"
 # Every shard by name: a missing one is refused by the merge, never skipped.
-shards=()
-for (( i = 1; i <= SHARDS; ++i )); do shards+=("$OUT/shards/$(printf 'shard-%04d' "$i")"); done
-exec "$ACTSEE" benchmark merge --out "$OUT/table1" "${shards[@]}"
+dirs=()
+for (( i = 1; i <= SHARDS; ++i )); do dirs+=("$OUT/shards/$(printf 'shard-%04d' "$i")"); done
+exec "$ACTSEE" benchmark merge --out "$OUT/table1" "${dirs[@]}"

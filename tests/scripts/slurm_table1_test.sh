@@ -4,7 +4,8 @@
 # at 0, then the merge job, give table1.json (and every other file but the
 # wall-clock timing) byte for byte as the unsharded run; a task id outside
 # the array is one line, exit 1; submit-table1 through a stand-in sbatch
-# sizes the array and chains the merge with --dependency=afterok.
+# sizes the array and chains the merge with --dependency=afterok; a merge
+# with a shard missing is refused.
 #   slurm_table1_test.sh ACTSEE SOURCE_DIR WORK_DIR
 set -euo pipefail
 actsee="$1" src="$2" work="$3"
@@ -45,11 +46,16 @@ for base in 1 0; do
   check "base $base: every merged file equals the unsharded one" same_files "$w/table1"
 done
 
-# A task id outside the array: one line naming the job file, exit 1.
+# A task id outside the array: one line naming the job file, exit 1. A
+# merge with a shard missing: one line naming it, exit 1.
 set +e
+mv array-base-1/shards/shard-0002 shard-0002.aside
+bash "$slurm/table1-merge.sbatch" array-base-1/job.sh > /dev/null 2> missing.err
+rc_missing=$?
+mv shard-0002.aside array-base-1/shards/shard-0002
 SLURM_ARRAY_TASK_ID=3 bash "$slurm/table1.sbatch" array-base-0/job.sh > /dev/null 2> outside.err
 rc=$?
-SLURM_ARRAY_TASK_ID= bash "$slurm/table1.sbatch" array-base-0/job.sh > /dev/null 2> unset.err
+env -u SLURM_ARRAY_TASK_ID bash "$slurm/table1.sbatch" array-base-0/job.sh > /dev/null 2> unset.err
 rc_unset=$?
 "$slurm/submit-table1" --shards 0 --out x -- "${args[@]}" 2> zero.err
 rc_zero=$?
@@ -59,6 +65,8 @@ set -e
 check "task 3 of a 0-based array of 3 exits 1" test "$rc" -eq 1
 check "... with one line naming the job file" \
   bash -c '[[ $(wc -l < outside.err) -eq 1 ]] && grep -q "array-base-0/job.sh: task id 3 is outside the array 0-2" outside.err'
+check "a merge with shard 2 missing exits 1 naming it" \
+  bash -c "[[ $rc_missing -eq 1 && \$(wc -l < missing.err) -eq 1 ]] && grep -q 'shard-0002/shard.json: cannot be read' missing.err"
 check "no SLURM_ARRAY_TASK_ID is a usage error" test "$rc_unset" -eq 2
 check "--shards 0 is a usage error" bash -c "[[ $rc_zero -eq 2 ]] && grep -q 'expected a count in 1..1000' zero.err"
 check "--shard among the benchmark arguments is refused" bash -c "[[ $rc_shard -eq 2 ]] && grep -q \"'--shard'\" shard.err"
