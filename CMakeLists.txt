@@ -14,6 +14,7 @@ option(ACTSEE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(ACTSEE_WERROR "Treat warnings as errors" OFF)
 option(ACTSEE_BUILD_PYTHON "Build the Python module (when pybind11 and Python 3 are found)" ON)
 option(ACTSEE_INSTALL "Install rules and the CMake package (docs/embedding.md)" ON)
+option(BUILD_SHARED_LIBS "Build actsee's libraries shared instead of static (docs/embedding.md)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(ActseeWarnings)

@@ -9,7 +9,6 @@
 
 #include "core/error.h"
 #include "datagen/config.h"
-#include "perception/episode_picture.h"
 
 namespace actsee::apps {
 
@@ -75,12 +74,6 @@ void AddPictureFiles(const std::string& dir, std::vector<evaluate::ReportFile>* 
 PerceptionPlan::PerceptionPlan(const PerceptionPlanArgs& args, const planner::ObjectSearchModel& model,
                                const pipeline::PerceptionSetup& setup)
     : args_(args) {
-  perception::PerceptionOptions options = setup.options;
-  options.keep_frame = !args.pictures.empty();
-  source_ = std::make_unique<perception::PerceptionSource>(
-      std::make_unique<perception::PerceptionObserver>(perception::PerceptionObserver::Load(
-          model, setup.camera, setup.datagen_config, args.models, options)),
-      !args.pictures.empty());
   if (!args.pictures.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(args.pictures, ec);
@@ -88,54 +81,31 @@ PerceptionPlan::PerceptionPlan(const PerceptionPlanArgs& args, const planner::Ob
       throw InputError("--pictures: " + args.pictures + ": cannot create the directory");
     }
   }
-}
-
-planner::EpisodeResult PerceptionPlan::Run(const planner::ObjectSearchModel& model, const planner::SearchState& truth,
-                                           planner::SearchPolicy& policy, int run, std::uint64_t seed,
-                                           const planner::EpisodeOptions& options) {
-  planner::EpisodeOptions o = options;
-  o.record_trace = options.record_trace || !args_.pictures.empty();
-  planner::EpisodeResult episode = planner::RunEpisode(model, truth, policy, *source_, seed, o);
-  const perception::PerceptionEpisodeResult r = perception::PerceptionEpisode(episode, *source_);
-  ++runs_;
-  const bool had_failure = r.failure_steps > 0;
-  failure_runs_ += had_failure ? 1 : 0;
-  failed_with_failure_ += had_failure && !r.episode.success ? 1 : 0;
-  ended_by_failure_ += r.ended_by_failure ? 1 : 0;
-  merges_ += r.merges;
-  splits_ += r.splits;
-  misses_ += r.misses;
-  association_errors_ += r.association_errors;
-  detected_merges_ += r.detected_merges;
-  if (!args_.pictures.empty()) {
-    perception::EpisodePictureOptions po;
-    po.title = fmt::format("{} run {}", policy.name(), run);
-    perception::WriteEpisodePicture((std::filesystem::path(args_.pictures) / fmt::format("run_{:03d}.png", run)).string(),
-                                    model, source_->observer().camera(), r, po);
-  }
-  if (!options.record_trace) episode.trace.clear();
-  return episode;
+  runs_ = std::make_unique<pipeline::PerceptionRuns>(model, setup);
 }
 
 void PerceptionPlan::AddToJson(nlohmann::ordered_json* out) const {
+  const pipeline::PerceptionRunCounts& c = runs_->counts();
   (*out)["perception"] = {{"models", args_.models},
                           {"on_segmentation_failure", args_.on_failure.empty() ? "recover" : args_.on_failure},
-                          {"segmentation_failure_runs", failure_runs_},
-                          {"failed_runs_with_segmentation_failure", failed_with_failure_},
-                          {"runs_ended_by_segmentation_failure", ended_by_failure_},
-                          {"merges", merges_},
-                          {"splits", splits_},
-                          {"misses", misses_},
-                          {"association_errors", association_errors_},
-                          {"detected_merges", detected_merges_}};
+                          {"segmentation_failure_runs", c.segmentation_failure_runs},
+                          {"failed_runs_with_segmentation_failure", c.failed_runs_with_segmentation_failure},
+                          {"runs_ended_by_segmentation_failure", c.runs_ended_by_segmentation_failure},
+                          {"merges", c.merges},
+                          {"splits", c.splits},
+                          {"misses", c.misses},
+                          {"association_errors", c.association_errors},
+                          {"detected_merges", c.detected_merges}};
 }
 
 std::string PerceptionPlan::Summary() const {
+  const pipeline::PerceptionRunCounts& c = runs_->counts();
   return fmt::format(
       "  perception in the loop ({}): {} of {} runs saw a segmentation failure ({} of those failed, {} ended by it); "
       "{} merges, {} splits, {} misses, {} association errors, {} merges detected\n",
-      args_.on_failure.empty() ? "recover" : args_.on_failure, failure_runs_, runs_, failed_with_failure_,
-      ended_by_failure_, merges_, splits_, misses_, association_errors_, detected_merges_);
+      args_.on_failure.empty() ? "recover" : args_.on_failure, c.segmentation_failure_runs, c.runs,
+      c.failed_runs_with_segmentation_failure, c.runs_ended_by_segmentation_failure, c.merges, c.splits, c.misses,
+      c.association_errors, c.detected_merges);
 }
 
 std::unique_ptr<PerceptionPlan> MakePerceptionPlan(const PerceptionPlanArgs& args,

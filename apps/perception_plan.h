@@ -1,7 +1,8 @@
 // `actsee plan|benchmark ... --perception models/`: the flags of perception
-// in the loop, the plan command's runs through the perception source
-// (perception/perception_source.h), and the setup the benchmark hands to the
-// one Table I harness; kept apart so that their commands' edits stay small.
+// in the loop, the plan command's runs through the perception source (their
+// loop is pipeline/perception_runs.h, which the Python module runs too), and
+// the setup the benchmark hands to the one Table I harness; kept apart so
+// that their commands' edits stay small.
 #pragma once
 
 #include <memory>
@@ -15,6 +16,7 @@
 #include "evaluate/report_directory.h"
 #include "perception/perception_source.h"
 #include "pipeline/benchmark.h"
+#include "pipeline/perception_runs.h"
 
 namespace actsee::apps {
 
@@ -40,23 +42,23 @@ pipeline::PerceptionSetup PerceptionSetupOf(const PerceptionPlanArgs& args, cons
 // removes the directory.
 void AddPictureFiles(const std::string& dir, std::vector<evaluate::ReportFile>* files);
 
+// The plan command's perception runs (pipeline::PerceptionRuns) with the
+// flags they were made from, printed as `actsee plan` prints them.
 class PerceptionPlan {
  public:
   PerceptionPlan(const PerceptionPlanArgs& args, const planner::ObjectSearchModel& model,
                  const pipeline::PerceptionSetup& setup);
-  // One run of the one episode loop through the perception source; the
-  // picture (with --pictures) is written here.
   planner::EpisodeResult Run(const planner::ObjectSearchModel& model, const planner::SearchState& truth,
                              planner::SearchPolicy& policy, int run, std::uint64_t seed,
-                             const planner::EpisodeOptions& options);
+                             const planner::EpisodeOptions& options) {
+    return runs_->Run(model, truth, policy, run, seed, options);
+  }
   void AddToJson(nlohmann::ordered_json* out) const;
   std::string Summary() const;
 
  private:
   PerceptionPlanArgs args_;
-  std::unique_ptr<perception::PerceptionSource> source_;
-  int runs_ = 0, failure_runs_ = 0, failed_with_failure_ = 0, ended_by_failure_ = 0;
-  int merges_ = 0, splits_ = 0, misses_ = 0, association_errors_ = 0, detected_merges_ = 0;
+  std::unique_ptr<pipeline::PerceptionRuns> runs_;
 };
 
 // Null without --perception. @throws InputError for a perception flag

@@ -21,10 +21,9 @@ target_compile_definitions(actsee_core PUBLIC ACTSEE_VERSION="${PROJECT_VERSION}
 # actsee::core so that core stays std + Eigen (docs/decisions.md).
 add_subdirectory(yaml)
 
-# The installed package's core component (cmake/ActseeInstall.cmake). Position
-# independent so that a robot's shared library (or the Python module) can
-# link the static archive.
-set_target_properties(actsee_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The installed package's core component (cmake/ActseeInstall.cmake); position
+# independent, as every actsee_add_library target, so that a robot's shared
+# library (or the Python module) can link the static archive.
 if(ACTSEE_INSTALL)
   actsee_install_component(core TARGETS actsee_core HEADER_DIRS core DEPENDENCIES "Eigen3 3.3 NO_MODULE")
 endif()

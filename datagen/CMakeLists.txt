@@ -29,3 +29,14 @@ target_include_directories(actsee_datagen SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS} 
 if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=address")
   target_compile_definitions(actsee_datagen PUBLIC EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
+
+# The installed package's datagen component (cmake/ActseeInstall.cmake); the
+# HDF5 headers of the reader's and writer's internals are not installed.
+if(ACTSEE_INSTALL)
+  actsee_install_component(datagen TARGETS actsee_datagen HEADER_DIRS datagen
+    PRIVATE_HEADERS datagen/hdf5_file.h datagen/dataset_file.h datagen/dataset_schema.h
+    REQUIRES core yaml
+    DEPENDENCIES Threads "nlohmann_json 3" "OpenCV COMPONENTS core imgproc imgcodecs"
+                 "PCL COMPONENTS common search kdtree filters sample_consensus segmentation"
+    IMPORTS hdf5)
+endif()

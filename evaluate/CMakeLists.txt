@@ -15,3 +15,9 @@ actsee_add_library(evaluate SOURCES
   PRIVATE actsee::models actsee::datagen Threads::Threads
     opencv_core opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)
 target_include_directories(actsee_evaluate SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+
+if(ACTSEE_INSTALL)
+  actsee_install_component(evaluate TARGETS actsee_evaluate HEADER_DIRS evaluate
+    REQUIRES core planner models datagen
+    DEPENDENCIES Threads "nlohmann_json 3" "OpenCV COMPONENTS core imgproc imgcodecs")
+endif()

@@ -6,8 +6,8 @@ actsee_add_library(models SOURCES
   colour_svm_io.cc
   manifest.cc
   position_regressor.cc
-  PUBLIC actsee::core actsee::datagen
-  PRIVATE ${OpenCV_LIBS} nlohmann_json::nlohmann_json fmt::fmt)
+  PUBLIC actsee::core actsee::datagen nlohmann_json::nlohmann_json  # models/manifest.h includes it
+  PRIVATE ${OpenCV_LIBS} fmt::fmt)
 
 # PCL's libpcl_ml (pulled in by pcl_segmentation, which datagen links) holds
 # its own older copy of libsvm under the same C names (svm_train, ...) with a
@@ -15,15 +15,20 @@ actsee_add_library(models SOURCES
 # loses: --as-needed drops it and every svm_* call lands in PCL's copy (a
 # crash). The static archive, linked whole, puts libsvm 3.24 in the binary
 # itself, which wins over any shared library. colour_svm.cc checks
-# libsvm_version at run time as well.
-find_library(ACTSEE_LIBSVM_STATIC NAMES libsvm.a)
-if(ACTSEE_LIBSVM_STATIC)
-  if(NOT TARGET actsee_libsvm_static)
-    add_library(actsee_libsvm_static STATIC IMPORTED)
-    set_target_properties(actsee_libsvm_static PROPERTIES IMPORTED_LOCATION ${ACTSEE_LIBSVM_STATIC})
-  endif()
+# libsvm_version at run time as well. Debian's libsvm.a is not position
+# independent, so a shared library or a module (a shared build's
+# libactsee_models.so, the Python module) links libsvm.so instead, which
+# must then come before libpcl_ml in the lookup order (python/CMakeLists.txt
+# puts it first); the run-time check above aborts where it does not.
+if(TARGET actsee::libsvm_static)
   target_include_directories(actsee_models SYSTEM PRIVATE ${LIBSVM_INCLUDE_DIR})
-  target_link_libraries(actsee_models PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,actsee_libsvm_static>")
+  target_link_libraries(actsee_models PRIVATE
+    "$<IF:$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>,$<LINK_LIBRARY:WHOLE_ARCHIVE,actsee::libsvm_static>,actsee::libsvm>")
 else()
   target_link_libraries(actsee_models PRIVATE actsee::libsvm)
+endif()
+
+if(ACTSEE_INSTALL)
+  actsee_install_component(models TARGETS actsee_models HEADER_DIRS models REQUIRES core datagen
+    DEPENDENCIES "nlohmann_json 3" fmt "OpenCV COMPONENTS core imgproc imgcodecs ml" IMPORTS libsvm)
 endif()

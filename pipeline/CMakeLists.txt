@@ -12,7 +12,14 @@ actsee_add_library(pipeline SOURCES
 
 actsee_add_library(pipeline_stages SOURCES
   benchmark.cc
+  perception_runs.cc
   stages.cc
   PUBLIC actsee::pipeline actsee::perception actsee::evaluate
   PRIVATE actsee::datagen actsee::models actsee::train actsee::tables actsee::evaluate actsee::planner
           actsee::core_yaml nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
+
+if(ACTSEE_INSTALL)
+  actsee_install_component(pipeline TARGETS actsee_pipeline actsee_pipeline_stages HEADER_DIRS pipeline
+    REQUIRES core yaml perception evaluate datagen models train tables planner
+    DEPENDENCIES Threads "nlohmann_json 3" fmt)
+endif()

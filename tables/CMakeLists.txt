@@ -13,3 +13,8 @@ actsee_add_library(tables SOURCES
   PUBLIC actsee::core actsee::datagen actsee::models
   PRIVATE Ceres::ceres fmt::fmt opencv_core opencv_imgproc opencv_imgcodecs)
 target_include_directories(actsee_tables SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+
+if(ACTSEE_INSTALL)
+  actsee_install_component(tables TARGETS actsee_tables HEADER_DIRS tables REQUIRES core datagen models
+    DEPENDENCIES Ceres fmt "OpenCV COMPONENTS core imgproc imgcodecs")
+endif()

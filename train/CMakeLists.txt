@@ -8,3 +8,8 @@ actsee_add_library(train SOURCES
   svm_training.cc
   PUBLIC actsee::models actsee::datagen
   PRIVATE opencv_core opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
+
+if(ACTSEE_INSTALL)
+  actsee_install_component(train TARGETS actsee_train HEADER_DIRS train REQUIRES models datagen
+    DEPENDENCIES Threads "nlohmann_json 3" fmt "OpenCV COMPONENTS core imgproc imgcodecs")
+endif()

@@ -2,7 +2,8 @@
 # into a temporary prefix, configures and builds examples/embed/ against it
 # alone, checks that the consumer's link line names nothing but the planner's
 # and core's archives and the standard library, checks the pkg-config file,
-# and runs one seeded episode.
+# runs one seeded episode, and checks that asking this prefix for an unknown
+# component or for one that is not installed fails with a message naming it.
 #   cmake -DBUILD_DIR=<build> -DSOURCE_DIR=<repo> -DWORK_DIR=<scratch> -DGENERATOR=<gen> -P install_consumer.cmake
 foreach(var BUILD_DIR SOURCE_DIR WORK_DIR GENERATOR)
   if(NOT DEFINED ${var})
@@ -10,13 +11,7 @@ foreach(var BUILD_DIR SOURCE_DIR WORK_DIR GENERATOR)
   endif()
 endforeach()
 
-function(run)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${out}\n${err}")
-  endif()
-  set(run_output "${out}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/run_command.cmake)
 
 set(prefix ${WORK_DIR}/prefix)
 set(consumer ${WORK_DIR}/consumer)
@@ -86,4 +81,11 @@ message(STATUS "robot_loop:\n${run_output}")
 if(NOT run_output MATCHES "DECLARE_FIND\\(0\\) reward 10")
   message(FATAL_ERROR "the episode did not end by finding object 0:\n${run_output}")
 endif()
+# A component this actsee does not have, and one it has but this prefix
+# lacks (the heavy components were not installed): find_package fails and
+# says which.
+expect_find_package_failure(${WORK_DIR}/unknown ${GENERATOR} ${prefix} "planner nosuch"
+                            "unknown component 'nosuch' \\(this actsee has: [a-z, ]*planner")
+expect_find_package_failure(${WORK_DIR}/absent ${GENERATOR} ${prefix} "tables"
+                            "component 'yaml' is not installed")
 file(REMOVE_RECURSE ${WORK_DIR})

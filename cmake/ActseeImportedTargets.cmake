@@ -1,0 +1,41 @@
+# The imported targets actsee makes for the two dependencies that ship no
+# CMake targets of their own: HDF5 (FindHDF5's variables) and libsvm (a bare
+# library and header). One definition of each, used by the build
+# (ActseeDependencies.cmake) and installed with the package, where the
+# datagen and models components re-create them in the consumer.
+#   actsee_import_hdf5([REQUIRED])    -> actsee::hdf5: the serial C and C++ libraries
+#   actsee_import_libsvm([REQUIRED])  -> actsee::libsvm (shared) and actsee::libsvm_static
+#                                        (libsvm.a, where the system has it)
+# Without REQUIRED a missing dependency leaves the target undefined.
+
+macro(actsee_import_hdf5)
+  if(NOT TARGET actsee::hdf5)
+    # libpcl-dev also installs the MPI flavour; actsee is built against the serial one.
+    set(HDF5_PREFER_PARALLEL FALSE)
+    find_package(HDF5 ${ARGN} COMPONENTS C CXX)
+    if(HDF5_FOUND)
+      add_library(actsee::hdf5 INTERFACE IMPORTED)
+      target_include_directories(actsee::hdf5 SYSTEM INTERFACE ${HDF5_INCLUDE_DIRS})
+      target_link_libraries(actsee::hdf5 INTERFACE ${HDF5_CXX_LIBRARIES} ${HDF5_C_LIBRARIES})
+      target_compile_definitions(actsee::hdf5 INTERFACE ${HDF5_DEFINITIONS})
+    endif()
+  endif()
+endmacro()
+
+macro(actsee_import_libsvm)
+  if(NOT TARGET actsee::libsvm)
+    find_path(LIBSVM_INCLUDE_DIR libsvm/svm.h ${ARGN})
+    find_library(LIBSVM_LIBRARY NAMES svm ${ARGN})
+    find_library(ACTSEE_LIBSVM_STATIC NAMES libsvm.a)
+    if(LIBSVM_INCLUDE_DIR AND LIBSVM_LIBRARY)
+      add_library(actsee::libsvm INTERFACE IMPORTED)
+      target_include_directories(actsee::libsvm SYSTEM INTERFACE ${LIBSVM_INCLUDE_DIR})
+      target_link_libraries(actsee::libsvm INTERFACE ${LIBSVM_LIBRARY})
+    endif()
+    if(ACTSEE_LIBSVM_STATIC AND LIBSVM_INCLUDE_DIR)
+      add_library(actsee::libsvm_static STATIC IMPORTED)
+      set_target_properties(actsee::libsvm_static PROPERTIES IMPORTED_LOCATION ${ACTSEE_LIBSVM_STATIC})
+      target_include_directories(actsee::libsvm_static SYSTEM INTERFACE ${LIBSVM_INCLUDE_DIR})
+    endif()
+  endif()
+endmacro()

@@ -1,0 +1,32 @@
+# run(<command>...): runs a command, fails the calling script with its output
+# when it exits non-zero, and leaves its stdout in run_output. Shared by the
+# install tests of this folder.
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${out}\n${err}")
+  endif()
+  set(run_output "${out}" PARENT_SCOPE)
+endfunction()
+
+# expect_find_package_failure(<dir> <generator> <prefix> <components> <regex>):
+# a project whose find_package(actsee 0.2 CONFIG REQUIRED COMPONENTS ...)
+# must fail to configure, with a message matching <regex>.
+function(expect_find_package_failure dir generator prefix components regex)
+  file(MAKE_DIRECTORY ${dir})
+  file(WRITE ${dir}/CMakeLists.txt
+       "cmake_minimum_required(VERSION 3.22)\nproject(actsee_find_failure LANGUAGES C CXX)\n"
+       "find_package(actsee 0.2 CONFIG REQUIRED COMPONENTS ${components})\n")
+  execute_process(COMMAND ${CMAKE_COMMAND} -S ${dir} -B ${dir}/build -G ${generator}
+                          -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_FIND_PACKAGE_NO_PACKAGE_REGISTRY=ON
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(rc EQUAL 0)
+    message(FATAL_ERROR "find_package(actsee COMPONENTS ${components}) succeeded; it must fail:\n${out}")
+  endif()
+  # CMake wraps the package's message: compare with the white space folded.
+  string(REGEX REPLACE "[ \t\r\n]+" " " text "${out}${err}")
+  if(NOT text MATCHES "${regex}")
+    message(FATAL_ERROR "find_package(actsee COMPONENTS ${components}) failed without '${regex}':\n${out}\n${err}")
+  endif()
+  message(STATUS "find_package(actsee COMPONENTS ${components}) failed as it must: ${regex}")
+endfunction()
