@@ -124,4 +124,18 @@ class Planner:
 def plan(table: Union[Table, _Path], scenario: _Path, planner: str = ..., *, runs: int = ..., seed: int = ...,
          trials: Optional[int] = ..., time_ms: Optional[int] = ..., max_nodes: Optional[int] = ...,
          scenarios: int = ..., depth: int = ..., rollout: int = ..., expand: int = ..., step_cap: int = ...,
-         trace: bool = ..., catalog: Optional[_Path] = ..., shelf: Optional[_Path] = ...) -> Dict[str, Any]: ...
+         trace: bool = ..., catalog: Optional[_Path] = ..., shelf: Optional[_Path] = ...,
+         perception: Optional[_Path] = ..., datagen_config: Optional[_Path] = ...,
+         on_segmentation_failure: Optional[str] = ..., pictures: Optional[_Path] = ...,
+         camera: Optional[_Path] = ...) -> Dict[str, Any]: ...
+
+def load_dataset(path: _Path) -> Dict[str, Any]:
+    """An actsee dataset through datagen's checked reader: 'clusters' and 'scenes' (dicts of numpy
+    arrays named as in the file), 'feature_spec', 'type_names' and the file's provenance."""
+    ...
+
+def confusion(data: _Path, models: _Path, out: _Path, *, bootstrap: int = ..., seed: int = ...,
+              threads: int = ...) -> Dict[str, Any]:
+    """`actsee evaluate confusion`: the same report directory under `out`; returns 'clusters',
+    'merged_left_out', 'headline', 'out' and 'report' (confusion.json)."""
+    ...

@@ -46,5 +46,7 @@ std::string PathArgument(const py::handle& path, const std::string& what);
 void BindTables(py::module_& m);
 void BindScenes(py::module_& m);
 void BindPlanner(py::module_& m);
+void BindDatasets(py::module_& m);
+void BindEvaluate(py::module_& m);
 
 }  // namespace actsee::python

@@ -2,12 +2,17 @@
 // planner/robot_planner.h and the runs of `actsee plan` (planner/plan_runs.h),
 // whose dict has the keys and numbers of `actsee plan --json`.
 #include <chrono>
+#include <memory>
+#include <optional>
+#include <utility>
 
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
 #include "core/error.h"
 #include "core/yaml/world_files.h"
+#include "datagen/config.h"
+#include "pipeline/perception_runs.h"
 #include "planner/plan_runs.h"
 #include "planner/robot_planner.h"
 #include "planner/synthetic_table.h"
@@ -106,6 +111,59 @@ py::dict TraceLine(int run, const planner::TraceStep& t, const planner::Observat
   d["p_target"] = t.p_target;
   d["planning_ms"] = t.planning_ms;
   if (!t.search_status.empty()) d["search_status"] = t.search_status;
+  return d;
+}
+
+// The perception keywords of plan: `actsee plan --perception models/
+// [--datagen-config F] [--on-segmentation-failure P] [--pictures DIR]
+// [--camera F]`; none of the others without `perception`.
+struct PerceptionArguments {
+  py::object models, datagen_config, on_failure, pictures, camera;
+};
+
+std::optional<pipeline::PerceptionSetup> PerceptionSetupOf(const PerceptionArguments& a) {
+  if (a.models.is_none()) {
+    const std::pair<const char*, const py::object*> others[] = {{"datagen_config", &a.datagen_config},
+                                                                {"on_segmentation_failure", &a.on_failure},
+                                                                {"pictures", &a.pictures},
+                                                                {"camera", &a.camera}};
+    for (const auto& [name, value] : others) {
+      if (!value->is_none()) throw InputError(std::string(name) + ": needs perception=models/");
+    }
+    return std::nullopt;
+  }
+  pipeline::PerceptionSetup setup;
+  setup.models_dir = PathArgument(a.models, "perception");
+  setup.camera = a.camera.is_none() ? core::Camera{} : yaml::LoadCamera(PathArgument(a.camera, "camera"));
+  const std::string policy = a.on_failure.is_none() ? "recover" : a.on_failure.cast<std::string>();
+  if (policy == "recover") {
+    setup.options.on_failure = perception::FailurePolicy::kRecover;
+  } else if (policy == "fail") {
+    setup.options.on_failure = perception::FailurePolicy::kFail;
+  } else {
+    throw InputError("on_segmentation_failure: expected recover or fail, got '" + policy + "'");
+  }
+  setup.datagen_config =
+      a.datagen_config.is_none()
+          ? datagen::ParseDatagenConfig(datagen::DefaultConfigYaml(), "<built-in datagen config>")
+          : datagen::LoadDatagenConfig(PathArgument(a.datagen_config, "datagen_config"));
+  if (!a.pictures.is_none()) setup.pictures_dir = PathArgument(a.pictures, "pictures");
+  return setup;
+}
+
+py::dict PerceptionDict(const pipeline::PerceptionSetup& setup, const pipeline::PerceptionRunCounts& c) {
+  py::dict d;
+  d["models"] = setup.models_dir;
+  d["on_segmentation_failure"] =
+      setup.options.on_failure == perception::FailurePolicy::kFail ? "fail" : "recover";
+  d["segmentation_failure_runs"] = c.segmentation_failure_runs;
+  d["failed_runs_with_segmentation_failure"] = c.failed_runs_with_segmentation_failure;
+  d["runs_ended_by_segmentation_failure"] = c.runs_ended_by_segmentation_failure;
+  d["merges"] = c.merges;
+  d["splits"] = c.splits;
+  d["misses"] = c.misses;
+  d["association_errors"] = c.association_errors;
+  d["detected_merges"] = c.detected_merges;
   return d;
 }
 
@@ -268,7 +326,9 @@ void BindPlanner(py::module_& m) {
       "plan",
       [](const py::object& table, const py::object& scenario, const std::string& name, int runs, std::uint64_t seed,
          const py::object& trials, const py::object& time_ms, const py::object& max_nodes, int scenarios, int depth,
-         int rollout, int expand, int step_cap, bool trace, const py::object& catalog, const py::object& shelf) {
+         int rollout, int expand, int step_cap, bool trace, const py::object& catalog, const py::object& shelf,
+         const py::object& perception, const py::object& datagen_config, const py::object& on_segmentation_failure,
+         const py::object& pictures, const py::object& camera) {
         const planner::RobotPlannerOptions options =
             Options(name, trials, time_ms, scenarios, depth, rollout, expand, max_nodes, seed);
         planner::PlanRunsOptions runs_options;
@@ -282,11 +342,25 @@ void BindPlanner(py::module_& m) {
         const std::string scenario_name = PathArgument(scenario, "scenario");
         const core::Scene scene = yaml::LoadScene(scenario_name, world.catalog, world.shelf);
         PyTable t = TableArgument(table, world);
+        const std::optional<pipeline::PerceptionSetup> setup =
+            PerceptionSetupOf({perception, datagen_config, on_segmentation_failure, pictures, camera});
+        // As `actsee plan`: with perception, each look is made by the
+        // perception pipeline (pipeline/perception_runs.h), the same runs.
+        std::unique_ptr<pipeline::PerceptionRuns> looks;
+        const auto make_perception = [&](const planner::ObjectSearchModel& model) {
+          if (setup) looks = pipeline::MakePerceptionRuns(*setup, model, t.name);
+        };
+        const planner::EpisodeRunner runner = [&](const planner::ObjectSearchModel& model,
+                                                  const planner::SearchState& truth, planner::SearchPolicy& policy,
+                                                  int run, std::uint64_t seed, const planner::EpisodeOptions& o) {
+          return looks ? looks->Run(model, truth, policy, run, seed, o)
+                       : planner::RunEpisode(model, truth, policy, seed, o);
+        };
         planner::PlanRunsSummary s;
         {
           py::gil_scoped_release release;
           s = planner::RunPlanRuns(world.catalog, world.shelf, scene, t.table, options, runs_options, scenario_name,
-                                   t.name);
+                                   t.name, runner, make_perception);
         }
         py::dict out;
         out["planner"] = name;
@@ -320,6 +394,7 @@ void BindPlanner(py::module_& m) {
           }
           out["despot"] = despot;
         }
+        if (looks) out["perception"] = PerceptionDict(*setup, looks->counts());
         if (trace) {
           py::list lines;
           for (std::size_t run = 0; run < s.episodes.size(); ++run) {
@@ -333,10 +408,17 @@ void BindPlanner(py::module_& m) {
       py::arg("seed") = 1, py::arg("trials") = py::none(), py::arg("time_ms") = py::none(),
       py::arg("max_nodes") = py::none(), py::arg("scenarios") = 100, py::arg("depth") = 20, py::arg("rollout") = 3,
       py::arg("expand") = 0, py::arg("step_cap") = 30, py::arg("trace") = false, py::arg("catalog") = py::none(),
-      py::arg("shelf") = py::none(),
+      py::arg("shelf") = py::none(), py::arg("perception") = py::none(), py::arg("datagen_config") = py::none(),
+      py::arg("on_segmentation_failure") = py::none(), py::arg("pictures") = py::none(),
+      py::arg("camera") = py::none(),
       "`actsee plan --json` without the shell: the same keys and, for the same arguments and a trial\n"
       "budget, the same numbers. table: a Table, a path or 'builtin:synthetic'; scenario: a scene file's\n"
-      "path. trace=True adds 'trace': the lines `--trace` writes, as dicts.");
+      "path. trace=True adds 'trace': the lines `--trace` writes, as dicts.\n"
+      "perception='models/' makes each look by perception in the loop, as `--perception models/`: the\n"
+      "true scene rendered with sensor noise (datagen_config: a datagen config file; camera: a camera\n"
+      "file), segmented, classified by the SVM, placed by the regressor and associated; the dict then\n"
+      "has 'perception' (segmentation counts). on_segmentation_failure: 'recover' (default) or 'fail';\n"
+      "pictures: a folder for one PNG per run.");
 }
 
 }  // namespace actsee::python

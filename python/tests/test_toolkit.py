@@ -1,0 +1,138 @@
+# The toolkit's jobs through the `actsee` Python module, against the command
+# line on the same files and seeds (issue 15): a dataset read into numpy
+# arrays, classifier confusion by occlusion, and the planner with perception
+# in the loop; bad files raise actsee.Error with the command line's message.
+import filecmp
+import json
+import os
+
+import numpy
+import pytest
+
+import actsee
+
+from test_bindings import cli_error, without_timing
+
+
+@pytest.fixture(scope="session")
+def toolkit(cli, source_dir, tmp_path_factory):
+    """A small training set, a held-out test set and the models trained on the first (actsee's CLI)."""
+    d = tmp_path_factory.mktemp("toolkit")
+    files = {"train": d / "train.h5", "test": d / "test.h5", "models": d / "models", "table": d / "demo.ptab"}
+    config = os.path.join(source_dir, "configs", "datagen.yaml")
+    cli("datagen", "--config", config, "--scenes", 60, "--seed", 11, "--threads", 2, "--out", files["train"])
+    cli("datagen", "--config", config, "--scenes", 12, "--seed", 12, "--threads", 2, "--out", files["test"])
+    cli("train", "svm", "--data", files["train"], "--out", files["models"], "--folds", 2, "--threads", 2)
+    cli("train", "position", "--data", files["train"], "--out", files["models"], "--folds", 2, "--threads", 2)
+    cli("tables", "synthetic", "--out", files["table"])
+    return files
+
+
+# --- load_dataset --------------------------------------------------------------
+
+def test_load_dataset_columns_agree_with_the_cli_coverage(cli, toolkit):
+    path = toolkit["test"]
+    data = actsee.load_dataset(path)
+    coverage = cli.json("datagen", "coverage", path, "--json")
+    c = data["clusters"]
+    rows = len(c["type"])
+    assert rows > 0
+    spec = data["feature_spec"]
+    assert c["histogram"].shape == (rows, spec["hue_bins"] * spec["saturation_bins"] * spec["value_bins"])
+    assert c["occupancy"].shape == (rows, spec["occupancy_nx"] * spec["occupancy_ny"] * spec["occupancy_nz"])
+    assert c["geometry"].shape == (rows, spec["geometry_dims"])
+    assert c["type"].dtype == numpy.int32 and c["scene_id"].dtype == numpy.int64 and c["merged"].dtype == numpy.uint8
+    for name in ("type", "theta_level", "occlusion_level", "occlusion_ratio", "x_cm", "y_cm", "visib_fract",
+                 "px_count_all", "px_count_visib", "scene_id", "merged"):
+        assert c[name].shape == (rows,), name
+    # The coverage the command line counts per (type, theta, level) from the
+    # same file, here from the arrays: the labels are the file's.
+    keep = c["merged"] == 0
+    assert int((~keep).sum()) == coverage["merged_rows"]
+    names = data["type_names"]
+    for cell in coverage["cells"]:
+        t = names.index(cell["type"])
+        n = ((c["type"] == t) & (c["theta_level"] == cell["theta_level"]) &
+             (c["occlusion_level"] == cell["occlusion_level"]) & keep).sum()
+        assert int(n) == cell["count"], cell
+    assert len(data["scenes"]["scene_id"]) == coverage["scenes"]
+    assert int(data["scenes"]["cluster_count"].sum()) == rows
+    sums = c["histogram"].sum(axis=1)
+    assert numpy.all((numpy.abs(sums - 1) < 1e-3) | (sums == 0))
+    assert data["seed"] == 12 and data["total_scenes"] == 12 and data["shard_count"] == 1
+    assert len(data["content_hash"]) == 16
+
+
+def test_load_dataset_bad_files_raise_the_cli_message(cli, toolkit, tmp_path):
+    whole = toolkit["test"].read_bytes()
+    truncated = tmp_path / "truncated.h5"
+    truncated.write_bytes(whole[: len(whole) // 2])
+    not_hdf5 = tmp_path / "not.h5"
+    not_hdf5.write_text("not an HDF5 file\n")
+    for bad in (truncated, not_hdf5, tmp_path / "missing.h5"):
+        message = cli_error(cli("datagen", "coverage", bad, expect=1))
+        assert str(bad) in message
+        with pytest.raises(actsee.Error) as e:
+            actsee.load_dataset(bad)
+        assert str(e.value) == message
+    with pytest.raises(actsee.Error, match="^dataset: expected a path"):
+        actsee.load_dataset(3)
+
+
+# --- confusion -----------------------------------------------------------------
+
+def test_confusion_writes_the_cli_report_byte_for_byte(cli, toolkit, tmp_path):
+    by_cli, by_python = tmp_path / "cli", tmp_path / "python"
+    printed = cli("evaluate", "confusion", "--data", toolkit["test"], "--models", toolkit["models"], "--out",
+                  by_cli, "--bootstrap", 50, "--seed", 3).stdout
+    got = actsee.confusion(toolkit["test"], toolkit["models"], by_python, bootstrap=50, seed=3)
+    files = sorted(os.listdir(by_cli))
+    assert "confusion.json" in files and sorted(os.listdir(by_python)) == files
+    _, mismatch, errors = filecmp.cmpfiles(by_cli, by_python, files, shallow=False)
+    assert mismatch == [] and errors == []
+    assert got["report"] == json.loads((by_cli / "confusion.json").read_text())
+    assert f"confusion: {got['clusters']} clusters" in printed and got["headline"] in printed
+    # Another bootstrap seed moves the macro-F1 interval, not the counts.
+    other = actsee.confusion(toolkit["test"], toolkit["models"], tmp_path / "other", bootstrap=50, seed=4)
+    assert other["report"]["overall"]["samples"] == got["report"]["overall"]["samples"]
+
+
+def test_confusion_bad_input(cli, toolkit, tmp_path):
+    missing = tmp_path / "no_models"
+    message = cli_error(cli("evaluate", "confusion", "--data", toolkit["test"], "--models", missing, "--out",
+                            tmp_path / "r1", expect=1))
+    with pytest.raises(actsee.Error) as e:
+        actsee.confusion(toolkit["test"], missing, tmp_path / "r2")
+    assert str(e.value) == message
+    assert not (tmp_path / "r2").exists()
+    with pytest.raises(actsee.Error, match="out is the same file as the input"):
+        actsee.confusion(toolkit["test"], toolkit["models"], toolkit["test"])
+    with pytest.raises(actsee.Error, match="^bootstrap: must be between 1 and 100000, got 0$"):
+        actsee.confusion(toolkit["test"], toolkit["models"], tmp_path / "r3", bootstrap=0)
+
+
+# --- plan with perception in the loop ----------------------------------------
+
+@pytest.mark.parametrize("name,extra", [("greedy", ()), ("despot", ("--trials", 15))])
+def test_plan_with_perception_equals_the_cli(cli, scenario, toolkit, name, extra):
+    expected = cli.json("plan", "--table", toolkit["table"], "--scenario", scenario(2), "--planner", name,
+                        "--runs", 2, "--seed", 5, "--perception", toolkit["models"], *extra, "--json")
+    budget = {"trials": 15} if extra else {}
+    got = actsee.plan(str(toolkit["table"]), scenario(2), name, runs=2, seed=5, perception=str(toolkit["models"]),
+                      **budget)
+    assert "perception" in got and got["perception"]["models"] == str(toolkit["models"])
+    assert without_timing(got) == without_timing(expected)
+    assert list(got) == list(expected)
+
+
+def test_plan_perception_bad_input(cli, scenario, toolkit, tmp_path):
+    args = ("plan", "--table", toolkit["table"], "--scenario", scenario(2), "--runs", 1)
+    message = cli_error(cli(*args, "--perception", tmp_path / "none", expect=1))
+    with pytest.raises(actsee.Error) as e:
+        actsee.plan(toolkit["table"], scenario(2), runs=1, perception=tmp_path / "none")
+    assert str(e.value) == message
+    with pytest.raises(actsee.Error, match="^on_segmentation_failure: expected recover or fail, got 'retry'$"):
+        actsee.plan(toolkit["table"], scenario(2), runs=1, perception=toolkit["models"],
+                    on_segmentation_failure="retry")
+    with pytest.raises(actsee.Error, match="^pictures: needs perception=models/$"):
+        actsee.plan(toolkit["table"], scenario(2), runs=1, pictures=tmp_path / "p")
