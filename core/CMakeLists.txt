@@ -9,6 +9,7 @@ actsee_add_library(core SOURCES
   footprint.cc
   occlusion.cc
   output_paths.cc
+  parallel_for.cc
   progress.cc
   region_occlusion.cc
   random_scene.cc

@@ -4,18 +4,17 @@
 #include "datagen/generator.h"
 
 #include <algorithm>
-#include <atomic>
-#include <condition_variable>
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <mutex>
-#include <thread>
 
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
 #include "core/fnv1a.h"
 #include "core/occlusion.h"
+#include "core/parallel_for.h"
 #include "core/version.h"
 #include "datagen/sensor_model.h"
 
@@ -254,57 +253,30 @@ Dataset GenerateDataset(const World& world, const DatagenConfig& config, const R
   const std::int64_t n = end - begin;
   const std::int64_t chunks = (n + kChunkScenes - 1) / kChunkScenes;
   std::vector<Chunk> slots(static_cast<std::size_t>(chunks));
-  std::atomic<std::int64_t> next{0};
-  std::mutex mutex;
-  std::condition_variable cv;
-  std::int64_t done = 0;
-  std::exception_ptr failure;
-  auto work = [&]() {
-    try {
-      SceneGenerator gen(renderer, config, sampler);
-      SceneSample sample;
-      for (;;) {
-        const std::int64_t c = next.fetch_add(1);
-        if (c >= chunks) break;
-        Chunk& chunk = slots[static_cast<std::size_t>(c)];
-        chunk.clusters.spec = config.features;
-        const std::int64_t s0 = begin + c * kChunkScenes;
-        const std::int64_t s1 = std::min(end, s0 + kChunkScenes);
-        for (std::int64_t s = s0; s < s1; ++s) {
-          gen.Generate(run.seed, s, &sample);
-          gen.AppendRows(sample, s, &chunk.clusters, &chunk.scenes);
-        }
-        std::lock_guard<std::mutex> lock(mutex);
-        done += s1 - s0;
-        cv.notify_all();
-      }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(mutex);
-      if (!failure) failure = std::current_exception();
-      next = chunks;
-      cv.notify_all();
-    }
+  struct Worker {
+    std::unique_ptr<SceneGenerator> gen;  // made on first use, by its thread
+    SceneSample sample;
   };
-  const int workers = static_cast<int>(std::min<std::int64_t>(run.threads, std::max<std::int64_t>(chunks, 1)));
-  std::vector<std::thread> threads;
-  for (int t = 0; t < workers; ++t) threads.emplace_back(work);
-  {
-    std::unique_lock<std::mutex> lock(mutex);
-    std::int64_t reported = -1;
-    while (done < n && !failure) {
-      if (progress && done != reported) {
-        reported = done;
-        const std::int64_t now = done;
-        lock.unlock();
-        progress(now, n);
-        lock.lock();
-      }
-      cv.wait_for(lock, std::chrono::milliseconds(200));
+  std::vector<Worker> workers(static_cast<std::size_t>(core::WorkerCount(chunks, run.threads)));
+  std::mutex mutex;  // the scene count behind `progress`
+  std::int64_t done = 0;
+  core::ParallelFor(chunks, run.threads, [&](int worker, std::int64_t c) {
+    Worker& w = workers[static_cast<std::size_t>(worker)];
+    if (!w.gen) w.gen = std::make_unique<SceneGenerator>(renderer, config, sampler);
+    Chunk& chunk = slots[static_cast<std::size_t>(c)];
+    chunk.clusters.spec = config.features;
+    const std::int64_t s0 = begin + c * kChunkScenes;
+    const std::int64_t s1 = std::min(end, s0 + kChunkScenes);
+    for (std::int64_t s = s0; s < s1; ++s) {
+      w.gen->Generate(run.seed, s, &w.sample);
+      w.gen->AppendRows(w.sample, s, &chunk.clusters, &chunk.scenes);
     }
-  }
-  for (std::thread& t : threads) t.join();
-  if (failure) std::rethrow_exception(failure);
-  if (progress) progress(n, n);
+    if (progress) {
+      std::lock_guard<std::mutex> lock(mutex);
+      progress(done += s1 - s0, n);
+    }
+  });
+  workers.clear();
   for (Chunk& chunk : slots) {
     AppendTables(&d.clusters, chunk.clusters);
     AppendScenes(&d.scenes, chunk.scenes);

@@ -84,8 +84,9 @@ struct RunSpec {
   int threads = 1;
 };
 
-// Generates the shard's scenes; progress(done, total) is called from the
-// calling thread. Rows are in scene-id order whatever the thread count.
+// Generates the shard's scenes on run.threads threads (core::ParallelFor);
+// progress(done, total) is called from the worker threads, never two calls at
+// once. Rows are in scene-id order whatever the thread count.
 Dataset GenerateDataset(const World& world, const DatagenConfig& config, const RunSpec& run,
                         const std::function<void(std::int64_t, std::int64_t)>& progress = {});
 

@@ -3,10 +3,10 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <thread>
 #include <vector>
 
 #include "core/error.h"
+#include "core/parallel_for.h"
 #include "datagen/dataset.h"
 #include "evaluate/confusion_report.h"
 #include "evaluate/position_report.h"
@@ -60,12 +60,7 @@ std::vector<std::size_t> UsableRows(const datagen::Dataset& data, std::size_t* m
   return rows;
 }
 
-int ThreadCount(int requested) {
-  if (requested > 0) return requested;
-  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-}
-
-// PredictProba over the given rows, split into contiguous blocks across
+// PredictProba over the given rows, in blocks of 64 rows spread over the
 // threads; every row's result is independent of the split.
 std::vector<double> Classify(const models::ColourSvm& svm, const datagen::ClusterTable& table,
                              const std::vector<std::size_t>& rows, int threads) {
@@ -76,25 +71,14 @@ std::vector<double> Classify(const models::ColourSvm& svm, const datagen::Cluste
                      " differs from the SVM's " + std::to_string(width));
   }
   std::vector<double> out(rows.size() * static_cast<std::size_t>(n));
-  const std::size_t workers = std::min<std::size_t>(static_cast<std::size_t>(ThreadCount(threads)),
-                                                    std::max<std::size_t>(1, rows.size() / 64));
-  const auto work = [&](std::size_t begin, std::size_t end) {
+  constexpr std::size_t kBlock = 64;
+  const std::size_t blocks = (rows.size() + kBlock - 1) / kBlock;
+  core::ParallelFor(static_cast<std::int64_t>(blocks), threads, [&](int, std::int64_t b) {
+    const std::size_t begin = static_cast<std::size_t>(b) * kBlock, end = std::min(rows.size(), begin + kBlock);
     for (std::size_t i = begin; i < end; ++i) {
-      svm.PredictProba(table.histogram.data() + rows[i] * static_cast<std::size_t>(width),
-                       out.data() + i * n);
+      svm.PredictProba(table.histogram.data() + rows[i] * static_cast<std::size_t>(width), out.data() + i * n);
     }
-  };
-  if (workers <= 1) {
-    work(0, rows.size());
-    return out;
-  }
-  std::vector<std::thread> pool;
-  const std::size_t block = (rows.size() + workers - 1) / workers;
-  for (std::size_t w = 0; w < workers; ++w) {
-    const std::size_t begin = w * block, end = std::min(rows.size(), begin + block);
-    if (begin < end) pool.emplace_back(work, begin, end);
-  }
-  for (std::thread& t : pool) t.join();
+  });
   return out;
 }
 

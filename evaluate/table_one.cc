@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "core/parallel_for.h"
 #include "core/version.h"
 #include "evaluate/plot.h"
 #include "evaluate/stats.h"
@@ -312,13 +313,10 @@ TableOneResult RunTableOne(const core::Catalog& catalog, const core::Shelf& shel
     }
   }
   const long long total = static_cast<long long>(jobs.size());
-  std::atomic<long long> next{0};
-  std::atomic<bool> failed{false};
-  std::mutex mutex;
-  std::exception_ptr error;
-  long long done = 0;
-  const auto work = [&]() {
-    Worker w;
+  std::mutex mutex;  // traced.on_episode
+  std::vector<Worker> workers(static_cast<std::size_t>(core::WorkerCount(total, options.threads)));
+  const auto work = [&](int worker, std::int64_t index) {
+    Worker& w = workers[static_cast<std::size_t>(worker)];
     const auto target_of = [&](std::size_t s) -> Worker::PerTarget& {
       const int target = scenarios[s].scene.target_type;
       for (Worker::PerTarget& t : w.targets) {
@@ -332,57 +330,42 @@ TableOneResult RunTableOne(const core::Catalog& catalog, const core::Shelf& shel
       w.targets.push_back(std::move(t));
       return w.targets.back();
     };
-    try {
-      for (long long index = next++; index < total && !failed; index = next++) {
-        const Job& job = jobs[static_cast<std::size_t>(index)];
-        const std::size_t s = job.s, p = job.p;
-        Worker::PerTarget& t = target_of(s);
-        const planner::ObjectSearchModel& model = *t.model;
-        const planner::SearchState truth = model.FromScene(scenarios[s].scene);
-        if (job.run < 0) {
-          const planner::ClairvoyantResult c = planner::ClairvoyantValue(model, truth);
-          clairvoyant[s] = c.value;
-          clairvoyant_exact[s] = c.exact ? 1 : 0;
-        } else {
-          std::unique_ptr<planner::SearchPolicy>& policy = t.policies[p];
-          if (!policy) policy = planner::MakePolicy(options.planners[p], model, options.policy);
-          const planner::RunSeeds seeds = planner::SeedsOfRun(scenarios[s].seed.value_or(options.seed), job.run);
-          policy->Reseed(seeds.policy);
-          if (job.traced) {
-            if (!t.traced_source) {
-              t.traced_source = traced.make_source ? traced.make_source(model)
-                                                   : std::make_unique<planner::TableObservationSource>();
-            }
-            planner::EpisodeOptions with_trace = episode;
-            with_trace.record_trace = true;
-            const planner::EpisodeResult e =
-                planner::RunEpisode(model, truth, *policy, *t.traced_source, seeds.episode, with_trace);
-            std::lock_guard<std::mutex> lock(mutex);
-            traced.on_episode(scenarios[s].name, options.planners[p], model, *t.traced_source, e);
-          } else {
-            const planner::EpisodeResult e = planner::RunEpisode(model, truth, *policy, *t.source, seeds.episode, episode);
-            records[s][p][static_cast<std::size_t>(job.run)] = RecordOf(job.run, seeds.episode, e);
-          }
+    const Job& job = jobs[static_cast<std::size_t>(index)];
+    const std::size_t s = job.s, p = job.p;
+    Worker::PerTarget& t = target_of(s);
+    const planner::ObjectSearchModel& model = *t.model;
+    const planner::SearchState truth = model.FromScene(scenarios[s].scene);
+    if (job.run < 0) {
+      const planner::ClairvoyantResult c = planner::ClairvoyantValue(model, truth);
+      clairvoyant[s] = c.value;
+      clairvoyant_exact[s] = c.exact ? 1 : 0;
+    } else {
+      std::unique_ptr<planner::SearchPolicy>& policy = t.policies[p];
+      if (!policy) policy = planner::MakePolicy(options.planners[p], model, options.policy);
+      const planner::RunSeeds seeds = planner::SeedsOfRun(scenarios[s].seed.value_or(options.seed), job.run);
+      policy->Reseed(seeds.policy);
+      if (job.traced) {
+        if (!t.traced_source) {
+          t.traced_source = traced.make_source ? traced.make_source(model)
+                                               : std::make_unique<planner::TableObservationSource>();
         }
-        if (progress) {
-          std::lock_guard<std::mutex> lock(mutex);
-          progress(++done, total);
-        }
+        planner::EpisodeOptions with_trace = episode;
+        with_trace.record_trace = true;
+        const planner::EpisodeResult e =
+            planner::RunEpisode(model, truth, *policy, *t.traced_source, seeds.episode, with_trace);
+        std::lock_guard<std::mutex> lock(mutex);
+        traced.on_episode(scenarios[s].name, options.planners[p], model, *t.traced_source, e);
+      } else {
+        const planner::EpisodeResult e = planner::RunEpisode(model, truth, *policy, *t.source, seeds.episode, episode);
+        records[s][p][static_cast<std::size_t>(job.run)] = RecordOf(job.run, seeds.episode, e);
       }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(mutex);
-      if (!error) error = std::current_exception();
-      failed = true;
     }
   };
-  const int threads = options.threads > 0
-                          ? options.threads
-                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
+  core::ParallelFor(total, options.threads, work,
+                    [&progress](std::int64_t done, std::int64_t all) {
+                      if (progress) progress(done, all);
+                    });
+  workers.clear();  // the planners' node pools go before the tables are assembled
 
   std::vector<ScenarioRuns> raw(num_s);
   for (std::size_t s = 0; s < num_s; ++s) {

@@ -4,35 +4,26 @@
 #include "train/out_of_fold.h"
 
 #include <algorithm>
-#include <atomic>
 #include <map>
-#include <mutex>
 #include <random>
 #include <set>
 
 #include <fmt/format.h>
 
 #include "core/error.h"
-#include "train/workers.h"
+#include "core/parallel_for.h"
 
 namespace actsee::train {
 namespace {
 
 // Runs fit_fold(k) for every fold on up to `threads` workers; a fold's
-// exception is rethrown here (internal::RunOnThreads).
+// exception is rethrown here (core::ParallelFor).
 void ForEachFold(int folds, const OutOfFoldOptions& options, const std::function<void(int)>& fit_fold) {
-  std::atomic<int> next{0};
-  std::mutex mutex;
-  int done = 0;
-  internal::RunOnThreads(std::min(options.threads, folds), [&] {
-    for (int k = next++; k < folds; k = next++) {
-      fit_fold(k);
-      if (options.progress) {
-        std::lock_guard<std::mutex> lock(mutex);
-        options.progress(++done, folds);
-      }
-    }
-  });
+  core::ParallelFor(
+      folds, options.threads, [&](int, std::int64_t k) { fit_fold(static_cast<int>(k)); },
+      [&](std::int64_t done, std::int64_t all) {
+        if (options.progress) options.progress(static_cast<int>(done), static_cast<int>(all));
+      });
 }
 
 template <typename Prediction>

@@ -2,10 +2,8 @@
 #include "train/position_training.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <mutex>
 #include <random>
 #include <set>
 
@@ -13,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
-#include "train/workers.h"
+#include "core/parallel_for.h"
 #include "train/svm_training.h"
 
 namespace actsee::train {
@@ -108,27 +106,20 @@ PositionTrainingResult TrainPositionRegressor(const datagen::ClusterTable& table
   }
   const std::vector<float> features = models::PositionRegressor::Features(table);
   const int width = models::PositionRegressor::FeatureWidth(table.spec);
-  std::atomic<int> next{0};
-  std::mutex progress_mutex;
-  int done = 0;
-  const int total = static_cast<int>(result.candidates.size());
-  auto work = [&] {
-    for (int i = next++; i < total; i = next++) {
-      PositionCandidate& c = result.candidates[i];
-      models::PositionRegressorOptions o;
-      o.max_depth = c.max_depth;
-      o.min_sample_count = c.min_sample_count;
-      const models::PositionRegressor model = models::PositionRegressor::Fit(table, fit_rows, o);
-      double sum = 0;
-      for (std::size_t r : val_rows) sum += Error(model.Predict(features.data() + r * width), table, r);
-      c.validation_error_cm = sum / val_rows.size();
-      if (options.progress) {
-        std::lock_guard<std::mutex> lock(progress_mutex);
-        options.progress(++done, total);
-      }
-    }
+  const auto score = [&](int, std::int64_t i) {
+    PositionCandidate& c = result.candidates[static_cast<std::size_t>(i)];
+    models::PositionRegressorOptions o;
+    o.max_depth = c.max_depth;
+    o.min_sample_count = c.min_sample_count;
+    const models::PositionRegressor model = models::PositionRegressor::Fit(table, fit_rows, o);
+    double sum = 0;
+    for (std::size_t r : val_rows) sum += Error(model.Predict(features.data() + r * width), table, r);
+    c.validation_error_cm = sum / val_rows.size();
   };
-  internal::RunOnThreads(options.threads, work);
+  core::ParallelFor(static_cast<std::int64_t>(result.candidates.size()), options.threads, score,
+                    [&](std::int64_t done, std::int64_t all) {
+                      if (options.progress) options.progress(static_cast<int>(done), static_cast<int>(all));
+                    });
   result.best = result.candidates.front();
   for (const PositionCandidate& c : result.candidates) {
     const bool better = c.validation_error_cm < result.best.validation_error_cm ||

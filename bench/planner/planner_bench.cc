@@ -16,7 +16,6 @@
 #include <time.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -36,6 +35,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/parallel_for.h"
 #include "core/yaml/world_files.h"
 #include "planner/clairvoyant.h"
 #include "planner/episode.h"
@@ -158,19 +158,6 @@ MeanErr MeanStdErr(const std::vector<double>& v) {
   return st;
 }
 
-// Runs job(worker, index) for index in [0, n) on `threads` workers.
-void ParallelFor(int n, int threads, const std::function<void(int, int)>& job) {
-  std::atomic<int> next{0};
-  auto work = [&](int worker) {
-    for (int i = next++; i < n; i = next++) job(worker, i);
-  };
-  const int t = std::max(1, std::min(threads, n));
-  std::vector<std::thread> pool;
-  for (int w = 1; w < t; ++w) pool.emplace_back(work, w);
-  work(0);
-  for (std::thread& th : pool) th.join();
-}
-
 // What one episode gave; summed in episode order, so the totals do not
 // depend on which thread ran what.
 struct EpisodeStats {
@@ -241,7 +228,7 @@ std::string RockSampleRun(const Args& a, const RockSample& m, const std::string&
   if (!o.IsValid(&why)) Fail("despot options: " + why);
   std::vector<std::unique_ptr<RockSampleDespot>> planners(std::max(1, std::min(a.threads, a.episodes)));
   std::vector<EpisodeStats> stats(a.episodes);
-  ParallelFor(a.episodes, a.threads, [&](int worker, int e) {
+  actsee::core::ParallelFor(a.episodes, a.threads, [&](int worker, std::int64_t e) {
     if (!planners[worker]) planners[worker] = std::make_unique<RockSampleDespot>(m, o);
     RockSampleDespot& despot = *planners[worker];
     despot.ResetCounters();
@@ -272,7 +259,7 @@ std::string RockSampleRun(const Args& a, const RockSample& m, const std::string&
   // its first action from K particles of the exact belief): what the
   // search adds to it.
   std::vector<double> alone(a.episodes);
-  ParallelFor(a.episodes, a.threads, [&](int, int e) {
+  actsee::core::ParallelFor(a.episodes, a.threads, [&](int, std::int64_t e) {
     std::mt19937_64 draw(actsee::planner::internal::SplitMix64(a.seed * 7919 + e + 1));
     std::vector<RockState> particles;
     alone[e] = PlayRockSample(m, a.seed * 1000003 + e, [&](int x, int y, const RockBelief& b, int) {
@@ -354,7 +341,7 @@ std::vector<std::string> CaseRuns(const Args& a, const std::string& path) {
     o.max_action_nodes = o.max_value_nodes;
     std::vector<std::unique_ptr<CountingDespot>> planners(workers);
     std::vector<EpisodeStats> stats(a.case_runs);
-    ParallelFor(a.case_runs, a.threads, [&](int worker, int r) {
+    actsee::core::ParallelFor(a.case_runs, a.threads, [&](int worker, std::int64_t r) {
       if (!planners[worker]) planners[worker] = std::make_unique<CountingDespot>(*models[worker], o);
       CountingDespot& despot = *planners[worker];
       despot.stats = EpisodeStats{};

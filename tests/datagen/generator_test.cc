@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -124,6 +125,23 @@ TEST_F(GeneratorTest, MergeRefusesShardsOfADifferentConfigOrSeed) {
   EXPECT_THROW(MergeDatasetFiles({a, c}, out), InputError);
   EXPECT_TRUE(Bytes(out).empty());
   for (const std::string& q : {a, b, c}) std::remove(q.c_str());
+}
+
+// The progress hook (called from the worker threads, one call at a time)
+// counts scenes up to the total.
+TEST_F(GeneratorTest, ProgressCountsScenesUpToTheTotal) {
+  RunSpec r;
+  r.seed = 3;
+  r.total_scenes = 40;
+  r.threads = 3;
+  std::vector<std::int64_t> seen;
+  GenerateDataset(world_, config_, r, [&](std::int64_t done, std::int64_t total) {
+    EXPECT_EQ(total, 40);
+    seen.push_back(done);
+  });
+  ASSERT_FALSE(seen.empty());
+  EXPECT_EQ(seen.back(), 40);
+  for (std::size_t i = 1; i < seen.size(); ++i) EXPECT_GT(seen[i], seen[i - 1]);
 }
 
 TEST(Shards, RangesCoverEverySceneOnce) {
