@@ -12,6 +12,6 @@ actsee_add_library(evaluate SOURCES
   table_one.cc
   table_one_shards.cc
   PUBLIC actsee::core actsee::planner
-  PRIVATE actsee::models actsee::datagen Threads::Threads
+  PRIVATE actsee::models actsee::datagen fmt::fmt Threads::Threads
     opencv_core opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)
 target_include_directories(actsee_evaluate SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

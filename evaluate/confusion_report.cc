@@ -4,16 +4,15 @@
 #include <cmath>
 #include <cstdio>
 
+#include <fmt/format.h>
+
 #include "core/error.h"
 
 namespace actsee::evaluate {
 namespace {
 
 std::string FormatBin(double lower, double upper, bool last) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "visib_fract [%.1f, %.1f%c", lower, upper,
-                last ? ']' : ')');
-  return buffer;
+  return fmt::format("visib_fract [{:.1f}, {:.1f}{}", lower, upper, last ? ']' : ')');
 }
 
 GroupConfusion Summarise(std::string label, double lower, double upper,

@@ -2,8 +2,9 @@
 #include "evaluate/dataset_reports.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <vector>
+
+#include <fmt/format.h>
 
 #include "core/error.h"
 #include "core/parallel_for.h"
@@ -112,12 +113,6 @@ Provenance BaseProvenance(const DatasetReportOptions& o, const datagen::Dataset&
           {"models", o.models_dir}};
 }
 
-std::string Fixed(double v, int decimals = 3) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.*f", decimals, v);
-  return buffer;
-}
-
 int Argmax(const double* p, int n) { return static_cast<int>(std::max_element(p, p + n) - p); }
 
 std::vector<CalibrationSample> Samples(const Loaded& l) {
@@ -168,10 +163,10 @@ DatasetReportSummary RunConfusionReport(const DatasetReportOptions& o) {
   p["merged_left_out"] = std::to_string(l.merged);
   WriteReportDirectory(o.out_dir, ConfusionReportFiles(report, p));
   return {l.rows.size(), l.merged,
-          "accuracy " + Fixed(report.overall.accuracy) + " [" +
-              Fixed(report.overall.accuracy_ci.lower) + ", " +
-              Fixed(report.overall.accuracy_ci.upper) + "], macro-F1 " +
-              Fixed(report.overall.macro_f1)};
+          "accuracy " + fmt::format("{:.3f}", report.overall.accuracy) + " [" +
+              fmt::format("{:.3f}", report.overall.accuracy_ci.lower) + ", " +
+              fmt::format("{:.3f}", report.overall.accuracy_ci.upper) + "], macro-F1 " +
+              fmt::format("{:.3f}", report.overall.macro_f1)};
 }
 
 DatasetReportSummary RunPositionReport(const DatasetReportOptions& o) {
@@ -211,10 +206,10 @@ DatasetReportSummary RunPositionReport(const DatasetReportOptions& o) {
   p["merged_left_out"] = std::to_string(merged);
   WriteReportDirectory(o.out_dir, PositionReportFiles(report, p));
   return {rows.size(), merged,
-          "MAE " + Fixed(report.overall.model.mae_cm, 2) + " cm (centroid " +
-              Fixed(report.overall.centroid.mae_cm, 2) + " cm), in cell " +
-              Fixed(report.overall.model.in_cell) + " (centroid " +
-              Fixed(report.overall.centroid.in_cell) + ")"};
+          "MAE " + fmt::format("{:.2f}", report.overall.model.mae_cm) + " cm (centroid " +
+              fmt::format("{:.2f}", report.overall.centroid.mae_cm) + " cm), in cell " +
+              fmt::format("{:.3f}", report.overall.model.in_cell) + " (centroid " +
+              fmt::format("{:.3f}", report.overall.centroid.in_cell) + ")"};
 }
 
 DatasetReportSummary RunTablesReport(const DatasetReportOptions& o) {
@@ -246,9 +241,9 @@ DatasetReportSummary RunTablesReport(const DatasetReportOptions& o) {
   for (const auto& [key, value] : table.provenance()) p["table." + key] = value;
   WriteReportDirectory(o.out_dir, TableCalibrationFiles(report, p));
   return {l.rows.size(), l.merged,
-          "log-likelihood " + Fixed(report.table_log_likelihood, 4) + " nats (add-one " +
-              Fixed(report.add_one_log_likelihood, 4) + "), ECE " +
-              Fixed(report.reliability.expected_calibration_error, 4)};
+          "log-likelihood " + fmt::format("{:.4f}", report.table_log_likelihood) + " nats (add-one " +
+              fmt::format("{:.4f}", report.add_one_log_likelihood) + "), ECE " +
+              fmt::format("{:.4f}", report.reliability.expected_calibration_error)};
 }
 
 }  // namespace actsee::evaluate

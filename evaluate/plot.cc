@@ -4,10 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <string_view>
 
+#include <fmt/format.h>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -61,12 +61,6 @@ void VerticalText(cv::Mat& img, const std::string& text, cv::Point centre, doubl
   rotated.copyTo(img(cv::Rect(x0, y0, rotated.cols, rotated.rows)));
 }
 
-std::string Format(double v, int decimals) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.*f", decimals, v);
-  return buffer;
-}
-
 // Ticks at 1, 2 or 5 times a power of ten, about `target` of them.
 std::vector<double> NiceTicks(double lo, double hi, int target = 6) {
   if (!(hi > lo)) hi = lo + 1.0;
@@ -111,11 +105,11 @@ void DrawAxes(cv::Mat& img, const Axes& a, const std::vector<double>& xticks,
   const int xd = DecimalsFor(xticks), yd = DecimalsFor(yticks);
   for (double y : yticks) {
     cv::line(img, {a.box.x, a.Y(y)}, {a.box.x + a.box.width, a.Y(y)}, kGrid, 1);
-    Text(img, Format(y, yd), {a.box.x - 8, a.Y(y) + 5}, 0.45, Align::kRight);
+    Text(img, fmt::format("{:.{}f}", y, yd), {a.box.x - 8, a.Y(y) + 5}, 0.45, Align::kRight);
   }
   for (double x : xticks) {
     if (vertical_grid) cv::line(img, {a.X(x), a.box.y}, {a.X(x), a.box.y + a.box.height}, kGrid, 1);
-    Text(img, Format(x, xd), {a.X(x), a.box.y + a.box.height + 20}, 0.45, Align::kCentre);
+    Text(img, fmt::format("{:.{}f}", x, xd), {a.X(x), a.box.y + a.box.height + 20}, 0.45, Align::kCentre);
   }
   cv::rectangle(img, a.box, kAxis, 1);
   Text(img, x_label, {a.box.x + a.box.width / 2, a.box.y + a.box.height + 45}, 0.55,
@@ -207,7 +201,7 @@ std::vector<unsigned char> DrawHeatmapGrid(const HeatmapGridSpec& spec) {
         const double u = range > 0 ? (v - spec.min_value) / range : 0.0;
         cv::rectangle(img, box, Sequential(u), cv::FILLED);
         if (spec.annotate) {
-          Text(img, Format(v, 2), {box.x + cell / 2, box.y + cell / 2 + 5}, 0.4, Align::kCentre,
+          Text(img, fmt::format("{:.2f}", v), {box.x + cell / 2, box.y + cell / 2 + 5}, 0.4, Align::kCentre,
                u > 0.55 ? kWhite : kText);
         }
       }
@@ -239,8 +233,8 @@ std::vector<unsigned char> DrawHeatmapGrid(const HeatmapGridSpec& spec) {
     cv::line(img, {bx, by + i}, {bx + 18, by + i}, Sequential(1.0 - static_cast<double>(i) / bh), 1);
   }
   cv::rectangle(img, cv::Rect(bx, by, 18, bh), kAxis, 1);
-  Text(img, Format(spec.max_value, 2), {bx + 24, by + 6}, 0.42);
-  Text(img, Format(spec.min_value, 2), {bx + 24, by + bh + 4}, 0.42);
+  Text(img, fmt::format("{:.2f}", spec.max_value), {bx + 24, by + 6}, 0.42);
+  Text(img, fmt::format("{:.2f}", spec.min_value), {bx + 24, by + bh + 4}, 0.42);
   return Encode(img);
 }
 
@@ -359,7 +353,7 @@ std::vector<unsigned char> DrawBarChart(const BarChartSpec& spec) {
       for (double y : {m, -m}) {
         if (T(y) < ylo || T(y) > yhi || (m == 0.0 && std::signbit(y))) continue;
         cv::line(img, {a.box.x, a.Y(T(y))}, {a.box.x + a.box.width, a.Y(T(y))}, kGrid, 1);
-        Text(img, Format(y, 0), {a.box.x - 8, a.Y(T(y)) + 5}, 0.45, Align::kRight);
+        Text(img, fmt::format("{:.0f}", y), {a.box.x - 8, a.Y(T(y)) + 5}, 0.45, Align::kRight);
       }
     }
   }
@@ -429,7 +423,7 @@ std::vector<unsigned char> DrawReliability(const ReliabilitySpec& spec) {
   }
   cv::rectangle(img, h.box, kAxis, 1);
   Text(img, "(cluster, t') pairs per bin (log scale)", {110, 590}, 0.45);
-  for (double t : ticks) Text(img, Format(t, 1), {h.X(t), h.box.y + h.box.height + 18}, 0.4, Align::kCentre);
+  for (double t : ticks) Text(img, fmt::format("{:.1f}", t), {h.X(t), h.box.y + h.box.height + 18}, 0.4, Align::kCentre);
   return Encode(img);
 }
 

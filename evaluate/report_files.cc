@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <sstream>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "core/version.h"
@@ -115,10 +116,8 @@ HeatmapGridSpec ConfusionGrid(const std::string& title, const std::vector<GroupC
     std::string label = g.label;
     const std::string prefix = "visib_fract ";
     if (label.compare(0, prefix.size(), prefix) == 0) label = label.substr(prefix.size());
-    char accuracy[16];
-    std::snprintf(accuracy, sizeof(accuracy), "%.2f", g.accuracy);
     h.title = label + "  (n=" + std::to_string(g.matrix.Total()) + ", acc " +
-              (g.matrix.Total() == 0 ? std::string("-") : std::string(accuracy)) + ")";
+              (g.matrix.Total() == 0 ? std::string("-") : fmt::format("{:.2f}", g.accuracy)) + ")";
     h.rows = n;
     h.cols = n;
     h.values = g.matrix.RowNormalised();
