@@ -1,5 +1,7 @@
 // The `actsee` command line: one binary, one subcommand per job. Exit codes:
-// 0 success, 1 a job that failed on its input, 2 a usage error.
+// 0 success, 1 a job that failed on its input (actsee::InputError), 2 a usage
+// error, 3 an internal error (any other exception: a bug or a failure of the
+// machine, never reported as bad input).
 #include <exception>
 #include <iostream>
 #include <string>
@@ -14,6 +16,7 @@ namespace {
 
 constexpr int kExitInputError = 1;
 constexpr int kExitUsage = 2;
+constexpr int kExitInternal = 3;
 
 std::string OneLine(std::string text) {
   for (char& c : text) {
@@ -54,8 +57,8 @@ int main(int argc, char** argv) {
     std::cerr << "actsee: " << OneLine(e.what()) << "\n";
     return kExitInputError;
   } catch (const std::exception& e) {
-    std::cerr << "actsee: " << OneLine(e.what()) << "\n";
-    return kExitInputError;
+    std::cerr << "actsee: internal error: " << OneLine(e.what()) << "\n";
+    return kExitInternal;
   }
   return 0;
 }

@@ -5,19 +5,16 @@
 
 #include <cmath>
 #include <limits>
-#include <stdexcept>
+
+#include "core/error.h"
 
 namespace actsee::planner {
 
 Assignment SolveAssignment(const std::vector<std::vector<double>>& costs) {
   const int n = static_cast<int>(costs.size());
   for (const auto& row : costs) {
-    if (static_cast<int>(row.size()) != n) {
-      throw std::invalid_argument("assignment: the cost matrix must be square");
-    }
-    for (double c : row) {
-      if (!std::isfinite(c)) throw std::invalid_argument("assignment: costs must be finite");
-    }
+    ACTSEE_DEMAND(static_cast<int>(row.size()) == n, "assignment: the cost matrix must be square");
+    for (double c : row) ACTSEE_DEMAND(std::isfinite(c), "assignment: costs must be finite");
   }
   Assignment result;
   if (n == 0) return result;
@@ -71,9 +68,7 @@ Assignment SolveAssignment(const std::vector<std::vector<double>>& costs) {
 
 std::vector<int> AssociateByDistance(const std::vector<std::pair<double, double>>& tracked,
                                      const std::vector<std::pair<double, double>>& clusters) {
-  if (tracked.size() != clusters.size()) {
-    throw std::invalid_argument("association: as many clusters as tracked objects are needed");
-  }
+  ACTSEE_DEMAND(tracked.size() == clusters.size(), "association: as many clusters as tracked objects are needed");
   std::vector<std::vector<double>> costs(tracked.size(), std::vector<double>(clusters.size()));
   for (std::size_t r = 0; r < tracked.size(); ++r) {
     for (std::size_t c = 0; c < clusters.size(); ++c) {

@@ -13,14 +13,16 @@ struct Assignment {
   double cost = 0.0;
 };
 
-// Minimum-cost assignment of rows to columns. costs[r][c] must be finite;
-// the matrix square (every row the same length as the number of rows).
-// @throws std::invalid_argument for a ragged or non-finite matrix.
+// Minimum-cost assignment of rows to columns.
+// @pre costs is square (every row as long as there are rows) and every
+// entry finite; the callers build it so, and a violation aborts
+// (ACTSEE_DEMAND: a bug, not bad input).
 Assignment SolveAssignment(const std::vector<std::vector<double>>& costs);
 
 // Associates clusters with tracked objects: returns, for each tracked
 // position, the index of its cluster, minimising the total Euclidean
-// distance. Both lists hold (x, y) pairs and have the same length.
+// distance. Both lists hold (x, y) pairs.
+// @pre they have the same length (ACTSEE_DEMAND).
 std::vector<int> AssociateByDistance(const std::vector<std::pair<double, double>>& tracked,
                                      const std::vector<std::pair<double, double>>& clusters);
 

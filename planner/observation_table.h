@@ -59,7 +59,7 @@ class ObservationTable {
   std::size_t num_rows() const { return counts_.size(); }
 
   // p(observed | t_true, theta, cell); observed is a type index or
-  // kNotSeen. Arguments are range-checked (std::out_of_range).
+  // kNotSeen. Arguments out of range are a bug: ACTSEE_DEMAND aborts.
   double Probability(int t_true, int theta, int cell, int observed) const;
   double NotSeenProbability(int t_true, int theta, int cell) const {
     return Probability(t_true, theta, cell, kNotSeen);

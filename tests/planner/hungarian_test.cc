@@ -48,10 +48,14 @@ TEST(Hungarian, MatchesBruteForceUpToSeven) {
   }
 }
 
-TEST(Hungarian, EmptyAndBadMatrices) {
-  EXPECT_TRUE(SolveAssignment({}).column_of_row.empty());
-  EXPECT_THROW(SolveAssignment({{1.0, 2.0}, {3.0}}), std::invalid_argument);
-  EXPECT_THROW(SolveAssignment({{std::nan("")}}), std::invalid_argument);
+TEST(Hungarian, EmptyMatrix) { EXPECT_TRUE(SolveAssignment({}).column_of_row.empty()); }
+
+// A ragged or non-finite matrix is a caller's bug: the always-on check
+// aborts naming it (the error tiers of core/error.h), it is not an input error.
+TEST(HungarianDeathTest, RaggedOrNonFiniteMatricesAbort) {
+  EXPECT_DEATH(SolveAssignment({{1.0, 2.0}, {3.0}}), "must be square");
+  EXPECT_DEATH(SolveAssignment({{std::nan("")}}), "must be finite");
+  EXPECT_DEATH(AssociateByDistance({{1.0, 2.0}}, {}), "as many clusters as tracked objects");
 }
 
 TEST(Hungarian, AssociatesShuffledClustersWithTheirObjects) {
@@ -59,7 +63,6 @@ TEST(Hungarian, AssociatesShuffledClustersWithTheirObjects) {
   // Each cluster a little off its object, in another order.
   const std::vector<std::pair<double, double>> clusters{{19.5, 30.4}, {3.2, 4.9}, {2.8, 15.3}, {9.3, 5.1}};
   EXPECT_EQ(AssociateByDistance(tracked, clusters), (std::vector<int>{1, 3, 2, 0}));
-  EXPECT_THROW(AssociateByDistance(tracked, {}), std::invalid_argument);
 }
 
 }  // namespace
