@@ -93,17 +93,29 @@ struct RandomArgs {
   WorldOptions world;
   std::uint64_t seed = 1;
   std::string objects;  // parsed by hand: a bad count is one line, exit 1
-  std::string target = "pink_blue";
+  std::string target;  // empty: DefaultTarget
   std::string out_path;
 };
+
+// The paper's target is one of a two-tone pair (pink_blue, which a view of
+// its blue half confuses with yellow_blue): the first type of the catalog's
+// first two-tone pair, or the first type when it has none.
+int DefaultTarget(const core::Catalog& catalog) {
+  const std::vector<core::TwoTonePair> pairs = catalog.TwoTonePairs();
+  return pairs.empty() ? 0 : pairs.front().first;
+}
 
 void RunRandom(const RandomArgs& args) {
   const core::Catalog catalog = args.world.LoadCatalog();
   const core::Shelf shelf = args.world.LoadShelf();
   core::RandomSceneOptions options;
-  const auto target = catalog.Find(args.target);
-  if (!target) throw InputError("--target: type '" + args.target + "' is not in the catalog");
-  options.target_type = *target;
+  if (args.target.empty()) {
+    options.target_type = DefaultTarget(catalog);
+  } else {
+    const auto target = catalog.Find(args.target);
+    if (!target) throw InputError("--target: type '" + args.target + "' is not in the catalog");
+    options.target_type = *target;
+  }
   core::Scene scene;
   std::string description = "random scene, seed " + std::to_string(args.seed);
   if (args.objects.empty()) {
@@ -163,7 +175,8 @@ void AddSceneCommands(CLI::App& app) {
   AddSeedOption(*random, random_args->seed, "seed of the scene (default 1)");
   random->add_option("--objects", random_args->objects,
                      "number of objects, 1 to 8 (default: drawn uniformly from 2 to 8)");
-  random->add_option("--target", random_args->target, "target type (default pink_blue)");
+  random->add_option("--target", random_args->target, "target type (default: the first type of the catalog's first two-tone pair, "
+                     "pink_blue in the default catalog; the first type when there is none)");
   random->add_option("--out", random_args->out_path, "scene file to write (default: standard output)");
   random_args->world.AddTo(*random);
   random->callback([random, random_args] {

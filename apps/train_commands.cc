@@ -24,6 +24,7 @@
 #include "core/output_paths.h"
 #include "core/progress.h"
 #include "datagen/dataset.h"
+#include "datagen/generator.h"
 #include "models/colour_svm.h"
 #include "models/position_regressor.h"
 #include "train/out_of_fold.h"
@@ -157,6 +158,16 @@ models::ModelProvenance Provenance(const datagen::Dataset& d) {
   return p;
 }
 
+// The two-tone pairs of the catalog the dataset was made with (its
+// catalog_json), for the confusion lines of the report.
+std::vector<core::TwoTonePair> TwoTonePairsOf(const datagen::Dataset& d) {
+  try {
+    return datagen::CatalogFromJson(d.catalog_json).TwoTonePairs();
+  } catch (const InputError& e) {
+    throw InputError(d.path + ": " + e.what());
+  }
+}
+
 void RunSvm(const TrainArgs& args) {
   const auto kernel = models::ParseSvmKernel(args.kernel);
   if (!kernel) throw InputError("--kernel: expected rbf, linear or rbf-sqrt, got " + args.kernel);
@@ -164,6 +175,7 @@ void RunSvm(const TrainArgs& args) {
   if (data.type_names.size() < 2) {
     throw InputError(args.data_path + ": type_names: expected the catalog's type names (at least two)");
   }
+  const std::vector<core::TwoTonePair> pairs = TwoTonePairsOf(data);
   const std::optional<datagen::Dataset> test = ReadTestSet(args, data);
   models::CheckModelDirectory(args.out_dir);
   const int num_types = static_cast<int>(data.type_names.size());
@@ -251,7 +263,7 @@ void RunSvm(const TrainArgs& args) {
       result.search_seconds, result.fit_seconds, args.out_dir);
   std::cout << source.header;
   if (evaluation) {
-    std::cout << train::FormatSvmTargets(*evaluation, data.type_names, source.label());
+    std::cout << train::FormatSvmTargets(*evaluation, data.type_names, pairs, source.label());
   }
 }
 

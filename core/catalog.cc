@@ -31,6 +31,20 @@ const char* ColourRegionName(ColourRegion region) {
   return "?";
 }
 
+std::optional<Shape> ShapeFromName(const std::string& name) {
+  for (Shape s : {Shape::kBox, Shape::kCylinder}) {
+    if (name == ShapeName(s)) return s;
+  }
+  return std::nullopt;
+}
+
+std::optional<ColourRegion> ColourRegionFromName(const std::string& name) {
+  for (ColourRegion r : {ColourRegion::kAll, ColourRegion::kNegativeY, ColourRegion::kPositiveY}) {
+    if (name == ColourRegionName(r)) return r;
+  }
+  return std::nullopt;
+}
+
 Catalog::Catalog(std::vector<ObjectType> types) : types_(std::move(types)) {
   const std::string why = Validate(types_);
   if (!why.empty()) throw InputError("catalog: " + why);
@@ -97,6 +111,37 @@ std::vector<std::string> Catalog::Names() const {
   std::vector<std::string> names;
   for (const ObjectType& t : types_) names.push_back(t.name);
   return names;
+}
+
+namespace {
+
+// The colour of a two-tone type's region; nullopt for a single-colour type.
+std::optional<std::array<std::uint8_t, 3>> RegionColour(const ObjectType& t, ColourRegion region) {
+  for (const ColourPart& c : t.colours) {
+    if (c.region == region) return c.rgb;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::vector<TwoTonePair> Catalog::TwoTonePairs() const {
+  std::vector<TwoTonePair> pairs;
+  for (int a = 0; a < size(); ++a) {
+    for (int b = a + 1; b < size(); ++b) {
+      const ObjectType &x = types_[a], &y = types_[b];
+      if (x.shape != y.shape || x.length_cm != y.length_cm || x.width_cm != y.width_cm ||
+          x.height_cm != y.height_cm) {
+        continue;
+      }
+      const auto xn = RegionColour(x, ColourRegion::kNegativeY), yn = RegionColour(y, ColourRegion::kNegativeY);
+      const auto xp = RegionColour(x, ColourRegion::kPositiveY), yp = RegionColour(y, ColourRegion::kPositiveY);
+      if (!xn || !yn || !xp || !yp) continue;  // a single-colour type
+      if ((*xn == *yn) == (*xp == *yp)) continue;  // alike on both sides, or on neither
+      pairs.push_back({a, b, *xn == *yn ? ColourRegion::kNegativeY : ColourRegion::kPositiveY});
+    }
+  }
+  return pairs;
 }
 
 Catalog Catalog::Default() {

@@ -18,6 +18,9 @@ enum class ColourRegion { kAll, kNegativeY, kPositiveY };
 
 const char* ShapeName(Shape shape);
 const char* ColourRegionName(ColourRegion region);
+// The inverses of the names above; nullopt for a name that is none of them.
+std::optional<Shape> ShapeFromName(const std::string& name);
+std::optional<ColourRegion> ColourRegionFromName(const std::string& name);
 
 struct ColourPart {
   ColourRegion region = ColourRegion::kAll;
@@ -37,6 +40,17 @@ struct ObjectType {
   double diameter_cm() const { return length_cm; }
 };
 
+// Two types that look alike from one side: the same shape and size, both
+// two-tone, the same colour on one region and different colours on the
+// other (the default catalog's pink_blue and yellow_blue share their blue
+// half). A view of the shared region alone cannot tell them apart, which is
+// the confusion the paper's story turns on; code that treats such a pair
+// specially finds it here, never by name.
+struct TwoTonePair {
+  int first = 0, second = 0;                 // catalog indices, first < second
+  ColourRegion shared = ColourRegion::kAll;  // the region coloured alike
+};
+
 class Catalog {
  public:
   Catalog() = default;
@@ -52,6 +66,8 @@ class Catalog {
   const std::vector<ObjectType>& types() const { return types_; }
   std::optional<int> Find(const std::string& name) const;
   std::vector<std::string> Names() const;
+  // Every two-tone pair of the catalog, in index order.
+  std::vector<TwoTonePair> TwoTonePairs() const;
 
   // Empty string when the catalog is valid; otherwise what is wrong, naming
   // the type index and field ("types[2].height_cm: must be > 0, got -1").

@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -154,6 +155,69 @@ std::string CatalogJson(const core::Catalog& catalog) {
                      {"colours", colours}});
   }
   return nlohmann::ordered_json{{"types", types}}.dump();
+}
+
+namespace {
+
+core::ObjectType TypeFromJson(const nlohmann::json& t, const std::string& where) {
+  const auto get = [&](const nlohmann::json& j, const char* key, const std::string& at) -> const nlohmann::json& {
+    if (!j.is_object() || !j.contains(key)) throw InputError("catalog_json: " + at + ": missing '" + key + "'");
+    return j.at(key);
+  };
+  const auto number = [&](const char* key) {
+    const nlohmann::json& v = get(t, key, where);
+    if (!v.is_number()) throw InputError("catalog_json: " + where + "." + key + ": expected a number");
+    return v.get<double>();
+  };
+  core::ObjectType type;
+  const nlohmann::json& name = get(t, "name", where);
+  const nlohmann::json& shape = get(t, "shape", where);
+  if (!name.is_string()) throw InputError("catalog_json: " + where + ".name: expected a string");
+  const std::optional<core::Shape> s = shape.is_string() ? core::ShapeFromName(shape.get<std::string>())
+                                                         : std::nullopt;
+  if (!s) throw InputError("catalog_json: " + where + ".shape: expected a shape name");
+  type.name = name.get<std::string>();
+  type.shape = *s;
+  type.length_cm = number("length_cm");
+  type.width_cm = number("width_cm");
+  type.height_cm = number("height_cm");
+  const nlohmann::json& colours = get(t, "colours", where);
+  if (!colours.is_array()) throw InputError("catalog_json: " + where + ".colours: expected an array");
+  for (std::size_t c = 0; c < colours.size(); ++c) {
+    const std::string at = where + ".colours[" + std::to_string(c) + "]";
+    const nlohmann::json& region = get(colours[c], "region", at);
+    const nlohmann::json& rgb = get(colours[c], "rgb", at);
+    const std::optional<core::ColourRegion> r =
+        region.is_string() ? core::ColourRegionFromName(region.get<std::string>()) : std::nullopt;
+    if (!r) throw InputError("catalog_json: " + at + ".region: expected a colour region name");
+    core::ColourPart part{*r, {0, 0, 0}};
+    if (!rgb.is_array() || rgb.size() != 3) throw InputError("catalog_json: " + at + ".rgb: expected [r, g, b]");
+    for (int k = 0; k < 3; ++k) {
+      if (!rgb[k].is_number_integer() || rgb[k].get<int>() < 0 || rgb[k].get<int>() > 255) {
+        throw InputError("catalog_json: " + at + ".rgb: expected integers 0..255");
+      }
+      part.rgb[k] = static_cast<std::uint8_t>(rgb[k].get<int>());
+    }
+    type.colours.push_back(part);
+  }
+  return type;
+}
+
+}  // namespace
+
+core::Catalog CatalogFromJson(const std::string& text) {
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded()) throw InputError("catalog_json: not valid JSON");
+  if (!j.is_object() || !j.contains("types") || !j.at("types").is_array()) {
+    throw InputError("catalog_json: types: expected an array of object types");
+  }
+  std::vector<core::ObjectType> types;
+  for (std::size_t i = 0; i < j.at("types").size(); ++i) {
+    types.push_back(TypeFromJson(j.at("types")[i], "types[" + std::to_string(i) + "]"));
+  }
+  const std::string why = core::Catalog::Validate(types);
+  if (!why.empty()) throw InputError("catalog_json: " + why);
+  return core::Catalog(std::move(types));
 }
 
 std::string ShelfJson(const core::Shelf& s) {

@@ -95,4 +95,9 @@ std::string CatalogJson(const core::Catalog& catalog);
 std::string ShelfJson(const core::Shelf& shelf);
 std::string CameraJson(const core::Camera& camera);
 
+// The catalog back from CatalogJson's text (a dataset's catalog_json), so
+// that later stages decide by the catalog the data was made with.
+// @throws InputError naming the field ("catalog_json: types[1].shape: ...").
+core::Catalog CatalogFromJson(const std::string& text);
+
 }  // namespace actsee::datagen

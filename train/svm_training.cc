@@ -215,7 +215,8 @@ std::string SvmEvaluationToJson(const SvmEvaluation& e, const std::vector<std::s
   return out.dump(2) + "\n";
 }
 
-std::string FormatSvmTargets(const SvmEvaluation& e, const std::vector<std::string>& names, const std::string& source) {
+std::string FormatSvmTargets(const SvmEvaluation& e, const std::vector<std::string>& names,
+                             const std::vector<core::TwoTonePair>& pairs, const std::string& source) {
   std::string s =
       fmt::format("{} accuracy {:.4f} over {} clusters (merged left out)\n", source, e.accuracy(), e.rows);
   if (e.rows_level0_theta0 > 0) {
@@ -225,25 +226,28 @@ std::string FormatSvmTargets(const SvmEvaluation& e, const std::vector<std::stri
   } else {
     s += "target: accuracy >= 0.98 at occlusion level 0, theta level 0: no such clusters in the data\n";
   }
-  const auto pink = std::find(names.begin(), names.end(), "pink_blue");
-  const auto yellow = std::find(names.begin(), names.end(), "yellow_blue");
-  const bool pair = pink != names.end() && yellow != names.end();
-  const int pb = static_cast<int>(pink - names.begin()), yb = static_cast<int>(yellow - names.begin());
-  s += pair ? "level  rows  accuracy  pink_blue->yellow_blue  yellow_blue->pink_blue\n" : "level  rows  accuracy\n";
+  const int k = e.num_types;
+  std::vector<core::TwoTonePair> shown;  // pairs whose types the evaluation has
+  for (const core::TwoTonePair& p : pairs) {
+    if (p.first >= 0 && p.second >= 0 && p.first < k && p.second < k) shown.push_back(p);
+  }
+  const auto name = [&](int t) { return t < static_cast<int>(names.size()) ? names[t] : std::to_string(t); };
+  s += "level  rows  accuracy";
+  for (const core::TwoTonePair& p : shown) {
+    s += fmt::format("  {:>22}  {:>22}", name(p.first) + "->" + name(p.second), name(p.second) + "->" + name(p.first));
+  }
+  s += "\n";
   for (int l = 0; l < 10; ++l) {
     if (e.rows_by_level[l] == 0) continue;
     s += fmt::format("{:>5}  {:>4}  {:>8.4f}", l, e.rows_by_level[l],
                      static_cast<double>(e.correct_by_level[l]) / e.rows_by_level[l]);
-    if (pair) {
-      const int k = e.num_types;
-      auto rate = [&](int from, int to) {
-        int n = 0;
-        for (int p = 0; p < k; ++p) n += e.confusion[l][static_cast<std::size_t>(from) * k + p];
-        return n > 0 ? fmt::format("{:.3f} of {}", static_cast<double>(e.confusion[l][static_cast<std::size_t>(from) * k + to]) / n, n)
-                     : std::string("-");
-      };
-      s += fmt::format("  {:>22}  {:>22}", rate(pb, yb), rate(yb, pb));
-    }
+    const auto rate = [&](int from, int to) {
+      int n = 0;
+      for (int p = 0; p < k; ++p) n += e.confusion[l][static_cast<std::size_t>(from) * k + p];
+      return n > 0 ? fmt::format("{:.3f} of {}", static_cast<double>(e.confusion[l][static_cast<std::size_t>(from) * k + to]) / n, n)
+                   : std::string("-");
+    };
+    for (const core::TwoTonePair& p : shown) s += fmt::format("  {:>22}  {:>22}", rate(p.first, p.second), rate(p.second, p.first));
     s += "\n";
   }
   return s;

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/catalog.h"
 #include "datagen/dataset.h"
 #include "models/colour_svm.h"
 #include "train/svm_grid_search.h"
@@ -67,9 +68,11 @@ SvmEvaluation EvaluateSvmPredictions(const datagen::ClusterTable& table, const s
                                      const std::vector<int>& predicted, int num_types);
 std::string SvmEvaluationToJson(const SvmEvaluation& e, const std::vector<std::string>& type_names);
 // Lines for a person: the curve by level, the level-0/theta-0 target (98 %)
-// and the pink_blue / yellow_blue confusion by level. `source` names where
-// the predictions come from ("held-out", "out-of-fold").
+// and, for each of `pairs` (the catalog's two-tone pairs, which a view of
+// the shared half cannot tell apart: core::Catalog::TwoTonePairs), the two
+// confusion rates by level. `source` names where the predictions come from
+// ("held-out", "out-of-fold").
 std::string FormatSvmTargets(const SvmEvaluation& e, const std::vector<std::string>& type_names,
-                             const std::string& source = "held-out");
+                             const std::vector<core::TwoTonePair>& pairs, const std::string& source = "held-out");
 
 }  // namespace actsee::train

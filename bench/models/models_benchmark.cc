@@ -16,6 +16,7 @@
 #include <string>
 
 #include "datagen/dataset.h"
+#include "datagen/generator.h"
 #include "models/colour_svm.h"
 #include "models/position_regressor.h"
 #include "tests/models/synthetic.h"
@@ -154,7 +155,8 @@ void PrintTargets() {
   train::SvmTrainingOptions o;
   const auto svm = train::TrainColourSvm(TrainTable(), static_cast<int>(test.type_names.size()), o);
   std::cout << "colour SVM: log2 C " << svm.grid.best.log2_c << ", log2 gamma " << svm.grid.best.log2_gamma << "\n"
-            << train::FormatSvmTargets(train::EvaluateColourSvm(svm.svm, test.clusters), test.type_names);
+            << train::FormatSvmTargets(train::EvaluateColourSvm(svm.svm, test.clusters), test.type_names,
+                                     datagen::CatalogFromJson(test.catalog_json).TwoTonePairs());
   const auto position = train::TrainPositionRegressor(TrainTable(), {});
   std::cout << train::FormatPositionTargets(train::EvaluatePositionRegressor(position.model, test.clusters));
 }

@@ -1,6 +1,7 @@
 // `actsee scene random`: the scene it writes loads with the scene loader and
 // passes `actsee scene check`; same seed, same bytes; a bad object count is
 // one line on stderr and exit 1.
+#include <fstream>
 #include <string>
 #include <utility>
 
@@ -50,6 +51,32 @@ TEST(SceneRandom, WritesValidScenesOfTheAskedSize) {
   const std::size_t count = yaml::LoadScene(drawn, catalog, shelf).objects.size();
   EXPECT_GE(count, 2u);
   EXPECT_LE(count, 8u);
+}
+
+// The default target is decided by the catalog's data (the first type of
+// its first two-tone pair), not by the name pink_blue: in a catalog whose
+// pair is named otherwise and is not first, the scene's target is that pair's
+// first type.
+TEST(SceneRandom, TheDefaultTargetIsTheCatalogsFirstTwoTonePairWhateverItsNames) {
+  testing::TempDir dir;
+  const std::string catalog_path = dir.File("catalog.yaml");
+  {
+    std::ofstream out(catalog_path);
+    out << "types:\n"
+           "  - {name: grey_drum, shape: cylinder, diameter_cm: 5, height_cm: 9,"
+           " colours: [{region: all, rgb: [128, 128, 128]}]}\n"
+           "  - {name: orange_brick, shape: box, length_cm: 6, width_cm: 10, height_cm: 10,"
+           " colours: [{region: all, rgb: [240, 130, 30]}]}\n"
+           "  - {name: red_green, shape: box, length_cm: 4, width_cm: 6, height_cm: 12,"
+           " colours: [{region: negative_y, rgb: [200, 20, 20]}, {region: positive_y, rgb: [20, 200, 20]}]}\n"
+           "  - {name: cyan_green, shape: box, length_cm: 4, width_cm: 6, height_cm: 12,"
+           " colours: [{region: negative_y, rgb: [20, 200, 200]}, {region: positive_y, rgb: [20, 200, 20]}]}\n";
+  }
+  const std::string file = dir.File("scene.yaml");
+  const auto r = RunActseeMerged("scene random --seed 3 --objects 3 --catalog " + catalog_path + " --out " + file);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const core::Catalog catalog = yaml::LoadCatalog(catalog_path);
+  EXPECT_EQ(yaml::LoadScene(file, catalog, core::Shelf()).target_type, *catalog.Find("red_green"));
 }
 
 TEST(SceneRandom, SameSeedSameBytes) {

@@ -37,6 +37,38 @@ TEST(Catalog, ValidateNamesTheFault) {
   EXPECT_THROW(Catalog(std::vector<ObjectType>{}), InputError);
 }
 
+TEST(Catalog, TheDefaultCatalogsTwoTonePairIsPinkBlueAndYellowBlueSharingBlue) {
+  const std::vector<TwoTonePair> pairs = Catalog::Default().TwoTonePairs();
+  ASSERT_EQ(pairs.size(), 1u);
+  EXPECT_EQ(pairs[0].first, 0);
+  EXPECT_EQ(pairs[0].second, 1);
+  EXPECT_EQ(pairs[0].shared, ColourRegion::kPositiveY);
+}
+
+// The pair is found from the data (shape, size, colours), whatever the
+// names: the pairs are not first in the catalog, one shares its negative
+// half, and look-alikes that differ in size or on both halves are not pairs.
+TEST(Catalog, TwoTonePairsComeFromShapeSizeAndColoursNotNames) {
+  using R = ColourRegion;
+  const std::array<std::uint8_t, 3> red{200, 20, 20}, green{20, 200, 20}, cyan{20, 200, 200},
+      grey{128, 128, 128};
+  const Catalog c({
+      {"grey_drum", Shape::kCylinder, 5, 5, 9, {{R::kAll, grey}}},
+      {"alpha", Shape::kBox, 3, 5, 9, {{R::kNegativeY, green}, {R::kPositiveY, red}}},
+      {"beta", Shape::kBox, 3, 5, 9, {{R::kNegativeY, green}, {R::kPositiveY, cyan}}},
+      {"gamma", Shape::kBox, 3, 5, 10, {{R::kNegativeY, green}, {R::kPositiveY, grey}}},  // taller
+      {"delta", Shape::kBox, 3, 5, 9, {{R::kNegativeY, cyan}, {R::kPositiveY, red}}},  // like alpha's red half
+  });
+  const std::vector<TwoTonePair> pairs = c.TwoTonePairs();
+  ASSERT_EQ(pairs.size(), 2u);
+  EXPECT_EQ(pairs[0].first, 1);
+  EXPECT_EQ(pairs[0].second, 2);
+  EXPECT_EQ(pairs[0].shared, R::kNegativeY);
+  EXPECT_EQ(pairs[1].first, 1);  // beta and delta differ on both halves: no pair
+  EXPECT_EQ(pairs[1].second, 4);
+  EXPECT_EQ(pairs[1].shared, R::kPositiveY);
+}
+
 TEST(Rewards, MoveInsideCostIsTheUShapedPath) {
   // Out to the front (L - x), across |y - y'|, back in (L - x').
   EXPECT_EQ(MoveInsideCostCells({3, 8, 0}, {5, 2, 0}), 6 + (24 - 3 - 5));

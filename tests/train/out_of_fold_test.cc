@@ -160,7 +160,7 @@ TEST(PredictColourSvmOutOfFold, EqualsADirectRefitPerFoldWhateverTheThreads) {
   EXPECT_EQ(e.rows_by_level, by_level);
   EXPECT_EQ(e.rows_level0_theta0, level0_theta0);
   EXPECT_EQ(e.correct_level0_theta0, right0);
-  EXPECT_NE(FormatSvmTargets(e, {"a", "b", "c", "d", "e", "f"}, "out-of-fold").find("out-of-fold accuracy"),
+  EXPECT_NE(FormatSvmTargets(e, {"a", "b", "c", "d", "e", "f"}, {}, "out-of-fold").find("out-of-fold accuracy"),
             std::string::npos);
 }
 

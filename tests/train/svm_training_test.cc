@@ -66,8 +66,17 @@ TEST(TrainColourSvm, LeavesMergedClustersOutAndPredictsHeldOutData) {
   EXPECT_EQ(confusion_total, 300);
   const auto json = nlohmann::json::parse(SvmEvaluationToJson(e, {"pink_blue", "yellow_blue", "a", "b", "c", "d"}));
   EXPECT_EQ(json["rows"].get<int>(), 300);
-  const std::string text = FormatSvmTargets(e, {"pink_blue", "yellow_blue", "a", "b", "c", "d"});
+  const std::string text = FormatSvmTargets(e, {"pink_blue", "yellow_blue", "a", "b", "c", "d"},
+                                            core::Catalog::Default().TwoTonePairs());
   EXPECT_NE(text.find("pink_blue->yellow_blue"), std::string::npos);
+  EXPECT_NE(text.find("yellow_blue->pink_blue"), std::string::npos);
+  // The pairs come from the catalog's data, not from the names: other names,
+  // the pair elsewhere, and no pair at all.
+  const std::string renamed =
+      FormatSvmTargets(e, {"a", "b", "c", "red_green", "cyan_green", "d"}, {core::TwoTonePair{3, 4}});
+  EXPECT_NE(renamed.find("red_green->cyan_green"), std::string::npos);
+  EXPECT_EQ(renamed.find("pink_blue"), std::string::npos);
+  EXPECT_EQ(FormatSvmTargets(e, {"pink_blue", "yellow_blue", "a", "b", "c", "d"}, {}).find("->"), std::string::npos);
   EXPECT_NE(text.find("theta level 0"), std::string::npos);
 }
 
