@@ -235,7 +235,7 @@ void RunFit(const FitArgs& args) {
   if (terminal) options.cv.progress = [line](int fits) { line->Update(fits, 0); };
   if (args.tie_cylinder_theta) {
     for (const core::ObjectType& type : catalog.types()) {
-      options.fit.tie_theta.push_back(type.shape == core::Shape::kCylinder);
+      options.fit.tie_theta.push_back(core::TraitsOf(type.shape).round);
     }
   }
   tables::EstimateReport report;
@@ -294,7 +294,7 @@ void AddTablesCommands(CLI::App& app) {
   fit->add_option("--folds", fit_args->folds, "folds over scenes (default 5)")
       ->check(CLI::Range(2, 100));
   fit->add_flag("--tie-cylinder-theta", fit_args->tie_cylinder_theta,
-                "one row per occlusion level for cylinders (rotationally symmetric)");
+                "one row per occlusion level for cylinders (every round shape: rotationally symmetric)");
   fit->add_flag("--no-cross-validation", fit_args->no_cross_validation,
                 "use the default prior strengths instead of choosing them");
   fit_args->world.AddTo(*fit);

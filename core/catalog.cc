@@ -9,15 +9,15 @@
 
 namespace actsee::core {
 
-const char* ShapeName(Shape shape) {
-  switch (shape) {
-    case Shape::kBox:
-      return "box";
-    case Shape::kCylinder:
-      return "cylinder";
+const ShapeTraits& TraitsOf(Shape shape) {
+  for (const ShapeTraits& t : kShapeTraits) {
+    if (t.shape == shape) return t;
   }
-  return "?";
+  ACTSEE_DEMAND(false, "a Shape without its row in kShapeTraits (core/catalog.h)");
+  return kShapeTraits[0];
 }
+
+const char* ShapeName(Shape shape) { return TraitsOf(shape).name; }
 
 const char* ColourRegionName(ColourRegion region) {
   switch (region) {
@@ -32,8 +32,8 @@ const char* ColourRegionName(ColourRegion region) {
 }
 
 std::optional<Shape> ShapeFromName(const std::string& name) {
-  for (Shape s : {Shape::kBox, Shape::kCylinder}) {
-    if (name == ShapeName(s)) return s;
+  for (const ShapeTraits& t : kShapeTraits) {
+    if (name == t.name) return t.shape;
   }
   return std::nullopt;
 }

@@ -11,7 +11,27 @@
 
 namespace actsee::core {
 
+// Adding a shape: docs/extending.md lists every file that handles the
+// shapes one by one; the test shape_sites_are_listed fails until the new
+// enumerator has its row in kShapeTraits and every file that names a shape
+// is on that list.
 enum class Shape { kBox, kCylinder };
+
+// What code that does not draw or intersect a shape needs to know of it.
+struct ShapeTraits {
+  Shape shape;
+  const char* name;  // in catalog files and catalog_json ("box")
+  // Footprint a disc: turning the object about the vertical axis changes
+  // nothing, so its theta carries no information (`tables fit
+  // --tie-cylinder-theta` ties the theta rows of every round type).
+  bool round;
+};
+inline constexpr std::array<ShapeTraits, 2> kShapeTraits{{
+    {Shape::kBox, "box", false},
+    {Shape::kCylinder, "cylinder", true},
+}};
+// The row of kShapeTraits for `shape`.
+const ShapeTraits& TraitsOf(Shape shape);
 
 // Which part of the object a colour covers, split at local y = 0.
 enum class ColourRegion { kAll, kNegativeY, kPositiveY };

@@ -28,4 +28,10 @@ add_test(NAME core_and_planner_include_only_std_and_eigen
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.cmake)
 set_tests_properties(core_and_planner_include_only_std_and_eigen PROPERTIES LABELS unit)
+# (3) adding a shape: every enumerator has its traits row and every file that
+# names a shape is on docs/extending.md's list.
+add_test(NAME shape_sites_are_listed
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/shape_sites.cmake)
+set_tests_properties(shape_sites_are_listed PROPERTIES LABELS unit)
 actsee_add_test(core_yaml_scene_fuzz_test SOURCES yaml/scene_fuzz_test.cc LIBS actsee::core_yaml LABELS slow)
