@@ -168,6 +168,59 @@ std::vector<core::TwoTonePair> TwoTonePairsOf(const datagen::Dataset& d) {
   }
 }
 
+train::SvmTrainingOptions SvmOptionsOf(const TrainArgs& args, models::SvmKernel kernel, bool terminal) {
+  train::SvmTrainingOptions options;
+  options.grid.kernel = kernel;
+  options.grid.min_max_scaling = args.scaling == "minmax";
+  options.grid.folds = args.folds;
+  options.grid.fine = args.grid == "fine";
+  options.grid.seed = args.seed;
+  options.grid.threads = args.threads;
+  options.max_samples = args.max_samples;
+  options.search_samples = args.search_samples;
+  if (terminal) {
+    auto line = std::make_shared<core::ProgressLine>("SVM grid search", "fits", &std::cerr, true);
+    options.grid.progress = [line](int done, int total, const std::string& stage) {
+      line->Update(done, total, stage + " grid");
+      if (done == total) line->Finish();
+    };
+  }
+  return options;
+}
+
+// svm_training.json, less the targets.
+nlohmann::ordered_json SvmReport(const TrainArgs& args, const train::SvmTrainingResult& result) {
+  return {
+      {"data", args.data_path},
+      {"kernel", args.kernel},
+      {"scaling", args.scaling},
+      {"log2_c", result.grid.best.log2_c},
+      {"log2_gamma", result.grid.best.log2_gamma},
+      {"cv_accuracy", result.grid.best.cv_accuracy()},
+      {"cv_folds", result.grid.folds},
+      {"cv_rows", result.grid.rows},
+      {"rows_used", result.rows_used},
+      {"merged_left_out", result.merged_left_out},
+      {"class_counts", result.class_counts},
+      {"class_weights", result.class_weights},
+      {"support_vectors", result.svm.num_support_vectors()},
+      {"search_seconds", result.search_seconds},
+      {"fit_seconds", result.fit_seconds},
+      {"seed", args.seed}};
+}
+
+// The lines `train svm` prints before the targets.
+std::string SvmSummary(const TrainArgs& args, const train::SvmTrainingResult& result) {
+  return fmt::format(
+      "colour SVM ({}): log2 C {}, log2 gamma {}, {}-fold CV accuracy {:.4f} on {} clusters\n"
+      "refit with probabilities on {} clusters ({} merged left out{}): {} support vectors\n"
+      "grid search {:.1f} s, refit {:.1f} s; wrote {}\n",
+      args.kernel, result.grid.best.log2_c, result.grid.best.log2_gamma, result.grid.folds,
+      result.grid.best.cv_accuracy(), result.grid.rows, result.rows_used, result.merged_left_out,
+      result.class_weights.empty() ? "" : ", classes weighted", result.svm.num_support_vectors(),
+      result.search_seconds, result.fit_seconds, args.out_dir);
+}
+
 void RunSvm(const TrainArgs& args) {
   const auto kernel = models::ParseSvmKernel(args.kernel);
   if (!kernel) throw InputError("--kernel: expected rbf, linear or rbf-sqrt, got " + args.kernel);
@@ -180,23 +233,8 @@ void RunSvm(const TrainArgs& args) {
   models::CheckModelDirectory(args.out_dir);
   const int num_types = static_cast<int>(data.type_names.size());
 
-  train::SvmTrainingOptions options;
-  options.grid.kernel = *kernel;
-  options.grid.min_max_scaling = args.scaling == "minmax";
-  options.grid.folds = args.folds;
-  options.grid.fine = args.grid == "fine";
-  options.grid.seed = args.seed;
-  options.grid.threads = args.threads;
-  options.max_samples = args.max_samples;
-  options.search_samples = args.search_samples;
   const bool terminal = Terminal();
-  if (terminal) {
-    auto line = std::make_shared<core::ProgressLine>("SVM grid search", "fits", &std::cerr, true);
-    options.grid.progress = [line](int done, int total, const std::string& stage) {
-      line->Update(done, total, stage + " grid");
-      if (done == total) line->Finish();
-    };
-  }
+  const train::SvmTrainingOptions options = SvmOptionsOf(args, *kernel, terminal);
   train::SvmTrainingResult result;
   try {
     result = train::TrainColourSvm(data.clusters, num_types, options);
@@ -229,23 +267,7 @@ void RunSvm(const TrainArgs& args) {
   if (ec) throw InputError(args.out_dir + ": cannot create the model directory (" + ec.message() + ")");
   WriteFileAtomically(Join(args.out_dir, "svm_cv_grid.json"), train::GridToJson(result.grid, options.grid));
   WriteFileAtomically(Join(args.out_dir, "svm_cv_grid.png"), train::GridHeatmapPng(result.grid, *kernel));
-  nlohmann::ordered_json report = {
-      {"data", args.data_path},
-      {"kernel", args.kernel},
-      {"scaling", args.scaling},
-      {"log2_c", result.grid.best.log2_c},
-      {"log2_gamma", result.grid.best.log2_gamma},
-      {"cv_accuracy", result.grid.best.cv_accuracy()},
-      {"cv_folds", result.grid.folds},
-      {"cv_rows", result.grid.rows},
-      {"rows_used", result.rows_used},
-      {"merged_left_out", result.merged_left_out},
-      {"class_counts", result.class_counts},
-      {"class_weights", result.class_weights},
-      {"support_vectors", result.svm.num_support_vectors()},
-      {"search_seconds", result.search_seconds},
-      {"fit_seconds", result.fit_seconds},
-      {"seed", args.seed}};
+  nlohmann::ordered_json report = SvmReport(args, result);
   AddTargets(source,
              evaluation ? std::optional<std::string>(train::SvmEvaluationToJson(*evaluation, data.type_names))
                         : std::nullopt,
@@ -253,14 +275,7 @@ void RunSvm(const TrainArgs& args) {
   WriteFileAtomically(Join(args.out_dir, "svm_training.json"), report.dump(2) + "\n");
   result.svm.Save(args.out_dir, p);
 
-  std::cout << fmt::format(
-      "colour SVM ({}): log2 C {}, log2 gamma {}, {}-fold CV accuracy {:.4f} on {} clusters\n"
-      "refit with probabilities on {} clusters ({} merged left out{}): {} support vectors\n"
-      "grid search {:.1f} s, refit {:.1f} s; wrote {}\n",
-      args.kernel, result.grid.best.log2_c, result.grid.best.log2_gamma, result.grid.folds,
-      result.grid.best.cv_accuracy(), result.grid.rows, result.rows_used, result.merged_left_out,
-      result.class_weights.empty() ? "" : ", classes weighted", result.svm.num_support_vectors(),
-      result.search_seconds, result.fit_seconds, args.out_dir);
+  std::cout << SvmSummary(args, result);
   std::cout << source.header;
   if (evaluation) {
     std::cout << train::FormatSvmTargets(*evaluation, data.type_names, pairs, source.label());
