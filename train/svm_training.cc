@@ -32,6 +32,62 @@ void Gather(const datagen::ClusterTable& t, const std::vector<std::size_t>& rows
   }
 }
 
+// The rows the SVM trains on: every cluster but the merged ones (counted in
+// *merged), after checking the table.
+std::vector<std::size_t> UnmergedRows(const datagen::ClusterTable& table, int num_types, std::size_t* merged) {
+  const std::size_t w = table.spec.histogram_size();
+  if (table.rows() == 0) throw InputError("training data: clusters: no rows");
+  if (table.histogram.size() != table.rows() * w) {
+    throw InputError(fmt::format("training data: clusters/histogram: expected {} x {} values, got {}", table.rows(), w,
+                                 table.histogram.size()));
+  }
+  if (table.merged.size() != table.rows()) {
+    throw InputError("training data: clusters/merged: expected one flag per row");
+  }
+  if (table.scene_id.size() != table.rows()) {
+    throw InputError("training data: clusters/scene_id: expected one scene id per row");
+  }
+  std::vector<std::size_t> rows;
+  for (std::size_t r = 0; r < table.rows(); ++r) {
+    if (table.type[r] < 0 || table.type[r] >= num_types) {
+      throw InputError(fmt::format("training data: clusters/type[{}]: expected a type id in [0, {}), got {}", r,
+                                   num_types, table.type[r]));
+    }
+    if (table.merged[r] != 0) {
+      ++*merged;
+    } else {
+      rows.push_back(r);
+    }
+  }
+  std::set<std::int32_t> classes;
+  for (std::size_t r : rows) classes.insert(table.type[r]);
+  if (classes.size() < 2) {
+    throw InputError(fmt::format("training data: clusters/type: {} class(es) after leaving out {} merged clusters; "
+                                 "the SVM needs at least two",
+                                 classes.size(), *merged));
+  }
+  return rows;
+}
+
+// Balanced class weights (rows / (classes x count)) when the largest class
+// outnumbers the smallest by more than `imbalance_ratio`; else none.
+std::vector<double> ClassWeights(const std::vector<std::size_t>& counts, double imbalance_ratio) {
+  std::size_t rows = 0, classes = 0, smallest = 0, largest = 0;
+  for (std::size_t n : counts) {
+    if (n == 0) continue;
+    rows += n;
+    smallest = classes == 0 ? n : std::min(smallest, n);
+    largest = std::max(largest, n);
+    ++classes;
+  }
+  if (!(static_cast<double>(largest) > imbalance_ratio * static_cast<double>(smallest))) return {};
+  std::vector<double> weights(counts.size(), 1.0);
+  for (std::size_t t = 0; t < counts.size(); ++t) {
+    if (counts[t] > 0) weights[t] = static_cast<double>(rows) / (classes * counts[t]);
+  }
+  return weights;
+}
+
 }  // namespace
 
 std::vector<std::size_t> StratifiedSubsample(const std::vector<std::size_t>& rows,
@@ -55,56 +111,14 @@ std::vector<std::size_t> StratifiedSubsample(const std::vector<std::size_t>& row
 SvmTrainingResult TrainColourSvm(const datagen::ClusterTable& table, int num_types,
                                  const SvmTrainingOptions& options) {
   const std::size_t w = table.spec.histogram_size();
-  if (table.rows() == 0) throw InputError("training data: clusters: no rows");
-  if (table.histogram.size() != table.rows() * w) {
-    throw InputError(fmt::format("training data: clusters/histogram: expected {} x {} values, got {}", table.rows(), w,
-                                 table.histogram.size()));
-  }
-  if (table.merged.size() != table.rows()) {
-    throw InputError("training data: clusters/merged: expected one flag per row");
-  }
-  if (table.scene_id.size() != table.rows()) {
-    throw InputError("training data: clusters/scene_id: expected one scene id per row");
-  }
   SvmTrainingResult result;
-  std::vector<std::size_t> rows;
-  for (std::size_t r = 0; r < table.rows(); ++r) {
-    if (table.type[r] < 0 || table.type[r] >= num_types) {
-      throw InputError(fmt::format("training data: clusters/type[{}]: expected a type id in [0, {}), got {}", r,
-                                   num_types, table.type[r]));
-    }
-    if (table.merged[r] != 0) {
-      ++result.merged_left_out;
-    } else {
-      rows.push_back(r);
-    }
-  }
-  std::set<std::int32_t> classes;
-  for (std::size_t r : rows) classes.insert(table.type[r]);
-  if (classes.size() < 2) {
-    throw InputError(fmt::format("training data: clusters/type: {} class(es) after leaving out {} merged clusters; "
-                                 "the SVM needs at least two",
-                                 classes.size(), result.merged_left_out));
-  }
+  std::vector<std::size_t> rows = UnmergedRows(table, num_types, &result.merged_left_out);
   rows = StratifiedSubsample(rows, table.type, options.max_samples, options.grid.seed);
   result.rows_used = rows.size();
   result.rows = rows;
   result.class_counts.assign(num_types, 0);
   for (std::size_t r : rows) ++result.class_counts[table.type[r]];
-  std::size_t smallest = rows.size(), largest = 0;
-  for (std::size_t n : result.class_counts) {
-    if (n == 0) continue;
-    smallest = std::min(smallest, n);
-    largest = std::max(largest, n);
-  }
-  if (static_cast<double>(largest) > options.imbalance_ratio * static_cast<double>(smallest)) {
-    result.class_weights.assign(num_types, 1.0);
-    for (int t = 0; t < num_types; ++t) {
-      if (result.class_counts[t] > 0) {
-        result.class_weights[t] = static_cast<double>(rows.size()) / (classes.size() * result.class_counts[t]);
-      }
-    }
-  }
+  result.class_weights = ClassWeights(result.class_counts, options.imbalance_ratio);
 
   SvmGridOptions grid = options.grid;
   grid.class_weights = result.class_weights;
