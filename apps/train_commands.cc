@@ -159,8 +159,11 @@ models::ModelProvenance Provenance(const datagen::Dataset& d) {
 }
 
 // The two-tone pairs of the catalog the dataset was made with (its
-// catalog_json), for the confusion lines of the report.
+// catalog_json), for the confusion lines of the report. A dataset that
+// records no catalog (catalog_json "{}", as datasets not written by datagen
+// may) has none; a catalog_json that is not a catalog is refused.
 std::vector<core::TwoTonePair> TwoTonePairsOf(const datagen::Dataset& d) {
+  if (d.catalog_json == "{}") return {};
   try {
     return datagen::CatalogFromJson(d.catalog_json).TwoTonePairs();
   } catch (const InputError& e) {
@@ -228,9 +231,9 @@ void RunSvm(const TrainArgs& args) {
   if (data.type_names.size() < 2) {
     throw InputError(args.data_path + ": type_names: expected the catalog's type names (at least two)");
   }
-  const std::vector<core::TwoTonePair> pairs = TwoTonePairsOf(data);
   const std::optional<datagen::Dataset> test = ReadTestSet(args, data);
   models::CheckModelDirectory(args.out_dir);
+  const std::vector<core::TwoTonePair> pairs = TwoTonePairsOf(data);
   const int num_types = static_cast<int>(data.type_names.size());
 
   const bool terminal = Terminal();
