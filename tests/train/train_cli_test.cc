@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "datagen/dataset.h"
+#include "datagen/generator.h"
 #include "models/colour_svm.h"
 #include "models/position_regressor.h"
 #include "tests/models/synthetic.h"
@@ -53,7 +54,11 @@ class TrainCliTest : public ::testing::Test {
     dir_ = fs::temp_directory_path() / ("actsee_train_cli_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    datagen::WriteDataset((dir_ / "train.h5").string(), testing::DatasetOf(testing::Synthetic(300, 61, 0.5), 61));
+    // train.h5 records the default catalog, as datagen writes it: the report's
+    // two-tone pair lines come from it (the other files record none, "{}").
+    datagen::Dataset train = testing::DatasetOf(testing::Synthetic(300, 61, 0.5), 61);
+    train.catalog_json = datagen::CatalogJson(core::Catalog::Default());
+    datagen::WriteDataset((dir_ / "train.h5").string(), train);
     datagen::WriteDataset((dir_ / "test.h5").string(), testing::DatasetOf(testing::Synthetic(300, 62, 0.5), 62));
     datagen::WriteDataset((dir_ / "one.h5").string(),
                           testing::DatasetOf(testing::Synthetic(60, 63, 0.5, std::vector<int>{4}), 63));
