@@ -11,13 +11,36 @@
 
 namespace actsee::core {
 
+// Adding a shape: docs/extending.md lists every file that handles the
+// shapes one by one; the test shape_sites_are_listed fails until the new
+// enumerator has its row in kShapeTraits and every file that names a shape
+// is on that list.
 enum class Shape { kBox, kCylinder };
+
+// What code that does not draw or intersect a shape needs to know of it.
+struct ShapeTraits {
+  Shape shape;
+  const char* name;  // in catalog files and catalog_json ("box")
+  // Footprint a disc: turning the object about the vertical axis changes
+  // nothing, so its theta carries no information (`tables fit
+  // --tie-cylinder-theta` ties the theta rows of every round type).
+  bool round;
+};
+inline constexpr std::array<ShapeTraits, 2> kShapeTraits{{
+    {Shape::kBox, "box", false},
+    {Shape::kCylinder, "cylinder", true},
+}};
+// The row of kShapeTraits for `shape`.
+const ShapeTraits& TraitsOf(Shape shape);
 
 // Which part of the object a colour covers, split at local y = 0.
 enum class ColourRegion { kAll, kNegativeY, kPositiveY };
 
 const char* ShapeName(Shape shape);
 const char* ColourRegionName(ColourRegion region);
+// The inverses of the names above; nullopt for a name that is none of them.
+std::optional<Shape> ShapeFromName(const std::string& name);
+std::optional<ColourRegion> ColourRegionFromName(const std::string& name);
 
 struct ColourPart {
   ColourRegion region = ColourRegion::kAll;
@@ -37,6 +60,17 @@ struct ObjectType {
   double diameter_cm() const { return length_cm; }
 };
 
+// Two types that look alike from one side: the same shape and size, both
+// two-tone, the same colour on one region and different colours on the
+// other (the default catalog's pink_blue and yellow_blue share their blue
+// half). A view of the shared region alone cannot tell them apart, which is
+// the confusion the paper's story turns on; code that treats such a pair
+// specially finds it here, never by name.
+struct TwoTonePair {
+  int first = 0, second = 0;                 // catalog indices, first < second
+  ColourRegion shared = ColourRegion::kAll;  // the region coloured alike
+};
+
 class Catalog {
  public:
   Catalog() = default;
@@ -52,6 +86,8 @@ class Catalog {
   const std::vector<ObjectType>& types() const { return types_; }
   std::optional<int> Find(const std::string& name) const;
   std::vector<std::string> Names() const;
+  // Every two-tone pair of the catalog, in index order.
+  std::vector<TwoTonePair> TwoTonePairs() const;
 
   // Empty string when the catalog is valid; otherwise what is wrong, naming
   // the type index and field ("types[2].height_cm: must be > 0, got -1").

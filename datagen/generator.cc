@@ -4,18 +4,18 @@
 #include "datagen/generator.h"
 
 #include <algorithm>
-#include <atomic>
-#include <condition_variable>
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <mutex>
-#include <thread>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
 #include "core/fnv1a.h"
 #include "core/occlusion.h"
+#include "core/parallel_for.h"
 #include "core/version.h"
 #include "datagen/sensor_model.h"
 
@@ -157,6 +157,69 @@ std::string CatalogJson(const core::Catalog& catalog) {
   return nlohmann::ordered_json{{"types", types}}.dump();
 }
 
+namespace {
+
+core::ObjectType TypeFromJson(const nlohmann::json& t, const std::string& where) {
+  const auto get = [&](const nlohmann::json& j, const char* key, const std::string& at) -> const nlohmann::json& {
+    if (!j.is_object() || !j.contains(key)) throw InputError("catalog_json: " + at + ": missing '" + key + "'");
+    return j.at(key);
+  };
+  const auto number = [&](const char* key) {
+    const nlohmann::json& v = get(t, key, where);
+    if (!v.is_number()) throw InputError("catalog_json: " + where + "." + key + ": expected a number");
+    return v.get<double>();
+  };
+  core::ObjectType type;
+  const nlohmann::json& name = get(t, "name", where);
+  const nlohmann::json& shape = get(t, "shape", where);
+  if (!name.is_string()) throw InputError("catalog_json: " + where + ".name: expected a string");
+  const std::optional<core::Shape> s = shape.is_string() ? core::ShapeFromName(shape.get<std::string>())
+                                                         : std::nullopt;
+  if (!s) throw InputError("catalog_json: " + where + ".shape: expected a shape name");
+  type.name = name.get<std::string>();
+  type.shape = *s;
+  type.length_cm = number("length_cm");
+  type.width_cm = number("width_cm");
+  type.height_cm = number("height_cm");
+  const nlohmann::json& colours = get(t, "colours", where);
+  if (!colours.is_array()) throw InputError("catalog_json: " + where + ".colours: expected an array");
+  for (std::size_t c = 0; c < colours.size(); ++c) {
+    const std::string at = where + ".colours[" + std::to_string(c) + "]";
+    const nlohmann::json& region = get(colours[c], "region", at);
+    const nlohmann::json& rgb = get(colours[c], "rgb", at);
+    const std::optional<core::ColourRegion> r =
+        region.is_string() ? core::ColourRegionFromName(region.get<std::string>()) : std::nullopt;
+    if (!r) throw InputError("catalog_json: " + at + ".region: expected a colour region name");
+    core::ColourPart part{*r, {0, 0, 0}};
+    if (!rgb.is_array() || rgb.size() != 3) throw InputError("catalog_json: " + at + ".rgb: expected [r, g, b]");
+    for (int k = 0; k < 3; ++k) {
+      if (!rgb[k].is_number_integer() || rgb[k].get<int>() < 0 || rgb[k].get<int>() > 255) {
+        throw InputError("catalog_json: " + at + ".rgb: expected integers 0..255");
+      }
+      part.rgb[k] = static_cast<std::uint8_t>(rgb[k].get<int>());
+    }
+    type.colours.push_back(part);
+  }
+  return type;
+}
+
+}  // namespace
+
+core::Catalog CatalogFromJson(const std::string& text) {
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded()) throw InputError("catalog_json: not valid JSON");
+  if (!j.is_object() || !j.contains("types") || !j.at("types").is_array()) {
+    throw InputError("catalog_json: types: expected an array of object types");
+  }
+  std::vector<core::ObjectType> types;
+  for (std::size_t i = 0; i < j.at("types").size(); ++i) {
+    types.push_back(TypeFromJson(j.at("types")[i], "types[" + std::to_string(i) + "]"));
+  }
+  const std::string why = core::Catalog::Validate(types);
+  if (!why.empty()) throw InputError("catalog_json: " + why);
+  return core::Catalog(std::move(types));
+}
+
 std::string ShelfJson(const core::Shelf& s) {
   return nlohmann::ordered_json{{"depth_cm", s.depth_cm},   {"width_cm", s.width_cm},
                                 {"height_cm", s.height_cm}, {"cell_cm", s.cell_cm},
@@ -254,57 +317,30 @@ Dataset GenerateDataset(const World& world, const DatagenConfig& config, const R
   const std::int64_t n = end - begin;
   const std::int64_t chunks = (n + kChunkScenes - 1) / kChunkScenes;
   std::vector<Chunk> slots(static_cast<std::size_t>(chunks));
-  std::atomic<std::int64_t> next{0};
-  std::mutex mutex;
-  std::condition_variable cv;
-  std::int64_t done = 0;
-  std::exception_ptr failure;
-  auto work = [&]() {
-    try {
-      SceneGenerator gen(renderer, config, sampler);
-      SceneSample sample;
-      for (;;) {
-        const std::int64_t c = next.fetch_add(1);
-        if (c >= chunks) break;
-        Chunk& chunk = slots[static_cast<std::size_t>(c)];
-        chunk.clusters.spec = config.features;
-        const std::int64_t s0 = begin + c * kChunkScenes;
-        const std::int64_t s1 = std::min(end, s0 + kChunkScenes);
-        for (std::int64_t s = s0; s < s1; ++s) {
-          gen.Generate(run.seed, s, &sample);
-          gen.AppendRows(sample, s, &chunk.clusters, &chunk.scenes);
-        }
-        std::lock_guard<std::mutex> lock(mutex);
-        done += s1 - s0;
-        cv.notify_all();
-      }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(mutex);
-      if (!failure) failure = std::current_exception();
-      next = chunks;
-      cv.notify_all();
-    }
+  struct Worker {
+    std::unique_ptr<SceneGenerator> gen;  // made on first use, by its thread
+    SceneSample sample;
   };
-  const int workers = static_cast<int>(std::min<std::int64_t>(run.threads, std::max<std::int64_t>(chunks, 1)));
-  std::vector<std::thread> threads;
-  for (int t = 0; t < workers; ++t) threads.emplace_back(work);
-  {
-    std::unique_lock<std::mutex> lock(mutex);
-    std::int64_t reported = -1;
-    while (done < n && !failure) {
-      if (progress && done != reported) {
-        reported = done;
-        const std::int64_t now = done;
-        lock.unlock();
-        progress(now, n);
-        lock.lock();
-      }
-      cv.wait_for(lock, std::chrono::milliseconds(200));
+  std::vector<Worker> workers(static_cast<std::size_t>(core::WorkerCount(chunks, run.threads)));
+  std::mutex mutex;  // the scene count behind `progress`
+  std::int64_t done = 0;
+  core::ParallelFor(chunks, run.threads, [&](int worker, std::int64_t c) {
+    Worker& w = workers[static_cast<std::size_t>(worker)];
+    if (!w.gen) w.gen = std::make_unique<SceneGenerator>(renderer, config, sampler);
+    Chunk& chunk = slots[static_cast<std::size_t>(c)];
+    chunk.clusters.spec = config.features;
+    const std::int64_t s0 = begin + c * kChunkScenes;
+    const std::int64_t s1 = std::min(end, s0 + kChunkScenes);
+    for (std::int64_t s = s0; s < s1; ++s) {
+      w.gen->Generate(run.seed, s, &w.sample);
+      w.gen->AppendRows(w.sample, s, &chunk.clusters, &chunk.scenes);
     }
-  }
-  for (std::thread& t : threads) t.join();
-  if (failure) std::rethrow_exception(failure);
-  if (progress) progress(n, n);
+    if (progress) {
+      std::lock_guard<std::mutex> lock(mutex);
+      progress(done += s1 - s0, n);
+    }
+  });
+  workers.clear();
   for (Chunk& chunk : slots) {
     AppendTables(&d.clusters, chunk.clusters);
     AppendScenes(&d.scenes, chunk.scenes);

@@ -84,8 +84,9 @@ struct RunSpec {
   int threads = 1;
 };
 
-// Generates the shard's scenes; progress(done, total) is called from the
-// calling thread. Rows are in scene-id order whatever the thread count.
+// Generates the shard's scenes on run.threads threads (core::ParallelFor);
+// progress(done, total) is called from the worker threads, never two calls at
+// once. Rows are in scene-id order whatever the thread count.
 Dataset GenerateDataset(const World& world, const DatagenConfig& config, const RunSpec& run,
                         const std::function<void(std::int64_t, std::int64_t)>& progress = {});
 
@@ -93,5 +94,10 @@ Dataset GenerateDataset(const World& world, const DatagenConfig& config, const R
 std::string CatalogJson(const core::Catalog& catalog);
 std::string ShelfJson(const core::Shelf& shelf);
 std::string CameraJson(const core::Camera& camera);
+
+// The catalog back from CatalogJson's text (a dataset's catalog_json), so
+// that later stages decide by the catalog the data was made with.
+// @throws InputError naming the field ("catalog_json: types[1].shape: ...").
+core::Catalog CatalogFromJson(const std::string& text);
 
 }  // namespace actsee::datagen

@@ -2,11 +2,12 @@
 #include "evaluate/dataset_reports.h"
 
 #include <algorithm>
-#include <cstdio>
-#include <thread>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "core/error.h"
+#include "core/parallel_for.h"
 #include "datagen/dataset.h"
 #include "evaluate/confusion_report.h"
 #include "evaluate/position_report.h"
@@ -60,12 +61,7 @@ std::vector<std::size_t> UsableRows(const datagen::Dataset& data, std::size_t* m
   return rows;
 }
 
-int ThreadCount(int requested) {
-  if (requested > 0) return requested;
-  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-}
-
-// PredictProba over the given rows, split into contiguous blocks across
+// PredictProba over the given rows, in blocks of 64 rows spread over the
 // threads; every row's result is independent of the split.
 std::vector<double> Classify(const models::ColourSvm& svm, const datagen::ClusterTable& table,
                              const std::vector<std::size_t>& rows, int threads) {
@@ -76,25 +72,14 @@ std::vector<double> Classify(const models::ColourSvm& svm, const datagen::Cluste
                      " differs from the SVM's " + std::to_string(width));
   }
   std::vector<double> out(rows.size() * static_cast<std::size_t>(n));
-  const std::size_t workers = std::min<std::size_t>(static_cast<std::size_t>(ThreadCount(threads)),
-                                                    std::max<std::size_t>(1, rows.size() / 64));
-  const auto work = [&](std::size_t begin, std::size_t end) {
+  constexpr std::size_t kBlock = 64;
+  const std::size_t blocks = (rows.size() + kBlock - 1) / kBlock;
+  core::ParallelFor(static_cast<std::int64_t>(blocks), threads, [&](int, std::int64_t b) {
+    const std::size_t begin = static_cast<std::size_t>(b) * kBlock, end = std::min(rows.size(), begin + kBlock);
     for (std::size_t i = begin; i < end; ++i) {
-      svm.PredictProba(table.histogram.data() + rows[i] * static_cast<std::size_t>(width),
-                       out.data() + i * n);
+      svm.PredictProba(table.histogram.data() + rows[i] * static_cast<std::size_t>(width), out.data() + i * n);
     }
-  };
-  if (workers <= 1) {
-    work(0, rows.size());
-    return out;
-  }
-  std::vector<std::thread> pool;
-  const std::size_t block = (rows.size() + workers - 1) / workers;
-  for (std::size_t w = 0; w < workers; ++w) {
-    const std::size_t begin = w * block, end = std::min(rows.size(), begin + block);
-    if (begin < end) pool.emplace_back(work, begin, end);
-  }
-  for (std::thread& t : pool) t.join();
+  });
   return out;
 }
 
@@ -126,12 +111,6 @@ Provenance BaseProvenance(const DatasetReportOptions& o, const datagen::Dataset&
           {"dataset_content_hash", data.content_hash},
           {"dataset_tool_version", data.tool_version},
           {"models", o.models_dir}};
-}
-
-std::string Fixed(double v, int decimals = 3) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.*f", decimals, v);
-  return buffer;
 }
 
 int Argmax(const double* p, int n) { return static_cast<int>(std::max_element(p, p + n) - p); }
@@ -184,10 +163,10 @@ DatasetReportSummary RunConfusionReport(const DatasetReportOptions& o) {
   p["merged_left_out"] = std::to_string(l.merged);
   WriteReportDirectory(o.out_dir, ConfusionReportFiles(report, p));
   return {l.rows.size(), l.merged,
-          "accuracy " + Fixed(report.overall.accuracy) + " [" +
-              Fixed(report.overall.accuracy_ci.lower) + ", " +
-              Fixed(report.overall.accuracy_ci.upper) + "], macro-F1 " +
-              Fixed(report.overall.macro_f1)};
+          "accuracy " + fmt::format("{:.3f}", report.overall.accuracy) + " [" +
+              fmt::format("{:.3f}", report.overall.accuracy_ci.lower) + ", " +
+              fmt::format("{:.3f}", report.overall.accuracy_ci.upper) + "], macro-F1 " +
+              fmt::format("{:.3f}", report.overall.macro_f1)};
 }
 
 DatasetReportSummary RunPositionReport(const DatasetReportOptions& o) {
@@ -227,10 +206,10 @@ DatasetReportSummary RunPositionReport(const DatasetReportOptions& o) {
   p["merged_left_out"] = std::to_string(merged);
   WriteReportDirectory(o.out_dir, PositionReportFiles(report, p));
   return {rows.size(), merged,
-          "MAE " + Fixed(report.overall.model.mae_cm, 2) + " cm (centroid " +
-              Fixed(report.overall.centroid.mae_cm, 2) + " cm), in cell " +
-              Fixed(report.overall.model.in_cell) + " (centroid " +
-              Fixed(report.overall.centroid.in_cell) + ")"};
+          "MAE " + fmt::format("{:.2f}", report.overall.model.mae_cm) + " cm (centroid " +
+              fmt::format("{:.2f}", report.overall.centroid.mae_cm) + " cm), in cell " +
+              fmt::format("{:.3f}", report.overall.model.in_cell) + " (centroid " +
+              fmt::format("{:.3f}", report.overall.centroid.in_cell) + ")"};
 }
 
 DatasetReportSummary RunTablesReport(const DatasetReportOptions& o) {
@@ -262,9 +241,9 @@ DatasetReportSummary RunTablesReport(const DatasetReportOptions& o) {
   for (const auto& [key, value] : table.provenance()) p["table." + key] = value;
   WriteReportDirectory(o.out_dir, TableCalibrationFiles(report, p));
   return {l.rows.size(), l.merged,
-          "log-likelihood " + Fixed(report.table_log_likelihood, 4) + " nats (add-one " +
-              Fixed(report.add_one_log_likelihood, 4) + "), ECE " +
-              Fixed(report.reliability.expected_calibration_error, 4)};
+          "log-likelihood " + fmt::format("{:.4f}", report.table_log_likelihood) + " nats (add-one " +
+              fmt::format("{:.4f}", report.add_one_log_likelihood) + "), ECE " +
+              fmt::format("{:.4f}", report.reliability.expected_calibration_error)};
 }
 
 }  // namespace actsee::evaluate
