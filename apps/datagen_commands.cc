@@ -18,6 +18,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/progress.h"
+#include "core/region_occlusion.h"
 #include "core/yaml/world_files.h"
 #include "datagen/config.h"
 #include "datagen/coverage.h"
@@ -159,16 +160,16 @@ void RunDatagen(const DatagenArgs& a) {
 void RunMerge(const MergeArgs& a) {
   CheckWritable(a.out_path);
   const datagen::MergeSummary m = datagen::MergeDatasetFiles(a.inputs, a.out_path);
-  std::cout << fmt::format("wrote {}: {} shards, scenes {}..{} of {}, {} clusters\n", a.out_path,
-                           m.shards, m.scene_begin, m.scene_end - 1, m.total_scenes,
-                           m.cluster_rows);
+  std::cout << fmt::format("wrote {}: {} shards, scenes {}..{} of {}, {} clusters, {} missed objects\n",
+                           a.out_path, m.shards, m.scene_begin, m.scene_end - 1, m.total_scenes,
+                           m.cluster_rows, m.missed_rows);
 }
 
 void RunCoverage(const CoverageArgs& a) {
   const datagen::Dataset d = datagen::ReadDataset(a.data_path);
   const core::Catalog catalog = a.world.LoadCatalog();
   const core::Shelf shelf = a.world.LoadShelf();
-  const datagen::CoverageReport r = datagen::Coverage(d, catalog, shelf.theta_levels);
+  const datagen::CoverageReport r = datagen::Coverage(d, catalog, shelf);
   if (!a.json) {
     std::cout << a.data_path << ": " << d.scenes.rows() << " scenes\n"
               << datagen::CoverageText(r, a.min_count);
@@ -177,10 +178,14 @@ void RunCoverage(const CoverageArgs& a) {
   nlohmann::ordered_json cells = nlohmann::ordered_json::array();
   for (std::size_t t = 0; t < r.type_names.size(); ++t) {
     for (int k = 0; k < r.theta_levels; ++k) {
-      for (int l = 0; l < r.occlusion_levels; ++l) {
+      for (int l = 0; l < r.cells[t]; ++l) {
         const int i = r.Index(static_cast<int>(t), k, l);
-        nlohmann::ordered_json c = {{"type", r.type_names[t]}, {"theta_level", k},
-                                    {"occlusion_level", l}, {"count", r.counts[i]}};
+        nlohmann::ordered_json c = {{"type", r.type_names[t]},
+                                    {"theta_level", k},
+                                    {"cell", l},
+                                    {"cell_label", core::CellLabel(r.schemes[t], l)},
+                                    {"count", r.counts[i]},
+                                    {"missed", r.missed[i]}};
         if (!r.impossible[i].empty()) c["impossible"] = r.impossible[i];
         cells.push_back(c);
       }
@@ -192,6 +197,7 @@ void RunCoverage(const CoverageArgs& a) {
                                 {"cells_below_min", r.CellsBelow(a.min_count)},
                                 {"fewest_in_reachable_cell", r.MinReachableCount()},
                                 {"merged_rows", r.merged_rows},
+                                {"missed_objects", d.missed.rows()},
                                 {"cells", cells}};
   std::cout << out.dump(1) << "\n";
 }

@@ -16,6 +16,7 @@
 #include "core/error.h"
 #include "core/progress.h"
 #include "core/occlusion.h"
+#include "core/region_occlusion.h"
 #include "datagen/dataset.h"
 #include "models/colour_svm.h"
 #include "planner/table_reader.h"
@@ -29,79 +30,86 @@
 namespace actsee::apps {
 namespace {
 
-tables::TableData LoadTable(const std::string& path) {
-  const planner::ObservationTable t = planner::ReadObservationTable(path);
-  tables::TableData d;
-  d.type_names = t.type_names();
-  d.theta_levels = t.theta_levels();
-  d.occlusion_levels = t.whole_levels();
-  // Version 1 tables only (whole-object cells, P(not seen) = 0): drop the
-  // "not seen" entry of each row.
-  for (std::size_t r = 0; r < t.num_rows(); ++r) {
-    const float* row = t.probabilities().data() + r * t.row_size();
-    d.probabilities.insert(d.probabilities.end(), row, row + t.num_types());
-  }
-  d.counts = t.counts();
-  d.provenance = t.provenance();
-  return d;
-}
-
-nlohmann::ordered_json TableJson(const std::string& path, const tables::TableData& t) {
+// The table's numbers as arrays indexed [type][theta][cell] (a type's cells
+// follow its scheme): p of each observed type, P(not seen), the counts.
+nlohmann::ordered_json TableArrays(const planner::ObservationTable& t, nlohmann::ordered_json* types) {
   nlohmann::ordered_json probabilities = nlohmann::ordered_json::array();
+  nlohmann::ordered_json not_seen = nlohmann::ordered_json::array();
   nlohmann::ordered_json counts = nlohmann::ordered_json::array();
   for (int a = 0; a < t.num_types(); ++a) {
-    nlohmann::ordered_json p_type = nlohmann::ordered_json::array();
-    nlohmann::ordered_json c_type = nlohmann::ordered_json::array();
-    for (int h = 0; h < t.theta_levels; ++h) {
-      nlohmann::ordered_json p_theta = nlohmann::ordered_json::array();
-      nlohmann::ordered_json c_theta = nlohmann::ordered_json::array();
-      for (int o = 0; o < t.occlusion_levels; ++o) {
-        const float* row = t.Row(a, h, o);
+    nlohmann::ordered_json p_type = nlohmann::ordered_json::array(), n_type = p_type, c_type = p_type;
+    for (int h = 0; h < t.theta_levels(); ++h) {
+      nlohmann::ordered_json p_theta = nlohmann::ordered_json::array(), n_theta = p_theta, c_theta = p_theta;
+      for (int c = 0; c < t.cells(a); ++c) {
+        const float* row = t.Row(a, h, c);
         p_theta.push_back(std::vector<double>(row, row + t.num_types()));
-        c_theta.push_back(t.counts[t.RowIndex(a, h, o)]);
+        n_theta.push_back(row[t.num_types()]);
+        c_theta.push_back(t.Count(a, h, c));
       }
       p_type.push_back(p_theta);
+      n_type.push_back(n_theta);
       c_type.push_back(c_theta);
     }
     probabilities.push_back(p_type);
+    not_seen.push_back(n_type);
     counts.push_back(c_type);
+    std::vector<std::string> labels;
+    for (int c = 0; c < t.cells(a); ++c) labels.push_back(core::CellLabel(t.scheme(a), c, t.region_levels()));
+    types->push_back({{"name", t.type_names()[a]},
+                      {"cell_scheme", core::CellSchemeName(t.scheme(a))},
+                      {"cells", t.cells(a)},
+                      {"cell_labels", labels}});
   }
+  return {{"probabilities", probabilities}, {"not_seen", not_seen}, {"counts", counts}};
+}
+
+nlohmann::ordered_json TableJson(const std::string& path, const planner::ObservationTable& t) {
+  nlohmann::ordered_json types = nlohmann::ordered_json::array();
+  const nlohmann::ordered_json arrays = TableArrays(t, &types);
   nlohmann::ordered_json provenance = nlohmann::ordered_json::object();
-  for (const auto& [key, value] : t.provenance) provenance[key] = value;
+  for (const auto& [key, value] : t.provenance()) provenance[key] = value;
   return {{"file", path},
           {"format_version", fmt::format("{}.{}", tables::kTableMajorVersion,
                                          tables::kTableMinorVersion)},
           {"num_types", t.num_types()},
-          {"theta_levels", t.theta_levels},
-          {"occlusion_levels", t.occlusion_levels},
-          {"type_names", t.type_names},
+          {"theta_levels", t.theta_levels()},
+          {"whole_levels", t.whole_levels()},
+          {"region_levels", t.region_levels()},
+          {"type_names", t.type_names()},
           {"provenance", provenance},
-          {"probabilities", probabilities},
-          {"counts", counts}};
+          {"types", types},
+          {"probabilities", arrays["probabilities"]},
+          {"not_seen", arrays["not_seen"]},
+          {"counts", arrays["counts"]}};
 }
 
-void PrintSummary(const std::string& path, const tables::TableData& t) {
-  std::cout << fmt::format("{}: {} types x {} theta levels x {} occlusion levels\n", path,
-                           t.num_types(), t.theta_levels, t.occlusion_levels);
-  for (const auto& [key, value] : t.provenance) {
+// Mean of P(correct) over theta at cell c of type a.
+double MeanCorrect(const planner::ObservationTable& t, int a, int c) {
+  double sum = 0.0;
+  for (int h = 0; h < t.theta_levels(); ++h) sum += t.Row(a, h, c)[a];
+  return sum / t.theta_levels();
+}
+
+void PrintSummary(const std::string& path, const planner::ObservationTable& t) {
+  std::cout << fmt::format(
+      "{}: {} types x {} theta levels; cells: {} whole-object levels or {} x {} region levels\n",
+      path, t.num_types(), t.theta_levels(), t.whole_levels(), t.region_levels(),
+      t.region_levels());
+  for (const auto& [key, value] : t.provenance()) {
     std::cout << fmt::format("  {} = {}\n", key, value);
   }
-  const int last = t.occlusion_levels - 1;
-  const int mid = t.occlusion_levels / 2;
-  std::cout << fmt::format("{:<16} {:>10} {:>11} {:>11} {:>11}  {}\n", "true type", "clusters",
-                           "P(ok) o=0", fmt::format("P(ok) o={}", mid),
-                           fmt::format("P(ok) o={}", last), "most likely wrong (mean over cells)");
+  std::cout << fmt::format("{:<16} {:>8} {:>9} {:>11} {:>11} {:>11} {:>12}  {}\n", "true type",
+                           "cells", "clusters", "P(ok) first", "P(ok) mid", "P(ok) last",
+                           "P(not seen)", "most likely wrong (mean over cells)");
   for (int a = 0; a < t.num_types(); ++a) {
     std::uint64_t clusters = 0;
-    double correct[3] = {0, 0, 0};
+    double not_seen = 0.0;
     std::vector<double> wrong(t.num_types(), 0.0);
-    for (int h = 0; h < t.theta_levels; ++h) {
-      for (int o = 0; o < t.occlusion_levels; ++o) {
-        const float* row = t.Row(a, h, o);
-        clusters += t.counts[t.RowIndex(a, h, o)];
-        if (o == 0) correct[0] += row[a] / t.theta_levels;
-        if (o == mid) correct[1] += row[a] / t.theta_levels;
-        if (o == last) correct[2] += row[a] / t.theta_levels;
+    for (int h = 0; h < t.theta_levels(); ++h) {
+      for (int c = 0; c < t.cells(a); ++c) {
+        const float* row = t.Row(a, h, c);
+        clusters += t.Count(a, h, c);
+        not_seen += row[t.num_types()];
         for (int u = 0; u < t.num_types(); ++u) {
           if (u != a) wrong[u] += row[u];
         }
@@ -111,12 +119,15 @@ void PrintSummary(const std::string& path, const tables::TableData& t) {
     for (int u = 0; u < t.num_types(); ++u) {
       if (u != a && (worst < 0 || wrong[u] > wrong[worst])) worst = u;
     }
-    const double cells = static_cast<double>(t.theta_levels) * t.occlusion_levels;
-    std::cout << fmt::format("{:<16} {:>10} {:>11.3f} {:>11.3f} {:>11.3f}  {}\n",
-                             t.type_names[a], clusters, correct[0], correct[1], correct[2],
-                             worst < 0 ? std::string("-")
-                                       : fmt::format("{} ({:.3f})", t.type_names[worst],
-                                                     wrong[worst] / cells));
+    const int last = t.cells(a) - 1;
+    const double cells = static_cast<double>(t.theta_levels()) * t.cells(a);
+    std::cout << fmt::format(
+        "{:<16} {:>8} {:>9} {:>11.3f} {:>11.3f} {:>11.3f} {:>12.3f}  {}\n", t.type_names()[a],
+        fmt::format("{} {}", t.cells(a), core::CellSchemeName(t.scheme(a))), clusters,
+        MeanCorrect(t, a, 0), MeanCorrect(t, a, last / 2), MeanCorrect(t, a, last),
+        not_seen / cells,
+        worst < 0 ? std::string("-")
+                  : fmt::format("{} ({:.3f})", t.type_names()[worst], wrong[worst] / cells));
   }
 }
 
@@ -127,7 +138,7 @@ struct ShowArgs {
 };
 
 void RunShow(const ShowArgs& args) {
-  const tables::TableData t = LoadTable(args.table_path);
+  const planner::ObservationTable t = planner::ReadObservationTable(args.table_path);
   if (args.json) {
     std::cout << TableJson(args.table_path, t).dump(2) << "\n";
   } else {
@@ -146,8 +157,8 @@ struct CompareArgs {
 };
 
 void RunCompare(const CompareArgs& args) {
-  const tables::TableData a = LoadTable(args.a_path);
-  const tables::TableData b = LoadTable(args.b_path);
+  const planner::ObservationTable a = planner::ReadObservationTable(args.a_path);
+  const planner::ObservationTable b = planner::ReadObservationTable(args.b_path);
   const tables::TableDifference d = tables::CompareTables(a, b);
   if (args.json) {
     nlohmann::ordered_json per_type = nlohmann::ordered_json::array();
@@ -185,7 +196,7 @@ struct SyntheticArgs {
 };
 
 void RunSynthetic(const SyntheticArgs& args) {
-  const tables::TableData t = tables::SyntheticTable(args.world.LoadCatalog(),
+  const planner::ObservationTable t = tables::SyntheticTable(args.world.LoadCatalog(),
                                                      args.world.LoadShelf(),
                                                      core::kOcclusionLevels, args.floor);
   tables::WriteTableFile(args.out_path, t);
@@ -224,7 +235,7 @@ void RunFit(const FitArgs& args) {
     throw InputError(fmt::format("{}: the model's types are not the catalog's", args.models_dir));
   }
   const std::vector<tables::CalibrationCluster> clusters = tables::ClustersFromDataset(
-      data.clusters, svm.PredictProba(data.clusters), svm.num_types());
+      data.clusters, svm.PredictProba(data.clusters), svm.num_types(), data.missed);
 
   tables::EstimateOptions options;
   options.cv.seed = args.seed;
@@ -239,22 +250,25 @@ void RunFit(const FitArgs& args) {
     }
   }
   tables::EstimateReport report;
-  tables::TableData table = tables::EstimateTable(clusters, catalog.Names(), shelf.theta_levels,
-                                                  core::kOcclusionLevels, options, &report);
+  planner::ObservationTable table =
+      tables::EstimateTable(clusters, catalog.Names(),
+                            tables::ShapeForCatalog(catalog, shelf.theta_levels), options, &report);
   line->Finish();
-  auto& p = table.provenance;
+  auto& p = table.provenance();
   p["calibration.path"] = args.data_path;
   p["calibration.content_hash"] = data.content_hash;
   p["calibration.clusters"] = std::to_string(data.clusters.rows());
   p["calibration.merged_left_out"] = std::to_string(report.merged_left_out);
+  p["calibration.missed_objects"] = std::to_string(data.missed.rows());
   p["calibration.seed"] = std::to_string(data.seed);
   p["model.directory"] = args.models_dir;
   p["model.manifest_hash"] = tables::FileHash(args.models_dir + "/manifest.json");
   p["model.training_content_hash"] = model.training_data.content_hash;
   tables::WriteTableFile(args.out_path, table);
 
-  std::cout << fmt::format("{}: {} clusters, {} used, {} merged left out\n", args.data_path,
-                           data.clusters.rows(), report.clusters_used, report.merged_left_out);
+  std::cout << fmt::format(
+      "{}: {} clusters and {} missed objects, {} used, {} merged left out\n", args.data_path,
+      data.clusters.rows(), data.missed.rows(), report.clusters_used, report.merged_left_out);
   if (options.cross_validate) {
     std::cout << fmt::format(
         "priors by {}-fold cross-validation over scenes ({} fits): occlusion {}, theta {}, "

@@ -11,13 +11,19 @@
 namespace actsee::table_format {
 
 inline constexpr char kMagic[8] = {'A', 'C', 'T', 'S', 'P', 'T', 'A', 'B'};
-inline constexpr std::uint16_t kMajorVersion = 1;
+// Version 2 (issue 13): observation cells per type and a "not seen" entry
+// per row. Readers also read version 1 (FORMAT.md, "Version 1").
+inline constexpr std::uint16_t kMajorVersion = 2;
 inline constexpr std::uint16_t kMinorVersion = 0;
-inline constexpr std::size_t kHeaderBytes = 32;
+inline constexpr std::uint16_t kOldestMajorVersion = 1;
+inline constexpr std::size_t kHeaderBytes = 36;
+inline constexpr std::size_t kV1HeaderBytes = 32;
 
 inline constexpr int kMaxTypes = 64;
 inline constexpr int kMaxThetaLevels = 360;
-inline constexpr int kMaxOcclusionLevels = 100;
+inline constexpr int kMaxOcclusionLevels = 100;  // W, the whole-object cells
+inline constexpr int kMaxRegionLevels = 10;      // R, levels per colour region
+inline constexpr std::uint8_t kMaxCellScheme = 1;  // core::CellScheme::kRegions
 inline constexpr std::size_t kMaxProvenanceEntries = 256;
 inline constexpr std::size_t kMaxNameBytes = 64;  // a type name or a provenance key
 inline constexpr std::size_t kMaxValueBytes = 65536;

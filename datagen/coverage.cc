@@ -1,20 +1,92 @@
 // Coverage counts, and which cells no scene can reach: an object of height h
 // is covered up to the tallest occluder's height at most, so its ratio (eq.
-// 2) cannot exceed min(1, h_max / h).
+// 2) cannot exceed min(1, h_max / h). A colour region can also be hidden by
+// the object's own other half (of its own height), so every region cell is
+// reachable, except below the level its own other half hides it to at a
+// given orientation (self-occlusion).
 #include "datagen/coverage.h"
 
 #include <algorithm>
+#include <array>
 #include <sstream>
+
+#include <Eigen/Core>
 
 #include "core/error.h"
 #include "core/occlusion.h"
 
 namespace actsee::datagen {
+namespace {
+
+// A two-colour type turned by theta hides part of one region behind the
+// other by itself: a region can never be less hidden than it is with the
+// object alone on the shelf, so the cells below that level are impossible.
+void MarkSelfOccluded(const core::Catalog& catalog, const core::Shelf& shelf, int t,
+                      CoverageReport* r) {
+  const core::ObjectType& type = catalog.type(t);
+  const core::BackPlaneRect alone = {0.0, 0.0, 0.0, 0.0};  // no other object
+  for (int k = 0; k < r->theta_levels; ++k) {
+    const auto regions = core::RegionRects(type, Eigen::Vector2d(0.0, 0.0), shelf.ThetaRad(k));
+    std::array<int, 2> least{};
+    for (int h = 0; h < 2; ++h) {
+      least[h] = core::LevelOf(core::RegionOcclusionRatio({alone}, 0, regions, h),
+                               core::kRegionLevels);
+    }
+    for (int c = 0; c < r->cells[t]; ++c) {
+      const std::array<int, 2> levels = core::CellLevels(r->schemes[t], c);
+      for (int h = 0; h < 2; ++h) {
+        if (levels[h] >= least[h]) continue;
+        std::ostringstream why;
+        why << "at theta level " << k << " the object's own other half hides its "
+            << (h == 0 ? "negative_y" : "positive_y") << " region to level " << least[h]
+            << " at least";
+        r->impossible[r->Index(t, k, c)] = why.str();
+      }
+    }
+  }
+}
+
+void MarkImpossible(const core::Catalog& catalog, const core::Shelf& shelf, CoverageReport* r) {
+  double tallest = 0.0;
+  for (const core::ObjectType& t : catalog.types()) tallest = std::max(tallest, t.height_cm);
+  for (int t = 0; t < catalog.size(); ++t) {
+    if (r->schemes[t] == core::CellScheme::kRegions) MarkSelfOccluded(catalog, shelf, t, r);
+    if (r->schemes[t] != core::CellScheme::kWhole) continue;
+    const double h = catalog.type(t).height_cm;
+    const double max_ratio = std::min(1.0, tallest / h);
+    for (int l = 1; l < r->cells[t]; ++l) {
+      if (l / 10.0 > max_ratio + 1e-9) {
+        std::ostringstream why;
+        why << "ratio " << l / 10.0 << " needs occluders " << l / 10.0 * h
+            << " cm tall; the tallest type is " << tallest << " cm";
+        for (int k = 0; k < r->theta_levels; ++k) r->impossible[r->Index(t, k, l)] = why.str();
+      }
+    }
+  }
+}
+
+// Checks a row's theta level and cell; `where` names the column group.
+void CheckRow(const CoverageReport& r, const Dataset& d, const std::string& where, std::size_t i,
+              int type, int theta, int cell) {
+  if (theta < 0 || theta >= r.theta_levels) {
+    throw InputError(d.path + ": " + where + "/theta_level: row " + std::to_string(i) +
+                     ": level " + std::to_string(theta) + " outside 0.." +
+                     std::to_string(r.theta_levels - 1));
+  }
+  if (cell < 0 || cell >= r.cells[type]) {
+    throw InputError(d.path + ": " + where + "/cell: row " + std::to_string(i) + ": cell " +
+                     std::to_string(cell) + " outside 0.." + std::to_string(r.cells[type] - 1) +
+                     " of " + r.type_names[type] + " (" + core::CellSchemeName(r.schemes[type]) +
+                     " cells)");
+  }
+}
+
+}  // namespace
 
 int CoverageReport::CellsBelow(int min_count) const {
   int n = 0;
   for (std::size_t i = 0; i < counts.size(); ++i) {
-    if (impossible[i].empty() && counts[i] < min_count) ++n;
+    if (impossible[i].empty() && Samples(static_cast<int>(i)) < min_count) ++n;
   }
   return n;
 }
@@ -22,96 +94,93 @@ int CoverageReport::CellsBelow(int min_count) const {
 int CoverageReport::MinReachableCount() const {
   int m = -1;
   for (std::size_t i = 0; i < counts.size(); ++i) {
-    if (impossible[i].empty()) m = m < 0 ? counts[i] : std::min(m, counts[i]);
+    const int n = Samples(static_cast<int>(i));
+    if (impossible[i].empty()) m = m < 0 ? n : std::min(m, n);
   }
   return std::max(m, 0);
 }
 
-CoverageReport Coverage(const Dataset& d, const core::Catalog& catalog, int theta_levels) {
+CoverageReport Coverage(const Dataset& d, const core::Catalog& catalog, const core::Shelf& shelf) {
+  const int theta_levels = shelf.theta_levels;
   if (d.type_names != catalog.Names()) {
     throw InputError(d.path + ": /@type_names: the dataset's types differ from the catalog's");
   }
   CoverageReport r;
   r.type_names = d.type_names;
   r.theta_levels = theta_levels;
-  r.occlusion_levels = core::kOcclusionLevels;
-  const int types = catalog.size();
-  r.counts.assign(static_cast<std::size_t>(types) * theta_levels * r.occlusion_levels, 0);
-  r.impossible.assign(r.counts.size(), "");
-  double tallest = 0.0;
-  for (const core::ObjectType& t : catalog.types()) tallest = std::max(tallest, t.height_cm);
-  for (int t = 0; t < types; ++t) {
-    const double h = catalog.type(t).height_cm;
-    const double max_ratio = std::min(1.0, tallest / h);
-    for (int l = 1; l < r.occlusion_levels; ++l) {
-      if (l / 10.0 > max_ratio + 1e-9) {
-        std::ostringstream why;
-        why << "ratio " << l / 10.0 << " needs occluders " << l / 10.0 * h
-            << " cm tall; the tallest type is " << tallest << " cm";
-        for (int k = 0; k < theta_levels; ++k) r.impossible[r.Index(t, k, l)] = why.str();
-      }
-    }
+  int rows = 0;
+  for (const core::ObjectType& t : catalog.types()) {
+    r.schemes.push_back(core::CellSchemeOf(t));
+    r.cells.push_back(core::CellCount(r.schemes.back()));
+    r.first_row.push_back(rows);
+    rows += theta_levels * r.cells.back();
   }
+  r.counts.assign(static_cast<std::size_t>(rows), 0);
+  r.missed.assign(r.counts.size(), 0);
+  r.impossible.assign(r.counts.size(), "");
+  MarkImpossible(catalog, shelf, &r);
   const ClusterTable& c = d.clusters;
   for (std::size_t i = 0; i < c.rows(); ++i) {
     if (c.merged[i]) {
       ++r.merged_rows;
       continue;
     }
-    if (c.theta_level[i] >= theta_levels) {
-      throw InputError(d.path + ": /clusters/theta_level: row " + std::to_string(i) +
-                       ": level " + std::to_string(c.theta_level[i]) + " outside 0.." +
-                       std::to_string(theta_levels - 1));
-    }
-    ++r.counts[r.Index(c.type[i], c.theta_level[i], c.occlusion_level[i])];
+    CheckRow(r, d, "/clusters", i, c.type[i], c.theta_level[i], c.cell[i]);
+    ++r.counts[r.Index(c.type[i], c.theta_level[i], c.cell[i])];
+  }
+  const MissedTable& m = d.missed;
+  for (std::size_t i = 0; i < m.rows(); ++i) {
+    CheckRow(r, d, "/missed", i, m.type[i], m.theta_level[i], m.cell[i]);
+    ++r.missed[r.Index(m.type[i], m.theta_level[i], m.cell[i])];
   }
   return r;
 }
 
 std::string CoverageText(const CoverageReport& r, int min_count) {
   std::ostringstream s;
-  int impossible = 0, total = 0;
+  int impossible = 0, total = 0, missed = 0;
   for (std::size_t i = 0; i < r.counts.size(); ++i) {
     impossible += !r.impossible[i].empty();
     total += r.counts[i];
+    missed += r.missed[i];
   }
   s << "cells: " << r.counts.size() << " (" << r.type_names.size() << " types x "
-    << r.theta_levels << " theta levels x " << r.occlusion_levels << " occlusion levels)\n"
-    << "rows counted: " << total << " (merged rows left out: " << r.merged_rows << ")\n"
+    << r.theta_levels << " theta levels x their observation cells)\n"
+    << "rows counted: " << total << " clusters (merged rows left out: " << r.merged_rows
+    << "), " << missed << " missed objects\n"
     << "fewest samples in a reachable cell: " << r.MinReachableCount() << "\n"
     << "reachable cells under " << min_count << " samples: " << r.CellsBelow(min_count) << "\n"
     << "impossible cells: " << impossible << "\n";
-  s << "\nsamples per occlusion level (all types and orientations):\n";
-  for (int l = 0; l < r.occlusion_levels; ++l) {
-    int n = 0;
-    for (std::size_t t = 0; t < r.type_names.size(); ++t) {
-      for (int k = 0; k < r.theta_levels; ++k) n += r.counts[r.Index(static_cast<int>(t), k, l)];
-    }
-    s << "  level " << l << ": " << n << "\n";
-  }
-  s << "\nper type, fewest samples over (theta, level):\n";
+  s << "\nper type: cells, fewest samples over (theta, cell), cells under " << min_count
+    << ", missed objects:\n";
   for (std::size_t t = 0; t < r.type_names.size(); ++t) {
-    int m = -1;
+    int m = -1, under = 0, lost = 0;
     for (int k = 0; k < r.theta_levels; ++k) {
-      for (int l = 0; l < r.occlusion_levels; ++l) {
-        const int i = r.Index(static_cast<int>(t), k, l);
-        if (r.impossible[i].empty()) m = m < 0 ? r.counts[i] : std::min(m, r.counts[i]);
+      for (int c = 0; c < r.cells[t]; ++c) {
+        const int i = r.Index(static_cast<int>(t), k, c);
+        lost += r.missed[i];
+        if (!r.impossible[i].empty()) continue;
+        m = m < 0 ? r.Samples(i) : std::min(m, r.Samples(i));
+        under += r.Samples(i) < min_count;
       }
     }
-    s << "  " << r.type_names[t] << ": " << std::max(m, 0) << "\n";
+    s << "  " << r.type_names[t] << ": " << r.cells[t] << " "
+      << core::CellSchemeName(r.schemes[t]) << " cells, fewest " << std::max(m, 0) << ", "
+      << under << " under, " << lost << " missed\n";
   }
   int listed = 0;
   for (std::size_t t = 0; t < r.type_names.size(); ++t) {
     for (int k = 0; k < r.theta_levels; ++k) {
-      for (int l = 0; l < r.occlusion_levels; ++l) {
-        const int i = r.Index(static_cast<int>(t), k, l);
+      for (int c = 0; c < r.cells[t]; ++c) {
+        const int i = r.Index(static_cast<int>(t), k, c);
+        const std::string cell = core::CellLabel(r.schemes[t], c);
         if (!r.impossible[i].empty()) {
-          s << "impossible: " << r.type_names[t] << " theta " << k << " level " << l << ": "
+          s << "impossible: " << r.type_names[t] << " theta " << k << " cell " << cell << ": "
             << r.impossible[i] << "\n";
-        } else if (r.counts[i] < min_count && listed < 50) {
+        } else if (r.Samples(i) < min_count && listed < 50) {
           ++listed;
-          s << "under " << min_count << ": " << r.type_names[t] << " theta " << k << " level "
-            << l << ": " << r.counts[i] << "\n";
+          s << "under " << min_count << ": " << r.type_names[t] << " theta " << k << " cell "
+            << cell << ": " << r.counts[i] << " clusters + " << r.missed[i] << " missed\n";
         }
       }
     }

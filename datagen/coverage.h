@@ -1,33 +1,43 @@
 // Coverage of the observation table's cells by a dataset (DESIGN.md section
-// 4): sample counts per (type, theta level, occlusion level), and the cells
-// the geometry makes impossible, with the reason.
+// 4): sample counts per (type, theta level, observation cell), with the
+// missed objects of each cell beside them, and the cells the geometry makes
+// impossible, with the reason. A type's cells follow its core::CellScheme
+// (10 whole-object levels, or 4 x 4 colour-region levels).
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "core/catalog.h"
+#include "core/region_occlusion.h"
+#include "core/shelf.h"
 #include "datagen/dataset.h"
 
 namespace actsee::datagen {
 
 struct CoverageReport {
   std::vector<std::string> type_names;
+  std::vector<core::CellScheme> schemes;  // per type
   int theta_levels = 0;
-  int occlusion_levels = 0;
-  std::vector<int> counts;            // [type][theta][level], non-merged rows
+  std::vector<int> cells;               // per type: its number of cells
+  std::vector<int> first_row;           // per type: Index(t, 0, 0)
+  std::vector<int> counts;              // [type][theta][cell], non-merged cluster rows
+  std::vector<int> missed;              // same index: missed-object rows
   std::vector<std::string> impossible;  // same index; empty when reachable
-  int merged_rows = 0;                // rows left out (segmentation failures)
+  int merged_rows = 0;                  // rows left out (segmentation failures)
 
-  int Index(int t, int k, int l) const { return (t * theta_levels + k) * occlusion_levels + l; }
-  // Reachable cells with fewer than min_count samples.
+  int Index(int t, int k, int c) const { return first_row[t] + k * cells[t] + c; }
+  // Reachable cells with fewer than min_count samples (clusters and missed
+  // objects: the rows behind a table row).
   int CellsBelow(int min_count) const;
   int MinReachableCount() const;
+  int Samples(int i) const { return counts[i] + missed[i]; }
 };
 
 // @throws InputError when the dataset's type names differ from the catalog's
-// or a theta level is outside 0..theta_levels-1.
-CoverageReport Coverage(const Dataset& dataset, const core::Catalog& catalog, int theta_levels);
+// or a theta level or cell is outside the table.
+CoverageReport Coverage(const Dataset& dataset, const core::Catalog& catalog,
+                        const core::Shelf& shelf);
 
 // A person's summary: totals, the least covered cells, the impossible ones.
 std::string CoverageText(const CoverageReport& report, int min_count);

@@ -67,6 +67,13 @@ struct ClusterTable {
   std::vector<std::int32_t> theta_level;      // 0..9
   std::vector<std::int32_t> occlusion_level;  // model level of eq. 2, 0..9
   std::vector<float> occlusion_ratio;         // model ratio of eq. 2
+  // The observation cell the table is indexed by (core::ObservationCell of
+  // the type's scheme: the eq. 2 level for a single-colour type, 4 x 4
+  // region levels for a two-colour one), and the eq. 2 ratio of each colour
+  // region, [rows][2] = (negative_y, positive_y); both equal to
+  // occlusion_ratio for a single-colour type (core/region_occlusion.h).
+  std::vector<std::int32_t> cell;
+  std::vector<float> region_ratio;
   std::vector<float> x_cm, y_cm;              // true centre in the shelf frame
   std::vector<float> visib_fract;             // BOP: px_count_visib / px_count_all
   std::vector<std::int32_t> px_count_all, px_count_visib;
@@ -75,6 +82,22 @@ struct ClusterTable {
   std::vector<float> histogram;      // [rows][spec.histogram_size()], L1-normalised
   std::vector<float> occupancy;      // [rows][spec.occupancy_size()]
   std::vector<float> geometry;       // [rows][spec.geometry_dims]
+
+  std::size_t rows() const { return type.size(); }
+};
+
+// One row per placed object that no cluster was matched to (issue 13, "not
+// seen"): the labels the table conditions on, so that tables fit can learn
+// P(no cluster | type, theta, cell) from these rows and the cluster rows.
+struct MissedTable {
+  std::vector<std::int64_t> scene_id;
+  std::vector<std::int32_t> type;
+  std::vector<std::int32_t> theta_level;
+  std::vector<std::int32_t> cell;          // as ClusterTable::cell
+  std::vector<float> occlusion_ratio;      // model ratio of eq. 2
+  std::vector<float> region_ratio;         // [rows][2], as ClusterTable::region_ratio
+  std::vector<float> visib_fract;          // rendered px_count_visib / px_count_all
+  std::vector<std::int32_t> px_count_visib;
 
   std::size_t rows() const { return type.size(); }
 };
@@ -110,11 +133,12 @@ struct Dataset {
   int shard_index = 0;
   int shard_count = 1;  // 0: a partial merge of shards
   SceneTable scenes;
+  MissedTable missed;
 };
 
-// Hex digest (64-bit FNV-1a over every cluster column in schema order) that
-// identifies a table's contents.
-std::string ContentHash(const ClusterTable& clusters);
+// Hex digest (64-bit FNV-1a over every cluster column in schema order, then
+// every missed-object column) that identifies a dataset's contents.
+std::string ContentHash(const ClusterTable& clusters, const MissedTable& missed = {});
 
 // Reads and checks an actsee dataset. @throws InputError naming the file and
 // the missing or malformed group, dataset or attribute.
@@ -128,7 +152,7 @@ void WriteDataset(const std::string& path, const Dataset& dataset);
 struct MergeSummary {
   std::size_t shards = 0;
   std::int64_t scene_begin = 0, scene_end = 0, total_scenes = 0;
-  std::size_t cluster_rows = 0, scene_rows = 0;
+  std::size_t cluster_rows = 0, scene_rows = 0, missed_rows = 0;
 };
 
 // Merges the shard files of one run (same config, world, seed, feature spec

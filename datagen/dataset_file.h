@@ -9,30 +9,34 @@
 #include <string>
 
 #include "datagen/dataset.h"
+#include "datagen/dataset_schema.h"
 #include "datagen/hdf5_file.h"
 
 namespace actsee::datagen::internal {
 
 class DatasetFile;
 
+// The largest observation cell a dataset may hold (core's 16 region cells).
+inline constexpr int kMaxObservationCells = 16;
+
 // The documented range of every column's values (docs/dataset.md), checked
-// on rows [first_row, first_row + n) of column `name` of /clusters
-// (cluster_column) or /scenes, `width` values a row (0: a 1-D column): ids,
-// levels and flags in their range, counts >= 0, scene ids inside the file's
-// scene range, floats finite and in range, histogram rows summing to 1 (or
-// 0, an empty cluster). The reader and the merge share it.
+// on rows [first_row, first_row + n) of column `name` of `group`, `width`
+// values a row (0: a 1-D column): ids, levels, cells and flags in their
+// range, counts >= 0, scene ids inside the file's scene range, floats finite
+// and in range, histogram rows summing to 1 (or 0, an empty cluster). The
+// reader and the merge share it.
 // @throws InputError naming the file, the column, the row and the range.
-void CheckColumnValues(const DatasetFile& file, bool cluster_column, const char* name,
+void CheckColumnValues(const DatasetFile& file, Group group, const char* name,
                        const std::int32_t* v, std::size_t n, std::size_t width,
                        std::size_t first_row);
-void CheckColumnValues(const DatasetFile& file, bool cluster_column, const char* name,
+void CheckColumnValues(const DatasetFile& file, Group group, const char* name,
                        const std::int64_t* v, std::size_t n, std::size_t width,
                        std::size_t first_row);
-void CheckColumnValues(const DatasetFile& file, bool cluster_column, const char* name,
+void CheckColumnValues(const DatasetFile& file, Group group, const char* name,
                        const std::uint8_t* v, std::size_t n, std::size_t width,
                        std::size_t first_row);
-void CheckColumnValues(const DatasetFile& file, bool cluster_column, const char* name,
-                       const float* v, std::size_t n, std::size_t width, std::size_t first_row);
+void CheckColumnValues(const DatasetFile& file, Group group, const char* name, const float* v,
+                       std::size_t n, std::size_t width, std::size_t first_row);
 
 // An open dataset file whose attributes and shape have been read and
 // checked; its columns are read by the caller (whole or in blocks).
@@ -45,9 +49,14 @@ class DatasetFile {
   const std::string& stored_hash() const { return stored_hash_; }
   std::size_t rows() const { return rows_; }
   std::size_t scene_rows() const { return scene_rows_; }
+  std::size_t missed_rows() const { return missed_rows_; }
+  std::size_t RowsOf(Group g) const {
+    return g == Group::kClusters ? rows_ : g == Group::kScenes ? scene_rows_ : missed_rows_;
+  }
   const internal::Reader& reader() const { return *reader_; }
   hid_t clusters() const { return clusters_.get(); }
   hid_t scenes() const { return scenes_.get(); }
+  hid_t missed() const { return missed_.get(); }
   int types() const { return static_cast<int>(header_.type_names.size()); }
   // Orientation levels of the shelf the file was made with (its shelf_json;
   // 10 when it does not say): theta_level lies in 0..theta_levels() - 1.
@@ -57,16 +66,16 @@ class DatasetFile {
   double shelf_depth_cm() const { return shelf_depth_cm_; }
   double shelf_width_cm() const { return shelf_width_cm_; }
 
-  // Opens column `name` of /clusters (or /scenes) and checks its row count.
-  internal::Handle OpenColumn(bool cluster_column, const char* name, hid_t mem_type,
+  // Opens column `name` of the group and checks its row count.
+  internal::Handle OpenColumn(Group group, const char* name, hid_t mem_type,
                               std::size_t width) const;
 
  private:
-  internal::Handle file_, clusters_, scenes_;
+  internal::Handle file_, clusters_, scenes_, missed_;
   std::unique_ptr<internal::Reader> reader_;
   Dataset header_;
   std::string stored_hash_;
-  std::size_t rows_ = 0, scene_rows_ = 0;
+  std::size_t rows_ = 0, scene_rows_ = 0, missed_rows_ = 0;
   int theta_levels_ = 10;
   double shelf_depth_cm_ = 1e4, shelf_width_cm_ = 1e4;
 };

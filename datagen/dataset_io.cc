@@ -30,12 +30,14 @@ bool operator==(const FeatureSpec& a, const FeatureSpec& b) {
 
 using namespace internal;  // NOLINT: the schema's and the HDF5 layer's names
 
-std::string ContentHash(const ClusterTable& clusters) {
+std::string ContentHash(const ClusterTable& clusters, const MissedTable& missed) {
   ContentHasher h;
-  ForEachClusterColumn(clusters, [&h](const char* name, const auto& column, std::size_t) {
+  auto add = [&h](const char* name, const auto& column, std::size_t) {
     h.BeginColumn(name, column.size());
     h.Add(column.data(), column.size() * sizeof(column[0]));
-  });
+  };
+  ForEachClusterColumn(clusters, add);
+  ForEachMissedColumn(missed, add);
   return h.Hex();
 }
 
@@ -58,15 +60,16 @@ void WriteColumns(internal::Writer& w, hid_t group, const Table& shape, std::siz
 
 // Writes a dataset file through a temporary name: the attributes of `header`
 // (its columns are not looked at), `rows` cluster rows and `scene_rows` scene
-// rows. fill_clusters(name, column, width, writer) and fill_scenes(...) write
+// rows (and `missed_rows` rows of /missed). fill_clusters(name, column,
+// width, writer), fill_scenes(...) and fill_missed(...) write
 // each column in schema order (`column` is an empty vector of the column's
 // type); content_hash() is asked for after the columns are written. Both
 // WriteDataset and the merge come through here, with the same sequence of
 // HDF5 calls, so the same rows give the same bytes either way.
-template <typename FillClusters, typename FillScenes, typename Hash>
+template <typename FillClusters, typename FillScenes, typename FillMissed, typename Hash>
 void WriteDatasetFile(const std::string& path, const Dataset& header, std::size_t rows,
-                      std::size_t scene_rows, FillClusters&& fill_clusters,
-                      FillScenes&& fill_scenes, Hash&& content_hash) {
+                      std::size_t scene_rows, std::size_t missed_rows, FillClusters&& fill_clusters,
+                      FillScenes&& fill_scenes, FillMissed&& fill_missed, Hash&& content_hash) {
   const Dataset& d = header;
   const FeatureSpec& spec = header.clusters.spec;
   CheckSpec(spec, path);
@@ -116,6 +119,10 @@ void WriteDatasetFile(const std::string& path, const Dataset& header, std::size_
       internal::Handle s = w.CreateGroup("scenes");
       w.IntAttribute(s.get(), "rows", static_cast<std::int64_t>(scene_rows));
       WriteColumns(w, s.get(), SceneTable{}, scene_rows, fill_scenes);
+
+      internal::Handle m = w.CreateGroup("missed");
+      w.IntAttribute(m.get(), "rows", static_cast<std::int64_t>(missed_rows));
+      WriteColumns(w, m.get(), MissedTable{}, missed_rows, fill_missed);
       w.RewriteStringAttribute(r, "content_hash", content_hash());
       if (H5Fflush(file.get(), H5F_SCOPE_GLOBAL) < 0) w.Fail("flush");
     } catch (...) {
@@ -187,10 +194,13 @@ void WriteDataset(const std::string& path, const Dataset& d) {
   CheckSpec(c.spec, path);
   const std::size_t rows = c.rows();
   const std::size_t scene_rows = d.scenes.rows();
+  const std::size_t missed_rows = d.missed.rows();
   CheckColumnLengths(c, rows);
   CheckColumnLengths(d.scenes, scene_rows);
-  WriteDatasetFile(path, d, rows, scene_rows, WriteColumnOf(c), WriteColumnOf(d.scenes),
-                   [&] { return ContentHash(c); });
+  CheckColumnLengths(d.missed, missed_rows);
+  WriteDatasetFile(path, d, rows, scene_rows, missed_rows, WriteColumnOf(c),
+                   WriteColumnOf(d.scenes), WriteColumnOf(d.missed),
+                   [&] { return ContentHash(c, d.missed); });
 }
 
 
@@ -217,13 +227,14 @@ MergeSummary MergeDatasetFiles(const std::vector<std::string>& inputs,
   out.scene_begin = first.scene_begin;
   out.scene_end = first.scene_begin;
   out.clusters.spec = first.clusters.spec;
-  std::size_t rows = 0, scene_rows = 0;
+  std::size_t rows = 0, scene_rows = 0, missed_rows = 0;
   for (const auto& f : files) {
     const std::string why = MergeMismatch(first, out.scene_end, f->header());
     if (!why.empty()) throw InputError(f->path() + ": cannot merge with " + first.path + ": " + why);
     out.scene_end = f->header().scene_end;
     rows += f->rows();
     scene_rows += f->scene_rows();
+    missed_rows += f->missed_rows();
   }
   // A merge of every shard is the unsharded run (shard 0 of 1); a partial
   // merge keeps its scene range and is marked by shard_count 0.
@@ -236,26 +247,29 @@ MergeSummary MergeDatasetFiles(const std::vector<std::string>& inputs,
   // checked on the way, as ReadDataset would.
   ContentHasher merged_hash;
   std::vector<ContentHasher> input_hashes(files.size());
-  auto stream = [&](bool cluster_column, const char* name, const auto& tag, std::size_t width,
+  // The cluster and missed-object columns are hashed (in that order, the
+  // order they are written in); the scene columns are not.
+  auto stream = [&](Group group, const char* name, const auto& tag, std::size_t width,
                     internal::ColumnWriter& cw) {
+    const bool hashed = group != Group::kScenes;
     using T = typename std::decay_t<decltype(tag)>::value_type;
     const std::size_t per_row = std::max<std::size_t>(width, 1);
     std::vector<T> buffer(std::min(internal::kChunkRows, std::max<std::size_t>(cw.rows(), 1)) * per_row);
     const std::size_t buffer_rows = buffer.size() / per_row;
     std::size_t filled = 0;
-    if (cluster_column) merged_hash.BeginColumn(name, Values(cw.rows(), width));
+    if (hashed) merged_hash.BeginColumn(name, Values(cw.rows(), width));
     for (std::size_t i = 0; i < files.size(); ++i) {
       const DatasetFile& f = *files[i];
-      const std::size_t n = cluster_column ? f.rows() : f.scene_rows();
-      const internal::Handle ds = f.OpenColumn(cluster_column, name, MemType<T>(), width);
-      const std::string field = std::string(cluster_column ? "/clusters/" : "/scenes/") + name;
-      if (cluster_column) input_hashes[i].BeginColumn(name, Values(n, width));
+      const std::size_t n = f.RowsOf(group);
+      const internal::Handle ds = f.OpenColumn(group, name, MemType<T>(), width);
+      const std::string field = std::string(GroupName(group)) + "/" + name;
+      if (hashed) input_hashes[i].BeginColumn(name, Values(n, width));
       for (std::size_t done = 0; done < n;) {
         const std::size_t k = std::min(n - done, buffer_rows - filled);
         T* block = buffer.data() + filled * per_row;
         f.reader().ReadRows(ds.get(), field, MemType<T>(), width, done, k, block);
-        CheckColumnValues(f, cluster_column, name, block, k, width, done);
-        if (cluster_column) {
+        CheckColumnValues(f, group, name, block, k, width, done);
+        if (hashed) {
           input_hashes[i].Add(block, k * per_row * sizeof(T));
           merged_hash.Add(block, k * per_row * sizeof(T));
         }
@@ -270,12 +284,15 @@ MergeSummary MergeDatasetFiles(const std::vector<std::string>& inputs,
     if (filled > 0) cw.Write(buffer.data(), filled);
   };
   WriteDatasetFile(
-      out_path, out, rows, scene_rows,
+      out_path, out, rows, scene_rows, missed_rows,
       [&](const char* name, const auto& tag, std::size_t width, internal::ColumnWriter& cw) {
-        stream(true, name, tag, width, cw);
+        stream(Group::kClusters, name, tag, width, cw);
       },
       [&](const char* name, const auto& tag, std::size_t width, internal::ColumnWriter& cw) {
-        stream(false, name, tag, width, cw);
+        stream(Group::kScenes, name, tag, width, cw);
+      },
+      [&](const char* name, const auto& tag, std::size_t width, internal::ColumnWriter& cw) {
+        stream(Group::kMissed, name, tag, width, cw);
       },
       [&] {
         for (std::size_t i = 0; i < files.size(); ++i) {
@@ -295,6 +312,7 @@ MergeSummary MergeDatasetFiles(const std::vector<std::string>& inputs,
   summary.total_scenes = out.total_scenes;
   summary.cluster_rows = rows;
   summary.scene_rows = scene_rows;
+  summary.missed_rows = missed_rows;
   return summary;
 }
 

@@ -36,6 +36,10 @@ std::string RowOf(std::size_t row, std::size_t width, std::size_t i) {
 
 bool Is(const char* name, const char* column) { return std::strcmp(name, column) == 0; }
 
+std::string FieldOf(Group group, const char* name) {
+  return std::string(GroupName(group)) + "/" + name;
+}
+
 // Fails unless every v[i] lies in [lo, hi] (integers).
 template <typename T>
 void CheckRange(const DatasetFile& f, const std::string& field, const T* v, std::size_t n,
@@ -122,11 +126,11 @@ void CheckProvenance(const internal::Reader& rd, const Dataset& d) {
 
 }  // namespace
 
-void CheckColumnValues(const DatasetFile& f, bool cluster_column, const char* name,
+void CheckColumnValues(const DatasetFile& f, Group group, const char* name,
                        const std::int32_t* v, std::size_t n, std::size_t, std::size_t first_row) {
-  const std::string field = std::string(cluster_column ? "/clusters/" : "/scenes/") + name;
+  const std::string field = FieldOf(group, name);
   const std::int64_t kMax = std::numeric_limits<std::int32_t>::max();
-  if (!cluster_column) {  // every /scenes int32 column is a count
+  if (group == Group::kScenes) {  // every /scenes int32 column is a count
     CheckRange(f, field, v, n, first_row, 0, kMax, "count");
   } else if (Is(name, "type")) {
     CheckRange(f, field, v, n, first_row, 0, f.types() - 1, "type");
@@ -134,32 +138,36 @@ void CheckColumnValues(const DatasetFile& f, bool cluster_column, const char* na
     CheckRange(f, field, v, n, first_row, 0, f.theta_levels() - 1, "theta level");
   } else if (Is(name, "occlusion_level")) {
     CheckRange(f, field, v, n, first_row, 0, 9, "occlusion level");
+  } else if (Is(name, "cell")) {
+    CheckRange(f, field, v, n, first_row, 0, kMaxObservationCells - 1, "cell");
   } else if (Is(name, "px_count_all") || Is(name, "px_count_visib")) {
     CheckRange(f, field, v, n, first_row, 0, kMax, "pixel count");
   }
 }
 
-void CheckColumnValues(const DatasetFile& f, bool cluster_column, const char* name,
+void CheckColumnValues(const DatasetFile& f, Group group, const char* name,
                        const std::int64_t* v, std::size_t n, std::size_t, std::size_t first_row) {
-  const std::string field = std::string(cluster_column ? "/clusters/" : "/scenes/") + name;
+  const std::string field = FieldOf(group, name);
   if (Is(name, "scene_id")) {
     CheckRange(f, field, v, n, first_row, f.header().scene_begin, f.header().scene_end - 1,
                "scene id");
   }
 }
 
-void CheckColumnValues(const DatasetFile& f, bool cluster_column, const char* name,
+void CheckColumnValues(const DatasetFile& f, Group group, const char* name,
                        const std::uint8_t* v, std::size_t n, std::size_t, std::size_t first_row) {
-  const std::string field = std::string(cluster_column ? "/clusters/" : "/scenes/") + name;
+  const std::string field = FieldOf(group, name);
   if (Is(name, "merged")) CheckRange(f, field, v, n, first_row, 0, 1, "merged flag");
 }
 
-void CheckColumnValues(const DatasetFile& f, bool cluster_column, const char* name,
-                       const float* v, std::size_t n, std::size_t width, std::size_t first_row) {
-  const std::string field = std::string(cluster_column ? "/clusters/" : "/scenes/") + name;
+void CheckColumnValues(const DatasetFile& f, Group group, const char* name, const float* v,
+                       std::size_t n, std::size_t width, std::size_t first_row) {
+  const std::string field = FieldOf(group, name);
   const double kHuge = std::numeric_limits<float>::max();
   if (Is(name, "occlusion_ratio") || Is(name, "visib_fract")) {
     CheckFinite(f, field, v, n, 0, first_row, 0.0, 1.0);
+  } else if (Is(name, "region_ratio")) {
+    CheckFinite(f, field, v, n, width, first_row, 0.0, 1.0);
   } else if (Is(name, "x_cm")) {
     CheckFinite(f, field, v, n, 0, first_row, 0.0, f.shelf_depth_cm());
   } else if (Is(name, "y_cm")) {
@@ -201,6 +209,13 @@ DatasetFile::DatasetFile(const std::string& path) {
                             "': not an actsee dataset");
   }
   const std::int64_t version = rd.IntAttribute(r, "/", "format_version");
+  if (version == 1) {
+    rd.Fail("/@format_version",
+            "version 1 is not supported (expected " + std::to_string(kFormatVersion) +
+                "): it has no per-region occlusion labels (/clusters/cell, region_ratio) "
+                "nor the missed objects (/missed) that tables fit needs; regenerate it with "
+                "`actsee datagen`");
+  }
   if (version != kFormatVersion) {
     rd.Fail("/@format_version", "version " + std::to_string(version) +
                                     " is not supported (expected " +
@@ -250,15 +265,19 @@ DatasetFile::DatasetFile(const std::string& path) {
   const std::int64_t scene_rows = rd.IntAttribute(scenes_.get(), "/scenes", "rows");
   if (scene_rows < 0) rd.Fail("/scenes@rows", "negative");
   scene_rows_ = static_cast<std::size_t>(scene_rows);
+  missed_ = rd.OpenGroup("missed");
+  const std::int64_t missed_rows = rd.IntAttribute(missed_.get(), "/missed", "rows");
+  if (missed_rows < 0) rd.Fail("/missed@rows", "negative");
+  missed_rows_ = static_cast<std::size_t>(missed_rows);
 }
 
-internal::Handle DatasetFile::OpenColumn(bool cluster_column, const char* name, hid_t mem_type,
+internal::Handle DatasetFile::OpenColumn(Group group, const char* name, hid_t mem_type,
                                          std::size_t width) const {
-  const std::string where = cluster_column ? "/clusters" : "/scenes";
-  const std::size_t expected = cluster_column ? rows_ : scene_rows_;
+  const std::string where = GroupName(group);
+  const std::size_t expected = RowsOf(group);
+  const hid_t g = group == Group::kClusters ? clusters() : group == Group::kScenes ? scenes() : missed();
   std::size_t n = 0;
-  internal::Handle ds = reader_->OpenColumn(cluster_column ? clusters() : scenes(), where, name,
-                                            mem_type, width, &n);
+  internal::Handle ds = reader_->OpenColumn(g, where, name, mem_type, width, &n);
   if (n != expected) {
     reader_->Fail(where + "/" + name, "has " + std::to_string(n) + " rows, expected " +
                                           std::to_string(expected));
@@ -278,11 +297,11 @@ template <typename Table>
 void ReadColumns(const DatasetFile& file, Table& t, std::size_t rows) {
   ForEachColumn(t, [&](const char* name, auto& column, std::size_t width) {
     using T = typename std::decay_t<decltype(column)>::value_type;
-    const internal::Handle ds = file.OpenColumn(kIsClusterTable<Table>, name, MemType<T>(), width);
+    const internal::Handle ds = file.OpenColumn(GroupKindOf<Table>(), name, MemType<T>(), width);
     column.resize(Values(rows, width));
     file.reader().ReadRows(ds.get(), std::string(GroupOf<Table>()) + "/" + name, MemType<T>(),
                            width, 0, rows, column.data());
-    CheckColumnValues(file, kIsClusterTable<Table>, name, column.data(), rows, width, 0);
+    CheckColumnValues(file, GroupKindOf<Table>(), name, column.data(), rows, width, 0);
   });
 }
 
@@ -295,7 +314,8 @@ Dataset ReadDataset(const std::string& path) {
   Dataset d = file.header();
   ClusterTable& c = d.clusters;
   ReadColumns(file, c, file.rows());
-  d.content_hash = ContentHash(c);
+  ReadColumns(file, d.missed, file.missed_rows());
+  d.content_hash = ContentHash(c, d.missed);
   if (d.content_hash != file.stored_hash()) {
     rd.Fail("/@content_hash", "stored " + file.stored_hash() + " but the columns hash to " +
                                   d.content_hash + " (file corrupt or edited)");

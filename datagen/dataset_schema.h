@@ -21,7 +21,9 @@
 namespace actsee::datagen::internal {
 
 inline constexpr const char* kFormat = "actsee-dataset";
-inline constexpr std::int64_t kFormatVersion = 1;
+// 2: the cluster columns cell and region_ratio and the /missed group
+// (issue 13). Version 1 files are refused with a message to regenerate them.
+inline constexpr std::int64_t kFormatVersion = 2;
 
 template <typename T>
 hid_t MemType() {
@@ -47,6 +49,8 @@ void ForEachClusterColumn(Table& t, F&& f) {
   f("theta_level", t.theta_level, 0);
   f("occlusion_level", t.occlusion_level, 0);
   f("occlusion_ratio", t.occlusion_ratio, 0);
+  f("cell", t.cell, 0);
+  f("region_ratio", t.region_ratio, 2);
   f("x_cm", t.x_cm, 0);
   f("y_cm", t.y_cm, 0);
   f("visib_fract", t.visib_fract, 0);
@@ -69,28 +73,57 @@ void ForEachSceneColumn(Table& t, F&& f) {
   f("spurious_count", t.spurious_count, 0);
 }
 
-// The columns of either table, and the words naming its group: what the
+template <typename Table, typename F>
+void ForEachMissedColumn(Table& t, F&& f) {
+  f("scene_id", t.scene_id, 0);
+  f("type", t.type, 0);
+  f("theta_level", t.theta_level, 0);
+  f("cell", t.cell, 0);
+  f("occlusion_ratio", t.occlusion_ratio, 0);
+  f("region_ratio", t.region_ratio, 2);
+  f("visib_fract", t.visib_fract, 0);
+  f("px_count_visib", t.px_count_visib, 0);
+}
+
+// The three row groups of a file.
+enum class Group { kClusters, kScenes, kMissed };
+
+// The columns of any table, and the words naming its group: what the
 // per-group writing, reading and checking below share.
 template <typename Table>
 inline constexpr bool kIsClusterTable = std::is_same_v<std::remove_const_t<Table>, ClusterTable>;
+template <typename Table>
+inline constexpr bool kIsMissedTable = std::is_same_v<std::remove_const_t<Table>, MissedTable>;
+
+template <typename Table>
+constexpr Group GroupKindOf() {
+  return kIsClusterTable<Table> ? Group::kClusters
+                                : (kIsMissedTable<Table> ? Group::kMissed : Group::kScenes);
+}
 
 template <typename Table, typename F>
 void ForEachColumn(Table& t, F&& f) {
   if constexpr (kIsClusterTable<Table>) {
     ForEachClusterColumn(t, f);
+  } else if constexpr (kIsMissedTable<Table>) {
+    ForEachMissedColumn(t, f);
   } else {
     ForEachSceneColumn(t, f);
   }
 }
 
+inline const char* GroupName(Group g) {  // the HDF5 group
+  return g == Group::kClusters ? "/clusters" : g == Group::kMissed ? "/missed" : "/scenes";
+}
+
 template <typename Table>
-const char* GroupOf() {  // the HDF5 group
-  return kIsClusterTable<Table> ? "/clusters" : "/scenes";
+const char* GroupOf() {
+  return GroupName(GroupKindOf<Table>());
 }
 
 template <typename Table>
 const char* ColumnKind() {  // in messages: "cluster column x"
-  return kIsClusterTable<Table> ? "cluster" : "scene";
+  return kIsClusterTable<Table> ? "cluster" : kIsMissedTable<Table> ? "missed-object" : "scene";
 }
 
 // The content hash: 64-bit FNV-1a over, for each cluster column in schema

@@ -49,6 +49,7 @@ void SceneGenerator::Process(const core::Scene& scene, std::mt19937_64& rng, Sce
   ApplySensorModel(config_.sensor, renderer_.camera(), renderer_.roi(), rng, &out->frame);
   segmenter_.Segment(out->frame, &out->segmentation);
   out->occlusion_ratios = core::OcclusionRatios(scene, renderer_.catalog(), renderer_.shelf());
+  out->region_occlusions = core::RegionOcclusions(scene, renderer_.catalog(), renderer_.shelf());
 
   // Match each cluster to the object holding most of its pixels.
   const int n = static_cast<int>(scene.objects.size());
@@ -82,10 +83,16 @@ void SceneGenerator::Process(const core::Scene& scene, std::mt19937_64& rng, Sce
     matched[best] = 1;
   }
   out->missed = static_cast<int>(std::count(matched.begin(), matched.end(), 0));
+  out->object_matched = std::move(matched);
 }
 
-void SceneGenerator::AppendRows(const SceneSample& s, std::int64_t scene_id,
-                                ClusterTable* t, SceneTable* scenes) const {
+int SceneGenerator::CellOf(const SceneSample& s, int object) const {
+  const core::ObjectType& type = renderer_.catalog().type(s.scene.objects[object].type);
+  return core::ObservationCell(core::CellSchemeOf(type), s.region_occlusions[object]);
+}
+
+void SceneGenerator::AppendRows(const SceneSample& s, std::int64_t scene_id, ClusterTable* t,
+                                SceneTable* scenes, MissedTable* missed) const {
   const FeatureSpec& spec = features_.spec();
   t->spec = spec;
   int kept = 0, merged = 0, spurious = 0;
@@ -103,6 +110,9 @@ void SceneGenerator::AppendRows(const SceneSample& s, std::int64_t scene_id,
     t->theta_level.push_back(o.pose.k);
     t->occlusion_ratio.push_back(static_cast<float>(s.occlusion_ratios[k]));
     t->occlusion_level.push_back(core::OcclusionLevel(s.occlusion_ratios[k]));
+    t->cell.push_back(CellOf(s, k));
+    t->region_ratio.push_back(static_cast<float>(s.region_occlusions[k].region[0]));
+    t->region_ratio.push_back(static_cast<float>(s.region_occlusions[k].region[1]));
     t->x_cm.push_back(static_cast<float>(renderer_.shelf().CellCentreXCm(o.pose.i)));
     t->y_cm.push_back(static_cast<float>(renderer_.shelf().CellCentreYCm(o.pose.j)));
     t->visib_fract.push_back(static_cast<float>(px.visib_fract));
@@ -116,6 +126,19 @@ void SceneGenerator::AppendRows(const SceneSample& s, std::int64_t scene_id,
     t->geometry.resize(g0 + spec.geometry_dims);
     features_.Compute(s.frame, s.segmentation, s.segmentation.clusters[c], t->histogram.data() + h0,
                       t->occupancy.data() + o0, t->geometry.data() + g0);
+  }
+  for (std::size_t k = 0; missed != nullptr && k < s.scene.objects.size(); ++k) {
+    if (s.object_matched[k]) continue;
+    const core::PlacedObject& o = s.scene.objects[k];
+    missed->scene_id.push_back(scene_id);
+    missed->type.push_back(o.type);
+    missed->theta_level.push_back(o.pose.k);
+    missed->cell.push_back(CellOf(s, static_cast<int>(k)));
+    missed->occlusion_ratio.push_back(static_cast<float>(s.occlusion_ratios[k]));
+    missed->region_ratio.push_back(static_cast<float>(s.region_occlusions[k].region[0]));
+    missed->region_ratio.push_back(static_cast<float>(s.region_occlusions[k].region[1]));
+    missed->visib_fract.push_back(static_cast<float>(s.frame.objects[k].visib_fract));
+    missed->px_count_visib.push_back(s.frame.objects[k].px_count_visib);
   }
   scenes->scene_id.push_back(scene_id);
   scenes->object_count.push_back(static_cast<std::int32_t>(s.scene.objects.size()));
@@ -192,6 +215,7 @@ std::string Fnv1aHex(const std::string& text) {
 struct Chunk {
   ClusterTable clusters;
   SceneTable scenes;
+  MissedTable missed;
 };
 
 template <typename T>
@@ -204,6 +228,8 @@ void AppendTables(ClusterTable* to, const ClusterTable& from) {
   Append(&to->theta_level, from.theta_level);
   Append(&to->occlusion_level, from.occlusion_level);
   Append(&to->occlusion_ratio, from.occlusion_ratio);
+  Append(&to->cell, from.cell);
+  Append(&to->region_ratio, from.region_ratio);
   Append(&to->x_cm, from.x_cm);
   Append(&to->y_cm, from.y_cm);
   Append(&to->visib_fract, from.visib_fract);
@@ -214,6 +240,17 @@ void AppendTables(ClusterTable* to, const ClusterTable& from) {
   Append(&to->histogram, from.histogram);
   Append(&to->occupancy, from.occupancy);
   Append(&to->geometry, from.geometry);
+}
+
+void AppendMissed(MissedTable* to, const MissedTable& from) {
+  Append(&to->scene_id, from.scene_id);
+  Append(&to->type, from.type);
+  Append(&to->theta_level, from.theta_level);
+  Append(&to->cell, from.cell);
+  Append(&to->occlusion_ratio, from.occlusion_ratio);
+  Append(&to->region_ratio, from.region_ratio);
+  Append(&to->visib_fract, from.visib_fract);
+  Append(&to->px_count_visib, from.px_count_visib);
 }
 
 void AppendScenes(SceneTable* to, const SceneTable& from) {
@@ -272,7 +309,7 @@ Dataset GenerateDataset(const World& world, const DatagenConfig& config, const R
         const std::int64_t s1 = std::min(end, s0 + kChunkScenes);
         for (std::int64_t s = s0; s < s1; ++s) {
           gen.Generate(run.seed, s, &sample);
-          gen.AppendRows(sample, s, &chunk.clusters, &chunk.scenes);
+          gen.AppendRows(sample, s, &chunk.clusters, &chunk.scenes, &chunk.missed);
         }
         std::lock_guard<std::mutex> lock(mutex);
         done += s1 - s0;
@@ -308,6 +345,7 @@ Dataset GenerateDataset(const World& world, const DatagenConfig& config, const R
   for (Chunk& chunk : slots) {
     AppendTables(&d.clusters, chunk.clusters);
     AppendScenes(&d.scenes, chunk.scenes);
+    AppendMissed(&d.missed, chunk.missed);
     chunk = Chunk{};  // free as we go: peak memory stays near one copy
   }
   return d;

@@ -13,6 +13,7 @@
 
 #include "core/camera.h"
 #include "core/catalog.h"
+#include "core/region_occlusion.h"
 #include "core/scene.h"
 #include "core/shelf.h"
 #include "datagen/config.h"
@@ -39,6 +40,9 @@ struct SceneSample {
   std::vector<int> cluster_object;       // object index per cluster, -1: shelf only
   std::vector<std::uint8_t> cluster_merged;
   std::vector<double> occlusion_ratios;  // core's eq. 2, per object
+  // core's eq. 2 per colour region (core::RegionOcclusions), per object.
+  std::vector<core::RegionOcclusion> region_occlusions;
+  std::vector<std::uint8_t> object_matched;  // 1: some cluster is matched to it
   int missed = 0;                        // objects no cluster is matched to
 };
 
@@ -55,9 +59,13 @@ class SceneGenerator {
   void Generate(std::uint64_t seed, std::int64_t scene_id, SceneSample* out);
   // The chain for a given scene (lighting and noise drawn from rng).
   void Process(const core::Scene& scene, std::mt19937_64& rng, SceneSample* out);
-  // Appends the sample's cluster rows and its scene row.
+  // Appends the sample's cluster rows, its scene row and (when `missed` is
+  // given) a missed-object row for each object no cluster was matched to.
   void AppendRows(const SceneSample& sample, std::int64_t scene_id, ClusterTable* clusters,
-                  SceneTable* scenes) const;
+                  SceneTable* scenes, MissedTable* missed = nullptr) const;
+
+  // The observation cell of object `object` of the sample (its type's scheme).
+  int CellOf(const SceneSample& sample, int object) const;
 
   // The stages alone (the benchmark times them).
   const Renderer& renderer() const { return renderer_; }

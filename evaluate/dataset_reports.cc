@@ -146,7 +146,7 @@ std::vector<CalibrationSample> Samples(const Loaded& l) {
     CalibrationSample s;
     s.true_type = c.type[r];
     s.theta_level = c.theta_level[r];
-    s.occlusion_level = c.occlusion_level[r];
+    s.occlusion_level = c.cell[r];  // the table's observation cell
     s.scene_id = c.scene_id[r];
     s.probabilities.assign(l.probabilities.begin() + static_cast<std::ptrdiff_t>(i * n),
                            l.probabilities.begin() + static_cast<std::ptrdiff_t>((i + 1) * n));

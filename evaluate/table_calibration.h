@@ -1,4 +1,4 @@
-// How well an observation table p(t' | t, theta, occl) predicts held-out
+// How well an observation table p(t' | t, theta, cell) predicts held-out
 // data (issue 7.3, DESIGN.md section 6): mean log-likelihood of the test
 // clusters' observations under the table against the raw counts with
 // add-one smoothing, a reliability diagram, and the cells where table and
@@ -21,6 +21,8 @@ namespace actsee::evaluate {
 struct CalibrationSample {
   int true_type = 0;
   int theta_level = 0;
+  // The table's observation cell of the cluster (datagen::ClusterTable::cell;
+  // the eq. 2 level for a whole-cell type), the name kept from version 1.
   int occlusion_level = 0;
   std::int64_t scene_id = 0;
   std::vector<double> probabilities;  // classifier's q(t'), num_types entries

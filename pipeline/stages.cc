@@ -29,6 +29,7 @@
 #include "pipeline/pipeline_config.h"
 #include "pipeline/report.h"
 #include "planner/table_reader.h"
+#include "tables/calibration_input.h"
 #include "tables/estimate_table.h"
 #include "tables/table_file.h"
 #include "tables/table_picture.h"
@@ -159,32 +160,24 @@ Stage TablesStage(const Context& c) {
     const models::ColourSvm svm = models::ColourSvm::Load(Dir(c, "models"), d.clusters.spec);
     sc.progress(0.05, "SVM over the calibration set");
     const std::vector<double> p = svm.PredictProba(d.clusters);
-    const int k = svm.num_types();
-    std::vector<tables::CalibrationCluster> clusters(d.clusters.rows());
-    for (std::size_t r = 0; r < clusters.size(); ++r) {
-      tables::CalibrationCluster& cc = clusters[r];
-      cc.true_type = d.clusters.type[r];
-      cc.theta_level = d.clusters.theta_level[r];
-      cc.occlusion_level = d.clusters.occlusion_level[r];
-      cc.merged = d.clusters.merged[r] != 0;
-      cc.scene_id = d.clusters.scene_id[r];
-      cc.probabilities.assign(p.begin() + r * k, p.begin() + (r + 1) * k);
-    }
+    const std::vector<tables::CalibrationCluster> clusters = tables::ClustersFromDataset(
+        d.clusters, p, svm.num_types(), d.missed);
     tables::EstimateOptions eo;
     eo.cross_validate = c.scale.table_cross_validation;
     eo.cv.seed = c.config.calibration_seed;
     eo.cv.progress = [&sc](int fits) { sc.progress(0.5, fmt::format("Ceres fit, cross-validation: {} fits", fits)); };
     sc.progress(0.1, "Ceres fit");
     tables::EstimateReport report;
-    tables::TableData table = tables::EstimateTable(clusters, TypeNames(c.world.catalog), c.world.shelf.theta_levels,
-                                                    core::kOcclusionLevels, eo, &report);
-    table.provenance["calibration.path"] = "data/calibration/calibration.h5";
-    table.provenance["calibration.content_hash"] = d.content_hash;
-    table.provenance["model.path"] = "models";
+    planner::ObservationTable table = tables::EstimateTable(
+        clusters, TypeNames(c.world.catalog),
+        tables::ShapeForCatalog(c.world.catalog, c.world.shelf.theta_levels), eo, &report);
+    table.provenance()["calibration.path"] = "data/calibration/calibration.h5";
+    table.provenance()["calibration.content_hash"] = d.content_hash;
+    table.provenance()["model.path"] = "models";
     tables::WriteTableFile(Join(sc.out_dir, "table.ptab"), table);
     tables::WriteTablePicture(Join(sc.out_dir, "table.png"), table);
     // Does the calibration set fill the cells the table fits? (issue 14)
-    const datagen::CoverageReport coverage = datagen::Coverage(d, c.world.catalog, c.world.shelf.theta_levels);
+    const datagen::CoverageReport coverage = datagen::Coverage(d, c.world.catalog, c.world.shelf);
     WriteFileAtomically(Join(sc.out_dir, "coverage.txt"), datagen::CoverageText(coverage, kMinCellSamples));
     const int thin = coverage.CellsBelow(kMinCellSamples);
     const std::string verdict =
@@ -317,7 +310,7 @@ std::vector<evaluate::CalibrationSample> Samples(const datagen::Dataset& d,
     evaluate::CalibrationSample s;
     s.true_type = d.clusters.type[r];
     s.theta_level = d.clusters.theta_level[r];
-    s.occlusion_level = d.clusters.occlusion_level[r];
+    s.occlusion_level = d.clusters.cell[r];  // the table's observation cell
     s.scene_id = d.clusters.scene_id[r];
     s.probabilities.assign(first, last);
     out.push_back(std::move(s));

@@ -1,4 +1,5 @@
-// Reader of the observation table format (tables/FORMAT.md): a bounds-checked
+// Reader of the observation table format (tables/FORMAT.md, versions 2 and
+// 1): a bounds-checked
 // cursor over the bytes, every field validated before the table is built.
 #include "planner/table_reader.h"
 
@@ -7,7 +8,10 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <limits>
+#include <map>
+#include <utility>
 #include <vector>
 
 #include "core/error.h"
@@ -126,10 +130,17 @@ class Cursor {
   std::size_t offset_ = 0;
 };
 
-}  // namespace
+// The header's dimensions. Version 1 has no region levels and no cell
+// schemes: its O field is W, and every type is kWhole.
+struct Dimensions {
+  std::uint16_t major = 0;
+  std::uint32_t types = 0, thetas = 0, whole = 0, region = 1, entries = 0;
+};
 
-ObservationTable ParseObservationTable(std::string_view bytes, const std::string& name) {
-  auto fail = [&](const std::string& what, std::size_t at) -> void {
+// Magic, version, size and CRC: the checks that come before any field is
+// believed. Returns the version and the CRC's offset.
+std::pair<std::uint16_t, std::size_t> CheckFraming(std::string_view bytes, const std::string& name) {
+  auto fail = [&](const std::string& what, std::size_t at) {
     throw InputError("table file '" + name + "': " + what + " (at byte " + std::to_string(at) +
                      ")");
   };
@@ -141,28 +152,30 @@ ObservationTable ParseObservationTable(std::string_view bytes, const std::string
   if (std::memcmp(bytes.data(), kMagic, magic_bytes) != 0) {
     fail("bad magic, not an actsee observation table (expected the bytes ACTSPTAB)", 0);
   }
-  if (size < kHeaderBytes) {
+  if (size < kV1HeaderBytes) {
     fail("truncated: " + std::to_string(size) + " bytes, the header alone needs " +
-             std::to_string(kHeaderBytes),
+             std::to_string(kV1HeaderBytes),
          size);
   }
-  Cursor header(bytes, kHeaderBytes, name);
+  Cursor header(bytes, kV1HeaderBytes, name);
   header.Skip(sizeof kMagic, "magic");
   const std::uint16_t major = header.U16("major version");
   const std::uint16_t minor = header.U16("minor version");
-  if (major != kMajorVersion) {
+  if (major != kMajorVersion && major != kOldestMajorVersion) {
     fail("version " + std::to_string(major) + "." + std::to_string(minor) +
-             " is not supported: this reader knows major version " +
-             std::to_string(kMajorVersion),
+             " is not supported: this reader knows major versions " +
+             std::to_string(kOldestMajorVersion) + " and " + std::to_string(kMajorVersion) +
+             " (regenerate the table with `actsee tables fit` or `actsee tables synthetic`)",
          8);
   }
+  const std::size_t header_bytes = major == kOldestMajorVersion ? kV1HeaderBytes : kHeaderBytes;
   const std::uint32_t declared_size = header.U32("file size");
-  if (declared_size > kMaxTableFileBytes) {
+  if (declared_size > kMaxFileBytes) {
     fail("file size field says " + std::to_string(declared_size) + " bytes, over the limit of " +
-             std::to_string(kMaxTableFileBytes),
+             std::to_string(kMaxFileBytes),
          12);
   }
-  if (declared_size < kHeaderBytes + 4) {
+  if (declared_size < header_bytes + 4) {
     fail("file size field says " + std::to_string(declared_size) +
              " bytes, less than the header and CRC need",
          12);
@@ -178,36 +191,59 @@ ObservationTable ParseObservationTable(std::string_view bytes, const std::string
          declared_size);
   }
   const std::size_t crc_at = declared_size - 4;
-  Cursor cursor(bytes, crc_at, name);
-  const std::uint32_t stored_crc = cursor.RawU32(crc_at);
-  const std::uint32_t actual_crc =
-      table_format::Crc32(bytes.data(), crc_at);
+  const std::uint32_t stored_crc = Cursor(bytes, crc_at, name).RawU32(crc_at);
+  const std::uint32_t actual_crc = table_format::Crc32(bytes.data(), crc_at);
   if (stored_crc != actual_crc) {
     fail("CRC mismatch: stored " + Hex32(stored_crc) + ", computed " + Hex32(actual_crc) +
              " (the file is corrupt)",
          crc_at);
   }
+  return {major, crc_at};
+}
 
+Dimensions ReadDimensions(Cursor& cursor, std::uint16_t major) {
+  Dimensions d;
+  d.major = major;
   cursor.Skip(16, "header");
-  const std::uint32_t types = cursor.U32InRange("number of types", 1, kMaxTypes);
-  const std::uint32_t thetas = cursor.U32InRange("theta levels", 1, kMaxThetaLevels);
-  const std::uint32_t occls = cursor.U32InRange("occlusion levels", 1, kMaxOcclusionLevels);
-  const std::uint32_t entries = cursor.U32InRange("provenance entries", 0, kMaxProvenanceEntries);
+  d.types = cursor.U32InRange("number of types", 1, kMaxTypes);
+  d.thetas = cursor.U32InRange("theta levels", 1, kMaxThetaLevels);
+  if (major == kOldestMajorVersion) {
+    d.whole = cursor.U32InRange("occlusion levels", 1, kMaxOcclusionLevels);
+  } else {
+    d.whole = cursor.U32InRange("whole-object occlusion levels", 1, kMaxOcclusionLevels);
+    d.region = cursor.U32InRange("region levels", 1, kMaxRegionLevels);
+  }
+  d.entries = cursor.U32InRange("provenance entries", 0, kMaxProvenanceEntries);
+  return d;
+}
 
-  std::vector<std::string> type_names;
-  type_names.reserve(types);
-  for (std::uint32_t t = 0; t < types; ++t) {
+void ReadTypes(Cursor& cursor, const Dimensions& d, std::vector<std::string>* names,
+               std::vector<core::CellScheme>* schemes) {
+  for (std::uint32_t t = 0; t < d.types; ++t) {
     const std::string field = "type name " + std::to_string(t);
     const std::size_t at = cursor.offset();
     std::string type_name = cursor.Name(field, "", IsNameChar, "[A-Za-z0-9_.-]");
     for (std::uint32_t u = 0; u < t; ++u) {
-      if (type_names[u] == type_name) {
+      if ((*names)[u] == type_name) {
         cursor.FailAt(field + ": '" + type_name + "' repeats type name " + std::to_string(u), at);
       }
     }
-    type_names.push_back(std::move(type_name));
+    names->push_back(std::move(type_name));
+    std::uint8_t scheme = 0;
+    if (d.major != kOldestMajorVersion) {
+      const std::size_t scheme_at = cursor.offset();
+      scheme = cursor.U8("cell scheme of type " + std::to_string(t));
+      if (scheme > kMaxCellScheme) {
+        cursor.FailAt("cell scheme of type " + std::to_string(t) + " ('" + names->back() +
+                          "') is " + std::to_string(scheme) + ", expected 0 (whole) or 1 (regions)",
+                      scheme_at);
+      }
+    }
+    schemes->push_back(static_cast<core::CellScheme>(scheme));
   }
+}
 
+std::map<std::string, std::string> ReadProvenance(Cursor& cursor, std::uint32_t entries) {
   std::map<std::string, std::string> provenance;
   std::string previous_key;
   for (std::uint32_t e = 0; e < entries; ++e) {
@@ -233,6 +269,73 @@ ObservationTable ParseObservationTable(std::string_view bytes, const std::string
     previous_key = key;
     provenance.emplace(std::move(key), std::move(value));
   }
+  return provenance;
+}
+
+// The data section must be exactly the rows and counts the dimensions
+// call for; a version 2 file whose rows lack the "not seen" entry is named
+// as such.
+void CheckDataSize(Cursor& cursor, const Dimensions& d, std::uint64_t rows) {
+  const std::uint64_t entries = d.types + (d.major == kOldestMajorVersion ? 0 : 1);
+  const std::uint64_t need = rows * entries * 4 + rows * 4;
+  if (need == cursor.remaining()) return;
+  if (d.major != kOldestMajorVersion && rows * d.types * 4 + rows * 4 == cursor.remaining()) {
+    cursor.Fail("the rows have no 'not seen' entries: " + std::to_string(rows) + " rows of " +
+                std::to_string(entries) + " probabilities (the types, then P(not seen)) need " +
+                std::to_string(need) + " bytes with the counts, the file holds rows of " +
+                std::to_string(d.types));
+  }
+  if (need > cursor.remaining()) {
+    cursor.Fail("probabilities and counts need " + std::to_string(need) + " bytes for " +
+                std::to_string(rows) + " rows, only " + std::to_string(cursor.remaining()) +
+                " left before the CRC");
+  }
+  cursor.FailAt(std::to_string(cursor.remaining() - need) +
+                    " unexpected bytes between the counts and the CRC",
+                static_cast<std::size_t>(cursor.offset() + need));
+}
+
+// Reads and checks every row; `where(r)` names row r ("[t][theta][cell]").
+std::vector<float> ReadRows(Cursor& cursor, std::uint64_t rows, std::uint32_t entries,
+                            bool not_seen, const std::function<std::string(std::size_t)>& where) {
+  std::vector<float> probabilities(static_cast<std::size_t>(rows * entries));
+  for (std::size_t r = 0; r < rows; ++r) {
+    const std::size_t row_at = cursor.offset();
+    double sum = 0.0;
+    for (std::uint32_t u = 0; u < entries; ++u) {
+      const std::uint32_t bits = cursor.U32("probability");
+      float p = 0.0f;
+      std::memcpy(&p, &bits, sizeof p);
+      if (!std::isfinite(p) || p < 0.0f) {
+        const std::string what = std::isnan(p)   ? " is NaN"
+                                 : std::isinf(p) ? " is infinite"
+                                                 : " is negative (" + std::to_string(p) + ")";
+        cursor.FailAt("probabilities" + where(r) + "[" + std::to_string(u) + "]" + what,
+                      cursor.offset() - 4);
+      }
+      probabilities[r * entries + u] = p;
+      sum += p;
+    }
+    if (std::abs(sum - 1.0) > kRowSumTolerance) {
+      cursor.FailAt("row probabilities" + where(r) + " sums to " + std::to_string(sum) +
+                        (not_seen ? " with its 'not seen' entry" : "") +
+                        ", expected 1 within 1e-4",
+                    row_at);
+    }
+  }
+  return probabilities;
+}
+
+}  // namespace
+
+ObservationTable ParseObservationTable(std::string_view bytes, const std::string& name) {
+  const auto [major, crc_at] = CheckFraming(bytes, name);
+  Cursor cursor(bytes, crc_at, name);
+  const Dimensions d = ReadDimensions(cursor, major);
+  std::vector<std::string> type_names;
+  std::vector<core::CellScheme> schemes;
+  ReadTypes(cursor, d, &type_names, &schemes);
+  std::map<std::string, std::string> provenance = ReadProvenance(cursor, d.entries);
 
   const std::size_t extension_at = cursor.offset();
   const std::uint32_t extension = cursor.U32("extension length");
@@ -242,83 +345,51 @@ ObservationTable ParseObservationTable(std::string_view bytes, const std::string
   }
   cursor.Skip(extension, "extension");
 
-  // Sizes in 64 bits: the dimension limits keep them far from overflow, and
-  // they are checked against the bytes present before anything is allocated.
-  const std::uint64_t rows = static_cast<std::uint64_t>(types) * thetas * occls;
-  const std::uint64_t probability_bytes = rows * types * 4;
-  const std::uint64_t count_bytes = rows * 4;
-  if (probability_bytes + count_bytes != cursor.remaining()) {
-    if (probability_bytes + count_bytes > cursor.remaining()) {
-      cursor.Fail("probabilities and counts need " +
-                  std::to_string(probability_bytes + count_bytes) + " bytes for " +
-                  std::to_string(types) + " x " + std::to_string(thetas) + " x " +
-                  std::to_string(occls) + " rows, only " + std::to_string(cursor.remaining()) +
-                  " left before the CRC");
-    }
-    cursor.FailAt(std::to_string(cursor.remaining() - probability_bytes - count_bytes) +
-                      " unexpected bytes between the counts and the CRC",
-                  static_cast<std::size_t>(cursor.offset() + probability_bytes + count_bytes));
+  // Rows per type: theta levels x its cells. Sizes in 64 bits: the limits
+  // keep them far from overflow, and they are checked against the bytes
+  // present before anything is allocated.
+  std::vector<std::uint64_t> first_row;
+  std::uint64_t rows = 0;
+  for (core::CellScheme scheme : schemes) {
+    first_row.push_back(rows);
+    rows += static_cast<std::uint64_t>(d.thetas) *
+            core::CellCount(scheme, static_cast<int>(d.whole), static_cast<int>(d.region));
   }
-
-  std::vector<float> probabilities(static_cast<std::size_t>(rows * types));
-  for (std::size_t r = 0; r < rows; ++r) {
-    const std::size_t row_at = cursor.offset();
-    double sum = 0.0;
-    for (std::uint32_t u = 0; u < types; ++u) {
-      const std::uint32_t bits = cursor.U32("probability");
-      float p = 0.0f;
-      std::memcpy(&p, &bits, sizeof p);
-      if (!std::isfinite(p) || p < 0.0f) {
-        const std::size_t t = r / (static_cast<std::size_t>(thetas) * occls);
-        const std::size_t h = (r / occls) % thetas;
-        const std::size_t o = r % occls;
-        const std::string where = "probabilities[" + std::to_string(t) + "][" +
-                                  std::to_string(h) + "][" + std::to_string(o) + "][" +
-                                  std::to_string(u) + "]";
-        const std::string what = std::isnan(p)   ? " is NaN"
-                                 : std::isinf(p) ? " is infinite"
-                                                 : " is negative (" + std::to_string(p) + ")";
-        cursor.FailAt(where + what, cursor.offset() - 4);
-      }
-      probabilities[r * types + u] = p;
-      sum += p;
-    }
-    if (std::abs(sum - 1.0) > kRowSumTolerance) {
-      const std::size_t t = r / (static_cast<std::size_t>(thetas) * occls);
-      const std::size_t h = (r / occls) % thetas;
-      const std::size_t o = r % occls;
-      cursor.FailAt("row probabilities[" + std::to_string(t) + "][" + std::to_string(h) + "][" +
-                        std::to_string(o) + "] sums to " + std::to_string(sum) +
-                        ", expected 1 within 1e-4",
-                    row_at);
-    }
-  }
+  CheckDataSize(cursor, d, rows);
+  const bool v1 = major == kOldestMajorVersion;
+  const std::uint32_t entries = d.types + (v1 ? 0 : 1);
+  auto where = [&](std::size_t r) {
+    std::size_t t = 0;
+    while (t + 1 < first_row.size() && first_row[t + 1] <= r) ++t;
+    const int cells = core::CellCount(schemes[t], static_cast<int>(d.whole), static_cast<int>(d.region));
+    const std::size_t in_type = r - first_row[t];
+    return "[" + std::to_string(t) + "][" + std::to_string(in_type / cells) + "][" +
+           std::to_string(in_type % cells) + "]";
+  };
+  const std::vector<float> probabilities = ReadRows(cursor, rows, entries, !v1, where);
   std::vector<std::uint32_t> counts(static_cast<std::size_t>(rows));
   for (std::size_t r = 0; r < rows; ++r) counts[r] = cursor.U32("count");
 
-  // Every check has passed: only now is the table built.
-  // Version 1 knows no cells nor "not seen": every type gets the whole-
-  // object cells (its occlusion levels) and P(not seen) = 0.
-  ObservationTable table(std::move(type_names),
-                         std::vector<core::CellScheme>(types, core::CellScheme::kWhole),
-                         static_cast<int>(thetas), static_cast<int>(occls));
-  std::vector<float> row(types + 1, 0.0f);
-  for (std::uint32_t t = 0; t < types; ++t) {
-    for (std::uint32_t h = 0; h < thetas; ++h) {
-      for (std::uint32_t o = 0; o < occls; ++o) {
-        const std::size_t r = (static_cast<std::size_t>(t) * thetas + h) * occls + o;
-        std::copy(probabilities.begin() + static_cast<std::ptrdiff_t>(r * types),
-                  probabilities.begin() + static_cast<std::ptrdiff_t>((r + 1) * types),
+  // Every check has passed: only now is the table built. A version 1 row
+  // gets P(not seen) = 0.
+  ObservationTable table(std::move(type_names), std::move(schemes), static_cast<int>(d.thetas),
+                         static_cast<int>(d.whole), static_cast<int>(d.region));
+  std::vector<float> row(d.types + 1, 0.0f);
+  std::size_t r = 0;
+  for (int t = 0; t < table.num_types(); ++t) {
+    for (int h = 0; h < table.theta_levels(); ++h) {
+      for (int c = 0; c < table.cells(t); ++c, ++r) {
+        std::copy(probabilities.begin() + static_cast<std::ptrdiff_t>(r * entries),
+                  probabilities.begin() + static_cast<std::ptrdiff_t>((r + 1) * entries),
                   row.begin());
-        table.SetRow(static_cast<int>(t), static_cast<int>(h), static_cast<int>(o), row);
-        table.SetCount(static_cast<int>(t), static_cast<int>(h), static_cast<int>(o), counts[r]);
+        table.SetRow(t, h, c, row);
+        table.SetCount(t, h, c, counts[r]);
       }
     }
   }
   table.provenance() = std::move(provenance);
   return table;
 }
-
 ObservationTable ReadObservationTable(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("table file '" + path + "': cannot be opened");

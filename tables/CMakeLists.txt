@@ -1,5 +1,7 @@
 # actsee::tables: estimation of p(t'|t,theta,occl) from calibration clusters,
 # the Ceres MAP fit, and the writer of the binary table (tables/FORMAT.md).
+# It links actsee::planner (std + core) for the one table type,
+# planner::ObservationTable.
 # Ceres and OpenCV stay PRIVATE here (DESIGN.md section 2).
 actsee_add_library(tables SOURCES
   calibration_input.cc
@@ -10,6 +12,6 @@ actsee_add_library(tables SOURCES
   table_file.cc
   table_fit.cc
   table_picture.cc
-  PUBLIC actsee::core actsee::datagen actsee::models
+  PUBLIC actsee::core actsee::planner actsee::datagen actsee::models
   PRIVATE Ceres::ceres fmt::fmt opencv_core opencv_imgproc opencv_imgcodecs)
 target_include_directories(actsee_tables SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -37,13 +37,14 @@ void CheckNotTrainingData(const datagen::Dataset& calibration,
 
 std::vector<CalibrationCluster> ClustersFromDataset(const datagen::ClusterTable& table,
                                                     const std::vector<double>& probabilities,
-                                                    int num_types) {
+                                                    int num_types,
+                                                    const datagen::MissedTable& missed) {
   const std::size_t rows = table.rows();
   if (probabilities.size() != rows * static_cast<std::size_t>(num_types)) {
     throw InputError(fmt::format("calibration: {} SVM probabilities for {} clusters x {} types",
                                  probabilities.size(), rows, num_types));
   }
-  if (table.theta_level.size() != rows || table.occlusion_level.size() != rows ||
+  if (table.theta_level.size() != rows || table.cell.size() != rows ||
       table.scene_id.size() != rows || table.merged.size() != rows) {
     throw InputError("calibration: the dataset's label columns differ in length");
   }
@@ -52,13 +53,28 @@ std::vector<CalibrationCluster> ClustersFromDataset(const datagen::ClusterTable&
     CalibrationCluster& c = clusters[r];
     c.true_type = table.type[r];
     c.theta_level = table.theta_level[r];
-    c.occlusion_level = table.occlusion_level[r];
+    c.cell = table.cell[r];
     c.merged = table.merged[r] != 0;
     c.scene_id = table.scene_id[r];
     c.probabilities.assign(probabilities.begin() + static_cast<std::ptrdiff_t>(r * num_types),
                            probabilities.begin() + static_cast<std::ptrdiff_t>((r + 1) * num_types));
   }
+  for (std::size_t r = 0; r < missed.rows(); ++r) {
+    CalibrationCluster c;
+    c.true_type = missed.type[r];
+    c.theta_level = missed.theta_level[r];
+    c.cell = missed.cell[r];
+    c.missed = true;
+    c.scene_id = missed.scene_id[r];
+    clusters.push_back(std::move(c));
+  }
   return clusters;
+}
+
+TableShape ShapeForCatalog(const core::Catalog& catalog, int theta_levels) {
+  std::vector<core::CellScheme> schemes;
+  for (const core::ObjectType& t : catalog.types()) schemes.push_back(core::CellSchemeOf(t));
+  return TableShape(std::move(schemes), theta_levels);
 }
 
 std::string FileHash(const std::string& path) {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/catalog.h"
 #include "datagen/dataset.h"
 #include "models/model_provenance.h"
 #include "tables/soft_counts.h"
@@ -17,12 +18,17 @@ namespace actsee::tables {
 void CheckNotTrainingData(const datagen::Dataset& calibration,
                           const models::ModelProvenance& model);
 
-// One cluster per dataset row, with the SVM's probabilities of that row
-// (row-major [rows][num_types], as ColourSvm::PredictProba returns them).
+// One sample per cluster row, with the SVM's probabilities of that row
+// (row-major [rows][num_types], as ColourSvm::PredictProba returns them) and
+// its observation cell, then one per missed-object row ("not seen").
 // @throws InputError when the sizes disagree.
 std::vector<CalibrationCluster> ClustersFromDataset(const datagen::ClusterTable& table,
                                                     const std::vector<double>& probabilities,
-                                                    int num_types);
+                                                    int num_types,
+                                                    const datagen::MissedTable& missed = {});
+
+// The table's shape for a catalog: each type's cell scheme (core::CellSchemeOf).
+TableShape ShapeForCatalog(const core::Catalog& catalog, int theta_levels);
 
 // "fnv1a64:<16 hex digits>" of the bytes of a file (the model manifest's
 // identity in a table's provenance). @throws InputError if unreadable.

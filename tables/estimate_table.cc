@@ -8,12 +8,18 @@
 
 namespace actsee::tables {
 
-TableData EstimateTable(const std::vector<CalibrationCluster>& clusters,
-                        const std::vector<std::string>& type_names, int theta_levels,
-                        int occlusion_levels, const EstimateOptions& options,
-                        EstimateReport* report) {
-  TableData table = UniformTable(type_names, theta_levels, occlusion_levels);
-  const TableShape shape{table.num_types(), theta_levels, occlusion_levels};
+ObservationTable EstimateTable(const std::vector<CalibrationCluster>& clusters,
+                               const std::vector<std::string>& type_names,
+                               const TableShape& shape, const EstimateOptions& options,
+                               EstimateReport* report) {
+  if (static_cast<int>(type_names.size()) != shape.num_types) {
+    throw InputError(fmt::format("table fit: {} type names for {} types", type_names.size(),
+                                 shape.num_types));
+  }
+  ObservationTable table(type_names, shape.schemes, shape.theta_levels, shape.whole_levels,
+                         shape.region_levels);
+  const std::string problem = ValidateTable(table);
+  if (!problem.empty()) throw InputError("table fit: " + problem);
   ValidateClusters(clusters, shape);
   EstimateReport local;
   EstimateReport& out = report != nullptr ? *report : local;
@@ -25,27 +31,37 @@ TableData EstimateTable(const std::vector<CalibrationCluster>& clusters,
   const SoftCounts counts = AccumulateSoftCounts(clusters, shape);
   if (counts.used == 0) throw InputError("table fit: no usable (non-merged) calibration cluster");
   out.clusters_used = counts.used;
+  out.missed_used = counts.missed;
   out.merged_left_out = counts.merged_left_out;
   out.fit = FitTable(counts, fit_options);
 
   const int n = table.num_types();
-  for (std::size_t r = 0; r < table.num_rows(); ++r) {
-    double sum = 0.0;
-    for (int u = 0; u < n; ++u) {
-      table.probabilities[r * n + u] = static_cast<float>(out.fit.probabilities[r * n + u]);
-      sum += table.probabilities[r * n + u];
+  const int k = shape.outcomes();
+  // Rows in the shape's order, which is the table's; float rounding is
+  // renormalised so that each row sums to 1 in float.
+  std::vector<float> row(k);
+  for (int t = 0; t < n; ++t) {
+    for (int h = 0; h < shape.theta_levels; ++h) {
+      for (int c = 0; c < shape.cells(t); ++c) {
+        const std::size_t r = shape.RowIndex(t, h, c);
+        double sum = 0.0;
+        for (int u = 0; u < k; ++u) {
+          row[u] = static_cast<float>(out.fit.probabilities[r * k + u]);
+          sum += row[u];
+        }
+        for (int u = 0; u < k; ++u) row[u] = static_cast<float>(row[u] / sum);
+        table.SetRow(t, h, c, row);
+        table.SetCount(t, h, c, counts.clusters[r]);
+      }
     }
-    for (int u = 0; u < n; ++u) {
-      table.probabilities[r * n + u] = static_cast<float>(table.probabilities[r * n + u] / sum);
-    }
-    table.counts[r] = counts.clusters[r];
   }
 
-  auto& p = table.provenance;
+  auto& p = table.provenance();
   p["kind"] = "fit";
   p["tool_version"] = kVersion;
   p["fit.clusters_used"] = std::to_string(out.clusters_used);
   p["fit.merged_left_out"] = std::to_string(out.merged_left_out);
+  p["fit.missed_objects_used"] = std::to_string(out.missed_used);
   p["fit.prior_occlusion"] = fmt::format("{}", fit_options.priors.occlusion);
   p["fit.prior_theta"] = fmt::format("{}", fit_options.priors.theta);
   p["fit.prior_pooling"] = fmt::format("{}", fit_options.priors.pooling);

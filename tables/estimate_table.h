@@ -1,4 +1,5 @@
-// The whole estimation of issue 5 from plain calibration clusters: check
+// The whole estimation of issues 5 and 13 from plain calibration samples
+// (clusters and missed objects): check
 // them, choose the prior strengths by cross-validation over scenes, fit the
 // table on all clusters, and return it with its provenance and a report.
 #pragma once
@@ -20,7 +21,8 @@ struct EstimateOptions {
 };
 
 struct EstimateReport {
-  std::size_t clusters_used = 0;
+  std::size_t clusters_used = 0;  // clusters and missed objects counted
+  std::size_t missed_used = 0;    // of which missed objects
   std::size_t merged_left_out = 0;
   CrossValidationResult cv;      // empty when cross_validate is false
   FitResult fit;                 // the final fit on all clusters
@@ -31,9 +33,11 @@ struct EstimateReport {
 // The provenance of the table holds `kind` = fit, tool_version, and fit.*
 // (priors, folds, seed, held-out log-likelihoods, termination); the caller
 // adds the calibration.* and model.* keys.
-TableData EstimateTable(const std::vector<CalibrationCluster>& clusters,
-                        const std::vector<std::string>& type_names, int theta_levels,
-                        int occlusion_levels, const EstimateOptions& options,
-                        EstimateReport* report);
+// The table has `shape`'s cells (its cell scheme per type) and a "not seen"
+// column learned from the missed-object samples.
+ObservationTable EstimateTable(const std::vector<CalibrationCluster>& clusters,
+                               const std::vector<std::string>& type_names,
+                               const TableShape& shape, const EstimateOptions& options,
+                               EstimateReport* report);
 
 }  // namespace actsee::tables

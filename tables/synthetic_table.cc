@@ -16,14 +16,14 @@ bool NegativeHalfHidden(const core::Shelf& shelf, int theta_level) {
   return toward_camera > std::cos(M_PI / 4.0);
 }
 
-TableData SyntheticTable(const core::Catalog& catalog, const core::Shelf& shelf,
-                         int occlusion_levels, double floor) {
-  TableData table = UniformTable(catalog.Names(), shelf.theta_levels, occlusion_levels);
+ObservationTable SyntheticTable(const core::Catalog& catalog, const core::Shelf& shelf,
+                                int occlusion_levels, double floor) {
+  ObservationTable table(catalog.Names(), shelf.theta_levels, occlusion_levels);
   const int n = table.num_types();
   const std::optional<int> pink_blue = catalog.Find("pink_blue");
   const std::optional<int> yellow_blue = catalog.Find("yellow_blue");
   for (int t = 0; t < n; ++t) {
-    for (int h = 0; h < table.theta_levels; ++h) {
+    for (int h = 0; h < table.theta_levels(); ++h) {
       for (int o = 0; o < occlusion_levels; ++o) {
         std::vector<double> row(n, 0.0);
         const double correct = 1.0 - static_cast<double>(o) / occlusion_levels;
@@ -36,23 +36,24 @@ TableData SyntheticTable(const core::Catalog& catalog, const core::Shelf& shelf,
             row[t] -= 0.75 * correct;
           }
         }
-        float* out = table.MutableRow(t, h, o);
+        std::vector<float> out(n + 1, 0.0f);  // P(not seen) stays 0
         for (int u = 0; u < n; ++u) {
           out[u] = static_cast<float>((1.0 - floor) * row[u] + floor / n);
         }
+        table.SetRow(t, h, o, out);
       }
     }
   }
-  table.provenance["kind"] = "synthetic";
-  table.provenance["synthetic.rule"] =
+  table.provenance()["kind"] = "synthetic";
+  table.provenance()["synthetic.rule"] =
       "p(correct) = 1 - occl/levels, rest spread over the other types; pink_blue read as "
       "yellow_blue when its pink half is hidden";
-  table.provenance["synthetic.floor"] = std::to_string(floor);
-  table.provenance["tool_version"] = kVersion;
+  table.provenance()["synthetic.floor"] = std::to_string(floor);
+  table.provenance()["tool_version"] = kVersion;
   return table;
 }
 
-std::vector<CalibrationCluster> SimulateCalibration(const TableData& truth, double per_row,
+std::vector<CalibrationCluster> SimulateCalibration(const ObservationTable& truth, double per_row,
                                                     bool poisson, int scenes,
                                                     std::mt19937_64& rng) {
   ACTSEE_DEMAND(scenes >= 1 && per_row >= 0.0, "SimulateCalibration: bad arguments");
@@ -61,29 +62,25 @@ std::vector<CalibrationCluster> SimulateCalibration(const TableData& truth, doub
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   std::uniform_int_distribution<int> scene(0, scenes - 1);
   for (int t = 0; t < n; ++t) {
-    for (int h = 0; h < truth.theta_levels; ++h) {
-      for (int o = 0; o < truth.occlusion_levels; ++o) {
+    for (int h = 0; h < truth.theta_levels(); ++h) {
+      for (int o = 0; o < truth.cells(t); ++o) {
         int k = static_cast<int>(std::lround(per_row));
         if (poisson) k = std::poisson_distribution<int>(per_row)(rng);
-        const float* row = truth.Row(t, h, o);
         for (int i = 0; i < k; ++i) {
           CalibrationCluster c;
           c.true_type = t;
           c.theta_level = h;
-          c.occlusion_level = o;
+          c.cell = o;
           c.scene_id = scene(rng);
-          c.probabilities.assign(n, 0.0);
-          const double u = uniform(rng);
-          double cumulative = 0.0;
-          int observed = n - 1;
-          for (int v = 0; v < n; ++v) {
-            cumulative += row[v];
-            if (u < cumulative) {
-              observed = v;
-              break;
-            }
+          // The outcome drawn from the row with ObservationTable::Sample:
+          // a type (a one-hot SVM output) or "not seen" (a missed object).
+          const int observed = truth.Sample(t, h, o, uniform(rng));
+          if (observed == planner::kNotSeen) {
+            c.missed = true;
+          } else {
+            c.probabilities.assign(n, 0.0);
+            c.probabilities[observed] = 1.0;
           }
-          c.probabilities[observed] = 1.0;
           clusters.push_back(std::move(c));
         }
       }

@@ -10,37 +10,44 @@
 
 namespace actsee::tables {
 
-TableDifference CompareTables(const TableData& a, const TableData& b) {
-  if (a.num_types() != b.num_types() || a.theta_levels != b.theta_levels ||
-      a.occlusion_levels != b.occlusion_levels) {
+TableDifference CompareTables(const ObservationTable& a, const ObservationTable& b) {
+  if (a.num_types() != b.num_types() || a.theta_levels() != b.theta_levels() ||
+      a.whole_levels() != b.whole_levels() || a.region_levels() != b.region_levels()) {
     throw InputError(fmt::format(
-        "compare: the tables have different dimensions ({} x {} x {} and {} x {} x {})",
-        a.num_types(), a.theta_levels, a.occlusion_levels, b.num_types(), b.theta_levels,
-        b.occlusion_levels));
+        "compare: the tables have different dimensions ({} types x {} theta levels, cells of {} "
+        "whole and {} region levels; and {} x {}, {} and {})",
+        a.num_types(), a.theta_levels(), a.whole_levels(), a.region_levels(), b.num_types(),
+        b.theta_levels(), b.whole_levels(), b.region_levels()));
   }
   for (int t = 0; t < a.num_types(); ++t) {
-    if (a.type_names[t] != b.type_names[t]) {
+    if (a.type_names()[t] != b.type_names()[t]) {
       throw InputError(fmt::format("compare: type {} is '{}' in one table and '{}' in the other",
-                                   t, a.type_names[t], b.type_names[t]));
+                                   t, a.type_names()[t], b.type_names()[t]));
+    }
+    if (a.scheme(t) != b.scheme(t)) {
+      throw InputError(fmt::format(
+          "compare: type {} ('{}') has {} cells in one table and {} cells in the other", t,
+          a.type_names()[t], core::CellSchemeName(a.scheme(t)), core::CellSchemeName(b.scheme(t))));
     }
   }
   constexpr double kFloor = 1e-9;
   const int n = a.num_types();
+  const int k = a.row_size();
   TableDifference out;
   out.overall.type_name = "all";
   double all_abs = 0.0;
   double all_kl = 0.0;
   for (int t = 0; t < n; ++t) {
     TypeDifference d;
-    d.type_name = a.type_names[t];
+    d.type_name = a.type_names()[t];
     double sum_abs = 0.0;
     double sum_kl = 0.0;
-    for (int h = 0; h < a.theta_levels; ++h) {
-      for (int o = 0; o < a.occlusion_levels; ++o) {
+    for (int h = 0; h < a.theta_levels(); ++h) {
+      for (int o = 0; o < a.cells(t); ++o) {
         const float* ra = a.Row(t, h, o);
         const float* rb = b.Row(t, h, o);
         double kl = 0.0;
-        for (int u = 0; u < n; ++u) {
+        for (int u = 0; u < k; ++u) {
           const double diff = std::abs(static_cast<double>(ra[u]) - rb[u]);
           d.max_abs = std::max(d.max_abs, diff);
           sum_abs += diff;
@@ -51,8 +58,8 @@ TableDifference CompareTables(const TableData& a, const TableData& b) {
         sum_kl += kl;
       }
     }
-    const double rows = static_cast<double>(a.theta_levels) * a.occlusion_levels;
-    d.mean_abs = sum_abs / (rows * n);
+    const double rows = static_cast<double>(a.theta_levels()) * a.cells(t);
+    d.mean_abs = sum_abs / (rows * k);
     d.mean_kl = sum_kl / rows;
     out.overall.max_abs = std::max(out.overall.max_abs, d.max_abs);
     all_abs += sum_abs;
@@ -60,7 +67,7 @@ TableDifference CompareTables(const TableData& a, const TableData& b) {
     out.per_type.push_back(d);
   }
   const double rows = static_cast<double>(a.num_rows());
-  out.overall.mean_abs = all_abs / (rows * n);
+  out.overall.mean_abs = all_abs / (rows * k);
   out.overall.mean_kl = all_kl / rows;
   return out;
 }

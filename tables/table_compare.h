@@ -11,7 +11,7 @@ namespace actsee::tables {
 
 struct TypeDifference {
   std::string type_name;
-  double max_abs = 0.0;   // max |a - b| over the type's rows and t'
+  double max_abs = 0.0;   // max |a - b| over the type's rows and outcomes (t', not seen)
   double mean_abs = 0.0;  // mean |a - b| over the same entries
   double mean_kl = 0.0;   // mean over rows of KL(a || b), nats
 };
@@ -21,9 +21,10 @@ struct TableDifference {
   TypeDifference overall;  // type_name "all"
 };
 
-// The KL divergence floors b at 1e-9 so that it stays finite where b has a
-// zero that a does not. @throws InputError when the dimensions or the type
-// names differ (the message says which).
-TableDifference CompareTables(const TableData& a, const TableData& b);
+// Every row's outcomes are compared, "not seen" included. The KL divergence
+// floors b at 1e-9 so that it stays finite where b has a zero that a does
+// not. @throws InputError when the dimensions, the type names or the cell
+// schemes differ (the message says which).
+TableDifference CompareTables(const ObservationTable& a, const ObservationTable& b);
 
 }  // namespace actsee::tables

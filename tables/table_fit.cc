@@ -87,7 +87,7 @@ TableObjective::TableObjective(const SoftCounts& counts, const FitOptions& optio
       static_cast<int>(options_.tie_theta.size()) != shape_.num_types) {
     throw std::invalid_argument("FitOptions: tie_theta needs one flag per type");
   }
-  ACTSEE_DEMAND(counts.soft.size() == shape_.rows() * shape_.num_types &&
+  ACTSEE_DEMAND(counts.soft.size() == shape_.rows() * shape_.outcomes() &&
                     counts.clusters.size() == shape_.rows(),
                 "TableObjective: soft counts of another shape");
   block_of_row_.assign(shape_.rows(), 0);
@@ -95,7 +95,7 @@ TableObjective::TableObjective(const SoftCounts& counts, const FitOptions& optio
   for (int t = 0; t < shape_.num_types; ++t) {
     const bool tied = !options_.tie_theta.empty() && options_.tie_theta[t];
     for (int h = 0; h < shape_.theta_levels; ++h) {
-      for (int o = 0; o < shape_.occlusion_levels; ++o) {
+      for (int o = 0; o < shape_.cells(t); ++o) {
         block_of_row_[shape_.RowIndex(t, h, o)] =
             tied && h > 0 ? block_of_row_[shape_.RowIndex(t, 0, o)] : next++;
       }
@@ -105,7 +105,7 @@ TableObjective::TableObjective(const SoftCounts& counts, const FitOptions& optio
 }
 
 double TableObjective::Evaluate(const double* z, double* gradient) const {
-  const int n = shape_.num_types;
+  const int n = shape_.outcomes();
   const std::size_t rows = shape_.rows();
   if (gradient != nullptr) std::fill(gradient, gradient + NumParameters(), 0.0);
   // Row gradients are accumulated per row, then folded into the blocks.
@@ -148,10 +148,11 @@ double TableObjective::Evaluate(const double* z, double* gradient) const {
 
   const PriorStrengths& lambda = options_.priors;
   for (int t = 0; t < shape_.num_types; ++t) {
+    const std::vector<std::pair<int, int>> edges = shape_.Neighbours(t);
     for (int h = 0; h < shape_.theta_levels; ++h) {
-      for (int o = 0; o + 1 < shape_.occlusion_levels; ++o) {
-        const std::size_t a = shape_.RowIndex(t, h, o + 1);
-        const std::size_t b = shape_.RowIndex(t, h, o);
+      for (const auto& [lo, hi] : edges) {
+        const std::size_t a = shape_.RowIndex(t, h, hi);
+        const std::size_t b = shape_.RowIndex(t, h, lo);
         cost += CentredDifference(RowLogits(z, a), RowLogits(z, b), n, lambda.occlusion,
                                   row_gradient(a), row_gradient(b));
       }
@@ -159,7 +160,7 @@ double TableObjective::Evaluate(const double* z, double* gradient) const {
     if (shape_.theta_levels > 1) {
       for (int h = 0; h < shape_.theta_levels; ++h) {
         const int next = (h + 1) % shape_.theta_levels;
-        for (int o = 0; o < shape_.occlusion_levels; ++o) {
+        for (int o = 0; o < shape_.cells(t); ++o) {
           const std::size_t a = shape_.RowIndex(t, next, o);
           const std::size_t b = shape_.RowIndex(t, h, o);
           cost += CentredDifference(RowLogits(z, a), RowLogits(z, b), n, lambda.theta,
@@ -171,7 +172,7 @@ double TableObjective::Evaluate(const double* z, double* gradient) const {
       // 0.5 lambda_p sum_h ||C(z_h - zbar)||^2; its gradient in z_h is
       // lambda_p C(z_h - zbar), since the deviations from the mean sum to 0.
       std::vector<double> pooled(n);
-      for (int o = 0; o < shape_.occlusion_levels; ++o) {
+      for (int o = 0; o < shape_.cells(t); ++o) {
         std::fill(pooled.begin(), pooled.end(), 0.0);
         for (int h = 0; h < shape_.theta_levels; ++h) {
           const double* zr = RowLogits(z, shape_.RowIndex(t, h, o));
@@ -195,7 +196,7 @@ double TableObjective::Evaluate(const double* z, double* gradient) const {
 }
 
 std::vector<double> TableObjective::Probabilities(const double* z) const {
-  const int n = shape_.num_types;
+  const int n = shape_.outcomes();
   std::vector<double> p(shape_.rows() * n);
   for (std::size_t r = 0; r < shape_.rows(); ++r) {
     const double* zr = RowLogits(z, r);
@@ -208,7 +209,7 @@ std::vector<double> TableObjective::Probabilities(const double* z) const {
 }
 
 std::vector<double> TableObjective::InitialLogits() const {
-  const int n = shape_.num_types;
+  const int n = shape_.outcomes();
   std::vector<double> z(NumParameters(), 0.0);
   std::vector<double> pooled_counts(NumParameters(), 0.0);
   for (std::size_t r = 0; r < shape_.rows(); ++r) {
@@ -263,7 +264,7 @@ FitResult FitTable(const SoftCounts& counts, const FitOptions& options,
 }
 
 std::vector<double> AddOneTable(const SoftCounts& counts) {
-  const int n = counts.shape.num_types;
+  const int n = counts.shape.outcomes();
   std::vector<double> p(counts.soft.size());
   for (std::size_t r = 0; r < counts.shape.rows(); ++r) {
     const double total = counts.RowTotal(r);
@@ -280,11 +281,15 @@ double MeanLogLikelihood(const std::vector<double>& probabilities, const TableSh
   for (std::size_t i : indices) {
     const CalibrationCluster& c = clusters.at(i);
     if (c.merged) continue;
-    const std::size_t row = shape.RowIndex(c.true_type, c.theta_level, c.occlusion_level);
-    for (int u = 0; u < shape.num_types; ++u) {
-      if (c.probabilities[u] > 0.0) {
-        sum += c.probabilities[u] *
-               std::log(std::max(probabilities[row * shape.num_types + u], 1e-300));
+    const std::size_t row = shape.RowIndex(c.true_type, c.theta_level, c.cell);
+    const int k = shape.outcomes();
+    if (c.missed) {
+      sum += std::log(std::max(probabilities[row * k + shape.not_seen()], 1e-300));
+    } else {
+      for (int u = 0; u < shape.num_types; ++u) {
+        if (c.probabilities[u] > 0.0) {
+          sum += c.probabilities[u] * std::log(std::max(probabilities[row * k + u], 1e-300));
+        }
       }
     }
     ++used;

@@ -1,9 +1,11 @@
 // Maximum a posteriori fit of the observation table's logits with Ceres
-// (DESIGN.md section 6, issue 5): the soft-count multinomial likelihood of
-// every (t, theta, occl) row, with Gaussian smoothness priors along the
-// occlusion axis and the circular theta axis, a weak prior tying each row to
-// its (t, occl) row pooled over theta, and an optional theta tie for
-// rotationally symmetric types. Prior strengths are chosen by k-fold
+// (DESIGN.md section 6, issues 5 and 13): the soft-count multinomial
+// likelihood of every (t, theta, cell) row over the observed types and "not
+// seen", with Gaussian smoothness priors along the occlusion axes (the
+// whole-object levels, or each colour region's levels of a region cell) and
+// the circular theta axis, a weak prior tying each row to its (t, cell) row
+// pooled over theta, and an optional theta tie for rotationally symmetric
+// types. Prior strengths are chosen by k-fold
 // cross-validation over scenes, and the fit is measured against add-one
 // counts by held-out log-likelihood.
 #pragma once
@@ -19,7 +21,7 @@
 namespace actsee::tables {
 
 struct PriorStrengths {
-  double occlusion = 1.0;  // lambda_o: neighbouring occlusion levels
+  double occlusion = 1.0;  // lambda_o: neighbouring cells (TableShape::Neighbours)
   double theta = 1.0;      // lambda_h: neighbouring theta levels (circular)
   double pooling = 0.1;    // lambda_p: each row to its (t, occl) mean over theta
 };
@@ -39,21 +41,22 @@ struct FitOptions {
 };
 
 // The negative log posterior over the logits and its hand-written gradient
-// (N p - n for the softmax likelihood). Exposed for the gradient test.
+// (N p - n for the softmax likelihood) over TableShape::outcomes() logits
+// per parameter block. Exposed for the gradient test.
 class TableObjective {
  public:
   TableObjective(const SoftCounts& counts, const FitOptions& options);
-  int NumParameters() const { return num_blocks_ * shape_.num_types; }
+  int NumParameters() const { return num_blocks_ * shape_.outcomes(); }
   // Cost at logits z (NumParameters() values); the gradient when non-null.
   double Evaluate(const double* z, double* gradient) const;
-  // Row-major probabilities [row][t'] of the softmax of z.
+  // Row-major probabilities [row][outcome] of the softmax of z.
   std::vector<double> Probabilities(const double* z) const;
   // Logits that start the fit: the logs of add-one probabilities.
   std::vector<double> InitialLogits() const;
 
  private:
   const double* RowLogits(const double* z, std::size_t row) const {
-    return z + static_cast<std::size_t>(block_of_row_[row]) * shape_.num_types;
+    return z + static_cast<std::size_t>(block_of_row_[row]) * shape_.outcomes();
   }
 
   TableShape shape_;
@@ -64,7 +67,7 @@ class TableObjective {
 };
 
 struct FitResult {
-  std::vector<double> probabilities;  // [row][t'], every row a distribution
+  std::vector<double> probabilities;  // [row][outcome], every row a distribution
   std::vector<double> logits;         // the optimum (TableObjective's parameters)
   bool converged = false;
   std::string termination;  // Ceres' termination type and message
@@ -79,11 +82,12 @@ struct FitResult {
 FitResult FitTable(const SoftCounts& counts, const FitOptions& options,
                    const std::vector<double>* start = nullptr);
 
-// (n + 1) / (N + T) per row: the baseline the fit must beat.
+// (n + 1) / (N + T + 1) per row: the baseline the fit must beat.
 std::vector<double> AddOneTable(const SoftCounts& counts);
 
-// Mean over the given non-merged clusters of sum_t' q(t') log p(t' | row):
-// the expected log-likelihood of a type sampled from the SVM's output.
+// Mean over the given non-merged samples of sum_t' q(t') log p(t' | row)
+// for a cluster (the expected log-likelihood of a type sampled from the
+// SVM's output) and log p(not seen | row) for a missed object.
 double MeanLogLikelihood(const std::vector<double>& probabilities, const TableShape& shape,
                          const std::vector<CalibrationCluster>& clusters,
                          const std::vector<std::size_t>& indices);

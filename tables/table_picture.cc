@@ -46,30 +46,32 @@ cv::Scalar HeatColour(double p) {
 
 }  // namespace
 
-std::string TablePicturePng(const TableData& table) {
+std::string TablePicturePng(const ObservationTable& table) {
   const int n = table.num_types();
-  const int panel_w = kMarginLeft + table.occlusion_levels * kCell + 20;
-  const int panel_h = kMarginTop + table.theta_levels * kCell + kMarginBottom;
+  int max_cells = 1;
+  for (int t = 0; t < n; ++t) max_cells = std::max(max_cells, table.cells(t));
+  const int panel_w = kMarginLeft + max_cells * kCell + 20;
+  const int panel_h = kMarginTop + table.theta_levels() * kCell + kMarginBottom;
   const int cols = std::min(n, kPanelsPerRow);
   const int rows = (n + kPanelsPerRow - 1) / kPanelsPerRow;
   cv::Mat3b image(rows * panel_h + 30, cols * panel_w, cv::Vec3b(255, 255, 255));
   const auto font = cv::FONT_HERSHEY_SIMPLEX;
   cv::putText(image,
-              "P(correct type) per true type: rows theta level, columns occlusion level; "
-              "label: most likely wrong type",
+              "P(correct type) per true type: rows theta level, columns observation cell; "
+              "label: most likely wrong outcome (ns: not seen)",
               {10, 20}, font, 0.5, {0, 0, 0}, 1, cv::LINE_AA);
   for (int t = 0; t < n; ++t) {
     const int x0 = (t % kPanelsPerRow) * panel_w;
     const int y0 = 30 + (t / kPanelsPerRow) * panel_h;
-    cv::putText(image, table.type_names[t], {x0 + kMarginLeft, y0 + 28}, font, 0.6, {0, 0, 0}, 1,
+    cv::putText(image, table.type_names()[t], {x0 + kMarginLeft, y0 + 28}, font, 0.6, {0, 0, 0}, 1,
                 cv::LINE_AA);
-    for (int h = 0; h < table.theta_levels; ++h) {
+    for (int h = 0; h < table.theta_levels(); ++h) {
       cv::putText(image, fmt::format("{}", h), {x0 + kMarginLeft - 26, y0 + kMarginTop + h * kCell + 28},
                   font, 0.45, {0, 0, 0}, 1, cv::LINE_AA);
-      for (int o = 0; o < table.occlusion_levels; ++o) {
+      for (int o = 0; o < table.cells(t); ++o) {
         const float* row = table.Row(t, h, o);
         int wrong = -1;
-        for (int u = 0; u < n; ++u) {
+        for (int u = 0; u <= n; ++u) {
           if (u != t && (wrong < 0 || row[u] > row[wrong])) wrong = u;
         }
         const cv::Rect cell(x0 + kMarginLeft + o * kCell, y0 + kMarginTop + h * kCell, kCell,
@@ -79,20 +81,21 @@ std::string TablePicturePng(const TableData& table) {
         cv::putText(image, fmt::format("{:.2f}", row[t]), {cell.x + 3, cell.y + 17}, font, 0.38,
                     ink, 1, cv::LINE_AA);
         if (wrong >= 0 && row[wrong] > 0.0f) {
-          cv::putText(image, Initials(table.type_names[wrong]), {cell.x + 3, cell.y + 36}, font,
+          cv::putText(image, wrong == n ? std::string("ns") : Initials(table.type_names()[wrong]),
+                      {cell.x + 3, cell.y + 36}, font,
                       0.38, ink, 1, cv::LINE_AA);
         }
       }
     }
-    for (int o = 0; o < table.occlusion_levels; ++o) {
-      cv::putText(image, fmt::format("{}", o),
-                  {x0 + kMarginLeft + o * kCell + 16, y0 + kMarginTop + table.theta_levels * kCell + 18},
+    for (int o = 0; o < table.cells(t); ++o) {
+      cv::putText(image, core::CellLabel(table.scheme(t), o, table.region_levels()),
+                  {x0 + kMarginLeft + o * kCell + 4, y0 + kMarginTop + table.theta_levels() * kCell + 18},
                   font, 0.45, {0, 0, 0}, 1, cv::LINE_AA);
     }
     cv::putText(image, "theta", {x0 + 4, y0 + kMarginTop - 6}, font, 0.45, {0, 0, 0}, 1,
                 cv::LINE_AA);
-    cv::putText(image, "occlusion level",
-                {x0 + kMarginLeft, y0 + kMarginTop + table.theta_levels * kCell + 36}, font, 0.45,
+    cv::putText(image, "observation cell",
+                {x0 + kMarginLeft, y0 + kMarginTop + table.theta_levels() * kCell + 36}, font, 0.45,
                 {0, 0, 0}, 1, cv::LINE_AA);
   }
   std::vector<unsigned char> png;
@@ -100,7 +103,7 @@ std::string TablePicturePng(const TableData& table) {
   return std::string(png.begin(), png.end());
 }
 
-void WriteTablePicture(const std::string& path, const TableData& table) {
+void WriteTablePicture(const std::string& path, const ObservationTable& table) {
   WriteFileAtomically(path, TablePicturePng(table));
 }
 

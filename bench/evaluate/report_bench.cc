@@ -120,7 +120,7 @@ int EndToEnd(std::size_t n, int threads) {
   o.rows = static_cast<int>(n);
   o.seed = 12;
   actsee::datagen::WriteDataset((dir / "test.h5").string(), actsee::testing::DatasetOf(actsee::testing::MakeSyntheticTable(o, spec), 1, kNames, "bench"));
-  actsee::tables::WriteTableFile((dir / "t.ptab").string(), actsee::tables::UniformTable(kNames, 10, 10));
+  actsee::tables::WriteTableFile((dir / "t.ptab").string(), actsee::planner::ObservationTable(kNames, 10, 10));
 
   DatasetReportOptions options;
   options.data_path = (dir / "test.h5").string();

@@ -19,7 +19,7 @@ namespace {
 
 using namespace actsee::tables;
 
-TableData Truth() {
+ObservationTable Truth() {
   return SyntheticTable(actsee::core::Catalog::Default(), actsee::core::Shelf{}, 10, 0.03);
 }
 
@@ -31,10 +31,10 @@ std::vector<CalibrationCluster> Clusters(double per_row) {
 // One fit of the full 6 x 10 x 10 table (600 rows, 3600 logits) from soft
 // counts of `per_row` clusters per row on average.
 void BM_FitFullTable(benchmark::State& state) {
-  const TableData truth = Truth();
+  const ObservationTable truth = Truth();
   const std::vector<CalibrationCluster> clusters = Clusters(static_cast<double>(state.range(0)));
   const SoftCounts counts =
-      AccumulateSoftCounts(clusters, {truth.num_types(), truth.theta_levels, truth.occlusion_levels});
+      AccumulateSoftCounts(clusters, {truth.num_types(), truth.theta_levels(), truth.whole_levels()});
   int iterations = 0;
   for (auto _ : state) {
     const FitResult fit = FitTable(counts, FitOptions{});
@@ -49,12 +49,13 @@ BENCHMARK(BM_FitFullTable)->Arg(2)->Arg(20)->Arg(200)->Unit(benchmark::kMillisec
 // The whole estimation as `actsee tables fit` runs it: 5-fold
 // cross-validation over scenes of the prior strengths, then the final fit.
 void BM_EstimateWithCrossValidation(benchmark::State& state) {
-  const TableData truth = Truth();
+  const ObservationTable truth = Truth();
   const std::vector<CalibrationCluster> clusters = Clusters(20.0);
   EstimateReport report;
   for (auto _ : state) {
-    const TableData table = EstimateTable(clusters, truth.type_names, 10, 10, EstimateOptions{}, &report);
-    benchmark::DoNotOptimize(table.probabilities.data());
+    const ObservationTable table =
+        EstimateTable(clusters, truth.type_names(), TableShape(truth.num_types(), 10, 10), EstimateOptions{}, &report);
+    benchmark::DoNotOptimize(table.probabilities().data());
   }
   state.counters["fits"] = report.cv.fits;
 }
@@ -83,7 +84,7 @@ void BM_ReadTableFile(benchmark::State& state) {
 BENCHMARK(BM_ReadTableFile)->Unit(benchmark::kMicrosecond);
 
 void BM_EncodeTable(benchmark::State& state) {
-  const TableData table = Truth();
+  const ObservationTable table = Truth();
   for (auto _ : state) {
     const std::string bytes = EncodeTable(table);
     benchmark::DoNotOptimize(bytes.data());

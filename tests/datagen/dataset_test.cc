@@ -21,7 +21,10 @@
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
+#include "core/catalog.h"
 #include "core/error.h"
+#include "core/shelf.h"
+#include "datagen/coverage.h"
 
 namespace actsee::datagen {
 namespace {
@@ -34,6 +37,21 @@ std::string ReadBytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
+
+// One missed-object row of scene s, its values drawn from rng.
+void AddMissed(MissedTable* m, std::int64_t s, int salt, std::mt19937_64& rng) {
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  m->scene_id.push_back(s);
+  m->type.push_back(salt % 6);
+  m->theta_level.push_back(salt % 10);
+  m->cell.push_back(salt % 16);
+  m->occlusion_ratio.push_back(u(rng));
+  m->region_ratio.push_back(u(rng));
+  m->region_ratio.push_back(u(rng));
+  m->visib_fract.push_back(u(rng) * 0.1f);
+  m->px_count_visib.push_back(salt % 7);
+}
+
 
 Dataset RandomDataset(std::size_t rows, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
@@ -66,6 +84,9 @@ Dataset RandomDataset(std::size_t rows, std::uint64_t seed) {
     c.theta_level.push_back(lvl(rng));
     c.occlusion_level.push_back(lvl(rng));
     c.occlusion_ratio.push_back(u(rng));
+    c.cell.push_back(lvl(rng));
+    c.region_ratio.push_back(u(rng));
+    c.region_ratio.push_back(u(rng));
     c.x_cm.push_back(24 * u(rng));
     c.y_cm.push_back(34 * u(rng));
     c.visib_fract.push_back(u(rng));
@@ -81,6 +102,7 @@ Dataset RandomDataset(std::size_t rows, std::uint64_t seed) {
     for (int k = 0; k < c.spec.geometry_dims; ++k) c.geometry.push_back(u(rng));
   }
   for (std::int64_t s = 5; s < 9; ++s) {
+    AddMissed(&d.missed, s, static_cast<int>(rows + s), rng);
     d.scenes.scene_id.push_back(s);
     d.scenes.object_count.push_back(3);
     d.scenes.cluster_count.push_back(2);
@@ -122,6 +144,8 @@ TEST(Dataset, RoundTripKeepsEveryColumnAndAttribute) {
   EXPECT_EQ(r.clusters.theta_level, d.clusters.theta_level);
   EXPECT_EQ(r.clusters.occlusion_level, d.clusters.occlusion_level);
   EXPECT_EQ(r.clusters.occlusion_ratio, d.clusters.occlusion_ratio);
+  EXPECT_EQ(r.clusters.cell, d.clusters.cell);
+  EXPECT_EQ(r.clusters.region_ratio, d.clusters.region_ratio);
   EXPECT_EQ(r.clusters.x_cm, d.clusters.x_cm);
   EXPECT_EQ(r.clusters.y_cm, d.clusters.y_cm);
   EXPECT_EQ(r.clusters.visib_fract, d.clusters.visib_fract);
@@ -134,7 +158,17 @@ TEST(Dataset, RoundTripKeepsEveryColumnAndAttribute) {
   EXPECT_EQ(r.clusters.geometry, d.clusters.geometry);
   EXPECT_EQ(r.scenes.scene_id, d.scenes.scene_id);
   EXPECT_EQ(r.scenes.missed_count, d.scenes.missed_count);
-  EXPECT_EQ(r.content_hash, ContentHash(d.clusters));
+  ASSERT_EQ(r.missed.rows(), 4u);
+  EXPECT_EQ(r.missed.scene_id, d.missed.scene_id);
+  EXPECT_EQ(r.missed.type, d.missed.type);
+  EXPECT_EQ(r.missed.theta_level, d.missed.theta_level);
+  EXPECT_EQ(r.missed.cell, d.missed.cell);
+  EXPECT_EQ(r.missed.occlusion_ratio, d.missed.occlusion_ratio);
+  EXPECT_EQ(r.missed.region_ratio, d.missed.region_ratio);
+  EXPECT_EQ(r.missed.visib_fract, d.missed.visib_fract);
+  EXPECT_EQ(r.missed.px_count_visib, d.missed.px_count_visib);
+  EXPECT_EQ(r.content_hash, ContentHash(d.clusters, d.missed));
+  EXPECT_NE(r.content_hash, ContentHash(d.clusters));  // the missed rows are in the identity
   std::remove(path.c_str());
 }
 
@@ -290,6 +324,77 @@ TEST(Dataset, DetectsEditedValues) {
   EXPECT_NE(e.find("/@content_hash"), std::string::npos) << e;
 }
 
+TEST(Dataset, RefusesVersionOneSayingWhatIsMissingAndHowToRegenerate) {
+  const std::string e = ErrorAfterDamage("v1.h5", [](hid_t f) {
+    hid_t a = H5Aopen(f, "format_version", H5P_DEFAULT);
+    const std::int64_t v = 1;
+    H5Awrite(a, H5T_NATIVE_INT64, &v);
+    H5Aclose(a);
+  });
+  EXPECT_NE(e.find("/@format_version: version 1 is not supported (expected 2)"), std::string::npos) << e;
+  EXPECT_NE(e.find("per-region occlusion labels"), std::string::npos) << e;
+  EXPECT_NE(e.find("actsee datagen"), std::string::npos) << e;
+  EXPECT_EQ(e.find('\n'), std::string::npos) << e;  // one line
+}
+
+TEST(Dataset, NamesMissingPerRegionLabelsAndMissedObjects) {
+  std::string e = ErrorAfterDamage("nocell.h5", [](hid_t f) {
+    H5Ldelete(f, "/clusters/cell", H5P_DEFAULT);
+  });
+  EXPECT_NE(e.find("/clusters/cell: missing dataset"), std::string::npos) << e;
+  e = ErrorAfterDamage("noregion.h5", [](hid_t f) {
+    H5Ldelete(f, "/clusters/region_ratio", H5P_DEFAULT);
+  });
+  EXPECT_NE(e.find("/clusters/region_ratio: missing dataset"), std::string::npos) << e;
+  e = ErrorAfterDamage("nomissed.h5", [](hid_t f) { H5Ldelete(f, "/missed", H5P_DEFAULT); });
+  EXPECT_NE(e.find("missed"), std::string::npos) << e;
+  e = ErrorAfterDamage("badcell.h5", [](hid_t f) {
+    hid_t ds = H5Dopen2(f, "/missed/cell", H5P_DEFAULT);
+    std::vector<std::int32_t> c(4, 16);
+    H5Dwrite(ds, H5T_NATIVE_INT32, H5S_ALL, H5S_ALL, H5P_DEFAULT, c.data());
+    H5Dclose(ds);
+  });
+  EXPECT_NE(e.find("/missed/cell: row 0: cell 16 outside 0..15"), std::string::npos) << e;
+  e = ErrorAfterDamage("editedmissed.h5", [](hid_t f) {
+    hid_t ds = H5Dopen2(f, "/missed/occlusion_ratio", H5P_DEFAULT);
+    std::vector<float> x(4, 0.5f);
+    H5Dwrite(ds, H5T_NATIVE_FLOAT, H5S_ALL, H5S_ALL, H5P_DEFAULT, x.data());
+    H5Dclose(ds);
+  });
+  EXPECT_NE(e.find("/@content_hash"), std::string::npos) << e;
+}
+
+TEST(Coverage, CountsClustersAndMissedObjectsPerCellAndKnowsSelfOcclusion) {
+  const core::Catalog catalog = core::Catalog::Default();
+  const core::Shelf shelf;
+  Dataset d = RandomDataset(0, 1);
+  d.type_names = catalog.Names();
+  ClusterTable& c = d.clusters;
+  Dataset one = RandomDataset(1, 2);
+  c = one.clusters;
+  c.type = {0};
+  c.theta_level = {7};
+  c.cell = {12};  // n3p0
+  c.merged = {0};
+  d.missed = MissedTable{};
+  std::mt19937_64 rng(1);
+  AddMissed(&d.missed, 5, 0, rng);  // type 0, theta 0, cell 0
+  const CoverageReport r = Coverage(d, catalog, shelf);
+  EXPECT_EQ(r.cells[0], 16);
+  EXPECT_EQ(r.cells[2], 10);
+  EXPECT_EQ(r.counts[r.Index(0, 7, 12)], 1);
+  EXPECT_EQ(r.missed[r.Index(0, 0, 0)], 1);
+  EXPECT_EQ(r.Samples(r.Index(0, 0, 0)), 1);
+  // At theta level 3 (108 degrees) the pink half stands in front of the
+  // blue one: a visible blue region (level 0) is impossible; side-on
+  // (theta 0) every cell is reachable.
+  EXPECT_NE(r.impossible[r.Index(0, 3, 0)].find("own other half"), std::string::npos);
+  EXPECT_TRUE(r.impossible[r.Index(0, 0, 0)].empty());
+  EXPECT_TRUE(r.impossible[r.Index(2, 3, 0)].empty());
+  c.cell = {16};
+  EXPECT_THROW(Coverage(d, catalog, shelf), InputError);
+}
+
 TEST(Dataset, RejectsTypeOutsideTheCatalog) {
   const std::string e = ErrorAfterDamage("badtype.h5", [](hid_t f) {
     hid_t ds = H5Dopen2(f, "/clusters/type", H5P_DEFAULT);
@@ -424,6 +529,7 @@ Dataset RunRows(std::int64_t scenes, std::uint64_t seed) {
   std::uniform_int_distribution<int> clusters(0, 4);
   Dataset d = RandomDataset(0, seed);
   d.scenes = SceneTable{};
+  d.missed = MissedTable{};
   d.scene_begin = 0;
   d.scene_end = d.total_scenes = scenes;
   d.shard_index = 0;
@@ -438,6 +544,8 @@ Dataset RunRows(std::int64_t scenes, std::uint64_t seed) {
     append(c.theta_level, r.theta_level);
     append(c.occlusion_level, r.occlusion_level);
     append(c.occlusion_ratio, r.occlusion_ratio);
+    append(c.cell, r.cell);
+    append(c.region_ratio, r.region_ratio);
     append(c.x_cm, r.x_cm);
     append(c.y_cm, r.y_cm);
     append(c.visib_fract, r.visib_fract);
@@ -448,6 +556,7 @@ Dataset RunRows(std::int64_t scenes, std::uint64_t seed) {
     append(c.histogram, r.histogram);
     append(c.occupancy, r.occupancy);
     append(c.geometry, r.geometry);
+    AddMissed(&d.missed, s, n + static_cast<int>(s), rng);
     d.scenes.scene_id.push_back(s);
     d.scenes.object_count.push_back(n + 1);
     d.scenes.cluster_count.push_back(n);
@@ -467,6 +576,20 @@ Dataset Shard(const Dataset& run, std::int64_t begin, std::int64_t end, int inde
   d.clusters = ClusterTable{};
   d.clusters.spec = run.clusters.spec;
   d.scenes = SceneTable{};
+  d.missed = MissedTable{};
+  const MissedTable& m = run.missed;
+  for (std::size_t i = 0; i < m.rows(); ++i) {
+    if (m.scene_id[i] < begin || m.scene_id[i] >= end) continue;
+    d.missed.scene_id.push_back(m.scene_id[i]);
+    d.missed.type.push_back(m.type[i]);
+    d.missed.theta_level.push_back(m.theta_level[i]);
+    d.missed.cell.push_back(m.cell[i]);
+    d.missed.occlusion_ratio.push_back(m.occlusion_ratio[i]);
+    d.missed.region_ratio.push_back(m.region_ratio[2 * i]);
+    d.missed.region_ratio.push_back(m.region_ratio[2 * i + 1]);
+    d.missed.visib_fract.push_back(m.visib_fract[i]);
+    d.missed.px_count_visib.push_back(m.px_count_visib[i]);
+  }
   const ClusterTable& c = run.clusters;
   const std::size_t hw = c.spec.histogram_size(), ow = c.spec.occupancy_size(), gw = c.spec.geometry_dims;
   for (std::size_t i = 0; i < c.rows(); ++i) {
@@ -476,6 +599,9 @@ Dataset Shard(const Dataset& run, std::int64_t begin, std::int64_t end, int inde
     o.theta_level.push_back(c.theta_level[i]);
     o.occlusion_level.push_back(c.occlusion_level[i]);
     o.occlusion_ratio.push_back(c.occlusion_ratio[i]);
+    o.cell.push_back(c.cell[i]);
+    o.region_ratio.push_back(c.region_ratio[2 * i]);
+    o.region_ratio.push_back(c.region_ratio[2 * i + 1]);
     o.x_cm.push_back(c.x_cm[i]);
     o.y_cm.push_back(c.y_cm[i]);
     o.visib_fract.push_back(c.visib_fract[i]);
@@ -520,7 +646,8 @@ TEST(DatasetMerge, StreamsAcrossChunksToTheUnshardedBytes) {
   const std::string bytes = ReadBytes(whole);
   ASSERT_FALSE(bytes.empty());
   EXPECT_TRUE(bytes == ReadBytes(merged));
-  EXPECT_EQ(ReadDataset(merged).content_hash, ContentHash(run.clusters));
+  EXPECT_EQ(m.missed_rows, run.missed.rows());
+  EXPECT_EQ(ReadDataset(merged).content_hash, ContentHash(run.clusters, run.missed));
   for (const std::string& p : shards) std::remove(p.c_str());
   std::remove(whole.c_str());
   std::remove(merged.c_str());

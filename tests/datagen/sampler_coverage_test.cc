@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "core/occlusion.h"
+#include "core/region_occlusion.h"
 #include "datagen/coverage.h"
 #include "datagen/generator.h"
 #include "datagen/scene_sampler.h"
@@ -53,11 +54,33 @@ TEST(DatasetCoverage, EveryCellHoldsTwentyClustersAtTwentyThousandScenes) {
   run.threads = 2;
   Dataset d = GenerateDataset(world, config, run);
   d.path = "seed 7";
-  const CoverageReport r = Coverage(d, world.catalog, world.shelf.theta_levels);
+  const CoverageReport r = Coverage(d, world.catalog, world.shelf);
   std::cout << CoverageText(r, 20);
-  EXPECT_EQ(r.CellsBelow(20), 0);
-  EXPECT_GE(r.MinReachableCount(), 20);
-  for (const std::string& why : r.impossible) EXPECT_TRUE(why.empty()) << why;
+  // Every whole-object cell holds 20. The two-tone boxes' 4 x 4 region cells
+  // (issue 13) do not all: the sampler aims at whole levels, and how many
+  // reachable region cells hold fewer than 20 is measured and said in
+  // docs/tables.md, not asserted here. The only impossible cells are region
+  // levels below what the box's own other half hides at that orientation.
+  int whole_under = 0, region_under = 0;
+  for (int t = 0; t < static_cast<int>(r.type_names.size()); ++t) {
+    for (int k = 0; k < r.theta_levels; ++k) {
+      for (int c = 0; c < r.cells[t]; ++c) {
+        const int i = r.Index(t, k, c);
+        if (r.schemes[t] == core::CellScheme::kWhole) {
+          EXPECT_TRUE(r.impossible[i].empty()) << r.impossible[i];
+          EXPECT_GE(r.Samples(i), 20) << r.type_names[t] << " theta " << k << " level " << c;
+          whole_under += r.Samples(i) < 20;
+        } else if (r.impossible[i].empty()) {
+          region_under += r.Samples(i) < 20;
+        } else {
+          EXPECT_NE(r.impossible[i].find("own other half"), std::string::npos) << r.impossible[i];
+        }
+      }
+    }
+  }
+  ::testing::Test::RecordProperty("region_cells_under_20", region_under);
+  std::cout << "whole-object cells under 20: " << whole_under
+            << "; reachable region cells under 20: " << region_under << "\n";
 }
 
 }  // namespace

@@ -49,7 +49,7 @@ class EvaluateCommandsTest : public ::testing::Test {
     datagen::ClusterTable test = actsee::testing::Synthetic(240, 2, 0.6);
     test.merged[5] = 1;  // one merge, to be left out
     datagen::WriteDataset(Data(), DatasetOf(test));
-    tables::WriteTableFile(Table(), tables::UniformTable(kNames, 10, 10));
+    tables::WriteTableFile(Table(), planner::ObservationTable(kNames, 10, 10));
   }
   static void TearDownTestSuite() { delete dir_; }
 
@@ -145,7 +145,7 @@ TEST_F(EvaluateCommandsTest, BadInputGetsOneLineAndNoReport) {
   // A table whose type names differ from the models'.
   std::vector<std::string> other = kNames;
   other[0] = "red_box";
-  tables::WriteTableFile(dir_->File("other.ptab"), tables::UniformTable(other, 10, 10));
+  tables::WriteTableFile(dir_->File("other.ptab"), planner::ObservationTable(other, 10, 10));
   ExpectOneLineFailure(RunActsee("evaluate tables" + Common() + " --table " +
                                  dir_->File("other.ptab") + " --out " + out),
                        "type names", out);

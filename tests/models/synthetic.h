@@ -57,6 +57,9 @@ inline datagen::ClusterTable MakeSyntheticTable(const SyntheticOptions& o,
     table.theta_level.push_back(theta);
     table.occlusion_level.push_back(occl);
     table.occlusion_ratio.push_back(static_cast<float>(occl / 10.0 + 0.05));
+    table.cell.push_back(occl);  // as a whole-object level (types of one colour)
+    table.region_ratio.push_back(static_cast<float>(occl / 10.0 + 0.05));
+    table.region_ratio.push_back(static_cast<float>(occl / 10.0 + 0.05));
     table.visib_fract.push_back(static_cast<float>(1.0 - occl / 10.0));
     table.px_count_all.push_back(1000);
     table.px_count_visib.push_back(1000 - 100 * occl);

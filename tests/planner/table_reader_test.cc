@@ -17,6 +17,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "core/region_occlusion.h"
 
 namespace actsee::planner {
 namespace {
@@ -44,21 +45,28 @@ void PutF32(std::string& s, float f) {
   PutU32(s, bits);
 }
 
-// A 2 types x 1 theta x 2 occlusion table by default, every field settable.
+// A version 2 table of 2 types x 1 theta x 2 cells by default (whole-object
+// levels W = 2, region levels R = 2: a regions type would have 4 cells),
+// every field settable; `major = 1` lays it out as version 1 (no R field,
+// no scheme bytes, rows without "not seen").
 struct Builder {
   std::string magic = "ACTSPTAB";
-  std::uint16_t major = 1;
+  std::uint16_t major = 2;
   std::uint16_t minor = 0;
   std::vector<std::string> names = {"red", "green"};
+  std::vector<std::uint8_t> schemes = {0, 0};
   std::optional<std::uint32_t> types_field;
   std::uint32_t thetas = 1;
   std::uint32_t occls = 2;
+  std::uint32_t regions = 2;
   std::vector<std::pair<std::string, std::string>> provenance = {{"kind", "test"},
                                                                  {"tool_version", "0.1.0"}};
   std::optional<std::uint32_t> entries_field;
   std::string extension;
   std::optional<std::uint32_t> extension_field;
-  std::vector<float> probabilities = {0.75f, 0.25f, 0.5f, 0.5f, 0.125f, 0.875f, 0.0f, 1.0f};
+  // Rows of (red, green, not seen).
+  std::vector<float> probabilities = {0.75f,  0.25f, 0.0f, 0.5f, 0.25f, 0.25f,
+                                      0.125f, 0.875f, 0.0f, 0.0f, 0.5f, 0.5f};
   std::vector<std::uint32_t> counts = {10, 3, 0, 4000000000u};
   std::string extra;  // bytes between the counts and the CRC
   std::optional<std::uint32_t> size_field;
@@ -72,10 +80,12 @@ struct Builder {
     PutU32(s, types_field.value_or(static_cast<std::uint32_t>(names.size())));
     PutU32(s, thetas);
     PutU32(s, occls);
+    if (major != 1) PutU32(s, regions);
     PutU32(s, entries_field.value_or(static_cast<std::uint32_t>(provenance.size())));
-    for (const std::string& name : names) {
-      s.push_back(static_cast<char>(name.size()));
-      s += name;
+    for (std::size_t t = 0; t < names.size(); ++t) {
+      s.push_back(static_cast<char>(names[t].size()));
+      s += names[t];
+      if (major != 1) s.push_back(static_cast<char>(t < schemes.size() ? schemes[t] : 0));
     }
     for (const auto& [key, value] : provenance) {
       s.push_back(static_cast<char>(key.size()));
@@ -94,6 +104,14 @@ struct Builder {
     return s;
   }
 };
+
+// The default table laid out as version 1.
+Builder VersionOne() {
+  Builder b;
+  b.major = 1;
+  b.probabilities = {0.75f, 0.25f, 0.5f, 0.5f, 0.125f, 0.875f, 0.0f, 1.0f};
+  return b;
+}
 
 // The message of the InputError that parsing throws ("" if none is thrown).
 std::string ErrorOf(const std::string& bytes) {
@@ -122,16 +140,61 @@ TEST(TableReaderTest, ReadsEveryFieldOfAHandBuiltFile) {
   EXPECT_EQ(table.type_names(), (std::vector<std::string>{"red", "green"}));
   EXPECT_EQ(table.theta_levels(), 1);
   EXPECT_EQ(table.whole_levels(), 2);
+  EXPECT_EQ(table.region_levels(), 2);
   EXPECT_EQ(table.cells(0), 2);
-  EXPECT_EQ(table.NotSeenProbability(0, 0, 1), 0.0);  // version 1: never "not seen"
   EXPECT_EQ(table.Probability(0, 0, 0, 0), 0.75);
-  EXPECT_EQ(table.Probability(0, 0, 1, 1), 0.5);
+  EXPECT_EQ(table.Probability(0, 0, 1, 1), 0.25);
+  EXPECT_EQ(table.NotSeenProbability(0, 0, 1), 0.25);
   EXPECT_EQ(table.Probability(1, 0, 0, 1), 0.875);
   EXPECT_EQ(table.Probability(1, 0, 1, 0), 0.0);
+  EXPECT_EQ(table.NotSeenProbability(1, 0, 1), 0.5);
   EXPECT_EQ(table.Count(0, 0, 0), 10u);
   EXPECT_EQ(table.Count(1, 0, 1), 4000000000u);
   EXPECT_EQ(table.provenance().at("kind"), "test");
   EXPECT_EQ(table.provenance().at("tool_version"), "0.1.0");
+}
+
+TEST(TableReaderTest, ReadsRegionCellsOfTheirOwnCount) {
+  Builder b;
+  b.schemes = {0, 1};  // green: 2 x 2 region cells
+  b.probabilities.resize(3 * (2 + 4));
+  for (std::size_t r = 2; r < 6; ++r) {
+    b.probabilities[3 * r] = 0.0f;
+    b.probabilities[3 * r + 1] = 1.0f - 0.125f * r;
+    b.probabilities[3 * r + 2] = 0.125f * r;
+  }
+  b.counts = {1, 2, 3, 4, 5, 6};
+  const ObservationTable table = ParseObservationTable(b.Build(), "t.ptab");
+  EXPECT_EQ(table.scheme(1), core::CellScheme::kRegions);
+  EXPECT_EQ(table.cells(1), 4);
+  EXPECT_EQ(table.NotSeenProbability(1, 0, 3), 0.125 * 5);
+  EXPECT_EQ(table.Count(1, 0, 3), 6u);
+  b.schemes = {0, 2};
+  ExpectError(b, "cell scheme of type 1 ('green') is 2");
+}
+
+TEST(TableReaderTest, ReadsVersionOneAsWholeCellsThatAreAlwaysSeen) {
+  const ObservationTable table = ParseObservationTable(VersionOne().Build(), "t.ptab");
+  EXPECT_EQ(table.scheme(0), core::CellScheme::kWhole);
+  EXPECT_EQ(table.scheme(1), core::CellScheme::kWhole);
+  EXPECT_EQ(table.cells(1), 2);
+  EXPECT_EQ(table.Probability(0, 0, 1, 1), 0.5);
+  EXPECT_EQ(table.Probability(1, 0, 1, 1), 1.0);
+  EXPECT_EQ(table.NotSeenProbability(0, 0, 0), 0.0);
+  EXPECT_EQ(table.NotSeenProbability(1, 0, 1), 0.0);
+  EXPECT_EQ(table.Count(1, 0, 1), 4000000000u);
+}
+
+TEST(TableReaderTest, RejectsRowsWithoutTheirNotSeenEntry) {
+  // A version 2 header over version 1 rows: named as missing "not seen".
+  Builder b;
+  b.probabilities = VersionOne().probabilities;
+  ExpectError(b, "the rows have no 'not seen' entries");
+  // Rows that sum to 1 only without it, or only with it counted twice.
+  b = Builder();
+  b.probabilities[5] = 0.5f;  // row (0, 0, 1): 0.5 + 0.25 + 0.5
+  ExpectError(b, "row probabilities[0][0][1] sums to 1.25");
+  ExpectError(b, "with its 'not seen' entry");
 }
 
 TEST(TableReaderTest, ReadsANewerMinorVersionAndSkipsItsExtension) {
@@ -142,10 +205,11 @@ TEST(TableReaderTest, ReadsANewerMinorVersionAndSkipsItsExtension) {
   EXPECT_EQ(table.Probability(0, 0, 0, 0), 0.75);
 }
 
-TEST(TableReaderTest, RejectsAnotherMajorVersion) {
+TEST(TableReaderTest, RejectsAnotherMajorVersionSayingHowToRegenerate) {
   Builder b;
-  b.major = 2;
-  ExpectError(b, "version 2.0 is not supported");
+  b.major = 3;
+  ExpectError(b, "version 3.0 is not supported");
+  ExpectError(b, "regenerate the table with `actsee tables fit`");
   b.major = 0;
   ExpectError(b, "version 0.0 is not supported");
 }
@@ -158,6 +222,7 @@ TEST(TableReaderTest, RejectsBadMagicEmptyAndShortFiles) {
   EXPECT_NE(ErrorOf("PK\x03\x04").find("bad magic"), std::string::npos);
   EXPECT_NE(ErrorOf("ACTSP").find("truncated"), std::string::npos);
   EXPECT_NE(ErrorOf(Builder().Build().substr(0, 31)).find("truncated"), std::string::npos);
+  EXPECT_NE(ErrorOf(Builder().Build().substr(0, 35)).find("truncated"), std::string::npos);
 }
 
 TEST(TableReaderTest, RejectsSizeFieldsThatDisagreeWithTheFile) {
@@ -194,6 +259,14 @@ TEST(TableReaderTest, RejectsZeroAndAbsurdDimensions) {
   b.occls = 0xFFFFFFFFu;
   ExpectError(b, "occlusion levels is 4294967295");
   b = Builder();
+  b.regions = 0;
+  ExpectError(b, "region levels is 0");
+  b.regions = 11;
+  ExpectError(b, "region levels is 11");
+  b = VersionOne();
+  b.occls = 0;
+  ExpectError(b, "occlusion levels is 0");
+  b = Builder();
   b.entries_field = 1u << 30;
   ExpectError(b, "provenance entries is 1073741824");
 }
@@ -221,6 +294,9 @@ TEST(TableReaderTest, RejectsBadTypeNames) {
   b.provenance = {};
   b.types_field = 3;  // the third name's length is the extension length, 0
   ExpectError(b, "type name 2: length 0");
+  b = VersionOne();
+  b.names = {"red", "red"};
+  ExpectError(b, "repeats type name 0");
 }
 
 TEST(TableReaderTest, RejectsBadProvenance) {
@@ -250,15 +326,19 @@ TEST(TableReaderTest, RejectsAnExtensionThatRunsPastTheEnd) {
 
 TEST(TableReaderTest, RejectsNanInfiniteNegativeAndRowsThatDoNotSumToOne) {
   Builder b;
-  b.probabilities[2] = std::numeric_limits<float>::quiet_NaN();
+  b.probabilities[3] = std::numeric_limits<float>::quiet_NaN();
   ExpectError(b, "probabilities[0][0][1][0] is NaN");
   b = Builder();
-  b.probabilities[5] = std::numeric_limits<float>::infinity();
+  b.probabilities[7] = std::numeric_limits<float>::infinity();
   ExpectError(b, "probabilities[1][0][0][1] is infinite");
   b = Builder();
-  b.probabilities[6] = -0.25f;
-  b.probabilities[7] = 1.25f;
+  b.probabilities[9] = -0.25f;
+  b.probabilities[10] = 0.75f;
   ExpectError(b, "probabilities[1][0][1][0] is negative");
+  b = Builder();
+  b.probabilities[11] = -0.5f;  // a negative "not seen"
+  b.probabilities[10] = 1.5f;
+  ExpectError(b, "probabilities[1][0][1][2] is negative");
   b = Builder();
   b.probabilities[0] = 0.7f;
   ExpectError(b, "row probabilities[0][0][0] sums to 0.95");
@@ -268,6 +348,9 @@ TEST(TableReaderTest, RejectsNanInfiniteNegativeAndRowsThatDoNotSumToOne) {
   b = Builder();
   b.probabilities[0] = 0.75f + 5e-5f;  // within 1e-4: accepted
   EXPECT_EQ(ErrorOf(b.Build()), "");
+  b = VersionOne();
+  b.probabilities[0] = 0.7f;
+  ExpectError(b, "row probabilities[0][0][0] sums to 0.95");
 }
 
 TEST(TableReaderTest, ReadsFromDiskAndNamesAMissingFile) {

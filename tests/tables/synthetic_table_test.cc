@@ -23,11 +23,11 @@ TEST(SyntheticTableTest, PinkHalfIsHiddenOnlyWhenTheBlueHalfFacesTheCamera) {
 TEST(SyntheticTableTest, FollowsTheDocumentedRule) {
   const core::Catalog catalog = core::Catalog::Default();
   const core::Shelf shelf;
-  const TableData table = SyntheticTable(catalog, shelf);
+  const ObservationTable table = SyntheticTable(catalog, shelf);
   const int pink_blue = *catalog.Find("pink_blue");
   const int yellow_blue = *catalog.Find("yellow_blue");
   ASSERT_EQ(table.num_types(), 6);
-  EXPECT_EQ(table.provenance.at("kind"), "synthetic");
+  EXPECT_EQ(table.provenance().at("kind"), "synthetic");
   for (int t = 0; t < 6; ++t) {
     for (int h = 0; h < 10; ++h) {
       for (int o = 0; o < 10; ++o) {
@@ -35,6 +35,7 @@ TEST(SyntheticTableTest, FollowsTheDocumentedRule) {
         double sum = 0.0;
         for (int u = 0; u < 6; ++u) sum += row[u];
         EXPECT_NEAR(sum, 1.0, 1e-6);
+        EXPECT_EQ(table.NotSeenProbability(t, h, o), 0.0);
         const double correct = 1.0 - o / 10.0;
         const bool hidden = t == pink_blue && (h == 7 || h == 8);
         EXPECT_NEAR(row[t], hidden ? 0.25 * correct : correct, 1e-6) << t << " " << h << " " << o;
@@ -49,13 +50,13 @@ TEST(SyntheticTableTest, FollowsTheDocumentedRule) {
 }
 
 TEST(SyntheticTableTest, FloorMixesWithUniform) {
-  const TableData table = SyntheticTable(core::Catalog::Default(), core::Shelf{}, 10, 0.06);
+  const ObservationTable table = SyntheticTable(core::Catalog::Default(), core::Shelf{}, 10, 0.06);
   EXPECT_NEAR(table.Row(2, 0, 0)[2], 0.94 + 0.01, 1e-6);
   EXPECT_NEAR(table.Row(2, 0, 0)[3], 0.01, 1e-6);
 }
 
 TEST(SyntheticTableTest, SimulatedObservationsFollowTheTable) {
-  const TableData truth = SyntheticTable(core::Catalog::Default(), core::Shelf{});
+  const ObservationTable truth = SyntheticTable(core::Catalog::Default(), core::Shelf{});
   std::mt19937_64 rng(3);
   const std::vector<CalibrationCluster> clusters = SimulateCalibration(truth, 50, false, 30, rng);
   ASSERT_EQ(clusters.size(), truth.num_rows() * 50);
@@ -65,7 +66,7 @@ TEST(SyntheticTableTest, SimulatedObservationsFollowTheTable) {
   std::vector<bool> seen_scene(30, false);
   for (const CalibrationCluster& c : clusters) {
     seen_scene[c.scene_id] = true;
-    if (c.true_type == 0 && c.occlusion_level == 5) {
+    if (c.true_type == 0 && c.cell == 5) {
       ++total;
       correct += c.probabilities[0] == 1.0 ? 1 : 0;
     }

@@ -11,7 +11,7 @@ namespace actsee::tables {
 namespace {
 
 TEST(TableCompareTest, IdenticalTablesDifferByNothing) {
-  const TableData a = UniformTable({"x", "y"}, 2, 2);
+  const ObservationTable a({"x", "y"}, 2, 2);
   const TableDifference d = CompareTables(a, a);
   EXPECT_EQ(d.overall.max_abs, 0.0);
   EXPECT_EQ(d.overall.mean_abs, 0.0);
@@ -21,25 +21,31 @@ TEST(TableCompareTest, IdenticalTablesDifferByNothing) {
 }
 
 TEST(TableCompareTest, OneChangedRowGivesTheHandComputedNumbers) {
-  const TableData a = UniformTable({"x", "y"}, 1, 2);
-  TableData b = a;
-  b.MutableRow(1, 0, 1)[0] = 0.25f;
-  b.MutableRow(1, 0, 1)[1] = 0.75f;
+  const ObservationTable a({"x", "y"}, 1, 2);
+  ObservationTable b = a;
+  b.SetRow(1, 0, 1, {0.25f, 0.75f, 0.0f});
   const TableDifference d = CompareTables(a, b);
   EXPECT_DOUBLE_EQ(d.per_type[0].max_abs, 0.0);
   EXPECT_DOUBLE_EQ(d.per_type[1].max_abs, 0.25);
-  // Type y: 2 rows x 2 entries, two of them off by 0.25.
-  EXPECT_DOUBLE_EQ(d.per_type[1].mean_abs, 0.125);
+  // Type y: 2 rows x 3 outcomes (x, y, not seen), two of them off by 0.25.
+  EXPECT_DOUBLE_EQ(d.per_type[1].mean_abs, 0.5 / 6);
   const double kl = 0.5 * std::log(0.5 / 0.25) + 0.5 * std::log(0.5 / 0.75);
   EXPECT_NEAR(d.per_type[1].mean_kl, kl / 2.0, 1e-7);
   EXPECT_NEAR(d.overall.mean_kl, kl / 4.0, 1e-7);
-  EXPECT_DOUBLE_EQ(d.overall.mean_abs, 0.0625);
+  EXPECT_DOUBLE_EQ(d.overall.mean_abs, 0.5 / 12);
+  // "Not seen" is an outcome like the others.
+  ObservationTable c = a;
+  c.SetRow(0, 0, 0, {0.25f, 0.25f, 0.5f});
+  EXPECT_DOUBLE_EQ(CompareTables(a, c).per_type[0].max_abs, 0.5);
 }
 
 TEST(TableCompareTest, RefusesTablesOfDifferentShapeOrTypes) {
-  EXPECT_THROW(CompareTables(UniformTable({"x", "y"}, 1, 2), UniformTable({"x", "y"}, 2, 2)),
-               InputError);
-  EXPECT_THROW(CompareTables(UniformTable({"x", "y"}, 1, 2), UniformTable({"x", "z"}, 1, 2)),
+  using T = ObservationTable;
+  using core::CellScheme;
+  EXPECT_THROW(CompareTables(T({"x", "y"}, 1, 2), T({"x", "y"}, 2, 2)), InputError);
+  EXPECT_THROW(CompareTables(T({"x", "y"}, 1, 2), T({"x", "z"}, 1, 2)), InputError);
+  EXPECT_THROW(CompareTables(T({"x", "y"}, 1, 4),
+                             T({"x", "y"}, {CellScheme::kWhole, CellScheme::kRegions}, 1, 4, 2)),
                InputError);
 }
 

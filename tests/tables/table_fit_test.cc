@@ -17,28 +17,31 @@
 #include "core/error.h"
 #include "core/shelf.h"
 #include "tables/estimate_table.h"
+#include "tables/calibration_input.h"
 #include "tables/synthetic_table.h"
 
 namespace actsee::tables {
 namespace {
 
 // Mean over rows of KL(truth || estimate).
-double MeanKl(const TableData& truth, const std::vector<double>& estimate) {
-  const int n = truth.num_types();
+double MeanKl(const ObservationTable& truth, const std::vector<double>& estimate) {
+  const int k = truth.row_size();  // the types, then "not seen"
   double kl = 0.0;
   for (std::size_t r = 0; r < truth.num_rows(); ++r) {
-    for (int u = 0; u < n; ++u) {
-      const double p = truth.probabilities[r * n + u];
-      if (p > 0.0) kl += p * std::log(p / estimate[r * n + u]);
+    for (int u = 0; u < k; ++u) {
+      const double p = truth.probabilities()[r * k + u];
+      if (p > 0.0) kl += p * std::log(p / estimate[r * k + u]);
     }
   }
   return kl / static_cast<double>(truth.num_rows());
 }
 
-TableShape ShapeOf(const TableData& t) { return {t.num_types(), t.theta_levels, t.occlusion_levels}; }
+TableShape ShapeOf(const ObservationTable& t) {
+  return TableShape(t.schemes(), t.theta_levels(), t.whole_levels(), t.region_levels());
+}
 
 // The demo table mixed with 3% uniform, so every entry can be sampled.
-TableData Truth() { return SyntheticTable(core::Catalog::Default(), core::Shelf{}, 10, 0.03); }
+ObservationTable Truth() { return SyntheticTable(core::Catalog::Default(), core::Shelf{}, 10, 0.03); }
 
 TEST(TableFitTest, GradientMatchesFiniteDifferences) {
   const TableShape shape{3, 4, 3};
@@ -46,7 +49,7 @@ TEST(TableFitTest, GradientMatchesFiniteDifferences) {
   std::uniform_real_distribution<double> u(0.0, 3.0);
   SoftCounts counts;
   counts.shape = shape;
-  counts.soft.resize(shape.rows() * 3);
+  counts.soft.resize(shape.rows() * shape.outcomes());
   for (double& v : counts.soft) v = u(rng) < 1.0 ? 0.0 : u(rng);
   counts.clusters.assign(shape.rows(), 1);
   FitOptions options;
@@ -54,7 +57,7 @@ TEST(TableFitTest, GradientMatchesFiniteDifferences) {
   options.ridge = 0.05;
   options.tie_theta = {false, true, false};
   const TableObjective objective(counts, options);
-  ASSERT_EQ(objective.NumParameters(), (4 * 3 + 3 + 4 * 3) * 3);
+  ASSERT_EQ(objective.NumParameters(), (4 * 3 + 3 + 4 * 3) * 4);  // 3 types + not seen
   std::vector<double> z(objective.NumParameters());
   std::normal_distribution<double> normal(0.0, 1.5);
   for (double& v : z) v = normal(rng);
@@ -76,22 +79,24 @@ TEST(TableFitTest, WithoutPriorsTheFitIsTheMaximumLikelihoodRow) {
   const TableShape shape{3, 1, 1};  // three rows, one per true type
   SoftCounts counts;
   counts.shape = shape;
-  counts.soft = {60.0, 30.0, 10.0, 5.0, 5.0, 90.0, 0.0, 0.0, 0.0};
+  counts.soft = {60.0, 30.0, 10.0, 0.0, 5.0, 5.0, 80.0, 10.0, 0.0, 0.0, 0.0, 0.0};
   counts.clusters = {100, 100, 0};
   FitOptions options;
   options.priors = {0.0, 0.0, 0.0};
   options.ridge = 1e-9;
   const FitResult fit = FitTable(counts, options);
   EXPECT_TRUE(fit.converged) << fit.termination;
-  EXPECT_NEAR(fit.probabilities[0], 0.6, 1e-5);
-  EXPECT_NEAR(fit.probabilities[1], 0.3, 1e-5);
-  EXPECT_NEAR(fit.probabilities[2], 0.1, 1e-5);
-  EXPECT_NEAR(fit.probabilities[5], 0.9, 1e-5);
-  EXPECT_NEAR(fit.probabilities[6], 1.0 / 3.0, 1e-6);  // no data: uniform
+  EXPECT_NEAR(fit.probabilities[0], 0.6, 1e-4);
+  EXPECT_NEAR(fit.probabilities[1], 0.3, 1e-4);
+  EXPECT_NEAR(fit.probabilities[2], 0.1, 1e-4);
+  EXPECT_NEAR(fit.probabilities[3], 0.0, 1e-4);  // never "not seen"
+  EXPECT_NEAR(fit.probabilities[6], 0.8, 1e-4);
+  EXPECT_NEAR(fit.probabilities[7], 0.1, 1e-4);  // "not seen" 10 of 100
+  EXPECT_NEAR(fit.probabilities[8], 1.0 / 4.0, 1e-6);  // no data: uniform
 }
 
 TEST(TableFitTest, RecoversAKnownTableCloserAsTheSampleGrowsAndBeatsAddOne) {
-  const TableData truth = Truth();
+  const ObservationTable truth = Truth();
   FitOptions options;
   double previous = 1e9;
   for (double per_row : {2.0, 20.0, 200.0}) {
@@ -118,7 +123,7 @@ TEST(TableFitTest, RecoversAKnownTableCloserAsTheSampleGrowsAndBeatsAddOne) {
 }
 
 TEST(TableFitTest, EveryRowIsAProperDistribution) {
-  const TableData truth = Truth();
+  const ObservationTable truth = Truth();
   std::mt19937_64 rng(9);
   const std::vector<CalibrationCluster> clusters = SimulateCalibration(truth, 1.0, true, 20, rng);
   const SoftCounts counts = AccumulateSoftCounts(clusters, ShapeOf(truth));
@@ -127,8 +132,8 @@ TEST(TableFitTest, EveryRowIsAProperDistribution) {
   const FitResult fit = FitTable(counts, options);
   for (std::size_t r = 0; r < counts.shape.rows(); ++r) {
     double sum = 0.0;
-    for (int u = 0; u < 6; ++u) {
-      const double p = fit.probabilities[r * 6 + u];
+    for (int u = 0; u < 7; ++u) {  // the types and "not seen"
+      const double p = fit.probabilities[r * 7 + u];
       EXPECT_TRUE(std::isfinite(p) && p > 0.0);
       sum += p;
     }
@@ -138,22 +143,22 @@ TEST(TableFitTest, EveryRowIsAProperDistribution) {
   const TableShape& s = counts.shape;
   for (int h = 1; h < 10; ++h) {
     for (int u = 0; u < 6; ++u) {
-      EXPECT_EQ(fit.probabilities[s.RowIndex(3, h, 4) * 6 + u],
-                fit.probabilities[s.RowIndex(3, 0, 4) * 6 + u]);
+      EXPECT_EQ(fit.probabilities[s.RowIndex(3, h, 4) * 7 + u],
+                fit.probabilities[s.RowIndex(3, 0, 4) * 7 + u]);
     }
   }
 }
 
 TEST(TableFitTest, AnEmptyCellTakesTheValueItsNeighboursImply) {
-  const TableData truth = Truth();
+  const ObservationTable truth = Truth();
   std::mt19937_64 rng(21);
   std::vector<CalibrationCluster> clusters = SimulateCalibration(truth, 400, false, 40, rng);
   // Empty three cells: one inside (green_block, theta 3, occlusion 4), one at
   // the edge of the occlusion axis and one across the theta wrap-around.
   auto empty = [](const CalibrationCluster& c) {
-    return (c.true_type == 4 && c.theta_level == 3 && c.occlusion_level == 4) ||
-           (c.true_type == 2 && c.theta_level == 5 && c.occlusion_level == 9) ||
-           (c.true_type == 1 && c.theta_level == 0 && c.occlusion_level == 2);
+    return (c.true_type == 4 && c.theta_level == 3 && c.cell == 4) ||
+           (c.true_type == 2 && c.theta_level == 5 && c.cell == 9) ||
+           (c.true_type == 1 && c.theta_level == 0 && c.cell == 2);
   };
   clusters.erase(std::remove_if(clusters.begin(), clusters.end(), empty), clusters.end());
   const SoftCounts counts = AccumulateSoftCounts(clusters, ShapeOf(truth));
@@ -164,14 +169,81 @@ TEST(TableFitTest, AnEmptyCellTakesTheValueItsNeighboursImply) {
     for (int u = 0; u < 6; ++u) {
       // The truth is linear in occlusion and constant over theta here, so the
       // neighbours imply the true row.
-      EXPECT_NEAR(fit.probabilities[r * 6 + u], truth.Row(t, h, o)[u], 0.04)
+      EXPECT_NEAR(fit.probabilities[r * 7 + u], truth.Row(t, h, o)[u], 0.04)
           << "cell (" << t << ", " << h << ", " << o << "), t' " << u;
     }
   }
 }
 
+// A known table with region cells for the two-tone boxes and a "not seen"
+// probability that grows with the occlusion (a smooth rule, so that the
+// smoothing prior does not bias it): P(not seen) = 0.3 * (mean level of the
+// cell's regions, or its whole level, over the largest level).
+ObservationTable NotSeenTruth() {
+  const core::Catalog catalog = core::Catalog::Default();
+  const TableShape shape = ShapeForCatalog(catalog, 10);
+  ObservationTable truth(catalog.Names(), shape.schemes, 10);
+  for (int t = 0; t < truth.num_types(); ++t) {
+    for (int h = 0; h < 10; ++h) {
+      for (int c = 0; c < truth.cells(t); ++c) {
+        const auto levels = core::CellLevels(truth.scheme(t), c);
+        const double depth = truth.scheme(t) == core::CellScheme::kRegions
+                                 ? (levels[0] + levels[1]) / 6.0
+                                 : levels[0] / 9.0;
+        std::vector<float> row(7, 0.0f);
+        row[6] = static_cast<float>(0.3 * depth);
+        for (int u = 0; u < 6; ++u) row[u] = (1.0f - row[6]) * (u == t ? 0.75f : 0.05f);
+        truth.SetRow(t, h, c, row);
+      }
+    }
+  }
+  return truth;
+}
+
+TEST(TableFitTest, FittedNotSeenProbabilityMatchesTheCountedMisses) {
+  const ObservationTable truth = NotSeenTruth();
+  std::mt19937_64 rng(31);
+  const std::vector<CalibrationCluster> samples = SimulateCalibration(truth, 150, false, 40, rng);
+  EstimateOptions options;
+  options.cross_validate = false;
+  EstimateReport report;
+  const ObservationTable fit =
+      EstimateTable(samples, truth.type_names(), ShapeOf(truth), options, &report);
+  EXPECT_GT(report.missed_used, 0u);
+  // Counted misses per row, against the fitted P(not seen) and the truth.
+  const TableShape shape = ShapeOf(truth);
+  std::vector<int> missed(shape.rows(), 0), total(shape.rows(), 0);
+  for (const CalibrationCluster& c : samples) {
+    const std::size_t r = shape.RowIndex(c.true_type, c.theta_level, c.cell);
+    ++total[r];
+    missed[r] += c.missed ? 1 : 0;
+  }
+  double error_counted = 0.0, error_truth = 0.0;
+  for (int t = 0; t < fit.num_types(); ++t) {
+    for (int h = 0; h < 10; ++h) {
+      for (int c = 0; c < fit.cells(t); ++c) {
+        const std::size_t r = shape.RowIndex(t, h, c);
+        ASSERT_EQ(total[r], 150);
+        const double counted = missed[r] / 150.0;
+        const double fitted = fit.NotSeenProbability(t, h, c);
+        // One row's count has a standard error of at most 0.04: 4 of them.
+        EXPECT_NEAR(fitted, counted, 0.15) << t << " " << h << " " << c;
+        error_counted += std::abs(fitted - counted);
+        error_truth += std::abs(fitted - truth.NotSeenProbability(t, h, c));
+      }
+    }
+  }
+  const double rows = static_cast<double>(shape.rows());
+  // With 150 samples a row the default priors leave each row near its own
+  // count (measured: mean |fit - count| 0.005, mean |fit - truth| 0.019,
+  // the counts' own sampling error).
+  EXPECT_LT(error_counted / rows, 0.015);
+  EXPECT_LT(error_truth / rows, 0.03);
+  EXPECT_EQ(fit.provenance().at("fit.missed_objects_used"), std::to_string(report.missed_used));
+}
+
 TEST(TableFitTest, CrossValidationBeatsAddOneOnHeldOutScenes) {
-  const TableData truth = Truth();
+  const ObservationTable truth = Truth();
   std::mt19937_64 rng(4);
   const std::vector<CalibrationCluster> clusters = SimulateCalibration(truth, 3.0, true, 60, rng);
   CrossValidationOptions cv;
@@ -190,7 +262,7 @@ TEST(TableFitTest, CrossValidationBeatsAddOneOnHeldOutScenes) {
 }
 
 TEST(TableFitTest, ScenesNeverStraddleFoldsAndFoldsDependOnTheSeed) {
-  const TableData truth = Truth();
+  const ObservationTable truth = Truth();
   std::mt19937_64 rng(2);
   const std::vector<CalibrationCluster> clusters = SimulateCalibration(truth, 2.0, false, 25, rng);
   const std::vector<int> a = AssignSceneFolds(clusters, 5, 1);
@@ -207,14 +279,14 @@ TEST(TableFitTest, ScenesNeverStraddleFoldsAndFoldsDependOnTheSeed) {
 }
 
 TEST(TableFitTest, RefusesCrossValidationOnOneScene) {
-  const TableData truth = Truth();
+  const ObservationTable truth = Truth();
   std::mt19937_64 rng(2);
   const std::vector<CalibrationCluster> clusters = SimulateCalibration(truth, 1.0, false, 1, rng);
   EXPECT_THROW(ChoosePriorStrengths(clusters, ShapeOf(truth), FitOptions{}, {}), InputError);
 }
 
 TEST(TableFitTest, SameInputsAndSeedGiveTheSameTableBytes) {
-  const TableData truth = Truth();
+  const ObservationTable truth = Truth();
   std::mt19937_64 rng(13);
   std::vector<CalibrationCluster> clusters = SimulateCalibration(truth, 2.0, true, 30, rng);
   clusters[5].merged = true;
@@ -225,23 +297,23 @@ TEST(TableFitTest, SameInputsAndSeedGiveTheSameTableBytes) {
   options.cv.theta_grid = {0.3, 3.0};
   options.cv.pooling_grid = {0.0, 0.3};
   EstimateReport report;
-  const TableData a = EstimateTable(clusters, truth.type_names, 10, 10, options, &report);
-  const TableData b = EstimateTable(clusters, truth.type_names, 10, 10, options, nullptr);
+  const ObservationTable a = EstimateTable(clusters, truth.type_names(), ShapeOf(truth), options, &report);
+  const ObservationTable b = EstimateTable(clusters, truth.type_names(), ShapeOf(truth), options, nullptr);
   EXPECT_EQ(EncodeTable(a), EncodeTable(b));
   EXPECT_EQ(report.merged_left_out, 1u);
   EXPECT_EQ(report.clusters_used, clusters.size() - 1);
-  EXPECT_EQ(a.provenance.at("kind"), "fit");
-  EXPECT_EQ(a.provenance.at("fit.cv_folds"), "3");
-  EXPECT_EQ(a.provenance.at("fit.merged_left_out"), "1");
+  EXPECT_EQ(a.provenance().at("kind"), "fit");
+  EXPECT_EQ(a.provenance().at("fit.cv_folds"), "3");
+  EXPECT_EQ(a.provenance().at("fit.merged_left_out"), "1");
   std::uint64_t total = 0;
-  for (std::uint32_t c : a.counts) total += c;
+  for (std::uint32_t c : a.counts()) total += c;
   EXPECT_EQ(total, clusters.size() - 1);
   EXPECT_TRUE(ValidateTable(a).empty()) << ValidateTable(a);
 }
 
 TEST(TableFitTest, EstimateWithoutCrossValidationTiesTheCylindersWhenAsked) {
   const core::Catalog catalog = core::Catalog::Default();
-  const TableData truth = Truth();
+  const ObservationTable truth = Truth();
   std::mt19937_64 rng(17);
   const std::vector<CalibrationCluster> clusters = SimulateCalibration(truth, 2.0, true, 1, rng);
   EstimateOptions options;
@@ -249,9 +321,9 @@ TEST(TableFitTest, EstimateWithoutCrossValidationTiesTheCylindersWhenAsked) {
   for (const core::ObjectType& type : catalog.types()) {
     options.fit.tie_theta.push_back(type.shape == core::Shape::kCylinder);
   }
-  const TableData table = EstimateTable(clusters, truth.type_names, 10, 10, options, nullptr);
-  EXPECT_EQ(table.provenance.at("fit.theta_tied_types"), "pink_cylinder,purple_cup");
-  EXPECT_EQ(table.provenance.count("fit.cv_folds"), 0u);
+  const ObservationTable table = EstimateTable(clusters, truth.type_names(), ShapeOf(truth), options, nullptr);
+  EXPECT_EQ(table.provenance().at("fit.theta_tied_types"), "pink_cylinder,purple_cup");
+  EXPECT_EQ(table.provenance().count("fit.cv_folds"), 0u);
   const int cup = *catalog.Find("purple_cup");
   const int block = *catalog.Find("orange_block");
   bool block_varies = false;

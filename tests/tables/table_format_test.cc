@@ -21,96 +21,111 @@
 namespace actsee::tables {
 namespace {
 
-TableData FromPlanner(const planner::ObservationTable& t) {
-  TableData d;
-  d.type_names = t.type_names();
-  d.theta_levels = t.theta_levels();
-  d.occlusion_levels = t.whole_levels();
-  for (std::size_t r = 0; r < t.num_rows(); ++r) {
-    const float* row = t.probabilities().data() + r * t.row_size();
-    d.probabilities.insert(d.probabilities.end(), row, row + t.num_types());
-  }
-  d.counts = t.counts();
-  d.provenance = t.provenance();
-  return d;
-}
+using core::CellScheme;
 
-// A random valid table: random dimensions, rows from random weights, counts
-// and provenance values with any non-NUL byte.
-TableData RandomTable(std::mt19937_64& rng) {
-  std::uniform_int_distribution<int> types(1, 7), levels(1, 12);
+// A random valid table: random dimensions and cell schemes, rows (not seen
+// included) from random weights, counts and provenance values with any
+// non-NUL byte.
+ObservationTable RandomTable(std::mt19937_64& rng) {
+  std::uniform_int_distribution<int> types(1, 7), levels(1, 12), regions(1, 4), coin(0, 1);
   std::vector<std::string> names;
+  std::vector<CellScheme> schemes;
   const int n = types(rng);
-  for (int t = 0; t < n; ++t) names.push_back("type_" + std::to_string(t));
-  TableData table = UniformTable(names, levels(rng), levels(rng));
+  for (int t = 0; t < n; ++t) {
+    names.push_back("type_" + std::to_string(t));
+    schemes.push_back(coin(rng) ? CellScheme::kRegions : CellScheme::kWhole);
+  }
+  ObservationTable table(names, schemes, levels(rng), levels(rng), regions(rng));
   std::uniform_real_distribution<double> weight(0.0, 1.0);
-  for (std::size_t r = 0; r < table.num_rows(); ++r) {
-    std::vector<double> w(n);
-    double sum = 0.0;
-    for (double& x : w) sum += x = weight(rng) < 0.2 ? 0.0 : weight(rng);
-    if (sum == 0.0) w[0] = sum = 1.0;
-    for (int u = 0; u < n; ++u) table.probabilities[r * n + u] = static_cast<float>(w[u] / sum);
-    table.counts[r] = static_cast<std::uint32_t>(rng());
-  }
-  std::string value;
-  for (int i = 0; i < 40; ++i) value.push_back(static_cast<char>(1 + rng() % 255));
-  table.provenance["bytes"] = value;
-  table.provenance["empty"] = "";
-  table.provenance["model.manifest_hash"] = "abc123";
-  return table;
-}
-
-void ExpectSameTable(const TableData& written, const planner::ObservationTable& read) {
-  EXPECT_EQ(read.type_names(), written.type_names);
-  EXPECT_EQ(read.theta_levels(), written.theta_levels);
-  EXPECT_EQ(read.whole_levels(), written.occlusion_levels);
-  EXPECT_EQ(read.provenance(), written.provenance);
-  const std::size_t n = written.type_names.size();
-  ASSERT_EQ(read.probabilities().size(), written.probabilities.size() / n * (n + 1));
-  for (std::size_t i = 0; i < written.probabilities.size(); ++i) {
-    // Bit for bit, not merely close.
-    const std::size_t at = i / n * (n + 1) + i % n;
-    ASSERT_EQ(std::memcmp(&read.probabilities()[at], &written.probabilities[i], 4), 0) << i;
-  }
-  EXPECT_EQ(read.counts(), written.counts);
-  for (int t = 0; t < written.num_types(); ++t) {
-    for (int h = 0; h < written.theta_levels; ++h) {
-      for (int o = 0; o < written.occlusion_levels; ++o) {
-        EXPECT_EQ(read.Count(t, h, o), written.counts[written.RowIndex(t, h, o)]);
-        for (int u = 0; u < written.num_types(); ++u) {
-          EXPECT_EQ(read.Probability(t, h, o, u), written.Row(t, h, o)[u]);
-        }
+  for (int t = 0; t < n; ++t) {
+    for (int h = 0; h < table.theta_levels(); ++h) {
+      for (int c = 0; c < table.cells(t); ++c) {
+        std::vector<double> w(n + 1);
+        double sum = 0.0;
+        for (double& x : w) sum += x = weight(rng) < 0.2 ? 0.0 : weight(rng);
+        if (sum == 0.0) w[0] = sum = 1.0;
+        std::vector<float> row(n + 1);
+        double total = 0.0;
+        for (int u = 0; u <= n; ++u) total += row[u] = static_cast<float>(w[u] / sum);
+        row[0] = static_cast<float>(row[0] + (1.0 - total));
+        if (row[0] < 0.0f) row[0] = 0.0f;
+        table.SetRow(t, h, c, row);
+        table.SetCount(t, h, c, static_cast<std::uint32_t>(rng()));
       }
     }
   }
+  std::string value;
+  for (int i = 0; i < 40; ++i) value.push_back(static_cast<char>(1 + rng() % 255));
+  table.provenance()["bytes"] = value;
+  table.provenance()["empty"] = "";
+  table.provenance()["model.manifest_hash"] = "abc123";
+  return table;
+}
+
+void ExpectSameTable(const ObservationTable& written, const ObservationTable& read) {
+  EXPECT_EQ(read.type_names(), written.type_names());
+  EXPECT_EQ(read.schemes(), written.schemes());
+  EXPECT_EQ(read.theta_levels(), written.theta_levels());
+  EXPECT_EQ(read.whole_levels(), written.whole_levels());
+  EXPECT_EQ(read.region_levels(), written.region_levels());
+  EXPECT_EQ(read.provenance(), written.provenance());
+  ASSERT_EQ(read.probabilities().size(), written.probabilities().size());
+  for (std::size_t i = 0; i < written.probabilities().size(); ++i) {
+    // Bit for bit, not merely close.
+    ASSERT_EQ(std::memcmp(&read.probabilities()[i], &written.probabilities()[i], 4), 0) << i;
+  }
+  EXPECT_EQ(read.counts(), written.counts());
+}
+
+// The regions table of the default catalog, with a "not seen" rule so that
+// the last column is not all zeros.
+ObservationTable CatalogTable() {
+  const core::Catalog catalog = core::Catalog::Default();
+  std::vector<CellScheme> schemes;
+  for (const core::ObjectType& t : catalog.types()) schemes.push_back(core::CellSchemeOf(t));
+  ObservationTable table(catalog.Names(), schemes, 10);
+  for (int t = 0; t < table.num_types(); ++t) {
+    for (int h = 0; h < 10; ++h) {
+      for (int c = 0; c < table.cells(t); ++c) {
+        std::vector<float> row(7, 0.0f);
+        row[6] = 0.03125f * (c % 8);
+        row[t] = 1.0f - row[6];
+        table.SetRow(t, h, c, row);
+        table.SetCount(t, h, c, static_cast<std::uint32_t>(h * 100 + c));
+      }
+    }
+  }
+  table.provenance()["kind"] = "test";
+  return table;
 }
 
 TEST(TableFormatTest, CrcMatchesTheStandardCheckValue) {
   EXPECT_EQ(Crc32("123456789", 9), 0xCBF43926u);
 }
 
-TEST(TableFormatTest, SyntheticTableRoundTripsExactly) {
-  TableData table = SyntheticTable(core::Catalog::Default(), core::Shelf{});
-  table.counts[17] = 12345;
-  const std::string bytes = EncodeTable(table);
-  const planner::ObservationTable read = planner::ParseObservationTable(bytes, "mem");
-  ExpectSameTable(table, read);
-  EXPECT_EQ(EncodeTable(FromPlanner(read)), bytes);
+TEST(TableFormatTest, TablesWithCellsAndNotSeenRoundTripExactly) {
+  for (const ObservationTable& table :
+       {CatalogTable(), SyntheticTable(core::Catalog::Default(), core::Shelf{})}) {
+    const std::string bytes = EncodeTable(table);
+    const ObservationTable read = planner::ParseObservationTable(bytes, "mem");
+    ExpectSameTable(table, read);
+    EXPECT_EQ(EncodeTable(read), bytes);
+  }
 }
 
 TEST(TableFormatTest, RandomTablesRoundTripExactly) {
   std::mt19937_64 rng(7);
   for (int i = 0; i < 50; ++i) {
-    const TableData table = RandomTable(rng);
+    const ObservationTable table = RandomTable(rng);
     const std::string bytes = EncodeTable(table);
-    const planner::ObservationTable read = planner::ParseObservationTable(bytes, "mem");
+    const ObservationTable read = planner::ParseObservationTable(bytes, "mem");
     ExpectSameTable(table, read);
-    ASSERT_EQ(EncodeTable(FromPlanner(read)), bytes) << "table " << i;
+    ASSERT_EQ(EncodeTable(read), bytes) << "table " << i;
   }
 }
 
 TEST(TableFormatTest, HeaderBytesAreTheDocumentedOnes) {
-  const TableData table = SyntheticTable(core::Catalog::Default(), core::Shelf{});
+  const ObservationTable table = CatalogTable();
   const std::string bytes = EncodeTable(table);
   EXPECT_EQ(bytes.substr(0, 8), "ACTSPTAB");
   auto u32 = [&](std::size_t at) {
@@ -118,22 +133,34 @@ TEST(TableFormatTest, HeaderBytesAreTheDocumentedOnes) {
     for (int i = 0; i < 4; ++i) v |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[at + i])) << (8 * i);
     return v;
   };
-  EXPECT_EQ(static_cast<unsigned char>(bytes[8]), 1);  // major, little endian
+  EXPECT_EQ(static_cast<unsigned char>(bytes[8]), 2);  // major, little endian
   EXPECT_EQ(static_cast<unsigned char>(bytes[9]), 0);
   EXPECT_EQ(u32(12), bytes.size());
-  EXPECT_EQ(u32(16), 6u);
-  EXPECT_EQ(u32(20), 10u);
-  EXPECT_EQ(u32(24), 10u);
-  EXPECT_EQ(u32(28), table.provenance.size());
-  EXPECT_EQ(static_cast<unsigned char>(bytes[32]), 9);  // "pink_blue"
-  EXPECT_EQ(bytes.substr(33, 9), "pink_blue");
+  EXPECT_EQ(u32(16), 6u);   // T
+  EXPECT_EQ(u32(20), 10u);  // H
+  EXPECT_EQ(u32(24), 10u);  // W
+  EXPECT_EQ(u32(28), 4u);   // R
+  EXPECT_EQ(u32(32), table.provenance().size());
+  EXPECT_EQ(static_cast<unsigned char>(bytes[36]), 9);  // "pink_blue"
+  EXPECT_EQ(bytes.substr(37, 9), "pink_blue");
+  EXPECT_EQ(static_cast<unsigned char>(bytes[46]), 1);  // its cells: regions
+  EXPECT_EQ(static_cast<unsigned char>(bytes[47]), 11);  // "yellow_blue"
+  EXPECT_EQ(static_cast<unsigned char>(bytes[47 + 12]), 1);
+  EXPECT_EQ(static_cast<unsigned char>(bytes[47 + 12 + 1 + 13]), 0);  // orange_block: whole
+  // Rows: 10 x (16 + 16 + 4 x 10) of 7 floats, then as many counts.
+  const std::size_t rows = 10 * (16 + 16 + 40);
+  const std::size_t data_at = bytes.size() - 4 - rows * 4 * 8;
+  EXPECT_EQ(u32(data_at - 4), 0u);  // no extension
+  float not_seen = 0.0f;
+  const std::uint32_t bits = u32(data_at + (3 * 7 + 6) * 4);  // row (0, 0, 3), its last entry
+  std::memcpy(&not_seen, &bits, 4);
+  EXPECT_EQ(not_seen, 0.03125f * 3);
   EXPECT_EQ(u32(bytes.size() - 4), Crc32(bytes.data(), bytes.size() - 4));
 }
 
 TEST(TableFormatTest, EveryTruncationIsRefusedAsTruncated) {
-  std::vector<std::string> names = {"a", "b"};
-  TableData table = UniformTable(names, 2, 3);
-  table.provenance["kind"] = "test";
+  ObservationTable table({"a", "b"}, {CellScheme::kWhole, CellScheme::kRegions}, 2, 3, 2);
+  table.provenance()["kind"] = "test";
   const std::string bytes = EncodeTable(table);
   for (std::size_t k = 0; k < bytes.size(); ++k) {
     try {
@@ -149,9 +176,9 @@ TEST(TableFormatTest, EveryTruncationIsRefusedAsTruncated) {
 }
 
 TEST(TableFormatTest, EverySingleByteCorruptionIsRefused) {
-  std::vector<std::string> names = {"a", "b", "c"};
-  TableData table = UniformTable(names, 2, 2);
-  table.provenance["kind"] = "test";
+  ObservationTable table({"a", "b", "c"}, {CellScheme::kWhole, CellScheme::kRegions, CellScheme::kWhole},
+                         2, 2, 2);
+  table.provenance()["kind"] = "test";
   const std::string bytes = EncodeTable(table);
   for (std::size_t k = 0; k < bytes.size(); ++k) {
     for (int mask : {0x01, 0x80, 0xFF}) {
@@ -168,9 +195,7 @@ TEST(TableFormatTest, EverySingleByteCorruptionIsRefused) {
 }
 
 TEST(TableFormatTest, WriterRefusesTablesTheReaderWouldRefuse) {
-  std::vector<std::string> names = {"a", "b"};
-  TableData table = UniformTable(names, 1, 1);
-  auto message = [](const TableData& t) {
+  auto message = [](const ObservationTable& t) {
     try {
       EncodeTable(t);
     } catch (const InputError& e) {
@@ -178,28 +203,26 @@ TEST(TableFormatTest, WriterRefusesTablesTheReaderWouldRefuse) {
     }
     return std::string();
   };
-  TableData bad = table;
-  bad.probabilities[0] = std::nanf("");
-  EXPECT_NE(message(bad).find("expected finite and >= 0"), std::string::npos);
-  bad = table;
-  bad.probabilities[0] = 0.6f;
-  EXPECT_NE(message(bad).find("row sums to"), std::string::npos);
-  bad = table;
-  bad.type_names[1] = "a";
-  EXPECT_NE(message(bad).find("repeats"), std::string::npos);
-  bad = table;
-  bad.provenance["Bad Key"] = "x";
+  EXPECT_NE(message(ObservationTable({"a", "a"}, 1, 1)).find("repeats"), std::string::npos);
+  EXPECT_NE(message(ObservationTable({"a", "b c"}, 1, 1)).find("outside [A-Za-z0-9_.-]"),
+            std::string::npos);
+  EXPECT_NE(message(ObservationTable({"a"}, 361, 1)).find("theta_levels: 361"), std::string::npos);
+  EXPECT_NE(message(ObservationTable({"a"}, 1, 101)).find("whole_levels: 101"), std::string::npos);
+  EXPECT_NE(message(ObservationTable({"a"}, {CellScheme::kRegions}, 1, 10, 11)).find("region_levels: 11"),
+            std::string::npos);
+  ObservationTable bad({"a", "b"}, 1, 1);
+  bad.provenance()["Bad Key"] = "x";
   EXPECT_NE(message(bad).find("outside [a-z0-9_.]"), std::string::npos);
-  bad = table;
-  bad.counts.pop_back();
-  EXPECT_NE(message(bad).find("counts: 1 values, expected 2"), std::string::npos);
-  EXPECT_THROW(UniformTable(names, 0, 1), InputError);
-  EXPECT_THROW(UniformTable(names, 1, 101), InputError);
+  // Rows are checked where they are set: a row without its "not seen" entry,
+  // or one that sums to 1 only without it, never gets into a table.
+  EXPECT_THROW(bad.SetRow(0, 0, 0, {0.5f, 0.5f}), InputError);
+  EXPECT_THROW(bad.SetRow(0, 0, 0, {0.5f, 0.5f, 0.25f}), InputError);
+  EXPECT_THROW(bad.SetRow(0, 0, 0, {std::nanf(""), 0.5f, 0.5f}), InputError);
 }
 
 TEST(TableFormatTest, FileWrittenAtomicallyIsReadBack) {
   const std::string path = testing::TempDir() + "table_format_test_" + std::to_string(::getpid()) + ".ptab";
-  const TableData table = SyntheticTable(core::Catalog::Default(), core::Shelf{});
+  const ObservationTable table = CatalogTable();
   WriteTableFile(path, table);
   ExpectSameTable(table, planner::ReadObservationTable(path));
   std::ifstream in(path, std::ios::binary);

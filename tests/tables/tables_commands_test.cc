@@ -34,14 +34,18 @@ TEST(TablesCommandsTest, SyntheticShowJsonCompareAndPng) {
   EXPECT_EQ(j["num_types"], 6);
   EXPECT_EQ(j["type_names"][1], "yellow_blue");
   EXPECT_EQ(j["provenance"]["kind"], "synthetic");
-  ASSERT_EQ(j["probabilities"].size(), 6u);
+  EXPECT_EQ(j["format_version"], "2.0");
+  ASSERT_EQ(j["types"].size(), 6u);
+  EXPECT_EQ(j["types"][0]["cell_scheme"], "whole");  // the synthetic table's cells
+  ASSERT_EQ(j["types"][0]["cell_labels"].size(), 10u);
+  EXPECT_EQ(j["types"][0]["cell_labels"][3], "o3");
   ASSERT_EQ(j["probabilities"][0].size(), 10u);
   ASSERT_EQ(j["probabilities"][0][7].size(), 10u);
-  ASSERT_EQ(j["probabilities"][0][7][3].size(), 6u);
-  // Every cell equals the file's float: pink_blue seen on its blue half.
-  for (int u = 0; u < 6; ++u) {
-    EXPECT_EQ(j["probabilities"][0][7][3][u].get<double>(), table.Probability(0, 7, 3, u));
-  }
+  const nlohmann::json& row = j["probabilities"][0][7][3];
+  ASSERT_EQ(row.size(), 6u);
+  // Every entry equals the file's float: pink_blue seen on its blue half.
+  for (int u = 0; u < 6; ++u) EXPECT_EQ(row[u].get<double>(), table.Probability(0, 7, 3, u));
+  EXPECT_EQ(j["not_seen"][0][7][3].get<double>(), table.NotSeenProbability(0, 7, 3));
   EXPECT_EQ(j["counts"][5][9][9], 0);
 
   const Result same = RunActsee("tables compare --json " + a + " " + a);

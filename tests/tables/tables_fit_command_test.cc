@@ -1,6 +1,8 @@
 // `actsee tables fit` on a real HDF5 calibration file and a real saved SVM:
 // the table's provenance names both, the same inputs and seed give the same
-// bytes, and the SVM's training set is refused (same file or same content).
+// bytes, the dataset's missed objects become P(not seen), and the SVM's
+// training set and a dataset without the per-region labels (format 1) are
+// refused.
 #include <unistd.h>
 #include <algorithm>
 #include <cstdio>
@@ -11,6 +13,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <hdf5.h>
 
 #include "tests/support/dataset_builder.h"
 #include "tests/support/run_actsee.h"
@@ -107,6 +110,58 @@ TEST_F(TablesFitCommandTest, RefusesTheSvmsTrainingSet) {
       RunActsee("tables fit --data " + copy + " --models " + models_ + " --out " + out);
   EXPECT_EQ(copied.exit_code, 1);
   EXPECT_NE(copied.out.find("equals the SVM's training data"), std::string::npos) << copied.out;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(TablesFitCommandTest, LearnsNotSeenFromTheMissedObjects) {
+  auto calib = actsee::testing::Synthetic(1500, 2, /*noise=*/0.9);
+  actsee::datagen::Dataset d = actsee::testing::DatasetOf(calib, 2);
+  // 200 orange_blocks (type 2) at theta 4, cell 2 that no cluster showed.
+  actsee::datagen::MissedTable& m = d.missed;
+  for (int i = 0; i < 200; ++i) {
+    m.scene_id.push_back(i % 100);
+    m.type.push_back(2);
+    m.theta_level.push_back(4);
+    m.cell.push_back(2);
+    m.occlusion_ratio.push_back(0.25f);
+    m.region_ratio.push_back(0.25f);
+    m.region_ratio.push_back(0.25f);
+    m.visib_fract.push_back(0.0f);
+    m.px_count_visib.push_back(0);
+  }
+  const std::string data = (dir_ / "missed.h5").string(), out = (dir_ / "m.ptab").string();
+  actsee::datagen::WriteDataset(data, d);
+  const Result r = RunActsee("tables fit --no-cross-validation --data " + data + " --models " +
+                             models_ + " --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("200 missed objects"), std::string::npos) << r.out;
+  const actsee::planner::ObservationTable table = actsee::planner::ReadObservationTable(out);
+  EXPECT_EQ(table.provenance().at("calibration.missed_objects"), "200");
+  // About 6 clusters against 200 misses in that row; none elsewhere.
+  EXPECT_GT(table.NotSeenProbability(2, 4, 2), 0.5);
+  EXPECT_LT(table.NotSeenProbability(3, 4, 2), 0.05);
+  EXPECT_LT(table.NotSeenProbability(2, 9, 0), 0.2);
+  // The two-tone boxes get region cells, the others whole-object levels.
+  EXPECT_EQ(table.cells(0), 16);
+  EXPECT_EQ(table.cells(2), 10);
+}
+
+TEST_F(TablesFitCommandTest, RefusesADatasetWithoutThePerRegionLabels) {
+  const std::string old = (dir_ / "old.h5").string(), out = (dir_ / "o.ptab").string();
+  fs::copy_file(calib_path_, old);
+  const hid_t f = H5Fopen(old.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  const hid_t a = H5Aopen(f, "format_version", H5P_DEFAULT);
+  const std::int64_t v = 1;
+  H5Awrite(a, H5T_NATIVE_INT64, &v);
+  H5Aclose(a);
+  H5Fclose(f);
+  const Result r = RunActsee("tables fit --data " + old + " --models " + models_ + " --out " + out);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  EXPECT_NE(r.out.find(old), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("per-region occlusion labels"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("regenerate it with `actsee datagen`"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(out));
 }
 
