@@ -169,7 +169,7 @@ void RunCoverage(const CoverageArgs& a) {
   const datagen::Dataset d = datagen::ReadDataset(a.data_path);
   const core::Catalog catalog = a.world.LoadCatalog();
   const core::Shelf shelf = a.world.LoadShelf();
-  const datagen::CoverageReport r = datagen::Coverage(d, catalog, shelf);
+  const datagen::CoverageReport r = datagen::Coverage(d, catalog, shelf, a.world.LoadCamera());
   if (!a.json) {
     std::cout << a.data_path << ": " << d.scenes.rows() << " scenes\n"
               << datagen::CoverageText(r, a.min_count);
@@ -283,7 +283,7 @@ void AddDatagenCommands(CLI::App& app) {
   cov->add_option("--min", cov_args->min_count, "cells under this count are listed")
       ->check(CLI::NonNegativeNumber);
   cov->add_flag("--json", cov_args->json, "print one JSON object on stdout");
-  cov_args->world.AddTo(*cov);
+  AddWorld(*cov, cov_args->world);
   cov->callback([cov_args] { RunCoverage(*cov_args); });
 
   cmd->callback([cmd, args] {

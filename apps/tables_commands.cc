@@ -231,6 +231,7 @@ void RunFit(const FitArgs& args) {
   }
   const core::Catalog catalog = args.world.LoadCatalog();
   const core::Shelf shelf = args.world.LoadShelf();
+  tables::CheckRegionCellsCamera(data, catalog);
   if (model.type_names != catalog.Names()) {
     throw InputError(fmt::format("{}: the model's types are not the catalog's", args.models_dir));
   }

@@ -1,9 +1,10 @@
 // What the observation table is conditioned on besides type and orientation
-// (issue 13 part 2): eq. 2 computed per colour region of a two-colour type,
-// so that "the distinguishing region is hidden" and "the common region is
-// hidden" are different observation cells, and the discretisation of the
-// occlusion into those cells, shared by datagen's labels, the fit and the
-// planner's model (docs/decisions.md, "Observation cells").
+// (issue 13 part 2): the occlusion of each colour region of a two-colour
+// type as the camera sees it, so that "the distinguishing region is hidden"
+// and "the common region is hidden" are different observation cells, and
+// the discretisation of the occlusion into those cells, shared by datagen's
+// labels, the fit and the planner's model (docs/decisions-tables.md,
+// "Observation cells" and "Region cells through the camera").
 #pragma once
 
 #include <array>
@@ -13,6 +14,7 @@
 
 #include <Eigen/Core>
 
+#include "core/camera.h"
 #include "core/catalog.h"
 #include "core/occlusion.h"
 #include "core/scene.h"
@@ -63,15 +65,39 @@ std::string CellLabel(CellScheme scheme, int cell, int region_levels = kRegionLe
 std::array<BackPlaneRect, 2> RegionRects(const ObjectType& type, const Eigen::Vector2d& centre_cm,
                                          double theta_rad);
 
-// Occlusion ratio of regions[which] of the object rects[self]: the union of
-// its intersections with the rectangles in front of it (rects[k], k !=
-// self, and the object's own other region when that is in front, i.e. the
-// self-occlusion of a turned object) over its own area.
+// Occlusion ratio of regions[which] of the object rects[self] as `camera`
+// sees it: every rectangle (the region's, the object's other region's, each
+// other object's) stands for a plane facing the camera at its depth x; each
+// is projected through the camera's pinhole (for a level camera looking
+// along -x, as the default, its image is a rectangle; otherwise the
+// bounding rectangle of its projected corners is used), and the ratio is the
+// part of the region's image covered by the images of the rectangles in
+// front of it (rects[k], k != self, and the object's own other region when
+// that is in front: the self-occlusion of a turned object), over the
+// region's image. Unlike eq. 2's orthographic back plane, the camera sees
+// past an occluder's edge and over a shorter one, and sees the side of a
+// turned box's back half from off its axis. A region with a corner behind
+// the camera counts as not occluded (0).
+double RegionOcclusionRatio(const Camera& camera, const std::vector<BackPlaneRect>& rects,
+                            int self, const std::array<BackPlaneRect, 2>& regions, int which);
+// The same through the reference camera, core::Camera{} (configs/camera.yaml):
+// the planner's model, which has no camera of its own yet, computes its
+// region cells with it, so a table whose region cells are to mean the same
+// to the planner must be fitted on data rendered by that camera
+// (IsReferenceView; `tables fit` checks it).
 double RegionOcclusionRatio(const std::vector<BackPlaneRect>& rects, int self,
                             const std::array<BackPlaneRect, 2>& regions, int which);
 
-// Every object's occlusion in the scene's order (regions computed for
-// kRegions types only).
+// True when `camera` has the reference camera's pose (position, yaw and
+// pitch within 1e-9): the intrinsics change no ratio.
+bool IsReferenceView(const Camera& camera);
+
+// Every object's occlusion in the scene's order: the whole object's eq. 2
+// ratio (the back plane, as the paper), and for kRegions types each colour
+// region's ratio through `camera` (RegionOcclusionRatio).
+std::vector<RegionOcclusion> RegionOcclusions(const Scene& scene, const Catalog& catalog,
+                                              const Shelf& shelf, const Camera& camera);
+// Through the reference camera.
 std::vector<RegionOcclusion> RegionOcclusions(const Scene& scene, const Catalog& catalog,
                                               const Shelf& shelf);
 

@@ -3,7 +3,7 @@
 // 2) cannot exceed min(1, h_max / h). A colour region can also be hidden by
 // the object's own other half (of its own height), so every region cell is
 // reachable, except below the level its own other half hides it to at a
-// given orientation (self-occlusion).
+// given orientation wherever it stands (self-occlusion, through the camera).
 #include "datagen/coverage.h"
 
 #include <algorithm>
@@ -20,17 +20,25 @@ namespace {
 
 // A two-colour type turned by theta hides part of one region behind the
 // other by itself: a region can never be less hidden than it is with the
-// object alone on the shelf, so the cells below that level are impossible.
-void MarkSelfOccluded(const core::Catalog& catalog, const core::Shelf& shelf, int t,
-                      CoverageReport* r) {
+// object alone on the shelf. Through the camera that depends on where the
+// object stands, so a cell is impossible at a theta level when it lies below
+// the least self-occlusion over every grid cell of the shelf.
+void MarkSelfOccluded(const core::Catalog& catalog, const core::Shelf& shelf,
+                      const core::Camera& camera, int t, CoverageReport* r) {
   const core::ObjectType& type = catalog.type(t);
-  const core::BackPlaneRect alone = {0.0, 0.0, 0.0, 0.0};  // no other object
+  const std::vector<core::BackPlaneRect> alone{core::BackPlaneRect{}};  // no other object
   for (int k = 0; k < r->theta_levels; ++k) {
-    const auto regions = core::RegionRects(type, Eigen::Vector2d(0.0, 0.0), shelf.ThetaRad(k));
-    std::array<int, 2> least{};
-    for (int h = 0; h < 2; ++h) {
-      least[h] = core::LevelOf(core::RegionOcclusionRatio({alone}, 0, regions, h),
-                               core::kRegionLevels);
+    std::array<int, 2> least{core::kRegionLevels - 1, core::kRegionLevels - 1};
+    for (int i = 0; i < shelf.cells_x; ++i) {
+      for (int j = 0; j < shelf.cells_y; ++j) {
+        const Eigen::Vector2d centre(shelf.CellCentreXCm(i), shelf.CellCentreYCm(j));
+        const auto regions = core::RegionRects(type, centre, shelf.ThetaRad(k));
+        for (int h = 0; h < 2; ++h) {
+          least[h] = std::min(least[h], core::LevelOf(core::RegionOcclusionRatio(
+                                                          camera, alone, 0, regions, h),
+                                                      core::kRegionLevels));
+        }
+      }
     }
     for (int c = 0; c < r->cells[t]; ++c) {
       const std::array<int, 2> levels = core::CellLevels(r->schemes[t], c);
@@ -39,18 +47,19 @@ void MarkSelfOccluded(const core::Catalog& catalog, const core::Shelf& shelf, in
         std::ostringstream why;
         why << "at theta level " << k << " the object's own other half hides its "
             << (h == 0 ? "negative_y" : "positive_y") << " region to level " << least[h]
-            << " at least";
+            << " at least, wherever it stands";
         r->impossible[r->Index(t, k, c)] = why.str();
       }
     }
   }
 }
 
-void MarkImpossible(const core::Catalog& catalog, const core::Shelf& shelf, CoverageReport* r) {
+void MarkImpossible(const core::Catalog& catalog, const core::Shelf& shelf,
+                    const core::Camera& camera, CoverageReport* r) {
   double tallest = 0.0;
   for (const core::ObjectType& t : catalog.types()) tallest = std::max(tallest, t.height_cm);
   for (int t = 0; t < catalog.size(); ++t) {
-    if (r->schemes[t] == core::CellScheme::kRegions) MarkSelfOccluded(catalog, shelf, t, r);
+    if (r->schemes[t] == core::CellScheme::kRegions) MarkSelfOccluded(catalog, shelf, camera, t, r);
     if (r->schemes[t] != core::CellScheme::kWhole) continue;
     const double h = catalog.type(t).height_cm;
     const double max_ratio = std::min(1.0, tallest / h);
@@ -100,7 +109,8 @@ int CoverageReport::MinReachableCount() const {
   return std::max(m, 0);
 }
 
-CoverageReport Coverage(const Dataset& d, const core::Catalog& catalog, const core::Shelf& shelf) {
+CoverageReport Coverage(const Dataset& d, const core::Catalog& catalog, const core::Shelf& shelf,
+                        const core::Camera& camera) {
   const int theta_levels = shelf.theta_levels;
   if (d.type_names != catalog.Names()) {
     throw InputError(d.path + ": /@type_names: the dataset's types differ from the catalog's");
@@ -118,7 +128,7 @@ CoverageReport Coverage(const Dataset& d, const core::Catalog& catalog, const co
   r.counts.assign(static_cast<std::size_t>(rows), 0);
   r.missed.assign(r.counts.size(), 0);
   r.impossible.assign(r.counts.size(), "");
-  MarkImpossible(catalog, shelf, &r);
+  MarkImpossible(catalog, shelf, camera, &r);
   const ClusterTable& c = d.clusters;
   for (std::size_t i = 0; i < c.rows(); ++i) {
     if (c.merged[i]) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/camera.h"
 #include "core/catalog.h"
 #include "core/region_occlusion.h"
 #include "core/shelf.h"
@@ -34,10 +35,12 @@ struct CoverageReport {
   int Samples(int i) const { return counts[i] + missed[i]; }
 };
 
+// `camera` is the one the dataset was rendered with: it decides how much of
+// a two-tone box its own other half can hide (the impossible region cells).
 // @throws InputError when the dataset's type names differ from the catalog's
 // or a theta level or cell is outside the table.
 CoverageReport Coverage(const Dataset& dataset, const core::Catalog& catalog,
-                        const core::Shelf& shelf);
+                        const core::Shelf& shelf, const core::Camera& camera);
 
 // A person's summary: totals, the least covered cells, the impossible ones.
 std::string CoverageText(const CoverageReport& report, int min_count);

@@ -49,7 +49,8 @@ void SceneGenerator::Process(const core::Scene& scene, std::mt19937_64& rng, Sce
   ApplySensorModel(config_.sensor, renderer_.camera(), renderer_.roi(), rng, &out->frame);
   segmenter_.Segment(out->frame, &out->segmentation);
   out->occlusion_ratios = core::OcclusionRatios(scene, renderer_.catalog(), renderer_.shelf());
-  out->region_occlusions = core::RegionOcclusions(scene, renderer_.catalog(), renderer_.shelf());
+  out->region_occlusions = core::RegionOcclusions(scene, renderer_.catalog(), renderer_.shelf(),
+                                                 renderer_.camera());
 
   // Match each cluster to the object holding most of its pixels.
   const int n = static_cast<int>(scene.objects.size());

@@ -157,6 +157,7 @@ Stage TablesStage(const Context& c) {
   s.run = [&c](const StageContext& sc) {
     const std::string path = Join(Dir(c, "data/calibration"), "calibration.h5");
     const datagen::Dataset d = datagen::ReadDataset(path);
+    tables::CheckRegionCellsCamera(d, c.world.catalog);
     const models::ColourSvm svm = models::ColourSvm::Load(Dir(c, "models"), d.clusters.spec);
     sc.progress(0.05, "SVM over the calibration set");
     const std::vector<double> p = svm.PredictProba(d.clusters);
@@ -177,7 +178,7 @@ Stage TablesStage(const Context& c) {
     tables::WriteTableFile(Join(sc.out_dir, "table.ptab"), table);
     tables::WriteTablePicture(Join(sc.out_dir, "table.png"), table);
     // Does the calibration set fill the cells the table fits? (issue 14)
-    const datagen::CoverageReport coverage = datagen::Coverage(d, c.world.catalog, c.world.shelf);
+    const datagen::CoverageReport coverage = datagen::Coverage(d, c.world.catalog, c.world.shelf, c.world.camera);
     WriteFileAtomically(Join(sc.out_dir, "coverage.txt"), datagen::CoverageText(coverage, kMinCellSamples));
     const int thin = coverage.CellsBelow(kMinCellSamples);
     const std::string verdict =

@@ -6,11 +6,54 @@
 #include <sstream>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
+#include "core/camera.h"
 #include "core/error.h"
+#include "core/region_occlusion.h"
 #include "core/fnv1a.h"
 
 namespace actsee::tables {
+
+void CheckRegionCellsCamera(const datagen::Dataset& calibration, const core::Catalog& catalog) {
+  bool regions = false;
+  for (const core::ObjectType& t : catalog.types()) {
+    regions = regions || core::CellSchemeOf(t) == core::CellScheme::kRegions;
+  }
+  if (!regions) return;
+  const nlohmann::json j = nlohmann::json::parse(calibration.camera_json, nullptr, false);
+  core::Camera camera;
+  auto number = [&](const nlohmann::json& v, double* out) {
+    if (!v.is_number()) {
+      throw InputError(fmt::format("{}: /@camera_json: expected numbers for the camera's pose",
+                                   calibration.path));
+    }
+    *out = v.get<double>();
+  };
+  if (j.is_discarded() || !j.is_object()) {
+    throw InputError(fmt::format("{}: /@camera_json: not a JSON object", calibration.path));
+  }
+  if (j.contains("position_cm")) {
+    const nlohmann::json& p = j["position_cm"];
+    if (!p.is_array() || p.size() != 3) {
+      throw InputError(fmt::format("{}: /@camera_json: position_cm: expected 3 numbers",
+                                   calibration.path));
+    }
+    for (int i = 0; i < 3; ++i) number(p[i], &camera.position_cm[i]);
+  }
+  if (j.contains("yaw_deg")) number(j["yaw_deg"], &camera.yaw_deg);
+  if (j.contains("pitch_deg")) number(j["pitch_deg"], &camera.pitch_deg);
+  if (core::IsReferenceView(camera)) return;
+  const core::Camera reference;
+  throw InputError(fmt::format(
+      "{}: /@camera_json: rendered by a camera at ({}, {}, {}) cm, yaw {}, pitch {}; the "
+      "two-tone types' region cells are defined through the reference camera at ({}, {}, {}) "
+      "cm, yaw {}, pitch {} (configs/camera.yaml), which the planner's model uses: regenerate "
+      "the calibration set with that camera",
+      calibration.path, camera.position_cm.x(), camera.position_cm.y(), camera.position_cm.z(),
+      camera.yaw_deg, camera.pitch_deg, reference.position_cm.x(), reference.position_cm.y(),
+      reference.position_cm.z(), reference.yaw_deg, reference.pitch_deg));
+}
 
 void CheckNotTrainingData(const datagen::Dataset& calibration,
                           const models::ModelProvenance& model) {

@@ -1,6 +1,7 @@
 // The bridge from a calibration dataset and the colour SVM to the plain
-// clusters the estimation takes (tables/soft_counts.h), with the guard that
-// keeps the SVM's own training data out of its calibration (issue 5).
+// clusters the estimation takes (tables/soft_counts.h), with the guards that
+// keep the SVM's own training data out of its calibration (issue 5) and a
+// dataset of another camera's region cells out of the table (issue 13).
 #pragma once
 
 #include <string>
@@ -17,6 +18,14 @@ namespace actsee::tables {
 // set: the same file (after resolving the paths), or the same content hash.
 void CheckNotTrainingData(const datagen::Dataset& calibration,
                           const models::ModelProvenance& model);
+
+// @throws InputError naming the file and /@camera_json when the catalog has
+// a two-colour type and the dataset was rendered by a camera whose pose is
+// not the reference camera's (core::IsReferenceView): its region cells
+// would mean another view to the planner's model, which computes them
+// through the reference camera. Keys the JSON leaves out take the reference
+// values. Single-colour catalogs pass (their cells are eq. 2's, camera-free).
+void CheckRegionCellsCamera(const datagen::Dataset& calibration, const core::Catalog& catalog);
 
 // One sample per cluster row, with the SVM's probabilities of that row
 // (row-major [rows][num_types], as ColourSvm::PredictProba returns them) and

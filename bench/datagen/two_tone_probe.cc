@@ -1,8 +1,10 @@
 // What the camera shows of the two-tone objects (pink_blue, yellow_blue):
 // for every such object in seeded default-config scenes, the pixels of its
 // non-blue half that are visible in the rendered frame and that are kept in
-// its segmented cluster, by model occlusion level (eq. 2) and by theta
-// level. The pink_blue / yellow_blue confusion the planner models needs
+// its segmented cluster, by model occlusion level (eq. 2), by theta level,
+// and by the level of the non-blue region's own occlusion (the table's
+// region cells, core/region_occlusion.h) through the camera and on eq. 2's
+// orthographic back plane (a camera 1e7 cm away). The pink_blue / yellow_blue confusion the planner models needs
 // clusters that hold (almost) no pixel of the non-blue half; this prints how
 // often the chosen camera gives them. Prints one JSON object.
 // Usage: two_tone_probe [scenes=2000] [seed=3] [camera.yaml]
@@ -15,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/occlusion.h"
+#include "core/region_occlusion.h"
 #include "core/yaml/world_files.h"
 #include "datagen/generator.h"
 
@@ -59,11 +62,17 @@ int main(int argc, char** argv) {
   dg::SceneGenerator gen(renderer, config);
   std::array<std::array<Group, 10>, 2> by_level{};  // [pink_blue, yellow_blue][level]
   std::array<std::array<Group, 10>, 2> by_theta_low{}, by_theta_high{};  // levels 0-3, 6-9
+  // [type][region level of the non-blue (negative_y) half]
+  std::array<std::array<Group, actsee::core::kRegionLevels>, 2> by_region_camera{}, by_region_back_plane{};
+  actsee::core::Camera far = world.camera;
+  far.position_cm = {1e7, world.camera.position_cm.y(), world.camera.position_cm.z()};
   dg::SceneSample s;
   for (int id = 0; id < n; ++id) {
     gen.Generate(seed, id, &s);
     const int objects = static_cast<int>(s.scene.objects.size());
     const int w = s.frame.width;
+    const std::vector<actsee::core::RegionOcclusion> back_plane =
+        actsee::core::RegionOcclusions(s.scene, world.catalog, world.shelf, far);
     for (int k = 0; k < objects; ++k) {
       const int type = s.scene.objects[k].type;
       if (type > 1) continue;
@@ -101,6 +110,9 @@ int main(int argc, char** argv) {
         g.blue_only_5 += share < 0.05;
       };
       add(by_level[type][level]);
+      using actsee::core::LevelOf, actsee::core::kRegionLevels;
+      add(by_region_camera[type][LevelOf(s.region_occlusions[k].region[0], kRegionLevels)]);
+      add(by_region_back_plane[type][LevelOf(back_plane[k].region[0], kRegionLevels)]);
       if (level <= 3) add(by_theta_low[type][theta]);
       if (level >= 6) add(by_theta_high[type][theta]);
     }
@@ -119,7 +131,15 @@ int main(int argc, char** argv) {
       low.push_back(by_theta_low[t][k].Json());
       high.push_back(by_theta_high[t][k].Json());
     }
-    out[names[t]] = {{"by_occlusion_level", levels},
+    nlohmann::ordered_json camera = nlohmann::ordered_json::array();
+    nlohmann::ordered_json plane = nlohmann::ordered_json::array();
+    for (int l = 0; l < actsee::core::kRegionLevels; ++l) {
+      camera.push_back(by_region_camera[t][l].Json());
+      plane.push_back(by_region_back_plane[t][l].Json());
+    }
+    out[names[t]] = {{"by_non_blue_region_level_camera", camera},
+                     {"by_non_blue_region_level_back_plane", plane},
+                     {"by_occlusion_level", levels},
                      {"by_theta_level_at_levels_0_3", low},
                      {"by_theta_level_at_levels_6_9", high}};
   }

@@ -379,7 +379,7 @@ TEST(Coverage, CountsClustersAndMissedObjectsPerCellAndKnowsSelfOcclusion) {
   d.missed = MissedTable{};
   std::mt19937_64 rng(1);
   AddMissed(&d.missed, 5, 0, rng);  // type 0, theta 0, cell 0
-  const CoverageReport r = Coverage(d, catalog, shelf);
+  const CoverageReport r = Coverage(d, catalog, shelf, core::Camera{});
   EXPECT_EQ(r.cells[0], 16);
   EXPECT_EQ(r.cells[2], 10);
   EXPECT_EQ(r.counts[r.Index(0, 7, 12)], 1);
@@ -392,7 +392,7 @@ TEST(Coverage, CountsClustersAndMissedObjectsPerCellAndKnowsSelfOcclusion) {
   EXPECT_TRUE(r.impossible[r.Index(0, 0, 0)].empty());
   EXPECT_TRUE(r.impossible[r.Index(2, 3, 0)].empty());
   c.cell = {16};
-  EXPECT_THROW(Coverage(d, catalog, shelf), InputError);
+  EXPECT_THROW(Coverage(d, catalog, shelf, core::Camera{}), InputError);
 }
 
 TEST(Dataset, RejectsTypeOutsideTheCatalog) {

@@ -54,7 +54,7 @@ TEST(DatasetCoverage, EveryCellHoldsTwentyClustersAtTwentyThousandScenes) {
   run.threads = 2;
   Dataset d = GenerateDataset(world, config, run);
   d.path = "seed 7";
-  const CoverageReport r = Coverage(d, world.catalog, world.shelf);
+  const CoverageReport r = Coverage(d, world.catalog, world.shelf, world.camera);
   std::cout << CoverageText(r, 20);
   // Every whole-object cell holds 20. The two-tone boxes' 4 x 4 region cells
   // (issue 13) do not all: the sampler aims at whole levels, and how many

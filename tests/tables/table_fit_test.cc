@@ -15,6 +15,7 @@
 
 #include "core/catalog.h"
 #include "core/error.h"
+#include "core/region_occlusion.h"
 #include "core/shelf.h"
 #include "tables/estimate_table.h"
 #include "tables/calibration_input.h"
@@ -334,6 +335,37 @@ TEST(TableFitTest, EstimateWithoutCrossValidationTiesTheCylindersWhenAsked) {
     }
   }
   EXPECT_TRUE(block_varies);
+}
+
+TEST(CalibrationInput, RefusesRegionCellsOfAnotherCameraNamingTheFileAndField) {
+  const core::Catalog catalog = core::Catalog::Default();  // two-tone boxes: region cells
+  datagen::Dataset d;
+  d.path = "calib.h5";
+  d.camera_json = "{}";  // what the file leaves out is the reference camera's
+  EXPECT_NO_THROW(CheckRegionCellsCamera(d, catalog));
+  d.camera_json = R"({"fx": 600, "position_cm": [84, 17, 12], "yaw_deg": 180, "pitch_deg": 0})";
+  EXPECT_NO_THROW(CheckRegionCellsCamera(d, catalog));  // intrinsics change no ratio
+  d.camera_json = R"({"position_cm": [84, 17, 25], "pitch_deg": 12})";
+  try {
+    CheckRegionCellsCamera(d, catalog);
+    ADD_FAILURE() << "another camera's region cells were accepted";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("calib.h5: /@camera_json"), std::string::npos) << m;
+    EXPECT_NE(m.find("(84, 17, 25) cm, yaw 180, pitch 12"), std::string::npos) << m;
+    EXPECT_NE(m.find("regenerate"), std::string::npos) << m;
+  }
+  d.camera_json = R"({"position_cm": [84, 17]})";
+  EXPECT_THROW(CheckRegionCellsCamera(d, catalog), InputError);
+  d.camera_json = "not json";
+  EXPECT_THROW(CheckRegionCellsCamera(d, catalog), InputError);
+  // A catalog without two-colour types has no region cells to mismatch.
+  std::vector<core::ObjectType> single;
+  for (const core::ObjectType& t : catalog.types()) {
+    if (core::CellSchemeOf(t) == core::CellScheme::kWhole) single.push_back(t);
+  }
+  d.camera_json = R"({"position_cm": [84, 17, 25], "pitch_deg": 12})";
+  EXPECT_NO_THROW(CheckRegionCellsCamera(d, core::Catalog(single)));
 }
 
 }  // namespace
