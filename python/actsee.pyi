@@ -130,8 +130,8 @@ def plan(table: Union[Table, _Path], scenario: _Path, planner: str = ..., *, run
          camera: Optional[_Path] = ...) -> Dict[str, Any]: ...
 
 def load_dataset(path: _Path) -> Dict[str, Any]:
-    """An actsee dataset through datagen's checked reader: 'clusters' and 'scenes' (dicts of numpy
-    arrays named as in the file), 'feature_spec', 'type_names' and the file's provenance."""
+    """An actsee dataset through datagen's checked reader: 'clusters', 'scenes' and 'missed' (dicts
+    of numpy arrays named as in the file), 'feature_spec', 'type_names' and the file's provenance."""
     ...
 
 def confusion(data: _Path, models: _Path, out: _Path, *, bootstrap: int = ..., seed: int = ...,

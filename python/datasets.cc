@@ -43,6 +43,8 @@ py::dict ClusterColumns(const datagen::ClusterTable& c) {
   d["theta_level"] = Column(c.theta_level, n);
   d["occlusion_level"] = Column(c.occlusion_level, n);
   d["occlusion_ratio"] = Column(c.occlusion_ratio, n);
+  d["cell"] = Column(c.cell, n);
+  d["region_ratio"] = Column(c.region_ratio, n, 2);
   d["x_cm"] = Column(c.x_cm, n);
   d["y_cm"] = Column(c.y_cm, n);
   d["visib_fract"] = Column(c.visib_fract, n);
@@ -53,6 +55,21 @@ py::dict ClusterColumns(const datagen::ClusterTable& c) {
   d["histogram"] = Column(c.histogram, n, static_cast<std::size_t>(c.spec.histogram_size()));
   d["occupancy"] = Column(c.occupancy, n, static_cast<std::size_t>(c.spec.occupancy_size()));
   d["geometry"] = Column(c.geometry, n, static_cast<std::size_t>(c.spec.geometry_dims));
+  return d;
+}
+
+// The /missed columns (objects no cluster matched), named as in the file.
+py::dict MissedColumns(const datagen::MissedTable& m) {
+  const std::size_t n = m.rows();
+  py::dict d;
+  d["scene_id"] = Column(m.scene_id, n);
+  d["type"] = Column(m.type, n);
+  d["theta_level"] = Column(m.theta_level, n);
+  d["cell"] = Column(m.cell, n);
+  d["occlusion_ratio"] = Column(m.occlusion_ratio, n);
+  d["region_ratio"] = Column(m.region_ratio, n, 2);
+  d["visib_fract"] = Column(m.visib_fract, n);
+  d["px_count_visib"] = Column(m.px_count_visib, n);
   return d;
 }
 
@@ -79,6 +96,7 @@ py::dict LoadDataset(const py::object& path) {
   out["path"] = data.path;
   out["clusters"] = ClusterColumns(data.clusters);
   out["scenes"] = SceneColumns(data.scenes);
+  out["missed"] = MissedColumns(data.missed);
   out["feature_spec"] = FeatureSpecDict(data.clusters.spec);
   out["type_names"] = data.type_names;
   out["content_hash"] = data.content_hash;
@@ -103,9 +121,10 @@ void BindDatasets(py::module_& m) {
   m.def("load_dataset", &LoadDataset, py::arg("path"),
         "Reads an actsee dataset (HDF5, docs/dataset.md) through datagen's checked reader: every\n"
         "attribute, shape and value range and the content hash are checked, and a bad file raises\n"
-        "actsee.Error with the command line's message. Returns a dict: 'clusters' and 'scenes' hold\n"
-        "the columns as numpy arrays named as in the file ('type', 'theta_level', 'occlusion_level',\n"
-        "..., 'histogram' [rows, H*S*V], 'occupancy' [rows, nx*ny*nz], 'geometry' [rows, dims]);\n"
+        "actsee.Error with the command line's message. Returns a dict: 'clusters', 'scenes' and\n"
+        "'missed' (objects no cluster matched) hold the columns as numpy arrays named as in the file\n"
+        "('type', 'theta_level', 'occlusion_level', 'cell', 'region_ratio' [rows, 2], ...,\n"
+        "'histogram' [rows, H*S*V], 'occupancy' [rows, nx*ny*nz], 'geometry' [rows, dims]);\n"
         "'feature_spec' (a dict), 'type_names' (what 'type' indexes) and the file's provenance\n"
         "attributes ('content_hash', 'seed', 'tool_version', 'config_yaml', 'catalog_json', ...).");
 }

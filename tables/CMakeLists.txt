@@ -17,6 +17,6 @@ actsee_add_library(tables SOURCES
 target_include_directories(actsee_tables SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 if(ACTSEE_INSTALL)
-  actsee_install_component(tables TARGETS actsee_tables HEADER_DIRS tables REQUIRES core datagen models
+  actsee_install_component(tables TARGETS actsee_tables HEADER_DIRS tables REQUIRES core planner datagen models
     DEPENDENCIES Ceres fmt "OpenCV COMPONENTS core imgproc imgcodecs")
 endif()

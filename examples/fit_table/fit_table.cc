@@ -14,6 +14,7 @@
 #include "core/occlusion.h"
 #include "core/shelf.h"
 #include "datagen/dataset.h"
+#include "datagen/generator.h"
 #include "planner/table_reader.h"
 #include "tables/calibration_input.h"
 #include "tables/estimate_table.h"
@@ -28,14 +29,19 @@ int Run(const std::string& data_path, const std::string& out_path) {
   if (types == 0) throw InputError(data_path + ": type_names: the file names no types");
   std::vector<double> oracle(data.clusters.rows() * static_cast<std::size_t>(types), 0.0);
   for (std::size_t r = 0; r < data.clusters.rows(); ++r) oracle[r * types + data.clusters.type[r]] = 1.0;
+  // The clusters with their observation cells, then the objects no cluster
+  // showed ("not seen"), fitted over the cells of the catalog the data was
+  // made with (format 2: per-region cells for two-colour types).
   const std::vector<tables::CalibrationCluster> clusters =
-      tables::ClustersFromDataset(data.clusters, oracle, types);
+      tables::ClustersFromDataset(data.clusters, oracle, types, data.missed);
+  const core::Catalog catalog = datagen::CatalogFromJson(data.catalog_json);
 
   tables::EstimateOptions options;
   options.cross_validate = false;
   tables::EstimateReport report;
-  const tables::TableData table = tables::EstimateTable(clusters, data.type_names, core::Shelf{}.theta_levels,
-                                                         core::kOcclusionLevels, options, &report);
+  const planner::ObservationTable table =
+      tables::EstimateTable(clusters, data.type_names, tables::ShapeForCatalog(catalog, core::Shelf{}.theta_levels),
+                            options, &report);
   tables::WriteTableFile(out_path, table);
 
   const planner::ObservationTable back = planner::ReadObservationTable(out_path);

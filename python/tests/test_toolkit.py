@@ -42,19 +42,27 @@ def test_load_dataset_columns_agree_with_the_cli_coverage(cli, toolkit):
     assert c["occupancy"].shape == (rows, spec["occupancy_nx"] * spec["occupancy_ny"] * spec["occupancy_nz"])
     assert c["geometry"].shape == (rows, spec["geometry_dims"])
     assert c["type"].dtype == numpy.int32 and c["scene_id"].dtype == numpy.int64 and c["merged"].dtype == numpy.uint8
-    for name in ("type", "theta_level", "occlusion_level", "occlusion_ratio", "x_cm", "y_cm", "visib_fract",
-                 "px_count_all", "px_count_visib", "scene_id", "merged"):
+    for name in ("type", "theta_level", "occlusion_level", "occlusion_ratio", "cell", "x_cm", "y_cm",
+                 "visib_fract", "px_count_all", "px_count_visib", "scene_id", "merged"):
         assert c[name].shape == (rows,), name
-    # The coverage the command line counts per (type, theta, level) from the
-    # same file, here from the arrays: the labels are the file's.
+    assert c["region_ratio"].shape == (rows, 2)
+    m = data["missed"]
+    for name in ("scene_id", "type", "theta_level", "cell", "occlusion_ratio", "visib_fract", "px_count_visib"):
+        assert m[name].shape == (len(m["type"]),), name
+    assert m["region_ratio"].shape == (len(m["type"]), 2)
+    assert len(m["type"]) == coverage["missed_objects"]
+    assert int(data["scenes"]["missed_count"].sum()) == len(m["type"])
+    # The coverage the command line counts per (type, theta, observation
+    # cell) from the same file, here from the arrays: the labels are the file's.
     keep = c["merged"] == 0
     assert int((~keep).sum()) == coverage["merged_rows"]
     names = data["type_names"]
     for cell in coverage["cells"]:
         t = names.index(cell["type"])
-        n = ((c["type"] == t) & (c["theta_level"] == cell["theta_level"]) &
-             (c["occlusion_level"] == cell["occlusion_level"]) & keep).sum()
+        n = ((c["type"] == t) & (c["theta_level"] == cell["theta_level"]) & (c["cell"] == cell["cell"]) & keep).sum()
         assert int(n) == cell["count"], cell
+        missed = ((m["type"] == t) & (m["theta_level"] == cell["theta_level"]) & (m["cell"] == cell["cell"])).sum()
+        assert int(missed) == cell["missed"], cell
     assert len(data["scenes"]["scene_id"]) == coverage["scenes"]
     assert int(data["scenes"]["cluster_count"].sum()) == rows
     sums = c["histogram"].sum(axis=1)
