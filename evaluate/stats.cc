@@ -193,7 +193,11 @@ PairedDifference PairedDifferenceOf(const std::vector<double>& a, const std::vec
   for (std::size_t k = 0; k < a.size(); ++k) d[k] = a[k] - b[k];
   PairedDifference p;
   p.difference = MeanWithInterval(d);
-  if (p.difference.ci95.lower > 0.0) {
+  if (d.size() < kMinPairedRuns) {
+    // Two runs give a t interval with one degree of freedom, or none at all
+    // when the two differences agree: a verdict from them would be noise.
+    p.verdict = "too few runs";
+  } else if (p.difference.ci95.lower > 0.0) {
     p.verdict = "better";
   } else if (p.difference.ci95.upper < 0.0) {
     p.verdict = "worse";

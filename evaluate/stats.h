@@ -5,6 +5,7 @@
 // inputs only, so every number is tested without HDF5 or libsvm.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -90,8 +91,10 @@ MeanInterval MeanWithInterval(const std::vector<double>& values);
 
 // The paired difference a - b over the same runs (same seeds): its mean
 // and 95% interval, and the verdict "better" (interval above 0), "worse"
-// (below 0) or "same" (it holds 0). @throws InputError when the sizes
-// differ.
+// (below 0) or "same" (it holds 0); "too few runs" below kMinPairedRuns
+// pairs, where the interval says nothing (with two runs whose differences
+// agree it has zero width). @throws InputError when the sizes differ.
+inline constexpr std::size_t kMinPairedRuns = 3;
 struct PairedDifference {
   MeanInterval difference;
   std::string verdict;

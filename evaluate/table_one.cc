@@ -706,7 +706,8 @@ std::string TableOneMarkdown(const TableOneOptions& o, const std::vector<Scenari
     const auto d = DespotMinusGreedy(o, s);
     md << " " << (d ? Fixed(d->difference.mean) + " " + IntervalText(d->difference.ci95) + " " + d->verdict : "") << " |";
   }
-  md << "\n\n\"same\": the interval holds 0, the runs do not tell the two planners apart.\n";
+  md << "\n\n\"same\": the interval holds 0, the runs do not tell the two planners apart; \"too few runs\": "
+        "fewer than 3 paired runs, no verdict.\n";
   md << "\n## Success rate [Wilson 95%]\n\n" << top
      << rows(
             [](const ScenarioResult& s, std::size_t p) {

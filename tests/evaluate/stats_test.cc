@@ -178,6 +178,12 @@ TEST(PairedDifferenceTest, PairingRemovesTheSharedNoise) {
   EXPECT_EQ(PairedDifferenceOf(b, a).verdict, "worse");
   EXPECT_EQ(PairedDifferenceOf(a, a).verdict, "same");  // zero difference: [0, 0] holds 0
   EXPECT_THROW(PairedDifferenceOf(a, {1.0}), InputError);
+  // Two runs that differ by the same amount: a zero-width interval, and no
+  // verdict from it; three such runs are enough.
+  const PairedDifference two = PairedDifferenceOf({-5.0, -7.0}, {1.0, -1.0});
+  EXPECT_EQ(two.difference.ci95.lower, two.difference.ci95.upper);
+  EXPECT_EQ(two.verdict, "too few runs");
+  EXPECT_EQ(PairedDifferenceOf({-5.0, -7.0, -6.0}, {1.0, -1.0, 0.0}).verdict, "worse");
 }
 
 TEST(PairedDifferenceTest, CoversTheKnownDifferenceAboutNinetyFivePercent) {
