@@ -5,19 +5,13 @@
 # libsvm and Ceres through the components' own files), makes a small dataset
 # with the installed binary, and fits a table from it with the consumer.
 #   cmake -DBUILD_DIR=<build> -DSOURCE_DIR=<repo> -DWORK_DIR=<scratch> -DGENERATOR=<gen> -P heavy_consumer.cmake
-foreach(var BUILD_DIR SOURCE_DIR WORK_DIR GENERATOR)
-  if(NOT DEFINED ${var})
-    message(FATAL_ERROR "heavy_consumer.cmake: -D${var}=... is required")
-  endif()
-endforeach()
 include(${CMAKE_CURRENT_LIST_DIR}/run_command.cmake)
+require_defined(heavy_consumer.cmake BUILD_DIR SOURCE_DIR WORK_DIR GENERATOR)
 
 set(prefix ${WORK_DIR}/prefix)
 set(consumer ${WORK_DIR}/consumer)
 file(REMOVE_RECURSE ${WORK_DIR})
-foreach(component core yaml datagen models tables planner tools data)
-  run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix} --component ${component})
-endforeach()
+install_components(${BUILD_DIR} ${prefix} core yaml datagen models tables planner tools data)
 foreach(file actsee-datagen.cmake actsee-models.cmake actsee-tables.cmake)
   file(GLOB_RECURSE found ${prefix}/*/${file})
   if(NOT found)

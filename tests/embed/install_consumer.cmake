@@ -5,20 +5,13 @@
 # runs one seeded episode, and checks that asking this prefix for an unknown
 # component or for one that is not installed fails with a message naming it.
 #   cmake -DBUILD_DIR=<build> -DSOURCE_DIR=<repo> -DWORK_DIR=<scratch> -DGENERATOR=<gen> -P install_consumer.cmake
-foreach(var BUILD_DIR SOURCE_DIR WORK_DIR GENERATOR)
-  if(NOT DEFINED ${var})
-    message(FATAL_ERROR "install_consumer.cmake: -D${var}=... is required")
-  endif()
-endforeach()
-
 include(${CMAKE_CURRENT_LIST_DIR}/run_command.cmake)
+require_defined(install_consumer.cmake BUILD_DIR SOURCE_DIR WORK_DIR GENERATOR)
 
 set(prefix ${WORK_DIR}/prefix)
 set(consumer ${WORK_DIR}/consumer)
 file(REMOVE_RECURSE ${WORK_DIR})
-foreach(component core planner)
-  run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix} --component ${component})
-endforeach()
+install_components(${BUILD_DIR} ${prefix} core planner)
 
 # Only the two components were installed: the consumer cannot fall back on
 # the build tree or the heavy components.

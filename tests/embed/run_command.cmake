@@ -1,3 +1,21 @@
+# require_defined(<script> <var>...): fails the calling script unless each
+# -D<var>=... was given.
+function(require_defined script)
+  foreach(var IN LISTS ARGN)
+    if(NOT DEFINED ${var})
+      message(FATAL_ERROR "${script}: -D${var}=... is required")
+    endif()
+  endforeach()
+endfunction()
+
+# install_components(<build> <prefix> <component>...): cmake --install of
+# each component of the build tree <build> into <prefix>.
+function(install_components build prefix)
+  foreach(component IN LISTS ARGN)
+    run(${CMAKE_COMMAND} --install ${build} --prefix ${prefix} --component ${component})
+  endforeach()
+endfunction()
+
 # run(<command>...): runs a command, fails the calling script with its output
 # when it exits non-zero, and leaves its stdout in run_output. Shared by the
 # install tests of this folder.

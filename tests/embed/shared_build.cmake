@@ -5,12 +5,8 @@
 # consumer needs libactsee_planner.so and libactsee_core.so (no archive) and
 # that the installed planner finds core through its $ORIGIN run path.
 #   cmake -DSOURCE_DIR=<repo> -DWORK_DIR=<scratch> -DGENERATOR=<gen> -DBUILD_TYPE=<type> -P shared_build.cmake
-foreach(var SOURCE_DIR WORK_DIR GENERATOR BUILD_TYPE)
-  if(NOT DEFINED ${var})
-    message(FATAL_ERROR "shared_build.cmake: -D${var}=... is required")
-  endif()
-endforeach()
 include(${CMAKE_CURRENT_LIST_DIR}/run_command.cmake)
+require_defined(shared_build.cmake SOURCE_DIR WORK_DIR GENERATOR BUILD_TYPE)
 
 set(build ${WORK_DIR}/build)
 set(prefix ${WORK_DIR}/prefix)
@@ -19,9 +15,7 @@ file(REMOVE_RECURSE ${WORK_DIR})
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${build} -G ${GENERATOR} -DCMAKE_BUILD_TYPE=${BUILD_TYPE}
     -DBUILD_SHARED_LIBS=ON -DACTSEE_BUILD_TESTS=OFF -DACTSEE_BUILD_BENCHMARKS=OFF -DACTSEE_BUILD_PYTHON=OFF)
 run(${CMAKE_COMMAND} --build ${build} --target actsee_planner actsee_core)
-foreach(component core planner)
-  run(${CMAKE_COMMAND} --install ${build} --prefix ${prefix} --component ${component})
-endforeach()
+install_components(${build} ${prefix} core planner)
 file(GLOB planner_so ${prefix}/lib*/libactsee_planner.so)
 if(NOT planner_so)
   message(FATAL_ERROR "no libactsee_planner.so under ${prefix}")

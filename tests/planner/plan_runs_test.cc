@@ -14,16 +14,8 @@
 namespace actsee::planner {
 namespace {
 
-using testing::kGreen;
-using testing::kPinkBlue;
-using testing::kPinkCylinder;
-
-core::Scene Case2() {
-  core::Scene scene;
-  scene.target_type = kPinkBlue;
-  scene.objects = {{kPinkBlue, {1, 8, 0}}, {kPinkCylinder, {9, 8, 0}}, {kGreen, {5, 2, 0}}};
-  return scene;
-}
+// scenarios/case2.yaml: the target behind a pink cylinder, a green block aside.
+core::Scene Case2() { return testing::HiddenTargetScene(); }
 
 PlanRunsSummary RunCase2(const RobotPlannerOptions& planner, const PlanRunsOptions& runs,
                     const EpisodeRunner& runner = {}) {

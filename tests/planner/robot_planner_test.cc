@@ -17,17 +17,8 @@
 namespace actsee::planner {
 namespace {
 
-using testing::kGreen;
-using testing::kPinkBlue;
-using testing::kPinkCylinder;
-
 // scenarios/case2.yaml: the target behind a pink cylinder, a green block aside.
-core::Scene Case2() {
-  core::Scene scene;
-  scene.target_type = kPinkBlue;
-  scene.objects = {{kPinkBlue, {1, 8, 0}}, {kPinkCylinder, {9, 8, 0}}, {kGreen, {5, 2, 0}}};
-  return scene;
-}
+core::Scene Case2() { return testing::HiddenTargetScene(); }
 
 // Greedy unless told: DESPOT's default 1 s budget sizes 3 M-node pools.
 RobotPlannerOptions Greedy() {

@@ -57,10 +57,15 @@ inline ObjectSearchModel MakeNoisyBoxModel() {
 }
 
 // A pink_blue at the back, hidden for the most part by a pink_cylinder in
-// front of it, and a green block to the left.
-inline SearchState HiddenTarget() {
-  return MakeState({{kPinkBlue, {1, 8, 0}}, {kPinkCylinder, {9, 8, 0}}, {kGreen, {5, 2, 0}}});
+// front of it, and a green block to the left (scenarios/case2.yaml), as a
+// scene (the target pink_blue) and as the model's state.
+inline core::Scene HiddenTargetScene() {
+  core::Scene scene;
+  scene.target_type = kPinkBlue;
+  scene.objects = {{kPinkBlue, {1, 8, 0}}, {kPinkCylinder, {9, 8, 0}}, {kGreen, {5, 2, 0}}};
+  return scene;
 }
+inline SearchState HiddenTarget() { return MakeState(HiddenTargetScene().objects); }
 
 // A DESPOT budget small enough for a test (100 scenarios, 100 trials a
 // step) that still finds the plans the object-search tests look for.
