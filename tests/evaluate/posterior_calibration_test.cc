@@ -73,7 +73,9 @@ TEST(PosteriorCalibration, BinsAndRatesByHand) {
   }
   EXPECT_EQ(seen, 3);
   for (const DeclarationRow& d : c.declarations) {
-    if (d.threshold == 0.9 && d.kind == "find") EXPECT_EQ(d.declarations, 12);
+    if (d.threshold == 0.9 && d.kind == "find") {
+      EXPECT_EQ(d.declarations, 12);
+    }
   }
 }
 

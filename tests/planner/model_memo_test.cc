@@ -117,7 +117,9 @@ TEST(ModelMemo, FeasibleMovesEqualTheFilterAndCoresRatiosOnRandomScenes) {
               << ActionName(e.action) << " object " << q;
         } else {
           EXPECT_EQ(e.next_views[q], ViewKey{0});
-          if (s.objects[q].present) EXPECT_EQ(model.ViewKeyOf(after, q), model.ViewKeyOf(s, q)) << q;
+          if (s.objects[q].present) {
+            EXPECT_EQ(model.ViewKeyOf(after, q), model.ViewKeyOf(s, q)) << q;
+          }
         }
       }
       const std::vector<double> ratios = CoreRatios(model, after);

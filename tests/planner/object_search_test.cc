@@ -317,8 +317,12 @@ TEST(Model, MoveViewBitsAgreeWithViewKeys) {
       for (int q = 0; q < s.num_objects; ++q) {
         const bool changed = model.ViewKeyOf(after, q) != model.ViewKeyOf(s, q);
         // A 16-bit collision can only hide a change.
-        if (changed) EXPECT_TRUE((m.views >> q) & 1u) << ActionName(m.action) << " object " << q;
-        if (!((m.views >> q) & 1u)) EXPECT_FALSE(changed);
+        if (changed) {
+          EXPECT_TRUE((m.views >> q) & 1u) << ActionName(m.action) << " object " << q;
+        }
+        if (!((m.views >> q) & 1u)) {
+          EXPECT_FALSE(changed);
+        }
         checked += changed ? 1 : 0;
       }
     }

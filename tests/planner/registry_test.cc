@@ -79,7 +79,9 @@ TEST(EpisodeLoop, FusesExactlyWhatAFixedSourceGives) {
   for (std::size_t k = 0; k < a.trace.size(); ++k) {
     EXPECT_EQ(a.trace[k].action, b.trace[k].action);
     EXPECT_EQ(a.trace[k].p_target, b.trace[k].p_target);
-    if (k + 1 < a.trace.size()) EXPECT_EQ(a.trace[k].observed_types, (std::vector<int>{pb, cyl, green}));
+    if (k + 1 < a.trace.size()) {
+      EXPECT_EQ(a.trace[k].observed_types, (std::vector<int>{pb, cyl, green}));
+    }
   }
   // Step 0 acted on the first look (no reading of the target).
   TypeBelief first(model, truth);
