@@ -44,7 +44,8 @@ struct RobotPlannerOptions {
   int scenarios = DefaultDespotOptions().num_scenarios;  // K
   int depth = DefaultDespotOptions().max_depth;
   int rollout = DefaultDespotOptions().max_rollout_steps;  // default-policy steps per rollout
-  int expand = 0;       // moves a node expands: 0 every feasible move, N the top N by utility
+  int expand = 0;       // moves a node expands: 0 every feasible move at the root and the top 10 worth
+                        // making below it (ObjectSearchOptions), N the top N by utility at every node
   int max_nodes = 0;    // DESPOT's node pools; 0: from the budget (ObjectSearchNodePool)
   std::uint64_t seed = 1;
   // Why the options are not valid, naming the field; false when they are not.
