@@ -43,7 +43,8 @@ void RequireAtLeast(CLI::App& cmd, long long lo, std::initializer_list<const cha
   for (const char* name : options) {
     CLI::Validator check(
         [lo](std::string& text) {
-          const std::string why = "must be an integer >= " + std::to_string(lo) + ", got '" + text + "'";
+          const std::string why =
+              "must be an integer >= " + std::to_string(lo) + ", got '" + text + "'";
           long long v = 0;
           const char* end = text.data() + text.size();
           const auto [stop, ec] = std::from_chars(text.data(), end, v, 10);
@@ -60,7 +61,8 @@ void RefuseDirectories(CLI::App& cmd, std::initializer_list<const char*> options
     CLI::Validator check(
         [](std::string& text) {
           std::error_code ec;
-          if (std::filesystem::is_directory(text, ec)) return "'" + text + "' is a directory, expected a file";
+          if (std::filesystem::is_directory(text, ec))
+            return "'" + text + "' is a directory, expected a file";
           return std::string();
         },
         "FILE");

@@ -3,11 +3,10 @@
 // output that is, lies inside or contains one of the command's inputs.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <initializer_list>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 namespace actsee::apps {
 

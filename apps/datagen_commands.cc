@@ -1,5 +1,6 @@
 // `actsee datagen` (generate a dataset, or a shard of one), `datagen merge`,
 // `datagen coverage`, and `actsee render` (the pictures of one scene file).
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -8,8 +9,6 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
-
-#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "apps/cli_checks.h"
@@ -82,7 +81,8 @@ datagen::World LoadWorld(const WorldOptions& options) {
 void CheckWritable(const std::string& path) {
   const std::string probe = TemporaryPathFor(path);
   std::ofstream out(probe, std::ios::binary);
-  if (!out) throw InputError(path + ": cannot write the output (missing directory or no permission)");
+  if (!out)
+    throw InputError(path + ": cannot write the output (missing directory or no permission)");
   out.close();
   std::remove(probe.c_str());
 }
@@ -98,7 +98,8 @@ void CheckWritableDirectory(const char* option, const std::string& dir) {
   }
   const std::string probe = TemporaryPathFor((std::filesystem::path(dir) / "probe").string());
   std::ofstream out(probe, std::ios::binary);
-  if (!out) throw InputError(dir + ": " + option + ": cannot write in the directory (no permission?)");
+  if (!out)
+    throw InputError(dir + ": " + option + ": cannot write in the directory (no permission?)");
   out.close();
   std::remove(probe.c_str());
 }
@@ -111,8 +112,8 @@ void RunDatagen(const DatagenArgs& a) {
   if (a.scenes == 0) throw CLI::RequiredError("--scenes");
   const auto [shard_index, shard_count] = datagen::ParseShard(a.shard);
   if (shard_count > a.scenes) {
-    throw CLI::ValidationError("--shard", fmt::format("{} shards of {} scenes leave some empty",
-                                                      shard_count, a.scenes));
+    throw CLI::ValidationError(
+        "--shard", fmt::format("{} shards of {} scenes leave some empty", shard_count, a.scenes));
   }
   const datagen::World world = LoadWorld(a.world);
   const datagen::DatagenConfig config = datagen::LoadDatagenConfig(a.config_path);
@@ -127,9 +128,11 @@ void RunDatagen(const DatagenArgs& a) {
   core::ProgressLine progress("datagen", "scenes", &std::cerr, ::isatty(2) != 0);
   const auto start = std::chrono::steady_clock::now();
   const datagen::Dataset d = datagen::GenerateDataset(
-      world, config, run, [&progress](std::int64_t done, std::int64_t total) { progress.Update(done, total); });
+      world, config, run,
+      [&progress](std::int64_t done, std::int64_t total) { progress.Update(done, total); });
   progress.Finish();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   datagen::WriteDataset(a.out_path, d);
   long long missed = 0, merged = 0;
   for (std::size_t i = 0; i < d.scenes.rows(); ++i) {
@@ -139,8 +142,8 @@ void RunDatagen(const DatagenArgs& a) {
   std::cout << fmt::format(
       "wrote {}: scenes {}..{} of {}, {} clusters ({} merged), {} objects missed, {:.1f} s "
       "({:.0f} scenes/s)\n",
-      a.out_path, d.scene_begin, d.scene_end - 1, d.total_scenes, d.clusters.rows(), merged,
-      missed, seconds, seconds > 0 ? (d.scene_end - d.scene_begin) / seconds : 0.0);
+      a.out_path, d.scene_begin, d.scene_end - 1, d.total_scenes, d.clusters.rows(), merged, missed,
+      seconds, seconds > 0 ? (d.scene_end - d.scene_begin) / seconds : 0.0);
   if (!a.previews_dir.empty()) {
     const datagen::Renderer renderer(world.catalog, world.shelf, world.camera);
     datagen::SceneGenerator gen(renderer, config);
@@ -160,9 +163,9 @@ void RunDatagen(const DatagenArgs& a) {
 void RunMerge(const MergeArgs& a) {
   CheckWritable(a.out_path);
   const datagen::MergeSummary m = datagen::MergeDatasetFiles(a.inputs, a.out_path);
-  std::cout << fmt::format("wrote {}: {} shards, scenes {}..{} of {}, {} clusters, {} missed objects\n",
-                           a.out_path, m.shards, m.scene_begin, m.scene_end - 1, m.total_scenes,
-                           m.cluster_rows, m.missed_rows);
+  std::cout << fmt::format(
+      "wrote {}: {} shards, scenes {}..{} of {}, {} clusters, {} missed objects\n", a.out_path,
+      m.shards, m.scene_begin, m.scene_end - 1, m.total_scenes, m.cluster_rows, m.missed_rows);
 }
 
 void RunCoverage(const CoverageArgs& a) {
@@ -226,11 +229,11 @@ void RunRender(const RenderArgs& a) {
     const datagen::ObjectPixels& px = sample.frame.objects[k];
     int clusters = 0;
     for (int o : sample.cluster_object) clusters += o == static_cast<int>(k);
-    std::cout << fmt::format("object {} {}: px_count_all {} px_count_visib {} visib_fract {:.3f} "
-                             "occlusion_ratio {:.3f} clusters {}\n",
-                             k, world.catalog.type(scene.objects[k].type).name, px.px_count_all,
-                             px.px_count_visib, px.visib_fract, sample.occlusion_ratios[k],
-                             clusters);
+    std::cout << fmt::format(
+        "object {} {}: px_count_all {} px_count_visib {} visib_fract {:.3f} "
+        "occlusion_ratio {:.3f} clusters {}\n",
+        k, world.catalog.type(scene.objects[k].type).name, px.px_count_all, px.px_count_visib,
+        px.visib_fract, sample.occlusion_ratios[k], clusters);
   }
 }
 
@@ -297,7 +300,8 @@ void AddDatagenCommands(CLI::App& app) {
       "render", "render one scene file: colour, depth, instance mask and segmentation PNGs");
   render->add_option("scene", render_args->scene_path, "scene file (YAML)")->required();
   render->add_option("--out", render_args->out_dir, "output directory")->required();
-  render->add_option("--config", render_args->config_path, "datagen config YAML (lighting, sensor)");
+  render->add_option("--config", render_args->config_path,
+                     "datagen config YAML (lighting, sensor)");
   AddSeedOption(*render, render_args->seed, "seed of the lighting and sensor noise");
   render->add_flag("--no-noise", render_args->no_noise, "switch the sensor model off");
   AddWorld(*render, render_args->world);

@@ -36,9 +36,10 @@ void AddCommon(CLI::App& command, evaluate::DatasetReportOptions& o) {
   command.add_option("--data", o.data_path, "held-out test dataset (HDF5, from actsee datagen)")
       ->required();
   command.add_option("--models", o.models_dir, "model directory (from actsee train)")->required();
-  command.add_option("--out", o.out_dir,
-                     "report directory; written whole (temporary directory + rename), an "
-                     "existing one is replaced")
+  command
+      .add_option("--out", o.out_dir,
+                  "report directory; written whole (temporary directory + rename), an "
+                  "existing one is replaced")
       ->required();
   command.add_option("--threads", o.threads, "classifier threads (default: all cores)")
       ->check(CLI::Range(0, 1024));
@@ -59,10 +60,11 @@ struct BenchmarkArgs {
   std::string planners = "despot,greedy,out-only";
   int random_scenes = 100;
   evaluate::TableOneOptions options;
-  std::string trials, time_ms, max_nodes;  // DESPOT's budget and pools (parsed by hand: a bad one is exit 1)
-  int scenarios_k = 0, depth = 0;          // 0: the registry's default
-  PerceptionPlanArgs perception;           // --perception models/ (apps/perception_plan.h)
-  std::string shard;                       // "I/N", empty: all
+  std::string trials, time_ms,
+      max_nodes;  // DESPOT's budget and pools (parsed by hand: a bad one is exit 1)
+  int scenarios_k = 0, depth = 0;  // 0: the registry's default
+  PerceptionPlanArgs perception;   // --perception models/ (apps/perception_plan.h)
+  std::string shard;               // "I/N", empty: all
 };
 
 struct BenchmarkMergeArgs {
@@ -92,22 +94,23 @@ void RunBenchmark(const BenchmarkArgs& args) {
     if (!name.empty()) options.planners.push_back(name);
   }
   planner::DespotOptions& despot = options.policy.despot;
-  if (!args.trials.empty() && !args.time_ms.empty()) throw InputError("--trials and --time-ms: give one budget, not both");
+  if (!args.trials.empty() && !args.time_ms.empty())
+    throw InputError("--trials and --time-ms: give one budget, not both");
   if (!args.time_ms.empty()) {
     despot.max_trials.reset();
     despot.time_per_step = std::chrono::milliseconds(ParseBudgetCount("--time-ms", args.time_ms));
   }
   if (!args.trials.empty()) despot.max_trials = ParseBudgetCount("--trials", args.trials);
-  if (!args.max_nodes.empty()) options.policy.max_nodes = ParseBudgetCount("--max-nodes", args.max_nodes);
+  if (!args.max_nodes.empty())
+    options.policy.max_nodes = ParseBudgetCount("--max-nodes", args.max_nodes);
   if (args.scenarios_k > 0) despot.num_scenarios = args.scenarios_k;
   if (args.depth > 0) despot.max_depth = args.depth;
   if (!args.shard.empty()) options.shard = evaluate::ParseShard(args.shard);
   std::string why;
   if (!options.IsValid(&why)) throw InputError(why);
   const planner::ObservationTable table =
-      args.table == "builtin:synthetic"
-          ? planner::MakeSyntheticTable(catalog, shelf.theta_levels)
-          : planner::ReadObservationTable(args.table);
+      args.table == "builtin:synthetic" ? planner::MakeSyntheticTable(catalog, shelf.theta_levels)
+                                        : planner::ReadObservationTable(args.table);
   auto scenarios = pipeline::LoadScenarios(args.scenarios_dir, catalog, shelf);
   const std::size_t files = scenarios.size();
   for (auto& s : evaluate::RandomScenarios(catalog, shelf, options.seed, args.random_scenes)) {
@@ -116,13 +119,15 @@ void RunBenchmark(const BenchmarkArgs& args) {
   evaluate::SourceFactory sources;
   evaluate::TracedRuns pictures;
   if (!args.perception.models.empty()) {
-    if (args.table == "builtin:synthetic") throw InputError("--perception: needs a table file, not builtin:synthetic");
+    if (args.table == "builtin:synthetic")
+      throw InputError("--perception: needs a table file, not builtin:synthetic");
     options.mode = "perception";
     pipeline::PerceptionSetup setup = PerceptionSetupOf(args.perception, args.world);
     setup.pictures_dir = args.out_dir + ".partial-pictures";
     std::error_code ec;
     std::filesystem::remove_all(setup.pictures_dir, ec);
-    pipeline::CheckPerceptionSetup(setup, catalog, shelf, table, args.table, scenarios.front().scene.target_type);
+    pipeline::CheckPerceptionSetup(setup, catalog, shelf, table, args.table,
+                                   scenarios.front().scene.target_type);
     sources = pipeline::PerceptionSources(setup);
     pictures = pipeline::PerceptionPictures(setup);
   } else {
@@ -130,21 +135,23 @@ void RunBenchmark(const BenchmarkArgs& args) {
   }
   core::ProgressLine line("benchmark", "episodes", &std::cerr, ::isatty(STDERR_FILENO) != 0);
   const evaluate::TableOneResult result = evaluate::RunTableOne(
-      catalog, shelf, table, scenarios, options, [&line](long long done, long long total) { line.Update(done, total); },
-      sources, pictures);
+      catalog, shelf, table, scenarios, options,
+      [&line](long long done, long long total) { line.Update(done, total); }, sources, pictures);
   line.Finish();
   std::vector<evaluate::ReportFile> out;
   if (options.shard.count > 1) {
-    out.push_back({"shard.json", evaluate::ShardJson(result, scenarios, args.table, table, ShardContextOf(args))});
+    out.push_back({"shard.json", evaluate::ShardJson(result, scenarios, args.table, table,
+                                                     ShardContextOf(args))});
   } else {
     out = evaluate::TableOneFiles(result, args.table);
   }
   AddPictureFiles(args.out_dir + ".partial-pictures", &out);
   evaluate::WriteReportDirectory(args.out_dir, out);
-  std::cout << "benchmark (" << options.mode << "): " << files << " scenarios + " << args.random_scenes
-            << " random scenes x " << options.planners.size() << " planners x " << options.runs << " runs"
-            << (options.shard.count > 1 ? "; shard " + args.shard : std::string()) << "; wrote " << args.out_dir
-            << "\n";
+  std::cout << "benchmark (" << options.mode << "): " << files << " scenarios + "
+            << args.random_scenes << " random scenes x " << options.planners.size()
+            << " planners x " << options.runs << " runs"
+            << (options.shard.count > 1 ? "; shard " + args.shard : std::string()) << "; wrote "
+            << args.out_dir << "\n";
 }
 
 void RunBenchmarkMerge(const BenchmarkMergeArgs& args) {
@@ -153,24 +160,28 @@ void RunBenchmarkMerge(const BenchmarkMergeArgs& args) {
   std::vector<evaluate::ReportFile> out = evaluate::TableOneFiles(merged.result, merged.table_path);
   for (evaluate::ReportFile& f : merged.pictures) out.push_back(std::move(f));
   evaluate::WriteReportDirectory(args.out_dir, out);
-  std::cout << "benchmark merge: " << args.shards.size() << " shards; wrote " << args.out_dir << "\n";
+  std::cout << "benchmark merge: " << args.shards.size() << " shards; wrote " << args.out_dir
+            << "\n";
 }
 
 }  // namespace
 
 void AddEvaluateCommands(CLI::App& app) {
-  CLI::App* evaluate = app.add_subcommand(
-      "evaluate", "reports on held-out data: classifier confusion by occlusion, position "
-                  "error, table calibration (JSON, CSV, PNG)");
+  CLI::App* evaluate =
+      app.add_subcommand("evaluate",
+                         "reports on held-out data: classifier confusion by occlusion, position "
+                         "error, table calibration (JSON, CSV, PNG)");
   evaluate->require_subcommand(1);
 
   auto confusion_args = std::make_shared<evaluate::DatasetReportOptions>();
   CLI::App* confusion = evaluate->add_subcommand(
-      "confusion", "6x6 confusion of true against most likely type per occlusion level and per "
-                   "visib_fract tenth; accuracy (Wilson 95%) and macro-F1 (scene bootstrap 95%)");
+      "confusion",
+      "6x6 confusion of true against most likely type per occlusion level and per "
+      "visib_fract tenth; accuracy (Wilson 95%) and macro-F1 (scene bootstrap 95%)");
   AddCommon(*confusion, *confusion_args);
-  confusion->add_option("--bootstrap", confusion_args->bootstrap_replicates,
-                        "bootstrap replicates for the macro-F1 interval (default 1000)")
+  confusion
+      ->add_option("--bootstrap", confusion_args->bootstrap_replicates,
+                   "bootstrap replicates for the macro-F1 interval (default 1000)")
       ->check(CLI::Range(1, 100000));
   AddSeedOption(*confusion, confusion_args->seed, "bootstrap seed (default 1)");
   confusion->callback([confusion, confusion_args] {
@@ -180,8 +191,9 @@ void AddEvaluateCommands(CLI::App& app) {
 
   auto position_args = std::make_shared<evaluate::DatasetReportOptions>();
   CLI::App* position = evaluate->add_subcommand(
-      "position", "MAE and RMSE (cm) of the position regressor by occlusion level against the "
-                  "cluster-centroid baseline, and the share in the right grid cell");
+      "position",
+      "MAE and RMSE (cm) of the position regressor by occlusion level against the "
+      "cluster-centroid baseline, and the share in the right grid cell");
   AddCommon(*position, *position_args);
   position->callback([position, position_args] {
     CheckOutputsApart(*position, {"--out"});
@@ -190,8 +202,9 @@ void AddEvaluateCommands(CLI::App& app) {
 
   auto tables_args = std::make_shared<evaluate::DatasetReportOptions>();
   CLI::App* tables = evaluate->add_subcommand(
-      "tables", "held-out log-likelihood of a table against add-one counts, reliability "
-                "diagram, cells ranked by disagreement x sample count");
+      "tables",
+      "held-out log-likelihood of a table against add-one counts, reliability "
+      "diagram, cells ranked by disagreement x sample count");
   AddCommon(*tables, *tables_args);
   tables->add_option("--table", tables_args->table_path, "observation table (.ptab)")->required();
   tables->add_option("--calib", tables_args->calib_path,
@@ -205,44 +218,58 @@ void AddEvaluateCommands(CLI::App& app) {
   });
 
   auto bench = std::make_shared<BenchmarkArgs>();
-  CLI::App* benchmark = app.add_subcommand(
-      "benchmark", "the paper's Table I: every scenario x planner for N seeded runs "
-                   "(mean discounted reward (std), success rate, clairvoyant bound)");
+  CLI::App* benchmark =
+      app.add_subcommand("benchmark",
+                         "the paper's Table I: every scenario x planner for N seeded runs "
+                         "(mean discounted reward (std), success rate, clairvoyant bound)");
   // Required unless `benchmark merge` is given (checked in the callback).
-  benchmark->add_option("--table", bench->table, "observation table (.ptab), or builtin:synthetic (required)");
-  benchmark->add_option("--scenarios", bench->scenarios_dir,
-                        "directory of scene files (case1.yaml .. case8.yaml, others after) (required)");
-  benchmark->add_option("--out", bench->out_dir,
-                        "report directory (table1.md, .json, .csv, _runs.csv, _paired.csv, _timing.csv, .png; with "
-                        "--shard: shard.json), written whole (required)");
+  benchmark->add_option("--table", bench->table,
+                        "observation table (.ptab), or builtin:synthetic (required)");
+  benchmark->add_option(
+      "--scenarios", bench->scenarios_dir,
+      "directory of scene files (case1.yaml .. case8.yaml, others after) (required)");
+  benchmark->add_option(
+      "--out", bench->out_dir,
+      "report directory (table1.md, .json, .csv, _runs.csv, _paired.csv, _timing.csv, .png; with "
+      "--shard: shard.json), written whole (required)");
   benchmark->add_option("--runs", bench->options.runs, "runs per cell (default 100)");
-  benchmark->add_option("--shard", bench->shard,
-                        "I/N: run shard I of N (1-based) of the bounds and (planner, scenario, run) cells and write "
-                        "shard.json to --out; join the N with `actsee benchmark merge`");
+  benchmark->add_option(
+      "--shard", bench->shard,
+      "I/N: run shard I of N (1-based) of the bounds and (planner, scenario, run) cells and write "
+      "shard.json to --out; join the N with `actsee benchmark merge`");
   AddSeedOption(*benchmark, bench->options.seed, "seed (default 1; run r as actsee plan)");
   benchmark->add_option("--threads", bench->options.threads, "threads (default: all cores)")
       ->check(CLI::Range(0, 1024));
-  benchmark->add_option("--planners", bench->planners,
-                        "comma-separated planners, of " + planner::PlannerNameList() + " (default all)");
+  benchmark->add_option(
+      "--planners", bench->planners,
+      "comma-separated planners, of " + planner::PlannerNameList() + " (default all)");
   benchmark->add_option("--trials", bench->trials,
-                        "DESPOT budget: trials per step (default " + std::to_string(planner::kDefaultTableOneTrials) +
+                        "DESPOT budget: trials per step (default " +
+                            std::to_string(planner::kDefaultTableOneTrials) +
                             "; a fixed budget is reproducible)");
-  benchmark->add_option("--time-ms", bench->time_ms,
-                        "DESPOT budget: milliseconds per step instead of trials (depends on the machine)");
-  benchmark->add_option("--max-nodes", bench->max_nodes,
-                        "DESPOT value- and action-node pools (default from the budget, as actsee plan)");
-  benchmark->add_option("--scenarios-k", bench->scenarios_k,
-                        "DESPOT scenarios K (default " + std::to_string(planner::DefaultDespotOptions().num_scenarios) +
-                            ")")
+  benchmark->add_option(
+      "--time-ms", bench->time_ms,
+      "DESPOT budget: milliseconds per step instead of trials (depends on the machine)");
+  benchmark->add_option(
+      "--max-nodes", bench->max_nodes,
+      "DESPOT value- and action-node pools (default from the budget, as actsee plan)");
+  benchmark
+      ->add_option("--scenarios-k", bench->scenarios_k,
+                   "DESPOT scenarios K (default " +
+                       std::to_string(planner::DefaultDespotOptions().num_scenarios) + ")")
       ->check(CLI::Range(1, 1000000));
-  benchmark->add_option("--depth", bench->depth,
-                        "DESPOT search depth (default " + std::to_string(planner::DefaultDespotOptions().max_depth) + ")")
+  benchmark
+      ->add_option("--depth", bench->depth,
+                   "DESPOT search depth (default " +
+                       std::to_string(planner::DefaultDespotOptions().max_depth) + ")")
       ->check(CLI::Range(1, 1000));
-  benchmark->add_option("--step-cap", bench->options.step_cap, "steps before a run is cut (default 30)")
+  benchmark
+      ->add_option("--step-cap", bench->options.step_cap, "steps before a run is cut (default 30)")
       ->check(CLI::Range(1, 100000));
-  benchmark->add_option("--random-scenes", bench->random_scenes,
-                        "seeded random scenes, one run each, pooled into one column "
-                        "(default 100; 0: none)")
+  benchmark
+      ->add_option("--random-scenes", bench->random_scenes,
+                   "seeded random scenes, one run each, pooled into one column "
+                   "(default 100; 0: none)")
       ->check(CLI::Range(0, 1000000));
   AddPerceptionOptions(*benchmark, bench->perception, true);
   bench->world.AddTo(*benchmark);
@@ -250,9 +277,11 @@ void AddEvaluateCommands(CLI::App& app) {
 
   auto merge_args = std::make_shared<BenchmarkMergeArgs>();
   CLI::App* merge = benchmark->add_subcommand(
-      "merge", "join the N shard directories of one benchmark run into the files the unsharded run writes");
+      "merge",
+      "join the N shard directories of one benchmark run into the files the unsharded run writes");
   merge->add_option("--out", merge_args->out_dir, "report directory, written whole")->required();
-  merge->add_option("shards", merge_args->shards, "shard directories (each with shard.json)")->required();
+  merge->add_option("shards", merge_args->shards, "shard directories (each with shard.json)")
+      ->required();
   merge->callback([merge, merge_args] {
     CheckOutputsApart(*merge, {"--out"});
     RunBenchmarkMerge(*merge_args);
@@ -260,9 +289,10 @@ void AddEvaluateCommands(CLI::App& app) {
 
   benchmark->callback([benchmark, bench] {
     if (!benchmark->get_subcommands().empty()) return;
-    for (const auto& [flag, value] : {std::pair<const char*, const std::string*>{"--table", &bench->table},
-                                      {"--scenarios", &bench->scenarios_dir},
-                                      {"--out", &bench->out_dir}}) {
+    for (const auto& [flag, value] :
+         {std::pair<const char*, const std::string*>{"--table", &bench->table},
+          {"--scenarios", &bench->scenarios_dir},
+          {"--out", &bench->out_dir}}) {
       if (value->empty()) throw CLI::RequiredError(flag);
     }
     CheckOutputsApart(*benchmark, {"--out"});

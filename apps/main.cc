@@ -2,11 +2,10 @@
 // 0 success, 1 a job that failed on its input (actsee::InputError), 2 a usage
 // error, 3 an internal error (any other exception: a bug or a failure of the
 // machine, never reported as bad input).
+#include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "apps/commands.h"
 #include "core/error.h"
@@ -29,8 +28,9 @@ std::string OneLine(std::string text) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"actsee: learn the perception model of a robot that searches a cluttered shelf, "
-               "and plan with it (act to see, see to act)."};
+  CLI::App app{
+      "actsee: learn the perception model of a robot that searches a cluttered shelf, "
+      "and plan with it (act to see, see to act)."};
   app.name("actsee");
   app.set_version_flag("--version", std::string("actsee ") + actsee::kVersion);
   app.require_subcommand(1);

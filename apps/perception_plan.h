@@ -5,12 +5,11 @@
 // that their commands' edits stay small.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 
 #include "apps/world_options.h"
 #include "evaluate/report_directory.h"
@@ -36,7 +35,8 @@ void RefusePerceptionFlags(const PerceptionPlanArgs& args);
 
 // The harness's perception setup on the user's world (its camera).
 // @throws InputError for a bad failure policy or datagen config.
-pipeline::PerceptionSetup PerceptionSetupOf(const PerceptionPlanArgs& args, const WorldOptions& world);
+pipeline::PerceptionSetup PerceptionSetupOf(const PerceptionPlanArgs& args,
+                                            const WorldOptions& world);
 
 // Moves the PNGs of `dir` (if any) into `files` as pictures_<name>, and
 // removes the directory.
@@ -48,9 +48,9 @@ class PerceptionPlan {
  public:
   PerceptionPlan(const PerceptionPlanArgs& args, const planner::ObjectSearchModel& model,
                  const pipeline::PerceptionSetup& setup);
-  planner::EpisodeResult Run(const planner::ObjectSearchModel& model, const planner::SearchState& truth,
-                             planner::SearchPolicy& policy, int run, std::uint64_t seed,
-                             const planner::EpisodeOptions& options) {
+  planner::EpisodeResult Run(const planner::ObjectSearchModel& model,
+                             const planner::SearchState& truth, planner::SearchPolicy& policy,
+                             int run, std::uint64_t seed, const planner::EpisodeOptions& options) {
     return runs_->Run(model, truth, policy, run, seed, options);
   }
   void AddToJson(nlohmann::ordered_json* out) const;
@@ -65,6 +65,7 @@ class PerceptionPlan {
 // without --perception, a bad failure policy, or an unfit model directory.
 std::unique_ptr<PerceptionPlan> MakePerceptionPlan(const PerceptionPlanArgs& args,
                                                    const planner::ObjectSearchModel& model,
-                                                   const WorldOptions& world, const std::string& table_path);
+                                                   const WorldOptions& world,
+                                                   const std::string& table_path);
 
 }  // namespace actsee::apps

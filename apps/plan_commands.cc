@@ -3,18 +3,19 @@
 // shared with the Python module), observations sampled from an observation
 // table or made by perception in the loop, and prints the summary (text or
 // one JSON object) beside the clairvoyant bound.
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iostream>
 #include <memory>
-#include <sstream>
-
-#include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "apps/cli_checks.h"
 #include "apps/commands.h"
+#include "apps/perception_plan.h"
 #include "apps/world_options.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -26,7 +27,6 @@
 #include "planner/registry.h"
 #include "planner/synthetic_table.h"
 #include "planner/table_reader.h"
-#include "apps/perception_plan.h"
 
 namespace actsee::apps {
 namespace {
@@ -38,9 +38,10 @@ struct PlanArgs {
   std::string planner = "despot";
   int runs = 100;
   std::uint64_t seed = 1;
-  std::string trials;   // parsed by hand so that a bad budget is exit 1
+  std::string trials;  // parsed by hand so that a bad budget is exit 1
   std::string time_ms;
-  std::string max_nodes;  // DESPOT's node pools; empty: from the budget (planner::ObjectSearchNodePool)
+  std::string
+      max_nodes;  // DESPOT's node pools; empty: from the budget (planner::ObjectSearchNodePool)
   int scenarios = planner::DefaultDespotOptions().num_scenarios;
   int depth = planner::DefaultDespotOptions().max_depth;
   int rollout = planner::DefaultDespotOptions().max_rollout_steps;
@@ -71,14 +72,16 @@ nlohmann::ordered_json LookJson(const planner::LookRecord& look, const core::Cat
                                     {"look", planner::LookOutcomeName(look.outcomes[o])}};
     if (o < look.p_type.size() && !look.p_type[o].empty()) {
       nlohmann::ordered_json svm = nlohmann::ordered_json::object();
-      for (std::size_t t = 0; t < look.p_type[o].size() && static_cast<int>(t) < catalog.size(); ++t) {
+      for (std::size_t t = 0; t < look.p_type[o].size() && static_cast<int>(t) < catalog.size();
+           ++t) {
         svm[catalog.type(static_cast<int>(t)).name] = look.p_type[o][t];
       }
       entry["svm_p"] = std::move(svm);
     }
     nlohmann::ordered_json posterior = nlohmann::ordered_json::object();
     for (std::size_t t = 0; t < look.posterior[o].size(); ++t) {
-      if (look.posterior[o][t] > 0.0) posterior[catalog.type(static_cast<int>(t)).name] = look.posterior[o][t];
+      if (look.posterior[o][t] > 0.0)
+        posterior[catalog.type(static_cast<int>(t)).name] = look.posterior[o][t];
     }
     entry["posterior"] = std::move(posterior);
     objects.push_back(std::move(entry));
@@ -87,17 +90,25 @@ nlohmann::ordered_json LookJson(const planner::LookRecord& look, const core::Cat
 }
 
 // The run's first line: the prior and the first look, before any action.
-nlohmann::ordered_json InitialTraceLine(int run, const planner::EpisodeResult& r, const core::Catalog& catalog,
+nlohmann::ordered_json InitialTraceLine(int run, const planner::EpisodeResult& r,
+                                        const core::Catalog& catalog,
                                         const planner::ObservationTable& table) {
-  return {{"run", run}, {"step", nullptr}, {"prior", r.prior}, {"look", LookJson(r.first_look, catalog, table)}};
+  return {{"run", run},
+          {"step", nullptr},
+          {"prior", r.prior},
+          {"look", LookJson(r.first_look, catalog, table)}};
 }
 
 nlohmann::ordered_json TraceLine(int run, const planner::TraceStep& t, const core::Catalog& catalog,
                                  const planner::ObservationTable& table) {
   nlohmann::ordered_json observed = nlohmann::ordered_json::array();
   for (int o : t.observed_types) observed.push_back(ReadingJson(o, table));
-  nlohmann::ordered_json line = {{"run", run},         {"step", t.step},       {"action", planner::ActionName(t.action)},
-                                 {"reward", t.reward}, {"observed", observed}, {"p_target", t.p_target},
+  nlohmann::ordered_json line = {{"run", run},
+                                 {"step", t.step},
+                                 {"action", planner::ActionName(t.action)},
+                                 {"reward", t.reward},
+                                 {"observed", observed},
+                                 {"p_target", t.p_target},
                                  {"planning_ms", t.planning_ms}};
   if (!t.search_status.empty()) line["search_status"] = t.search_status;
   if (!t.look.outcomes.empty()) line["look"] = LookJson(t.look, catalog, table);
@@ -108,14 +119,19 @@ void RunPlan(const PlanArgs& args) {
   const core::Catalog catalog = args.world.LoadCatalog();
   const core::Shelf shelf = args.world.LoadShelf();
   if (!planner::IsPlannerName(args.planner)) {
-    throw InputError("--planner: unknown planner '" + args.planner + "' (expected " + planner::PlannerNameList() + ")");
+    throw InputError("--planner: unknown planner '" + args.planner + "' (expected " +
+                     planner::PlannerNameList() + ")");
   }
   if (args.runs < 1) throw InputError("--runs: must be >= 1, got " + std::to_string(args.runs));
-  if (args.scenarios < 1) throw InputError("--scenarios: must be >= 1, got " + std::to_string(args.scenarios));
+  if (args.scenarios < 1)
+    throw InputError("--scenarios: must be >= 1, got " + std::to_string(args.scenarios));
   if (args.depth < 1) throw InputError("--depth: must be >= 1, got " + std::to_string(args.depth));
-  if (args.rollout < 0) throw InputError("--rollout: must be >= 0, got " + std::to_string(args.rollout));
-  if (args.expand < 0) throw InputError("--expand: must be >= 0, got " + std::to_string(args.expand));
-  if (args.step_cap < 1) throw InputError("--step-cap: must be >= 1, got " + std::to_string(args.step_cap));
+  if (args.rollout < 0)
+    throw InputError("--rollout: must be >= 0, got " + std::to_string(args.rollout));
+  if (args.expand < 0)
+    throw InputError("--expand: must be >= 0, got " + std::to_string(args.expand));
+  if (args.step_cap < 1)
+    throw InputError("--step-cap: must be >= 1, got " + std::to_string(args.step_cap));
   // The runs themselves are planner/plan_runs.h's, which the Python module's
   // actsee.plan calls too: the same numbers for the same arguments.
   planner::RobotPlannerOptions planner_options;
@@ -136,7 +152,8 @@ void RunPlan(const PlanArgs& args) {
   if (!args.max_nodes.empty()) {
     const int nodes = ParseBudgetCount("--max-nodes", args.max_nodes);
     if (nodes > planner::kMaxNodePool) {
-      throw InputError("--max-nodes: at most " + std::to_string(planner::kMaxNodePool) + ", got " + args.max_nodes);
+      throw InputError("--max-nodes: at most " + std::to_string(planner::kMaxNodePool) + ", got " +
+                       args.max_nodes);
     }
     planner_options.max_nodes = nodes;
   }
@@ -146,28 +163,32 @@ void RunPlan(const PlanArgs& args) {
   runs_options.step_cap = args.step_cap;
   runs_options.record_trace = !args.trace_path.empty();
   const core::Scene scene = yaml::LoadScene(args.scenario, catalog, shelf);
-  planner::ObservationTable table = planner::LoadTableArgument(args.table, catalog, shelf.theta_levels);
-  const planner::ObservationTable trace_table = table;  // the trace names readings after RunPlanRuns has the table
+  planner::ObservationTable table =
+      planner::LoadTableArgument(args.table, catalog, shelf.theta_levels);
+  const planner::ObservationTable trace_table =
+      table;  // the trace names readings after RunPlanRuns has the table
 
   std::unique_ptr<PerceptionPlan> perception;
   const auto make_perception = [&](const planner::ObjectSearchModel& model) {
     perception = MakePerceptionPlan(args.perception, model, args.world, args.table);
   };
-  const planner::EpisodeRunner runner = [&](const planner::ObjectSearchModel& model,
-                                            const planner::SearchState& truth, planner::SearchPolicy& policy, int run,
-                                            std::uint64_t seed, const planner::EpisodeOptions& options) {
-    return perception ? perception->Run(model, truth, policy, run, seed, options)
-                      : planner::RunEpisode(model, truth, policy, seed, options);
-  };
-  const planner::PlanRunsSummary s = planner::RunPlanRuns(catalog, shelf, scene, std::move(table), planner_options,
-                                                          runs_options, args.scenario, args.table, runner,
-                                                          make_perception);
+  const planner::EpisodeRunner runner =
+      [&](const planner::ObjectSearchModel& model, const planner::SearchState& truth,
+          planner::SearchPolicy& policy, int run, std::uint64_t seed,
+          const planner::EpisodeOptions& options) {
+        return perception ? perception->Run(model, truth, policy, run, seed, options)
+                          : planner::RunEpisode(model, truth, policy, seed, options);
+      };
+  const planner::PlanRunsSummary s =
+      planner::RunPlanRuns(catalog, shelf, scene, std::move(table), planner_options, runs_options,
+                           args.scenario, args.table, runner, make_perception);
   long long steps = 0;
   std::ostringstream trace;
   for (std::size_t run = 0; run < s.episodes.size(); ++run) {
     steps += s.episodes[run].steps;
     if (runs_options.record_trace) {
-      trace << InitialTraceLine(static_cast<int>(run), s.episodes[run], catalog, trace_table).dump() << "\n";
+      trace << InitialTraceLine(static_cast<int>(run), s.episodes[run], catalog, trace_table).dump()
+            << "\n";
     }
     for (const planner::TraceStep& t : s.episodes[run].trace) {
       trace << TraceLine(static_cast<int>(run), t, catalog, trace_table).dump() << "\n";
@@ -177,23 +198,24 @@ void RunPlan(const PlanArgs& args) {
 
   const planner::DespotOptions& effective = s.despot;
   if (args.json) {
-    nlohmann::ordered_json out = {{"planner", args.planner},
-                                  {"scenario", args.scenario},
-                                  {"runs", args.runs},
-                                  {"mean_discounted_reward", s.mean_discounted_reward},
-                                  {"std_discounted_reward", s.std_discounted_reward},
-                                  {"success_rate", s.success_rate},
-                                  {"mean_steps", s.mean_steps},
-                                  {"mean_planning_ms_per_step", s.mean_planning_ms_per_step},
-                                  {"clairvoyant_value", s.clairvoyant.value},
-                                  {"step_cap_hits", s.step_cap_hits},
-                                  {"clairvoyant_exact", s.clairvoyant.exact},
-                                  {"clairvoyant_plan", planner::PlanText(s.clairvoyant)},
-                                  {"clairvoyant_unfiltered_value", s.clairvoyant_unfiltered.value},
-                                  {"clairvoyant_unfiltered_exact", s.clairvoyant_unfiltered.exact},
-                                  {"clairvoyant_unfiltered_plan", planner::PlanText(s.clairvoyant_unfiltered)},
-                                  {"memory_full_steps", s.memory_full_steps},
-                                  {"max_nodes", s.is_despot ? effective.max_value_nodes : 0}};
+    nlohmann::ordered_json out = {
+        {"planner", args.planner},
+        {"scenario", args.scenario},
+        {"runs", args.runs},
+        {"mean_discounted_reward", s.mean_discounted_reward},
+        {"std_discounted_reward", s.std_discounted_reward},
+        {"success_rate", s.success_rate},
+        {"mean_steps", s.mean_steps},
+        {"mean_planning_ms_per_step", s.mean_planning_ms_per_step},
+        {"clairvoyant_value", s.clairvoyant.value},
+        {"step_cap_hits", s.step_cap_hits},
+        {"clairvoyant_exact", s.clairvoyant.exact},
+        {"clairvoyant_plan", planner::PlanText(s.clairvoyant)},
+        {"clairvoyant_unfiltered_value", s.clairvoyant_unfiltered.value},
+        {"clairvoyant_unfiltered_exact", s.clairvoyant_unfiltered.exact},
+        {"clairvoyant_unfiltered_plan", planner::PlanText(s.clairvoyant_unfiltered)},
+        {"memory_full_steps", s.memory_full_steps},
+        {"max_nodes", s.is_despot ? effective.max_value_nodes : 0}};
     if (s.is_despot) {
       out["despot"] = {{"scenarios_k", effective.num_scenarios},
                        {"depth", effective.max_depth},
@@ -213,18 +235,22 @@ void RunPlan(const PlanArgs& args) {
   std::cout << fmt::format("{} on {}: {} runs\n", args.planner, args.scenario, args.runs);
   std::cout << fmt::format("  mean discounted reward {:.2f} (std {:.2f}), success rate {:.2f}\n",
                            s.mean_discounted_reward, s.std_discounted_reward, s.success_rate);
-  std::cout << fmt::format("  mean steps {:.2f}, planning {:.2f} ms per step, step cap hit {} times\n",
-                           s.mean_steps, s.mean_planning_ms_per_step, s.step_cap_hits);
+  std::cout << fmt::format(
+      "  mean steps {:.2f}, planning {:.2f} ms per step, step cap hit {} times\n", s.mean_steps,
+      s.mean_planning_ms_per_step, s.step_cap_hits);
   if (s.is_despot) {
-    std::cout << fmt::format("  DESPOT node pools {} value and {} action nodes; {} of {} steps filled one{}\n",
-                             effective.max_value_nodes, effective.max_action_nodes, s.memory_full_steps, steps,
-                             s.memory_full_steps > 0 ? " (raise --max-nodes)" : "");
+    std::cout << fmt::format(
+        "  DESPOT node pools {} value and {} action nodes; {} of {} steps filled one{}\n",
+        effective.max_value_nodes, effective.max_action_nodes, s.memory_full_steps, steps,
+        s.memory_full_steps > 0 ? " (raise --max-nodes)" : "");
   }
   if (perception) std::cout << perception->Summary();
   std::cout << fmt::format("  clairvoyant value {:.2f}{}: {}\n", s.clairvoyant.value,
-                           s.clairvoyant.exact ? "" : " (not exact)", planner::PlanText(s.clairvoyant));
+                           s.clairvoyant.exact ? "" : " (not exact)",
+                           planner::PlanText(s.clairvoyant));
   std::cout << fmt::format("  clairvoyant value without the action filter {:.2f}{}: {}\n",
-                           s.clairvoyant_unfiltered.value, s.clairvoyant_unfiltered.exact ? "" : " (not exact)",
+                           s.clairvoyant_unfiltered.value,
+                           s.clairvoyant_unfiltered.exact ? "" : " (not exact)",
                            planner::PlanText(s.clairvoyant_unfiltered));
 }
 
@@ -233,41 +259,53 @@ void RunPlan(const PlanArgs& args) {
 void AddPlanCommands(CLI::App& app) {
   auto args = std::make_shared<PlanArgs>();
   CLI::App* plan = app.add_subcommand(
-      "plan", "run a planner on a scene for N seeded runs, observations sampled from a table (or made by "
-              "perception in the loop with --perception)");
-  plan->add_option("--table", args->table,
-                   "observation table (.ptab), or builtin:synthetic for the built-in synthetic table")
+      "plan",
+      "run a planner on a scene for N seeded runs, observations sampled from a table (or made by "
+      "perception in the loop with --perception)");
+  plan->add_option(
+          "--table", args->table,
+          "observation table (.ptab), or builtin:synthetic for the built-in synthetic table")
       ->required();
   plan->add_option("--scenario", args->scenario, "scene file (YAML)")->required();
   plan->add_option("--planner", args->planner, planner::PlannerNameList() + " (default despot)");
   plan->add_option("--runs", args->runs, "number of runs (default 100)");
   AddSeedOption(*plan, args->seed, "seed of the runs (default 1)");
   plan->add_option("--trials", args->trials, "DESPOT budget: trials per step (reproducible)");
-  plan->add_option("--time-ms", args->time_ms,
-                   "DESPOT budget: milliseconds per step on the steady clock (default 1000; what that buys "
-                   "depends on the machine, so give --trials for reproducible runs)");
-  plan->add_option("--max-nodes", args->max_nodes,
-                   "DESPOT value- and action-node pools, allocated up front (default from the budget: 8000 "
-                   "per trial or 3000 per ms, at least 100000; ~110 bytes a node); a step that fills one "
-                   "stops its search early and is counted in memory_full_steps");
+  plan->add_option(
+      "--time-ms", args->time_ms,
+      "DESPOT budget: milliseconds per step on the steady clock (default 1000; what that buys "
+      "depends on the machine, so give --trials for reproducible runs)");
+  plan->add_option(
+      "--max-nodes", args->max_nodes,
+      "DESPOT value- and action-node pools, allocated up front (default from the budget: 8000 "
+      "per trial or 3000 per ms, at least 100000; ~110 bytes a node); a step that fills one "
+      "stops its search early and is counted in memory_full_steps");
   plan->add_option("--scenarios", args->scenarios,
                    "DESPOT scenarios K (default " + std::to_string(args->scenarios) + ")");
-  plan->add_option("--depth", args->depth, "DESPOT search depth (default " + std::to_string(args->depth) + ")");
-  plan->add_option("--rollout", args->rollout,
-                   "DESPOT default-policy steps per rollout (default " + std::to_string(args->rollout) + ")");
-  plan->add_option("--expand", args->expand,
-                   "moves a DESPOT node expands: 0 every feasible move at the root and the top 10 worth making "
-                   "below it (default), N the top N by utility at every node (10: the paper's setting)");
+  plan->add_option("--depth", args->depth,
+                   "DESPOT search depth (default " + std::to_string(args->depth) + ")");
+  plan->add_option(
+      "--rollout", args->rollout,
+      "DESPOT default-policy steps per rollout (default " + std::to_string(args->rollout) + ")");
+  plan->add_option(
+      "--expand", args->expand,
+      "moves a DESPOT node expands: 0 every feasible move at the root and the top 10 worth making "
+      "below it (default), N the top N by utility at every node (10: the paper's setting)");
   plan->add_option("--step-cap", args->step_cap, "steps after which a run is cut off (default 30)");
   plan->add_flag("--json", args->json, "print one JSON object on stdout");
-  plan->add_option("--trace", args->trace_path,
-                   "write every step (action, reward, observation, P(target) per object) as JSON lines");
+  plan->add_option(
+      "--trace", args->trace_path,
+      "write every step (action, reward, observation, P(target) per object) as JSON lines");
   AddPerceptionOptions(*plan, args->perception, false);
   args->world.AddTo(*plan);
-  RequireAtLeast(*plan, 1, {"--runs", "--trials", "--time-ms", "--max-nodes", "--scenarios", "--depth", "--step-cap"});
+  RequireAtLeast(
+      *plan, 1,
+      {"--runs", "--trials", "--time-ms", "--max-nodes", "--scenarios", "--depth", "--step-cap"});
   RequireAtLeast(*plan, 0, {"--rollout", "--expand"});
   RefuseDirectories(*plan, {"--table", "--scenario"});
-  plan->callback([plan, args] { CheckOutputsApart(*plan, {"--trace", "--pictures"}), RunPlan(*args); });
+  plan->callback([plan, args] {
+    CheckOutputsApart(*plan, {"--trace", "--pictures"}), RunPlan(*args);
+  });
 }
 
 }  // namespace actsee::apps

@@ -1,11 +1,11 @@
 // `actsee scene check|draw|random`: inspect a scene file (poses, extents,
 // occlusion ratios, movability) as text or JSON, draw it for a person, or
 // write a seeded random scene (core/random_scene.h).
+#include <fmt/format.h>
+
 #include <cstdio>
 #include <iostream>
 #include <memory>
-
-#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "apps/cli_checks.h"
@@ -66,16 +66,16 @@ void RunCheck(const SceneArgs& args) {
   }
   std::cout << fmt::format("{}: {} objects, target {}\n", args.scene_path, scene.objects.size(),
                            catalog.type(scene.target_type).name);
-  std::cout << fmt::format("{:>5}  {:<14} {:>3} {:>3} {:>5}  {:>9} {:>9}  {:>9} {:>5}  {}\n", "index",
-                           "type", "x", "y", "theta", "extent_x", "extent_y", "occlusion", "level",
-                           "movable");
+  std::cout << fmt::format("{:>5}  {:<14} {:>3} {:>3} {:>5}  {:>9} {:>9}  {:>9} {:>5}  {}\n",
+                           "index", "type", "x", "y", "theta", "extent_x", "extent_y", "occlusion",
+                           "level", "movable");
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const auto& o = scene.objects[i];
     const core::Footprint f = core::FootprintOf(o, catalog, shelf);
-    std::cout << fmt::format("{:>5}  {:<14} {:>3} {:>3} {:>5}  {:>6.2f} cm {:>6.2f} cm  {:>9.3f} {:>5}  {}\n",
-                             i, catalog.type(o.type).name, o.pose.i, o.pose.j, o.pose.k, f.ExtentXCm(),
-                             f.ExtentYCm(), ratios[i], core::OcclusionLevel(ratios[i]),
-                             core::IsMovable(ratios[i]) ? "yes" : "no");
+    std::cout << fmt::format(
+        "{:>5}  {:<14} {:>3} {:>3} {:>5}  {:>6.2f} cm {:>6.2f} cm  {:>9.3f} {:>5}  {}\n", i,
+        catalog.type(o.type).name, o.pose.i, o.pose.j, o.pose.k, f.ExtentXCm(), f.ExtentYCm(),
+        ratios[i], core::OcclusionLevel(ratios[i]), core::IsMovable(ratios[i]) ? "yes" : "no");
   }
 }
 
@@ -93,7 +93,7 @@ struct RandomArgs {
   WorldOptions world;
   std::uint64_t seed = 1;
   std::string objects;  // parsed by hand: a bad count is one line, exit 1
-  std::string target;  // empty: DefaultTarget
+  std::string target;   // empty: DefaultTarget
   std::string out_path;
 };
 
@@ -154,14 +154,15 @@ void AddSceneCommands(CLI::App& app) {
 
   auto check_args = std::make_shared<SceneArgs>();
   CLI::App* check = scene->add_subcommand(
-      "check", "validate a scene; print each object's pose, extent, occlusion ratio and movability");
+      "check",
+      "validate a scene; print each object's pose, extent, occlusion ratio and movability");
   AddSceneInput(*check, *check_args);
   check->add_flag("--json", check_args->json, "print one JSON object on stdout");
   check->callback([check_args] { RunCheck(*check_args); });
 
   auto draw_args = std::make_shared<SceneArgs>();
-  CLI::App* draw = scene->add_subcommand(
-      "draw", "draw a scene: top view beside the front projection, as a PNG");
+  CLI::App* draw =
+      scene->add_subcommand("draw", "draw a scene: top view beside the front projection, as a PNG");
   AddSceneInput(*draw, *draw_args);
   draw->add_option("--out", draw_args->out_path, "output PNG")->required();
   draw->callback([draw, draw_args] {
@@ -175,9 +176,11 @@ void AddSceneCommands(CLI::App& app) {
   AddSeedOption(*random, random_args->seed, "seed of the scene (default 1)");
   random->add_option("--objects", random_args->objects,
                      "number of objects, 1 to 8 (default: drawn uniformly from 2 to 8)");
-  random->add_option("--target", random_args->target, "target type (default: the first type of the catalog's first two-tone pair, "
+  random->add_option("--target", random_args->target,
+                     "target type (default: the first type of the catalog's first two-tone pair, "
                      "pink_blue in the default catalog; the first type when there is none)");
-  random->add_option("--out", random_args->out_path, "scene file to write (default: standard output)");
+  random->add_option("--out", random_args->out_path,
+                     "scene file to write (default: standard output)");
   random_args->world.AddTo(*random);
   random->callback([random, random_args] {
     CheckOutputsApart(*random, {"--out"});

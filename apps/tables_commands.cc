@@ -1,21 +1,20 @@
 // `actsee tables fit|show|compare|synthetic`: fit a table from a calibration
 // dataset and the colour SVM, inspect a table file (text, JSON, PNG), compare
 // two tables, and write the demo table (issue 5).
-#include <iostream>
-#include <memory>
-#include <string>
-
+#include <fmt/format.h>
 #include <unistd.h>
 
-#include <fmt/format.h>
+#include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "apps/cli_checks.h"
 #include "apps/commands.h"
 #include "apps/world_options.h"
 #include "core/error.h"
-#include "core/progress.h"
 #include "core/occlusion.h"
+#include "core/progress.h"
 #include "core/region_occlusion.h"
 #include "datagen/dataset.h"
 #include "models/colour_svm.h"
@@ -32,14 +31,17 @@ namespace {
 
 // The table's numbers as arrays indexed [type][theta][cell] (a type's cells
 // follow its scheme): p of each observed type, P(not seen), the counts.
-nlohmann::ordered_json TableArrays(const planner::ObservationTable& t, nlohmann::ordered_json* types) {
+nlohmann::ordered_json TableArrays(const planner::ObservationTable& t,
+                                   nlohmann::ordered_json* types) {
   nlohmann::ordered_json probabilities = nlohmann::ordered_json::array();
   nlohmann::ordered_json not_seen = nlohmann::ordered_json::array();
   nlohmann::ordered_json counts = nlohmann::ordered_json::array();
   for (int a = 0; a < t.num_types(); ++a) {
-    nlohmann::ordered_json p_type = nlohmann::ordered_json::array(), n_type = p_type, c_type = p_type;
+    nlohmann::ordered_json p_type = nlohmann::ordered_json::array(), n_type = p_type,
+                           c_type = p_type;
     for (int h = 0; h < t.theta_levels(); ++h) {
-      nlohmann::ordered_json p_theta = nlohmann::ordered_json::array(), n_theta = p_theta, c_theta = p_theta;
+      nlohmann::ordered_json p_theta = nlohmann::ordered_json::array(), n_theta = p_theta,
+                             c_theta = p_theta;
       for (int c = 0; c < t.cells(a); ++c) {
         const float* row = t.Row(a, h, c);
         p_theta.push_back(std::vector<double>(row, row + t.num_types()));
@@ -54,7 +56,8 @@ nlohmann::ordered_json TableArrays(const planner::ObservationTable& t, nlohmann:
     not_seen.push_back(n_type);
     counts.push_back(c_type);
     std::vector<std::string> labels;
-    for (int c = 0; c < t.cells(a); ++c) labels.push_back(core::CellLabel(t.scheme(a), c, t.region_levels()));
+    for (int c = 0; c < t.cells(a); ++c)
+      labels.push_back(core::CellLabel(t.scheme(a), c, t.region_levels()));
     types->push_back({{"name", t.type_names()[a]},
                       {"cell_scheme", core::CellSchemeName(t.scheme(a))},
                       {"cells", t.cells(a)},
@@ -69,8 +72,8 @@ nlohmann::ordered_json TableJson(const std::string& path, const planner::Observa
   nlohmann::ordered_json provenance = nlohmann::ordered_json::object();
   for (const auto& [key, value] : t.provenance()) provenance[key] = value;
   return {{"file", path},
-          {"format_version", fmt::format("{}.{}", tables::kTableMajorVersion,
-                                         tables::kTableMinorVersion)},
+          {"format_version",
+           fmt::format("{}.{}", tables::kTableMajorVersion, tables::kTableMinorVersion)},
           {"num_types", t.num_types()},
           {"theta_levels", t.theta_levels()},
           {"whole_levels", t.whole_levels()},
@@ -168,19 +171,20 @@ void RunCompare(const CompareArgs& args) {
                           {"mean_abs", x.mean_abs},
                           {"mean_kl", x.mean_kl}});
     }
-    nlohmann::ordered_json out = {
-        {"a", args.a_path},
-        {"b", args.b_path},
-        {"overall",
-         {{"max_abs", d.overall.max_abs}, {"mean_abs", d.overall.mean_abs}, {"mean_kl", d.overall.mean_kl}}},
-        {"per_type", per_type}};
+    nlohmann::ordered_json out = {{"a", args.a_path},
+                                  {"b", args.b_path},
+                                  {"overall",
+                                   {{"max_abs", d.overall.max_abs},
+                                    {"mean_abs", d.overall.mean_abs},
+                                    {"mean_kl", d.overall.mean_kl}}},
+                                  {"per_type", per_type}};
     std::cout << out.dump(2) << "\n";
     return;
   }
   std::cout << fmt::format("A = {}\nB = {}\nKL(A || B) in nats per row (B floored at 1e-9)\n",
                            args.a_path, args.b_path);
-  std::cout << fmt::format("{:<16} {:>10} {:>10} {:>10}\n", "true type", "max |A-B|",
-                           "mean |A-B|", "mean KL");
+  std::cout << fmt::format("{:<16} {:>10} {:>10} {:>10}\n", "true type", "max |A-B|", "mean |A-B|",
+                           "mean KL");
   for (const tables::TypeDifference& x : d.per_type) {
     std::cout << fmt::format("{:<16} {:>10.5f} {:>10.5f} {:>10.5f}\n", x.type_name, x.max_abs,
                              x.mean_abs, x.mean_kl);
@@ -196,14 +200,12 @@ struct SyntheticArgs {
 };
 
 void RunSynthetic(const SyntheticArgs& args) {
-  const planner::ObservationTable t = tables::SyntheticTable(args.world.LoadCatalog(),
-                                                     args.world.LoadShelf(),
-                                                     core::kOcclusionLevels, args.floor);
+  const planner::ObservationTable t = tables::SyntheticTable(
+      args.world.LoadCatalog(), args.world.LoadShelf(), core::kOcclusionLevels, args.floor);
   tables::WriteTableFile(args.out_path, t);
   std::cout << fmt::format("wrote {} (synthetic demo/test table, not a calibration)\n",
                            args.out_path);
 }
-
 
 struct FitArgs {
   WorldOptions world;
@@ -219,15 +221,16 @@ struct FitArgs {
 void RunFit(const FitArgs& args) {
   const datagen::Dataset data = datagen::ReadDataset(args.data_path);
   models::ModelProvenance model;
-  const models::ColourSvm svm = models::ColourSvm::Load(args.models_dir, data.clusters.spec, &model);
+  const models::ColourSvm svm =
+      models::ColourSvm::Load(args.models_dir, data.clusters.spec, &model);
   tables::CheckNotTrainingData(data, model);
   if (!data.type_names.empty() && data.type_names != model.type_names) {
     throw InputError(fmt::format("{}: the dataset's type names differ from the model's in {}",
                                  args.data_path, args.models_dir));
   }
   if (!svm.has_probability()) {
-    throw InputError(fmt::format("{}: the SVM was trained without probability estimates",
-                                 args.models_dir));
+    throw InputError(
+        fmt::format("{}: the SVM was trained without probability estimates", args.models_dir));
   }
   const core::Catalog catalog = args.world.LoadCatalog();
   const core::Shelf shelf = args.world.LoadShelf();
@@ -243,7 +246,8 @@ void RunFit(const FitArgs& args) {
   options.cv.folds = args.folds;
   options.cross_validate = !args.no_cross_validation;
   const bool terminal = isatty(STDERR_FILENO) != 0;
-  auto line = std::make_shared<core::ProgressLine>("cross-validation over scenes", "fits", &std::cerr, terminal);
+  auto line = std::make_shared<core::ProgressLine>("cross-validation over scenes", "fits",
+                                                   &std::cerr, terminal);
   if (terminal) options.cv.progress = [line](int fits) { line->Update(fits, 0); };
   if (args.tie_cylinder_theta) {
     for (const core::ObjectType& type : catalog.types()) {
@@ -267,9 +271,9 @@ void RunFit(const FitArgs& args) {
   p["model.training_content_hash"] = model.training_data.content_hash;
   tables::WriteTableFile(args.out_path, table);
 
-  std::cout << fmt::format(
-      "{}: {} clusters and {} missed objects, {} used, {} merged left out\n", args.data_path,
-      data.clusters.rows(), data.missed.rows(), report.clusters_used, report.merged_left_out);
+  std::cout << fmt::format("{}: {} clusters and {} missed objects, {} used, {} merged left out\n",
+                           args.data_path, data.clusters.rows(), data.missed.rows(),
+                           report.clusters_used, report.merged_left_out);
   if (options.cross_validate) {
     std::cout << fmt::format(
         "priors by {}-fold cross-validation over scenes ({} fits): occlusion {}, theta {}, "
@@ -291,8 +295,8 @@ void RunFit(const FitArgs& args) {
 }  // namespace
 
 void AddTablesCommands(CLI::App& app) {
-  CLI::App* tables = app.add_subcommand(
-      "tables", "observation tables p(t'|t,theta,occl): fit, inspect, compare");
+  CLI::App* tables =
+      app.add_subcommand("tables", "observation tables p(t'|t,theta,occl): fit, inspect, compare");
   tables->require_subcommand(1);
 
   auto fit_args = std::make_shared<FitArgs>();
@@ -308,8 +312,9 @@ void AddTablesCommands(CLI::App& app) {
   AddSeedOption(*fit, fit_args->seed, "seed of the cross-validation folds (default 1)");
   fit->add_option("--folds", fit_args->folds, "folds over scenes (default 5)")
       ->check(CLI::Range(2, 100));
-  fit->add_flag("--tie-cylinder-theta", fit_args->tie_cylinder_theta,
-                "one row per occlusion level for cylinders (every round shape: rotationally symmetric)");
+  fit->add_flag(
+      "--tie-cylinder-theta", fit_args->tie_cylinder_theta,
+      "one row per occlusion level for cylinders (every round shape: rotationally symmetric)");
   fit->add_flag("--no-cross-validation", fit_args->no_cross_validation,
                 "use the default prior strengths instead of choosing them");
   fit_args->world.AddTo(*fit);
@@ -341,8 +346,9 @@ void AddTablesCommands(CLI::App& app) {
       "1 - occl/10, the rest spread over the other types, pink_blue read as yellow_blue when "
       "its pink half is hidden");
   synthetic->add_option("--out", synthetic_args->out_path, "output table (.ptab)")->required();
-  synthetic->add_option("--floor", synthetic_args->floor,
-                        "mix every row with the uniform distribution by this weight (default 0)")
+  synthetic
+      ->add_option("--floor", synthetic_args->floor,
+                   "mix every row with the uniform distribution by this weight (default 0)")
       ->check(CLI::Range(0.0, 1.0));
   synthetic_args->world.AddTo(*synthetic);
   synthetic->callback([synthetic, synthetic_args] {

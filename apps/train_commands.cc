@@ -3,6 +3,7 @@
 // into a model directory with the manifest and the reports, and print the
 // issue's targets: on a held-out --test set when one is given, else from
 // out-of-fold predictions (folds grouped by scene) on the training data.
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -11,11 +12,9 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <thread>
-
-#include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "apps/cli_checks.h"
 #include "apps/commands.h"
@@ -63,13 +62,15 @@ std::optional<datagen::Dataset> ReadTestSet(const TrainArgs& args, const datagen
                      " (content hash " + test.content_hash +
                      "); held-out targets need a separate dataset (a test split)");
   }
-  const std::string difference = models::FeatureSpecDifference(train.clusters.spec, test.clusters.spec);
+  const std::string difference =
+      models::FeatureSpecDifference(train.clusters.spec, test.clusters.spec);
   if (!difference.empty()) {
-    throw InputError(args.test_path + ": feature spec differs from the training data " + args.data_path + ": " +
-                     difference);
+    throw InputError(args.test_path + ": feature spec differs from the training data " +
+                     args.data_path + ": " + difference);
   }
   if (test.type_names != train.type_names) {
-    throw InputError(args.test_path + ": type_names differ from the training data " + args.data_path);
+    throw InputError(args.test_path + ": type_names differ from the training data " +
+                     args.data_path);
   }
   return test;
 }
@@ -111,17 +112,20 @@ struct TargetSource {
 // nothing, and *source says why.
 template <typename HeldOut, typename OutOfFold>
 auto MeasureTargets(const TrainArgs& args, bool has_test, const datagen::ClusterTable& data,
-                    const std::vector<std::size_t>& rows, const std::string& model, const std::string& parameters,
-                    HeldOut&& held_out, OutOfFold&& out_of_fold, TargetSource* source)
-    -> std::optional<decltype(held_out())> {
+                    const std::vector<std::size_t>& rows, const std::string& model,
+                    const std::string& parameters, HeldOut&& held_out, OutOfFold&& out_of_fold,
+                    TargetSource* source) -> std::optional<decltype(held_out())> {
   if (has_test) {
-    *source = {"held_out", "targets on the held-out test set " + args.test_path + ":\n", {{"data", args.test_path}}};
+    *source = {"held_out",
+               "targets on the held-out test set " + args.test_path + ":\n",
+               {{"data", args.test_path}}};
     return held_out();
   }
   const std::size_t scenes = SceneCount(data, rows);
   if (scenes < static_cast<std::size_t>(args.folds)) {
     *source = {"none",
-               fmt::format("targets: not measured: out-of-fold targets need at least {} scenes (one per fold), the "
+               fmt::format("targets: not measured: out-of-fold targets need at least {} scenes "
+                           "(one per fold), the "
                            "training rows come from {}; give --test TEST.h5 (held-out data)\n",
                            args.folds, scenes),
                nlohmann::ordered_json::object()};
@@ -129,14 +133,21 @@ auto MeasureTargets(const TrainArgs& args, bool has_test, const datagen::Cluster
   }
   const auto start = std::chrono::steady_clock::now();
   auto evaluation = out_of_fold();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  *source = {"out_of_fold",
-             fmt::format("targets out of fold (no --test given): {} folds grouped by scene over the {} training "
-                         "clusters of {} scenes, each fold predicted by {} refitted on the other folds at {} ({:.1f} "
-                         "s; the parameters were chosen on this data, so the figure leans optimistic; give --test "
-                         "TEST.h5 for a held-out one):\n",
-                         args.folds, rows.size(), scenes, model, parameters, seconds),
-             {{"folds", args.folds}, {"grouped_by", "scene_id"}, {"scenes", scenes}, {"seconds", seconds}}};
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  *source = {
+      "out_of_fold",
+      fmt::format(
+          "targets out of fold (no --test given): {} folds grouped by scene over the {} training "
+          "clusters of {} scenes, each fold predicted by {} refitted on the other folds at {} "
+          "({:.1f} "
+          "s; the parameters were chosen on this data, so the figure leans optimistic; give --test "
+          "TEST.h5 for a held-out one):\n",
+          args.folds, rows.size(), scenes, model, parameters, seconds),
+      {{"folds", args.folds},
+       {"grouped_by", "scene_id"},
+       {"scenes", scenes},
+       {"seconds", seconds}}};
   return evaluation;
 }
 
@@ -171,7 +182,8 @@ std::vector<core::TwoTonePair> TwoTonePairsOf(const datagen::Dataset& d) {
   }
 }
 
-train::SvmTrainingOptions SvmOptionsOf(const TrainArgs& args, models::SvmKernel kernel, bool terminal) {
+train::SvmTrainingOptions SvmOptionsOf(const TrainArgs& args, models::SvmKernel kernel,
+                                       bool terminal) {
   train::SvmTrainingOptions options;
   options.grid.kernel = kernel;
   options.grid.min_max_scaling = args.scaling == "minmax";
@@ -193,23 +205,22 @@ train::SvmTrainingOptions SvmOptionsOf(const TrainArgs& args, models::SvmKernel 
 
 // svm_training.json, less the targets.
 nlohmann::ordered_json SvmReport(const TrainArgs& args, const train::SvmTrainingResult& result) {
-  return {
-      {"data", args.data_path},
-      {"kernel", args.kernel},
-      {"scaling", args.scaling},
-      {"log2_c", result.grid.best.log2_c},
-      {"log2_gamma", result.grid.best.log2_gamma},
-      {"cv_accuracy", result.grid.best.cv_accuracy()},
-      {"cv_folds", result.grid.folds},
-      {"cv_rows", result.grid.rows},
-      {"rows_used", result.rows_used},
-      {"merged_left_out", result.merged_left_out},
-      {"class_counts", result.class_counts},
-      {"class_weights", result.class_weights},
-      {"support_vectors", result.svm.num_support_vectors()},
-      {"search_seconds", result.search_seconds},
-      {"fit_seconds", result.fit_seconds},
-      {"seed", args.seed}};
+  return {{"data", args.data_path},
+          {"kernel", args.kernel},
+          {"scaling", args.scaling},
+          {"log2_c", result.grid.best.log2_c},
+          {"log2_gamma", result.grid.best.log2_gamma},
+          {"cv_accuracy", result.grid.best.cv_accuracy()},
+          {"cv_folds", result.grid.folds},
+          {"cv_rows", result.grid.rows},
+          {"rows_used", result.rows_used},
+          {"merged_left_out", result.merged_left_out},
+          {"class_counts", result.class_counts},
+          {"class_weights", result.class_weights},
+          {"support_vectors", result.svm.num_support_vectors()},
+          {"search_seconds", result.search_seconds},
+          {"fit_seconds", result.fit_seconds},
+          {"seed", args.seed}};
 }
 
 // The lines `train svm` prints before the targets.
@@ -229,7 +240,8 @@ void RunSvm(const TrainArgs& args) {
   if (!kernel) throw InputError("--kernel: expected rbf, linear or rbf-sqrt, got " + args.kernel);
   const datagen::Dataset data = datagen::ReadDataset(args.data_path);
   if (data.type_names.size() < 2) {
-    throw InputError(args.data_path + ": type_names: expected the catalog's type names (at least two)");
+    throw InputError(args.data_path +
+                     ": type_names: expected the catalog's type names (at least two)");
   }
   const std::optional<datagen::Dataset> test = ReadTestSet(args, data);
   models::CheckModelDirectory(args.out_dir);
@@ -259,20 +271,25 @@ void RunSvm(const TrainArgs& args) {
       fmt::format("log2 C {}, log2 gamma {}", result.grid.best.log2_c, result.grid.best.log2_gamma),
       [&] { return train::EvaluateColourSvm(result.svm, test->clusters); },
       [&] {
-        const train::OutOfFold<int> oof = train::PredictColourSvmOutOfFold(
-            data.clusters, result.rows, num_types, result.svm.options(), OutOfFoldFor(args, terminal));
+        const train::OutOfFold<int> oof =
+            train::PredictColourSvmOutOfFold(data.clusters, result.rows, num_types,
+                                             result.svm.options(), OutOfFoldFor(args, terminal));
         return train::EvaluateSvmPredictions(data.clusters, oof.rows, oof.predicted, num_types);
       },
       &source);
 
   std::error_code ec;
   std::filesystem::create_directories(args.out_dir, ec);
-  if (ec) throw InputError(args.out_dir + ": cannot create the model directory (" + ec.message() + ")");
-  WriteFileAtomically(Join(args.out_dir, "svm_cv_grid.json"), train::GridToJson(result.grid, options.grid));
-  WriteFileAtomically(Join(args.out_dir, "svm_cv_grid.png"), train::GridHeatmapPng(result.grid, *kernel));
+  if (ec)
+    throw InputError(args.out_dir + ": cannot create the model directory (" + ec.message() + ")");
+  WriteFileAtomically(Join(args.out_dir, "svm_cv_grid.json"),
+                      train::GridToJson(result.grid, options.grid));
+  WriteFileAtomically(Join(args.out_dir, "svm_cv_grid.png"),
+                      train::GridHeatmapPng(result.grid, *kernel));
   nlohmann::ordered_json report = SvmReport(args, result);
   AddTargets(source,
-             evaluation ? std::optional<std::string>(train::SvmEvaluationToJson(*evaluation, data.type_names))
+             evaluation ? std::optional<std::string>(
+                              train::SvmEvaluationToJson(*evaluation, data.type_names))
                         : std::nullopt,
              &report);
   WriteFileAtomically(Join(args.out_dir, "svm_training.json"), report.dump(2) + "\n");
@@ -295,7 +312,8 @@ void RunPosition(const TrainArgs& args) {
   options.max_samples = args.max_samples;
   const bool terminal = Terminal();
   if (terminal) {
-    auto line = std::make_shared<core::ProgressLine>("position regressor", "tree candidates", &std::cerr, true);
+    auto line = std::make_shared<core::ProgressLine>("position regressor", "tree candidates",
+                                                     &std::cerr, true);
     options.progress = [line](int done, int total) {
       line->Update(done, total);
       if (done == total) line->Finish();
@@ -317,7 +335,8 @@ void RunPosition(const TrainArgs& args) {
   TargetSource source;
   const std::optional<train::PositionEvaluation> evaluation = MeasureTargets(
       args, test.has_value(), data.clusters, result.rows, "trees",
-      fmt::format("max depth {}, min sample count {}", result.best.max_depth, result.best.min_sample_count),
+      fmt::format("max depth {}, min sample count {}", result.best.max_depth,
+                  result.best.min_sample_count),
       [&] { return train::EvaluatePositionRegressor(result.model, test->clusters); },
       [&] {
         const train::OutOfFold<models::PositionCm> oof = train::PredictPositionOutOfFold(
@@ -332,27 +351,31 @@ void RunPosition(const TrainArgs& args) {
                           {"min_sample_count", c.min_sample_count},
                           {"validation_error_cm", c.validation_error_cm}});
   }
-  nlohmann::ordered_json report = {{"data", args.data_path},
-                                   {"max_depth", result.best.max_depth},
-                                   {"min_sample_count", result.best.min_sample_count},
-                                   {"validation_error_cm", result.best.validation_error_cm},
-                                   {"centroid_validation_error_cm", result.centroid_validation_error_cm},
-                                   {"train_rows", result.train_rows},
-                                   {"validation_rows", result.validation_rows},
-                                   {"merged_left_out", result.merged_left_out},
-                                   {"seconds", result.seconds},
-                                   {"seed", args.seed},
-                                   {"candidates", candidates}};
+  nlohmann::ordered_json report = {
+      {"data", args.data_path},
+      {"max_depth", result.best.max_depth},
+      {"min_sample_count", result.best.min_sample_count},
+      {"validation_error_cm", result.best.validation_error_cm},
+      {"centroid_validation_error_cm", result.centroid_validation_error_cm},
+      {"train_rows", result.train_rows},
+      {"validation_rows", result.validation_rows},
+      {"merged_left_out", result.merged_left_out},
+      {"seconds", result.seconds},
+      {"seed", args.seed},
+      {"candidates", candidates}};
   AddTargets(source,
-             evaluation ? std::optional<std::string>(train::PositionEvaluationToJson(*evaluation)) : std::nullopt,
+             evaluation ? std::optional<std::string>(train::PositionEvaluationToJson(*evaluation))
+                        : std::nullopt,
              &report);
   std::error_code ec;
   std::filesystem::create_directories(args.out_dir, ec);
-  if (ec) throw InputError(args.out_dir + ": cannot create the model directory (" + ec.message() + ")");
+  if (ec)
+    throw InputError(args.out_dir + ": cannot create the model directory (" + ec.message() + ")");
   WriteFileAtomically(Join(args.out_dir, "position_training.json"), report.dump(2) + "\n");
   result.model.Save(args.out_dir, p);
   std::cout << fmt::format(
-      "position trees: max depth {}, min sample count {}; validation error {:.3f} cm (centroid {:.3f} cm) on {} "
+      "position trees: max depth {}, min sample count {}; validation error {:.3f} cm (centroid "
+      "{:.3f} cm) on {} "
       "clusters held out by scene; {:.1f} s; wrote {}\n",
       result.best.max_depth, result.best.min_sample_count, result.best.validation_error_cm,
       result.centroid_validation_error_cm, result.validation_rows, result.seconds, args.out_dir);
@@ -363,12 +386,16 @@ void RunPosition(const TrainArgs& args) {
 }
 
 void AddCommon(CLI::App& cmd, TrainArgs& args) {
-  cmd.add_option("--data", args.data_path, "training dataset (HDF5, from `actsee datagen`)")->required();
+  cmd.add_option("--data", args.data_path, "training dataset (HDF5, from `actsee datagen`)")
+      ->required();
   cmd.add_option("--out", args.out_dir, "model directory to write (created if needed)")->required();
   cmd.add_option("--test", args.test_path,
-                 "held-out dataset: report the issue's targets on it (without it: out-of-fold, grouped by scene)");
-  cmd.add_option("--max-samples", args.max_samples, "cap on the training rows, stratified by type (0: all)");
-  AddSeedOption(cmd, args.seed, "seed of every random choice (folds, subsamples, libsvm's shuffle)");
+                 "held-out dataset: report the issue's targets on it (without it: out-of-fold, "
+                 "grouped by scene)");
+  cmd.add_option("--max-samples", args.max_samples,
+                 "cap on the training rows, stratified by type (0: all)");
+  AddSeedOption(cmd, args.seed,
+                "seed of every random choice (folds, subsamples, libsvm's shuffle)");
   cmd.add_option("--threads", args.threads, "worker threads (results do not depend on it)")
       ->check(CLI::Range(1, 256));
 }
@@ -380,16 +407,21 @@ void AddTrainCommands(CLI::App& app) {
   train->require_subcommand(1);
   auto args = std::make_shared<TrainArgs>();
 
-  CLI::App* svm = train->add_subcommand("svm", "colour-histogram SVM: CV grid search, then a probability refit");
+  CLI::App* svm = train->add_subcommand(
+      "svm", "colour-histogram SVM: CV grid search, then a probability refit");
   AddCommon(*svm, *args);
-  svm->add_option("--folds", args->folds, "cross-validation folds, grouped by scene (grid search and out-of-fold targets)")
+  svm->add_option("--folds", args->folds,
+                  "cross-validation folds, grouped by scene (grid search and out-of-fold targets)")
       ->check(CLI::Range(2, 100));
-  svm->add_option("--grid", args->grid, "coarse: the libsvm guide's grid; fine: then a finer one around the best")
+  svm->add_option("--grid", args->grid,
+                  "coarse: the libsvm guide's grid; fine: then a finer one around the best")
       ->check(CLI::IsMember({"coarse", "fine"}));
-  svm->add_option("--kernel", args->kernel, "rbf, linear or rbf-sqrt (RBF on the square-root histogram)")
+  svm->add_option("--kernel", args->kernel,
+                  "rbf, linear or rbf-sqrt (RBF on the square-root histogram)")
       ->check(CLI::IsMember({"rbf", "linear", "rbf-sqrt"}));
-  svm->add_option("--scaling", args->scaling,
-                  "minmax: each bin to [0, 1] on the training set; none: the L1-normalised histogram as is")
+  svm->add_option(
+         "--scaling", args->scaling,
+         "minmax: each bin to [0, 1] on the training set; none: the L1-normalised histogram as is")
       ->check(CLI::IsMember({"minmax", "none"}));
   svm->add_option("--search-samples", args->search_samples,
                   "cap on the rows of the grid search, stratified (0: all training rows)");
@@ -398,9 +430,11 @@ void AddTrainCommands(CLI::App& app) {
     RunSvm(*args);
   });
 
-  CLI::App* position = train->add_subcommand("position", "decision-tree position regressor (x, y in cm)");
+  CLI::App* position =
+      train->add_subcommand("position", "decision-tree position regressor (x, y in cm)");
   AddCommon(*position, *args);
-  position->add_option("--folds", args->folds, "folds of the out-of-fold targets (grouped by scene)")
+  position
+      ->add_option("--folds", args->folds, "folds of the out-of-fold targets (grouped by scene)")
       ->check(CLI::Range(2, 100));
   position->callback([position, args] {
     CheckOutputsApart(*position, {"--out"});

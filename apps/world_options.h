@@ -2,9 +2,8 @@
 // --camera); without them the built-in defaults, which equal configs/*.yaml.
 #pragma once
 
-#include <string>
-
 #include <CLI/CLI.hpp>
+#include <string>
 
 #include "core/camera.h"
 #include "core/catalog.h"

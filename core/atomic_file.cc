@@ -1,14 +1,14 @@
 // Write-to-temporary-then-rename output files.
 #include "core/atomic_file.h"
 
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <system_error>
-
-#include <unistd.h>
 
 #include "core/error.h"
 
@@ -38,7 +38,9 @@ void RemoveStaleTemporaries(const std::string& path) {
     const std::string digits = name.substr(prefix.size());
     if (digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
     std::error_code ignored;
-    if (std::stol(digits) == static_cast<long>(::getpid()) || fs::exists("/proc/" + digits, ignored)) continue;
+    if (std::stol(digits) == static_cast<long>(::getpid()) ||
+        fs::exists("/proc/" + digits, ignored))
+      continue;
     if (it->is_regular_file(ignored)) fs::remove(it->path(), ignored);
   }
 }

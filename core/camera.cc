@@ -29,8 +29,8 @@ Eigen::Isometry3d Camera::ShelfFromCamera() const {
   const double yaw = yaw_deg * kPi / 180.0;
   const double pitch = pitch_deg * kPi / 180.0;
   // Viewing direction (optical z), pitched down from the horizontal.
-  const Eigen::Vector3d forward(std::cos(pitch) * std::cos(yaw),
-                                std::cos(pitch) * std::sin(yaw), -std::sin(pitch));
+  const Eigen::Vector3d forward(std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw),
+                                -std::sin(pitch));
   const Eigen::Vector3d up_world(0.0, 0.0, 1.0);
   const Eigen::Vector3d right = forward.cross(up_world).normalized();  // optical x
   const Eigen::Vector3d down = forward.cross(right);                   // optical y

@@ -3,10 +3,9 @@
 // optical one: x right, y down, z along the viewing direction.
 #pragma once
 
-#include <string>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <string>
 
 namespace actsee::core {
 
@@ -18,8 +17,8 @@ struct Camera {
   double cx = 319.5;
   double cy = 239.5;
   Eigen::Vector3d position_cm{84.0, 17.0, 12.0};  // in the shelf frame
-  double yaw_deg = 180.0;   // viewing direction about z: 180 looks along -x
-  double pitch_deg = 0.0;   // downwards tilt (level by default)
+  double yaw_deg = 180.0;                         // viewing direction about z: 180 looks along -x
+  double pitch_deg = 0.0;                         // downwards tilt (level by default)
   double min_depth_m = 0.4;
   double max_depth_m = 4.0;
 

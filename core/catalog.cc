@@ -64,8 +64,8 @@ std::string Catalog::Validate(const std::vector<ObjectType>& types) {
     auto positive = [&](double v, const char* field) -> std::string {
       if (std::isfinite(v) && v > 0.0) return "";
       std::ostringstream s;
-      s << where.str() << " (" << t.name << ")." << field
-        << ": must be a positive size in cm, got " << v;
+      s << where.str() << " (" << t.name << ")." << field << ": must be a positive size in cm, got "
+        << v;
       return s.str();
     };
     for (const std::string& why :
@@ -86,8 +86,8 @@ std::string Catalog::Validate(const std::vector<ObjectType>& types) {
                    : c.region == ColourRegion::kNegativeY ? neg
                                                           : pos;
       if (seen) {
-        return where.str() + " (" + t.name + ").colours: region '" +
-               ColourRegionName(c.region) + "' given twice";
+        return where.str() + " (" + t.name + ").colours: region '" + ColourRegionName(c.region) +
+               "' given twice";
       }
       seen = true;
     }
@@ -134,9 +134,11 @@ std::vector<TwoTonePair> Catalog::TwoTonePairs() const {
           x.height_cm != y.height_cm) {
         continue;
       }
-      const auto xn = RegionColour(x, ColourRegion::kNegativeY), yn = RegionColour(y, ColourRegion::kNegativeY);
-      const auto xp = RegionColour(x, ColourRegion::kPositiveY), yp = RegionColour(y, ColourRegion::kPositiveY);
-      if (!xn || !yn || !xp || !yp) continue;  // a single-colour type
+      const auto xn = RegionColour(x, ColourRegion::kNegativeY),
+                 yn = RegionColour(y, ColourRegion::kNegativeY);
+      const auto xp = RegionColour(x, ColourRegion::kPositiveY),
+                 yp = RegionColour(y, ColourRegion::kPositiveY);
+      if (!xn || !yn || !xp || !yp) continue;      // a single-colour type
       if ((*xn == *yn) == (*xp == *yp)) continue;  // alike on both sides, or on neither
       pairs.push_back({a, b, *xn == *yn ? ColourRegion::kNegativeY : ColourRegion::kPositiveY});
     }
@@ -146,9 +148,8 @@ std::vector<TwoTonePair> Catalog::TwoTonePairs() const {
 
 Catalog Catalog::Default() {
   using R = ColourRegion;
-  const std::array<std::uint8_t, 3> pink{236, 96, 160}, blue{40, 90, 210},
-      yellow{235, 210, 40}, orange{240, 130, 30}, green{60, 170, 70},
-      purple{130, 60, 170};
+  const std::array<std::uint8_t, 3> pink{236, 96, 160}, blue{40, 90, 210}, yellow{235, 210, 40},
+      orange{240, 130, 30}, green{60, 170, 70}, purple{130, 60, 170};
   std::vector<ObjectType> types = {
       {"pink_blue", Shape::kBox, 4, 6, 12, {{R::kNegativeY, pink}, {R::kPositiveY, blue}}},
       {"yellow_blue", Shape::kBox, 4, 6, 12, {{R::kNegativeY, yellow}, {R::kPositiveY, blue}}},

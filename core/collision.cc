@@ -70,8 +70,7 @@ double Distance(const Footprint& a, const Footprint& b) {
   const bool disc_a = a.shape == Shape::kCylinder;
   const bool disc_b = b.shape == Shape::kCylinder;
   if (disc_a && disc_b) {
-    return std::max(0.0, (a.centre_cm - b.centre_cm).norm() - a.half_length_cm -
-                             b.half_length_cm);
+    return std::max(0.0, (a.centre_cm - b.centre_cm).norm() - a.half_length_cm - b.half_length_cm);
   }
   if (disc_a) return std::max(0.0, PointRectDistance(a.centre_cm, b) - a.half_length_cm);
   if (disc_b) return std::max(0.0, PointRectDistance(b.centre_cm, a) - b.half_length_cm);

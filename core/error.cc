@@ -6,10 +6,9 @@
 
 namespace actsee::internal {
 
-void DemandFailed(const char* condition, const char* file, int line,
-                  const std::string& message) {
-  std::fprintf(stderr, "actsee: internal error at %s:%d: %s%s%s\n", file, line,
-               condition, message.empty() ? "" : ": ", message.c_str());
+void DemandFailed(const char* condition, const char* file, int line, const std::string& message) {
+  std::fprintf(stderr, "actsee: internal error at %s:%d: %s%s%s\n", file, line, condition,
+               message.empty() ? "" : ": ", message.c_str());
   std::abort();
 }
 

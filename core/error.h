@@ -24,12 +24,11 @@ namespace internal {
 }  // namespace actsee
 
 // Always-on invariant: aborts with file, line and condition when it fails.
-#define ACTSEE_DEMAND(condition, message)                                      \
-  do {                                                                         \
-    if (!(condition)) {                                                        \
-      ::actsee::internal::DemandFailed(#condition, __FILE__, __LINE__,         \
-                                       (message));                             \
-    }                                                                          \
+#define ACTSEE_DEMAND(condition, message)                                          \
+  do {                                                                             \
+    if (!(condition)) {                                                            \
+      ::actsee::internal::DemandFailed(#condition, __FILE__, __LINE__, (message)); \
+    }                                                                              \
   } while (false)
 
 #ifdef NDEBUG

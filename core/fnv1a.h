@@ -13,7 +13,8 @@ inline constexpr std::uint64_t kFnv1aOffsetBasis = 14695981039346656037ULL;  // 
 inline constexpr std::uint64_t kFnv1aPrime = 1099511628211ULL;               // 0x100000001b3
 
 // Continues hash h over size bytes at data; start from kFnv1aOffsetBasis.
-inline std::uint64_t Fnv1a64(const void* data, std::size_t size, std::uint64_t h = kFnv1aOffsetBasis) {
+inline std::uint64_t Fnv1a64(const void* data, std::size_t size,
+                             std::uint64_t h = kFnv1aOffsetBasis) {
   const auto* p = static_cast<const unsigned char*>(data);
   for (std::size_t i = 0; i < size; ++i) {
     h ^= p[i];

@@ -10,8 +10,7 @@ std::array<Eigen::Vector2d, 4> Footprint::Corners() const {
   const Eigen::Vector2d v(-u.y(), u.x());
   const Eigen::Vector2d a = half_length_cm * u;
   const Eigen::Vector2d b = half_width_cm * v;
-  return {centre_cm - a - b, centre_cm + a - b, centre_cm + a + b,
-          centre_cm - a + b};
+  return {centre_cm - a - b, centre_cm + a - b, centre_cm + a + b, centre_cm - a + b};
 }
 
 double Footprint::ExtentXCm() const {
@@ -38,9 +37,9 @@ Footprint MakeFootprint(const ObjectType& type, const Eigen::Vector2d& centre_cm
 }
 
 Footprint MakeFootprint(const ObjectType& type, const Pose& pose, const Shelf& shelf) {
-  return MakeFootprint(
-      type, Eigen::Vector2d(shelf.CellCentreXCm(pose.i), shelf.CellCentreYCm(pose.j)),
-      shelf.ThetaRad(pose.k));
+  return MakeFootprint(type,
+                       Eigen::Vector2d(shelf.CellCentreXCm(pose.i), shelf.CellCentreYCm(pose.j)),
+                       shelf.ThetaRad(pose.k));
 }
 
 }  // namespace actsee::core

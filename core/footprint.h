@@ -3,9 +3,8 @@
 // its centre, in shelf coordinates (cm).
 #pragma once
 
-#include <array>
-
 #include <Eigen/Core>
+#include <array>
 
 #include "core/catalog.h"
 #include "core/shelf.h"
@@ -39,7 +38,6 @@ struct Footprint {
 
 Footprint MakeFootprint(const ObjectType& type, const Pose& pose, const Shelf& shelf);
 // Footprint of a type at an arbitrary centre and angle (for continuous use).
-Footprint MakeFootprint(const ObjectType& type, const Eigen::Vector2d& centre_cm,
-                        double theta_rad);
+Footprint MakeFootprint(const ObjectType& type, const Eigen::Vector2d& centre_cm, double theta_rad);
 
 }  // namespace actsee::core

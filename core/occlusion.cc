@@ -12,8 +12,8 @@ namespace actsee::core {
 
 BackPlaneRect ProjectToBackPlane(const Footprint& footprint, double height_cm) {
   const double half = 0.5 * footprint.ExtentYCm();
-  return {footprint.centre_cm.x(), footprint.centre_cm.y() - half,
-          footprint.centre_cm.y() + half, height_cm};
+  return {footprint.centre_cm.x(), footprint.centre_cm.y() - half, footprint.centre_cm.y() + half,
+          height_cm};
 }
 
 double OcclusionRatio(const std::vector<BackPlaneRect>& rects, int index) {
@@ -58,8 +58,8 @@ std::vector<double> OcclusionRatios(const Scene& scene, const Catalog& catalog,
   std::vector<BackPlaneRect> rects;
   rects.reserve(scene.objects.size());
   for (const PlacedObject& o : scene.objects) {
-    rects.push_back(ProjectToBackPlane(FootprintOf(o, catalog, shelf),
-                                       catalog.type(o.type).height_cm));
+    rects.push_back(
+        ProjectToBackPlane(FootprintOf(o, catalog, shelf), catalog.type(o.type).height_cm));
   }
   std::vector<double> ratios(rects.size());
   for (int i = 0; i < static_cast<int>(rects.size()); ++i) {

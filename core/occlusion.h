@@ -33,8 +33,7 @@ BackPlaneRect ProjectToBackPlane(const Footprint& footprint, double height_cm);
 double OcclusionRatio(const std::vector<BackPlaneRect>& rects, int index);
 
 // Ratios of every object of the scene, in the scene's order.
-std::vector<double> OcclusionRatios(const Scene& scene, const Catalog& catalog,
-                                    const Shelf& shelf);
+std::vector<double> OcclusionRatios(const Scene& scene, const Catalog& catalog, const Shelf& shelf);
 
 // Level = min(9, floor(10 * ratio)); ratios within 1e-9 of a level boundary
 // count as reaching it.

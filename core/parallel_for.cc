@@ -66,7 +66,8 @@ struct Pool {
 
 }  // namespace
 
-void ParallelFor(std::int64_t n, int threads, const ParallelBody& body, const ParallelProgress& progress) {
+void ParallelFor(std::int64_t n, int threads, const ParallelBody& body,
+                 const ParallelProgress& progress) {
   const int workers = WorkerCount(n, threads);
   if (workers == 0) return;
   Pool pool;

@@ -35,6 +35,7 @@ using ParallelProgress = std::function<void(std::int64_t done, std::int64_t tota
 // done so far and n: from the worker threads, never two calls at once, with
 // `done` increasing by one each call. An exception it throws counts as its
 // index's. threads <= 0 is ResolveThreads(threads).
-void ParallelFor(std::int64_t n, int threads, const ParallelBody& body, const ParallelProgress& progress = {});
+void ParallelFor(std::int64_t n, int threads, const ParallelBody& body,
+                 const ParallelProgress& progress = {});
 
 }  // namespace actsee::core

@@ -1,8 +1,8 @@
 // The progress line: rate-limited redraws in place, ETA from the rate so far.
 #include "core/progress.h"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace actsee::core {
@@ -20,11 +20,13 @@ std::string DurationText(double seconds) {
   return text;
 }
 
-std::string ProgressText(long long done, long long total, const std::string& unit, double elapsed_seconds) {
+std::string ProgressText(long long done, long long total, const std::string& unit,
+                         double elapsed_seconds) {
   if (total <= 0) return std::to_string(done) + " " + unit;
   std::string text = std::to_string(done) + "/" + std::to_string(total) + " " + unit;
   if (done > 0 && done < total) {
-    text += ", about " + DurationText(elapsed_seconds * static_cast<double>(total - done) / done) + " left";
+    text += ", about " + DurationText(elapsed_seconds * static_cast<double>(total - done) / done) +
+            " left";
   }
   return text;
 }

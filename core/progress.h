@@ -18,7 +18,8 @@ std::string DurationText(double seconds);
 // "done/total unit, about T left" (the time left from the rate so far;
 // none before the first unit is done, or without a total when total <= 0:
 // "done unit").
-std::string ProgressText(long long done, long long total, const std::string& unit, double elapsed_seconds);
+std::string ProgressText(long long done, long long total, const std::string& unit,
+                         double elapsed_seconds);
 
 class ProgressLine {
  public:

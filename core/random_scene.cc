@@ -56,8 +56,8 @@ Scene RandomScene(const Catalog& catalog, const Shelf& shelf, std::uint64_t seed
   return scene;
 }
 
-Scene RandomSceneWithCount(const Catalog& catalog, const Shelf& shelf, std::uint64_t seed, int objects,
-                           RandomSceneOptions options, int max_attempts) {
+Scene RandomSceneWithCount(const Catalog& catalog, const Shelf& shelf, std::uint64_t seed,
+                           int objects, RandomSceneOptions options, int max_attempts) {
   if (objects < 1 || objects > kMaxObjects) {
     throw InputError("--objects: must be between 1 and " + std::to_string(kMaxObjects) + ", got " +
                      std::to_string(objects));

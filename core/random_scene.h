@@ -35,7 +35,7 @@ Scene RandomScene(const Catalog& catalog, const Shelf& shelf, std::uint64_t seed
 // RandomScene(seed, attempt) with the count fixed, for attempt = 0, 1, ...
 // until one holds them all. @throws InputError when none of max_attempts
 // does (the shelf cannot hold that many at the margin).
-Scene RandomSceneWithCount(const Catalog& catalog, const Shelf& shelf, std::uint64_t seed, int objects,
-                           RandomSceneOptions options = {}, int max_attempts = 1000);
+Scene RandomSceneWithCount(const Catalog& catalog, const Shelf& shelf, std::uint64_t seed,
+                           int objects, RandomSceneOptions options = {}, int max_attempts = 1000);
 
 }  // namespace actsee::core

@@ -196,8 +196,8 @@ std::array<BackPlaneRect, 2> RegionRects(const ObjectType& type, const Eigen::Ve
   return halves;
 }
 
-double RegionOcclusionRatio(const Camera& camera, const std::vector<BackPlaneRect>& rects,
-                            int self, const std::array<BackPlaneRect, 2>& regions, int which) {
+double RegionOcclusionRatio(const Camera& camera, const std::vector<BackPlaneRect>& rects, int self,
+                            const std::array<BackPlaneRect, 2>& regions, int which) {
   return RegionRatioInView(View(camera), rects, self, regions, which);
 }
 
@@ -219,8 +219,8 @@ std::vector<RegionOcclusion> RegionOcclusions(const Scene& scene, const Catalog&
   std::vector<BackPlaneRect> rects;
   rects.reserve(scene.objects.size());
   for (const PlacedObject& o : scene.objects) {
-    rects.push_back(ProjectToBackPlane(FootprintOf(o, catalog, shelf),
-                                       catalog.type(o.type).height_cm));
+    rects.push_back(
+        ProjectToBackPlane(FootprintOf(o, catalog, shelf), catalog.type(o.type).height_cm));
   }
   const View view(camera);
   std::vector<RegionOcclusion> out(rects.size());

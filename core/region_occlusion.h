@@ -7,12 +7,11 @@
 // "Observation cells" and "Region cells through the camera").
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/camera.h"
 #include "core/catalog.h"
@@ -78,8 +77,8 @@ std::array<BackPlaneRect, 2> RegionRects(const ObjectType& type, const Eigen::Ve
 // past an occluder's edge and over a shorter one, and sees the side of a
 // turned box's back half from off its axis. A region with a corner behind
 // the camera counts as not occluded (0).
-double RegionOcclusionRatio(const Camera& camera, const std::vector<BackPlaneRect>& rects,
-                            int self, const std::array<BackPlaneRect, 2>& regions, int which);
+double RegionOcclusionRatio(const Camera& camera, const std::vector<BackPlaneRect>& rects, int self,
+                            const std::array<BackPlaneRect, 2>& regions, int which);
 // The same through the reference camera, core::Camera{} (configs/camera.yaml):
 // the planner's model, which has no camera of its own yet, computes its
 // region cells with it, so a table whose region cells are to mean the same

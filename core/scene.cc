@@ -7,8 +7,7 @@
 
 namespace actsee::core {
 
-Footprint FootprintOf(const PlacedObject& object, const Catalog& catalog,
-                      const Shelf& shelf) {
+Footprint FootprintOf(const PlacedObject& object, const Catalog& catalog, const Shelf& shelf) {
   return MakeFootprint(catalog.type(object.type), object.pose, shelf);
 }
 
@@ -22,13 +21,12 @@ std::vector<SceneProblem> FindSceneProblems(const Scene& scene, const Catalog& c
     problems.push_back({object, s.str()});
   };
   if (scene.target_type < 0 || scene.target_type >= catalog.size()) {
-    add(-1, "target: type index " + std::to_string(scene.target_type) +
-                " is not in the catalog");
+    add(-1, "target: type index " + std::to_string(scene.target_type) + " is not in the catalog");
   }
   const int n = static_cast<int>(scene.objects.size());
   if (n > kMaxObjects) {
-    add(-1, "objects: " + std::to_string(n) + " objects, at most " +
-                std::to_string(kMaxObjects) + " fit the model");
+    add(-1, "objects: " + std::to_string(n) + " objects, at most " + std::to_string(kMaxObjects) +
+                " fit the model");
   }
   std::vector<bool> placeable(n, false);
   for (int i = 0; i < n; ++i) {
@@ -69,8 +67,8 @@ std::vector<SceneProblem> FindSceneProblems(const Scene& scene, const Catalog& c
       const Footprint fb = FootprintOf(scene.objects[b], catalog, shelf);
       if (Collide(fa, fb, margin_cm)) {
         std::ostringstream s;
-        s << "collides with objects[" << b << "] (gap " << Distance(fa, fb)
-          << " cm, margin " << margin_cm << " cm)";
+        s << "collides with objects[" << b << "] (gap " << Distance(fa, fb) << " cm, margin "
+          << margin_cm << " cm)";
         add(a, s.str());
       }
     }

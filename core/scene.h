@@ -39,7 +39,6 @@ struct SceneProblem {
 std::vector<SceneProblem> FindSceneProblems(const Scene& scene, const Catalog& catalog,
                                             const Shelf& shelf, double margin_cm);
 
-Footprint FootprintOf(const PlacedObject& object, const Catalog& catalog,
-                      const Shelf& shelf);
+Footprint FootprintOf(const PlacedObject& object, const Catalog& catalog, const Shelf& shelf);
 
 }  // namespace actsee::core

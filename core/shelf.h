@@ -26,9 +26,7 @@ struct Shelf {
   // Centre of cell i along x (cm): cell_cm * (i + 0.5).
   double CellCentreXCm(int i) const { return cell_cm * (i + 0.5); }
   double CellCentreYCm(int j) const { return cell_cm * (j + 0.5); }
-  bool IsCellInRange(int i, int j) const {
-    return i >= 0 && i < cells_x && j >= 0 && j < cells_y;
-  }
+  bool IsCellInRange(int i, int j) const { return i >= 0 && i < cells_x && j >= 0 && j < cells_y; }
   // Orientation of level k in radians, k * 2 pi / theta_levels.
   double ThetaRad(int k) const { return 2.0 * kPi * k / theta_levels; }
   bool IsThetaInRange(int k) const { return k >= 0 && k < theta_levels; }

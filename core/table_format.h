@@ -21,8 +21,8 @@ inline constexpr std::size_t kV1HeaderBytes = 32;
 
 inline constexpr int kMaxTypes = 64;
 inline constexpr int kMaxThetaLevels = 360;
-inline constexpr int kMaxOcclusionLevels = 100;  // W, the whole-object cells
-inline constexpr int kMaxRegionLevels = 10;      // R, levels per colour region
+inline constexpr int kMaxOcclusionLevels = 100;    // W, the whole-object cells
+inline constexpr int kMaxRegionLevels = 10;        // R, levels per colour region
 inline constexpr std::uint8_t kMaxCellScheme = 1;  // core::CellScheme::kRegions
 inline constexpr std::size_t kMaxProvenanceEntries = 256;
 inline constexpr std::size_t kMaxNameBytes = 64;  // a type name or a provenance key

@@ -1,11 +1,11 @@
 // Strict loading of the datagen config with core/yaml's Field reader.
 #include "datagen/config.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
-
-#include <yaml-cpp/yaml.h>
 
 #include "core/collision.h"
 #include "core/error.h"
@@ -43,13 +43,18 @@ double Fraction(const Field& f) {
 void ParseSampler(const Field& f, SamplerOptions* o) {
   f.ExpectMap({"min_objects", "max_objects", "margin_cm", "stratified_fraction",
                "occluder_attempts", "placement_attempts"});
-  if (f.Has("min_objects")) o->min_objects = f.Child("min_objects").AsIntInRange(1, core::kMaxObjects);
-  if (f.Has("max_objects")) o->max_objects = f.Child("max_objects").AsIntInRange(1, core::kMaxObjects);
+  if (f.Has("min_objects"))
+    o->min_objects = f.Child("min_objects").AsIntInRange(1, core::kMaxObjects);
+  if (f.Has("max_objects"))
+    o->max_objects = f.Child("max_objects").AsIntInRange(1, core::kMaxObjects);
   if (o->max_objects < o->min_objects) f.Child("max_objects").Fail("must be >= min_objects");
   if (f.Has("margin_cm")) o->margin_cm = NonNegative(f.Child("margin_cm"));
-  if (f.Has("stratified_fraction")) o->stratified_fraction = Fraction(f.Child("stratified_fraction"));
-  if (f.Has("occluder_attempts")) o->occluder_attempts = f.Child("occluder_attempts").AsIntInRange(1, 100000);
-  if (f.Has("placement_attempts")) o->placement_attempts = f.Child("placement_attempts").AsIntInRange(1, 100000);
+  if (f.Has("stratified_fraction"))
+    o->stratified_fraction = Fraction(f.Child("stratified_fraction"));
+  if (f.Has("occluder_attempts"))
+    o->occluder_attempts = f.Child("occluder_attempts").AsIntInRange(1, 100000);
+  if (f.Has("placement_attempts"))
+    o->placement_attempts = f.Child("placement_attempts").AsIntInRange(1, 100000);
 }
 
 void ParseLighting(const Field& f, LightingOptions* o) {
@@ -67,27 +72,35 @@ void ParseSensor(const Field& f, SensorOptions* o) {
                "white_balance_sigma", "exposure"});
   if (f.Has("enabled")) o->enabled = f.Child("enabled").AsBool();
   if (f.Has("depth_sigma_mm")) o->depth_sigma_mm = NonNegative(f.Child("depth_sigma_mm"));
-  if (f.Has("depth_sigma_quadratic_mm")) o->depth_sigma_quadratic_mm = NonNegative(f.Child("depth_sigma_quadratic_mm"));
+  if (f.Has("depth_sigma_quadratic_mm"))
+    o->depth_sigma_quadratic_mm = NonNegative(f.Child("depth_sigma_quadratic_mm"));
   if (f.Has("baseline_cm")) o->baseline_cm = f.Child("baseline_cm").AsPositiveDouble();
-  if (f.Has("disparity_subpixel")) o->disparity_subpixel = f.Child("disparity_subpixel").AsIntInRange(1, 1024);
-  if (f.Has("edge_threshold_cm")) o->edge_threshold_cm = f.Child("edge_threshold_cm").AsPositiveDouble();
+  if (f.Has("disparity_subpixel"))
+    o->disparity_subpixel = f.Child("disparity_subpixel").AsIntInRange(1, 1024);
+  if (f.Has("edge_threshold_cm"))
+    o->edge_threshold_cm = f.Child("edge_threshold_cm").AsPositiveDouble();
   if (f.Has("edge_dropout")) o->edge_dropout = Fraction(f.Child("edge_dropout"));
   if (f.Has("colour_sigma")) o->colour_sigma = NonNegative(f.Child("colour_sigma"));
-  if (f.Has("white_balance_sigma")) o->white_balance_sigma = NonNegative(f.Child("white_balance_sigma"));
+  if (f.Has("white_balance_sigma"))
+    o->white_balance_sigma = NonNegative(f.Child("white_balance_sigma"));
   if (f.Has("exposure")) o->exposure = ParseRange(f.Child("exposure"), 0.01, 100);
 }
 
 void ParseSegmentation(const Field& f, SegmentationOptions* o) {
   f.ExpectMap({"wall_margin_cm", "floor_ransac_threshold_cm", "floor_removal_cm",
-               "ransac_iterations", "ransac_stride", "cluster_tolerance_cm",
-               "min_cluster_points", "merge_fraction"});
+               "ransac_iterations", "ransac_stride", "cluster_tolerance_cm", "min_cluster_points",
+               "merge_fraction"});
   if (f.Has("wall_margin_cm")) o->wall_margin_cm = NonNegative(f.Child("wall_margin_cm"));
-  if (f.Has("floor_ransac_threshold_cm")) o->floor_ransac_threshold_cm = f.Child("floor_ransac_threshold_cm").AsPositiveDouble();
+  if (f.Has("floor_ransac_threshold_cm"))
+    o->floor_ransac_threshold_cm = f.Child("floor_ransac_threshold_cm").AsPositiveDouble();
   if (f.Has("floor_removal_cm")) o->floor_removal_cm = NonNegative(f.Child("floor_removal_cm"));
-  if (f.Has("ransac_iterations")) o->ransac_iterations = f.Child("ransac_iterations").AsIntInRange(1, 100000);
+  if (f.Has("ransac_iterations"))
+    o->ransac_iterations = f.Child("ransac_iterations").AsIntInRange(1, 100000);
   if (f.Has("ransac_stride")) o->ransac_stride = f.Child("ransac_stride").AsIntInRange(1, 64);
-  if (f.Has("cluster_tolerance_cm")) o->cluster_tolerance_cm = f.Child("cluster_tolerance_cm").AsPositiveDouble();
-  if (f.Has("min_cluster_points")) o->min_cluster_points = f.Child("min_cluster_points").AsIntInRange(1, 1000000);
+  if (f.Has("cluster_tolerance_cm"))
+    o->cluster_tolerance_cm = f.Child("cluster_tolerance_cm").AsPositiveDouble();
+  if (f.Has("min_cluster_points"))
+    o->min_cluster_points = f.Child("min_cluster_points").AsIntInRange(1, 1000000);
   if (f.Has("merge_fraction")) {
     o->merge_fraction = Fraction(f.Child("merge_fraction"));
     if (o->merge_fraction <= 0.0 || o->merge_fraction > 0.5) {
@@ -99,7 +112,8 @@ void ParseSegmentation(const Field& f, SegmentationOptions* o) {
 void ParseFeatures(const Field& f, FeatureSpec* s) {
   f.ExpectMap({"hue_bins", "saturation_bins", "value_bins", "occupancy", "occupancy_voxel_cm"});
   if (f.Has("hue_bins")) s->hue_bins = f.Child("hue_bins").AsIntInRange(1, 180);
-  if (f.Has("saturation_bins")) s->saturation_bins = f.Child("saturation_bins").AsIntInRange(1, 256);
+  if (f.Has("saturation_bins"))
+    s->saturation_bins = f.Child("saturation_bins").AsIntInRange(1, 256);
   if (f.Has("value_bins")) s->value_bins = f.Child("value_bins").AsIntInRange(1, 256);
   if (f.Has("occupancy")) {
     const Field occ = f.Child("occupancy");
@@ -109,7 +123,8 @@ void ParseFeatures(const Field& f, FeatureSpec* s) {
     s->occupancy_ny = items[1].AsIntInRange(1, 64);
     s->occupancy_nz = items[2].AsIntInRange(1, 64);
   }
-  if (f.Has("occupancy_voxel_cm")) s->occupancy_voxel_cm = f.Child("occupancy_voxel_cm").AsPositiveDouble();
+  if (f.Has("occupancy_voxel_cm"))
+    s->occupancy_voxel_cm = f.Child("occupancy_voxel_cm").AsPositiveDouble();
   std::string why;
   if (!s->IsValid(&why)) f.Fail(why);
 }
@@ -153,12 +168,12 @@ void CheckWorld(const core::Catalog& catalog, const core::Shelf& shelf,
                 const std::string& catalog_label) {
   for (int t = 0; t < catalog.size(); ++t) {
     const core::ObjectType& type = catalog.type(t);
-    const std::string where = catalog_label + ": types[" + std::to_string(t) + "] (" +
-                              type.name + ")";
+    const std::string where =
+        catalog_label + ": types[" + std::to_string(t) + "] (" + type.name + ")";
     if (type.height_cm > shelf.height_cm) {
       throw InputError(where + ": height_cm " + std::to_string(type.height_cm) +
-                       " is taller than the shelf interior (" +
-                       std::to_string(shelf.height_cm) + " cm)");
+                       " is taller than the shelf interior (" + std::to_string(shelf.height_cm) +
+                       " cm)");
     }
     bool fits = false;
     for (int k = 0; k < shelf.theta_levels && !fits; ++k) {

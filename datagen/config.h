@@ -39,26 +39,26 @@ struct LightingOptions {
 
 struct SensorOptions {
   bool enabled = true;
-  double depth_sigma_mm = 1.2;             // axial sigma at 0.4 m
-  double depth_sigma_quadratic_mm = 1.9;   // per (z - 0.4 m)^2, z in m
-  double baseline_cm = 7.5;                // projector-camera baseline (quantisation)
-  int disparity_subpixel = 8;              // disparity steps per pixel
-  double edge_threshold_cm = 1.5;          // depth jump that makes a shadow edge
-  double edge_dropout = 0.6;               // probability an edge pixel is lost
-  double colour_sigma = 3.0;               // per-pixel colour noise (0..255 levels)
-  double white_balance_sigma = 0.03;       // per-scene channel gain spread
-  Range exposure{0.85, 1.15};              // per-scene exposure gain
+  double depth_sigma_mm = 1.2;            // axial sigma at 0.4 m
+  double depth_sigma_quadratic_mm = 1.9;  // per (z - 0.4 m)^2, z in m
+  double baseline_cm = 7.5;               // projector-camera baseline (quantisation)
+  int disparity_subpixel = 8;             // disparity steps per pixel
+  double edge_threshold_cm = 1.5;         // depth jump that makes a shadow edge
+  double edge_dropout = 0.6;              // probability an edge pixel is lost
+  double colour_sigma = 3.0;              // per-pixel colour noise (0..255 levels)
+  double white_balance_sigma = 0.03;      // per-scene channel gain spread
+  Range exposure{0.85, 1.15};             // per-scene exposure gain
 };
 
 struct SegmentationOptions {
-  double wall_margin_cm = 0.6;          // crop this far inside the walls and ceiling
+  double wall_margin_cm = 0.6;  // crop this far inside the walls and ceiling
   double floor_ransac_threshold_cm = 0.6;
-  double floor_removal_cm = 0.8;        // points this close to the floor plane go
+  double floor_removal_cm = 0.8;  // points this close to the floor plane go
   int ransac_iterations = 60;
-  int ransac_stride = 4;                // RANSAC sees every n-th row and column
-  double cluster_tolerance_cm = 1.0;    // neighbour distance that joins a cluster
+  int ransac_stride = 4;              // RANSAC sees every n-th row and column
+  double cluster_tolerance_cm = 1.0;  // neighbour distance that joins a cluster
   int min_cluster_points = 100;
-  double merge_fraction = 0.2;          // second object's share that makes a merge
+  double merge_fraction = 0.2;  // second object's share that makes a merge
 };
 
 struct DatagenConfig {

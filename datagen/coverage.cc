@@ -6,11 +6,10 @@
 // given orientation wherever it stands (self-occlusion, through the camera).
 #include "datagen/coverage.h"
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <array>
 #include <sstream>
-
-#include <Eigen/Core>
 
 #include "core/error.h"
 #include "core/occlusion.h"
@@ -34,9 +33,9 @@ void MarkSelfOccluded(const core::Catalog& catalog, const core::Shelf& shelf,
         const Eigen::Vector2d centre(shelf.CellCentreXCm(i), shelf.CellCentreYCm(j));
         const auto regions = core::RegionRects(type, centre, shelf.ThetaRad(k));
         for (int h = 0; h < 2; ++h) {
-          least[h] = std::min(least[h], core::LevelOf(core::RegionOcclusionRatio(
-                                                          camera, alone, 0, regions, h),
-                                                      core::kRegionLevels));
+          least[h] = std::min(
+              least[h], core::LevelOf(core::RegionOcclusionRatio(camera, alone, 0, regions, h),
+                                      core::kRegionLevels));
         }
       }
     }
@@ -78,9 +77,8 @@ void MarkImpossible(const core::Catalog& catalog, const core::Shelf& shelf,
 void CheckRow(const CoverageReport& r, const Dataset& d, const std::string& where, std::size_t i,
               int type, int theta, int cell) {
   if (theta < 0 || theta >= r.theta_levels) {
-    throw InputError(d.path + ": " + where + "/theta_level: row " + std::to_string(i) +
-                     ": level " + std::to_string(theta) + " outside 0.." +
-                     std::to_string(r.theta_levels - 1));
+    throw InputError(d.path + ": " + where + "/theta_level: row " + std::to_string(i) + ": level " +
+                     std::to_string(theta) + " outside 0.." + std::to_string(r.theta_levels - 1));
   }
   if (cell < 0 || cell >= r.cells[type]) {
     throw InputError(d.path + ": " + where + "/cell: row " + std::to_string(i) + ": cell " +
@@ -154,10 +152,10 @@ std::string CoverageText(const CoverageReport& r, int min_count) {
     total += r.counts[i];
     missed += r.missed[i];
   }
-  s << "cells: " << r.counts.size() << " (" << r.type_names.size() << " types x "
-    << r.theta_levels << " theta levels x their observation cells)\n"
-    << "rows counted: " << total << " clusters (merged rows left out: " << r.merged_rows
-    << "), " << missed << " missed objects\n"
+  s << "cells: " << r.counts.size() << " (" << r.type_names.size() << " types x " << r.theta_levels
+    << " theta levels x their observation cells)\n"
+    << "rows counted: " << total << " clusters (merged rows left out: " << r.merged_rows << "), "
+    << missed << " missed objects\n"
     << "fewest samples in a reachable cell: " << r.MinReachableCount() << "\n"
     << "reachable cells under " << min_count << " samples: " << r.CellsBelow(min_count) << "\n"
     << "impossible cells: " << impossible << "\n";
@@ -174,9 +172,8 @@ std::string CoverageText(const CoverageReport& r, int min_count) {
         under += r.Samples(i) < min_count;
       }
     }
-    s << "  " << r.type_names[t] << ": " << r.cells[t] << " "
-      << core::CellSchemeName(r.schemes[t]) << " cells, fewest " << std::max(m, 0) << ", "
-      << under << " under, " << lost << " missed\n";
+    s << "  " << r.type_names[t] << ": " << r.cells[t] << " " << core::CellSchemeName(r.schemes[t])
+      << " cells, fewest " << std::max(m, 0) << ", " << under << " under, " << lost << " missed\n";
   }
   int listed = 0;
   for (std::size_t t = 0; t < r.type_names.size(); ++t) {
@@ -197,8 +194,8 @@ std::string CoverageText(const CoverageReport& r, int min_count) {
   }
   const int below = r.CellsBelow(min_count);
   if (below > listed) {
-    s << "... and " << below - listed << " more cells under " << min_count
-      << " (the first " << listed << " listed; --json gives every cell)\n";
+    s << "... and " << below - listed << " more cells under " << min_count << " (the first "
+      << listed << " listed; --json gives every cell)\n";
   }
   return s.str();
 }

@@ -74,8 +74,8 @@ struct ClusterTable {
   // occlusion_ratio for a single-colour type (core/region_occlusion.h).
   std::vector<std::int32_t> cell;
   std::vector<float> region_ratio;
-  std::vector<float> x_cm, y_cm;              // true centre in the shelf frame
-  std::vector<float> visib_fract;             // BOP: px_count_visib / px_count_all
+  std::vector<float> x_cm, y_cm;   // true centre in the shelf frame
+  std::vector<float> visib_fract;  // BOP: px_count_visib / px_count_all
   std::vector<std::int32_t> px_count_all, px_count_visib;
   std::vector<std::int64_t> scene_id;
   std::vector<std::uint8_t> merged;  // 1: the cluster spans two objects
@@ -93,10 +93,10 @@ struct MissedTable {
   std::vector<std::int64_t> scene_id;
   std::vector<std::int32_t> type;
   std::vector<std::int32_t> theta_level;
-  std::vector<std::int32_t> cell;          // as ClusterTable::cell
-  std::vector<float> occlusion_ratio;      // model ratio of eq. 2
-  std::vector<float> region_ratio;         // [rows][2], as ClusterTable::region_ratio
-  std::vector<float> visib_fract;          // rendered px_count_visib / px_count_all
+  std::vector<std::int32_t> cell;      // as ClusterTable::cell
+  std::vector<float> occlusion_ratio;  // model ratio of eq. 2
+  std::vector<float> region_ratio;     // [rows][2], as ClusterTable::region_ratio
+  std::vector<float> visib_fract;      // rendered px_count_visib / px_count_all
   std::vector<std::int32_t> px_count_visib;
 
   std::size_t rows() const { return type.size(); }
@@ -105,11 +105,11 @@ struct MissedTable {
 // One row per generated scene: what segmentation made of it.
 struct SceneTable {
   std::vector<std::int64_t> scene_id;
-  std::vector<std::int32_t> object_count;   // objects placed
-  std::vector<std::int32_t> cluster_count;  // clusters kept (= cluster rows)
-  std::vector<std::int32_t> missed_count;   // objects that no cluster matched
-  std::vector<std::int32_t> merged_count;   // clusters flagged as merges
-  std::vector<std::int32_t> spurious_count; // clusters of shelf points only (dropped)
+  std::vector<std::int32_t> object_count;    // objects placed
+  std::vector<std::int32_t> cluster_count;   // clusters kept (= cluster rows)
+  std::vector<std::int32_t> missed_count;    // objects that no cluster matched
+  std::vector<std::int32_t> merged_count;    // clusters flagged as merges
+  std::vector<std::int32_t> spurious_count;  // clusters of shelf points only (dropped)
 
   std::size_t rows() const { return scene_id.size(); }
 };
@@ -123,11 +123,11 @@ struct Dataset {
   ClusterTable clusters;
 
   // Provenance (attributes of the file's root group, docs/dataset.md).
-  std::vector<std::string> type_names;  // catalog order: type column indexes it
+  std::vector<std::string> type_names;                // catalog order: type column indexes it
   std::string catalog_json, shelf_json, camera_json;  // the world it was made in
-  std::string config_yaml;   // the datagen config, as given
-  std::string config_hash;   // hex digest of config + world + feature spec
-  std::int64_t scene_begin = 0;  // scene ids [scene_begin, scene_end)
+  std::string config_yaml;                            // the datagen config, as given
+  std::string config_hash;                            // hex digest of config + world + feature spec
+  std::int64_t scene_begin = 0;                       // scene ids [scene_begin, scene_end)
   std::int64_t scene_end = 0;
   std::int64_t total_scenes = 0;  // scenes of the whole (unsharded) run
   int shard_index = 0;
@@ -163,7 +163,6 @@ struct MergeSummary {
 // byte for byte; a partial merge keeps its scene range with shard_count 0.
 // @throws InputError naming the input that does not fit or is malformed, or
 // the output that cannot be written (nothing is left at out_path then).
-MergeSummary MergeDatasetFiles(const std::vector<std::string>& inputs,
-                               const std::string& out_path);
+MergeSummary MergeDatasetFiles(const std::vector<std::string>& inputs, const std::string& out_path);
 
 }  // namespace actsee::datagen

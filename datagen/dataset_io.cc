@@ -146,10 +146,6 @@ void WriteInChunks(internal::ColumnWriter& cw, const void* data, std::size_t val
   }
 }
 
-
-
-
-
 // Why shard b cannot follow the shards merged so far (first, ending at
 // scene_end); empty when it can.
 std::string MergeMismatch(const Dataset& first, std::int64_t scene_end, const Dataset& b) {
@@ -186,7 +182,6 @@ auto WriteColumnOf(const Table& t) {
   };
 }
 
-
 }  // namespace
 
 void WriteDataset(const std::string& path, const Dataset& d) {
@@ -202,7 +197,6 @@ void WriteDataset(const std::string& path, const Dataset& d) {
                    WriteColumnOf(d.scenes), WriteColumnOf(d.missed),
                    [&] { return ContentHash(c, d.missed); });
 }
-
 
 MergeSummary MergeDatasetFiles(const std::vector<std::string>& inputs,
                                const std::string& out_path) {
@@ -230,7 +224,8 @@ MergeSummary MergeDatasetFiles(const std::vector<std::string>& inputs,
   std::size_t rows = 0, scene_rows = 0, missed_rows = 0;
   for (const auto& f : files) {
     const std::string why = MergeMismatch(first, out.scene_end, f->header());
-    if (!why.empty()) throw InputError(f->path() + ": cannot merge with " + first.path + ": " + why);
+    if (!why.empty())
+      throw InputError(f->path() + ": cannot merge with " + first.path + ": " + why);
     out.scene_end = f->header().scene_end;
     rows += f->rows();
     scene_rows += f->scene_rows();
@@ -254,7 +249,8 @@ MergeSummary MergeDatasetFiles(const std::vector<std::string>& inputs,
     const bool hashed = group != Group::kScenes;
     using T = typename std::decay_t<decltype(tag)>::value_type;
     const std::size_t per_row = std::max<std::size_t>(width, 1);
-    std::vector<T> buffer(std::min(internal::kChunkRows, std::max<std::size_t>(cw.rows(), 1)) * per_row);
+    std::vector<T> buffer(std::min(internal::kChunkRows, std::max<std::size_t>(cw.rows(), 1)) *
+                          per_row);
     const std::size_t buffer_rows = buffer.size() / per_row;
     std::size_t filled = 0;
     if (hashed) merged_hash.BeginColumn(name, Values(cw.rows(), width));

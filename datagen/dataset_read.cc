@@ -7,9 +7,8 @@
 #include <cstring>
 #include <limits>
 #include <memory>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "core/error.h"
 #include "datagen/dataset.h"
@@ -79,8 +78,8 @@ ShelfBounds BoundsOf(const internal::Reader& rd, const std::string& shelf_json) 
   auto number = [&](const char* key, double lo, double hi, double fallback) {
     if (!j.contains(key)) return fallback;
     if (!j[key].is_number() || !(j[key].get<double>() >= lo && j[key].get<double>() <= hi)) {
-      rd.Fail(std::string("/@shelf_json.") + key, "expected a number in [" + Shown(lo) + ", " +
-                                                      Shown(hi) + "]");
+      rd.Fail(std::string("/@shelf_json.") + key,
+              "expected a number in [" + Shown(lo) + ", " + Shown(hi) + "]");
     }
     return j[key].get<double>();
   };
@@ -93,12 +92,12 @@ ShelfBounds BoundsOf(const internal::Reader& rd, const std::string& shelf_json) 
 constexpr std::int64_t kMaxShards = 1 << 20;
 
 // An integer attribute that must lie in [lo, hi].
-int IntInRange(const internal::Reader& rd, hid_t object, const std::string& where,
-               const char* name, std::int64_t lo, std::int64_t hi) {
+int IntInRange(const internal::Reader& rd, hid_t object, const std::string& where, const char* name,
+               std::int64_t lo, std::int64_t hi) {
   const std::int64_t v = rd.IntAttribute(object, where, name);
   if (v < lo || v > hi) {
-    rd.Fail(where + "@" + name, std::to_string(v) + " outside " + std::to_string(lo) + ".." +
-                                    std::to_string(hi));
+    rd.Fail(where + "@" + name,
+            std::to_string(v) + " outside " + std::to_string(lo) + ".." + std::to_string(hi));
   }
   return static_cast<int>(v);
 }
@@ -111,23 +110,23 @@ void CheckProvenance(const internal::Reader& rd, const Dataset& d) {
                                  std::to_string(d.scene_end) + ") is empty or negative");
   }
   if (d.total_scenes < d.scene_end) {
-    rd.Fail("/@total_scenes", std::to_string(d.total_scenes) +
-                                  ", expected at least scene_end " + std::to_string(d.scene_end));
+    rd.Fail("/@total_scenes", std::to_string(d.total_scenes) + ", expected at least scene_end " +
+                                  std::to_string(d.scene_end));
   }
   if (d.shard_count > 0 && d.shard_index >= d.shard_count) {
     rd.Fail("/@shard_index", std::to_string(d.shard_index) + ", expected below shard_count " +
                                  std::to_string(d.shard_count));
   }
   if (d.shard_count == 0 && d.shard_index != 0) {
-    rd.Fail("/@shard_index", std::to_string(d.shard_index) +
-                                 ", expected 0 in a partial merge (shard_count 0)");
+    rd.Fail("/@shard_index",
+            std::to_string(d.shard_index) + ", expected 0 in a partial merge (shard_count 0)");
   }
 }
 
 }  // namespace
 
-void CheckColumnValues(const DatasetFile& f, Group group, const char* name,
-                       const std::int32_t* v, std::size_t n, std::size_t, std::size_t first_row) {
+void CheckColumnValues(const DatasetFile& f, Group group, const char* name, const std::int32_t* v,
+                       std::size_t n, std::size_t, std::size_t first_row) {
   const std::string field = FieldOf(group, name);
   const std::int64_t kMax = std::numeric_limits<std::int32_t>::max();
   if (group == Group::kScenes) {  // every /scenes int32 column is a count
@@ -145,8 +144,8 @@ void CheckColumnValues(const DatasetFile& f, Group group, const char* name,
   }
 }
 
-void CheckColumnValues(const DatasetFile& f, Group group, const char* name,
-                       const std::int64_t* v, std::size_t n, std::size_t, std::size_t first_row) {
+void CheckColumnValues(const DatasetFile& f, Group group, const char* name, const std::int64_t* v,
+                       std::size_t n, std::size_t, std::size_t first_row) {
   const std::string field = FieldOf(group, name);
   if (Is(name, "scene_id")) {
     CheckRange(f, field, v, n, first_row, f.header().scene_begin, f.header().scene_end - 1,
@@ -154,8 +153,8 @@ void CheckColumnValues(const DatasetFile& f, Group group, const char* name,
   }
 }
 
-void CheckColumnValues(const DatasetFile& f, Group group, const char* name,
-                       const std::uint8_t* v, std::size_t n, std::size_t, std::size_t first_row) {
+void CheckColumnValues(const DatasetFile& f, Group group, const char* name, const std::uint8_t* v,
+                       std::size_t n, std::size_t, std::size_t first_row) {
   const std::string field = FieldOf(group, name);
   if (Is(name, "merged")) CheckRange(f, field, v, n, first_row, 0, 1, "merged flag");
 }
@@ -205,8 +204,7 @@ DatasetFile::DatasetFile(const std::string& path) {
   internal::Handle root(H5Gopen2(file_.get(), "/", H5P_DEFAULT), H5Gclose);
   const hid_t r = root.get();
   if (!rd.HasAttribute(r, "format") || rd.StringAttribute(r, "/", "format") != kFormat) {
-    rd.Fail("/@format", std::string("missing or not '") + kFormat +
-                            "': not an actsee dataset");
+    rd.Fail("/@format", std::string("missing or not '") + kFormat + "': not an actsee dataset");
   }
   const std::int64_t version = rd.IntAttribute(r, "/", "format_version");
   if (version == 1) {
@@ -275,12 +273,14 @@ internal::Handle DatasetFile::OpenColumn(Group group, const char* name, hid_t me
                                          std::size_t width) const {
   const std::string where = GroupName(group);
   const std::size_t expected = RowsOf(group);
-  const hid_t g = group == Group::kClusters ? clusters() : group == Group::kScenes ? scenes() : missed();
+  const hid_t g = group == Group::kClusters ? clusters()
+                  : group == Group::kScenes ? scenes()
+                                            : missed();
   std::size_t n = 0;
   internal::Handle ds = reader_->OpenColumn(g, where, name, mem_type, width, &n);
   if (n != expected) {
-    reader_->Fail(where + "/" + name, "has " + std::to_string(n) + " rows, expected " +
-                                          std::to_string(expected));
+    reader_->Fail(where + "/" + name,
+                  "has " + std::to_string(n) + " rows, expected " + std::to_string(expected));
   }
   return ds;
 }

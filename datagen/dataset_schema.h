@@ -135,9 +135,7 @@ class ContentHasher {
     Add(name, std::strlen(name));
     Add(&values, sizeof values);
   }
-  void Add(const void* data, std::size_t size) {
-    h_ = Fnv1a64(data, size, h_);
-  }
+  void Add(const void* data, std::size_t size) { h_ = Fnv1a64(data, size, h_); }
   std::string Hex() const {
     char buf[17];
     std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h_));
@@ -152,7 +150,9 @@ class ContentHasher {
 // digits, so the attribute keeps its size and place in the file.
 inline constexpr const char* kHashPlaceholder = "0000000000000000";
 
-inline std::size_t Values(std::size_t rows, std::size_t width) { return rows * std::max<std::size_t>(width, 1); }
+inline std::size_t Values(std::size_t rows, std::size_t width) {
+  return rows * std::max<std::size_t>(width, 1);
+}
 
 inline void CheckSpec(const FeatureSpec& s, const std::string& where) {
   std::string why;

@@ -40,15 +40,14 @@ bool FeatureSpec::IsValid(std::string* why) const {
     }
   }
   if (!(occupancy_voxel_cm > 0.0 && occupancy_voxel_cm <= 100.0)) {
-    return fail("occupancy_voxel_cm: " + std::to_string(occupancy_voxel_cm) +
-                " outside (0, 100]");
+    return fail("occupancy_voxel_cm: " + std::to_string(occupancy_voxel_cm) + " outside (0, 100]");
   }
   if (values_per_cluster() > kMaxValuesPerCluster) {
     return fail(std::to_string(histogram_values()) + " histogram bins + " +
                 std::to_string(occupancy_values()) + " occupancy voxels + " +
-                std::to_string(geometry_dims) + " geometry values = " +
-                std::to_string(values_per_cluster()) + " values per cluster, over the limit of " +
-                std::to_string(kMaxValuesPerCluster));
+                std::to_string(geometry_dims) +
+                " geometry values = " + std::to_string(values_per_cluster()) +
+                " values per cluster, over the limit of " + std::to_string(kMaxValuesPerCluster));
   }
   return true;
 }

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -14,8 +13,8 @@ namespace actsee::datagen {
 
 FeatureExtractor::FeatureExtractor(FeatureSpec spec) : spec_(std::move(spec)) {
   if (spec_.geometry_dims != kGeometryDims) {
-    throw InputError("features: geometry_dims must be " + std::to_string(kGeometryDims) +
-                     ", got " + std::to_string(spec_.geometry_dims));
+    throw InputError("features: geometry_dims must be " + std::to_string(kGeometryDims) + ", got " +
+                     std::to_string(spec_.geometry_dims));
   }
   if (spec_.colour_space != "HSV") {
     throw InputError("features: colour_space must be HSV, got '" + spec_.colour_space + "'");
@@ -35,7 +34,8 @@ void FeatureExtractor::Compute(const Frame& frame, const Segmentation& seg, cons
     v1 = std::max(v1, v + 1);
   }
   // Colour histogram under the cluster's mask.
-  const cv::Mat rgb(frame.height, frame.width, CV_8UC3, const_cast<std::uint8_t*>(frame.rgb.data()));
+  const cv::Mat rgb(frame.height, frame.width, CV_8UC3,
+                    const_cast<std::uint8_t*>(frame.rgb.data()));
   const cv::Rect box(u0, v0, u1 - u0, v1 - v0);
   cv::Mat hsv;
   cv::cvtColor(rgb(box), hsv, cv::COLOR_RGB2HSV);

@@ -19,7 +19,7 @@ enum GeometryColumn {
   kExtentZ,
   kBoxCentreX,  // centre of the points' bounding box: the occupancy grid's centre
   kBoxCentreY,
-  kFrontX,      // largest x: the face that looks at the camera
+  kFrontX,  // largest x: the face that looks at the camera
   kPointCount,
   kGeometryDims
 };

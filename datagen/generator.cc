@@ -8,9 +8,8 @@
 #include <map>
 #include <memory>
 #include <mutex>
-#include <optional>
-
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "core/error.h"
 #include "core/fnv1a.h"
@@ -49,8 +48,8 @@ void SceneGenerator::Process(const core::Scene& scene, std::mt19937_64& rng, Sce
   ApplySensorModel(config_.sensor, renderer_.camera(), renderer_.roi(), rng, &out->frame);
   segmenter_.Segment(out->frame, &out->segmentation);
   out->occlusion_ratios = core::OcclusionRatios(scene, renderer_.catalog(), renderer_.shelf());
-  out->region_occlusions = core::RegionOcclusions(scene, renderer_.catalog(), renderer_.shelf(),
-                                                 renderer_.camera());
+  out->region_occlusions =
+      core::RegionOcclusions(scene, renderer_.catalog(), renderer_.shelf(), renderer_.camera());
 
   // Match each cluster to the object holding most of its pixels.
   const int n = static_cast<int>(scene.objects.size());
@@ -168,8 +167,8 @@ std::string CatalogJson(const core::Catalog& catalog) {
   for (const core::ObjectType& t : catalog.types()) {
     nlohmann::ordered_json colours = nlohmann::ordered_json::array();
     for (const core::ColourPart& c : t.colours) {
-      colours.push_back({{"region", core::ColourRegionName(c.region)},
-                         {"rgb", {c.rgb[0], c.rgb[1], c.rgb[2]}}});
+      colours.push_back(
+          {{"region", core::ColourRegionName(c.region)}, {"rgb", {c.rgb[0], c.rgb[1], c.rgb[2]}}});
     }
     types.push_back({{"name", t.name},
                      {"shape", core::ShapeName(t.shape)},
@@ -184,21 +183,24 @@ std::string CatalogJson(const core::Catalog& catalog) {
 namespace {
 
 core::ObjectType TypeFromJson(const nlohmann::json& t, const std::string& where) {
-  const auto get = [&](const nlohmann::json& j, const char* key, const std::string& at) -> const nlohmann::json& {
-    if (!j.is_object() || !j.contains(key)) throw InputError("catalog_json: " + at + ": missing '" + key + "'");
+  const auto get = [&](const nlohmann::json& j, const char* key,
+                       const std::string& at) -> const nlohmann::json& {
+    if (!j.is_object() || !j.contains(key))
+      throw InputError("catalog_json: " + at + ": missing '" + key + "'");
     return j.at(key);
   };
   const auto number = [&](const char* key) {
     const nlohmann::json& v = get(t, key, where);
-    if (!v.is_number()) throw InputError("catalog_json: " + where + "." + key + ": expected a number");
+    if (!v.is_number())
+      throw InputError("catalog_json: " + where + "." + key + ": expected a number");
     return v.get<double>();
   };
   core::ObjectType type;
   const nlohmann::json& name = get(t, "name", where);
   const nlohmann::json& shape = get(t, "shape", where);
   if (!name.is_string()) throw InputError("catalog_json: " + where + ".name: expected a string");
-  const std::optional<core::Shape> s = shape.is_string() ? core::ShapeFromName(shape.get<std::string>())
-                                                         : std::nullopt;
+  const std::optional<core::Shape> s =
+      shape.is_string() ? core::ShapeFromName(shape.get<std::string>()) : std::nullopt;
   if (!s) throw InputError("catalog_json: " + where + ".shape: expected a shape name");
   type.name = name.get<std::string>();
   type.shape = *s;
@@ -206,7 +208,8 @@ core::ObjectType TypeFromJson(const nlohmann::json& t, const std::string& where)
   type.width_cm = number("width_cm");
   type.height_cm = number("height_cm");
   const nlohmann::json& colours = get(t, "colours", where);
-  if (!colours.is_array()) throw InputError("catalog_json: " + where + ".colours: expected an array");
+  if (!colours.is_array())
+    throw InputError("catalog_json: " + where + ".colours: expected an array");
   for (std::size_t c = 0; c < colours.size(); ++c) {
     const std::string at = where + ".colours[" + std::to_string(c) + "]";
     const nlohmann::json& region = get(colours[c], "region", at);
@@ -215,7 +218,8 @@ core::ObjectType TypeFromJson(const nlohmann::json& t, const std::string& where)
         region.is_string() ? core::ColourRegionFromName(region.get<std::string>()) : std::nullopt;
     if (!r) throw InputError("catalog_json: " + at + ".region: expected a colour region name");
     core::ColourPart part{*r, {0, 0, 0}};
-    if (!rgb.is_array() || rgb.size() != 3) throw InputError("catalog_json: " + at + ".rgb: expected [r, g, b]");
+    if (!rgb.is_array() || rgb.size() != 3)
+      throw InputError("catalog_json: " + at + ".rgb: expected [r, g, b]");
     for (int k = 0; k < 3; ++k) {
       if (!rgb[k].is_number_integer() || rgb[k].get<int>() < 0 || rgb[k].get<int>() > 255) {
         throw InputError("catalog_json: " + at + ".rgb: expected integers 0..255");
@@ -245,9 +249,9 @@ core::Catalog CatalogFromJson(const std::string& text) {
 }
 
 std::string ShelfJson(const core::Shelf& s) {
-  return nlohmann::ordered_json{{"depth_cm", s.depth_cm},   {"width_cm", s.width_cm},
-                                {"height_cm", s.height_cm}, {"cell_cm", s.cell_cm},
-                                {"cells_x", s.cells_x},     {"cells_y", s.cells_y},
+  return nlohmann::ordered_json{{"depth_cm", s.depth_cm},        {"width_cm", s.width_cm},
+                                {"height_cm", s.height_cm},      {"cell_cm", s.cell_cm},
+                                {"cells_x", s.cells_x},          {"cells_y", s.cells_y},
                                 {"theta_levels", s.theta_levels}}
       .dump();
 }
@@ -340,8 +344,8 @@ Dataset GenerateDataset(const World& world, const DatagenConfig& config, const R
   d.shelf_json = ShelfJson(world.shelf);
   d.camera_json = CameraJson(world.camera);
   d.config_yaml = config.text;
-  d.config_hash = Fnv1aHex(config.text + "\n" + d.catalog_json + "\n" + d.shelf_json + "\n" +
-                           d.camera_json);
+  d.config_hash =
+      Fnv1aHex(config.text + "\n" + d.catalog_json + "\n" + d.shelf_json + "\n" + d.camera_json);
   d.scene_begin = begin;
   d.scene_end = end;
   d.total_scenes = run.total_scenes;

@@ -35,16 +35,16 @@ struct World {
 struct SceneSample {
   core::Scene scene;
   Lighting lighting;
-  Frame frame;        // after the sensor model (instance image: ground truth)
+  Frame frame;  // after the sensor model (instance image: ground truth)
   Segmentation segmentation;
-  std::vector<int> cluster_object;       // object index per cluster, -1: shelf only
+  std::vector<int> cluster_object;  // object index per cluster, -1: shelf only
   std::vector<std::uint8_t> cluster_merged;
   std::vector<double> occlusion_ratios;  // core's eq. 2, per object
   // core's occlusion per colour region through the renderer's camera
   // (core::RegionOcclusions), per object.
   std::vector<core::RegionOcclusion> region_occlusions;
   std::vector<std::uint8_t> object_matched;  // 1: some cluster is matched to it
-  int missed = 0;                        // objects no cluster is matched to
+  int missed = 0;                            // objects no cluster is matched to
 };
 
 // One per thread; shares the (read-only) renderer.

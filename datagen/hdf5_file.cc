@@ -67,9 +67,9 @@ void Writer::RewriteStringAttribute(hid_t object, const std::string& name,
 
 void Writer::IntAttribute(hid_t object, const std::string& name, std::int64_t value) const {
   Handle space = ScalarSpace();
-  Handle attr(H5Acreate2(object, name.c_str(), H5T_STD_I64LE, space.get(), H5P_DEFAULT,
-                         H5P_DEFAULT),
-              H5Aclose);
+  Handle attr(
+      H5Acreate2(object, name.c_str(), H5T_STD_I64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+      H5Aclose);
   if (!attr.valid() || H5Awrite(attr.get(), H5T_NATIVE_INT64, &value) < 0) {
     Fail("attribute " + name);
   }
@@ -77,9 +77,9 @@ void Writer::IntAttribute(hid_t object, const std::string& name, std::int64_t va
 
 void Writer::UintAttribute(hid_t object, const std::string& name, std::uint64_t value) const {
   Handle space = ScalarSpace();
-  Handle attr(H5Acreate2(object, name.c_str(), H5T_STD_U64LE, space.get(), H5P_DEFAULT,
-                         H5P_DEFAULT),
-              H5Aclose);
+  Handle attr(
+      H5Acreate2(object, name.c_str(), H5T_STD_U64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+      H5Aclose);
   if (!attr.valid() || H5Awrite(attr.get(), H5T_NATIVE_UINT64, &value) < 0) {
     Fail("attribute " + name);
   }
@@ -87,9 +87,9 @@ void Writer::UintAttribute(hid_t object, const std::string& name, std::uint64_t 
 
 void Writer::DoubleAttribute(hid_t object, const std::string& name, double value) const {
   Handle space = ScalarSpace();
-  Handle attr(H5Acreate2(object, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT,
-                         H5P_DEFAULT),
-              H5Aclose);
+  Handle attr(
+      H5Acreate2(object, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+      H5Aclose);
   if (!attr.valid() || H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, &value) < 0) {
     Fail("attribute " + name);
   }
@@ -116,9 +116,9 @@ ColumnWriter::ColumnWriter(const Writer& writer, hid_t group, const std::string&
   H5Pset_chunk(dcpl.get(), rank, chunk);
   H5Pset_shuffle(dcpl.get());
   H5Pset_deflate(dcpl.get(), kDeflateLevel);
-  dataset_ = Handle(H5Dcreate2(group, name.c_str(), file_type, space.get(), H5P_DEFAULT,
-                               dcpl.get(), H5P_DEFAULT),
-                    H5Dclose);
+  dataset_ = Handle(
+      H5Dcreate2(group, name.c_str(), file_type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
+      H5Dclose);
   if (!dataset_.valid()) writer_.Fail("dataset " + name);
 }
 
@@ -264,8 +264,7 @@ std::size_t Reader::ColumnShape(hid_t dataset, const std::string& field, hid_t m
   const int rank = H5Sget_simple_extent_ndims(space.get());
   const int expected_rank = width == 0 ? 1 : 2;
   if (rank != expected_rank) {
-    Fail(field, "expected rank " + std::to_string(expected_rank) + ", got " +
-                    std::to_string(rank));
+    Fail(field, "expected rank " + std::to_string(expected_rank) + ", got " + std::to_string(rank));
   }
   hsize_t dims[2] = {0, 0};
   H5Sget_simple_extent_dims(space.get(), dims, nullptr);

@@ -3,11 +3,11 @@
 // Errors from the reader become InputError naming the file and the object.
 #pragma once
 
+#include <hdf5.h>
+
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include <hdf5.h>
 
 namespace actsee::datagen::internal {
 
@@ -121,12 +121,12 @@ class Reader {
   // class (integer or float, as mem_type) and, for 2-D, its width.
   // Returns the number of rows; data is resized to rows * max(width, 1).
   template <typename T>
-  std::size_t Column(hid_t group, const std::string& where, const std::string& name,
-                     hid_t mem_type, std::size_t width, std::vector<T>* data) const;
+  std::size_t Column(hid_t group, const std::string& where, const std::string& name, hid_t mem_type,
+                     std::size_t width, std::vector<T>* data) const;
   // Opens group/name with the checks of Column, without reading it; *rows
   // gets its row count. Read it in blocks with ReadRows.
-  Handle OpenColumn(hid_t group, const std::string& where, const std::string& name,
-                    hid_t mem_type, std::size_t width, std::size_t* rows) const;
+  Handle OpenColumn(hid_t group, const std::string& where, const std::string& name, hid_t mem_type,
+                    std::size_t width, std::size_t* rows) const;
   // Reads rows [first, first + count) of an opened column into data
   // (count x max(width, 1) values of mem_type).
   void ReadRows(hid_t dataset, const std::string& field, hid_t mem_type, std::size_t width,

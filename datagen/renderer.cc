@@ -68,9 +68,9 @@ Lighting SampleLighting(const LightingOptions& o, std::mt19937_64& rng) {
   const double az = Uniform(rng, o.azimuth_deg) * kDegToRad;
   const double el = Uniform(rng, o.elevation_deg) * kDegToRad;
   // Azimuth 180 is the camera side (+x): the light comes from there.
-  l.to_light = Eigen::Vector3d(-std::cos(el) * std::cos(az), -std::cos(el) * std::sin(az),
-                               std::sin(el))
-                   .normalized();
+  l.to_light =
+      Eigen::Vector3d(-std::cos(el) * std::cos(az), -std::cos(el) * std::sin(az), std::sin(el))
+          .normalized();
   l.intensity = Uniform(rng, o.intensity);
   l.ambient = Uniform(rng, o.ambient);
   l.colour = ColourTemperatureRgb(Uniform(rng, o.temperature_k));
@@ -86,7 +86,7 @@ struct Renderer::Prepared {
   Eigen::Vector3f lo, hi;    // local box [lo, hi]
   float radius = 0.0f;
   float height = 0.0f;
-  Eigen::Vector3f light;     // to_light in the local frame
+  Eigen::Vector3f light;                             // to_light in the local frame
   std::array<double, 3> albedo_neg{}, albedo_pos{};  // 0..255 per local y side
   std::array<double, 3> light_rgb{};
   double ambient = 0.0, intensity = 0.0;
@@ -162,9 +162,9 @@ Renderer::Prepared Renderer::Prepare(const core::PlacedObject& object,
   p.light = to_local(lighting.to_light).cast<float>();
   p.lo = Eigen::Vector3f(static_cast<float>(-0.5 * type.length_cm),
                          static_cast<float>(-0.5 * type.width_cm), 0.0f);
-  p.hi = Eigen::Vector3f(static_cast<float>(0.5 * type.length_cm),
-                         static_cast<float>(0.5 * type.width_cm),
-                         static_cast<float>(type.height_cm));
+  p.hi =
+      Eigen::Vector3f(static_cast<float>(0.5 * type.length_cm),
+                      static_cast<float>(0.5 * type.width_cm), static_cast<float>(type.height_cm));
   p.radius = static_cast<float>(0.5 * type.diameter_cm());
   p.height = static_cast<float>(type.height_cm);
   for (const core::ColourPart& part : type.colours) {
@@ -212,8 +212,7 @@ namespace {
 template <typename P>
 inline bool Hit(const P& o, const Eigen::Vector3f& ray, float* t_out, Eigen::Vector3f* n,
                 float* y_local) {
-  const Eigen::Vector3f d(o.c * ray.x() + o.s * ray.y(), -o.s * ray.x() + o.c * ray.y(),
-                          ray.z());
+  const Eigen::Vector3f d(o.c * ray.x() + o.s * ray.y(), -o.s * ray.x() + o.c * ray.y(), ray.z());
   const Eigen::Vector3f& e = o.origin;
   if (!o.cylinder) {
     float tmin = 0.0f, tmax = std::numeric_limits<float>::max();

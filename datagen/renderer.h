@@ -5,12 +5,11 @@
 // Depth is along the optical axis, as a Kinect reports it.
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <cstdint>
 #include <random>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/camera.h"
 #include "core/catalog.h"
@@ -91,8 +90,8 @@ class Renderer {
   core::Shelf shelf_;
   core::Camera camera_;
   Eigen::Vector3d origin_cm_;
-  std::vector<Eigen::Vector3f> rays_;      // unit-depth rays, shelf frame
-  std::vector<std::uint8_t> surface_;      // shelf surface hit by each pixel
+  std::vector<Eigen::Vector3f> rays_;  // unit-depth rays, shelf frame
+  std::vector<std::uint8_t> surface_;  // shelf surface hit by each pixel
   std::vector<float> shelf_depth_m_;
   PixelRect roi_;
 };

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <array>
-
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -14,17 +13,19 @@
 namespace actsee::datagen {
 namespace {
 
-const std::array<cv::Vec3b, 10> kPalette = {
-    cv::Vec3b(230, 25, 75),  cv::Vec3b(60, 180, 75),  cv::Vec3b(255, 225, 25),
-    cv::Vec3b(0, 130, 200),  cv::Vec3b(245, 130, 48), cv::Vec3b(145, 30, 180),
-    cv::Vec3b(70, 240, 240), cv::Vec3b(240, 50, 230), cv::Vec3b(210, 245, 60),
-    cv::Vec3b(250, 190, 190)};
+const std::array<cv::Vec3b, 10> kPalette = {cv::Vec3b(230, 25, 75),  cv::Vec3b(60, 180, 75),
+                                            cv::Vec3b(255, 225, 25), cv::Vec3b(0, 130, 200),
+                                            cv::Vec3b(245, 130, 48), cv::Vec3b(145, 30, 180),
+                                            cv::Vec3b(70, 240, 240), cv::Vec3b(240, 50, 230),
+                                            cv::Vec3b(210, 245, 60), cv::Vec3b(250, 190, 190)};
 
 std::string Write(const std::string& dir, const std::string& name, const cv::Mat& image) {
   std::vector<std::uint8_t> bytes;
-  if (!cv::imencode(".png", image, bytes)) throw InputError(dir + "/" + name + ": cannot encode PNG");
+  if (!cv::imencode(".png", image, bytes))
+    throw InputError(dir + "/" + name + ": cannot encode PNG");
   const std::string path = dir + "/" + name;
-  WriteFileAtomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  WriteFileAtomically(path,
+                      std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
   return path;
 }
 
@@ -82,11 +83,13 @@ std::vector<std::string> WriteSceneImages(const SceneSample& s, const std::strin
     if (s.cluster_merged[c]) colour = cv::Vec3b(255, 0, 0);
     for (int p : s.segmentation.clusters[c].pixels) {
       cv::Vec3b& px = overlay.at<cv::Vec3b>(p / w, p % w);
-      for (int ch = 0; ch < 3; ++ch) px[ch] = static_cast<std::uint8_t>((px[ch] + colour[2 - ch]) / 2);
+      for (int ch = 0; ch < 3; ++ch)
+        px[ch] = static_cast<std::uint8_t>((px[ch] + colour[2 - ch]) / 2);
     }
   }
   const PixelRect& roi = s.segmentation.roi;
-  cv::rectangle(overlay, cv::Rect(roi.x0, roi.y0, roi.width(), roi.height()), cv::Scalar(255, 255, 255));
+  cv::rectangle(overlay, cv::Rect(roi.x0, roi.y0, roi.width(), roi.height()),
+                cv::Scalar(255, 255, 255));
   paths.push_back(Write(dir, prefix + "segmentation.png", overlay));
   return paths;
 }

@@ -26,14 +26,16 @@ double SceneStratum(std::uint64_t seed, std::int64_t scene_id) {
 
 struct SceneSampler::TemplateCache {
   TemplateCache(std::size_t foci, std::size_t cells)
-      : entries(foci), entry_once(new std::once_flag[foci]), cells(cells),
+      : entries(foci),
+        entry_once(new std::once_flag[foci]),
+        cells(cells),
         cell_once(new std::once_flag[cells]) {}
   std::vector<FocusTemplates> entries;  // [type][theta]
   std::unique_ptr<std::once_flag[]> entry_once;
-  std::vector<CellOptions> cells;       // [type][theta][level]
+  std::vector<CellOptions> cells;  // [type][theta][level]
   std::unique_ptr<std::once_flag[]> cell_once;
   std::once_flag cumulative_once;
-  std::vector<double> cumulative;       // aim weights of levels 1-9, summed in cell order
+  std::vector<double> cumulative;  // aim weights of levels 1-9, summed in cell order
 };
 
 SceneSampler::SceneSampler(core::Catalog catalog, core::Shelf shelf, SamplerOptions options)
@@ -123,20 +125,20 @@ FocusTemplates MakeFocusTemplates(const core::Catalog& catalog, const core::Shel
     const core::ObjectType& ot = catalog.type(t);
     for (int k = 0; k < shelf.theta_levels; ++k) {
       const CellRange occ_inside = InsideCells(catalog, shelf, t, k);
-      const double half_e =
-          0.5 * core::MakeFootprint(ot, core::Pose{0, 0, k}, shelf).ExtentYCm();
-      const int reach = static_cast<int>(
-          std::ceil((0.5 * focus.ExtentYCm() + half_e) / shelf.cell_cm));
+      const double half_e = 0.5 * core::MakeFootprint(ot, core::Pose{0, 0, k}, shelf).ExtentYCm();
+      const int reach =
+          static_cast<int>(std::ceil((0.5 * focus.ExtentYCm() + half_e) / shelf.cell_cm));
       for (int di = 1; di < shelf.cells_x; ++di) {
         for (int dj = -reach; dj <= reach; ++dj) {
           // Focus cells where the occluder, (di, dj) away, is inside too.
-          const CellRange cells = focus_inside.Intersect(
-              {occ_inside.i_lo - di, occ_inside.i_hi - di, occ_inside.j_lo - dj,
-               occ_inside.j_hi - dj});
+          const CellRange cells =
+              focus_inside.Intersect({occ_inside.i_lo - di, occ_inside.i_hi - di,
+                                      occ_inside.j_lo - dj, occ_inside.j_hi - dj});
           if (cells.empty()) continue;
           // The back-plane span it covers (eq. 2's rectangle, clipped).
           const double oy = shelf.CellCentreYCm(dj);
-          const double a = std::max(oy - half_e, fr.y_min_cm), b = std::min(oy + half_e, fr.y_max_cm);
+          const double a = std::max(oy - half_e, fr.y_min_cm),
+                       b = std::min(oy + half_e, fr.y_max_cm);
           if (b - a <= core::kGeometryTolerance) continue;
           const core::Footprint of = core::MakeFootprint(ot, core::Pose{di, dj, k}, shelf);
           if (Collides(focus, of, margin_cm)) continue;
@@ -156,8 +158,9 @@ FocusTemplates MakeFocusTemplates(const core::Catalog& catalog, const core::Shel
       }
     }
   }
-  std::stable_sort(out.all.begin(), out.all.end(),
-                   [](const OccluderTemplate& x, const OccluderTemplate& y) { return x.level < y.level; });
+  std::stable_sort(
+      out.all.begin(), out.all.end(),
+      [](const OccluderTemplate& x, const OccluderTemplate& y) { return x.level < y.level; });
   out.level_begin.assign(core::kOcclusionLevels + 1, 0);
   for (int l = 0, i = 0; l <= core::kOcclusionLevels; ++l) {
     while (i < static_cast<int>(out.all.size()) && out.all[i].level < l) ++i;
@@ -284,8 +287,8 @@ bool SceneSampler::KeepsHits(const std::vector<core::PlacedObject>& objects,
 
 namespace {
 
-int LevelOf(const std::vector<core::PlacedObject>& objects, int index,
-            const core::Catalog& catalog, const core::Shelf& shelf) {
+int LevelOf(const std::vector<core::PlacedObject>& objects, int index, const core::Catalog& catalog,
+            const core::Shelf& shelf) {
   core::Scene s;
   s.objects = objects;
   return core::OcclusionLevel(core::OcclusionRatios(s, catalog, shelf)[index]);
@@ -296,9 +299,8 @@ int LevelOf(const std::vector<core::PlacedObject>& objects, int index,
 double SceneSampler::AimWeight(int type, int theta, int level) const {
   const FocusTemplates& ft = Templates(type, theta);
   const int singles = ft.level_begin[level + 1] - ft.level_begin[level];
-  const double few = ft.inside.empty()
-                         ? 1.0
-                         : std::clamp(kEasySingles / std::max(1, singles), 1.0, kMaxFewWeight);
+  const double few =
+      ft.inside.empty() ? 1.0 : std::clamp(kEasySingles / std::max(1, singles), 1.0, kMaxFewWeight);
   return few * (level == core::kOcclusionLevels - 1 ? kTopLevelWeight : 1.0);
 }
 
@@ -332,8 +334,8 @@ SceneSampler::AimedCell SceneSampler::CellAt(double stratum) const {
   });
   const std::vector<double>& cum = cache_->cumulative;
   const double target = std::clamp(stratum, 0.0, 1.0) * cum.back();
-  const int c = std::min(cells - 1, static_cast<int>(std::upper_bound(cum.begin(), cum.end(), target) -
-                                                     cum.begin()));
+  const int c = std::min(
+      cells - 1, static_cast<int>(std::upper_bound(cum.begin(), cum.end(), target) - cum.begin()));
   AimedCell a;
   a.level = 1 + c % levels;
   a.theta = (c / levels) % shelf_.theta_levels;
@@ -364,9 +366,9 @@ bool SceneSampler::PlaceAimed(std::mt19937_64& rng, const AimedCell& aim, int ro
     }
     const CellRange cells =
         t[1] == nullptr ? t[0]->focus_cells : t[0]->focus_cells.Intersect(t[1]->focus_cells);
-    const core::PlacedObject focus{type, core::Pose{UniformInt(rng, cells.i_lo, cells.i_hi),
-                                                    UniformInt(rng, cells.j_lo, cells.j_hi),
-                                                    theta}};
+    const core::PlacedObject focus{type,
+                                   core::Pose{UniformInt(rng, cells.i_lo, cells.i_hi),
+                                              UniformInt(rng, cells.j_lo, cells.j_hi), theta}};
     if (!Fits(*placed, focus)) continue;
     std::vector<core::PlacedObject> trial = *placed;
     trial.push_back(focus);
@@ -390,9 +392,8 @@ bool SceneSampler::PlaceAimed(std::mt19937_64& rng, const AimedCell& aim, int ro
   }
   // No option fits this scene: the focus alone (it still counts).
   for (int a = 0; a < options_.placement_attempts; ++a) {
-    const core::PlacedObject focus{type,
-                                   core::Pose{UniformInt(rng, 0, shelf_.cells_x - 1),
-                                              UniformInt(rng, 0, shelf_.cells_y - 1), theta}};
+    const core::PlacedObject focus{type, core::Pose{UniformInt(rng, 0, shelf_.cells_x - 1),
+                                                    UniformInt(rng, 0, shelf_.cells_y - 1), theta}};
     if (!Fits(*placed, focus)) continue;
     placed->push_back(focus);
     if (KeepsHits(*placed, *hits)) return true;

@@ -53,8 +53,8 @@ struct OccluderTemplate {
 struct FocusTemplates {
   std::vector<OccluderTemplate> all;
   std::vector<int> level_begin;
-  double area = 0.0;         // the focus's own back-plane area
-  CellRange inside;          // cells where the focus itself fits in the shelf
+  double area = 0.0;  // the focus's own back-plane area
+  CellRange inside;   // cells where the focus itself fits in the shelf
 };
 
 // The cells where a (type, theta) object lies inside the shelf.
@@ -94,7 +94,7 @@ class SceneSampler {
   // The ways the sampler knows to put a focus of (type, theta) at `level`:
   // single occluders and, where those are few, pairs.
   struct CellOptions {
-    std::vector<int> singles;                  // into Templates(type, theta).all
+    std::vector<int> singles;  // into Templates(type, theta).all
     std::vector<std::pair<int, int>> pairs;
   };
   const FocusTemplates& Templates(int type, int theta) const;
@@ -121,7 +121,8 @@ class SceneSampler {
   struct Hit {
     int index = 0, level = 0;
   };
-  bool KeepsHits(const std::vector<core::PlacedObject>& objects, const std::vector<Hit>& hits) const;
+  bool KeepsHits(const std::vector<core::PlacedObject>& objects,
+                 const std::vector<Hit>& hits) const;
   // A random object that keeps the hits.
   bool PlaceRandom(std::mt19937_64& rng, const std::vector<Hit>& hits,
                    std::vector<core::PlacedObject>* placed) const;

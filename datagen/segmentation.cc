@@ -3,15 +3,9 @@
 // inverted (DESIGN.md section 11): the set it gets holds the labels to KEEP.
 #include "datagen/segmentation.h"
 
-#include <algorithm>
-#include <cmath>
-#include <limits>
-#include <mutex>
-#include <set>
-
 #include <pcl/ModelCoefficients.h>
-#include <pcl/console/print.h>
 #include <pcl/PointIndices.h>
+#include <pcl/console/print.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/sample_consensus/method_types.h>
@@ -19,6 +13,12 @@
 #include <pcl/segmentation/euclidean_cluster_comparator.h>
 #include <pcl/segmentation/organized_connected_component_segmentation.h>
 #include <pcl/segmentation/sac_segmentation.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <set>
 
 namespace actsee::datagen {
 namespace {
@@ -145,7 +145,7 @@ void Segmenter::Segment(const Frame& frame, Segmentation* out) {
   out->floor_plane = Eigen::Vector4f(0, 0, 1, 0);
   if (m.sparse->size() >= 3) {
     pcl::SACSegmentation<pcl::PointXYZ> sac;  // fixed internal seed: deterministic
-    sac.setOptimizeCoefficients(true);  // least squares on the inliers
+    sac.setOptimizeCoefficients(true);        // least squares on the inliers
     sac.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
     sac.setMethodType(pcl::SAC_RANSAC);
     sac.setAxis(Eigen::Vector3f::UnitZ());
@@ -157,8 +157,8 @@ void Segmenter::Segment(const Frame& frame, Segmentation* out) {
     pcl::ModelCoefficients coefficients;
     sac.segment(inliers, coefficients);
     if (coefficients.values.size() == 4 && inliers.indices.size() >= 3) {
-      Eigen::Vector4f plane(coefficients.values[0], coefficients.values[1],
-                            coefficients.values[2], coefficients.values[3]);
+      Eigen::Vector4f plane(coefficients.values[0], coefficients.values[1], coefficients.values[2],
+                            coefficients.values[3]);
       if (plane.z() < 0.0f) plane = -plane;
       const float norm = plane.head<3>().norm();
       // Only a plane near the calibrated shelf floor counts (not an

@@ -5,10 +5,9 @@
 // with EuclideanClusterComparator). No PCL type appears here.
 #pragma once
 
+#include <Eigen/Core>
 #include <memory>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/camera.h"
 #include "core/shelf.h"

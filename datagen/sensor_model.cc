@@ -66,15 +66,14 @@ double QuantiseDepthM(const SensorOptions& o, double fx, double z_m) {
   return std::round(1000.0 * fb / q) / 1000.0;
 }
 
-void ApplySensorModel(const SensorOptions& o, const core::Camera& camera,
-                      const PixelRect& region, std::mt19937_64& rng, Frame* frame) {
+void ApplySensorModel(const SensorOptions& o, const core::Camera& camera, const PixelRect& region,
+                      std::mt19937_64& rng, Frame* frame) {
   if (!o.enabled || region.empty()) return;
   FastNoise noise(rng());
   std::normal_distribution<double> wb(1.0, o.white_balance_sigma);
-  const double exposure = o.exposure.lo == o.exposure.hi
-                              ? o.exposure.lo
-                              : std::uniform_real_distribution<double>(o.exposure.lo,
-                                                                       o.exposure.hi)(rng);
+  const double exposure = o.exposure.lo == o.exposure.hi ? o.exposure.lo
+                                                         : std::uniform_real_distribution<double>(
+                                                               o.exposure.lo, o.exposure.hi)(rng);
   float gain[3];
   for (float& g : gain) g = static_cast<float>(std::max(0.0, wb(rng)) * exposure);
   const float colour_sigma = static_cast<float>(o.colour_sigma);
@@ -126,7 +125,8 @@ void ApplySensorModel(const SensorOptions& o, const core::Camera& camera,
       float q = 0.0f;
       if (noisy > 0.0f) {
         const float steps = static_cast<float>(static_cast<int>(fb_sub / noisy + 0.5f));
-        q = steps > 0.0f ? static_cast<float>(static_cast<int>(fb_mm_sub / steps + 0.5f)) * 1e-3f : 0.0f;
+        q = steps > 0.0f ? static_cast<float>(static_cast<int>(fb_mm_sub / steps + 0.5f)) * 1e-3f
+                         : 0.0f;
       }
       depth[u] = (q < min_z || q > max_z) ? 0.0f : q;
     }

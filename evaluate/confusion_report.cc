@@ -1,10 +1,10 @@
 // Confusion by occlusion level and by visible fraction.
 #include "evaluate/confusion_report.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <cstdio>
-
-#include <fmt/format.h>
 
 #include "core/error.h"
 
@@ -105,8 +105,7 @@ ConfusionReport MakeConfusionReport(const std::vector<ClassifiedCluster>& cluste
     tt.samples += 1;
     tt.correct += correct;
     CellAccuracy& to =
-        report.by_type_occlusion[static_cast<std::size_t>(c.true_type) *
-                                     options.occlusion_levels +
+        report.by_type_occlusion[static_cast<std::size_t>(c.true_type) * options.occlusion_levels +
                                  c.occlusion_level];
     to.samples += 1;
     to.correct += correct;
@@ -123,8 +122,9 @@ ConfusionReport MakeConfusionReport(const std::vector<ClassifiedCluster>& cluste
   for (int bin = 0; bin < options.visibility_bins; ++bin) {
     const double lower = static_cast<double>(bin) / options.visibility_bins;
     const double upper = static_cast<double>(bin + 1) / options.visibility_bins;
-    report.by_visibility.push_back(Summarise(FormatBin(lower, upper, bin + 1 == options.visibility_bins),
-                                             lower, upper, by_vis[bin], n, options, stream++));
+    report.by_visibility.push_back(
+        Summarise(FormatBin(lower, upper, bin + 1 == options.visibility_bins), lower, upper,
+                  by_vis[bin], n, options, stream++));
   }
   return report;
 }

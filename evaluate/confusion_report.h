@@ -18,7 +18,7 @@ struct ClassifiedCluster {
   int true_type = 0;
   int predicted_type = 0;  // argmax of the classifier's distribution
   int theta_level = 0;
-  int occlusion_level = 0;  // model level of eq. 2
+  int occlusion_level = 0;   // model level of eq. 2
   double visib_fract = 1.0;  // BOP: px_count_visib / px_count_all, in [0, 1]
   std::int64_t scene_id = 0;
 };
@@ -26,14 +26,14 @@ struct ClassifiedCluster {
 struct ConfusionOptions {
   int theta_levels = 10;
   int occlusion_levels = 10;
-  int visibility_bins = 10;  // bins of width 1 / visibility_bins over [0, 1]
+  int visibility_bins = 10;    // bins of width 1 / visibility_bins over [0, 1]
   BootstrapOptions bootstrap;  // for the macro-F1 interval
   double z = 1.96;             // Wilson interval of the accuracy
 };
 
 // A group of clusters (a level, a bin, or all) and its statistics.
 struct GroupConfusion {
-  std::string label;  // "occlusion 3", "visib_fract [0.3, 0.4)", "all"
+  std::string label;   // "occlusion 3", "visib_fract [0.3, 0.4)", "all"
   double lower = 0.0;  // the group's range (level, or visib_fract bounds)
   double upper = 0.0;
   ConfusionMatrix matrix;

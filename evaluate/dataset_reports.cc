@@ -1,10 +1,10 @@
 // From TEST.h5 + models/ (+ T.ptab) to a report directory.
 #include "evaluate/dataset_reports.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "core/error.h"
 #include "core/parallel_for.h"
@@ -75,9 +75,11 @@ std::vector<double> Classify(const models::ColourSvm& svm, const datagen::Cluste
   constexpr std::size_t kBlock = 64;
   const std::size_t blocks = (rows.size() + kBlock - 1) / kBlock;
   core::ParallelFor(static_cast<std::int64_t>(blocks), threads, [&](int, std::int64_t b) {
-    const std::size_t begin = static_cast<std::size_t>(b) * kBlock, end = std::min(rows.size(), begin + kBlock);
+    const std::size_t begin = static_cast<std::size_t>(b) * kBlock,
+                      end = std::min(rows.size(), begin + kBlock);
     for (std::size_t i = begin; i < end; ++i) {
-      svm.PredictProba(table.histogram.data() + rows[i] * static_cast<std::size_t>(width), out.data() + i * n);
+      svm.PredictProba(table.histogram.data() + rows[i] * static_cast<std::size_t>(width),
+                       out.data() + i * n);
     }
   });
   return out;
@@ -98,7 +100,8 @@ Loaded LoadClassified(const DatasetReportOptions& o, const std::string& data_pat
   l.svm = models::ColourSvm::Load(o.models_dir, l.data.clusters.spec, &l.provenance);
   CheckTypeNames(l.data, l.provenance, o.models_dir, "colour_svm");
   if (!l.svm.has_probability()) {
-    throw InputError(ManifestOf(o.models_dir) + ": colour_svm.probability: false, but the "
+    throw InputError(ManifestOf(o.models_dir) +
+                     ": colour_svm.probability: false, but the "
                      "reports need the SVM's probability outputs");
   }
   l.rows = UsableRows(l.data, &l.merged);
@@ -241,8 +244,8 @@ DatasetReportSummary RunTablesReport(const DatasetReportOptions& o) {
   for (const auto& [key, value] : table.provenance()) p["table." + key] = value;
   WriteReportDirectory(o.out_dir, TableCalibrationFiles(report, p));
   return {l.rows.size(), l.merged,
-          "log-likelihood " + fmt::format("{:.4f}", report.table_log_likelihood) + " nats (add-one " +
-              fmt::format("{:.4f}", report.add_one_log_likelihood) + "), ECE " +
+          "log-likelihood " + fmt::format("{:.4f}", report.table_log_likelihood) +
+              " nats (add-one " + fmt::format("{:.4f}", report.add_one_log_likelihood) + "), ECE " +
               fmt::format("{:.4f}", report.reliability.expected_calibration_error)};
 }
 

@@ -11,22 +11,22 @@
 namespace actsee::evaluate {
 
 struct DatasetReportOptions {
-  std::string data_path;    // TEST.h5
-  std::string models_dir;   // models/
-  std::string table_path;   // T.ptab (tables report only)
-  std::string calib_path;   // CALIB.h5 (tables report, optional: add-one baseline)
-  std::string out_dir;      // reports/X
+  std::string data_path;   // TEST.h5
+  std::string models_dir;  // models/
+  std::string table_path;  // T.ptab (tables report only)
+  std::string calib_path;  // CALIB.h5 (tables report, optional: add-one baseline)
+  std::string out_dir;     // reports/X
   int bootstrap_replicates = 1000;
-  std::uint64_t seed = 1;   // bootstrap seed
-  int threads = 0;          // classifier threads; 0: all cores
-  int folds = 5;            // add-one cross-validation without --calib
+  std::uint64_t seed = 1;  // bootstrap seed
+  int threads = 0;         // classifier threads; 0: all cores
+  int folds = 5;           // add-one cross-validation without --calib
 };
 
 // What a run did, for the command line's one-line summary.
 struct DatasetReportSummary {
-  std::size_t clusters = 0;        // clusters evaluated
+  std::size_t clusters = 0;  // clusters evaluated
   std::size_t merged_left_out = 0;
-  std::string headline;            // "accuracy 0.912 [0.908, 0.916], macro-F1 0.90"
+  std::string headline;  // "accuracy 0.912 [0.908, 0.916], macro-F1 0.90"
 };
 
 // Each @throws InputError (one line, naming the file and field) when a file

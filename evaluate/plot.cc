@@ -2,14 +2,14 @@
 // colour-blind friendly palette (Okabe-Ito), axes with "nice" ticks.
 #include "evaluate/plot.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <string_view>
-
-#include <fmt/format.h>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <string_view>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -25,10 +25,10 @@ constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 
 // Okabe-Ito, as BGR.
 cv::Scalar Palette(std::size_t i) {
-  static const cv::Scalar colours[] = {
-      cv::Scalar(178, 114, 0),   cv::Scalar(0, 159, 230),  cv::Scalar(115, 158, 0),
-      cv::Scalar(167, 121, 204), cv::Scalar(0, 94, 213),   cv::Scalar(233, 180, 86),
-      cv::Scalar(66, 228, 240),  cv::Scalar(60, 60, 60)};
+  static const cv::Scalar colours[] = {cv::Scalar(178, 114, 0),  cv::Scalar(0, 159, 230),
+                                       cv::Scalar(115, 158, 0),  cv::Scalar(167, 121, 204),
+                                       cv::Scalar(0, 94, 213),   cv::Scalar(233, 180, 86),
+                                       cv::Scalar(66, 228, 240), cv::Scalar(60, 60, 60)};
   return colours[i % 8];
 }
 
@@ -109,7 +109,8 @@ void DrawAxes(cv::Mat& img, const Axes& a, const std::vector<double>& xticks,
   }
   for (double x : xticks) {
     if (vertical_grid) cv::line(img, {a.X(x), a.box.y}, {a.X(x), a.box.y + a.box.height}, kGrid, 1);
-    Text(img, fmt::format("{:.{}f}", x, xd), {a.X(x), a.box.y + a.box.height + 20}, 0.45, Align::kCentre);
+    Text(img, fmt::format("{:.{}f}", x, xd), {a.X(x), a.box.y + a.box.height + 20}, 0.45,
+         Align::kCentre);
   }
   cv::rectangle(img, a.box, kAxis, 1);
   Text(img, x_label, {a.box.x + a.box.width / 2, a.box.y + a.box.height + 45}, 0.55,
@@ -169,9 +170,11 @@ std::vector<unsigned char> DrawHeatmapGrid(const HeatmapGridSpec& spec) {
   }
   const int cell = 46;
   int row_label_w = 0;
-  for (const auto& l : spec.row_labels) row_label_w = std::max(row_label_w, TextSize(l, 0.42).width);
+  for (const auto& l : spec.row_labels)
+    row_label_w = std::max(row_label_w, TextSize(l, 0.42).width);
   int col_label_h = 0;
-  for (const auto& l : spec.col_labels) col_label_h = std::max(col_label_h, TextSize(l, 0.42).width);
+  for (const auto& l : spec.col_labels)
+    col_label_h = std::max(col_label_h, TextSize(l, 0.42).width);
   const int map_w = row_label_w + 12 + cols * cell;
   const int map_h = 28 + rows * cell + col_label_h + 14;
   const int per_row = std::max(1, std::min<int>(spec.columns, static_cast<int>(spec.maps.size())));
@@ -201,8 +204,8 @@ std::vector<unsigned char> DrawHeatmapGrid(const HeatmapGridSpec& spec) {
         const double u = range > 0 ? (v - spec.min_value) / range : 0.0;
         cv::rectangle(img, box, Sequential(u), cv::FILLED);
         if (spec.annotate) {
-          Text(img, fmt::format("{:.2f}", v), {box.x + cell / 2, box.y + cell / 2 + 5}, 0.4, Align::kCentre,
-               u > 0.55 ? kWhite : kText);
+          Text(img, fmt::format("{:.2f}", v), {box.x + cell / 2, box.y + cell / 2 + 5}, 0.4,
+               Align::kCentre, u > 0.55 ? kWhite : kText);
         }
       }
     }
@@ -230,7 +233,8 @@ std::vector<unsigned char> DrawHeatmapGrid(const HeatmapGridSpec& spec) {
   // Colour bar.
   const int bx = width - colourbar_w + 10, by = title_h + 40, bh = std::min(260, height - by - 60);
   for (int i = 0; i < bh; ++i) {
-    cv::line(img, {bx, by + i}, {bx + 18, by + i}, Sequential(1.0 - static_cast<double>(i) / bh), 1);
+    cv::line(img, {bx, by + i}, {bx + 18, by + i}, Sequential(1.0 - static_cast<double>(i) / bh),
+             1);
   }
   cv::rectangle(img, cv::Rect(bx, by, 18, bh), kAxis, 1);
   Text(img, fmt::format("{:.2f}", spec.max_value), {bx + 24, by + 6}, 0.42);
@@ -243,7 +247,8 @@ std::vector<unsigned char> DrawLinePlot(const LinePlotSpec& spec) {
   double xlo = std::numeric_limits<double>::infinity(), xhi = -xlo, ylo = xlo, yhi = -xlo;
   std::vector<std::string> names;
   for (const Series& s : spec.series) {
-    if (s.x.size() != s.y.size()) throw InputError("line plot: series '" + s.name + "' x and y differ in size");
+    if (s.x.size() != s.y.size())
+      throw InputError("line plot: series '" + s.name + "' x and y differ in size");
     const bool band = s.lower.size() == s.x.size() && s.upper.size() == s.x.size();
     if (!band && (!s.lower.empty() || !s.upper.empty())) {
       throw InputError("line plot: series '" + s.name + "' band has the wrong size");
@@ -257,7 +262,12 @@ std::vector<unsigned char> DrawLinePlot(const LinePlotSpec& spec) {
     }
     names.push_back(s.name);
   }
-  if (!std::isfinite(xlo)) { xlo = 0; xhi = 1; ylo = 0; yhi = 1; }
+  if (!std::isfinite(xlo)) {
+    xlo = 0;
+    xhi = 1;
+    ylo = 0;
+    yhi = 1;
+  }
   if (!spec.x_ticks.empty()) {
     xlo = std::min(xlo, *std::min_element(spec.x_ticks.begin(), spec.x_ticks.end()));
     xhi = std::max(xhi, *std::max_element(spec.x_ticks.begin(), spec.x_ticks.end()));
@@ -299,7 +309,10 @@ std::vector<unsigned char> DrawLinePlot(const LinePlotSpec& spec) {
     const Series& s = spec.series[k];
     std::optional<cv::Point> last;
     for (std::size_t i = 0; i < s.x.size(); ++i) {
-      if (std::isnan(s.y[i])) { last.reset(); continue; }
+      if (std::isnan(s.y[i])) {
+        last.reset();
+        continue;
+      }
       const cv::Point p = a.P(s.x[i], std::clamp(s.y[i], ylo, yhi));
       if (last) cv::line(img, *last, p, colour_of(k), s.emphasis ? 3 : 2, cv::LINE_AA);
       cv::circle(img, p, s.emphasis ? 5 : 4, colour_of(k), cv::FILLED, cv::LINE_AA);
@@ -325,14 +338,16 @@ std::vector<unsigned char> DrawBarChart(const BarChartSpec& spec) {
   };
   double lo = 0.0, hi = 0.0;
   for (std::size_t s = 0; s < ns; ++s) {
-    if (spec.values[s].size() != nc) throw InputError("bar chart: series '" + spec.series[s] + "' has the wrong size");
+    if (spec.values[s].size() != nc)
+      throw InputError("bar chart: series '" + spec.series[s] + "' has the wrong size");
     if (!spec.errors.empty() && spec.errors[s].size() != nc) {
       throw InputError("bar chart: errors of '" + spec.series[s] + "' have the wrong size");
     }
     for (std::size_t c = 0; c < nc; ++c) {
       const double v = spec.values[s][c];
       if (std::isnan(v)) continue;
-      const double e = spec.errors.empty() || std::isnan(spec.errors[s][c]) ? 0.0 : spec.errors[s][c];
+      const double e =
+          spec.errors.empty() || std::isnan(spec.errors[s][c]) ? 0.0 : spec.errors[s][c];
       lo = std::min(lo, T(v - e));
       hi = std::max(hi, T(v + e));
     }
@@ -347,7 +362,8 @@ std::vector<unsigned char> DrawBarChart(const BarChartSpec& spec) {
   cv::Mat img(580, 120 + plot_w + 30 + legend_w, CV_8UC3, kWhite);
   Axes a{cv::Rect(120, 60, plot_w, 420), 0.0, static_cast<double>(nc), ylo, yhi};
   Text(img, spec.title, {30, 36}, 0.75, Align::kLeft, kText, 2);
-  DrawAxes(img, a, {}, yticks, "", spec.y_label + (spec.symlog ? " (symmetric-log axis)" : ""), false);
+  DrawAxes(img, a, {}, yticks, "", spec.y_label + (spec.symlog ? " (symmetric-log axis)" : ""),
+           false);
   if (spec.symlog) {
     for (double m = 0.0; m <= 1e9; m = m == 0.0 ? spec.symlog_linear : m * 10.0) {
       for (double y : {m, -m}) {
@@ -368,8 +384,8 @@ std::vector<unsigned char> DrawBarChart(const BarChartSpec& spec) {
       if (std::isnan(v)) continue;
       const int x = gx + static_cast<int>(s) * bar_w;
       const int y0 = a.Y(0.0), y1 = a.Y(T(v));
-      cv::rectangle(img, cv::Point(x + 1, std::min(y0, y1)), cv::Point(x + bar_w - 2, std::max(y0, y1)),
-                    Palette(s), cv::FILLED);
+      cv::rectangle(img, cv::Point(x + 1, std::min(y0, y1)),
+                    cv::Point(x + bar_w - 2, std::max(y0, y1)), Palette(s), cv::FILLED);
       if (!spec.errors.empty() && !std::isnan(spec.errors[s][c]) && spec.errors[s][c] > 0) {
         const int cx = x + bar_w / 2;
         const int ya = a.Y(std::clamp(T(v - spec.errors[s][c]), ylo, yhi));
@@ -418,17 +434,19 @@ std::vector<unsigned char> DrawReliability(const ReliabilitySpec& spec) {
                         std::log10(1.0 + static_cast<double>(most));
     cv::rectangle(img, cv::Point(h.X(spec.lower[i]) + 2, h.Y(frac)),
                   cv::Point(h.X(spec.upper[i]) - 2, h.Y(0.0)), Palette(1), cv::FILLED);
-    Text(img, std::to_string(spec.counts[i]), {(h.X(spec.lower[i]) + h.X(spec.upper[i])) / 2, h.Y(frac) - 4},
-         0.35, Align::kCentre);
+    Text(img, std::to_string(spec.counts[i]),
+         {(h.X(spec.lower[i]) + h.X(spec.upper[i])) / 2, h.Y(frac) - 4}, 0.35, Align::kCentre);
   }
   cv::rectangle(img, h.box, kAxis, 1);
   Text(img, "(cluster, t') pairs per bin (log scale)", {110, 590}, 0.45);
-  for (double t : ticks) Text(img, fmt::format("{:.1f}", t), {h.X(t), h.box.y + h.box.height + 18}, 0.4, Align::kCentre);
+  for (double t : ticks)
+    Text(img, fmt::format("{:.1f}", t), {h.X(t), h.box.y + h.box.height + 18}, 0.4, Align::kCentre);
   return Encode(img);
 }
 
 void WritePng(const std::string& path, const std::vector<unsigned char>& png) {
-  WriteFileAtomically(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+  WriteFileAtomically(path,
+                      std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
 }  // namespace actsee::evaluate

@@ -31,23 +31,23 @@ struct Series {
   std::string name;
   std::vector<double> x, y;
   std::vector<double> lower, upper;  // a band when both have x.size() entries
-  bool emphasis = false;  // drawn thick and dark (e.g. the "all" line)
+  bool emphasis = false;             // drawn thick and dark (e.g. the "all" line)
 };
 
 struct LinePlotSpec {
   std::string title, x_label, y_label;
   std::vector<Series> series;
   std::optional<double> y_min, y_max;  // default: the data's range
-  std::vector<double> x_ticks;           // default: chosen from the range
+  std::vector<double> x_ticks;         // default: chosen from the range
 };
 
 struct BarChartSpec {
   std::string title, y_label;
-  std::vector<std::string> categories;  // groups along x
-  std::vector<std::string> series;      // bars within a group
+  std::vector<std::string> categories;      // groups along x
+  std::vector<std::string> series;          // bars within a group
   std::vector<std::vector<double>> values;  // [series][category]
   std::vector<std::vector<double>> errors;  // [series][category] half-widths; may be empty
-  std::string note;  // one line under the chart (a key to the categories)
+  std::string note;                         // one line under the chart (a key to the categories)
   // A symmetric-log value axis, sign(y) log10(1 + |y| / symlog_linear),
   // ticked at 0, +-1, +-10, ... in the data's units: values from -10000 to
   // 10 stay apart (Table I), where a linear axis flattens all but one.

@@ -42,14 +42,14 @@ PositionReport MakePositionReport(const std::vector<PositionSample>& samples,
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const PositionSample& s = samples[i];
     if (s.occlusion_level < 0 || s.occlusion_level >= options.occlusion_levels) {
-      throw InputError("sample " + std::to_string(i) + ": occlusion_level = " +
-                       std::to_string(s.occlusion_level) + ", expected 0.." +
-                       std::to_string(options.occlusion_levels - 1));
+      throw InputError("sample " + std::to_string(i) +
+                       ": occlusion_level = " + std::to_string(s.occlusion_level) +
+                       ", expected 0.." + std::to_string(options.occlusion_levels - 1));
     }
     const double values[] = {s.true_x_cm,      s.true_y_cm,     s.predicted_x_cm,
                              s.predicted_y_cm, s.centroid_x_cm, s.centroid_y_cm};
-    const char* names[] = {"x_cm", "y_cm", "predicted x_cm", "predicted y_cm",
-                           "centroid x_cm", "centroid y_cm"};
+    const char* names[] = {"x_cm",           "y_cm",          "predicted x_cm",
+                           "predicted y_cm", "centroid x_cm", "centroid y_cm"};
     for (int k = 0; k < 6; ++k) {
       if (!std::isfinite(values[k])) {
         throw InputError("sample " + std::to_string(i) + ": " + names[k] +

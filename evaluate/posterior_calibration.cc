@@ -50,7 +50,8 @@ bool PosteriorCalibrationOptions::IsValid(std::string* why) const {
   }
   for (std::size_t t = 0; t < thresholds.size(); ++t) {
     if (!(thresholds[t] >= 0.0 && thresholds[t] <= 1.0)) {
-      *why = "thresholds[" + std::to_string(t) + "]: expected a probability in [0, 1], got " + Number(thresholds[t]);
+      *why = "thresholds[" + std::to_string(t) + "]: expected a probability in [0, 1], got " +
+             Number(thresholds[t]);
       return false;
     }
   }
@@ -63,7 +64,8 @@ void AddEpisode(const planner::ObjectSearchModel& model, const planner::EpisodeR
   const int target_class = model.ShapeClass(target);
   for (const planner::TraceStep& step : episode.trace) {
     const planner::SearchState& world = step.world_before;
-    for (int o = 0; o < world.num_objects && o < static_cast<int>(step.p_target_before.size()); ++o) {
+    for (int o = 0; o < world.num_objects && o < static_cast<int>(step.p_target_before.size());
+         ++o) {
       const planner::TrackedObject& t = world.objects[o];
       if (!t.present || model.ShapeClass(t.type) != target_class) continue;
       records->pairs.push_back({step.p_target_before[o], t.type == target});
@@ -85,7 +87,8 @@ PosteriorCalibration ComputePosteriorCalibration(const PosteriorRecords& records
                                                  const PosteriorCalibrationOptions& options) {
   std::string why;
   if (!options.IsValid(&why)) throw InputError("posterior calibration options: " + why);
-  for (std::size_t i = 0; i < records.pairs.size(); ++i) CheckProbability(records.pairs[i].p, "pairs", i);
+  for (std::size_t i = 0; i < records.pairs.size(); ++i)
+    CheckProbability(records.pairs[i].p, "pairs", i);
   for (std::size_t i = 0; i < records.declarations.size(); ++i) {
     CheckProbability(records.declarations[i].p, "declarations", i);
   }
@@ -126,10 +129,12 @@ PosteriorCalibration ComputePosteriorCalibration(const PosteriorRecords& records
 
 std::string PosteriorReliabilityCsv(const PosteriorCalibration& c) {
   std::ostringstream out;
-  out << "bin_lower,bin_upper,pairs,mean_p_target,target_frequency,frequency_ci_lower,frequency_ci_upper\n";
+  out << "bin_lower,bin_upper,pairs,mean_p_target,target_frequency,frequency_ci_lower,frequency_ci_"
+         "upper\n";
   for (const PosteriorBin& b : c.bins) {
-    out << Number(b.lower) << ',' << Number(b.upper) << ',' << b.pairs << ',' << Number(b.mean_p) << ','
-        << Number(b.frequency) << ',' << Number(b.interval.lower) << ',' << Number(b.interval.upper) << '\n';
+    out << Number(b.lower) << ',' << Number(b.upper) << ',' << b.pairs << ',' << Number(b.mean_p)
+        << ',' << Number(b.frequency) << ',' << Number(b.interval.lower) << ','
+        << Number(b.interval.upper) << '\n';
   }
   return out.str();
 }
@@ -139,12 +144,14 @@ std::string PosteriorDeclarationsCsv(const PosteriorCalibration& c) {
   out << "min_p,kind,declarations,right,right_rate,rate_ci_lower,rate_ci_upper\n";
   for (const DeclarationRow& d : c.declarations) {
     out << Number(d.threshold) << ',' << d.kind << ',' << d.declarations << ',' << d.right << ','
-        << Number(d.rate) << ',' << Number(d.interval.lower) << ',' << Number(d.interval.upper) << '\n';
+        << Number(d.rate) << ',' << Number(d.interval.lower) << ',' << Number(d.interval.upper)
+        << '\n';
   }
   return out.str();
 }
 
-std::vector<ReportFile> PosteriorCalibrationFiles(const PosteriorCalibration& c, const std::string& title) {
+std::vector<ReportFile> PosteriorCalibrationFiles(const PosteriorCalibration& c,
+                                                  const std::string& title) {
   ReliabilitySpec spec;
   spec.title = title;
   spec.x_label = "P(target) when the planner acted";

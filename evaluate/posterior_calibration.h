@@ -87,6 +87,7 @@ std::string PosteriorDeclarationsCsv(const PosteriorCalibration& c);
 
 // posterior_reliability.csv, posterior_declarations.csv and
 // posterior_reliability.png (its title `title`), for a report directory.
-std::vector<ReportFile> PosteriorCalibrationFiles(const PosteriorCalibration& c, const std::string& title);
+std::vector<ReportFile> PosteriorCalibrationFiles(const PosteriorCalibration& c,
+                                                  const std::string& title);
 
 }  // namespace actsee::evaluate

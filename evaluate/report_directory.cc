@@ -1,14 +1,14 @@
 // Whole-or-nothing report directories.
 #include "evaluate/report_directory.h"
 
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <system_error>
-
-#include <unistd.h>
 
 #include "core/error.h"
 
@@ -38,7 +38,8 @@ void CheckReportDirectory(const std::string& out) {
   // --out` and `pipeline --out` create theirs): what must hold now is that
   // the nearest one that exists is a directory we may write in.
   fs::path existing = Parent(path);
-  while (!fs::exists(existing, ec) && existing.has_relative_path() && existing != Parent(existing)) {
+  while (!fs::exists(existing, ec) && existing.has_relative_path() &&
+         existing != Parent(existing)) {
     existing = Parent(existing);
   }
   if (!fs::is_directory(existing, ec)) {
@@ -74,7 +75,8 @@ void WriteReportDirectory(const std::string& out, const std::vector<ReportFile>&
     throw InputError(out + ": cannot write report (" + why + ")");
   };
   for (const ReportFile& f : files) {
-    if (f.name.empty() || f.name.find('/') != std::string::npos || f.name == "." || f.name == "..") {
+    if (f.name.empty() || f.name.find('/') != std::string::npos || f.name == "." ||
+        f.name == "..") {
       abandon("bad file name '" + f.name + "'");
     }
     std::ofstream stream(temp / f.name, std::ios::binary | std::ios::trunc);

@@ -9,7 +9,7 @@
 namespace actsee::evaluate {
 
 struct ReportFile {
-  std::string name;   // plain file name, no directory part
+  std::string name;  // plain file name, no directory part
   std::string bytes;
 };
 

@@ -1,13 +1,13 @@
 // JSON, CSV and PNG files of the three evaluation reports.
 #include "evaluate/report_files.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <sstream>
-
-#include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "core/version.h"
 #include "evaluate/plot.h"
@@ -61,7 +61,9 @@ json GroupJson(const GroupConfusion& g) {
 }
 
 json CellJson(const CellAccuracy& c) {
-  return json{{"samples", c.samples}, {"correct", c.correct}, {"accuracy", c.accuracy},
+  return json{{"samples", c.samples},
+              {"correct", c.correct},
+              {"accuracy", c.accuracy},
               {"ci95", IntervalJson(c.ci)}};
 }
 
@@ -201,7 +203,8 @@ std::string CsvNumber(double value) {
   return buffer;
 }
 
-std::vector<ReportFile> ConfusionReportFiles(const ConfusionReport& r, const Provenance& provenance) {
+std::vector<ReportFile> ConfusionReportFiles(const ConfusionReport& r,
+                                             const Provenance& provenance) {
   const int n = static_cast<int>(r.type_names.size());
   std::vector<ReportFile> files;
   json j;
@@ -219,8 +222,10 @@ std::vector<ReportFile> ConfusionReportFiles(const ConfusionReport& r, const Pro
   json tt = json::array(), to = json::array();
   for (int t = 0; t < n; ++t) {
     json row_tt = json::array(), row_to = json::array();
-    for (int th = 0; th < r.options.theta_levels; ++th) row_tt.push_back(CellJson(r.TypeTheta(t, th)));
-    for (int o = 0; o < r.options.occlusion_levels; ++o) row_to.push_back(CellJson(r.TypeOcclusion(t, o)));
+    for (int th = 0; th < r.options.theta_levels; ++th)
+      row_tt.push_back(CellJson(r.TypeTheta(t, th)));
+    for (int o = 0; o < r.options.occlusion_levels; ++o)
+      row_to.push_back(CellJson(r.TypeOcclusion(t, o)));
     tt.push_back(row_tt);
     to.push_back(row_to);
   }
@@ -259,25 +264,26 @@ std::vector<ReportFile> ConfusionReportFiles(const ConfusionReport& r, const Pro
   files.push_back({"accuracy_by_type_occlusion.csv", type_occl.str()});
 
   files.push_back(Png("confusion_by_occlusion.png",
-                      DrawHeatmapGrid(ConfusionGrid(
-                          "Confusion by model occlusion level (eq. 2)", r.by_occlusion, r.type_names))));
+                      DrawHeatmapGrid(ConfusionGrid("Confusion by model occlusion level (eq. 2)",
+                                                    r.by_occlusion, r.type_names))));
   files.push_back(Png("confusion_by_visibility.png",
                       DrawHeatmapGrid(ConfusionGrid("Confusion by rendered visible fraction",
                                                     r.by_visibility, r.type_names))));
-  files.push_back(Png("accuracy_by_occlusion.png",
-                      DrawLinePlot(AccuracyLines(r, r.by_occlusion, true,
-                                                 "Accuracy against occlusion level",
-                                                 "model occlusion level (eq. 2)"))));
-  files.push_back(Png("accuracy_by_visibility.png",
-                      DrawLinePlot(AccuracyLines(r, r.by_visibility, false,
-                                                 "Accuracy against visible fraction",
-                                                 "visib_fract (bin centre)"))));
+  files.push_back(
+      Png("accuracy_by_occlusion.png",
+          DrawLinePlot(AccuracyLines(r, r.by_occlusion, true, "Accuracy against occlusion level",
+                                     "model occlusion level (eq. 2)"))));
+  files.push_back(
+      Png("accuracy_by_visibility.png",
+          DrawLinePlot(AccuracyLines(r, r.by_visibility, false, "Accuracy against visible fraction",
+                                     "visib_fract (bin centre)"))));
   HeatmapGridSpec theta;
   theta.title = "Accuracy per type and orientation";
   theta.row_axis = "true type";
   theta.col_axis = "theta level (36 degrees each); grey: no samples";
   theta.row_labels = r.type_names;
-  for (int th = 0; th < r.options.theta_levels; ++th) theta.col_labels.push_back(std::to_string(th));
+  for (int th = 0; th < r.options.theta_levels; ++th)
+    theta.col_labels.push_back(std::to_string(th));
   Heatmap h;
   h.title = "all occlusion levels";
   h.rows = n;
@@ -298,7 +304,9 @@ std::vector<ReportFile> PositionReportFiles(const PositionReport& r, const Prove
     return json{{"mae_cm", e.mae_cm}, {"rmse_cm", e.rmse_cm}, {"in_cell", e.in_cell}};
   };
   const auto group = [&](const PositionGroup& g) {
-    return json{{"level", g.level}, {"samples", g.samples}, {"model", errors(g.model)},
+    return json{{"level", g.level},
+                {"samples", g.samples},
+                {"model", errors(g.model)},
                 {"centroid", errors(g.centroid)}};
   };
   json j;
@@ -329,13 +337,16 @@ std::vector<ReportFile> PositionReportFiles(const PositionReport& r, const Prove
   cell.y_label = "share in the right cell";
   cell.y_min = 0.0;
   cell.y_max = 1.0;
-  Series s[4] = {{"regressor MAE", {}, {}, {}, {}}, {"regressor RMSE", {}, {}, {}, {}},
-                 {"centroid MAE", {}, {}, {}, {}}, {"centroid RMSE", {}, {}, {}, {}}};
+  Series s[4] = {{"regressor MAE", {}, {}, {}, {}},
+                 {"regressor RMSE", {}, {}, {}, {}},
+                 {"centroid MAE", {}, {}, {}, {}},
+                 {"centroid RMSE", {}, {}, {}, {}}};
   Series c[2] = {{"regressor", {}, {}, {}, {}}, {"centroid", {}, {}, {}, {}}};
   for (const PositionGroup& g : r.by_occlusion) {
     const double nan = std::nan("");
     const bool empty = g.samples == 0;
-    const double values[4] = {g.model.mae_cm, g.model.rmse_cm, g.centroid.mae_cm, g.centroid.rmse_cm};
+    const double values[4] = {g.model.mae_cm, g.model.rmse_cm, g.centroid.mae_cm,
+                              g.centroid.rmse_cm};
     for (int k = 0; k < 4; ++k) {
       s[k].x.push_back(g.level);
       s[k].y.push_back(empty ? nan : values[k]);
@@ -369,18 +380,24 @@ std::vector<ReportFile> TableCalibrationFiles(const TableCalibrationReport& r,
                          {"unit", "nats per cluster, E_q[log p(t')]"}};
   j["expected_calibration_error"] = r.reliability.expected_calibration_error;
   for (const ReliabilityBin& b : r.reliability.bins) {
-    j["reliability"].push_back({{"lower", b.lower}, {"upper", b.upper},
+    j["reliability"].push_back({{"lower", b.lower},
+                                {"upper", b.upper},
                                 {"mean_predicted", b.mean_predicted},
-                                {"mean_observed", b.mean_observed}, {"pairs", b.pairs}});
+                                {"mean_observed", b.mean_observed},
+                                {"pairs", b.pairs}});
   }
   j["disagreement"] = json::array();
   for (std::size_t i = 0; i < r.disagreement.size() && i < top_cells; ++i) {
     const CellDisagreement& c = r.disagreement[i];
-    j["disagreement"].push_back({{"type", r.type_names[c.true_type]}, {"theta_level", c.theta_level},
+    j["disagreement"].push_back({{"type", r.type_names[c.true_type]},
+                                 {"theta_level", c.theta_level},
                                  {"occlusion_level", c.occlusion_level},
-                                 {"test_samples", c.test_samples}, {"table_count", c.table_count},
-                                 {"kl", c.kl}, {"total_variation", c.total_variation},
-                                 {"score", c.score}, {"table_row", c.table_row},
+                                 {"test_samples", c.test_samples},
+                                 {"table_count", c.table_count},
+                                 {"kl", c.kl},
+                                 {"total_variation", c.total_variation},
+                                 {"score", c.score},
+                                 {"table_row", c.table_row},
                                  {"observed_row", c.observed_row}});
   }
   j["disagreement_cells"] = r.disagreement.size();

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -52,7 +51,8 @@ std::vector<unsigned char> DrawScenePng(const core::Scene& scene, const core::Ca
                                         const ScenePictureOptions& options) {
   const int s = std::max(4, options.pixels_per_cm);
   const int pad = 3 * s;
-  const int top_w = static_cast<int>(shelf.width_cm * s), top_h = static_cast<int>(shelf.depth_cm * s);
+  const int top_w = static_cast<int>(shelf.width_cm * s),
+            top_h = static_cast<int>(shelf.depth_cm * s);
   const int front_w = top_w, front_h = static_cast<int>(shelf.height_cm * s);
   const int n = static_cast<int>(scene.objects.size());
   const int legend_h = 22 * (n + 2);
@@ -71,14 +71,17 @@ std::vector<unsigned char> DrawScenePng(const core::Scene& scene, const core::Ca
   cv::rectangle(img, top_px(0, 0), top_px(shelf.depth_cm, shelf.width_cm),
                 cv::Scalar(225, 225, 225), cv::FILLED);
   for (int i = 0; i <= shelf.cells_x; ++i) {
-    cv::line(img, top_px(i * shelf.cell_cm, 0), top_px(i * shelf.cell_cm, shelf.cells_y * shelf.cell_cm),
-             cv::Scalar(200, 200, 200), 1);
+    cv::line(img, top_px(i * shelf.cell_cm, 0),
+             top_px(i * shelf.cell_cm, shelf.cells_y * shelf.cell_cm), cv::Scalar(200, 200, 200),
+             1);
   }
   for (int j = 0; j <= shelf.cells_y; ++j) {
-    cv::line(img, top_px(0, j * shelf.cell_cm), top_px(shelf.cells_x * shelf.cell_cm, j * shelf.cell_cm),
-             cv::Scalar(200, 200, 200), 1);
+    cv::line(img, top_px(0, j * shelf.cell_cm),
+             top_px(shelf.cells_x * shelf.cell_cm, j * shelf.cell_cm), cv::Scalar(200, 200, 200),
+             1);
   }
-  cv::rectangle(img, top_px(0, 0), top_px(shelf.depth_cm, shelf.width_cm), cv::Scalar(90, 90, 90), 2);
+  cv::rectangle(img, top_px(0, 0), top_px(shelf.depth_cm, shelf.width_cm), cv::Scalar(90, 90, 90),
+                2);
   Label(img, "top view (back wall)", cv::Point(top0.x, top0.y - 8));
   Label(img, "front / camera", cv::Point(top0.x, top0.y + top_h + 18));
   for (int o = 0; o < n; ++o) {
@@ -87,9 +90,10 @@ std::vector<unsigned char> DrawScenePng(const core::Scene& scene, const core::Ca
     const core::Footprint f = core::FootprintOf(obj, catalog, shelf);
     const cv::Point c = top_px(f.centre_cm.x(), f.centre_cm.y());
     if (f.shape == core::Shape::kCylinder) {
-      cv::circle(img, c, static_cast<int>(f.half_length_cm * s), Bgr(type.colours[0].rgb), cv::FILLED,
+      cv::circle(img, c, static_cast<int>(f.half_length_cm * s), Bgr(type.colours[0].rgb),
+                 cv::FILLED, cv::LINE_AA);
+      cv::circle(img, c, static_cast<int>(f.half_length_cm * s), cv::Scalar(40, 40, 40), 1,
                  cv::LINE_AA);
-      cv::circle(img, c, static_cast<int>(f.half_length_cm * s), cv::Scalar(40, 40, 40), 1, cv::LINE_AA);
     } else {
       const auto corners = f.Corners();
       std::vector<cv::Point> poly;
@@ -98,8 +102,10 @@ std::vector<unsigned char> DrawScenePng(const core::Scene& scene, const core::Ca
         // Halves split at local y = 0: corners 0,1 are at local y < 0.
         const Eigen::Vector2d m03 = 0.5 * (corners[0] + corners[3]);
         const Eigen::Vector2d m12 = 0.5 * (corners[1] + corners[2]);
-        std::vector<cv::Point> neg{poly[0], poly[1], top_px(m12.x(), m12.y()), top_px(m03.x(), m03.y())};
-        std::vector<cv::Point> pos{top_px(m03.x(), m03.y()), top_px(m12.x(), m12.y()), poly[2], poly[3]};
+        std::vector<cv::Point> neg{poly[0], poly[1], top_px(m12.x(), m12.y()),
+                                   top_px(m03.x(), m03.y())};
+        std::vector<cv::Point> pos{top_px(m03.x(), m03.y()), top_px(m12.x(), m12.y()), poly[2],
+                                   poly[3]};
         for (const auto& part : type.colours) {
           const auto& pts = part.region == core::ColourRegion::kNegativeY ? neg : pos;
           cv::fillConvexPoly(img, pts, Bgr(part.rgb), cv::LINE_AA);
@@ -119,7 +125,8 @@ std::vector<unsigned char> DrawScenePng(const core::Scene& scene, const core::Ca
     rects.push_back(core::ProjectToBackPlane(core::FootprintOf(obj, catalog, shelf),
                                              catalog.type(obj.type).height_cm));
   }
-  cv::rectangle(img, front0, front0 + cv::Point(front_w, front_h), cv::Scalar(225, 225, 225), cv::FILLED);
+  cv::rectangle(img, front0, front0 + cv::Point(front_w, front_h), cv::Scalar(225, 225, 225),
+                cv::FILLED);
   for (int v = 0; v < front_h; ++v) {
     const double z = shelf.height_cm - (v + 0.5) / s;
     for (int u = 0; u < front_w; ++u) {
@@ -137,7 +144,8 @@ std::vector<unsigned char> DrawScenePng(const core::Scene& scene, const core::Ca
                                      y - 0.5 * (rects[front].y_min_cm + rects[front].y_max_cm));
       if (covering > 1 && ((u + v) / 4) % 3 == 0) colour = cv::Scalar(60, 60, 60);
       img.at<cv::Vec3b>(front0.y + v, front0.x + u) =
-          cv::Vec3b(static_cast<uchar>(colour[0]), static_cast<uchar>(colour[1]), static_cast<uchar>(colour[2]));
+          cv::Vec3b(static_cast<uchar>(colour[0]), static_cast<uchar>(colour[1]),
+                    static_cast<uchar>(colour[2]));
     }
   }
   for (int o = 0; o < n; ++o) {
@@ -149,21 +157,23 @@ std::vector<unsigned char> DrawScenePng(const core::Scene& scene, const core::Ca
     Label(img, std::to_string(o), a + cv::Point(3, 16), 0.5);
   }
   cv::rectangle(img, front0, front0 + cv::Point(front_w, front_h), cv::Scalar(90, 90, 90), 2);
-  Label(img, "front projection (hatched: hidden by objects in front)", cv::Point(front0.x, front0.y - 8));
+  Label(img, "front projection (hatched: hidden by objects in front)",
+        cv::Point(front0.x, front0.y - 8));
 
   // --- legend.
   int y = pad + std::max(top_h, front_h) + pad;
-  const std::string title = options.title.empty()
-                                ? "target: " + catalog.type(scene.target_type).name
-                                : options.title + "   target: " + catalog.type(scene.target_type).name;
+  const std::string title =
+      options.title.empty() ? "target: " + catalog.type(scene.target_type).name
+                            : options.title + "   target: " + catalog.type(scene.target_type).name;
   Label(img, title, cv::Point(pad, y), 0.5);
   for (int o = 0; o < n; ++o) {
     y += 22;
     const auto& obj = scene.objects[o];
     char line[200];
-    std::snprintf(line, sizeof line, "%d: %-14s x %2d  y %2d  theta %d   occlusion %.3f  level %d  %s", o,
-                  catalog.type(obj.type).name.c_str(), obj.pose.i, obj.pose.j, obj.pose.k, ratios[o],
-                  core::OcclusionLevel(ratios[o]), core::IsMovable(ratios[o]) ? "movable" : "not movable");
+    std::snprintf(
+        line, sizeof line, "%d: %-14s x %2d  y %2d  theta %d   occlusion %.3f  level %d  %s", o,
+        catalog.type(obj.type).name.c_str(), obj.pose.i, obj.pose.j, obj.pose.k, ratios[o],
+        core::OcclusionLevel(ratios[o]), core::IsMovable(ratios[o]) ? "movable" : "not movable");
     Label(img, line, cv::Point(pad, y), 0.45);
   }
 
@@ -172,10 +182,12 @@ std::vector<unsigned char> DrawScenePng(const core::Scene& scene, const core::Ca
   return png;
 }
 
-void WriteScenePicture(const std::string& path, const core::Scene& scene, const core::Catalog& catalog,
-                       const core::Shelf& shelf, const ScenePictureOptions& options) {
+void WriteScenePicture(const std::string& path, const core::Scene& scene,
+                       const core::Catalog& catalog, const core::Shelf& shelf,
+                       const ScenePictureOptions& options) {
   const std::vector<unsigned char> png = DrawScenePng(scene, catalog, shelf, options);
-  WriteFileAtomically(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+  WriteFileAtomically(path,
+                      std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
 }  // namespace actsee::evaluate

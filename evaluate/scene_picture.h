@@ -18,8 +18,7 @@ struct ScenePictureOptions {
 };
 
 // PNG bytes of the picture.
-std::vector<unsigned char> DrawScenePng(const core::Scene& scene,
-                                        const core::Catalog& catalog,
+std::vector<unsigned char> DrawScenePng(const core::Scene& scene, const core::Catalog& catalog,
                                         const core::Shelf& shelf,
                                         const ScenePictureOptions& options = {});
 

@@ -110,8 +110,7 @@ Interval WilsonInterval(std::int64_t successes, std::int64_t trials, double z) {
 Interval BootstrapMacroF1(const std::vector<LabelledPrediction>& predictions, int num_types,
                           const BootstrapOptions& options) {
   ACTSEE_DEMAND(options.replicates > 0, "bootstrap needs at least one replicate");
-  ACTSEE_DEMAND(options.confidence > 0.0 && options.confidence < 1.0,
-                "confidence outside (0, 1)");
+  ACTSEE_DEMAND(options.confidence > 0.0 && options.confidence < 1.0, "confidence outside (0, 1)");
   if (predictions.empty()) return {};
   // Per group, its own small confusion matrix (sparse: list of cells).
   std::unordered_map<std::int64_t, std::size_t> index_of;
@@ -120,8 +119,8 @@ Interval BootstrapMacroF1(const std::vector<LabelledPrediction>& predictions, in
   for (const LabelledPrediction& p : predictions) {
     auto [it, inserted] = index_of.emplace(p.group, group_counts.size());
     if (inserted) group_counts.emplace_back(cells, 0);
-    group_counts[it->second][static_cast<std::size_t>(p.true_type) * num_types +
-                             p.predicted_type] += 1;
+    group_counts[it->second]
+                [static_cast<std::size_t>(p.true_type) * num_types + p.predicted_type] += 1;
   }
   // Sparse form of each group: (cell, count) pairs, in order of first sight.
   std::vector<std::vector<std::pair<std::size_t, std::int64_t>>> sparse(group_counts.size());
@@ -157,9 +156,10 @@ Interval BootstrapMacroF1(const std::vector<LabelledPrediction>& predictions, in
 
 double StudentT975(int df) {
   ACTSEE_DEMAND(df >= 1, "StudentT975: df must be >= 1");
-  static const double kTable[30] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
-                                    2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
-                                    2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
+  static const double kTable[30] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306,
+                                    2.262,  2.228, 2.201, 2.179, 2.160, 2.145, 2.131, 2.120,
+                                    2.110,  2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064,
+                                    2.060,  2.056, 2.052, 2.048, 2.045, 2.042};
   if (df <= 30) return kTable[df - 1];
   // Cornish-Fisher expansion of t in powers of 1/df around z = 1.959964.
   const double z = 1.959963984540054, n = df;

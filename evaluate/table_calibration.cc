@@ -17,8 +17,8 @@ std::size_t CellIndex(const planner::ObservationTable& t, int type, int theta, i
 }
 
 template <typename F>
-void ForEach(const std::vector<CalibrationSample>& samples,
-             const std::vector<std::size_t>* indices, F f) {
+void ForEach(const std::vector<CalibrationSample>& samples, const std::vector<std::size_t>* indices,
+             F f) {
   if (indices == nullptr) {
     for (const CalibrationSample& s : samples) f(s);
   } else {
@@ -138,8 +138,7 @@ double CrossValidatedAddOneLogLikelihood(const std::vector<CalibrationSample>& s
 }
 
 ReliabilityDiagram MakeReliabilityDiagram(const planner::ObservationTable& table,
-                                          const std::vector<CalibrationSample>& samples,
-                                          int bins) {
+                                          const std::vector<CalibrationSample>& samples, int bins) {
   ACTSEE_DEMAND(bins >= 1, "reliability diagram needs a bin");
   std::vector<double> sum_p(bins, 0.0), sum_q(bins, 0.0);
   std::vector<std::int64_t> pairs(bins, 0);
@@ -211,10 +210,9 @@ std::vector<CellDisagreement> RankDisagreement(const planner::ObservationTable& 
       }
     }
   }
-  std::stable_sort(out.begin(), out.end(), [](const CellDisagreement& a,
-                                              const CellDisagreement& b) {
-    return a.score > b.score;
-  });
+  std::stable_sort(
+      out.begin(), out.end(),
+      [](const CellDisagreement& a, const CellDisagreement& b) { return a.score > b.score; });
   return out;
 }
 

@@ -53,10 +53,10 @@ double CrossValidatedAddOneLogLikelihood(const std::vector<CalibrationSample>& s
                                          const planner::ObservationTable& shape, int folds);
 
 struct ReliabilityBin {
-  double lower = 0.0, upper = 0.0;   // predicted-probability range
+  double lower = 0.0, upper = 0.0;  // predicted-probability range
   double mean_predicted = 0.0;
-  double mean_observed = 0.0;        // mean of q(t') over the bin's pairs
-  std::int64_t pairs = 0;            // (cluster, t') pairs in the bin
+  double mean_observed = 0.0;  // mean of q(t') over the bin's pairs
+  std::int64_t pairs = 0;      // (cluster, t') pairs in the bin
 };
 
 struct ReliabilityDiagram {
@@ -72,13 +72,13 @@ ReliabilityDiagram MakeReliabilityDiagram(const planner::ObservationTable& table
 
 struct CellDisagreement {
   int true_type = 0, theta_level = 0, occlusion_level = 0;
-  std::int64_t test_samples = 0;      // test clusters in the cell
-  std::uint32_t table_count = 0;      // the table's own sample count
-  std::vector<double> table_row;      // p(. | cell)
-  std::vector<double> observed_row;   // mean q over the cell's clusters
-  double kl = 0.0;                    // KL(observed || table), nats
-  double total_variation = 0.0;       // 0.5 sum |observed - table|
-  double score = 0.0;                 // test_samples * kl
+  std::int64_t test_samples = 0;     // test clusters in the cell
+  std::uint32_t table_count = 0;     // the table's own sample count
+  std::vector<double> table_row;     // p(. | cell)
+  std::vector<double> observed_row;  // mean q over the cell's clusters
+  double kl = 0.0;                   // KL(observed || table), nats
+  double total_variation = 0.0;      // 0.5 sum |observed - table|
+  double score = 0.0;                // test_samples * kl
 };
 
 // Cells with at least one test sample, sorted by score (largest first;

@@ -9,18 +9,17 @@
 #include <exception>
 #include <memory>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
 
-#include <nlohmann/json.hpp>
-
 #include "core/error.h"
 #include "core/parallel_for.h"
+#include "core/random_scene.h"
 #include "core/version.h"
 #include "evaluate/plot.h"
-#include "evaluate/stats.h"
-#include "core/random_scene.h"
 #include "evaluate/report_files.h"
+#include "evaluate/stats.h"
 #include "planner/clairvoyant.h"
 #include "planner/episode.h"
 #include "planner/object_search.h"
@@ -147,7 +146,9 @@ std::vector<TableOneScenario> RandomScenarios(const core::Catalog& catalog,
   return out;
 }
 
-std::uint64_t RunSeed(std::uint64_t seed, int run) { return planner::SeedsOfRun(seed, run).episode; }
+std::uint64_t RunSeed(std::uint64_t seed, int run) {
+  return planner::SeedsOfRun(seed, run).episode;
+}
 
 planner::PolicyOptions TableOnePolicyDefaults() {
   planner::PolicyOptions o;
@@ -162,7 +163,8 @@ bool TableOneOptions::IsValid(std::string* why) const {
   }
   for (const std::string& p : planners) {
     if (!planner::IsPlannerName(p)) {
-      *why = "--planners: unknown planner '" + p + "' (expected " + planner::PlannerNameList() + ")";
+      *why =
+          "--planners: unknown planner '" + p + "' (expected " + planner::PlannerNameList() + ")";
       return false;
     }
   }
@@ -200,7 +202,8 @@ CellStats StatsOfRuns(const std::vector<RunRecord>& runs) {
     successes += e.success ? 1 : 0;
     c.step_cap_hits += e.step_cap_hit ? 1 : 0;
     c.memory_full_steps += e.memory_full_steps;
-    for (int k = 0; k < planner::kSearchStatusCount; ++k) c.search_status_steps[k] += e.search_status_steps[k];
+    for (int k = 0; k < planner::kSearchStatusCount; ++k)
+      c.search_status_steps[k] += e.search_status_steps[k];
     for (const auto& [name, value] : e.source_counts) {
       auto it = std::find_if(c.source_counts.begin(), c.source_counts.end(),
                              [&name](const auto& entry) { return entry.first == name; });
@@ -243,7 +246,8 @@ TableOneResult RunTableOne(const core::Catalog& catalog, const core::Shelf& shel
 
   const auto make_model = [&](const TableOneScenario& sc) {
     try {
-      return std::make_unique<planner::ObjectSearchModel>(catalog, shelf, table, sc.scene.target_type);
+      return std::make_unique<planner::ObjectSearchModel>(catalog, shelf, table,
+                                                          sc.scene.target_type);
     } catch (const InputError& e) {
       throw InputError(sc.path + ": " + e.what());
     }
@@ -254,7 +258,8 @@ TableOneResult RunTableOne(const core::Catalog& catalog, const core::Shelf& shel
       const std::string& name = catalog.type(sc.scene.objects[o].type).name;
       const auto& names = table.type_names();
       if (std::find(names.begin(), names.end(), name) == names.end()) {
-        throw InputError(sc.path + ": objects[" + std::to_string(o) + "].type " + name + " is not in the table");
+        throw InputError(sc.path + ": objects[" + std::to_string(o) + "].type " + name +
+                         " is not in the table");
       }
     }
     const auto model = make_model(sc);
@@ -328,7 +333,8 @@ TableOneResult RunTableOne(const core::Catalog& catalog, const core::Shelf& shel
       Worker::PerTarget t;
       t.target_type = target;
       t.model = make_model(scenarios[s]);
-      t.source = make_source ? make_source(*t.model) : std::make_unique<planner::TableObservationSource>();
+      t.source =
+          make_source ? make_source(*t.model) : std::make_unique<planner::TableObservationSource>();
       t.policies.resize(num_p);
       w.targets.push_back(std::move(t));
       return w.targets.back();
@@ -345,12 +351,14 @@ TableOneResult RunTableOne(const core::Catalog& catalog, const core::Shelf& shel
     } else {
       std::unique_ptr<planner::SearchPolicy>& policy = t.policies[p];
       if (!policy) policy = planner::MakePolicy(options.planners[p], model, options.policy);
-      const planner::RunSeeds seeds = planner::SeedsOfRun(scenarios[s].seed.value_or(options.seed), job.run);
+      const planner::RunSeeds seeds =
+          planner::SeedsOfRun(scenarios[s].seed.value_or(options.seed), job.run);
       policy->Reseed(seeds.policy);
       if (job.traced) {
         if (!t.traced_source) {
-          t.traced_source = traced.make_source ? traced.make_source(model)
-                                               : std::make_unique<planner::TableObservationSource>();
+          t.traced_source = traced.make_source
+                                ? traced.make_source(model)
+                                : std::make_unique<planner::TableObservationSource>();
         }
         planner::EpisodeOptions with_trace = episode;
         with_trace.record_trace = true;
@@ -359,17 +367,17 @@ TableOneResult RunTableOne(const core::Catalog& catalog, const core::Shelf& shel
         std::lock_guard<std::mutex> lock(mutex);
         traced.on_episode(scenarios[s].name, options.planners[p], model, *t.traced_source, e);
       } else {
-        const planner::EpisodeResult e = planner::RunEpisode(model, truth, *policy, *t.source, seeds.episode, episode);
+        const planner::EpisodeResult e =
+            planner::RunEpisode(model, truth, *policy, *t.source, seeds.episode, episode);
         RunRecord& record = records[s][p][static_cast<std::size_t>(job.run)];
         record = RecordOf(job.run, seeds.episode, e);
         if (calibration) AddEpisode(model, e, &record.posterior);
       }
     }
   };
-  core::ParallelFor(total, options.threads, work,
-                    [&progress](std::int64_t done, std::int64_t all) {
-                      if (progress) progress(done, all);
-                    });
+  core::ParallelFor(total, options.threads, work, [&progress](std::int64_t done, std::int64_t all) {
+    if (progress) progress(done, all);
+  });
   workers.clear();  // the planners' node pools go before the tables are assembled
 
   std::vector<ScenarioRuns> raw(num_s);
@@ -428,7 +436,8 @@ TableOneResult AssembleTableOne(const TableOneOptions& options, std::vector<Scen
     r.clairvoyant = bound / static_cast<double>(pool_members[k].size());
     for (std::size_t p = 0; p < num_p; ++p) {
       std::vector<RunRecord> pooled;
-      for (std::size_t s : pool_members[k]) pooled.insert(pooled.end(), raw[s].runs[p].begin(), raw[s].runs[p].end());
+      for (std::size_t s : pool_members[k])
+        pooled.insert(pooled.end(), raw[s].runs[p].begin(), raw[s].runs[p].end());
       add_cell(&r, std::move(pooled));
     }
     result.pools.push_back(std::move(r));
@@ -464,10 +473,12 @@ namespace {
 // table1.png: grouped bars with 95% intervals of the mean, the clairvoyant
 // bound beside, on a symmetric-log axis so that a -10000 run does not
 // flatten the others.
-std::vector<unsigned char> TableOneChart(const TableOneOptions& o, const std::vector<ScenarioResult>& all,
+std::vector<unsigned char> TableOneChart(const TableOneOptions& o,
+                                         const std::vector<ScenarioResult>& all,
                                          const std::string& table_path) {
   BarChartSpec bars;
-  bars.title = "Table I: mean discounted reward per scenario (error bars: 95% interval of the mean)";
+  bars.title =
+      "Table I: mean discounted reward per scenario (error bars: 95% interval of the mean)";
   bars.y_label = "mean discounted reward";
   for (const ScenarioResult& s : all) bars.categories.push_back(Column(s.name));
   for (std::size_t p = 0; p < o.planners.size(); ++p) {
@@ -499,7 +510,8 @@ namespace {
 
 // The paired difference DESPOT - Greedy of a scenario (same seeds), when
 // both ran.
-std::optional<PairedDifference> DespotMinusGreedy(const TableOneOptions& o, const ScenarioResult& s) {
+std::optional<PairedDifference> DespotMinusGreedy(const TableOneOptions& o,
+                                                  const ScenarioResult& s) {
   const auto find = [&](const std::string& name) -> int {
     for (std::size_t p = 0; p < o.planners.size(); ++p) {
       if (o.planners[p] == name) return static_cast<int>(p);
@@ -511,7 +523,9 @@ std::optional<PairedDifference> DespotMinusGreedy(const TableOneOptions& o, cons
   return PairedDifferenceOf(s.rewards[d], s.rewards[g]);
 }
 
-std::string IntervalText(const Interval& i) { return "[" + Fixed(i.lower) + ", " + Fixed(i.upper) + "]"; }
+std::string IntervalText(const Interval& i) {
+  return "[" + Fixed(i.lower) + ", " + Fixed(i.upper) + "]";
+}
 
 nlohmann::json CellJson(const TableOneOptions& o, const ScenarioResult& s, std::size_t p) {
   const CellStats& c = s.cells[p];
@@ -563,12 +577,14 @@ std::string TableOneJson(const TableOneResult& result, const std::vector<Scenari
   j["mode"] = o.mode;
   j["table"] = table_path;
   j["tool_version"] = kVersion;
-  j["settings"] = {{"runs", o.runs},
-                   {"seed", o.seed},
-                   {"despot", DespotJson(planner::EffectiveDespotOptions(o.policy))},
-                   {"step_cap", o.step_cap},
-                   {"planners", o.planners},
-                   {"seeds", "run r: SplitMix64(seed * 1000003 + r), as actsee plan, the same for every planner"}};
+  j["settings"] = {
+      {"runs", o.runs},
+      {"seed", o.seed},
+      {"despot", DespotJson(planner::EffectiveDespotOptions(o.policy))},
+      {"step_cap", o.step_cap},
+      {"planners", o.planners},
+      {"seeds",
+       "run r: SplitMix64(seed * 1000003 + r), as actsee plan, the same for every planner"}};
   j["scenarios"] = nlohmann::json::array();
   for (std::size_t index = 0; index < all.size(); ++index) {
     const ScenarioResult& s = all[index];
@@ -586,8 +602,10 @@ std::string TableOneJson(const TableOneResult& result, const std::vector<Scenari
 
 std::string TableOneCsv(const TableOneOptions& o, const std::vector<ScenarioResult>& all) {
   std::ostringstream csv;
-  csv << "scenario,planner,runs,mean_discounted_reward,std_discounted_reward,ci95_lower,ci95_upper,success_rate,"
-         "success_wilson95_lower,success_wilson95_upper,mean_steps,step_cap_hits,memory_full_steps,clairvoyant,"
+  csv << "scenario,planner,runs,mean_discounted_reward,std_discounted_reward,ci95_lower,ci95_upper,"
+         "success_rate,"
+         "success_wilson95_lower,success_wilson95_upper,mean_steps,step_cap_hits,memory_full_steps,"
+         "clairvoyant,"
          "paper_mean,paper_std,paper_success_rate\n";
   for (const ScenarioResult& s : all) {
     for (std::size_t p = 0; p < o.planners.size(); ++p) {
@@ -595,13 +613,15 @@ std::string TableOneCsv(const TableOneOptions& o, const std::vector<ScenarioResu
       const MeanInterval m = MeanWithInterval(s.rewards[p]);
       const Interval wilson = WilsonInterval(std::llround(c.success_rate * c.runs), c.runs);
       const auto paper = PaperTableOne(CaseNumber(s.name), o.planners[p]);
-      csv << CsvField(s.name) << ',' << o.planners[p] << ',' << c.runs << ',' << CsvNumber(c.mean_reward) << ','
-          << CsvNumber(c.std_reward) << ',' << CsvNumber(m.ci95.lower) << ',' << CsvNumber(m.ci95.upper) << ','
-          << CsvNumber(c.success_rate) << ',' << CsvNumber(wilson.lower) << ',' << CsvNumber(wilson.upper) << ','
-          << CsvNumber(c.mean_steps) << ',' << c.step_cap_hits << ',' << c.memory_full_steps << ','
-          << CsvNumber(s.clairvoyant) << ',' << (paper ? CsvNumber(paper->mean_reward) : "") << ','
-          << (paper ? CsvNumber(paper->std_reward) : "") << ',' << (paper ? CsvNumber(paper->success_rate) : "")
-          << '\n';
+      csv << CsvField(s.name) << ',' << o.planners[p] << ',' << c.runs << ','
+          << CsvNumber(c.mean_reward) << ',' << CsvNumber(c.std_reward) << ','
+          << CsvNumber(m.ci95.lower) << ',' << CsvNumber(m.ci95.upper) << ','
+          << CsvNumber(c.success_rate) << ',' << CsvNumber(wilson.lower) << ','
+          << CsvNumber(wilson.upper) << ',' << CsvNumber(c.mean_steps) << ',' << c.step_cap_hits
+          << ',' << c.memory_full_steps << ',' << CsvNumber(s.clairvoyant) << ','
+          << (paper ? CsvNumber(paper->mean_reward) : "") << ','
+          << (paper ? CsvNumber(paper->std_reward) : "") << ','
+          << (paper ? CsvNumber(paper->success_rate) : "") << '\n';
     }
   }
   return csv.str();
@@ -614,8 +634,8 @@ std::string RunsCsv(const TableOneOptions& o, const std::vector<ScenarioRuns>& s
     for (std::size_t p = 0; p < o.planners.size() && p < s.runs.size(); ++p) {
       for (const RunRecord& r : s.runs[p]) {
         csv << CsvField(s.name) << ',' << o.planners[p] << ',' << r.run << ',' << r.seed << ','
-            << CsvNumber(r.reward) << ',' << (r.success ? 1 : 0) << ',' << r.steps << ',' << (r.step_cap_hit ? 1 : 0)
-            << ',' << r.memory_full_steps << '\n';
+            << CsvNumber(r.reward) << ',' << (r.success ? 1 : 0) << ',' << r.steps << ','
+            << (r.step_cap_hit ? 1 : 0) << ',' << r.memory_full_steps << '\n';
       }
     }
   }
@@ -627,9 +647,10 @@ std::string PairedCsv(const TableOneOptions& o, const std::vector<ScenarioResult
   csv << "scenario,a,b,runs,mean_difference,std_difference,ci95_lower,ci95_upper,verdict\n";
   for (const ScenarioResult& s : all) {
     if (const auto d = DespotMinusGreedy(o, s)) {
-      csv << CsvField(s.name) << ",despot,greedy," << d->difference.n << ',' << CsvNumber(d->difference.mean) << ','
-          << CsvNumber(d->difference.sd) << ',' << CsvNumber(d->difference.ci95.lower) << ','
-          << CsvNumber(d->difference.ci95.upper) << ',' << d->verdict << '\n';
+      csv << CsvField(s.name) << ",despot,greedy," << d->difference.n << ','
+          << CsvNumber(d->difference.mean) << ',' << CsvNumber(d->difference.sd) << ','
+          << CsvNumber(d->difference.ci95.lower) << ',' << CsvNumber(d->difference.ci95.upper)
+          << ',' << d->verdict << '\n';
     }
   }
   return csv.str();
@@ -656,17 +677,19 @@ std::string TimingCsv(const TableOneOptions& o, const std::vector<ScenarioResult
   return csv.str();
 }
 
-std::string TableOneMarkdown(const TableOneOptions& o, const std::vector<ScenarioResult>& all, bool any_pool,
-                             const std::string& table_path) {
+std::string TableOneMarkdown(const TableOneOptions& o, const std::vector<ScenarioResult>& all,
+                             bool any_pool, const std::string& table_path) {
   const planner::DespotOptions despot = planner::EffectiveDespotOptions(o.policy);
   std::ostringstream md;
   md << "# Table I: comparison of POMDP planning and baseline algorithms\n\n";
-  md << "Observations " << (o.mode == "perception" ? "made by perception in the loop" : "sampled from the table")
+  md << "Observations "
+     << (o.mode == "perception" ? "made by perception in the loop" : "sampled from the table")
      << "; table `" << table_path << "`; " << o.runs << " runs per cell, seed " << o.seed
-     << " (run r has the same seeds for every planner); DESPOT K = " << despot.num_scenarios << ", depth "
-     << despot.max_depth << ", " << BudgetText(despot) << ", node pools " << despot.max_value_nodes
-     << "; step cap " << o.step_cap
-     << ". Rows marked *paper* are the figures of the paper's Table I (\"-\": the paper's greedy loops).\n\n";
+     << " (run r has the same seeds for every planner); DESPOT K = " << despot.num_scenarios
+     << ", depth " << despot.max_depth << ", " << BudgetText(despot) << ", node pools "
+     << despot.max_value_nodes << "; step cap " << o.step_cap
+     << ". Rows marked *paper* are the figures of the paper's Table I (\"-\": the paper's greedy "
+        "loops).\n\n";
   std::string header = "| |", rule = "|---|";
   for (const ScenarioResult& s : all) {
     header += " " + Column(s.name) + " |";
@@ -685,30 +708,47 @@ std::string TableOneMarkdown(const TableOneOptions& o, const std::vector<Scenari
         const auto paper = PaperTableOne(CaseNumber(s.name), o.planners[p]);
         const bool known_case = CaseNumber(s.name) > 0;
         any_paper = any_paper || known_case;
-        if (paper_text) paper_row += " " + (paper ? paper_text(*paper) : std::string(known_case ? "-" : "")) + " |";
+        if (paper_text)
+          paper_row +=
+              " " + (paper ? paper_text(*paper) : std::string(known_case ? "-" : "")) + " |";
       }
       out += ours + "\n";
       if (any_paper && paper_text) out += paper_row + "\n";
     }
     return out;
   };
-  md << "## Average discounted reward (std)\n\n" << top
-     << rows([](const ScenarioResult& s, std::size_t p) { return Fixed(s.cells[p].mean_reward) + " (" + Fixed(s.cells[p].std_reward) + ")"; },
-             [](const PaperFigure& f) { return Fixed(f.mean_reward) + " (" + Fixed(f.std_reward) + ")"; });
+  md << "## Average discounted reward (std)\n\n"
+     << top
+     << rows(
+            [](const ScenarioResult& s, std::size_t p) {
+              return Fixed(s.cells[p].mean_reward) + " (" + Fixed(s.cells[p].std_reward) + ")";
+            },
+            [](const PaperFigure& f) {
+              return Fixed(f.mean_reward) + " (" + Fixed(f.std_reward) + ")";
+            });
   md << "| Clairvoyant bound |";
-  for (const ScenarioResult& s : all) md << " " << Fixed(s.clairvoyant) << (s.clairvoyant_exact ? "" : "*") << " |";
+  for (const ScenarioResult& s : all)
+    md << " " << Fixed(s.clairvoyant) << (s.clairvoyant_exact ? "" : "*") << " |";
   if (any_pool) md << "\n\nA pooled column (random scenes) gives the mean bound over its scenes.";
-  md << "\n\n## 95% confidence interval of the mean (Student t)\n\n" << top
-     << rows([](const ScenarioResult& s, std::size_t p) { return IntervalText(MeanWithInterval(s.rewards[p]).ci95); },
+  md << "\n\n## 95% confidence interval of the mean (Student t)\n\n"
+     << top
+     << rows([](const ScenarioResult& s,
+                std::size_t p) { return IntervalText(MeanWithInterval(s.rewards[p]).ci95); },
              {});
-  md << "\n## DESPOT - Greedy, paired over the same seeds (mean [95% interval], verdict)\n\n" << top << "| paired |";
+  md << "\n## DESPOT - Greedy, paired over the same seeds (mean [95% interval], verdict)\n\n"
+     << top << "| paired |";
   for (const ScenarioResult& s : all) {
     const auto d = DespotMinusGreedy(o, s);
-    md << " " << (d ? Fixed(d->difference.mean) + " " + IntervalText(d->difference.ci95) + " " + d->verdict : "") << " |";
+    md << " "
+       << (d ? Fixed(d->difference.mean) + " " + IntervalText(d->difference.ci95) + " " + d->verdict
+             : "")
+       << " |";
   }
-  md << "\n\n\"same\": the interval holds 0, the runs do not tell the two planners apart; \"too few runs\": "
+  md << "\n\n\"same\": the interval holds 0, the runs do not tell the two planners apart; \"too "
+        "few runs\": "
         "fewer than 3 paired runs, no verdict.\n";
-  md << "\n## Success rate [Wilson 95%]\n\n" << top
+  md << "\n## Success rate [Wilson 95%]\n\n"
+     << top
      << rows(
             [](const ScenarioResult& s, std::size_t p) {
               const CellStats& c = s.cells[p];
@@ -716,7 +756,8 @@ std::string TableOneMarkdown(const TableOneOptions& o, const std::vector<Scenari
                      IntervalText(WilsonInterval(std::llround(c.success_rate * c.runs), c.runs));
             },
             [](const PaperFigure& f) { return Fixed(f.success_rate); });
-  md << "\n## Mean steps / step-cap hits / memory-full steps\n\n" << top
+  md << "\n## Mean steps / step-cap hits / memory-full steps\n\n"
+     << top
      << rows(
             [](const ScenarioResult& s, std::size_t p) {
               const CellStats& c = s.cells[p];
@@ -724,11 +765,15 @@ std::string TableOneMarkdown(const TableOneOptions& o, const std::vector<Scenari
                      std::to_string(c.memory_full_steps);
             },
             {});
-  md << "\nMemory-full steps: steps whose DESPOT search a full node pool cut short (the budget above was not all "
-        "run there). Clairvoyant bound: the best discounted reward with the true types known (no planner can beat "
-        "it); * marks a bound that is not exact within its move limit. Planning times: table1_timing.csv.\n";
+  md << "\nMemory-full steps: steps whose DESPOT search a full node pool cut short (the budget "
+        "above was not all "
+        "run there). Clairvoyant bound: the best discounted reward with the true types known (no "
+        "planner can beat "
+        "it); * marks a bound that is not exact within its move limit. Planning times: "
+        "table1_timing.csv.\n";
   if (o.mode == "perception") {
-    md << "\n## Runs with a segmentation failure (of those, failed)\n\n" << top
+    md << "\n## Runs with a segmentation failure (of those, failed)\n\n"
+       << top
        << rows(
               [](const ScenarioResult& s, std::size_t p) {
                 return std::to_string(s.cells[p].runs_with_failure) + " (" +
@@ -746,13 +791,14 @@ std::vector<ReportFile> TableOneFiles(const TableOneResult& result, const std::s
   std::vector<ScenarioResult> all = result.scenarios;
   all.insert(all.end(), result.pools.begin(), result.pools.end());
   const std::vector<unsigned char> png = TableOneChart(o, all, table_path);
-  std::vector<ReportFile> files = {{"table1.md", TableOneMarkdown(o, all, !result.pools.empty(), table_path)},
-                                   {"table1.json", TableOneJson(result, all, table_path)},
-                                   {"table1.csv", TableOneCsv(o, all)},
-                                   {"table1_runs.csv", RunsCsv(o, result.raw)},
-                                   {"table1_paired.csv", PairedCsv(o, all)},
-                                   {"table1_timing.csv", TimingCsv(o, all)},
-                                   {"table1.png", std::string(png.begin(), png.end())}};
+  std::vector<ReportFile> files = {
+      {"table1.md", TableOneMarkdown(o, all, !result.pools.empty(), table_path)},
+      {"table1.json", TableOneJson(result, all, table_path)},
+      {"table1.csv", TableOneCsv(o, all)},
+      {"table1_runs.csv", RunsCsv(o, result.raw)},
+      {"table1_paired.csv", PairedCsv(o, all)},
+      {"table1_timing.csv", TimingCsv(o, all)},
+      {"table1.png", std::string(png.begin(), png.end())}};
   if (o.mode == "perception") {
     // The posterior's calibration over every run of every scenario and
     // planner, in (scenario, planner, run) order.
@@ -760,14 +806,17 @@ std::vector<ReportFile> TableOneFiles(const TableOneResult& result, const std::s
     for (const ScenarioResult& sr : all) {
       for (const std::vector<RunRecord>& cell : sr.runs) {
         for (const RunRecord& run : cell) {
-          posterior.pairs.insert(posterior.pairs.end(), run.posterior.pairs.begin(), run.posterior.pairs.end());
-          posterior.declarations.insert(posterior.declarations.end(), run.posterior.declarations.begin(),
+          posterior.pairs.insert(posterior.pairs.end(), run.posterior.pairs.begin(),
+                                 run.posterior.pairs.end());
+          posterior.declarations.insert(posterior.declarations.end(),
+                                        run.posterior.declarations.begin(),
                                         run.posterior.declarations.end());
         }
       }
     }
-    for (ReportFile& f : PosteriorCalibrationFiles(ComputePosteriorCalibration(posterior),
-                                                   "posterior calibration, perception in the loop")) {
+    for (ReportFile& f :
+         PosteriorCalibrationFiles(ComputePosteriorCalibration(posterior),
+                                   "posterior calibration, perception in the loop")) {
       files.push_back(std::move(f));
     }
   }

@@ -49,7 +49,7 @@ struct TableOneOptions {
   std::vector<std::string> planners = planner::PlannerNames();
   int runs = 100;
   std::uint64_t seed = 1;
-  int threads = 0;       // 0: all cores
+  int threads = 0;  // 0: all cores
   // DESPOT (K, depth, trials a step, node pools from the budget).
   planner::PolicyOptions policy = TableOnePolicyDefaults();
   int step_cap = 30;
@@ -68,14 +68,17 @@ struct TableOneOptions {
 // Where a worker's observations come from. Null make_source: sampled from
 // the table. Each worker thread calls it once per model it builds (models
 // hold caches, so threads never share a source).
-using SourceFactory = std::function<std::unique_ptr<planner::ObservationSource>(const planner::ObjectSearchModel&)>;
+using SourceFactory =
+    std::function<std::unique_ptr<planner::ObservationSource>(const planner::ObjectSearchModel&)>;
 
 // Run 0 of every (scenario, planner) cell again with a trace, through a
 // source of its own, for pictures (the Fig. 5 strips); optional.
 struct TracedRuns {
   SourceFactory make_source;  // e.g. perception keeping its frames
-  std::function<void(const std::string& scenario, const std::string& planner, const planner::ObjectSearchModel& model,
-                     const planner::ObservationSource& source, const planner::EpisodeResult& episode)>
+  std::function<void(const std::string& scenario, const std::string& planner,
+                     const planner::ObjectSearchModel& model,
+                     const planner::ObservationSource& source,
+                     const planner::EpisodeResult& episode)>
       on_episode;  // serialised by the harness
 };
 
@@ -119,7 +122,7 @@ struct ScenarioResult {
   std::string name;
   double clairvoyant = 0.0;
   bool clairvoyant_exact = true;
-  std::vector<CellStats> cells;  // one per options.planners, same order
+  std::vector<CellStats> cells;              // one per options.planners, same order
   std::vector<std::vector<double>> rewards;  // [planner][run]
   std::vector<std::vector<RunRecord>> runs;  // [planner][run]
 };
@@ -142,7 +145,7 @@ struct ScenarioRuns {
 // (write them with evaluate/table_one_shards.h); the cells are partial.
 struct TableOneResult {
   TableOneOptions options;
-  std::vector<ScenarioRuns> raw;  // every scenario, pooled or not, in the order given
+  std::vector<ScenarioRuns> raw;          // every scenario, pooled or not, in the order given
   std::vector<ScenarioResult> scenarios;  // the scenarios with no pool
   // One per pool, named after it: every run of its scenarios, pooled
   // (clairvoyant = mean bound over its scenarios).

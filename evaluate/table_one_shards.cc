@@ -7,9 +7,8 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "core/error.h"
 #include "core/fnv1a.h"
@@ -25,7 +24,8 @@ using nlohmann::json;
 std::string TableHash(const planner::ObservationTable& table) {
   std::uint64_t h = kFnv1aOffsetBasis;
   for (const std::string& name : table.type_names()) h = Fnv1a64(name.data(), name.size() + 1, h);
-  const int dims[4] = {table.num_types(), table.theta_levels(), table.whole_levels(), table.region_levels()};
+  const int dims[4] = {table.num_types(), table.theta_levels(), table.whole_levels(),
+                       table.region_levels()};
   h = Fnv1a64(dims, sizeof dims, h);
   for (const core::CellScheme scheme : table.schemes()) {
     const auto byte = static_cast<std::uint8_t>(scheme);
@@ -40,16 +40,21 @@ std::string TableHash(const planner::ObservationTable& table) {
 
 json OptionsJson(const TableOneOptions& o) {
   const planner::DespotOptions d = planner::EffectiveDespotOptions(o.policy);
-  json despot = {{"scenarios_k", d.num_scenarios}, {"depth", d.max_depth},         {"rollout_steps", d.max_rollout_steps},
-                 {"lambda", d.lambda},             {"xi", d.xi},                  {"discount", d.discount},
-                 {"max_nodes", d.max_value_nodes}, {"max_particles", d.max_particles}};
+  json despot = {{"scenarios_k", d.num_scenarios},
+                 {"depth", d.max_depth},
+                 {"rollout_steps", d.max_rollout_steps},
+                 {"lambda", d.lambda},
+                 {"xi", d.xi},
+                 {"discount", d.discount},
+                 {"max_nodes", d.max_value_nodes},
+                 {"max_particles", d.max_particles}};
   if (d.max_trials) {
     despot["trials_per_step"] = *d.max_trials;
   } else {
     despot["us_per_step"] = static_cast<long long>(d.time_per_step.count());
   }
-  return {{"mode", o.mode},  {"planners", o.planners}, {"runs", o.runs},
-          {"seed", o.seed},  {"step_cap", o.step_cap}, {"despot", despot}};
+  return {{"mode", o.mode}, {"planners", o.planners}, {"runs", o.runs},
+          {"seed", o.seed}, {"step_cap", o.step_cap}, {"despot", despot}};
 }
 
 TableOneOptions OptionsOf(const json& j) {
@@ -137,7 +142,8 @@ ShardFile ReadShard(const std::string& dir) {
   f.dir = dir;
   f.path = (std::filesystem::path(dir) / "shard.json").string();
   std::ifstream in(f.path);
-  if (!in) throw InputError(f.path + ": cannot be read (not the output of actsee benchmark --shard?)");
+  if (!in)
+    throw InputError(f.path + ": cannot be read (not the output of actsee benchmark --shard?)");
   try {
     f.doc = json::parse(in);
     if (f.doc.at("report").get<std::string>() != "table1-shard") {
@@ -150,8 +156,8 @@ ShardFile ReadShard(const std::string& dir) {
     throw InputError(f.path + ": not a benchmark shard (" + e.what() + ")");
   }
   if (f.count < 1 || f.index < 1 || f.index > f.count) {
-    throw InputError(f.path + ": shard: expected 1 <= index <= count, got " + std::to_string(f.index) + "/" +
-                     std::to_string(f.count));
+    throw InputError(f.path + ": shard: expected 1 <= index <= count, got " +
+                     std::to_string(f.index) + "/" + std::to_string(f.count));
   }
   return f;
 }
@@ -161,7 +167,8 @@ std::vector<ReportFile> PicturesOf(const std::string& dir) {
   std::error_code ec;
   for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
     const std::string name = entry.path().filename().string();
-    if (name.rfind("pictures_", 0) == 0 && entry.path().extension() == ".png") paths.push_back(entry.path());
+    if (name.rfind("pictures_", 0) == 0 && entry.path().extension() == ".png")
+      paths.push_back(entry.path());
   }
   std::sort(paths.begin(), paths.end());
   std::vector<ReportFile> out;
@@ -179,7 +186,8 @@ std::vector<ReportFile> PicturesOf(const std::string& dir) {
 TableOneOptions::Shard ParseShard(const std::string& text) {
   const std::size_t slash = text.find('/');
   const auto whole = [](const std::string& s, int* v) {
-    if (s.empty() || s.size() > 9 || !std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+    if (s.empty() || s.size() > 9 ||
+        !std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; })) {
       return false;
     }
     *v = std::stoi(s);
@@ -238,9 +246,9 @@ MergedShards MergeShards(const std::vector<std::string>& dirs) {
   std::map<int, std::string> seen;
   for (const ShardFile& f : shards) {
     if (f.count != first.count) {
-      throw InputError(f.path + ": shard " + std::to_string(f.index) + "/" + std::to_string(f.count) +
-                       " is of a run in " + std::to_string(f.count) + " shards, " + first.path + " of " +
-                       std::to_string(first.count));
+      throw InputError(f.path + ": shard " + std::to_string(f.index) + "/" +
+                       std::to_string(f.count) + " is of a run in " + std::to_string(f.count) +
+                       " shards, " + first.path + " of " + std::to_string(first.count));
     }
     if (f.doc.at("settings") != first.doc.at("settings")) {
       throw InputError(f.path + ": settings differ from " + first.path + " (" +
@@ -248,15 +256,15 @@ MergedShards MergeShards(const std::vector<std::string>& dirs) {
     }
     const auto [it, fresh] = seen.emplace(f.index, f.path);
     if (!fresh) {
-      throw InputError(f.path + ": shard " + std::to_string(f.index) + "/" + std::to_string(f.count) +
-                       " given twice (also " + it->second + ")");
+      throw InputError(f.path + ": shard " + std::to_string(f.index) + "/" +
+                       std::to_string(f.count) + " given twice (also " + it->second + ")");
     }
   }
   for (int k = 1; k <= first.count; ++k) {
     if (!seen.count(k)) {
-      throw InputError("benchmark merge: shard " + std::to_string(k) + "/" + std::to_string(first.count) +
-                       " is missing (given: " + std::to_string(shards.size()) + " of " +
-                       std::to_string(first.count) + ")");
+      throw InputError("benchmark merge: shard " + std::to_string(k) + "/" +
+                       std::to_string(first.count) + " is missing (given: " +
+                       std::to_string(shards.size()) + " of " + std::to_string(first.count) + ")");
     }
   }
   const json& settings = first.doc.at("settings");
@@ -277,14 +285,17 @@ MergedShards MergeShards(const std::vector<std::string>& dirs) {
     filled.emplace_back(num_p, std::vector<char>(runs, 0));
     raw.push_back(std::move(r));
   }
-  std::sort(shards.begin(), shards.end(), [](const ShardFile& a, const ShardFile& b) { return a.index < b.index; });
+  std::sort(shards.begin(), shards.end(),
+            [](const ShardFile& a, const ShardFile& b) { return a.index < b.index; });
   for (const ShardFile& f : shards) {
     const json& results = f.doc.at("results");
-    if (results.size() != raw.size()) throw InputError(f.path + ": results: expected one per scenario");
+    if (results.size() != raw.size())
+      throw InputError(f.path + ": results: expected one per scenario");
     for (std::size_t s = 0; s < raw.size(); ++s) {
       const json& js = results[s];
       if (js.contains("clairvoyant")) {
-        if (raw[s].has_bound) throw InputError(f.path + ": " + raw[s].name + ": a second clairvoyant bound");
+        if (raw[s].has_bound)
+          throw InputError(f.path + ": " + raw[s].name + ": a second clairvoyant bound");
         raw[s].has_bound = true;
         raw[s].clairvoyant = js.at("clairvoyant").at("value").get<double>();
         raw[s].clairvoyant_exact = js.at("clairvoyant").at("exact").get<bool>();
@@ -304,7 +315,8 @@ MergedShards MergeShards(const std::vector<std::string>& dirs) {
     for (ReportFile& picture : PicturesOf(f.dir)) merged.pictures.push_back(std::move(picture));
   }
   for (std::size_t s = 0; s < raw.size(); ++s) {
-    if (!raw[s].has_bound) throw InputError("benchmark merge: " + raw[s].name + ": no shard holds its bound");
+    if (!raw[s].has_bound)
+      throw InputError("benchmark merge: " + raw[s].name + ": no shard holds its bound");
     for (std::size_t p = 0; p < num_p; ++p) {
       for (std::size_t r = 0; r < filled[s][p].size(); ++r) {
         if (!filled[s][p][r]) {

@@ -32,8 +32,8 @@ std::string ShardJson(const TableOneResult& result, const std::vector<TableOneSc
                       const ShardContext& context);
 
 struct MergedShards {
-  TableOneResult result;   // as the unsharded RunTableOne returns it
-  std::string table_path;  // as the shards were given it
+  TableOneResult result;             // as the unsharded RunTableOne returns it
+  std::string table_path;            // as the shards were given it
   std::vector<ReportFile> pictures;  // every shard's pictures_*.png
 };
 

@@ -4,15 +4,15 @@
 // a malformed file is an InputError rather than a crash inside libsvm.
 #include "models/colour_svm.h"
 
+#include <fmt/format.h>
+#include <libsvm/svm.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <mutex>
 #include <set>
-
-#include <fmt/format.h>
-#include <libsvm/svm.h>
 
 #include "core/error.h"
 
@@ -34,8 +34,9 @@ void SilenceLibsvm() {
   std::call_once(once, [] {
     // PCL's libpcl_ml exports an older libsvm under the same names; calling
     // it with 3.24's struct layout crashes (models/CMakeLists.txt).
-    ACTSEE_DEMAND(libsvm_version == LIBSVM_VERSION,
-                  "libsvm symbols resolve to another libsvm (PCL's libpcl_ml?): link libsvm.a whole");
+    ACTSEE_DEMAND(
+        libsvm_version == LIBSVM_VERSION,
+        "libsvm symbols resolve to another libsvm (PCL's libpcl_ml?): link libsvm.a whole");
     svm_set_print_string_function(&SilentPrint);
   });
 }
@@ -77,32 +78,38 @@ std::set<int> CheckTrainingInput(const std::vector<float>& histograms, int width
                                  const ColourSvmOptions& options) {
   std::string why;
   if (!options.IsValid(&why)) throw InputError("colour SVM options: " + why);
-  if (width <= 0) throw InputError(fmt::format("colour SVM: histogram width must be > 0, got {}", width));
-  if (num_types < 2) throw InputError(fmt::format("colour SVM: num_types must be >= 2, got {}", num_types));
-  if (!options.class_weights.empty() && static_cast<int>(options.class_weights.size()) != num_types) {
+  if (width <= 0)
+    throw InputError(fmt::format("colour SVM: histogram width must be > 0, got {}", width));
+  if (num_types < 2)
+    throw InputError(fmt::format("colour SVM: num_types must be >= 2, got {}", num_types));
+  if (!options.class_weights.empty() &&
+      static_cast<int>(options.class_weights.size()) != num_types) {
     throw InputError(fmt::format("colour SVM options: class_weights: expected {} entries, got {}",
                                  num_types, options.class_weights.size()));
   }
   const std::size_t rows = types.size();
   if (rows == 0) throw InputError("colour SVM: no training rows");
   if (histograms.size() != rows * static_cast<std::size_t>(width)) {
-    throw InputError(fmt::format("colour SVM: histogram: expected {} x {} values, got {}", rows, width,
-                                 histograms.size()));
+    throw InputError(fmt::format("colour SVM: histogram: expected {} x {} values, got {}", rows,
+                                 width, histograms.size()));
   }
   std::set<int> present;
   for (std::size_t r = 0; r < rows; ++r) {
     if (types[r] < 0 || types[r] >= num_types) {
-      throw InputError(fmt::format("colour SVM: type[{}]: must be in [0, {}), got {}", r, num_types, types[r]));
+      throw InputError(
+          fmt::format("colour SVM: type[{}]: must be in [0, {}), got {}", r, num_types, types[r]));
     }
     present.insert(types[r]);
   }
   if (present.size() < 2) {
-    throw InputError(fmt::format("colour SVM: the training rows hold one class only (type {}); need at least two",
-                                 *present.begin()));
+    throw InputError(fmt::format(
+        "colour SVM: the training rows hold one class only (type {}); need at least two",
+        *present.begin()));
   }
   for (std::size_t i = 0; i < histograms.size(); ++i) {
     if (!std::isfinite(histograms[i])) {
-      throw InputError(fmt::format("colour SVM: histogram[{}][{}]: not a finite number", i / width, i % width));
+      throw InputError(
+          fmt::format("colour SVM: histogram[{}][{}]: not a finite number", i / width, i % width));
     }
   }
   return present;
@@ -110,7 +117,8 @@ std::set<int> CheckTrainingInput(const std::vector<float>& histograms, int width
 
 // Per column, the min and max of the transformed training values
 // (min_max_scaling), or [0, 1] (values kept as they are).
-FeatureScaling ScalingOf(const std::vector<float>& histograms, int width, const ColourSvmOptions& options) {
+FeatureScaling ScalingOf(const std::vector<float>& histograms, int width,
+                         const ColourSvmOptions& options) {
   FeatureScaling scaling;
   if (!options.min_max_scaling) {
     scaling.min.assign(width, 0.0);
@@ -182,21 +190,24 @@ struct ParsedModel {
   std::vector<std::size_t> sv_offsets;
 };
 
-void CheckModelInputs(const std::string& file, int width, int num_types, const ColourSvmOptions& options,
-                      const FeatureScaling& scaling) {
+void CheckModelInputs(const std::string& file, int width, int num_types,
+                      const ColourSvmOptions& options, const FeatureScaling& scaling) {
   std::string why;
   if (!options.IsValid(&why)) throw InputError(file + ": " + why);
   if (width <= 0 || num_types < 2) {
-    throw InputError(fmt::format("{}: input_width {} / types {}: expected > 0 / >= 2", file, width, num_types));
+    throw InputError(
+        fmt::format("{}: input_width {} / types {}: expected > 0 / >= 2", file, width, num_types));
   }
-  if (static_cast<int>(scaling.min.size()) != width || static_cast<int>(scaling.max.size()) != width) {
-    throw InputError(fmt::format("{}: scaling: expected {} min and max values, got {} and {}", file, width,
-                                 scaling.min.size(), scaling.max.size()));
+  if (static_cast<int>(scaling.min.size()) != width ||
+      static_cast<int>(scaling.max.size()) != width) {
+    throw InputError(fmt::format("{}: scaling: expected {} min and max values, got {} and {}", file,
+                                 width, scaling.min.size(), scaling.max.size()));
   }
   for (int c = 0; c < width; ++c) {
-    if (!std::isfinite(scaling.min[c]) || !std::isfinite(scaling.max[c]) || scaling.max[c] < scaling.min[c]) {
-      throw InputError(fmt::format("{}: scaling[{}]: expected finite min <= max, got {} and {}", file, c,
-                                   scaling.min[c], scaling.max[c]));
+    if (!std::isfinite(scaling.min[c]) || !std::isfinite(scaling.max[c]) ||
+        scaling.max[c] < scaling.min[c]) {
+      throw InputError(fmt::format("{}: scaling[{}]: expected finite min <= max, got {} and {}",
+                                   file, c, scaling.min[c], scaling.max[c]));
     }
   }
 }
@@ -223,7 +234,8 @@ struct HeaderLine {
     return InputError(fmt::format("{}: line {}: {}", file, n + 1, what));
   }
   void Count(std::size_t expected) const {
-    if (tok.size() != expected + 1) throw Bad(fmt::format("{}: expected {} values, got {}", key, expected, tok.size() - 1));
+    if (tok.size() != expected + 1)
+      throw Bad(fmt::format("{}: expected {} values, got {}", key, expected, tok.size() - 1));
   }
   void Ints(std::size_t expected, std::vector<int>* out) const {
     Count(expected);
@@ -239,7 +251,8 @@ struct HeaderLine {
     out->clear();
     for (std::size_t i = 1; i < tok.size(); ++i) {
       double v = 0;
-      if (!ParseDouble(tok[i], &v)) throw Bad(fmt::format("{}: not a finite number: '{}'", key, tok[i]));
+      if (!ParseDouble(tok[i], &v))
+        throw Bad(fmt::format("{}: not a finite number: '{}'", key, tok[i]));
       out->push_back(v);
     }
   }
@@ -268,16 +281,22 @@ struct ModelTextReader {
       if (!seen.insert(h.key).second) throw h.Bad(h.key + ": given twice");
       Field(h, m);
     }
-    if (n == lines.size()) throw InputError(file + ": no 'SV' line: the file is truncated or not a libsvm model");
-    for (const char* key : {"svm_type", "kernel_type", "nr_class", "total_sv", "rho", "label", "nr_sv"}) {
-      if (seen.count(key) == 0) throw InputError(fmt::format("{}: header field '{}' is missing", file, key));
+    if (n == lines.size())
+      throw InputError(file + ": no 'SV' line: the file is truncated or not a libsvm model");
+    for (const char* key :
+         {"svm_type", "kernel_type", "nr_class", "total_sv", "rho", "label", "nr_sv"}) {
+      if (seen.count(key) == 0)
+        throw InputError(fmt::format("{}: header field '{}' is missing", file, key));
     }
-    if (IsRbf(options.kernel) && seen.count("gamma") == 0) throw InputError(file + ": header field 'gamma' is missing");
-    if (seen.count("probA") != seen.count("probB")) throw InputError(file + ": probA and probB must come together");
+    if (IsRbf(options.kernel) && seen.count("gamma") == 0)
+      throw InputError(file + ": header field 'gamma' is missing");
+    if (seen.count("probA") != seen.count("probB"))
+      throw InputError(file + ": probA and probB must come together");
     long sum = 0;
     for (int v : m->n_sv) sum += v;
     if (sum != m->total_sv) {
-      throw InputError(fmt::format("{}: nr_sv: the counts sum to {}, total_sv says {}", file, sum, m->total_sv));
+      throw InputError(
+          fmt::format("{}: nr_sv: the counts sum to {}, total_sv says {}", file, sum, m->total_sv));
     }
     return n;
   }
@@ -286,7 +305,8 @@ struct ModelTextReader {
     const std::string& key = h.key;
     if (key == "svm_type") {
       h.Count(1);
-      if (h.tok[1] != "c_svc") throw h.Bad(fmt::format("svm_type: expected c_svc, got '{}'", h.tok[1]));
+      if (h.tok[1] != "c_svc")
+        throw h.Bad(fmt::format("svm_type: expected c_svc, got '{}'", h.tok[1]));
     } else if (key == "kernel_type") {
       h.Count(1);
       const char* expected = IsRbf(options.kernel) ? "rbf" : "linear";
@@ -297,7 +317,8 @@ struct ModelTextReader {
     } else if (key == "gamma") {
       h.Count(1);
       double g = 0;
-      if (!ParseDouble(h.tok[1], &g) || g <= 0) throw h.Bad(fmt::format("gamma: expected a number > 0, got '{}'", h.tok[1]));
+      if (!ParseDouble(h.tok[1], &g) || g <= 0)
+        throw h.Bad(fmt::format("gamma: expected a number > 0, got '{}'", h.tok[1]));
       if (IsRbf(options.kernel) && g != std::exp2(options.log2_gamma)) {
         throw h.Bad(fmt::format("gamma: {} differs from the manifest's 2^log2_gamma = {}", g,
                                 std::exp2(options.log2_gamma)));
@@ -305,14 +326,16 @@ struct ModelTextReader {
     } else if (key == "nr_class") {
       h.Count(1);
       if (!ParseInt(h.tok[1], &m->nr_class) || m->nr_class < 2 || m->nr_class > num_types) {
-        throw h.Bad(fmt::format("nr_class: expected an integer in [2, {}], got '{}'", num_types, h.tok[1]));
+        throw h.Bad(
+            fmt::format("nr_class: expected an integer in [2, {}], got '{}'", num_types, h.tok[1]));
       }
     } else if (key == "total_sv") {
       h.Count(1);
       if (!ParseInt(h.tok[1], &m->total_sv) || m->total_sv < 1 || m->total_sv > 100000000) {
         throw h.Bad(fmt::format("total_sv: expected a positive integer, got '{}'", h.tok[1]));
       }
-    } else if (key == "rho" || key == "probA" || key == "probB" || key == "label" || key == "nr_sv") {
+    } else if (key == "rho" || key == "probA" || key == "probB" || key == "label" ||
+               key == "nr_sv") {
       PerClassField(h, m);
     } else {
       throw h.Bad(fmt::format("unknown header field '{}'", key));
@@ -335,7 +358,8 @@ struct ModelTextReader {
       std::set<int> distinct;
       for (int v : m->label) {
         if (v < 0 || v >= num_types || !distinct.insert(v).second) {
-          throw h.Bad(fmt::format("label: expected distinct type ids in [0, {}), got {}", num_types, v));
+          throw h.Bad(
+              fmt::format("label: expected distinct type ids in [0, {}), got {}", num_types, v));
         }
       }
     } else {
@@ -352,8 +376,9 @@ struct ModelTextReader {
     m->sv_coef.assign(static_cast<std::size_t>(m->nr_class - 1) * m->total_sv, 0.0);
     for (int i = 0; i < m->total_sv; ++i, ++line) {
       if (line >= lines.size() || Tokens(lines[line]).empty()) {
-        throw InputError(fmt::format("{}: support vector {} of {} is missing: the file is truncated", file, i + 1,
-                                     m->total_sv));
+        throw InputError(
+            fmt::format("{}: support vector {} of {} is missing: the file is truncated", file,
+                        i + 1, m->total_sv));
       }
       SupportVector(line, i, kept, m);
     }
@@ -369,7 +394,8 @@ struct ModelTextReader {
     }
     for (int j = 0; j + 1 < m->nr_class; ++j) {
       double v = 0;
-      if (!ParseDouble(tok[j], &v)) throw Bad(line, fmt::format("coefficient {}: not a finite number: '{}'", j + 1, tok[j]));
+      if (!ParseDouble(tok[j], &v))
+        throw Bad(line, fmt::format("coefficient {}: not a finite number: '{}'", j + 1, tok[j]));
       m->sv_coef[static_cast<std::size_t>(j) * m->total_sv + i] = v;
     }
     m->sv_offsets.push_back(m->sv_nodes.size());
@@ -383,7 +409,8 @@ struct ModelTextReader {
         throw Bad(line, fmt::format("expected index:value, got '{}'", tok[t]));
       }
       if (index <= last || index > kept) {
-        throw Bad(line, fmt::format("feature index {}: expected increasing indices in [1, {}]", index, kept));
+        throw Bad(line, fmt::format("feature index {}: expected increasing indices in [1, {}]",
+                                    index, kept));
       }
       last = index;
       m->sv_nodes.push_back(svm_node{index, value});
@@ -500,7 +527,8 @@ struct ColourSvm::Impl {
       sv_nodes.push_back(*p);
     }
     sv_coef.clear();
-    for (int j = 0; j + 1 < m.nr_class; ++j) sv_coef.insert(sv_coef.end(), m.sv_coef[j], m.sv_coef[j] + m.l);
+    for (int j = 0; j + 1 < m.nr_class; ++j)
+      sv_coef.insert(sv_coef.end(), m.sv_coef[j], m.sv_coef[j] + m.l);
     const int pairs = m.nr_class * (m.nr_class - 1) / 2;
     rho.assign(m.rho, m.rho + pairs);
     prob_a.clear();
@@ -598,7 +626,9 @@ const FeatureScaling& ColourSvm::scaling() const {
   return impl_->scaling;
 }
 int ColourSvm::num_support_vectors() const { return impl_ ? impl_->total_sv : 0; }
-std::vector<int> ColourSvm::trained_types() const { return impl_ ? impl_->label : std::vector<int>{}; }
+std::vector<int> ColourSvm::trained_types() const {
+  return impl_ ? impl_->label : std::vector<int>{};
+}
 
 int ColourSvm::Predict(const float* histogram) const {
   ACTSEE_DEMAND(impl_ != nullptr, "ColourSvm is not trained");
@@ -630,9 +660,10 @@ std::vector<double> ColourSvm::PredictProba(const datagen::ClusterTable& table) 
   ACTSEE_DEMAND(impl_ != nullptr, "ColourSvm is not trained");
   const int w = table.spec.histogram_size();
   if (w != width() || table.histogram.size() != table.rows() * static_cast<std::size_t>(w)) {
-    throw InputError(fmt::format("cluster table: histogram: the model expects {} bins per row, the table has {} "
-                                 "({} values for {} rows)",
-                                 width(), w, table.histogram.size(), table.rows()));
+    throw InputError(
+        fmt::format("cluster table: histogram: the model expects {} bins per row, the table has {} "
+                    "({} values for {} rows)",
+                    width(), w, table.histogram.size(), table.rows()));
   }
   std::vector<double> out(table.rows() * num_types());
   for (std::size_t r = 0; r < table.rows(); ++r) {
@@ -661,15 +692,18 @@ std::string ColourSvm::ModelText() const {
   for (int v : m.n_sv) s += fmt::format(" {}", v);
   s += "\nSV\n";
   for (int i = 0; i < m.total_sv; ++i) {
-    for (int j = 0; j + 1 < m.nr_class; ++j) s += fmt::format("{:.17g} ", m.sv_coef[static_cast<std::size_t>(j) * m.total_sv + i]);
-    for (const svm_node* p = m.sv_ptrs[i]; p->index != -1; ++p) s += fmt::format("{}:{:.17g} ", p->index, p->value);
+    for (int j = 0; j + 1 < m.nr_class; ++j)
+      s += fmt::format("{:.17g} ", m.sv_coef[static_cast<std::size_t>(j) * m.total_sv + i]);
+    for (const svm_node* p = m.sv_ptrs[i]; p->index != -1; ++p)
+      s += fmt::format("{}:{:.17g} ", p->index, p->value);
     s += "\n";
   }
   return s;
 }
 
-ColourSvm ColourSvm::FromModelText(const std::string& text, const std::string& file, int width, int num_types,
-                                   const ColourSvmOptions& options, const FeatureScaling& scaling) {
+ColourSvm ColourSvm::FromModelText(const std::string& text, const std::string& file, int width,
+                                   int num_types, const ColourSvmOptions& options,
+                                   const FeatureScaling& scaling) {
   CheckModelInputs(file, width, num_types, options, scaling);
   auto impl = std::make_unique<Impl>();
   impl->options = options;

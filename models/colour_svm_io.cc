@@ -1,9 +1,9 @@
 // ColourSvm::Save / Load: the libsvm model file plus the "colour_svm"
 // section of the model directory's manifest (scaling, parameters, feature
 // spec, training data, hash of the model file).
-#include <filesystem>
-
 #include <fmt/format.h>
+
+#include <filesystem>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -21,8 +21,8 @@ constexpr const char* kModelFile = "colour_svm.model";
 void ColourSvm::Save(const std::string& directory, const ModelProvenance& provenance) const {
   ACTSEE_DEMAND(trained(), "ColourSvm::Save on an untrained model");
   if (static_cast<int>(provenance.type_names.size()) != num_types()) {
-    throw InputError(fmt::format("colour SVM: provenance.type_names: expected {} names, got {}", num_types(),
-                                 provenance.type_names.size()));
+    throw InputError(fmt::format("colour SVM: provenance.type_names: expected {} names, got {}",
+                                 num_types(), provenance.type_names.size()));
   }
   const ColourSvmOptions& o = options();
   nlohmann::json section = internal::WriteModelFile(directory, kModelFile, ModelText(), provenance);
@@ -37,18 +37,19 @@ void ColourSvm::Save(const std::string& directory, const ModelProvenance& proven
   section["seed"] = o.seed;
   section["input_width"] = width();
   section["support_vectors"] = num_support_vectors();
-  section["scaling"] = {{"method", o.min_max_scaling
-                                       ? "min-max to [0, 1] per column (after the square root for rbf-sqrt); "
-                                         "columns constant in training are dropped"
-                                       : "none (min 0, max 1 for every column)"},
-                        {"min", scaling().min},
-                        {"max", scaling().max}};
+  section["scaling"] = {
+      {"method", o.min_max_scaling
+                     ? "min-max to [0, 1] per column (after the square root for rbf-sqrt); "
+                       "columns constant in training are dropped"
+                     : "none (min 0, max 1 for every column)"},
+      {"min", scaling().min},
+      {"max", scaling().max}};
   internal::WriteManifestSection(directory, kSection, section);
 }
 
 ColourSvm ColourSvm::Load(const std::string& directory, ModelProvenance* provenance) {
-  const internal::ManifestSection section(directory, kSection,
-                                         "no colour SVM trained into this directory; run `actsee train svm`");
+  const internal::ManifestSection section(
+      directory, kSection, "no colour SVM trained into this directory; run `actsee train svm`");
   const std::string& manifest_path = section.manifest_path();
   const internal::JsonField s = section.field();
   ModelProvenance p = internal::ProvenanceFromJson(s);
@@ -66,7 +67,8 @@ ColourSvm ColourSvm::Load(const std::string& directory, ModelProvenance* provena
   o.tolerance = s.Child("tolerance").AsDouble();
   o.cache_mb = s.Child("cache_mb").AsDouble();
   const internal::JsonField seed = s.Child("seed");
-  if (!seed.json().is_number_unsigned() && !(seed.json().is_number_integer() && seed.AsInt() >= 0)) {
+  if (!seed.json().is_number_unsigned() &&
+      !(seed.json().is_number_integer() && seed.AsInt() >= 0)) {
     seed.Fail("an integer >= 0");
   }
   o.seed = seed.json().get<std::uint64_t>();
@@ -81,7 +83,8 @@ ColourSvm ColourSvm::Load(const std::string& directory, ModelProvenance* provena
   const std::int64_t width = width_field.AsInt();
   if (width <= 0 || width > 1000000) width_field.Fail("an integer in [1, 1000000]");
   if (width != p.feature_spec.histogram_size()) {
-    width_field.Fail(fmt::format("the feature spec's histogram size {}", p.feature_spec.histogram_size()));
+    width_field.Fail(
+        fmt::format("the feature spec's histogram size {}", p.feature_spec.histogram_size()));
   }
   FeatureScaling scaling;
   scaling.min = s.Child("scaling").Child("min").AsDoubles();
@@ -91,7 +94,8 @@ ColourSvm ColourSvm::Load(const std::string& directory, ModelProvenance* provena
   const std::string text = section.ReadModelFile(&model_path);
   ColourSvm svm = FromModelText(text, model_path, static_cast<int>(width), num_types, o, scaling);
   if (o.probability && !svm.has_probability()) {
-    throw InputError(model_path + ": probA/probB: missing, but the manifest says probability: true");
+    throw InputError(model_path +
+                     ": probA/probB: missing, but the manifest says probability: true");
   }
   if (provenance != nullptr) *provenance = std::move(p);
   return svm;

@@ -1,14 +1,14 @@
 // manifest.json reading, strict field access and atomic section updates.
 #include "models/manifest.h"
 
+#include <fmt/format.h>
+
 #include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-
-#include <fmt/format.h>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -17,19 +17,25 @@
 
 namespace actsee::models {
 
-std::string FeatureSpecDifference(const datagen::FeatureSpec& model, const datagen::FeatureSpec& data) {
+std::string FeatureSpecDifference(const datagen::FeatureSpec& model,
+                                  const datagen::FeatureSpec& data) {
   auto differ = [](const char* field, const auto& a, const auto& b) {
     return fmt::format("feature_spec.{}: model has {}, data has {}", field, a, b);
   };
-  if (model.colour_space != data.colour_space) return differ("colour_space", model.colour_space, data.colour_space);
+  if (model.colour_space != data.colour_space)
+    return differ("colour_space", model.colour_space, data.colour_space);
   if (model.hue_bins != data.hue_bins) return differ("hue_bins", model.hue_bins, data.hue_bins);
   if (model.saturation_bins != data.saturation_bins) {
     return differ("saturation_bins", model.saturation_bins, data.saturation_bins);
   }
-  if (model.value_bins != data.value_bins) return differ("value_bins", model.value_bins, data.value_bins);
-  if (model.occupancy_nx != data.occupancy_nx) return differ("occupancy_nx", model.occupancy_nx, data.occupancy_nx);
-  if (model.occupancy_ny != data.occupancy_ny) return differ("occupancy_ny", model.occupancy_ny, data.occupancy_ny);
-  if (model.occupancy_nz != data.occupancy_nz) return differ("occupancy_nz", model.occupancy_nz, data.occupancy_nz);
+  if (model.value_bins != data.value_bins)
+    return differ("value_bins", model.value_bins, data.value_bins);
+  if (model.occupancy_nx != data.occupancy_nx)
+    return differ("occupancy_nx", model.occupancy_nx, data.occupancy_nx);
+  if (model.occupancy_ny != data.occupancy_ny)
+    return differ("occupancy_ny", model.occupancy_ny, data.occupancy_ny);
+  if (model.occupancy_nz != data.occupancy_nz)
+    return differ("occupancy_nz", model.occupancy_nz, data.occupancy_nz);
   if (model.occupancy_voxel_cm != data.occupancy_voxel_cm) {
     return differ("occupancy_voxel_cm", model.occupancy_voxel_cm, data.occupancy_voxel_cm);
   }
@@ -42,7 +48,8 @@ std::string FeatureSpecDifference(const datagen::FeatureSpec& model, const datag
 void CheckFeatureSpec(const datagen::FeatureSpec& model, const datagen::FeatureSpec& data,
                       const std::string& where) {
   const std::string difference = FeatureSpecDifference(model, data);
-  if (!difference.empty()) throw InputError(where + ": feature spec does not match the data: " + difference);
+  if (!difference.empty())
+    throw InputError(where + ": feature spec does not match the data: " + difference);
 }
 
 void CheckModelDirectory(const std::string& directory) {
@@ -66,7 +73,9 @@ std::string ReadFileBytes(const std::string& path) {
   return bytes.str();
 }
 
-std::string ContentHash(const std::string& bytes) { return fmt::format("fnv1a64:{:016x}", Fnv1a64(bytes)); }
+std::string ContentHash(const std::string& bytes) {
+  return fmt::format("fnv1a64:{:016x}", Fnv1a64(bytes));
+}
 
 nlohmann::json ReadManifest(const std::string& directory) {
   const std::string path = JoinPath(directory, kManifestFile);
@@ -87,19 +96,25 @@ nlohmann::json ReadManifest(const std::string& directory) {
   }
   const int version = root.Child("format_version").AsInt();
   if (version == 1) {
-    throw InputError(path + ": format_version 1: written by an older actsee whose file hashes used a "
-                            "nonstandard FNV-1a offset basis; train the models again into a fresh directory");
+    throw InputError(
+        path +
+        ": format_version 1: written by an older actsee whose file hashes used a "
+        "nonstandard FNV-1a offset basis; train the models again into a fresh directory");
   }
-  if (version != kManifestVersion) root.Child("format_version").Fail(std::to_string(kManifestVersion));
+  if (version != kManifestVersion)
+    root.Child("format_version").Fail(std::to_string(kManifestVersion));
   return manifest;
 }
 
-void WriteManifestSection(const std::string& directory, const std::string& section, const nlohmann::json& value) {
+void WriteManifestSection(const std::string& directory, const std::string& section,
+                          const nlohmann::json& value) {
   std::error_code ec;
   std::filesystem::create_directories(directory, ec);
-  if (ec) throw InputError(directory + ": cannot create the model directory (" + ec.message() + ")");
+  if (ec)
+    throw InputError(directory + ": cannot create the model directory (" + ec.message() + ")");
   nlohmann::json manifest = {{"format", kManifestFormat}, {"format_version", kManifestVersion}};
-  if (std::filesystem::exists(JoinPath(directory, kManifestFile))) manifest = ReadManifest(directory);
+  if (std::filesystem::exists(JoinPath(directory, kManifestFile)))
+    manifest = ReadManifest(directory);
   manifest["tool_version"] = kVersion;
   manifest[section] = value;
   WriteFileAtomically(JoinPath(directory, kManifestFile), manifest.dump(2) + "\n");
@@ -113,12 +128,15 @@ JsonField JsonField::Child(const std::string& key) const {
   return JsonField(*it, file_, child_path);
 }
 
-bool JsonField::Has(const std::string& key) const { return value_.is_object() && value_.contains(key); }
+bool JsonField::Has(const std::string& key) const {
+  return value_.is_object() && value_.contains(key);
+}
 
 void JsonField::Fail(const std::string& expected) const {
   std::string got = value_.dump();
   if (got.size() > 60) got = got.substr(0, 57) + "...";
-  throw InputError(fmt::format("{}: {}: expected {}, got {}", file_, path_.empty() ? "(top)" : path_, expected, got));
+  throw InputError(fmt::format("{}: {}: expected {}, got {}", file_,
+                               path_.empty() ? "(top)" : path_, expected, got));
 }
 
 double JsonField::AsDouble() const {
@@ -220,11 +238,12 @@ ModelProvenance ProvenanceFromJson(const JsonField& section) {
   return p;
 }
 
-nlohmann::json WriteModelFile(const std::string& directory, const std::string& file_name, const std::string& text,
-                              const ModelProvenance& provenance) {
+nlohmann::json WriteModelFile(const std::string& directory, const std::string& file_name,
+                              const std::string& text, const ModelProvenance& provenance) {
   std::error_code ec;
   std::filesystem::create_directories(directory, ec);
-  if (ec) throw InputError(directory + ": cannot create the model directory (" + ec.message() + ")");
+  if (ec)
+    throw InputError(directory + ": cannot create the model directory (" + ec.message() + ")");
   WriteFileAtomically(JoinPath(directory, file_name), text);
   nlohmann::json section = ProvenanceToJson(provenance);
   section["file"] = file_name;
@@ -247,7 +266,8 @@ std::string ManifestSection::ReadModelFile(std::string* path) const {
   const JsonField s = field();
   const JsonField file_field = s.Child("file");
   const std::string file_name = file_field.AsString();
-  if (file_name.empty() || file_name.find('/') != std::string::npos) file_field.Fail("a file name in the directory");
+  if (file_name.empty() || file_name.find('/') != std::string::npos)
+    file_field.Fail("a file name in the directory");
   const std::string model_path = JoinPath(directory_, file_name);
   if (!std::filesystem::exists(model_path)) {
     throw InputError(model_path + ": missing (named by " + manifest_path_ + ")");
@@ -255,9 +275,10 @@ std::string ManifestSection::ReadModelFile(std::string* path) const {
   std::string text = ReadFileBytes(model_path);
   const std::string expected_hash = s.Child("file_hash").AsString();
   if (ContentHash(text) != expected_hash) {
-    throw InputError(fmt::format("{}: content hash {} differs from {}'s {}.file_hash {}: the file is corrupt or was "
-                                 "replaced",
-                                 model_path, ContentHash(text), manifest_path_, section_, expected_hash));
+    throw InputError(fmt::format(
+        "{}: content hash {} differs from {}'s {}.file_hash {}: the file is corrupt or was "
+        "replaced",
+        model_path, ContentHash(text), manifest_path_, section_, expected_hash));
   }
   if (path != nullptr) *path = model_path;
   return text;

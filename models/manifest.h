@@ -5,10 +5,9 @@
 #pragma once
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "models/model_provenance.h"
 
@@ -16,7 +15,8 @@ namespace actsee::models::internal {
 
 inline constexpr const char* kManifestFile = "manifest.json";
 inline constexpr const char* kManifestFormat = "actsee-models";
-inline constexpr int kManifestVersion = 2;  // 2: file hashes are standard FNV-1a 64 (1 dropped a digit)
+inline constexpr int kManifestVersion =
+    2;  // 2: file hashes are standard FNV-1a 64 (1 dropped a digit)
 
 std::string JoinPath(const std::string& directory, const std::string& name);
 // Whole file as bytes. @throws InputError naming the path when unreadable.
@@ -69,8 +69,8 @@ nlohmann::json WriteModelFile(const std::string& directory, const std::string& f
 // data's: @throws InputError "<manifest>: <section>: feature spec does not
 // match the data: ..." naming the first field that differs.
 template <typename Model>
-Model LoadForData(const std::string& directory, const std::string& section, const datagen::FeatureSpec& data_spec,
-                  ModelProvenance* provenance) {
+Model LoadForData(const std::string& directory, const std::string& section,
+                  const datagen::FeatureSpec& data_spec, ModelProvenance* provenance) {
   ModelProvenance p;
   Model model = Model::Load(directory, &p);
   CheckFeatureSpec(p.feature_spec, data_spec, JoinPath(directory, kManifestFile) + ": " + section);

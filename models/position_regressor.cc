@@ -3,10 +3,10 @@
 // both trees.
 #include "models/position_regressor.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <filesystem>
-
-#include <fmt/format.h>
 #include <opencv2/core.hpp>
 #include <opencv2/ml.hpp>
 
@@ -37,16 +37,17 @@ void CheckSpecColumns(const datagen::ClusterTable& t) {
   const std::size_t ow = t.spec.occupancy_size();
   const std::size_t gw = t.spec.geometry_dims;
   if (t.occupancy.size() != rows * ow) {
-    throw InputError(fmt::format("cluster table: occupancy: expected {} x {} values, got {}", rows, ow,
-                                 t.occupancy.size()));
+    throw InputError(fmt::format("cluster table: occupancy: expected {} x {} values, got {}", rows,
+                                 ow, t.occupancy.size()));
   }
   if (t.geometry.size() != rows * gw) {
-    throw InputError(fmt::format("cluster table: geometry: expected {} x {} values, got {}", rows, gw,
-                                 t.geometry.size()));
+    throw InputError(fmt::format("cluster table: geometry: expected {} x {} values, got {}", rows,
+                                 gw, t.geometry.size()));
   }
   if (t.spec.geometry_dims <= kCentroidYGeometryColumn) {
-    throw InputError(fmt::format("cluster table: feature_spec.geometry_dims: expected >= {} (centroid x, y), got {}",
-                                 kCentroidYGeometryColumn + 1, t.spec.geometry_dims));
+    throw InputError(fmt::format(
+        "cluster table: feature_spec.geometry_dims: expected >= {} (centroid x, y), got {}",
+        kCentroidYGeometryColumn + 1, t.spec.geometry_dims));
   }
 }
 
@@ -58,7 +59,8 @@ bool PositionRegressorOptions::IsValid(std::string* why) const {
     return false;
   }
   if (min_sample_count < 1) {
-    if (why != nullptr) *why = fmt::format("min_sample_count: must be >= 1, got {}", min_sample_count);
+    if (why != nullptr)
+      *why = fmt::format("min_sample_count: must be >= 1, got {}", min_sample_count);
     return false;
   }
   return true;
@@ -95,10 +97,12 @@ std::vector<float> PositionRegressor::Features(const datagen::ClusterTable& t) {
 
 PositionCm PositionRegressor::Centroid(const datagen::ClusterTable& t, std::size_t row) {
   const std::size_t gw = t.spec.geometry_dims;
-  return {t.geometry[row * gw + kCentroidXGeometryColumn], t.geometry[row * gw + kCentroidYGeometryColumn]};
+  return {t.geometry[row * gw + kCentroidXGeometryColumn],
+          t.geometry[row * gw + kCentroidYGeometryColumn]};
 }
 
-PositionRegressor PositionRegressor::Fit(const datagen::ClusterTable& t, const std::vector<std::size_t>& rows_in,
+PositionRegressor PositionRegressor::Fit(const datagen::ClusterTable& t,
+                                         const std::vector<std::size_t>& rows_in,
                                          const PositionRegressorOptions& options) {
   std::string why;
   if (!options.IsValid(&why)) throw InputError("position regressor options: " + why);
@@ -110,18 +114,21 @@ PositionRegressor PositionRegressor::Fit(const datagen::ClusterTable& t, const s
   if (rows.empty()) {
     for (std::size_t r = 0; r < t.rows(); ++r) rows.push_back(r);
   }
-  if (rows.size() < 2) throw InputError(fmt::format("position regressor: need at least 2 rows, got {}", rows.size()));
+  if (rows.size() < 2)
+    throw InputError(fmt::format("position regressor: need at least 2 rows, got {}", rows.size()));
   const int width = FeatureWidth(t.spec);
   const std::vector<float> all = Features(t);
   cv::Mat samples(static_cast<int>(rows.size()), width, CV_32F);
-  cv::Mat dx(static_cast<int>(rows.size()), 1, CV_32F), dy(static_cast<int>(rows.size()), 1, CV_32F);
+  cv::Mat dx(static_cast<int>(rows.size()), 1, CV_32F),
+      dy(static_cast<int>(rows.size()), 1, CV_32F);
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const std::size_t r = rows[k];
     ACTSEE_DEMAND(r < t.rows(), "row index out of range");
     const float* f = all.data() + r * width;
     for (int c = 0; c < width; ++c) {
       if (!std::isfinite(f[c])) {
-        throw InputError(fmt::format("cluster table: row {}: feature {}: not a finite number", r, c));
+        throw InputError(
+            fmt::format("cluster table: row {}: feature {}: not a finite number", r, c));
       }
       samples.at<float>(static_cast<int>(k), c) = f[c];
     }
@@ -159,8 +166,9 @@ PositionCm PositionRegressor::Predict(const float* features) const {
   ACTSEE_DEMAND(impl_ != nullptr, "PositionRegressor is not trained");
   const cv::Mat row(1, impl_->width, CV_32F, const_cast<float*>(features));
   const int occ = impl_->spec.occupancy_size();
-  return {features[occ + kCentroidXGeometryColumn] + static_cast<double>(impl_->tree_x->predict(row)),
-          features[occ + kCentroidYGeometryColumn] + static_cast<double>(impl_->tree_y->predict(row))};
+  return {
+      features[occ + kCentroidXGeometryColumn] + static_cast<double>(impl_->tree_x->predict(row)),
+      features[occ + kCentroidYGeometryColumn] + static_cast<double>(impl_->tree_y->predict(row))};
 }
 
 std::vector<PositionCm> PositionRegressor::Predict(const datagen::ClusterTable& t) const {
@@ -174,12 +182,15 @@ std::vector<PositionCm> PositionRegressor::Predict(const datagen::ClusterTable& 
 
 std::string PositionRegressor::TreesText() const {
   ACTSEE_DEMAND(impl_ != nullptr, "PositionRegressor is not trained");
-  cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
+  cv::FileStorage fs(
+      ".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
   fs << "width" << impl_->width;
-  fs << "tree_x" << "{";
+  fs << "tree_x"
+     << "{";
   impl_->tree_x->write(fs);
   fs << "}";
-  fs << "tree_y" << "{";
+  fs << "tree_y"
+     << "{";
   impl_->tree_y->write(fs);
   fs << "}";
   fs << "complete" << 1;  // last: a truncated document lacks it
@@ -196,12 +207,13 @@ PositionRegressor PositionRegressor::FromTreesText(const std::string& text, cons
   impl->spec = spec;
   impl->width = FeatureWidth(spec);
   try {
-    cv::FileStorage fs(text, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
+    cv::FileStorage fs(
+        text, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
     if (!fs.isOpened()) throw InputError(file + ": not an OpenCV YAML document");
     const cv::FileNode width = fs["width"];
     if (width.empty() || !width.isInt() || static_cast<int>(width) != impl->width) {
-      throw InputError(fmt::format("{}: width: expected {} (occupancy + geometry of the feature spec)", file,
-                                   impl->width));
+      throw InputError(fmt::format(
+          "{}: width: expected {} (occupancy + geometry of the feature spec)", file, impl->width));
     }
     const cv::FileNode complete = fs["complete"];
     if (complete.empty() || !complete.isInt() || static_cast<int>(complete) != 1) {
@@ -209,12 +221,14 @@ PositionRegressor PositionRegressor::FromTreesText(const std::string& text, cons
     }
     for (const char* key : {"tree_x", "tree_y"}) {
       const cv::FileNode node = fs[key];
-      if (node.empty() || !node.isMap()) throw InputError(fmt::format("{}: {}: missing", file, key));
+      if (node.empty() || !node.isMap())
+        throw InputError(fmt::format("{}: {}: missing", file, key));
       cv::Ptr<cv::ml::DTrees> tree = cv::ml::DTrees::create();
       tree->read(node);
-      if (!tree->isTrained() || tree->getVarCount() != impl->width || tree->getRoots().size() != 1) {
-        throw InputError(fmt::format("{}: {}: not a trained regression tree over {} features", file, key,
-                                     impl->width));
+      if (!tree->isTrained() || tree->getVarCount() != impl->width ||
+          tree->getRoots().size() != 1) {
+        throw InputError(fmt::format("{}: {}: not a trained regression tree over {} features", file,
+                                     key, impl->width));
       }
       (std::string(key) == "tree_x" ? impl->tree_x : impl->tree_y) = tree;
     }
@@ -226,20 +240,25 @@ PositionRegressor PositionRegressor::FromTreesText(const std::string& text, cons
   return out;
 }
 
-void PositionRegressor::Save(const std::string& directory, const ModelProvenance& provenance) const {
+void PositionRegressor::Save(const std::string& directory,
+                             const ModelProvenance& provenance) const {
   ACTSEE_DEMAND(impl_ != nullptr, "PositionRegressor::Save on an untrained model");
   nlohmann::json section = internal::WriteModelFile(directory, kModelFile, TreesText(), provenance);
-  section["feature_spec"] = internal::ProvenanceToJson(ModelProvenance{impl_->spec, {}, {}, {}, {}})["feature_spec"];
+  section["feature_spec"] =
+      internal::ProvenanceToJson(ModelProvenance{impl_->spec, {}, {}, {}, {}})["feature_spec"];
   section["max_depth"] = impl_->options.max_depth;
   section["min_sample_count"] = impl_->options.min_sample_count;
-  section["input"] = "occupancy then geometry; trees predict the offset of the true centre from the centroid "
-                     "(geometry columns 0, 1)";
+  section["input"] =
+      "occupancy then geometry; trees predict the offset of the true centre from the centroid "
+      "(geometry columns 0, 1)";
   internal::WriteManifestSection(directory, kSection, section);
 }
 
-PositionRegressor PositionRegressor::Load(const std::string& directory, ModelProvenance* provenance) {
+PositionRegressor PositionRegressor::Load(const std::string& directory,
+                                          ModelProvenance* provenance) {
   const internal::ManifestSection section(
-      directory, kSection, "no position regressor trained into this directory; run `actsee train position`");
+      directory, kSection,
+      "no position regressor trained into this directory; run `actsee train position`");
   const std::string& manifest_path = section.manifest_path();
   const internal::JsonField s = section.field();
   ModelProvenance p = internal::ProvenanceFromJson(s);
@@ -255,7 +274,8 @@ PositionRegressor PositionRegressor::Load(const std::string& directory, ModelPro
   return out;
 }
 
-PositionRegressor PositionRegressor::Load(const std::string& directory, const datagen::FeatureSpec& data_spec,
+PositionRegressor PositionRegressor::Load(const std::string& directory,
+                                          const datagen::FeatureSpec& data_spec,
                                           ModelProvenance* provenance) {
   return internal::LoadForData<PositionRegressor>(directory, kSection, data_spec, provenance);
 }

@@ -52,7 +52,8 @@ class PositionRegressor {
   // Fits on rows `rows` of the table (all rows when empty).
   // @throws InputError on too few rows, non-finite values, a spec whose
   // geometry has no centroid, or invalid options (naming the field).
-  static PositionRegressor Fit(const datagen::ClusterTable& table, const std::vector<std::size_t>& rows,
+  static PositionRegressor Fit(const datagen::ClusterTable& table,
+                               const std::vector<std::size_t>& rows,
                                const PositionRegressorOptions& options);
 
   bool trained() const;
@@ -76,7 +77,8 @@ class PositionRegressor {
   void Save(const std::string& directory, const ModelProvenance& provenance) const;
   // @throws InputError naming the file and field of a missing, corrupt or
   // inconsistent model.
-  static PositionRegressor Load(const std::string& directory, ModelProvenance* provenance = nullptr);
+  static PositionRegressor Load(const std::string& directory,
+                                ModelProvenance* provenance = nullptr);
   // As Load, and checks the feature spec against the data's.
   static PositionRegressor Load(const std::string& directory, const datagen::FeatureSpec& data_spec,
                                 ModelProvenance* provenance = nullptr);

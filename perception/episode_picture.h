@@ -13,14 +13,15 @@
 namespace actsee::perception {
 
 struct EpisodePictureOptions {
-  std::string title;        // printed above the strip
-  int panel_width = 420;    // pixels per step panel
+  std::string title;      // printed above the strip
+  int panel_width = 420;  // pixels per step panel
 };
 
 // PNG bytes of the strip. @pre the episode was run with record_trace and
 // an observer with keep_frame (else the panels show no image).
 std::string EpisodePicturePng(const planner::ObjectSearchModel& model, const core::Camera& camera,
-                              const PerceptionEpisodeResult& episode, const EpisodePictureOptions& options);
+                              const PerceptionEpisodeResult& episode,
+                              const EpisodePictureOptions& options);
 
 // Writes the PNG atomically. @throws InputError when it cannot be written.
 void WriteEpisodePicture(const std::string& path, const planner::ObjectSearchModel& model,

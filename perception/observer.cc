@@ -82,9 +82,10 @@ core::Scene SceneOfState(const planner::ObjectSearchModel& model, const planner:
   return scene;
 }
 
-PerceptionObserver::PerceptionObserver(const planner::ObjectSearchModel& model, const core::Camera& camera,
-                                       datagen::DatagenConfig config, models::ColourSvm svm,
-                                       models::PositionRegressor position, PerceptionOptions options)
+PerceptionObserver::PerceptionObserver(const planner::ObjectSearchModel& model,
+                                       const core::Camera& camera, datagen::DatagenConfig config,
+                                       models::ColourSvm svm, models::PositionRegressor position,
+                                       PerceptionOptions options)
     : options_(options) {
   std::string why;
   if (!options.IsValid(&why)) throw InputError("perception options: " + why);
@@ -97,14 +98,17 @@ PerceptionObserver::PerceptionObserver(const planner::ObjectSearchModel& model, 
                      " types, the catalog has " + std::to_string(num_types));
   }
   if (svm.width() != config.features.histogram_size()) {
-    throw InputError("perception: the colour SVM expects histograms of " + std::to_string(svm.width()) +
-                     " bins, the datagen config makes " + std::to_string(config.features.histogram_size()));
+    throw InputError("perception: the colour SVM expects histograms of " +
+                     std::to_string(svm.width()) + " bins, the datagen config makes " +
+                     std::to_string(config.features.histogram_size()));
   }
   if (!position.trained()) throw InputError("perception: the position regressor is not trained");
   if (position.spec() != config.features) {
-    throw InputError("perception: the position regressor's feature spec differs from the datagen config's");
+    throw InputError(
+        "perception: the position regressor's feature spec differs from the datagen config's");
   }
-  impl_ = std::make_unique<Impl>(model, camera, std::move(config), std::move(svm), std::move(position));
+  impl_ =
+      std::make_unique<Impl>(model, camera, std::move(config), std::move(svm), std::move(position));
   for (int t = 0; t < num_types; ++t) {
     for (int k = 0; k < model.shelf().theta_levels; ++k) {
       impl_->widest_cm = std::max(impl_->widest_cm, model.FootprintAt(t, 0, 0, k).ExtentYCm());
@@ -112,12 +116,15 @@ PerceptionObserver::PerceptionObserver(const planner::ObjectSearchModel& model, 
   }
 }
 
-PerceptionObserver PerceptionObserver::Load(const planner::ObjectSearchModel& model, const core::Camera& camera,
-                                            datagen::DatagenConfig config, const std::string& model_dir,
+PerceptionObserver PerceptionObserver::Load(const planner::ObjectSearchModel& model,
+                                            const core::Camera& camera,
+                                            datagen::DatagenConfig config,
+                                            const std::string& model_dir,
                                             PerceptionOptions options) {
   models::ColourSvm svm = models::ColourSvm::Load(model_dir, config.features);
   models::PositionRegressor position = models::PositionRegressor::Load(model_dir, config.features);
-  return PerceptionObserver(model, camera, std::move(config), std::move(svm), std::move(position), options);
+  return PerceptionObserver(model, camera, std::move(config), std::move(svm), std::move(position),
+                            options);
 }
 
 PerceptionObserver::~PerceptionObserver() = default;
@@ -232,7 +239,8 @@ Perception PerceptionObserver::Observe(const planner::SearchState& world, std::m
   for (std::size_t k = 0; k < scene.objects.size(); ++k) {
     const int o = tracked_of_object[k];
     if (clusters_of_object[o] > 1) out.counts.splits += clusters_of_object[o] - 1;
-    if (clusters_of_object[o] == 0 && s.frame.objects[k].visib_fract >= options_.missed_visible_fraction) {
+    if (clusters_of_object[o] == 0 &&
+        s.frame.objects[k].visib_fract >= options_.missed_visible_fraction) {
       ++out.counts.misses;
     }
   }

@@ -48,24 +48,24 @@ struct PerceptionOptions {
 };
 
 struct PerceivedCluster {
-  std::vector<int> pixels;      // image indices
-  std::vector<double> p_type;   // the SVM's distribution over catalog types
-  int observed_type = -1;       // catalog type t' sampled from p_type
-  double x_cm = 0, y_cm = 0;    // regressed centre
-  int i = 0, j = 0;             // snapped to the grid
+  std::vector<int> pixels;     // image indices
+  std::vector<double> p_type;  // the SVM's distribution over catalog types
+  int observed_type = -1;      // catalog type t' sampled from p_type
+  double x_cm = 0, y_cm = 0;   // regressed centre
+  int i = 0, j = 0;            // snapped to the grid
   double extent_y_cm = 0;
-  int tracked = -1;             // associated tracked object, -1: none
-  bool suspected_merge = false; // robot-side: too large for one object
-  int true_object = -1;         // ground truth: tracked index of its majority object
-  bool true_merged = false;     // ground truth: spans two objects
+  int tracked = -1;              // associated tracked object, -1: none
+  bool suspected_merge = false;  // robot-side: too large for one object
+  int true_object = -1;          // ground truth: tracked index of its majority object
+  bool true_merged = false;      // ground truth: spans two objects
 };
 
 // Counts of one observation. Ground truth (merges, splits, misses,
 // association errors) is for the benchmark only: the planner never sees it.
 struct PerceptionCounts {
-  int merges = 0;          // clusters spanning two objects
-  int splits = 0;          // extra clusters of one object
-  int misses = 0;          // visible objects with no cluster
+  int merges = 0;              // clusters spanning two objects
+  int splits = 0;              // extra clusters of one object
+  int misses = 0;              // visible objects with no cluster
   int association_errors = 0;  // clusters given to another tracked object
   int detected_merges = 0;     // robot-side
   int unmatched_clusters = 0;  // robot-side
@@ -89,13 +89,13 @@ class PerceptionObserver {
   // (datagen's); the models' feature spec must match it.
   // @throws InputError when the models do not fit the config or catalog.
   PerceptionObserver(const planner::ObjectSearchModel& model, const core::Camera& camera,
-                     datagen::DatagenConfig config, models::ColourSvm svm, models::PositionRegressor position,
-                     PerceptionOptions options = {});
+                     datagen::DatagenConfig config, models::ColourSvm svm,
+                     models::PositionRegressor position, PerceptionOptions options = {});
   // Loads the SVM and regressor of a model directory (`actsee train`).
   // @throws InputError naming the file of a missing or unfit model.
-  static PerceptionObserver Load(const planner::ObjectSearchModel& model, const core::Camera& camera,
-                                 datagen::DatagenConfig config, const std::string& model_dir,
-                                 PerceptionOptions options = {});
+  static PerceptionObserver Load(const planner::ObjectSearchModel& model,
+                                 const core::Camera& camera, datagen::DatagenConfig config,
+                                 const std::string& model_dir, PerceptionOptions options = {});
   ~PerceptionObserver();
   PerceptionObserver(PerceptionObserver&&) noexcept;
   PerceptionObserver& operator=(PerceptionObserver&&) = delete;

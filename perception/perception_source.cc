@@ -27,7 +27,8 @@ planner::StepObservation PerceptionSource::Observe(const planner::ObjectSearchMo
   return out;
 }
 
-PerceptionEpisodeResult PerceptionEpisode(const planner::EpisodeResult& episode, const PerceptionSource& source) {
+PerceptionEpisodeResult PerceptionEpisode(const planner::EpisodeResult& episode,
+                                          const PerceptionSource& source) {
   PerceptionEpisodeResult r;
   r.episode = episode;
   for (const auto& [name, value] : episode.source_counts) {

@@ -28,8 +28,9 @@ class PerceptionSource : public planner::ObservationSource {
   // Counts per look: segmentation_failure_steps, merges, splits, misses,
   // association_errors, detected_merges; with FailurePolicy::kFail a
   // detected merge ends the episode.
-  planner::StepObservation Observe(const planner::ObjectSearchModel& model, const planner::SearchState& world,
-                                   int look, std::mt19937_64& rng) override;
+  planner::StepObservation Observe(const planner::ObjectSearchModel& model,
+                                   const planner::SearchState& world, int look,
+                                   std::mt19937_64& rng) override;
   // The looks of the current (last) episode, when keep_looks.
   const std::vector<Perception>& looks() const { return looks_; }
   const PerceptionObserver& observer() const { return observer_; }
@@ -53,10 +54,12 @@ struct PerceptionEpisodeResult {
   int failure_steps = 0;
   int merges = 0, splits = 0, misses = 0, association_errors = 0, detected_merges = 0;
   bool ended_by_failure = false;  // by FailurePolicy::kFail
-  std::vector<PerceptionStep> trace;  // when the episode recorded a trace and the source kept its looks
+  std::vector<PerceptionStep>
+      trace;  // when the episode recorded a trace and the source kept its looks
 };
 
 // The episode with the source's counts and looks joined in.
-PerceptionEpisodeResult PerceptionEpisode(const planner::EpisodeResult& episode, const PerceptionSource& source);
+PerceptionEpisodeResult PerceptionEpisode(const planner::EpisodeResult& episode,
+                                          const PerceptionSource& source);
 
 }  // namespace actsee::perception

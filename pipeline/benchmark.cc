@@ -1,11 +1,11 @@
 // Scenario files, and perception in the loop for the Table I harness.
 #include "pipeline/benchmark.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <memory>
-
-#include <fmt/format.h>
 
 #include "core/error.h"
 #include "core/yaml/world_files.h"
@@ -33,9 +33,8 @@ bool ScenarioOrder(const std::string& a_path, const std::string& b_path) {
   return na != nb ? na < nb : a < b;
 }
 
-std::unique_ptr<perception::PerceptionObserver> MakeObserver(const PerceptionSetup& setup,
-                                                             const planner::ObjectSearchModel& model,
-                                                             bool keep_frame) {
+std::unique_ptr<perception::PerceptionObserver> MakeObserver(
+    const PerceptionSetup& setup, const planner::ObjectSearchModel& model, bool keep_frame) {
   perception::PerceptionOptions options = setup.options;
   options.keep_frame = keep_frame;
   return std::make_unique<perception::PerceptionObserver>(perception::PerceptionObserver::Load(
@@ -51,18 +50,21 @@ std::vector<std::string> ScenarioFiles(const std::string& folder) {
     std::vector<std::string> files;
     std::error_code e;
     for (const auto& entry : fs::directory_iterator(dir, e)) {
-      if (entry.is_regular_file() && entry.path().extension() == ".yaml") files.push_back(entry.path().string());
+      if (entry.is_regular_file() && entry.path().extension() == ".yaml")
+        files.push_back(entry.path().string());
     }
     std::sort(files.begin(), files.end(), ScenarioOrder);
     return files;
   };
   std::vector<std::string> files = list(folder);
-  if (files.empty() && fs::is_directory(fs::path(folder) / "examples", ec)) files = list(fs::path(folder) / "examples");
+  if (files.empty() && fs::is_directory(fs::path(folder) / "examples", ec))
+    files = list(fs::path(folder) / "examples");
   if (files.empty()) throw InputError(folder + ": no scenario files (*.yaml)");
   return files;
 }
 
-std::vector<evaluate::TableOneScenario> LoadScenarios(const std::string& folder, const core::Catalog& catalog,
+std::vector<evaluate::TableOneScenario> LoadScenarios(const std::string& folder,
+                                                      const core::Catalog& catalog,
                                                       const core::Shelf& shelf) {
   std::vector<evaluate::TableOneScenario> out;
   for (const std::string& path : ScenarioFiles(folder)) {
@@ -76,36 +78,41 @@ std::vector<evaluate::TableOneScenario> LoadScenarios(const std::string& folder,
 }
 
 evaluate::SourceFactory PerceptionSources(const PerceptionSetup& setup) {
-  return [setup](const planner::ObjectSearchModel& model) -> std::unique_ptr<planner::ObservationSource> {
-    return std::make_unique<perception::PerceptionSource>(MakeObserver(setup, model, false));
-  };
+  return
+      [setup](
+          const planner::ObjectSearchModel& model) -> std::unique_ptr<planner::ObservationSource> {
+        return std::make_unique<perception::PerceptionSource>(MakeObserver(setup, model, false));
+      };
 }
 
 evaluate::TracedRuns PerceptionPictures(const PerceptionSetup& setup) {
   evaluate::TracedRuns traced;
   if (setup.pictures_dir.empty()) return traced;
-  traced.make_source = [setup](const planner::ObjectSearchModel& model) -> std::unique_ptr<planner::ObservationSource> {
+  traced.make_source =
+      [setup](
+          const planner::ObjectSearchModel& model) -> std::unique_ptr<planner::ObservationSource> {
     return std::make_unique<perception::PerceptionSource>(MakeObserver(setup, model, true), true);
   };
   const std::string dir = setup.pictures_dir;
   traced.on_episode = [dir](const std::string& scenario, const std::string& planner,
-                            const planner::ObjectSearchModel& model, const planner::ObservationSource& source,
+                            const planner::ObjectSearchModel& model,
+                            const planner::ObservationSource& source,
                             const planner::EpisodeResult& episode) {
     const auto& perceived = dynamic_cast<const perception::PerceptionSource&>(source);
     std::error_code ec;
     fs::create_directories(dir, ec);
     perception::EpisodePictureOptions po;
     po.title = fmt::format("{} {} run 0", scenario, planner);
-    perception::WriteEpisodePicture((fs::path(dir) / fmt::format("{}_{}.png", scenario, planner)).string(), model,
-                                    perceived.observer().camera(), perception::PerceptionEpisode(episode, perceived),
-                                    po);
+    perception::WriteEpisodePicture(
+        (fs::path(dir) / fmt::format("{}_{}.png", scenario, planner)).string(), model,
+        perceived.observer().camera(), perception::PerceptionEpisode(episode, perceived), po);
   };
   return traced;
 }
 
-void CheckPerceptionSetup(const PerceptionSetup& setup, const core::Catalog& catalog, const core::Shelf& shelf,
-                          const planner::ObservationTable& table, const std::string& table_path,
-                          int target_type) {
+void CheckPerceptionSetup(const PerceptionSetup& setup, const core::Catalog& catalog,
+                          const core::Shelf& shelf, const planner::ObservationTable& table,
+                          const std::string& table_path, int target_type) {
   models::ModelProvenance provenance;
   (void)models::ColourSvm::Load(setup.models_dir, &provenance);
   const auto join = [](const std::vector<std::string>& names) {
@@ -122,7 +129,8 @@ void CheckPerceptionSetup(const PerceptionSetup& setup, const core::Catalog& cat
   const std::vector<std::string>& names = table.type_names();
   for (const std::string& name : catalog_names) {
     if (std::find(names.begin(), names.end(), name) == names.end()) {
-      throw InputError(setup.models_dir + ": the colour SVM reads type " + name + ", which the table " + table_path +
+      throw InputError(setup.models_dir + ": the colour SVM reads type " + name +
+                       ", which the table " + table_path +
                        " does not have (its types: " + join(names) + ")");
     }
   }

@@ -24,15 +24,16 @@ std::vector<std::string> ScenarioFiles(const std::string& folder);
 
 // The scenarios of ScenarioFiles(folder), loaded on the given world.
 // @throws InputError naming the file and field of a bad scene.
-std::vector<evaluate::TableOneScenario> LoadScenarios(const std::string& folder, const core::Catalog& catalog,
+std::vector<evaluate::TableOneScenario> LoadScenarios(const std::string& folder,
+                                                      const core::Catalog& catalog,
                                                       const core::Shelf& shelf);
 
 struct PerceptionSetup {
-  std::string models_dir;            // actsee train's model directory
-  core::Camera camera;               // the user's camera
+  std::string models_dir;                 // actsee train's model directory
+  core::Camera camera;                    // the user's camera
   datagen::DatagenConfig datagen_config;  // rendering, sensor, segmentation
   perception::PerceptionOptions options;
-  std::string pictures_dir;          // empty: no pictures
+  std::string pictures_dir;  // empty: no pictures
 };
 
 // The harness's source: a PerceptionObserver per worker and model.
@@ -48,8 +49,8 @@ evaluate::TracedRuns PerceptionPictures(const PerceptionSetup& setup);
 // (else its readings would be dropped unseen), and an observer builds on
 // a model of that target type.
 // @throws InputError naming the model directory and what does not fit.
-void CheckPerceptionSetup(const PerceptionSetup& setup, const core::Catalog& catalog, const core::Shelf& shelf,
-                          const planner::ObservationTable& table, const std::string& table_path,
-                          int target_type);
+void CheckPerceptionSetup(const PerceptionSetup& setup, const core::Catalog& catalog,
+                          const core::Shelf& shelf, const planner::ObservationTable& table,
+                          const std::string& table_path, int target_type);
 
 }  // namespace actsee::pipeline

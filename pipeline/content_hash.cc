@@ -55,7 +55,8 @@ std::string HashPath(const std::string& path) {
     MixFile(&h, path);
     return Format(h);
   }
-  if (!fs::is_directory(status)) throw InputError(path + ": input is neither a file nor a directory");
+  if (!fs::is_directory(status))
+    throw InputError(path + ": input is neither a file nor a directory");
   std::vector<std::string> files;
   for (const auto& entry : fs::recursive_directory_iterator(path)) {
     if (!entry.is_regular_file()) continue;

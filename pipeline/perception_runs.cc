@@ -1,9 +1,9 @@
 // The runs of `actsee plan --perception models/` (pipeline/perception_runs.h).
 #include "pipeline/perception_runs.h"
 
-#include <filesystem>
-
 #include <fmt/format.h>
+
+#include <filesystem>
 
 #include "core/error.h"
 #include "perception/episode_picture.h"
@@ -11,7 +11,8 @@
 
 namespace actsee::pipeline {
 
-PerceptionRuns::PerceptionRuns(const planner::ObjectSearchModel& model, const PerceptionSetup& setup)
+PerceptionRuns::PerceptionRuns(const planner::ObjectSearchModel& model,
+                               const PerceptionSetup& setup)
     : pictures_dir_(setup.pictures_dir) {
   perception::PerceptionOptions options = setup.options;
   options.keep_frame = !pictures_dir_.empty();
@@ -28,8 +29,10 @@ PerceptionRuns::PerceptionRuns(const planner::ObjectSearchModel& model, const Pe
   }
 }
 
-planner::EpisodeResult PerceptionRuns::Run(const planner::ObjectSearchModel& model, const planner::SearchState& truth,
-                                           planner::SearchPolicy& policy, int run, std::uint64_t seed,
+planner::EpisodeResult PerceptionRuns::Run(const planner::ObjectSearchModel& model,
+                                           const planner::SearchState& truth,
+                                           planner::SearchPolicy& policy, int run,
+                                           std::uint64_t seed,
                                            const planner::EpisodeOptions& options) {
   planner::EpisodeOptions o = options;
   o.record_trace = options.record_trace || !pictures_dir_.empty();
@@ -49,8 +52,9 @@ planner::EpisodeResult PerceptionRuns::Run(const planner::ObjectSearchModel& mod
   if (!pictures_dir_.empty()) {
     perception::EpisodePictureOptions po;
     po.title = fmt::format("{} run {}", policy.name(), run);
-    perception::WriteEpisodePicture((std::filesystem::path(pictures_dir_) / fmt::format("run_{:03d}.png", run)).string(),
-                                    model, source_->observer().camera(), r, po);
+    perception::WriteEpisodePicture(
+        (std::filesystem::path(pictures_dir_) / fmt::format("run_{:03d}.png", run)).string(), model,
+        source_->observer().camera(), r, po);
   }
   if (!options.record_trace) episode.trace.clear();
   return episode;
@@ -59,7 +63,8 @@ planner::EpisodeResult PerceptionRuns::Run(const planner::ObjectSearchModel& mod
 std::unique_ptr<PerceptionRuns> MakePerceptionRuns(const PerceptionSetup& setup,
                                                    const planner::ObjectSearchModel& model,
                                                    const std::string& table_path) {
-  CheckPerceptionSetup(setup, model.catalog(), model.shelf(), model.table(), table_path, model.target_type());
+  CheckPerceptionSetup(setup, model.catalog(), model.shelf(), model.table(), table_path,
+                       model.target_type());
   return std::make_unique<PerceptionRuns>(model, setup);
 }
 

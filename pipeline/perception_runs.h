@@ -20,7 +20,7 @@ namespace actsee::pipeline {
 // What the runs' looks did: the keys of `actsee plan --json`'s "perception".
 struct PerceptionRunCounts {
   int runs = 0;
-  int segmentation_failure_runs = 0;             // runs with a look that held a failure
+  int segmentation_failure_runs = 0;              // runs with a look that held a failure
   int failed_runs_with_segmentation_failure = 0;  // of those, the unsuccessful ones
   int runs_ended_by_segmentation_failure = 0;     // FailurePolicy::kFail ended them
   int merges = 0, splits = 0, misses = 0, association_errors = 0, detected_merges = 0;
@@ -36,9 +36,9 @@ class PerceptionRuns {
 
   // One run of the one episode loop (planner/episode.h) through the
   // perception source; its picture is written here.
-  planner::EpisodeResult Run(const planner::ObjectSearchModel& model, const planner::SearchState& truth,
-                             planner::SearchPolicy& policy, int run, std::uint64_t seed,
-                             const planner::EpisodeOptions& options);
+  planner::EpisodeResult Run(const planner::ObjectSearchModel& model,
+                             const planner::SearchState& truth, planner::SearchPolicy& policy,
+                             int run, std::uint64_t seed, const planner::EpisodeOptions& options);
   const PerceptionRunCounts& counts() const { return counts_; }
 
  private:

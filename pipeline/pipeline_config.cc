@@ -15,9 +15,11 @@ PipelineConfig Parse(const yaml::Field& root) {
   const yaml::Field seeds = root.Child("seeds");
   seeds.ExpectMap({"train", "calibration", "test", "benchmark"});
   config.train_seed = static_cast<std::uint64_t>(seeds.Child("train").AsIntInRange(0, 2147483647));
-  config.calibration_seed = static_cast<std::uint64_t>(seeds.Child("calibration").AsIntInRange(0, 2147483647));
+  config.calibration_seed =
+      static_cast<std::uint64_t>(seeds.Child("calibration").AsIntInRange(0, 2147483647));
   config.test_seed = static_cast<std::uint64_t>(seeds.Child("test").AsIntInRange(0, 2147483647));
-  config.benchmark_seed = static_cast<std::uint64_t>(seeds.Child("benchmark").AsIntInRange(0, 2147483647));
+  config.benchmark_seed =
+      static_cast<std::uint64_t>(seeds.Child("benchmark").AsIntInRange(0, 2147483647));
   if (config.train_seed == config.calibration_seed || config.train_seed == config.test_seed ||
       config.calibration_seed == config.test_seed) {
     seeds.Fail("train, calibration and test must have different seeds");
@@ -25,11 +27,13 @@ PipelineConfig Parse(const yaml::Field& root) {
   const yaml::Field scales = root.Child("scales");
   if (!scales.IsMap()) scales.Fail("expected a map of scale names");
   for (const auto& entry : scales.node()) {
-    if (!entry.first.IsScalar()) scales.Fail("expected scale names as keys, got a list or map as a key");
+    if (!entry.first.IsScalar())
+      scales.Fail("expected scale names as keys, got a list or map as a key");
     const std::string name = entry.first.Scalar();
     const yaml::Field s = scales.Child(name);
-    s.ExpectMap({"train_scenes", "calibration_scenes", "test_scenes", "svm_search_samples", "svm_fine_grid",
-                 "table_cross_validation", "runs", "perception_runs", "despot_trials", "despot_scenarios"});
+    s.ExpectMap({"train_scenes", "calibration_scenes", "test_scenes", "svm_search_samples",
+                 "svm_fine_grid", "table_cross_validation", "runs", "perception_runs",
+                 "despot_trials", "despot_scenarios"});
     ScaleSettings v;
     v.train_scenes = s.Child("train_scenes").AsIntInRange(2, kMaxScenes);
     v.calibration_scenes = s.Child("calibration_scenes").AsIntInRange(2, kMaxScenes);

@@ -4,9 +4,8 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "core/error.h"
 #include "pipeline/content_hash.h"
@@ -23,7 +22,8 @@ std::map<std::string, std::string> StringMap(const nlohmann::json& root, const c
   }
   std::map<std::string, std::string> out;
   for (const auto& [name, value] : root.at(key).items()) {
-    if (!value.is_string()) throw InputError(file + ": " + key + "." + name + ": expected a string");
+    if (!value.is_string())
+      throw InputError(file + ": " + key + "." + name + ": expected a string");
     out[name] = value.get<std::string>();
   }
   return out;
@@ -55,14 +55,10 @@ std::string FirstDifference(const std::map<std::string, std::string>& was,
 }  // namespace
 
 std::string ProvenanceToJson(const Provenance& p) {
-  nlohmann::ordered_json out = {{"format", kProvenanceFormat},
-                                {"version", kProvenanceVersion},
-                                {"stage", p.stage},
-                                {"tool_version", p.tool_version},
-                                {"settings", p.settings},
-                                {"inputs", p.inputs},
-                                {"outputs", p.outputs},
-                                {"seconds", p.seconds}};
+  nlohmann::ordered_json out = {
+      {"format", kProvenanceFormat},    {"version", kProvenanceVersion}, {"stage", p.stage},
+      {"tool_version", p.tool_version}, {"settings", p.settings},        {"inputs", p.inputs},
+      {"outputs", p.outputs},           {"seconds", p.seconds}};
   return out.dump(2) + "\n";
 }
 
@@ -87,7 +83,8 @@ Provenance ParseProvenance(const std::string& text, const std::string& file) {
   p.settings = StringMap(root, "settings", file);
   p.inputs = StringMap(root, "inputs", file);
   p.outputs = StringMap(root, "outputs", file);
-  if (root.contains("seconds") && root.at("seconds").is_number()) p.seconds = root.at("seconds").get<double>();
+  if (root.contains("seconds") && root.at("seconds").is_number())
+    p.seconds = root.at("seconds").get<double>();
   return p;
 }
 

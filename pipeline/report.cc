@@ -1,12 +1,12 @@
 // report.md / report.html: the stage list with links to every output file.
 #include "pipeline/report.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-
-#include <fmt/format.h>
 
 #include "core/atomic_file.h"
 #include "pipeline/provenance.h"
@@ -23,7 +23,8 @@ std::vector<std::string> FilesOf(const std::string& run_dir, const std::string& 
   std::error_code ec;
   if (!fs::is_directory(output_dir, ec)) return files;
   for (const auto& entry : fs::recursive_directory_iterator(output_dir, ec)) {
-    if (entry.is_regular_file()) files.push_back(fs::relative(entry.path(), run_dir).generic_string());
+    if (entry.is_regular_file())
+      files.push_back(fs::relative(entry.path(), run_dir).generic_string());
   }
   std::sort(files.begin(), files.end());
   return files;
@@ -44,11 +45,20 @@ std::string Escape(const std::string& text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -98,8 +108,8 @@ std::string ReportHtml(const std::string& run_dir, const ReportInfo& info,
   html << "<table><tr><th>stage</th><th>status</th><th>output</th></tr>\n";
   for (const StageReport& s : stages) {
     const std::string rel = fs::relative(s.output_dir, run_dir).generic_string();
-    html << "<tr><td>" << Escape(s.name) << "</td><td>" << Escape(Status(s)) << "</td><td><a href=\""
-         << Escape(rel) << "\">" << Escape(rel) << "</a></td></tr>\n";
+    html << "<tr><td>" << Escape(s.name) << "</td><td>" << Escape(Status(s))
+         << "</td><td><a href=\"" << Escape(rel) << "\">" << Escape(rel) << "</a></td></tr>\n";
   }
   html << "</table>\n";
   for (const StageReport& s : stages) {
@@ -109,7 +119,8 @@ std::string ReportHtml(const std::string& run_dir, const ReportInfo& info,
     html << "<ul>\n";
     for (const std::string& file : FilesOf(run_dir, s.output_dir)) {
       html << "<li><a href=\"" << Escape(file) << "\">" << Escape(file) << "</a>";
-      if (IsPicture(file)) html << "<br><img src=\"" << Escape(file) << "\" alt=\"" << Escape(file) << "\">";
+      if (IsPicture(file))
+        html << "<br><img src=\"" << Escape(file) << "\" alt=\"" << Escape(file) << "\">";
       html << "</li>\n";
     }
     html << "</ul>\n";
@@ -118,9 +129,12 @@ std::string ReportHtml(const std::string& run_dir, const ReportInfo& info,
   return html.str();
 }
 
-void WriteReports(const std::string& run_dir, const ReportInfo& info, const std::vector<StageReport>& stages) {
-  WriteFileAtomically((fs::path(run_dir) / "report.md").string(), ReportMarkdown(run_dir, info, stages));
-  WriteFileAtomically((fs::path(run_dir) / "report.html").string(), ReportHtml(run_dir, info, stages));
+void WriteReports(const std::string& run_dir, const ReportInfo& info,
+                  const std::vector<StageReport>& stages) {
+  WriteFileAtomically((fs::path(run_dir) / "report.md").string(),
+                      ReportMarkdown(run_dir, info, stages));
+  WriteFileAtomically((fs::path(run_dir) / "report.html").string(),
+                      ReportHtml(run_dir, info, stages));
 }
 
 }  // namespace actsee::pipeline

@@ -12,7 +12,7 @@
 namespace actsee::pipeline {
 
 struct ReportInfo {
-  std::string title;  // "actsee pipeline: runs/smoke (scale smoke)"
+  std::string title;               // "actsee pipeline: runs/smoke (scale smoke)"
   std::vector<std::string> notes;  // lines printed under the title
 };
 
@@ -24,6 +24,7 @@ std::string ReportHtml(const std::string& run_dir, const ReportInfo& info,
                        const std::vector<StageReport>& stages);
 
 // Writes both, atomically. @throws InputError when they cannot be written.
-void WriteReports(const std::string& run_dir, const ReportInfo& info, const std::vector<StageReport>& stages);
+void WriteReports(const std::string& run_dir, const ReportInfo& info,
+                  const std::vector<StageReport>& stages);
 
 }  // namespace actsee::pipeline

@@ -1,14 +1,14 @@
 // The stage runner: provenance check, temporary output directory, rename.
 #include "pipeline/stage_runner.h"
 
+#include <fmt/format.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-
-#include <fmt/format.h>
-#include <unistd.h>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -93,16 +93,20 @@ StageReport StageRunner::Run(const Stage& stage) {
       report.recorded_seconds = ParseProvenance(ReadText(file), file).seconds;
     } catch (const InputError&) {
     }
-    if (options_.log) *options_.log << fmt::format("[{}] up to date, skipped ({})\n", stage.name, report.output_dir);
+    if (options_.log)
+      *options_.log << fmt::format("[{}] up to date, skipped ({})\n", stage.name,
+                                   report.output_dir);
     reports_.push_back(report);
     return report;
   }
-  if (options_.log) *options_.log << fmt::format("[{}] running: {}\n", stage.name, report.reason) << std::flush;
+  if (options_.log)
+    *options_.log << fmt::format("[{}] running: {}\n", stage.name, report.reason) << std::flush;
 
   std::error_code ec;
   fs::create_directories(final_dir.parent_path(), ec);
   RemoveLeftovers(final_dir);
-  const fs::path temp = final_dir.string() + ".partial-" + std::to_string(static_cast<long>(::getpid()));
+  const fs::path temp =
+      final_dir.string() + ".partial-" + std::to_string(static_cast<long>(::getpid()));
   fs::remove_all(temp, ec);
   if (!fs::create_directories(temp, ec)) {
     throw InputError(temp.string() + ": cannot create output directory (" + ec.message() + ")");
@@ -114,7 +118,8 @@ StageReport StageRunner::Run(const Stage& stage) {
   const std::string name = stage.name;
   context.progress = [live, progress_out, name](double fraction, const std::string& what) {
     if (!live) return;
-    *progress_out << fmt::format("\r\033[K[{}] {:3.0f}% {}", name, 100.0 * fraction, what) << std::flush;
+    *progress_out << fmt::format("\r\033[K[{}] {:3.0f}% {}", name, 100.0 * fraction, what)
+                  << std::flush;
   };
   const auto started = std::chrono::steady_clock::now();
   try {
@@ -125,7 +130,8 @@ StageReport StageRunner::Run(const Stage& stage) {
     throw;
   }
   if (live) *progress_out << "\r\033[K" << std::flush;
-  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  report.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   report.ran = true;
   wanted.outputs = HashOutputs(temp);
   wanted.seconds = report.seconds;
@@ -137,12 +143,18 @@ StageReport StageRunner::Run(const Stage& stage) {
   const fs::path old = final_dir.string() + ".old-" + std::to_string(static_cast<long>(::getpid()));
   if (fs::exists(final_dir, ec)) {
     fs::rename(final_dir, old, ec);
-    if (ec) throw InputError(final_dir.string() + ": cannot replace the old output (" + ec.message() + ")");
+    if (ec)
+      throw InputError(final_dir.string() + ": cannot replace the old output (" + ec.message() +
+                       ")");
   }
   fs::rename(temp, final_dir, ec);
-  if (ec) throw InputError(final_dir.string() + ": cannot put the output in place (" + ec.message() + ")");
+  if (ec)
+    throw InputError(final_dir.string() + ": cannot put the output in place (" + ec.message() +
+                     ")");
   fs::remove_all(old, ec);
-  if (options_.log) *options_.log << fmt::format("[{}] done in {:.1f} s\n", stage.name, report.seconds) << std::flush;
+  if (options_.log)
+    *options_.log << fmt::format("[{}] done in {:.1f} s\n", stage.name, report.seconds)
+                  << std::flush;
   reports_.push_back(report);
   return report;
 }

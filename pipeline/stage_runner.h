@@ -35,10 +35,10 @@ struct Stage {
 
 struct StageReport {
   std::string name;
-  std::string output_dir;  // final output directory
-  bool ran = false;        // false: skipped, up to date
-  std::string reason;      // why it ran (empty when skipped)
-  double seconds = 0.0;    // this run's time (0 when skipped)
+  std::string output_dir;         // final output directory
+  bool ran = false;               // false: skipped, up to date
+  std::string reason;             // why it ran (empty when skipped)
+  double seconds = 0.0;           // this run's time (0 when skipped)
   double recorded_seconds = 0.0;  // time of the run that made the outputs
 };
 

@@ -1,17 +1,18 @@
 // The real stages of `actsee pipeline`, each a call of its stage's library.
 #include "pipeline/stages.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <functional>
 #include <utility>
 
-#include <fmt/format.h>
-
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/occlusion.h"
+#include "core/yaml/world_files.h"
 #include "datagen/config.h"
 #include "datagen/coverage.h"
 #include "datagen/dataset.h"
@@ -21,7 +22,6 @@
 #include "evaluate/report_files.h"
 #include "evaluate/table_calibration.h"
 #include "evaluate/table_one.h"
-#include "core/yaml/world_files.h"
 #include "models/colour_svm.h"
 #include "models/position_regressor.h"
 #include "pipeline/benchmark.h"
@@ -42,7 +42,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string Join(const std::string& dir, const std::string& name) { return (fs::path(dir) / name).string(); }
+std::string Join(const std::string& dir, const std::string& name) {
+  return (fs::path(dir) / name).string();
+}
 
 void WriteFiles(const std::string& dir, const std::vector<evaluate::ReportFile>& files) {
   for (const evaluate::ReportFile& f : files) WriteFileAtomically(Join(dir, f.name), f.bytes);
@@ -83,14 +85,15 @@ Stage DatagenStage(const Context& c, const std::string& which, std::uint64_t see
     run.threads = c.options.threads;
     const datagen::Dataset d = datagen::GenerateDataset(
         c.world, c.datagen_config, run, [&sc](std::int64_t done, std::int64_t total) {
-          sc.progress(total > 0 ? static_cast<double>(done) / total : 1.0, fmt::format("{}/{} scenes", done, total));
+          sc.progress(total > 0 ? static_cast<double>(done) / total : 1.0,
+                      fmt::format("{}/{} scenes", done, total));
         });
     datagen::WriteDataset(Join(sc.out_dir, which + ".h5"), d);
     std::size_t merged = 0;
     for (std::uint8_t m : d.clusters.merged) merged += m;
     WriteFileAtomically(Join(sc.out_dir, "summary.md"),
-                        fmt::format("{} scenes (seed {}): {} clusters, {} of them merged.\n", scenes, seed,
-                                    d.clusters.rows(), merged));
+                        fmt::format("{} scenes (seed {}): {} clusters, {} of them merged.\n",
+                                    scenes, seed, d.clusters.rows(), merged));
   };
   return s;
 }
@@ -123,7 +126,8 @@ Stage TrainStage(const Context& c) {
     mp.metrics = {{"cv_accuracy", svm.grid.best.cv_accuracy()}, {"fit_s", svm.fit_seconds}};
     svm.svm.Save(sc.out_dir, mp);
     WriteFileAtomically(Join(sc.out_dir, "svm_grid.json"), train::GridToJson(svm.grid, so.grid));
-    WriteFileAtomically(Join(sc.out_dir, "svm_grid.png"), train::GridHeatmapPng(svm.grid, so.grid.kernel));
+    WriteFileAtomically(Join(sc.out_dir, "svm_grid.png"),
+                        train::GridHeatmapPng(svm.grid, so.grid.kernel));
 
     sc.progress(0.85, "position regressor");
     train::PositionTrainingOptions po;
@@ -140,9 +144,9 @@ Stage TrainStage(const Context& c) {
         fmt::format("Colour SVM: {} rows, CV accuracy {:.3f} at log2 C = {}, log2 gamma = {}.  \n"
                     "Position regressor: depth {}, min count {}, validation error {:.2f} cm "
                     "(centroid baseline {:.2f} cm).\n",
-                    svm.rows_used, svm.grid.best.cv_accuracy(), svm.grid.best.log2_c, svm.grid.best.log2_gamma,
-                    pos.best.max_depth, pos.best.min_sample_count, pos.best.validation_error_cm,
-                    pos.centroid_validation_error_cm));
+                    svm.rows_used, svm.grid.best.cv_accuracy(), svm.grid.best.log2_c,
+                    svm.grid.best.log2_gamma, pos.best.max_depth, pos.best.min_sample_count,
+                    pos.best.validation_error_cm, pos.centroid_validation_error_cm));
   };
   return s;
 }
@@ -161,12 +165,14 @@ Stage TablesStage(const Context& c) {
     const models::ColourSvm svm = models::ColourSvm::Load(Dir(c, "models"), d.clusters.spec);
     sc.progress(0.05, "SVM over the calibration set");
     const std::vector<double> p = svm.PredictProba(d.clusters);
-    const std::vector<tables::CalibrationCluster> clusters = tables::ClustersFromDataset(
-        d.clusters, p, svm.num_types(), d.missed);
+    const std::vector<tables::CalibrationCluster> clusters =
+        tables::ClustersFromDataset(d.clusters, p, svm.num_types(), d.missed);
     tables::EstimateOptions eo;
     eo.cross_validate = c.scale.table_cross_validation;
     eo.cv.seed = c.config.calibration_seed;
-    eo.cv.progress = [&sc](int fits) { sc.progress(0.5, fmt::format("Ceres fit, cross-validation: {} fits", fits)); };
+    eo.cv.progress = [&sc](int fits) {
+      sc.progress(0.5, fmt::format("Ceres fit, cross-validation: {} fits", fits));
+    };
     sc.progress(0.1, "Ceres fit");
     tables::EstimateReport report;
     planner::ObservationTable table = tables::EstimateTable(
@@ -178,23 +184,31 @@ Stage TablesStage(const Context& c) {
     tables::WriteTableFile(Join(sc.out_dir, "table.ptab"), table);
     tables::WriteTablePicture(Join(sc.out_dir, "table.png"), table);
     // Does the calibration set fill the cells the table fits? (issue 14)
-    const datagen::CoverageReport coverage = datagen::Coverage(d, c.world.catalog, c.world.shelf, c.world.camera);
-    WriteFileAtomically(Join(sc.out_dir, "coverage.txt"), datagen::CoverageText(coverage, kMinCellSamples));
+    const datagen::CoverageReport coverage =
+        datagen::Coverage(d, c.world.catalog, c.world.shelf, c.world.camera);
+    WriteFileAtomically(Join(sc.out_dir, "coverage.txt"),
+                        datagen::CoverageText(coverage, kMinCellSamples));
     const int thin = coverage.CellsBelow(kMinCellSamples);
     const std::string verdict =
-        thin == 0 ? fmt::format("Coverage: every reachable (type, theta, level) cell holds at least {} calibration "
-                                "samples (fewest {}).",
-                                kMinCellSamples, coverage.MinReachableCount())
-                  : fmt::format("**Coverage: {} reachable (type, theta, level) cells hold fewer than {} calibration "
-                                "samples** (fewest {}): there the table is mostly its prior; coverage.txt lists them. "
-                                "A larger calibration set (calibration_scenes) fills them.",
-                                thin, kMinCellSamples, coverage.MinReachableCount());
-    WriteFileAtomically(Join(sc.out_dir, "summary.md"),
-                        fmt::format("Observation table fitted on {} calibration clusters ({} merged left out){}.\n\n{}\n",
-                                    report.clusters_used, report.merged_left_out,
-                                    eo.cross_validate ? ", prior strengths chosen by cross-validation over scenes"
-                                                      : "",
-                                    verdict));
+        thin == 0 ? fmt::format(
+                        "Coverage: every reachable (type, theta, level) cell holds at least {} "
+                        "calibration "
+                        "samples (fewest {}).",
+                        kMinCellSamples, coverage.MinReachableCount())
+                  : fmt::format(
+                        "**Coverage: {} reachable (type, theta, level) cells hold fewer than {} "
+                        "calibration "
+                        "samples** (fewest {}): there the table is mostly its prior; coverage.txt "
+                        "lists them. "
+                        "A larger calibration set (calibration_scenes) fills them.",
+                        thin, kMinCellSamples, coverage.MinReachableCount());
+    WriteFileAtomically(
+        Join(sc.out_dir, "summary.md"),
+        fmt::format(
+            "Observation table fitted on {} calibration clusters ({} merged left out){}.\n\n{}\n",
+            report.clusters_used, report.merged_left_out,
+            eo.cross_validate ? ", prior strengths chosen by cross-validation over scenes" : "",
+            verdict));
   };
   return s;
 }
@@ -249,16 +263,17 @@ Stage ConfusionStage(const Context& c) {
            const evaluate::Provenance& prov) {
         const models::ColourSvm svm = models::ColourSvm::Load(models_dir, d.clusters.spec);
         std::vector<evaluate::ClassifiedCluster> clusters;
-        ForEachUnmergedPrediction(d, svm, [&](std::size_t r, const double* first, const double* last) {
-          evaluate::ClassifiedCluster cc;
-          cc.true_type = d.clusters.type[r];
-          cc.predicted_type = static_cast<int>(std::max_element(first, last) - first);
-          cc.theta_level = d.clusters.theta_level[r];
-          cc.occlusion_level = d.clusters.occlusion_level[r];
-          cc.visib_fract = std::clamp(static_cast<double>(d.clusters.visib_fract[r]), 0.0, 1.0);
-          cc.scene_id = d.clusters.scene_id[r];
-          clusters.push_back(cc);
-        });
+        ForEachUnmergedPrediction(
+            d, svm, [&](std::size_t r, const double* first, const double* last) {
+              evaluate::ClassifiedCluster cc;
+              cc.true_type = d.clusters.type[r];
+              cc.predicted_type = static_cast<int>(std::max_element(first, last) - first);
+              cc.theta_level = d.clusters.theta_level[r];
+              cc.occlusion_level = d.clusters.occlusion_level[r];
+              cc.visib_fract = std::clamp(static_cast<double>(d.clusters.visib_fract[r]), 0.0, 1.0);
+              cc.scene_id = d.clusters.scene_id[r];
+              clusters.push_back(cc);
+            });
         evaluate::ConfusionOptions co;
         co.theta_levels = c.world.shelf.theta_levels;
         const evaluate::ConfusionReport report =
@@ -329,19 +344,22 @@ Stage TableCalibrationStage(const Context& c) {
               {"table", Dir(c, "tables")}};
   s.run = [&c](const StageContext& sc) {
     const datagen::Dataset test = datagen::ReadDataset(Join(Dir(c, "data/test"), "test.h5"));
-    const datagen::Dataset calib = datagen::ReadDataset(Join(Dir(c, "data/calibration"), "calibration.h5"));
+    const datagen::Dataset calib =
+        datagen::ReadDataset(Join(Dir(c, "data/calibration"), "calibration.h5"));
     const models::ColourSvm svm = models::ColourSvm::Load(Dir(c, "models"), test.clusters.spec);
-    const planner::ObservationTable table = planner::ReadObservationTable(Join(Dir(c, "tables"), "table.ptab"));
+    const planner::ObservationTable table =
+        planner::ReadObservationTable(Join(Dir(c, "tables"), "table.ptab"));
     const evaluate::TableCalibrationReport report =
         evaluate::MakeTableCalibrationReport(table, Samples(test, svm), Samples(calib, svm));
-    WriteFiles(sc.out_dir, evaluate::TableCalibrationFiles(report, {{"dataset", "data/test/test.h5"},
-                                                                   {"table", "tables/table.ptab"}}));
-    WriteFileAtomically(
-        Join(sc.out_dir, "summary.md"),
-        fmt::format("Held-out log-likelihood per cluster: fitted table {:.4f}, add-one counts {:.4f} ({} test "
-                    "clusters); expected calibration error {:.4f}.\n",
-                    report.table_log_likelihood, report.add_one_log_likelihood, report.samples,
-                    report.reliability.expected_calibration_error));
+    WriteFiles(sc.out_dir,
+               evaluate::TableCalibrationFiles(
+                   report, {{"dataset", "data/test/test.h5"}, {"table", "tables/table.ptab"}}));
+    WriteFileAtomically(Join(sc.out_dir, "summary.md"),
+                        fmt::format("Held-out log-likelihood per cluster: fitted table {:.4f}, "
+                                    "add-one counts {:.4f} ({} test "
+                                    "clusters); expected calibration error {:.4f}.\n",
+                                    report.table_log_likelihood, report.add_one_log_likelihood,
+                                    report.samples, report.reliability.expected_calibration_error));
   };
   return s;
 }
@@ -359,7 +377,8 @@ Stage BenchmarkStage(const Context& c, bool perception) {
   if (perception) {
     s.inputs["models"] = Dir(c, "models");
     s.settings["datagen_config"] = HashBytes(c.datagen_config.text);
-    s.settings["on_segmentation_failure"] = perception::FailurePolicyName(perception::PerceptionOptions{}.on_failure);
+    s.settings["on_segmentation_failure"] =
+        perception::FailurePolicyName(perception::PerceptionOptions{}.on_failure);
   }
   s.run = [&c, perception, runs](const StageContext& sc) {
     const std::string table_path = Join(Dir(c, "tables"), "table.ptab");
@@ -383,26 +402,32 @@ Stage BenchmarkStage(const Context& c, bool perception) {
       setup.camera = c.world.camera;
       setup.datagen_config = c.datagen_config;
       setup.pictures_dir = Join(sc.out_dir, "pictures");
-      CheckPerceptionSetup(setup, c.world.catalog, c.world.shelf, table, "tables/table.ptab", scenarios.front().scene.target_type);
+      CheckPerceptionSetup(setup, c.world.catalog, c.world.shelf, table, "tables/table.ptab",
+                           scenarios.front().scene.target_type);
       sources = PerceptionSources(setup);
       pictures = PerceptionPictures(setup);
     }
     const evaluate::TableOneResult result = evaluate::RunTableOne(
         c.world.catalog, c.world.shelf, table, scenarios, o,
         [&sc](long long done, long long total) {
-          sc.progress(static_cast<double>(done) / total, fmt::format("{}/{} episodes", done, total));
+          sc.progress(static_cast<double>(done) / total,
+                      fmt::format("{}/{} episodes", done, total));
         },
         sources, pictures);
-    const std::vector<evaluate::ReportFile> out = evaluate::TableOneFiles(result, "tables/table.ptab");
+    const std::vector<evaluate::ReportFile> out =
+        evaluate::TableOneFiles(result, "tables/table.ptab");
     WriteFiles(sc.out_dir, out);
     for (const evaluate::ReportFile& f : out) {
       if (f.name != "table1.md") continue;
       const std::string what =
-          perception ? fmt::format("perception in the loop (segmentation failures: {})",
-                                   perception::FailurePolicyName(perception::PerceptionOptions{}.on_failure))
-                     : std::string("observations sampled from the fitted table");
-      WriteFileAtomically(Join(sc.out_dir, "summary.md"),
-                          fmt::format("Table I, {}: {} runs per case and planner.\n\n{}", what, runs, f.bytes));
+          perception
+              ? fmt::format(
+                    "perception in the loop (segmentation failures: {})",
+                    perception::FailurePolicyName(perception::PerceptionOptions{}.on_failure))
+              : std::string("observations sampled from the fitted table");
+      WriteFileAtomically(
+          Join(sc.out_dir, "summary.md"),
+          fmt::format("Table I, {}: {} runs per case and planner.\n\n{}", what, runs, f.bytes));
     }
   };
   return s;
@@ -413,21 +438,26 @@ Stage BenchmarkStage(const Context& c, bool perception) {
 PipelineResult RunPipeline(const PipelineOptions& options) {
   const auto started = std::chrono::steady_clock::now();
   if (options.out.empty()) throw InputError("--out: a run directory is required");
-  if (options.threads < 1) throw InputError("--threads: must be >= 1, got " + std::to_string(options.threads));
+  if (options.threads < 1)
+    throw InputError("--threads: must be >= 1, got " + std::to_string(options.threads));
   Context c;
   c.options = options;
-  c.config = options.config_path.empty() ? DefaultPipelineConfig() : LoadPipelineConfig(options.config_path);
+  c.config = options.config_path.empty() ? DefaultPipelineConfig()
+                                         : LoadPipelineConfig(options.config_path);
   c.scale = ScaleOf(c.config, options.scale);
-  c.datagen_config = datagen::ParseDatagenConfig(datagen::DefaultConfigYaml(), "<built-in datagen config>");
+  c.datagen_config =
+      datagen::ParseDatagenConfig(datagen::DefaultConfigYaml(), "<built-in datagen config>");
   c.run_dir = options.out;
   ScenarioFiles(options.scenarios_dir);  // fail early on a bad folder
   std::error_code ec;
   fs::create_directories(c.run_dir, ec);
-  if (!fs::is_directory(c.run_dir, ec)) throw InputError(c.run_dir + ": cannot create the run directory");
+  if (!fs::is_directory(c.run_dir, ec))
+    throw InputError(c.run_dir + ": cannot create the run directory");
 
   std::vector<Stage> stages;
   stages.push_back(DatagenStage(c, "train", c.config.train_seed, c.scale.train_scenes));
-  stages.push_back(DatagenStage(c, "calibration", c.config.calibration_seed, c.scale.calibration_scenes));
+  stages.push_back(
+      DatagenStage(c, "calibration", c.config.calibration_seed, c.scale.calibration_scenes));
   stages.push_back(DatagenStage(c, "test", c.config.test_seed, c.scale.test_scenes));
   stages.push_back(TrainStage(c));
   stages.push_back(TablesStage(c));
@@ -450,12 +480,15 @@ PipelineResult RunPipeline(const PipelineOptions& options) {
   }
   PipelineResult result;
   result.stages = runner.reports();
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  result.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   ReportInfo info;
   info.title = fmt::format("actsee pipeline: {} (scale {})", c.run_dir, options.scale);
-  info.notes.push_back(fmt::format("Seeds: train {}, calibration {}, test {}, benchmark {}.", c.config.train_seed,
-                                   c.config.calibration_seed, c.config.test_seed, c.config.benchmark_seed));
-  info.notes.push_back(fmt::format("This run took {:.1f} s with {} thread(s).", result.seconds, options.threads));
+  info.notes.push_back(fmt::format("Seeds: train {}, calibration {}, test {}, benchmark {}.",
+                                   c.config.train_seed, c.config.calibration_seed,
+                                   c.config.test_seed, c.config.benchmark_seed));
+  info.notes.push_back(
+      fmt::format("This run took {:.1f} s with {} thread(s).", result.seconds, options.threads));
   WriteReports(c.run_dir, info, result.stages);
   result.report_md = Join(c.run_dir, "report.md");
   result.report_html = Join(c.run_dir, "report.html");

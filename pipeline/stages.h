@@ -14,20 +14,20 @@
 namespace actsee::pipeline {
 
 struct PipelineOptions {
-  std::string out;                 // run directory
+  std::string out;  // run directory
   std::string scale = "default";
-  std::string config_path;         // configs/pipeline.yaml; empty: the built-in presets
+  std::string config_path;  // configs/pipeline.yaml; empty: the built-in presets
   std::string scenarios_dir = "scenarios";
-  int threads = 1;                 // results do not depend on it
+  int threads = 1;  // results do not depend on it
   bool force = false;
-  std::ostream* log = nullptr;     // one line per stage
-  bool terminal = false;           // live progress on progress_out
+  std::ostream* log = nullptr;  // one line per stage
+  bool terminal = false;        // live progress on progress_out
   std::ostream* progress_out = nullptr;
 };
 
 struct PipelineResult {
   std::vector<StageReport> stages;
-  std::string report_md;    // paths of the reports
+  std::string report_md;  // paths of the reports
   std::string report_html;
   double seconds = 0;
 };

@@ -6,7 +6,8 @@
 
 namespace actsee::planner {
 
-TypeBelief::TypeBelief(const ObjectSearchModel& model, const SearchState& geometry) : model_(&model) {
+TypeBelief::TypeBelief(const ObjectSearchModel& model, const SearchState& geometry)
+    : model_(&model) {
   const int n_types = model.catalog().size();
   for (int o = 0; o < geometry.num_objects; ++o) {
     std::vector<double> p(n_types, 0.0);
@@ -47,17 +48,24 @@ double TypeBelief::DeclarationValue(const SearchState& geometry, const SearchAct
 
 const char* LookOutcomeName(LookOutcome outcome) {
   switch (outcome) {
-    case LookOutcome::kFused: return "fused";
-    case LookOutcome::kSeenView: return "seen_view";
-    case LookOutcome::kMemoryFull: return "memory_full";
-    case LookOutcome::kNoReading: return "no_reading";
-    case LookOutcome::kImpossible: return "impossible";
-    case LookOutcome::kOffShelf: return "off_shelf";
+    case LookOutcome::kFused:
+      return "fused";
+    case LookOutcome::kSeenView:
+      return "seen_view";
+    case LookOutcome::kMemoryFull:
+      return "memory_full";
+    case LookOutcome::kNoReading:
+      return "no_reading";
+    case LookOutcome::kImpossible:
+      return "impossible";
+    case LookOutcome::kOffShelf:
+      return "off_shelf";
   }
   return "?";
 }
 
-LookOutcome TypeBelief::Fuse(const SearchState& geometry, const double* ratios, int o, int reading) {
+LookOutcome TypeBelief::Fuse(const SearchState& geometry, const double* ratios, int o,
+                             int reading) {
   if (!present_[o]) return LookOutcome::kOffShelf;
   if (reading == kNoReading) return LookOutcome::kNoReading;
   const ViewKey view = model_->ViewKeyOf(geometry, o);
@@ -96,7 +104,8 @@ bool TypeBelief::Update(const SearchState& geometry, const std::vector<int>& rea
   return all_possible;
 }
 
-std::vector<SearchState> TypeBelief::Sample(const SearchState& geometry, int k, std::mt19937_64& rng) const {
+std::vector<SearchState> TypeBelief::Sample(const SearchState& geometry, int k,
+                                            std::mt19937_64& rng) const {
   // Stratified per object: the uniforms (s + u) / k, s = 0..k-1, one random
   // u, dealt to the states in a random order. Each type then appears in
   // floor or ceil of k P(type) states (an unlikely type is neither lost nor

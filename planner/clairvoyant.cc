@@ -78,10 +78,10 @@ struct Search {
   ClairvoyantOptions options;
   ClairvoyantResult best;
   std::vector<SearchAction> path;
-  bool complete = true;   // no node limit hit
+  bool complete = true;                                     // no node limit hit
   double upper = -std::numeric_limits<double>::infinity();  // of branches cut by a limit
-  int depth_limit = 0;    // of the current iterative-deepening pass
-  bool depth_cut = false; // a branch of this pass was cut by depth_limit
+  int depth_limit = 0;     // of the current iterative-deepening pass
+  bool depth_cut = false;  // a branch of this pass was cut by depth_limit
   // Arrivals of this pass per state, for dominance pruning (Visit).
   std::unordered_map<StateKey, std::vector<Arrival>, StateKeyHash> arrivals;
   std::size_t max_states = 1000000;
@@ -92,7 +92,8 @@ struct Search {
 
   int GraspableTarget(const SearchState& s) const {
     for (int o = 0; o < s.num_objects; ++o) {
-      if (s.objects[o].present && s.objects[o].type == model.target_type() && model.IsMovable(s, o)) return o;
+      if (s.objects[o].present && s.objects[o].type == model.target_type() && model.IsMovable(s, o))
+        return o;
     }
     return -1;
   }
@@ -184,10 +185,13 @@ struct Search {
       path.resize(path.size() - 2);
     }
     bool any_inside = false;
-    for (const Child& c : children) any_inside = any_inside || c.action.kind == ActionKind::kMoveInside;
+    for (const Child& c : children)
+      any_inside = any_inside || c.action.kind == ActionKind::kMoveInside;
     // Bounds on the optimal value F of the rest from s.
-    const double f_high = std::max(find, any_inside ? stall_bound : core::kRewardMoveOutside + kGamma * stall_bound);
-    const double f_low = std::max(core::kRewardNoneWrong, cycle ? cycle->reward / (1.0 - kGamma) : -1e300);
+    const double f_high =
+        std::max(find, any_inside ? stall_bound : core::kRewardMoveOutside + kGamma * stall_bound);
+    const double f_low =
+        std::max(core::kRewardNoneWrong, cycle ? cycle->reward / (1.0 - kGamma) : -1e300);
     if (value + discount * f_high <= best.value) return;
     // Dominance: an earlier arrival at s in this pass, no deeper, whose
     // value + discount * F is at least ours for every F in [f_low, f_high]
@@ -201,8 +205,9 @@ struct Search {
     }
     if (seen.size() < 8 && arrivals.size() < max_states) seen.push_back({value, discount, depth});
     for (Child& c : children) {
-      const double below = GraspableTarget(c.state) >= 0 ? core::kRewardFindCorrect
-                                                          : std::max(FindBound(c.state), StallBound(c.state));
+      const double below = GraspableTarget(c.state) >= 0
+                               ? core::kRewardFindCorrect
+                               : std::max(FindBound(c.state), StallBound(c.state));
       c.bound = value + discount * (c.reward + kGamma * below);
     }
     std::stable_sort(children.begin(), children.end(),
@@ -245,7 +250,8 @@ ClairvoyantResult ClairvoyantValue(const ObjectSearchModel& model, const SearchS
     if (!search.complete || !search.depth_cut) break;
   }
   search.best.exact = search.complete && !search.depth_cut;
-  search.best.upper = search.best.exact ? search.best.value : std::max(search.best.value, search.upper);
+  search.best.upper =
+      search.best.exact ? search.best.value : std::max(search.best.value, search.upper);
   return search.best;
 }
 

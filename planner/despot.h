@@ -71,11 +71,11 @@ struct StepResult {
 };
 
 struct DespotOptions {
-  int num_scenarios = 500;  // K
-  int max_depth = 90;       // D, the planning horizon
-  double discount = 0.95;   // gamma
-  double xi = 0.95;         // target gap ratio of the WEU
-  double lambda = 0.01;     // regularisation: cost per policy node
+  int num_scenarios = 500;     // K
+  int max_depth = 90;          // D, the planning horizon
+  double discount = 0.95;      // gamma
+  double xi = 0.95;            // target gap ratio of the WEU
+  double lambda = 0.01;        // regularisation: cost per policy node
   int max_rollout_steps = 20;  // default-policy simulation length
   // Fixed number of trials per search (reproducible); when absent, the
   // search runs until time_per_step has passed on the steady clock.
@@ -93,10 +93,10 @@ struct DespotOptions {
 
 // Why a search stopped. Every status comes with a usable action.
 enum class SearchStatus {
-  kBudgetSpent,   // the trials or the time ran out
-  kConverged,     // the root's gap closed
-  kMemoryFull,    // a node or particle pool filled; the tree so far is used
-  kNoActions,     // the model offered no action to expand at the root
+  kBudgetSpent,  // the trials or the time ran out
+  kConverged,    // the root's gap closed
+  kMemoryFull,   // a node or particle pool filled; the tree so far is used
+  kNoActions,    // the model offered no action to expand at the root
 };
 const char* SearchStatusName(SearchStatus status);
 
@@ -157,7 +157,9 @@ class ScenarioWords {
       : keys_(keys), scenarios_(scenarios), index_(index), depth_(depth) {}
   std::uint64_t Word(int k, int t) const { return WordOf(Key(k), t); }
   std::uint64_t Key(int k) const { return keys_[scenarios_[index_ ? index_[k] : k]]; }
-  std::uint64_t WordOf(std::uint64_t key, int t) const { return internal::StreamWord(key, depth_ + t); }
+  std::uint64_t WordOf(std::uint64_t key, int t) const {
+    return internal::StreamWord(key, depth_ + t);
+  }
 
  private:
   const std::uint64_t* keys_;
@@ -180,10 +182,10 @@ struct HasDefaultPolicyValue<
 template <class Model, class = void>
 struct HasDepthActions : std::false_type {};
 template <class Model>
-struct HasDepthActions<
-    Model, std::void_t<decltype(std::declval<const Model&>().Actions(
-               std::declval<const ParticleView<typename Model::State>&>(), 0,
-               std::declval<std::vector<typename Model::Action>*>()))>> : std::true_type {};
+struct HasDepthActions<Model, std::void_t<decltype(std::declval<const Model&>().Actions(
+                                  std::declval<const ParticleView<typename Model::State>&>(), 0,
+                                  std::declval<std::vector<typename Model::Action>*>()))>>
+    : std::true_type {};
 }  // namespace internal
 
 template <class Model>
@@ -298,9 +300,9 @@ class Despot {
     } else {
       result.status = SearchStatus::kBudgetSpent;
     }
-    result.elapsed_ms = std::chrono::duration<double, std::milli>(
-                            std::chrono::steady_clock::now() - started)
-                            .count();
+    result.elapsed_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
+            .count();
     return result;
   }
 
@@ -319,7 +321,7 @@ class Despot {
     int num_q = 0;
     bool expanded = false;
     std::uint64_t observation = 0;  // the edge from the parent action node
-    double lower = 0.0;  // bounds on gamma^depth * (1/K) * sum of values
+    double lower = 0.0;             // bounds on gamma^depth * (1/K) * sum of values
     double upper = 0.0;
     double default_value = 0.0;  // the default policy's (weighted) value
     Action default_action{};
@@ -353,7 +355,8 @@ class Despot {
   }
 
   double Discount(int depth) const {
-    return depth < static_cast<int>(discount_.size()) ? discount_[depth] : std::pow(options_.discount, depth);
+    return depth < static_cast<int>(discount_.size()) ? discount_[depth]
+                                                      : std::pow(options_.discount, depth);
   }
   double Gap(int v) const { return vnodes_[v].upper - vnodes_[v].lower; }
   double Weu(int v) const {
@@ -415,10 +418,10 @@ class Despot {
       }
       return total;
     }
-    const Action action =
-        first_action ? *first_action
-                     : model_.DefaultAction(ParticleView<State>(scratch_states_.data(),
-                                                                &scratch_index_[begin], end - begin));
+    const Action action = first_action
+                              ? *first_action
+                              : model_.DefaultAction(ParticleView<State>(
+                                    scratch_states_.data(), &scratch_index_[begin], end - begin));
     double total = 0.0;
     int kept = begin;
     for (int p = begin; p < end; ++p) {
@@ -592,15 +595,16 @@ class Despot {
         const Action action = q.action;
         for (int p = 0; p < n; ++p) {
           to[p] = from[p];
-          const StepResult r = model_.Step(to[p], internal::StreamWord(keys_of[scenario[p]], depth), action);
+          const StepResult r =
+              model_.Step(to[p], internal::StreamWord(keys_of[scenario[p]], depth), action);
           reward_sum += r.reward;
           obs[p] = r.observation;
           if (!r.terminal) keys[survivors++] = p;
         }
       }
       // The node's particles are in scenario order; grouping keeps it.
-      const bool one_group =
-          GroupByObservation(scratch_keys_.data(), survivors, [this](int p) { return step_obs_[p]; });
+      const bool one_group = GroupByObservation(scratch_keys_.data(), survivors,
+                                                [this](int p) { return step_obs_[p]; });
       q.first_child = num_vnodes_;
       int g = 0;
       while (g < survivors) {
@@ -732,7 +736,7 @@ class Despot {
 
   const Model& model_;
   DespotOptions options_;
-  int stream_length_ = 0;  // the deepest a rollout goes, plus two
+  int stream_length_ = 0;                   // the deepest a rollout goes, plus two
   std::vector<std::uint64_t> stream_keys_;  // per scenario
   std::vector<VNode> vnodes_;
   std::vector<QNode> qnodes_;

@@ -42,7 +42,8 @@ void Fuse(const ObjectSearchModel& model, const SearchState& world, const StepOb
     record->view_keys.push_back(model.ViewKeyOf(world, o));
     record->cells.push_back(t.present ? model.ObservationCell(world, o, t.type) : -1);
     std::vector<double> p(model.catalog().size());
-    for (int type = 0; type < static_cast<int>(p.size()); ++type) p[type] = belief->Probability(o, type);
+    for (int type = 0; type < static_cast<int>(p.size()); ++type)
+      p[type] = belief->Probability(o, type);
     record->posterior.push_back(std::move(p));
   }
 }
@@ -57,8 +58,9 @@ void CountSearch(const SearchPolicy& policy, EpisodeResult* result, TraceStep* r
 
 }  // namespace
 
-EpisodeResult RunEpisode(const ObjectSearchModel& model, const SearchState& truth, SearchPolicy& policy,
-                         ObservationSource& source, std::uint64_t seed, const EpisodeOptions& options) {
+EpisodeResult RunEpisode(const ObjectSearchModel& model, const SearchState& truth,
+                         SearchPolicy& policy, ObservationSource& source, std::uint64_t seed,
+                         const EpisodeOptions& options) {
   EpisodeResult result;
   std::mt19937_64 rng(seed);
   SearchState world = truth;
@@ -92,7 +94,8 @@ EpisodeResult RunEpisode(const ObjectSearchModel& model, const SearchState& trut
     const auto started = std::chrono::steady_clock::now();
     const SearchAction action = policy.Act(belief, view, step);
     const double ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
+            .count();
     TraceStep record;
     CountSearch(policy, &result, &record);
     if (options.record_trace) {
@@ -124,8 +127,8 @@ EpisodeResult RunEpisode(const ObjectSearchModel& model, const SearchState& trut
   }
 }
 
-EpisodeResult RunEpisode(const ObjectSearchModel& model, const SearchState& truth, SearchPolicy& policy,
-                         std::uint64_t seed, const EpisodeOptions& options) {
+EpisodeResult RunEpisode(const ObjectSearchModel& model, const SearchState& truth,
+                         SearchPolicy& policy, std::uint64_t seed, const EpisodeOptions& options) {
   TableObservationSource source;
   return RunEpisode(model, truth, policy, source, seed, options);
 }

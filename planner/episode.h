@@ -27,10 +27,10 @@ struct EpisodeOptions {
 
 // What one look did, for traces (issue 13 item 5): per tracked object.
 struct LookRecord {
-  std::vector<int> readings;            // as the source gave them (a table type, kNotSeen, kNoReading)
-  std::vector<ViewKey> view_keys;       // ObjectSearchModel::ViewKeyOf (0: off the shelf)
-  std::vector<int> cells;               // ObservationCell at the object's true type (-1: off the shelf)
-  std::vector<LookOutcome> outcomes;    // what the belief did with each reading
+  std::vector<int> readings;       // as the source gave them (a table type, kNotSeen, kNoReading)
+  std::vector<ViewKey> view_keys;  // ObjectSearchModel::ViewKeyOf (0: off the shelf)
+  std::vector<int> cells;          // ObservationCell at the object's true type (-1: off the shelf)
+  std::vector<LookOutcome> outcomes;           // what the belief did with each reading
   std::vector<std::vector<double>> p_type;     // the source's classifier distribution (empty: none)
   std::vector<std::vector<double>> posterior;  // P(catalog type) per object after the fusion
 };
@@ -42,11 +42,11 @@ struct TraceStep {
   double planning_ms = 0.0;
   // The policy's search status ("" for a policy without a search).
   std::string search_status;
-  SearchState world_before;            // the true state when acting
+  SearchState world_before;             // the true state when acting
   std::vector<double> p_target_before;  // per object, when acting
-  std::vector<int> observed_types;  // the readings after the action (empty after the last)
-  std::vector<double> p_target;     // per object, after the update
-  LookRecord look;                  // the look after the action (empty after the last)
+  std::vector<int> observed_types;      // the readings after the action (empty after the last)
+  std::vector<double> p_target;         // per object, after the update
+  LookRecord look;                      // the look after the action (empty after the last)
 };
 
 // Steps per SearchStatus, indexed by its value.
@@ -58,7 +58,7 @@ struct EpisodeResult {
   bool step_cap_hit = false;
   bool ended_by_source = false;  // StepObservation::end_episode
   int steps = 0;
-  double planning_ms = 0.0;  // total over the steps
+  double planning_ms = 0.0;   // total over the steps
   int memory_full_steps = 0;  // steps whose search filled a node pool
   SearchStatusCounts search_status_steps{};
   // The source's counts, summed over the looks, in the order first seen.
@@ -71,11 +71,13 @@ struct EpisodeResult {
 };
 
 // @pre truth is a valid state of the model (FromScene).
-EpisodeResult RunEpisode(const ObjectSearchModel& model, const SearchState& truth, SearchPolicy& policy,
-                         ObservationSource& source, std::uint64_t seed, const EpisodeOptions& options = {});
+EpisodeResult RunEpisode(const ObjectSearchModel& model, const SearchState& truth,
+                         SearchPolicy& policy, ObservationSource& source, std::uint64_t seed,
+                         const EpisodeOptions& options = {});
 
 // With observations sampled from the model's table (TableObservationSource).
-EpisodeResult RunEpisode(const ObjectSearchModel& model, const SearchState& truth, SearchPolicy& policy,
-                         std::uint64_t seed, const EpisodeOptions& options = {});
+EpisodeResult RunEpisode(const ObjectSearchModel& model, const SearchState& truth,
+                         SearchPolicy& policy, std::uint64_t seed,
+                         const EpisodeOptions& options = {});
 
 }  // namespace actsee::planner

@@ -68,12 +68,13 @@ Assignment SolveAssignment(const std::vector<std::vector<double>>& costs) {
 
 std::vector<int> AssociateByDistance(const std::vector<std::pair<double, double>>& tracked,
                                      const std::vector<std::pair<double, double>>& clusters) {
-  ACTSEE_DEMAND(tracked.size() == clusters.size(), "association: as many clusters as tracked objects are needed");
+  ACTSEE_DEMAND(tracked.size() == clusters.size(),
+                "association: as many clusters as tracked objects are needed");
   std::vector<std::vector<double>> costs(tracked.size(), std::vector<double>(clusters.size()));
   for (std::size_t r = 0; r < tracked.size(); ++r) {
     for (std::size_t c = 0; c < clusters.size(); ++c) {
-      costs[r][c] = std::hypot(tracked[r].first - clusters[c].first,
-                               tracked[r].second - clusters[c].second);
+      costs[r][c] =
+          std::hypot(tracked[r].first - clusters[c].first, tracked[r].second - clusters[c].second);
     }
   }
   return SolveAssignment(costs).column_of_row;

@@ -29,16 +29,16 @@ constexpr std::size_t kArenaMoves = std::size_t{1} << 18;
 // the object's shape class and pose and its hidden profile on the back plane, the union of
 // the rectangles in front of it clipped to its own as maximal spans of one
 // height (each edge and height in 1e-4 cm), folded to 16 bits, 0 moved to 1.
-ViewKey ObjectViewKey(const SearchState& s, const RectArray& rects, const std::vector<int>& shape_class, int o) {
+ViewKey ObjectViewKey(const SearchState& s, const RectArray& rects,
+                      const std::vector<int>& shape_class, int o) {
   const auto quantum = [](double cm) { return static_cast<std::uint64_t>(std::llround(cm * 1e4)); };
   {
     const TrackedObject& t = s.objects[o];
     if (!t.present) return 0;
-    std::uint64_t h = internal::SplitMix64(static_cast<std::uint64_t>(t.i & 15) |
-                                           (static_cast<std::uint64_t>(t.j & 31) << 4) |
-                                           (static_cast<std::uint64_t>(t.k & 15) << 9) |
-                                           (static_cast<std::uint64_t>(shape_class[t.type]) << 13) |
-                                           (std::uint64_t{1} << 20));
+    std::uint64_t h = internal::SplitMix64(
+        static_cast<std::uint64_t>(t.i & 15) | (static_cast<std::uint64_t>(t.j & 31) << 4) |
+        (static_cast<std::uint64_t>(t.k & 15) << 9) |
+        (static_cast<std::uint64_t>(shape_class[t.type]) << 13) | (std::uint64_t{1} << 20));
     const core::BackPlaneRect& self = rects[o];
     double edges[2 * core::kMaxObjects + 2];
     int num_edges = 0;
@@ -68,7 +68,8 @@ ViewKey ObjectViewKey(const SearchState& s, const RectArray& rects, const std::v
       double tallest = 0.0;
       for (unsigned bits = hiding; bits != 0; bits &= bits - 1) {
         const core::BackPlaneRect& r = rects[__builtin_ctz(bits)];
-        if (r.y_min_cm <= mid && mid <= r.y_max_cm) tallest = std::max(tallest, std::min(r.height_cm, self.height_cm));
+        if (r.y_min_cm <= mid && mid <= r.y_max_cm)
+          tallest = std::max(tallest, std::min(r.height_cm, self.height_cm));
       }
       if (!open || tallest != span_height) {
         close(lo);
@@ -83,8 +84,8 @@ ViewKey ObjectViewKey(const SearchState& s, const RectArray& rects, const std::v
   }
 }
 
-void ComputeViewKeys(const SearchState& s, const RectArray& rects, const std::vector<int>& shape_class,
-                     ViewKey* keys) {
+void ComputeViewKeys(const SearchState& s, const RectArray& rects,
+                     const std::vector<int>& shape_class, ViewKey* keys) {
   for (int o = 0; o < s.num_objects; ++o) keys[o] = ObjectViewKey(s, rects, shape_class, o);
 }
 
@@ -107,37 +108,49 @@ std::string ActionName(const SearchAction& a) {
     case ActionKind::kMoveInside:
       return "MOVE_INSIDE(" + std::to_string(a.object) + ", " + std::to_string(a.i) + ", " +
              std::to_string(a.j) + ")";
-    case ActionKind::kMoveOutside: return "MOVE_OUTSIDE(" + std::to_string(a.object) + ")";
-    case ActionKind::kDeclareFind: return "DECLARE_FIND(" + std::to_string(a.object) + ")";
-    case ActionKind::kDeclareNone: return "DECLARE_NONE";
+    case ActionKind::kMoveOutside:
+      return "MOVE_OUTSIDE(" + std::to_string(a.object) + ")";
+    case ActionKind::kDeclareFind:
+      return "DECLARE_FIND(" + std::to_string(a.object) + ")";
+    case ActionKind::kDeclareNone:
+      return "DECLARE_NONE";
   }
   return "?";
 }
 
 const char* MoveVerdictName(MoveVerdict verdict) {
   switch (verdict) {
-    case MoveVerdict::kValid: return "valid";
-    case MoveVerdict::kNotMovable: return "not_movable";
-    case MoveVerdict::kCollision: return "collision";
-    case MoveVerdict::kSelfOccluded: return "self_occluded";
-    case MoveVerdict::kSamePlace: return "same_place";
-    case MoveVerdict::kAlongXOnly: return "along_x_only";
-    case MoveVerdict::kNoSuchObject: return "no_such_object";
+    case MoveVerdict::kValid:
+      return "valid";
+    case MoveVerdict::kNotMovable:
+      return "not_movable";
+    case MoveVerdict::kCollision:
+      return "collision";
+    case MoveVerdict::kSelfOccluded:
+      return "self_occluded";
+    case MoveVerdict::kSamePlace:
+      return "same_place";
+    case MoveVerdict::kAlongXOnly:
+      return "along_x_only";
+    case MoveVerdict::kNoSuchObject:
+      return "no_such_object";
   }
   return "?";
 }
 
-ObjectSearchModel::ObjectSearchModel(core::Catalog catalog, core::Shelf shelf, ObservationTable table,
-                                     int target_type, ObjectSearchOptions options)
+ObjectSearchModel::ObjectSearchModel(core::Catalog catalog, core::Shelf shelf,
+                                     ObservationTable table, int target_type,
+                                     ObjectSearchOptions options)
     : catalog_(std::move(catalog)),
       shelf_(shelf),
       table_(std::move(table)),
       target_type_(target_type),
       options_(options) {
   if (options_.max_expanded_moves < 0 || options_.max_expanded_moves_below_root < 0) {
-    throw InputError("planner options: max_expanded_moves and max_expanded_moves_below_root must be >= 0, got " +
-                     std::to_string(options_.max_expanded_moves) + " and " +
-                     std::to_string(options_.max_expanded_moves_below_root));
+    throw InputError(
+        "planner options: max_expanded_moves and max_expanded_moves_below_root must be >= 0, got " +
+        std::to_string(options_.max_expanded_moves) + " and " +
+        std::to_string(options_.max_expanded_moves_below_root));
   }
   if (table_.theta_levels() != shelf_.theta_levels) {
     throw InputError("observation table: " + std::to_string(table_.theta_levels()) +
@@ -150,12 +163,14 @@ ObjectSearchModel::ObjectSearchModel(core::Catalog catalog, core::Shelf shelf, O
   }
   if (shelf_.cells_x > 16 || shelf_.cells_y > 32 || shelf_.theta_levels > 16) {
     // KeyOf packs a cell into 4 + 5 bits and an orientation into 4.
-    throw InputError("shelf: the planner handles at most 16 x 32 cells and 16 orientation levels, got " +
-                     std::to_string(shelf_.cells_x) + " x " + std::to_string(shelf_.cells_y) + " and " +
-                     std::to_string(shelf_.theta_levels));
+    throw InputError(
+        "shelf: the planner handles at most 16 x 32 cells and 16 orientation levels, got " +
+        std::to_string(shelf_.cells_x) + " x " + std::to_string(shelf_.cells_y) + " and " +
+        std::to_string(shelf_.theta_levels));
   }
   if (target_type_ < 0 || target_type_ >= catalog_.size()) {
-    throw InputError("target type index " + std::to_string(target_type_) + " is not in the catalog");
+    throw InputError("target type index " + std::to_string(target_type_) +
+                     " is not in the catalog");
   }
   const int n = catalog_.size();
   table_type_.assign(n, -1);
@@ -189,7 +204,8 @@ ObjectSearchModel::ObjectSearchModel(core::Catalog catalog, core::Shelf shelf, O
   }
   for (const std::vector<int>& types : class_types_) {
     bool regions = false;
-    for (int t : types) regions = regions || table_.scheme(table_type_[t]) == core::CellScheme::kRegions;
+    for (int t : types)
+      regions = regions || table_.scheme(table_type_[t]) == core::CellScheme::kRegions;
     class_has_regions_.push_back(regions);
   }
   if (class_types_.size() > 64) {  // KeyOf packs a class into 6 bits
@@ -231,18 +247,21 @@ ObjectSearchModel::ObjectSearchModel(core::Catalog catalog, core::Shelf shelf, O
   collision_maps_.resize(static_cast<std::size_t>(num_shapes_) * num_shapes_);
   blocked_.resize(mask_words_);
   for (int along_x = 0; along_x < 2; ++along_x) {
-    cheapest_move_[along_x].assign(num_shapes_, std::vector<double>(cells, -core::kRewardMoveOutside));
+    cheapest_move_[along_x].assign(num_shapes_,
+                                   std::vector<double>(cells, -core::kRewardMoveOutside));
     cheapest_of_shape_[along_x].assign(num_shapes_, -core::kRewardMoveOutside);
     for (int shape = 0; shape < num_shapes_; ++shape) {
       const std::vector<std::uint8_t>& fits = inside_[shape];
       for (int i = 0; i < shelf_.cells_x; ++i) {
         for (int j = 0; j < shelf_.cells_y; ++j) {
-          double& c = cheapest_move_[along_x][shape][static_cast<std::size_t>(i) * shelf_.cells_y + j];
+          double& c =
+              cheapest_move_[along_x][shape][static_cast<std::size_t>(i) * shelf_.cells_y + j];
           for (int i2 = 0; i2 < shelf_.cells_x; ++i2) {
             for (int j2 = 0; j2 < shelf_.cells_y; ++j2) {
               if ((i2 == i && j2 == j) || (!along_x && j2 == j)) continue;
               if (!fits[static_cast<std::size_t>(i2) * shelf_.cells_y + j2]) continue;
-              c = std::min<double>(c, core::MoveInsideCostCells({i, j, 0}, {i2, j2, 0}, shelf_.cells_x));
+              c = std::min<double>(
+                  c, core::MoveInsideCostCells({i, j, 0}, {i2, j2, 0}, shelf_.cells_x));
             }
           }
           if (fits[static_cast<std::size_t>(i) * shelf_.cells_y + j]) {
@@ -296,7 +315,8 @@ void ObjectSearchModel::FillRects(const SearchState& s, RectArray* rects) const 
       r = {-1e9, 0.0, 0.0, 0.0};
       continue;
     }
-    const double half = 0.5 * extent_y_[static_cast<std::size_t>(t.type) * shelf_.theta_levels + t.k];
+    const double half =
+        0.5 * extent_y_[static_cast<std::size_t>(t.type) * shelf_.theta_levels + t.k];
     const double y = shelf_.CellCentreYCm(t.j);
     r = {shelf_.CellCentreXCm(t.i), y - half, y + half, catalog_.type(t.type).height_cm};
   }
@@ -342,14 +362,19 @@ bool ObjectSearchModel::HasTarget(const SearchState& s) const {
 }
 
 bool ObjectSearchModel::PairCollides(int shape_a, int shape_b, int di, int dj) const {
-  std::vector<std::int8_t>& table = pair_collides_[static_cast<std::size_t>(shape_a) * num_shapes_ + shape_b];
+  std::vector<std::int8_t>& table =
+      pair_collides_[static_cast<std::size_t>(shape_a) * num_shapes_ + shape_b];
   const int span_y = 2 * shelf_.cells_y - 1;
   if (table.empty()) table.assign(static_cast<std::size_t>(2 * shelf_.cells_x - 1) * span_y, -1);
-  std::int8_t& entry = table[static_cast<std::size_t>(di + shelf_.cells_x - 1) * span_y + dj + shelf_.cells_y - 1];
+  std::int8_t& entry =
+      table[static_cast<std::size_t>(di + shelf_.cells_x - 1) * span_y + dj + shelf_.cells_y - 1];
   if (entry < 0) {
     const int ta = shape_a / shelf_.theta_levels, ka = shape_a % shelf_.theta_levels;
     const int tb = shape_b / shelf_.theta_levels, kb = shape_b % shelf_.theta_levels;
-    entry = core::Collide(FootprintAt(ta, 0, 0, ka), FootprintAt(tb, di, dj, kb), options_.margin_cm) ? 1 : 0;
+    entry =
+        core::Collide(FootprintAt(ta, 0, 0, ka), FootprintAt(tb, di, dj, kb), options_.margin_cm)
+            ? 1
+            : 0;
   }
   return entry == 1;
 }
@@ -368,7 +393,8 @@ bool ObjectSearchModel::Collides(const SearchState& s, int object, int i, int j)
 }
 
 const std::uint64_t* ObjectSearchModel::CollisionMap(int shape_a, int shape_b, int cell_b) const {
-  std::vector<std::uint64_t>& maps = collision_maps_[static_cast<std::size_t>(shape_a) * num_shapes_ + shape_b];
+  std::vector<std::uint64_t>& maps =
+      collision_maps_[static_cast<std::size_t>(shape_a) * num_shapes_ + shape_b];
   const int cells = shelf_.cells_x * shelf_.cells_y;
   const std::size_t stride = static_cast<std::size_t>(mask_words_) + 1;
   if (maps.empty()) maps.assign(cells * stride, 0);
@@ -399,7 +425,8 @@ MoveVerdict ObjectSearchModel::ClassifyMove(const SearchState& s, int object, in
   moved.objects[object].j = static_cast<std::int8_t>(j);
   RectArray rects;
   FillRects(moved, &rects);
-  if (!core::IsMovable(RatioOf(rects, moved.num_objects, object))) return MoveVerdict::kSelfOccluded;
+  if (!core::IsMovable(RatioOf(rects, moved.num_objects, object)))
+    return MoveVerdict::kSelfOccluded;
   return MoveVerdict::kValid;
 }
 
@@ -456,7 +483,8 @@ void ObjectSearchModel::ComputeFeasibleMoves(const SearchState& s, const double*
     after[o] = {-1e9, 0.0, 0.0, 0.0};
     double without[core::kMaxObjects] = {};
     for (int q = 0; q < n; ++q) without[q] = q == o ? 0.0 : RatioOf(after, n, q);
-    const double half_y = 0.5 * extent_y_[static_cast<std::size_t>(m.type) * shelf_.theta_levels + m.k];
+    const double half_y =
+        0.5 * extent_y_[static_cast<std::size_t>(m.type) * shelf_.theta_levels + m.k];
     // Kind 2 for every cell at once: the cells where o leaves the shelf or
     // meets another object (Collides, as bitmaps).
     const int shape = ShapeIndex(m.type, m.k);
@@ -464,7 +492,8 @@ void ObjectSearchModel::ComputeFeasibleMoves(const SearchState& s, const double*
     for (int q = 0; q < n; ++q) {
       const TrackedObject& t = s.objects[q];
       if (q == o || !t.present) continue;
-      const std::uint64_t* map = CollisionMap(shape, ShapeIndex(t.type, t.k), t.i * shelf_.cells_y + t.j);
+      const std::uint64_t* map =
+          CollisionMap(shape, ShapeIndex(t.type, t.k), t.i * shelf_.cells_y + t.j);
       for (int w = 0; w < mask_words_; ++w) blocked_[w] |= map[w];
     }
     after[o].height_cm = rects[o].height_cm;
@@ -482,7 +511,8 @@ void ObjectSearchModel::ComputeFeasibleMoves(const SearchState& s, const double*
       const double lo = y - half_y, hi = y + half_y;
       std::uint32_t bits = 0;
       for (int q = 0; q < n; ++q) {
-        if (std::min(rects[q].y_max_cm, hi) - std::max(rects[q].y_min_cm, lo) > core::kGeometryTolerance) {
+        if (std::min(rects[q].y_max_cm, hi) - std::max(rects[q].y_min_cm, lo) >
+            core::kGeometryTolerance) {
           bits |= 1u << q;
         }
       }
@@ -513,7 +543,8 @@ void ObjectSearchModel::ComputeFeasibleMoves(const SearchState& s, const double*
         e.views = static_cast<std::uint8_t>((1u << o) | occludes | hides_now);
         for (std::uint32_t bits = hides_now | occludes; bits != 0; bits &= bits - 1) {
           const int q = __builtin_ctz(bits);
-          e.reduction[q] = static_cast<float>(before[q] - ((hides_now >> q) & 1u ? RatioOf(after, n, q) : without[q]));
+          e.reduction[q] = static_cast<float>(
+              before[q] - ((hides_now >> q) & 1u ? RatioOf(after, n, q) : without[q]));
           if (e.reduction[q] != 0.0f) e.changes |= static_cast<std::uint8_t>(1u << q);
         }
         RecordNextViews(s, &e);
@@ -546,14 +577,17 @@ ObjectSearchModel::CacheEntry& ObjectSearchModel::Entry(const SearchState& s) co
     for (int o = 0; o < s.num_objects; ++o) {
       const TrackedObject& t = s.objects[o];
       entry.ratios[o] = RatioOf(rects, s.num_objects, o);
-      entry.levels[o] = static_cast<std::int8_t>(core::LevelOf(entry.ratios[o], table_.whole_levels()));
+      entry.levels[o] =
+          static_cast<std::int8_t>(core::LevelOf(entry.ratios[o], table_.whole_levels()));
       entry.region_cells[o] = 0;
       if (!t.present || !class_has_regions_[shape_class_[t.type]]) continue;
       core::RegionOcclusion occlusion;
-      const auto regions = core::RegionRects(
-          catalog_.type(t.type), Eigen::Vector2d(shelf_.CellCentreXCm(t.i), shelf_.CellCentreYCm(t.j)),
-          shelf_.ThetaRad(t.k));
-      for (int h = 0; h < 2; ++h) occlusion.region[h] = core::RegionOcclusionRatio(all, o, regions, h);
+      const auto regions =
+          core::RegionRects(catalog_.type(t.type),
+                            Eigen::Vector2d(shelf_.CellCentreXCm(t.i), shelf_.CellCentreYCm(t.j)),
+                            shelf_.ThetaRad(t.k));
+      for (int h = 0; h < 2; ++h)
+        occlusion.region[h] = core::RegionOcclusionRatio(all, o, regions, h);
       entry.region_cells[o] = static_cast<std::int8_t>(core::ObservationCell(
           core::CellScheme::kRegions, occlusion, table_.whole_levels(), table_.region_levels()));
     }
@@ -571,8 +605,10 @@ MoveList ObjectSearchModel::FeasibleMoves(const SearchState& s) const {
   }
   ComputeFeasibleMoves(s, Entry(s).ratios.data(), &moves_scratch_);
   const std::uint64_t count = moves_scratch_.size();
-  if (moves_written_ % ring + count > ring) moves_written_ += ring - moves_written_ % ring;  // no wrap inside a list
-  std::copy(moves_scratch_.begin(), moves_scratch_.end(), move_arena_.begin() + moves_written_ % ring);
+  if (moves_written_ % ring + count > ring)
+    moves_written_ += ring - moves_written_ % ring;  // no wrap inside a list
+  std::copy(moves_scratch_.begin(), moves_scratch_.end(),
+            move_arena_.begin() + moves_written_ % ring);
   entry = {true, key, moves_written_, static_cast<int>(count)};
   moves_written_ += count;
   return MoveList(&move_arena_[entry.start % ring], entry.count);
@@ -597,7 +633,8 @@ double ObjectSearchModel::Utility(const MoveEffect& move, const double* p_target
     ort += p_target[q] * move.reduction[q];
     oro += (1.0 - p_target[q]) * move.reduction[q];
   }
-  for (unsigned bits = move.occludes; bits != 0; bits &= bits - 1) ob += p_target[__builtin_ctz(bits)];
+  for (unsigned bits = move.occludes; bits != 0; bits &= bits - 1)
+    ob += p_target[__builtin_ctz(bits)];
   const UtilityWeights& w = options_.weights;
   return w.w1_target_reduction * ort + w.w2_other_reduction * oro + w.w3_occluder_bonus * ob +
          w.w4_move_cost * move.reward;
@@ -682,10 +719,11 @@ int ObjectSearchModel::ObservationCell(const SearchState& s, int object, int typ
 
 int ObjectSearchModel::CellOf(const CacheEntry& e, int object, int type) const {
   return table_.scheme(table_type_[type]) == core::CellScheme::kRegions ? e.region_cells[object]
-                                                                         : e.levels[object];
+                                                                        : e.levels[object];
 }
 
-StepResult ObjectSearchModel::Step(SearchState& s, std::uint64_t random, const SearchAction& a) const {
+StepResult ObjectSearchModel::Step(SearchState& s, std::uint64_t random,
+                                   const SearchAction& a) const {
   StepResult r;
   const CacheEntry* next = nullptr;
   if (a.kind == ActionKind::kMoveInside || a.kind == ActionKind::kMoveOutside) {
@@ -709,8 +747,13 @@ StepResult ObjectSearchModel::Step(SearchState& s, std::uint64_t random, const S
       Apply(s, a, &r.reward);
       const TrackedObject& after = s.objects[std::clamp<int>(a.object, 0, core::kMaxObjects - 1)];
       next = &Entry(s);
-      memo = {true, key, a, r.reward,
-              before.i != after.i || before.j != after.j || before.present != after.present, next, next->key};
+      memo = {true,
+              key,
+              a,
+              r.reward,
+              before.i != after.i || before.j != after.j || before.present != after.present,
+              next,
+              next->key};
     }
   } else {
     r.terminal = Apply(s, a, &r.reward);
@@ -725,7 +768,8 @@ StepResult ObjectSearchModel::Step(SearchState& s, std::uint64_t random, const S
     if (t.present && s.views.Record(o, entry.views[o]) == LookVerdict::kFresh) {
       s.views.fresh |= static_cast<std::uint8_t>(1u << o);
       if (IsAmbiguous(t.type)) {
-        const double u = internal::UnitDouble(internal::SplitMix64(random + 0x632BE59BD9B4E019ULL * (o + 1)));
+        const double u =
+            internal::UnitDouble(internal::SplitMix64(random + 0x632BE59BD9B4E019ULL * (o + 1)));
         const int reading = table_.Sample(table_type_[t.type], t.k, CellOf(entry, o, t.type), u);
         code = static_cast<std::uint64_t>(reading == kNotSeen ? kNotSeenCode : reading);
       }
@@ -780,7 +824,8 @@ void ObjectSearchModel::ExpandedActions(const SearchState& s, const double* p_ta
   RankedActions(s, p_target, p_none, options_.max_expanded_moves, false, actions);
 }
 
-void ObjectSearchModel::ExpandedActionsBelowRoot(const SearchState& s, const double* p_target, double p_none,
+void ObjectSearchModel::ExpandedActionsBelowRoot(const SearchState& s, const double* p_target,
+                                                 double p_none,
                                                  std::vector<SearchAction>* actions) const {
   if (options_.max_expanded_moves > 0 || options_.max_expanded_moves_below_root == 0) {
     RankedActions(s, p_target, p_none, options_.max_expanded_moves, false, actions);
@@ -789,8 +834,9 @@ void ObjectSearchModel::ExpandedActionsBelowRoot(const SearchState& s, const dou
   }
 }
 
-void ObjectSearchModel::RankedActions(const SearchState& s, const double* p_target, double p_none, int max_moves,
-                                      bool worth_making_only, std::vector<SearchAction>* actions) const {
+void ObjectSearchModel::RankedActions(const SearchState& s, const double* p_target, double p_none,
+                                      int max_moves, bool worth_making_only,
+                                      std::vector<SearchAction>* actions) const {
   actions->clear();
   const MoveList moves = FeasibleMoves(s);
   ranking_.clear();
@@ -815,7 +861,8 @@ SearchAction ObjectSearchModel::GreedyAction(const SearchState& s, const double*
                                              double p_none) const {
   int best = -1;
   for (int o = 0; o < s.num_objects; ++o) {
-    if (s.objects[o].present && p_target[o] > 0.0 && (best < 0 || p_target[o] > p_target[best])) best = o;
+    if (s.objects[o].present && p_target[o] > 0.0 && (best < 0 || p_target[o] > p_target[best]))
+      best = o;
   }
   if (p_none >= options_.declare_probability) return DeclareNone();
   const bool best_movable = best >= 0 && IsMovable(s, best);
@@ -836,7 +883,8 @@ SearchAction ObjectSearchModel::GreedyAction(const SearchState& s, const double*
   return DeclareNone();
 }
 
-bool ObjectSearchModel::WorthMaking(const SearchState& s, const MoveEffect& move, const double* p_target) const {
+bool ObjectSearchModel::WorthMaking(const SearchState& s, const MoveEffect& move,
+                                    const double* p_target) const {
   for (unsigned bits = move.changes; bits != 0; bits &= bits - 1) {
     if (move.reduction[__builtin_ctz(bits)] > 0.0f) return true;
   }

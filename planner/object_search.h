@@ -160,9 +160,9 @@ struct ObjectSearchOptions {
 // probabilities is a dot product.
 struct MoveEffect {
   SearchAction action;
-  double reward = 0.0;  // the move's reward: -cells or -200
+  double reward = 0.0;                               // the move's reward: -cells or -200
   std::array<float, core::kMaxObjects> reduction{};  // ratio before - after
-  std::uint8_t occludes = 0;  // bit o: the moved object occludes o now
+  std::uint8_t occludes = 0;                         // bit o: the moved object occludes o now
   // Bit q: reduction[q] != 0. Utility sums over these only (the other
   // terms are exact zeros, so the sum is the same to the bit); set by
   // FeasibleMoves, and to be kept in step with reduction by anyone else.
@@ -224,8 +224,8 @@ class ObjectSearchModel {
   // shelf, it has more than kMaxTableTypes types (a reading is packed into
   // 4 bits, 0xE being "not seen" and 0xF "no reading"), or a catalog type
   // used as target is not in the table.
-  ObjectSearchModel(core::Catalog catalog, core::Shelf shelf, ObservationTable table, int target_type,
-                    ObjectSearchOptions options = {});
+  ObjectSearchModel(core::Catalog catalog, core::Shelf shelf, ObservationTable table,
+                    int target_type, ObjectSearchOptions options = {});
 
   const core::Catalog& catalog() const { return catalog_; }
   const core::Shelf& shelf() const { return shelf_; }
@@ -268,7 +268,8 @@ class ObjectSearchModel {
   // the second term covering plans that move forever (docs/planner.md).
   // `along_x` admits moves along x only (the unfiltered action space);
   // without `moving_forever` the bound covers plans that end by finding only.
-  double FindValueBound(const SearchState& s, bool along_x = false, bool moving_forever = true) const;
+  double FindValueBound(const SearchState& s, bool along_x = false,
+                        bool moving_forever = true) const;
   // The cheapest conceivable cost of object o's next move: MOVE_INSIDE to
   // any cell where its footprint fits in the empty shelf (another row, unless
   // along_x), or 200 (outside) when none is cheaper. Other objects ignored.
@@ -326,10 +327,12 @@ class ObjectSearchModel {
   // views.fresh says which objects could give a reading).
   double ObservationProbability(const SearchState& next, const SearchAction& a,
                                 std::uint64_t observation) const;
-  void Actions(const ParticleView<SearchState>& particles, std::vector<SearchAction>* actions) const;
+  void Actions(const ParticleView<SearchState>& particles,
+               std::vector<SearchAction>* actions) const;
   // The same at a node of the given depth (0: DESPOT's root):
   // max_expanded_moves_below_root applies below the root.
-  void Actions(const ParticleView<SearchState>& particles, int depth, std::vector<SearchAction>* actions) const;
+  void Actions(const ParticleView<SearchState>& particles, int depth,
+               std::vector<SearchAction>* actions) const;
   SearchAction DefaultAction(const ParticleView<SearchState>& particles) const;
   double ParticleLowerBound(const SearchState& s) const;
   double ParticleUpperBound(const SearchState& s) const;
@@ -380,8 +383,10 @@ class ObjectSearchModel {
   };
   GeometryKey KeyOf(const SearchState& s) const;
   // before: s's occlusion ratios (its cache entry's).
-  void ComputeFeasibleMoves(const SearchState& s, const double* before, std::vector<MoveEffect>* moves) const;
-  void FillRects(const SearchState& s, std::array<core::BackPlaneRect, core::kMaxObjects>* rects) const;
+  void ComputeFeasibleMoves(const SearchState& s, const double* before,
+                            std::vector<MoveEffect>* moves) const;
+  void FillRects(const SearchState& s,
+                 std::array<core::BackPlaneRect, core::kMaxObjects>* rects) const;
   void RecordNextViews(const SearchState& s, MoveEffect* move) const;
   void RankedActions(const SearchState& s, const double* p_target, double p_none, int max_moves,
                      bool worth_making_only, std::vector<SearchAction>* actions) const;
@@ -409,8 +414,8 @@ class ObjectSearchModel {
   ObjectSearchOptions options_;
   std::vector<int> shape_class_;
   std::vector<std::vector<int>> class_types_;
-  std::vector<int> table_type_;      // catalog index -> table index, -1 if absent
-  std::vector<int> catalog_of_table_;  // table index -> catalog index, -1 if absent
+  std::vector<int> table_type_;          // catalog index -> table index, -1 if absent
+  std::vector<int> catalog_of_table_;    // table index -> catalog index, -1 if absent
   std::vector<bool> class_has_regions_;  // shape class -> holds a type of kRegions cells
   // Footprints centred at the origin per (type, orientation), their y
   // extents and circumradii.

@@ -30,7 +30,8 @@ double ObjectSearchModel::OutOnlyValue(const SearchState& start) const {
     int target = -1;
     for (int o = 0; o < s.num_objects; ++o) {
       if (s.objects[o].present && s.objects[o].type == target_type_) {
-        if (core::IsMovable(RatioOf(rects, s.num_objects, o))) return value + discount * core::kRewardFindCorrect;
+        if (core::IsMovable(RatioOf(rects, s.num_objects, o)))
+          return value + discount * core::kRewardFindCorrect;
         if (target < 0) target = o;
       }
     }
@@ -70,7 +71,8 @@ ObjectSearchModel::BoundEntry& ObjectSearchModel::BoundEntryOf(const SearchState
     if (s.objects[o].present && s.objects[o].type == target_type_) mask |= 1u << o;
   }
   const GeometryKey key = KeyOf(s);
-  BoundEntry& entry = bound_cache_[key.Hash(mask) & (bound_cache_.size() - 1)];  // size a power of 2
+  BoundEntry& entry =
+      bound_cache_[key.Hash(mask) & (bound_cache_.size() - 1)];  // size a power of 2
   if (!entry.used || entry.mask != mask || !(entry.key == key)) {
     entry = BoundEntry{};
     entry.used = true;
@@ -119,7 +121,8 @@ double ObjectSearchModel::UncachedParticleLowerBound(const SearchState& s) const
   return best;
 }
 
-double ObjectSearchModel::FindValueBound(const SearchState& s, bool along_x, bool moving_forever) const {
+double ObjectSearchModel::FindValueBound(const SearchState& s, bool along_x,
+                                         bool moving_forever) const {
   if (!HasTarget(s)) return core::kRewardNoneCorrect;
   double bound = -std::numeric_limits<double>::infinity();
   for (int t = 0; t < s.num_objects; ++t) {
@@ -138,7 +141,8 @@ double ObjectSearchModel::FindValueBound(const SearchState& s, bool along_x, boo
     for (int q = 0; q < s.num_objects; ++q) {
       if (must & (1u << q)) costs[m++] = CheapestMoveCost(s.objects[q], along_x);
     }
-    for (int k = 1; k < m; ++k) {  // insertion sort (m <= 8; std::sort trips GCC 12's -Warray-bounds)
+    for (int k = 1; k < m;
+         ++k) {  // insertion sort (m <= 8; std::sort trips GCC 12's -Warray-bounds)
       for (int q = k; q > 0 && costs[q - 1] > costs[q]; --q) std::swap(costs[q - 1], costs[q]);
     }
     double value = 0.0, discount = 1.0;
@@ -155,7 +159,8 @@ double ObjectSearchModel::MovingForeverBound(const SearchState& s, bool along_x)
   double cheapest = -core::kRewardMoveOutside;
   for (int o = 0; o < s.num_objects; ++o) {
     const TrackedObject& t = s.objects[o];
-    if (t.present) cheapest = std::min(cheapest, cheapest_of_shape_[along_x ? 1 : 0][ShapeIndex(t.type, t.k)]);
+    if (t.present)
+      cheapest = std::min(cheapest, cheapest_of_shape_[along_x ? 1 : 0][ShapeIndex(t.type, t.k)]);
   }
   return -cheapest / (1.0 - core::kDiscount);
 }

@@ -8,7 +8,8 @@
 
 namespace actsee::planner {
 
-StepObservation TableObservationSource::Observe(const ObjectSearchModel& model, const SearchState& world, int,
+StepObservation TableObservationSource::Observe(const ObjectSearchModel& model,
+                                                const SearchState& world, int,
                                                 std::mt19937_64& rng) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::vector<double> u(world.num_objects);
@@ -24,7 +25,8 @@ StepObservation TableObservationSource::Observe(const ObjectSearchModel& model, 
   const core::Shelf& shelf = model.shelf();
   std::vector<std::pair<double, double>> tracked, clusters;
   for (int o : present) {
-    tracked.emplace_back(shelf.CellCentreXCm(world.objects[o].i), shelf.CellCentreYCm(world.objects[o].j));
+    tracked.emplace_back(shelf.CellCentreXCm(world.objects[o].i),
+                         shelf.CellCentreYCm(world.objects[o].j));
   }
   for (int c : order) clusters.push_back(tracked[c]);
   const std::vector<int> cluster_of = AssociateByDistance(tracked, clusters);
@@ -36,8 +38,8 @@ StepObservation TableObservationSource::Observe(const ObjectSearchModel& model, 
   return out;
 }
 
-StepObservation FixedObservationSource::Observe(const ObjectSearchModel&, const SearchState& world, int look,
-                                                std::mt19937_64&) {
+StepObservation FixedObservationSource::Observe(const ObjectSearchModel&, const SearchState& world,
+                                                int look, std::mt19937_64&) {
   StepObservation out;
   if (!looks_.empty()) out.readings = looks_[std::min<std::size_t>(look, looks_.size() - 1)];
   out.readings.resize(world.num_objects, kNoReading);

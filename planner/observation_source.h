@@ -40,8 +40,8 @@ class ObservationSource {
   // The readings of the true state `world`: the first look (look 0) and
   // one after each action (look k after step k - 1). Deterministic for the
   // state of `rng`, the episode's generator.
-  virtual StepObservation Observe(const ObjectSearchModel& model, const SearchState& world, int look,
-                                  std::mt19937_64& rng) = 0;
+  virtual StepObservation Observe(const ObjectSearchModel& model, const SearchState& world,
+                                  int look, std::mt19937_64& rng) = 0;
 };
 
 // Observations sampled from the model's table: one cluster per object on

@@ -64,9 +64,10 @@ void ObservationTable::SetRow(int t_true, int theta, int cell,
                               const std::vector<float>& probabilities) {
   const std::size_t row = RowIndex(t_true, theta, cell);
   if (static_cast<int>(probabilities.size()) != row_size()) {
-    throw InputError("observation table: a row needs one probability per type and one for "
-                     "'not seen' (" + std::to_string(row_size()) + "), got " +
-                     std::to_string(probabilities.size()));
+    throw InputError(
+        "observation table: a row needs one probability per type and one for "
+        "'not seen' (" +
+        std::to_string(row_size()) + "), got " + std::to_string(probabilities.size()));
   }
   double sum = 0.0;
   for (float p : probabilities) {

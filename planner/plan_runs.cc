@@ -13,19 +13,21 @@
 
 namespace actsee::planner {
 
-ObservationTable LoadTableArgument(const std::string& argument, const core::Catalog& catalog, int theta_levels) {
+ObservationTable LoadTableArgument(const std::string& argument, const core::Catalog& catalog,
+                                   int theta_levels) {
   if (argument == "builtin:synthetic") return MakeSyntheticTable(catalog, theta_levels);
   return ReadObservationTable(argument);
 }
 
-void CheckSceneFitsTable(const core::Scene& scene, const core::Catalog& catalog, const ObservationTable& table,
-                         const std::string& scenario_name, const std::string& table_name) {
+void CheckSceneFitsTable(const core::Scene& scene, const core::Catalog& catalog,
+                         const ObservationTable& table, const std::string& scenario_name,
+                         const std::string& table_name) {
   const auto& names = table.type_names();
   for (std::size_t o = 0; o < scene.objects.size(); ++o) {
     const std::string& name = catalog.type(scene.objects[o].type).name;
     if (std::find(names.begin(), names.end(), name) == names.end()) {
-      throw InputError(scenario_name + ": objects[" + std::to_string(o) + "].type " + name + " is not in the table " +
-                       table_name);
+      throw InputError(scenario_name + ": objects[" + std::to_string(o) + "].type " + name +
+                       " is not in the table " + table_name);
     }
   }
 }
@@ -46,10 +48,11 @@ std::string PlanText(const ClairvoyantResult& r) {
   return r.stalls ? plan + " (last two repeated forever)" : plan;
 }
 
-PlanRunsSummary RunPlanRuns(const core::Catalog& catalog, const core::Shelf& shelf, const core::Scene& scene,
-                            ObservationTable table, const RobotPlannerOptions& planner,
-                            const PlanRunsOptions& options, const std::string& scenario_name,
-                            const std::string& table_name, const EpisodeRunner& runner,
+PlanRunsSummary RunPlanRuns(const core::Catalog& catalog, const core::Shelf& shelf,
+                            const core::Scene& scene, ObservationTable table,
+                            const RobotPlannerOptions& planner, const PlanRunsOptions& options,
+                            const std::string& scenario_name, const std::string& table_name,
+                            const EpisodeRunner& runner,
                             const std::function<void(const ObjectSearchModel&)>& model_hook) {
   std::string why;
   if (!options.IsValid(&why)) throw InputError("plan options: " + why);
@@ -90,10 +93,12 @@ PlanRunsSummary RunPlanRuns(const core::Catalog& catalog, const core::Shelf& she
   for (const EpisodeResult& r : summary.episodes) mean += r.discounted_reward;
   mean /= summary.episodes.size();
   double var = 0.0;
-  for (const EpisodeResult& r : summary.episodes) var += (r.discounted_reward - mean) * (r.discounted_reward - mean);
+  for (const EpisodeResult& r : summary.episodes)
+    var += (r.discounted_reward - mean) * (r.discounted_reward - mean);
   summary.runs = options.runs;
   summary.mean_discounted_reward = mean;
-  summary.std_discounted_reward = summary.episodes.size() > 1 ? std::sqrt(var / (summary.episodes.size() - 1)) : 0.0;
+  summary.std_discounted_reward =
+      summary.episodes.size() > 1 ? std::sqrt(var / (summary.episodes.size() - 1)) : 0.0;
   summary.success_rate = static_cast<double>(successes) / options.runs;
   summary.mean_steps = static_cast<double>(steps) / options.runs;
   summary.mean_planning_ms_per_step = steps > 0 ? planning_ms / steps : 0.0;

@@ -22,12 +22,14 @@ namespace actsee::planner {
 // The table of a --table argument: "builtin:synthetic" builds
 // synthetic_table.h's table for the catalog in memory; anything else is a
 // path read by table_reader.h (whose messages name the file and the field).
-ObservationTable LoadTableArgument(const std::string& argument, const core::Catalog& catalog, int theta_levels);
+ObservationTable LoadTableArgument(const std::string& argument, const core::Catalog& catalog,
+                                   int theta_levels);
 
 // @throws InputError "<scenario>: objects[2].type pink_blue is not in the
 // table <table>" for the first object whose type the table lacks.
-void CheckSceneFitsTable(const core::Scene& scene, const core::Catalog& catalog, const ObservationTable& table,
-                         const std::string& scenario_name, const std::string& table_name);
+void CheckSceneFitsTable(const core::Scene& scene, const core::Catalog& catalog,
+                         const ObservationTable& table, const std::string& scenario_name,
+                         const std::string& table_name);
 
 struct PlanRunsOptions {
   int runs = 100;
@@ -47,27 +49,28 @@ struct PlanRunsSummary {
   int step_cap_hits = 0;
   int memory_full_steps = 0;  // steps whose DESPOT search filled a node pool
   bool is_despot = false;
-  DespotOptions despot;       // what DESPOT searched with (pools sized), when is_despot
-  ClairvoyantResult clairvoyant;             // filtered: the planners' own moves
+  DespotOptions despot;           // what DESPOT searched with (pools sized), when is_despot
+  ClairvoyantResult clairvoyant;  // filtered: the planners' own moves
   ClairvoyantResult clairvoyant_unfiltered;  // every move
   std::vector<EpisodeResult> episodes;       // per run, traces when record_trace
 };
 
 // Runs one episode with the policy: the table-sampled loop (RunEpisode) by
 // default; the command line passes its perception-in-the-loop runner.
-using EpisodeRunner = std::function<EpisodeResult(const ObjectSearchModel& model, const SearchState& truth,
-                                                  SearchPolicy& policy, int run, std::uint64_t seed,
-                                                  const EpisodeOptions& options)>;
+using EpisodeRunner = std::function<EpisodeResult(
+    const ObjectSearchModel& model, const SearchState& truth, SearchPolicy& policy, int run,
+    std::uint64_t seed, const EpisodeOptions& options)>;
 
 // Makes the planner of `planner` on a model of the scene and runs it.
 // `model_hook`, when given, sees the model before the runs (the command line
 // builds its perception runner on it).
 // @throws InputError for invalid options (naming the field) or a table that
 // does not fit the scene (CheckSceneFitsTable, ObjectSearchModel).
-PlanRunsSummary RunPlanRuns(const core::Catalog& catalog, const core::Shelf& shelf, const core::Scene& scene,
-                            ObservationTable table, const RobotPlannerOptions& planner,
-                            const PlanRunsOptions& options, const std::string& scenario_name,
-                            const std::string& table_name, const EpisodeRunner& runner = {},
+PlanRunsSummary RunPlanRuns(const core::Catalog& catalog, const core::Shelf& shelf,
+                            const core::Scene& scene, ObservationTable table,
+                            const RobotPlannerOptions& planner, const PlanRunsOptions& options,
+                            const std::string& scenario_name, const std::string& table_name,
+                            const EpisodeRunner& runner = {},
                             const std::function<void(const ObjectSearchModel&)>& model_hook = {});
 
 // "MOVE_INSIDE(1, 10, 5) DECLARE_FIND(0)"; a plan that moves forever ends

@@ -15,7 +15,8 @@ SearchAction GreedyPolicy::Act(const TypeBelief& belief, const SearchState& geom
 namespace {
 double OverlapArea(const core::BackPlaneRect& front, const core::BackPlaneRect& back) {
   if (!(front.x_cm > back.x_cm)) return 0.0;
-  const double w = std::min(front.y_max_cm, back.y_max_cm) - std::max(front.y_min_cm, back.y_min_cm);
+  const double w =
+      std::min(front.y_max_cm, back.y_max_cm) - std::max(front.y_min_cm, back.y_min_cm);
   const double h = std::min(front.height_cm, back.height_cm);
   return w > core::kGeometryTolerance && h > 0.0 ? w * h : 0.0;
 }
@@ -73,13 +74,15 @@ SearchAction OutOnlyPolicy::Act(const TypeBelief& belief, const SearchState& s, 
 
 int ObjectSearchNodePool(const DespotOptions& o) {
   constexpr long kPerTrial = 8000, kPerMs = 3000, kLeast = 100000, kMost = 20000000;
-  const long wanted = o.max_trials
-                          ? kPerTrial * *o.max_trials
-                          : kPerMs * std::chrono::duration_cast<std::chrono::milliseconds>(o.time_per_step).count();
+  const long wanted =
+      o.max_trials
+          ? kPerTrial * *o.max_trials
+          : kPerMs * std::chrono::duration_cast<std::chrono::milliseconds>(o.time_per_step).count();
   return static_cast<int>(std::clamp(wanted, kLeast, kMost));
 }
 
-DespotPolicy::DespotPolicy(const ObjectSearchModel& model, const DespotOptions& options, std::uint64_t seed)
+DespotPolicy::DespotPolicy(const ObjectSearchModel& model, const DespotOptions& options,
+                           std::uint64_t seed)
     : model_(model), despot_(model, options), seed_(seed) {}
 
 namespace {
@@ -91,7 +94,8 @@ bool IsDeclaration(const SearchAction& a) {
 SearchAction DespotPolicy::Act(const TypeBelief& belief, const SearchState& geometry, int step) {
   const std::uint64_t step_seed = internal::SplitMix64(seed_ ^ internal::SplitMix64(step + 1));
   std::mt19937_64 rng(step_seed);
-  std::vector<SearchState> particles = belief.Sample(geometry, despot_.options().num_scenarios, rng);
+  std::vector<SearchState> particles =
+      belief.Sample(geometry, despot_.options().num_scenarios, rng);
   last_ = despot_.Search(particles, internal::SplitMix64(step_seed));
   // The root's declarations end the episode, so their value under the
   // belief is known exactly; the K scenarios only estimate it, and with a
@@ -107,14 +111,16 @@ SearchAction DespotPolicy::Act(const TypeBelief& belief, const SearchState& geom
     // belief does not, the likeliest disagreeing state stands in for one
     // scenario and DESPOT plans again, so that its moves get values.
     const SearchAction& a = last_.action;
-    const double sure = a.kind == ActionKind::kDeclareFind ? core::kRewardFindCorrect : core::kRewardNoneCorrect;
+    const double sure =
+        a.kind == ActionKind::kDeclareFind ? core::kRewardFindCorrect : core::kRewardNoneCorrect;
     if (belief.DeclarationValue(geometry, a) < sure - 1e-12) {
       SearchState other = particles.back();
       const int target = model_.target_type();
       if (a.kind == ActionKind::kDeclareFind) {
         int best_type = -1;
         for (int t = 0; t < model_.catalog().size(); ++t) {
-          if (t != target && (best_type < 0 || belief.Probability(a.object, t) > belief.Probability(a.object, best_type))) {
+          if (t != target && (best_type < 0 || belief.Probability(a.object, t) >
+                                                   belief.Probability(a.object, best_type))) {
             best_type = t;
           }
         }
@@ -124,7 +130,9 @@ SearchAction DespotPolicy::Act(const TypeBelief& belief, const SearchState& geom
       } else {
         int best_object = -1;
         for (int o = 0; o < other.num_objects; ++o) {
-          if (other.objects[o].present && (best_object < 0 || belief.TargetProbability(o) > belief.TargetProbability(best_object))) {
+          if (other.objects[o].present &&
+              (best_object < 0 ||
+               belief.TargetProbability(o) > belief.TargetProbability(best_object))) {
             best_object = o;
           }
         }
@@ -140,8 +148,9 @@ SearchAction DespotPolicy::Act(const TypeBelief& belief, const SearchState& geom
   if (!roots.empty()) {
     double best = -std::numeric_limits<double>::infinity();
     for (const auto& q : roots) {
-      const double value =
-          IsDeclaration(q.action) ? belief.DeclarationValue(geometry, q.action) - despot_.options().lambda : q.lower;
+      const double value = IsDeclaration(q.action) ? belief.DeclarationValue(geometry, q.action) -
+                                                         despot_.options().lambda
+                                                   : q.lower;
       if (value > best) {
         best = value;
         last_.action = q.action;

@@ -22,8 +22,8 @@ DespotOptions DefaultDespotOptions() {
 
 bool PolicyOptions::IsValid(std::string* why) const {
   if (max_nodes < 0 || max_nodes > kMaxNodePool) {
-    *why = "max_nodes must be between 0 (from the budget) and " + std::to_string(kMaxNodePool) + ", got " +
-           std::to_string(max_nodes);
+    *why = "max_nodes must be between 0 (from the budget) and " + std::to_string(kMaxNodePool) +
+           ", got " + std::to_string(max_nodes);
     return false;
   }
   return despot.IsValid(why);

@@ -27,7 +27,8 @@ std::string ObjectName(int object) { return "objects[" + std::to_string(object) 
 
 bool RobotPlannerOptions::IsValid(std::string* why) const {
   if (!IsPlannerName(planner)) {
-    return Fail(why, "planner: unknown planner '" + planner + "' (expected " + PlannerNameList() + ")");
+    return Fail(why,
+                "planner: unknown planner '" + planner + "' (expected " + PlannerNameList() + ")");
   }
   if (trials && (*trials < 1 || *trials > kMaxBudget)) {
     return Fail(why, "trials: must be between 1 and 100000000, got " + std::to_string(*trials));
@@ -40,8 +41,8 @@ bool RobotPlannerOptions::IsValid(std::string* why) const {
   if (rollout < 0) return Fail(why, "rollout: must be >= 0, got " + std::to_string(rollout));
   if (expand < 0) return Fail(why, "expand: must be >= 0, got " + std::to_string(expand));
   if (max_nodes < 0 || max_nodes > kMaxNodePool) {
-    return Fail(why, "max_nodes: must be between 0 (from the budget) and " + std::to_string(kMaxNodePool) + ", got " +
-                         std::to_string(max_nodes));
+    return Fail(why, "max_nodes: must be between 0 (from the budget) and " +
+                         std::to_string(kMaxNodePool) + ", got " + std::to_string(max_nodes));
   }
   return true;
 }
@@ -60,12 +61,16 @@ PolicyOptions ToPolicyOptions(const RobotPlannerOptions& o) {
   return p;
 }
 
-DespotOptions ToDespotOptions(const RobotPlannerOptions& o) { return EffectiveDespotOptions(ToPolicyOptions(o)); }
+DespotOptions ToDespotOptions(const RobotPlannerOptions& o) {
+  return EffectiveDespotOptions(ToPolicyOptions(o));
+}
 
-std::unique_ptr<SearchPolicy> MakeRobotPolicy(const RobotPlannerOptions& options, const ObjectSearchModel& model) {
+std::unique_ptr<SearchPolicy> MakeRobotPolicy(const RobotPlannerOptions& options,
+                                              const ObjectSearchModel& model) {
   std::string why;
   if (!options.IsValid(&why)) throw InputError("planner options: " + why);
-  std::unique_ptr<SearchPolicy> policy = MakePolicy(options.planner, model, ToPolicyOptions(options));
+  std::unique_ptr<SearchPolicy> policy =
+      MakePolicy(options.planner, model, ToPolicyOptions(options));
   policy->Reseed(options.seed);
   return policy;
 }
@@ -90,15 +95,17 @@ double RobotBelief::TypeProbability(int object, int type) const {
   }
 }
 
-RobotPlanner::RobotPlanner(ObservationTable table, const core::Catalog& catalog, const core::Shelf& shelf,
-                           const core::Scene& perceived, const RobotPlannerOptions& options)
+RobotPlanner::RobotPlanner(ObservationTable table, const core::Catalog& catalog,
+                           const core::Shelf& shelf, const core::Scene& perceived,
+                           const RobotPlannerOptions& options)
     : options_(options) {
   std::string why;
   if (!options.IsValid(&why)) throw InputError("planner options: " + why);
   despot_options_ = ToDespotOptions(options);
   if (!despot_options_.IsValid(&why)) throw InputError("planner options: " + why);
   if (perceived.target_type < 0 || perceived.target_type >= catalog.size()) {
-    throw InputError("scene: target type index " + std::to_string(perceived.target_type) + " is not in the catalog");
+    throw InputError("scene: target type index " + std::to_string(perceived.target_type) +
+                     " is not in the catalog");
   }
   const std::vector<core::SceneProblem> problems =
       core::FindSceneProblems(perceived, catalog, shelf, core::kPlannerMarginCm);
@@ -107,13 +114,14 @@ RobotPlanner::RobotPlanner(ObservationTable table, const core::Catalog& catalog,
   for (std::size_t o = 0; o < perceived.objects.size(); ++o) {
     const std::string& name = catalog.type(perceived.objects[o].type).name;
     if (std::find(names.begin(), names.end(), name) == names.end()) {
-      throw InputError("scene: " + ObjectName(static_cast<int>(o)) + ".type " + name + " is not in the table");
+      throw InputError("scene: " + ObjectName(static_cast<int>(o)) + ".type " + name +
+                       " is not in the table");
     }
   }
   ObjectSearchOptions model_options;
   model_options.max_expanded_moves = options.expand;
-  model_ = std::make_unique<ObjectSearchModel>(catalog, shelf, std::move(table), perceived.target_type,
-                                               model_options);
+  model_ = std::make_unique<ObjectSearchModel>(catalog, shelf, std::move(table),
+                                               perceived.target_type, model_options);
   perceived_ = model_->FromScene(perceived);
   policy_ = MakeRobotPolicy(options_, *model_);
   despot_ = dynamic_cast<DespotPolicy*>(policy_.get());
@@ -121,13 +129,17 @@ RobotPlanner::RobotPlanner(ObservationTable table, const core::Catalog& catalog,
 
 RobotPlanner::~RobotPlanner() = default;
 
-RobotBelief RobotPlanner::NewBelief() const { return RobotBelief(this, TypeBelief(*model_, perceived_), perceived_); }
-
-void RobotPlanner::CheckBelief(const RobotBelief& belief) const {
-  if (belief.owner_ != this) throw InputError("belief: made by another planner (NewBelief of this one)");
+RobotBelief RobotPlanner::NewBelief() const {
+  return RobotBelief(this, TypeBelief(*model_, perceived_), perceived_);
 }
 
-void RobotPlanner::CheckReadings(const RobotBelief& belief, const std::vector<int>& readings) const {
+void RobotPlanner::CheckBelief(const RobotBelief& belief) const {
+  if (belief.owner_ != this)
+    throw InputError("belief: made by another planner (NewBelief of this one)");
+}
+
+void RobotPlanner::CheckReadings(const RobotBelief& belief,
+                                 const std::vector<int>& readings) const {
   if (static_cast<int>(readings.size()) != belief.num_objects()) {
     throw InputError("readings: " + std::to_string(readings.size()) + " readings for " +
                      std::to_string(belief.num_objects()) + " objects (one per object)");
@@ -136,8 +148,9 @@ void RobotPlanner::CheckReadings(const RobotBelief& belief, const std::vector<in
   for (std::size_t o = 0; o < readings.size(); ++o) {
     const int r = readings[o];
     if (r < kNotSeen || r >= types) {
-      throw InputError("readings[" + std::to_string(o) + "]: " + std::to_string(r) + " is neither a table type 0.." +
-                       std::to_string(types - 1) + " nor kNotSeen (-2) or kNoReading (-1)");
+      throw InputError("readings[" + std::to_string(o) + "]: " + std::to_string(r) +
+                       " is neither a table type 0.." + std::to_string(types - 1) +
+                       " nor kNotSeen (-2) or kNoReading (-1)");
     }
   }
 }
@@ -151,12 +164,14 @@ void RobotPlanner::Observe(RobotBelief& belief, const std::vector<int>& readings
 
 PlanStep RobotPlanner::Act(const RobotBelief& belief) {
   CheckBelief(belief);
-  if (belief.ended_) throw InputError("belief: the episode ended with a declaration; nothing to act on");
+  if (belief.ended_)
+    throw InputError("belief: the episode ended with a declaration; nothing to act on");
   const SearchState view = belief.belief_.MostLikely(belief.geometry_);
   const auto started = std::chrono::steady_clock::now();
   PlanStep step;
   step.action = policy_->Act(belief.belief_, view, belief.step_);
-  step.planning_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+  step.planning_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
   step.action_name = ActionName(step.action);
   if (despot_) {
     const SearchResult<SearchAction>& r = despot_->last_result();
@@ -169,15 +184,19 @@ PlanStep RobotPlanner::Act(const RobotBelief& belief) {
   return step;
 }
 
-void RobotPlanner::Update(RobotBelief& belief, const SearchAction& done, const std::vector<int>& readings) const {
+void RobotPlanner::Update(RobotBelief& belief, const SearchAction& done,
+                          const std::vector<int>& readings) const {
   CheckBelief(belief);
   if (belief.ended_) throw InputError("belief: the episode ended with a declaration");
   const SearchState& s = belief.geometry_;
-  const bool declaration = done.kind == ActionKind::kDeclareFind || done.kind == ActionKind::kDeclareNone;
+  const bool declaration =
+      done.kind == ActionKind::kDeclareFind || done.kind == ActionKind::kDeclareNone;
   if (declaration) {
-    const bool none = std::all_of(readings.begin(), readings.end(), [](int r) { return r == kNoReading; });
+    const bool none =
+        std::all_of(readings.begin(), readings.end(), [](int r) { return r == kNoReading; });
     if (!none || static_cast<int>(readings.size()) > s.num_objects) {
-      throw InputError("readings: a declaration ends the episode; nothing is seen after it (give none)");
+      throw InputError(
+          "readings: a declaration ends the episode; nothing is seen after it (give none)");
     }
   } else {
     CheckReadings(belief, readings);
@@ -188,14 +207,16 @@ void RobotPlanner::Update(RobotBelief& belief, const SearchAction& done, const s
                      std::to_string(s.num_objects - 1));
   }
   if (done.kind == ActionKind::kMoveInside || done.kind == ActionKind::kMoveOutside) {
-    if (!s.objects[done.object].present) throw InputError(action + ": the object is no longer on the shelf");
-    if (!model_->IsMovable(s, done.object)) throw InputError(action + ": the object is occluded, it cannot be grasped");
+    if (!s.objects[done.object].present)
+      throw InputError(action + ": the object is no longer on the shelf");
+    if (!model_->IsMovable(s, done.object))
+      throw InputError(action + ": the object is occluded, it cannot be grasped");
   }
   if (done.kind == ActionKind::kMoveInside) {
     const core::Shelf& shelf = model_->shelf();
     if (done.i < 0 || done.i >= shelf.cells_x || done.j < 0 || done.j >= shelf.cells_y) {
-      throw InputError(action + ": cell out of range (x 0.." + std::to_string(shelf.cells_x - 1) + ", y 0.." +
-                       std::to_string(shelf.cells_y - 1) + ")");
+      throw InputError(action + ": cell out of range (x 0.." + std::to_string(shelf.cells_x - 1) +
+                       ", y 0.." + std::to_string(shelf.cells_y - 1) + ")");
     }
     if (model_->Collides(s, done.object, done.i, done.j)) {
       throw InputError(action + ": collides with another object or leaves the shelf");
@@ -219,7 +240,8 @@ int RobotPlanner::ReadingOf(const std::string& type_name) const {
   if (it == names.end()) {
     std::string list;
     for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-    throw InputError("reading: type '" + type_name + "' is not in the table (its types: " + list + ")");
+    throw InputError("reading: type '" + type_name + "' is not in the table (its types: " + list +
+                     ")");
   }
   return static_cast<int>(it - names.begin());
 }

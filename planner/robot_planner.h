@@ -44,9 +44,9 @@ struct RobotPlannerOptions {
   int scenarios = DefaultDespotOptions().num_scenarios;  // K
   int depth = DefaultDespotOptions().max_depth;
   int rollout = DefaultDespotOptions().max_rollout_steps;  // default-policy steps per rollout
-  int expand = 0;       // moves a node expands: 0 every feasible move at the root and the top 10 worth
-                        // making below it (ObjectSearchOptions), N the top N by utility at every node
-  int max_nodes = 0;    // DESPOT's node pools; 0: from the budget (ObjectSearchNodePool)
+  int expand = 0;  // moves a node expands: 0 every feasible move at the root and the top 10 worth
+                   // making below it (ObjectSearchOptions), N the top N by utility at every node
+  int max_nodes = 0;  // DESPOT's node pools; 0: from the budget (ObjectSearchNodePool)
   std::uint64_t seed = 1;
   // Why the options are not valid, naming the field; false when they are not.
   bool IsValid(std::string* why) const;
@@ -61,7 +61,8 @@ DespotOptions ToDespotOptions(const RobotPlannerOptions& options);
 // MakePolicy(options.planner) on `model` (which it must not outlive),
 // seeded with options.seed. @throws InputError for invalid options, naming
 // the field.
-std::unique_ptr<SearchPolicy> MakeRobotPolicy(const RobotPlannerOptions& options, const ObjectSearchModel& model);
+std::unique_ptr<SearchPolicy> MakeRobotPolicy(const RobotPlannerOptions& options,
+                                              const ObjectSearchModel& model);
 
 // The planner's belief over the types of the perceived objects, with their
 // poses (geometry is observed: docs/decisions-planner.md). Made by
@@ -147,7 +148,8 @@ class RobotPlanner {
   // (its readings must all be kNoReading). @throws InputError as Observe,
   // and for an action the shelf does not allow (no such object, an occluded
   // object, a collision).
-  void Update(RobotBelief& belief, const SearchAction& done, const std::vector<int>& readings) const;
+  void Update(RobotBelief& belief, const SearchAction& done,
+              const std::vector<int>& readings) const;
 
   // The table index of a type name, for readings. @throws InputError naming
   // the type and the table's types when it is not one of them.

@@ -17,19 +17,23 @@ RockSample::RockSample(int size, std::pair<int, int> start, std::vector<std::pai
   auto on_grid = [this](std::pair<int, int> c) {
     return c.first >= 0 && c.first < size_ && c.second >= 0 && c.second < size_;
   };
-  if (size_ < 1 || size_ > 64) throw InputError("RockSample: size " + std::to_string(size_) + " outside 1..64");
+  if (size_ < 1 || size_ > 64)
+    throw InputError("RockSample: size " + std::to_string(size_) + " outside 1..64");
   if (rocks_.size() > 32) {
-    throw InputError("RockSample: " + std::to_string(rocks_.size()) + " rocks, at most 32 (one bit each)");
+    throw InputError("RockSample: " + std::to_string(rocks_.size()) +
+                     " rocks, at most 32 (one bit each)");
   }
   if (!on_grid(start_)) throw InputError("RockSample: the start is off the grid");
   const int cells = size_ * size_;
   const int k = num_rocks();
   rock_at_.assign(cells, -1);
   for (int r = 0; r < k; ++r) {
-    if (!on_grid(rocks_[r])) throw InputError("RockSample: rock " + std::to_string(r) + " is off the grid");
+    if (!on_grid(rocks_[r]))
+      throw InputError("RockSample: rock " + std::to_string(r) + " is off the grid");
     int& at = rock_at_[Cell(rocks_[r].first, rocks_[r].second)];
-    if (at >= 0) throw InputError("RockSample: rocks " + std::to_string(at) + " and " + std::to_string(r) +
-                                  " share a cell");
+    if (at >= 0)
+      throw InputError("RockSample: rocks " + std::to_string(at) + " and " + std::to_string(r) +
+                       " share a cell");
     at = r;
   }
   accuracy_.resize(static_cast<std::size_t>(cells) * k);
@@ -37,7 +41,8 @@ RockSample::RockSample(int size, std::pair<int, int> start, std::vector<std::pai
     for (int x = 0; x < size_; ++x) {
       for (int r = 0; r < k; ++r) {
         const double d = std::hypot(x - rocks_[r].first, y - rocks_[r].second);
-        accuracy_[static_cast<std::size_t>(Cell(x, y)) * k + r] = 0.5 * (1.0 + std::pow(2.0, -d / 20.0));
+        accuracy_[static_cast<std::size_t>(Cell(x, y)) * k + r] =
+            0.5 * (1.0 + std::pow(2.0, -d / 20.0));
       }
     }
   }
@@ -75,8 +80,9 @@ RockSample RockSample::Standard78() {
 }
 
 RockSample RockSample::Standard1111() {
-  return RockSample(11, {0, 5},
-                    {{0, 3}, {0, 7}, {1, 8}, {2, 4}, {3, 3}, {3, 8}, {4, 3}, {5, 8}, {6, 1}, {9, 3}, {9, 9}});
+  return RockSample(
+      11, {0, 5},
+      {{0, 3}, {0, 7}, {1, 8}, {2, 4}, {3, 3}, {3, 8}, {4, 3}, {5, 8}, {6, 1}, {9, 3}, {9, 9}});
 }
 
 int RockSample::RockAt(int x, int y) const {
@@ -92,7 +98,8 @@ double RockSample::Gamma(int t) const {
   return t < static_cast<int>(discount_.size()) ? discount_[t] : std::pow(kDiscount, t);
 }
 
-double RockSample::ObservationProbability(const RockState& next, const Action& a, std::uint64_t obs) const {
+double RockSample::ObservationProbability(const RockState& next, const Action& a,
+                                          std::uint64_t obs) const {
   if (a < 5) return obs == kNone ? 1.0 : 0.0;
   const int rock = a - 5;
   const bool good = (next.good >> rock) & 1u;
@@ -170,7 +177,8 @@ RockSample::Action RockSample::FirstAction(const int* good_count, int n, int x, 
   for (int r = 0; r < num_rocks(); ++r) todo |= (good_count[r] > 0 ? 1u : 0u) << r;
   while (todo != 0) {
     int d = 0;
-    const int r = Nearest(todo, [&](int rock) { return Distance(x, y, rock); }, &d);
+    const int r = Nearest(
+        todo, [&](int rock) { return Distance(x, y, rock); }, &d);
     todo &= ~(1u << r);
     const double p = n > 0 ? static_cast<double>(good_count[r]) / n : 0.0;
     const double a = CheckAccuracy(RockState{x, y, 0}, r);
@@ -184,13 +192,14 @@ RockSample::Action RockSample::FirstAction(const int* good_count, int n, int x, 
   return kEast;
 }
 
-double RockSample::Tour(const ScenarioWords& words, const double* p, TourParticle* e, TourParticle* tmp, int n,
-                        int x, int y, int t, std::uint32_t todo) const {
+double RockSample::Tour(const ScenarioWords& words, const double* p, TourParticle* e,
+                        TourParticle* tmp, int n, int x, int y, int t, std::uint32_t todo) const {
   if (n == 0) return 0.0;
   double value = 0.0;
   while (todo != 0) {
     int d = 0;
-    const int r = Nearest(todo, [&](int rock) { return Distance(x, y, rock); }, &d);
+    const int r = Nearest(
+        todo, [&](int rock) { return Distance(x, y, rock); }, &d);
     todo &= ~(1u << r);
     const double a = CheckAccuracy(RockState{x, y, 0}, r);
     const RockChoice choice = ChooseForRock(p[r], a);
@@ -198,7 +207,8 @@ double RockSample::Tour(const ScenarioWords& words, const double* p, TourParticl
       // Check at time t. The particles answered "good" go first (counting
       // how many are good), sample r at t + 1 + d and go on from it; the
       // others go on from here at t + 1. UnitDouble(w) < a, in integers.
-      const std::uint64_t right_below = static_cast<std::uint64_t>(std::ceil(a * 9007199254740992.0));
+      const std::uint64_t right_below =
+          static_cast<std::uint64_t>(std::ceil(a * 9007199254740992.0));
       // Branch-free (the answers are coin flips to a branch predictor):
       // each particle is written to the front or the back of tmp.
       int lo = 0, hi = n, good = 0;
@@ -231,8 +241,8 @@ double RockSample::Tour(const ScenarioWords& words, const double* p, TourParticl
   return value + Gamma(t + size_ - 1 - x) * 10.0 * n;
 }
 
-double RockSample::DefaultPolicyValue(const ParticleView<RockState>& particles, const ScenarioWords& words,
-                                      Action* first_action) const {
+double RockSample::DefaultPolicyValue(const ParticleView<RockState>& particles,
+                                      const ScenarioWords& words, Action* first_action) const {
   const int n = particles.size();
   const int k = num_rocks();
   int good_count[32];
@@ -250,7 +260,8 @@ double RockSample::DefaultPolicyValue(const ParticleView<RockState>& particles, 
   // search allocates nothing after its first steps (and planners on other
   // threads sharing this model do not share it).
   thread_local std::vector<TourParticle> scratch;
-  if (scratch.size() < 2 * static_cast<std::size_t>(n)) scratch.resize(2 * static_cast<std::size_t>(n));
+  if (scratch.size() < 2 * static_cast<std::size_t>(n))
+    scratch.resize(2 * static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) scratch[i] = {words.Key(i), particles[i].good};
   return Tour(words, p, scratch.data(), scratch.data() + n, n, x, y, 0, todo);
 }
@@ -264,15 +275,19 @@ RockSample::Action RockSample::DefaultAction(const ParticleView<RockState>& part
   return FirstAction(good_count, n, x, y);
 }
 
-double RockSample::ParticleLowerBound(const RockState& s) const { return 10.0 * Gamma(size_ - s.x - 1); }
+double RockSample::ParticleLowerBound(const RockState& s) const {
+  return 10.0 * Gamma(size_ - s.x - 1);
+}
 
 double RockSample::ManhattanUpperBound(const RockState& s) const {
   double v = 10.0 * Gamma(size_ - s.x - 1);
-  for (std::uint32_t g = s.good; g != 0; g &= g - 1) v += 10.0 * Gamma(Distance(s.x, s.y, __builtin_ctz(g)));
+  for (std::uint32_t g = s.good; g != 0; g &= g - 1)
+    v += 10.0 * Gamma(Distance(s.x, s.y, __builtin_ctz(g)));
   return v;
 }
 
-void RockBelief::Update(const RockSample& m, const RockState& after, int action, std::uint64_t obs) {
+void RockBelief::Update(const RockSample& m, const RockState& after, int action,
+                        std::uint64_t obs) {
   if (action == RockSample::kSample) {
     const int rock = m.RockAt(after.x, after.y);
     if (rock >= 0) p_good_[rock] = 0.0;
@@ -286,7 +301,8 @@ void RockBelief::Update(const RockSample& m, const RockState& after, int action,
   }
 }
 
-void RockBelief::Sample(int x, int y, int k, std::mt19937_64& rng, std::vector<RockState>* out) const {
+void RockBelief::Sample(int x, int y, int k, std::mt19937_64& rng,
+                        std::vector<RockState>* out) const {
   out->resize(k);
   const int n = static_cast<int>(p_good_.size());
   for (RockState& s : *out) {

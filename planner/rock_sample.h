@@ -92,7 +92,8 @@ class RockSample {
   // cells * 2^rocks <= 2^21 (both standard maps; 2 MiB for RockSample(11, 11)).
   // @pre has_mdp_table()
   double MdpValue(const RockState& s) const {
-    return mdp_[static_cast<std::size_t>(s.good) * static_cast<std::size_t>(size_ * size_) + Cell(s.x, s.y)];
+    return mdp_[static_cast<std::size_t>(s.good) * static_cast<std::size_t>(size_ * size_) +
+                Cell(s.x, s.y)];
   }
   bool has_mdp_table() const { return !mdp_.empty(); }
 
@@ -108,18 +109,18 @@ class RockSample {
   };
   // The default policy's value from (x, y) at time t for the particles
   // e[0, n), rocks `todo` still to visit; reorders e, using tmp[0, n).
-  double Tour(const ScenarioWords& words, const double* p, TourParticle* e, TourParticle* tmp, int n, int x, int y,
-              int t, std::uint32_t todo) const;
+  double Tour(const ScenarioWords& words, const double* p, TourParticle* e, TourParticle* tmp,
+              int n, int x, int y, int t, std::uint32_t todo) const;
   int Distance(int x, int y, int rock) const;
   double Gamma(int t) const;
 
   int size_;
   std::pair<int, int> start_;
   std::vector<std::pair<int, int>> rocks_;
-  std::vector<int> rock_at_;         // per cell: rock index or -1
-  std::vector<double> accuracy_;     // per (cell, rock): check accuracy
-  std::vector<double> discount_;     // 0.95^t
-  std::vector<double> mdp_;          // per (good set, cell): MdpValue
+  std::vector<int> rock_at_;      // per cell: rock index or -1
+  std::vector<double> accuracy_;  // per (cell, rock): check accuracy
+  std::vector<double> discount_;  // 0.95^t
+  std::vector<double> mdp_;       // per (good set, cell): MdpValue
 };
 
 // The per-particle calls of the search, inline so that DESPOT's loops
@@ -217,7 +218,8 @@ struct RockEpisode {
 // policy(x, y, belief, step) returns the action; it never sees the truth.
 // The step cap is 90 (the reference implementation's simulation length).
 template <class Policy>
-RockEpisode PlayRockSample(const RockSample& m, std::uint64_t seed, Policy&& policy, int step_cap = 90) {
+RockEpisode PlayRockSample(const RockSample& m, std::uint64_t seed, Policy&& policy,
+                           int step_cap = 90) {
   std::mt19937_64 world(internal::SplitMix64(seed));
   const std::uint32_t mask = m.num_rocks() >= 32 ? ~0u : ((1u << m.num_rocks()) - 1u);
   RockState s = m.Start(static_cast<std::uint32_t>(world()) & mask);
@@ -245,7 +247,8 @@ RockEpisode PlayRockSample(const RockSample& m, std::uint64_t seed, Policy&& pol
 // seed derived from the same. Counts trials and search wall time.
 class RockSampleDespot {
  public:
-  RockSampleDespot(const RockSample& m, const DespotOptions& options) : m_(m), despot_(m, options) {}
+  RockSampleDespot(const RockSample& m, const DespotOptions& options)
+      : m_(m), despot_(m, options) {}
   void set_seed(std::uint64_t seed) { seed_ = seed; }
   int operator()(int x, int y, const RockBelief& belief, int step);
 

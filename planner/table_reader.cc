@@ -47,8 +47,8 @@ class Cursor {
 
   void Need(std::size_t n, const std::string& field) const {
     if (n > remaining()) {
-      Fail(field + ": needs " + std::to_string(n) + " bytes, only " +
-           std::to_string(remaining()) + " left before the CRC");
+      Fail(field + ": needs " + std::to_string(n) + " bytes, only " + std::to_string(remaining()) +
+           " left before the CRC");
     }
   }
   std::uint8_t U8(const std::string& field) {
@@ -59,7 +59,8 @@ class Cursor {
     Need(2, field);
     std::uint16_t v = 0;
     for (int i = 0; i < 2; ++i) {
-      v = static_cast<std::uint16_t>(v | (static_cast<std::uint8_t>(bytes_[offset_ + i]) << (8 * i)));
+      v = static_cast<std::uint16_t>(v |
+                                     (static_cast<std::uint8_t>(bytes_[offset_ + i]) << (8 * i)));
     }
     offset_ += 2;
     return v;
@@ -139,7 +140,8 @@ struct Dimensions {
 
 // Magic, version, size and CRC: the checks that come before any field is
 // believed. Returns the version and the CRC's offset.
-std::pair<std::uint16_t, std::size_t> CheckFraming(std::string_view bytes, const std::string& name) {
+std::pair<std::uint16_t, std::size_t> CheckFraming(std::string_view bytes,
+                                                   const std::string& name) {
   auto fail = [&](const std::string& what, std::size_t at) {
     throw InputError("table file '" + name + "': " + what + " (at byte " + std::to_string(at) +
                      ")");
@@ -318,8 +320,7 @@ std::vector<float> ReadRows(Cursor& cursor, std::uint64_t rows, std::uint32_t en
     }
     if (std::abs(sum - 1.0) > kRowSumTolerance) {
       cursor.FailAt("row probabilities" + where(r) + " sums to " + std::to_string(sum) +
-                        (not_seen ? " with its 'not seen' entry" : "") +
-                        ", expected 1 within 1e-4",
+                        (not_seen ? " with its 'not seen' entry" : "") + ", expected 1 within 1e-4",
                     row_at);
     }
   }
@@ -361,7 +362,8 @@ ObservationTable ParseObservationTable(std::string_view bytes, const std::string
   auto where = [&](std::size_t r) {
     std::size_t t = 0;
     while (t + 1 < first_row.size() && first_row[t + 1] <= r) ++t;
-    const int cells = core::CellCount(schemes[t], static_cast<int>(d.whole), static_cast<int>(d.region));
+    const int cells =
+        core::CellCount(schemes[t], static_cast<int>(d.whole), static_cast<int>(d.region));
     const std::size_t in_type = r - first_row[t];
     return "[" + std::to_string(t) + "][" + std::to_string(in_type / cells) + "][" +
            std::to_string(in_type % cells) + "]";

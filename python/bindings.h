@@ -3,9 +3,9 @@
 // toolkit's types.
 #pragma once
 
-#include <string>
-
 #include <pybind11/pybind11.h>
+
+#include <string>
 
 #include "core/catalog.h"
 #include "core/scene.h"

@@ -1,9 +1,9 @@
 // The `actsee` Python module: scripting the toolkit without shelling out
 // (issue 15, docs/embedding.md). Every bad input raises actsee.Error with the
 // one-line message the command line prints.
-#include <string>
-
 #include <pybind11/pybind11.h>
+
+#include <string>
 
 #include "core/error.h"
 #include "core/version.h"
@@ -12,12 +12,14 @@
 PYBIND11_MODULE(actsee, m) {
   namespace py = pybind11;
   m.doc() =
-      "actsee: the observation tables, scenes, datasets, confusion report and embedded object-search\n"
+      "actsee: the observation tables, scenes, datasets, confusion report and embedded "
+      "object-search\n"
       "planner of the actsee toolkit.\n\n"
       "Bad input raises actsee.Error with the command line's one-line message.";
   m.attr("__version__") = actsee::kVersion;
   static py::exception<actsee::InputError> error(m, "Error", PyExc_ValueError);
-  error.doc() = "Bad input (a file, a field, an argument): the message names it, as the command line's does.";
+  error.doc() =
+      "Bad input (a file, a field, an argument): the message names it, as the command line's does.";
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);

@@ -1,13 +1,13 @@
 // actsee.Planner, actsee.Belief and actsee.plan: the robot-loop planner of
 // planner/robot_planner.h and the runs of `actsee plan` (planner/plan_runs.h),
 // whose dict has the keys and numbers of `actsee plan --json`.
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
 #include <chrono>
 #include <memory>
 #include <optional>
 #include <utility>
-
-#include <pybind11/numpy.h>
-#include <pybind11/stl.h>
 
 #include "core/error.h"
 #include "core/yaml/world_files.h"
@@ -27,10 +27,14 @@ using planner::SearchAction;
 
 const char* KindName(ActionKind kind) {
   switch (kind) {
-    case ActionKind::kMoveInside: return "move_inside";
-    case ActionKind::kMoveOutside: return "move_outside";
-    case ActionKind::kDeclareFind: return "declare_find";
-    case ActionKind::kDeclareNone: return "declare_none";
+    case ActionKind::kMoveInside:
+      return "move_inside";
+    case ActionKind::kMoveOutside:
+      return "move_outside";
+    case ActionKind::kDeclareFind:
+      return "declare_find";
+    case ActionKind::kDeclareNone:
+      return "declare_none";
   }
   return "";
 }
@@ -39,13 +43,16 @@ const char* KindName(ActionKind kind) {
 PyTable TableArgument(const py::object& table, const World& world) {
   if (py::isinstance<PyTable>(table)) return table.cast<PyTable>();
   const std::string argument = PathArgument(table, "table");
-  return PyTable{planner::LoadTableArgument(argument, world.catalog, world.shelf.theta_levels), argument};
+  return PyTable{planner::LoadTableArgument(argument, world.catalog, world.shelf.theta_levels),
+                 argument};
 }
 
-planner::RobotPlannerOptions Options(const std::string& name, const py::object& trials, const py::object& time_ms,
-                                     int scenarios, int depth, int rollout, int expand, const py::object& max_nodes,
+planner::RobotPlannerOptions Options(const std::string& name, const py::object& trials,
+                                     const py::object& time_ms, int scenarios, int depth,
+                                     int rollout, int expand, const py::object& max_nodes,
                                      std::uint64_t seed) {
-  if (!trials.is_none() && !time_ms.is_none()) throw InputError("trials and time_ms: give one budget, not both");
+  if (!trials.is_none() && !time_ms.is_none())
+    throw InputError("trials and time_ms: give one budget, not both");
   planner::RobotPlannerOptions o;
   o.planner = name;
   if (!trials.is_none()) o.trials = trials.cast<int>();
@@ -56,7 +63,9 @@ planner::RobotPlannerOptions Options(const std::string& name, const py::object& 
   o.expand = expand;
   if (!max_nodes.is_none()) {
     o.max_nodes = max_nodes.cast<int>();
-    if (o.max_nodes < 1) throw InputError("max_nodes: must be between 1 and 20000000, got " + std::to_string(o.max_nodes));
+    if (o.max_nodes < 1)
+      throw InputError("max_nodes: must be between 1 and 20000000, got " +
+                       std::to_string(o.max_nodes));
   }
   o.seed = seed;
   std::string why;
@@ -74,7 +83,9 @@ std::vector<int> Readings(const PyPlanner& p, const py::object& readings) {
   std::vector<int> out;
   if (readings.is_none()) return out;
   if (py::isinstance<py::str>(readings) || !py::hasattr(readings, "__iter__")) {
-    throw InputError("readings: expected a list with one reading per object (a type name, None or a reading code)");
+    throw InputError(
+        "readings: expected a list with one reading per object (a type name, None or a reading "
+        "code)");
   }
   int index = 0;
   for (const auto& r : readings) {
@@ -85,7 +96,8 @@ std::vector<int> Readings(const PyPlanner& p, const py::object& readings) {
     } else if (py::isinstance<py::int_>(r) && !py::isinstance<py::bool_>(r)) {
       out.push_back(r.cast<int>());
     } else {
-      throw InputError("readings[" + std::to_string(index) + "]: expected a type name, None or a reading code, got " +
+      throw InputError("readings[" + std::to_string(index) +
+                       "]: expected a type name, None or a reading code, got " +
                        py::repr(r).cast<std::string>());
     }
     ++index;
@@ -123,10 +135,11 @@ struct PerceptionArguments {
 
 std::optional<pipeline::PerceptionSetup> PerceptionSetupOf(const PerceptionArguments& a) {
   if (a.models.is_none()) {
-    const std::pair<const char*, const py::object*> others[] = {{"datagen_config", &a.datagen_config},
-                                                                {"on_segmentation_failure", &a.on_failure},
-                                                                {"pictures", &a.pictures},
-                                                                {"camera", &a.camera}};
+    const std::pair<const char*, const py::object*> others[] = {
+        {"datagen_config", &a.datagen_config},
+        {"on_segmentation_failure", &a.on_failure},
+        {"pictures", &a.pictures},
+        {"camera", &a.camera}};
     for (const auto& [name, value] : others) {
       if (!value->is_none()) throw InputError(std::string(name) + ": needs perception=models/");
     }
@@ -134,7 +147,8 @@ std::optional<pipeline::PerceptionSetup> PerceptionSetupOf(const PerceptionArgum
   }
   pipeline::PerceptionSetup setup;
   setup.models_dir = PathArgument(a.models, "perception");
-  setup.camera = a.camera.is_none() ? core::Camera{} : yaml::LoadCamera(PathArgument(a.camera, "camera"));
+  setup.camera =
+      a.camera.is_none() ? core::Camera{} : yaml::LoadCamera(PathArgument(a.camera, "camera"));
   const std::string policy = a.on_failure.is_none() ? "recover" : a.on_failure.cast<std::string>();
   if (policy == "recover") {
     setup.options.on_failure = perception::FailurePolicy::kRecover;
@@ -151,7 +165,8 @@ std::optional<pipeline::PerceptionSetup> PerceptionSetupOf(const PerceptionArgum
   return setup;
 }
 
-py::dict PerceptionDict(const pipeline::PerceptionSetup& setup, const pipeline::PerceptionRunCounts& c) {
+py::dict PerceptionDict(const pipeline::PerceptionSetup& setup,
+                        const pipeline::PerceptionRunCounts& c) {
   py::dict d;
   d["models"] = setup.models_dir;
   d["on_segmentation_failure"] =
@@ -174,22 +189,32 @@ void BindPlanner(py::module_& m) {
   m.attr("NO_READING") = planner::kNoReading;
 
   py::class_<SearchAction>(m, "Action", "A planner action (the paper's section III-B2).")
-      .def_property_readonly("kind", [](const SearchAction& a) { return KindName(a.kind); },
-                             "'move_inside', 'move_outside', 'declare_find' or 'declare_none'")
-      .def_property_readonly("object", [](const SearchAction& a) { return static_cast<int>(a.object); },
-                             "the object's index in the scene; -1 for declare_none")
-      .def_property_readonly("x", [](const SearchAction& a) { return static_cast<int>(a.i); }, "move_inside's goal cell x")
-      .def_property_readonly("y", [](const SearchAction& a) { return static_cast<int>(a.j); }, "move_inside's goal cell y")
-      .def_property_readonly("name", [](const SearchAction& a) { return planner::ActionName(a); },
-                             "'MOVE_INSIDE(2, 9, 4)', 'MOVE_OUTSIDE(1)', 'DECLARE_FIND(0)' or 'DECLARE_NONE'")
-      .def_static("move_inside", &planner::MoveInside, py::arg("object"), py::arg("x"), py::arg("y"))
+      .def_property_readonly(
+          "kind", [](const SearchAction& a) { return KindName(a.kind); },
+          "'move_inside', 'move_outside', 'declare_find' or 'declare_none'")
+      .def_property_readonly(
+          "object", [](const SearchAction& a) { return static_cast<int>(a.object); },
+          "the object's index in the scene; -1 for declare_none")
+      .def_property_readonly(
+          "x", [](const SearchAction& a) { return static_cast<int>(a.i); },
+          "move_inside's goal cell x")
+      .def_property_readonly(
+          "y", [](const SearchAction& a) { return static_cast<int>(a.j); },
+          "move_inside's goal cell y")
+      .def_property_readonly(
+          "name", [](const SearchAction& a) { return planner::ActionName(a); },
+          "'MOVE_INSIDE(2, 9, 4)', 'MOVE_OUTSIDE(1)', 'DECLARE_FIND(0)' or 'DECLARE_NONE'")
+      .def_static("move_inside", &planner::MoveInside, py::arg("object"), py::arg("x"),
+                  py::arg("y"))
       .def_static("move_outside", &planner::MoveOutside, py::arg("object"))
       .def_static("declare_find", &planner::DeclareFind, py::arg("object"))
       .def_static("declare_none", &planner::DeclareNone)
       .def("__eq__", [](const SearchAction& a, const SearchAction& b) { return a == b; })
-      .def("__repr__", [](const SearchAction& a) { return "<actsee.Action " + planner::ActionName(a) + ">"; });
+      .def("__repr__",
+           [](const SearchAction& a) { return "<actsee.Action " + planner::ActionName(a) + ">"; });
 
-  py::class_<planner::PlanStep>(m, "Step", "What Planner.act returns: the action and how its search went.")
+  py::class_<planner::PlanStep>(m, "Step",
+                                "What Planner.act returns: the action and how its search went.")
       .def_readonly("action", &planner::PlanStep::action)
       .def_property_readonly(
           "status",
@@ -197,21 +222,25 @@ void BindPlanner(py::module_& m) {
             if (!s.status) return py::none();
             return py::str(planner::SearchStatusName(*s.status));
           },
-          "how DESPOT's search ended (budget_spent, converged, memory_full, no_actions); None for greedy "
+          "how DESPOT's search ended (budget_spent, converged, memory_full, no_actions); None for "
+          "greedy "
           "and out-only")
       .def_readonly("trials", &planner::PlanStep::trials)
       .def_readonly("value_nodes", &planner::PlanStep::value_nodes)
       .def_readonly("root_lower", &planner::PlanStep::root_lower)
       .def_readonly("root_upper", &planner::PlanStep::root_upper)
       .def_readonly("planning_ms", &planner::PlanStep::planning_ms)
-      .def("__repr__", [](const planner::PlanStep& s) { return "<actsee.Step " + s.action_name + ">"; });
+      .def("__repr__",
+           [](const planner::PlanStep& s) { return "<actsee.Step " + s.action_name + ">"; });
 
-  py::class_<planner::RobotBelief>(m, "Belief",
-                                   "The planner's belief over the objects' types, with their poses. Made by "
-                                   "Planner.new_belief.")
+  py::class_<planner::RobotBelief>(
+      m, "Belief",
+      "The planner's belief over the objects' types, with their poses. Made by "
+      "Planner.new_belief.")
       .def_property_readonly("num_objects", &planner::RobotBelief::num_objects)
       .def_property_readonly("step", &planner::RobotBelief::step, "steps taken (update calls)")
-      .def_property_readonly("ended", &planner::RobotBelief::ended, "True once a declaration was executed")
+      .def_property_readonly("ended", &planner::RobotBelief::ended,
+                             "True once a declaration was executed")
       .def_property_readonly(
           "target_probabilities",
           [](const planner::RobotBelief& b) {
@@ -241,32 +270,38 @@ void BindPlanner(py::module_& m) {
           },
           "per object (x, y, theta) as the executed moves left it");
 
-  py::class_<PyPlanner>(m, "Planner",
-                        "The embedded planner in a robot's loop (docs/embedding.md): new_belief, act, execute the\n"
-                        "action, update with one reading per object, repeat until a declaration. One thread at\n"
-                        "a time per Planner; act releases the GIL.")
+  py::class_<PyPlanner>(
+      m, "Planner",
+      "The embedded planner in a robot's loop (docs/embedding.md): new_belief, act, execute the\n"
+      "action, update with one reading per object, repeat until a declaration. One thread at\n"
+      "a time per Planner; act releases the GIL.")
       .def(py::init([](const py::object& table, const py::object& scene, const std::string& name,
-                       const py::object& trials, const py::object& time_ms, int scenarios, int depth, int rollout,
-                       int expand, const py::object& max_nodes, std::uint64_t seed, const py::object& catalog,
-                       const py::object& shelf) {
+                       const py::object& trials, const py::object& time_ms, int scenarios,
+                       int depth, int rollout, int expand, const py::object& max_nodes,
+                       std::uint64_t seed, const py::object& catalog, const py::object& shelf) {
              const planner::RobotPlannerOptions options =
                  Options(name, trials, time_ms, scenarios, depth, rollout, expand, max_nodes, seed);
              PyScene s = SceneArgument(scene, LoadWorld(catalog, shelf), core::kPlannerMarginCm);
              PyTable t = TableArgument(table, s.world);
              auto p = std::make_unique<PyPlanner>();
              p->world = s.world;
-             p->planner = std::make_unique<planner::RobotPlanner>(std::move(t.table), s.world.catalog,
-                                                                  s.world.shelf, s.scene, options);
+             p->planner = std::make_unique<planner::RobotPlanner>(
+                 std::move(t.table), s.world.catalog, s.world.shelf, s.scene, options);
              return p;
            }),
            py::arg("table"), py::arg("scene"), py::arg("planner") = "despot", py::kw_only(),
-           py::arg("trials") = py::none(), py::arg("time_ms") = py::none(), py::arg("scenarios") = 100,
-           py::arg("depth") = 20, py::arg("rollout") = 3, py::arg("expand") = 0, py::arg("max_nodes") = py::none(),
-           py::arg("seed") = 1, py::arg("catalog") = py::none(), py::arg("shelf") = py::none(),
-           "table: a Table, a path or 'builtin:synthetic'; scene: a Scene, a path or a dict holding the\n"
-           "perceived poses (checked with the planner's 2 cm margin); planner: 'despot', 'greedy' or\n"
-           "'out-only'. DESPOT's budget is trials per step (reproducible) or time_ms (default 1000 ms),\n"
-           "not both. Raises actsee.Error for bad options, a scene the shelf refuses or a table that does\n"
+           py::arg("trials") = py::none(), py::arg("time_ms") = py::none(),
+           py::arg("scenarios") = 100, py::arg("depth") = 20, py::arg("rollout") = 3,
+           py::arg("expand") = 0, py::arg("max_nodes") = py::none(), py::arg("seed") = 1,
+           py::arg("catalog") = py::none(), py::arg("shelf") = py::none(),
+           "table: a Table, a path or 'builtin:synthetic'; scene: a Scene, a path or a dict "
+           "holding the\n"
+           "perceived poses (checked with the planner's 2 cm margin); planner: 'despot', 'greedy' "
+           "or\n"
+           "'out-only'. DESPOT's budget is trials per step (reproducible) or time_ms (default 1000 "
+           "ms),\n"
+           "not both. Raises actsee.Error for bad options, a scene the shelf refuses or a table "
+           "that does\n"
            "not fit the scene's types.")
       .def(
           "new_belief",
@@ -276,34 +311,40 @@ void BindPlanner(py::module_& m) {
             return b;
           },
           py::arg("readings") = py::none(), py::keep_alive<0, 1>(),
-          "A uniform belief over each object's shape class at the perceived poses, with the first look's\n"
+          "A uniform belief over each object's shape class at the perceived poses, with the first "
+          "look's\n"
           "readings fused when given (as in update).")
       .def(
           "observe",
           [](const PyPlanner& p, planner::RobotBelief& b, const py::object& readings) {
             p.planner->Observe(b, Readings(p, readings));
           },
-          py::arg("belief"), py::arg("readings"), "Fuses a look made without acting (as update, no action).")
+          py::arg("belief"), py::arg("readings"),
+          "Fuses a look made without acting (as update, no action).")
       .def(
-          "act", [](PyPlanner& p, const planner::RobotBelief& b) { return p.planner->Act(b); }, py::arg("belief"),
-          py::call_guard<py::gil_scoped_release>(), "The next action for the belief, under the planner's budget.")
+          "act", [](PyPlanner& p, const planner::RobotBelief& b) { return p.planner->Act(b); },
+          py::arg("belief"), py::call_guard<py::gil_scoped_release>(),
+          "The next action for the belief, under the planner's budget.")
       .def(
           "update",
-          [](const PyPlanner& p, planner::RobotBelief& b, const SearchAction& done, const py::object& readings) {
-            p.planner->Update(b, done, Readings(p, readings));
-          },
+          [](const PyPlanner& p, planner::RobotBelief& b, const SearchAction& done,
+             const py::object& readings) { p.planner->Update(b, done, Readings(p, readings)); },
           py::arg("belief"), py::arg("action"), py::arg("readings") = py::none(),
-          "The robot executed `action` and then saw `readings`: one per object, a table type name, None\n"
-          "where the camera saw no cluster of it (NOT_SEEN), or NO_READING where nothing is to be fused.\n"
+          "The robot executed `action` and then saw `readings`: one per object, a table type name, "
+          "None\n"
+          "where the camera saw no cluster of it (NOT_SEEN), or NO_READING where nothing is to be "
+          "fused.\n"
           "After a declaration give no readings: the episode is over.")
       .def(
-          "reading_of", [](const PyPlanner& p, const std::string& name) { return p.planner->ReadingOf(name); },
+          "reading_of",
+          [](const PyPlanner& p, const std::string& name) { return p.planner->ReadingOf(name); },
           py::arg("type_name"), "The reading code (table type index) of a type name.")
       .def_property_readonly(
           "type_names", [](const PyPlanner& p) { return p.planner->model().table().type_names(); },
           "the table's types: the names update accepts")
       .def_property_readonly(
-          "max_nodes", [](const PyPlanner& p) { return p.planner->despot_options().max_value_nodes; },
+          "max_nodes",
+          [](const PyPlanner& p) { return p.planner->despot_options().max_value_nodes; },
           "DESPOT's value- and action-node pools");
 
   m.def(
@@ -314,21 +355,27 @@ void BindPlanner(py::module_& m) {
         for (int k = 0; k < steps; ++k) {
           const auto started = std::chrono::steady_clock::now();
           p.planner->Act(b);
-          ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count());
+          ms.push_back(
+              std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
+                  .count());
         }
         return ms;
       },
-      py::arg("planner"), py::arg("belief"), py::arg("steps"), py::call_guard<py::gil_scoped_release>(),
-      "For bench/python/step_overhead.py: the wall time in ms of `steps` calls of the C++ act on the belief,\n"
+      py::arg("planner"), py::arg("belief"), py::arg("steps"),
+      py::call_guard<py::gil_scoped_release>(),
+      "For bench/python/step_overhead.py: the wall time in ms of `steps` calls of the C++ act on "
+      "the belief,\n"
       "timed in C++ (the reference a Python call of Planner.act is held against).");
 
   m.def(
       "plan",
-      [](const py::object& table, const py::object& scenario, const std::string& name, int runs, std::uint64_t seed,
-         const py::object& trials, const py::object& time_ms, const py::object& max_nodes, int scenarios, int depth,
-         int rollout, int expand, int step_cap, bool trace, const py::object& catalog, const py::object& shelf,
-         const py::object& perception, const py::object& datagen_config, const py::object& on_segmentation_failure,
-         const py::object& pictures, const py::object& camera) {
+      [](const py::object& table, const py::object& scenario, const std::string& name, int runs,
+         std::uint64_t seed, const py::object& trials, const py::object& time_ms,
+         const py::object& max_nodes, int scenarios, int depth, int rollout, int expand,
+         int step_cap, bool trace, const py::object& catalog, const py::object& shelf,
+         const py::object& perception, const py::object& datagen_config,
+         const py::object& on_segmentation_failure, const py::object& pictures,
+         const py::object& camera) {
         const planner::RobotPlannerOptions options =
             Options(name, trials, time_ms, scenarios, depth, rollout, expand, max_nodes, seed);
         planner::PlanRunsOptions runs_options;
@@ -342,25 +389,26 @@ void BindPlanner(py::module_& m) {
         const std::string scenario_name = PathArgument(scenario, "scenario");
         const core::Scene scene = yaml::LoadScene(scenario_name, world.catalog, world.shelf);
         PyTable t = TableArgument(table, world);
-        const std::optional<pipeline::PerceptionSetup> setup =
-            PerceptionSetupOf({perception, datagen_config, on_segmentation_failure, pictures, camera});
+        const std::optional<pipeline::PerceptionSetup> setup = PerceptionSetupOf(
+            {perception, datagen_config, on_segmentation_failure, pictures, camera});
         // As `actsee plan`: with perception, each look is made by the
         // perception pipeline (pipeline/perception_runs.h), the same runs.
         std::unique_ptr<pipeline::PerceptionRuns> looks;
         const auto make_perception = [&](const planner::ObjectSearchModel& model) {
           if (setup) looks = pipeline::MakePerceptionRuns(*setup, model, t.name);
         };
-        const planner::EpisodeRunner runner = [&](const planner::ObjectSearchModel& model,
-                                                  const planner::SearchState& truth, planner::SearchPolicy& policy,
-                                                  int run, std::uint64_t seed, const planner::EpisodeOptions& o) {
-          return looks ? looks->Run(model, truth, policy, run, seed, o)
-                       : planner::RunEpisode(model, truth, policy, seed, o);
-        };
+        const planner::EpisodeRunner runner =
+            [&](const planner::ObjectSearchModel& model, const planner::SearchState& truth,
+                planner::SearchPolicy& policy, int run, std::uint64_t seed,
+                const planner::EpisodeOptions& o) {
+              return looks ? looks->Run(model, truth, policy, run, seed, o)
+                           : planner::RunEpisode(model, truth, policy, seed, o);
+            };
         planner::PlanRunsSummary s;
         {
           py::gil_scoped_release release;
-          s = planner::RunPlanRuns(world.catalog, world.shelf, scene, t.table, options, runs_options, scenario_name,
-                                   t.name, runner, make_perception);
+          s = planner::RunPlanRuns(world.catalog, world.shelf, scene, t.table, options,
+                                   runs_options, scenario_name, t.name, runner, make_perception);
         }
         py::dict out;
         out["planner"] = name;
@@ -389,7 +437,8 @@ void BindPlanner(py::module_& m) {
             despot["trials_per_step"] = *s.despot.max_trials;
           } else {
             despot["ms_per_step"] =
-                std::chrono::duration_cast<std::chrono::milliseconds>(s.despot.time_per_step).count();
+                std::chrono::duration_cast<std::chrono::milliseconds>(s.despot.time_per_step)
+                    .count();
             despot["budget_depends_on_the_machine"] = true;
           }
           out["despot"] = despot;
@@ -398,26 +447,35 @@ void BindPlanner(py::module_& m) {
         if (trace) {
           py::list lines;
           for (std::size_t run = 0; run < s.episodes.size(); ++run) {
-            for (const auto& step : s.episodes[run].trace) lines.append(TraceLine(static_cast<int>(run), step, t.table));
+            for (const auto& step : s.episodes[run].trace)
+              lines.append(TraceLine(static_cast<int>(run), step, t.table));
           }
           out["trace"] = lines;
         }
         return out;
       },
-      py::arg("table"), py::arg("scenario"), py::arg("planner") = "despot", py::kw_only(), py::arg("runs") = 100,
-      py::arg("seed") = 1, py::arg("trials") = py::none(), py::arg("time_ms") = py::none(),
-      py::arg("max_nodes") = py::none(), py::arg("scenarios") = 100, py::arg("depth") = 20, py::arg("rollout") = 3,
-      py::arg("expand") = 0, py::arg("step_cap") = 30, py::arg("trace") = false, py::arg("catalog") = py::none(),
-      py::arg("shelf") = py::none(), py::arg("perception") = py::none(), py::arg("datagen_config") = py::none(),
+      py::arg("table"), py::arg("scenario"), py::arg("planner") = "despot", py::kw_only(),
+      py::arg("runs") = 100, py::arg("seed") = 1, py::arg("trials") = py::none(),
+      py::arg("time_ms") = py::none(), py::arg("max_nodes") = py::none(),
+      py::arg("scenarios") = 100, py::arg("depth") = 20, py::arg("rollout") = 3,
+      py::arg("expand") = 0, py::arg("step_cap") = 30, py::arg("trace") = false,
+      py::arg("catalog") = py::none(), py::arg("shelf") = py::none(),
+      py::arg("perception") = py::none(), py::arg("datagen_config") = py::none(),
       py::arg("on_segmentation_failure") = py::none(), py::arg("pictures") = py::none(),
       py::arg("camera") = py::none(),
-      "`actsee plan --json` without the shell: the same keys and, for the same arguments and a trial\n"
-      "budget, the same numbers. table: a Table, a path or 'builtin:synthetic'; scenario: a scene file's\n"
+      "`actsee plan --json` without the shell: the same keys and, for the same arguments and a "
+      "trial\n"
+      "budget, the same numbers. table: a Table, a path or 'builtin:synthetic'; scenario: a scene "
+      "file's\n"
       "path. trace=True adds 'trace': the lines `--trace` writes, as dicts.\n"
-      "perception='models/' makes each look by perception in the loop, as `--perception models/`: the\n"
-      "true scene rendered with sensor noise (datagen_config: a datagen config file; camera: a camera\n"
-      "file), segmented, classified by the SVM, placed by the regressor and associated; the dict then\n"
-      "has 'perception' (segmentation counts). on_segmentation_failure: 'recover' (default) or 'fail';\n"
+      "perception='models/' makes each look by perception in the loop, as `--perception models/`: "
+      "the\n"
+      "true scene rendered with sensor noise (datagen_config: a datagen config file; camera: a "
+      "camera\n"
+      "file), segmented, classified by the SVM, placed by the regressor and associated; the dict "
+      "then\n"
+      "has 'perception' (segmentation counts). on_segmentation_failure: 'recover' (default) or "
+      "'fail';\n"
       "pictures: a folder for one PNG per run.");
 }
 

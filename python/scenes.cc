@@ -32,7 +32,8 @@ YAML::Node ToYaml(const py::handle& value, const std::string& where) {
   if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
     YAML::Node node(YAML::NodeType::Sequence);
     int index = 0;
-    for (const auto& item : value) node.push_back(ToYaml(item, where + "[" + std::to_string(index++) + "]"));
+    for (const auto& item : value)
+      node.push_back(ToYaml(item, where + "[" + std::to_string(index++) + "]"));
     return node;
   }
   if (value.is_none()) return YAML::Node(YAML::NodeType::Null);
@@ -94,49 +95,61 @@ py::dict CheckScene(const PyScene& s) {
 
 PyScene SceneArgument(const py::object& scene, const World& world, double margin_cm) {
   if (py::isinstance<PyScene>(scene)) return scene.cast<PyScene>();
-  if (!(margin_cm >= 0.0)) throw InputError("margin_cm: must be >= 0, got " + std::to_string(margin_cm));
+  if (!(margin_cm >= 0.0))
+    throw InputError("margin_cm: must be >= 0, got " + std::to_string(margin_cm));
   if (py::isinstance<py::dict>(scene)) {
-    return PyScene{yaml::SceneFromYaml(ToYaml(scene, ""), kDictName, world.catalog, world.shelf, margin_cm), world,
-                   kDictName};
+    return PyScene{
+        yaml::SceneFromYaml(ToYaml(scene, ""), kDictName, world.catalog, world.shelf, margin_cm),
+        world, kDictName};
   }
   const std::string path = PathArgument(scene, "scene");
   return PyScene{yaml::LoadScene(path, world.catalog, world.shelf, margin_cm), world, path};
 }
 
 void BindScenes(py::module_& m) {
-  py::class_<PyScene>(m, "Scene", "A scene: the target type and the objects on the shelf with their grid poses.")
-      .def_property_readonly("name", [](const PyScene& s) { return s.name; },
-                             "the file it was read from, or 'scene dict'")
-      .def_property_readonly("target", [](const PyScene& s) { return s.world.catalog.type(s.scene.target_type).name; })
+  py::class_<PyScene>(
+      m, "Scene", "A scene: the target type and the objects on the shelf with their grid poses.")
+      .def_property_readonly(
+          "name", [](const PyScene& s) { return s.name; },
+          "the file it was read from, or 'scene dict'")
+      .def_property_readonly(
+          "target", [](const PyScene& s) { return s.world.catalog.type(s.scene.target_type).name; })
       .def_property_readonly("num_objects", [](const PyScene& s) { return s.scene.objects.size(); })
-      .def("to_dict", &SceneToDict, "The scene as a dict of a scene file's keys (target, objects: type, x, y, theta).")
+      .def("to_dict", &SceneToDict,
+           "The scene as a dict of a scene file's keys (target, objects: type, x, y, theta).")
       .def("__repr__", [](const PyScene& s) {
-        return "<actsee.Scene " + s.name + ": " + std::to_string(s.scene.objects.size()) + " objects, target " +
-               s.world.catalog.type(s.scene.target_type).name + ">";
+        return "<actsee.Scene " + s.name + ": " + std::to_string(s.scene.objects.size()) +
+               " objects, target " + s.world.catalog.type(s.scene.target_type).name + ">";
       });
 
   m.def(
       "load_scene",
-      [](const py::object& scene, double margin_cm, const py::object& catalog, const py::object& shelf) {
+      [](const py::object& scene, double margin_cm, const py::object& catalog,
+         const py::object& shelf) {
         return SceneArgument(scene, LoadWorld(catalog, shelf), margin_cm);
       },
       py::arg("scene"), py::kw_only(), py::arg("margin_cm") = core::kInitialSceneMarginCm,
       py::arg("catalog") = py::none(), py::arg("shelf") = py::none(),
       "Reads a scene file (YAML; a str or os.PathLike path) or a dict with the same keys\n"
       "({'target': 'pink_blue', 'objects': [{'type': ..., 'x': ..., 'y': ..., 'theta': ...}]}),\n"
-      "checked as `actsee scene check` checks it: unknown keys or types, cells out of range, footprints\n"
-      "off the shelf, objects closer than margin_cm (the paper's 3 cm by default), more than 8 objects.\n"
+      "checked as `actsee scene check` checks it: unknown keys or types, cells out of range, "
+      "footprints\n"
+      "off the shelf, objects closer than margin_cm (the paper's 3 cm by default), more than 8 "
+      "objects.\n"
       "catalog= and shelf= name YAML files (default: the built-in world, = configs/*.yaml).\n"
       "Raises actsee.Error with the command line's message.");
   m.def(
       "check_scene",
-      [](const py::object& scene, double margin_cm, const py::object& catalog, const py::object& shelf) {
+      [](const py::object& scene, double margin_cm, const py::object& catalog,
+         const py::object& shelf) {
         return CheckScene(SceneArgument(scene, LoadWorld(catalog, shelf), margin_cm));
       },
       py::arg("scene"), py::kw_only(), py::arg("margin_cm") = core::kInitialSceneMarginCm,
       py::arg("catalog") = py::none(), py::arg("shelf") = py::none(),
-      "The dict `actsee scene check --json` prints: per object its pose, eq. 2 occlusion ratio and level,\n"
-      "whether it can be grasped (movable) and its footprint's extents; the scene's name and target.\n"
+      "The dict `actsee scene check --json` prints: per object its pose, eq. 2 occlusion ratio and "
+      "level,\n"
+      "whether it can be grasped (movable) and its footprint's extents; the scene's name and "
+      "target.\n"
       "`scene` is a Scene, a path or a dict (as load_scene).");
 }
 

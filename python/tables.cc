@@ -1,10 +1,10 @@
 // actsee.load_table: an observation table (tables/FORMAT.md) as numpy arrays,
 // one per true type, with the names of their axes; read by
 // planner/table_reader.h (never parsed here).
-#include <algorithm>
-
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
+
+#include <algorithm>
 
 #include "core/error.h"
 #include "core/region_occlusion.h"
@@ -18,7 +18,8 @@ namespace actsee::python {
 
 World LoadWorld(const py::object& catalog_path, const py::object& shelf_path) {
   World world{core::Catalog::Default(), core::Shelf{}};
-  if (!catalog_path.is_none()) world.catalog = yaml::LoadCatalog(PathArgument(catalog_path, "catalog"));
+  if (!catalog_path.is_none())
+    world.catalog = yaml::LoadCatalog(PathArgument(catalog_path, "catalog"));
   if (!shelf_path.is_none()) world.shelf = yaml::LoadShelf(PathArgument(shelf_path, "shelf"));
   return world;
 }
@@ -58,7 +59,8 @@ py::array_t<float> Probabilities(const PyTable& t, const py::object& type) {
   const std::vector<py::ssize_t> shape = {tab.theta_levels(), tab.cells(a), tab.row_size()};
   py::array_t<float> out(shape);
   const float* first = tab.Row(a, 0, 0);
-  std::copy(first, first + static_cast<std::size_t>(tab.theta_levels()) * tab.cells(a) * tab.row_size(),
+  std::copy(first,
+            first + static_cast<std::size_t>(tab.theta_levels()) * tab.cells(a) * tab.row_size(),
             out.mutable_data());
   return out;
 }
@@ -69,7 +71,8 @@ py::array_t<std::uint32_t> Counts(const PyTable& t, const py::object& type) {
   const std::vector<py::ssize_t> shape = {tab.theta_levels(), tab.cells(a)};
   py::array_t<std::uint32_t> out(shape);
   const std::uint32_t* first = tab.counts().data() + tab.RowIndex(a, 0, 0);
-  std::copy(first, first + static_cast<std::size_t>(tab.theta_levels()) * tab.cells(a), out.mutable_data());
+  std::copy(first, first + static_cast<std::size_t>(tab.theta_levels()) * tab.cells(a),
+            out.mutable_data());
   return out;
 }
 
@@ -85,13 +88,16 @@ std::vector<std::string> CellLabels(const PyTable& t, const py::object& type) {
 }  // namespace
 
 void BindTables(py::module_& m) {
-  py::class_<PyTable>(m, "Table",
-                      "An observation table p(t' | t, theta, cell) (the paper's eq. 3 with issue 13's cells and\n"
-                      "'not seen'; tables/FORMAT.md). Each true type has its own cells (its occlusion, by its\n"
-                      "scheme), so the arrays are per type: probabilities(t) is [theta, cell, observed].")
-      .def_property_readonly("name", [](const PyTable& t) { return t.name; }, "the path it was read from, or its name")
-      .def_property_readonly("type_names", [](const PyTable& t) { return t.table.type_names(); },
-                             "the table's types (true and observed)")
+  py::class_<PyTable>(
+      m, "Table",
+      "An observation table p(t' | t, theta, cell) (the paper's eq. 3 with issue 13's cells and\n"
+      "'not seen'; tables/FORMAT.md). Each true type has its own cells (its occlusion, by its\n"
+      "scheme), so the arrays are per type: probabilities(t) is [theta, cell, observed].")
+      .def_property_readonly(
+          "name", [](const PyTable& t) { return t.name; }, "the path it was read from, or its name")
+      .def_property_readonly(
+          "type_names", [](const PyTable& t) { return t.table.type_names(); },
+          "the table's types (true and observed)")
       .def_property_readonly(
           "observed_names",
           [](const PyTable& t) {
@@ -100,7 +106,8 @@ void BindTables(py::module_& m) {
             return names;
           },
           "the names of the observed axis: the types, then 'not_seen'")
-      .def_property_readonly("theta_levels", [](const PyTable& t) { return t.table.theta_levels(); })
+      .def_property_readonly("theta_levels",
+                             [](const PyTable& t) { return t.table.theta_levels(); })
       .def_property_readonly(
           "schemes",
           [](const PyTable& t) {
@@ -112,20 +119,27 @@ void BindTables(py::module_& m) {
       .def_property_readonly(
           "axes", [](const PyTable&) { return py::make_tuple("theta", "cell", "observed"); },
           "names of the axes of probabilities(t) (counts(t) has the first two)")
-      .def("cells", [](const PyTable& t, const py::object& type) { return t.table.cells(TypeIndex(t, type)); },
-           py::arg("type"), "the number of cells of a true type (a name or an index)")
-      .def("cell_labels", &CellLabels, py::arg("type"),
-           "the cells of a true type by name: 'o3' (whole level 3), 'n2p0' (colour regions' levels)")
+      .def(
+          "cells",
+          [](const PyTable& t, const py::object& type) {
+            return t.table.cells(TypeIndex(t, type));
+          },
+          py::arg("type"), "the number of cells of a true type (a name or an index)")
+      .def(
+          "cell_labels", &CellLabels, py::arg("type"),
+          "the cells of a true type by name: 'o3' (whole level 3), 'n2p0' (colour regions' levels)")
       .def("probabilities", &Probabilities, py::arg("type"),
-           "float32 array [theta, cell, observed] of a true type (a name or an index); each row sums to 1")
+           "float32 array [theta, cell, observed] of a true type (a name or an index); each row "
+           "sums to 1")
       .def("counts", &Counts, py::arg("type"),
            "uint32 array [theta, cell] of a true type: the effective samples behind each row")
-      .def_property_readonly("provenance", [](const PyTable& t) { return t.table.provenance(); },
-                             "free-form provenance: dataset identity, model hash, fit settings, tool version")
+      .def_property_readonly(
+          "provenance", [](const PyTable& t) { return t.table.provenance(); },
+          "free-form provenance: dataset identity, model hash, fit settings, tool version")
       .def("__repr__", [](const PyTable& t) {
         return "<actsee.Table " + t.name + ": " + std::to_string(t.table.num_types()) + " types, " +
-               std::to_string(t.table.theta_levels()) + " theta levels, " + std::to_string(t.table.num_rows()) +
-               " rows>";
+               std::to_string(t.table.theta_levels()) + " theta levels, " +
+               std::to_string(t.table.num_rows()) + " rows>";
       });
 
   m.def(
@@ -133,11 +147,16 @@ void BindTables(py::module_& m) {
       [](const py::object& path, const py::object& catalog, const py::object& shelf) {
         const std::string argument = PathArgument(path, "table");
         const World world = argument == "builtin:synthetic" ? LoadWorld(catalog, shelf) : World{};
-        return PyTable{planner::LoadTableArgument(argument, world.catalog, world.shelf.theta_levels), argument};
+        return PyTable{
+            planner::LoadTableArgument(argument, world.catalog, world.shelf.theta_levels),
+            argument};
       },
-      py::arg("path"), py::kw_only(), py::arg("catalog") = py::none(), py::arg("shelf") = py::none(),
-      "Reads a binary observation table (.ptab). 'builtin:synthetic' builds the command line's synthetic\n"
-      "demo table for the catalog and shelf (default: the built-in ones). Raises actsee.Error naming the\n"
+      py::arg("path"), py::kw_only(), py::arg("catalog") = py::none(),
+      py::arg("shelf") = py::none(),
+      "Reads a binary observation table (.ptab). 'builtin:synthetic' builds the command line's "
+      "synthetic\n"
+      "demo table for the catalog and shelf (default: the built-in ones). Raises actsee.Error "
+      "naming the\n"
       "file, the field and the byte offset for a malformed file.");
   m.def(
       "table_from_bytes",
@@ -145,7 +164,8 @@ void BindTables(py::module_& m) {
         return PyTable{planner::ParseObservationTable(std::string(data), name), name};
       },
       py::arg("data"), py::arg("name") = "table bytes",
-      "Parses a table held in memory (the bytes of a .ptab file) with the checks of load_table; `name`\n"
+      "Parses a table held in memory (the bytes of a .ptab file) with the checks of load_table; "
+      "`name`\n"
       "stands for the file in messages.");
 }
 

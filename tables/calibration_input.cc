@@ -1,17 +1,17 @@
 // Dataset rows and SVM outputs to calibration clusters.
 #include "tables/calibration_input.h"
 
+#include <fmt/format.h>
+
 #include <filesystem>
 #include <fstream>
-#include <sstream>
-
-#include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "core/camera.h"
 #include "core/error.h"
-#include "core/region_occlusion.h"
 #include "core/fnv1a.h"
+#include "core/region_occlusion.h"
 
 namespace actsee::tables {
 
@@ -36,8 +36,8 @@ void CheckRegionCellsCamera(const datagen::Dataset& calibration, const core::Cat
   if (j.contains("position_cm")) {
     const nlohmann::json& p = j["position_cm"];
     if (!p.is_array() || p.size() != 3) {
-      throw InputError(fmt::format("{}: /@camera_json: position_cm: expected 3 numbers",
-                                   calibration.path));
+      throw InputError(
+          fmt::format("{}: /@camera_json: position_cm: expected 3 numbers", calibration.path));
     }
     for (int i = 0; i < 3; ++i) number(p[i], &camera.position_cm[i]);
   }
@@ -99,8 +99,9 @@ std::vector<CalibrationCluster> ClustersFromDataset(const datagen::ClusterTable&
     c.cell = table.cell[r];
     c.merged = table.merged[r] != 0;
     c.scene_id = table.scene_id[r];
-    c.probabilities.assign(probabilities.begin() + static_cast<std::ptrdiff_t>(r * num_types),
-                           probabilities.begin() + static_cast<std::ptrdiff_t>((r + 1) * num_types));
+    c.probabilities.assign(
+        probabilities.begin() + static_cast<std::ptrdiff_t>(r * num_types),
+        probabilities.begin() + static_cast<std::ptrdiff_t>((r + 1) * num_types));
   }
   for (std::size_t r = 0; r < missed.rows(); ++r) {
     CalibrationCluster c;

@@ -9,12 +9,11 @@
 namespace actsee::tables {
 
 ObservationTable EstimateTable(const std::vector<CalibrationCluster>& clusters,
-                               const std::vector<std::string>& type_names,
-                               const TableShape& shape, const EstimateOptions& options,
-                               EstimateReport* report) {
+                               const std::vector<std::string>& type_names, const TableShape& shape,
+                               const EstimateOptions& options, EstimateReport* report) {
   if (static_cast<int>(type_names.size()) != shape.num_types) {
-    throw InputError(fmt::format("table fit: {} type names for {} types", type_names.size(),
-                                 shape.num_types));
+    throw InputError(
+        fmt::format("table fit: {} type names for {} types", type_names.size(), shape.num_types));
   }
   ObservationTable table(type_names, shape.schemes, shape.theta_levels, shape.whole_levels,
                          shape.region_levels);

@@ -15,17 +15,17 @@
 namespace actsee::tables {
 
 struct EstimateOptions {
-  FitOptions fit;                // priors here start the search
-  CrossValidationOptions cv;     // folds, seed, grids
-  bool cross_validate = true;    // false: use fit.priors as they are
+  FitOptions fit;              // priors here start the search
+  CrossValidationOptions cv;   // folds, seed, grids
+  bool cross_validate = true;  // false: use fit.priors as they are
 };
 
 struct EstimateReport {
   std::size_t clusters_used = 0;  // clusters and missed objects counted
   std::size_t missed_used = 0;    // of which missed objects
   std::size_t merged_left_out = 0;
-  CrossValidationResult cv;      // empty when cross_validate is false
-  FitResult fit;                 // the final fit on all clusters
+  CrossValidationResult cv;  // empty when cross_validate is false
+  FitResult fit;             // the final fit on all clusters
 };
 
 // @throws InputError for invalid clusters (ValidateClusters), or when
@@ -36,8 +36,7 @@ struct EstimateReport {
 // The table has `shape`'s cells (its cell scheme per type) and a "not seen"
 // column learned from the missed-object samples.
 ObservationTable EstimateTable(const std::vector<CalibrationCluster>& clusters,
-                               const std::vector<std::string>& type_names,
-                               const TableShape& shape, const EstimateOptions& options,
-                               EstimateReport* report);
+                               const std::vector<std::string>& type_names, const TableShape& shape,
+                               const EstimateOptions& options, EstimateReport* report);
 
 }  // namespace actsee::tables

@@ -2,9 +2,9 @@
 // vectors and the missed objects into soft counts.
 #include "tables/soft_counts.h"
 
-#include <cmath>
-
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include "core/error.h"
 
@@ -78,7 +78,8 @@ void ValidateClusters(const std::vector<CalibrationCluster>& clusters, const Tab
     }
     if (c.missed) {
       if (!c.probabilities.empty()) {
-        throw InputError(fmt::format("calibration cluster {}: a missed object has no SVM output", i));
+        throw InputError(
+            fmt::format("calibration cluster {}: a missed object has no SVM output", i));
       }
       continue;
     }
@@ -91,21 +92,21 @@ void ValidateClusters(const std::vector<CalibrationCluster>& clusters, const Tab
       const double p = c.probabilities[u];
       if (!std::isfinite(p) || p < 0.0) {
         throw InputError(fmt::format(
-            "calibration cluster {}: SVM probability of type {} is {}, expected finite and >= 0",
-            i, u, p));
+            "calibration cluster {}: SVM probability of type {} is {}, expected finite and >= 0", i,
+            u, p));
       }
       sum += p;
     }
     if (std::abs(sum - 1.0) > 1e-3) {
       throw InputError(fmt::format(
-          "calibration cluster {}: SVM probabilities sum to {:.6g}, expected 1 within 1e-3", i, sum));
+          "calibration cluster {}: SVM probabilities sum to {:.6g}, expected 1 within 1e-3", i,
+          sum));
     }
   }
 }
 
 SoftCounts AccumulateSoftCounts(const std::vector<CalibrationCluster>& clusters,
-                                const TableShape& shape,
-                                const std::vector<std::size_t>* indices) {
+                                const TableShape& shape, const std::vector<std::size_t>* indices) {
   SoftCounts counts;
   counts.shape = shape;
   const int k = shape.outcomes();

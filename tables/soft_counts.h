@@ -58,20 +58,20 @@ class TableShape {
 struct CalibrationCluster {
   int true_type = 0;
   int theta_level = 0;
-  int cell = 0;                 // observation cell (core::ObservationCell)
-  bool merged = false;          // spans two objects: left out, and counted
-  bool missed = false;          // no cluster: counts as "not seen", no probabilities
-  std::int64_t scene_id = 0;    // folds of the cross-validation are scenes
+  int cell = 0;                       // observation cell (core::ObservationCell)
+  bool merged = false;                // spans two objects: left out, and counted
+  bool missed = false;                // no cluster: counts as "not seen", no probabilities
+  std::int64_t scene_id = 0;          // folds of the cross-validation are scenes
   std::vector<double> probabilities;  // the SVM's p(t' | features), num_types entries
 };
 
 struct SoftCounts {
   TableShape shape;
-  std::vector<double> soft;              // [row][outcome], rows() * outcomes()
-  std::vector<std::uint32_t> clusters;   // clusters and missed objects behind each row
-  std::size_t used = 0;                  // clusters and missed objects counted
-  std::size_t missed = 0;                // of which missed objects
-  std::size_t merged_left_out = 0;       // merged clusters skipped
+  std::vector<double> soft;             // [row][outcome], rows() * outcomes()
+  std::vector<std::uint32_t> clusters;  // clusters and missed objects behind each row
+  std::size_t used = 0;                 // clusters and missed objects counted
+  std::size_t missed = 0;               // of which missed objects
+  std::size_t merged_left_out = 0;      // merged clusters skipped
 
   double RowTotal(std::size_t row) const;
 };

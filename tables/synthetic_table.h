@@ -22,7 +22,7 @@ namespace actsee::tables {
 // Every type has the whole-object cells (the eq. 2 levels) and P(not seen)
 // is 0. Provenance: kind = synthetic, tool_version.
 ObservationTable SyntheticTable(const core::Catalog& catalog, const core::Shelf& shelf,
-                         int occlusion_levels = 10, double floor = 0.0);
+                                int occlusion_levels = 10, double floor = 0.0);
 
 // Whether the pink half of a two-tone box at theta level k is hidden from a
 // camera looking along -x (its +y half is turned towards the camera).
@@ -34,7 +34,6 @@ bool NegativeHalfHidden(const core::Shelf& shelf, int theta_level);
 // vector (so that the expected soft count is the row itself), or "not seen",
 // given as a missed object; spread over `scenes` scene ids.
 std::vector<CalibrationCluster> SimulateCalibration(const ObservationTable& truth, double per_row,
-                                                    bool poisson, int scenes,
-                                                    std::mt19937_64& rng);
+                                                    bool poisson, int scenes, std::mt19937_64& rng);
 
 }  // namespace actsee::tables

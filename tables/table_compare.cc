@@ -1,10 +1,10 @@
 // Absolute and KL differences between two tables.
 #include "tables/table_compare.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include <fmt/format.h>
 
 #include "core/error.h"
 
@@ -21,8 +21,8 @@ TableDifference CompareTables(const ObservationTable& a, const ObservationTable&
   }
   for (int t = 0; t < a.num_types(); ++t) {
     if (a.type_names()[t] != b.type_names()[t]) {
-      throw InputError(fmt::format("compare: type {} is '{}' in one table and '{}' in the other",
-                                   t, a.type_names()[t], b.type_names()[t]));
+      throw InputError(fmt::format("compare: type {} is '{}' in one table and '{}' in the other", t,
+                                   a.type_names()[t], b.type_names()[t]));
     }
     if (a.scheme(t) != b.scheme(t)) {
       throw InputError(fmt::format(

@@ -2,9 +2,9 @@
 // it out (version 2, little endian whatever the host).
 #include "tables/table_file.h"
 
-#include <cstring>
-
 #include <fmt/format.h>
+
+#include <cstring>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -39,8 +39,7 @@ std::string ValidateNames(const ObservationTable& table) {
     }
     for (char c : name) {
       if (!IsNameChar(c)) {
-        return fmt::format("type_names[{}]: '{}' has a character outside [A-Za-z0-9_.-]", t,
-                           name);
+        return fmt::format("type_names[{}]: '{}' has a character outside [A-Za-z0-9_.-]", t, name);
       }
     }
     for (int u = 0; u < t; ++u) {

@@ -2,6 +2,10 @@
 // cross-validation of the prior strengths.
 #include "tables/table_fit.h"
 
+#include <ceres/ceres.h>
+#include <fmt/format.h>
+#include <glog/logging.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -10,10 +14,6 @@
 #include <random>
 #include <stdexcept>
 #include <tuple>
-
-#include <ceres/ceres.h>
-#include <fmt/format.h>
-#include <glog/logging.h>
 
 #include "core/error.h"
 
@@ -64,15 +64,17 @@ bool FitOptions::IsValid(std::string* why) const {
     if (why != nullptr) *why = what;
     return false;
   };
-  for (const auto& [name, value] : {std::pair<const char*, double>{"priors.occlusion", priors.occlusion},
-                                    {"priors.theta", priors.theta},
-                                    {"priors.pooling", priors.pooling},
-                                    {"ridge", ridge}}) {
+  for (const auto& [name, value] :
+       {std::pair<const char*, double>{"priors.occlusion", priors.occlusion},
+        {"priors.theta", priors.theta},
+        {"priors.pooling", priors.pooling},
+        {"ridge", ridge}}) {
     if (!std::isfinite(value) || value < 0.0) {
       return bad(fmt::format("{}: {}, expected finite and >= 0", name, value));
     }
   }
-  if (max_iterations < 1) return bad(fmt::format("max_iterations: {}, expected >= 1", max_iterations));
+  if (max_iterations < 1)
+    return bad(fmt::format("max_iterations: {}, expected >= 1", max_iterations));
   if (!(function_tolerance > 0.0) || !(gradient_tolerance > 0.0)) {
     return bad("function_tolerance and gradient_tolerance must be > 0");
   }
@@ -214,8 +216,7 @@ std::vector<double> TableObjective::InitialLogits() const {
   std::vector<double> pooled_counts(NumParameters(), 0.0);
   for (std::size_t r = 0; r < shape_.rows(); ++r) {
     for (int u = 0; u < n; ++u) {
-      pooled_counts[static_cast<std::size_t>(block_of_row_[r]) * n + u] +=
-          counts_->soft[r * n + u];
+      pooled_counts[static_cast<std::size_t>(block_of_row_[r]) * n + u] += counts_->soft[r * n + u];
     }
   }
   for (int b = 0; b < num_blocks_; ++b) {
@@ -338,8 +339,9 @@ CrossValidationResult ChoosePriorStrengths(const std::vector<CalibrationCluster>
     scenes = std::unique(ids.begin(), ids.end()) - ids.begin();
   }
   if (scenes < 2) {
-    throw InputError("table fit: the calibration clusters come from one scene; "
-                     "cross-validation over scenes needs at least 2");
+    throw InputError(
+        "table fit: the calibration clusters come from one scene; "
+        "cross-validation over scenes needs at least 2");
   }
   if (cv.folds < 2) throw InputError(fmt::format("table fit: folds {}, expected >= 2", cv.folds));
   const int folds = static_cast<int>(std::min<std::int64_t>(cv.folds, scenes));
@@ -375,8 +377,8 @@ CrossValidationResult ChoosePriorStrengths(const std::vector<CalibrationCluster>
     for (int f = 0; f < folds; ++f) {
       std::size_t used = 0;
       for (std::size_t i : test[f]) used += clusters[i].merged ? 0 : 1;
-      FitResult fit = FitTable(train_counts[f], options,
-                               best_logits[f].empty() ? nullptr : &best_logits[f]);
+      FitResult fit =
+          FitTable(train_counts[f], options, best_logits[f].empty() ? nullptr : &best_logits[f]);
       total += MeanLogLikelihood(fit.probabilities, shape, clusters, test[f]) *
                static_cast<double>(used);
       last_logits[f] = std::move(fit.logits);
@@ -395,8 +397,9 @@ CrossValidationResult ChoosePriorStrengths(const std::vector<CalibrationCluster>
   for (int sweep = 0; sweep < cv.sweeps; ++sweep) {
     const PriorStrengths before = best;
     for (int axis = 0; axis < 3; ++axis) {
-      const std::vector<double>& grid =
-          axis == 0 ? cv.occlusion_grid : axis == 1 ? cv.theta_grid : cv.pooling_grid;
+      const std::vector<double>& grid = axis == 0   ? cv.occlusion_grid
+                                        : axis == 1 ? cv.theta_grid
+                                                    : cv.pooling_grid;
       for (double value : grid) {
         PriorStrengths candidate = best;
         (axis == 0 ? candidate.occlusion : axis == 1 ? candidate.theta : candidate.pooling) = value;

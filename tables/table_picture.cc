@@ -1,13 +1,13 @@
 // OpenCV drawing of the per-type heat maps (OpenCV stays inside this file).
 #include "tables/table_picture.h"
 
-#include <algorithm>
-#include <vector>
-
 #include <fmt/format.h>
+
+#include <algorithm>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <vector>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -66,8 +66,9 @@ std::string TablePicturePng(const ObservationTable& table) {
     cv::putText(image, table.type_names()[t], {x0 + kMarginLeft, y0 + 28}, font, 0.6, {0, 0, 0}, 1,
                 cv::LINE_AA);
     for (int h = 0; h < table.theta_levels(); ++h) {
-      cv::putText(image, fmt::format("{}", h), {x0 + kMarginLeft - 26, y0 + kMarginTop + h * kCell + 28},
-                  font, 0.45, {0, 0, 0}, 1, cv::LINE_AA);
+      cv::putText(image, fmt::format("{}", h),
+                  {x0 + kMarginLeft - 26, y0 + kMarginTop + h * kCell + 28}, font, 0.45, {0, 0, 0},
+                  1, cv::LINE_AA);
       for (int o = 0; o < table.cells(t); ++o) {
         const float* row = table.Row(t, h, o);
         int wrong = -1;
@@ -82,15 +83,15 @@ std::string TablePicturePng(const ObservationTable& table) {
                     ink, 1, cv::LINE_AA);
         if (wrong >= 0 && row[wrong] > 0.0f) {
           cv::putText(image, wrong == n ? std::string("ns") : Initials(table.type_names()[wrong]),
-                      {cell.x + 3, cell.y + 36}, font,
-                      0.38, ink, 1, cv::LINE_AA);
+                      {cell.x + 3, cell.y + 36}, font, 0.38, ink, 1, cv::LINE_AA);
         }
       }
     }
     for (int o = 0; o < table.cells(t); ++o) {
-      cv::putText(image, core::CellLabel(table.scheme(t), o, table.region_levels()),
-                  {x0 + kMarginLeft + o * kCell + 4, y0 + kMarginTop + table.theta_levels() * kCell + 18},
-                  font, 0.45, {0, 0, 0}, 1, cv::LINE_AA);
+      cv::putText(
+          image, core::CellLabel(table.scheme(t), o, table.region_levels()),
+          {x0 + kMarginLeft + o * kCell + 4, y0 + kMarginTop + table.theta_levels() * kCell + 18},
+          font, 0.45, {0, 0, 0}, 1, cv::LINE_AA);
     }
     cv::putText(image, "theta", {x0 + 4, y0 + kMarginTop - 6}, font, 0.45, {0, 0, 0}, 1,
                 cv::LINE_AA);

@@ -3,12 +3,12 @@
 // depend on the thread count.
 #include "train/out_of_fold.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <map>
 #include <random>
 #include <set>
-
-#include <fmt/format.h>
 
 #include "core/error.h"
 #include "core/parallel_for.h"
@@ -18,7 +18,8 @@ namespace {
 
 // Runs fit_fold(k) for every fold on up to `threads` workers; a fold's
 // exception is rethrown here (core::ParallelFor).
-void ForEachFold(int folds, const OutOfFoldOptions& options, const std::function<void(int)>& fit_fold) {
+void ForEachFold(int folds, const OutOfFoldOptions& options,
+                 const std::function<void(int)>& fit_fold) {
   core::ParallelFor(
       folds, options.threads, [&](int, std::int64_t k) { fit_fold(static_cast<int>(k)); },
       [&](std::int64_t done, std::int64_t all) {
@@ -27,9 +28,11 @@ void ForEachFold(int folds, const OutOfFoldOptions& options, const std::function
 }
 
 template <typename Prediction>
-OutOfFold<Prediction> Assign(const datagen::ClusterTable& table, const std::vector<std::size_t>& rows,
+OutOfFold<Prediction> Assign(const datagen::ClusterTable& table,
+                             const std::vector<std::size_t>& rows,
                              const OutOfFoldOptions& options) {
-  if (options.threads < 1) throw InputError(fmt::format("threads: must be >= 1, got {}", options.threads));
+  if (options.threads < 1)
+    throw InputError(fmt::format("threads: must be >= 1, got {}", options.threads));
   std::vector<std::int64_t> scenes;
   scenes.reserve(rows.size());
   for (std::size_t r : rows) scenes.push_back(table.scene_id[r]);
@@ -43,13 +46,15 @@ OutOfFold<Prediction> Assign(const datagen::ClusterTable& table, const std::vect
 
 }  // namespace
 
-std::vector<int> SceneGroupedFolds(const std::vector<std::int64_t>& scene_ids, int folds, std::uint64_t seed) {
+std::vector<int> SceneGroupedFolds(const std::vector<std::int64_t>& scene_ids, int folds,
+                                   std::uint64_t seed) {
   if (folds < 2) throw InputError(fmt::format("folds: must be >= 2, got {}", folds));
   std::map<std::int64_t, int> rows_of_scene;
   for (std::int64_t s : scene_ids) ++rows_of_scene[s];
   if (rows_of_scene.size() < static_cast<std::size_t>(folds)) {
-    throw InputError(fmt::format("folds: {} folds grouped by scene need at least {} scenes, the data has {}", folds,
-                                 folds, rows_of_scene.size()));
+    throw InputError(
+        fmt::format("folds: {} folds grouped by scene need at least {} scenes, the data has {}",
+                    folds, folds, rows_of_scene.size()));
   }
   std::vector<std::int64_t> order;
   for (const auto& [scene, n] : rows_of_scene) order.push_back(scene);
@@ -68,8 +73,9 @@ std::vector<int> SceneGroupedFolds(const std::vector<std::int64_t>& scene_ids, i
   return fold;
 }
 
-OutOfFold<int> PredictColourSvmOutOfFold(const datagen::ClusterTable& table, const std::vector<std::size_t>& rows,
-                                         int num_types, const models::ColourSvmOptions& fit,
+OutOfFold<int> PredictColourSvmOutOfFold(const datagen::ClusterTable& table,
+                                         const std::vector<std::size_t>& rows, int num_types,
+                                         const models::ColourSvmOptions& fit,
                                          const OutOfFoldOptions& options) {
   OutOfFold<int> out = Assign<int>(table, rows, options);
   const std::size_t w = table.spec.histogram_size();

@@ -20,7 +20,8 @@ namespace actsee::train {
 // fold with the fewest rows so far (ties: the lower fold), which keeps the
 // folds' sizes close. @throws InputError for folds < 2 or fewer distinct
 // scenes than folds.
-std::vector<int> SceneGroupedFolds(const std::vector<std::int64_t>& scene_ids, int folds, std::uint64_t seed);
+std::vector<int> SceneGroupedFolds(const std::vector<std::int64_t>& scene_ids, int folds,
+                                   std::uint64_t seed);
 
 struct OutOfFoldOptions {
   int folds = 5;
@@ -43,8 +44,9 @@ struct OutOfFold {
 // decision does not use them) on table rows `rows`. A training fold holding
 // a single class predicts that class. @throws InputError as
 // SceneGroupedFolds and ColourSvm::Fit.
-OutOfFold<int> PredictColourSvmOutOfFold(const datagen::ClusterTable& table, const std::vector<std::size_t>& rows,
-                                         int num_types, const models::ColourSvmOptions& fit,
+OutOfFold<int> PredictColourSvmOutOfFold(const datagen::ClusterTable& table,
+                                         const std::vector<std::size_t>& rows, int num_types,
+                                         const models::ColourSvmOptions& fit,
                                          const OutOfFoldOptions& options);
 
 // The position trees at `fit` on table rows `rows`.

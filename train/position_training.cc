@@ -1,14 +1,14 @@
 // TrainPositionRegressor and the evaluation against the centroid baseline.
 #include "train/position_training.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <set>
-
-#include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "core/error.h"
 #include "core/parallel_for.h"
@@ -26,7 +26,8 @@ void CheckColumns(const datagen::ClusterTable& t, const char* role) {
   if (n == 0) throw InputError(fmt::format("{} data: clusters: no rows", role));
   auto need = [&](const char* name, std::size_t size, std::size_t expected) {
     if (size != expected) {
-      throw InputError(fmt::format("{} data: clusters/{}: expected {} values, got {}", role, name, expected, size));
+      throw InputError(fmt::format("{} data: clusters/{}: expected {} values, got {}", role, name,
+                                   expected, size));
     }
   };
   need("x_cm", t.x_cm.size(), n);
@@ -45,7 +46,8 @@ bool PositionTrainingOptions::IsValid(std::string* why) const {
     if (why != nullptr) *why = text;
     return false;
   };
-  if (depths.empty() || min_sample_counts.empty()) return fail("depths/min_sample_counts: must not be empty");
+  if (depths.empty() || min_sample_counts.empty())
+    return fail("depths/min_sample_counts: must not be empty");
   for (int d : depths) {
     if (d < 1 || d > 25) return fail(fmt::format("depths: each must be in [1, 25], got {}", d));
   }
@@ -80,29 +82,34 @@ PositionTrainingResult TrainPositionRegressor(const datagen::ClusterTable& table
   std::sort(scenes.begin(), scenes.end());
   scenes.erase(std::unique(scenes.begin(), scenes.end()), scenes.end());
   if (scenes.size() < 2 || rows.size() < 4) {
-    throw InputError(fmt::format("training data: {} unmerged clusters from {} scenes: too few to hold out a "
-                                 "validation split (need 4 clusters from 2 scenes)",
-                                 rows.size(), scenes.size()));
+    throw InputError(
+        fmt::format("training data: {} unmerged clusters from {} scenes: too few to hold out a "
+                    "validation split (need 4 clusters from 2 scenes)",
+                    rows.size(), scenes.size()));
   }
   std::mt19937_64 rng(options.seed);
   std::shuffle(scenes.begin(), scenes.end(), rng);
-  const std::size_t n_val =
-      std::clamp<std::size_t>(std::lround(options.validation_fraction * scenes.size()), 1, scenes.size() - 1);
+  const std::size_t n_val = std::clamp<std::size_t>(
+      std::lround(options.validation_fraction * scenes.size()), 1, scenes.size() - 1);
   const std::set<std::int64_t> validation_scenes(scenes.begin(), scenes.begin() + n_val);
   std::vector<std::size_t> fit_rows, val_rows;
-  for (std::size_t r : rows) (validation_scenes.count(table.scene_id[r]) ? val_rows : fit_rows).push_back(r);
+  for (std::size_t r : rows)
+    (validation_scenes.count(table.scene_id[r]) ? val_rows : fit_rows).push_back(r);
   if (fit_rows.size() < 2 || val_rows.empty()) {
-    throw InputError("training data: the validation split by scene left one side empty; give more scenes");
+    throw InputError(
+        "training data: the validation split by scene left one side empty; give more scenes");
   }
   result.train_rows = fit_rows.size();
   result.validation_rows = val_rows.size();
   for (std::size_t r : val_rows) {
-    result.centroid_validation_error_cm += Error(models::PositionRegressor::Centroid(table, r), table, r);
+    result.centroid_validation_error_cm +=
+        Error(models::PositionRegressor::Centroid(table, r), table, r);
   }
   result.centroid_validation_error_cm /= val_rows.size();
 
   for (int d : options.depths) {
-    for (int m : options.min_sample_counts) result.candidates.push_back(PositionCandidate{d, m, 0.0});
+    for (int m : options.min_sample_counts)
+      result.candidates.push_back(PositionCandidate{d, m, 0.0});
   }
   const std::vector<float> features = models::PositionRegressor::Features(table);
   const int width = models::PositionRegressor::FeatureWidth(table.spec);
@@ -113,19 +120,22 @@ PositionTrainingResult TrainPositionRegressor(const datagen::ClusterTable& table
     o.min_sample_count = c.min_sample_count;
     const models::PositionRegressor model = models::PositionRegressor::Fit(table, fit_rows, o);
     double sum = 0;
-    for (std::size_t r : val_rows) sum += Error(model.Predict(features.data() + r * width), table, r);
+    for (std::size_t r : val_rows)
+      sum += Error(model.Predict(features.data() + r * width), table, r);
     c.validation_error_cm = sum / val_rows.size();
   };
   core::ParallelFor(static_cast<std::int64_t>(result.candidates.size()), options.threads, score,
                     [&](std::int64_t done, std::int64_t all) {
-                      if (options.progress) options.progress(static_cast<int>(done), static_cast<int>(all));
+                      if (options.progress)
+                        options.progress(static_cast<int>(done), static_cast<int>(all));
                     });
   result.best = result.candidates.front();
   for (const PositionCandidate& c : result.candidates) {
     const bool better = c.validation_error_cm < result.best.validation_error_cm ||
                         (c.validation_error_cm == result.best.validation_error_cm &&
                          (c.max_depth < result.best.max_depth ||
-                          (c.max_depth == result.best.max_depth && c.min_sample_count > result.best.min_sample_count)));
+                          (c.max_depth == result.best.max_depth &&
+                           c.min_sample_count > result.best.min_sample_count)));
     if (better) result.best = c;
   }
   models::PositionRegressorOptions o;
@@ -149,7 +159,8 @@ PositionEvaluation EvaluatePositionRegressor(const models::PositionRegressor& mo
 PositionEvaluation EvaluatePositionPredictions(const datagen::ClusterTable& table,
                                                const std::vector<std::size_t>& rows,
                                                const std::vector<models::PositionCm>& predicted) {
-  ACTSEE_DEMAND(rows.size() == predicted.size(), "EvaluatePositionPredictions: one prediction per row");
+  ACTSEE_DEMAND(rows.size() == predicted.size(),
+                "EvaluatePositionPredictions: one prediction per row");
   PositionEvaluation e;
   e.rows.assign(10, 0);
   e.model_error_cm.assign(10, 0);
@@ -211,10 +222,11 @@ std::string PositionEvaluationToJson(const PositionEvaluation& e) {
 std::string FormatPositionTargets(const PositionEvaluation& e, const std::string& source) {
   std::string s;
   if (e.rows_levels_0_2 > 0) {
-    s += fmt::format("target: mean error <= 1.0 cm at occlusion levels 0-2: {:.3f} cm over {} {} clusters "
-                     "(centroid {:.3f} cm): {}\n",
-                     e.model_error_levels_0_2_cm, e.rows_levels_0_2, source, e.centroid_error_levels_0_2_cm,
-                     e.model_error_levels_0_2_cm <= 1.0 ? "met" : "NOT met");
+    s += fmt::format(
+        "target: mean error <= 1.0 cm at occlusion levels 0-2: {:.3f} cm over {} {} clusters "
+        "(centroid {:.3f} cm): {}\n",
+        e.model_error_levels_0_2_cm, e.rows_levels_0_2, source, e.centroid_error_levels_0_2_cm,
+        e.model_error_levels_0_2_cm <= 1.0 ? "met" : "NOT met");
   } else {
     s += "target: mean error <= 1.0 cm at occlusion levels 0-2: no such clusters in the data\n";
   }
@@ -222,7 +234,8 @@ std::string FormatPositionTargets(const PositionEvaluation& e, const std::string
   s += "level  rows  trees_cm  centroid_cm\n";
   for (int l = 0; l < 10; ++l) {
     if (e.rows[l] == 0) continue;
-    s += fmt::format("{:>5}  {:>4}  {:>8.3f}  {:>11.3f}\n", l, e.rows[l], e.model_error_cm[l], e.centroid_error_cm[l]);
+    s += fmt::format("{:>5}  {:>4}  {:>8.3f}  {:>11.3f}\n", l, e.rows[l], e.model_error_cm[l],
+                     e.centroid_error_cm[l]);
     if (e.rows[l] >= 50 && !(e.model_error_cm[l] < e.centroid_error_cm[l])) beats = false;
   }
   s += fmt::format("target: below the centroid baseline at every level with >= 50 clusters: {}\n",

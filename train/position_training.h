@@ -66,6 +66,7 @@ std::string PositionEvaluationToJson(const PositionEvaluation& e);
 // The targets: error <= 1.0 cm at levels 0-2, below the centroid baseline at
 // every level with at least 50 rows. `source` names where the predictions
 // come from ("held-out", "out-of-fold").
-std::string FormatPositionTargets(const PositionEvaluation& e, const std::string& source = "held-out");
+std::string FormatPositionTargets(const PositionEvaluation& e,
+                                  const std::string& source = "held-out");
 
 }  // namespace actsee::train

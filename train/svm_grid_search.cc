@@ -4,13 +4,13 @@
 // folds are the out-of-fold targets' scene-grouped ones (train/out_of_fold.h).
 #include "train/svm_grid_search.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <set>
-
-#include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "core/error.h"
 #include "core/parallel_for.h"
@@ -52,28 +52,29 @@ struct GridData {
   Folds folds;
 };
 
-void CheckGridInput(const std::vector<float>& histograms, int width, const std::vector<std::int32_t>& types,
+void CheckGridInput(const std::vector<float>& histograms, int width,
+                    const std::vector<std::int32_t>& types,
                     const std::vector<std::int64_t>& scene_ids, const SvmGridOptions& options) {
   std::string why;
   if (!options.IsValid(&why)) throw InputError("SVM grid search: " + why);
   if (width <= 0 || histograms.size() != types.size() * static_cast<std::size_t>(width)) {
-    throw InputError(fmt::format("SVM grid search: histogram: expected {} x {} values, got {}", types.size(), width,
-                                 histograms.size()));
+    throw InputError(fmt::format("SVM grid search: histogram: expected {} x {} values, got {}",
+                                 types.size(), width, histograms.size()));
   }
   if (scene_ids.size() != types.size()) {
-    throw InputError(fmt::format("SVM grid search: scene_id: expected one per row ({}), got {}", types.size(),
-                                 scene_ids.size()));
+    throw InputError(fmt::format("SVM grid search: scene_id: expected one per row ({}), got {}",
+                                 types.size(), scene_ids.size()));
   }
   const std::set<std::int64_t> scenes(scene_ids.begin(), scene_ids.end());
   if (scenes.size() < static_cast<std::size_t>(options.folds)) {
-    throw InputError(fmt::format("SVM grid search: {} scenes cannot make {} folds grouped by scene", scenes.size(),
-                                 options.folds));
+    throw InputError(fmt::format("SVM grid search: {} scenes cannot make {} folds grouped by scene",
+                                 scenes.size(), options.folds));
   }
 }
 
 // Fold k's training rows (every row not in fold k) and its held-out rows.
-Folds SplitFolds(const std::vector<float>& histograms, int width, const std::vector<std::int32_t>& types,
-                 const std::vector<int>& fold, int folds) {
+Folds SplitFolds(const std::vector<float>& histograms, int width,
+                 const std::vector<std::int32_t>& types, const std::vector<int>& fold, int folds) {
   Folds f;
   f.train_histograms.resize(folds);
   f.train_types.resize(folds);
@@ -110,9 +111,10 @@ int CorrectOnFold(const GridData& d, const GridPoint& p, int k) {
   // folds: then every held-out row of another class is an error.
   const std::set<std::int32_t> present(f.train_types[k].begin(), f.train_types[k].end());
   if (present.size() >= 2) {
-    const models::ColourSvm svm = models::ColourSvm::Fit(f.train_histograms[k], d.width, f.train_types[k],
-                                                         d.num_types, o);
-    for (std::size_t r : f.held_out[k]) right += svm.Predict(d.histograms.data() + r * d.width) == d.types[r];
+    const models::ColourSvm svm =
+        models::ColourSvm::Fit(f.train_histograms[k], d.width, f.train_types[k], d.num_types, o);
+    for (std::size_t r : f.held_out[k])
+      right += svm.Predict(d.histograms.data() + r * d.width) == d.types[r];
   } else {
     for (std::size_t r : f.held_out[k]) right += present.count(d.types[r]) > 0;
   }
@@ -129,11 +131,12 @@ void EvaluatePoints(const GridData& d, std::vector<GridPoint> points, const std:
   core::ParallelFor(
       total, d.options.threads,
       [&](int, std::int64_t task) {
-        correct[static_cast<std::size_t>(task)] =
-            CorrectOnFold(d, points[static_cast<std::size_t>(task / folds)], static_cast<int>(task % folds));
+        correct[static_cast<std::size_t>(task)] = CorrectOnFold(
+            d, points[static_cast<std::size_t>(task / folds)], static_cast<int>(task % folds));
       },
       [&](std::int64_t done, std::int64_t all) {
-        if (d.options.progress) d.options.progress(static_cast<int>(done), static_cast<int>(all), stage);
+        if (d.options.progress)
+          d.options.progress(static_cast<int>(done), static_cast<int>(all), stage);
       });
   for (std::size_t i = 0; i < points.size(); ++i) {
     points[i].stage = stage;
@@ -155,7 +158,8 @@ std::vector<GridPoint> CoarseGrid(const SvmGridOptions& options) {
   const bool linear = options.kernel == models::SvmKernel::kLinear;
   std::vector<GridPoint> coarse;
   const std::vector<double> gammas =
-      linear ? std::vector<double>{0.0} : Axis(options.log2_gamma_begin, options.log2_gamma_end, options.log2_gamma_step);
+      linear ? std::vector<double>{0.0}
+             : Axis(options.log2_gamma_begin, options.log2_gamma_end, options.log2_gamma_step);
   for (double c : Axis(options.log2_c_begin, options.log2_c_end, options.log2_c_step)) {
     for (double g : gammas) coarse.push_back(GridPoint{c, g, "", 0, 0});
   }
@@ -168,7 +172,8 @@ std::vector<GridPoint> FineGrid(const GridPoint& centre, const std::vector<GridP
                                 const SvmGridOptions& options) {
   const bool linear = options.kernel == models::SvmKernel::kLinear;
   std::vector<GridPoint> fine;
-  const std::vector<double> offsets = Axis(-options.fine_radius, options.fine_radius, options.fine_step);
+  const std::vector<double> offsets =
+      Axis(-options.fine_radius, options.fine_radius, options.fine_step);
   for (double dc : offsets) {
     for (double dg : linear ? std::vector<double>{0.0} : offsets) {
       const double c = centre.log2_c + dc;
@@ -190,19 +195,22 @@ bool SvmGridOptions::IsValid(std::string* why) const {
     if (why != nullptr) *why = text;
     return false;
   };
-  if (folds < 2 || folds > 100) return fail(fmt::format("folds: must be in [2, 100], got {}", folds));
+  if (folds < 2 || folds > 100)
+    return fail(fmt::format("folds: must be in [2, 100], got {}", folds));
   if (!(log2_c_step > 0) || !(log2_c_end >= log2_c_begin)) {
     return fail("log2_c range: expected begin <= end and step > 0");
   }
   if (!(log2_gamma_step > 0) || !(log2_gamma_end >= log2_gamma_begin)) {
     return fail("log2_gamma range: expected begin <= end and step > 0");
   }
-  if (!(fine_step > 0) || !(fine_radius >= 0)) return fail("fine grid: expected step > 0 and radius >= 0");
+  if (!(fine_step > 0) || !(fine_radius >= 0))
+    return fail("fine grid: expected step > 0 and radius >= 0");
   if (threads < 1) return fail(fmt::format("threads: must be >= 1, got {}", threads));
   return true;
 }
 
-SvmGridResult SearchSvmGrid(const std::vector<float>& histograms, int width, const std::vector<std::int32_t>& types,
+SvmGridResult SearchSvmGrid(const std::vector<float>& histograms, int width,
+                            const std::vector<std::int32_t>& types,
                             const std::vector<std::int64_t>& scene_ids, int num_types,
                             const SvmGridOptions& options) {
   CheckGridInput(histograms, width, types, scene_ids, options);
@@ -210,8 +218,9 @@ SvmGridResult SearchSvmGrid(const std::vector<float>& histograms, int width, con
   result.folds = options.folds;
   result.rows = static_cast<int>(types.size());
   result.fold = SceneGroupedFolds(scene_ids, options.folds, options.seed);
-  const GridData d{histograms, width, types, num_types, options,
-                   SplitFolds(histograms, width, types, result.fold, options.folds)};
+  const GridData d{histograms, width,
+                   types,      num_types,
+                   options,    SplitFolds(histograms, width, types, result.fold, options.folds)};
   EvaluatePoints(d, CoarseGrid(options), "coarse", &result);
   result.best = BestOf(result.points);
   if (options.fine) {
@@ -240,11 +249,15 @@ std::string GridToJson(const SvmGridResult& grid, const SvmGridOptions& options)
       {"seed", options.seed},
       {"coarse",
        {{"log2_c", {options.log2_c_begin, options.log2_c_end, options.log2_c_step}},
-        {"log2_gamma", {options.log2_gamma_begin, options.log2_gamma_end, options.log2_gamma_step}}}},
-      {"fine", options.fine ? nlohmann::ordered_json{{"radius", options.fine_radius}, {"step", options.fine_step}}
+        {"log2_gamma",
+         {options.log2_gamma_begin, options.log2_gamma_end, options.log2_gamma_step}}}},
+      {"fine", options.fine ? nlohmann::ordered_json{{"radius", options.fine_radius},
+                                                     {"step", options.fine_step}}
                             : nlohmann::ordered_json(nullptr)},
       {"best",
-       {{"log2_c", grid.best.log2_c}, {"log2_gamma", grid.best.log2_gamma}, {"cv_accuracy", grid.best.cv_accuracy()}}},
+       {{"log2_c", grid.best.log2_c},
+        {"log2_gamma", grid.best.log2_gamma},
+        {"cv_accuracy", grid.best.cv_accuracy()}}},
       {"points", points}};
   return out.dump(2) + "\n";
 }

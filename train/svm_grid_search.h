@@ -50,7 +50,7 @@ struct GridPoint {
 
 struct SvmGridResult {
   std::vector<GridPoint> points;  // coarse first, then fine
-  GridPoint best;  // highest accuracy; ties: smaller C, then smaller gamma
+  GridPoint best;                 // highest accuracy; ties: smaller C, then smaller gamma
   int folds = 0;
   int rows = 0;
   std::vector<int> fold;  // the held-out fold of each row

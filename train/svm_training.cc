@@ -1,15 +1,15 @@
 // TrainColourSvm and the held-out evaluation by occlusion level.
 #include "train/svm_training.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <set>
-
-#include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "core/error.h"
 
@@ -20,8 +20,8 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-void Gather(const datagen::ClusterTable& t, const std::vector<std::size_t>& rows, std::vector<float>* h,
-            std::vector<std::int32_t>* y) {
+void Gather(const datagen::ClusterTable& t, const std::vector<std::size_t>& rows,
+            std::vector<float>* h, std::vector<std::int32_t>* y) {
   const std::size_t w = t.spec.histogram_size();
   h->clear();
   y->clear();
@@ -34,12 +34,14 @@ void Gather(const datagen::ClusterTable& t, const std::vector<std::size_t>& rows
 
 // The rows the SVM trains on: every cluster but the merged ones (counted in
 // *merged), after checking the table.
-std::vector<std::size_t> UnmergedRows(const datagen::ClusterTable& table, int num_types, std::size_t* merged) {
+std::vector<std::size_t> UnmergedRows(const datagen::ClusterTable& table, int num_types,
+                                      std::size_t* merged) {
   const std::size_t w = table.spec.histogram_size();
   if (table.rows() == 0) throw InputError("training data: clusters: no rows");
   if (table.histogram.size() != table.rows() * w) {
-    throw InputError(fmt::format("training data: clusters/histogram: expected {} x {} values, got {}", table.rows(), w,
-                                 table.histogram.size()));
+    throw InputError(
+        fmt::format("training data: clusters/histogram: expected {} x {} values, got {}",
+                    table.rows(), w, table.histogram.size()));
   }
   if (table.merged.size() != table.rows()) {
     throw InputError("training data: clusters/merged: expected one flag per row");
@@ -50,8 +52,9 @@ std::vector<std::size_t> UnmergedRows(const datagen::ClusterTable& table, int nu
   std::vector<std::size_t> rows;
   for (std::size_t r = 0; r < table.rows(); ++r) {
     if (table.type[r] < 0 || table.type[r] >= num_types) {
-      throw InputError(fmt::format("training data: clusters/type[{}]: expected a type id in [0, {}), got {}", r,
-                                   num_types, table.type[r]));
+      throw InputError(
+          fmt::format("training data: clusters/type[{}]: expected a type id in [0, {}), got {}", r,
+                      num_types, table.type[r]));
     }
     if (table.merged[r] != 0) {
       ++*merged;
@@ -62,9 +65,10 @@ std::vector<std::size_t> UnmergedRows(const datagen::ClusterTable& table, int nu
   std::set<std::int32_t> classes;
   for (std::size_t r : rows) classes.insert(table.type[r]);
   if (classes.size() < 2) {
-    throw InputError(fmt::format("training data: clusters/type: {} class(es) after leaving out {} merged clusters; "
-                                 "the SVM needs at least two",
-                                 classes.size(), *merged));
+    throw InputError(fmt::format(
+        "training data: clusters/type: {} class(es) after leaving out {} merged clusters; "
+        "the SVM needs at least two",
+        classes.size(), *merged));
   }
   return rows;
 }
@@ -91,8 +95,8 @@ std::vector<double> ClassWeights(const std::vector<std::size_t>& counts, double 
 }  // namespace
 
 std::vector<std::size_t> StratifiedSubsample(const std::vector<std::size_t>& rows,
-                                             const std::vector<std::int32_t>& types, std::size_t cap,
-                                             std::uint64_t seed) {
+                                             const std::vector<std::int32_t>& types,
+                                             std::size_t cap, std::uint64_t seed) {
   if (cap == 0 || cap >= rows.size()) return rows;
   std::map<std::int32_t, std::vector<std::size_t>> by_type;
   for (std::size_t r : rows) by_type[types[r]].push_back(r);
@@ -152,9 +156,11 @@ SvmTrainingResult TrainColourSvm(const datagen::ClusterTable& table, int num_typ
 
 SvmEvaluation EvaluateColourSvm(const models::ColourSvm& svm, const datagen::ClusterTable& table) {
   const int w = svm.width();
-  if (table.spec.histogram_size() != w || table.histogram.size() != table.rows() * static_cast<std::size_t>(w)) {
-    throw InputError(fmt::format("test data: clusters/histogram: the model expects {} bins per row, the data has {}",
-                                 w, table.spec.histogram_size()));
+  if (table.spec.histogram_size() != w ||
+      table.histogram.size() != table.rows() * static_cast<std::size_t>(w)) {
+    throw InputError(fmt::format(
+        "test data: clusters/histogram: the model expects {} bins per row, the data has {}", w,
+        table.spec.histogram_size()));
   }
   std::vector<std::size_t> rows;
   std::vector<int> predicted;
@@ -162,8 +168,9 @@ SvmEvaluation EvaluateColourSvm(const models::ColourSvm& svm, const datagen::Clu
     if (table.merged[r] != 0) continue;
     const int t = table.type[r];
     if (t < 0 || t >= svm.num_types()) {
-      throw InputError(fmt::format("test data: clusters/type[{}]: expected a type id in [0, {}), got {}", r,
-                                   svm.num_types(), t));
+      throw InputError(
+          fmt::format("test data: clusters/type[{}]: expected a type id in [0, {}), got {}", r,
+                      svm.num_types(), t));
     }
     rows.push_back(r);
     predicted.push_back(svm.Predict(table.histogram.data() + r * w));
@@ -171,7 +178,8 @@ SvmEvaluation EvaluateColourSvm(const models::ColourSvm& svm, const datagen::Clu
   return EvaluateSvmPredictions(table, rows, predicted, svm.num_types());
 }
 
-SvmEvaluation EvaluateSvmPredictions(const datagen::ClusterTable& table, const std::vector<std::size_t>& rows,
+SvmEvaluation EvaluateSvmPredictions(const datagen::ClusterTable& table,
+                                     const std::vector<std::size_t>& rows,
                                      const std::vector<int>& predicted, int num_types) {
   ACTSEE_DEMAND(rows.size() == predicted.size(), "EvaluateSvmPredictions: one prediction per row");
   SvmEvaluation e;
@@ -187,7 +195,8 @@ SvmEvaluation EvaluateSvmPredictions(const datagen::ClusterTable& table, const s
     const int p = predicted[i];
     const int level = std::clamp(table.occlusion_level[r], 0, 9);
     if (t < 0 || t >= k) {
-      throw InputError(fmt::format("test data: clusters/type[{}]: expected a type id in [0, {}), got {}", r, k, t));
+      throw InputError(fmt::format(
+          "test data: clusters/type[{}]: expected a type id in [0, {}), got {}", r, k, t));
     }
     ACTSEE_DEMAND(p >= 0 && p < k, "EvaluateSvmPredictions: predicted type out of range");
     const bool right = p == t;
@@ -204,51 +213,62 @@ SvmEvaluation EvaluateSvmPredictions(const datagen::ClusterTable& table, const s
   return e;
 }
 
-std::string SvmEvaluationToJson(const SvmEvaluation& e, const std::vector<std::string>& type_names) {
+std::string SvmEvaluationToJson(const SvmEvaluation& e,
+                                const std::vector<std::string>& type_names) {
   nlohmann::ordered_json levels = nlohmann::ordered_json::array();
   for (int l = 0; l < 10; ++l) {
-    levels.push_back({{"occlusion_level", l},
-                      {"rows", e.rows_by_level[l]},
-                      {"accuracy", e.rows_by_level[l] > 0 ? nlohmann::ordered_json(static_cast<double>(e.correct_by_level[l]) /
-                                                                                  e.rows_by_level[l])
-                                                           : nlohmann::ordered_json(nullptr)},
-                      {"confusion", e.confusion[l]}});
+    levels.push_back(
+        {{"occlusion_level", l},
+         {"rows", e.rows_by_level[l]},
+         {"accuracy", e.rows_by_level[l] > 0
+                          ? nlohmann::ordered_json(static_cast<double>(e.correct_by_level[l]) /
+                                                   e.rows_by_level[l])
+                          : nlohmann::ordered_json(nullptr)},
+         {"confusion", e.confusion[l]}});
   }
   nlohmann::ordered_json out = {
       {"types", type_names},
       {"rows", e.rows},
       {"accuracy", e.accuracy()},
-      {"level0_theta0", {{"rows", e.rows_level0_theta0},
-                         {"accuracy", e.rows_level0_theta0 > 0
-                                          ? nlohmann::ordered_json(static_cast<double>(e.correct_level0_theta0) /
-                                                                   e.rows_level0_theta0)
-                                          : nlohmann::ordered_json(nullptr)},
-                         {"target", 0.98}}},
+      {"level0_theta0",
+       {{"rows", e.rows_level0_theta0},
+        {"accuracy", e.rows_level0_theta0 > 0
+                         ? nlohmann::ordered_json(static_cast<double>(e.correct_level0_theta0) /
+                                                  e.rows_level0_theta0)
+                         : nlohmann::ordered_json(nullptr)},
+        {"target", 0.98}}},
       {"confusion_layout", "confusion[t * types + t'] counts rows of true type t predicted as t'"},
       {"by_occlusion_level", levels}};
   return out.dump(2) + "\n";
 }
 
 std::string FormatSvmTargets(const SvmEvaluation& e, const std::vector<std::string>& names,
-                             const std::vector<core::TwoTonePair>& pairs, const std::string& source) {
-  std::string s =
-      fmt::format("{} accuracy {:.4f} over {} clusters (merged left out)\n", source, e.accuracy(), e.rows);
+                             const std::vector<core::TwoTonePair>& pairs,
+                             const std::string& source) {
+  std::string s = fmt::format("{} accuracy {:.4f} over {} clusters (merged left out)\n", source,
+                              e.accuracy(), e.rows);
   if (e.rows_level0_theta0 > 0) {
     const double a = static_cast<double>(e.correct_level0_theta0) / e.rows_level0_theta0;
-    s += fmt::format("target: accuracy >= 0.98 at occlusion level 0, theta level 0: {:.4f} over {} clusters: {}\n", a,
-                     e.rows_level0_theta0, a >= 0.98 ? "met" : "NOT met");
+    s += fmt::format(
+        "target: accuracy >= 0.98 at occlusion level 0, theta level 0: {:.4f} over {} clusters: "
+        "{}\n",
+        a, e.rows_level0_theta0, a >= 0.98 ? "met" : "NOT met");
   } else {
-    s += "target: accuracy >= 0.98 at occlusion level 0, theta level 0: no such clusters in the data\n";
+    s += "target: accuracy >= 0.98 at occlusion level 0, theta level 0: no such clusters in the "
+         "data\n";
   }
   const int k = e.num_types;
   std::vector<core::TwoTonePair> shown;  // pairs whose types the evaluation has
   for (const core::TwoTonePair& p : pairs) {
     if (p.first >= 0 && p.second >= 0 && p.first < k && p.second < k) shown.push_back(p);
   }
-  const auto name = [&](int t) { return t < static_cast<int>(names.size()) ? names[t] : std::to_string(t); };
+  const auto name = [&](int t) {
+    return t < static_cast<int>(names.size()) ? names[t] : std::to_string(t);
+  };
   s += "level  rows  accuracy";
   for (const core::TwoTonePair& p : shown) {
-    s += fmt::format("  {:>22}  {:>22}", name(p.first) + "->" + name(p.second), name(p.second) + "->" + name(p.first));
+    s += fmt::format("  {:>22}  {:>22}", name(p.first) + "->" + name(p.second),
+                     name(p.second) + "->" + name(p.first));
   }
   s += "\n";
   for (int l = 0; l < 10; ++l) {
@@ -258,10 +278,15 @@ std::string FormatSvmTargets(const SvmEvaluation& e, const std::vector<std::stri
     const auto rate = [&](int from, int to) {
       int n = 0;
       for (int p = 0; p < k; ++p) n += e.confusion[l][static_cast<std::size_t>(from) * k + p];
-      return n > 0 ? fmt::format("{:.3f} of {}", static_cast<double>(e.confusion[l][static_cast<std::size_t>(from) * k + to]) / n, n)
+      return n > 0 ? fmt::format("{:.3f} of {}",
+                                 static_cast<double>(
+                                     e.confusion[l][static_cast<std::size_t>(from) * k + to]) /
+                                     n,
+                                 n)
                    : std::string("-");
     };
-    for (const core::TwoTonePair& p : shown) s += fmt::format("  {:>22}  {:>22}", rate(p.first, p.second), rate(p.second, p.first));
+    for (const core::TwoTonePair& p : shown)
+      s += fmt::format("  {:>22}  {:>22}", rate(p.first, p.second), rate(p.second, p.first));
     s += "\n";
   }
   return s;

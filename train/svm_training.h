@@ -18,8 +18,8 @@
 namespace actsee::train {
 
 struct SvmTrainingOptions {
-  SvmGridOptions grid;        // kernel, folds, coarse/fine, threads, seed, progress
-  std::size_t max_samples = 0;     // cap on the rows of the final fit; 0: all
+  SvmGridOptions grid;                // kernel, folds, coarse/fine, threads, seed, progress
+  std::size_t max_samples = 0;        // cap on the rows of the final fit; 0: all
   std::size_t search_samples = 4000;  // cap on the rows of the grid search; 0: all
   // Classes count as unbalanced when the largest has more than this many
   // times the rows of the smallest; then C is weighted by n / (k n_c).
@@ -29,8 +29,8 @@ struct SvmTrainingOptions {
 struct SvmTrainingResult {
   models::ColourSvm svm;
   SvmGridResult grid;
-  std::vector<double> class_weights;       // empty when the classes are balanced
-  std::vector<std::size_t> class_counts;   // rows per type in the final fit
+  std::vector<double> class_weights;      // empty when the classes are balanced
+  std::vector<std::size_t> class_counts;  // rows per type in the final fit
   std::size_t merged_left_out = 0;
   std::size_t rows_used = 0;
   std::vector<std::size_t> rows;  // table rows of the final fit (rows_used of them)
@@ -42,8 +42,8 @@ struct SvmTrainingResult {
 // type keeps its share, rounded, at least one row); all of them when cap is 0
 // or not smaller. The result is sorted.
 std::vector<std::size_t> StratifiedSubsample(const std::vector<std::size_t>& rows,
-                                             const std::vector<std::int32_t>& types, std::size_t cap,
-                                             std::uint64_t seed);
+                                             const std::vector<std::int32_t>& types,
+                                             std::size_t cap, std::uint64_t seed);
 
 // @throws InputError when the table lacks histograms, has fewer than two
 // classes after merged clusters are left out, or holds a type >= num_types.
@@ -64,7 +64,8 @@ SvmEvaluation EvaluateColourSvm(const models::ColourSvm& svm, const datagen::Clu
 // The same counts from given predictions: predicted[i] is the type predicted
 // for table row rows[i] (merged rows are skipped, as above).
 // @throws InputError for a type outside [0, num_types).
-SvmEvaluation EvaluateSvmPredictions(const datagen::ClusterTable& table, const std::vector<std::size_t>& rows,
+SvmEvaluation EvaluateSvmPredictions(const datagen::ClusterTable& table,
+                                     const std::vector<std::size_t>& rows,
                                      const std::vector<int>& predicted, int num_types);
 std::string SvmEvaluationToJson(const SvmEvaluation& e, const std::vector<std::string>& type_names);
 // Lines for a person: the curve by level, the level-0/theta-0 target (98 %)
@@ -73,6 +74,7 @@ std::string SvmEvaluationToJson(const SvmEvaluation& e, const std::vector<std::s
 // confusion rates by level. `source` names where the predictions come from
 // ("held-out", "out-of-fold").
 std::string FormatSvmTargets(const SvmEvaluation& e, const std::vector<std::string>& type_names,
-                             const std::vector<core::TwoTonePair>& pairs, const std::string& source = "held-out");
+                             const std::vector<core::TwoTonePair>& pairs,
+                             const std::string& source = "held-out");
 
 }  // namespace actsee::train

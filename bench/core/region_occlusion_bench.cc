@@ -2,11 +2,11 @@
 // every object (the whole-object cells) and each two-tone object's colour
 // regions through the camera (core::RegionOcclusions), which the planner's
 // model evaluates once per geometry it meets and datagen once per scene.
+#include <benchmark/benchmark.h>
+
 #include <array>
 #include <cstdint>
 #include <vector>
-
-#include <benchmark/benchmark.h>
 
 #include "core/catalog.h"
 #include "core/occlusion.h"
@@ -75,7 +75,8 @@ void BM_OneRegionRatio(benchmark::State& state) {
   for (const Scene& s : scenes) {
     Case c;
     for (const PlacedObject& o : s.objects) {
-      c.rects.push_back(ProjectToBackPlane(FootprintOf(o, catalog, shelf), catalog.type(o.type).height_cm));
+      c.rects.push_back(
+          ProjectToBackPlane(FootprintOf(o, catalog, shelf), catalog.type(o.type).height_cm));
     }
     for (int k = 0; k < objects; ++k) {
       const PlacedObject& o = s.objects[k];

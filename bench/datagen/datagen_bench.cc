@@ -4,13 +4,11 @@
 // set-up (its occluder templates, built once per run) apart; peak memory
 // (RSS). Prints one JSON object. Usage: datagen_bench [scenes=300] [seed=1]
 #include <sys/resource.h>
-
 #include <time.h>
 
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
-
 #include <nlohmann/json.hpp>
 
 #include "core/occlusion.h"
@@ -138,8 +136,10 @@ int main(int argc, char** argv) {
   nlohmann::ordered_json out = {
       {"benchmark", "datagen"},
       {"threads", 1},
-      {"image", std::to_string(world.camera.width_px) + "x" + std::to_string(world.camera.height_px)},
-      {"roi", std::to_string(renderer.roi().width()) + "x" + std::to_string(renderer.roi().height())},
+      {"image",
+       std::to_string(world.camera.width_px) + "x" + std::to_string(world.camera.height_px)},
+      {"roi",
+       std::to_string(renderer.roi().width()) + "x" + std::to_string(renderer.roi().height())},
       {"scenes", n},
       {"mean_objects", static_cast<double>(objects) / n},
       {"renderer_setup_ms", 1e3 * setup_s},

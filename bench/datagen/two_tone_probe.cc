@@ -4,17 +4,16 @@
 // its segmented cluster, by model occlusion level (eq. 2), by theta level,
 // and by the level of the non-blue region's own occlusion (the table's
 // region cells, core/region_occlusion.h) through the camera and on eq. 2's
-// orthographic back plane (a camera 1e7 cm away). The pink_blue / yellow_blue confusion the planner models needs
-// clusters that hold (almost) no pixel of the non-blue half; this prints how
-// often the chosen camera gives them. Prints one JSON object.
-// Usage: two_tone_probe [scenes=2000] [seed=3] [camera.yaml]
+// orthographic back plane (a camera 1e7 cm away). The pink_blue / yellow_blue confusion the planner
+// models needs clusters that hold (almost) no pixel of the non-blue half; this prints how often the
+// chosen camera gives them. Prints one JSON object. Usage: two_tone_probe [scenes=2000] [seed=3]
+// [camera.yaml]
 #include <algorithm>
 #include <array>
 #include <cstdlib>
 #include <iostream>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "core/occlusion.h"
 #include "core/region_occlusion.h"
@@ -63,7 +62,8 @@ int main(int argc, char** argv) {
   std::array<std::array<Group, 10>, 2> by_level{};  // [pink_blue, yellow_blue][level]
   std::array<std::array<Group, 10>, 2> by_theta_low{}, by_theta_high{};  // levels 0-3, 6-9
   // [type][region level of the non-blue (negative_y) half]
-  std::array<std::array<Group, actsee::core::kRegionLevels>, 2> by_region_camera{}, by_region_back_plane{};
+  std::array<std::array<Group, actsee::core::kRegionLevels>, 2> by_region_camera{},
+      by_region_back_plane{};
   actsee::core::Camera far = world.camera;
   far.position_cm = {1e7, world.camera.position_cm.y(), world.camera.position_cm.z()};
   dg::SceneSample s;

@@ -9,36 +9,35 @@
 // times RunConfusionReport, RunPositionReport and RunTablesReport: reading
 // the file, the classifier, the reports and writing them, as
 // `actsee evaluate` does.
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <random>
 #include <string>
-
-#include <filesystem>
-
-#include <unistd.h>
 
 #include "datagen/dataset.h"
 #include "evaluate/confusion_report.h"
 #include "evaluate/dataset_reports.h"
+#include "evaluate/position_report.h"
+#include "evaluate/report_files.h"
+#include "evaluate/table_calibration.h"
 #include "models/colour_svm.h"
 #include "models/position_regressor.h"
 #include "tables/table_file.h"
 #include "tests/models/synthetic.h"
 #include "tests/support/dataset_builder.h"
-#include "evaluate/position_report.h"
-#include "evaluate/report_files.h"
-#include "evaluate/table_calibration.h"
 
 namespace {
 
 using namespace actsee::evaluate;
 using Clock = std::chrono::steady_clock;
 
-const std::vector<std::string> kNames = {"pink_blue",    "yellow_blue", "orange_block",
+const std::vector<std::string> kNames = {"pink_blue",     "yellow_blue", "orange_block",
                                          "pink_cylinder", "green_block", "purple_cup"};
 
 struct Synthetic {
@@ -77,8 +76,9 @@ Synthetic Make(std::size_t n, std::uint64_t seed) {
     for (double& v : q) v /= sum;
     // Predicted type: argmax of a draw-perturbed q.
     std::discrete_distribution<int> draw(q.begin(), q.end());
-    const int predicted = unit(rng) < 0.5 ? draw(rng)
-                                          : static_cast<int>(std::max_element(q.begin(), q.end()) - q.begin());
+    const int predicted = unit(rng) < 0.5
+                              ? draw(rng)
+                              : static_cast<int>(std::max_element(q.begin(), q.end()) - q.begin());
     const double visib = std::clamp(1.0 - 0.1 * o - 0.1 * unit(rng) + 0.05, 0.0, 1.0);
     s.classified.push_back({t, predicted, th, o, visib, scene});
     const double x = 2 * (i % 12) + 1, y = 2 * (i % 17) + 1;
@@ -114,13 +114,17 @@ int EndToEnd(std::size_t n, int threads) {
   actsee::models::ModelProvenance p;
   p.feature_spec = spec;
   p.type_names = kNames;
-  const auto svm = actsee::models::ColourSvm::Fit(train.histogram, spec.histogram_size(), train.type, 6, {});
+  const auto svm =
+      actsee::models::ColourSvm::Fit(train.histogram, spec.histogram_size(), train.type, 6, {});
   svm.Save((dir / "models").string(), p);
   actsee::models::PositionRegressor::Fit(train, {}, {}).Save((dir / "models").string(), p);
   o.rows = static_cast<int>(n);
   o.seed = 12;
-  actsee::datagen::WriteDataset((dir / "test.h5").string(), actsee::testing::DatasetOf(actsee::testing::MakeSyntheticTable(o, spec), 1, kNames, "bench"));
-  actsee::tables::WriteTableFile((dir / "t.ptab").string(), actsee::planner::ObservationTable(kNames, 10, 10));
+  actsee::datagen::WriteDataset(
+      (dir / "test.h5").string(),
+      actsee::testing::DatasetOf(actsee::testing::MakeSyntheticTable(o, spec), 1, kNames, "bench"));
+  actsee::tables::WriteTableFile((dir / "t.ptab").string(),
+                                 actsee::planner::ObservationTable(kNames, 10, 10));
 
   DatasetReportOptions options;
   options.data_path = (dir / "test.h5").string();
@@ -164,16 +168,21 @@ int main(int argc, char** argv) {
       continue;
     }
     if (i + 1 >= argc) break;
-    if (flag == "--clusters") n = std::strtoull(argv[++i], nullptr, 10);
-    else if (flag == "--seed") seed = std::strtoull(argv[++i], nullptr, 10);
-    else if (flag == "--out") out = argv[++i];
-    else if (flag == "--threads") threads = std::atoi(argv[++i]);
+    if (flag == "--clusters")
+      n = std::strtoull(argv[++i], nullptr, 10);
+    else if (flag == "--seed")
+      seed = std::strtoull(argv[++i], nullptr, 10);
+    else if (flag == "--out")
+      out = argv[++i];
+    else if (flag == "--threads")
+      threads = std::atoi(argv[++i]);
   }
   if (end_to_end) return EndToEnd(n, threads);
   const Synthetic data = Make(n, seed);
   // The table under test: add-one counts of a separate synthetic set.
   const Synthetic calib = Make(n, seed + 1);
-  const auto table = AddOneTable(calib.calibration, actsee::planner::ObservationTable(kNames, 10, 10));
+  const auto table =
+      AddOneTable(calib.calibration, actsee::planner::ObservationTable(kNames, 10, 10));
 
   auto start = Clock::now();
   const ConfusionReport confusion = MakeConfusionReport(data.classified, kNames);
@@ -183,7 +192,8 @@ int main(int argc, char** argv) {
   const auto position_files = PositionReportFiles(MakePositionReport(data.positions), {});
   const double position_s = Seconds(start);
   start = Clock::now();
-  const auto tables_files = TableCalibrationFiles(MakeTableCalibrationReport(table, data.calibration), {});
+  const auto tables_files =
+      TableCalibrationFiles(MakeTableCalibrationReport(table, data.calibration), {});
   const double tables_s = Seconds(start);
   if (!out.empty()) {
     WriteReportDirectory(out + "/confusion", confusion_files);

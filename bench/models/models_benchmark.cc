@@ -29,7 +29,8 @@ using namespace actsee;
 
 const datagen::ClusterTable& TrainTable() {
   static const datagen::ClusterTable table = [] {
-    if (const char* path = std::getenv("ACTSEE_BENCH_TRAIN")) return datagen::ReadDataset(path).clusters;
+    if (const char* path = std::getenv("ACTSEE_BENCH_TRAIN"))
+      return datagen::ReadDataset(path).clusters;
     testing::SyntheticOptions o;
     o.rows = 20000;
     o.noise = 0.6;  // overlapping classes: support vectors, as occluded clusters give
@@ -59,7 +60,8 @@ models::ColourSvmOptions SvmOptions() {
       o.log2_gamma = kDefaultDataLog2Gamma;
     }
     o.probability = true;
-    std::cout << "SVM fits at log2 C " << o.log2_c << ", log2 gamma " << o.log2_gamma << " (" << from << ")\n";
+    std::cout << "SVM fits at log2 C " << o.log2_c << ", log2 gamma " << o.log2_gamma << " ("
+              << from << ")\n";
     return o;
   }();
   return options;
@@ -96,7 +98,8 @@ void BM_SvmFitWithProbabilities(benchmark::State& state) {
   int sv = 0;
   std::size_t bytes = 0;
   for (auto _ : state) {
-    const models::ColourSvm svm = models::ColourSvm::Fit(h, TrainTable().spec.histogram_size(), y, 6, SvmOptions());
+    const models::ColourSvm svm =
+        models::ColourSvm::Fit(h, TrainTable().spec.histogram_size(), y, 6, SvmOptions());
     sv = svm.num_support_vectors();
     bytes = svm.ModelText().size();
   }
@@ -104,7 +107,11 @@ void BM_SvmFitWithProbabilities(benchmark::State& state) {
   state.counters["support_vectors"] = sv;
   state.counters["model_bytes"] = static_cast<double>(bytes);
 }
-BENCHMARK(BM_SvmFitWithProbabilities)->Arg(2000)->Arg(20000)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_SvmFitWithProbabilities)
+    ->Arg(2000)
+    ->Arg(20000)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
 
 void BM_SvmPredictProba(benchmark::State& state) {
   const models::ColourSvm& svm = TrainedSvm();
@@ -154,11 +161,14 @@ void PrintTargets() {
   const datagen::Dataset test = datagen::ReadDataset(test_path);
   train::SvmTrainingOptions o;
   const auto svm = train::TrainColourSvm(TrainTable(), static_cast<int>(test.type_names.size()), o);
-  std::cout << "colour SVM: log2 C " << svm.grid.best.log2_c << ", log2 gamma " << svm.grid.best.log2_gamma << "\n"
-            << train::FormatSvmTargets(train::EvaluateColourSvm(svm.svm, test.clusters), test.type_names,
-                                     datagen::CatalogFromJson(test.catalog_json).TwoTonePairs());
+  std::cout << "colour SVM: log2 C " << svm.grid.best.log2_c << ", log2 gamma "
+            << svm.grid.best.log2_gamma << "\n"
+            << train::FormatSvmTargets(train::EvaluateColourSvm(svm.svm, test.clusters),
+                                       test.type_names,
+                                       datagen::CatalogFromJson(test.catalog_json).TwoTonePairs());
   const auto position = train::TrainPositionRegressor(TrainTable(), {});
-  std::cout << train::FormatPositionTargets(train::EvaluatePositionRegressor(position.model, test.clusters));
+  std::cout << train::FormatPositionTargets(
+      train::EvaluatePositionRegressor(position.model, test.clusters));
 }
 
 }  // namespace

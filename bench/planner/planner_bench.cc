@@ -15,6 +15,7 @@
 // depend on the machine and its load: the JSON records both.
 #include <time.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -30,8 +31,6 @@
 #include <string>
 #include <thread>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -72,8 +71,10 @@ struct Args {
 Args ParseArgs(int argc, char** argv) {
   Args a;
   for (int i = 0; i < argc; ++i) a.command += (i ? " " : "") + std::string(argv[i]);
-  CLI::App app{"planner_bench: DESPOT's value and timing against its per-step budget, on RockSample and on "
-               "the paper's object-search cases (case files as positional arguments); prints one JSON object"};
+  CLI::App app{
+      "planner_bench: DESPOT's value and timing against its per-step budget, on RockSample and on "
+      "the paper's object-search cases (case files as positional arguments); prints one JSON "
+      "object"};
   const auto positive = CLI::Range(1, 1000000000);
   const CLI::Validator non_negative(
       [](std::string& text) -> std::string {
@@ -85,25 +86,33 @@ Args ParseArgs(int argc, char** argv) {
         return "";
       },
       "NUMBER >= 0");
-  app.add_option("--episodes", a.episodes, "RockSample episodes per model and budget")->check(positive);
-  app.add_option("--budgets-ms", a.budgets_ms, "RockSample per-step budgets, ms")->delimiter(',')->check(positive);
+  app.add_option("--episodes", a.episodes, "RockSample episodes per model and budget")
+      ->check(positive);
+  app.add_option("--budgets-ms", a.budgets_ms, "RockSample per-step budgets, ms")
+      ->delimiter(',')
+      ->check(positive);
   std::vector<std::string> models = a.models;
   app.add_option("--models", models, "RockSample maps: 7x8, 11x11, or none")
       ->delimiter(',')
       ->check(CLI::IsMember({"7x8", "11x11", "none"}));
-  app.add_option("--scenarios", a.scenarios, "K, DESPOT's scenarios on RockSample")->check(positive);
-  app.add_option("--lambda", a.lambda, "DESPOT's regularisation on RockSample")->check(non_negative);
+  app.add_option("--scenarios", a.scenarios, "K, DESPOT's scenarios on RockSample")
+      ->check(positive);
+  app.add_option("--lambda", a.lambda, "DESPOT's regularisation on RockSample")
+      ->check(non_negative);
   int trials = 0;
   CLI::Option* trials_option =
-      app.add_option("--trials", trials, "a fixed number of trials per step instead of every time budget")
+      app.add_option("--trials", trials,
+                     "a fixed number of trials per step instead of every time budget")
           ->check(positive);
   app.add_option("--case-runs", a.case_runs, "runs per case file and budget")->check(positive);
   app.add_option("--case-budgets-ms", a.case_budgets_ms, "object-search per-step budgets, ms")
       ->delimiter(',')
       ->check(positive);
-  app.add_option("--threads", a.threads, "worker threads (each with its own planner)")->check(positive);
+  app.add_option("--threads", a.threads, "worker threads (each with its own planner)")
+      ->check(positive);
   app.add_option("--seed", a.seed, "seed of every episode's seeds");
-  app.add_option("--max-particles", a.max_particles, "RockSample's particle pool; each node pool 1/6 of it")
+  app.add_option("--max-particles", a.max_particles,
+                 "RockSample's particle pool; each node pool 1/6 of it")
       ->check(positive);
   app.add_option("--out", a.out, "also write the JSON here (atomically)");
   app.add_option("cases", a.cases, "object-search case files (scenarios/caseN.yaml)");
@@ -154,7 +163,10 @@ MeanErr MeanStdErr(const std::vector<double>& v) {
   st.mean /= static_cast<double>(v.size());
   double var = 0.0;
   for (double x : v) var += (x - st.mean) * (x - st.mean);
-  st.stderr_ = v.size() > 1 ? std::sqrt(var / static_cast<double>(v.size() - 1) / static_cast<double>(v.size())) : 0.0;
+  st.stderr_ =
+      v.size() > 1
+          ? std::sqrt(var / static_cast<double>(v.size() - 1) / static_cast<double>(v.size()))
+          : 0.0;
   return st;
 }
 
@@ -196,14 +208,17 @@ std::string Summary(const std::vector<EpisodeStats>& e, const char* success_name
   const double n = static_cast<double>(e.size());
   const double per_step = steps > 0 ? 1.0 / static_cast<double>(steps) : 0.0;
   char buffer[768];
-  std::snprintf(buffer, sizeof buffer,
-                "\"mean_return\":%.3f,\"stderr\":%.3f,\"%s\":%.3f,\"mean_steps\":%.2f,\"steps\":%ld,"
-                "\"trials_per_step\":%.1f,\"trials_per_second\":%.0f,\"wall_ms_per_step\":%.3f,"
-                "\"max_wall_ms_per_step\":%.3f,\"cpu_ms_per_step\":%.3f,\"max_cpu_ms_per_step\":%.3f,\"memory_full_steps\":%d,\"max_particles_used\":%d,"
-                "\"max_value_nodes_used\":%d",
-                st.mean, st.stderr_, success_name, successes / n, static_cast<double>(steps) / n, steps,
-                static_cast<double>(trials) * per_step, ms > 0.0 ? static_cast<double>(trials) / (ms / 1000.0) : 0.0,
-                ms * per_step, max_ms, cpu_ms * per_step, max_cpu_ms, memory_full, max_particles, max_nodes);
+  std::snprintf(
+      buffer, sizeof buffer,
+      "\"mean_return\":%.3f,\"stderr\":%.3f,\"%s\":%.3f,\"mean_steps\":%.2f,\"steps\":%ld,"
+      "\"trials_per_step\":%.1f,\"trials_per_second\":%.0f,\"wall_ms_per_step\":%.3f,"
+      "\"max_wall_ms_per_step\":%.3f,\"cpu_ms_per_step\":%.3f,\"max_cpu_ms_per_step\":%.3f,"
+      "\"memory_full_steps\":%d,\"max_particles_used\":%d,"
+      "\"max_value_nodes_used\":%d",
+      st.mean, st.stderr_, success_name, successes / n, static_cast<double>(steps) / n, steps,
+      static_cast<double>(trials) * per_step,
+      ms > 0.0 ? static_cast<double>(trials) / (ms / 1000.0) : 0.0, ms * per_step, max_ms,
+      cpu_ms * per_step, max_cpu_ms, memory_full, max_particles, max_nodes);
   return buffer;
 }
 
@@ -222,11 +237,13 @@ DespotOptions RockOptions(const Args& a, int budget_ms) {
   return o;
 }
 
-std::string RockSampleRun(const Args& a, const RockSample& m, const std::string& name, int budget_ms) {
+std::string RockSampleRun(const Args& a, const RockSample& m, const std::string& name,
+                          int budget_ms) {
   const DespotOptions o = RockOptions(a, budget_ms);
   std::string why;
   if (!o.IsValid(&why)) Fail("despot options: " + why);
-  std::vector<std::unique_ptr<RockSampleDespot>> planners(std::max(1, std::min(a.threads, a.episodes)));
+  std::vector<std::unique_ptr<RockSampleDespot>> planners(
+      std::max(1, std::min(a.threads, a.episodes)));
   std::vector<EpisodeStats> stats(a.episodes);
   actsee::core::ParallelFor(a.episodes, a.threads, [&](int worker, std::int64_t e) {
     if (!planners[worker]) planners[worker] = std::make_unique<RockSampleDespot>(m, o);
@@ -234,14 +251,15 @@ std::string RockSampleRun(const Args& a, const RockSample& m, const std::string&
     despot.ResetCounters();
     despot.set_seed(actsee::planner::internal::SplitMix64(a.seed * 7919 + e + 1));
     double cpu_ms = 0.0, max_cpu_ms = 0.0;
-    const RockEpisode r = PlayRockSample(m, a.seed * 1000003 + e, [&](int x, int y, const RockBelief& b, int step) {
-      const double before = ThreadCpuMs();
-      const int action = despot(x, y, b, step);
-      const double used = ThreadCpuMs() - before;
-      cpu_ms += used;
-      max_cpu_ms = std::max(max_cpu_ms, used);
-      return action;
-    });
+    const RockEpisode r =
+        PlayRockSample(m, a.seed * 1000003 + e, [&](int x, int y, const RockBelief& b, int step) {
+          const double before = ThreadCpuMs();
+          const int action = despot(x, y, b, step);
+          const double used = ThreadCpuMs() - before;
+          cpu_ms += used;
+          max_cpu_ms = std::max(max_cpu_ms, used);
+          return action;
+        });
     EpisodeStats& s = stats[e];
     s.value = r.discounted_return;
     s.steps = r.steps;
@@ -262,19 +280,21 @@ std::string RockSampleRun(const Args& a, const RockSample& m, const std::string&
   actsee::core::ParallelFor(a.episodes, a.threads, [&](int, std::int64_t e) {
     std::mt19937_64 draw(actsee::planner::internal::SplitMix64(a.seed * 7919 + e + 1));
     std::vector<RockState> particles;
-    alone[e] = PlayRockSample(m, a.seed * 1000003 + e, [&](int x, int y, const RockBelief& b, int) {
-                 b.Sample(x, y, a.scenarios, draw, &particles);
-                 return m.DefaultAction(ParticleView<RockState>(particles.data(), nullptr, a.scenarios));
-               }).discounted_return;
+    alone[e] =
+        PlayRockSample(m, a.seed * 1000003 + e, [&](int x, int y, const RockBelief& b, int) {
+          b.Sample(x, y, a.scenarios, draw, &particles);
+          return m.DefaultAction(ParticleView<RockState>(particles.data(), nullptr, a.scenarios));
+        }).discounted_return;
   });
   const MeanErr default_policy = MeanStdErr(alone);
   char head[384];
   std::snprintf(head, sizeof head,
-                "{\"model\":\"%s\",\"budget_ms\":%s,\"trials_budget\":%s,\"episodes\":%d,\"scenarios\":%d,\"lambda\":%g,"
+                "{\"model\":\"%s\",\"budget_ms\":%s,\"trials_budget\":%s,\"episodes\":%d,"
+                "\"scenarios\":%d,\"lambda\":%g,"
                 "\"default_policy_return\":%.3f,\"default_policy_stderr\":%.3f,",
                 name.c_str(), a.trials ? "null" : std::to_string(budget_ms).c_str(),
-                a.trials ? std::to_string(*a.trials).c_str() : "null", a.episodes, a.scenarios, a.lambda,
-                default_policy.mean, default_policy.stderr_);
+                a.trials ? std::to_string(*a.trials).c_str() : "null", a.episodes, a.scenarios,
+                a.lambda, default_policy.mean, default_policy.stderr_);
   return head + Summary(stats, "exit_rate") + "}";
 }
 
@@ -290,7 +310,9 @@ class CountingDespot : public SearchPolicy {
     const double used = ThreadCpuMs() - cpu_before;
     stats.cpu_ms += used;
     stats.max_cpu_ms = std::max(stats.max_cpu_ms, used);
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
+            .count();
     stats.trials += inner_.last_result().trials;
     stats.search_ms += ms;
     stats.max_ms = std::max(stats.max_ms, ms);
@@ -342,11 +364,13 @@ std::vector<std::string> CaseRuns(const Args& a, const std::string& path) {
     std::vector<std::unique_ptr<CountingDespot>> planners(workers);
     std::vector<EpisodeStats> stats(a.case_runs);
     actsee::core::ParallelFor(a.case_runs, a.threads, [&](int worker, std::int64_t r) {
-      if (!planners[worker]) planners[worker] = std::make_unique<CountingDespot>(*models[worker], o);
+      if (!planners[worker])
+        planners[worker] = std::make_unique<CountingDespot>(*models[worker], o);
       CountingDespot& despot = *planners[worker];
       despot.stats = EpisodeStats{};
       despot.set_seed(100 + static_cast<std::uint64_t>(r) + 1000 * (a.seed - 1));
-      const EpisodeResult e = RunEpisode(*models[worker], truth, despot, 500 + r + 1000 * (a.seed - 1));
+      const EpisodeResult e =
+          RunEpisode(*models[worker], truth, despot, 500 + r + 1000 * (a.seed - 1));
       EpisodeStats s = despot.stats;
       s.value = e.discounted_reward;
       s.steps = e.steps;
@@ -354,9 +378,11 @@ std::vector<std::string> CaseRuns(const Args& a, const std::string& path) {
       stats[r] = s;
     });
     char head[320];
-    std::snprintf(head, sizeof head, "{\"case\":\"%s\",\"budget_ms\":%s,\"trials_budget\":%s,\"runs\":%d,\"clairvoyant\":%.3f,",
-                  name.c_str(), a.trials ? "null" : std::to_string(budget_ms).c_str(),
-                  a.trials ? std::to_string(*a.trials).c_str() : "null", a.case_runs, clairvoyant);
+    std::snprintf(
+        head, sizeof head,
+        "{\"case\":\"%s\",\"budget_ms\":%s,\"trials_budget\":%s,\"runs\":%d,\"clairvoyant\":%.3f,",
+        name.c_str(), a.trials ? "null" : std::to_string(budget_ms).c_str(),
+        a.trials ? std::to_string(*a.trials).c_str() : "null", a.case_runs, clairvoyant);
     out.push_back(head + Summary(stats, "success_rate") + "}");
     std::cerr << "planner_bench: " << name << " at " << budget_ms << " ms done\n";
     if (a.trials) break;  // every budget would give the same figures
@@ -370,7 +396,8 @@ int main(int argc, char** argv) {
   const Args a = ParseArgs(argc, argv);
   const auto started = std::chrono::steady_clock::now();
   std::string json = "{\"command\":\"";
-  for (char c : a.command) json += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+  for (char c : a.command)
+    json += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
   json += "\",\"threads\":" + std::to_string(a.threads) +
           ",\"hardware_threads\":" + std::to_string(std::thread::hardware_concurrency()) +
           ",\"loadavg_start\":" + LoadAverage() + ",\n\"rocksample\":[";
@@ -393,9 +420,11 @@ int main(int argc, char** argv) {
       first = false;
     }
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   char tail[160];
-  std::snprintf(tail, sizeof tail, "\n],\n\"loadavg_end\":%s,\"wall_seconds\":%.1f}\n", LoadAverage().c_str(), seconds);
+  std::snprintf(tail, sizeof tail, "\n],\n\"loadavg_end\":%s,\"wall_seconds\":%.1f}\n",
+                LoadAverage().c_str(), seconds);
   json += tail;
   std::cout << json;
   if (!a.out.empty()) {

@@ -33,8 +33,7 @@ void Check(const std::string& bytes) {
     for (int t = 0; t < table.num_types(); ++t) {
       rows += static_cast<std::size_t>(table.theta_levels()) * table.cells(t);
     }
-    if (table.probabilities().size() != rows * table.row_size() ||
-        table.counts().size() != rows) {
+    if (table.probabilities().size() != rows * table.row_size() || table.counts().size() != rows) {
       std::abort();
     }
     for (std::size_t r = 0; r < rows; ++r) {

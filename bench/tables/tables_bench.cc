@@ -1,11 +1,11 @@
 // Speed of the tables stage (issue 5 target: fitting a 6 x 10 x 10 x 6 table
 // in under 2 s): one Ceres MAP fit, the cross-validated choice of priors,
 // and the planner's read of a table from memory and from disk.
+#include <benchmark/benchmark.h>
+
 #include <cstdio>
 #include <random>
 #include <string>
-
-#include <benchmark/benchmark.h>
 
 #include "core/catalog.h"
 #include "core/shelf.h"
@@ -33,8 +33,8 @@ std::vector<CalibrationCluster> Clusters(double per_row) {
 void BM_FitFullTable(benchmark::State& state) {
   const ObservationTable truth = Truth();
   const std::vector<CalibrationCluster> clusters = Clusters(static_cast<double>(state.range(0)));
-  const SoftCounts counts =
-      AccumulateSoftCounts(clusters, {truth.num_types(), truth.theta_levels(), truth.whole_levels()});
+  const SoftCounts counts = AccumulateSoftCounts(
+      clusters, {truth.num_types(), truth.theta_levels(), truth.whole_levels()});
   int iterations = 0;
   for (auto _ : state) {
     const FitResult fit = FitTable(counts, FitOptions{});
@@ -54,7 +54,8 @@ void BM_EstimateWithCrossValidation(benchmark::State& state) {
   EstimateReport report;
   for (auto _ : state) {
     const ObservationTable table =
-        EstimateTable(clusters, truth.type_names(), TableShape(truth.num_types(), 10, 10), EstimateOptions{}, &report);
+        EstimateTable(clusters, truth.type_names(), TableShape(truth.num_types(), 10, 10),
+                      EstimateOptions{}, &report);
     benchmark::DoNotOptimize(table.probabilities().data());
   }
   state.counters["fits"] = report.cv.fits;

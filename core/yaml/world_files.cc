@@ -36,8 +36,8 @@ core::Catalog LoadCatalog(const std::string& path) {
   const std::vector<Field> items = root.Child("types").Items();
   if (items.empty()) root.Child("types").Fail("at least one object type is required");
   for (const Field& item : items) {
-    item.ExpectMap({"name", "shape", "length_cm", "width_cm", "diameter_cm",
-                    "height_cm", "colours"});
+    item.ExpectMap(
+        {"name", "shape", "length_cm", "width_cm", "diameter_cm", "height_cm", "colours"});
     core::ObjectType t;
     t.name = item.Child("name").AsString();
     if (t.name.empty()) item.Child("name").Fail("must not be empty");
@@ -79,8 +79,8 @@ core::Shelf LoadShelf(const std::string& path) {
   const Field root = Root(path);
   root.ExpectMap({"shelf"});
   const Field s = root.Child("shelf");
-  s.ExpectMap({"depth_cm", "width_cm", "height_cm", "cell_cm", "cells_x", "cells_y",
-               "theta_levels"});
+  s.ExpectMap(
+      {"depth_cm", "width_cm", "height_cm", "cell_cm", "cells_x", "cells_y", "theta_levels"});
   core::Shelf shelf;
   shelf.depth_cm = s.Child("depth_cm").AsPositiveDouble();
   shelf.width_cm = s.Child("width_cm").AsPositiveDouble();
@@ -123,8 +123,9 @@ core::Scene LoadScene(const std::string& path, const core::Catalog& catalog,
   return SceneFromYaml(LoadFile(path), path, catalog, shelf, margin_cm);
 }
 
-core::Scene SceneFromYaml(const YAML::Node& node, const std::string& path, const core::Catalog& catalog,
-                          const core::Shelf& shelf, double margin_cm) {
+core::Scene SceneFromYaml(const YAML::Node& node, const std::string& path,
+                          const core::Catalog& catalog, const core::Shelf& shelf,
+                          double margin_cm) {
   const Field root(node, path, "");
   root.ExpectMap({"description", "target", "objects"});
   core::Scene scene;

@@ -3,9 +3,9 @@
 // field and throws InputError naming the file, the line and the field.
 #pragma once
 
-#include <string>
-
 #include <yaml-cpp/yaml.h>
+
+#include <string>
 
 #include "core/camera.h"
 #include "core/catalog.h"
@@ -24,13 +24,13 @@ core::Camera LoadCamera(const std::string& path);
 // (the paper's 3 cm for initial scenes by default).
 // @throws InputError "<file>: objects[2]: <problem>" for the first fault.
 core::Scene LoadScene(const std::string& path, const core::Catalog& catalog,
-                      const core::Shelf& shelf,
-                      double margin_cm = core::kInitialSceneMarginCm);
+                      const core::Shelf& shelf, double margin_cm = core::kInitialSceneMarginCm);
 
 // The same checks on a scene already parsed or built in memory (the Python
 // module's scene dict); `name` stands for the file in messages.
-core::Scene SceneFromYaml(const YAML::Node& root, const std::string& name, const core::Catalog& catalog,
-                          const core::Shelf& shelf, double margin_cm = core::kInitialSceneMarginCm);
+core::Scene SceneFromYaml(const YAML::Node& root, const std::string& name,
+                          const core::Catalog& catalog, const core::Shelf& shelf,
+                          double margin_cm = core::kInitialSceneMarginCm);
 
 // Writes a scene file that LoadScene reads back to the same scene.
 std::string SceneToYaml(const core::Scene& scene, const core::Catalog& catalog,

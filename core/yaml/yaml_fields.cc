@@ -24,7 +24,8 @@ void CheckUniqueKeys(const YAML::Node& node, const std::string& file, const std:
   if (!node.IsMap()) return;
   std::set<std::string> seen;
   for (const auto& item : node) {
-    const std::string key = item.first.IsScalar() ? item.first.Scalar() : std::string("(complex key)");
+    const std::string key =
+        item.first.IsScalar() ? item.first.Scalar() : std::string("(complex key)");
     const std::string where = path.empty() ? key : path + "." + key;
     if (!seen.insert(key).second) {
       Field(item.first, file, where).Fail("duplicate key (given twice in the same map)");
@@ -77,8 +78,8 @@ void Field::ExpectMap(std::initializer_list<const char*> allowed) const {
       Field(item.first, file_, path_).Fail("expected a plain key, got a list or map used as a key");
     }
     const std::string key = item.first.Scalar();
-    const bool known = std::any_of(allowed.begin(), allowed.end(),
-                                   [&key](const char* a) { return key == a; });
+    const bool known =
+        std::any_of(allowed.begin(), allowed.end(), [&key](const char* a) { return key == a; });
     if (!known) {
       std::string list;
       for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
@@ -142,8 +143,7 @@ int Field::AsInt() const {
 int Field::AsIntInRange(int lo, int hi) const {
   const int value = AsInt();
   if (value < lo || value > hi) {
-    Fail(std::to_string(value) + " out of range " + std::to_string(lo) + ".." +
-         std::to_string(hi));
+    Fail(std::to_string(value) + " out of range " + std::to_string(lo) + ".." + std::to_string(hi));
   }
   return value;
 }
@@ -156,7 +156,8 @@ bool Field::AsBool() const {
   if (plain && (text == "true" || text == "True" || text == "TRUE")) return true;
   if (plain && (text == "false" || text == "False" || text == "FALSE")) return false;
   Fail("expected true or false (a YAML boolean, unquoted), got " +
-       (node_.IsScalar() ? (plain ? text : "the string '" + text + "'") : std::string("a collection")));
+       (node_.IsScalar() ? (plain ? text : "the string '" + text + "'")
+                         : std::string("a collection")));
 }
 
 std::string Field::AsString() const {

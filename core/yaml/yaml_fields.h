@@ -4,11 +4,11 @@
 // be > 0, got -1"). Shared by every loader of actsee's config and scene files.
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
 #include <initializer_list>
 #include <string>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 namespace actsee::yaml {
 

@@ -42,7 +42,8 @@ std::vector<int> Look(const RobotPlanner& planner, const SearchState& world, std
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::vector<double> u(world.num_objects);
   for (double& x : u) x = unit(rng);
-  return planner.model().SampleObservedTypes(world, u);  // kNoReading (-1) for objects off the shelf
+  return planner.model().SampleObservedTypes(world,
+                                             u);  // kNoReading (-1) for objects off the shelf
 }
 
 int Run(int argc, char** argv) {
@@ -66,16 +67,17 @@ int Run(int argc, char** argv) {
   }
   const actsee::core::Catalog catalog = actsee::core::Catalog::Default();
   const actsee::core::Shelf shelf;
-  actsee::planner::ObservationTable table = table_path.empty()
-                                                ? actsee::planner::MakeSyntheticTable(catalog, shelf.theta_levels)
-                                                : actsee::planner::ReadObservationTable(table_path);
+  actsee::planner::ObservationTable table =
+      table_path.empty() ? actsee::planner::MakeSyntheticTable(catalog, shelf.theta_levels)
+                         : actsee::planner::ReadObservationTable(table_path);
   actsee::planner::RobotPlannerOptions options;
   options.trials = trials;  // reproducible; options.time_ms for a wall-clock budget
   options.seed = seed;
   const actsee::core::Scene perceived = PerceivedScene(catalog);
   RobotPlanner planner(std::move(table), catalog, shelf, perceived, options);
 
-  SearchState world = planner.model().FromScene(perceived);  // the true types (here, those perceived)
+  SearchState world =
+      planner.model().FromScene(perceived);  // the true types (here, those perceived)
   std::mt19937_64 rng(seed);
   RobotBelief belief = planner.NewBelief();
   planner.Observe(belief, Look(planner, world, rng));
@@ -86,9 +88,9 @@ int Run(int argc, char** argv) {
     const bool over = planner.model().Apply(world, step.action, &reward);  // the robot executes it
     total += discount * reward;
     discount *= 0.95;
-    std::cout << "step " << belief.step() << ": " << step.action_name << " reward " << reward << " ("
-              << step.trials << " trials, " << (step.status ? actsee::planner::SearchStatusName(*step.status) : "-")
-              << ")\n";
+    std::cout << "step " << belief.step() << ": " << step.action_name << " reward " << reward
+              << " (" << step.trials << " trials, "
+              << (step.status ? actsee::planner::SearchStatusName(*step.status) : "-") << ")\n";
     planner.Update(belief, step.action, over ? std::vector<int>{} : Look(planner, world, rng));
     if (belief.step() >= 30) break;
   }

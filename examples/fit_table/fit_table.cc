@@ -28,7 +28,8 @@ int Run(const std::string& data_path, const std::string& out_path) {
   const int types = static_cast<int>(data.type_names.size());
   if (types == 0) throw InputError(data_path + ": type_names: the file names no types");
   std::vector<double> oracle(data.clusters.rows() * static_cast<std::size_t>(types), 0.0);
-  for (std::size_t r = 0; r < data.clusters.rows(); ++r) oracle[r * types + data.clusters.type[r]] = 1.0;
+  for (std::size_t r = 0; r < data.clusters.rows(); ++r)
+    oracle[r * types + data.clusters.type[r]] = 1.0;
   // The clusters with their observation cells, then the objects no cluster
   // showed ("not seen"), fitted over the cells of the catalog the data was
   // made with (format 2: per-region cells for two-colour types).
@@ -39,15 +40,16 @@ int Run(const std::string& data_path, const std::string& out_path) {
   tables::EstimateOptions options;
   options.cross_validate = false;
   tables::EstimateReport report;
-  const planner::ObservationTable table =
-      tables::EstimateTable(clusters, data.type_names, tables::ShapeForCatalog(catalog, core::Shelf{}.theta_levels),
-                            options, &report);
+  const planner::ObservationTable table = tables::EstimateTable(
+      clusters, data.type_names, tables::ShapeForCatalog(catalog, core::Shelf{}.theta_levels),
+      options, &report);
   tables::WriteTableFile(out_path, table);
 
   const planner::ObservationTable back = planner::ReadObservationTable(out_path);
-  std::cout << data_path << ": " << data.clusters.rows() << " clusters, " << report.clusters_used << " used\n"
-            << out_path << ": " << back.num_types() << " types, " << back.num_rows() << " rows, fit "
-            << (report.fit.converged ? "converged" : "stopped early") << "\n";
+  std::cout << data_path << ": " << data.clusters.rows() << " clusters, " << report.clusters_used
+            << " used\n"
+            << out_path << ": " << back.num_types() << " types, " << back.num_rows()
+            << " rows, fit " << (report.fit.converged ? "converged" : "stopped early") << "\n";
   return 0;
 }
 

@@ -1,11 +1,11 @@
 // The `actsee` command line as a user meets it: help, version, exit codes
 // (0 success, 1 bad input, 2 usage error), one-line errors, scene JSON.
-#include <cstdio>
-#include <string>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <cstdio>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "tests/support/temp_dir.h"
 
@@ -78,7 +78,7 @@ TEST(Cli, BadInputExitsOneNamingTheFileAndTheFault) {
   EXPECT_THAT(missing.err, HasSubstr("absent.yaml: cannot open file"));
 
   const Result bad_catalog = RunActsee("scene check " + kScenes + "two_in_a_row.yaml --catalog " +
-                                 dir.Write("c.yaml", "types: []\n"));
+                                       dir.Write("c.yaml", "types: []\n"));
   EXPECT_EQ(bad_catalog.exit_code, 1);
   EXPECT_THAT(bad_catalog.err, HasSubstr("c.yaml:1: types: at least one object type"));
 }
@@ -112,7 +112,7 @@ TEST(Cli, SceneDrawWritesAPng) {
   EXPECT_EQ(bytes.substr(1, 3), "PNG");
 
   const Result unwritable = RunActsee("scene draw " + kScenes + "two_in_a_row.yaml --out " +
-                                dir.File("no/such/dir/scene.png"));
+                                      dir.File("no/such/dir/scene.png"));
   EXPECT_EQ(unwritable.exit_code, 1);
   EXPECT_THAT(unwritable.err, HasSubstr("cannot write output"));
 }

@@ -3,11 +3,11 @@
 // destroy an input, a training file given as its own test set, previews
 // that cannot be written, duplicate YAML keys. Each ends in one line on
 // stderr naming the option or file, the right exit code, and no output.
-#include <filesystem>
-#include <string>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
 
 #include "datagen/dataset.h"
 #include "tests/models/synthetic.h"
@@ -64,10 +64,12 @@ TEST_F(HardeningCli, SeedsThatWouldWrapAreUsageErrorsEverywhere) {
       "tables fit --data " + data_ + " --models " + models_ + " --out " + dir_.File("f.ptab"),
       "evaluate confusion --data " + data_ + " --models " + models_ + " --out " + dir_.File("r"),
       "plan --table builtin:synthetic --scenario " + kCase1,
-      "benchmark --table builtin:synthetic --scenarios " + kSource + "/scenarios --out " + dir_.File("b"),
+      "benchmark --table builtin:synthetic --scenarios " + kSource + "/scenarios --out " +
+          dir_.File("b"),
   };
   for (const std::string& command : commands) {
-    for (const char* seed : {"-1", "18446744073709551616", "99999999999999999999999", "0x10", "1e3", "+5"}) {
+    for (const char* seed :
+         {"-1", "18446744073709551616", "99999999999999999999999", "0x10", "1e3", "+5"}) {
       ExpectRefused(RunActsee(command + " --seed " + seed), 2, expected);
     }
   }
@@ -84,21 +86,25 @@ TEST_F(HardeningCli, DifferentSeedsGiveDifferentScenesAndTheLargestIsKept) {
 }
 
 TEST_F(HardeningCli, OutOfRangeOptionsAreUsageErrorsWithShortMessages) {
-  const std::string datagen = "datagen --config " + kSource + "/configs/datagen.yaml --out " + dir_.File("o.h5");
+  const std::string datagen =
+      "datagen --config " + kSource + "/configs/datagen.yaml --out " + dir_.File("o.h5");
   ExpectRefused(RunActsee(datagen + " --scenes 0"), 2, "--scenes");
   ExpectRefused(RunActsee(datagen + " --scenes 1000000000"), 2, "--scenes");
-  ExpectRefused(RunActsee("datagen --out " + dir_.File("o.h5") + " --scenes 3"), 2, "--config is required");
+  ExpectRefused(RunActsee("datagen --out " + dir_.File("o.h5") + " --scenes 3"), 2,
+                "--config is required");
   ExpectRefused(RunActsee(datagen + " --scenes 3 --shard 3/2"), 2, "--shard");
   EXPECT_FALSE(fs::exists(dir_.File("o.h5")));
   const std::string plan = "plan --table builtin:synthetic --scenario " + kCase1;
-  for (const char* bad : {"--runs 0", "--trials 0", "--time-ms 0", "--depth 0", "--step-cap 0", "--scenarios 0",
-                          "--max-nodes 0", "--rollout -1", "--expand -1", "--runs x"}) {
+  for (const char* bad :
+       {"--runs 0", "--trials 0", "--time-ms 0", "--depth 0", "--step-cap 0", "--scenarios 0",
+        "--max-nodes 0", "--rollout -1", "--expand -1", "--runs x"}) {
     const SplitResult r = RunActsee(plan + " " + bad);
-    ExpectRefused(r, 2, std::string(bad).substr(0, std::string(bad).find(' ')) + ": must be an integer >= ");
+    ExpectRefused(
+        r, 2, std::string(bad).substr(0, std::string(bad).find(' ')) + ": must be an integer >= ");
   }
   for (const char* command : {"train svm", "train position"}) {
-    const SplitResult r = RunActsee(std::string(command) + " --data " + data_ + " --out " + dir_.File("m3") +
-                                    " --threads 0");
+    const SplitResult r = RunActsee(std::string(command) + " --data " + data_ + " --out " +
+                                    dir_.File("m3") + " --threads 0");
     ExpectRefused(r, 2, "--threads");
     EXPECT_LT(r.err.size(), 200u) << r.err;  // no 309-digit bound
   }
@@ -109,22 +115,28 @@ TEST_F(HardeningCli, OutOfRangeOptionsAreUsageErrorsWithShortMessages) {
 
 TEST_F(HardeningCli, AnOutputThatIsAnInputIsRefusedAndTheInputKept) {
   const std::string data_bytes = Bytes(data_), table_bytes = Bytes(table_);
-  ExpectRefused(RunActsee("tables fit --data " + data_ + " --models " + models_ + " --out " + data_), 1,
-                "--out is the same file as the input --data");
-  ExpectRefused(RunActsee("evaluate confusion --data " + data_ + " --models " + models_ + " --out " + models_), 1,
-                "--out is the same file as the input --models");
-  ExpectRefused(RunActsee("evaluate position --data " + data_ + " --models " + models_ + " --out " + models_ +
-                          "/report"),
+  ExpectRefused(
+      RunActsee("tables fit --data " + data_ + " --models " + models_ + " --out " + data_), 1,
+      "--out is the same file as the input --data");
+  ExpectRefused(RunActsee("evaluate confusion --data " + data_ + " --models " + models_ +
+                          " --out " + models_),
+                1, "--out is the same file as the input --models");
+  ExpectRefused(RunActsee("evaluate position --data " + data_ + " --models " + models_ + " --out " +
+                          models_ + "/report"),
                 1, "--out lies inside the input --models");
-  ExpectRefused(RunActsee("plan --table " + table_ + " --scenario " + kCase1 + " --trace " + table_), 1,
-                "--trace is the same file as the input --table");
+  ExpectRefused(
+      RunActsee("plan --table " + table_ + " --scenario " + kCase1 + " --trace " + table_), 1,
+      "--trace is the same file as the input --table");
   ExpectRefused(RunActsee("train svm --data " + data_ + " --out " + dir_.path().string()), 1,
                 "--out contains the input --data");
-  ExpectRefused(RunActsee("datagen merge --out " + data_ + " " + data_), 1, "--out is the same file as the input");
+  ExpectRefused(RunActsee("datagen merge --out " + data_ + " " + data_), 1,
+                "--out is the same file as the input");
   fs::create_symlink(data_, dir_.File("link.h5"));
-  ExpectRefused(RunActsee("tables fit --data " + dir_.File("link.h5") + " --models " + models_ + " --out " + data_),
+  ExpectRefused(RunActsee("tables fit --data " + dir_.File("link.h5") + " --models " + models_ +
+                          " --out " + data_),
                 1, "--out is the same file as the input --data");
-  ExpectRefused(RunActsee("scene draw " + kCase1 + " --out " + kCase1), 1, "--out is the same file as the input");
+  ExpectRefused(RunActsee("scene draw " + kCase1 + " --out " + kCase1), 1,
+                "--out is the same file as the input");
   EXPECT_EQ(Bytes(data_), data_bytes);
   EXPECT_EQ(Bytes(table_), table_bytes);
   EXPECT_TRUE(fs::exists(models_ + "/manifest.json"));
@@ -134,10 +146,12 @@ TEST_F(HardeningCli, TrainingDataGivenAsItsOwnTestSetIsRefused) {
   const std::string copy = dir_.File("copy.h5");
   fs::copy_file(data_, copy);
   for (const std::string& test : {data_, copy}) {
-    ExpectRefused(RunActsee("train svm --data " + data_ + " --test " + test + " --out " + dir_.File("m4")), 1,
-                  "--test holds the training data");
-    ExpectRefused(RunActsee("train position --data " + data_ + " --test " + test + " --out " + dir_.File("m4")), 1,
-                  "--test holds the training data");
+    ExpectRefused(
+        RunActsee("train svm --data " + data_ + " --test " + test + " --out " + dir_.File("m4")), 1,
+        "--test holds the training data");
+    ExpectRefused(RunActsee("train position --data " + data_ + " --test " + test + " --out " +
+                            dir_.File("m4")),
+                  1, "--test holds the training data");
   }
   EXPECT_FALSE(fs::exists(dir_.File("m4")));
 }
@@ -145,15 +159,17 @@ TEST_F(HardeningCli, TrainingDataGivenAsItsOwnTestSetIsRefused) {
 TEST_F(HardeningCli, PreviewsThatCannotBeWrittenFailBeforeTheDataset) {
   const std::string in_the_way = dir_.Write("a_file", "x");
   const std::string out = dir_.File("o.h5");
-  const SplitResult r = RunActsee("datagen --config " + kSource + "/configs/datagen.yaml --scenes 1 --out " + out +
-                                  " --previews " + in_the_way + "/pics");
+  const SplitResult r =
+      RunActsee("datagen --config " + kSource + "/configs/datagen.yaml --scenes 1 --out " + out +
+                " --previews " + in_the_way + "/pics");
   ExpectRefused(r, 1, "--previews: cannot create the directory");
   EXPECT_FALSE(fs::exists(out));  // refused before the dataset was generated
 }
 
 TEST_F(HardeningCli, DuplicateYamlKeysAndQuotedBooleansAreRefused) {
   const std::string scene = testing::ReadFile(kCase1);
-  const std::string dup = dir_.Write("dup.yaml", scene + "target: yellow_blue\n");  // a second target
+  const std::string dup =
+      dir_.Write("dup.yaml", scene + "target: yellow_blue\n");  // a second target
   const SplitResult r = RunActsee("scene check " + dup);
   ExpectRefused(r, 1, "duplicate key");
   const std::string pipeline = testing::ReadFile(kSource + "/configs/pipeline.yaml");
@@ -163,8 +179,9 @@ TEST_F(HardeningCli, DuplicateYamlKeysAndQuotedBooleansAreRefused) {
   const std::size_t end = quoted.find('\n', at);
   quoted.replace(at, end - at, "svm_fine_grid: 'yes'");
   const std::string config = dir_.Write("pipeline.yaml", quoted);
-  ExpectRefused(RunActsee("pipeline --out " + dir_.File("run") + " --config " + config + " --scale smoke"), 1,
-                "svm_fine_grid: expected true or false (a YAML boolean, unquoted), got the string 'yes'");
+  ExpectRefused(
+      RunActsee("pipeline --out " + dir_.File("run") + " --config " + config + " --scale smoke"), 1,
+      "svm_fine_grid: expected true or false (a YAML boolean, unquoted), got the string 'yes'");
 }
 
 }  // namespace

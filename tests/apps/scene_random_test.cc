@@ -1,11 +1,11 @@
 // `actsee scene random`: the scene it writes loads with the scene loader and
 // passes `actsee scene check`; same seed, same bytes; a bad object count is
 // one line on stderr and exit 1.
+#include <gtest/gtest.h>
+
 #include <fstream>
 #include <string>
 #include <utility>
-
-#include <gtest/gtest.h>
 
 #include "core/catalog.h"
 #include "core/scene.h"
@@ -36,7 +36,8 @@ TEST(SceneRandom, WritesValidScenesOfTheAskedSize) {
     const auto r = RunActseeMerged("scene random --seed " + std::to_string(seed) + " --objects " +
                                    std::to_string(n) + " --out " + file);
     ASSERT_EQ(r.exit_code, 0) << r.out;
-    const core::Scene scene = yaml::LoadScene(file, catalog, shelf);  // the 3 cm margin of initial scenes
+    const core::Scene scene =
+        yaml::LoadScene(file, catalog, shelf);  // the 3 cm margin of initial scenes
     EXPECT_EQ(static_cast<int>(scene.objects.size()), n);
     EXPECT_EQ(scene.target_type, *catalog.Find("pink_blue"));
     if (n == 8) {
@@ -68,12 +69,15 @@ TEST(SceneRandom, TheDefaultTargetIsTheCatalogsFirstTwoTonePairWhateverItsNames)
            "  - {name: orange_brick, shape: box, length_cm: 6, width_cm: 10, height_cm: 10,"
            " colours: [{region: all, rgb: [240, 130, 30]}]}\n"
            "  - {name: red_green, shape: box, length_cm: 4, width_cm: 6, height_cm: 12,"
-           " colours: [{region: negative_y, rgb: [200, 20, 20]}, {region: positive_y, rgb: [20, 200, 20]}]}\n"
+           " colours: [{region: negative_y, rgb: [200, 20, 20]}, {region: positive_y, rgb: [20, "
+           "200, 20]}]}\n"
            "  - {name: cyan_green, shape: box, length_cm: 4, width_cm: 6, height_cm: 12,"
-           " colours: [{region: negative_y, rgb: [20, 200, 200]}, {region: positive_y, rgb: [20, 200, 20]}]}\n";
+           " colours: [{region: negative_y, rgb: [20, 200, 200]}, {region: positive_y, rgb: [20, "
+           "200, 20]}]}\n";
   }
   const std::string file = dir.File("scene.yaml");
-  const auto r = RunActseeMerged("scene random --seed 3 --objects 3 --catalog " + catalog_path + " --out " + file);
+  const auto r = RunActseeMerged("scene random --seed 3 --objects 3 --catalog " + catalog_path +
+                                 " --out " + file);
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const core::Catalog catalog = yaml::LoadCatalog(catalog_path);
   EXPECT_EQ(yaml::LoadScene(file, catalog, core::Shelf()).target_type, *catalog.Find("red_green"));
@@ -95,9 +99,9 @@ TEST(SceneRandom, SameSeedSameBytes) {
 
 TEST(SceneRandom, BadFlagsAreOneLineAndExitOne) {
   testing::TempDir dir;
-  for (const std::string& flags : {std::string("--objects 0"), std::string("--objects 9"),
-                                   std::string("--objects many"),
-                                   "--objects 3 --out " + dir.File("no/such/dir/s.yaml")}) {
+  for (const std::string& flags :
+       {std::string("--objects 0"), std::string("--objects 9"), std::string("--objects many"),
+        "--objects 3 --out " + dir.File("no/such/dir/s.yaml")}) {
     const auto r = RunActseeMerged("scene random --seed 1 " + flags);
     EXPECT_EQ(r.exit_code, 1) << flags << ": " << r.out;
     EXPECT_EQ(Lines(r.out), 1) << flags << ": " << r.out;

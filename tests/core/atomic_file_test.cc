@@ -3,13 +3,12 @@
 // the next run that writes the same output; a live process's is kept.
 #include "core/atomic_file.h"
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "tests/support/temp_dir.h"
 

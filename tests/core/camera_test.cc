@@ -2,9 +2,9 @@
 // the pixel ray.
 #include "core/camera.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "core/shelf.h"
 

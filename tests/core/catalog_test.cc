@@ -30,7 +30,8 @@ TEST(Catalog, ValidateNamesTheFault) {
   EXPECT_THAT(Catalog::Validate(types), HasSubstr("types[1].name: duplicate name 'pink_blue'"));
   types = Catalog::Default().types();
   types[4].height_cm = -1;
-  EXPECT_THAT(Catalog::Validate(types), HasSubstr("types[4] (green_block).height_cm: must be a positive size"));
+  EXPECT_THAT(Catalog::Validate(types),
+              HasSubstr("types[4] (green_block).height_cm: must be a positive size"));
   types = Catalog::Default().types();
   types[3].width_cm = 7;
   EXPECT_THAT(Catalog::Validate(types), HasSubstr("a cylinder's length_cm and width_cm"));
@@ -57,7 +58,12 @@ TEST(Catalog, TwoTonePairsComeFromShapeSizeAndColoursNotNames) {
       {"alpha", Shape::kBox, 3, 5, 9, {{R::kNegativeY, green}, {R::kPositiveY, red}}},
       {"beta", Shape::kBox, 3, 5, 9, {{R::kNegativeY, green}, {R::kPositiveY, cyan}}},
       {"gamma", Shape::kBox, 3, 5, 10, {{R::kNegativeY, green}, {R::kPositiveY, grey}}},  // taller
-      {"delta", Shape::kBox, 3, 5, 9, {{R::kNegativeY, cyan}, {R::kPositiveY, red}}},  // like alpha's red half
+      {"delta",
+       Shape::kBox,
+       3,
+       5,
+       9,
+       {{R::kNegativeY, cyan}, {R::kPositiveY, red}}},  // like alpha's red half
   });
   const std::vector<TwoTonePair> pairs = c.TwoTonePairs();
   ASSERT_EQ(pairs.size(), 2u);

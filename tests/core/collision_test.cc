@@ -2,12 +2,12 @@
 // the exact distance against brute-force sampling of the two outlines.
 #include "core/collision.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <random>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace actsee::core {
 namespace {
@@ -66,12 +66,12 @@ TEST(Collision, DiscsAndDiscBoxPairs) {
 
 TEST(InsideShelf, BoundaryCells) {
   const Shelf shelf;
-  EXPECT_FALSE(InsideShelf(At("pink_blue", 0, 8, 0), shelf));  // x from -1
-  EXPECT_TRUE(InsideShelf(At("pink_blue", 1, 8, 0), shelf));   // x from 1
-  EXPECT_TRUE(InsideShelf(At("pink_blue", 1, 1, 0), shelf));   // y from 0
+  EXPECT_FALSE(InsideShelf(At("pink_blue", 0, 8, 0), shelf));    // x from -1
+  EXPECT_TRUE(InsideShelf(At("pink_blue", 1, 8, 0), shelf));     // x from 1
+  EXPECT_TRUE(InsideShelf(At("pink_blue", 1, 1, 0), shelf));     // y from 0
   EXPECT_FALSE(InsideShelf(At("pink_blue", 1, 0, 0), shelf));    // y from -2
-  EXPECT_TRUE(InsideShelf(At("pink_blue", 10, 15, 0), shelf));  // y to 34
-  EXPECT_FALSE(InsideShelf(At("pink_blue", 11, 15, 0), shelf)); // x to 25
+  EXPECT_TRUE(InsideShelf(At("pink_blue", 10, 15, 0), shelf));   // y to 34
+  EXPECT_FALSE(InsideShelf(At("pink_blue", 11, 15, 0), shelf));  // x to 25
   EXPECT_FALSE(InsideShelf(At("orange_block", 5, 16, 0), shelf));
 }
 
@@ -109,8 +109,10 @@ TEST(Collision, DistanceMatchesBruteForceSampling) {
   const double step = 0.1;
   int overlapping = 0, separate = 0;
   for (int trial = 0; trial < 1000; ++trial) {
-    const Footprint a = MakeFootprint(catalog.type(type(rng)), Pose{ci(rng), cj(rng), ck(rng)}, Shelf{});
-    const Footprint b = MakeFootprint(catalog.type(type(rng)), Pose{ci(rng), cj(rng), ck(rng)}, Shelf{});
+    const Footprint a =
+        MakeFootprint(catalog.type(type(rng)), Pose{ci(rng), cj(rng), ck(rng)}, Shelf{});
+    const Footprint b =
+        MakeFootprint(catalog.type(type(rng)), Pose{ci(rng), cj(rng), ck(rng)}, Shelf{});
     const auto pa = Outline(a, step), pb = Outline(b, step);
     bool overlap = Contains(b, a.centre_cm) || Contains(a, b.centre_cm);
     double brute = std::numeric_limits<double>::infinity();

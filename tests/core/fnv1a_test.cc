@@ -2,9 +2,9 @@
 // and hashing in pieces equals hashing whole.
 #include "core/fnv1a.h"
 
-#include <string>
-
 #include <gtest/gtest.h>
+
+#include <string>
 
 namespace actsee {
 namespace {

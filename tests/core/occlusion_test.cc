@@ -2,17 +2,15 @@
 // area against a brute-force raster of the back plane.
 #include "core/occlusion.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <random>
-
-#include <gtest/gtest.h>
 
 namespace actsee::core {
 namespace {
 
-BackPlaneRect Rect(double x, double y_min, double y_max, double h) {
-  return {x, y_min, y_max, h};
-}
+BackPlaneRect Rect(double x, double y_min, double y_max, double h) { return {x, y_min, y_max, h}; }
 
 TEST(OcclusionRatio, LoneObjectIsUnoccluded) {
   EXPECT_EQ(OcclusionRatio({Rect(5, 10, 16, 12)}, 0), 0.0);
@@ -152,8 +150,8 @@ TEST(OcclusionRatios, MatchBruteForceRasterOnRandomGridScenes) {
     const std::vector<double> ratios = OcclusionRatios(scene, catalog, shelf);
     std::vector<BackPlaneRect> rects;
     for (const auto& o : scene.objects) {
-      rects.push_back(ProjectToBackPlane(FootprintOf(o, catalog, shelf),
-                                         catalog.type(o.type).height_cm));
+      rects.push_back(
+          ProjectToBackPlane(FootprintOf(o, catalog, shelf), catalog.type(o.type).height_cm));
     }
     for (int i = 0; i < n; ++i) {
       const BackPlaneRect& r = rects[i];

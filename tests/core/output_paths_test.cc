@@ -2,9 +2,9 @@
 // refused, seen through links and "..", and only then.
 #include "core/output_paths.h"
 
-#include <filesystem>
-
 #include <gtest/gtest.h>
+
+#include <filesystem>
 
 #include "tests/support/error_of.h"
 #include "tests/support/temp_dir.h"
@@ -24,7 +24,9 @@ class OutputPathsTest : public ::testing::Test {
     dir_.Write("models/manifest.json", "{}");
   }
   std::string Refusal(const std::string& out) const {
-    return ErrorOf([&] { CheckOutputApart({"--out", out}, {{"--data", data_}, {"--models", models_}}); });
+    return ErrorOf([&] {
+      CheckOutputApart({"--out", out}, {{"--data", data_}, {"--models", models_}});
+    });
   }
   testing::TempDir dir_;
   std::string data_, models_;
@@ -34,7 +36,8 @@ TEST_F(OutputPathsTest, TheInputItselfIsRefusedNamingBothOptions) {
   const std::string e = Refusal(data_);
   EXPECT_EQ(e, data_ + ": --out is the same file as the input --data " + data_ +
                    " (writing it would destroy the input; choose another output)");
-  EXPECT_NE(Refusal(models_).find("--out is the same file as the input --models"), std::string::npos);
+  EXPECT_NE(Refusal(models_).find("--out is the same file as the input --models"),
+            std::string::npos);
 }
 
 TEST_F(OutputPathsTest, IdentityIsSeenThroughLinksAndDotDot) {
@@ -43,7 +46,8 @@ TEST_F(OutputPathsTest, IdentityIsSeenThroughLinksAndDotDot) {
   EXPECT_NE(Refusal(sym).find("same file as the input --data"), std::string::npos) << Refusal(sym);
   const std::string hard = dir_.File("hard.h5");
   fs::create_hard_link(data_, hard);
-  EXPECT_NE(Refusal(hard).find("same file as the input --data"), std::string::npos) << Refusal(hard);
+  EXPECT_NE(Refusal(hard).find("same file as the input --data"), std::string::npos)
+      << Refusal(hard);
   const std::string dotted = models_ + "/../c.h5";
   EXPECT_NE(Refusal(dotted).find("same file as the input --data"), std::string::npos);
 }
@@ -63,7 +67,9 @@ TEST_F(OutputPathsTest, SeparateOutputsPass) {
   const std::string other = dir_.Write("other.h5", "x");
   EXPECT_EQ(Refusal(other), "(no InputError)");  // an existing, unrelated file
   // Inputs that do not exist are the reader's business, not a clash.
-  EXPECT_EQ(ErrorOf([&] { CheckOutputApart({"--out", other}, {{"--data", dir_.File("nope")}}); }),
+  EXPECT_EQ(ErrorOf([&] {
+              CheckOutputApart({"--out", other}, {{"--data", dir_.File("nope")}});
+            }),
             "(no InputError)");
 }
 

@@ -39,13 +39,15 @@ TEST(ParallelFor, RunsEveryIndexExactlyOnceOnValidWorkers) {
       ++calls[static_cast<std::size_t>(i)];
     });
     EXPECT_FALSE(bad_worker) << threads << " threads";
-    for (std::int64_t i = 0; i < n; ++i) ASSERT_EQ(calls[static_cast<std::size_t>(i)], 1) << "index " << i;
+    for (std::int64_t i = 0; i < n; ++i)
+      ASSERT_EQ(calls[static_cast<std::size_t>(i)], 1) << "index " << i;
   }
 }
 
 TEST(ParallelFor, NoIndicesRunsNothing) {
   int calls = 0;
-  ParallelFor(0, 4, [&](int, std::int64_t) { ++calls; }, [&](std::int64_t, std::int64_t) { ++calls; });
+  ParallelFor(
+      0, 4, [&](int, std::int64_t) { ++calls; }, [&](std::int64_t, std::int64_t) { ++calls; });
   EXPECT_EQ(calls, 0);
 }
 
@@ -56,7 +58,8 @@ TEST(ParallelFor, OneThreadAndManyGiveTheSameResults) {
   const auto run = [](int threads) {
     const std::int64_t n = 500;
     std::vector<std::uint64_t> out(n);
-    std::vector<std::vector<std::uint64_t>> scratch(static_cast<std::size_t>(WorkerCount(n, threads)));
+    std::vector<std::vector<std::uint64_t>> scratch(
+        static_cast<std::size_t>(WorkerCount(n, threads)));
     ParallelFor(n, threads, [&](int worker, std::int64_t i) {
       std::vector<std::uint64_t>& s = scratch[static_cast<std::size_t>(worker)];
       s.clear();
@@ -91,12 +94,14 @@ TEST(ParallelFor, ProgressCountsUpByOneAndIsNeverCalledTwiceAtOnce) {
   std::vector<std::int64_t> seen;
   std::atomic<int> inside{0};
   bool overlap = false, wrong_total = false;
-  ParallelFor(n, 4, [](int, std::int64_t) {}, [&](std::int64_t done, std::int64_t total) {
-    if (inside.fetch_add(1) != 0) overlap = true;
-    if (total != n) wrong_total = true;
-    seen.push_back(done);
-    --inside;
-  });
+  ParallelFor(
+      n, 4, [](int, std::int64_t) {},
+      [&](std::int64_t done, std::int64_t total) {
+        if (inside.fetch_add(1) != 0) overlap = true;
+        if (total != n) wrong_total = true;
+        seen.push_back(done);
+        --inside;
+      });
   EXPECT_FALSE(overlap);
   EXPECT_FALSE(wrong_total);
   ASSERT_EQ(static_cast<std::int64_t>(seen.size()), n);
@@ -128,8 +133,10 @@ TEST(ParallelFor, TheLowestFailingIndexsExceptionReachesTheCallerAfterAllWorkers
     }
     EXPECT_EQ(what, "index 300") << threads << " threads";
     EXPECT_EQ(running_at_catch, 0) << threads << " threads";
-    for (std::int64_t i = 0; i <= 300; ++i) ASSERT_EQ(calls[static_cast<std::size_t>(i)], 1) << "index " << i;
-    for (std::int64_t i = 301; i < n; ++i) ASSERT_LE(calls[static_cast<std::size_t>(i)], 1) << "index " << i;
+    for (std::int64_t i = 0; i <= 300; ++i)
+      ASSERT_EQ(calls[static_cast<std::size_t>(i)], 1) << "index " << i;
+    for (std::int64_t i = 301; i < n; ++i)
+      ASSERT_LE(calls[static_cast<std::size_t>(i)], 1) << "index " << i;
   }
 }
 
@@ -145,10 +152,11 @@ TEST(ParallelFor, NoIndexStartsAfterAFailureOnOneThread) {
 }
 
 TEST(ParallelFor, AThrowingProgressHookCountsAsItsIndexsFailure) {
-  EXPECT_THROW(ParallelFor(50, 3, [](int, std::int64_t) {},
-                           [](std::int64_t done, std::int64_t) {
-                             if (done == 10) throw InputError("progress");
-                           }),
+  EXPECT_THROW(ParallelFor(
+                   50, 3, [](int, std::int64_t) {},
+                   [](std::int64_t done, std::int64_t) {
+                     if (done == 10) throw InputError("progress");
+                   }),
                InputError);
 }
 

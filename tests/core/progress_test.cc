@@ -2,9 +2,9 @@
 // silence off a terminal, and a live line that is cleared at the end.
 #include "core/progress.h"
 
-#include <sstream>
-
 #include <gtest/gtest.h>
+
+#include <sstream>
 
 namespace actsee::core {
 namespace {

@@ -3,11 +3,11 @@
 // RandomSceneWithCount holds exactly the count asked for.
 #include "core/random_scene.h"
 
+#include <gtest/gtest.h>
+
 #include <set>
 
 #include "core/error.h"
-
-#include <gtest/gtest.h>
 
 namespace actsee::core {
 namespace {
@@ -54,7 +54,8 @@ TEST(RandomScenesTest, WithCountHoldsExactlyThatMany) {
       EXPECT_EQ(static_cast<int>(s.objects.size()), n) << "seed " << seed;
       EXPECT_TRUE(FindSceneProblems(s, catalog, shelf, kInitialSceneMarginCm).empty()) << n;
       const Scene again = RandomSceneWithCount(catalog, shelf, seed, n);
-      for (std::size_t k = 0; k < s.objects.size(); ++k) EXPECT_EQ(again.objects[k].pose, s.objects[k].pose);
+      for (std::size_t k = 0; k < s.objects.size(); ++k)
+        EXPECT_EQ(again.objects[k].pose, s.objects[k].pose);
     }
   }
   EXPECT_THROW(RandomSceneWithCount(catalog, shelf, 1, 0), InputError);

@@ -6,10 +6,10 @@
 // RegionRects' closed forms and of the projection and sweep).
 #include "core/region_occlusion.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "core/footprint.h"
 
@@ -110,8 +110,8 @@ TEST(RegionOcclusion, TheReferenceViewIsTheDefaultCameraPose) {
 
 TEST(ObservationCell, WholeTypesKeepTheTenLevelsAndTwoToneTypesGetARegionGrid) {
   const Catalog catalog = Catalog::Default();
-  EXPECT_EQ(CellSchemeOf(catalog.type(0)), CellScheme::kRegions);   // pink_blue
-  EXPECT_EQ(CellSchemeOf(catalog.type(2)), CellScheme::kWhole);     // orange_block
+  EXPECT_EQ(CellSchemeOf(catalog.type(0)), CellScheme::kRegions);  // pink_blue
+  EXPECT_EQ(CellSchemeOf(catalog.type(2)), CellScheme::kWhole);    // orange_block
   EXPECT_EQ(CellCount(CellScheme::kWhole), 10);
   EXPECT_EQ(CellCount(CellScheme::kRegions), 16);
   RegionOcclusion o;
@@ -128,8 +128,8 @@ TEST(ObservationCell, WholeTypesKeepTheTenLevelsAndTwoToneTypesGetARegionGrid) {
 
 // The rectangle of one colour region found from points sampled over the
 // footprint's half (local y < 0 or > 0): its y range and the mean depth.
-BackPlaneRect SampledRegionRect(const ObjectType& type, const Eigen::Vector2d& centre,
-                                double theta, int which) {
+BackPlaneRect SampledRegionRect(const ObjectType& type, const Eigen::Vector2d& centre, double theta,
+                                int which) {
   const Eigen::Vector2d u(std::cos(theta), std::sin(theta)), v(-u.y(), u.x());
   const double step = 0.02, hl = 0.5 * type.length_cm, hw = 0.5 * type.width_cm;
   double y_min = 1e9, y_max = -1e9, x_sum = 0.0;
@@ -196,16 +196,20 @@ TEST(RegionOcclusions, MatchABruteForceRayCastOfEachColourRegionOnRandomScenes) 
   // level cameras: the reference and one moved up, aside and back.
   Catalog base = Catalog::Default();
   std::vector<ObjectType> types = base.types();
-  types.push_back({"two_tone_can", Shape::kCylinder, 6, 6, 10,
-                   {{ColourRegion::kNegativeY, {200, 0, 0}}, {ColourRegion::kPositiveY, {0, 0, 200}}}});
+  types.push_back(
+      {"two_tone_can",
+       Shape::kCylinder,
+       6,
+       6,
+       10,
+       {{ColourRegion::kNegativeY, {200, 0, 0}}, {ColourRegion::kPositiveY, {0, 0, 200}}}});
   const Catalog catalog(types);
   const Shelf shelf;
   Camera moved;
   moved.position_cm = {110.0, 4.0, 20.0};
   std::mt19937_64 rng(1313);
-  std::uniform_int_distribution<int> count(1, 7), type(0, catalog.size() - 1),
-      two_tone(0, 2), ci(0, shelf.cells_x - 1), cj(0, shelf.cells_y - 1),
-      ck(0, shelf.theta_levels - 1);
+  std::uniform_int_distribution<int> count(1, 7), type(0, catalog.size() - 1), two_tone(0, 2),
+      ci(0, shelf.cells_x - 1), cj(0, shelf.cells_y - 1), ck(0, shelf.theta_levels - 1);
   const int grid = 200;
   int checked = 0, hidden = 0, partly = 0;
   for (int s = 0; s < 120; ++s) {

@@ -5,9 +5,9 @@
 // blue half and no pixel of their pink or yellow half. The same scene under
 // the former camera (25 cm up, pitched down 12 degrees) shows both, so the
 // test can fail.
-#include <cstdio>
-
 #include <gtest/gtest.h>
+
+#include <cstdio>
 
 #include "core/camera.h"
 #include "core/catalog.h"
@@ -23,8 +23,8 @@ struct Seen {
   int non_blue = 0;  // red over blue: a pink or yellow pixel (blue has R < B)
 };
 
-std::vector<Seen> SeenByCamera(const core::Scene& scene, const core::Catalog& catalog, const core::Shelf& shelf,
-                               Frame* frame) {
+std::vector<Seen> SeenByCamera(const core::Scene& scene, const core::Catalog& catalog,
+                               const core::Shelf& shelf, Frame* frame) {
   const Renderer renderer(catalog, shelf, core::Camera{});
   renderer.Render(scene, Lighting{}, frame);
   std::vector<Seen> seen(scene.objects.size());
@@ -40,7 +40,8 @@ std::vector<Seen> SeenByCamera(const core::Scene& scene, const core::Catalog& ca
 TEST(CaseOneView, OnlyTheBlueHalvesOfTheTwoToneBoxesShow) {
   const core::Catalog catalog = core::Catalog::Default();
   const core::Shelf shelf;
-  const core::Scene scene = yaml::LoadScene(std::string(ACTSEE_SOURCE_DIR) + "/scenarios/case1.yaml", catalog, shelf);
+  const core::Scene scene =
+      yaml::LoadScene(std::string(ACTSEE_SOURCE_DIR) + "/scenarios/case1.yaml", catalog, shelf);
   ASSERT_GE(scene.objects.size(), 2u);
   ASSERT_EQ(catalog.type(scene.objects[0].type).name, "pink_blue");
   ASSERT_EQ(catalog.type(scene.objects[1].type).name, "yellow_blue");
@@ -48,8 +49,8 @@ TEST(CaseOneView, OnlyTheBlueHalvesOfTheTwoToneBoxesShow) {
   const std::vector<Seen> seen = SeenByCamera(scene, catalog, shelf, &frame);
   for (std::size_t o = 0; o < seen.size(); ++o) {
     std::printf("object %zu (%s): %d pixels visible of %d alone, %d red over blue\n", o,
-                catalog.type(scene.objects[o].type).name.c_str(), seen[o].pixels, frame.objects[o].px_count_all,
-                seen[o].non_blue);
+                catalog.type(scene.objects[o].type).name.c_str(), seen[o].pixels,
+                frame.objects[o].px_count_all, seen[o].non_blue);
   }
   for (int o : {0, 1}) {
     // Some of the blue half (3 cm x 12 cm at ~80 cm would be ~1 600 pixels).
@@ -68,7 +69,8 @@ TEST(CaseOneView, OnlyTheBlueHalvesOfTheTwoToneBoxesShow) {
     const int o = frame.instance[p] - 1;
     if (o == 0 || o == 1) non_blue[o] += frame.rgb[3 * p] > frame.rgb[3 * p + 2] ? 1 : 0;
   }
-  EXPECT_GT(non_blue[0] + non_blue[1], 100) << "from above, the pink and yellow halves show over the occluders";
+  EXPECT_GT(non_blue[0] + non_blue[1], 100)
+      << "from above, the pink and yellow halves show over the occluders";
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // `actsee datagen`, `datagen merge`, `datagen coverage` and `actsee render`
 // as a user runs them: outputs that read back, and every bad input answered
 // by one line naming the file and field, exit 1, and no output left behind.
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -8,8 +9,6 @@
 #include <fstream>
 #include <iterator>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "datagen/dataset.h"
 #include "tests/support/run_actsee.h"
@@ -32,7 +31,8 @@ class DatagenCli : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::path(::testing::TempDir()) /
-           ("actsee_datagen_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("actsee_datagen_cli_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -64,10 +64,11 @@ class DatagenCli : public ::testing::Test {
 };
 
 TEST_F(DatagenCli, GeneratesShardsMergesAndReportsCoverage) {
-  const Result a = Run("datagen --config " + Config() + " --scenes 8 --seed 4 --shard 0/2 --threads 2 --out " + P("s0.h5"));
+  const Result a = Run("datagen --config " + Config() +
+                       " --scenes 8 --seed 4 --shard 0/2 --threads 2 --out " + P("s0.h5"));
   ASSERT_EQ(a.code, 0) << a.err;
-  const Result b = Run("datagen --config " + Config() + " --scenes 8 --seed 4 --shard 1/2 --out " + P("s1.h5") +
-                       " --previews " + P("prev") + " --preview-count 1");
+  const Result b = Run("datagen --config " + Config() + " --scenes 8 --seed 4 --shard 1/2 --out " +
+                       P("s1.h5") + " --previews " + P("prev") + " --preview-count 1");
   ASSERT_EQ(b.code, 0) << b.err;
   EXPECT_TRUE(fs::exists(P("prev/scene_000004_colour.png")));
   EXPECT_TRUE(fs::exists(P("prev/scene_000004.yaml")));
@@ -98,7 +99,8 @@ TEST_F(DatagenCli, APipeGetsAnEmptyStderr) {
 }
 
 TEST_F(DatagenCli, RenderWritesTheFivePictures) {
-  const std::string scene = std::string(ACTSEE_SOURCE_DIR) + "/scenarios/examples/two_in_a_row.yaml";
+  const std::string scene =
+      std::string(ACTSEE_SOURCE_DIR) + "/scenarios/examples/two_in_a_row.yaml";
   const Result r = Run("render " + scene + " --out " + P("pics") + " --seed 3");
   ASSERT_EQ(r.code, 0) << r.err;
   for (const char* f : {"colour", "depth", "depth_colour", "instance", "segmentation"}) {
@@ -125,17 +127,20 @@ TEST_F(DatagenCli, ObjectLargerThanTheShelfIsRefused) {
                                     "types:\n  - name: plank\n    shape: box\n    length_cm: 40\n"
                                     "    width_cm: 40\n    height_cm: 2\n    colours:\n"
                                     "      - {region: all, rgb: [1, 2, 3]}\n");
-  ExpectInputError(Run("datagen --config " + Config() + " --catalog " + catalog + " --scenes 2 --out " + P("o.h5")),
+  ExpectInputError(Run("datagen --config " + Config() + " --catalog " + catalog +
+                       " --scenes 2 --out " + P("o.h5")),
                    {catalog, "types[0] (plank)", "larger than the shelf"});
 }
 
 TEST_F(DatagenCli, BadShardAndUnwritableOutput) {
-  const Result shard = Run("datagen --config " + Config() + " --scenes 4 --shard 3/2 --out " + P("o.h5"));
+  const Result shard =
+      Run("datagen --config " + Config() + " --scenes 4 --shard 3/2 --out " + P("o.h5"));
   EXPECT_EQ(shard.code, 2) << shard.err;  // a usage error (issue 17)
   EXPECT_NE(shard.err.find("--shard"), std::string::npos) << shard.err;
   EXPECT_NE(shard.err.find("3/2"), std::string::npos) << shard.err;
   const std::string bad = P("no_dir/o.h5");
-  ExpectInputError(Run("datagen --config " + Config() + " --scenes 2 --out " + bad), {bad, "cannot write"});
+  ExpectInputError(Run("datagen --config " + Config() + " --scenes 2 --out " + bad),
+                   {bad, "cannot write"});
   EXPECT_FALSE(fs::exists(P("no_dir")));
   EXPECT_FALSE(fs::exists(P("o.h5")));
 }
@@ -143,9 +148,14 @@ TEST_F(DatagenCli, BadShardAndUnwritableOutput) {
 TEST_F(DatagenCli, ForeignFilesAndMismatchedShardsAreRefused) {
   const std::string text = Write("text.h5", "hello\n");
   ExpectInputError(Run("datagen coverage " + text), {text, "not an HDF5 file"});
-  ASSERT_EQ(Run("datagen --config " + Config() + " --scenes 4 --seed 1 --shard 0/2 --out " + P("a.h5")).code, 0);
+  ASSERT_EQ(
+      Run("datagen --config " + Config() + " --scenes 4 --seed 1 --shard 0/2 --out " + P("a.h5"))
+          .code,
+      0);
   const std::string other = Write("other.yaml", "datagen:\n  sampler:\n    max_objects: 2\n");
-  ASSERT_EQ(Run("datagen --config " + other + " --scenes 4 --seed 1 --shard 1/2 --out " + P("b.h5")).code, 0);
+  ASSERT_EQ(
+      Run("datagen --config " + other + " --scenes 4 --seed 1 --shard 1/2 --out " + P("b.h5")).code,
+      0);
   ExpectInputError(Run("datagen merge --out " + P("m.h5") + " " + P("a.h5") + " " + P("b.h5")),
                    {P("b.h5"), "config_hash differs"});
   EXPECT_FALSE(fs::exists(P("m.h5")));

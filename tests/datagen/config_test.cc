@@ -2,11 +2,11 @@
 // with the file, line and field.
 #include "datagen/config.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdint>
 #include <fstream>
-
-#include <gtest/gtest.h>
 
 #include "core/error.h"
 
@@ -23,7 +23,8 @@ std::string ErrorOf(const std::string& yaml) {
 }
 
 TEST(DatagenConfig, ShippedFileEqualsTheDefaults) {
-  const DatagenConfig c = LoadDatagenConfig(std::string(ACTSEE_SOURCE_DIR) + "/configs/datagen.yaml");
+  const DatagenConfig c =
+      LoadDatagenConfig(std::string(ACTSEE_SOURCE_DIR) + "/configs/datagen.yaml");
   const DatagenConfig d = ParseDatagenConfig(DefaultConfigYaml(), "defaults");
   EXPECT_EQ(c.features, d.features);
   EXPECT_EQ(c.sampler.max_objects, d.sampler.max_objects);
@@ -57,9 +58,12 @@ TEST(DatagenConfig, RefusesImpossibleValues) {
   EXPECT_NE(ErrorOf("datagen: {sampler: {max_objects: 9}}").find("max_objects"), std::string::npos);
   EXPECT_NE(ErrorOf("datagen: {sampler: {min_objects: 5, max_objects: 3}}").find("max_objects"),
             std::string::npos);
-  EXPECT_NE(ErrorOf("datagen: {lighting: {intensity: [1, 0.5]}}").find("lo <= hi"), std::string::npos);
-  EXPECT_NE(ErrorOf("datagen: {sensor: {edge_dropout: 1.5}}").find("edge_dropout"), std::string::npos);
-  EXPECT_NE(ErrorOf("datagen: {features: {occupancy: [4, 4]}}").find("occupancy"), std::string::npos);
+  EXPECT_NE(ErrorOf("datagen: {lighting: {intensity: [1, 0.5]}}").find("lo <= hi"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("datagen: {sensor: {edge_dropout: 1.5}}").find("edge_dropout"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("datagen: {features: {occupancy: [4, 4]}}").find("occupancy"),
+            std::string::npos);
   EXPECT_NE(ErrorOf("datagen: {segmentation: {merge_fraction: 0.9}}").find("merge_fraction"),
             std::string::npos);
   EXPECT_NE(ErrorOf("datagen: [1, 2").find("cfg.yaml"), std::string::npos);
@@ -70,7 +74,8 @@ TEST(DatagenConfig, RefusesFeatureWidthsOverTheBoundBeforeAllocating) {
   // Each field is in range; together they would be 11.8 million bins a cluster.
   const std::string e =
       ErrorOf("datagen:\n  features: {hue_bins: 180, saturation_bins: 256, value_bins: 256}\n");
-  EXPECT_NE(e.find("cfg.yaml:2: datagen.features: 11796480 histogram bins"), std::string::npos) << e;
+  EXPECT_NE(e.find("cfg.yaml:2: datagen.features: 11796480 histogram bins"), std::string::npos)
+      << e;
   EXPECT_NE(e.find("over the limit of 65536"), std::string::npos) << e;
   EXPECT_EQ(ErrorOf("datagen: {features: {hue_bins: 180, saturation_bins: 16, value_bins: 16}}"),
             "(no error)");  // 46080 bins: inside the bound
@@ -115,7 +120,8 @@ TEST(CheckWorld, RefusesAnObjectLargerThanTheShelf) {
     EXPECT_NE(m.find("cat.yaml: types[6] (plank)"), std::string::npos) << m;
     EXPECT_NE(m.find("larger than the shelf"), std::string::npos) << m;
   }
-  types.back() = {"tower", core::Shape::kCylinder, 4, 4, 31, {{core::ColourRegion::kAll, {1, 2, 3}}}};
+  types.back() = {
+      "tower", core::Shape::kCylinder, 4, 4, 31, {{core::ColourRegion::kAll, {1, 2, 3}}}};
   EXPECT_THROW(CheckWorld(core::Catalog(types), core::Shelf{}, "cat.yaml"), InputError);
   EXPECT_NO_THROW(CheckWorld(core::Catalog::Default(), core::Shelf{}, "cat.yaml"));
 }

@@ -3,12 +3,12 @@
 // cut short) must read or be refused with an InputError, never another
 // exception or a crash. GCC-built: it runs where libFuzzer does not.
 // Disabled for now: libhdf5 crashes on one of its inputs (below).
+#include <gtest/gtest.h>
+
 #include <cstdio>
 #include <fstream>
 #include <random>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "core/error.h"
 #include "datagen/dataset.h"
@@ -25,7 +25,8 @@ std::string Mutate(std::string s, std::mt19937_64& rng) {
   auto at = [&](std::size_t n) { return n == 0 ? 0 : static_cast<std::size_t>(rng() % n); };
   switch (rng() % 4) {
     case 0:  // a few bytes replaced
-      for (int k = 1 + static_cast<int>(rng() % 8); k > 0; --k) s[at(s.size())] = static_cast<char>(rng());
+      for (int k = 1 + static_cast<int>(rng() % 8); k > 0; --k)
+        s[at(s.size())] = static_cast<char>(rng());
       break;
     case 1: {  // a range zeroed or set to 0xff
       const std::size_t i = at(s.size()), n = std::min<std::size_t>(1 + at(64), s.size() - i);

@@ -2,24 +2,23 @@
 // refusal of every malformed file with a message naming the field.
 #include "datagen/dataset.h"
 
+#include <gtest/gtest.h>
+#include <hdf5.h>
 #include <sys/mount.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstring>
-#include <filesystem>
-#include <functional>
 #include <cmath>
 #include <cstdio>
-#include <limits>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
+#include <limits>
 #include <random>
 #include <string>
-
-#include <gtest/gtest.h>
-#include <hdf5.h>
 
 #include "core/catalog.h"
 #include "core/error.h"
@@ -51,7 +50,6 @@ void AddMissed(MissedTable* m, std::int64_t s, int salt, std::mt19937_64& rng) {
   m->visib_fract.push_back(u(rng) * 0.1f);
   m->px_count_visib.push_back(salt % 7);
 }
-
 
 Dataset RandomDataset(std::size_t rows, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
@@ -233,16 +231,14 @@ std::string ErrorAfterDamage(const std::string& name, Damage damage) {
 }
 
 TEST(Dataset, NamesAMissingColumn) {
-  const std::string e = ErrorAfterDamage("missing.h5", [](hid_t f) {
-    H5Ldelete(f, "/clusters/histogram", H5P_DEFAULT);
-  });
+  const std::string e = ErrorAfterDamage(
+      "missing.h5", [](hid_t f) { H5Ldelete(f, "/clusters/histogram", H5P_DEFAULT); });
   EXPECT_NE(e.find("/clusters/histogram: missing dataset"), std::string::npos) << e;
 }
 
 TEST(Dataset, NamesAMissingAttribute) {
-  const std::string e = ErrorAfterDamage("noattr.h5", [](hid_t f) {
-    H5Adelete_by_name(f, "/clusters", "hue_bins", H5P_DEFAULT);
-  });
+  const std::string e = ErrorAfterDamage(
+      "noattr.h5", [](hid_t f) { H5Adelete_by_name(f, "/clusters", "hue_bins", H5P_DEFAULT); });
   EXPECT_NE(e.find("/clusters@hue_bins: missing attribute"), std::string::npos) << e;
 }
 
@@ -268,9 +264,8 @@ void SetIntAttribute(hid_t f, const char* group, const char* name, std::int64_t 
 
 TEST(Dataset, FeatureSpecThatOverflowsAnIntIsRefusedByName) {
   // 2 x 3 x 67108872 wraps a 32-bit int; 2^33 does not fit one at all.
-  std::string e = ErrorAfterDamage("overflow.h5", [](hid_t f) {
-    SetIntAttribute(f, "/clusters", "occupancy_nz", 67108872);
-  });
+  std::string e = ErrorAfterDamage(
+      "overflow.h5", [](hid_t f) { SetIntAttribute(f, "/clusters", "occupancy_nz", 67108872); });
   EXPECT_NE(e.find(": /clusters: feature spec occupancy_nz: 67108872 outside 1..64"),
             std::string::npos)
       << e;
@@ -331,20 +326,19 @@ TEST(Dataset, RefusesVersionOneSayingWhatIsMissingAndHowToRegenerate) {
     H5Awrite(a, H5T_NATIVE_INT64, &v);
     H5Aclose(a);
   });
-  EXPECT_NE(e.find("/@format_version: version 1 is not supported (expected 2)"), std::string::npos) << e;
+  EXPECT_NE(e.find("/@format_version: version 1 is not supported (expected 2)"), std::string::npos)
+      << e;
   EXPECT_NE(e.find("per-region occlusion labels"), std::string::npos) << e;
   EXPECT_NE(e.find("actsee datagen"), std::string::npos) << e;
   EXPECT_EQ(e.find('\n'), std::string::npos) << e;  // one line
 }
 
 TEST(Dataset, NamesMissingPerRegionLabelsAndMissedObjects) {
-  std::string e = ErrorAfterDamage("nocell.h5", [](hid_t f) {
-    H5Ldelete(f, "/clusters/cell", H5P_DEFAULT);
-  });
+  std::string e =
+      ErrorAfterDamage("nocell.h5", [](hid_t f) { H5Ldelete(f, "/clusters/cell", H5P_DEFAULT); });
   EXPECT_NE(e.find("/clusters/cell: missing dataset"), std::string::npos) << e;
-  e = ErrorAfterDamage("noregion.h5", [](hid_t f) {
-    H5Ldelete(f, "/clusters/region_ratio", H5P_DEFAULT);
-  });
+  e = ErrorAfterDamage("noregion.h5",
+                       [](hid_t f) { H5Ldelete(f, "/clusters/region_ratio", H5P_DEFAULT); });
   EXPECT_NE(e.find("/clusters/region_ratio: missing dataset"), std::string::npos) << e;
   e = ErrorAfterDamage("nomissed.h5", [](hid_t f) { H5Ldelete(f, "/missed", H5P_DEFAULT); });
   EXPECT_NE(e.find("missed"), std::string::npos) << e;
@@ -440,12 +434,13 @@ TEST(DatasetValues, NanHistogramIsRefusedNamingFileColumnAndRow) {
 }
 
 TEST(DatasetValues, NegativeInfiniteAndAbsurdValuesAreRefused) {
-  const std::size_t w = static_cast<std::size_t>(RandomDataset(1, 1).clusters.spec.histogram_size());
+  const std::size_t w =
+      static_cast<std::size_t>(RandomDataset(1, 1).clusters.spec.histogram_size());
   for (float bad : {-5.0f, 3e38f, std::numeric_limits<float>::infinity()}) {
     Dataset d = RandomDataset(12, 3);
     d.clusters.histogram[5 * w + 2] = bad;
-    ExpectRefused(ErrorOfWritten("bad_hist.h5", d), "/clusters/histogram: row 5, value 2:",
-                  "expected a finite value in [0, 1]");
+    ExpectRefused(ErrorOfWritten("bad_hist.h5", d),
+                  "/clusters/histogram: row 5, value 2:", "expected a finite value in [0, 1]");
   }
   Dataset d = RandomDataset(12, 3);
   d.clusters.geometry[7] = std::nanf("");
@@ -591,7 +586,8 @@ Dataset Shard(const Dataset& run, std::int64_t begin, std::int64_t end, int inde
     d.missed.px_count_visib.push_back(m.px_count_visib[i]);
   }
   const ClusterTable& c = run.clusters;
-  const std::size_t hw = c.spec.histogram_size(), ow = c.spec.occupancy_size(), gw = c.spec.geometry_dims;
+  const std::size_t hw = c.spec.histogram_size(), ow = c.spec.occupancy_size(),
+                    gw = c.spec.geometry_dims;
   for (std::size_t i = 0; i < c.rows(); ++i) {
     if (c.scene_id[i] < begin || c.scene_id[i] >= end) continue;
     ClusterTable& o = d.clusters;
@@ -609,9 +605,12 @@ Dataset Shard(const Dataset& run, std::int64_t begin, std::int64_t end, int inde
     o.px_count_visib.push_back(c.px_count_visib[i]);
     o.scene_id.push_back(c.scene_id[i]);
     o.merged.push_back(c.merged[i]);
-    o.histogram.insert(o.histogram.end(), c.histogram.begin() + i * hw, c.histogram.begin() + (i + 1) * hw);
-    o.occupancy.insert(o.occupancy.end(), c.occupancy.begin() + i * ow, c.occupancy.begin() + (i + 1) * ow);
-    o.geometry.insert(o.geometry.end(), c.geometry.begin() + i * gw, c.geometry.begin() + (i + 1) * gw);
+    o.histogram.insert(o.histogram.end(), c.histogram.begin() + i * hw,
+                       c.histogram.begin() + (i + 1) * hw);
+    o.occupancy.insert(o.occupancy.end(), c.occupancy.begin() + i * ow,
+                       c.occupancy.begin() + (i + 1) * ow);
+    o.geometry.insert(o.geometry.end(), c.geometry.begin() + i * gw,
+                      c.geometry.begin() + (i + 1) * gw);
   }
   for (std::int64_t s = begin; s < end; ++s) {
     const auto k = static_cast<std::size_t>(s);
@@ -672,7 +671,8 @@ TEST(DatasetMerge, ChecksEveryInputAsTheReaderDoes) {
     hid_t f = H5Fopen(b.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
     hid_t ds = H5Dopen2(f, column, H5P_DEFAULT);
     hid_t space = H5Dget_space(ds);
-    std::vector<decltype(value)> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)), value);
+    std::vector<decltype(value)> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)),
+                                   value);
     H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
     H5Sclose(space);
     H5Dclose(ds);

@@ -3,10 +3,10 @@
 // with the object's true place.
 #include "datagen/features.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numeric>
-
-#include <gtest/gtest.h>
 
 #include "core/error.h"
 #include "datagen/generator.h"
@@ -87,7 +87,7 @@ TEST(Features, GeometryAndOccupancyAgreeWithTheObject) {
   gen.AppendRows(s, 7, &t, &st);
   ASSERT_EQ(t.rows(), 1u);
   const float* g = t.geometry.data();
-  EXPECT_NEAR(g[kFrontX], 16.0f, 0.5f);   // front face at x = 13 + 3
+  EXPECT_NEAR(g[kFrontX], 16.0f, 0.5f);  // front face at x = 13 + 3
   EXPECT_NEAR(g[kCentroidY], 17.0f, 0.5f);
   EXPECT_NEAR(g[kExtentY], 10.0f, 1.0f);
   EXPECT_NEAR(g[kExtentZ] + fx.config.segmentation.floor_removal_cm, 10.0f, 1.0f);

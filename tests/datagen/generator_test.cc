@@ -2,14 +2,13 @@
 // merge to the unsharded output; merging refuses shards of other runs.
 #include "datagen/generator.h"
 
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "core/error.h"
 

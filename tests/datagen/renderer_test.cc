@@ -3,11 +3,11 @@
 // objects.
 #include "datagen/renderer.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-
-#include <gtest/gtest.h>
 
 namespace actsee::datagen {
 namespace {
@@ -89,7 +89,8 @@ TEST_F(RendererTest, EveryFloorAndBackWallPixelLiesOnItsPlane) {
     for (int u = renderer_.roi().x0; u < renderer_.roi().x1; u += 7) {
       const float z = f.depth_m[v * f.width + u];
       ASSERT_GT(z, 0.0f);
-      const Eigen::Vector3d q = t.translation() + 100.0 * z * (t.linear() * camera_.RayCamera(u, v));
+      const Eigen::Vector3d q =
+          t.translation() + 100.0 * z * (t.linear() * camera_.RayCamera(u, v));
       if (std::abs(q.z()) < 1e-3) ++floor;
       if (std::abs(q.x()) < 1e-3) ++back;
       // Every interior hit lies on one of the shelf's planes.
@@ -135,7 +136,8 @@ TEST_F(RendererTest, LoneCylinderMaskAreaMatchesItsProjectedHull) {
     const double phi = a * core::kPi / 360.0;
     for (double z : {0.0, 9.0}) {
       Eigen::Vector2d px;
-      ASSERT_TRUE(camera_.Project({xc + 3 * std::cos(phi), yc + 3 * std::sin(phi), z}, &px, nullptr));
+      ASSERT_TRUE(
+          camera_.Project({xc + 3 * std::cos(phi), yc + 3 * std::sin(phi), z}, &px, nullptr));
       pts.push_back(px);
     }
   }
@@ -147,11 +149,12 @@ TEST_F(RendererTest, HalfHiddenBehindATallerObjectIsHalfVisible) {
   // A tall, wide occluder whose left edge is the plane y = 17 through the
   // camera: it hides exactly the right half (in y) of a box centred on y = 17.
   std::vector<core::ObjectType> types = catalog_.types();
-  types.push_back({"wall", core::Shape::kBox, 2, 12, 20, {{core::ColourRegion::kAll, {90, 90, 90}}}});
+  types.push_back(
+      {"wall", core::Shape::kBox, 2, 12, 20, {{core::ColourRegion::kAll, {90, 90, 90}}}});
   const core::Catalog catalog(types);
   const Renderer renderer(catalog, shelf_, camera_);
   core::Scene scene;
-  scene.objects.push_back({4, core::Pose{2, 8, 0}});  // green_block 4 x 8 x 8, y in [13, 21]
+  scene.objects.push_back({4, core::Pose{2, 8, 0}});    // green_block 4 x 8 x 8, y in [13, 21]
   scene.objects.push_back({6, core::Pose{10, 11, 0}});  // wall: x = 21, y in [17, 29]
   Frame f;
   renderer.Render(scene, FrontLight(), &f);
@@ -193,8 +196,8 @@ TEST_F(RendererTest, NearerObjectWinsAndCountsAddUp) {
   scene.objects.push_back({2, core::Pose{9, 8, 0}});  // in front, wider, a bit lower
   Frame f;
   renderer_.Render(scene, FrontLight(), &f);
-  const int visible_total = static_cast<int>(
-      std::count(f.instance.begin(), f.instance.end(), 1) + std::count(f.instance.begin(), f.instance.end(), 2));
+  const int visible_total = static_cast<int>(std::count(f.instance.begin(), f.instance.end(), 1) +
+                                             std::count(f.instance.begin(), f.instance.end(), 2));
   EXPECT_EQ(visible_total, f.objects[0].px_count_visib + f.objects[1].px_count_visib);
   EXPECT_LT(f.objects[0].visib_fract, 0.6);
   EXPECT_GT(f.objects[0].visib_fract, 0.0);

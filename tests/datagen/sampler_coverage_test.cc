@@ -4,10 +4,10 @@
 // dataset of those scenes has at least 20 clusters in every cell, which is
 // what `actsee datagen coverage` reports (docs/datagen.md). Label slow:
 // about 10 s and 40-80 s of CPU time.
+#include <gtest/gtest.h>
+
 #include <array>
 #include <iostream>
-
-#include <gtest/gtest.h>
 
 #include "core/occlusion.h"
 #include "core/region_occlusion.h"

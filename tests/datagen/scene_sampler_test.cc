@@ -2,10 +2,10 @@
 // levels; its occluder templates and pairs do what they claim.
 #include "datagen/scene_sampler.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <array>
-
-#include <gtest/gtest.h>
 
 #include "core/collision.h"
 #include "core/occlusion.h"
@@ -65,7 +65,8 @@ TEST(SceneSampler, StratificationSpreadsObjectsOverEveryOcclusionLevel) {
     for (double r : core::OcclusionRatios(scene, catalog, shelf)) ++levels[core::OcclusionLevel(r)];
     total += static_cast<int>(scene.objects.size());
     const core::Scene p = unstratified.Sample(rng2);
-    for (double r : core::OcclusionRatios(p, catalog, shelf)) ++plain_levels[core::OcclusionLevel(r)];
+    for (double r : core::OcclusionRatios(p, catalog, shelf))
+      ++plain_levels[core::OcclusionLevel(r)];
   }
   int occluded = 0, plain_occluded = 0;
   for (int l = 1; l < 10; ++l) {
@@ -81,7 +82,8 @@ TEST(SceneSampler, StratificationSpreadsObjectsOverEveryOcclusionLevel) {
 core::Scene Placed(int type, int theta, int i, int j, std::initializer_list<OccluderTemplate> occ) {
   core::Scene s;
   s.objects.push_back({type, core::Pose{i, j, theta}});
-  for (const OccluderTemplate& o : occ) s.objects.push_back({o.type, core::Pose{i + o.di, j + o.dj, o.k}});
+  for (const OccluderTemplate& o : occ)
+    s.objects.push_back({o.type, core::Pose{i + o.di, j + o.dj, o.k}});
   return s;
 }
 

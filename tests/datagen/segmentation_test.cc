@@ -2,9 +2,9 @@
 // cluster each, matched to the right object.
 #include "datagen/segmentation.h"
 
-#include <set>
-
 #include <gtest/gtest.h>
+
+#include <set>
 
 #include "datagen/generator.h"
 
@@ -65,8 +65,9 @@ TEST(Segmentation, MatchedClustersHoldMostlyTheirObjectsPixels) {
       // A cluster never holds the floor: every point is above it.
       for (int p : s.segmentation.clusters[c].pixels) {
         ASSERT_GT(s.segmentation.PointOfPixel(p, s.frame.width).z(), 0.0f)
-            << "floor " << s.segmentation.floor_found << " plane " << s.segmentation.floor_plane.transpose()
-            << " pixel " << p << " instance " << int(s.frame.instance[p]) << " k " << k;
+            << "floor " << s.segmentation.floor_found << " plane "
+            << s.segmentation.floor_plane.transpose() << " pixel " << p << " instance "
+            << int(s.frame.instance[p]) << " k " << k;
       }
     }
   }
@@ -94,7 +95,7 @@ TEST(Segmentation, TwoTouchingObjectsAreAMerge) {
   const Renderer renderer(world.catalog, world.shelf, world.camera);
   SceneGenerator gen(renderer, config);
   core::Scene scene;
-  scene.objects.push_back({4, core::Pose{6, 6, 0}});  // green_block 4 x 8: y in [9, 17]
+  scene.objects.push_back({4, core::Pose{6, 6, 0}});   // green_block 4 x 8: y in [9, 17]
   scene.objects.push_back({4, core::Pose{6, 10, 0}});  // y in [17, 25]
   SceneSample s;
   std::mt19937_64 rng(2);

@@ -2,9 +2,9 @@
 // statistics of the noise it adds, dropouts at depth edges and out of range.
 #include "datagen/sensor_model.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace actsee::datagen {
 namespace {

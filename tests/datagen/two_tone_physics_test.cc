@@ -7,10 +7,10 @@
 // With the former camera (25 cm up, pitched down 12 degrees) the same scene
 // still shows the pink half over the occluder: the reason the default
 // camera is level at object height (docs/decisions-datagen.md).
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numeric>
-
-#include <gtest/gtest.h>
 
 #include "core/occlusion.h"
 #include "datagen/generator.h"

@@ -9,7 +9,7 @@
 namespace actsee::evaluate {
 namespace {
 
-const std::vector<std::string> kNames = {"pink_blue",    "yellow_blue", "orange_block",
+const std::vector<std::string> kNames = {"pink_blue",     "yellow_blue", "orange_block",
                                          "pink_cylinder", "green_block", "purple_cup"};
 
 // At occlusion level L (0..9), each type t gets 10 clusters: the first
@@ -105,7 +105,8 @@ TEST(ConfusionReportTest, BadInputNamesClusterAndField) {
     MakeConfusionReport(bad, kNames);
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("cluster 2: occlusion_level"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("cluster 2: occlusion_level"), std::string::npos)
+        << e.what();
   }
   bad[2].occlusion_level = 0;
   bad[1].visib_fract = 1.5;

@@ -3,13 +3,13 @@
 // pipeline's benchmark stages run (RunTableOne), and any other name is
 // refused by all three; plan and benchmark give the same numbers for the
 // same case, planner, seed and budget.
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include "core/error.h"
 #include "core/yaml/world_files.h"
@@ -22,7 +22,8 @@
 namespace actsee::evaluate {
 namespace {
 
-const std::string kScene = std::string(ACTSEE_SOURCE_DIR) + "/scenarios/examples/two_occluders.yaml";
+const std::string kScene =
+    std::string(ACTSEE_SOURCE_DIR) + "/scenarios/examples/two_occluders.yaml";
 
 class EntryPoints : public ::testing::Test {
  protected:
@@ -31,13 +32,14 @@ class EntryPoints : public ::testing::Test {
     std::filesystem::copy_file(kScene, dir_.path() / "scenes" / "two_occluders.yaml");
   }
   int Plan(const std::string& planner) {
-    return testing::RunActsee("plan --table builtin:synthetic --scenario " + kScene + " --planner '" + planner +
-                              "' --runs 2 --seed 3 --trials 10 --json")
+    return testing::RunActsee("plan --table builtin:synthetic --scenario " + kScene +
+                              " --planner '" + planner + "' --runs 2 --seed 3 --trials 10 --json")
         .exit_code;
   }
   int Benchmark(const std::string& planner, const std::string& out) {
-    return testing::RunActsee("benchmark --table builtin:synthetic --scenarios " + dir_.File("scenes") +
-                              " --planners '" + planner + "' --runs 2 --seed 3 --trials 10 --random-scenes 0 --out " +
+    return testing::RunActsee("benchmark --table builtin:synthetic --scenarios " +
+                              dir_.File("scenes") + " --planners '" + planner +
+                              "' --runs 2 --seed 3 --trials 10 --random-scenes 0 --out " +
                               dir_.File(out))
         .exit_code;
   }
@@ -85,15 +87,20 @@ TEST_F(EntryPoints, PlanAndBenchmarkGiveTheSameNumbers) {
   ASSERT_EQ(cells.size(), 3u);
   for (const nlohmann::json& cell : cells) {
     const std::string planner = cell["planner"];
-    const testing::SplitResult r = testing::RunActsee("plan --table builtin:synthetic --scenario " + kScene +
-                                                      " --planner " + planner +
-                                                      " --runs 2 --seed 3 --trials 10 --json");
+    const testing::SplitResult r =
+        testing::RunActsee("plan --table builtin:synthetic --scenario " + kScene + " --planner " +
+                           planner + " --runs 2 --seed 3 --trials 10 --json");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const nlohmann::json plan = nlohmann::json::parse(r.out);
-    EXPECT_EQ(plan["mean_discounted_reward"].get<double>(), cell["mean_discounted_reward"].get<double>()) << planner;
-    EXPECT_EQ(plan["std_discounted_reward"].get<double>(), cell["std_discounted_reward"].get<double>()) << planner;
+    EXPECT_EQ(plan["mean_discounted_reward"].get<double>(),
+              cell["mean_discounted_reward"].get<double>())
+        << planner;
+    EXPECT_EQ(plan["std_discounted_reward"].get<double>(),
+              cell["std_discounted_reward"].get<double>())
+        << planner;
     EXPECT_EQ(plan["success_rate"].get<double>(), cell["success_rate"].get<double>()) << planner;
-    EXPECT_EQ(plan["memory_full_steps"].get<int>(), cell["memory_full_steps"].get<int>()) << planner;
+    EXPECT_EQ(plan["memory_full_steps"].get<int>(), cell["memory_full_steps"].get<int>())
+        << planner;
     EXPECT_EQ(plan["mean_steps"].get<double>(), cell["mean_steps"].get<double>()) << planner;
   }
 }

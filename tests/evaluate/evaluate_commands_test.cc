@@ -2,23 +2,22 @@
 // small synthetic dataset and models trained on its twin: the reports are
 // written whole, agree with the library, and every kind of bad input gets
 // one line, exit 1 and no report directory.
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
-
-#include "tests/support/run_actsee.h"
 #include "datagen/dataset.h"
 #include "models/colour_svm.h"
 #include "models/position_regressor.h"
 #include "tables/table_file.h"
 #include "tests/models/synthetic.h"
 #include "tests/support/dataset_builder.h"
+#include "tests/support/run_actsee.h"
 #include "tests/support/temp_dir.h"
 
 namespace actsee::evaluate {
@@ -29,7 +28,7 @@ namespace fs = std::filesystem;
 using Result = ::actsee::testing::CommandResult;
 Result RunActsee(const std::string& args) { return ::actsee::testing::RunActseeMerged(args); }
 
-const std::vector<std::string> kNames = {"pink_blue",    "yellow_blue", "orange_block",
+const std::vector<std::string> kNames = {"pink_blue",     "yellow_blue", "orange_block",
                                          "pink_cylinder", "green_block", "purple_cup"};
 
 using ::actsee::testing::DatasetOf;
@@ -79,9 +78,10 @@ TEST_F(EvaluateCommandsTest, ConfusionWritesTheWholeReport) {
   EXPECT_TRUE(fs::exists(out + "/confusion_by_occlusion.png"));
   // Same seed: same bytes; threads do not matter.
   const std::string again = dir_->File("confusion_again");
-  ASSERT_EQ(RunActsee("evaluate confusion --bootstrap 100 --threads 1" + Common() + " --out " + again)
-                .exit_code,
-            0);
+  ASSERT_EQ(
+      RunActsee("evaluate confusion --bootstrap 100 --threads 1" + Common() + " --out " + again)
+          .exit_code,
+      0);
   EXPECT_EQ(actsee::testing::ReadFile(out + "/confusion.json"),
             actsee::testing::ReadFile(again + "/confusion.json"));
 }
@@ -97,7 +97,8 @@ TEST_F(EvaluateCommandsTest, PositionAndTablesReports) {
             pj["overall"]["centroid"]["mae_cm"].get<double>());
 
   const std::string tab = dir_->File("tables");
-  const Result t = RunActsee("evaluate tables" + Common() + " --table " + Table() + " --out " + tab);
+  const Result t =
+      RunActsee("evaluate tables" + Common() + " --table " + Table() + " --out " + tab);
   ASSERT_EQ(t.exit_code, 0) << t.out;
   const auto tj = nlohmann::json::parse(actsee::testing::ReadFile(tab + "/tables.json"));
   // A uniform table scores exactly log(1/6) whatever the data.
@@ -157,10 +158,9 @@ TEST_F(EvaluateCommandsTest, BadInputGetsOneLineAndNoReport) {
                        "empty", out);
   // An output directory that cannot be written (its parent is a file).
   dir_->Write("plain_file", "x");
-  ExpectOneLineFailure(RunActsee("evaluate position" + Common() + " --out " +
-                                 dir_->File("plain_file/report")),
-                       dir_->File("plain_file") + " is not a directory",
-                       dir_->File("plain_file/report"));
+  ExpectOneLineFailure(
+      RunActsee("evaluate position" + Common() + " --out " + dir_->File("plain_file/report")),
+      dir_->File("plain_file") + " is not a directory", dir_->File("plain_file/report"));
   // A missing dataset.
   ExpectOneLineFailure(RunActsee("evaluate confusion --data " + dir_->File("none.h5") +
                                  " --models " + Models() + " --out " + out),

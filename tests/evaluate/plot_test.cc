@@ -2,10 +2,10 @@
 // size, depends on its data, and inconsistent specs are refused.
 #include "evaluate/plot.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
@@ -31,7 +31,8 @@ HeatmapGridSpec Grid(int maps) {
   spec.title = "test";
   spec.row_labels = {"a", "b"};
   spec.col_labels = {"x", "y", "z"};
-  for (int m = 0; m < maps; ++m) spec.maps.push_back({"m" + std::to_string(m), 2, 3, {0, 0.2, 0.4, 0.6, 0.8, std::nan("")}});
+  for (int m = 0; m < maps; ++m)
+    spec.maps.push_back({"m" + std::to_string(m), 2, 3, {0, 0.2, 0.4, 0.6, 0.8, std::nan("")}});
   return spec;
 }
 

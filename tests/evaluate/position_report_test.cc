@@ -1,9 +1,9 @@
 // Tests of evaluate/position_report.h with errors worked out by hand.
 #include "evaluate/position_report.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "core/error.h"
 
@@ -19,13 +19,17 @@ TEST(PositionReportTest, HandWorkedErrorsAndCells) {
   }
   // Level 0: regressor off by (0.6, 0.8) = 1.0 cm, stays in cell;
   // centroid off by (3, 4) = 5 cm, leaves it.
-  s[0].predicted_x_cm = 5.6; s[0].predicted_y_cm = 7.8;
-  s[0].centroid_x_cm = 8.0;  s[0].centroid_y_cm = 11.0;
+  s[0].predicted_x_cm = 5.6;
+  s[0].predicted_y_cm = 7.8;
+  s[0].centroid_x_cm = 8.0;
+  s[0].centroid_y_cm = 11.0;
   // Level 2: regressor off by (0, -3) = 3 cm (cell 2 in y: out);
   // centroid exact.
   s[1].occlusion_level = 2;
-  s[1].predicted_x_cm = 5.0; s[1].predicted_y_cm = 4.0;
-  s[1].centroid_x_cm = 5.0;  s[1].centroid_y_cm = 7.0;
+  s[1].predicted_x_cm = 5.0;
+  s[1].predicted_y_cm = 4.0;
+  s[1].centroid_x_cm = 5.0;
+  s[1].centroid_y_cm = 7.0;
   s[2] = s[1];
   s[2].predicted_y_cm = 7.0;  // exact
   const PositionReport r = MakePositionReport(s);
@@ -62,7 +66,8 @@ TEST(PositionReportTest, BadInput) {
     MakePositionReport(s);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("sample 1: predicted x_cm"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("sample 1: predicted x_cm"), std::string::npos)
+        << e.what();
   }
   s[1].predicted_x_cm = 0;
   s[0].occlusion_level = -1;

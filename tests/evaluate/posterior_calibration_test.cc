@@ -3,21 +3,20 @@
 // records an episode's trace gives, bad input, and the files.
 #include "evaluate/posterior_calibration.h"
 
-#include <memory>
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
-
-#include <gtest/gtest.h>
 
 #include "core/error.h"
 #include "core/rewards.h"
-#include "tests/planner/test_world.h"
 #include "evaluate/table_one.h"
 #include "planner/observation_source.h"
 #include "planner/policies.h"
+#include "tests/planner/test_world.h"
 
 namespace actsee::evaluate {
 namespace {
@@ -100,7 +99,8 @@ TEST(PosteriorCalibration, RefusesProbabilitiesOutsideTheUnitInterval) {
 }
 
 TEST(PosteriorCalibration, FilesHoldTheCsvAndPng) {
-  const std::vector<ReportFile> files = PosteriorCalibrationFiles(ComputePosteriorCalibration(KnownRecords()), "test");
+  const std::vector<ReportFile> files =
+      PosteriorCalibrationFiles(ComputePosteriorCalibration(KnownRecords()), "test");
   ASSERT_EQ(files.size(), 3u);
   EXPECT_EQ(files[0].name, "posterior_reliability.csv");
   std::istringstream csv(files[0].bytes);
@@ -143,7 +143,8 @@ TEST(PosteriorCalibration, RecordsOfATracedEpisode) {
   EXPECT_TRUE(records.declarations[0].correct);
   EXPECT_GE(records.declarations[0].p, 0.99);
   EXPECT_EQ(records.declarations[0].p, e.trace.back().p_target_before[0]);
-  for (std::size_t k = 0; k < records.pairs.size(); ++k) EXPECT_EQ(records.pairs[k].target, k % 2 == 0);
+  for (std::size_t k = 0; k < records.pairs.size(); ++k)
+    EXPECT_EQ(records.pairs[k].target, k % 2 == 0);
 }
 
 // Table I in perception mode reports the calibration of every run (here
@@ -156,7 +157,8 @@ TEST(PosteriorCalibration, IsPartOfTableOneInPerceptionMode) {
   scenario.name = "hidden";
   scenario.path = "hidden.yaml";
   scenario.scene.target_type = kPinkBlue;
-  scenario.scene.objects = {{kPinkBlue, {1, 8, 0}}, {kPinkCylinder, {9, 8, 0}}, {kGreen, {5, 2, 0}}};
+  scenario.scene.objects = {
+      {kPinkBlue, {1, 8, 0}}, {kPinkCylinder, {9, 8, 0}}, {kGreen, {5, 2, 0}}};
   TableOneOptions options;
   options.planners = {"greedy"};
   options.runs = 4;
@@ -165,7 +167,9 @@ TEST(PosteriorCalibration, IsPartOfTableOneInPerceptionMode) {
     options.mode = mode;
     const TableOneResult result =
         RunTableOne(catalog, shelf, NoisyBoxTable(), {scenario}, options, {},
-                    [](const planner::ObjectSearchModel&) { return std::make_unique<planner::TableObservationSource>(); });
+                    [](const planner::ObjectSearchModel&) {
+                      return std::make_unique<planner::TableObservationSource>();
+                    });
     const std::vector<ReportFile> files = TableOneFiles(result, "builtin:noisy");
     const ReportFile* declarations = nullptr;
     for (const ReportFile& f : files) {

@@ -2,11 +2,11 @@
 // old one whole, and a failure leaves nothing behind.
 #include "evaluate/report_directory.h"
 
-#include <filesystem>
-
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>
+
+#include <filesystem>
 
 #include "core/error.h"
 #include "tests/support/temp_dir.h"

@@ -2,10 +2,10 @@
 // the CSVs have one row per entry, the PNGs are there, and CSV quoting.
 #include "evaluate/report_files.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <map>
-
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 namespace actsee::evaluate {
@@ -39,11 +39,11 @@ TEST(ReportFilesTest, ConfusionFilesCarryTheReport) {
   options.bootstrap.replicates = 50;
   const ConfusionReport r = MakeConfusionReport(clusters, kNames, options);
   const auto files = ByName(ConfusionReportFiles(r, {{"dataset", "test.h5"}}));
-  for (const char* name : {"confusion.json", "confusion_by_occlusion.csv", "confusion_by_visibility.csv",
-                           "accuracy_by_group.csv", "accuracy_by_type_theta.csv",
-                           "accuracy_by_type_occlusion.csv", "confusion_by_occlusion.png",
-                           "confusion_by_visibility.png", "accuracy_by_occlusion.png",
-                           "accuracy_by_visibility.png", "accuracy_by_type_theta.png"}) {
+  for (const char* name :
+       {"confusion.json", "confusion_by_occlusion.csv", "confusion_by_visibility.csv",
+        "accuracy_by_group.csv", "accuracy_by_type_theta.csv", "accuracy_by_type_occlusion.csv",
+        "confusion_by_occlusion.png", "confusion_by_visibility.png", "accuracy_by_occlusion.png",
+        "accuracy_by_visibility.png", "accuracy_by_type_theta.png"}) {
     ASSERT_EQ(files.count(name), 1u) << name;
   }
   const auto j = nlohmann::json::parse(files.at("confusion.json"));
@@ -59,12 +59,14 @@ TEST(ReportFilesTest, ConfusionFilesCarryTheReport) {
       }
     }
   }
-  EXPECT_EQ(j["accuracy_by_type_theta"][1][2]["samples"].get<std::int64_t>(), r.TypeTheta(1, 2).samples);
+  EXPECT_EQ(j["accuracy_by_type_theta"][1][2]["samples"].get<std::int64_t>(),
+            r.TypeTheta(1, 2).samples);
   EXPECT_EQ(Lines(files.at("confusion_by_occlusion.csv")), 1u + 10 * 9);
   EXPECT_EQ(Lines(files.at("accuracy_by_group.csv")), 1u + 1 + 10 + 10);
   EXPECT_EQ(Lines(files.at("accuracy_by_type_theta.csv")), 1u + 3 * 10);
   // Labels with a comma are quoted in the CSV.
-  EXPECT_NE(files.at("accuracy_by_group.csv").find("\"visib_fract [0.0, 0.1)\""), std::string::npos);
+  EXPECT_NE(files.at("accuracy_by_group.csv").find("\"visib_fract [0.0, 0.1)\""),
+            std::string::npos);
 }
 
 TEST(ReportFilesTest, PositionAndTablesFiles) {

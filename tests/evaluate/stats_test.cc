@@ -2,11 +2,10 @@
 // published values, and coverage of both intervals over seeded repetitions.
 #include "evaluate/stats.h"
 
-#include <vector>
+#include <gtest/gtest.h>
 
 #include <random>
-
-#include <gtest/gtest.h>
+#include <vector>
 
 #include "core/error.h"
 
@@ -208,7 +207,7 @@ TEST(PairedDifferenceTest, CoversTheKnownDifferenceAboutNinetyFivePercent) {
     }
     EXPECT_GE(covered, 0.92 * repetitions) << delta;
     EXPECT_LE(covered, 0.98 * repetitions) << delta;
-    if (delta == 0.0) EXPECT_EQ(same, covered);  // "same" exactly when the interval holds 0
+    if (delta == 0.0) EXPECT_EQ(same, covered);       // "same" exactly when the interval holds 0
     if (delta > 0.0) EXPECT_EQ(better, repetitions);  // 1.5 sd over 20 runs: always separated
     if (delta < 0.0) EXPECT_EQ(worse, repetitions);
   }

@@ -3,10 +3,10 @@
 // that the generating table beats add-one counts on data drawn from it.
 #include "evaluate/table_calibration.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "core/error.h"
 

@@ -2,13 +2,14 @@
 // three shards merged are the unsharded files byte for byte (planning time
 // aside); a missing, repeated or mismatched shard and bad shard, run and
 // planner arguments are one line, exit 1.
+#include "evaluate/table_one_shards.h"
+
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <string>
 
-#include <gtest/gtest.h>
-
-#include "evaluate/table_one_shards.h"
 #include "core/error.h"
 #include "tests/support/run_actsee.h"
 #include "tests/support/temp_dir.h"
@@ -23,14 +24,17 @@ class Shards : public ::testing::Test {
   Shards() {
     fs::create_directories(dir_.path() / "scenes");
     for (const char* name : {"two_occluders", "no_target"}) {
-      fs::copy_file(fs::path(ACTSEE_SOURCE_DIR) / "scenarios" / "examples" / (std::string(name) + ".yaml"),
-                    dir_.path() / "scenes" / (std::string(name) + ".yaml"));
+      fs::copy_file(
+          fs::path(ACTSEE_SOURCE_DIR) / "scenarios" / "examples" / (std::string(name) + ".yaml"),
+          dir_.path() / "scenes" / (std::string(name) + ".yaml"));
     }
   }
-  testing::SplitResult Benchmark(const std::string& extra, const std::string& out, int trials = 10) {
-    return testing::RunActsee("benchmark --table builtin:synthetic --scenarios " + dir_.File("scenes") +
-                              " --runs 3 --seed 5 --trials " + std::to_string(trials) + " --random-scenes 2 " + extra +
-                              " --out " + dir_.File(out));
+  testing::SplitResult Benchmark(const std::string& extra, const std::string& out,
+                                 int trials = 10) {
+    return testing::RunActsee("benchmark --table builtin:synthetic --scenarios " +
+                              dir_.File("scenes") + " --runs 3 --seed 5 --trials " +
+                              std::to_string(trials) + " --random-scenes 2 " + extra + " --out " +
+                              dir_.File(out));
   }
   testing::SplitResult Merge(const std::string& shards, const std::string& out) {
     return testing::RunActsee("benchmark merge --out " + dir_.File(out) + " " + shards);
@@ -46,7 +50,8 @@ class Shards : public ::testing::Test {
 TEST_F(Shards, ThreeShardsMergedAreTheUnshardedFiles) {
   ASSERT_EQ(Benchmark("--threads 2", "full").exit_code, 0);
   for (int i = 1; i <= 3; ++i) {
-    const auto r = Benchmark("--threads 1 --shard " + std::to_string(i) + "/3", "s" + std::to_string(i));
+    const auto r =
+        Benchmark("--threads 1 --shard " + std::to_string(i) + "/3", "s" + std::to_string(i));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_TRUE(fs::exists(dir_.path() / ("s" + std::to_string(i)) / "shard.json"));
     EXPECT_FALSE(fs::exists(dir_.path() / ("s" + std::to_string(i)) / "table1.json"));
@@ -58,18 +63,22 @@ TEST_F(Shards, ThreeShardsMergedAreTheUnshardedFiles) {
   for (const auto& entry : fs::directory_iterator(dir_.path() / "full")) {
     const std::string name = entry.path().filename().string();
     if (name == "table1_timing.csv" || name == "provenance.json") continue;  // wall clock
-    EXPECT_EQ(testing::ReadFile(entry.path().string()), testing::ReadFile(dir_.File("merged/" + name))) << name;
+    EXPECT_EQ(testing::ReadFile(entry.path().string()),
+              testing::ReadFile(dir_.File("merged/" + name)))
+        << name;
     ++compared;
   }
   EXPECT_GE(compared, 6);
   EXPECT_TRUE(fs::exists(dir_.path() / "merged" / "table1_timing.csv"));
 
   ExpectOneLine(Merge(dir_.File("s1") + " " + dir_.File("s3"), "m2"), 1, "shard 2/3 is missing");
-  ExpectOneLine(Merge(dir_.File("s1") + " " + dir_.File("s2") + " " + dir_.File("s2"), "m3"), 1, "given twice");
+  ExpectOneLine(Merge(dir_.File("s1") + " " + dir_.File("s2") + " " + dir_.File("s2"), "m3"), 1,
+                "given twice");
   ASSERT_EQ(Benchmark("--shard 2/3", "other", 11).exit_code, 0);
   ExpectOneLine(Merge(dir_.File("s1") + " " + dir_.File("other") + " " + dir_.File("s3"), "m4"), 1,
                 "settings differ from");
-  ExpectOneLine(Merge(dir_.File("s1") + " " + dir_.File("scenes"), "m5"), 1, "shard.json: cannot be read");
+  ExpectOneLine(Merge(dir_.File("s1") + " " + dir_.File("scenes"), "m5"), 1,
+                "shard.json: cannot be read");
   EXPECT_FALSE(fs::exists(dir_.path() / "m2"));
 }
 
@@ -77,8 +86,8 @@ TEST_F(Shards, BadArgumentsAreOneLineExitOne) {
   ExpectOneLine(Benchmark("--shard 0/2", "a"), 1, "--shard: expected I/N with 1 <= I <= N");
   ExpectOneLine(Benchmark("--shard 3/2", "b"), 1, "got '3/2'");
   ExpectOneLine(Benchmark("--shard two", "c"), 1, "--shard");
-  ExpectOneLine(testing::RunActsee("benchmark --table builtin:synthetic --scenarios " + dir_.File("scenes") +
-                                   " --runs 0 --out " + dir_.File("d")),
+  ExpectOneLine(testing::RunActsee("benchmark --table builtin:synthetic --scenarios " +
+                                   dir_.File("scenes") + " --runs 0 --out " + dir_.File("d")),
                 1, "--runs: must be >= 1");
   ExpectOneLine(Benchmark("--planners despot,astar", "e"), 1, "unknown planner 'astar'");
   EXPECT_THROW(ParseShard("1/"), InputError);
@@ -86,7 +95,9 @@ TEST_F(Shards, BadArgumentsAreOneLineExitOne) {
   EXPECT_EQ(ParseShard("2/7").count, 7);
   // Usage errors exit 2.
   EXPECT_EQ(testing::RunActsee("benchmark merge " + dir_.File("x")).exit_code, 2);
-  EXPECT_EQ(testing::RunActsee("benchmark --table builtin:synthetic --out " + dir_.File("y")).exit_code, 2);
+  EXPECT_EQ(
+      testing::RunActsee("benchmark --table builtin:synthetic --out " + dir_.File("y")).exit_code,
+      2);
 }
 
 }  // namespace

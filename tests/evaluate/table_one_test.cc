@@ -3,13 +3,12 @@
 // count; the Markdown carries the paper's figures; bad input is refused.
 #include "evaluate/table_one.h"
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <map>
-
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "core/catalog.h"
@@ -44,7 +43,8 @@ class TableOneTest : public ::testing::Test {
         shelf_(),
         table_(planner::MakeSyntheticTable(catalog_, shelf_.theta_levels)) {
     for (const char* name : {"two_occluders", "no_target"}) {
-      const std::string path = std::string(ACTSEE_SOURCE_DIR) + "/scenarios/examples/" + name + ".yaml";
+      const std::string path =
+          std::string(ACTSEE_SOURCE_DIR) + "/scenarios/examples/" + name + ".yaml";
       TableOneScenario scenario;
       scenario.name = name;
       scenario.path = path;
@@ -72,15 +72,17 @@ TEST_F(TableOneTest, EqualsActseePlanForTheSameSeeds) {
   for (const ScenarioResult& s : result.scenarios) {
     for (std::size_t p = 0; p < options_.planners.size(); ++p) {
       int code = -1;
-      const std::string out = RunActsee(
-          "plan --table builtin:synthetic --scenario " + scenarios_[&s - &result.scenarios[0]].path +
-              " --planner " + options_.planners[p] + " --runs 5 --seed 7 --trials 30 --scenarios 50"
-              " --depth 10 --json",
-          &code);
+      const std::string out = RunActsee("plan --table builtin:synthetic --scenario " +
+                                            scenarios_[&s - &result.scenarios[0]].path +
+                                            " --planner " + options_.planners[p] +
+                                            " --runs 5 --seed 7 --trials 30 --scenarios 50"
+                                            " --depth 10 --json",
+                                        &code);
       ASSERT_EQ(code, 0) << out;
       const auto j = nlohmann::json::parse(out);
       const CellStats& c = s.cells[p];
-      EXPECT_EQ(j["mean_discounted_reward"].get<double>(), c.mean_reward) << s.name << " " << options_.planners[p];
+      EXPECT_EQ(j["mean_discounted_reward"].get<double>(), c.mean_reward)
+          << s.name << " " << options_.planners[p];
       EXPECT_EQ(j["std_discounted_reward"].get<double>(), c.std_reward) << s.name;
       EXPECT_EQ(j["success_rate"].get<double>(), c.success_rate) << s.name;
       EXPECT_EQ(j["clairvoyant_value"].get<double>(), s.clairvoyant) << s.name;
@@ -151,18 +153,21 @@ TEST_F(TableOneTest, AnySourceGivesTheSameTracesThroughTheHarnessAsThroughTheLoo
   std::vector<int> blind(truth.num_objects, planner::kNotSeen);
   const std::vector<std::vector<int>> script = {blind, right};
   for (const bool fixed : {true, false}) {
-    SourceFactory make = [&](const planner::ObjectSearchModel&) -> std::unique_ptr<planner::ObservationSource> {
+    SourceFactory make =
+        [&](const planner::ObjectSearchModel&) -> std::unique_ptr<planner::ObservationSource> {
       if (fixed) return std::make_unique<planner::FixedObservationSource>(script);
       return std::make_unique<planner::TableObservationSource>();
     };
     std::map<std::string, std::vector<planner::TraceStep>> traces;
     TracedRuns traced;
     traced.make_source = make;
-    traced.on_episode = [&](const std::string& scenario, const std::string& planner, const planner::ObjectSearchModel&,
-                            const planner::ObservationSource&, const planner::EpisodeResult& e) {
+    traced.on_episode = [&](const std::string& scenario, const std::string& planner,
+                            const planner::ObjectSearchModel&, const planner::ObservationSource&,
+                            const planner::EpisodeResult& e) {
       traces[scenario + "/" + planner] = e.trace;
     };
-    const TableOneResult result = RunTableOne(catalog_, shelf_, table_, {sc}, options_, {}, make, traced);
+    const TableOneResult result =
+        RunTableOne(catalog_, shelf_, table_, {sc}, options_, {}, make, traced);
     for (std::size_t p = 0; p < options_.planners.size(); ++p) {
       const std::string& name = options_.planners[p];
       auto policy = planner::MakePolicy(name, model, options_.policy);
@@ -171,7 +176,8 @@ TEST_F(TableOneTest, AnySourceGivesTheSameTracesThroughTheHarnessAsThroughTheLoo
       std::unique_ptr<planner::ObservationSource> source = make(model);
       planner::EpisodeOptions e;
       e.record_trace = true;
-      const planner::EpisodeResult direct = planner::RunEpisode(model, truth, *policy, *source, seeds.episode, e);
+      const planner::EpisodeResult direct =
+          planner::RunEpisode(model, truth, *policy, *source, seeds.episode, e);
       const std::vector<planner::TraceStep>& harness = traces.at(sc.name + "/" + name);
       ASSERT_EQ(harness.size(), direct.trace.size()) << name << (fixed ? " fixed" : " table");
       for (std::size_t k = 0; k < harness.size(); ++k) {
@@ -192,8 +198,8 @@ TEST_F(TableOneTest, FilesCarryIntervalsThePairedDifferenceAndEveryRun) {
   const auto files = TableOneFiles(r, "t.ptab");
   std::map<std::string, std::string> by_name;
   for (const auto& f : files) by_name[f.name] = f.bytes;
-  for (const char* name : {"table1.md", "table1.json", "table1.csv", "table1_runs.csv", "table1_paired.csv",
-                           "table1_timing.csv", "table1.png"}) {
+  for (const char* name : {"table1.md", "table1.json", "table1.csv", "table1_runs.csv",
+                           "table1_paired.csv", "table1_timing.csv", "table1.png"}) {
     EXPECT_EQ(by_name.count(name), 1u) << name;
   }
   const nlohmann::json j = nlohmann::json::parse(by_name["table1.json"]);
@@ -204,7 +210,8 @@ TEST_F(TableOneTest, FilesCarryIntervalsThePairedDifferenceAndEveryRun) {
   EXPECT_GE(despot["success_rate_wilson95"][1].get<double>(), despot["success_rate"].get<double>());
   EXPECT_EQ(despot["memory_full_steps"], 0);
   // The paired difference is despot's rewards minus greedy's, run by run.
-  const PairedDifference d = PairedDifferenceOf(r.scenarios[0].rewards[0], r.scenarios[0].rewards[1]);
+  const PairedDifference d =
+      PairedDifferenceOf(r.scenarios[0].rewards[0], r.scenarios[0].rewards[1]);
   EXPECT_EQ(s0["paired_difference"]["mean_difference"].get<double>(), d.difference.mean);
   EXPECT_EQ(s0["paired_difference"]["verdict"], d.verdict);
   // One line per run: 2 scenarios x 3 planners x 4 runs, and the header.

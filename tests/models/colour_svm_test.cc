@@ -3,14 +3,14 @@
 // seed, thread-safe prediction, and every malformed model file rejected.
 #include "models/colour_svm.h"
 
-#include <filesystem>
-#include <functional>
-#include <fstream>
-#include <sstream>
-#include <thread>
-
 #include <gtest/gtest.h>
 #include <libsvm/svm.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <thread>
 
 #include "core/error.h"
 #include "models/manifest.h"
@@ -66,8 +66,9 @@ using ::actsee::testing::ErrorOf;
 class ColourSvmTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("actsee_svm_test_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() /
+           ("actsee_svm_test_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -170,7 +171,8 @@ TEST_F(ColourSvmTest, SaveThenLoadPredictsIdenticallyOnAThousandInputs) {
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], b[i]) << i;
   for (std::size_t r = 0; r < probe.rows(); ++r) {
-    ASSERT_EQ(svm.Predict(probe.histogram.data() + r * 32), loaded.Predict(probe.histogram.data() + r * 32));
+    ASSERT_EQ(svm.Predict(probe.histogram.data() + r * 32),
+              loaded.Predict(probe.histogram.data() + r * 32));
   }
 }
 
@@ -197,7 +199,8 @@ TEST_F(ColourSvmTest, SameSeedGivesAByteIdenticalModelFile) {
   const std::string a = ReadAll((dir_ / "a" / "colour_svm.model").string());
   EXPECT_FALSE(a.empty());
   EXPECT_EQ(a, ReadAll((dir_ / "b" / "colour_svm.model").string()));
-  EXPECT_EQ(ReadAll((dir_ / "a" / "manifest.json").string()), ReadAll((dir_ / "b" / "manifest.json").string()));
+  EXPECT_EQ(ReadAll((dir_ / "a" / "manifest.json").string()),
+            ReadAll((dir_ / "b" / "manifest.json").string()));
   // The seed reaches libsvm's probability fit: another seed, other probA/B.
   EXPECT_NE(a, ReadAll((dir_ / "c" / "colour_svm.model").string()));
 }
@@ -218,21 +221,27 @@ TEST_F(ColourSvmTest, PredictionFromSeveralThreadsMatchesOneThread) {
 
 TEST_F(ColourSvmTest, BadTrainingInputIsAnInputError) {
   auto t = Synthetic(60, 11);
-  EXPECT_NE(ErrorOf([&] { ColourSvm::Fit(t.histogram, 31, t.type, 6, {}); }).find("histogram: expected 60 x 31"),
+  EXPECT_NE(ErrorOf([&] {
+              ColourSvm::Fit(t.histogram, 31, t.type, 6, {});
+            }).find("histogram: expected 60 x 31"),
             std::string::npos);
   const auto one = Synthetic(30, 12, 0.25, std::vector<int>{2});
   EXPECT_NE(ErrorOf([&] { FitTable(one, {}); }).find("one class only (type 2)"), std::string::npos);
   auto nan = t;
   nan.histogram[5] = std::nanf("");
-  EXPECT_NE(ErrorOf([&] { FitTable(nan, {}); }).find("histogram[0][5]: not a finite number"), std::string::npos);
-  EXPECT_NE(ErrorOf([&] { FitTable(t, Opts(SvmKernel::kRbf, 99, 0)); }).find("log2_c: must be in [-30, 30], got 99"),
+  EXPECT_NE(ErrorOf([&] { FitTable(nan, {}); }).find("histogram[0][5]: not a finite number"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf([&] {
+              FitTable(t, Opts(SvmKernel::kRbf, 99, 0));
+            }).find("log2_c: must be in [-30, 30], got 99"),
             std::string::npos);
   EXPECT_NE(ErrorOf([&] { FitTable(t, {}, 3); }).find("must be in [0, 3), got"), std::string::npos);
   auto big = t;
   big.spec.hue_bins = 16;
   const ColourSvm svm = FitTable(t, {});
-  EXPECT_NE(ErrorOf([&] { svm.PredictProba(big); }).find("expects 32 bins per row, the table has 64"),
-            std::string::npos);
+  EXPECT_NE(
+      ErrorOf([&] { svm.PredictProba(big); }).find("expects 32 bins per row, the table has 64"),
+      std::string::npos);
 }
 
 class ColourSvmFileTest : public ColourSvmTest {
@@ -263,7 +272,8 @@ TEST_F(ColourSvmFileTest, MissingFilesAreNamed) {
 TEST_F(ColourSvmFileTest, ATruncatedOrEditedModelFileFailsItsHash) {
   const std::string bytes = ReadAll(model_);
   WriteAll(model_, bytes.substr(0, bytes.size() / 2));
-  EXPECT_NE(LoadError().find("the file is corrupt or was replaced"), std::string::npos) << LoadError();
+  EXPECT_NE(LoadError().find("the file is corrupt or was replaced"), std::string::npos)
+      << LoadError();
 }
 
 TEST_F(ColourSvmFileTest, MalformedModelTextIsRejectedWithTheLine) {
@@ -276,9 +286,11 @@ TEST_F(ColourSvmFileTest, MalformedModelTextIsRejectedWithTheLine) {
   };
   EXPECT_EQ(parse(text), "(no InputError)");
   const std::size_t two_thirds = text.find('\n', text.size() * 2 / 3) + 1;
-  EXPECT_NE(parse(text.substr(0, two_thirds)).find("is missing: the file is truncated"), std::string::npos);
+  EXPECT_NE(parse(text.substr(0, two_thirds)).find("is missing: the file is truncated"),
+            std::string::npos);
   const std::size_t header = text.find("label");
-  EXPECT_NE(parse(text.substr(0, header)).find("no 'SV' line"), std::string::npos) << parse(text.substr(0, header));
+  EXPECT_NE(parse(text.substr(0, header)).find("no 'SV' line"), std::string::npos)
+      << parse(text.substr(0, header));
   // Every cut before the last support vector's line is an InputError.
   const std::size_t last_line = text.rfind('\n', text.size() - 2) + 1;
   for (std::size_t cut = 0; cut < last_line; cut += 7) {
@@ -311,28 +323,37 @@ TEST_F(ColourSvmFileTest, MalformedManifestsNameTheField) {
     WriteAll(manifest_, m);
   };
   edit("\"log2_c\": ", "\"log2_c\": \"big\", \"x\": ");
-  EXPECT_NE(LoadError().find("manifest.json: colour_svm.log2_c: expected a number, got \"big\""), std::string::npos)
+  EXPECT_NE(LoadError().find("manifest.json: colour_svm.log2_c: expected a number, got \"big\""),
+            std::string::npos)
       << LoadError();
   edit("\"kernel\": \"rbf\"", "\"kernel\": \"poly\"");
-  EXPECT_NE(LoadError().find("colour_svm.kernel: expected one of rbf, linear, rbf-sqrt"), std::string::npos)
+  EXPECT_NE(LoadError().find("colour_svm.kernel: expected one of rbf, linear, rbf-sqrt"),
+            std::string::npos)
       << LoadError();
   edit("\"input_width\": 32", "\"input_width\": 31");
-  EXPECT_NE(LoadError().find("colour_svm.input_width: expected the feature spec's histogram size 32"),
-            std::string::npos)
+  EXPECT_NE(
+      LoadError().find("colour_svm.input_width: expected the feature spec's histogram size 32"),
+      std::string::npos)
       << LoadError();
   edit("\"format_version\": 2", "\"format_version\": 7");
-  EXPECT_NE(LoadError().find("format_version: expected 2, got 7"), std::string::npos) << LoadError();
-  edit("\"format_version\": 2", "\"format_version\": 1");  // the nonstandard hash of version 1
-  EXPECT_NE(LoadError().find("format_version 1: written by an older actsee whose file hashes used a nonstandard"),
-            std::string::npos)
+  EXPECT_NE(LoadError().find("format_version: expected 2, got 7"), std::string::npos)
       << LoadError();
-  edit("\"occupancy_nz\": 2", "\"occupancy_nz\": 1000000");  // each field in [1, 1e6], yet out of bounds
-  EXPECT_NE(LoadError().find("feature_spec: expected a feature spec within its bounds (occupancy_nz: 1000000 "
-                             "outside 1..64)"),
+  edit("\"format_version\": 2", "\"format_version\": 1");  // the nonstandard hash of version 1
+  EXPECT_NE(
+      LoadError().find(
+          "format_version 1: written by an older actsee whose file hashes used a nonstandard"),
+      std::string::npos)
+      << LoadError();
+  edit("\"occupancy_nz\": 2",
+       "\"occupancy_nz\": 1000000");  // each field in [1, 1e6], yet out of bounds
+  EXPECT_NE(LoadError().find(
+                "feature_spec: expected a feature spec within its bounds (occupancy_nz: 1000000 "
+                "outside 1..64)"),
             std::string::npos)
       << LoadError();
   edit("\"rows\": 120", "\"rows\": -4");
-  EXPECT_NE(LoadError().find("colour_svm.training_data.rows: expected an integer >= 0"), std::string::npos)
+  EXPECT_NE(LoadError().find("colour_svm.training_data.rows: expected an integer >= 0"),
+            std::string::npos)
       << LoadError();
 }
 
@@ -345,16 +366,19 @@ TEST_F(ColourSvmFileTest, AFeatureSpecMismatchNamesTheField) {
   datagen::FeatureSpec other = train_.spec;
   other.hue_bins = 16;
   EXPECT_NE(ErrorOf([&] { ColourSvm::Load(dir_.string(), other); })
-                .find("feature spec does not match the data: feature_spec.hue_bins: model has 8, data has 16"),
+                .find("feature spec does not match the data: feature_spec.hue_bins: model has 8, "
+                      "data has 16"),
             std::string::npos);
   other = train_.spec;
   other.occupancy_voxel_cm = 2.0;
-  EXPECT_NE(ErrorOf([&] { ColourSvm::Load(dir_.string(), other); })
-                .find("feature_spec.occupancy_voxel_cm: model has 1.5, data has 2"),
+  EXPECT_NE(ErrorOf([&] {
+              ColourSvm::Load(dir_.string(), other);
+            }).find("feature_spec.occupancy_voxel_cm: model has 1.5, data has 2"),
             std::string::npos);
   other = train_.spec;
   other.colour_space = "Lab";
-  EXPECT_EQ(FeatureSpecDifference(train_.spec, other), "feature_spec.colour_space: model has HSV, data has Lab");
+  EXPECT_EQ(FeatureSpecDifference(train_.spec, other),
+            "feature_spec.colour_space: model has HSV, data has Lab");
   EXPECT_EQ(FeatureSpecDifference(train_.spec, train_.spec), "");
 }
 

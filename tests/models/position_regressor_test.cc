@@ -3,14 +3,14 @@
 // predictions, and rejects malformed tree files and manifests.
 #include "models/position_regressor.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <iostream>
 #include <sstream>
-
-#include <gtest/gtest.h>
 
 #include "core/error.h"
 #include "tests/models/synthetic.h"
@@ -23,7 +23,8 @@ namespace fs = std::filesystem;
 
 double MeanError(const std::vector<PositionCm>& p, const datagen::ClusterTable& t) {
   double sum = 0;
-  for (std::size_t r = 0; r < t.rows(); ++r) sum += std::hypot(p[r].x - t.x_cm[r], p[r].y - t.y_cm[r]);
+  for (std::size_t r = 0; r < t.rows(); ++r)
+    sum += std::hypot(p[r].x - t.x_cm[r], p[r].y - t.y_cm[r]);
   return sum / t.rows();
 }
 
@@ -39,8 +40,9 @@ std::string ReadAll(const std::string& path) {
 class PositionRegressorTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("actsee_position_test_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() /
+           ("actsee_position_test_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     train_ = testing::Synthetic(800, 21);
     test_ = testing::Synthetic(400, 22);
@@ -53,7 +55,8 @@ class PositionRegressorTest : public ::testing::Test {
 TEST_F(PositionRegressorTest, BeatsTheCentroidBaseline) {
   const PositionRegressor model = PositionRegressor::Fit(train_, {}, {});
   std::vector<PositionCm> baseline;
-  for (std::size_t r = 0; r < test_.rows(); ++r) baseline.push_back(PositionRegressor::Centroid(test_, r));
+  for (std::size_t r = 0; r < test_.rows(); ++r)
+    baseline.push_back(PositionRegressor::Centroid(test_, r));
   const double baseline_error = MeanError(baseline, test_);
   const double model_error = MeanError(model.Predict(test_), test_);
   EXPECT_GT(baseline_error, 1.0);  // the synthetic bias is real
@@ -101,7 +104,8 @@ TEST_F(PositionRegressorTest, BadFilesAndMismatchesAreInputErrors) {
   };
   EXPECT_EQ(parse(text), "(no InputError)");
   EXPECT_NE(parse("not: [valid").find("p.yml"), std::string::npos);
-  EXPECT_NE(parse("%YAML:1.0\nwidth: 3\n").find("p.yml: width: expected 36"), std::string::npos) << parse("%YAML:1.0\nwidth: 3\n");
+  EXPECT_NE(parse("%YAML:1.0\nwidth: 3\n").find("p.yml: width: expected 36"), std::string::npos)
+      << parse("%YAML:1.0\nwidth: 3\n");
   for (std::size_t cut : {text.size() / 3, text.size() / 2, text.size() * 9 / 10}) {
     EXPECT_NE(parse(text.substr(0, cut)), "(no InputError)") << cut;
   }
@@ -110,32 +114,41 @@ TEST_F(PositionRegressorTest, BadFilesAndMismatchesAreInputErrors) {
   datagen::FeatureSpec other = train_.spec;
   other.occupancy_nz = 3;
   EXPECT_NE(ErrorOf([&] { PositionRegressor::Load(dir_.string(), other); })
-                .find("position_regressor: feature spec does not match the data: feature_spec.occupancy_nz: model "
+                .find("position_regressor: feature spec does not match the data: "
+                      "feature_spec.occupancy_nz: model "
                       "has 2, data has 3"),
             std::string::npos);
   {
     std::ofstream out(dir_ / "position_trees.yml", std::ios::app);
     out << "# edited\n";
   }
-  EXPECT_NE(ErrorOf([&] { PositionRegressor::Load(dir_.string()); }).find("is corrupt or was replaced"),
-            std::string::npos);
+  EXPECT_NE(
+      ErrorOf([&] { PositionRegressor::Load(dir_.string()); }).find("is corrupt or was replaced"),
+      std::string::npos);
   fs::remove(dir_ / "position_trees.yml");
-  EXPECT_NE(ErrorOf([&] { PositionRegressor::Load(dir_.string()); }).find("position_trees.yml: missing"),
-            std::string::npos);
+  EXPECT_NE(
+      ErrorOf([&] { PositionRegressor::Load(dir_.string()); }).find("position_trees.yml: missing"),
+      std::string::npos);
   // The manifest's other sections survive; a missing section is named.
-  EXPECT_NE(ReadAll((dir_ / "manifest.json").string()).find("position_regressor"), std::string::npos);
+  EXPECT_NE(ReadAll((dir_ / "manifest.json").string()).find("position_regressor"),
+            std::string::npos);
   fs::remove_all(dir_);
   fs::create_directories(dir_);
   std::ofstream(dir_ / "manifest.json") << R"({"format": "actsee-models", "format_version": 2})";
-  EXPECT_NE(ErrorOf([&] { PositionRegressor::Load(dir_.string()); }).find("position_regressor: missing"),
-            std::string::npos);
+  EXPECT_NE(
+      ErrorOf([&] { PositionRegressor::Load(dir_.string()); }).find("position_regressor: missing"),
+      std::string::npos);
   auto bad = train_;
   bad.geometry.pop_back();
-  EXPECT_NE(ErrorOf([&] { PositionRegressor::Fit(bad, {}, {}); }).find("geometry: expected 800 x 4 values"),
+  EXPECT_NE(ErrorOf([&] {
+              PositionRegressor::Fit(bad, {}, {});
+            }).find("geometry: expected 800 x 4 values"),
             std::string::npos);
   PositionRegressorOptions o;
   o.max_depth = 30;
-  EXPECT_NE(ErrorOf([&] { PositionRegressor::Fit(train_, {}, o); }).find("max_depth: must be in [1, 25], got 30"),
+  EXPECT_NE(ErrorOf([&] {
+              PositionRegressor::Fit(train_, {}, o);
+            }).find("max_depth: must be in [1, 25], got 30"),
             std::string::npos);
 }
 

@@ -17,9 +17,9 @@ namespace actsee::testing {
 struct SyntheticOptions {
   int rows = 300;
   int num_types = 6;
-  double noise = 0.25;        // colour noise relative to the prototype
+  double noise = 0.25;  // colour noise relative to the prototype
   double position_noise_cm = 0.15;
-  std::vector<int> types;     // types to draw from; empty: 0..num_types-1
+  std::vector<int> types;  // types to draw from; empty: 0..num_types-1
   std::uint64_t seed = 1;
 };
 

@@ -5,10 +5,10 @@
 // bounding box covers most of the panel's image.
 #include "perception/episode_picture.h"
 
-#include <random>
-
 #include <gtest/gtest.h>
+
 #include <opencv2/imgcodecs.hpp>
+#include <random>
 
 #include "core/yaml/world_files.h"
 #include "perception_fixture.h"
@@ -27,7 +27,8 @@ PerceptionEpisodeResult OneLook(const planner::ObjectSearchModel& model, const c
                                 const planner::SearchAction& action) {
   PerceptionOptions options;
   options.keep_frame = true;
-  PerceptionObserver observer(model, Models().world.camera, Models().config, CopySvm(), CopyPosition(), options);
+  PerceptionObserver observer(model, Models().world.camera, Models().config, CopySvm(),
+                              CopyPosition(), options);
   PerceptionStep s;
   s.step.world_before = model.FromScene(scene);
   s.step.action = action;
@@ -37,7 +38,8 @@ PerceptionEpisodeResult OneLook(const planner::ObjectSearchModel& model, const c
   datagen::Frame& f = s.before.frame;
   // The front plane is (camera x - shelf depth) from the default camera,
   // which looks along -x.
-  const double front_m = 0.01 * (Models().world.camera.position_cm.x() - Models().world.shelf.depth_cm);
+  const double front_m =
+      0.01 * (Models().world.camera.position_cm.x() - Models().world.shelf.depth_cm);
   for (std::size_t p = 0; p < f.depth_m.size(); ++p) {
     if (f.depth_m[p] > front_m + 0.02) {
       f.rgb[3 * p] = 255;
@@ -54,7 +56,8 @@ PerceptionEpisodeResult OneLook(const planner::ObjectSearchModel& model, const c
 // The bounding box of the magenta pixels in the panel's image (below the
 // strip's header and the panel's caption), as fractions of its size.
 cv::Size2d MagentaBoxFraction(const std::string& png, int panel_width) {
-  const cv::Mat strip = cv::imdecode(std::vector<std::uint8_t>(png.begin(), png.end()), cv::IMREAD_COLOR);
+  const cv::Mat strip =
+      cv::imdecode(std::vector<std::uint8_t>(png.begin(), png.end()), cv::IMREAD_COLOR);
   const int top = 30 + 40;  // header, caption
   const cv::Mat image = strip(cv::Rect(0, top, panel_width, strip.rows - top));
   int u0 = image.cols, v0 = image.rows, u1 = -1, v1 = -1;
@@ -70,7 +73,8 @@ cv::Size2d MagentaBoxFraction(const std::string& png, int panel_width) {
     }
   }
   if (u1 < 0) return {0, 0};
-  return {static_cast<double>(u1 - u0 + 1) / image.cols, static_cast<double>(v1 - v0 + 1) / image.rows};
+  return {static_cast<double>(u1 - u0 + 1) / image.cols,
+          static_cast<double>(v1 - v0 + 1) / image.rows};
 }
 
 TEST(EpisodePictureTest, TheShelfFillsThePanel) {
@@ -87,8 +91,9 @@ TEST(EpisodePictureTest, TheShelfFillsThePanel) {
   for (const planner::SearchAction& action : {out, find}) {
     EpisodePictureOptions picture;
     picture.panel_width = 360;
-    const cv::Size2d box = MagentaBoxFraction(EpisodePicturePng(*model, w.camera, OneLook(*model, scene, action), picture),
-                                              picture.panel_width);
+    const cv::Size2d box = MagentaBoxFraction(
+        EpisodePicturePng(*model, w.camera, OneLook(*model, scene, action), picture),
+        picture.panel_width);
     // Uncropped (the whole 640x480 image), the box was 0.45 of the panel's
     // width and 0.53 of its height.
     EXPECT_GE(box.width, 0.85) << planner::ActionName(action);

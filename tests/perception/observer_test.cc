@@ -4,10 +4,10 @@
 // in a correct declaration; the episode picture is a strip of its steps.
 #include "perception/observer.h"
 
-#include <random>
-
 #include <gtest/gtest.h>
+
 #include <opencv2/imgcodecs.hpp>
+#include <random>
 
 #include "core/error.h"
 #include "core/yaml/world_files.h"
@@ -24,8 +24,10 @@ using testing::CopySvm;
 using testing::Models;
 using testing::SyntheticModel;
 
-PerceptionObserver MakeObserver(const planner::ObjectSearchModel& model, PerceptionOptions options = {}) {
-  return PerceptionObserver(model, Models().world.camera, Models().config, CopySvm(), CopyPosition(), options);
+PerceptionObserver MakeObserver(const planner::ObjectSearchModel& model,
+                                PerceptionOptions options = {}) {
+  return PerceptionObserver(model, Models().world.camera, Models().config, CopySvm(),
+                            CopyPosition(), options);
 }
 
 // Two distinctly coloured objects side by side, both in full view.
@@ -55,7 +57,8 @@ TEST(PerceptionObserverTest, SeesClassifiesAndAssociatesVisibleObjects) {
       // The regressed centre, snapped, lies within a cell of the truth.
       EXPECT_LE(std::abs(c.i - world.objects[c.tracked].i), 1);
       EXPECT_LE(std::abs(c.j - world.objects[c.tracked].j), 1);
-      const int best = static_cast<int>(std::max_element(c.p_type.begin(), c.p_type.end()) - c.p_type.begin());
+      const int best =
+          static_cast<int>(std::max_element(c.p_type.begin(), c.p_type.end()) - c.p_type.begin());
       correct += best == world.objects[c.tracked].type ? 1 : 0;
       ++total;
     }
@@ -74,7 +77,8 @@ TEST(PerceptionObserverTest, SameSeedSameObservation) {
     const Perception pa = a.Observe(world, ra), pb = b.Observe(world, rb);
     ASSERT_EQ(pa.clusters.size(), pb.clusters.size());
     EXPECT_EQ(pa.observed_table_types, pb.observed_table_types);
-    for (std::size_t c = 0; c < pa.clusters.size(); ++c) EXPECT_EQ(pa.clusters[c].p_type, pb.clusters[c].p_type);
+    for (std::size_t c = 0; c < pa.clusters.size(); ++c)
+      EXPECT_EQ(pa.clusters[c].p_type, pb.clusters[c].p_type);
   }
 }
 
@@ -135,7 +139,8 @@ TEST(PerceptionEpisodeTest, SeededEpisodeOnCase2EndsInACorrectDeclaration) {
   episode_options.record_trace = true;
   PerceptionSource source(observer, true);
   const PerceptionEpisodeResult r = PerceptionEpisode(
-      planner::RunEpisode(*model, model->FromScene(scene), policy, source, 2024, episode_options), source);
+      planner::RunEpisode(*model, model->FromScene(scene), policy, source, 2024, episode_options),
+      source);
   EXPECT_TRUE(r.episode.success);
   EXPECT_FALSE(r.episode.step_cap_hit);
   EXPECT_FALSE(r.ended_by_failure);
@@ -148,7 +153,8 @@ TEST(PerceptionEpisodeTest, SeededEpisodeOnCase2EndsInACorrectDeclaration) {
   EpisodePictureOptions picture;
   picture.panel_width = 300;
   const std::string png = EpisodePicturePng(*model, observer.camera(), r, picture);
-  const cv::Mat decoded = cv::imdecode(std::vector<std::uint8_t>(png.begin(), png.end()), cv::IMREAD_COLOR);
+  const cv::Mat decoded =
+      cv::imdecode(std::vector<std::uint8_t>(png.begin(), png.end()), cv::IMREAD_COLOR);
   ASSERT_FALSE(decoded.empty());
   EXPECT_EQ(decoded.cols, r.episode.steps * (300 + 6));
 }

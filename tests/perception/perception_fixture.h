@@ -40,14 +40,15 @@ inline const TrainedModels& Models() {
     for (std::size_t r = 0; r < t.rows(); ++r) {
       if (t.merged[r]) continue;
       rows.push_back(r);
-      hist.insert(hist.end(), t.histogram.begin() + r * width, t.histogram.begin() + (r + 1) * width);
+      hist.insert(hist.end(), t.histogram.begin() + r * width,
+                  t.histogram.begin() + (r + 1) * width);
       types.push_back(t.type[r]);
     }
     models::ColourSvmOptions svm_options;
     svm_options.log2_c = 5;
     svm_options.log2_gamma = -3;
-    m->svm = models::ColourSvm::Fit(hist, width, types, static_cast<int>(m->world.catalog.types().size()),
-                                    svm_options);
+    m->svm = models::ColourSvm::Fit(hist, width, types,
+                                    static_cast<int>(m->world.catalog.types().size()), svm_options);
     m->position = models::PositionRegressor::Fit(t, rows, models::PositionRegressorOptions{});
     return m;
   }();
@@ -57,8 +58,8 @@ inline const TrainedModels& Models() {
 // Copies of the trained models (they are move-only): through their text.
 inline models::ColourSvm CopySvm() {
   const models::ColourSvm& s = Models().svm;
-  return models::ColourSvm::FromModelText(s.ModelText(), "<copy>", s.width(), s.num_types(), s.options(),
-                                          s.scaling());
+  return models::ColourSvm::FromModelText(s.ModelText(), "<copy>", s.width(), s.num_types(),
+                                          s.options(), s.scaling());
 }
 inline models::PositionRegressor CopyPosition() {
   const models::PositionRegressor& p = Models().position;
@@ -68,7 +69,8 @@ inline models::PositionRegressor CopyPosition() {
 inline std::unique_ptr<planner::ObjectSearchModel> SyntheticModel(int target_type) {
   const datagen::World& w = Models().world;
   return std::make_unique<planner::ObjectSearchModel>(
-      w.catalog, w.shelf, planner::MakeSyntheticTable(w.catalog, w.shelf.theta_levels), target_type);
+      w.catalog, w.shelf, planner::MakeSyntheticTable(w.catalog, w.shelf.theta_levels),
+      target_type);
 }
 
 }  // namespace actsee::perception::testing

@@ -2,10 +2,10 @@
 // bad files are refused naming the field.
 #include "pipeline/pipeline_config.h"
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
-
-#include <gtest/gtest.h>
 
 #include "core/error.h"
 
@@ -28,12 +28,14 @@ void ExpectSame(const ScaleSettings& a, const ScaleSettings& b) {
 }
 
 TEST(PipelineConfigTest, ShippedFileEqualsBuiltIn) {
-  const PipelineConfig file = LoadPipelineConfig(std::string(ACTSEE_SOURCE_DIR) + "/configs/pipeline.yaml");
+  const PipelineConfig file =
+      LoadPipelineConfig(std::string(ACTSEE_SOURCE_DIR) + "/configs/pipeline.yaml");
   const PipelineConfig builtin = DefaultPipelineConfig();
   EXPECT_EQ(file.train_seed, builtin.train_seed);
   EXPECT_EQ(file.test_seed, builtin.test_seed);
   ASSERT_EQ(file.scales.size(), 3u);
-  for (const char* name : {"smoke", "default", "paper"}) ExpectSame(ScaleOf(file, name), ScaleOf(builtin, name));
+  for (const char* name : {"smoke", "default", "paper"})
+    ExpectSame(ScaleOf(file, name), ScaleOf(builtin, name));
   EXPECT_LT(ScaleOf(file, "smoke").train_scenes, ScaleOf(file, "default").train_scenes);
   EXPECT_LT(ScaleOf(file, "default").train_scenes, ScaleOf(file, "paper").train_scenes);
 }
@@ -43,7 +45,8 @@ TEST(PipelineConfigTest, UnknownScaleListsKnownOnes) {
     ScaleOf(DefaultPipelineConfig(), "huge");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("known: default, paper, smoke"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("known: default, paper, smoke"), std::string::npos)
+        << e.what();
   }
 }
 
@@ -71,7 +74,8 @@ TEST(PipelineConfigTest, BadFilesNameTheField) {
   std::string bad = scale;
   bad.replace(bad.find("runs: 1"), 7, "runs: 0");
   EXPECT_NE(ErrorOf(seeds + bad).find("scales.s.runs"), std::string::npos) << ErrorOf(seeds + bad);
-  EXPECT_NE(ErrorOf("seeds: {train: 1, calibration: 1, test: 3, benchmark: 4}\n" + scale).find("different seeds"),
+  EXPECT_NE(ErrorOf("seeds: {train: 1, calibration: 1, test: 3, benchmark: 4}\n" + scale)
+                .find("different seeds"),
             std::string::npos);
   EXPECT_NE(ErrorOf(seeds).find("scales"), std::string::npos);
 }

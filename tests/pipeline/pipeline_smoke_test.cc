@@ -1,14 +1,14 @@
 // `actsee pipeline --scale smoke` end to end from an empty directory: every
 // stage runs, every report exists and parses, and a second run skips every
 // stage; a changed scenario folder re-runs only the benchmark stages.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <string>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "tests/support/temp_dir.h"
 
@@ -40,10 +40,12 @@ TEST(PipelineSmoke, EndToEndThenUpToDate) {
   // A copy of two scenario files, so that the test can change the folder.
   fs::create_directories(dir.path() / "scenarios");
   for (const char* name : {"two_in_a_row.yaml", "no_target.yaml"}) {
-    fs::copy_file(fs::path(ACTSEE_SOURCE_DIR) / "scenarios" / "examples" / name, dir.path() / "scenarios" / name);
+    fs::copy_file(fs::path(ACTSEE_SOURCE_DIR) / "scenarios" / "examples" / name,
+                  dir.path() / "scenarios" / name);
   }
   const std::string run = dir.File("run");
-  const std::string args = "pipeline --scale smoke --threads 2 --out " + run + " --scenarios " + dir.File("scenarios");
+  const std::string args =
+      "pipeline --scale smoke --threads 2 --out " + run + " --scenarios " + dir.File("scenarios");
   ASSERT_EQ(RunActsee(args, dir.File("log1")), 0) << testing::ReadFile(dir.File("log1"));
   const std::string log1 = testing::ReadFile(dir.File("log1"));
   EXPECT_EQ(Count(log1, "] running: first run"), 10) << log1;
@@ -52,9 +54,10 @@ TEST(PipelineSmoke, EndToEndThenUpToDate) {
   const fs::path r(run);
   const std::string md = testing::ReadFile((r / "report.md").string());
   const std::string html = testing::ReadFile((r / "report.html").string());
-  for (const char* file : {"benchmark/table/table1.json", "benchmark/perception/table1.json",
-                           "reports/confusion/confusion.json", "reports/position/position.json",
-                           "reports/tables/tables.json", "tables/table.png", "models/svm_grid.png"}) {
+  for (const char* file :
+       {"benchmark/table/table1.json", "benchmark/perception/table1.json",
+        "reports/confusion/confusion.json", "reports/position/position.json",
+        "reports/tables/tables.json", "tables/table.png", "models/svm_grid.png"}) {
     EXPECT_THAT(md, HasSubstr(std::string("(") + file + ")")) << file;
     EXPECT_THAT(html, HasSubstr(std::string("href=\"") + file + "\"")) << file;
     EXPECT_TRUE(fs::exists(r / file)) << file;
@@ -76,17 +79,23 @@ TEST(PipelineSmoke, EndToEndThenUpToDate) {
   EXPECT_EQ(perception.at("mode"), "perception");
   // One schema in both modes; the perception cells add the source's counts.
   EXPECT_EQ(perception.at("scenarios").size(), table1.at("scenarios").size());
-  EXPECT_TRUE(perception.at("scenarios").at(0).at("planners").at(0).contains("runs_with_segmentation_failure"));
-  EXPECT_TRUE(perception.at("scenarios").at(0).at("planners").at(0).at("source_counts").contains("misses"));
+  EXPECT_TRUE(perception.at("scenarios")
+                  .at(0)
+                  .at("planners")
+                  .at(0)
+                  .contains("runs_with_segmentation_failure"));
+  EXPECT_TRUE(
+      perception.at("scenarios").at(0).at("planners").at(0).at("source_counts").contains("misses"));
   EXPECT_TRUE(fs::exists(r / "benchmark/perception/pictures/two_in_a_row_despot.png"));
   for (const char* stage : {"data/train", "models", "tables", "benchmark/perception"}) {
     EXPECT_TRUE(fs::exists(r / stage / "provenance.json")) << stage;
   }
 
   // The run's models and table drive `actsee plan --perception --pictures`.
-  const std::string plan = "plan --table " + run + "/tables/table.ptab --scenario " + std::string(ACTSEE_SOURCE_DIR) +
-                           "/scenarios/case2.yaml --planner greedy --runs 2 --json --perception " + run +
-                           "/models --pictures " + dir.File("pictures");
+  const std::string plan = "plan --table " + run + "/tables/table.ptab --scenario " +
+                           std::string(ACTSEE_SOURCE_DIR) +
+                           "/scenarios/case2.yaml --planner greedy --runs 2 --json --perception " +
+                           run + "/models --pictures " + dir.File("pictures");
   ASSERT_EQ(RunActsee(plan, dir.File("plan")), 0) << testing::ReadFile(dir.File("plan"));
   const std::string plan_out = testing::ReadFile(dir.File("plan"));
   const nlohmann::json plan_json = nlohmann::json::parse(
@@ -95,10 +104,11 @@ TEST(PipelineSmoke, EndToEndThenUpToDate) {
   EXPECT_EQ(plan_json.at("runs"), 2);
   EXPECT_TRUE(fs::exists(dir.path() / "pictures" / "run_000.png"));
   EXPECT_TRUE(fs::exists(dir.path() / "pictures" / "run_001.png"));
-  EXPECT_EQ(RunActsee("plan --table builtin:synthetic --scenario " + std::string(ACTSEE_SOURCE_DIR) +
-                          "/scenarios/case2.yaml --pictures " + dir.File("p2"),
-                      dir.File("plan2")),
-            1);
+  EXPECT_EQ(
+      RunActsee("plan --table builtin:synthetic --scenario " + std::string(ACTSEE_SOURCE_DIR) +
+                    "/scenarios/case2.yaml --pictures " + dir.File("p2"),
+                dir.File("plan2")),
+      1);
   EXPECT_THAT(testing::ReadFile(dir.File("plan2")), HasSubstr("--pictures: needs --perception"));
 
   // A table of other types does not fit the run's models: one line, exit 1,
@@ -106,17 +116,21 @@ TEST(PipelineSmoke, EndToEndThenUpToDate) {
   std::string catalog = testing::ReadFile(std::string(ACTSEE_SOURCE_DIR) + "/configs/catalog.yaml");
   catalog.replace(catalog.find("name: green_block"), 17, "name: lime_block");
   const std::string other_catalog = dir.Write("catalog.yaml", catalog);
-  ASSERT_EQ(RunActsee("tables synthetic --catalog " + other_catalog + " --out " + dir.File("other.ptab"),
-                      dir.File("synthetic")),
-            0)
+  ASSERT_EQ(
+      RunActsee("tables synthetic --catalog " + other_catalog + " --out " + dir.File("other.ptab"),
+                dir.File("synthetic")),
+      0)
       << testing::ReadFile(dir.File("synthetic"));
-  EXPECT_EQ(RunActsee("benchmark --table " + dir.File("other.ptab") + " --scenarios " + dir.File("scenarios") +
-                          " --runs 1 --random-scenes 0 --perception " + run + "/models --out " + dir.File("b"),
+  EXPECT_EQ(RunActsee("benchmark --table " + dir.File("other.ptab") + " --scenarios " +
+                          dir.File("scenarios") + " --runs 1 --random-scenes 0 --perception " +
+                          run + "/models --out " + dir.File("b"),
                       dir.File("bad_benchmark")),
             1);
-  EXPECT_THAT(testing::ReadFile(dir.File("bad_benchmark")), HasSubstr("reads type green_block, which the table"));
+  EXPECT_THAT(testing::ReadFile(dir.File("bad_benchmark")),
+              HasSubstr("reads type green_block, which the table"));
   EXPECT_EQ(Count(testing::ReadFile(dir.File("bad_benchmark")), "\n"), 1);
-  EXPECT_EQ(RunActsee("plan --table " + dir.File("other.ptab") + " --scenario " + std::string(ACTSEE_SOURCE_DIR) +
+  EXPECT_EQ(RunActsee("plan --table " + dir.File("other.ptab") + " --scenario " +
+                          std::string(ACTSEE_SOURCE_DIR) +
                           "/scenarios/case4.yaml --runs 1 --perception " + run + "/models",
                       dir.File("bad_plan")),
             1);

@@ -3,12 +3,12 @@
 // after an interrupted stage without trusting its half-written output.
 #include "pipeline/stage_runner.h"
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
-
-#include <gtest/gtest.h>
 
 #include "core/error.h"
 #include "pipeline/content_hash.h"
@@ -35,7 +35,8 @@ class StageRunnerTest : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("actsee_stage_runner_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+           ("actsee_stage_runner_" +
+            std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
             ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "in");
@@ -158,7 +159,8 @@ TEST_F(StageRunnerTest, OlderToolVersionIsStale) {
 TEST_F(StageRunnerTest, TamperedOrMissingOutputIsStale) {
   Runner().Run(Sum(1));
   Write(dir_ / "out" / "sum" / "sum.txt", "13");
-  EXPECT_EQ(Runner().StaleReasonOf(Sum(1)), "output file 'sum.txt' changed since the stage wrote it");
+  EXPECT_EQ(Runner().StaleReasonOf(Sum(1)),
+            "output file 'sum.txt' changed since the stage wrote it");
   fs::remove(dir_ / "out" / "sum" / "sum.txt");
   EXPECT_EQ(Runner().StaleReasonOf(Sum(1)), "output file 'sum.txt' is missing");
   fs::remove(dir_ / "out" / "sum" / kProvenanceFile);
@@ -214,7 +216,8 @@ TEST_F(StageRunnerTest, MissingInputNamesStageAndLabel) {
     Runner().Run(s);
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("stage sum: input 'extra'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("stage sum: input 'extra'"), std::string::npos)
+        << e.what();
   }
 }
 

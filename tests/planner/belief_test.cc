@@ -2,10 +2,10 @@
 // synthetic table's rows.
 #include "planner/belief.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "tests/planner/test_world.h"
 
@@ -73,7 +73,8 @@ TEST(TypeBelief, UnoccludedReadingIsCertainAndImpossibleOnesAreIgnored) {
 // The box in the open, a cylinder (the occluder) that can stand in front of
 // it at one of several cells, and a green block aside.
 SearchState BoxWithOccluderAt(int cylinder_j) {
-  return MakeState({{kPinkBlue, {1, 8, 0}}, {kPinkCylinder, {9, cylinder_j, 0}}, {kGreen, {5, 2, 0}}});
+  return MakeState(
+      {{kPinkBlue, {1, 8, 0}}, {kPinkCylinder, {9, cylinder_j, 0}}, {kGreen, {5, 2, 0}}});
 }
 
 TEST(TypeBelief, TenLooksAtAnUnchangedViewCountAsOne) {
@@ -130,9 +131,11 @@ TEST(TypeBelief, AFullViewMemoryFusesNoFurtherLook) {
   for (int view = 0; view <= kViewSlots; ++view) {
     ASSERT_NE(model.OccluderMask(BoxWithOccluderAt(6 + view), 0), 0u);
     belief.Update(BoxWithOccluderAt(6 + view), {pb, -1, -1}, &outcomes);
-    EXPECT_EQ(outcomes[0], view < kViewSlots ? LookOutcome::kFused : LookOutcome::kMemoryFull) << view;
+    EXPECT_EQ(outcomes[0], view < kViewSlots ? LookOutcome::kFused : LookOutcome::kMemoryFull)
+        << view;
   }
-  const double p = std::pow(0.8, kViewSlots) / (std::pow(0.8, kViewSlots) + std::pow(0.1, kViewSlots));
+  const double p =
+      std::pow(0.8, kViewSlots) / (std::pow(0.8, kViewSlots) + std::pow(0.1, kViewSlots));
   EXPECT_NEAR(belief.TargetProbability(0), p, 1e-9);
   // The samples carry the memory.
   std::mt19937_64 rng(1);
@@ -199,7 +202,8 @@ TEST(TypeBelief, DeclarationValuesAreExact) {
 
 TEST(TypeBelief, SamplesAreStratifiedPerObject) {
   const ObjectSearchModel model = MakeNoisyBoxModel();
-  const SearchState s = MakeState({{kPinkBlue, {1, 1, 0}}, {kYellowBlue, {1, 8, 0}}, {kPinkBlue, {1, 14, 0}}});
+  const SearchState s =
+      MakeState({{kPinkBlue, {1, 1, 0}}, {kYellowBlue, {1, 8, 0}}, {kPinkBlue, {1, 14, 0}}});
   TypeBelief belief(model, s);
   const int pb = model.TableType(kPinkBlue), yb = model.TableType(kYellowBlue);
   belief.Update(s, {pb, yb, pb});

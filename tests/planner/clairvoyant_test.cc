@@ -5,11 +5,11 @@
 // whose only reveal costs two MOVE_OUTSIDEs is worth moving forever.
 #include "planner/clairvoyant.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "core/yaml/world_files.h"
 #include "planner/synthetic_table.h"
@@ -21,14 +21,15 @@ namespace {
 using namespace testing;  // NOLINT: the fixtures' names
 
 core::Scene LoadCase(int n) {
-  return yaml::LoadScene(std::string(ACTSEE_SOURCE_DIR) + "/scenarios/case" + std::to_string(n) + ".yaml",
-                         core::Catalog::Default(), core::Shelf{});
+  return yaml::LoadScene(
+      std::string(ACTSEE_SOURCE_DIR) + "/scenarios/case" + std::to_string(n) + ".yaml",
+      core::Catalog::Default(), core::Shelf{});
 }
 
 // Every sequence of at most `depth` filtered moves, then the find (or
 // DECLARE_NONE), pruned only by "even +10 now could not beat the best".
-void Exhaustive(const ObjectSearchModel& model, const SearchState& s, int depth, double value, double discount,
-                double* best) {
+void Exhaustive(const ObjectSearchModel& model, const SearchState& s, int depth, double value,
+                double discount, double* best) {
   for (int o = 0; o < s.num_objects; ++o) {
     if (s.objects[o].present && s.objects[o].type == model.target_type() && model.IsMovable(s, o)) {
       *best = std::max(*best, value + discount * 10.0);
@@ -37,7 +38,8 @@ void Exhaustive(const ObjectSearchModel& model, const SearchState& s, int depth,
   }
   *best = std::max(*best, value + discount * -250.0);
   if (depth == 0 || value + discount * 0.95 * 10.0 <= *best) return;
-  const std::vector<MoveEffect> moves = model.FeasibleMoves(s).ToVector();  // a copy: the memo is reused below
+  const std::vector<MoveEffect> moves =
+      model.FeasibleMoves(s).ToVector();  // a copy: the memo is reused below
   for (const MoveEffect& m : moves) {
     SearchState next = s;
     double reward = 0.0;
@@ -52,7 +54,8 @@ TEST(Clairvoyant, AgreesWithAnExhaustiveSearchOnTheCases) {
     const SearchState s = model.FromScene(LoadCase(n));
     const ClairvoyantResult r = ClairvoyantValue(model, s);
     ASSERT_TRUE(r.exact) << "case " << n;
-    ASSERT_LE(r.plan.size(), 4u) << "case " << n;  // at most 3 moves: the exhaustive search reaches it
+    ASSERT_LE(r.plan.size(), 4u) << "case "
+                                 << n;  // at most 3 moves: the exhaustive search reaches it
     double best = -std::numeric_limits<double>::infinity();
     Exhaustive(model, s, 3, 0.0, 1.0, &best);
     EXPECT_NEAR(r.value, best, 1e-9) << "case " << n;
@@ -72,7 +75,8 @@ TEST(Clairvoyant, PlansReplayWithinTheFilterToTheirValue) {
     for (std::size_t k = 0; k < r.plan.size(); ++k) {
       const SearchAction& a = r.plan[k];
       if (a.kind == ActionKind::kMoveInside) {
-        EXPECT_EQ(model.ClassifyMove(s, a.object, a.i, a.j), MoveVerdict::kValid) << "case " << n << " " << ActionName(a);
+        EXPECT_EQ(model.ClassifyMove(s, a.object, a.i, a.j), MoveVerdict::kValid)
+            << "case " << n << " " << ActionName(a);
       }
       double reward = 0.0;
       const bool terminal = model.Apply(s, a, &reward);
@@ -110,9 +114,9 @@ TEST(Clairvoyant, Case6HasNoRoomInsideAndNeedsTheOrangeBlockOutside) {
   const SearchState s = model.FromScene(LoadCase(6));
   double ratios[core::kMaxObjects] = {};
   model.OcclusionRatios(s, ratios);
-  EXPECT_GT(ratios[0], 0.0);                           // the target cannot be grasped ...
-  EXPECT_EQ(core::OcclusionLevel(ratios[0]), 0);       // ... but is seen at level 0
-  EXPECT_EQ(model.OccluderMask(s, 0), 1u << 1);        // only the orange block hides it
+  EXPECT_GT(ratios[0], 0.0);                      // the target cannot be grasped ...
+  EXPECT_EQ(core::OcclusionLevel(ratios[0]), 0);  // ... but is seen at level 0
+  EXPECT_EQ(model.OccluderMask(s, 0), 1u << 1);   // only the orange block hides it
   EXPECT_EQ(s.objects[1].type, kOrange);
   int graspable = 0;
   for (int o = 0; o < s.num_objects; ++o) graspable += model.IsMovable(s, o) ? 1 : 0;
@@ -140,7 +144,8 @@ ObjectSearchModel ModelWithABoard() {
   types.push_back(board);
   const core::Catalog catalog(types);
   const core::Shelf shelf;
-  return ObjectSearchModel(catalog, shelf, MakeSyntheticTable(catalog, shelf.theta_levels), kPinkBlue);
+  return ObjectSearchModel(catalog, shelf, MakeSyntheticTable(catalog, shelf.theta_levels),
+                           kPinkBlue);
 }
 
 TEST(Clairvoyant, MovingForeverBeatsTwoMovesOutside) {
@@ -151,7 +156,8 @@ TEST(Clairvoyant, MovingForeverBeatsTwoMovesOutside) {
   // worth -5 / 0.05 = -100. The model's optimum never declares.
   const ObjectSearchModel model = ModelWithABoard();
   const int board = model.catalog().size() - 1;
-  const SearchState s = MakeState({{kPinkBlue, {1, 8, 0}}, {board, {5, 8, 0}}, {kPinkCylinder, {10, 8, 0}}});
+  const SearchState s =
+      MakeState({{kPinkBlue, {1, 8, 0}}, {board, {5, 8, 0}}, {kPinkCylinder, {10, 8, 0}}});
   ASSERT_FALSE(model.IsMovable(s, 1));
   ASSERT_TRUE(model.IsMovable(s, 2));
   const ClairvoyantResult r = ClairvoyantValue(model, s);

@@ -3,11 +3,11 @@
 // right; and the reproducibility of a seeded search with a fixed budget.
 #include "planner/despot.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <random>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "tests/planner/tiger_model.h"
 
@@ -120,7 +120,8 @@ class GroupModel {
   // Which second action pays depends on the group, a little on the id.
   double Reward(int id, int b) const {
     const int g = GroupOf(id);
-    return b == 0 ? (g % 2 ? 3.0 : -3.0) + 0.2 * ((id * 5) % 11 - 5) : (g % 3 == 0 ? 2.0 : -1.0) + 0.2 * ((id * 3) % 7 - 3);
+    return b == 0 ? (g % 2 ? 3.0 : -3.0) + 0.2 * ((id * 5) % 11 - 5)
+                  : (g % 3 == 0 ? 2.0 : -1.0) + 0.2 * ((id * 3) % 7 - 3);
   }
 
   StepResult Step(State& s, std::uint64_t, const Action& a) const {
@@ -135,7 +136,9 @@ class GroupModel {
     return r;
   }
   double ObservationProbability(const State&, const Action&, std::uint64_t) const { return 1.0; }
-  void Actions(const ParticleView<State>&, std::vector<Action>* actions) const { actions->assign({0, 1}); }
+  void Actions(const ParticleView<State>&, std::vector<Action>* actions) const {
+    actions->assign({0, 1});
+  }
   Action DefaultAction(const ParticleView<State>&) const { return 1; }
   double ParticleLowerBound(const State&) const { return -5.0; }  // below every reward
   double ParticleUpperBound(const State& s) const {

@@ -1,11 +1,11 @@
 // Kuhn-Munkres against brute force over all permutations on random costs.
 #include "planner/hungarian.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <numeric>
 #include <random>
-
-#include <gtest/gtest.h>
 
 namespace actsee::planner {
 namespace {
@@ -61,7 +61,8 @@ TEST(HungarianDeathTest, RaggedOrNonFiniteMatricesAbort) {
 TEST(Hungarian, AssociatesShuffledClustersWithTheirObjects) {
   const std::vector<std::pair<double, double>> tracked{{3, 5}, {9, 5}, {3, 15}, {20, 30}};
   // Each cluster a little off its object, in another order.
-  const std::vector<std::pair<double, double>> clusters{{19.5, 30.4}, {3.2, 4.9}, {2.8, 15.3}, {9.3, 5.1}};
+  const std::vector<std::pair<double, double>> clusters{
+      {19.5, 30.4}, {3.2, 4.9}, {2.8, 15.3}, {9.3, 5.1}};
   EXPECT_EQ(AssociateByDistance(tracked, clusters), (std::vector<int>{1, 3, 2, 0}));
 }
 

@@ -1,14 +1,14 @@
 // The object-search model's memos and shortcuts change only the time, never
 // a result: on random scenes and random walks from them, the memoised
-// feasible moves (with the view keys they lead to) equal the ones computed afresh and the action filter's
-// verdicts cell by cell; the utility equals the plain sum over every object;
-// the memoised bounds equal their values computed afresh; and Step, whose
-// last move is memoised, agrees with a model that never hits its memo.
+// feasible moves (with the view keys they lead to) equal the ones computed afresh and the action
+// filter's verdicts cell by cell; the utility equals the plain sum over every object; the memoised
+// bounds equal their values computed afresh; and Step, whose last move is memoised, agrees with a
+// model that never hits its memo.
+#include <gtest/gtest.h>
+
 #include <cstring>
 #include <random>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "core/occlusion.h"
 #include "core/random_scene.h"
@@ -23,7 +23,8 @@ using namespace testing;  // NOLINT: the fixtures' names
 // States reached from random scenes by a few random feasible moves, with
 // the types of ambiguous objects redrawn within their class (as DESPOT's
 // particles differ).
-std::vector<SearchState> RandomStates(const ObjectSearchModel& model, int scenes, int walk, std::uint64_t seed) {
+std::vector<SearchState> RandomStates(const ObjectSearchModel& model, int scenes, int walk,
+                                      std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::vector<SearchState> out;
   for (int n = 0; n < scenes; ++n) {
@@ -47,13 +48,15 @@ std::vector<SearchState> RandomStates(const ObjectSearchModel& model, int scenes
 
 bool SameState(const SearchState& a, const SearchState& b) {
   return std::memcmp(a.objects.data(), b.objects.data(), sizeof a.objects) == 0 &&
-         a.num_objects == b.num_objects && a.views.keys == b.views.keys && a.views.fresh == b.views.fresh;
+         a.num_objects == b.num_objects && a.views.keys == b.views.keys &&
+         a.views.fresh == b.views.fresh;
 }
 
 bool SameEffect(const MoveEffect& a, const MoveEffect& b) {
   return a.action == b.action && a.action.kind == b.action.kind && a.reward == b.reward &&
          std::memcmp(a.reduction.data(), b.reduction.data(), sizeof a.reduction) == 0 &&
-         a.occludes == b.occludes && a.changes == b.changes && a.views == b.views && a.next_views == b.next_views;
+         a.occludes == b.occludes && a.changes == b.changes && a.views == b.views &&
+         a.next_views == b.next_views;
 }
 
 std::vector<double> CoreRatios(const ObjectSearchModel& model, const SearchState& s) {
@@ -90,7 +93,8 @@ TEST(ModelMemo, FeasibleMovesEqualTheFilterAndCoresRatiosOnRandomScenes) {
       if (!model.IsMovable(s, o)) continue;
       for (int i = 0; i < model.shelf().cells_x; ++i) {
         for (int j = 0; j < model.shelf().cells_y; ++j) {
-          if (model.ClassifyMove(s, o, i, j) == MoveVerdict::kValid) expected.push_back(MoveInside(o, i, j));
+          if (model.ClassifyMove(s, o, i, j) == MoveVerdict::kValid)
+            expected.push_back(MoveInside(o, i, j));
         }
       }
       expected.push_back(MoveOutside(o));
@@ -113,7 +117,8 @@ TEST(ModelMemo, FeasibleMovesEqualTheFilterAndCoresRatiosOnRandomScenes) {
       for (int q = 0; q < s.num_objects; ++q) {
         const bool listed = (e.views >> q) & 1u;
         if (listed) {
-          EXPECT_EQ(e.next_views[q], after.objects[q].present ? model.ViewKeyOf(after, q) : ViewKey{0})
+          EXPECT_EQ(e.next_views[q],
+                    after.objects[q].present ? model.ViewKeyOf(after, q) : ViewKey{0})
               << ActionName(e.action) << " object " << q;
         } else {
           EXPECT_EQ(e.next_views[q], ViewKey{0});
@@ -125,7 +130,8 @@ TEST(ModelMemo, FeasibleMovesEqualTheFilterAndCoresRatiosOnRandomScenes) {
       const std::vector<double> ratios = CoreRatios(model, after);
       for (int q = 0; q < core::kMaxObjects; ++q) {
         const double expected_reduction = q == e.action.object ? 0.0 : before[q] - ratios[q];
-        EXPECT_NEAR(e.reduction[q], expected_reduction, 1e-6) << ActionName(e.action) << " object " << q;
+        EXPECT_NEAR(e.reduction[q], expected_reduction, 1e-6)
+            << ActionName(e.action) << " object " << q;
         EXPECT_EQ((e.changes >> q) & 1u, e.reduction[q] != 0.0f ? 1u : 0u);
       }
       // The utility summed over every object, as eq. 5 reads.
@@ -177,7 +183,8 @@ TEST(ModelMemo, StepAgreesWithAModelThatNeverHitsItsMemo) {
     for (int o = 0; o < s.num_objects; ++o) {
       actions.push_back(MoveOutside(o));
       actions.push_back(MoveInside(o, s.objects[o].i, s.objects[o].j));
-      actions.push_back(MoveInside(o, s.objects[(o + 1) % s.num_objects].i, s.objects[(o + 1) % s.num_objects].j));
+      actions.push_back(MoveInside(o, s.objects[(o + 1) % s.num_objects].i,
+                                   s.objects[(o + 1) % s.num_objects].j));
       actions.push_back(DeclareFind(o));
     }
     actions.push_back(DeclareNone());

@@ -3,13 +3,13 @@
 // the observation model.
 #include "planner/object_search.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <random>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "core/error.h"
 #include "core/occlusion.h"
@@ -24,12 +24,12 @@ using namespace testing;  // NOLINT: the fixtures' names
 TEST(ActionFilter, EachInvalidKindIsRecognised) {
   const ObjectSearchModel model = MakeModel();
   const SearchState s = HiddenTarget();
-  EXPECT_EQ(model.ClassifyMove(s, 0, 1, 13), MoveVerdict::kNotMovable);   // 1: occluded target
-  EXPECT_EQ(model.ClassifyMove(s, 1, 5, 2), MoveVerdict::kCollision);     // 2: onto the green block
-  EXPECT_EQ(model.ClassifyMove(s, 1, 0, 0), MoveVerdict::kCollision);     // 2: through the wall corner
-  EXPECT_EQ(model.ClassifyMove(s, 2, 5, 10), MoveVerdict::kSelfOccluded); // 3: behind the cylinder
-  EXPECT_EQ(model.ClassifyMove(s, 1, 9, 8), MoveVerdict::kSamePlace);     // 4
-  EXPECT_EQ(model.ClassifyMove(s, 1, 5, 8), MoveVerdict::kAlongXOnly);    // 5
+  EXPECT_EQ(model.ClassifyMove(s, 0, 1, 13), MoveVerdict::kNotMovable);  // 1: occluded target
+  EXPECT_EQ(model.ClassifyMove(s, 1, 5, 2), MoveVerdict::kCollision);    // 2: onto the green block
+  EXPECT_EQ(model.ClassifyMove(s, 1, 0, 0), MoveVerdict::kCollision);  // 2: through the wall corner
+  EXPECT_EQ(model.ClassifyMove(s, 2, 5, 10), MoveVerdict::kSelfOccluded);  // 3: behind the cylinder
+  EXPECT_EQ(model.ClassifyMove(s, 1, 9, 8), MoveVerdict::kSamePlace);      // 4
+  EXPECT_EQ(model.ClassifyMove(s, 1, 5, 8), MoveVerdict::kAlongXOnly);     // 5
   EXPECT_EQ(model.ClassifyMove(s, 1, 9, 12), MoveVerdict::kValid);
   EXPECT_EQ(model.ClassifyMove(s, 2, 5, 14), MoveVerdict::kValid);
   EXPECT_EQ(model.ClassifyMove(s, 6, 5, 14), MoveVerdict::kNoSuchObject);
@@ -54,13 +54,14 @@ TEST(ActionFilter, FeasibleMovesAreExactlyTheValidOnes) {
   int valid = 0;
   for (int o = 0; o < s.num_objects; ++o) {
     for (int i = 0; i < 12; ++i) {
-      for (int j = 0; j < 17; ++j) valid += model.ClassifyMove(s, o, i, j) == MoveVerdict::kValid ? 1 : 0;
+      for (int j = 0; j < 17; ++j)
+        valid += model.ClassifyMove(s, o, i, j) == MoveVerdict::kValid ? 1 : 0;
     }
   }
   EXPECT_EQ(inside, valid);
-  EXPECT_GT(valid, 20);        // valid moves are kept ...
-  EXPECT_LT(valid, 2 * 204);   // ... and most of the 3 x 204 are not
-  EXPECT_EQ(outside, 2);       // the cylinder and the green block
+  EXPECT_GT(valid, 20);       // valid moves are kept ...
+  EXPECT_LT(valid, 2 * 204);  // ... and most of the 3 x 204 are not
+  EXPECT_EQ(outside, 2);      // the cylinder and the green block
 }
 
 TEST(Rewards, EveryActionKind) {
@@ -140,7 +141,8 @@ TEST(Model, ObservationProbabilitiesSumToOne) {
     total += model.ObservationProbability(next, MoveInside(2, 5, 14), obs & 0xFFFULL);
   }
   EXPECT_NEAR(total, 1.0, 1e-6);
-  EXPECT_EQ(model.ObservationProbability(next, MoveInside(2, 5, 14), 0xFFF), 0.0);  // a fresh look reads
+  EXPECT_EQ(model.ObservationProbability(next, MoveInside(2, 5, 14), 0xFFF),
+            0.0);  // a fresh look reads
   // The same view again: no reading is the one outcome.
   SearchState again = next;
   model.Step(again, 2, MoveInside(2, 5, 12));
@@ -177,12 +179,14 @@ TEST(Model, ExpandsEveryFeasibleMoveByDefault) {
   ASSERT_EQ(actions.size(), moves.size() + 1);  // every move + DECLARE_NONE (the target is hidden)
   EXPECT_EQ(actions.back(), DeclareNone());
   for (const MoveEffect& m : moves) {
-    EXPECT_NE(std::find(actions.begin(), actions.end(), m.action), actions.end()) << ActionName(m.action);
+    EXPECT_NE(std::find(actions.begin(), actions.end(), m.action), actions.end())
+        << ActionName(m.action);
   }
   // Best utility first.
   for (std::size_t a = 1; a + 1 < actions.size(); ++a) {
     const auto effect = [&](const SearchAction& x) {
-      return *std::find_if(moves.begin(), moves.end(), [&](const MoveEffect& m) { return m.action == x; });
+      return *std::find_if(moves.begin(), moves.end(),
+                           [&](const MoveEffect& m) { return m.action == x; });
     };
     EXPECT_GE(model.Utility(effect(actions[a - 1]), p), model.Utility(effect(actions[a]), p));
   }
@@ -209,7 +213,8 @@ TEST(Model, BelowTheRootExpandsTheBestMovesWorthMaking) {
   for (const MoveEffect* m : worth) utilities.push_back(model.Utility(*m, p));
   std::sort(utilities.rbegin(), utilities.rend());
   for (std::size_t a = 0; a < 10; ++a) {
-    const auto it = std::find_if(moves.begin(), moves.end(), [&](const MoveEffect& m) { return m.action == below[a]; });
+    const auto it = std::find_if(moves.begin(), moves.end(),
+                                 [&](const MoveEffect& m) { return m.action == below[a]; });
     ASSERT_NE(it, moves.end());
     EXPECT_TRUE(model.WorthMaking(s, *it, p)) << ActionName(below[a]);
     EXPECT_EQ(model.Utility(*it, p), utilities[a]) << a;
@@ -256,7 +261,8 @@ TEST(Model, ExpandsTopMovesAndDeclarationsWithThePapersLimit) {
 TEST(Model, RejectsTablesThatDoNotFit) {
   const core::Catalog catalog = core::Catalog::Default();
   const core::Shelf shelf;
-  EXPECT_THROW(ObjectSearchModel(catalog, shelf, MakeSyntheticTable(catalog, 8), kPinkBlue), actsee::InputError);
+  EXPECT_THROW(ObjectSearchModel(catalog, shelf, MakeSyntheticTable(catalog, 8), kPinkBlue),
+               actsee::InputError);
   ObservationTable small({"green_block"}, 10, 10);
   EXPECT_THROW(ObjectSearchModel(catalog, shelf, small, kPinkBlue), actsee::InputError);
   core::Scene scene;
@@ -284,7 +290,8 @@ TEST(Model, RejectsTablesThatDoNotFit) {
 // reads nothing.
 TEST(Model, StepReadsEachViewOnce) {
   const ObjectSearchModel model = MakeModel();
-  SearchState s = MakeState({{kPinkBlue, {1, 8, 0}}, {kPinkCylinder, {9, 8, 0}}, {kGreen, {5, 2, 0}}});
+  SearchState s =
+      MakeState({{kPinkBlue, {1, 8, 0}}, {kPinkCylinder, {9, 8, 0}}, {kGreen, {5, 2, 0}}});
   ASSERT_NE(model.OccluderMask(s, 0), 0u);
   // The belief's first look (at s) is in the memory, as TypeBelief::Sample puts it there.
   s.views.Record(0, model.ViewKeyOf(s, 0));
@@ -347,7 +354,8 @@ TEST(Greedy, MakesOnlyMovesWorthMaking) {
   model.Apply(after, a, &reward);
   EXPECT_EQ(s.views.Classify(0, model.ViewKeyOf(after, 0)), LookVerdict::kFresh);
   for (const MoveEffect& m : model.UncachedFeasibleMoves(s)) {
-    EXPECT_EQ(model.WorthMaking(s, m, p), m.action.object == 0 && m.action.kind == ActionKind::kMoveInside)
+    EXPECT_EQ(model.WorthMaking(s, m, p),
+              m.action.object == 0 && m.action.kind == ActionKind::kMoveInside)
         << ActionName(m.action);
   }
   // Its memory full, the box's looks are over: FIND at P = 0.889.
@@ -375,8 +383,8 @@ TEST(Model, ViewKeysFollowPoseAndHiddenProfile) {
           EXPECT_EQ(model.ViewKeyOf(s, o), 0);
           continue;
         }
-        std::vector<long long> view = {model.ShapeClass(s.objects[o].type), s.objects[o].i, s.objects[o].j,
-                                       s.objects[o].k};
+        std::vector<long long> view = {model.ShapeClass(s.objects[o].type), s.objects[o].i,
+                                       s.objects[o].j, s.objects[o].k};
         const core::BackPlaneRect self = model.RectOf(s, o);
         const std::uint32_t mask = model.OccluderMask(s, o);
         std::vector<int> occluders;
@@ -399,11 +407,13 @@ TEST(Model, ViewKeysFollowPoseAndHiddenProfile) {
               hidden = std::max(hidden, std::min(r.height_cm, self.height_cm));
             }
           }
-          if (hidden != last) view.insert(view.end(), {std::llround(ys[e] * 1e4), std::llround(hidden * 1e4)});
+          if (hidden != last)
+            view.insert(view.end(), {std::llround(ys[e] * 1e4), std::llround(hidden * 1e4)});
           last = hidden;
         }
         for (int q = 0; q < s.num_objects; ++q) {
-          if ((mask >> q) & 1u) occluders.insert(occluders.end(), {q, s.objects[q].i, s.objects[q].j, s.objects[q].k});
+          if ((mask >> q) & 1u)
+            occluders.insert(occluders.end(), {q, s.objects[q].i, s.objects[q].j, s.objects[q].k});
         }
         const ViewKey key = model.ViewKeyOf(s, o);
         EXPECT_NE(key, 0);
@@ -423,7 +433,7 @@ TEST(Model, ViewKeysFollowPoseAndHiddenProfile) {
   }
   std::map<ViewKey, int> views_of_key;
   for (const auto& [view, key] : key_of_view) collisions += views_of_key[key]++ > 0 ? 1 : 0;
-  EXPECT_GT(repeats, 100);  // moves that leave views as they were
+  EXPECT_GT(repeats, 100);                     // moves that leave views as they were
   EXPECT_GT(same_profile_other_occluders, 0);  // an occluder moved without changing what it hides
   EXPECT_GT(key_of_view.size(), 500u);
   // A uniform 16-bit hash collides in about n^2 / 2^17 of n views.

@@ -109,8 +109,9 @@ TEST(ObjectSearchModel, RefusesATableWithMoreTypesThanAReadingCodeHolds) {
   }
   const core::Catalog catalog(types);
   const core::Shelf shelf;
-  EXPECT_THROW(ObjectSearchModel(catalog, shelf, MakeSyntheticTable(catalog, shelf.theta_levels), 0),
-               InputError);
+  EXPECT_THROW(
+      ObjectSearchModel(catalog, shelf, MakeSyntheticTable(catalog, shelf.theta_levels), 0),
+      InputError);
 }
 
 }  // namespace

@@ -1,13 +1,13 @@
 // `actsee plan` end to end: the JSON summary, the trace, and one-line
 // errors with exit 1 for bad input.
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
-
-#include <gtest/gtest.h>
 
 namespace {
 
@@ -31,13 +31,14 @@ const std::string kCase2 = std::string(ACTSEE_SOURCE_DIR) + "/scenarios/case2.ya
 TEST(PlanCommand, JsonSummaryAndTrace) {
   const std::string trace = testing::TempDir() + "plan_trace.jsonl";
   const CliResult r = Actsee("plan --table builtin:synthetic --scenario " + kCase2 +
-                       " --planner greedy --runs 3 --seed 2 --json --trace " + trace);
+                             " --planner greedy --runs 3 --seed 2 --json --trace " + trace);
   ASSERT_EQ(r.exit_code, 0) << r.out;
-  for (const char* key : {"\"planner\":\"greedy\"", "\"runs\":3", "\"mean_discounted_reward\":1.5",
-                          "\"std_discounted_reward\"", "\"success_rate\":1.0", "\"mean_steps\":2.0",
-                          "\"mean_planning_ms_per_step\"", "\"clairvoyant_value\":1.5", "\"step_cap_hits\":0",
-                          "\"clairvoyant_exact\":true", "\"clairvoyant_unfiltered_value\":1.5",
-                          "\"clairvoyant_plan\":\"MOVE_INSIDE(1, 10, 5) DECLARE_FIND(0)\""}) {
+  for (const char* key :
+       {"\"planner\":\"greedy\"", "\"runs\":3", "\"mean_discounted_reward\":1.5",
+        "\"std_discounted_reward\"", "\"success_rate\":1.0", "\"mean_steps\":2.0",
+        "\"mean_planning_ms_per_step\"", "\"clairvoyant_value\":1.5", "\"step_cap_hits\":0",
+        "\"clairvoyant_exact\":true", "\"clairvoyant_unfiltered_value\":1.5",
+        "\"clairvoyant_plan\":\"MOVE_INSIDE(1, 10, 5) DECLARE_FIND(0)\""}) {
     EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
   }
   std::ifstream in(trace);
@@ -77,27 +78,32 @@ TEST(PlanCommand, BadInputIsOneLineAndExitOne) {
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
   }
   // Out-of-range numbers are usage errors (exit 2, issue 17).
-  for (const std::string& args : {base + " --trials -5", base + " --expand -1", base + " --time-ms 0",
-                                  base + " --max-nodes 0", base + " --max-nodes lots"}) {
+  for (const std::string& args :
+       {base + " --trials -5", base + " --expand -1", base + " --time-ms 0",
+        base + " --max-nodes 0", base + " --max-nodes lots"}) {
     const CliResult r = Actsee(args);
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.out;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
   }
   EXPECT_NE(Actsee(base + " --planner astar").out.find("--planner"), std::string::npos);
-  EXPECT_NE(Actsee(std::string("plan --table missing.ptab --scenario ") + kCase2).out.find("missing.ptab"),
+  EXPECT_NE(Actsee(std::string("plan --table missing.ptab --scenario ") + kCase2)
+                .out.find("missing.ptab"),
             std::string::npos);
 }
 
 TEST(PlanCommand, FilteredAndUnfilteredBoundsOnCase8) {
   // The orange block's one-move reveal leaves it behind the cylinder: only
   // the unfiltered search may take it (docs/planner.md).
-  const CliResult r = Actsee("plan --table builtin:synthetic --scenario " + std::string(ACTSEE_SOURCE_DIR) +
-                             "/scenarios/case8.yaml --planner out-only --runs 1 --json");
+  const CliResult r =
+      Actsee("plan --table builtin:synthetic --scenario " + std::string(ACTSEE_SOURCE_DIR) +
+             "/scenarios/case8.yaml --planner out-only --runs 1 --json");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   EXPECT_NE(r.out.find("\"clairvoyant_value\":-11.37"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\"clairvoyant_unfiltered_value\":-6.5"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("\"clairvoyant_plan\":\"MOVE_INSIDE(2, 6, 1) MOVE_INSIDE(1, 10, 4) DECLARE_FIND(0)\""),
-            std::string::npos)
+  EXPECT_NE(
+      r.out.find(
+          "\"clairvoyant_plan\":\"MOVE_INSIDE(2, 6, 1) MOVE_INSIDE(1, 10, 4) DECLARE_FIND(0)\""),
+      std::string::npos)
       << r.out;
 }
 
@@ -106,7 +112,8 @@ TEST(PlanCommand, NodePoolsFollowTheBudgetAndAFilledPoolIsCounted) {
   // move, some fifty action nodes. The default pools (8000 a trial, at
   // least 100 000) hold a search; 40 nodes do not, and the steps that
   // filled them are counted.
-  const std::string base = "plan --table builtin:synthetic --scenario " + std::string(ACTSEE_SOURCE_DIR) +
+  const std::string base = "plan --table builtin:synthetic --scenario " +
+                           std::string(ACTSEE_SOURCE_DIR) +
                            "/scenarios/case4.yaml --runs 1 --seed 3";
   const CliResult few = Actsee(base + " --trials 3 --json");
   ASSERT_EQ(few.exit_code, 0) << few.out;

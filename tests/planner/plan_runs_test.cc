@@ -18,11 +18,11 @@ namespace {
 core::Scene Case2() { return testing::HiddenTargetScene(); }
 
 PlanRunsSummary RunCase2(const RobotPlannerOptions& planner, const PlanRunsOptions& runs,
-                    const EpisodeRunner& runner = {}) {
+                         const EpisodeRunner& runner = {}) {
   const core::Catalog catalog = core::Catalog::Default();
   const core::Shelf shelf;
-  return RunPlanRuns(catalog, shelf, Case2(), MakeSyntheticTable(catalog, shelf.theta_levels), planner, runs,
-                     "case2", "synthetic", runner);
+  return RunPlanRuns(catalog, shelf, Case2(), MakeSyntheticTable(catalog, shelf.theta_levels),
+                     planner, runs, "case2", "synthetic", runner);
 }
 
 RobotPlannerOptions Despot() {
@@ -47,7 +47,8 @@ TEST(PlanRunsTest, SummaryAggregatesTheEpisodes) {
   EXPECT_DOUBLE_EQ(s.mean_steps, steps);
   EXPECT_DOUBLE_EQ(s.success_rate, successes);
   double var = 0.0;
-  for (const EpisodeResult& e : s.episodes) var += (e.discounted_reward - mean) * (e.discounted_reward - mean);
+  for (const EpisodeResult& e : s.episodes)
+    var += (e.discounted_reward - mean) * (e.discounted_reward - mean);
   EXPECT_NEAR(s.std_discounted_reward, std::sqrt(var / 3), 1e-12);
   EXPECT_TRUE(s.is_despot);
   EXPECT_EQ(s.despot.max_value_nodes, ObjectSearchNodePool(ToDespotOptions(Despot())));
@@ -62,8 +63,9 @@ TEST(PlanRunsTest, ReproducibleAndSeededPerRun) {
   runs.runs = 3;
   runs.seed = 5;
   std::vector<std::uint64_t> seeds;
-  const EpisodeRunner record = [&](const ObjectSearchModel& model, const SearchState& truth, SearchPolicy& policy,
-                                   int run, std::uint64_t seed, const EpisodeOptions& options) {
+  const EpisodeRunner record = [&](const ObjectSearchModel& model, const SearchState& truth,
+                                   SearchPolicy& policy, int run, std::uint64_t seed,
+                                   const EpisodeOptions& options) {
     EXPECT_EQ(run, static_cast<int>(seeds.size()));
     seeds.push_back(seed);
     return RunEpisode(model, truth, policy, seed, options);
@@ -82,8 +84,8 @@ TEST(PlanRunsTest, RefusesWhatDoesNotFit) {
   PlanRunsOptions runs;
   runs.runs = 0;
   EXPECT_THROW(RunCase2(Despot(), runs), InputError);
-  ObservationTable five({"pink_blue", "yellow_blue", "orange_block", "pink_cylinder", "purple_cup"}, 10,
-                        core::kOcclusionLevels);
+  ObservationTable five({"pink_blue", "yellow_blue", "orange_block", "pink_cylinder", "purple_cup"},
+                        10, core::kOcclusionLevels);
   try {
     CheckSceneFitsTable(Case2(), core::Catalog::Default(), five, "case2.yaml", "five.ptab");
     ADD_FAILURE() << "no InputError";

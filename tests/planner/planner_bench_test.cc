@@ -2,11 +2,11 @@
 // values, a fixed trial budget gives the same figures on one thread and on
 // two, and bad arguments get one line and exit 1. Speed itself is never
 // checked here (the benchmark prints it).
-#include <cmath>
-#include <string>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "tests/support/run_command.h"
 #include "tests/support/temp_dir.h"
@@ -17,7 +17,8 @@ using BenchRun = actsee::testing::CommandResult;  // out: stdout only
 
 // Runs planner_bench with args; stderr goes to err_path when given.
 BenchRun Bench(const std::string& args, const std::string& err_path = "/dev/null") {
-  return actsee::testing::RunCommand(std::string(ACTSEE_PLANNER_BENCH) + " " + args + " 2>" + err_path);
+  return actsee::testing::RunCommand(std::string(ACTSEE_PLANNER_BENCH) + " " + args + " 2>" +
+                                     err_path);
 }
 
 using actsee::testing::ReadFile;
@@ -25,9 +26,10 @@ using actsee::testing::ReadFile;
 const std::string kCase = std::string(ACTSEE_SOURCE_DIR) + "/scenarios/case2.yaml";
 
 void ExpectStepFigures(const nlohmann::json& r, const std::string& where) {
-  for (const char* field : {"steps", "mean_steps", "trials_per_step", "trials_per_second", "wall_ms_per_step",
-                            "max_wall_ms_per_step", "cpu_ms_per_step", "max_cpu_ms_per_step", "memory_full_steps", "max_particles_used",
-                            "max_value_nodes_used", "stderr", "mean_return"}) {
+  for (const char* field :
+       {"steps", "mean_steps", "trials_per_step", "trials_per_second", "wall_ms_per_step",
+        "max_wall_ms_per_step", "cpu_ms_per_step", "max_cpu_ms_per_step", "memory_full_steps",
+        "max_particles_used", "max_value_nodes_used", "stderr", "mean_return"}) {
     ASSERT_TRUE(r.contains(field)) << where << " lacks " << field;
     ASSERT_TRUE(r[field].is_number()) << where << " " << field;
     EXPECT_TRUE(std::isfinite(r[field].get<double>())) << where << " " << field;
@@ -49,12 +51,15 @@ void ExpectStepFigures(const nlohmann::json& r, const std::string& where) {
 TEST(PlannerBench, TinyRunPrintsEveryField) {
   const actsee::testing::TempDir dir;
   const std::string out = dir.File("bench.json");
-  const BenchRun run = Bench("--episodes 2 --budgets-ms 1 --case-runs 1 --case-budgets-ms 1 --max-particles 200000 --out " +
-                        out + " " + kCase);
+  const BenchRun run = Bench(
+      "--episodes 2 --budgets-ms 1 --case-runs 1 --case-budgets-ms 1 --max-particles 200000 "
+      "--out " +
+      out + " " + kCase);
   ASSERT_EQ(run.exit_code, 0) << run.out;
   const nlohmann::json j = nlohmann::json::parse(run.out);
   EXPECT_EQ(nlohmann::json::parse(ReadFile(out)), j) << "--out holds what was printed";
-  for (const char* field : {"command", "threads", "hardware_threads", "loadavg_start", "loadavg_end", "wall_seconds"}) {
+  for (const char* field :
+       {"command", "threads", "hardware_threads", "loadavg_start", "loadavg_end", "wall_seconds"}) {
     EXPECT_TRUE(j.contains(field)) << field;
   }
   ASSERT_TRUE(j["rocksample"].is_array());
@@ -99,8 +104,8 @@ TEST(PlannerBench, FixedTrialsGiveTheSameFiguresOnOneAndTwoThreads) {
   const auto b = nlohmann::json::parse(two.out)["rocksample"][0];
   EXPECT_EQ(a["trials_budget"], 3);
   EXPECT_TRUE(a["budget_ms"].is_null());
-  for (const char* field : {"mean_return", "stderr", "exit_rate", "steps", "trials_per_step", "max_particles_used",
-                            "max_value_nodes_used"}) {
+  for (const char* field : {"mean_return", "stderr", "exit_rate", "steps", "trials_per_step",
+                            "max_particles_used", "max_value_nodes_used"}) {
     EXPECT_EQ(a[field], b[field]) << field;
   }
 }
@@ -111,9 +116,11 @@ TEST(PlannerBench, BadArgumentsGetOneLineAndExitOne) {
   struct Case {
     std::string args, names;
   };
-  for (const Case& c : {Case{"--episodes x", "--episodes"}, Case{"--budgets-ms 10,-5", "--budgets-ms"},
-                        Case{"--models 9x9", "9x9"}, Case{"--lambda -1", "--lambda"}, Case{"--frobnicate", "--frobnicate"},
-                        Case{"--models none --case-runs 1 --case-budgets-ms 1 no/such/case.yaml", "no/such/case.yaml"}}) {
+  for (const Case& c : {Case{"--episodes x", "--episodes"},
+                        Case{"--budgets-ms 10,-5", "--budgets-ms"}, Case{"--models 9x9", "9x9"},
+                        Case{"--lambda -1", "--lambda"}, Case{"--frobnicate", "--frobnicate"},
+                        Case{"--models none --case-runs 1 --case-budgets-ms 1 no/such/case.yaml",
+                             "no/such/case.yaml"}}) {
     const BenchRun r = Bench(c.args, err);
     EXPECT_EQ(r.exit_code, 1) << c.args;
     const std::string text = ReadFile(err);

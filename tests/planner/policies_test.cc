@@ -5,14 +5,13 @@
 // likeliest target is absent, as the paper's Out-only.
 #include "planner/policies.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <string>
 
-#include <gtest/gtest.h>
-
 #include "core/yaml/world_files.h"
 #include "planner/episode.h"
-
 #include "tests/planner/test_world.h"
 
 namespace actsee::planner {
@@ -36,7 +35,8 @@ TypeBelief AfterLooks(const ObjectSearchModel& model, const SearchState& s, int 
 
 TEST(DespotPolicy, LooksAgainUntilAFindIsWorthMoreThanANewLook) {
   const ObjectSearchModel model = MakeNoisyBoxModel();
-  const SearchState s = MakeState({{kPinkBlue, {1, 8, 0}}, {kPinkCylinder, {10, 12, 0}}, {kGreen, {5, 2, 0}}});
+  const SearchState s =
+      MakeState({{kPinkBlue, {1, 8, 0}}, {kPinkCylinder, {10, 12, 0}}, {kGreen, {5, 2, 0}}});
   ASSERT_TRUE(model.IsMovable(s, 0));
   DespotPolicy despot(model, SmallBudget(), 1);
   for (int looks : {2, 4}) {
@@ -77,7 +77,8 @@ TEST(DespotPolicy, MovesToChangeTheTargetsViewNotTheCheapestMove) {
     SearchState after = s;
     double reward = 0.0;
     model.Apply(after, m.action, &reward);
-    if (model.ViewKeyOf(after, 0) != model.ViewKeyOf(s, 0)) cheapest_informative = std::min(cheapest_informative, -reward);
+    if (model.ViewKeyOf(after, 0) != model.ViewKeyOf(s, 0))
+      cheapest_informative = std::min(cheapest_informative, -reward);
   }
   ASSERT_GT(cheapest_informative, 5.0);
   DespotOptions options = SmallBudget();
@@ -86,11 +87,13 @@ TEST(DespotPolicy, MovesToChangeTheTargetsViewNotTheCheapestMove) {
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
     despot.set_seed(seed);
     const SearchAction a = despot.Act(belief, belief.MostLikely(s), 0);
-    ASSERT_TRUE(a.kind == ActionKind::kMoveInside || a.kind == ActionKind::kMoveOutside) << ActionName(a);
+    ASSERT_TRUE(a.kind == ActionKind::kMoveInside || a.kind == ActionKind::kMoveOutside)
+        << ActionName(a);
     SearchState after = s;
     double reward = 0.0;
     model.Apply(after, a, &reward);
-    EXPECT_NE(model.ViewKeyOf(after, 0), model.ViewKeyOf(s, 0)) << "seed " << seed << ": " << ActionName(a);
+    EXPECT_NE(model.ViewKeyOf(after, 0), model.ViewKeyOf(s, 0))
+        << "seed " << seed << ": " << ActionName(a);
   }
 }
 
@@ -120,8 +123,10 @@ ObservationTable WeakBoxTable() {
   yellow[kPinkBlue] = 0.0f;
   yellow[kYellowBlue] = 0.9f;
   for (int k = 0; k < shelf.theta_levels; ++k) {
-    for (int cell = 0; cell < table.cells(kPinkBlue); ++cell) table.SetRow(kPinkBlue, k, cell, pink);
-    for (int cell = 0; cell < table.cells(kYellowBlue); ++cell) table.SetRow(kYellowBlue, k, cell, yellow);
+    for (int cell = 0; cell < table.cells(kPinkBlue); ++cell)
+      table.SetRow(kPinkBlue, k, cell, pink);
+    for (int cell = 0; cell < table.cells(kYellowBlue); ++cell)
+      table.SetRow(kYellowBlue, k, cell, yellow);
   }
   return table;
 }
@@ -129,7 +134,8 @@ ObservationTable WeakBoxTable() {
 TEST(OutOnlyPolicy, DeclaresNoneOnCase5WhenTheLikeliestTargetIsAbsent) {
   const core::Catalog catalog = core::Catalog::Default();
   const core::Shelf shelf;
-  const core::Scene scene = yaml::LoadScene(std::string(ACTSEE_SOURCE_DIR) + "/scenarios/case5.yaml", catalog, shelf);
+  const core::Scene scene =
+      yaml::LoadScene(std::string(ACTSEE_SOURCE_DIR) + "/scenarios/case5.yaml", catalog, shelf);
   const ObjectSearchModel model(catalog, shelf, WeakBoxTable(), scene.target_type);
   const SearchState truth = model.FromScene(scene);
   OutOnlyPolicy out_only(model);
@@ -139,7 +145,8 @@ TEST(OutOnlyPolicy, DeclaresNoneOnCase5WhenTheLikeliestTargetIsAbsent) {
     const EpisodeResult r = RunEpisode(model, truth, out_only, seed, options);
     ASSERT_FALSE(r.trace.empty());
     const TraceStep& last = r.trace.back();
-    EXPECT_EQ(last.action.kind, ActionKind::kDeclareNone) << "seed " << seed << ": " << ActionName(last.action);
+    EXPECT_EQ(last.action.kind, ActionKind::kDeclareNone)
+        << "seed " << seed << ": " << ActionName(last.action);
     EXPECT_TRUE(r.success) << "seed " << seed;
     // The declaration came while no single look could make a find sure.
     EXPECT_LT(*std::max_element(last.p_target_before.begin(), last.p_target_before.end()), 0.99);

@@ -67,13 +67,15 @@ TEST(Registry, RunSeedsAreTheDocumentedScheme) {
 TEST(EpisodeLoop, FusesExactlyWhatAFixedSourceGives) {
   const ObjectSearchModel model = MakeNoisyBoxModel();
   const SearchState truth = HiddenTarget();
-  const int pb = model.TableType(kPinkBlue), cyl = model.TableType(kPinkCylinder), green = model.TableType(kGreen);
+  const int pb = model.TableType(kPinkBlue), cyl = model.TableType(kPinkCylinder),
+            green = model.TableType(kGreen);
   FixedObservationSource source({{kNotSeen, cyl, green}, {pb, cyl, green}});
   GreedyPolicy greedy(model);
   EpisodeOptions options;
   options.record_trace = true;
   const EpisodeResult a = RunEpisode(model, truth, greedy, source, 1, options);
-  const EpisodeResult b = RunEpisode(model, truth, greedy, source, 99, options);  // the seed feeds no source here
+  const EpisodeResult b =
+      RunEpisode(model, truth, greedy, source, 99, options);  // the seed feeds no source here
   ASSERT_FALSE(a.trace.empty());
   ASSERT_EQ(a.trace.size(), b.trace.size());
   for (std::size_t k = 0; k < a.trace.size(); ++k) {
@@ -134,7 +136,8 @@ TEST(EpisodeLoop, CountsTheStepsWhoseSearchFilledAPool) {
   }
   EXPECT_GT(r.memory_full_steps, 0);
   EXPECT_EQ(r.memory_full_steps, full);
-  EXPECT_EQ(r.memory_full_steps, r.search_status_steps[static_cast<int>(SearchStatus::kMemoryFull)]);
+  EXPECT_EQ(r.memory_full_steps,
+            r.search_status_steps[static_cast<int>(SearchStatus::kMemoryFull)]);
   EXPECT_EQ(searched, r.steps);
   // Greedy does not search.
   GreedyPolicy greedy(model);

@@ -30,7 +30,8 @@ RobotPlannerOptions Greedy() {
 RobotPlanner MakePlanner(RobotPlannerOptions options = Greedy(), core::Scene scene = Case2()) {
   const core::Catalog catalog = core::Catalog::Default();
   const core::Shelf shelf;
-  return RobotPlanner(MakeSyntheticTable(catalog, shelf.theta_levels), catalog, shelf, scene, options);
+  return RobotPlanner(MakeSyntheticTable(catalog, shelf.theta_levels), catalog, shelf, scene,
+                      options);
 }
 
 RobotPlannerOptions Despot(int trials, std::uint64_t seed) {
@@ -53,8 +54,8 @@ std::vector<std::string> Loop(RobotPlanner& p) {
   while (!belief.ended() && belief.step() < 30) {
     const PlanStep step = p.Act(belief);
     actions.push_back(step.action_name);
-    const bool declaration =
-        step.action.kind == ActionKind::kDeclareFind || step.action.kind == ActionKind::kDeclareNone;
+    const bool declaration = step.action.kind == ActionKind::kDeclareFind ||
+                             step.action.kind == ActionKind::kDeclareNone;
     p.Update(belief, step.action, declaration ? std::vector<int>{} : Truth(p));
   }
   return actions;
@@ -155,8 +156,8 @@ TEST(RobotPlannerTest, SceneAndTableMustFit) {
   ExpectInputError([&] { MakePlanner(Greedy(), overlapping); }, "scene: ");
   // A table without green_block.
   const core::Catalog catalog = core::Catalog::Default();
-  ObservationTable five({"pink_blue", "yellow_blue", "orange_block", "pink_cylinder", "purple_cup"}, 10,
-                        core::kOcclusionLevels);
+  ObservationTable five({"pink_blue", "yellow_blue", "orange_block", "pink_cylinder", "purple_cup"},
+                        10, core::kOcclusionLevels);
   ExpectInputError([&] { RobotPlanner(five, catalog, core::Shelf{}, Case2(), Greedy()); },
                    "scene: objects[2].type green_block is not in the table");
 }
@@ -166,15 +167,24 @@ TEST(RobotPlannerTest, BadReadingsAndActionsAreRefusedAndChangeNothing) {
   RobotBelief belief = p.NewBelief();
   ExpectInputError([&] { p.Observe(belief, {0, 0, 0, 0}); }, "readings: 4 readings for 3 objects");
   ExpectInputError([&] { p.Observe(belief, {0}); }, "readings: 1 readings for 3 objects");
-  ExpectInputError([&] { p.Observe(belief, {0, 6, 0}); }, "readings[1]: 6 is neither a table type 0..5");
+  ExpectInputError(
+      [&] {
+        p.Observe(belief, {0, 6, 0});
+      },
+      "readings[1]: 6 is neither a table type 0..5");
   ExpectInputError([&] { p.Observe(belief, {-3, 0, 0}); }, "readings[0]: -3");
   ExpectInputError([&] { p.ReadingOf("purple"); }, "type 'purple' is not in the table");
   const std::vector<int> none = {kNoReading, kNoReading, kNoReading};
-  ExpectInputError([&] { p.Update(belief, MoveOutside(0), none); }, "occluded, it cannot be grasped");
+  ExpectInputError([&] { p.Update(belief, MoveOutside(0), none); },
+                   "occluded, it cannot be grasped");
   ExpectInputError([&] { p.Update(belief, MoveOutside(5), none); }, "object 5 out of range 0..2");
   ExpectInputError([&] { p.Update(belief, MoveInside(2, 9, 8), none); }, "collides");
   ExpectInputError([&] { p.Update(belief, MoveInside(2, 40, 8), none); }, "cell out of range");
-  ExpectInputError([&] { p.Update(belief, DeclareFind(2), {0, 0, 0}); }, "a declaration ends the episode");
+  ExpectInputError(
+      [&] {
+        p.Update(belief, DeclareFind(2), {0, 0, 0});
+      },
+      "a declaration ends the episode");
   RobotPlanner other = MakePlanner();
   const RobotBelief foreign = other.NewBelief();
   ExpectInputError([&] { p.Act(foreign); }, "made by another planner");

@@ -5,13 +5,13 @@
 // own default policy acting alone.
 #include "planner/rock_sample.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <random>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "tests/planner/sanitized.h"
 
@@ -60,7 +60,8 @@ TEST(RockSample, DynamicsAndObservations) {
   EXPECT_DOUBLE_EQ(m.CheckAccuracy(s, 0), 1.0);
   s = {0, 3, 0};
   EXPECT_NEAR(m.CheckAccuracy(s, 0), 0.5 * (1.0 + std::pow(2.0, -std::sqrt(13.0) / 20.0)), 1e-12);
-  EXPECT_NEAR(m.ObservationProbability(s, 5, RockSample::kBad) + m.ObservationProbability(s, 5, RockSample::kGood),
+  EXPECT_NEAR(m.ObservationProbability(s, 5, RockSample::kBad) +
+                  m.ObservationProbability(s, 5, RockSample::kGood),
               1.0, 1e-12);
   // A check: good with the accuracy's probability on a good rock, over many
   // random words.
@@ -92,7 +93,10 @@ TEST(RockSample, MdpValueIsTheValueIterationFixedPoint) {
         for (int a = 0; a <= RockSample::kSample; ++a) {
           RockState s{c % n, c / n, static_cast<std::uint32_t>(g)};
           const StepResult r = m.Step(s, 0, a);
-          const double q = r.reward + (r.terminal ? 0.0 : 0.95 * v[static_cast<std::size_t>(s.good) * cells + s.y * n + s.x]);
+          const double q =
+              r.reward + (r.terminal
+                              ? 0.0
+                              : 0.95 * v[static_cast<std::size_t>(s.good) * cells + s.y * n + s.x]);
           best = std::max(best, q);
         }
         double& old = v[static_cast<std::size_t>(g) * cells + c];
@@ -134,8 +138,10 @@ double PlayDefaultPolicy(const RockSample& m, RockState s, const double* p, std:
   const auto walk_and_sample = [&](int rock) {
     const auto [rx, ry] = m.rock(rock);
     while (s.x != rx || s.y != ry) {
-      act(rx > s.x ? RockSample::kEast : rx < s.x ? RockSample::kWest : ry > s.y ? RockSample::kNorth
-                                                                               : RockSample::kSouth);
+      act(rx > s.x   ? RockSample::kEast
+          : rx < s.x ? RockSample::kWest
+          : ry > s.y ? RockSample::kNorth
+                     : RockSample::kSouth);
     }
     act(RockSample::kSample);
   };
@@ -216,7 +222,7 @@ TEST(RockSample, DefaultPolicyValueMatchesItsSimulation) {
 TEST(RockBelief, CheckAndSampleUpdatesAreBayes) {
   const RockSample m = RockSample::Standard78();
   RockBelief b(m.num_rocks());
-  const RockState at = m.Start(0);  // (0, 3); rock 0 at (2, 0): d = sqrt(13)
+  const RockState at = m.Start(0);        // (0, 3); rock 0 at (2, 0): d = sqrt(13)
   const double acc = 0.9412665935743222;  // (1 + 2^(-sqrt(13)/20)) / 2
   b.Update(m, at, 5, RockSample::kGood);
   EXPECT_NEAR(b.p_good(0), acc, 1e-12);
@@ -262,16 +268,18 @@ TEST(RockSample, DespotBeatsRandomAndEastExit) {
     despot_total += PlayRockSample(m, e, despot).discounted_return;
     // DESPOT's own default policy acting alone on 200 belief particles.
     std::mt19937_64 draw(e);
-    default_total += PlayRockSample(m, e, [&](int x, int y, const RockBelief& b, int) {
-                       b.Sample(x, y, 200, draw, &particles);
-                       return m.DefaultAction(ParticleView<RockState>(particles.data(), nullptr, 200));
-                     }).discounted_return;
+    default_total +=
+        PlayRockSample(m, e, [&](int x, int y, const RockBelief& b, int) {
+          b.Sample(x, y, 200, draw, &particles);
+          return m.DefaultAction(ParticleView<RockState>(particles.data(), nullptr, 200));
+        }).discounted_return;
     std::mt19937_64 pick(e);
     random_total += PlayRockSample(m, e, [&](int, int, const RockBelief&, int) {
                       return static_cast<int>(pick() % m.num_actions());
                     }).discounted_return;
-    east_total += PlayRockSample(m, e, [](int, int, const RockBelief&, int) { return RockSample::kEast; })
-                      .discounted_return;
+    east_total += PlayRockSample(m, e, [](int, int, const RockBelief&, int) {
+                    return RockSample::kEast;
+                  }).discounted_return;
   }
   const double despot_mean = despot_total / episodes, random_mean = random_total / episodes;
   EXPECT_NEAR(east_total / episodes, 10.0 * std::pow(0.95, 6), 1e-9);
@@ -292,7 +300,8 @@ TEST(RockSample, SameSeedAndTrialsGiveTheSameActions) {
   DespotOptions o = TestOptions();
   o.max_trials = 10;
   RockSampleDespot a(m, o), b(m, o);
-  const std::vector<std::uint64_t> seeds = kSanitized ? std::vector<std::uint64_t>{3} : std::vector<std::uint64_t>{3, 4};
+  const std::vector<std::uint64_t> seeds =
+      kSanitized ? std::vector<std::uint64_t>{3} : std::vector<std::uint64_t>{3, 4};
   for (std::uint64_t seed : seeds) {
     a.set_seed(seed);
     b.set_seed(seed);

@@ -3,10 +3,10 @@
 // chain; case 5: it declares none; case 6: every planner takes the orange
 // block outside; 7 and 8: greedy hits the step cap; 8: DESPOT finds the
 // two-move plan), and no planner beats the clairvoyant bound.
+#include <gtest/gtest.h>
+
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "core/yaml/world_files.h"
 #include "planner/clairvoyant.h"
@@ -21,8 +21,9 @@ namespace {
 using namespace testing;  // NOLINT
 
 core::Scene LoadCase(int n) {
-  return yaml::LoadScene(std::string(ACTSEE_SOURCE_DIR) + "/scenarios/case" + std::to_string(n) + ".yaml",
-                         core::Catalog::Default(), core::Shelf{});
+  return yaml::LoadScene(
+      std::string(ACTSEE_SOURCE_DIR) + "/scenarios/case" + std::to_string(n) + ".yaml",
+      core::Catalog::Default(), core::Shelf{});
 }
 
 // The cases the clairvoyant-bound tests search: all eight, or under the
@@ -89,7 +90,8 @@ TEST(Scenarios, GreedyHitsTheStepCapOnCase7AndTakesTheBlockOutOnCase8) {
   EXPECT_FALSE(r.step_cap_hit);
   EXPECT_TRUE(r.success);
   ASSERT_GE(r.trace.size(), 2u);
-  EXPECT_EQ(r.trace[r.trace.size() - 2].action, MoveOutside(1)) << ActionName(r.trace[r.trace.size() - 2].action);
+  EXPECT_EQ(r.trace[r.trace.size() - 2].action, MoveOutside(1))
+      << ActionName(r.trace[r.trace.size() - 2].action);
   EXPECT_LT(r.discounted_reward, ClairvoyantValue(model, eight).value - 100.0);
 }
 
@@ -129,7 +131,8 @@ TEST(Scenarios, Case8DespotMakesRoomInsteadOfTakingTheBlockOutside) {
   const double bound = ClairvoyantValue(model, s).value;
   EXPECT_LE(r.discounted_reward, bound + 1e-9);
   EXPECT_GT(r.discounted_reward, bound - 5.0);
-  for (const TraceStep& t : r.trace) EXPECT_NE(t.action.kind, ActionKind::kMoveOutside) << ActionName(t.action);
+  for (const TraceStep& t : r.trace)
+    EXPECT_NE(t.action.kind, ActionKind::kMoveOutside) << ActionName(t.action);
 }
 
 TEST(Scenarios, NoPlannerBeatsTheClairvoyantBound) {
@@ -139,7 +142,8 @@ TEST(Scenarios, NoPlannerBeatsTheClairvoyantBound) {
   for (int n : BoundCases()) {
     const SearchState s = model.FromScene(LoadCase(n));
     const double bound = ClairvoyantValue(model, s).value;
-    for (SearchPolicy* p : {static_cast<SearchPolicy*>(&greedy), static_cast<SearchPolicy*>(&out_only)}) {
+    for (SearchPolicy* p :
+         {static_cast<SearchPolicy*>(&greedy), static_cast<SearchPolicy*>(&out_only)}) {
       for (std::uint64_t seed = 1; seed <= 5; ++seed) {
         EXPECT_LE(RunEpisode(model, s, *p, seed).discounted_reward, bound + 1e-9)
             << p->name() << " on case " << n;

@@ -3,7 +3,9 @@
 // malformed case must give its own message.
 #include "planner/table_reader.h"
 
+#include <gtest/gtest.h>
 #include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -13,8 +15,6 @@
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "core/error.h"
 #include "core/region_occlusion.h"
@@ -65,8 +65,8 @@ struct Builder {
   std::string extension;
   std::optional<std::uint32_t> extension_field;
   // Rows of (red, green, not seen).
-  std::vector<float> probabilities = {0.75f,  0.25f, 0.0f, 0.5f, 0.25f, 0.25f,
-                                      0.125f, 0.875f, 0.0f, 0.0f, 0.5f, 0.5f};
+  std::vector<float> probabilities = {0.75f,  0.25f,  0.0f, 0.5f, 0.25f, 0.25f,
+                                      0.125f, 0.875f, 0.0f, 0.0f, 0.5f,  0.5f};
   std::vector<std::uint32_t> counts = {10, 3, 0, 4000000000u};
   std::string extra;  // bytes between the counts and the CRC
   std::optional<std::uint32_t> size_field;
@@ -354,7 +354,8 @@ TEST(TableReaderTest, RejectsNanInfiniteNegativeAndRowsThatDoNotSumToOne) {
 }
 
 TEST(TableReaderTest, ReadsFromDiskAndNamesAMissingFile) {
-  const std::string path = testing::TempDir() + "table_reader_test_" + std::to_string(::getpid()) + ".ptab";
+  const std::string path =
+      testing::TempDir() + "table_reader_test_" + std::to_string(::getpid()) + ".ptab";
   {
     std::ofstream out(path, std::ios::binary);
     const std::string bytes = Builder().Build();

@@ -13,13 +13,14 @@
 
 namespace actsee::planner::testing {
 
-inline constexpr int kPinkBlue = 0, kYellowBlue = 1, kOrange = 2, kPinkCylinder = 3, kGreen = 4, kPurple = 5;
+inline constexpr int kPinkBlue = 0, kYellowBlue = 1, kOrange = 2, kPinkCylinder = 3, kGreen = 4,
+                     kPurple = 5;
 
 inline ObjectSearchModel MakeModel(ObjectSearchOptions options = {}) {
   const core::Catalog catalog = core::Catalog::Default();
   const core::Shelf shelf;
-  return ObjectSearchModel(catalog, shelf, MakeSyntheticTable(catalog, shelf.theta_levels), kPinkBlue,
-                           options);
+  return ObjectSearchModel(catalog, shelf, MakeSyntheticTable(catalog, shelf.theta_levels),
+                           kPinkBlue, options);
 }
 
 inline SearchState MakeState(const std::vector<core::PlacedObject>& objects) {

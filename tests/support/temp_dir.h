@@ -13,8 +13,7 @@ namespace actsee::testing {
 class TempDir {
  public:
   TempDir() {
-    std::string pattern =
-        (std::filesystem::temp_directory_path() / "actsee-test-XXXXXX").string();
+    std::string pattern = (std::filesystem::temp_directory_path() / "actsee-test-XXXXXX").string();
     if (::mkdtemp(pattern.data()) == nullptr) std::abort();
     path_ = pattern;
   }

@@ -2,10 +2,10 @@
 // merged clusters are left out and counted; bad clusters are named.
 #include "tables/soft_counts.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "core/error.h"
 
@@ -58,9 +58,8 @@ TEST(SoftCountsTest, AddsProbabilityVectorsToTheirRows) {
 }
 
 TEST(SoftCountsTest, CountsOnlyTheGivenIndices) {
-  const std::vector<CalibrationCluster> clusters = {Cluster(0, 0, 0, {1, 0, 0}),
-                                                    Cluster(0, 0, 0, {0, 1, 0}),
-                                                    Cluster(0, 0, 0, {0, 0, 1})};
+  const std::vector<CalibrationCluster> clusters = {
+      Cluster(0, 0, 0, {1, 0, 0}), Cluster(0, 0, 0, {0, 1, 0}), Cluster(0, 0, 0, {0, 0, 1})};
   const std::vector<std::size_t> indices = {0, 2};
   const SoftCounts counts = AccumulateSoftCounts(clusters, kShape, &indices);
   EXPECT_EQ(counts.used, 2u);
@@ -93,15 +92,19 @@ TEST(SoftCountsTest, RegionCellsHaveTheirOwnRowsAndGridNeighbours) {
   EXPECT_EQ(shape.RowIndex(1, 1, 2), 6u + 4 + 2);
   EXPECT_EQ(shape.Neighbours(0), (std::vector<std::pair<int, int>>{{0, 1}, {1, 2}}));
   // 2 x 2 region levels: (n0p0, n0p1), (n0p0, n1p0), (n0p1, n1p1), (n1p0, n1p1).
-  EXPECT_EQ(shape.Neighbours(1), (std::vector<std::pair<int, int>>{{0, 2}, {0, 1}, {1, 3}, {2, 3}}));
-  EXPECT_NE([&] {
-    try {
-      ValidateClusters({Cluster(0, 0, 3, {1, 0})}, shape);
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  }().find("cell 3 outside 0..2"), std::string::npos);
+  EXPECT_EQ(shape.Neighbours(1),
+            (std::vector<std::pair<int, int>>{{0, 2}, {0, 1}, {1, 3}, {2, 3}}));
+  EXPECT_NE(
+      [&] {
+        try {
+          ValidateClusters({Cluster(0, 0, 3, {1, 0})}, shape);
+        } catch (const InputError& e) {
+          return std::string(e.what());
+        }
+        return std::string();
+      }()
+          .find("cell 3 outside 0..2"),
+      std::string::npos);
   ValidateClusters({Cluster(1, 0, 3, {1, 0})}, shape);
 }
 

@@ -2,9 +2,9 @@
 // data follows the table it is drawn from.
 #include "tables/synthetic_table.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace actsee::tables {
 namespace {

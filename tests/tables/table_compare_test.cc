@@ -1,9 +1,9 @@
 // Table differences against values worked out by hand.
 #include "tables/table_compare.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "core/error.h"
 

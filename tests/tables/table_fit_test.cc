@@ -4,21 +4,21 @@
 // theta tie, the cross-validated choice of priors, and reproducibility.
 #include "tables/table_fit.h"
 
-#include <cmath>
+#include <gtest/gtest.h>
+
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <map>
 #include <random>
 #include <tuple>
 
-#include <gtest/gtest.h>
-
 #include "core/catalog.h"
 #include "core/error.h"
 #include "core/region_occlusion.h"
 #include "core/shelf.h"
-#include "tables/estimate_table.h"
 #include "tables/calibration_input.h"
+#include "tables/estimate_table.h"
 #include "tables/synthetic_table.h"
 
 namespace actsee::tables {
@@ -42,7 +42,9 @@ TableShape ShapeOf(const ObservationTable& t) {
 }
 
 // The demo table mixed with 3% uniform, so every entry can be sampled.
-ObservationTable Truth() { return SyntheticTable(core::Catalog::Default(), core::Shelf{}, 10, 0.03); }
+ObservationTable Truth() {
+  return SyntheticTable(core::Catalog::Default(), core::Shelf{}, 10, 0.03);
+}
 
 TEST(TableFitTest, GradientMatchesFiniteDifferences) {
   const TableShape shape{3, 4, 3};
@@ -92,7 +94,7 @@ TEST(TableFitTest, WithoutPriorsTheFitIsTheMaximumLikelihoodRow) {
   EXPECT_NEAR(fit.probabilities[2], 0.1, 1e-4);
   EXPECT_NEAR(fit.probabilities[3], 0.0, 1e-4);  // never "not seen"
   EXPECT_NEAR(fit.probabilities[6], 0.8, 1e-4);
-  EXPECT_NEAR(fit.probabilities[7], 0.1, 1e-4);  // "not seen" 10 of 100
+  EXPECT_NEAR(fit.probabilities[7], 0.1, 1e-4);        // "not seen" 10 of 100
   EXPECT_NEAR(fit.probabilities[8], 1.0 / 4.0, 1e-6);  // no data: uniform
 }
 
@@ -298,8 +300,10 @@ TEST(TableFitTest, SameInputsAndSeedGiveTheSameTableBytes) {
   options.cv.theta_grid = {0.3, 3.0};
   options.cv.pooling_grid = {0.0, 0.3};
   EstimateReport report;
-  const ObservationTable a = EstimateTable(clusters, truth.type_names(), ShapeOf(truth), options, &report);
-  const ObservationTable b = EstimateTable(clusters, truth.type_names(), ShapeOf(truth), options, nullptr);
+  const ObservationTable a =
+      EstimateTable(clusters, truth.type_names(), ShapeOf(truth), options, &report);
+  const ObservationTable b =
+      EstimateTable(clusters, truth.type_names(), ShapeOf(truth), options, nullptr);
   EXPECT_EQ(EncodeTable(a), EncodeTable(b));
   EXPECT_EQ(report.merged_left_out, 1u);
   EXPECT_EQ(report.clusters_used, clusters.size() - 1);
@@ -322,7 +326,8 @@ TEST(TableFitTest, EstimateWithoutCrossValidationTiesTheCylindersWhenAsked) {
   for (const core::ObjectType& type : catalog.types()) {
     options.fit.tie_theta.push_back(type.shape == core::Shape::kCylinder);
   }
-  const ObservationTable table = EstimateTable(clusters, truth.type_names(), ShapeOf(truth), options, nullptr);
+  const ObservationTable table =
+      EstimateTable(clusters, truth.type_names(), ShapeOf(truth), options, nullptr);
   EXPECT_EQ(table.provenance().at("fit.theta_tied_types"), "pink_cylinder,purple_cup");
   EXPECT_EQ(table.provenance().count("fit.cv_folds"), 0u);
   const int cup = *catalog.Find("purple_cup");

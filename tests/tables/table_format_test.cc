@@ -1,15 +1,15 @@
 // Writer (tables/) and reader (planner/) agree byte for byte: every field
 // survives write -> read, read -> re-write gives the same bytes, and every
 // truncation and every single-byte corruption of a small file is refused.
+#include <gtest/gtest.h>
 #include <unistd.h>
+
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <random>
 #include <sstream>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "core/catalog.h"
 #include "core/error.h"
@@ -130,7 +130,8 @@ TEST(TableFormatTest, HeaderBytesAreTheDocumentedOnes) {
   EXPECT_EQ(bytes.substr(0, 8), "ACTSPTAB");
   auto u32 = [&](std::size_t at) {
     std::uint32_t v = 0;
-    for (int i = 0; i < 4; ++i) v |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[at + i])) << (8 * i);
+    for (int i = 0; i < 4; ++i)
+      v |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[at + i])) << (8 * i);
     return v;
   };
   EXPECT_EQ(static_cast<unsigned char>(bytes[8]), 2);  // major, little endian
@@ -143,7 +144,7 @@ TEST(TableFormatTest, HeaderBytesAreTheDocumentedOnes) {
   EXPECT_EQ(u32(32), table.provenance().size());
   EXPECT_EQ(static_cast<unsigned char>(bytes[36]), 9);  // "pink_blue"
   EXPECT_EQ(bytes.substr(37, 9), "pink_blue");
-  EXPECT_EQ(static_cast<unsigned char>(bytes[46]), 1);  // its cells: regions
+  EXPECT_EQ(static_cast<unsigned char>(bytes[46]), 1);   // its cells: regions
   EXPECT_EQ(static_cast<unsigned char>(bytes[47]), 11);  // "yellow_blue"
   EXPECT_EQ(static_cast<unsigned char>(bytes[47 + 12]), 1);
   EXPECT_EQ(static_cast<unsigned char>(bytes[47 + 12 + 1 + 13]), 0);  // orange_block: whole
@@ -176,8 +177,8 @@ TEST(TableFormatTest, EveryTruncationIsRefusedAsTruncated) {
 }
 
 TEST(TableFormatTest, EverySingleByteCorruptionIsRefused) {
-  ObservationTable table({"a", "b", "c"}, {CellScheme::kWhole, CellScheme::kRegions, CellScheme::kWhole},
-                         2, 2, 2);
+  ObservationTable table({"a", "b", "c"},
+                         {CellScheme::kWhole, CellScheme::kRegions, CellScheme::kWhole}, 2, 2, 2);
   table.provenance()["kind"] = "test";
   const std::string bytes = EncodeTable(table);
   for (std::size_t k = 0; k < bytes.size(); ++k) {
@@ -208,8 +209,9 @@ TEST(TableFormatTest, WriterRefusesTablesTheReaderWouldRefuse) {
             std::string::npos);
   EXPECT_NE(message(ObservationTable({"a"}, 361, 1)).find("theta_levels: 361"), std::string::npos);
   EXPECT_NE(message(ObservationTable({"a"}, 1, 101)).find("whole_levels: 101"), std::string::npos);
-  EXPECT_NE(message(ObservationTable({"a"}, {CellScheme::kRegions}, 1, 10, 11)).find("region_levels: 11"),
-            std::string::npos);
+  EXPECT_NE(
+      message(ObservationTable({"a"}, {CellScheme::kRegions}, 1, 10, 11)).find("region_levels: 11"),
+      std::string::npos);
   ObservationTable bad({"a", "b"}, 1, 1);
   bad.provenance()["Bad Key"] = "x";
   EXPECT_NE(message(bad).find("outside [a-z0-9_.]"), std::string::npos);
@@ -221,7 +223,8 @@ TEST(TableFormatTest, WriterRefusesTablesTheReaderWouldRefuse) {
 }
 
 TEST(TableFormatTest, FileWrittenAtomicallyIsReadBack) {
-  const std::string path = testing::TempDir() + "table_format_test_" + std::to_string(::getpid()) + ".ptab";
+  const std::string path =
+      testing::TempDir() + "table_format_test_" + std::to_string(::getpid()) + ".ptab";
   const ObservationTable table = CatalogTable();
   WriteTableFile(path, table);
   ExpectSameTable(table, planner::ReadObservationTable(path));

@@ -1,25 +1,27 @@
 // The `actsee tables` commands end to end: the synthetic table written by
 // the CLI is shown as JSON with every cell, compared, drawn, and a corrupt
 // file gives one line and exit code 1.
+#include <gtest/gtest.h>
 #include <unistd.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
-
-#include "tests/support/run_actsee.h"
 #include "planner/table_reader.h"
+#include "tests/support/run_actsee.h"
 
 namespace {
 
 using Result = ::actsee::testing::CommandResult;
 Result RunActsee(const std::string& args) { return ::actsee::testing::RunActseeMerged(args); }
 
-std::string Temp(const std::string& name) { return testing::TempDir() + "tables_cli_" + std::to_string(::getpid()) + "_" + name; }
+std::string Temp(const std::string& name) {
+  return testing::TempDir() + "tables_cli_" + std::to_string(::getpid()) + "_" + name;
+}
 
 TEST(TablesCommandsTest, SyntheticShowJsonCompareAndPng) {
   const std::string a = Temp("a.ptab"), b = Temp("b.ptab"), png = Temp("a.png");

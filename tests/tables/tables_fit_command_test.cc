@@ -3,7 +3,10 @@
 // bytes, the dataset's missed objects become P(not seen), and the SVM's
 // training set and a dataset without the per-region labels (format 1) are
 // refused.
+#include <gtest/gtest.h>
+#include <hdf5.h>
 #include <unistd.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -12,16 +15,13 @@
 #include <sstream>
 #include <string>
 
-#include <gtest/gtest.h>
-#include <hdf5.h>
-
-#include "tests/support/dataset_builder.h"
-#include "tests/support/run_actsee.h"
 #include "core/catalog.h"
 #include "datagen/dataset.h"
 #include "models/colour_svm.h"
 #include "planner/table_reader.h"
 #include "tests/models/synthetic.h"
+#include "tests/support/dataset_builder.h"
+#include "tests/support/run_actsee.h"
 
 namespace {
 
@@ -40,7 +40,8 @@ std::string ReadBytes(const std::string& path) {
 class TablesFitCommandTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) / ("actsee_tables_fit_test_" + std::to_string(::getpid()));
+    dir_ =
+        fs::path(::testing::TempDir()) / ("actsee_tables_fit_test_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     const auto train = actsee::testing::Synthetic(240, 1);
@@ -74,11 +75,11 @@ class TablesFitCommandTest : public ::testing::Test {
 
 TEST_F(TablesFitCommandTest, FitsAReproducibleTableWithItsProvenance) {
   const std::string a = (dir_ / "a.ptab").string(), b = (dir_ / "b.ptab").string();
-  const std::string args = "tables fit --folds 3 --seed 4 --data " + calib_path_ + " --models " + models_;
+  const std::string args =
+      "tables fit --folds 3 --seed 4 --data " + calib_path_ + " --models " + models_;
   const Result r = RunActsee(args + " --out " + a);
   ASSERT_EQ(r.exit_code, 0) << r.out;
-  EXPECT_NE(r.out.find("held-out mean log-likelihood per cluster: fitted table"),
-            std::string::npos)
+  EXPECT_NE(r.out.find("held-out mean log-likelihood per cluster: fitted table"), std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find(std::to_string(merged_) + " merged left out"), std::string::npos) << r.out;
   const actsee::planner::ObservationTable table = actsee::planner::ReadObservationTable(a);
@@ -100,8 +101,8 @@ TEST_F(TablesFitCommandTest, FitsAReproducibleTableWithItsProvenance) {
 
 TEST_F(TablesFitCommandTest, RefusesTheSvmsTrainingSet) {
   const std::string out = (dir_ / "x.ptab").string();
-  const Result same = RunActsee("tables fit --data " + train_path_ + " --models " + models_ +
-                                " --out " + out);
+  const Result same =
+      RunActsee("tables fit --data " + train_path_ + " --models " + models_ + " --out " + out);
   EXPECT_EQ(same.exit_code, 1);
   EXPECT_NE(same.out.find("the file the SVM was trained on"), std::string::npos) << same.out;
   const std::string copy = (dir_ / "copy.h5").string();

@@ -4,11 +4,11 @@
 // they equal a direct refit per fold.
 #include "train/out_of_fold.h"
 
+#include <gtest/gtest.h>
+
 #include <map>
 #include <random>
 #include <set>
-
-#include <gtest/gtest.h>
 
 #include "core/error.h"
 #include "tests/models/synthetic.h"
@@ -42,7 +42,8 @@ TEST(SceneGroupedFolds, NeverSplitsASceneAndKeepsFoldsEven) {
     folds_of_scene[scenes[i]].insert(fold[i]);
     ++size[fold[i]];
   }
-  for (const auto& [scene, folds] : folds_of_scene) EXPECT_EQ(folds.size(), 1u) << "scene " << scene;
+  for (const auto& [scene, folds] : folds_of_scene)
+    EXPECT_EQ(folds.size(), 1u) << "scene " << scene;
   const auto [lo, hi] = std::minmax_element(size.begin(), size.end());
   EXPECT_GT(*lo, 0);
   EXPECT_LE(*hi - *lo, 8);  // at most one scene's rows apart
@@ -57,7 +58,9 @@ TEST(SceneGroupedFolds, RefusesTooFewScenesOrFolds) {
     SceneGroupedFolds({4, 4, 5}, 3, 1);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("need at least 3 scenes, the data has 2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("need at least 3 scenes, the data has 2"),
+              std::string::npos)
+        << e.what();
   }
 }
 
@@ -74,7 +77,8 @@ TEST(PredictColourSvmOutOfFold, PredictsOnlyScenesTheModelDidNotSee) {
     const int label = type(rng);
     for (std::size_t k = r; k < r + 4; ++k) {
       t.type[k] = label;
-      std::copy(t.histogram.begin() + r * w, t.histogram.begin() + (r + 1) * w, t.histogram.begin() + k * w);
+      std::copy(t.histogram.begin() + r * w, t.histogram.begin() + (r + 1) * w,
+                t.histogram.begin() + k * w);
     }
   }
   models::ColourSvmOptions fit;
@@ -85,11 +89,13 @@ TEST(PredictColourSvmOutOfFold, PredictsOnlyScenesTheModelDidNotSee) {
   o.folds = 4;
   o.seed = 2;
   const OutOfFold<int> oof = PredictColourSvmOutOfFold(t, AllRows(t), 6, fit, o);
-  const models::ColourSvm in_sample = models::ColourSvm::Fit(t.histogram, static_cast<int>(w), t.type, 6, fit);
+  const models::ColourSvm in_sample =
+      models::ColourSvm::Fit(t.histogram, static_cast<int>(w), t.type, 6, fit);
   int oof_right = 0, in_sample_right = 0;
   for (std::size_t i = 0; i < oof.rows.size(); ++i) {
     oof_right += oof.predicted[i] == t.type[oof.rows[i]];
-    in_sample_right += in_sample.Predict(t.histogram.data() + oof.rows[i] * w) == t.type[oof.rows[i]];
+    in_sample_right +=
+        in_sample.Predict(t.histogram.data() + oof.rows[i] * w) == t.type[oof.rows[i]];
   }
   EXPECT_GT(in_sample_right, 230);
   EXPECT_LT(oof_right, 90);  // chance is 40 of 240
@@ -160,7 +166,8 @@ TEST(PredictColourSvmOutOfFold, EqualsADirectRefitPerFoldWhateverTheThreads) {
   EXPECT_EQ(e.rows_by_level, by_level);
   EXPECT_EQ(e.rows_level0_theta0, level0_theta0);
   EXPECT_EQ(e.correct_level0_theta0, right0);
-  EXPECT_NE(FormatSvmTargets(e, {"a", "b", "c", "d", "e", "f"}, {}, "out-of-fold").find("out-of-fold accuracy"),
+  EXPECT_NE(FormatSvmTargets(e, {"a", "b", "c", "d", "e", "f"}, {}, "out-of-fold")
+                .find("out-of-fold accuracy"),
             std::string::npos);
 }
 
@@ -203,7 +210,8 @@ TEST(PredictPositionOutOfFold, EqualsADirectRefitPerFold) {
   EXPECT_NEAR(e.model_error_levels_0_2_cm, sum / n, 1e-9);
   EXPECT_NEAR(e.centroid_error_levels_0_2_cm, centroid_sum / n, 1e-9);
   EXPECT_LT(e.model_error_levels_0_2_cm, e.centroid_error_levels_0_2_cm);
-  EXPECT_NE(FormatPositionTargets(e, "out-of-fold").find("out-of-fold clusters"), std::string::npos);
+  EXPECT_NE(FormatPositionTargets(e, "out-of-fold").find("out-of-fold clusters"),
+            std::string::npos);
 }
 
 }  // namespace

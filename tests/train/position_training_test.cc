@@ -3,9 +3,9 @@
 // the centroid baseline on held-out data.
 #include "train/position_training.h"
 
-#include <limits>
-
 #include <gtest/gtest.h>
+
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
@@ -69,14 +69,16 @@ TEST(TrainPositionRegressor, TooLittleOrBadDataIsAnInputError) {
     TrainPositionRegressor(u, {});
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("clusters/x_cm: expected 100 values, got 99"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("clusters/x_cm: expected 100 values, got 99"),
+              std::string::npos);
   }
   PositionTrainingOptions o;
   o.depths = {0};
   EXPECT_THROW(TrainPositionRegressor(testing::Synthetic(100, 55), o), InputError);
   // Refused by the fits on worker threads: still an InputError, not std::terminate.
   auto v = testing::Synthetic(100, 56);
-  for (std::size_t r = 0; r < v.rows(); r += 10) v.x_cm[r] = std::numeric_limits<float>::quiet_NaN();
+  for (std::size_t r = 0; r < v.rows(); r += 10)
+    v.x_cm[r] = std::numeric_limits<float>::quiet_NaN();
   PositionTrainingOptions two;
   two.depths = {4, 6};
   two.min_sample_counts = {2};

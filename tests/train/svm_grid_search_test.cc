@@ -4,14 +4,14 @@
 // and results do not depend on the thread count.
 #include "train/svm_grid_search.h"
 
+#include <gtest/gtest.h>
+
 #include <limits>
 #include <map>
-#include <random>
-#include <set>
-
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <random>
+#include <set>
 
 #include "core/error.h"
 #include "tests/models/synthetic.h"
@@ -31,7 +31,8 @@ TEST(SearchSvmGrid, FoldsAreGroupedByScene) {
   // Scenes of 1 to 5 rows, in no order: every scene's rows share one fold,
   // and the folds are the out-of-fold targets' (SceneGroupedFolds).
   auto t = testing::Synthetic(150, 30, 0.5);
-  for (std::size_t r = 0; r < t.rows(); ++r) t.scene_id[r] = static_cast<std::int64_t>((r * 7) % 40);
+  for (std::size_t r = 0; r < t.rows(); ++r)
+    t.scene_id[r] = static_cast<std::int64_t>((r * 7) % 40);
   SvmGridOptions o = SmallGrid();
   o.fine = false;
   o.log2_c_end = 3;
@@ -40,7 +41,8 @@ TEST(SearchSvmGrid, FoldsAreGroupedByScene) {
   ASSERT_EQ(grid.fold.size(), t.rows());
   std::map<std::int64_t, std::set<int>> folds_of_scene;
   for (std::size_t r = 0; r < t.rows(); ++r) folds_of_scene[t.scene_id[r]].insert(grid.fold[r]);
-  for (const auto& [scene, folds] : folds_of_scene) EXPECT_EQ(folds.size(), 1u) << "scene " << scene;
+  for (const auto& [scene, folds] : folds_of_scene)
+    EXPECT_EQ(folds.size(), 1u) << "scene " << scene;
   EXPECT_EQ(grid.fold, SceneGroupedFolds(t.scene_id, o.folds, o.seed));
   EXPECT_EQ(std::set<int>(grid.fold.begin(), grid.fold.end()).size(), 3u);
   o.seed = 6;
@@ -73,8 +75,8 @@ TEST(SearchSvmGrid, TwinRowsOfOneSceneDoNotLeakAcrossFolds) {
   o.fine = false;
   o.threads = 2;
   const SvmGridResult grid = SearchSvmGrid(histograms, 32, types, scenes, 6, o);
-  EXPECT_LT(grid.best.cv_accuracy(), 0.45) << "log2 C " << grid.best.log2_c << ", log2 gamma "
-                                           << grid.best.log2_gamma;
+  EXPECT_LT(grid.best.cv_accuracy(), 0.45)
+      << "log2 C " << grid.best.log2_c << ", log2 gamma " << grid.best.log2_gamma;
   // The control: the same rows, each its own "scene" (folds blind to the
   // scenes, as the stratified folds were): a row's twin is in its training
   // folds two times in three, and the search scores about 2/3 + 1/18.
@@ -85,7 +87,8 @@ TEST(SearchSvmGrid, TwinRowsOfOneSceneDoNotLeakAcrossFolds) {
 
 TEST(SearchSvmGrid, FindsTheAccurateRegionAndRefinesAroundIt) {
   const auto t = testing::Synthetic(180, 31, 0.5);
-  const SvmGridResult grid = SearchSvmGrid(t.histogram, t.spec.histogram_size(), t.type, t.scene_id, 6, SmallGrid());
+  const SvmGridResult grid =
+      SearchSvmGrid(t.histogram, t.spec.histogram_size(), t.type, t.scene_id, 6, SmallGrid());
   int coarse = 0, fine = 0;
   const GridPoint* corner = nullptr;
   double max_accuracy = 0;
@@ -161,7 +164,8 @@ TEST(SearchSvmGrid, JsonAndHeatmapDescribeTheGrid) {
   EXPECT_EQ(json["best"]["cv_accuracy"].get<double>(), grid.best.cv_accuracy());
   EXPECT_EQ(json["folds"].get<int>(), 3);
   const std::string png = GridHeatmapPng(grid, o.kernel);
-  const cv::Mat image = cv::imdecode(std::vector<unsigned char>(png.begin(), png.end()), cv::IMREAD_COLOR);
+  const cv::Mat image =
+      cv::imdecode(std::vector<unsigned char>(png.begin(), png.end()), cv::IMREAD_COLOR);
   ASSERT_FALSE(image.empty());
   EXPECT_GT(image.cols, 22 * 28);  // 22 log2 units of C at 28 px each
   EXPECT_GT(image.rows, 20 * 28);
@@ -199,7 +203,8 @@ TEST(SearchSvmGrid, BadOptionsAndDataAreInputErrors) {
     SearchSvmGrid(t.histogram, 32, t.type, t.scene_id, 6, o);
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("10 scenes cannot make 12 folds"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("10 scenes cannot make 12 folds"), std::string::npos)
+        << e.what();
   }
   o = SmallGrid();
   const std::vector<std::int64_t> short_scenes(t.scene_id.begin(), t.scene_id.end() - 1);

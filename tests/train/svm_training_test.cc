@@ -3,6 +3,7 @@
 #include "train/svm_training.h"
 
 #include <gtest/gtest.h>
+
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
@@ -64,7 +65,8 @@ TEST(TrainColourSvm, LeavesMergedClustersOutAndPredictsHeldOutData) {
     for (int n : level) confusion_total += n;
   }
   EXPECT_EQ(confusion_total, 300);
-  const auto json = nlohmann::json::parse(SvmEvaluationToJson(e, {"pink_blue", "yellow_blue", "a", "b", "c", "d"}));
+  const auto json = nlohmann::json::parse(
+      SvmEvaluationToJson(e, {"pink_blue", "yellow_blue", "a", "b", "c", "d"}));
   EXPECT_EQ(json["rows"].get<int>(), 300);
   const std::string text = FormatSvmTargets(e, {"pink_blue", "yellow_blue", "a", "b", "c", "d"},
                                             core::Catalog::Default().TwoTonePairs());
@@ -72,11 +74,12 @@ TEST(TrainColourSvm, LeavesMergedClustersOutAndPredictsHeldOutData) {
   EXPECT_NE(text.find("yellow_blue->pink_blue"), std::string::npos);
   // The pairs come from the catalog's data, not from the names: other names,
   // the pair elsewhere, and no pair at all.
-  const std::string renamed =
-      FormatSvmTargets(e, {"a", "b", "c", "red_green", "cyan_green", "d"}, {core::TwoTonePair{3, 4}});
+  const std::string renamed = FormatSvmTargets(e, {"a", "b", "c", "red_green", "cyan_green", "d"},
+                                               {core::TwoTonePair{3, 4}});
   EXPECT_NE(renamed.find("red_green->cyan_green"), std::string::npos);
   EXPECT_EQ(renamed.find("pink_blue"), std::string::npos);
-  EXPECT_EQ(FormatSvmTargets(e, {"pink_blue", "yellow_blue", "a", "b", "c", "d"}, {}).find("->"), std::string::npos);
+  EXPECT_EQ(FormatSvmTargets(e, {"pink_blue", "yellow_blue", "a", "b", "c", "d"}, {}).find("->"),
+            std::string::npos);
   EXPECT_NE(text.find("theta level 0"), std::string::npos);
 }
 
@@ -97,7 +100,8 @@ TEST(TrainColourSvm, WeighsUnbalancedClassesAndCapsRows) {
   const auto balanced = testing::Synthetic(900, 45);
   std::vector<int> counts(6);
   for (int t : balanced.type) ++counts[t];
-  ASSERT_LT(*std::max_element(counts.begin(), counts.end()), 1.5 * *std::min_element(counts.begin(), counts.end()));
+  ASSERT_LT(*std::max_element(counts.begin(), counts.end()),
+            1.5 * *std::min_element(counts.begin(), counts.end()));
   SvmTrainingOptions quick = Quick();
   quick.search_samples = 150;
   EXPECT_TRUE(TrainColourSvm(balanced, 6, quick).class_weights.empty());
@@ -105,14 +109,17 @@ TEST(TrainColourSvm, WeighsUnbalancedClassesAndCapsRows) {
 
 TEST(TrainColourSvm, BadDataIsAnInputError) {
   auto one = testing::Synthetic(60, 46, 0.3, std::vector<int>{3});
-  EXPECT_NE(ErrorOf([&] { TrainColourSvm(one, 6, Quick()); }).find("1 class(es)"), std::string::npos);
+  EXPECT_NE(ErrorOf([&] { TrainColourSvm(one, 6, Quick()); }).find("1 class(es)"),
+            std::string::npos);
   auto t = testing::Synthetic(60, 47);
   t.histogram.resize(10);
-  EXPECT_NE(ErrorOf([&] { TrainColourSvm(t, 6, Quick()); }).find("clusters/histogram: expected 60 x 32"),
-            std::string::npos);
+  EXPECT_NE(
+      ErrorOf([&] { TrainColourSvm(t, 6, Quick()); }).find("clusters/histogram: expected 60 x 32"),
+      std::string::npos);
   auto wrong = testing::Synthetic(60, 48);
   wrong.type[4] = 9;
-  EXPECT_NE(ErrorOf([&] { TrainColourSvm(wrong, 6, Quick()); }).find("clusters/type[4]"), std::string::npos);
+  EXPECT_NE(ErrorOf([&] { TrainColourSvm(wrong, 6, Quick()); }).find("clusters/type[4]"),
+            std::string::npos);
 }
 
 }  // namespace

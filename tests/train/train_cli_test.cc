@@ -3,6 +3,7 @@
 // same seed rewrites the same bytes, the targets are printed with and
 // without --test (out of fold, matching a direct computation), and every
 // bad input is one line on stderr with exit 1.
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -10,21 +11,19 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
-
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "datagen/dataset.h"
 #include "datagen/generator.h"
 #include "models/colour_svm.h"
 #include "models/position_regressor.h"
 #include "tests/models/synthetic.h"
+#include "tests/support/dataset_builder.h"
+#include "tests/support/run_actsee.h"
 #include "train/out_of_fold.h"
 #include "train/position_training.h"
 #include "train/svm_training.h"
-#include "tests/support/dataset_builder.h"
-#include "tests/support/run_actsee.h"
 
 namespace actsee {
 namespace {
@@ -59,13 +58,16 @@ class TrainCliTest : public ::testing::Test {
     datagen::Dataset train = testing::DatasetOf(testing::Synthetic(300, 61, 0.5), 61);
     train.catalog_json = datagen::CatalogJson(core::Catalog::Default());
     datagen::WriteDataset((dir_ / "train.h5").string(), train);
-    datagen::WriteDataset((dir_ / "test.h5").string(), testing::DatasetOf(testing::Synthetic(300, 62, 0.5), 62));
-    datagen::WriteDataset((dir_ / "one.h5").string(),
-                          testing::DatasetOf(testing::Synthetic(60, 63, 0.5, std::vector<int>{4}), 63));
+    datagen::WriteDataset((dir_ / "test.h5").string(),
+                          testing::DatasetOf(testing::Synthetic(300, 62, 0.5), 62));
+    datagen::WriteDataset(
+        (dir_ / "one.h5").string(),
+        testing::DatasetOf(testing::Synthetic(60, 63, 0.5, std::vector<int>{4}), 63));
     auto other = testing::Synthetic(60, 64, 0.5);
     other.spec.value_bins = 4;
-    other.histogram.assign(other.rows() * other.spec.histogram_size(),
-                           1.0f / static_cast<float>(other.spec.histogram_size()));  // L1-normalised
+    other.histogram.assign(
+        other.rows() * other.spec.histogram_size(),
+        1.0f / static_cast<float>(other.spec.histogram_size()));  // L1-normalised
     datagen::WriteDataset((dir_ / "other_spec.h5").string(), testing::DatasetOf(other, 64));
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
@@ -82,7 +84,8 @@ TEST_F(TrainCliTest, SvmWritesALoadableDirectoryAndTheSameSeedTheSameBytes) {
   ASSERT_EQ(run.code, 0) << run.err;
   EXPECT_EQ(run.err, "");  // not a terminal: no progress
   EXPECT_NE(run.out.find("3-fold CV accuracy"), std::string::npos) << run.out;
-  EXPECT_NE(run.out.find("target: accuracy >= 0.98 at occlusion level 0, theta level 0"), std::string::npos);
+  EXPECT_NE(run.out.find("target: accuracy >= 0.98 at occlusion level 0, theta level 0"),
+            std::string::npos);
   EXPECT_NE(run.out.find("pink_blue->yellow_blue"), std::string::npos);
   for (const char* f : {"manifest.json", "colour_svm.model", "svm_cv_grid.json", "svm_cv_grid.png",
                         "svm_training.json"}) {
@@ -90,13 +93,16 @@ TEST_F(TrainCliTest, SvmWritesALoadableDirectoryAndTheSameSeedTheSameBytes) {
   }
   const datagen::Dataset test = datagen::ReadDataset((dir_ / "test.h5").string());
   models::ModelProvenance p;
-  const models::ColourSvm svm = models::ColourSvm::Load((dir_ / "m1").string(), test.clusters.spec, &p);
+  const models::ColourSvm svm =
+      models::ColourSvm::Load((dir_ / "m1").string(), test.clusters.spec, &p);
   EXPECT_EQ(p.type_names[0], "pink_blue");
   EXPECT_EQ(p.training_data.rows, 300u);
-  EXPECT_EQ(p.training_data.content_hash, datagen::ReadDataset((dir_ / "train.h5").string()).content_hash);
+  EXPECT_EQ(p.training_data.content_hash,
+            datagen::ReadDataset((dir_ / "train.h5").string()).content_hash);
   int correct = 0;
   for (std::size_t r = 0; r < test.clusters.rows(); ++r) {
-    correct += svm.Predict(test.clusters.histogram.data() + r * svm.width()) == test.clusters.type[r];
+    correct +=
+        svm.Predict(test.clusters.histogram.data() + r * svm.width()) == test.clusters.type[r];
   }
   EXPECT_GE(correct, 285);
   const auto report = nlohmann::json::parse(ReadAll(dir_ / "m1" / "svm_training.json"));
@@ -104,7 +110,8 @@ TEST_F(TrainCliTest, SvmWritesALoadableDirectoryAndTheSameSeedTheSameBytes) {
   EXPECT_EQ(report["targets_source"], "held_out");
   const auto grid = nlohmann::json::parse(ReadAll(dir_ / "m1" / "svm_cv_grid.json"));
   EXPECT_EQ(grid["folds_grouped_by"], "scene_id");
-  EXPECT_NE(run.out.find("targets on the held-out test set " + (dir_ / "test.h5").string()), std::string::npos);
+  EXPECT_NE(run.out.find("targets on the held-out test set " + (dir_ / "test.h5").string()),
+            std::string::npos);
   EXPECT_NE(run.out.find("held-out accuracy"), std::string::npos);
   EXPECT_EQ(run.out.find("out of fold"), std::string::npos);
 
@@ -127,22 +134,24 @@ std::vector<std::size_t> Unmerged(const datagen::ClusterTable& t) {
 // models refitted per scene-grouped fold at the chosen parameters.
 TEST_F(TrainCliTest, WithoutTestTheTargetsComeFromOutOfFoldPredictions) {
   const std::string data = (dir_ / "generated.h5").string();
-  const CliRun gen = Actsee("datagen --config " + std::string(ACTSEE_SOURCE_DIR) +
-                                "/configs/datagen.yaml --scenes 40 --seed 5 --threads 2 --out " + data,
-                            dir_);
+  const CliRun gen =
+      Actsee("datagen --config " + std::string(ACTSEE_SOURCE_DIR) +
+                 "/configs/datagen.yaml --scenes 40 --seed 5 --threads 2 --out " + data,
+             dir_);
   ASSERT_EQ(gen.code, 0) << gen.err;
   const datagen::Dataset d = datagen::ReadDataset(data);
   const std::vector<std::size_t> rows = Unmerged(d.clusters);
   ASSERT_GT(rows.size(), 60u);
 
   const std::string models_dir = (dir_ / "oof").string();
-  const CliRun svm = Actsee("train svm --data " + data + " --out " + models_dir + " --folds 3 --grid coarse --seed 2",
-                            dir_);
+  const CliRun svm = Actsee(
+      "train svm --data " + data + " --out " + models_dir + " --folds 3 --grid coarse --seed 2",
+      dir_);
   ASSERT_EQ(svm.code, 0) << svm.err;
   EXPECT_EQ(svm.err, "");
-  for (const char* needle : {"targets out of fold (no --test given): 3 folds grouped by scene",
-                             "out-of-fold accuracy", "target: accuracy >= 0.98 at occlusion level 0, theta level 0",
-                             "pink_blue->yellow_blue"}) {
+  for (const char* needle :
+       {"targets out of fold (no --test given): 3 folds grouped by scene", "out-of-fold accuracy",
+        "target: accuracy >= 0.98 at occlusion level 0, theta level 0", "pink_blue->yellow_blue"}) {
     EXPECT_NE(svm.out.find(needle), std::string::npos) << needle << "\n" << svm.out;
   }
   const auto report = nlohmann::json::parse(ReadAll(fs::path(models_dir) / "svm_training.json"));
@@ -157,12 +166,14 @@ TEST_F(TrainCliTest, WithoutTestTheTargetsComeFromOutOfFoldPredictions) {
   o.folds = 3;
   o.seed = 2;
   const auto direct = train::PredictColourSvmOutOfFold(d.clusters, rows, 6, model.options(), o);
-  const train::SvmEvaluation e = train::EvaluateSvmPredictions(d.clusters, direct.rows, direct.predicted, 6);
+  const train::SvmEvaluation e =
+      train::EvaluateSvmPredictions(d.clusters, direct.rows, direct.predicted, 6);
   EXPECT_EQ(oof["rows"].get<int>(), static_cast<int>(rows.size()));
   EXPECT_EQ(oof["rows"].get<int>(), e.rows);
   EXPECT_DOUBLE_EQ(oof["accuracy"].get<double>(), e.accuracy());
   int level0_theta0 = 0;
-  for (std::size_t r : rows) level0_theta0 += d.clusters.occlusion_level[r] == 0 && d.clusters.theta_level[r] == 0;
+  for (std::size_t r : rows)
+    level0_theta0 += d.clusters.occlusion_level[r] == 0 && d.clusters.theta_level[r] == 0;
   EXPECT_EQ(oof["level0_theta0"]["rows"].get<int>(), level0_theta0);
   EXPECT_EQ(oof["level0_theta0"]["rows"].get<int>(), e.rows_level0_theta0);
   int level_rows = 0;
@@ -174,7 +185,8 @@ TEST_F(TrainCliTest, WithoutTestTheTargetsComeFromOutOfFoldPredictions) {
   }
   EXPECT_EQ(level_rows, e.rows);
 
-  const CliRun pos = Actsee("train position --data " + data + " --out " + models_dir + " --folds 3 --seed 2", dir_);
+  const CliRun pos = Actsee(
+      "train position --data " + data + " --out " + models_dir + " --folds 3 --seed 2", dir_);
   ASSERT_EQ(pos.code, 0) << pos.err;
   EXPECT_EQ(pos.err, "");
   for (const char* needle : {"targets out of fold (no --test given): 3 folds grouped by scene",
@@ -182,7 +194,8 @@ TEST_F(TrainCliTest, WithoutTestTheTargetsComeFromOutOfFoldPredictions) {
                              "below the centroid baseline at every level with >= 50 clusters"}) {
     EXPECT_NE(pos.out.find(needle), std::string::npos) << needle << "\n" << pos.out;
   }
-  const auto pos_report = nlohmann::json::parse(ReadAll(fs::path(models_dir) / "position_training.json"));
+  const auto pos_report =
+      nlohmann::json::parse(ReadAll(fs::path(models_dir) / "position_training.json"));
   EXPECT_EQ(pos_report["targets_source"], "out_of_fold");
   const models::PositionRegressor trees = models::PositionRegressor::Load(models_dir);
   const auto direct_pos = train::PredictPositionOutOfFold(d.clusters, rows, trees.options(), o);
@@ -200,11 +213,13 @@ TEST_F(TrainCliTest, WithoutTestTheTargetsComeFromOutOfFoldPredictions) {
 TEST_F(TrainCliTest, PositionJoinsTheSameManifest) {
   ASSERT_EQ(Actsee(Svm("m3"), dir_).code, 0);
   const CliRun run = Actsee("train position --data " + (dir_ / "train.h5").string() + " --out " +
-                             (dir_ / "m3").string() + " --test " + (dir_ / "test.h5").string(),
-                         dir_);
+                                (dir_ / "m3").string() + " --test " + (dir_ / "test.h5").string(),
+                            dir_);
   ASSERT_EQ(run.code, 0) << run.err;
-  EXPECT_NE(run.out.find("target: mean error <= 1.0 cm at occlusion levels 0-2"), std::string::npos) << run.out;
-  EXPECT_NE(run.out.find("below the centroid baseline at every level with >= 50 clusters: met"), std::string::npos)
+  EXPECT_NE(run.out.find("target: mean error <= 1.0 cm at occlusion levels 0-2"), std::string::npos)
+      << run.out;
+  EXPECT_NE(run.out.find("below the centroid baseline at every level with >= 50 clusters: met"),
+            std::string::npos)
       << run.out;
   const auto manifest = nlohmann::json::parse(ReadAll(dir_ / "m3" / "manifest.json"));
   EXPECT_TRUE(manifest.contains("colour_svm"));
@@ -217,9 +232,11 @@ TEST_F(TrainCliTest, PositionJoinsTheSameManifest) {
                                 (dir_ / "m4").string() + " --folds 30",
                             dir_);
   ASSERT_EQ(few.code, 0) << few.err;
-  EXPECT_NE(few.out.find("targets: not measured: out-of-fold targets need at least 30 scenes (one per fold), the "
-                         "training rows come from 20"),
-            std::string::npos)
+  EXPECT_NE(
+      few.out.find(
+          "targets: not measured: out-of-fold targets need at least 30 scenes (one per fold), the "
+          "training rows come from 20"),
+      std::string::npos)
       << few.out;
   EXPECT_EQ(few.out.find("target: mean error"), std::string::npos) << few.out;
   const auto report = nlohmann::json::parse(ReadAll(dir_ / "m4" / "position_training.json"));
@@ -234,14 +251,16 @@ TEST_F(TrainCliTest, BadInputIsOneLineAndExitOne) {
     EXPECT_NE(run.err.find(message), std::string::npos) << run.err;
     EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
   };
-  expect_error("train svm --data " + (dir_ / "missing.h5").string() + " --out " + (dir_ / "x").string(),
-               "missing.h5");
-  expect_error("train svm --data " + (dir_ / "one.h5").string() + " --out " + (dir_ / "x").string() +
-                   " --folds 3 --grid coarse",
+  expect_error(
+      "train svm --data " + (dir_ / "missing.h5").string() + " --out " + (dir_ / "x").string(),
+      "missing.h5");
+  expect_error("train svm --data " + (dir_ / "one.h5").string() + " --out " +
+                   (dir_ / "x").string() + " --folds 3 --grid coarse",
                "1 class(es)");
   expect_error(Svm("x", "--test " + (dir_ / "other_spec.h5").string()),
                "feature spec differs from the training data");
-  expect_error(Svm("x", "--test " + (dir_ / "other_spec.h5").string()), "feature_spec.value_bins: model has 2, data has 4");
+  expect_error(Svm("x", "--test " + (dir_ / "other_spec.h5").string()),
+               "feature_spec.value_bins: model has 2, data has 4");
   EXPECT_FALSE(fs::exists(dir_ / "x" / "manifest.json"));  // nothing half-written
   expect_error(Svm("x", "--grid medium"), "--grid", 2);
   fs::create_directories(dir_ / "y");
@@ -249,8 +268,9 @@ TEST_F(TrainCliTest, BadInputIsOneLineAndExitOne) {
   expect_error(Svm("y"), "manifest.json: not valid JSON");
   EXPECT_FALSE(fs::exists(dir_ / "y" / "colour_svm.model"));
   std::ofstream(dir_ / "garbage.h5") << "not hdf5";
-  expect_error("train position --data " + (dir_ / "garbage.h5").string() + " --out " + (dir_ / "x").string(),
-               "garbage.h5");
+  expect_error(
+      "train position --data " + (dir_ / "garbage.h5").string() + " --out " + (dir_ / "x").string(),
+      "garbage.h5");
 }
 
 }  // namespace

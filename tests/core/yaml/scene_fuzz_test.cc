@@ -2,12 +2,12 @@
 // mutation of the shipped scene files must load or be refused with an
 // InputError, never another exception or a crash. GCC-built, so it runs
 // where libFuzzer does not (bench/tables/ has the clang table-reader one).
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <random>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "core/error.h"
 #include "core/yaml/world_files.h"
@@ -34,22 +34,32 @@ std::vector<std::string> Seeds() {
 // repeated, or a number swapped for an extreme one.
 std::string Mutate(std::string s, std::mt19937_64& rng) {
   static const std::string kAlphabet = "{}[],:-#&*!|>'\"%@` \n\t0123456789.e~?";
-  static const char* kNumbers[] = {"99999999999999999999", "-1", "1e308", "nan", ".inf", "-0", "0x7fffffff",
-                                   "2147483648", "-2147483649", "1.5", "~", "null", "''", "[]", "{}"};
+  static const char* kNumbers[] = {
+      "99999999999999999999", "-1",  "1e308", "nan",  ".inf", "-0", "0x7fffffff", "2147483648",
+      "-2147483649",          "1.5", "~",     "null", "''",   "[]", "{}"};
   auto at = [&](std::size_t n) { return n == 0 ? 0 : static_cast<std::size_t>(rng() % n); };
   const int edits = 1 + static_cast<int>(rng() % 4);
   for (int k = 0; k < edits && !s.empty(); ++k) {
     const std::size_t i = at(s.size());
     switch (rng() % 5) {
-      case 0: s[i] = kAlphabet[at(kAlphabet.size())]; break;
-      case 1: s.erase(i, 1 + at(16)); break;
-      case 2: s.insert(i, s.substr(at(s.size()), 1 + at(40))); break;
-      case 3: s.insert(i, 1, kAlphabet[at(kAlphabet.size())]); break;
+      case 0:
+        s[i] = kAlphabet[at(kAlphabet.size())];
+        break;
+      case 1:
+        s.erase(i, 1 + at(16));
+        break;
+      case 2:
+        s.insert(i, s.substr(at(s.size()), 1 + at(40)));
+        break;
+      case 3:
+        s.insert(i, 1, kAlphabet[at(kAlphabet.size())]);
+        break;
       default: {
         const std::size_t d = s.find_first_of("0123456789", i);
         if (d == std::string::npos) break;
         const std::size_t e = s.find_first_not_of("0123456789", d);
-        s.replace(d, (e == std::string::npos ? s.size() : e) - d, kNumbers[at(std::size(kNumbers))]);
+        s.replace(d, (e == std::string::npos ? s.size() : e) - d,
+                  kNumbers[at(std::size(kNumbers))]);
       }
     }
   }

@@ -2,12 +2,12 @@
 // every validation error names the file, the line and the field.
 #include "core/yaml/world_files.h"
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
 #include <cctype>
 #include <filesystem>
 #include <functional>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
 
 #include "core/error.h"
 #include "tests/support/temp_dir.h"
@@ -114,7 +114,8 @@ INSTANTIATE_TEST_SUITE_P(
         CatalogCase{"missing key", "    height_cm: 12\n", "", "types[0]: missing key 'height_cm'"},
         CatalogCase{"non-positive size", "width_cm: 6", "width_cm: -6",
                     ":5: types[0].width_cm: must be > 0, got -6"},
-        CatalogCase{"zero size", "height_cm: 12", "height_cm: 0", "types[0].height_cm: must be > 0"},
+        CatalogCase{"zero size", "height_cm: 12", "height_cm: 0",
+                    "types[0].height_cm: must be > 0"},
         CatalogCase{"not a number", "length_cm: 4", "length_cm: four",
                     "types[0].length_cm: expected a finite number, got 'four'"},
         CatalogCase{"duplicate name", "",
@@ -195,20 +196,26 @@ TEST(LoadScene, RoundTripsThroughSceneToYaml) {
 }
 
 TEST(LoadScene, UnknownType) {
-  EXPECT_THAT(SceneError("target: pink_blue\nobjects:\n  - {type: red_ball, x: 3, y: 8, theta: 0}\n"),
-              HasSubstr(":3: objects[0].type: unknown type 'red_ball'"));
-  EXPECT_THAT(SceneError("target: red_ball\nobjects: []\n"), HasSubstr("target: unknown type 'red_ball'"));
+  EXPECT_THAT(
+      SceneError("target: pink_blue\nobjects:\n  - {type: red_ball, x: 3, y: 8, theta: 0}\n"),
+      HasSubstr(":3: objects[0].type: unknown type 'red_ball'"));
+  EXPECT_THAT(SceneError("target: red_ball\nobjects: []\n"),
+              HasSubstr("target: unknown type 'red_ball'"));
 }
 
 TEST(LoadScene, CellOutOfRange) {
-  EXPECT_THAT(SceneError("target: pink_blue\nobjects:\n  - {type: pink_blue, x: 12, y: 8, theta: 0}\n"),
-              HasSubstr("objects[0].x: 12 out of range 0..11"));
-  EXPECT_THAT(SceneError("target: pink_blue\nobjects:\n  - {type: pink_blue, x: 3, y: -1, theta: 0}\n"),
-              HasSubstr("objects[0].y: -1 out of range 0..16"));
-  EXPECT_THAT(SceneError("target: pink_blue\nobjects:\n  - {type: pink_blue, x: 3, y: 8, theta: 10}\n"),
-              HasSubstr("objects[0].theta: 10 out of range 0..9"));
-  EXPECT_THAT(SceneError("target: pink_blue\nobjects:\n  - {type: pink_blue, x: 3.5, y: 8, theta: 0}\n"),
-              HasSubstr("objects[0].x: expected an integer, got '3.5'"));
+  EXPECT_THAT(
+      SceneError("target: pink_blue\nobjects:\n  - {type: pink_blue, x: 12, y: 8, theta: 0}\n"),
+      HasSubstr("objects[0].x: 12 out of range 0..11"));
+  EXPECT_THAT(
+      SceneError("target: pink_blue\nobjects:\n  - {type: pink_blue, x: 3, y: -1, theta: 0}\n"),
+      HasSubstr("objects[0].y: -1 out of range 0..16"));
+  EXPECT_THAT(
+      SceneError("target: pink_blue\nobjects:\n  - {type: pink_blue, x: 3, y: 8, theta: 10}\n"),
+      HasSubstr("objects[0].theta: 10 out of range 0..9"));
+  EXPECT_THAT(
+      SceneError("target: pink_blue\nobjects:\n  - {type: pink_blue, x: 3.5, y: 8, theta: 0}\n"),
+      HasSubstr("objects[0].x: expected an integer, got '3.5'"));
 }
 
 TEST(LoadScene, FootprintOutsideTheShelf) {
@@ -235,12 +242,15 @@ TEST(LoadScene, MoreThanEightObjects) {
 }
 
 TEST(LoadScene, UnknownAndMissingKeys) {
-  EXPECT_THAT(SceneError("target: pink_blue\nobjects:\n  - {type: pink_blue, x: 3, y: 8, theta: 0, z: 1}\n"),
-              HasSubstr("objects[0].z: unknown key"));
+  EXPECT_THAT(
+      SceneError(
+          "target: pink_blue\nobjects:\n  - {type: pink_blue, x: 3, y: 8, theta: 0, z: 1}\n"),
+      HasSubstr("objects[0].z: unknown key"));
   EXPECT_THAT(SceneError("target: pink_blue\nobjects:\n  - {type: pink_blue, x: 3, theta: 0}\n"),
               HasSubstr("objects[0]: missing key 'y'"));
   EXPECT_THAT(SceneError("objects: []\n"), HasSubstr("(top level): missing key 'target'"));
-  EXPECT_THAT(SceneError("target: pink_blue\nobjects: {a: 1}\n"), HasSubstr("objects: expected a list"));
+  EXPECT_THAT(SceneError("target: pink_blue\nobjects: {a: 1}\n"),
+              HasSubstr("objects: expected a list"));
 }
 
 TEST(LoadScene, EveryShippedScenarioLoads) {

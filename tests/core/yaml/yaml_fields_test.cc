@@ -49,8 +49,9 @@ TEST(YamlFields, BooleansAreYamlBooleansOnly) {
   EXPECT_FALSE(BoolOf("FALSE"));
   EXPECT_EQ(ErrorOf([] { BoolOf("'yes'"); }),
             "b.yaml:1: v: expected true or false (a YAML boolean, unquoted), got the string 'yes'");
-  EXPECT_EQ(ErrorOf([] { BoolOf("\"true\""); }),
-            "b.yaml:1: v: expected true or false (a YAML boolean, unquoted), got the string 'true'");
+  EXPECT_EQ(
+      ErrorOf([] { BoolOf("\"true\""); }),
+      "b.yaml:1: v: expected true or false (a YAML boolean, unquoted), got the string 'true'");
   EXPECT_EQ(ErrorOf([] { BoolOf("yes"); }),
             "b.yaml:1: v: expected true or false (a YAML boolean, unquoted), got yes");
   EXPECT_NE(ErrorOf([] { BoolOf("on"); }), "(no InputError)");
