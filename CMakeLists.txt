@@ -1,5 +1,5 @@
 # actsee: learn the perception model of a shelf-searching robot, and plan with it.
-# One library target per folder (DESIGN.md section 2); heavy dependencies stay
+# One library target per folder (docs/design.md section 2); heavy dependencies stay
 # PRIVATE to the folder that needs them.
 cmake_minimum_required(VERSION 3.22)
 project(actsee VERSION 0.2.0 LANGUAGES C CXX)

@@ -1,4 +1,4 @@
-// Checks every subcommand shares (issue 17): one parser for --seed (unsigned
+// Checks every subcommand shares: one parser for --seed (unsigned
 // 64-bit, out-of-range refused as a usage error), and the refusal of an
 // output that is, lies inside or contains one of the command's inputs.
 #pragma once

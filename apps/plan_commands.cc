@@ -59,7 +59,7 @@ nlohmann::ordered_json ReadingJson(int reading, const planner::ObservationTable&
   return nullptr;
 }
 
-// What a look was and did, per object (issue 13 item 5): the reading, the
+// What a look was and did, per object: the reading, the
 // view key and observation cell, whether the belief fused it, the
 // classifier's probabilities (perception) and the posterior after it.
 nlohmann::ordered_json LookJson(const planner::LookRecord& look, const core::Catalog& catalog,

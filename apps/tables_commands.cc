@@ -1,6 +1,6 @@
 // `actsee tables fit|show|compare|synthetic`: fit a table from a calibration
 // dataset and the colour SVM, inspect a table file (text, JSON, PNG), compare
-// two tables, and write the demo table (issue 5).
+// two tables, and write the demo table.
 #include <fmt/format.h>
 #include <unistd.h>
 

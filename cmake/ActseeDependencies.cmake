@@ -10,7 +10,7 @@ find_package(fmt REQUIRED)
 # OpenCV: only the modules actsee uses.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs ml)
 
-# PCL: components only; ${PCL_LIBRARIES} would drag in VTK (DESIGN.md section 11).
+# PCL: components only; ${PCL_LIBRARIES} would drag in VTK (docs/design.md section 11).
 find_package(PCL REQUIRED COMPONENTS common search kdtree filters sample_consensus segmentation)
 
 # Ceres 2.1 (glog is silenced where it is used).

@@ -1,4 +1,4 @@
-# The installed CMake package (issue 15, docs/embedding.md): each component
+# The installed CMake package (docs/embedding.md): each component
 # installs its targets, its headers under include/actsee/, its export file
 # and its own component file (actsee-<component>.cmake), which finds the
 # component's third-party dependencies (find_dependency) before loading its

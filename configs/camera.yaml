@@ -1,4 +1,4 @@
-# Kinect v1 model in front of the shelf (DESIGN.md section 3).
+# Kinect v1 model in front of the shelf (docs/design.md section 3).
 # Pose in the shelf frame; yaw 180 looks along -x, pitch tilts it down.
 camera:
   width_px: 640

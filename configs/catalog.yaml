@@ -1,4 +1,4 @@
-# The six object types of DESIGN.md section 3, told apart by colour alone.
+# The six object types of docs/design.md section 3, told apart by colour alone.
 # Box sizes: length_cm along the object's local x, width_cm along local y.
 # Two-tone objects split at local y = 0: negative_y is the y < 0 half.
 # core::Catalog::Default() holds the same values (a test checks they agree).

@@ -1,4 +1,4 @@
-# Datagen defaults (DESIGN.md section 4, docs/datagen.md): how scenes are
+# Datagen defaults (docs/design.md section 4, docs/datagen.md): how scenes are
 # sampled, lit, sensed by the Kinect model, segmented and described.
 # The world itself (catalog, shelf, camera) lives in its own files.
 datagen:

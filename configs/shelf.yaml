@@ -1,4 +1,4 @@
-# The shelf interior and its placement grid (DESIGN.md section 3).
+# The shelf interior and its placement grid (docs/design.md section 3).
 # x = 0 is the back wall, x = depth_cm the open front; y = 0 the left wall.
 shelf:
   depth_cm: 24      # L along x

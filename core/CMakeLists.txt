@@ -1,5 +1,5 @@
 # actsee::core: the world model every stage shares. std + Eigen only, so the
-# planner can be embedded in a robot's process (DESIGN.md section 2).
+# planner can be embedded in a robot's process (docs/design.md section 2).
 actsee_add_library(core SOURCES
   atomic_file.cc
   camera.cc

@@ -1,5 +1,5 @@
 // Outputs are written to a temporary name beside the destination and renamed
-// when complete (DESIGN.md section 9): an interrupted run never leaves a file
+// when complete (docs/design.md section 9): an interrupted run never leaves a file
 // that looks finished.
 #pragma once
 

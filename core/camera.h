@@ -1,4 +1,4 @@
-// The fixed RGB-D camera (Kinect v1 model, DESIGN.md section 3): pinhole
+// The fixed RGB-D camera (Kinect v1 model, docs/design.md section 3): pinhole
 // intrinsics and the pose in the shelf frame. The camera frame is the usual
 // optical one: x right, y down, z along the viewing direction.
 #pragma once

@@ -1,4 +1,4 @@
-// The object catalog (DESIGN.md section 3): the six types the robot tells
+// The object catalog (docs/design.md section 3): the six types the robot tells
 // apart by colour alone, with the geometry the occlusion model and the
 // renderer need. Sizes in centimetres in the object's local frame.
 #pragma once
@@ -77,7 +77,7 @@ class Catalog {
   // @throws InputError when the types are inconsistent (see Validate).
   explicit Catalog(std::vector<ObjectType> types);
 
-  // The six types of DESIGN.md section 3, identical to configs/catalog.yaml
+  // The six types of docs/design.md section 3, identical to configs/catalog.yaml
   // (a test holds the two together). Lets the planner run without YAML.
   static Catalog Default();
 

@@ -1,5 +1,5 @@
 // Collision between footprints with a separation margin, and the
-// inside-the-shelf test (DESIGN.md section 3). Exact: the Euclidean distance
+// inside-the-shelf test (docs/design.md section 3). Exact: the Euclidean distance
 // between the two convex shapes (separating axes for overlap of rectangles,
 // point-to-segment distances otherwise, disc tests for cylinders).
 #pragma once

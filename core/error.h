@@ -1,4 +1,4 @@
-// The three tiers of errors (STYLE.md): ACTSEE_ASSERT for debug-only checks,
+// The three tiers of errors (docs/style.md): ACTSEE_ASSERT for debug-only checks,
 // ACTSEE_DEMAND for always-on invariants whose failure is a bug, and
 // InputError for bad input from a user (a file, a flag, a config).
 #pragma once

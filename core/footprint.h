@@ -1,4 +1,4 @@
-// Poses on the shelf grid and the footprints they give (DESIGN.md section 3):
+// Poses on the shelf grid and the footprints they give (docs/design.md section 3):
 // an object's L x W rectangle (a disc for cylinders) rotated by theta about
 // its centre, in shelf coordinates (cm).
 #pragma once

@@ -1,4 +1,4 @@
-// An output must never destroy an input (issue 17): every command compares
+// An output must never destroy an input: every command compares
 // each path it writes with each path it reads, by filesystem identity (links
 // and "a/../b" seen through), before it writes anything.
 #pragma once

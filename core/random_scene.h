@@ -1,11 +1,11 @@
-// Seeded random scenes (DESIGN.md section 7, "a seeded random-scene
+// Seeded random scenes (docs/design.md section 7, "a seeded random-scene
 // generator"): `actsee scene random` and the "random scenes" column of
 // Table I (evaluate/table_one.h) draw them here, in core/ because they need
 // the world model only (the catalog, the shelf grid and core/'s collision
 // test). Object count uniform in [min_objects, max_objects], types uniform
 // with replacement (so the target is sometimes absent), poses uniform over
 // the grid and the orientation levels, rejected until the scene keeps the
-// initial-scene margin of 3 cm (DESIGN.md section 3).
+// initial-scene margin of 3 cm (docs/design.md section 3).
 #pragma once
 
 #include <cstdint>

@@ -1,4 +1,4 @@
-// The reward constants of the paper's POMDP (section III-B4, DESIGN.md
+// The reward constants of the paper's POMDP (section III-B4, docs/design.md
 // section 7) in one place, and the U-shaped move cost of MOVE_INSIDE.
 #pragma once
 

@@ -12,7 +12,7 @@
 
 namespace actsee::core {
 
-// Separation margins (DESIGN.md section 3): the planner's default, and the
+// Separation margins (docs/design.md section 3): the planner's default, and the
 // one the paper assumes for initial scenes so that segmentation is correct.
 inline constexpr double kPlannerMarginCm = 2.0;
 inline constexpr double kInitialSceneMarginCm = 3.0;

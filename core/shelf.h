@@ -1,4 +1,4 @@
-// The shelf interior and its placement grid (DESIGN.md section 3): the frame
+// The shelf interior and its placement grid (docs/design.md section 3): the frame
 // every other stage uses. x = 0 is the back wall, x = depth the open front,
 // y = 0 the left wall, z up from the shelf floor; lengths in centimetres.
 #pragma once

@@ -11,7 +11,7 @@
 namespace actsee::table_format {
 
 inline constexpr char kMagic[8] = {'A', 'C', 'T', 'S', 'P', 'T', 'A', 'B'};
-// Version 2 (issue 13): observation cells per type and a "not seen" entry
+// Version 2: observation cells per type and a "not seen" entry
 // per row. Readers also read version 1 (FORMAT.md, "Version 1").
 inline constexpr std::uint16_t kMajorVersion = 2;
 inline constexpr std::uint16_t kMinorVersion = 0;

@@ -1,7 +1,7 @@
 # actsee::datagen: scene sampler, renderer, sensor model, segmentation (PCL),
 # features (OpenCV) and the HDF5 dataset writer/reader. Every heavy
 # dependency is PRIVATE: datagen's headers show std, Eigen and core only.
-# PCL: only the components used (never ${PCL_LIBRARIES}, DESIGN.md 11).
+# PCL: only the components used (never ${PCL_LIBRARIES}, docs/design.md section 11).
 actsee_add_library(datagen SOURCES
   config.cc
   coverage.cc

@@ -1,4 +1,4 @@
-// Coverage of the observation table's cells by a dataset (DESIGN.md section
+// Coverage of the observation table's cells by a dataset (docs/design.md section
 // 4): sample counts per (type, theta level, observation cell), with the
 // missed objects of each cell beside them, and the cells the geometry makes
 // impossible, with the reason. A type's cells follow its core::CellScheme

@@ -1,4 +1,4 @@
-// The labelled cluster dataset every learning stage reads (DESIGN.md
+// The labelled cluster dataset every learning stage reads (docs/design.md
 // section 4, docs/dataset.md): one row per segmented cluster, with its
 // features and labels, as written to HDF5 by datagen and read back here.
 // No HDF5 type appears in this header.

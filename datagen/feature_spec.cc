@@ -1,6 +1,6 @@
 // The feature spec's ranges and its widths in 64-bit arithmetic: every
 // reader of a spec (dataset file, datagen config, model manifest) checks it
-// here before a width is computed or a column allocated (issue 17).
+// here before a width is computed or a column allocated.
 #include <string>
 
 #include "datagen/dataset.h"

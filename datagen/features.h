@@ -1,4 +1,4 @@
-// Features of one cluster (DESIGN.md section 4): the HSV colour histogram
+// Features of one cluster (docs/design.md section 4): the HSV colour histogram
 // (OpenCV calcHist under the cluster's mask, L1-normalised), the occupancy
 // grid of its points (the paper's octomap feature) and a geometric summary.
 #pragma once

@@ -1,4 +1,4 @@
-// The whole datagen chain (DESIGN.md section 4): sample a scene, render it,
+// The whole datagen chain (docs/design.md section 4): sample a scene, render it,
 // apply the sensor model, segment, match clusters to objects, compute the
 // features and labels, and collect the rows of many scenes (threads, shards)
 // into a dataset. A scene's rows depend only on (seed, scene id).

@@ -1,4 +1,4 @@
-// Exact RGB-D rendering of a scene (DESIGN.md section 4): per-pixel ray
+// Exact RGB-D rendering of a scene (docs/design.md section 4): per-pixel ray
 // casting of the shelf (floor, walls, ceiling, front panel) and of every
 // object (boxes and cylinders with their colour parts), Lambertian shading
 // under a per-scene light, and the BOP visibility counts of each object.

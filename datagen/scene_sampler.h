@@ -1,4 +1,4 @@
-// Random scenes for the dataset (DESIGN.md section 4): 1-8 objects of types
+// Random scenes for the dataset (docs/design.md section 4): 1-8 objects of types
 // drawn with replacement, on grid poses that keep the 3 cm margin. Stratified
 // so that occlusion is common: a share of placements aim at a table cell,
 // an object (the focus) of a drawn type and orientation and one or two

@@ -1,6 +1,6 @@
 // The only file of datagen that includes PCL (with features' OpenCV kept
 // apart). PCL 1.13's EuclideanClusterComparator::setExcludeLabels is
-// inverted (DESIGN.md section 11): the set it gets holds the labels to KEEP.
+// inverted (docs/design.md section 11): the set it gets holds the labels to KEEP.
 #include "datagen/segmentation.h"
 
 #include <pcl/ModelCoefficients.h>

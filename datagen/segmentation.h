@@ -1,4 +1,4 @@
-// Segmentation as the robot does it (DESIGN.md section 4): the depth image
+// Segmentation as the robot does it (docs/design.md section 4): the depth image
 // becomes an organised point cloud in the shelf frame (PCL), the shelf is
 // removed (crop to the interior, RANSAC plane for the floor), and the rest
 // is split into Euclidean clusters (OrganizedConnectedComponentSegmentation

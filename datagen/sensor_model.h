@@ -1,4 +1,4 @@
-// The Kinect v1 sensor model (DESIGN.md section 4): axial depth noise that
+// The Kinect v1 sensor model (docs/design.md section 4): axial depth noise that
 // grows with depth, disparity quantisation, readings lost at depth edges and
 // out of range; colour noise and per-scene white balance and exposure.
 #pragma once

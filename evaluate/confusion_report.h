@@ -1,4 +1,4 @@
-// The report of "evaluate classifier confusion by occlusion" (issue 7.1):
+// The report of "evaluate classifier confusion by occlusion":
 // for each model occlusion level of eq. 2, and separately for each tenth of
 // the rendered visible fraction, the confusion matrix of true type against
 // the classifier's most likely type, with accuracy and macro-F1 and their

@@ -1,4 +1,4 @@
-// The three evaluation reports made from files (DESIGN.md section 8,
+// The three evaluation reports made from files (docs/design.md section 8,
 // `actsee evaluate confusion|position|tables`): read the test dataset and
 // the model directory, check they belong together, run the models over the
 // test clusters and write the report directory whole. Merged clusters (one

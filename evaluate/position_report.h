@@ -1,6 +1,6 @@
-// The report of the position regressor (issue 7.2): MAE and RMSE of the
+// The report of the position regressor: MAE and RMSE of the
 // estimated object centre (cm, in the shelf's x-y plane) by model occlusion
-// level, against the baseline of the cluster's centroid (DESIGN.md section
+// level, against the baseline of the cluster's centroid (docs/design.md section
 // 5), and the share of estimates that fall in the object's grid cell.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Calibration of the planner's posterior in the loop (issue 13 item 4): a
+// Calibration of the planner's posterior in the loop: a
 // posterior the planner trusts must be right as often as it says. From the
 // per-step records of the episode loop: binned P(target) at decision time
 // against how often that object was the target (a reliability table and

@@ -1,5 +1,5 @@
 // A report is a directory of files (JSON, CSV, PNG) that appears whole or
-// not at all (DESIGN.md section 9): every file is written into a temporary
+// not at all (docs/design.md section 9): every file is written into a temporary
 // sibling directory, which is then renamed onto the destination.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Statistics for the evaluation reports (DESIGN.md section 8): confusion
+// Statistics for the evaluation reports (docs/design.md section 8): confusion
 // matrices, accuracy with a Wilson interval, macro-F1 with a seeded cluster
 // bootstrap interval, and for Table I the mean with its Student-t interval
 // and the paired difference of two planners over the same seeds. Plain

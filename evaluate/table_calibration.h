@@ -1,5 +1,5 @@
 // How well an observation table p(t' | t, theta, cell) predicts held-out
-// data (issue 7.3, DESIGN.md section 6): mean log-likelihood of the test
+// data (docs/design.md section 6): mean log-likelihood of the test
 // clusters' observations under the table against the raw counts with
 // add-one smoothing, a reliability diagram, and the cells where table and
 // data disagree most, weighted by their sample counts.

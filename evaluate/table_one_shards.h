@@ -1,4 +1,4 @@
-// Table I in shards for a batch engine (issue 14; docs/scaling.md):
+// Table I in shards for a batch engine (docs/scaling.md):
 // `actsee benchmark ... --shard I/N` runs a deterministic slice of the
 // bounds and (planner, scenario, run) cells (evaluate/table_one.h) and
 // writes them to shard.json; `actsee benchmark merge` joins N shards into

@@ -1,6 +1,6 @@
 # actsee::models: ColourSvm (libsvm) and PositionRegressor (OpenCV ml), with
 # the model directory they are saved in. libsvm and OpenCV stay PRIVATE: no
-# type of theirs appears in a models/ header (DESIGN.md section 2).
+# type of theirs appears in a models/ header (docs/design.md section 2).
 actsee_add_library(models SOURCES
   colour_svm.cc
   colour_svm_io.cc

@@ -1,4 +1,4 @@
-// The colour-histogram classifier of the perception model (DESIGN.md section
+// The colour-histogram classifier of the perception model (docs/design.md section
 // 5): a libsvm C-SVC with probability estimates, on min-max scaled features.
 // Its PredictProba is the distribution the planner's observed type t' is
 // drawn from (the paper, section III-B), and the soft count the tables stage

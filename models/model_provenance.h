@@ -1,4 +1,4 @@
-// What a saved model records about where it came from (DESIGN.md section 5):
+// What a saved model records about where it came from (docs/design.md section 5):
 // the feature spec it expects, the catalog's type names, the training
 // dataset's identity and the figures its training reported. Stored in the
 // model directory's manifest.json beside each model.

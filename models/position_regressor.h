@@ -1,4 +1,4 @@
-// The position half of the perception model (DESIGN.md section 5): from a
+// The position half of the perception model (docs/design.md section 5): from a
 // cluster's occupancy grid and geometric summary to the object's true centre
 // (x, y) in the shelf frame, in cm. Two OpenCV regression trees, one per
 // coordinate, each predicting the offset of the true centre from the

@@ -1,4 +1,4 @@
-# actsee::perception: perception in the loop (issue 8) on top of datagen
+# actsee::perception: perception in the loop on top of datagen
 # (render, noise, segment, features), models (SVM, regressor) and planner
 # (model, belief, Hungarian). Kept out of planner/, which stays std + core.
 actsee_add_library(perception SOURCES

@@ -143,7 +143,7 @@ Perception PerceptionObserver::Observe(const planner::SearchState& world, std::m
 
   Perception out;
   // kNotSeen for an object on the shelf until a cluster shows it, kNoReading
-  // for one off the shelf (issue 13).
+  // for one off the shelf.
   out.observed_table_types.assign(world.num_objects, planner::kNoReading);
   for (int o = 0; o < world.num_objects; ++o) {
     if (world.objects[o].present) out.observed_table_types[o] = planner::kNotSeen;

@@ -1,4 +1,4 @@
-// Perception in the loop (DESIGN.md section 7, "Episodes"; issue 8): the
+// Perception in the loop (docs/design.md section 7, "Episodes"): the
 // observation of a step made by the real perception pipeline instead of the
 // table. The true scene is rendered with sensor noise (datagen), segmented
 // into clusters, each cluster classified by the colour SVM with its observed

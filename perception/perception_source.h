@@ -1,5 +1,5 @@
 // Perception in the loop as an observation source of the one episode loop
-// (planner/episode.h; issue 14): each look is made by the PerceptionObserver
+// (planner/episode.h): each look is made by the PerceptionObserver
 // from the true scene (render, segment, classify, regress, associate)
 // instead of being sampled from the table. The planner's own model, and so
 // its belief update, is unchanged. The source counts segmentation failures

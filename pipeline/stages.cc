@@ -183,7 +183,7 @@ Stage TablesStage(const Context& c) {
     table.provenance()["model.path"] = "models";
     tables::WriteTableFile(Join(sc.out_dir, "table.ptab"), table);
     tables::WriteTablePicture(Join(sc.out_dir, "table.png"), table);
-    // Does the calibration set fill the cells the table fits? (issue 14)
+    // Does the calibration set fill the cells the table fits?
     const datagen::CoverageReport coverage =
         datagen::Coverage(d, c.world.catalog, c.world.shelf, c.world.camera);
     WriteFileAtomically(Join(sc.out_dir, "coverage.txt"),

@@ -1,4 +1,4 @@
-// `actsee pipeline`: the whole loop of DESIGN.md section 1 as stages of the
+// `actsee pipeline`: the whole loop of docs/design.md section 1 as stages of the
 // stage runner: datagen (train, calibration and test sets from different
 // seeds) -> train (SVM and position regressor) -> tables fit -> evaluate
 // (confusion, position, tables) -> benchmark (table-sampled, and perception

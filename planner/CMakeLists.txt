@@ -1,5 +1,5 @@
 # actsee::planner: the embedded planner. C++17, the standard library and
-# actsee::core only, so a robot's process can embed it (DESIGN.md section 2).
+# actsee::core only, so a robot's process can embed it (docs/design.md section 2).
 add_library(actsee_planner
   belief.cc
   clairvoyant.cc

@@ -1,4 +1,4 @@
-// The planner's belief (DESIGN.md section 7): per tracked object, an exact
+// The planner's belief (docs/design.md section 7): per tracked object, an exact
 // posterior over its type. The observation model factorises over objects
 // (paper eq. 3) and transitions are deterministic, so the posteriors stay
 // independent and exact; DESPOT samples its K scenarios from them. One look

@@ -1,4 +1,4 @@
-// The clairvoyant bound (issue 6, item 7): the optimal discounted value of
+// The clairvoyant bound: the optimal discounted value of
 // a scene when the true types are known. With the types known the
 // observations carry nothing, so the problem is a deterministic one: the
 // best, over every sequence of moves, of the discounted move rewards plus

@@ -1,5 +1,5 @@
-// One simulated run of a planner on a scene (DESIGN.md section 7,
-// "Episodes"), the one episode loop of the toolkit (issue 14): the world's
+// One simulated run of a planner on a scene (docs/design.md section 7,
+// "Episodes"), the one episode loop of the toolkit: the world's
 // true types are hidden from the planner; each step the policy acts, the
 // action is applied to the hidden world, an ObservationSource (table-sampled
 // or perception in the loop) looks at the result and the belief fuses it.
@@ -25,7 +25,7 @@ struct EpisodeOptions {
   bool record_trace = false;
 };
 
-// What one look did, for traces (issue 13 item 5): per tracked object.
+// What one look did, for traces: per tracked object.
 struct LookRecord {
   std::vector<int> readings;       // as the source gave them (a table type, kNotSeen, kNoReading)
   std::vector<ViewKey> view_keys;  // ObjectSearchModel::ViewKeyOf (0: off the shelf)

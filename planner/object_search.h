@@ -1,4 +1,4 @@
-// The object-search POMDP of the paper (section III-B, DESIGN.md section 7)
+// The object-search POMDP of the paper (section III-B, docs/design.md section 7)
 // on the DESPOT model interface: the state (the objects on the shelf with
 // their grid poses and types), the four action kinds with the paper's
 // rewards, the observation of a type per object drawn from the learned
@@ -35,7 +35,7 @@ struct TrackedObject {
   bool present = true;   // false once moved outside
 };
 
-// One look per view (issue 13, docs/planner.md "One look per view"). An
+// One look per view (docs/planner.md "One look per view"). An
 // object's view is what the planner's geometry says the camera sees of it:
 // its own pose and which part of it the objects in front hide.
 // At an unchanged view the camera sees the same thing up to sensor noise,

@@ -47,7 +47,7 @@ class ObservationSource {
 // Observations sampled from the model's table: one cluster per object on
 // the shelf, its type drawn at the object's occlusion level, the clusters
 // in a shuffled order associated back to the tracked objects by the
-// Hungarian algorithm on distance (DESIGN.md section 7, "Episodes").
+// Hungarian algorithm on distance (docs/design.md section 7, "Episodes").
 class TableObservationSource : public ObservationSource {
  public:
   StepObservation Observe(const ObjectSearchModel& model, const SearchState& world, int look,

@@ -1,4 +1,4 @@
-// The planners by name (issue 14): the one place a planner is made from its
+// The planners by name: the one place a planner is made from its
 // name, used by `actsee plan`, `actsee benchmark`, evaluate's Table I and
 // the pipeline, so a new baseline added here is available everywhere; and
 // the one documented source of the object-search DESPOT defaults.

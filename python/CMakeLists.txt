@@ -1,4 +1,4 @@
-# The Python module `actsee` (issue 15, docs/embedding.md): pybind11 bindings
+# The Python module `actsee` (docs/embedding.md): pybind11 bindings
 # of the table reader, the scene loader and checks, the robot-loop planner,
 # the dataset reader, the confusion report and perception in the loop.
 # Built when Debian's pybind11-dev and python3-dev are present.

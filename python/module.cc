@@ -1,5 +1,5 @@
 // The `actsee` Python module: scripting the toolkit without shelling out
-// (issue 15, docs/embedding.md). Every bad input raises actsee.Error with the
+// (docs/embedding.md). Every bad input raises actsee.Error with the
 // one-line message the command line prints.
 #include <pybind11/pybind11.h>
 

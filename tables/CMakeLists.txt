@@ -2,7 +2,7 @@
 # the Ceres MAP fit, and the writer of the binary table (tables/FORMAT.md).
 # It links actsee::planner (std + core) for the one table type,
 # planner::ObservationTable.
-# Ceres and OpenCV stay PRIVATE here (DESIGN.md section 2).
+# Ceres and OpenCV stay PRIVATE here (docs/design.md section 2).
 actsee_add_library(tables SOURCES
   calibration_input.cc
   estimate_table.cc

@@ -1,7 +1,7 @@
 // The bridge from a calibration dataset and the colour SVM to the plain
 // clusters the estimation takes (tables/soft_counts.h), with the guards that
-// keep the SVM's own training data out of its calibration (issue 5) and a
-// dataset of another camera's region cells out of the table (issue 13).
+// keep the SVM's own training data out of its calibration and a
+// dataset of another camera's region cells out of the table.
 #pragma once
 
 #include <string>

@@ -1,4 +1,4 @@
-// Soft counts for the observation table (DESIGN.md section 6, issue 13):
+// Soft counts for the observation table (docs/design.md section 6):
 // each calibration cluster adds the SVM's probability vector over observed
 // types t' to the row (true type t, theta level, observation cell), and each
 // missed object (no cluster showed it) adds one to that row's last outcome,

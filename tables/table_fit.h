@@ -1,5 +1,5 @@
 // Maximum a posteriori fit of the observation table's logits with Ceres
-// (DESIGN.md section 6, issues 5 and 13): the soft-count multinomial
+// (docs/design.md section 6): the soft-count multinomial
 // likelihood of every (t, theta, cell) row over the observed types and "not
 // seen", with Gaussian smoothness priors along the occlusion axes (the
 // whole-object levels, or each colour region's levels of a region cell) and

@@ -1,5 +1,5 @@
 // Out-of-fold predictions for the train commands' targets when no held-out
-// test set is given (issue 4): k folds grouped by scene, so that the clusters
+// test set is given: k folds grouped by scene, so that the clusters
 // of one scene, which share lighting, sensor noise and occluders, never sit
 // on both sides of a split; each fold is predicted by a model fitted, at the
 // chosen hyper-parameters, on the other folds only.

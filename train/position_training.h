@@ -1,4 +1,4 @@
-// The `actsee train position` driver (issue 4): chooses the trees' depth and
+// The `actsee train position` driver: chooses the trees' depth and
 // minimum sample count on a validation split made by scene (so clusters of
 // one scene never sit on both sides), refits on all rows with the choice,
 // and evaluates a regressor against the cluster-centroid baseline by

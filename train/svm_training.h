@@ -1,4 +1,4 @@
-// The `actsee train svm` driver (issue 4): picks the training rows (merged
+// The `actsee train svm` driver: picks the training rows (merged
 // clusters left out, an optional stratified cap), weighs unbalanced classes,
 // runs the CV grid search (folds grouped by scene) on a stratified
 // subsample, refits once with probability estimates on all chosen rows, and

@@ -1,4 +1,4 @@
-// Benchmarks of the perception models (issue 4): colour-SVM training time at
+// Benchmarks of the perception models: colour-SVM training time at
 // 20 000 clusters, prediction throughput on one thread (clusters per second),
 // model size; and the position trees. On synthetic clusters by default
 // (tests/models/synthetic.h at the default feature spec); set

@@ -1,4 +1,4 @@
-# The `actsee` Python module against the command line (issue 15): the same
+# The `actsee` Python module against the command line: the same
 # numbers for the same arguments and seeds, the same one-line messages for
 # bad input, and a robot's loop through Planner.
 import os

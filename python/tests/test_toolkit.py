@@ -1,5 +1,5 @@
 # The toolkit's jobs through the `actsee` Python module, against the command
-# line on the same files and seeds (issue 15): a dataset read into numpy
+# line on the same files and seeds: a dataset read into numpy
 # arrays, classifier confusion by occlusion, and the planner with perception
 # in the loop; bad files raise actsee.Error with the command line's message.
 import filecmp

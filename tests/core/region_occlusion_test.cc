@@ -1,4 +1,4 @@
-// Per-colour-region occlusion through the camera (issue 13 part 2): worked
+// Per-colour-region occlusion through the camera: worked
 // cases (the back plane as the limit of a far camera, what the reference
 // camera sees past an occluder's edge and of a turned box's back half), the
 // observation cells, and each region's ratio against a brute-force ray cast

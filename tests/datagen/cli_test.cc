@@ -135,7 +135,7 @@ TEST_F(DatagenCli, ObjectLargerThanTheShelfIsRefused) {
 TEST_F(DatagenCli, BadShardAndUnwritableOutput) {
   const Result shard =
       Run("datagen --config " + Config() + " --scenes 4 --shard 3/2 --out " + P("o.h5"));
-  EXPECT_EQ(shard.code, 2) << shard.err;  // a usage error (issue 17)
+  EXPECT_EQ(shard.code, 2) << shard.err;  // a usage error
   EXPECT_NE(shard.err.find("--shard"), std::string::npos) << shard.err;
   EXPECT_NE(shard.err.find("3/2"), std::string::npos) << shard.err;
   const std::string bad = P("no_dir/o.h5");

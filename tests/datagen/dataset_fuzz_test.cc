@@ -1,4 +1,4 @@
-// A seeded mutation fuzzer of the dataset reader (issue 17; slow label):
+// A seeded mutation fuzzer of the dataset reader (slow label):
 // every corruption of a valid file (bytes replaced, ranges zeroed, the file
 // cut short) must read or be refused with an InputError, never another
 // exception or a crash. GCC-built: it runs where libFuzzer does not.

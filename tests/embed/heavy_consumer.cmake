@@ -1,4 +1,4 @@
-# The installed package's heavy components from outside the tree (issue 15):
+# The installed package's heavy components from outside the tree:
 # installs core, yaml, datagen, models, tables, planner and the actsee
 # binary (with its configs) into a temporary prefix, builds examples/fit_table/ against it
 # alone (find_package(actsee COMPONENTS tables) finding HDF5, PCL, OpenCV,

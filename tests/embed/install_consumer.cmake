@@ -1,4 +1,4 @@
-# The installed package from outside the tree (issue 15): installs the build
+# The installed package from outside the tree: installs the build
 # into a temporary prefix, configures and builds examples/embed/ against it
 # alone, checks that the consumer's link line names nothing but the planner's
 # and core's archives and the standard library, checks the pkg-config file,

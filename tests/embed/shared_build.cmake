@@ -1,4 +1,4 @@
-# actsee built as shared libraries (-DBUILD_SHARED_LIBS=ON, issue 15):
+# actsee built as shared libraries (-DBUILD_SHARED_LIBS=ON):
 # configures the source tree into a scratch folder, builds the planner and
 # core as shared libraries, installs them into a temporary prefix, builds
 # examples/embed/ against it and runs one seeded episode; checks that the

@@ -1,4 +1,4 @@
-// The planner registry behind every entry point (issue 14): each registered
+// The planner registry behind every entry point: each registered
 // name is accepted by `actsee plan`, `actsee benchmark` and the harness the
 // pipeline's benchmark stages run (RunTableOne), and any other name is
 // refused by all three; plan and benchmark give the same numbers for the

@@ -1,4 +1,4 @@
-// `actsee benchmark --shard I/N` and `actsee benchmark merge` (issue 14):
+// `actsee benchmark --shard I/N` and `actsee benchmark merge`:
 // three shards merged are the unsharded files byte for byte (planning time
 // aside); a missing, repeated or mismatched shard and bad shard, run and
 // planner arguments are one line, exit 1.

@@ -1,4 +1,4 @@
-// The observation table's cell axis and "not seen" column (issue 13), and
+// The observation table's cell axis and "not seen" column, and
 // the object-search model's lookup through them: the model's observation
 // cell is the one core computes for datagen's labels, its likelihoods and
 // draws read the cell's row, "not seen" included.

@@ -77,7 +77,7 @@ TEST(PlanCommand, BadInputIsOneLineAndExitOne) {
     EXPECT_EQ(r.exit_code, 1) << args << ": " << r.out;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
   }
-  // Out-of-range numbers are usage errors (exit 2, issue 17).
+  // Out-of-range numbers are usage errors (exit 2).
   for (const std::string& args :
        {base + " --trials -5", base + " --expand -1", base + " --time-ms 0",
         base + " --max-nodes 0", base + " --max-nodes lots"}) {

@@ -1,4 +1,4 @@
-// A seeded mutation fuzzer of the scene loader (issue 17; slow label): every
+// A seeded mutation fuzzer of the scene loader (slow label): every
 // mutation of the shipped scene files must load or be refused with an
 // InputError, never another exception or a crash. GCC-built, so it runs
 // where libFuzzer does not (bench/tables/ has the clang table-reader one).
