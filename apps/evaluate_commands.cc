@@ -1,4 +1,4 @@
-// `actsee evaluate confusion|position|tables`: the reports of issue 7 on a
+// `actsee evaluate confusion|position|tables`: the three dataset reports on a
 // held-out test set, and `actsee benchmark`: the paper's Table I over the
 // scenario files (docs/evaluate.md lists every file they write).
 #include <unistd.h>

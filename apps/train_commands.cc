@@ -1,7 +1,7 @@
 // `actsee train svm|position`: fit the colour SVM (CV grid search, then a
 // probability refit) or the position trees on a datagen dataset, write them
 // into a model directory with the manifest and the reports, and print the
-// issue's targets: on a held-out --test set when one is given, else from
+// targets (docs/models.md): on a held-out --test set when one is given, else from
 // out-of-fold predictions (folds grouped by scene) on the training data.
 #include <fmt/format.h>
 #include <unistd.h>
@@ -390,7 +390,7 @@ void AddCommon(CLI::App& cmd, TrainArgs& args) {
       ->required();
   cmd.add_option("--out", args.out_dir, "model directory to write (created if needed)")->required();
   cmd.add_option("--test", args.test_path,
-                 "held-out dataset: report the issue's targets on it (without it: out-of-fold, "
+                 "held-out dataset: report the targets on it (without it: out-of-fold, "
                  "grouped by scene)");
   cmd.add_option("--max-samples", args.max_samples,
                  "cap on the training rows, stratified by type (0: all)");

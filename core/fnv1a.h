@@ -1,6 +1,7 @@
-// The one FNV-1a 64 of the project (issue 16, issue 17: two copies had a
-// digit dropped from the offset basis): the standard parameters, fed in
-// pieces so that a stream can be hashed without holding it whole.
+// The one FNV-1a 64 of the project (it replaced five hand-written copies, two
+// of which had a digit dropped from the offset basis): the standard
+// parameters, fed in pieces so that a stream can be hashed without holding it
+// whole.
 #pragma once
 
 #include <cstddef>

@@ -1,5 +1,5 @@
 // One progress line for every job that takes more than a few seconds
-// (issue 14: benchmark, datagen, the SVM grid search, tables fit with
+// (benchmark, datagen, the SVM grid search, tables fit with
 // cross-validation, the pipeline's stages), not one per command: "label:
 // 120/800 episodes, about 2 min 10 s left", redrawn in place on a terminal
 // (at most every 0.2 s), nothing at all in a pipe or a log.

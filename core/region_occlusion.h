@@ -1,5 +1,5 @@
-// What the observation table is conditioned on besides type and orientation
-// (issue 13 part 2): the occlusion of each colour region of a two-colour
+// What the observation table is conditioned on besides type and orientation:
+// the occlusion of each colour region of a two-colour
 // type as the camera sees it, so that "the distinguishing region is hidden"
 // and "the common region is hidden" are different observation cells, and
 // the discretisation of the occlusion into those cells, shared by datagen's
@@ -22,7 +22,7 @@
 namespace actsee::core {
 
 // Levels per colour region: min(R - 1, floor(R * ratio)). 4 levels put a
-// boundary at a ratio of 0.5, the "at least half hidden" of the issue.
+// boundary at a ratio of 0.5, the "at least half hidden" of the two-tone story.
 inline constexpr int kRegionLevels = 4;
 
 // How a type's occlusion becomes a cell. kWhole: the whole object's eq. 2

@@ -1,4 +1,4 @@
-// The one SplitMix64 of the project (issue 16: four hand-written copies):
+// The one SplitMix64 of the project (it replaced four hand-written copies):
 // Steele, Lea and Flood's finaliser (2014), a fast, well-mixed hash used to
 // derive independent seeds and random words from one seed.
 #pragma once

@@ -86,7 +86,7 @@ struct ClusterTable {
   std::size_t rows() const { return type.size(); }
 };
 
-// One row per placed object that no cluster was matched to (issue 13, "not
+// One row per placed object that no cluster was matched to ("not
 // seen"): the labels the table conditions on, so that tables fit can learn
 // P(no cluster | type, theta, cell) from these rows and the cluster rows.
 struct MissedTable {

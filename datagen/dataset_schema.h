@@ -22,7 +22,7 @@ namespace actsee::datagen::internal {
 
 inline constexpr const char* kFormat = "actsee-dataset";
 // 2: the cluster columns cell and region_ratio and the /missed group
-// (issue 13). Version 1 files are refused with a message to regenerate them.
+// (docs/dataset.md). Version 1 files are refused with a message to regenerate them.
 inline constexpr std::int64_t kFormatVersion = 2;
 
 template <typename T>

@@ -1,5 +1,5 @@
-// The one harness behind the paper's Table I (section IV-B; issues 7.4 and
-// 14), for `actsee benchmark`, the pipeline and the evaluate stage alike:
+// The one harness behind the paper's Table I (section IV-B; docs/evaluate.md),
+// for `actsee benchmark`, the pipeline and the evaluate stage alike:
 // each scenario x planner (made by name, planner/registry.h) run for N
 // seeded episodes of the one episode loop (planner/episode.h), observations
 // sampled from the table or made by another ObservationSource (perception in

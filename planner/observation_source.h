@@ -1,4 +1,4 @@
-// Where an episode's observations come from (issue 14: one loop over an
+// Where an episode's observations come from (one loop over an
 // observation source). The episode loop (planner/episode.h) asks a source
 // for each step's readings and fuses them; the table-sampled source is here,
 // the perception source (render, segment, classify) in perception/.

@@ -1,4 +1,4 @@
-// The learned observation model of the paper's eq. 3, extended by issue 13:
+// The learned observation model of the paper's eq. 3, extended (docs/tables.md):
 // p(t' | t, theta, cell) over the observed types t' and the outcome "not
 // seen" (no cluster showed the object), as a dense table with the effective
 // sample count of each row. The cell is the object's occlusion discretised
@@ -18,8 +18,8 @@
 
 namespace actsee::planner {
 
-// An object's reading in a step, besides a table type index t' >= 0 (issue
-// 13): kNoReading when nothing is fused for it (it left the shelf, or its
+// An object's reading in a step, besides a table type index t' >= 0:
+// kNoReading when nothing is fused for it (it left the shelf, or its
 // view was already looked at), kNotSeen when it is on the shelf but no
 // cluster showed it, an outcome the table gives a probability of.
 inline constexpr int kNoReading = -1;

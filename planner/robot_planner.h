@@ -1,5 +1,5 @@
-// The stable robot-loop API of the embedded planner (issue 15,
-// docs/embedding.md): what a robot's process links to plan its next move
+// The stable robot-loop API of the embedded planner
+// (docs/embedding.md): what a robot's process links to plan its next move
 // from what its camera perceived. Standard library and actsee::core only.
 //
 // The loop: load a table (planner/table_reader.h: from a file or from

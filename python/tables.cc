@@ -90,7 +90,7 @@ std::vector<std::string> CellLabels(const PyTable& t, const py::object& type) {
 void BindTables(py::module_& m) {
   py::class_<PyTable>(
       m, "Table",
-      "An observation table p(t' | t, theta, cell) (the paper's eq. 3 with issue 13's cells and\n"
+      "An observation table p(t' | t, theta, cell) (the paper's eq. 3 with occlusion cells and\n"
       "'not seen'; tables/FORMAT.md). Each true type has its own cells (its occlusion, by its\n"
       "scheme), so the arrays are per type: probabilities(t) is [theta, cell, observed].")
       .def_property_readonly(

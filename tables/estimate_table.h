@@ -1,4 +1,4 @@
-// The whole estimation of issues 5 and 13 from plain calibration samples
+// The whole estimation of the table (docs/tables.md) from plain calibration samples
 // (clusters and missed objects): check
 // them, choose the prior strengths by cross-validation over scenes, fit the
 // table on all clusters, and return it with its provenance and a report.

@@ -2,7 +2,7 @@
 // minimum sample count on a validation split made by scene (so clusters of
 // one scene never sit on both sides), refits on all rows with the choice,
 // and evaluates a regressor against the cluster-centroid baseline by
-// occlusion level (the Targets).
+// occlusion level (the targets of docs/models.md).
 #pragma once
 
 #include <cstdint>

@@ -2,8 +2,8 @@
 // clusters left out, an optional stratified cap), weighs unbalanced classes,
 // runs the CV grid search (folds grouped by scene) on a stratified
 // subsample, refits once with probability estimates on all chosen rows, and
-// evaluates a classifier on a held-out table by occlusion level (the Targets
-// of the issue).
+// evaluates a classifier on a held-out table by occlusion level (the targets
+// of docs/models.md).
 #pragma once
 
 #include <cstdint>

@@ -3,7 +3,7 @@
 // model size; and the position trees. On synthetic clusters by default
 // (tests/models/synthetic.h at the default feature spec); set
 // ACTSEE_BENCH_TRAIN=TRAIN.h5 (and ACTSEE_BENCH_TEST=TEST.h5 to print the
-// issue's targets on held-out data) to measure on a datagen dataset. The SVM
+// targets of docs/models.md on held-out data) to measure on a datagen dataset. The SVM
 // is fitted at the parameters of a model directory when
 // ACTSEE_BENCH_MODELS=DIR names one (what `actsee train svm` chose there),
 // else at those `actsee train svm` chooses on the default datagen data.
@@ -153,7 +153,7 @@ void BM_PositionPredict(benchmark::State& state) {
 }
 BENCHMARK(BM_PositionPredict)->Unit(benchmark::kMicrosecond);
 
-// With ACTSEE_BENCH_TEST: the targets on held-out data, printed
+// With ACTSEE_BENCH_TEST: the targets of docs/models.md on held-out data, printed
 // before the timings (models fitted with the grid search of `train svm`).
 void PrintTargets() {
   const char* test_path = std::getenv("ACTSEE_BENCH_TEST");

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """What a planner step costs through the Python module against the same step
-in C++ (issue 15's target: no more than 5% at a 10 ms budget). Both time the
+in C++ (the target: no more than 5% at a 10 ms budget). Both time the
 same Planner.act on the same belief: C++ with the steady clock around
 RobotPlanner::Act (actsee._time_act), Python with time.perf_counter around
 the bound call. Prints one JSON object.

@@ -1,4 +1,4 @@
-// libFuzzer target for the planner's table reader (issue 5, reader
+// libFuzzer target for the planner's table reader (reader
 // hardening): any input must either parse into a valid table or throw
 // InputError; nothing else (no crash, no other exception, no sanitizer
 // report). Each input is tried twice: as given, and with its last four bytes

@@ -1,4 +1,4 @@
-// Speed of the tables stage (issue 5 target: fitting a 6 x 10 x 10 x 6 table
+// Speed of the tables stage (target: fitting a 6 x 10 x 10 x 6 table
 // in under 2 s): one Ceres MAP fit, the cross-validated choice of priors,
 // and the planner's read of a table from memory and from disk.
 #include <benchmark/benchmark.h>

@@ -1,4 +1,4 @@
-// Issue 17's attacks on the command line, each as a user would make it:
+// Attacks on the command line, each as a user would make it:
 // seeds that wrap, usage errors that must exit 2, outputs that would
 // destroy an input, a training file given as its own test set, previews
 // that cannot be written, duplicate YAML keys. Each ends in one line on

@@ -57,7 +57,7 @@ TEST(DatasetCoverage, EveryCellHoldsTwentyClustersAtTwentyThousandScenes) {
   const CoverageReport r = Coverage(d, world.catalog, world.shelf, world.camera);
   std::cout << CoverageText(r, 20);
   // Every whole-object cell holds 20. The two-tone boxes' 4 x 4 region cells
-  // (issue 13) do not all: the sampler aims at whole levels, and how many
+  // do not all: the sampler aims at whole levels, and how many
   // reachable region cells hold fewer than 20 is measured and said in
   // docs/tables.md, not asserted here. The only impossible cells are region
   // levels below what the box's own other half hides at that orientation.

@@ -1,5 +1,5 @@
 // The episode strip's panels show the shelf, not the room around it
-// (issue 14: "the shelf fills the panel"): a look at case 2 whose shelf
+// ("the shelf fills the panel"): a look at case 2 whose shelf
 // interior (every pixel the sensor reads behind the shelf's front plane) is
 // painted magenta before drawing; in the decoded PNG the magenta pixels'
 // bounding box covers most of the panel's image.
