@@ -18,7 +18,7 @@ function(actsee_add_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(stage core apps datagen models train tables planner evaluate perception pipeline embed python scripts)
+foreach(stage core apps datagen models train tables planner evaluate perception pipeline embed python scripts docs)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
     add_subdirectory(${stage})
   endif()
