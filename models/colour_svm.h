@@ -102,7 +102,7 @@ class ColourSvm {
                                  int num_types, const ColourSvmOptions& options,
                                  const FeatureScaling& scaling);
 
-  // The model directory (models/model_directory.h): writes the libsvm model
+  // The model directory (models/manifest.h, docs/models.md): writes the libsvm model
   // file and this model's section of manifest.json, each atomically.
   void Save(const std::string& directory, const ModelProvenance& provenance) const;
   // Reads and checks a model directory. @throws InputError naming the file
