@@ -1,4 +1,4 @@
-// The labelled cluster dataset every learning stage reads (DESIGN.md
+// The labelled cluster dataset every learning stage reads (docs/design.md
 // section 4, docs/dataset.md): one row per segmented cluster, with its
 // features and labels, as written to HDF5 by datagen and read back here.
 // No HDF5 type appears in this header.
@@ -86,7 +86,7 @@ struct ClusterTable {
   std::size_t rows() const { return type.size(); }
 };
 
-// One row per placed object that no cluster was matched to (issue 13, "not
+// One row per placed object that no cluster was matched to ("not
 // seen"): the labels the table conditions on, so that tables fit can learn
 // P(no cluster | type, theta, cell) from these rows and the cluster rows.
 struct MissedTable {

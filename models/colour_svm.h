@@ -1,4 +1,4 @@
-// The colour-histogram classifier of the perception model (DESIGN.md section
+// The colour-histogram classifier of the perception model (docs/design.md section
 // 5): a libsvm C-SVC with probability estimates, on min-max scaled features.
 // Its PredictProba is the distribution the planner's observed type t' is
 // drawn from (the paper, section III-B), and the soft count the tables stage
@@ -102,7 +102,7 @@ class ColourSvm {
                                  int num_types, const ColourSvmOptions& options,
                                  const FeatureScaling& scaling);
 
-  // The model directory (models/model_directory.h): writes the libsvm model
+  // The model directory (models/manifest.h, docs/models.md): writes the libsvm model
   // file and this model's section of manifest.json, each atomically.
   void Save(const std::string& directory, const ModelProvenance& provenance) const;
   // Reads and checks a model directory. @throws InputError naming the file

@@ -1,4 +1,4 @@
-// Where an episode's observations come from (issue 14: one loop over an
+// Where an episode's observations come from (one loop over an
 // observation source). The episode loop (planner/episode.h) asks a source
 // for each step's readings and fuses them; the table-sampled source is here,
 // the perception source (render, segment, classify) in perception/.
@@ -47,7 +47,7 @@ class ObservationSource {
 // Observations sampled from the model's table: one cluster per object on
 // the shelf, its type drawn at the object's occlusion level, the clusters
 // in a shuffled order associated back to the tracked objects by the
-// Hungarian algorithm on distance (DESIGN.md section 7, "Episodes").
+// Hungarian algorithm on distance (docs/design.md section 7, "Episodes").
 class TableObservationSource : public ObservationSource {
  public:
   StepObservation Observe(const ObjectSearchModel& model, const SearchState& world, int look,
