@@ -16,11 +16,8 @@
 #include "core/occlusion.h"
 #include "core/progress.h"
 #include "core/region_occlusion.h"
-#include "datagen/dataset.h"
-#include "models/colour_svm.h"
 #include "planner/table_reader.h"
-#include "tables/calibration_input.h"
-#include "tables/estimate_table.h"
+#include "tables/fit_driver.h"
 #include "tables/synthetic_table.h"
 #include "tables/table_compare.h"
 #include "tables/table_file.h"
@@ -219,61 +216,29 @@ struct FitArgs {
 };
 
 void RunFit(const FitArgs& args) {
-  const datagen::Dataset data = datagen::ReadDataset(args.data_path);
-  models::ModelProvenance model;
-  const models::ColourSvm svm =
-      models::ColourSvm::Load(args.models_dir, data.clusters.spec, &model);
-  tables::CheckNotTrainingData(data, model);
-  if (!data.type_names.empty() && data.type_names != model.type_names) {
-    throw InputError(fmt::format("{}: the dataset's type names differ from the model's in {}",
-                                 args.data_path, args.models_dir));
-  }
-  if (!svm.has_probability()) {
-    throw InputError(
-        fmt::format("{}: the SVM was trained without probability estimates", args.models_dir));
-  }
-  const core::Catalog catalog = args.world.LoadCatalog();
-  const core::Shelf shelf = args.world.LoadShelf();
-  tables::CheckRegionCellsCamera(data, catalog);
-  if (model.type_names != catalog.Names()) {
-    throw InputError(fmt::format("{}: the model's types are not the catalog's", args.models_dir));
-  }
-  const std::vector<tables::CalibrationCluster> clusters = tables::ClustersFromDataset(
-      data.clusters, svm.PredictProba(data.clusters), svm.num_types(), data.missed);
-
-  tables::EstimateOptions options;
-  options.cv.seed = args.seed;
-  options.cv.folds = args.folds;
+  tables::FitDriverOptions options;
+  options.data_path = args.data_path;
+  options.models_dir = args.models_dir;
+  options.out_path = args.out_path;
+  options.seed = args.seed;
+  options.folds = args.folds;
   options.cross_validate = !args.no_cross_validation;
+  options.tie_round_theta = args.tie_cylinder_theta;
   const bool terminal = isatty(STDERR_FILENO) != 0;
-  auto line = std::make_shared<core::ProgressLine>("cross-validation over scenes", "fits",
-                                                   &std::cerr, terminal);
-  if (terminal) options.cv.progress = [line](int fits) { line->Update(fits, 0); };
-  if (args.tie_cylinder_theta) {
-    for (const core::ObjectType& type : catalog.types()) {
-      options.fit.tie_theta.push_back(core::TraitsOf(type.shape).round);
-    }
+  core::ProgressLine line("cross-validation over scenes", "fits", &std::cerr, terminal);
+  if (terminal) {
+    options.progress = [&line](tables::FitPhase phase, int fits) {
+      if (phase == tables::FitPhase::kCrossValidation) line.Update(fits, 0);
+    };
   }
-  tables::EstimateReport report;
-  planner::ObservationTable table =
-      tables::EstimateTable(clusters, catalog.Names(),
-                            tables::ShapeForCatalog(catalog, shelf.theta_levels), options, &report);
-  line->Finish();
-  auto& p = table.provenance();
-  p["calibration.path"] = args.data_path;
-  p["calibration.content_hash"] = data.content_hash;
-  p["calibration.clusters"] = std::to_string(data.clusters.rows());
-  p["calibration.merged_left_out"] = std::to_string(report.merged_left_out);
-  p["calibration.missed_objects"] = std::to_string(data.missed.rows());
-  p["calibration.seed"] = std::to_string(data.seed);
-  p["model.directory"] = args.models_dir;
-  p["model.manifest_hash"] = tables::FileHash(args.models_dir + "/manifest.json");
-  p["model.training_content_hash"] = model.training_data.content_hash;
-  tables::WriteTableFile(args.out_path, table);
-
+  const tables::FitDriverResult fit =
+      tables::FitTableFromFiles(options, args.world.LoadCatalog(), args.world.LoadShelf());
+  line.Finish();
+  const tables::EstimateReport& report = fit.report;
   std::cout << fmt::format("{}: {} clusters and {} missed objects, {} used, {} merged left out\n",
-                           args.data_path, data.clusters.rows(), data.missed.rows(),
-                           report.clusters_used, report.merged_left_out);
+                           args.data_path, fit.calibration.clusters.rows(),
+                           fit.calibration.missed.rows(), report.clusters_used,
+                           report.merged_left_out);
   if (options.cross_validate) {
     std::cout << fmt::format(
         "priors by {}-fold cross-validation over scenes ({} fits): occlusion {}, theta {}, "

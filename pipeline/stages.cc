@@ -29,8 +29,7 @@
 #include "pipeline/pipeline_config.h"
 #include "pipeline/report.h"
 #include "planner/table_reader.h"
-#include "tables/calibration_input.h"
-#include "tables/estimate_table.h"
+#include "tables/fit_driver.h"
 #include "tables/table_file.h"
 #include "tables/table_picture.h"
 #include "train/position_training.h"
@@ -159,29 +158,31 @@ Stage TablesStage(const Context& c) {
   s.settings = {{"cross_validation", c.scale.table_cross_validation ? "true" : "false"},
                 {"seed", std::to_string(c.config.calibration_seed)}};
   s.run = [&c](const StageContext& sc) {
-    const std::string path = Join(Dir(c, "data/calibration"), "calibration.h5");
-    const datagen::Dataset d = datagen::ReadDataset(path);
-    tables::CheckRegionCellsCamera(d, c.world.catalog);
-    const models::ColourSvm svm = models::ColourSvm::Load(Dir(c, "models"), d.clusters.spec);
-    sc.progress(0.05, "SVM over the calibration set");
-    const std::vector<double> p = svm.PredictProba(d.clusters);
-    const std::vector<tables::CalibrationCluster> clusters =
-        tables::ClustersFromDataset(d.clusters, p, svm.num_types(), d.missed);
-    tables::EstimateOptions eo;
-    eo.cross_validate = c.scale.table_cross_validation;
-    eo.cv.seed = c.config.calibration_seed;
-    eo.cv.progress = [&sc](int fits) {
-      sc.progress(0.5, fmt::format("Ceres fit, cross-validation: {} fits", fits));
+    // The driver `actsee tables fit` runs, on the run directory's files,
+    // which the provenance names relative to it.
+    tables::FitDriverOptions fo;
+    fo.data_path = Join(Dir(c, "data/calibration"), "calibration.h5");
+    fo.models_dir = Dir(c, "models");
+    fo.out_path = Join(sc.out_dir, "table.ptab");
+    fo.data_name = "data/calibration/calibration.h5";
+    fo.models_name = "models";
+    fo.seed = c.config.calibration_seed;
+    fo.cross_validate = c.scale.table_cross_validation;
+    fo.progress = [&sc](tables::FitPhase phase, int fits) {
+      switch (phase) {
+        case tables::FitPhase::kClassifying:
+          return sc.progress(0.05, "SVM over the calibration set");
+        case tables::FitPhase::kFitting:
+          return sc.progress(0.1, "Ceres fit");
+        case tables::FitPhase::kCrossValidation:
+          return sc.progress(0.5, fmt::format("Ceres fit, cross-validation: {} fits", fits));
+      }
     };
-    sc.progress(0.1, "Ceres fit");
-    tables::EstimateReport report;
-    planner::ObservationTable table = tables::EstimateTable(
-        clusters, TypeNames(c.world.catalog),
-        tables::ShapeForCatalog(c.world.catalog, c.world.shelf.theta_levels), eo, &report);
-    table.provenance()["calibration.path"] = "data/calibration/calibration.h5";
-    table.provenance()["calibration.content_hash"] = d.content_hash;
-    table.provenance()["model.path"] = "models";
-    tables::WriteTableFile(Join(sc.out_dir, "table.ptab"), table);
+    const tables::FitDriverResult fit =
+        tables::FitTableFromFiles(fo, c.world.catalog, c.world.shelf);
+    const planner::ObservationTable& table = fit.table;
+    const tables::EstimateReport& report = fit.report;
+    const datagen::Dataset& d = fit.calibration;
     tables::WriteTablePicture(Join(sc.out_dir, "table.png"), table);
     // Does the calibration set fill the cells the table fits? (issue 14)
     const datagen::CoverageReport coverage =
@@ -207,7 +208,7 @@ Stage TablesStage(const Context& c) {
         fmt::format(
             "Observation table fitted on {} calibration clusters ({} merged left out){}.\n\n{}\n",
             report.clusters_used, report.merged_left_out,
-            eo.cross_validate ? ", prior strengths chosen by cross-validation over scenes" : "",
+            fo.cross_validate ? ", prior strengths chosen by cross-validation over scenes" : "",
             verdict));
   };
   return s;

@@ -6,6 +6,7 @@
 actsee_add_library(tables SOURCES
   calibration_input.cc
   estimate_table.cc
+  fit_driver.cc
   soft_counts.cc
   synthetic_table.cc
   table_compare.cc

@@ -6,7 +6,7 @@ actsee_add_test(table_compare_test SOURCES table_compare_test.cc LIBS actsee::ta
 actsee_add_test(tables_commands_test SOURCES tables_commands_test.cc LIBS actsee::planner nlohmann_json::nlohmann_json
   LABELS integration)
 actsee_add_test(tables_fit_command_test SOURCES tables_fit_command_test.cc
-  LIBS actsee::planner actsee::datagen actsee::models actsee::hdf5 LABELS integration)
+  LIBS actsee::tables actsee::planner actsee::datagen actsee::models actsee::hdf5 LABELS integration)
 # The command tests run the actsee binary.
 add_dependencies(tables_commands_test actsee)
 add_dependencies(tables_fit_command_test actsee)

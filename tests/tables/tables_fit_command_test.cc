@@ -1,8 +1,9 @@
 // `actsee tables fit` on a real HDF5 calibration file and a real saved SVM:
 // the table's provenance names both, the same inputs and seed give the same
-// bytes, the dataset's missed objects become P(not seen), and the SVM's
-// training set and a dataset without the per-region labels (format 1) are
-// refused.
+// bytes, the command's table is the fit driver's (tables/fit_driver.h, which
+// the pipeline runs too), the dataset's missed objects become P(not seen),
+// and the SVM's training set and a dataset without the per-region labels
+// (format 1) are refused.
 #include <gtest/gtest.h>
 #include <hdf5.h>
 #include <unistd.h>
@@ -16,9 +17,12 @@
 #include <string>
 
 #include "core/catalog.h"
+#include "core/error.h"
+#include "core/shelf.h"
 #include "datagen/dataset.h"
 #include "models/colour_svm.h"
 #include "planner/table_reader.h"
+#include "tables/fit_driver.h"
 #include "tests/models/synthetic.h"
 #include "tests/support/dataset_builder.h"
 #include "tests/support/run_actsee.h"
@@ -97,6 +101,98 @@ TEST_F(TablesFitCommandTest, FitsAReproducibleTableWithItsProvenance) {
 
   ASSERT_EQ(RunActsee(args + " --out " + b).exit_code, 0);
   EXPECT_EQ(ReadBytes(a), ReadBytes(b));
+}
+
+TEST_F(TablesFitCommandTest, TheCommandWritesTheFitDriversBytes) {
+  const std::string by_cli = (dir_ / "cli.ptab").string();
+  const Result r = RunActsee("tables fit --folds 2 --seed 4 --tie-cylinder-theta --data " +
+                             calib_path_ + " --models " + models_ + " --out " + by_cli);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+
+  actsee::tables::FitDriverOptions o;
+  o.data_path = calib_path_;
+  o.models_dir = models_;
+  o.out_path = (dir_ / "driver.ptab").string();
+  o.folds = 2;
+  o.seed = 4;
+  o.tie_round_theta = true;
+  std::vector<actsee::tables::FitPhase> phases;
+  int last_fits = 0;
+  o.progress = [&](actsee::tables::FitPhase phase, int fits) {
+    if (phases.empty() || phases.back() != phase) phases.push_back(phase);
+    if (phase == actsee::tables::FitPhase::kCrossValidation) {
+      EXPECT_EQ(fits, last_fits + 1);
+      last_fits = fits;
+    }
+  };
+  const actsee::tables::FitDriverResult fit =
+      actsee::tables::FitTableFromFiles(o, actsee::core::Catalog::Default(), actsee::core::Shelf{});
+  EXPECT_EQ(ReadBytes(o.out_path), ReadBytes(by_cli));
+  EXPECT_EQ(fit.table.provenance().at("calibration.path"), calib_path_);
+  EXPECT_EQ(fit.table.provenance().at("model.directory"), models_);
+  EXPECT_EQ(fit.report.merged_left_out, merged_);
+  EXPECT_EQ(fit.calibration.clusters.rows(), rows_);
+  EXPECT_EQ(phases, (std::vector<actsee::tables::FitPhase>{
+                        actsee::tables::FitPhase::kClassifying, actsee::tables::FitPhase::kFitting,
+                        actsee::tables::FitPhase::kCrossValidation}));
+  EXPECT_EQ(last_fits, fit.report.cv.fits);
+
+  // The pipeline's names for its inputs (relative to its run directory)
+  // replace the paths in the provenance; nothing is written without out_path.
+  o.out_path.clear();
+  o.progress = nullptr;
+  o.cross_validate = false;
+  o.data_name = "data/calibration/calibration.h5";
+  o.models_name = "models";
+  const actsee::tables::FitDriverResult named =
+      actsee::tables::FitTableFromFiles(o, actsee::core::Catalog::Default(), actsee::core::Shelf{});
+  EXPECT_EQ(named.table.provenance().at("calibration.path"), "data/calibration/calibration.h5");
+  EXPECT_EQ(named.table.provenance().at("model.directory"), "models");
+  for (const char* key : {"calibration.content_hash", "calibration.missed_objects",
+                          "model.manifest_hash", "model.training_content_hash"}) {
+    EXPECT_EQ(named.table.provenance().at(key), fit.table.provenance().at(key)) << key;
+  }
+  EXPECT_EQ(named.report.cv.fits, 0);
+}
+
+TEST_F(TablesFitCommandTest, TheFitDriverRefusesBadOptionsBeforeReading) {
+  actsee::tables::FitDriverOptions o;
+  o.data_path = calib_path_;
+  o.models_dir = models_;
+  o.out_path = (dir_ / "bad.ptab").string();
+  std::string why;
+  EXPECT_TRUE(o.IsValid(&why)) << why;
+  o.folds = 1;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_EQ(why, "folds: must be between 2 and 100, got 1");
+  try {
+    actsee::tables::FitTableFromFiles(o, actsee::core::Catalog::Default(), actsee::core::Shelf{});
+    ADD_FAILURE() << "no exception";
+  } catch (const actsee::InputError& e) {
+    EXPECT_STREQ(e.what(), "folds: must be between 2 and 100, got 1");
+  }
+  o.folds = 5;
+  o.models_dir.clear();
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_EQ(why, "models: a model directory is required");
+  // A model directory of another catalog's types: refused, nothing written.
+  o.models_dir = models_;
+  std::vector<actsee::core::ObjectType> types = actsee::core::Catalog::Default().types();
+  types.back().name = "lime_block";
+  const actsee::core::Catalog other(types);
+  EXPECT_THROW(
+      {
+        try {
+          actsee::tables::FitTableFromFiles(o, other, actsee::core::Shelf{});
+        } catch (const actsee::InputError& e) {
+          EXPECT_NE(std::string(e.what()).find("the model's types are not the catalog's"),
+                    std::string::npos)
+              << e.what();
+          throw;
+        }
+      },
+      actsee::InputError);
+  EXPECT_FALSE(fs::exists(o.out_path));
 }
 
 TEST_F(TablesFitCommandTest, RefusesTheSvmsTrainingSet) {

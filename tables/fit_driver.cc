@@ -1,0 +1,110 @@
+// The one table-fit driver: from the two input paths to the written table,
+// with the checks that the dataset, the SVM and the catalog belong together.
+#include "tables/fit_driver.h"
+
+#include <fmt/format.h>
+
+#include <utility>
+#include <vector>
+
+#include "core/error.h"
+#include "models/colour_svm.h"
+#include "tables/calibration_input.h"
+#include "tables/table_file.h"
+
+namespace actsee::tables {
+namespace {
+
+// The colour SVM of `options.models_dir`, checked against the dataset and
+// the catalog; its provenance in `model`.
+models::ColourSvm LoadCheckedSvm(const FitDriverOptions& options, const datagen::Dataset& data,
+                                 const core::Catalog& catalog, models::ModelProvenance* model) {
+  models::ColourSvm svm = models::ColourSvm::Load(options.models_dir, data.clusters.spec, model);
+  CheckNotTrainingData(data, *model);
+  if (!data.type_names.empty() && data.type_names != model->type_names) {
+    throw InputError(fmt::format("{}: the dataset's type names differ from the model's in {}",
+                                 options.data_path, options.models_dir));
+  }
+  if (!svm.has_probability()) {
+    throw InputError(
+        fmt::format("{}: the SVM was trained without probability estimates", options.models_dir));
+  }
+  CheckRegionCellsCamera(data, catalog);
+  if (model->type_names != catalog.Names()) {
+    throw InputError(
+        fmt::format("{}: the model's types are not the catalog's", options.models_dir));
+  }
+  return svm;
+}
+
+EstimateOptions EstimateOptionsOf(const FitDriverOptions& options, const core::Catalog& catalog) {
+  EstimateOptions o;
+  o.cv.seed = options.seed;
+  o.cv.folds = options.folds;
+  o.cross_validate = options.cross_validate;
+  if (options.progress) {
+    o.cv.progress = [progress = options.progress](int fits) {
+      progress(FitPhase::kCrossValidation, fits);
+    };
+  }
+  if (options.tie_round_theta) {
+    for (const core::ObjectType& type : catalog.types()) {
+      o.fit.tie_theta.push_back(core::TraitsOf(type.shape).round);
+    }
+  }
+  return o;
+}
+
+void AddInputProvenance(const FitDriverOptions& options, const datagen::Dataset& data,
+                        const models::ModelProvenance& model, const EstimateReport& report,
+                        ObservationTable* table) {
+  auto& p = table->provenance();
+  p["calibration.path"] = options.data_name.empty() ? options.data_path : options.data_name;
+  p["calibration.content_hash"] = data.content_hash;
+  p["calibration.clusters"] = std::to_string(data.clusters.rows());
+  p["calibration.merged_left_out"] = std::to_string(report.merged_left_out);
+  p["calibration.missed_objects"] = std::to_string(data.missed.rows());
+  p["calibration.seed"] = std::to_string(data.seed);
+  p["model.directory"] = options.models_name.empty() ? options.models_dir : options.models_name;
+  p["model.manifest_hash"] = FileHash(options.models_dir + "/manifest.json");
+  p["model.training_content_hash"] = model.training_data.content_hash;
+}
+
+}  // namespace
+
+bool FitDriverOptions::IsValid(std::string* why) const {
+  auto bad = [&](const std::string& what) {
+    if (why != nullptr) *why = what;
+    return false;
+  };
+  if (data_path.empty()) return bad("data: a calibration dataset is required");
+  if (models_dir.empty()) return bad("models: a model directory is required");
+  if (folds < 2 || folds > 100) {
+    return bad(fmt::format("folds: must be between 2 and 100, got {}", folds));
+  }
+  return true;
+}
+
+FitDriverResult FitTableFromFiles(const FitDriverOptions& options, const core::Catalog& catalog,
+                                  const core::Shelf& shelf) {
+  std::string why;
+  if (!options.IsValid(&why)) throw InputError(why);
+  FitDriverResult result;
+  result.calibration = datagen::ReadDataset(options.data_path);
+  const datagen::Dataset& data = result.calibration;
+  models::ModelProvenance model;
+  const models::ColourSvm svm = LoadCheckedSvm(options, data, catalog, &model);
+  if (options.progress) options.progress(FitPhase::kClassifying, 0);
+  const std::vector<CalibrationCluster> clusters = ClustersFromDataset(
+      data.clusters, svm.PredictProba(data.clusters), svm.num_types(), data.missed);
+
+  if (options.progress) options.progress(FitPhase::kFitting, 0);
+  result.table =
+      EstimateTable(clusters, catalog.Names(), ShapeForCatalog(catalog, shelf.theta_levels),
+                    EstimateOptionsOf(options, catalog), &result.report);
+  AddInputProvenance(options, data, model, result.report, &result.table);
+  if (!options.out_path.empty()) WriteTableFile(options.out_path, result.table);
+  return result;
+}
+
+}  // namespace actsee::tables
