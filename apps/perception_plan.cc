@@ -96,19 +96,8 @@ PerceptionPlan::PerceptionPlan(const PerceptionPlanArgs& args,
   runs_ = std::make_unique<pipeline::PerceptionRuns>(model, setup);
 }
 
-void PerceptionPlan::AddToJson(nlohmann::ordered_json* out) const {
-  const pipeline::PerceptionRunCounts& c = runs_->counts();
-  (*out)["perception"] = {
-      {"models", args_.models},
-      {"on_segmentation_failure", args_.on_failure.empty() ? "recover" : args_.on_failure},
-      {"segmentation_failure_runs", c.segmentation_failure_runs},
-      {"failed_runs_with_segmentation_failure", c.failed_runs_with_segmentation_failure},
-      {"runs_ended_by_segmentation_failure", c.runs_ended_by_segmentation_failure},
-      {"merges", c.merges},
-      {"splits", c.splits},
-      {"misses", c.misses},
-      {"association_errors", c.association_errors},
-      {"detected_merges", c.detected_merges}};
+pipeline::PlanPerceptionJson PerceptionPlan::JsonPart() const {
+  return {args_.models, args_.on_failure.empty() ? "recover" : args_.on_failure, runs_->counts()};
 }
 
 std::string PerceptionPlan::Summary() const {

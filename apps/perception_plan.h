@@ -7,7 +7,6 @@
 
 #include <CLI/CLI.hpp>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -16,6 +15,7 @@
 #include "perception/perception_source.h"
 #include "pipeline/benchmark.h"
 #include "pipeline/perception_runs.h"
+#include "pipeline/plan_json.h"
 
 namespace actsee::apps {
 
@@ -53,7 +53,8 @@ class PerceptionPlan {
                              int run, std::uint64_t seed, const planner::EpisodeOptions& options) {
     return runs_->Run(model, truth, policy, run, seed, options);
   }
-  void AddToJson(nlohmann::ordered_json* out) const;
+  // The "perception" object of `actsee plan --json` (pipeline/plan_json.h).
+  pipeline::PlanPerceptionJson JsonPart() const;
   std::string Summary() const;
 
  private:

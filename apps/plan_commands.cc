@@ -6,12 +6,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "apps/cli_checks.h"
 #include "apps/commands.h"
@@ -20,6 +17,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/yaml/world_files.h"
+#include "pipeline/plan_json.h"
 #include "planner/clairvoyant.h"
 #include "planner/episode.h"
 #include "planner/plan_runs.h"
@@ -51,69 +49,6 @@ struct PlanArgs {
   std::string trace_path;
   PerceptionPlanArgs perception;  // --perception models/ (apps/perception_plan.h)
 };
-
-// A reading in a trace: the table type's name, "not_seen", or null (no reading).
-nlohmann::ordered_json ReadingJson(int reading, const planner::ObservationTable& table) {
-  if (reading >= 0) return table.type_names()[reading];
-  if (reading == planner::kNotSeen) return "not_seen";
-  return nullptr;
-}
-
-// What a look was and did, per object (issue 13 item 5): the reading, the
-// view key and observation cell, whether the belief fused it, the
-// classifier's probabilities (perception) and the posterior after it.
-nlohmann::ordered_json LookJson(const planner::LookRecord& look, const core::Catalog& catalog,
-                                const planner::ObservationTable& table) {
-  nlohmann::ordered_json objects = nlohmann::ordered_json::array();
-  for (std::size_t o = 0; o < look.readings.size() && o < look.outcomes.size(); ++o) {
-    nlohmann::ordered_json entry = {{"reading", ReadingJson(look.readings[o], table)},
-                                    {"view_key", look.view_keys[o]},
-                                    {"cell", look.cells[o]},
-                                    {"look", planner::LookOutcomeName(look.outcomes[o])}};
-    if (o < look.p_type.size() && !look.p_type[o].empty()) {
-      nlohmann::ordered_json svm = nlohmann::ordered_json::object();
-      for (std::size_t t = 0; t < look.p_type[o].size() && static_cast<int>(t) < catalog.size();
-           ++t) {
-        svm[catalog.type(static_cast<int>(t)).name] = look.p_type[o][t];
-      }
-      entry["svm_p"] = std::move(svm);
-    }
-    nlohmann::ordered_json posterior = nlohmann::ordered_json::object();
-    for (std::size_t t = 0; t < look.posterior[o].size(); ++t) {
-      if (look.posterior[o][t] > 0.0)
-        posterior[catalog.type(static_cast<int>(t)).name] = look.posterior[o][t];
-    }
-    entry["posterior"] = std::move(posterior);
-    objects.push_back(std::move(entry));
-  }
-  return objects;
-}
-
-// The run's first line: the prior and the first look, before any action.
-nlohmann::ordered_json InitialTraceLine(int run, const planner::EpisodeResult& r,
-                                        const core::Catalog& catalog,
-                                        const planner::ObservationTable& table) {
-  return {{"run", run},
-          {"step", nullptr},
-          {"prior", r.prior},
-          {"look", LookJson(r.first_look, catalog, table)}};
-}
-
-nlohmann::ordered_json TraceLine(int run, const planner::TraceStep& t, const core::Catalog& catalog,
-                                 const planner::ObservationTable& table) {
-  nlohmann::ordered_json observed = nlohmann::ordered_json::array();
-  for (int o : t.observed_types) observed.push_back(ReadingJson(o, table));
-  nlohmann::ordered_json line = {{"run", run},
-                                 {"step", t.step},
-                                 {"action", planner::ActionName(t.action)},
-                                 {"reward", t.reward},
-                                 {"observed", observed},
-                                 {"p_target", t.p_target},
-                                 {"planning_ms", t.planning_ms}};
-  if (!t.search_status.empty()) line["search_status"] = t.search_status;
-  if (!t.look.outcomes.empty()) line["look"] = LookJson(t.look, catalog, table);
-  return line;
-}
 
 void RunPlan(const PlanArgs& args) {
   const core::Catalog catalog = args.world.LoadCatalog();
@@ -183,53 +118,19 @@ void RunPlan(const PlanArgs& args) {
       planner::RunPlanRuns(catalog, shelf, scene, std::move(table), planner_options, runs_options,
                            args.scenario, args.table, runner, make_perception);
   long long steps = 0;
-  std::ostringstream trace;
-  for (std::size_t run = 0; run < s.episodes.size(); ++run) {
-    steps += s.episodes[run].steps;
-    if (runs_options.record_trace) {
-      trace << InitialTraceLine(static_cast<int>(run), s.episodes[run], catalog, trace_table).dump()
-            << "\n";
-    }
-    for (const planner::TraceStep& t : s.episodes[run].trace) {
-      trace << TraceLine(static_cast<int>(run), t, catalog, trace_table).dump() << "\n";
-    }
+  for (const planner::EpisodeResult& e : s.episodes) steps += e.steps;
+  if (!args.trace_path.empty()) {
+    WriteFileAtomically(args.trace_path, pipeline::PlanTraceJsonLines(s, catalog, trace_table));
   }
-  if (!args.trace_path.empty()) WriteFileAtomically(args.trace_path, trace.str());
 
   const planner::DespotOptions& effective = s.despot;
   if (args.json) {
-    nlohmann::ordered_json out = {
-        {"planner", args.planner},
-        {"scenario", args.scenario},
-        {"runs", args.runs},
-        {"mean_discounted_reward", s.mean_discounted_reward},
-        {"std_discounted_reward", s.std_discounted_reward},
-        {"success_rate", s.success_rate},
-        {"mean_steps", s.mean_steps},
-        {"mean_planning_ms_per_step", s.mean_planning_ms_per_step},
-        {"clairvoyant_value", s.clairvoyant.value},
-        {"step_cap_hits", s.step_cap_hits},
-        {"clairvoyant_exact", s.clairvoyant.exact},
-        {"clairvoyant_plan", planner::PlanText(s.clairvoyant)},
-        {"clairvoyant_unfiltered_value", s.clairvoyant_unfiltered.value},
-        {"clairvoyant_unfiltered_exact", s.clairvoyant_unfiltered.exact},
-        {"clairvoyant_unfiltered_plan", planner::PlanText(s.clairvoyant_unfiltered)},
-        {"memory_full_steps", s.memory_full_steps},
-        {"max_nodes", s.is_despot ? effective.max_value_nodes : 0}};
-    if (s.is_despot) {
-      out["despot"] = {{"scenarios_k", effective.num_scenarios},
-                       {"depth", effective.max_depth},
-                       {"rollout_steps", effective.max_rollout_steps}};
-      if (effective.max_trials) {
-        out["despot"]["trials_per_step"] = *effective.max_trials;
-      } else {
-        out["despot"]["ms_per_step"] =
-            std::chrono::duration_cast<std::chrono::milliseconds>(effective.time_per_step).count();
-        out["despot"]["budget_depends_on_the_machine"] = true;
-      }
-    }
-    if (perception) perception->AddToJson(&out);
-    std::cout << out.dump() << "\n";
+    // One writer of this document, which actsee.plan in Python parses too.
+    const pipeline::PlanPerceptionJson looks =
+        perception ? perception->JsonPart() : pipeline::PlanPerceptionJson{};
+    std::cout << pipeline::PlanJson(args.planner, args.scenario, args.runs, s,
+                                    perception ? &looks : nullptr)
+              << "\n";
     return;
   }
   std::cout << fmt::format("{} on {}: {} runs\n", args.planner, args.scenario, args.runs);

@@ -13,6 +13,7 @@ actsee_add_library(pipeline SOURCES
 actsee_add_library(pipeline_stages SOURCES
   benchmark.cc
   perception_runs.cc
+  plan_json.cc
   stages.cc
   PUBLIC actsee::pipeline actsee::perception actsee::evaluate
   PRIVATE actsee::datagen actsee::models actsee::train actsee::tables actsee::evaluate actsee::planner

@@ -13,6 +13,7 @@
 #include "core/yaml/world_files.h"
 #include "datagen/config.h"
 #include "pipeline/perception_runs.h"
+#include "pipeline/plan_json.h"
 #include "planner/plan_runs.h"
 #include "planner/robot_planner.h"
 #include "planner/synthetic_table.h"
@@ -105,27 +106,6 @@ std::vector<int> Readings(const PyPlanner& p, const py::object& readings) {
   return out;
 }
 
-py::dict TraceLine(int run, const planner::TraceStep& t, const planner::ObservationTable& table) {
-  py::list observed;
-  for (int o : t.observed_types) {
-    if (o >= 0) {
-      observed.append(table.type_names()[o]);
-    } else {
-      observed.append(py::none());
-    }
-  }
-  py::dict d;
-  d["run"] = run;
-  d["step"] = t.step;
-  d["action"] = planner::ActionName(t.action);
-  d["reward"] = t.reward;
-  d["observed"] = observed;
-  d["p_target"] = t.p_target;
-  d["planning_ms"] = t.planning_ms;
-  if (!t.search_status.empty()) d["search_status"] = t.search_status;
-  return d;
-}
-
 // The perception keywords of plan: `actsee plan --perception models/
 // [--datagen-config F] [--on-segmentation-failure P] [--pictures DIR]
 // [--camera F]`; none of the others without `perception`.
@@ -163,23 +143,6 @@ std::optional<pipeline::PerceptionSetup> PerceptionSetupOf(const PerceptionArgum
           : datagen::LoadDatagenConfig(PathArgument(a.datagen_config, "datagen_config"));
   if (!a.pictures.is_none()) setup.pictures_dir = PathArgument(a.pictures, "pictures");
   return setup;
-}
-
-py::dict PerceptionDict(const pipeline::PerceptionSetup& setup,
-                        const pipeline::PerceptionRunCounts& c) {
-  py::dict d;
-  d["models"] = setup.models_dir;
-  d["on_segmentation_failure"] =
-      setup.options.on_failure == perception::FailurePolicy::kFail ? "fail" : "recover";
-  d["segmentation_failure_runs"] = c.segmentation_failure_runs;
-  d["failed_runs_with_segmentation_failure"] = c.failed_runs_with_segmentation_failure;
-  d["runs_ended_by_segmentation_failure"] = c.runs_ended_by_segmentation_failure;
-  d["merges"] = c.merges;
-  d["splits"] = c.splits;
-  d["misses"] = c.misses;
-  d["association_errors"] = c.association_errors;
-  d["detected_merges"] = c.detected_merges;
-  return d;
 }
 
 }  // namespace
@@ -410,45 +373,22 @@ void BindPlanner(py::module_& m) {
           s = planner::RunPlanRuns(world.catalog, world.shelf, scene, t.table, options,
                                    runs_options, scenario_name, t.name, runner, make_perception);
         }
-        py::dict out;
-        out["planner"] = name;
-        out["scenario"] = scenario_name;
-        out["runs"] = runs;
-        out["mean_discounted_reward"] = s.mean_discounted_reward;
-        out["std_discounted_reward"] = s.std_discounted_reward;
-        out["success_rate"] = s.success_rate;
-        out["mean_steps"] = s.mean_steps;
-        out["mean_planning_ms_per_step"] = s.mean_planning_ms_per_step;
-        out["clairvoyant_value"] = s.clairvoyant.value;
-        out["step_cap_hits"] = s.step_cap_hits;
-        out["clairvoyant_exact"] = s.clairvoyant.exact;
-        out["clairvoyant_plan"] = planner::PlanText(s.clairvoyant);
-        out["clairvoyant_unfiltered_value"] = s.clairvoyant_unfiltered.value;
-        out["clairvoyant_unfiltered_exact"] = s.clairvoyant_unfiltered.exact;
-        out["clairvoyant_unfiltered_plan"] = planner::PlanText(s.clairvoyant_unfiltered);
-        out["memory_full_steps"] = s.memory_full_steps;
-        out["max_nodes"] = s.is_despot ? s.despot.max_value_nodes : 0;
-        if (s.is_despot) {
-          py::dict despot;
-          despot["scenarios_k"] = s.despot.num_scenarios;
-          despot["depth"] = s.despot.max_depth;
-          despot["rollout_steps"] = s.despot.max_rollout_steps;
-          if (s.despot.max_trials) {
-            despot["trials_per_step"] = *s.despot.max_trials;
-          } else {
-            despot["ms_per_step"] =
-                std::chrono::duration_cast<std::chrono::milliseconds>(s.despot.time_per_step)
-                    .count();
-            despot["budget_depends_on_the_machine"] = true;
-          }
-          out["despot"] = despot;
+        // The command line's document, parsed: one list of keys (pipeline/plan_json.h).
+        std::optional<pipeline::PlanPerceptionJson> perception_json;
+        if (looks) {
+          perception_json = pipeline::PlanPerceptionJson{
+              setup->models_dir, perception::FailurePolicyName(setup->options.on_failure),
+              looks->counts()};
         }
-        if (looks) out["perception"] = PerceptionDict(*setup, looks->counts());
+        py::dict out = py::module_::import("json").attr("loads")(pipeline::PlanJson(
+            name, scenario_name, runs, s, perception_json ? &*perception_json : nullptr));
         if (trace) {
           py::list lines;
-          for (std::size_t run = 0; run < s.episodes.size(); ++run) {
-            for (const auto& step : s.episodes[run].trace)
-              lines.append(TraceLine(static_cast<int>(run), step, t.table));
+          const py::object loads = py::module_::import("json").attr("loads");
+          const std::string text = pipeline::PlanTraceJsonLines(s, world.catalog, t.table);
+          for (std::size_t at = 0, end; at < text.size(); at = end + 1) {
+            end = text.find('\n', at);
+            lines.append(loads(text.substr(at, end - at)));
           }
           out["trace"] = lines;
         }

@@ -1,6 +1,7 @@
 # The `actsee` Python module against the command line (issue 15): the same
 # numbers for the same arguments and seeds, the same one-line messages for
 # bad input, and a robot's loop through Planner.
+import json
 import os
 
 import numpy
@@ -21,7 +22,7 @@ def cli_error(result):
 # --- plan: the same dict as `actsee plan --json`, to the last digit ---------
 
 def without_timing(d):
-    return {k: v for k, v in d.items() if k != "mean_planning_ms_per_step"}
+    return {k: v for k, v in d.items() if k not in ("mean_planning_ms_per_step", "planning_ms")}
 
 
 @pytest.mark.parametrize("case", CASES)
@@ -42,10 +43,18 @@ def test_plan_equals_cli_baselines(cli, scenario, name):
     assert without_timing(got) == without_timing(expected)
 
 
-def test_plan_trace_has_every_step(scenario):
-    got = actsee.plan("builtin:synthetic", scenario(2), "greedy", runs=2, seed=1, trace=True)
-    assert len(got["trace"]) == round(got["mean_steps"] * 2)
+def test_plan_trace_equals_the_cli_trace(cli, scenario, tmp_path):
+    path = tmp_path / "trace.jsonl"
+    cli("plan", "--table", "builtin:synthetic", "--scenario", scenario(2), "--planner", "despot", "--runs", 2,
+        "--seed", 1, "--trials", 20, "--trace", path)
+    got = actsee.plan("builtin:synthetic", scenario(2), "despot", runs=2, seed=1, trials=20, trace=True)
+    expected = [json.loads(line) for line in path.read_text().splitlines()]
+    # Per run, its first line (step None: the prior and the first look), then one per step.
+    assert [line["step"] for line in got["trace"]].count(None) == 2
+    assert len(got["trace"]) == 2 + round(got["mean_steps"] * 2)
     assert got["trace"][-1]["action"].startswith("DECLARE")
+    assert [without_timing(line) for line in got["trace"]] == [without_timing(line) for line in expected]
+    assert [list(line) for line in got["trace"]] == [list(line) for line in expected]
 
 
 def test_plan_with_a_table_file_equals_cli(cli, scenario, tmp_path):
