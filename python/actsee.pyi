@@ -139,3 +139,14 @@ def confusion(data: _Path, models: _Path, out: _Path, *, bootstrap: int = ..., s
     """`actsee evaluate confusion`: the same report directory under `out`; returns 'clusters',
     'merged_left_out', 'headline', 'out' and 'report' (confusion.json)."""
     ...
+
+def position(data: _Path, models: _Path, out: _Path, *, threads: int = ...) -> Dict[str, Any]:
+    """`actsee evaluate position`: the same report directory under `out`; returns 'clusters',
+    'merged_left_out', 'headline', 'out' and 'report' (position.json)."""
+    ...
+
+def table_calibration(data: _Path, models: _Path, table: _Path, out: _Path, *, calib: Optional[_Path] = ...,
+                      folds: int = ..., threads: int = ...) -> Dict[str, Any]:
+    """`actsee evaluate tables`: the same report directory under `out`; returns 'clusters',
+    'merged_left_out', 'headline', 'out' and 'report' (tables.json)."""
+    ...

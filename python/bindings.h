@@ -6,8 +6,10 @@
 #include <pybind11/pybind11.h>
 
 #include <string>
+#include <vector>
 
 #include "core/catalog.h"
+#include "core/output_paths.h"
 #include "core/scene.h"
 #include "core/shelf.h"
 #include "planner/observation_table.h"
@@ -42,6 +44,10 @@ struct PyTable {
 PyScene SceneArgument(const py::object& scene, const World& world, double margin_cm);
 // A path argument as a string (str or os.PathLike); @throws InputError naming `what`.
 std::string PathArgument(const py::handle& path, const std::string& what);
+// As the command line: the output `out` (named `option`) may not be, hold or
+// lie in one of the inputs that exist. @throws InputError (CheckOutputApart).
+void CheckOutApart(const std::string& option, const std::string& out,
+                   const std::vector<NamedPath>& inputs);
 
 void BindTables(py::module_& m);
 void BindScenes(py::module_& m);

@@ -144,3 +144,66 @@ def test_plan_perception_bad_input(cli, scenario, toolkit, tmp_path):
                     on_segmentation_failure="retry")
     with pytest.raises(actsee.Error, match="^pictures: needs perception=models/$"):
         actsee.plan(toolkit["table"], scenario(2), runs=1, pictures=tmp_path / "p")
+
+
+# --- position and table calibration -----------------------------------------
+
+def assert_same_directory(a, b):
+    files = sorted(os.listdir(a))
+    assert files and sorted(os.listdir(b)) == files
+    _, mismatch, errors = filecmp.cmpfiles(a, b, files, shallow=False)
+    assert mismatch == [] and errors == []
+
+
+def test_position_writes_the_cli_report_byte_for_byte(cli, toolkit, tmp_path):
+    by_cli, by_python = tmp_path / "cli", tmp_path / "python"
+    printed = cli("evaluate", "position", "--data", toolkit["test"], "--models", toolkit["models"], "--out",
+                  by_cli).stdout
+    got = actsee.position(toolkit["test"], toolkit["models"], by_python, threads=1)
+    assert_same_directory(by_cli, by_python)
+    assert got["report"] == json.loads((by_cli / "position.json").read_text())
+    assert f"position: {got['clusters']} clusters" in printed and got["headline"] in printed
+    assert got["out"] == str(by_python)
+
+
+@pytest.fixture(scope="session")
+def fitted_table(cli, toolkit):
+    """A table fitted (by the CLI) over the catalog's cells; the synthetic one has whole-object cells only."""
+    path = toolkit["test"].parent / "fitted.ptab"
+    cli("tables", "fit", "--data", toolkit["test"], "--models", toolkit["models"], "--out", path,
+        "--no-cross-validation")
+    return path
+
+
+def test_table_calibration_writes_the_cli_report_byte_for_byte(cli, toolkit, fitted_table, tmp_path):
+    # Scored on the set it was fitted on: only the equality of the two reports matters here.
+    common = ("--data", toolkit["test"], "--models", toolkit["models"], "--table", fitted_table)
+    runs = ((("--folds", 3), dict(folds=3)), (("--calib", toolkit["train"]), dict(calib=toolkit["train"])))
+    for k, (extra, kwargs) in enumerate(runs):
+        by_cli, by_python = tmp_path / f"cli{k}", tmp_path / f"python{k}"
+        printed = cli("evaluate", "tables", *common, "--out", by_cli, *extra).stdout
+        got = actsee.table_calibration(toolkit["test"], toolkit["models"], fitted_table, by_python, **kwargs)
+        assert_same_directory(by_cli, by_python)
+        assert got["report"] == json.loads((by_cli / "tables.json").read_text())
+        assert f"tables: {got['clusters']} clusters" in printed and got["headline"] in printed
+
+
+def test_position_and_table_calibration_bad_input(cli, toolkit, fitted_table, tmp_path):
+    missing = tmp_path / "no_models"
+    message = cli_error(cli("evaluate", "position", "--data", toolkit["test"], "--models", missing, "--out",
+                            tmp_path / "r1", expect=1))
+    with pytest.raises(actsee.Error) as e:
+        actsee.position(toolkit["test"], missing, tmp_path / "r2")
+    assert str(e.value) == message and not (tmp_path / "r2").exists()
+    no_table = tmp_path / "none.ptab"
+    message = cli_error(cli("evaluate", "tables", "--data", toolkit["test"], "--models", toolkit["models"],
+                            "--table", no_table, "--out", tmp_path / "r3", expect=1))
+    with pytest.raises(actsee.Error) as e:
+        actsee.table_calibration(toolkit["test"], toolkit["models"], no_table, tmp_path / "r4")
+    assert str(e.value) == message and not (tmp_path / "r4").exists()
+    with pytest.raises(actsee.Error, match="out is the same file as the input"):
+        actsee.table_calibration(toolkit["test"], toolkit["models"], fitted_table, fitted_table)
+    with pytest.raises(actsee.Error, match="^folds: must be between 2 and 100, got 1$"):
+        actsee.table_calibration(toolkit["test"], toolkit["models"], fitted_table, tmp_path / "r5", folds=1)
+    with pytest.raises(actsee.Error, match="^threads: must be between 0 and 1024, got -1$"):
+        actsee.position(toolkit["test"], toolkit["models"], tmp_path / "r6", threads=-1)
