@@ -1,6 +1,7 @@
 # The Python module `actsee` (issue 15, docs/embedding.md): pybind11 bindings
 # of the table reader, the scene loader and checks, the robot-loop planner,
-# the dataset reader, the confusion report and perception in the loop.
+# the table fit, the dataset reader, the evaluation reports and perception in
+# the loop.
 # Built when Debian's pybind11-dev and python3-dev are present.
 #
 # Debian's python3-dev, pybind11-dev, python3-numpy and python3-pytest belong
@@ -18,14 +19,14 @@ if(NOT Python3_FOUND OR NOT pybind11_FOUND)
   return()
 endif()
 
-pybind11_add_module(actsee_python MODULE module.cc tables.cc scenes.cc planner.cc datasets.cc evaluate.cc)
+pybind11_add_module(actsee_python MODULE module.cc tables.cc fit_table.cc scenes.cc planner.cc datasets.cc evaluate.cc)
 set_target_properties(actsee_python PROPERTIES OUTPUT_NAME actsee)
 target_include_directories(actsee_python PRIVATE ${PROJECT_SOURCE_DIR})
 # libsvm.so first: the module's svm_* calls must find libsvm 3.24 before
 # libpcl_ml's older copy under the same names (models/CMakeLists.txt;
 # colour_svm.cc aborts otherwise). The static archives linked in keep their
 # symbols to themselves (--exclude-libs).
-target_link_libraries(actsee_python PRIVATE actsee::libsvm actsee::pipeline_stages actsee::evaluate
+target_link_libraries(actsee_python PRIVATE actsee::libsvm actsee::pipeline_stages actsee::tables actsee::evaluate
                       actsee::perception actsee::datagen actsee::planner actsee::core_yaml actsee::core)
 target_link_options(actsee_python PRIVATE "LINKER:--exclude-libs,ALL")
 actsee_set_warnings(actsee_python)

@@ -50,6 +50,7 @@ void CheckOutApart(const std::string& option, const std::string& out,
                    const std::vector<NamedPath>& inputs);
 
 void BindTables(py::module_& m);
+void BindTableFit(py::module_& m);
 void BindScenes(py::module_& m);
 void BindPlanner(py::module_& m);
 void BindDatasets(py::module_& m);

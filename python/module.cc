@@ -12,9 +12,8 @@
 PYBIND11_MODULE(actsee, m) {
   namespace py = pybind11;
   m.doc() =
-      "actsee: the observation tables, scenes, datasets, confusion report and embedded "
-      "object-search\n"
-      "planner of the actsee toolkit.\n\n"
+      "actsee: the observation tables (reading and fitting), scenes, datasets, evaluation reports\n"
+      "and embedded object-search planner of the actsee toolkit.\n\n"
       "Bad input raises actsee.Error with the command line's one-line message.";
   m.attr("__version__") = actsee::kVersion;
   static py::exception<actsee::InputError> error(m, "Error", PyExc_ValueError);
@@ -34,6 +33,7 @@ PYBIND11_MODULE(actsee, m) {
     }
   });
   actsee::python::BindTables(m);
+  actsee::python::BindTableFit(m);
   actsee::python::BindScenes(m);
   actsee::python::BindPlanner(m);
   actsee::python::BindDatasets(m);

@@ -146,6 +146,57 @@ def test_plan_perception_bad_input(cli, scenario, toolkit, tmp_path):
         actsee.plan(toolkit["table"], scenario(2), runs=1, pictures=tmp_path / "p")
 
 
+# --- fit_table -----------------------------------------------------------------
+
+def test_fit_table_writes_the_cli_table_byte_for_byte(cli, toolkit, tmp_path):
+    # The held-out set stands in for a calibration set: it is not the SVM's training set.
+    by_cli, by_python = tmp_path / "cli.ptab", tmp_path / "python.ptab"
+    printed = cli("tables", "fit", "--data", toolkit["test"], "--models", toolkit["models"], "--out", by_cli,
+                  "--folds", 2, "--seed", 3, "--tie-cylinder-theta").stdout
+    got = actsee.fit_table(toolkit["test"], toolkit["models"], by_python, folds=2, seed=3, tie_cylinder_theta=True)
+    assert by_python.read_bytes() == by_cli.read_bytes()
+    assert got["out"] == str(by_python)
+    assert (f"{toolkit['test']}: {got['clusters']} clusters and {got['missed_objects']} missed objects, "
+            f"{got['clusters_used']} used, {got['merged_left_out']} merged left out") in printed
+    cv = got["cross_validation"]
+    assert cv["folds"] == 2 and cv["fits"] > 0
+    assert f"priors by 2-fold cross-validation over scenes ({cv['fits']} fits)" in printed
+    assert f"Ceres: {got['termination']} ({got['iterations']} iterations)" in printed
+    table = actsee.load_table(by_cli)
+    assert got["table"].provenance == table.provenance
+    assert table.provenance["calibration.path"] == str(toolkit["test"])
+    assert table.provenance["fit.cv_folds"] == "2"
+    for name in table.type_names:
+        assert numpy.array_equal(got["table"].probabilities(name), table.probabilities(name))
+    # Without cross-validation, in memory only: the command line's --no-cross-validation.
+    plain_cli = tmp_path / "plain.ptab"
+    cli("tables", "fit", "--data", toolkit["test"], "--models", toolkit["models"], "--out", plain_cli,
+        "--no-cross-validation")
+    plain = actsee.fit_table(toolkit["test"], toolkit["models"], None, cross_validation=False)
+    assert plain["out"] is None and plain["cross_validation"] is None
+    expected = actsee.load_table(plain_cli)
+    assert plain["table"].provenance == expected.provenance
+    for name in expected.type_names:
+        assert numpy.array_equal(plain["table"].probabilities(name), expected.probabilities(name))
+        assert numpy.array_equal(plain["table"].counts(name), expected.counts(name))
+
+
+def test_fit_table_bad_input(cli, toolkit, tmp_path):
+    for data, models in ((toolkit["train"], toolkit["models"]), (toolkit["test"], tmp_path / "no_models")):
+        message = cli_error(cli("tables", "fit", "--data", data, "--models", models, "--out", tmp_path / "a.ptab",
+                                expect=1))
+        with pytest.raises(actsee.Error) as e:
+            actsee.fit_table(data, models, tmp_path / "b.ptab")
+        assert str(e.value) == message
+    assert not (tmp_path / "b.ptab").exists()
+    with pytest.raises(actsee.Error, match="^folds: must be between 2 and 100, got 1$"):
+        actsee.fit_table(toolkit["test"], toolkit["models"], tmp_path / "c.ptab", folds=1)
+    with pytest.raises(actsee.Error, match="out is the same file as the input"):
+        actsee.fit_table(toolkit["test"], toolkit["models"], toolkit["test"])
+    with pytest.raises(actsee.Error, match="^data: expected a path"):
+        actsee.fit_table(3, toolkit["models"], tmp_path / "d.ptab")
+
+
 # --- position and table calibration -----------------------------------------
 
 def assert_same_directory(a, b):
