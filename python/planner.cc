@@ -145,12 +145,7 @@ std::optional<pipeline::PerceptionSetup> PerceptionSetupOf(const PerceptionArgum
   return setup;
 }
 
-}  // namespace
-
-void BindPlanner(py::module_& m) {
-  m.attr("NOT_SEEN") = planner::kNotSeen;
-  m.attr("NO_READING") = planner::kNoReading;
-
+void BindAction(py::module_& m) {
   py::class_<SearchAction>(m, "Action", "A planner action (the paper's section III-B2).")
       .def_property_readonly(
           "kind", [](const SearchAction& a) { return KindName(a.kind); },
@@ -175,7 +170,9 @@ void BindPlanner(py::module_& m) {
       .def("__eq__", [](const SearchAction& a, const SearchAction& b) { return a == b; })
       .def("__repr__",
            [](const SearchAction& a) { return "<actsee.Action " + planner::ActionName(a) + ">"; });
+}
 
+void BindStep(py::module_& m) {
   py::class_<planner::PlanStep>(m, "Step",
                                 "What Planner.act returns: the action and how its search went.")
       .def_readonly("action", &planner::PlanStep::action)
@@ -195,7 +192,9 @@ void BindPlanner(py::module_& m) {
       .def_readonly("planning_ms", &planner::PlanStep::planning_ms)
       .def("__repr__",
            [](const planner::PlanStep& s) { return "<actsee.Step " + s.action_name + ">"; });
+}
 
+void BindBelief(py::module_& m) {
   py::class_<planner::RobotBelief>(
       m, "Belief",
       "The planner's belief over the objects' types, with their poses. Made by "
@@ -232,28 +231,33 @@ void BindPlanner(py::module_& m) {
             return poses;
           },
           "per object (x, y, theta) as the executed moves left it");
+}
 
+std::unique_ptr<PyPlanner> NewPlanner(const py::object& table, const py::object& scene,
+                                      const std::string& name, const py::object& trials,
+                                      const py::object& time_ms, int scenarios, int depth,
+                                      int rollout, int expand, const py::object& max_nodes,
+                                      std::uint64_t seed, const py::object& catalog,
+                                      const py::object& shelf) {
+  const planner::RobotPlannerOptions options =
+      Options(name, trials, time_ms, scenarios, depth, rollout, expand, max_nodes, seed);
+  PyScene s = SceneArgument(scene, LoadWorld(catalog, shelf), core::kPlannerMarginCm);
+  PyTable t = TableArgument(table, s.world);
+  auto p = std::make_unique<PyPlanner>();
+  p->world = s.world;
+  p->planner = std::make_unique<planner::RobotPlanner>(std::move(t.table), s.world.catalog,
+                                                       s.world.shelf, s.scene, options);
+  return p;
+}
+
+void BindPlannerClass(py::module_& m) {
   py::class_<PyPlanner>(
       m, "Planner",
       "The embedded planner in a robot's loop (docs/embedding.md): new_belief, act, execute the\n"
       "action, update with one reading per object, repeat until a declaration. One thread at\n"
       "a time per Planner; act releases the GIL.")
-      .def(py::init([](const py::object& table, const py::object& scene, const std::string& name,
-                       const py::object& trials, const py::object& time_ms, int scenarios,
-                       int depth, int rollout, int expand, const py::object& max_nodes,
-                       std::uint64_t seed, const py::object& catalog, const py::object& shelf) {
-             const planner::RobotPlannerOptions options =
-                 Options(name, trials, time_ms, scenarios, depth, rollout, expand, max_nodes, seed);
-             PyScene s = SceneArgument(scene, LoadWorld(catalog, shelf), core::kPlannerMarginCm);
-             PyTable t = TableArgument(table, s.world);
-             auto p = std::make_unique<PyPlanner>();
-             p->world = s.world;
-             p->planner = std::make_unique<planner::RobotPlanner>(
-                 std::move(t.table), s.world.catalog, s.world.shelf, s.scene, options);
-             return p;
-           }),
-           py::arg("table"), py::arg("scene"), py::arg("planner") = "despot", py::kw_only(),
-           py::arg("trials") = py::none(), py::arg("time_ms") = py::none(),
+      .def(py::init(&NewPlanner), py::arg("table"), py::arg("scene"), py::arg("planner") = "despot",
+           py::kw_only(), py::arg("trials") = py::none(), py::arg("time_ms") = py::none(),
            py::arg("scenarios") = 100, py::arg("depth") = 20, py::arg("rollout") = 3,
            py::arg("expand") = 0, py::arg("max_nodes") = py::none(), py::arg("seed") = 1,
            py::arg("catalog") = py::none(), py::arg("shelf") = py::none(),
@@ -309,93 +313,113 @@ void BindPlanner(py::module_& m) {
           "max_nodes",
           [](const PyPlanner& p) { return p.planner->despot_options().max_value_nodes; },
           "DESPOT's value- and action-node pools");
+}
 
-  m.def(
-      "_time_act",
-      [](PyPlanner& p, const planner::RobotBelief& b, int steps) {
-        if (steps < 1) throw InputError("steps: must be >= 1, got " + std::to_string(steps));
-        std::vector<double> ms;
-        for (int k = 0; k < steps; ++k) {
-          const auto started = std::chrono::steady_clock::now();
-          p.planner->Act(b);
-          ms.push_back(
-              std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
-                  .count());
-        }
-        return ms;
-      },
-      py::arg("planner"), py::arg("belief"), py::arg("steps"),
-      py::call_guard<py::gil_scoped_release>(),
-      "For bench/python/step_overhead.py: the wall time in ms of `steps` calls of the C++ act on "
-      "the belief,\n"
-      "timed in C++ (the reference a Python call of Planner.act is held against).");
+// The wall time in ms of `steps` calls of the C++ act, timed in C++.
+std::vector<double> TimeAct(PyPlanner& p, const planner::RobotBelief& b, int steps) {
+  if (steps < 1) throw InputError("steps: must be >= 1, got " + std::to_string(steps));
+  std::vector<double> ms;
+  for (int k = 0; k < steps; ++k) {
+    const auto started = std::chrono::steady_clock::now();
+    p.planner->Act(b);
+    ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
+            .count());
+  }
+  return ms;
+}
 
+void BindTimeAct(py::module_& m) {
+  m.def("_time_act", &TimeAct, py::arg("planner"), py::arg("belief"), py::arg("steps"),
+        py::call_guard<py::gil_scoped_release>(),
+        "For bench/python/step_overhead.py: the wall time in ms of `steps` calls of the C++ act on "
+        "the belief,\n"
+        "timed in C++ (the reference a Python call of Planner.act is held against).");
+}
+
+planner::PlanRunsOptions RunsOptions(int runs, std::uint64_t seed, int step_cap, bool trace) {
+  planner::PlanRunsOptions o;
+  o.runs = runs;
+  o.seed = seed;
+  o.step_cap = step_cap;
+  o.record_trace = trace;
+  std::string why;
+  if (!o.IsValid(&why)) throw InputError(why);
+  return o;
+}
+
+// The lines `actsee plan --trace` writes (pipeline/plan_json.h), as dicts.
+py::list TraceDicts(const planner::PlanRunsSummary& s, const core::Catalog& catalog,
+                    const planner::ObservationTable& table) {
+  py::list lines;
+  const py::object loads = py::module_::import("json").attr("loads");
+  const std::string text = pipeline::PlanTraceJsonLines(s, catalog, table);
+  for (std::size_t at = 0, end; at < text.size(); at = end + 1) {
+    end = text.find('\n', at);
+    lines.append(loads(text.substr(at, end - at)));
+  }
+  return lines;
+}
+
+// `actsee plan --json`'s document (pipeline/plan_json.h), parsed: one list of keys.
+py::dict PlanDict(const std::string& name, const std::string& scenario_name, int runs,
+                  const planner::PlanRunsSummary& s,
+                  const std::optional<pipeline::PerceptionSetup>& setup,
+                  const pipeline::PerceptionRuns* looks) {
+  std::optional<pipeline::PlanPerceptionJson> perception_json;
+  if (looks != nullptr) {
+    perception_json = pipeline::PlanPerceptionJson{
+        setup->models_dir, perception::FailurePolicyName(setup->options.on_failure),
+        looks->counts()};
+  }
+  return py::module_::import("json").attr("loads")(pipeline::PlanJson(
+      name, scenario_name, runs, s, perception_json ? &*perception_json : nullptr));
+}
+
+py::dict Plan(const py::object& table, const py::object& scenario, const std::string& name,
+              int runs, std::uint64_t seed, const py::object& trials, const py::object& time_ms,
+              const py::object& max_nodes, int scenarios, int depth, int rollout, int expand,
+              int step_cap, bool trace, const py::object& catalog, const py::object& shelf,
+              const py::object& perception, const py::object& datagen_config,
+              const py::object& on_segmentation_failure, const py::object& pictures,
+              const py::object& camera) {
+  const planner::RobotPlannerOptions options =
+      Options(name, trials, time_ms, scenarios, depth, rollout, expand, max_nodes, seed);
+  const planner::PlanRunsOptions runs_options = RunsOptions(runs, seed, step_cap, trace);
+  const World world = LoadWorld(catalog, shelf);
+  const std::string scenario_name = PathArgument(scenario, "scenario");
+  const core::Scene scene = yaml::LoadScene(scenario_name, world.catalog, world.shelf);
+  PyTable t = TableArgument(table, world);
+  const std::optional<pipeline::PerceptionSetup> setup =
+      PerceptionSetupOf({perception, datagen_config, on_segmentation_failure, pictures, camera});
+  // As `actsee plan`: with perception, each look is made by the perception
+  // pipeline (pipeline/perception_runs.h), the same runs.
+  std::unique_ptr<pipeline::PerceptionRuns> looks;
+  const auto make_perception = [&](const planner::ObjectSearchModel& model) {
+    if (setup) looks = pipeline::MakePerceptionRuns(*setup, model, t.name);
+  };
+  const planner::EpisodeRunner runner = [&](const planner::ObjectSearchModel& model,
+                                            const planner::SearchState& truth,
+                                            planner::SearchPolicy& policy, int run,
+                                            std::uint64_t seed, const planner::EpisodeOptions& o) {
+    return looks ? looks->Run(model, truth, policy, run, seed, o)
+                 : planner::RunEpisode(model, truth, policy, seed, o);
+  };
+  planner::PlanRunsSummary s;
+  {
+    py::gil_scoped_release release;
+    s = planner::RunPlanRuns(world.catalog, world.shelf, scene, t.table, options, runs_options,
+                             scenario_name, t.name, runner, make_perception);
+  }
+  py::dict out = PlanDict(name, scenario_name, runs, s, setup, looks.get());
+  if (trace) out["trace"] = TraceDicts(s, world.catalog, t.table);
+  return out;
+}
+
+void BindPlan(py::module_& m) {
   m.def(
-      "plan",
-      [](const py::object& table, const py::object& scenario, const std::string& name, int runs,
-         std::uint64_t seed, const py::object& trials, const py::object& time_ms,
-         const py::object& max_nodes, int scenarios, int depth, int rollout, int expand,
-         int step_cap, bool trace, const py::object& catalog, const py::object& shelf,
-         const py::object& perception, const py::object& datagen_config,
-         const py::object& on_segmentation_failure, const py::object& pictures,
-         const py::object& camera) {
-        const planner::RobotPlannerOptions options =
-            Options(name, trials, time_ms, scenarios, depth, rollout, expand, max_nodes, seed);
-        planner::PlanRunsOptions runs_options;
-        runs_options.runs = runs;
-        runs_options.seed = seed;
-        runs_options.step_cap = step_cap;
-        runs_options.record_trace = trace;
-        std::string why;
-        if (!runs_options.IsValid(&why)) throw InputError(why);
-        const World world = LoadWorld(catalog, shelf);
-        const std::string scenario_name = PathArgument(scenario, "scenario");
-        const core::Scene scene = yaml::LoadScene(scenario_name, world.catalog, world.shelf);
-        PyTable t = TableArgument(table, world);
-        const std::optional<pipeline::PerceptionSetup> setup = PerceptionSetupOf(
-            {perception, datagen_config, on_segmentation_failure, pictures, camera});
-        // As `actsee plan`: with perception, each look is made by the
-        // perception pipeline (pipeline/perception_runs.h), the same runs.
-        std::unique_ptr<pipeline::PerceptionRuns> looks;
-        const auto make_perception = [&](const planner::ObjectSearchModel& model) {
-          if (setup) looks = pipeline::MakePerceptionRuns(*setup, model, t.name);
-        };
-        const planner::EpisodeRunner runner =
-            [&](const planner::ObjectSearchModel& model, const planner::SearchState& truth,
-                planner::SearchPolicy& policy, int run, std::uint64_t seed,
-                const planner::EpisodeOptions& o) {
-              return looks ? looks->Run(model, truth, policy, run, seed, o)
-                           : planner::RunEpisode(model, truth, policy, seed, o);
-            };
-        planner::PlanRunsSummary s;
-        {
-          py::gil_scoped_release release;
-          s = planner::RunPlanRuns(world.catalog, world.shelf, scene, t.table, options,
-                                   runs_options, scenario_name, t.name, runner, make_perception);
-        }
-        // The command line's document, parsed: one list of keys (pipeline/plan_json.h).
-        std::optional<pipeline::PlanPerceptionJson> perception_json;
-        if (looks) {
-          perception_json = pipeline::PlanPerceptionJson{
-              setup->models_dir, perception::FailurePolicyName(setup->options.on_failure),
-              looks->counts()};
-        }
-        py::dict out = py::module_::import("json").attr("loads")(pipeline::PlanJson(
-            name, scenario_name, runs, s, perception_json ? &*perception_json : nullptr));
-        if (trace) {
-          py::list lines;
-          const py::object loads = py::module_::import("json").attr("loads");
-          const std::string text = pipeline::PlanTraceJsonLines(s, world.catalog, t.table);
-          for (std::size_t at = 0, end; at < text.size(); at = end + 1) {
-            end = text.find('\n', at);
-            lines.append(loads(text.substr(at, end - at)));
-          }
-          out["trace"] = lines;
-        }
-        return out;
-      },
-      py::arg("table"), py::arg("scenario"), py::arg("planner") = "despot", py::kw_only(),
-      py::arg("runs") = 100, py::arg("seed") = 1, py::arg("trials") = py::none(),
+      "plan", &Plan, py::arg("table"), py::arg("scenario"), py::arg("planner") = "despot",
+      py::kw_only(), py::arg("runs") = 100, py::arg("seed") = 1, py::arg("trials") = py::none(),
       py::arg("time_ms") = py::none(), py::arg("max_nodes") = py::none(),
       py::arg("scenarios") = 100, py::arg("depth") = 20, py::arg("rollout") = 3,
       py::arg("expand") = 0, py::arg("step_cap") = 30, py::arg("trace") = false,
@@ -417,6 +441,19 @@ void BindPlanner(py::module_& m) {
       "has 'perception' (segmentation counts). on_segmentation_failure: 'recover' (default) or "
       "'fail';\n"
       "pictures: a folder for one PNG per run.");
+}
+
+}  // namespace
+
+void BindPlanner(py::module_& m) {
+  m.attr("NOT_SEEN") = planner::kNotSeen;
+  m.attr("NO_READING") = planner::kNoReading;
+  BindAction(m);
+  BindStep(m);
+  BindBelief(m);
+  BindPlannerClass(m);
+  BindTimeAct(m);
+  BindPlan(m);
 }
 
 }  // namespace actsee::python
