@@ -37,6 +37,13 @@ class Table:
 
 def load_table(path: _Path, *, catalog: Optional[_Path] = ..., shelf: Optional[_Path] = ...) -> Table: ...
 def table_from_bytes(data: bytes, name: str = ...) -> Table: ...
+def fit_table(data: _Path, models: _Path, out: Optional[_Path], *, seed: int = ..., folds: int = ...,
+              tie_cylinder_theta: bool = ..., cross_validation: bool = ..., catalog: Optional[_Path] = ...,
+              shelf: Optional[_Path] = ...) -> Dict[str, Any]:
+    """`actsee tables fit`: the same table file at `out` (None: not written); returns 'out', 'clusters',
+    'missed_objects', 'clusters_used', 'merged_left_out', 'cross_validation', 'termination',
+    'iterations', 'converged' and 'table' (the fitted Table)."""
+    ...
 
 class Scene:
     @property
@@ -138,4 +145,15 @@ def confusion(data: _Path, models: _Path, out: _Path, *, bootstrap: int = ..., s
               threads: int = ...) -> Dict[str, Any]:
     """`actsee evaluate confusion`: the same report directory under `out`; returns 'clusters',
     'merged_left_out', 'headline', 'out' and 'report' (confusion.json)."""
+    ...
+
+def position(data: _Path, models: _Path, out: _Path, *, threads: int = ...) -> Dict[str, Any]:
+    """`actsee evaluate position`: the same report directory under `out`; returns 'clusters',
+    'merged_left_out', 'headline', 'out' and 'report' (position.json)."""
+    ...
+
+def table_calibration(data: _Path, models: _Path, table: _Path, out: _Path, *, calib: Optional[_Path] = ...,
+                      folds: int = ..., threads: int = ...) -> Dict[str, Any]:
+    """`actsee evaluate tables`: the same report directory under `out`; returns 'clusters',
+    'merged_left_out', 'headline', 'out' and 'report' (tables.json)."""
     ...
