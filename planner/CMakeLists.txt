@@ -8,6 +8,8 @@ add_library(actsee_planner
   observation_source.cc
   hungarian.cc
   object_search.cc
+  object_search_moves.cc
+  object_search_step.cc
   object_search_bounds.cc
   observation_table.cc
   plan_runs.cc

@@ -1,5 +1,5 @@
 // Allocation-free back-plane geometry shared by the object-search model's
-// files (object_search.cc, object_search_bounds.cc): the occlusion ratio of
+// files (object_search*.cc): the occlusion ratio of
 // core/occlusion.h on a fixed array of rectangles, and whether one
 // rectangle hides part of another. Internal to planner/.
 #pragma once

@@ -1,0 +1,167 @@
+// The object-search POMDP's transitions, rewards and observations: Apply and Step,
+// and the table's readings as DESPOT samples and weighs them.
+#include <algorithm>
+
+#include "planner/object_search.h"
+
+namespace actsee::planner {
+
+bool ObjectSearchModel::Apply(SearchState& s, const SearchAction& a, double* reward) const {
+  const bool exists = a.object >= 0 && a.object < s.num_objects && s.objects[a.object].present;
+  switch (a.kind) {
+    case ActionKind::kMoveInside: {
+      if (!exists || !IsMovable(s, a.object)) {
+        *reward = core::kRewardInvalid;
+        return false;
+      }
+      TrackedObject& m = s.objects[a.object];
+      if (m.i == a.i && m.j == a.j) {
+        *reward = core::kRewardSamePlace;
+        return false;
+      }
+      if (Collides(s, a.object, a.i, a.j)) {
+        *reward = core::kRewardInvalid;
+        return false;
+      }
+      *reward = -core::MoveInsideCostCells({m.i, m.j, m.k}, {a.i, a.j, m.k}, shelf_.cells_x);
+      m.i = a.i;
+      m.j = a.j;
+      return false;
+    }
+    case ActionKind::kMoveOutside:
+      if (!exists || !IsMovable(s, a.object)) {
+        *reward = core::kRewardInvalid;
+        return false;
+      }
+      s.objects[a.object].present = false;
+      *reward = core::kRewardMoveOutside;
+      return false;
+    case ActionKind::kDeclareFind:
+      if (!exists || !IsMovable(s, a.object)) {
+        *reward = core::kRewardInvalid;
+      } else {
+        *reward = s.objects[a.object].type == target_type_ ? core::kRewardFindCorrect
+                                                           : core::kRewardFindWrong;
+      }
+      return true;
+    case ActionKind::kDeclareNone:
+      *reward = HasTarget(s) ? core::kRewardNoneWrong : core::kRewardNoneCorrect;
+      return true;
+  }
+  *reward = core::kRewardInvalid;
+  return false;
+}
+
+double ObjectSearchModel::Reward(const SearchState& s, const SearchAction& a) const {
+  SearchState copy = s;
+  double reward = 0.0;
+  Apply(copy, a, &reward);
+  return reward;
+}
+
+std::vector<int> ObjectSearchModel::SampleObservedTypes(const SearchState& s,
+                                                        const std::vector<double>& u) const {
+  double ratios[core::kMaxObjects] = {};
+  OcclusionRatios(s, ratios);
+  std::vector<int> observed(s.num_objects, kNoReading);
+  const CacheEntry& entry = Entry(s);
+  for (int o = 0; o < s.num_objects; ++o) {
+    const TrackedObject& t = s.objects[o];
+    if (!t.present) continue;
+    observed[o] = table_.Sample(table_type_[t.type], t.k, CellOf(entry, o, t.type), u.at(o));
+  }
+  return observed;
+}
+
+double ObjectSearchModel::TypeLikelihood(const SearchState& s, const double*, int object, int type,
+                                         int observed_table_type) const {
+  return table_.Probability(table_type_[type], s.objects[object].k,
+                            ObservationCell(s, object, type), observed_table_type);
+}
+
+int ObjectSearchModel::ObservationCell(const SearchState& s, int object, int type) const {
+  return CellOf(Entry(s), object, type);
+}
+
+int ObjectSearchModel::CellOf(const CacheEntry& e, int object, int type) const {
+  return table_.scheme(table_type_[type]) == core::CellScheme::kRegions ? e.region_cells[object]
+                                                                        : e.levels[object];
+}
+
+StepResult ObjectSearchModel::Step(SearchState& s, std::uint64_t random,
+                                   const SearchAction& a) const {
+  StepResult r;
+  const CacheEntry* next = nullptr;
+  if (a.kind == ActionKind::kMoveInside || a.kind == ActionKind::kMoveOutside) {
+    // Moves never end the episode, and what they do is the memo's.
+    StepMemo& memo = step_memo_;
+    const GeometryKey key = KeyOf(s);
+    if (memo.used && memo.action == a && memo.key == key) {
+      r.reward = memo.reward;
+      if (memo.moved) {
+        TrackedObject& m = s.objects[a.object];
+        if (a.kind == ActionKind::kMoveInside) {
+          m.i = a.i;
+          m.j = a.j;
+        } else {
+          m.present = false;
+        }
+      }
+      if (memo.next->key == memo.next_key) next = memo.next;
+    } else {
+      const TrackedObject before = s.objects[std::clamp<int>(a.object, 0, core::kMaxObjects - 1)];
+      Apply(s, a, &r.reward);
+      const TrackedObject& after = s.objects[std::clamp<int>(a.object, 0, core::kMaxObjects - 1)];
+      next = &Entry(s);
+      memo = {true,
+              key,
+              a,
+              r.reward,
+              before.i != after.i || before.j != after.j || before.present != after.present,
+              next,
+              next->key};
+    }
+  } else {
+    r.terminal = Apply(s, a, &r.reward);
+    if (r.terminal) return r;
+  }
+  const CacheEntry& entry = next ? *next : Entry(s);
+  std::uint64_t key = 0;
+  s.views.fresh = 0;
+  for (int o = 0; o < s.num_objects; ++o) {
+    const TrackedObject& t = s.objects[o];
+    std::uint64_t code = kNoReadingCode;
+    if (t.present && s.views.Record(o, entry.views[o]) == LookVerdict::kFresh) {
+      s.views.fresh |= static_cast<std::uint8_t>(1u << o);
+      if (IsAmbiguous(t.type)) {
+        const double u =
+            internal::UnitDouble(internal::SplitMix64(random + 0x632BE59BD9B4E019ULL * (o + 1)));
+        const int reading = table_.Sample(table_type_[t.type], t.k, CellOf(entry, o, t.type), u);
+        code = static_cast<std::uint64_t>(reading == kNotSeen ? kNotSeenCode : reading);
+      }
+    }
+    key |= code << (4 * o);
+  }
+  r.observation = key;
+  return r;
+}
+
+double ObjectSearchModel::ObservationProbability(const SearchState& next, const SearchAction&,
+                                                 std::uint64_t observation) const {
+  const CacheEntry& entry = Entry(next);
+  double p = 1.0;
+  for (int o = 0; o < next.num_objects; ++o) {
+    const TrackedObject& t = next.objects[o];
+    const int code = static_cast<int>((observation >> (4 * o)) & 0xF);
+    if (!(t.present && IsAmbiguous(t.type) && ((next.views.fresh >> o) & 1u))) {
+      if (code != kNoReadingCode) return 0.0;
+      continue;
+    }
+    if (code == kNoReadingCode || (code >= table_.num_types() && code != kNotSeenCode)) return 0.0;
+    p *= table_.Probability(table_type_[t.type], t.k, CellOf(entry, o, t.type),
+                            code == kNotSeenCode ? kNotSeen : code);
+  }
+  return p;
+}
+
+}  // namespace actsee::planner
