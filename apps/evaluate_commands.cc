@@ -164,9 +164,8 @@ void RunBenchmarkMerge(const BenchmarkMergeArgs& args) {
             << "\n";
 }
 
-}  // namespace
-
-void AddEvaluateCommands(CLI::App& app) {
+// `actsee evaluate confusion|position|tables`: the held-out reports.
+void AddReportCommands(CLI::App& app) {
   CLI::App* evaluate =
       app.add_subcommand("evaluate",
                          "reports on held-out data: classifier confusion by occlusion, position "
@@ -216,7 +215,10 @@ void AddEvaluateCommands(CLI::App& app) {
     CheckOutputsApart(*tables, {"--out"});
     Print("tables", *tables_args, evaluate::RunTablesReport(*tables_args));
   });
+}
 
+// `actsee benchmark` (Table I) and `actsee benchmark merge`.
+void AddBenchmarkCommands(CLI::App& app) {
   auto bench = std::make_shared<BenchmarkArgs>();
   CLI::App* benchmark =
       app.add_subcommand("benchmark",
@@ -233,10 +235,10 @@ void AddEvaluateCommands(CLI::App& app) {
       "report directory (table1.md, .json, .csv, _runs.csv, _paired.csv, _timing.csv, .png; with "
       "--shard: shard.json), written whole (required)");
   benchmark->add_option("--runs", bench->options.runs, "runs per cell (default 100)");
-  benchmark->add_option(
-      "--shard", bench->shard,
-      "I/N: run shard I of N (1-based) of the bounds and (planner, scenario, run) cells and write "
-      "shard.json to --out; join the N with `actsee benchmark merge`");
+  benchmark->add_option("--shard", bench->shard,
+                        "I/N: run shard I of N (0-based, as datagen's) of the bounds and (planner, "
+                        "scenario, run) cells and write "
+                        "shard.json to --out; join the N with `actsee benchmark merge`");
   AddSeedOption(*benchmark, bench->options.seed, "seed (default 1; run r as actsee plan)");
   benchmark->add_option("--threads", bench->options.threads, "threads (default: all cores)")
       ->check(CLI::Range(0, 1024));
@@ -298,6 +300,13 @@ void AddEvaluateCommands(CLI::App& app) {
     CheckOutputsApart(*benchmark, {"--out"});
     RunBenchmark(*bench);
   });
+}
+
+}  // namespace
+
+void AddEvaluateCommands(CLI::App& app) {
+  AddReportCommands(app);
+  AddBenchmarkCommands(app);
 }
 
 }  // namespace actsee::apps

@@ -93,24 +93,16 @@ struct RandomArgs {
   WorldOptions world;
   std::uint64_t seed = 1;
   std::string objects;  // parsed by hand: a bad count is one line, exit 1
-  std::string target;   // empty: DefaultTarget
+  std::string target;   // empty: core::DefaultTarget
   std::string out_path;
 };
-
-// The paper's target is one of a two-tone pair (pink_blue, which a view of
-// its blue half confuses with yellow_blue): the first type of the catalog's
-// first two-tone pair, or the first type when it has none.
-int DefaultTarget(const core::Catalog& catalog) {
-  const std::vector<core::TwoTonePair> pairs = catalog.TwoTonePairs();
-  return pairs.empty() ? 0 : pairs.front().first;
-}
 
 void RunRandom(const RandomArgs& args) {
   const core::Catalog catalog = args.world.LoadCatalog();
   const core::Shelf shelf = args.world.LoadShelf();
   core::RandomSceneOptions options;
   if (args.target.empty()) {
-    options.target_type = DefaultTarget(catalog);
+    options.target_type = core::DefaultTarget(catalog);
   } else {
     const auto target = catalog.Find(args.target);
     if (!target) throw InputError("--target: type '" + args.target + "' is not in the catalog");

@@ -16,6 +16,11 @@ std::uint64_t Mix(std::uint64_t x) { return SplitMix64(x); }
 
 }  // namespace
 
+int DefaultTarget(const Catalog& catalog) {
+  const std::vector<TwoTonePair> pairs = catalog.TwoTonePairs();
+  return pairs.empty() ? 0 : pairs.front().first;
+}
+
 Scene RandomScene(const Catalog& catalog, const Shelf& shelf, std::uint64_t seed, int index,
                   const RandomSceneOptions& options) {
   ACTSEE_DEMAND(options.min_objects >= 1 && options.min_objects <= options.max_objects,

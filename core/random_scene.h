@@ -17,6 +17,12 @@
 
 namespace actsee::core {
 
+// The target a run takes when none is named. The paper's target is one of a
+// two-tone pair (pink_blue, which a view of its blue half confuses with
+// yellow_blue): the first type of the catalog's first two-tone pair
+// (Catalog::TwoTonePairs), or type 0 when it has none.
+int DefaultTarget(const Catalog& catalog);
+
 struct RandomSceneOptions {
   int min_objects = 2;
   int max_objects = 8;

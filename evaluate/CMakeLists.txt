@@ -10,6 +10,7 @@ actsee_add_library(evaluate SOURCES
   report_files.cc
   dataset_reports.cc
   table_one.cc
+  table_one_files.cc
   table_one_shards.cc
   posterior_calibration.cc
   PUBLIC actsee::core actsee::planner

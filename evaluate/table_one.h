@@ -23,6 +23,7 @@
 #include "evaluate/posterior_calibration.h"
 #include "evaluate/report_directory.h"
 #include "planner/episode.h"
+#include "planner/episode_stats.h"
 #include "planner/observation_source.h"
 #include "planner/observation_table.h"
 #include "planner/registry.h"
@@ -55,10 +56,10 @@ struct TableOneOptions {
   int step_cap = 30;
   // "table" or "perception": what the observation source is, for the files.
   std::string mode = "table";
-  // Run only shard `index` of `count` (1-based) of the bounds and the
+  // Run only shard `index` of `count` (0-based, as datagen's) of the bounds and the
   // (planner, scenario, run) cells: evaluate/table_one_shards.h.
   struct Shard {
-    int index = 1;
+    int index = 0;
     int count = 1;
   } shard;
   // @returns false naming the field (unknown planner, runs < 1, ...).
@@ -82,40 +83,21 @@ struct TracedRuns {
       on_episode;  // serialised by the harness
 };
 
-// One run of a cell.
-struct RunRecord {
+// One run: what the statistics see (planner/episode_stats.h), its run index
+// and seed, and in perception mode its posterior records.
+struct RunRecord : planner::EpisodeOutcome {
   int run = 0;
   std::uint64_t seed = 0;  // the episode's seed (planner::SeedsOfRun)
-  double reward = 0.0;
-  bool success = false;
-  int steps = 0;
-  bool step_cap_hit = false;
-  int memory_full_steps = 0;
-  double planning_ms = 0.0;
-  planner::SearchStatusCounts search_status_steps{};
-  std::vector<std::pair<std::string, long long>> source_counts;
   // In perception mode: the posterior at each step and the declaration
   // (evaluate/posterior_calibration.h).
   PosteriorRecords posterior;
 };
 
-struct CellStats {
-  int runs = 0;
-  double mean_reward = 0.0;
-  double std_reward = 0.0;  // sample standard deviation (n - 1)
-  double success_rate = 0.0;
-  int step_cap_hits = 0;
-  double mean_steps = 0.0;
-  double ms_per_step = 0.0;   // planning time
-  int memory_full_steps = 0;  // steps whose search filled a node pool
-  planner::SearchStatusCounts search_status_steps{};
-  // The source's counts summed over the runs (perception: failures), and
-  // the runs with a segmentation failure / of those the failed ones.
-  std::vector<std::pair<std::string, long long>> source_counts;
-  int runs_with_failure = 0, failed_runs_with_failure = 0, runs_ended_by_source = 0;
-};
+// A cell's statistics: the one aggregation of planner/episode_stats.h, the
+// same numbers `actsee plan` prints for the same runs.
+using CellStats = planner::EpisodeStats;
 
-// The statistics of a cell's runs.
+// The statistics of a cell's runs, in run order.
 CellStats StatsOfRuns(const std::vector<RunRecord>& runs);
 
 struct ScenarioResult {

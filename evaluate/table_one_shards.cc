@@ -155,11 +155,41 @@ ShardFile ReadShard(const std::string& dir) {
   } catch (const json::exception& e) {
     throw InputError(f.path + ": not a benchmark shard (" + e.what() + ")");
   }
-  if (f.count < 1 || f.index < 1 || f.index > f.count) {
-    throw InputError(f.path + ": shard: expected 1 <= index <= count, got " +
+  if (f.count < 1 || f.index < 0 || f.index >= f.count) {
+    throw InputError(f.path + ": shard: expected 0 <= index < count, got " +
                      std::to_string(f.index) + "/" + std::to_string(f.count));
   }
   return f;
+}
+
+// Refuses a set of shards that is not one run's N shards, each once: another
+// N, other settings, a repeated or a missing shard.
+void CheckShardSet(const std::vector<ShardFile>& shards) {
+  const ShardFile& first = shards.front();
+  std::map<int, std::string> seen;
+  for (const ShardFile& f : shards) {
+    if (f.count != first.count) {
+      throw InputError(f.path + ": shard " + std::to_string(f.index) + "/" +
+                       std::to_string(f.count) + " is of a run in " + std::to_string(f.count) +
+                       " shards, " + first.path + " of " + std::to_string(first.count));
+    }
+    if (f.doc.at("settings") != first.doc.at("settings")) {
+      throw InputError(f.path + ": settings differ from " + first.path + " (" +
+                       FirstDifference(first.doc.at("settings"), f.doc.at("settings"), "") + ")");
+    }
+    const auto [it, fresh] = seen.emplace(f.index, f.path);
+    if (!fresh) {
+      throw InputError(f.path + ": shard " + std::to_string(f.index) + "/" +
+                       std::to_string(f.count) + " given twice (also " + it->second + ")");
+    }
+  }
+  for (int k = 0; k < first.count; ++k) {
+    if (!seen.count(k)) {
+      throw InputError("benchmark merge: shard " + std::to_string(k) + "/" +
+                       std::to_string(first.count) + " is missing (given: " +
+                       std::to_string(shards.size()) + " of " + std::to_string(first.count) + ")");
+    }
+  }
 }
 
 std::vector<ReportFile> PicturesOf(const std::string& dir) {
@@ -195,9 +225,10 @@ TableOneOptions::Shard ParseShard(const std::string& text) {
   };
   TableOneOptions::Shard shard;
   if (slash == std::string::npos || !whole(text.substr(0, slash), &shard.index) ||
-      !whole(text.substr(slash + 1), &shard.count) || shard.count < 1 || shard.index < 1 ||
-      shard.index > shard.count) {
-    throw InputError("--shard: expected I/N with 1 <= I <= N (1-based), got '" + text + "'");
+      !whole(text.substr(slash + 1), &shard.count) || shard.count < 1 || shard.index < 0 ||
+      shard.index >= shard.count) {
+    throw InputError("--shard: expected I/N with 0 <= I < N (0-based, e.g. 0/4), got '" + text +
+                     "'");
   }
   return shard;
 }
@@ -242,31 +273,8 @@ MergedShards MergeShards(const std::vector<std::string>& dirs) {
   if (dirs.empty()) throw InputError("benchmark merge: no shard directories");
   std::vector<ShardFile> shards;
   for (const std::string& dir : dirs) shards.push_back(ReadShard(dir));
+  CheckShardSet(shards);
   const ShardFile& first = shards.front();
-  std::map<int, std::string> seen;
-  for (const ShardFile& f : shards) {
-    if (f.count != first.count) {
-      throw InputError(f.path + ": shard " + std::to_string(f.index) + "/" +
-                       std::to_string(f.count) + " is of a run in " + std::to_string(f.count) +
-                       " shards, " + first.path + " of " + std::to_string(first.count));
-    }
-    if (f.doc.at("settings") != first.doc.at("settings")) {
-      throw InputError(f.path + ": settings differ from " + first.path + " (" +
-                       FirstDifference(first.doc.at("settings"), f.doc.at("settings"), "") + ")");
-    }
-    const auto [it, fresh] = seen.emplace(f.index, f.path);
-    if (!fresh) {
-      throw InputError(f.path + ": shard " + std::to_string(f.index) + "/" +
-                       std::to_string(f.count) + " given twice (also " + it->second + ")");
-    }
-  }
-  for (int k = 1; k <= first.count; ++k) {
-    if (!seen.count(k)) {
-      throw InputError("benchmark merge: shard " + std::to_string(k) + "/" +
-                       std::to_string(first.count) + " is missing (given: " +
-                       std::to_string(shards.size()) + " of " + std::to_string(first.count) + ")");
-    }
-  }
   const json& settings = first.doc.at("settings");
   MergedShards merged;
   merged.table_path = settings.at("table").get<std::string>();

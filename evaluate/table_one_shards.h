@@ -16,7 +16,7 @@
 
 namespace actsee::evaluate {
 
-// "I/N" with 1 <= I <= N (1-based, as Slurm's array task ids).
+// "I/N" with 0 <= I < N (0-based, as `datagen --shard` and Kubernetes' completion index).
 // @throws InputError naming --shard and what was expected.
 TableOneOptions::Shard ParseShard(const std::string& text);
 

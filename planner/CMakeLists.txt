@@ -5,6 +5,7 @@ add_library(actsee_planner
   clairvoyant.cc
   despot.cc
   episode.cc
+  episode_stats.cc
   observation_source.cc
   hungarian.cc
   object_search.cc

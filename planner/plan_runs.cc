@@ -3,7 +3,6 @@
 #include "planner/plan_runs.h"
 
 #include <algorithm>
-#include <cmath>
 
 #include "core/error.h"
 #include "planner/policies.h"
@@ -74,34 +73,16 @@ PlanRunsSummary RunPlanRuns(const core::Catalog& catalog, const core::Shelf& she
   EpisodeOptions episode_options;
   episode_options.step_cap = options.step_cap;
   episode_options.record_trace = options.record_trace;
-  int successes = 0;
-  long long steps = 0;
-  double planning_ms = 0.0;
+  EpisodeStatsBuilder stats;
   for (int run = 0; run < options.runs; ++run) {
     const RunSeeds seeds = SeedsOfRun(options.seed, run);
     policy->Reseed(seeds.policy);
     EpisodeResult r = runner ? runner(model, truth, *policy, run, seeds.episode, episode_options)
                              : RunEpisode(model, truth, *policy, seeds.episode, episode_options);
-    summary.memory_full_steps += r.memory_full_steps;
-    successes += r.success ? 1 : 0;
-    summary.step_cap_hits += r.step_cap_hit ? 1 : 0;
-    steps += r.steps;
-    planning_ms += r.planning_ms;
+    stats.Add(OutcomeOf(r));
     summary.episodes.push_back(std::move(r));
   }
-  double mean = 0.0;
-  for (const EpisodeResult& r : summary.episodes) mean += r.discounted_reward;
-  mean /= summary.episodes.size();
-  double var = 0.0;
-  for (const EpisodeResult& r : summary.episodes)
-    var += (r.discounted_reward - mean) * (r.discounted_reward - mean);
-  summary.runs = options.runs;
-  summary.mean_discounted_reward = mean;
-  summary.std_discounted_reward =
-      summary.episodes.size() > 1 ? std::sqrt(var / (summary.episodes.size() - 1)) : 0.0;
-  summary.success_rate = static_cast<double>(successes) / options.runs;
-  summary.mean_steps = static_cast<double>(steps) / options.runs;
-  summary.mean_planning_ms_per_step = steps > 0 ? planning_ms / steps : 0.0;
+  static_cast<EpisodeStats&>(summary) = stats.Finish();
   summary.despot = ToDespotOptions(planner);
   summary.is_despot = is_despot;
   return summary;

@@ -13,6 +13,7 @@
 #include "core/scene.h"
 #include "planner/clairvoyant.h"
 #include "planner/episode.h"
+#include "planner/episode_stats.h"
 #include "planner/object_search.h"
 #include "planner/observation_table.h"
 #include "planner/robot_planner.h"
@@ -39,15 +40,9 @@ struct PlanRunsOptions {
   bool IsValid(std::string* why) const;  // names the field
 };
 
-struct PlanRunsSummary {
-  int runs = 0;
-  double mean_discounted_reward = 0.0;
-  double std_discounted_reward = 0.0;  // sample standard deviation (n - 1)
-  double success_rate = 0.0;
-  double mean_steps = 0.0;
-  double mean_planning_ms_per_step = 0.0;
-  int step_cap_hits = 0;
-  int memory_full_steps = 0;  // steps whose DESPOT search filled a node pool
+// The runs' statistics (episode_stats.h, the same as Table I's cells) and what
+// `actsee plan` writes beside them.
+struct PlanRunsSummary : EpisodeStats {
   bool is_despot = false;
   DespotOptions despot;           // what DESPOT searched with (pools sized), when is_despot
   ClairvoyantResult clairvoyant;  // filtered: the planners' own moves

@@ -17,5 +17,5 @@ source "$job_file"
 cd "$SUBMIT_DIR"
 # Every shard by name: a missing one is refused by the merge, never skipped.
 dirs=()
-for (( i = 1; i <= SHARDS; ++i )); do dirs+=("$OUT/shards/$(printf 'shard-%04d' "$i")"); done
+for (( i = 0; i < SHARDS; ++i )); do dirs+=("$OUT/shards/$(printf 'shard-%04d' "$i")"); done
 exec "$ACTSEE" benchmark merge --out "$OUT/table1" "${dirs[@]}"

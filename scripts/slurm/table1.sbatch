@@ -2,9 +2,9 @@
 # One array task of Table I on Slurm: shard I of N of `actsee benchmark`
 # (docs/scaling.md). scripts/slurm/submit-table1 writes the job file it
 # reads and submits this script as a job array, then the merge after it.
-#   sbatch --array=1-N scripts/slurm/table1.sbatch JOB_FILE
+#   sbatch --array=0-(N-1) scripts/slurm/table1.sbatch JOB_FILE
 # The job file fixes N and the array's first task id (0 or 1), so a task
-# rerun alone (`sbatch --array=17 ...`) still runs shard 17's cells.
+# rerun alone (`sbatch --array=17 ...`) still runs that task's shard.
 #SBATCH --job-name=actsee-table1
 #SBATCH --cpus-per-task=2
 #SBATCH --mem=4G
@@ -19,9 +19,9 @@ source "$job_file"
   { echo "$me: SLURM_ARRAY_TASK_ID is not set: submit as a job array (submit-table1)" >&2; exit 2; }
 [[ "$SLURM_ARRAY_TASK_ID" =~ ^[0-9]+$ ]] ||
   { echo "$me: SLURM_ARRAY_TASK_ID '$SLURM_ARRAY_TASK_ID' is not a task id" >&2; exit 1; }
-# --shard is 1-based; the array's task ids start at ARRAY_BASE (0 or 1).
-shard=$(( 10#$SLURM_ARRAY_TASK_ID - ARRAY_BASE + 1 ))
-if (( shard < 1 || shard > SHARDS )); then
+# --shard is 0-based (as datagen's); the array's task ids start at ARRAY_BASE (0 or 1).
+shard=$(( 10#$SLURM_ARRAY_TASK_ID - ARRAY_BASE ))
+if (( shard < 0 || shard >= SHARDS )); then
   echo "$me: $job_file: task id $SLURM_ARRAY_TASK_ID is outside the array $ARRAY_BASE-$(( ARRAY_BASE + SHARDS - 1 ))" \
        "of $SHARDS shards" >&2
   exit 1

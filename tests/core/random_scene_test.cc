@@ -5,12 +5,32 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <set>
 
 #include "core/error.h"
 
 namespace actsee::core {
 namespace {
+
+// The default target is the first type of the first two-tone pair, found
+// from the catalog's data, and type 0 when there is none.
+TEST(DefaultTargetTest, FirstTypeOfTheFirstTwoTonePair) {
+  EXPECT_EQ(DefaultTarget(Catalog::Default()), *Catalog::Default().Find("pink_blue"));
+  using R = ColourRegion;
+  const std::array<std::uint8_t, 3> red{200, 20, 20}, green{20, 200, 20}, cyan{20, 200, 200};
+  const Catalog paired({
+      {"drum", Shape::kCylinder, 5, 5, 9, {{R::kAll, red}}},
+      {"alpha", Shape::kBox, 3, 5, 9, {{R::kNegativeY, green}, {R::kPositiveY, red}}},
+      {"beta", Shape::kBox, 3, 5, 9, {{R::kNegativeY, green}, {R::kPositiveY, cyan}}},
+  });
+  EXPECT_EQ(DefaultTarget(paired), 1);
+  const Catalog plain({
+      {"drum", Shape::kCylinder, 5, 5, 9, {{R::kAll, red}}},
+      {"block", Shape::kBox, 3, 5, 9, {{R::kAll, green}}},
+  });
+  EXPECT_EQ(DefaultTarget(plain), 0);
+}
 
 TEST(RandomScenesTest, ValidDeterministicAndVaried) {
   const Catalog catalog = Catalog::Default();

@@ -49,7 +49,7 @@ class Shards : public ::testing::Test {
 
 TEST_F(Shards, ThreeShardsMergedAreTheUnshardedFiles) {
   ASSERT_EQ(Benchmark("--threads 2", "full").exit_code, 0);
-  for (int i = 1; i <= 3; ++i) {
+  for (int i = 0; i < 3; ++i) {  // 0-based, as datagen's shards
     const auto r =
         Benchmark("--threads 1 --shard " + std::to_string(i) + "/3", "s" + std::to_string(i));
     ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -57,7 +57,7 @@ TEST_F(Shards, ThreeShardsMergedAreTheUnshardedFiles) {
     EXPECT_FALSE(fs::exists(dir_.path() / ("s" + std::to_string(i)) / "table1.json"));
   }
   // Any order.
-  const auto m = Merge(dir_.File("s2") + " " + dir_.File("s3") + " " + dir_.File("s1"), "merged");
+  const auto m = Merge(dir_.File("s1") + " " + dir_.File("s2") + " " + dir_.File("s0"), "merged");
   ASSERT_EQ(m.exit_code, 0) << m.err;
   int compared = 0;
   for (const auto& entry : fs::directory_iterator(dir_.path() / "full")) {
@@ -71,20 +71,22 @@ TEST_F(Shards, ThreeShardsMergedAreTheUnshardedFiles) {
   EXPECT_GE(compared, 6);
   EXPECT_TRUE(fs::exists(dir_.path() / "merged" / "table1_timing.csv"));
 
-  ExpectOneLine(Merge(dir_.File("s1") + " " + dir_.File("s3"), "m2"), 1, "shard 2/3 is missing");
-  ExpectOneLine(Merge(dir_.File("s1") + " " + dir_.File("s2") + " " + dir_.File("s2"), "m3"), 1,
+  ExpectOneLine(Merge(dir_.File("s0") + " " + dir_.File("s2"), "m2"), 1, "shard 1/3 is missing");
+  ExpectOneLine(Merge(dir_.File("s0") + " " + dir_.File("s1") + " " + dir_.File("s1"), "m3"), 1,
                 "given twice");
-  ASSERT_EQ(Benchmark("--shard 2/3", "other", 11).exit_code, 0);
-  ExpectOneLine(Merge(dir_.File("s1") + " " + dir_.File("other") + " " + dir_.File("s3"), "m4"), 1,
+  ASSERT_EQ(Benchmark("--shard 1/3", "other", 11).exit_code, 0);
+  ExpectOneLine(Merge(dir_.File("s0") + " " + dir_.File("other") + " " + dir_.File("s2"), "m4"), 1,
                 "settings differ from");
-  ExpectOneLine(Merge(dir_.File("s1") + " " + dir_.File("scenes"), "m5"), 1,
+  ExpectOneLine(Merge(dir_.File("s0") + " " + dir_.File("scenes"), "m5"), 1,
                 "shard.json: cannot be read");
   EXPECT_FALSE(fs::exists(dir_.path() / "m2"));
 }
 
 TEST_F(Shards, BadArgumentsAreOneLineExitOne) {
-  ExpectOneLine(Benchmark("--shard 0/2", "a"), 1, "--shard: expected I/N with 1 <= I <= N");
+  ExpectOneLine(Benchmark("--shard 2/2", "a"), 1, "--shard: expected I/N with 0 <= I < N");
   ExpectOneLine(Benchmark("--shard 3/2", "b"), 1, "got '3/2'");
+  ExpectOneLine(Benchmark("--shard 0/0", "f"), 1, "got '0/0'");
+  EXPECT_EQ(ParseShard("0/1").index, 0);
   ExpectOneLine(Benchmark("--shard two", "c"), 1, "--shard");
   ExpectOneLine(testing::RunActsee("benchmark --table builtin:synthetic --scenarios " +
                                    dir_.File("scenes") + " --runs 0 --out " + dir_.File("d")),

@@ -81,9 +81,9 @@ TEST_F(TableOneTest, EqualsActseePlanForTheSameSeeds) {
       ASSERT_EQ(code, 0) << out;
       const auto j = nlohmann::json::parse(out);
       const CellStats& c = s.cells[p];
-      EXPECT_EQ(j["mean_discounted_reward"].get<double>(), c.mean_reward)
+      EXPECT_EQ(j["mean_discounted_reward"].get<double>(), c.mean_discounted_reward)
           << s.name << " " << options_.planners[p];
-      EXPECT_EQ(j["std_discounted_reward"].get<double>(), c.std_reward) << s.name;
+      EXPECT_EQ(j["std_discounted_reward"].get<double>(), c.std_discounted_reward) << s.name;
       EXPECT_EQ(j["success_rate"].get<double>(), c.success_rate) << s.name;
       EXPECT_EQ(j["clairvoyant_value"].get<double>(), s.clairvoyant) << s.name;
       EXPECT_EQ(j["step_cap_hits"].get<int>(), c.step_cap_hits) << s.name;
@@ -118,10 +118,10 @@ TEST_F(TableOneTest, MarkdownShowsThePapersFigures) {
   for (int p = 0; p < 3; ++p) {
     CellStats c;
     c.runs = 1;
-    c.mean_reward = -1.25 - p;
+    c.mean_discounted_reward = -1.25 - p;
     c.success_rate = 1.0;
     s.cells.push_back(c);
-    s.rewards.push_back({c.mean_reward});
+    s.rewards.push_back({c.mean_discounted_reward});
   }
   fake.scenarios.push_back(s);
   s.name = "case7";
