@@ -57,6 +57,13 @@ struct Segmenter::Impl {
   std::vector<pcl::PointIndices> label_indices;
   pcl::EuclideanClusterComparator<pcl::PointXYZ, pcl::Label>::Ptr comparator{
       new pcl::EuclideanClusterComparator<pcl::PointXYZ, pcl::Label>};
+
+  // Segment's three steps, in order: the organised cloud cropped to the
+  // interior (out->points_cm, cloud, mask, sparse); the floor fitted and
+  // removed (out->floor_*); the Euclidean clusters (out->clusters).
+  void FillCloud(const Frame& frame, Segmentation* out);
+  void RemoveFloor(Segmentation* out);
+  void FindClusters(Segmentation* out);
 };
 
 Segmenter::Segmenter(const core::Camera& camera, const core::Shelf& shelf,
@@ -95,14 +102,12 @@ Segmenter::~Segmenter() = default;
 Segmenter::Segmenter(Segmenter&&) noexcept = default;
 Segmenter& Segmenter::operator=(Segmenter&&) noexcept = default;
 
-void Segmenter::Segment(const Frame& frame, Segmentation* out) {
-  Impl& m = *impl_;
-  const PixelRect& roi = m.roi;
+// Step 1 of Segment.
+void Segmenter::Impl::FillCloud(const Frame& frame, Segmentation* out) {
+  Impl& m = *this;
   const SegmentationOptions& o = m.options;
+  const PixelRect& roi = m.roi;
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  out->roi = roi;
-  out->points_cm.resize(m.rays.size());
-  out->clusters.clear();
 
   // 1. Organised cloud in the shelf frame (metres), cropped to the interior.
   const float margin = static_cast<float>(o.wall_margin_cm);
@@ -139,6 +144,13 @@ void Segmenter::Segment(const Frame& frame, Segmentation* out) {
       if ((v - roi.y0) % stride == 0 && (u - roi.x0) % stride == 0) m.sparse->push_back(pt);
     }
   }
+}
+
+// Step 2 of Segment.
+void Segmenter::Impl::RemoveFloor(Segmentation* out) {
+  Impl& m = *this;
+  const SegmentationOptions& o = m.options;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
 
   // 2. The floor: RANSAC plane (near-horizontal) on the sparse cloud.
   out->floor_found = false;
@@ -181,6 +193,13 @@ void Segmenter::Segment(const Frame& frame, Segmentation* out) {
       m.mask->points[i].label = kRemovedLabel;
     }
   }
+}
+
+// Step 3 of Segment.
+void Segmenter::Impl::FindClusters(Segmentation* out) {
+  Impl& m = *this;
+  const SegmentationOptions& o = m.options;
+  const PixelRect& roi = m.roi;
 
   // 3. Euclidean clusters on the organised cloud.
   m.comparator->setInputCloud(m.cloud);
@@ -205,6 +224,16 @@ void Segmenter::Segment(const Frame& frame, Segmentation* out) {
   }
   std::sort(out->clusters.begin(), out->clusters.end(),
             [](const Cluster& a, const Cluster& b) { return a.pixels.front() < b.pixels.front(); });
+}
+
+void Segmenter::Segment(const Frame& frame, Segmentation* out) {
+  Impl& m = *impl_;
+  out->roi = m.roi;
+  out->points_cm.resize(m.rays.size());
+  out->clusters.clear();
+  m.FillCloud(frame, out);
+  m.RemoveFloor(out);
+  m.FindClusters(out);
 }
 
 }  // namespace actsee::datagen

@@ -203,10 +203,11 @@ std::string CsvNumber(double value) {
   return buffer;
 }
 
-std::vector<ReportFile> ConfusionReportFiles(const ConfusionReport& r,
-                                             const Provenance& provenance) {
+namespace {
+
+// confusion.json.
+ReportFile ConfusionJsonFile(const ConfusionReport& r, const Provenance& provenance) {
   const int n = static_cast<int>(r.type_names.size());
-  std::vector<ReportFile> files;
   json j;
   j["report"] = "confusion";
   j["provenance"] = ProvenanceJson(provenance);
@@ -231,8 +232,13 @@ std::vector<ReportFile> ConfusionReportFiles(const ConfusionReport& r,
   }
   j["accuracy_by_type_theta"] = tt;
   j["accuracy_by_type_occlusion"] = to;
-  files.push_back({"confusion.json", Dump(j)});
+  return {"confusion.json", Dump(j)};
+}
 
+// The five CSV files.
+void AddConfusionCsvFiles(const ConfusionReport& r, std::vector<ReportFile>* out) {
+  const int n = static_cast<int>(r.type_names.size());
+  std::vector<ReportFile>& files = *out;
   std::ostringstream by_occl, by_vis, groups, type_theta, type_occl;
   ConfusionCsv(by_occl, r.by_occlusion, r.type_names);
   ConfusionCsv(by_vis, r.by_visibility, r.type_names);
@@ -262,7 +268,12 @@ std::vector<ReportFile> ConfusionReportFiles(const ConfusionReport& r,
   files.push_back({"accuracy_by_group.csv", groups.str()});
   files.push_back({"accuracy_by_type_theta.csv", type_theta.str()});
   files.push_back({"accuracy_by_type_occlusion.csv", type_occl.str()});
+}
 
+// The five pictures.
+void AddConfusionPngFiles(const ConfusionReport& r, std::vector<ReportFile>* out) {
+  const int n = static_cast<int>(r.type_names.size());
+  std::vector<ReportFile>& files = *out;
   files.push_back(Png("confusion_by_occlusion.png",
                       DrawHeatmapGrid(ConfusionGrid("Confusion by model occlusion level (eq. 2)",
                                                     r.by_occlusion, r.type_names))));
@@ -296,6 +307,15 @@ std::vector<ReportFile> ConfusionReportFiles(const ConfusionReport& r,
   }
   theta.maps.push_back(std::move(h));
   files.push_back(Png("accuracy_by_type_theta.png", DrawHeatmapGrid(theta)));
+}
+
+}  // namespace
+
+std::vector<ReportFile> ConfusionReportFiles(const ConfusionReport& r,
+                                             const Provenance& provenance) {
+  std::vector<ReportFile> files{ConfusionJsonFile(r, provenance)};
+  AddConfusionCsvFiles(r, &files);
+  AddConfusionPngFiles(r, &files);
   return files;
 }
 

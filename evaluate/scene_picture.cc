@@ -44,26 +44,17 @@ void Label(cv::Mat& img, const std::string& text, cv::Point at, double scale = 0
   cv::putText(img, text, at, cv::FONT_HERSHEY_SIMPLEX, scale, colour, 1, cv::LINE_AA);
 }
 
-}  // namespace
+// The picture's layout: s pixels per cm, the padding, the two panels' sizes.
+struct Layout {
+  int s = 0, pad = 0;
+  int top_w = 0, top_h = 0, front_w = 0, front_h = 0;
+};
 
-std::vector<unsigned char> DrawScenePng(const core::Scene& scene, const core::Catalog& catalog,
-                                        const core::Shelf& shelf,
-                                        const ScenePictureOptions& options) {
-  const int s = std::max(4, options.pixels_per_cm);
-  const int pad = 3 * s;
-  const int top_w = static_cast<int>(shelf.width_cm * s),
-            top_h = static_cast<int>(shelf.depth_cm * s);
-  const int front_w = top_w, front_h = static_cast<int>(shelf.height_cm * s);
-  const int n = static_cast<int>(scene.objects.size());
-  const int legend_h = 22 * (n + 2);
-  const int width = 3 * pad + top_w + front_w;
-  const int height = pad + std::max(top_h, front_h) + pad + legend_h;
-  cv::Mat img(height, width, CV_8UC3, cv::Scalar(250, 250, 250));
-
-  const std::vector<double> ratios = core::OcclusionRatios(scene, catalog, shelf);
-
-  // --- top view: y to the right (as the camera sees it), back wall at top.
-  const cv::Point top0(pad, pad);
+// Top view: y to the right (as the camera sees it), back wall at top.
+void DrawTopView(cv::Mat& img, const Layout& l, const core::Scene& scene,
+                 const core::Catalog& catalog, const core::Shelf& shelf) {
+  const int s = l.s;
+  const cv::Point top0(l.pad, l.pad);
   auto top_px = [&](double x_cm, double y_cm) {
     return cv::Point(top0.x + static_cast<int>(std::lround(y_cm * s)),
                      top0.y + static_cast<int>(std::lround(x_cm * s)));
@@ -83,8 +74,8 @@ std::vector<unsigned char> DrawScenePng(const core::Scene& scene, const core::Ca
   cv::rectangle(img, top_px(0, 0), top_px(shelf.depth_cm, shelf.width_cm), cv::Scalar(90, 90, 90),
                 2);
   Label(img, "top view (back wall)", cv::Point(top0.x, top0.y - 8));
-  Label(img, "front / camera", cv::Point(top0.x, top0.y + top_h + 18));
-  for (int o = 0; o < n; ++o) {
+  Label(img, "front / camera", cv::Point(top0.x, top0.y + l.top_h + 18));
+  for (int o = 0; o < static_cast<int>(scene.objects.size()); ++o) {
     const core::PlacedObject& obj = scene.objects[o];
     const core::ObjectType& type = catalog.type(obj.type);
     const core::Footprint f = core::FootprintOf(obj, catalog, shelf);
@@ -117,9 +108,14 @@ std::vector<unsigned char> DrawScenePng(const core::Scene& scene, const core::Ca
     }
     Label(img, std::to_string(o), c + cv::Point(-4, 5), 0.5);
   }
+}
 
-  // --- front projection (eq. 2): y to the right, z up; hidden parts hatched.
-  const cv::Point front0(2 * pad + top_w, pad);
+// Front projection (eq. 2): y to the right, z up; hidden parts hatched.
+void DrawFrontProjection(cv::Mat& img, const Layout& l, const core::Scene& scene,
+                         const core::Catalog& catalog, const core::Shelf& shelf) {
+  const int s = l.s, n = static_cast<int>(scene.objects.size());
+  const int front_w = l.front_w, front_h = l.front_h;
+  const cv::Point front0(2 * l.pad + l.top_w, l.pad);
   std::vector<core::BackPlaneRect> rects;
   for (const auto& obj : scene.objects) {
     rects.push_back(core::ProjectToBackPlane(core::FootprintOf(obj, catalog, shelf),
@@ -159,14 +155,16 @@ std::vector<unsigned char> DrawScenePng(const core::Scene& scene, const core::Ca
   cv::rectangle(img, front0, front0 + cv::Point(front_w, front_h), cv::Scalar(90, 90, 90), 2);
   Label(img, "front projection (hatched: hidden by objects in front)",
         cv::Point(front0.x, front0.y - 8));
+}
 
-  // --- legend.
-  int y = pad + std::max(top_h, front_h) + pad;
-  const std::string title =
-      options.title.empty() ? "target: " + catalog.type(scene.target_type).name
-                            : options.title + "   target: " + catalog.type(scene.target_type).name;
-  Label(img, title, cv::Point(pad, y), 0.5);
-  for (int o = 0; o < n; ++o) {
+// The legend under the panels: the title and target, then one line per object.
+void DrawLegend(cv::Mat& img, const Layout& l, const core::Scene& scene,
+                const core::Catalog& catalog, const core::Shelf& shelf, const std::string& title) {
+  const std::vector<double> ratios = core::OcclusionRatios(scene, catalog, shelf);
+  int y = l.pad + std::max(l.top_h, l.front_h) + l.pad;
+  const std::string target = "target: " + catalog.type(scene.target_type).name;
+  Label(img, title.empty() ? target : title + "   " + target, cv::Point(l.pad, y), 0.5);
+  for (int o = 0; o < static_cast<int>(scene.objects.size()); ++o) {
     y += 22;
     const auto& obj = scene.objects[o];
     char line[200];
@@ -174,9 +172,29 @@ std::vector<unsigned char> DrawScenePng(const core::Scene& scene, const core::Ca
         line, sizeof line, "%d: %-14s x %2d  y %2d  theta %d   occlusion %.3f  level %d  %s", o,
         catalog.type(obj.type).name.c_str(), obj.pose.i, obj.pose.j, obj.pose.k, ratios[o],
         core::OcclusionLevel(ratios[o]), core::IsMovable(ratios[o]) ? "movable" : "not movable");
-    Label(img, line, cv::Point(pad, y), 0.45);
+    Label(img, line, cv::Point(l.pad, y), 0.45);
   }
+}
 
+}  // namespace
+
+std::vector<unsigned char> DrawScenePng(const core::Scene& scene, const core::Catalog& catalog,
+                                        const core::Shelf& shelf,
+                                        const ScenePictureOptions& options) {
+  Layout l;
+  l.s = std::max(4, options.pixels_per_cm);
+  l.pad = 3 * l.s;
+  l.top_w = static_cast<int>(shelf.width_cm * l.s);
+  l.top_h = static_cast<int>(shelf.depth_cm * l.s);
+  l.front_w = l.top_w;
+  l.front_h = static_cast<int>(shelf.height_cm * l.s);
+  const int legend_h = 22 * (static_cast<int>(scene.objects.size()) + 2);
+  const int width = 3 * l.pad + l.top_w + l.front_w;
+  const int height = l.pad + std::max(l.top_h, l.front_h) + l.pad + legend_h;
+  cv::Mat img(height, width, CV_8UC3, cv::Scalar(250, 250, 250));
+  DrawTopView(img, l, scene, catalog, shelf);
+  DrawFrontProjection(img, l, scene, catalog, shelf);
+  DrawLegend(img, l, scene, catalog, shelf, options.title);
   std::vector<unsigned char> png;
   cv::imencode(".png", img, png);
   return png;

@@ -4,6 +4,7 @@
 actsee_add_library(models SOURCES
   colour_svm.cc
   colour_svm_io.cc
+  colour_svm_text.cc
   manifest.cc
   position_regressor.cc
   PUBLIC actsee::core actsee::datagen nlohmann_json::nlohmann_json  # models/manifest.h includes it

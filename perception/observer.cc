@@ -20,6 +20,42 @@ int Snap(double cm, double cell_cm, int cells) {
   return std::clamp(c, 0, cells - 1);
 }
 
+// Hungarian association of the clusters with the tracked objects on the
+// snapped cell centres, with a dummy column per tracked object and a dummy
+// row per cluster so that pairs beyond the gate stay unmatched: sets each
+// matched cluster's `tracked`.
+void AssociateClusters(const planner::SearchState& world, const core::Shelf& shelf, double gate,
+                       std::vector<PerceivedCluster>* clusters) {
+  std::vector<int> present;
+  for (int o = 0; o < world.num_objects; ++o) {
+    if (world.objects[o].present) present.push_back(o);
+  }
+  const int n_t = static_cast<int>(present.size());
+  const int n_c = static_cast<int>(clusters->size());
+  std::vector<std::vector<double>> cost(n_t + n_c, std::vector<double>(n_t + n_c, kNoMatch));
+  for (int r = 0; r < n_t; ++r) {
+    const planner::TrackedObject& t = world.objects[present[r]];
+    const double tx = shelf.CellCentreXCm(t.i), ty = shelf.CellCentreYCm(t.j);
+    for (int c = 0; c < n_c; ++c) {
+      const PerceivedCluster& pc = (*clusters)[c];
+      const double d = std::hypot(shelf.CellCentreXCm(pc.i) - tx, shelf.CellCentreYCm(pc.j) - ty);
+      if (d <= gate) cost[r][c] = d;
+    }
+    cost[r][n_c + r] = gate;
+  }
+  for (int c = 0; c < n_c; ++c) {
+    cost[n_t + c][c] = gate;
+    for (int r = 0; r < n_t; ++r) cost[n_t + c][n_c + r] = 0.0;
+  }
+  if (n_t + n_c > 0) {
+    const planner::Assignment a = planner::SolveAssignment(cost);
+    for (int r = 0; r < n_t; ++r) {
+      const int c = a.column_of_row[r];
+      if (c < n_c && cost[r][c] < kNoMatch) (*clusters)[c].tracked = present[r];
+    }
+  }
+}
+
 }  // namespace
 
 const char* FailurePolicyName(FailurePolicy policy) {
@@ -181,38 +217,7 @@ Perception PerceptionObserver::Observe(const planner::SearchState& world, std::m
     out.clusters.push_back(std::move(pc));
   }
 
-  // Hungarian association on the snapped cell centres, with a dummy column
-  // per tracked object and a dummy row per cluster so that pairs beyond the
-  // gate stay unmatched.
-  std::vector<int> present;
-  for (int o = 0; o < world.num_objects; ++o) {
-    if (world.objects[o].present) present.push_back(o);
-  }
-  const int n_t = static_cast<int>(present.size());
-  const int n_c = static_cast<int>(out.clusters.size());
-  const double gate = options_.association_gate_cm;
-  std::vector<std::vector<double>> cost(n_t + n_c, std::vector<double>(n_t + n_c, kNoMatch));
-  for (int r = 0; r < n_t; ++r) {
-    const planner::TrackedObject& t = world.objects[present[r]];
-    const double tx = shelf.CellCentreXCm(t.i), ty = shelf.CellCentreYCm(t.j);
-    for (int c = 0; c < n_c; ++c) {
-      const PerceivedCluster& pc = out.clusters[c];
-      const double d = std::hypot(shelf.CellCentreXCm(pc.i) - tx, shelf.CellCentreYCm(pc.j) - ty);
-      if (d <= gate) cost[r][c] = d;
-    }
-    cost[r][n_c + r] = gate;
-  }
-  for (int c = 0; c < n_c; ++c) {
-    cost[n_t + c][c] = gate;
-    for (int r = 0; r < n_t; ++r) cost[n_t + c][n_c + r] = 0.0;
-  }
-  if (n_t + n_c > 0) {
-    const planner::Assignment a = planner::SolveAssignment(cost);
-    for (int r = 0; r < n_t; ++r) {
-      const int c = a.column_of_row[r];
-      if (c < n_c && cost[r][c] < kNoMatch) out.clusters[c].tracked = present[r];
-    }
-  }
+  AssociateClusters(world, shelf, options_.association_gate_cm, &out.clusters);
 
   // Failure detection (robot-side) and the observations.
   std::vector<int> clusters_of_object(world.num_objects, 0);

@@ -82,6 +82,14 @@ ObjectSearchModel::ObjectSearchModel(core::Catalog catalog, core::Shelf shelf,
       table_(std::move(table)),
       target_type_(target_type),
       options_(options) {
+  CheckLimits();
+  BuildShapeClasses();
+  BuildShapeTables();
+  BuildMoveCosts();
+  AllocateMemos();
+}
+
+void ObjectSearchModel::CheckLimits() const {
   if (options_.max_expanded_moves < 0 || options_.max_expanded_moves_below_root < 0) {
     throw InputError(
         "planner options: max_expanded_moves and max_expanded_moves_below_root must be >= 0, got " +
@@ -108,6 +116,11 @@ ObjectSearchModel::ObjectSearchModel(core::Catalog catalog, core::Shelf shelf,
     throw InputError("target type index " + std::to_string(target_type_) +
                      " is not in the catalog");
   }
+}
+
+// table_type_, catalog_of_table_, the shape classes over the types the table
+// knows and whether a class holds a type of region cells.
+void ObjectSearchModel::BuildShapeClasses() {
   const int n = catalog_.size();
   table_type_.assign(n, -1);
   catalog_of_table_.assign(table_.num_types(), -1);
@@ -148,6 +161,13 @@ ObjectSearchModel::ObjectSearchModel(core::Catalog catalog, core::Shelf shelf,
     throw InputError("catalog: the planner handles at most 64 shape classes, got " +
                      std::to_string(class_types_.size()));
   }
+}
+
+// Footprints and y extents per (type, orientation), each shape's cells inside
+// the shelf (inside_) and outside it as bitmaps (outside_), and the empty
+// collision maps.
+void ObjectSearchModel::BuildShapeTables() {
+  const int n = catalog_.size();
   for (int t = 0; t < n; ++t) {
     for (int k = 0; k < shelf_.theta_levels; ++k) {
       core::Footprint f =
@@ -182,6 +202,12 @@ ObjectSearchModel::ObjectSearchModel(core::Catalog catalog, core::Shelf shelf,
   }
   collision_maps_.resize(static_cast<std::size_t>(num_shapes_) * num_shapes_);
   blocked_.resize(mask_words_);
+}
+
+// The cheapest MOVE_INSIDE of each shape from each cell (along x allowed or
+// not), and per shape over its cells.
+void ObjectSearchModel::BuildMoveCosts() {
+  const std::size_t cells = static_cast<std::size_t>(shelf_.cells_x) * shelf_.cells_y;
   for (int along_x = 0; along_x < 2; ++along_x) {
     cheapest_move_[along_x].assign(num_shapes_,
                                    std::vector<double>(cells, -core::kRewardMoveOutside));
@@ -207,6 +233,9 @@ ObjectSearchModel::ObjectSearchModel(core::Catalog catalog, core::Shelf shelf,
       }
     }
   }
+}
+
+void ObjectSearchModel::AllocateMemos() {
   effects_cache_.resize(kCacheEntries);
   moves_cache_.resize(kMovesEntries);
   bound_cache_.resize(kBoundEntries);

@@ -368,6 +368,15 @@ class ObjectSearchModel {
   bool WorthMaking(const SearchState& s, const MoveEffect& move, const double* p_target) const;
 
  private:
+  // The constructor's parts, in order: the limits of the packings checked;
+  // the catalog and table indexed by each other and the shape classes; the
+  // footprints and each shape's cells inside the shelf; the cheapest move
+  // costs; the memos allocated.
+  void CheckLimits() const;
+  void BuildShapeClasses();
+  void BuildShapeTables();
+  void BuildMoveCosts();
+  void AllocateMemos();
   struct GeometryKey {
     std::array<std::uint64_t, 3> words{};
     friend bool operator==(const GeometryKey& a, const GeometryKey& b) {

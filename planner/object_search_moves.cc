@@ -94,6 +94,10 @@ void ObjectSearchModel::RecordNextViews(const SearchState& s, MoveEffect* move) 
   }
 }
 
+// One function of some 100 lines on purpose: it is the memo's miss path, and
+// its per-object parts (the rectangles, the ratios without o, the blocked
+// cells, the rows o would overlap) feed the loop over every cell directly;
+// split, they would be passed around or recomputed per cell.
 void ObjectSearchModel::ComputeFeasibleMoves(const SearchState& s, const double* before,
                                              std::vector<MoveEffect>* moves) const {
   moves->clear();
