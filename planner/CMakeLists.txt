@@ -5,9 +5,12 @@ add_library(actsee_planner
   clairvoyant.cc
   despot.cc
   episode.cc
+  episode_stats.cc
   observation_source.cc
   hungarian.cc
   object_search.cc
+  object_search_moves.cc
+  object_search_step.cc
   object_search_bounds.cc
   observation_table.cc
   plan_runs.cc
