@@ -44,7 +44,7 @@ bool ParseInt(std::string_view s, int* out) {
 }
 
 // Why the model text is written and read here rather than by libsvm's
-// svm_save_model / svm_load_model (issue 16): svm_save_model prints the
+// svm_save_model / svm_load_model: svm_save_model prints the
 // coefficients with %.16g and the support vectors' values with %.8g, so a
 // reloaded model would not predict exactly what the trained one did; and
 // svm_load_model returns null on a fault without saying which line or field,

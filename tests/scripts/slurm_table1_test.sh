@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# scripts/slurm without a cluster (issue 14): the array script's body run
+# scripts/slurm without a cluster: the array script's body run
 # for every SLURM_ARRAY_TASK_ID of a tiny Table I, arrays starting at 0 and
 # at 1 (--shard is 0-based, as datagen's), then the merge job, give table1.json (and every other file but the
 # wall-clock timing) byte for byte as the unsharded run; a task id outside
