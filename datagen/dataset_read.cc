@@ -7,6 +7,7 @@
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <new>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -298,7 +299,14 @@ void ReadColumns(const DatasetFile& file, Table& t, std::size_t rows) {
   ForEachColumn(t, [&](const char* name, auto& column, std::size_t width) {
     using T = typename std::decay_t<decltype(column)>::value_type;
     const internal::Handle ds = file.OpenColumn(GroupKindOf<Table>(), name, MemType<T>(), width);
-    column.resize(Values(rows, width));
+    try {
+      column.resize(Values(rows, width));
+    } catch (const std::bad_alloc&) {  // the file's row count, not the machine, is at fault
+      file.reader().Fail(std::string(GroupOf<Table>()) + "/" + name,
+                         std::to_string(rows) + " rows of " +
+                             std::to_string(std::max<std::size_t>(width, 1)) +
+                             " values do not fit in memory");
+    }
     file.reader().ReadRows(ds.get(), std::string(GroupOf<Table>()) + "/" + name, MemType<T>(),
                            width, 0, rows, column.data());
     CheckColumnValues(file, GroupKindOf<Table>(), name, column.data(), rows, width, 0);

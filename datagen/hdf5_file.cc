@@ -29,6 +29,26 @@ Handle StringType(std::size_t length) {
   return type;
 }
 
+// True when `type` is one of HDF5's standard integers (1, 2, 4 or 8 bytes)
+// or IEEE floats (4 or 8 bytes), in either byte order. Anything else in an
+// actsee column or number attribute is a damaged header: libhdf5 1.10.8
+// converts a type whose size field was corrupted (a 4-byte int32 read as
+// 16777220 bytes) by reading past its buffers (docs/dataset.md), so the
+// reader refuses it before any read.
+bool IsStandardNumber(hid_t type) {
+  const hid_t kTypes[] = {H5T_STD_I8LE,   H5T_STD_I8BE,   H5T_STD_U8LE,   H5T_STD_U8BE,
+                          H5T_STD_I16LE,  H5T_STD_I16BE,  H5T_STD_U16LE,  H5T_STD_U16BE,
+                          H5T_STD_I32LE,  H5T_STD_I32BE,  H5T_STD_U32LE,  H5T_STD_U32BE,
+                          H5T_STD_I64LE,  H5T_STD_I64BE,  H5T_STD_U64LE,  H5T_STD_U64BE,
+                          H5T_IEEE_F32LE, H5T_IEEE_F32BE, H5T_IEEE_F64LE, H5T_IEEE_F64BE};
+  for (const hid_t t : kTypes) {
+    if (H5Tequal(type, t) > 0) return true;
+  }
+  return false;
+}
+
+std::string Bytes(std::uint64_t n) { return std::to_string(n) + " bytes"; }
+
 }  // namespace
 
 void Writer::Fail(const std::string& what) const {
@@ -165,7 +185,24 @@ Handle OpenAttribute(const Reader& r, hid_t object, const std::string& field,
   Handle type(H5Aget_type(attr.get()), H5Tclose);
   Handle space(H5Aget_space(attr.get()), H5Sclose);
   if (H5Tget_class(type.get()) != expected) r.Fail(field, "attribute has the wrong type");
-  if (H5Sget_simple_extent_npoints(space.get()) != 1) r.Fail(field, "attribute is not a scalar");
+  if (H5Sget_simple_extent_type(space.get()) != H5S_SCALAR &&
+      H5Sget_simple_extent_npoints(space.get()) != 1) {
+    r.Fail(field, "attribute is not a scalar");
+  }
+  if (expected != H5T_STRING && !IsStandardNumber(type.get())) {
+    r.Fail(field, "attribute is not a standard integer or float (damaged header?)");
+  }
+  if (expected == H5T_STRING && H5Tis_variable_str(type.get()) <= 0) {
+    // A fixed-length string holds its size in bytes; a damaged size would
+    // have libhdf5 read past the stored value.
+    const std::size_t size = H5Tget_size(type.get());
+    if (size > kMaxStringAttributeBytes || H5Aget_storage_size(attr.get()) != size) {
+      r.Fail(field, "string attribute of " + Bytes(size) + " with " +
+                        Bytes(H5Aget_storage_size(attr.get())) +
+                        " stored (damaged header, or over the " + Bytes(kMaxStringAttributeBytes) +
+                        " limit)");
+    }
+  }
   return attr;
 }
 
@@ -272,7 +309,85 @@ std::size_t Reader::ColumnShape(hid_t dataset, const std::string& field, hid_t m
     Fail(field, "expected width " + std::to_string(width) + " (from the feature spec), got " +
                     std::to_string(dims[1]));
   }
+  if (!IsStandardNumber(type.get())) {
+    Fail(field, "stored as a non-standard " + Bytes(H5Tget_size(type.get())) +
+                    " number type (damaged header?)");
+  }
+  CheckStorage(dataset, field, dims, rank, H5Tget_size(type.get()));
   return static_cast<std::size_t>(dims[0]);
+}
+
+void Reader::CheckStorage(hid_t dataset, const std::string& field, const hsize_t* dims, int rank,
+                          std::size_t value_bytes) const {
+  Handle dcpl(H5Dget_create_plist(dataset), H5Pclose);
+  const H5D_layout_t layout = H5Pget_layout(dcpl.get());
+  const std::uint64_t values = dims[0] * (rank == 2 ? dims[1] : 1);
+  if (layout == H5D_COMPACT || layout == H5D_CONTIGUOUS) {
+    // Compact data lives in the object header: its size must be the extent's.
+    const std::uint64_t stored = H5Dget_storage_size(dataset);
+    if (stored != values * value_bytes && (layout == H5D_COMPACT || stored != 0)) {
+      Fail(field, Bytes(stored) + " stored for " + std::to_string(values) + " values of " +
+                      Bytes(value_bytes) + " (truncated or corrupt file?)");
+    }
+    return;
+  }
+  if (layout != H5D_CHUNKED)
+    Fail(field, "not a layout actsee reads (compact, contiguous or chunked)");
+  hsize_t chunk[2] = {0, 0};
+  if (H5Pget_chunk(dcpl.get(), 2, chunk) != rank || chunk[0] == 0 || (rank == 2 && chunk[1] == 0)) {
+    Fail(field, "chunk shape does not match the column (damaged header?)");
+  }
+  // The filters actsee and h5py write; a chunk stored without its deflate
+  // step (the filter mask says so) must hold the whole chunk's bytes, since
+  // libhdf5 1.10.8 copies a chunk's nominal size out of what it decoded.
+  unsigned deflate_bit = 0, fletcher_bit = 0;
+  const int filters = H5Pget_nfilters(dcpl.get());
+  for (int k = 0; k < filters; ++k) {
+    unsigned flags = 0;
+    std::size_t n = 0;
+    const H5Z_filter_t id = H5Pget_filter2(dcpl.get(), static_cast<unsigned>(k), &flags, &n,
+                                           nullptr, 0, nullptr, nullptr);
+    if (id == H5Z_FILTER_DEFLATE) {
+      deflate_bit |= 1u << k;
+    } else if (id == H5Z_FILTER_FLETCHER32) {
+      fletcher_bit |= 1u << k;
+    } else if (id != H5Z_FILTER_SHUFFLE) {
+      Fail(field, "compressed with HDF5 filter " + std::to_string(id) +
+                      ", which actsee does not read (deflate, shuffle, fletcher32)");
+    }
+  }
+  const std::uint64_t chunk_bytes = chunk[0] * (rank == 2 ? chunk[1] : 1) * value_bytes;
+  const unsigned all = filters >= 32 ? ~0u : (1u << filters) - 1;
+  auto check = [&](hsize_t row, unsigned mask, haddr_t address, hsize_t size) {
+    if (address == HADDR_UNDEF) return;  // never written: read as the fill value
+    const bool inflated = (deflate_bit & ~mask) != 0;
+    const std::uint64_t expected = chunk_bytes + ((fletcher_bit & ~mask) != 0 ? 4 : 0);
+    if ((mask & ~all) != 0 || (!inflated && size != expected)) {
+      Fail(field, "chunk at row " + std::to_string(row) + ": " + Bytes(size) +
+                      " stored, expected " + Bytes(expected) + " (corrupt file?)");
+    }
+  };
+  // Each stored chunk once: looked up by its row when the column is dense
+  // (as every file actsee writes), else visited by index (the work is
+  // bounded by the chunks stored, whatever extent a damaged file claims).
+  Handle space(H5Dget_space(dataset), H5Sclose);
+  hsize_t stored = 0;
+  if (H5Dget_num_chunks(dataset, space.get(), &stored) < 0) {
+    Fail(field, "cannot read the chunk index (truncated or corrupt file?)");
+  }
+  const hsize_t extent_chunks = dims[0] / chunk[0] + (dims[0] % chunk[0] != 0 ? 1 : 0);
+  const bool dense = extent_chunks <= 2 * stored + 64;
+  for (hsize_t i = 0; i < (dense ? extent_chunks : stored); ++i) {
+    hsize_t offset[2] = {dense ? i * chunk[0] : 0, 0};
+    unsigned mask = 0;
+    haddr_t address = HADDR_UNDEF;
+    hsize_t size = 0;
+    const herr_t got =
+        dense ? H5Dget_chunk_info_by_coord(dataset, offset, &mask, &address, &size)
+              : H5Dget_chunk_info(dataset, space.get(), i, offset, &mask, &address, &size);
+    if (got < 0) Fail(field, "cannot read the chunk index (truncated or corrupt file?)");
+    check(offset[0], mask, address, size);
+  }
 }
 
 }  // namespace actsee::datagen::internal

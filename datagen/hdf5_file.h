@@ -105,6 +105,10 @@ class ColumnWriter {
   Handle dataset_;
 };
 
+// The longest string attribute read (config_yaml and the world's JSON are a
+// few KiB).
+inline constexpr std::size_t kMaxStringAttributeBytes = std::size_t{16} << 20;
+
 // Reading with schema checks (failures are InputError "<file>: <field>: ...").
 class Reader {
  public:
@@ -136,6 +140,10 @@ class Reader {
  private:
   std::size_t ColumnShape(hid_t dataset, const std::string& field, hid_t mem_type,
                           std::size_t width) const;
+  // Checks the column's layout and each stored chunk's size against its
+  // extent before anything is read (libhdf5 does not, on a damaged file).
+  void CheckStorage(hid_t dataset, const std::string& field, const hsize_t* dims, int rank,
+                    std::size_t value_bytes) const;
   std::string file_;
   hid_t loc_;
 };

@@ -1,17 +1,23 @@
-// libFuzzer target for the planner's table reader (issue 5, reader
+// libFuzzer target for the planner's table reader (reader
 // hardening): any input must either parse into a valid table or throw
 // InputError; nothing else (no crash, no other exception, no sanitizer
 // report). Each input is tried twice: as given, and with its last four bytes
 // replaced by the CRC of the rest, so that the fuzzer reaches the checks
-// behind the CRC. Built with clang only; run by fuzz_table_reader.sh.
+// behind the CRC. Seeded with tables the writer encodes. Built by the fuzz
+// preset (bench/fuzz/CMakeLists.txt).
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
+#include "bench/fuzz/seed_corpus.h"
+#include "core/catalog.h"
 #include "core/error.h"
+#include "planner/synthetic_table.h"
 #include "planner/table_reader.h"
+#include "tables/table_file.h"
 
 namespace {
 
@@ -51,6 +57,25 @@ void Check(const std::string& bytes) {
 }
 
 }  // namespace
+
+extern "C" int LLVMFuzzerInitialize(int* argc, char*** argv) {
+  // Small seeds (a few hundred bytes), so that each input is quick to try:
+  // one type with whole cells, and a one-colour type with a two-tone one
+  // (region cells), at one and two orientation levels.
+  const std::vector<actsee::core::ObjectType>& all = actsee::core::Catalog::Default().types();
+  const actsee::core::Catalog one({all.front()});
+  const actsee::core::Catalog two({all.front(), all.back()});
+  actsee::fuzz::Seeds seeds;
+  for (int levels : {1, 2}) {
+    for (const actsee::core::Catalog* c : {&one, &two}) {
+      seeds.push_back(
+          {"synthetic-" + std::to_string(c->size()) + "-" + std::to_string(levels),
+           actsee::tables::EncodeTable(actsee::planner::MakeSyntheticTable(*c, levels))});
+    }
+  }
+  actsee::fuzz::WriteSeedsIfNew(*argc, *argv, seeds);
+  return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::string bytes(reinterpret_cast<const char*>(data), size);

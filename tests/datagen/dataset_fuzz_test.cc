@@ -1,8 +1,8 @@
-// A seeded mutation fuzzer of the dataset reader (issue 17; slow label):
+// A seeded mutation fuzzer of the dataset reader (slow label):
 // every corruption of a valid file (bytes replaced, ranges zeroed, the file
 // cut short) must read or be refused with an InputError, never another
 // exception or a crash. GCC-built: it runs where libFuzzer does not.
-// Disabled for now: libhdf5 crashes on one of its inputs (below).
+// Disabled: libhdf5 crashes on one of its inputs (below).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -42,12 +42,16 @@ std::string Mutate(std::string s, std::mt19937_64& rng) {
   return s;
 }
 
-// DISABLED: corruption 257 of this seed crashes inside libhdf5 1.10.8 itself
-// (SIGSEGV in H5Dread -> H5D__scatgath_read -> H5VM_memcpyvv while reading
-// /clusters/type of a file whose chunk metadata was damaged), below
-// anything the reader can check. Until HDF5 holds, the reader's promise is
-// for files that HDF5 can parse; run with --gtest_also_run_disabled_tests to
-// reproduce.
+// DISABLED: libhdf5 1.10.8 itself crashes on some of these corruptions,
+// inside calls the reader cannot check before. The reader now refuses the
+// two faults this test first hit (a corrupt datatype size: heap overflow in
+// H5Dread -> H5D__scatgath_read -> H5VM_memcpyvv; a chunk stored without
+// its deflate step yet shorter than the chunk), but a later input of this
+// seed zeroes a chunk dimension in a layout message and H5Dopen2 divides by
+// it (SIGFPE in H5D__chunk_set_info) before any check can run.
+// docs/dataset.md says what holds; the libFuzzer targets in bench/fuzz fuzz
+// the reader where libhdf5 holds. Run with --gtest_also_run_disabled_tests
+// to reproduce.
 TEST(DatasetReaderFuzz, DISABLED_EveryCorruptionReadsOrIsAnInputError) {
   testing::TempDir dir;
   const std::string good = dir.File("good.h5");

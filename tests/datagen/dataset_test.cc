@@ -425,6 +425,67 @@ void ExpectRefused(const std::string& e, const std::string& field, const std::st
   EXPECT_EQ(e.find('\n'), std::string::npos) << e;
 }
 
+// Replaces /clusters/<name> (12 rows of int32 in the file above) by a
+// dataset of `type`, created with `dcpl`; write(ds) fills it.
+template <typename Write>
+void ReplaceTypeColumn(hid_t f, hid_t type, hid_t dcpl, Write write) {
+  H5Ldelete(f, "/clusters/type", H5P_DEFAULT);
+  const hsize_t dims[1] = {12};
+  hid_t space = H5Screate_simple(1, dims, nullptr);
+  hid_t ds = H5Dcreate2(f, "/clusters/type", type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
+  write(ds);
+  H5Dclose(ds);
+  H5Sclose(space);
+}
+
+// A damaged datatype size (an int32 whose size field says 16777220 bytes)
+// made libhdf5 1.10.8 read past its buffer inside H5Dread; a type of any
+// size but HDF5's standard ones is refused before the read.
+TEST(DatasetStorage, ANonStandardNumberTypeIsRefusedBeforeItIsRead) {
+  const std::string e = ErrorAfterDamage("oddtype.h5", [](hid_t f) {
+    hid_t type = H5Tcopy(H5T_STD_I32LE);
+    H5Tset_size(type, 5);  // 32 bits of precision in 5 bytes
+    ReplaceTypeColumn(f, type, H5P_DEFAULT, [&](hid_t ds) {
+      std::vector<std::int32_t> t(12, 1);
+      H5Dwrite(ds, H5T_NATIVE_INT32, H5S_ALL, H5S_ALL, H5P_DEFAULT, t.data());
+    });
+    H5Tclose(type);
+  });
+  ExpectRefused(e, "/clusters/type", "non-standard 5 bytes number type");
+}
+
+// A chunk whose filter mask says "deflate skipped" but which holds fewer
+// bytes than the chunk: libhdf5 1.10.8 copies the chunk's nominal size out
+// of the shorter buffer (the heap overflow the byte fuzzer found).
+TEST(DatasetStorage, AChunkShorterThanItsExtentIsRefusedBeforeItIsRead) {
+  const std::string e = ErrorAfterDamage("shortchunk.h5", [](hid_t f) {
+    hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+    const hsize_t chunk[1] = {12};
+    H5Pset_chunk(dcpl, 1, chunk);
+    H5Pset_deflate(dcpl, 4);
+    ReplaceTypeColumn(f, H5T_STD_I32LE, dcpl, [](hid_t ds) {
+      const hsize_t offset[1] = {0};
+      const std::int32_t raw[3] = {1, 2, 3};  // 12 bytes where the chunk holds 48
+      H5Dwrite_chunk(ds, H5P_DEFAULT, 1u, offset, sizeof raw, raw);
+    });
+    H5Pclose(dcpl);
+  });
+  ExpectRefused(e, "/clusters/type", "chunk at row 0: 12 bytes stored, expected 48 bytes");
+}
+
+TEST(DatasetStorage, ContiguousAndUncompressedColumnsAsH5pyWritesThemAreRead) {
+  const std::string path = TempPath("contiguous.h5");
+  const Dataset d = RandomDataset(12, 9);
+  WriteDataset(path, d);
+  hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ReplaceTypeColumn(f, H5T_STD_I64BE, H5P_DEFAULT, [&](hid_t ds) {  // another width and order
+    H5Dwrite(ds, H5T_NATIVE_INT32, H5S_ALL, H5S_ALL, H5P_DEFAULT, d.clusters.type.data());
+  });
+  H5Fclose(f);
+  EXPECT_EQ(ReadDataset(path).clusters.type, d.clusters.type);
+  std::remove(path.c_str());
+}
+
 TEST(DatasetValues, NanHistogramIsRefusedNamingFileColumnAndRow) {
   Dataset d = RandomDataset(12, 3);
   for (float& v : d.clusters.histogram) v = std::nanf("");

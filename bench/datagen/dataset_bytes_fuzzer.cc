@@ -1,0 +1,108 @@
+// Byte-level libFuzzer target of the dataset reader, where libhdf5 holds: a
+// small dataset drawn from the input (bench/datagen/fuzz_dataset.h) is
+// written by the project's writer, then the rest of the input overwrites
+// bytes of the stored column data (the chunks' compressed payloads, found
+// with H5Dget_chunk_info): what a bad disk or a careless edit does to the
+// values. The file's structure (superblock, object headers, chunk index) is
+// left whole, because libhdf5 1.10.8 itself crashes on some damaged
+// structures below anything the reader can check (docs/dataset.md names
+// them). ReadDataset must succeed or throw InputError; anything else aborts.
+#include <hdf5.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "bench/datagen/fuzz_dataset.h"
+#include "bench/fuzz/seed_corpus.h"
+#include "core/error.h"
+#include "datagen/dataset.h"
+#include "datagen/dataset_schema.h"
+
+namespace {
+
+using actsee::datagen::internal::Handle;
+
+// [address, address + size) of every stored chunk of every column.
+std::vector<std::pair<std::uint64_t, std::uint64_t>> ChunkRanges(
+    const std::string& path, const actsee::datagen::Dataset& d) {
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> ranges;
+  Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  auto add = [&](const char* group, const char* name) {
+    Handle ds(H5Dopen2(file.get(), (std::string(group) + "/" + name).c_str(), H5P_DEFAULT),
+              H5Dclose);
+    Handle space(H5Dget_space(ds.get()), H5Sclose);
+    hsize_t n = 0;
+    H5Dget_num_chunks(ds.get(), space.get(), &n);
+    for (hsize_t i = 0; i < n; ++i) {
+      hsize_t offset[2];
+      unsigned mask = 0;
+      haddr_t address = HADDR_UNDEF;
+      hsize_t size = 0;
+      H5Dget_chunk_info(ds.get(), space.get(), i, offset, &mask, &address, &size);
+      if (address != HADDR_UNDEF && size > 0) ranges.push_back({address, size});
+    }
+  };
+  using namespace actsee::datagen::internal;  // NOLINT: the schema's column lists
+  ForEachClusterColumn(d.clusters,
+                       [&](const char* name, auto&, std::size_t) { add("/clusters", name); });
+  ForEachMissedColumn(d.missed,
+                      [&](const char* name, auto&, std::size_t) { add("/missed", name); });
+  ForEachSceneColumn(d.scenes, [&](const char* name, auto&, std::size_t) { add("/scenes", name); });
+  return ranges;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerInitialize(int* argc, char*** argv) {
+  actsee::fuzz::Seeds seeds;  // recipes: a dataset, then a few byte edits
+  for (int s = 0; s < 4; ++s) {
+    std::string recipe(600, '\0');
+    for (int i = 0; i < 600; ++i) recipe[i] = static_cast<char>(s * 41 + i * 13);
+    seeds.push_back({"recipe-" + std::to_string(s), recipe});
+  }
+  actsee::fuzz::WriteSeedsIfNew(*argc, *argv, seeds);
+  return 0;
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  static const std::string path = actsee::fuzz::ScratchPath("actsee-dataset-bytes") + ".h5";
+  FuzzedDataProvider in(data, size);
+  const actsee::datagen::Dataset d = actsee::fuzz::FuzzDataset(in);
+  actsee::datagen::internal::QuietErrors quiet;
+  try {
+    actsee::datagen::WriteDataset(path, d);
+  } catch (const actsee::InputError&) {
+    return 0;
+  }
+  const auto ranges = ChunkRanges(path, d);
+  std::string bytes = actsee::fuzz::FileBytes(path);
+  std::uint64_t payload = 0;
+  for (const auto& r : ranges) payload += r.second;
+  // Each edit: a position among the payload bytes, and the byte put there.
+  for (int n = in.ConsumeIntegralInRange(1, 16); n > 0 && payload > 0 && in.remaining_bytes() > 0;
+       --n) {
+    std::uint64_t at = in.ConsumeIntegralInRange<std::uint64_t>(0, payload - 1);
+    const auto value = in.ConsumeIntegral<std::uint8_t>();
+    for (const auto& [address, length] : ranges) {
+      if (at < length) {
+        if (address + at < bytes.size()) bytes[address + at] = static_cast<char>(value);
+        break;
+      }
+      at -= length;
+    }
+  }
+  if (std::FILE* f = std::fopen(path.c_str(), "wb")) {
+    std::fwrite(bytes.data(), 1, bytes.size(), f);
+    std::fclose(f);
+  }
+  try {
+    actsee::datagen::ReadDataset(path);
+  } catch (const actsee::InputError&) {
+  }
+  return 0;
+}

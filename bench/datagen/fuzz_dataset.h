@@ -1,0 +1,196 @@
+// A small dataset drawn from fuzzer bytes for the dataset reader's fuzzers:
+// every value valid by default (docs/dataset.md's ranges), then a few values
+// and provenance fields replaced by ones just outside a range, NaN,
+// infinite or absurd. Shared by the structure-aware fuzzer (which goes on
+// to damage the written file through the HDF5 API) and the byte fuzzer's
+// seeds.
+#pragma once
+
+#include <fuzzer/FuzzedDataProvider.h>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "datagen/dataset.h"
+#include "datagen/dataset_schema.h"
+
+namespace actsee::fuzz {
+
+// Integers near every documented bound, and the extremes of each type.
+inline std::int64_t SpecialInt(FuzzedDataProvider& in) {
+  static const std::int64_t kValues[] = {0,
+                                         1,
+                                         -1,
+                                         2,
+                                         9,
+                                         10,
+                                         15,
+                                         16,
+                                         17,
+                                         -5,
+                                         255,
+                                         256,
+                                         1 << 20,
+                                         1LL << 31,
+                                         -(1LL << 31),
+                                         std::numeric_limits<std::int64_t>::max(),
+                                         std::numeric_limits<std::int64_t>::min()};
+  return in.PickValueInArray(kValues);
+}
+
+inline float SpecialFloat(FuzzedDataProvider& in) {
+  static const float kValues[] = {0.0f,
+                                  1.0f,
+                                  -0.0f,
+                                  -1.0f,
+                                  1.0001f,
+                                  0.5f,
+                                  1e4f,
+                                  1.1e4f,
+                                  3e38f,
+                                  -3e38f,
+                                  std::numeric_limits<float>::quiet_NaN(),
+                                  std::numeric_limits<float>::infinity(),
+                                  -std::numeric_limits<float>::infinity(),
+                                  std::numeric_limits<float>::denorm_min()};
+  return in.PickValueInArray(kValues);
+}
+
+// A small valid feature spec (at most 8 + 8 + 4 values a cluster).
+inline datagen::FeatureSpec SmallSpec(FuzzedDataProvider& in) {
+  datagen::FeatureSpec s;
+  s.hue_bins = in.ConsumeIntegralInRange(1, 4);
+  s.saturation_bins = in.ConsumeIntegralInRange(1, 2);
+  s.value_bins = 1;
+  s.occupancy_nx = in.ConsumeIntegralInRange(1, 2);
+  s.occupancy_ny = in.ConsumeIntegralInRange(1, 2);
+  s.occupancy_nz = in.ConsumeIntegralInRange(1, 2);
+  s.geometry_dims = in.ConsumeIntegralInRange(1, 4);
+  return s;
+}
+
+// Sets value `i` of a column to an out-of-range or special value of its type.
+template <typename T>
+void Spoil(std::vector<T>& column, std::size_t i, FuzzedDataProvider& in) {
+  if (column.empty()) return;
+  T& v = column[i % column.size()];
+  if constexpr (std::is_floating_point_v<T>) {
+    v = SpecialFloat(in);
+  } else {
+    v = static_cast<T>(SpecialInt(in));  // wraps into the column's type
+  }
+}
+
+inline datagen::Dataset FuzzDataset(FuzzedDataProvider& in) {
+  datagen::Dataset d;
+  d.seed = in.ConsumeIntegral<std::uint64_t>();
+  d.tool_version = "fuzz";
+  const int types = in.ConsumeIntegralInRange(1, 6);
+  for (int t = 0; t < types; ++t) d.type_names.push_back("type" + std::to_string(t));
+  d.config_yaml = "datagen: {}\n";
+  d.config_hash = "0123456789abcdef";
+  d.catalog_json = d.camera_json = "{}";
+  static const char* kShelves[] = {"{}", "{\"theta_levels\": 4}",
+                                   "{\"depth_cm\": 24, \"width_cm\": 34, \"theta_levels\": 10}"};
+  d.shelf_json = in.PickValueInArray(kShelves);
+  const int theta_levels = d.shelf_json == kShelves[1] ? 4 : 10;
+  const double depth = d.shelf_json == kShelves[2] ? 24 : 1e4;
+  const double width = d.shelf_json == kShelves[2] ? 34 : 1e4;
+  d.scene_begin = in.ConsumeIntegralInRange(0, 3);
+  d.scene_end = d.scene_begin + in.ConsumeIntegralInRange(1, 4);
+  d.total_scenes = d.scene_end + in.ConsumeIntegralInRange(0, 2);
+  d.shard_index = 0;
+  d.shard_count = d.scene_begin == 0 && d.scene_end == d.total_scenes ? 1 : 0;
+  datagen::ClusterTable& c = d.clusters;
+  c.spec = SmallSpec(in);
+  const std::size_t hw = c.spec.histogram_size(), ow = c.spec.occupancy_size();
+  const std::size_t gw = c.spec.geometry_dims;
+  auto unit = [&] { return in.ConsumeIntegralInRange(0, 255) / 255.0f; };
+  auto scene = [&] { return in.ConsumeIntegralInRange(d.scene_begin, d.scene_end - 1); };
+  const int rows = in.ConsumeIntegralInRange(0, 12);
+  for (int r = 0; r < rows; ++r) {
+    c.type.push_back(in.ConsumeIntegralInRange(0, types - 1));
+    c.theta_level.push_back(in.ConsumeIntegralInRange(0, theta_levels - 1));
+    c.occlusion_level.push_back(in.ConsumeIntegralInRange(0, 9));
+    c.occlusion_ratio.push_back(unit());
+    c.cell.push_back(in.ConsumeIntegralInRange(0, 15));
+    c.region_ratio.push_back(unit());
+    c.region_ratio.push_back(unit());
+    c.x_cm.push_back(static_cast<float>(depth * unit()));
+    c.y_cm.push_back(static_cast<float>(width * unit()));
+    c.visib_fract.push_back(unit());
+    c.px_count_all.push_back(in.ConsumeIntegralInRange(0, 5000));
+    c.px_count_visib.push_back(in.ConsumeIntegralInRange(0, 5000));
+    c.scene_id.push_back(scene());
+    c.merged.push_back(in.ConsumeBool());
+    const std::size_t bin = in.ConsumeIntegralInRange<std::size_t>(0, hw);  // hw: empty
+    for (std::size_t k = 0; k < hw; ++k) c.histogram.push_back(k == bin ? 1.0f : 0.0f);
+    for (std::size_t k = 0; k < ow; ++k) c.occupancy.push_back(in.ConsumeBool());
+    for (std::size_t k = 0; k < gw; ++k) c.geometry.push_back(unit() * 30.0f - 5.0f);
+  }
+  const int missed = in.ConsumeIntegralInRange(0, 4);
+  for (int r = 0; r < missed; ++r) {
+    d.missed.scene_id.push_back(scene());
+    d.missed.type.push_back(in.ConsumeIntegralInRange(0, types - 1));
+    d.missed.theta_level.push_back(in.ConsumeIntegralInRange(0, theta_levels - 1));
+    d.missed.cell.push_back(in.ConsumeIntegralInRange(0, 15));
+    d.missed.occlusion_ratio.push_back(unit());
+    d.missed.region_ratio.push_back(unit());
+    d.missed.region_ratio.push_back(unit());
+    d.missed.visib_fract.push_back(unit());
+    d.missed.px_count_visib.push_back(in.ConsumeIntegralInRange(0, 5000));
+  }
+  for (std::int64_t s = d.scene_begin; s < d.scene_end; ++s) {
+    d.scenes.scene_id.push_back(s);
+    for (auto* v : {&d.scenes.object_count, &d.scenes.cluster_count, &d.scenes.missed_count,
+                    &d.scenes.merged_count, &d.scenes.spurious_count}) {
+      v->push_back(in.ConsumeIntegralInRange(0, 8));
+    }
+  }
+  // A few values out of their range (the column and value picked by the input).
+  for (int n = in.ConsumeIntegralInRange(0, 3); n > 0; --n) {
+    const int column = in.ConsumeIntegralInRange(0, 29);
+    const std::size_t i = in.ConsumeIntegral<std::uint16_t>();
+    int k = 0;
+    auto spoil = [&](const char*, auto& values, std::size_t) {
+      if (k++ == column) Spoil(values, i, in);
+    };
+    datagen::internal::ForEachClusterColumn(d.clusters, spoil);
+    datagen::internal::ForEachMissedColumn(d.missed, spoil);
+    datagen::internal::ForEachSceneColumn(d.scenes, spoil);
+  }
+  // And perhaps one provenance field.
+  switch (in.ConsumeIntegralInRange(0, 7)) {
+    case 0:
+      d.scene_begin = SpecialInt(in);
+      break;
+    case 1:
+      d.scene_end = SpecialInt(in);
+      break;
+    case 2:
+      d.total_scenes = SpecialInt(in);
+      break;
+    case 3:
+      d.shard_index = static_cast<int>(SpecialInt(in));
+      d.shard_count = static_cast<int>(SpecialInt(in));
+      break;
+    case 4:
+      d.type_names = {};
+      break;
+    case 5:
+      d.shelf_json = in.ConsumeRandomLengthString(64);
+      break;
+    case 6:
+      d.config_yaml = in.ConsumeRandomLengthString(64);
+      break;
+    default:
+      break;
+  }
+  return d;
+}
+
+}  // namespace actsee::fuzz
