@@ -273,6 +273,8 @@ void AddEvaluateCommands(CLI::App& app) {
       ->check(CLI::Range(0, 1000000));
   AddPerceptionOptions(*benchmark, bench->perception, true);
   bench->world.AddTo(*benchmark);
+  // Usage errors (exit 2) as in `actsee plan`, before anything runs.
+  RequireAtLeast(*benchmark, 1, {"--runs", "--trials", "--time-ms", "--max-nodes"});
   benchmark->require_subcommand(0, 1);
 
   auto merge_args = std::make_shared<BenchmarkMergeArgs>();

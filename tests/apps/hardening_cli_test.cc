@@ -102,6 +102,14 @@ TEST_F(HardeningCli, OutOfRangeOptionsAreUsageErrorsWithShortMessages) {
     ExpectRefused(
         r, 2, std::string(bad).substr(0, std::string(bad).find(' ')) + ": must be an integer >= ");
   }
+  const std::string benchmark = "benchmark --table builtin:synthetic --scenarios " + kSource +
+                                "/scenarios --out " + dir_.File("b");
+  for (const char* bad : {"--runs 0", "--trials 0", "--time-ms 0", "--max-nodes 0", "--runs -3"}) {
+    const SplitResult r = RunActsee(benchmark + " " + bad);
+    ExpectRefused(
+        r, 2, std::string(bad).substr(0, std::string(bad).find(' ')) + ": must be an integer >= 1");
+  }
+  EXPECT_FALSE(fs::exists(dir_.File("b")));
   for (const char* command : {"train svm", "train position"}) {
     const SplitResult r = RunActsee(std::string(command) + " --data " + data_ + " --out " +
                                     dir_.File("m3") + " --threads 0");
