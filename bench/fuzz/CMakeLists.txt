@@ -8,12 +8,14 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "ACTSEE_BUILD_FUZZERS needs clang (libFuzzer): use the fuzz preset")
 endif()
 
-set(ACTSEE_FUZZ_RUNS 20000 CACHE STRING "Inputs each fuzzer ctest runs")
+set(ACTSEE_FUZZ_RUNS 20000 CACHE STRING "Inputs the table and scene fuzzer ctests run")
+# Each dataset input writes and reads HDF5 files (about 30 ms under ASan).
+set(ACTSEE_FUZZ_DATASET_RUNS 2000 CACHE STRING "Inputs the dataset fuzzer ctests run")
 set(fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
 
-# actsee_add_fuzzer(<name> SOURCES ... LIBS ... MAX_LEN <bytes>)
+# actsee_add_fuzzer(<name> SOURCES ... LIBS ... MAX_LEN <bytes> RUNS <inputs>)
 function(actsee_add_fuzzer name)
-  cmake_parse_arguments(F "" "MAX_LEN" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(F "" "MAX_LEN;RUNS" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${F_SOURCES})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE ACTSEE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -26,7 +28,7 @@ function(actsee_add_fuzzer name)
   set(corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus/${name})
   add_test(NAME ${name}_corpus COMMAND ${CMAKE_COMMAND} -E rm -rf ${corpus})
   set_tests_properties(${name}_corpus PROPERTIES FIXTURES_SETUP ${name}_corpus LABELS "slow;fuzz")
-  add_test(NAME ${name} COMMAND ${name} -seed=1 -runs=${ACTSEE_FUZZ_RUNS} -max_len=${F_MAX_LEN}
+  add_test(NAME ${name} COMMAND ${name} -seed=1 -runs=${F_RUNS} -max_len=${F_MAX_LEN}
                                 -print_final_stats=1 ${corpus})
   set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED ${name}_corpus LABELS "slow;fuzz"
     TIMEOUT 3600
@@ -37,7 +39,7 @@ function(actsee_add_fuzzer name)
     ENVIRONMENT "ASAN_OPTIONS=allocator_may_return_null=1:quarantine_size_mb=16:max_malloc_fill_size=0;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp;UBSAN_OPTIONS=print_stacktrace=1")
 endfunction()
 
-actsee_add_fuzzer(table_reader_fuzzer MAX_LEN 4096
+actsee_add_fuzzer(table_reader_fuzzer MAX_LEN 4096 RUNS ${ACTSEE_FUZZ_RUNS}
   SOURCES ${PROJECT_SOURCE_DIR}/bench/tables/table_reader_fuzzer.cc
           ${PROJECT_SOURCE_DIR}/tables/table_file.cc
   LIBS actsee::planner fmt::fmt)
@@ -49,13 +51,13 @@ list(TRANSFORM dataset_sources PREPEND ${PROJECT_SOURCE_DIR}/datagen/)
 add_library(actsee_fuzz_dataset OBJECT ${dataset_sources})
 target_include_directories(actsee_fuzz_dataset PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(actsee_fuzz_dataset PUBLIC actsee::core actsee::hdf5 nlohmann_json::nlohmann_json)
-actsee_add_fuzzer(dataset_reader_fuzzer MAX_LEN 4096
+actsee_add_fuzzer(dataset_reader_fuzzer MAX_LEN 4096 RUNS ${ACTSEE_FUZZ_DATASET_RUNS}
   SOURCES ${PROJECT_SOURCE_DIR}/bench/datagen/dataset_reader_fuzzer.cc
   LIBS actsee_fuzz_dataset)
-actsee_add_fuzzer(dataset_bytes_fuzzer MAX_LEN 4096
+actsee_add_fuzzer(dataset_bytes_fuzzer MAX_LEN 4096 RUNS ${ACTSEE_FUZZ_DATASET_RUNS}
   SOURCES ${PROJECT_SOURCE_DIR}/bench/datagen/dataset_bytes_fuzzer.cc
   LIBS actsee_fuzz_dataset)
 
-actsee_add_fuzzer(scene_loader_fuzzer MAX_LEN 4096
+actsee_add_fuzzer(scene_loader_fuzzer MAX_LEN 4096 RUNS ${ACTSEE_FUZZ_RUNS}
   SOURCES ${PROJECT_SOURCE_DIR}/bench/core/scene_loader_fuzzer.cc
   LIBS actsee::core_yaml)

@@ -62,7 +62,8 @@ extern "C" int LLVMFuzzerInitialize(int* argc, char*** argv) {
   // Small seeds (a few hundred bytes), so that each input is quick to try:
   // one type with whole cells, and a one-colour type with a two-tone one
   // (region cells), at one and two orientation levels.
-  const std::vector<actsee::core::ObjectType>& all = actsee::core::Catalog::Default().types();
+  const actsee::core::Catalog catalog = actsee::core::Catalog::Default();
+  const std::vector<actsee::core::ObjectType>& all = catalog.types();
   const actsee::core::Catalog one({all.front()});
   const actsee::core::Catalog two({all.front(), all.back()});
   actsee::fuzz::Seeds seeds;
