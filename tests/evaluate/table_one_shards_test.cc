@@ -88,7 +88,7 @@ TEST_F(Shards, BadArgumentsAreOneLineExitOne) {
   ExpectOneLine(Benchmark("--shard two", "c"), 1, "--shard");
   ExpectOneLine(testing::RunActsee("benchmark --table builtin:synthetic --scenarios " +
                                    dir_.File("scenes") + " --runs 0 --out " + dir_.File("d")),
-                1, "--runs: must be >= 1");
+                2, "--runs: must be an integer >= 1");
   ExpectOneLine(Benchmark("--planners despot,astar", "e"), 1, "unknown planner 'astar'");
   EXPECT_THROW(ParseShard("1/"), InputError);
   EXPECT_EQ(ParseShard("2/7").index, 2);
