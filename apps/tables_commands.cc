@@ -2,6 +2,7 @@
 // dataset and the colour SVM, inspect a table file (text, JSON, PNG), compare
 // two tables, and write the demo table (issue 5).
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <unistd.h>
 
 #include <iostream>
@@ -78,6 +79,7 @@ nlohmann::ordered_json TableJson(const std::string& path, const planner::Observa
           {"theta_levels", t.theta_levels()},
           {"whole_levels", t.whole_levels()},
           {"region_levels", t.region_levels()},
+          {"region_level_edges", core::RegionLevelEdges(t.region_levels())},
           {"type_names", t.type_names()},
           {"provenance", provenance},
           {"types", types},
@@ -95,9 +97,10 @@ double MeanCorrect(const planner::ObservationTable& t, int a, int c) {
 
 void PrintSummary(const std::string& path, const planner::ObservationTable& t) {
   std::cout << fmt::format(
-      "{}: {} types x {} theta levels; cells: {} whole-object levels or {} x {} region levels\n",
-      path, t.num_types(), t.theta_levels(), t.whole_levels(), t.region_levels(),
-      t.region_levels());
+      "{}: {} types x {} theta levels; cells: {} whole-object levels or {} x {} region levels "
+      "(edges {})\n",
+      path, t.num_types(), t.theta_levels(), t.whole_levels(), t.region_levels(), t.region_levels(),
+      fmt::join(core::RegionLevelEdges(t.region_levels()), ", "));
   for (const auto& [key, value] : t.provenance()) {
     std::cout << fmt::format("  {} = {}\n", key, value);
   }

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "core/collision.h"
+#include "core/error.h"
 #include "core/footprint.h"
 
 namespace actsee::core {
@@ -163,11 +164,28 @@ int LevelOf(double ratio, int levels) {
   return std::clamp(level, 0, levels - 1);
 }
 
+std::vector<double> RegionLevelEdges(int region_levels) {
+  ACTSEE_DEMAND(region_levels >= 1 && region_levels <= 10, "region levels outside 1..10");
+  std::vector<double> edges;
+  for (int k = 1; k + 1 < region_levels; ++k)
+    edges.push_back(static_cast<double>(k) / region_levels);
+  if (region_levels > 1) edges.push_back(kHiddenRegionRatio);
+  return edges;
+}
+
+int RegionLevelOf(double ratio, int region_levels) {
+  // The edges as RegionLevelEdges lists them, without building the list.
+  if (region_levels <= 1) return 0;
+  if (ratio + 1e-9 >= kHiddenRegionRatio) return region_levels - 1;
+  return std::clamp(static_cast<int>(std::floor(region_levels * ratio + 1e-9)), 0,
+                    region_levels - 2);
+}
+
 int ObservationCell(CellScheme scheme, const RegionOcclusion& occlusion, int whole_levels,
                     int region_levels) {
   if (scheme == CellScheme::kWhole) return LevelOf(occlusion.whole, whole_levels);
-  return region_levels * LevelOf(occlusion.region[0], region_levels) +
-         LevelOf(occlusion.region[1], region_levels);
+  return region_levels * RegionLevelOf(occlusion.region[0], region_levels) +
+         RegionLevelOf(occlusion.region[1], region_levels);
 }
 
 std::array<int, 2> CellLevels(CellScheme scheme, int cell, int region_levels) {

@@ -3,8 +3,8 @@
 // type as the camera sees it, so that "the distinguishing region is hidden"
 // and "the common region is hidden" are different observation cells, and
 // the discretisation of the occlusion into those cells, shared by datagen's
-// labels, the fit and the planner's model (docs/decisions-tables.md,
-// "Observation cells" and "Region cells through the camera").
+// labels, the fit and the planner's model (docs/decisions.md "Observation
+// cells"; docs/decisions-tables.md "Region cells through the camera").
 #pragma once
 
 #include <Eigen/Core>
@@ -21,9 +21,13 @@
 
 namespace actsee::core {
 
-// Levels per colour region: min(R - 1, floor(R * ratio)). 4 levels put a
-// boundary at a ratio of 0.5, the "at least half hidden" of the issue.
+// Levels per colour region, R. Levels 0..R-2 are steps of 1/R of the
+// region's ratio (4 levels put a boundary at 0.5, the "at least half
+// hidden" of the issue); the top level R-1 starts at kHiddenRegionRatio: the
+// camera sees (almost) none of the region, the only view in which a
+// two-tone box shows one colour (docs/decisions-tables.md "Region levels").
 inline constexpr int kRegionLevels = 4;
+inline constexpr double kHiddenRegionRatio = 0.95;
 
 // How a type's occlusion becomes a cell. kWhole: the whole object's eq. 2
 // level (W = kOcclusionLevels cells, today's levels). kRegions: the levels
@@ -38,8 +42,16 @@ const char* CellSchemeName(CellScheme scheme);
 // W for kWhole, R * R for kRegions.
 int CellCount(CellScheme scheme, int whole_levels = kOcclusionLevels,
               int region_levels = kRegionLevels);
-// min(levels - 1, floor(levels * ratio)), boundaries within 1e-9 reached.
+// min(levels - 1, floor(levels * ratio)), boundaries within 1e-9 reached:
+// the whole object's eq. 2 level.
 int LevelOf(double ratio, int levels);
+// The upper edges of a colour region's levels 0..R-2 (R - 1 ratios,
+// increasing): k / R for k = 1..R-2, then kHiddenRegionRatio. Empty for
+// R = 1. R must lie in 1..10 (ACTSEE_DEMAND).
+std::vector<double> RegionLevelEdges(int region_levels = kRegionLevels);
+// A colour region's level: the number of edges its ratio reaches (within
+// 1e-9).
+int RegionLevelOf(double ratio, int region_levels = kRegionLevels);
 
 // An object's occlusion as the table conditions on it: the whole object's
 // eq. 2 ratio, and for a kRegions type the ratio of each colour region

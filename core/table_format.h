@@ -11,11 +11,15 @@
 namespace actsee::table_format {
 
 inline constexpr char kMagic[8] = {'A', 'C', 'T', 'S', 'P', 'T', 'A', 'B'};
-// Version 2 (issue 13): observation cells per type and a "not seen" entry
-// per row. Readers also read version 1 (FORMAT.md, "Version 1").
-inline constexpr std::uint16_t kMajorVersion = 2;
+// Version 3: the region levels' edges after the header (the top level
+// means "hidden to the camera"). Version 2 added observation cells per type
+// and a "not seen" entry per row. Readers also read version 1 and version 2
+// files whose types all have whole-object cells (FORMAT.md, "Older
+// versions").
+inline constexpr std::uint16_t kMajorVersion = 3;
 inline constexpr std::uint16_t kMinorVersion = 0;
 inline constexpr std::uint16_t kOldestMajorVersion = 1;
+inline constexpr std::uint16_t kUniformRegionsMajorVersion = 2;  // region levels of 1/R each
 inline constexpr std::size_t kHeaderBytes = 36;
 inline constexpr std::size_t kV1HeaderBytes = 32;
 

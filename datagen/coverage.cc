@@ -24,21 +24,8 @@ namespace {
 // the least self-occlusion over every grid cell of the shelf.
 void MarkSelfOccluded(const core::Catalog& catalog, const core::Shelf& shelf,
                       const core::Camera& camera, int t, CoverageReport* r) {
-  const core::ObjectType& type = catalog.type(t);
-  const std::vector<core::BackPlaneRect> alone{core::BackPlaneRect{}};  // no other object
   for (int k = 0; k < r->theta_levels; ++k) {
-    std::array<int, 2> least{core::kRegionLevels - 1, core::kRegionLevels - 1};
-    for (int i = 0; i < shelf.cells_x; ++i) {
-      for (int j = 0; j < shelf.cells_y; ++j) {
-        const Eigen::Vector2d centre(shelf.CellCentreXCm(i), shelf.CellCentreYCm(j));
-        const auto regions = core::RegionRects(type, centre, shelf.ThetaRad(k));
-        for (int h = 0; h < 2; ++h) {
-          least[h] = std::min(
-              least[h], core::LevelOf(core::RegionOcclusionRatio(camera, alone, 0, regions, h),
-                                      core::kRegionLevels));
-        }
-      }
-    }
+    const std::array<int, 2> least = LeastSelfOcclusionLevels(catalog.type(t), shelf, camera, k);
     for (int c = 0; c < r->cells[t]; ++c) {
       const std::array<int, 2> levels = core::CellLevels(r->schemes[t], c);
       for (int h = 0; h < 2; ++h) {
@@ -89,6 +76,24 @@ void CheckRow(const CoverageReport& r, const Dataset& d, const std::string& wher
 }
 
 }  // namespace
+
+std::array<int, 2> LeastSelfOcclusionLevels(const core::ObjectType& type, const core::Shelf& shelf,
+                                            const core::Camera& camera, int theta) {
+  const std::vector<core::BackPlaneRect> alone{core::BackPlaneRect{}};  // no other object
+  std::array<int, 2> least{core::kRegionLevels - 1, core::kRegionLevels - 1};
+  for (int i = 0; i < shelf.cells_x; ++i) {
+    for (int j = 0; j < shelf.cells_y; ++j) {
+      const Eigen::Vector2d centre(shelf.CellCentreXCm(i), shelf.CellCentreYCm(j));
+      const auto regions = core::RegionRects(type, centre, shelf.ThetaRad(theta));
+      for (int h = 0; h < 2; ++h) {
+        least[h] =
+            std::min(least[h],
+                     core::RegionLevelOf(core::RegionOcclusionRatio(camera, alone, 0, regions, h)));
+      }
+    }
+  }
+  return least;
+}
 
 int CoverageReport::CellsBelow(int min_count) const {
   int n = 0;

@@ -5,6 +5,7 @@
 // (10 whole-object levels, or 4 x 4 colour-region levels).
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,13 @@ struct CoverageReport {
   int MinReachableCount() const;
   int Samples(int i) const { return counts[i] + missed[i]; }
 };
+
+// The least region level ([0] negative_y, [1] positive_y) to which the
+// own other half of a two-colour type at theta level `theta` hides each of
+// its colour regions through `camera`, over every grid cell of the shelf:
+// the region cells below it are impossible at that orientation.
+std::array<int, 2> LeastSelfOcclusionLevels(const core::ObjectType& type, const core::Shelf& shelf,
+                                            const core::Camera& camera, int theta);
 
 // `camera` is the one the dataset was rendered with: it decides how much of
 // a two-tone box its own other half can hide (the impossible region cells).

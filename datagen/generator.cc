@@ -23,7 +23,7 @@ namespace actsee::datagen {
 SceneGenerator::SceneGenerator(const Renderer& renderer, const DatagenConfig& config)
     : renderer_(renderer),
       config_(config),
-      sampler_(renderer.catalog(), renderer.shelf(), config.sampler),
+      sampler_(renderer.catalog(), renderer.shelf(), config.sampler, renderer.camera()),
       segmenter_(renderer.camera(), renderer.shelf(), config.segmentation, renderer.roi()),
       features_(config.features) {}
 
@@ -354,7 +354,7 @@ Dataset GenerateDataset(const World& world, const DatagenConfig& config, const R
   d.clusters.spec = config.features;
 
   const Renderer renderer(world.catalog, world.shelf, world.camera);
-  const SceneSampler sampler(world.catalog, world.shelf, config.sampler);
+  const SceneSampler sampler(world.catalog, world.shelf, config.sampler, world.camera);
   constexpr std::int64_t kChunkScenes = 16;
   const std::int64_t n = end - begin;
   const std::int64_t chunks = (n + kChunkScenes - 1) / kChunkScenes;

@@ -11,6 +11,7 @@
 #include "core/collision.h"
 #include "core/occlusion.h"
 #include "core/splitmix64.h"
+#include "datagen/coverage.h"
 
 namespace actsee::datagen {
 
@@ -34,14 +35,20 @@ struct SceneSampler::TemplateCache {
   std::unique_ptr<std::once_flag[]> entry_once;
   std::vector<CellOptions> cells;  // [type][theta][level]
   std::unique_ptr<std::once_flag[]> cell_once;
+  // [type][theta]: per region cell, the single templates that reach it
+  std::vector<std::vector<std::vector<int>>> region_cells{entries.size()};
+  std::unique_ptr<std::once_flag[]> region_once{new std::once_flag[entries.size()]};
   std::once_flag cumulative_once;
-  std::vector<double> cumulative;  // aim weights of levels 1-9, summed in cell order
+  std::vector<AimedCell> aims;     // every cell of weight > 0
+  std::vector<double> cumulative;  // their aim weights, summed in order
 };
 
-SceneSampler::SceneSampler(core::Catalog catalog, core::Shelf shelf, SamplerOptions options)
+SceneSampler::SceneSampler(core::Catalog catalog, core::Shelf shelf, SamplerOptions options,
+                           core::Camera camera)
     : catalog_(std::move(catalog)),
       shelf_(shelf),
       options_(options),
+      camera_(camera),
       cache_(std::make_shared<TemplateCache>(
           static_cast<std::size_t>(catalog_.size()) * shelf_.theta_levels,
           static_cast<std::size_t>(catalog_.size()) * shelf_.theta_levels *
@@ -68,6 +75,31 @@ const SceneSampler::CellOptions& SceneSampler::Options(int type, int theta, int 
     }
   });
   return cache_->cells[c];
+}
+
+const std::vector<int>& SceneSampler::RegionOptions(int type, int theta, int cell) const {
+  const std::size_t e = static_cast<std::size_t>(type) * shelf_.theta_levels + theta;
+  std::call_once(cache_->region_once[e], [&] {
+    const FocusTemplates& ft = Templates(type, theta);
+    std::vector<std::vector<int>>& by_cell = cache_->region_cells[e];
+    by_cell.assign(core::CellCount(core::CellScheme::kRegions), {});
+    for (int i = 0; i < static_cast<int>(ft.all.size()); ++i) {
+      const OccluderTemplate& t = ft.all[i];
+      const int fi = (t.focus_cells.i_lo + t.focus_cells.i_hi) / 2;
+      const int fj = (t.focus_cells.j_lo + t.focus_cells.j_hi) / 2;
+      const std::vector<core::PlacedObject> pair{{type, core::Pose{fi, fj, theta}},
+                                                 {t.type, core::Pose{fi + t.di, fj + t.dj, t.k}}};
+      by_cell[RegionCellOf(pair, 0)].push_back(i);
+    }
+  });
+  return cache_->region_cells[e].at(cell);
+}
+
+int SceneSampler::RegionCellOf(const std::vector<core::PlacedObject>& objects, int index) const {
+  core::Scene s;
+  s.objects = objects;
+  return core::ObservationCell(core::CellScheme::kRegions,
+                               core::RegionOcclusions(s, catalog_, shelf_, camera_)[index]);
 }
 
 CellRange InsideCells(const core::Catalog& catalog, const core::Shelf& shelf, int type, int theta) {
@@ -278,9 +310,18 @@ bool SceneSampler::KeepsHits(const std::vector<core::PlacedObject>& objects,
   if (hits.empty()) return true;
   core::Scene s;
   s.objects = objects;
-  const std::vector<double> ratios = core::OcclusionRatios(s, catalog_, shelf_);
+  bool whole = false, regions = false;
+  for (const Hit& h : hits) (h.regions ? regions : whole) = true;
+  const std::vector<double> ratios =
+      whole ? core::OcclusionRatios(s, catalog_, shelf_) : std::vector<double>{};
+  const std::vector<core::RegionOcclusion> occlusions =
+      regions ? core::RegionOcclusions(s, catalog_, shelf_, camera_)
+              : std::vector<core::RegionOcclusion>{};
   for (const Hit& h : hits) {
-    if (core::OcclusionLevel(ratios[h.index]) != h.level) return false;
+    const int got = h.regions
+                        ? core::ObservationCell(core::CellScheme::kRegions, occlusions[h.index])
+                        : core::OcclusionLevel(ratios[h.index]);
+    if (got != h.level) return false;
   }
   return true;
 }
@@ -296,57 +337,160 @@ int LevelOf(const std::vector<core::PlacedObject>& objects, int index, const cor
 
 }  // namespace
 
-double SceneSampler::AimWeight(int type, int theta, int level) const {
+double SceneSampler::AimWeight(int type, int theta, int cell) const {
   const FocusTemplates& ft = Templates(type, theta);
-  const int singles = ft.level_begin[level + 1] - ft.level_begin[level];
+  const core::ObjectType& t = catalog_.type(type);
+  int singles = 0;
+  bool top = false;
+  if (core::CellSchemeOf(t) == core::CellScheme::kRegions) {
+    if (cell == 0) return 0.0;  // n0p0: random placements fill it
+    const std::array<int, 2> levels = core::CellLevels(core::CellScheme::kRegions, cell);
+    const std::array<int, 2> least = LeastSelfOcclusionLevels(t, shelf_, camera_, theta);
+    if (levels[0] < least[0] || levels[1] < least[1]) return 0.0;  // its other half rules it out
+    singles = static_cast<int>(RegionOptions(type, theta, cell).size());
+    top = levels[0] == core::kRegionLevels - 1 || levels[1] == core::kRegionLevels - 1;
+  } else {
+    singles = ft.level_begin[cell + 1] - ft.level_begin[cell];
+    top = cell == core::kOcclusionLevels - 1;
+  }
   const double few =
       ft.inside.empty() ? 1.0 : std::clamp(kEasySingles / std::max(1, singles), 1.0, kMaxFewWeight);
-  return few * (level == core::kOcclusionLevels - 1 ? kTopLevelWeight : 1.0);
+  // A region cell no single occluder reaches is hit by pairs alone, and
+  // seldom: the camera's perspective moves a pair's cell with its place.
+  const bool pairs_only = singles == 0 && core::CellSchemeOf(t) == core::CellScheme::kRegions;
+  return few * (top ? kTopLevelWeight : 1.0) * (pairs_only ? kPairsOnlyWeight : 1.0);
+}
+
+const std::vector<SceneSampler::AimedCell>& SceneSampler::AimedCells() const {
+  std::call_once(cache_->cumulative_once, [&] {
+    double sum = 0.0;
+    for (int t = 0; t < catalog_.size(); ++t) {
+      const bool regions = core::CellSchemeOf(catalog_.type(t)) == core::CellScheme::kRegions;
+      const int cells =
+          regions ? core::CellCount(core::CellScheme::kRegions) : core::kOcclusionLevels;
+      for (int k = 0; k < shelf_.theta_levels; ++k) {
+        for (int c = regions ? 0 : 1; c < cells; ++c) {
+          const double w = AimWeight(t, k, c);
+          if (!(w > 0.0)) continue;
+          cache_->aims.push_back({t, k, c, regions, w});
+          sum += w;
+          cache_->cumulative.push_back(sum);
+        }
+      }
+    }
+  });
+  return cache_->aims;
 }
 
 SceneSampler::AimedCell SceneSampler::DrawCell(std::mt19937_64& rng) const {
-  // Type, orientation, and a level of 1-9 (level 0 needs no help: random
-  // placements give plenty), kept with probability AimWeight / its
-  // largest value: the cells few occluder poses reach, and level 9, whose
-  // objects the camera often does not see at all, are aimed at more often.
-  const double max_weight = kMaxFewWeight * kTopLevelWeight;
-  for (;;) {
-    AimedCell c;
-    c.type = UniformInt(rng, 0, catalog_.size() - 1);
-    c.theta = UniformInt(rng, 0, shelf_.theta_levels - 1);
-    c.level = UniformInt(rng, 1, core::kOcclusionLevels - 1);
-    c.weight = AimWeight(c.type, c.theta, c.level);
-    if (std::uniform_real_distribution<double>(0.0, 1.0)(rng) < c.weight / max_weight) return c;
-  }
+  // A cell drawn in proportion to AimWeight: the cells few occluder poses
+  // reach, and the top levels, whose objects the camera often does not see
+  // at all, are aimed at more often.
+  return CellAt(std::uniform_real_distribution<double>(0.0, 1.0)(rng));
 }
 
 SceneSampler::AimedCell SceneSampler::CellAt(double stratum) const {
-  const int levels = core::kOcclusionLevels - 1;  // 1..9
-  const int cells = catalog_.size() * shelf_.theta_levels * levels;
-  std::call_once(cache_->cumulative_once, [&] {
-    double sum = 0.0;
-    for (int c = 0; c < cells; ++c) {
-      const int l = 1 + c % levels, k = (c / levels) % shelf_.theta_levels;
-      const int t = c / (levels * shelf_.theta_levels);
-      sum += AimWeight(t, k, l);
-      cache_->cumulative.push_back(sum);
-    }
-  });
+  const std::vector<AimedCell>& aims = AimedCells();
   const std::vector<double>& cum = cache_->cumulative;
   const double target = std::clamp(stratum, 0.0, 1.0) * cum.back();
-  const int c = std::min(
-      cells - 1, static_cast<int>(std::upper_bound(cum.begin(), cum.end(), target) - cum.begin()));
-  AimedCell a;
-  a.level = 1 + c % levels;
-  a.theta = (c / levels) % shelf_.theta_levels;
-  a.type = c / (levels * shelf_.theta_levels);
-  a.weight = AimWeight(a.type, a.theta, a.level);
-  return a;
+  const std::size_t c = std::min(
+      aims.size() - 1,
+      static_cast<std::size_t>(std::upper_bound(cum.begin(), cum.end(), target) - cum.begin()));
+  return aims[c];
+}
+
+bool SceneSampler::PlaceRegionAimed(std::mt19937_64& rng, const AimedCell& aim, int room,
+                                    std::vector<Hit>* hits,
+                                    std::vector<core::PlacedObject>* placed) const {
+  const FocusTemplates& ft = Templates(aim.type, aim.theta);
+  const std::vector<int>& singles = RegionOptions(aim.type, aim.theta, aim.level);
+  // Pairs where singles are few: one occluder that hides the negative_y
+  // region to its level (and the other less), one that does the same for
+  // the positive_y region (a box side on is hidden a quarter of each half
+  // by two occluders at its ends, by one only where one is that narrow).
+  const int r = core::kRegionLevels;
+  const std::array<int, 2> want = core::CellLevels(core::CellScheme::kRegions, aim.level);
+  std::array<std::vector<int>, 2> part;
+  if (room >= 3 && singles.size() < kPairsBelowSingles && want[0] > 0 && want[1] > 0) {
+    for (int l = 0; l < want[1]; ++l) {
+      const std::vector<int>& o = RegionOptions(aim.type, aim.theta, want[0] * r + l);
+      part[0].insert(part[0].end(), o.begin(), o.end());
+    }
+    for (int l = 0; l < want[0]; ++l) {
+      const std::vector<int>& o = RegionOptions(aim.type, aim.theta, l * r + want[1]);
+      part[1].insert(part[1].end(), o.begin(), o.end());
+    }
+  }
+  const bool pairs = !part[0].empty() && !part[1].empty();
+  auto pick = [&](const std::vector<int>& from) {
+    return &ft.all[from[UniformInt(rng, 0, static_cast<int>(from.size()) - 1)]];
+  };
+  // One occluder (or a pair) that reaches the cell from the middle of its
+  // focus cells, the focus anywhere they allow; checked where it lands (the
+  // camera's perspective moves the cell with the place).
+  for (int a = 0; (!singles.empty() || pairs) && a < options_.occluder_attempts; ++a) {
+    const bool pair = pairs && (singles.empty() || UniformInt(rng, 0, 1) == 1);
+    const OccluderTemplate* t[2] = {pair ? pick(part[0]) : pick(singles),
+                                    pair ? pick(part[1]) : nullptr};
+    const CellRange cells =
+        pair ? t[0]->focus_cells.Intersect(t[1]->focus_cells) : t[0]->focus_cells;
+    if (cells.empty()) continue;
+    const core::PlacedObject focus{aim.type,
+                                   core::Pose{UniformInt(rng, cells.i_lo, cells.i_hi),
+                                              UniformInt(rng, cells.j_lo, cells.j_hi), aim.theta}};
+    if (!Fits(*placed, focus)) continue;
+    std::vector<core::PlacedObject> trial = *placed;
+    trial.push_back(focus);
+    const int fi = static_cast<int>(trial.size()) - 1;
+    bool ok = true;
+    for (const OccluderTemplate* o : t) {
+      if (o == nullptr) break;
+      const core::PlacedObject occ{o->type,
+                                   core::Pose{focus.pose.i + o->di, focus.pose.j + o->dj, o->k}};
+      ok = Fits(trial, occ);
+      if (!ok) break;
+      trial.push_back(occ);
+    }
+    if (ok && RegionCellOf(trial, fi) == aim.level && KeepsHits(trial, *hits)) {
+      *placed = std::move(trial);
+      hits->push_back({fi, aim.level, true});
+      return true;
+    }
+  }
+  // Cells its own other half reaches alone (a box turned end on), or none
+  // of the options fitted: the focus alone.
+  return PlaceFocusAlone(rng, aim, true, hits, placed);
+}
+
+bool SceneSampler::PlaceFocusAlone(std::mt19937_64& rng, const AimedCell& aim, bool want,
+                                   std::vector<Hit>* hits,
+                                   std::vector<core::PlacedObject>* placed) const {
+  for (int pass = want ? 0 : 1; pass < 2; ++pass) {
+    for (int a = 0; a < options_.placement_attempts; ++a) {
+      const core::PlacedObject focus{aim.type,
+                                     core::Pose{UniformInt(rng, 0, shelf_.cells_x - 1),
+                                                UniformInt(rng, 0, shelf_.cells_y - 1), aim.theta}};
+      if (!Fits(*placed, focus)) continue;
+      placed->push_back(focus);
+      const int fi = static_cast<int>(placed->size()) - 1;
+      if (pass == 0 && RegionCellOf(*placed, fi) != aim.level) {
+        placed->pop_back();
+        continue;
+      }
+      if (KeepsHits(*placed, *hits)) {
+        if (pass == 0) hits->push_back({fi, aim.level, true});
+        return true;
+      }
+      placed->pop_back();
+    }
+  }
+  return false;
 }
 
 bool SceneSampler::PlaceAimed(std::mt19937_64& rng, const AimedCell& aim, int room,
                               std::vector<Hit>* hits,
                               std::vector<core::PlacedObject>* placed) const {
+  if (aim.regions) return PlaceRegionAimed(rng, aim, room, hits, placed);
   const int type = aim.type, theta = aim.theta, level = aim.level;
   const FocusTemplates& ft = Templates(type, theta);
   const CellOptions& cell = Options(type, theta, level);
@@ -391,15 +535,7 @@ bool SceneSampler::PlaceAimed(std::mt19937_64& rng, const AimedCell& aim, int ro
     }
   }
   // No option fits this scene: the focus alone (it still counts).
-  for (int a = 0; a < options_.placement_attempts; ++a) {
-    const core::PlacedObject focus{type, core::Pose{UniformInt(rng, 0, shelf_.cells_x - 1),
-                                                    UniformInt(rng, 0, shelf_.cells_y - 1), theta}};
-    if (!Fits(*placed, focus)) continue;
-    placed->push_back(focus);
-    if (KeepsHits(*placed, *hits)) return true;
-    placed->pop_back();
-  }
-  return false;
+  return PlaceFocusAlone(rng, aim, false, hits, placed);
 }
 
 core::Scene SceneSampler::Sample(std::mt19937_64& rng) const { return Sample(rng, -1.0); }

@@ -1,10 +1,13 @@
 // Random scenes for the dataset (DESIGN.md section 4): 1-8 objects of types
 // drawn with replacement, on grid poses that keep the 3 cm margin. Stratified
-// so that occlusion is common: a share of placements aim at a table cell,
-// an object (the focus) of a drawn type and orientation and one or two
-// occluders in front of it chosen so that the focus's model occlusion level
-// (eq. 2) is a level drawn from 1-9 (level 0 comes plentifully from the
-// random placements). The occluders come from the focus's occluder
+// so that every observation cell of the table is filled: a share of
+// placements aim at a table row, an object (the focus) of a drawn type and
+// orientation and one or two occluders in front of it chosen so that the
+// focus lands in a drawn observation cell: for a single-colour type its model
+// occlusion level (eq. 2) from 1-9 (level 0 comes plentifully from the
+// random placements), for a two-colour type its colour-region cell through
+// the camera (core/region_occlusion.h; every cell but n0p0 that its own other
+// half does not rule out). The occluders come from the focus's occluder
 // templates: every pose of every type in front of it that overlaps it and
 // keeps the margin, with the part of it that it covers, so that the few
 // configurations that reach a wide object's high levels (two occluders at
@@ -17,6 +20,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/camera.h"
 #include "core/catalog.h"
 #include "core/scene.h"
 #include "core/shelf.h"
@@ -79,7 +83,10 @@ std::vector<std::pair<int, int>> MakeOccluderPairs(const FocusTemplates& templat
 
 class SceneSampler {
  public:
-  SceneSampler(core::Catalog catalog, core::Shelf shelf, SamplerOptions options);
+  // `camera` is the one the scenes are rendered with: a two-colour type's
+  // region cells are aimed at as it sees them.
+  SceneSampler(core::Catalog catalog, core::Shelf shelf, SamplerOptions options,
+               core::Camera camera = core::Camera{});
 
   // A valid scene (FindSceneProblems finds nothing at options.margin_cm) with
   // between min_objects and max_objects objects; fewer only when the shelf
@@ -99,6 +106,12 @@ class SceneSampler {
   };
   const FocusTemplates& Templates(int type, int theta) const;
   const CellOptions& Options(int type, int theta, int level) const;
+  // For a two-colour type: the single templates (into Templates(type,
+  // theta).all) that put the focus in region cell `cell` when it stands at
+  // the middle of the template's focus cells, alone with that occluder.
+  // Through the camera the cell also depends on where the focus stands, so
+  // a placement is checked again wherever it lands.
+  const std::vector<int>& RegionOptions(int type, int theta, int cell) const;
 
   // Below this many single templates a cell also gets pairs.
   static constexpr std::size_t kPairsBelowSingles = 32;
@@ -112,14 +125,23 @@ class SceneSampler {
   static constexpr double kEasySingles = 16.0;
   static constexpr double kMaxFewWeight = 4.0;
   static constexpr double kTopLevelWeight = 1.5;
-  double AimWeight(int type, int theta, int level) const;
+  static constexpr double kPairsOnlyWeight = 4.0;  // a region cell no single occluder reaches
+  // `cell` is a level of 1-9 for a single-colour type; for a two-colour type
+  // a region cell, weighted the same way by its RegionOptions (by
+  // kTopLevelWeight when a region is at its top level, "hidden", and by
+  // kPairsOnlyWeight when no single occluder reaches it), and 0 when
+  // the cell is n0p0 (random placements fill it) or its own other half rules
+  // it out (datagen::LeastSelfOcclusionLevels).
+  double AimWeight(int type, int theta, int cell) const;
   static constexpr std::size_t kMaxPairs = 4096;
 
  private:
   bool Fits(const std::vector<core::PlacedObject>& placed, const core::PlacedObject& o) const;
-  // An aimed focus that reached its level: (index in the scene, level).
+  // An aimed focus that reached its cell: (index in the scene, eq. 2 level
+  // or, when `regions`, region cell).
   struct Hit {
     int index = 0, level = 0;
+    bool regions = false;
   };
   bool KeepsHits(const std::vector<core::PlacedObject>& objects,
                  const std::vector<Hit>& hits) const;
@@ -127,21 +149,31 @@ class SceneSampler {
   bool PlaceRandom(std::mt19937_64& rng, const std::vector<Hit>& hits,
                    std::vector<core::PlacedObject>* placed) const;
   struct AimedCell {
-    int type = 0, theta = 0, level = 1;
-    double weight = 1.0;  // AimWeight
+    int type = 0, theta = 0, level = 1;  // level: the eq. 2 level, or the region cell
+    bool regions = false;                // a two-colour type's region cell
+    double weight = 1.0;                 // AimWeight
   };
   AimedCell DrawCell(std::mt19937_64& rng) const;
-  AimedCell CellAt(double stratum) const;  // inverse of DrawCell's distribution
+  AimedCell CellAt(double stratum) const;            // inverse of the cells' weighted distribution
+  const std::vector<AimedCell>& AimedCells() const;  // every cell of weight > 0, in order
   // A focus of the cell and the occluders of one of the cell's options (at
   // most `room` objects in all), keeping the earlier hits; the focus alone
   // when no option fits.
   bool PlaceAimed(std::mt19937_64& rng, const AimedCell& cell, int room, std::vector<Hit>* hits,
                   std::vector<core::PlacedObject>* placed) const;
+  bool PlaceRegionAimed(std::mt19937_64& rng, const AimedCell& cell, int room,
+                        std::vector<Hit>* hits, std::vector<core::PlacedObject>* placed) const;
+  // The focus alone where it lands in the aimed cell (`want`, when the
+  // focus's own other half can put it there), else anywhere it fits.
+  bool PlaceFocusAlone(std::mt19937_64& rng, const AimedCell& cell, bool want,
+                       std::vector<Hit>* hits, std::vector<core::PlacedObject>* placed) const;
+  int RegionCellOf(const std::vector<core::PlacedObject>& objects, int index) const;
   static constexpr int kMaxFailures = 12;  // failed placements before a scene stops short
 
   core::Catalog catalog_;
   core::Shelf shelf_;
   SamplerOptions options_;
+  core::Camera camera_;
   // Built on first use, per (type, theta) and per (type, theta, level);
   // shared by copies and safe to fill from several threads. Pure geometry:
   // the order in which entries are built does not change any scene.

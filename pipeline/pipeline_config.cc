@@ -70,7 +70,7 @@ scales:
     despot_scenarios: 100
   default:
     train_scenes: 300
-    calibration_scenes: 20000
+    calibration_scenes: 30000
     test_scenes: 150
     svm_search_samples: 2000
     svm_fine_grid: false

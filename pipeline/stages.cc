@@ -189,19 +189,24 @@ Stage TablesStage(const Context& c) {
     WriteFileAtomically(Join(sc.out_dir, "coverage.txt"),
                         datagen::CoverageText(coverage, kMinCellSamples));
     const int thin = coverage.CellsBelow(kMinCellSamples);
+    const std::size_t impossible =
+        coverage.impossible.size() -
+        std::count(coverage.impossible.begin(), coverage.impossible.end(), std::string());
+    const std::string excluded = fmt::format(
+        "; {} of the {} observation cells are impossible by geometry and excluded (coverage.txt "
+        "names each and why)",
+        impossible, coverage.counts.size());
     const std::string verdict =
         thin == 0 ? fmt::format(
-                        "Coverage: every reachable (type, theta, level) cell holds at least {} "
-                        "calibration "
-                        "samples (fewest {}).",
-                        kMinCellSamples, coverage.MinReachableCount())
+                        "Coverage: every reachable observation cell (type, theta, cell) "
+                        "holds at least {} calibration samples (fewest {}){}.",
+                        kMinCellSamples, coverage.MinReachableCount(), excluded)
                   : fmt::format(
-                        "**Coverage: {} reachable (type, theta, level) cells hold fewer than {} "
-                        "calibration "
-                        "samples** (fewest {}): there the table is mostly its prior; coverage.txt "
-                        "lists them. "
-                        "A larger calibration set (calibration_scenes) fills them.",
-                        thin, kMinCellSamples, coverage.MinReachableCount());
+                        "**Coverage: {} reachable observation cells (type, theta, cell) "
+                        "hold fewer than {} calibration samples** (fewest {}{}): there "
+                        "the table is mostly its prior; coverage.txt lists them. A larger "
+                        "calibration set (calibration_scenes) fills them.",
+                        thin, kMinCellSamples, coverage.MinReachableCount(), excluded);
     WriteFileAtomically(
         Join(sc.out_dir, "summary.md"),
         fmt::format(

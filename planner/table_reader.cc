@@ -1,11 +1,12 @@
-// Reader of the observation table format (tables/FORMAT.md, versions 2 and
-// 1): a bounds-checked
-// cursor over the bytes, every field validated before the table is built.
+// Reader of the observation table format (tables/FORMAT.md, version 3 and
+// the older versions it still reads): a bounds-checked cursor over the
+// bytes, every field validated before the table is built.
 #include "planner/table_reader.h"
 
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <functional>
@@ -163,10 +164,10 @@ std::pair<std::uint16_t, std::size_t> CheckFraming(std::string_view bytes,
   header.Skip(sizeof kMagic, "magic");
   const std::uint16_t major = header.U16("major version");
   const std::uint16_t minor = header.U16("minor version");
-  if (major != kMajorVersion && major != kOldestMajorVersion) {
+  if (major < kOldestMajorVersion || major > kMajorVersion) {
     fail("version " + std::to_string(major) + "." + std::to_string(minor) +
              " is not supported: this reader knows major versions " +
-             std::to_string(kOldestMajorVersion) + " and " + std::to_string(kMajorVersion) +
+             std::to_string(kOldestMajorVersion) + " to " + std::to_string(kMajorVersion) +
              " (regenerate the table with `actsee tables fit` or `actsee tables synthetic`)",
          8);
   }
@@ -203,6 +204,43 @@ std::pair<std::uint16_t, std::size_t> CheckFraming(std::string_view bytes,
   return {major, crc_at};
 }
 
+// "{0.25, 0.5, 0.9}": core's edges in a message, and stored ones to as
+// many digits as tell a float32 apart from them.
+std::string EdgeList(const std::vector<double>& edges, const char* format = "%g") {
+  std::string s;
+  for (double e : edges) {
+    if (!s.empty()) s += ", ";
+    char text[32];
+    std::snprintf(text, sizeof text, format, e);
+    s += text;
+  }
+  return "{" + s + "}";
+}
+
+// The R - 1 region level edges of version 3: the planner computes region
+// cells with core's edges (core::RegionLevelEdges), so a table whose edges
+// differ would mean other views to it, and is refused.
+void ReadRegionEdges(Cursor& cursor, std::uint32_t region_levels) {
+  const std::size_t at = cursor.offset();
+  const std::vector<double> expected = core::RegionLevelEdges(static_cast<int>(region_levels));
+  std::vector<double> stored;
+  bool same = true;
+  for (double e : expected) {
+    const std::uint32_t bits = cursor.U32("region level edges");
+    float f = 0.0f;
+    std::memcpy(&f, &bits, sizeof f);
+    same = same && f == static_cast<float>(e);
+    stored.push_back(f);
+  }
+  if (!same) {
+    cursor.FailAt("region level edges " + EdgeList(stored, "%.9g") + " differ from this reader's " +
+                      EdgeList(expected) + " for " + std::to_string(region_levels) +
+                      " levels (core/region_occlusion.h): regenerate the table with `actsee "
+                      "tables fit`",
+                  at);
+  }
+}
+
 Dimensions ReadDimensions(Cursor& cursor, std::uint16_t major) {
   Dimensions d;
   d.major = major;
@@ -216,6 +254,7 @@ Dimensions ReadDimensions(Cursor& cursor, std::uint16_t major) {
     d.region = cursor.U32InRange("region levels", 1, kMaxRegionLevels);
   }
   d.entries = cursor.U32InRange("provenance entries", 0, kMaxProvenanceEntries);
+  if (major >= 3) ReadRegionEdges(cursor, d.region);
   return d;
 }
 
@@ -242,6 +281,17 @@ void ReadTypes(Cursor& cursor, const Dimensions& d, std::vector<std::string>* na
       }
     }
     schemes->push_back(static_cast<core::CellScheme>(scheme));
+    if (d.major == kUniformRegionsMajorVersion && scheme != 0) {
+      cursor.FailAt("type " + std::to_string(t) + " ('" + names->back() +
+                        "') has region cells of version 2, whose top region level starts at a "
+                        "ratio of " +
+                        std::to_string(d.region - 1) + "/" + std::to_string(d.region) +
+                        "; version 3's starts where the camera sees (almost) none of the region "
+                        "(" +
+                        EdgeList({core::kHiddenRegionRatio}) +
+                        "): regenerate the table with `actsee tables fit`",
+                    cursor.offset() - 1);
+    }
   }
 }
 

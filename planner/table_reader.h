@@ -1,4 +1,5 @@
-// Loads the binary observation table of tables/FORMAT.md (versions 2 and 1) into
+// Loads the binary observation table of tables/FORMAT.md (version 3, and the
+// older versions it lists) into
 // the planner's ObservationTable. Standard library only, so that a robot's
 // process can embed it; it trusts nothing in the file.
 #pragma once

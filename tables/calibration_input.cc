@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -14,6 +15,47 @@
 #include "core/region_occlusion.h"
 
 namespace actsee::tables {
+
+namespace {
+
+// True when a stored (float32) ratio lies so near a region level's edge that
+// its level may differ from the one the double it was rounded from had.
+bool NearAnEdge(float ratio) {
+  for (double e : core::RegionLevelEdges()) {
+    if (std::abs(ratio - e) < 1e-6) return true;
+  }
+  return false;
+}
+
+// Each row's cell against its region ratios under this build's region
+// levels: a dataset labelled with other levels (version 2's uniform ones)
+// would put its rows into cells that mean other views.
+void CheckRegionLevels(const std::string& path, const std::string& group,
+                       const core::Catalog& catalog, const std::vector<std::int32_t>& type,
+                       const std::vector<std::int32_t>& cell, const std::vector<float>& ratio) {
+  if (cell.size() != type.size() || ratio.size() != 2 * type.size()) return;  // the reader checks
+  for (std::size_t r = 0; r < type.size(); ++r) {
+    if (type[r] < 0 || type[r] >= catalog.size()) continue;
+    if (core::CellSchemeOf(catalog.type(type[r])) != core::CellScheme::kRegions) continue;
+    const float a = ratio[2 * r], b = ratio[2 * r + 1];
+    if (NearAnEdge(a) || NearAnEdge(b)) continue;
+    const int expected = core::ObservationCell(core::CellScheme::kRegions, {0.0, {a, b}});
+    if (expected == cell[r]) continue;
+    std::string edges;
+    for (double e : core::RegionLevelEdges())
+      edges += (edges.empty() ? "" : ", ") + fmt::format("{:g}", e);
+    throw InputError(fmt::format(
+        "{}: {}/cell: row {}: region ratios ({:g}, {:g}) make cell {} with this actsee's region "
+        "levels (edges {}), the file says {}: the dataset was labelled with other region "
+        "levels; regenerate it with `actsee datagen`",
+        path, group, r, a, b, core::CellLabel(core::CellScheme::kRegions, expected), edges,
+        cell[r] >= 0 && cell[r] < core::CellCount(core::CellScheme::kRegions)
+            ? core::CellLabel(core::CellScheme::kRegions, cell[r])
+            : std::to_string(cell[r])));
+  }
+}
+
+}  // namespace
 
 void CheckRegionCellsCamera(const datagen::Dataset& calibration, const core::Catalog& catalog) {
   bool regions = false;
@@ -43,7 +85,13 @@ void CheckRegionCellsCamera(const datagen::Dataset& calibration, const core::Cat
   }
   if (j.contains("yaw_deg")) number(j["yaw_deg"], &camera.yaw_deg);
   if (j.contains("pitch_deg")) number(j["pitch_deg"], &camera.pitch_deg);
-  if (core::IsReferenceView(camera)) return;
+  if (core::IsReferenceView(camera)) {
+    CheckRegionLevels(calibration.path, "/clusters", catalog, calibration.clusters.type,
+                      calibration.clusters.cell, calibration.clusters.region_ratio);
+    CheckRegionLevels(calibration.path, "/missed", catalog, calibration.missed.type,
+                      calibration.missed.cell, calibration.missed.region_ratio);
+    return;
+  }
   const core::Camera reference;
   throw InputError(fmt::format(
       "{}: /@camera_json: rendered by a camera at ({}, {}, {}) cm, yaw {}, pitch {}; the "

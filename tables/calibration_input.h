@@ -25,6 +25,11 @@ void CheckNotTrainingData(const datagen::Dataset& calibration,
 // would mean another view to the planner's model, which computes them
 // through the reference camera. Keys the JSON leaves out take the reference
 // values. Single-colour catalogs pass (their cells are eq. 2's, camera-free).
+// Also when a two-colour type's row (/clusters or /missed) has a cell that
+// its region ratios do not make under this build's region levels
+// (core::RegionLevelEdges): a dataset labelled with other levels, refused
+// with a message to regenerate it (ratios within 1e-6 of an edge pass: the
+// file rounds them to float32).
 void CheckRegionCellsCamera(const datagen::Dataset& calibration, const core::Catalog& catalog);
 
 // One sample per cluster row, with the SVM's probabilities of that row

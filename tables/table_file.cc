@@ -1,5 +1,5 @@
 // Encoding of the observation table, byte by byte as tables/FORMAT.md lays
-// it out (version 2, little endian whatever the host).
+// it out (version 3, little endian whatever the host).
 #include "tables/table_file.h"
 
 #include <fmt/format.h>
@@ -115,6 +115,9 @@ std::string EncodeTable(const ObservationTable& table) {
   PutU32(out, static_cast<std::uint32_t>(table.whole_levels()));
   PutU32(out, static_cast<std::uint32_t>(table.region_levels()));
   PutU32(out, static_cast<std::uint32_t>(table.provenance().size()));
+  for (double edge : core::RegionLevelEdges(table.region_levels())) {
+    PutF32(out, static_cast<float>(edge));
+  }
   for (int t = 0; t < table.num_types(); ++t) {
     const std::string& name = table.type_names()[t];
     PutU8(out, static_cast<std::uint8_t>(name.size()));
@@ -127,7 +130,7 @@ std::string EncodeTable(const ObservationTable& table) {
     PutU32(out, static_cast<std::uint32_t>(value.size()));
     out += value;
   }
-  PutU32(out, 0);  // extension length: none in version 2.0
+  PutU32(out, 0);  // extension length: none in version 3.0
   for (float p : table.probabilities()) PutF32(out, p);
   for (std::uint32_t c : table.counts()) PutU32(out, c);
   const std::size_t total = out.size() + 4;

@@ -84,10 +84,13 @@ bool FitOptions::IsValid(std::string* why) const {
 TableObjective::TableObjective(const SoftCounts& counts, const FitOptions& options)
     : shape_(counts.shape), counts_(&counts), options_(options) {
   std::string why;
-  if (!options_.IsValid(&why)) throw std::invalid_argument("FitOptions: " + why);
+  if (!options_.IsValid(&why)) throw InputError("table fit: FitOptions: " + why);
   if (!options_.tie_theta.empty() &&
       static_cast<int>(options_.tie_theta.size()) != shape_.num_types) {
-    throw std::invalid_argument("FitOptions: tie_theta needs one flag per type");
+    throw InputError(
+        fmt::format("table fit: FitOptions: tie_theta has {} flags, expected one per "
+                    "type ({})",
+                    options_.tie_theta.size(), shape_.num_types));
   }
   ACTSEE_DEMAND(counts.soft.size() == shape_.rows() * shape_.outcomes() &&
                     counts.clusters.size() == shape_.rows(),

@@ -45,6 +45,8 @@ struct FitOptions {
 // per parameter block. Exposed for the gradient test.
 class TableObjective {
  public:
+  // @throws InputError when the options are invalid (FitOptions::IsValid)
+  // or tie_theta is neither empty nor one flag per type.
   TableObjective(const SoftCounts& counts, const FitOptions& options);
   int NumParameters() const { return num_blocks_ * shape_.outcomes(); }
   // Cost at logits z (NumParameters() values); the gradient when non-null.

@@ -12,3 +12,11 @@ add_executable(two_tone_probe two_tone_probe.cc)
 target_include_directories(two_tone_probe PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(two_tone_probe PRIVATE actsee::datagen actsee::core_yaml nlohmann_json::nlohmann_json)
 actsee_set_warnings(two_tone_probe)
+
+# Objects per observation cell from the scene sampler alone (no rendering):
+# sizing the calibration set and tuning the sampler's aims (docs/pipeline.md).
+# Run: build/default/bench/datagen/sampler_cells [scenes] [seed] [min]
+add_executable(sampler_cells sampler_cells.cc)
+target_include_directories(sampler_cells PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(sampler_cells PRIVATE actsee::datagen nlohmann_json::nlohmann_json)
+actsee_set_warnings(sampler_cells)

@@ -6,8 +6,11 @@
 // region cells, core/region_occlusion.h) through the camera and on eq. 2's
 // orthographic back plane (a camera 1e7 cm away). The pink_blue / yellow_blue confusion the planner
 // models needs clusters that hold (almost) no pixel of the non-blue half; this prints how often the
-// chosen camera gives them. Prints one JSON object. Usage: two_tone_probe [scenes=2000] [seed=3]
-// [camera.yaml]
+// chosen camera gives them. In 20 bins of the non-blue region's ratio through the camera it also
+// prints the part of that half the rendered frame really hides (its visible non-blue pixels over
+// those of the object rendered alone): what the upright-rectangle model leaves out (the
+// occluders' side faces, the region's own side face) shows as the gap between the two. Prints
+// one JSON object. Usage: two_tone_probe [scenes=2000] [seed=3] [camera.yaml]
 #include <algorithm>
 #include <array>
 #include <cstdlib>
@@ -33,6 +36,9 @@ struct Group {
   int blue_only_5 = 0;            // < 5%
   int rendered_blue_only = 0;     // objects whose visible pixels hold < 1% non-blue
   long rendered_non_blue_px = 0;  // visible non-blue pixels, summed
+  double hidden_sum = 0.0;        // rendered hidden part of the non-blue half, summed
+  int hidden_objects = 0;         // objects whose non-blue half shows when alone
+  int hidden_over_90 = 0;         // of those, more than 90% of it hidden in the scene
 
   nlohmann::ordered_json Json() const {
     const double c = std::max(clustered, 1), o = std::max(objects, 1);
@@ -42,7 +48,10 @@ struct Group {
             {"blue_only_under_1pct", blue_only_1 / c},
             {"blue_only_under_5pct", blue_only_5 / c},
             {"rendered_blue_only", rendered_blue_only / o},
-            {"mean_rendered_non_blue_px", rendered_non_blue_px / o}};
+            {"mean_rendered_non_blue_px", rendered_non_blue_px / o},
+            {"mean_rendered_non_blue_hidden", hidden_sum / std::max(hidden_objects, 1)},
+            {"rendered_non_blue_hidden_over_90pct",
+             static_cast<double>(hidden_over_90) / std::max(hidden_objects, 1)}};
   }
 };
 
@@ -66,7 +75,10 @@ int main(int argc, char** argv) {
       by_region_back_plane{};
   actsee::core::Camera far = world.camera;
   far.position_cm = {1e7, world.camera.position_cm.y(), world.camera.position_cm.z()};
+  constexpr int kBins = 20;
+  std::array<std::array<Group, kBins>, 2> by_ratio_bin{};  // [type][camera ratio bin]
   dg::SceneSample s;
+  dg::Frame alone;
   for (int id = 0; id < n; ++id) {
     gen.Generate(seed, id, &s);
     const int objects = static_cast<int>(s.scene.objects.size());
@@ -98,8 +110,25 @@ int main(int argc, char** argv) {
           cluster_non_blue += NonBlue(&s.frame.rgb[3 * p]);
         }
       }
+      // The non-blue pixels of the object rendered alone (same light, no
+      // sensor noise): the half's amodal image.
+      actsee::core::Scene single;
+      single.objects = {s.scene.objects[k]};
+      renderer.Render(single, s.lighting, &alone);
+      long amodal_non_blue = 0;
+      for (int p = 0; p < alone.width * alone.height; ++p) {
+        if (alone.instance[p] == 1) amodal_non_blue += NonBlue(&alone.rgb[3 * p]);
+      }
+      const double hidden =
+          amodal_non_blue > 0 ? 1.0 - std::min(1.0, static_cast<double>(non_blue) / amodal_non_blue)
+                              : 0.0;
       auto add = [&](Group& g) {
         ++g.objects;
+        if (amodal_non_blue > 0) {
+          ++g.hidden_objects;
+          g.hidden_sum += hidden;
+          g.hidden_over_90 += hidden > 0.9;
+        }
         g.rendered_non_blue_px += non_blue;
         g.rendered_blue_only += visible > 0 && non_blue < 0.01 * visible;
         if (!clustered) return;
@@ -110,9 +139,11 @@ int main(int argc, char** argv) {
         g.blue_only_5 += share < 0.05;
       };
       add(by_level[type][level]);
-      using actsee::core::LevelOf, actsee::core::kRegionLevels;
-      add(by_region_camera[type][LevelOf(s.region_occlusions[k].region[0], kRegionLevels)]);
-      add(by_region_back_plane[type][LevelOf(back_plane[k].region[0], kRegionLevels)]);
+      using actsee::core::RegionLevelOf;
+      add(by_region_camera[type][RegionLevelOf(s.region_occlusions[k].region[0])]);
+      add(by_region_back_plane[type][RegionLevelOf(back_plane[k].region[0])]);
+      const double ratio = s.region_occlusions[k].region[0];
+      add(by_ratio_bin[type][std::clamp(static_cast<int>(ratio * kBins), 0, kBins - 1)]);
       if (level <= 3) add(by_theta_low[type][theta]);
       if (level >= 6) add(by_theta_high[type][theta]);
     }
@@ -137,11 +168,16 @@ int main(int argc, char** argv) {
       camera.push_back(by_region_camera[t][l].Json());
       plane.push_back(by_region_back_plane[t][l].Json());
     }
-    out[names[t]] = {{"by_non_blue_region_level_camera", camera},
-                     {"by_non_blue_region_level_back_plane", plane},
-                     {"by_occlusion_level", levels},
-                     {"by_theta_level_at_levels_0_3", low},
-                     {"by_theta_level_at_levels_6_9", high}};
+    nlohmann::ordered_json bins = nlohmann::ordered_json::array();
+    for (int b = 0; b < kBins; ++b) {
+      nlohmann::ordered_json g = by_ratio_bin[t][b].Json();
+      g["camera_ratio_from"] = static_cast<double>(b) / kBins;
+      bins.push_back(g);
+    }
+    out[names[t]] = {
+        {"by_non_blue_region_camera_ratio_bin", bins},  {"by_non_blue_region_level_camera", camera},
+        {"by_non_blue_region_level_back_plane", plane}, {"by_occlusion_level", levels},
+        {"by_theta_level_at_levels_0_3", low},          {"by_theta_level_at_levels_6_9", high}};
   }
   std::cout << out.dump(1) << "\n";
   return 0;

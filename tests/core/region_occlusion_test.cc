@@ -121,9 +121,33 @@ TEST(ObservationCell, WholeTypesKeepTheTenLevelsAndTwoToneTypesGetARegionGrid) {
   EXPECT_EQ(ObservationCell(CellScheme::kRegions, o), 4 * 3 + 0);
   o.region = {0.25 - 1e-12, 0.5};  // a boundary within 1e-9 counts as reached
   EXPECT_EQ(ObservationCell(CellScheme::kRegions, o), 4 * 1 + 2);
+  o.region = {0.8, 0.95 - 1e-12};  // 80% hidden is level 2; the top level starts at 0.95
+  EXPECT_EQ(ObservationCell(CellScheme::kRegions, o), 4 * 2 + 3);
+  o.region = {0.95 - 1e-6, 1.0};
+  EXPECT_EQ(ObservationCell(CellScheme::kRegions, o), 4 * 2 + 3);
   EXPECT_EQ(CellLabel(CellScheme::kRegions, 6), "n1p2");
   EXPECT_EQ(CellLabel(CellScheme::kWhole, 7), "o7");
   EXPECT_EQ((CellLevels(CellScheme::kRegions, 13)), (std::array<int, 2>{3, 1}));
+}
+
+TEST(RegionLevels, StepsOfOneOverRThenATopLevelForHiddenToTheCamera) {
+  EXPECT_EQ(RegionLevelEdges(), (std::vector<double>{0.25, 0.5, kHiddenRegionRatio}));
+  EXPECT_EQ(RegionLevelEdges(2), (std::vector<double>{kHiddenRegionRatio}));
+  EXPECT_TRUE(RegionLevelEdges(1).empty());
+  EXPECT_EQ(RegionLevelEdges(5), (std::vector<double>{0.2, 0.4, 0.6, kHiddenRegionRatio}));
+  // The level is the number of edges reached, for every R and ratio.
+  for (int r = 1; r <= 10; ++r) {
+    const std::vector<double> edges = RegionLevelEdges(r);
+    ASSERT_EQ(static_cast<int>(edges.size()), r - 1);
+    for (double ratio = 0.0; ratio <= 1.0; ratio += 0.001) {
+      int reached = 0;
+      for (double e : edges) reached += ratio + 1e-9 >= e;
+      EXPECT_EQ(RegionLevelOf(ratio, r), reached) << "R " << r << " ratio " << ratio;
+    }
+  }
+  EXPECT_EQ(RegionLevelOf(0.75), 2);  // 3/4 hidden still shows the region
+  EXPECT_EQ(RegionLevelOf(kHiddenRegionRatio), 3);
+  EXPECT_EQ(RegionLevelOf(1.0), 3);
 }
 
 // The rectangle of one colour region found from points sampled over the

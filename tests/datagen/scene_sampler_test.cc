@@ -6,9 +6,12 @@
 
 #include <algorithm>
 #include <array>
+#include <set>
 
 #include "core/collision.h"
 #include "core/occlusion.h"
+#include "core/region_occlusion.h"
+#include "datagen/coverage.h"
 
 namespace actsee::datagen {
 namespace {
@@ -152,6 +155,76 @@ TEST(SceneSampler, AimsAtTheCellsFewPosesReachMoreOften) {
                    SceneSampler::kMaxFewWeight * SceneSampler::kTopLevelWeight);
   EXPECT_TRUE(sampler.Options(3, 0, 4).pairs.empty());  // enough single poses
   EXPECT_FALSE(sampler.Options(2, 1, 9).pairs.empty());
+}
+
+TEST(SceneSampler, AimsAtTheTwoToneBoxesRegionCellsThroughTheCamera) {
+  const core::Catalog catalog = core::Catalog::Default();
+  const core::Shelf shelf;
+  const SceneSampler sampler(catalog, shelf, SamplerOptions{});
+  constexpr int kPinkBlue = 0;
+  const int n3p0 = 4 * 3 + 0;
+  EXPECT_EQ(sampler.AimWeight(kPinkBlue, 0, 0), 0.0);  // n0p0: random placements fill it
+  // Turned towards 90 degrees, a box's back half hides behind its front
+  // half wherever it stands: the cells that show it less hidden are ruled
+  // out at that orientation, and get no aims; every other cell gets some.
+  bool ruled_out = false;
+  for (int k = 0; k < shelf.theta_levels; ++k) {
+    const std::array<int, 2> least =
+        LeastSelfOcclusionLevels(catalog.type(kPinkBlue), shelf, core::Camera{}, k);
+    for (int c = 1; c < 16; ++c) {
+      const std::array<int, 2> lv = core::CellLevels(core::CellScheme::kRegions, c);
+      const bool impossible = lv[0] < least[0] || lv[1] < least[1];
+      ruled_out = ruled_out || impossible;
+      EXPECT_EQ(sampler.AimWeight(kPinkBlue, k, c) == 0.0, impossible) << k << " " << c;
+    }
+  }
+  EXPECT_TRUE(ruled_out);
+  // Every single occluder listed for a cell puts the focus there from the
+  // middle of its focus cells.
+  const FocusTemplates& ft = sampler.Templates(kPinkBlue, 0);
+  const std::vector<int>& singles = sampler.RegionOptions(kPinkBlue, 0, n3p0);
+  ASSERT_FALSE(singles.empty());
+  for (int i : singles) {
+    const OccluderTemplate& t = ft.all[i];
+    const int fi = (t.focus_cells.i_lo + t.focus_cells.i_hi) / 2;
+    const int fj = (t.focus_cells.j_lo + t.focus_cells.j_hi) / 2;
+    core::Scene s;
+    s.objects = {{kPinkBlue, core::Pose{fi, fj, 0}},
+                 {t.type, core::Pose{fi + t.di, fj + t.dj, t.k}}};
+    EXPECT_EQ(core::ObservationCell(core::CellScheme::kRegions,
+                                    core::RegionOcclusions(s, catalog, shelf)[0]),
+              n3p0);
+  }
+  // In a few hundred scenes the aims reach most of the boxes' reachable
+  // region rows (type, theta, cell), and more than random placements do
+  // (196 against 149 of seed 3's 600 scenes).
+  SamplerOptions plain;
+  plain.stratified_fraction = 0.0;
+  const SceneSampler unstratified(catalog, shelf, plain);
+  std::set<int> aimed, random;
+  int reachable = 0;
+  for (int t = 0; t < 2; ++t) {
+    for (int k = 0; k < shelf.theta_levels; ++k) {
+      for (int c = 0; c < 16; ++c) reachable += c == 0 || sampler.AimWeight(t, k, c) > 0.0;
+    }
+  }
+  for (std::int64_t id = 0; id < 600; ++id) {
+    for (const SceneSampler* which : {&sampler, &unstratified}) {
+      std::mt19937_64 rng(SceneSeed(3, id));
+      const core::Scene scene = which->Sample(rng, SceneStratum(3, id));
+      const auto occlusion = core::RegionOcclusions(scene, catalog, shelf);
+      for (std::size_t k = 0; k < scene.objects.size(); ++k) {
+        const core::PlacedObject& o = scene.objects[k];
+        if (core::CellSchemeOf(catalog.type(o.type)) != core::CellScheme::kRegions) continue;
+        const int c = core::ObservationCell(core::CellScheme::kRegions, occlusion[k]);
+        (which == &sampler ? aimed : random)
+            .insert((o.type * shelf.theta_levels + o.pose.k) * 16 + c);
+      }
+    }
+  }
+  EXPECT_GE(4 * aimed.size(), 3u * reachable) << aimed.size() << " of " << reachable;
+  EXPECT_GT(aimed.size(), random.size() + 20)
+      << aimed.size() << " aimed, " << random.size() << " random";
 }
 
 TEST(SceneStratum, SpreadsConsecutiveScenesEvenlyOverTheUnitInterval) {

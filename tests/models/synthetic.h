@@ -57,9 +57,13 @@ inline datagen::ClusterTable MakeSyntheticTable(const SyntheticOptions& o,
     table.theta_level.push_back(theta);
     table.occlusion_level.push_back(occl);
     table.occlusion_ratio.push_back(static_cast<float>(occl / 10.0 + 0.05));
-    table.cell.push_back(occl);  // as a whole-object level (types of one colour)
-    table.region_ratio.push_back(static_cast<float>(occl / 10.0 + 0.05));
-    table.region_ratio.push_back(static_cast<float>(occl / 10.0 + 0.05));
+    // As a whole-object level for a type of one colour; for a two-colour
+    // type cell occl is n0p<occl>, and its region ratios make that cell
+    // (region levels 0.25, 0.5, 0.95: `tables fit` checks the labels).
+    table.cell.push_back(occl);
+    constexpr float kPositiveY[4] = {0.05f, 0.3f, 0.55f, 0.97f};
+    table.region_ratio.push_back(0.05f);
+    table.region_ratio.push_back(kPositiveY[occl]);
     table.visib_fract.push_back(static_cast<float>(1.0 - occl / 10.0));
     table.px_count_all.push_back(1000);
     table.px_count_visib.push_back(1000 - 100 * occl);

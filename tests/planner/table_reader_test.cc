@@ -45,13 +45,14 @@ void PutF32(std::string& s, float f) {
   PutU32(s, bits);
 }
 
-// A version 2 table of 2 types x 1 theta x 2 cells by default (whole-object
-// levels W = 2, region levels R = 2: a regions type would have 4 cells),
-// every field settable; `major = 1` lays it out as version 1 (no R field,
-// no scheme bytes, rows without "not seen").
+// A version 3 table of 2 types x 1 theta x 2 cells by default (whole-object
+// levels W = 2, region levels R = 2 with their one edge at 0.95: a regions
+// type would have 4 cells), every field settable; `major = 2` lays it out
+// as version 2 (no edges), `major = 1` as version 1 (no R field, no scheme
+// bytes, rows without "not seen").
 struct Builder {
   std::string magic = "ACTSPTAB";
-  std::uint16_t major = 2;
+  std::uint16_t major = 3;
   std::uint16_t minor = 0;
   std::vector<std::string> names = {"red", "green"};
   std::vector<std::uint8_t> schemes = {0, 0};
@@ -59,6 +60,7 @@ struct Builder {
   std::uint32_t thetas = 1;
   std::uint32_t occls = 2;
   std::uint32_t regions = 2;
+  std::vector<float> edges = {0.95f};  // FORMAT.md: k / R for k < R - 1, then 0.95
   std::vector<std::pair<std::string, std::string>> provenance = {{"kind", "test"},
                                                                  {"tool_version", "0.1.0"}};
   std::optional<std::uint32_t> entries_field;
@@ -82,6 +84,9 @@ struct Builder {
     PutU32(s, occls);
     if (major != 1) PutU32(s, regions);
     PutU32(s, entries_field.value_or(static_cast<std::uint32_t>(provenance.size())));
+    if (major >= 3) {
+      for (float e : edges) PutF32(s, e);
+    }
     for (std::size_t t = 0; t < names.size(); ++t) {
       s.push_back(static_cast<char>(names[t].size()));
       s += names[t];
@@ -205,10 +210,48 @@ TEST(TableReaderTest, ReadsANewerMinorVersionAndSkipsItsExtension) {
   EXPECT_EQ(table.Probability(0, 0, 0, 0), 0.75);
 }
 
+TEST(TableReaderTest, ReadsTheRegionLevelEdgesOfTheDocumentAndRefusesOthers) {
+  Builder b;
+  b.regions = 4;
+  b.edges = {0.25f, 0.5f, 0.95f};
+  EXPECT_EQ(ParseObservationTable(b.Build(), "t.ptab").region_levels(), 4);
+  b.edges = {0.25f, 0.5f, 0.75f};  // version 2's uniform levels
+  ExpectError(b,
+              "region level edges {0.25, 0.5, 0.75} differ from this reader's {0.25, 0.5, 0.95}");
+  ExpectError(b, "regenerate the table with `actsee tables fit`");
+  ExpectError(b, "(at byte 36)");
+  b.edges = {0.25f, 0.5f};  // one short: the types' bytes are read as an edge
+  ExpectError(b, "region level edges");
+  b = Builder();
+  b.regions = 1;
+  b.edges.clear();  // one level: no edge
+  EXPECT_EQ(ParseObservationTable(b.Build(), "t.ptab").region_levels(), 1);
+}
+
+TEST(TableReaderTest, ReadsVersionTwoWholeCellsAndRefusesItsRegionCells) {
+  Builder b;
+  b.major = 2;
+  const ObservationTable whole = ParseObservationTable(b.Build(), "t.ptab");
+  EXPECT_EQ(whole.Probability(0, 0, 0, 0), 0.75);
+  EXPECT_EQ(whole.NotSeenProbability(1, 0, 1), 0.5);
+  b.schemes = {0, 1};  // green: version 2's uniform region levels
+  b.probabilities.resize(3 * (2 + 4));
+  for (std::size_t r = 2; r < 6; ++r) {
+    b.probabilities[3 * r] = 0.0f;
+    b.probabilities[3 * r + 1] = 1.0f;
+    b.probabilities[3 * r + 2] = 0.0f;
+  }
+  b.counts = {1, 2, 3, 4, 5, 6};
+  ExpectError(b, "type 1 ('green') has region cells of version 2");
+  ExpectError(b, "regenerate the table with `actsee tables fit`");
+  b.major = 3;  // the same rows as version 3 read
+  EXPECT_EQ(ParseObservationTable(b.Build(), "t.ptab").scheme(1), core::CellScheme::kRegions);
+}
+
 TEST(TableReaderTest, RejectsAnotherMajorVersionSayingHowToRegenerate) {
   Builder b;
-  b.major = 3;
-  ExpectError(b, "version 3.0 is not supported");
+  b.major = 4;
+  ExpectError(b, "version 4.0 is not supported");
   ExpectError(b, "regenerate the table with `actsee tables fit`");
   b.major = 0;
   ExpectError(b, "version 0.0 is not supported");

@@ -10,3 +10,6 @@ actsee_add_test(tables_fit_command_test SOURCES tables_fit_command_test.cc
 # The command tests run the actsee binary.
 add_dependencies(tables_commands_test actsee)
 add_dependencies(tables_fit_command_test actsee)
+# The blue-only views read alike through the whole chain (a minute of CPU).
+actsee_add_test(blue_only_ratio_test SOURCES blue_only_ratio_test.cc
+  LIBS actsee::datagen actsee::models LABELS slow)

@@ -373,5 +373,39 @@ TEST(CalibrationInput, RefusesRegionCellsOfAnotherCameraNamingTheFileAndField) {
   EXPECT_NO_THROW(CheckRegionCellsCamera(d, core::Catalog(single)));
 }
 
+TEST(CalibrationInput, RefusesRegionCellsLabelledWithOtherRegionLevels) {
+  const core::Catalog catalog = core::Catalog::Default();  // 0 pink_blue, 2 orange_block
+  datagen::Dataset d;
+  d.path = "calib.h5";
+  d.camera_json = "{}";
+  auto add = [&](int type, int cell, float negative_y, float positive_y) {
+    d.clusters.type.push_back(type);
+    d.clusters.cell.push_back(cell);
+    d.clusters.region_ratio.push_back(negative_y);
+    d.clusters.region_ratio.push_back(positive_y);
+  };
+  add(0, 4 * 2 + 0, 0.8f, 0.1f);   // 80% of the pink half hidden: level 2 (n2p0)
+  add(0, 4 * 3 + 1, 0.97f, 0.3f);  // n3p1
+  add(0, 4 * 3 + 0, 0.95f, 0.0f);  // at an edge, float32 rounding may go either way
+  add(2, 7, 0.7f, 0.7f);           // whole cells: the ratios play no part
+  EXPECT_NO_THROW(CheckRegionCellsCamera(d, catalog));
+  add(0, 4 * 3 + 0, 0.8f, 0.1f);  // the uniform levels of table format 2 called it n3p0
+  try {
+    CheckRegionCellsCamera(d, catalog);
+    ADD_FAILURE() << "a row labelled with other region levels was accepted";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("calib.h5: /clusters/cell: row 4"), std::string::npos) << m;
+    EXPECT_NE(m.find("make cell n2p0"), std::string::npos) << m;
+    EXPECT_NE(m.find("the file says n3p0"), std::string::npos) << m;
+    EXPECT_NE(m.find("regenerate it"), std::string::npos) << m;
+  }
+  d.clusters = {};
+  d.missed.type = {1};
+  d.missed.cell = {4 * 0 + 3};
+  d.missed.region_ratio = {0.0f, 0.8f};
+  EXPECT_THROW(CheckRegionCellsCamera(d, catalog), InputError);
+}
+
 }  // namespace
 }  // namespace actsee::tables

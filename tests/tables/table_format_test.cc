@@ -134,7 +134,7 @@ TEST(TableFormatTest, HeaderBytesAreTheDocumentedOnes) {
       v |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[at + i])) << (8 * i);
     return v;
   };
-  EXPECT_EQ(static_cast<unsigned char>(bytes[8]), 2);  // major, little endian
+  EXPECT_EQ(static_cast<unsigned char>(bytes[8]), 3);  // major, little endian
   EXPECT_EQ(static_cast<unsigned char>(bytes[9]), 0);
   EXPECT_EQ(u32(12), bytes.size());
   EXPECT_EQ(u32(16), 6u);   // T
@@ -142,12 +142,20 @@ TEST(TableFormatTest, HeaderBytesAreTheDocumentedOnes) {
   EXPECT_EQ(u32(24), 10u);  // W
   EXPECT_EQ(u32(28), 4u);   // R
   EXPECT_EQ(u32(32), table.provenance().size());
-  EXPECT_EQ(static_cast<unsigned char>(bytes[36]), 9);  // "pink_blue"
-  EXPECT_EQ(bytes.substr(37, 9), "pink_blue");
-  EXPECT_EQ(static_cast<unsigned char>(bytes[46]), 1);   // its cells: regions
-  EXPECT_EQ(static_cast<unsigned char>(bytes[47]), 11);  // "yellow_blue"
-  EXPECT_EQ(static_cast<unsigned char>(bytes[47 + 12]), 1);
-  EXPECT_EQ(static_cast<unsigned char>(bytes[47 + 12 + 1 + 13]), 0);  // orange_block: whole
+  // The R - 1 = 3 region level edges, float32.
+  const float edges[3] = {0.25f, 0.5f, 0.95f};
+  for (int e = 0; e < 3; ++e) {
+    std::uint32_t want = 0;
+    std::memcpy(&want, &edges[e], 4);
+    EXPECT_EQ(u32(36 + 4 * e), want) << "edge " << e;
+  }
+  const std::size_t t0 = 48;                            // the first type name's length byte
+  EXPECT_EQ(static_cast<unsigned char>(bytes[t0]), 9);  // "pink_blue"
+  EXPECT_EQ(bytes.substr(t0 + 1, 9), "pink_blue");
+  EXPECT_EQ(static_cast<unsigned char>(bytes[t0 + 10]), 1);   // its cells: regions
+  EXPECT_EQ(static_cast<unsigned char>(bytes[t0 + 11]), 11);  // "yellow_blue"
+  EXPECT_EQ(static_cast<unsigned char>(bytes[t0 + 11 + 12]), 1);
+  EXPECT_EQ(static_cast<unsigned char>(bytes[t0 + 11 + 12 + 1 + 13]), 0);  // orange_block: whole
   // Rows: 10 x (16 + 16 + 4 x 10) of 7 floats, then as many counts.
   const std::size_t rows = 10 * (16 + 16 + 40);
   const std::size_t data_at = bytes.size() - 4 - rows * 4 * 8;
