@@ -49,8 +49,8 @@ TEST(BlueOnlyRatio, TheTopRegionLevelIsABlueOnlyViewAndReadsAlikeForBothBoxes) {
   run.total_scenes = 300;
   const datagen::Dataset train = datagen::GenerateDataset(world, config, run);
   models::ColourSvmOptions svm_options;
-  svm_options.log2_c = 3.5;  // docs/models.md: where the grid search lands
-  svm_options.log2_gamma = -1.0;
+  svm_options.log2_c = 13.0;  // where the default pipeline's grid search lands
+  svm_options.log2_gamma = -3.0;
   const models::ColourSvm svm =
       models::ColourSvm::Fit(train.clusters.histogram, train.clusters.spec.histogram_size(),
                              train.clusters.type, world.catalog.size(), svm_options);
