@@ -36,7 +36,8 @@ TEST(TablesCommandsTest, SyntheticShowJsonCompareAndPng) {
   EXPECT_EQ(j["num_types"], 6);
   EXPECT_EQ(j["type_names"][1], "yellow_blue");
   EXPECT_EQ(j["provenance"]["kind"], "synthetic");
-  EXPECT_EQ(j["format_version"], "2.0");
+  EXPECT_EQ(j["format_version"], "3.0");
+  EXPECT_EQ(j["region_level_edges"], nlohmann::json::parse("[0.25, 0.5, 0.95]"));
   ASSERT_EQ(j["types"].size(), 6u);
   EXPECT_EQ(j["types"][0]["cell_scheme"], "whole");  // the synthetic table's cells
   ASSERT_EQ(j["types"][0]["cell_labels"].size(), 10u);
