@@ -17,9 +17,9 @@
 #include "core/occlusion.h"
 #include "core/progress.h"
 #include "core/region_occlusion.h"
-#include "planner/synthetic_table.h"
 #include "planner/table_reader.h"
 #include "tables/fit_driver.h"
+#include "tables/synthetic_table.h"
 #include "tables/table_compare.h"
 #include "tables/table_file.h"
 #include "tables/table_picture.h"
@@ -200,10 +200,8 @@ struct SyntheticArgs {
 };
 
 void RunSynthetic(const SyntheticArgs& args) {
-  planner::SyntheticTableOptions options;
-  options.floor = args.floor;
-  const planner::ObservationTable t = planner::MakeSyntheticTable(
-      args.world.LoadCatalog(), args.world.LoadShelf().theta_levels, options);
+  const planner::ObservationTable t = tables::SyntheticTable(
+      args.world.LoadCatalog(), args.world.LoadShelf(), core::kOcclusionLevels, args.floor);
   tables::WriteTableFile(args.out_path, t);
   std::cout << fmt::format("wrote {} (synthetic demo/test table, not a calibration)\n",
                            args.out_path);
@@ -312,12 +310,9 @@ void AddTablesCommands(CLI::App& app) {
   auto synthetic_args = std::make_shared<SyntheticArgs>();
   CLI::App* synthetic = tables->add_subcommand(
       "synthetic",
-      "write the synthetic demo/test table (not a calibration), the one `--table "
-      "builtin:synthetic` builds: with h the hidden fraction of a cell, P(not seen) = "
-      "max(0, h - 1/2), read right with (1 - P(not seen)) (1 - d), d the hidden fraction of "
-      "what tells the type (a two-tone type's distinguishing region, else h), the rest spread "
-      "over the other types or, when a two-tone type's d >= 1/2, given to its partner "
-      "(docs/tables.md)");
+      "write the synthetic demo/test table (not a calibration): correct with probability "
+      "1 - occl/10, the rest spread over the other types, pink_blue read as yellow_blue when "
+      "its pink half is hidden");
   synthetic->add_option("--out", synthetic_args->out_path, "output table (.ptab)")->required();
   synthetic
       ->add_option("--floor", synthetic_args->floor,

@@ -9,7 +9,6 @@
 
 #include "core/catalog.h"
 #include "core/shelf.h"
-#include "planner/synthetic_table.h"
 #include "planner/table_reader.h"
 #include "tables/estimate_table.h"
 #include "tables/synthetic_table.h"
@@ -21,10 +20,7 @@ namespace {
 using namespace actsee::tables;
 
 ObservationTable Truth() {
-  actsee::planner::SyntheticTableOptions options;
-  options.floor = 0.03;
-  return actsee::planner::MakeSyntheticTable(actsee::core::Catalog::Default(),
-                                             actsee::core::Shelf{}.theta_levels, options);
+  return SyntheticTable(actsee::core::Catalog::Default(), actsee::core::Shelf{}, 10, 0.03);
 }
 
 std::vector<CalibrationCluster> Clusters(double per_row) {

@@ -1,4 +1,5 @@
-// The factored type belief against hand-computed posteriors.
+// The factored type belief against hand-computed posteriors, and the
+// synthetic table's rows.
 #include "planner/belief.h"
 
 #include <gtest/gtest.h>
@@ -15,36 +16,29 @@ using namespace testing;  // NOLINT
 
 TEST(TypeBelief, HandComputedPosterior) {
   const ObjectSearchModel model = MakeModel();
-  // The box's two halves are both at region level 3 of 4 (cell n3p3: h =
-  // 3/4, P(not seen) = 1/4, the synthetic table's rule).
-  const SearchState s = HiddenTarget();
-  ASSERT_EQ(model.ObservationCell(s, 0, kPinkBlue), 4 * 3 + 3);
+  const SearchState s = HiddenTarget();  // the box is at occlusion level 7
   TypeBelief belief(model, s);
   EXPECT_DOUBLE_EQ(belief.TargetProbability(0), 0.5);
   EXPECT_DOUBLE_EQ(belief.Probability(1, kPinkCylinder), 1.0);
   const int yb = model.TableType(kYellowBlue), pb = model.TableType(kPinkBlue);
-  // Seen as yellow_blue: 0.75 x 0.75 = 0.5625 (pink_blue, its pink half
-  // hidden, gives all its error to yellow_blue) vs 0.75 x 0.25 = 0.1875
-  // (yellow_blue read right): posterior 0.75.
+  // Seen as yellow_blue: 0.7 (pink_blue at level 7) vs 0.3 (yellow_blue).
   ASSERT_TRUE(belief.Update(s, {yb, model.TableType(kPinkCylinder), model.TableType(kGreen)}));
-  EXPECT_NEAR(belief.TargetProbability(0), 0.75, 1e-6);
-  EXPECT_NEAR(belief.Probability(0, kYellowBlue), 0.25, 1e-6);
+  EXPECT_NEAR(belief.TargetProbability(0), 0.7, 1e-6);
+  EXPECT_NEAR(belief.Probability(0, kYellowBlue), 0.3, 1e-6);
   // The same view again: not fused (one look per view).
   std::vector<LookOutcome> outcomes;
   belief.Update(s, {pb, -1, -1}, &outcomes);
   EXPECT_EQ(outcomes[0], LookOutcome::kSeenView);
-  EXPECT_NEAR(belief.TargetProbability(0), 0.75, 1e-6);
-  // The box one cell nearer the camera: it moved, so the view is new. Seen
-  // as pink_blue: the table's reading of each type at its cell there.
+  EXPECT_NEAR(belief.TargetProbability(0), 0.7, 1e-6);
+  // The box one cell nearer the camera: its ratio (its level 7) is the same
+  // on the back plane, but it moved, so the view is new. Seen as
+  // pink_blue: 0.3 vs 0.7 / 5 = 0.14.
   SearchState nearer = s;
   nearer.objects[0].i = 2;
   ASSERT_NE(model.ViewKeyOf(nearer, 0), model.ViewKeyOf(s, 0));
   belief.Update(nearer, {pb, -1, -1}, &outcomes);
   EXPECT_EQ(outcomes[0], LookOutcome::kFused);
-  const double as_pink = model.TypeLikelihood(nearer, nullptr, 0, kPinkBlue, pb);
-  const double as_yellow = model.TypeLikelihood(nearer, nullptr, 0, kYellowBlue, pb);
-  ASSERT_GT(as_pink + as_yellow, 0.0);
-  const double expected = 0.75 * as_pink / (0.75 * as_pink + 0.25 * as_yellow);
+  const double expected = 0.7 * 0.3 / (0.7 * 0.3 + 0.3 * 0.14);
   EXPECT_NEAR(belief.TargetProbability(0), expected, 1e-6);
   EXPECT_NEAR(belief.NoTargetProbability(), 1.0 - expected, 1e-6);
   EXPECT_DOUBLE_EQ(belief.Probability(1, kPinkCylinder), 1.0);
@@ -163,7 +157,25 @@ TEST(TypeBelief, SamplesFollowThePosterior) {
     pink += p.objects[0].type == kPinkBlue ? 1 : 0;
     EXPECT_EQ(p.objects[1].type, kPinkCylinder);
   }
-  EXPECT_NEAR(pink / 4000.0, 0.75, 0.03);
+  EXPECT_NEAR(pink / 4000.0, 0.7, 0.03);
+}
+
+TEST(SyntheticTable, RowsFollowTheDocumentedRule) {
+  const core::Catalog catalog = core::Catalog::Default();
+  const ObservationTable table = MakeSyntheticTable(catalog, 10);
+  for (int t = 0; t < 6; ++t) {
+    for (int k = 0; k < 10; ++k) {
+      for (int l = 0; l < 10; ++l) {
+        double sum = 0.0;
+        for (int u = 0; u < 6; ++u) sum += table.Probability(t, k, l, u);
+        EXPECT_NEAR(sum, 1.0, 1e-5);
+        EXPECT_NEAR(table.Probability(t, k, l, t), 1.0 - l / 10.0, 1e-6);
+      }
+    }
+  }
+  EXPECT_NEAR(table.Probability(kPinkBlue, 3, 6, kYellowBlue), 0.6, 1e-6);
+  EXPECT_NEAR(table.Probability(kPinkBlue, 3, 4, kYellowBlue), 0.4 / 5, 1e-6);
+  EXPECT_NEAR(table.Probability(kGreen, 0, 5, kPurple), 0.1, 1e-6);
 }
 
 TEST(TypeBelief, DeclarationValuesAreExact) {

@@ -129,7 +129,7 @@ TEST(Model, ObservationProbabilitiesSumToOne) {
   const ObjectSearchModel model = MakeModel();
   SearchState s = HiddenTarget();
   // A first step looks at every object afresh (the memory is empty); the
-  // green block's move hides nothing, so the box keeps its cell (n3p3).
+  // green block's move hides nothing, so the box keeps its level 7.
   SearchState next = s;
   model.Step(next, 1, MoveInside(2, 5, 14));
   ASSERT_EQ(next.views.fresh, 0x7);
@@ -158,8 +158,7 @@ TEST(Model, ObservationProbabilitiesSumToOne) {
     EXPECT_EQ(step.observation >> 4, 0xFFULL);
     read_as_yellow += (step.observation & 0xF) == kYellowBlue ? 1 : 0;
   }
-  // n3p3: seen 0.75, of which 0.75 reads yellow_blue (its pink half hidden).
-  EXPECT_NEAR(read_as_yellow / 2000.0, 0.5625, 0.04);
+  EXPECT_NEAR(read_as_yellow / 2000.0, 0.7, 0.04);  // level 7: 70 % read as yellow_blue
 }
 
 TEST(Model, ShapeClassesGroupTheTwoToneBoxes) {

@@ -47,7 +47,7 @@ inline ObservationTable NoisyBoxTable() {
     row[t] = 0.8f;
     row[t == kPinkBlue ? kYellowBlue : kPinkBlue] = 0.1f;
     for (int k = 0; k < shelf.theta_levels; ++k) {
-      for (int cell = 0; cell < table.cells(t); ++cell) table.SetRow(t, k, cell, row);
+      for (int occl = 0; occl < core::kOcclusionLevels; ++occl) table.SetRow(t, k, occl, row);
     }
   }
   return table;
