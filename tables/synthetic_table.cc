@@ -1,4 +1,4 @@
-// The demo table of DESIGN.md's story (pink_blue read as yellow_blue when
+// The demo table of the two-tone story (pink_blue read as yellow_blue when
 // only its blue half is seen) and a simulator of calibration data.
 #include "tables/synthetic_table.h"
 
