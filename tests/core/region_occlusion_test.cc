@@ -51,7 +51,8 @@ TEST(RegionOcclusion, OccluderOverTheNegativeHalfHidesThatRegionOnly) {
 TEST(RegionOcclusion, TurnedBoxHidesItsBackHalfBehindItsFrontHalfSeenFromFarAway) {
   // Camera along -x from x > 0. At 90 degrees the local y axis points to
   // -x: the negative_y (pink) half is in front and hides the blue half.
-  const ObjectType& pb = Catalog::Default().type(0);
+  const Catalog catalog = Catalog::Default();
+  const ObjectType& pb = catalog.type(0);
   const Camera far = FarCamera();
   const std::vector<BackPlaneRect> alone{{10, 18, 22, 12}};
   const auto turned = RegionRects(pb, Eigen::Vector2d(10, 20), kPi / 2);
@@ -84,7 +85,8 @@ TEST(RegionOcclusion, TheCameraSeesTheSideOfATurnedBoxsBackHalfFromOffItsAxis) {
   // back half's image, u in [-16, -12] / 73.5, is covered by the front's up
   // to -12 / 70.5 (the heights match in the image's v); what is left is the
   // strip the camera sees of the back half's side: 3 (73.5 / 70.5 - 1).
-  const ObjectType& pb = Catalog::Default().type(0);
+  const Catalog catalog = Catalog::Default();
+  const ObjectType& pb = catalog.type(0);
   const auto turned = RegionRects(pb, Eigen::Vector2d(12, 3), kPi / 2);
   ASSERT_NEAR(turned[0].x_cm, 13.5, 1e-12);
   ASSERT_NEAR(turned[1].x_cm, 10.5, 1e-12);
