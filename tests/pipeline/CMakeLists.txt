@@ -6,3 +6,8 @@ actsee_add_test(pipeline_config_test SOURCES pipeline_config_test.cc LIBS actsee
 actsee_add_test(pipeline_smoke_test SOURCES pipeline_smoke_test.cc
   LIBS nlohmann_json::nlohmann_json GTest::gmock LABELS integration)
 add_dependencies(pipeline_smoke_test actsee)
+# Case 1 with perception in the loop on a small seeded pipeline: DESPOT
+# declares "none" in no run (about a minute and a half on two cores).
+actsee_add_test(case1_perception_test SOURCES case1_perception_test.cc
+  LIBS nlohmann_json::nlohmann_json LABELS slow)
+add_dependencies(case1_perception_test actsee)
