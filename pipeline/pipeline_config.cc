@@ -75,8 +75,8 @@ scales:
     svm_search_samples: 2000
     svm_fine_grid: false
     table_cross_validation: true
-    runs: 20
-    perception_runs: 20
+    runs: 30
+    perception_runs: 30
     despot_trials: 100
     despot_scenarios: 200
   paper:

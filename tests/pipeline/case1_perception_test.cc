@@ -4,11 +4,13 @@
 // looks, and a filter that fused every look at an unchanged view as new,
 // independent evidence drove P(target) down for every object until DESPOT
 // declared "none" with the target on the shelf (2 of 5 runs at the default
-// scale, 3 of 4 in a seeded check). This test pins that behaviour: on a
-// small seeded pipeline's table and models, DESPOT declares "none" in no
-// run, and finds the target in most. Label slow: a pipeline of 300 training
-// and 3 000 calibration scenes and six perception runs, about a minute and
-// a half of wall time on two cores.
+// scale, 3 of 4 in a seeded check, docs/planner.md). This test pins the
+// behaviour the rule gives: on a small seeded pipeline's table and models,
+// DESPOT declares "none" in no run of six, and finds the target in at least
+// four (5 of 6 when written; the sixth reaches the step cap at P = 0.989).
+// It was written after the rule landed and has not been run against the
+// code before it. Label slow: a pipeline of 300 training and 3 000
+// calibration scenes and six perception runs, about 80 s on two cores.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
