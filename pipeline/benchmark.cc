@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "core/error.h"
+#include "core/region_occlusion.h"
 #include "core/yaml/world_files.h"
 #include "models/colour_svm.h"
 #include "models/model_provenance.h"
@@ -113,6 +114,25 @@ evaluate::TracedRuns PerceptionPictures(const PerceptionSetup& setup) {
 void CheckPerceptionSetup(const PerceptionSetup& setup, const core::Catalog& catalog,
                           const core::Shelf& shelf, const planner::ObservationTable& table,
                           const std::string& table_path, int target_type) {
+  // The planner's model computes the two-tone types' region cells through
+  // the reference camera (core/region_occlusion.h), and `tables fit` fits
+  // them on that camera's data only; another camera would make the looks of
+  // perception in the loop views the table's cells do not describe.
+  const bool regions =
+      std::any_of(catalog.types().begin(), catalog.types().end(), [](const core::ObjectType& t) {
+        return core::CellSchemeOf(t) == core::CellScheme::kRegions;
+      });
+  if (regions && !core::IsReferenceView(setup.camera)) {
+    const core::Camera reference;
+    const core::Camera& c = setup.camera;
+    throw InputError(fmt::format(
+        "camera: at ({}, {}, {}) cm, yaw {}, pitch {}; perception in the loop needs the "
+        "reference camera's pose ({}, {}, {}) cm, yaw {}, pitch {} (configs/camera.yaml), "
+        "through which the planner's model computes the two-tone types' region cells",
+        c.position_cm[0], c.position_cm[1], c.position_cm[2], c.yaw_deg, c.pitch_deg,
+        reference.position_cm[0], reference.position_cm[1], reference.position_cm[2],
+        reference.yaw_deg, reference.pitch_deg));
+  }
   models::ModelProvenance provenance;
   (void)models::ColourSvm::Load(setup.models_dir, &provenance);
   const auto join = [](const std::vector<std::string>& names) {

@@ -47,8 +47,10 @@ evaluate::TracedRuns PerceptionPictures(const PerceptionSetup& setup);
 // Checks before anything runs that the models fit the world and the table:
 // the colour SVM's types are the catalog's and every one is in the table
 // (else its readings would be dropped unseen), and an observer builds on
-// a model of that target type.
-// @throws InputError naming the model directory and what does not fit.
+// a model of that target type; and, for a catalog with two-tone types,
+// that the camera has the reference camera's pose (core::IsReferenceView).
+// @throws InputError naming the model directory and what does not fit, or
+// the camera's pose and the reference's.
 void CheckPerceptionSetup(const PerceptionSetup& setup, const core::Catalog& catalog,
                           const core::Shelf& shelf, const planner::ObservationTable& table,
                           const std::string& table_path, int target_type);

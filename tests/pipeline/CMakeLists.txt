@@ -11,3 +11,5 @@ add_dependencies(pipeline_smoke_test actsee)
 actsee_add_test(case1_perception_test SOURCES case1_perception_test.cc
   LIBS nlohmann_json::nlohmann_json LABELS slow)
 add_dependencies(case1_perception_test actsee)
+actsee_add_test(pipeline_perception_setup_test SOURCES perception_setup_test.cc
+  LIBS actsee::pipeline_stages actsee::planner GTest::gmock)
