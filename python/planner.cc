@@ -107,8 +107,9 @@ std::vector<int> Readings(const PyPlanner& p, const py::object& readings) {
 }
 
 // The perception keywords of plan: `actsee plan --perception models/
-// [--datagen-config F] [--on-segmentation-failure P] [--pictures DIR]
-// [--camera F]`; none of the others without `perception`.
+// [--datagen-config F] [--on-segmentation-failure P] [--pictures DIR]`, and
+// `camera` (a camera with the reference pose: the command line has none);
+// none of the others without `perception`.
 struct PerceptionArguments {
   py::object models, datagen_config, on_failure, pictures, camera;
 };
