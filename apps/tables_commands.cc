@@ -14,12 +14,11 @@
 #include "apps/commands.h"
 #include "apps/world_options.h"
 #include "core/error.h"
-#include "core/occlusion.h"
 #include "core/progress.h"
 #include "core/region_occlusion.h"
+#include "planner/synthetic_table.h"
 #include "planner/table_reader.h"
 #include "tables/fit_driver.h"
-#include "tables/synthetic_table.h"
 #include "tables/table_compare.h"
 #include "tables/table_file.h"
 #include "tables/table_picture.h"
@@ -200,8 +199,10 @@ struct SyntheticArgs {
 };
 
 void RunSynthetic(const SyntheticArgs& args) {
-  const planner::ObservationTable t = tables::SyntheticTable(
-      args.world.LoadCatalog(), args.world.LoadShelf(), core::kOcclusionLevels, args.floor);
+  planner::SyntheticTableOptions options;
+  options.floor = args.floor;
+  const planner::ObservationTable t = planner::MakeSyntheticTable(
+      args.world.LoadCatalog(), args.world.LoadShelf().theta_levels, options);
   tables::WriteTableFile(args.out_path, t);
   std::cout << fmt::format("wrote {} (synthetic demo/test table, not a calibration)\n",
                            args.out_path);
@@ -310,9 +311,10 @@ void AddTablesCommands(CLI::App& app) {
   auto synthetic_args = std::make_shared<SyntheticArgs>();
   CLI::App* synthetic = tables->add_subcommand(
       "synthetic",
-      "write the synthetic demo/test table (not a calibration): correct with probability "
-      "1 - occl/10, the rest spread over the other types, pink_blue read as yellow_blue when "
-      "its pink half is hidden");
+      "write the synthetic demo/test table (not a calibration), the one `--table "
+      "builtin:synthetic` builds: with h = occlusion level / 10, read right with 1 - h, the "
+      "rest spread over the other types, except that a type of a two-tone pair is read alike "
+      "as itself or its partner with h (docs/tables.md)");
   synthetic->add_option("--out", synthetic_args->out_path, "output table (.ptab)")->required();
   synthetic
       ->add_option("--floor", synthetic_args->floor,

@@ -1,57 +1,11 @@
-// The demo table of the two-tone story (pink_blue read as yellow_blue when
-// only its blue half is seen) and a simulator of calibration data.
+// A simulator of calibration data drawn from a known table (synthetic_table.h).
 #include "tables/synthetic_table.h"
 
 #include <cmath>
 
 #include "core/error.h"
-#include "core/version.h"
 
 namespace actsee::tables {
-
-bool NegativeHalfHidden(const core::Shelf& shelf, int theta_level) {
-  // The local y axis is (-sin theta, cos theta) in the shelf frame
-  // (core/footprint.cc); the camera looks along -x from x > 0.
-  const double toward_camera = -std::sin(shelf.ThetaRad(theta_level));
-  return toward_camera > std::cos(M_PI / 4.0);
-}
-
-ObservationTable SyntheticTable(const core::Catalog& catalog, const core::Shelf& shelf,
-                                int occlusion_levels, double floor) {
-  ObservationTable table(catalog.Names(), shelf.theta_levels, occlusion_levels);
-  const int n = table.num_types();
-  const std::optional<int> pink_blue = catalog.Find("pink_blue");
-  const std::optional<int> yellow_blue = catalog.Find("yellow_blue");
-  for (int t = 0; t < n; ++t) {
-    for (int h = 0; h < table.theta_levels(); ++h) {
-      for (int o = 0; o < occlusion_levels; ++o) {
-        std::vector<double> row(n, 0.0);
-        const double correct = 1.0 - static_cast<double>(o) / occlusion_levels;
-        if (n == 1) {
-          row[0] = 1.0;
-        } else {
-          for (int u = 0; u < n; ++u) row[u] = u == t ? correct : (1.0 - correct) / (n - 1);
-          if (pink_blue && yellow_blue && t == *pink_blue && NegativeHalfHidden(shelf, h)) {
-            row[*yellow_blue] += 0.75 * correct;
-            row[t] -= 0.75 * correct;
-          }
-        }
-        std::vector<float> out(n + 1, 0.0f);  // P(not seen) stays 0
-        for (int u = 0; u < n; ++u) {
-          out[u] = static_cast<float>((1.0 - floor) * row[u] + floor / n);
-        }
-        table.SetRow(t, h, o, out);
-      }
-    }
-  }
-  table.provenance()["kind"] = "synthetic";
-  table.provenance()["synthetic.rule"] =
-      "p(correct) = 1 - occl/levels, rest spread over the other types; pink_blue read as "
-      "yellow_blue when its pink half is hidden";
-  table.provenance()["synthetic.floor"] = std::to_string(floor);
-  table.provenance()["tool_version"] = kVersion;
-  return table;
-}
 
 std::vector<CalibrationCluster> SimulateCalibration(const ObservationTable& truth, double per_row,
                                                     bool poisson, int scenes,

@@ -9,6 +9,7 @@
 
 #include "core/catalog.h"
 #include "core/shelf.h"
+#include "planner/synthetic_table.h"
 #include "planner/table_reader.h"
 #include "tables/estimate_table.h"
 #include "tables/synthetic_table.h"
@@ -20,7 +21,10 @@ namespace {
 using namespace actsee::tables;
 
 ObservationTable Truth() {
-  return SyntheticTable(actsee::core::Catalog::Default(), actsee::core::Shelf{}, 10, 0.03);
+  actsee::planner::SyntheticTableOptions options;
+  options.floor = 0.03;
+  return actsee::planner::MakeSyntheticTable(actsee::core::Catalog::Default(),
+                                             actsee::core::Shelf{}.theta_levels, options);
 }
 
 std::vector<CalibrationCluster> Clusters(double per_row) {

@@ -1,5 +1,4 @@
-// The factored type belief against hand-computed posteriors, and the
-// synthetic table's rows.
+// The factored type belief against hand-computed posteriors.
 #include "planner/belief.h"
 
 #include <gtest/gtest.h>
@@ -21,24 +20,27 @@ TEST(TypeBelief, HandComputedPosterior) {
   EXPECT_DOUBLE_EQ(belief.TargetProbability(0), 0.5);
   EXPECT_DOUBLE_EQ(belief.Probability(1, kPinkCylinder), 1.0);
   const int yb = model.TableType(kYellowBlue), pb = model.TableType(kPinkBlue);
-  // Seen as yellow_blue: 0.7 (pink_blue at level 7) vs 0.3 (yellow_blue).
+  // Seen as yellow_blue at level 7 (h = 0.7): a pink_blue reads as its
+  // partner with h / 2 = 0.35, a yellow_blue right with 1 - h / 2 = 0.65
+  // (docs/tables.md, "The synthetic table"): posterior 0.35 / (0.35 + 0.65).
   ASSERT_TRUE(belief.Update(s, {yb, model.TableType(kPinkCylinder), model.TableType(kGreen)}));
-  EXPECT_NEAR(belief.TargetProbability(0), 0.7, 1e-6);
-  EXPECT_NEAR(belief.Probability(0, kYellowBlue), 0.3, 1e-6);
+  EXPECT_NEAR(belief.TargetProbability(0), 0.35, 1e-6);
+  EXPECT_NEAR(belief.Probability(0, kYellowBlue), 0.65, 1e-6);
   // The same view again: not fused (one look per view).
   std::vector<LookOutcome> outcomes;
   belief.Update(s, {pb, -1, -1}, &outcomes);
   EXPECT_EQ(outcomes[0], LookOutcome::kSeenView);
-  EXPECT_NEAR(belief.TargetProbability(0), 0.7, 1e-6);
+  EXPECT_NEAR(belief.TargetProbability(0), 0.35, 1e-6);
   // The box one cell nearer the camera: its ratio (its level 7) is the same
   // on the back plane, but it moved, so the view is new. Seen as
-  // pink_blue: 0.3 vs 0.7 / 5 = 0.14.
+  // pink_blue: 0.65 (pink_blue read right) vs 0.35 (yellow_blue read as
+  // its partner), against the prior 0.35 / 0.65: the two cancel, 1/2.
   SearchState nearer = s;
   nearer.objects[0].i = 2;
   ASSERT_NE(model.ViewKeyOf(nearer, 0), model.ViewKeyOf(s, 0));
   belief.Update(nearer, {pb, -1, -1}, &outcomes);
   EXPECT_EQ(outcomes[0], LookOutcome::kFused);
-  const double expected = 0.7 * 0.3 / (0.7 * 0.3 + 0.3 * 0.14);
+  const double expected = 0.35 * 0.65 / (0.35 * 0.65 + 0.65 * 0.35);  // 0.5
   EXPECT_NEAR(belief.TargetProbability(0), expected, 1e-6);
   EXPECT_NEAR(belief.NoTargetProbability(), 1.0 - expected, 1e-6);
   EXPECT_DOUBLE_EQ(belief.Probability(1, kPinkCylinder), 1.0);
@@ -157,25 +159,7 @@ TEST(TypeBelief, SamplesFollowThePosterior) {
     pink += p.objects[0].type == kPinkBlue ? 1 : 0;
     EXPECT_EQ(p.objects[1].type, kPinkCylinder);
   }
-  EXPECT_NEAR(pink / 4000.0, 0.7, 0.03);
-}
-
-TEST(SyntheticTable, RowsFollowTheDocumentedRule) {
-  const core::Catalog catalog = core::Catalog::Default();
-  const ObservationTable table = MakeSyntheticTable(catalog, 10);
-  for (int t = 0; t < 6; ++t) {
-    for (int k = 0; k < 10; ++k) {
-      for (int l = 0; l < 10; ++l) {
-        double sum = 0.0;
-        for (int u = 0; u < 6; ++u) sum += table.Probability(t, k, l, u);
-        EXPECT_NEAR(sum, 1.0, 1e-5);
-        EXPECT_NEAR(table.Probability(t, k, l, t), 1.0 - l / 10.0, 1e-6);
-      }
-    }
-  }
-  EXPECT_NEAR(table.Probability(kPinkBlue, 3, 6, kYellowBlue), 0.6, 1e-6);
-  EXPECT_NEAR(table.Probability(kPinkBlue, 3, 4, kYellowBlue), 0.4 / 5, 1e-6);
-  EXPECT_NEAR(table.Probability(kGreen, 0, 5, kPurple), 0.1, 1e-6);
+  EXPECT_NEAR(pink / 4000.0, 0.35, 0.03);  // the posterior of HandComputedPosterior
 }
 
 TEST(TypeBelief, DeclarationValuesAreExact) {

@@ -158,7 +158,8 @@ TEST(Model, ObservationProbabilitiesSumToOne) {
     EXPECT_EQ(step.observation >> 4, 0xFFULL);
     read_as_yellow += (step.observation & 0xF) == kYellowBlue ? 1 : 0;
   }
-  EXPECT_NEAR(read_as_yellow / 2000.0, 0.7, 0.04);  // level 7: 70 % read as yellow_blue
+  // Level 7 (h = 0.7): a pink_blue reads as its partner with h / 2 = 0.35.
+  EXPECT_NEAR(read_as_yellow / 2000.0, 0.35, 0.04);
 }
 
 TEST(Model, ShapeClassesGroupTheTwoToneBoxes) {

@@ -17,6 +17,7 @@
 #include "core/error.h"
 #include "core/region_occlusion.h"
 #include "core/shelf.h"
+#include "planner/synthetic_table.h"
 #include "tables/calibration_input.h"
 #include "tables/estimate_table.h"
 #include "tables/synthetic_table.h"
@@ -43,7 +44,9 @@ TableShape ShapeOf(const ObservationTable& t) {
 
 // The demo table mixed with 3% uniform, so every entry can be sampled.
 ObservationTable Truth() {
-  return SyntheticTable(core::Catalog::Default(), core::Shelf{}, 10, 0.03);
+  planner::SyntheticTableOptions options;
+  options.floor = 0.03;
+  return planner::MakeSyntheticTable(core::Catalog::Default(), core::Shelf{}.theta_levels, options);
 }
 
 TEST(TableFitTest, GradientMatchesFiniteDifferences) {

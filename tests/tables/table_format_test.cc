@@ -14,8 +14,8 @@
 #include "core/catalog.h"
 #include "core/error.h"
 #include "core/shelf.h"
+#include "planner/synthetic_table.h"
 #include "planner/table_reader.h"
-#include "tables/synthetic_table.h"
 #include "tables/table_file.h"
 
 namespace actsee::tables {
@@ -105,7 +105,8 @@ TEST(TableFormatTest, CrcMatchesTheStandardCheckValue) {
 
 TEST(TableFormatTest, TablesWithCellsAndNotSeenRoundTripExactly) {
   for (const ObservationTable& table :
-       {CatalogTable(), SyntheticTable(core::Catalog::Default(), core::Shelf{})}) {
+       {CatalogTable(),
+        planner::MakeSyntheticTable(core::Catalog::Default(), core::Shelf{}.theta_levels)}) {
     const std::string bytes = EncodeTable(table);
     const ObservationTable read = planner::ParseObservationTable(bytes, "mem");
     ExpectSameTable(table, read);

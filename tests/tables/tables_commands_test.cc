@@ -11,6 +11,8 @@
 #include <sstream>
 #include <string>
 
+#include "core/catalog.h"
+#include "planner/synthetic_table.h"
 #include "planner/table_reader.h"
 #include "tests/support/run_actsee.h"
 
@@ -46,10 +48,24 @@ TEST(TablesCommandsTest, SyntheticShowJsonCompareAndPng) {
   ASSERT_EQ(j["probabilities"][0][7].size(), 10u);
   const nlohmann::json& row = j["probabilities"][0][7][3];
   ASSERT_EQ(row.size(), 6u);
-  // Every entry equals the file's float: pink_blue seen on its blue half.
+  // Every entry equals the file's float: pink_blue at level 3.
   for (int u = 0; u < 6; ++u) EXPECT_EQ(row[u].get<double>(), table.Probability(0, 7, 3, u));
   EXPECT_EQ(j["not_seen"][0][7][3].get<double>(), table.NotSeenProbability(0, 7, 3));
   EXPECT_EQ(j["counts"][5][9][9], 0);
+  // The file is the table --table builtin:synthetic builds, row for row.
+  const actsee::planner::ObservationTable builtin =
+      actsee::planner::MakeSyntheticTable(actsee::core::Catalog::Default(), 10);
+  ASSERT_EQ(builtin.num_rows(), table.num_rows());
+  for (int t = 0; t < 6; ++t) {
+    ASSERT_EQ(builtin.cells(t), table.cells(t));
+    for (int k = 0; k < 10; ++k) {
+      for (int c = 0; c < table.cells(t); ++c) {
+        for (int u = 0; u <= 6; ++u) {
+          EXPECT_EQ(builtin.Row(t, k, c)[u], table.Row(t, k, c)[u]) << t << " " << k << " " << c;
+        }
+      }
+    }
+  }
 
   const Result same = RunActsee("tables compare --json " + a + " " + a);
   ASSERT_EQ(same.exit_code, 0) << same.out;
