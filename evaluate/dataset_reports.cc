@@ -20,7 +20,6 @@
 namespace actsee::evaluate {
 namespace {
 
-constexpr int kThetaLevels = 10;
 constexpr int kOcclusionLevels = 10;
 
 std::string JoinNames(const std::vector<std::string>& names) {
@@ -109,11 +108,15 @@ Loaded LoadClassified(const DatasetReportOptions& o, const std::string& data_pat
   return l;
 }
 
+std::string NameOr(const std::string& name, const std::string& path) {
+  return name.empty() ? path : name;
+}
+
 Provenance BaseProvenance(const DatasetReportOptions& o, const datagen::Dataset& data) {
-  return {{"dataset", data.path},
+  return {{"dataset", NameOr(o.data_name, data.path)},
           {"dataset_content_hash", data.content_hash},
           {"dataset_tool_version", data.tool_version},
-          {"models", o.models_dir}};
+          {"models", NameOr(o.models_name, o.models_dir)}};
 }
 
 int Argmax(const double* p, int n) { return static_cast<int>(std::max_element(p, p + n) - p); }
@@ -139,8 +142,7 @@ std::vector<CalibrationSample> Samples(const Loaded& l) {
 
 }  // namespace
 
-DatasetReportSummary RunConfusionReport(const DatasetReportOptions& o) {
-  CheckReportDirectory(o.out_dir);
+DatasetReport<ConfusionReport> MakeConfusionReportFromFiles(const DatasetReportOptions& o) {
   const Loaded l = LoadClassified(o, o.data_path);
   const datagen::ClusterTable& c = l.data.clusters;
   const int n = l.svm.num_types();
@@ -152,11 +154,12 @@ DatasetReportSummary RunConfusionReport(const DatasetReportOptions& o) {
                         c.occlusion_level[r], c.visib_fract[r], c.scene_id[r]});
   }
   ConfusionOptions options;
-  options.theta_levels = kThetaLevels;
+  options.theta_levels = o.theta_levels;
   options.occlusion_levels = kOcclusionLevels;
   options.bootstrap.replicates = o.bootstrap_replicates;
   options.bootstrap.seed = o.seed;
-  ConfusionReport report;
+  DatasetReport<ConfusionReport> out;
+  ConfusionReport& report = out.report;
   try {
     report = MakeConfusionReport(clusters, l.provenance.type_names, options);
   } catch (const InputError& e) {
@@ -164,16 +167,16 @@ DatasetReportSummary RunConfusionReport(const DatasetReportOptions& o) {
   }
   Provenance p = BaseProvenance(o, l.data);
   p["merged_left_out"] = std::to_string(l.merged);
-  WriteReportDirectory(o.out_dir, ConfusionReportFiles(report, p));
-  return {l.rows.size(), l.merged,
-          "accuracy " + fmt::format("{:.3f}", report.overall.accuracy) + " [" +
-              fmt::format("{:.3f}", report.overall.accuracy_ci.lower) + ", " +
-              fmt::format("{:.3f}", report.overall.accuracy_ci.upper) + "], macro-F1 " +
-              fmt::format("{:.3f}", report.overall.macro_f1)};
+  out.files = ConfusionReportFiles(report, p);
+  out.summary = {l.rows.size(), l.merged,
+                 "accuracy " + fmt::format("{:.3f}", report.overall.accuracy) + " [" +
+                     fmt::format("{:.3f}", report.overall.accuracy_ci.lower) + ", " +
+                     fmt::format("{:.3f}", report.overall.accuracy_ci.upper) + "], macro-F1 " +
+                     fmt::format("{:.3f}", report.overall.macro_f1)};
+  return out;
 }
 
-DatasetReportSummary RunPositionReport(const DatasetReportOptions& o) {
-  CheckReportDirectory(o.out_dir);
+DatasetReport<PositionReport> MakePositionReportFromFiles(const DatasetReportOptions& o) {
   const datagen::Dataset data = datagen::ReadDataset(o.data_path);
   models::ModelProvenance provenance;
   const models::PositionRegressor regressor =
@@ -199,24 +202,27 @@ DatasetReportSummary RunPositionReport(const DatasetReportOptions& o) {
     s.centroid_y_cm = centroid.y;
     samples.push_back(s);
   }
-  PositionReport report;
+  DatasetReport<PositionReport> out;
+  PositionReport& report = out.report;
+  PositionOptions options;
+  options.cell_cm = o.cell_cm;
   try {
-    report = MakePositionReport(samples);
+    report = MakePositionReport(samples, options);
   } catch (const InputError& e) {
     throw InputError(data.path + ": " + e.what());
   }
   Provenance p = BaseProvenance(o, data);
   p["merged_left_out"] = std::to_string(merged);
-  WriteReportDirectory(o.out_dir, PositionReportFiles(report, p));
-  return {rows.size(), merged,
-          "MAE " + fmt::format("{:.2f}", report.overall.model.mae_cm) + " cm (centroid " +
-              fmt::format("{:.2f}", report.overall.centroid.mae_cm) + " cm), in cell " +
-              fmt::format("{:.3f}", report.overall.model.in_cell) + " (centroid " +
-              fmt::format("{:.3f}", report.overall.centroid.in_cell) + ")"};
+  out.files = PositionReportFiles(report, p);
+  out.summary = {rows.size(), merged,
+                 "MAE " + fmt::format("{:.2f}", report.overall.model.mae_cm) + " cm (centroid " +
+                     fmt::format("{:.2f}", report.overall.centroid.mae_cm) + " cm), in cell " +
+                     fmt::format("{:.3f}", report.overall.model.in_cell) + " (centroid " +
+                     fmt::format("{:.3f}", report.overall.centroid.in_cell) + ")"};
+  return out;
 }
 
-DatasetReportSummary RunTablesReport(const DatasetReportOptions& o) {
-  CheckReportDirectory(o.out_dir);
+DatasetReport<TableCalibrationReport> MakeTablesReportFromFiles(const DatasetReportOptions& o) {
   if (o.table_path.empty()) throw InputError("--table: a table file is required");
   const planner::ObservationTable table = planner::ReadObservationTable(o.table_path);
   const Loaded l = LoadClassified(o, o.data_path);
@@ -231,22 +237,50 @@ DatasetReportSummary RunTablesReport(const DatasetReportOptions& o) {
     const Loaded calib = LoadClassified(o, o.calib_path);
     calibration = Samples(calib);
   }
-  TableCalibrationReport report;
+  DatasetReport<TableCalibrationReport> out;
+  TableCalibrationReport& report = out.report;
   try {
     report = MakeTableCalibrationReport(table, test, calibration, o.folds);
   } catch (const InputError& e) {
     throw InputError(l.data.path + ": " + e.what());
   }
   Provenance p = BaseProvenance(o, l.data);
-  p["table"] = o.table_path;
+  p["table"] = NameOr(o.table_name, o.table_path);
   p["merged_left_out"] = std::to_string(l.merged);
-  if (!o.calib_path.empty()) p["calibration"] = o.calib_path;
+  if (!o.calib_path.empty()) p["calibration"] = NameOr(o.calib_name, o.calib_path);
   for (const auto& [key, value] : table.provenance()) p["table." + key] = value;
-  WriteReportDirectory(o.out_dir, TableCalibrationFiles(report, p));
-  return {l.rows.size(), l.merged,
-          "log-likelihood " + fmt::format("{:.4f}", report.table_log_likelihood) +
-              " nats (add-one " + fmt::format("{:.4f}", report.add_one_log_likelihood) + "), ECE " +
-              fmt::format("{:.4f}", report.reliability.expected_calibration_error)};
+  out.files = TableCalibrationFiles(report, p);
+  out.summary = {l.rows.size(), l.merged,
+                 "log-likelihood " + fmt::format("{:.4f}", report.table_log_likelihood) +
+                     " nats (add-one " + fmt::format("{:.4f}", report.add_one_log_likelihood) +
+                     "), ECE " +
+                     fmt::format("{:.4f}", report.reliability.expected_calibration_error)};
+  return out;
+}
+
+namespace {
+
+template <typename Report>
+DatasetReportSummary Written(const DatasetReportOptions& o,
+                             DatasetReport<Report> (*make)(const DatasetReportOptions&)) {
+  CheckReportDirectory(o.out_dir);
+  const DatasetReport<Report> r = make(o);
+  WriteReportDirectory(o.out_dir, r.files);
+  return r.summary;
+}
+
+}  // namespace
+
+DatasetReportSummary RunConfusionReport(const DatasetReportOptions& o) {
+  return Written(o, &MakeConfusionReportFromFiles);
+}
+
+DatasetReportSummary RunPositionReport(const DatasetReportOptions& o) {
+  return Written(o, &MakePositionReportFromFiles);
+}
+
+DatasetReportSummary RunTablesReport(const DatasetReportOptions& o) {
+  return Written(o, &MakeTablesReportFromFiles);
 }
 
 }  // namespace actsee::evaluate

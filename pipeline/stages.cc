@@ -17,10 +17,8 @@
 #include "datagen/coverage.h"
 #include "datagen/dataset.h"
 #include "datagen/generator.h"
-#include "evaluate/confusion_report.h"
-#include "evaluate/position_report.h"
+#include "evaluate/dataset_reports.h"
 #include "evaluate/report_files.h"
-#include "evaluate/table_calibration.h"
 #include "evaluate/table_one.h"
 #include "models/colour_svm.h"
 #include "models/position_regressor.h"
@@ -219,154 +217,82 @@ Stage TablesStage(const Context& c) {
   return s;
 }
 
-// f(r, first, last) for each cluster row r of d not flagged merged (a merged
-// cluster's label is not one object's), [first, last) the SVM's
-// probabilities per type for that row.
-template <typename F>
-void ForEachUnmergedPrediction(const datagen::Dataset& d, const models::ColourSvm& svm, F&& f) {
-  const std::vector<double> p = svm.PredictProba(d.clusters);
-  const std::size_t k = static_cast<std::size_t>(svm.num_types());
-  for (std::size_t r = 0; r < d.clusters.rows(); ++r) {
-    if (d.clusters.merged[r]) continue;
-    f(r, p.data() + r * k, p.data() + (r + 1) * k);
-  }
+// The options of the driver `actsee evaluate ...` runs, on the run
+// directory's files, which the provenance names relative to it.
+evaluate::DatasetReportOptions EvaluateOptions(const Context& c) {
+  evaluate::DatasetReportOptions o;
+  o.data_path = Join(Dir(c, "data/test"), "test.h5");
+  o.data_name = "data/test/test.h5";
+  o.models_dir = Dir(c, "models");
+  o.models_name = "models";
+  o.threads = c.options.threads;
+  o.theta_levels = c.world.shelf.theta_levels;
+  o.cell_cm = c.world.shelf.cell_cm;
+  return o;
 }
 
-// What a test-set stage makes of the test set: its report's files and the
-// line for summary.md.
-struct TestSetReport {
-  std::vector<evaluate::ReportFile> files;
-  std::string summary;
-};
-using TestSetReportFn =
-    std::function<TestSetReport(const datagen::Dataset& test, const std::string& models_dir,
-                                const evaluate::Provenance& provenance)>;
-
-// The skeleton the stages scoring the models on the test set share: inputs
-// data/test and models, test.h5 read once, the report's files written with
-// the dataset and the models named in their provenance, then summary.md.
-Stage TestSetStage(const Context& c, const std::string& name, const std::string& output,
-                   TestSetReportFn report) {
+// A stage scoring the models on the test set: `make` is the driver, run
+// with `options`; `summary` makes the line for summary.md.
+template <typename Report>
+Stage EvaluateStage(const Context& c, const std::string& name, const std::string& output,
+                    evaluate::DatasetReport<Report> (*make)(const evaluate::DatasetReportOptions&),
+                    std::function<std::string(const evaluate::DatasetReport<Report>&)> summary,
+                    const evaluate::DatasetReportOptions& options) {
   Stage s;
   s.name = name;
   s.output = output;
   s.inputs = {{"test_data", Dir(c, "data/test")}, {"models", Dir(c, "models")}};
-  s.run = [&c, report = std::move(report)](const StageContext& sc) {
-    const datagen::Dataset d = datagen::ReadDataset(Join(Dir(c, "data/test"), "test.h5"));
-    const TestSetReport r = report(
-        d, Dir(c, "models"),
-        {{"dataset", "data/test/test.h5"}, {"dataset_hash", d.content_hash}, {"models", "models"}});
+  s.run = [options, make, summary = std::move(summary)](const StageContext& sc) {
+    const evaluate::DatasetReport<Report> r = make(options);
     WriteFiles(sc.out_dir, r.files);
-    WriteFileAtomically(Join(sc.out_dir, "summary.md"), r.summary);
+    WriteFileAtomically(Join(sc.out_dir, "summary.md"), summary(r));
   };
   return s;
 }
 
 Stage ConfusionStage(const Context& c) {
-  return TestSetStage(
-      c, "evaluate-confusion", "reports/confusion",
-      [&c](const datagen::Dataset& d, const std::string& models_dir,
-           const evaluate::Provenance& prov) {
-        const models::ColourSvm svm = models::ColourSvm::Load(models_dir, d.clusters.spec);
-        std::vector<evaluate::ClassifiedCluster> clusters;
-        ForEachUnmergedPrediction(
-            d, svm, [&](std::size_t r, const double* first, const double* last) {
-              evaluate::ClassifiedCluster cc;
-              cc.true_type = d.clusters.type[r];
-              cc.predicted_type = static_cast<int>(std::max_element(first, last) - first);
-              cc.theta_level = d.clusters.theta_level[r];
-              cc.occlusion_level = d.clusters.occlusion_level[r];
-              cc.visib_fract = std::clamp(static_cast<double>(d.clusters.visib_fract[r]), 0.0, 1.0);
-              cc.scene_id = d.clusters.scene_id[r];
-              clusters.push_back(cc);
-            });
-        evaluate::ConfusionOptions co;
-        co.theta_levels = c.world.shelf.theta_levels;
-        const evaluate::ConfusionReport report =
-            evaluate::MakeConfusionReport(clusters, TypeNames(c.world.catalog), co);
-        return TestSetReport{
-            evaluate::ConfusionReportFiles(report, prov),
-            fmt::format("Test accuracy {:.3f} (macro-F1 {:.3f}) over {} clusters.\n",
-                        report.overall.accuracy, report.overall.macro_f1, clusters.size())};
-      });
+  return EvaluateStage<evaluate::ConfusionReport>(
+      c, "evaluate-confusion", "reports/confusion", &evaluate::MakeConfusionReportFromFiles,
+      [](const evaluate::DatasetReport<evaluate::ConfusionReport>& r) {
+        return fmt::format("Test accuracy {:.3f} (macro-F1 {:.3f}) over {} clusters.\n",
+                           r.report.overall.accuracy, r.report.overall.macro_f1,
+                           r.summary.clusters);
+      },
+      EvaluateOptions(c));
 }
 
 Stage PositionStage(const Context& c) {
-  return TestSetStage(
-      c, "evaluate-position", "reports/position",
-      [&c](const datagen::Dataset& d, const std::string& models_dir,
-           const evaluate::Provenance& prov) {
-        const models::PositionRegressor reg =
-            models::PositionRegressor::Load(models_dir, d.clusters.spec);
-        const std::vector<models::PositionCm> predicted = reg.Predict(d.clusters);
-        std::vector<evaluate::PositionSample> samples;
-        for (std::size_t r = 0; r < d.clusters.rows(); ++r) {
-          if (d.clusters.merged[r]) continue;
-          evaluate::PositionSample ps;
-          ps.occlusion_level = d.clusters.occlusion_level[r];
-          ps.true_x_cm = d.clusters.x_cm[r];
-          ps.true_y_cm = d.clusters.y_cm[r];
-          ps.predicted_x_cm = predicted[r].x;
-          ps.predicted_y_cm = predicted[r].y;
-          const models::PositionCm centroid = models::PositionRegressor::Centroid(d.clusters, r);
-          ps.centroid_x_cm = centroid.x;
-          ps.centroid_y_cm = centroid.y;
-          samples.push_back(ps);
-        }
-        evaluate::PositionOptions po;
-        po.cell_cm = c.world.shelf.cell_cm;
-        const evaluate::PositionReport report = evaluate::MakePositionReport(samples, po);
-        return TestSetReport{
-            evaluate::PositionReportFiles(report, prov),
-            fmt::format("Position MAE {:.2f} cm (centroid baseline {:.2f} cm), {:.0f}% in the "
-                        "right cell.\n",
-                        report.overall.model.mae_cm, report.overall.centroid.mae_cm,
-                        100.0 * report.overall.model.in_cell)};
-      });
-}
-
-std::vector<evaluate::CalibrationSample> Samples(const datagen::Dataset& d,
-                                                 const models::ColourSvm& svm) {
-  std::vector<evaluate::CalibrationSample> out;
-  ForEachUnmergedPrediction(d, svm, [&](std::size_t r, const double* first, const double* last) {
-    evaluate::CalibrationSample s;
-    s.true_type = d.clusters.type[r];
-    s.theta_level = d.clusters.theta_level[r];
-    s.occlusion_level = d.clusters.cell[r];  // the table's observation cell
-    s.scene_id = d.clusters.scene_id[r];
-    s.probabilities.assign(first, last);
-    out.push_back(std::move(s));
-  });
-  return out;
+  return EvaluateStage<evaluate::PositionReport>(
+      c, "evaluate-position", "reports/position", &evaluate::MakePositionReportFromFiles,
+      [](const evaluate::DatasetReport<evaluate::PositionReport>& r) {
+        const evaluate::PositionGroup& all = r.report.overall;
+        return fmt::format(
+            "Position MAE {:.2f} cm (centroid baseline {:.2f} cm), {:.0f}% in the right cell.\n",
+            all.model.mae_cm, all.centroid.mae_cm, 100.0 * all.model.in_cell);
+      },
+      EvaluateOptions(c));
 }
 
 Stage TableCalibrationStage(const Context& c) {
-  Stage s;
-  s.name = "evaluate-tables";
-  s.output = "reports/tables";
+  evaluate::DatasetReportOptions o = EvaluateOptions(c);
+  o.table_path = Join(Dir(c, "tables"), "table.ptab");
+  o.table_name = "tables/table.ptab";
+  o.calib_path = Join(Dir(c, "data/calibration"), "calibration.h5");
+  o.calib_name = "data/calibration/calibration.h5";
+  Stage s = EvaluateStage<evaluate::TableCalibrationReport>(
+      c, "evaluate-tables", "reports/tables", &evaluate::MakeTablesReportFromFiles,
+      [](const evaluate::DatasetReport<evaluate::TableCalibrationReport>& r) {
+        return fmt::format(
+            "Held-out log-likelihood per cluster: fitted table {:.4f}, add-one counts {:.4f} "
+            "({} test clusters); expected calibration error {:.4f}.\n",
+            r.report.table_log_likelihood, r.report.add_one_log_likelihood, r.report.samples,
+            r.report.reliability.expected_calibration_error);
+      },
+      o);
   s.inputs = {{"test_data", Dir(c, "data/test")},
               {"calibration_data", Dir(c, "data/calibration")},
               {"models", Dir(c, "models")},
               {"table", Dir(c, "tables")}};
-  s.run = [&c](const StageContext& sc) {
-    const datagen::Dataset test = datagen::ReadDataset(Join(Dir(c, "data/test"), "test.h5"));
-    const datagen::Dataset calib =
-        datagen::ReadDataset(Join(Dir(c, "data/calibration"), "calibration.h5"));
-    const models::ColourSvm svm = models::ColourSvm::Load(Dir(c, "models"), test.clusters.spec);
-    const planner::ObservationTable table =
-        planner::ReadObservationTable(Join(Dir(c, "tables"), "table.ptab"));
-    const evaluate::TableCalibrationReport report =
-        evaluate::MakeTableCalibrationReport(table, Samples(test, svm), Samples(calib, svm));
-    WriteFiles(sc.out_dir,
-               evaluate::TableCalibrationFiles(
-                   report, {{"dataset", "data/test/test.h5"}, {"table", "tables/table.ptab"}}));
-    WriteFileAtomically(Join(sc.out_dir, "summary.md"),
-                        fmt::format("Held-out log-likelihood per cluster: fitted table {:.4f}, "
-                                    "add-one counts {:.4f} ({} test "
-                                    "clusters); expected calibration error {:.4f}.\n",
-                                    report.table_log_likelihood, report.add_one_log_likelihood,
-                                    report.samples, report.reliability.expected_calibration_error));
-  };
   return s;
 }
 

@@ -1,6 +1,7 @@
 // `actsee pipeline --scale smoke` end to end from an empty directory: every
-// stage runs, every report exists and parses, and a second run skips every
-// stage; a changed scenario folder re-runs only the benchmark stages.
+// stage runs, every report exists and parses, the evaluate stages' reports
+// are `actsee evaluate`'s bytes, and a second run skips every stage; a
+// changed scenario folder re-runs only the benchmark stages.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -9,6 +10,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "tests/support/temp_dir.h"
 
@@ -18,8 +21,10 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-int RunActsee(const std::string& args, const std::string& out) {
-  const std::string command = std::string(ACTSEE_BINARY) + " " + args + " >" + out + " 2>&1";
+// Runs actsee in `cwd` (empty: the test's own), its output into the file `out`.
+int RunActsee(const std::string& args, const std::string& out, const std::string& cwd = "") {
+  const std::string command = (cwd.empty() ? std::string() : "cd '" + cwd + "' && ") +
+                              std::string(ACTSEE_BINARY) + " " + args + " >" + out + " 2>&1";
   const int status = std::system(command.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
@@ -89,6 +94,30 @@ TEST(PipelineSmoke, EndToEndThenUpToDate) {
   EXPECT_TRUE(fs::exists(r / "benchmark/perception/pictures/two_in_a_row_despot.png"));
   for (const char* stage : {"data/train", "models", "tables", "benchmark/perception"}) {
     EXPECT_TRUE(fs::exists(r / stage / "provenance.json")) << stage;
+  }
+
+  // The evaluate stages run the drivers `actsee evaluate ...` runs: in the
+  // run directory, on the same inputs, the commands write the stages'
+  // report files byte for byte (summary.md is the stage's own).
+  const std::vector<std::pair<std::string, std::string>> evaluations = {
+      {"confusion", ""},
+      {"position", ""},
+      {"tables", " --table tables/table.ptab --calib data/calibration/calibration.h5"}};
+  for (const auto& [report, extra] : evaluations) {
+    const std::string out = dir.File("cli_" + report);
+    ASSERT_EQ(RunActsee("evaluate " + report + " --data data/test/test.h5 --models models" + extra +
+                            " --out " + out,
+                        dir.File("cli_" + report + ".log"), run),
+              0)
+        << testing::ReadFile(dir.File("cli_" + report + ".log"));
+    int files = 0;
+    for (const auto& entry : fs::directory_iterator(out)) {
+      const fs::path stage = r / "reports" / report / entry.path().filename();
+      EXPECT_EQ(testing::ReadFile(entry.path().string()), testing::ReadFile(stage.string()))
+          << stage;
+      ++files;
+    }
+    EXPECT_GE(files, 4) << report;
   }
 
   // The run's models and table drive `actsee plan --perception --pictures`.
