@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/version.h"
+#include "evaluate/despot_settings.h"
 #include "evaluate/plot.h"
 #include "evaluate/report_files.h"
 #include "evaluate/stats.h"
@@ -33,26 +34,6 @@ int CaseNumber(const std::string& name) {
 std::string Column(const std::string& name) {
   const int n = CaseNumber(name);
   return n > 0 ? "(" + std::to_string(n) + ")" : name;
-}
-
-// DESPOT's settings as the files write them (the budget, and whether it
-// depends on the machine, included).
-nlohmann::json DespotJson(const planner::DespotOptions& d) {
-  nlohmann::json j = {{"scenarios_k", d.num_scenarios},
-                      {"depth", d.max_depth},
-                      {"rollout_steps", d.max_rollout_steps},
-                      {"lambda", d.lambda},
-                      {"xi", d.xi},
-                      {"max_value_nodes", d.max_value_nodes},
-                      {"max_action_nodes", d.max_action_nodes},
-                      {"max_particles", d.max_particles}};
-  if (d.max_trials) {
-    j["trials_per_step"] = *d.max_trials;
-  } else {
-    j["ms_per_step"] = std::chrono::duration<double, std::milli>(d.time_per_step).count();
-    j["budget_depends_on_the_machine"] = true;
-  }
-  return j;
 }
 
 nlohmann::json StatusJson(const planner::SearchStatusCounts& counts) {
@@ -205,7 +186,7 @@ std::string TableOneJson(const TableOneResult& result, const std::vector<Scenari
   j["settings"] = {
       {"runs", o.runs},
       {"seed", o.seed},
-      {"despot", DespotJson(planner::EffectiveDespotOptions(o.policy))},
+      {"despot", internal::DespotSettingsJson(planner::EffectiveDespotOptions(o.policy))},
       {"step_cap", o.step_cap},
       {"planners", o.planners},
       {"seeds",

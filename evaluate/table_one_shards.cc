@@ -13,6 +13,7 @@
 #include "core/error.h"
 #include "core/fnv1a.h"
 #include "core/version.h"
+#include "evaluate/despot_settings.h"
 
 namespace actsee::evaluate {
 namespace {
@@ -39,22 +40,12 @@ std::string TableHash(const planner::ObservationTable& table) {
 }
 
 json OptionsJson(const TableOneOptions& o) {
-  const planner::DespotOptions d = planner::EffectiveDespotOptions(o.policy);
-  json despot = {{"scenarios_k", d.num_scenarios},
-                 {"depth", d.max_depth},
-                 {"rollout_steps", d.max_rollout_steps},
-                 {"lambda", d.lambda},
-                 {"xi", d.xi},
-                 {"discount", d.discount},
-                 {"max_nodes", d.max_value_nodes},
-                 {"max_particles", d.max_particles}};
-  if (d.max_trials) {
-    despot["trials_per_step"] = *d.max_trials;
-  } else {
-    despot["us_per_step"] = static_cast<long long>(d.time_per_step.count());
-  }
-  return {{"mode", o.mode}, {"planners", o.planners}, {"runs", o.runs},
-          {"seed", o.seed}, {"step_cap", o.step_cap}, {"despot", despot}};
+  return {{"mode", o.mode},
+          {"planners", o.planners},
+          {"runs", o.runs},
+          {"seed", o.seed},
+          {"step_cap", o.step_cap},
+          {"despot", internal::DespotSettingsJson(planner::EffectiveDespotOptions(o.policy))}};
 }
 
 TableOneOptions OptionsOf(const json& j) {
@@ -64,22 +55,7 @@ TableOneOptions OptionsOf(const json& j) {
   o.runs = j.at("runs").get<int>();
   o.seed = j.at("seed").get<std::uint64_t>();
   o.step_cap = j.at("step_cap").get<int>();
-  const json& d = j.at("despot");
-  planner::DespotOptions& despot = o.policy.despot;
-  despot.num_scenarios = d.at("scenarios_k").get<int>();
-  despot.max_depth = d.at("depth").get<int>();
-  despot.max_rollout_steps = d.at("rollout_steps").get<int>();
-  despot.lambda = d.at("lambda").get<double>();
-  despot.xi = d.at("xi").get<double>();
-  despot.discount = d.at("discount").get<double>();
-  despot.max_particles = d.at("max_particles").get<int>();
-  o.policy.max_nodes = d.at("max_nodes").get<int>();
-  if (d.contains("trials_per_step")) {
-    despot.max_trials = d.at("trials_per_step").get<int>();
-  } else {
-    despot.max_trials.reset();
-    despot.time_per_step = std::chrono::microseconds(d.at("us_per_step").get<long long>());
-  }
+  o.policy = internal::PolicyOptionsOf(j.at("despot"));
   return o;
 }
 

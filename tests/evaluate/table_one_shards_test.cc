@@ -1,13 +1,14 @@
 // `actsee benchmark --shard I/N` and `actsee benchmark merge`:
 // three shards merged are the unsharded files byte for byte (planning time
-// aside); a missing, repeated or mismatched shard and bad shard, run and
-// planner arguments are one line, exit 1.
+// aside), their DESPOT settings written as table1.json's; a missing, repeated or mismatched shard
+// and bad shard, run and planner arguments are one line, exit 1.
 #include "evaluate/table_one_shards.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "core/error.h"
@@ -70,6 +71,12 @@ TEST_F(Shards, ThreeShardsMergedAreTheUnshardedFiles) {
   }
   EXPECT_GE(compared, 6);
   EXPECT_TRUE(fs::exists(dir_.path() / "merged" / "table1_timing.csv"));
+  // One writer of DESPOT's settings: a shard records them as table1.json does.
+  const nlohmann::json table1 =
+      nlohmann::json::parse(testing::ReadFile(dir_.File("full/table1.json")));
+  const nlohmann::json shard = nlohmann::json::parse(testing::ReadFile(dir_.File("s0/shard.json")));
+  EXPECT_EQ(shard.at("settings").at("options").at("despot"), table1.at("settings").at("despot"));
+  EXPECT_EQ(table1.at("settings").at("despot").at("trials_per_step"), 10);
 
   ExpectOneLine(Merge(dir_.File("s0") + " " + dir_.File("s2"), "m2"), 1, "shard 1/3 is missing");
   ExpectOneLine(Merge(dir_.File("s0") + " " + dir_.File("s1") + " " + dir_.File("s1"), "m3"), 1,
@@ -77,6 +84,8 @@ TEST_F(Shards, ThreeShardsMergedAreTheUnshardedFiles) {
   ASSERT_EQ(Benchmark("--shard 1/3", "other", 11).exit_code, 0);
   ExpectOneLine(Merge(dir_.File("s0") + " " + dir_.File("other") + " " + dir_.File("s2"), "m4"), 1,
                 "settings differ from");
+  ExpectOneLine(Merge(dir_.File("s0") + " " + dir_.File("other") + " " + dir_.File("s2"), "m4"), 1,
+                "(options.despot.trials_per_step)");
   ExpectOneLine(Merge(dir_.File("s0") + " " + dir_.File("scenes"), "m5"), 1,
                 "shard.json: cannot be read");
   EXPECT_FALSE(fs::exists(dir_.path() / "m2"));

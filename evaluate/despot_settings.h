@@ -1,0 +1,25 @@
+// DESPOT's settings as Table I's files record them: table1.json's
+// settings.despot and every shard's, which `actsee benchmark merge` reads
+// back. One writer and its reader, so that the two files cannot disagree.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "planner/despot_types.h"
+#include "planner/registry.h"
+
+namespace actsee::evaluate::internal {
+
+// `effective` as planner::EffectiveDespotOptions gives it (the node pools
+// sized): K, depth, rollout steps, lambda, xi, the pools, and the budget
+// (trials per step, or milliseconds per step with
+// "budget_depends_on_the_machine").
+nlohmann::json DespotSettingsJson(const planner::DespotOptions& effective);
+
+// The policy options whose effective settings DespotSettingsJson wrote
+// (the value-node pool as max_nodes; the discount is the default, which no
+// command changes). @throws nlohmann::json::exception for a missing or
+// mistyped key (the caller names the file).
+planner::PolicyOptions PolicyOptionsOf(const nlohmann::json& despot);
+
+}  // namespace actsee::evaluate::internal
