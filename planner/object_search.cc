@@ -54,26 +54,6 @@ std::string ActionName(const SearchAction& a) {
   return "?";
 }
 
-const char* MoveVerdictName(MoveVerdict verdict) {
-  switch (verdict) {
-    case MoveVerdict::kValid:
-      return "valid";
-    case MoveVerdict::kNotMovable:
-      return "not_movable";
-    case MoveVerdict::kCollision:
-      return "collision";
-    case MoveVerdict::kSelfOccluded:
-      return "self_occluded";
-    case MoveVerdict::kSamePlace:
-      return "same_place";
-    case MoveVerdict::kAlongXOnly:
-      return "along_x_only";
-    case MoveVerdict::kNoSuchObject:
-      return "no_such_object";
-  }
-  return "?";
-}
-
 ObjectSearchModel::ObjectSearchModel(core::Catalog catalog, core::Shelf shelf,
                                      ObservationTable table, int target_type,
                                      ObjectSearchOptions options)

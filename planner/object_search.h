@@ -206,7 +206,6 @@ enum class MoveVerdict {
   kAlongXOnly,    // 5: moves the object in x only
   kNoSuchObject,  // the index names no object on the shelf
 };
-const char* MoveVerdictName(MoveVerdict verdict);
 
 class ObjectSearchModel {
  public:

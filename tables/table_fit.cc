@@ -257,7 +257,8 @@ FitResult FitTable(const SoftCounts& counts, const FitOptions& options,
                        ": " + summary.message;
   if (summary.termination_type == ceres::FAILURE ||
       summary.termination_type == ceres::USER_FAILURE) {
-    throw std::runtime_error("table fit: Ceres failed: " + result.termination);
+    // Internal, not input: the counts were checked (docs/design.md section 9).
+    throw std::runtime_error("table fit: Ceres failed on checked counts: " + result.termination);
   }
   result.converged = summary.termination_type == ceres::CONVERGENCE;
   result.iterations = static_cast<int>(summary.iterations.size());

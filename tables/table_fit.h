@@ -79,8 +79,11 @@ struct FitResult {
 
 // Ceres GradientProblem (L-BFGS) fit, started from `start` (a previous
 // fit's logits of the same shape and tie) or, when null, from add-one
-// logits. @throws std::runtime_error if Ceres reports a failure; a fit that
-// stops on its iteration cap has converged = false.
+// logits. `counts` must come from checked samples (ValidateClusters), so a
+// Ceres failure is not the data's fault: @throws std::runtime_error (an
+// internal error, exit 3 at the command line: docs/design.md section 9),
+// never InputError, if Ceres reports a failure; a fit that stops on its
+// iteration cap has converged = false.
 FitResult FitTable(const SoftCounts& counts, const FitOptions& options,
                    const std::vector<double>* start = nullptr);
 

@@ -1,7 +1,8 @@
 // The MAP fit: its gradient against finite differences, proper rows, the
 // recovery of a known table (better than add-one when data is sparse, and
 // closer as the sample grows), empty cells filled from their neighbours, the
-// theta tie, the cross-validated choice of priors, and reproducibility.
+// theta tie, the cross-validated choice of priors, reproducibility, and a
+// Ceres failure reported as an internal error.
 #include "tables/table_fit.h"
 
 #include <gtest/gtest.h>
@@ -11,6 +12,8 @@
 #include <iostream>
 #include <map>
 #include <random>
+#include <stdexcept>
+#include <string>
 #include <tuple>
 
 #include "core/catalog.h"
@@ -96,6 +99,38 @@ TEST(TableFitTest, WithoutPriorsTheFitIsTheMaximumLikelihoodRow) {
   EXPECT_NEAR(fit.probabilities[6], 0.8, 1e-4);
   EXPECT_NEAR(fit.probabilities[7], 0.1, 1e-4);        // "not seen" 10 of 100
   EXPECT_NEAR(fit.probabilities[8], 1.0 / 4.0, 1e-6);  // no data: uniform
+}
+
+// The fit's inputs are checked before it runs (ValidateClusters: every
+// probability finite, non-negative, summing to 1), so a Ceres failure is
+// not the user's data: it is an internal error (std::runtime_error, exit 3,
+// docs/design.md section 9), never an InputError. A NaN count, which no
+// checked input gives, makes Ceres fail.
+TEST(TableFitTest, ACeresFailureIsAnInternalErrorNotAnInputError) {
+  const TableShape shape{3, 1, 1};
+  SoftCounts counts;
+  counts.shape = shape;
+  counts.soft.assign(shape.rows() * shape.outcomes(), 1.0);
+  counts.soft[5] = std::nan("");
+  counts.clusters = {4, 4, 4};
+  try {
+    FitTable(counts, FitOptions{});
+    ADD_FAILURE() << "a NaN count was fitted";
+  } catch (const InputError& e) {
+    ADD_FAILURE() << "a Ceres failure was reported as an input error: " << e.what();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("Ceres failed"), std::string::npos) << e.what();
+  }
+  // The check before the fit turns the same NaN, from a sample, into an
+  // input error naming the sample and the field.
+  std::vector<CalibrationCluster> clusters(1);
+  clusters[0].probabilities = {0.5, std::nan(""), 0.5};
+  try {
+    ValidateClusters(clusters, shape);
+    ADD_FAILURE() << "a NaN probability passed the check";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("calibration cluster 0"), std::string::npos) << e.what();
+  }
 }
 
 TEST(TableFitTest, RecoversAKnownTableCloserAsTheSampleGrowsAndBeatsAddOne) {
