@@ -50,9 +50,8 @@ struct PlanArgs {
   PerceptionPlanArgs perception;  // --perception models/ (apps/perception_plan.h)
 };
 
-void RunPlan(const PlanArgs& args) {
-  const core::Catalog catalog = args.world.LoadCatalog();
-  const core::Shelf shelf = args.world.LoadShelf();
+// The planner's options from the flags, each checked (naming the flag).
+planner::RobotPlannerOptions PlannerOptionsOf(const PlanArgs& args) {
   if (!planner::IsPlannerName(args.planner)) {
     throw InputError("--planner: unknown planner '" + args.planner + "' (expected " +
                      planner::PlannerNameList() + ")");
@@ -92,6 +91,42 @@ void RunPlan(const PlanArgs& args) {
     }
     planner_options.max_nodes = nodes;
   }
+  return planner_options;
+}
+
+// The text summary: rewards, steps, DESPOT's pools, perception's counts and
+// the clairvoyant bound.
+void PrintSummary(const PlanArgs& args, const planner::PlanRunsSummary& s,
+                  const PerceptionPlan* perception) {
+  long long steps = 0;
+  for (const planner::EpisodeResult& e : s.episodes) steps += e.steps;
+  const planner::DespotOptions& effective = s.despot;
+  std::cout << fmt::format("{} on {}: {} runs\n", args.planner, args.scenario, args.runs);
+  std::cout << fmt::format("  mean discounted reward {:.2f} (std {:.2f}), success rate {:.2f}\n",
+                           s.mean_discounted_reward, s.std_discounted_reward, s.success_rate);
+  std::cout << fmt::format(
+      "  mean steps {:.2f}, planning {:.2f} ms per step, step cap hit {} times\n", s.mean_steps,
+      s.mean_planning_ms_per_step, s.step_cap_hits);
+  if (s.is_despot) {
+    std::cout << fmt::format(
+        "  DESPOT node pools {} value and {} action nodes; {} of {} steps filled one{}\n",
+        effective.max_value_nodes, effective.max_action_nodes, s.memory_full_steps, steps,
+        s.memory_full_steps > 0 ? " (raise --max-nodes)" : "");
+  }
+  if (perception) std::cout << perception->Summary();
+  std::cout << fmt::format("  clairvoyant value {:.2f}{}: {}\n", s.clairvoyant.value,
+                           s.clairvoyant.exact ? "" : " (not exact)",
+                           planner::PlanText(s.clairvoyant));
+  std::cout << fmt::format("  clairvoyant value without the action filter {:.2f}{}: {}\n",
+                           s.clairvoyant_unfiltered.value,
+                           s.clairvoyant_unfiltered.exact ? "" : " (not exact)",
+                           planner::PlanText(s.clairvoyant_unfiltered));
+}
+
+void RunPlan(const PlanArgs& args) {
+  const core::Catalog catalog = args.world.LoadCatalog();
+  const core::Shelf shelf = args.world.LoadShelf();
+  const planner::RobotPlannerOptions planner_options = PlannerOptionsOf(args);
   planner::PlanRunsOptions runs_options;
   runs_options.runs = args.runs;
   runs_options.seed = args.seed;
@@ -117,13 +152,9 @@ void RunPlan(const PlanArgs& args) {
   const planner::PlanRunsSummary s =
       planner::RunPlanRuns(catalog, shelf, scene, std::move(table), planner_options, runs_options,
                            args.scenario, args.table, runner, make_perception);
-  long long steps = 0;
-  for (const planner::EpisodeResult& e : s.episodes) steps += e.steps;
   if (!args.trace_path.empty()) {
     WriteFileAtomically(args.trace_path, pipeline::PlanTraceJsonLines(s, catalog, trace_table));
   }
-
-  const planner::DespotOptions& effective = s.despot;
   if (args.json) {
     // One writer of this document, which actsee.plan in Python parses too.
     const pipeline::PlanPerceptionJson looks =
@@ -133,26 +164,7 @@ void RunPlan(const PlanArgs& args) {
               << "\n";
     return;
   }
-  std::cout << fmt::format("{} on {}: {} runs\n", args.planner, args.scenario, args.runs);
-  std::cout << fmt::format("  mean discounted reward {:.2f} (std {:.2f}), success rate {:.2f}\n",
-                           s.mean_discounted_reward, s.std_discounted_reward, s.success_rate);
-  std::cout << fmt::format(
-      "  mean steps {:.2f}, planning {:.2f} ms per step, step cap hit {} times\n", s.mean_steps,
-      s.mean_planning_ms_per_step, s.step_cap_hits);
-  if (s.is_despot) {
-    std::cout << fmt::format(
-        "  DESPOT node pools {} value and {} action nodes; {} of {} steps filled one{}\n",
-        effective.max_value_nodes, effective.max_action_nodes, s.memory_full_steps, steps,
-        s.memory_full_steps > 0 ? " (raise --max-nodes)" : "");
-  }
-  if (perception) std::cout << perception->Summary();
-  std::cout << fmt::format("  clairvoyant value {:.2f}{}: {}\n", s.clairvoyant.value,
-                           s.clairvoyant.exact ? "" : " (not exact)",
-                           planner::PlanText(s.clairvoyant));
-  std::cout << fmt::format("  clairvoyant value without the action filter {:.2f}{}: {}\n",
-                           s.clairvoyant_unfiltered.value,
-                           s.clairvoyant_unfiltered.exact ? "" : " (not exact)",
-                           planner::PlanText(s.clairvoyant_unfiltered));
+  PrintSummary(args, s, perception.get());
 }
 
 }  // namespace

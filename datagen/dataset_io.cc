@@ -198,15 +198,14 @@ void WriteDataset(const std::string& path, const Dataset& d) {
                    [&] { return ContentHash(c, d.missed); });
 }
 
-MergeSummary MergeDatasetFiles(const std::vector<std::string>& inputs,
-                               const std::string& out_path) {
-  if (inputs.empty()) throw InputError("datagen merge: no input files");
-  internal::QuietErrors quiet;
-  std::vector<std::unique_ptr<DatasetFile>> files;
-  for (const std::string& p : inputs) files.push_back(std::make_unique<DatasetFile>(p));
-  std::stable_sort(files.begin(), files.end(), [](const auto& a, const auto& b) {
-    return a->header().scene_begin < b->header().scene_begin;
-  });
+namespace {
+
+using Files = std::vector<std::unique_ptr<DatasetFile>>;
+
+// The merged file's attributes (its columns empty) from the inputs sorted by
+// scene_begin, each checked to follow the ones before it; the rows of each
+// group counted into *summary.
+Dataset MergedHeader(const Files& files, MergeSummary* summary) {
   const Dataset& first = files.front()->header();
   Dataset out;
   out.seed = first.seed;
@@ -221,53 +220,59 @@ MergeSummary MergeDatasetFiles(const std::vector<std::string>& inputs,
   out.scene_begin = first.scene_begin;
   out.scene_end = first.scene_begin;
   out.clusters.spec = first.clusters.spec;
-  std::size_t rows = 0, scene_rows = 0, missed_rows = 0;
   for (const auto& f : files) {
     const std::string why = MergeMismatch(first, out.scene_end, f->header());
     if (!why.empty())
       throw InputError(f->path() + ": cannot merge with " + first.path + ": " + why);
     out.scene_end = f->header().scene_end;
-    rows += f->rows();
-    scene_rows += f->scene_rows();
-    missed_rows += f->missed_rows();
+    summary->cluster_rows += f->rows();
+    summary->scene_rows += f->scene_rows();
+    summary->missed_rows += f->missed_rows();
   }
   // A merge of every shard is the unsharded run (shard 0 of 1); a partial
   // merge keeps its scene range and is marked by shard_count 0.
   const bool whole = out.scene_begin == 0 && out.scene_end == out.total_scenes;
   out.shard_index = 0;
   out.shard_count = whole ? 1 : 0;
+  summary->shards = files.size();
+  summary->scene_begin = out.scene_begin;
+  summary->scene_end = out.scene_end;
+  summary->total_scenes = out.total_scenes;
+  return out;
+}
 
-  // Each output column is filled through one buffer of whole chunks, read
-  // from the inputs in scene order; every input's own content hash is
-  // checked on the way, as ReadDataset would.
-  ContentHasher merged_hash;
-  std::vector<ContentHasher> input_hashes(files.size());
-  // The cluster and missed-object columns are hashed (in that order, the
-  // order they are written in); the scene columns are not.
-  auto stream = [&](Group group, const char* name, const auto& tag, std::size_t width,
-                    internal::ColumnWriter& cw) {
+// Fills each output column through one buffer of whole chunks, read from the
+// inputs in scene order; every input's own content hash is computed on the
+// way, as ReadDataset would check it. The cluster and missed-object columns
+// are hashed (in that order, the order they are written in); the scene
+// columns are not.
+class ColumnMerger {
+ public:
+  explicit ColumnMerger(const Files& files) : files_(files), input_hashes_(files.size()) {}
+
+  template <typename T>
+  void Stream(Group group, const char* name, std::size_t width, internal::ColumnWriter& cw) {
     const bool hashed = group != Group::kScenes;
-    using T = typename std::decay_t<decltype(tag)>::value_type;
     const std::size_t per_row = std::max<std::size_t>(width, 1);
     std::vector<T> buffer(std::min(internal::kChunkRows, std::max<std::size_t>(cw.rows(), 1)) *
                           per_row);
     const std::size_t buffer_rows = buffer.size() / per_row;
     std::size_t filled = 0;
-    if (hashed) merged_hash.BeginColumn(name, Values(cw.rows(), width));
-    for (std::size_t i = 0; i < files.size(); ++i) {
-      const DatasetFile& f = *files[i];
+    if (hashed) merged_hash_.BeginColumn(name, Values(cw.rows(), width));
+    for (std::size_t i = 0; i < files_.size(); ++i) {
+      const DatasetFile& f = *files_[i];
       const std::size_t n = f.RowsOf(group);
       const internal::Handle ds = f.OpenColumn(group, name, MemType<T>(), width);
       const std::string field = std::string(GroupName(group)) + "/" + name;
-      if (hashed) input_hashes[i].BeginColumn(name, Values(n, width));
+      if (hashed) input_hashes_[i].BeginColumn(name, Values(n, width));
       for (std::size_t done = 0; done < n;) {
         const std::size_t k = std::min(n - done, buffer_rows - filled);
         T* block = buffer.data() + filled * per_row;
         f.reader().ReadRows(ds.get(), field, MemType<T>(), width, done, k, block);
         CheckColumnValues(f, group, name, block, k, width, done);
         if (hashed) {
-          input_hashes[i].Add(block, k * per_row * sizeof(T));
-          merged_hash.Add(block, k * per_row * sizeof(T));
+          input_hashes_[i].Add(block, k * per_row * sizeof(T));
+          merged_hash_.Add(block, k * per_row * sizeof(T));
         }
         done += k;
         filled += k;
@@ -278,37 +283,52 @@ MergeSummary MergeDatasetFiles(const std::vector<std::string>& inputs,
       }
     }
     if (filled > 0) cw.Write(buffer.data(), filled);
-  };
-  WriteDatasetFile(
-      out_path, out, rows, scene_rows, missed_rows,
-      [&](const char* name, const auto& tag, std::size_t width, internal::ColumnWriter& cw) {
-        stream(Group::kClusters, name, tag, width, cw);
-      },
-      [&](const char* name, const auto& tag, std::size_t width, internal::ColumnWriter& cw) {
-        stream(Group::kScenes, name, tag, width, cw);
-      },
-      [&](const char* name, const auto& tag, std::size_t width, internal::ColumnWriter& cw) {
-        stream(Group::kMissed, name, tag, width, cw);
-      },
-      [&] {
-        for (std::size_t i = 0; i < files.size(); ++i) {
-          if (input_hashes[i].Hex() != files[i]->stored_hash()) {
-            files[i]->reader().Fail("/@content_hash", "stored " + files[i]->stored_hash() +
-                                                          " but the columns hash to " +
-                                                          input_hashes[i].Hex() +
-                                                          " (file corrupt or edited)");
-          }
-        }
-        return merged_hash.Hex();
-      });
+  }
+
+  // A fill for WriteDatasetFile streaming the group's columns.
+  auto FillOf(Group group) {
+    return [this, group](const char* name, const auto& tag, std::size_t width,
+                         internal::ColumnWriter& cw) {
+      Stream<typename std::decay_t<decltype(tag)>::value_type>(group, name, width, cw);
+    };
+  }
+
+  // The merged hash, once every input's stored hash is checked against its
+  // columns.
+  std::string CheckedHash() const {
+    for (std::size_t i = 0; i < files_.size(); ++i) {
+      if (input_hashes_[i].Hex() != files_[i]->stored_hash()) {
+        files_[i]->reader().Fail(
+            "/@content_hash", "stored " + files_[i]->stored_hash() + " but the columns hash to " +
+                                  input_hashes_[i].Hex() + " (file corrupt or edited)");
+      }
+    }
+    return merged_hash_.Hex();
+  }
+
+ private:
+  const Files& files_;
+  ContentHasher merged_hash_;
+  std::vector<ContentHasher> input_hashes_;
+};
+
+}  // namespace
+
+MergeSummary MergeDatasetFiles(const std::vector<std::string>& inputs,
+                               const std::string& out_path) {
+  if (inputs.empty()) throw InputError("datagen merge: no input files");
+  internal::QuietErrors quiet;
+  Files files;
+  for (const std::string& p : inputs) files.push_back(std::make_unique<DatasetFile>(p));
+  std::stable_sort(files.begin(), files.end(), [](const auto& a, const auto& b) {
+    return a->header().scene_begin < b->header().scene_begin;
+  });
   MergeSummary summary;
-  summary.shards = files.size();
-  summary.scene_begin = out.scene_begin;
-  summary.scene_end = out.scene_end;
-  summary.total_scenes = out.total_scenes;
-  summary.cluster_rows = rows;
-  summary.scene_rows = scene_rows;
-  summary.missed_rows = missed_rows;
+  const Dataset out = MergedHeader(files, &summary);
+  ColumnMerger merger(files);
+  WriteDatasetFile(out_path, out, summary.cluster_rows, summary.scene_rows, summary.missed_rows,
+                   merger.FillOf(Group::kClusters), merger.FillOf(Group::kScenes),
+                   merger.FillOf(Group::kMissed), [&merger] { return merger.CheckedHash(); });
   return summary;
 }
 
