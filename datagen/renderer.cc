@@ -274,6 +274,21 @@ inline bool Hit(const P& o, const Eigen::Vector3f& ray, float* t_out, Eigen::Vec
   return hit;
 }
 
+// f(p, t, normal, y_local) for each pixel p of o's bounding box whose ray
+// hits o (t: the distance along the unit-depth ray, in cm).
+template <typename P, typename F>
+void ForEachHitPixel(const P& o, const std::vector<Eigen::Vector3f>& rays, int w, F&& f) {
+  for (int v = o.bbox.y0; v < o.bbox.y1; ++v) {
+    for (int u = o.bbox.x0; u < o.bbox.x1; ++u) {
+      const std::size_t p = static_cast<std::size_t>(v) * w + u;
+      float t;
+      Eigen::Vector3f normal;
+      float y_local;
+      if (Hit(o, rays[p], &t, &normal, &y_local)) f(p, t, normal, y_local);
+    }
+  }
+}
+
 }  // namespace
 
 void Renderer::Render(const core::Scene& scene, const Lighting& lighting, Frame* frame) const {
@@ -312,25 +327,19 @@ void Renderer::Render(const core::Scene& scene, const Lighting& lighting, Frame*
     const Prepared o = Prepare(scene.objects[k], lighting);
     const auto id = static_cast<std::uint8_t>(k + 1);
     int all = 0;
-    for (int v = o.bbox.y0; v < o.bbox.y1; ++v) {
-      for (int u = o.bbox.x0; u < o.bbox.x1; ++u) {
-        const std::size_t p = static_cast<std::size_t>(v) * w + u;
-        float t;
-        Eigen::Vector3f normal;
-        float y_local;
-        if (!Hit(o, rays_[p], &t, &normal, &y_local)) continue;
-        ++all;
-        const float depth = 0.01f * t;
-        const float current = frame->depth_m[p];
-        if (current > 0.0f && depth >= current) continue;
-        frame->depth_m[p] = depth;
-        frame->instance[p] = id;
-        const double lambert = std::max(0.0f, normal.dot(o.light));
-        const double g = o.ambient + o.intensity * lambert;
-        const std::array<double, 3>& albedo = y_local < 0.0f ? o.albedo_neg : o.albedo_pos;
-        for (int c = 0; c < 3; ++c) rgb[3 * p + c] = Shade(albedo[c], g * o.light_rgb[c]);
-      }
-    }
+    ForEachHitPixel(
+        o, rays_, w, [&](std::size_t p, float t, const Eigen::Vector3f& normal, float y_local) {
+          ++all;
+          const float depth = 0.01f * t;
+          const float current = frame->depth_m[p];
+          if (current > 0.0f && depth >= current) return;
+          frame->depth_m[p] = depth;
+          frame->instance[p] = id;
+          const double lambert = std::max(0.0f, normal.dot(o.light));
+          const double g = o.ambient + o.intensity * lambert;
+          const std::array<double, 3>& albedo = y_local < 0.0f ? o.albedo_neg : o.albedo_pos;
+          for (int c = 0; c < 3; ++c) rgb[3 * p + c] = Shade(albedo[c], g * o.light_rgb[c]);
+        });
     frame->objects[k].px_count_all = all;
     frame->objects[k].bbox = o.bbox;
   }
@@ -351,15 +360,8 @@ std::vector<std::uint8_t> Renderer::AmodalMask(const core::Scene& scene, int ind
   const int w = camera_.width_px, h = camera_.height_px;
   std::vector<std::uint8_t> mask(static_cast<std::size_t>(w) * h, 0);
   const Prepared o = Prepare(scene.objects.at(index), Lighting{});
-  for (int v = o.bbox.y0; v < o.bbox.y1; ++v) {
-    for (int u = o.bbox.x0; u < o.bbox.x1; ++u) {
-      const std::size_t p = static_cast<std::size_t>(v) * w + u;
-      float t;
-      Eigen::Vector3f normal;
-      float y_local;
-      mask[p] = Hit(o, rays_[p], &t, &normal, &y_local) ? 1 : 0;
-    }
-  }
+  ForEachHitPixel(o, rays_, w,
+                  [&mask](std::size_t p, float, const Eigen::Vector3f&, float) { mask[p] = 1; });
   return mask;
 }
 

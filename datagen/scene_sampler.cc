@@ -399,6 +399,25 @@ SceneSampler::AimedCell SceneSampler::CellAt(double stratum) const {
   return aims[c];
 }
 
+bool SceneSampler::PlaceWithOccluders(std::mt19937_64& rng, int type, int theta,
+                                      const CellRange& cells, const OccluderTemplate* const t[2],
+                                      const std::vector<core::PlacedObject>& placed,
+                                      std::vector<core::PlacedObject>* trial) const {
+  const core::PlacedObject focus{type, core::Pose{UniformInt(rng, cells.i_lo, cells.i_hi),
+                                                  UniformInt(rng, cells.j_lo, cells.j_hi), theta}};
+  if (!Fits(placed, focus)) return false;
+  *trial = placed;
+  trial->push_back(focus);
+  for (int n = 0; n < 2 && t[n] != nullptr; ++n) {
+    const OccluderTemplate* o = t[n];
+    const core::PlacedObject occ{o->type,
+                                 core::Pose{focus.pose.i + o->di, focus.pose.j + o->dj, o->k}};
+    if (!Fits(*trial, occ)) return false;
+    trial->push_back(occ);
+  }
+  return true;
+}
+
 bool SceneSampler::PlaceRegionAimed(std::mt19937_64& rng, const AimedCell& aim, int room,
                                     std::vector<Hit>* hits,
                                     std::vector<core::PlacedObject>* placed) const {
@@ -435,23 +454,10 @@ bool SceneSampler::PlaceRegionAimed(std::mt19937_64& rng, const AimedCell& aim, 
     const CellRange cells =
         pair ? t[0]->focus_cells.Intersect(t[1]->focus_cells) : t[0]->focus_cells;
     if (cells.empty()) continue;
-    const core::PlacedObject focus{aim.type,
-                                   core::Pose{UniformInt(rng, cells.i_lo, cells.i_hi),
-                                              UniformInt(rng, cells.j_lo, cells.j_hi), aim.theta}};
-    if (!Fits(*placed, focus)) continue;
-    std::vector<core::PlacedObject> trial = *placed;
-    trial.push_back(focus);
-    const int fi = static_cast<int>(trial.size()) - 1;
-    bool ok = true;
-    for (const OccluderTemplate* o : t) {
-      if (o == nullptr) break;
-      const core::PlacedObject occ{o->type,
-                                   core::Pose{focus.pose.i + o->di, focus.pose.j + o->dj, o->k}};
-      ok = Fits(trial, occ);
-      if (!ok) break;
-      trial.push_back(occ);
-    }
-    if (ok && RegionCellOf(trial, fi) == aim.level && KeepsHits(trial, *hits)) {
+    std::vector<core::PlacedObject> trial;
+    if (!PlaceWithOccluders(rng, aim.type, aim.theta, cells, t, *placed, &trial)) continue;
+    const int fi = static_cast<int>(placed->size());
+    if (RegionCellOf(trial, fi) == aim.level && KeepsHits(trial, *hits)) {
       *placed = std::move(trial);
       hits->push_back({fi, aim.level, true});
       return true;
@@ -510,25 +516,12 @@ bool SceneSampler::PlaceAimed(std::mt19937_64& rng, const AimedCell& aim, int ro
     }
     const CellRange cells =
         t[1] == nullptr ? t[0]->focus_cells : t[0]->focus_cells.Intersect(t[1]->focus_cells);
-    const core::PlacedObject focus{type,
-                                   core::Pose{UniformInt(rng, cells.i_lo, cells.i_hi),
-                                              UniformInt(rng, cells.j_lo, cells.j_hi), theta}};
-    if (!Fits(*placed, focus)) continue;
-    std::vector<core::PlacedObject> trial = *placed;
-    trial.push_back(focus);
-    const int fi = static_cast<int>(trial.size()) - 1;
-    bool ok = true;
-    for (const OccluderTemplate* o : t) {
-      if (o == nullptr) break;
-      const core::PlacedObject occ{o->type,
-                                   core::Pose{focus.pose.i + o->di, focus.pose.j + o->dj, o->k}};
-      ok = Fits(trial, occ);
-      if (!ok) break;
-      trial.push_back(occ);
-    }
+    std::vector<core::PlacedObject> trial;
+    if (!PlaceWithOccluders(rng, type, theta, cells, t, *placed, &trial)) continue;
+    const int fi = static_cast<int>(placed->size());
     // Objects already in front of the focus count too; the cells aimed at
     // before must stay hit.
-    if (ok && LevelOf(trial, fi, catalog_, shelf_) == level && KeepsHits(trial, *hits)) {
+    if (LevelOf(trial, fi, catalog_, shelf_) == level && KeepsHits(trial, *hits)) {
       *placed = std::move(trial);
       hits->push_back({fi, level});
       return true;

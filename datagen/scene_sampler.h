@@ -161,6 +161,14 @@ class SceneSampler {
   // when no option fits.
   bool PlaceAimed(std::mt19937_64& rng, const AimedCell& cell, int room, std::vector<Hit>* hits,
                   std::vector<core::PlacedObject>* placed) const;
+  // The focus (type, theta) at a place drawn from `cells`, then the
+  // occluders of templates t[0], t[1] (either may be null; the first null
+  // ends them) in front of it: *trial is `placed` with them appended, the
+  // focus first. False, *trial unspecified, when one of them does not fit.
+  bool PlaceWithOccluders(std::mt19937_64& rng, int type, int theta, const CellRange& cells,
+                          const OccluderTemplate* const t[2],
+                          const std::vector<core::PlacedObject>& placed,
+                          std::vector<core::PlacedObject>* trial) const;
   bool PlaceRegionAimed(std::mt19937_64& rng, const AimedCell& cell, int room,
                         std::vector<Hit>* hits, std::vector<core::PlacedObject>* placed) const;
   // The focus alone where it lands in the aimed cell (`want`, when the

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/catalog.h"
+#include "core/error.h"
 #include "core/output_paths.h"
 #include "core/scene.h"
 #include "core/shelf.h"
@@ -48,6 +49,14 @@ std::string PathArgument(const py::handle& path, const std::string& what);
 // lie in one of the inputs that exist. @throws InputError (CheckOutputApart).
 void CheckOutApart(const std::string& option, const std::string& out,
                    const std::vector<NamedPath>& inputs);
+
+// Options made from keyword arguments, checked as the command line checks
+// them: @throws InputError with the message IsValid gives (naming the field).
+template <typename Options>
+void CheckOptions(const Options& options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw InputError(why);
+}
 
 void BindTables(py::module_& m);
 void BindTableFit(py::module_& m);

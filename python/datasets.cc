@@ -4,7 +4,10 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <type_traits>
+
 #include "datagen/dataset.h"
+#include "datagen/dataset_columns.h"
 #include "python/bindings.h"
 
 namespace actsee::python {
@@ -35,53 +38,22 @@ py::dict FeatureSpecDict(const datagen::FeatureSpec& s) {
   return d;
 }
 
-// The /clusters columns, named as in the file.
-py::dict ClusterColumns(const datagen::ClusterTable& c) {
-  const std::size_t n = c.rows();
+// A table's columns (/clusters, /missed or /scenes), named and ordered as in
+// the file: datagen/dataset_columns.h, the schema's own list.
+template <typename Table>
+py::dict Columns(const Table& t) {
+  const std::size_t n = t.rows();
   py::dict d;
-  d["type"] = Column(c.type, n);
-  d["theta_level"] = Column(c.theta_level, n);
-  d["occlusion_level"] = Column(c.occlusion_level, n);
-  d["occlusion_ratio"] = Column(c.occlusion_ratio, n);
-  d["cell"] = Column(c.cell, n);
-  d["region_ratio"] = Column(c.region_ratio, n, 2);
-  d["x_cm"] = Column(c.x_cm, n);
-  d["y_cm"] = Column(c.y_cm, n);
-  d["visib_fract"] = Column(c.visib_fract, n);
-  d["px_count_all"] = Column(c.px_count_all, n);
-  d["px_count_visib"] = Column(c.px_count_visib, n);
-  d["scene_id"] = Column(c.scene_id, n);
-  d["merged"] = Column(c.merged, n);
-  d["histogram"] = Column(c.histogram, n, static_cast<std::size_t>(c.spec.histogram_size()));
-  d["occupancy"] = Column(c.occupancy, n, static_cast<std::size_t>(c.spec.occupancy_size()));
-  d["geometry"] = Column(c.geometry, n, static_cast<std::size_t>(c.spec.geometry_dims));
-  return d;
-}
-
-// The /missed columns (objects no cluster matched), named as in the file.
-py::dict MissedColumns(const datagen::MissedTable& m) {
-  const std::size_t n = m.rows();
-  py::dict d;
-  d["scene_id"] = Column(m.scene_id, n);
-  d["type"] = Column(m.type, n);
-  d["theta_level"] = Column(m.theta_level, n);
-  d["cell"] = Column(m.cell, n);
-  d["occlusion_ratio"] = Column(m.occlusion_ratio, n);
-  d["region_ratio"] = Column(m.region_ratio, n, 2);
-  d["visib_fract"] = Column(m.visib_fract, n);
-  d["px_count_visib"] = Column(m.px_count_visib, n);
-  return d;
-}
-
-py::dict SceneColumns(const datagen::SceneTable& s) {
-  const std::size_t n = s.rows();
-  py::dict d;
-  d["scene_id"] = Column(s.scene_id, n);
-  d["object_count"] = Column(s.object_count, n);
-  d["cluster_count"] = Column(s.cluster_count, n);
-  d["missed_count"] = Column(s.missed_count, n);
-  d["merged_count"] = Column(s.merged_count, n);
-  d["spurious_count"] = Column(s.spurious_count, n);
+  auto add = [&](const char* name, const auto& column, std::size_t width) {
+    d[name] = Column(column, n, width);
+  };
+  if constexpr (std::is_same_v<Table, datagen::ClusterTable>) {
+    datagen::ForEachClusterColumn(t, add);
+  } else if constexpr (std::is_same_v<Table, datagen::MissedTable>) {
+    datagen::ForEachMissedColumn(t, add);
+  } else {
+    datagen::ForEachSceneColumn(t, add);
+  }
   return d;
 }
 
@@ -94,9 +66,9 @@ py::dict LoadDataset(const py::object& path) {
   }
   py::dict out;
   out["path"] = data.path;
-  out["clusters"] = ClusterColumns(data.clusters);
-  out["scenes"] = SceneColumns(data.scenes);
-  out["missed"] = MissedColumns(data.missed);
+  out["clusters"] = Columns(data.clusters);
+  out["scenes"] = Columns(data.scenes);
+  out["missed"] = Columns(data.missed);
   out["feature_spec"] = FeatureSpecDict(data.clusters.spec);
   out["type_names"] = data.type_names;
   out["content_hash"] = data.content_hash;

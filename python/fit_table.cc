@@ -38,8 +38,7 @@ py::dict FitTable(const py::object& data, const py::object& models, const py::ob
   o.folds = folds;
   o.tie_round_theta = tie_cylinder_theta;
   o.cross_validate = cross_validation;
-  std::string why;
-  if (!o.IsValid(&why)) throw InputError(why);
+  CheckOptions(o);
   const World world = LoadWorld(catalog, shelf);
   std::vector<NamedPath> inputs = {{"data", o.data_path}, {"models", o.models_dir}};
   if (!catalog.is_none()) inputs.push_back({"catalog", PathArgument(catalog, "catalog")});

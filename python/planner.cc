@@ -69,8 +69,7 @@ planner::RobotPlannerOptions Options(const std::string& name, const py::object& 
                        std::to_string(o.max_nodes));
   }
   o.seed = seed;
-  std::string why;
-  if (!o.IsValid(&why)) throw InputError(why);
+  CheckOptions(o);
   return o;
 }
 
@@ -343,8 +342,7 @@ planner::PlanRunsOptions RunsOptions(int runs, std::uint64_t seed, int step_cap,
   o.seed = seed;
   o.step_cap = step_cap;
   o.record_trace = trace;
-  std::string why;
-  if (!o.IsValid(&why)) throw InputError(why);
+  CheckOptions(o);
   return o;
 }
 

@@ -159,9 +159,9 @@ inline datagen::Dataset FuzzDataset(FuzzedDataProvider& in) {
     auto spoil = [&](const char*, auto& values, std::size_t) {
       if (k++ == column) Spoil(values, i, in);
     };
-    datagen::internal::ForEachClusterColumn(d.clusters, spoil);
-    datagen::internal::ForEachMissedColumn(d.missed, spoil);
-    datagen::internal::ForEachSceneColumn(d.scenes, spoil);
+    datagen::ForEachClusterColumn(d.clusters, spoil);
+    datagen::ForEachMissedColumn(d.missed, spoil);
+    datagen::ForEachSceneColumn(d.scenes, spoil);
   }
   // And perhaps one provenance field.
   switch (in.ConsumeIntegralInRange(0, 7)) {
