@@ -16,7 +16,7 @@ find_package(PCL REQUIRED COMPONENTS common search kdtree filters sample_consens
 # Ceres 2.1 (glog is silenced where it is used).
 find_package(Ceres REQUIRED)
 
-# HDF5 (the serial C and C++ libraries) and libsvm ship no CMake targets:
+# HDF5 (the serial C library) and libsvm ship no CMake targets:
 # actsee::hdf5, actsee::libsvm and actsee::libsvm_static are made in
 # ActseeImportedTargets.cmake, which the installed package uses too.
 include(ActseeImportedTargets)

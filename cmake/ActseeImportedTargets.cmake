@@ -3,7 +3,8 @@
 # library and header). One definition of each, used by the build
 # (ActseeDependencies.cmake) and installed with the package, where the
 # datagen and models components re-create them in the consumer.
-#   actsee_import_hdf5([REQUIRED])    -> actsee::hdf5: the serial C and C++ libraries
+#   actsee_import_hdf5([REQUIRED])    -> actsee::hdf5: the serial C library (actsee uses
+#                                        HDF5's C API only, not libhdf5_cpp)
 #   actsee_import_libsvm([REQUIRED])  -> actsee::libsvm (shared) and actsee::libsvm_static
 #                                        (libsvm.a, where the system has it)
 # Without REQUIRED a missing dependency leaves the target undefined.
@@ -12,11 +13,11 @@ macro(actsee_import_hdf5)
   if(NOT TARGET actsee::hdf5)
     # libpcl-dev also installs the MPI flavour; actsee is built against the serial one.
     set(HDF5_PREFER_PARALLEL FALSE)
-    find_package(HDF5 ${ARGN} COMPONENTS C CXX)
+    find_package(HDF5 ${ARGN} COMPONENTS C)
     if(HDF5_FOUND)
       add_library(actsee::hdf5 INTERFACE IMPORTED)
       target_include_directories(actsee::hdf5 SYSTEM INTERFACE ${HDF5_INCLUDE_DIRS})
-      target_link_libraries(actsee::hdf5 INTERFACE ${HDF5_CXX_LIBRARIES} ${HDF5_C_LIBRARIES})
+      target_link_libraries(actsee::hdf5 INTERFACE ${HDF5_C_LIBRARIES})
       target_compile_definitions(actsee::hdf5 INTERFACE ${HDF5_DEFINITIONS})
     endif()
   endif()

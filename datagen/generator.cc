@@ -335,7 +335,11 @@ void AppendScenes(SceneTable* to, const SceneTable& from) {
 Dataset GenerateDataset(const World& world, const DatagenConfig& config, const RunSpec& run,
                         const std::function<void(std::int64_t, std::int64_t)>& progress) {
   ACTSEE_DEMAND(run.threads >= 1, "threads >= 1");
-  const auto [begin, end] = ShardRange(run.total_scenes, run.shard_index, run.shard_count);
+  // Named variables, not a structured binding: the chunk lambda below
+  // captures them, which C++17 does not allow of a binding.
+  const std::pair<std::int64_t, std::int64_t> range =
+      ShardRange(run.total_scenes, run.shard_index, run.shard_count);
+  const std::int64_t begin = range.first, end = range.second;
   Dataset d;
   d.seed = run.seed;
   d.tool_version = kVersion;

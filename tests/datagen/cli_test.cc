@@ -13,6 +13,7 @@
 
 #include "datagen/dataset.h"
 #include "tests/support/run_actsee.h"
+#include "tests/support/temp_dir.h"
 
 namespace {
 
@@ -30,13 +31,7 @@ std::string Slurp(const std::string& path) {
 
 class DatagenCli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) /
-           ("actsee_datagen_cli_" + std::to_string(::getpid()) + "_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = ::actsee::testing::MakeTempDirectory("actsee_datagen_cli"); }
   void TearDown() override { fs::remove_all(dir_); }
 
   Result Run(const std::string& args) {

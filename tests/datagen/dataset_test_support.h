@@ -1,6 +1,7 @@
 // The fixtures the dataset tests share (dataset_test.cc, dataset_values_test.cc,
 // dataset_merge_test.cc): a temporary path, a file's bytes, a random valid
-// dataset, the reader's message for a file, and a run cut into shards.
+// dataset (built with tests/support/dataset_builder.h), the reader's message
+// for a file, and a run cut into shards.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -14,11 +15,15 @@
 
 #include "core/error.h"
 #include "datagen/dataset.h"
+#include "tests/support/dataset_builder.h"
+#include "tests/support/temp_dir.h"
 
 namespace actsee::datagen {
 
+// A file in this test process's own temporary directory (removed at exit).
 inline std::string TempPath(const std::string& name) {
-  return ::testing::TempDir() + "actsee_dataset_test_" + std::to_string(::getpid()) + "_" + name;
+  static const ::actsee::testing::TempDir dir;
+  return dir.File(name);
 }
 
 inline std::string ReadBytes(const std::string& path) {
@@ -44,15 +49,7 @@ inline Dataset RandomDataset(std::size_t rows, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<float> u(0.0f, 1.0f);
   std::uniform_int_distribution<int> t(0, 5), lvl(0, 9);
-  Dataset d;
-  d.seed = seed;
-  d.tool_version = "test";
-  d.type_names = {"a", "b", "c", "d", "e", "f"};
-  d.config_yaml = "datagen: {}\n";
-  d.config_hash = "0123456789abcdef";
-  d.catalog_json = "{}";
-  d.shelf_json = "{}";
-  d.camera_json = "{}";
+  Dataset d = ::actsee::testing::EmptyDataset(seed, {"a", "b", "c", "d", "e", "f"});
   d.scene_begin = 5;
   d.scene_end = 9;
   d.total_scenes = 20;
@@ -90,12 +87,7 @@ inline Dataset RandomDataset(std::size_t rows, std::uint64_t seed) {
   }
   for (std::int64_t s = 5; s < 9; ++s) {
     AddMissed(&d.missed, s, static_cast<int>(rows + s), rng);
-    d.scenes.scene_id.push_back(s);
-    d.scenes.object_count.push_back(3);
-    d.scenes.cluster_count.push_back(2);
-    d.scenes.missed_count.push_back(1);
-    d.scenes.merged_count.push_back(0);
-    d.scenes.spurious_count.push_back(1);
+    ::actsee::testing::AddSceneRow(&d.scenes, s, {3, 2, 1, 0, 1});
   }
   return d;
 }
@@ -144,12 +136,7 @@ inline Dataset RunRows(std::int64_t scenes, std::uint64_t seed) {
     append(c.occupancy, r.occupancy);
     append(c.geometry, r.geometry);
     AddMissed(&d.missed, s, n + static_cast<int>(s), rng);
-    d.scenes.scene_id.push_back(s);
-    d.scenes.object_count.push_back(n + 1);
-    d.scenes.cluster_count.push_back(n);
-    d.scenes.missed_count.push_back(1);
-    d.scenes.merged_count.push_back(0);
-    d.scenes.spurious_count.push_back(0);
+    ::actsee::testing::AddSceneRow(&d.scenes, s, {n + 1, n, 1, 0, 0});
   }
   return d;
 }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "tests/support/temp_dir.h"
 
 namespace actsee::datagen {
 namespace {
@@ -20,8 +21,10 @@ std::string Bytes(const std::string& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
+// A file in this test process's own temporary directory (removed at exit).
 std::string Path(const std::string& name) {
-  return ::testing::TempDir() + "actsee_gen_" + std::to_string(::getpid()) + "_" + name;
+  static const ::actsee::testing::TempDir dir;
+  return dir.File(name);
 }
 
 class GeneratorTest : public ::testing::Test {

@@ -16,6 +16,7 @@
 #include "models/manifest.h"
 #include "tests/models/synthetic.h"
 #include "tests/support/error_of.h"
+#include "tests/support/temp_dir.h"
 
 namespace actsee::models {
 namespace {
@@ -65,12 +66,7 @@ using ::actsee::testing::ErrorOf;
 
 class ColourSvmTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("actsee_svm_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-  }
+  void SetUp() override { dir_ = ::actsee::testing::MakeTempDirectory("actsee_svm_test"); }
   void TearDown() override { fs::remove_all(dir_); }
 
   ModelProvenance Provenance(const datagen::ClusterTable& t) {

@@ -15,6 +15,7 @@
 #include "core/error.h"
 #include "tests/models/synthetic.h"
 #include "tests/support/error_of.h"
+#include "tests/support/temp_dir.h"
 
 namespace actsee::models {
 namespace {
@@ -40,10 +41,7 @@ std::string ReadAll(const std::string& path) {
 class PositionRegressorTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("actsee_position_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
+    dir_ = ::actsee::testing::MakeTempDirectory("actsee_position_test");
     train_ = testing::Synthetic(800, 21);
     test_ = testing::Synthetic(400, 22);
   }

@@ -9,6 +9,8 @@
 #include <sstream>
 #include <string>
 
+#include "tests/support/temp_dir.h"
+
 namespace {
 
 struct CliResult {
@@ -29,7 +31,8 @@ CliResult Actsee(const std::string& args) {
 const std::string kCase2 = std::string(ACTSEE_SOURCE_DIR) + "/scenarios/case2.yaml";
 
 TEST(PlanCommand, JsonSummaryAndTrace) {
-  const std::string trace = testing::TempDir() + "plan_trace.jsonl";
+  const ::actsee::testing::TempDir dir;
+  const std::string trace = dir.File("plan_trace.jsonl");
   const CliResult r = Actsee("plan --table builtin:synthetic --scenario " + kCase2 +
                              " --planner greedy --runs 3 --seed 2 --json --trace " + trace);
   ASSERT_EQ(r.exit_code, 0) << r.out;

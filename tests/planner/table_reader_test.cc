@@ -18,6 +18,7 @@
 
 #include "core/error.h"
 #include "core/region_occlusion.h"
+#include "tests/support/temp_dir.h"
 
 namespace actsee::planner {
 namespace {
@@ -397,8 +398,8 @@ TEST(TableReaderTest, RejectsNanInfiniteNegativeAndRowsThatDoNotSumToOne) {
 }
 
 TEST(TableReaderTest, ReadsFromDiskAndNamesAMissingFile) {
-  const std::string path =
-      testing::TempDir() + "table_reader_test_" + std::to_string(::getpid()) + ".ptab";
+  const ::actsee::testing::TempDir dir;
+  const std::string path = dir.File("table_reader_test.ptab");
   {
     std::ofstream out(path, std::ios::binary);
     const std::string bytes = Builder().Build();

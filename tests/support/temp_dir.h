@@ -10,13 +10,19 @@
 
 namespace actsee::testing {
 
+// A fresh directory of the caller's own under the temporary directory,
+// <prefix>-XXXXXX made by mkdtemp (no fixed name two runs could share); the
+// caller removes it.
+inline std::filesystem::path MakeTempDirectory(const std::string& prefix = "actsee-test") {
+  std::string pattern = (std::filesystem::temp_directory_path() / (prefix + "-XXXXXX")).string();
+  if (::mkdtemp(pattern.data()) == nullptr) std::abort();
+  return pattern;
+}
+
+// A MakeTempDirectory removed when it goes out of scope.
 class TempDir {
  public:
-  TempDir() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "actsee-test-XXXXXX").string();
-    if (::mkdtemp(pattern.data()) == nullptr) std::abort();
-    path_ = pattern;
-  }
+  TempDir() : path_(MakeTempDirectory()) {}
   ~TempDir() {
     std::error_code ignored;
     std::filesystem::remove_all(path_, ignored);

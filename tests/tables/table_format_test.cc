@@ -17,6 +17,7 @@
 #include "planner/table_reader.h"
 #include "tables/synthetic_table.h"
 #include "tables/table_file.h"
+#include "tests/support/temp_dir.h"
 
 namespace actsee::tables {
 namespace {
@@ -231,8 +232,8 @@ TEST(TableFormatTest, WriterRefusesTablesTheReaderWouldRefuse) {
 }
 
 TEST(TableFormatTest, FileWrittenAtomicallyIsReadBack) {
-  const std::string path =
-      testing::TempDir() + "table_format_test_" + std::to_string(::getpid()) + ".ptab";
+  const ::actsee::testing::TempDir dir;
+  const std::string path = dir.File("table_format_test.ptab");
   const ObservationTable table = CatalogTable();
   WriteTableFile(path, table);
   ExpectSameTable(table, planner::ReadObservationTable(path));

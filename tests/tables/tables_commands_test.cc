@@ -13,14 +13,17 @@
 
 #include "planner/table_reader.h"
 #include "tests/support/run_actsee.h"
+#include "tests/support/temp_dir.h"
 
 namespace {
 
 using Result = ::actsee::testing::CommandResult;
 Result RunActsee(const std::string& args) { return ::actsee::testing::RunActseeMerged(args); }
 
+// A file in this test process's own temporary directory (removed at exit).
 std::string Temp(const std::string& name) {
-  return testing::TempDir() + "tables_cli_" + std::to_string(::getpid()) + "_" + name;
+  static const ::actsee::testing::TempDir dir;
+  return dir.File(name);
 }
 
 TEST(TablesCommandsTest, SyntheticShowJsonCompareAndPng) {

@@ -26,6 +26,7 @@
 #include "tests/models/synthetic.h"
 #include "tests/support/dataset_builder.h"
 #include "tests/support/run_actsee.h"
+#include "tests/support/temp_dir.h"
 
 namespace {
 
@@ -44,10 +45,7 @@ std::string ReadBytes(const std::string& path) {
 class TablesFitCommandTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ =
-        fs::path(::testing::TempDir()) / ("actsee_tables_fit_test_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = ::actsee::testing::MakeTempDirectory("actsee_tables_fit_test");
     const auto train = actsee::testing::Synthetic(240, 1);
     auto calib = actsee::testing::Synthetic(1500, 2, /*noise=*/0.9);
     for (std::size_t r = 0; r < calib.rows(); r += 50) calib.merged[r] = 1;

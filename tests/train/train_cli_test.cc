@@ -21,6 +21,7 @@
 #include "tests/models/synthetic.h"
 #include "tests/support/dataset_builder.h"
 #include "tests/support/run_actsee.h"
+#include "tests/support/temp_dir.h"
 #include "train/out_of_fold.h"
 #include "train/position_training.h"
 #include "train/svm_training.h"
@@ -50,9 +51,7 @@ std::string ReadAll(const fs::path& p) {
 class TrainCliTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = fs::temp_directory_path() / ("actsee_train_cli_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = ::actsee::testing::MakeTempDirectory("actsee_train_cli");
     // train.h5 records the default catalog, as datagen writes it: the report's
     // two-tone pair lines come from it (the other files record none, "{}").
     datagen::Dataset train = testing::DatasetOf(testing::Synthetic(300, 61, 0.5), 61);
