@@ -2,6 +2,8 @@
 // and small helpers to write and read files in it.
 #pragma once
 
+#include <unistd.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -22,8 +24,9 @@ inline std::filesystem::path MakeTempDirectory(const std::string& prefix = "acts
 // A MakeTempDirectory removed when it goes out of scope.
 class TempDir {
  public:
-  TempDir() : path_(MakeTempDirectory()) {}
+  TempDir() : path_(MakeTempDirectory()), owner_(::getpid()) {}
   ~TempDir() {
+    if (::getpid() != owner_) return;  // a forked child exiting leaves it to its parent
     std::error_code ignored;
     std::filesystem::remove_all(path_, ignored);
   }
@@ -41,6 +44,7 @@ class TempDir {
 
  private:
   std::filesystem::path path_;
+  pid_t owner_;
 };
 
 inline std::string ReadFile(const std::string& path) {
