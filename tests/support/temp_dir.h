@@ -2,6 +2,8 @@
 // and small helpers to write and read files in it.
 #pragma once
 
+#include <unistd.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -10,14 +12,21 @@
 
 namespace actsee::testing {
 
+// A fresh directory of the caller's own under the temporary directory,
+// <prefix>-XXXXXX made by mkdtemp (no fixed name two runs could share); the
+// caller removes it.
+inline std::filesystem::path MakeTempDirectory(const std::string& prefix = "actsee-test") {
+  std::string pattern = (std::filesystem::temp_directory_path() / (prefix + "-XXXXXX")).string();
+  if (::mkdtemp(pattern.data()) == nullptr) std::abort();
+  return pattern;
+}
+
+// A MakeTempDirectory removed when it goes out of scope.
 class TempDir {
  public:
-  TempDir() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "actsee-test-XXXXXX").string();
-    if (::mkdtemp(pattern.data()) == nullptr) std::abort();
-    path_ = pattern;
-  }
+  TempDir() : path_(MakeTempDirectory()), owner_(::getpid()) {}
   ~TempDir() {
+    if (::getpid() != owner_) return;  // a forked child exiting leaves it to its parent
     std::error_code ignored;
     std::filesystem::remove_all(path_, ignored);
   }
@@ -35,6 +44,7 @@ class TempDir {
 
  private:
   std::filesystem::path path_;
+  pid_t owner_;
 };
 
 inline std::string ReadFile(const std::string& path) {
