@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "bench/datagen/fuzz_dataset.h"
+#include "bench/datagen/fuzz_file_cache.h"
 #include "bench/fuzz/seed_corpus.h"
 #include "core/error.h"
 #include "datagen/dataset.h"
@@ -59,6 +60,7 @@ std::vector<std::pair<std::uint64_t, std::uint64_t>> ChunkRanges(
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int* argc, char*** argv) {
+  actsee::fuzz::KeepHdf5FreeLists();
   actsee::fuzz::Seeds seeds;  // recipes: a dataset, then a few byte edits
   for (int s = 0; s < 4; ++s) {
     std::string recipe(600, '\0');
@@ -71,16 +73,20 @@ extern "C" int LLVMFuzzerInitialize(int* argc, char*** argv) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string path = actsee::fuzz::ScratchPath("actsee-dataset-bytes") + ".h5";
+  static actsee::fuzz::WrittenFiles written;
   FuzzedDataProvider in(data, size);
   const actsee::datagen::Dataset d = actsee::fuzz::FuzzDataset(in);
   actsee::datagen::internal::QuietErrors quiet;
+  actsee::fuzz::WrittenFile* file = nullptr;
   try {
-    actsee::datagen::WriteDataset(path, d);
+    bool hit = false;
+    file = &written.Write(path, d, &hit);
+    if (!hit) file->chunks = ChunkRanges(path, d);
   } catch (const actsee::InputError&) {
     return 0;
   }
-  const auto ranges = ChunkRanges(path, d);
-  std::string bytes = actsee::fuzz::FileBytes(path);
+  const auto& ranges = file->chunks;
+  std::string bytes = file->bytes;
   std::uint64_t payload = 0;
   for (const auto& r : ranges) payload += r.second;
   // Each edit: a position among the payload bytes, and the byte put there.
@@ -96,10 +102,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       at -= length;
     }
   }
-  if (std::FILE* f = std::fopen(path.c_str(), "wb")) {
-    std::fwrite(bytes.data(), 1, bytes.size(), f);
-    std::fclose(f);
-  }
+  actsee::fuzz::WriteFileBytes(path, bytes);
   try {
     actsee::datagen::ReadDataset(path);
   } catch (const actsee::InputError&) {

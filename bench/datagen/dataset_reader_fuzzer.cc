@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "bench/datagen/fuzz_dataset.h"
+#include "bench/datagen/fuzz_file_cache.h"
 #include "bench/fuzz/seed_corpus.h"
 #include "core/error.h"
 #include "datagen/dataset.h"
@@ -200,6 +201,7 @@ void CheckWhole(const actsee::datagen::Dataset& d) {
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int* argc, char*** argv) {
+  actsee::fuzz::KeepHdf5FreeLists();
   actsee::fuzz::Seeds seeds;  // a few recipes (most bytes valid datasets)
   for (int s = 0; s < 4; ++s) {
     std::string recipe(512, '\0');
@@ -213,10 +215,12 @@ extern "C" int LLVMFuzzerInitialize(int* argc, char*** argv) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string path = actsee::fuzz::ScratchPath("actsee-dataset-fuzz") + ".h5";
   static const std::string merged = actsee::fuzz::ScratchPath("actsee-dataset-fuzz") + "-merged.h5";
+  static actsee::fuzz::WrittenFiles written;
   FuzzedDataProvider in(data, size);
   const actsee::datagen::Dataset d = actsee::fuzz::FuzzDataset(in);
   try {
-    actsee::datagen::WriteDataset(path, d);
+    bool hit = false;
+    written.Write(path, d, &hit);
   } catch (const actsee::InputError&) {
     return 0;  // a spec the writer refuses (never drawn; kept for safety)
   }

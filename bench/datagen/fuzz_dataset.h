@@ -7,6 +7,7 @@
 #pragma once
 
 #include <fuzzer/FuzzedDataProvider.h>
+#include <hdf5.h>
 
 #include <cmath>
 #include <cstdint>
@@ -19,6 +20,15 @@
 #include "datagen/dataset_schema.h"
 
 namespace actsee::fuzz {
+
+// Called once, before the first input. libhdf5 frees its metadata cache
+// (over 512 KiB, calloc'd for every file created or opened) on each close,
+// as its free lists keep at most 64 KiB a list by default; under ASan every
+// file then maps fresh pages and zeroes them, a third of the dataset
+// fuzzers' time. Unbounded lists keep it for the next file. Only libhdf5's
+// reuse of its own blocks changes (no actsee allocation goes through them),
+// and the reader's code is the production one.
+inline void KeepHdf5FreeLists() { H5set_free_list_limits(-1, -1, -1, -1, -1, -1); }
 
 // Integers near every documented bound, and the extremes of each type.
 inline std::int64_t SpecialInt(FuzzedDataProvider& in) {

@@ -55,6 +55,14 @@ inline std::string FileBytes(const std::string& path) {
   return out;
 }
 
+// Writes `bytes` as the whole of a file (best effort: a fuzzer's scratch file).
+inline void WriteFileBytes(const std::string& path, const std::string& bytes) {
+  if (std::FILE* f = std::fopen(path.c_str(), "wb")) {
+    std::fwrite(bytes.data(), 1, bytes.size(), f);
+    std::fclose(f);
+  }
+}
+
 // A scratch file name of this process for fuzzers whose reader takes a path
 // (on a tmpfs when there is one).
 inline std::string ScratchPath(const char* stem) {
