@@ -5,6 +5,7 @@
 #include <cctype>
 #include <charconv>
 #include <filesystem>
+#include <optional>
 #include <system_error>
 #include <vector>
 
@@ -37,6 +38,20 @@ CLI::Option* AddSeedOption(CLI::App& cmd, std::uint64_t& seed, const std::string
       },
       "UINT64");
   return cmd.add_option("--seed", seed, help)->transform(check);  // check() could not rewrite
+}
+
+CLI::Option* AddShardOption(CLI::App& cmd, std::string& shard, const std::string& help) {
+  CLI::Validator check(
+      [](std::string& text) { return ParseShard(text) ? std::string() : ShardExpected(text); },
+      "I/N");
+  return cmd.add_option("--shard", shard, help)->check(check);
+}
+
+Shard CheckedShard(const std::string& text) {
+  if (text.empty()) return Shard{};
+  const std::optional<Shard> shard = ParseShard(text);
+  if (!shard) throw CLI::ValidationError("--shard", ShardExpected(text));
+  return *shard;
 }
 
 void RequireAtLeast(CLI::App& cmd, long long lo, std::initializer_list<const char*> options) {

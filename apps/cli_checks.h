@@ -8,12 +8,22 @@
 #include <initializer_list>
 #include <string>
 
+#include "core/shard.h"
+
 namespace actsee::apps {
 
 // Adds --seed to cmd: a decimal integer in 0..2^64-1. "-1", "2^64",
 // "18446744073709551616", "0x10" and "1e3" are usage errors (exit 2) that
 // name the option; nothing wraps or saturates.
 CLI::Option* AddSeedOption(CLI::App& cmd, std::uint64_t& seed, const std::string& help);
+
+// Adds --shard to cmd: "I/N", shard I of N, 0-based (core/shard.h). Any
+// other text ("0/0", "3/2", "-1/2", "a/b") is a usage error (exit 2) with
+// the one message every command gives for it.
+CLI::Option* AddShardOption(CLI::App& cmd, std::string& shard, const std::string& help);
+
+// The shard of a value AddShardOption has checked ("" is the whole run, 0/1).
+Shard CheckedShard(const std::string& text);
 
 // The seed check on its own: empty when text is a valid seed (and *seed
 // holds it), else the reason.

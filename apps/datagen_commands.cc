@@ -110,10 +110,10 @@ void RunDatagen(const DatagenArgs& a) {
   if (a.config_path.empty()) throw CLI::RequiredError("--config");
   if (a.out_path.empty()) throw CLI::RequiredError("--out");
   if (a.scenes == 0) throw CLI::RequiredError("--scenes");
-  const auto [shard_index, shard_count] = datagen::ParseShard(a.shard);
-  if (shard_count > a.scenes) {
+  const Shard shard = CheckedShard(a.shard);
+  if (shard.count > a.scenes) {
     throw CLI::ValidationError(
-        "--shard", fmt::format("{} shards of {} scenes leave some empty", shard_count, a.scenes));
+        "--shard", fmt::format("{} shards of {} scenes leave some empty", shard.count, a.scenes));
   }
   const datagen::World world = LoadWorld(a.world);
   const datagen::DatagenConfig config = datagen::LoadDatagenConfig(a.config_path);
@@ -122,8 +122,8 @@ void RunDatagen(const DatagenArgs& a) {
   datagen::RunSpec run;
   run.seed = a.seed;
   run.total_scenes = a.scenes;
-  run.shard_index = shard_index;
-  run.shard_count = shard_count;
+  run.shard_index = shard.index;
+  run.shard_count = shard.count;
   run.threads = a.threads;
   core::ProgressLine progress("datagen", "scenes", &std::cerr, ::isatty(2) != 0);
   const auto start = std::chrono::steady_clock::now();
@@ -251,17 +251,7 @@ void AddDatagenCommands(CLI::App& app) {
       ->check(CLI::Range(std::int64_t{1}, datagen::kMaxScenes));
   AddSeedOption(*cmd, args->seed, "seed of the run (same seed, same bytes)");
   cmd->add_option("--out", args->out_path, "output dataset (.h5); required without a subcommand");
-  cmd->add_option("--shard", args->shard, "I/N: generate shard I of N (0-based)")
-      ->check(CLI::Validator(
-          [](std::string& text) {
-            try {
-              datagen::ParseShard(text);
-            } catch (const InputError& e) {
-              return std::string(e.what()).substr(std::string("--shard: ").size());
-            }
-            return std::string();
-          },
-          "I/N"));
+  AddShardOption(*cmd, args->shard, "I/N: generate shard I of N (0-based)");
   cmd->add_option("--threads", args->threads, "worker threads (output does not depend on it)")
       ->check(CLI::Range(1, 256));
   cmd->add_option("--previews", args->previews_dir, "write pictures of the first scenes here");

@@ -105,7 +105,7 @@ void RunBenchmark(const BenchmarkArgs& args) {
     options.policy.max_nodes = ParseBudgetCount("--max-nodes", args.max_nodes);
   if (args.scenarios_k > 0) despot.num_scenarios = args.scenarios_k;
   if (args.depth > 0) despot.max_depth = args.depth;
-  if (!args.shard.empty()) options.shard = evaluate::ParseShard(args.shard);
+  options.shard = CheckedShard(args.shard);
   std::string why;
   if (!options.IsValid(&why)) throw InputError(why);
   const planner::ObservationTable table =
@@ -235,10 +235,10 @@ void AddBenchmarkCommands(CLI::App& app) {
       "report directory (table1.md, .json, .csv, _runs.csv, _paired.csv, _timing.csv, .png; with "
       "--shard: shard.json), written whole (required)");
   benchmark->add_option("--runs", bench->options.runs, "runs per cell (default 100)");
-  benchmark->add_option("--shard", bench->shard,
-                        "I/N: run shard I of N (0-based, as datagen's) of the bounds and (planner, "
-                        "scenario, run) cells and write "
-                        "shard.json to --out; join the N with `actsee benchmark merge`");
+  AddShardOption(*benchmark, bench->shard,
+                 "I/N: run shard I of N (0-based, as datagen's) of the bounds and (planner, "
+                 "scenario, run) cells and write "
+                 "shard.json to --out; join the N with `actsee benchmark merge`");
   AddSeedOption(*benchmark, bench->options.seed, "seed (default 1; run r as actsee plan)");
   benchmark->add_option("--threads", bench->options.threads, "threads (default: all cores)")
       ->check(CLI::Range(0, 1024));

@@ -14,6 +14,7 @@ actsee_add_library(core SOURCES
   region_occlusion.cc
   random_scene.cc
   scene.cc
+  shard.cc
   shelf.cc
   PUBLIC Eigen3::Eigen)
 target_compile_definitions(actsee_core PUBLIC ACTSEE_VERSION="${PROJECT_VERSION}")

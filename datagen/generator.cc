@@ -153,15 +153,6 @@ std::pair<std::int64_t, std::int64_t> ShardRange(std::int64_t total, int index, 
   return {total * index / count, total * (index + 1) / count};
 }
 
-std::pair<int, int> ParseShard(const std::string& text) {
-  int i = -1, n = -1;
-  char tail = 0;
-  if (std::sscanf(text.c_str(), "%d/%d%c", &i, &n, &tail) != 2 || n <= 0 || i < 0 || i >= n) {
-    throw InputError("--shard: expected I/N with 0 <= I < N (e.g. 0/4), got '" + text + "'");
-  }
-  return {i, n};
-}
-
 std::string CatalogJson(const core::Catalog& catalog) {
   nlohmann::ordered_json types = nlohmann::ordered_json::array();
   for (const core::ObjectType& t : catalog.types()) {

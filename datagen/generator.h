@@ -82,8 +82,6 @@ class SceneGenerator {
 // Scene ids [begin, end) of shard `index` of `count` over `total` scenes:
 // contiguous, in order, covering [0, total) exactly once.
 std::pair<std::int64_t, std::int64_t> ShardRange(std::int64_t total, int index, int count);
-// Parses "I/N" (0 <= I < N). @throws InputError naming the flag.
-std::pair<int, int> ParseShard(const std::string& text);
 
 struct RunSpec {
   std::uint64_t seed = 1;

@@ -19,6 +19,7 @@
 
 #include "core/catalog.h"
 #include "core/scene.h"
+#include "core/shard.h"
 #include "core/shelf.h"
 #include "evaluate/posterior_calibration.h"
 #include "evaluate/report_directory.h"
@@ -58,10 +59,7 @@ struct TableOneOptions {
   std::string mode = "table";
   // Run only shard `index` of `count` (0-based, as datagen's) of the bounds and the
   // (planner, scenario, run) cells: evaluate/table_one_shards.h.
-  struct Shard {
-    int index = 0;
-    int count = 1;
-  } shard;
+  Shard shard;
   // @returns false naming the field (unknown planner, runs < 1, ...).
   bool IsValid(std::string* why) const;
 };

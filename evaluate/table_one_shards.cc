@@ -213,26 +213,6 @@ std::vector<ReportFile> PicturesOf(const std::string& dir) {
 
 }  // namespace
 
-TableOneOptions::Shard ParseShard(const std::string& text) {
-  const std::size_t slash = text.find('/');
-  const auto whole = [](const std::string& s, int* v) {
-    if (s.empty() || s.size() > 9 ||
-        !std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; })) {
-      return false;
-    }
-    *v = std::stoi(s);
-    return true;
-  };
-  TableOneOptions::Shard shard;
-  if (slash == std::string::npos || !whole(text.substr(0, slash), &shard.index) ||
-      !whole(text.substr(slash + 1), &shard.count) || shard.count < 1 || shard.index < 0 ||
-      shard.index >= shard.count) {
-    throw InputError("--shard: expected I/N with 0 <= I < N (0-based, e.g. 0/4), got '" + text +
-                     "'");
-  }
-  return shard;
-}
-
 std::string ShardJson(const TableOneResult& result, const std::vector<TableOneScenario>& scenarios,
                       const std::string& table_path, const planner::ObservationTable& table,
                       const ShardContext& context) {

@@ -16,10 +16,6 @@
 
 namespace actsee::evaluate {
 
-// "I/N" with 0 <= I < N (0-based, as `datagen --shard` and Kubernetes' completion index).
-// @throws InputError naming --shard and what was expected.
-TableOneOptions::Shard ParseShard(const std::string& text);
-
 // What the caller adds to the settings every shard must share (the world
 // files, perception's model directory, ...), as (key, value) pairs.
 using ShardContext = std::vector<std::pair<std::string, std::string>>;

@@ -121,6 +121,26 @@ TEST_F(HardeningCli, OutOfRangeOptionsAreUsageErrorsWithShortMessages) {
                 "is a directory, expected a file");
 }
 
+// One parser (core/shard.h) behind both commands' --shard: the same text
+// refused with the same line, as a usage error, and nothing written.
+TEST_F(HardeningCli, BadShardsAreTheSameUsageErrorInDatagenAndBenchmark) {
+  const std::string datagen = "datagen --config " + kSource + "/configs/datagen.yaml --scenes 4" +
+                              " --out " + dir_.File("o.h5");
+  const std::string benchmark = "benchmark --table builtin:synthetic --scenarios " + kSource +
+                                "/scenarios --runs 1 --out " + dir_.File("b");
+  for (const char* bad : {"0/0", "3/2", "-1/2", "a/b", "1/2x"}) {  // the rest: tests/core
+    const std::string flag = std::string(" --shard=") + bad;
+    const SplitResult d = RunActsee(datagen + flag), b = RunActsee(benchmark + flag);
+    const std::string expected =
+        "--shard: expected I/N with 0 <= I < N (0-based, e.g. 0/4), got '" + std::string(bad) + "'";
+    ExpectRefused(d, 2, expected);
+    ExpectRefused(b, 2, expected);
+    EXPECT_EQ(d.err, b.err);
+  }
+  EXPECT_FALSE(fs::exists(dir_.File("o.h5")));
+  EXPECT_FALSE(fs::exists(dir_.File("b")));
+}
+
 TEST_F(HardeningCli, AnOutputThatIsAnInputIsRefusedAndTheInputKept) {
   const std::string data_bytes = Bytes(data_), table_bytes = Bytes(table_);
   ExpectRefused(

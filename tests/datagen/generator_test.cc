@@ -192,17 +192,5 @@ TEST(Shards, RangesCoverEverySceneOnce) {
   }
 }
 
-TEST(Shards, ParseRefusesBadSpecs) {
-  EXPECT_EQ(ParseShard("1/4"), std::make_pair(1, 4));
-  for (const char* bad : {"3/2", "2/2", "-1/2", "1/0", "a/b", "1/2x", "12"}) {
-    try {
-      ParseShard(bad);
-      FAIL() << bad;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("--shard"), std::string::npos);
-    }
-  }
-}
-
 }  // namespace
 }  // namespace actsee::datagen

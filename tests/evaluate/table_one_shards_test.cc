@@ -1,7 +1,7 @@
 // `actsee benchmark --shard I/N` and `actsee benchmark merge`:
 // three shards merged are the unsharded files byte for byte (planning time
 // aside); a missing, repeated or mismatched shard and bad shard, run and
-// planner arguments are one line, exit 1.
+// planner arguments are one line, exit 1 (a bad --shard: exit 2).
 #include "evaluate/table_one_shards.h"
 
 #include <gtest/gtest.h>
@@ -10,7 +10,6 @@
 #include <filesystem>
 #include <string>
 
-#include "core/error.h"
 #include "tests/support/run_actsee.h"
 #include "tests/support/temp_dir.h"
 
@@ -82,19 +81,17 @@ TEST_F(Shards, ThreeShardsMergedAreTheUnshardedFiles) {
   EXPECT_FALSE(fs::exists(dir_.path() / "m2"));
 }
 
-TEST_F(Shards, BadArgumentsAreOneLineExitOne) {
-  ExpectOneLine(Benchmark("--shard 2/2", "a"), 1, "--shard: expected I/N with 0 <= I < N");
-  ExpectOneLine(Benchmark("--shard 3/2", "b"), 1, "got '3/2'");
-  ExpectOneLine(Benchmark("--shard 0/0", "f"), 1, "got '0/0'");
-  EXPECT_EQ(ParseShard("0/1").index, 0);
-  ExpectOneLine(Benchmark("--shard two", "c"), 1, "--shard");
+TEST_F(Shards, BadArgumentsAreOneLine) {
+  // A bad --shard is a usage error (exit 2), as datagen's (core/shard.h).
+  ExpectOneLine(Benchmark("--shard 2/2", "a"), 2, "--shard: expected I/N with 0 <= I < N");
+  ExpectOneLine(Benchmark("--shard 3/2", "b"), 2, "got '3/2'");
+  ExpectOneLine(Benchmark("--shard 0/0", "f"), 2, "got '0/0'");
+  ExpectOneLine(Benchmark("--shard two", "c"), 2, "--shard");
+  EXPECT_FALSE(fs::exists(dir_.path() / "b"));
   ExpectOneLine(testing::RunActsee("benchmark --table builtin:synthetic --scenarios " +
                                    dir_.File("scenes") + " --runs 0 --out " + dir_.File("d")),
                 2, "--runs: must be an integer >= 1");
   ExpectOneLine(Benchmark("--planners despot,astar", "e"), 1, "unknown planner 'astar'");
-  EXPECT_THROW(ParseShard("1/"), InputError);
-  EXPECT_EQ(ParseShard("2/7").index, 2);
-  EXPECT_EQ(ParseShard("2/7").count, 7);
   // Usage errors exit 2.
   EXPECT_EQ(testing::RunActsee("benchmark merge " + dir_.File("x")).exit_code, 2);
   EXPECT_EQ(
