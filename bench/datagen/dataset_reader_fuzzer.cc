@@ -217,6 +217,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const std::string merged = actsee::fuzz::ScratchPath("actsee-dataset-fuzz") + "-merged.h5";
   static actsee::fuzz::WrittenFiles written;
   FuzzedDataProvider in(data, size);
+  // One input in eight is merged too (each HDF5 file opened costs the
+  // most). Drawn first: an input the dataset has used up draws 0 from then
+  // on, and so had been merged every time (two inputs in three).
+  const bool merge = in.ConsumeIntegralInRange(0, 7) == 7;
   const actsee::datagen::Dataset d = actsee::fuzz::FuzzDataset(in);
   try {
     bool hit = false;
@@ -230,8 +234,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!file.valid()) std::abort();
     for (int n = damages; n > 0; --n) Damage(file.get(), in);
   }
-  // One input in eight is merged too (each HDF5 file opened costs the most).
-  const bool merge = in.ConsumeIntegralInRange(0, 7) == 0;
   try {
     CheckWhole(actsee::datagen::ReadDataset(path));
   } catch (const actsee::InputError&) {

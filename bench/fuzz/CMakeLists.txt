@@ -9,9 +9,10 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 set(ACTSEE_FUZZ_RUNS 20000 CACHE STRING "Inputs the table and scene fuzzer ctests run")
-# Each dataset input writes and reads HDF5 files: about 9 ms of CPU under
-# ASan (19 ms before bench/datagen/fuzz_file_cache.h and the kept libhdf5
-# free lists of fuzz_dataset.h), so these run fewer inputs.
+# Each dataset input writes and reads HDF5 files: about 7 ms of CPU under
+# ASan (19 ms before bench/datagen/fuzz_file_cache.h, the kept libhdf5 free
+# lists of fuzz_dataset.h and merges of one input in eight, not two in
+# three), so these run fewer inputs.
 set(ACTSEE_FUZZ_DATASET_RUNS 2000 CACHE STRING "Inputs the dataset fuzzer ctests run")
 set(fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
 
