@@ -207,9 +207,15 @@ TEST(PairedDifferenceTest, CoversTheKnownDifferenceAboutNinetyFivePercent) {
     }
     EXPECT_GE(covered, 0.92 * repetitions) << delta;
     EXPECT_LE(covered, 0.98 * repetitions) << delta;
-    if (delta == 0.0) EXPECT_EQ(same, covered);       // "same" exactly when the interval holds 0
-    if (delta > 0.0) EXPECT_EQ(better, repetitions);  // 1.5 sd over 20 runs: always separated
-    if (delta < 0.0) EXPECT_EQ(worse, repetitions);
+    // "same" exactly when the interval holds 0; at 1.5 sd over 20 runs a
+    // difference is always separated. (Braced: EXPECT_* expands to an if.)
+    if (delta == 0.0) {
+      EXPECT_EQ(same, covered);
+    } else if (delta > 0.0) {
+      EXPECT_EQ(better, repetitions);
+    } else {
+      EXPECT_EQ(worse, repetitions);
+    }
   }
 }
 
