@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace actsee::core {
@@ -82,8 +83,13 @@ class Catalog {
   static Catalog Default();
 
   int size() const { return static_cast<int>(types_.size()); }
-  const ObjectType& type(int id) const { return types_.at(id); }
-  const std::vector<ObjectType>& types() const { return types_; }
+  // On a catalog that outlives the call, a reference into it; on a temporary
+  // (`Catalog::Default().type(0)`), a copy, so that a `const&` bound to the
+  // result extends its life instead of dangling.
+  const ObjectType& type(int id) const& { return types_.at(id); }
+  ObjectType type(int id) && { return std::move(types_.at(id)); }
+  const std::vector<ObjectType>& types() const& { return types_; }
+  std::vector<ObjectType> types() && { return std::move(types_); }
   std::optional<int> Find(const std::string& name) const;
   std::vector<std::string> Names() const;
   // Every two-tone pair of the catalog, in index order.

@@ -4,6 +4,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <type_traits>
+#include <vector>
+
 #include "core/error.h"
 #include "core/rewards.h"
 
@@ -22,6 +25,21 @@ TEST(Catalog, DefaultHasTheSixTypesOfTheDesign) {
   EXPECT_EQ(c.type(3).shape, Shape::kCylinder);
   EXPECT_EQ(c.type(3).diameter_cm(), 5.0);
   EXPECT_EQ(c.type(0).colours.size(), 2u);
+}
+
+// A reference bound to a temporary catalog's type used to dangle (two tests
+// read freed memory under ASan); on a temporary the accessors now return
+// copies, which a `const&` keeps alive.
+TEST(Catalog, AccessorsOnATemporaryCatalogReturnCopiesNotReferences) {
+  static_assert(std::is_same_v<decltype(Catalog::Default().type(0)), ObjectType>);
+  static_assert(std::is_same_v<decltype(Catalog::Default().types()), std::vector<ObjectType>>);
+  const Catalog c = Catalog::Default();
+  static_assert(std::is_same_v<decltype(c.type(0)), const ObjectType&>);
+  static_assert(std::is_same_v<decltype(c.types()), const std::vector<ObjectType>&>);
+  EXPECT_EQ(&c.type(2), &c.types()[2]);                // a named catalog hands out references
+  const ObjectType& cup = Catalog::Default().type(5);  // life extended, not dangling
+  EXPECT_EQ(cup.name, "purple_cup");
+  EXPECT_EQ(Catalog::Default().types().size(), 6u);
 }
 
 TEST(Catalog, ValidateNamesTheFault) {
