@@ -1,16 +1,19 @@
 // Case 1 with perception in the loop, the regression that one look per view
 // fixed (docs/planner.md, "One look per view"): both two-tone boxes show
-// only blue, the SVM reads the hidden pink_blue as yellow_blue at most
-// looks, and a filter that fused every look at an unchanged view as new,
-// independent evidence drove P(target) down for every object until DESPOT
-// declared "none" with the target on the shelf (2 of 5 runs at the default
-// scale, 3 of 4 in a seeded check, docs/planner.md). This test pins the
-// behaviour the rule gives: on a small seeded pipeline's table and models,
-// DESPOT declares "none" in no run of six, and finds the target in at least
-// four (5 of 6 when written; the sixth reaches the step cap at P = 0.989).
-// It was written after the rule landed and has not been run against the
-// code before it. Label slow: a pipeline of 300 training and 3 000
-// calibration scenes and six perception runs, about 80 s on two cores.
+// only blue, and a filter that fused every look at an unchanged view as
+// new, independent evidence let a planner collect "fresh" looks by moving
+// an unrelated object, and drove P(target) where the table's cells said
+// (docs/decisions-planner.md, "What one look per view does in the loop").
+// On a small seeded pipeline's table and models (the default scale's SVM
+// search, 3 000 calibration scenes) this test checks, over six runs each:
+// Greedy finds the target in every run, and DESPOT declares "none" in none
+// and finds the target in at least four. Checked against the old rule (a
+// throwaway build whose view memory called every look fresh): Greedy then
+// found the target in none of the six runs (it moved object 4 back and
+// forth to the 30-step cap), so the test fails on the code before the rule;
+// DESPOT found it in all six there, four here (the other two reach the step
+// cap). Label slow: a pipeline of 300 training and 3 000 calibration scenes
+// and twelve perception runs, about 80 s on two cores.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -45,7 +48,7 @@ scales:
     train_scenes: 300
     calibration_scenes: 3000
     test_scenes: 20
-    svm_search_samples: 400
+    svm_search_samples: 2000
     svm_fine_grid: false
     table_cross_validation: false
     runs: 1
@@ -54,7 +57,19 @@ scales:
     despot_scenarios: 10
 )";
 
-TEST(CaseOnePerception, DespotDoesNotDeclareNoneWhileTheTargetIsOnTheShelf) {
+// The last action of each run, from a trace's step lines.
+std::map<int, std::string> LastActions(const std::string& trace) {
+  std::map<int, std::string> last_action;
+  std::istringstream lines(testing::ReadFile(trace));
+  for (std::string line; std::getline(lines, line);) {
+    const nlohmann::json step = nlohmann::json::parse(line);
+    if (step.at("step").is_null()) continue;  // the initial look
+    last_action[step.at("run").get<int>()] = step.at("action").get<std::string>();
+  }
+  return last_action;
+}
+
+TEST(CaseOnePerception, NeitherPlannerLosesTheTargetWhileItIsOnTheShelf) {
   testing::TempDir dir;
   fs::create_directories(dir.path() / "scenarios");
   const fs::path case1 = fs::path(ACTSEE_SOURCE_DIR) / "scenarios" / "case1.yaml";
@@ -68,32 +83,30 @@ TEST(CaseOnePerception, DespotDoesNotDeclareNoneWhileTheTargetIsOnTheShelf) {
       << testing::ReadFile(dir.File("pipeline.log"));
 
   const int runs = 6;
-  const std::string trace = dir.File("trace.jsonl");
-  ASSERT_EQ(RunActsee("plan --table " + run + "/tables/table.ptab --scenario " + case1.string() +
-                          " --planner despot --runs " + std::to_string(runs) +
-                          " --seed 4404 --trials 100 --scenarios 200 --perception " + run +
-                          "/models --json --trace " + trace,
-                      dir.File("plan.json")),
-            0)
-      << testing::ReadFile(dir.File("plan.json"));
-
-  // The last action of each run, from the trace's step lines.
-  std::map<int, std::string> last_action;
-  std::istringstream lines(testing::ReadFile(trace));
-  for (std::string line; std::getline(lines, line);) {
-    const nlohmann::json step = nlohmann::json::parse(line);
-    if (step.at("step").is_null()) continue;  // the initial look
-    last_action[step.at("run").get<int>()] = step.at("action").get<std::string>();
+  for (const std::string planner : {"despot", "greedy"}) {
+    SCOPED_TRACE(planner);
+    const std::string trace = dir.File(planner + ".jsonl");
+    const std::string json = dir.File(planner + ".json");
+    ASSERT_EQ(RunActsee("plan --table " + run + "/tables/table.ptab --scenario " + case1.string() +
+                            " --planner " + planner + " --runs " + std::to_string(runs) +
+                            " --seed 4404 --trials 100 --scenarios 200 --perception " + run +
+                            "/models --json --trace " + trace,
+                        json),
+              0)
+        << testing::ReadFile(json);
+    const std::map<int, std::string> last_action = LastActions(trace);
+    ASSERT_EQ(static_cast<int>(last_action.size()), runs);
+    int found = 0;
+    for (const auto& [r, action] : last_action) {
+      EXPECT_NE(action, "DECLARE_NONE") << "run " << r << " declared none with the target present";
+      if (action == "DECLARE_FIND(0)") ++found;
+    }
+    // Greedy, whose one-step look-ahead values a move by the fresh looks it
+    // buys, finds the target every time; DESPOT may reach the step cap.
+    EXPECT_GE(found, planner == "greedy" ? runs : runs - 2);
+    const nlohmann::json plan = nlohmann::json::parse(testing::ReadFile(json));
+    EXPECT_DOUBLE_EQ(plan.at("success_rate").get<double>(), static_cast<double>(found) / runs);
   }
-  ASSERT_EQ(static_cast<int>(last_action.size()), runs);
-  int found = 0;
-  for (const auto& [r, action] : last_action) {
-    EXPECT_NE(action, "DECLARE_NONE") << "run " << r << " declared none with the target present";
-    if (action == "DECLARE_FIND(0)") ++found;
-  }
-  EXPECT_GE(found, runs - 2);
-  const nlohmann::json plan = nlohmann::json::parse(testing::ReadFile(dir.File("plan.json")));
-  EXPECT_DOUBLE_EQ(plan.at("success_rate").get<double>(), static_cast<double>(found) / runs);
 }
 
 }  // namespace
