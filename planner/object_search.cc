@@ -17,14 +17,6 @@ using internal::Occludes;
 using internal::RatioOf;
 using internal::RectArray;
 
-// Memo sizes, powers of 2 (indexed by a mask). A geometry has some 30-100
-// feasible moves on the paper's cases (at most kMaxObjects * (cells + 1)),
-// so the ring of 2^18 moves (15 MB) holds a few thousand geometries' lists.
-constexpr int kCacheEntries = 8192;
-constexpr int kMovesEntries = 8192;
-constexpr int kBoundEntries = 8192;
-constexpr std::size_t kArenaMoves = std::size_t{1} << 18;
-
 }  // namespace
 
 SearchAction MoveInside(int object, int i, int j) {
@@ -66,7 +58,7 @@ ObjectSearchModel::ObjectSearchModel(core::Catalog catalog, core::Shelf shelf,
   BuildShapeClasses();
   BuildShapeTables();
   BuildMoveCosts();
-  AllocateMemos();
+  memo_.Allocate(num_shapes_, shelf_.cells_x * shelf_.cells_y, mask_words_);
 }
 
 void ObjectSearchModel::CheckLimits() const {
@@ -143,9 +135,8 @@ void ObjectSearchModel::BuildShapeClasses() {
   }
 }
 
-// Footprints and y extents per (type, orientation), each shape's cells inside
-// the shelf (inside_) and outside it as bitmaps (outside_), and the empty
-// collision maps.
+// Footprints and y extents per (type, orientation), and each shape's cells
+// inside the shelf (inside_) and outside it as bitmaps (outside_).
 void ObjectSearchModel::BuildShapeTables() {
   const int n = catalog_.size();
   for (int t = 0; t < n; ++t) {
@@ -157,7 +148,6 @@ void ObjectSearchModel::BuildShapeTables() {
     }
   }
   num_shapes_ = n * shelf_.theta_levels;
-  pair_collides_.resize(static_cast<std::size_t>(num_shapes_) * num_shapes_);
   inside_.resize(num_shapes_);
   for (int t = 0; t < n; ++t) {
     for (int k = 0; k < shelf_.theta_levels; ++k) {
@@ -180,8 +170,6 @@ void ObjectSearchModel::BuildShapeTables() {
       if (!inside_[shape][c]) outside_[shape][c / 64] |= std::uint64_t{1} << (c % 64);
     }
   }
-  collision_maps_.resize(static_cast<std::size_t>(num_shapes_) * num_shapes_);
-  blocked_.resize(mask_words_);
 }
 
 // The cheapest MOVE_INSIDE of each shape from each cell (along x allowed or
@@ -213,17 +201,6 @@ void ObjectSearchModel::BuildMoveCosts() {
       }
     }
   }
-}
-
-void ObjectSearchModel::AllocateMemos() {
-  effects_cache_.resize(kCacheEntries);
-  moves_cache_.resize(kMovesEntries);
-  bound_cache_.resize(kBoundEntries);
-  const std::size_t max_moves =
-      static_cast<std::size_t>(core::kMaxObjects) * (shelf_.cells_x * shelf_.cells_y + 1);
-  move_arena_.resize(std::max(kArenaMoves, 2 * max_moves));
-  moves_scratch_.reserve(max_moves);
-  ranking_.reserve(max_moves);
 }
 
 SearchState ObjectSearchModel::FromScene(const core::Scene& scene) const {
@@ -268,7 +245,7 @@ void ObjectSearchModel::FillRects(const SearchState& s, RectArray* rects) const 
 }
 
 void ObjectSearchModel::OcclusionRatios(const SearchState& s, double* ratios) const {
-  const CacheEntry& entry = Entry(s);
+  const GeometryEntry& entry = Entry(s);
   for (int o = 0; o < s.num_objects; ++o) ratios[o] = entry.ratios[o];
 }
 
@@ -308,7 +285,7 @@ bool ObjectSearchModel::HasTarget(const SearchState& s) const {
 
 bool ObjectSearchModel::PairCollides(int shape_a, int shape_b, int di, int dj) const {
   std::vector<std::int8_t>& table =
-      pair_collides_[static_cast<std::size_t>(shape_a) * num_shapes_ + shape_b];
+      memo_.pair_collides[static_cast<std::size_t>(shape_a) * num_shapes_ + shape_b];
   const int span_y = 2 * shelf_.cells_y - 1;
   if (table.empty()) table.assign(static_cast<std::size_t>(2 * shelf_.cells_x - 1) * span_y, -1);
   std::int8_t& entry =
@@ -339,7 +316,7 @@ bool ObjectSearchModel::Collides(const SearchState& s, int object, int i, int j)
 
 const std::uint64_t* ObjectSearchModel::CollisionMap(int shape_a, int shape_b, int cell_b) const {
   std::vector<std::uint64_t>& maps =
-      collision_maps_[static_cast<std::size_t>(shape_a) * num_shapes_ + shape_b];
+      memo_.collision_maps[static_cast<std::size_t>(shape_a) * num_shapes_ + shape_b];
   const int cells = shelf_.cells_x * shelf_.cells_y;
   const std::size_t stride = static_cast<std::size_t>(mask_words_) + 1;
   if (maps.empty()) maps.assign(cells * stride, 0);

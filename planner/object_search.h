@@ -23,94 +23,11 @@
 #include "core/scene.h"
 #include "core/shelf.h"
 #include "planner/despot.h"
+#include "planner/object_search_memo.h"
+#include "planner/object_search_types.h"
 #include "planner/observation_table.h"
 
 namespace actsee::planner {
-
-struct TrackedObject {
-  std::int8_t type = 0;  // catalog index
-  std::int8_t i = 0;     // cell along x
-  std::int8_t j = 0;     // cell along y
-  std::int8_t k = 0;     // orientation level
-  bool present = true;   // false once moved outside
-};
-
-// One look per view (docs/planner.md "One look per view"). An
-// object's view is what the planner's geometry says the camera sees of it:
-// its own pose and which part of it the objects in front hide.
-// At an unchanged view the camera sees the same thing up to sensor noise,
-// so the classifier's reading is nearly fixed: a look at a view already
-// fused carries no new evidence. ViewKey is a 16-bit hash of the view, never
-// 0 (0 marks an empty slot); two views that collide count as one, which can
-// only skip a look, never fuse one twice.
-using ViewKey = std::uint16_t;
-inline constexpr int kViewSlots = 4;  // views remembered per object
-
-// What a look at a view of an object is worth.
-enum class LookVerdict : std::int8_t {
-  kFresh,  // a view not fused before: the reading counts
-  kSeen,   // fused before (keep-the-first: the reading is not fused again)
-  kFull,   // the object's kViewSlots slots are taken: no further look is fused
-};
-
-// The views fused per object, in the state (geometry is observed, so every
-// particle of a DESPOT node holds the same memory), and which objects the
-// last step looked at afresh.
-struct ViewMemory {
-  std::array<std::array<ViewKey, kViewSlots>, core::kMaxObjects> keys{};
-  std::uint8_t fresh = 0;  // bit o: the last Step fused a look of object o
-
-  LookVerdict Classify(int object, ViewKey key) const {
-    for (ViewKey k : keys[object]) {
-      if (k == key) return LookVerdict::kSeen;
-      if (k == 0) return LookVerdict::kFresh;
-    }
-    return LookVerdict::kFull;
-  }
-  // Classify, and on kFresh remembers the view.
-  LookVerdict Record(int object, ViewKey key) {
-    for (ViewKey& k : keys[object]) {
-      if (k == key) return LookVerdict::kSeen;
-      if (k == 0) {
-        k = key;
-        return LookVerdict::kFresh;
-      }
-    }
-    return LookVerdict::kFull;
-  }
-  int Count(int object) const {
-    int n = 0;
-    for (ViewKey k : keys[object]) n += k != 0 ? 1 : 0;
-    return n;
-  }
-};
-
-struct SearchState {
-  std::array<TrackedObject, core::kMaxObjects> objects{};
-  int num_objects = 0;
-  ViewMemory views;  // not part of the geometry: the memos ignore it
-};
-
-enum class ActionKind : std::int8_t { kMoveInside, kMoveOutside, kDeclareFind, kDeclareNone };
-
-struct SearchAction {
-  ActionKind kind = ActionKind::kDeclareNone;
-  std::int8_t object = -1;  // -1 for DECLARE_NONE
-  std::int8_t i = 0;        // MOVE_INSIDE goal cell
-  std::int8_t j = 0;
-  friend bool operator==(const SearchAction& a, const SearchAction& b) {
-    return a.kind == b.kind && a.object == b.object &&
-           (a.kind != ActionKind::kMoveInside || (a.i == b.i && a.j == b.j));
-  }
-  friend bool operator!=(const SearchAction& a, const SearchAction& b) { return !(a == b); }
-};
-
-SearchAction MoveInside(int object, int i, int j);
-SearchAction MoveOutside(int object);
-SearchAction DeclareFind(int object);
-SearchAction DeclareNone();
-// "MOVE_INSIDE(2, 9, 4)", "MOVE_OUTSIDE(1)", "DECLARE_FIND(0)", "DECLARE_NONE".
-std::string ActionName(const SearchAction& action);
 
 // U = w1 ORT + w2 ORO + w3 OB + w4 MC (paper eq. 5). ORT and ORO are
 // reductions of occlusion ratio (0..1 per object) weighted by each object's
@@ -154,46 +71,6 @@ struct ObjectSearchOptions {
   double declare_probability = 0.99;
   UpperBoundKind upper_bound = UpperBoundKind::kAdmissible;
   int paper_bound_steps = 8;  // greedy steps simulated by the paper's bound
-};
-
-// A MOVE candidate with what it does, so that its utility under any target
-// probabilities is a dot product.
-struct MoveEffect {
-  SearchAction action;
-  double reward = 0.0;                               // the move's reward: -cells or -200
-  std::array<float, core::kMaxObjects> reduction{};  // ratio before - after
-  std::uint8_t occludes = 0;                         // bit o: the moved object occludes o now
-  // Bit q: reduction[q] != 0. Utility sums over these only (the other
-  // terms are exact zeros, so the sum is the same to the bit); set by
-  // FeasibleMoves, and to be kept in step with reduction by anyone else.
-  std::uint8_t changes = 0;
-  // Bit q: the move changes q's view (ViewKeyOf): q is the moved object, or
-  // the moved object hides q before or after the move.
-  std::uint8_t views = 0;
-  // For each bit q of views: q's view key after the move (ViewKeyOf of the
-  // geometry the move leads to; 0 if q leaves the shelf), so that asking
-  // whether a move buys a fresh look needs no geometry (WorthMaking).
-  std::array<ViewKey, core::kMaxObjects> next_views{};
-};
-
-// A read-only view of a geometry's feasible moves (ObjectSearchModel::
-// FeasibleMoves). It points into the model's move memo: valid until the
-// model next computes the moves of a geometry not in the memo (the next
-// FeasibleMoves, GreedyAction, Actions, DefaultAction or bound call); copy
-// it (ToVector) to keep it longer.
-class MoveList {
- public:
-  MoveList(const MoveEffect* data, std::size_t size) : data_(data), size_(size) {}
-  const MoveEffect* begin() const { return data_; }
-  const MoveEffect* end() const { return data_ + size_; }
-  std::size_t size() const { return size_; }
-  bool empty() const { return size_ == 0; }
-  const MoveEffect& operator[](std::size_t m) const { return data_[m]; }
-  std::vector<MoveEffect> ToVector() const { return {begin(), end()}; }
-
- private:
-  const MoveEffect* data_;
-  std::size_t size_;
 };
 
 // Why a MOVE_INSIDE is dropped by the action filter (paper section III-C2).
@@ -269,13 +146,6 @@ class ObjectSearchModel {
   // without `moving_forever` the bound covers plans that end by finding only.
   double FindValueBound(const SearchState& s, bool along_x = false,
                         bool moving_forever = true) const;
-  // The cheapest conceivable cost of object o's next move: MOVE_INSIDE to
-  // any cell where its footprint fits in the empty shelf (another row, unless
-  // along_x), or 200 (outside) when none is cheaper. Other objects ignored.
-  double CheapestMoveCost(const TrackedObject& o, bool along_x = false) const {
-    return cheapest_move_[along_x ? 1 : 0][static_cast<std::size_t>(ShapeIndex(o.type, o.k))]
-                         [static_cast<std::size_t>(o.i) * shelf_.cells_y + o.j];
-  }
   // An upper bound on moving forever from s: -c / (1 - gamma), c the
   // cheapest conceivable move of any object on the shelf from any cell.
   double MovingForeverBound(const SearchState& s, bool along_x = false) const;
@@ -283,7 +153,7 @@ class ObjectSearchModel {
   bool Collides(const SearchState& s, int object, int i, int j) const;
   MoveVerdict ClassifyMove(const SearchState& s, int object, int i, int j) const;
   // Every MOVE_INSIDE the filter keeps and every MOVE_OUTSIDE of a movable
-  // object, with their effects. Memoised by geometry (see moves_cache_).
+  // object, with their effects. Memoised by geometry (object_search_memo.h).
   MoveList FeasibleMoves(const SearchState& s) const;
   // The same list computed afresh, bypassing the memo: the reference of
   // the memo's tests.
@@ -367,30 +237,24 @@ class ObjectSearchModel {
   bool WorthMaking(const SearchState& s, const MoveEffect& move, const double* p_target) const;
 
  private:
+  using GeometryKey = internal::GeometryKey;
+  using GeometryEntry = internal::GeometryEntry;
+
   // The constructor's parts, in order: the limits of the packings checked;
   // the catalog and table indexed by each other and the shape classes; the
   // footprints and each shape's cells inside the shelf; the cheapest move
-  // costs; the memos allocated.
+  // costs; the memo allocated.
   void CheckLimits() const;
   void BuildShapeClasses();
   void BuildShapeTables();
   void BuildMoveCosts();
-  void AllocateMemos();
-  struct GeometryKey {
-    std::array<std::uint64_t, 3> words{};
-    friend bool operator==(const GeometryKey& a, const GeometryKey& b) {
-      return a.words[0] == b.words[0] && a.words[1] == b.words[1] && a.words[2] == b.words[2];
-    }
-    // A multiplicative hash: where an entry lands in a memo, never a result.
-    std::uint64_t Hash(std::uint64_t salt = 0) const {
-      std::uint64_t h = (words[0] ^ salt) * 0x9E3779B97F4A7C15ULL;
-      h = (h ^ (h >> 29) ^ words[1]) * 0xBF58476D1CE4E5B9ULL;
-      h = (h ^ (h >> 32) ^ words[2]) * 0x94D049BB133111EBULL;
-      return h ^ (h >> 31);
-    }
-  };
+
   GeometryKey KeyOf(const SearchState& s) const;
-  // before: s's occlusion ratios (its cache entry's).
+  // The memo's entry of s's geometry, filled in.
+  GeometryEntry& Entry(const SearchState& s) const;
+  // The cell of object o in entry e were its type `type`.
+  int CellOf(const GeometryEntry& e, int object, int type) const;
+  // before: s's occlusion ratios (its geometry entry's).
   void ComputeFeasibleMoves(const SearchState& s, const double* before,
                             std::vector<MoveEffect>* moves) const;
   void FillRects(const SearchState& s,
@@ -400,20 +264,15 @@ class ObjectSearchModel {
                      bool worth_making_only, std::vector<SearchAction>* actions) const;
   double PaperUpperBound(const SearchState& s) const;
   double OutOnlyValue(const SearchState& s) const;
-  // Memo of the particle bounds by (geometry, target objects): both are
-  // pure functions of the two (the particles of a node share their
-  // geometry), so the memo changes no result, only the time.
-  struct BoundEntry {
-    bool used = false;
-    bool has_lower = false;
-    bool has_upper = false;
-    GeometryKey key;
-    std::uint32_t mask = 0;
-    double lower = 0.0;
-    double upper = 0.0;
-  };
-  BoundEntry& BoundEntryOf(const SearchState& s) const;
-  mutable std::vector<BoundEntry> bound_cache_;
+  // The bounds entry of s's (geometry, target objects).
+  internal::BoundEntry& BoundEntryOf(const SearchState& s) const;
+  // The cheapest conceivable cost of object o's next move: MOVE_INSIDE to
+  // any cell where its footprint fits in the empty shelf (another row, unless
+  // along_x), or 200 (outside) when none is cheaper. Other objects ignored.
+  double CheapestMoveCost(const TrackedObject& o, bool along_x = false) const {
+    return cheapest_move_[along_x ? 1 : 0][static_cast<std::size_t>(ShapeIndex(o.type, o.k))]
+                         [static_cast<std::size_t>(o.i) * shelf_.cells_y + o.j];
+  }
 
   core::Catalog catalog_;
   core::Shelf shelf_;
@@ -425,8 +284,8 @@ class ObjectSearchModel {
   std::vector<int> table_type_;          // catalog index -> table index, -1 if absent
   std::vector<int> catalog_of_table_;    // table index -> catalog index, -1 if absent
   std::vector<bool> class_has_regions_;  // shape class -> holds a type of kRegions cells
-  // Footprints centred at the origin per (type, orientation), their y
-  // extents and circumradii.
+  // Footprints centred at the origin per (type, orientation) and their y
+  // extents.
   std::vector<core::Footprint> footprints_;
   std::vector<double> extent_y_;
   // [along_x][shape][cell]: CheapestMoveCost; [along_x][shape]: its minimum over the cells.
@@ -434,75 +293,26 @@ class ObjectSearchModel {
   std::array<std::vector<double>, 2> cheapest_of_shape_;
   // Collision tables. Footprints sit at cell centres, so whether two of
   // them collide depends on their (type, orientation) pair and the offset
-  // between their cells only: computed once per pair on first use (-1 not
-  // yet known; core::Collide's tolerance absorbs the rounding of a shifted
-  // centre). inside_[shape][cell]: the footprint lies within the shelf.
+  // between their cells only: PairCollides computes it once per pair and
+  // offset on first use (memo_.pair_collides; core::Collide's tolerance
+  // absorbs the rounding of a shifted centre). inside_[shape][cell]: the
+  // footprint lies within the shelf.
   int ShapeIndex(int type, int k) const { return type * shelf_.theta_levels + k; }
   bool PairCollides(int shape_a, int shape_b, int di, int dj) const;
   int num_shapes_ = 0;
-  mutable std::vector<std::vector<std::int8_t>> pair_collides_;
   std::vector<std::vector<std::uint8_t>> inside_;
   // The same tables as cell bitmaps (bit i * cells_y + j, mask_words_
   // words per map), for ComputeFeasibleMoves: outside_[shape], the cells
-  // where the footprint leaves the shelf; collision_maps_[a * num_shapes_ +
-  // b], empty until the pair is first used, then per cell c of b a flag
-  // word (filled yet?) and the map of the cells where a collides with b at
-  // c, filled from PairCollides on first use, so that Collides agrees.
+  // where the footprint leaves the shelf; CollisionMap(a, b, c), the cells
+  // where a collides with b at cell c, filled from PairCollides on first use
+  // (memo_.collision_maps), so that Collides agrees.
   const std::uint64_t* CollisionMap(int shape_a, int shape_b, int cell_b) const;
   int mask_words_ = 0;
   std::vector<std::vector<std::uint64_t>> outside_;
-  mutable std::vector<std::vector<std::uint64_t>> collision_maps_;
-  mutable std::vector<std::uint64_t> blocked_;  // scratch of ComputeFeasibleMoves
 
-  // Direct-mapped memos by geometry: each holds a pure function of the key,
-  // so they change no result, only the time. Not thread-safe: use one model
-  // per thread. effects_cache_: the occlusion ratios (and levels) of a
-  // geometry; moves_cache_: where its feasible moves lie in move_arena_, a
-  // ring of moves allocated at construction (a list is valid while the
-  // ring has not come round to it: moves_written_ - start <= ring size).
-  struct CacheEntry {
-    bool used = false;
-    GeometryKey key;
-    std::array<double, core::kMaxObjects> ratios{};
-    // Observation cells: the whole-object level of the ratios (the table's
-    // kWhole cell) and the per-colour-region cell (its kRegions cell, for
-    // objects whose shape class holds a kRegions type; 0 otherwise).
-    std::array<std::int8_t, core::kMaxObjects> levels{};
-    std::array<std::int8_t, core::kMaxObjects> region_cells{};
-    std::array<ViewKey, core::kMaxObjects> views{};  // ViewKeyOf each object
-  };
-  // The cell of object o in entry e were its type `type`.
-  int CellOf(const CacheEntry& e, int object, int type) const;
-  struct MovesEntry {
-    bool used = false;
-    GeometryKey key;
-    std::uint64_t start = 0;  // absolute position in the ring
-    int count = 0;
-  };
-  // The entry of s's geometry, its ratios filled in.
-  CacheEntry& Entry(const SearchState& s) const;
-  mutable std::vector<CacheEntry> effects_cache_;
-  mutable std::vector<MovesEntry> moves_cache_;
-  mutable std::vector<MoveEffect> move_arena_;
-  mutable std::uint64_t moves_written_ = 0;
-  mutable std::vector<MoveEffect> moves_scratch_;
-  mutable std::vector<std::pair<double, int>> ranking_;  // scratch of ExpandedActions
-  // One-slot memo of Step's last move: what a MOVE does (its reward,
-  // whether it moved anything) and the entry of the geometry it leads to are
-  // functions of the geometry and the move only, and DESPOT steps the
-  // particles of a node, which share their geometry, one after another with
-  // one action. `next` is checked against next_key before use (the entry
-  // may have been given to another geometry since).
-  struct StepMemo {
-    bool used = false;
-    GeometryKey key;
-    SearchAction action;
-    double reward = 0.0;
-    bool moved = false;
-    const CacheEntry* next = nullptr;
-    GeometryKey next_key;
-  };
-  mutable StepMemo step_memo_;
+  // Every cache and scratch buffer the const methods write
+  // (object_search_memo.h says what each holds, keyed on what).
+  mutable internal::ModelMemo memo_;
 };
 
 // Per-object P(target) and P(no target) of a particle set: the fraction of

@@ -65,26 +65,17 @@ double ObjectSearchModel::OutOnlyValue(const SearchState& start) const {
   return value + discount * core::kRewardNoneWrong;
 }
 
-ObjectSearchModel::BoundEntry& ObjectSearchModel::BoundEntryOf(const SearchState& s) const {
+internal::BoundEntry& ObjectSearchModel::BoundEntryOf(const SearchState& s) const {
   std::uint32_t mask = 0;
   for (int o = 0; o < s.num_objects; ++o) {
     if (s.objects[o].present && s.objects[o].type == target_type_) mask |= 1u << o;
   }
-  const GeometryKey key = KeyOf(s);
-  BoundEntry& entry =
-      bound_cache_[key.Hash(mask) & (bound_cache_.size() - 1)];  // size a power of 2
-  if (!entry.used || entry.mask != mask || !(entry.key == key)) {
-    entry = BoundEntry{};
-    entry.used = true;
-    entry.key = key;
-    entry.mask = mask;
-  }
-  return entry;
+  return memo_.Bounds(KeyOf(s), mask);
 }
 
 double ObjectSearchModel::ParticleLowerBound(const SearchState& s) const {
   if (!HasTarget(s)) return core::kRewardNoneCorrect;
-  BoundEntry& entry = BoundEntryOf(s);
+  internal::BoundEntry& entry = BoundEntryOf(s);
   if (!entry.has_lower) {
     entry.lower = UncachedParticleLowerBound(s);
     entry.has_lower = true;
@@ -167,7 +158,7 @@ double ObjectSearchModel::MovingForeverBound(const SearchState& s, bool along_x)
 
 double ObjectSearchModel::ParticleUpperBound(const SearchState& s) const {
   if (!HasTarget(s)) return UncachedParticleUpperBound(s);  // 10 (either bound), no lookup
-  BoundEntry& entry = BoundEntryOf(s);
+  internal::BoundEntry& entry = BoundEntryOf(s);
   if (!entry.has_upper) {
     entry.upper = UncachedParticleUpperBound(s);
     entry.has_upper = true;

@@ -124,13 +124,13 @@ void ObjectSearchModel::ComputeFeasibleMoves(const SearchState& s, const double*
     // Kind 2 for every cell at once: the cells where o leaves the shelf or
     // meets another object (Collides, as bitmaps).
     const int shape = ShapeIndex(m.type, m.k);
-    std::copy(outside_[shape].begin(), outside_[shape].end(), blocked_.begin());
+    std::copy(outside_[shape].begin(), outside_[shape].end(), memo_.blocked.begin());
     for (int q = 0; q < n; ++q) {
       const TrackedObject& t = s.objects[q];
       if (q == o || !t.present) continue;
       const std::uint64_t* map =
           CollisionMap(shape, ShapeIndex(t.type, t.k), t.i * shelf_.cells_y + t.j);
-      for (int w = 0; w < mask_words_; ++w) blocked_[w] |= map[w];
+      for (int w = 0; w < mask_words_; ++w) memo_.blocked[w] |= map[w];
     }
     after[o].height_cm = rects[o].height_cm;
     // Occludes(a, b) of o at cell (i, j) and another object q, split into
@@ -165,7 +165,7 @@ void ObjectSearchModel::ComputeFeasibleMoves(const SearchState& s, const double*
       for (int j = 0; j < shelf_.cells_y; ++j) {
         if (j == m.j) continue;  // kinds 4 and 5: same place, along x only
         const int c = i * shelf_.cells_y + j;
-        if ((blocked_[c / 64] >> (c % 64)) & 1u) continue;  // kind 2
+        if ((memo_.blocked[c / 64] >> (c % 64)) & 1u) continue;  // kind 2
         if (in_front & overlap[j]) continue;  // kind 3: something hides o there (its ratio > 0)
         const double y = shelf_.CellCentreYCm(j);
         after[o].y_min_cm = y - half_y;
@@ -201,12 +201,10 @@ void ObjectSearchModel::ComputeFeasibleMoves(const SearchState& s, const double*
   }
 }
 
-ObjectSearchModel::CacheEntry& ObjectSearchModel::Entry(const SearchState& s) const {
-  const GeometryKey key = KeyOf(s);
-  CacheEntry& entry = effects_cache_[key.Hash() & (effects_cache_.size() - 1)];
-  if (!entry.used || !(entry.key == key)) {
-    entry.key = key;
-    entry.used = true;
+ObjectSearchModel::GeometryEntry& ObjectSearchModel::Entry(const SearchState& s) const {
+  bool hit = false;
+  GeometryEntry& entry = memo_.GeometrySlot(KeyOf(s), &hit);
+  if (!hit) {
     RectArray rects;
     FillRects(s, &rects);
     std::vector<core::BackPlaneRect> all(rects.begin(), rects.begin() + s.num_objects);
@@ -234,20 +232,10 @@ ObjectSearchModel::CacheEntry& ObjectSearchModel::Entry(const SearchState& s) co
 
 MoveList ObjectSearchModel::FeasibleMoves(const SearchState& s) const {
   const GeometryKey key = KeyOf(s);
-  MovesEntry& entry = moves_cache_[key.Hash(0x5851F42D4C957F2DULL) & (moves_cache_.size() - 1)];
-  const std::uint64_t ring = move_arena_.size();
-  if (entry.used && entry.key == key && moves_written_ - entry.start <= ring) {
-    return MoveList(&move_arena_[entry.start % ring], entry.count);
-  }
-  ComputeFeasibleMoves(s, Entry(s).ratios.data(), &moves_scratch_);
-  const std::uint64_t count = moves_scratch_.size();
-  if (moves_written_ % ring + count > ring)
-    moves_written_ += ring - moves_written_ % ring;  // no wrap inside a list
-  std::copy(moves_scratch_.begin(), moves_scratch_.end(),
-            move_arena_.begin() + moves_written_ % ring);
-  entry = {true, key, moves_written_, static_cast<int>(count)};
-  moves_written_ += count;
-  return MoveList(&move_arena_[entry.start % ring], entry.count);
+  MoveList list(nullptr, 0);
+  if (memo_.FindMoves(key, &list)) return list;
+  ComputeFeasibleMoves(s, Entry(s).ratios.data(), &memo_.moves_scratch);
+  return memo_.StoreMoves(key, memo_.moves_scratch);
 }
 
 std::vector<MoveEffect> ObjectSearchModel::UncachedFeasibleMoves(const SearchState& s) const {
@@ -317,18 +305,19 @@ void ObjectSearchModel::RankedActions(const SearchState& s, const double* p_targ
                                       std::vector<SearchAction>* actions) const {
   actions->clear();
   const MoveList moves = FeasibleMoves(s);
-  ranking_.clear();
+  std::vector<std::pair<double, int>>& ranking = memo_.ranking;
+  ranking.clear();
   for (int m = 0; m < static_cast<int>(moves.size()); ++m) {
     if (worth_making_only && !WorthMaking(s, moves[m], p_target)) continue;
-    ranking_.emplace_back(Utility(moves[m], p_target), m);
+    ranking.emplace_back(Utility(moves[m], p_target), m);
   }
-  const int all = static_cast<int>(ranking_.size());
+  const int all = static_cast<int>(ranking.size());
   const int top = max_moves > 0 ? std::min(max_moves, all) : all;
-  std::partial_sort(ranking_.begin(), ranking_.begin() + top, ranking_.end(),
+  std::partial_sort(ranking.begin(), ranking.begin() + top, ranking.end(),
                     [](const auto& a, const auto& b) {
                       return a.first != b.first ? a.first > b.first : a.second < b.second;
                     });
-  for (int m = 0; m < top; ++m) actions->push_back(moves[ranking_[m].second].action);
+  for (int m = 0; m < top; ++m) actions->push_back(moves[ranking[m].second].action);
   for (int o = 0; o < s.num_objects; ++o) {
     if (p_target[o] > 0.0 && IsMovable(s, o)) actions->push_back(DeclareFind(o));
   }

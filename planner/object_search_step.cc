@@ -64,7 +64,7 @@ std::vector<int> ObjectSearchModel::SampleObservedTypes(const SearchState& s,
   double ratios[core::kMaxObjects] = {};
   OcclusionRatios(s, ratios);
   std::vector<int> observed(s.num_objects, kNoReading);
-  const CacheEntry& entry = Entry(s);
+  const GeometryEntry& entry = Entry(s);
   for (int o = 0; o < s.num_objects; ++o) {
     const TrackedObject& t = s.objects[o];
     if (!t.present) continue;
@@ -83,7 +83,7 @@ int ObjectSearchModel::ObservationCell(const SearchState& s, int object, int typ
   return CellOf(Entry(s), object, type);
 }
 
-int ObjectSearchModel::CellOf(const CacheEntry& e, int object, int type) const {
+int ObjectSearchModel::CellOf(const GeometryEntry& e, int object, int type) const {
   return table_.scheme(table_type_[type]) == core::CellScheme::kRegions ? e.region_cells[object]
                                                                         : e.levels[object];
 }
@@ -91,10 +91,10 @@ int ObjectSearchModel::CellOf(const CacheEntry& e, int object, int type) const {
 StepResult ObjectSearchModel::Step(SearchState& s, std::uint64_t random,
                                    const SearchAction& a) const {
   StepResult r;
-  const CacheEntry* next = nullptr;
+  const GeometryEntry* next = nullptr;
   if (a.kind == ActionKind::kMoveInside || a.kind == ActionKind::kMoveOutside) {
     // Moves never end the episode, and what they do is the memo's.
-    StepMemo& memo = step_memo_;
+    internal::LastMove& memo = memo_.last_move;
     const GeometryKey key = KeyOf(s);
     if (memo.used && memo.action == a && memo.key == key) {
       r.reward = memo.reward;
@@ -107,7 +107,8 @@ StepResult ObjectSearchModel::Step(SearchState& s, std::uint64_t random,
           m.present = false;
         }
       }
-      if (memo.next->key == memo.next_key) next = memo.next;
+      const GeometryEntry& slot = memo_.geometry[memo.next_slot];
+      if (slot.key == memo.next_key) next = &slot;
     } else {
       const TrackedObject before = s.objects[std::clamp<int>(a.object, 0, core::kMaxObjects - 1)];
       Apply(s, a, &r.reward);
@@ -118,14 +119,14 @@ StepResult ObjectSearchModel::Step(SearchState& s, std::uint64_t random,
               a,
               r.reward,
               before.i != after.i || before.j != after.j || before.present != after.present,
-              next,
+              static_cast<std::size_t>(next - memo_.geometry.data()),
               next->key};
     }
   } else {
     r.terminal = Apply(s, a, &r.reward);
     if (r.terminal) return r;
   }
-  const CacheEntry& entry = next ? *next : Entry(s);
+  const GeometryEntry& entry = next ? *next : Entry(s);
   std::uint64_t key = 0;
   s.views.fresh = 0;
   for (int o = 0; o < s.num_objects; ++o) {
@@ -148,7 +149,7 @@ StepResult ObjectSearchModel::Step(SearchState& s, std::uint64_t random,
 
 double ObjectSearchModel::ObservationProbability(const SearchState& next, const SearchAction&,
                                                  std::uint64_t observation) const {
-  const CacheEntry& entry = Entry(next);
+  const GeometryEntry& entry = Entry(next);
   double p = 1.0;
   for (int o = 0; o < next.num_objects; ++o) {
     const TrackedObject& t = next.objects[o];
