@@ -1,10 +1,11 @@
-// The one writer of DESPOT's settings in Table I's files, and its reader.
+// The one writer of DESPOT's settings (Table I's files, `actsee plan --json`),
+// and its reader.
 #include "evaluate/despot_settings.h"
 
 #include <chrono>
 #include <cmath>
 
-namespace actsee::evaluate::internal {
+namespace actsee::evaluate {
 
 nlohmann::json DespotSettingsJson(const planner::DespotOptions& d) {
   nlohmann::json j = {{"scenarios_k", d.num_scenarios},
@@ -45,4 +46,4 @@ planner::PolicyOptions PolicyOptionsOf(const nlohmann::json& j) {
   return o;
 }
 
-}  // namespace actsee::evaluate::internal
+}  // namespace actsee::evaluate

@@ -1,6 +1,8 @@
-// DESPOT's settings as Table I's files record them: table1.json's
+// DESPOT's settings as the files record them: table1.json's
 // settings.despot and every shard's, which `actsee benchmark merge` reads
-// back. One writer and its reader, so that the two files cannot disagree.
+// back, and the "despot" object of `actsee plan --json`
+// (pipeline/plan_json.h). One writer and its reader, so that the files
+// cannot disagree.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -8,7 +10,7 @@
 #include "planner/despot_types.h"
 #include "planner/registry.h"
 
-namespace actsee::evaluate::internal {
+namespace actsee::evaluate {
 
 // `effective` as planner::EffectiveDespotOptions gives it (the node pools
 // sized): K, depth, rollout steps, lambda, xi, the pools, and the budget
@@ -22,4 +24,4 @@ nlohmann::json DespotSettingsJson(const planner::DespotOptions& effective);
 // mistyped key (the caller names the file).
 planner::PolicyOptions PolicyOptionsOf(const nlohmann::json& despot);
 
-}  // namespace actsee::evaluate::internal
+}  // namespace actsee::evaluate

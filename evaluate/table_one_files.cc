@@ -186,7 +186,7 @@ std::string TableOneJson(const TableOneResult& result, const std::vector<Scenari
   j["settings"] = {
       {"runs", o.runs},
       {"seed", o.seed},
-      {"despot", internal::DespotSettingsJson(planner::EffectiveDespotOptions(o.policy))},
+      {"despot", DespotSettingsJson(planner::EffectiveDespotOptions(o.policy))},
       {"step_cap", o.step_cap},
       {"planners", o.planners},
       {"seeds",

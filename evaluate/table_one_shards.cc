@@ -45,7 +45,7 @@ json OptionsJson(const TableOneOptions& o) {
           {"runs", o.runs},
           {"seed", o.seed},
           {"step_cap", o.step_cap},
-          {"despot", internal::DespotSettingsJson(planner::EffectiveDespotOptions(o.policy))}};
+          {"despot", DespotSettingsJson(planner::EffectiveDespotOptions(o.policy))}};
 }
 
 TableOneOptions OptionsOf(const json& j) {
@@ -55,7 +55,7 @@ TableOneOptions OptionsOf(const json& j) {
   o.runs = j.at("runs").get<int>();
   o.seed = j.at("seed").get<std::uint64_t>();
   o.step_cap = j.at("step_cap").get<int>();
-  o.policy = internal::PolicyOptionsOf(j.at("despot"));
+  o.policy = PolicyOptionsOf(j.at("despot"));
   return o;
 }
 

@@ -2,25 +2,12 @@
 // lines from the runs' traces.
 #include "pipeline/plan_json.h"
 
-#include <chrono>
 #include <nlohmann/json.hpp>
+
+#include "evaluate/despot_settings.h"
 
 namespace actsee::pipeline {
 namespace {
-
-nlohmann::ordered_json DespotJson(const planner::DespotOptions& despot) {
-  nlohmann::ordered_json out = {{"scenarios_k", despot.num_scenarios},
-                                {"depth", despot.max_depth},
-                                {"rollout_steps", despot.max_rollout_steps}};
-  if (despot.max_trials) {
-    out["trials_per_step"] = *despot.max_trials;
-  } else {
-    out["ms_per_step"] =
-        std::chrono::duration_cast<std::chrono::milliseconds>(despot.time_per_step).count();
-    out["budget_depends_on_the_machine"] = true;
-  }
-  return out;
-}
 
 nlohmann::ordered_json PerceptionJson(const PlanPerceptionJson& p) {
   const PerceptionRunCounts& c = p.counts;
@@ -121,7 +108,7 @@ std::string PlanJson(const std::string& planner_name, const std::string& scenari
       {"clairvoyant_unfiltered_plan", planner::PlanText(s.clairvoyant_unfiltered)},
       {"memory_full_steps", s.memory_full_steps},
       {"max_nodes", s.is_despot ? s.despot.max_value_nodes : 0}};
-  if (s.is_despot) out["despot"] = DespotJson(s.despot);
+  if (s.is_despot) out["despot"] = evaluate::DespotSettingsJson(s.despot);
   if (perception != nullptr) out["perception"] = PerceptionJson(*perception);
   return out.dump();
 }
