@@ -27,6 +27,54 @@ namespace {
 
 namespace dg = actsee::datagen;
 
+// The non-blue half (pink, yellow) is red-dominant; the blue half is not.
+bool NonBlue(const std::uint8_t* rgb) { return rgb[0] > rgb[2]; }
+
+// What one two-tone object of a scene shows: its pixels visible in the frame
+// and the non-blue ones among them; those of its (non-merged) cluster; the
+// non-blue pixels of the object rendered alone (same light, no sensor
+// noise: the half's amodal image), and the part of them the scene hides.
+struct ObjectPixels {
+  long visible = 0, non_blue = 0;
+  int cluster_px = 0, cluster_non_blue = 0;
+  bool clustered = false;
+  long amodal_non_blue = 0;
+  double hidden = 0.0;
+};
+
+ObjectPixels MeasureObject(const dg::SceneSample& s, int k, const dg::Renderer& renderer,
+                           dg::Frame* alone) {
+  ObjectPixels m;
+  const int w = s.frame.width;
+  const dg::PixelRect& r = s.frame.objects[k].bbox;
+  for (int v = r.y0; v < r.y1; ++v) {
+    for (int u = r.x0; u < r.x1; ++u) {
+      const int p = v * w + u;
+      if (s.frame.instance[p] != k + 1) continue;
+      ++m.visible;
+      m.non_blue += NonBlue(&s.frame.rgb[3 * p]);
+    }
+  }
+  for (std::size_t c = 0; c < s.segmentation.clusters.size(); ++c) {
+    if (s.cluster_object[c] != k || s.cluster_merged[c]) continue;
+    m.clustered = true;
+    for (int p : s.segmentation.clusters[c].pixels) {
+      ++m.cluster_px;
+      m.cluster_non_blue += NonBlue(&s.frame.rgb[3 * p]);
+    }
+  }
+  actsee::core::Scene single;
+  single.objects = {s.scene.objects[k]};
+  renderer.Render(single, s.lighting, alone);
+  for (int p = 0; p < alone->width * alone->height; ++p) {
+    if (alone->instance[p] == 1) m.amodal_non_blue += NonBlue(&alone->rgb[3 * p]);
+  }
+  m.hidden = m.amodal_non_blue > 0
+                 ? 1.0 - std::min(1.0, static_cast<double>(m.non_blue) / m.amodal_non_blue)
+                 : 0.0;
+  return m;
+}
+
 // One group of objects (a level or a theta level).
 struct Group {
   int objects = 0;
@@ -39,6 +87,23 @@ struct Group {
   double hidden_sum = 0.0;        // rendered hidden part of the non-blue half, summed
   int hidden_objects = 0;         // objects whose non-blue half shows when alone
   int hidden_over_90 = 0;         // of those, more than 90% of it hidden in the scene
+
+  void Add(const ObjectPixels& m) {
+    ++objects;
+    if (m.amodal_non_blue > 0) {
+      ++hidden_objects;
+      hidden_sum += m.hidden;
+      hidden_over_90 += m.hidden > 0.9;
+    }
+    rendered_non_blue_px += m.non_blue;
+    rendered_blue_only += m.visible > 0 && m.non_blue < 0.01 * m.visible;
+    if (!m.clustered) return;
+    ++clustered;
+    const double share = static_cast<double>(m.cluster_non_blue) / std::max(m.cluster_px, 1);
+    share_sum += share;
+    blue_only_1 += share < 0.01;
+    blue_only_5 += share < 0.05;
+  }
 
   nlohmann::ordered_json Json() const {
     const double c = std::max(clustered, 1), o = std::max(objects, 1);
@@ -55,8 +120,38 @@ struct Group {
   }
 };
 
-// The non-blue half (pink, yellow) is red-dominant; the blue half is not.
-bool NonBlue(const std::uint8_t* rgb) { return rgb[0] > rgb[2]; }
+constexpr int kBins = 20;  // of the non-blue region's ratio through the camera
+
+template <std::size_t N>
+nlohmann::ordered_json GroupsJson(const std::array<Group, N>& groups) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const Group& g : groups) out.push_back(g.Json());
+  return out;
+}
+
+// The groups of one two-tone type.
+struct TypeGroups {
+  std::array<Group, 10> by_level{};                                   // model occlusion level
+  std::array<Group, 10> by_theta_low{}, by_theta_high{};              // at levels 0-3, 6-9
+  std::array<Group, actsee::core::kRegionLevels> by_region_camera{};  // non-blue region level
+  std::array<Group, actsee::core::kRegionLevels> by_region_back_plane{};
+  std::array<Group, kBins> by_ratio_bin{};  // camera ratio bin of the non-blue region
+
+  nlohmann::ordered_json Json() const {
+    nlohmann::ordered_json bins = nlohmann::ordered_json::array();
+    for (int b = 0; b < kBins; ++b) {
+      nlohmann::ordered_json g = by_ratio_bin[b].Json();
+      g["camera_ratio_from"] = static_cast<double>(b) / kBins;
+      bins.push_back(g);
+    }
+    return {{"by_non_blue_region_camera_ratio_bin", bins},
+            {"by_non_blue_region_level_camera", GroupsJson(by_region_camera)},
+            {"by_non_blue_region_level_back_plane", GroupsJson(by_region_back_plane)},
+            {"by_occlusion_level", GroupsJson(by_level)},
+            {"by_theta_level_at_levels_0_3", GroupsJson(by_theta_low)},
+            {"by_theta_level_at_levels_6_9", GroupsJson(by_theta_high)}};
+  }
+};
 
 }  // namespace
 
@@ -68,21 +163,15 @@ int main(int argc, char** argv) {
   const dg::DatagenConfig config = dg::ParseDatagenConfig(dg::DefaultConfigYaml(), "defaults");
   const dg::Renderer renderer(world.catalog, world.shelf, world.camera);
   dg::SceneGenerator gen(renderer, config);
-  std::array<std::array<Group, 10>, 2> by_level{};  // [pink_blue, yellow_blue][level]
-  std::array<std::array<Group, 10>, 2> by_theta_low{}, by_theta_high{};  // levels 0-3, 6-9
-  // [type][region level of the non-blue (negative_y) half]
-  std::array<std::array<Group, actsee::core::kRegionLevels>, 2> by_region_camera{},
-      by_region_back_plane{};
+  std::array<TypeGroups, 2> groups{};  // [pink_blue, yellow_blue]
+  // Eq. 2's orthographic back plane: the camera 1e7 cm away.
   actsee::core::Camera far = world.camera;
   far.position_cm = {1e7, world.camera.position_cm.y(), world.camera.position_cm.z()};
-  constexpr int kBins = 20;
-  std::array<std::array<Group, kBins>, 2> by_ratio_bin{};  // [type][camera ratio bin]
   dg::SceneSample s;
   dg::Frame alone;
   for (int id = 0; id < n; ++id) {
     gen.Generate(seed, id, &s);
     const int objects = static_cast<int>(s.scene.objects.size());
-    const int w = s.frame.width;
     const std::vector<actsee::core::RegionOcclusion> back_plane =
         actsee::core::RegionOcclusions(s.scene, world.catalog, world.shelf, far);
     for (int k = 0; k < objects; ++k) {
@@ -90,95 +179,24 @@ int main(int argc, char** argv) {
       if (type > 1) continue;
       const int level = actsee::core::OcclusionLevel(s.occlusion_ratios[k]);
       const int theta = s.scene.objects[k].pose.k;
-      long visible = 0, non_blue = 0;
-      const dg::PixelRect& r = s.frame.objects[k].bbox;
-      for (int v = r.y0; v < r.y1; ++v) {
-        for (int u = r.x0; u < r.x1; ++u) {
-          const int p = v * w + u;
-          if (s.frame.instance[p] != k + 1) continue;
-          ++visible;
-          non_blue += NonBlue(&s.frame.rgb[3 * p]);
-        }
-      }
-      int cluster_px = 0, cluster_non_blue = 0;
-      bool clustered = false;
-      for (std::size_t c = 0; c < s.segmentation.clusters.size(); ++c) {
-        if (s.cluster_object[c] != k || s.cluster_merged[c]) continue;
-        clustered = true;
-        for (int p : s.segmentation.clusters[c].pixels) {
-          ++cluster_px;
-          cluster_non_blue += NonBlue(&s.frame.rgb[3 * p]);
-        }
-      }
-      // The non-blue pixels of the object rendered alone (same light, no
-      // sensor noise): the half's amodal image.
-      actsee::core::Scene single;
-      single.objects = {s.scene.objects[k]};
-      renderer.Render(single, s.lighting, &alone);
-      long amodal_non_blue = 0;
-      for (int p = 0; p < alone.width * alone.height; ++p) {
-        if (alone.instance[p] == 1) amodal_non_blue += NonBlue(&alone.rgb[3 * p]);
-      }
-      const double hidden =
-          amodal_non_blue > 0 ? 1.0 - std::min(1.0, static_cast<double>(non_blue) / amodal_non_blue)
-                              : 0.0;
-      auto add = [&](Group& g) {
-        ++g.objects;
-        if (amodal_non_blue > 0) {
-          ++g.hidden_objects;
-          g.hidden_sum += hidden;
-          g.hidden_over_90 += hidden > 0.9;
-        }
-        g.rendered_non_blue_px += non_blue;
-        g.rendered_blue_only += visible > 0 && non_blue < 0.01 * visible;
-        if (!clustered) return;
-        ++g.clustered;
-        const double share = static_cast<double>(cluster_non_blue) / std::max(cluster_px, 1);
-        g.share_sum += share;
-        g.blue_only_1 += share < 0.01;
-        g.blue_only_5 += share < 0.05;
-      };
-      add(by_level[type][level]);
+      const ObjectPixels m = MeasureObject(s, k, renderer, &alone);
+      TypeGroups& g = groups[type];
+      g.by_level[level].Add(m);
       using actsee::core::RegionLevelOf;
-      add(by_region_camera[type][RegionLevelOf(s.region_occlusions[k].region[0])]);
-      add(by_region_back_plane[type][RegionLevelOf(back_plane[k].region[0])]);
+      g.by_region_camera[RegionLevelOf(s.region_occlusions[k].region[0])].Add(m);
+      g.by_region_back_plane[RegionLevelOf(back_plane[k].region[0])].Add(m);
       const double ratio = s.region_occlusions[k].region[0];
-      add(by_ratio_bin[type][std::clamp(static_cast<int>(ratio * kBins), 0, kBins - 1)]);
-      if (level <= 3) add(by_theta_low[type][theta]);
-      if (level >= 6) add(by_theta_high[type][theta]);
+      g.by_ratio_bin[std::clamp(static_cast<int>(ratio * kBins), 0, kBins - 1)].Add(m);
+      if (level <= 3) g.by_theta_low[theta].Add(m);
+      if (level >= 6) g.by_theta_high[theta].Add(m);
     }
   }
   nlohmann::ordered_json out;
   out["scenes"] = n;
   out["seed"] = seed;
   out["camera"] = nlohmann::ordered_json::parse(dg::CameraJson(world.camera));
-  const char* names[2] = {"pink_blue", "yellow_blue"};
-  for (int t = 0; t < 2; ++t) {
-    nlohmann::ordered_json levels = nlohmann::ordered_json::array();
-    nlohmann::ordered_json low = nlohmann::ordered_json::array();
-    nlohmann::ordered_json high = nlohmann::ordered_json::array();
-    for (int l = 0; l < 10; ++l) levels.push_back(by_level[t][l].Json());
-    for (int k = 0; k < 10; ++k) {
-      low.push_back(by_theta_low[t][k].Json());
-      high.push_back(by_theta_high[t][k].Json());
-    }
-    nlohmann::ordered_json camera = nlohmann::ordered_json::array();
-    nlohmann::ordered_json plane = nlohmann::ordered_json::array();
-    for (int l = 0; l < actsee::core::kRegionLevels; ++l) {
-      camera.push_back(by_region_camera[t][l].Json());
-      plane.push_back(by_region_back_plane[t][l].Json());
-    }
-    nlohmann::ordered_json bins = nlohmann::ordered_json::array();
-    for (int b = 0; b < kBins; ++b) {
-      nlohmann::ordered_json g = by_ratio_bin[t][b].Json();
-      g["camera_ratio_from"] = static_cast<double>(b) / kBins;
-      bins.push_back(g);
-    }
-    out[names[t]] = {
-        {"by_non_blue_region_camera_ratio_bin", bins},  {"by_non_blue_region_level_camera", camera},
-        {"by_non_blue_region_level_back_plane", plane}, {"by_occlusion_level", levels},
-        {"by_theta_level_at_levels_0_3", low},          {"by_theta_level_at_levels_6_9", high}};
-  }
+  out["pink_blue"] = groups[0].Json();
+  out["yellow_blue"] = groups[1].Json();
   std::cout << out.dump(1) << "\n";
   return 0;
 }
