@@ -16,7 +16,8 @@ endif()
 
 # A citation: the outside design or style file, or "issue"/"issues" and a number (on the same
 # line, or the number opening the next line after a comment marker). The character before
-# "issue" must not be a letter ("tissue 3" is no citation).
+# "issue" must not be a letter (a longer word ending in "issue", then a number, is no
+# citation).
 set(_design "DESIGN[.]md|STYLE[.]md")
 set(_tracker "(^|[^A-Za-z])[Ii]ssues?([ \t]+|[ \t]*\n[ \t]*(//|#|[*])?[ \t]*)[0-9]")
 set(_citation "${_design}|${_tracker}")
