@@ -16,6 +16,7 @@
 #include "core/occlusion.h"
 #include "core/parallel_for.h"
 #include "core/version.h"
+#include "datagen/dataset_columns.h"
 #include "datagen/sensor_model.h"
 
 namespace actsee::datagen {
@@ -277,49 +278,14 @@ struct Chunk {
   MissedTable missed;
 };
 
-template <typename T>
-void Append(std::vector<T>* to, const std::vector<T>& from) {
-  to->insert(to->end(), from.begin(), from.end());
-}
-
-void AppendTables(ClusterTable* to, const ClusterTable& from) {
-  Append(&to->type, from.type);
-  Append(&to->theta_level, from.theta_level);
-  Append(&to->occlusion_level, from.occlusion_level);
-  Append(&to->occlusion_ratio, from.occlusion_ratio);
-  Append(&to->cell, from.cell);
-  Append(&to->region_ratio, from.region_ratio);
-  Append(&to->x_cm, from.x_cm);
-  Append(&to->y_cm, from.y_cm);
-  Append(&to->visib_fract, from.visib_fract);
-  Append(&to->px_count_all, from.px_count_all);
-  Append(&to->px_count_visib, from.px_count_visib);
-  Append(&to->scene_id, from.scene_id);
-  Append(&to->merged, from.merged);
-  Append(&to->histogram, from.histogram);
-  Append(&to->occupancy, from.occupancy);
-  Append(&to->geometry, from.geometry);
-}
-
-void AppendMissed(MissedTable* to, const MissedTable& from) {
-  Append(&to->scene_id, from.scene_id);
-  Append(&to->type, from.type);
-  Append(&to->theta_level, from.theta_level);
-  Append(&to->cell, from.cell);
-  Append(&to->occlusion_ratio, from.occlusion_ratio);
-  Append(&to->region_ratio, from.region_ratio);
-  Append(&to->visib_fract, from.visib_fract);
-  Append(&to->px_count_visib, from.px_count_visib);
-}
-
-void AppendScenes(SceneTable* to, const SceneTable& from) {
-  Append(&to->scene_id, from.scene_id);
-  Append(&to->object_count, from.object_count);
-  Append(&to->cluster_count, from.cluster_count);
-  Append(&to->missed_count, from.missed_count);
-  Append(&to->merged_count, from.merged_count);
-  Append(&to->spurious_count, from.spurious_count);
-}
+// Appends a chunk's column to the dataset's: the f of dataset_columns.h's
+// walks over the dataset's table and a chunk's.
+struct AppendColumn {
+  template <typename Column>
+  void operator()(const char*, Column& to, std::size_t, const Column& from) const {
+    to.insert(to.end(), from.begin(), from.end());
+  }
+};
 
 }  // namespace
 
@@ -379,9 +345,9 @@ Dataset GenerateDataset(const World& world, const DatagenConfig& config, const R
   });
   workers.clear();
   for (Chunk& chunk : slots) {
-    AppendTables(&d.clusters, chunk.clusters);
-    AppendScenes(&d.scenes, chunk.scenes);
-    AppendMissed(&d.missed, chunk.missed);
+    ForEachClusterColumn(d.clusters, AppendColumn{}, chunk.clusters);
+    ForEachSceneColumn(d.scenes, AppendColumn{}, chunk.scenes);
+    ForEachMissedColumn(d.missed, AppendColumn{}, chunk.missed);
     chunk = Chunk{};  // free as we go: peak memory stays near one copy
   }
   return d;
