@@ -85,34 +85,29 @@ void Writer::RewriteStringAttribute(hid_t object, const std::string& name,
   if (H5Awrite(attr.get(), type.get(), value.data()) < 0) Fail("attribute " + name);
 }
 
-void Writer::IntAttribute(hid_t object, const std::string& name, std::int64_t value) const {
+namespace {
+
+// A scalar number attribute, stored as file_type, written from *value of mem_type.
+void WriteNumberAttribute(const Writer& w, hid_t object, const std::string& name, hid_t file_type,
+                          hid_t mem_type, const void* value) {
   Handle space = ScalarSpace();
-  Handle attr(
-      H5Acreate2(object, name.c_str(), H5T_STD_I64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
-      H5Aclose);
-  if (!attr.valid() || H5Awrite(attr.get(), H5T_NATIVE_INT64, &value) < 0) {
-    Fail("attribute " + name);
-  }
+  Handle attr(H5Acreate2(object, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+              H5Aclose);
+  if (!attr.valid() || H5Awrite(attr.get(), mem_type, value) < 0) w.Fail("attribute " + name);
+}
+
+}  // namespace
+
+void Writer::IntAttribute(hid_t object, const std::string& name, std::int64_t value) const {
+  WriteNumberAttribute(*this, object, name, H5T_STD_I64LE, H5T_NATIVE_INT64, &value);
 }
 
 void Writer::UintAttribute(hid_t object, const std::string& name, std::uint64_t value) const {
-  Handle space = ScalarSpace();
-  Handle attr(
-      H5Acreate2(object, name.c_str(), H5T_STD_U64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
-      H5Aclose);
-  if (!attr.valid() || H5Awrite(attr.get(), H5T_NATIVE_UINT64, &value) < 0) {
-    Fail("attribute " + name);
-  }
+  WriteNumberAttribute(*this, object, name, H5T_STD_U64LE, H5T_NATIVE_UINT64, &value);
 }
 
 void Writer::DoubleAttribute(hid_t object, const std::string& name, double value) const {
-  Handle space = ScalarSpace();
-  Handle attr(
-      H5Acreate2(object, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
-      H5Aclose);
-  if (!attr.valid() || H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, &value) < 0) {
-    Fail("attribute " + name);
-  }
+  WriteNumberAttribute(*this, object, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &value);
 }
 
 void Writer::Column(hid_t group, const std::string& name, hid_t mem_type, hid_t file_type,
@@ -206,6 +201,17 @@ Handle OpenAttribute(const Reader& r, hid_t object, const std::string& field,
   return attr;
 }
 
+// A scalar number attribute of class `kind`, read as mem_type into a T.
+template <typename T>
+T ReadNumberAttribute(const Reader& r, hid_t object, const std::string& where,
+                      const std::string& name, H5T_class_t kind, hid_t mem_type) {
+  const std::string field = where + "@" + name;
+  Handle attr = OpenAttribute(r, object, field, name, kind);
+  T v = 0;
+  if (H5Aread(attr.get(), mem_type, &v) < 0) r.Fail(field, "cannot read attribute");
+  return v;
+}
+
 }  // namespace
 
 std::string Reader::StringAttribute(hid_t object, const std::string& where,
@@ -241,29 +247,19 @@ std::string Reader::StringAttribute(hid_t object, const std::string& where,
 
 std::int64_t Reader::IntAttribute(hid_t object, const std::string& where,
                                   const std::string& name) const {
-  const std::string field = where + "@" + name;
-  Handle attr = OpenAttribute(*this, object, field, name, H5T_INTEGER);
-  std::int64_t v = 0;
-  if (H5Aread(attr.get(), H5T_NATIVE_INT64, &v) < 0) Fail(field, "cannot read attribute");
-  return v;
+  return ReadNumberAttribute<std::int64_t>(*this, object, where, name, H5T_INTEGER,
+                                           H5T_NATIVE_INT64);
 }
 
 std::uint64_t Reader::UintAttribute(hid_t object, const std::string& where,
                                     const std::string& name) const {
-  const std::string field = where + "@" + name;
-  Handle attr = OpenAttribute(*this, object, field, name, H5T_INTEGER);
-  std::uint64_t v = 0;
-  if (H5Aread(attr.get(), H5T_NATIVE_UINT64, &v) < 0) Fail(field, "cannot read attribute");
-  return v;
+  return ReadNumberAttribute<std::uint64_t>(*this, object, where, name, H5T_INTEGER,
+                                            H5T_NATIVE_UINT64);
 }
 
 double Reader::DoubleAttribute(hid_t object, const std::string& where,
                                const std::string& name) const {
-  const std::string field = where + "@" + name;
-  Handle attr = OpenAttribute(*this, object, field, name, H5T_FLOAT);
-  double v = 0;
-  if (H5Aread(attr.get(), H5T_NATIVE_DOUBLE, &v) < 0) Fail(field, "cannot read attribute");
-  return v;
+  return ReadNumberAttribute<double>(*this, object, where, name, H5T_FLOAT, H5T_NATIVE_DOUBLE);
 }
 
 Handle Reader::OpenColumn(hid_t group, const std::string& where, const std::string& name,
