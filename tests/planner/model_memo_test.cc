@@ -3,10 +3,11 @@
 // feasible moves (with the view keys they lead to) equal the ones computed afresh and the action
 // filter's verdicts cell by cell; the utility equals the plain sum over every object; the memoised
 // bounds equal their values computed afresh; and Step, whose last move is memoised, agrees with a
-// model that never hits its memo.
+// model that never hits its memo, in a copy of a model too once the original is gone.
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <memory>
 #include <random>
 #include <vector>
 
@@ -216,6 +217,35 @@ TEST(ModelMemo, StepAgreesWithAModelThatNeverHitsItsMemo) {
     }
   }
   EXPECT_GT(moves, 300);
+}
+
+// A copy of a model carries a copy of its memo that refers to nothing of the
+// original: after the original is gone, the copy's Step hits its own
+// last-move memo (the move just made, from the same geometry) and agrees
+// with a model that never saw the move.
+TEST(ModelMemo, ACopyOutlivesTheOriginal) {
+  auto original = std::make_unique<ObjectSearchModel>(MakeModel());
+  const ObjectSearchModel cold = MakeModel();
+  const std::vector<SearchState> states = RandomStates(*original, 4, 1, 55);
+  int moves = 0;
+  for (const SearchState& s : states) {
+    const std::vector<MoveEffect> feasible = original->UncachedFeasibleMoves(s);
+    for (std::size_t m = 0; m < feasible.size() && m < 3; ++m) {
+      const SearchAction a = feasible[m].action;
+      SearchState first = s;
+      original->Step(first, 7, a);  // fills the last-move memo
+      auto copy = std::make_unique<ObjectSearchModel>(*original);
+      original = std::move(copy);  // the old model freed, its copy kept
+      SearchState x = s, y = s;
+      const StepResult rc = original->Step(x, 11, a);
+      const StepResult rf = cold.Step(y, 11, a);
+      EXPECT_EQ(rc.reward, rf.reward) << ActionName(a);
+      EXPECT_EQ(rc.observation, rf.observation) << ActionName(a);
+      EXPECT_TRUE(SameState(x, y)) << ActionName(a);
+      ++moves;
+    }
+  }
+  EXPECT_GT(moves, 6);
 }
 
 }  // namespace
