@@ -53,9 +53,9 @@ inline std::string DatasetKey(const datagen::Dataset& d) {
   auto column = [&](const char*, const auto& values, std::size_t) {
     add(values.data(), values.size() * sizeof(values[0]));
   };
-  datagen::internal::ForEachClusterColumn(d.clusters, column);
-  datagen::internal::ForEachMissedColumn(d.missed, column);
-  datagen::internal::ForEachSceneColumn(d.scenes, column);
+  datagen::ForEachClusterColumn(d.clusters, column);
+  datagen::ForEachMissedColumn(d.missed, column);
+  datagen::ForEachSceneColumn(d.scenes, column);
   return key;
 }
 
