@@ -16,6 +16,11 @@ namespace actsee::datagen::internal {
 
 class DatasetFile;
 
+// ReadDataset of a file held in memory (`image`, its bytes; `name` names it
+// in messages): the same checks by the same code, without a file on disk.
+// The dataset fuzzers read through it. @throws InputError as ReadDataset.
+Dataset ReadDatasetImage(const std::string& name, const std::string& image);
+
 // The largest observation cell a dataset may hold (core's 16 region cells).
 inline constexpr int kMaxObservationCells = 16;
 
@@ -42,7 +47,11 @@ void CheckColumnValues(const DatasetFile& file, Group group, const char* name, c
 // checked; its columns are read by the caller (whole or in blocks).
 class DatasetFile {
  public:
-  explicit DatasetFile(const std::string& path);  // @throws InputError naming the field
+  // Opens the file at `path`; or, when `image` is given, the file whose bytes
+  // it holds, read from memory by libhdf5's core driver (`path` then only
+  // names it in messages). Everything after the open is the same code.
+  // @throws InputError naming the field
+  explicit DatasetFile(const std::string& path, const std::string* image = nullptr);
 
   const Dataset& header() const { return header_; }  // no columns
   const std::string& path() const { return header_.path; }

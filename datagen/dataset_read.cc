@@ -189,16 +189,23 @@ void CheckColumnValues(const DatasetFile& f, Group group, const char* name, cons
   }
 }
 
-DatasetFile::DatasetFile(const std::string& path) {
-  {
+DatasetFile::DatasetFile(const std::string& path, const std::string* image) {
+  if (image == nullptr) {
     std::FILE* f = std::fopen(path.c_str(), "rb");
     if (f == nullptr) throw InputError(path + ": cannot open (no such file or not readable)");
     std::fclose(f);
+    if (H5Fis_hdf5(path.c_str()) <= 0) {
+      throw InputError(path + ": not an HDF5 file (expected an actsee dataset)");
+    }
+    file_ = internal::Handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  } else {  // the core driver, no backing store: the image is copied, never written
+    internal::Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+    if (!fapl.valid() || H5Pset_fapl_core(fapl.get(), 64 * 1024, 0) < 0 ||
+        H5Pset_file_image(fapl.get(), const_cast<char*>(image->data()), image->size()) < 0) {
+      throw InputError(path + ": cannot open as HDF5 (truncated or corrupt?)");
+    }
+    file_ = internal::Handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.get()), H5Fclose);
   }
-  if (H5Fis_hdf5(path.c_str()) <= 0) {
-    throw InputError(path + ": not an HDF5 file (expected an actsee dataset)");
-  }
-  file_ = internal::Handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
   if (!file_.valid()) throw InputError(path + ": cannot open as HDF5 (truncated or corrupt?)");
   reader_ = std::make_unique<internal::Reader>(path, file_.get());
   const internal::Reader& rd = *reader_;
@@ -313,11 +320,8 @@ void ReadColumns(const DatasetFile& file, Table& t, std::size_t rows) {
   });
 }
 
-}  // namespace
-
-Dataset ReadDataset(const std::string& path) {
-  internal::QuietErrors quiet;
-  const DatasetFile file(path);
+// Every column of an open file, read whole and checked (ReadDataset's body).
+Dataset ReadWhole(const DatasetFile& file) {
   const internal::Reader& rd = file.reader();
   Dataset d = file.header();
   ClusterTable& c = d.clusters;
@@ -331,5 +335,21 @@ Dataset ReadDataset(const std::string& path) {
   ReadColumns(file, d.scenes, file.scene_rows());
   return d;
 }
+
+}  // namespace
+
+Dataset ReadDataset(const std::string& path) {
+  internal::QuietErrors quiet;
+  return ReadWhole(DatasetFile(path));
+}
+
+namespace internal {
+
+Dataset ReadDatasetImage(const std::string& name, const std::string& image) {
+  QuietErrors quiet;
+  return ReadWhole(DatasetFile(name, &image));
+}
+
+}  // namespace internal
 
 }  // namespace actsee::datagen

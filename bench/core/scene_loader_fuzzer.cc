@@ -22,7 +22,7 @@ namespace {
 enum Loader : char { kScene = 0, kCatalog = 1, kShelf = 2, kCamera = 3, kLoaders = 4 };
 
 const std::string& Scratch() {
-  static const std::string path = actsee::fuzz::ScratchPath("actsee-scene-fuzz") + ".yaml";
+  static const std::string path = actsee::fuzz::ScratchPath("actsee-scene-fuzz", ".yaml");
   return path;
 }
 

@@ -22,19 +22,21 @@
 #include "bench/fuzz/seed_corpus.h"
 #include "core/error.h"
 #include "datagen/dataset.h"
+#include "datagen/dataset_file.h"
 #include "datagen/dataset_schema.h"
 
 namespace {
 
 using actsee::datagen::internal::Handle;
 
-// [address, address + size) of every stored chunk of every column.
+// [address, address + size) of every stored chunk of every column of the
+// file whose bytes `image` holds.
 std::vector<std::pair<std::uint64_t, std::uint64_t>> ChunkRanges(
-    const std::string& path, const actsee::datagen::Dataset& d) {
+    const std::string& name, const std::string& image, const actsee::datagen::Dataset& d) {
   std::vector<std::pair<std::uint64_t, std::uint64_t>> ranges;
-  Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
-  auto add = [&](const char* group, const char* name) {
-    Handle ds(H5Dopen2(file.get(), (std::string(group) + "/" + name).c_str(), H5P_DEFAULT),
+  Handle file = actsee::fuzz::OpenImage(name, image, H5F_ACC_RDONLY);
+  auto add = [&](const char* group, const char* column) {
+    Handle ds(H5Dopen2(file.get(), (std::string(group) + "/" + column).c_str(), H5P_DEFAULT),
               H5Dclose);
     Handle space(H5Dget_space(ds.get()), H5Sclose);
     hsize_t n = 0;
@@ -50,10 +52,11 @@ std::vector<std::pair<std::uint64_t, std::uint64_t>> ChunkRanges(
   };
   using namespace actsee::datagen::internal;  // NOLINT: the schema's column lists
   ForEachClusterColumn(d.clusters,
-                       [&](const char* name, auto&, std::size_t) { add("/clusters", name); });
+                       [&](const char* column, auto&, std::size_t) { add("/clusters", column); });
   ForEachMissedColumn(d.missed,
-                      [&](const char* name, auto&, std::size_t) { add("/missed", name); });
-  ForEachSceneColumn(d.scenes, [&](const char* name, auto&, std::size_t) { add("/scenes", name); });
+                      [&](const char* column, auto&, std::size_t) { add("/missed", column); });
+  ForEachSceneColumn(d.scenes,
+                     [&](const char* column, auto&, std::size_t) { add("/scenes", column); });
   return ranges;
 }
 
@@ -61,18 +64,14 @@ std::vector<std::pair<std::uint64_t, std::uint64_t>> ChunkRanges(
 
 extern "C" int LLVMFuzzerInitialize(int* argc, char*** argv) {
   actsee::fuzz::KeepHdf5FreeLists();
-  actsee::fuzz::Seeds seeds;  // recipes: a dataset, then a few byte edits
-  for (int s = 0; s < 4; ++s) {
-    std::string recipe(600, '\0');
-    for (int i = 0; i < 600; ++i) recipe[i] = static_cast<char>(s * 41 + i * 13);
-    seeds.push_back({"recipe-" + std::to_string(s), recipe});
-  }
-  actsee::fuzz::WriteSeedsIfNew(*argc, *argv, seeds);
+  // Recipes: a dataset, then a few byte edits.
+  actsee::fuzz::WriteSeedsIfNew(*argc, *argv, actsee::fuzz::RecipeSeeds(4, 600, 41, 13));
   return 0;
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const std::string path = actsee::fuzz::ScratchPath("actsee-dataset-bytes") + ".h5";
+  // The writer takes a path; the damaged file is read from memory.
+  static const std::string path = actsee::fuzz::ScratchPath("actsee-dataset-bytes", ".h5");
   static actsee::fuzz::WrittenFiles written;
   FuzzedDataProvider in(data, size);
   const actsee::datagen::Dataset d = actsee::fuzz::FuzzDataset(in);
@@ -81,7 +80,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     bool hit = false;
     file = &written.Write(path, d, &hit);
-    if (!hit) file->chunks = ChunkRanges(path, d);
+    if (!hit) file->chunks = ChunkRanges(path, file->bytes, d);
   } catch (const actsee::InputError&) {
     return 0;
   }
@@ -102,9 +101,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       at -= length;
     }
   }
-  actsee::fuzz::WriteFileBytes(path, bytes);
   try {
-    actsee::datagen::ReadDataset(path);
+    actsee::datagen::internal::ReadDatasetImage(path, bytes);
   } catch (const actsee::InputError&) {
   }
   return 0;

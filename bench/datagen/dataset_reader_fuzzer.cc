@@ -23,6 +23,7 @@
 #include "bench/fuzz/seed_corpus.h"
 #include "core/error.h"
 #include "datagen/dataset.h"
+#include "datagen/dataset_file.h"
 #include "datagen/dataset_schema.h"
 
 namespace {
@@ -202,19 +203,15 @@ void CheckWhole(const actsee::datagen::Dataset& d) {
 
 extern "C" int LLVMFuzzerInitialize(int* argc, char*** argv) {
   actsee::fuzz::KeepHdf5FreeLists();
-  actsee::fuzz::Seeds seeds;  // a few recipes (most bytes valid datasets)
-  for (int s = 0; s < 4; ++s) {
-    std::string recipe(512, '\0');
-    for (int i = 0; i < 512; ++i) recipe[i] = static_cast<char>(s * 53 + i * 7);
-    seeds.push_back({"recipe-" + std::to_string(s), recipe});
-  }
-  actsee::fuzz::WriteSeedsIfNew(*argc, *argv, seeds);
+  // A few recipes (most bytes valid datasets).
+  actsee::fuzz::WriteSeedsIfNew(*argc, *argv, actsee::fuzz::RecipeSeeds(4, 512, 53, 7));
   return 0;
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const std::string path = actsee::fuzz::ScratchPath("actsee-dataset-fuzz") + ".h5";
-  static const std::string merged = actsee::fuzz::ScratchPath("actsee-dataset-fuzz") + "-merged.h5";
+  // The writer and the merge take paths; the file itself is read from memory.
+  static const std::string path = actsee::fuzz::ScratchPath("actsee-dataset-fuzz", ".h5");
+  static const std::string merged = actsee::fuzz::ScratchPath("actsee-dataset-fuzz", "-merged.h5");
   static actsee::fuzz::WrittenFiles written;
   FuzzedDataProvider in(data, size);
   // One input in eight is merged too (each HDF5 file opened costs the
@@ -222,31 +219,37 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // on, and so had been merged every time (two inputs in three).
   const bool merge = in.ConsumeIntegralInRange(0, 7) == 7;
   const actsee::datagen::Dataset d = actsee::fuzz::FuzzDataset(in);
+  const std::string* image = nullptr;  // the written file's bytes, or the damaged ones
   try {
     bool hit = false;
-    written.Write(path, d, &hit);
+    image = &written.Write(path, d, &hit).bytes;
   } catch (const actsee::InputError&) {
     return 0;  // a spec the writer refuses (never drawn; kept for safety)
   }
+  std::string damaged;
   if (const int damages = in.ConsumeIntegralInRange(0, 3); damages > 0) {
     actsee::datagen::internal::QuietErrors quiet;
-    Handle file(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose);
+    Handle file = actsee::fuzz::OpenImage(path, *image, H5F_ACC_RDWR);
     if (!file.valid()) std::abort();
     for (int n = damages; n > 0; --n) Damage(file.get(), in);
+    damaged = actsee::fuzz::ImageOf(file.get());
+    image = &damaged;
   }
   try {
-    CheckWhole(actsee::datagen::ReadDataset(path));
+    CheckWhole(actsee::datagen::internal::ReadDatasetImage(path, *image));
   } catch (const actsee::InputError&) {
   }
-  if (merge) {
-    bool written = false;
+  if (merge) {  // the merge reads its input from disk: ReadDataset's own open
+    actsee::fuzz::WriteFileBytes(path, *image);
+    bool merged_ok = false;
     try {
       actsee::datagen::MergeDatasetFiles({path}, merged);
-      written = true;
+      merged_ok = true;
     } catch (const actsee::InputError&) {
     }
     // What the merge writes, the reader reads (an InputError here aborts).
-    if (written) CheckWhole(actsee::datagen::ReadDataset(merged));
+    if (merged_ok) CheckWhole(actsee::datagen::ReadDataset(merged));
+    std::remove(path.c_str());
     std::remove(merged.c_str());
   }
   return 0;

@@ -16,6 +16,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "bench/fuzz/seed_corpus.h"
 #include "datagen/dataset.h"
 #include "datagen/dataset_schema.h"
 
@@ -29,6 +30,19 @@ namespace actsee::fuzz {
 // reuse of its own blocks changes (no actsee allocation goes through them),
 // and the reader's code is the production one.
 inline void KeepHdf5FreeLists() { H5set_free_list_limits(-1, -1, -1, -1, -1, -1); }
+
+// The dataset fuzzers' seeds: `count` recipes "recipe-<s>" of `length`
+// bytes, byte i of recipe s being s * a + i * b (mod 256), so that each
+// draws a different dataset and edits from its first bytes on.
+inline Seeds RecipeSeeds(int count, int length, int a, int b) {
+  Seeds seeds;
+  for (int s = 0; s < count; ++s) {
+    std::string recipe(static_cast<std::size_t>(length), '\0');
+    for (int i = 0; i < length; ++i) recipe[i] = static_cast<char>(s * a + i * b);
+    seeds.push_back({"recipe-" + std::to_string(s), recipe});
+  }
+  return seeds;
+}
 
 // Integers near every documented bound, and the extremes of each type.
 inline std::int64_t SpecialInt(FuzzedDataProvider& in) {

@@ -1,14 +1,19 @@
-// The files the dataset fuzzers have written, by the dataset they hold. The
-// writer is deterministic (the same dataset gives the same bytes,
-// docs/dataset.md), and most mutations of an input leave the dataset it
-// draws as it was, so a dataset drawn again is copied from here instead of
-// being written through libhdf5 again: the writer is the costliest step of
-// an input, and it is not what these fuzzers test.
+// The files the dataset fuzzers have written, by the dataset they hold, kept
+// as bytes: the fuzzers damage and read them in memory (libhdf5's core
+// driver), so no file is written or read on disk but by the writer and the
+// merge. The writer is deterministic (the same dataset gives the same
+// bytes, docs/dataset.md), and many mutations of an input leave the dataset
+// it draws as it was, so a dataset drawn again is taken from here instead
+// of being written through libhdf5 again: the writer is the costliest step
+// of an input, and it is not what these fuzzers test.
 #pragma once
+
+#include <hdf5.h>
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <functional>
 #include <string>
 #include <utility>
@@ -17,6 +22,7 @@
 #include "bench/fuzz/seed_corpus.h"
 #include "datagen/dataset.h"
 #include "datagen/dataset_schema.h"
+#include "datagen/hdf5_file.h"
 
 namespace actsee::fuzz {
 
@@ -70,26 +76,49 @@ struct WrittenFile {
 // memory is bounded (a few MiB) and a miss frees what it replaces.
 class WrittenFiles {
  public:
-  // Puts d's file at `path`: its kept bytes when d was written before, else
-  // datagen::WriteDataset's (which may throw InputError, keeping nothing).
+  // d's file as bytes: its kept bytes when d was written before, else
+  // datagen::WriteDataset's, written to `path` (a scratch name), read back
+  // and removed (WriteDataset may throw InputError, keeping nothing).
   // Returns the slot; *hit says which. The slot is valid until the next call.
   WrittenFile& Write(const std::string& path, const datagen::Dataset& d, bool* hit) {
     std::string key = DatasetKey(d);
     WrittenFile& slot = slots_[std::hash<std::string>{}(key) % slots_.size()];
     *hit = slot.key == key && !slot.bytes.empty();
-    if (*hit) {
-      WriteFileBytes(path, slot.bytes);
-      return slot;
-    }
+    if (*hit) return slot;
     slot = WrittenFile{};
     datagen::WriteDataset(path, d);
     slot.key = std::move(key);
     slot.bytes = FileBytes(path);
+    std::remove(path.c_str());
     return slot;
   }
 
  private:
   std::array<WrittenFile, 256> slots_;
 };
+
+// Opens the HDF5 file whose bytes `image` holds, from memory (the core
+// driver, no backing store: nothing is written to disk; with H5F_ACC_RDWR
+// the changes stay in libhdf5's copy, see ImageOf). Invalid when libhdf5
+// cannot open it. The copy grows 8 KiB at a time: the written files are
+// about 80 KiB, and a block over 128 KiB is mapped and unmapped afresh by
+// ASan's allocator on every input.
+inline datagen::internal::Handle OpenImage(const std::string& name, const std::string& image,
+                                           unsigned flags) {
+  using datagen::internal::Handle;
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  H5Pset_fapl_core(fapl.get(), 8 * 1024, 0);
+  H5Pset_file_image(fapl.get(), const_cast<char*>(image.data()), image.size());
+  return Handle(H5Fopen(name.c_str(), flags, fapl.get()), H5Fclose);
+}
+
+// The bytes of an open file, flushed: what a reader would find on disk.
+inline std::string ImageOf(hid_t file) {
+  H5Fflush(file, H5F_SCOPE_GLOBAL);
+  const ssize_t size = H5Fget_file_image(file, nullptr, 0);
+  std::string bytes(size > 0 ? static_cast<std::size_t>(size) : 0, '\0');
+  if (size > 0) H5Fget_file_image(file, bytes.data(), bytes.size());
+  return bytes;
+}
 
 }  // namespace actsee::fuzz

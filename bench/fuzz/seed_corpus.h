@@ -63,12 +63,22 @@ inline void WriteFileBytes(const std::string& path, const std::string& bytes) {
   }
 }
 
-// A scratch file name of this process for fuzzers whose reader takes a path
-// (on a tmpfs when there is one).
-inline std::string ScratchPath(const char* stem) {
+// A scratch file name of this process (on a tmpfs when there is one), for
+// fuzzers whose reader takes a path: stem, the process id, then suffix.
+// Every name given out is removed when the process exits normally (the end
+// of -runs), so a fuzzer leaves nothing behind; a crash leaves its file.
+inline std::string ScratchPath(const char* stem, const char* suffix) {
+  struct Names {
+    std::vector<std::string> paths;
+    ~Names() {
+      for (const std::string& p : paths) std::remove(p.c_str());
+    }
+  };
+  static Names names;
   struct stat st;
   const std::string dir = ::stat("/dev/shm", &st) == 0 ? "/dev/shm" : "/tmp";
-  return dir + "/" + stem + "-" + std::to_string(::getpid());
+  names.paths.push_back(dir + "/" + stem + "-" + std::to_string(::getpid()) + suffix);
+  return names.paths.back();
 }
 
 }  // namespace actsee::fuzz
