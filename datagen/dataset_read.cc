@@ -2,7 +2,9 @@
 // ReadDataset and the merge use, and ReadDataset itself, which reads every
 // column whole and checks the stored content hash against the columns.
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <limits>
@@ -199,12 +201,20 @@ DatasetFile::DatasetFile(const std::string& path, const std::string* image) {
     }
     file_ = internal::Handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
   } else {  // the core driver, no backing store: the image is copied, never written
+    // libhdf5 names the image: the core driver refuses a name an existing
+    // file has, and takes two open images of one name for the same file. So
+    // a name no file can have (/dev/null is no folder), one per open, made
+    // by snprintf: under a fuzzer, code that sees the count (std::to_string)
+    // would give inputs new coverage for the count, not for their bytes.
+    static std::atomic<unsigned long long> opened{0};
+    char name[64];
+    std::snprintf(name, sizeof name, "/dev/null/actsee-image-%llu", opened++);
     internal::Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
     if (!fapl.valid() || H5Pset_fapl_core(fapl.get(), 64 * 1024, 0) < 0 ||
         H5Pset_file_image(fapl.get(), const_cast<char*>(image->data()), image->size()) < 0) {
       throw InputError(path + ": cannot open as HDF5 (truncated or corrupt?)");
     }
-    file_ = internal::Handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.get()), H5Fclose);
+    file_ = internal::Handle(H5Fopen(name, H5F_ACC_RDONLY, fapl.get()), H5Fclose);
   }
   if (!file_.valid()) throw InputError(path + ": cannot open as HDF5 (truncated or corrupt?)");
   reader_ = std::make_unique<internal::Reader>(path, file_.get());

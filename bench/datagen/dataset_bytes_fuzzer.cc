@@ -32,9 +32,9 @@ using actsee::datagen::internal::Handle;
 // [address, address + size) of every stored chunk of every column of the
 // file whose bytes `image` holds.
 std::vector<std::pair<std::uint64_t, std::uint64_t>> ChunkRanges(
-    const std::string& name, const std::string& image, const actsee::datagen::Dataset& d) {
+    const std::string& image, const actsee::datagen::Dataset& d) {
   std::vector<std::pair<std::uint64_t, std::uint64_t>> ranges;
-  Handle file = actsee::fuzz::OpenImage(name, image, H5F_ACC_RDONLY);
+  Handle file = actsee::fuzz::OpenImage(image, H5F_ACC_RDONLY);
   auto add = [&](const char* group, const char* column) {
     Handle ds(H5Dopen2(file.get(), (std::string(group) + "/" + column).c_str(), H5P_DEFAULT),
               H5Dclose);
@@ -80,7 +80,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     bool hit = false;
     file = &written.Write(path, d, &hit);
-    if (!hit) file->chunks = ChunkRanges(path, file->bytes, d);
+    if (!hit) file->chunks = ChunkRanges(file->bytes, d);
   } catch (const actsee::InputError&) {
     return 0;
   }

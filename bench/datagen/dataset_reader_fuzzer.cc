@@ -229,7 +229,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::string damaged;
   if (const int damages = in.ConsumeIntegralInRange(0, 3); damages > 0) {
     actsee::datagen::internal::QuietErrors quiet;
-    Handle file = actsee::fuzz::OpenImage(path, *image, H5F_ACC_RDWR);
+    Handle file = actsee::fuzz::OpenImage(*image, H5F_ACC_RDWR);
     if (!file.valid()) std::abort();
     for (int n = damages; n > 0; --n) Damage(file.get(), in);
     damaged = actsee::fuzz::ImageOf(file.get());

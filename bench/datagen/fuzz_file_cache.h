@@ -102,14 +102,15 @@ class WrittenFiles {
 // the changes stay in libhdf5's copy, see ImageOf). Invalid when libhdf5
 // cannot open it. The copy grows 8 KiB at a time: the written files are
 // about 80 KiB, and a block over 128 KiB is mapped and unmapped afresh by
-// ASan's allocator on every input.
-inline datagen::internal::Handle OpenImage(const std::string& name, const std::string& image,
-                                           unsigned flags) {
+// ASan's allocator on every input. libhdf5's name for it is one no file
+// can have (the core driver refuses an existing file's name); one image is
+// open at a time.
+inline datagen::internal::Handle OpenImage(const std::string& image, unsigned flags) {
   using datagen::internal::Handle;
   Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
   H5Pset_fapl_core(fapl.get(), 8 * 1024, 0);
   H5Pset_file_image(fapl.get(), const_cast<char*>(image.data()), image.size());
-  return Handle(H5Fopen(name.c_str(), flags, fapl.get()), H5Fclose);
+  return Handle(H5Fopen("/dev/null/actsee-fuzz-image", flags, fapl.get()), H5Fclose);
 }
 
 // The bytes of an open file, flushed: what a reader would find on disk.

@@ -24,6 +24,7 @@
 #include "core/error.h"
 #include "core/shelf.h"
 #include "datagen/coverage.h"
+#include "datagen/dataset_file.h"
 #include "tests/datagen/dataset_test_support.h"
 
 namespace actsee::datagen {
@@ -226,6 +227,36 @@ TEST(Dataset, DetectsEditedValues) {
     H5Dclose(ds);
   });
   EXPECT_NE(e.find("/@content_hash"), std::string::npos) << e;
+}
+
+// The fuzzers read files from memory: the same dataset, and the same
+// message for a damaged file, as the file on disk gives.
+TEST(Dataset, ReadsAFileImageAsItReadsTheFile) {
+  const Dataset d = RandomDataset(37, 7);
+  const std::string path = TempPath("image.h5");
+  WriteDataset(path, d);
+  const Dataset r = internal::ReadDatasetImage("in-memory.h5", ReadBytes(path));
+  EXPECT_EQ(r.path, "in-memory.h5");
+  EXPECT_EQ(r.content_hash, ReadDataset(path).content_hash);
+  EXPECT_EQ(r.clusters.histogram, d.clusters.histogram);
+  EXPECT_EQ(r.scenes.spurious_count, d.scenes.spurious_count);
+  EXPECT_EQ(r.missed.px_count_visib, d.missed.px_count_visib);
+  hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  hid_t ds = H5Dopen2(f, "/clusters/x_cm", H5P_DEFAULT);
+  const std::vector<float> x(37, 1.0f);
+  H5Dwrite(ds, H5T_NATIVE_FLOAT, H5S_ALL, H5S_ALL, H5P_DEFAULT, x.data());
+  H5Dclose(ds);
+  H5Fclose(f);
+  std::string from_image = "(no error)";
+  try {
+    internal::ReadDatasetImage(path, ReadBytes(path));
+  } catch (const InputError& e) {
+    from_image = e.what();
+  }
+  EXPECT_NE(from_image.find("/@content_hash"), std::string::npos) << from_image;
+  EXPECT_EQ(from_image, ErrorOf(path));
+  EXPECT_THROW(internal::ReadDatasetImage("cut.h5", ReadBytes(path).substr(0, 600)), InputError);
+  std::remove(path.c_str());
 }
 
 TEST(Dataset, RefusesVersionOneSayingWhatIsMissingAndHowToRegenerate) {
