@@ -9,11 +9,13 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 set(ACTSEE_FUZZ_RUNS 20000 CACHE STRING "Inputs the table and scene fuzzer ctests run")
-# Each dataset input writes and reads HDF5 files: about 7 ms of CPU under
-# ASan (19 ms before bench/datagen/fuzz_file_cache.h, the kept libhdf5 free
-# lists of fuzz_dataset.h and merges of one input in eight, not two in
-# three), so these run fewer inputs.
-set(ACTSEE_FUZZ_DATASET_RUNS 2000 CACHE STRING "Inputs the dataset fuzzer ctests run")
+# Each dataset input goes through libhdf5 several times (about half draw a
+# new dataset, which the writer writes; the file is damaged and read in
+# memory; one in eight is merged on disk): under ASan about 3.7 ms of CPU
+# for the structure-aware fuzzer and 3.1 ms for the byte fuzzer (4.2 and
+# 3.4 ms when the files went through /dev/shm), so these run fewer inputs:
+# 2 200, in the time 2 000 took then.
+set(ACTSEE_FUZZ_DATASET_RUNS 2200 CACHE STRING "Inputs the dataset fuzzer ctests run")
 set(fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
 
 # actsee_add_fuzzer(<name> SOURCES ... LIBS ... MAX_LEN <bytes> RUNS <inputs>)
