@@ -247,8 +247,7 @@ RockEpisode PlayRockSample(const RockSample& m, std::uint64_t seed, Policy&& pol
 // seed derived from the same. Counts trials and search wall time.
 class RockSampleDespot {
  public:
-  RockSampleDespot(const RockSample& m, const DespotOptions& options)
-      : m_(m), despot_(m, options) {}
+  RockSampleDespot(const RockSample& m, const DespotOptions& options) : despot_(m, options) {}
   void set_seed(std::uint64_t seed) { seed_ = seed; }
   int operator()(int x, int y, const RockBelief& belief, int step);
 
@@ -263,7 +262,6 @@ class RockSampleDespot {
   void ResetCounters();
 
  private:
-  const RockSample& m_;
   Despot<RockSample> despot_;
   std::uint64_t seed_ = 1;
   std::vector<RockState> particles_;

@@ -109,6 +109,10 @@ void Spoil(std::vector<T>& column, std::size_t i, FuzzedDataProvider& in) {
   }
 }
 
+// One function of about 110 lines, kept whole on purpose: the order of its
+// Consume calls is the fuzzers' input format, so that a corpus input keeps
+// drawing the same dataset; read top to bottom, each field is drawn beside
+// the fields its range depends on (theta levels, the shelf's depth).
 inline datagen::Dataset FuzzDataset(FuzzedDataProvider& in) {
   datagen::Dataset d;
   d.seed = in.ConsumeIntegral<std::uint64_t>();
