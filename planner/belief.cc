@@ -64,8 +64,7 @@ const char* LookOutcomeName(LookOutcome outcome) {
   return "?";
 }
 
-LookOutcome TypeBelief::Fuse(const SearchState& geometry, const double* ratios, int o,
-                             int reading) {
+LookOutcome TypeBelief::Fuse(const SearchState& geometry, int o, int reading) {
   if (!present_[o]) return LookOutcome::kOffShelf;
   if (reading == kNoReading) return LookOutcome::kNoReading;
   const ViewKey view = model_->ViewKeyOf(geometry, o);
@@ -76,7 +75,7 @@ LookOutcome TypeBelief::Fuse(const SearchState& geometry, const double* ratios, 
   double total = 0.0;
   for (int t = 0; t < static_cast<int>(posterior.size()); ++t) {
     if (posterior[t] <= 0.0) continue;
-    posterior[t] *= model_->TypeLikelihood(geometry, ratios, o, t, reading);
+    posterior[t] *= model_->TypeLikelihood(geometry, o, t, reading);
     total += posterior[t];
   }
   if (!(total > 0.0)) return LookOutcome::kImpossible;
@@ -89,15 +88,13 @@ LookOutcome TypeBelief::Fuse(const SearchState& geometry, const double* ratios, 
 
 bool TypeBelief::Update(const SearchState& geometry, const std::vector<int>& readings,
                         std::vector<LookOutcome>* outcomes) {
-  double ratios[core::kMaxObjects] = {};
-  model_->OcclusionRatios(geometry, ratios);
   if (outcomes) outcomes->assign(num_objects(), LookOutcome::kNoReading);
   views_.fresh = 0;
   bool all_possible = true;
   for (int o = 0; o < num_objects(); ++o) {
     present_[o] = geometry.objects[o].present;
     const int reading = o < static_cast<int>(readings.size()) ? readings[o] : kNoReading;
-    const LookOutcome outcome = Fuse(geometry, ratios, o, reading);
+    const LookOutcome outcome = Fuse(geometry, o, reading);
     if (outcome == LookOutcome::kImpossible) all_possible = false;
     if (outcomes) (*outcomes)[o] = outcome;
   }

@@ -73,7 +73,7 @@ class TypeBelief {
 
  private:
   // One object's reading through the rule of Update.
-  LookOutcome Fuse(const SearchState& geometry, const double* ratios, int object, int reading);
+  LookOutcome Fuse(const SearchState& geometry, int object, int reading);
 
   const ObjectSearchModel* model_;
   std::vector<std::vector<double>> probabilities_;  // [object][catalog type]

@@ -173,10 +173,8 @@ class ObjectSearchModel {
   std::vector<int> SampleObservedTypes(const SearchState& s, const std::vector<double>& u) const;
   // p(reading | catalog type, theta, observation cell) of object o of s if
   // its type were `type`; the reading is a table type index or kNotSeen.
-  // ratios are s's occlusion ratios (kept for the callers; the cell comes
-  // from ObservationCell).
-  double TypeLikelihood(const SearchState& s, const double* ratios, int object, int type,
-                        int observed_table_type) const;
+  // The cell comes from ObservationCell.
+  double TypeLikelihood(const SearchState& s, int object, int type, int observed_table_type) const;
   // The table's observation cell of object o of s (on the shelf) were its
   // type `type`: the table's cell scheme for that type decides, whole-object
   // level or per-colour-region levels, computed from s's geometry exactly

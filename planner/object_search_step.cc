@@ -73,7 +73,7 @@ std::vector<int> ObjectSearchModel::SampleObservedTypes(const SearchState& s,
   return observed;
 }
 
-double ObjectSearchModel::TypeLikelihood(const SearchState& s, const double*, int object, int type,
+double ObjectSearchModel::TypeLikelihood(const SearchState& s, int object, int type,
                                          int observed_table_type) const {
   return table_.Probability(table_type_[type], s.objects[object].k,
                             ObservationCell(s, object, type), observed_table_type);

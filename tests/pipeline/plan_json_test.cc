@@ -47,7 +47,9 @@ TEST(PlanJsonTest, DespotSettingsAreTheOneWritersAndReadBack) {
     EXPECT_EQ(back.despot.max_particles, s.despot.max_particles);
     EXPECT_EQ(back.max_nodes, s.despot.max_value_nodes);
     EXPECT_EQ(back.despot.max_trials, s.despot.max_trials);
-    if (!s.despot.max_trials) EXPECT_EQ(back.despot.time_per_step, s.despot.time_per_step);
+    if (!s.despot.max_trials) {
+      EXPECT_EQ(back.despot.time_per_step, s.despot.time_per_step);
+    }
   }
   const nlohmann::json by_trials =
       nlohmann::json::parse(PlanJson("despot", "case.yaml", 0, DespotSummary(trials)));

@@ -87,11 +87,9 @@ TEST(ObjectSearchModel, LikelihoodAndDrawsReadTheCellsRowWithNotSeen) {
   table.SetRow(kPinkBlue, 3, cell, {0.0f, 0.0f, 0, 0, 0, 0, 1.0f});
   table.SetRow(kYellowBlue, 3, cell, {0.0f, 0.75f, 0, 0, 0, 0, 0.25f});
   const ObjectSearchModel model(catalog, core::Shelf{}, table, kPinkBlue);
-  double ratios[core::kMaxObjects] = {};
-  model.OcclusionRatios(s, ratios);
-  EXPECT_EQ(model.TypeLikelihood(s, ratios, 0, kPinkBlue, kNotSeen), 1.0);
-  EXPECT_EQ(model.TypeLikelihood(s, ratios, 0, kYellowBlue, kNotSeen), 0.25);
-  EXPECT_EQ(model.TypeLikelihood(s, ratios, 0, kYellowBlue, kYellowBlue), 0.75);
+  EXPECT_EQ(model.TypeLikelihood(s, 0, kPinkBlue, kNotSeen), 1.0);
+  EXPECT_EQ(model.TypeLikelihood(s, 0, kYellowBlue, kNotSeen), 0.25);
+  EXPECT_EQ(model.TypeLikelihood(s, 0, kYellowBlue, kYellowBlue), 0.75);
   EXPECT_EQ(model.SampleObservedTypes(s, {0.5}), std::vector<int>{kNotSeen});
   // DESPOT's generative model draws it too, and weighs what it drew.
   SearchState next = s;
