@@ -35,6 +35,7 @@ ObservationTable::ObservationTable(std::vector<std::string> type_names,
     }
   }
   counts_.assign(rows, 0);
+  concentrations_.assign(rows, 0.0f);
 }
 
 int ObservationTable::cells(int t_true) const {
@@ -90,6 +91,14 @@ std::uint32_t ObservationTable::Count(int t_true, int theta, int cell) const {
 
 void ObservationTable::SetCount(int t_true, int theta, int cell, std::uint32_t count) {
   counts_[RowIndex(t_true, theta, cell)] = count;
+}
+
+void ObservationTable::SetConcentration(int t_true, int theta, int cell, float a) {
+  if (!std::isfinite(a) || a < 0.0f) {
+    throw InputError("observation table: a look concentration must be finite and >= 0, got " +
+                     std::to_string(a));
+  }
+  concentrations_[RowIndex(t_true, theta, cell)] = a;
 }
 
 int ObservationTable::Sample(int t_true, int theta, int cell, double u) const {

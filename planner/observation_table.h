@@ -29,7 +29,7 @@ class ObservationTable {
  public:
   ObservationTable() = default;
   // A table whose every row is uniform over the types with P(not seen) = 0,
-  // and zero counts. Type t has core::CellCount(schemes[t], whole_levels,
+  // and zero counts and concentrations. Type t has core::CellCount(schemes[t], whole_levels,
   // region_levels) cells.
   // @throws actsee::InputError for non-positive dimensions or a scheme list
   // whose size is not the number of types.
@@ -71,6 +71,19 @@ class ObservationTable {
   void SetRow(int t_true, int theta, int cell, const std::vector<float>& probabilities);
   std::uint32_t Count(int t_true, int theta, int cell) const;
   void SetCount(int t_true, int theta, int cell, std::uint32_t count);
+  // The row's look concentration a (docs/planner.md, "Repeated looks"):
+  // the classifier's vector at one view of the row's cell is modelled as a
+  // draw from Dirichlet(a p(. | t, theta, cell)), the same for every look
+  // at that view, so the n-th look at one view reads t' with probability
+  // (a p(t') + c(t')) / (a + n - 1), c counting the earlier looks there
+  // that read t'. 0 (the default): a second look at a view repeats the
+  // first reading and carries no evidence; a -> infinity: every look is an
+  // independent draw from the row.
+  double Concentration(int t_true, int theta, int cell) const {
+    return concentrations_[RowIndex(t_true, theta, cell)];
+  }
+  // @throws actsee::InputError unless `a` is finite and >= 0.
+  void SetConcentration(int t_true, int theta, int cell, float a);
 
   // Samples a type index or kNotSeen for a uniform random number u in [0, 1).
   int Sample(int t_true, int theta, int cell, double u) const;
@@ -78,9 +91,11 @@ class ObservationTable {
   // Position of a row in the flat storage, which is the file's order: for
   // each t, for each theta, for each of its cells(t) cells.
   std::size_t RowIndex(int t_true, int theta, int cell) const;
-  // Flat storage: row_size() probabilities per row, and one count per row.
+  // Flat storage: row_size() probabilities per row, and one count and one
+  // concentration per row.
   const std::vector<float>& probabilities() const { return probabilities_; }
   const std::vector<std::uint32_t>& counts() const { return counts_; }
+  const std::vector<float>& concentrations() const { return concentrations_; }
 
   // Free-form provenance (dataset identity, model hash, fit settings, tool
   // version), kept in order of key.
@@ -96,6 +111,7 @@ class ObservationTable {
   std::vector<std::size_t> first_row_;  // per type: index of its (theta 0, cell 0) row
   std::vector<float> probabilities_;
   std::vector<std::uint32_t> counts_;
+  std::vector<float> concentrations_;
   std::map<std::string, std::string> provenance_;
 };
 
