@@ -50,8 +50,12 @@ const char* LookOutcomeName(LookOutcome outcome) {
   switch (outcome) {
     case LookOutcome::kFused:
       return "fused";
+    case LookOutcome::kFusedAgain:
+      return "fused_again";
     case LookOutcome::kSeenView:
       return "seen_view";
+    case LookOutcome::kViewFull:
+      return "view_full";
     case LookOutcome::kMemoryFull:
       return "memory_full";
     case LookOutcome::kNoReading:
@@ -67,23 +71,24 @@ const char* LookOutcomeName(LookOutcome outcome) {
 LookOutcome TypeBelief::Fuse(const SearchState& geometry, int o, int reading) {
   if (!present_[o]) return LookOutcome::kOffShelf;
   if (reading == kNoReading) return LookOutcome::kNoReading;
-  const ViewKey view = model_->ViewKeyOf(geometry, o);
-  const LookVerdict verdict = views_.Classify(o, view);
+  const ViewSlot* slot = nullptr;
+  const LookVerdict verdict = model_->ClassifyLook(geometry, views_, o, &slot);
   if (verdict == LookVerdict::kSeen) return LookOutcome::kSeenView;
   if (verdict == LookVerdict::kFull) return LookOutcome::kMemoryFull;
+  if (verdict == LookVerdict::kRepeat && !slot->Fits(reading)) return LookOutcome::kViewFull;
   std::vector<double> posterior = probabilities_[o];
   double total = 0.0;
   for (int t = 0; t < static_cast<int>(posterior.size()); ++t) {
     if (posterior[t] <= 0.0) continue;
-    posterior[t] *= model_->TypeLikelihood(geometry, o, t, reading);
+    posterior[t] *= model_->LookLikelihood(geometry, o, t, reading, slot);
     total += posterior[t];
   }
   if (!(total > 0.0)) return LookOutcome::kImpossible;
   for (double& p : posterior) p /= total;
   probabilities_[o] = std::move(posterior);
-  views_.Record(o, view);
+  model_->RecordLook(geometry, o, reading, &views_);
   views_.fresh |= static_cast<std::uint8_t>(1u << o);
-  return LookOutcome::kFused;
+  return verdict == LookVerdict::kRepeat ? LookOutcome::kFusedAgain : LookOutcome::kFused;
 }
 
 bool TypeBelief::Update(const SearchState& geometry, const std::vector<int>& readings,

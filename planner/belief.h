@@ -1,11 +1,14 @@
 // The planner's belief (docs/design.md section 7): per tracked object, an exact
 // posterior over its type. The observation model factorises over objects
 // (paper eq. 3) and transitions are deterministic, so the posteriors stay
-// independent and exact; DESPOT samples its K scenarios from them. One look
-// per view (object_search.h, ViewMemory): a reading at a view already fused
-// is not multiplied in again (keep-the-first). Whether a look is fused is a
-// function of the geometry alone, which is observed, so the posterior stays
-// the exact posterior given the looks it fused.
+// independent and exact; DESPOT samples its K scenarios from them. Looks
+// are fused by the look model (object_search_types.h, ViewMemory): a fresh
+// view's reading as the table row says, a repeated look at a view by the
+// Dirichlet-multinomial weight of its row's concentration, and not at all
+// when that concentration is 0 (keep-the-first). Whether a look is fused
+// is a function of the geometry and of the readings fused before, which
+// are observed, so the posterior stays the exact posterior of the look
+// model given the looks it fused.
 #pragma once
 
 #include <cstdint>
@@ -19,7 +22,9 @@ namespace actsee::planner {
 // What Update did with one object's reading.
 enum class LookOutcome : std::int8_t {
   kFused,       // a fresh view: multiplied in, and the view remembered
-  kSeenView,    // a view fused before: not multiplied in again
+  kFusedAgain,  // a view fused before: multiplied in by the look model's weight
+  kSeenView,    // a view fused before whose repeats carry no evidence: not fused
+  kViewFull,    // a fourth distinct reading at one view (ViewSlot::Fits): not fused
   kMemoryFull,  // the object's kViewSlots views are taken: not fused
   kNoReading,   // kNoReading (or no entry): nothing to fuse
   kImpossible,  // likelihood 0 under every type (a v1 table's kNotSeen): posterior kept
@@ -45,12 +50,14 @@ class TypeBelief {
 
   // Bayes' rule with the readings (one per object: a table type,
   // kNotSeen, or kNoReading) made in `geometry`, the scene after the
-  // action, one look per view: an object's reading is fused only when its
-  // view (ObjectSearchModel::ViewKeyOf) is not among the views fused before
-  // and its memory has a free slot; then the view is remembered. An object
-  // whose reading has likelihood 0 under every type keeps its posterior
-  // (and the function returns false). `outcomes`, when given, receives one
-  // LookOutcome per object.
+  // action, by the look model (ObjectSearchModel::ClassifyLook): an
+  // object's reading at a view not fused before, with a free slot, is
+  // multiplied in as the table says; at a view fused before, by the
+  // Dirichlet-multinomial weight (ObjectSearchModel::LookLikelihood) when
+  // repeats carry evidence there, else not at all. The view and reading
+  // are remembered. An object whose reading has likelihood 0 under every
+  // type keeps its posterior (and the function returns false). `outcomes`,
+  // when given, receives one LookOutcome per object.
   bool Update(const SearchState& geometry, const std::vector<int>& readings,
               std::vector<LookOutcome>* outcomes = nullptr);
   // The exact expected reward of a declaration under the belief, in the

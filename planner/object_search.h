@@ -90,8 +90,8 @@ class ObjectSearchModel {
   using Action = SearchAction;
 
   // Step's observation packs 4 bits per object: a table type 0..13, or
-  // kNotSeenCode, or kNoReadingCode (gone, unambiguous, or a view already
-  // looked at).
+  // kNotSeenCode, or kNoReadingCode (gone, unambiguous, or a look not
+  // fused).
   static constexpr int kMaxTableTypes = 14;
   static constexpr int kNotSeenCode = 0xE;
   static constexpr int kNoReadingCode = 0xF;
@@ -169,7 +169,9 @@ class ObjectSearchModel {
   double Reward(const SearchState& s, const SearchAction& a) const;
   // The reading of each object for uniform random numbers u[o]: a *table*
   // type index, kNotSeen (the table's "not seen" outcome), or kNoReading
-  // for objects no longer on the shelf.
+  // for objects no longer on the shelf; drawn from the look model's
+  // predictive where s.views makes the look a kRepeat, from the table
+  // row otherwise.
   std::vector<int> SampleObservedTypes(const SearchState& s, const std::vector<double>& u) const;
   // p(reading | catalog type, theta, observation cell) of object o of s if
   // its type were `type`; the reading is a table type index or kNotSeen.
@@ -183,12 +185,35 @@ class ObjectSearchModel {
   int ObservationCell(const SearchState& s, int object, int type) const;
   int TableType(int type) const { return table_type_[type]; }
 
+  // The look model (object_search_types.h, ViewMemory), the one rule the
+  // belief, Step and the table-sampled world share. What a look at object
+  // o of s (on the shelf) is worth given the views fused so far, `views`:
+  // kFresh, kFull, or, for a view looked at before, kRepeat when the
+  // object's type is in doubt (IsAmbiguous) and some type of its shape
+  // class has a concentration > 0 in its table row at this view, else
+  // kSeen. *slot receives the view's slot (nullptr for kFresh and kFull).
+  LookVerdict ClassifyLook(const SearchState& s, const ViewMemory& views, int object,
+                           const ViewSlot** slot) const;
+  // p(reading | type) of a look at object o of s given the earlier
+  // readings at its view (`slot`; nullptr for a fresh view, which gives
+  // TypeLikelihood): (a p + c) / (a + n), a the row's concentration, p its
+  // probability of the reading, c and n the view's count of the reading
+  // and of all its looks.
+  double LookLikelihood(const SearchState& s, int object, int type, int reading,
+                        const ViewSlot* slot) const;
+  // Remembers a look of object o of s in `views` (the caller has classified
+  // it kFresh or kRepeat): its view, and the reading when the object's type
+  // is in doubt. False, changing nothing, when the reading does not fit
+  // the view's slot (ViewSlot::Fits).
+  bool RecordLook(const SearchState& s, int object, int reading, ViewMemory* views) const;
+
   // DESPOT model interface (despot.h). Step applies a, then looks at every
-  // object on the shelf: a fresh view (ViewMemory::Record) is remembered
-  // and, for an ambiguous object, gives a reading drawn from the table (a
-  // type, or not seen); a view already fused or a full memory gives no
-  // reading, so only moves that change a view buy information.
-  // s.views.fresh says which objects were looked at afresh.
+  // object on the shelf (ClassifyLook): a fresh view is remembered and, for
+  // an ambiguous object, gives a reading drawn from the table (a type, or
+  // not seen); a repeat gives a reading drawn from the look model's
+  // predictive, worth less the more often the view was read; a view whose
+  // repeats carry no evidence, or a full memory, gives no reading.
+  // s.views.fresh says which objects' looks were fused.
   StepResult Step(SearchState& s, std::uint64_t random, const SearchAction& a) const;
   // p(observation | next), next being the state Step left (its
   // views.fresh says which objects could give a reading).
@@ -252,6 +277,11 @@ class ObjectSearchModel {
   GeometryEntry& Entry(const SearchState& s) const;
   // The cell of object o in entry e were its type `type`.
   int CellOf(const GeometryEntry& e, int object, int type) const;
+  // ClassifyLook and SampleLook on s's geometry entry e.
+  LookVerdict ClassifyLookAt(const GeometryEntry& e, const SearchState& s, const ViewMemory& views,
+                             int object, const ViewSlot** slot) const;
+  int SampleLookAt(const GeometryEntry& e, const TrackedObject& t, int object, const ViewSlot* slot,
+                   double u) const;
   // before: s's occlusion ratios (its geometry entry's).
   void ComputeFeasibleMoves(const SearchState& s, const double* before,
                             std::vector<MoveEffect>* moves) const;

@@ -1,6 +1,7 @@
 // The object-search POMDP's transitions, rewards and observations: Apply and Step,
 // and the table's readings as DESPOT samples and weighs them.
 #include <algorithm>
+#include <cmath>
 
 #include "planner/object_search.h"
 
@@ -61,16 +62,78 @@ double ObjectSearchModel::Reward(const SearchState& s, const SearchAction& a) co
 
 std::vector<int> ObjectSearchModel::SampleObservedTypes(const SearchState& s,
                                                         const std::vector<double>& u) const {
-  double ratios[core::kMaxObjects] = {};
-  OcclusionRatios(s, ratios);
   std::vector<int> observed(s.num_objects, kNoReading);
   const GeometryEntry& entry = Entry(s);
   for (int o = 0; o < s.num_objects; ++o) {
     const TrackedObject& t = s.objects[o];
     if (!t.present) continue;
-    observed[o] = table_.Sample(table_type_[t.type], t.k, CellOf(entry, o, t.type), u.at(o));
+    const ViewSlot* slot = nullptr;
+    const bool repeat = ClassifyLookAt(entry, s, s.views, o, &slot) == LookVerdict::kRepeat;
+    observed[o] = SampleLookAt(entry, t, o, repeat ? slot : nullptr, u.at(o));
   }
   return observed;
+}
+
+LookVerdict ObjectSearchModel::ClassifyLookAt(const GeometryEntry& e, const SearchState& s,
+                                              const ViewMemory& views, int object,
+                                              const ViewSlot** slot) const {
+  *slot = nullptr;
+  const LookVerdict verdict = views.Classify(object, e.views[object]);
+  if (verdict != LookVerdict::kSeen) return verdict;
+  *slot = views.Find(object, e.views[object]);
+  const TrackedObject& t = s.objects[object];
+  if (!IsAmbiguous(t.type) || (*slot)->looks == 0) return LookVerdict::kSeen;
+  for (int type : ClassTypes(ShapeClass(t.type))) {
+    const int row_type = table_type_[type];
+    if (row_type >= 0 && table_.Concentration(row_type, t.k, CellOf(e, object, type)) > 0.0) {
+      return LookVerdict::kRepeat;
+    }
+  }
+  return LookVerdict::kSeen;
+}
+
+LookVerdict ObjectSearchModel::ClassifyLook(const SearchState& s, const ViewMemory& views,
+                                            int object, const ViewSlot** slot) const {
+  return ClassifyLookAt(Entry(s), s, views, object, slot);
+}
+
+int ObjectSearchModel::SampleLookAt(const GeometryEntry& e, const TrackedObject& t, int object,
+                                    const ViewSlot* slot, double u) const {
+  const int row_type = table_type_[t.type];
+  const int cell = CellOf(e, object, t.type);
+  if (slot == nullptr || slot->looks == 0) return table_.Sample(row_type, t.k, cell, u);
+  // The predictive (a p + c) / (a + n): an earlier reading with weight
+  // c / (a + n), a draw from the row with weight a / (a + n).
+  const double a = table_.Concentration(row_type, t.k, cell);
+  const double n = slot->looks;
+  const double x = u * (a + n);
+  if (x < n || a <= 0.0) {
+    double cumulative = 0.0;
+    int last = slot->reading[0];
+    for (int r = 0; r < kReadingsPerView; ++r) {
+      if (slot->count[r] == 0) continue;
+      last = slot->reading[r];
+      cumulative += slot->count[r];
+      if (x < cumulative) return last;
+    }
+    return last;
+  }
+  return table_.Sample(row_type, t.k, cell, std::min((x - n) / a, std::nextafter(1.0, 0.0)));
+}
+
+double ObjectSearchModel::LookLikelihood(const SearchState& s, int object, int type, int reading,
+                                         const ViewSlot* slot) const {
+  const double p = TypeLikelihood(s, object, type, reading);
+  if (slot == nullptr || slot->looks == 0) return p;
+  const double a = table_.Concentration(table_type_[type], s.objects[object].k,
+                                        ObservationCell(s, object, type));
+  return (a * p + slot->CountOf(reading)) / (a + slot->looks);
+}
+
+bool ObjectSearchModel::RecordLook(const SearchState& s, int object, int reading,
+                                   ViewMemory* views) const {
+  const bool in_doubt = IsAmbiguous(s.objects[object].type);
+  return views->Record(object, ViewKeyOf(s, object), in_doubt ? reading : kNoReading);
 }
 
 double ObjectSearchModel::TypeLikelihood(const SearchState& s, int object, int type,
@@ -132,12 +195,18 @@ StepResult ObjectSearchModel::Step(SearchState& s, std::uint64_t random,
   for (int o = 0; o < s.num_objects; ++o) {
     const TrackedObject& t = s.objects[o];
     std::uint64_t code = kNoReadingCode;
-    if (t.present && s.views.Record(o, entry.views[o]) == LookVerdict::kFresh) {
+    const ViewSlot* slot = nullptr;
+    const LookVerdict verdict =
+        t.present ? ClassifyLookAt(entry, s, s.views, o, &slot) : LookVerdict::kSeen;
+    if (verdict == LookVerdict::kFresh && !IsAmbiguous(t.type)) {
+      s.views.Record(o, entry.views[o], kNoReading);
       s.views.fresh |= static_cast<std::uint8_t>(1u << o);
-      if (IsAmbiguous(t.type)) {
-        const double u =
-            internal::UnitDouble(internal::SplitMix64(random + 0x632BE59BD9B4E019ULL * (o + 1)));
-        const int reading = table_.Sample(table_type_[t.type], t.k, CellOf(entry, o, t.type), u);
+    } else if (verdict == LookVerdict::kFresh || verdict == LookVerdict::kRepeat) {
+      const double u =
+          internal::UnitDouble(internal::SplitMix64(random + 0x632BE59BD9B4E019ULL * (o + 1)));
+      const int reading = SampleLookAt(entry, t, o, slot, u);
+      if (s.views.Record(o, entry.views[o], reading)) {
+        s.views.fresh |= static_cast<std::uint8_t>(1u << o);
         code = static_cast<std::uint64_t>(reading == kNotSeen ? kNotSeenCode : reading);
       }
     }
@@ -159,8 +228,19 @@ double ObjectSearchModel::ObservationProbability(const SearchState& next, const 
       continue;
     }
     if (code == kNoReadingCode || (code >= table_.num_types() && code != kNotSeenCode)) return 0.0;
-    p *= table_.Probability(table_type_[t.type], t.k, CellOf(entry, o, t.type),
-                            code == kNotSeenCode ? kNotSeen : code);
+    const int reading = code == kNotSeenCode ? kNotSeen : code;
+    const int row_type = table_type_[t.type];
+    const int cell = CellOf(entry, o, t.type);
+    const double q = table_.Probability(row_type, t.k, cell, reading);
+    // next's slot holds this look too: the earlier ones are one fewer.
+    const ViewSlot* slot = next.views.Find(o, entry.views[o]);
+    const int earlier = slot ? slot->looks - 1 : 0;
+    if (earlier <= 0) {
+      p *= q;
+      continue;
+    }
+    const double a = table_.Concentration(row_type, t.k, cell);
+    p *= (a * q + (slot->CountOf(reading) - 1)) / (a + earlier);
   }
   return p;
 }

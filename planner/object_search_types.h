@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/shelf.h"
+#include "planner/observation_table.h"
 
 namespace actsee::planner {
 
@@ -23,52 +24,117 @@ struct TrackedObject {
   bool present = true;   // false once moved outside
 };
 
-// One look per view (docs/planner.md "One look per view"). An
-// object's view is what the planner's geometry says the camera sees of it:
-// its own pose and which part of it the objects in front hide.
-// At an unchanged view the camera sees the same thing up to sensor noise,
-// so the classifier's reading is nearly fixed: a look at a view already
-// fused carries no new evidence. ViewKey is a 16-bit hash of the view, never
-// 0 (0 marks an empty slot); two views that collide count as one, which can
-// only skip a look, never fuse one twice.
+// One look per view, and what a repeated look is worth (docs/planner.md
+// "One look per view" and "Repeated looks"). An object's view is what the
+// planner's geometry says the camera sees of it: its own pose and which
+// part of it the objects in front hide. At an unchanged view the camera
+// sees the same thing up to sensor noise, so the classifier's vector is
+// nearly fixed there, though not the table row's mean: a reading at a view
+// already looked at is weighed by the look model, the Dirichlet-
+// multinomial of the table row's concentration a (ObservationTable::
+// Concentration): the n-th look at one view reads t' with probability
+// (a p(t') + c(t')) / (a + n - 1), c counting the earlier readings t' at
+// that view. With a = 0 (tables without concentrations) a repeated look
+// carries no evidence and is not fused at all (keep-the-first). ViewKey is
+// a 16-bit hash of the view, never 0 (0 marks an empty slot); two views
+// that collide count as one.
 using ViewKey = std::uint16_t;
-inline constexpr int kViewSlots = 4;  // views remembered per object
+inline constexpr int kViewSlots = 4;        // views remembered per object
+inline constexpr int kReadingsPerView = 3;  // distinct readings remembered per view
 
 // What a look at a view of an object is worth.
 enum class LookVerdict : std::int8_t {
-  kFresh,  // a view not fused before: the reading counts
-  kSeen,   // fused before (keep-the-first: the reading is not fused again)
-  kFull,   // the object's kViewSlots slots are taken: no further look is fused
+  kFresh,   // a view not looked at before: the reading counts as the table row says
+  kRepeat,  // looked at before, and the look model gives a repeat evidence
+            // (ObjectSearchModel::ClassifyLook): fused by the Polya weight
+  kSeen,    // looked at before, and a repeat carries no evidence (a = 0, or an
+            // object whose type is not in doubt): not fused
+  kFull,    // the object's kViewSlots slots are taken: no further look is fused
 };
 
-// The views fused per object, in the state (geometry is observed, so every
-// particle of a DESPOT node holds the same memory), and which objects the
-// last step looked at afresh.
+// One view's looks: the readings fused there and how often each.
+struct ViewSlot {
+  ViewKey key = 0;         // 0: an empty slot
+  std::uint8_t looks = 0;  // readings fused at this view
+  // The distinct readings (a table type index or kNotSeen) and their
+  // counts; a count of 0 marks an unused entry.
+  std::array<std::int8_t, kReadingsPerView> reading{};
+  std::array<std::uint8_t, kReadingsPerView> count{};
+
+  // How often `value` was read at this view.
+  int CountOf(int value) const {
+    for (int r = 0; r < kReadingsPerView; ++r) {
+      if (count[r] != 0 && reading[r] == value) return count[r];
+    }
+    return 0;
+  }
+  // Whether one more reading `value` fits: the looks do not overflow, and
+  // the value is known here or a free entry is left. A reading that does
+  // not fit is not fused (a fourth distinct reading at one view, which the
+  // look model makes rare), so the belief stays exact given what it fused.
+  friend bool operator==(const ViewSlot& x, const ViewSlot& y) {
+    return x.key == y.key && x.looks == y.looks && x.reading == y.reading && x.count == y.count;
+  }
+  bool Fits(int value) const {
+    if (looks == 255) return false;
+    for (int r = 0; r < kReadingsPerView; ++r) {
+      if (count[r] == 0 || reading[r] == value) return true;
+    }
+    return false;
+  }
+};
+
+// The views fused per object, in the state (geometry is observed, and the
+// readings are what DESPOT's node branches on, so every particle of a node
+// holds the same memory), and which objects the last step fused a look of.
 struct ViewMemory {
-  std::array<std::array<ViewKey, kViewSlots>, core::kMaxObjects> keys{};
+  std::array<std::array<ViewSlot, kViewSlots>, core::kMaxObjects> slots{};
   std::uint8_t fresh = 0;  // bit o: the last Step fused a look of object o
 
+  // The slot of object o's view `key`, or nullptr if it was not looked at.
+  const ViewSlot* Find(int object, ViewKey key) const {
+    for (const ViewSlot& s : slots[object]) {
+      if (s.key == key) return &s;
+      if (s.key == 0) return nullptr;
+    }
+    return nullptr;
+  }
+  // kFresh, kSeen (the view has a slot) or kFull, from the memory alone.
   LookVerdict Classify(int object, ViewKey key) const {
-    for (ViewKey k : keys[object]) {
-      if (k == key) return LookVerdict::kSeen;
-      if (k == 0) return LookVerdict::kFresh;
+    for (const ViewSlot& s : slots[object]) {
+      if (s.key == key) return LookVerdict::kSeen;
+      if (s.key == 0) return LookVerdict::kFresh;
     }
     return LookVerdict::kFull;
   }
-  // Classify, and on kFresh remembers the view.
-  LookVerdict Record(int object, ViewKey key) {
-    for (ViewKey& k : keys[object]) {
-      if (k == key) return LookVerdict::kSeen;
-      if (k == 0) {
-        k = key;
-        return LookVerdict::kFresh;
+  // Remembers a look at view `key` of object o: a slot for a new view (the
+  // caller has seen that one is free, Classify), and the reading when it is
+  // not kNoReading (a type index or kNotSeen; the caller has seen that it
+  // Fits). Returns false, changing nothing, when it does not fit.
+  bool Record(int object, ViewKey key, int value) {
+    for (ViewSlot& s : slots[object]) {
+      if (s.key != key && s.key != 0) continue;
+      if (value == kNoReading) {
+        s.key = key;
+        return true;
+      }
+      if (!s.Fits(value)) return false;
+      s.key = key;
+      ++s.looks;
+      for (int r = 0; r < kReadingsPerView; ++r) {
+        if (s.count[r] == 0 || s.reading[r] == value) {
+          s.reading[r] = static_cast<std::int8_t>(value);
+          ++s.count[r];
+          return true;
+        }
       }
     }
-    return LookVerdict::kFull;
+    return false;
   }
+  // Views remembered of object o.
   int Count(int object) const {
     int n = 0;
-    for (ViewKey k : keys[object]) n += k != 0 ? 1 : 0;
+    for (const ViewSlot& s : slots[object]) n += s.key != 0 ? 1 : 0;
     return n;
   }
 };

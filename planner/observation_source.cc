@@ -14,7 +14,17 @@ StepObservation TableObservationSource::Observe(const ObjectSearchModel& model,
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::vector<double> u(world.num_objects);
   for (double& x : u) x = unit(rng);
-  const std::vector<int> types = model.SampleObservedTypes(world, u);
+  SearchState looked = world;
+  looked.views = views_;
+  const std::vector<int> types = model.SampleObservedTypes(looked, u);
+  for (int o = 0; o < world.num_objects; ++o) {
+    if (!world.objects[o].present) continue;
+    const ViewSlot* slot = nullptr;
+    const LookVerdict verdict = model.ClassifyLook(looked, views_, o, &slot);
+    if (verdict == LookVerdict::kFresh || verdict == LookVerdict::kRepeat) {
+      model.RecordLook(looked, o, types[o], &views_);
+    }
+  }
   std::vector<int> present;
   for (int o = 0; o < world.num_objects; ++o) {
     if (world.objects[o].present) present.push_back(o);

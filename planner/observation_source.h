@@ -45,13 +45,22 @@ class ObservationSource {
 };
 
 // Observations sampled from the model's table: one cluster per object on
-// the shelf, its type drawn at the object's occlusion level, the clusters
+// the shelf, its type drawn at the object's observation cell, the clusters
 // in a shuffled order associated back to the tracked objects by the
 // Hungarian algorithm on distance (docs/design.md section 7, "Episodes").
+// The readings follow the look model (ObjectSearchModel::ClassifyLook):
+// a repeated look at a view is drawn from the model's predictive given the
+// readings the source drew there before, so the world is the one the
+// model describes (with a = 0 the table's draw, which the belief then
+// skips).
 class TableObservationSource : public ObservationSource {
  public:
+  void BeginEpisode() override { views_ = ViewMemory{}; }
   StepObservation Observe(const ObjectSearchModel& model, const SearchState& world, int look,
                           std::mt19937_64& rng) override;
+
+ private:
+  ViewMemory views_;  // the world's looks so far, per object and view
 };
 
 // A fixed script of readings (tests): look k gives looks[k], the last one

@@ -49,7 +49,7 @@ std::vector<SearchState> RandomStates(const ObjectSearchModel& model, int scenes
 
 bool SameState(const SearchState& a, const SearchState& b) {
   return std::memcmp(a.objects.data(), b.objects.data(), sizeof a.objects) == 0 &&
-         a.num_objects == b.num_objects && a.views.keys == b.views.keys &&
+         a.num_objects == b.num_objects && a.views.slots == b.views.slots &&
          a.views.fresh == b.views.fresh;
 }
 
@@ -201,7 +201,7 @@ TEST(ModelMemo, StepAgreesWithAModelThatNeverHitsItsMemo) {
         // A view memory as a belief leaves it: some objects' current
         // views already looked at, so that Step reads some and skips some.
         for (int o = 0; o < x.num_objects; ++o) {
-          if (rng() % 2) x.views.Record(o, warm.ViewKeyOf(x, o));
+          if (rng() % 2) x.views.Record(o, warm.ViewKeyOf(x, o), 0);
         }
         SearchState y = x, z = other;
         const std::uint64_t random = rng();

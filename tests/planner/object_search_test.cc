@@ -295,7 +295,7 @@ TEST(Model, StepReadsEachViewOnce) {
       MakeState({{kPinkBlue, {1, 8, 0}}, {kPinkCylinder, {9, 8, 0}}, {kGreen, {5, 2, 0}}});
   ASSERT_NE(model.OccluderMask(s, 0), 0u);
   // The belief's first look (at s) is in the memory, as TypeBelief::Sample puts it there.
-  s.views.Record(0, model.ViewKeyOf(s, 0));
+  s.views.Record(0, model.ViewKeyOf(s, 0), 0);
   int reads = 0;
   const SearchAction shuffle[] = {MoveInside(1, 9, 13), MoveInside(1, 9, 8), MoveInside(1, 9, 13),
                                   MoveInside(1, 9, 8)};
@@ -344,8 +344,8 @@ TEST(Model, MoveViewBitsAgreeWithViewKeys) {
 TEST(Greedy, MakesOnlyMovesWorthMaking) {
   const ObjectSearchModel model = MakeNoisyBoxModel();
   SearchState s = MakeState({{kPinkBlue, {9, 12, 0}}, {kGreen, {10, 2, 0}}});
-  s.views.Record(0, model.ViewKeyOf(s, 0));
-  s.views.Record(1, model.ViewKeyOf(s, 1));
+  s.views.Record(0, model.ViewKeyOf(s, 0), 0);
+  s.views.Record(1, model.ViewKeyOf(s, 1), kNoReading);
   double p[core::kMaxObjects] = {0.889};
   const SearchAction a = model.GreedyAction(s, p, 0.111);
   ASSERT_EQ(a.kind, ActionKind::kMoveInside) << ActionName(a);
@@ -360,7 +360,7 @@ TEST(Greedy, MakesOnlyMovesWorthMaking) {
         << ActionName(m.action);
   }
   // Its memory full, the box's looks are over: FIND at P = 0.889.
-  for (int v = 1; v < kViewSlots; ++v) s.views.Record(0, static_cast<ViewKey>(1000 + v));
+  for (int v = 1; v < kViewSlots; ++v) s.views.Record(0, static_cast<ViewKey>(1000 + v), 0);
   EXPECT_EQ(model.GreedyAction(s, p, 0.111), DeclareFind(0));
 }
 
