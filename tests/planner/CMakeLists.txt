@@ -5,6 +5,7 @@ actsee_add_test(planner_hungarian_test SOURCES hungarian_test.cc LIBS actsee::pl
 actsee_add_test(planner_object_search_test SOURCES object_search_test.cc LIBS actsee::planner)
 actsee_add_test(planner_model_memo_test SOURCES model_memo_test.cc LIBS actsee::planner)
 actsee_add_test(planner_belief_test SOURCES belief_test.cc LIBS actsee::planner)
+actsee_add_test(planner_look_model_test SOURCES look_model_test.cc LIBS actsee::planner)
 actsee_add_test(planner_synthetic_table_test SOURCES synthetic_table_test.cc LIBS actsee::planner)
 actsee_add_test(planner_episode_stats_test SOURCES episode_stats_test.cc LIBS actsee::planner)
 actsee_add_test(planner_scenarios_test SOURCES scenarios_test.cc LIBS actsee::planner actsee::core_yaml)

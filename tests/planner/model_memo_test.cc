@@ -168,9 +168,16 @@ TEST(ModelMemo, BoundsEqualTheirValuesComputedAfresh) {
   }
 }
 
-TEST(ModelMemo, StepAgreesWithAModelThatNeverHitsItsMemo) {
-  const ObjectSearchModel warm = MakeModel();
-  const ObjectSearchModel cold = MakeModel();
+// With concentration 0 (a repeat is not fused) and 2 (a repeat is drawn
+// from the look model's predictive).
+class StepMemo : public ::testing::TestWithParam<float> {};
+
+TEST_P(StepMemo, StepAgreesWithAModelThatNeverHitsItsMemo) {
+  const core::Catalog catalog = core::Catalog::Default();
+  const ObservationTable table =
+      WithConcentration(MakeSyntheticTable(catalog, core::Shelf{}.theta_levels), GetParam());
+  const ObjectSearchModel warm(catalog, core::Shelf{}, table, kPinkBlue);
+  const ObjectSearchModel cold(catalog, core::Shelf{}, table, kPinkBlue);
   const std::vector<SearchState> states = RandomStates(warm, 10, 3, 44);
   // A move of another geometry, so that cold's one-slot memo never holds
   // the move that follows.
@@ -199,9 +206,12 @@ TEST(ModelMemo, StepAgreesWithAModelThatNeverHitsItsMemo) {
           x.objects[o].type = static_cast<std::int8_t>(types[rng() % types.size()]);
         }
         // A view memory as a belief leaves it: some objects' current
-        // views already looked at, so that Step reads some and skips some.
+        // views already looked at (read as some type), so that Step reads
+        // some afresh and some again (or skips them, at concentration 0).
         for (int o = 0; o < x.num_objects; ++o) {
-          if (rng() % 2) x.views.Record(o, warm.ViewKeyOf(x, o), 0);
+          if (rng() % 2) {
+            x.views.Record(o, warm.ViewKeyOf(x, o), static_cast<int>(rng() % 3));
+          }
         }
         SearchState y = x, z = other;
         const std::uint64_t random = rng();
@@ -218,6 +228,8 @@ TEST(ModelMemo, StepAgreesWithAModelThatNeverHitsItsMemo) {
   }
   EXPECT_GT(moves, 300);
 }
+
+INSTANTIATE_TEST_SUITE_P(Concentration, StepMemo, ::testing::Values(0.0f, 2.0f));
 
 // A copy of a model carries a copy of its memo that refers to nothing of the
 // original: after the original is gone, the copy's Step hits its own

@@ -57,6 +57,16 @@ inline ObjectSearchModel MakeNoisyBoxModel() {
   return ObjectSearchModel(core::Catalog::Default(), core::Shelf{}, NoisyBoxTable(), kPinkBlue);
 }
 
+// `table` with the look concentration of every row set to a.
+inline ObservationTable WithConcentration(ObservationTable table, float a) {
+  for (int t = 0; t < table.num_types(); ++t) {
+    for (int k = 0; k < table.theta_levels(); ++k) {
+      for (int c = 0; c < table.cells(t); ++c) table.SetConcentration(t, k, c, a);
+    }
+  }
+  return table;
+}
+
 // A pink_blue at the back, hidden for the most part by a pink_cylinder in
 // front of it, and a green block to the left (scenarios/case2.yaml), as a
 // scene (the target pink_blue) and as the model's state.
