@@ -128,6 +128,18 @@ void ObjectSearchModel::BuildShapeClasses() {
     for (int t : types)
       regions = regions || table_.scheme(table_type_[t]) == core::CellScheme::kRegions;
     class_has_regions_.push_back(regions);
+    // Whether a repeat can carry evidence for an object of this class: it
+    // is in doubt and some row of its types has a concentration > 0.
+    bool repeats = false;
+    for (int t : types) {
+      for (std::size_t r = table_.RowIndex(table_type_[t], 0, 0);
+           r < table_.RowIndex(table_type_[t], 0, 0) +
+                   static_cast<std::size_t>(table_.theta_levels()) * table_.cells(table_type_[t]);
+           ++r) {
+        repeats = repeats || table_.concentrations()[r] > 0.0f;
+      }
+    }
+    class_repeats_.push_back(repeats && types.size() > 1 ? 1 : 0);
   }
   if (class_types_.size() > 64) {  // KeyOf packs a class into 6 bits
     throw InputError("catalog: the planner handles at most 64 shape classes, got " +

@@ -312,6 +312,9 @@ class ObjectSearchModel {
   std::vector<int> table_type_;          // catalog index -> table index, -1 if absent
   std::vector<int> catalog_of_table_;    // table index -> catalog index, -1 if absent
   std::vector<bool> class_has_regions_;  // shape class -> holds a type of kRegions cells
+  // shape class -> its types are in doubt and some row of theirs has a
+  // concentration > 0 (ClassifyLook's kRepeat is possible)
+  std::vector<std::uint8_t> class_repeats_;
   // Footprints centred at the origin per (type, orientation) and their y
   // extents.
   std::vector<core::Footprint> footprints_;

@@ -77,15 +77,24 @@ std::vector<int> ObjectSearchModel::SampleObservedTypes(const SearchState& s,
 LookVerdict ObjectSearchModel::ClassifyLookAt(const GeometryEntry& e, const SearchState& s,
                                               const ViewMemory& views, int object,
                                               const ViewSlot** slot) const {
+  // One scan of the object's slots (Step calls this for every object of
+  // every particle).
   *slot = nullptr;
-  const LookVerdict verdict = views.Classify(object, e.views[object]);
-  if (verdict != LookVerdict::kSeen) return verdict;
-  *slot = views.Find(object, e.views[object]);
+  const ViewKey key = e.views[object];
+  const ViewSlot* found = nullptr;
+  for (const ViewSlot& v : views.slots[object]) {
+    if (v.key == key) {
+      found = &v;
+      break;
+    }
+    if (v.key == 0) return LookVerdict::kFresh;
+  }
+  if (found == nullptr) return LookVerdict::kFull;
+  *slot = found;
   const TrackedObject& t = s.objects[object];
-  if (!IsAmbiguous(t.type) || (*slot)->looks == 0) return LookVerdict::kSeen;
-  for (int type : ClassTypes(ShapeClass(t.type))) {
-    const int row_type = table_type_[type];
-    if (row_type >= 0 && table_.Concentration(row_type, t.k, CellOf(e, object, type)) > 0.0) {
+  if (!class_repeats_[shape_class_[t.type]] || found->looks == 0) return LookVerdict::kSeen;
+  for (int type : class_types_[shape_class_[t.type]]) {
+    if (table_.Concentration(table_type_[type], t.k, CellOf(e, object, type)) > 0.0) {
       return LookVerdict::kRepeat;
     }
   }
@@ -109,11 +118,11 @@ int ObjectSearchModel::SampleLookAt(const GeometryEntry& e, const TrackedObject&
   const double x = u * (a + n);
   if (x < n || a <= 0.0) {
     double cumulative = 0.0;
-    int last = slot->reading[0];
+    int last = slot->ReadingAt(0);
     for (int r = 0; r < kReadingsPerView; ++r) {
-      if (slot->count[r] == 0) continue;
-      last = slot->reading[r];
-      cumulative += slot->count[r];
+      if (slot->CountAt(r) == 0) continue;
+      last = slot->ReadingAt(r);
+      cumulative += slot->CountAt(r);
       if (x < cumulative) return last;
     }
     return last;

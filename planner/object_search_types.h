@@ -52,35 +52,54 @@ enum class LookVerdict : std::int8_t {
   kFull,    // the object's kViewSlots slots are taken: no further look is fused
 };
 
-// One view's looks: the readings fused there and how often each.
+// One view's looks: the readings fused there and how often each, packed
+// (the state is copied per particle and step: 6 bytes a view, 192 for the
+// memory of 8 objects).
 struct ViewSlot {
+  static constexpr int kMaxLooks = 15;  // looks fused at one view, at most
+
   ViewKey key = 0;         // 0: an empty slot
   std::uint8_t looks = 0;  // readings fused at this view
-  // The distinct readings (a table type index or kNotSeen) and their
-  // counts; a count of 0 marks an unused entry.
-  std::array<std::int8_t, kReadingsPerView> reading{};
-  std::array<std::uint8_t, kReadingsPerView> count{};
+  // The distinct readings: high nibble the reading's code (a table type
+  // index 0..13, 0xE for kNotSeen), low nibble its count; 0 marks an
+  // unused entry.
+  std::array<std::uint8_t, kReadingsPerView> entry{};
 
+  // The reading of entry r (a table type index or kNotSeen) and its count.
+  int ReadingAt(int r) const { return (entry[r] >> 4) == 0xE ? kNotSeen : entry[r] >> 4; }
+  int CountAt(int r) const { return entry[r] & 0xF; }
   // How often `value` was read at this view.
   int CountOf(int value) const {
     for (int r = 0; r < kReadingsPerView; ++r) {
-      if (count[r] != 0 && reading[r] == value) return count[r];
+      if (CountAt(r) != 0 && ReadingAt(r) == value) return CountAt(r);
     }
     return 0;
   }
-  // Whether one more reading `value` fits: the looks do not overflow, and
-  // the value is known here or a free entry is left. A reading that does
-  // not fit is not fused (a fourth distinct reading at one view, which the
-  // look model makes rare), so the belief stays exact given what it fused.
   friend bool operator==(const ViewSlot& x, const ViewSlot& y) {
-    return x.key == y.key && x.looks == y.looks && x.reading == y.reading && x.count == y.count;
+    return x.key == y.key && x.looks == y.looks && x.entry == y.entry;
   }
+  // Whether one more reading `value` fits: fewer than kMaxLooks looks so
+  // far, and the value known here or an unused entry left. A reading that
+  // does not fit is not fused (a 16th look at one view, by when its
+  // evidence is spent, or a fourth distinct reading, which the look model
+  // makes rare), so the belief stays exact given what it fused.
   bool Fits(int value) const {
-    if (looks == 255) return false;
+    if (looks >= kMaxLooks) return false;
     for (int r = 0; r < kReadingsPerView; ++r) {
-      if (count[r] == 0 || reading[r] == value) return true;
+      if (CountAt(r) == 0 || ReadingAt(r) == value) return true;
     }
     return false;
+  }
+  // Adds a reading that Fits.
+  void Add(int value) {
+    ++looks;
+    for (int r = 0; r < kReadingsPerView; ++r) {
+      if (CountAt(r) == 0 || ReadingAt(r) == value) {
+        const int code = value == kNotSeen ? 0xE : value;
+        entry[r] = static_cast<std::uint8_t>((code << 4) | (CountAt(r) + 1));
+        return;
+      }
+    }
   }
 };
 
@@ -120,14 +139,8 @@ struct ViewMemory {
       }
       if (!s.Fits(value)) return false;
       s.key = key;
-      ++s.looks;
-      for (int r = 0; r < kReadingsPerView; ++r) {
-        if (s.count[r] == 0 || s.reading[r] == value) {
-          s.reading[r] = static_cast<std::int8_t>(value);
-          ++s.count[r];
-          return true;
-        }
-      }
+      s.Add(value);
+      return true;
     }
     return false;
   }

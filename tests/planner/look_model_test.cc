@@ -56,7 +56,8 @@ TEST(LookModel, ARepeatedLookIsWeighedByTheDirichletMultinomial) {
   EXPECT_EQ(belief.views().Count(0), 1);
 }
 
-// n identical readings at one view: the odds are the closed form
+// n identical readings at one view (n = the 15 a view holds): the odds
+// are the closed form
 // prod_k (a 0.8 + k) / (a 0.1 + k), which grows like n^(0.7 a), where
 // fusing every look as independent would give 8^n.
 TEST(LookModel, TheEvidenceOfOneViewGrowsPolynomially) {
@@ -64,12 +65,16 @@ TEST(LookModel, TheEvidenceOfOneViewGrowsPolynomially) {
   const ObjectSearchModel model = NoisyBoxModel(a);
   const int pb = model.TableType(kPinkBlue);
   TypeBelief belief(model, HiddenBox());
-  const int n = 30;
+  const int n = ViewSlot::kMaxLooks;
   double log_odds = 0.0;
   for (int k = 0; k < n; ++k) {
     belief.Update(HiddenBox(2 + k % 2), {pb, -1, -1});
     log_odds += std::log((a * 0.8 + k) / (a * 0.1 + k));
   }
+  // One look more than a view holds is not fused.
+  std::vector<LookOutcome> outcomes;
+  belief.Update(HiddenBox(), {pb, -1, -1}, &outcomes);
+  EXPECT_EQ(outcomes[0], LookOutcome::kViewFull);
   const double p = belief.TargetProbability(0);
   EXPECT_NEAR(std::log(p / (1.0 - p)), log_odds, 1e-6);
   EXPECT_NEAR(log_odds,
