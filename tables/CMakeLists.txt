@@ -5,6 +5,7 @@
 # Ceres and OpenCV stay PRIVATE here (docs/design.md section 2).
 actsee_add_library(tables SOURCES
   calibration_input.cc
+  concentration.cc
   estimate_table.cc
   fit_driver.cc
   soft_counts.cc

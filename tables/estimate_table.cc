@@ -33,6 +33,7 @@ ObservationTable EstimateTable(const std::vector<CalibrationCluster>& clusters,
   out.missed_used = counts.missed;
   out.merged_left_out = counts.merged_left_out;
   out.fit = FitTable(counts, fit_options);
+  out.concentration = FitConcentrations(clusters, shape, options.concentration);
 
   const int n = table.num_types();
   const int k = shape.outcomes();
@@ -51,6 +52,7 @@ ObservationTable EstimateTable(const std::vector<CalibrationCluster>& clusters,
         for (int u = 0; u < k; ++u) row[u] = static_cast<float>(row[u] / sum);
         table.SetRow(t, h, c, row);
         table.SetCount(t, h, c, counts.clusters[r]);
+        table.SetConcentration(t, h, c, static_cast<float>(out.concentration.concentrations[r]));
       }
     }
   }
@@ -72,6 +74,18 @@ ObservationTable EstimateTable(const std::vector<CalibrationCluster>& clusters,
     }
   }
   p["fit.theta_tied_types"] = tied;
+  const ConcentrationOptions& a = options.concentration;
+  p["fit.concentration_prior_samples"] = fmt::format("{}", a.prior_samples);
+  p["fit.concentration_max"] = fmt::format("{}", a.max);
+  p["fit.concentration_default"] = fmt::format("{}", a.default_value);
+  std::string pooled;
+  for (int t = 0; t < n; ++t) {
+    pooled += fmt::format("{}{}={}", t == 0 ? "" : ",", type_names[t],
+                          out.concentration.informed[t]
+                              ? fmt::format("{:.6g}", out.concentration.pooled[t])
+                              : std::string("default"));
+  }
+  p["fit.concentration_pooled"] = pooled;
   p["fit.termination"] = out.fit.termination;
   p["fit.iterations"] = std::to_string(out.fit.iterations);
   if (options.cross_validate) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "tables/concentration.h"
 #include "tables/soft_counts.h"
 #include "tables/table_file.h"
 #include "tables/table_fit.h"
@@ -15,26 +16,30 @@
 namespace actsee::tables {
 
 struct EstimateOptions {
-  FitOptions fit;              // priors here start the search
-  CrossValidationOptions cv;   // folds, seed, grids
-  bool cross_validate = true;  // false: use fit.priors as they are
+  FitOptions fit;                      // priors here start the search
+  CrossValidationOptions cv;           // folds, seed, grids
+  bool cross_validate = true;          // false: use fit.priors as they are
+  ConcentrationOptions concentration;  // the look concentration of every row
 };
 
 struct EstimateReport {
   std::size_t clusters_used = 0;  // clusters and missed objects counted
   std::size_t missed_used = 0;    // of which missed objects
   std::size_t merged_left_out = 0;
-  CrossValidationResult cv;  // empty when cross_validate is false
-  FitResult fit;             // the final fit on all clusters
+  CrossValidationResult cv;        // empty when cross_validate is false
+  FitResult fit;                   // the final fit on all clusters
+  ConcentrationFit concentration;  // every row's look concentration, on all clusters
 };
 
 // @throws InputError for invalid clusters (ValidateClusters), or when
 // cross-validation is asked for and there are fewer than two scenes.
 // The provenance of the table holds `kind` = fit, tool_version, and fit.*
-// (priors, folds, seed, held-out log-likelihoods, termination); the caller
+// (priors, folds, seed, held-out log-likelihoods, termination, the
+// concentration settings and each type's pooled concentration); the caller
 // adds the calibration.* and model.* keys.
 // The table has `shape`'s cells (its cell scheme per type) and a "not seen"
-// column learned from the missed-object samples.
+// column learned from the missed-object samples, and every row's look
+// concentration (FitConcentrations).
 ObservationTable EstimateTable(const std::vector<CalibrationCluster>& clusters,
                                const std::vector<std::string>& type_names, const TableShape& shape,
                                const EstimateOptions& options, EstimateReport* report);
