@@ -5,6 +5,8 @@
 #include <fmt/ranges.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -27,31 +29,36 @@ namespace actsee::apps {
 namespace {
 
 // The table's numbers as arrays indexed [type][theta][cell] (a type's cells
-// follow its scheme): p of each observed type, P(not seen), the counts.
+// follow its scheme): p of each observed type, P(not seen), the counts and
+// the look concentrations.
 nlohmann::ordered_json TableArrays(const planner::ObservationTable& t,
                                    nlohmann::ordered_json* types) {
   nlohmann::ordered_json probabilities = nlohmann::ordered_json::array();
   nlohmann::ordered_json not_seen = nlohmann::ordered_json::array();
   nlohmann::ordered_json counts = nlohmann::ordered_json::array();
+  nlohmann::ordered_json concentrations = nlohmann::ordered_json::array();
   for (int a = 0; a < t.num_types(); ++a) {
     nlohmann::ordered_json p_type = nlohmann::ordered_json::array(), n_type = p_type,
-                           c_type = p_type;
+                           c_type = p_type, a_type = p_type;
     for (int h = 0; h < t.theta_levels(); ++h) {
       nlohmann::ordered_json p_theta = nlohmann::ordered_json::array(), n_theta = p_theta,
-                             c_theta = p_theta;
+                             c_theta = p_theta, a_theta = p_theta;
       for (int c = 0; c < t.cells(a); ++c) {
         const float* row = t.Row(a, h, c);
         p_theta.push_back(std::vector<double>(row, row + t.num_types()));
         n_theta.push_back(row[t.num_types()]);
         c_theta.push_back(t.Count(a, h, c));
+        a_theta.push_back(t.Concentration(a, h, c));
       }
       p_type.push_back(p_theta);
       n_type.push_back(n_theta);
       c_type.push_back(c_theta);
+      a_type.push_back(a_theta);
     }
     probabilities.push_back(p_type);
     not_seen.push_back(n_type);
     counts.push_back(c_type);
+    concentrations.push_back(a_type);
     std::vector<std::string> labels;
     for (int c = 0; c < t.cells(a); ++c)
       labels.push_back(core::CellLabel(t.scheme(a), c, t.region_levels()));
@@ -60,7 +67,10 @@ nlohmann::ordered_json TableArrays(const planner::ObservationTable& t,
                       {"cells", t.cells(a)},
                       {"cell_labels", labels}});
   }
-  return {{"probabilities", probabilities}, {"not_seen", not_seen}, {"counts", counts}};
+  return {{"probabilities", probabilities},
+          {"not_seen", not_seen},
+          {"counts", counts},
+          {"concentrations", concentrations}};
 }
 
 nlohmann::ordered_json TableJson(const std::string& path, const planner::ObservationTable& t) {
@@ -81,7 +91,8 @@ nlohmann::ordered_json TableJson(const std::string& path, const planner::Observa
           {"types", types},
           {"probabilities", arrays["probabilities"]},
           {"not_seen", arrays["not_seen"]},
-          {"counts", arrays["counts"]}};
+          {"counts", arrays["counts"]},
+          {"concentrations", arrays["concentrations"]}};
 }
 
 // Mean of P(correct) over theta at cell c of type a.
@@ -89,6 +100,29 @@ double MeanCorrect(const planner::ObservationTable& t, int a, int c) {
   double sum = 0.0;
   for (int h = 0; h < t.theta_levels(); ++h) sum += t.Row(a, h, c)[a];
   return sum / t.theta_levels();
+}
+
+// Min, median and max of type a's look concentrations (the median of an
+// even number of rows is the mean of the middle two).
+std::array<double, 3> ConcentrationRange(const planner::ObservationTable& t, int a) {
+  std::vector<double> values;
+  for (int h = 0; h < t.theta_levels(); ++h) {
+    for (int c = 0; c < t.cells(a); ++c) values.push_back(t.Concentration(a, h, c));
+  }
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return {values.front(), (values[(n - 1) / 2] + values[n / 2]) / 2.0, values.back()};
+}
+
+void PrintConcentrations(const planner::ObservationTable& t) {
+  std::cout << "look concentration a per row (0: one look per view counts; large: every look "
+               "an independent reading)\n";
+  std::cout << fmt::format("{:<16} {:>9} {:>9} {:>9}\n", "true type", "a min", "a median", "a max");
+  for (int a = 0; a < t.num_types(); ++a) {
+    const std::array<double, 3> range = ConcentrationRange(t, a);
+    std::cout << fmt::format("{:<16} {:>9.4g} {:>9.4g} {:>9.4g}\n", t.type_names()[a], range[0],
+                             range[1], range[2]);
+  }
 }
 
 void PrintSummary(const std::string& path, const planner::ObservationTable& t) {
@@ -131,6 +165,7 @@ void PrintSummary(const std::string& path, const planner::ObservationTable& t) {
         worst < 0 ? std::string("-")
                   : fmt::format("{} ({:.3f})", t.type_names()[worst], wrong[worst] / cells));
   }
+  PrintConcentrations(t);
 }
 
 struct ShowArgs {
@@ -168,28 +203,31 @@ void RunCompare(const CompareArgs& args) {
       per_type.push_back({{"type", x.type_name},
                           {"max_abs", x.max_abs},
                           {"mean_abs", x.mean_abs},
-                          {"mean_kl", x.mean_kl}});
+                          {"mean_kl", x.mean_kl},
+                          {"max_abs_concentration", x.max_abs_concentration}});
     }
     nlohmann::ordered_json out = {{"a", args.a_path},
                                   {"b", args.b_path},
                                   {"overall",
                                    {{"max_abs", d.overall.max_abs},
                                     {"mean_abs", d.overall.mean_abs},
-                                    {"mean_kl", d.overall.mean_kl}}},
+                                    {"mean_kl", d.overall.mean_kl},
+                                    {"max_abs_concentration", d.overall.max_abs_concentration}}},
                                   {"per_type", per_type}};
     std::cout << out.dump(2) << "\n";
     return;
   }
-  std::cout << fmt::format("A = {}\nB = {}\nKL(A || B) in nats per row (B floored at 1e-9)\n",
-                           args.a_path, args.b_path);
-  std::cout << fmt::format("{:<16} {:>10} {:>10} {:>10}\n", "true type", "max |A-B|", "mean |A-B|",
-                           "mean KL");
-  for (const tables::TypeDifference& x : d.per_type) {
-    std::cout << fmt::format("{:<16} {:>10.5f} {:>10.5f} {:>10.5f}\n", x.type_name, x.max_abs,
-                             x.mean_abs, x.mean_kl);
-  }
-  std::cout << fmt::format("{:<16} {:>10.5f} {:>10.5f} {:>10.5f}\n", "all", d.overall.max_abs,
-                           d.overall.mean_abs, d.overall.mean_kl);
+  std::cout << fmt::format(
+      "A = {}\nB = {}\nKL(A || B) in nats per row (B floored at 1e-9); a: the look concentration\n",
+      args.a_path, args.b_path);
+  std::cout << fmt::format("{:<16} {:>10} {:>10} {:>10} {:>12}\n", "true type", "max |A-B|",
+                           "mean |A-B|", "mean KL", "max |a_A-a_B|");
+  auto line = [](const tables::TypeDifference& x) {
+    return fmt::format("{:<16} {:>10.5f} {:>10.5f} {:>10.5f} {:>12.5g}\n", x.type_name, x.max_abs,
+                       x.mean_abs, x.mean_kl, x.max_abs_concentration);
+  };
+  for (const tables::TypeDifference& x : d.per_type) std::cout << line(x);
+  std::cout << line(d.overall);
 }
 
 struct SyntheticArgs {
@@ -253,6 +291,14 @@ void RunFit(const FitArgs& args) {
         "held-out mean log-likelihood per cluster: fitted table {:.4f}, add-one counts {:.4f}\n",
         report.cv.best_heldout, report.cv.add_one_heldout);
   }
+  std::string pooled;
+  for (std::size_t t = 0; t < report.concentration.pooled.size(); ++t) {
+    pooled += fmt::format("{}{} {}", t == 0 ? "" : ", ", fit.table.type_names()[t],
+                          report.concentration.informed[t]
+                              ? fmt::format("{:.4g}", report.concentration.pooled[t])
+                              : std::string("(no spread: default)"));
+  }
+  std::cout << "look concentration a pooled per true type: " << pooled << "\n";
   std::cout << fmt::format("Ceres: {} ({} iterations)\n", report.fit.termination,
                            report.fit.iterations);
   if (!report.fit.converged) {
@@ -293,16 +339,20 @@ void AddTablesCommands(CLI::App& app) {
   CLI::App* show = tables->add_subcommand(
       "show", "check a table file and print its dimensions, provenance and a summary");
   show->add_option("table", show_args->table_path, "table file (.ptab)")->required();
-  show->add_flag("--json", show_args->json,
-                 "print the whole table as JSON: dimensions, type names, provenance, "
-                 "probabilities[t][theta][occl][t'] and counts[t][theta][occl]");
+  show->add_flag(
+      "--json", show_args->json,
+      "print the whole table as JSON: dimensions, type names, provenance, "
+      "probabilities[t][theta][occl][t'], counts[t][theta][occl] and the look concentrations "
+      "concentrations[t][theta][occl]");
   show->add_option("--png", show_args->png_path,
                    "also draw P(correct type) over theta x occlusion per true type");
   show->callback([show, show_args] { CheckOutputsApart(*show, {"--png"}), RunShow(*show_args); });
 
   auto compare_args = std::make_shared<CompareArgs>();
   CLI::App* compare = tables->add_subcommand(
-      "compare", "max and mean absolute difference and mean KL divergence, per true type");
+      "compare",
+      "max and mean absolute difference and mean KL divergence, per true type, and the largest "
+      "difference of the look concentrations");
   compare->add_option("a", compare_args->a_path, "first table (.ptab)")->required();
   compare->add_option("b", compare_args->b_path, "second table (.ptab)")->required();
   compare->add_flag("--json", compare_args->json, "print one JSON object on stdout");

@@ -15,9 +15,12 @@ inline constexpr char kMagic[8] = {'A', 'C', 'T', 'S', 'P', 'T', 'A', 'B'};
 // means "hidden to the camera"). Version 2 added observation cells per type
 // and a "not seen" entry per row. Readers also read version 1 and version 2
 // files whose types all have whole-object cells (FORMAT.md, "Older
-// versions").
+// versions"). Minor version 1: the extension block holds each row's look
+// concentration (kConcentrationsMinorVersion); a later minor version may
+// only append to the extension after them.
 inline constexpr std::uint16_t kMajorVersion = 3;
-inline constexpr std::uint16_t kMinorVersion = 0;
+inline constexpr std::uint16_t kMinorVersion = 1;
+inline constexpr std::uint16_t kConcentrationsMinorVersion = 1;
 inline constexpr std::uint16_t kOldestMajorVersion = 1;
 inline constexpr std::uint16_t kUniformRegionsMajorVersion = 2;  // region levels of 1/R each
 inline constexpr std::size_t kHeaderBytes = 36;

@@ -1,4 +1,4 @@
-// Reader of the observation table format (tables/FORMAT.md, version 3 and
+// Reader of the observation table format (tables/FORMAT.md, version 3.1 and
 // the older versions it still reads): a bounds-checked cursor over the
 // bytes, every field validated before the table is built.
 #include "planner/table_reader.h"
@@ -139,10 +139,14 @@ struct Dimensions {
   std::uint32_t types = 0, thetas = 0, whole = 0, region = 1, entries = 0;
 };
 
+struct Framing {
+  std::uint16_t major = 0, minor = 0;
+  std::size_t crc_at = 0;  // the CRC's offset
+};
+
 // Magic, version, size and CRC: the checks that come before any field is
-// believed. Returns the version and the CRC's offset.
-std::pair<std::uint16_t, std::size_t> CheckFraming(std::string_view bytes,
-                                                   const std::string& name) {
+// believed.
+Framing CheckFraming(std::string_view bytes, const std::string& name) {
   auto fail = [&](const std::string& what, std::size_t at) {
     throw InputError("table file '" + name + "': " + what + " (at byte " + std::to_string(at) +
                      ")");
@@ -201,7 +205,7 @@ std::pair<std::uint16_t, std::size_t> CheckFraming(std::string_view bytes,
              " (the file is corrupt)",
          crc_at);
   }
-  return {major, crc_at};
+  return {major, minor, crc_at};
 }
 
 // "{0.25, 0.5, 0.9}": core's edges in a message, and stored ones to as
@@ -377,24 +381,61 @@ std::vector<float> ReadRows(Cursor& cursor, std::uint64_t rows, std::uint32_t en
   return probabilities;
 }
 
-}  // namespace
-
-ObservationTable ParseObservationTable(std::string_view bytes, const std::string& name) {
-  const auto [major, crc_at] = CheckFraming(bytes, name);
-  Cursor cursor(bytes, crc_at, name);
-  const Dimensions d = ReadDimensions(cursor, major);
-  std::vector<std::string> type_names;
-  std::vector<core::CellScheme> schemes;
-  ReadTypes(cursor, d, &type_names, &schemes);
-  std::map<std::string, std::string> provenance = ReadProvenance(cursor, d.entries);
-
+// The extension block. From version 3.1 it starts with the N rows' look
+// concentrations (float32, finite and >= 0), which 3.1 holds exactly and a
+// later minor version may follow with more; the rest, and the whole block
+// of an earlier file, is skipped. Empty for a file without concentrations.
+std::vector<float> ReadExtension(Cursor& cursor, const Framing& framing, std::uint64_t rows,
+                                 const std::function<std::string(std::size_t)>& where) {
   const std::size_t extension_at = cursor.offset();
   const std::uint32_t extension = cursor.U32("extension length");
   if (extension > cursor.remaining()) {
     cursor.FailAt("extension length " + std::to_string(extension) + " runs past the end",
                   extension_at);
   }
-  cursor.Skip(extension, "extension");
+  std::vector<float> concentrations;
+  if (framing.major == kMajorVersion && framing.minor >= kConcentrationsMinorVersion) {
+    const std::uint64_t need = rows * 4;
+    if (framing.minor == kConcentrationsMinorVersion ? extension != need : extension < need) {
+      cursor.FailAt("extension length " + std::to_string(extension) + ", expected " +
+                        (framing.minor == kConcentrationsMinorVersion ? "" : "at least ") +
+                        std::to_string(need) + " (the concentrations of the " +
+                        std::to_string(rows) + " rows, float32) in version " +
+                        std::to_string(framing.major) + "." + std::to_string(framing.minor),
+                    extension_at);
+    }
+    concentrations.resize(static_cast<std::size_t>(rows));
+    for (std::size_t r = 0; r < concentrations.size(); ++r) {
+      const std::uint32_t bits = cursor.U32("concentration");
+      float a = 0.0f;
+      std::memcpy(&a, &bits, sizeof a);
+      if (!std::isfinite(a) || a < 0.0f) {
+        const std::string what = std::isnan(a)   ? " is NaN"
+                                 : std::isinf(a) ? " is infinite"
+                                                 : " is negative (" + std::to_string(a) + ")";
+        cursor.FailAt("concentrations" + where(r) + what + ", expected finite and >= 0",
+                      cursor.offset() - 4);
+      }
+      concentrations[r] = a;
+    }
+    cursor.Skip(static_cast<std::size_t>(extension - need), "extension");
+  } else {
+    cursor.Skip(extension, "extension");
+  }
+  return concentrations;
+}
+
+}  // namespace
+
+ObservationTable ParseObservationTable(std::string_view bytes, const std::string& name) {
+  const Framing framing = CheckFraming(bytes, name);
+  const std::uint16_t major = framing.major;
+  Cursor cursor(bytes, framing.crc_at, name);
+  const Dimensions d = ReadDimensions(cursor, major);
+  std::vector<std::string> type_names;
+  std::vector<core::CellScheme> schemes;
+  ReadTypes(cursor, d, &type_names, &schemes);
+  std::map<std::string, std::string> provenance = ReadProvenance(cursor, d.entries);
 
   // Rows per type: theta levels x its cells. Sizes in 64 bits: the limits
   // keep them far from overflow, and they are checked against the bytes
@@ -406,9 +447,6 @@ ObservationTable ParseObservationTable(std::string_view bytes, const std::string
     rows += static_cast<std::uint64_t>(d.thetas) *
             core::CellCount(scheme, static_cast<int>(d.whole), static_cast<int>(d.region));
   }
-  CheckDataSize(cursor, d, rows);
-  const bool v1 = major == kOldestMajorVersion;
-  const std::uint32_t entries = d.types + (v1 ? 0 : 1);
   auto where = [&](std::size_t r) {
     std::size_t t = 0;
     while (t + 1 < first_row.size() && first_row[t + 1] <= r) ++t;
@@ -418,12 +456,17 @@ ObservationTable ParseObservationTable(std::string_view bytes, const std::string
     return "[" + std::to_string(t) + "][" + std::to_string(in_type / cells) + "][" +
            std::to_string(in_type % cells) + "]";
   };
+  const std::vector<float> concentrations = ReadExtension(cursor, framing, rows, where);
+
+  CheckDataSize(cursor, d, rows);
+  const bool v1 = major == kOldestMajorVersion;
+  const std::uint32_t entries = d.types + (v1 ? 0 : 1);
   const std::vector<float> probabilities = ReadRows(cursor, rows, entries, !v1, where);
   std::vector<std::uint32_t> counts(static_cast<std::size_t>(rows));
   for (std::size_t r = 0; r < rows; ++r) counts[r] = cursor.U32("count");
 
   // Every check has passed: only now is the table built. A version 1 row
-  // gets P(not seen) = 0.
+  // gets P(not seen) = 0, and a row of a file before version 3.1 a = 0.
   ObservationTable table(std::move(type_names), std::move(schemes), static_cast<int>(d.thetas),
                          static_cast<int>(d.whole), static_cast<int>(d.region));
   std::vector<float> row(d.types + 1, 0.0f);
@@ -436,6 +479,7 @@ ObservationTable ParseObservationTable(std::string_view bytes, const std::string
                   row.begin());
         table.SetRow(t, h, c, row);
         table.SetCount(t, h, c, counts[r]);
+        if (!concentrations.empty()) table.SetConcentration(t, h, c, concentrations[r]);
       }
     }
   }

@@ -76,6 +76,17 @@ py::array_t<std::uint32_t> Counts(const PyTable& t, const py::object& type) {
   return out;
 }
 
+py::array_t<float> Concentrations(const PyTable& t, const py::object& type) {
+  const auto& tab = t.table;
+  const int a = TypeIndex(t, type);
+  const std::vector<py::ssize_t> shape = {tab.theta_levels(), tab.cells(a)};
+  py::array_t<float> out(shape);
+  const float* first = tab.concentrations().data() + tab.RowIndex(a, 0, 0);
+  std::copy(first, first + static_cast<std::size_t>(tab.theta_levels()) * tab.cells(a),
+            out.mutable_data());
+  return out;
+}
+
 std::vector<std::string> CellLabels(const PyTable& t, const py::object& type) {
   const int a = TypeIndex(t, type);
   std::vector<std::string> labels;
@@ -118,7 +129,8 @@ void BindTables(py::module_& m) {
           "per type, how its occlusion becomes a cell (core/region_occlusion.h)")
       .def_property_readonly(
           "axes", [](const PyTable&) { return py::make_tuple("theta", "cell", "observed"); },
-          "names of the axes of probabilities(t) (counts(t) has the first two)")
+          "names of the axes of probabilities(t) (counts(t) and concentrations(t) have the first "
+          "two)")
       .def(
           "cells",
           [](const PyTable& t, const py::object& type) {
@@ -133,6 +145,9 @@ void BindTables(py::module_& m) {
            "sums to 1")
       .def("counts", &Counts, py::arg("type"),
            "uint32 array [theta, cell] of a true type: the effective samples behind each row")
+      .def("concentrations", &Concentrations, py::arg("type"),
+           "float32 array [theta, cell] of a true type: each row's look concentration a (0 in a "
+           "table before format 3.1, and in the synthetic table)")
       .def_property_readonly(
           "provenance", [](const PyTable& t) { return t.table.provenance(); },
           "free-form provenance: dataset identity, model hash, fit settings, tool version")

@@ -25,10 +25,12 @@ void OutcomeVector(const CalibrationCluster& c, const TableShape& shape, std::ve
   for (int u = 0; u < shape.num_types; ++u) (*x)[u] = c.probabilities[u] / sum;
 }
 
-// a from rho = 1 / (a + 1), clamped to [0, max].
+// a from rho = 1 / (a + 1), clamped to [0, max]. Samples at the simplex's
+// vertices (one-hot readings, missed objects) have rho = 1 exactly in
+// theory but 1 - 1e-16 or so in double: within 1e-12 of 1 is a = 0.
 double ConcentrationOf(double rho, double max) {
   if (!(rho > 1.0 / (max + 1.0))) return max;  // no spread (or less than a = max allows)
-  if (rho >= 1.0) return 0.0;
+  if (rho >= 1.0 - 1e-12) return 0.0;
   return std::min(max, 1.0 / rho - 1.0);
 }
 

@@ -1,4 +1,5 @@
-// Absolute and KL differences between two tables.
+// Absolute and KL differences between two tables, and the largest
+// difference of their look concentrations.
 #include "tables/table_compare.h"
 
 #include <fmt/format.h>
@@ -46,6 +47,8 @@ TableDifference CompareTables(const ObservationTable& a, const ObservationTable&
       for (int o = 0; o < a.cells(t); ++o) {
         const float* ra = a.Row(t, h, o);
         const float* rb = b.Row(t, h, o);
+        d.max_abs_concentration = std::max(
+            d.max_abs_concentration, std::abs(a.Concentration(t, h, o) - b.Concentration(t, h, o)));
         double kl = 0.0;
         for (int u = 0; u < k; ++u) {
           const double diff = std::abs(static_cast<double>(ra[u]) - rb[u]);
@@ -62,6 +65,8 @@ TableDifference CompareTables(const ObservationTable& a, const ObservationTable&
     d.mean_abs = sum_abs / (rows * k);
     d.mean_kl = sum_kl / rows;
     out.overall.max_abs = std::max(out.overall.max_abs, d.max_abs);
+    out.overall.max_abs_concentration =
+        std::max(out.overall.max_abs_concentration, d.max_abs_concentration);
     all_abs += sum_abs;
     all_kl += sum_kl;
     out.per_type.push_back(d);

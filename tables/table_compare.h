@@ -14,6 +14,8 @@ struct TypeDifference {
   double max_abs = 0.0;   // max |a - b| over the type's rows and outcomes (t', not seen)
   double mean_abs = 0.0;  // mean |a - b| over the same entries
   double mean_kl = 0.0;   // mean over rows of KL(a || b), nats
+  // max |a - b| of the rows' look concentrations
+  double max_abs_concentration = 0.0;
 };
 
 struct TableDifference {
@@ -21,7 +23,8 @@ struct TableDifference {
   TypeDifference overall;  // type_name "all"
 };
 
-// Every row's outcomes are compared, "not seen" included. The KL divergence
+// Every row's outcomes are compared, "not seen" included, and its look
+// concentration. The KL divergence
 // floors b at 1e-9 so that it stays finite where b has a zero that a does
 // not. @throws InputError when the dimensions, the type names or the cell
 // schemes differ (the message says which).

@@ -1,5 +1,5 @@
 // Encoding of the observation table, byte by byte as tables/FORMAT.md lays
-// it out (version 3, little endian whatever the host).
+// it out (version 3.1, little endian whatever the host).
 #include "tables/table_file.h"
 
 #include <fmt/format.h>
@@ -130,7 +130,9 @@ std::string EncodeTable(const ObservationTable& table) {
     PutU32(out, static_cast<std::uint32_t>(value.size()));
     out += value;
   }
-  PutU32(out, 0);  // extension length: none in version 3.0
+  // Extension of version 3.1: the N concentrations, in the rows' order.
+  PutU32(out, static_cast<std::uint32_t>(4 * table.concentrations().size()));
+  for (float a : table.concentrations()) PutF32(out, a);
   for (float p : table.probabilities()) PutF32(out, p);
   for (std::uint32_t c : table.counts()) PutU32(out, c);
   const std::size_t total = out.size() + 4;

@@ -1,4 +1,4 @@
-// The writer of the binary observation table (tables/FORMAT.md, version 3).
+// The writer of the binary observation table (tables/FORMAT.md, version 3.1).
 // It writes planner::ObservationTable, the toolkit's one table type (std +
 // core only, so tables/ may link it); planner/table_reader.h reads
 // the same bytes, and a test proves they agree byte for byte.

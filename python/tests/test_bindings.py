@@ -87,6 +87,11 @@ def test_load_table_arrays(cli, tmp_path):
         assert numpy.allclose(p.sum(axis=2), 1.0, atol=1e-4)
         assert numpy.array_equal(p, t.probabilities(a))  # by name or by index
         assert t.counts(name).shape == p.shape[:2]
+        # The synthetic table's look concentrations are all 0 (today's rule), as shown.
+        a_rows = t.concentrations(name)
+        assert a_rows.dtype == numpy.float32 and a_rows.shape == p.shape[:2]
+        assert numpy.array_equal(a_rows, numpy.array(shown["concentrations"][a], dtype=numpy.float32))
+        assert not a_rows.any()
         assert len(t.cell_labels(name)) == t.cells(name)
         # `tables show --json` prints the readings of each row (not "not seen").
         assert numpy.array_equal(numpy.array(shown["probabilities"][a], dtype=numpy.float32), p[:, :, :n])

@@ -168,6 +168,7 @@ def test_fit_table_writes_the_cli_table_byte_for_byte(cli, toolkit, tmp_path):
     assert table.provenance["fit.cv_folds"] == "2"
     for name in table.type_names:
         assert numpy.array_equal(got["table"].probabilities(name), table.probabilities(name))
+        assert numpy.array_equal(got["table"].concentrations(name), table.concentrations(name))
     # Without cross-validation, in memory only: the command line's --no-cross-validation.
     plain_cli = tmp_path / "plain.ptab"
     cli("tables", "fit", "--data", toolkit["test"], "--models", toolkit["models"], "--out", plain_cli,

@@ -203,12 +203,68 @@ TEST(TableReaderTest, RejectsRowsWithoutTheirNotSeenEntry) {
   ExpectError(b, "with its 'not seen' entry");
 }
 
+// The extension of version 3.1: the 4 rows' concentrations, float32.
+std::string Concentrations(const std::vector<float>& a) {
+  std::string s;
+  for (float x : a) PutF32(s, x);
+  return s;
+}
+
 TEST(TableReaderTest, ReadsANewerMinorVersionAndSkipsItsExtension) {
   Builder b;
-  b.minor = 7;
-  b.extension = std::string("future data\0\x01\x02", 14);
+  b.minor = 7;  // 3.1's concentrations, then what a later minor version appends
+  b.extension =
+      Concentrations({0.0f, 2.5f, 1000.0f, 0.125f}) + std::string("future data\0\x01\x02", 14);
   const ObservationTable table = ParseObservationTable(b.Build(), "t.ptab");
   EXPECT_EQ(table.Probability(0, 0, 0, 0), 0.75);
+  EXPECT_EQ(table.Concentration(0, 0, 1), 2.5);
+  EXPECT_EQ(table.Concentration(1, 0, 1), 0.125);
+  b.extension = std::string("future data\0", 12);  // shorter than the concentrations
+  ExpectError(b, "extension length 12, expected at least 16 (the concentrations of the 4 rows");
+}
+
+TEST(TableReaderTest, ReadsTheConcentrationsOfVersion31AndZeroBeforeIt) {
+  Builder b;
+  b.minor = 1;
+  b.extension = Concentrations({0.0f, 2.5f, 1000.0f, 0.125f});
+  const ObservationTable table = ParseObservationTable(b.Build(), "t.ptab");
+  EXPECT_EQ(table.concentrations(), (std::vector<float>{0.0f, 2.5f, 1000.0f, 0.125f}));
+  EXPECT_EQ(table.Concentration(1, 0, 0), 1000.0);
+  // Version 3.0: the extension (empty, or anything) is skipped, a = 0.
+  b.minor = 0;
+  EXPECT_EQ(ParseObservationTable(b.Build(), "t.ptab").concentrations(),
+            std::vector<float>(4, 0.0f));
+  b.extension.clear();
+  EXPECT_EQ(ParseObservationTable(b.Build(), "t.ptab").concentrations(),
+            std::vector<float>(4, 0.0f));
+  // Versions 2 and 1 have no concentrations either.
+  Builder two;
+  two.major = 2;
+  two.minor = 1;
+  EXPECT_EQ(ParseObservationTable(two.Build(), "t.ptab").concentrations(),
+            std::vector<float>(4, 0.0f));
+  EXPECT_EQ(ParseObservationTable(VersionOne().Build(), "t.ptab").concentrations(),
+            std::vector<float>(4, 0.0f));
+}
+
+TEST(TableReaderTest, RejectsA31ExtensionOfTheWrongLengthOrABadConcentration) {
+  Builder b;
+  b.minor = 1;
+  b.extension = Concentrations({1.0f, 2.0f, 3.0f});  // a row short
+  ExpectError(b, "extension length 12, expected 16 (the concentrations of the 4 rows, float32)");
+  b.extension = Concentrations({1.0f, 2.0f, 3.0f, 4.0f, 5.0f});  // one too many
+  ExpectError(b, "extension length 20, expected 16");
+  b.extension.clear();  // a 3.1 file without them
+  ExpectError(b, "extension length 0, expected 16");
+  const std::size_t at = Builder().Build().find("0.1.0") + 5;  // the extension length's offset
+  ExpectError(b, "(at byte " + std::to_string(at) + ")");
+  b.extension = Concentrations({1.0f, std::numeric_limits<float>::quiet_NaN(), 3.0f, 4.0f});
+  ExpectError(b, "concentrations[0][0][1] is NaN, expected finite and >= 0");
+  ExpectError(b, "(at byte " + std::to_string(at + 8) + ")");
+  b.extension = Concentrations({1.0f, 2.0f, -0.5f, 4.0f});
+  ExpectError(b, "concentrations[1][0][0] is negative");
+  b.extension = Concentrations({1.0f, 2.0f, 3.0f, std::numeric_limits<float>::infinity()});
+  ExpectError(b, "concentrations[1][0][1] is infinite");
 }
 
 TEST(TableReaderTest, ReadsTheRegionLevelEdgesOfTheDocumentAndRefusesOthers) {

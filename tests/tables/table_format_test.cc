@@ -1,6 +1,8 @@
 // Writer (tables/) and reader (planner/) agree byte for byte: every field
-// survives write -> read, read -> re-write gives the same bytes, and every
-// truncation and every single-byte corruption of a small file is refused.
+// (the concentrations of version 3.1 included) survives write -> read,
+// read -> re-write gives the same bytes, a version 3.0 file reads with zero
+// concentrations, and every truncation and every single-byte corruption of
+// a small file is refused.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -25,8 +27,8 @@ namespace {
 using core::CellScheme;
 
 // A random valid table: random dimensions and cell schemes, rows (not seen
-// included) from random weights, counts and provenance values with any
-// non-NUL byte.
+// included) from random weights, counts, concentrations (0 among them) and
+// provenance values with any non-NUL byte.
 ObservationTable RandomTable(std::mt19937_64& rng) {
   std::uniform_int_distribution<int> types(1, 7), levels(1, 12), regions(1, 4), coin(0, 1);
   std::vector<std::string> names;
@@ -52,6 +54,7 @@ ObservationTable RandomTable(std::mt19937_64& rng) {
         if (row[0] < 0.0f) row[0] = 0.0f;
         table.SetRow(t, h, c, row);
         table.SetCount(t, h, c, static_cast<std::uint32_t>(rng()));
+        table.SetConcentration(t, h, c, weight(rng) < 0.3 ? 0.0f : 1000.0f * weight(rng));
       }
     }
   }
@@ -76,6 +79,10 @@ void ExpectSameTable(const ObservationTable& written, const ObservationTable& re
     ASSERT_EQ(std::memcmp(&read.probabilities()[i], &written.probabilities()[i], 4), 0) << i;
   }
   EXPECT_EQ(read.counts(), written.counts());
+  ASSERT_EQ(read.concentrations().size(), written.concentrations().size());
+  for (std::size_t i = 0; i < written.concentrations().size(); ++i) {
+    ASSERT_EQ(std::memcmp(&read.concentrations()[i], &written.concentrations()[i], 4), 0) << i;
+  }
 }
 
 // The regions table of the default catalog, with a "not seen" rule so that
@@ -93,6 +100,7 @@ ObservationTable CatalogTable() {
         row[t] = 1.0f - row[6];
         table.SetRow(t, h, c, row);
         table.SetCount(t, h, c, static_cast<std::uint32_t>(h * 100 + c));
+        table.SetConcentration(t, h, c, 0.5f * c + static_cast<float>(h));
       }
     }
   }
@@ -138,6 +146,8 @@ TEST(TableFormatTest, HeaderBytesAreTheDocumentedOnes) {
   };
   EXPECT_EQ(static_cast<unsigned char>(bytes[8]), 3);  // major, little endian
   EXPECT_EQ(static_cast<unsigned char>(bytes[9]), 0);
+  EXPECT_EQ(static_cast<unsigned char>(bytes[10]), 1);  // minor
+  EXPECT_EQ(static_cast<unsigned char>(bytes[11]), 0);
   EXPECT_EQ(u32(12), bytes.size());
   EXPECT_EQ(u32(16), 6u);   // T
   EXPECT_EQ(u32(20), 10u);  // H
@@ -158,15 +168,54 @@ TEST(TableFormatTest, HeaderBytesAreTheDocumentedOnes) {
   EXPECT_EQ(static_cast<unsigned char>(bytes[t0 + 11]), 11);  // "yellow_blue"
   EXPECT_EQ(static_cast<unsigned char>(bytes[t0 + 11 + 12]), 1);
   EXPECT_EQ(static_cast<unsigned char>(bytes[t0 + 11 + 12 + 1 + 13]), 0);  // orange_block: whole
-  // Rows: 10 x (16 + 16 + 4 x 10) of 7 floats, then as many counts.
+  // Rows: 10 x (16 + 16 + 4 x 10) of 7 floats, then as many counts; before
+  // them the extension of version 3.1, the rows' concentrations.
   const std::size_t rows = 10 * (16 + 16 + 40);
   const std::size_t data_at = bytes.size() - 4 - rows * 4 * 8;
-  EXPECT_EQ(u32(data_at - 4), 0u);  // no extension
+  const std::size_t extension_at = data_at - 4 * rows;
+  EXPECT_EQ(u32(extension_at - 4), 4 * rows);  // extension length
+  float a = 0.0f;
+  const std::uint32_t a_bits = u32(extension_at + (16 + 3) * 4);  // row (0, 1, 3)
+  std::memcpy(&a, &a_bits, 4);
+  EXPECT_EQ(a, 0.5f * 3 + 1.0f);
   float not_seen = 0.0f;
   const std::uint32_t bits = u32(data_at + (3 * 7 + 6) * 4);  // row (0, 0, 3), its last entry
   std::memcpy(&not_seen, &bits, 4);
   EXPECT_EQ(not_seen, 0.03125f * 3);
   EXPECT_EQ(u32(bytes.size() - 4), Crc32(bytes.data(), bytes.size() - 4));
+}
+
+// A file of version 3.0 from a 3.1 one: minor 0, the extension emptied,
+// size and CRC made right again.
+std::string AsVersion30(const std::string& bytes, std::size_t rows) {
+  std::string old = bytes.substr(0, bytes.size() - 4);
+  // Per row 7 probabilities and a count after the extension, one
+  // concentration in it (the catalog's 6 types).
+  const std::size_t extension_at = old.size() - rows * 4 * (7 + 1 + 1) - 4;
+  old.erase(extension_at, 4 + rows * 4);
+  old.insert(extension_at, std::string(4, '\0'));
+  old[10] = 0;
+  const std::uint32_t size = static_cast<std::uint32_t>(old.size() + 4);
+  for (int i = 0; i < 4; ++i) old[12 + i] = static_cast<char>((size >> (8 * i)) & 0xFF);
+  const std::uint32_t crc = Crc32(old.data(), old.size());
+  for (int i = 0; i < 4; ++i) old.push_back(static_cast<char>((crc >> (8 * i)) & 0xFF));
+  return old;
+}
+
+TEST(TableFormatTest, AVersion30FileIsReadWithZeroConcentrations) {
+  const ObservationTable table = CatalogTable();
+  const std::string bytes = EncodeTable(table);
+  const std::string old = AsVersion30(bytes, table.num_rows());
+  EXPECT_EQ(old.size(), bytes.size() - 4 * table.num_rows());
+  const ObservationTable read = planner::ParseObservationTable(old, "old.ptab");
+  EXPECT_EQ(read.probabilities(), table.probabilities());
+  EXPECT_EQ(read.counts(), table.counts());
+  EXPECT_EQ(read.concentrations(), std::vector<float>(table.num_rows(), 0.0f));
+  ASSERT_GT(table.Concentration(0, 1, 3), 0.0);  // so the zeros are not the table's own
+  // Re-written, it is a 3.1 file whose concentrations are 0.
+  const std::string rewritten = EncodeTable(read);
+  EXPECT_EQ(rewritten.size(), bytes.size());
+  EXPECT_EQ(static_cast<unsigned char>(rewritten[10]), 1);
 }
 
 TEST(TableFormatTest, EveryTruncationIsRefusedAsTruncated) {
@@ -190,6 +239,7 @@ TEST(TableFormatTest, EverySingleByteCorruptionIsRefused) {
   ObservationTable table({"a", "b", "c"},
                          {CellScheme::kWhole, CellScheme::kRegions, CellScheme::kWhole}, 2, 2, 2);
   table.provenance()["kind"] = "test";
+  table.SetConcentration(1, 0, 2, 3.5f);
   const std::string bytes = EncodeTable(table);
   for (std::size_t k = 0; k < bytes.size(); ++k) {
     for (int mask : {0x01, 0x80, 0xFF}) {

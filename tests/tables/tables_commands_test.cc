@@ -41,7 +41,7 @@ TEST(TablesCommandsTest, SyntheticShowJsonCompareAndPng) {
   EXPECT_EQ(j["num_types"], 6);
   EXPECT_EQ(j["type_names"][1], "yellow_blue");
   EXPECT_EQ(j["provenance"]["kind"], "synthetic");
-  EXPECT_EQ(j["format_version"], "3.0");
+  EXPECT_EQ(j["format_version"], "3.1");
   EXPECT_EQ(j["region_level_edges"], nlohmann::json::parse("[0.25, 0.5, 0.95]"));
   ASSERT_EQ(j["types"].size(), 6u);
   EXPECT_EQ(j["types"][0]["cell_scheme"], "whole");  // the synthetic table's cells
@@ -55,6 +55,16 @@ TEST(TablesCommandsTest, SyntheticShowJsonCompareAndPng) {
   for (int u = 0; u < 6; ++u) EXPECT_EQ(row[u].get<double>(), table.Probability(0, 7, 3, u));
   EXPECT_EQ(j["not_seen"][0][7][3].get<double>(), table.NotSeenProbability(0, 7, 3));
   EXPECT_EQ(j["counts"][5][9][9], 0);
+  // The synthetic table keeps today's rule, a = 0 in every row, shown per
+  // row beside the counts.
+  ASSERT_EQ(j["concentrations"].size(), 6u);
+  for (int t = 0; t < 6; ++t) {
+    ASSERT_EQ(j["concentrations"][t].size(), 10u);
+    for (const auto& theta : j["concentrations"][t]) {
+      ASSERT_EQ(theta.size(), j["types"][t]["cells"].get<std::size_t>());
+      for (const auto& a : theta) EXPECT_EQ(a.get<double>(), 0.0);
+    }
+  }
   // The file is the table --table builtin:synthetic builds, row for row.
   const actsee::planner::ObservationTable builtin =
       actsee::planner::MakeSyntheticTable(actsee::core::Catalog::Default(), 10);
@@ -73,6 +83,7 @@ TEST(TablesCommandsTest, SyntheticShowJsonCompareAndPng) {
   const Result same = RunActsee("tables compare --json " + a + " " + a);
   ASSERT_EQ(same.exit_code, 0) << same.out;
   EXPECT_EQ(nlohmann::json::parse(same.out)["overall"]["max_abs"].get<double>(), 0.0);
+  EXPECT_EQ(nlohmann::json::parse(same.out)["overall"]["max_abs_concentration"].get<double>(), 0.0);
   const Result differ = RunActsee("tables compare --json " + a + " " + b);
   ASSERT_EQ(differ.exit_code, 0) << differ.out;
   EXPECT_GT(nlohmann::json::parse(differ.out)["overall"]["mean_kl"].get<double>(), 0.0);

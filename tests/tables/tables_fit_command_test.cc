@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
@@ -96,6 +97,31 @@ TEST_F(TablesFitCommandTest, FitsAReproducibleTableWithItsProvenance) {
   // The fitted held-out log-likelihood beats add-one counts, as printed.
   EXPECT_GT(std::stod(table.provenance().at("fit.heldout_loglik")),
             std::stod(table.provenance().at("fit.heldout_loglik_add_one")));
+
+  // Every row has a fitted look concentration in [0, 1000], shown by
+  // `tables show` (JSON: per row; text: per type) and the fit's output.
+  EXPECT_NE(r.out.find("look concentration a pooled per true type: pink_blue "), std::string::npos)
+      << r.out;
+  EXPECT_NE(table.provenance().at("fit.concentration_pooled").find("pink_blue="),
+            std::string::npos);
+  int positive = 0;
+  for (float x : table.concentrations()) {
+    EXPECT_TRUE(x >= 0.0f && x <= 1000.0f) << x;
+    positive += x > 0.0f ? 1 : 0;
+  }
+  EXPECT_GT(positive, 0);
+  const Result shown = RunActsee("tables show --json " + a);
+  ASSERT_EQ(shown.exit_code, 0) << shown.out;
+  const nlohmann::json j = nlohmann::json::parse(shown.out);
+  for (int t = 0; t < table.num_types(); ++t) {
+    for (int h = 0; h < table.theta_levels(); ++h) {
+      for (int c = 0; c < table.cells(t); ++c) {
+        ASSERT_EQ(j["concentrations"][t][h][c].get<double>(), table.Concentration(t, h, c));
+      }
+    }
+  }
+  const Result text = RunActsee("tables show " + a);
+  EXPECT_NE(text.out.find("a median"), std::string::npos) << text.out;
 
   ASSERT_EQ(RunActsee(args + " --out " + b).exit_code, 0);
   EXPECT_EQ(ReadBytes(a), ReadBytes(b));
