@@ -252,11 +252,13 @@ class ObjectSearchModel {
   // (WorthMaking); with none, it declares its best guess (FIND(i) when i is
   // graspable and P(i) >= P(none), else NONE).
   SearchAction GreedyAction(const SearchState& s, const double* p_target, double p_none) const;
-  // Whether a move of s buys anything under one look per view: it reduces
-  // some object's occlusion ratio, or it gives a view not yet looked at
-  // (s.views) of an object that may be the target (0 < P < 1). A move that
-  // does neither (a nudge of an unrelated block, a return to a view already
-  // fused) only costs.
+  // Whether a move of s buys a fresh look: it reduces some object's
+  // occlusion ratio, or it gives a view not yet looked at (s.views) of an
+  // object that may be the target (0 < P < 1). A move that does neither (a
+  // nudge of an unrelated block, a return to a view already fused) buys at
+  // most a repeat, which the look model weighs less the more often the view
+  // was read: Greedy does not make such a move, and DESPOT expands it only
+  // at the root.
   bool WorthMaking(const SearchState& s, const MoveEffect& move, const double* p_target) const;
 
  private:

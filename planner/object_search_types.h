@@ -25,7 +25,7 @@ struct TrackedObject {
 };
 
 // One look per view, and what a repeated look is worth (docs/planner.md
-// "One look per view" and "Repeated looks"). An object's view is what the
+// "One look per view, and repeated looks"). An object's view is what the
 // planner's geometry says the camera sees of it: its own pose and which
 // part of it the objects in front hide. At an unchanged view the camera
 // sees the same thing up to sensor noise, so the classifier's vector is

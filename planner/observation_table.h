@@ -71,7 +71,8 @@ class ObservationTable {
   void SetRow(int t_true, int theta, int cell, const std::vector<float>& probabilities);
   std::uint32_t Count(int t_true, int theta, int cell) const;
   void SetCount(int t_true, int theta, int cell, std::uint32_t count);
-  // The row's look concentration a (docs/planner.md, "Repeated looks"):
+  // The row's look concentration a (docs/planner.md, "One look per view,
+  // and repeated looks"; docs/tables.md, "Look concentration"):
   // the classifier's vector at one view of the row's cell is modelled as a
   // draw from Dirichlet(a p(. | t, theta, cell)), the same for every look
   // at that view, so the n-th look at one view reads t' with probability
