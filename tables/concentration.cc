@@ -9,13 +9,8 @@
 #include "core/error.h"
 
 namespace actsee::tables {
-namespace {
-
-// The outcome vector of a non-merged sample into `x` (outcomes() entries):
-// the SVM's probabilities renormalised as the soft counts do, 0 for "not
-// seen"; a missed object one-hot on "not seen".
 void OutcomeVector(const CalibrationCluster& c, const TableShape& shape, std::vector<double>* x) {
-  std::fill(x->begin(), x->end(), 0.0);
+  x->assign(shape.outcomes(), 0.0);
   if (c.missed) {
     (*x)[shape.not_seen()] = 1.0;
     return;
@@ -24,6 +19,8 @@ void OutcomeVector(const CalibrationCluster& c, const TableShape& shape, std::ve
   for (double p : c.probabilities) sum += p;
   for (int u = 0; u < shape.num_types; ++u) (*x)[u] = c.probabilities[u] / sum;
 }
+
+namespace {
 
 // a from rho = 1 / (a + 1), clamped to [0, max]. Samples at the simplex's
 // vertices (one-hot readings, missed objects) have rho = 1 exactly in
@@ -92,12 +89,14 @@ std::vector<RowSpread> RowSpreads(const std::vector<CalibrationCluster>& cluster
   return rows;
 }
 
-ConcentrationFit FitConcentrations(const std::vector<CalibrationCluster>& clusters,
-                                   const TableShape& shape, const ConcentrationOptions& options) {
-  std::string why;
-  if (!options.IsValid(&why)) throw InputError("table fit: concentration options: " + why);
+namespace {
+
+// FitConcentrations' pooling, shrinkage and clamping of per-row moments
+// (the calibration set's spreads, or repeated views' pair spreads).
+ConcentrationFit PoolSpreads(std::vector<RowSpread> rows, const TableShape& shape,
+                             const ConcentrationOptions& options) {
   ConcentrationFit fit;
-  fit.rows = RowSpreads(clusters, shape);
+  fit.rows = std::move(rows);
   fit.concentrations.assign(shape.rows(), options.default_value);
   const double k = options.prior_samples;
   for (int t = 0; t < shape.num_types; ++t) {
@@ -131,6 +130,93 @@ ConcentrationFit FitConcentrations(const std::vector<CalibrationCluster>& cluste
     }
   }
   return fit;
+}
+
+void CheckOptions(const ConcentrationOptions& options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw InputError("table fit: concentration options: " + why);
+}
+
+void ValidateViews(const std::vector<RepeatedView>& views, const TableShape& shape) {
+  const std::size_t k = shape.outcomes();
+  for (std::size_t i = 0; i < views.size(); ++i) {
+    const RepeatedView& v = views[i];
+    const auto bad = [&](const std::string& what) {
+      throw InputError(fmt::format("repeated views: view {}: {}", i, what));
+    };
+    if (v.true_type < 0 || v.true_type >= shape.num_types) {
+      bad(fmt::format("true_type {} out of range [0, {})", v.true_type, shape.num_types));
+    }
+    if (v.theta_level < 0 || v.theta_level >= shape.theta_levels) {
+      bad(fmt::format("theta_level {} out of range [0, {})", v.theta_level, shape.theta_levels));
+    }
+    if (v.cell < 0 || v.cell >= shape.cells(v.true_type)) {
+      bad(fmt::format("cell {} out of range [0, {})", v.cell, shape.cells(v.true_type)));
+    }
+    if (v.looks.size() % k != 0 || v.looks.size() < 2 * k) {
+      bad(fmt::format("looks: {} values, expected at least two looks of {} outcomes",
+                      v.looks.size(), k));
+    }
+    for (double x : v.looks) {
+      if (!std::isfinite(x) || x < 0.0) bad(fmt::format("looks: value {} not finite and >= 0", x));
+    }
+  }
+}
+
+}  // namespace
+
+ConcentrationFit FitConcentrations(const std::vector<CalibrationCluster>& clusters,
+                                   const TableShape& shape, const ConcentrationOptions& options) {
+  CheckOptions(options);
+  return PoolSpreads(RowSpreads(clusters, shape), shape, options);
+}
+
+std::vector<RowSpread> RowPairSpreads(const std::vector<RepeatedView>& views,
+                                      const TableShape& shape) {
+  ValidateViews(views, shape);
+  const int k = shape.outcomes();
+  std::vector<RowSpread> rows(shape.rows());
+  std::vector<double> pair_sum(shape.rows(), 0.0);   // per row, sum over views of P_i
+  std::vector<double> own_sum(shape.rows(), 0.0);    // sum_i ||ybar_i||^2
+  std::vector<double> total(shape.rows() * k, 0.0);  // sum_i ybar_i
+  std::vector<double> mean(k);
+  for (const RepeatedView& v : views) {
+    const std::size_t r = shape.RowIndex(v.true_type, v.theta_level, v.cell);
+    const int looks = static_cast<int>(v.looks.size()) / k;
+    double dots = 0.0;
+    for (int l = 0; l < looks; ++l) {
+      for (int m = l + 1; m < looks; ++m) {
+        for (int u = 0; u < k; ++u) dots += v.looks[l * k + u] * v.looks[m * k + u];
+      }
+    }
+    pair_sum[r] += dots / (0.5 * looks * (looks - 1));
+    std::fill(mean.begin(), mean.end(), 0.0);
+    for (int l = 0; l < looks; ++l) {
+      for (int u = 0; u < k; ++u) mean[u] += v.looks[l * k + u] / looks;
+    }
+    for (int u = 0; u < k; ++u) {
+      own_sum[r] += mean[u] * mean[u];
+      total[r * k + u] += mean[u];
+    }
+    ++rows[r].samples;
+  }
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const double n = rows[r].samples;
+    if (n < 2) continue;
+    double norm = 0.0;
+    for (int u = 0; u < k; ++u) norm += total[r * k + u] * total[r * k + u];
+    const double m2 = (norm - own_sum[r]) / (n * (n - 1.0));
+    rows[r].spread = pair_sum[r] / n - m2;
+    rows[r].room = std::max(0.0, 1.0 - m2);
+  }
+  return rows;
+}
+
+ConcentrationFit EstimateConcentrationFromPairs(const std::vector<RepeatedView>& views,
+                                                const TableShape& shape,
+                                                const ConcentrationOptions& options) {
+  CheckOptions(options);
+  return PoolSpreads(RowPairSpreads(views, shape), shape, options);
 }
 
 }  // namespace actsee::tables

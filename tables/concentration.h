@@ -51,6 +51,11 @@ struct ConcentrationFit {
   std::vector<bool> informed;
 };
 
+// The outcome vector of a non-merged sample into `x` (shape.outcomes()
+// entries): the SVM's probabilities renormalised as the soft counts do, 0
+// for "not seen"; a missed object one-hot on "not seen".
+void OutcomeVector(const CalibrationCluster& c, const TableShape& shape, std::vector<double>* x);
+
 // The per-row moments of the non-merged samples (merged clusters left out,
 // as in the soft counts). Samples must be valid (ValidateClusters).
 std::vector<RowSpread> RowSpreads(const std::vector<CalibrationCluster>& clusters,
@@ -68,5 +73,38 @@ std::vector<RowSpread> RowSpreads(const std::vector<CalibrationCluster>& cluster
 // @throws InputError for invalid options.
 ConcentrationFit FitConcentrations(const std::vector<CalibrationCluster>& clusters,
                                    const TableShape& shape, const ConcentrationOptions& options);
+
+// One view (an object of one scene: its pose and occluders fixed) looked at
+// two or more times, each look a fresh render (new lighting and sensor
+// noise) classified again: what the perception loop's repeated looks are.
+struct RepeatedView {
+  int true_type = 0;
+  int theta_level = 0;
+  int cell = 0;
+  // [looks][outcomes()]: each look's outcome vector (OutcomeVector's).
+  std::vector<double> looks;
+};
+
+// The per-row moments from repeated views, in RowSpread's terms: samples is
+// the row's views n; with x_il look l of view i, ybar_i its mean over looks,
+//   P = mean over views of the mean over look pairs l < l' of x_il . x_il'
+//       (E[x . x'] = E||p_view||^2: the two looks share the view, not the noise),
+//   M = sum_{i != j} ybar_i . ybar_j / (n (n - 1))   (unbiased for ||m||^2),
+// spread = P - M (the views' own spread, sensor noise left out; it can come
+// out negative) and room = 1 - M, so 1/(a + 1) = spread / room as in the
+// fit; both 0 when n < 2.
+std::vector<RowSpread> RowPairSpreads(const std::vector<RepeatedView>& views,
+                                      const TableShape& shape);
+
+// The look concentrations from repeated views: RowPairSpreads pooled,
+// shrunk and clamped exactly as FitConcentrations pools the calibration
+// set's spreads. The calibration set's across-view spread also holds each
+// single render's sensor noise, which two looks at one view do not share:
+// its a is biased low; this one is not. @throws InputError naming the view
+// and field when a view has fewer than two looks, a look vector of the
+// wrong size, or a type, theta or cell out of range; or for invalid options.
+ConcentrationFit EstimateConcentrationFromPairs(const std::vector<RepeatedView>& views,
+                                                const TableShape& shape,
+                                                const ConcentrationOptions& options);
 
 }  // namespace actsee::tables

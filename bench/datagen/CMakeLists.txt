@@ -20,3 +20,12 @@ add_executable(sampler_cells sampler_cells.cc)
 target_include_directories(sampler_cells PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(sampler_cells PRIVATE actsee::datagen nlohmann_json::nlohmann_json)
 actsee_set_warnings(sampler_cells)
+
+# How correlated repeated looks at one view are: the look concentration a by
+# the calibration set's across-view spread against the within-view pairs of
+# fresh renders of each scene (docs/tables.md, "Look concentration").
+# Run: build/default/bench/datagen/look_repeat_probe --models DIR [--scenes N] [--looks L]
+add_executable(look_repeat_probe look_repeat_probe.cc)
+target_include_directories(look_repeat_probe PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(look_repeat_probe PRIVATE actsee::tables actsee::datagen actsee::models)
+actsee_set_warnings(look_repeat_probe)

@@ -2,7 +2,10 @@
 // vectors drawn from Dirichlet(a m), shrinks a row of few samples toward
 // its type's pool, clamps to [0, max], gives rows of identical vectors the
 // documented values, leaves merged clusters out, and EstimateTable stores
-// it in the table with its settings in the provenance.
+// it in the table with its settings in the provenance; and the estimate
+// from repeated looks at one view (EstimateConcentrationFromPairs) recovers
+// the views' a where the across-view fit, which counts each look's own
+// noise as the views' spread, is biased low.
 #include "tables/concentration.h"
 
 #include <gtest/gtest.h>
@@ -252,6 +255,130 @@ TEST(ConcentrationTest, EstimateTableStoresItAndRecordsItsSettings) {
   const std::string pooled = table.provenance().at("fit.concentration_pooled");
   EXPECT_EQ(pooled.rfind("a=", 0), 0u) << pooled;
   EXPECT_NE(pooled.find(",b="), std::string::npos) << pooled;
+}
+
+// Repeated views of one row: each view's vector p ~ Dirichlet(a m) over the
+// types, and `looks` looks at it, each Dirichlet(noise p) around it (a
+// fresh render's sensor noise). Look 1 of each view also as a calibration
+// sample (one render per scene, as the calibration set holds them).
+void AddRepeated(std::vector<RepeatedView>* views, std::vector<CalibrationCluster>* look1, int type,
+                 int cell, int n, int looks, double a, double noise, const std::vector<double>& m,
+                 std::mt19937_64& rng) {
+  for (int i = 0; i < n; ++i) {
+    const std::vector<double> p = DrawDirichlet(a, m, rng);
+    RepeatedView v;
+    v.true_type = type;
+    v.cell = cell;
+    for (int l = 0; l < looks; ++l) {
+      const std::vector<double> x = DrawDirichlet(noise, p, rng);
+      if (l == 0 && look1 != nullptr) look1->push_back(Cluster(type, cell, x));
+      v.looks.insert(v.looks.end(), x.begin(), x.end());
+      v.looks.push_back(0.0);  // "not seen"
+    }
+    views->push_back(std::move(v));
+  }
+}
+
+TEST(PairConcentrationTest, RecoversTheViewsConcentrationWhereTheAcrossViewFitIsBiasedLow) {
+  // a = 4 between views, each look Dirichlet(8 p) around its view: the
+  // across-view spread of single looks is 1/(a_x + 1) = (8/(a + 1) + 1)/9,
+  // a_x = 2.46; two looks share only the view, E[x . x'] = E||p||^2, so the
+  // pairs give a. Over 60 seeded repetitions at 4000 views the pair
+  // estimate's standard deviation was 0.096, the across-view one's 0.044:
+  // the tolerances are about 5 of them.
+  const TableShape shape(3, 1, 1);
+  const std::vector<double> m = {0.6, 0.3, 0.1};
+  std::mt19937_64 rng(20261224);
+  std::vector<RepeatedView> views;
+  std::vector<CalibrationCluster> look1;
+  AddRepeated(&views, &look1, 0, 0, 4000, 2, 4.0, 8.0, m, rng);
+  const ConcentrationFit pairs = EstimateConcentrationFromPairs(views, shape, {});
+  const ConcentrationFit across = FitConcentrations(look1, shape, {});
+  EXPECT_NEAR(pairs.concentrations[0], 4.0, 0.5);
+  EXPECT_NEAR(pairs.pooled[0], pairs.concentrations[0], 1e-9);
+  EXPECT_NEAR(across.concentrations[0], 2.4615, 0.25);
+  EXPECT_EQ(pairs.rows[0].samples, 4000u);
+  // ||m||^2 = 0.46: room = 1 - M within a few standard errors.
+  EXPECT_NEAR(pairs.rows[0].room, 1.0 - 0.46, 0.01);
+  // Other types have no views: no information, the default.
+  EXPECT_FALSE(pairs.informed[1]);
+  EXPECT_EQ(pairs.concentrations[shape.RowIndex(1, 0, 0)], 0.0);
+  // Three looks a view (all three pairs) estimate the same a.
+  std::vector<RepeatedView> three;
+  AddRepeated(&three, nullptr, 0, 0, 4000, 3, 4.0, 8.0, m, rng);
+  EXPECT_NEAR(EstimateConcentrationFromPairs(three, shape, {}).concentrations[0], 4.0, 0.5);
+  // The same views give the same numbers, bit for bit.
+  EXPECT_EQ(EstimateConcentrationFromPairs(views, shape, {}).concentrations, pairs.concentrations);
+}
+
+TEST(PairConcentrationTest, NoiseAloneIsNoCorrelationAndSharedReadingsAreFull) {
+  const TableShape shape(2, 1, 2);
+  std::mt19937_64 rng(7);
+  std::vector<RepeatedView> views;
+  std::vector<CalibrationCluster> look1;
+  // Cell 0: every view the same (a = infinity), the looks spread by noise
+  // alone (Dirichlet(6 m)): the across-view fit reads the noise as a = 6;
+  // the pairs see no correlation: a far above the clamp (1000).
+  AddRepeated(&views, &look1, 0, 0, 3000, 2, 1e12, 6.0, {0.5, 0.5}, rng);
+  // Cell 1: one-hot views, both looks the view's vertex: every second look
+  // repeats the first, a = 0.
+  for (int i = 0; i < 40; ++i) {
+    RepeatedView v;
+    v.cell = 1;
+    v.looks = i % 2 == 0 ? std::vector<double>{1, 0, 0, 1, 0, 0}
+                         : std::vector<double>{0, 0, 1, 0, 0, 1};  // "not seen" twice
+    views.push_back(v);
+  }
+  ConcentrationOptions none;
+  none.prior_samples = 0.0;
+  const ConcentrationFit pairs = EstimateConcentrationFromPairs(views, shape, none);
+  const ConcentrationFit across = FitConcentrations(look1, shape, none);
+  EXPECT_NEAR(across.concentrations[0], 6.0, 0.6);
+  EXPECT_LT(std::abs(pairs.rows[0].spread), 0.01 * pairs.rows[0].room);
+  EXPECT_GT(pairs.concentrations[0], 100.0);
+  EXPECT_NEAR(pairs.concentrations[1], 0.0, 1e-9);
+}
+
+TEST(PairConcentrationTest, MomentsByHandAndBadViews) {
+  // Two views of one row: looks (.5, .5, 0), (1, 0, 0) and (0, 1, 0),
+  // (0, .5, .5). P = (0.5 + 0.5) / 2; the look means (.75, .25, 0) and
+  // (0, .75, .25), M = their dot product 0.1875: spread 0.3125, room 0.8125.
+  const TableShape shape(2, 1, 1);
+  std::vector<RepeatedView> views(2);
+  views[0].looks = {0.5, 0.5, 0.0, 1.0, 0.0, 0.0};
+  views[1].looks = {0.0, 1.0, 0.0, 0.0, 0.5, 0.5};
+  const std::vector<RowSpread> rows = RowPairSpreads(views, shape);
+  EXPECT_EQ(rows[0].samples, 2u);
+  EXPECT_NEAR(rows[0].spread, 0.3125, 1e-12);
+  EXPECT_NEAR(rows[0].room, 0.8125, 1e-12);
+  ConcentrationOptions none;
+  none.prior_samples = 0.0;
+  EXPECT_NEAR(EstimateConcentrationFromPairs(views, shape, none).concentrations[0],
+              0.8125 / 0.3125 - 1.0, 1e-9);
+
+  auto message = [&](const std::vector<RepeatedView>& v) {
+    try {
+      EstimateConcentrationFromPairs(v, shape, {});
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  std::vector<RepeatedView> bad = views;
+  bad[1].looks.resize(3);  // one look
+  EXPECT_NE(message(bad).find("view 1: looks: 3 values"), std::string::npos) << message(bad);
+  bad = views;
+  bad[0].looks.push_back(0.0);
+  EXPECT_NE(message(bad).find("view 0: looks: 7 values"), std::string::npos) << message(bad);
+  bad = views;
+  bad[1].cell = 1;
+  EXPECT_NE(message(bad).find("view 1: cell 1 out of range"), std::string::npos) << message(bad);
+  bad = views;
+  bad[0].looks[2] = std::nan("");
+  EXPECT_NE(message(bad).find("view 0: looks: value nan"), std::string::npos) << message(bad);
+  ConcentrationOptions o;
+  o.max = -1.0;
+  EXPECT_THROW(EstimateConcentrationFromPairs(views, shape, o), InputError);
 }
 
 }  // namespace
