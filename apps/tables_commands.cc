@@ -255,6 +255,8 @@ struct FitArgs {
   int folds = 5;
   bool tie_cylinder_theta = false;
   bool no_cross_validation = false;
+  std::int64_t look_pair_scenes = tables::kDefaultLookPairScenes;
+  int threads = 1;
 };
 
 void RunFit(const FitArgs& args) {
@@ -266,15 +268,24 @@ void RunFit(const FitArgs& args) {
   options.folds = args.folds;
   options.cross_validate = !args.no_cross_validation;
   options.tie_round_theta = args.tie_cylinder_theta;
+  options.look_pair_scenes = args.look_pair_scenes;
+  options.threads = args.threads;
   const bool terminal = isatty(STDERR_FILENO) != 0;
+  core::ProgressLine pairs_line("look pairs: re-rendering the calibration scenes", "scenes",
+                                &std::cerr, terminal);
   core::ProgressLine line("cross-validation over scenes", "fits", &std::cerr, terminal);
   if (terminal) {
-    options.progress = [&line](tables::FitPhase phase, int fits) {
+    options.look_pair_progress = [&pairs_line](std::int64_t done, std::int64_t total) {
+      pairs_line.Update(done, total);
+    };
+    options.progress = [&line, &pairs_line](tables::FitPhase phase, int fits) {
+      if (phase == tables::FitPhase::kFitting) pairs_line.Finish();
       if (phase == tables::FitPhase::kCrossValidation) line.Update(fits, 0);
     };
   }
   const tables::FitDriverResult fit =
       tables::FitTableFromFiles(options, args.world.LoadCatalog(), args.world.LoadShelf());
+  pairs_line.Finish();
   line.Finish();
   const tables::EstimateReport& report = fit.report;
   std::cout << fmt::format("{}: {} clusters and {} missed objects, {} used, {} merged left out\n",
@@ -298,7 +309,11 @@ void RunFit(const FitArgs& args) {
                               ? fmt::format("{:.4g}", report.concentration.pooled[t])
                               : std::string("(no spread: default)"));
   }
-  std::cout << "look concentration a pooled per true type: " << pooled << "\n";
+  const std::string& scenes = fit.table.provenance().at("fit.concentration_look_pair_scenes");
+  std::cout << "look concentration a pooled per true type ("
+            << (scenes == "0" ? std::string("across views")
+                              : fmt::format("repeated looks at {} scenes", scenes))
+            << "): " << pooled << "\n";
   std::cout << fmt::format("Ceres: {} ({} iterations)\n", report.fit.termination,
                            report.fit.iterations);
   if (!report.fit.converged) {
@@ -332,6 +347,15 @@ void AddTablesCommands(CLI::App& app) {
       "one row per occlusion level for cylinders (every round shape: rotationally symmetric)");
   fit->add_flag("--no-cross-validation", fit_args->no_cross_validation,
                 "use the default prior strengths instead of choosing them");
+  fit->add_option("--look-pair-scenes", fit_args->look_pair_scenes,
+                  "fit the look concentration from two fresh renders of each of the calibration "
+                  "run's first N scenes, re-rendered from the dataset's attributes (default "
+                  "10000, capped at its scenes); 0: from the calibration samples' spread across "
+                  "views, without re-rendering (biased low: it holds each render's noise)");
+  fit->add_option("--threads", fit_args->threads,
+                  "worker threads of the re-rendering (the table does not depend on it)")
+      ->check(CLI::Range(1, 256));
+  RequireAtLeast(*fit, 0, {"--look-pair-scenes"});
   fit_args->world.AddTo(*fit);
   fit->callback([fit, fit_args] { CheckOutputsApart(*fit, {"--out"}), RunFit(*fit_args); });
 

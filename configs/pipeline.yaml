@@ -14,6 +14,7 @@ scales:
     svm_search_samples: 400
     svm_fine_grid: false
     table_cross_validation: false
+    look_pair_scenes: 40
     runs: 5
     perception_runs: 2
     despot_trials: 50
@@ -25,6 +26,7 @@ scales:
     svm_search_samples: 2000
     svm_fine_grid: false
     table_cross_validation: true
+    look_pair_scenes: 10000
     runs: 30
     perception_runs: 30
     despot_trials: 100
@@ -36,6 +38,7 @@ scales:
     svm_search_samples: 4000
     svm_fine_grid: true
     table_cross_validation: true
+    look_pair_scenes: 10000
     runs: 100
     perception_runs: 100
     despot_trials: 500

@@ -266,6 +266,67 @@ std::string CameraJson(const core::Camera& c) {
 
 namespace {
 
+// Key `key` of the JSON object `j` (the attribute `what`) as a number (an
+// integer when `integer`).
+double JsonNumber(const nlohmann::json& j, const std::string& what, const char* key,
+                  bool integer = false) {
+  if (!j.contains(key)) throw InputError(what + ": missing '" + key + "'");
+  const nlohmann::json& v = j.at(key);
+  if (integer ? !v.is_number_integer() : !v.is_number()) {
+    throw InputError(what + ": " + key +
+                     (integer ? ": expected an integer" : ": expected a number"));
+  }
+  return v.get<double>();
+}
+
+nlohmann::json JsonObject(const std::string& text, const std::string& what) {
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded() || !j.is_object()) throw InputError(what + ": not a JSON object");
+  return j;
+}
+
+}  // namespace
+
+core::Shelf ShelfFromJson(const std::string& text) {
+  const std::string what = "shelf_json";
+  const nlohmann::json j = JsonObject(text, what);
+  core::Shelf s;
+  s.depth_cm = JsonNumber(j, what, "depth_cm");
+  s.width_cm = JsonNumber(j, what, "width_cm");
+  s.height_cm = JsonNumber(j, what, "height_cm");
+  s.cell_cm = JsonNumber(j, what, "cell_cm");
+  s.cells_x = static_cast<int>(JsonNumber(j, what, "cells_x", true));
+  s.cells_y = static_cast<int>(JsonNumber(j, what, "cells_y", true));
+  s.theta_levels = static_cast<int>(JsonNumber(j, what, "theta_levels", true));
+  return s;
+}
+
+core::Camera CameraFromJson(const std::string& text) {
+  const std::string what = "camera_json";
+  const nlohmann::json j = JsonObject(text, what);
+  core::Camera c;
+  c.width_px = static_cast<int>(JsonNumber(j, what, "width_px", true));
+  c.height_px = static_cast<int>(JsonNumber(j, what, "height_px", true));
+  c.fx = JsonNumber(j, what, "fx");
+  c.fy = JsonNumber(j, what, "fy");
+  c.cx = JsonNumber(j, what, "cx");
+  c.cy = JsonNumber(j, what, "cy");
+  if (!j.contains("position_cm")) throw InputError(what + ": missing 'position_cm'");
+  const nlohmann::json& p = j.at("position_cm");
+  if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() ||
+      !p[2].is_number()) {
+    throw InputError(what + ": position_cm: expected 3 numbers");
+  }
+  c.position_cm = Eigen::Vector3d(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
+  c.yaw_deg = JsonNumber(j, what, "yaw_deg");
+  c.pitch_deg = JsonNumber(j, what, "pitch_deg");
+  c.min_depth_m = JsonNumber(j, what, "min_depth_m");
+  c.max_depth_m = JsonNumber(j, what, "max_depth_m");
+  return c;
+}
+
+namespace {
+
 std::string Fnv1aHex(const std::string& text) {
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(Fnv1a64(text)));

@@ -106,5 +106,10 @@ std::string CameraJson(const core::Camera& camera);
 // that later stages decide by the catalog the data was made with.
 // @throws InputError naming the field ("catalog_json: types[1].shape: ...").
 core::Catalog CatalogFromJson(const std::string& text);
+// The shelf and the camera back from ShelfJson's and CameraJson's text:
+// every key required. @throws InputError naming the key ("shelf_json:
+// cells_x: expected an integer").
+core::Shelf ShelfFromJson(const std::string& text);
+core::Camera CameraFromJson(const std::string& text);
 
 }  // namespace actsee::datagen

@@ -32,8 +32,8 @@ PipelineConfig Parse(const yaml::Field& root) {
     const std::string name = entry.first.Scalar();
     const yaml::Field s = scales.Child(name);
     s.ExpectMap({"train_scenes", "calibration_scenes", "test_scenes", "svm_search_samples",
-                 "svm_fine_grid", "table_cross_validation", "runs", "perception_runs",
-                 "despot_trials", "despot_scenarios"});
+                 "svm_fine_grid", "table_cross_validation", "look_pair_scenes", "runs",
+                 "perception_runs", "despot_trials", "despot_scenarios"});
     ScaleSettings v;
     v.train_scenes = s.Child("train_scenes").AsIntInRange(2, kMaxScenes);
     v.calibration_scenes = s.Child("calibration_scenes").AsIntInRange(2, kMaxScenes);
@@ -41,6 +41,7 @@ PipelineConfig Parse(const yaml::Field& root) {
     v.svm_search_samples = s.Child("svm_search_samples").AsIntInRange(10, kMaxScenes);
     v.svm_fine_grid = s.Child("svm_fine_grid").AsBool();
     v.table_cross_validation = s.Child("table_cross_validation").AsBool();
+    v.look_pair_scenes = s.Child("look_pair_scenes").AsIntInRange(0, kMaxScenes);
     v.runs = s.Child("runs").AsIntInRange(1, 100000);
     v.perception_runs = s.Child("perception_runs").AsIntInRange(0, 100000);
     v.despot_trials = s.Child("despot_trials").AsIntInRange(1, 1000000);
@@ -64,6 +65,7 @@ scales:
     svm_search_samples: 400
     svm_fine_grid: false
     table_cross_validation: false
+    look_pair_scenes: 40
     runs: 5
     perception_runs: 2
     despot_trials: 50
@@ -75,6 +77,7 @@ scales:
     svm_search_samples: 2000
     svm_fine_grid: false
     table_cross_validation: true
+    look_pair_scenes: 10000
     runs: 30
     perception_runs: 30
     despot_trials: 100
@@ -86,6 +89,7 @@ scales:
     svm_search_samples: 4000
     svm_fine_grid: true
     table_cross_validation: true
+    look_pair_scenes: 10000
     runs: 100
     perception_runs: 100
     despot_trials: 500

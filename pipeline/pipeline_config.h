@@ -16,10 +16,13 @@ struct ScaleSettings {
   int svm_search_samples = 0;           // rows of the SVM's grid search
   bool svm_fine_grid = false;           // a fine grid around the coarse optimum
   bool table_cross_validation = false;  // choose the table prior by CV
-  int runs = 0;                         // table-sampled runs per case and planner
-  int perception_runs = 0;              // perception-in-the-loop runs per case and planner
-  int despot_trials = 0;                // DESPOT trials per step (reproducible budget)
-  int despot_scenarios = 0;             // DESPOT's K
+  // Scenes of the calibration run re-rendered for the look concentration
+  // (tables fit --look-pair-scenes; 0: across views).
+  int look_pair_scenes = 0;
+  int runs = 0;              // table-sampled runs per case and planner
+  int perception_runs = 0;   // perception-in-the-loop runs per case and planner
+  int despot_trials = 0;     // DESPOT trials per step (reproducible budget)
+  int despot_scenarios = 0;  // DESPOT's K
 };
 
 struct PipelineConfig {

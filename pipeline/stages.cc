@@ -154,7 +154,8 @@ Stage TablesStage(const Context& c) {
   s.output = "tables";
   s.inputs = {{"calibration_data", Dir(c, "data/calibration")}, {"models", Dir(c, "models")}};
   s.settings = {{"cross_validation", c.scale.table_cross_validation ? "true" : "false"},
-                {"seed", std::to_string(c.config.calibration_seed)}};
+                {"seed", std::to_string(c.config.calibration_seed)},
+                {"look_pair_scenes", std::to_string(c.scale.look_pair_scenes)}};
   s.run = [&c](const StageContext& sc) {
     // The driver `actsee tables fit` runs, on the run directory's files,
     // which the provenance names relative to it.
@@ -166,10 +167,18 @@ Stage TablesStage(const Context& c) {
     fo.models_name = "models";
     fo.seed = c.config.calibration_seed;
     fo.cross_validate = c.scale.table_cross_validation;
+    fo.look_pair_scenes = c.scale.look_pair_scenes;
+    fo.threads = c.options.threads;
+    fo.look_pair_progress = [&sc](std::int64_t done, std::int64_t total) {
+      sc.progress(0.05 + 0.05 * static_cast<double>(done) / static_cast<double>(total),
+                  fmt::format("look pairs: {}/{} scenes re-rendered", done, total));
+    };
     fo.progress = [&sc](tables::FitPhase phase, int fits) {
       switch (phase) {
         case tables::FitPhase::kClassifying:
           return sc.progress(0.05, "SVM over the calibration set");
+        case tables::FitPhase::kLookPairs:
+          return sc.progress(0.05, "look pairs: re-rendering the calibration scenes");
         case tables::FitPhase::kFitting:
           return sc.progress(0.1, "Ceres fit");
         case tables::FitPhase::kCrossValidation:

@@ -29,7 +29,8 @@ py::object CrossValidationDict(const tables::EstimateReport& report, bool asked)
 
 py::dict FitTable(const py::object& data, const py::object& models, const py::object& out,
                   std::uint64_t seed, int folds, bool tie_cylinder_theta, bool cross_validation,
-                  const py::object& catalog, const py::object& shelf) {
+                  std::int64_t look_pair_scenes, int threads, const py::object& catalog,
+                  const py::object& shelf) {
   tables::FitDriverOptions o;
   o.data_path = PathArgument(data, "data");
   o.models_dir = PathArgument(models, "models");
@@ -38,6 +39,8 @@ py::dict FitTable(const py::object& data, const py::object& models, const py::ob
   o.folds = folds;
   o.tie_round_theta = tie_cylinder_theta;
   o.cross_validate = cross_validation;
+  o.look_pair_scenes = look_pair_scenes;
+  o.threads = threads;
   CheckOptions(o);
   const World world = LoadWorld(catalog, shelf);
   std::vector<NamedPath> inputs = {{"data", o.data_path}, {"models", o.models_dir}};
@@ -70,14 +73,18 @@ void BindTableFit(py::module_& m) {
   m.def(
       "fit_table", &FitTable, py::arg("data"), py::arg("models"), py::arg("out"), py::kw_only(),
       py::arg("seed") = 1, py::arg("folds") = 5, py::arg("tie_cylinder_theta") = false,
-      py::arg("cross_validation") = true, py::arg("catalog") = py::none(),
-      py::arg("shelf") = py::none(),
+      py::arg("cross_validation") = true,
+      py::arg("look_pair_scenes") = tables::kDefaultLookPairScenes, py::arg("threads") = 1,
+      py::arg("catalog") = py::none(), py::arg("shelf") = py::none(),
       "`actsee tables fit --data DATA --models MODELS --out OUT` without the shell: fits\n"
       "p(t' | t, theta, cell) from a calibration dataset (never the SVM's training set) with the\n"
       "colour SVM's probabilities as soft counts, the prior strengths chosen by `folds`-fold\n"
       "cross-validation over scenes (`seed`; cross_validation=False keeps the defaults, as\n"
       "--no-cross-validation), and writes the same table file, byte for byte (out=None: not\n"
-      "written). tie_cylinder_theta=True is --tie-cylinder-theta. Returns {'out', 'clusters',\n"
+      "written). tie_cylinder_theta=True is --tie-cylinder-theta; look_pair_scenes and threads\n"
+      "are --look-pair-scenes (the look concentration from two fresh renders of the calibration\n"
+      "run's first N scenes; 0: across views, without re-rendering) and --threads. Returns\n"
+      "{'out', 'clusters',\n"
       "'missed_objects', 'clusters_used', 'merged_left_out', 'cross_validation' (None, or "
       "'folds',\n"
       "'fits', 'occlusion', 'theta', 'pooling', 'heldout_loglik', 'heldout_loglik_add_one'),\n"

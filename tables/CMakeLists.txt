@@ -8,6 +8,7 @@ actsee_add_library(tables SOURCES
   concentration.cc
   estimate_table.cc
   fit_driver.cc
+  look_pairs.cc
   soft_counts.cc
   synthetic_table.cc
   table_compare.cc

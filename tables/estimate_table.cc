@@ -33,7 +33,10 @@ ObservationTable EstimateTable(const std::vector<CalibrationCluster>& clusters,
   out.missed_used = counts.missed;
   out.merged_left_out = counts.merged_left_out;
   out.fit = FitTable(counts, fit_options);
-  out.concentration = FitConcentrations(clusters, shape, options.concentration);
+  out.concentration =
+      options.look_pairs != nullptr
+          ? EstimateConcentrationFromPairs(*options.look_pairs, shape, options.concentration)
+          : FitConcentrations(clusters, shape, options.concentration);
 
   const int n = table.num_types();
   const int k = shape.outcomes();
@@ -75,6 +78,7 @@ ObservationTable EstimateTable(const std::vector<CalibrationCluster>& clusters,
   }
   p["fit.theta_tied_types"] = tied;
   const ConcentrationOptions& a = options.concentration;
+  p["fit.concentration_method"] = options.look_pairs != nullptr ? "look_pairs" : "across_views";
   p["fit.concentration_prior_samples"] = fmt::format("{}", a.prior_samples);
   p["fit.concentration_max"] = fmt::format("{}", a.max);
   p["fit.concentration_default"] = fmt::format("{}", a.default_value);

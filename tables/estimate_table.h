@@ -20,6 +20,11 @@ struct EstimateOptions {
   CrossValidationOptions cv;           // folds, seed, grids
   bool cross_validate = true;          // false: use fit.priors as they are
   ConcentrationOptions concentration;  // the look concentration of every row
+  // Repeated looks at the calibration run's views (tables/look_pairs.h):
+  // the look concentration from them (EstimateConcentrationFromPairs);
+  // null: from the samples' spread across views (FitConcentrations, biased
+  // low by each render's noise). Not owned.
+  const std::vector<RepeatedView>* look_pairs = nullptr;
 };
 
 struct EstimateReport {
@@ -39,7 +44,9 @@ struct EstimateReport {
 // adds the calibration.* and model.* keys.
 // The table has `shape`'s cells (its cell scheme per type) and a "not seen"
 // column learned from the missed-object samples, and every row's look
-// concentration (FitConcentrations).
+// concentration (EstimateConcentrationFromPairs with options.look_pairs,
+// else FitConcentrations; fit.concentration_method says which:
+// `look_pairs` or `across_views`).
 ObservationTable EstimateTable(const std::vector<CalibrationCluster>& clusters,
                                const std::vector<std::string>& type_names, const TableShape& shape,
                                const EstimateOptions& options, EstimateReport* report);

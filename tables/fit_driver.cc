@@ -4,12 +4,14 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <utility>
 #include <vector>
 
 #include "core/error.h"
 #include "models/colour_svm.h"
 #include "tables/calibration_input.h"
+#include "tables/look_pairs.h"
 #include "tables/table_file.h"
 
 namespace actsee::tables {
@@ -79,6 +81,10 @@ bool FitDriverOptions::IsValid(std::string* why) const {
   };
   if (data_path.empty()) return bad("data: a calibration dataset is required");
   if (models_dir.empty()) return bad("models: a model directory is required");
+  if (look_pair_scenes < 0) {
+    return bad(fmt::format("look_pair_scenes: must be >= 0, got {}", look_pair_scenes));
+  }
+  if (threads < 0) return bad(fmt::format("threads: must be >= 0, got {}", threads));
   if (folds < 2 || folds > 100) {
     return bad(fmt::format("folds: must be between 2 and 100, got {}", folds));
   }
@@ -98,11 +104,25 @@ FitDriverResult FitTableFromFiles(const FitDriverOptions& options, const core::C
   const std::vector<CalibrationCluster> clusters = ClustersFromDataset(
       data.clusters, svm.PredictProba(data.clusters), svm.num_types(), data.missed);
 
+  const TableShape shape = ShapeForCatalog(catalog, shelf.theta_levels);
+  EstimateOptions estimate = EstimateOptionsOf(options, catalog);
+  LookPairs pairs;
+  std::int64_t pair_scenes = 0;
+  if (options.look_pair_scenes > 0) {
+    if (options.progress) options.progress(FitPhase::kLookPairs, 0);
+    LookPairOptions lo;
+    lo.scenes = options.look_pair_scenes;
+    lo.threads = options.threads;
+    lo.progress = options.look_pair_progress;
+    pairs = RenderCalibrationLookPairs(data, svm, shape, lo);
+    pair_scenes = std::min(options.look_pair_scenes, data.total_scenes);
+    estimate.look_pairs = &pairs.views;
+  }
+
   if (options.progress) options.progress(FitPhase::kFitting, 0);
-  result.table =
-      EstimateTable(clusters, catalog.Names(), ShapeForCatalog(catalog, shelf.theta_levels),
-                    EstimateOptionsOf(options, catalog), &result.report);
+  result.table = EstimateTable(clusters, catalog.Names(), shape, estimate, &result.report);
   AddInputProvenance(options, data, model, result.report, &result.table);
+  result.table.provenance()["fit.concentration_look_pair_scenes"] = std::to_string(pair_scenes);
   if (!options.out_path.empty()) WriteTableFile(options.out_path, result.table);
   return result;
 }

@@ -34,6 +34,7 @@
 #include "models/colour_svm.h"
 #include "tables/calibration_input.h"
 #include "tables/concentration.h"
+#include "tables/look_pairs.h"
 
 namespace {
 
@@ -87,41 +88,6 @@ Args ParseArgs(int argc, char** argv) {
   return a;
 }
 
-// One scene's results, in its slot (the merge is in scene order).
-struct SceneResult {
-  std::vector<tb::CalibrationCluster> look1;  // as the calibration set holds them
-  std::vector<tb::RepeatedView> views;
-  std::vector<int> agreements;  // per view: look pairs whose sampled readings agree
-  int objects = 0, merged_only = 0, split_looks = 0;
-};
-
-// The outcome vectors of one look's non-merged samples, summed per object.
-void LookVectors(const dg::SceneSample& s, const std::vector<tb::CalibrationCluster>& samples,
-                 const tb::TableShape& shape, std::vector<std::vector<double>>* sum,
-                 std::vector<int>* count) {
-  const int n = static_cast<int>(s.scene.objects.size());
-  sum->assign(n, std::vector<double>(shape.outcomes(), 0.0));
-  count->assign(n, 0);
-  // ClustersFromDataset's order: AppendRows' cluster rows (clusters matched
-  // to an object, in cluster order), then the missed objects in order.
-  std::vector<int> object_of;
-  for (int k : s.cluster_object) {
-    if (k >= 0) object_of.push_back(k);
-  }
-  for (int k = 0; k < n; ++k) {
-    if (!s.object_matched[k]) object_of.push_back(k);
-  }
-  if (object_of.size() != samples.size()) Fail("internal: samples do not match the clusters");
-  std::vector<double> x;
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    if (samples[i].merged) continue;
-    tb::OutcomeVector(samples[i], shape, &x);
-    const int k = object_of[i];
-    for (int u = 0; u < shape.outcomes(); ++u) (*sum)[k][u] += x[u];
-    ++(*count)[k];
-  }
-}
-
 int Draw(const double* p, int k, std::mt19937_64& rng) {
   const double u = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
   double c = 0.0;
@@ -152,98 +118,42 @@ struct Agreement {
   }
 };
 
-// Renders scene `id` args.looks times, classifies, and pairs its objects' looks.
-SceneResult ProbeScene(dg::SceneGenerator& gen, const actsee::models::ColourSvm& svm,
-                       const tb::TableShape& shape, const Args& args, std::int64_t id) {
-  const int k = shape.outcomes();
+// The rendered looks (tables/look_pairs.h) and, per view, the look pairs
+// whose readings, drawn from the looks' vectors, agree.
+struct SceneResult {
+  tb::LookPairs pairs;
+  std::vector<int> agreements;
+};
+
+SceneResult RunScenes(const dg::World& world, const dg::DatagenConfig& config,
+                      const actsee::models::ColourSvm& svm, const tb::TableShape& shape,
+                      const Args& args) {
+  tb::LookPairOptions o;
+  o.scenes = args.scenes;
+  o.looks = args.looks;
+  o.threads = args.threads;
   SceneResult r;
-  dg::SceneSample s;
-  std::vector<std::vector<std::vector<double>>> sums(args.looks);
-  std::vector<std::vector<int>> counts(args.looks);
-  std::vector<int> cells;
-  for (int l = 0; l < args.looks; ++l) {
-    if (l == 0) {
-      gen.Generate(args.seed, id, &s);  // the datagen scene of (seed, id)
-    } else {
-      // A fresh render of the same scene: independent lighting and noise.
-      std::seed_seq seq{static_cast<std::uint32_t>(args.seed),
-                        static_cast<std::uint32_t>(args.seed >> 32), static_cast<std::uint32_t>(id),
-                        static_cast<std::uint32_t>(l)};
-      std::mt19937_64 rng(seq);
-      const actsee::core::Scene scene = s.scene;
-      gen.Process(scene, rng, &s);
+  r.pairs = tb::RenderLookPairs(world, config, args.seed, svm, shape, o);
+  const int k = shape.outcomes();
+  std::int64_t scene = -1;
+  std::mt19937_64 draw;
+  for (std::size_t i = 0; i < r.pairs.views.size(); ++i) {
+    if (r.pairs.view_scene[i] != scene) {
+      scene = r.pairs.view_scene[i];
+      std::seed_seq seq{static_cast<std::uint32_t>(args.seed), static_cast<std::uint32_t>(scene),
+                        0x5eadu};
+      draw.seed(seq);  // the sampled readings of the scene's views
     }
-    dg::ClusterTable table;
-    dg::SceneTable scenes;
-    dg::MissedTable missed;
-    gen.AppendRows(s, id, &table, &scenes, &missed);
-    std::vector<tb::CalibrationCluster> samples =
-        tb::ClustersFromDataset(table, svm.PredictProba(table), svm.num_types(), missed);
-    LookVectors(s, samples, shape, &sums[l], &counts[l]);
-    if (l == 0) {
-      r.look1 = std::move(samples);
-      r.objects = static_cast<int>(s.scene.objects.size());
-      for (int o = 0; o < r.objects; ++o) cells.push_back(gen.CellOf(s, o));
-    }
-  }
-  std::seed_seq seq{static_cast<std::uint32_t>(args.seed), static_cast<std::uint32_t>(id), 0x5eadu};
-  std::mt19937_64 draw(seq);  // the sampled readings
-  for (int o = 0; o < r.objects; ++o) {
-    tb::RepeatedView v;
-    v.true_type = s.scene.objects[o].type;
-    v.theta_level = s.scene.objects[o].pose.k;
-    v.cell = cells[o];
-    bool whole = true;
-    for (int l = 0; l < args.looks; ++l) {
-      const int c = counts[l][o];
-      if (c == 0) {
-        whole = false;
-        continue;
-      }
-      r.split_looks += c > 1;
-      for (int u = 0; u < k; ++u) v.looks.push_back(sums[l][o][u] / c);
-    }
-    if (!whole) {
-      ++r.merged_only;
-      continue;
-    }
+    const tb::RepeatedView& v = r.pairs.views[i];
     std::vector<int> reading(args.looks);
     for (int l = 0; l < args.looks; ++l) reading[l] = Draw(&v.looks[l * k], k, draw);
     int agreed = 0;
     for (int l = 0; l < args.looks; ++l) {
       for (int m = l + 1; m < args.looks; ++m) agreed += reading[l] == reading[m];
     }
-    r.views.push_back(std::move(v));
     r.agreements.push_back(agreed);
   }
   return r;
-}
-
-// All scenes' results, merged in scene order.
-SceneResult RunScenes(const dg::World& world, const dg::DatagenConfig& config,
-                      const actsee::models::ColourSvm& svm, const tb::TableShape& shape,
-                      const Args& args) {
-  const dg::Renderer renderer(world.catalog, world.shelf, world.camera);
-  const dg::SceneSampler sampler(world.catalog, world.shelf, config.sampler, world.camera);
-  std::vector<std::unique_ptr<dg::SceneGenerator>> gens;
-  for (int w = 0; w < actsee::core::WorkerCount(args.scenes, args.threads); ++w) {
-    gens.push_back(std::make_unique<dg::SceneGenerator>(renderer, config, sampler));
-  }
-  std::vector<SceneResult> results(args.scenes);
-  actsee::core::ParallelFor(args.scenes, args.threads, [&](int worker, std::int64_t id) {
-    results[id] = ProbeScene(*gens[worker], svm, shape, args, id);
-  });
-  SceneResult all;
-  for (SceneResult& r : results) {
-    all.look1.insert(all.look1.end(), r.look1.begin(), r.look1.end());
-    all.views.insert(all.views.end(), r.views.begin(), r.views.end());
-    all.agreements.insert(all.agreements.end(), r.agreements.begin(), r.agreements.end());
-    all.objects += r.objects;
-    all.merged_only += r.merged_only;
-    all.split_looks += r.split_looks;
-    r = SceneResult{};
-  }
-  return all;
 }
 
 // Both estimators, raw (no shrinkage) and as the table stores them, and the
@@ -254,7 +164,8 @@ struct Estimates {
   std::vector<Agreement> by_row, by_type;
 };
 
-Estimates Estimate(const SceneResult& all, const tb::TableShape& shape) {
+Estimates Estimate(const SceneResult& result, const tb::TableShape& shape) {
+  const tb::LookPairs& all = result.pairs;
   tb::ValidateClusters(all.look1, shape);
   const tb::ConcentrationOptions shrunk;
   tb::ConcentrationOptions raw;
@@ -272,13 +183,13 @@ Estimates Estimate(const SceneResult& all, const tb::TableShape& shape) {
     if (e.pair.rows[row].samples < 2) continue;
     const double m2 = 1.0 - e.pair.rows[row].room;
     const double aa = e.across.concentrations[row], ap = e.pair.concentrations[row];
-    e.by_row[row].Add(v, all.agreements[i], m2, aa, ap, shape.outcomes());
-    e.by_type[v.true_type].Add(v, all.agreements[i], m2, aa, ap, shape.outcomes());
+    e.by_row[row].Add(v, result.agreements[i], m2, aa, ap, shape.outcomes());
+    e.by_type[v.true_type].Add(v, result.agreements[i], m2, aa, ap, shape.outcomes());
   }
   return e;
 }
 
-void PrintSummary(const SceneResult& all, const Estimates& e, const tb::TableShape& shape,
+void PrintSummary(const tb::LookPairs& all, const Estimates& e, const tb::TableShape& shape,
                   const actsee::core::Catalog& catalog, const Args& args) {
   std::cout << "look_repeat_probe: scenes " << args.scenes << ", looks " << args.looks << ", seed "
             << args.seed << "; objects " << all.objects << ", views " << all.views.size()
@@ -343,7 +254,7 @@ int main(int argc, char** argv) try {
   const tb::TableShape shape = tb::ShapeForCatalog(world.catalog, world.shelf.theta_levels);
   const SceneResult all = RunScenes(world, config, svm, shape, args);
   const Estimates e = Estimate(all, shape);
-  PrintSummary(all, e, shape, world.catalog, args);
+  PrintSummary(all.pairs, e, shape, world.catalog, args);
   if (!args.out.empty()) WriteCsv(args.out, e, shape, world.catalog);
   return 0;
 } catch (const actsee::InputError& e) {

@@ -113,6 +113,8 @@ def test_confusion_bad_input(cli, toolkit, tmp_path):
         actsee.confusion(toolkit["test"], missing, tmp_path / "r2")
     assert str(e.value) == message
     assert not (tmp_path / "r2").exists()
+    with pytest.raises(actsee.Error, match="^look_pair_scenes: must be >= 0, got -1$"):
+        actsee.fit_table(toolkit["test"], toolkit["models"], tmp_path / "c.ptab", look_pair_scenes=-1)
     with pytest.raises(actsee.Error, match="out is the same file as the input"):
         actsee.confusion(toolkit["test"], toolkit["models"], toolkit["test"])
     with pytest.raises(actsee.Error, match="^bootstrap: must be between 1 and 100000, got 0$"):
@@ -166,6 +168,9 @@ def test_fit_table_writes_the_cli_table_byte_for_byte(cli, toolkit, tmp_path):
     assert got["table"].provenance == table.provenance
     assert table.provenance["calibration.path"] == str(toolkit["test"])
     assert table.provenance["fit.cv_folds"] == "2"
+    # The look concentration from two fresh renders of each of the set's 12 scenes (the default).
+    assert table.provenance["fit.concentration_method"] == "look_pairs"
+    assert table.provenance["fit.concentration_look_pair_scenes"] == "12"
     for name in table.type_names:
         assert numpy.array_equal(got["table"].probabilities(name), table.probabilities(name))
         assert numpy.array_equal(got["table"].concentrations(name), table.concentrations(name))
@@ -180,6 +185,14 @@ def test_fit_table_writes_the_cli_table_byte_for_byte(cli, toolkit, tmp_path):
     for name in expected.type_names:
         assert numpy.array_equal(plain["table"].probabilities(name), expected.probabilities(name))
         assert numpy.array_equal(plain["table"].counts(name), expected.counts(name))
+    # look_pair_scenes=0 and threads are the command line's --look-pair-scenes 0 and --threads.
+    across_cli = tmp_path / "across.ptab"
+    cli("tables", "fit", "--data", toolkit["test"], "--models", toolkit["models"], "--out", across_cli,
+        "--no-cross-validation", "--look-pair-scenes", 0)
+    across = actsee.fit_table(toolkit["test"], toolkit["models"], None, cross_validation=False,
+                              look_pair_scenes=0, threads=2)
+    assert across["table"].provenance == actsee.load_table(across_cli).provenance
+    assert across["table"].provenance["fit.concentration_method"] == "across_views"
 
 
 def test_fit_table_bad_input(cli, toolkit, tmp_path):
@@ -192,6 +205,8 @@ def test_fit_table_bad_input(cli, toolkit, tmp_path):
     assert not (tmp_path / "b.ptab").exists()
     with pytest.raises(actsee.Error, match="^folds: must be between 2 and 100, got 1$"):
         actsee.fit_table(toolkit["test"], toolkit["models"], tmp_path / "c.ptab", folds=1)
+    with pytest.raises(actsee.Error, match="^look_pair_scenes: must be >= 0, got -1$"):
+        actsee.fit_table(toolkit["test"], toolkit["models"], tmp_path / "c.ptab", look_pair_scenes=-1)
     with pytest.raises(actsee.Error, match="out is the same file as the input"):
         actsee.fit_table(toolkit["test"], toolkit["models"], toolkit["test"])
     with pytest.raises(actsee.Error, match="^data: expected a path"):
@@ -253,6 +268,8 @@ def test_position_and_table_calibration_bad_input(cli, toolkit, fitted_table, tm
     with pytest.raises(actsee.Error) as e:
         actsee.table_calibration(toolkit["test"], toolkit["models"], no_table, tmp_path / "r4")
     assert str(e.value) == message and not (tmp_path / "r4").exists()
+    with pytest.raises(actsee.Error, match="^look_pair_scenes: must be >= 0, got -1$"):
+        actsee.fit_table(toolkit["test"], toolkit["models"], tmp_path / "c.ptab", look_pair_scenes=-1)
     with pytest.raises(actsee.Error, match="out is the same file as the input"):
         actsee.table_calibration(toolkit["test"], toolkit["models"], fitted_table, fitted_table)
     with pytest.raises(actsee.Error, match="^folds: must be between 2 and 100, got 1$"):

@@ -51,6 +51,7 @@ scales:
     svm_search_samples: 2000
     svm_fine_grid: false
     table_cross_validation: false
+    look_pair_scenes: 0
     runs: 1
     perception_runs: 0
     despot_trials: 5

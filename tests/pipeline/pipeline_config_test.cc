@@ -21,6 +21,7 @@ void ExpectSame(const ScaleSettings& a, const ScaleSettings& b) {
   EXPECT_EQ(a.svm_search_samples, b.svm_search_samples);
   EXPECT_EQ(a.svm_fine_grid, b.svm_fine_grid);
   EXPECT_EQ(a.table_cross_validation, b.table_cross_validation);
+  EXPECT_EQ(a.look_pair_scenes, b.look_pair_scenes);
   EXPECT_EQ(a.runs, b.runs);
   EXPECT_EQ(a.perception_runs, b.perception_runs);
   EXPECT_EQ(a.despot_trials, b.despot_trials);
@@ -68,7 +69,8 @@ TEST(PipelineConfigTest, BadFilesNameTheField) {
   const std::string scale =
       "scales:\n  s:\n    train_scenes: 10\n    calibration_scenes: 10\n    test_scenes: 10\n"
       "    svm_search_samples: 100\n    svm_fine_grid: false\n    table_cross_validation: false\n"
-      "    runs: 1\n    perception_runs: 0\n    despot_trials: 5\n    despot_scenarios: 5\n";
+      "    look_pair_scenes: 0\n    runs: 1\n    perception_runs: 0\n    despot_trials: 5\n    "
+      "despot_scenarios: 5\n";
   EXPECT_EQ(ErrorOf(seeds + scale), "");
   EXPECT_NE(ErrorOf(seeds + scale + "extra: 1\n").find("extra"), std::string::npos);
   std::string bad = scale;

@@ -9,9 +9,13 @@ actsee_add_test(tables_commands_test SOURCES tables_commands_test.cc LIBS actsee
 actsee_add_test(tables_fit_command_test SOURCES tables_fit_command_test.cc
   LIBS actsee::tables actsee::planner actsee::datagen actsee::models actsee::hdf5
   nlohmann_json::nlohmann_json LABELS integration)
+# Renders a small calibration set with `actsee datagen` and re-renders it.
+actsee_add_test(look_pairs_fit_test SOURCES look_pairs_fit_test.cc
+  LIBS actsee::tables actsee::planner actsee::datagen actsee::models LABELS integration)
 # The command tests run the actsee binary.
 add_dependencies(tables_commands_test actsee)
 add_dependencies(tables_fit_command_test actsee)
+add_dependencies(look_pairs_fit_test actsee)
 # The blue-only views read alike through the whole chain (a minute of CPU).
 actsee_add_test(blue_only_ratio_test SOURCES blue_only_ratio_test.cc
   LIBS actsee::datagen actsee::models LABELS slow)

@@ -78,8 +78,8 @@ class TablesFitCommandTest : public ::testing::Test {
 
 TEST_F(TablesFitCommandTest, FitsAReproducibleTableWithItsProvenance) {
   const std::string a = (dir_ / "a.ptab").string(), b = (dir_ / "b.ptab").string();
-  const std::string args =
-      "tables fit --folds 3 --seed 4 --data " + calib_path_ + " --models " + models_;
+  const std::string args = "tables fit --folds 3 --seed 4 --look-pair-scenes 0 --data " +
+                           calib_path_ + " --models " + models_;
   const Result r = RunActsee(args + " --out " + a);
   ASSERT_EQ(r.exit_code, 0) << r.out;
   EXPECT_NE(r.out.find("held-out mean log-likelihood per cluster: fitted table"), std::string::npos)
@@ -100,7 +100,8 @@ TEST_F(TablesFitCommandTest, FitsAReproducibleTableWithItsProvenance) {
 
   // Every row has a fitted look concentration in [0, 1000], shown by
   // `tables show` (JSON: per row; text: per type) and the fit's output.
-  EXPECT_NE(r.out.find("look concentration a pooled per true type: pink_blue "), std::string::npos)
+  EXPECT_NE(r.out.find("look concentration a pooled per true type (across views): pink_blue "),
+            std::string::npos)
       << r.out;
   EXPECT_NE(table.provenance().at("fit.concentration_pooled").find("pink_blue="),
             std::string::npos);
@@ -129,8 +130,10 @@ TEST_F(TablesFitCommandTest, FitsAReproducibleTableWithItsProvenance) {
 
 TEST_F(TablesFitCommandTest, TheCommandWritesTheFitDriversBytes) {
   const std::string by_cli = (dir_ / "cli.ptab").string();
-  const Result r = RunActsee("tables fit --folds 2 --seed 4 --tie-cylinder-theta --data " +
-                             calib_path_ + " --models " + models_ + " --out " + by_cli);
+  const Result r = RunActsee(
+      "tables fit --folds 2 --seed 4 --tie-cylinder-theta "
+      "--look-pair-scenes 0 --data " +
+      calib_path_ + " --models " + models_ + " --out " + by_cli);
   ASSERT_EQ(r.exit_code, 0) << r.out;
 
   actsee::tables::FitDriverOptions o;
@@ -140,6 +143,7 @@ TEST_F(TablesFitCommandTest, TheCommandWritesTheFitDriversBytes) {
   o.folds = 2;
   o.seed = 4;
   o.tie_round_theta = true;
+  o.look_pair_scenes = 0;  // the synthetic set has no datagen run to re-render
   std::vector<actsee::tables::FitPhase> phases;
   int last_fits = 0;
   o.progress = [&](actsee::tables::FitPhase phase, int fits) {
@@ -196,6 +200,10 @@ TEST_F(TablesFitCommandTest, TheFitDriverRefusesBadOptionsBeforeReading) {
     EXPECT_STREQ(e.what(), "folds: must be between 2 and 100, got 1");
   }
   o.folds = 5;
+  o.look_pair_scenes = -1;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_EQ(why, "look_pair_scenes: must be >= 0, got -1");
+  o.look_pair_scenes = 0;
   o.models_dir.clear();
   EXPECT_FALSE(o.IsValid(&why));
   EXPECT_EQ(why, "models: a model directory is required");
@@ -234,6 +242,19 @@ TEST_F(TablesFitCommandTest, RefusesTheSvmsTrainingSet) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+TEST_F(TablesFitCommandTest, RefusesToReRenderADatasetWithoutADatagenRun) {
+  // The synthetic set records no catalog ("{}"): the default look-pair fit
+  // cannot re-render it and says how to fit without.
+  const std::string out = (dir_ / "r.ptab").string();
+  const Result r = RunActsee("tables fit --no-cross-validation --data " + calib_path_ +
+                             " --models " + models_ + " --out " + out);
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  EXPECT_NE(r.out.find(calib_path_ + ": /@"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("`--look-pair-scenes 0`"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST_F(TablesFitCommandTest, LearnsNotSeenFromTheMissedObjects) {
   auto calib = actsee::testing::Synthetic(1500, 2, /*noise=*/0.9);
   actsee::datagen::Dataset d = actsee::testing::DatasetOf(calib, 2);
@@ -252,8 +273,8 @@ TEST_F(TablesFitCommandTest, LearnsNotSeenFromTheMissedObjects) {
   }
   const std::string data = (dir_ / "missed.h5").string(), out = (dir_ / "m.ptab").string();
   actsee::datagen::WriteDataset(data, d);
-  const Result r = RunActsee("tables fit --no-cross-validation --data " + data + " --models " +
-                             models_ + " --out " + out);
+  const Result r = RunActsee("tables fit --no-cross-validation --look-pair-scenes 0 --data " +
+                             data + " --models " + models_ + " --out " + out);
   ASSERT_EQ(r.exit_code, 0) << r.out;
   EXPECT_NE(r.out.find("200 missed objects"), std::string::npos) << r.out;
   const actsee::planner::ObservationTable table = actsee::planner::ReadObservationTable(out);
