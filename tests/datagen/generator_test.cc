@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <vector>
 
@@ -177,6 +178,35 @@ TEST(CatalogJson, BadTextNamesTheField) {
   std::string no_height = CatalogJson(core::Catalog::Default());
   no_height.replace(no_height.find("\"height_cm\""), 11, "\"h\"");
   EXPECT_EQ(error_of(no_height), "catalog_json: types[0]: missing 'height_cm'");
+}
+
+TEST(WorldJson, ReadsBackTheShelfAndCameraItWroteAndNamesBadKeys) {
+  core::Shelf shelf;
+  shelf.cells_x = 9;
+  shelf.depth_cm = 18.5;
+  core::Camera camera;
+  camera.pitch_deg = 12.25;
+  camera.position_cm.y() = 3.5;
+  camera.width_px = 320;
+  EXPECT_EQ(ShelfJson(ShelfFromJson(ShelfJson(shelf))), ShelfJson(shelf));
+  EXPECT_EQ(ShelfFromJson(ShelfJson(shelf)).cells_x, 9);
+  EXPECT_EQ(CameraJson(CameraFromJson(CameraJson(camera))), CameraJson(camera));
+  EXPECT_EQ(CameraFromJson(CameraJson(camera)).position_cm.y(), 3.5);
+  const auto error_of = [](const std::function<void()>& f) {
+    try {
+      f();
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no InputError)");
+  };
+  EXPECT_EQ(error_of([] { ShelfFromJson("[]"); }), "shelf_json: not a JSON object");
+  std::string text = ShelfJson(shelf);
+  text.replace(text.find("\"cells_x\":9"), 11, "\"cells_x\":9.5");
+  EXPECT_EQ(error_of([&] { ShelfFromJson(text); }), "shelf_json: cells_x: expected an integer");
+  text = CameraJson(camera);
+  text.replace(text.find("\"fy\""), 4, "\"f_y\"");
+  EXPECT_EQ(error_of([&] { CameraFromJson(text); }), "camera_json: missing 'fy'");
 }
 
 TEST(Shards, RangesCoverEverySceneOnce) {
