@@ -26,10 +26,10 @@ scales:
     svm_search_samples: 2000
     svm_fine_grid: false
     table_cross_validation: true
-    look_pair_scenes: 10000
+    look_pair_scenes: 30000
     runs: 30
     perception_runs: 30
-    despot_trials: 100
+    despot_trials: 1000
     despot_scenarios: 200
   paper:
     train_scenes: 2000
@@ -38,8 +38,8 @@ scales:
     svm_search_samples: 4000
     svm_fine_grid: true
     table_cross_validation: true
-    look_pair_scenes: 10000
+    look_pair_scenes: 40000
     runs: 100
     perception_runs: 100
-    despot_trials: 500
+    despot_trials: 1000
     despot_scenarios: 500
