@@ -1,19 +1,20 @@
-// Case 1 with perception in the loop, the regression that one look per view
-// fixed (docs/planner.md, "One look per view"): both two-tone boxes show
-// only blue, and a filter that fused every look at an unchanged view as
-// new, independent evidence let a planner collect "fresh" looks by moving
-// an unrelated object, and drove P(target) where the table's cells said
-// (docs/decisions-planner.md, "What one look per view does in the loop").
-// On a small seeded pipeline's table and models (the default scale's SVM
-// search, 3 000 calibration scenes) this test checks, over six runs each:
-// Greedy finds the target in every run, and DESPOT declares "none" in none
-// and finds the target in at least four. Checked against the old rule (a
-// throwaway build whose view memory called every look fresh): Greedy then
-// found the target in none of the six runs (it moved object 4 back and
-// forth to the 30-step cap), so the test fails on the code before the rule;
-// DESPOT found it in all six there, four here (the other two reach the step
-// cap). Label slow: a pipeline of 300 training and 3 000 calibration scenes
-// and twelve perception runs, about 80 s on two cores.
+// Case 1 with perception in the loop, the regression that the rule of
+// repeated looks is for (docs/planner.md, "One look per view, and repeated
+// looks"): both two-tone boxes show only blue, and a filter that fused
+// every look at an unchanged view as new, independent evidence let a
+// planner collect "fresh" looks by moving an unrelated object, and drove
+// P(target) where the table's cells said (docs/decisions-planner.md, "What
+// one look per view does in the loop"). On a small seeded pipeline's table
+// and models (the default scale's SVM search, 3 000 calibration scenes, the
+// look concentration fitted from all their look pairs) this test checks,
+// over six runs each: Greedy finds the target in every run, and DESPOT
+// declares "none" in none and finds the target in at least four. Checked
+// against the rule before one look per view (a throwaway build whose view
+// memory called every look fresh): Greedy then found the target in none of
+// the six runs (it moved object 4 back and forth to the 30-step cap), so
+// the test fails on that code. Label slow: a pipeline of 300 training and
+// 3 000 calibration scenes and twelve perception runs, about 90 s on two
+// cores.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -51,7 +52,7 @@ scales:
     svm_search_samples: 2000
     svm_fine_grid: false
     table_cross_validation: false
-    look_pair_scenes: 0
+    look_pair_scenes: 3000
     runs: 1
     perception_runs: 0
     despot_trials: 5
@@ -90,7 +91,7 @@ TEST(CaseOnePerception, NeitherPlannerLosesTheTargetWhileItIsOnTheShelf) {
     const std::string json = dir.File(planner + ".json");
     ASSERT_EQ(RunActsee("plan --table " + run + "/tables/table.ptab --scenario " + case1.string() +
                             " --planner " + planner + " --runs " + std::to_string(runs) +
-                            " --seed 4404 --trials 100 --scenarios 200 --perception " + run +
+                            " --seed 4404 --trials 1000 --scenarios 200 --perception " + run +
                             "/models --json --trace " + trace,
                         json),
               0)
