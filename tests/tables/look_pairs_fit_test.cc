@@ -32,13 +32,6 @@ namespace fs = std::filesystem;
 using Result = ::actsee::testing::CommandResult;
 Result RunActsee(const std::string& args) { return ::actsee::testing::RunActseeMerged(args); }
 
-std::string ReadBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 int Lines(const std::string& text) {
   return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
 }
@@ -94,8 +87,8 @@ TEST_F(LookPairsFitTest, FitsTheLookConcentrationFromRepeatedLooks) {
   // on the thread count.
   const std::string one = Fit("--threads 1", "one.ptab");
   const std::string two = Fit("--threads 2", "two.ptab");
-  ASSERT_FALSE(ReadBytes(one).empty());
-  EXPECT_EQ(ReadBytes(one), ReadBytes(two));
+  ASSERT_FALSE(::actsee::testing::ReadFile(one).empty());
+  EXPECT_EQ(::actsee::testing::ReadFile(one), ::actsee::testing::ReadFile(two));
   const actsee::planner::ObservationTable pairs = actsee::planner::ReadObservationTable(one);
   EXPECT_EQ(pairs.provenance().at("fit.concentration_method"), "look_pairs");
   EXPECT_EQ(pairs.provenance().at("fit.concentration_look_pair_scenes"), "48");

@@ -36,13 +36,6 @@ namespace fs = std::filesystem;
 using Result = ::actsee::testing::CommandResult;
 Result RunActsee(const std::string& args) { return ::actsee::testing::RunActseeMerged(args); }
 
-std::string ReadBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 class TablesFitCommandTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -125,7 +118,7 @@ TEST_F(TablesFitCommandTest, FitsAReproducibleTableWithItsProvenance) {
   EXPECT_NE(text.out.find("a median"), std::string::npos) << text.out;
 
   ASSERT_EQ(RunActsee(args + " --out " + b).exit_code, 0);
-  EXPECT_EQ(ReadBytes(a), ReadBytes(b));
+  EXPECT_EQ(::actsee::testing::ReadFile(a), ::actsee::testing::ReadFile(b));
 }
 
 TEST_F(TablesFitCommandTest, TheCommandWritesTheFitDriversBytes) {
@@ -155,7 +148,7 @@ TEST_F(TablesFitCommandTest, TheCommandWritesTheFitDriversBytes) {
   };
   const actsee::tables::FitDriverResult fit =
       actsee::tables::FitTableFromFiles(o, actsee::core::Catalog::Default(), actsee::core::Shelf{});
-  EXPECT_EQ(ReadBytes(o.out_path), ReadBytes(by_cli));
+  EXPECT_EQ(::actsee::testing::ReadFile(o.out_path), ::actsee::testing::ReadFile(by_cli));
   EXPECT_EQ(fit.table.provenance().at("calibration.path"), calib_path_);
   EXPECT_EQ(fit.table.provenance().at("model.directory"), models_);
   EXPECT_EQ(fit.report.merged_left_out, merged_);
