@@ -141,6 +141,7 @@ void ObjectSearchModel::BuildShapeClasses() {
     }
     class_repeats_.push_back(repeats && types.size() > 1 ? 1 : 0);
   }
+  for (int t = 0; t < n; ++t) type_in_doubt_.push_back(IsAmbiguous(t) ? 1 : 0);
   if (class_types_.size() > 64) {  // KeyOf packs a class into 6 bits
     throw InputError("catalog: the planner handles at most 64 shape classes, got " +
                      std::to_string(class_types_.size()));

@@ -213,7 +213,8 @@ class ObjectSearchModel {
   // not seen); a repeat gives a reading drawn from the look model's
   // predictive, worth less the more often the view was read; a view whose
   // repeats carry no evidence, or a full memory, gives no reading.
-  // s.views.fresh says which objects' looks were fused.
+  // s.views.fresh says which objects' looks were fused (never one whose
+  // type is not in doubt: Step does not look at those).
   StepResult Step(SearchState& s, std::uint64_t random, const SearchAction& a) const;
   // p(observation | next), next being the state Step left (its
   // views.fresh says which objects could give a reading).
@@ -317,6 +318,7 @@ class ObjectSearchModel {
   // shape class -> its types are in doubt and some row of theirs has a
   // concentration > 0 (ClassifyLook's kRepeat is possible)
   std::vector<std::uint8_t> class_repeats_;
+  std::vector<std::uint8_t> type_in_doubt_;  // catalog type -> IsAmbiguous
   // Footprints centred at the origin per (type, orientation) and their y
   // extents.
   std::vector<core::Footprint> footprints_;

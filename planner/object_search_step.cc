@@ -204,13 +204,16 @@ StepResult ObjectSearchModel::Step(SearchState& s, std::uint64_t random,
   for (int o = 0; o < s.num_objects; ++o) {
     const TrackedObject& t = s.objects[o];
     std::uint64_t code = kNoReadingCode;
+    // An object whose type is not in doubt gives no reading, and its
+    // views matter to nothing (WorthMaking asks about possible targets
+    // only): it is not looked at.
+    if (!t.present || !type_in_doubt_[t.type]) {
+      key |= code << (4 * o);
+      continue;
+    }
     const ViewSlot* slot = nullptr;
-    const LookVerdict verdict =
-        t.present ? ClassifyLookAt(entry, s, s.views, o, &slot) : LookVerdict::kSeen;
-    if (verdict == LookVerdict::kFresh && !IsAmbiguous(t.type)) {
-      s.views.Record(o, entry.views[o], kNoReading);
-      s.views.fresh |= static_cast<std::uint8_t>(1u << o);
-    } else if (verdict == LookVerdict::kFresh || verdict == LookVerdict::kRepeat) {
+    const LookVerdict verdict = ClassifyLookAt(entry, s, s.views, o, &slot);
+    if (verdict == LookVerdict::kFresh || verdict == LookVerdict::kRepeat) {
       const double u =
           internal::UnitDouble(internal::SplitMix64(random + 0x632BE59BD9B4E019ULL * (o + 1)));
       const int reading = SampleLookAt(entry, t, o, slot, u);

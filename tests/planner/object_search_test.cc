@@ -128,11 +128,12 @@ TEST(Model, RatiosAgreeWithCore) {
 TEST(Model, ObservationProbabilitiesSumToOne) {
   const ObjectSearchModel model = MakeModel();
   SearchState s = HiddenTarget();
-  // A first step looks at every object afresh (the memory is empty); the
-  // green block's move hides nothing, so the box keeps its level 7.
+  // A first step looks at the box afresh (the memory is empty; the two
+  // other objects' types are not in doubt, so Step does not look at them);
+  // the green block's move hides nothing, so the box keeps its level 7.
   SearchState next = s;
   model.Step(next, 1, MoveInside(2, 5, 14));
-  ASSERT_EQ(next.views.fresh, 0x7);
+  ASSERT_EQ(next.views.fresh, 0x1);
   // Only the box is ambiguous: its code is in bits 0-3 (a type, or 0xE for
   // not seen), the others are 0xF.
   double total = 0.0;
@@ -146,7 +147,7 @@ TEST(Model, ObservationProbabilitiesSumToOne) {
   // The same view again: no reading is the one outcome.
   SearchState again = next;
   model.Step(again, 2, MoveInside(2, 5, 12));
-  EXPECT_EQ(again.views.fresh, 0x4);  // only the moved block's own view is new
+  EXPECT_EQ(again.views.fresh, 0x0);  // the box's view is as it was
   EXPECT_EQ(model.ObservationProbability(again, MoveInside(2, 5, 12), 0xFFF), 1.0);
   EXPECT_EQ(model.ObservationProbability(again, MoveInside(2, 5, 12), 0xFF0 | kYellowBlue), 0.0);
   // Step's observations are drawn from the same distribution.
@@ -309,7 +310,7 @@ TEST(Model, StepReadsEachViewOnce) {
   // The green block moves where it hides nothing: no object's view but its own changes.
   const StepResult nudge = model.Step(s, 78, MoveInside(2, 5, 3));
   EXPECT_EQ(nudge.observation & 0xF, static_cast<std::uint64_t>(ObjectSearchModel::kNoReadingCode));
-  EXPECT_EQ(s.views.fresh, 0x4);
+  EXPECT_EQ(s.views.fresh, 0x0);  // the block's own view changed, but it is not in doubt
 }
 
 // A move's `views` bits are exactly the objects whose view key it changes.
