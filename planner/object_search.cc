@@ -132,11 +132,10 @@ void ObjectSearchModel::BuildShapeClasses() {
     // is in doubt and some row of its types has a concentration > 0.
     bool repeats = false;
     for (int t : types) {
-      for (std::size_t r = table_.RowIndex(table_type_[t], 0, 0);
-           r < table_.RowIndex(table_type_[t], 0, 0) +
-                   static_cast<std::size_t>(table_.theta_levels()) * table_.cells(table_type_[t]);
-           ++r) {
-        repeats = repeats || table_.concentrations()[r] > 0.0f;
+      for (int k = 0; k < table_.theta_levels(); ++k) {
+        for (int c = 0; c < table_.cells(table_type_[t]); ++c) {
+          repeats = repeats || table_.Concentration(table_type_[t], k, c) > 0.0;
+        }
       }
     }
     class_repeats_.push_back(repeats && types.size() > 1 ? 1 : 0);

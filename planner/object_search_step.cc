@@ -77,22 +77,10 @@ std::vector<int> ObjectSearchModel::SampleObservedTypes(const SearchState& s,
 LookVerdict ObjectSearchModel::ClassifyLookAt(const GeometryEntry& e, const SearchState& s,
                                               const ViewMemory& views, int object,
                                               const ViewSlot** slot) const {
-  // One scan of the object's slots (Step calls this for every object of
-  // every particle).
-  *slot = nullptr;
-  const ViewKey key = e.views[object];
-  const ViewSlot* found = nullptr;
-  for (const ViewSlot& v : views.slots[object]) {
-    if (v.key == key) {
-      found = &v;
-      break;
-    }
-    if (v.key == 0) return LookVerdict::kFresh;
-  }
-  if (found == nullptr) return LookVerdict::kFull;
-  *slot = found;
+  const LookVerdict verdict = views.Lookup(object, e.views[object], slot);
+  if (verdict != LookVerdict::kSeen) return verdict;
   const TrackedObject& t = s.objects[object];
-  if (!class_repeats_[shape_class_[t.type]] || found->looks == 0) return LookVerdict::kSeen;
+  if (!class_repeats_[shape_class_[t.type]] || (*slot)->looks == 0) return LookVerdict::kSeen;
   for (int type : class_types_[shape_class_[t.type]]) {
     if (table_.Concentration(table_type_[type], t.k, CellOf(e, object, type)) > 0.0) {
       return LookVerdict::kRepeat;
@@ -136,7 +124,7 @@ double ObjectSearchModel::LookLikelihood(const SearchState& s, int object, int t
   if (slot == nullptr || slot->looks == 0) return p;
   const double a = table_.Concentration(table_type_[type], s.objects[object].k,
                                         ObservationCell(s, object, type));
-  return (a * p + slot->CountOf(reading)) / (a + slot->looks);
+  return PolyaPredictive(a, p, slot->CountOf(reading), slot->looks);
 }
 
 bool ObjectSearchModel::RecordLook(const SearchState& s, int object, int reading,
@@ -246,13 +234,12 @@ double ObjectSearchModel::ObservationProbability(const SearchState& next, const 
     const double q = table_.Probability(row_type, t.k, cell, reading);
     // next's slot holds this look too: the earlier ones are one fewer.
     const ViewSlot* slot = next.views.Find(o, entry.views[o]);
-    const int earlier = slot ? slot->looks - 1 : 0;
-    if (earlier <= 0) {
+    if (slot == nullptr || slot->looks <= 1) {
       p *= q;
       continue;
     }
-    const double a = table_.Concentration(row_type, t.k, cell);
-    p *= (a * q + (slot->CountOf(reading) - 1)) / (a + earlier);
+    p *= PolyaPredictive(table_.Concentration(row_type, t.k, cell), q, slot->CountOf(reading) - 1,
+                         slot->looks - 1);
   }
   return p;
 }

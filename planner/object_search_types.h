@@ -103,6 +103,13 @@ struct ViewSlot {
   }
 };
 
+// The look model's predictive: the probability of a reading whose table
+// probability is p at a view of concentration a where it was read c times
+// among n looks, (a p + c) / (a + n); p itself at a view not read before.
+inline double PolyaPredictive(double a, double p, int c, int n) {
+  return n <= 0 ? p : (a * p + c) / (a + n);
+}
+
 // The views fused per object, in the state (geometry is observed, and the
 // readings are what DESPOT's node branches on, so every particle of a node
 // holds the same memory), and which objects the last step fused a look of.
@@ -110,21 +117,28 @@ struct ViewMemory {
   std::array<std::array<ViewSlot, kViewSlots>, core::kMaxObjects> slots{};
   std::uint8_t fresh = 0;  // bit o: the last Step fused a look of object o
 
-  // The slot of object o's view `key`, or nullptr if it was not looked at.
-  const ViewSlot* Find(int object, ViewKey key) const {
+  // kFresh, kSeen (the view has a slot, put in *slot) or kFull, from the
+  // memory alone, in one scan of the object's slots.
+  LookVerdict Lookup(int object, ViewKey key, const ViewSlot** slot) const {
+    *slot = nullptr;
     for (const ViewSlot& s : slots[object]) {
-      if (s.key == key) return &s;
-      if (s.key == 0) return nullptr;
-    }
-    return nullptr;
-  }
-  // kFresh, kSeen (the view has a slot) or kFull, from the memory alone.
-  LookVerdict Classify(int object, ViewKey key) const {
-    for (const ViewSlot& s : slots[object]) {
-      if (s.key == key) return LookVerdict::kSeen;
+      if (s.key == key) {
+        *slot = &s;
+        return LookVerdict::kSeen;
+      }
       if (s.key == 0) return LookVerdict::kFresh;
     }
     return LookVerdict::kFull;
+  }
+  // The slot of object o's view `key`, or nullptr if it was not looked at.
+  const ViewSlot* Find(int object, ViewKey key) const {
+    const ViewSlot* slot = nullptr;
+    Lookup(object, key, &slot);
+    return slot;
+  }
+  LookVerdict Classify(int object, ViewKey key) const {
+    const ViewSlot* slot = nullptr;
+    return Lookup(object, key, &slot);
   }
   // Remembers a look at view `key` of object o: a slot for a new view (the
   // caller has seen that one is free, Classify), and the reading when it is
