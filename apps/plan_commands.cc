@@ -190,7 +190,8 @@ void AddPlanCommands(CLI::App& app) {
       "depends on the machine, so give --trials for reproducible runs)");
   plan->add_option(
       "--max-nodes", args->max_nodes,
-      "DESPOT value- and action-node pools, allocated up front (default from the budget: 8000 "
+      "DESPOT value- and action-node pools, reserved up front and resident only as far as a "
+      "search fills them (default from the budget: 8000 "
       "per trial or 3000 per ms, at least 100000; ~110 bytes a node); a step that fills one "
       "stops its search early and is counted in memory_full_steps");
   plan->add_option("--scenarios", args->scenarios,

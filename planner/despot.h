@@ -11,8 +11,11 @@
 // branches; a default-policy lower bound and a model upper bound at each new
 // node; lambda subtracted per policy node (the regulariser); the action
 // chosen at the end by the lower bound. All node and particle memory
-// is allocated when the searcher is built; a search only resets counters, so
-// nothing is allocated or freed inside a step's budget. A node's particles
+// is reserved when the searcher is built; a search only resets counters, so
+// nothing is allocated or freed inside a step's budget. The pools' elements
+// are constructed (and so their pages touched) only as far as a search has
+// reached, so the memory a searcher holds is what its largest search used,
+// not what its pools could hold. A node's particles
 // are stored only when it is expanded (re-simulated from its parent's, the
 // model being deterministic), so the particle pool grows by one node's
 // particles per expansion.
@@ -39,17 +42,19 @@ class Despot {
   using State = typename Model::State;
   using Action = typename Model::Action;
 
-  // Allocates every pool; the model outlives this.
+  // Reserves every pool; the model outlives this.
   // @throws InputError naming the field when !options.IsValid() (too few
   // particles for the scenarios would write past the pools).
   Despot(const Model& model, const DespotOptions& options)
       : model_(model), options_(Checked(options)) {
     stream_length_ = options_.max_depth + options_.max_rollout_steps + 2;
     stream_keys_.resize(options_.num_scenarios);
-    vnodes_.resize(options_.max_value_nodes);
-    qnodes_.resize(options_.max_action_nodes);
-    states_.resize(options_.max_particles);
-    scenario_.resize(options_.max_particles);
+    vnodes_.reserve(options_.max_value_nodes);
+    qnodes_.reserve(options_.max_action_nodes);
+    states_.reserve(options_.max_particles);
+    scenario_.reserve(options_.max_particles);
+    Cover(vnodes_, 1,
+          options_.max_value_nodes);  // the root, which RootActions reads before any search
     const std::size_t k = options_.num_scenarios;
     scratch_states_.resize(k);
     scratch_scenario_.resize(k);
@@ -93,6 +98,8 @@ class Despot {
     SearchResult<Action> result;
     Reset(stream_seed);
     const int k = std::min<int>(options_.num_scenarios, static_cast<int>(start_states.size()));
+    Cover(states_, k, options_.max_particles);
+    Cover(scenario_, k, options_.max_particles);
     for (int s = 0; s < k; ++s) {
       states_[s] = start_states[s];
       scenario_[s] = s;
@@ -208,6 +215,20 @@ class Despot {
     return Gap(v) - options_.xi * vnodes_[v].num_particles * inv_k_ * Gap(0);
   }
 
+  // Makes pool hold at least n elements, within the capacity reserved at
+  // construction (the callers have checked n against it), so no element
+  // moves and nothing is allocated. It grows by a quarter at least, so that
+  // a search constructs elements in a few long runs rather than one by one.
+  // A copied searcher's pools have only the capacity of their size; such a
+  // pool is reserved again here, once.
+  template <class T>
+  static void Cover(std::vector<T>& pool, std::size_t n, std::size_t capacity) {
+    if (n <= pool.size()) return;
+    if (pool.capacity() < capacity) pool.reserve(capacity);
+    const std::size_t grown = std::max<std::size_t>({n, pool.size() + pool.size() / 4, 4096});
+    pool.resize(std::min(grown, capacity));
+  }
+
   static const DespotOptions& Checked(const DespotOptions& options) {
     std::string why;
     if (!options.IsValid(&why)) throw InputError("DESPOT options: " + why);
@@ -304,6 +325,8 @@ class Despot {
     VNode& node = vnodes_[v];
     if (node.first_particle >= 0) return true;
     if (num_particles_ + node.num_particles > options_.max_particles) return false;
+    Cover(states_, num_particles_ + node.num_particles, options_.max_particles);
+    Cover(scenario_, num_particles_ + node.num_particles, options_.max_particles);
     const QNode& q = qnodes_[node.parent_q];
     const VNode& parent = vnodes_[q.parent_v];
     const int first = num_particles_;
@@ -333,6 +356,7 @@ class Despot {
     if (actions_.empty()) return TrialEnd::kNoActions;
     const int num_actions = static_cast<int>(actions_.size());
     if (num_qnodes_ + num_actions > options_.max_action_nodes) return TrialEnd::kMemoryFull;
+    Cover(qnodes_, num_qnodes_ + num_actions, options_.max_action_nodes);
     const int n = vnodes_[v].num_particles;
     const int depth = vnodes_[v].depth;
     const int first_particle = vnodes_[v].first_particle;
@@ -341,6 +365,7 @@ class Despot {
       if (num_vnodes_ + n > options_.max_value_nodes) {
         return TrialEnd::kMemoryFull;  // v stays a leaf: nothing is linked
       }
+      Cover(vnodes_, num_vnodes_ + n, options_.max_value_nodes);
       QNode q;
       q.action = actions_[a];
       q.parent_v = v;

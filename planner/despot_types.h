@@ -66,7 +66,8 @@ struct DespotOptions {
   // search runs until time_per_step has passed on the steady clock.
   std::optional<int> max_trials;
   std::chrono::microseconds time_per_step{1000000};
-  // Capacities allocated up front. A search that fills one stops early and
+  // Capacities reserved up front (a search constructs, and so keeps in
+  // memory, only as much as it reaches). A search that fills one stops early and
   // says so in its status.
   int max_value_nodes = 100000;
   int max_action_nodes = 200000;

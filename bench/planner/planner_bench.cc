@@ -12,7 +12,9 @@
 // Episodes run on --threads worker threads, each with its own planner; an
 // episode's seeds depend on its index only, so with --trials (a fixed trial
 // budget) the output is the same whatever the thread count. Time budgets
-// depend on the machine and its load: the JSON records both.
+// depend on the machine and its load: the JSON records both, and the
+// process's peak resident memory.
+#include <sys/resource.h>
 #include <time.h>
 
 #include <CLI/CLI.hpp>
@@ -422,9 +424,15 @@ int main(int argc, char** argv) {
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  char tail[160];
-  std::snprintf(tail, sizeof tail, "\n],\n\"loadavg_end\":%s,\"wall_seconds\":%.1f}\n",
-                LoadAverage().c_str(), seconds);
+  // The process's peak resident memory: the planners' node and particle
+  // pools hold what their largest search used (planner/despot.h), so this is
+  // what a budget costs in memory, per worker thread.
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  char tail[200];
+  std::snprintf(tail, sizeof tail,
+                "\n],\n\"loadavg_end\":%s,\"wall_seconds\":%.1f,\"peak_rss_mb\":%.1f}\n",
+                LoadAverage().c_str(), seconds, static_cast<double>(usage.ru_maxrss) / 1024.0);
   json += tail;
   std::cout << json;
   if (!a.out.empty()) {

@@ -9,6 +9,7 @@
 #include <random>
 #include <vector>
 
+#include "planner/rock_sample.h"
 #include "tests/planner/tiger_model.h"
 
 namespace actsee::planner {
@@ -100,6 +101,34 @@ TEST(Despot, SmallPoolsStopEarlyWithAStatus) {
   const auto result = despot.Search(TigerParticles(200, 0.5), 3);
   EXPECT_EQ(result.status, SearchStatus::kMemoryFull);
   EXPECT_LE(result.value_nodes, 50);
+}
+
+TEST(Despot, ACopiedSearcherPlansAsTheOriginal) {
+  // The pools are reserved at construction and constructed only as far as a
+  // search reaches; a copy holds only what the original had constructed (here
+  // the root's pool), so its first search must reserve again rather than run
+  // past them.
+  const RockSample m = RockSample::Standard78();
+  DespotOptions o;
+  o.num_scenarios = 100;
+  o.max_depth = 30;
+  o.max_trials = 400;
+  o.max_value_nodes = o.max_action_nodes = 200000;
+  o.max_particles = 400000;
+  std::mt19937_64 rng(4);
+  std::vector<RockState> particles;
+  RockBelief(m.num_rocks()).Sample(m.Start(0).x, m.Start(0).y, 100, rng, &particles);
+  Despot<RockSample> original(m, o);
+  Despot<RockSample> copy(original);
+  const auto a = original.Search(particles, 9);
+  const auto b = copy.Search(particles, 9);
+  ASSERT_GT(a.value_nodes, 4096) << "the search must outgrow what the copy holds";
+  EXPECT_EQ(a.action, b.action);
+  EXPECT_EQ(a.trials, b.trials);
+  EXPECT_EQ(a.value_nodes, b.value_nodes);
+  EXPECT_EQ(a.particles, b.particles);
+  EXPECT_EQ(a.root_lower, b.root_lower);
+  EXPECT_EQ(a.root_upper, b.root_upper);
 }
 
 // Two steps: the first action either shows the particle's group (action 0)

@@ -58,10 +58,11 @@ TEST(PlannerBench, TinyRunPrintsEveryField) {
   ASSERT_EQ(run.exit_code, 0) << run.out;
   const nlohmann::json j = nlohmann::json::parse(run.out);
   EXPECT_EQ(nlohmann::json::parse(ReadFile(out)), j) << "--out holds what was printed";
-  for (const char* field :
-       {"command", "threads", "hardware_threads", "loadavg_start", "loadavg_end", "wall_seconds"}) {
+  for (const char* field : {"command", "threads", "hardware_threads", "loadavg_start",
+                            "loadavg_end", "wall_seconds", "peak_rss_mb"}) {
     EXPECT_TRUE(j.contains(field)) << field;
   }
+  EXPECT_GT(j["peak_rss_mb"].get<double>(), 0.0);
   ASSERT_TRUE(j["rocksample"].is_array());
   ASSERT_EQ(j["rocksample"].size(), 2u);  // RockSample(7,8) and (11,11) at 1 ms
   EXPECT_EQ(j["rocksample"][0]["model"], "RockSample(7,8)");
