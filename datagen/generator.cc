@@ -301,8 +301,7 @@ core::Shelf ShelfFromJson(const std::string& text) {
   return s;
 }
 
-core::Camera CameraFromJson(const std::string& text) {
-  const std::string what = "camera_json";
+core::Camera CameraFromJson(const std::string& text, const std::string& what) {
   const nlohmann::json j = JsonObject(text, what);
   core::Camera c;
   c.width_px = static_cast<int>(JsonNumber(j, what, "width_px", true));

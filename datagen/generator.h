@@ -110,6 +110,12 @@ core::Catalog CatalogFromJson(const std::string& text);
 // every key required. @throws InputError naming the key ("shelf_json:
 // cells_x: expected an integer").
 core::Shelf ShelfFromJson(const std::string& text);
-core::Camera CameraFromJson(const std::string& text);
+// The one reader of a dataset's camera_json (tables/ reads it through this
+// too). Every key CameraJson writes is required: every dataset actsee has
+// written carries them all (docs/dataset.md). `what` opens each message in
+// place of "camera_json", so a caller can name the file and the attribute
+// ("calib.h5: /@camera_json: missing 'fy'", "...: yaw_deg: expected a
+// number", "...: position_cm: expected 3 numbers").
+core::Camera CameraFromJson(const std::string& text, const std::string& what = "camera_json");
 
 }  // namespace actsee::datagen

@@ -6,13 +6,13 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "core/camera.h"
 #include "core/error.h"
 #include "core/fnv1a.h"
 #include "core/region_occlusion.h"
+#include "datagen/generator.h"
 
 namespace actsee::tables {
 
@@ -63,28 +63,8 @@ void CheckRegionCellsCamera(const datagen::Dataset& calibration, const core::Cat
     regions = regions || core::CellSchemeOf(t) == core::CellScheme::kRegions;
   }
   if (!regions) return;
-  const nlohmann::json j = nlohmann::json::parse(calibration.camera_json, nullptr, false);
-  core::Camera camera;
-  auto number = [&](const nlohmann::json& v, double* out) {
-    if (!v.is_number()) {
-      throw InputError(fmt::format("{}: /@camera_json: expected numbers for the camera's pose",
-                                   calibration.path));
-    }
-    *out = v.get<double>();
-  };
-  if (j.is_discarded() || !j.is_object()) {
-    throw InputError(fmt::format("{}: /@camera_json: not a JSON object", calibration.path));
-  }
-  if (j.contains("position_cm")) {
-    const nlohmann::json& p = j["position_cm"];
-    if (!p.is_array() || p.size() != 3) {
-      throw InputError(
-          fmt::format("{}: /@camera_json: position_cm: expected 3 numbers", calibration.path));
-    }
-    for (int i = 0; i < 3; ++i) number(p[i], &camera.position_cm[i]);
-  }
-  if (j.contains("yaw_deg")) number(j["yaw_deg"], &camera.yaw_deg);
-  if (j.contains("pitch_deg")) number(j["pitch_deg"], &camera.pitch_deg);
+  const core::Camera camera =
+      datagen::CameraFromJson(calibration.camera_json, calibration.path + ": /@camera_json");
   if (core::IsReferenceView(camera)) {
     CheckRegionLevels(calibration.path, "/clusters", catalog, calibration.clusters.type,
                       calibration.clusters.cell, calibration.clusters.region_ratio);

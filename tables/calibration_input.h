@@ -23,8 +23,12 @@ void CheckNotTrainingData(const datagen::Dataset& calibration,
 // a two-colour type and the dataset was rendered by a camera whose pose is
 // not the reference camera's (core::IsReferenceView): its region cells
 // would mean another view to the planner's model, which computes them
-// through the reference camera. Keys the JSON leaves out take the reference
-// values. Single-colour catalogs pass (their cells are eq. 2's, camera-free).
+// through the reference camera. The camera is read by the one reader of a
+// dataset's camera_json, datagen::CameraFromJson, which requires every key:
+// a camera_json that is not JSON, not an object, lacks a key or holds a key
+// of the wrong kind is refused in one line naming the file, /@camera_json
+// and the key. Single-colour catalogs pass without reading it (their cells
+// are eq. 2's, camera-free).
 // Also when a two-colour type's row (/clusters or /missed) has a cell that
 // its region ratios do not make under this build's region levels
 // (core::RegionLevelEdges): a dataset labelled with other levels, refused

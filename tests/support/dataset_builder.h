@@ -10,8 +10,10 @@
 #include <utility>
 #include <vector>
 
+#include "core/camera.h"
 #include "core/catalog.h"
 #include "datagen/dataset.h"
+#include "datagen/generator.h"
 
 namespace actsee::testing {
 
@@ -19,7 +21,8 @@ namespace actsee::testing {
 inline std::vector<std::string> DefaultTypeNames() { return core::Catalog::Default().Names(); }
 
 // The attributes every test dataset carries (a config and its hash, "{}"
-// for the world) and no rows.
+// for the catalog and the shelf, the reference camera as datagen writes it:
+// `tables fit` reads it with the strict datagen::CameraFromJson) and no rows.
 inline datagen::Dataset EmptyDataset(std::uint64_t seed, std::vector<std::string> type_names,
                                      const std::string& tool_version = "test") {
   datagen::Dataset d;
@@ -28,7 +31,8 @@ inline datagen::Dataset EmptyDataset(std::uint64_t seed, std::vector<std::string
   d.type_names = std::move(type_names);
   d.config_yaml = "datagen: {}\n";
   d.config_hash = "0123456789abcdef";
-  d.catalog_json = d.shelf_json = d.camera_json = "{}";
+  d.catalog_json = d.shelf_json = "{}";
+  d.camera_json = datagen::CameraJson(core::Camera{});
   return d;
 }
 

@@ -1,7 +1,8 @@
 actsee_add_test(table_format_test SOURCES table_format_test.cc LIBS actsee::tables actsee::planner)
 actsee_add_test(soft_counts_test SOURCES soft_counts_test.cc LIBS actsee::tables)
 actsee_add_test(concentration_test SOURCES concentration_test.cc LIBS actsee::tables actsee::planner)
-actsee_add_test(table_fit_test SOURCES table_fit_test.cc LIBS actsee::tables)
+actsee_add_test(table_fit_test SOURCES table_fit_test.cc LIBS actsee::tables
+  nlohmann_json::nlohmann_json)
 actsee_add_test(synthetic_table_test SOURCES synthetic_table_test.cc LIBS actsee::tables actsee::planner)
 actsee_add_test(table_compare_test SOURCES table_compare_test.cc LIBS actsee::tables)
 actsee_add_test(tables_commands_test SOURCES tables_commands_test.cc LIBS actsee::planner nlohmann_json::nlohmann_json
@@ -11,7 +12,8 @@ actsee_add_test(tables_fit_command_test SOURCES tables_fit_command_test.cc
   nlohmann_json::nlohmann_json LABELS integration)
 # Renders a small calibration set with `actsee datagen` and re-renders it.
 actsee_add_test(look_pairs_fit_test SOURCES look_pairs_fit_test.cc
-  LIBS actsee::tables actsee::planner actsee::datagen actsee::models LABELS integration)
+  LIBS actsee::tables actsee::planner actsee::datagen actsee::models nlohmann_json::nlohmann_json
+  LABELS integration)
 # The command tests run the actsee binary.
 add_dependencies(tables_commands_test actsee)
 add_dependencies(tables_fit_command_test actsee)

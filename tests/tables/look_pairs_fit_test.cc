@@ -4,13 +4,15 @@
 // table's a is EstimateConcentrationFromPairs' of the re-rendered looks,
 // `--look-pair-scenes 0` is the across-view fit (FitConcentrations) with the
 // same probabilities and counts, and bad values and data that cannot be
-// re-rendered are refused in one line.
+// re-rendered, a bad camera_json among them, are refused in one line.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <tuple>
@@ -23,6 +25,7 @@
 #include "tables/calibration_input.h"
 #include "tables/concentration.h"
 #include "tables/look_pairs.h"
+#include "tests/support/bad_camera_json.h"
 #include "tests/support/run_actsee.h"
 #include "tests/support/temp_dir.h"
 
@@ -195,6 +198,52 @@ TEST_F(LookPairsFitTest, DataThatCannotBeReRenderedIsRefusedInOneLine) {
               0)
         << c.name;
     fs::remove(out);
+  }
+}
+
+// Both readers' callers of a dataset's camera_json go through the one
+// reader (datagen::CameraFromJson) on a real calibration set: the look-pair
+// re-render and the fit's region-cell check refuse each kind of bad value in
+// one line naming the file, /@camera_json and the key; the command line
+// refuses it even without re-rendering (the check reads the camera first).
+TEST_F(LookPairsFitTest, EveryKindOfBadCameraJsonIsRefusedInOneLineByBothCallers) {
+  const actsee::datagen::Dataset data = actsee::datagen::ReadDataset(*calib_);
+  const actsee::core::Catalog catalog = actsee::core::Catalog::Default();
+  EXPECT_NO_THROW(actsee::tables::CheckRegionCellsCamera(data, catalog));  // datagen's own
+  const actsee::models::ColourSvm svm =
+      actsee::models::ColourSvm::Load(*models_, data.clusters.spec);
+  const actsee::tables::TableShape shape = actsee::tables::ShapeForCatalog(catalog, 10);
+  actsee::tables::LookPairOptions o;
+  o.scenes = 1;
+  auto error_of = [](const std::function<void()>& f) {
+    try {
+      f();
+    } catch (const actsee::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no InputError)");
+  };
+  for (const actsee::testing::BadCameraJson& c : actsee::testing::BadCameraJsons()) {
+    actsee::datagen::Dataset d = data;
+    d.camera_json = c.text;
+    const std::string named = *calib_ + ": /@camera_json: " + c.message;
+    const std::string by_look_pairs =
+        error_of([&] { actsee::tables::RenderCalibrationLookPairs(d, svm, shape, o); });
+    EXPECT_EQ(by_look_pairs.rfind(named + "; ", 0), 0u) << by_look_pairs;
+    EXPECT_NE(by_look_pairs.find("`--look-pair-scenes 0`"), std::string::npos) << by_look_pairs;
+    EXPECT_EQ(Lines(by_look_pairs), 0) << by_look_pairs;
+    EXPECT_EQ(error_of([&] { actsee::tables::CheckRegionCellsCamera(d, catalog); }), named);
+  }
+  actsee::datagen::Dataset d = data;
+  d.camera_json = actsee::testing::CameraJsonWith([](nlohmann::json& j) { j.erase("fy"); });
+  const std::string path = (*dir_ / "camera.h5").string(), out = (*dir_ / "camera.ptab").string();
+  actsee::datagen::WriteDataset(path, d);
+  for (const char* extra : {"", " --look-pair-scenes 0"}) {
+    const Result r = RunActsee("tables fit --no-cross-validation --data " + path + " --models " +
+                               *models_ + " --out " + out + extra);
+    EXPECT_EQ(r.exit_code, 1) << r.out;
+    EXPECT_EQ(r.out, "actsee: " + path + ": /@camera_json: missing 'fy'\n") << r.out;
+    EXPECT_FALSE(fs::exists(out));
   }
 }
 

@@ -11,11 +11,13 @@
 #include <cmath>
 #include <iostream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <stdexcept>
 #include <string>
 #include <tuple>
 
+#include "core/camera.h"
 #include "core/catalog.h"
 #include "core/error.h"
 #include "core/region_occlusion.h"
@@ -24,6 +26,7 @@
 #include "tables/calibration_input.h"
 #include "tables/estimate_table.h"
 #include "tables/synthetic_table.h"
+#include "tests/support/bad_camera_json.h"
 
 namespace actsee::tables {
 namespace {
@@ -384,11 +387,14 @@ TEST(CalibrationInput, RefusesRegionCellsOfAnotherCameraNamingTheFileAndField) {
   const core::Catalog catalog = core::Catalog::Default();  // two-tone boxes: region cells
   datagen::Dataset d;
   d.path = "calib.h5";
-  d.camera_json = "{}";  // what the file leaves out is the reference camera's
+  d.camera_json = datagen::CameraJson(core::Camera{});  // the reference camera, every key
   EXPECT_NO_THROW(CheckRegionCellsCamera(d, catalog));
-  d.camera_json = R"({"fx": 600, "position_cm": [84, 17, 12], "yaw_deg": 180, "pitch_deg": 0})";
+  d.camera_json = testing::CameraJsonWith([](nlohmann::json& j) { j["fx"] = 600; });
   EXPECT_NO_THROW(CheckRegionCellsCamera(d, catalog));  // intrinsics change no ratio
-  d.camera_json = R"({"position_cm": [84, 17, 25], "pitch_deg": 12})";
+  d.camera_json = testing::CameraJsonWith([](nlohmann::json& j) {
+    j["position_cm"] = {84, 17, 25};
+    j["pitch_deg"] = 12;
+  });
   try {
     CheckRegionCellsCamera(d, catalog);
     ADD_FAILURE() << "another camera's region cells were accepted";
@@ -398,24 +404,43 @@ TEST(CalibrationInput, RefusesRegionCellsOfAnotherCameraNamingTheFileAndField) {
     EXPECT_NE(m.find("(84, 17, 25) cm, yaw 180, pitch 12"), std::string::npos) << m;
     EXPECT_NE(m.find("regenerate"), std::string::npos) << m;
   }
-  d.camera_json = R"({"position_cm": [84, 17]})";
-  EXPECT_THROW(CheckRegionCellsCamera(d, catalog), InputError);
-  d.camera_json = "not json";
-  EXPECT_THROW(CheckRegionCellsCamera(d, catalog), InputError);
-  // A catalog without two-colour types has no region cells to mismatch.
+  // A catalog without two-colour types has no region cells to mismatch, and
+  // the check does not read the camera at all.
   std::vector<core::ObjectType> single;
   for (const core::ObjectType& t : catalog.types()) {
     if (core::CellSchemeOf(t) == core::CellScheme::kWhole) single.push_back(t);
   }
-  d.camera_json = R"({"position_cm": [84, 17, 25], "pitch_deg": 12})";
   EXPECT_NO_THROW(CheckRegionCellsCamera(d, core::Catalog(single)));
+  d.camera_json = "not json";
+  EXPECT_NO_THROW(CheckRegionCellsCamera(d, core::Catalog(single)));
+}
+
+// The camera is read by the one reader of a dataset's camera_json
+// (datagen::CameraFromJson), which requires every key: each kind of bad
+// value is refused in one line naming the file, the attribute and the key,
+// a camera_json that leaves keys out included (no dataset ever did).
+TEST(CalibrationInput, RefusesEveryKindOfBadCameraJsonNamingTheFileAttributeAndField) {
+  const core::Catalog catalog = core::Catalog::Default();
+  datagen::Dataset d;
+  d.path = "calib.h5";
+  const std::vector<testing::BadCameraJson> cases = testing::BadCameraJsons();
+  ASSERT_EQ(cases.size(), 23u);
+  for (const testing::BadCameraJson& c : cases) {
+    d.camera_json = c.text;
+    try {
+      CheckRegionCellsCamera(d, catalog);
+      ADD_FAILURE() << "accepted: " << c.text;
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()), "calib.h5: /@camera_json: " + c.message) << c.text;
+    }
+  }
 }
 
 TEST(CalibrationInput, RefusesRegionCellsLabelledWithOtherRegionLevels) {
   const core::Catalog catalog = core::Catalog::Default();  // 0 pink_blue, 2 orange_block
   datagen::Dataset d;
   d.path = "calib.h5";
-  d.camera_json = "{}";
+  d.camera_json = datagen::CameraJson(core::Camera{});
   auto add = [&](int type, int cell, float negative_y, float positive_y) {
     d.clusters.type.push_back(type);
     d.clusters.cell.push_back(cell);
