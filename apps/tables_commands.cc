@@ -73,14 +73,16 @@ nlohmann::ordered_json TableArrays(const planner::ObservationTable& t,
           {"concentrations", concentrations}};
 }
 
-nlohmann::ordered_json TableJson(const std::string& path, const planner::ObservationTable& t) {
+// `version` is the file's own, as its header declares it (a 3.0 file says
+// 3.0), not the version this actsee writes.
+nlohmann::ordered_json TableJson(const std::string& path, const planner::ObservationTable& t,
+                                 const planner::TableFileVersion& version) {
   nlohmann::ordered_json types = nlohmann::ordered_json::array();
   const nlohmann::ordered_json arrays = TableArrays(t, &types);
   nlohmann::ordered_json provenance = nlohmann::ordered_json::object();
   for (const auto& [key, value] : t.provenance()) provenance[key] = value;
   return {{"file", path},
-          {"format_version",
-           fmt::format("{}.{}", tables::kTableMajorVersion, tables::kTableMinorVersion)},
+          {"format_version", fmt::format("{}.{}", version.major, version.minor)},
           {"num_types", t.num_types()},
           {"theta_levels", t.theta_levels()},
           {"whole_levels", t.whole_levels()},
@@ -175,9 +177,10 @@ struct ShowArgs {
 };
 
 void RunShow(const ShowArgs& args) {
-  const planner::ObservationTable t = planner::ReadObservationTable(args.table_path);
+  planner::TableFileVersion version;
+  const planner::ObservationTable t = planner::ReadObservationTable(args.table_path, &version);
   if (args.json) {
-    std::cout << TableJson(args.table_path, t).dump(2) << "\n";
+    std::cout << TableJson(args.table_path, t, version).dump(2) << "\n";
   } else {
     PrintSummary(args.table_path, t);
   }

@@ -427,7 +427,8 @@ std::vector<float> ReadExtension(Cursor& cursor, const Framing& framing, std::ui
 
 }  // namespace
 
-ObservationTable ParseObservationTable(std::string_view bytes, const std::string& name) {
+ObservationTable ParseObservationTable(std::string_view bytes, const std::string& name,
+                                       TableFileVersion* version) {
   const Framing framing = CheckFraming(bytes, name);
   const std::uint16_t major = framing.major;
   Cursor cursor(bytes, framing.crc_at, name);
@@ -484,9 +485,10 @@ ObservationTable ParseObservationTable(std::string_view bytes, const std::string
     }
   }
   table.provenance() = std::move(provenance);
+  if (version != nullptr) *version = {framing.major, framing.minor};
   return table;
 }
-ObservationTable ReadObservationTable(const std::string& path) {
+ObservationTable ReadObservationTable(const std::string& path, TableFileVersion* version) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("table file '" + path + "': cannot be opened");
   in.seekg(0, std::ios::end);
@@ -502,7 +504,7 @@ ObservationTable ReadObservationTable(const std::string& path) {
   if (end > 0 && !in.read(bytes.data(), end)) {
     throw InputError("table file '" + path + "': read failed");
   }
-  return ParseObservationTable(bytes, path);
+  return ParseObservationTable(bytes, path, version);
 }
 
 }  // namespace actsee::planner

@@ -247,6 +247,35 @@ TEST(TableReaderTest, ReadsTheConcentrationsOfVersion31AndZeroBeforeIt) {
             std::vector<float>(4, 0.0f));
 }
 
+// The version a file declares is reported as it is, not as the version this
+// reader writes: what `actsee tables show --json` prints as format_version.
+TEST(TableReaderTest, ReportsTheVersionTheFileDeclares) {
+  auto version_of = [](const Builder& b) {
+    TableFileVersion v{99, 99};
+    ParseObservationTable(b.Build(), "t.ptab", &v);
+    return std::to_string(v.major) + "." + std::to_string(v.minor);
+  };
+  Builder b;
+  EXPECT_EQ(version_of(b), "3.0");
+  b.minor = 1;
+  b.extension = Concentrations({0.0f, 2.5f, 1000.0f, 0.125f});
+  EXPECT_EQ(version_of(b), "3.1");
+  b.minor = 7;
+  EXPECT_EQ(version_of(b), "3.7");
+  Builder two;
+  two.major = 2;
+  two.minor = 1;
+  EXPECT_EQ(version_of(two), "2.1");
+  EXPECT_EQ(version_of(VersionOne()), "1.0");
+  // A refused file leaves the caller's value alone.
+  b.minor = 1;
+  b.extension.clear();
+  TableFileVersion untouched{99, 99};
+  EXPECT_THROW(ParseObservationTable(b.Build(), "t.ptab", &untouched), InputError);
+  EXPECT_EQ(untouched.major, 99);
+  EXPECT_EQ(untouched.minor, 99);
+}
+
 TEST(TableReaderTest, RejectsA31ExtensionOfTheWrongLengthOrABadConcentration) {
   Builder b;
   b.minor = 1;

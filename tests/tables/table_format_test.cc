@@ -19,6 +19,7 @@
 #include "planner/synthetic_table.h"
 #include "planner/table_reader.h"
 #include "tables/table_file.h"
+#include "tests/support/table_versions.h"
 #include "tests/support/temp_dir.h"
 
 namespace actsee::tables {
@@ -185,29 +186,15 @@ TEST(TableFormatTest, HeaderBytesAreTheDocumentedOnes) {
   EXPECT_EQ(u32(bytes.size() - 4), Crc32(bytes.data(), bytes.size() - 4));
 }
 
-// A file of version 3.0 from a 3.1 one: minor 0, the extension emptied,
-// size and CRC made right again.
-std::string AsVersion30(const std::string& bytes, std::size_t rows) {
-  std::string old = bytes.substr(0, bytes.size() - 4);
-  // Per row 7 probabilities and a count after the extension, one
-  // concentration in it (the catalog's 6 types).
-  const std::size_t extension_at = old.size() - rows * 4 * (7 + 1 + 1) - 4;
-  old.erase(extension_at, 4 + rows * 4);
-  old.insert(extension_at, std::string(4, '\0'));
-  old[10] = 0;
-  const std::uint32_t size = static_cast<std::uint32_t>(old.size() + 4);
-  for (int i = 0; i < 4; ++i) old[12 + i] = static_cast<char>((size >> (8 * i)) & 0xFF);
-  const std::uint32_t crc = Crc32(old.data(), old.size());
-  for (int i = 0; i < 4; ++i) old.push_back(static_cast<char>((crc >> (8 * i)) & 0xFF));
-  return old;
-}
-
 TEST(TableFormatTest, AVersion30FileIsReadWithZeroConcentrations) {
   const ObservationTable table = CatalogTable();
   const std::string bytes = EncodeTable(table);
-  const std::string old = AsVersion30(bytes, table.num_rows());
+  const std::string old = testing::AsTableVersion30(bytes, table.num_rows());
   EXPECT_EQ(old.size(), bytes.size() - 4 * table.num_rows());
-  const ObservationTable read = planner::ParseObservationTable(old, "old.ptab");
+  planner::TableFileVersion version;
+  const ObservationTable read = planner::ParseObservationTable(old, "old.ptab", &version);
+  EXPECT_EQ(version.major, 3);
+  EXPECT_EQ(version.minor, 0);
   EXPECT_EQ(read.probabilities(), table.probabilities());
   EXPECT_EQ(read.counts(), table.counts());
   EXPECT_EQ(read.concentrations(), std::vector<float>(table.num_rows(), 0.0f));

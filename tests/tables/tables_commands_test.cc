@@ -1,6 +1,7 @@
 // The `actsee tables` commands end to end: the synthetic table written by
-// the CLI is shown as JSON with every cell, compared, drawn, and a corrupt
-// file gives one line and exit code 1.
+// the CLI is shown as JSON with every cell (and the file's own format
+// version), compared, drawn, and a corrupt file gives one line and exit
+// code 1.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -15,6 +16,7 @@
 #include "planner/synthetic_table.h"
 #include "planner/table_reader.h"
 #include "tests/support/run_actsee.h"
+#include "tests/support/table_versions.h"
 #include "tests/support/temp_dir.h"
 
 namespace {
@@ -94,6 +96,42 @@ TEST(TablesCommandsTest, SyntheticShowJsonCompareAndPng) {
   in.read(magic.data(), 8);
   EXPECT_EQ(magic, "\x89PNG\r\n\x1a\n");
   for (const std::string& f : {a, b, png}) std::remove(f.c_str());
+}
+
+// format_version is the version the file declares, not the one this actsee
+// writes: a 3.0 file (which the reader still reads) shows as 3.0, a 3.1 one
+// as 3.1, with the same table in both.
+TEST(TablesCommandsTest, ShowJsonReportsTheFilesOwnFormatVersion) {
+  const std::string now = Temp("v31.ptab"), old = Temp("v30.ptab");
+  ASSERT_EQ(RunActsee("tables synthetic --out " + now).exit_code, 0);
+  const std::string bytes = ::actsee::testing::ReadFile(now);
+  ASSERT_EQ(static_cast<unsigned char>(bytes[8]), 3);  // this actsee writes 3.1
+  ASSERT_EQ(static_cast<unsigned char>(bytes[10]), 1);
+  const actsee::planner::ObservationTable table = actsee::planner::ReadObservationTable(now);
+  {
+    std::ofstream out(old, std::ios::binary);
+    out << ::actsee::testing::AsTableVersion30(bytes, table.num_rows());
+  }
+  auto show = [](const std::string& path) {
+    const Result r = RunActsee("tables show --json " + path);
+    EXPECT_EQ(r.exit_code, 0) << r.out;
+    return nlohmann::json::parse(r.out);
+  };
+  const nlohmann::json j_now = show(now), j_old = show(old);
+  EXPECT_EQ(j_now["format_version"], "3.1");
+  EXPECT_EQ(j_old["format_version"], "3.0");
+  EXPECT_EQ(j_old["file"], old);
+  EXPECT_EQ(j_old["probabilities"], j_now["probabilities"]);
+  EXPECT_EQ(j_old["concentrations"], j_now["concentrations"]);  // the synthetic a = 0
+  // The text summary and compare read the old file as well.
+  const Result text = RunActsee("tables show " + old);
+  EXPECT_EQ(text.exit_code, 0) << text.out;
+  EXPECT_EQ(text.out.rfind(old + ": 6 types x 10 theta levels", 0), 0u) << text.out;
+  const Result compared = RunActsee("tables compare --json " + old + " " + now);
+  ASSERT_EQ(compared.exit_code, 0) << compared.out;
+  EXPECT_EQ(nlohmann::json::parse(compared.out)["overall"]["max_abs"].get<double>(), 0.0);
+  std::remove(now.c_str());
+  std::remove(old.c_str());
 }
 
 TEST(TablesCommandsTest, CorruptTableGivesOneLineAndExitOne) {
