@@ -171,8 +171,11 @@ class ObjectSearchModel {
   // type index, kNotSeen (the table's "not seen" outcome), or kNoReading
   // for objects no longer on the shelf; drawn from the look model's
   // predictive where s.views makes the look a kRepeat, from the table
-  // row otherwise.
-  std::vector<int> SampleObservedTypes(const SearchState& s, const std::vector<double>& u) const;
+  // row otherwise. With `record`, each look ClassifyLook gives kFresh or
+  // kRepeat is remembered there by RecordLook (record may be &s.views):
+  // the table-sampled world's memory, classified once per look.
+  std::vector<int> SampleObservedTypes(const SearchState& s, const std::vector<double>& u,
+                                       ViewMemory* record = nullptr) const;
   // p(reading | catalog type, theta, observation cell) of object o of s if
   // its type were `type`; the reading is a table type index or kNotSeen.
   // The cell comes from ObservationCell.

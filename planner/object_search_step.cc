@@ -61,15 +61,21 @@ double ObjectSearchModel::Reward(const SearchState& s, const SearchAction& a) co
 }
 
 std::vector<int> ObjectSearchModel::SampleObservedTypes(const SearchState& s,
-                                                        const std::vector<double>& u) const {
+                                                        const std::vector<double>& u,
+                                                        ViewMemory* record) const {
   std::vector<int> observed(s.num_objects, kNoReading);
   const GeometryEntry& entry = Entry(s);
   for (int o = 0; o < s.num_objects; ++o) {
     const TrackedObject& t = s.objects[o];
     if (!t.present) continue;
     const ViewSlot* slot = nullptr;
-    const bool repeat = ClassifyLookAt(entry, s, s.views, o, &slot) == LookVerdict::kRepeat;
-    observed[o] = SampleLookAt(entry, t, o, repeat ? slot : nullptr, u.at(o));
+    const LookVerdict verdict = ClassifyLookAt(entry, s, s.views, o, &slot);
+    observed[o] =
+        SampleLookAt(entry, t, o, verdict == LookVerdict::kRepeat ? slot : nullptr, u.at(o));
+    // After the draw, which read the slot: *record may be s.views.
+    if (record != nullptr && (verdict == LookVerdict::kFresh || verdict == LookVerdict::kRepeat)) {
+      RecordLook(s, o, observed[o], record);
+    }
   }
   return observed;
 }

@@ -16,15 +16,7 @@ StepObservation TableObservationSource::Observe(const ObjectSearchModel& model,
   for (double& x : u) x = unit(rng);
   SearchState looked = world;
   looked.views = views_;
-  const std::vector<int> types = model.SampleObservedTypes(looked, u);
-  for (int o = 0; o < world.num_objects; ++o) {
-    if (!world.objects[o].present) continue;
-    const ViewSlot* slot = nullptr;
-    const LookVerdict verdict = model.ClassifyLook(looked, views_, o, &slot);
-    if (verdict == LookVerdict::kFresh || verdict == LookVerdict::kRepeat) {
-      model.RecordLook(looked, o, types[o], &views_);
-    }
-  }
+  const std::vector<int> types = model.SampleObservedTypes(looked, u, &views_);
   std::vector<int> present;
   for (int o = 0; o < world.num_objects; ++o) {
     if (world.objects[o].present) present.push_back(o);
