@@ -58,6 +58,8 @@ const char* LookOutcomeName(LookOutcome outcome) {
       return "view_full";
     case LookOutcome::kMemoryFull:
       return "memory_full";
+    case LookOutcome::kNotInDoubt:
+      return "not_in_doubt";
     case LookOutcome::kNoReading:
       return "no_reading";
     case LookOutcome::kImpossible:
@@ -73,6 +75,7 @@ LookOutcome TypeBelief::Fuse(const SearchState& geometry, int o, int reading) {
   if (reading == kNoReading) return LookOutcome::kNoReading;
   const ViewSlot* slot = nullptr;
   const LookVerdict verdict = model_->ClassifyLook(geometry, views_, o, &slot);
+  if (verdict == LookVerdict::kNotInDoubt) return LookOutcome::kNotInDoubt;
   if (verdict == LookVerdict::kSeen) return LookOutcome::kSeenView;
   if (verdict == LookVerdict::kFull) return LookOutcome::kMemoryFull;
   if (verdict == LookVerdict::kRepeat && !slot->Fits(reading)) return LookOutcome::kViewFull;

@@ -26,6 +26,7 @@ enum class LookOutcome : std::int8_t {
   kSeenView,    // a view fused before whose repeats carry no evidence: not fused
   kViewFull,    // a fourth distinct reading at one view (ViewSlot::Fits): not fused
   kMemoryFull,  // the object's kViewSlots views are taken: not fused
+  kNotInDoubt,  // the object's shape class has one type: not fused, its view not remembered
   kNoReading,   // kNoReading (or no entry): nothing to fuse
   kImpossible,  // likelihood 0 under every type (a v1 table's kNotSeen): posterior kept
   kOffShelf,    // the object has left the shelf
@@ -50,14 +51,16 @@ class TypeBelief {
 
   // Bayes' rule with the readings (one per object: a table type,
   // kNotSeen, or kNoReading) made in `geometry`, the scene after the
-  // action, by the look model (ObjectSearchModel::ClassifyLook): an
-  // object's reading at a view not fused before, with a free slot, is
-  // multiplied in as the table says; at a view fused before, by the
-  // Dirichlet-multinomial weight (ObjectSearchModel::LookLikelihood) when
-  // repeats carry evidence there, else not at all. The view and reading
-  // are remembered. An object whose reading has likelihood 0 under every
-  // type keeps its posterior (and the function returns false). `outcomes`,
-  // when given, receives one LookOutcome per object.
+  // action, by the look model (ObjectSearchModel::ClassifyLook, the rule
+  // DESPOT's Step follows): an object's reading at a view not fused
+  // before, with a free slot, is multiplied in as the table says; at a
+  // view fused before, by the Dirichlet-multinomial weight
+  // (ObjectSearchModel::LookLikelihood) when repeats carry evidence there,
+  // else not at all; an object whose type is not in doubt is not looked
+  // at. The view and reading of a fused look are remembered. An object
+  // whose reading has likelihood 0 under every type keeps its posterior
+  // (and the function returns false). `outcomes`, when given, receives one
+  // LookOutcome per object.
   bool Update(const SearchState& geometry, const std::vector<int>& readings,
               std::vector<LookOutcome>* outcomes = nullptr);
   // The exact expected reward of a declaration under the belief, in the

@@ -171,9 +171,9 @@ class ObjectSearchModel {
   // type index, kNotSeen (the table's "not seen" outcome), or kNoReading
   // for objects no longer on the shelf; drawn from the look model's
   // predictive where s.views makes the look a kRepeat, from the table
-  // row otherwise. With `record`, each look ClassifyLook gives kFresh or
-  // kRepeat is remembered there by RecordLook (record may be &s.views):
-  // the table-sampled world's memory, classified once per look.
+  // row otherwise. With `record`, each look ClassifyLook fuses (IsFused) is
+  // remembered there by RecordLook (record may be &s.views): the
+  // table-sampled world's memory, classified once per look.
   std::vector<int> SampleObservedTypes(const SearchState& s, const std::vector<double>& u,
                                        ViewMemory* record = nullptr) const;
   // p(reading | catalog type, theta, observation cell) of object o of s if
@@ -191,10 +191,11 @@ class ObjectSearchModel {
   // The look model (object_search_types.h, ViewMemory), the one rule the
   // belief, Step and the table-sampled world share. What a look at object
   // o of s (on the shelf) is worth given the views fused so far, `views`:
-  // kFresh, kFull, or, for a view looked at before, kRepeat when the
-  // object's type is in doubt (IsAmbiguous) and some type of its shape
-  // class has a concentration > 0 in its table row at this view, else
-  // kSeen. *slot receives the view's slot (nullptr for kFresh and kFull).
+  // kNotInDoubt when its type is not in doubt (not IsAmbiguous: such a
+  // look is never fused nor remembered); else kFresh, kFull, or, for a
+  // view looked at before, kRepeat when some type of its shape class has
+  // a concentration > 0 in its table row at this view, else kSeen. *slot
+  // receives the view's slot (nullptr for kFresh, kFull and kNotInDoubt).
   LookVerdict ClassifyLook(const SearchState& s, const ViewMemory& views, int object,
                            const ViewSlot** slot) const;
   // p(reading | type) of a look at object o of s given the earlier
@@ -205,19 +206,18 @@ class ObjectSearchModel {
   double LookLikelihood(const SearchState& s, int object, int type, int reading,
                         const ViewSlot* slot) const;
   // Remembers a look of object o of s in `views` (the caller has classified
-  // it kFresh or kRepeat): its view, and the reading when the object's type
-  // is in doubt. False, changing nothing, when the reading does not fit
-  // the view's slot (ViewSlot::Fits).
+  // it kFresh or kRepeat, IsFused): its view and the reading. False,
+  // changing nothing, when the reading does not fit the view's slot
+  // (ViewSlot::Fits).
   bool RecordLook(const SearchState& s, int object, int reading, ViewMemory* views) const;
 
   // DESPOT model interface (despot.h). Step applies a, then looks at every
-  // object on the shelf (ClassifyLook): a fresh view is remembered and, for
-  // an ambiguous object, gives a reading drawn from the table (a type, or
-  // not seen); a repeat gives a reading drawn from the look model's
-  // predictive, worth less the more often the view was read; a view whose
-  // repeats carry no evidence, or a full memory, gives no reading.
-  // s.views.fresh says which objects' looks were fused (never one whose
-  // type is not in doubt: Step does not look at those).
+  // object on the shelf (ClassifyLook): a fresh view is remembered and
+  // gives a reading drawn from the table (a type, or not seen); a repeat
+  // gives a reading drawn from the look model's predictive, worth less the
+  // more often the view was read; a view whose repeats carry no evidence,
+  // a full memory, or an object whose type is not in doubt gives no
+  // reading. s.views.fresh says which objects' looks were fused.
   StepResult Step(SearchState& s, std::uint64_t random, const SearchAction& a) const;
   // p(observation | next), next being the state Step left (its
   // views.fresh says which objects could give a reading).

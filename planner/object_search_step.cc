@@ -73,9 +73,7 @@ std::vector<int> ObjectSearchModel::SampleObservedTypes(const SearchState& s,
     observed[o] =
         SampleLookAt(entry, t, o, verdict == LookVerdict::kRepeat ? slot : nullptr, u.at(o));
     // After the draw, which read the slot: *record may be s.views.
-    if (record != nullptr && (verdict == LookVerdict::kFresh || verdict == LookVerdict::kRepeat)) {
-      RecordLook(s, o, observed[o], record);
-    }
+    if (record != nullptr && IsFused(verdict)) RecordLook(s, o, observed[o], record);
   }
   return observed;
 }
@@ -83,9 +81,13 @@ std::vector<int> ObjectSearchModel::SampleObservedTypes(const SearchState& s,
 LookVerdict ObjectSearchModel::ClassifyLookAt(const GeometryEntry& e, const SearchState& s,
                                               const ViewMemory& views, int object,
                                               const ViewSlot** slot) const {
+  const TrackedObject& t = s.objects[object];
+  if (!type_in_doubt_[t.type]) {
+    *slot = nullptr;
+    return LookVerdict::kNotInDoubt;
+  }
   const LookVerdict verdict = views.Lookup(object, e.views[object], slot);
   if (verdict != LookVerdict::kSeen) return verdict;
-  const TrackedObject& t = s.objects[object];
   if (!class_repeats_[shape_class_[t.type]] || (*slot)->looks == 0) return LookVerdict::kSeen;
   for (int type : class_types_[shape_class_[t.type]]) {
     if (table_.Concentration(table_type_[type], t.k, CellOf(e, object, type)) > 0.0) {
@@ -135,8 +137,7 @@ double ObjectSearchModel::LookLikelihood(const SearchState& s, int object, int t
 
 bool ObjectSearchModel::RecordLook(const SearchState& s, int object, int reading,
                                    ViewMemory* views) const {
-  const bool in_doubt = IsAmbiguous(s.objects[object].type);
-  return views->Record(object, ViewKeyOf(s, object), in_doubt ? reading : kNoReading);
+  return views->Record(object, ViewKeyOf(s, object), reading);
 }
 
 double ObjectSearchModel::TypeLikelihood(const SearchState& s, int object, int type,
@@ -198,16 +199,8 @@ StepResult ObjectSearchModel::Step(SearchState& s, std::uint64_t random,
   for (int o = 0; o < s.num_objects; ++o) {
     const TrackedObject& t = s.objects[o];
     std::uint64_t code = kNoReadingCode;
-    // An object whose type is not in doubt gives no reading, and its
-    // views matter to nothing (WorthMaking asks about possible targets
-    // only): it is not looked at.
-    if (!t.present || !type_in_doubt_[t.type]) {
-      key |= code << (4 * o);
-      continue;
-    }
     const ViewSlot* slot = nullptr;
-    const LookVerdict verdict = ClassifyLookAt(entry, s, s.views, o, &slot);
-    if (verdict == LookVerdict::kFresh || verdict == LookVerdict::kRepeat) {
+    if (t.present && IsFused(ClassifyLookAt(entry, s, s.views, o, &slot))) {
       const double u =
           internal::UnitDouble(internal::SplitMix64(random + 0x632BE59BD9B4E019ULL * (o + 1)));
       const int reading = SampleLookAt(entry, t, o, slot, u);
@@ -229,7 +222,8 @@ double ObjectSearchModel::ObservationProbability(const SearchState& next, const 
   for (int o = 0; o < next.num_objects; ++o) {
     const TrackedObject& t = next.objects[o];
     const int code = static_cast<int>((observation >> (4 * o)) & 0xF);
-    if (!(t.present && IsAmbiguous(t.type) && ((next.views.fresh >> o) & 1u))) {
+    // fresh: the looks Step fused (ClassifyLook), the only ones with a reading.
+    if (!(t.present && ((next.views.fresh >> o) & 1u))) {
       if (code != kNoReadingCode) return 0.0;
       continue;
     }

@@ -35,22 +35,32 @@ struct TrackedObject {
 // Concentration): the n-th look at one view reads t' with probability
 // (a p(t') + c(t')) / (a + n - 1), c counting the earlier readings t' at
 // that view. With a = 0 (tables without concentrations) a repeated look
-// carries no evidence and is not fused at all (keep-the-first). ViewKey is
+// carries no evidence and is not fused at all (keep-the-first). A look at
+// an object whose type is not in doubt (its shape class has one type) is
+// neither fused nor remembered: its slots stay empty. ViewKey is
 // a 16-bit hash of the view, never 0 (0 marks an empty slot); two views
 // that collide count as one.
 using ViewKey = std::uint16_t;
 inline constexpr int kViewSlots = 4;        // views remembered per object
 inline constexpr int kReadingsPerView = 3;  // distinct readings remembered per view
 
-// What a look at a view of an object is worth.
+// What a look at a view of an object is worth (ObjectSearchModel::
+// ClassifyLook, the one rule the belief, Step and the table-sampled world
+// share).
 enum class LookVerdict : std::int8_t {
-  kFresh,   // a view not looked at before: the reading counts as the table row says
-  kRepeat,  // looked at before, and the look model gives a repeat evidence
-            // (ObjectSearchModel::ClassifyLook): fused by the Polya weight
-  kSeen,    // looked at before, and a repeat carries no evidence (a = 0, or an
-            // object whose type is not in doubt): not fused
-  kFull,    // the object's kViewSlots slots are taken: no further look is fused
+  kFresh,       // a view not looked at before: the reading counts as the table row says
+  kRepeat,      // looked at before, and the look model gives a repeat evidence: fused
+                // by the Polya weight
+  kSeen,        // looked at before, and a repeat carries no evidence (a = 0): not fused
+  kFull,        // the object's kViewSlots slots are taken: no further look is fused
+  kNotInDoubt,  // the object's shape class has one type, so a reading says nothing:
+                // not fused, and its view not remembered
 };
+// Whether a look of this verdict is fused and remembered (its view, and its
+// reading where that fits the view's slot, ViewSlot::Fits).
+inline bool IsFused(LookVerdict verdict) {
+  return verdict == LookVerdict::kFresh || verdict == LookVerdict::kRepeat;
+}
 
 // One view's looks: the readings fused there and how often each, packed
 // (the state is copied per particle and step: 6 bytes a view, 192 for the

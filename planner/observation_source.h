@@ -52,8 +52,9 @@ class ObservationSource {
 // a repeated look at a view is drawn from the model's predictive given the
 // readings the source drew there before, so the world is the one the
 // model describes (with a = 0 the table's draw, which the belief then
-// skips). The source remembers its looks by the model's rule
-// (SampleObservedTypes with a memory, which classifies each look once).
+// skips). The source remembers the looks the belief fuses, by the rule
+// the belief and DESPOT's Step follow (SampleObservedTypes with a memory,
+// which classifies each look once).
 class TableObservationSource : public ObservationSource {
  public:
   void BeginEpisode() override { views_ = ViewMemory{}; }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iterator>
 #include <random>
 #include <vector>
 
@@ -203,6 +204,54 @@ TEST(LookModel, AFourthDistinctReadingAtOneViewIsNotFused) {
   const ViewSlot* slot = belief.views().Find(0, model.ViewKeyOf(HiddenBox(), 0));
   ASSERT_NE(slot, nullptr);
   EXPECT_EQ(slot->looks, 3);
+}
+
+// The belief and DESPOT's Step remember the same looks (one rule,
+// ObjectSearchModel::ClassifyLook): a scenario stepped through a walk of
+// moves, and the belief given what the world would read (Step's reading
+// where Step fused one, the true type's reading elsewhere), end every step
+// with the same view memory. A look at an object whose type is not in
+// doubt is not remembered: the green block, moved to five views, takes no
+// slot (the belief used to take one per view, which Step never did).
+TEST(LookModel, TheBeliefRemembersTheLooksStepDoes) {
+  const ObjectSearchModel model = NoisyBoxModel(2.0f);
+  const SearchState start = HiddenBox();
+  TypeBelief belief(model, start);
+  std::vector<LookOutcome> outcomes;
+  belief.Update(
+      start, {model.TableType(kPinkBlue), model.TableType(kPinkCylinder), model.TableType(kGreen)},
+      &outcomes);
+  EXPECT_EQ(outcomes[0], LookOutcome::kFused);
+  EXPECT_EQ(outcomes[1], LookOutcome::kNotInDoubt);
+  EXPECT_EQ(outcomes[2], LookOutcome::kNotInDoubt);
+  SearchState scenario = belief.MostLikely(start);
+  const SearchAction walk[] = {MoveInside(2, 5, 3), MoveInside(1, 9, 13), MoveInside(2, 5, 4),
+                               MoveInside(1, 9, 8), MoveInside(2, 6, 3),  MoveInside(2, 5, 2),
+                               MoveInside(2, 6, 4)};
+  int box_looks = 1;
+  std::uint64_t random = 17;
+  for (const SearchAction& a : walk) {
+    const StepResult step = model.Step(scenario, random++, a);
+    ASSERT_LT(step.reward, 0.0) << ActionName(a);
+    ASSERT_GT(step.reward, -20.0) << ActionName(a);  // a valid move
+    std::vector<int> readings(scenario.num_objects);
+    for (int o = 0; o < scenario.num_objects; ++o) {
+      const int code = static_cast<int>((step.observation >> (4 * o)) & 0xF);
+      readings[o] = code == ObjectSearchModel::kNoReadingCode
+                        ? model.TableType(scenario.objects[o].type)
+                        : (code == ObjectSearchModel::kNotSeenCode ? kNotSeen : code);
+    }
+    belief.Update(scenario, readings, &outcomes);
+    EXPECT_TRUE(belief.views().slots == scenario.views.slots) << ActionName(a);
+    EXPECT_EQ(belief.views().fresh, scenario.views.fresh) << ActionName(a);
+    EXPECT_EQ(outcomes[1], LookOutcome::kNotInDoubt) << ActionName(a);
+    EXPECT_EQ(outcomes[2], LookOutcome::kNotInDoubt) << ActionName(a);
+    box_looks += (scenario.views.fresh & 1u) ? 1 : 0;
+  }
+  EXPECT_EQ(belief.views().Count(1), 0);
+  EXPECT_EQ(belief.views().Count(2), 0);
+  EXPECT_GE(belief.views().Count(0), 2);  // the cylinder moved off the box and back
+  EXPECT_EQ(box_looks, 1 + static_cast<int>(std::size(walk)));  // a = 2: every repeat fused
 }
 
 // The table-sampled world follows the model: at a tiny concentration a

@@ -346,7 +346,6 @@ TEST(Greedy, MakesOnlyMovesWorthMaking) {
   const ObjectSearchModel model = MakeNoisyBoxModel();
   SearchState s = MakeState({{kPinkBlue, {9, 12, 0}}, {kGreen, {10, 2, 0}}});
   s.views.Record(0, model.ViewKeyOf(s, 0), 0);
-  s.views.Record(1, model.ViewKeyOf(s, 1), kNoReading);
   double p[core::kMaxObjects] = {0.889};
   const SearchAction a = model.GreedyAction(s, p, 0.111);
   ASSERT_EQ(a.kind, ActionKind::kMoveInside) << ActionName(a);
