@@ -54,7 +54,8 @@ class ObservationSource {
 // model describes (with a = 0 the table's draw, which the belief then
 // skips). The source remembers the looks the belief fuses, by the rule
 // the belief and DESPOT's Step follow (SampleObservedTypes with a memory,
-// which classifies each look once).
+// which classifies each look once). A robot loop's simulated camera too
+// (examples/embed/).
 class TableObservationSource : public ObservationSource {
  public:
   void BeginEpisode() override { views_ = ViewMemory{}; }

@@ -2,10 +2,11 @@
 // against the installed package: the robot perceives the poses on its shelf,
 // asks the planner for a move, "executes" it and reads each object's type
 // back. Here a simulated shelf stands in for the robot: the true types are
-// the paper's case 2 and every reading is drawn from the observation table.
+// the paper's case 2, and its camera is the table-sampled world, which reads
+// as the planner's look model says (a repeated look at one view follows the
+// earlier readings there, planner/observation_source.h).
 //   robot_loop [table.ptab] [--seed N] [--trials N]   (default: the built-in synthetic table)
 #include <cstdint>
-#include <cstdlib>
 #include <iostream>
 #include <random>
 #include <string>
@@ -15,6 +16,7 @@
 #include "core/error.h"
 #include "core/scene.h"
 #include "core/shelf.h"
+#include "planner/observation_source.h"
 #include "planner/robot_planner.h"
 #include "planner/synthetic_table.h"
 #include "planner/table_reader.h"
@@ -34,16 +36,6 @@ actsee::core::Scene PerceivedScene(const actsee::core::Catalog& catalog) {
                    {*catalog.Find("pink_cylinder"), {9, 8, 0}},
                    {*catalog.Find("green_block"), {5, 2, 0}}};
   return scene;
-}
-
-// What the robot's perception would return: one reading per object, drawn
-// from the table at each object's occlusion level in the true world.
-std::vector<int> Look(const RobotPlanner& planner, const SearchState& world, std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::vector<double> u(world.num_objects);
-  for (double& x : u) x = unit(rng);
-  return planner.model().SampleObservedTypes(world,
-                                             u);  // kNoReading (-1) for objects off the shelf
 }
 
 int Run(int argc, char** argv) {
@@ -79,8 +71,14 @@ int Run(int argc, char** argv) {
   SearchState world =
       planner.model().FromScene(perceived);  // the true types (here, those perceived)
   std::mt19937_64 rng(seed);
+  actsee::planner::TableObservationSource camera;  // remembers what it read at each view
+  camera.BeginEpisode();
+  int looks = 0;
+  // What the robot's perception would return: one reading per object
+  // (kNoReading, -1, for objects off the shelf).
+  auto look = [&] { return camera.Observe(planner.model(), world, looks++, rng).readings; };
   RobotBelief belief = planner.NewBelief();
-  planner.Observe(belief, Look(planner, world, rng));
+  planner.Observe(belief, look());
   double total = 0.0, discount = 1.0;
   while (!belief.ended()) {
     const actsee::planner::PlanStep step = planner.Act(belief);
@@ -91,7 +89,7 @@ int Run(int argc, char** argv) {
     std::cout << "step " << belief.step() << ": " << step.action_name << " reward " << reward
               << " (" << step.trials << " trials, "
               << (step.status ? actsee::planner::SearchStatusName(*step.status) : "-") << ")\n";
-    planner.Update(belief, step.action, over ? std::vector<int>{} : Look(planner, world, rng));
+    planner.Update(belief, step.action, over ? std::vector<int>{} : look());
     if (belief.step() >= 30) break;
   }
   std::cout << "discounted reward " << total << (belief.ended() ? "" : " (step cap)") << "\n";
