@@ -52,7 +52,10 @@ class ObservationSource {
 // a repeated look at a view is drawn from the model's predictive given the
 // readings the source drew there before, so the world is the one the
 // model describes (with a = 0 the table's draw, which the belief then
-// skips).
+// skips). The source remembers the looks the belief fuses, by the rule
+// the belief and DESPOT's Step follow (SampleObservedTypes with a memory,
+// which classifies each look once). A robot loop's simulated camera too
+// (examples/embed/).
 class TableObservationSource : public ObservationSource {
  public:
   void BeginEpisode() override { views_ = ViewMemory{}; }
