@@ -123,4 +123,45 @@ int ParseBudgetCount(const std::string& flag, const std::string& text) {
   return static_cast<int>(value);
 }
 
+namespace {
+
+// Why text is not a prior in (0, 1); empty when it is.
+std::string TargetPriorProblem(const std::string& text, double* value) {
+  std::size_t used = 0;
+  try {
+    *value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (text.empty() || used != text.size() || !(*value > 0.0 && *value < 1.0)) {
+    return "must be a number strictly between 0 and 1, got '" + text + "'";
+  }
+  return "";
+}
+
+}  // namespace
+
+std::optional<double> ParseTargetPrior(const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  double value = 0.0;
+  const std::string why = TargetPriorProblem(text, &value);
+  if (!why.empty()) throw InputError("--target-prior: " + why);
+  return value;
+}
+
+void AddTargetPriorOption(CLI::App& cmd, std::string& text) {
+  CLI::Validator check(
+      [](std::string& t) {
+        double value = 0.0;
+        return TargetPriorProblem(t, &value);
+      },
+      "P");
+  cmd.add_option("--target-prior", text,
+                 "the belief's prior probability that an object which could be the target is of "
+                 "the target type, in (0, 1), the rest shared by its shape class's other types "
+                 "(default: uniform over each shape class, 0.5 for the two-tone boxes, the "
+                 "paper's)")
+      ->check(check);
+}
+
 }  // namespace actsee::apps

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <initializer_list>
+#include <optional>
 #include <string>
 
 #include "core/shard.h"
@@ -51,5 +52,12 @@ void CheckOutputsApart(const CLI::App& cmd, std::initializer_list<const char*> o
 // plan and benchmark): a whole number in 1..100000000.
 // @throws InputError naming the flag and the text.
 int ParseBudgetCount(const std::string& flag, const std::string& text);
+
+// The belief's prior P(target type) of --target-prior (plan, benchmark):
+// empty text gives none (the uniform prior); else a number in (0, 1).
+// @throws InputError naming the flag.
+std::optional<double> ParseTargetPrior(const std::string& text);
+// Adds --target-prior to cmd, into text (ParseTargetPrior reads it).
+void AddTargetPriorOption(CLI::App& cmd, std::string& text);
 
 }  // namespace actsee::apps

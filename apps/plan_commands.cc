@@ -45,6 +45,7 @@ struct PlanArgs {
   int rollout = planner::DefaultDespotOptions().max_rollout_steps;
   int expand = 0;  // moves a DESPOT node expands: 0 all, N the top N by utility
   int step_cap = 30;
+  std::string target_prior;  // --target-prior; empty: uniform (ParseTargetPrior)
   bool json = false;
   std::string trace_path;
   PerceptionPlanArgs perception;  // --perception models/ (apps/perception_plan.h)
@@ -74,6 +75,7 @@ planner::RobotPlannerOptions PlannerOptionsOf(const PlanArgs& args) {
   planner_options.depth = args.depth;
   planner_options.rollout = args.rollout;
   planner_options.expand = args.expand;
+  planner_options.target_prior = ParseTargetPrior(args.target_prior);
   planner_options.seed = args.seed;
   if (!args.trials.empty() && !args.time_ms.empty()) {
     throw InputError("--trials and --time-ms: give one budget, not both");
@@ -206,6 +208,7 @@ void AddPlanCommands(CLI::App& app) {
       "moves a DESPOT node expands: 0 every feasible move at the root and the top 10 worth making "
       "below it (default), N the top N by utility at every node (10: the paper's setting)");
   plan->add_option("--step-cap", args->step_cap, "steps after which a run is cut off (default 30)");
+  AddTargetPriorOption(*plan, args->target_prior);
   plan->add_flag("--json", args->json, "print one JSON object on stdout");
   plan->add_option(
       "--trace", args->trace_path,

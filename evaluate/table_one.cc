@@ -102,6 +102,10 @@ bool TableOneOptions::IsValid(std::string* why) const {
     *why = "--step-cap: must be >= 1, got " + std::to_string(step_cap);
     return false;
   }
+  if (target_prior && !(*target_prior > 0.0 && *target_prior < 1.0)) {
+    *why = "--target-prior: must be in (0, 1), got " + std::to_string(*target_prior);
+    return false;
+  }
   if (shard.count < 1 || shard.index < 0 || shard.index >= shard.count) {
     *why = "--shard: expected I/N with 0 <= I < N (0-based), got " + std::to_string(shard.index) +
            "/" + std::to_string(shard.count);
@@ -130,10 +134,13 @@ std::size_t RunsOf(const TableOneScenario& sc, const TableOneOptions& options) {
 std::unique_ptr<planner::ObjectSearchModel> ModelOf(const core::Catalog& catalog,
                                                     const core::Shelf& shelf,
                                                     const planner::ObservationTable& table,
-                                                    const TableOneScenario& sc) {
+                                                    const TableOneScenario& sc,
+                                                    const TableOneOptions& options) {
+  planner::ObjectSearchOptions model_options;
+  model_options.target_prior = options.target_prior;
   try {
-    return std::make_unique<planner::ObjectSearchModel>(catalog, shelf, table,
-                                                        sc.scene.target_type);
+    return std::make_unique<planner::ObjectSearchModel>(catalog, shelf, table, sc.scene.target_type,
+                                                        model_options);
   } catch (const InputError& e) {
     throw InputError(sc.path + ": " + e.what());
   }
@@ -153,7 +160,7 @@ void CheckScenarios(const core::Catalog& catalog, const core::Shelf& shelf,
                          " is not in the table");
       }
     }
-    const auto model = ModelOf(catalog, shelf, table, sc);
+    const auto model = ModelOf(catalog, shelf, table, sc, options);
     try {
       (void)model->FromScene(sc.scene);
     } catch (const InputError& e) {
@@ -239,7 +246,7 @@ TableOneResult RunTableOne(const core::Catalog& catalog, const core::Shelf& shel
   episode.record_trace = calibration;
   CheckScenarios(catalog, shelf, table, scenarios, options);
   const auto make_model = [&](const TableOneScenario& sc) {
-    return ModelOf(catalog, shelf, table, sc);
+    return ModelOf(catalog, shelf, table, sc, options);
   };
 
   const std::size_t num_s = scenarios.size(), num_p = options.planners.size();

@@ -55,6 +55,9 @@ struct TableOneOptions {
   // DESPOT (K, depth, trials a step, node pools from the budget).
   planner::PolicyOptions policy = TableOnePolicyDefaults();
   int step_cap = 30;
+  // The belief's prior P(target type) (planner::ObjectSearchOptions::
+  // target_prior); absent: uniform over each shape class, the paper's.
+  std::optional<double> target_prior;
   // "table" or "perception": what the observation source is, for the files.
   std::string mode = "table";
   // Run only shard `index` of `count` (0-based, as datagen's) of the bounds and the

@@ -188,6 +188,7 @@ std::string TableOneJson(const TableOneResult& result, const std::vector<Scenari
       {"seed", o.seed},
       {"despot", DespotSettingsJson(planner::EffectiveDespotOptions(o.policy))},
       {"step_cap", o.step_cap},
+      {"target_prior", o.target_prior ? nlohmann::json(*o.target_prior) : nlohmann::json()},
       {"planners", o.planners},
       {"seeds",
        "run r: SplitMix64(seed * 1000003 + r), as actsee plan, the same for every planner"}};
@@ -316,7 +317,11 @@ std::string TableOneMarkdown(const TableOneOptions& o, const std::vector<Scenari
      << "; table `" << table_path << "`; " << o.runs << " runs per cell, seed " << o.seed
      << " (run r has the same seeds for every planner); DESPOT K = " << despot.num_scenarios
      << ", depth " << despot.max_depth << ", " << BudgetText(despot) << ", node pools "
-     << despot.max_value_nodes << "; step cap " << o.step_cap
+     << despot.max_value_nodes << "; step cap " << o.step_cap << "; type prior "
+     << (o.target_prior
+             ? fmt::format("P(target type) {:g} for each object that could be the target",
+                           *o.target_prior)
+             : std::string("uniform over each shape class"))
      << ". Rows marked *paper* are the figures of the paper's Table I (\"-\": the paper's greedy "
         "loops).\n\n";
   std::string header = "| |", rule = "|---|";

@@ -40,12 +40,16 @@ std::string TableHash(const planner::ObservationTable& table) {
 }
 
 json OptionsJson(const TableOneOptions& o) {
-  return {{"mode", o.mode},
-          {"planners", o.planners},
-          {"runs", o.runs},
-          {"seed", o.seed},
-          {"step_cap", o.step_cap},
-          {"despot", DespotSettingsJson(planner::EffectiveDespotOptions(o.policy))}};
+  json j = {{"mode", o.mode},
+            {"planners", o.planners},
+            {"runs", o.runs},
+            {"seed", o.seed},
+            {"step_cap", o.step_cap},
+            {"despot", DespotSettingsJson(planner::EffectiveDespotOptions(o.policy))}};
+  // Only when set, so that shards written before the prior existed still
+  // merge with shards of the uniform prior.
+  if (o.target_prior) j["target_prior"] = *o.target_prior;
+  return j;
 }
 
 TableOneOptions OptionsOf(const json& j) {
@@ -56,6 +60,7 @@ TableOneOptions OptionsOf(const json& j) {
   o.seed = j.at("seed").get<std::uint64_t>();
   o.step_cap = j.at("step_cap").get<int>();
   o.policy = PolicyOptionsOf(j.at("despot"));
+  if (j.contains("target_prior")) o.target_prior = j.at("target_prior").get<double>();
   return o;
 }
 

@@ -107,7 +107,9 @@ std::string PlanJson(const std::string& planner_name, const std::string& scenari
       {"clairvoyant_unfiltered_exact", s.clairvoyant_unfiltered.exact},
       {"clairvoyant_unfiltered_plan", planner::PlanText(s.clairvoyant_unfiltered)},
       {"memory_full_steps", s.memory_full_steps},
-      {"max_nodes", s.is_despot ? s.despot.max_value_nodes : 0}};
+      {"max_nodes", s.is_despot ? s.despot.max_value_nodes : 0},
+      {"target_prior",
+       s.target_prior ? nlohmann::ordered_json(*s.target_prior) : nlohmann::ordered_json()}};
   if (s.is_despot) out["despot"] = evaluate::DespotSettingsJson(s.despot);
   if (perception != nullptr) out["perception"] = PerceptionJson(*perception);
   return out.dump();

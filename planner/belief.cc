@@ -12,7 +12,16 @@ TypeBelief::TypeBelief(const ObjectSearchModel& model, const SearchState& geomet
   for (int o = 0; o < geometry.num_objects; ++o) {
     std::vector<double> p(n_types, 0.0);
     const std::vector<int>& members = model.ClassTypes(model.ShapeClass(geometry.objects[o].type));
-    for (int t : members) p[t] = 1.0 / static_cast<double>(members.size());
+    const std::optional<double>& q = model.options().target_prior;
+    const bool holds_target =
+        std::find(members.begin(), members.end(), model.target_type()) != members.end();
+    for (int t : members) {
+      if (q && holds_target && members.size() > 1) {
+        p[t] = t == model.target_type() ? *q : (1.0 - *q) / static_cast<double>(members.size() - 1);
+      } else {
+        p[t] = 1.0 / static_cast<double>(members.size());
+      }
+    }
     probabilities_.push_back(std::move(p));
     present_.push_back(geometry.objects[o].present);
   }

@@ -36,7 +36,9 @@ const char* LookOutcomeName(LookOutcome outcome);  // "fused", "seen_view", ...
 class TypeBelief {
  public:
   // Uniform prior over the types of each object's shape class (geometry is
-  // observed, object_search.h); `geometry` gives poses and shape classes.
+  // observed, object_search.h), or, with the model's target_prior q, q on
+  // the target type and 1 - q shared by the other types of a class that
+  // holds it; `geometry` gives poses and shape classes.
   TypeBelief(const ObjectSearchModel& model, const SearchState& geometry);
 
   int num_objects() const { return static_cast<int>(probabilities_.size()); }

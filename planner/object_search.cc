@@ -62,6 +62,10 @@ ObjectSearchModel::ObjectSearchModel(core::Catalog catalog, core::Shelf shelf,
 }
 
 void ObjectSearchModel::CheckLimits() const {
+  if (options_.target_prior && !(*options_.target_prior > 0.0 && *options_.target_prior < 1.0)) {
+    throw InputError("planner options: target_prior must be in (0, 1), got " +
+                     std::to_string(*options_.target_prior));
+  }
   if (options_.max_expanded_moves < 0 || options_.max_expanded_moves_below_root < 0) {
     throw InputError(
         "planner options: max_expanded_moves and max_expanded_moves_below_root must be >= 0, got " +

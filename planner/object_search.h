@@ -13,6 +13,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -71,6 +72,11 @@ struct ObjectSearchOptions {
   double declare_probability = 0.99;
   UpperBoundKind upper_bound = UpperBoundKind::kAdmissible;
   int paper_bound_steps = 8;  // greedy steps simulated by the paper's bound
+  // The belief's prior (TypeBelief): P(an object is of the target type),
+  // for objects whose shape class holds the target type and others, the
+  // rest shared evenly among the class's other types. Absent: uniform over
+  // each shape class (the paper's; 0.5 for the two-tone boxes). In (0, 1).
+  std::optional<double> target_prior;
 };
 
 // Why a MOVE_INSIDE is dropped by the action filter (paper section III-C2).

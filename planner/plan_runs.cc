@@ -57,9 +57,8 @@ PlanRunsSummary RunPlanRuns(const core::Catalog& catalog, const core::Shelf& she
   if (!options.IsValid(&why)) throw InputError("plan options: " + why);
   if (!planner.IsValid(&why)) throw InputError("planner options: " + why);
   CheckSceneFitsTable(scene, catalog, table, scenario_name, table_name);
-  ObjectSearchOptions model_options;
-  model_options.max_expanded_moves = planner.expand;
-  const ObjectSearchModel model(catalog, shelf, std::move(table), scene.target_type, model_options);
+  const ObjectSearchModel model(catalog, shelf, std::move(table), scene.target_type,
+                                ToModelOptions(planner));
   const SearchState truth = model.FromScene(scene);
   PlanRunsSummary summary;
   summary.clairvoyant = ClairvoyantValue(model, truth);
@@ -85,6 +84,7 @@ PlanRunsSummary RunPlanRuns(const core::Catalog& catalog, const core::Shelf& she
   static_cast<EpisodeStats&>(summary) = stats.Finish();
   summary.despot = ToDespotOptions(planner);
   summary.is_despot = is_despot;
+  summary.target_prior = planner.target_prior;
   return summary;
 }
 

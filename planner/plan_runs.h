@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,8 +45,9 @@ struct PlanRunsOptions {
 // `actsee plan` writes beside them.
 struct PlanRunsSummary : EpisodeStats {
   bool is_despot = false;
-  DespotOptions despot;           // what DESPOT searched with (pools sized), when is_despot
-  ClairvoyantResult clairvoyant;  // filtered: the planners' own moves
+  DespotOptions despot;                // what DESPOT searched with (pools sized), when is_despot
+  std::optional<double> target_prior;  // the belief's prior (absent: uniform)
+  ClairvoyantResult clairvoyant;       // filtered: the planners' own moves
   ClairvoyantResult clairvoyant_unfiltered;  // every move
   std::vector<EpisodeResult> episodes;       // per run, traces when record_trace
 };

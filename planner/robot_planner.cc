@@ -44,7 +44,17 @@ bool RobotPlannerOptions::IsValid(std::string* why) const {
     return Fail(why, "max_nodes: must be between 0 (from the budget) and " +
                          std::to_string(kMaxNodePool) + ", got " + std::to_string(max_nodes));
   }
+  if (target_prior && !(*target_prior > 0.0 && *target_prior < 1.0)) {
+    return Fail(why, "target_prior: must be in (0, 1), got " + std::to_string(*target_prior));
+  }
   return true;
+}
+
+ObjectSearchOptions ToModelOptions(const RobotPlannerOptions& o) {
+  ObjectSearchOptions m;
+  m.max_expanded_moves = o.expand;
+  m.target_prior = o.target_prior;
+  return m;
 }
 
 PolicyOptions ToPolicyOptions(const RobotPlannerOptions& o) {
@@ -118,10 +128,8 @@ RobotPlanner::RobotPlanner(ObservationTable table, const core::Catalog& catalog,
                        " is not in the table");
     }
   }
-  ObjectSearchOptions model_options;
-  model_options.max_expanded_moves = options.expand;
   model_ = std::make_unique<ObjectSearchModel>(catalog, shelf, std::move(table),
-                                               perceived.target_type, model_options);
+                                               perceived.target_type, ToModelOptions(options));
   perceived_ = model_->FromScene(perceived);
   policy_ = MakeRobotPolicy(options_, *model_);
   despot_ = dynamic_cast<DespotPolicy*>(policy_.get());

@@ -47,6 +47,9 @@ struct RobotPlannerOptions {
   int expand = 0;  // moves a node expands: 0 every feasible move at the root and the top 10 worth
                    // making below it (ObjectSearchOptions), N the top N by utility at every node
   int max_nodes = 0;  // DESPOT's node pools; 0: from the budget (ObjectSearchNodePool)
+  // The belief's prior P(target type) for objects that could be the target
+  // (ObjectSearchOptions::target_prior); absent: uniform over each shape class.
+  std::optional<double> target_prior;
   std::uint64_t seed = 1;
   // Why the options are not valid, naming the field; false when they are not.
   bool IsValid(std::string* why) const;
@@ -55,6 +58,8 @@ struct RobotPlannerOptions {
 // The registry's options for `options`: DefaultDespotOptions with its
 // budget, K, depth and rollout, and its node pools.
 PolicyOptions ToPolicyOptions(const RobotPlannerOptions& options);
+// The model's options for `options`: its expansion rule and the belief's prior.
+ObjectSearchOptions ToModelOptions(const RobotPlannerOptions& options);
 // The DESPOT options a planner of `options` searches with (pools sized:
 // EffectiveDespotOptions).
 DespotOptions ToDespotOptions(const RobotPlannerOptions& options);

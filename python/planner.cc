@@ -51,7 +51,7 @@ PyTable TableArgument(const py::object& table, const World& world) {
 planner::RobotPlannerOptions Options(const std::string& name, const py::object& trials,
                                      const py::object& time_ms, int scenarios, int depth,
                                      int rollout, int expand, const py::object& max_nodes,
-                                     std::uint64_t seed) {
+                                     std::uint64_t seed, const py::object& target_prior) {
   if (!trials.is_none() && !time_ms.is_none())
     throw InputError("trials and time_ms: give one budget, not both");
   planner::RobotPlannerOptions o;
@@ -69,6 +69,7 @@ planner::RobotPlannerOptions Options(const std::string& name, const py::object& 
                        std::to_string(o.max_nodes));
   }
   o.seed = seed;
+  if (!target_prior.is_none()) o.target_prior = target_prior.cast<double>();
   CheckOptions(o);
   return o;
 }
@@ -237,10 +238,10 @@ std::unique_ptr<PyPlanner> NewPlanner(const py::object& table, const py::object&
                                       const std::string& name, const py::object& trials,
                                       const py::object& time_ms, int scenarios, int depth,
                                       int rollout, int expand, const py::object& max_nodes,
-                                      std::uint64_t seed, const py::object& catalog,
-                                      const py::object& shelf) {
-  const planner::RobotPlannerOptions options =
-      Options(name, trials, time_ms, scenarios, depth, rollout, expand, max_nodes, seed);
+                                      std::uint64_t seed, const py::object& target_prior,
+                                      const py::object& catalog, const py::object& shelf) {
+  const planner::RobotPlannerOptions options = Options(
+      name, trials, time_ms, scenarios, depth, rollout, expand, max_nodes, seed, target_prior);
   PyScene s = SceneArgument(scene, LoadWorld(catalog, shelf), core::kPlannerMarginCm);
   PyTable t = TableArgument(table, s.world);
   auto p = std::make_unique<PyPlanner>();
@@ -260,7 +261,8 @@ void BindPlannerClass(py::module_& m) {
            py::kw_only(), py::arg("trials") = py::none(), py::arg("time_ms") = py::none(),
            py::arg("scenarios") = 100, py::arg("depth") = 20, py::arg("rollout") = 3,
            py::arg("expand") = 0, py::arg("max_nodes") = py::none(), py::arg("seed") = 1,
-           py::arg("catalog") = py::none(), py::arg("shelf") = py::none(),
+           py::arg("target_prior") = py::none(), py::arg("catalog") = py::none(),
+           py::arg("shelf") = py::none(),
            "table: a Table, a path or 'builtin:synthetic'; scene: a Scene, a path or a dict "
            "holding the\n"
            "perceived poses (checked with the planner's 2 cm margin); planner: 'despot', 'greedy' "
@@ -269,7 +271,9 @@ void BindPlannerClass(py::module_& m) {
            "ms),\n"
            "not both. Raises actsee.Error for bad options, a scene the shelf refuses or a table "
            "that does\n"
-           "not fit the scene's types.")
+           "not fit the scene's types. target_prior: the belief's prior P(target type) for\n"
+           "each object that could be the target, in (0, 1) (default None: uniform over each "
+           "shape class).")
       .def(
           "new_belief",
           [](const PyPlanner& p, const py::object& readings) {
@@ -381,9 +385,9 @@ py::dict Plan(const py::object& table, const py::object& scenario, const std::st
               int step_cap, bool trace, const py::object& catalog, const py::object& shelf,
               const py::object& perception, const py::object& datagen_config,
               const py::object& on_segmentation_failure, const py::object& pictures,
-              const py::object& camera) {
-  const planner::RobotPlannerOptions options =
-      Options(name, trials, time_ms, scenarios, depth, rollout, expand, max_nodes, seed);
+              const py::object& camera, const py::object& target_prior) {
+  const planner::RobotPlannerOptions options = Options(
+      name, trials, time_ms, scenarios, depth, rollout, expand, max_nodes, seed, target_prior);
   const planner::PlanRunsOptions runs_options = RunsOptions(runs, seed, step_cap, trace);
   const World world = LoadWorld(catalog, shelf);
   const std::string scenario_name = PathArgument(scenario, "scenario");
@@ -425,7 +429,7 @@ void BindPlan(py::module_& m) {
       py::arg("catalog") = py::none(), py::arg("shelf") = py::none(),
       py::arg("perception") = py::none(), py::arg("datagen_config") = py::none(),
       py::arg("on_segmentation_failure") = py::none(), py::arg("pictures") = py::none(),
-      py::arg("camera") = py::none(),
+      py::arg("camera") = py::none(), py::arg("target_prior") = py::none(),
       "`actsee plan --json` without the shell: the same keys and, for the same arguments and a "
       "trial\n"
       "budget, the same numbers. table: a Table, a path or 'builtin:synthetic'; scenario: a scene "

@@ -43,6 +43,18 @@ def test_plan_equals_cli_baselines(cli, scenario, name):
     assert without_timing(got) == without_timing(expected)
 
 
+def test_plan_target_prior_equals_cli(cli, scenario):
+    expected = cli.json("plan", "--table", "builtin:synthetic", "--scenario", scenario(4), "--planner",
+                        "despot", "--runs", 3, "--seed", 7, "--trials", 30, "--target-prior", 0.8, "--json")
+    got = actsee.plan("builtin:synthetic", scenario(4), "despot", runs=3, seed=7, trials=30, target_prior=0.8)
+    assert got["target_prior"] == 0.8
+    assert without_timing(got) == without_timing(expected)
+    planner = actsee.Planner("builtin:synthetic", scenario(4), trials=30, target_prior=0.8)
+    assert planner.new_belief().target_probabilities[0] == pytest.approx(0.8)
+    with pytest.raises(actsee.Error, match="target_prior"):
+        actsee.Planner("builtin:synthetic", scenario(4), target_prior=1.0)
+
+
 def test_plan_trace_equals_the_cli_trace(cli, scenario, tmp_path):
     path = tmp_path / "trace.jsonl"
     cli("plan", "--table", "builtin:synthetic", "--scenario", scenario(2), "--planner", "despot", "--runs", 2,

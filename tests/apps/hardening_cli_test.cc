@@ -109,6 +109,12 @@ TEST_F(HardeningCli, OutOfRangeOptionsAreUsageErrorsWithShortMessages) {
     ExpectRefused(
         r, 2, std::string(bad).substr(0, std::string(bad).find(' ')) + ": must be an integer >= 1");
   }
+  for (const char* bad : {"--target-prior 0", "--target-prior 1", "--target-prior 0.5x"}) {
+    ExpectRefused(RunActsee(benchmark + " " + bad), 2,
+                  "--target-prior: must be a number strictly between 0 and 1");
+    ExpectRefused(RunActsee(plan + " " + bad), 2,
+                  "--target-prior: must be a number strictly between 0 and 1");
+  }
   EXPECT_FALSE(fs::exists(dir_.File("b")));
   for (const char* command : {"train svm", "train position"}) {
     const SplitResult r = RunActsee(std::string(command) + " --data " + data_ + " --out " +

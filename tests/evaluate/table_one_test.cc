@@ -246,6 +246,48 @@ TEST_F(TableOneTest, RandomScenesArePooledIntoOneColumn) {
   EXPECT_NE(files[0].bytes.find("| random (4 scenes) |"), std::string::npos) << files[0].bytes;
 }
 
+TEST_F(TableOneTest, TargetPriorEqualsActseePlanAndIsInTheFiles) {
+  options_.target_prior = 0.8;
+  options_.planners = {"despot", "greedy"};
+  const TableOneResult result = RunTableOne(catalog_, shelf_, table_, scenarios_, options_);
+  for (std::size_t s = 0; s < result.scenarios.size(); ++s) {
+    for (std::size_t p = 0; p < options_.planners.size(); ++p) {
+      int code = -1;
+      const std::string out = RunActsee(
+          "plan --table builtin:synthetic --scenario " + scenarios_[s].path + " --planner " +
+              options_.planners[p] +
+              " --runs 5 --seed 7 --trials 30 --scenarios 50 --depth 10 --target-prior 0.8 --json",
+          &code);
+      ASSERT_EQ(code, 0) << out;
+      EXPECT_EQ(nlohmann::json::parse(out)["mean_discounted_reward"].get<double>(),
+                result.scenarios[s].cells[p].mean_discounted_reward)
+          << scenarios_[s].name << " " << options_.planners[p];
+    }
+  }
+  // The prior changes what DESPOT does on two_occluders (seeded: 2.655 a
+  // run, uniform; 3.5 with 0.8).
+  options_.target_prior.reset();
+  const TableOneResult uniform = RunTableOne(catalog_, shelf_, table_, scenarios_, options_);
+  EXPECT_NE(uniform.scenarios[0].cells[0].mean_discounted_reward,
+            result.scenarios[0].cells[0].mean_discounted_reward);
+  for (const auto& f : TableOneFiles(result, "t.ptab")) {
+    if (f.name == "table1.json") {
+      EXPECT_EQ(nlohmann::json::parse(f.bytes)["settings"]["target_prior"].get<double>(), 0.8);
+    }
+    if (f.name == "table1.md") {
+      EXPECT_NE(f.bytes.find("type prior P(target type) 0.8"), std::string::npos);
+    }
+  }
+  for (const auto& f : TableOneFiles(uniform, "t.ptab")) {
+    if (f.name == "table1.json") {
+      EXPECT_TRUE(nlohmann::json::parse(f.bytes)["settings"]["target_prior"].is_null());
+    }
+    if (f.name == "table1.md") {
+      EXPECT_NE(f.bytes.find("type prior uniform over each shape class"), std::string::npos);
+    }
+  }
+}
+
 TEST_F(TableOneTest, BadInputIsRefused) {
   options_.planners = {"despot", "astar"};
   EXPECT_THROW(RunTableOne(catalog_, shelf_, table_, scenarios_, options_), InputError);
@@ -254,6 +296,9 @@ TEST_F(TableOneTest, BadInputIsRefused) {
   EXPECT_THROW(RunTableOne(catalog_, shelf_, table_, scenarios_, options_), InputError);
   options_.runs = 1;
   EXPECT_THROW(RunTableOne(catalog_, shelf_, table_, {}, options_), InputError);
+  options_.target_prior = 1.0;
+  EXPECT_THROW(RunTableOne(catalog_, shelf_, table_, scenarios_, options_), InputError);
+  options_.target_prior.reset();
   // A table without the scene's types.
   const planner::ObservationTable other({"a", "b"}, shelf_.theta_levels, 10);
   try {

@@ -5,7 +5,10 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 
+#include "core/error.h"
+#include "planner/synthetic_table.h"
 #include "tests/planner/test_world.h"
 
 namespace actsee::planner {
@@ -44,6 +47,45 @@ TEST(TypeBelief, HandComputedPosterior) {
   EXPECT_NEAR(belief.TargetProbability(0), expected, 1e-6);
   EXPECT_NEAR(belief.NoTargetProbability(), 1.0 - expected, 1e-6);
   EXPECT_DOUBLE_EQ(belief.Probability(1, kPinkCylinder), 1.0);
+}
+
+TEST(TypeBelief, TargetPriorWeighsTheTargetTypeOfTheClassesThatHoldIt) {
+  ObjectSearchOptions options;
+  options.target_prior = 0.8;
+  const ObjectSearchModel model = MakeModel(options);
+  const SearchState s = HiddenTarget();  // box at level 7, a cylinder, a green block
+  TypeBelief belief(model, s);
+  EXPECT_DOUBLE_EQ(belief.TargetProbability(0), 0.8);
+  EXPECT_DOUBLE_EQ(belief.Probability(0, kYellowBlue), 0.2);
+  EXPECT_DOUBLE_EQ(belief.Probability(1, kPinkCylinder), 1.0);  // a class of one type
+  EXPECT_DOUBLE_EQ(belief.NoTargetProbability(), 0.2);
+  // Seen as yellow_blue at level 7: 0.35 for a pink_blue, 0.65 for a
+  // yellow_blue (the synthetic table), against the prior 0.8 / 0.2.
+  const int yb = model.TableType(kYellowBlue);
+  ASSERT_TRUE(belief.Update(s, {yb, model.TableType(kPinkCylinder), model.TableType(kGreen)}));
+  EXPECT_NEAR(belief.TargetProbability(0), 0.8 * 0.35 / (0.8 * 0.35 + 0.2 * 0.65), 1e-6);
+  // Without the option: uniform over the class.
+  EXPECT_DOUBLE_EQ(TypeBelief(MakeModel(), s).TargetProbability(0), 0.5);
+  // The prior is on the target type, whichever type that is.
+  const core::Catalog catalog = core::Catalog::Default();
+  const core::Shelf shelf;
+  const ObjectSearchModel yellow(catalog, shelf, MakeSyntheticTable(catalog, shelf.theta_levels),
+                                 kYellowBlue, options);
+  EXPECT_DOUBLE_EQ(TypeBelief(yellow, s).Probability(0, kYellowBlue), 0.8);
+  EXPECT_DOUBLE_EQ(TypeBelief(yellow, s).Probability(0, kPinkBlue), 0.2);
+}
+
+TEST(TypeBelief, ATargetPriorOutsideTheOpenUnitIntervalIsRefused) {
+  for (double q : {0.0, 1.0, -0.25, 1.5, std::nan("")}) {
+    ObjectSearchOptions options;
+    options.target_prior = q;
+    try {
+      (void)MakeModel(options);
+      ADD_FAILURE() << q << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("target_prior"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(TypeBelief, UnoccludedReadingIsCertainAndImpossibleOnesAreIgnored) {

@@ -70,6 +70,23 @@ TEST(PlanCommand, JsonSummaryAndTrace) {
   EXPECT_EQ(lines, 9);  // 3 runs x (the first look, one move, the declaration)
 }
 
+TEST(PlanCommand, TargetPriorSetsTheBeliefsPriorAndIsReported) {
+  const ::actsee::testing::TempDir dir;
+  const std::string trace = dir.File("plan_trace.jsonl");
+  const std::string base = "plan --table builtin:synthetic --scenario " + kCase2 +
+                           " --planner greedy --runs 1 --seed 2 --json";
+  const CliResult with = Actsee(base + " --target-prior 0.8 --trace " + trace);
+  ASSERT_EQ(with.exit_code, 0) << with.out;
+  EXPECT_NE(with.out.find("\"target_prior\":0.8"), std::string::npos) << with.out;
+  std::ifstream in(trace);
+  std::string first;
+  ASSERT_TRUE(std::getline(in, first));
+  EXPECT_NE(first.find("\"prior\":[0.8,0.0,0.0"), std::string::npos) << first;
+  const CliResult without = Actsee(base);
+  ASSERT_EQ(without.exit_code, 0) << without.out;
+  EXPECT_NE(without.out.find("\"target_prior\":null"), std::string::npos) << without.out;
+}
+
 TEST(PlanCommand, BadInputIsOneLineAndExitOne) {
   const std::string base = "plan --table builtin:synthetic --scenario " + kCase2;
   for (const std::string& args :
@@ -87,6 +104,12 @@ TEST(PlanCommand, BadInputIsOneLineAndExitOne) {
     const CliResult r = Actsee(args);
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.out;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  }
+  for (const std::string& value : {"0", "1", "1.5", "-0.2", "nan", "0.5x", "half"}) {
+    const CliResult r = Actsee(base + " --target-prior " + value);
+    EXPECT_EQ(r.exit_code, 2) << value << ": " << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+    EXPECT_NE(r.out.find("--target-prior"), std::string::npos) << r.out;
   }
   EXPECT_NE(Actsee(base + " --planner astar").out.find("--planner"), std::string::npos);
   EXPECT_NE(Actsee(std::string("plan --table missing.ptab --scenario ") + kCase2)
