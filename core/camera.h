@@ -9,6 +9,11 @@
 
 namespace actsee::core {
 
+// The largest image side (px) a camera may have: the renderer holds a ray,
+// a surface and a depth per pixel (about 20 bytes), so 16384 x 16384 is
+// already some 5 GiB, far past any RGB-D sensor.
+inline constexpr int kMaxImageSidePx = 16384;
+
 struct Camera {
   int width_px = 640;
   int height_px = 480;
@@ -22,7 +27,11 @@ struct Camera {
   double min_depth_m = 0.4;
   double max_depth_m = 4.0;
 
-  // Returns false and names the field when the camera is impossible.
+  // Returns false when the camera is impossible; `why` then opens with the
+  // field's key ("width_px: must be in 1..16384, got 0"), so that a reader
+  // can point at the field (core/yaml, datagen::CameraFromJson). The one
+  // set of range rules for a camera: every reader checks only the kind of
+  // each value and leaves the range to this.
   bool IsValid(std::string* why) const;
 
   // Rigid transform taking camera-frame points (cm) to the shelf frame.

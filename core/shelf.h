@@ -9,6 +9,15 @@ namespace actsee::core {
 
 inline constexpr int kMaxObjects = 8;  // MAX in the paper (section III-B1)
 inline constexpr double kPi = 3.14159265358979323846;
+// The largest interior side (cm) a shelf may have: 100 m, beyond any shelf;
+// the dataset reader takes it as the bound of x_cm, y_cm when a file's
+// shelf_json gives no size.
+inline constexpr double kMaxShelfCm = 1e4;
+// The most cells along x or y, and orientation levels: cells_x * cells_y
+// (an int in the planner) times theta_levels stays far below 2^31, and a
+// level is at least one degree.
+inline constexpr int kMaxShelfCells = 1000;
+inline constexpr int kMaxThetaLevels = 360;
 
 struct Shelf {
   double depth_cm = 24.0;   // interior along x (L)
@@ -19,8 +28,10 @@ struct Shelf {
   int cells_y = 17;         // cells along y
   int theta_levels = 10;    // orientation levels about z (36 degrees each)
 
-  // Returns false and says which field is wrong when the shelf is impossible
-  // (non-positive size, a grid that does not fit the interior).
+  // Returns false when the shelf is impossible (a size not in (0, 1e4] cm, a
+  // grid count out of range, a grid that does not fit the interior); `why`
+  // then opens with the field's key ("cells_x: must be in 1..1000, got 0").
+  // The one set of range rules for a shelf, as Camera::IsValid for a camera.
   bool IsValid(std::string* why) const;
 
   // Centre of cell i along x (cm): cell_cm * (i + 0.5).

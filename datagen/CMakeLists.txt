@@ -16,6 +16,7 @@ actsee_add_library(datagen SOURCES
   scene_sampler.cc
   segmentation.cc
   sensor_model.cc
+  world_json.cc
   PUBLIC actsee::core
   PRIVATE actsee::hdf5 actsee::core_yaml nlohmann_json::nlohmann_json Threads::Threads
           opencv_core opencv_imgproc opencv_imgcodecs

@@ -14,6 +14,8 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/shelf.h"
+#include "core/shown_number.h"
 #include "datagen/dataset.h"
 #include "datagen/dataset_file.h"
 #include "datagen/dataset_schema.h"
@@ -24,12 +26,7 @@ namespace internal {
 
 namespace {
 
-// A value as a message shows it: "nan", "inf", "-5", "3e+38".
-std::string Shown(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
+std::string Shown(double v) { return ShownNumber(v); }
 
 std::string RowOf(std::size_t row, std::size_t width, std::size_t i) {
   if (width == 0) return "row " + std::to_string(row + i);
@@ -70,7 +67,7 @@ void CheckFinite(const DatasetFile& f, const std::string& field, const float* v,
 // The shelf's size and orientation levels from the file's shelf_json (the
 // documented defaults where it says nothing, as the test fixtures' "{}").
 struct ShelfBounds {
-  double depth_cm = 1e4, width_cm = 1e4;
+  double depth_cm = core::kMaxShelfCm, width_cm = core::kMaxShelfCm;
   int theta_levels = 10;
 };
 
@@ -86,9 +83,10 @@ ShelfBounds BoundsOf(const internal::Reader& rd, const std::string& shelf_json) 
     }
     return j[key].get<double>();
   };
-  b.depth_cm = number("depth_cm", 1e-3, 1e4, b.depth_cm);
-  b.width_cm = number("width_cm", 1e-3, 1e4, b.width_cm);
-  b.theta_levels = static_cast<int>(number("theta_levels", 1, 360, b.theta_levels));
+  b.depth_cm = number("depth_cm", 1e-3, core::kMaxShelfCm, b.depth_cm);
+  b.width_cm = number("width_cm", 1e-3, core::kMaxShelfCm, b.width_cm);
+  b.theta_levels =
+      static_cast<int>(number("theta_levels", 1, core::kMaxThetaLevels, b.theta_levels));
   return b;
 }
 

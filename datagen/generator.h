@@ -22,6 +22,7 @@
 #include "datagen/renderer.h"
 #include "datagen/scene_sampler.h"
 #include "datagen/segmentation.h"
+#include "datagen/world_json.h"  // the world as the dataset stores it
 
 namespace actsee::datagen {
 
@@ -96,26 +97,5 @@ struct RunSpec {
 // once. Rows are in scene-id order whatever the thread count.
 Dataset GenerateDataset(const World& world, const DatagenConfig& config, const RunSpec& run,
                         const std::function<void(std::int64_t, std::int64_t)>& progress = {});
-
-// The world as JSON text (stored in the dataset's attributes).
-std::string CatalogJson(const core::Catalog& catalog);
-std::string ShelfJson(const core::Shelf& shelf);
-std::string CameraJson(const core::Camera& camera);
-
-// The catalog back from CatalogJson's text (a dataset's catalog_json), so
-// that later stages decide by the catalog the data was made with.
-// @throws InputError naming the field ("catalog_json: types[1].shape: ...").
-core::Catalog CatalogFromJson(const std::string& text);
-// The shelf and the camera back from ShelfJson's and CameraJson's text:
-// every key required. @throws InputError naming the key ("shelf_json:
-// cells_x: expected an integer").
-core::Shelf ShelfFromJson(const std::string& text);
-// The one reader of a dataset's camera_json (tables/ reads it through this
-// too). Every key CameraJson writes is required: every dataset actsee has
-// written carries them all (docs/dataset.md). `what` opens each message in
-// place of "camera_json", so a caller can name the file and the attribute
-// ("calib.h5: /@camera_json: missing 'fy'", "...: yaw_deg: expected a
-// number", "...: position_cm: expected 3 numbers").
-core::Camera CameraFromJson(const std::string& text, const std::string& what = "camera_json");
 
 }  // namespace actsee::datagen

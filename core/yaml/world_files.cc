@@ -27,6 +27,16 @@ std::array<std::uint8_t, 3> ParseRgb(const Field& f) {
   return rgb;
 }
 
+// Reports an IsValid message ("<key>: <problem>", core/camera.h, shelf.h) at
+// the line of the field it names: the ranges are checked there alone, this
+// reader checks only each value's kind.
+[[noreturn]] void FailAtField(const Field& map, const std::string& why) {
+  const std::size_t colon = why.find(": ");
+  const std::string key = why.substr(0, colon);
+  if (colon == std::string::npos || !map.Has(key)) map.Fail(why);
+  map.Child(key).Fail(why.substr(colon + 2));
+}
+
 }  // namespace
 
 core::Catalog LoadCatalog(const std::string& path) {
@@ -82,15 +92,15 @@ core::Shelf LoadShelf(const std::string& path) {
   s.ExpectMap(
       {"depth_cm", "width_cm", "height_cm", "cell_cm", "cells_x", "cells_y", "theta_levels"});
   core::Shelf shelf;
-  shelf.depth_cm = s.Child("depth_cm").AsPositiveDouble();
-  shelf.width_cm = s.Child("width_cm").AsPositiveDouble();
-  shelf.height_cm = s.Child("height_cm").AsPositiveDouble();
-  shelf.cell_cm = s.Child("cell_cm").AsPositiveDouble();
-  shelf.cells_x = s.Child("cells_x").AsIntInRange(1, 1000);
-  shelf.cells_y = s.Child("cells_y").AsIntInRange(1, 1000);
-  shelf.theta_levels = s.Child("theta_levels").AsIntInRange(1, 360);
+  shelf.depth_cm = s.Child("depth_cm").AsDouble();
+  shelf.width_cm = s.Child("width_cm").AsDouble();
+  shelf.height_cm = s.Child("height_cm").AsDouble();
+  shelf.cell_cm = s.Child("cell_cm").AsDouble();
+  shelf.cells_x = s.Child("cells_x").AsInt();
+  shelf.cells_y = s.Child("cells_y").AsInt();
+  shelf.theta_levels = s.Child("theta_levels").AsInt();
   std::string why;
-  if (!shelf.IsValid(&why)) s.Fail(why);
+  if (!shelf.IsValid(&why)) FailAtField(s, why);
   return shelf;
 }
 
@@ -101,20 +111,20 @@ core::Camera LoadCamera(const std::string& path) {
   c.ExpectMap({"width_px", "height_px", "fx", "fy", "cx", "cy", "position_cm", "yaw_deg",
                "pitch_deg", "min_depth_m", "max_depth_m"});
   core::Camera cam;
-  cam.width_px = c.Child("width_px").AsIntInRange(1, 16384);
-  cam.height_px = c.Child("height_px").AsIntInRange(1, 16384);
-  cam.fx = c.Child("fx").AsPositiveDouble();
-  cam.fy = c.Child("fy").AsPositiveDouble();
+  cam.width_px = c.Child("width_px").AsInt();
+  cam.height_px = c.Child("height_px").AsInt();
+  cam.fx = c.Child("fx").AsDouble();
+  cam.fy = c.Child("fy").AsDouble();
   cam.cx = c.Child("cx").AsDouble();
   cam.cy = c.Child("cy").AsDouble();
   const std::vector<double> p = c.Child("position_cm").AsDoubles(3);
   cam.position_cm = {p[0], p[1], p[2]};
   cam.yaw_deg = c.Child("yaw_deg").AsDouble();
   cam.pitch_deg = c.Child("pitch_deg").AsDouble();
-  cam.min_depth_m = c.Child("min_depth_m").AsPositiveDouble();
-  cam.max_depth_m = c.Child("max_depth_m").AsPositiveDouble();
+  cam.min_depth_m = c.Child("min_depth_m").AsDouble();
+  cam.max_depth_m = c.Child("max_depth_m").AsDouble();
   std::string why;
-  if (!cam.IsValid(&why)) c.Fail(why);
+  if (!cam.IsValid(&why)) FailAtField(c, why);
   return cam;
 }
 

@@ -1,10 +1,12 @@
 // The camera model: its pose looks into the shelf, and projection inverts
-// the pixel ray.
+// the pixel ray; the camera's and the shelf's range rules (IsValid).
 #include "core/camera.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <string>
 
 #include "core/shelf.h"
 
@@ -93,7 +95,36 @@ TEST(Camera, RejectsImpossibleValues) {
   EXPECT_TRUE(cam.IsValid(&why));
   cam.fx = 0;
   EXPECT_FALSE(cam.IsValid(&why));
-  EXPECT_EQ(why, "fx must be > 0");
+  EXPECT_EQ(why, "fx: must be in (0, 1000000], got 0");
+  cam = Camera{};
+  cam.fy = std::nan("");
+  EXPECT_FALSE(cam.IsValid(&why));
+  EXPECT_EQ(why, "fy: must be in (0, 1000000], got nan");
+  cam = Camera{};
+  cam.position_cm.z() = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(cam.IsValid(&why));
+  EXPECT_EQ(why, "position_cm: must be finite");
+  cam = Camera{};
+  cam.cx = 641;
+  EXPECT_FALSE(cam.IsValid(&why));
+  EXPECT_EQ(why, "cx: must be in [0, width_px = 640], got 641");
+}
+
+TEST(Shelf, RejectsImpossibleValues) {
+  Shelf shelf;
+  std::string why;
+  EXPECT_TRUE(shelf.IsValid(&why));
+  shelf.cell_cm = std::nan("");
+  EXPECT_FALSE(shelf.IsValid(&why));
+  EXPECT_EQ(why, "cell_cm: must be in (0, 10000], got nan");
+  shelf = Shelf{};
+  shelf.theta_levels = 361;
+  EXPECT_FALSE(shelf.IsValid(&why));
+  EXPECT_EQ(why, "theta_levels: must be in 1..360, got 361");
+  shelf = Shelf{};
+  shelf.cells_x = 13;
+  EXPECT_FALSE(shelf.IsValid(&why));
+  EXPECT_EQ(why, "cells_x: cells_x * cell_cm = 26 exceeds depth_cm = 24");
 }
 
 }  // namespace

@@ -7,6 +7,8 @@ actsee_add_test(datagen_sensor_model_test SOURCES sensor_model_test.cc LIBS ${DG
 actsee_add_test(datagen_segmentation_test SOURCES segmentation_test.cc LIBS ${DG_LIBS})
 actsee_add_test(datagen_features_test SOURCES features_test.cc LIBS ${DG_LIBS})
 actsee_add_test(datagen_generator_test SOURCES generator_test.cc LIBS ${DG_LIBS})
+actsee_add_test(datagen_world_json_test SOURCES world_json_test.cc LIBS actsee::datagen
+  nlohmann_json::nlohmann_json)
 actsee_add_test(datagen_config_test SOURCES config_test.cc LIBS ${DG_LIBS})
 actsee_add_test(datagen_cli_test SOURCES cli_test.cc LIBS ${DG_LIBS} LABELS integration)
 add_dependencies(datagen_cli_test actsee)

@@ -147,68 +147,6 @@ TEST_F(GeneratorTest, ProgressCountsScenesUpToTheTotal) {
   for (std::size_t i = 1; i < seen.size(); ++i) EXPECT_GT(seen[i], seen[i - 1]);
 }
 
-TEST(CatalogJson, ReadsBackTheCatalogItWrote) {
-  const core::Catalog c = core::Catalog::Default();
-  const core::Catalog back = CatalogFromJson(CatalogJson(c));
-  ASSERT_EQ(back.size(), c.size());
-  for (int t = 0; t < c.size(); ++t) {
-    EXPECT_EQ(back.type(t).name, c.type(t).name);
-    EXPECT_EQ(back.type(t).shape, c.type(t).shape);
-    EXPECT_EQ(back.type(t).height_cm, c.type(t).height_cm);
-    ASSERT_EQ(back.type(t).colours.size(), c.type(t).colours.size());
-    EXPECT_EQ(back.type(t).colours[0].rgb, c.type(t).colours[0].rgb);
-  }
-  EXPECT_EQ(CatalogJson(back), CatalogJson(c));
-}
-
-TEST(CatalogJson, BadTextNamesTheField) {
-  const auto error_of = [](const std::string& text) {
-    try {
-      CatalogFromJson(text);
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("(no InputError)");
-  };
-  EXPECT_EQ(error_of("{"), "catalog_json: not valid JSON");
-  EXPECT_EQ(error_of("{}"), "catalog_json: types: expected an array of object types");
-  std::string text = CatalogJson(core::Catalog::Default());
-  text.replace(text.find("\"cylinder\""), 10, "\"sphere\"");
-  EXPECT_EQ(error_of(text), "catalog_json: types[3].shape: expected a shape name");
-  std::string no_height = CatalogJson(core::Catalog::Default());
-  no_height.replace(no_height.find("\"height_cm\""), 11, "\"h\"");
-  EXPECT_EQ(error_of(no_height), "catalog_json: types[0]: missing 'height_cm'");
-}
-
-TEST(WorldJson, ReadsBackTheShelfAndCameraItWroteAndNamesBadKeys) {
-  core::Shelf shelf;
-  shelf.cells_x = 9;
-  shelf.depth_cm = 18.5;
-  core::Camera camera;
-  camera.pitch_deg = 12.25;
-  camera.position_cm.y() = 3.5;
-  camera.width_px = 320;
-  EXPECT_EQ(ShelfJson(ShelfFromJson(ShelfJson(shelf))), ShelfJson(shelf));
-  EXPECT_EQ(ShelfFromJson(ShelfJson(shelf)).cells_x, 9);
-  EXPECT_EQ(CameraJson(CameraFromJson(CameraJson(camera))), CameraJson(camera));
-  EXPECT_EQ(CameraFromJson(CameraJson(camera)).position_cm.y(), 3.5);
-  const auto error_of = [](const std::function<void()>& f) {
-    try {
-      f();
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("(no InputError)");
-  };
-  EXPECT_EQ(error_of([] { ShelfFromJson("[]"); }), "shelf_json: not a JSON object");
-  std::string text = ShelfJson(shelf);
-  text.replace(text.find("\"cells_x\":9"), 11, "\"cells_x\":9.5");
-  EXPECT_EQ(error_of([&] { ShelfFromJson(text); }), "shelf_json: cells_x: expected an integer");
-  text = CameraJson(camera);
-  text.replace(text.find("\"fy\""), 4, "\"f_y\"");
-  EXPECT_EQ(error_of([&] { CameraFromJson(text); }), "camera_json: missing 'fy'");
-}
-
 TEST(Shards, RangesCoverEverySceneOnce) {
   for (int total : {1, 7, 100}) {
     for (int n : {1, 2, 3, 7}) {

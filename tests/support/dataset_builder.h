@@ -13,7 +13,7 @@
 #include "core/camera.h"
 #include "core/catalog.h"
 #include "datagen/dataset.h"
-#include "datagen/generator.h"
+#include "datagen/world_json.h"
 
 namespace actsee::testing {
 

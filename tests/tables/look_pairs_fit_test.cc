@@ -25,7 +25,7 @@
 #include "tables/calibration_input.h"
 #include "tables/concentration.h"
 #include "tables/look_pairs.h"
-#include "tests/support/bad_camera_json.h"
+#include "tests/support/bad_world_json.h"
 #include "tests/support/run_actsee.h"
 #include "tests/support/temp_dir.h"
 
@@ -245,6 +245,58 @@ TEST_F(LookPairsFitTest, EveryKindOfBadCameraJsonIsRefusedInOneLineByBothCallers
     EXPECT_EQ(r.out, "actsee: " + path + ": /@camera_json: missing 'fy'\n") << r.out;
     EXPECT_FALSE(fs::exists(out));
   }
+  // A value out of range is refused as one line too, with or without the
+  // re-render.
+  d.camera_json = actsee::testing::CameraJsonWith([](nlohmann::json& j) { j["width_px"] = 0; });
+  actsee::datagen::WriteDataset(path, d);
+  for (const char* extra : {"", " --look-pair-scenes 0"}) {
+    const Result r = RunActsee("tables fit --no-cross-validation --data " + path + " --models " +
+                               *models_ + " --out " + out + extra);
+    EXPECT_EQ(r.exit_code, 1) << r.out;
+    EXPECT_EQ(r.out, "actsee: " + path + ": /@camera_json: width_px: must be in 1..16384, got 0\n")
+        << r.out;
+    EXPECT_FALSE(fs::exists(out));
+  }
+}
+
+// The same for the shelf: the look-pair re-render reads shelf_json through
+// its one reader (datagen::ShelfFromJson), which refuses each kind of bad
+// value, out of range included, in one line naming the file, /@shelf_json
+// and the key; so does the command line.
+TEST_F(LookPairsFitTest, EveryKindOfBadShelfJsonIsRefusedInOneLine) {
+  const actsee::datagen::Dataset data = actsee::datagen::ReadDataset(*calib_);
+  const actsee::core::Catalog catalog = actsee::core::Catalog::Default();
+  const actsee::models::ColourSvm svm =
+      actsee::models::ColourSvm::Load(*models_, data.clusters.spec);
+  const actsee::tables::TableShape shape = actsee::tables::ShapeForCatalog(catalog, 10);
+  actsee::tables::LookPairOptions o;
+  o.scenes = 1;
+  for (const actsee::testing::BadWorldJson& c : actsee::testing::BadShelfJsons()) {
+    actsee::datagen::Dataset d = data;
+    d.shelf_json = c.text;
+    std::string by_look_pairs = "(no InputError)";
+    try {
+      actsee::tables::RenderCalibrationLookPairs(d, svm, shape, o);
+    } catch (const actsee::InputError& e) {
+      by_look_pairs = e.what();
+    }
+    const std::string named = *calib_ + ": /@shelf_json: " + c.message;
+    EXPECT_EQ(by_look_pairs.rfind(named + "; ", 0), 0u) << by_look_pairs;
+    EXPECT_EQ(Lines(by_look_pairs), 0) << by_look_pairs;
+  }
+  actsee::datagen::Dataset d = data;
+  d.shelf_json = actsee::testing::ShelfJsonWith([](nlohmann::json& j) { j["cells_x"] = 0; });
+  const std::string path = (*dir_ / "shelf.h5").string(), out = (*dir_ / "shelf.ptab").string();
+  actsee::datagen::WriteDataset(path, d);
+  const Result r = RunActsee("tables fit --no-cross-validation --data " + path + " --models " +
+                             *models_ + " --out " + out);
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_EQ(
+      r.out.rfind("actsee: " + path + ": /@shelf_json: cells_x: must be in 1..1000, got 0; ", 0),
+      0u)
+      << r.out;
+  EXPECT_EQ(Lines(r.out), 1) << r.out;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 }  // namespace

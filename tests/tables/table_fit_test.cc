@@ -26,7 +26,7 @@
 #include "tables/calibration_input.h"
 #include "tables/estimate_table.h"
 #include "tables/synthetic_table.h"
-#include "tests/support/bad_camera_json.h"
+#include "tests/support/bad_world_json.h"
 
 namespace actsee::tables {
 namespace {
@@ -424,7 +424,7 @@ TEST(CalibrationInput, RefusesEveryKindOfBadCameraJsonNamingTheFileAttributeAndF
   datagen::Dataset d;
   d.path = "calib.h5";
   const std::vector<testing::BadCameraJson> cases = testing::BadCameraJsons();
-  ASSERT_EQ(cases.size(), 23u);
+  ASSERT_EQ(cases.size(), 38u);
   for (const testing::BadCameraJson& c : cases) {
     d.camera_json = c.text;
     try {

@@ -5,9 +5,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cctype>
 #include <filesystem>
 #include <functional>
+#include <string>
+#include <vector>
 
 #include "core/error.h"
 #include "tests/support/temp_dir.h"
@@ -148,13 +151,47 @@ TEST(LoadCatalog, MissingFile) {
               HasSubstr("no/such/catalog.yaml: cannot open file"));
 }
 
-TEST(LoadCamera, ImpossibleValuesNameTheField) {
+// The range rules are core::Camera's and core::Shelf's IsValid (the ones the
+// dataset readers apply to camera_json and shelf_json); each refusal points
+// at the line of the field.
+TEST(LoadCamera, ImpossibleValuesNameTheFieldAndItsLine) {
   testing::TempDir dir;
-  std::string text = testing::ReadFile(kSource + "/configs/camera.yaml");
-  text.replace(text.find("max_depth_m: 4.0"), 16, "max_depth_m: 0.2");
-  const std::string path = dir.Write("camera.yaml", text);
-  EXPECT_THAT(ErrorOf([&] { LoadCamera(path); }),
-              HasSubstr("camera: max_depth_m must be > min_depth_m"));
+  const std::string good = testing::ReadFile(kSource + "/configs/camera.yaml");
+  const std::vector<std::array<std::string, 3>> cases = {
+      {"max_depth_m: 4.0", "max_depth_m: 0.2",
+       ":14: camera.max_depth_m: must be in (min_depth_m = 0.4, 1000], got 0.2"},
+      {"width_px: 640", "width_px: 0", ":4: camera.width_px: must be in 1..16384, got 0"},
+      {"width_px: 640", "width_px: 10000000000",
+       ":4: camera.width_px: expected an integer, got '10000000000'"},
+      {"fx: 525", "fx: -525", ":6: camera.fx: must be in (0, 1000000], got -525"},
+      {"cy: 239.5", "cy: 1e300", ":9: camera.cy: must be in [0, height_px = 480], got 1e+300"},
+      {"pitch_deg: 0", "pitch_deg: 90", ":12: camera.pitch_deg: must lie in (-90, 90), got 90"},
+  };
+  for (const auto& [from, to, message] : cases) {
+    std::string text = good;
+    text.replace(text.find(from), from.size(), to);
+    const std::string path = dir.Write("camera.yaml", text);
+    EXPECT_EQ(ErrorOf([&] { LoadCamera(path); }), path + message);
+  }
+}
+
+TEST(LoadShelf, ImpossibleValuesNameTheFieldAndItsLine) {
+  testing::TempDir dir;
+  const std::string good = testing::ReadFile(kSource + "/configs/shelf.yaml");
+  const std::vector<std::array<std::string, 3>> cases = {
+      {"depth_cm: 24", "depth_cm: 0", ":4: shelf.depth_cm: must be in (0, 10000], got 0"},
+      {"cells_x: 12", "cells_x: 13",
+       ":8: shelf.cells_x: cells_x * cell_cm = 26 exceeds depth_cm = 24"},
+      {"cells_y: 17", "cells_y: 1001", ":9: shelf.cells_y: must be in 1..1000, got 1001"},
+      {"theta_levels: 10", "theta_levels: 361",
+       ":10: shelf.theta_levels: must be in 1..360, got 361"},
+  };
+  for (const auto& [from, to, message] : cases) {
+    std::string text = good;
+    text.replace(text.find(from), from.size(), to);
+    const std::string path = dir.Write("shelf.yaml", text);
+    EXPECT_EQ(ErrorOf([&] { LoadShelf(path); }), path + message);
+  }
 }
 
 // --- scene files -------------------------------------------------------

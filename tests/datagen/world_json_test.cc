@@ -1,0 +1,128 @@
+// The world's JSON (datagen/world_json.h): each of catalog_json, shelf_json
+// and camera_json reads back what was written, and its one reader refuses
+// every kind of bad text, out-of-range values included, naming the field.
+#include "datagen/world_json.h"
+
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "tests/support/bad_world_json.h"
+
+namespace actsee::datagen {
+namespace {
+
+TEST(CatalogJson, ReadsBackTheCatalogItWrote) {
+  const core::Catalog c = core::Catalog::Default();
+  const core::Catalog back = CatalogFromJson(CatalogJson(c));
+  ASSERT_EQ(back.size(), c.size());
+  for (int t = 0; t < c.size(); ++t) {
+    EXPECT_EQ(back.type(t).name, c.type(t).name);
+    EXPECT_EQ(back.type(t).shape, c.type(t).shape);
+    EXPECT_EQ(back.type(t).height_cm, c.type(t).height_cm);
+    ASSERT_EQ(back.type(t).colours.size(), c.type(t).colours.size());
+    EXPECT_EQ(back.type(t).colours[0].rgb, c.type(t).colours[0].rgb);
+  }
+  EXPECT_EQ(CatalogJson(back), CatalogJson(c));
+}
+
+TEST(CatalogJson, BadTextNamesTheField) {
+  const auto error_of = [](const std::string& text) {
+    try {
+      CatalogFromJson(text);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no InputError)");
+  };
+  EXPECT_EQ(error_of("{"), "catalog_json: not valid JSON");
+  EXPECT_EQ(error_of("{}"), "catalog_json: types: expected an array of object types");
+  std::string text = CatalogJson(core::Catalog::Default());
+  text.replace(text.find("\"cylinder\""), 10, "\"sphere\"");
+  EXPECT_EQ(error_of(text), "catalog_json: types[3].shape: expected a shape name");
+  std::string no_height = CatalogJson(core::Catalog::Default());
+  no_height.replace(no_height.find("\"height_cm\""), 11, "\"h\"");
+  EXPECT_EQ(error_of(no_height), "catalog_json: types[0]: missing 'height_cm'");
+  // An rgb value beyond int's range is refused, not wrapped into 0..255.
+  std::string wrapped = CatalogJson(core::Catalog::Default());
+  const std::size_t rgb = wrapped.find("\"rgb\":[") + 7;
+  wrapped.replace(rgb, wrapped.find(',', rgb) - rgb, "4294967301");  // 2^32 + 5
+  EXPECT_EQ(error_of(wrapped), "catalog_json: types[0].colours[0].rgb: expected integers 0..255");
+}
+
+TEST(WorldJson, ReadsBackTheShelfAndCameraItWroteAndNamesBadKeys) {
+  core::Shelf shelf;
+  shelf.cells_x = 9;
+  shelf.depth_cm = 18.5;
+  core::Camera camera;
+  camera.pitch_deg = 12.25;
+  camera.position_cm.y() = 3.5;
+  camera.width_px = 320;
+  EXPECT_EQ(ShelfJson(ShelfFromJson(ShelfJson(shelf))), ShelfJson(shelf));
+  EXPECT_EQ(ShelfFromJson(ShelfJson(shelf)).cells_x, 9);
+  EXPECT_EQ(CameraJson(CameraFromJson(CameraJson(camera))), CameraJson(camera));
+  EXPECT_EQ(CameraFromJson(CameraJson(camera)).position_cm.y(), 3.5);
+  const auto error_of = [](const std::function<void()>& f) {
+    try {
+      f();
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no InputError)");
+  };
+  EXPECT_EQ(error_of([] { ShelfFromJson("[]"); }), "shelf_json: not a JSON object");
+  std::string text = ShelfJson(shelf);
+  text.replace(text.find("\"cells_x\":9"), 11, "\"cells_x\":9.5");
+  EXPECT_EQ(error_of([&] { ShelfFromJson(text); }), "shelf_json: cells_x: expected an integer");
+  text = CameraJson(camera);
+  text.replace(text.find("\"fy\""), 4, "\"f_y\"");
+  EXPECT_EQ(error_of([&] { CameraFromJson(text); }), "camera_json: missing 'fy'");
+}
+
+// Each kind of bad camera_json and shelf_json, out-of-range values and
+// integers beyond int's range included, is refused by the one reader of each,
+// the message opening with the caller's `what`.
+TEST(WorldJson, RefusesEveryKindOfBadCameraAndShelfJson) {
+  const auto error_of = [](const std::function<void()>& f) {
+    try {
+      f();
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no InputError)");
+  };
+  const std::vector<testing::BadWorldJson> cameras = testing::BadCameraJsons();
+  const std::vector<testing::BadWorldJson> shelves = testing::BadShelfJsons();
+  EXPECT_EQ(cameras.size(), 38u);
+  EXPECT_EQ(shelves.size(), 25u);
+  for (const testing::BadWorldJson& c : cameras) {
+    EXPECT_EQ(error_of([&] { CameraFromJson(c.text, "d.h5: /@camera_json"); }),
+              "d.h5: /@camera_json: " + c.message)
+        << c.text;
+  }
+  for (const testing::BadWorldJson& c : shelves) {
+    EXPECT_EQ(error_of([&] { ShelfFromJson(c.text, "d.h5: /@shelf_json"); }),
+              "d.h5: /@shelf_json: " + c.message)
+        << c.text;
+  }
+  // The edges themselves are in range.
+  EXPECT_NO_THROW(CameraFromJson(testing::CameraJsonWith([](nlohmann::json& j) {
+    j["width_px"] = 16384;
+    j["cx"] = 0;
+    j["cy"] = 480;
+    j["fx"] = 1e6;
+    j["max_depth_m"] = 1000;
+  })));
+  EXPECT_NO_THROW(ShelfFromJson(testing::ShelfJsonWith([](nlohmann::json& j) {
+    j["theta_levels"] = 360;
+    j["cells_x"] = 1;
+    j["depth_cm"] = 10000;
+  })));
+}
+
+}  // namespace
+}  // namespace actsee::datagen
