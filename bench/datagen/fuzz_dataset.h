@@ -1,5 +1,6 @@
 // A small dataset drawn from fuzzer bytes for the dataset reader's fuzzers:
-// every value valid by default (docs/dataset.md's ranges), then a few values
+// every value valid by default (docs/dataset.md's ranges; camera_json the
+// reference camera's, as a real dataset's), then a few values
 // and provenance fields replaced by ones just outside a range, NaN,
 // infinite or absurd. Shared by the structure-aware fuzzer (which goes on
 // to damage the written file through the HDF5 API) and the byte fuzzer's
@@ -17,8 +18,10 @@
 #include <vector>
 
 #include "bench/fuzz/seed_corpus.h"
+#include "core/camera.h"
 #include "datagen/dataset.h"
 #include "datagen/dataset_schema.h"
+#include "datagen/world_json.h"
 
 namespace actsee::fuzz {
 
@@ -121,7 +124,8 @@ inline datagen::Dataset FuzzDataset(FuzzedDataProvider& in) {
   for (int t = 0; t < types; ++t) d.type_names.push_back("type" + std::to_string(t));
   d.config_yaml = "datagen: {}\n";
   d.config_hash = "0123456789abcdef";
-  d.catalog_json = d.camera_json = "{}";
+  d.catalog_json = "{}";
+  d.camera_json = datagen::CameraJson(core::Camera{});  // the reference camera, as datagen's
   static const char* kShelves[] = {"{}", "{\"theta_levels\": 4}",
                                    "{\"depth_cm\": 24, \"width_cm\": 34, \"theta_levels\": 10}"};
   d.shelf_json = in.PickValueInArray(kShelves);

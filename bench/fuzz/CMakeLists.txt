@@ -49,9 +49,10 @@ actsee_add_fuzzer(table_reader_fuzzer MAX_LEN 4096 RUNS ${ACTSEE_FUZZ_RUNS}
           ${PROJECT_SOURCE_DIR}/tables/table_file.cc
   LIBS actsee::planner fmt::fmt)
 
-# The dataset reader and writer alone (not the rest of actsee::datagen, which
-# needs OpenCV and PCL), compiled once for both dataset fuzzers.
-set(dataset_sources dataset_io.cc dataset_read.cc feature_spec.cc hdf5_file.cc)
+# The dataset reader and writer alone, with the world's JSON (the reference
+# camera's camera_json), not the rest of actsee::datagen, which needs OpenCV
+# and PCL; compiled once for both dataset fuzzers.
+set(dataset_sources dataset_io.cc dataset_read.cc feature_spec.cc hdf5_file.cc world_json.cc)
 list(TRANSFORM dataset_sources PREPEND ${PROJECT_SOURCE_DIR}/datagen/)
 add_library(actsee_fuzz_dataset OBJECT ${dataset_sources})
 target_include_directories(actsee_fuzz_dataset PRIVATE ${PROJECT_SOURCE_DIR})
