@@ -18,6 +18,7 @@
 #include "core/error.h"
 #include "core/progress.h"
 #include "core/region_occlusion.h"
+#include "core/table_format.h"
 #include "planner/synthetic_table.h"
 #include "planner/table_reader.h"
 #include "tables/fit_driver.h"
@@ -127,12 +128,29 @@ void PrintConcentrations(const planner::ObservationTable& t) {
   }
 }
 
-void PrintSummary(const std::string& path, const planner::ObservationTable& t) {
+// The format version the file declares, with a note when the file is older
+// than the look concentrations (3.1): the reader gives its rows a = 0.
+std::string VersionLine(const planner::TableFileVersion& version) {
+  std::string line = fmt::format("format version {}.{}", version.major, version.minor);
+  const bool has_concentrations = version.major == table_format::kMajorVersion &&
+                                  version.minor >= table_format::kConcentrationsMinorVersion;
+  if (!has_concentrations) {
+    line += fmt::format(
+        ": no look concentrations (they came with {}.{}), so every row's a = 0 and repeated "
+        "looks of a view carry no evidence; regenerate it with `actsee tables fit` to get them",
+        table_format::kMajorVersion, table_format::kConcentrationsMinorVersion);
+  }
+  return line;
+}
+
+void PrintSummary(const std::string& path, const planner::ObservationTable& t,
+                  const planner::TableFileVersion& version) {
   std::cout << fmt::format(
       "{}: {} types x {} theta levels; cells: {} whole-object levels or {} x {} region levels "
       "(edges {})\n",
       path, t.num_types(), t.theta_levels(), t.whole_levels(), t.region_levels(), t.region_levels(),
       fmt::join(core::RegionLevelEdges(t.region_levels()), ", "));
+  std::cout << VersionLine(version) << "\n";
   for (const auto& [key, value] : t.provenance()) {
     std::cout << fmt::format("  {} = {}\n", key, value);
   }
@@ -182,7 +200,7 @@ void RunShow(const ShowArgs& args) {
   if (args.json) {
     std::cout << TableJson(args.table_path, t, version).dump(2) << "\n";
   } else {
-    PrintSummary(args.table_path, t);
+    PrintSummary(args.table_path, t, version);
   }
   if (!args.png_path.empty()) {
     tables::WriteTablePicture(args.png_path, t);

@@ -100,7 +100,7 @@ TEST(TablesCommandsTest, SyntheticShowJsonCompareAndPng) {
 
 // format_version is the version the file declares, not the one this actsee
 // writes: a 3.0 file (which the reader still reads) shows as 3.0, a 3.1 one
-// as 3.1, with the same table in both.
+// as 3.1, with the same table in both, in the JSON and in the text.
 TEST(TablesCommandsTest, ShowJsonReportsTheFilesOwnFormatVersion) {
   const std::string now = Temp("v31.ptab"), old = Temp("v30.ptab");
   ASSERT_EQ(RunActsee("tables synthetic --out " + now).exit_code, 0);
@@ -124,9 +124,19 @@ TEST(TablesCommandsTest, ShowJsonReportsTheFilesOwnFormatVersion) {
   EXPECT_EQ(j_old["probabilities"], j_now["probabilities"]);
   EXPECT_EQ(j_old["concentrations"], j_now["concentrations"]);  // the synthetic a = 0
   // The text summary and compare read the old file as well.
-  const Result text = RunActsee("tables show " + old);
+  // The text names the version too, the 3.0 one with its note.
+  const Result text = RunActsee("tables show " + old), text_now = RunActsee("tables show " + now);
   EXPECT_EQ(text.exit_code, 0) << text.out;
   EXPECT_EQ(text.out.rfind(old + ": 6 types x 10 theta levels", 0), 0u) << text.out;
+  const std::string second = text.out.substr(text.out.find('\n') + 1);
+  EXPECT_EQ(second.substr(0, second.find('\n')),
+            "format version 3.0: no look concentrations (they came with 3.1), so every row's "
+            "a = 0 and repeated looks of a view carry no evidence; regenerate it with `actsee "
+            "tables fit` to get them")
+      << text.out;
+  EXPECT_EQ(text_now.exit_code, 0) << text_now.out;
+  EXPECT_NE(text_now.out.find("\nformat version 3.1\n"), std::string::npos) << text_now.out;
+  EXPECT_EQ(text_now.out.find("no look concentrations"), std::string::npos) << text_now.out;
   const Result compared = RunActsee("tables compare --json " + old + " " + now);
   ASSERT_EQ(compared.exit_code, 0) << compared.out;
   EXPECT_EQ(nlohmann::json::parse(compared.out)["overall"]["max_abs"].get<double>(), 0.0);
