@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "planner/belief.h"
 #include "planner/despot.h"
@@ -86,6 +87,10 @@ class DespotPolicy : public SearchPolicy {
   std::optional<SearchStatus> last_status() const override { return last_status_; }
   const SearchResult<SearchAction>& last_result() const { return last_; }
   const DespotOptions& options() const { return despot_.options(); }
+  // The last search's root actions and their bounds (diagnostics, tests).
+  std::vector<Despot<ObjectSearchModel>::RootAction> RootActions() const {
+    return despot_.RootActions();
+  }
 
  private:
   const ObjectSearchModel& model_;
