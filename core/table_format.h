@@ -8,6 +8,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "core/shelf.h"
+
 namespace actsee::table_format {
 
 inline constexpr char kMagic[8] = {'A', 'C', 'T', 'S', 'P', 'T', 'A', 'B'};
@@ -27,7 +29,8 @@ inline constexpr std::size_t kHeaderBytes = 36;
 inline constexpr std::size_t kV1HeaderBytes = 32;
 
 inline constexpr int kMaxTypes = 64;
-inline constexpr int kMaxThetaLevels = 360;
+// A table's orientation levels are its shelf's (core/shelf.h), so one bound.
+inline constexpr int kMaxThetaLevels = ::actsee::core::kMaxThetaLevels;
 inline constexpr int kMaxOcclusionLevels = 100;    // W, the whole-object cells
 inline constexpr int kMaxRegionLevels = 10;        // R, levels per colour region
 inline constexpr std::uint8_t kMaxCellScheme = 1;  // core::CellScheme::kRegions
