@@ -200,7 +200,11 @@ StepResult ObjectSearchModel::Step(SearchState& s, std::uint64_t random,
     const TrackedObject& t = s.objects[o];
     std::uint64_t code = kNoReadingCode;
     const ViewSlot* slot = nullptr;
-    if (t.present && IsFused(ClassifyLookAt(entry, s, s.views, o, &slot))) {
+    // type_in_doubt_ first: ClassifyLookAt's own first test (kNotInDoubt),
+    // repeated here so that the hot loop skips the call for the objects
+    // that are never looked at (case 7: 11 % of a trial's CPU).
+    if (t.present && type_in_doubt_[t.type] &&
+        IsFused(ClassifyLookAt(entry, s, s.views, o, &slot))) {
       const double u =
           internal::UnitDouble(internal::SplitMix64(random + 0x632BE59BD9B4E019ULL * (o + 1)));
       const int reading = SampleLookAt(entry, t, o, slot, u);
