@@ -11,6 +11,7 @@
 
 #include "core/error.h"
 #include "core/output_paths.h"
+#include "planner/object_search.h"
 
 namespace actsee::apps {
 
@@ -133,7 +134,7 @@ std::string TargetPriorProblem(const std::string& text, double* value) {
   } catch (const std::exception&) {
     used = 0;
   }
-  if (text.empty() || used != text.size() || !(*value > 0.0 && *value < 1.0)) {
+  if (text.empty() || used != text.size() || !planner::IsValidTargetPrior(*value)) {
     return "must be a number strictly between 0 and 1, got '" + text + "'";
   }
   return "";

@@ -102,7 +102,7 @@ bool TableOneOptions::IsValid(std::string* why) const {
     *why = "--step-cap: must be >= 1, got " + std::to_string(step_cap);
     return false;
   }
-  if (target_prior && !(*target_prior > 0.0 && *target_prior < 1.0)) {
+  if (!planner::IsValidTargetPrior(target_prior)) {
     *why = "--target-prior: must be in (0, 1), got " + std::to_string(*target_prior);
     return false;
   }

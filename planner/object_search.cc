@@ -62,7 +62,7 @@ ObjectSearchModel::ObjectSearchModel(core::Catalog catalog, core::Shelf shelf,
 }
 
 void ObjectSearchModel::CheckLimits() const {
-  if (options_.target_prior && !(*options_.target_prior > 0.0 && *options_.target_prior < 1.0)) {
+  if (!IsValidTargetPrior(options_.target_prior)) {
     throw InputError("planner options: target_prior must be in (0, 1), got " +
                      std::to_string(*options_.target_prior));
   }

@@ -79,6 +79,12 @@ struct ObjectSearchOptions {
   std::optional<double> target_prior;
 };
 
+// The one rule for a target prior (ObjectSearchOptions::target_prior): none
+// (the uniform prior), or a number strictly between 0 and 1.
+inline bool IsValidTargetPrior(const std::optional<double>& q) {
+  return !q || (*q > 0.0 && *q < 1.0);
+}
+
 // Why a MOVE_INSIDE is dropped by the action filter (paper section III-C2).
 enum class MoveVerdict {
   kValid,

@@ -44,7 +44,7 @@ bool RobotPlannerOptions::IsValid(std::string* why) const {
     return Fail(why, "max_nodes: must be between 0 (from the budget) and " +
                          std::to_string(kMaxNodePool) + ", got " + std::to_string(max_nodes));
   }
-  if (target_prior && !(*target_prior > 0.0 && *target_prior < 1.0)) {
+  if (!IsValidTargetPrior(target_prior)) {
     return Fail(why, "target_prior: must be in (0, 1), got " + std::to_string(*target_prior));
   }
   return true;
