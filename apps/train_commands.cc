@@ -257,14 +257,14 @@ void RunSvm(const TrainArgs& args) {
     throw InputError(args.data_path + ": " + e.what());
   }
 
+  // The manifest holds what the inputs fix (tables fit records its hash);
+  // the times go to svm_training.json and stdout.
   models::ModelProvenance p = Provenance(data);
   p.metrics = {{"cv_accuracy", result.grid.best.cv_accuracy()},
                {"cv_folds", result.grid.folds},
                {"cv_rows", result.grid.rows},
                {"rows_used", static_cast<double>(result.rows_used)},
-               {"merged_left_out", static_cast<double>(result.merged_left_out)},
-               {"search_seconds", result.search_seconds},
-               {"fit_seconds", result.fit_seconds}};
+               {"merged_left_out", static_cast<double>(result.merged_left_out)}};
   TargetSource source;
   const std::optional<train::SvmEvaluation> evaluation = MeasureTargets(
       args, test.has_value(), data.clusters, result.rows, "an SVM",
@@ -330,8 +330,7 @@ void RunPosition(const TrainArgs& args) {
                {"centroid_validation_error_cm", result.centroid_validation_error_cm},
                {"train_rows", static_cast<double>(result.train_rows)},
                {"validation_rows", static_cast<double>(result.validation_rows)},
-               {"merged_left_out", static_cast<double>(result.merged_left_out)},
-               {"seconds", result.seconds}};
+               {"merged_left_out", static_cast<double>(result.merged_left_out)}};
   TargetSource source;
   const std::optional<train::PositionEvaluation> evaluation = MeasureTargets(
       args, test.has_value(), data.clusters, result.rows, "trees",

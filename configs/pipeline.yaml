@@ -1,6 +1,8 @@
 # Scale presets of `actsee pipeline` (docs/pipeline.md). The three datasets
 # are made with different seeds, so training, calibration and test never
 # share a scene. Changing a value here makes the stages that use it stale.
+# target_prior: the benchmark stages' belief prior P(target type), a number
+# strictly between 0 and 1; null (or no key): uniform over each shape class.
 seeds:
   train: 1101
   calibration: 2202
@@ -19,6 +21,7 @@ scales:
     perception_runs: 2
     despot_trials: 50
     despot_scenarios: 100
+    target_prior: null
   default:
     train_scenes: 300
     calibration_scenes: 30000
@@ -31,6 +34,7 @@ scales:
     perception_runs: 30
     despot_trials: 1000
     despot_scenarios: 200
+    target_prior: null
   paper:
     train_scenes: 2000
     calibration_scenes: 40000
@@ -43,3 +47,4 @@ scales:
     perception_runs: 100
     despot_trials: 1000
     despot_scenarios: 500
+    target_prior: null

@@ -13,8 +13,9 @@
 
 namespace actsee::models {
 
-// Identity of a dataset: where it was read from, how many rows were used,
-// and its content hash (datagen's Dataset::content_hash).
+// Identity of a dataset: where it was read from (as the user gave it, or
+// the pipeline's run-relative name), how many rows were used, and its
+// content hash (datagen's Dataset::content_hash).
 struct DatasetIdentity {
   std::string path;
   std::uint64_t rows = 0;
@@ -25,7 +26,8 @@ struct ModelProvenance {
   datagen::FeatureSpec feature_spec;
   std::vector<std::string> type_names;  // index = type id of PredictProba
   DatasetIdentity training_data;
-  // Figures of the training run, e.g. {"cv_accuracy", 0.97}, {"train_s", 3.1}.
+  // Figures of the training run that its inputs fix, e.g. {"cv_accuracy",
+  // 0.97}; never a wall time (tables fit records the manifest's hash).
   std::vector<std::pair<std::string, double>> metrics;
   std::string tool_version;  // filled by Save; read back by Load
 };

@@ -8,7 +8,7 @@ actsee_add_library(pipeline SOURCES
   report.cc
   stage_runner.cc
   PUBLIC actsee::core
-  PRIVATE actsee::core_yaml nlohmann_json::nlohmann_json fmt::fmt)
+  PRIVATE actsee::core_yaml actsee::planner nlohmann_json::nlohmann_json fmt::fmt)
 
 actsee_add_library(pipeline_stages SOURCES
   benchmark.cc

@@ -3,6 +3,7 @@
 
 #include "core/error.h"
 #include "core/yaml/yaml_fields.h"
+#include "planner/object_search.h"
 
 namespace actsee::pipeline {
 namespace {
@@ -33,7 +34,7 @@ PipelineConfig Parse(const yaml::Field& root) {
     const yaml::Field s = scales.Child(name);
     s.ExpectMap({"train_scenes", "calibration_scenes", "test_scenes", "svm_search_samples",
                  "svm_fine_grid", "table_cross_validation", "look_pair_scenes", "runs",
-                 "perception_runs", "despot_trials", "despot_scenarios"});
+                 "perception_runs", "despot_trials", "despot_scenarios", "target_prior"});
     ScaleSettings v;
     v.train_scenes = s.Child("train_scenes").AsIntInRange(2, kMaxScenes);
     v.calibration_scenes = s.Child("calibration_scenes").AsIntInRange(2, kMaxScenes);
@@ -46,6 +47,16 @@ PipelineConfig Parse(const yaml::Field& root) {
     v.perception_runs = s.Child("perception_runs").AsIntInRange(0, 100000);
     v.despot_trials = s.Child("despot_trials").AsIntInRange(1, 1000000);
     v.despot_scenarios = s.Child("despot_scenarios").AsIntInRange(1, 100000);
+    if (s.Has("target_prior")) {  // absent or null: the uniform prior
+      const yaml::Field q = s.Child("target_prior");
+      v.target_prior = q.AsDouble();
+      if (!planner::IsValidTargetPrior(v.target_prior)) {
+        q.Fail(
+            "must be a number strictly between 0 and 1 (P(target type)) or null (uniform), "
+            "got " +
+            q.node().Scalar());
+      }
+    }
     config.scales[name] = v;
   }
   if (config.scales.empty()) scales.Fail("expected at least one scale");
@@ -70,6 +81,7 @@ scales:
     perception_runs: 2
     despot_trials: 50
     despot_scenarios: 100
+    target_prior: null
   default:
     train_scenes: 300
     calibration_scenes: 30000
@@ -82,6 +94,7 @@ scales:
     perception_runs: 30
     despot_trials: 1000
     despot_scenarios: 200
+    target_prior: null
   paper:
     train_scenes: 2000
     calibration_scenes: 40000
@@ -94,6 +107,7 @@ scales:
     perception_runs: 100
     despot_trials: 1000
     despot_scenarios: 500
+    target_prior: null
 )";
 
 }  // namespace

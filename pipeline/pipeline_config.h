@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 
 namespace actsee::pipeline {
@@ -23,6 +24,10 @@ struct ScaleSettings {
   int perception_runs = 0;   // perception-in-the-loop runs per case and planner
   int despot_trials = 0;     // DESPOT trials per step (reproducible budget)
   int despot_scenarios = 0;  // DESPOT's K
+  // The belief's prior P(target type) of the two benchmark stages
+  // (planner::ObjectSearchOptions::target_prior); absent or null in the
+  // file: uniform over each shape class, the paper's.
+  std::optional<double> target_prior;
 };
 
 struct PipelineConfig {

@@ -20,8 +20,6 @@
 #include "evaluate/dataset_reports.h"
 #include "evaluate/report_files.h"
 #include "evaluate/table_one.h"
-#include "models/colour_svm.h"
-#include "models/position_regressor.h"
 #include "pipeline/benchmark.h"
 #include "pipeline/content_hash.h"
 #include "pipeline/pipeline_config.h"
@@ -30,9 +28,7 @@
 #include "tables/fit_driver.h"
 #include "tables/table_file.h"
 #include "tables/table_picture.h"
-#include "train/position_training.h"
-#include "train/svm_grid_search.h"
-#include "train/svm_training.h"
+#include "train/model_directory.h"
 
 namespace actsee::pipeline {
 namespace {
@@ -104,38 +100,21 @@ Stage TrainStage(const Context& c) {
                 {"svm_fine_grid", c.scale.svm_fine_grid ? "true" : "false"},
                 {"seed", std::to_string(c.config.train_seed)}};
   s.run = [&c](const StageContext& sc) {
-    const std::string path = Join(Dir(c, "data/train"), "train.h5");
-    const datagen::Dataset d = datagen::ReadDataset(path);
-    const int num_types = static_cast<int>(c.world.catalog.types().size());
-    train::SvmTrainingOptions so;
-    so.search_samples = static_cast<std::size_t>(c.scale.svm_search_samples);
-    so.grid.fine = c.scale.svm_fine_grid;
-    so.grid.threads = c.options.threads;
-    so.grid.seed = c.config.train_seed;
-    so.grid.progress = [&sc](int done, int total, const std::string& stage) {
-      sc.progress(0.8 * done / std::max(1, total), "SVM grid search (" + stage + ")");
-    };
-    const train::SvmTrainingResult svm = train::TrainColourSvm(d.clusters, num_types, so);
-    models::ModelProvenance mp;
-    mp.feature_spec = d.clusters.spec;
-    mp.type_names = TypeNames(c.world.catalog);
-    mp.training_data = {path, svm.rows_used, d.content_hash};
-    mp.metrics = {{"cv_accuracy", svm.grid.best.cv_accuracy()}, {"fit_s", svm.fit_seconds}};
-    svm.svm.Save(sc.out_dir, mp);
-    WriteFileAtomically(Join(sc.out_dir, "svm_grid.json"), train::GridToJson(svm.grid, so.grid));
-    WriteFileAtomically(Join(sc.out_dir, "svm_grid.png"),
-                        train::GridHeatmapPng(svm.grid, so.grid.kernel));
-
-    sc.progress(0.85, "position regressor");
-    train::PositionTrainingOptions po;
-    po.threads = c.options.threads;
-    po.seed = c.config.train_seed;
-    const train::PositionTrainingResult pos = train::TrainPositionRegressor(d.clusters, po);
-    models::ModelProvenance pp = mp;
-    pp.training_data.rows = pos.train_rows + pos.validation_rows;
-    pp.metrics = {{"validation_error_cm", pos.best.validation_error_cm},
-                  {"centroid_validation_error_cm", pos.centroid_validation_error_cm}};
-    pos.model.Save(sc.out_dir, pp);
+    // The run-relative name goes into the manifest: the model directory's
+    // bytes are the same wherever the run directory lies.
+    train::ModelDirectoryOptions o;
+    o.data_path = Join(Dir(c, "data/train"), "train.h5");
+    o.data_name = "data/train/train.h5";
+    o.out_dir = sc.out_dir;
+    o.type_names = TypeNames(c.world.catalog);
+    o.search_samples = static_cast<std::size_t>(c.scale.svm_search_samples);
+    o.fine_grid = c.scale.svm_fine_grid;
+    o.seed = c.config.train_seed;
+    o.threads = c.options.threads;
+    o.progress = sc.progress;
+    const train::ModelDirectoryResult trained = train::TrainModelDirectory(o);
+    const train::SvmTrainingResult& svm = trained.svm;
+    const train::PositionTrainingResult& pos = trained.position;
     WriteFileAtomically(
         Join(sc.out_dir, "summary.md"),
         fmt::format("Colour SVM: {} rows, CV accuracy {:.3f} at log2 C = {}, log2 gamma = {}.  \n"
@@ -310,31 +289,22 @@ Stage BenchmarkStage(const Context& c, bool perception) {
   s.name = perception ? "benchmark-perception" : "benchmark-table";
   s.output = perception ? "benchmark/perception" : "benchmark/table";
   s.inputs = {{"table", Dir(c, "tables")}, {"scenarios", c.options.scenarios_dir}};
-  const int runs = perception ? c.scale.perception_runs : c.scale.runs;
-  s.settings = {{"runs", std::to_string(runs)},
-                {"seed", std::to_string(c.config.benchmark_seed)},
-                {"despot_trials", std::to_string(c.scale.despot_trials)},
-                {"despot_scenarios", std::to_string(c.scale.despot_scenarios)}};
+  s.settings = BenchmarkSettings(c.config, c.scale, perception);
   if (perception) {
     s.inputs["models"] = Dir(c, "models");
     s.settings["datagen_config"] = HashBytes(c.datagen_config.text);
     s.settings["on_segmentation_failure"] =
         perception::FailurePolicyName(perception::PerceptionOptions{}.on_failure);
   }
-  s.run = [&c, perception, runs](const StageContext& sc) {
+  s.run = [&c, perception](const StageContext& sc) {
     const std::string table_path = Join(Dir(c, "tables"), "table.ptab");
     const planner::ObservationTable table = planner::ReadObservationTable(table_path);
     const std::vector<evaluate::TableOneScenario> scenarios =
         LoadScenarios(c.options.scenarios_dir, c.world.catalog, c.world.shelf);
     // The one Table I harness (the paper's figures beside ours), its
     // observations sampled from the table or made by perception.
-    evaluate::TableOneOptions o;
-    o.runs = runs;
-    o.seed = c.config.benchmark_seed;
-    o.threads = c.options.threads;
-    o.policy.despot.max_trials = c.scale.despot_trials;
-    o.policy.despot.num_scenarios = c.scale.despot_scenarios;
-    o.mode = perception ? "perception" : "table";
+    const evaluate::TableOneOptions o =
+        BenchmarkOptions(c.config, c.scale, perception, c.options.threads);
     evaluate::SourceFactory sources;
     evaluate::TracedRuns pictures;
     if (perception) {
@@ -368,13 +338,38 @@ Stage BenchmarkStage(const Context& c, bool perception) {
               : std::string("observations sampled from the fitted table");
       WriteFileAtomically(
           Join(sc.out_dir, "summary.md"),
-          fmt::format("Table I, {}: {} runs per case and planner.\n\n{}", what, runs, f.bytes));
+          fmt::format("Table I, {}: {} runs per case and planner.\n\n{}", what, o.runs, f.bytes));
     }
   };
   return s;
 }
 
 }  // namespace
+
+evaluate::TableOneOptions BenchmarkOptions(const PipelineConfig& config, const ScaleSettings& scale,
+                                           bool perception, int threads) {
+  evaluate::TableOneOptions o;
+  o.runs = perception ? scale.perception_runs : scale.runs;
+  o.seed = config.benchmark_seed;
+  o.threads = threads;
+  o.policy.despot.max_trials = scale.despot_trials;
+  o.policy.despot.num_scenarios = scale.despot_scenarios;
+  o.target_prior = scale.target_prior;
+  o.mode = perception ? "perception" : "table";
+  return o;
+}
+
+std::map<std::string, std::string> BenchmarkSettings(const PipelineConfig& config,
+                                                     const ScaleSettings& scale, bool perception) {
+  std::map<std::string, std::string> settings = {
+      {"runs", std::to_string(perception ? scale.perception_runs : scale.runs)},
+      {"seed", std::to_string(config.benchmark_seed)},
+      {"despot_trials", std::to_string(scale.despot_trials)},
+      {"despot_scenarios", std::to_string(scale.despot_scenarios)}};
+  // Only when set: a config without it keeps the records of earlier runs.
+  if (scale.target_prior) settings["target_prior"] = fmt::format("{}", *scale.target_prior);
+  return settings;
+}
 
 PipelineResult RunPipeline(const PipelineOptions& options) {
   const auto started = std::chrono::steady_clock::now();

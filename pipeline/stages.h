@@ -5,10 +5,13 @@
 // in the loop), then report.md and report.html.
 #pragma once
 
+#include <map>
 #include <ostream>
 #include <string>
 #include <vector>
 
+#include "evaluate/table_one.h"
+#include "pipeline/pipeline_config.h"
 #include "pipeline/stage_runner.h"
 
 namespace actsee::pipeline {
@@ -35,5 +38,15 @@ struct PipelineResult {
 // @throws InputError for a bad config, scale or scenario folder, or a stage
 // that fails on its input (the stages before it stay complete).
 PipelineResult RunPipeline(const PipelineOptions& options);
+
+// The Table I options of the benchmark stage (perception: the
+// perception-in-the-loop one) of a config's scale: runs, seed, DESPOT's
+// trials and K, the target prior, the mode.
+evaluate::TableOneOptions BenchmarkOptions(const PipelineConfig& config, const ScaleSettings& scale,
+                                           bool perception, int threads);
+// The provenance settings of those options (never the thread count);
+// target_prior only when the scale sets one.
+std::map<std::string, std::string> BenchmarkSettings(const PipelineConfig& config,
+                                                     const ScaleSettings& scale, bool perception);
 
 }  // namespace actsee::pipeline

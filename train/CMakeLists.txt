@@ -1,7 +1,10 @@
-# actsee::train: the training drivers behind `actsee train svm|position`:
-# cross-validated grid search, validation-split tree selection, reports.
+# actsee::train: the training drivers behind `actsee train svm|position`
+# and the pipeline's train stage: cross-validated grid search,
+# validation-split tree selection, reports.
 actsee_add_library(train SOURCES
   grid_heatmap.cc
+  model_directory.cc
+  model_directory.cc
   out_of_fold.cc
   position_training.cc
   svm_grid_search.cc

@@ -2,7 +2,7 @@
 actsee_add_test(pipeline_stage_runner_test SOURCES stage_runner_test.cc LIBS actsee::pipeline)
 actsee_add_test(pipeline_config_test SOURCES pipeline_config_test.cc LIBS actsee::pipeline)
 actsee_add_test(pipeline_plan_json_test SOURCES plan_json_test.cc
-  LIBS actsee::pipeline_stages nlohmann_json::nlohmann_json)
+  LIBS actsee::pipeline_stages actsee::planner nlohmann_json::nlohmann_json)
 # `actsee pipeline --scale smoke` end to end (a few minutes on two cores: see
 # docs/pipeline.md for the measured time and the label it carries).
 actsee_add_test(pipeline_smoke_test SOURCES pipeline_smoke_test.cc
@@ -15,3 +15,5 @@ actsee_add_test(case1_perception_test SOURCES case1_perception_test.cc
 add_dependencies(case1_perception_test actsee)
 actsee_add_test(pipeline_perception_setup_test SOURCES perception_setup_test.cc
   LIBS actsee::pipeline_stages actsee::planner GTest::gmock)
+actsee_add_test(pipeline_benchmark_options_test SOURCES benchmark_options_test.cc
+  LIBS actsee::pipeline_stages actsee::planner nlohmann_json::nlohmann_json)

@@ -26,6 +26,7 @@ void ExpectSame(const ScaleSettings& a, const ScaleSettings& b) {
   EXPECT_EQ(a.perception_runs, b.perception_runs);
   EXPECT_EQ(a.despot_trials, b.despot_trials);
   EXPECT_EQ(a.despot_scenarios, b.despot_scenarios);
+  EXPECT_EQ(a.target_prior, b.target_prior);
 }
 
 TEST(PipelineConfigTest, ShippedFileEqualsBuiltIn) {
@@ -37,6 +38,8 @@ TEST(PipelineConfigTest, ShippedFileEqualsBuiltIn) {
   ASSERT_EQ(file.scales.size(), 3u);
   for (const char* name : {"smoke", "default", "paper"})
     ExpectSame(ScaleOf(file, name), ScaleOf(builtin, name));
+  for (const char* name : {"smoke", "default", "paper"})
+    EXPECT_FALSE(ScaleOf(file, name).target_prior.has_value()) << name;  // uniform
   EXPECT_LT(ScaleOf(file, "smoke").train_scenes, ScaleOf(file, "default").train_scenes);
   EXPECT_LT(ScaleOf(file, "default").train_scenes, ScaleOf(file, "paper").train_scenes);
 }
@@ -51,8 +54,10 @@ TEST(PipelineConfigTest, UnknownScaleListsKnownOnes) {
   }
 }
 
+fs::path ConfigFile() { return fs::temp_directory_path() / "actsee_pipeline_config_test.yaml"; }
+
 std::string ErrorOf(const std::string& yaml) {
-  const fs::path p = fs::temp_directory_path() / "actsee_pipeline_config_test.yaml";
+  const fs::path p = ConfigFile();
   std::ofstream(p) << yaml;
   try {
     LoadPipelineConfig(p.string());
@@ -62,6 +67,14 @@ std::string ErrorOf(const std::string& yaml) {
   }
   fs::remove(p);
   return "";
+}
+
+PipelineConfig Load(const std::string& yaml) {
+  const fs::path p = ConfigFile();
+  std::ofstream(p) << yaml;
+  PipelineConfig config = LoadPipelineConfig(p.string());
+  fs::remove(p);
+  return config;
 }
 
 TEST(PipelineConfigTest, BadFilesNameTheField) {
@@ -80,6 +93,28 @@ TEST(PipelineConfigTest, BadFilesNameTheField) {
                 .find("different seeds"),
             std::string::npos);
   EXPECT_NE(ErrorOf(seeds).find("scales"), std::string::npos);
+}
+
+TEST(PipelineConfigTest, TargetPriorIsOptionalAndChecked) {
+  const std::string seeds = "seeds: {train: 1, calibration: 2, test: 3, benchmark: 4}\n";
+  const std::string scale =
+      "scales:\n  s:\n    train_scenes: 10\n    calibration_scenes: 10\n    test_scenes: 10\n"
+      "    svm_search_samples: 100\n    svm_fine_grid: false\n    table_cross_validation: false\n"
+      "    look_pair_scenes: 0\n    runs: 1\n    perception_runs: 0\n    despot_trials: 5\n    "
+      "despot_scenarios: 5\n";
+  EXPECT_FALSE(ScaleOf(Load(seeds + scale), "s").target_prior.has_value());
+  EXPECT_FALSE(
+      ScaleOf(Load(seeds + scale + "    target_prior: null\n"), "s").target_prior.has_value());
+  EXPECT_EQ(ScaleOf(Load(seeds + scale + "    target_prior: 0.25\n"), "s").target_prior, 0.25);
+  for (const char* bad : {"0", "1", "1.5", "-0.2", "abc", "[0.5]"}) {
+    const std::string error = ErrorOf(seeds + scale + "    target_prior: " + bad + "\n");
+    // One line naming the file and the key.
+    EXPECT_NE(error.find(ConfigFile().string()), std::string::npos) << bad << ": " << error;
+    EXPECT_NE(error.find("scales.s.target_prior"), std::string::npos) << bad << ": " << error;
+    EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+  }
+  EXPECT_NE(ErrorOf(seeds + scale + "    target_prior: 1.5\n").find("strictly between 0 and 1"),
+            std::string::npos);
 }
 
 }  // namespace

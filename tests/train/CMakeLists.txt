@@ -8,3 +8,5 @@ actsee_add_test(train_cli_test SOURCES train_cli_test.cc
   LIBS actsee::train actsee::datagen nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(train_cli_test actsee)
 actsee_add_test(train_out_of_fold_test SOURCES out_of_fold_test.cc LIBS actsee::train)
+actsee_add_test(train_model_directory_test SOURCES model_directory_test.cc
+  LIBS actsee::train actsee::tables nlohmann_json::nlohmann_json)

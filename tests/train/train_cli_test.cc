@@ -117,6 +117,11 @@ TEST_F(TrainCliTest, SvmWritesALoadableDirectoryAndTheSameSeedTheSameBytes) {
   ASSERT_EQ(Actsee(Svm("m2"), dir_).code, 0);
   EXPECT_EQ(ReadAll(dir_ / "m1" / "colour_svm.model"), ReadAll(dir_ / "m2" / "colour_svm.model"));
   EXPECT_EQ(ReadAll(dir_ / "m1" / "svm_cv_grid.json"), ReadAll(dir_ / "m2" / "svm_cv_grid.json"));
+  // The manifest (whose hash a fitted table records) holds no times: the
+  // same bytes too. The times are in svm_training.json.
+  EXPECT_EQ(ReadAll(dir_ / "m1" / "manifest.json"), ReadAll(dir_ / "m2" / "manifest.json"));
+  EXPECT_EQ(ReadAll(dir_ / "m1" / "manifest.json").find("seconds"), std::string::npos);
+  EXPECT_TRUE(report.contains("fit_seconds"));
 }
 
 // Rows the train commands use: every cluster not flagged as merged.
