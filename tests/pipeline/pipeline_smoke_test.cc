@@ -1,13 +1,16 @@
 // `actsee pipeline --scale smoke` end to end from an empty directory: every
-// stage runs, every report exists and parses, the evaluate stages' reports
-// are `actsee evaluate`'s bytes, and a second run skips every stage; a
-// changed scenario folder re-runs only the benchmark stages.
+// stage runs, every report exists and parses, a run in another directory
+// with another thread count makes the same data, models, table and Table I,
+// the evaluate stages' reports are `actsee evaluate`'s bytes, and a second
+// run skips every stage; a changed scenario folder re-runs only the
+// benchmark stages.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
@@ -33,6 +36,17 @@ int Count(const std::string& text, const std::string& what) {
   int n = 0;
   for (std::size_t p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
   return n;
+}
+
+// Every file below `dir` but the runner's provenance.json, by relative path.
+std::map<std::string, std::string> FilesBelow(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+    if (!entry.is_regular_file() || entry.path().filename() == "provenance.json") continue;
+    files[fs::relative(entry.path(), dir).generic_string()] =
+        testing::ReadFile(entry.path().string());
+  }
+  return files;
 }
 
 nlohmann::json ParseJson(const fs::path& p) {
@@ -95,6 +109,34 @@ TEST(PipelineSmoke, EndToEndThenUpToDate) {
   for (const char* stage : {"data/train", "models", "tables", "benchmark/perception"}) {
     EXPECT_TRUE(fs::exists(r / stage / "provenance.json")) << stage;
   }
+
+  // The same config in another directory (relative --out, another working
+  // directory, one thread): the data, the models and the table are the same
+  // bytes, so the stages after them record the same input hashes.
+  fs::create_directories(dir.path() / "elsewhere");
+  ASSERT_EQ(RunActsee("pipeline --scale smoke --threads 1 --out again --scenarios " +
+                          dir.File("scenarios"),
+                      dir.File("log_again"), dir.File("elsewhere")),
+            0)
+      << testing::ReadFile(dir.File("log_again"));
+  const fs::path again = dir.path() / "elsewhere" / "again";
+  for (const char* stage : {"data/train", "data/calibration", "models", "tables"}) {
+    const std::map<std::string, std::string> a = FilesBelow(r / stage),
+                                             b = FilesBelow(again / stage);
+    EXPECT_FALSE(a.empty()) << stage;
+    ASSERT_EQ(a.size(), b.size()) << stage;
+    for (const auto& [name, bytes] : a) {
+      ASSERT_EQ(b.count(name), 1u) << stage << "/" << name;
+      EXPECT_TRUE(bytes == b.at(name)) << stage << "/" << name << " differs between the two runs";
+    }
+  }
+  for (const char* stage : {"tables", "benchmark/table"}) {
+    EXPECT_EQ(ParseJson(r / stage / "provenance.json").at("inputs"),
+              ParseJson(again / stage / "provenance.json").at("inputs"))
+        << stage;
+  }
+  EXPECT_EQ(testing::ReadFile((r / "benchmark/table/table1.json").string()),
+            testing::ReadFile((again / "benchmark/table/table1.json").string()));
 
   // The evaluate stages run the drivers `actsee evaluate ...` runs: in the
   // run directory, on the same inputs, the commands write the stages'
