@@ -9,9 +9,7 @@ namespace actsee::core {
 
 inline constexpr int kMaxObjects = 8;  // MAX in the paper (section III-B1)
 inline constexpr double kPi = 3.14159265358979323846;
-// The largest interior side (cm) a shelf may have: 100 m, beyond any shelf;
-// the dataset reader takes it as the bound of x_cm, y_cm when a file's
-// shelf_json gives no size.
+// The largest interior side (cm) a shelf may have: 100 m, beyond any shelf.
 inline constexpr double kMaxShelfCm = 1e4;
 // The most cells along x or y, and orientation levels: cells_x * cells_y
 // (an int in the planner) times theta_levels stays far below 2^31, and a

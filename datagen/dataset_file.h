@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "core/shelf.h"
 #include "datagen/dataset.h"
 #include "datagen/dataset_schema.h"
 #include "datagen/hdf5_file.h"
@@ -67,13 +68,10 @@ class DatasetFile {
   hid_t scenes() const { return scenes_.get(); }
   hid_t missed() const { return missed_.get(); }
   int types() const { return static_cast<int>(header_.type_names.size()); }
-  // Orientation levels of the shelf the file was made with (its shelf_json;
-  // 10 when it does not say): theta_level lies in 0..theta_levels() - 1.
-  int theta_levels() const { return theta_levels_; }
-  // The shelf's interior (shelf_json; 1e4 cm when it does not say): x_cm
-  // and y_cm lie inside it.
-  double shelf_depth_cm() const { return shelf_depth_cm_; }
-  double shelf_width_cm() const { return shelf_width_cm_; }
+  // The shelf the file was made in (its shelf_json, read by
+  // datagen::ShelfFromJson): theta_level lies in 0..theta_levels - 1, x_cm
+  // in [0, depth_cm] and y_cm in [0, width_cm].
+  const core::Shelf& shelf() const { return shelf_; }
 
   // Opens column `name` of the group and checks its row count.
   internal::Handle OpenColumn(Group group, const char* name, hid_t mem_type,
@@ -85,8 +83,7 @@ class DatasetFile {
   Dataset header_;
   std::string stored_hash_;
   std::size_t rows_ = 0, scene_rows_ = 0, missed_rows_ = 0;
-  int theta_levels_ = 10;
-  double shelf_depth_cm_ = 1e4, shelf_width_cm_ = 1e4;
+  core::Shelf shelf_;
 };
 
 }  // namespace actsee::datagen::internal

@@ -10,7 +10,6 @@
 #include <limits>
 #include <memory>
 #include <new>
-#include <nlohmann/json.hpp>
 #include <string>
 
 #include "core/error.h"
@@ -20,6 +19,7 @@
 #include "datagen/dataset_file.h"
 #include "datagen/dataset_schema.h"
 #include "datagen/hdf5_file.h"
+#include "datagen/world_json.h"
 
 namespace actsee::datagen {
 namespace internal {
@@ -62,32 +62,6 @@ void CheckFinite(const DatasetFile& f, const std::string& field, const float* v,
                                  "]");
     }
   }
-}
-
-// The shelf's size and orientation levels from the file's shelf_json (the
-// documented defaults where it says nothing, as the test fixtures' "{}").
-struct ShelfBounds {
-  double depth_cm = core::kMaxShelfCm, width_cm = core::kMaxShelfCm;
-  int theta_levels = 10;
-};
-
-ShelfBounds BoundsOf(const internal::Reader& rd, const std::string& shelf_json) {
-  ShelfBounds b;
-  const nlohmann::json j = nlohmann::json::parse(shelf_json, nullptr, false);
-  if (j.is_discarded() || !j.is_object()) rd.Fail("/@shelf_json", "not a JSON object");
-  auto number = [&](const char* key, double lo, double hi, double fallback) {
-    if (!j.contains(key)) return fallback;
-    if (!j[key].is_number() || !(j[key].get<double>() >= lo && j[key].get<double>() <= hi)) {
-      rd.Fail(std::string("/@shelf_json.") + key,
-              "expected a number in [" + Shown(lo) + ", " + Shown(hi) + "]");
-    }
-    return j[key].get<double>();
-  };
-  b.depth_cm = number("depth_cm", 1e-3, core::kMaxShelfCm, b.depth_cm);
-  b.width_cm = number("width_cm", 1e-3, core::kMaxShelfCm, b.width_cm);
-  b.theta_levels =
-      static_cast<int>(number("theta_levels", 1, core::kMaxThetaLevels, b.theta_levels));
-  return b;
 }
 
 constexpr std::int64_t kMaxShards = 1 << 20;
@@ -135,7 +109,7 @@ void CheckColumnValues(const DatasetFile& f, Group group, const char* name, cons
   } else if (Is(name, "type")) {
     CheckRange(f, field, v, n, first_row, 0, f.types() - 1, "type");
   } else if (Is(name, "theta_level")) {
-    CheckRange(f, field, v, n, first_row, 0, f.theta_levels() - 1, "theta level");
+    CheckRange(f, field, v, n, first_row, 0, f.shelf().theta_levels - 1, "theta level");
   } else if (Is(name, "occlusion_level")) {
     CheckRange(f, field, v, n, first_row, 0, 9, "occlusion level");
   } else if (Is(name, "cell")) {
@@ -169,9 +143,9 @@ void CheckColumnValues(const DatasetFile& f, Group group, const char* name, cons
   } else if (Is(name, "region_ratio")) {
     CheckFinite(f, field, v, n, width, first_row, 0.0, 1.0);
   } else if (Is(name, "x_cm")) {
-    CheckFinite(f, field, v, n, 0, first_row, 0.0, f.shelf_depth_cm());
+    CheckFinite(f, field, v, n, 0, first_row, 0.0, f.shelf().depth_cm);
   } else if (Is(name, "y_cm")) {
-    CheckFinite(f, field, v, n, 0, first_row, 0.0, f.shelf_width_cm());
+    CheckFinite(f, field, v, n, 0, first_row, 0.0, f.shelf().width_cm);
   } else if (Is(name, "occupancy")) {  // datagen writes 0/1; a soft grid is in range
     CheckFinite(f, field, v, n, width, first_row, 0.0, 1.0);
   } else if (Is(name, "histogram")) {
@@ -252,10 +226,9 @@ DatasetFile::DatasetFile(const std::string& path, const std::string* image) {
   d.shard_index = IntInRange(rd, r, "/", "shard_index", 0, kMaxShards - 1);
   d.shard_count = IntInRange(rd, r, "/", "shard_count", 0, kMaxShards);
   CheckProvenance(rd, d);
-  const ShelfBounds shelf = BoundsOf(rd, d.shelf_json);
-  theta_levels_ = shelf.theta_levels;
-  shelf_depth_cm_ = shelf.depth_cm;
-  shelf_width_cm_ = shelf.width_cm;
+  // The one strict reader of shelf_json: the rows' theta levels and
+  // positions are checked against the shelf the file was made in.
+  shelf_ = ShelfFromJson(d.shelf_json, path + ": /@shelf_json");
 
   clusters_ = rd.OpenGroup("clusters");
   FeatureSpec& spec = d.clusters.spec;

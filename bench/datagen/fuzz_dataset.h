@@ -1,6 +1,7 @@
 // A small dataset drawn from fuzzer bytes for the dataset reader's fuzzers:
 // every value valid by default (docs/dataset.md's ranges; camera_json the
-// reference camera's, as a real dataset's), then a few values
+// reference camera's and shelf_json a whole shelf, as a real dataset's),
+// then a few values
 // and provenance fields replaced by ones just outside a range, NaN,
 // infinite or absurd. Shared by the structure-aware fuzzer (which goes on
 // to damage the written file through the HDF5 API) and the byte fuzzer's
@@ -19,6 +20,7 @@
 
 #include "bench/fuzz/seed_corpus.h"
 #include "core/camera.h"
+#include "core/shelf.h"
 #include "datagen/dataset.h"
 #include "datagen/dataset_schema.h"
 #include "datagen/world_json.h"
@@ -100,6 +102,17 @@ inline datagen::FeatureSpec SmallSpec(FuzzedDataProvider& in) {
   return s;
 }
 
+// A shelf as large as core::Shelf::IsValid allows (x_cm and y_cm anywhere in
+// [0, 1e4]) with `theta_levels` orientation levels, the reference grid
+// otherwise. A drawn dataset is made in it or in the reference shelf, whole
+// as datagen writes it (the reader requires every key).
+inline core::Shelf LargestShelf(int theta_levels) {
+  core::Shelf s;
+  s.depth_cm = s.width_cm = core::kMaxShelfCm;
+  s.theta_levels = theta_levels;
+  return s;
+}
+
 // Sets value `i` of a column to an out-of-range or special value of its type.
 template <typename T>
 void Spoil(std::vector<T>& column, std::size_t i, FuzzedDataProvider& in) {
@@ -126,12 +139,12 @@ inline datagen::Dataset FuzzDataset(FuzzedDataProvider& in) {
   d.config_hash = "0123456789abcdef";
   d.catalog_json = "{}";
   d.camera_json = datagen::CameraJson(core::Camera{});  // the reference camera, as datagen's
-  static const char* kShelves[] = {"{}", "{\"theta_levels\": 4}",
-                                   "{\"depth_cm\": 24, \"width_cm\": 34, \"theta_levels\": 10}"};
-  d.shelf_json = in.PickValueInArray(kShelves);
-  const int theta_levels = d.shelf_json == kShelves[1] ? 4 : 10;
-  const double depth = d.shelf_json == kShelves[2] ? 24 : 1e4;
-  const double width = d.shelf_json == kShelves[2] ? 34 : 1e4;
+  static const core::Shelf kShelves[] = {LargestShelf(10), LargestShelf(4), core::Shelf{}};
+  const core::Shelf shelf = in.PickValueInArray(kShelves);
+  d.shelf_json = datagen::ShelfJson(shelf);
+  const int theta_levels = shelf.theta_levels;
+  const double depth = shelf.depth_cm;
+  const double width = shelf.width_cm;
   d.scene_begin = in.ConsumeIntegralInRange(0, 3);
   d.scene_end = d.scene_begin + in.ConsumeIntegralInRange(1, 4);
   d.total_scenes = d.scene_end + in.ConsumeIntegralInRange(0, 2);

@@ -7,10 +7,14 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 
 #include "datagen/dataset.h"
 #include "tests/models/synthetic.h"
+#include "tests/support/bad_world_json.h"
 #include "tests/support/dataset_builder.h"
 #include "tests/support/run_actsee.h"
 #include "tests/support/temp_dir.h"
@@ -174,6 +178,36 @@ TEST_F(HardeningCli, AnOutputThatIsAnInputIsRefusedAndTheInputKept) {
   EXPECT_EQ(Bytes(data_), data_bytes);
   EXPECT_EQ(Bytes(table_), table_bytes);
   EXPECT_TRUE(fs::exists(models_ + "/manifest.json"));
+}
+
+// A dataset whose shelf_json lacks a key, holds one of the wrong kind or
+// out of range: every command that reads a dataset refuses it in one line
+// naming the file, /@shelf_json and the key (the dataset reader reads the
+// shelf with datagen::ShelfFromJson), and writes nothing.
+TEST_F(HardeningCli, ADatasetWithABadShelfIsRefusedByEveryReaderNamingTheKey) {
+  const std::pair<std::function<void(nlohmann::json&)>, std::string> cases[] = {
+      {[](nlohmann::json& j) { j.erase("cells_y"); }, "missing 'cells_y'"},
+      {[](nlohmann::json& j) { j["width_cm"] = "34"; }, "width_cm: expected a number"},
+      {[](nlohmann::json& j) { j["theta_levels"] = 361; },
+       "theta_levels: must be in 1..360, got 361"},
+  };
+  const std::string bad = dir_.File("bad_shelf.h5"), out = dir_.File("out");
+  for (const auto& [edit, message] : cases) {
+    datagen::Dataset d = testing::DatasetOf(testing::Synthetic(60, 1));
+    d.shelf_json = testing::ShelfJsonWith(edit);
+    datagen::WriteDataset(bad, d);
+    const std::string expected = bad + ": /@shelf_json: " + message;
+    for (const std::string& command :
+         {"train svm --data " + bad + " --out " + out,
+          "tables fit --data " + bad + " --models " + models_ + " --out " + out,
+          "evaluate confusion --data " + bad + " --models " + models_ + " --out " + out,
+          "datagen merge --out " + out + " " + bad, "datagen coverage " + bad}) {
+      const SplitResult r = RunActsee(command);
+      ExpectRefused(r, 1, expected);
+      EXPECT_EQ(r.err, "actsee: " + expected + "\n") << command;
+      EXPECT_FALSE(fs::exists(out)) << command;
+    }
+  }
 }
 
 TEST_F(HardeningCli, TrainingDataGivenAsItsOwnTestSetIsRefused) {

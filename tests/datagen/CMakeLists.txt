@@ -1,6 +1,7 @@
 # datagen's suites; the default (unit) ones together stay well under a minute.
 set(DG_LIBS actsee::datagen actsee::core_yaml)
-actsee_add_test(datagen_dataset_test SOURCES dataset_test.cc dataset_values_test.cc dataset_merge_test.cc LIBS actsee::datagen actsee::hdf5)
+actsee_add_test(datagen_dataset_test SOURCES dataset_test.cc dataset_values_test.cc dataset_merge_test.cc LIBS actsee::datagen actsee::hdf5
+  nlohmann_json::nlohmann_json)
 actsee_add_test(datagen_renderer_test SOURCES renderer_test.cc LIBS ${DG_LIBS})
 actsee_add_test(datagen_scene_sampler_test SOURCES scene_sampler_test.cc LIBS ${DG_LIBS})
 actsee_add_test(datagen_sensor_model_test SOURCES sensor_model_test.cc LIBS ${DG_LIBS})

@@ -15,14 +15,17 @@
 #include <functional>
 #include <iterator>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "core/catalog.h"
 #include "core/error.h"
 #include "core/shelf.h"
 #include "datagen/dataset.h"
 #include "tests/datagen/dataset_test_support.h"
+#include "tests/support/bad_world_json.h"
 
 namespace actsee::datagen {
 namespace {
@@ -125,7 +128,7 @@ TEST(DatasetValues, SceneRowsAndProvenanceOutsideTheirRangeAreRefused) {
 
 TEST(DatasetValues, ThetaRangeFollowsTheShelfTheFileWasMadeWith) {
   Dataset d = RandomDataset(12, 3);
-  d.shelf_json = R"({"depth_cm": 24, "width_cm": 34, "theta_levels": 12})";
+  d.shelf_json = testing::ShelfJsonWith([](nlohmann::json& j) { j["theta_levels"] = 12; });
   d.clusters.theta_level[2] = 11;
   EXPECT_EQ(ErrorOfWritten("theta12.h5", d), "(no error)");
   d.clusters.theta_level[2] = 12;
@@ -133,6 +136,41 @@ TEST(DatasetValues, ThetaRangeFollowsTheShelfTheFileWasMadeWith) {
   d.clusters.theta_level[2] = 0;
   d.clusters.x_cm[3] = 25.0f;
   ExpectRefused(ErrorOfWritten("x_out.h5", d), "/clusters/x_cm: row 3: 25", "[0, 24]");
+}
+
+// The reader reads shelf_json with the one strict reader of it
+// (datagen::ShelfFromJson): not JSON, not an object, each of the seven keys
+// missing, each kind of value of the wrong kind, each value out of
+// core::Shelf::IsValid's range, are each refused in one line naming the
+// file, /@shelf_json and the key, before any row is read.
+TEST(DatasetValues, EveryKindOfBadShelfJsonIsRefusedNamingTheKey) {
+  const std::vector<testing::BadWorldJson> cases = testing::BadShelfJsons();
+  ASSERT_EQ(cases.size(), 25u);
+  for (const testing::BadWorldJson& c : cases) {
+    Dataset d = RandomDataset(12, 3);
+    d.shelf_json = c.text;
+    EXPECT_EQ(ErrorOfWritten("bad_shelf.h5", d),
+              TempPath("bad_shelf.h5") + ": /@shelf_json: " + c.message)
+        << c.text;
+  }
+  // A missing key, a wrong type and an out-of-range value, spelled out.
+  Dataset d = RandomDataset(12, 3);
+  d.shelf_json = testing::ShelfJsonWith([](nlohmann::json& j) { j.erase("cell_cm"); });
+  EXPECT_EQ(ErrorOfWritten("shelf.h5", d),
+            TempPath("shelf.h5") + ": /@shelf_json: missing 'cell_cm'");
+  d.shelf_json = testing::ShelfJsonWith([](nlohmann::json& j) { j["theta_levels"] = "10"; });
+  EXPECT_EQ(ErrorOfWritten("shelf.h5", d),
+            TempPath("shelf.h5") + ": /@shelf_json: theta_levels: expected an integer");
+  d.shelf_json = testing::ShelfJsonWith([](nlohmann::json& j) { j["depth_cm"] = 0; });
+  EXPECT_EQ(ErrorOfWritten("shelf.h5", d),
+            TempPath("shelf.h5") + ": /@shelf_json: depth_cm: must be in (0, 10000], got 0");
+  // The partial shelves the reader once took ("{}": the bounds' defaults).
+  d.shelf_json = R"({"depth_cm": 24, "width_cm": 34, "theta_levels": 10})";
+  EXPECT_EQ(ErrorOfWritten("shelf.h5", d),
+            TempPath("shelf.h5") + ": /@shelf_json: missing 'height_cm'");
+  d.shelf_json = "{}";
+  EXPECT_EQ(ErrorOfWritten("shelf.h5", d),
+            TempPath("shelf.h5") + ": /@shelf_json: missing 'depth_cm'");
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 
 #include "core/camera.h"
 #include "core/catalog.h"
+#include "core/shelf.h"
 #include "datagen/dataset.h"
 #include "datagen/world_json.h"
 
@@ -21,8 +22,9 @@ namespace actsee::testing {
 inline std::vector<std::string> DefaultTypeNames() { return core::Catalog::Default().Names(); }
 
 // The attributes every test dataset carries (a config and its hash, "{}"
-// for the catalog and the shelf, the reference camera as datagen writes it:
-// `tables fit` reads it with the strict datagen::CameraFromJson) and no rows.
+// for the catalog, the reference shelf and camera as datagen writes them:
+// the dataset reader reads the shelf with the strict datagen::ShelfFromJson,
+// `tables fit` the camera with datagen::CameraFromJson) and no rows.
 inline datagen::Dataset EmptyDataset(std::uint64_t seed, std::vector<std::string> type_names,
                                      const std::string& tool_version = "test") {
   datagen::Dataset d;
@@ -31,7 +33,8 @@ inline datagen::Dataset EmptyDataset(std::uint64_t seed, std::vector<std::string
   d.type_names = std::move(type_names);
   d.config_yaml = "datagen: {}\n";
   d.config_hash = "0123456789abcdef";
-  d.catalog_json = d.shelf_json = "{}";
+  d.catalog_json = "{}";
+  d.shelf_json = datagen::ShelfJson(core::Shelf{});
   d.camera_json = datagen::CameraJson(core::Camera{});
   return d;
 }

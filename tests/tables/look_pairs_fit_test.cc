@@ -262,7 +262,8 @@ TEST_F(LookPairsFitTest, EveryKindOfBadCameraJsonIsRefusedInOneLineByBothCallers
 // The same for the shelf: the look-pair re-render reads shelf_json through
 // its one reader (datagen::ShelfFromJson), which refuses each kind of bad
 // value, out of range included, in one line naming the file, /@shelf_json
-// and the key; so does the command line.
+// and the key; so does the command line, whose dataset reader reads it
+// there before anything else (so without the re-render's hint).
 TEST_F(LookPairsFitTest, EveryKindOfBadShelfJsonIsRefusedInOneLine) {
   const actsee::datagen::Dataset data = actsee::datagen::ReadDataset(*calib_);
   const actsee::core::Catalog catalog = actsee::core::Catalog::Default();
@@ -288,15 +289,14 @@ TEST_F(LookPairsFitTest, EveryKindOfBadShelfJsonIsRefusedInOneLine) {
   d.shelf_json = actsee::testing::ShelfJsonWith([](nlohmann::json& j) { j["cells_x"] = 0; });
   const std::string path = (*dir_ / "shelf.h5").string(), out = (*dir_ / "shelf.ptab").string();
   actsee::datagen::WriteDataset(path, d);
-  const Result r = RunActsee("tables fit --no-cross-validation --data " + path + " --models " +
-                             *models_ + " --out " + out);
-  EXPECT_EQ(r.exit_code, 1) << r.out;
-  EXPECT_EQ(
-      r.out.rfind("actsee: " + path + ": /@shelf_json: cells_x: must be in 1..1000, got 0; ", 0),
-      0u)
-      << r.out;
-  EXPECT_EQ(Lines(r.out), 1) << r.out;
-  EXPECT_FALSE(fs::exists(out));
+  for (const char* extra : {"", " --look-pair-scenes 0"}) {
+    const Result r = RunActsee("tables fit --no-cross-validation --data " + path + " --models " +
+                               *models_ + " --out " + out + extra);
+    EXPECT_EQ(r.exit_code, 1) << r.out;
+    EXPECT_EQ(r.out, "actsee: " + path + ": /@shelf_json: cells_x: must be in 1..1000, got 0\n")
+        << r.out;
+    EXPECT_FALSE(fs::exists(out));
+  }
 }
 
 }  // namespace
