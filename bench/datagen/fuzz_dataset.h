@@ -125,78 +125,108 @@ void Spoil(std::vector<T>& column, std::size_t i, FuzzedDataProvider& in) {
   }
 }
 
-// One function of about 110 lines, kept whole on purpose: the order of its
-// Consume calls is the fuzzers' input format, so that a corpus input keeps
-// drawing the same dataset; read top to bottom, each field is drawn beside
-// the fields its range depends on (theta levels, the shelf's depth).
-inline datagen::Dataset FuzzDataset(FuzzedDataProvider& in) {
-  datagen::Dataset d;
-  d.seed = in.ConsumeIntegral<std::uint64_t>();
-  d.tool_version = "fuzz";
+// The steps of FuzzDataset, each drawing one part of the dataset. The order
+// of their Consume calls, and of the steps in FuzzDataset, is the fuzzers'
+// input format: a corpus input keeps drawing the same dataset only while it
+// stays as it is.
+
+// A value in [0, 1] in steps of 1/255.
+inline float UnitValue(FuzzedDataProvider& in) {
+  return in.ConsumeIntegralInRange(0, 255) / 255.0f;
+}
+
+// A scene id in the file's scene range [scene_begin, scene_end).
+inline std::int64_t SceneIdOf(const datagen::Dataset& d, FuzzedDataProvider& in) {
+  return in.ConsumeIntegralInRange(d.scene_begin, d.scene_end - 1);
+}
+
+// The root attributes: the seed, 1 to 6 type names, the world (the
+// reference camera, one of three whole shelves) and the scene range, whole
+// or a shard's part. Returns the shelf, which bounds the rows' theta levels
+// and positions.
+inline core::Shelf DrawAttributes(FuzzedDataProvider& in, datagen::Dataset* d) {
+  d->seed = in.ConsumeIntegral<std::uint64_t>();
+  d->tool_version = "fuzz";
   const int types = in.ConsumeIntegralInRange(1, 6);
-  for (int t = 0; t < types; ++t) d.type_names.push_back("type" + std::to_string(t));
-  d.config_yaml = "datagen: {}\n";
-  d.config_hash = "0123456789abcdef";
-  d.catalog_json = "{}";
-  d.camera_json = datagen::CameraJson(core::Camera{});  // the reference camera, as datagen's
+  for (int t = 0; t < types; ++t) d->type_names.push_back("type" + std::to_string(t));
+  d->config_yaml = "datagen: {}\n";
+  d->config_hash = "0123456789abcdef";
+  d->catalog_json = "{}";
+  d->camera_json = datagen::CameraJson(core::Camera{});  // the reference camera, as datagen's
   static const core::Shelf kShelves[] = {LargestShelf(10), LargestShelf(4), core::Shelf{}};
   const core::Shelf shelf = in.PickValueInArray(kShelves);
-  d.shelf_json = datagen::ShelfJson(shelf);
-  const int theta_levels = shelf.theta_levels;
-  const double depth = shelf.depth_cm;
-  const double width = shelf.width_cm;
-  d.scene_begin = in.ConsumeIntegralInRange(0, 3);
-  d.scene_end = d.scene_begin + in.ConsumeIntegralInRange(1, 4);
-  d.total_scenes = d.scene_end + in.ConsumeIntegralInRange(0, 2);
-  d.shard_index = 0;
-  d.shard_count = d.scene_begin == 0 && d.scene_end == d.total_scenes ? 1 : 0;
-  datagen::ClusterTable& c = d.clusters;
-  c.spec = SmallSpec(in);
+  d->shelf_json = datagen::ShelfJson(shelf);
+  d->scene_begin = in.ConsumeIntegralInRange(0, 3);
+  d->scene_end = d->scene_begin + in.ConsumeIntegralInRange(1, 4);
+  d->total_scenes = d->scene_end + in.ConsumeIntegralInRange(0, 2);
+  d->shard_index = 0;
+  d->shard_count = d->scene_begin == 0 && d->scene_end == d->total_scenes ? 1 : 0;
+  return shelf;
+}
+
+// 0 to 12 /clusters rows, every value in its range (d's feature spec, type
+// names and scene range drawn already): theta levels below the shelf's,
+// positions inside it.
+inline void DrawClusterRows(FuzzedDataProvider& in, const core::Shelf& shelf, datagen::Dataset* d) {
+  datagen::ClusterTable& c = d->clusters;
+  const int types = static_cast<int>(d->type_names.size());
   const std::size_t hw = c.spec.histogram_size(), ow = c.spec.occupancy_size();
   const std::size_t gw = c.spec.geometry_dims;
-  auto unit = [&] { return in.ConsumeIntegralInRange(0, 255) / 255.0f; };
-  auto scene = [&] { return in.ConsumeIntegralInRange(d.scene_begin, d.scene_end - 1); };
   const int rows = in.ConsumeIntegralInRange(0, 12);
   for (int r = 0; r < rows; ++r) {
     c.type.push_back(in.ConsumeIntegralInRange(0, types - 1));
-    c.theta_level.push_back(in.ConsumeIntegralInRange(0, theta_levels - 1));
+    c.theta_level.push_back(in.ConsumeIntegralInRange(0, shelf.theta_levels - 1));
     c.occlusion_level.push_back(in.ConsumeIntegralInRange(0, 9));
-    c.occlusion_ratio.push_back(unit());
+    c.occlusion_ratio.push_back(UnitValue(in));
     c.cell.push_back(in.ConsumeIntegralInRange(0, 15));
-    c.region_ratio.push_back(unit());
-    c.region_ratio.push_back(unit());
-    c.x_cm.push_back(static_cast<float>(depth * unit()));
-    c.y_cm.push_back(static_cast<float>(width * unit()));
-    c.visib_fract.push_back(unit());
+    c.region_ratio.push_back(UnitValue(in));
+    c.region_ratio.push_back(UnitValue(in));
+    c.x_cm.push_back(static_cast<float>(shelf.depth_cm * UnitValue(in)));
+    c.y_cm.push_back(static_cast<float>(shelf.width_cm * UnitValue(in)));
+    c.visib_fract.push_back(UnitValue(in));
     c.px_count_all.push_back(in.ConsumeIntegralInRange(0, 5000));
     c.px_count_visib.push_back(in.ConsumeIntegralInRange(0, 5000));
-    c.scene_id.push_back(scene());
+    c.scene_id.push_back(SceneIdOf(*d, in));
     c.merged.push_back(in.ConsumeBool());
     const std::size_t bin = in.ConsumeIntegralInRange<std::size_t>(0, hw);  // hw: empty
     for (std::size_t k = 0; k < hw; ++k) c.histogram.push_back(k == bin ? 1.0f : 0.0f);
     for (std::size_t k = 0; k < ow; ++k) c.occupancy.push_back(in.ConsumeBool());
-    for (std::size_t k = 0; k < gw; ++k) c.geometry.push_back(unit() * 30.0f - 5.0f);
+    for (std::size_t k = 0; k < gw; ++k) c.geometry.push_back(UnitValue(in) * 30.0f - 5.0f);
   }
-  const int missed = in.ConsumeIntegralInRange(0, 4);
-  for (int r = 0; r < missed; ++r) {
-    d.missed.scene_id.push_back(scene());
-    d.missed.type.push_back(in.ConsumeIntegralInRange(0, types - 1));
-    d.missed.theta_level.push_back(in.ConsumeIntegralInRange(0, theta_levels - 1));
-    d.missed.cell.push_back(in.ConsumeIntegralInRange(0, 15));
-    d.missed.occlusion_ratio.push_back(unit());
-    d.missed.region_ratio.push_back(unit());
-    d.missed.region_ratio.push_back(unit());
-    d.missed.visib_fract.push_back(unit());
-    d.missed.px_count_visib.push_back(in.ConsumeIntegralInRange(0, 5000));
+}
+
+// 0 to 4 /missed rows, every value in its range.
+inline void DrawMissedRows(FuzzedDataProvider& in, const core::Shelf& shelf, datagen::Dataset* d) {
+  datagen::MissedTable& m = d->missed;
+  const int types = static_cast<int>(d->type_names.size());
+  const int rows = in.ConsumeIntegralInRange(0, 4);
+  for (int r = 0; r < rows; ++r) {
+    m.scene_id.push_back(SceneIdOf(*d, in));
+    m.type.push_back(in.ConsumeIntegralInRange(0, types - 1));
+    m.theta_level.push_back(in.ConsumeIntegralInRange(0, shelf.theta_levels - 1));
+    m.cell.push_back(in.ConsumeIntegralInRange(0, 15));
+    m.occlusion_ratio.push_back(UnitValue(in));
+    m.region_ratio.push_back(UnitValue(in));
+    m.region_ratio.push_back(UnitValue(in));
+    m.visib_fract.push_back(UnitValue(in));
+    m.px_count_visib.push_back(in.ConsumeIntegralInRange(0, 5000));
   }
-  for (std::int64_t s = d.scene_begin; s < d.scene_end; ++s) {
-    d.scenes.scene_id.push_back(s);
-    for (auto* v : {&d.scenes.object_count, &d.scenes.cluster_count, &d.scenes.missed_count,
-                    &d.scenes.merged_count, &d.scenes.spurious_count}) {
+}
+
+// One /scenes row per scene of the file's range, its counts 0 to 8.
+inline void DrawSceneRows(FuzzedDataProvider& in, datagen::Dataset* d) {
+  for (std::int64_t s = d->scene_begin; s < d->scene_end; ++s) {
+    d->scenes.scene_id.push_back(s);
+    for (auto* v : {&d->scenes.object_count, &d->scenes.cluster_count, &d->scenes.missed_count,
+                    &d->scenes.merged_count, &d->scenes.spurious_count}) {
       v->push_back(in.ConsumeIntegralInRange(0, 8));
     }
   }
-  // A few values out of their range (the column and value picked by the input).
+}
+
+// Up to three values out of their range (the column and value picked by the
+// input; Spoil).
+inline void SpoilColumns(FuzzedDataProvider& in, datagen::Dataset* d) {
   for (int n = in.ConsumeIntegralInRange(0, 3); n > 0; --n) {
     const int column = in.ConsumeIntegralInRange(0, 29);
     const std::size_t i = in.ConsumeIntegral<std::uint16_t>();
@@ -204,37 +234,56 @@ inline datagen::Dataset FuzzDataset(FuzzedDataProvider& in) {
     auto spoil = [&](const char*, auto& values, std::size_t) {
       if (k++ == column) Spoil(values, i, in);
     };
-    datagen::ForEachClusterColumn(d.clusters, spoil);
-    datagen::ForEachMissedColumn(d.missed, spoil);
-    datagen::ForEachSceneColumn(d.scenes, spoil);
+    datagen::ForEachClusterColumn(d->clusters, spoil);
+    datagen::ForEachMissedColumn(d->missed, spoil);
+    datagen::ForEachSceneColumn(d->scenes, spoil);
   }
-  // And perhaps one provenance field.
+}
+
+// Perhaps one provenance field replaced: a scene bound or the shard by a
+// special integer, the type names emptied, shelf_json or config_yaml by any
+// bytes.
+inline void SpoilProvenance(FuzzedDataProvider& in, datagen::Dataset* d) {
   switch (in.ConsumeIntegralInRange(0, 7)) {
     case 0:
-      d.scene_begin = SpecialInt(in);
+      d->scene_begin = SpecialInt(in);
       break;
     case 1:
-      d.scene_end = SpecialInt(in);
+      d->scene_end = SpecialInt(in);
       break;
     case 2:
-      d.total_scenes = SpecialInt(in);
+      d->total_scenes = SpecialInt(in);
       break;
     case 3:
-      d.shard_index = static_cast<int>(SpecialInt(in));
-      d.shard_count = static_cast<int>(SpecialInt(in));
+      d->shard_index = static_cast<int>(SpecialInt(in));
+      d->shard_count = static_cast<int>(SpecialInt(in));
       break;
     case 4:
-      d.type_names = {};
+      d->type_names = {};
       break;
     case 5:
-      d.shelf_json = in.ConsumeRandomLengthString(64);
+      d->shelf_json = in.ConsumeRandomLengthString(64);
       break;
     case 6:
-      d.config_yaml = in.ConsumeRandomLengthString(64);
+      d->config_yaml = in.ConsumeRandomLengthString(64);
       break;
     default:
       break;
   }
+}
+
+// A dataset drawn from the input, its steps in the order of the input format:
+// the attributes, the feature spec, the rows (each field drawn beside the
+// fields its range depends on), then the values spoiled.
+inline datagen::Dataset FuzzDataset(FuzzedDataProvider& in) {
+  datagen::Dataset d;
+  const core::Shelf shelf = DrawAttributes(in, &d);
+  d.clusters.spec = SmallSpec(in);
+  DrawClusterRows(in, shelf, &d);
+  DrawMissedRows(in, shelf, &d);
+  DrawSceneRows(in, &d);
+  SpoilColumns(in, &d);
+  SpoilProvenance(in, &d);
   return d;
 }
 
