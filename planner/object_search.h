@@ -303,6 +303,19 @@ class ObjectSearchModel {
   // before: s's occlusion ratios (its geometry entry's).
   void ComputeFeasibleMoves(const SearchState& s, const double* before,
                             std::vector<MoveEffect>* moves) const;
+  // ComputeFeasibleMoves' steps for object o, on s's rectangles: what its
+  // moves share; the cells it cannot stand in (memo_.blocked); its
+  // MOVE_INSIDEs; its MOVE_OUTSIDE (object_search_moves.cc).
+  struct MoverParts;
+  MoverParts PartsOfMover(const SearchState& s,
+                          const std::array<core::BackPlaneRect, core::kMaxObjects>& rects,
+                          int o) const;
+  void MarkBlockedCells(const SearchState& s, int o) const;
+  void AddMovesInside(const SearchState& s, const double* before,
+                      const std::array<core::BackPlaneRect, core::kMaxObjects>& rects,
+                      const MoverParts& parts, std::vector<MoveEffect>* moves) const;
+  void AddMoveOutside(const SearchState& s, const double* before, const MoverParts& parts,
+                      std::vector<MoveEffect>* moves) const;
   void FillRects(const SearchState& s,
                  std::array<core::BackPlaneRect, core::kMaxObjects>* rects) const;
   void RecordNextViews(const SearchState& s, MoveEffect* move) const;

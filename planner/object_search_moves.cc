@@ -94,110 +94,143 @@ void ObjectSearchModel::RecordNextViews(const SearchState& s, MoveEffect* move) 
   }
 }
 
-// One function of some 100 lines on purpose: it is the memo's miss path, and
-// its per-object parts (the rectangles, the ratios without o, the blocked
-// cells, the rows o would overlap) feed the loop over every cell directly;
-// split, they would be passed around or recomputed per cell.
+// What every move of one object (`object`) shares, worked out once before
+// its cells are tried (ComputeFeasibleMoves' first step).
+struct ObjectSearchModel::MoverParts {
+  int object = 0;
+  std::uint8_t occludes = 0;  // the objects it hides where it stands (Occludes)
+  // The ratios with it gone (its MOVE_OUTSIDE). They are also the ratios
+  // after any MOVE_INSIDE of it for the objects it does not hide from its
+  // new cell: RatioOf skips a rectangle that does not hide the object
+  // exactly as it skips an absent one, so the sums agree to the bit.
+  double without[core::kMaxObjects] = {};
+  double half_y = 0.0;  // half its extent along y (cm) at its orientation
+  // Per row j (cells_y <= 32, checked at construction): the other objects
+  // q whose y range its own at row j overlaps by more than the tolerance,
+  // both of positive height: the parts of Occludes(a, b) that do not depend
+  // on the column (the same expressions, so the same answers).
+  std::uint32_t overlap[32] = {};
+};
+
+ObjectSearchModel::MoverParts ObjectSearchModel::PartsOfMover(const SearchState& s,
+                                                              const RectArray& rects, int o) const {
+  const int n = s.num_objects;
+  const TrackedObject& m = s.objects[o];
+  MoverParts p;
+  p.object = o;
+  for (int q = 0; q < n; ++q) {
+    if (q != o && Occludes(rects[o], rects[q])) p.occludes |= static_cast<std::uint8_t>(1u << q);
+  }
+  RectArray gone = rects;
+  gone[o] = {-1e9, 0.0, 0.0, 0.0};
+  for (int q = 0; q < n; ++q) p.without[q] = q == o ? 0.0 : RatioOf(gone, n, q);
+  p.half_y = 0.5 * extent_y_[static_cast<std::size_t>(m.type) * shelf_.theta_levels + m.k];
+  std::uint32_t others = 0;
+  for (int q = 0; q < n; ++q) {
+    if (q != o && rects[q].height_cm > 0.0 && rects[o].height_cm > 0.0) others |= 1u << q;
+  }
+  for (int j = 0; j < shelf_.cells_y; ++j) {
+    const double y = shelf_.CellCentreYCm(j);
+    const double lo = y - p.half_y, hi = y + p.half_y;
+    std::uint32_t bits = 0;
+    for (int q = 0; q < n; ++q) {
+      if (std::min(rects[q].y_max_cm, hi) - std::max(rects[q].y_min_cm, lo) >
+          core::kGeometryTolerance) {
+        bits |= 1u << q;
+      }
+    }
+    p.overlap[j] = bits & others;
+  }
+  return p;
+}
+
+void ObjectSearchModel::MarkBlockedCells(const SearchState& s, int o) const {
+  const TrackedObject& m = s.objects[o];
+  const int shape = ShapeIndex(m.type, m.k);
+  std::copy(outside_[shape].begin(), outside_[shape].end(), memo_.blocked.begin());
+  for (int q = 0; q < s.num_objects; ++q) {
+    const TrackedObject& t = s.objects[q];
+    if (q == o || !t.present) continue;
+    const std::uint64_t* map =
+        CollisionMap(shape, ShapeIndex(t.type, t.k), t.i * shelf_.cells_y + t.j);
+    for (int w = 0; w < mask_words_; ++w) memo_.blocked[w] |= map[w];
+  }
+}
+
+void ObjectSearchModel::AddMovesInside(const SearchState& s, const double* before,
+                                       const RectArray& rects, const MoverParts& p,
+                                       std::vector<MoveEffect>* moves) const {
+  const int n = s.num_objects, o = p.object;
+  const TrackedObject& m = s.objects[o];
+  // The rectangles with o at the cell tried: its x, y range set per cell.
+  RectArray after = rects;
+  for (int i = 0; i < shelf_.cells_x; ++i) {
+    const double x = shelf_.CellCentreXCm(i);
+    after[o].x_cm = x;
+    // The rest of Occludes at column i: q strictly in front of it (or behind).
+    std::uint32_t in_front = 0, behind = 0;
+    for (int q = 0; q < n; ++q) {
+      if (rects[q].x_cm > x) in_front |= 1u << q;
+      if (x > rects[q].x_cm) behind |= 1u << q;
+    }
+    for (int j = 0; j < shelf_.cells_y; ++j) {
+      if (j == m.j) continue;  // kinds 4 and 5: same place, along x only
+      const int c = i * shelf_.cells_y + j;
+      if ((memo_.blocked[c / 64] >> (c % 64)) & 1u) continue;  // kind 2
+      if (in_front & p.overlap[j]) continue;  // kind 3: something hides o there (its ratio > 0)
+      const double y = shelf_.CellCentreYCm(j);
+      after[o].y_min_cm = y - p.half_y;
+      after[o].y_max_cm = y + p.half_y;
+      MoveEffect e;
+      e.action = MoveInside(o, i, j);
+      e.reward = -core::MoveInsideCostCells({m.i, m.j, m.k}, {i, j, m.k}, shelf_.cells_x);
+      e.occludes = p.occludes;
+      // Only objects the moved one hid before or hides now can change.
+      const std::uint32_t hides_now = behind & p.overlap[j];
+      e.views = static_cast<std::uint8_t>((1u << o) | p.occludes | hides_now);
+      for (std::uint32_t bits = hides_now | p.occludes; bits != 0; bits &= bits - 1) {
+        const int q = __builtin_ctz(bits);
+        e.reduction[q] = static_cast<float>(
+            before[q] - ((hides_now >> q) & 1u ? RatioOf(after, n, q) : p.without[q]));
+        if (e.reduction[q] != 0.0f) e.changes |= static_cast<std::uint8_t>(1u << q);
+      }
+      RecordNextViews(s, &e);
+      moves->push_back(e);
+    }
+  }
+}
+
+void ObjectSearchModel::AddMoveOutside(const SearchState& s, const double* before,
+                                       const MoverParts& p, std::vector<MoveEffect>* moves) const {
+  const int o = p.object;
+  MoveEffect out;
+  out.action = MoveOutside(o);
+  out.reward = core::kRewardMoveOutside;
+  out.occludes = p.occludes;
+  out.views = static_cast<std::uint8_t>((1u << o) | p.occludes);
+  for (int q = 0; q < s.num_objects; ++q) {
+    out.reduction[q] = q == o ? 0.0f : static_cast<float>(before[q] - p.without[q]);
+    if (out.reduction[q] != 0.0f) out.changes |= static_cast<std::uint8_t>(1u << q);
+  }
+  RecordNextViews(s, &out);
+  moves->push_back(out);
+}
+
+// The memo's miss path: for each object that may move (kind 1), what its
+// moves share, the cells it cannot stand in (kind 2), then its MOVE_INSIDE
+// to every other cell where nothing hides it and its MOVE_OUTSIDE.
 void ObjectSearchModel::ComputeFeasibleMoves(const SearchState& s, const double* before,
                                              std::vector<MoveEffect>* moves) const {
   moves->clear();
-  const int n = s.num_objects;
   RectArray rects;
   FillRects(s, &rects);
-  for (int o = 0; o < n; ++o) {
+  for (int o = 0; o < s.num_objects; ++o) {
     const TrackedObject& m = s.objects[o];
     if (!m.present || !core::IsMovable(before[o])) continue;  // kind 1
-    std::uint8_t occludes = 0;
-    for (int q = 0; q < n; ++q) {
-      if (q != o && Occludes(rects[o], rects[q])) occludes |= static_cast<std::uint8_t>(1u << q);
-    }
-    // The ratios with o gone (its MOVE_OUTSIDE). They are also the ratios
-    // after any MOVE_INSIDE of o for the objects it does not hide from its
-    // new cell: RatioOf skips a rectangle that does not hide the object
-    // exactly as it skips an absent one, so the sums agree to the bit.
-    RectArray after = rects;
-    after[o] = {-1e9, 0.0, 0.0, 0.0};
-    double without[core::kMaxObjects] = {};
-    for (int q = 0; q < n; ++q) without[q] = q == o ? 0.0 : RatioOf(after, n, q);
-    const double half_y =
-        0.5 * extent_y_[static_cast<std::size_t>(m.type) * shelf_.theta_levels + m.k];
-    // Kind 2 for every cell at once: the cells where o leaves the shelf or
-    // meets another object (Collides, as bitmaps).
-    const int shape = ShapeIndex(m.type, m.k);
-    std::copy(outside_[shape].begin(), outside_[shape].end(), memo_.blocked.begin());
-    for (int q = 0; q < n; ++q) {
-      const TrackedObject& t = s.objects[q];
-      if (q == o || !t.present) continue;
-      const std::uint64_t* map =
-          CollisionMap(shape, ShapeIndex(t.type, t.k), t.i * shelf_.cells_y + t.j);
-      for (int w = 0; w < mask_words_; ++w) memo_.blocked[w] |= map[w];
-    }
-    after[o].height_cm = rects[o].height_cm;
-    // Occludes(a, b) of o at cell (i, j) and another object q, split into
-    // its parts: q strictly in front of column i (or behind it), both of
-    // positive height, and their y ranges overlapping by more than the
-    // tolerance at row j (the same expressions, so the same answers).
-    std::uint32_t others = 0;
-    for (int q = 0; q < n; ++q) {
-      if (q != o && rects[q].height_cm > 0.0 && rects[o].height_cm > 0.0) others |= 1u << q;
-    }
-    std::uint32_t overlap[32];  // per row j (cells_y <= 32, checked at construction)
-    for (int j = 0; j < shelf_.cells_y; ++j) {
-      const double y = shelf_.CellCentreYCm(j);
-      const double lo = y - half_y, hi = y + half_y;
-      std::uint32_t bits = 0;
-      for (int q = 0; q < n; ++q) {
-        if (std::min(rects[q].y_max_cm, hi) - std::max(rects[q].y_min_cm, lo) >
-            core::kGeometryTolerance) {
-          bits |= 1u << q;
-        }
-      }
-      overlap[j] = bits & others;
-    }
-    for (int i = 0; i < shelf_.cells_x; ++i) {
-      const double x = shelf_.CellCentreXCm(i);
-      after[o].x_cm = x;
-      std::uint32_t in_front = 0, behind = 0;
-      for (int q = 0; q < n; ++q) {
-        if (rects[q].x_cm > x) in_front |= 1u << q;
-        if (x > rects[q].x_cm) behind |= 1u << q;
-      }
-      for (int j = 0; j < shelf_.cells_y; ++j) {
-        if (j == m.j) continue;  // kinds 4 and 5: same place, along x only
-        const int c = i * shelf_.cells_y + j;
-        if ((memo_.blocked[c / 64] >> (c % 64)) & 1u) continue;  // kind 2
-        if (in_front & overlap[j]) continue;  // kind 3: something hides o there (its ratio > 0)
-        const double y = shelf_.CellCentreYCm(j);
-        after[o].y_min_cm = y - half_y;
-        after[o].y_max_cm = y + half_y;
-        MoveEffect e;
-        e.action = MoveInside(o, i, j);
-        e.reward = -core::MoveInsideCostCells({m.i, m.j, m.k}, {i, j, m.k}, shelf_.cells_x);
-        e.occludes = occludes;
-        // Only objects the moved one hid before or hides now can change.
-        const std::uint32_t hides_now = behind & overlap[j];
-        e.views = static_cast<std::uint8_t>((1u << o) | occludes | hides_now);
-        for (std::uint32_t bits = hides_now | occludes; bits != 0; bits &= bits - 1) {
-          const int q = __builtin_ctz(bits);
-          e.reduction[q] = static_cast<float>(
-              before[q] - ((hides_now >> q) & 1u ? RatioOf(after, n, q) : without[q]));
-          if (e.reduction[q] != 0.0f) e.changes |= static_cast<std::uint8_t>(1u << q);
-        }
-        RecordNextViews(s, &e);
-        moves->push_back(e);
-      }
-    }
-    MoveEffect out;
-    out.action = MoveOutside(o);
-    out.reward = core::kRewardMoveOutside;
-    out.occludes = occludes;
-    out.views = static_cast<std::uint8_t>((1u << o) | occludes);
-    for (int q = 0; q < n; ++q) {
-      out.reduction[q] = q == o ? 0.0f : static_cast<float>(before[q] - without[q]);
-      if (out.reduction[q] != 0.0f) out.changes |= static_cast<std::uint8_t>(1u << q);
-    }
-    RecordNextViews(s, &out);
-    moves->push_back(out);
+    const MoverParts parts = PartsOfMover(s, rects, o);
+    MarkBlockedCells(s, o);
+    AddMovesInside(s, before, rects, parts, moves);
+    AddMoveOutside(s, before, parts, moves);
   }
 }
 
