@@ -295,9 +295,21 @@ class ObjectSearchModel {
   GeometryEntry& Entry(const SearchState& s) const;
   // The cell of object o in entry e were its type `type`.
   int CellOf(const GeometryEntry& e, int object, int type) const;
-  // ClassifyLook and SampleLook on s's geometry entry e.
+  // ClassifyLook and SampleLook on s's geometry entry e. ClassifyLookAt's
+  // first test, whether the type is in doubt, is inline, so that Step's loop
+  // over the objects skips the call for the objects whose looks are never
+  // fused (case 7: 11 % of a trial's CPU); ClassifyLookInDoubt is the rest
+  // of the rule, for an object whose type is in doubt.
   LookVerdict ClassifyLookAt(const GeometryEntry& e, const SearchState& s, const ViewMemory& views,
-                             int object, const ViewSlot** slot) const;
+                             int object, const ViewSlot** slot) const {
+    if (!type_in_doubt_[s.objects[object].type]) {
+      *slot = nullptr;
+      return LookVerdict::kNotInDoubt;
+    }
+    return ClassifyLookInDoubt(e, s, views, object, slot);
+  }
+  LookVerdict ClassifyLookInDoubt(const GeometryEntry& e, const SearchState& s,
+                                  const ViewMemory& views, int object, const ViewSlot** slot) const;
   int SampleLookAt(const GeometryEntry& e, const TrackedObject& t, int object, const ViewSlot* slot,
                    double u) const;
   // before: s's occlusion ratios (its geometry entry's).

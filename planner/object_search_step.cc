@@ -78,14 +78,10 @@ std::vector<int> ObjectSearchModel::SampleObservedTypes(const SearchState& s,
   return observed;
 }
 
-LookVerdict ObjectSearchModel::ClassifyLookAt(const GeometryEntry& e, const SearchState& s,
-                                              const ViewMemory& views, int object,
-                                              const ViewSlot** slot) const {
+LookVerdict ObjectSearchModel::ClassifyLookInDoubt(const GeometryEntry& e, const SearchState& s,
+                                                   const ViewMemory& views, int object,
+                                                   const ViewSlot** slot) const {
   const TrackedObject& t = s.objects[object];
-  if (!type_in_doubt_[t.type]) {
-    *slot = nullptr;
-    return LookVerdict::kNotInDoubt;
-  }
   const LookVerdict verdict = views.Lookup(object, e.views[object], slot);
   if (verdict != LookVerdict::kSeen) return verdict;
   if (!class_repeats_[shape_class_[t.type]] || (*slot)->looks == 0) return LookVerdict::kSeen;
@@ -200,11 +196,7 @@ StepResult ObjectSearchModel::Step(SearchState& s, std::uint64_t random,
     const TrackedObject& t = s.objects[o];
     std::uint64_t code = kNoReadingCode;
     const ViewSlot* slot = nullptr;
-    // type_in_doubt_ first: ClassifyLookAt's own first test (kNotInDoubt),
-    // repeated here so that the hot loop skips the call for the objects
-    // that are never looked at (case 7: 11 % of a trial's CPU).
-    if (t.present && type_in_doubt_[t.type] &&
-        IsFused(ClassifyLookAt(entry, s, s.views, o, &slot))) {
+    if (t.present && IsFused(ClassifyLookAt(entry, s, s.views, o, &slot))) {
       const double u =
           internal::UnitDouble(internal::SplitMix64(random + 0x632BE59BD9B4E019ULL * (o + 1)));
       const int reading = SampleLookAt(entry, t, o, slot, u);
