@@ -121,7 +121,9 @@ TEST(DefaultPolicy, Case8AfterAMisreadingLooksAgainAtTheDefaultBudget) {
                     roots[q].upper);
       }
     }
-    if (trials == 1000) EXPECT_EQ(looks, seeds) << "at " << trials << " trials";
+    if (trials == 1000) {
+      EXPECT_EQ(looks, seeds) << "at " << trials << " trials";
+    }
   }
 }
 

@@ -105,7 +105,7 @@ TEST(PlanCommand, BadInputIsOneLineAndExitOne) {
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.out;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
   }
-  for (const std::string& value : {"0", "1", "1.5", "-0.2", "nan", "0.5x", "half"}) {
+  for (const char* value : {"0", "1", "1.5", "-0.2", "nan", "0.5x", "half"}) {
     const CliResult r = Actsee(base + " --target-prior " + value);
     EXPECT_EQ(r.exit_code, 2) << value << ": " << r.out;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
