@@ -86,7 +86,11 @@ void CheckRegionCellsCamera(const datagen::Dataset& calibration, const core::Cat
 void CheckNotTrainingData(const datagen::Dataset& calibration,
                           const models::ModelProvenance& model) {
   const std::string& trained_on = model.training_data.path;
-  if (!trained_on.empty()) {
+  // Only an absolute recorded path names one file: a relative one (the
+  // pipeline records run-relative names, `data/train/train.h5`) was
+  // relative to a directory the manifest does not keep, so the content
+  // hash below decides.
+  if (!trained_on.empty() && std::filesystem::path(trained_on).is_absolute()) {
     std::error_code ec_a, ec_b;
     const auto a = std::filesystem::weakly_canonical(calibration.path, ec_a);
     const auto b = std::filesystem::weakly_canonical(trained_on, ec_b);

@@ -15,7 +15,8 @@
 namespace actsee::tables {
 
 // @throws InputError when the calibration dataset is the model's training
-// set: the same file (after resolving the paths), or the same content hash.
+// set: the same file (after resolving the paths; only when the model
+// recorded an absolute path), or the same content hash.
 void CheckNotTrainingData(const datagen::Dataset& calibration,
                           const models::ModelProvenance& model);
 

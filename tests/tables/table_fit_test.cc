@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -22,6 +23,8 @@
 #include "core/error.h"
 #include "core/region_occlusion.h"
 #include "core/shelf.h"
+#include "datagen/dataset.h"
+#include "models/model_provenance.h"
 #include "planner/synthetic_table.h"
 #include "tables/calibration_input.h"
 #include "tables/estimate_table.h"
@@ -381,6 +384,36 @@ TEST(TableFitTest, EstimateWithoutCrossValidationTiesTheCylindersWhenAsked) {
     }
   }
   EXPECT_TRUE(block_varies);
+}
+
+TEST(CalibrationInput, ARelativeTrainingPathIsJudgedByContentNotByName) {
+  // The pipeline records run-relative names: another run's calibration file
+  // of the same name is not its training set, while an absolute name and
+  // an equal content hash each still are.
+  actsee::datagen::Dataset calibration;
+  calibration.path = "data/train/train.h5";
+  calibration.content_hash = "fnv1a64:0000000000000001";
+  actsee::models::ModelProvenance model;
+  model.training_data.path = "data/train/train.h5";
+  model.training_data.content_hash = "fnv1a64:0000000000000002";
+  EXPECT_NO_THROW(actsee::tables::CheckNotTrainingData(calibration, model));
+
+  const std::string absolute =
+      (std::filesystem::temp_directory_path() / "actsee_train.h5").string();
+  calibration.path = absolute;
+  model.training_data.path = absolute;
+  try {
+    actsee::tables::CheckNotTrainingData(calibration, model);
+    ADD_FAILURE() << "the same absolute path was accepted";
+  } catch (const actsee::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("the file the SVM was trained on"), std::string::npos)
+        << e.what();
+  }
+
+  calibration.path = "data/calibration/calibration.h5";
+  model.training_data.path = "data/train/train.h5";
+  model.training_data.content_hash = calibration.content_hash;
+  EXPECT_THROW(actsee::tables::CheckNotTrainingData(calibration, model), actsee::InputError);
 }
 
 TEST(CalibrationInput, RefusesRegionCellsOfAnotherCameraNamingTheFileAndField) {
