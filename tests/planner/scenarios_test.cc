@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/yaml/world_files.h"
+#include "planner/belief.h"
 #include "planner/clairvoyant.h"
 #include "planner/episode.h"
 #include "planner/policies.h"
@@ -110,6 +111,35 @@ TEST(Scenarios, Case6EveryPlannerTakesTheOrangeBlockOutside) {
     EXPECT_NEAR(r.discounted_reward, -200.0 + 0.95 * 10.0, 1e-9) << p->name();
     ASSERT_FALSE(r.trace.empty());
     EXPECT_EQ(r.trace[0].action, MoveOutside(1)) << p->name();
+  }
+}
+
+TEST(Scenarios, Case6DeclaresNoneBelowPTargetOf077AndGoesOutsideAbove) {
+  // On case 6's full shelf the only further look is a MOVE_OUTSIDE (-200,
+  // then a find or a right "none", 0.95 x 10 either way: -190.5), so
+  // DECLARE_NONE (10 - 260 P) is the model's optimum below P(target) =
+  // 200.5 / 260 = 0.771: the threshold behind case 6's rare failures with
+  // perception in the loop (docs/decisions-planner.md, "Case 6 at 500
+  // runs"). The box's P(target) is set by the prior, before any look: 0.76
+  // is where the purple_cup reading of that entry left it under q = 0.8.
+  for (const double q : {0.76, 0.78}) {
+    ObjectSearchOptions options;
+    options.target_prior = q;
+    const ObjectSearchModel model = MakeModel(options);
+    const SearchState s = model.FromScene(LoadCase(6));
+    const TypeBelief belief(model, s);
+    ASSERT_NEAR(belief.TargetProbability(0), q, 1e-12);
+    const SearchState geometry = belief.MostLikely(s);
+    EXPECT_NEAR(belief.DeclarationValue(geometry, DeclareNone()), 10.0 - 260.0 * q, 1e-9);
+    DespotOptions budget = SmallBudget();
+    budget.num_scenarios = 200;  // the benchmark's K
+    DespotPolicy despot(model, budget, 6);
+    const SearchAction a = despot.Act(belief, geometry, 0);
+    if (q < 0.771) {
+      EXPECT_EQ(a, DeclareNone()) << "P(target) " << q << ": " << ActionName(a);
+    } else {
+      EXPECT_EQ(a, MoveOutside(1)) << "P(target) " << q << ": " << ActionName(a);
+    }
   }
 }
 
