@@ -77,43 +77,40 @@ PipelineConfig Load(const std::string& yaml) {
   return config;
 }
 
+// A valid config's two parts: its seeds and one small scale "s".
+const std::string kSeeds = "seeds: {train: 1, calibration: 2, test: 3, benchmark: 4}\n";
+const std::string kScale =
+    "scales:\n  s:\n    train_scenes: 10\n    calibration_scenes: 10\n    test_scenes: 10\n"
+    "    svm_search_samples: 100\n    svm_fine_grid: false\n    table_cross_validation: false\n"
+    "    look_pair_scenes: 0\n    runs: 1\n    perception_runs: 0\n    despot_trials: 5\n    "
+    "despot_scenarios: 5\n";
+
 TEST(PipelineConfigTest, BadFilesNameTheField) {
-  const std::string seeds = "seeds: {train: 1, calibration: 2, test: 3, benchmark: 4}\n";
-  const std::string scale =
-      "scales:\n  s:\n    train_scenes: 10\n    calibration_scenes: 10\n    test_scenes: 10\n"
-      "    svm_search_samples: 100\n    svm_fine_grid: false\n    table_cross_validation: false\n"
-      "    look_pair_scenes: 0\n    runs: 1\n    perception_runs: 0\n    despot_trials: 5\n    "
-      "despot_scenarios: 5\n";
-  EXPECT_EQ(ErrorOf(seeds + scale), "");
-  EXPECT_NE(ErrorOf(seeds + scale + "extra: 1\n").find("extra"), std::string::npos);
-  std::string bad = scale;
+  EXPECT_EQ(ErrorOf(kSeeds + kScale), "");
+  EXPECT_NE(ErrorOf(kSeeds + kScale + "extra: 1\n").find("extra"), std::string::npos);
+  std::string bad = kScale;
   bad.replace(bad.find("runs: 1"), 7, "runs: 0");
-  EXPECT_NE(ErrorOf(seeds + bad).find("scales.s.runs"), std::string::npos) << ErrorOf(seeds + bad);
-  EXPECT_NE(ErrorOf("seeds: {train: 1, calibration: 1, test: 3, benchmark: 4}\n" + scale)
+  EXPECT_NE(ErrorOf(kSeeds + bad).find("scales.s.runs"), std::string::npos)
+      << ErrorOf(kSeeds + bad);
+  EXPECT_NE(ErrorOf("seeds: {train: 1, calibration: 1, test: 3, benchmark: 4}\n" + kScale)
                 .find("different seeds"),
             std::string::npos);
-  EXPECT_NE(ErrorOf(seeds).find("scales"), std::string::npos);
+  EXPECT_NE(ErrorOf(kSeeds).find("scales"), std::string::npos);
 }
 
 TEST(PipelineConfigTest, TargetPriorIsOptionalAndChecked) {
-  const std::string seeds = "seeds: {train: 1, calibration: 2, test: 3, benchmark: 4}\n";
-  const std::string scale =
-      "scales:\n  s:\n    train_scenes: 10\n    calibration_scenes: 10\n    test_scenes: 10\n"
-      "    svm_search_samples: 100\n    svm_fine_grid: false\n    table_cross_validation: false\n"
-      "    look_pair_scenes: 0\n    runs: 1\n    perception_runs: 0\n    despot_trials: 5\n    "
-      "despot_scenarios: 5\n";
-  EXPECT_FALSE(ScaleOf(Load(seeds + scale), "s").target_prior.has_value());
+  EXPECT_FALSE(ScaleOf(Load(kSeeds + kScale), "s").target_prior.has_value());
   EXPECT_FALSE(
-      ScaleOf(Load(seeds + scale + "    target_prior: null\n"), "s").target_prior.has_value());
-  EXPECT_EQ(ScaleOf(Load(seeds + scale + "    target_prior: 0.25\n"), "s").target_prior, 0.25);
+      ScaleOf(Load(kSeeds + kScale + "    target_prior: null\n"), "s").target_prior.has_value());
+  EXPECT_EQ(ScaleOf(Load(kSeeds + kScale + "    target_prior: 0.25\n"), "s").target_prior, 0.25);
   for (const char* bad : {"0", "1", "1.5", "-0.2", "abc", "[0.5]"}) {
-    const std::string error = ErrorOf(seeds + scale + "    target_prior: " + bad + "\n");
+    const std::string error = ErrorOf(kSeeds + kScale + "    target_prior: " + bad + "\n");
     // One line naming the file and the key.
     EXPECT_NE(error.find(ConfigFile().string()), std::string::npos) << bad << ": " << error;
     EXPECT_NE(error.find("scales.s.target_prior"), std::string::npos) << bad << ": " << error;
     EXPECT_EQ(error.find('\n'), std::string::npos) << error;
   }
-  EXPECT_NE(ErrorOf(seeds + scale + "    target_prior: 1.5\n").find("strictly between 0 and 1"),
+  EXPECT_NE(ErrorOf(kSeeds + kScale + "    target_prior: 1.5\n").find("strictly between 0 and 1"),
             std::string::npos);
 }
 

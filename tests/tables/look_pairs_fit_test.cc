@@ -76,6 +76,21 @@ class LookPairsFitTest : public ::testing::Test {
     EXPECT_EQ(r.exit_code, 0) << r.out;
     return out;
   }
+  // `tables fit` of `d` written to NAME.h5, with and without the look-pair
+  // re-render: exit 1, the one line "actsee: NAME.h5: " + `message`, no table.
+  static void ExpectFitRefuses(const actsee::datagen::Dataset& d, const std::string& name,
+                               const std::string& message) {
+    const std::string path = (*dir_ / (name + ".h5")).string();
+    const std::string out = (*dir_ / (name + ".ptab")).string();
+    actsee::datagen::WriteDataset(path, d);
+    for (const char* extra : {"", " --look-pair-scenes 0"}) {
+      const Result r = RunActsee("tables fit --no-cross-validation --data " + path + " --models " +
+                                 *models_ + " --out " + out + extra);
+      EXPECT_EQ(r.exit_code, 1) << r.out;
+      EXPECT_EQ(r.out, "actsee: " + path + ": " + message + "\n") << r.out;
+      EXPECT_FALSE(fs::exists(out));
+    }
+  }
   static fs::path* dir_;
   static std::string* calib_;
   static std::string* models_;
@@ -236,27 +251,11 @@ TEST_F(LookPairsFitTest, EveryKindOfBadCameraJsonIsRefusedInOneLineByBothCallers
   }
   actsee::datagen::Dataset d = data;
   d.camera_json = actsee::testing::CameraJsonWith([](nlohmann::json& j) { j.erase("fy"); });
-  const std::string path = (*dir_ / "camera.h5").string(), out = (*dir_ / "camera.ptab").string();
-  actsee::datagen::WriteDataset(path, d);
-  for (const char* extra : {"", " --look-pair-scenes 0"}) {
-    const Result r = RunActsee("tables fit --no-cross-validation --data " + path + " --models " +
-                               *models_ + " --out " + out + extra);
-    EXPECT_EQ(r.exit_code, 1) << r.out;
-    EXPECT_EQ(r.out, "actsee: " + path + ": /@camera_json: missing 'fy'\n") << r.out;
-    EXPECT_FALSE(fs::exists(out));
-  }
+  ExpectFitRefuses(d, "camera", "/@camera_json: missing 'fy'");
   // A value out of range is refused as one line too, with or without the
   // re-render.
   d.camera_json = actsee::testing::CameraJsonWith([](nlohmann::json& j) { j["width_px"] = 0; });
-  actsee::datagen::WriteDataset(path, d);
-  for (const char* extra : {"", " --look-pair-scenes 0"}) {
-    const Result r = RunActsee("tables fit --no-cross-validation --data " + path + " --models " +
-                               *models_ + " --out " + out + extra);
-    EXPECT_EQ(r.exit_code, 1) << r.out;
-    EXPECT_EQ(r.out, "actsee: " + path + ": /@camera_json: width_px: must be in 1..16384, got 0\n")
-        << r.out;
-    EXPECT_FALSE(fs::exists(out));
-  }
+  ExpectFitRefuses(d, "camera_range", "/@camera_json: width_px: must be in 1..16384, got 0");
 }
 
 // The same for the shelf: the look-pair re-render reads shelf_json through
@@ -287,16 +286,7 @@ TEST_F(LookPairsFitTest, EveryKindOfBadShelfJsonIsRefusedInOneLine) {
   }
   actsee::datagen::Dataset d = data;
   d.shelf_json = actsee::testing::ShelfJsonWith([](nlohmann::json& j) { j["cells_x"] = 0; });
-  const std::string path = (*dir_ / "shelf.h5").string(), out = (*dir_ / "shelf.ptab").string();
-  actsee::datagen::WriteDataset(path, d);
-  for (const char* extra : {"", " --look-pair-scenes 0"}) {
-    const Result r = RunActsee("tables fit --no-cross-validation --data " + path + " --models " +
-                               *models_ + " --out " + out + extra);
-    EXPECT_EQ(r.exit_code, 1) << r.out;
-    EXPECT_EQ(r.out, "actsee: " + path + ": /@shelf_json: cells_x: must be in 1..1000, got 0\n")
-        << r.out;
-    EXPECT_FALSE(fs::exists(out));
-  }
+  ExpectFitRefuses(d, "shelf", "/@shelf_json: cells_x: must be in 1..1000, got 0");
 }
 
 }  // namespace
