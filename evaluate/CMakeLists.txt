@@ -13,6 +13,7 @@ actsee_add_library(evaluate SOURCES
   table_one_files.cc
   table_one_shards.cc
   despot_settings.cc
+  episode_ends.cc
   posterior_calibration.cc
   PUBLIC actsee::core actsee::planner
   PRIVATE actsee::models actsee::datagen fmt::fmt Threads::Threads

@@ -8,6 +8,7 @@
 
 #include "core/version.h"
 #include "evaluate/despot_settings.h"
+#include "evaluate/episode_ends.h"
 #include "evaluate/plot.h"
 #include "evaluate/report_files.h"
 #include "evaluate/stats.h"
@@ -146,6 +147,7 @@ nlohmann::json CellJson(const TableOneOptions& o, const ScenarioResult& s, std::
                          {"success_rate_wilson95", {wilson.lower, wilson.upper}},
                          {"mean_steps", c.mean_steps},
                          {"step_cap_hits", c.step_cap_hits},
+                         {"ends", EpisodeEndsJson(c.ends)},
                          {"memory_full_steps", c.memory_full_steps},
                          {"search_status_steps", StatusJson(c.search_status_steps)}};
   if (o.mode == "perception") {
@@ -236,13 +238,14 @@ std::string TableOneCsv(const TableOneOptions& o, const std::vector<ScenarioResu
 
 std::string RunsCsv(const TableOneOptions& o, const std::vector<ScenarioRuns>& scenarios) {
   std::ostringstream csv;
-  csv << "scenario,planner,run,seed,reward,success,steps,step_cap_hit,memory_full_steps\n";
+  csv << "scenario,planner,run,seed,reward,success,steps,step_cap_hit,memory_full_steps,end\n";
   for (const ScenarioRuns& s : scenarios) {
     for (std::size_t p = 0; p < o.planners.size() && p < s.runs.size(); ++p) {
       for (const RunRecord& r : s.runs[p]) {
         csv << CsvField(s.name) << ',' << o.planners[p] << ',' << r.run << ',' << r.seed << ','
             << CsvNumber(r.reward) << ',' << (r.success ? 1 : 0) << ',' << r.steps << ','
-            << (r.step_cap_hit ? 1 : 0) << ',' << r.memory_full_steps << '\n';
+            << (r.step_cap_hit ? 1 : 0) << ',' << r.memory_full_steps << ','
+            << planner::EpisodeEndName(r.end) << '\n';
       }
     }
   }
@@ -305,6 +308,21 @@ std::string PlannerRows(const TableOneOptions& o, const std::vector<ScenarioResu
     if (any_paper && paper_text) out += paper_row + "\n";
   }
   return out;
+}
+
+// "How the runs ended": per planner and scenario the failed runs by end.
+std::string EndsSection(const TableOneOptions& o, const std::vector<ScenarioResult>& all,
+                        const std::string& top) {
+  return "\n## How the runs ended\n\n" + top +
+         PlannerRows(
+             o, all,
+             [](const ScenarioResult& s, std::size_t p) { return FailedEndsText(s.cells[p].ends); },
+             {}) +
+         "\nThe failed runs by how they ended (\"-\": every run succeeded): wrong_find, "
+         "DECLARE_FIND of an object that is not the target; none_wrong, DECLARE_NONE while the "
+         "target is on the shelf; step_cap, no declaration within the step cap; source_ended, the "
+         "observation source ended the run (perception's failure policy). Per run: the end "
+         "column of table1_runs.csv.\n";
 }
 
 std::string TableOneMarkdown(const TableOneOptions& o, const std::vector<ScenarioResult>& all,
@@ -391,6 +409,7 @@ std::string TableOneMarkdown(const TableOneOptions& o, const std::vector<Scenari
         "planner can beat "
         "it); * marks a bound that is not exact within its move limit. Planning times: "
         "table1_timing.csv.\n";
+  md << EndsSection(o, all, top);
   if (o.mode == "perception") {
     md << "\n## Runs with a segmentation failure (of those, failed)\n\n"
        << top

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "core/error.h"
@@ -72,6 +73,7 @@ json RecordJson(std::size_t planner, const RunRecord& r) {
           {"seed", r.seed},
           {"reward", r.reward},
           {"success", r.success},
+          {"end", planner::EpisodeEndName(r.end)},
           {"steps", r.steps},
           {"step_cap_hit", r.step_cap_hit},
           {"memory_full_steps", r.memory_full_steps},
@@ -80,9 +82,22 @@ json RecordJson(std::size_t planner, const RunRecord& r) {
           {"source_counts", counts}};
 }
 
-RunRecord RecordOf(const json& j) {
+// `where` ("shard.json: case1") names the record in a refusal.
+RunRecord RecordOf(const json& j, const std::string& where) {
   RunRecord r;
   r.run = j.at("run").get<int>();
+  const std::string end =
+      j.contains("end") && j.at("end").is_string() ? j.at("end").get<std::string>() : "";
+  const std::optional<planner::EpisodeEnd> parsed = planner::EpisodeEndOf(end);
+  if (!parsed) {
+    std::string names;
+    for (int k = 0; k < planner::kEpisodeEndCount; ++k)
+      names += (k ? ", " : "") +
+               std::string(planner::EpisodeEndName(static_cast<planner::EpisodeEnd>(k)));
+    throw InputError(where + ": run " + std::to_string(r.run) + ": end: expected one of " + names +
+                     ", got '" + end + "'");
+  }
+  r.end = *parsed;
   r.seed = j.at("seed").get<std::uint64_t>();
   r.reward = j.at("reward").get<double>();
   r.success = j.at("success").get<bool>();
@@ -271,7 +286,7 @@ MergedShards MergeShards(const std::vector<std::string>& dirs) {
       }
       for (const json& jr : js.at("runs")) {
         const std::size_t p = jr.at("planner").get<std::size_t>();
-        const RunRecord record = RecordOf(jr);
+        const RunRecord record = RecordOf(jr, f.path + ": " + raw[s].name);
         if (p >= num_p || record.run < 0 || record.run >= static_cast<int>(raw[s].runs[p].size()) ||
             filled[s][p][record.run]) {
           throw InputError(f.path + ": " + raw[s].name + ": run " + std::to_string(record.run) +

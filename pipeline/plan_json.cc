@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "evaluate/despot_settings.h"
+#include "evaluate/episode_ends.h"
 
 namespace actsee::pipeline {
 namespace {
@@ -101,6 +102,7 @@ std::string PlanJson(const std::string& planner_name, const std::string& scenari
       {"mean_planning_ms_per_step", s.mean_planning_ms_per_step},
       {"clairvoyant_value", s.clairvoyant.value},
       {"step_cap_hits", s.step_cap_hits},
+      {"ends", evaluate::EpisodeEndsJson(s.ends)},
       {"clairvoyant_exact", s.clairvoyant.exact},
       {"clairvoyant_plan", planner::PlanText(s.clairvoyant)},
       {"clairvoyant_unfiltered_value", s.clairvoyant_unfiltered.value},

@@ -19,7 +19,8 @@ struct PlanPerceptionJson {
 };
 
 // One line of JSON, no newline: planner, scenario, runs, the summary's
-// figures, both clairvoyant bounds, DESPOT's settings as `despot` when it
+// figures, the runs per end as `ends` (evaluate::EpisodeEndsJson, as
+// table1.json's cells), both clairvoyant bounds, DESPOT's settings as `despot` when it
 // planned (evaluate::DespotSettingsJson, the object table1.json holds) and
 // `perception` when non-null.
 std::string PlanJson(const std::string& planner_name, const std::string& scenario, int runs,

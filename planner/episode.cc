@@ -56,7 +56,27 @@ void CountSearch(const SearchPolicy& policy, EpisodeResult* result, TraceStep* r
   record->search_status = SearchStatusName(*status);
 }
 
+// The end of a declaration `action` whose reward was `reward` (Apply).
+EpisodeEnd DeclarationEnd(const SearchAction& action, double reward) {
+  if (action.kind == ActionKind::kDeclareFind) {
+    return reward == core::kRewardFindCorrect ? EpisodeEnd::kFound : EpisodeEnd::kFoundWrong;
+  }
+  return reward == core::kRewardNoneCorrect ? EpisodeEnd::kNoneRight : EpisodeEnd::kNoneWrong;
+}
+
+constexpr const char* kEndNames[kEpisodeEndCount] = {"found",      "none_right", "wrong_find",
+                                                     "none_wrong", "step_cap",   "source_ended"};
+
 }  // namespace
+
+const char* EpisodeEndName(EpisodeEnd end) { return kEndNames[static_cast<int>(end)]; }
+
+std::optional<EpisodeEnd> EpisodeEndOf(const std::string& name) {
+  for (int k = 0; k < kEpisodeEndCount; ++k) {
+    if (name == kEndNames[k]) return static_cast<EpisodeEnd>(k);
+  }
+  return std::nullopt;
+}
 
 EpisodeResult RunEpisode(const ObjectSearchModel& model, const SearchState& truth,
                          SearchPolicy& policy, ObservationSource& source, std::uint64_t seed,
@@ -83,10 +103,12 @@ EpisodeResult RunEpisode(const ObjectSearchModel& model, const SearchState& trut
       has_pending = false;
     }
     if (step == options.step_cap) {
+      result.end = EpisodeEnd::kStepCap;
       result.step_cap_hit = true;
       return result;
     }
     if (seen.end_episode) {
+      result.end = EpisodeEnd::kSourceEnded;
       result.ended_by_source = true;
       return result;
     }
@@ -113,7 +135,8 @@ EpisodeResult RunEpisode(const ObjectSearchModel& model, const SearchState& trut
     discount *= core::kDiscount;
     record.reward = reward;
     if (terminal) {
-      result.success = reward == core::kRewardFindCorrect || reward == core::kRewardNoneCorrect;
+      result.end = DeclarationEnd(action, reward);
+      result.success = IsSuccess(result.end);
       if (options.record_trace) {
         record.p_target = TargetProbabilities(belief);
         result.trace.push_back(std::move(record));

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -49,14 +50,41 @@ struct TraceStep {
   LookRecord look;                      // the look after the action (empty after the last)
 };
 
+// How an episode ended: by which declaration, or by the step cap or the
+// source before any. Set in the one place the loop ends (RunEpisode).
+enum class EpisodeEnd : std::int8_t {
+  kFound,        // DECLARE_FIND of the target
+  kNoneRight,    // DECLARE_NONE with no target on the shelf
+  kFoundWrong,   // DECLARE_FIND of anything else (-10 000)
+  kNoneWrong,    // DECLARE_NONE while the target is on the shelf (-250)
+  kStepCap,      // EpisodeOptions::step_cap steps without a declaration
+  kSourceEnded,  // StepObservation::end_episode
+};
+inline constexpr int kEpisodeEndCount = 6;
+static_assert(static_cast<int>(EpisodeEnd::kSourceEnded) == kEpisodeEndCount - 1);
+
+// "found", "none_right", "wrong_find", "none_wrong", "step_cap", "source_ended":
+// the names of the files and the JSON.
+const char* EpisodeEndName(EpisodeEnd end);
+// The end of that name; none for another string.
+std::optional<EpisodeEnd> EpisodeEndOf(const std::string& name);
+// Whether the end is a correct declaration (EpisodeResult::success).
+inline bool IsSuccess(EpisodeEnd end) {
+  return end == EpisodeEnd::kFound || end == EpisodeEnd::kNoneRight;
+}
+
+// Runs per EpisodeEnd, indexed by its value.
+using EpisodeEndCounts = std::array<int, kEpisodeEndCount>;
+
 // Steps per SearchStatus, indexed by its value.
 using SearchStatusCounts = std::array<int, kSearchStatusCount>;
 
 struct EpisodeResult {
   double discounted_reward = 0.0;
-  bool success = false;  // ended by a correct declaration
-  bool step_cap_hit = false;
-  bool ended_by_source = false;  // StepObservation::end_episode
+  EpisodeEnd end = EpisodeEnd::kStepCap;
+  bool success = false;          // ended by a correct declaration: IsSuccess(end)
+  bool step_cap_hit = false;     // end == kStepCap
+  bool ended_by_source = false;  // end == kSourceEnded
   int steps = 0;
   double planning_ms = 0.0;   // total over the steps
   int memory_full_steps = 0;  // steps whose search filled a node pool

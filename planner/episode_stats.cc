@@ -9,6 +9,7 @@ namespace actsee::planner {
 EpisodeOutcome OutcomeOf(const EpisodeResult& e) {
   EpisodeOutcome r;
   r.reward = e.discounted_reward;
+  r.end = e.end;
   r.success = e.success;
   r.steps = e.steps;
   r.step_cap_hit = e.step_cap_hit;
@@ -32,6 +33,7 @@ void EpisodeStatsBuilder::Add(const EpisodeOutcome& e) {
   planning_ms_ += e.planning_ms;
   successes_ += e.success ? 1 : 0;
   stats_.step_cap_hits += e.step_cap_hit ? 1 : 0;
+  ++stats_.ends[static_cast<int>(e.end)];
   stats_.memory_full_steps += e.memory_full_steps;
   for (int k = 0; k < kSearchStatusCount; ++k)
     stats_.search_status_steps[k] += e.search_status_steps[k];

@@ -15,6 +15,7 @@ namespace actsee::planner {
 // One episode as the statistics see it.
 struct EpisodeOutcome {
   double reward = 0.0;  // discounted
+  EpisodeEnd end = EpisodeEnd::kStepCap;
   bool success = false;
   int steps = 0;
   bool step_cap_hit = false;
@@ -36,6 +37,7 @@ struct EpisodeStats {
   double mean_steps = 0.0;
   double mean_planning_ms_per_step = 0.0;
   int step_cap_hits = 0;
+  EpisodeEndCounts ends{};    // runs per EpisodeEnd
   int memory_full_steps = 0;  // steps whose DESPOT search filled a node pool
   SearchStatusCounts search_status_steps{};
   // The source's counts summed over the runs, in the order first seen; the

@@ -1,6 +1,7 @@
 // `actsee benchmark --shard I/N` and `actsee benchmark merge`:
 // three shards merged are the unsharded files byte for byte (planning time
-// aside), their DESPOT settings written as table1.json's; a missing,
+// aside), their DESPOT settings written as table1.json's, every run with
+// how it ended; a missing,
 // repeated or mismatched shard and bad run and planner arguments are one
 // line, exit 1 (a bad --shard: exit 2).
 #include "evaluate/table_one_shards.h"
@@ -9,9 +10,11 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "planner/episode.h"
 #include "tests/support/run_actsee.h"
 #include "tests/support/temp_dir.h"
 
@@ -77,6 +80,28 @@ TEST_F(Shards, ThreeShardsMergedAreTheUnshardedFiles) {
   const nlohmann::json shard = nlohmann::json::parse(testing::ReadFile(dir_.File("s0/shard.json")));
   EXPECT_EQ(shard.at("settings").at("options").at("despot"), table1.at("settings").at("despot"));
   EXPECT_EQ(table1.at("settings").at("despot").at("trials_per_step"), 10);
+  // Each run carries how it ended; a shard whose run says otherwise is refused.
+  nlohmann::json spoiled = shard;
+  int records = 0;
+  for (const auto& scenario : shard.at("results")) {
+    for (const auto& run : scenario.at("runs")) {
+      EXPECT_TRUE(planner::EpisodeEndOf(run.at("end").get<std::string>()).has_value()) << run;
+      ++records;
+    }
+  }
+  ASSERT_GT(records, 0);
+  for (auto& scenario : spoiled.at("results")) {
+    if (!scenario.at("runs").empty()) {
+      scenario.at("runs").at(0)["end"] = "lost";
+      break;
+    }
+  }
+  fs::create_directories(dir_.path() / "spoiled");
+  std::ofstream(dir_.File("spoiled/shard.json")) << spoiled.dump(1) << "\n";
+  ExpectOneLine(Merge(dir_.File("spoiled") + " " + dir_.File("s1") + " " + dir_.File("s2"), "m6"),
+                1, "end: expected one of found, none_right, wrong_find");
+  ExpectOneLine(Merge(dir_.File("spoiled") + " " + dir_.File("s1") + " " + dir_.File("s2"), "m6"),
+                1, "got 'lost'");
 
   ExpectOneLine(Merge(dir_.File("s0") + " " + dir_.File("s2"), "m2"), 1, "shard 1/3 is missing");
   ExpectOneLine(Merge(dir_.File("s0") + " " + dir_.File("s1") + " " + dir_.File("s1"), "m3"), 1,

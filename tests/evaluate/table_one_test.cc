@@ -15,6 +15,7 @@
 #include "core/error.h"
 #include "core/shelf.h"
 #include "core/yaml/world_files.h"
+#include "evaluate/episode_ends.h"
 #include "evaluate/stats.h"
 #include "planner/observation_source.h"
 #include "planner/registry.h"
@@ -87,8 +88,74 @@ TEST_F(TableOneTest, EqualsActseePlanForTheSameSeeds) {
       EXPECT_EQ(j["success_rate"].get<double>(), c.success_rate) << s.name;
       EXPECT_EQ(j["clairvoyant_value"].get<double>(), s.clairvoyant) << s.name;
       EXPECT_EQ(j["step_cap_hits"].get<int>(), c.step_cap_hits) << s.name;
+      // The same runs end the same ways, and every run ends one way.
+      EXPECT_EQ(j["ends"], EpisodeEndsJson(c.ends)) << s.name << " " << options_.planners[p];
+      int ends = 0;
+      for (int n : c.ends) ends += n;
+      EXPECT_EQ(ends, c.runs);
     }
   }
+}
+
+// Hand-made runs of two cases, through the one assembly the harness and the
+// merge use: the files say how each run ended, per run, per cell and the
+// failures in one section.
+TEST(TableOneFilesTest, SayHowEveryRunEnded) {
+  using planner::EpisodeEnd;
+  TableOneOptions o;
+  o.planners = {"despot", "greedy"};
+  o.runs = 4;
+  const auto run = [](int r, EpisodeEnd end, double reward) {
+    RunRecord x;
+    x.run = r;
+    x.seed = 100 + static_cast<std::uint64_t>(r);
+    x.end = end;
+    x.success = planner::IsSuccess(end);
+    x.step_cap_hit = end == EpisodeEnd::kStepCap;
+    x.reward = reward;
+    x.steps = 2;
+    return x;
+  };
+  const auto all_found = [&] {
+    std::vector<RunRecord> runs;
+    for (int r = 0; r < 4; ++r) runs.push_back(run(r, EpisodeEnd::kFound, 9.5));
+    return runs;
+  };
+  ScenarioRuns one, two;
+  one.name = "case1";
+  two.name = "case2";
+  one.runs = {{run(0, EpisodeEnd::kFound, 9.5), run(1, EpisodeEnd::kFound, 9.5),
+               run(2, EpisodeEnd::kNoneWrong, -237.5), run(3, EpisodeEnd::kNoneWrong, -237.5)},
+              {run(0, EpisodeEnd::kFound, 9.5), run(1, EpisodeEnd::kFoundWrong, -9500.0),
+               run(2, EpisodeEnd::kFound, 9.5), run(3, EpisodeEnd::kFound, 9.5)}};
+  two.runs = {all_found(), all_found()};
+  for (ScenarioRuns* s : {&one, &two}) s->ran.assign(2, std::vector<char>(4, 1));
+  const TableOneResult result = AssembleTableOne(o, {one, two});
+  std::map<std::string, std::string> by_name;
+  for (const auto& f : TableOneFiles(result, "t.ptab")) by_name[f.name] = f.bytes;
+
+  const nlohmann::json j = nlohmann::json::parse(by_name["table1.json"]);
+  EXPECT_EQ(j["scenarios"][0]["planners"][0]["ends"],
+            (nlohmann::json{{"found", 2}, {"none_wrong", 2}}));
+  EXPECT_EQ(j["scenarios"][0]["planners"][1]["ends"],
+            (nlohmann::json{{"found", 3}, {"wrong_find", 1}}));
+  EXPECT_EQ(j["scenarios"][1]["planners"][0]["ends"], (nlohmann::json{{"found", 4}}));
+
+  const std::string& md = by_name["table1.md"];
+  const std::size_t section = md.find("## How the runs ended");
+  ASSERT_NE(section, std::string::npos) << md;
+  EXPECT_NE(md.find("| DESPOT | 2 none_wrong | - |", section), std::string::npos) << md;
+  EXPECT_NE(md.find("| Greedy | 1 wrong_find | - |", section), std::string::npos) << md;
+
+  const std::string& runs = by_name["table1_runs.csv"];
+  EXPECT_EQ(runs.substr(0, runs.find('\n')),
+            "scenario,planner,run,seed,reward,success,steps,step_cap_hit,memory_full_steps,end");
+  const std::size_t line = runs.find("case1,despot,2,102,");
+  ASSERT_NE(line, std::string::npos) << runs;
+  EXPECT_EQ(runs.substr(line, runs.find('\n', line) - line),
+            "case1,despot,2,102,-237.5,0,2,0,0,none_wrong");
+  EXPECT_NE(runs.find("case1,greedy,1,101,-9500,0,2,0,0,wrong_find\n"), std::string::npos) << runs;
+  EXPECT_EQ(std::count(runs.begin(), runs.end(), '\n'), 1 + 2 * 2 * 4);
 }
 
 TEST_F(TableOneTest, ThreadCountDoesNotChangeTheNumbers) {

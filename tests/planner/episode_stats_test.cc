@@ -21,15 +21,19 @@ EpisodeOutcome Outcome(double reward, bool success, int steps, double planning_m
 TEST(EpisodeStats, HandWorkedMeansAndCounts) {
   EpisodeStatsBuilder b;
   EpisodeOutcome a = Outcome(-10.0, true, 2, 3.0);
+  a.end = EpisodeEnd::kNoneRight;
   a.source_counts = {{"segmentation_failure_steps", 1}, {"misses", 2}};
   a.search_status_steps = {1, 0, 1, 0};
   EpisodeOutcome c = Outcome(2.0, false, 6, 5.0);
   c.step_cap_hit = true;
+  c.end = EpisodeEnd::kStepCap;
   c.memory_full_steps = 3;
   c.source_counts = {{"misses", 4}, {"ended_by_source", 1}};
   c.search_status_steps = {0, 2, 0, 0};
   b.Add(a);
-  b.Add(Outcome(5.0, true, 4, 4.0));
+  EpisodeOutcome found = Outcome(5.0, true, 4, 4.0);
+  found.end = EpisodeEnd::kFound;
+  b.Add(found);
   b.Add(c);
   const EpisodeStats s = b.Finish();
   EXPECT_EQ(s.runs, 3);
@@ -40,6 +44,7 @@ TEST(EpisodeStats, HandWorkedMeansAndCounts) {
   EXPECT_DOUBLE_EQ(s.mean_steps, 4.0);
   EXPECT_DOUBLE_EQ(s.mean_planning_ms_per_step, 12.0 / 12.0);
   EXPECT_EQ(s.step_cap_hits, 1);
+  EXPECT_EQ(s.ends, (EpisodeEndCounts{1, 1, 0, 0, 1, 0}));  // found, none_right, step_cap
   EXPECT_EQ(s.memory_full_steps, 3);
   EXPECT_EQ(s.search_status_steps, (SearchStatusCounts{1, 2, 1, 0}));
   ASSERT_EQ(s.source_counts.size(), 3u);  // in the order first seen
@@ -70,11 +75,13 @@ TEST(EpisodeStats, OutcomeOfAnEpisodeCountsTheSourcesEnd) {
   e.success = true;
   e.steps = 2;
   e.ended_by_source = true;
+  e.end = EpisodeEnd::kSourceEnded;
   e.source_counts = {{"misses", 1}};
   const EpisodeOutcome o = OutcomeOf(e);
   EXPECT_EQ(o.reward, 1.5);
   EXPECT_TRUE(o.success);
   EXPECT_EQ(o.steps, 2);
+  EXPECT_EQ(o.end, EpisodeEnd::kSourceEnded);
   EXPECT_EQ(CountOf(o, "ended_by_source"), 1);
   EXPECT_EQ(CountOf(o, "misses"), 1);
   EXPECT_EQ(CountOf(o, "merges"), 0);

@@ -70,6 +70,7 @@ TEST(Scenarios, Case5DespotDeclaresNone) {
     ASSERT_FALSE(r.trace.empty());
     EXPECT_EQ(r.trace.back().action, DeclareNone()) << ActionName(r.trace.back().action);
     EXPECT_TRUE(r.success);
+    EXPECT_EQ(r.end, EpisodeEnd::kNoneRight);
   }
 }
 
@@ -80,6 +81,7 @@ TEST(Scenarios, GreedyHitsTheStepCapOnCase7AndTakesTheBlockOutOnCase8) {
   // occlusion and add to another's, to and fro until the step cap.
   const EpisodeResult seven = RunEpisode(model, model.FromScene(LoadCase(7)), greedy, 1);
   EXPECT_TRUE(seven.step_cap_hit);
+  EXPECT_EQ(seven.end, EpisodeEnd::kStepCap);
   EXPECT_FALSE(seven.success);
   // Case 8: once its partial reveals are made, the moves left that buy
   // anything (ObjectSearchModel::WorthMaking) are MOVE_OUTSIDE ones; the
@@ -90,6 +92,7 @@ TEST(Scenarios, GreedyHitsTheStepCapOnCase7AndTakesTheBlockOutOnCase8) {
   const EpisodeResult r = RunEpisode(model, eight, greedy, 1, options);
   EXPECT_FALSE(r.step_cap_hit);
   EXPECT_TRUE(r.success);
+  EXPECT_EQ(r.end, EpisodeEnd::kFound);
   ASSERT_GE(r.trace.size(), 2u);
   EXPECT_EQ(r.trace[r.trace.size() - 2].action, MoveOutside(1))
       << ActionName(r.trace[r.trace.size() - 2].action);
