@@ -43,6 +43,14 @@ def test_plan_equals_cli_baselines(cli, scenario, name):
     assert without_timing(got) == without_timing(expected)
 
 
+def test_plan_counts_how_the_runs_ended(scenario):
+    # Case 7: greedy moves to and fro until the step cap, every run.
+    assert actsee.plan("builtin:synthetic", scenario(7), "greedy", runs=3, seed=1)["ends"] == {"step_cap": 3}
+    got = actsee.plan("builtin:synthetic", scenario(4), "despot", runs=3, seed=7, trials=30)
+    assert sum(got["ends"].values()) == 3
+    assert got["ends"].get("found", 0) + got["ends"].get("none_right", 0) == round(got["success_rate"] * 3)
+
+
 def test_plan_target_prior_equals_cli(cli, scenario):
     expected = cli.json("plan", "--table", "builtin:synthetic", "--scenario", scenario(4), "--planner",
                         "despot", "--runs", 3, "--seed", 7, "--trials", 30, "--target-prior", 0.8, "--json")

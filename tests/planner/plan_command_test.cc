@@ -36,12 +36,12 @@ TEST(PlanCommand, JsonSummaryAndTrace) {
   const CliResult r = Actsee("plan --table builtin:synthetic --scenario " + kCase2 +
                              " --planner greedy --runs 3 --seed 2 --json --trace " + trace);
   ASSERT_EQ(r.exit_code, 0) << r.out;
-  for (const char* key :
-       {"\"planner\":\"greedy\"", "\"runs\":3", "\"mean_discounted_reward\":1.5",
-        "\"std_discounted_reward\"", "\"success_rate\":1.0", "\"mean_steps\":2.0",
-        "\"mean_planning_ms_per_step\"", "\"clairvoyant_value\":1.5", "\"step_cap_hits\":0",
-        "\"clairvoyant_exact\":true", "\"clairvoyant_unfiltered_value\":1.5",
-        "\"clairvoyant_plan\":\"MOVE_INSIDE(1, 10, 5) DECLARE_FIND(0)\""}) {
+  for (const char* key : {"\"planner\":\"greedy\"", "\"runs\":3", "\"mean_discounted_reward\":1.5",
+                          "\"std_discounted_reward\"", "\"success_rate\":1.0", "\"mean_steps\":2.0",
+                          "\"mean_planning_ms_per_step\"", "\"clairvoyant_value\":1.5",
+                          "\"step_cap_hits\":0", "\"ends\":{\"found\":3}",
+                          "\"clairvoyant_exact\":true", "\"clairvoyant_unfiltered_value\":1.5",
+                          "\"clairvoyant_plan\":\"MOVE_INSIDE(1, 10, 5) DECLARE_FIND(0)\""}) {
     EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
   }
   std::ifstream in(trace);
