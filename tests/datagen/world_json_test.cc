@@ -5,13 +5,13 @@
 
 #include <gtest/gtest.h>
 
-#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "core/error.h"
 #include "tests/support/bad_world_json.h"
+#include "tests/support/error_of.h"
 
 namespace actsee::datagen {
 namespace {
@@ -32,12 +32,7 @@ TEST(CatalogJson, ReadsBackTheCatalogItWrote) {
 
 TEST(CatalogJson, BadTextNamesTheField) {
   const auto error_of = [](const std::string& text) {
-    try {
-      CatalogFromJson(text);
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("(no InputError)");
+    return testing::ErrorOf([&] { CatalogFromJson(text); });
   };
   EXPECT_EQ(error_of("{"), "catalog_json: not valid JSON");
   EXPECT_EQ(error_of("{}"), "catalog_json: types: expected an array of object types");
@@ -66,46 +61,31 @@ TEST(WorldJson, ReadsBackTheShelfAndCameraItWroteAndNamesBadKeys) {
   EXPECT_EQ(ShelfFromJson(ShelfJson(shelf)).cells_x, 9);
   EXPECT_EQ(CameraJson(CameraFromJson(CameraJson(camera))), CameraJson(camera));
   EXPECT_EQ(CameraFromJson(CameraJson(camera)).position_cm.y(), 3.5);
-  const auto error_of = [](const std::function<void()>& f) {
-    try {
-      f();
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("(no InputError)");
-  };
-  EXPECT_EQ(error_of([] { ShelfFromJson("[]"); }), "shelf_json: not a JSON object");
+  EXPECT_EQ(testing::ErrorOf([] { ShelfFromJson("[]"); }), "shelf_json: not a JSON object");
   std::string text = ShelfJson(shelf);
   text.replace(text.find("\"cells_x\":9"), 11, "\"cells_x\":9.5");
-  EXPECT_EQ(error_of([&] { ShelfFromJson(text); }), "shelf_json: cells_x: expected an integer");
+  EXPECT_EQ(testing::ErrorOf([&] { ShelfFromJson(text); }),
+            "shelf_json: cells_x: expected an integer");
   text = CameraJson(camera);
   text.replace(text.find("\"fy\""), 4, "\"f_y\"");
-  EXPECT_EQ(error_of([&] { CameraFromJson(text); }), "camera_json: missing 'fy'");
+  EXPECT_EQ(testing::ErrorOf([&] { CameraFromJson(text); }), "camera_json: missing 'fy'");
 }
 
 // Each kind of bad camera_json and shelf_json, out-of-range values and
 // integers beyond int's range included, is refused by the one reader of each,
 // the message opening with the caller's `what`.
 TEST(WorldJson, RefusesEveryKindOfBadCameraAndShelfJson) {
-  const auto error_of = [](const std::function<void()>& f) {
-    try {
-      f();
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("(no InputError)");
-  };
   const std::vector<testing::BadWorldJson> cameras = testing::BadCameraJsons();
   const std::vector<testing::BadWorldJson> shelves = testing::BadShelfJsons();
   EXPECT_EQ(cameras.size(), 38u);
   EXPECT_EQ(shelves.size(), 25u);
   for (const testing::BadWorldJson& c : cameras) {
-    EXPECT_EQ(error_of([&] { CameraFromJson(c.text, "d.h5: /@camera_json"); }),
+    EXPECT_EQ(testing::ErrorOf([&] { CameraFromJson(c.text, "d.h5: /@camera_json"); }),
               "d.h5: /@camera_json: " + c.message)
         << c.text;
   }
   for (const testing::BadWorldJson& c : shelves) {
-    EXPECT_EQ(error_of([&] { ShelfFromJson(c.text, "d.h5: /@shelf_json"); }),
+    EXPECT_EQ(testing::ErrorOf([&] { ShelfFromJson(c.text, "d.h5: /@shelf_json"); }),
               "d.h5: /@shelf_json: " + c.message)
         << c.text;
   }

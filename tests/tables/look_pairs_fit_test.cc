@@ -10,7 +10,6 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -26,6 +25,7 @@
 #include "tables/concentration.h"
 #include "tables/look_pairs.h"
 #include "tests/support/bad_world_json.h"
+#include "tests/support/error_of.h"
 #include "tests/support/run_actsee.h"
 #include "tests/support/temp_dir.h"
 
@@ -230,24 +230,17 @@ TEST_F(LookPairsFitTest, EveryKindOfBadCameraJsonIsRefusedInOneLineByBothCallers
   const actsee::tables::TableShape shape = actsee::tables::ShapeForCatalog(catalog, 10);
   actsee::tables::LookPairOptions o;
   o.scenes = 1;
-  auto error_of = [](const std::function<void()>& f) {
-    try {
-      f();
-    } catch (const actsee::InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("(no InputError)");
-  };
   for (const actsee::testing::BadCameraJson& c : actsee::testing::BadCameraJsons()) {
     actsee::datagen::Dataset d = data;
     d.camera_json = c.text;
     const std::string named = *calib_ + ": /@camera_json: " + c.message;
-    const std::string by_look_pairs =
-        error_of([&] { actsee::tables::RenderCalibrationLookPairs(d, svm, shape, o); });
+    const std::string by_look_pairs = actsee::testing::ErrorOf(
+        [&] { actsee::tables::RenderCalibrationLookPairs(d, svm, shape, o); });
     EXPECT_EQ(by_look_pairs.rfind(named + "; ", 0), 0u) << by_look_pairs;
     EXPECT_NE(by_look_pairs.find("`--look-pair-scenes 0`"), std::string::npos) << by_look_pairs;
     EXPECT_EQ(Lines(by_look_pairs), 0) << by_look_pairs;
-    EXPECT_EQ(error_of([&] { actsee::tables::CheckRegionCellsCamera(d, catalog); }), named);
+    EXPECT_EQ(actsee::testing::ErrorOf([&] { actsee::tables::CheckRegionCellsCamera(d, catalog); }),
+              named);
   }
   actsee::datagen::Dataset d = data;
   d.camera_json = actsee::testing::CameraJsonWith([](nlohmann::json& j) { j.erase("fy"); });
@@ -274,12 +267,8 @@ TEST_F(LookPairsFitTest, EveryKindOfBadShelfJsonIsRefusedInOneLine) {
   for (const actsee::testing::BadWorldJson& c : actsee::testing::BadShelfJsons()) {
     actsee::datagen::Dataset d = data;
     d.shelf_json = c.text;
-    std::string by_look_pairs = "(no InputError)";
-    try {
-      actsee::tables::RenderCalibrationLookPairs(d, svm, shape, o);
-    } catch (const actsee::InputError& e) {
-      by_look_pairs = e.what();
-    }
+    const std::string by_look_pairs = actsee::testing::ErrorOf(
+        [&] { actsee::tables::RenderCalibrationLookPairs(d, svm, shape, o); });
     const std::string named = *calib_ + ": /@shelf_json: " + c.message;
     EXPECT_EQ(by_look_pairs.rfind(named + "; ", 0), 0u) << by_look_pairs;
     EXPECT_EQ(Lines(by_look_pairs), 0) << by_look_pairs;

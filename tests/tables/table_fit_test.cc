@@ -30,6 +30,7 @@
 #include "tables/estimate_table.h"
 #include "tables/synthetic_table.h"
 #include "tests/support/bad_world_json.h"
+#include "tests/support/error_of.h"
 
 namespace actsee::tables {
 namespace {
@@ -402,13 +403,9 @@ TEST(CalibrationInput, ARelativeTrainingPathIsJudgedByContentNotByName) {
       (std::filesystem::temp_directory_path() / "actsee_train.h5").string();
   calibration.path = absolute;
   model.training_data.path = absolute;
-  try {
-    actsee::tables::CheckNotTrainingData(calibration, model);
-    ADD_FAILURE() << "the same absolute path was accepted";
-  } catch (const actsee::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("the file the SVM was trained on"), std::string::npos)
-        << e.what();
-  }
+  const std::string same =
+      actsee::testing::ErrorOf([&] { actsee::tables::CheckNotTrainingData(calibration, model); });
+  EXPECT_NE(same.find("the file the SVM was trained on"), std::string::npos) << same;
 
   calibration.path = "data/calibration/calibration.h5";
   model.training_data.path = "data/train/train.h5";
