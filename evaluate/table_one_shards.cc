@@ -103,6 +103,13 @@ RunRecord RecordOf(const json& j, const std::string& where) {
   r.success = j.at("success").get<bool>();
   r.steps = j.at("steps").get<int>();
   r.step_cap_hit = j.at("step_cap_hit").get<bool>();
+  // The two flags say the end again (planner::EpisodeResult): a shard whose
+  // flags disagree with its end is spoiled, not read either way.
+  if (r.success != planner::IsSuccess(r.end) ||
+      r.step_cap_hit != (r.end == planner::EpisodeEnd::kStepCap)) {
+    throw InputError(where + ": run " + std::to_string(r.run) + ": end '" + end +
+                     "' disagrees with success/step_cap_hit");
+  }
   r.memory_full_steps = j.at("memory_full_steps").get<int>();
   r.planning_ms = j.at("planning_ms").get<double>();
   r.search_status_steps = j.at("search_status_steps").get<planner::SearchStatusCounts>();

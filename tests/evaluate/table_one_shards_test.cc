@@ -102,6 +102,20 @@ TEST_F(Shards, ThreeShardsMergedAreTheUnshardedFiles) {
                 1, "end: expected one of found, none_right, wrong_find");
   ExpectOneLine(Merge(dir_.File("spoiled") + " " + dir_.File("s1") + " " + dir_.File("s2"), "m6"),
                 1, "got 'lost'");
+  // A run whose success flag says otherwise than its end is refused too.
+  nlohmann::json contradicted = shard;
+  for (auto& scenario : contradicted.at("results")) {
+    if (!scenario.at("runs").empty()) {
+      auto& run = scenario.at("runs").at(0);
+      run["success"] = !run.at("success").get<bool>();
+      break;
+    }
+  }
+  fs::create_directories(dir_.path() / "contradicted");
+  std::ofstream(dir_.File("contradicted/shard.json")) << contradicted.dump(1) << "\n";
+  ExpectOneLine(
+      Merge(dir_.File("contradicted") + " " + dir_.File("s1") + " " + dir_.File("s2"), "m7"), 1,
+      "disagrees with success/step_cap_hit");
 
   ExpectOneLine(Merge(dir_.File("s0") + " " + dir_.File("s2"), "m2"), 1, "shard 1/3 is missing");
   ExpectOneLine(Merge(dir_.File("s0") + " " + dir_.File("s1") + " " + dir_.File("s1"), "m3"), 1,
