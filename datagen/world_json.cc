@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/world_fields.h"
 
 namespace actsee::datagen {
 
@@ -102,28 +103,32 @@ core::Catalog CatalogFromJson(const std::string& text) {
   return core::Catalog(std::move(types));
 }
 
+namespace {
+
+// A shelf's or a camera's fields (core/world_fields.h) as one JSON object.
+struct JsonWriter {
+  nlohmann::ordered_json* out;
+  void operator()(const char* key, const Eigen::Vector3d& v) const {
+    (*out)[key] = {v.x(), v.y(), v.z()};
+  }
+  template <typename Number>
+  void operator()(const char* key, const Number& v) const {
+    (*out)[key] = v;
+  }
+};
+
+}  // namespace
+
 std::string ShelfJson(const core::Shelf& s) {
-  return nlohmann::ordered_json{{"depth_cm", s.depth_cm},        {"width_cm", s.width_cm},
-                                {"height_cm", s.height_cm},      {"cell_cm", s.cell_cm},
-                                {"cells_x", s.cells_x},          {"cells_y", s.cells_y},
-                                {"theta_levels", s.theta_levels}}
-      .dump();
+  nlohmann::ordered_json out = nlohmann::ordered_json::object();
+  core::ForEachShelfField(s, JsonWriter{&out});
+  return out.dump();
 }
 
 std::string CameraJson(const core::Camera& c) {
-  return nlohmann::ordered_json{
-      {"width_px", c.width_px},
-      {"height_px", c.height_px},
-      {"fx", c.fx},
-      {"fy", c.fy},
-      {"cx", c.cx},
-      {"cy", c.cy},
-      {"position_cm", {c.position_cm.x(), c.position_cm.y(), c.position_cm.z()}},
-      {"yaw_deg", c.yaw_deg},
-      {"pitch_deg", c.pitch_deg},
-      {"min_depth_m", c.min_depth_m},
-      {"max_depth_m", c.max_depth_m}}
-      .dump();
+  nlohmann::ordered_json out = nlohmann::ordered_json::object();
+  core::ForEachCameraField(c, JsonWriter{&out});
+  return out.dump();
 }
 
 namespace {
@@ -152,6 +157,24 @@ int JsonInt(const nlohmann::json& j, const std::string& what, const char* key) {
   return static_cast<int>(v.get<std::int64_t>());
 }
 
+// A shelf's or a camera's field (core/world_fields.h) by the member's kind.
+void ReadJson(const nlohmann::json& j, const std::string& what, const char* key, double& member) {
+  member = JsonNumber(j, what, key);
+}
+void ReadJson(const nlohmann::json& j, const std::string& what, const char* key, int& member) {
+  member = JsonInt(j, what, key);
+}
+void ReadJson(const nlohmann::json& j, const std::string& what, const char* key,
+              Eigen::Vector3d& member) {
+  if (!j.contains(key)) throw InputError(what + ": missing '" + key + "'");
+  const nlohmann::json& p = j.at(key);
+  if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() ||
+      !p[2].is_number()) {
+    throw InputError(what + ": " + key + ": expected 3 numbers");
+  }
+  member = Eigen::Vector3d(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
+}
+
 nlohmann::json JsonObject(const std::string& text, const std::string& what) {
   const nlohmann::json j = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (j.is_discarded() || !j.is_object()) throw InputError(what + ": not a JSON object");
@@ -171,36 +194,16 @@ Part CheckedWorldPart(const Part& part, const std::string& what) {
 core::Shelf ShelfFromJson(const std::string& text, const std::string& what) {
   const nlohmann::json j = JsonObject(text, what);
   core::Shelf s;
-  s.depth_cm = JsonNumber(j, what, "depth_cm");
-  s.width_cm = JsonNumber(j, what, "width_cm");
-  s.height_cm = JsonNumber(j, what, "height_cm");
-  s.cell_cm = JsonNumber(j, what, "cell_cm");
-  s.cells_x = JsonInt(j, what, "cells_x");
-  s.cells_y = JsonInt(j, what, "cells_y");
-  s.theta_levels = JsonInt(j, what, "theta_levels");
+  core::ForEachShelfField(s,
+                          [&](const char* key, auto& member) { ReadJson(j, what, key, member); });
   return CheckedWorldPart(s, what);
 }
 
 core::Camera CameraFromJson(const std::string& text, const std::string& what) {
   const nlohmann::json j = JsonObject(text, what);
   core::Camera c;
-  c.width_px = JsonInt(j, what, "width_px");
-  c.height_px = JsonInt(j, what, "height_px");
-  c.fx = JsonNumber(j, what, "fx");
-  c.fy = JsonNumber(j, what, "fy");
-  c.cx = JsonNumber(j, what, "cx");
-  c.cy = JsonNumber(j, what, "cy");
-  if (!j.contains("position_cm")) throw InputError(what + ": missing 'position_cm'");
-  const nlohmann::json& p = j.at("position_cm");
-  if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() ||
-      !p[2].is_number()) {
-    throw InputError(what + ": position_cm: expected 3 numbers");
-  }
-  c.position_cm = Eigen::Vector3d(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
-  c.yaw_deg = JsonNumber(j, what, "yaw_deg");
-  c.pitch_deg = JsonNumber(j, what, "pitch_deg");
-  c.min_depth_m = JsonNumber(j, what, "min_depth_m");
-  c.max_depth_m = JsonNumber(j, what, "max_depth_m");
+  core::ForEachCameraField(c,
+                           [&](const char* key, auto& member) { ReadJson(j, what, key, member); });
   return CheckedWorldPart(c, what);
 }
 

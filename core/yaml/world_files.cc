@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/world_fields.h"
 #include "core/yaml/yaml_fields.h"
 
 namespace actsee::yaml {
@@ -35,6 +36,15 @@ std::array<std::uint8_t, 3> ParseRgb(const Field& f) {
   const std::string key = why.substr(0, colon);
   if (colon == std::string::npos || !map.Has(key)) map.Fail(why);
   map.Child(key).Fail(why.substr(colon + 2));
+}
+
+// A shelf's or a camera's field (core/world_fields.h) from key `key` of
+// `map`, by the member's kind; the range is IsValid's.
+void Read(const Field& map, const char* key, int& member) { member = map.Child(key).AsInt(); }
+void Read(const Field& map, const char* key, double& member) { member = map.Child(key).AsDouble(); }
+void Read(const Field& map, const char* key, Eigen::Vector3d& member) {
+  const std::vector<double> p = map.Child(key).AsDoubles(3);
+  member = {p[0], p[1], p[2]};
 }
 
 }  // namespace
@@ -89,16 +99,9 @@ core::Shelf LoadShelf(const std::string& path) {
   const Field root = Root(path);
   root.ExpectMap({"shelf"});
   const Field s = root.Child("shelf");
-  s.ExpectMap(
-      {"depth_cm", "width_cm", "height_cm", "cell_cm", "cells_x", "cells_y", "theta_levels"});
+  s.ExpectMap(core::ShelfKeys());
   core::Shelf shelf;
-  shelf.depth_cm = s.Child("depth_cm").AsDouble();
-  shelf.width_cm = s.Child("width_cm").AsDouble();
-  shelf.height_cm = s.Child("height_cm").AsDouble();
-  shelf.cell_cm = s.Child("cell_cm").AsDouble();
-  shelf.cells_x = s.Child("cells_x").AsInt();
-  shelf.cells_y = s.Child("cells_y").AsInt();
-  shelf.theta_levels = s.Child("theta_levels").AsInt();
+  core::ForEachShelfField(shelf, [&s](const char* key, auto& member) { Read(s, key, member); });
   std::string why;
   if (!shelf.IsValid(&why)) FailAtField(s, why);
   return shelf;
@@ -108,24 +111,12 @@ core::Camera LoadCamera(const std::string& path) {
   const Field root = Root(path);
   root.ExpectMap({"camera"});
   const Field c = root.Child("camera");
-  c.ExpectMap({"width_px", "height_px", "fx", "fy", "cx", "cy", "position_cm", "yaw_deg",
-               "pitch_deg", "min_depth_m", "max_depth_m"});
-  core::Camera cam;
-  cam.width_px = c.Child("width_px").AsInt();
-  cam.height_px = c.Child("height_px").AsInt();
-  cam.fx = c.Child("fx").AsDouble();
-  cam.fy = c.Child("fy").AsDouble();
-  cam.cx = c.Child("cx").AsDouble();
-  cam.cy = c.Child("cy").AsDouble();
-  const std::vector<double> p = c.Child("position_cm").AsDoubles(3);
-  cam.position_cm = {p[0], p[1], p[2]};
-  cam.yaw_deg = c.Child("yaw_deg").AsDouble();
-  cam.pitch_deg = c.Child("pitch_deg").AsDouble();
-  cam.min_depth_m = c.Child("min_depth_m").AsDouble();
-  cam.max_depth_m = c.Child("max_depth_m").AsDouble();
+  c.ExpectMap(core::CameraKeys());
+  core::Camera camera;
+  core::ForEachCameraField(camera, [&c](const char* key, auto& member) { Read(c, key, member); });
   std::string why;
-  if (!cam.IsValid(&why)) FailAtField(c, why);
-  return cam;
+  if (!camera.IsValid(&why)) FailAtField(c, why);
+  return camera;
 }
 
 core::Scene LoadScene(const std::string& path, const core::Catalog& catalog,

@@ -71,7 +71,7 @@ void Field::Fail(const std::string& message) const {
   throw InputError(s.str());
 }
 
-void Field::ExpectMap(std::initializer_list<const char*> allowed) const {
+void Field::ExpectMap(const std::vector<const char*>& allowed) const {
   if (!node_.IsMap()) Fail("expected a map of keys");
   for (const auto& item : node_) {
     if (!item.first.IsScalar()) {  // yaml-cpp's as<std::string> would throw its own exception

@@ -6,7 +6,6 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -34,7 +33,7 @@ class Field {
   [[noreturn]] void Fail(const std::string& message) const;
 
   // Checks that this is a map whose keys are all in `allowed`.
-  void ExpectMap(std::initializer_list<const char*> allowed) const;
+  void ExpectMap(const std::vector<const char*>& allowed) const;
   bool Has(const std::string& key) const;
   // A required child of a map.
   Field Child(const std::string& key) const;

@@ -3,6 +3,7 @@
 // every kind of bad text, out-of-range values included, naming the field.
 #include "datagen/world_json.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -10,8 +11,11 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/world_fields.h"
+#include "core/yaml/world_files.h"
 #include "tests/support/bad_world_json.h"
 #include "tests/support/error_of.h"
+#include "tests/support/temp_dir.h"
 
 namespace actsee::datagen {
 namespace {
@@ -102,6 +106,75 @@ TEST(WorldJson, RefusesEveryKindOfBadCameraAndShelfJson) {
     j["cells_x"] = 1;
     j["depth_cm"] = 10000;
   })));
+}
+
+// The keys of a JSON object, in order.
+std::vector<std::string> KeysOf(const nlohmann::ordered_json& j) {
+  std::vector<std::string> keys;
+  for (const auto& item : j.items()) keys.push_back(item.key());
+  return keys;
+}
+
+// The field lists of core/world_fields.h are what each of the four readers
+// and writers walks: for a shelf and a camera whose every field differs
+// from the default, the JSON writer writes the listed keys in order, the
+// JSON reader and the YAML config reader (given the same values as a YAML
+// flow map) read every one back, and each refuses the value without any
+// one of them, naming it. A reader that skipped a field would keep its
+// default, and the written text would differ.
+template <typename Part>
+void ExpectEveryFieldRoundTrips(const Part& part, const std::vector<const char*>& keys,
+                                const std::string& yaml_key, std::string (*to_json)(const Part&),
+                                Part (*from_json)(const std::string&, const std::string&),
+                                Part (*load_yaml)(const std::string&)) {
+  const nlohmann::ordered_json written = nlohmann::ordered_json::parse(to_json(part));
+  const nlohmann::ordered_json defaults = nlohmann::ordered_json::parse(to_json(Part{}));
+  EXPECT_EQ(KeysOf(written), std::vector<std::string>(keys.begin(), keys.end()));
+  for (const char* key : keys) EXPECT_NE(written[key], defaults[key]) << key;
+  EXPECT_EQ(to_json(from_json(to_json(part), "x")), to_json(part));
+  const testing::TempDir dir;
+  EXPECT_EQ(to_json(load_yaml(dir.Write("a.yaml", yaml_key + ": " + written.dump() + "\n"))),
+            to_json(part));
+  for (const char* key : keys) {
+    nlohmann::ordered_json without = written;
+    without.erase(key);
+    EXPECT_EQ(testing::ErrorOf([&] { from_json(without.dump(), "x"); }),
+              std::string("x: missing '") + key + "'");
+    const std::string file = dir.Write("b.yaml", yaml_key + ": " + without.dump() + "\n");
+    EXPECT_THAT(testing::ErrorOf([&] { load_yaml(file); }),
+                ::testing::HasSubstr(std::string("missing key '") + key + "'"));
+  }
+}
+
+TEST(WorldFields, EveryListedFieldIsWrittenReadAndRequiredInJsonAndYaml) {
+  core::Shelf shelf;
+  shelf.depth_cm = 26.0;
+  shelf.width_cm = 36.0;
+  shelf.height_cm = 31.5;
+  shelf.cell_cm = 1.5;
+  shelf.cells_x = 16;
+  shelf.cells_y = 23;
+  shelf.theta_levels = 12;
+  std::string why;
+  ASSERT_TRUE(shelf.IsValid(&why)) << why;
+  ExpectEveryFieldRoundTrips<core::Shelf>(shelf, core::ShelfKeys(), "shelf", &ShelfJson,
+                                          &ShelfFromJson, &yaml::LoadShelf);
+
+  core::Camera camera;
+  camera.width_px = 320;
+  camera.height_px = 240;
+  camera.fx = 300.0;
+  camera.fy = 301.0;
+  camera.cx = 159.5;
+  camera.cy = 119.5;
+  camera.position_cm = {80.0, 16.0, 13.0};
+  camera.yaw_deg = 179.0;
+  camera.pitch_deg = 5.0;
+  camera.min_depth_m = 0.5;
+  camera.max_depth_m = 3.5;
+  ASSERT_TRUE(camera.IsValid(&why)) << why;
+  ExpectEveryFieldRoundTrips<core::Camera>(camera, core::CameraKeys(), "camera", &CameraJson,
+                                           &CameraFromJson, &yaml::LoadCamera);
 }
 
 }  // namespace
