@@ -26,6 +26,7 @@
 #include "datagen/generator.h"
 #include "models/colour_svm.h"
 #include "models/position_regressor.h"
+#include "train/model_directory.h"
 #include "train/out_of_fold.h"
 #include "train/position_training.h"
 #include "train/svm_training.h"
@@ -161,14 +162,6 @@ void AddTargets(const TargetSource& source, const std::optional<std::string>& ev
   (*report)[source.kind == "held_out" ? "test" : "out_of_fold"] = targets;
 }
 
-models::ModelProvenance Provenance(const datagen::Dataset& d) {
-  models::ModelProvenance p;
-  p.feature_spec = d.clusters.spec;
-  p.type_names = d.type_names;
-  p.training_data = {d.path, d.clusters.rows(), d.content_hash};
-  return p;
-}
-
 // The two-tone pairs of the catalog the dataset was made with (its
 // catalog_json), for the confusion lines of the report. A dataset that
 // records no catalog (catalog_json "{}", as datasets not written by datagen
@@ -257,14 +250,6 @@ void RunSvm(const TrainArgs& args) {
     throw InputError(args.data_path + ": " + e.what());
   }
 
-  // The manifest holds what the inputs fix (tables fit records its hash);
-  // the times go to svm_training.json and stdout.
-  models::ModelProvenance p = Provenance(data);
-  p.metrics = {{"cv_accuracy", result.grid.best.cv_accuracy()},
-               {"cv_folds", result.grid.folds},
-               {"cv_rows", result.grid.rows},
-               {"rows_used", static_cast<double>(result.rows_used)},
-               {"merged_left_out", static_cast<double>(result.merged_left_out)}};
   TargetSource source;
   const std::optional<train::SvmEvaluation> evaluation = MeasureTargets(
       args, test.has_value(), data.clusters, result.rows, "an SVM",
@@ -278,14 +263,10 @@ void RunSvm(const TrainArgs& args) {
       },
       &source);
 
-  std::error_code ec;
-  std::filesystem::create_directories(args.out_dir, ec);
-  if (ec)
-    throw InputError(args.out_dir + ": cannot create the model directory (" + ec.message() + ")");
-  WriteFileAtomically(Join(args.out_dir, "svm_cv_grid.json"),
-                      train::GridToJson(result.grid, options.grid));
-  WriteFileAtomically(Join(args.out_dir, "svm_cv_grid.png"),
-                      train::GridHeatmapPng(result.grid, *kernel));
+  // The model directory as the pipeline writes it (its manifest holds only
+  // what the inputs fix: tables fit records its hash); the other figures
+  // and the times go to svm_training.json and stdout.
+  train::SaveColourSvm(args.out_dir, {data, data.type_names, args.data_path}, result, options.grid);
   nlohmann::ordered_json report = SvmReport(args, result);
   AddTargets(source,
              evaluation ? std::optional<std::string>(
@@ -293,7 +274,6 @@ void RunSvm(const TrainArgs& args) {
                         : std::nullopt,
              &report);
   WriteFileAtomically(Join(args.out_dir, "svm_training.json"), report.dump(2) + "\n");
-  result.svm.Save(args.out_dir, p);
 
   std::cout << SvmSummary(args, result);
   std::cout << source.header;
@@ -325,12 +305,6 @@ void RunPosition(const TrainArgs& args) {
   } catch (const InputError& e) {
     throw InputError(args.data_path + ": " + e.what());
   }
-  models::ModelProvenance p = Provenance(data);
-  p.metrics = {{"validation_error_cm", result.best.validation_error_cm},
-               {"centroid_validation_error_cm", result.centroid_validation_error_cm},
-               {"train_rows", static_cast<double>(result.train_rows)},
-               {"validation_rows", static_cast<double>(result.validation_rows)},
-               {"merged_left_out", static_cast<double>(result.merged_left_out)}};
   TargetSource source;
   const std::optional<train::PositionEvaluation> evaluation = MeasureTargets(
       args, test.has_value(), data.clusters, result.rows, "trees",
@@ -366,12 +340,8 @@ void RunPosition(const TrainArgs& args) {
              evaluation ? std::optional<std::string>(train::PositionEvaluationToJson(*evaluation))
                         : std::nullopt,
              &report);
-  std::error_code ec;
-  std::filesystem::create_directories(args.out_dir, ec);
-  if (ec)
-    throw InputError(args.out_dir + ": cannot create the model directory (" + ec.message() + ")");
+  train::SavePositionRegressor(args.out_dir, {data, data.type_names, args.data_path}, result);
   WriteFileAtomically(Join(args.out_dir, "position_training.json"), report.dump(2) + "\n");
-  result.model.Save(args.out_dir, p);
   std::cout << fmt::format(
       "position trees: max depth {}, min sample count {}; validation error {:.3f} cm (centroid "
       "{:.3f} cm) on {} "

@@ -4,7 +4,6 @@
 actsee_add_library(train SOURCES
   grid_heatmap.cc
   model_directory.cc
-  model_directory.cc
   out_of_fold.cc
   position_training.cc
   svm_grid_search.cc

@@ -1,5 +1,5 @@
-// TrainModelDirectory: the SVM, then the position regressor, into one
-// model directory with the provenance of the dataset they were trained on.
+// The model directory's writer: the manifest entries, the model and grid
+// files, and TrainModelDirectory (the SVM, then the position regressor).
 #include "train/model_directory.h"
 
 #include <fmt/format.h>
@@ -23,6 +23,40 @@ std::string Join(const std::string& dir, const std::string& name) {
 
 }  // namespace
 
+models::ModelProvenance SvmProvenance(const TrainedOn& on, const SvmTrainingResult& svm) {
+  models::ModelProvenance p;
+  p.feature_spec = on.data.clusters.spec;
+  p.type_names = on.type_names;
+  p.training_data = {on.data_name.empty() ? on.data.path : on.data_name, svm.rows_used,
+                     on.data.content_hash};
+  p.metrics = {{"cv_accuracy", svm.grid.best.cv_accuracy()}};
+  return p;
+}
+
+models::ModelProvenance PositionProvenance(const TrainedOn& on,
+                                           const PositionTrainingResult& position) {
+  models::ModelProvenance p;
+  p.feature_spec = on.data.clusters.spec;
+  p.type_names = on.type_names;
+  p.training_data = {on.data_name.empty() ? on.data.path : on.data_name,
+                     position.train_rows + position.validation_rows, on.data.content_hash};
+  p.metrics = {{"validation_error_cm", position.best.validation_error_cm},
+               {"centroid_validation_error_cm", position.centroid_validation_error_cm}};
+  return p;
+}
+
+void SaveColourSvm(const std::string& out_dir, const TrainedOn& on, const SvmTrainingResult& svm,
+                   const SvmGridOptions& grid) {
+  svm.svm.Save(out_dir, SvmProvenance(on, svm));
+  WriteFileAtomically(Join(out_dir, "svm_grid.json"), GridToJson(svm.grid, grid));
+  WriteFileAtomically(Join(out_dir, "svm_grid.png"), GridHeatmapPng(svm.grid, grid.kernel));
+}
+
+void SavePositionRegressor(const std::string& out_dir, const TrainedOn& on,
+                           const PositionTrainingResult& position) {
+  position.model.Save(out_dir, PositionProvenance(on, position));
+}
+
 ModelDirectoryResult TrainModelDirectory(const ModelDirectoryOptions& options) {
   if (options.type_names.size() < 2) {
     throw InputError("type_names: expected the catalog's type names (at least two)");
@@ -32,6 +66,7 @@ ModelDirectoryResult TrainModelDirectory(const ModelDirectoryOptions& options) {
   };
   const datagen::Dataset d = datagen::ReadDataset(options.data_path);
   models::CheckModelDirectory(options.out_dir);
+  const TrainedOn on{d, options.type_names, options.data_name};
   const int num_types = static_cast<int>(options.type_names.size());
   SvmTrainingOptions so;
   so.search_samples = options.search_samples;
@@ -48,17 +83,8 @@ ModelDirectoryResult TrainModelDirectory(const ModelDirectoryOptions& options) {
     throw InputError(options.data_path + ": " + e.what());
   }
   const SvmTrainingResult& svm = result.svm;
-  // Only what the inputs fix: the wall times go to the progress line.
-  models::ModelProvenance mp;
-  mp.feature_spec = d.clusters.spec;
-  mp.type_names = options.type_names;
-  mp.training_data = {options.data_name.empty() ? options.data_path : options.data_name,
-                      svm.rows_used, d.content_hash};
-  mp.metrics = {{"cv_accuracy", svm.grid.best.cv_accuracy()}};
-  svm.svm.Save(options.out_dir, mp);
-  WriteFileAtomically(Join(options.out_dir, "svm_grid.json"), GridToJson(svm.grid, so.grid));
-  WriteFileAtomically(Join(options.out_dir, "svm_grid.png"),
-                      GridHeatmapPng(svm.grid, so.grid.kernel));
+  // The wall times go to the progress line only.
+  SaveColourSvm(options.out_dir, on, svm, so.grid);
 
   progress(0.85, fmt::format("position regressor (SVM: grid search {:.1f} s, refit {:.1f} s)",
                              svm.search_seconds, svm.fit_seconds));
@@ -71,11 +97,7 @@ ModelDirectoryResult TrainModelDirectory(const ModelDirectoryOptions& options) {
     throw InputError(options.data_path + ": " + e.what());
   }
   const PositionTrainingResult& pos = result.position;
-  models::ModelProvenance pp = mp;
-  pp.training_data.rows = pos.train_rows + pos.validation_rows;
-  pp.metrics = {{"validation_error_cm", pos.best.validation_error_cm},
-                {"centroid_validation_error_cm", pos.centroid_validation_error_cm}};
-  pos.model.Save(options.out_dir, pp);
+  SavePositionRegressor(options.out_dir, on, pos);
   progress(1.0, fmt::format("position regressor: {:.1f} s", pos.seconds));
   return result;
 }

@@ -1,6 +1,7 @@
 // `actsee train svm|position` end to end on small synthetic HDF5 datasets
 // and on a small generated one: the model directory loads and predicts, the
-// same seed rewrites the same bytes, the targets are printed with and
+// same seed rewrites the same bytes, the commands write what the pipeline's
+// driver (train::TrainModelDirectory) writes, the targets are printed with and
 // without --test (out of fold, matching a direct computation), and every
 // bad input is one line on stderr with exit 1.
 #include <gtest/gtest.h>
@@ -22,6 +23,7 @@
 #include "tests/support/dataset_builder.h"
 #include "tests/support/run_actsee.h"
 #include "tests/support/temp_dir.h"
+#include "train/model_directory.h"
 #include "train/out_of_fold.h"
 #include "train/position_training.h"
 #include "train/svm_training.h"
@@ -86,7 +88,7 @@ TEST_F(TrainCliTest, SvmWritesALoadableDirectoryAndTheSameSeedTheSameBytes) {
   EXPECT_NE(run.out.find("target: accuracy >= 0.98 at occlusion level 0, theta level 0"),
             std::string::npos);
   EXPECT_NE(run.out.find("pink_blue->yellow_blue"), std::string::npos);
-  for (const char* f : {"manifest.json", "colour_svm.model", "svm_cv_grid.json", "svm_cv_grid.png",
+  for (const char* f : {"manifest.json", "colour_svm.model", "svm_grid.json", "svm_grid.png",
                         "svm_training.json"}) {
     EXPECT_TRUE(fs::exists(dir_ / "m1" / f)) << f;
   }
@@ -107,7 +109,7 @@ TEST_F(TrainCliTest, SvmWritesALoadableDirectoryAndTheSameSeedTheSameBytes) {
   const auto report = nlohmann::json::parse(ReadAll(dir_ / "m1" / "svm_training.json"));
   EXPECT_EQ(report["test"]["rows"].get<int>(), 300);
   EXPECT_EQ(report["targets_source"], "held_out");
-  const auto grid = nlohmann::json::parse(ReadAll(dir_ / "m1" / "svm_cv_grid.json"));
+  const auto grid = nlohmann::json::parse(ReadAll(dir_ / "m1" / "svm_grid.json"));
   EXPECT_EQ(grid["folds_grouped_by"], "scene_id");
   EXPECT_NE(run.out.find("targets on the held-out test set " + (dir_ / "test.h5").string()),
             std::string::npos);
@@ -116,12 +118,64 @@ TEST_F(TrainCliTest, SvmWritesALoadableDirectoryAndTheSameSeedTheSameBytes) {
 
   ASSERT_EQ(Actsee(Svm("m2"), dir_).code, 0);
   EXPECT_EQ(ReadAll(dir_ / "m1" / "colour_svm.model"), ReadAll(dir_ / "m2" / "colour_svm.model"));
-  EXPECT_EQ(ReadAll(dir_ / "m1" / "svm_cv_grid.json"), ReadAll(dir_ / "m2" / "svm_cv_grid.json"));
+  EXPECT_EQ(ReadAll(dir_ / "m1" / "svm_grid.json"), ReadAll(dir_ / "m2" / "svm_grid.json"));
+  EXPECT_TRUE(ReadAll(dir_ / "m1" / "svm_grid.png") == ReadAll(dir_ / "m2" / "svm_grid.png"));
   // The manifest (whose hash a fitted table records) holds no times: the
   // same bytes too. The times are in svm_training.json.
   EXPECT_EQ(ReadAll(dir_ / "m1" / "manifest.json"), ReadAll(dir_ / "m2" / "manifest.json"));
   EXPECT_EQ(ReadAll(dir_ / "m1" / "manifest.json").find("seconds"), std::string::npos);
   EXPECT_TRUE(report.contains("fit_seconds"));
+}
+
+// The commands write the model directory the pipeline's driver writes:
+// given the driver's options (5 folds, the coarse grid, its search cap and
+// seed), `train svm` then `train position` leave the same model, grid and
+// manifest bytes. Every seventh cluster is merged, so the rows the
+// manifest records (those the fits used) are not the dataset's.
+TEST_F(TrainCliTest, TheCommandsWriteWhatThePipelinesDriverWrites) {
+  datagen::ClusterTable table = testing::Synthetic(240, 71);
+  std::size_t unmerged = 0;
+  for (std::size_t r = 0; r < table.rows(); ++r) {
+    table.merged[r] = r % 7 == 0;
+    unmerged += table.merged[r] == 0;
+  }
+  const std::string data = (dir_ / "merged.h5").string();
+  datagen::WriteDataset(data, testing::DatasetOf(table, 71));
+  train::ModelDirectoryOptions o;
+  o.data_path = data;
+  o.out_dir = (dir_ / "driver").string();
+  o.type_names = testing::DefaultTypeNames();
+  o.search_samples = 150;
+  o.seed = 6;
+  train::TrainModelDirectory(o);
+
+  const std::string common = " --data " + data + " --out " + (dir_ / "cli").string() +
+                             " --seed 6 --test " + (dir_ / "test.h5").string();
+  const CliRun svm =
+      Actsee("train svm" + common + " --folds 5 --grid coarse --search-samples 150", dir_);
+  ASSERT_EQ(svm.code, 0) << svm.err;
+  const CliRun pos = Actsee("train position" + common, dir_);
+  ASSERT_EQ(pos.code, 0) << pos.err;
+  for (const char* f : {"manifest.json", "colour_svm.model", "position_trees.yml", "svm_grid.json",
+                        "svm_grid.png"}) {
+    const std::string bytes = ReadAll(dir_ / "driver" / f);
+    EXPECT_FALSE(bytes.empty()) << f;
+    EXPECT_TRUE(bytes == ReadAll(dir_ / "cli" / f)) << f << " differs";
+  }
+  const auto m = nlohmann::json::parse(ReadAll(dir_ / "cli" / "manifest.json"));
+  for (const char* section : {"colour_svm", "position_regressor"}) {
+    EXPECT_EQ(m.at(section).at("training_data").at("rows").get<std::size_t>(), unmerged) << section;
+    EXPECT_EQ(m.at(section).at("training_data").at("path"), data) << section;
+  }
+  EXPECT_LT(unmerged, table.rows());
+  // The commands' other figures are in their reports.
+  const auto svm_report = nlohmann::json::parse(ReadAll(dir_ / "cli" / "svm_training.json"));
+  EXPECT_EQ(svm_report.at("merged_left_out").get<std::size_t>(), table.rows() - unmerged);
+  EXPECT_EQ(svm_report.at("cv_folds").get<int>(), 5);
+  const auto pos_report = nlohmann::json::parse(ReadAll(dir_ / "cli" / "position_training.json"));
+  EXPECT_EQ(pos_report.at("train_rows").get<std::size_t>() +
+                pos_report.at("validation_rows").get<std::size_t>(),
+            unmerged);
 }
 
 // Rows the train commands use: every cluster not flagged as merged.
