@@ -43,12 +43,6 @@ void WriteFiles(const std::string& dir, const std::vector<evaluate::ReportFile>&
   for (const evaluate::ReportFile& f : files) WriteFileAtomically(Join(dir, f.name), f.bytes);
 }
 
-std::vector<std::string> TypeNames(const core::Catalog& catalog) {
-  std::vector<std::string> names;
-  for (const core::ObjectType& t : catalog.types()) names.push_back(t.name);
-  return names;
-}
-
 // The samples a table cell needs before its fit says more than its prior
 // (the coverage verdict of the tables-fit stage).
 constexpr int kMinCellSamples = 20;
@@ -106,7 +100,7 @@ Stage TrainStage(const Context& c) {
     o.data_path = Join(Dir(c, "data/train"), "train.h5");
     o.data_name = "data/train/train.h5";
     o.out_dir = sc.out_dir;
-    o.type_names = TypeNames(c.world.catalog);
+    o.type_names = c.world.catalog.Names();
     o.search_samples = static_cast<std::size_t>(c.scale.svm_search_samples);
     o.fine_grid = c.scale.svm_fine_grid;
     o.seed = c.config.train_seed;
