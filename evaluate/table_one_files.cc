@@ -243,8 +243,8 @@ std::string RunsCsv(const TableOneOptions& o, const std::vector<ScenarioRuns>& s
     for (std::size_t p = 0; p < o.planners.size() && p < s.runs.size(); ++p) {
       for (const RunRecord& r : s.runs[p]) {
         csv << CsvField(s.name) << ',' << o.planners[p] << ',' << r.run << ',' << r.seed << ','
-            << CsvNumber(r.reward) << ',' << (r.success ? 1 : 0) << ',' << r.steps << ','
-            << (r.step_cap_hit ? 1 : 0) << ',' << r.memory_full_steps << ','
+            << CsvNumber(r.reward) << ',' << (r.success() ? 1 : 0) << ',' << r.steps << ','
+            << (r.step_cap_hit() ? 1 : 0) << ',' << r.memory_full_steps << ','
             << planner::EpisodeEndName(r.end) << '\n';
       }
     }

@@ -72,10 +72,10 @@ json RecordJson(std::size_t planner, const RunRecord& r) {
           {"run", r.run},
           {"seed", r.seed},
           {"reward", r.reward},
-          {"success", r.success},
+          {"success", r.success()},
           {"end", planner::EpisodeEndName(r.end)},
           {"steps", r.steps},
-          {"step_cap_hit", r.step_cap_hit},
+          {"step_cap_hit", r.step_cap_hit()},
           {"memory_full_steps", r.memory_full_steps},
           {"planning_ms", r.planning_ms},
           {"search_status_steps", r.search_status_steps},
@@ -100,13 +100,12 @@ RunRecord RecordOf(const json& j, const std::string& where) {
   r.end = *parsed;
   r.seed = j.at("seed").get<std::uint64_t>();
   r.reward = j.at("reward").get<double>();
-  r.success = j.at("success").get<bool>();
   r.steps = j.at("steps").get<int>();
-  r.step_cap_hit = j.at("step_cap_hit").get<bool>();
-  // The two flags say the end again (planner::EpisodeResult): a shard whose
-  // flags disagree with its end is spoiled, not read either way.
-  if (r.success != planner::IsSuccess(r.end) ||
-      r.step_cap_hit != (r.end == planner::EpisodeEnd::kStepCap)) {
+  // The file's two flags say the end again (RecordJson writes them from it);
+  // the record keeps only the end, and a shard whose flags disagree with it is
+  // spoiled, not read either way.
+  if (j.at("success").get<bool>() != r.success() ||
+      j.at("step_cap_hit").get<bool>() != r.step_cap_hit()) {
     throw InputError(where + ": run " + std::to_string(r.run) + ": end '" + end +
                      "' disagrees with success/step_cap_hit");
   }

@@ -169,8 +169,8 @@ std::string EpisodePicturePng(const planner::ObjectSearchModel& model, const cor
                 cv::Scalar(255, 255, 255));
   const std::string outcome = fmt::format(
       "{}  ({} steps, reward {:.1f}, {}{})", options.title, episode.episode.steps,
-      episode.episode.discounted_reward, episode.episode.success ? "success" : "failure",
-      episode.ended_by_failure ? ", ended by segmentation failure" : "");
+      episode.episode.discounted_reward, episode.episode.success() ? "success" : "failure",
+      episode.ended_by_failure() ? ", ended by segmentation failure" : "");
   cv::putText(strip, outcome, cv::Point(6, 20), cv::FONT_HERSHEY_SIMPLEX, 0.55, kText, 1,
               cv::LINE_AA);
   for (std::size_t k = 0; k < panels.size(); ++k) {

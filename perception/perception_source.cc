@@ -40,7 +40,6 @@ PerceptionEpisodeResult PerceptionEpisode(const planner::EpisodeResult& episode,
     if (name == "association_errors") r.association_errors = v;
     if (name == "detected_merges") r.detected_merges = v;
   }
-  r.ended_by_failure = episode.ended_by_source;
   const std::vector<Perception>& looks = source.looks();
   for (std::size_t k = 0; k < episode.trace.size() && k < looks.size(); ++k) {
     r.trace.push_back({episode.trace[k], looks[k]});

@@ -53,7 +53,8 @@ struct PerceptionEpisodeResult {
   // Looks whose observation held a segmentation failure (ground truth).
   int failure_steps = 0;
   int merges = 0, splits = 0, misses = 0, association_errors = 0, detected_merges = 0;
-  bool ended_by_failure = false;  // by FailurePolicy::kFail
+  // By FailurePolicy::kFail: the episode's end, asked.
+  bool ended_by_failure() const { return episode.ended_by_source(); }
   std::vector<PerceptionStep>
       trace;  // when the episode recorded a trace and the source kept its looks
 };

@@ -42,8 +42,8 @@ planner::EpisodeResult PerceptionRuns::Run(const planner::ObjectSearchModel& mod
   ++c.runs;
   const bool had_failure = r.failure_steps > 0;
   c.segmentation_failure_runs += had_failure ? 1 : 0;
-  c.failed_runs_with_segmentation_failure += had_failure && !r.episode.success ? 1 : 0;
-  c.runs_ended_by_segmentation_failure += r.ended_by_failure ? 1 : 0;
+  c.failed_runs_with_segmentation_failure += had_failure && !r.episode.success() ? 1 : 0;
+  c.runs_ended_by_segmentation_failure += r.ended_by_failure() ? 1 : 0;
   c.merges += r.merges;
   c.splits += r.splits;
   c.misses += r.misses;

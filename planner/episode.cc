@@ -64,15 +64,6 @@ EpisodeEnd DeclarationEnd(const SearchAction& action, double reward) {
   return reward == core::kRewardNoneCorrect ? EpisodeEnd::kNoneRight : EpisodeEnd::kNoneWrong;
 }
 
-// The end, and the three flags that say it in the older fields, from it
-// alone, so that they cannot disagree.
-void SetEnd(EpisodeEnd end, EpisodeResult* result) {
-  result->end = end;
-  result->success = IsSuccess(end);
-  result->step_cap_hit = end == EpisodeEnd::kStepCap;
-  result->ended_by_source = end == EpisodeEnd::kSourceEnded;
-}
-
 constexpr const char* kEndNames[kEpisodeEndCount] = {"found",      "none_right", "wrong_find",
                                                      "none_wrong", "step_cap",   "source_ended"};
 
@@ -112,11 +103,11 @@ EpisodeResult RunEpisode(const ObjectSearchModel& model, const SearchState& trut
       has_pending = false;
     }
     if (step == options.step_cap) {
-      SetEnd(EpisodeEnd::kStepCap, &result);
+      result.end = EpisodeEnd::kStepCap;
       return result;
     }
     if (seen.end_episode) {
-      SetEnd(EpisodeEnd::kSourceEnded, &result);
+      result.end = EpisodeEnd::kSourceEnded;
       return result;
     }
     const SearchState view = belief.MostLikely(world);
@@ -142,7 +133,7 @@ EpisodeResult RunEpisode(const ObjectSearchModel& model, const SearchState& trut
     discount *= core::kDiscount;
     record.reward = reward;
     if (terminal) {
-      SetEnd(DeclarationEnd(action, reward), &result);
+      result.end = DeclarationEnd(action, reward);
       if (options.record_trace) {
         record.p_target = TargetProbabilities(belief);
         result.trace.push_back(std::move(record));

@@ -68,7 +68,7 @@ static_assert(static_cast<int>(EpisodeEnd::kSourceEnded) == kEpisodeEndCount - 1
 const char* EpisodeEndName(EpisodeEnd end);
 // The end of that name; none for another string.
 std::optional<EpisodeEnd> EpisodeEndOf(const std::string& name);
-// Whether the end is a correct declaration (EpisodeResult::success).
+// Whether the end is a correct declaration (EpisodeResult::success()).
 inline bool IsSuccess(EpisodeEnd end) {
   return end == EpisodeEnd::kFound || end == EpisodeEnd::kNoneRight;
 }
@@ -81,10 +81,12 @@ using SearchStatusCounts = std::array<int, kSearchStatusCount>;
 
 struct EpisodeResult {
   double discounted_reward = 0.0;
+  // The one stored word on how the run ended; the three questions below are
+  // asked of it, so that no second field can disagree with it.
   EpisodeEnd end = EpisodeEnd::kStepCap;
-  bool success = false;          // ended by a correct declaration: IsSuccess(end)
-  bool step_cap_hit = false;     // end == kStepCap
-  bool ended_by_source = false;  // end == kSourceEnded
+  bool success() const { return IsSuccess(end); }  // a correct declaration
+  bool step_cap_hit() const { return end == EpisodeEnd::kStepCap; }
+  bool ended_by_source() const { return end == EpisodeEnd::kSourceEnded; }
   int steps = 0;
   double planning_ms = 0.0;   // total over the steps
   int memory_full_steps = 0;  // steps whose search filled a node pool

@@ -10,14 +10,12 @@ EpisodeOutcome OutcomeOf(const EpisodeResult& e) {
   EpisodeOutcome r;
   r.reward = e.discounted_reward;
   r.end = e.end;
-  r.success = e.success;
   r.steps = e.steps;
-  r.step_cap_hit = e.step_cap_hit;
   r.memory_full_steps = e.memory_full_steps;
   r.planning_ms = e.planning_ms;
   r.search_status_steps = e.search_status_steps;
   r.source_counts = e.source_counts;
-  if (e.ended_by_source) r.source_counts.emplace_back("ended_by_source", 1);
+  if (e.ended_by_source()) r.source_counts.emplace_back("ended_by_source", 1);
   return r;
 }
 
@@ -31,8 +29,8 @@ void EpisodeStatsBuilder::Add(const EpisodeOutcome& e) {
   rewards_.push_back(e.reward);
   steps_ += e.steps;
   planning_ms_ += e.planning_ms;
-  successes_ += e.success ? 1 : 0;
-  stats_.step_cap_hits += e.step_cap_hit ? 1 : 0;
+  successes_ += e.success() ? 1 : 0;
+  stats_.step_cap_hits += e.step_cap_hit() ? 1 : 0;
   ++stats_.ends[static_cast<int>(e.end)];
   stats_.memory_full_steps += e.memory_full_steps;
   for (int k = 0; k < kSearchStatusCount; ++k)
@@ -48,7 +46,7 @@ void EpisodeStatsBuilder::Add(const EpisodeOutcome& e) {
   }
   const bool had_failure = CountOf(e, "segmentation_failure_steps") > 0;
   stats_.runs_with_failure += had_failure ? 1 : 0;
-  stats_.failed_runs_with_failure += had_failure && !e.success ? 1 : 0;
+  stats_.failed_runs_with_failure += had_failure && !e.success() ? 1 : 0;
   stats_.runs_ended_by_source += CountOf(e, "ended_by_source") > 0 ? 1 : 0;
 }
 

@@ -14,11 +14,11 @@ namespace actsee::planner {
 
 // One episode as the statistics see it.
 struct EpisodeOutcome {
-  double reward = 0.0;  // discounted
-  EpisodeEnd end = EpisodeEnd::kStepCap;
-  bool success = false;
+  double reward = 0.0;                    // discounted
+  EpisodeEnd end = EpisodeEnd::kStepCap;  // the one stored word; the two below ask it
+  bool success() const { return IsSuccess(end); }
+  bool step_cap_hit() const { return end == EpisodeEnd::kStepCap; }
   int steps = 0;
-  bool step_cap_hit = false;
   int memory_full_steps = 0;
   double planning_ms = 0.0;
   SearchStatusCounts search_status_steps{};

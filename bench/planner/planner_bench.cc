@@ -376,7 +376,7 @@ std::vector<std::string> CaseRuns(const Args& a, const std::string& path) {
       EpisodeStats s = despot.stats;
       s.value = e.discounted_reward;
       s.steps = e.steps;
-      s.success = e.success;
+      s.success = e.success();
       stats[r] = s;
     });
     char head[320];

@@ -134,7 +134,7 @@ TEST(PosteriorCalibration, RecordsOfATracedEpisode) {
   planner::EpisodeOptions options;
   options.record_trace = true;
   const planner::EpisodeResult e = planner::RunEpisode(model, s, greedy, source, 1, options);
-  ASSERT_TRUE(e.success);
+  ASSERT_TRUE(e.success());
   PosteriorRecords records;
   AddEpisode(model, e, &records);
   EXPECT_EQ(records.pairs.size(), 2 * e.trace.size());

@@ -81,7 +81,6 @@ TEST_F(Shards, ThreeShardsMergedAreTheUnshardedFiles) {
   EXPECT_EQ(shard.at("settings").at("options").at("despot"), table1.at("settings").at("despot"));
   EXPECT_EQ(table1.at("settings").at("despot").at("trials_per_step"), 10);
   // Each run carries how it ended; a shard whose run says otherwise is refused.
-  nlohmann::json spoiled = shard;
   int records = 0;
   for (const auto& scenario : shard.at("results")) {
     for (const auto& run : scenario.at("runs")) {
@@ -90,32 +89,31 @@ TEST_F(Shards, ThreeShardsMergedAreTheUnshardedFiles) {
     }
   }
   ASSERT_GT(records, 0);
-  for (auto& scenario : spoiled.at("results")) {
-    if (!scenario.at("runs").empty()) {
-      scenario.at("runs").at(0)["end"] = "lost";
-      break;
+  // s0 with its first run's `key` replaced by edit(its value), merged with s1 and s2.
+  const auto merge_spoiled = [&](const std::string& name, const std::string& key,
+                                 const auto& edit) {
+    nlohmann::json spoiled = shard;
+    for (auto& scenario : spoiled.at("results")) {
+      if (!scenario.at("runs").empty()) {
+        auto& run = scenario.at("runs").at(0);
+        run[key] = edit(run.at(key));
+        break;
+      }
     }
-  }
-  fs::create_directories(dir_.path() / "spoiled");
-  std::ofstream(dir_.File("spoiled/shard.json")) << spoiled.dump(1) << "\n";
-  ExpectOneLine(Merge(dir_.File("spoiled") + " " + dir_.File("s1") + " " + dir_.File("s2"), "m6"),
-                1, "end: expected one of found, none_right, wrong_find");
-  ExpectOneLine(Merge(dir_.File("spoiled") + " " + dir_.File("s1") + " " + dir_.File("s2"), "m6"),
-                1, "got 'lost'");
-  // A run whose success flag says otherwise than its end is refused too.
-  nlohmann::json contradicted = shard;
-  for (auto& scenario : contradicted.at("results")) {
-    if (!scenario.at("runs").empty()) {
-      auto& run = scenario.at("runs").at(0);
-      run["success"] = !run.at("success").get<bool>();
-      break;
-    }
-  }
-  fs::create_directories(dir_.path() / "contradicted");
-  std::ofstream(dir_.File("contradicted/shard.json")) << contradicted.dump(1) << "\n";
-  ExpectOneLine(
-      Merge(dir_.File("contradicted") + " " + dir_.File("s1") + " " + dir_.File("s2"), "m7"), 1,
-      "disagrees with success/step_cap_hit");
+    fs::create_directories(dir_.path() / name);
+    std::ofstream(dir_.File(name + "/shard.json")) << spoiled.dump(1) << "\n";
+    return Merge(dir_.File(name) + " " + dir_.File("s1") + " " + dir_.File("s2"), "m_" + name);
+  };
+  const auto lost = merge_spoiled("spoiled", "end", [](const nlohmann::json&) { return "lost"; });
+  ExpectOneLine(lost, 1, "end: expected one of found, none_right, wrong_find");
+  ExpectOneLine(lost, 1, "got 'lost'");
+  // A run whose success or step_cap_hit flag says otherwise than its end is
+  // refused too (the record keeps only the end; the file's flags are checked).
+  const auto flip = [](const nlohmann::json& flag) { return !flag.get<bool>(); };
+  ExpectOneLine(merge_spoiled("contradicted", "success", flip), 1,
+                "disagrees with success/step_cap_hit");
+  ExpectOneLine(merge_spoiled("uncapped", "step_cap_hit", flip), 1,
+                "disagrees with success/step_cap_hit");
 
   ExpectOneLine(Merge(dir_.File("s0") + " " + dir_.File("s2"), "m2"), 1, "shard 1/3 is missing");
   ExpectOneLine(Merge(dir_.File("s0") + " " + dir_.File("s1") + " " + dir_.File("s1"), "m3"), 1,

@@ -110,8 +110,6 @@ TEST(TableOneFilesTest, SayHowEveryRunEnded) {
     x.run = r;
     x.seed = 100 + static_cast<std::uint64_t>(r);
     x.end = end;
-    x.success = planner::IsSuccess(end);
-    x.step_cap_hit = end == EpisodeEnd::kStepCap;
     x.reward = reward;
     x.steps = 2;
     return x;

@@ -141,9 +141,9 @@ TEST(PerceptionEpisodeTest, SeededEpisodeOnCase2EndsInACorrectDeclaration) {
   const PerceptionEpisodeResult r = PerceptionEpisode(
       planner::RunEpisode(*model, model->FromScene(scene), policy, source, 2024, episode_options),
       source);
-  EXPECT_TRUE(r.episode.success);
-  EXPECT_FALSE(r.episode.step_cap_hit);
-  EXPECT_FALSE(r.ended_by_failure);
+  EXPECT_TRUE(r.episode.success());
+  EXPECT_FALSE(r.episode.step_cap_hit());
+  EXPECT_FALSE(r.ended_by_failure());
   ASSERT_EQ(static_cast<int>(r.trace.size()), r.episode.steps);
   const planner::SearchAction last = r.trace.back().step.action;
   ASSERT_EQ(last.kind, planner::ActionKind::kDeclareFind);

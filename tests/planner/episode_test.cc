@@ -67,28 +67,28 @@ TEST(EpisodeEnd, EachDeclarationEndsItsOwnWay) {
   for (int o = 0; o < 3; ++o) ASSERT_TRUE(model.IsMovable(open, o)) << o;
   const EpisodeResult found = RunScripted(open, DeclareFind(0));
   EXPECT_EQ(found.end, EpisodeEnd::kFound);
-  EXPECT_TRUE(found.success);
+  EXPECT_TRUE(found.success());
   EXPECT_EQ(found.discounted_reward, core::kRewardFindCorrect);
   const EpisodeResult wrong = RunScripted(open, DeclareFind(2));
   EXPECT_EQ(wrong.end, EpisodeEnd::kFoundWrong);
-  EXPECT_FALSE(wrong.success);
+  EXPECT_FALSE(wrong.success());
   EXPECT_EQ(wrong.discounted_reward, core::kRewardFindWrong);
   const EpisodeResult none_wrong = RunScripted(open, DeclareNone());
   EXPECT_EQ(none_wrong.end, EpisodeEnd::kNoneWrong);
-  EXPECT_FALSE(none_wrong.success);
+  EXPECT_FALSE(none_wrong.success());
   EXPECT_EQ(none_wrong.discounted_reward, core::kRewardNoneWrong);
   // No pink_blue on the shelf: none is right.
   const SearchState absent = MakeState({{kYellowBlue, {1, 8, 0}}, {kGreen, {5, 2, 0}}});
   const EpisodeResult none_right = RunScripted(absent, DeclareNone());
   EXPECT_EQ(none_right.end, EpisodeEnd::kNoneRight);
-  EXPECT_TRUE(none_right.success);
+  EXPECT_TRUE(none_right.success());
   EXPECT_EQ(none_right.discounted_reward, core::kRewardNoneCorrect);
   // A find of an object that cannot be declared (out of range) is a wrong find too.
   EXPECT_EQ(RunScripted(open, DeclareFind(5)).end, EpisodeEnd::kFoundWrong);
   for (const EpisodeResult* r : {&found, &wrong, &none_wrong, &none_right}) {
     EXPECT_EQ(r->steps, 1);
-    EXPECT_FALSE(r->step_cap_hit);
-    EXPECT_FALSE(r->ended_by_source);
+    EXPECT_FALSE(r->step_cap_hit());
+    EXPECT_FALSE(r->ended_by_source());
   }
 }
 
@@ -97,8 +97,8 @@ TEST(EpisodeEnd, TheStepCapAndTheSourceEndARunWithoutADeclaration) {
   // Moving the green block to its own place never ends the run (-20 a step).
   const EpisodeResult capped = RunScripted(open, MoveInside(2, 5, 2), 4);
   EXPECT_EQ(capped.end, EpisodeEnd::kStepCap);
-  EXPECT_TRUE(capped.step_cap_hit);
-  EXPECT_FALSE(capped.success);
+  EXPECT_TRUE(capped.step_cap_hit());
+  EXPECT_FALSE(capped.success());
   EXPECT_EQ(capped.steps, 4);
 
   const ObjectSearchModel model = MakeModel();
@@ -106,9 +106,9 @@ TEST(EpisodeEnd, TheStepCapAndTheSourceEndARunWithoutADeclaration) {
   EndingSource source(2);  // after the second move
   const EpisodeResult ended = RunEpisode(model, open, policy, source, 3);
   EXPECT_EQ(ended.end, EpisodeEnd::kSourceEnded);
-  EXPECT_TRUE(ended.ended_by_source);
-  EXPECT_FALSE(ended.step_cap_hit);
-  EXPECT_FALSE(ended.success);
+  EXPECT_TRUE(ended.ended_by_source());
+  EXPECT_FALSE(ended.step_cap_hit());
+  EXPECT_FALSE(ended.success());
   EXPECT_EQ(ended.steps, 2);
   // The cap wins where both would end the run at the same look, as before.
   EndingSource at_cap(4);

@@ -41,7 +41,7 @@ TEST(PlanRunsTest, SummaryAggregatesTheEpisodes) {
   for (const EpisodeResult& e : s.episodes) {
     mean += e.discounted_reward / 4;
     steps += e.steps / 4.0;
-    successes += e.success ? 0.25 : 0.0;
+    successes += e.success() ? 0.25 : 0.0;
   }
   EXPECT_DOUBLE_EQ(s.mean_discounted_reward, mean);
   EXPECT_DOUBLE_EQ(s.mean_steps, steps);

@@ -147,7 +147,7 @@ TEST(OutOnlyPolicy, DeclaresNoneOnCase5WhenTheLikeliestTargetIsAbsent) {
     const TraceStep& last = r.trace.back();
     EXPECT_EQ(last.action.kind, ActionKind::kDeclareNone)
         << "seed " << seed << ": " << ActionName(last.action);
-    EXPECT_TRUE(r.success) << "seed " << seed;
+    EXPECT_TRUE(r.success()) << "seed " << seed;
     // The declaration came while no single look could make a find sure.
     EXPECT_LT(*std::max_element(last.p_target_before.begin(), last.p_target_before.end()), 0.99);
   }

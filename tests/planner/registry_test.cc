@@ -112,8 +112,8 @@ TEST(EpisodeLoop, TheSourceCanEndTheEpisodeAndCountsAreSummed) {
   GreedyPolicy greedy(model);
   StopAtSecondLook source;
   const EpisodeResult r = RunEpisode(model, HiddenTarget(), greedy, source, 3);
-  EXPECT_TRUE(r.ended_by_source);
-  EXPECT_FALSE(r.success);
+  EXPECT_TRUE(r.ended_by_source());
+  EXPECT_FALSE(r.success());
   EXPECT_EQ(r.steps, 1);
   ASSERT_EQ(r.source_counts.size(), 1u);
   EXPECT_EQ(r.source_counts[0], (std::pair<std::string, long long>("looks", 2)));

@@ -69,7 +69,7 @@ TEST(Scenarios, Case5DespotDeclaresNone) {
     const EpisodeResult r = RunEpisode(model, s, despot, seed, options);
     ASSERT_FALSE(r.trace.empty());
     EXPECT_EQ(r.trace.back().action, DeclareNone()) << ActionName(r.trace.back().action);
-    EXPECT_TRUE(r.success);
+    EXPECT_TRUE(r.success());
     EXPECT_EQ(r.end, EpisodeEnd::kNoneRight);
   }
 }
@@ -80,9 +80,9 @@ TEST(Scenarios, GreedyHitsTheStepCapOnCase7AndTakesTheBlockOutOnCase8) {
   // Case 7: moves of the green block that each reduce one object's
   // occlusion and add to another's, to and fro until the step cap.
   const EpisodeResult seven = RunEpisode(model, model.FromScene(LoadCase(7)), greedy, 1);
-  EXPECT_TRUE(seven.step_cap_hit);
+  EXPECT_TRUE(seven.step_cap_hit());
   EXPECT_EQ(seven.end, EpisodeEnd::kStepCap);
-  EXPECT_FALSE(seven.success);
+  EXPECT_FALSE(seven.success());
   // Case 8: once its partial reveals are made, the moves left that buy
   // anything (ObjectSearchModel::WorthMaking) are MOVE_OUTSIDE ones; the
   // paper's greedy, which took a nudge for a look, shuffled until the cap.
@@ -90,8 +90,8 @@ TEST(Scenarios, GreedyHitsTheStepCapOnCase7AndTakesTheBlockOutOnCase8) {
   options.record_trace = true;
   const SearchState eight = model.FromScene(LoadCase(8));
   const EpisodeResult r = RunEpisode(model, eight, greedy, 1, options);
-  EXPECT_FALSE(r.step_cap_hit);
-  EXPECT_TRUE(r.success);
+  EXPECT_FALSE(r.step_cap_hit());
+  EXPECT_TRUE(r.success());
   EXPECT_EQ(r.end, EpisodeEnd::kFound);
   ASSERT_GE(r.trace.size(), 2u);
   EXPECT_EQ(r.trace[r.trace.size() - 2].action, MoveOutside(1))
@@ -110,7 +110,7 @@ TEST(Scenarios, Case6EveryPlannerTakesTheOrangeBlockOutside) {
     EpisodeOptions options;
     options.record_trace = true;
     const EpisodeResult r = RunEpisode(model, s, *p, 1, options);
-    EXPECT_TRUE(r.success) << p->name();
+    EXPECT_TRUE(r.success()) << p->name();
     EXPECT_NEAR(r.discounted_reward, -200.0 + 0.95 * 10.0, 1e-9) << p->name();
     ASSERT_FALSE(r.trace.empty());
     EXPECT_EQ(r.trace[0].action, MoveOutside(1)) << p->name();
@@ -160,7 +160,7 @@ TEST(Scenarios, Case8DespotMakesRoomInsteadOfTakingTheBlockOutside) {
   EpisodeOptions options;
   options.record_trace = true;
   const EpisodeResult r = RunEpisode(model, s, despot, 1, options);
-  EXPECT_TRUE(r.success);
+  EXPECT_TRUE(r.success());
   const double bound = ClairvoyantValue(model, s).value;
   EXPECT_LE(r.discounted_reward, bound + 1e-9);
   EXPECT_GT(r.discounted_reward, bound - 5.0);
