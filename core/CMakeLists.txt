@@ -17,7 +17,8 @@ actsee_add_library(core SOURCES
   shard.cc
   shelf.cc
   PUBLIC Eigen3::Eigen)
-target_compile_definitions(actsee_core PUBLIC ACTSEE_VERSION="${PROJECT_VERSION}")
+# The bare number: core/version.h makes it text.
+target_compile_definitions(actsee_core PUBLIC ACTSEE_VERSION=${PROJECT_VERSION})
 
 # YAML loaders for the world's config files and scene files. Kept out of
 # actsee::core so that core stays std + Eigen (docs/decisions.md).

@@ -66,6 +66,24 @@ if(PKG_CONFIG)
     message(FATAL_ERROR "pkg-config's include folder ${CMAKE_MATCH_1} lacks planner/robot_planner.h")
   endif()
   message(STATUS "pkg-config: ${flags}")
+  # The flags as docs/embedding.md uses them, through the shell's $(...),
+  # which keeps every character pkg-config prints: a file that reads
+  # core/version.h compiles, links and prints the version.
+  find_program(CXX_FOR_PC NAMES c++ g++ clang++)
+  if(CXX_FOR_PC)
+    file(WRITE ${WORK_DIR}/pc/version.cc
+         "#include <cstdio>\n#include \"core/version.h\"\n#include \"planner/robot_planner.h\"\n"
+         "int main() { std::puts(actsee::kVersion); }\n")
+    run(sh -c "${CXX_FOR_PC} -std=c++17 ${WORK_DIR}/pc/version.cc -o ${WORK_DIR}/pc/version \
+$(${PKG_CONFIG} --cflags --libs actsee-planner)")
+    run(${WORK_DIR}/pc/version)
+    string(STRIP "${run_output}" printed)
+    run(${PKG_CONFIG} --modversion actsee-planner)
+    string(STRIP "${run_output}" version)
+    if(NOT printed STREQUAL version)
+      message(FATAL_ERROR "built with pkg-config's flags, actsee::kVersion is '${printed}', not '${version}'")
+    endif()
+  endif()
 endif()
 
 # One seeded episode on case 2 ends with the find.
