@@ -9,8 +9,15 @@
 #                                        (libsvm.a, where the system has it)
 # Without REQUIRED a missing dependency leaves the target undefined.
 
+# Without the C language enabled FindHDF5 stops the configure with a
+# try_compile error that names neither actsee nor the fix, so the target is
+# then left undefined and ACTSEE_IMPORT_hdf5_WHY says what to do.
 macro(actsee_import_hdf5)
-  if(NOT TARGET actsee::hdf5)
+  get_property(_actsee_languages GLOBAL PROPERTY ENABLED_LANGUAGES)
+  if(NOT TARGET actsee::hdf5 AND NOT "C" IN_LIST _actsee_languages)
+    set(ACTSEE_IMPORT_hdf5_WHY
+        "FindHDF5 compiles a C test, so the consumer must enable C: project(NAME LANGUAGES C CXX)")
+  elseif(NOT TARGET actsee::hdf5)
     # libpcl-dev also installs the MPI flavour; actsee is built against the serial one.
     set(HDF5_PREFER_PARALLEL FALSE)
     find_package(HDF5 ${ARGN} COMPONENTS C)

@@ -50,4 +50,10 @@ execute_process(COMMAND ${consumer}/fit_table ${WORK_DIR}/bad.h5 ${WORK_DIR}/bad
 if(NOT rc EQUAL 1 OR NOT err MATCHES "bad\\.h5")
   message(FATAL_ERROR "a bad dataset gave exit ${rc}: ${err}")
 endif()
+# A consumer that enables C++ alone: datagen's HDF5 is not looked for (FindHDF5
+# would stop on its C test without naming actsee), and the message says how
+# to enable C.
+expect_find_package_failure(${WORK_DIR}/no_c ${GENERATOR} ${prefix} "datagen"
+                            "needs hdf5, which was not looked for: FindHDF5 compiles a C test.*LANGUAGES C CXX"
+                            "CXX")
 file(REMOVE_RECURSE ${WORK_DIR})

@@ -27,13 +27,18 @@ function(run)
   set(run_output "${out}" PARENT_SCOPE)
 endfunction()
 
-# expect_find_package_failure(<dir> <generator> <prefix> <components> <regex>):
-# a project whose find_package(actsee 0.2 CONFIG REQUIRED COMPONENTS ...)
-# must fail to configure, with a message matching <regex>.
+# expect_find_package_failure(<dir> <generator> <prefix> <components> <regex> [<languages>]):
+# a project (of <languages>, default "C CXX") whose find_package(actsee 0.2
+# CONFIG REQUIRED COMPONENTS ...) must fail to configure, with a message
+# matching <regex>.
 function(expect_find_package_failure dir generator prefix components regex)
+  set(languages "C CXX")
+  if(ARGC GREATER 5)
+    set(languages "${ARGV5}")
+  endif()
   file(MAKE_DIRECTORY ${dir})
   file(WRITE ${dir}/CMakeLists.txt
-       "cmake_minimum_required(VERSION 3.22)\nproject(actsee_find_failure LANGUAGES C CXX)\n"
+       "cmake_minimum_required(VERSION 3.22)\nproject(actsee_find_failure LANGUAGES ${languages})\n"
        "find_package(actsee 0.2 CONFIG REQUIRED COMPONENTS ${components})\n")
   execute_process(COMMAND ${CMAKE_COMMAND} -S ${dir} -B ${dir}/build -G ${generator}
                           -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_FIND_PACKAGE_NO_PACKAGE_REGISTRY=ON
