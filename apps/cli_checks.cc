@@ -5,6 +5,7 @@
 #include <cctype>
 #include <charconv>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <system_error>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "core/error.h"
 #include "core/output_paths.h"
 #include "planner/object_search.h"
+#include "planner/registry.h"
 
 namespace actsee::apps {
 
@@ -55,21 +57,41 @@ Shard CheckedShard(const std::string& text) {
   return *shard;
 }
 
+namespace {
+
+// A check that an option's value is a decimal integer inside [lo, hi];
+// `why` is the message's middle ("an integer >= 1").
+CLI::Validator IntegerWithin(long long lo, long long hi, const std::string& why) {
+  return CLI::Validator(
+      [lo, hi, why](std::string& text) {
+        long long v = 0;
+        const char* end = text.data() + text.size();
+        const auto [stop, ec] = std::from_chars(text.data(), end, v, 10);
+        if (text.empty() || ec != std::errc() || stop != end || v < lo || v > hi) {
+          return "must be " + why + ", got '" + text + "'";
+        }
+        return std::string();
+      },
+      "INT");
+}
+
+}  // namespace
+
 void RequireAtLeast(CLI::App& cmd, long long lo, std::initializer_list<const char*> options) {
   for (const char* name : options) {
-    CLI::Validator check(
-        [lo](std::string& text) {
-          const std::string why =
-              "must be an integer >= " + std::to_string(lo) + ", got '" + text + "'";
-          long long v = 0;
-          const char* end = text.data() + text.size();
-          const auto [stop, ec] = std::from_chars(text.data(), end, v, 10);
-          if (text.empty() || ec != std::errc() || stop != end || v < lo) return why;
-          return std::string();
-        },
-        "INT");
-    cmd.get_option(name)->check(check);
+    cmd.get_option(name)->check(IntegerWithin(lo, std::numeric_limits<long long>::max(),
+                                              "an integer >= " + std::to_string(lo)));
   }
+}
+
+void RequireBudgetsAtMost(CLI::App& cmd) {
+  const auto at_most = [&cmd](const char* name, long long hi) {
+    cmd.get_option(name)->check(IntegerWithin(std::numeric_limits<long long>::min(), hi,
+                                              "an integer <= " + std::to_string(hi)));
+  };
+  at_most("--trials", kMaxBudgetCount);
+  at_most("--time-ms", kMaxBudgetCount);
+  at_most("--max-nodes", planner::kMaxNodePool);
 }
 
 void RefuseDirectories(CLI::App& cmd, std::initializer_list<const char*> options) {
@@ -118,8 +140,9 @@ int ParseBudgetCount(const std::string& flag, const std::string& text) {
   if (used != text.size() || text.empty()) {
     throw InputError(flag + ": expected a whole number, got '" + text + "'");
   }
-  if (value < 1 || value > 100000000) {
-    throw InputError(flag + ": must be between 1 and 100000000, got " + text);
+  if (value < 1 || value > kMaxBudgetCount) {
+    throw InputError(flag + ": must be between 1 and " + std::to_string(kMaxBudgetCount) +
+                     ", got " + text);
   }
   return static_cast<int>(value);
 }

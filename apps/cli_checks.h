@@ -36,6 +36,16 @@ std::string ParseSeed(const std::string& text, std::uint64_t* seed);
 // '0'"). For options stored as text and parsed later, too.
 void RequireAtLeast(CLI::App& cmd, long long lo, std::initializer_list<const char*> options);
 
+// The largest --trials and --time-ms (plan, benchmark; ParseBudgetCount).
+inline constexpr long long kMaxBudgetCount = 100000000;
+
+// Adds the upper bounds of plan's and benchmark's budget and pool options:
+// --trials and --time-ms at most kMaxBudgetCount, --max-nodes at most
+// planner::kMaxNodePool, each a usage error (exit 2) naming the option, as
+// RequireAtLeast's lower bounds are ("--max-nodes: must be an integer <=
+// 20000000, got '30000000'").
+void RequireBudgetsAtMost(CLI::App& cmd);
+
 // Adds to each named option a check that its value is not a directory (a
 // usage error naming the option); a value that does not exist is left to
 // the command, which may give it a meaning (builtin:synthetic).
@@ -49,7 +59,7 @@ void RefuseDirectories(CLI::App& cmd, std::initializer_list<const char*> options
 void CheckOutputsApart(const CLI::App& cmd, std::initializer_list<const char*> outputs);
 
 // A budget or pool size given as text (--trials, --time-ms, --max-nodes of
-// plan and benchmark): a whole number in 1..100000000.
+// plan and benchmark): a whole number in 1..kMaxBudgetCount.
 // @throws InputError naming the flag and the text.
 int ParseBudgetCount(const std::string& flag, const std::string& text);
 

@@ -280,6 +280,7 @@ void AddBenchmarkCommands(CLI::App& app) {
   bench->world.AddTo(*benchmark);
   // Usage errors (exit 2) as in `actsee plan`, before anything runs.
   RequireAtLeast(*benchmark, 1, {"--runs", "--trials", "--time-ms", "--max-nodes"});
+  RequireBudgetsAtMost(*benchmark);
   benchmark->require_subcommand(0, 1);
 
   auto merge_args = std::make_shared<BenchmarkMergeArgs>();

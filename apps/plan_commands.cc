@@ -86,12 +86,8 @@ planner::RobotPlannerOptions PlannerOptionsOf(const PlanArgs& args) {
     planner_options.time_ms = ParseBudgetCount("--time-ms", args.time_ms);
   }
   if (!args.max_nodes.empty()) {
-    const int nodes = ParseBudgetCount("--max-nodes", args.max_nodes);
-    if (nodes > planner::kMaxNodePool) {
-      throw InputError("--max-nodes: at most " + std::to_string(planner::kMaxNodePool) + ", got " +
-                       args.max_nodes);
-    }
-    planner_options.max_nodes = nodes;
+    // At most planner::kMaxNodePool: a usage error at parse time (RequireBudgetsAtMost).
+    planner_options.max_nodes = ParseBudgetCount("--max-nodes", args.max_nodes);
   }
   return planner_options;
 }
@@ -219,6 +215,7 @@ void AddPlanCommands(CLI::App& app) {
       *plan, 1,
       {"--runs", "--trials", "--time-ms", "--max-nodes", "--scenarios", "--depth", "--step-cap"});
   RequireAtLeast(*plan, 0, {"--rollout", "--expand"});
+  RequireBudgetsAtMost(*plan);
   RefuseDirectories(*plan, {"--table", "--scenario"});
   plan->callback([plan, args] {
     CheckOutputsApart(*plan, {"--trace", "--pictures"}), RunPlan(*args);

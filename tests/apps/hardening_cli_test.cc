@@ -113,6 +113,15 @@ TEST_F(HardeningCli, OutOfRangeOptionsAreUsageErrorsWithShortMessages) {
     ExpectRefused(
         r, 2, std::string(bad).substr(0, std::string(bad).find(' ')) + ": must be an integer >= 1");
   }
+  // Above the bounds too, in both commands: usage errors naming the option.
+  for (const std::string& command : {plan, benchmark}) {
+    ExpectRefused(RunActsee(command + " --max-nodes 20000001"), 2,
+                  "--max-nodes: must be an integer <= 20000000, got '20000001'");
+    ExpectRefused(RunActsee(command + " --trials 100000001"), 2,
+                  "--trials: must be an integer <= 100000000");
+    ExpectRefused(RunActsee(command + " --time-ms 100000001"), 2,
+                  "--time-ms: must be an integer <= 100000000");
+  }
   for (const char* bad : {"--target-prior 0", "--target-prior 1", "--target-prior 0.5x"}) {
     ExpectRefused(RunActsee(benchmark + " " + bad), 2,
                   "--target-prior: must be a number strictly between 0 and 1");

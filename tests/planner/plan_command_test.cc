@@ -90,7 +90,7 @@ TEST(PlanCommand, TargetPriorSetsTheBeliefsPriorAndIsReported) {
 TEST(PlanCommand, BadInputIsOneLineAndExitOne) {
   const std::string base = "plan --table builtin:synthetic --scenario " + kCase2;
   for (const std::string& args :
-       {base + " --planner astar", base + " --trials 3 --time-ms 4", base + " --max-nodes 30000000",
+       {base + " --planner astar", base + " --trials 3 --time-ms 4",
         std::string("plan --table missing.ptab --scenario ") + kCase2,
         std::string("plan --table builtin:synthetic --scenario nowhere.yaml")}) {
     const CliResult r = Actsee(args);
@@ -100,7 +100,8 @@ TEST(PlanCommand, BadInputIsOneLineAndExitOne) {
   // Out-of-range numbers are usage errors (exit 2).
   for (const std::string& args :
        {base + " --trials -5", base + " --expand -1", base + " --time-ms 0",
-        base + " --max-nodes 0", base + " --max-nodes lots"}) {
+        base + " --max-nodes 0", base + " --max-nodes lots", base + " --max-nodes 30000000",
+        base + " --trials 100000001"}) {
     const CliResult r = Actsee(args);
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.out;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
