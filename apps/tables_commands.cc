@@ -217,7 +217,7 @@ struct CompareArgs {
 void RunCompare(const CompareArgs& args) {
   const planner::ObservationTable a = planner::ReadObservationTable(args.a_path);
   const planner::ObservationTable b = planner::ReadObservationTable(args.b_path);
-  const tables::TableDifference d = tables::CompareTables(a, b);
+  const tables::TableDifference d = tables::CompareTables(a, b, args.a_path, args.b_path);
   if (args.json) {
     nlohmann::ordered_json per_type = nlohmann::ordered_json::array();
     for (const tables::TypeDifference& x : d.per_type) {

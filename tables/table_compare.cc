@@ -11,24 +11,25 @@
 
 namespace actsee::tables {
 
-TableDifference CompareTables(const ObservationTable& a, const ObservationTable& b) {
+TableDifference CompareTables(const ObservationTable& a, const ObservationTable& b,
+                              const std::string& a_name, const std::string& b_name) {
   if (a.num_types() != b.num_types() || a.theta_levels() != b.theta_levels() ||
       a.whole_levels() != b.whole_levels() || a.region_levels() != b.region_levels()) {
     throw InputError(fmt::format(
-        "compare: the tables have different dimensions ({} types x {} theta levels, cells of {} "
+        "compare: {} and {} have different dimensions ({} types x {} theta levels, cells of {} "
         "whole and {} region levels; and {} x {}, {} and {})",
-        a.num_types(), a.theta_levels(), a.whole_levels(), a.region_levels(), b.num_types(),
-        b.theta_levels(), b.whole_levels(), b.region_levels()));
+        a_name, b_name, a.num_types(), a.theta_levels(), a.whole_levels(), a.region_levels(),
+        b.num_types(), b.theta_levels(), b.whole_levels(), b.region_levels()));
   }
   for (int t = 0; t < a.num_types(); ++t) {
     if (a.type_names()[t] != b.type_names()[t]) {
-      throw InputError(fmt::format("compare: type {} is '{}' in one table and '{}' in the other", t,
-                                   a.type_names()[t], b.type_names()[t]));
+      throw InputError(fmt::format("compare: type {} is '{}' in {} and '{}' in {}", t,
+                                   a.type_names()[t], a_name, b.type_names()[t], b_name));
     }
     if (a.scheme(t) != b.scheme(t)) {
-      throw InputError(fmt::format(
-          "compare: type {} ('{}') has {} cells in one table and {} cells in the other", t,
-          a.type_names()[t], core::CellSchemeName(a.scheme(t)), core::CellSchemeName(b.scheme(t))));
+      throw InputError(fmt::format("compare: type {} ('{}') has {} cells in {} and {} cells in {}",
+                                   t, a.type_names()[t], core::CellSchemeName(a.scheme(t)), a_name,
+                                   core::CellSchemeName(b.scheme(t)), b_name));
     }
   }
   constexpr double kFloor = 1e-9;

@@ -27,7 +27,9 @@ struct TableDifference {
 // concentration. The KL divergence
 // floors b at 1e-9 so that it stays finite where b has a zero that a does
 // not. @throws InputError when the dimensions, the type names or the cell
-// schemes differ (the message says which).
-TableDifference CompareTables(const ObservationTable& a, const ObservationTable& b);
+// schemes differ (the message says which, naming the tables a_name and
+// b_name: `actsee tables compare` passes the two files).
+TableDifference CompareTables(const ObservationTable& a, const ObservationTable& b,
+                              const std::string& a_name = "A", const std::string& b_name = "B");
 
 }  // namespace actsee::tables

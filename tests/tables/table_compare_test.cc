@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "core/error.h"
 
@@ -47,6 +48,28 @@ TEST(TableCompareTest, RefusesTablesOfDifferentShapeOrTypes) {
   EXPECT_THROW(CompareTables(T({"x", "y"}, 1, 4),
                              T({"x", "y"}, {CellScheme::kWhole, CellScheme::kRegions}, 1, 4, 2)),
                InputError);
+}
+
+// The refusal names the two tables, and which one holds what.
+TEST(TableCompareTest, RefusalNamesBothTables) {
+  using T = ObservationTable;
+  using core::CellScheme;
+  const auto message = [](const T& a, const T& b) {
+    try {
+      CompareTables(a, b, "a.ptab", "b.ptab");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message(T({"x", "y"}, 1, 2), T({"x", "z"}, 1, 2)),
+            "compare: type 1 is 'y' in a.ptab and 'z' in b.ptab");
+  EXPECT_EQ(
+      message(T({"x", "y"}, 1, 4), T({"x", "y"}, {CellScheme::kWhole, CellScheme::kRegions}, 1, 4)),
+      "compare: type 1 ('y') has whole cells in a.ptab and regions cells in b.ptab");
+  EXPECT_NE(message(T({"x", "y"}, 1, 2), T({"x", "y"}, 2, 2))
+                .find("a.ptab and b.ptab have different dimensions"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -168,6 +168,18 @@ TEST(TablesCommandsTest, CorruptTableGivesOneLineAndExitOne) {
   const Result missing = RunActsee("tables compare " + good + " " + Temp("none.ptab"));
   EXPECT_EQ(missing.exit_code, 1);
   EXPECT_NE(missing.out.find("cannot be opened"), std::string::npos) << missing.out;
+  // Tables that cannot be compared: the line names both files.
+  const std::string catalog = Temp("one_type.yaml");
+  std::ofstream(catalog) << "types:\n  - name: lime_block\n    shape: box\n    length_cm: 6\n"
+                            "    width_cm: 10\n    height_cm: 10\n    colours:\n"
+                            "      - {region: all, rgb: [100, 200, 30]}\n";
+  const std::string one = Temp("one_type.ptab");
+  ASSERT_EQ(RunActsee("tables synthetic --catalog " + catalog + " --out " + one).exit_code, 0);
+  const Result apart = RunActsee("tables compare " + good + " " + one);
+  EXPECT_EQ(apart.exit_code, 1) << apart.out;
+  EXPECT_NE(apart.out.find(good + " and " + one + " have different dimensions"), std::string::npos)
+      << apart.out;
+  EXPECT_EQ(std::count(apart.out.begin(), apart.out.end(), '\n'), 1) << apart.out;
   std::remove(a.c_str());
   std::remove(good.c_str());
 }
