@@ -347,13 +347,13 @@ void RunFit(const FitArgs& args) {
 
 void AddTablesCommands(CLI::App& app) {
   CLI::App* tables =
-      app.add_subcommand("tables", "observation tables p(t'|t,theta,occl): fit, inspect, compare");
+      app.add_subcommand("tables", "observation tables p(t'|t,theta,cell): fit, inspect, compare");
   tables->require_subcommand(1);
 
   auto fit_args = std::make_shared<FitArgs>();
   CLI::App* fit = tables->add_subcommand(
       "fit",
-      "fit p(t'|t,theta,occl) from a calibration dataset (never the SVM's training set) with "
+      "fit p(t'|t,theta,cell) from a calibration dataset (never the SVM's training set) with "
       "the SVM's probabilities as soft counts; Ceres MAP fit with priors chosen by held-out "
       "log-likelihood");
   fit->add_option("--data", fit_args->data_path, "calibration dataset (HDF5)")->required();
