@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "core/error.h"
+#include "core/region_occlusion.h"
 
 namespace actsee::evaluate {
 namespace {
@@ -44,7 +45,12 @@ void ValidateSamples(const std::vector<CalibrationSample>& samples,
       fail(i, "theta_level = " + std::to_string(s.theta_level) + ", outside the table");
     }
     if (s.occlusion_level < 0 || s.occlusion_level >= shape.cells(s.true_type)) {
-      fail(i, "observation cell = " + std::to_string(s.occlusion_level) + ", outside the table");
+      // Most often a table made for other cells than the dataset's (the
+      // synthetic table has whole cells for the two-tone types too).
+      fail(i, "observation cell = " + std::to_string(s.occlusion_level) + ", outside the table's " +
+                  std::to_string(shape.cells(s.true_type)) + " " +
+                  core::CellSchemeName(shape.scheme(s.true_type)) + " cells of " +
+                  shape.type_names()[s.true_type] + " (the table's cells are not the dataset's)");
     }
     if (static_cast<int>(s.probabilities.size()) != n) {
       fail(i, "probabilities has " + std::to_string(s.probabilities.size()) +

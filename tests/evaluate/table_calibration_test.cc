@@ -137,6 +137,18 @@ TEST(TableCalibrationTest, BadSamplesNameTheClusterAndField) {
   s[2].probabilities = {1.0, 0.0};
   s[1].theta_level = 1;
   EXPECT_THROW(ValidateSamples(s, TwoTypes()), InputError);
+  // A cell the table does not have: the message names the table's cells of that type.
+  s[1].theta_level = 0;
+  s[1].true_type = 1;
+  s[1].occlusion_level = 12;
+  try {
+    ValidateSamples(s, TwoTypes(1, 10));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "cluster 1: observation cell = 12, outside the table's 10 whole cells of b (the "
+              "table's cells are not the dataset's)");
+  }
 }
 
 }  // namespace
