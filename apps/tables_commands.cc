@@ -154,7 +154,8 @@ void PrintSummary(const std::string& path, const planner::ObservationTable& t,
   for (const auto& [key, value] : t.provenance()) {
     std::cout << fmt::format("  {} = {}\n", key, value);
   }
-  std::cout << fmt::format("{:<16} {:>8} {:>9} {:>11} {:>11} {:>11} {:>12}  {}\n", "true type",
+  // "cells" is as wide as "16 regions", the widest a type's cells read.
+  std::cout << fmt::format("{:<16} {:>10} {:>9} {:>11} {:>11} {:>11} {:>12}  {}\n", "true type",
                            "cells", "clusters", "P(ok) first", "P(ok) mid", "P(ok) last",
                            "P(not seen)", "most likely wrong (mean over cells)");
   for (int a = 0; a < t.num_types(); ++a) {
@@ -178,7 +179,7 @@ void PrintSummary(const std::string& path, const planner::ObservationTable& t,
     const int last = t.cells(a) - 1;
     const double cells = static_cast<double>(t.theta_levels()) * t.cells(a);
     std::cout << fmt::format(
-        "{:<16} {:>8} {:>9} {:>11.3f} {:>11.3f} {:>11.3f} {:>12.3f}  {}\n", t.type_names()[a],
+        "{:<16} {:>10} {:>9} {:>11.3f} {:>11.3f} {:>11.3f} {:>12.3f}  {}\n", t.type_names()[a],
         fmt::format("{} {}", t.cells(a), core::CellSchemeName(t.scheme(a))), clusters,
         MeanCorrect(t, a, 0), MeanCorrect(t, a, last / 2), MeanCorrect(t, a, last),
         not_seen / cells,

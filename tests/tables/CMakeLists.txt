@@ -5,7 +5,8 @@ actsee_add_test(table_fit_test SOURCES table_fit_test.cc LIBS actsee::tables
   nlohmann_json::nlohmann_json)
 actsee_add_test(synthetic_table_test SOURCES synthetic_table_test.cc LIBS actsee::tables actsee::planner)
 actsee_add_test(table_compare_test SOURCES table_compare_test.cc LIBS actsee::tables)
-actsee_add_test(tables_commands_test SOURCES tables_commands_test.cc LIBS actsee::planner nlohmann_json::nlohmann_json
+actsee_add_test(tables_commands_test SOURCES tables_commands_test.cc LIBS actsee::tables actsee::planner
+  nlohmann_json::nlohmann_json
   LABELS integration)
 actsee_add_test(tables_fit_command_test SOURCES tables_fit_command_test.cc
   LIBS actsee::tables actsee::planner actsee::datagen actsee::models actsee::hdf5

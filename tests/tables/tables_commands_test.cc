@@ -15,6 +15,7 @@
 #include "core/catalog.h"
 #include "planner/synthetic_table.h"
 #include "planner/table_reader.h"
+#include "tables/table_file.h"
 #include "tests/support/run_actsee.h"
 #include "tests/support/table_versions.h"
 #include "tests/support/temp_dir.h"
@@ -142,6 +143,38 @@ TEST(TablesCommandsTest, ShowJsonReportsTheFilesOwnFormatVersion) {
   EXPECT_EQ(nlohmann::json::parse(compared.out)["overall"]["max_abs"].get<double>(), 0.0);
   std::remove(now.c_str());
   std::remove(old.c_str());
+}
+
+// The text summary's columns line up under its header for both cell
+// schemes ("16 regions" is the widest "cells" entry).
+TEST(TablesCommandsTest, ShowColumnsLineUpForBothCellSchemes) {
+  using actsee::core::CellScheme;
+  const std::string path = Temp("schemes.ptab");
+  actsee::tables::WriteTableFile(
+      path, actsee::planner::ObservationTable({"pink_blue", "green_block"},
+                                              {CellScheme::kRegions, CellScheme::kWhole}, 10));
+  const Result shown = RunActsee("tables show " + path);
+  ASSERT_EQ(shown.exit_code, 0) << shown.out;
+  std::istringstream lines(shown.out);
+  std::string line;
+  std::size_t end = std::string::npos;  // where the header's "clusters" ends
+  int rows = 0;
+  while (std::getline(lines, line)) {
+    if (line.rfind("true type ", 0) == 0 && line.find("clusters") != std::string::npos) {
+      end = line.find("clusters") + std::string("clusters").size();
+    } else if (end != std::string::npos &&
+               (line.rfind("pink_blue ", 0) == 0 || line.rfind("green_block ", 0) == 0)) {
+      ASSERT_GT(line.size(), end) << line;
+      EXPECT_EQ(line[end - 1], '0') << shown.out;  // the row's count, 0, ends there
+      EXPECT_EQ(line[end], ' ') << shown.out;
+      EXPECT_NE(line.find(line.rfind("pink_blue", 0) == 0 ? "16 regions" : "10 whole"),
+                std::string::npos)
+          << line;
+      if (++rows == 2) break;
+    }
+  }
+  EXPECT_EQ(rows, 2) << shown.out;
+  std::remove(path.c_str());
 }
 
 TEST(TablesCommandsTest, CorruptTableGivesOneLineAndExitOne) {
