@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <filesystem>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -20,10 +21,10 @@ const std::array<cv::Vec3b, 10> kPalette = {cv::Vec3b(230, 25, 75),  cv::Vec3b(6
                                             cv::Vec3b(210, 245, 60), cv::Vec3b(250, 190, 190)};
 
 std::string Write(const std::string& dir, const std::string& name, const cv::Mat& image) {
+  // Joined as paths, so that `--out pics/` gives pics/colour.png, not pics//colour.png.
+  const std::string path = (std::filesystem::path(dir) / name).string();
   std::vector<std::uint8_t> bytes;
-  if (!cv::imencode(".png", image, bytes))
-    throw InputError(dir + "/" + name + ": cannot encode PNG");
-  const std::string path = dir + "/" + name;
+  if (!cv::imencode(".png", image, bytes)) throw InputError(path + ": cannot encode PNG");
   WriteFileAtomically(path,
                       std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
   return path;

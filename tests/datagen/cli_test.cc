@@ -103,6 +103,12 @@ TEST_F(DatagenCli, RenderWritesTheFivePictures) {
     EXPECT_TRUE(fs::exists(P(std::string("pics/") + f + ".png"))) << f;
   }
   EXPECT_NE(r.out.find("object 0 pink_blue"), std::string::npos) << r.out;
+  // `--out DIR/`, as the docs write it: the printed paths have one slash.
+  const Result slash = Run("render " + scene + " --out " + P("pics2") + "/ --seed 3");
+  ASSERT_EQ(slash.code, 0) << slash.err;
+  EXPECT_NE(slash.out.find("wrote " + P("pics2") + "/colour.png\n"), std::string::npos)
+      << slash.out;
+  EXPECT_EQ(slash.out.find("//"), std::string::npos) << slash.out;
 }
 
 TEST_F(DatagenCli, BadConfigsAreOneLineNamingFileAndField) {
