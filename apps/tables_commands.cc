@@ -154,7 +154,8 @@ void PrintSummary(const std::string& path, const planner::ObservationTable& t,
   for (const auto& [key, value] : t.provenance()) {
     std::cout << fmt::format("  {} = {}\n", key, value);
   }
-  std::cout << fmt::format("{:<16} {:>8} {:>9} {:>11} {:>11} {:>11} {:>12}  {}\n", "true type",
+  // "cells" is as wide as "16 regions", the widest a type's cells read.
+  std::cout << fmt::format("{:<16} {:>10} {:>9} {:>11} {:>11} {:>11} {:>12}  {}\n", "true type",
                            "cells", "clusters", "P(ok) first", "P(ok) mid", "P(ok) last",
                            "P(not seen)", "most likely wrong (mean over cells)");
   for (int a = 0; a < t.num_types(); ++a) {
@@ -178,7 +179,7 @@ void PrintSummary(const std::string& path, const planner::ObservationTable& t,
     const int last = t.cells(a) - 1;
     const double cells = static_cast<double>(t.theta_levels()) * t.cells(a);
     std::cout << fmt::format(
-        "{:<16} {:>8} {:>9} {:>11.3f} {:>11.3f} {:>11.3f} {:>12.3f}  {}\n", t.type_names()[a],
+        "{:<16} {:>10} {:>9} {:>11.3f} {:>11.3f} {:>11.3f} {:>12.3f}  {}\n", t.type_names()[a],
         fmt::format("{} {}", t.cells(a), core::CellSchemeName(t.scheme(a))), clusters,
         MeanCorrect(t, a, 0), MeanCorrect(t, a, last / 2), MeanCorrect(t, a, last),
         not_seen / cells,
@@ -217,7 +218,7 @@ struct CompareArgs {
 void RunCompare(const CompareArgs& args) {
   const planner::ObservationTable a = planner::ReadObservationTable(args.a_path);
   const planner::ObservationTable b = planner::ReadObservationTable(args.b_path);
-  const tables::TableDifference d = tables::CompareTables(a, b);
+  const tables::TableDifference d = tables::CompareTables(a, b, args.a_path, args.b_path);
   if (args.json) {
     nlohmann::ordered_json per_type = nlohmann::ordered_json::array();
     for (const tables::TypeDifference& x : d.per_type) {
@@ -347,13 +348,13 @@ void RunFit(const FitArgs& args) {
 
 void AddTablesCommands(CLI::App& app) {
   CLI::App* tables =
-      app.add_subcommand("tables", "observation tables p(t'|t,theta,occl): fit, inspect, compare");
+      app.add_subcommand("tables", "observation tables p(t'|t,theta,cell): fit, inspect, compare");
   tables->require_subcommand(1);
 
   auto fit_args = std::make_shared<FitArgs>();
   CLI::App* fit = tables->add_subcommand(
       "fit",
-      "fit p(t'|t,theta,occl) from a calibration dataset (never the SVM's training set) with "
+      "fit p(t'|t,theta,cell) from a calibration dataset (never the SVM's training set) with "
       "the SVM's probabilities as soft counts; Ceres MAP fit with priors chosen by held-out "
       "log-likelihood");
   fit->add_option("--data", fit_args->data_path, "calibration dataset (HDF5)")->required();
