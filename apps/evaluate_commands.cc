@@ -43,6 +43,9 @@ void AddCommon(CLI::App& command, evaluate::DatasetReportOptions& o) {
       ->required();
   command.add_option("--threads", o.threads, "classifier threads (default: all cores)")
       ->check(CLI::Range(0, 1024));
+  command.add_flag("--allow-training-data", o.allow_training_data,
+                   "evaluate even when --data is the models' training set (refused without: its "
+                   "figures are not held out); the report records on_training_data: true");
 }
 
 void Print(const std::string& what, const evaluate::DatasetReportOptions& o,

@@ -84,6 +84,23 @@ std::vector<double> Classify(const models::ColourSvm& svm, const datagen::Cluste
   return out;
 }
 
+// What a refused test set is told to do (the command line's flag and the
+// Python keyword).
+constexpr const char* kUseHeldOutData =
+    "evaluate on a held-out test set, or pass --allow-training-data (Python: "
+    "allow_training_data=True) for training-set figures on purpose";
+
+// Whether the test set is `model`'s training set, which only
+// --allow-training-data lets through. @throws InputError otherwise.
+bool OnTrainingData(const DatasetReportOptions& o, const datagen::Dataset& data,
+                    const models::ModelProvenance& model, const char* model_name) {
+  if (!o.allow_training_data) {
+    models::CheckNotTrainingData(data, model, model_name, kUseHeldOutData);
+    return false;
+  }
+  return !models::TrainingDataMatch(data, model, model_name).empty();
+}
+
 struct Loaded {
   datagen::Dataset data;
   models::ColourSvm svm;
@@ -91,12 +108,16 @@ struct Loaded {
   std::vector<std::size_t> rows;
   std::size_t merged = 0;
   std::vector<double> probabilities;  // [rows.size()][num_types]
+  bool on_training_data = false;      // the SVM's training set (test sets only)
 };
 
-Loaded LoadClassified(const DatasetReportOptions& o, const std::string& data_path) {
+// The test set (`test`: checked against the SVM's training set) or the
+// tables report's calibration set, classified.
+Loaded LoadClassified(const DatasetReportOptions& o, const std::string& data_path, bool test) {
   Loaded l;
   l.data = datagen::ReadDataset(data_path);
   l.svm = models::ColourSvm::Load(o.models_dir, l.data.clusters.spec, &l.provenance);
+  if (test) l.on_training_data = OnTrainingData(o, l.data, l.provenance, "SVM");
   CheckTypeNames(l.data, l.provenance, o.models_dir, "colour_svm");
   if (!l.svm.has_probability()) {
     throw InputError(ManifestOf(o.models_dir) +
@@ -112,11 +133,16 @@ std::string NameOr(const std::string& name, const std::string& path) {
   return name.empty() ? path : name;
 }
 
-Provenance BaseProvenance(const DatasetReportOptions& o, const datagen::Dataset& data) {
-  return {{"dataset", NameOr(o.data_name, data.path)},
-          {"dataset_content_hash", data.content_hash},
-          {"dataset_tool_version", data.tool_version},
-          {"models", NameOr(o.models_name, o.models_dir)}};
+// The inputs every report records; "on_training_data" only when true, so
+// that a held-out set's report keeps its bytes.
+Provenance BaseProvenance(const DatasetReportOptions& o, const datagen::Dataset& data,
+                          bool on_training_data) {
+  Provenance p = {{"dataset", NameOr(o.data_name, data.path)},
+                  {"dataset_content_hash", data.content_hash},
+                  {"dataset_tool_version", data.tool_version},
+                  {"models", NameOr(o.models_name, o.models_dir)}};
+  if (on_training_data) p[kOnTrainingData] = "true";
+  return p;
 }
 
 int Argmax(const double* p, int n) { return static_cast<int>(std::max_element(p, p + n) - p); }
@@ -143,7 +169,7 @@ std::vector<CalibrationSample> Samples(const Loaded& l) {
 }  // namespace
 
 DatasetReport<ConfusionReport> MakeConfusionReportFromFiles(const DatasetReportOptions& o) {
-  const Loaded l = LoadClassified(o, o.data_path);
+  const Loaded l = LoadClassified(o, o.data_path, true);
   const datagen::ClusterTable& c = l.data.clusters;
   const int n = l.svm.num_types();
   std::vector<ClassifiedCluster> clusters;
@@ -165,7 +191,7 @@ DatasetReport<ConfusionReport> MakeConfusionReportFromFiles(const DatasetReportO
   } catch (const InputError& e) {
     throw InputError(l.data.path + ": " + e.what());
   }
-  Provenance p = BaseProvenance(o, l.data);
+  Provenance p = BaseProvenance(o, l.data, l.on_training_data);
   p["merged_left_out"] = std::to_string(l.merged);
   out.files = ConfusionReportFiles(report, p);
   out.summary = {l.rows.size(), l.merged,
@@ -181,6 +207,7 @@ DatasetReport<PositionReport> MakePositionReportFromFiles(const DatasetReportOpt
   models::ModelProvenance provenance;
   const models::PositionRegressor regressor =
       models::PositionRegressor::Load(o.models_dir, data.clusters.spec, &provenance);
+  const bool on_training_data = OnTrainingData(o, data, provenance, "position regressor");
   if (!provenance.type_names.empty()) {
     CheckTypeNames(data, provenance, o.models_dir, "position_regressor");
   }
@@ -211,7 +238,7 @@ DatasetReport<PositionReport> MakePositionReportFromFiles(const DatasetReportOpt
   } catch (const InputError& e) {
     throw InputError(data.path + ": " + e.what());
   }
-  Provenance p = BaseProvenance(o, data);
+  Provenance p = BaseProvenance(o, data, on_training_data);
   p["merged_left_out"] = std::to_string(merged);
   out.files = PositionReportFiles(report, p);
   out.summary = {rows.size(), merged,
@@ -225,7 +252,7 @@ DatasetReport<PositionReport> MakePositionReportFromFiles(const DatasetReportOpt
 DatasetReport<TableCalibrationReport> MakeTablesReportFromFiles(const DatasetReportOptions& o) {
   if (o.table_path.empty()) throw InputError("--table: a table file is required");
   const planner::ObservationTable table = planner::ReadObservationTable(o.table_path);
-  const Loaded l = LoadClassified(o, o.data_path);
+  const Loaded l = LoadClassified(o, o.data_path, true);
   if (table.type_names() != l.provenance.type_names) {
     throw InputError(o.table_path + ": type names " + JoinNames(table.type_names()) +
                      " differ from the models' " + JoinNames(l.provenance.type_names) + " (" +
@@ -234,7 +261,7 @@ DatasetReport<TableCalibrationReport> MakeTablesReportFromFiles(const DatasetRep
   const std::vector<CalibrationSample> test = Samples(l);
   std::vector<CalibrationSample> calibration;
   if (!o.calib_path.empty()) {
-    const Loaded calib = LoadClassified(o, o.calib_path);
+    const Loaded calib = LoadClassified(o, o.calib_path, false);
     calibration = Samples(calib);
   }
   DatasetReport<TableCalibrationReport> out;
@@ -244,7 +271,7 @@ DatasetReport<TableCalibrationReport> MakeTablesReportFromFiles(const DatasetRep
   } catch (const InputError& e) {
     throw InputError(l.data.path + ": " + e.what());
   }
-  Provenance p = BaseProvenance(o, l.data);
+  Provenance p = BaseProvenance(o, l.data, l.on_training_data);
   p["table"] = NameOr(o.table_name, o.table_path);
   p["merged_left_out"] = std::to_string(l.merged);
   if (!o.calib_path.empty()) p["calibration"] = NameOr(o.calib_name, o.calib_path);

@@ -69,7 +69,13 @@ json CellJson(const CellAccuracy& c) {
 
 json ProvenanceJson(const Provenance& p) {
   json out = json::object();
-  for (const auto& [k, v] : p) out[k] = v;
+  for (const auto& [k, v] : p) {
+    if (k == kOnTrainingData) {
+      out[k] = v == "true";
+    } else {
+      out[k] = v;
+    }
+  }
   out["tool_version"] = kVersion;
   return out;
 }

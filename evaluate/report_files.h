@@ -18,6 +18,11 @@ namespace actsee::evaluate {
 // directory, table, tool version).
 using Provenance = std::map<std::string, std::string>;
 
+// The one key written as a JSON boolean (its value "true" or "false"): a
+// report on the models' own training set records it as true (`evaluate
+// --allow-training-data`); a report on held-out data does not have it.
+inline constexpr const char* kOnTrainingData = "on_training_data";
+
 // confusion.json, confusion_by_occlusion.csv, confusion_by_visibility.csv,
 // accuracy_by_group.csv, accuracy_by_type_theta.csv,
 // accuracy_by_type_occlusion.csv, confusion_by_occlusion.png,

@@ -42,6 +42,24 @@ std::string FeatureSpecDifference(const datagen::FeatureSpec& model,
 void CheckFeatureSpec(const datagen::FeatureSpec& model, const datagen::FeatureSpec& data,
                       const std::string& where);
 
+// How `data` is the dataset `model` was trained on, as the middle of a
+// message naming the model (`model_name`: "SVM", "position regressor") and the
+// match: "this is the file the SVM was trained on (training_data.path
+// /abs/train.h5)" when the manifest recorded an absolute path that resolves
+// to data.path, or "content hash H equals the SVM's training data
+// (train.h5)"; empty when it is neither. Only an absolute recorded path
+// names one file: a relative one (the pipeline records run-relative names,
+// `data/train/train.h5`) was relative to a directory the manifest does not
+// keep, so the content hash decides.
+std::string TrainingDataMatch(const datagen::Dataset& data, const ModelProvenance& model,
+                              const std::string& model_name);
+
+// The one guard of a model's training set (tables fit's calibration set,
+// evaluate's test set): @throws InputError "<data.path>: <match>;
+// <what_to_do>" when TrainingDataMatch is not empty.
+void CheckNotTrainingData(const datagen::Dataset& data, const ModelProvenance& model,
+                          const std::string& model_name, const std::string& what_to_do);
+
 // Before training into `directory`: @throws InputError when it holds a
 // manifest.json that is not a readable actsee model manifest (training would
 // otherwise write its model file and then refuse to update the manifest).

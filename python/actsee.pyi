@@ -144,18 +144,20 @@ def load_dataset(path: _Path) -> Dict[str, Any]:
     ...
 
 def confusion(data: _Path, models: _Path, out: _Path, *, bootstrap: int = ..., seed: int = ...,
-              threads: int = ...) -> Dict[str, Any]:
+              threads: int = ..., allow_training_data: bool = ...) -> Dict[str, Any]:
     """`actsee evaluate confusion`: the same report directory under `out`; returns 'clusters',
     'merged_left_out', 'headline', 'out' and 'report' (confusion.json)."""
     ...
 
-def position(data: _Path, models: _Path, out: _Path, *, threads: int = ...) -> Dict[str, Any]:
+def position(data: _Path, models: _Path, out: _Path, *, threads: int = ...,
+             allow_training_data: bool = ...) -> Dict[str, Any]:
     """`actsee evaluate position`: the same report directory under `out`; returns 'clusters',
     'merged_left_out', 'headline', 'out' and 'report' (position.json)."""
     ...
 
 def table_calibration(data: _Path, models: _Path, table: _Path, out: _Path, *, calib: Optional[_Path] = ...,
-                      folds: int = ..., threads: int = ...) -> Dict[str, Any]:
+                      folds: int = ..., threads: int = ...,
+                      allow_training_data: bool = ...) -> Dict[str, Any]:
     """`actsee evaluate tables`: the same report directory under `out`; returns 'clusters',
     'merged_left_out', 'headline', 'out' and 'report' (tables.json)."""
     ...

@@ -34,10 +34,12 @@ void CheckRange(const char* name, int value, int low, int high) {
 }
 
 // The options every report takes: the test set, the models, the report
-// directory and the classifier's threads.
+// directory, the classifier's threads and allow_training_data.
 evaluate::DatasetReportOptions CommonOptions(const py::object& data, const py::object& models,
-                                             const py::object& out, int threads) {
+                                             const py::object& out, int threads,
+                                             bool allow_training_data) {
   evaluate::DatasetReportOptions o;
+  o.allow_training_data = allow_training_data;
   o.data_path = PathArgument(data, "data");
   o.models_dir = PathArgument(models, "models");
   o.out_dir = PathArgument(out, "out");
@@ -72,8 +74,8 @@ py::dict RunReport(ReportFn run, const evaluate::DatasetReportOptions& o,
 }
 
 py::dict Confusion(const py::object& data, const py::object& models, const py::object& out,
-                   int bootstrap, std::uint64_t seed, int threads) {
-  evaluate::DatasetReportOptions o = CommonOptions(data, models, out, threads);
+                   int bootstrap, std::uint64_t seed, int threads, bool allow_training_data) {
+  evaluate::DatasetReportOptions o = CommonOptions(data, models, out, threads, allow_training_data);
   CheckRange("bootstrap", bootstrap, 1, 100000);
   o.bootstrap_replicates = bootstrap;
   o.seed = seed;
@@ -82,15 +84,17 @@ py::dict Confusion(const py::object& data, const py::object& models, const py::o
 }
 
 py::dict Position(const py::object& data, const py::object& models, const py::object& out,
-                  int threads) {
-  const evaluate::DatasetReportOptions o = CommonOptions(data, models, out, threads);
+                  int threads, bool allow_training_data) {
+  const evaluate::DatasetReportOptions o =
+      CommonOptions(data, models, out, threads, allow_training_data);
   return RunReport(&evaluate::RunPositionReport, o,
                    {{"data", o.data_path}, {"models", o.models_dir}}, "position.json");
 }
 
 py::dict TableCalibration(const py::object& data, const py::object& models, const py::object& table,
-                          const py::object& out, const py::object& calib, int folds, int threads) {
-  evaluate::DatasetReportOptions o = CommonOptions(data, models, out, threads);
+                          const py::object& out, const py::object& calib, int folds, int threads,
+                          bool allow_training_data) {
+  evaluate::DatasetReportOptions o = CommonOptions(data, models, out, threads, allow_training_data);
   o.table_path = PathArgument(table, "table");
   if (!calib.is_none()) o.calib_path = PathArgument(calib, "calib");
   CheckRange("folds", folds, 2, 100);
@@ -107,26 +111,31 @@ void BindEvaluate(py::module_& m) {
   m.def(
       "confusion", &Confusion, py::arg("data"), py::arg("models"), py::arg("out"), py::kw_only(),
       py::arg("bootstrap") = 1000, py::arg("seed") = 1, py::arg("threads") = 0,
+      py::arg("allow_training_data") = false,
       "`actsee evaluate confusion --data DATA --models MODELS --out OUT` without the shell: the\n"
       "classifier's confusion of true against most likely type per eq. 2 occlusion level and per\n"
       "visib_fract tenth, accuracy (Wilson 95%) and macro-F1 (scene bootstrap of `bootstrap`\n"
       "replicates, `seed`). Writes the same report directory, byte for byte (OUT is replaced\n"
       "whole), and returns {'clusters', 'merged_left_out', 'headline', 'out', 'report'}, 'report'\n"
       "being confusion.json. Raises actsee.Error with the command line's message for a bad file,\n"
-      "models that do not fit the dataset, or an OUT that is or holds an input.");
+      "models that do not fit the dataset, DATA that is the SVM's training set (unless\n"
+      "allow_training_data=True, as --allow-training-data: the report then records\n"
+      "on_training_data: true), or an OUT that is or holds an input.");
   m.def("position", &Position, py::arg("data"), py::arg("models"), py::arg("out"), py::kw_only(),
-        py::arg("threads") = 0,
+        py::arg("threads") = 0, py::arg("allow_training_data") = false,
         "`actsee evaluate position --data DATA --models MODELS --out OUT` without the shell: MAE\n"
         "and RMSE (cm) of the position regressor by eq. 2 occlusion level against the\n"
         "cluster-centroid baseline, and the share in the right grid cell. Writes the same report\n"
         "directory, byte for byte (OUT is replaced whole), and returns {'clusters',\n"
         "'merged_left_out', 'headline', 'out', 'report'}, 'report' being position.json. Raises\n"
         "actsee.Error with the command line's message for a bad file, a regressor that does not\n"
-        "fit the dataset, or an OUT that is or holds an input.");
+        "fit the dataset, DATA that is the regressor's training set (unless\n"
+        "allow_training_data=True, as --allow-training-data: the report then records\n"
+        "on_training_data: true), or an OUT that is or holds an input.");
   m.def(
       "table_calibration", &TableCalibration, py::arg("data"), py::arg("models"), py::arg("table"),
       py::arg("out"), py::kw_only(), py::arg("calib") = py::none(), py::arg("folds") = 5,
-      py::arg("threads") = 0,
+      py::arg("threads") = 0, py::arg("allow_training_data") = false,
       "`actsee evaluate tables --data DATA --models MODELS --table TABLE --out OUT` without the\n"
       "shell: the held-out log-likelihood of the table file TABLE on the test set against add-one\n"
       "counts (from the calibration dataset `calib`, else `folds`-fold cross-validation over the\n"
@@ -134,7 +143,9 @@ void BindEvaluate(py::module_& m) {
       "disagreement x sample count. Writes the same report directory, byte for byte (OUT is\n"
       "replaced whole), and returns {'clusters', 'merged_left_out', 'headline', 'out', 'report'},\n"
       "'report' being tables.json. Raises actsee.Error with the command line's message for a bad\n"
-      "file, a table or models of other types, or an OUT that is or holds an input.");
+      "file, a table or models of other types, DATA that is the SVM's training set (unless\n"
+      "allow_training_data=True, as --allow-training-data: the report then records\n"
+      "on_training_data: true), or an OUT that is or holds an input.");
 }
 
 }  // namespace actsee::python

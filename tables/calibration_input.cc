@@ -4,7 +4,6 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -81,33 +80,6 @@ void CheckRegionCellsCamera(const datagen::Dataset& calibration, const core::Cat
       calibration.path, camera.position_cm.x(), camera.position_cm.y(), camera.position_cm.z(),
       camera.yaw_deg, camera.pitch_deg, reference.position_cm.x(), reference.position_cm.y(),
       reference.position_cm.z(), reference.yaw_deg, reference.pitch_deg));
-}
-
-void CheckNotTrainingData(const datagen::Dataset& calibration,
-                          const models::ModelProvenance& model) {
-  const std::string& trained_on = model.training_data.path;
-  // Only an absolute recorded path names one file: a relative one (the
-  // pipeline records run-relative names, `data/train/train.h5`) was
-  // relative to a directory the manifest does not keep, so the content
-  // hash below decides.
-  if (!trained_on.empty() && std::filesystem::path(trained_on).is_absolute()) {
-    std::error_code ec_a, ec_b;
-    const auto a = std::filesystem::weakly_canonical(calibration.path, ec_a);
-    const auto b = std::filesystem::weakly_canonical(trained_on, ec_b);
-    if (!ec_a && !ec_b && a == b) {
-      throw InputError(fmt::format(
-          "{}: this is the file the SVM was trained on; calibrate on a separate dataset "
-          "(a calibration split), never the training set",
-          calibration.path));
-    }
-  }
-  if (!calibration.content_hash.empty() &&
-      calibration.content_hash == model.training_data.content_hash) {
-    throw InputError(fmt::format(
-        "{}: content hash {} equals the SVM's training data ({}); calibrate on a separate "
-        "dataset, never the training set",
-        calibration.path, calibration.content_hash, trained_on));
-  }
 }
 
 std::vector<CalibrationCluster> ClustersFromDataset(const datagen::ClusterTable& table,

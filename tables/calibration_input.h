@@ -1,7 +1,7 @@
 // The bridge from a calibration dataset and the colour SVM to the plain
-// clusters the estimation takes (tables/soft_counts.h), with the guards that
-// keep the SVM's own training data out of its calibration and a
-// dataset of another camera's region cells out of the table.
+// clusters the estimation takes (tables/soft_counts.h), with the guard that
+// keeps a dataset of another camera's region cells out of the table (the
+// SVM's own training data is kept out by models::CheckNotTrainingData).
 #pragma once
 
 #include <string>
@@ -9,16 +9,9 @@
 
 #include "core/catalog.h"
 #include "datagen/dataset.h"
-#include "models/model_provenance.h"
 #include "tables/soft_counts.h"
 
 namespace actsee::tables {
-
-// @throws InputError when the calibration dataset is the model's training
-// set: the same file (after resolving the paths; only when the model
-// recorded an absolute path), or the same content hash.
-void CheckNotTrainingData(const datagen::Dataset& calibration,
-                          const models::ModelProvenance& model);
 
 // @throws InputError naming the file and /@camera_json when the catalog has
 // a two-colour type and the dataset was rendered by a camera whose pose is

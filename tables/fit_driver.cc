@@ -22,7 +22,9 @@ namespace {
 models::ColourSvm LoadCheckedSvm(const FitDriverOptions& options, const datagen::Dataset& data,
                                  const core::Catalog& catalog, models::ModelProvenance* model) {
   models::ColourSvm svm = models::ColourSvm::Load(options.models_dir, data.clusters.spec, model);
-  CheckNotTrainingData(data, *model);
+  models::CheckNotTrainingData(data, *model, "SVM",
+                               "calibrate on a separate dataset (a calibration split), never the "
+                               "training set");
   if (!data.type_names.empty() && data.type_names != model->type_names) {
     throw InputError(fmt::format("{}: the dataset's type names differ from the model's in {}",
                                  options.data_path, options.models_dir));

@@ -276,3 +276,30 @@ def test_position_and_table_calibration_bad_input(cli, toolkit, fitted_table, tm
         actsee.table_calibration(toolkit["test"], toolkit["models"], fitted_table, tmp_path / "r5", folds=1)
     with pytest.raises(actsee.Error, match="^threads: must be between 0 and 1024, got -1$"):
         actsee.position(toolkit["test"], toolkit["models"], tmp_path / "r6", threads=-1)
+
+
+def test_reports_refuse_the_models_training_set_unless_allowed(cli, toolkit, fitted_table, tmp_path):
+    # The models were trained on toolkit["train"]: figures on it are not held out.
+    train, models = toolkit["train"], toolkit["models"]
+    runs = (("confusion", actsee.confusion, (), dict(bootstrap=20), ("--bootstrap", 20), "SVM"),
+            ("position", actsee.position, (), {}, (), "position regressor"),
+            ("tables", actsee.table_calibration, (fitted_table,), dict(folds=2),
+             ("--table", fitted_table, "--folds", 2), "SVM"))
+    for command, function, table, kwargs, flags, model in runs:
+        args = ("evaluate", command, "--data", train, "--models", models, *flags)
+        message = cli_error(cli(*args, "--out", tmp_path / f"{command}_refused_cli", expect=1))
+        assert message.startswith(f"{train}: this is the file the {model} was trained on"), message
+        assert "allow_training_data=True" in message
+        with pytest.raises(actsee.Error) as e:
+            function(train, models, *table, tmp_path / f"{command}_refused", **kwargs)
+        assert str(e.value) == message and not (tmp_path / f"{command}_refused").exists()
+        by_cli, by_python = tmp_path / f"{command}_cli", tmp_path / f"{command}_python"
+        cli(*args, "--allow-training-data", "--out", by_cli)
+        got = function(train, models, *table, by_python, allow_training_data=True, **kwargs)
+        assert got["report"]["provenance"]["on_training_data"] is True
+        assert_same_directory(by_cli, by_python)
+        # On held-out data the keyword is no mark and changes no byte.
+        held_out = [function(toolkit["test"], models, *table, tmp_path / f"{command}_held_out{k}",
+                             allow_training_data=allow, **kwargs) for k, allow in enumerate((False, True))]
+        assert "on_training_data" not in held_out[1]["report"]["provenance"]
+        assert_same_directory(tmp_path / f"{command}_held_out0", tmp_path / f"{command}_held_out1")

@@ -1,7 +1,8 @@
 // Integration tests of `actsee evaluate confusion|position|tables` on a
-// small synthetic dataset and models trained on its twin: the reports are
-// written whole, agree with the library, and every kind of bad input gets
-// one line, exit 1 and no report directory.
+// small synthetic dataset and models trained on its twins: the reports are
+// written whole, agree with the library, every kind of bad input gets
+// one line, exit 1 and no report directory, and so does a model's own
+// training set unless --allow-training-data, which the report records.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -37,14 +38,24 @@ class EvaluateCommandsTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new actsee::testing::TempDir();
+    // The SVM and the regressor each trained on a file of its own, which
+    // their manifest sections record as `actsee train` does: the SVM's by
+    // the name given (relative: the content hash identifies it), the
+    // regressor's by an absolute path.
     const datagen::ClusterTable train = actsee::testing::Synthetic(300, 1, 0.6);
+    datagen::WriteDataset(SvmTrain(), DatasetOf(train));
     models::ModelProvenance p;
     p.feature_spec = train.spec;
     p.type_names = kNames;
+    p.training_data = {"svm_train.h5", train.rows(), datagen::ReadDataset(SvmTrain()).content_hash};
     models::ColourSvmOptions options;
     models::ColourSvm::Fit(train.histogram, train.spec.histogram_size(), train.type, 6, options)
         .Save(Models(), p);
-    models::PositionRegressor::Fit(train, {}, {}).Save(Models(), p);
+    const datagen::ClusterTable position_train = actsee::testing::Synthetic(300, 5, 0.6);
+    datagen::WriteDataset(PositionTrain(), DatasetOf(position_train));
+    p.training_data = {PositionTrain(), position_train.rows(),
+                       datagen::ReadDataset(PositionTrain()).content_hash};
+    models::PositionRegressor::Fit(position_train, {}, {}).Save(Models(), p);
     datagen::ClusterTable test = actsee::testing::Synthetic(240, 2, 0.6);
     test.merged[5] = 1;  // one merge, to be left out
     datagen::WriteDataset(Data(), DatasetOf(test));
@@ -54,6 +65,8 @@ class EvaluateCommandsTest : public ::testing::Test {
 
   static std::string Models() { return dir_->File("models"); }
   static std::string Data() { return dir_->File("test.h5"); }
+  static std::string SvmTrain() { return dir_->File("svm_train.h5"); }
+  static std::string PositionTrain() { return dir_->File("position_train.h5"); }
   static std::string Table() { return dir_->File("uniform.ptab"); }
   static std::string Common() { return " --data " + Data() + " --models " + Models(); }
 
@@ -165,6 +178,70 @@ TEST_F(EvaluateCommandsTest, BadInputGetsOneLineAndNoReport) {
   ExpectOneLineFailure(RunActsee("evaluate confusion --data " + dir_->File("none.h5") +
                                  " --models " + Models() + " --out " + out),
                        "none.h5", out);
+}
+
+TEST_F(EvaluateCommandsTest, AModelsTrainingSetIsRefusedUnlessAllowedAndTheReportSaysSo) {
+  const std::string table = " --table " + Table();
+  const std::string copy = dir_->File("svm_train_copy.h5");
+  fs::copy_file(SvmTrain(), copy);
+  const std::string hint = "pass --allow-training-data";
+  // confusion and tables check the SVM's section, position the
+  // regressor's: each refuses its model's training set, by content hash
+  // (a relative recorded name, a copy) or by the recorded absolute path.
+  const struct {
+    std::string command, data, match;
+  } refused[] = {
+      {"confusion", SvmTrain(), "content hash"},
+      {"confusion", copy, "content hash"},
+      {"tables", SvmTrain(), "content hash"},
+      {"position", PositionTrain(), "this is the file the position regressor was trained on"},
+  };
+  int k = 0;
+  for (const auto& r : refused) {
+    const std::string out = dir_->File("on_train" + std::to_string(k++));
+    const std::string args = "evaluate " + r.command + " --data " + r.data + " --models " +
+                             Models() + (r.command == "tables" ? table : "") + " --out " + out;
+    const Result result = RunActsee(args);
+    ExpectOneLineFailure(result, "actsee: " + r.data + ": " + r.match, out);
+    const std::string model = r.command == "position" ? "position regressor" : "SVM";
+    EXPECT_NE(result.out.find(model), std::string::npos) << args << "\n" << result.out;
+    EXPECT_NE(result.out.find(hint), std::string::npos) << args << "\n" << result.out;
+
+    const Result allowed = RunActsee(args + " --allow-training-data");
+    ASSERT_EQ(allowed.exit_code, 0) << args << "\n" << allowed.out;
+    const std::string file = (r.command == "tables" ? std::string("tables") : r.command) + ".json";
+    const auto j = nlohmann::json::parse(actsee::testing::ReadFile(out + "/" + file));
+    EXPECT_EQ(j.at("provenance").value("on_training_data", nlohmann::json()), nlohmann::json(true))
+        << args;
+  }
+  // The other model's training set is held-out data for this one.
+  for (const std::string& args :
+       {"evaluate position --data " + SvmTrain() + " --models " + Models(),
+        "evaluate confusion --data " + PositionTrain() + " --models " + Models(),
+        "evaluate tables --data " + PositionTrain() + " --models " + Models() + table}) {
+    const Result r = RunActsee(args + " --out " + dir_->File("other_models_training_set"));
+    EXPECT_EQ(r.exit_code, 0) << args << "\n" << r.out;
+  }
+  // On held-out data the flag changes no byte, and the report has no key.
+  const std::string commands[] = {"confusion --bootstrap 50", "position", "tables" + table};
+  for (const std::string& command : commands) {
+    const std::string plain = dir_->File("plain"), flagged = dir_->File("flagged");
+    ASSERT_EQ(RunActsee("evaluate " + command + Common() + " --out " + plain).exit_code, 0);
+    ASSERT_EQ(
+        RunActsee("evaluate " + command + Common() + " --allow-training-data --out " + flagged)
+            .exit_code,
+        0);
+    for (const auto& entry : fs::directory_iterator(plain)) {
+      const std::string name = entry.path().filename().string();
+      EXPECT_EQ(actsee::testing::ReadFile(entry.path().string()),
+                actsee::testing::ReadFile(flagged + "/" + name))
+          << command << ": " << name;
+      if (entry.path().extension() == ".json") {
+        const auto j = nlohmann::json::parse(actsee::testing::ReadFile(entry.path().string()));
+        EXPECT_FALSE(j.at("provenance").contains("on_training_data")) << command;
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -390,27 +390,41 @@ TEST(TableFitTest, EstimateWithoutCrossValidationTiesTheCylindersWhenAsked) {
 TEST(CalibrationInput, ARelativeTrainingPathIsJudgedByContentNotByName) {
   // The pipeline records run-relative names: another run's calibration file
   // of the same name is not its training set, while an absolute name and
-  // an equal content hash each still are.
+  // an equal content hash each still are. models::CheckNotTrainingData is
+  // the one guard, which tables fit and evaluate both call.
+  using actsee::models::CheckNotTrainingData;
+  using actsee::models::TrainingDataMatch;
   actsee::datagen::Dataset calibration;
   calibration.path = "data/train/train.h5";
   calibration.content_hash = "fnv1a64:0000000000000001";
   actsee::models::ModelProvenance model;
   model.training_data.path = "data/train/train.h5";
   model.training_data.content_hash = "fnv1a64:0000000000000002";
-  EXPECT_NO_THROW(actsee::tables::CheckNotTrainingData(calibration, model));
+  EXPECT_NO_THROW(CheckNotTrainingData(calibration, model, "SVM", "do this"));
+  EXPECT_EQ(TrainingDataMatch(calibration, model, "SVM"), "");
 
   const std::string absolute =
       (std::filesystem::temp_directory_path() / "actsee_train.h5").string();
   calibration.path = absolute;
   model.training_data.path = absolute;
-  const std::string same =
-      actsee::testing::ErrorOf([&] { actsee::tables::CheckNotTrainingData(calibration, model); });
-  EXPECT_NE(same.find("the file the SVM was trained on"), std::string::npos) << same;
+  const std::string same = actsee::testing::ErrorOf(
+      [&] { CheckNotTrainingData(calibration, model, "position regressor", "do this"); });
+  EXPECT_EQ(same, absolute +
+                      ": this is the file the position regressor was trained on "
+                      "(training_data.path " +
+                      absolute + "); do this");
 
   calibration.path = "data/calibration/calibration.h5";
   model.training_data.path = "data/train/train.h5";
   model.training_data.content_hash = calibration.content_hash;
-  EXPECT_THROW(actsee::tables::CheckNotTrainingData(calibration, model), actsee::InputError);
+  const std::string hash =
+      actsee::testing::ErrorOf([&] { CheckNotTrainingData(calibration, model, "SVM", "do this"); });
+  EXPECT_EQ(hash,
+            "data/calibration/calibration.h5: content hash fnv1a64:0000000000000001 equals the "
+            "SVM's training data (data/train/train.h5); do this");
+  calibration.content_hash.clear();  // a dataset without a hash matches no model's
+  model.training_data.content_hash.clear();
+  EXPECT_EQ(TrainingDataMatch(calibration, model, "SVM"), "");
 }
 
 TEST(CalibrationInput, RefusesRegionCellsOfAnotherCameraNamingTheFileAndField) {
