@@ -213,7 +213,13 @@ void AddReportCommands(CLI::App& app) {
   tables->add_option("--table", tables_args->table_path, "observation table (.ptab)")->required();
   tables->add_option("--calib", tables_args->calib_path,
                      "calibration dataset for the add-one baseline (default: k-fold "
-                     "cross-validation over the test scenes)");
+                     "cross-validation over the test scenes); refused when it is the SVM's "
+                     "training set");
+  tables->get_option("--allow-training-data")
+      ->description(
+          "evaluate even when --data is the SVM's training set or the table's calibration set, "
+          "or --calib the SVM's training set (each refused without: not held out); the report "
+          "records on_training_data, on_calibration_data or calibration_on_training_data: true");
   tables->add_option("--folds", tables_args->folds, "folds without --calib (default 5)")
       ->check(CLI::Range(2, 100));
   tables->callback([tables, tables_args] {

@@ -14,6 +14,7 @@
 #include "evaluate/report_files.h"
 #include "evaluate/table_calibration.h"
 #include "models/colour_svm.h"
+#include "models/model_provenance.h"
 #include "models/position_regressor.h"
 #include "planner/table_reader.h"
 
@@ -84,21 +85,49 @@ std::vector<double> Classify(const models::ColourSvm& svm, const datagen::Cluste
   return out;
 }
 
-// What a refused test set is told to do (the command line's flag and the
-// Python keyword).
+// What a refused set is told to do (the command line's flag and the Python
+// keyword): a test set that is the SVM's or the regressor's training set, a
+// tables test set that is the table's calibration set, a --calib set that is
+// the SVM's training set.
 constexpr const char* kUseHeldOutData =
     "evaluate on a held-out test set, or pass --allow-training-data (Python: "
     "allow_training_data=True) for training-set figures on purpose";
+constexpr const char* kUseHeldOutTableData =
+    "evaluate the table on a held-out test set, or pass --allow-training-data (Python: "
+    "allow_training_data=True) for figures on its calibration set on purpose";
+constexpr const char* kUseHeldOutCalibration =
+    "fit the add-one baseline (--calib) on a set the SVM was not trained on, such as the "
+    "table's calibration set, or pass --allow-training-data (Python: allow_training_data=True) "
+    "for a baseline fitted on it on purpose";
 
-// Whether the test set is `model`'s training set, which only
-// --allow-training-data lets through. @throws InputError otherwise.
-bool OnTrainingData(const DatasetReportOptions& o, const datagen::Dataset& data,
-                    const models::ModelProvenance& model, const char* model_name) {
-  if (!o.allow_training_data) {
-    models::CheckNotTrainingData(data, model, model_name, kUseHeldOutData);
-    return false;
-  }
-  return !models::TrainingDataMatch(data, model, model_name).empty();
+// Whether `match` (models::DatasetMatch: `data` is a set the figures are not
+// held out from) is not empty, which only --allow-training-data lets
+// through. @throws InputError "<data.path>: <match>; <what_to_do>" otherwise.
+bool NotHeldOut(const DatasetReportOptions& o, const datagen::Dataset& data,
+                const std::string& match, const char* what_to_do) {
+  if (!o.allow_training_data) models::CheckNoMatch(data, match, what_to_do);
+  return !match.empty();
+}
+
+// Whether the tables test set is the calibration set the table (read from
+// o.table_path) was fit on: its provenance's calibration.path and
+// calibration.content_hash, as `tables fit` records them; only
+// --allow-training-data lets it through. A table without them (`tables
+// synthetic`) was fit on no dataset.
+bool OnCalibrationData(const DatasetReportOptions& o, const datagen::Dataset& data,
+                       const planner::ObservationTable& table) {
+  const auto& p = table.provenance();
+  const auto value = [&p](const char* key) {
+    const auto it = p.find(key);
+    return it == p.end() ? std::string() : it->second;
+  };
+  const models::DatasetIdentity fit_on{value("calibration.path"), 0,
+                                       value("calibration.content_hash")};
+  const std::string table_name = "table " + o.table_path;
+  const std::string match = models::DatasetMatch(
+      data, fit_on,
+      {table_name + " was fit on", "calibration.path", table_name + "'s calibration data"});
+  return NotHeldOut(o, data, match, kUseHeldOutTableData);
 }
 
 struct Loaded {
@@ -108,16 +137,23 @@ struct Loaded {
   std::vector<std::size_t> rows;
   std::size_t merged = 0;
   std::vector<double> probabilities;  // [rows.size()][num_types]
-  bool on_training_data = false;      // the SVM's training set (test sets only)
+  bool on_training_data = false;      // the SVM's training set (--allow-training-data)
+  bool on_calibration_data = false;   // `fit_table`'s calibration set (likewise)
 };
 
-// The test set (`test`: checked against the SVM's training set) or the
-// tables report's calibration set, classified.
-Loaded LoadClassified(const DatasetReportOptions& o, const std::string& data_path, bool test) {
+// A test set or the tables report's --calib set, checked against the SVM's
+// training set (refused with `what_to_do` unless --allow-training-data) and,
+// for the tables test set, against `fit_table`'s calibration set, before it
+// is classified.
+Loaded LoadClassified(const DatasetReportOptions& o, const std::string& data_path,
+                      const char* what_to_do,
+                      const planner::ObservationTable* fit_table = nullptr) {
   Loaded l;
   l.data = datagen::ReadDataset(data_path);
   l.svm = models::ColourSvm::Load(o.models_dir, l.data.clusters.spec, &l.provenance);
-  if (test) l.on_training_data = OnTrainingData(o, l.data, l.provenance, "SVM");
+  l.on_training_data =
+      NotHeldOut(o, l.data, models::TrainingDataMatch(l.data, l.provenance, "SVM"), what_to_do);
+  if (fit_table != nullptr) l.on_calibration_data = OnCalibrationData(o, l.data, *fit_table);
   CheckTypeNames(l.data, l.provenance, o.models_dir, "colour_svm");
   if (!l.svm.has_probability()) {
     throw InputError(ManifestOf(o.models_dir) +
@@ -169,7 +205,7 @@ std::vector<CalibrationSample> Samples(const Loaded& l) {
 }  // namespace
 
 DatasetReport<ConfusionReport> MakeConfusionReportFromFiles(const DatasetReportOptions& o) {
-  const Loaded l = LoadClassified(o, o.data_path, true);
+  const Loaded l = LoadClassified(o, o.data_path, kUseHeldOutData);
   const datagen::ClusterTable& c = l.data.clusters;
   const int n = l.svm.num_types();
   std::vector<ClassifiedCluster> clusters;
@@ -207,7 +243,8 @@ DatasetReport<PositionReport> MakePositionReportFromFiles(const DatasetReportOpt
   models::ModelProvenance provenance;
   const models::PositionRegressor regressor =
       models::PositionRegressor::Load(o.models_dir, data.clusters.spec, &provenance);
-  const bool on_training_data = OnTrainingData(o, data, provenance, "position regressor");
+  const bool on_training_data = NotHeldOut(
+      o, data, models::TrainingDataMatch(data, provenance, "position regressor"), kUseHeldOutData);
   if (!provenance.type_names.empty()) {
     CheckTypeNames(data, provenance, o.models_dir, "position_regressor");
   }
@@ -252,7 +289,7 @@ DatasetReport<PositionReport> MakePositionReportFromFiles(const DatasetReportOpt
 DatasetReport<TableCalibrationReport> MakeTablesReportFromFiles(const DatasetReportOptions& o) {
   if (o.table_path.empty()) throw InputError("--table: a table file is required");
   const planner::ObservationTable table = planner::ReadObservationTable(o.table_path);
-  const Loaded l = LoadClassified(o, o.data_path, true);
+  const Loaded l = LoadClassified(o, o.data_path, kUseHeldOutData, &table);
   if (table.type_names() != l.provenance.type_names) {
     throw InputError(o.table_path + ": type names " + JoinNames(table.type_names()) +
                      " differ from the models' " + JoinNames(l.provenance.type_names) + " (" +
@@ -260,9 +297,11 @@ DatasetReport<TableCalibrationReport> MakeTablesReportFromFiles(const DatasetRep
   }
   const std::vector<CalibrationSample> test = Samples(l);
   std::vector<CalibrationSample> calibration;
+  bool calibration_on_training_data = false;
   if (!o.calib_path.empty()) {
-    const Loaded calib = LoadClassified(o, o.calib_path, false);
+    const Loaded calib = LoadClassified(o, o.calib_path, kUseHeldOutCalibration);
     calibration = Samples(calib);
+    calibration_on_training_data = calib.on_training_data;
   }
   DatasetReport<TableCalibrationReport> out;
   TableCalibrationReport& report = out.report;
@@ -272,9 +311,11 @@ DatasetReport<TableCalibrationReport> MakeTablesReportFromFiles(const DatasetRep
     throw InputError(l.data.path + ": " + e.what());
   }
   Provenance p = BaseProvenance(o, l.data, l.on_training_data);
+  if (l.on_calibration_data) p[kOnCalibrationData] = "true";
   p["table"] = NameOr(o.table_name, o.table_path);
   p["merged_left_out"] = std::to_string(l.merged);
   if (!o.calib_path.empty()) p["calibration"] = NameOr(o.calib_name, o.calib_path);
+  if (calibration_on_training_data) p[kCalibrationOnTrainingData] = "true";
   for (const auto& [key, value] : table.provenance()) p["table." + key] = value;
   out.files = TableCalibrationFiles(report, p);
   out.summary = {l.rows.size(), l.merged,

@@ -28,11 +28,15 @@ struct DatasetReportOptions {
   std::uint64_t seed = 1;  // bootstrap seed
   int threads = 0;         // classifier threads; 0: all cores
   int folds = 5;           // add-one cross-validation without --calib
-  // --allow-training-data: a test set that is the models' own training set
-  // (models::CheckNotTrainingData: the SVM's for confusion and tables, the
-  // position regressor's for position) is evaluated, and its report's
-  // provenance records "on_training_data": true; without it such a set is
-  // refused. A held-out set's report is the same bytes either way.
+  // --allow-training-data: a set that is not held out is evaluated, and the
+  // report's provenance records which; without it such a set is refused. By
+  // models::DatasetMatch: a test set that is the models' own training set
+  // (the SVM's for confusion and tables, the position regressor's for
+  // position; "on_training_data": true), the tables test set that is the
+  // table's calibration set (its provenance's calibration.path and
+  // calibration.content_hash; "on_calibration_data": true), a --calib set
+  // that is the SVM's training set ("calibration_on_training_data": true).
+  // A held-out set's report is the same bytes either way.
   bool allow_training_data = false;
   // The names the provenance records for the inputs; empty: the paths
   // above (the pipeline names its run directory's files relative to it).
@@ -61,8 +65,9 @@ struct DatasetReport {
 };
 
 // Each @throws InputError (one line, naming the file and field) when a file
-// is missing or malformed, the test set is the model's training set (unless
-// allow_training_data), the dataset's feature spec or type names differ
+// is missing or malformed, the test set is the model's training set, the
+// tables test set the table's calibration set or --calib the SVM's training
+// set (unless allow_training_data), the dataset's feature spec or type names differ
 // from the models', the table's type names differ from the models', the
 // test set has no (unmerged) clusters, or the output cannot be written. No
 // report directory is left behind on failure.

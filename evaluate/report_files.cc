@@ -70,7 +70,7 @@ json CellJson(const CellAccuracy& c) {
 json ProvenanceJson(const Provenance& p) {
   json out = json::object();
   for (const auto& [k, v] : p) {
-    if (k == kOnTrainingData) {
+    if (k == kOnTrainingData || k == kOnCalibrationData || k == kCalibrationOnTrainingData) {
       out[k] = v == "true";
     } else {
       out[k] = v;

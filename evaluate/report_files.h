@@ -18,10 +18,15 @@ namespace actsee::evaluate {
 // directory, table, tool version).
 using Provenance = std::map<std::string, std::string>;
 
-// The one key written as a JSON boolean (its value "true" or "false"): a
-// report on the models' own training set records it as true (`evaluate
-// --allow-training-data`); a report on held-out data does not have it.
+// The keys written as JSON booleans (their value "true" or "false"), the
+// marks of figures that are not held out, let through by `evaluate
+// --allow-training-data`: the test set is the models' own training set, the
+// tables test set is the table's calibration set, the tables report's --calib
+// set (its add-one baseline's) is the SVM's training set. A report on held-out
+// data has none of them.
 inline constexpr const char* kOnTrainingData = "on_training_data";
+inline constexpr const char* kOnCalibrationData = "on_calibration_data";
+inline constexpr const char* kCalibrationOnTrainingData = "calibration_on_training_data";
 
 // confusion.json, confusion_by_occlusion.csv, confusion_by_visibility.csv,
 // accuracy_by_group.csv, accuracy_by_type_theta.csv,

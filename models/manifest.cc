@@ -52,29 +52,38 @@ void CheckFeatureSpec(const datagen::FeatureSpec& model, const datagen::FeatureS
     throw InputError(where + ": feature spec does not match the data: " + difference);
 }
 
-std::string TrainingDataMatch(const datagen::Dataset& data, const ModelProvenance& model,
-                              const std::string& model_name) {
-  const std::string& trained_on = model.training_data.path;
-  if (!trained_on.empty() && std::filesystem::path(trained_on).is_absolute()) {
+std::string DatasetMatch(const datagen::Dataset& data, const DatasetIdentity& recorded,
+                         const DatasetUse& use) {
+  const std::string& path = recorded.path;
+  if (!path.empty() && std::filesystem::path(path).is_absolute()) {
     std::error_code ec_a, ec_b;
     const auto a = std::filesystem::weakly_canonical(data.path, ec_a);
-    const auto b = std::filesystem::weakly_canonical(trained_on, ec_b);
+    const auto b = std::filesystem::weakly_canonical(path, ec_b);
     if (!ec_a && !ec_b && a == b) {
-      return fmt::format("this is the file the {} was trained on (training_data.path {})",
-                         model_name, trained_on);
+      return fmt::format("this is the file {} ({} {})", use.fitted_on, use.path_field, path);
     }
   }
-  if (!data.content_hash.empty() && data.content_hash == model.training_data.content_hash) {
-    return fmt::format("content hash {} equals the {}'s training data ({})", data.content_hash,
-                       model_name, trained_on);
+  if (!data.content_hash.empty() && data.content_hash == recorded.content_hash) {
+    return fmt::format("content hash {} equals {} ({})", data.content_hash, use.recorded_set, path);
   }
   return {};
 }
 
+std::string TrainingDataMatch(const datagen::Dataset& data, const ModelProvenance& model,
+                              const std::string& model_name) {
+  return DatasetMatch(data, model.training_data,
+                      {"the " + model_name + " was trained on", "training_data.path",
+                       "the " + model_name + "'s training data"});
+}
+
+void CheckNoMatch(const datagen::Dataset& data, const std::string& match,
+                  const std::string& what_to_do) {
+  if (!match.empty()) throw InputError(data.path + ": " + match + "; " + what_to_do);
+}
+
 void CheckNotTrainingData(const datagen::Dataset& data, const ModelProvenance& model,
                           const std::string& model_name, const std::string& what_to_do) {
-  const std::string match = TrainingDataMatch(data, model, model_name);
-  if (!match.empty()) throw InputError(data.path + ": " + match + "; " + what_to_do);
+  CheckNoMatch(data, TrainingDataMatch(data, model, model_name), what_to_do);
 }
 
 void CheckModelDirectory(const std::string& directory) {

@@ -42,21 +42,39 @@ std::string FeatureSpecDifference(const datagen::FeatureSpec& model,
 void CheckFeatureSpec(const datagen::FeatureSpec& model, const datagen::FeatureSpec& data,
                       const std::string& where);
 
-// How `data` is the dataset `model` was trained on, as the middle of a
-// message naming the model (`model_name`: "SVM", "position regressor") and the
-// match: "this is the file the SVM was trained on (training_data.path
-// /abs/train.h5)" when the manifest recorded an absolute path that resolves
-// to data.path, or "content hash H equals the SVM's training data
-// (train.h5)"; empty when it is neither. Only an absolute recorded path
-// names one file: a relative one (the pipeline records run-relative names,
-// `data/train/train.h5`) was relative to a directory the manifest does not
-// keep, so the content hash decides.
+// How a recorded dataset was used, for the messages of DatasetMatch:
+// `fitted_on` ends "this is the file ..." ("the SVM was trained on"),
+// `path_field` names the recorded path ("training_data.path") and
+// `recorded_set` ends "content hash H equals ..." ("the SVM's training data").
+struct DatasetUse {
+  std::string fitted_on, path_field, recorded_set;
+};
+
+// How `data` is the dataset `recorded` identifies (a model's training data,
+// a table's calibration data), as the middle of a message: "this is the file
+// <fitted_on> (<path_field> /abs/train.h5)" when `recorded` has an absolute
+// path that resolves to data.path, or "content hash H equals <recorded_set>
+// (train.h5)"; empty when it is neither. Only an absolute recorded path names
+// one file: a relative one (the pipeline records run-relative names,
+// `data/train/train.h5`) was relative to a directory that is not kept, so
+// the content hash decides. The one matching rule of every held-out guard.
+std::string DatasetMatch(const datagen::Dataset& data, const DatasetIdentity& recorded,
+                         const DatasetUse& use);
+
+// DatasetMatch of `model`'s training data, the model named `model_name`
+// ("SVM", "position regressor"): "this is the file the SVM was trained on
+// (training_data.path /abs/train.h5)" or "content hash H equals the SVM's
+// training data (train.h5)"; empty when it is neither.
 std::string TrainingDataMatch(const datagen::Dataset& data, const ModelProvenance& model,
                               const std::string& model_name);
 
+// @throws InputError "<data.path>: <match>; <what_to_do>" when `match` (a
+// DatasetMatch) is not empty.
+void CheckNoMatch(const datagen::Dataset& data, const std::string& match,
+                  const std::string& what_to_do);
+
 // The one guard of a model's training set (tables fit's calibration set,
-// evaluate's test set): @throws InputError "<data.path>: <match>;
-// <what_to_do>" when TrainingDataMatch is not empty.
+// evaluate's test set): CheckNoMatch of TrainingDataMatch.
 void CheckNotTrainingData(const datagen::Dataset& data, const ModelProvenance& model,
                           const std::string& model_name, const std::string& what_to_do);
 

@@ -1,8 +1,10 @@
 // Integration tests of `actsee evaluate confusion|position|tables` on a
 // small synthetic dataset and models trained on its twins: the reports are
 // written whole, agree with the library, every kind of bad input gets
-// one line, exit 1 and no report directory, and so does a model's own
-// training set unless --allow-training-data, which the report records.
+// one line, exit 1 and no report directory, and so does a set that is not
+// held out (a model's own training set, a table's calibration set as the
+// tables test set, the SVM's training set as --calib) unless
+// --allow-training-data, which the report records.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -238,10 +240,112 @@ TEST_F(EvaluateCommandsTest, AModelsTrainingSetIsRefusedUnlessAllowedAndTheRepor
           << command << ": " << name;
       if (entry.path().extension() == ".json") {
         const auto j = nlohmann::json::parse(actsee::testing::ReadFile(entry.path().string()));
-        EXPECT_FALSE(j.at("provenance").contains("on_training_data")) << command;
+        for (const char* mark :
+             {"on_training_data", "on_calibration_data", "calibration_on_training_data"}) {
+          EXPECT_FALSE(j.at("provenance").contains(mark)) << command << ": " << mark;
+        }
       }
     }
   }
+}
+
+// The provenance of a table fit on `path` (hashed as `tables fit` does),
+// recording it as `recorded_path`; no hash when `hashed` is false.
+void WriteTableFitOn(const std::string& table, const std::string& path,
+                     const std::string& recorded_path, bool hashed) {
+  planner::ObservationTable t(kNames, 10, 10);
+  t.provenance()["calibration.path"] = recorded_path;
+  if (hashed) t.provenance()["calibration.content_hash"] = datagen::ReadDataset(path).content_hash;
+  tables::WriteTableFile(table, t);
+}
+
+nlohmann::json ProvenanceOf(const std::string& report) {
+  return nlohmann::json::parse(actsee::testing::ReadFile(report + "/tables.json")).at("provenance");
+}
+
+TEST_F(EvaluateCommandsTest, TablesRefusesTheTablesCalibrationSetUnlessAllowed) {
+  // A calibration set apart from the models' training sets and the test set,
+  // and two tables fit on it as its provenance says: one recording it by a
+  // relative name (the content hash decides), one by its absolute path only.
+  const std::string calib = dir_->File("calib.h5");
+  datagen::WriteDataset(calib, DatasetOf(actsee::testing::Synthetic(240, 7, 0.6)));
+  const std::string by_hash = dir_->File("fit_by_hash.ptab");
+  const std::string by_path = dir_->File("fit_by_path.ptab");
+  WriteTableFitOn(by_hash, calib, "calib.h5", true);
+  WriteTableFitOn(by_path, calib, calib, false);
+  const std::string hash = datagen::ReadDataset(calib).content_hash;
+  const struct {
+    std::string table, match;
+  } refused[] = {
+      {by_hash, "content hash " + hash + " equals table " + by_hash +
+                    "'s calibration data (calib.h5); evaluate the table on a held-out test set"},
+      {by_path, "this is the file table " + by_path + " was fit on (calibration.path " + calib +
+                    "); evaluate the table on a held-out test set"},
+  };
+  int k = 0;
+  for (const auto& r : refused) {
+    const std::string out = dir_->File("on_calibration" + std::to_string(k++));
+    const std::string args = "evaluate tables --data " + calib + " --models " + Models() +
+                             " --table " + r.table + " --out " + out;
+    const Result result = RunActsee(args);
+    ExpectOneLineFailure(result, "actsee: " + calib + ": " + r.match, out);
+    EXPECT_NE(result.out.find("pass --allow-training-data"), std::string::npos) << result.out;
+    // The one flag lets it through, and the report says so (and nothing
+    // about the SVM's training set, which this is not).
+    const Result allowed = RunActsee(args + " --allow-training-data");
+    ASSERT_EQ(allowed.exit_code, 0) << args << "\n" << allowed.out;
+    const nlohmann::json p = ProvenanceOf(out);
+    EXPECT_EQ(p.value("on_calibration_data", nlohmann::json()), nlohmann::json(true)) << args;
+    EXPECT_FALSE(p.contains("on_training_data")) << args;
+    EXPECT_FALSE(p.contains("calibration_on_training_data")) << args;
+  }
+  // The held-out test set against the same tables: no mark, and the flag
+  // changes no byte. The table's calibration set is the fair --calib.
+  for (const std::string& table : {by_hash, by_path}) {
+    const std::string args =
+        "evaluate tables" + Common() + " --table " + table + " --calib " + calib + " --out ";
+    const std::string plain = dir_->File("held_out" + std::to_string(k));
+    const std::string flagged = dir_->File("held_out_flagged" + std::to_string(k++));
+    const Result r = RunActsee(args + plain);
+    ASSERT_EQ(r.exit_code, 0) << args << "\n" << r.out;
+    ASSERT_EQ(RunActsee(args + flagged + " --allow-training-data").exit_code, 0) << args;
+    EXPECT_FALSE(ProvenanceOf(plain).contains("on_calibration_data")) << table;
+    EXPECT_FALSE(ProvenanceOf(plain).contains("calibration_on_training_data")) << table;
+    for (const auto& entry : fs::directory_iterator(plain)) {
+      const std::string name = entry.path().filename().string();
+      EXPECT_EQ(actsee::testing::ReadFile(entry.path().string()),
+                actsee::testing::ReadFile(flagged + "/" + name))
+          << table << ": " << name;
+    }
+  }
+}
+
+TEST_F(EvaluateCommandsTest, TablesRefusesACalibSetThatIsTheSvmsTrainingSetUnlessAllowed) {
+  // --calib feeds only the add-one baseline, but a baseline fit on the SVM's
+  // training set is no longer the table's fair comparison.
+  const std::string out = dir_->File("calib_on_train");
+  const std::string args = "evaluate tables" + Common() + " --table " + Table() + " --calib " +
+                           SvmTrain() + " --out " + out;
+  const Result r = RunActsee(args);
+  ExpectOneLineFailure(r,
+                       "actsee: " + SvmTrain() + ": content hash " +
+                           datagen::ReadDataset(SvmTrain()).content_hash +
+                           " equals the SVM's training data (svm_train.h5); fit the add-one "
+                           "baseline (--calib) on a set the SVM was not trained on",
+                       out);
+  EXPECT_NE(r.out.find("pass --allow-training-data"), std::string::npos) << r.out;
+  const Result allowed = RunActsee(args + " --allow-training-data");
+  ASSERT_EQ(allowed.exit_code, 0) << allowed.out;
+  const nlohmann::json p = ProvenanceOf(out);
+  EXPECT_EQ(p.value("calibration_on_training_data", nlohmann::json()), nlohmann::json(true));
+  // The test set is held out: only the baseline's set is marked.
+  EXPECT_FALSE(p.contains("on_training_data"));
+  EXPECT_FALSE(p.contains("on_calibration_data"));
+  // The regressor's training set is not the SVM's: a --calib like any other.
+  const Result other = RunActsee("evaluate tables" + Common() + " --table " + Table() +
+                                 " --calib " + PositionTrain() + " --out " + out);
+  ASSERT_EQ(other.exit_code, 0) << other.out;
+  EXPECT_FALSE(ProvenanceOf(out).contains("calibration_on_training_data"));
 }
 
 }  // namespace
