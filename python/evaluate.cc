@@ -143,9 +143,11 @@ void BindEvaluate(py::module_& m) {
       "disagreement x sample count. Writes the same report directory, byte for byte (OUT is\n"
       "replaced whole), and returns {'clusters', 'merged_left_out', 'headline', 'out', 'report'},\n"
       "'report' being tables.json. Raises actsee.Error with the command line's message for a bad\n"
-      "file, a table or models of other types, DATA that is the SVM's training set (unless\n"
-      "allow_training_data=True, as --allow-training-data: the report then records\n"
-      "on_training_data: true), or an OUT that is or holds an input.");
+      "file, a table or models of other types, a set that is not held out (unless\n"
+      "allow_training_data=True, as --allow-training-data: the report then records which): DATA\n"
+      "that is the SVM's training set (on_training_data: true) or the calibration set TABLE was\n"
+      "fit on (on_calibration_data: true), `calib` that is the SVM's training set\n"
+      "(calibration_on_training_data: true); or for an OUT that is or holds an input.");
 }
 
 }  // namespace actsee::python

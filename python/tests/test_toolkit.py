@@ -234,18 +234,28 @@ def test_position_writes_the_cli_report_byte_for_byte(cli, toolkit, tmp_path):
 
 
 @pytest.fixture(scope="session")
-def fitted_table(cli, toolkit):
-    """A table fitted (by the CLI) over the catalog's cells; the synthetic one has whole-object cells only."""
+def calibration(cli, source_dir, toolkit):
+    """A calibration set apart from the training and the test set."""
+    path = toolkit["test"].parent / "calibration.h5"
+    cli("datagen", "--config", os.path.join(source_dir, "configs", "datagen.yaml"), "--scenes", 12,
+        "--seed", 13, "--threads", 2, "--out", path)
+    return path
+
+
+@pytest.fixture(scope="session")
+def fitted_table(cli, toolkit, calibration):
+    """A table fitted (by the CLI) on `calibration` over the catalog's cells; the synthetic one has
+    whole-object cells only."""
     path = toolkit["test"].parent / "fitted.ptab"
-    cli("tables", "fit", "--data", toolkit["test"], "--models", toolkit["models"], "--out", path,
+    cli("tables", "fit", "--data", calibration, "--models", toolkit["models"], "--out", path,
         "--no-cross-validation")
     return path
 
 
-def test_table_calibration_writes_the_cli_report_byte_for_byte(cli, toolkit, fitted_table, tmp_path):
-    # Scored on the set it was fitted on: only the equality of the two reports matters here.
+def test_table_calibration_writes_the_cli_report_byte_for_byte(cli, toolkit, calibration, fitted_table,
+                                                               tmp_path):
     common = ("--data", toolkit["test"], "--models", toolkit["models"], "--table", fitted_table)
-    runs = ((("--folds", 3), dict(folds=3)), (("--calib", toolkit["train"]), dict(calib=toolkit["train"])))
+    runs = ((("--folds", 3), dict(folds=3)), (("--calib", calibration), dict(calib=calibration)))
     for k, (extra, kwargs) in enumerate(runs):
         by_cli, by_python = tmp_path / f"cli{k}", tmp_path / f"python{k}"
         printed = cli("evaluate", "tables", *common, "--out", by_cli, *extra).stdout
@@ -303,3 +313,33 @@ def test_reports_refuse_the_models_training_set_unless_allowed(cli, toolkit, fit
                              allow_training_data=allow, **kwargs) for k, allow in enumerate((False, True))]
         assert "on_training_data" not in held_out[1]["report"]["provenance"]
         assert_same_directory(tmp_path / f"{command}_held_out0", tmp_path / f"{command}_held_out1")
+
+
+def test_table_calibration_refuses_sets_that_are_not_held_out_unless_allowed(cli, toolkit, calibration,
+                                                                            fitted_table, tmp_path):
+    # The table was fitted on `calibration`, the SVM trained on toolkit["train"]: scoring the table
+    # on its own calibration set, or fitting the add-one baseline on the SVM's training set, is refused
+    # unless allow_training_data=True (the command line's --allow-training-data), and marked.
+    models = toolkit["models"]
+    # Both were given to the command line by absolute paths, which tables fit and train record.
+    cases = ((calibration, None, f"{calibration}: this is the file table {fitted_table} was fit on "
+              f"(calibration.path {calibration}); evaluate the table on a held-out test set", "on_calibration_data"),
+             (toolkit["test"], toolkit["train"], f"{toolkit['train']}: this is the file the SVM was trained on "
+              f"(training_data.path {toolkit['train']}); fit the add-one baseline (--calib) on a set",
+              "calibration_on_training_data"))
+    for k, (data, calib, starts, mark) in enumerate(cases):
+        flags = ("--calib", calib) if calib else ("--folds", 2)
+        kwargs = dict(calib=calib) if calib else dict(folds=2)
+        args = ("evaluate", "tables", "--data", data, "--models", models, "--table", fitted_table, *flags)
+        message = cli_error(cli(*args, "--out", tmp_path / f"refused_cli{k}", expect=1))
+        assert message.startswith(starts) and "allow_training_data=True" in message, message
+        with pytest.raises(actsee.Error) as e:
+            actsee.table_calibration(data, models, fitted_table, tmp_path / f"refused{k}", **kwargs)
+        assert str(e.value) == message and not (tmp_path / f"refused{k}").exists()
+        by_cli, by_python = tmp_path / f"allowed_cli{k}", tmp_path / f"allowed{k}"
+        cli(*args, "--allow-training-data", "--out", by_cli)
+        got = actsee.table_calibration(data, models, fitted_table, by_python, allow_training_data=True, **kwargs)
+        provenance = got["report"]["provenance"]
+        assert provenance[mark] is True
+        assert {"on_training_data", "on_calibration_data", "calibration_on_training_data"} & set(provenance) == {mark}
+        assert_same_directory(by_cli, by_python)
