@@ -409,6 +409,10 @@ std::vector<unsigned char> DrawReliability(const ReliabilitySpec& spec) {
       spec.upper.size() != n) {
     throw InputError("reliability diagram: bin arrays differ in size");
   }
+  for (const ReliabilitySpec::Curve& c : spec.curves) {
+    if (c.mean_predicted.size() != n || c.mean_observed.size() != n || c.counts.size() != n)
+      throw InputError("reliability diagram: curve '" + c.name + "' has the wrong size");
+  }
   cv::Mat img(760, 760, CV_8UC3, kWhite);
   Axes a{cv::Rect(110, 60, 560, 460), 0.0, 1.0, 0.0, 1.0};
   const std::vector<double> ticks = NiceTicks(0.0, 1.0, 5);
@@ -416,13 +420,31 @@ std::vector<unsigned char> DrawReliability(const ReliabilitySpec& spec) {
   DrawAxes(img, a, ticks, ticks, spec.x_label, spec.y_label);
   cv::line(img, a.P(0, 0), a.P(1, 1), cv::Scalar(150, 150, 150), 1, cv::LINE_AA);
   Text(img, "perfect calibration", a.P(0.62, 0.70), 0.42, Align::kLeft, cv::Scalar(120, 120, 120));
-  std::optional<cv::Point> last;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (spec.counts[i] == 0) continue;
-    const cv::Point p = a.P(spec.mean_predicted[i], spec.mean_observed[i]);
-    if (last) cv::line(img, *last, p, Palette(0), 2, cv::LINE_AA);
-    cv::circle(img, p, 5, Palette(0), cv::FILLED, cv::LINE_AA);
-    last = p;
+  const auto curve = [&](const std::vector<double>& x, const std::vector<double>& y,
+                         const std::vector<long long>& counts, const cv::Scalar& colour) {
+    std::optional<cv::Point> last;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (counts[i] == 0) continue;
+      const cv::Point p = a.P(x[i], y[i]);
+      if (last) cv::line(img, *last, p, colour, 2, cv::LINE_AA);
+      cv::circle(img, p, 5, colour, cv::FILLED, cv::LINE_AA);
+      last = p;
+    }
+  };
+  if (spec.curves.empty()) {
+    curve(spec.mean_predicted, spec.mean_observed, spec.counts, Palette(0));
+  } else {
+    // Palette(1) is the histogram's.
+    const auto colour = [](std::size_t k) { return Palette(k == 0 ? 0 : k + 1); };
+    std::vector<std::string> names;
+    std::vector<cv::Scalar> colours;
+    for (std::size_t k = 0; k < spec.curves.size(); ++k) {
+      const ReliabilitySpec::Curve& c = spec.curves[k];
+      curve(c.mean_predicted, c.mean_observed, c.counts, colour(k));
+      names.push_back(c.name);
+      colours.push_back(colour(k));
+    }
+    DrawLegend(img, {a.box.x + 20, a.box.y + 24}, names, false, colours);
   }
   // Pair counts per bin, log scale, below.
   Axes h{cv::Rect(110, 600, 560, 100), 0.0, 1.0, 0.0, 1.0};
@@ -438,7 +460,7 @@ std::vector<unsigned char> DrawReliability(const ReliabilitySpec& spec) {
          {(h.X(spec.lower[i]) + h.X(spec.upper[i])) / 2, h.Y(frac) - 4}, 0.35, Align::kCentre);
   }
   cv::rectangle(img, h.box, kAxis, 1);
-  Text(img, "(cluster, t') pairs per bin (log scale)", {110, 590}, 0.45);
+  Text(img, spec.counts_label, {110, 590}, 0.45);
   for (double t : ticks)
     Text(img, fmt::format("{:.1f}", t), {h.X(t), h.box.y + h.box.height + 18}, 0.4, Align::kCentre);
   return Encode(img);

@@ -64,6 +64,15 @@ struct ReliabilitySpec {
   std::vector<double> lower, upper;  // bin bounds
   std::vector<double> mean_predicted, mean_observed;
   std::vector<long long> counts;
+  // Labelled curves over the same bins (one per planner), drawn with a legend
+  // instead of the one above when given; `counts` stays the histogram below.
+  struct Curve {
+    std::string name;
+    std::vector<double> mean_predicted, mean_observed;
+    std::vector<long long> counts;  // a bin with none is skipped
+  };
+  std::vector<Curve> curves;
+  std::string counts_label = "(cluster, t') pairs per bin (log scale)";
 };
 
 // @throws InputError when the spec is inconsistent (sizes that differ).

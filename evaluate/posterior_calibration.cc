@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <set>
 #include <sstream>
 
 #include "core/error.h"
@@ -97,6 +98,7 @@ PosteriorCalibration ComputePosteriorCalibration(const PosteriorRecords& records
   c.bins.resize(n);
   std::vector<long long> hits(n, 0);
   std::vector<double> sum_p(n, 0.0);
+  std::vector<std::set<long long>> runs(n);
   for (int b = 0; b < n; ++b) {
     c.bins[b].lower = static_cast<double>(b) / n;
     c.bins[b].upper = static_cast<double>(b + 1) / n;
@@ -104,6 +106,7 @@ PosteriorCalibration ComputePosteriorCalibration(const PosteriorRecords& records
   for (const PosteriorPair& pair : records.pairs) {
     const int b = std::min(n - 1, static_cast<int>(pair.p * n));  // P = 1 in the last bin
     ++c.bins[b].pairs;
+    runs[b].insert(pair.run);
     hits[b] += pair.target ? 1 : 0;
     sum_p[b] += pair.p;
     const double miss = pair.p - (pair.target ? 1.0 : 0.0);
@@ -113,6 +116,7 @@ PosteriorCalibration ComputePosteriorCalibration(const PosteriorRecords& records
   if (c.pairs > 0) c.brier /= static_cast<double>(c.pairs);
   for (int b = 0; b < n; ++b) {
     PosteriorBin& bin = c.bins[b];
+    bin.runs = static_cast<long long>(runs[b].size());
     if (bin.pairs == 0) continue;
     bin.mean_p = sum_p[b] / bin.pairs;
     bin.frequency = static_cast<double>(hits[b]) / bin.pairs;
@@ -127,41 +131,87 @@ PosteriorCalibration ComputePosteriorCalibration(const PosteriorRecords& records
   return c;
 }
 
-std::string PosteriorReliabilityCsv(const PosteriorCalibration& c) {
+std::vector<PlannerCalibration> ComputePlannerCalibrations(
+    const std::vector<std::string>& planners, const std::vector<PlannerRun>& runs,
+    const PosteriorCalibrationOptions& options) {
+  std::vector<PosteriorRecords> of(planners.size() + 1);  // per planner, then all
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const PlannerRun& run = runs[r];
+    if (run.planner >= planners.size()) {
+      throw InputError("posterior calibration: runs[" + std::to_string(r) +
+                       "].planner = " + std::to_string(run.planner) + ", expected one of the " +
+                       std::to_string(planners.size()) + " planners");
+    }
+    for (PosteriorRecords* into : {&of[run.planner], &of.back()}) {
+      for (PosteriorPair pair : run.records.pairs) {
+        pair.run = static_cast<long long>(r);
+        into->pairs.push_back(pair);
+      }
+      into->declarations.insert(into->declarations.end(), run.records.declarations.begin(),
+                                run.records.declarations.end());
+    }
+  }
+  // "all" first, so that a bad record is named by its index among all of them.
+  const PosteriorCalibration all = ComputePosteriorCalibration(of.back(), options);
+  std::vector<PlannerCalibration> out;
+  for (std::size_t p = 0; p < planners.size(); ++p)
+    out.push_back({planners[p], ComputePosteriorCalibration(of[p], options)});
+  out.push_back({"all", all});
+  return out;
+}
+
+std::string PosteriorReliabilityCsv(const std::vector<PlannerCalibration>& c) {
   std::ostringstream out;
-  out << "bin_lower,bin_upper,pairs,mean_p_target,target_frequency,frequency_ci_lower,frequency_ci_"
-         "upper\n";
-  for (const PosteriorBin& b : c.bins) {
-    out << Number(b.lower) << ',' << Number(b.upper) << ',' << b.pairs << ',' << Number(b.mean_p)
-        << ',' << Number(b.frequency) << ',' << Number(b.interval.lower) << ','
-        << Number(b.interval.upper) << '\n';
+  out << "planner,bin_lower,bin_upper,pairs,runs,mean_p_target,target_frequency,frequency_ci_"
+         "lower,frequency_ci_upper\n";
+  for (const PlannerCalibration& pc : c) {
+    for (const PosteriorBin& b : pc.calibration.bins) {
+      out << pc.planner << ',' << Number(b.lower) << ',' << Number(b.upper) << ',' << b.pairs << ','
+          << b.runs << ',' << Number(b.mean_p) << ',' << Number(b.frequency) << ','
+          << Number(b.interval.lower) << ',' << Number(b.interval.upper) << '\n';
+    }
   }
   return out.str();
 }
 
-std::string PosteriorDeclarationsCsv(const PosteriorCalibration& c) {
+std::string PosteriorDeclarationsCsv(const std::vector<PlannerCalibration>& c) {
   std::ostringstream out;
-  out << "min_p,kind,declarations,right,right_rate,rate_ci_lower,rate_ci_upper\n";
-  for (const DeclarationRow& d : c.declarations) {
-    out << Number(d.threshold) << ',' << d.kind << ',' << d.declarations << ',' << d.right << ','
-        << Number(d.rate) << ',' << Number(d.interval.lower) << ',' << Number(d.interval.upper)
-        << '\n';
+  out << "planner,min_p,kind,declarations,right,right_rate,rate_ci_lower,rate_ci_upper\n";
+  for (const PlannerCalibration& pc : c) {
+    for (const DeclarationRow& d : pc.calibration.declarations) {
+      out << pc.planner << ',' << Number(d.threshold) << ',' << d.kind << ',' << d.declarations
+          << ',' << d.right << ',' << Number(d.rate) << ',' << Number(d.interval.lower) << ','
+          << Number(d.interval.upper) << '\n';
+    }
   }
   return out.str();
 }
 
-std::vector<ReportFile> PosteriorCalibrationFiles(const PosteriorCalibration& c,
+std::vector<ReportFile> PosteriorCalibrationFiles(const std::vector<PlannerCalibration>& c,
                                                   const std::string& title) {
   ReliabilitySpec spec;
   spec.title = title;
   spec.x_label = "P(target) when the planner acted";
   spec.y_label = "fraction that were the target";
-  for (const PosteriorBin& b : c.bins) {
-    spec.lower.push_back(b.lower);
-    spec.upper.push_back(b.upper);
-    spec.mean_predicted.push_back(b.mean_p);
-    spec.mean_observed.push_back(b.frequency);
-    spec.counts.push_back(b.pairs);
+  spec.counts_label = "(step, object) pairs per bin, all planners (log scale)";
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    const PosteriorCalibration& pc = c[k].calibration;
+    const bool pooled = k + 1 == c.size();  // the histogram; its curve is the planners' together
+    ReliabilitySpec::Curve curve;
+    curve.name = c[k].planner;
+    for (const PosteriorBin& b : pc.bins) {
+      if (pooled) {
+        spec.lower.push_back(b.lower);
+        spec.upper.push_back(b.upper);
+        spec.mean_predicted.push_back(b.mean_p);
+        spec.mean_observed.push_back(b.frequency);
+        spec.counts.push_back(b.pairs);
+      }
+      curve.mean_predicted.push_back(b.mean_p);
+      curve.mean_observed.push_back(b.frequency);
+      curve.counts.push_back(b.pairs);
+    }
+    if (!pooled) spec.curves.push_back(std::move(curve));
   }
   const std::vector<unsigned char> png = DrawReliability(spec);
   return {{"posterior_reliability.csv", PosteriorReliabilityCsv(c)},

@@ -2,9 +2,11 @@
 // posterior the planner trusts must be right as often as it says. From the
 // per-step records of the episode loop: binned P(target) at decision time
 // against how often that object was the target (a reliability table and
-// diagram), and, for every declaration made at P >= p, how often it was right.
+// diagram), and, for every declaration made at P >= p, how often it was right;
+// per planner and pooled ("all"), each bin with how many runs it stands on.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -27,6 +29,7 @@ struct PosteriorCalibrationOptions {
 struct PosteriorPair {
   double p = 0.0;
   bool target = false;
+  long long run = 0;  // which run (episode) it came from; a bin counts the distinct ones
 };
 
 // One declaration: FIND(i) at P(i), or NONE at P(no target), and whether it
@@ -54,6 +57,7 @@ void AddEpisode(const planner::ObjectSearchModel& model, const planner::EpisodeR
 struct PosteriorBin {
   double lower = 0.0, upper = 0.0;
   long long pairs = 0;
+  long long runs = 0;      // distinct runs (PosteriorPair::run) among the pairs
   double mean_p = 0.0;     // mean P(target) of the bin's pairs
   double frequency = 0.0;  // fraction of them that were the target
   Interval interval;       // Wilson 95% interval of the frequency
@@ -81,13 +85,38 @@ struct PosteriorCalibration {
 PosteriorCalibration ComputePosteriorCalibration(const PosteriorRecords& records,
                                                  const PosteriorCalibrationOptions& options = {});
 
-// CSV texts (a header line, then one row per bin or declaration row).
-std::string PosteriorReliabilityCsv(const PosteriorCalibration& c);
-std::string PosteriorDeclarationsCsv(const PosteriorCalibration& c);
+// One run's records and the planner that ran it (an index into the
+// planners of ComputePlannerCalibrations).
+struct PlannerRun {
+  std::size_t planner = 0;
+  PosteriorRecords records;
+};
+
+// The calibration of one planner's runs, or of every run ("all").
+struct PlannerCalibration {
+  std::string planner;
+  PosteriorCalibration calibration;
+};
+
+// One calibration per planner, in the order of `planners`, then "all" over
+// every run. Each is over its runs' records in the order given (so "all" is
+// ComputePosteriorCalibration of the records concatenated); pairs are per
+// step, and each run is its own PosteriorPair::run (its index in `runs`).
+// @throws InputError as ComputePosteriorCalibration, or for a run whose
+// planner is not one of `planners`.
+std::vector<PlannerCalibration> ComputePlannerCalibrations(
+    const std::vector<std::string>& planners, const std::vector<PlannerRun>& runs,
+    const PosteriorCalibrationOptions& options = {});
+
+// CSV texts (a header line, then one row per bin or declaration row of each
+// calibration, its planner first).
+std::string PosteriorReliabilityCsv(const std::vector<PlannerCalibration>& c);
+std::string PosteriorDeclarationsCsv(const std::vector<PlannerCalibration>& c);
 
 // posterior_reliability.csv, posterior_declarations.csv and
-// posterior_reliability.png (its title `title`), for a report directory.
-std::vector<ReportFile> PosteriorCalibrationFiles(const PosteriorCalibration& c,
+// posterior_reliability.png (its title `title`: one curve per planner, the
+// pair counts of the last calibration, "all", below), for a report directory.
+std::vector<ReportFile> PosteriorCalibrationFiles(const std::vector<PlannerCalibration>& c,
                                                   const std::string& title);
 
 }  // namespace actsee::evaluate

@@ -439,22 +439,16 @@ std::vector<ReportFile> TableOneFiles(const TableOneResult& result, const std::s
       {"table1_timing.csv", TimingCsv(o, all)},
       {"table1.png", std::string(png.begin(), png.end())}};
   if (o.mode == "perception") {
-    // The posterior's calibration over every run of every scenario and
-    // planner, in (scenario, planner, run) order.
-    PosteriorRecords posterior;
+    // The posterior's calibration per planner and over every run of every
+    // scenario and planner, each in (scenario, planner, run) order.
+    std::vector<PlannerRun> runs;
     for (const ScenarioResult& sr : all) {
-      for (const std::vector<RunRecord>& cell : sr.runs) {
-        for (const RunRecord& run : cell) {
-          posterior.pairs.insert(posterior.pairs.end(), run.posterior.pairs.begin(),
-                                 run.posterior.pairs.end());
-          posterior.declarations.insert(posterior.declarations.end(),
-                                        run.posterior.declarations.begin(),
-                                        run.posterior.declarations.end());
-        }
+      for (std::size_t p = 0; p < sr.runs.size(); ++p) {
+        for (const RunRecord& run : sr.runs[p]) runs.push_back({p, run.posterior});
       }
     }
     for (ReportFile& f :
-         PosteriorCalibrationFiles(ComputePosteriorCalibration(posterior),
+         PosteriorCalibrationFiles(ComputePlannerCalibrations(o.planners, runs),
                                    "posterior calibration, perception in the loop")) {
       files.push_back(std::move(f));
     }

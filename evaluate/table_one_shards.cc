@@ -65,25 +65,60 @@ TableOneOptions OptionsOf(const json& j) {
   return o;
 }
 
-json RecordJson(std::size_t planner, const RunRecord& r) {
-  json counts = json::array();
-  for (const auto& [name, value] : r.source_counts) counts.push_back({name, value});
-  return {{"planner", planner},
-          {"run", r.run},
-          {"seed", r.seed},
-          {"reward", r.reward},
-          {"success", r.success()},
-          {"end", planner::EpisodeEndName(r.end)},
-          {"steps", r.steps},
-          {"step_cap_hit", r.step_cap_hit()},
-          {"memory_full_steps", r.memory_full_steps},
-          {"planning_ms", r.planning_ms},
-          {"search_status_steps", r.search_status_steps},
-          {"source_counts", counts}};
+// A run's posterior records (perception mode): pairs [p, target] and
+// declarations [none, p, correct], in the order they were made.
+json PosteriorJson(const PosteriorRecords& records) {
+  json pairs = json::array(), declarations = json::array();
+  for (const PosteriorPair& pair : records.pairs) pairs.push_back({pair.p, pair.target});
+  for (const DeclarationRecord& d : records.declarations)
+    declarations.push_back({d.none, d.p, d.correct});
+  return {{"pairs", pairs}, {"declarations", declarations}};
 }
 
-// `where` ("shard.json: case1") names the record in a refusal.
-RunRecord RecordOf(const json& j, const std::string& where) {
+PosteriorRecords PosteriorOf(const json& j, const std::string& where) {
+  const InputError bad(
+      where + ": posterior: expected pairs [p, target] and declarations [none, p, correct]");
+  if (!j.is_object() || !j.contains("pairs") || !j.contains("declarations")) throw bad;
+  PosteriorRecords records;
+  try {
+    for (const json& pair : j.at("pairs")) {
+      if (!pair.is_array() || pair.size() != 2) throw bad;
+      records.pairs.push_back({pair.at(0).get<double>(), pair.at(1).get<bool>()});
+    }
+    for (const json& d : j.at("declarations")) {
+      if (!d.is_array() || d.size() != 3) throw bad;
+      records.declarations.push_back(
+          {d.at(0).get<bool>(), d.at(1).get<double>(), d.at(2).get<bool>()});
+    }
+  } catch (const json::exception&) {
+    throw bad;
+  }
+  return records;
+}
+
+json RecordJson(std::size_t planner, const RunRecord& r, bool posterior) {
+  json counts = json::array();
+  for (const auto& [name, value] : r.source_counts) counts.push_back({name, value});
+  json j = {{"planner", planner},
+            {"run", r.run},
+            {"seed", r.seed},
+            {"reward", r.reward},
+            {"success", r.success()},
+            {"end", planner::EpisodeEndName(r.end)},
+            {"steps", r.steps},
+            {"step_cap_hit", r.step_cap_hit()},
+            {"memory_full_steps", r.memory_full_steps},
+            {"planning_ms", r.planning_ms},
+            {"search_status_steps", r.search_status_steps},
+            {"source_counts", counts}};
+  // Only in perception mode, so that other shards stay as they were.
+  if (posterior) j["posterior"] = PosteriorJson(r.posterior);
+  return j;
+}
+
+// `where` ("shard.json: case1") names the record in a refusal; `posterior`:
+// the record must hold its posterior records (perception mode).
+RunRecord RecordOf(const json& j, const std::string& where, bool posterior) {
   RunRecord r;
   r.run = j.at("run").get<int>();
   const std::string end =
@@ -114,6 +149,12 @@ RunRecord RecordOf(const json& j, const std::string& where) {
   r.search_status_steps = j.at("search_status_steps").get<planner::SearchStatusCounts>();
   for (const json& c : j.at("source_counts")) {
     r.source_counts.emplace_back(c.at(0).get<std::string>(), c.at(1).get<long long>());
+  }
+  if (posterior) {
+    const std::string run = where + ": run " + std::to_string(r.run);
+    if (!j.contains("posterior"))
+      throw InputError(run + ": posterior: missing (a perception shard holds each run's records)");
+    r.posterior = PosteriorOf(j.at("posterior"), run);
   }
   return r;
 }
@@ -241,7 +282,7 @@ std::string ShardJson(const TableOneResult& result, const std::vector<TableOneSc
     json runs = json::array();
     for (std::size_t p = 0; p < s.runs.size(); ++p) {
       for (std::size_t r = 0; r < s.runs[p].size(); ++r) {
-        if (s.ran[p][r]) runs.push_back(RecordJson(p, s.runs[p][r]));
+        if (s.ran[p][r]) runs.push_back(RecordJson(p, s.runs[p][r], o.mode == "perception"));
       }
     }
     js["runs"] = runs;
@@ -292,7 +333,8 @@ MergedShards MergeShards(const std::vector<std::string>& dirs) {
       }
       for (const json& jr : js.at("runs")) {
         const std::size_t p = jr.at("planner").get<std::size_t>();
-        const RunRecord record = RecordOf(jr, f.path + ": " + raw[s].name);
+        const RunRecord record =
+            RecordOf(jr, f.path + ": " + raw[s].name, options.mode == "perception");
         if (p >= num_p || record.run < 0 || record.run >= static_cast<int>(raw[s].runs[p].size()) ||
             filled[s][p][record.run]) {
           throw InputError(f.path + ": " + raw[s].name + ": run " + std::to_string(record.run) +

@@ -127,6 +127,16 @@ TEST(PlotTest, ReliabilityAndAtomicWrite) {
   WritePng(dir.File("r.png"), png);
   EXPECT_EQ(actsee::testing::ReadFile(dir.File("r.png")).size(), png.size());
   EXPECT_THROW(WritePng(dir.File("missing/r.png"), png), InputError);
+  // Labelled curves (one per planner) are drawn instead of the one curve;
+  // one of the wrong size is refused.
+  ReliabilitySpec curves = spec;
+  curves.curves = {{"despot", {0.2, 0.8}, {0.1, 0.6}, {4, 0}},
+                   {"greedy", {0.3, 0.7}, {0.5, 0.9}, {6, 2}}};
+  const auto labelled = DrawReliability(curves);
+  EXPECT_EQ(PngSize(labelled), std::make_pair(760, 760));
+  EXPECT_NE(labelled, png);
+  curves.curves[1].counts.pop_back();
+  EXPECT_THROW(DrawReliability(curves), InputError);
   spec.counts.pop_back();
   EXPECT_THROW(DrawReliability(spec), InputError);
 }

@@ -1,22 +1,31 @@
 // Tests of evaluate/posterior_calibration.h: reliability bins and
-// declaration rates on records whose answer is worked out by hand, the
-// records an episode's trace gives, bad input, and the files.
+// declaration rates on records whose answer is worked out by hand, per
+// planner and pooled with the runs behind each bin, the records an
+// episode's trace gives, bad input, the files, and perception shards
+// merged into the unsharded files.
 #include "evaluate/posterior_calibration.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "core/error.h"
 #include "core/rewards.h"
 #include "evaluate/table_one.h"
+#include "evaluate/table_one_shards.h"
 #include "planner/observation_source.h"
 #include "planner/policies.h"
 #include "tests/planner/test_world.h"
+#include "tests/support/temp_dir.h"
 
 namespace actsee::evaluate {
 namespace {
@@ -98,24 +107,145 @@ TEST(PosteriorCalibration, RefusesProbabilitiesOutsideTheUnitInterval) {
   EXPECT_THROW(ComputePosteriorCalibration(KnownRecords(), bad), InputError);
 }
 
+// Two planners' runs, in the order a harness gives them:
+//   run 0 despot: 2 at P = 0.15 (not the target), 1 at 0.95 (the target); finds at 0.95, right
+//   run 1 greedy: 30 at 0.55 (3 the target), looping; declares none at 0.6, wrong
+//   run 2 despot: 2 at 0.55 (both the target), 1 at 0.15 (not); finds at 0.99, right
+//   run 3 greedy: 1 at 0.55 (the target), 1 at 0.95 (the target); finds at 0.95, right
+std::vector<PlannerRun> TwoPlannersRuns() {
+  std::vector<PlannerRun> runs(4);
+  runs[0].planner = 0;
+  runs[0].records.pairs = {{0.15, false}, {0.15, false}, {0.95, true}};
+  runs[0].records.declarations = {{false, 0.95, true}};
+  runs[1].planner = 1;
+  for (int k = 0; k < 30; ++k) runs[1].records.pairs.push_back({0.55, k < 3});
+  runs[1].records.declarations = {{true, 0.6, false}};
+  runs[2].planner = 0;
+  runs[2].records.pairs = {{0.55, true}, {0.55, true}, {0.15, false}};
+  runs[2].records.declarations = {{false, 0.99, true}};
+  runs[3].planner = 1;
+  runs[3].records.pairs = {{0.55, true}, {0.95, true}};
+  runs[3].records.declarations = {{false, 0.95, true}};
+  return runs;
+}
+
+const DeclarationRow& Row(const PosteriorCalibration& c, double threshold, const char* kind) {
+  for (const DeclarationRow& d : c.declarations) {
+    if (d.threshold == threshold && d.kind == kind) return d;
+  }
+  throw std::logic_error("no declaration row");
+}
+
+TEST(PosteriorCalibration, PerPlannerAndPooledWithTheirRunsByHand) {
+  const std::vector<PlannerCalibration> c =
+      ComputePlannerCalibrations({"despot", "greedy"}, TwoPlannersRuns());
+  ASSERT_EQ(c.size(), 3u);
+  EXPECT_EQ(c[0].planner, "despot");
+  EXPECT_EQ(c[1].planner, "greedy");
+  EXPECT_EQ(c[2].planner, "all");
+  const PosteriorCalibration &despot = c[0].calibration, &greedy = c[1].calibration,
+                             &all = c[2].calibration;
+  // despot: bin 1 holds 3 pairs of runs 0 and 2, bin 5 two of run 2, bin 9 one of run 0.
+  EXPECT_EQ(despot.pairs, 6);
+  EXPECT_EQ(despot.bins[1].pairs, 3);
+  EXPECT_EQ(despot.bins[1].runs, 2);
+  EXPECT_DOUBLE_EQ(despot.bins[1].frequency, 0.0);
+  EXPECT_EQ(despot.bins[5].pairs, 2);
+  EXPECT_EQ(despot.bins[5].runs, 1);
+  EXPECT_DOUBLE_EQ(despot.bins[5].frequency, 1.0);
+  EXPECT_EQ(despot.bins[9].pairs, 1);
+  EXPECT_EQ(despot.bins[9].runs, 1);
+  // greedy: bin 5 holds 31 pairs (30 of the looping run 1, 1 of run 3), 4 of them the target.
+  EXPECT_EQ(greedy.pairs, 32);
+  EXPECT_EQ(greedy.bins[5].pairs, 31);
+  EXPECT_EQ(greedy.bins[5].runs, 2);
+  EXPECT_NEAR(greedy.bins[5].frequency, 4.0 / 31.0, 1e-12);
+  EXPECT_EQ(greedy.bins[1].pairs, 0);
+  EXPECT_EQ(greedy.bins[1].runs, 0);
+  EXPECT_EQ(greedy.bins[9].runs, 1);
+  // all: 33 pairs at 0.55 from 3 runs, 6 the target; 2 at 0.95 from 2 runs.
+  EXPECT_EQ(all.pairs, 38);
+  EXPECT_EQ(all.bins[1].runs, 2);
+  EXPECT_EQ(all.bins[5].pairs, 33);
+  EXPECT_EQ(all.bins[5].runs, 3);
+  EXPECT_NEAR(all.bins[5].frequency, 6.0 / 33.0, 1e-12);
+  EXPECT_EQ(all.bins[9].pairs, 2);
+  EXPECT_EQ(all.bins[9].runs, 2);
+  // Declarations at P >= 0.5: despot 2 finds, both right; greedy a right
+  // find and a wrong none; all 4, 3 right.
+  EXPECT_EQ(Row(despot, 0.5, "all").declarations, 2);
+  EXPECT_EQ(Row(despot, 0.5, "all").right, 2);
+  EXPECT_EQ(Row(despot, 0.5, "none").declarations, 0);
+  EXPECT_EQ(Row(greedy, 0.5, "find").right, 1);
+  EXPECT_EQ(Row(greedy, 0.5, "none").declarations, 1);
+  EXPECT_EQ(Row(greedy, 0.5, "none").right, 0);
+  EXPECT_EQ(Row(all, 0.5, "all").declarations, 4);
+  EXPECT_EQ(Row(all, 0.5, "all").right, 3);
+  EXPECT_EQ(Row(all, 0.99, "all").declarations, 1);
+  // "all" is the calibration of the records concatenated in the order given,
+  // the same numbers to the bit.
+  PosteriorRecords pooled;
+  for (const PlannerRun& run : TwoPlannersRuns()) {
+    pooled.pairs.insert(pooled.pairs.end(), run.records.pairs.begin(), run.records.pairs.end());
+    pooled.declarations.insert(pooled.declarations.end(), run.records.declarations.begin(),
+                               run.records.declarations.end());
+  }
+  const PosteriorCalibration direct = ComputePosteriorCalibration(pooled);
+  EXPECT_EQ(all.brier, direct.brier);
+  EXPECT_EQ(all.ece, direct.ece);
+  for (std::size_t b = 0; b < direct.bins.size(); ++b) {
+    EXPECT_EQ(all.bins[b].pairs, direct.bins[b].pairs);
+    EXPECT_EQ(all.bins[b].mean_p, direct.bins[b].mean_p);
+    EXPECT_EQ(all.bins[b].frequency, direct.bins[b].frequency);
+  }
+  // The records alone are one run: every non-empty bin stands on 1.
+  EXPECT_EQ(direct.bins[5].runs, 1);
+  // A run of a planner that is not listed, and a bad P named among all records.
+  std::vector<PlannerRun> bad = TwoPlannersRuns();
+  bad[3].planner = 2;
+  EXPECT_THROW(ComputePlannerCalibrations({"despot", "greedy"}, bad), InputError);
+  bad = TwoPlannersRuns();
+  bad[2].records.pairs[0].p = 1.5;
+  try {
+    ComputePlannerCalibrations({"despot", "greedy"}, bad);
+    FAIL() << "P = 1.5 accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("pairs[33]"), std::string::npos) << e.what();
+  }
+}
+
 TEST(PosteriorCalibration, FilesHoldTheCsvAndPng) {
-  const std::vector<ReportFile> files =
-      PosteriorCalibrationFiles(ComputePosteriorCalibration(KnownRecords()), "test");
+  const std::vector<ReportFile> files = PosteriorCalibrationFiles(
+      ComputePlannerCalibrations({"despot", "greedy"}, TwoPlannersRuns()), "test");
   ASSERT_EQ(files.size(), 3u);
   EXPECT_EQ(files[0].name, "posterior_reliability.csv");
   std::istringstream csv(files[0].bytes);
   std::string header, line;
   std::getline(csv, header);
-  EXPECT_EQ(header.rfind("bin_lower,bin_upper,pairs,", 0), 0u);
-  int rows = 0;
-  while (std::getline(csv, line)) ++rows;
-  EXPECT_EQ(rows, 10);
-  EXPECT_NE(files[0].bytes.find("\n0.2,0.3,100,0.25,0.25,"), std::string::npos) << files[0].bytes;
+  EXPECT_EQ(header,
+            "planner,bin_lower,bin_upper,pairs,runs,mean_p_target,target_frequency,"
+            "frequency_ci_lower,frequency_ci_upper");
+  std::vector<std::string> planners;
+  while (std::getline(csv, line)) planners.push_back(line.substr(0, line.find(',')));
+  ASSERT_EQ(planners.size(), 30u);  // 10 bins of despot, greedy, all
+  EXPECT_EQ(planners[0], "despot");
+  EXPECT_EQ(planners[10], "greedy");
+  EXPECT_EQ(planners[29], "all");
+  EXPECT_NE(files[0].bytes.find("\ngreedy,0.5,0.6,31,2,0.55,0.129032,"), std::string::npos)
+      << files[0].bytes;
+  EXPECT_NE(files[0].bytes.find("\nall,0.5,0.6,33,3,0.55,0.181818,"), std::string::npos)
+      << files[0].bytes;
+  EXPECT_NE(files[0].bytes.find("\ndespot,0,0.1,0,0,0,0,"), std::string::npos) << files[0].bytes;
   EXPECT_EQ(files[1].name, "posterior_declarations.csv");
-  EXPECT_EQ(files[1].bytes.rfind("min_p,kind,declarations,right,", 0), 0u);
-  EXPECT_NE(files[1].bytes.find("\n0.99,all,15,14,"), std::string::npos) << files[1].bytes;
+  EXPECT_EQ(files[1].bytes.rfind("planner,min_p,kind,declarations,right,", 0), 0u);
+  EXPECT_NE(files[1].bytes.find("\ngreedy,0.5,none,1,0,0,"), std::string::npos) << files[1].bytes;
+  EXPECT_NE(files[1].bytes.find("\nall,0.5,all,4,3,0.75,"), std::string::npos) << files[1].bytes;
   EXPECT_EQ(files[2].name, "posterior_reliability.png");
   EXPECT_EQ(files[2].bytes.substr(1, 3), "PNG");
+  // One curve per planner: another planner set draws another picture.
+  const std::vector<ReportFile> one = PosteriorCalibrationFiles(
+      ComputePlannerCalibrations({"despot"}, {TwoPlannersRuns()[0]}), "test");
+  EXPECT_NE(one[2].bytes, files[2].bytes);
 }
 
 // A traced episode's records: a pair per possible target per step, the
@@ -180,8 +310,104 @@ TEST(PosteriorCalibration, IsPartOfTableOneInPerceptionMode) {
       continue;
     }
     ASSERT_NE(declarations, nullptr);
-    // Every run ends in a declaration at P >= 0.5: 4 in the "all" row at 0.5.
-    EXPECT_NE(declarations->bytes.find("\n0.5,all,4,"), std::string::npos) << declarations->bytes;
+    // Every run ends in a declaration at P >= 0.5: 4 in the "all" row at
+    // 0.5, of the one planner and pooled.
+    EXPECT_NE(declarations->bytes.find("\ngreedy,0.5,all,4,"), std::string::npos)
+        << declarations->bytes;
+    EXPECT_NE(declarations->bytes.find("\nall,0.5,all,4,"), std::string::npos)
+        << declarations->bytes;
+  }
+}
+
+// A perception run in three shards, merged, writes the unsharded files byte
+// for byte: each run's posterior records travel in its shard, so the runs
+// behind each bin survive; a perception shard without them is refused.
+TEST(PosteriorCalibration, PerceptionShardsMergeIntoTheUnshardedFiles) {
+  using namespace planner::testing;  // NOLINT: the fixtures' names
+  const core::Catalog catalog = core::Catalog::Default();
+  const core::Shelf shelf;
+  std::vector<TableOneScenario> scenarios(2);
+  scenarios[0].name = "hidden";
+  scenarios[0].path = "hidden.yaml";
+  scenarios[0].scene.target_type = kPinkBlue;
+  scenarios[0].scene.objects = {
+      {kPinkBlue, {1, 8, 0}}, {kPinkCylinder, {9, 8, 0}}, {kGreen, {5, 2, 0}}};
+  scenarios[1] = scenarios[0];
+  scenarios[1].name = "open";
+  scenarios[1].path = "open.yaml";
+  scenarios[1].scene.objects = {{kYellowBlue, {5, 3, 0}}, {kPinkBlue, {5, 12, 0}}};
+  TableOneOptions options;
+  options.mode = "perception";
+  options.planners = {"greedy", "despot"};
+  options.policy.despot.max_trials = 50;
+  options.runs = 3;
+  options.threads = 2;
+  const auto run = [&](const TableOneOptions& o) {
+    return RunTableOne(catalog, shelf, NoisyBoxTable(), scenarios, o, {},
+                       [](const planner::ObjectSearchModel&) {
+                         return std::make_unique<planner::TableObservationSource>();
+                       });
+  };
+  const std::vector<ReportFile> full = TableOneFiles(run(options), "builtin:noisy");
+  actsee::testing::TempDir dir;
+  std::vector<std::string> dirs;
+  options.threads = 1;
+  for (int i = 0; i < 3; ++i) {
+    options.shard = {i, 3};
+    dirs.push_back(dir.File("s" + std::to_string(i)));
+    std::filesystem::create_directories(dirs.back());
+    std::ofstream(dirs.back() + "/shard.json")
+        << ShardJson(run(options), scenarios, "builtin:noisy", NoisyBoxTable(), {});
+  }
+  const MergedShards merged = MergeShards(dirs);
+  const std::vector<ReportFile> files = TableOneFiles(merged.result, merged.table_path);
+  ASSERT_EQ(files.size(), full.size());
+  int posterior = 0;
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    EXPECT_EQ(files[k].name, full[k].name);
+    if (files[k].name == "table1_timing.csv") continue;  // wall clock
+    EXPECT_EQ(files[k].bytes, full[k].bytes) << files[k].name;
+    if (files[k].name.rfind("posterior_", 0) == 0) ++posterior;
+    if (files[k].name == "posterior_reliability.csv") {
+      // Both planners' rows, each run counted: no bin of a planner stands on
+      // more than its 6 runs, and some bin of each on more than one.
+      EXPECT_NE(files[k].bytes.find("\ngreedy,"), std::string::npos);
+      EXPECT_NE(files[k].bytes.find("\ndespot,"), std::string::npos);
+      std::istringstream csv(files[k].bytes);
+      std::string line;
+      std::getline(csv, line);
+      long long most = 0;
+      while (std::getline(csv, line)) {
+        std::vector<std::string> cells;
+        std::stringstream row(line);
+        for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+        ASSERT_EQ(cells.size(), 9u) << line;
+        const long long runs = std::stoll(cells[4]), pairs = std::stoll(cells[3]);
+        EXPECT_LE(runs, cells[0] == "all" ? 12 : 6) << line;
+        EXPECT_LE(runs, pairs) << line;
+        EXPECT_EQ(runs == 0, pairs == 0) << line;
+        most = std::max(most, runs);
+      }
+      EXPECT_GT(most, 1);
+    }
+  }
+  EXPECT_EQ(posterior, 3);
+  // A perception shard whose runs lack their posterior records is refused, naming it.
+  std::string text;
+  {
+    std::ifstream in(dirs[0] + "/shard.json");
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const std::size_t at = text.find("\"posterior\"");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 11, "\"posterioR\"");
+  std::ofstream(dirs[0] + "/shard.json") << text;
+  try {
+    MergeShards(dirs);
+    FAIL() << "a perception shard without posterior records merged";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("s0/shard.json"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("posterior: missing"), std::string::npos) << e.what();
   }
 }
 
