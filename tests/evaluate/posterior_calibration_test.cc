@@ -136,6 +136,12 @@ const DeclarationRow& Row(const PosteriorCalibration& c, double threshold, const
   throw std::logic_error("no declaration row");
 }
 
+void ExpectBin(const PosteriorBin& bin, long long pairs, long long runs, double frequency) {
+  EXPECT_EQ(bin.pairs, pairs);
+  EXPECT_EQ(bin.runs, runs);
+  EXPECT_NEAR(bin.frequency, frequency, 1e-12);
+}
+
 TEST(PosteriorCalibration, PerPlannerAndPooledWithTheirRunsByHand) {
   const std::vector<PlannerCalibration> c =
       ComputePlannerCalibrations({"despot", "greedy"}, TwoPlannersRuns());
@@ -147,30 +153,19 @@ TEST(PosteriorCalibration, PerPlannerAndPooledWithTheirRunsByHand) {
                              &all = c[2].calibration;
   // despot: bin 1 holds 3 pairs of runs 0 and 2, bin 5 two of run 2, bin 9 one of run 0.
   EXPECT_EQ(despot.pairs, 6);
-  EXPECT_EQ(despot.bins[1].pairs, 3);
-  EXPECT_EQ(despot.bins[1].runs, 2);
-  EXPECT_DOUBLE_EQ(despot.bins[1].frequency, 0.0);
-  EXPECT_EQ(despot.bins[5].pairs, 2);
-  EXPECT_EQ(despot.bins[5].runs, 1);
-  EXPECT_DOUBLE_EQ(despot.bins[5].frequency, 1.0);
-  EXPECT_EQ(despot.bins[9].pairs, 1);
-  EXPECT_EQ(despot.bins[9].runs, 1);
+  ExpectBin(despot.bins[1], 3, 2, 0.0);
+  ExpectBin(despot.bins[5], 2, 1, 1.0);
+  ExpectBin(despot.bins[9], 1, 1, 1.0);
   // greedy: bin 5 holds 31 pairs (30 of the looping run 1, 1 of run 3), 4 of them the target.
   EXPECT_EQ(greedy.pairs, 32);
-  EXPECT_EQ(greedy.bins[5].pairs, 31);
-  EXPECT_EQ(greedy.bins[5].runs, 2);
-  EXPECT_NEAR(greedy.bins[5].frequency, 4.0 / 31.0, 1e-12);
-  EXPECT_EQ(greedy.bins[1].pairs, 0);
-  EXPECT_EQ(greedy.bins[1].runs, 0);
-  EXPECT_EQ(greedy.bins[9].runs, 1);
+  ExpectBin(greedy.bins[1], 0, 0, 0.0);
+  ExpectBin(greedy.bins[5], 31, 2, 4.0 / 31.0);
+  ExpectBin(greedy.bins[9], 1, 1, 1.0);
   // all: 33 pairs at 0.55 from 3 runs, 6 the target; 2 at 0.95 from 2 runs.
   EXPECT_EQ(all.pairs, 38);
-  EXPECT_EQ(all.bins[1].runs, 2);
-  EXPECT_EQ(all.bins[5].pairs, 33);
-  EXPECT_EQ(all.bins[5].runs, 3);
-  EXPECT_NEAR(all.bins[5].frequency, 6.0 / 33.0, 1e-12);
-  EXPECT_EQ(all.bins[9].pairs, 2);
-  EXPECT_EQ(all.bins[9].runs, 2);
+  ExpectBin(all.bins[1], 3, 2, 0.0);
+  ExpectBin(all.bins[5], 33, 3, 6.0 / 33.0);
+  ExpectBin(all.bins[9], 2, 2, 1.0);
   // Declarations at P >= 0.5: despot 2 finds, both right; greedy a right
   // find and a wrong none; all 4, 3 right.
   EXPECT_EQ(Row(despot, 0.5, "all").declarations, 2);

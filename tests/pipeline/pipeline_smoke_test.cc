@@ -12,6 +12,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -106,6 +107,21 @@ TEST(PipelineSmoke, EndToEndThenUpToDate) {
   EXPECT_TRUE(
       perception.at("scenarios").at(0).at("planners").at(0).at("source_counts").contains("misses"));
   EXPECT_TRUE(fs::exists(r / "benchmark/perception/pictures/two_in_a_row_despot.png"));
+  // The posterior's calibration: each planner's rows in the benchmark's
+  // order, then the pooled ("all") ones, each bin with the runs behind it.
+  {
+    std::istringstream csv(
+        testing::ReadFile((r / "benchmark/perception/posterior_reliability.csv").string()));
+    std::string line;
+    std::getline(csv, line);
+    EXPECT_EQ(line.rfind("planner,bin_lower,bin_upper,pairs,runs,", 0), 0u) << line;
+    std::vector<std::string> order;
+    while (std::getline(csv, line)) {
+      const std::string planner = line.substr(0, line.find(','));
+      if (order.empty() || order.back() != planner) order.push_back(planner);
+    }
+    EXPECT_EQ(order, (std::vector<std::string>{"despot", "greedy", "out-only", "all"}));
+  }
   for (const char* stage : {"data/train", "models", "tables", "benchmark/perception"}) {
     EXPECT_TRUE(fs::exists(r / stage / "provenance.json")) << stage;
   }
@@ -137,6 +153,11 @@ TEST(PipelineSmoke, EndToEndThenUpToDate) {
   }
   EXPECT_EQ(testing::ReadFile((r / "benchmark/table/table1.json").string()),
             testing::ReadFile((again / "benchmark/table/table1.json").string()));
+  for (const char* name : {"posterior_reliability.csv", "posterior_declarations.csv"}) {
+    const fs::path file = fs::path("benchmark/perception") / name;
+    EXPECT_EQ(testing::ReadFile((r / file).string()), testing::ReadFile((again / file).string()))
+        << name << ": threads 2 and 1";
+  }
 
   // The evaluate stages run the drivers `actsee evaluate ...` runs: in the
   // run directory, on the same inputs, the commands write the stages'
