@@ -28,7 +28,8 @@ std::string ParseSeed(const std::string& text, std::uint64_t* seed) {
   return {};
 }
 
-CLI::Option* AddSeedOption(CLI::App& cmd, std::uint64_t& seed, const std::string& help) {
+CLI::Option* AddSeedOption(CLI::App& cmd, std::uint64_t& seed, const std::string& help,
+                           const std::string& name) {
   // The validator runs on the text before CLI11 converts it (with strtoull,
   // which would wrap "-1" and saturate overflow), and hands on the plain
   // decimal form (no leading zeros: strtoull reads "010" as octal).
@@ -40,7 +41,7 @@ CLI::Option* AddSeedOption(CLI::App& cmd, std::uint64_t& seed, const std::string
         return why;
       },
       "UINT64");
-  return cmd.add_option("--seed", seed, help)->transform(check);  // check() could not rewrite
+  return cmd.add_option(name, seed, help)->transform(check);  // check() could not rewrite
 }
 
 CLI::Option* AddShardOption(CLI::App& cmd, std::string& shard, const std::string& help) {

@@ -13,10 +13,11 @@
 
 namespace actsee::apps {
 
-// Adds --seed to cmd: a decimal integer in 0..2^64-1. "-1", "2^64",
+// Adds --seed (or `name`) to cmd: a decimal integer in 0..2^64-1. "-1", "2^64",
 // "18446744073709551616", "0x10" and "1e3" are usage errors (exit 2) that
 // name the option; nothing wraps or saturates.
-CLI::Option* AddSeedOption(CLI::App& cmd, std::uint64_t& seed, const std::string& help);
+CLI::Option* AddSeedOption(CLI::App& cmd, std::uint64_t& seed, const std::string& help,
+                           const std::string& name = "--seed");
 
 // Adds --shard to cmd: "I/N", shard I of N, 0-based (core/shard.h). Any
 // other text ("0/0", "3/2", "-1/2", "a/b") is a usage error (exit 2) with

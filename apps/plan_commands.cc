@@ -9,6 +9,7 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "apps/cli_checks.h"
 #include "apps/commands.h"
@@ -36,7 +37,8 @@ struct PlanArgs {
   std::string planner = "despot";
   int runs = 100;
   std::uint64_t seed = 1;
-  std::string trials;  // parsed by hand so that a bad budget is exit 1
+  std::optional<std::uint64_t> episode_seed;  // --episode-seed: one run, a CSV row's seed
+  std::string trials;                         // parsed by hand so that a bad budget is exit 1
   std::string time_ms;
   std::string
       max_nodes;  // DESPOT's node pools; empty: from the budget (planner::ObjectSearchNodePool)
@@ -99,7 +101,8 @@ void PrintSummary(const PlanArgs& args, const planner::PlanRunsSummary& s,
   long long steps = 0;
   for (const planner::EpisodeResult& e : s.episodes) steps += e.steps;
   const planner::DespotOptions& effective = s.despot;
-  std::cout << fmt::format("{} on {}: {} runs\n", args.planner, args.scenario, args.runs);
+  std::cout << fmt::format("{} on {}: {} runs{}\n", args.planner, args.scenario, args.runs,
+                           s.episode_seed ? fmt::format(", episode seed {}", *s.episode_seed) : "");
   std::cout << fmt::format("  mean discounted reward {:.2f} (std {:.2f}), success rate {:.2f}\n",
                            s.mean_discounted_reward, s.std_discounted_reward, s.success_rate);
   std::cout << fmt::format(
@@ -128,6 +131,7 @@ void RunPlan(const PlanArgs& args) {
   planner::PlanRunsOptions runs_options;
   runs_options.runs = args.runs;
   runs_options.seed = args.seed;
+  runs_options.episode_seed = args.episode_seed;
   runs_options.step_cap = args.step_cap;
   runs_options.record_trace = !args.trace_path.empty();
   const core::Scene scene = yaml::LoadScene(args.scenario, catalog, shelf);
@@ -180,7 +184,14 @@ void AddPlanCommands(CLI::App& app) {
   plan->add_option("--scenario", args->scenario, "scene file (YAML)")->required();
   plan->add_option("--planner", args->planner, planner::PlannerNameList() + " (default despot)");
   plan->add_option("--runs", args->runs, "number of runs (default 100)");
-  AddSeedOption(*plan, args->seed, "seed of the runs (default 1)");
+  CLI::Option* seed = AddSeedOption(*plan, args->seed, "seed of the runs (default 1)");
+  auto episode_seed = std::make_shared<std::uint64_t>(0);
+  AddSeedOption(*plan, *episode_seed,
+                "one run with this episode seed (policy seed SplitMix64 of it): the run of the "
+                "table1_runs.csv row whose seed column it is; --runs is 1 (another count is a "
+                "usage error)",
+                "--episode-seed")
+      ->excludes(seed);
   plan->add_option("--trials", args->trials, "DESPOT budget: trials per step (reproducible)");
   plan->add_option(
       "--time-ms", args->time_ms,
@@ -217,7 +228,15 @@ void AddPlanCommands(CLI::App& app) {
   RequireAtLeast(*plan, 0, {"--rollout", "--expand"});
   RequireBudgetsAtMost(*plan);
   RefuseDirectories(*plan, {"--table", "--scenario"});
-  plan->callback([plan, args] {
+  plan->callback([plan, args, episode_seed] {
+    if (plan->count("--episode-seed") > 0) {
+      if (plan->count("--runs") > 0 && args->runs != 1) {
+        throw CLI::ValidationError(
+            "--runs", "must be 1 with --episode-seed, got " + std::to_string(args->runs));
+      }
+      args->runs = 1;
+      args->episode_seed = *episode_seed;
+    }
     CheckOutputsApart(*plan, {"--trace", "--pictures"}), RunPlan(*args);
   });
 }

@@ -92,6 +92,7 @@ void RunDraw(const SceneArgs& args) {
 struct RandomArgs {
   WorldOptions world;
   std::uint64_t seed = 1;
+  int index = 0;        // scene `index` of the stream: Table I's random scene `index`
   std::string objects;  // parsed by hand: a bad count is one line, exit 1
   std::string target;   // empty: core::DefaultTarget
   std::string out_path;
@@ -110,8 +111,11 @@ void RunRandom(const RandomArgs& args) {
   }
   core::Scene scene;
   std::string description = "random scene, seed " + std::to_string(args.seed);
+  if (args.index != 0) description += ", index " + std::to_string(args.index);
   if (args.objects.empty()) {
-    scene = core::RandomScene(catalog, shelf, args.seed, 0, options);
+    // The call evaluate/table_one.cc's RandomScenarios makes for scene `index`
+    // of `benchmark --seed`, with its default target.
+    scene = core::RandomScene(catalog, shelf, args.seed, args.index, options);
   } else {
     std::size_t used = 0;
     int n = 0;
@@ -166,8 +170,15 @@ void AddSceneCommands(CLI::App& app) {
   CLI::App* random = scene->add_subcommand(
       "random", "write a valid random scene (seeded: same seed, same bytes) as a scene file");
   AddSeedOption(*random, random_args->seed, "seed of the scene (default 1)");
-  random->add_option("--objects", random_args->objects,
-                     "number of objects, 1 to 8 (default: drawn uniformly from 2 to 8)");
+  CLI::Option* index = random->add_option(
+      "--index", random_args->index,
+      "scene I of the seed's stream (default 0): with the default target, random scene I of "
+      "`actsee benchmark --seed S` (the random<I> rows of table1_runs.csv)");
+  RequireAtLeast(*random, 0, {"--index"});
+  random
+      ->add_option("--objects", random_args->objects,
+                   "number of objects, 1 to 8 (default: drawn uniformly from 2 to 8)")
+      ->excludes(index);
   random->add_option("--target", random_args->target,
                      "target type (default: the first type of the catalog's first two-tone pair, "
                      "pink_blue in the default catalog; the first type when there is none)");

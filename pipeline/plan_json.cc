@@ -112,6 +112,7 @@ std::string PlanJson(const std::string& planner_name, const std::string& scenari
       {"max_nodes", s.is_despot ? s.despot.max_value_nodes : 0},
       {"target_prior",
        s.target_prior ? nlohmann::ordered_json(*s.target_prior) : nlohmann::ordered_json()}};
+  if (s.episode_seed) out["episode_seed"] = *s.episode_seed;
   if (s.is_despot) out["despot"] = evaluate::DespotSettingsJson(s.despot);
   if (perception != nullptr) out["perception"] = PerceptionJson(*perception);
   return out.dump();

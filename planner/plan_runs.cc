@@ -37,6 +37,9 @@ bool PlanRunsOptions::IsValid(std::string* why) const {
     return false;
   };
   if (runs < 1) return fail("runs: must be >= 1, got " + std::to_string(runs));
+  if (episode_seed && runs != 1) {
+    return fail("runs: must be 1 with an episode seed, got " + std::to_string(runs));
+  }
   if (step_cap < 1) return fail("step_cap: must be >= 1, got " + std::to_string(step_cap));
   return true;
 }
@@ -74,7 +77,8 @@ PlanRunsSummary RunPlanRuns(const core::Catalog& catalog, const core::Shelf& she
   episode_options.record_trace = options.record_trace;
   EpisodeStatsBuilder stats;
   for (int run = 0; run < options.runs; ++run) {
-    const RunSeeds seeds = SeedsOfRun(options.seed, run);
+    const RunSeeds seeds = options.episode_seed ? SeedsOfEpisode(*options.episode_seed)
+                                                : SeedsOfRun(options.seed, run);
     policy->Reseed(seeds.policy);
     EpisodeResult r = runner ? runner(model, truth, *policy, run, seeds.episode, episode_options)
                              : RunEpisode(model, truth, *policy, seeds.episode, episode_options);
@@ -85,6 +89,7 @@ PlanRunsSummary RunPlanRuns(const core::Catalog& catalog, const core::Shelf& she
   summary.despot = ToDespotOptions(planner);
   summary.is_despot = is_despot;
   summary.target_prior = planner.target_prior;
+  summary.episode_seed = options.episode_seed;
   return summary;
 }
 

@@ -36,6 +36,9 @@ void CheckSceneFitsTable(const core::Scene& scene, const core::Catalog& catalog,
 struct PlanRunsOptions {
   int runs = 100;
   std::uint64_t seed = 1;  // run r's seeds: SeedsOfRun(seed, r) (planner/registry.h)
+  // When given, the one run (runs must be 1) has SeedsOfEpisode(*episode_seed)
+  // instead: the run of a table1_runs.csv row, whose seed column this is.
+  std::optional<std::uint64_t> episode_seed;
   int step_cap = 30;
   bool record_trace = false;
   bool IsValid(std::string* why) const;  // names the field
@@ -47,9 +50,10 @@ struct PlanRunsSummary : EpisodeStats {
   bool is_despot = false;
   DespotOptions despot;                // what DESPOT searched with (pools sized), when is_despot
   std::optional<double> target_prior;  // the belief's prior (absent: uniform)
-  ClairvoyantResult clairvoyant;       // filtered: the planners' own moves
-  ClairvoyantResult clairvoyant_unfiltered;  // every move
-  std::vector<EpisodeResult> episodes;       // per run, traces when record_trace
+  std::optional<std::uint64_t> episode_seed;  // PlanRunsOptions::episode_seed, when given
+  ClairvoyantResult clairvoyant;              // filtered: the planners' own moves
+  ClairvoyantResult clairvoyant_unfiltered;   // every move
+  std::vector<EpisodeResult> episodes;        // per run, traces when record_trace
 };
 
 // Runs one episode with the policy: the table-sampled loop (RunEpisode) by

@@ -66,9 +66,13 @@ std::unique_ptr<SearchPolicy> MakePolicy(const std::string& name, const ObjectSe
 }
 
 RunSeeds SeedsOfRun(std::uint64_t seed, int run) {
+  return SeedsOfEpisode(internal::SplitMix64(seed * 1000003ULL + static_cast<std::uint64_t>(run)));
+}
+
+RunSeeds SeedsOfEpisode(std::uint64_t episode) {
   RunSeeds s;
-  s.episode = internal::SplitMix64(seed * 1000003ULL + static_cast<std::uint64_t>(run));
-  s.policy = internal::SplitMix64(s.episode);
+  s.episode = episode;
+  s.policy = internal::SplitMix64(episode);
   return s;
 }
 

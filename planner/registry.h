@@ -62,5 +62,8 @@ struct RunSeeds {
   std::uint64_t policy = 0;
 };
 RunSeeds SeedsOfRun(std::uint64_t seed, int run);
+// The seeds of the run whose episode seed is `episode` (a table1_runs.csv
+// row's seed): {episode, SplitMix64(episode)}, which SeedsOfRun ends in.
+RunSeeds SeedsOfEpisode(std::uint64_t episode);
 
 }  // namespace actsee::planner

@@ -97,6 +97,36 @@ TEST(SceneRandom, SameSeedSameBytes) {
   EXPECT_NE(other.find("seed 43, 6 objects"), std::string::npos) << other;
 }
 
+// --index 0 is the default: the bytes of a command without it (those of the
+// scene random before --index existed), header included; another index is
+// another scene, named in the header.
+TEST(SceneRandom, IndexZeroIsTheDefaultAndAnotherIndexAnotherScene) {
+  const auto plain = RunActseeMerged("scene random --seed 42");
+  const auto zero = RunActseeMerged("scene random --seed 42 --index 0");
+  const auto five = RunActseeMerged("scene random --seed 42 --index 5");
+  ASSERT_EQ(plain.exit_code, 0) << plain.out;
+  EXPECT_EQ(zero.out, plain.out);
+  EXPECT_EQ(plain.out.find("index"), std::string::npos) << plain.out;
+  ASSERT_EQ(five.exit_code, 0) << five.out;
+  EXPECT_NE(five.out.find("description: random scene, seed 42, index 5"), std::string::npos)
+      << five.out;
+  EXPECT_NE(five.out.substr(five.out.find("objects:")),
+            plain.out.substr(plain.out.find("objects:")));
+}
+
+// A bad --index, or --index with --objects (a count fixes its own stream of
+// attempts, not scene I), is a usage error: one line naming the flag, exit 2.
+TEST(SceneRandom, BadIndexIsOneLineAndExitTwo) {
+  for (const std::string& flags :
+       {std::string("--index -1"), std::string("--index x"), std::string("--index 1.5"),
+        std::string("--index 99999999999"), std::string("--index 1 --objects 3")}) {
+    const auto r = RunActseeMerged("scene random --seed 1 " + flags);
+    EXPECT_EQ(r.exit_code, 2) << flags << ": " << r.out;
+    EXPECT_EQ(Lines(r.out), 1) << flags << ": " << r.out;
+    EXPECT_NE(r.out.find("--index"), std::string::npos) << flags << ": " << r.out;
+  }
+}
+
 TEST(SceneRandom, BadFlagsAreOneLineAndExitOne) {
   testing::TempDir dir;
   for (const std::string& flags :

@@ -17,6 +17,9 @@ add_dependencies(evaluate_table_one_test actsee)
 actsee_add_test(evaluate_entry_points_test SOURCES entry_points_test.cc
   LIBS actsee::evaluate actsee::core_yaml nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(evaluate_entry_points_test actsee)
+actsee_add_test(evaluate_replay_test SOURCES replay_test.cc
+  LIBS actsee::evaluate nlohmann_json::nlohmann_json LABELS integration)
+add_dependencies(evaluate_replay_test actsee)
 actsee_add_test(evaluate_table_one_shards_test SOURCES table_one_shards_test.cc
   LIBS actsee::evaluate nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(evaluate_table_one_shards_test actsee)
