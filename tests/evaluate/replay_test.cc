@@ -5,11 +5,13 @@
 // seeds are drawn from), and scene I is not scene 0.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "planner/registry.h"
@@ -115,6 +117,27 @@ TEST(Replay, EveryRowOfTheRunsCsvReplaysWithPlanEpisodeSeed) {
   const auto two = testing::RunActsee("scene random --seed 3 --index 2");
   ASSERT_EQ(two.exit_code, 0) << two.err;
   EXPECT_NE(zero.out.substr(zero.out.find("objects:")), two.out.substr(two.out.find("objects:")));
+}
+
+// --episode-seed is one run: with --seed, with --runs other than 1, or not
+// a decimal 64-bit integer, it is a usage error (one line naming the flag,
+// exit 2); --runs 1 is accepted.
+TEST(Replay, EpisodeSeedWithOtherRunFlagsIsAUsageError) {
+  const std::string plan = "plan --table builtin:synthetic --trials 3 --scenario " +
+                           std::string(ACTSEE_SOURCE_DIR) + "/scenarios/case7.yaml ";
+  for (const auto& [flags, named] :
+       {std::pair<std::string, std::string>{"--episode-seed 5 --seed 3", "--episode-seed"},
+        {"--episode-seed 5 --runs 3", "--runs"},
+        {"--episode-seed -1", "--episode-seed"},
+        {"--episode-seed 18446744073709551616", "--episode-seed"}}) {
+    const testing::SplitResult r = testing::RunActsee(plan + flags);
+    EXPECT_EQ(r.exit_code, 2) << flags << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << flags << ": " << r.err;
+    EXPECT_NE(r.err.find(named), std::string::npos) << flags << ": " << r.err;
+  }
+  const testing::SplitResult one = testing::RunActsee(plan + "--episode-seed 5 --runs 1");
+  EXPECT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_NE(one.out.find(": 1 runs, episode seed 5\n"), std::string::npos) << one.out;
 }
 
 }  // namespace
