@@ -203,6 +203,38 @@ TEST(PipelineSmoke, EndToEndThenUpToDate) {
       1);
   EXPECT_THAT(testing::ReadFile(dir.File("plan2")), HasSubstr("--pictures: needs --perception"));
 
+  // Each DESPOT row of the perception Table I's runs CSV replays alone with
+  // `actsee plan --perception --episode-seed <its seed>` and the smoke
+  // scale's budget (configs/pipeline.yaml: 50 trials, 100 scenarios): the
+  // row's reward, steps and end.
+  std::istringstream rows(
+      testing::ReadFile((r / "benchmark" / "perception" / "table1_runs.csv").string()));
+  std::string row;
+  std::getline(rows, row);
+  int replayed = 0;
+  while (std::getline(rows, row)) {
+    std::vector<std::string> f;
+    std::istringstream fields(row);
+    for (std::string x; std::getline(fields, x, ',');) f.push_back(x);
+    ASSERT_EQ(f.size(), 10u) << row;
+    if (f[1] != "despot") continue;
+    const std::string out = dir.File("replay" + std::to_string(replayed++));
+    ASSERT_EQ(RunActsee("plan --table " + run + "/tables/table.ptab --scenario " +
+                            dir.File("scenarios/" + f[0] + ".yaml") +
+                            " --planner despot --trials 50 --scenarios 100 --json --episode-seed " +
+                            f[3] + " --perception " + run + "/models",
+                        out),
+              0)
+        << testing::ReadFile(out);
+    const std::string text = testing::ReadFile(out);
+    const nlohmann::json j =
+        nlohmann::json::parse(text.substr(text.find('{'), text.rfind('}') - text.find('{') + 1));
+    EXPECT_EQ(j.at("mean_discounted_reward").get<double>(), std::stod(f[4])) << row;
+    EXPECT_EQ(j.at("mean_steps").get<double>(), std::stod(f[6])) << row;
+    EXPECT_EQ(j.at("ends"), nlohmann::json({{f[9], 1}})) << row;
+  }
+  EXPECT_EQ(replayed, 4);  // two scenes, two perception runs each
+
   // A table of other types does not fit the run's models: one line, exit 1,
   // before any episode runs (plan and benchmark alike).
   std::string catalog = testing::ReadFile(std::string(ACTSEE_SOURCE_DIR) + "/configs/catalog.yaml");
