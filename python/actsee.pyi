@@ -130,13 +130,15 @@ class Planner:
     @property
     def max_nodes(self) -> int: ...
 
-def plan(table: Union[Table, _Path], scenario: _Path, planner: str = ..., *, runs: int = ..., seed: int = ...,
+def plan(table: Union[Table, _Path], scenario: _Path, planner: str = ..., *, runs: Optional[int] = ...,
+         seed: Optional[int] = ...,
          trials: Optional[int] = ..., time_ms: Optional[int] = ..., max_nodes: Optional[int] = ...,
          scenarios: int = ..., depth: int = ..., rollout: int = ..., expand: int = ..., step_cap: int = ...,
          trace: bool = ..., catalog: Optional[_Path] = ..., shelf: Optional[_Path] = ...,
          perception: Optional[_Path] = ..., datagen_config: Optional[_Path] = ...,
          on_segmentation_failure: Optional[str] = ..., pictures: Optional[_Path] = ...,
-         camera: Optional[_Path] = ..., target_prior: Optional[float] = ...) -> Dict[str, Any]: ...
+         camera: Optional[_Path] = ..., target_prior: Optional[float] = ...,
+         episode_seed: Optional[int] = ...) -> Dict[str, Any]: ...
 
 def load_dataset(path: _Path) -> Dict[str, Any]:
     """An actsee dataset through datagen's checked reader: 'clusters', 'scenes' and 'missed' (dicts

@@ -380,15 +380,28 @@ py::dict PlanDict(const std::string& name, const std::string& scenario_name, int
 }
 
 py::dict Plan(const py::object& table, const py::object& scenario, const std::string& name,
-              int runs, std::uint64_t seed, const py::object& trials, const py::object& time_ms,
-              const py::object& max_nodes, int scenarios, int depth, int rollout, int expand,
-              int step_cap, bool trace, const py::object& catalog, const py::object& shelf,
-              const py::object& perception, const py::object& datagen_config,
-              const py::object& on_segmentation_failure, const py::object& pictures,
-              const py::object& camera, const py::object& target_prior) {
+              const py::object& runs_arg, const py::object& seed_arg, const py::object& trials,
+              const py::object& time_ms, const py::object& max_nodes, int scenarios, int depth,
+              int rollout, int expand, int step_cap, bool trace, const py::object& catalog,
+              const py::object& shelf, const py::object& perception,
+              const py::object& datagen_config, const py::object& on_segmentation_failure,
+              const py::object& pictures, const py::object& camera, const py::object& target_prior,
+              const py::object& episode_seed) {
+  // As `actsee plan --episode-seed`: one run, a table1_runs.csv row's seed,
+  // instead of seed; runs defaults to 100, or to 1 with an episode seed.
+  if (!episode_seed.is_none() && !seed_arg.is_none()) {
+    throw InputError("episode_seed: replaces seed (the run's seeds are its own); give one of them");
+  }
+  const std::uint64_t seed = seed_arg.is_none() ? 1 : py::cast<std::uint64_t>(seed_arg);
+  const int runs =
+      runs_arg.is_none() ? (episode_seed.is_none() ? 100 : 1) : py::cast<int>(runs_arg);
   const planner::RobotPlannerOptions options = Options(
       name, trials, time_ms, scenarios, depth, rollout, expand, max_nodes, seed, target_prior);
-  const planner::PlanRunsOptions runs_options = RunsOptions(runs, seed, step_cap, trace);
+  planner::PlanRunsOptions runs_options = RunsOptions(runs, seed, step_cap, trace);
+  if (!episode_seed.is_none()) {
+    runs_options.episode_seed = py::cast<std::uint64_t>(episode_seed);
+    CheckOptions(runs_options);
+  }
   const World world = LoadWorld(catalog, shelf);
   const std::string scenario_name = PathArgument(scenario, "scenario");
   const core::Scene scene = yaml::LoadScene(scenario_name, world.catalog, world.shelf);
@@ -422,14 +435,15 @@ py::dict Plan(const py::object& table, const py::object& scenario, const std::st
 void BindPlan(py::module_& m) {
   m.def(
       "plan", &Plan, py::arg("table"), py::arg("scenario"), py::arg("planner") = "despot",
-      py::kw_only(), py::arg("runs") = 100, py::arg("seed") = 1, py::arg("trials") = py::none(),
-      py::arg("time_ms") = py::none(), py::arg("max_nodes") = py::none(),
-      py::arg("scenarios") = 100, py::arg("depth") = 20, py::arg("rollout") = 3,
-      py::arg("expand") = 0, py::arg("step_cap") = 30, py::arg("trace") = false,
-      py::arg("catalog") = py::none(), py::arg("shelf") = py::none(),
+      py::kw_only(), py::arg("runs") = py::none(), py::arg("seed") = py::none(),
+      py::arg("trials") = py::none(), py::arg("time_ms") = py::none(),
+      py::arg("max_nodes") = py::none(), py::arg("scenarios") = 100, py::arg("depth") = 20,
+      py::arg("rollout") = 3, py::arg("expand") = 0, py::arg("step_cap") = 30,
+      py::arg("trace") = false, py::arg("catalog") = py::none(), py::arg("shelf") = py::none(),
       py::arg("perception") = py::none(), py::arg("datagen_config") = py::none(),
       py::arg("on_segmentation_failure") = py::none(), py::arg("pictures") = py::none(),
       py::arg("camera") = py::none(), py::arg("target_prior") = py::none(),
+      py::arg("episode_seed") = py::none(),
       "`actsee plan --json` without the shell: the same keys and, for the same arguments and a "
       "trial\n"
       "budget, the same numbers. table: a Table, a path or 'builtin:synthetic'; scenario: a scene "
@@ -443,7 +457,10 @@ void BindPlan(py::module_& m) {
       "then\n"
       "has 'perception' (segmentation counts). on_segmentation_failure: 'recover' (default) or "
       "'fail';\n"
-      "pictures: a folder for one PNG per run.");
+      "pictures: a folder for one PNG per run.\n"
+      "episode_seed=E replays one run, the table1_runs.csv row whose seed is E, as "
+      "`--episode-seed E`\n"
+      "(runs then defaults to 1; seed is not given with it).");
 }
 
 }  // namespace

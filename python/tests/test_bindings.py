@@ -51,6 +51,20 @@ def test_plan_counts_how_the_runs_ended(scenario):
     assert got["ends"].get("found", 0) + got["ends"].get("none_right", 0) == round(got["success_rate"] * 3)
 
 
+def test_plan_episode_seed_equals_cli_and_replays_the_run(cli, scenario):
+    # The same one run as `actsee plan --episode-seed` (which the C++ replay tests hold to the
+    # table1_runs.csv row of that seed).
+    expected = cli.json("plan", "--table", "builtin:synthetic", "--scenario", scenario(4), "--planner",
+                        "despot", "--episode-seed", 12345, "--trials", 30, "--json")
+    got = actsee.plan("builtin:synthetic", scenario(4), "despot", trials=30, episode_seed=12345)
+    assert got["episode_seed"] == 12345 and got["runs"] == 1
+    assert without_timing(got) == without_timing(expected)
+    with pytest.raises(actsee.Error, match="episode_seed"):
+        actsee.plan("builtin:synthetic", scenario(4), "despot", seed=7, episode_seed=12345)
+    with pytest.raises(actsee.Error, match="runs"):
+        actsee.plan("builtin:synthetic", scenario(4), "despot", runs=3, episode_seed=12345)
+
+
 def test_plan_target_prior_equals_cli(cli, scenario):
     expected = cli.json("plan", "--table", "builtin:synthetic", "--scenario", scenario(4), "--planner",
                         "despot", "--runs", 3, "--seed", 7, "--trials", 30, "--target-prior", 0.8, "--json")
