@@ -184,8 +184,8 @@ void AddTargetPriorOption(CLI::App& cmd, std::string& text) {
   cmd.add_option("--target-prior", text,
                  "the belief's prior probability that an object which could be the target is of "
                  "the target type, in (0, 1), the rest shared by its shape class's other types "
-                 "(default: uniform over each shape class, 0.5 for the two-tone boxes, the "
-                 "paper's)")
+                 "(default: uniform over each shape class, 0.5 for the two-tone boxes; ours: "
+                 "the paper states no initial belief)")
       ->check(check);
 }
 

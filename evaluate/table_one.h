@@ -56,7 +56,8 @@ struct TableOneOptions {
   planner::PolicyOptions policy = TableOnePolicyDefaults();
   int step_cap = 30;
   // The belief's prior P(target type) (planner::ObjectSearchOptions::
-  // target_prior); absent: uniform over each shape class, the paper's.
+  // target_prior); absent: uniform over each shape class (ours: the paper
+  // states no initial belief).
   std::optional<double> target_prior;
   // "table" or "perception": what the observation source is, for the files.
   std::string mode = "table";

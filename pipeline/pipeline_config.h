@@ -26,7 +26,8 @@ struct ScaleSettings {
   int despot_scenarios = 0;  // DESPOT's K
   // The belief's prior P(target type) of the two benchmark stages
   // (planner::ObjectSearchOptions::target_prior); absent or null in the
-  // file: uniform over each shape class, the paper's.
+  // file: uniform over each shape class (ours: the paper states no initial
+  // belief).
   std::optional<double> target_prior;
 };
 

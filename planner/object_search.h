@@ -75,7 +75,8 @@ struct ObjectSearchOptions {
   // The belief's prior (TypeBelief): P(an object is of the target type),
   // for objects whose shape class holds the target type and others, the
   // rest shared evenly among the class's other types. Absent: uniform over
-  // each shape class (the paper's; 0.5 for the two-tone boxes). In (0, 1).
+  // each shape class (0.5 for the two-tone boxes; ours, the paper states no
+  // initial belief). In (0, 1).
   std::optional<double> target_prior;
 };
 
