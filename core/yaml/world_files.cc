@@ -1,6 +1,7 @@
 // Loading and validating the world's config files and scene files.
 #include "core/yaml/world_files.h"
 
+#include <optional>
 #include <sstream>
 
 #include "core/error.h"
@@ -10,12 +11,15 @@
 namespace actsee::yaml {
 namespace {
 
+// The region names are core's (ColourRegionName), the ones the dataset's
+// catalog_json uses too.
 core::ColourRegion ParseRegion(const Field& f) {
   const std::string s = f.AsString();
-  if (s == "all") return core::ColourRegion::kAll;
-  if (s == "negative_y") return core::ColourRegion::kNegativeY;
-  if (s == "positive_y") return core::ColourRegion::kPositiveY;
-  f.Fail("unknown region '" + s + "' (expected all, negative_y or positive_y)");
+  if (const std::optional<core::ColourRegion> r = core::ColourRegionFromName(s)) return *r;
+  f.Fail("unknown region '" + s + "' (expected " +
+         core::ColourRegionName(core::ColourRegion::kAll) + ", " +
+         core::ColourRegionName(core::ColourRegion::kNegativeY) + " or " +
+         core::ColourRegionName(core::ColourRegion::kPositiveY) + ")");
 }
 
 std::array<std::uint8_t, 3> ParseRgb(const Field& f) {
@@ -66,19 +70,22 @@ core::Catalog LoadCatalog(const std::string& path) {
     }
     const Field shape = item.Child("shape");
     const std::string shape_name = shape.AsString();
-    if (shape_name == "box") {
+    const std::optional<core::Shape> kind = core::ShapeFromName(shape_name);
+    if (kind == core::Shape::kBox) {
       t.shape = core::Shape::kBox;
       if (item.Has("diameter_cm")) item.Child("diameter_cm").Fail("a box has no diameter_cm");
       t.length_cm = item.Child("length_cm").AsPositiveDouble();
       t.width_cm = item.Child("width_cm").AsPositiveDouble();
-    } else if (shape_name == "cylinder") {
+    } else if (kind == core::Shape::kCylinder) {
       t.shape = core::Shape::kCylinder;
       for (const char* key : {"length_cm", "width_cm"}) {
         if (item.Has(key)) item.Child(key).Fail("a cylinder has diameter_cm instead");
       }
       t.length_cm = t.width_cm = item.Child("diameter_cm").AsPositiveDouble();
     } else {
-      shape.Fail("unknown shape '" + shape_name + "' (expected box or cylinder)");
+      shape.Fail("unknown shape '" + shape_name + "' (expected " +
+                 core::ShapeName(core::Shape::kBox) + " or " +
+                 core::ShapeName(core::Shape::kCylinder) + ")");
     }
     t.height_cm = item.Child("height_cm").AsPositiveDouble();
     for (const Field& c : item.Child("colours").Items()) {
