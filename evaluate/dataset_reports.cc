@@ -155,6 +155,12 @@ Loaded LoadClassified(const DatasetReportOptions& o, const std::string& data_pat
       NotHeldOut(o, l.data, models::TrainingDataMatch(l.data, l.provenance, "SVM"), what_to_do);
   if (fit_table != nullptr) l.on_calibration_data = OnCalibrationData(o, l.data, *fit_table);
   CheckTypeNames(l.data, l.provenance, o.models_dir, "colour_svm");
+  // Before classifying: a table of other types is refused at once.
+  if (fit_table != nullptr && fit_table->type_names() != l.provenance.type_names) {
+    throw InputError(o.table_path + ": type names " + JoinNames(fit_table->type_names()) +
+                     " differ from the models' " + JoinNames(l.provenance.type_names) + " (" +
+                     ManifestOf(o.models_dir) + ")");
+  }
   if (!l.svm.has_probability()) {
     throw InputError(ManifestOf(o.models_dir) +
                      ": colour_svm.probability: false, but the "
@@ -290,11 +296,6 @@ DatasetReport<TableCalibrationReport> MakeTablesReportFromFiles(const DatasetRep
   if (o.table_path.empty()) throw InputError("--table: a table file is required");
   const planner::ObservationTable table = planner::ReadObservationTable(o.table_path);
   const Loaded l = LoadClassified(o, o.data_path, kUseHeldOutData, &table);
-  if (table.type_names() != l.provenance.type_names) {
-    throw InputError(o.table_path + ": type names " + JoinNames(table.type_names()) +
-                     " differ from the models' " + JoinNames(l.provenance.type_names) + " (" +
-                     ManifestOf(o.models_dir) + ")");
-  }
   const std::vector<CalibrationSample> test = Samples(l);
   std::vector<CalibrationSample> calibration;
   bool calibration_on_training_data = false;
