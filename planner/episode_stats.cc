@@ -15,7 +15,6 @@ EpisodeOutcome OutcomeOf(const EpisodeResult& e) {
   r.planning_ms = e.planning_ms;
   r.search_status_steps = e.search_status_steps;
   r.source_counts = e.source_counts;
-  if (e.ended_by_source()) r.source_counts.emplace_back("ended_by_source", 1);
   return r;
 }
 
@@ -47,7 +46,7 @@ void EpisodeStatsBuilder::Add(const EpisodeOutcome& e) {
   const bool had_failure = CountOf(e, "segmentation_failure_steps") > 0;
   stats_.runs_with_failure += had_failure ? 1 : 0;
   stats_.failed_runs_with_failure += had_failure && !e.success() ? 1 : 0;
-  stats_.runs_ended_by_source += CountOf(e, "ended_by_source") > 0 ? 1 : 0;
+  stats_.runs_ended_by_source += e.ended_by_source() ? 1 : 0;
 }
 
 EpisodeStats EpisodeStatsBuilder::Finish() const {

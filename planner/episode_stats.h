@@ -18,12 +18,13 @@ struct EpisodeOutcome {
   EpisodeEnd end = EpisodeEnd::kStepCap;  // the one stored word; the two below ask it
   bool success() const { return IsSuccess(end); }
   bool step_cap_hit() const { return end == EpisodeEnd::kStepCap; }
+  bool ended_by_source() const { return end == EpisodeEnd::kSourceEnded; }
   int steps = 0;
   int memory_full_steps = 0;
   double planning_ms = 0.0;
   SearchStatusCounts search_status_steps{};
-  // The source's counts (perception: failures), with "ended_by_source" = 1
-  // when the source ended the episode.
+  // The source's counts (perception: failures), as the episode's; whether
+  // the source ended it is `end`'s alone (ended_by_source).
   std::vector<std::pair<std::string, long long>> source_counts;
 };
 

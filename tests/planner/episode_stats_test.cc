@@ -24,9 +24,9 @@ TEST(EpisodeStats, HandWorkedMeansAndCounts) {
   EpisodeOutcome a = Outcome(-10.0, EpisodeEnd::kNoneRight, 2, 3.0);
   a.source_counts = {{"segmentation_failure_steps", 1}, {"misses", 2}};
   a.search_status_steps = {1, 0, 1, 0};
-  EpisodeOutcome c = Outcome(2.0, EpisodeEnd::kStepCap, 6, 5.0);
+  EpisodeOutcome c = Outcome(2.0, EpisodeEnd::kSourceEnded, 6, 5.0);
   c.memory_full_steps = 3;
-  c.source_counts = {{"misses", 4}, {"ended_by_source", 1}};
+  c.source_counts = {{"misses", 4}};
   c.search_status_steps = {0, 2, 0, 0};
   b.Add(a);
   b.Add(Outcome(5.0, EpisodeEnd::kFound, 4, 4.0));
@@ -39,15 +39,14 @@ TEST(EpisodeStats, HandWorkedMeansAndCounts) {
   EXPECT_DOUBLE_EQ(s.success_rate, 2.0 / 3.0);
   EXPECT_DOUBLE_EQ(s.mean_steps, 4.0);
   EXPECT_DOUBLE_EQ(s.mean_planning_ms_per_step, 12.0 / 12.0);
-  EXPECT_EQ(s.step_cap_hits, 1);
-  EXPECT_EQ(s.ends, (EpisodeEndCounts{1, 1, 0, 0, 1, 0}));  // found, none_right, step_cap
+  EXPECT_EQ(s.step_cap_hits, 0);
+  EXPECT_EQ(s.ends, (EpisodeEndCounts{1, 1, 0, 0, 0, 1}));  // found, none_right, source_ended
   EXPECT_EQ(s.memory_full_steps, 3);
   EXPECT_EQ(s.search_status_steps, (SearchStatusCounts{1, 2, 1, 0}));
-  ASSERT_EQ(s.source_counts.size(), 3u);  // in the order first seen
+  ASSERT_EQ(s.source_counts.size(), 2u);  // in the order first seen
   EXPECT_EQ(s.source_counts[0],
             (std::pair<std::string, long long>{"segmentation_failure_steps", 1}));
   EXPECT_EQ(s.source_counts[1], (std::pair<std::string, long long>{"misses", 6}));
-  EXPECT_EQ(s.source_counts[2], (std::pair<std::string, long long>{"ended_by_source", 1}));
   EXPECT_EQ(s.runs_with_failure, 1);
   EXPECT_EQ(s.failed_runs_with_failure, 0);
   EXPECT_EQ(s.runs_ended_by_source, 1);
@@ -65,7 +64,7 @@ TEST(EpisodeStats, NoEpisodeAndOneEpisode) {
   EXPECT_EQ(s.mean_planning_ms_per_step, 0.0);
 }
 
-TEST(EpisodeStats, OutcomeOfAnEpisodeCountsTheSourcesEnd) {
+TEST(EpisodeStats, OutcomeOfAnEpisodeKeepsTheSourcesCountsAndEnd) {
   EpisodeResult e;
   e.discounted_reward = 1.5;
   e.steps = 2;
@@ -76,7 +75,9 @@ TEST(EpisodeStats, OutcomeOfAnEpisodeCountsTheSourcesEnd) {
   EXPECT_FALSE(o.success());  // the source's end is no declaration
   EXPECT_EQ(o.steps, 2);
   EXPECT_EQ(o.end, EpisodeEnd::kSourceEnded);
-  EXPECT_EQ(CountOf(o, "ended_by_source"), 1);
+  EXPECT_TRUE(o.ended_by_source());
+  // The source's own counts, nothing added: the end is said by `end` alone.
+  EXPECT_EQ(o.source_counts, e.source_counts);
   EXPECT_EQ(CountOf(o, "misses"), 1);
   EXPECT_EQ(CountOf(o, "merges"), 0);
 }
@@ -105,7 +106,8 @@ TEST(EpisodeStats, TheFlagsFollowTheEndForAllSixEnds) {
     const EpisodeOutcome o = OutcomeOf(e);
     EXPECT_EQ(o.success(), row.success) << name;
     EXPECT_EQ(o.step_cap_hit(), row.step_cap_hit) << name;
-    EXPECT_EQ(CountOf(o, "ended_by_source"), row.ended_by_source ? 1 : 0) << name;
+    EXPECT_EQ(o.ended_by_source(), row.ended_by_source) << name;
+    EXPECT_TRUE(o.source_counts.empty()) << name;
     // And the statistics count them so: one run of this end.
     EpisodeStatsBuilder b;
     b.Add(o);
