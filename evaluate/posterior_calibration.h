@@ -4,6 +4,10 @@
 // against how often that object was the target (a reliability table and
 // diagram), and, for every declaration made at P >= p, how often it was right;
 // per planner and pooled ("all"), each bin with how many runs it stands on.
+// Pairs of one object at consecutive steps are nearly copies, so each bin
+// also counts objects (each (run, object) once, by its first pair in the
+// bin), and the object-level figures are split by how many views of the
+// object the belief had fused.
 #pragma once
 
 #include <cstddef>
@@ -22,6 +26,9 @@ struct PosteriorCalibrationOptions {
   int bins = 10;  // equal-width bins of P(target) over [0, 1]
   // Declarations are counted at P >= each of these.
   std::vector<double> thresholds{0.5, 0.9, 0.95, 0.99, 0.999};
+  // The top bins of the per-views summary (PosteriorTopRow): those whose
+  // lower edge is >= this.
+  double top_p = 0.9;
   bool IsValid(std::string* why) const;  // names the violated field
 };
 
@@ -30,6 +37,11 @@ struct PosteriorPair {
   double p = 0.0;
   bool target = false;
   long long run = 0;  // which run (episode) it came from; a bin counts the distinct ones
+  int object = 0;     // the tracked object's index in its run; (run, object) is one object
+  // How many distinct views of the object the belief had fused before this
+  // decision (AddEpisode: the distinct LookRecord::view_keys over the looks
+  // so far, the first look included, whose outcome was kFused or kFusedAgain).
+  int views = 0;
 };
 
 // One declaration: FIND(i) at P(i), or NONE at P(no target), and whether it
@@ -49,7 +61,11 @@ struct PosteriorRecords {
 // The records of one episode's trace (EpisodeOptions::record_trace): per
 // step, one pair per object on the shelf whose shape class holds the target
 // type (the others are certain not to be it), and the declaration that
-// ended the episode, if any. @pre the trace's p_target_before and
+// ended the episode, if any. Each pair names its object and the views of it
+// fused so far: a look counts where its LookOutcome multiplied the reading
+// in (kFused, a fresh view; kFusedAgain, a view fused before, by the look
+// model's weight), so a repeat at one view does not raise the count; the
+// other outcomes leave the belief as it was. @pre the trace's p_target_before and
 // world_before are filled (they are when the trace is recorded).
 void AddEpisode(const planner::ObjectSearchModel& model, const planner::EpisodeResult& episode,
                 PosteriorRecords* records);
@@ -61,6 +77,36 @@ struct PosteriorBin {
   double mean_p = 0.0;     // mean P(target) of the bin's pairs
   double frequency = 0.0;  // fraction of them that were the target
   Interval interval;       // Wilson 95% interval of the frequency
+  // Per object: each distinct (run, object) among the pairs is one entry, its
+  // first pair in the bin (in record order).
+  long long objects = 0;
+  double object_mean_p = 0.0;     // mean P(target) of the entries
+  double object_frequency = 0.0;  // fraction of them that were the target
+  Interval object_interval;       // Wilson 95% interval over the entries
+};
+
+// The pairs made at `views` fused views of their object ("0", "1", "2",
+// "3+"), binned as PosteriorCalibration::bins (each (run, object) once per
+// bin and group).
+struct PosteriorViewsGroup {
+  std::string views;
+  std::vector<PosteriorBin> bins;
+};
+
+// One views group over the top bins (lower edge >= top_p): each (run,
+// object) once, by its first pair there; wrong entries against the
+// expected number, the sum of 1 - P over the entries.
+struct PosteriorTopRow {
+  std::string views;
+  double min_p = 0.0;  // PosteriorCalibrationOptions::top_p
+  long long objects = 0;
+  long long wrong = 0;  // entries that were not the target
+  double expected_wrong = 0.0;
+  double mean_p = 0.0, frequency = 0.0;  // of the entries; 0 when there are none
+  Interval interval;                     // Wilson 95% of the frequency
+  // "overconfident" (the interval is below mean_p), "underconfident" (above
+  // it), "consistent" (it holds mean_p) or "no objects".
+  std::string verdict;
 };
 
 struct DeclarationRow {
@@ -79,6 +125,8 @@ struct PosteriorCalibration {
   double brier = 0.0;  // mean (P - target)^2 over the pairs; 0 when there are none
   // Expected calibration error: sum over bins of pairs / total |mean_p - frequency|.
   double ece = 0.0;
+  std::vector<PosteriorViewsGroup> by_views;  // "0", "1", "2", "3+"
+  std::vector<PosteriorTopRow> top;           // one per views group, in that order
 };
 
 // @throws InputError when the options are invalid or a record's P is not in [0, 1].
@@ -108,14 +156,20 @@ std::vector<PlannerCalibration> ComputePlannerCalibrations(
     const std::vector<std::string>& planners, const std::vector<PlannerRun>& runs,
     const PosteriorCalibrationOptions& options = {});
 
-// CSV texts (a header line, then one row per bin or declaration row of each
-// calibration, its planner first).
+// CSV texts (a header line, then one row per bin, views group and bin, top
+// row or declaration row of each calibration, its planner first).
 std::string PosteriorReliabilityCsv(const std::vector<PlannerCalibration>& c);
+std::string PosteriorReliabilityByViewsCsv(const std::vector<PlannerCalibration>& c);
+std::string PosteriorTopByViewsCsv(const std::vector<PlannerCalibration>& c);
 std::string PosteriorDeclarationsCsv(const std::vector<PlannerCalibration>& c);
+// A Markdown section: the top rows of each calibration, for table1.md.
+std::string PosteriorTopMarkdown(const std::vector<PlannerCalibration>& c);
 
-// posterior_reliability.csv, posterior_declarations.csv and
+// posterior_reliability.csv, posterior_declarations.csv,
 // posterior_reliability.png (its title `title`: one curve per planner, the
-// pair counts of the last calibration, "all", below), for a report directory.
+// pair counts of the last calibration, "all", below),
+// posterior_reliability_by_views.csv and posterior_top_by_views.csv, for a
+// report directory.
 std::vector<ReportFile> PosteriorCalibrationFiles(const std::vector<PlannerCalibration>& c,
                                                   const std::string& title);
 

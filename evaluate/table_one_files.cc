@@ -447,9 +447,11 @@ std::vector<ReportFile> TableOneFiles(const TableOneResult& result, const std::s
         for (const RunRecord& run : sr.runs[p]) runs.push_back({p, run.posterior});
       }
     }
+    const std::vector<PlannerCalibration> calibration =
+        ComputePlannerCalibrations(o.planners, runs);
+    files.front().bytes += PosteriorTopMarkdown(calibration);  // table1.md
     for (ReportFile& f :
-         PosteriorCalibrationFiles(ComputePlannerCalibrations(o.planners, runs),
-                                   "posterior calibration, perception in the loop")) {
+         PosteriorCalibrationFiles(calibration, "posterior calibration, perception in the loop")) {
       files.push_back(std::move(f));
     }
   }

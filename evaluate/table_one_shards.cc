@@ -65,25 +65,40 @@ TableOneOptions OptionsOf(const json& j) {
   return o;
 }
 
-// A run's posterior records (perception mode): pairs [p, target] and
-// declarations [none, p, correct], in the order they were made.
+// A run's posterior records (perception mode): pairs [p, target, object,
+// views] and declarations [none, p, correct], in the order they were made.
 json PosteriorJson(const PosteriorRecords& records) {
   json pairs = json::array(), declarations = json::array();
-  for (const PosteriorPair& pair : records.pairs) pairs.push_back({pair.p, pair.target});
+  for (const PosteriorPair& pair : records.pairs)
+    pairs.push_back({pair.p, pair.target, pair.object, pair.views});
   for (const DeclarationRecord& d : records.declarations)
     declarations.push_back({d.none, d.p, d.correct});
   return {{"pairs", pairs}, {"declarations", declarations}};
 }
 
 PosteriorRecords PosteriorOf(const json& j, const std::string& where) {
-  const InputError bad(
-      where + ": posterior: expected pairs [p, target] and declarations [none, p, correct]");
+  const InputError bad(where +
+                       ": posterior: expected pairs [p, target, object, views] and declarations "
+                       "[none, p, correct]");
   if (!j.is_object() || !j.contains("pairs") || !j.contains("declarations")) throw bad;
   PosteriorRecords records;
   try {
-    for (const json& pair : j.at("pairs")) {
-      if (!pair.is_array() || pair.size() != 2) throw bad;
-      records.pairs.push_back({pair.at(0).get<double>(), pair.at(1).get<bool>()});
+    const json& pairs = j.at("pairs");
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      const json& pair = pairs.at(k);
+      // A count: an integer in [0, 2^31); a shard written before pairs named
+      // their object and views holds [p, target].
+      const auto count = [&pair](std::size_t i) {
+        return pair.at(i).is_number_integer() && pair.at(i).get<long long>() >= 0 &&
+               pair.at(i).get<long long>() <= 2147483647LL;
+      };
+      if (!pair.is_array() || pair.size() != 4 || !count(2) || !count(3)) {
+        throw InputError(where + ": posterior: pairs[" + std::to_string(k) +
+                         "]: expected [p, target, object, views] (object and views: integers >= "
+                         "0; a shard of an older actsee lacks them: rerun it)");
+      }
+      records.pairs.push_back({pair.at(0).get<double>(), pair.at(1).get<bool>(), 0,
+                               pair.at(2).get<int>(), pair.at(3).get<int>()});
     }
     for (const json& d : j.at("declarations")) {
       if (!d.is_array() || d.size() != 3) throw bad;

@@ -4,7 +4,9 @@ actsee_add_test(evaluate_position_report_test SOURCES position_report_test.cc LI
 actsee_add_test(evaluate_table_calibration_test SOURCES table_calibration_test.cc LIBS actsee::evaluate)
 actsee_add_test(evaluate_plot_test SOURCES plot_test.cc LIBS actsee::evaluate opencv_core opencv_imgcodecs)
 target_include_directories(evaluate_plot_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-actsee_add_test(evaluate_posterior_calibration_test SOURCES posterior_calibration_test.cc LIBS actsee::evaluate)
+actsee_add_test(evaluate_posterior_calibration_test
+  SOURCES posterior_calibration_test.cc posterior_objects_test.cc
+  LIBS actsee::evaluate nlohmann_json::nlohmann_json)
 actsee_add_test(evaluate_report_files_test SOURCES report_files_test.cc report_directory_test.cc
   LIBS actsee::evaluate nlohmann_json::nlohmann_json)
 actsee_add_test(evaluate_commands_test SOURCES evaluate_commands_test.cc

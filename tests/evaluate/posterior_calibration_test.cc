@@ -13,6 +13,7 @@
 #include <fstream>
 #include <iterator>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -212,14 +213,17 @@ TEST(PosteriorCalibration, PerPlannerAndPooledWithTheirRunsByHand) {
 TEST(PosteriorCalibration, FilesHoldTheCsvAndPng) {
   const std::vector<ReportFile> files = PosteriorCalibrationFiles(
       ComputePlannerCalibrations({"despot", "greedy"}, TwoPlannersRuns()), "test");
-  ASSERT_EQ(files.size(), 3u);
+  ASSERT_EQ(files.size(), 5u);
   EXPECT_EQ(files[0].name, "posterior_reliability.csv");
+  EXPECT_EQ(files[3].name, "posterior_reliability_by_views.csv");
+  EXPECT_EQ(files[4].name, "posterior_top_by_views.csv");
   std::istringstream csv(files[0].bytes);
   std::string header, line;
   std::getline(csv, header);
   EXPECT_EQ(header,
             "planner,bin_lower,bin_upper,pairs,runs,mean_p_target,target_frequency,"
-            "frequency_ci_lower,frequency_ci_upper");
+            "frequency_ci_lower,frequency_ci_upper,objects,object_mean_p,object_frequency,"
+            "object_ci_lower,object_ci_upper");
   std::vector<std::string> planners;
   while (std::getline(csv, line)) planners.push_back(line.substr(0, line.find(',')));
   ASSERT_EQ(planners.size(), 30u);  // 10 bins of despot, greedy, all
@@ -376,7 +380,7 @@ TEST(PosteriorCalibration, PerceptionShardsMergeIntoTheUnshardedFiles) {
         std::vector<std::string> cells;
         std::stringstream row(line);
         for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
-        ASSERT_EQ(cells.size(), 9u) << line;
+        ASSERT_EQ(cells.size(), 14u) << line;
         const long long runs = std::stoll(cells[4]), pairs = std::stoll(cells[3]);
         EXPECT_LE(runs, cells[0] == "all" ? 12 : 6) << line;
         EXPECT_LE(runs, pairs) << line;
@@ -386,12 +390,37 @@ TEST(PosteriorCalibration, PerceptionShardsMergeIntoTheUnshardedFiles) {
       EXPECT_GT(most, 1);
     }
   }
-  EXPECT_EQ(posterior, 3);
+  EXPECT_EQ(posterior, 5);
   // A perception shard whose runs lack their posterior records is refused, naming it.
   std::string text;
   {
     std::ifstream in(dirs[0] + "/shard.json");
     text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  // A pair of a shard written before pairs named their object and views,
+  // [p, target], is refused, naming the file and the field.
+  nlohmann::json older = nlohmann::json::parse(text);
+  for (auto& scenario : older.at("results")) {
+    for (auto& record : scenario.at("runs")) {
+      auto& pairs = record.at("posterior").at("pairs");
+      if (pairs.empty()) continue;
+      EXPECT_EQ(pairs.at(0).size(), 4u) << pairs.at(0);
+      pairs.at(0).erase(2);
+      pairs.at(0).erase(2);
+      break;
+    }
+  }
+  std::ofstream(dirs[0] + "/shard.json") << older.dump(1) << "\n";
+  try {
+    MergeShards(dirs);
+    FAIL() << "a perception shard whose pairs lack object and views merged";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("s0/shard.json"), std::string::npos) << what;
+    EXPECT_NE(what.find("posterior: pairs[0]: expected [p, target, object, views]"),
+              std::string::npos)
+        << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
   }
   const std::size_t at = text.find("\"posterior\"");
   ASSERT_NE(at, std::string::npos);
