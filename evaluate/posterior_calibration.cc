@@ -2,6 +2,9 @@
 // reliability bins, declaration accuracy by threshold, and their files.
 #include "evaluate/posterior_calibration.h"
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -321,12 +324,13 @@ std::string PosteriorTopMarkdown(const std::vector<PlannerCalibration>& c) {
         "verdict |\n|---|---|---|---|---|---|---|---|\n";
   for (const PlannerCalibration& pc : c) {
     for (const PosteriorTopRow& t : pc.calibration.top) {
-      char line[256];
-      std::snprintf(line, sizeof line,
-                    "| %s | %s | %lld | %lld | %.2f | %.4f | %.4f [%.4f, %.4f] | %s |\n",
-                    pc.planner.c_str(), t.views.c_str(), t.objects, t.wrong, t.expected_wrong,
-                    t.mean_p, t.frequency, t.interval.lower, t.interval.upper, t.verdict.c_str());
-      md << line;
+      const std::string figures =
+          t.objects == 0
+              ? "- | - | -"
+              : fmt::format("{:.2f} | {:.4f} | {:.4f} [{:.4f}, {:.4f}]", t.expected_wrong, t.mean_p,
+                            t.frequency, t.interval.lower, t.interval.upper);
+      md << fmt::format("| {} | {} | {} | {} | {} | {} |\n", pc.planner, t.views, t.objects,
+                        t.wrong, figures, t.verdict);
     }
   }
   md << "\nEach (run, object) once, by its first pair in the bins at P >= "

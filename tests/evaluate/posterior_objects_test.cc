@@ -153,6 +153,7 @@ TEST(PosteriorObjects, FilesByHand) {
                     "overconfident |"),
             std::string::npos)
       << md;
+  EXPECT_NE(md.find("| despot | 0 | 0 | 0 | - | - | - | no objects |"), std::string::npos) << md;
 }
 
 // A trace built by hand: object 0 fused at view 10 (the first look), then

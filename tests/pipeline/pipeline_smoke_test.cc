@@ -122,6 +122,11 @@ TEST(PipelineSmoke, EndToEndThenUpToDate) {
     }
     EXPECT_EQ(order, (std::vector<std::string>{"despot", "greedy", "out-only", "all"}));
   }
+  // The stage's summary is table1.md, whose last section is the top bins per
+  // object by views fused.
+  EXPECT_NE(testing::ReadFile((r / "benchmark/perception/summary.md").string())
+                .find("## Posterior at P >= 0.9, per object, by views fused"),
+            std::string::npos);
   for (const char* stage : {"data/train", "models", "tables", "benchmark/perception"}) {
     EXPECT_TRUE(fs::exists(r / stage / "provenance.json")) << stage;
   }
@@ -153,7 +158,8 @@ TEST(PipelineSmoke, EndToEndThenUpToDate) {
   }
   EXPECT_EQ(testing::ReadFile((r / "benchmark/table/table1.json").string()),
             testing::ReadFile((again / "benchmark/table/table1.json").string()));
-  for (const char* name : {"posterior_reliability.csv", "posterior_declarations.csv"}) {
+  for (const char* name : {"posterior_reliability.csv", "posterior_declarations.csv",
+                           "posterior_reliability_by_views.csv", "posterior_top_by_views.csv"}) {
     const fs::path file = fs::path("benchmark/perception") / name;
     EXPECT_EQ(testing::ReadFile((r / file).string()), testing::ReadFile((again / file).string()))
         << name << ": threads 2 and 1";
