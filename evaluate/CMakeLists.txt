@@ -15,6 +15,7 @@ actsee_add_library(evaluate SOURCES
   despot_settings.cc
   episode_ends.cc
   posterior_calibration.cc
+  loop_table_check.cc
   PUBLIC actsee::core actsee::planner
   PRIVATE actsee::models actsee::datagen fmt::fmt Threads::Threads
     opencv_core opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)

@@ -306,7 +306,10 @@ TableOneResult RunTableOne(const core::Catalog& catalog, const core::Shelf& shel
             planner::RunEpisode(model, truth, *policy, *t.source, seeds.episode, episode);
         RunRecord& record = records[s][p][static_cast<std::size_t>(job.run)];
         record = RecordOf(job.run, seeds.episode, e);
-        if (calibration) AddEpisode(model, e, &record.posterior);
+        if (calibration) {
+          AddEpisode(model, e, &record.posterior);
+          AddLoopLooks(model, truth, e, &record.loop_looks);
+        }
       }
     }
   };
@@ -325,7 +328,9 @@ TableOneResult RunTableOne(const core::Catalog& catalog, const core::Shelf& shel
     raw[s].ran = std::move(plan.ran[s]);
     raw[s].has_bound = plan.bound_ran[s] != 0;
   }
-  return AssembleTableOne(options, std::move(raw));
+  TableOneResult result = AssembleTableOne(options, std::move(raw));
+  result.table = table;
+  return result;
 }
 
 TableOneResult AssembleTableOne(const TableOneOptions& options, std::vector<ScenarioRuns> raw) {

@@ -21,6 +21,7 @@
 #include "core/scene.h"
 #include "core/shard.h"
 #include "core/shelf.h"
+#include "evaluate/loop_table_check.h"
 #include "evaluate/posterior_calibration.h"
 #include "evaluate/report_directory.h"
 #include "planner/episode.h"
@@ -92,6 +93,10 @@ struct RunRecord : planner::EpisodeOutcome {
   // In perception mode: the posterior at each step and the declaration
   // (evaluate/posterior_calibration.h).
   PosteriorRecords posterior;
+  // In perception mode: the first look at each view, for the table check in
+  // the loop (evaluate/loop_table_check.h); empty for a source without a
+  // classifier distribution.
+  std::vector<LoopLook> loop_looks;
 };
 
 // A cell's statistics: the one aggregation of planner/episode_stats.h, the
@@ -133,6 +138,9 @@ struct TableOneResult {
   // One per pool, named after it: every run of its scenarios, pooled
   // (clairvoyant = mean bound over its scenarios).
   std::vector<ScenarioResult> pools;
+  // The table the runs used (RunTableOne; a perception merge reads it from
+  // the shards): the loop table check's rows. Absent: no check.
+  std::optional<planner::ObservationTable> table;
 };
 
 // The result of the runs `raw` (one run list per planner of `options`):

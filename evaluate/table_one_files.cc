@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "core/error.h"
 #include "core/version.h"
 #include "evaluate/despot_settings.h"
 #include "evaluate/episode_ends.h"
@@ -452,6 +453,19 @@ std::vector<ReportFile> TableOneFiles(const TableOneResult& result, const std::s
                                    "posterior calibration, perception in the loop")) {
       files.push_back(std::move(f));
     }
+    // The table against the first looks of the same runs, in the same order
+    // (evaluate/loop_table_check.h): its CSV, and its section of table1.md.
+    ACTSEE_DEMAND(result.table.has_value(), "TableOneFiles: a perception result without its table");
+    std::vector<LoopLookRun> looks;
+    for (const ScenarioResult& sr : all) {
+      for (std::size_t p = 0; p < sr.runs.size(); ++p) {
+        for (const RunRecord& run : sr.runs[p]) looks.push_back({p, run.loop_looks});
+      }
+    }
+    const std::vector<LoopTableCheck> checks =
+        ComputeLoopTableChecks(*result.table, o.planners, looks);
+    files.push_back({"loop_table_check.csv", LoopTableCheckCsv(*result.table, checks)});
+    files[0].bytes += LoopTableCheckMarkdown(*result.table, checks);
   }
   return files;
 }

@@ -96,6 +96,100 @@ PosteriorRecords PosteriorOf(const json& j, const std::string& where) {
   return records;
 }
 
+// A run's first looks (perception mode): [look, object, table_type, theta,
+// cell, [x...]] each, in the order they were made.
+json LoopLooksJson(const std::vector<LoopLook>& looks) {
+  json out = json::array();
+  for (const LoopLook& l : looks)
+    out.push_back({l.look, l.object, l.table_type, l.theta, l.cell, l.x});
+  return out;
+}
+
+std::vector<LoopLook> LoopLooksOf(const json& j, const std::string& where) {
+  const InputError bad(where +
+                       ": loop_looks: expected [look, object, table_type, theta, cell, [x...]]");
+  if (!j.is_array()) throw bad;
+  std::vector<LoopLook> looks;
+  try {
+    for (const json& l : j) {
+      if (!l.is_array() || l.size() != 6 || !l.at(5).is_array()) throw bad;
+      looks.push_back({l.at(0).get<int>(), l.at(1).get<int>(), l.at(2).get<int>(),
+                       l.at(3).get<int>(), l.at(4).get<int>(), l.at(5).get<std::vector<double>>()});
+    }
+  } catch (const json::exception&) {
+    throw bad;
+  }
+  return looks;
+}
+
+// The table's content in a perception shard's settings, so that the merge
+// can check the first looks against it (its rows are what the loop table
+// check compares with): what TableHash covers, and the rows' concentrations.
+json TableContentJson(const planner::ObservationTable& table) {
+  json schemes = json::array();
+  for (const core::CellScheme scheme : table.schemes()) schemes.push_back(static_cast<int>(scheme));
+  return {{"types", table.type_names()},
+          {"schemes", schemes},
+          {"theta_levels", table.theta_levels()},
+          {"whole_levels", table.whole_levels()},
+          {"region_levels", table.region_levels()},
+          {"probabilities", table.probabilities()},
+          {"counts", table.counts()},
+          {"concentrations", table.concentrations()}};
+}
+
+// The table of a perception shard's settings.loop_table, checked against
+// settings.table_hash.
+planner::ObservationTable TableContentOf(const json& settings, const std::string& path) {
+  if (!settings.contains("loop_table")) {
+    throw InputError(path +
+                     ": settings.loop_table: missing (a perception shard holds the table's rows)");
+  }
+  const json& j = settings.at("loop_table");
+  try {
+    std::vector<core::CellScheme> schemes;
+    for (const json& s : j.at("schemes")) {
+      const int v = s.get<int>();
+      if (v != 0 && v != 1)
+        throw InputError(path + ": settings.loop_table.schemes: expected 0 or 1");
+      schemes.push_back(static_cast<core::CellScheme>(v));
+    }
+    planner::ObservationTable table(
+        j.at("types").get<std::vector<std::string>>(), schemes, j.at("theta_levels").get<int>(),
+        j.at("whole_levels").get<int>(), j.at("region_levels").get<int>());
+    const auto p = j.at("probabilities").get<std::vector<float>>();
+    const auto counts = j.at("counts").get<std::vector<std::uint32_t>>();
+    const auto a = j.at("concentrations").get<std::vector<float>>();
+    const std::size_t k = static_cast<std::size_t>(table.row_size());
+    if (p.size() != table.num_rows() * k || counts.size() != table.num_rows() ||
+        a.size() != table.num_rows()) {
+      throw InputError(path +
+                       ": settings.loop_table: probabilities, counts or concentrations of the "
+                       "wrong size");
+    }
+    std::size_t row = 0;
+    for (int t = 0; t < table.num_types(); ++t) {
+      for (int theta = 0; theta < table.theta_levels(); ++theta) {
+        for (int c = 0; c < table.cells(t); ++c, ++row) {
+          table.SetRow(t, theta, c,
+                       std::vector<float>(p.begin() + row * k, p.begin() + (row + 1) * k));
+          table.SetCount(t, theta, c, counts[row]);
+          table.SetConcentration(t, theta, c, a[row]);
+        }
+      }
+    }
+    if (TableHash(table) != settings.at("table_hash").get<std::string>())
+      throw InputError(path + ": settings.loop_table: does not match settings.table_hash");
+    return table;
+  } catch (const json::exception& e) {
+    throw InputError(path + ": settings.loop_table: " + e.what());
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    if (what.rfind(path, 0) == 0) throw;
+    throw InputError(path + ": settings.loop_table: " + what);
+  }
+}
+
 json RecordJson(std::size_t planner, const RunRecord& r, bool posterior) {
   json counts = json::array();
   for (const auto& [name, value] : r.source_counts) counts.push_back({name, value});
@@ -112,7 +206,10 @@ json RecordJson(std::size_t planner, const RunRecord& r, bool posterior) {
             {"search_status_steps", r.search_status_steps},
             {"source_counts", counts}};
   // Only in perception mode, so that other shards stay as they were.
-  if (posterior) j["posterior"] = PosteriorJson(r.posterior);
+  if (posterior) {
+    j["posterior"] = PosteriorJson(r.posterior);
+    j["loop_looks"] = LoopLooksJson(r.loop_looks);
+  }
   return j;
 }
 
@@ -155,6 +252,9 @@ RunRecord RecordOf(const json& j, const std::string& where, bool posterior) {
     if (!j.contains("posterior"))
       throw InputError(run + ": posterior: missing (a perception shard holds each run's records)");
     r.posterior = PosteriorOf(j.at("posterior"), run);
+    if (!j.contains("loop_looks"))
+      throw InputError(run + ": loop_looks: missing (a perception shard holds each run's looks)");
+    r.loop_looks = LoopLooksOf(j.at("loop_looks"), run);
   }
   return r;
 }
@@ -275,6 +375,8 @@ std::string ShardJson(const TableOneResult& result, const std::vector<TableOneSc
                 {"options", OptionsJson(o)},
                 {"scenarios", listed},
                 {"context", extra}}}};
+  // Only in perception mode, as the runs' records, so that other shards stay as they were.
+  if (o.mode == "perception") doc["settings"]["loop_table"] = TableContentJson(table);
   json results = json::array();
   for (const ScenarioRuns& s : result.raw) {
     json js = {{"name", s.name}};
@@ -361,6 +463,7 @@ MergedShards MergeShards(const std::vector<std::string>& dirs) {
   std::sort(merged.pictures.begin(), merged.pictures.end(),
             [](const ReportFile& a, const ReportFile& b) { return a.name < b.name; });
   merged.result = AssembleTableOne(options, std::move(raw));
+  if (options.mode == "perception") merged.result.table = TableContentOf(settings, first.path);
   return merged;
 }
 

@@ -24,6 +24,7 @@
 #include "evaluate/table_one_shards.h"
 #include "planner/observation_source.h"
 #include "planner/policies.h"
+#include "tests/evaluate/loop_source.h"
 #include "tests/planner/test_world.h"
 #include "tests/support/temp_dir.h"
 
@@ -315,8 +316,9 @@ TEST(PosteriorCalibration, IsPartOfTableOneInPerceptionMode) {
 }
 
 // A perception run in three shards, merged, writes the unsharded files byte
-// for byte: each run's posterior records travel in its shard, so the runs
-// behind each bin survive; a perception shard without them is refused.
+// for byte (loop_table_check.csv too): each run's posterior records travel
+// in its shard, so the runs behind each bin survive; a perception shard
+// without them is refused.
 TEST(PosteriorCalibration, PerceptionShardsMergeIntoTheUnshardedFiles) {
   using namespace planner::testing;  // NOLINT: the fixtures' names
   const core::Catalog catalog = core::Catalog::Default();
@@ -337,10 +339,12 @@ TEST(PosteriorCalibration, PerceptionShardsMergeIntoTheUnshardedFiles) {
   options.policy.despot.max_trials = 50;
   options.runs = 3;
   options.threads = 2;
+  // The table's readings with a classifier vector each, so that the loop
+  // table check (loop_table_check.csv) has rows to merge too.
   const auto run = [&](const TableOneOptions& o) {
     return RunTableOne(catalog, shelf, NoisyBoxTable(), scenarios, o, {},
                        [](const planner::ObjectSearchModel&) {
-                         return std::make_unique<planner::TableObservationSource>();
+                         return std::make_unique<testing::RowVectorSource>();
                        });
   };
   const std::vector<ReportFile> full = TableOneFiles(run(options), "builtin:noisy");
@@ -363,6 +367,10 @@ TEST(PosteriorCalibration, PerceptionShardsMergeIntoTheUnshardedFiles) {
     if (files[k].name == "table1_timing.csv") continue;  // wall clock
     EXPECT_EQ(files[k].bytes, full[k].bytes) << files[k].name;
     if (files[k].name.rfind("posterior_", 0) == 0) ++posterior;
+    if (files[k].name == "loop_table_check.csv") {
+      ++posterior;
+      EXPECT_NE(files[k].bytes.find("\nall,row,pink_blue,"), std::string::npos) << files[k].bytes;
+    }
     if (files[k].name == "posterior_reliability.csv") {
       // Both planners' rows, each run counted: no bin of a planner stands on
       // more than its 6 runs, and some bin of each on more than one.
@@ -386,7 +394,7 @@ TEST(PosteriorCalibration, PerceptionShardsMergeIntoTheUnshardedFiles) {
       EXPECT_GT(most, 1);
     }
   }
-  EXPECT_EQ(posterior, 3);
+  EXPECT_EQ(posterior, 4);
   // A perception shard whose runs lack their posterior records is refused, naming it.
   std::string text;
   {
