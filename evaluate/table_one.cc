@@ -51,6 +51,14 @@ RunRecord RecordOf(int run, std::uint64_t seed, const planner::EpisodeResult& e)
   return r;
 }
 
+// Perception mode's records of a run, from its trace: the posterior's
+// (posterior_calibration.h) and the first looks (loop_table_check.h).
+void AddTraceRecords(const planner::ObjectSearchModel& model, const planner::SearchState& truth,
+                     const planner::EpisodeResult& e, RunRecord* record) {
+  AddEpisode(model, e, &record->posterior);
+  AddLoopLooks(model, truth, e, &record->loop_looks);
+}
+
 }  // namespace
 
 std::vector<TableOneScenario> RandomScenarios(const core::Catalog& catalog,
@@ -306,10 +314,7 @@ TableOneResult RunTableOne(const core::Catalog& catalog, const core::Shelf& shel
             planner::RunEpisode(model, truth, *policy, *t.source, seeds.episode, episode);
         RunRecord& record = records[s][p][static_cast<std::size_t>(job.run)];
         record = RecordOf(job.run, seeds.episode, e);
-        if (calibration) {
-          AddEpisode(model, e, &record.posterior);
-          AddLoopLooks(model, truth, e, &record.loop_looks);
-        }
+        if (calibration) AddTraceRecords(model, truth, e, &record);
       }
     }
   };

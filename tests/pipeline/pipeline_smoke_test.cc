@@ -122,6 +122,18 @@ TEST(PipelineSmoke, EndToEndThenUpToDate) {
     }
     EXPECT_EQ(order, (std::vector<std::string>{"despot", "greedy", "out-only", "all"}));
   }
+  // The table against the loop's first looks: the real SVM's vectors, per
+  // planner then pooled, each true type's views pooled; in the summary too.
+  {
+    const std::string csv =
+        testing::ReadFile((r / "benchmark/perception/loop_table_check.csv").string());
+    EXPECT_EQ(csv.rfind("planner,scope,true_type,theta,cell,cell_label,row_index,views,runs,", 0),
+              0u);
+    EXPECT_NE(csv.find("\nall,type,pink_blue,"), std::string::npos) << csv;
+    EXPECT_NE(testing::ReadFile((r / "benchmark/perception/summary.md").string())
+                  .find("## The table in the loop"),
+              std::string::npos);
+  }
   for (const char* stage : {"data/train", "models", "tables", "benchmark/perception"}) {
     EXPECT_TRUE(fs::exists(r / stage / "provenance.json")) << stage;
   }
@@ -153,7 +165,8 @@ TEST(PipelineSmoke, EndToEndThenUpToDate) {
   }
   EXPECT_EQ(testing::ReadFile((r / "benchmark/table/table1.json").string()),
             testing::ReadFile((again / "benchmark/table/table1.json").string()));
-  for (const char* name : {"posterior_reliability.csv", "posterior_declarations.csv"}) {
+  for (const char* name :
+       {"posterior_reliability.csv", "posterior_declarations.csv", "loop_table_check.csv"}) {
     const fs::path file = fs::path("benchmark/perception") / name;
     EXPECT_EQ(testing::ReadFile((r / file).string()), testing::ReadFile((again / file).string()))
         << name << ": threads 2 and 1";
