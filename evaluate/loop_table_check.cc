@@ -87,9 +87,12 @@ struct Accumulator {
   std::vector<double> sum_x, sum_p;
   std::vector<double> run_views, run_shift;
   long long last_run = -1;
+  std::set<std::size_t> scenes;
   double model_variance = 0.0;  // sum over the views of p[t] (1 - p[t]) / (a + 1)
 
-  void Add(long long run, const std::vector<double>& x, const float* p, double a) {
+  void Add(long long run, std::size_t scene, const std::vector<double>& x, const float* p,
+           double a) {
+    scenes.insert(scene);
     if (sum_x.empty()) {
       sum_x.assign(x.size(), 0.0);
       sum_p.assign(x.size(), 0.0);
@@ -118,6 +121,7 @@ struct Accumulator {
     r.row_index = row_index;
     r.views = views;
     r.runs = static_cast<long long>(run_views.size());
+    r.scenes = static_cast<long long>(scenes.size());
     const double n = static_cast<double>(views);
     for (std::size_t u = 0; u < sum_x.size(); ++u) {
       r.loop.push_back(sum_x[u] / n);
@@ -175,12 +179,18 @@ void CheckLook(const planner::ObservationTable& table, const LoopLook& l,
   if (std::abs(sum - 1.0) > 1e-6) throw bad("x", "sums to " + Number(sum) + ", expected 1");
 }
 
+// A record with its run (the cluster) and scene.
+struct View {
+  long long run;
+  std::size_t scene;
+  const LoopLook* look;
+};
+
 LoopTableCheck CheckOf(const planner::ObservationTable& table, const std::string& planner,
-                       const std::vector<std::pair<long long, const LoopLook*>>& views,
-                       const LoopTableCheckOptions& options) {
+                       const std::vector<View>& views, const LoopTableCheckOptions& options) {
   std::map<std::size_t, Accumulator> rows;
   std::map<int, Accumulator> types;
-  for (const auto& [run, look] : views) {
+  for (const auto& [run, scene, look] : views) {
     const std::size_t index = table.RowIndex(look->table_type, look->theta, look->cell);
     const float* p = table.Row(look->table_type, look->theta, look->cell);
     const double a = table.Concentration(look->table_type, look->theta, look->cell);
@@ -189,11 +199,11 @@ LoopTableCheck CheckOf(const planner::ObservationTable& table, const std::string
     row.theta = look->theta;
     row.cell = look->cell;
     row.row_index = index;
-    row.Add(run, look->x, p, a);
+    row.Add(run, scene, look->x, p, a);
     Accumulator& type = types[look->table_type];
     type.table_type = look->table_type;
     type.row_index = table.RowIndex(look->table_type, 0, 0);
-    type.Add(run, look->x, p, a);
+    type.Add(run, scene, look->x, p, a);
   }
   LoopTableCheck check;
   check.planner = planner;
@@ -236,7 +246,7 @@ std::vector<LoopTableCheck> ComputeLoopTableChecks(const planner::ObservationTab
                                                    const LoopTableCheckOptions& options) {
   std::string why;
   if (!options.IsValid(&why)) throw InputError("loop table check options: " + why);
-  std::vector<std::vector<std::pair<long long, const LoopLook*>>> of(planners.size() + 1);
+  std::vector<std::vector<View>> of(planners.size() + 1);
   for (std::size_t r = 0; r < runs.size(); ++r) {
     const std::string where = "runs[" + std::to_string(r) + "]";
     if (runs[r].planner >= planners.size()) {
@@ -247,8 +257,9 @@ std::vector<LoopTableCheck> ComputeLoopTableChecks(const planner::ObservationTab
     for (std::size_t i = 0; i < runs[r].looks.size(); ++i) {
       const LoopLook& look = runs[r].looks[i];
       CheckLook(table, look, where + ".looks[" + std::to_string(i) + "]");
-      of[runs[r].planner].emplace_back(static_cast<long long>(r), &look);
-      of.back().emplace_back(static_cast<long long>(r), &look);
+      const View view{static_cast<long long>(r), runs[r].scene, &look};
+      of[runs[r].planner].push_back(view);
+      of.back().push_back(view);
     }
   }
   std::vector<LoopTableCheck> out;
@@ -273,7 +284,8 @@ std::string CellText(const planner::ObservationTable& table, const LoopTableRow&
 std::string LoopTableCheckCsv(const planner::ObservationTable& table,
                               const std::vector<LoopTableCheck>& checks) {
   std::ostringstream out;
-  out << "planner,scope,true_type,theta,cell,cell_label,row_index,views,runs,loop_p_correct,"
+  out << "planner,scope,true_type,theta,cell,cell_label,row_index,views,runs,scenes,"
+         "loop_p_correct,"
          "table_p_correct,difference,ci_lower,ci_upper,disagrees,worst_outcome,loop_p_worst,"
          "table_p_worst";
   for (const char* side : {"loop_p_", "table_p_"}) {
@@ -288,7 +300,7 @@ std::string LoopTableCheckCsv(const planner::ObservationTable& table,
     } else {
       out << r.theta << ',' << r.cell << ',' << CellText(table, r) << ',' << r.row_index << ',';
     }
-    out << r.views << ',' << r.runs << ',' << Number(r.loop_p_correct) << ','
+    out << r.views << ',' << r.runs << ',' << r.scenes << ',' << Number(r.loop_p_correct) << ','
         << Number(r.table_p_correct) << ',' << Number(r.difference) << ','
         << Number(r.interval.lower) << ',' << Number(r.interval.upper) << ','
         << (r.disagrees ? 1 : 0) << ',' << OutcomeName(table, r.worst_outcome) << ','
@@ -331,13 +343,15 @@ std::string LoopTableCheckMarkdown(const planner::ObservationTable& table,
      << " disagree (the 95% interval of loop - table p(correct), clustered by run, excludes "
         "0).\n";
   if (disagreeing.empty()) return md.str();
-  md << "\n| true type | theta | cell | views | runs | loop p(correct) | table p(correct) | "
-        "difference [95%] | largest gap: loop vs table |\n|---|---|---|---|---|---|---|---|---|\n";
+  md << "\n| true type | theta | cell | views | runs (scenes) | loop p(correct) | table "
+        "p(correct) | difference [95%] | largest gap: loop vs table |\n"
+        "|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t k = 0; k < disagreeing.size() && k < 5; ++k) {
     const LoopTableRow& r = *disagreeing[k];
     const std::size_t w = static_cast<std::size_t>(r.worst_outcome);
     md << "| " << table.type_names()[static_cast<std::size_t>(r.table_type)] << " | " << r.theta
-       << " | " << CellText(table, r) << " | " << r.views << " | " << r.runs << " | "
+       << " | " << CellText(table, r) << " | " << r.views << " | " << r.runs << " (" << r.scenes
+       << ") | "
        << fmt::format("{:.3f} | {:.3f} | {:+.3f} [{:+.3f}, {:+.3f}]", r.loop_p_correct,
                       r.table_p_correct, r.difference, r.interval.lower, r.interval.upper)
        << " | p(" << OutcomeName(table, r.worst_outcome) << ") "

@@ -64,7 +64,11 @@ struct LoopTableRow {
   int cell = -1;
   std::size_t row_index = 0;  // ObservationTable::RowIndex (a type: its first row)
   long long views = 0;
-  long long runs = 0;           // distinct runs among the views
+  long long runs = 0;  // distinct runs among the views
+  // Distinct scenes among them (LoopLookRun::scene): the runs of one case
+  // share its scene, so a row seen in many runs of few scenes speaks for
+  // those scenes.
+  long long scenes = 0;
   std::vector<double> loop;     // mean outcome vector over the views
   std::vector<double> table;    // the row (a type: the views-weighted mean of its rows)
   double loop_p_correct = 0.0;  // loop[table_type]
@@ -95,10 +99,12 @@ struct LoopTableCheck {
 struct LoopLookRun {
   std::size_t planner = 0;
   std::vector<LoopLook> looks;
+  std::size_t scene = 0;  // which scene it ran on (a scenario file or random scene)
 };
 
 // One check per planner, in the order of `planners`, then "all" over every
-// run; each run is its own cluster (its index in `runs`).
+// run; each run is its own cluster (its index in `runs`), and its scene is
+// counted (LoopTableRow::scenes), not clustered on.
 // @throws InputError for invalid options, a run whose planner is not one of
 // `planners`, or a record outside the table (naming run and record).
 std::vector<LoopTableCheck> ComputeLoopTableChecks(const planner::ObservationTable& table,

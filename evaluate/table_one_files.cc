@@ -453,13 +453,14 @@ std::vector<ReportFile> TableOneFiles(const TableOneResult& result, const std::s
                                    "posterior calibration, perception in the loop")) {
       files.push_back(std::move(f));
     }
-    // The table against the first looks of the same runs, in the same order
-    // (evaluate/loop_table_check.h): its CSV, and its section of table1.md.
+    // The table against the first looks of the same runs, each with its
+    // scene, in (scene, planner, run) order (evaluate/loop_table_check.h):
+    // its CSV, and its section of table1.md.
     ACTSEE_DEMAND(result.table.has_value(), "TableOneFiles: a perception result without its table");
     std::vector<LoopLookRun> looks;
-    for (const ScenarioResult& sr : all) {
-      for (std::size_t p = 0; p < sr.runs.size(); ++p) {
-        for (const RunRecord& run : sr.runs[p]) looks.push_back({p, run.loop_looks});
+    for (std::size_t s = 0; s < result.raw.size(); ++s) {
+      for (std::size_t p = 0; p < result.raw[s].runs.size(); ++p) {
+        for (const RunRecord& run : result.raw[s].runs[p]) looks.push_back({p, run.loop_looks, s});
       }
     }
     const std::vector<LoopTableCheck> checks =

@@ -57,12 +57,14 @@ std::vector<double> RowOf(const planner::ObservationTable& table, int t, int the
 //     shifted by about +0.3 in every run;
 //   b/0/0 (row 4, 0.8): runs 0..19, 10 views each, the row itself except run 0's,
 //     [0.3, 0.5, 0.2]: a shift of -0.015 that is all one run's;
-//   b/1/1 (row 7): runs 0..8, one view each: 9 views, under min_views.
+//   b/1/1 (row 7): runs 0..8, one view each: 9 views, under min_views;
+// run r on scene r % 5.
 std::vector<LoopLookRun> HandRuns(const planner::ObservationTable& table) {
   std::vector<LoopLookRun> runs(40);
   for (int r = 0; r < 40; ++r) {
     LoopLookRun& run = runs[static_cast<std::size_t>(r)];
     run.planner = static_cast<std::size_t>(r % 2);
+    run.scene = static_cast<std::size_t>(r % 5);
     const double first = r % 4 < 2 ? 0.8 : 0.6;
     for (double a : {first, 0.7}) run.looks.push_back({0, 0, 0, 0, 0, {a, 0.9 - a, 0.1}});
     const double v = 0.7 + 0.1 * (r % 3);
@@ -180,6 +182,8 @@ TEST(LoopTableCheck, RowsByHand) {
   ASSERT_EQ(with_nine[2].rows.size(), 4u);
   EXPECT_EQ(with_nine[2].rows[3].row_index, 7u);
   EXPECT_EQ(with_nine[2].rows[3].runs, 9);
+  EXPECT_EQ(with_nine[2].rows[3].scenes, 5);  // runs 0..8 on scenes 0..4
+  EXPECT_EQ(equal.scenes, 5);
 }
 
 TEST(LoopTableCheck, OneRunSaysNothing) {
@@ -254,20 +258,21 @@ TEST(LoopTableCheck, CsvAndSection) {
   std::istringstream in(csv);
   std::string line;
   std::getline(in, line);
-  EXPECT_EQ(line,
-            "planner,scope,true_type,theta,cell,cell_label,row_index,views,runs,loop_p_correct,"
-            "table_p_correct,difference,ci_lower,ci_upper,disagrees,worst_outcome,loop_p_worst,"
-            "table_p_worst,loop_p_a,loop_p_b,loop_p_not_seen,table_p_a,table_p_b,table_p_not_seen");
+  EXPECT_EQ(
+      line,
+      "planner,scope,true_type,theta,cell,cell_label,row_index,views,runs,scenes,loop_p_correct,"
+      "table_p_correct,difference,ci_lower,ci_upper,disagrees,worst_outcome,loop_p_worst,"
+      "table_p_worst,loop_p_a,loop_p_b,loop_p_not_seen,table_p_a,table_p_b,table_p_not_seen");
   std::vector<std::string> lines;
   while (std::getline(in, line)) lines.push_back(line);
   // p0 and p1: 3 rows and 2 types each; all: the same.
   ASSERT_EQ(lines.size(), 15u);
-  EXPECT_EQ(lines[0].rfind("p0,row,a,0,0,o0,0,40,20,", 0), 0u) << lines[0];
+  EXPECT_EQ(lines[0].rfind("p0,row,a,0,0,o0,0,40,20,5,", 0), 0u) << lines[0];
   EXPECT_EQ(lines[3].rfind("p0,type,a,,,,,", 0), 0u) << lines[3];
-  EXPECT_EQ(lines[11].rfind("all,row,a,0,1,o1,1,120,40,0.7975,0.5,0.2975,", 0), 0u) << lines[11];
+  EXPECT_EQ(lines[11].rfind("all,row,a,0,1,o1,1,120,40,5,0.7975,0.5,0.2975,", 0), 0u) << lines[11];
   EXPECT_NE(lines[11].find(",1,a,0.7975,0.5,0.7975,0.1,0.1025,0.5,0.2,0.3"), std::string::npos)
       << lines[11];
-  EXPECT_EQ(lines[12].rfind("all,row,b,0,0,o0,4,200,20,0.785,0.8,-0.015,", 0), 0u) << lines[12];
+  EXPECT_EQ(lines[12].rfind("all,row,b,0,0,o0,4,200,20,5,0.785,0.8,-0.015,", 0), 0u) << lines[12];
   EXPECT_NE(lines[12].find(",0,b,"), std::string::npos) << lines[12];  // not flagged
 
   const std::string md = LoopTableCheckMarkdown(table, checks);
@@ -275,7 +280,8 @@ TEST(LoopTableCheck, CsvAndSection) {
   EXPECT_NE(md.find("3 rows with at least 10 views checked (400 of 409 views), 1 disagree"),
             std::string::npos)
       << md;
-  EXPECT_NE(md.find("| a | 0 | o1 | 120 | 40 | 0.798 | 0.500 | +0.298 ["), std::string::npos) << md;
+  EXPECT_NE(md.find("| a | 0 | o1 | 120 | 40 (5) | 0.798 | 0.500 | +0.298 ["), std::string::npos)
+      << md;
   EXPECT_NE(md.find("p(a) 0.798 vs 0.500"), std::string::npos) << md;
   // No disagreement: the counts and no table.
   std::vector<LoopLookRun> equal_only = HandRuns(table);
@@ -413,6 +419,18 @@ TEST(LoopTableCheck, PartOfTableOneAcrossThreadsAndShards) {
   EXPECT_NE(csv.find("\ngreedy,row,pink_blue,"), std::string::npos) << csv;
   EXPECT_NE(csv.find("\ndespot,type,yellow_blue,"), std::string::npos) << csv;
   EXPECT_NE(csv.find("\nall,row,"), std::string::npos) << csv;
+  {
+    // The pink_blue is on both scenes and looked at in every run: 2 planners
+    // x 2 scenes x 4 runs, on 2 scenes.
+    const std::size_t at = csv.find("\nall,type,pink_blue,");
+    ASSERT_NE(at, std::string::npos);
+    std::vector<std::string> cells;
+    std::stringstream line(csv.substr(at + 1, csv.find('\n', at + 1) - at - 1));
+    for (std::string cell; std::getline(line, cell, ',');) cells.push_back(cell);
+    ASSERT_GT(cells.size(), 9u);
+    EXPECT_EQ(cells[8], "16");
+    EXPECT_EQ(cells[9], "2");
+  }
   EXPECT_NE(full.at("table1.md").find("## The table in the loop"), std::string::npos);
 
   actsee::testing::TempDir dir;
