@@ -297,9 +297,8 @@ TEST(LoopTableCheck, CsvAndSection) {
 // A traced episode's first looks: one record per (object, view) while the
 // object is on the shelf, at the look that first saw the view, where the
 // object is in the table, and the source's vector as its outcomes.
-TEST(LoopTableCheck, RecordsOfATracedEpisode) {
+void CheckRecordsOfATracedEpisode(const planner::ObjectSearchModel& model) {
   using namespace planner::testing;  // NOLINT: the fixtures' names
-  const planner::ObjectSearchModel model = MakeNoisyBoxModel();
   const planner::SearchState truth = HiddenTarget();
   planner::GreedyPolicy greedy(model);
   testing::RowVectorSource source;
@@ -375,6 +374,37 @@ TEST(LoopTableCheck, RecordsOfATracedEpisode) {
               std::string::npos)
         << ex.what();
   }
+}
+
+TEST(LoopTableCheck, RecordsOfATracedEpisode) {
+  CheckRecordsOfATracedEpisode(planner::testing::MakeNoisyBoxModel());
+}
+
+// The same with the table's types in the reverse of the catalog's order: the
+// classifier's vector (over catalog types) is mapped onto the table's.
+TEST(LoopTableCheck, RecordsMapCatalogTypesOntoTheTables) {
+  using namespace planner::testing;  // NOLINT: the fixtures' names
+  const planner::ObservationTable in_order = NoisyBoxTable();
+  const int n = in_order.num_types();
+  std::vector<std::string> names(in_order.type_names().rbegin(), in_order.type_names().rend());
+  std::vector<core::CellScheme> schemes(in_order.schemes().rbegin(), in_order.schemes().rend());
+  planner::ObservationTable reversed(names, schemes, in_order.theta_levels(),
+                                     in_order.whole_levels(), in_order.region_levels());
+  for (int t = 0; t < n; ++t) {
+    for (int k = 0; k < in_order.theta_levels(); ++k) {
+      for (int c = 0; c < in_order.cells(t); ++c) {
+        const float* row = in_order.Row(t, k, c);
+        std::vector<float> out(static_cast<std::size_t>(n + 1));
+        for (int u = 0; u < n; ++u) out[static_cast<std::size_t>(n - 1 - u)] = row[u];
+        out[static_cast<std::size_t>(n)] = row[n];
+        reversed.SetRow(n - 1 - t, k, c, out);
+      }
+    }
+  }
+  const planner::ObjectSearchModel model(core::Catalog::Default(), core::Shelf{}, reversed,
+                                         kPinkBlue);
+  ASSERT_EQ(model.TableType(kPinkBlue), n - 1);
+  CheckRecordsOfATracedEpisode(model);
 }
 
 // Table I in perception mode writes loop_table_check.csv and its section of
