@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "core/error.h"
 #include "core/version.h"
 #include "evaluate/despot_settings.h"
 #include "evaluate/episode_ends.h"
@@ -454,6 +455,20 @@ std::vector<ReportFile> TableOneFiles(const TableOneResult& result, const std::s
          PosteriorCalibrationFiles(calibration, "posterior calibration, perception in the loop")) {
       files.push_back(std::move(f));
     }
+    // The table against the first looks of the same runs, each with its
+    // scene, in (scene, planner, run) order (evaluate/loop_table_check.h):
+    // its CSV, and its section of table1.md.
+    ACTSEE_DEMAND(result.table.has_value(), "TableOneFiles: a perception result without its table");
+    std::vector<LoopLookRun> looks;
+    for (std::size_t s = 0; s < result.raw.size(); ++s) {
+      for (std::size_t p = 0; p < result.raw[s].runs.size(); ++p) {
+        for (const RunRecord& run : result.raw[s].runs[p]) looks.push_back({p, run.loop_looks, s});
+      }
+    }
+    const std::vector<LoopTableCheck> checks =
+        ComputeLoopTableChecks(*result.table, o.planners, looks);
+    files.push_back({"loop_table_check.csv", LoopTableCheckCsv(*result.table, checks)});
+    files[0].bytes += LoopTableCheckMarkdown(*result.table, checks);
   }
   return files;
 }
