@@ -164,6 +164,22 @@ std::string TargetPriorProblem(const std::string& text, double* value) {
   return "";
 }
 
+// Why text is not a discount in (0, 1); empty when it is.
+std::string DiscountProblem(const std::string& text, double* value) {
+  std::size_t used = 0;
+  try {
+    *value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (text.empty() || used != text.size() || !planner::IsValidDiscount(*value)) {
+    return "must be a number strictly between 0 and 1 (the bound on moving forever needs "
+           "gamma < 1), got '" +
+           text + "'";
+  }
+  return "";
+}
+
 }  // namespace
 
 std::optional<double> ParseTargetPrior(const std::string& text) {
@@ -186,6 +202,28 @@ void AddTargetPriorOption(CLI::App& cmd, std::string& text) {
                  "the target type, in (0, 1), the rest shared by its shape class's other types "
                  "(default: uniform over each shape class, 0.5 for the two-tone boxes; ours: "
                  "the paper states no initial belief)")
+      ->check(check);
+}
+
+double ParseDiscount(const std::string& text) {
+  if (text.empty()) return core::kDiscount;
+  double value = 0.0;
+  const std::string why = DiscountProblem(text, &value);
+  if (!why.empty()) throw InputError("--discount: " + why);
+  return value;
+}
+
+void AddDiscountOption(CLI::App& cmd, std::string& text) {
+  CLI::Validator check(
+      [](std::string& t) {
+        double value = 0.0;
+        return DiscountProblem(t, &value);
+      },
+      "G");
+  cmd.add_option("--discount", text,
+                 "the problem's discount gamma, in (0, 1): the discounted reward, the bounds, "
+                 "the clairvoyant bound and DESPOT's search all use it (default 0.95, the "
+                 "paper's)")
       ->check(check);
 }
 

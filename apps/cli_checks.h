@@ -71,4 +71,12 @@ std::optional<double> ParseTargetPrior(const std::string& text);
 // Adds --target-prior to cmd, into text (ParseTargetPrior reads it).
 void AddTargetPriorOption(CLI::App& cmd, std::string& text);
 
+// The problem's discount of --discount (plan, benchmark): empty text gives
+// the paper's 0.95 (core::kDiscount); else a number in (0, 1).
+// @throws InputError naming the flag.
+double ParseDiscount(const std::string& text);
+// Adds --discount to cmd, into text (ParseDiscount reads it): a value
+// outside (0, 1) is a usage error (exit 2) naming the option.
+void AddDiscountOption(CLI::App& cmd, std::string& text);
+
 }  // namespace actsee::apps

@@ -67,6 +67,7 @@ struct BenchmarkArgs {
       max_nodes;  // DESPOT's budget and pools (parsed by hand: a bad one is exit 1)
   int scenarios_k = 0, depth = 0;  // 0: the registry's default
   std::string target_prior;        // --target-prior; empty: uniform (ParseTargetPrior)
+  std::string discount;            // --discount; empty: 0.95 (ParseDiscount)
   PerceptionPlanArgs perception;   // --perception models/ (apps/perception_plan.h)
   std::string shard;               // "I/N", empty: all
 };
@@ -110,6 +111,7 @@ void RunBenchmark(const BenchmarkArgs& args) {
   if (args.scenarios_k > 0) despot.num_scenarios = args.scenarios_k;
   if (args.depth > 0) despot.max_depth = args.depth;
   options.target_prior = ParseTargetPrior(args.target_prior);
+  options.discount = ParseDiscount(args.discount);
   options.shard = CheckedShard(args.shard);
   std::string why;
   if (!options.IsValid(&why)) throw InputError(why);
@@ -280,6 +282,7 @@ void AddBenchmarkCommands(CLI::App& app) {
       ->add_option("--step-cap", bench->options.step_cap, "steps before a run is cut (default 30)")
       ->check(CLI::Range(1, 100000));
   AddTargetPriorOption(*benchmark, bench->target_prior);
+  AddDiscountOption(*benchmark, bench->discount);
   benchmark
       ->add_option("--random-scenes", bench->random_scenes,
                    "seeded random scenes, one run each, pooled into one column "

@@ -48,6 +48,7 @@ struct PlanArgs {
   int expand = 0;  // moves a DESPOT node expands: 0 all, N the top N by utility
   int step_cap = 30;
   std::string target_prior;  // --target-prior; empty: uniform (ParseTargetPrior)
+  std::string discount;      // --discount; empty: 0.95 (ParseDiscount)
   bool json = false;
   std::string trace_path;
   PerceptionPlanArgs perception;  // --perception models/ (apps/perception_plan.h)
@@ -78,6 +79,7 @@ planner::RobotPlannerOptions PlannerOptionsOf(const PlanArgs& args) {
   planner_options.rollout = args.rollout;
   planner_options.expand = args.expand;
   planner_options.target_prior = ParseTargetPrior(args.target_prior);
+  planner_options.discount = ParseDiscount(args.discount);
   planner_options.seed = args.seed;
   if (!args.trials.empty() && !args.time_ms.empty()) {
     throw InputError("--trials and --time-ms: give one budget, not both");
@@ -216,6 +218,7 @@ void AddPlanCommands(CLI::App& app) {
       "below it (default), N the top N by utility at every node (10: the paper's setting)");
   plan->add_option("--step-cap", args->step_cap, "steps after which a run is cut off (default 30)");
   AddTargetPriorOption(*plan, args->target_prior);
+  AddDiscountOption(*plan, args->discount);
   plan->add_flag("--json", args->json, "print one JSON object on stdout");
   plan->add_option(
       "--trace", args->trace_path,

@@ -106,6 +106,10 @@ bool TableOneOptions::IsValid(std::string* why) const {
     *why = "--target-prior: must be in (0, 1), got " + std::to_string(*target_prior);
     return false;
   }
+  if (!planner::IsValidDiscount(discount)) {
+    *why = "--discount: must be in (0, 1), got " + std::to_string(discount);
+    return false;
+  }
   if (shard.count < 1 || shard.index < 0 || shard.index >= shard.count) {
     *why = "--shard: expected I/N with 0 <= I < N (0-based), got " + std::to_string(shard.index) +
            "/" + std::to_string(shard.count);
@@ -138,6 +142,7 @@ std::unique_ptr<planner::ObjectSearchModel> ModelOf(const core::Catalog& catalog
                                                     const TableOneOptions& options) {
   planner::ObjectSearchOptions model_options;
   model_options.target_prior = options.target_prior;
+  model_options.discount = options.discount;
   try {
     return std::make_unique<planner::ObjectSearchModel>(catalog, shelf, table, sc.scene.target_type,
                                                         model_options);

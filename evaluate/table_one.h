@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "core/catalog.h"
+#include "core/rewards.h"
 #include "core/scene.h"
 #include "core/shard.h"
 #include "core/shelf.h"
@@ -59,6 +60,9 @@ struct TableOneOptions {
   // target_prior); absent: uniform over each shape class (ours: the paper
   // states no initial belief).
   std::optional<double> target_prior;
+  // The problem's discount (planner::ObjectSearchOptions::discount: the
+  // discounted reward, the bounds and DESPOT's search), in (0, 1).
+  double discount = core::kDiscount;
   // "table" or "perception": what the observation source is, for the files.
   std::string mode = "table";
   // Run only shard `index` of `count` (0-based, as datagen's) of the bounds and the

@@ -190,6 +190,7 @@ std::string TableOneJson(const TableOneResult& result, const std::vector<Scenari
       {"seed", o.seed},
       {"despot", DespotSettingsJson(planner::EffectiveDespotOptions(o.policy))},
       {"step_cap", o.step_cap},
+      {"discount", o.discount},
       {"target_prior", o.target_prior ? nlohmann::json(*o.target_prior) : nlohmann::json()},
       {"planners", o.planners},
       {"seeds",
@@ -335,7 +336,8 @@ std::string TableOneMarkdown(const TableOneOptions& o, const std::vector<Scenari
      << "; table `" << table_path << "`; " << o.runs << " runs per cell, seed " << o.seed
      << " (run r has the same seeds for every planner); DESPOT K = " << despot.num_scenarios
      << ", depth " << despot.max_depth << ", " << BudgetText(despot) << ", node pools "
-     << despot.max_value_nodes << "; step cap " << o.step_cap << "; type prior "
+     << despot.max_value_nodes << "; step cap " << o.step_cap << "; discount "
+     << fmt::format("{:g}", o.discount) << "; type prior "
      << (o.target_prior
              ? fmt::format("P(target type) {:g} for each object that could be the target",
                            *o.target_prior)

@@ -46,6 +46,7 @@ json OptionsJson(const TableOneOptions& o) {
             {"runs", o.runs},
             {"seed", o.seed},
             {"step_cap", o.step_cap},
+            {"discount", o.discount},
             {"despot", DespotSettingsJson(planner::EffectiveDespotOptions(o.policy))}};
   // Only when set, so that shards written before the prior existed still
   // merge with shards of the uniform prior.
@@ -60,6 +61,7 @@ TableOneOptions OptionsOf(const json& j) {
   o.runs = j.at("runs").get<int>();
   o.seed = j.at("seed").get<std::uint64_t>();
   o.step_cap = j.at("step_cap").get<int>();
+  o.discount = j.value("discount", core::kDiscount);  // shards written before it: 0.95
   o.policy = PolicyOptionsOf(j.at("despot"));
   if (j.contains("target_prior")) o.target_prior = j.at("target_prior").get<double>();
   return o;

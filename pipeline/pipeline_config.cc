@@ -34,7 +34,8 @@ PipelineConfig Parse(const yaml::Field& root) {
     const yaml::Field s = scales.Child(name);
     s.ExpectMap({"train_scenes", "calibration_scenes", "test_scenes", "svm_search_samples",
                  "svm_fine_grid", "table_cross_validation", "look_pair_scenes", "runs",
-                 "perception_runs", "despot_trials", "despot_scenarios", "target_prior"});
+                 "perception_runs", "despot_trials", "despot_scenarios", "target_prior",
+                 "discount"});
     ScaleSettings v;
     v.train_scenes = s.Child("train_scenes").AsIntInRange(2, kMaxScenes);
     v.calibration_scenes = s.Child("calibration_scenes").AsIntInRange(2, kMaxScenes);
@@ -55,6 +56,16 @@ PipelineConfig Parse(const yaml::Field& root) {
             "must be a number strictly between 0 and 1 (P(target type)) or null (uniform), "
             "got " +
             q.node().Scalar());
+      }
+    }
+    if (s.Has("discount")) {  // absent: the paper's 0.95
+      const yaml::Field g = s.Child("discount");
+      v.discount = g.AsDouble();
+      if (!planner::IsValidDiscount(*v.discount)) {
+        g.Fail(
+            "must be a number strictly between 0 and 1 (the bound on moving forever needs "
+            "gamma < 1), got " +
+            g.node().Scalar());
       }
     }
     config.scales[name] = v;

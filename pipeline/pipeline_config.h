@@ -29,6 +29,9 @@ struct ScaleSettings {
   // file: uniform over each shape class (ours: the paper states no initial
   // belief).
   std::optional<double> target_prior;
+  // The benchmark stages' discount (planner::ObjectSearchOptions::discount),
+  // in (0, 1); absent in the file: the paper's 0.95.
+  std::optional<double> discount;
 };
 
 struct PipelineConfig {

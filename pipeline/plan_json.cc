@@ -111,7 +111,8 @@ std::string PlanJson(const std::string& planner_name, const std::string& scenari
       {"memory_full_steps", s.memory_full_steps},
       {"max_nodes", s.is_despot ? s.despot.max_value_nodes : 0},
       {"target_prior",
-       s.target_prior ? nlohmann::ordered_json(*s.target_prior) : nlohmann::ordered_json()}};
+       s.target_prior ? nlohmann::ordered_json(*s.target_prior) : nlohmann::ordered_json()},
+      {"discount", s.discount}};
   if (s.episode_seed) out["episode_seed"] = *s.episode_seed;
   if (s.is_despot) out["despot"] = evaluate::DespotSettingsJson(s.despot);
   if (perception != nullptr) out["perception"] = PerceptionJson(*perception);

@@ -349,6 +349,7 @@ evaluate::TableOneOptions BenchmarkOptions(const PipelineConfig& config, const S
   o.policy.despot.max_trials = scale.despot_trials;
   o.policy.despot.num_scenarios = scale.despot_scenarios;
   o.target_prior = scale.target_prior;
+  o.discount = scale.discount.value_or(core::kDiscount);
   o.mode = perception ? "perception" : "table";
   return o;
 }
@@ -362,6 +363,7 @@ std::map<std::string, std::string> BenchmarkSettings(const PipelineConfig& confi
       {"despot_scenarios", std::to_string(scale.despot_scenarios)}};
   // Only when set: a config without it keeps the records of earlier runs.
   if (scale.target_prior) settings["target_prior"] = fmt::format("{}", *scale.target_prior);
+  if (scale.discount) settings["discount"] = fmt::format("{}", *scale.discount);
   return settings;
 }
 

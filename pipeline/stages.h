@@ -41,11 +41,11 @@ PipelineResult RunPipeline(const PipelineOptions& options);
 
 // The Table I options of the benchmark stage (perception: the
 // perception-in-the-loop one) of a config's scale: runs, seed, DESPOT's
-// trials and K, the target prior, the mode.
+// trials and K, the target prior, the discount, the mode.
 evaluate::TableOneOptions BenchmarkOptions(const PipelineConfig& config, const ScaleSettings& scale,
                                            bool perception, int threads);
 // The provenance settings of those options (never the thread count);
-// target_prior only when the scale sets one.
+// target_prior and discount only when the scale sets them.
 std::map<std::string, std::string> BenchmarkSettings(const PipelineConfig& config,
                                                      const ScaleSettings& scale, bool perception);
 

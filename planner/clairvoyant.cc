@@ -36,8 +36,6 @@
 namespace actsee::planner {
 namespace {
 
-constexpr double kGamma = core::kDiscount;
-
 struct Child {
   double bound;  // upper bound on the node's value through this child
   double reward;
@@ -86,7 +84,10 @@ struct Search {
   std::unordered_map<StateKey, std::vector<Arrival>, StateKeyHash> arrivals;
   std::size_t max_states = 1000000;
 
-  Search(const ObjectSearchModel& m, const ClairvoyantOptions& o) : model(m), options(o) {
+  double gamma;  // the model's discount
+
+  Search(const ObjectSearchModel& m, const ClairvoyantOptions& o)
+      : model(m), options(o), gamma(m.discount()) {
     best.value = -std::numeric_limits<double>::infinity();
   }
 
@@ -150,7 +151,7 @@ struct Search {
       return;
     }
     const int target = GraspableTarget(s);
-    if (target >= 0) {  // +10 now beats anything later (at most -3 + 0.95 * 10)
+    if (target >= 0) {  // +10 now beats anything later (at most -3 + gamma 10)
       path.push_back(DeclareFind(target));
       Offer(value + discount * core::kRewardFindCorrect, path, false);
       path.pop_back();
@@ -181,7 +182,7 @@ struct Search {
       const TrackedObject& from = s.objects[cycle->action.object];
       path.push_back(cycle->action);
       path.push_back(MoveInside(cycle->action.object, from.i, from.j));
-      Offer(value + discount * cycle->reward / (1.0 - kGamma), path, true);
+      Offer(value + discount * cycle->reward / (1.0 - gamma), path, true);
       path.resize(path.size() - 2);
     }
     bool any_inside = false;
@@ -189,9 +190,9 @@ struct Search {
       any_inside = any_inside || c.action.kind == ActionKind::kMoveInside;
     // Bounds on the optimal value F of the rest from s.
     const double f_high =
-        std::max(find, any_inside ? stall_bound : core::kRewardMoveOutside + kGamma * stall_bound);
+        std::max(find, any_inside ? stall_bound : core::kRewardMoveOutside + gamma * stall_bound);
     const double f_low =
-        std::max(core::kRewardNoneWrong, cycle ? cycle->reward / (1.0 - kGamma) : -1e300);
+        std::max(core::kRewardNoneWrong, cycle ? cycle->reward / (1.0 - gamma) : -1e300);
     if (value + discount * f_high <= best.value) return;
     // Dominance: an earlier arrival at s in this pass, no deeper, whose
     // value + discount * F is at least ours for every F in [f_low, f_high]
@@ -208,14 +209,14 @@ struct Search {
       const double below = GraspableTarget(c.state) >= 0
                                ? core::kRewardFindCorrect
                                : std::max(FindBound(c.state), StallBound(c.state));
-      c.bound = value + discount * (c.reward + kGamma * below);
+      c.bound = value + discount * (c.reward + gamma * below);
     }
     std::stable_sort(children.begin(), children.end(),
                      [](const Child& a, const Child& b) { return a.bound > b.bound; });
     for (const Child& c : children) {
       if (c.bound <= best.value) break;
       path.push_back(c.action);
-      Visit(c.state, depth + 1, value + discount * c.reward, discount * kGamma);
+      Visit(c.state, depth + 1, value + discount * c.reward, discount * gamma);
       path.pop_back();
       if (!complete) {  // this child and the rest (sorted: no higher bound) are unsearched
         upper = std::max(upper, c.bound);

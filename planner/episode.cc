@@ -130,7 +130,7 @@ EpisodeResult RunEpisode(const ObjectSearchModel& model, const SearchState& trut
     result.discounted_reward += discount * reward;
     result.planning_ms += ms;
     result.steps = step + 1;
-    discount *= core::kDiscount;
+    discount *= model.discount();
     record.reward = reward;
     if (terminal) {
       result.end = DeclarationEnd(action, reward);

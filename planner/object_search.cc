@@ -62,6 +62,12 @@ ObjectSearchModel::ObjectSearchModel(core::Catalog catalog, core::Shelf shelf,
 }
 
 void ObjectSearchModel::CheckLimits() const {
+  if (!IsValidDiscount(options_.discount)) {
+    throw InputError(
+        "planner options: discount must be in (0, 1) (the bound on moving forever "
+        "needs gamma < 1), got " +
+        std::to_string(options_.discount));
+  }
   if (!IsValidTargetPrior(options_.target_prior)) {
     throw InputError("planner options: target_prior must be in (0, 1), got " +
                      std::to_string(*options_.target_prior));

@@ -78,6 +78,12 @@ struct ObjectSearchOptions {
   // each shape class (0.5 for the two-tone boxes; ours, the paper states no
   // initial belief). In (0, 1).
   std::optional<double> target_prior;
+  // The problem's discount gamma: the episode loop's discounted reward
+  // (RunEpisode), the bounds, the clairvoyant bound and DESPOT's search
+  // (DespotPolicy takes it from the model) all read this one value. Default
+  // the paper's 0.95 (core::kDiscount). In (0, 1): 1 is not allowed, since
+  // the bound on moving forever, -cheapest / (1 - gamma), needs gamma < 1.
+  double discount = core::kDiscount;
 };
 
 // The one rule for a target prior (ObjectSearchOptions::target_prior): none
@@ -85,6 +91,10 @@ struct ObjectSearchOptions {
 inline bool IsValidTargetPrior(const std::optional<double>& q) {
   return !q || (*q > 0.0 && *q < 1.0);
 }
+
+// The one rule for a discount (ObjectSearchOptions::discount): a number
+// strictly between 0 and 1 (false for nan).
+inline bool IsValidDiscount(double gamma) { return gamma > 0.0 && gamma < 1.0; }
 
 // Why a MOVE_INSIDE is dropped by the action filter (paper section III-C2).
 enum class MoveVerdict {
@@ -120,6 +130,8 @@ class ObjectSearchModel {
   const core::Shelf& shelf() const { return shelf_; }
   const ObservationTable& table() const { return table_; }
   const ObjectSearchOptions& options() const { return options_; }
+  // The problem's discount gamma (ObjectSearchOptions::discount).
+  double discount() const { return options_.discount; }
   int target_type() const { return target_type_; }
 
   // The state of a scene; @throws InputError if a type is not in the table.

@@ -60,7 +60,7 @@ double ObjectSearchModel::OutOnlyValue(const SearchState& start) const {
     if (chosen < 0) break;
     s.objects[chosen].present = false;
     value += discount * core::kRewardMoveOutside;
-    discount *= core::kDiscount;
+    discount *= options_.discount;
   }
   return value + discount * core::kRewardNoneWrong;
 }
@@ -102,7 +102,7 @@ double ObjectSearchModel::UncachedParticleLowerBound(const SearchState& s) const
     double reward = 0.0;
     const bool terminal = Apply(t, a, &reward);
     value += discount * reward;
-    discount *= core::kDiscount;
+    discount *= options_.discount;
     if (terminal) {
       best = std::max(best, value);
       break;
@@ -139,7 +139,7 @@ double ObjectSearchModel::FindValueBound(const SearchState& s, bool along_x,
     double value = 0.0, discount = 1.0;
     for (int k = 0; k < m; ++k) {
       value -= discount * costs[k];
-      discount *= core::kDiscount;
+      discount *= options_.discount;
     }
     bound = std::max(bound, value + discount * core::kRewardFindCorrect);
   }
@@ -153,7 +153,7 @@ double ObjectSearchModel::MovingForeverBound(const SearchState& s, bool along_x)
     if (t.present)
       cheapest = std::min(cheapest, cheapest_of_shape_[along_x ? 1 : 0][ShapeIndex(t.type, t.k)]);
   }
-  return -cheapest / (1.0 - core::kDiscount);
+  return -cheapest / (1.0 - options_.discount);
 }
 
 double ObjectSearchModel::ParticleUpperBound(const SearchState& s) const {
@@ -184,7 +184,7 @@ double ObjectSearchModel::PaperUpperBound(const SearchState& start) const {
     if (a.kind == ActionKind::kMoveInside && reward > core::kRewardSamePlace) reward = -1.0;
     value += discount * reward;
     if (terminal) return value;
-    discount *= core::kDiscount;
+    discount *= options_.discount;
   }
   return value + discount * core::kRewardFindCorrect;
 }

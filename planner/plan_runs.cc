@@ -89,6 +89,7 @@ PlanRunsSummary RunPlanRuns(const core::Catalog& catalog, const core::Shelf& she
   summary.despot = ToDespotOptions(planner);
   summary.is_despot = is_despot;
   summary.target_prior = planner.target_prior;
+  summary.discount = model.discount();
   summary.episode_seed = options.episode_seed;
   return summary;
 }

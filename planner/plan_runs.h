@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/catalog.h"
+#include "core/rewards.h"
 #include "core/scene.h"
 #include "planner/clairvoyant.h"
 #include "planner/episode.h"
@@ -50,6 +51,7 @@ struct PlanRunsSummary : EpisodeStats {
   bool is_despot = false;
   DespotOptions despot;                // what DESPOT searched with (pools sized), when is_despot
   std::optional<double> target_prior;  // the belief's prior (absent: uniform)
+  double discount = core::kDiscount;   // the problem's (ObjectSearchOptions::discount)
   std::optional<std::uint64_t> episode_seed;  // PlanRunsOptions::episode_seed, when given
   ClairvoyantResult clairvoyant;              // filtered: the planners' own moves
   ClairvoyantResult clairvoyant_unfiltered;   // every move

@@ -81,9 +81,16 @@ int ObjectSearchNodePool(const DespotOptions& o) {
   return static_cast<int>(std::clamp(wanted, kLeast, kMost));
 }
 
+namespace {
+DespotOptions WithModelDiscount(DespotOptions options, const ObjectSearchModel& model) {
+  options.discount = model.discount();
+  return options;
+}
+}  // namespace
+
 DespotPolicy::DespotPolicy(const ObjectSearchModel& model, const DespotOptions& options,
                            std::uint64_t seed)
-    : model_(model), despot_(model, options), seed_(seed) {}
+    : model_(model), despot_(model, WithModelDiscount(options, model)), seed_(seed) {}
 
 namespace {
 bool IsDeclaration(const SearchAction& a) {

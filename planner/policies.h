@@ -76,7 +76,9 @@ class OutOnlyPolicy : public SearchPolicy {
 int ObjectSearchNodePool(const DespotOptions& options);
 
 // DESPOT: each step draws K scenarios from the belief with a generator
-// seeded by (seed, step) and searches.
+// seeded by (seed, step) and searches. Its discount is the model's
+// (ObjectSearchOptions::discount), whatever options.discount says, so that
+// the search and the problem cannot differ.
 class DespotPolicy : public SearchPolicy {
  public:
   DespotPolicy(const ObjectSearchModel& model, const DespotOptions& options, std::uint64_t seed);

@@ -47,6 +47,12 @@ bool RobotPlannerOptions::IsValid(std::string* why) const {
   if (!IsValidTargetPrior(target_prior)) {
     return Fail(why, "target_prior: must be in (0, 1), got " + std::to_string(*target_prior));
   }
+  if (!IsValidDiscount(discount)) {
+    return Fail(why,
+                "discount: must be in (0, 1) (the bound on moving forever needs gamma < 1), "
+                "got " +
+                    std::to_string(discount));
+  }
   return true;
 }
 
@@ -54,6 +60,7 @@ ObjectSearchOptions ToModelOptions(const RobotPlannerOptions& o) {
   ObjectSearchOptions m;
   m.max_expanded_moves = o.expand;
   m.target_prior = o.target_prior;
+  m.discount = o.discount;
   return m;
 }
 
@@ -62,6 +69,7 @@ PolicyOptions ToPolicyOptions(const RobotPlannerOptions& o) {
   p.despot.num_scenarios = o.scenarios;
   p.despot.max_depth = o.depth;
   p.despot.max_rollout_steps = o.rollout;
+  p.despot.discount = o.discount;  // DespotPolicy takes the model's, which is this one
   if (o.trials) {
     p.despot.max_trials = *o.trials;
   } else {

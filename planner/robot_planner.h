@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "core/catalog.h"
+#include "core/rewards.h"
 #include "core/scene.h"
 #include "core/shelf.h"
 #include "planner/belief.h"
@@ -50,15 +51,19 @@ struct RobotPlannerOptions {
   // The belief's prior P(target type) for objects that could be the target
   // (ObjectSearchOptions::target_prior); absent: uniform over each shape class.
   std::optional<double> target_prior;
+  // The problem's discount (ObjectSearchOptions::discount), in (0, 1); DESPOT
+  // searches with it.
+  double discount = core::kDiscount;
   std::uint64_t seed = 1;
   // Why the options are not valid, naming the field; false when they are not.
   bool IsValid(std::string* why) const;
 };
 
 // The registry's options for `options`: DefaultDespotOptions with its
-// budget, K, depth and rollout, and its node pools.
+// budget, K, depth, rollout and discount, and its node pools.
 PolicyOptions ToPolicyOptions(const RobotPlannerOptions& options);
-// The model's options for `options`: its expansion rule and the belief's prior.
+// The model's options for `options`: its expansion rule, the belief's prior
+// and the discount.
 ObjectSearchOptions ToModelOptions(const RobotPlannerOptions& options);
 // The DESPOT options a planner of `options` searches with (pools sized:
 // EffectiveDespotOptions).

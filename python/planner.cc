@@ -51,7 +51,8 @@ PyTable TableArgument(const py::object& table, const World& world) {
 planner::RobotPlannerOptions Options(const std::string& name, const py::object& trials,
                                      const py::object& time_ms, int scenarios, int depth,
                                      int rollout, int expand, const py::object& max_nodes,
-                                     std::uint64_t seed, const py::object& target_prior) {
+                                     std::uint64_t seed, const py::object& target_prior,
+                                     const py::object& discount) {
   if (!trials.is_none() && !time_ms.is_none())
     throw InputError("trials and time_ms: give one budget, not both");
   planner::RobotPlannerOptions o;
@@ -70,6 +71,14 @@ planner::RobotPlannerOptions Options(const std::string& name, const py::object& 
   }
   o.seed = seed;
   if (!target_prior.is_none()) o.target_prior = target_prior.cast<double>();
+  if (!discount.is_none()) {
+    if (py::isinstance<py::bool_>(discount) ||
+        !(py::isinstance<py::float_>(discount) || py::isinstance<py::int_>(discount))) {
+      throw InputError("discount: must be a number in (0, 1), got " +
+                       py::str(py::repr(discount)).cast<std::string>());
+    }
+    o.discount = discount.cast<double>();
+  }
   CheckOptions(o);
   return o;
 }
@@ -239,9 +248,11 @@ std::unique_ptr<PyPlanner> NewPlanner(const py::object& table, const py::object&
                                       const py::object& time_ms, int scenarios, int depth,
                                       int rollout, int expand, const py::object& max_nodes,
                                       std::uint64_t seed, const py::object& target_prior,
-                                      const py::object& catalog, const py::object& shelf) {
-  const planner::RobotPlannerOptions options = Options(
-      name, trials, time_ms, scenarios, depth, rollout, expand, max_nodes, seed, target_prior);
+                                      const py::object& discount, const py::object& catalog,
+                                      const py::object& shelf) {
+  const planner::RobotPlannerOptions options =
+      Options(name, trials, time_ms, scenarios, depth, rollout, expand, max_nodes, seed,
+              target_prior, discount);
   PyScene s = SceneArgument(scene, LoadWorld(catalog, shelf), core::kPlannerMarginCm);
   PyTable t = TableArgument(table, s.world);
   auto p = std::make_unique<PyPlanner>();
@@ -261,8 +272,8 @@ void BindPlannerClass(py::module_& m) {
            py::kw_only(), py::arg("trials") = py::none(), py::arg("time_ms") = py::none(),
            py::arg("scenarios") = 100, py::arg("depth") = 20, py::arg("rollout") = 3,
            py::arg("expand") = 0, py::arg("max_nodes") = py::none(), py::arg("seed") = 1,
-           py::arg("target_prior") = py::none(), py::arg("catalog") = py::none(),
-           py::arg("shelf") = py::none(),
+           py::arg("target_prior") = py::none(), py::arg("discount") = py::none(),
+           py::arg("catalog") = py::none(), py::arg("shelf") = py::none(),
            "table: a Table, a path or 'builtin:synthetic'; scene: a Scene, a path or a dict "
            "holding the\n"
            "perceived poses (checked with the planner's 2 cm margin); planner: 'despot', 'greedy' "
@@ -273,7 +284,8 @@ void BindPlannerClass(py::module_& m) {
            "that does\n"
            "not fit the scene's types. target_prior: the belief's prior P(target type) for\n"
            "each object that could be the target, in (0, 1) (default None: uniform over each "
-           "shape class).")
+           "shape class).\n"
+           "discount: the problem's discount gamma, in (0, 1) (default None: the paper's 0.95).")
       .def(
           "new_belief",
           [](const PyPlanner& p, const py::object& readings) {
@@ -386,7 +398,7 @@ py::dict Plan(const py::object& table, const py::object& scenario, const std::st
               const py::object& shelf, const py::object& perception,
               const py::object& datagen_config, const py::object& on_segmentation_failure,
               const py::object& pictures, const py::object& camera, const py::object& target_prior,
-              const py::object& episode_seed) {
+              const py::object& discount, const py::object& episode_seed) {
   // As `actsee plan --episode-seed`: one run, a table1_runs.csv row's seed,
   // instead of seed; runs defaults to 100, or to 1 with an episode seed.
   if (!episode_seed.is_none() && !seed_arg.is_none()) {
@@ -395,8 +407,9 @@ py::dict Plan(const py::object& table, const py::object& scenario, const std::st
   const std::uint64_t seed = seed_arg.is_none() ? 1 : py::cast<std::uint64_t>(seed_arg);
   const int runs =
       runs_arg.is_none() ? (episode_seed.is_none() ? 100 : 1) : py::cast<int>(runs_arg);
-  const planner::RobotPlannerOptions options = Options(
-      name, trials, time_ms, scenarios, depth, rollout, expand, max_nodes, seed, target_prior);
+  const planner::RobotPlannerOptions options =
+      Options(name, trials, time_ms, scenarios, depth, rollout, expand, max_nodes, seed,
+              target_prior, discount);
   planner::PlanRunsOptions runs_options = RunsOptions(runs, seed, step_cap, trace);
   if (!episode_seed.is_none()) {
     runs_options.episode_seed = py::cast<std::uint64_t>(episode_seed);
@@ -443,7 +456,7 @@ void BindPlan(py::module_& m) {
       py::arg("perception") = py::none(), py::arg("datagen_config") = py::none(),
       py::arg("on_segmentation_failure") = py::none(), py::arg("pictures") = py::none(),
       py::arg("camera") = py::none(), py::arg("target_prior") = py::none(),
-      py::arg("episode_seed") = py::none(),
+      py::arg("discount") = py::none(), py::arg("episode_seed") = py::none(),
       "`actsee plan --json` without the shell: the same keys and, for the same arguments and a "
       "trial\n"
       "budget, the same numbers. table: a Table, a path or 'builtin:synthetic'; scenario: a scene "

@@ -77,6 +77,29 @@ def test_plan_target_prior_equals_cli(cli, scenario):
         actsee.Planner("builtin:synthetic", scenario(4), target_prior=1.0)
 
 
+def test_plan_discount_equals_cli(cli, scenario):
+    expected = cli.json("plan", "--table", "builtin:synthetic", "--scenario", scenario(4), "--planner",
+                        "despot", "--runs", 3, "--seed", 7, "--trials", 30, "--discount", 0.5, "--json")
+    got = actsee.plan("builtin:synthetic", scenario(4), "despot", runs=3, seed=7, trials=30, discount=0.5)
+    assert got["discount"] == 0.5
+    assert without_timing(got) == without_timing(expected)
+    # None is the paper's 0.95, as the command line without --discount.
+    default = actsee.plan("builtin:synthetic", scenario(4), "despot", runs=3, seed=7, trials=30)
+    paper = actsee.plan("builtin:synthetic", scenario(4), "despot", runs=3, seed=7, trials=30, discount=0.95)
+    assert default["discount"] == 0.95
+    assert without_timing(default) == without_timing(paper)
+    assert default["clairvoyant_value"] != got["clairvoyant_value"]
+    # The Planner's search is discounted by it: other bounds at the root.
+    far = actsee.Planner("builtin:synthetic", scenario(4), trials=30, discount=0.99)
+    near = actsee.Planner("builtin:synthetic", scenario(4), trials=30)
+    assert far.act(far.new_belief()).root_upper != near.act(near.new_belief()).root_upper
+    for bad in (0.0, 1.0, 1.5, float("nan"), "0.9", True):
+        with pytest.raises(actsee.Error, match="discount"):
+            actsee.Planner("builtin:synthetic", scenario(4), discount=bad)
+        with pytest.raises(actsee.Error, match="discount"):
+            actsee.plan("builtin:synthetic", scenario(4), "greedy", runs=1, discount=bad)
+
+
 def test_plan_trace_equals_the_cli_trace(cli, scenario, tmp_path):
     path = tmp_path / "trace.jsonl"
     cli("plan", "--table", "builtin:synthetic", "--scenario", scenario(2), "--planner", "despot", "--runs", 2,

@@ -128,6 +128,13 @@ TEST_F(HardeningCli, OutOfRangeOptionsAreUsageErrorsWithShortMessages) {
     ExpectRefused(RunActsee(plan + " " + bad), 2,
                   "--target-prior: must be a number strictly between 0 and 1");
   }
+  for (const char* bad : {"--discount 0", "--discount 1", "--discount 1.5", "--discount nan",
+                          "--discount 0.9x", "--discount high"}) {
+    ExpectRefused(RunActsee(benchmark + " " + bad), 2,
+                  "--discount: must be a number strictly between 0 and 1");
+    ExpectRefused(RunActsee(plan + " " + bad), 2,
+                  "--discount: must be a number strictly between 0 and 1");
+  }
   EXPECT_FALSE(fs::exists(dir_.File("b")));
   for (const char* command : {"train svm", "train position"}) {
     const SplitResult r = RunActsee(std::string(command) + " --data " + data_ + " --out " +

@@ -128,6 +128,47 @@ TEST_F(Shards, ThreeShardsMergedAreTheUnshardedFiles) {
   EXPECT_FALSE(fs::exists(dir_.path() / "m2"));
 }
 
+TEST_F(Shards, TheDiscountIsASettingAndItsDefaultIsThePapers) {
+  // At the default discount the files are those of --discount 0.95, byte for
+  // byte (planning time aside); the settings say it.
+  ASSERT_EQ(Benchmark("--threads 1", "default").exit_code, 0);
+  ASSERT_EQ(Benchmark("--threads 1 --discount 0.95", "paper").exit_code, 0);
+  int compared = 0;
+  for (const auto& entry : fs::directory_iterator(dir_.path() / "default")) {
+    const std::string name = entry.path().filename().string();
+    if (name == "table1_timing.csv" || name == "provenance.json") continue;  // wall clock
+    EXPECT_EQ(testing::ReadFile(entry.path().string()),
+              testing::ReadFile(dir_.File("paper/" + name)))
+        << name;
+    ++compared;
+  }
+  EXPECT_GE(compared, 6);
+  const nlohmann::json table1 =
+      nlohmann::json::parse(testing::ReadFile(dir_.File("default/table1.json")));
+  EXPECT_EQ(table1.at("settings").at("discount"), 0.95);
+  EXPECT_NE(testing::ReadFile(dir_.File("default/table1.md")).find("; discount 0.95; "),
+            std::string::npos);
+  // Another discount: other rewards, and a shard of it does not merge with
+  // shards of the paper's.
+  ASSERT_EQ(Benchmark("--threads 1 --discount 0.5", "half").exit_code, 0);
+  const nlohmann::json half =
+      nlohmann::json::parse(testing::ReadFile(dir_.File("half/table1.json")));
+  EXPECT_EQ(half.at("settings").at("discount"), 0.5);
+  EXPECT_NE(testing::ReadFile(dir_.File("half/table1_runs.csv")),
+            testing::ReadFile(dir_.File("default/table1_runs.csv")));
+  for (int i = 0; i < 2; ++i) {
+    ASSERT_EQ(Benchmark("--shard " + std::to_string(i) + "/2", "p" + std::to_string(i)).exit_code,
+              0);
+  }
+  ASSERT_EQ(Benchmark("--shard 1/2 --discount 0.5", "h1").exit_code, 0);
+  const nlohmann::json shard = nlohmann::json::parse(testing::ReadFile(dir_.File("h1/shard.json")));
+  EXPECT_EQ(shard.at("settings").at("options").at("discount"), 0.5);
+  ExpectOneLine(Merge(dir_.File("p0") + " " + dir_.File("h1"), "mixed"), 1, "(options.discount)");
+  ASSERT_EQ(Merge(dir_.File("p0") + " " + dir_.File("p1"), "merged").exit_code, 0);
+  EXPECT_EQ(testing::ReadFile(dir_.File("merged/table1.md")),
+            testing::ReadFile(dir_.File("default/table1.md")));
+}
+
 TEST_F(Shards, BadArgumentsAreOneLine) {
   // A bad --shard is a usage error (exit 2), as datagen's (core/shard.h).
   ExpectOneLine(Benchmark("--shard 2/2", "a"), 2, "--shard: expected I/N with 0 <= I < N");

@@ -42,6 +42,7 @@ TEST(BenchmarkOptionsTest, WithoutATargetPriorTheSettingsAreTheEarlierOnes) {
   for (bool perception : {false, true}) {
     const evaluate::TableOneOptions o = BenchmarkOptions(config, smoke, perception, 2);
     EXPECT_FALSE(o.target_prior.has_value());
+    EXPECT_EQ(o.discount, 0.95);  // unset: the paper's, and no setting of its own
     EXPECT_EQ(o.runs, perception ? smoke.perception_runs : smoke.runs);
     EXPECT_EQ(o.mode, perception ? "perception" : "table");
     EXPECT_EQ(o.threads, 2);
@@ -93,6 +94,24 @@ TEST(BenchmarkOptionsTest, ASetTargetPriorReachesTheOptionsTheSettingsAndTableOn
   // Another value is another setting: the stages rerun.
   const PipelineConfig other = WithSmokePrior(dir, "0.5");
   EXPECT_EQ(BenchmarkSettings(other, ScaleOf(other, "smoke"), false).at("target_prior"), "0.5");
+}
+
+TEST(BenchmarkOptionsTest, ASetDiscountReachesTheOptionsAndTheSettings) {
+  testing::TempDir dir;
+  std::string yaml = Shipped();
+  const std::string key = "target_prior: null\n";
+  const std::size_t at = yaml.find(key);  // the first scale's: smoke
+  ASSERT_NE(at, std::string::npos);
+  yaml.insert(at + key.size(), "    discount: 0.99\n");
+  const PipelineConfig config = LoadPipelineConfig(dir.Write("pipeline.yaml", yaml));
+  EXPECT_FALSE(ScaleOf(config, "default").discount.has_value());
+  for (bool perception : {false, true}) {
+    const evaluate::TableOneOptions o =
+        BenchmarkOptions(config, ScaleOf(config, "smoke"), perception, 1);
+    EXPECT_EQ(o.discount, 0.99);
+    EXPECT_EQ(BenchmarkSettings(config, ScaleOf(config, "smoke"), perception).at("discount"),
+              "0.99");
+  }
 }
 
 }  // namespace

@@ -27,6 +27,7 @@ void ExpectSame(const ScaleSettings& a, const ScaleSettings& b) {
   EXPECT_EQ(a.despot_trials, b.despot_trials);
   EXPECT_EQ(a.despot_scenarios, b.despot_scenarios);
   EXPECT_EQ(a.target_prior, b.target_prior);
+  EXPECT_EQ(a.discount, b.discount);
 }
 
 TEST(PipelineConfigTest, ShippedFileEqualsBuiltIn) {
@@ -111,6 +112,19 @@ TEST(PipelineConfigTest, TargetPriorIsOptionalAndChecked) {
     EXPECT_EQ(error.find('\n'), std::string::npos) << error;
   }
   EXPECT_NE(ErrorOf(kSeeds + kScale + "    target_prior: 1.5\n").find("strictly between 0 and 1"),
+            std::string::npos);
+}
+
+TEST(PipelineConfigTest, DiscountIsOptionalAndChecked) {
+  EXPECT_FALSE(ScaleOf(Load(kSeeds + kScale), "s").discount.has_value());  // the paper's 0.95
+  EXPECT_EQ(ScaleOf(Load(kSeeds + kScale + "    discount: 0.99\n"), "s").discount, 0.99);
+  for (const char* bad : {"0", "1", "1.5", "-0.2", "nan", "abc", "[0.5]"}) {
+    const std::string error = ErrorOf(kSeeds + kScale + "    discount: " + bad + "\n");
+    EXPECT_NE(error.find(ConfigFile().string()), std::string::npos) << bad << ": " << error;
+    EXPECT_NE(error.find("scales.s.discount"), std::string::npos) << bad << ": " << error;
+    EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+  }
+  EXPECT_NE(ErrorOf(kSeeds + kScale + "    discount: 1\n").find("strictly between 0 and 1"),
             std::string::npos);
 }
 

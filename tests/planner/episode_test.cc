@@ -2,11 +2,13 @@
 // where the loop ends it (a scripted policy on the test worlds: a find of
 // the target and of another object, none with and without the target, the
 // step cap, the source's end), and the ends' names are one list that reads
-// back.
+// back; the discounted reward of a hand-worked episode at the model's
+// discount.
 #include "planner/episode.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 #include <string>
 #include <utility>
@@ -115,6 +117,42 @@ TEST(EpisodeEnd, TheStepCapAndTheSourceEndARunWithoutADeclaration) {
   EpisodeOptions options;
   options.step_cap = 4;
   EXPECT_EQ(RunEpisode(model, open, policy, at_cap, 3, options).end, EpisodeEnd::kStepCap);
+}
+
+// Acts the actions in turn, then the last one for ever.
+class Sequence : public SearchPolicy {
+ public:
+  explicit Sequence(std::vector<SearchAction> actions) : actions_(std::move(actions)) {}
+  std::string name() const override { return "sequence"; }
+  SearchAction Act(const TypeBelief&, const SearchState&, int step) override {
+    return actions_[std::min<std::size_t>(static_cast<std::size_t>(step), actions_.size() - 1)];
+  }
+
+ private:
+  std::vector<SearchAction> actions_;
+};
+
+TEST(EpisodeReward, IsDiscountedByTheModelsDiscount) {
+  // Two moves of the green block to its own place (-20 each), then the find
+  // of the target in the open (+10): -20 - 20 gamma + 10 gamma^2.
+  for (const double gamma : {0.95, 0.5}) {
+    ObjectSearchOptions options;
+    options.discount = gamma;
+    const ObjectSearchModel model = MakeModel(options);
+    Sequence policy({MoveInside(2, 5, 2), MoveInside(2, 5, 2), DeclareFind(0)});
+    const EpisodeResult r = RunEpisode(model, OpenWorld(), policy, 3);
+    EXPECT_EQ(r.end, EpisodeEnd::kFound) << gamma;
+    EXPECT_EQ(r.steps, 3) << gamma;
+    EXPECT_NEAR(r.discounted_reward, -20.0 - 20.0 * gamma + 10.0 * gamma * gamma, 1e-12) << gamma;
+  }
+  // By hand, and the default model's discount is the paper's 0.95:
+  // -20 - 19 + 9.025 at 0.95, -20 - 10 + 2.5 at 0.5.
+  Sequence paper({MoveInside(2, 5, 2), MoveInside(2, 5, 2), DeclareFind(0)});
+  EXPECT_NEAR(RunEpisode(MakeModel(), OpenWorld(), paper, 3).discounted_reward, -29.975, 1e-12);
+  ObjectSearchOptions half;
+  half.discount = 0.5;
+  Sequence policy({MoveInside(2, 5, 2), MoveInside(2, 5, 2), DeclareFind(0)});
+  EXPECT_NEAR(RunEpisode(MakeModel(half), OpenWorld(), policy, 3).discounted_reward, -27.5, 1e-12);
 }
 
 TEST(EpisodeEnd, NamesAreDistinctAndReadBack) {

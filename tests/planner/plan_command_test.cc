@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 
@@ -87,6 +88,32 @@ TEST(PlanCommand, TargetPriorSetsTheBeliefsPriorAndIsReported) {
   EXPECT_NE(without.out.find("\"target_prior\":null"), std::string::npos) << without.out;
 }
 
+// The JSON summary without its wall-clock field.
+std::string WithoutPlanningTime(const std::string& json) {
+  return std::regex_replace(json, std::regex("\"mean_planning_ms_per_step\":[-0-9.e+]+,"), "");
+}
+
+TEST(PlanCommand, DiscountIsTheProblemsAndIsReported) {
+  const std::string base = "plan --table builtin:synthetic --scenario " + kCase2 +
+                           " --planner greedy --runs 3 --seed 2 --json";
+  const CliResult plain = Actsee(base);
+  const CliResult paper = Actsee(base + " --discount 0.95");
+  const CliResult half = Actsee(base + " --discount 0.5");
+  for (const CliResult* r : {&plain, &paper, &half}) ASSERT_EQ(r->exit_code, 0) << r->out;
+  EXPECT_NE(plain.out.find("\"discount\":0.95"), std::string::npos) << plain.out;
+  EXPECT_NE(half.out.find("\"discount\":0.5"), std::string::npos) << half.out;
+  // The default is the paper's 0.95, to the byte.
+  EXPECT_EQ(WithoutPlanningTime(plain.out), WithoutPlanningTime(paper.out));
+  // Greedy makes the same moves at 0.5, an 8-cell move then the find; their
+  // rewards and the clairvoyant bound are discounted by it: -8 + gamma 10,
+  // 1.5 at 0.95 and -3 at 0.5.
+  for (const char* key : {"\"mean_discounted_reward\":1.5", "\"clairvoyant_value\":1.5"})
+    EXPECT_NE(plain.out.find(key), std::string::npos) << key << " in " << plain.out;
+  for (const char* key :
+       {"\"mean_discounted_reward\":-3.0", "\"clairvoyant_value\":-3.0", "\"mean_steps\":2.0"})
+    EXPECT_NE(half.out.find(key), std::string::npos) << key << " in " << half.out;
+}
+
 TEST(PlanCommand, BadInputIsOneLineAndExitOne) {
   const std::string base = "plan --table builtin:synthetic --scenario " + kCase2;
   for (const std::string& args :
@@ -106,11 +133,13 @@ TEST(PlanCommand, BadInputIsOneLineAndExitOne) {
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.out;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
   }
-  for (const char* value : {"0", "1", "1.5", "-0.2", "nan", "0.5x", "half"}) {
-    const CliResult r = Actsee(base + " --target-prior " + value);
-    EXPECT_EQ(r.exit_code, 2) << value << ": " << r.out;
-    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
-    EXPECT_NE(r.out.find("--target-prior"), std::string::npos) << r.out;
+  for (const char* flag : {"--target-prior", "--discount"}) {
+    for (const char* value : {"0", "1", "1.5", "-0.2", "nan", "0.5x", "half"}) {
+      const CliResult r = Actsee(base + " " + flag + " " + value);
+      EXPECT_EQ(r.exit_code, 2) << flag << " " << value << ": " << r.out;
+      EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+      EXPECT_NE(r.out.find(flag), std::string::npos) << r.out;
+    }
   }
   EXPECT_NE(Actsee(base + " --planner astar").out.find("--planner"), std::string::npos);
   EXPECT_NE(Actsee(std::string("plan --table missing.ptab --scenario ") + kCase2)

@@ -36,6 +36,34 @@ TEST(Registry, MakesEveryRegisteredPlannerAndRefusesOthers) {
   EXPECT_EQ(PlannerNameList(), "despot, greedy, out-only");
 }
 
+TEST(Registry, DespotSearchesWithTheModelsDiscount) {
+  // The problem's discount is the model's; DESPOT's options cannot make it
+  // another: a model at 0.99 gives a search at 0.99, whatever the options say.
+  ObjectSearchOptions far;
+  far.discount = 0.99;
+  const ObjectSearchModel model = MakeModel(far);
+  PolicyOptions options;
+  options.despot.max_trials = 10;
+  for (const double asked : {0.95, 0.5}) {
+    options.despot.discount = asked;
+    const auto policy = MakePolicy("despot", model, options);
+    const auto* despot = dynamic_cast<const DespotPolicy*>(policy.get());
+    ASSERT_NE(despot, nullptr);
+    EXPECT_EQ(despot->options().discount, 0.99) << asked;
+    EXPECT_EQ(DespotPolicy(model, options.despot, 1).options().discount, 0.99) << asked;
+  }
+  EXPECT_EQ(DespotPolicy(MakeModel(), options.despot, 1).options().discount, 0.95);
+  // The search itself differs: the root's bounds on case 2's hidden target
+  // are discounted by the model's gamma (an upper bound of -6 + gamma 10).
+  const SearchState s = HiddenTarget();
+  const ObjectSearchModel paper = MakeModel();
+  DespotPolicy near(paper, options.despot, 1), distant(model, options.despot, 1);
+  TypeBelief belief_near(paper, s), belief_far(model, s);
+  near.Act(belief_near, belief_near.MostLikely(s), 0);
+  distant.Act(belief_far, belief_far.MostLikely(s), 0);
+  EXPECT_NE(near.last_result().root_upper, distant.last_result().root_upper);
+}
+
 TEST(Registry, NodePoolsFollowTheBudgetUnlessGiven) {
   PolicyOptions options;
   options.despot.max_trials = 300;

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -145,6 +146,20 @@ TEST(RobotPlannerTest, BadOptionsNameTheField) {
   o = {};
   o.max_nodes = -1;
   ExpectInputError([&] { MakePlanner(o); }, "max_nodes");
+  for (const double bad : {0.0, 1.0, 1.5, std::nan("")}) {
+    o = Greedy();
+    o.discount = bad;
+    ExpectInputError([&] { MakePlanner(o); }, "discount: must be in (0, 1)");
+  }
+}
+
+TEST(RobotPlannerTest, TheModelsDiscountIsTheSearchs) {
+  RobotPlannerOptions o = Despot(5, 1);
+  o.discount = 0.99;
+  const RobotPlanner p = MakePlanner(o);
+  EXPECT_EQ(p.model().discount(), 0.99);
+  EXPECT_EQ(p.despot_options().discount, 0.99);
+  EXPECT_EQ(MakePlanner(Despot(5, 1)).despot_options().discount, 0.95);
 }
 
 TEST(RobotPlannerTest, SceneAndTableMustFit) {

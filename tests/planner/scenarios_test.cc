@@ -5,9 +5,11 @@
 // two-move plan), and no planner beats the clairvoyant bound.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
+#include "core/error.h"
 #include "core/yaml/world_files.h"
 #include "planner/belief.h"
 #include "planner/clairvoyant.h"
@@ -226,12 +228,63 @@ namespace actsee::planner {
 namespace {
 
 TEST(Bounds, BracketTheClairvoyantValueOnEveryCase) {
-  const ObjectSearchModel model = testing::MakeModel();
-  for (int n : BoundCases()) {
-    const SearchState s = model.FromScene(LoadCase(n));
-    const double v = ClairvoyantValue(model, s).value;
-    EXPECT_LE(model.ParticleLowerBound(s), v + 1e-9) << "case " << n;
-    EXPECT_GE(model.ParticleUpperBound(s), v - 1e-9) << "case " << n;
+  // At the paper's discount and at a second one, the bounds and the
+  // clairvoyant search all reading the model's. (At 0.5 the optimum on
+  // cases 7 and 8 is to move forever, and the search stops at its node
+  // limit there, inexact: a bound, not a value.)
+  for (const double gamma : {core::kDiscount, 0.8}) {
+    ObjectSearchOptions options;
+    options.discount = gamma;
+    const ObjectSearchModel model = testing::MakeModel(options);
+    for (int n : BoundCases()) {
+      const SearchState s = model.FromScene(LoadCase(n));
+      const ClairvoyantResult r = ClairvoyantValue(model, s);
+      EXPECT_TRUE(r.exact) << "case " << n << " at " << gamma;
+      EXPECT_LE(model.ParticleLowerBound(s), r.value + 1e-9) << "case " << n << " at " << gamma;
+      EXPECT_GE(model.ParticleUpperBound(s), r.value - 1e-9) << "case " << n << " at " << gamma;
+    }
+  }
+}
+
+TEST(Bounds, FollowTheModelsDiscount) {
+  ObjectSearchOptions half;
+  half.discount = 0.5;
+  const ObjectSearchModel paper = testing::MakeModel();
+  const ObjectSearchModel model = testing::MakeModel(half);
+  EXPECT_EQ(paper.discount(), 0.95);
+  EXPECT_EQ(model.discount(), 0.5);
+  const SearchState s = testing::HiddenTarget();
+  // The cylinder's cheapest conceivable move (6 cells) before the find.
+  EXPECT_DOUBLE_EQ(paper.FindValueBound(s, false, false), -6.0 + 0.95 * 10.0);
+  EXPECT_DOUBLE_EQ(model.FindValueBound(s, false, false), -6.0 + 0.5 * 10.0);
+  // Moving forever at the cheapest move c: -c / (1 - gamma), 20 c at 0.95
+  // and 2 c at 0.5.
+  const double c = -paper.MovingForeverBound(s) * 0.05;
+  EXPECT_GT(c, 0.0);
+  EXPECT_NEAR(model.MovingForeverBound(s), -2.0 * c, 1e-9);
+  // Greedy knowing the target: its revealing move (8 cells), then the find.
+  EXPECT_DOUBLE_EQ(paper.ParticleLowerBound(s), -8.0 + 0.95 * 10.0);
+  EXPECT_DOUBLE_EQ(model.ParticleLowerBound(s), -8.0 + 0.5 * 10.0);
+  // Case 2's optimum is that move then the find: -8 + gamma 10.
+  const ClairvoyantResult at_paper = ClairvoyantValue(paper, s);
+  const ClairvoyantResult at_half = ClairvoyantValue(model, s);
+  ASSERT_EQ(at_paper.plan.size(), 2u);
+  ASSERT_EQ(at_half.plan.size(), 2u);
+  EXPECT_DOUBLE_EQ(at_paper.value, 1.5);
+  EXPECT_DOUBLE_EQ(at_half.value, -3.0);
+}
+
+TEST(Bounds, TheModelRefusesADiscountOutsideZeroToOne) {
+  for (const double bad : {0.0, 1.0, 1.5, -0.5, std::nan("")}) {
+    ObjectSearchOptions options;
+    options.discount = bad;
+    try {
+      testing::MakeModel(options);
+      ADD_FAILURE() << "discount " << bad << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("discount must be in (0, 1)"), std::string::npos)
+          << e.what();
+    }
   }
 }
 
@@ -247,6 +300,12 @@ TEST(Bounds, PaperUpperBoundChargesOnePerMove) {
   // |2 * 12 - 9 - 10| + 1 = 6 cells: to x cell 10 (the front one, 11, leaves
   // no room for its 5 cm), one cell aside.
   EXPECT_DOUBLE_EQ(admissible.ParticleUpperBound(s), -6.0 + 0.95 * 10.0);
+  // At a second discount the same moves, discounted by it.
+  options.discount = 0.5;
+  EXPECT_DOUBLE_EQ(testing::MakeModel(options).ParticleUpperBound(s), -1.0 + 0.5 * 10.0);
+  ObjectSearchOptions half;
+  half.discount = 0.5;
+  EXPECT_DOUBLE_EQ(testing::MakeModel(half).ParticleUpperBound(s), -6.0 + 0.5 * 10.0);
 }
 
 }  // namespace
