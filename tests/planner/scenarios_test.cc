@@ -232,7 +232,7 @@ TEST(Bounds, BracketTheClairvoyantValueOnEveryCase) {
   // clairvoyant search all reading the model's. (At 0.5 the optimum on
   // cases 7 and 8 is to move forever, and the search stops at its node
   // limit there, inexact: a bound, not a value.)
-  for (const double gamma : {core::kDiscount, 0.8}) {
+  for (const double gamma : {core::kDiscount, 0.8, 0.99}) {
     ObjectSearchOptions options;
     options.discount = gamma;
     const ObjectSearchModel model = testing::MakeModel(options);
