@@ -19,8 +19,9 @@ namespace actsee::evaluate {
 nlohmann::json DespotSettingsJson(const planner::DespotOptions& effective);
 
 // The policy options whose effective settings DespotSettingsJson wrote
-// (the value-node pool as max_nodes; the discount is the default, which no
-// command changes). @throws nlohmann::json::exception for a missing or
+// (the value-node pool as max_nodes; no discount: DESPOT searches with the
+// model's, which the files record beside these as the problem's
+// `discount`). @throws nlohmann::json::exception for a missing or
 // mistyped key (the caller names the file).
 planner::PolicyOptions PolicyOptionsOf(const nlohmann::json& despot);
 
