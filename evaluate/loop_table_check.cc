@@ -18,12 +18,6 @@
 namespace actsee::evaluate {
 namespace {
 
-std::string Number(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", x);
-  return buffer;
-}
-
 // The records of one look at the world `world`, its look index `index`.
 void AddLook(const planner::ObjectSearchModel& model, const planner::LookRecord& look,
              const planner::SearchState& world, int index,
@@ -176,7 +170,7 @@ void CheckLook(const planner::ObservationTable& table, const LoopLook& l,
     if (!(v >= 0.0 && v <= 1.0)) throw bad("x", "expected probabilities in [0, 1]");
     sum += v;
   }
-  if (std::abs(sum - 1.0) > 1e-6) throw bad("x", "sums to " + Number(sum) + ", expected 1");
+  if (std::abs(sum - 1.0) > 1e-6) throw bad("x", "sums to " + SixDigits(sum) + ", expected 1");
 }
 
 // A record with its run (the cluster) and scene.
@@ -300,14 +294,14 @@ std::string LoopTableCheckCsv(const planner::ObservationTable& table,
     } else {
       out << r.theta << ',' << r.cell << ',' << CellText(table, r) << ',' << r.row_index << ',';
     }
-    out << r.views << ',' << r.runs << ',' << r.scenes << ',' << Number(r.loop_p_correct) << ','
-        << Number(r.table_p_correct) << ',' << Number(r.difference) << ','
-        << Number(r.interval.lower) << ',' << Number(r.interval.upper) << ','
+    out << r.views << ',' << r.runs << ',' << r.scenes << ',' << SixDigits(r.loop_p_correct) << ','
+        << SixDigits(r.table_p_correct) << ',' << SixDigits(r.difference) << ','
+        << SixDigits(r.interval.lower) << ',' << SixDigits(r.interval.upper) << ','
         << (r.disagrees ? 1 : 0) << ',' << OutcomeName(table, r.worst_outcome) << ','
-        << Number(r.loop[static_cast<std::size_t>(r.worst_outcome)]) << ','
-        << Number(r.table[static_cast<std::size_t>(r.worst_outcome)]);
+        << SixDigits(r.loop[static_cast<std::size_t>(r.worst_outcome)]) << ','
+        << SixDigits(r.table[static_cast<std::size_t>(r.worst_outcome)]);
     for (const std::vector<double>* side : {&r.loop, &r.table}) {
-      for (double v : *side) out << ',' << Number(v);
+      for (double v : *side) out << ',' << SixDigits(v);
     }
     out << '\n';
   };

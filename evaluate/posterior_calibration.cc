@@ -18,16 +18,10 @@
 namespace actsee::evaluate {
 namespace {
 
-std::string Number(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", x);
-  return buffer;
-}
-
 void CheckProbability(double p, const char* what, std::size_t index) {
   if (!(p >= 0.0 && p <= 1.0)) {
     throw InputError(std::string("posterior calibration: ") + what + "[" + std::to_string(index) +
-                     "].p = " + Number(p) + ", expected a probability in [0, 1]");
+                     "].p = " + SixDigits(p) + ", expected a probability in [0, 1]");
   }
 }
 
@@ -145,9 +139,9 @@ constexpr const char* kObjectColumns =
     "objects,object_mean_p,object_frequency,object_ci_lower,object_ci_upper";
 
 std::string ObjectCells(const PosteriorBin& b) {
-  return std::to_string(b.objects) + ',' + Number(b.object_mean_p) + ',' +
-         Number(b.object_frequency) + ',' + Number(b.object_interval.lower) + ',' +
-         Number(b.object_interval.upper);
+  return std::to_string(b.objects) + ',' + SixDigits(b.object_mean_p) + ',' +
+         SixDigits(b.object_frequency) + ',' + SixDigits(b.object_interval.lower) + ',' +
+         SixDigits(b.object_interval.upper);
 }
 
 }  // namespace
@@ -160,12 +154,12 @@ bool PosteriorCalibrationOptions::IsValid(std::string* why) const {
   for (std::size_t t = 0; t < thresholds.size(); ++t) {
     if (!(thresholds[t] >= 0.0 && thresholds[t] <= 1.0)) {
       *why = "thresholds[" + std::to_string(t) + "]: expected a probability in [0, 1], got " +
-             Number(thresholds[t]);
+             SixDigits(thresholds[t]);
       return false;
     }
   }
   if (!(top_p >= 0.0 && top_p <= 1.0)) {
-    *why = "top_p: expected a probability in [0, 1], got " + Number(top_p);
+    *why = "top_p: expected a probability in [0, 1], got " + SixDigits(top_p);
     return false;
   }
   return true;
@@ -277,10 +271,10 @@ std::string PosteriorReliabilityCsv(const std::vector<PlannerCalibration>& c) {
       << kObjectColumns << '\n';
   for (const PlannerCalibration& pc : c) {
     for (const PosteriorBin& b : pc.calibration.bins) {
-      out << pc.planner << ',' << Number(b.lower) << ',' << Number(b.upper) << ',' << b.pairs << ','
-          << b.runs << ',' << Number(b.mean_p) << ',' << Number(b.frequency) << ','
-          << Number(b.interval.lower) << ',' << Number(b.interval.upper) << ',' << ObjectCells(b)
-          << '\n';
+      out << pc.planner << ',' << SixDigits(b.lower) << ',' << SixDigits(b.upper) << ',' << b.pairs
+          << ',' << b.runs << ',' << SixDigits(b.mean_p) << ',' << SixDigits(b.frequency) << ','
+          << SixDigits(b.interval.lower) << ',' << SixDigits(b.interval.upper) << ','
+          << ObjectCells(b) << '\n';
     }
   }
   return out.str();
@@ -292,8 +286,9 @@ std::string PosteriorReliabilityByViewsCsv(const std::vector<PlannerCalibration>
   for (const PlannerCalibration& pc : c) {
     for (const PosteriorViewsGroup& g : pc.calibration.by_views) {
       for (const PosteriorBin& b : g.bins) {
-        out << pc.planner << ',' << g.views << ',' << Number(b.lower) << ',' << Number(b.upper)
-            << ',' << b.pairs << ',' << b.runs << ',' << ObjectCells(b) << '\n';
+        out << pc.planner << ',' << g.views << ',' << SixDigits(b.lower) << ','
+            << SixDigits(b.upper) << ',' << b.pairs << ',' << b.runs << ',' << ObjectCells(b)
+            << '\n';
       }
     }
   }
@@ -306,10 +301,10 @@ std::string PosteriorTopByViewsCsv(const std::vector<PlannerCalibration>& c) {
          "object_ci_lower,object_ci_upper,verdict\n";
   for (const PlannerCalibration& pc : c) {
     for (const PosteriorTopRow& t : pc.calibration.top) {
-      out << pc.planner << ',' << t.views << ',' << Number(t.min_p) << ',' << t.objects << ','
-          << t.wrong << ',' << Number(t.expected_wrong) << ',' << Number(t.mean_p) << ','
-          << Number(t.frequency) << ',' << Number(t.interval.lower) << ','
-          << Number(t.interval.upper) << ',' << t.verdict << '\n';
+      out << pc.planner << ',' << t.views << ',' << SixDigits(t.min_p) << ',' << t.objects << ','
+          << t.wrong << ',' << SixDigits(t.expected_wrong) << ',' << SixDigits(t.mean_p) << ','
+          << SixDigits(t.frequency) << ',' << SixDigits(t.interval.lower) << ','
+          << SixDigits(t.interval.upper) << ',' << t.verdict << '\n';
     }
   }
   return out.str();
@@ -318,7 +313,7 @@ std::string PosteriorTopByViewsCsv(const std::vector<PlannerCalibration>& c) {
 std::string PosteriorTopMarkdown(const std::vector<PlannerCalibration>& c) {
   if (c.empty() || c.front().calibration.top.empty()) return "";
   std::ostringstream md;
-  md << "\n## Posterior at P >= " << Number(c.front().calibration.top.front().min_p)
+  md << "\n## Posterior at P >= " << SixDigits(c.front().calibration.top.front().min_p)
      << ", per object, by views fused\n\n"
      << "| planner | views | objects | wrong | expected wrong | mean P | frequency [Wilson 95%] | "
         "verdict |\n|---|---|---|---|---|---|---|---|\n";
@@ -334,7 +329,7 @@ std::string PosteriorTopMarkdown(const std::vector<PlannerCalibration>& c) {
     }
   }
   md << "\nEach (run, object) once, by its first pair in the bins at P >= "
-     << Number(c.front().calibration.top.front().min_p)
+     << SixDigits(c.front().calibration.top.front().min_p)
      << "; views: the distinct views of the object the belief had fused when the planner acted. "
         "Expected wrong: the sum of 1 - P over them. Per bin: "
         "posterior_reliability_by_views.csv.\n";
@@ -346,9 +341,9 @@ std::string PosteriorDeclarationsCsv(const std::vector<PlannerCalibration>& c) {
   out << "planner,min_p,kind,declarations,right,right_rate,rate_ci_lower,rate_ci_upper\n";
   for (const PlannerCalibration& pc : c) {
     for (const DeclarationRow& d : pc.calibration.declarations) {
-      out << pc.planner << ',' << Number(d.threshold) << ',' << d.kind << ',' << d.declarations
-          << ',' << d.right << ',' << Number(d.rate) << ',' << Number(d.interval.lower) << ','
-          << Number(d.interval.upper) << '\n';
+      out << pc.planner << ',' << SixDigits(d.threshold) << ',' << d.kind << ',' << d.declarations
+          << ',' << d.right << ',' << SixDigits(d.rate) << ',' << SixDigits(d.interval.lower) << ','
+          << SixDigits(d.interval.upper) << '\n';
     }
   }
   return out.str();

@@ -102,4 +102,10 @@ void WriteReportDirectory(const std::string& out, const std::vector<ReportFile>&
   if (ec) abandon(ec.message());
 }
 
+std::string SixDigits(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", x);
+  return buffer;
+}
+
 }  // namespace actsee::evaluate

@@ -29,4 +29,8 @@ void WriteReportDirectory(const std::string& out, const std::vector<ReportFile>&
 // @throws InputError naming `out` and the parent at fault otherwise.
 void CheckReportDirectory(const std::string& out);
 
+// A number in a report's CSV rows at six significant digits ("%.6g"): the
+// posterior calibration's and the table-in-the-loop check's files.
+std::string SixDigits(double x);
+
 }  // namespace actsee::evaluate
