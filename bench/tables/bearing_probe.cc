@@ -80,12 +80,7 @@ double Round(double x) { return std::round(x * 1e5) / 1e5; }
 
 struct Moments {
   double n = 0.0, p = 0.0, r = 0.0, r2 = 0.0;  // count, sum p, sum and sum^2 of excess
-  void Add(double prob, double excess) {
-    n += 1.0;
-    p += prob;
-    r += excess;
-    r2 += excess * excess;
-  }
+  void Add(double x, double e) { n += 1.0, p += x, r += e, r2 += e * e; }
   Json ToJson() const {
     Json j;
     j["n"] = static_cast<std::int64_t>(n);
@@ -98,6 +93,55 @@ struct Moments {
     return j;
   }
 };
+
+// Per type, [theta level, then the pooled thetas, then the others][band].
+struct Tally {
+  int levels = 0, bands = 0;
+  std::size_t merged = 0, counted = 0;  // two-tone clusters left out, counted
+  std::vector<Moments> m;
+  Moments& at(int k, int level, int b) { return m[(k * (levels + 2) + level) * bands + b]; }
+};
+
+// The two passes over the clusters; id: the two-tone types' catalog indexes.
+Tally Count(const dg::ClusterTable& c, const std::vector<double>& proba, int k_types, const int* id,
+            const actsee::core::Shelf& shelf, const Args& args, const std::string& path) {
+  // Pass 1: each (type, theta, cell) group's mean probability of the other type.
+  using Key = std::tuple<int, int, int>;
+  std::map<Key, std::pair<double, double>> group;  // sum p, n
+  std::vector<int> which(c.rows(), -1);            // 0/1: a two-tone cluster counted
+  Tally t;
+  t.levels = shelf.theta_levels;
+  t.bands = static_cast<int>(args.band_tops.size()) + 1;
+  t.m.resize(2 * (t.levels + 2) * t.bands);
+  for (std::size_t r = 0; r < c.rows(); ++r) {
+    const int k = c.type[r] == id[0] ? 0 : c.type[r] == id[1] ? 1 : -1;
+    if (k < 0) continue;
+    t.merged += c.merged[r] != 0;
+    if (c.merged[r] != 0) continue;
+    which[r] = k;
+    ++t.counted;
+    auto& g = group[Key{k, c.theta_level[r], c.cell[r]}];
+    g.first += proba[r * k_types + id[1 - k]];
+    g.second += 1.0;
+  }
+  // Pass 2: per type, theta and band; and pooled.
+  for (std::size_t r = 0; r < c.rows(); ++r) {
+    const int k = which[r];
+    if (k < 0) continue;
+    const int theta = c.theta_level[r];
+    const int j = static_cast<int>(std::floor(c.y_cm[r] / shelf.cell_cm));
+    if (j < 0 || j >= shelf.cells_y) Fail(path + ": /clusters/y_cm outside the shelf");
+    const auto& tops = args.band_tops;  // the band: the first whose top is >= j
+    const int b = static_cast<int>(std::lower_bound(tops.begin(), tops.end(), j) - tops.begin());
+    const auto& g = group[Key{k, theta, c.cell[r]}];
+    const double p = proba[r * k_types + id[1 - k]];
+    const double excess = p - g.first / g.second;
+    t.at(k, theta, b).Add(p, excess);
+    const bool in = std::find(args.thetas.begin(), args.thetas.end(), theta) != args.thetas.end();
+    t.at(k, t.levels + (in ? 0 : 1), b).Add(p, excess);
+  }
+  return t;
+}
 
 // One line per field; a type's fields and its by_theta levels one a line.
 void Print(const Json& out) {
@@ -157,46 +201,7 @@ int main(int argc, char** argv) try {
     if (id[k] == static_cast<int>(tn.size())) Fail(args.data + ": /@type_names has no " + names[k]);
   }
   const std::vector<double> proba = svm.PredictProba(c);
-  const int k_types = svm.num_types();
-
-  // Pass 1: each (type, theta, cell) group's mean probability of the other type.
-  using Key = std::tuple<int, int, int>;
-  std::map<Key, std::pair<double, double>> group;  // sum p, n
-  std::vector<int> which(c.rows(), -1);            // 0/1: a two-tone cluster counted
-  std::size_t merged = 0;
-  for (std::size_t r = 0; r < c.rows(); ++r) {
-    const int k = c.type[r] == id[0] ? 0 : c.type[r] == id[1] ? 1 : -1;
-    if (k < 0) continue;
-    if (c.merged[r] != 0) {
-      ++merged;
-      continue;
-    }
-    which[r] = k;
-    auto& g = group[Key{k, c.theta_level[r], c.cell[r]}];
-    g.first += proba[r * k_types + id[1 - k]];
-    g.second += 1.0;
-  }
-  // Pass 2: per type, [theta level, then the pooled thetas, then the others][band].
-  const int bands = static_cast<int>(args.band_tops.size()) + 1, levels = shelf.theta_levels;
-  std::vector<Moments> m(2 * (levels + 2) * bands);
-  const auto at = [&](int k, int level, int b) -> Moments& {
-    return m[(k * (levels + 2) + level) * bands + b];
-  };
-  for (std::size_t r = 0; r < c.rows(); ++r) {
-    const int k = which[r];
-    if (k < 0) continue;
-    const int theta = c.theta_level[r];
-    const int j = static_cast<int>(std::floor(c.y_cm[r] / shelf.cell_cm));
-    if (j < 0 || j >= shelf.cells_y) Fail(args.data + ": /clusters/y_cm outside the shelf");
-    const auto& tops = args.band_tops;  // the band: the first whose top is >= j
-    const int b = static_cast<int>(std::lower_bound(tops.begin(), tops.end(), j) - tops.begin());
-    const auto& g = group[Key{k, theta, c.cell[r]}];
-    const double p = proba[r * k_types + id[1 - k]];
-    const double excess = p - g.first / g.second;
-    at(k, theta, b).Add(p, excess);
-    const bool in = std::find(args.thetas.begin(), args.thetas.end(), theta) != args.thetas.end();
-    at(k, levels + (in ? 0 : 1), b).Add(p, excess);
-  }
+  Tally t = Count(c, proba, svm.num_types(), id, shelf, args, args.data);
 
   Json out;
   out["data"] = args.data;
@@ -204,16 +209,15 @@ int main(int argc, char** argv) try {
   out["seed"] = data.seed;
   out["scenes"] = data.total_scenes;
   out["models"] = args.models;
-  out["two_tone_clusters"] =
-      std::count_if(which.begin(), which.end(), [](int k) { return k >= 0; });
-  out["merged_left_out"] = merged;
+  out["two_tone_clusters"] = t.counted;
+  out["merged_left_out"] = t.merged;
   out["cell_cm"] = shelf.cell_cm;
   out["lateral_cell"] = "j = floor(y_cm / cell_cm), y_cm = (j + 0.5) * cell_cm, j in 0.." +
                         std::to_string(shelf.cells_y - 1);
   Json band_list = Json::array();
-  for (int b = 0; b < bands; ++b) {
+  for (int b = 0; b < t.bands; ++b) {
     const int lo = b == 0 ? 0 : args.band_tops[b - 1] + 1;
-    const int hi = b + 1 < bands ? args.band_tops[b] : shelf.cells_y - 1;
+    const int hi = b + 1 < t.bands ? args.band_tops[b] : shelf.cells_y - 1;
     band_list.push_back(Json::array({lo, hi}));
   }
   out["bands"] = band_list;
@@ -226,16 +230,16 @@ int main(int argc, char** argv) try {
   for (int k = 0; k < 2; ++k) {
     const auto row = [&](int level) {
       Json list = Json::array();
-      for (int b = 0; b < bands; ++b) list.push_back(at(k, level, b).ToJson());
+      for (int b = 0; b < t.bands; ++b) list.push_back(t.at(k, level, b).ToJson());
       return list;
     };
-    Json t, by_theta = Json::array();
-    t["other"] = names[1 - k];
-    t["pooled"] = row(levels);
-    t["other_thetas"] = row(levels + 1);
-    for (int th = 0; th < levels; ++th) by_theta.push_back(row(th));
-    t["by_theta"] = by_theta;
-    out[names[k]] = t;
+    Json type, by_theta = Json::array();
+    type["other"] = names[1 - k];
+    type["pooled"] = row(t.levels);
+    type["other_thetas"] = row(t.levels + 1);
+    for (int th = 0; th < t.levels; ++th) by_theta.push_back(row(th));
+    type["by_theta"] = by_theta;
+    out[names[k]] = type;
   }
   Print(out);
   return 0;
