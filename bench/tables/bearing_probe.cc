@@ -85,11 +85,11 @@ struct Moments {
     Json j;
     j["n"] = static_cast<std::int64_t>(n);
     if (n == 0.0) return j;
-    const double mean = r / n;
-    const double var = n > 1.0 ? std::max(0.0, (r2 - n * mean * mean) / (n - 1.0)) : 0.0;
     j["p_other"] = Round(p / n);
-    j["excess"] = Round(mean);
-    j["se"] = Round(std::sqrt(var / n));
+    j["excess"] = Round(r / n);
+    if (n > 1.0) {  // no SE for a single cluster
+      j["se"] = Round(std::sqrt(std::max(0.0, (r2 - r * r / n) / (n - 1.0)) / n));
+    }
     return j;
   }
 };
@@ -104,7 +104,7 @@ struct Tally {
 
 // The two passes over the clusters; id: the two-tone types' catalog indexes.
 Tally Count(const dg::ClusterTable& c, const std::vector<double>& proba, int k_types, const int* id,
-            const actsee::core::Shelf& shelf, const Args& args, const std::string& path) {
+            const actsee::core::Shelf& shelf, const Args& args) {
   // Pass 1: each (type, theta, cell) group's mean probability of the other type.
   using Key = std::tuple<int, int, int>;
   std::map<Key, std::pair<double, double>> group;  // sum p, n
@@ -130,7 +130,7 @@ Tally Count(const dg::ClusterTable& c, const std::vector<double>& proba, int k_t
     if (k < 0) continue;
     const int theta = c.theta_level[r];
     const int j = static_cast<int>(std::floor(c.y_cm[r] / shelf.cell_cm));
-    if (j < 0 || j >= shelf.cells_y) Fail(path + ": /clusters/y_cm outside the shelf");
+    if (j < 0 || j >= shelf.cells_y) Fail(args.data + ": /clusters/y_cm outside the shelf");
     const auto& tops = args.band_tops;  // the band: the first whose top is >= j
     const int b = static_cast<int>(std::lower_bound(tops.begin(), tops.end(), j) - tops.begin());
     const auto& g = group[Key{k, theta, c.cell[r]}];
@@ -201,7 +201,7 @@ int main(int argc, char** argv) try {
     if (id[k] == static_cast<int>(tn.size())) Fail(args.data + ": /@type_names has no " + names[k]);
   }
   const std::vector<double> proba = svm.PredictProba(c);
-  Tally t = Count(c, proba, svm.num_types(), id, shelf, args, args.data);
+  Tally t = Count(c, proba, svm.num_types(), id, shelf, args);
 
   Json out;
   out["data"] = args.data;
