@@ -105,8 +105,9 @@ void PrintSummary(const PlanArgs& args, const planner::PlanRunsSummary& s,
   const planner::DespotOptions& effective = s.despot;
   std::cout << fmt::format("{} on {}: {} runs{}\n", args.planner, args.scenario, args.runs,
                            s.episode_seed ? fmt::format(", episode seed {}", *s.episode_seed) : "");
-  std::cout << fmt::format("  mean discounted reward {:.2f} (std {:.2f}), success rate {:.2f}\n",
-                           s.mean_discounted_reward, s.std_discounted_reward, s.success_rate);
+  std::cout << fmt::format(
+      "  mean discounted reward {:.2f} (std {:.2f}; discount {}), success rate {:.2f}\n",
+      s.mean_discounted_reward, s.std_discounted_reward, s.discount, s.success_rate);
   std::cout << fmt::format(
       "  mean steps {:.2f}, planning {:.2f} ms per step, step cap hit {} times\n", s.mean_steps,
       s.mean_planning_ms_per_step, s.step_cap_hits);

@@ -112,6 +112,16 @@ TEST(PlanCommand, DiscountIsTheProblemsAndIsReported) {
   for (const char* key :
        {"\"mean_discounted_reward\":-3.0", "\"clairvoyant_value\":-3.0", "\"mean_steps\":2.0"})
     EXPECT_NE(half.out.find(key), std::string::npos) << key << " in " << half.out;
+  // The text summary says it beside the reward it discounts.
+  const std::string text =
+      "plan --table builtin:synthetic --scenario " + kCase2 + " --planner greedy --runs 3 --seed 2";
+  const CliResult plain_text = Actsee(text), half_text = Actsee(text + " --discount 0.5");
+  EXPECT_NE(plain_text.out.find("mean discounted reward 1.50 (std 0.00; discount 0.95)"),
+            std::string::npos)
+      << plain_text.out;
+  EXPECT_NE(half_text.out.find("mean discounted reward -3.00 (std 0.00; discount 0.5)"),
+            std::string::npos)
+      << half_text.out;
 }
 
 TEST(PlanCommand, BadInputIsOneLineAndExitOne) {
