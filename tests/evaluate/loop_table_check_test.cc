@@ -190,7 +190,7 @@ TEST(LoopTableCheck, OneRunSaysNothing) {
   const planner::ObservationTable table = HandTable();
   std::vector<LoopLookRun> runs(1);
   for (int k = 0; k < 12; ++k) runs[0].looks.push_back({k, 0, 0, 0, 1, {1.0, 0.0, 0.0}});
-  const LoopTableRow& r = ComputeLoopTableChecks(table, {"p"}, runs)[1].rows.at(0);
+  const LoopTableRow r = ComputeLoopTableChecks(table, {"p"}, runs)[1].rows.at(0);
   EXPECT_NEAR(r.difference, 0.5, 1e-9);
   EXPECT_EQ(r.interval.lower, -1.0);
   EXPECT_EQ(r.interval.upper, 1.0);
@@ -205,7 +205,7 @@ TEST(LoopTableCheck, AlikeViewsGetTheLookModelsSpread) {
   table.SetConcentration(0, 1, 0, 0.0f);
   std::vector<LoopLookRun> runs(15);
   for (LoopLookRun& run : runs) run.looks.push_back({0, 0, 0, 1, 0, {0.0, 0.0, 1.0}});
-  const LoopTableRow& r = ComputeLoopTableChecks(table, {"p"}, runs)[1].rows.at(0);
+  const LoopTableRow r = ComputeLoopTableChecks(table, {"p"}, runs)[1].rows.at(0);
   EXPECT_NEAR(r.difference, -0.03, 1e-6);
   const double p = 0.03f;
   const double half = StudentT975(14) * std::sqrt(15 * p * (1 - p)) / 15;
