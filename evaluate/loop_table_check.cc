@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -83,18 +84,27 @@ struct Accumulator {
   long long last_run = -1;
   std::set<std::size_t> scenes;
   double model_variance = 0.0;  // sum over the views of p[t] (1 - p[t]) / (a + 1)
+  double far_threshold = 0.3;
+  // Per outcome u: views with x[u] > far_threshold, and the sum over the
+  // views of the look model's share of such views (`tails`, the view's row's).
+  std::vector<long long> far;
+  std::vector<double> sum_tail;
 
-  void Add(long long run, std::size_t scene, const std::vector<double>& x, const float* p,
-           double a) {
+  void Add(long long run, std::size_t scene, const std::vector<double>& x, const float* p, double a,
+           const std::vector<double>& tails) {
     scenes.insert(scene);
     if (sum_x.empty()) {
       sum_x.assign(x.size(), 0.0);
       sum_p.assign(x.size(), 0.0);
+      far.assign(x.size(), 0);
+      sum_tail.assign(x.size(), 0.0);
     }
     ++views;
     for (std::size_t u = 0; u < x.size(); ++u) {
       sum_x[u] += x[u];
       sum_p[u] += p[u];
+      if (x[u] > far_threshold) ++far[u];
+      sum_tail[u] += tails[u];
     }
     if (run != last_run) {
       run_views.push_back(0.0);
@@ -148,6 +158,22 @@ struct Accumulator {
         r.worst_outcome = static_cast<int>(u);
       }
     }
+    r.far_outcome = table_type == 0 ? 1 : 0;
+    for (std::size_t u = 0; u < r.table.size(); ++u) {
+      if (u != t && r.table[u] > r.table[static_cast<std::size_t>(r.far_outcome)]) {
+        r.far_outcome = static_cast<int>(u);
+      }
+    }
+    const std::size_t w = static_cast<std::size_t>(r.far_outcome);
+    r.loop_far = far[w];
+    r.loop_share_far = static_cast<double>(far[w]) / n;
+    r.model_share_far = sum_tail[w] / n;
+    if (r.model_share_far > 0.0) {
+      r.far_ratio = r.loop_share_far / r.model_share_far;
+    } else {
+      r.far_ratio = r.loop_far > 0 ? std::numeric_limits<double>::infinity()
+                                   : std::numeric_limits<double>::quiet_NaN();
+    }
     return r;
   }
 };
@@ -184,23 +210,32 @@ LoopTableCheck CheckOf(const planner::ObservationTable& table, const std::string
                        const std::vector<View>& views, const LoopTableCheckOptions& options) {
   std::map<std::size_t, Accumulator> rows;
   std::map<int, Accumulator> types;
+  std::map<std::size_t, std::vector<double>> tails;  // per row, per outcome
   for (const auto& [run, scene, look] : views) {
     const std::size_t index = table.RowIndex(look->table_type, look->theta, look->cell);
     const float* p = table.Row(look->table_type, look->theta, look->cell);
     const double a = table.Concentration(look->table_type, look->theta, look->cell);
+    std::vector<double>& tail = tails[index];
+    if (tail.empty()) {
+      for (int u = 0; u < table.row_size(); ++u)
+        tail.push_back(LookModelFarShare(a, p[u], options.far_threshold));
+    }
     Accumulator& row = rows[index];
     row.table_type = look->table_type;
     row.theta = look->theta;
     row.cell = look->cell;
     row.row_index = index;
-    row.Add(run, scene, look->x, p, a);
+    row.far_threshold = options.far_threshold;
+    row.Add(run, scene, look->x, p, a, tail);
     Accumulator& type = types[look->table_type];
     type.table_type = look->table_type;
     type.row_index = table.RowIndex(look->table_type, 0, 0);
-    type.Add(run, scene, look->x, p, a);
+    type.far_threshold = options.far_threshold;
+    type.Add(run, scene, look->x, p, a, tail);
   }
   LoopTableCheck check;
   check.planner = planner;
+  check.far_threshold = options.far_threshold;
   check.views = static_cast<long long>(views.size());
   for (const auto& [index, acc] : rows) {
     if (acc.views >= options.min_views) check.rows.push_back(acc.Finish());
@@ -231,7 +266,79 @@ bool LoopTableCheckOptions::IsValid(std::string* why) const {
     *why = "min_views: expected >= 1, got " + std::to_string(min_views);
     return false;
   }
+  if (!(far_threshold > 0.0 && far_threshold < 1.0)) {
+    *why = "far_threshold: expected in (0, 1), got " + SixDigits(far_threshold);
+    return false;
+  }
   return true;
+}
+
+namespace {
+
+// The continued fraction of the regularised incomplete beta function
+// I_x(a, b) = x^a (1 - x)^b / (a B(a, b)) * BetaFraction(a, b, x), by the
+// modified Lentz method; it converges fast for x < (a + 1) / (a + b + 2).
+double BetaFraction(double a, double b, double x) {
+  constexpr double kTiny = 1e-300;
+  constexpr double kEpsilon = 1e-16;
+  const double qab = a + b, qap = a + 1.0, qam = a - 1.0;
+  double c = 1.0;
+  double d = 1.0 - qab * x / qap;
+  if (std::abs(d) < kTiny) d = kTiny;
+  d = 1.0 / d;
+  double h = d;
+  for (int m = 1; m <= 100000; ++m) {
+    const double m2 = 2.0 * m;
+    double aa = m * (b - m) * x / ((qam + m2) * (a + m2));
+    d = 1.0 + aa * d;
+    if (std::abs(d) < kTiny) d = kTiny;
+    c = 1.0 + aa / c;
+    if (std::abs(c) < kTiny) c = kTiny;
+    d = 1.0 / d;
+    h *= d * c;
+    aa = -(a + m) * (qab + m) * x / ((a + m2) * (qap + m2));
+    d = 1.0 + aa * d;
+    if (std::abs(d) < kTiny) d = kTiny;
+    c = 1.0 + aa / c;
+    if (std::abs(c) < kTiny) c = kTiny;
+    d = 1.0 / d;
+    const double step = d * c;
+    h *= step;
+    if (std::abs(step - 1.0) < kEpsilon) return h;
+  }
+  ACTSEE_DEMAND(false, "BetaTail: the continued fraction did not converge");
+  return h;
+}
+
+}  // namespace
+
+double BetaTail(double alpha, double beta, double t) {
+  if (!(std::isfinite(alpha) && alpha >= 0.0 && std::isfinite(beta) && beta >= 0.0)) {
+    throw InputError("BetaTail: expected finite alpha, beta >= 0, got " + SixDigits(alpha) + ", " +
+                     SixDigits(beta));
+  }
+  if (!(t >= 0.0 && t <= 1.0))
+    throw InputError("BetaTail: t = " + SixDigits(t) + ", expected [0, 1]");
+  if (alpha == 0.0 && beta == 0.0) throw InputError("BetaTail: alpha and beta both 0");
+  if (alpha == 0.0 || t >= 1.0) return 0.0;
+  if (beta == 0.0 || t <= 0.0) return 1.0;
+  // x^alpha (1 - x)^beta / B(alpha, beta) at x = t.
+  const double front = std::exp(std::lgamma(alpha + beta) - std::lgamma(alpha) - std::lgamma(beta) +
+                                alpha * std::log(t) + beta * std::log1p(-t));
+  // P(X > t) = 1 - I_t(alpha, beta) = I_{1-t}(beta, alpha): whichever
+  // fraction converges.
+  if (t < (alpha + 1.0) / (alpha + beta + 2.0)) {
+    return std::clamp(1.0 - front * BetaFraction(alpha, beta, t) / alpha, 0.0, 1.0);
+  }
+  return std::clamp(front * BetaFraction(beta, alpha, 1.0 - t) / beta, 0.0, 1.0);
+}
+
+double LookModelFarShare(double a, double p_u, double t) {
+  const double p = std::clamp(p_u, 0.0, 1.0);
+  if (a == 0.0) return t < 1.0 ? p : 0.0;  // one-hot x: x[u] = 1 with probability p_u
+  if (p <= 0.0) return 0.0;
+  if (p >= 1.0) return t < 1.0 ? 1.0 : 0.0;
+  return BetaTail(a * p, a * (1.0 - p), t);
 }
 
 std::vector<LoopTableCheck> ComputeLoopTableChecks(const planner::ObservationTable& table,
@@ -285,8 +392,9 @@ std::string LoopTableCheckCsv(const planner::ObservationTable& table,
   for (const char* side : {"loop_p_", "table_p_"}) {
     for (int u = 0; u < table.row_size(); ++u) out << ',' << side << OutcomeName(table, u);
   }
-  out << '\n';
-  const auto write = [&](const std::string& planner, const LoopTableRow& r, bool type) {
+  out << ",far_threshold,far_outcome,loop_far,loop_share_far,model_share_far,far_ratio\n";
+  const auto write = [&](const LoopTableCheck& c, const LoopTableRow& r, bool type) {
+    const std::string& planner = c.planner;
     out << planner << ',' << (type ? "type" : "row") << ','
         << table.type_names()[static_cast<std::size_t>(r.table_type)] << ',';
     if (type) {
@@ -303,14 +411,87 @@ std::string LoopTableCheckCsv(const planner::ObservationTable& table,
     for (const std::vector<double>* side : {&r.loop, &r.table}) {
       for (double v : *side) out << ',' << SixDigits(v);
     }
+    out << ',' << SixDigits(c.far_threshold) << ',' << OutcomeName(table, r.far_outcome) << ','
+        << r.loop_far << ',' << SixDigits(r.loop_share_far) << ',' << SixDigits(r.model_share_far)
+        << ',';
+    if (std::isinf(r.far_ratio)) {
+      out << "inf";
+    } else if (!std::isnan(r.far_ratio)) {
+      out << SixDigits(r.far_ratio);
+    }
     out << '\n';
   };
   for (const LoopTableCheck& c : checks) {
-    for (const LoopTableRow& r : c.rows) write(c.planner, r, false);
-    for (const LoopTableRow& r : c.types) write(c.planner, r, true);
+    for (const LoopTableRow& r : c.rows) write(c, r, false);
+    for (const LoopTableRow& r : c.types) write(c, r, true);
   }
   return out.str();
 }
+
+namespace {
+
+// The worst five disagreeing rows (sorted) as a table.
+void DisagreeingRows(const planner::ObservationTable& table,
+                     const std::vector<const LoopTableRow*>& disagreeing, std::ostringstream* out) {
+  std::ostringstream& md = *out;
+  md << "\n| true type | theta | cell | views | runs (scenes) | loop p(correct) | table "
+        "p(correct) | difference [95%] | largest gap: loop vs table |\n"
+        "|---|---|---|---|---|---|---|---|---|\n";
+  for (std::size_t k = 0; k < disagreeing.size() && k < 5; ++k) {
+    const LoopTableRow& r = *disagreeing[k];
+    const std::size_t w = static_cast<std::size_t>(r.worst_outcome);
+    md << "| " << table.type_names()[static_cast<std::size_t>(r.table_type)] << " | " << r.theta
+       << " | " << CellText(table, r) << " | " << r.views << " | " << r.runs << " (" << r.scenes
+       << ") | "
+       << fmt::format("{:.3f} | {:.3f} | {:+.3f} [{:+.3f}, {:+.3f}]", r.loop_p_correct,
+                      r.table_p_correct, r.difference, r.interval.lower, r.interval.upper)
+       << " | p(" << OutcomeName(table, r.worst_outcome) << ") "
+       << fmt::format("{:.3f} vs {:.3f}", r.loop[w], r.table[w]) << " |\n";
+  }
+  md << "\nA disagreement: the table may be right on random scenes and wrong on the views the "
+        "planner makes (docs/evaluate.md, \"The table in the loop\").\n";
+}
+
+// The views far from their row over the pooled check's rows, and the five
+// rows (of at least 10 views) whose loop share exceeds the model's most.
+void FarViews(const planner::ObservationTable& table, const LoopTableCheck& all,
+              std::ostringstream* out) {
+  std::ostringstream& md = *out;
+  long long far = 0, views = 0;
+  double expected = 0.0;
+  std::vector<const LoopTableRow*> rows;
+  for (const LoopTableRow& r : all.rows) {
+    far += r.loop_far;
+    views += r.views;
+    expected += r.model_share_far * static_cast<double>(r.views);
+    if (r.views >= 10) rows.push_back(&r);
+  }
+  const double n = views > 0 ? static_cast<double>(views) : 1.0;
+  md << "\n"
+     << fmt::format(
+            "Views far from their row (x[w] > {}, w the row's worst wrong outcome): loop {} of {} "
+            "({:.2f}%), look model expects {:.1f} ({:.2f}%).\n",
+            SixDigits(all.far_threshold), far, views, 100.0 * far / n, expected,
+            100.0 * expected / n);
+  if (rows.empty()) return;
+  const auto excess = [](const LoopTableRow* r) { return r->loop_share_far - r->model_share_far; };
+  std::stable_sort(rows.begin(), rows.end(), [&](const LoopTableRow* a, const LoopTableRow* b) {
+    return excess(a) > excess(b);
+  });
+  md << "\n| true type | theta | cell | views | far outcome w | loop share far | model share far "
+        "| loop - model |\n|---|---|---|---|---|---|---|---|\n";
+  for (std::size_t k = 0; k < rows.size() && k < 5; ++k) {
+    const LoopTableRow& r = *rows[k];
+    md << "| " << table.type_names()[static_cast<std::size_t>(r.table_type)] << " | " << r.theta
+       << " | " << CellText(table, r) << " | " << r.views << " | "
+       << OutcomeName(table, r.far_outcome) << " | "
+       << fmt::format("{:.3f} ({} views) | {:.3g} | {:+.3f}", r.loop_share_far, r.loop_far,
+                      r.model_share_far, excess(&r))
+       << " |\n";
+  }
+}
+
+}  // namespace
 
 std::string LoopTableCheckMarkdown(const planner::ObservationTable& table,
                                    const std::vector<LoopTableCheck>& checks,
@@ -336,23 +517,8 @@ std::string LoopTableCheckMarkdown(const planner::ObservationTable& table,
      << checked_views << " of " << all.views << " views), " << disagreeing.size()
      << " disagree (the 95% interval of loop - table p(correct), clustered by run, excludes "
         "0).\n";
-  if (disagreeing.empty()) return md.str();
-  md << "\n| true type | theta | cell | views | runs (scenes) | loop p(correct) | table "
-        "p(correct) | difference [95%] | largest gap: loop vs table |\n"
-        "|---|---|---|---|---|---|---|---|---|\n";
-  for (std::size_t k = 0; k < disagreeing.size() && k < 5; ++k) {
-    const LoopTableRow& r = *disagreeing[k];
-    const std::size_t w = static_cast<std::size_t>(r.worst_outcome);
-    md << "| " << table.type_names()[static_cast<std::size_t>(r.table_type)] << " | " << r.theta
-       << " | " << CellText(table, r) << " | " << r.views << " | " << r.runs << " (" << r.scenes
-       << ") | "
-       << fmt::format("{:.3f} | {:.3f} | {:+.3f} [{:+.3f}, {:+.3f}]", r.loop_p_correct,
-                      r.table_p_correct, r.difference, r.interval.lower, r.interval.upper)
-       << " | p(" << OutcomeName(table, r.worst_outcome) << ") "
-       << fmt::format("{:.3f} vs {:.3f}", r.loop[w], r.table[w]) << " |\n";
-  }
-  md << "\nA disagreement: the table may be right on random scenes and wrong on the views the "
-        "planner makes (docs/evaluate.md, \"The table in the loop\").\n";
+  if (!disagreeing.empty()) DisagreeingRows(table, disagreeing, &md);
+  FarViews(table, all, &md);
   return md.str();
 }
 

@@ -54,8 +54,26 @@ void AddLoopLooks(const planner::ObjectSearchModel& model, const planner::Search
 
 struct LoopTableCheckOptions {
   int min_views = 10;  // a row is checked with at least this many views
+  // A view is far from its row when x[w] > far_threshold, w the row's worst
+  // wrong outcome (LoopTableRow::far_outcome). In (0, 1).
+  double far_threshold = 0.3;
   bool IsValid(std::string* why) const;
 };
+
+// P(X > t) for X ~ Beta(alpha, beta), t in [0, 1]: the regularised
+// incomplete beta function by its continued fraction (modified Lentz),
+// deterministic and within 1e-12 of the exact value for the parameters the
+// look model gives. A degenerate Beta: alpha = 0 (all mass at 0) gives 0,
+// beta = 0 (all mass at 1) gives 1 for t < 1.
+// @throws InputError for a negative or non-finite parameter, or t outside [0, 1].
+double BetaTail(double alpha, double beta, double t);
+
+// The look model's P(x[u] > t) at one view of a row with outcome
+// probability p_u and concentration a: x[u] ~ Beta(a p_u, a (1 - p_u)), the
+// marginal of Dirichlet(a p). With a = 0 (a table without concentrations)
+// the Dirichlet degenerates to its vertices: x is one-hot, x[u] = 1 with
+// probability p_u, so the share is p_u.
+double LookModelFarShare(double a, double p_u, double t);
 
 // One table row (or one true type, pooled over all its views) checked.
 struct LoopTableRow {
@@ -86,10 +104,22 @@ struct LoopTableRow {
   Interval interval;
   bool disagrees = false;  // the interval excludes 0
   int worst_outcome = 0;   // the outcome of largest |loop - table| (lowest index on ties)
+  // The views far from the row (the look model's tail): w = far_outcome is
+  // the row's worst wrong outcome, the outcome other than the true type
+  // (not_seen included) of largest table probability (lowest index on
+  // ties; a type: of its views-weighted mean row).
+  int far_outcome = 0;
+  long long loop_far = 0;        // views whose x[w] > far_threshold
+  double loop_share_far = 0.0;   // loop_far / views
+  double model_share_far = 0.0;  // mean over the views of LookModelFarShare(a, p[w], threshold)
+  // loop_share_far / model_share_far; +infinity when the model gives 0 and
+  // the loop does not, NaN (an empty CSV field) when both are 0.
+  double far_ratio = 0.0;
 };
 
 struct LoopTableCheck {
   std::string planner;
+  double far_threshold = 0.3;       // LoopTableCheckOptions::far_threshold
   long long views = 0;              // every record, checked rows or not
   std::vector<LoopTableRow> rows;   // rows with >= min_views views, by table index
   std::vector<LoopTableRow> types;  // per true type with any view, by table index
@@ -113,13 +143,18 @@ std::vector<LoopTableCheck> ComputeLoopTableChecks(const planner::ObservationTab
                                                    const LoopTableCheckOptions& options = {});
 
 // loop_table_check.csv: a header, then per check (planner) its rows, then
-// its types (scope "type", theta and cell empty).
+// its types (scope "type", theta and cell empty). The far columns
+// (far_threshold, far_outcome, loop_far, loop_share_far, model_share_far,
+// far_ratio: empty when both shares are 0, "inf" when only the model's is)
+// come last.
 std::string LoopTableCheckCsv(const planner::ObservationTable& table,
                               const std::vector<LoopTableCheck>& checks);
 
 // The section of table1.md (and so of the pipeline's summary.md): how many
 // rows of the pooled check ("all", the last) were checked, how many
-// disagree, and the worst five of those by |difference|.
+// disagree, and the worst five of those by |difference|; then the views far
+// from their row over the pooled check's rows, loop against the look model,
+// and the five rows of largest loop_share_far - model_share_far.
 std::string LoopTableCheckMarkdown(const planner::ObservationTable& table,
                                    const std::vector<LoopTableCheck>& checks,
                                    const LoopTableCheckOptions& options = {});

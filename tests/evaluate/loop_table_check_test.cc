@@ -262,7 +262,8 @@ TEST(LoopTableCheck, CsvAndSection) {
       line,
       "planner,scope,true_type,theta,cell,cell_label,row_index,views,runs,scenes,loop_p_correct,"
       "table_p_correct,difference,ci_lower,ci_upper,disagrees,worst_outcome,loop_p_worst,"
-      "table_p_worst,loop_p_a,loop_p_b,loop_p_not_seen,table_p_a,table_p_b,table_p_not_seen");
+      "table_p_worst,loop_p_a,loop_p_b,loop_p_not_seen,table_p_a,table_p_b,table_p_not_seen,"
+      "far_threshold,far_outcome,loop_far,loop_share_far,model_share_far,far_ratio");
   std::vector<std::string> lines;
   while (std::getline(in, line)) lines.push_back(line);
   // p0 and p1: 3 rows and 2 types each; all: the same.
@@ -291,7 +292,9 @@ TEST(LoopTableCheck, CsvAndSection) {
   EXPECT_NE(quiet.find("1 rows with at least 10 views checked (80 of 80 views), 0 disagree"),
             std::string::npos)
       << quiet;
-  EXPECT_EQ(quiet.find("| true type"), std::string::npos);
+  EXPECT_EQ(quiet.find("| runs (scenes)"), std::string::npos);  // no disagreeing rows' table
+  EXPECT_NE(md.find("| runs (scenes)"), std::string::npos);
+  EXPECT_NE(quiet.find("Views far from their row (x[w] > 0.3"), std::string::npos) << quiet;
 }
 
 // A traced episode's first looks: one record per (object, view) while the
