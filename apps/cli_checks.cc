@@ -150,81 +150,78 @@ int ParseBudgetCount(const std::string& flag, const std::string& text) {
 
 namespace {
 
-// Why text is not a prior in (0, 1); empty when it is.
-std::string TargetPriorProblem(const std::string& text, double* value) {
+// A flag whose value is a number strictly between 0 and 1 that `valid`
+// accepts (--target-prior, --discount): one parser, one message.
+struct UnitFlag {
+  const char* name;
+  bool (*valid)(double);
+  const char* why;  // said after "strictly between 0 and 1"; may be empty
+};
+
+bool ValidPrior(double q) { return planner::IsValidTargetPrior(q); }
+
+constexpr UnitFlag kTargetPriorFlag{"--target-prior", &ValidPrior, ""};
+constexpr UnitFlag kDiscountFlag{"--discount", &planner::IsValidDiscount,
+                                 " (the bound on moving forever needs gamma < 1)"};
+
+// Why text is not the flag's value; empty when it is.
+std::string UnitProblem(const UnitFlag& flag, const std::string& text, double* value) {
   std::size_t used = 0;
   try {
     *value = std::stod(text, &used);
   } catch (const std::exception&) {
     used = 0;
   }
-  if (text.empty() || used != text.size() || !planner::IsValidTargetPrior(*value)) {
-    return "must be a number strictly between 0 and 1, got '" + text + "'";
+  if (text.empty() || used != text.size() || !flag.valid(*value)) {
+    return std::string("must be a number strictly between 0 and 1") + flag.why + ", got '" + text +
+           "'";
   }
   return "";
 }
 
-// Why text is not a discount in (0, 1); empty when it is.
-std::string DiscountProblem(const std::string& text, double* value) {
-  std::size_t used = 0;
-  try {
-    *value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (text.empty() || used != text.size() || !planner::IsValidDiscount(*value)) {
-    return "must be a number strictly between 0 and 1 (the bound on moving forever needs "
-           "gamma < 1), got '" +
-           text + "'";
-  }
-  return "";
+// The flag's value; nullopt when text is empty (the flag not given).
+std::optional<double> ParseUnit(const UnitFlag& flag, const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  double value = 0.0;
+  const std::string why = UnitProblem(flag, text, &value);
+  if (!why.empty()) throw InputError(std::string(flag.name) + ": " + why);
+  return value;
+}
+
+void AddUnitOption(CLI::App& cmd, const UnitFlag& flag, const char* type_name, std::string& text,
+                   const std::string& help) {
+  CLI::Validator check(
+      [flag](std::string& t) {
+        double value = 0.0;
+        return UnitProblem(flag, t, &value);
+      },
+      type_name);
+  cmd.add_option(flag.name, text, help)->check(check);
 }
 
 }  // namespace
 
 std::optional<double> ParseTargetPrior(const std::string& text) {
-  if (text.empty()) return std::nullopt;
-  double value = 0.0;
-  const std::string why = TargetPriorProblem(text, &value);
-  if (!why.empty()) throw InputError("--target-prior: " + why);
-  return value;
+  return ParseUnit(kTargetPriorFlag, text);
 }
 
 void AddTargetPriorOption(CLI::App& cmd, std::string& text) {
-  CLI::Validator check(
-      [](std::string& t) {
-        double value = 0.0;
-        return TargetPriorProblem(t, &value);
-      },
-      "P");
-  cmd.add_option("--target-prior", text,
-                 "the belief's prior probability that an object which could be the target is of "
-                 "the target type, in (0, 1), the rest shared by its shape class's other types "
-                 "(default: uniform over each shape class, 0.5 for the two-tone boxes; ours: "
-                 "the paper states no initial belief)")
-      ->check(check);
+  AddUnitOption(cmd, kTargetPriorFlag, "P", text,
+                "the belief's prior probability that an object which could be the target is of "
+                "the target type, in (0, 1), the rest shared by its shape class's other types "
+                "(default: uniform over each shape class, 0.5 for the two-tone boxes; ours: "
+                "the paper states no initial belief)");
 }
 
 double ParseDiscount(const std::string& text) {
-  if (text.empty()) return core::kDiscount;
-  double value = 0.0;
-  const std::string why = DiscountProblem(text, &value);
-  if (!why.empty()) throw InputError("--discount: " + why);
-  return value;
+  return ParseUnit(kDiscountFlag, text).value_or(core::kDiscount);
 }
 
 void AddDiscountOption(CLI::App& cmd, std::string& text) {
-  CLI::Validator check(
-      [](std::string& t) {
-        double value = 0.0;
-        return DiscountProblem(t, &value);
-      },
-      "G");
-  cmd.add_option("--discount", text,
-                 "the problem's discount gamma, in (0, 1): the discounted reward, the bounds, "
-                 "the clairvoyant bound and DESPOT's search all use it (default 0.95, the "
-                 "paper's)")
-      ->check(check);
+  AddUnitOption(cmd, kDiscountFlag, "G", text,
+                "the problem's discount gamma, in (0, 1): the discounted reward, the bounds, "
+                "the clairvoyant bound and DESPOT's search all use it (default 0.95, the "
+                "paper's)");
 }
 
 }  // namespace actsee::apps

@@ -26,6 +26,7 @@
 #include "planner/observation_source.h"
 #include "planner/policies.h"
 #include "tests/evaluate/loop_source.h"
+#include "tests/evaluate/scenarios.h"
 #include "tests/planner/test_world.h"
 #include "tests/support/temp_dir.h"
 
@@ -283,12 +284,7 @@ TEST(PosteriorCalibration, IsPartOfTableOneInPerceptionMode) {
   using namespace planner::testing;  // NOLINT: the fixtures' names
   const core::Catalog catalog = core::Catalog::Default();
   const core::Shelf shelf;
-  TableOneScenario scenario;
-  scenario.name = "hidden";
-  scenario.path = "hidden.yaml";
-  scenario.scene.target_type = kPinkBlue;
-  scenario.scene.objects = {
-      {kPinkBlue, {1, 8, 0}}, {kPinkCylinder, {9, 8, 0}}, {kGreen, {5, 2, 0}}};
+  const TableOneScenario scenario = testing::HiddenScenario();
   TableOneOptions options;
   options.planners = {"greedy"};
   options.runs = 4;
@@ -327,16 +323,7 @@ TEST(PosteriorCalibration, PerceptionShardsMergeIntoTheUnshardedFiles) {
   using namespace planner::testing;  // NOLINT: the fixtures' names
   const core::Catalog catalog = core::Catalog::Default();
   const core::Shelf shelf;
-  std::vector<TableOneScenario> scenarios(2);
-  scenarios[0].name = "hidden";
-  scenarios[0].path = "hidden.yaml";
-  scenarios[0].scene.target_type = kPinkBlue;
-  scenarios[0].scene.objects = {
-      {kPinkBlue, {1, 8, 0}}, {kPinkCylinder, {9, 8, 0}}, {kGreen, {5, 2, 0}}};
-  scenarios[1] = scenarios[0];
-  scenarios[1].name = "open";
-  scenarios[1].path = "open.yaml";
-  scenarios[1].scene.objects = {{kYellowBlue, {5, 3, 0}}, {kPinkBlue, {5, 12, 0}}};
+  const std::vector<TableOneScenario> scenarios = testing::HiddenAndOpenScenarios();
   TableOneOptions options;
   options.mode = "perception";
   options.planners = {"greedy", "despot"};

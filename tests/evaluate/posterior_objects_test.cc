@@ -16,6 +16,7 @@
 #include "evaluate/table_one.h"
 #include "planner/observation_source.h"
 #include "planner/policies.h"
+#include "tests/evaluate/scenarios.h"
 #include "tests/planner/test_world.h"
 
 namespace actsee::evaluate {
@@ -240,12 +241,7 @@ TEST(PosteriorObjects, ViewsOfATracedEpisode) {
 // views files come with the others; in table mode neither.
 TEST(PosteriorObjects, TableOneMarkdownHoldsTheTopRows) {
   using namespace planner::testing;  // NOLINT: the fixtures' names
-  TableOneScenario scenario;
-  scenario.name = "hidden";
-  scenario.path = "hidden.yaml";
-  scenario.scene.target_type = kPinkBlue;
-  scenario.scene.objects = {
-      {kPinkBlue, {1, 8, 0}}, {kPinkCylinder, {9, 8, 0}}, {kGreen, {5, 2, 0}}};
+  const TableOneScenario scenario = testing::HiddenScenario();
   TableOneOptions options;
   options.planners = {"greedy"};
   options.runs = 3;
