@@ -2,6 +2,7 @@
 // entries (the last P(not seen)), each type with its own number of cells.
 #include "planner/observation_table.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
@@ -36,6 +37,8 @@ ObservationTable::ObservationTable(std::vector<std::string> type_names,
   }
   counts_.assign(rows, 0);
   concentrations_.assign(rows, 0.0f);
+  confusion_groups_.assign(type_names_.size(), 0);
+  confusable_weights_.assign(type_names_.size() * static_cast<std::size_t>(theta_levels_), 0.0f);
 }
 
 int ObservationTable::cells(int t_true) const {
@@ -113,6 +116,124 @@ int ObservationTable::Sample(int t_true, int theta, int cell, double u) const {
     if (row[e] > 0.0f) return e == num_types() ? kNotSeen : e;
   }
   return num_types() - 1;
+}
+
+}  // namespace actsee::planner
+
+namespace actsee::planner {
+
+namespace {
+
+// Samples an entry of a row of `n` doubles (the last "not seen").
+int SampleRow(const double* row, int n, double u) {
+  double cumulative = 0.0;
+  for (int e = 0; e < n; ++e) {
+    cumulative += row[e];
+    if (u < cumulative) return e == n - 1 ? kNotSeen : e;
+  }
+  for (int e = n - 1; e >= 0; --e) {
+    if (row[e] > 0.0) return e == n - 1 ? kNotSeen : e;
+  }
+  return n - 2;
+}
+
+}  // namespace
+
+void ObservationTable::SetConfusion(std::vector<std::uint8_t> groups, std::vector<float> weights) {
+  const std::size_t n_types = type_names_.size();
+  if (groups.size() != n_types || weights.size() != n_types * theta_levels_) {
+    throw InputError("observation table: confusion needs " + std::to_string(n_types) +
+                     " groups and " + std::to_string(n_types * theta_levels_) + " weights, got " +
+                     std::to_string(groups.size()) + " and " + std::to_string(weights.size()));
+  }
+  std::vector<int> members(256, 0);
+  for (std::uint8_t g : groups) ++members[g];
+  for (int t = 0; t < num_types(); ++t) {
+    for (int u = 0; u < num_types(); ++u) {
+      if (groups[t] != 0 && groups[u] == groups[t] && schemes_[u] != schemes_[t]) {
+        throw InputError("observation table: confusion group " + std::to_string(groups[t]) +
+                         " holds " + type_names_[t] + " and " + type_names_[u] +
+                         " of different cell schemes");
+      }
+    }
+    for (int k = 0; k < theta_levels_; ++k) {
+      const float eps = weights[static_cast<std::size_t>(t) * theta_levels_ + k];
+      const std::string where =
+          "confusable weight of " + type_names_[t] + " at theta level " + std::to_string(k);
+      if (!std::isfinite(eps) || eps < 0.0f || eps >= 1.0f) {
+        throw InputError("observation table: " + where + " must be in [0, 1), got " +
+                         std::to_string(eps));
+      }
+      if (eps > 0.0f && (groups[t] == 0 || members[groups[t]] < 2)) {
+        throw InputError("observation table: " + where + " is " + std::to_string(eps) +
+                         " but the type has no confusion group of two or more types");
+      }
+    }
+  }
+  confusion_groups_ = std::move(groups);
+  confusable_weights_ = std::move(weights);
+  has_confusion_ = false;
+  for (float eps : confusable_weights_) has_confusion_ = has_confusion_ || eps > 0.0f;
+  confused_rows_.clear();
+  clean_rows_.clear();
+  if (!has_confusion_) return;
+  const int n = row_size();
+  confused_rows_.assign(num_rows() * n, 0.0);
+  clean_rows_.assign(num_rows() * n, 0.0);
+  for (int t = 0; t < num_types(); ++t) {
+    for (int k = 0; k < theta_levels_; ++k) {
+      const double eps = ConfusableWeight(t, k);
+      for (int c = 0; c < cells(t); ++c) {
+        const std::size_t r = RowIndex(t, k, c);
+        double* q = &confused_rows_[r * n];
+        double* clean = &clean_rows_[r * n];
+        const float* row = Row(t, k, c);
+        int in_group = 0;
+        for (int u = 0; u < num_types(); ++u) {
+          if (confusion_groups_[t] == 0 ? u != t : confusion_groups_[u] != confusion_groups_[t]) {
+            continue;
+          }
+          ++in_group;
+          const float* other = Row(u, k, c);
+          for (int e = 0; e < n; ++e) q[e] += other[e];
+        }
+        for (int e = 0; e < n; ++e) q[e] /= in_group;
+        for (int e = 0; e < n; ++e) {
+          const double value = (row[e] - eps * q[e]) / (1.0 - eps);
+          if (value < -1e-6) {
+            throw InputError("observation table: the " + std::string("confusable weight of ") +
+                             type_names_[t] + " at theta level " + std::to_string(k) + " (" +
+                             std::to_string(eps) + ") exceeds what its cell " + std::to_string(c) +
+                             " allows: the clean row's entry " + std::to_string(e) + " is " +
+                             std::to_string(value));
+          }
+          clean[e] = eps == 0.0 ? row[e] : std::max(0.0, value);
+        }
+      }
+    }
+  }
+}
+
+double ObservationTable::LatentProbability(int t_true, int theta, int cell, int observed,
+                                           bool confused) const {
+  if (!has_confusion_ || ConfusableWeight(t_true, theta) == 0.0f) {
+    return Probability(t_true, theta, cell, observed);
+  }
+  const std::size_t r = RowIndex(t_true, theta, cell);
+  const double* row = (confused ? confused_rows_ : clean_rows_).data() + r * row_size();
+  if (observed == kNotSeen) return row[num_types()];
+  ACTSEE_DEMAND(observed >= 0 && observed < num_types(),
+                "observation table: observed reading out of range");
+  return row[observed];
+}
+
+int ObservationTable::SampleLatent(int t_true, int theta, int cell, bool confused, double u) const {
+  if (!has_confusion_ || ConfusableWeight(t_true, theta) == 0.0f) {
+    return Sample(t_true, theta, cell, u);
+  }
+  const std::size_t r = RowIndex(t_true, theta, cell);
+  return SampleRow((confused ? confused_rows_ : clean_rows_).data() + r * row_size(), row_size(),
+                   u);
 }
 
 }  // namespace actsee::planner

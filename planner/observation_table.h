@@ -89,6 +89,41 @@ class ObservationTable {
   // Samples a type index or kNotSeen for a uniform random number u in [0, 1).
   int Sample(int t_true, int theta, int cell, double u) const;
 
+  // The confusable pose (docs/tables.md "Confusable poses"): an object of
+  // type t standing at orientation theta is, with probability eps(t, theta),
+  // in a pose whose every view reads as its confusion group's mean row q
+  // (the mean of the rows of the group's types at the same theta and cell),
+  // whatever its type; otherwise (the clean pose) its views read from the
+  // clean row c = (r - eps q) / (1 - eps). Mixing the two gives back the
+  // row r, so a first look reads as the table says; what the latent adds is
+  // that the views of one object share its pose. Orientation never changes
+  // (moves keep theta), so the latent is one per object.
+  //
+  // Group of type t: 0, none (eps is 0); types of one group > 0 share the
+  // cell scheme. Every table starts with no groups and eps = 0.
+  int ConfusionGroup(int t_true) const { return confusion_groups_.at(t_true); }
+  double ConfusableWeight(int t_true, int theta) const {
+    return confusable_weights_.at(static_cast<std::size_t>(t_true) * theta_levels_ + theta);
+  }
+  // Whether some eps > 0 (else the latent is absent and every *Latent
+  // function below is the plain row).
+  bool has_confusion() const { return has_confusion_; }
+  // Sets every type's group (num_types() entries) and eps (num_types() *
+  // theta_levels() entries, t-major), and precomputes q and c. Call after
+  // the rows are set (SetRow afterwards invalidates them: call again).
+  // @throws actsee::InputError naming the type (and theta) unless every
+  // eps is finite and in [0, 1), 0 for a type of group 0 or alone in its
+  // group, the types of a group share a cell scheme, and every clean row
+  // is non-negative within 1e-6 (eps at most r(u) / q(u) over the cells).
+  void SetConfusion(std::vector<std::uint8_t> groups, std::vector<float> weights);
+  // p(observed | t, theta, cell) in the confused (q) or the clean (c) pose;
+  // Probability itself for a type whose eps(t, theta) is 0.
+  double LatentProbability(int t_true, int theta, int cell, int observed, bool confused) const;
+  // Samples from the same for a uniform u in [0, 1) (Sample where eps is 0).
+  int SampleLatent(int t_true, int theta, int cell, bool confused, double u) const;
+  const std::vector<std::uint8_t>& confusion_groups() const { return confusion_groups_; }
+  const std::vector<float>& confusable_weights() const { return confusable_weights_; }
+
   // Position of a row in the flat storage, which is the file's order: for
   // each t, for each theta, for each of its cells(t) cells.
   std::size_t RowIndex(int t_true, int theta, int cell) const;
@@ -113,6 +148,12 @@ class ObservationTable {
   std::vector<float> probabilities_;
   std::vector<std::uint32_t> counts_;
   std::vector<float> concentrations_;
+  std::vector<std::uint8_t> confusion_groups_;  // per type
+  std::vector<float> confusable_weights_;       // per (type, theta)
+  bool has_confusion_ = false;
+  // row_size() entries per row each: q and c (empty while !has_confusion_).
+  std::vector<double> confused_rows_;
+  std::vector<double> clean_rows_;
   std::map<std::string, std::string> provenance_;
 };
 

@@ -6,6 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
 #include "core/error.h"
 #include "core/random_scene.h"
 #include "core/region_occlusion.h"
@@ -50,6 +54,76 @@ TEST(ObservationTable, SetRowNeedsTheNotSeenEntryAndSampleCanReturnNotSeen) {
   EXPECT_EQ(table.Sample(kPinkBlue, 2, 15, 0.3), kYellowBlue);
   EXPECT_EQ(table.Sample(kPinkBlue, 2, 15, 0.75), kNotSeen);
   EXPECT_EQ(table.Sample(kPinkBlue, 2, 15, 0.9999999), kNotSeen);
+}
+
+// The two boxes as one confusion group, with clear rows at theta 3 cell 0.
+ObservationTable ConfusableBoxes(float eps) {
+  ObservationTable table = RegionTable();
+  table.SetRow(kPinkBlue, 3, 0, {0.85f, 0.05f, 0, 0, 0, 0, 0.1f});
+  table.SetRow(kYellowBlue, 3, 0, {0.15f, 0.75f, 0, 0, 0, 0, 0.1f});
+  std::vector<std::uint8_t> groups(table.num_types(), 0);
+  groups[kPinkBlue] = groups[kYellowBlue] = 1;
+  std::vector<float> weights(static_cast<std::size_t>(table.num_types()) * table.theta_levels(),
+                             0.0f);
+  weights[kPinkBlue * table.theta_levels() + 3] = eps;
+  table.SetConfusion(groups, weights);
+  return table;
+}
+
+TEST(ObservationTable, TheConfusablePoseMixesBackToTheRowAndTheConfusedRowIsTheGroupMean) {
+  const float eps = 0.1f;
+  const ObservationTable table = ConfusableBoxes(eps);
+  EXPECT_TRUE(table.has_confusion());
+  EXPECT_EQ(table.ConfusionGroup(kPinkBlue), 1);
+  EXPECT_EQ(table.ConfusionGroup(kOrange), 0);
+  EXPECT_FLOAT_EQ(table.ConfusableWeight(kPinkBlue, 3), eps);
+  for (int u : {kPinkBlue, kYellowBlue, kNotSeen}) {
+    const double q = table.LatentProbability(kPinkBlue, 3, 0, u, true);
+    const double c = table.LatentProbability(kPinkBlue, 3, 0, u, false);
+    EXPECT_NEAR((1 - eps) * c + eps * q, table.Probability(kPinkBlue, 3, 0, u), 1e-7) << u;
+    EXPECT_NEAR(
+        q, 0.5 * (table.Probability(kPinkBlue, 3, 0, u) + table.Probability(kYellowBlue, 3, 0, u)),
+        1e-7)
+        << u;
+  }
+  // The clean pink_blue reads yellow_blue less often than the row says.
+  EXPECT_NEAR(table.LatentProbability(kPinkBlue, 3, 0, kYellowBlue, false),
+              (0.05 - 0.1 * 0.4) / 0.9, 1e-7);
+  // Where eps is 0 (yellow_blue, and pink_blue at other levels) both poses
+  // read the row itself, as Sample does.
+  EXPECT_EQ(table.LatentProbability(kYellowBlue, 3, 0, kPinkBlue, true),
+            table.Probability(kYellowBlue, 3, 0, kPinkBlue));
+  EXPECT_EQ(table.LatentProbability(kPinkBlue, 4, 0, kPinkBlue, true),
+            table.Probability(kPinkBlue, 4, 0, kPinkBlue));
+  for (double u = 0.0; u < 1.0; u += 0.01) {
+    EXPECT_EQ(table.SampleLatent(kYellowBlue, 3, 0, true, u), table.Sample(kYellowBlue, 3, 0, u));
+  }
+  // The confused pink_blue draws pink_blue below q 0.5, then yellow_blue (0.4).
+  EXPECT_EQ(table.SampleLatent(kPinkBlue, 3, 0, true, 0.49), kPinkBlue);
+  EXPECT_EQ(table.SampleLatent(kPinkBlue, 3, 0, true, 0.51), kYellowBlue);
+  EXPECT_EQ(table.SampleLatent(kPinkBlue, 3, 0, false, 0.95), kNotSeen);
+}
+
+TEST(ObservationTable, SetConfusionRefusesWeightsItsRowsCannotHold) {
+  // eps q(yellow_blue) = 0.2 * 0.4 > 0.05: the clean row would go negative.
+  EXPECT_THROW(ConfusableBoxes(0.2f), InputError);
+  EXPECT_THROW(ConfusableBoxes(-0.01f), InputError);
+  EXPECT_THROW(ConfusableBoxes(std::nanf("")), InputError);
+  ObservationTable table = RegionTable();
+  std::vector<std::uint8_t> groups(table.num_types(), 0);
+  std::vector<float> weights(static_cast<std::size_t>(table.num_types()) * table.theta_levels(),
+                             0.0f);
+  weights[kOrange * table.theta_levels()] = 0.01f;
+  EXPECT_THROW(table.SetConfusion(groups, weights), InputError);  // orange has no group
+  groups[kOrange] = 2;
+  EXPECT_THROW(table.SetConfusion(groups, weights), InputError);  // a group of one
+  groups[kPinkBlue] = 2;
+  EXPECT_THROW(table.SetConfusion(groups, weights), InputError);  // schemes differ
+  EXPECT_THROW(table.SetConfusion(groups, {}), InputError);
+  groups.assign(table.num_types(), 0);
+  weights.assign(weights.size(), 0.0f);
+  table.SetConfusion(groups, weights);
+  EXPECT_FALSE(table.has_confusion());
 }
 
 TEST(ObjectSearchModel, ObservationCellIsTheCellCoreComputesForDatagensLabels) {
