@@ -33,7 +33,9 @@ nlohmann::ordered_json ReadingJson(int reading, const planner::ObservationTable&
 
 // What a look was and did, per object: the reading, the
 // view key and observation cell, whether the belief fused it, the
-// classifier's probabilities (perception) and the posterior after it.
+// classifier's probabilities (perception), the posterior after it with
+// P(confusable pose) beside it, and the table-sampled world's own z where
+// the source has one.
 nlohmann::ordered_json LookJson(const planner::LookRecord& look, const core::Catalog& catalog,
                                 const planner::ObservationTable& table) {
   nlohmann::ordered_json objects = nlohmann::ordered_json::array();
@@ -56,6 +58,8 @@ nlohmann::ordered_json LookJson(const planner::LookRecord& look, const core::Cat
         posterior[catalog.type(static_cast<int>(t)).name] = look.posterior[o][t];
     }
     entry["posterior"] = std::move(posterior);
+    if (o < look.p_confused.size()) entry["p_confusable"] = look.p_confused[o];
+    if (o < look.world_confused.size()) entry["world_confusable"] = look.world_confused[o] != 0;
     objects.push_back(std::move(entry));
   }
   return objects;

@@ -36,6 +36,7 @@ void Fuse(const ObjectSearchModel& model, const SearchState& world, const StepOb
   belief->Update(world, seen.readings, &record->outcomes);
   record->readings = seen.readings;
   record->p_type = seen.p_type;
+  record->world_confused = seen.confused;
   const int n = belief->num_objects();
   for (int o = 0; o < n; ++o) {
     const TrackedObject& t = world.objects[o];
@@ -45,6 +46,7 @@ void Fuse(const ObjectSearchModel& model, const SearchState& world, const StepOb
     for (int type = 0; type < static_cast<int>(p.size()); ++type)
       p[type] = belief->Probability(o, type);
     record->posterior.push_back(std::move(p));
+    record->p_confused.push_back(belief->ConfusedProbability(o));
   }
 }
 

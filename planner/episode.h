@@ -34,6 +34,12 @@ struct LookRecord {
   std::vector<LookOutcome> outcomes;           // what the belief did with each reading
   std::vector<std::vector<double>> p_type;     // the source's classifier distribution (empty: none)
   std::vector<std::vector<double>> posterior;  // P(catalog type) per object after the fusion
+  // P(confusable pose, z = 1) per object after the fusion (TypeBelief::
+  // ConfusedProbability; 0 throughout where the table has no confusion).
+  std::vector<double> p_confused;
+  // The world's z per object (StepObservation::confused; empty when the
+  // source has none).
+  std::vector<std::uint8_t> world_confused;
 };
 
 struct TraceStep {

@@ -196,15 +196,22 @@ class ObjectSearchModel {
   // type index, kNotSeen (the table's "not seen" outcome), or kNoReading
   // for objects no longer on the shelf; drawn from the look model's
   // predictive where s.views makes the look a kRepeat, from the table
-  // row otherwise. With `record`, each look ClassifyLook fuses (IsFused) is
-  // remembered there by RecordLook (record may be &s.views): the
+  // row otherwise (the latent row of the object's `confused` both ways). With `record`, each look
+  // ClassifyLook fuses (IsFused) is remembered there by RecordLook (record may be &s.views): the
   // table-sampled world's memory, classified once per look.
   std::vector<int> SampleObservedTypes(const SearchState& s, const std::vector<double>& u,
                                        ViewMemory* record = nullptr) const;
   // p(reading | catalog type, theta, observation cell) of object o of s if
-  // its type were `type`; the reading is a table type index or kNotSeen.
-  // The cell comes from ObservationCell.
-  double TypeLikelihood(const SearchState& s, int object, int type, int observed_table_type) const;
+  // its type were `type`, in its confusable-pose latent z (the object's
+  // `confused`, or the one given): the table's latent row
+  // (ObservationTable::LatentProbability, the row itself where the table
+  // has no confusion or eps(type, theta) is 0); the reading is a table type
+  // index or kNotSeen. The cell comes from ObservationCell.
+  double TypeLikelihood(const SearchState& s, int object, int type, int observed_table_type) const {
+    return TypeLikelihood(s, object, type, observed_table_type, s.objects[object].confused != 0);
+  }
+  double TypeLikelihood(const SearchState& s, int object, int type, int observed_table_type,
+                        bool confused) const;
   // The table's observation cell of object o of s (on the shelf) were its
   // type `type`: the table's cell scheme for that type decides, whole-object
   // level or per-colour-region levels, computed from s's geometry exactly
@@ -223,13 +230,24 @@ class ObjectSearchModel {
   // receives the view's slot (nullptr for kFresh, kFull and kNotInDoubt).
   LookVerdict ClassifyLook(const SearchState& s, const ViewMemory& views, int object,
                            const ViewSlot** slot) const;
-  // p(reading | type) of a look at object o of s given the earlier
+  // p(reading | type, z) of a look at object o of s given the earlier
   // readings at its view (`slot`; nullptr for a fresh view, which gives
-  // TypeLikelihood): (a p + c) / (a + n), a the row's concentration, p its
-  // probability of the reading, c and n the view's count of the reading
-  // and of all its looks.
+  // TypeLikelihood): (a p + c) / (a + n), a the row's concentration, p the
+  // latent row's probability of the reading (z the object's `confused`, or
+  // the one given), c and n the view's count of the reading and of all its
+  // looks.
   double LookLikelihood(const SearchState& s, int object, int type, int reading,
-                        const ViewSlot* slot) const;
+                        const ViewSlot* slot) const {
+    return LookLikelihood(s, object, type, reading, slot, s.objects[object].confused != 0);
+  }
+  double LookLikelihood(const SearchState& s, int object, int type, int reading,
+                        const ViewSlot* slot, bool confused) const;
+  // eps(type, theta) of object o of s were its type `type`: the prior
+  // probability of its confusable pose (ObservationTable::ConfusableWeight;
+  // 0 where the table has no confusion).
+  double ConfusableWeight(const SearchState& s, int object, int type) const {
+    return table_.ConfusableWeight(table_type_[type], s.objects[object].k);
+  }
   // Remembers a look of object o of s in `views` (the caller has classified
   // it kFresh or kRepeat, IsFused): its view and the reading. False,
   // changing nothing, when the reading does not fit the view's slot
@@ -238,7 +256,8 @@ class ObjectSearchModel {
 
   // DESPOT model interface (despot.h). Step applies a, then looks at every
   // object on the shelf (ClassifyLook): a fresh view is remembered and
-  // gives a reading drawn from the table (a type, or not seen); a repeat
+  // gives a reading drawn from the table (a type, or not seen; from the
+  // latent row of the object's `confused`, ObservationTable::SampleLatent); a repeat
   // gives a reading drawn from the look model's predictive, worth less the
   // more often the view was read; a view whose repeats carry no evidence,
   // a full memory, or an object whose type is not in doubt gives no

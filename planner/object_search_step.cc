@@ -102,7 +102,10 @@ int ObjectSearchModel::SampleLookAt(const GeometryEntry& e, const TrackedObject&
                                     const ViewSlot* slot, double u) const {
   const int row_type = table_type_[t.type];
   const int cell = CellOf(e, object, t.type);
-  if (slot == nullptr || slot->looks == 0) return table_.Sample(row_type, t.k, cell, u);
+  const bool confused = t.confused != 0;
+  if (slot == nullptr || slot->looks == 0) {
+    return table_.SampleLatent(row_type, t.k, cell, confused, u);
+  }
   // The predictive (a p + c) / (a + n): an earlier reading with weight
   // c / (a + n), a draw from the row with weight a / (a + n).
   const double a = table_.Concentration(row_type, t.k, cell);
@@ -119,12 +122,13 @@ int ObjectSearchModel::SampleLookAt(const GeometryEntry& e, const TrackedObject&
     }
     return last;
   }
-  return table_.Sample(row_type, t.k, cell, std::min((x - n) / a, std::nextafter(1.0, 0.0)));
+  return table_.SampleLatent(row_type, t.k, cell, confused,
+                             std::min((x - n) / a, std::nextafter(1.0, 0.0)));
 }
 
 double ObjectSearchModel::LookLikelihood(const SearchState& s, int object, int type, int reading,
-                                         const ViewSlot* slot) const {
-  const double p = TypeLikelihood(s, object, type, reading);
+                                         const ViewSlot* slot, bool confused) const {
+  const double p = TypeLikelihood(s, object, type, reading, confused);
   if (slot == nullptr || slot->looks == 0) return p;
   const double a = table_.Concentration(table_type_[type], s.objects[object].k,
                                         ObservationCell(s, object, type));
@@ -137,9 +141,9 @@ bool ObjectSearchModel::RecordLook(const SearchState& s, int object, int reading
 }
 
 double ObjectSearchModel::TypeLikelihood(const SearchState& s, int object, int type,
-                                         int observed_table_type) const {
-  return table_.Probability(table_type_[type], s.objects[object].k,
-                            ObservationCell(s, object, type), observed_table_type);
+                                         int observed_table_type, bool confused) const {
+  return table_.LatentProbability(table_type_[type], s.objects[object].k,
+                                  ObservationCell(s, object, type), observed_table_type, confused);
 }
 
 int ObjectSearchModel::ObservationCell(const SearchState& s, int object, int type) const {
@@ -227,7 +231,7 @@ double ObjectSearchModel::ObservationProbability(const SearchState& next, const 
     const int reading = code == kNotSeenCode ? kNotSeen : code;
     const int row_type = table_type_[t.type];
     const int cell = CellOf(entry, o, t.type);
-    const double q = table_.Probability(row_type, t.k, cell, reading);
+    const double q = table_.LatentProbability(row_type, t.k, cell, reading, t.confused != 0);
     // next's slot holds this look too: the earlier ones are one fewer.
     const ViewSlot* slot = next.views.Find(o, entry.views[o]);
     if (slot == nullptr || slot->looks <= 1) {

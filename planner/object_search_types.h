@@ -22,6 +22,13 @@ struct TrackedObject {
   std::int8_t j = 0;     // cell along y
   std::int8_t k = 0;     // orientation level
   bool present = true;   // false once moved outside
+  // The confusable-pose latent z (docs/planner.md "Confusable poses"): 1
+  // when every view of the object reads as its confusion group's mean row
+  // q, 0 when its views read from the clean row (ObservationTable::
+  // LatentProbability). Fixed for an episode (moves keep theta); always 0
+  // where the table has no confusion. Part of a particle's state, not of
+  // its geometry: only the readings depend on it.
+  std::uint8_t confused = 0;
 };
 
 // One look per view, and what a repeated look is worth (docs/planner.md

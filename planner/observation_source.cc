@@ -12,10 +12,25 @@ StepObservation TableObservationSource::Observe(const ObjectSearchModel& model,
                                                 const SearchState& world, int,
                                                 std::mt19937_64& rng) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
+  if (!drawn_) {
+    drawn_ = true;
+    if (model.table().has_confusion()) {
+      // One uniform per object, on or off the shelf, so that the stream
+      // after it does not depend on the draws.
+      confused_.assign(world.num_objects, 0);
+      for (int o = 0; o < world.num_objects; ++o) {
+        const double eps = model.ConfusableWeight(world, o, world.objects[o].type);
+        confused_[o] = unit(rng) < eps ? 1 : 0;
+      }
+    }
+  }
   std::vector<double> u(world.num_objects);
   for (double& x : u) x = unit(rng);
   SearchState looked = world;
   looked.views = views_;
+  for (int o = 0; o < world.num_objects; ++o) {
+    looked.objects[o].confused = o < static_cast<int>(confused_.size()) ? confused_[o] : 0;
+  }
   const std::vector<int> types = model.SampleObservedTypes(looked, u, &views_);
   std::vector<int> present;
   for (int o = 0; o < world.num_objects; ++o) {
@@ -33,6 +48,7 @@ StepObservation TableObservationSource::Observe(const ObjectSearchModel& model,
   for (int c : order) clusters.push_back(tracked[c]);
   const std::vector<int> cluster_of = AssociateByDistance(tracked, clusters);
   StepObservation out;
+  out.confused = confused_;
   out.readings.assign(world.num_objects, kNoReading);
   for (std::size_t t = 0; t < present.size(); ++t) {
     out.readings[present[t]] = types[present[order[cluster_of[t]]]];

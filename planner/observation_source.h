@@ -30,6 +30,10 @@ struct StepObservation {
   // Per tracked object, the classifier's distribution over catalog types
   // behind its reading (perception), for traces; empty when the source has none.
   std::vector<std::vector<double>> p_type;
+  // Per tracked object, the world's confusable-pose latent z (0 or 1) when
+  // the source has one (the table-sampled world of a table with
+  // confusion), for traces; empty otherwise.
+  std::vector<std::uint8_t> confused;
 };
 
 class ObservationSource {
@@ -54,16 +58,31 @@ class ObservationSource {
 // model describes (with a = 0 the table's draw, which the belief then
 // skips). The source remembers the looks the belief fuses, by the rule
 // the belief and DESPOT's Step follow (SampleObservedTypes with a memory,
-// which classifies each look once). A robot loop's simulated camera too
-// (examples/embed/).
+// which classifies each look once). Where the table has confusion
+// (ObservationTable::has_confusion) the first look after BeginEpisode
+// first draws each object's confusable-pose latent z, 1 with probability
+// eps(type, theta), one uniform of `rng` per object, and every reading of
+// the episode comes from the object's latent row (docs/planner.md
+// "Confusable poses"); `world`'s own `confused` is not read. A table
+// without confusion draws nothing more. A robot loop's simulated camera
+// too (examples/embed/).
 class TableObservationSource : public ObservationSource {
  public:
-  void BeginEpisode() override { views_ = ViewMemory{}; }
+  void BeginEpisode() override {
+    views_ = ViewMemory{};
+    confused_.clear();
+    drawn_ = false;
+  }
   StepObservation Observe(const ObjectSearchModel& model, const SearchState& world, int look,
                           std::mt19937_64& rng) override;
+  // The world's z per object, drawn at the episode's first look (empty
+  // before it, and for a table without confusion).
+  const std::vector<std::uint8_t>& confused() const { return confused_; }
 
  private:
   ViewMemory views_;  // the world's looks so far, per object and view
+  std::vector<std::uint8_t> confused_;
+  bool drawn_ = false;  // z drawn for this episode (or nothing to draw)
 };
 
 // A fixed script of readings (tests): look k gives looks[k], the last one
