@@ -6,6 +6,7 @@ actsee_add_test(planner_object_search_test SOURCES object_search_test.cc LIBS ac
 actsee_add_test(planner_model_memo_test SOURCES model_memo_test.cc LIBS actsee::planner)
 actsee_add_test(planner_belief_test SOURCES belief_test.cc LIBS actsee::planner)
 actsee_add_test(planner_look_model_test SOURCES look_model_test.cc LIBS actsee::planner)
+actsee_add_test(planner_confusable_pose_test SOURCES confusable_pose_test.cc LIBS actsee::planner)
 actsee_add_test(planner_synthetic_table_test SOURCES synthetic_table_test.cc LIBS actsee::planner)
 actsee_add_test(planner_episode_stats_test SOURCES episode_stats_test.cc LIBS actsee::planner)
 actsee_add_test(planner_episode_test SOURCES episode_test.cc LIBS actsee::planner)

@@ -2,6 +2,7 @@
 // table, hand-built scenes and a small DESPOT budget for object search.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "core/catalog.h"
@@ -65,6 +66,45 @@ inline ObservationTable WithConcentration(ObservationTable table, float a) {
     }
   }
   return table;
+}
+
+// The confusable-pose fixture: every row of the two-tone boxes, at every
+// level and orientation, reads the box right with 0.7, its partner with
+// 0.1, "not seen" with 0.1 and the other types with the rest; the boxes
+// one confusion group with eps(pink_blue) = eps_pb and eps(yellow_blue) =
+// eps_yb at every orientation (both at most 0.25, where the clean row's
+// partner entry (0.1 - 0.4 eps) / (1 - eps) reaches 0); every row's
+// concentration a. The confused row q is the boxes' mean: 0.4 each, 0.1
+// not seen.
+inline ObservationTable ConfusableBoxTable(float eps_pb, float eps_yb, float a = 0.0f) {
+  const core::Catalog catalog = core::Catalog::Default();
+  const core::Shelf shelf;
+  ObservationTable table = MakeSyntheticTable(catalog, shelf.theta_levels);
+  const int n = catalog.size();
+  for (int t : {kPinkBlue, kYellowBlue}) {
+    std::vector<float> row(n + 1, 0.1f / static_cast<float>(n - 2));
+    row.back() = 0.1f;
+    row[t] = 0.7f;
+    row[t == kPinkBlue ? kYellowBlue : kPinkBlue] = 0.1f;
+    for (int k = 0; k < shelf.theta_levels; ++k) {
+      for (int c = 0; c < table.cells(t); ++c) table.SetRow(t, k, c, row);
+    }
+  }
+  table = WithConcentration(table, a);
+  std::vector<std::uint8_t> groups(n, 0);
+  groups[kPinkBlue] = groups[kYellowBlue] = 1;
+  std::vector<float> weights(static_cast<std::size_t>(n) * shelf.theta_levels, 0.0f);
+  for (int k = 0; k < shelf.theta_levels; ++k) {
+    weights[kPinkBlue * shelf.theta_levels + k] = eps_pb;
+    weights[kYellowBlue * shelf.theta_levels + k] = eps_yb;
+  }
+  table.SetConfusion(groups, weights);
+  return table;
+}
+
+inline ObjectSearchModel ConfusableBoxModel(float eps_pb, float eps_yb, float a = 0.0f) {
+  return ObjectSearchModel(core::Catalog::Default(), core::Shelf{},
+                           ConfusableBoxTable(eps_pb, eps_yb, a), kPinkBlue);
 }
 
 // A pink_blue at the back, hidden for the most part by a pink_cylinder in
