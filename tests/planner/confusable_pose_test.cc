@@ -5,14 +5,18 @@
 // posterior less than independent looks would; Step and
 // SampleObservedTypes drawing from the confused row q or the clean row c;
 // the world's z drawn with probability eps; Step's memo with confused
-// particles; and a table without confusion (or with it only where no
-// object stands) planning to the byte as before.
+// particles; DESPOT planning with the latent and tracing it; and a table
+// without confusion (or with it only where no object stands) planning to
+// the byte as before, seeded episodes pinned to the planner before the
+// latent.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <map>
 #include <random>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -432,6 +436,82 @@ TEST(ConfusablePose, NoConfusionPlansToTheByte) {
   EXPECT_GT(plain.size(), 6u);
   EXPECT_EQ(trace(WithoutConfusion(base), false), plain);
   EXPECT_EQ(trace(elsewhere, true), trace(base, true));
+}
+
+// Seeded DESPOT episodes in the table-sampled world on random scenes, the
+// look model's repeats on (a = 2): each one's discounted reward (in hex,
+// to the bit), steps and actions.
+std::string SeededEpisodes(const ObjectSearchModel& model) {
+  std::string out;
+  for (int scene = 0; scene < 6; ++scene) {
+    const SearchState truth =
+        model.FromScene(core::RandomScene(model.catalog(), model.shelf(), 31, scene));
+    DespotOptions budget = SmallBudget();
+    budget.max_trials = 60;
+    DespotPolicy despot(model, budget, 5 + scene);
+    EpisodeOptions options;
+    options.record_trace = true;
+    options.step_cap = 12;
+    const EpisodeResult r = RunEpisode(model, truth, despot, 100 + scene, options);
+    char reward[64];
+    std::snprintf(reward, sizeof reward, "%a %d", r.discounted_reward, r.steps);
+    out += reward;
+    for (const TraceStep& t : r.trace) out += " " + ActionName(t.action);
+    out += "\n";
+  }
+  return out;
+}
+
+// The same episodes on a table without confusion, as the planner before the
+// latent (main d018e61, the commit before it) gave them, to the bit: the
+// latent's code paths, and the world's draw of z, change nothing there.
+TEST(ConfusablePose, SeededEpisodesAreTheOnesBeforeTheLatent) {
+  const ObservationTable table = WithConcentration(NoisyBoxTable(), 2.0f);
+  const std::string before =
+      "-0x1.9750bdc0b6602p+5 12 MOVE_INSIDE(5, 10, 2) MOVE_INSIDE(2, 10, 8) MOVE_INSIDE(2, 10, 7) "
+      "MOVE_INSIDE(2, 10, 6) MOVE_INSIDE(5, 10, 1) MOVE_INSIDE(2, 10, 5) MOVE_INSIDE(2, 10, 8) "
+      "MOVE_INSIDE(2, 10, 9) MOVE_INSIDE(5, 10, 2) MOVE_INSIDE(5, 9, 1) MOVE_INSIDE(2, 10, 8) "
+      "MOVE_INSIDE(2, 10, 9)\n"
+      "-0x1.7fb6410934398p+5 12 MOVE_INSIDE(2, 10, 4) MOVE_INSIDE(2, 10, 5) MOVE_INSIDE(2, 10, 4) "
+      "MOVE_INSIDE(2, 10, 5) MOVE_INSIDE(2, 10, 4) MOVE_INSIDE(2, 10, 5) MOVE_INSIDE(2, 10, 4) "
+      "MOVE_INSIDE(2, 10, 3) MOVE_INSIDE(2, 10, 4) MOVE_INSIDE(2, 10, 5) MOVE_INSIDE(2, 10, 4) "
+      "MOVE_INSIDE(2, 10, 5)\n"
+      "-0x1.13e6666666666p+4 4 MOVE_INSIDE(2, 9, 12) MOVE_INSIDE(1, 9, 6) MOVE_INSIDE(1, 9, 7) "
+      "DECLARE_FIND(1)\n"
+      "-0x1.50a365d3996f9p+4 7 MOVE_INSIDE(3, 10, 14) MOVE_INSIDE(4, 9, 8) MOVE_INSIDE(3, 10, 13) "
+      "MOVE_INSIDE(3, 10, 14) MOVE_INSIDE(3, 10, 13) MOVE_INSIDE(3, 10, 12) DECLARE_FIND(4)\n"
+      "-0x1.4cf020c49ba5ep+3 5 MOVE_INSIDE(5, 10, 11) MOVE_INSIDE(5, 10, 10) MOVE_INSIDE(5, 10, "
+      "11) MOVE_INSIDE(5, 10, 12) DECLARE_FIND(5)\n"
+      "-0x1.dccccccccccccp+1 3 MOVE_INSIDE(1, 10, 8) MOVE_INSIDE(0, 10, 14) DECLARE_NONE\n";
+  const ObjectSearchModel model(core::Catalog::Default(), core::Shelf{}, table, kPinkBlue);
+  EXPECT_EQ(SeededEpisodes(model), before);
+  const ObjectSearchModel zeroed(core::Catalog::Default(), core::Shelf{}, WithoutConfusion(table),
+                                 kPinkBlue);
+  EXPECT_EQ(SeededEpisodes(zeroed), before);
+}
+
+// DESPOT in the table-sampled world of a table with confusion: its
+// particles carry z, the trace carries P(z = 1) after each look and the
+// world's own z, and the same seed gives the same episode.
+TEST(ConfusablePose, DespotPlansWithTheLatentAndTracesIt) {
+  const ObjectSearchModel model = ConfusableBoxModel(kEpsPb, kEpsYb, 2.0f);
+  const std::string first = SeededEpisodes(model);
+  EXPECT_EQ(SeededEpisodes(model), first);
+  DespotPolicy despot(model, SmallBudget(), 3);
+  EpisodeOptions options;
+  options.record_trace = true;
+  options.step_cap = 8;
+  const EpisodeResult r = RunEpisode(model, HiddenTarget(), despot, 12, options);
+  ASSERT_EQ(r.first_look.p_confused.size(), 3u);
+  ASSERT_EQ(r.first_look.world_confused.size(), 3u);
+  EXPECT_GT(r.first_look.p_confused[0], 0.0);  // the box
+  EXPECT_LT(r.first_look.p_confused[0], 1.0);
+  EXPECT_EQ(r.first_look.p_confused[1], 0.0);  // the cylinder: eps 0
+  for (const TraceStep& t : r.trace) {
+    if (t.look.outcomes.empty()) continue;
+    EXPECT_EQ(t.look.world_confused, r.first_look.world_confused);  // one z per episode
+    EXPECT_EQ(t.look.p_confused.size(), 3u);
+  }
 }
 
 }  // namespace
