@@ -20,6 +20,14 @@
 //
 // blocked, moves_scratch and ranking are scratch buffers: reused by one call,
 // they carry nothing from one call to the next.
+//
+// No key holds an object's confusable-pose latent (TrackedObject::confused),
+// and none needs to: it changes only the readings (Step's draw and
+// ObservationProbability, which are not memoised), while every memo holds
+// what the geometry, the move or the types decide (the bounds are of
+// policies that know the types and never look).
+// ConfusablePose.StepsMemoAgreesWithConfusedParticles checks Step's memo with
+// confused particles.
 #pragma once
 
 #include <algorithm>

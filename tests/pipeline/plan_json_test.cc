@@ -1,15 +1,21 @@
 // pipeline/plan_json.h: the "despot" object of `actsee plan --json` is the one
 // writer's (evaluate/despot_settings.h), the object table1.json holds, and it
-// reads back to the options DESPOT searched with; other planners write none.
+// reads back to the options DESPOT searched with; other planners write none;
+// the trace's looks carry P(confusable pose) and the world's z.
 #include "pipeline/plan_json.h"
 
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
+#include "core/catalog.h"
+#include "core/shelf.h"
 #include "evaluate/despot_settings.h"
 #include "planner/registry.h"
+#include "planner/synthetic_table.h"
 
 namespace actsee::pipeline {
 namespace {
@@ -70,6 +76,43 @@ TEST(PlanJsonTest, OtherPlannersWriteNoDespotSettings) {
   EXPECT_FALSE(doc.contains("despot"));
   EXPECT_EQ(doc.at("max_nodes"), 0);
   EXPECT_EQ(doc.at("planner"), "greedy");
+}
+
+// The trace's look entries: beside the posterior, P(confusable pose) per
+// object, and the world's own z where the source had one (the
+// table-sampled world of a table with confusion), absent otherwise.
+TEST(PlanJsonTest, TheTraceCarriesPConfusableAndTheWorldsZ) {
+  const core::Catalog catalog = core::Catalog::Default();
+  const planner::ObservationTable table =
+      planner::MakeSyntheticTable(catalog, core::Shelf{}.theta_levels);
+  planner::PlanRunsSummary s;
+  planner::EpisodeResult run;
+  run.prior = {0.5, 0.0};
+  planner::LookRecord& look = run.first_look;
+  look.readings = {0, planner::kNotSeen};
+  look.view_keys = {7, 9};
+  look.cells = {3, 0};
+  look.outcomes = {planner::LookOutcome::kFused, planner::LookOutcome::kNotInDoubt};
+  look.posterior = {std::vector<double>(catalog.size(), 0.0),
+                    std::vector<double>(catalog.size(), 0.0)};
+  look.posterior[0][0] = 0.75;
+  look.posterior[0][1] = 0.25;
+  look.posterior[1][3] = 1.0;
+  look.p_confused = {0.125, 0.0};
+  s.episodes.push_back(run);
+  look.world_confused = {1, 0};
+  s.episodes.push_back(run);
+  const std::string lines = PlanTraceJsonLines(s, catalog, table);
+  const std::size_t end = lines.find('\n');
+  ASSERT_NE(end, std::string::npos);
+  const nlohmann::json without = nlohmann::json::parse(lines.substr(0, end));
+  const nlohmann::json with = nlohmann::json::parse(lines.substr(end + 1));
+  EXPECT_EQ(without.at("look").at(0).at("p_confusable"), 0.125);
+  EXPECT_EQ(without.at("look").at(1).at("p_confusable"), 0.0);
+  EXPECT_EQ(without.at("look").at(0).at("posterior").at(catalog.type(0).name), 0.75);
+  EXPECT_FALSE(without.at("look").at(0).contains("world_confusable"));
+  EXPECT_EQ(with.at("look").at(0).at("world_confusable"), true);
+  EXPECT_EQ(with.at("look").at(1).at("world_confusable"), false);
 }
 
 }  // namespace

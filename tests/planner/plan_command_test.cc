@@ -59,11 +59,15 @@ TEST(PlanCommand, JsonSummaryAndTrace) {
     }
     EXPECT_NE(line.find("\"p_target\""), std::string::npos);
     if (line.find("\"look\":[") != std::string::npos) {
-      // The move's look: each object's view key, cell and what the belief did.
+      // The move's look: each object's view key, cell and what the belief
+      // did; P(confusable pose) 0 and no world z, the synthetic table having
+      // no confusion.
       ++looks;
-      for (const char* key : {"\"view_key\":", "\"cell\":", "\"posterior\":{"}) {
+      for (const char* key :
+           {"\"view_key\":", "\"cell\":", "\"posterior\":{", "\"p_confusable\":0.0"}) {
         EXPECT_NE(line.find(key), std::string::npos) << key << " in " << line;
       }
+      EXPECT_EQ(line.find("world_confusable"), std::string::npos) << line;
     }
   }
   EXPECT_EQ(initial, 3);
