@@ -264,7 +264,8 @@ class ObjectSearchModel {
   // reading. s.views.fresh says which objects' looks were fused.
   StepResult Step(SearchState& s, std::uint64_t random, const SearchAction& a) const;
   // p(observation | next), next being the state Step left (its
-  // views.fresh says which objects could give a reading).
+  // views.fresh says which objects could give a reading), each object's
+  // reading from the latent row of its `confused`.
   double ObservationProbability(const SearchState& next, const SearchAction& a,
                                 std::uint64_t observation) const;
   void Actions(const ParticleView<SearchState>& particles,
