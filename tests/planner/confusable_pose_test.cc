@@ -463,7 +463,7 @@ std::string SeededEpisodes(const ObjectSearchModel& model) {
 }
 
 // The same episodes on a table without confusion, as the planner before the
-// latent (main d018e61, the commit before it) gave them, to the bit: the
+// latent (commit d018e61, the table's interface alone) gave them, to the bit: the
 // latent's code paths, and the world's draw of z, change nothing there.
 TEST(ConfusablePose, SeededEpisodesAreTheOnesBeforeTheLatent) {
   const ObservationTable table = WithConcentration(NoisyBoxTable(), 2.0f);
