@@ -139,6 +139,21 @@ int SampleRow(const double* row, int n, double u) {
 
 }  // namespace
 
+double ObservationTable::ConfusedShare(const float* row, const double* group_mean, int n,
+                                       double eps) {
+  // c(e) = r(e) + eps lambda (r(e) - g(e)) / (1 - eps) >= 0 wherever
+  // g(e) > r(e): lambda <= (1 - eps) r / (eps (g - r)).
+  if (!(eps > 0.0)) return 1.0;
+  double share = 1.0;
+  for (int e = 0; e < n; ++e) {
+    const double excess = group_mean[e] - row[e];
+    if (excess > 0.0) {
+      share = std::min(share, (1.0 - eps) * row[e] / (eps * excess));
+    }
+  }
+  return share;
+}
+
 void ObservationTable::SetConfusion(std::vector<std::uint8_t> groups, std::vector<float> weights) {
   const std::size_t n_types = type_names_.size();
   if (groups.size() != n_types || weights.size() != n_types * theta_levels_) {
@@ -198,16 +213,12 @@ void ObservationTable::SetConfusion(std::vector<std::uint8_t> groups, std::vecto
           for (int e = 0; e < n; ++e) q[e] += other[e];
         }
         for (int e = 0; e < n; ++e) q[e] /= in_group;
+        // The confused row leans toward the row itself as far as the clean
+        // row's floor needs (ConfusedShare), so the mixture stays r.
+        const double share = ConfusedShare(row, q, n, eps);
         for (int e = 0; e < n; ++e) {
-          const double value = (row[e] - eps * q[e]) / (1.0 - eps);
-          if (value < -1e-6) {
-            throw InputError("observation table: the " + std::string("confusable weight of ") +
-                             type_names_[t] + " at theta level " + std::to_string(k) + " (" +
-                             std::to_string(eps) + ") exceeds what its cell " + std::to_string(c) +
-                             " allows: the clean row's entry " + std::to_string(e) + " is " +
-                             std::to_string(value));
-          }
-          clean[e] = eps == 0.0 ? row[e] : std::max(0.0, value);
+          q[e] = share * q[e] + (1.0 - share) * row[e];
+          clean[e] = eps == 0.0 ? row[e] : std::max(0.0, (row[e] - eps * q[e]) / (1.0 - eps));
         }
       }
     }

@@ -91,13 +91,16 @@ class ObservationTable {
 
   // The confusable pose (docs/tables.md "Confusable poses"): an object of
   // type t standing at orientation theta is, with probability eps(t, theta),
-  // in a pose whose every view reads as its confusion group's mean row q
-  // (the mean of the rows of the group's types at the same theta and cell),
-  // whatever its type; otherwise (the clean pose) its views read from the
-  // clean row c = (r - eps q) / (1 - eps). Mixing the two gives back the
-  // row r, so a first look reads as the table says; what the latent adds is
-  // that the views of one object share its pose. Orientation never changes
-  // (moves keep theta), so the latent is one per object.
+  // in a pose whose every view reads, whatever its type, as the confused
+  // row q = lambda g + (1 - lambda) r: g the confusion group's mean row (the
+  // mean of the rows of the group's types at the same theta and cell), r the
+  // row itself, and lambda = ConfusedShare, 1 unless the row is too clear
+  // at that cell for the full group mean. Otherwise (the clean pose) its
+  // views read from the clean row c = (r - eps q) / (1 - eps). Mixing the
+  // two gives back the row r, so a first look reads as the table says; what
+  // the latent adds is that the views of one object share its pose.
+  // Orientation never changes (moves keep theta), so the latent is one per
+  // object.
   //
   // Group of type t: 0, none (eps is 0); types of one group > 0 share the
   // cell scheme. Every table starts with no groups and eps = 0.
@@ -113,9 +116,15 @@ class ObservationTable {
   // the rows are set (SetRow afterwards invalidates them: call again).
   // @throws actsee::InputError naming the type (and theta) unless every
   // eps is finite and in [0, 1), 0 for a type of group 0 or alone in its
-  // group, the types of a group share a cell scheme, and every clean row
-  // is non-negative within 1e-6 (eps at most r(u) / q(u) over the cells).
+  // group, and the types of a group share a cell scheme.
   void SetConfusion(std::vector<std::uint8_t> groups, std::vector<float> weights);
+  // lambda of a row r (n entries) with group mean g at weight eps: the
+  // largest in [0, 1] with every c(e) >= 0, that is min(1, min over
+  // g(e) > r(e) of (1 - eps) r(e) / (eps (g(e) - r(e)))); 1 for eps = 0.
+  // Where it is below 1, the limiting reading has c(e) = 0: the clean pose
+  // never gives it there, so a look that reads it says the pose is the
+  // confusable one. The fit uses it too (tables/).
+  static double ConfusedShare(const float* row, const double* group_mean, int n, double eps);
   // p(observed | t, theta, cell) in the confused (q) or the clean (c) pose;
   // Probability itself for a type whose eps(t, theta) is 0.
   double LatentProbability(int t_true, int theta, int cell, int observed, bool confused) const;

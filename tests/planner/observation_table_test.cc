@@ -104,9 +104,34 @@ TEST(ObservationTable, TheConfusablePoseMixesBackToTheRowAndTheConfusedRowIsTheG
   EXPECT_EQ(table.SampleLatent(kPinkBlue, 3, 0, false, 0.95), kNotSeen);
 }
 
-TEST(ObservationTable, SetConfusionRefusesWeightsItsRowsCannotHold) {
-  // eps q(yellow_blue) = 0.2 * 0.4 > 0.05: the clean row would go negative.
-  EXPECT_THROW(ConfusableBoxes(0.2f), InputError);
+TEST(ObservationTable, WhereTheRowIsTooClearTheConfusedRowLeansTowardIt) {
+  // eps 0.2: the full group mean would need c(yellow_blue) = (0.05 - 0.2 *
+  // 0.4) / 0.8 < 0. lambda = 0.8 * 0.05 / (0.2 * 0.35) = 4/7 brings the
+  // clean row's yellow_blue to 0; the mixture is still r.
+  const float eps = 0.2f;
+  const ObservationTable table = ConfusableBoxes(eps);
+  const double lambda = (1 - eps) * 0.05 / (eps * (0.4 - 0.05));
+  EXPECT_NEAR(table.LatentProbability(kPinkBlue, 3, 0, kYellowBlue, false), 0.0, 1e-7);
+  EXPECT_NEAR(table.LatentProbability(kPinkBlue, 3, 0, kYellowBlue, true),
+              lambda * 0.4 + (1 - lambda) * 0.05, 1e-7);
+  EXPECT_NEAR(table.LatentProbability(kPinkBlue, 3, 0, kPinkBlue, true),
+              lambda * 0.5 + (1 - lambda) * 0.85, 1e-7);
+  for (int u : {kPinkBlue, kYellowBlue, kNotSeen}) {
+    EXPECT_NEAR((1 - eps) * table.LatentProbability(kPinkBlue, 3, 0, u, false) +
+                    eps * table.LatentProbability(kPinkBlue, 3, 0, u, true),
+                table.Probability(kPinkBlue, 3, 0, u), 1e-7)
+        << u;
+    EXPECT_GE(table.LatentProbability(kPinkBlue, 3, 0, u, false), 0.0) << u;
+  }
+  const float row[3] = {0.9f, 0.1f, 0.0f};
+  const double mean[3] = {0.5, 0.5, 0.0};
+  EXPECT_EQ(ObservationTable::ConfusedShare(row, mean, 3, 0.0), 1.0);
+  EXPECT_EQ(ObservationTable::ConfusedShare(row, mean, 3, 0.1), 1.0);  // 0.1 * 0.4 < 0.9 * 0.1
+  EXPECT_NEAR(ObservationTable::ConfusedShare(row, mean, 3, 0.5), 0.5 * 0.1 / (0.5 * 0.4), 1e-7);
+}
+
+TEST(ObservationTable, SetConfusionRefusesWeightsOutOfRangeAndGroupsThatCannotHoldThem) {
+  EXPECT_THROW(ConfusableBoxes(1.0f), InputError);
   EXPECT_THROW(ConfusableBoxes(-0.01f), InputError);
   EXPECT_THROW(ConfusableBoxes(std::nanf("")), InputError);
   ObservationTable table = RegionTable();
