@@ -7,6 +7,7 @@ actsee_add_library(core SOURCES
   collision.cc
   error.cc
   footprint.cc
+  look_tail.cc
   occlusion.cc
   output_paths.cc
   parallel_for.cc

@@ -161,4 +161,23 @@ Catalog Catalog::Default() {
   return Catalog(std::move(types));
 }
 
+std::vector<int> ShapeClassOf(const Catalog& catalog) {
+  const int n = catalog.size();
+  std::vector<int> shape_class(n, -1);
+  int classes = 0;
+  for (int t = 0; t < n; ++t) {
+    if (shape_class[t] >= 0) continue;
+    shape_class[t] = classes++;
+    const ObjectType& a = catalog.type(t);
+    for (int u = t + 1; u < n; ++u) {
+      const ObjectType& b = catalog.type(u);
+      if (shape_class[u] < 0 && a.shape == b.shape && a.length_cm == b.length_cm &&
+          a.width_cm == b.width_cm && a.height_cm == b.height_cm) {
+        shape_class[u] = shape_class[t];
+      }
+    }
+  }
+  return shape_class;
+}
+
 }  // namespace actsee::core

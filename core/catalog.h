@@ -103,4 +103,12 @@ class Catalog {
   std::vector<ObjectType> types_;
 };
 
+// The shape class of every catalog type (one id per type, in catalog
+// order): types of the same shape and the same length, width and height
+// share one, so only their colours tell them apart. Ids 0, 1, ... in the
+// order of each class's first type. The planner's classes of objects a view
+// cannot tell apart by shape, and the confusion groups of the table fit
+// (docs/tables.md "Confusable poses"), are these.
+std::vector<int> ShapeClassOf(const Catalog& catalog);
+
 }  // namespace actsee::core

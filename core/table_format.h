@@ -18,11 +18,13 @@ inline constexpr char kMagic[8] = {'A', 'C', 'T', 'S', 'P', 'T', 'A', 'B'};
 // and a "not seen" entry per row. Readers also read version 1 and version 2
 // files whose types all have whole-object cells (FORMAT.md, "Older
 // versions"). Minor version 1: the extension block holds each row's look
-// concentration (kConcentrationsMinorVersion); a later minor version may
-// only append to the extension after them.
+// concentration (kConcentrationsMinorVersion); minor version 2 appends each
+// type's confusion group and each (type, theta)'s confusable weight
+// (kConfusionMinorVersion); a later minor version may only append after them.
 inline constexpr std::uint16_t kMajorVersion = 3;
-inline constexpr std::uint16_t kMinorVersion = 1;
+inline constexpr std::uint16_t kMinorVersion = 2;
 inline constexpr std::uint16_t kConcentrationsMinorVersion = 1;
+inline constexpr std::uint16_t kConfusionMinorVersion = 2;
 inline constexpr std::uint16_t kOldestMajorVersion = 1;
 inline constexpr std::uint16_t kUniformRegionsMajorVersion = 2;  // region levels of 1/R each
 inline constexpr std::size_t kHeaderBytes = 36;
@@ -39,6 +41,17 @@ inline constexpr std::size_t kMaxNameBytes = 64;  // a type name or a provenance
 inline constexpr std::size_t kMaxValueBytes = 65536;
 inline constexpr std::size_t kMaxFileBytes = 64u << 20;
 inline constexpr double kRowSumTolerance = 1e-4;
+
+// Whether a type's confusion group id is the file's canonical numbering:
+// 0 (none), or a group of an earlier type, or the next new group `*next`
+// (groups are numbered 1, 2, ... in the order of their first type), which
+// it then advances. The writer and the reader hold a table to the same rule.
+inline bool NextConfusionGroup(std::uint8_t group, int* next) {
+  if (group == 0 || group < *next) return true;
+  if (group != *next) return false;
+  ++*next;
+  return true;
+}
 
 // A type name's characters: [A-Za-z0-9_.-].
 inline bool IsNameChar(char c) {

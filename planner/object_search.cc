@@ -116,22 +116,11 @@ void ObjectSearchModel::BuildShapeClasses() {
     throw InputError("observation table: the target type " + catalog_.type(target_type_).name +
                      " is not in the table");
   }
-  // Shape classes over the types the table knows.
-  shape_class_.assign(n, -1);
+  // Shape classes (core::ShapeClassOf) over the types the table knows.
+  shape_class_ = core::ShapeClassOf(catalog_);
   for (int t = 0; t < n; ++t) {
-    if (shape_class_[t] >= 0) continue;
-    shape_class_[t] = static_cast<int>(class_types_.size());
-    class_types_.emplace_back();
-    if (table_type_[t] >= 0) class_types_.back().push_back(t);
-    const core::ObjectType& a = catalog_.type(t);
-    for (int u = t + 1; u < n; ++u) {
-      const core::ObjectType& b = catalog_.type(u);
-      if (shape_class_[u] < 0 && a.shape == b.shape && a.length_cm == b.length_cm &&
-          a.width_cm == b.width_cm && a.height_cm == b.height_cm) {
-        shape_class_[u] = shape_class_[t];
-        if (table_type_[u] >= 0) class_types_.back().push_back(u);
-      }
-    }
+    if (shape_class_[t] >= static_cast<int>(class_types_.size())) class_types_.emplace_back();
+    if (table_type_[t] >= 0) class_types_[shape_class_[t]].push_back(t);
   }
   for (const std::vector<int>& types : class_types_) {
     bool regions = false;

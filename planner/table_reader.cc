@@ -1,8 +1,9 @@
-// Reader of the observation table format (tables/FORMAT.md, version 3.1 and
+// Reader of the observation table format (tables/FORMAT.md, version 3.2 and
 // the older versions it still reads): a bounds-checked cursor over the
 // bytes, every field validated before the table is built.
 #include "planner/table_reader.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -381,48 +382,111 @@ std::vector<float> ReadRows(Cursor& cursor, std::uint64_t rows, std::uint32_t en
   return probabilities;
 }
 
-// The extension block. From version 3.1 it starts with the N rows' look
-// concentrations (float32, finite and >= 0), which 3.1 holds exactly and a
-// later minor version may follow with more; the rest, and the whole block
-// of an earlier file, is skipped. Empty for a file without concentrations.
-std::vector<float> ReadExtension(Cursor& cursor, const Framing& framing, std::uint64_t rows,
-                                 const std::function<std::string(std::size_t)>& where) {
+// The extension block's sections this reader knows, and where the 3.2
+// section starts (its groups' offset, named when SetConfusion refuses them).
+struct Extension {
+  std::vector<float> concentrations;  // 3.1: per row; empty before
+  std::vector<std::uint8_t> groups;   // 3.2: per type; empty before
+  std::vector<float> weights;         // 3.2: per (type, theta), t-major
+  std::size_t confusion_at = 0;
+};
+
+// "NaN", "infinite" or "negative (x)" for a float that is not finite and >= 0.
+std::string BadFloat(float x) {
+  return std::isnan(x)   ? "is NaN"
+         : std::isinf(x) ? "is infinite"
+                         : "is negative (" + std::to_string(x) + ")";
+}
+
+float F32(Cursor& cursor, const std::string& field) {
+  const std::uint32_t bits = cursor.U32(field);
+  float f = 0.0f;
+  std::memcpy(&f, &bits, sizeof f);
+  return f;
+}
+
+// The 3.2 section: T group ids in the file's canonical numbering, then the
+// T x H weights, each finite and in [0, 1).
+void ReadConfusion(Cursor& cursor, const Dimensions& d, const std::vector<std::string>& names,
+                   Extension* out) {
+  out->confusion_at = cursor.offset();
+  int next = 1;
+  for (std::uint32_t t = 0; t < d.types; ++t) {
+    const std::string field =
+        "confusion group of type " + std::to_string(t) + " ('" + names[t] + "')";
+    const std::uint8_t g = cursor.U8(field);
+    if (!NextConfusionGroup(g, &next)) {
+      cursor.FailAt(field + " is " + std::to_string(g) +
+                        ", expected 0, an earlier type's group or " + std::to_string(next) +
+                        " (groups are numbered in the order of their first type)",
+                    cursor.offset() - 1);
+    }
+    out->groups.push_back(g);
+  }
+  for (std::uint32_t t = 0; t < d.types; ++t) {
+    for (std::uint32_t k = 0; k < d.thetas; ++k) {
+      const std::string field = "confusable_weights[" + names[t] + "][" + std::to_string(k) + "]";
+      const float eps = F32(cursor, field);
+      if (!std::isfinite(eps) || eps < 0.0f || eps >= 1.0f) {
+        cursor.FailAt(
+            field + " " +
+                (std::isfinite(eps) && eps >= 1.0f ? "is " + std::to_string(eps) : BadFloat(eps)) +
+                ", expected finite and in [0, 1)",
+            cursor.offset() - 4);
+      }
+      out->weights.push_back(eps);
+    }
+  }
+}
+
+// The extension block, a sequence of sections in minor-version order
+// (FORMAT.md): 3.1's N rows' look concentrations (float32, finite and
+// >= 0), then 3.2's confusion groups and weights. A file of a known minor
+// version holds exactly its sections; a newer one at least the ones this
+// reader knows, the rest skipped, as is the whole block of an earlier file.
+Extension ReadExtension(Cursor& cursor, const Framing& framing, const Dimensions& d,
+                        std::uint64_t rows, const std::vector<std::string>& names,
+                        const std::function<std::string(std::size_t)>& where) {
   const std::size_t extension_at = cursor.offset();
   const std::uint32_t extension = cursor.U32("extension length");
   if (extension > cursor.remaining()) {
     cursor.FailAt("extension length " + std::to_string(extension) + " runs past the end",
                   extension_at);
   }
-  std::vector<float> concentrations;
-  if (framing.major == kMajorVersion && framing.minor >= kConcentrationsMinorVersion) {
-    const std::uint64_t need = rows * 4;
-    if (framing.minor == kConcentrationsMinorVersion ? extension != need : extension < need) {
-      cursor.FailAt("extension length " + std::to_string(extension) + ", expected " +
-                        (framing.minor == kConcentrationsMinorVersion ? "" : "at least ") +
-                        std::to_string(need) + " (the concentrations of the " +
-                        std::to_string(rows) + " rows, float32) in version " +
-                        std::to_string(framing.major) + "." + std::to_string(framing.minor),
-                    extension_at);
-    }
-    concentrations.resize(static_cast<std::size_t>(rows));
-    for (std::size_t r = 0; r < concentrations.size(); ++r) {
-      const std::uint32_t bits = cursor.U32("concentration");
-      float a = 0.0f;
-      std::memcpy(&a, &bits, sizeof a);
-      if (!std::isfinite(a) || a < 0.0f) {
-        const std::string what = std::isnan(a)   ? " is NaN"
-                                 : std::isinf(a) ? " is infinite"
-                                                 : " is negative (" + std::to_string(a) + ")";
-        cursor.FailAt("concentrations" + where(r) + what + ", expected finite and >= 0",
-                      cursor.offset() - 4);
-      }
-      concentrations[r] = a;
-    }
-    cursor.Skip(static_cast<std::size_t>(extension - need), "extension");
-  } else {
+  Extension out;
+  const int known = framing.major == kMajorVersion ? std::min(framing.minor, kMinorVersion) : 0;
+  if (known < kConcentrationsMinorVersion) {
     cursor.Skip(extension, "extension");
+    return out;
   }
-  return concentrations;
+  std::uint64_t need = rows * 4;
+  std::string sections = "the concentrations of the " + std::to_string(rows) + " rows, float32";
+  if (known >= kConfusionMinorVersion) {
+    need += d.types + 4ull * d.types * d.thetas;
+    sections += ", then " + std::to_string(d.types) + " confusion groups, u8, and " +
+                std::to_string(d.types) + " x " + std::to_string(d.thetas) +
+                " confusable weights, float32";
+  }
+  const bool exact = framing.minor == known;
+  if (exact ? extension != need : extension < need) {
+    cursor.FailAt("extension length " + std::to_string(extension) + ", expected " +
+                      (exact ? "" : "at least ") + std::to_string(need) + " (" + sections +
+                      ") in version " + std::to_string(framing.major) + "." +
+                      std::to_string(framing.minor),
+                  extension_at);
+  }
+  out.concentrations.resize(static_cast<std::size_t>(rows));
+  for (std::size_t r = 0; r < out.concentrations.size(); ++r) {
+    const float a = F32(cursor, "concentration");
+    if (!std::isfinite(a) || a < 0.0f) {
+      cursor.FailAt("concentrations" + where(r) + " " + BadFloat(a) + ", expected finite and >= 0",
+                    cursor.offset() - 4);
+    }
+    out.concentrations[r] = a;
+  }
+  if (known >= kConfusionMinorVersion) ReadConfusion(cursor, d, names, &out);
+  cursor.Skip(static_cast<std::size_t>(extension - need), "extension");
+  return out;
 }
 
 }  // namespace
@@ -457,7 +521,7 @@ ObservationTable ParseObservationTable(std::string_view bytes, const std::string
     return "[" + std::to_string(t) + "][" + std::to_string(in_type / cells) + "][" +
            std::to_string(in_type % cells) + "]";
   };
-  const std::vector<float> concentrations = ReadExtension(cursor, framing, rows, where);
+  const Extension extension = ReadExtension(cursor, framing, d, rows, type_names, where);
 
   CheckDataSize(cursor, d, rows);
   const bool v1 = major == kOldestMajorVersion;
@@ -466,8 +530,9 @@ ObservationTable ParseObservationTable(std::string_view bytes, const std::string
   std::vector<std::uint32_t> counts(static_cast<std::size_t>(rows));
   for (std::size_t r = 0; r < rows; ++r) counts[r] = cursor.U32("count");
 
-  // Every check has passed: only now is the table built. A version 1 row
-  // gets P(not seen) = 0, and a row of a file before version 3.1 a = 0.
+  // Every check of the bytes has passed: only now is the table built. A
+  // version 1 row gets P(not seen) = 0, a row of a file before version 3.1
+  // a = 0, and a file before 3.2 no confusion groups and eps = 0.
   ObservationTable table(std::move(type_names), std::move(schemes), static_cast<int>(d.thetas),
                          static_cast<int>(d.whole), static_cast<int>(d.region));
   std::vector<float> row(d.types + 1, 0.0f);
@@ -480,8 +545,20 @@ ObservationTable ParseObservationTable(std::string_view bytes, const std::string
                   row.begin());
         table.SetRow(t, h, c, row);
         table.SetCount(t, h, c, counts[r]);
-        if (!concentrations.empty()) table.SetConcentration(t, h, c, concentrations[r]);
+        if (!extension.concentrations.empty()) {
+          table.SetConcentration(t, h, c, extension.concentrations[r]);
+        }
       }
+    }
+  }
+  // SetConfusion's own checks (a weight of a type without a group of two or
+  // more, a group of mixed cell schemes, a weight above what the rows allow)
+  // name the file and the 3.2 section.
+  if (!extension.groups.empty()) {
+    try {
+      table.SetConfusion(extension.groups, extension.weights);
+    } catch (const InputError& e) {
+      cursor.FailAt(e.what(), extension.confusion_at);
     }
   }
   table.provenance() = std::move(provenance);

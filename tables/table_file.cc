@@ -1,5 +1,5 @@
 // Encoding of the observation table, byte by byte as tables/FORMAT.md lays
-// it out (version 3.1, little endian whatever the host).
+// it out (version 3.2, little endian whatever the host).
 #include "tables/table_file.h"
 
 #include <fmt/format.h>
@@ -98,6 +98,15 @@ std::string ValidateTable(const ObservationTable& table) {
   }
   std::string problem = ValidateNames(table);
   if (problem.empty()) problem = ValidateProvenance(table);
+  int next = 1;
+  for (int t = 0; t < table.num_types() && problem.empty(); ++t) {
+    if (!NextConfusionGroup(table.ConfusionGroup(t), &next)) {
+      problem = fmt::format(
+          "confusion group of type {} ('{}'): {}, expected 0, an earlier type's group or {} "
+          "(groups are numbered in the order of their first type)",
+          t, table.type_names()[t], table.ConfusionGroup(t), next);
+    }
+  }
   return problem;
 }
 
@@ -130,9 +139,14 @@ std::string EncodeTable(const ObservationTable& table) {
     PutU32(out, static_cast<std::uint32_t>(value.size()));
     out += value;
   }
-  // Extension of version 3.1: the N concentrations, in the rows' order.
-  PutU32(out, static_cast<std::uint32_t>(4 * table.concentrations().size()));
+  // Extension: version 3.1's N concentrations, in the rows' order, then
+  // version 3.2's T confusion groups and T x H confusable weights (t-major).
+  PutU32(out, static_cast<std::uint32_t>(4 * table.concentrations().size() +
+                                         table.confusion_groups().size() +
+                                         4 * table.confusable_weights().size()));
   for (float a : table.concentrations()) PutF32(out, a);
+  for (std::uint8_t g : table.confusion_groups()) PutU8(out, g);
+  for (float eps : table.confusable_weights()) PutF32(out, eps);
   for (float p : table.probabilities()) PutF32(out, p);
   for (std::uint32_t c : table.counts()) PutU32(out, c);
   const std::size_t total = out.size() + 4;

@@ -1,4 +1,4 @@
-// The writer of the binary observation table (tables/FORMAT.md, version 3.1).
+// The writer of the binary observation table (tables/FORMAT.md, version 3.2).
 // It writes planner::ObservationTable, the toolkit's one table type (std +
 // core only, so tables/ may link it); planner/table_reader.h reads
 // the same bytes, and a test proves they agree byte for byte.
@@ -20,7 +20,9 @@ inline constexpr std::uint16_t kTableMinorVersion = table_format::kMinorVersion;
 
 // Empty when the table can be written; otherwise what is wrong ("type_names[1]:
 // 'a b' has a character outside [A-Za-z0-9_.-]", "theta_levels: 400,
-// expected 1..360"). Rows are valid by construction (ObservationTable::SetRow).
+// expected 1..360", a confusion group numbered out of the file's order).
+// Rows, concentrations and confusable weights are valid by construction
+// (ObservationTable::SetRow, SetConcentration, SetConfusion).
 std::string ValidateTable(const ObservationTable& table);
 
 // The file's bytes. @throws InputError when ValidateTable fails.

@@ -93,6 +93,24 @@ TEST(Catalog, TwoTonePairsComeFromShapeSizeAndColoursNotNames) {
   EXPECT_EQ(pairs[1].shared, R::kPositiveY);
 }
 
+TEST(Catalog, ShapeClassesAreShapeAndSizeInOrderOfFirstType) {
+  // The default catalog: the two two-tone boxes share a class, every other
+  // type is alone in its own.
+  EXPECT_EQ(ShapeClassOf(Catalog::Default()), (std::vector<int>{0, 0, 1, 2, 3, 4}));
+  using R = ColourRegion;
+  const std::array<std::uint8_t, 3> red{200, 20, 20}, grey{128, 128, 128};
+  const Catalog c({
+      {"drum", Shape::kCylinder, 5, 5, 9, {{R::kAll, grey}}},
+      {"box_a", Shape::kBox, 5, 5, 9, {{R::kAll, red}}},   // the drum's size, another shape
+      {"box_b", Shape::kBox, 5, 5, 10, {{R::kAll, red}}},  // taller
+      {"drum_red", Shape::kCylinder, 5, 5, 9, {{R::kAll, red}}},
+      {"box_c", Shape::kBox, 5, 5, 9, {{R::kAll, grey}}},
+      {"box_d", Shape::kBox, 5, 6, 9, {{R::kAll, grey}}},  // wider
+  });
+  EXPECT_EQ(ShapeClassOf(c), (std::vector<int>{0, 1, 2, 0, 1, 3}));
+  EXPECT_TRUE(ShapeClassOf(Catalog()).empty());
+}
+
 TEST(Rewards, MoveInsideCostIsTheUShapedPath) {
   // Out to the front (L - x), across |y - y'|, back in (L - x').
   EXPECT_EQ(MoveInsideCostCells({3, 8, 0}, {5, 2, 0}), 6 + (24 - 3 - 5));

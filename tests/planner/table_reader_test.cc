@@ -210,17 +210,96 @@ std::string Concentrations(const std::vector<float>& a) {
   return s;
 }
 
+// The section of version 3.2: a group id per type, then a float32
+// confusable weight per (type, theta), t-major.
+std::string Confusion(const std::vector<std::uint8_t>& groups, const std::vector<float>& eps) {
+  std::string s(groups.begin(), groups.end());
+  for (float x : eps) PutF32(s, x);
+  return s;
+}
+
+const std::vector<float> kConcentrations = {0.0f, 2.5f, 1000.0f, 0.125f};
+
 TEST(TableReaderTest, ReadsANewerMinorVersionAndSkipsItsExtension) {
   Builder b;
-  b.minor = 7;  // 3.1's concentrations, then what a later minor version appends
-  b.extension =
-      Concentrations({0.0f, 2.5f, 1000.0f, 0.125f}) + std::string("future data\0\x01\x02", 14);
+  b.minor = 7;  // 3.1's concentrations, 3.2's confusion, then what a later minor version appends
+  b.extension = Concentrations(kConcentrations) + Confusion({1, 1}, {0.25f, 0.0f}) +
+                std::string("future data\0\x01\x02", 14);
   const ObservationTable table = ParseObservationTable(b.Build(), "t.ptab");
   EXPECT_EQ(table.Probability(0, 0, 0, 0), 0.75);
   EXPECT_EQ(table.Concentration(0, 0, 1), 2.5);
   EXPECT_EQ(table.Concentration(1, 0, 1), 0.125);
-  b.extension = std::string("future data\0", 12);  // shorter than the concentrations
-  ExpectError(b, "extension length 12, expected at least 16 (the concentrations of the 4 rows");
+  EXPECT_EQ(table.ConfusableWeight(0, 0), 0.25f);
+  EXPECT_EQ(table.ConfusionGroup(1), 1);
+  b.extension = Concentrations(kConcentrations) + Confusion({1, 1}, {0.25f});  // short of 3.2's
+  ExpectError(b,
+              "extension length 24, expected at least 26 (the concentrations of the 4 rows, "
+              "float32, then 2 confusion groups, u8, and 2 x 1 confusable weights, float32) in "
+              "version 3.7");
+}
+
+TEST(TableReaderTest, ReadsTheConfusionOfVersion32AndNoneBeforeIt) {
+  Builder b;
+  b.minor = 2;
+  b.extension = Concentrations(kConcentrations) + Confusion({1, 1}, {0.25f, 0.0f});
+  const ObservationTable table = ParseObservationTable(b.Build(), "t.ptab");
+  EXPECT_EQ(table.confusion_groups(), (std::vector<std::uint8_t>{1, 1}));
+  EXPECT_EQ(table.confusable_weights(), (std::vector<float>{0.25f, 0.0f}));
+  EXPECT_TRUE(table.has_confusion());
+  EXPECT_EQ(table.concentrations(), kConcentrations);
+  // q of cell 0 is the mean of the two rows, (0.4375, 0.5625, 0): the clean row of red
+  // is (0.75 - 0.25 q) / 0.75.
+  EXPECT_NEAR(table.LatentProbability(0, 0, 0, 1, false), (0.25 - 0.25 * 0.5625) / 0.75, 1e-12);
+  EXPECT_NEAR(table.LatentProbability(0, 0, 0, 1, true), 0.5625, 1e-12);
+  // 3.1 and earlier: no groups, eps 0.
+  b.minor = 1;
+  b.extension = Concentrations(kConcentrations);
+  const ObservationTable old = ParseObservationTable(b.Build(), "t.ptab");
+  EXPECT_EQ(old.confusion_groups(), (std::vector<std::uint8_t>{0, 0}));
+  EXPECT_EQ(old.confusable_weights(), (std::vector<float>{0.0f, 0.0f}));
+  EXPECT_FALSE(old.has_confusion());
+  EXPECT_EQ(ParseObservationTable(VersionOne().Build(), "t.ptab").confusable_weights(),
+            (std::vector<float>{0.0f, 0.0f}));
+}
+
+TEST(TableReaderTest, RejectsA32SectionOfTheWrongLengthOrBadGroupsOrWeights) {
+  Builder b;
+  b.minor = 2;
+  b.extension = Concentrations(kConcentrations);  // no 3.2 section
+  ExpectError(b,
+              "extension length 16, expected 26 (the concentrations of the 4 rows, float32, "
+              "then 2 confusion groups");
+  b.extension += Confusion({1, 1}, {0.0f, 0.0f}) + "x";  // a byte too many
+  ExpectError(b, "extension length 27, expected 26");
+  // Offsets: the extension length, then the 16 bytes of concentrations.
+  const std::size_t groups_at = Builder().Build().find("0.1.0") + 5 + 4 + 16;
+  b.extension = Concentrations(kConcentrations) + Confusion({2, 2}, {0.0f, 0.0f});
+  ExpectError(b,
+              "confusion group of type 0 ('red') is 2, expected 0, an earlier type's group or 1");
+  ExpectError(b, "(at byte " + std::to_string(groups_at) + ")");
+  b.extension = Concentrations(kConcentrations) + Confusion({0, 2}, {0.0f, 0.0f});
+  ExpectError(b, "confusion group of type 1 ('green') is 2");
+  ExpectError(b, "(at byte " + std::to_string(groups_at + 1) + ")");
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  b.extension = Concentrations(kConcentrations) + Confusion({1, 1}, {0.0f, nan});
+  ExpectError(b, "confusable_weights[green][0] is NaN, expected finite and in [0, 1)");
+  ExpectError(b, "(at byte " + std::to_string(groups_at + 2 + 4) + ")");
+  b.extension = Concentrations(kConcentrations) + Confusion({1, 1}, {1.0f, 0.0f});
+  ExpectError(b, "confusable_weights[red][0] is 1.000000, expected finite and in [0, 1)");
+  b.extension = Concentrations(kConcentrations) + Confusion({1, 1}, {-0.5f, 0.0f});
+  ExpectError(b, "confusable_weights[red][0] is negative");
+  // SetConfusion's checks, in one line naming the file and the section: red's eps may be at
+  // most min r / q = 0.25 / 0.5625 (cell 0) and green's 0 (its cell 1 never reads red).
+  b.extension = Concentrations(kConcentrations) + Confusion({1, 1}, {0.5f, 0.0f});
+  ExpectError(b, "confusable weight of red at theta level 0 (0.500000) exceeds what its cell 0");
+  ExpectError(b, "(at byte " + std::to_string(groups_at) + ")");
+  b.extension = Concentrations(kConcentrations) + Confusion({1, 1}, {0.0f, 0.01f});
+  ExpectError(b, "confusable weight of green at theta level 0");
+  b.extension = Concentrations(kConcentrations) + Confusion({0, 1}, {0.0f, 0.01f});
+  ExpectError(b, "no confusion group of two or more types");
+  // A group of one with eps 0 is a table without confusion.
+  b.extension = Concentrations(kConcentrations) + Confusion({0, 1}, {0.0f, 0.0f});
+  EXPECT_FALSE(ParseObservationTable(b.Build(), "t.ptab").has_confusion());
 }
 
 TEST(TableReaderTest, ReadsTheConcentrationsOfVersion31AndZeroBeforeIt) {
@@ -260,6 +339,9 @@ TEST(TableReaderTest, ReportsTheVersionTheFileDeclares) {
   b.minor = 1;
   b.extension = Concentrations({0.0f, 2.5f, 1000.0f, 0.125f});
   EXPECT_EQ(version_of(b), "3.1");
+  b.minor = 2;
+  b.extension += Confusion({0, 0}, {0.0f, 0.0f});
+  EXPECT_EQ(version_of(b), "3.2");
   b.minor = 7;
   EXPECT_EQ(version_of(b), "3.7");
   Builder two;

@@ -1,11 +1,13 @@
 // Writer (tables/) and reader (planner/) agree byte for byte: every field
-// (the concentrations of version 3.1 included) survives write -> read,
-// read -> re-write gives the same bytes, a version 3.0 file reads with zero
-// concentrations, and every truncation and every single-byte corruption of
-// a small file is refused.
+// (the concentrations of version 3.1 and the confusion groups and weights
+// of 3.2 included) survives write -> read, read -> re-write gives the same
+// bytes, a version 3.0 file reads with zero concentrations and a 3.1 file
+// without confusion, and every truncation and every single-byte corruption
+// of a small file is refused.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -27,9 +29,59 @@ namespace {
 
 using core::CellScheme;
 
+// The largest eps the rows of (t, theta) allow, min r / q over its cells
+// and the entries where the group's mean row q > 0 (ObservationTable::SetConfusion).
+double WeightCap(const ObservationTable& table, const std::vector<std::uint8_t>& groups, int t,
+                 int theta) {
+  double cap = 1.0;
+  for (int c = 0; c < table.cells(t); ++c) {
+    for (int e = 0; e < table.row_size(); ++e) {
+      double q = 0.0;
+      int members = 0;
+      for (int u = 0; u < table.num_types(); ++u) {
+        if (groups[u] != groups[t]) continue;
+        q += table.Row(u, theta, c)[e];
+        ++members;
+      }
+      q /= members;
+      if (q > 0.0) cap = std::min(cap, table.Row(t, theta, c)[e] / q);
+    }
+  }
+  return cap;
+}
+
+// Random confusion groups in the file's numbering (0, or 1, 2, ... in the
+// order of first type; a group's types share a cell scheme) and weights up
+// to 0.9 of what the rows allow (0 among them).
+void SetRandomConfusion(std::mt19937_64& rng, ObservationTable* table) {
+  const int n = table->num_types();
+  std::vector<std::uint8_t> groups(n, 0);
+  std::vector<int> group_of_scheme = {0, 0};
+  int next = 1;
+  for (int t = 0; t < n; ++t) {
+    if (rng() % 3 == 0) continue;
+    int& g = group_of_scheme[static_cast<int>(table->scheme(t))];
+    if (g == 0) g = next++;
+    groups[t] = static_cast<std::uint8_t>(g);
+  }
+  std::vector<int> members(n + 1, 0);
+  for (std::uint8_t g : groups) ++members[g];
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<float> weights(static_cast<std::size_t>(n) * table->theta_levels(), 0.0f);
+  for (int t = 0; t < n; ++t) {
+    if (groups[t] == 0 || members[groups[t]] < 2) continue;
+    for (int k = 0; k < table->theta_levels(); ++k) {
+      if (unit(rng) < 0.3) continue;
+      weights[static_cast<std::size_t>(t) * table->theta_levels() + k] =
+          static_cast<float>(0.9 * unit(rng) * std::min(0.99, WeightCap(*table, groups, t, k)));
+    }
+  }
+  table->SetConfusion(groups, weights);
+}
+
 // A random valid table: random dimensions and cell schemes, rows (not seen
-// included) from random weights, counts, concentrations (0 among them) and
-// provenance values with any non-NUL byte.
+// included) from random weights, counts, concentrations (0 among them),
+// confusion groups and weights, and provenance values with any non-NUL byte.
 ObservationTable RandomTable(std::mt19937_64& rng) {
   std::uniform_int_distribution<int> types(1, 7), levels(1, 12), regions(1, 4), coin(0, 1);
   std::vector<std::string> names;
@@ -59,6 +111,7 @@ ObservationTable RandomTable(std::mt19937_64& rng) {
       }
     }
   }
+  SetRandomConfusion(rng, &table);
   std::string value;
   for (int i = 0; i < 40; ++i) value.push_back(static_cast<char>(1 + rng() % 255));
   table.provenance()["bytes"] = value;
@@ -84,10 +137,19 @@ void ExpectSameTable(const ObservationTable& written, const ObservationTable& re
   for (std::size_t i = 0; i < written.concentrations().size(); ++i) {
     ASSERT_EQ(std::memcmp(&read.concentrations()[i], &written.concentrations()[i], 4), 0) << i;
   }
+  EXPECT_EQ(read.confusion_groups(), written.confusion_groups());
+  ASSERT_EQ(read.confusable_weights().size(), written.confusable_weights().size());
+  for (std::size_t i = 0; i < written.confusable_weights().size(); ++i) {
+    ASSERT_EQ(std::memcmp(&read.confusable_weights()[i], &written.confusable_weights()[i], 4), 0)
+        << i;
+  }
+  EXPECT_EQ(read.has_confusion(), written.has_confusion());
 }
 
 // The regions table of the default catalog, with a "not seen" rule so that
-// the last column is not all zeros.
+// the last column is not all zeros; the two-tone boxes read each other a
+// quarter of the time, and are one confusion group with eps 0.125 at
+// pink_blue's theta level 1.
 ObservationTable CatalogTable() {
   const core::Catalog catalog = core::Catalog::Default();
   std::vector<CellScheme> schemes;
@@ -99,12 +161,19 @@ ObservationTable CatalogTable() {
         std::vector<float> row(7, 0.0f);
         row[6] = 0.03125f * (c % 8);
         row[t] = 1.0f - row[6];
+        if (t < 2) {
+          row[t] = 0.75f * (1.0f - row[6]);
+          row[1 - t] = 1.0f - row[6] - row[t];
+        }
         table.SetRow(t, h, c, row);
         table.SetCount(t, h, c, static_cast<std::uint32_t>(h * 100 + c));
         table.SetConcentration(t, h, c, 0.5f * c + static_cast<float>(h));
       }
     }
   }
+  std::vector<float> weights(6 * 10, 0.0f);
+  weights[1] = 0.125f;
+  table.SetConfusion({1, 1, 0, 0, 0, 0}, weights);
   table.provenance()["kind"] = "test";
   return table;
 }
@@ -126,13 +195,16 @@ TEST(TableFormatTest, TablesWithCellsAndNotSeenRoundTripExactly) {
 
 TEST(TableFormatTest, RandomTablesRoundTripExactly) {
   std::mt19937_64 rng(7);
+  int with_confusion = 0;
   for (int i = 0; i < 50; ++i) {
     const ObservationTable table = RandomTable(rng);
+    with_confusion += table.has_confusion();
     const std::string bytes = EncodeTable(table);
     const ObservationTable read = planner::ParseObservationTable(bytes, "mem");
     ExpectSameTable(table, read);
     ASSERT_EQ(EncodeTable(read), bytes) << "table " << i;
   }
+  EXPECT_GE(with_confusion, 4);  // the weights are not all 0 (rows with zeros allow none)
 }
 
 TEST(TableFormatTest, HeaderBytesAreTheDocumentedOnes) {
@@ -147,7 +219,7 @@ TEST(TableFormatTest, HeaderBytesAreTheDocumentedOnes) {
   };
   EXPECT_EQ(static_cast<unsigned char>(bytes[8]), 3);  // major, little endian
   EXPECT_EQ(static_cast<unsigned char>(bytes[9]), 0);
-  EXPECT_EQ(static_cast<unsigned char>(bytes[10]), 1);  // minor
+  EXPECT_EQ(static_cast<unsigned char>(bytes[10]), 2);  // minor
   EXPECT_EQ(static_cast<unsigned char>(bytes[11]), 0);
   EXPECT_EQ(u32(12), bytes.size());
   EXPECT_EQ(u32(16), 6u);   // T
@@ -170,11 +242,19 @@ TEST(TableFormatTest, HeaderBytesAreTheDocumentedOnes) {
   EXPECT_EQ(static_cast<unsigned char>(bytes[t0 + 11 + 12]), 1);
   EXPECT_EQ(static_cast<unsigned char>(bytes[t0 + 11 + 12 + 1 + 13]), 0);  // orange_block: whole
   // Rows: 10 x (16 + 16 + 4 x 10) of 7 floats, then as many counts; before
-  // them the extension of version 3.1, the rows' concentrations.
+  // them the extension: 3.1's rows' concentrations, then 3.2's 6 groups and
+  // 6 x 10 weights.
   const std::size_t rows = 10 * (16 + 16 + 40);
   const std::size_t data_at = bytes.size() - 4 - rows * 4 * 8;
-  const std::size_t extension_at = data_at - 4 * rows;
-  EXPECT_EQ(u32(extension_at - 4), 4 * rows);  // extension length
+  const std::size_t confusion_at = data_at - 6 - 4 * 60;
+  const std::size_t extension_at = confusion_at - 4 * rows;
+  EXPECT_EQ(u32(extension_at - 4), 4 * rows + 6 + 4 * 60);  // extension length
+  EXPECT_EQ(bytes.substr(confusion_at, 6), std::string("\x01\x01\0\0\0\0", 6));
+  float eps = 0.0f;
+  const std::uint32_t eps_bits = u32(confusion_at + 6 + 4 * 1);  // pink_blue at theta 1
+  std::memcpy(&eps, &eps_bits, 4);
+  EXPECT_EQ(eps, 0.125f);
+  EXPECT_EQ(u32(confusion_at + 6 + 4 * 10), 0u);  // yellow_blue at theta 0
   float a = 0.0f;
   const std::uint32_t a_bits = u32(extension_at + (16 + 3) * 4);  // row (0, 1, 3)
   std::memcpy(&a, &a_bits, 4);
@@ -190,7 +270,7 @@ TEST(TableFormatTest, AVersion30FileIsReadWithZeroConcentrations) {
   const ObservationTable table = CatalogTable();
   const std::string bytes = EncodeTable(table);
   const std::string old = testing::AsTableVersion30(bytes, table.num_rows());
-  EXPECT_EQ(old.size(), bytes.size() - 4 * table.num_rows());
+  EXPECT_EQ(old.size(), bytes.size() - 4 * table.num_rows() - 6 - 4 * 60);
   planner::TableFileVersion version;
   const ObservationTable read = planner::ParseObservationTable(old, "old.ptab", &version);
   EXPECT_EQ(version.major, 3);
@@ -199,10 +279,44 @@ TEST(TableFormatTest, AVersion30FileIsReadWithZeroConcentrations) {
   EXPECT_EQ(read.counts(), table.counts());
   EXPECT_EQ(read.concentrations(), std::vector<float>(table.num_rows(), 0.0f));
   ASSERT_GT(table.Concentration(0, 1, 3), 0.0);  // so the zeros are not the table's own
-  // Re-written, it is a 3.1 file whose concentrations are 0.
+  EXPECT_FALSE(read.has_confusion());
+  // Re-written, it is a 3.2 file whose concentrations and weights are 0.
   const std::string rewritten = EncodeTable(read);
   EXPECT_EQ(rewritten.size(), bytes.size());
-  EXPECT_EQ(static_cast<unsigned char>(rewritten[10]), 1);
+  EXPECT_EQ(static_cast<unsigned char>(rewritten[10]), 2);
+}
+
+TEST(TableFormatTest, AVersion31FileIsReadWithoutConfusion) {
+  const ObservationTable table = CatalogTable();
+  ASSERT_TRUE(table.has_confusion());
+  const std::string bytes = EncodeTable(table);
+  const std::string old = testing::AsTableVersion3(bytes, table.num_rows(), 1);
+  EXPECT_EQ(old.size(), bytes.size() - 6 - 4 * 60);
+  planner::TableFileVersion version;
+  const ObservationTable read = planner::ParseObservationTable(old, "old.ptab", &version);
+  EXPECT_EQ(version.minor, 1);
+  EXPECT_EQ(read.probabilities(), table.probabilities());
+  EXPECT_EQ(read.concentrations(), table.concentrations());
+  EXPECT_EQ(read.confusion_groups(), std::vector<std::uint8_t>(6, 0));
+  EXPECT_EQ(read.confusable_weights(), std::vector<float>(60, 0.0f));
+  EXPECT_FALSE(read.has_confusion());
+}
+
+TEST(TableFormatTest, WriterRefusesGroupsOutOfTheFilesNumbering) {
+  ObservationTable table({"a", "b", "c"}, 1, 1);
+  table.SetConfusion({2, 2, 0}, {0.0f, 0.0f, 0.0f});  // SetConfusion takes any ids
+  try {
+    EncodeTable(table);
+    FAIL() << "written";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("confusion group of type 0 ('a'): 2, expected 0, an "
+                                         "earlier type's group or 1"),
+              std::string::npos)
+        << e.what();
+  }
+  table.SetConfusion({0, 1, 1}, {0.0f, 0.0f, 0.0f});
+  EXPECT_EQ(planner::ParseObservationTable(EncodeTable(table), "mem").confusion_groups(),
+            (std::vector<std::uint8_t>{0, 1, 1}));
 }
 
 TEST(TableFormatTest, EveryTruncationIsRefusedAsTruncated) {
@@ -227,6 +341,7 @@ TEST(TableFormatTest, EverySingleByteCorruptionIsRefused) {
                          {CellScheme::kWhole, CellScheme::kRegions, CellScheme::kWhole}, 2, 2, 2);
   table.provenance()["kind"] = "test";
   table.SetConcentration(1, 0, 2, 3.5f);
+  table.SetConfusion({1, 0, 1}, {0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f});
   const std::string bytes = EncodeTable(table);
   for (std::size_t k = 0; k < bytes.size(); ++k) {
     for (int mask : {0x01, 0x80, 0xFF}) {
