@@ -279,7 +279,53 @@ struct FitArgs {
   bool no_cross_validation = false;
   std::int64_t look_pair_scenes = tables::kDefaultLookPairScenes;
   int threads = 1;
+  std::string confusable = "fit";
+  tables::ConfusableOptions confusable_options;
 };
+
+// A check of a --confusable-* number: the one rule, ConfusableOptions::IsValid,
+// on that field; a usage error naming the option otherwise.
+CLI::Validator ConfusableCheck(double tables::ConfusableOptions::*field) {
+  return CLI::Validator(
+      [field](std::string& text) -> std::string {
+        std::size_t used = 0;
+        double value = 0.0;
+        try {
+          value = std::stod(text, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used == 0 || used != text.size()) return "expected a number, got '" + text + "'";
+        tables::ConfusableOptions o;
+        o.*field = value;
+        std::string why;
+        return o.IsValid(&why) ? std::string() : why;
+      },
+      "");
+}
+
+// The fit's confusable weights: per grouped type its pooled eps and its
+// largest, and how many the rows capped.
+void PrintConfusable(const planner::ObservationTable& t, const tables::EstimateReport& report,
+                     const tables::ConfusableOptions& options) {
+  if (!options.fit) {
+    std::cout << "confusable poses: off (every eps 0)\n";
+    return;
+  }
+  std::string line;
+  for (int a = 0; a < t.num_types(); ++a) {
+    if (t.ConfusionGroup(a) == 0) continue;
+    double largest = 0.0;
+    for (int h = 0; h < t.theta_levels(); ++h)
+      largest = std::max(largest, t.ConfusableWeight(a, h));
+    line += fmt::format("{}{} {:.4g} (max {:.4g})", line.empty() ? "" : ", ", t.type_names()[a],
+                        report.confusable.pooled[a], largest);
+  }
+  std::cout << fmt::format(
+      "confusable pose eps pooled per grouped type: {}; {} of (type, theta) "
+      "capped\n",
+      line.empty() ? std::string("no group of two or more types") : line, report.confusable.capped);
+}
 
 void RunFit(const FitArgs& args) {
   tables::FitDriverOptions options;
@@ -292,6 +338,8 @@ void RunFit(const FitArgs& args) {
   options.tie_round_theta = args.tie_cylinder_theta;
   options.look_pair_scenes = args.look_pair_scenes;
   options.threads = args.threads;
+  options.confusable = args.confusable_options;
+  options.confusable.fit = args.confusable == "fit";
   const bool terminal = isatty(STDERR_FILENO) != 0;
   core::ProgressLine pairs_line("look pairs: re-rendering the calibration scenes", "scenes",
                                 &std::cerr, terminal);
@@ -336,6 +384,7 @@ void RunFit(const FitArgs& args) {
             << (scenes == "0" ? std::string("across views")
                               : fmt::format("repeated looks at {} scenes", scenes))
             << "): " << pooled << "\n";
+  PrintConfusable(fit.table, report, options.confusable);
   std::cout << fmt::format("Ceres: {} ({} iterations)\n", report.fit.termination,
                            report.fit.iterations);
   if (!report.fit.converged) {
@@ -377,6 +426,23 @@ void AddTablesCommands(CLI::App& app) {
   fit->add_option("--threads", fit_args->threads,
                   "worker threads of the re-rendering (the table does not depend on it)")
       ->check(CLI::Range(1, 256));
+  fit->add_option("--confusable", fit_args->confusable,
+                  "the confusable-pose weight eps(t, theta) of each type of a shape class of two "
+                  "or more (docs/tables.md): fit (default) from the calibration set's far views, "
+                  "or off (eps 0: every view independent evidence, as before)")
+      ->check(CLI::IsMember({"fit", "off"}));
+  fit->add_option("--confusable-tau", fit_args->confusable_options.tau,
+                  "a view is far when the SVM puts more than this on the class's other types "
+                  "(default 0.3, in (0, 1))")
+      ->check(ConfusableCheck(&tables::ConfusableOptions::tau));
+  fit->add_option("--confusable-clear-max", fit_args->confusable_options.clear_max,
+                  "a cell is clear (its far views count) when its row puts less than this on the "
+                  "class's other types (default 0.15, in (0, 1])")
+      ->check(ConfusableCheck(&tables::ConfusableOptions::clear_max));
+  fit->add_option("--confusable-prior", fit_args->confusable_options.prior,
+                  "m0: each theta's eps is shrunk toward its type's pooled eps by m0 confused "
+                  "views' worth of far views (default 20, >= 0)")
+      ->check(ConfusableCheck(&tables::ConfusableOptions::prior));
   RequireAtLeast(*fit, 0, {"--look-pair-scenes"});
   fit_args->world.AddTo(*fit);
   fit->callback([fit, fit_args] { CheckOutputsApart(*fit, {"--out"}), RunFit(*fit_args); });

@@ -6,6 +6,7 @@
 actsee_add_library(tables SOURCES
   calibration_input.cc
   concentration.cc
+  confusable.cc
   estimate_table.cc
   fit_driver.cc
   look_pairs.cc

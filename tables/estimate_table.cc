@@ -7,6 +7,33 @@
 #include "core/version.h"
 
 namespace actsee::tables {
+namespace {
+
+// The table's confusion groups and its confusable weights, fitted on its
+// rows and concentrations (or 0 with the fit off).
+void SetConfusableWeights(const std::vector<CalibrationCluster>& clusters,
+                          const EstimateOptions& options, ObservationTable* table,
+                          ConfusableFit* fit) {
+  std::string why;
+  if (!options.confusable.IsValid(&why)) {
+    throw InputError("table fit: confusable options: " + why);
+  }
+  std::vector<std::uint8_t> groups = options.confusion_groups;
+  if (groups.empty()) groups.assign(table->num_types(), 0);
+  if (static_cast<int>(groups.size()) != table->num_types()) {
+    throw InputError(fmt::format("table fit: {} confusion groups for {} types", groups.size(),
+                                 table->num_types()));
+  }
+  std::vector<float> weights(static_cast<std::size_t>(table->num_types()) * table->theta_levels(),
+                             0.0f);
+  if (options.confusable.fit) {
+    *fit = FitConfusableWeights(clusters, *table, groups, options.confusable);
+    weights = fit->weights;
+  }
+  table->SetConfusion(std::move(groups), std::move(weights));
+}
+
+}  // namespace
 
 ObservationTable EstimateTable(const std::vector<CalibrationCluster>& clusters,
                                const std::vector<std::string>& type_names, const TableShape& shape,
@@ -60,6 +87,8 @@ ObservationTable EstimateTable(const std::vector<CalibrationCluster>& clusters,
     }
   }
 
+  SetConfusableWeights(clusters, options, &table, &out.confusable);
+
   auto& p = table.provenance();
   p["kind"] = "fit";
   p["tool_version"] = kVersion;
@@ -90,6 +119,7 @@ ObservationTable EstimateTable(const std::vector<CalibrationCluster>& clusters,
                               : std::string("default"));
   }
   p["fit.concentration_pooled"] = pooled;
+  AddConfusableProvenance(options.confusable, out.confusable, table, &p);
   p["fit.termination"] = out.fit.termination;
   p["fit.iterations"] = std::to_string(out.fit.iterations);
   if (options.cross_validate) {

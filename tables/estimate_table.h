@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "tables/concentration.h"
+#include "tables/confusable.h"
 #include "tables/soft_counts.h"
 #include "tables/table_file.h"
 #include "tables/table_fit.h"
@@ -25,6 +26,10 @@ struct EstimateOptions {
   // null: from the samples' spread across views (FitConcentrations, biased
   // low by each render's noise). Not owned.
   const std::vector<RepeatedView>* look_pairs = nullptr;
+  // Each type's confusion group (ConfusionGroupsOf; empty: none) and the
+  // fit of the confusable weights (docs/tables.md "Confusable poses").
+  std::vector<std::uint8_t> confusion_groups;
+  ConfusableOptions confusable;
 };
 
 struct EstimateReport {
@@ -34,6 +39,7 @@ struct EstimateReport {
   CrossValidationResult cv;        // empty when cross_validate is false
   FitResult fit;                   // the final fit on all clusters
   ConcentrationFit concentration;  // every row's look concentration, on all clusters
+  ConfusableFit confusable;        // the confusable weights (empty with confusable.fit false)
 };
 
 // @throws InputError for invalid clusters (ValidateClusters), or when
@@ -46,7 +52,11 @@ struct EstimateReport {
 // column learned from the missed-object samples, and every row's look
 // concentration (EstimateConcentrationFromPairs with options.look_pairs,
 // else FitConcentrations; fit.concentration_method says which:
-// `look_pairs` or `across_views`).
+// `look_pairs` or `across_views`), and its confusion groups and confusable
+// weights (FitConfusableWeights on the fitted rows and concentrations, or
+// eps 0 with options.confusable.fit false; fit.confusable_* in provenance).
+// @throws InputError also for confusion groups that are neither empty nor
+// one per type, or confusable options out of range.
 ObservationTable EstimateTable(const std::vector<CalibrationCluster>& clusters,
                                const std::vector<std::string>& type_names, const TableShape& shape,
                                const EstimateOptions& options, EstimateReport* report);

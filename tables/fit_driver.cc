@@ -46,6 +46,8 @@ EstimateOptions EstimateOptionsOf(const FitDriverOptions& options, const core::C
   o.cv.seed = options.seed;
   o.cv.folds = options.folds;
   o.cross_validate = options.cross_validate;
+  o.confusion_groups = ConfusionGroupsOf(core::ShapeClassOf(catalog));
+  o.confusable = options.confusable;
   if (options.progress) {
     o.cv.progress = [progress = options.progress](int fits) {
       progress(FitPhase::kCrossValidation, fits);
@@ -90,6 +92,8 @@ bool FitDriverOptions::IsValid(std::string* why) const {
   if (folds < 2 || folds > 100) {
     return bad(fmt::format("folds: must be between 2 and 100, got {}", folds));
   }
+  std::string confusable_why;
+  if (!confusable.IsValid(&confusable_why)) return bad("confusable " + confusable_why);
   return true;
 }
 

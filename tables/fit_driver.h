@@ -45,6 +45,9 @@ struct FitDriverOptions {
   // noise; the fallback for data no renderer can repeat.
   std::int64_t look_pair_scenes = kDefaultLookPairScenes;
   int threads = 1;  // the re-rendering's worker threads (the table does not depend on it)
+  // The confusable weights (tables/confusable.h); the groups are the
+  // catalog's shape classes of two or more types (core::ShapeClassOf).
+  ConfusableOptions confusable;
   // Called from the calling thread; `fits` counts the cross-validation's
   // fits so far (0 in the other phases). Empty: no progress.
   std::function<void(FitPhase phase, int fits)> progress;

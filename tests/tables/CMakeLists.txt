@@ -1,6 +1,7 @@
 actsee_add_test(table_format_test SOURCES table_format_test.cc LIBS actsee::tables actsee::planner)
 actsee_add_test(soft_counts_test SOURCES soft_counts_test.cc LIBS actsee::tables)
 actsee_add_test(concentration_test SOURCES concentration_test.cc LIBS actsee::tables actsee::planner)
+actsee_add_test(confusable_test SOURCES confusable_test.cc LIBS actsee::tables actsee::planner)
 actsee_add_test(table_fit_test SOURCES table_fit_test.cc LIBS actsee::tables
   nlohmann_json::nlohmann_json)
 actsee_add_test(synthetic_table_test SOURCES synthetic_table_test.cc LIBS actsee::tables actsee::planner)

@@ -117,8 +117,51 @@ TEST_F(TablesFitCommandTest, FitsAReproducibleTableWithItsProvenance) {
   const Result text = RunActsee("tables show " + a);
   EXPECT_NE(text.out.find("a median"), std::string::npos) << text.out;
 
+  // A 3.2 table: the two-tone boxes (one shape class) are one confusion
+  // group, their weights fitted, and the reader's SetConfusion checks pass.
+  actsee::planner::TableFileVersion version;
+  const actsee::planner::ObservationTable read = actsee::planner::ReadObservationTable(a, &version);
+  EXPECT_EQ(version.minor, 2);
+  EXPECT_EQ(read.confusion_groups(), (std::vector<std::uint8_t>{1, 1, 0, 0, 0, 0}));
+  for (int t = 2; t < read.num_types(); ++t) {
+    for (int h = 0; h < read.theta_levels(); ++h) EXPECT_EQ(read.ConfusableWeight(t, h), 0.0f);
+  }
+  EXPECT_EQ(table.provenance().at("fit.confusable_method"), "fit");
+  EXPECT_EQ(table.provenance().at("fit.confusable_pooled").rfind("pink_blue=", 0), 0u);
+  EXPECT_NE(r.out.find("confusable pose eps pooled per grouped type: pink_blue "),
+            std::string::npos)
+      << r.out;
+
   ASSERT_EQ(RunActsee(args + " --out " + b).exit_code, 0);
   EXPECT_EQ(::actsee::testing::ReadFile(a), ::actsee::testing::ReadFile(b));
+}
+
+// --confusable off: the same rows with the groups and every eps 0; the
+// --confusable-* numbers out of range are usage errors naming the flag.
+TEST_F(TablesFitCommandTest, ConfusableOffWritesZeroWeightsAndBadNumbersAreRefused) {
+  const std::string fit = (dir_ / "fit.ptab").string(), off = (dir_ / "off.ptab").string();
+  const std::string args = "tables fit --no-cross-validation --look-pair-scenes 0 --data " +
+                           calib_path_ + " --models " + models_;
+  ASSERT_EQ(RunActsee(args + " --out " + fit + " --confusable-prior 0").exit_code, 0);
+  const Result r = RunActsee(args + " --out " + off + " --confusable off");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("confusable poses: off"), std::string::npos) << r.out;
+  const actsee::planner::ObservationTable a = actsee::planner::ReadObservationTable(fit);
+  const actsee::planner::ObservationTable b = actsee::planner::ReadObservationTable(off);
+  EXPECT_EQ(b.probabilities(), a.probabilities());
+  EXPECT_EQ(b.concentrations(), a.concentrations());
+  EXPECT_EQ(b.confusion_groups(), a.confusion_groups());
+  EXPECT_FALSE(b.has_confusion());
+  EXPECT_EQ(b.provenance().at("fit.confusable_method"), "off");
+  EXPECT_EQ(a.provenance().at("fit.confusable_prior"), "0");
+  for (const std::string& bad :
+       {"--confusable-tau 1", "--confusable-tau 0", "--confusable-clear-max 1.5",
+        "--confusable-prior -2", "--confusable maybe"}) {
+    const Result refused = RunActsee(args + " --out " + off + " " + bad);
+    EXPECT_EQ(refused.exit_code, 2) << bad << ": " << refused.out;
+    EXPECT_NE(refused.out.find(bad.substr(0, bad.find(' ')) + ":"), std::string::npos)
+        << refused.out;
+  }
 }
 
 TEST_F(TablesFitCommandTest, TheCommandWritesTheFitDriversBytes) {

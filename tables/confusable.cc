@@ -1,0 +1,186 @@
+// The confusable-pose weights from the calibration set's far views.
+#include "tables/confusable.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+#include "core/look_tail.h"
+
+namespace actsee::tables {
+
+bool ConfusableOptions::IsValid(std::string* why) const {
+  auto bad = [&](const std::string& what) {
+    if (why != nullptr) *why = what;
+    return false;
+  };
+  if (!(tau > 0.0 && tau < 1.0)) return bad(fmt::format("tau: {}, expected in (0, 1)", tau));
+  if (!(clear_max > 0.0 && clear_max <= 1.0)) {
+    return bad(fmt::format("clear_max: {}, expected in (0, 1]", clear_max));
+  }
+  if (!(std::isfinite(prior) && prior >= 0.0)) {
+    return bad(fmt::format("prior: {}, expected finite and >= 0", prior));
+  }
+  return true;
+}
+
+std::vector<std::uint8_t> ConfusionGroupsOf(const std::vector<int>& shape_classes) {
+  std::map<int, int> members;
+  for (int c : shape_classes) ++members[c];
+  std::map<int, std::uint8_t> id;
+  std::vector<std::uint8_t> groups;
+  for (int c : shape_classes) {
+    if (members[c] < 2) {
+      groups.push_back(0);
+      continue;
+    }
+    const auto it = id.emplace(c, static_cast<std::uint8_t>(id.size() + 1)).first;
+    groups.push_back(it->second);
+  }
+  return groups;
+}
+
+namespace {
+
+// The mass a row puts on the group's types other than t.
+double OthersMass(const float* row, const std::vector<std::uint8_t>& groups, int t) {
+  double m = 0.0;
+  for (int u = 0; u < static_cast<int>(groups.size()); ++u) {
+    if (u != t && groups[u] == groups[t]) m += row[u];
+  }
+  return m;
+}
+
+// The group's mean row q at (theta, cell) into `q` (row_size() entries).
+void GroupMeanRow(const planner::ObservationTable& table, const std::vector<std::uint8_t>& groups,
+                  int t, int theta, int cell, std::vector<double>* q) {
+  q->assign(table.row_size(), 0.0);
+  int members = 0;
+  for (int u = 0; u < table.num_types(); ++u) {
+    if (groups[u] != groups[t]) continue;
+    ++members;
+    const float* row = table.Row(u, theta, cell);
+    for (int e = 0; e < table.row_size(); ++e) (*q)[e] += row[e];
+  }
+  for (double& x : *q) x /= members;
+}
+
+// 0.999 min r(e) / q(e) over the cells of (t, theta) and the entries with
+// q(e) > 0: the largest eps whose clean rows are all >= 0, with room for
+// the float rounding of eps and the rows.
+double RowCap(const planner::ObservationTable& table, const std::vector<std::uint8_t>& groups,
+              int t, int theta) {
+  double cap = 1.0;
+  std::vector<double> q;
+  for (int c = 0; c < table.cells(t); ++c) {
+    GroupMeanRow(table, groups, t, theta, c, &q);
+    const float* row = table.Row(t, theta, c);
+    for (int e = 0; e < table.row_size(); ++e) {
+      if (q[e] > 0.0) cap = std::min(cap, row[e] / q[e]);
+    }
+  }
+  return 0.999 * cap;
+}
+
+}  // namespace
+
+ConfusableFit FitConfusableWeights(const std::vector<CalibrationCluster>& clusters,
+                                   const planner::ObservationTable& table,
+                                   const std::vector<std::uint8_t>& groups,
+                                   const ConfusableOptions& options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw InputError("table fit: confusable options: " + why);
+  const int n = table.num_types();
+  const int levels = table.theta_levels();
+  if (static_cast<int>(groups.size()) != n) {
+    throw InputError(fmt::format("table fit: {} confusion groups for {} types", groups.size(), n));
+  }
+  std::vector<int> members(256, 0);
+  for (std::uint8_t g : groups) ++members[g];
+  auto grouped = [&](int t) { return groups[t] != 0 && members[groups[t]] >= 2; };
+  const std::size_t cells = static_cast<std::size_t>(n) * levels;
+  ConfusableFit fit;
+  fit.weights.assign(cells, 0.0f);
+  fit.far.assign(cells, 0.0);
+  fit.expected.assign(cells, 0.0);
+  fit.hit.assign(cells, 0.0);
+  fit.samples.assign(cells, 0);
+  fit.pooled.assign(n, 0.0);
+  std::vector<double> q;
+  for (const CalibrationCluster& c : clusters) {
+    const int t = c.true_type;
+    if (c.merged || !grouped(t)) continue;
+    const float* row = table.Row(t, c.theta_level, c.cell);
+    const double m = OthersMass(row, groups, t);
+    if (!(m < options.clear_max)) continue;
+    GroupMeanRow(table, groups, t, c.theta_level, c.cell, &q);
+    double m_q = 0.0;
+    for (int u = 0; u < n; ++u) {
+      if (u != t && groups[u] == groups[t]) m_q += q[u];
+    }
+    bool far = false;
+    if (!c.missed) {
+      double sum = 0.0, others = 0.0;
+      for (int u = 0; u < n; ++u) {
+        sum += c.probabilities[u];
+        if (u != t && groups[u] == groups[t]) others += c.probabilities[u];
+      }
+      far = others / sum > options.tau;
+    }
+    const double a = table.Concentration(t, c.theta_level, c.cell);
+    const std::size_t k = static_cast<std::size_t>(t) * levels + c.theta_level;
+    fit.far[k] += far ? 1.0 : 0.0;
+    fit.expected[k] += core::LookModelFarShare(a, m, options.tau);
+    fit.hit[k] += core::LookModelFarShare(a, m_q, options.tau);
+    ++fit.samples[k];
+  }
+  for (int t = 0; t < n; ++t) {
+    if (!grouped(t)) continue;
+    double excess = 0.0, hits = 0.0;
+    for (int h = 0; h < levels; ++h) {
+      const std::size_t k = static_cast<std::size_t>(t) * levels + h;
+      excess += fit.far[k] - fit.expected[k];
+      hits += fit.hit[k];
+    }
+    fit.pooled[t] = hits > 0.0 ? std::max(0.0, excess) / hits : 0.0;
+    for (int h = 0; h < levels; ++h) {
+      const std::size_t k = static_cast<std::size_t>(t) * levels + h;
+      const double denominator = fit.hit[k] + options.prior;
+      double eps =
+          denominator > 0.0
+              ? std::max(0.0, fit.far[k] - fit.expected[k] + options.prior * fit.pooled[t]) /
+                    denominator
+              : 0.0;
+      const double cap = std::min(RowCap(table, groups, t, h), kMaxConfusableWeight);
+      if (eps > cap) {
+        eps = std::max(0.0, cap);
+        ++fit.capped;
+      }
+      fit.weights[k] = static_cast<float>(eps);
+    }
+  }
+  return fit;
+}
+
+void AddConfusableProvenance(const ConfusableOptions& options, const ConfusableFit& fit,
+                             const planner::ObservationTable& table,
+                             std::map<std::string, std::string>* provenance) {
+  auto& p = *provenance;
+  p["fit.confusable_method"] = options.fit ? "fit" : "off";
+  if (!options.fit) return;
+  p["fit.confusable_tau"] = fmt::format("{}", options.tau);
+  p["fit.confusable_clear_max"] = fmt::format("{}", options.clear_max);
+  p["fit.confusable_prior"] = fmt::format("{}", options.prior);
+  p["fit.confusable_capped"] = std::to_string(fit.capped);
+  std::string pooled;
+  for (int t = 0; t < table.num_types(); ++t) {
+    if (table.ConfusionGroup(t) == 0) continue;
+    pooled +=
+        fmt::format("{}{}={:.6g}", pooled.empty() ? "" : ",", table.type_names()[t], fit.pooled[t]);
+  }
+  p["fit.confusable_pooled"] = pooled;
+}
+
+}  // namespace actsee::tables

@@ -1,0 +1,224 @@
+// The confusable-pose fit (tables/confusable.h) on calibration sets drawn
+// here, where the answer is known: each view of type 0 is, with
+// probability eps, drawn from the look Dirichlet around the group's mean
+// row q, else from the one around its clean row c; the table's row is the
+// mixture r = (1 - eps) c + eps q, as a fit of the rows would find it.
+#include "tables/confusable.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "tables/estimate_table.h"
+
+namespace actsee::tables {
+namespace {
+
+constexpr float kA = 30.0f;  // every row's look concentration
+
+// x ~ Dirichlet(a p) over the outcomes (types, then "not seen").
+std::vector<double> DrawDirichlet(std::mt19937_64& rng, const std::vector<double>& p, double a) {
+  std::vector<double> x(p.size());
+  double sum = 0.0;
+  for (std::size_t e = 0; e < p.size(); ++e) {
+    std::gamma_distribution<double> gamma(a * p[e], 1.0);
+    sum += x[e] = p[e] > 0.0 ? gamma(rng) : 0.0;
+  }
+  for (double& v : x) v /= sum;
+  return x;
+}
+
+struct World {
+  planner::ObservationTable table;
+  std::vector<CalibrationCluster> clusters;
+};
+
+// Types a and b (one group), 2 theta levels, 2 whole cells. b's rows are
+// `b_row` everywhere; a's clean row is `clean` and its weight eps[theta];
+// `views` views of each type per (theta, cell 0); cell 1 of a holds
+// `a_cell1` (no views; empty: the same row as cell 0). A view whose x sums to 1 on the types is a
+// cluster (renormalised as the SVM's output is); one that lands on "not seen" is kept as a cluster
+// too, its types' share renormalised.
+World MakeWorld(std::uint64_t seed, const std::vector<double>& eps, int views,
+                const std::vector<double>& a_cell1 = {}) {
+  const std::vector<double> clean = {0.97, 0.02, 0.01}, b_row = {0.02, 0.97, 0.01};
+  World w{planner::ObservationTable({"a", "b"}, 2, 2), {}};
+  std::vector<std::vector<double>> a_rows(2), q_rows(2);
+  for (int h = 0; h < 2; ++h) {
+    // r = (1 - e) c + e (r + b) / 2, solved for r.
+    const double e = eps[h];
+    std::vector<double> r(3), q(3);
+    for (int k = 0; k < 3; ++k)
+      r[k] = ((1.0 - e) * clean[k] + 0.5 * e * b_row[k]) / (1.0 - 0.5 * e);
+    for (int k = 0; k < 3; ++k) q[k] = 0.5 * (r[k] + b_row[k]);
+    a_rows[h] = r;
+    q_rows[h] = q;
+    for (int c = 0; c < 2; ++c) {
+      const std::vector<double>& row = c == 0 || a_cell1.empty() ? r : a_cell1;
+      w.table.SetRow(
+          0, h, c,
+          {static_cast<float>(row[0]), static_cast<float>(row[1]),
+           static_cast<float>(1.0 - static_cast<float>(row[0]) - static_cast<float>(row[1]))});
+      w.table.SetRow(1, h, c, {0.02f, 0.97f, 0.01f});
+      w.table.SetConcentration(0, h, c, kA);
+      w.table.SetConcentration(1, h, c, kA);
+    }
+  }
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::int64_t scene = 0;
+  for (int h = 0; h < 2; ++h) {
+    for (int t = 0; t < 2; ++t) {
+      for (int i = 0; i < views; ++i) {
+        const bool confused = t == 0 && unit(rng) < eps[h];
+        const std::vector<double> x = DrawDirichlet(rng,
+                                                    t == 1     ? b_row
+                                                    : confused ? q_rows[h]
+                                                               : clean,
+                                                    kA);
+        CalibrationCluster c;
+        c.true_type = t;
+        c.theta_level = h;
+        c.cell = 0;
+        c.scene_id = scene++;
+        c.probabilities = {x[0] / (x[0] + x[1]), x[1] / (x[0] + x[1])};
+        w.clusters.push_back(c);
+      }
+    }
+  }
+  return w;
+}
+
+const std::vector<std::uint8_t> kGroups = {1, 1};
+
+// The standard error of eps at theta 0 is at most sqrt(n eps) / (n hit)
+// with n = 4000 views and hit ~ 0.99 (a confused view is far almost
+// surely): 0.0035 at eps = 0.05; over seeds 100..129 the estimates' mean is
+// 0.0495 and their sd 0.0023, so the tolerance 0.008 is 3.5 sd. A theta of
+// eps 0 reads the prior's pull alone, m0 eps_pool / (H + m0) ~ 0.025 * 20 /
+// 4000 = 0.000125 (0.00038 at most over those seeds): tolerance 0.002.
+TEST(ConfusableFit, RecoversTheWeightOfTheConfusedViews) {
+  const World w = MakeWorld(11, {0.05, 0.0}, 4000);
+  const ConfusableFit fit = FitConfusableWeights(w.clusters, w.table, kGroups, {});
+  EXPECT_NEAR(fit.weights[0], 0.05, 0.008) << "a at theta 0";
+  EXPECT_NEAR(fit.weights[1], 0.0, 0.002) << "a at theta 1";
+  EXPECT_NEAR(fit.weights[2], 0.0, 0.002) << "b at theta 0";
+  EXPECT_NEAR(fit.weights[3], 0.0, 0.002) << "b at theta 1";
+  EXPECT_NEAR(fit.pooled[0], 0.025, 0.006);
+  EXPECT_EQ(fit.samples[0], 4000u);
+  EXPECT_GT(fit.hit[0], 0.9 * 4000);  // the confused row reads b half the time: far
+  EXPECT_LT(fit.expected[0], 1.0);    // the row's own Dirichlet: (almost) never far
+  EXPECT_EQ(fit.capped, 0);
+  // Without the prior, theta 1 is its own: its few far views only.
+  ConfusableOptions alone;
+  alone.prior = 0.0;
+  const ConfusableFit own = FitConfusableWeights(w.clusters, w.table, kGroups, alone);
+  EXPECT_LT(own.weights[1], 0.001);
+  EXPECT_NEAR(own.weights[0], 0.05, 0.008);
+  // The table takes them: SetConfusion's checks pass.
+  planner::ObservationTable table = w.table;
+  table.SetConfusion(kGroups, fit.weights);
+  EXPECT_TRUE(table.has_confusion());
+}
+
+TEST(ConfusableFit, DataWithoutConfusionGiveWeightsNearZero) {
+  const World w = MakeWorld(12, {0.0, 0.0}, 4000);
+  const ConfusableFit fit = FitConfusableWeights(w.clusters, w.table, kGroups, {});
+  for (float eps : fit.weights) EXPECT_LT(eps, 0.002);
+  // A type in no group gets none, whatever its views.
+  const ConfusableFit none = FitConfusableWeights(w.clusters, w.table, {0, 0}, {});
+  EXPECT_EQ(none.weights, std::vector<float>(4, 0.0f));
+  EXPECT_EQ(none.samples, std::vector<std::uint32_t>(4, 0u));
+}
+
+// Cell 1 of a reads b a thousandth of the time, so eps q <= r there caps
+// eps at 0.999 * 0.001 / q(b), whatever cell 0's far views say.
+TEST(ConfusableFit, TheCapKeepsEveryCleanRowNonNegative) {
+  const World w = MakeWorld(13, {0.05, 0.0}, 2000, {0.989, 0.001, 0.01});
+  const ConfusableFit fit = FitConfusableWeights(w.clusters, w.table, kGroups, {});
+  const double q_b = 0.5 * (w.table.Row(0, 0, 1)[1] + w.table.Row(1, 0, 1)[1]);
+  EXPECT_NEAR(fit.weights[0], 0.999 * w.table.Row(0, 0, 1)[1] / q_b, 1e-6);
+  EXPECT_GE(fit.capped, 1);
+  planner::ObservationTable table = w.table;
+  table.SetConfusion(kGroups, fit.weights);  // would throw above the cap
+  for (int e = 0; e < 3; ++e)
+    EXPECT_GE(table.LatentProbability(0, 0, 1, e == 2 ? -2 : e, false), 0.0);
+}
+
+// Only clear cells count: with clear_max below a's mass on b (0.044 at
+// theta 0), no view does, and eps is 0.
+TEST(ConfusableFit, OnlyClearCellsCount) {
+  const World w = MakeWorld(14, {0.05, 0.0}, 500);
+  ConfusableOptions strict;
+  strict.clear_max = 0.03;
+  const ConfusableFit fit = FitConfusableWeights(w.clusters, w.table, kGroups, strict);
+  EXPECT_EQ(fit.samples[0], 0u);
+  EXPECT_EQ(fit.samples[1], 500u);  // a at theta 1 reads b 0.02 of the time: clear
+  EXPECT_EQ(fit.weights[0], 0.0f);
+}
+
+TEST(ConfusableFit, OptionsOutOfRangeAreRefusedNamingTheField) {
+  const World w = MakeWorld(15, {0.0, 0.0}, 10);
+  auto message = [&](const ConfusableOptions& o) {
+    try {
+      FitConfusableWeights(w.clusters, w.table, kGroups, o);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  ConfusableOptions o;
+  o.tau = 1.0;
+  EXPECT_NE(message(o).find("tau: 1, expected in (0, 1)"), std::string::npos) << message(o);
+  o = {};
+  o.clear_max = 0.0;
+  EXPECT_NE(message(o).find("clear_max: 0, expected in (0, 1]"), std::string::npos);
+  o = {};
+  o.prior = -1.0;
+  EXPECT_NE(message(o).find("prior: -1, expected finite and >= 0"), std::string::npos);
+  o = {};
+  o.prior = std::nan("");
+  EXPECT_NE(message(o).find("prior"), std::string::npos);
+  EXPECT_THROW(FitConfusableWeights(w.clusters, w.table, {1}, {}), InputError);
+}
+
+TEST(ConfusableFit, GroupsAreTheShapeClassesOfTwoOrMoreTypes) {
+  EXPECT_EQ(ConfusionGroupsOf({0, 0, 1, 2, 3, 4}), (std::vector<std::uint8_t>{1, 1, 0, 0, 0, 0}));
+  EXPECT_EQ(ConfusionGroupsOf({0, 1, 2, 1, 0, 3}), (std::vector<std::uint8_t>{1, 2, 0, 2, 1, 0}));
+  EXPECT_TRUE(ConfusionGroupsOf({}).empty());
+}
+
+// EstimateTable carries the groups and the fitted weights into the table
+// (or none with the fit off) and the settings into the provenance.
+TEST(ConfusableFit, EstimateTableSetsTheWeightsAndTheirProvenance) {
+  const World w = MakeWorld(16, {0.05, 0.0}, 400);
+  EstimateOptions options;
+  options.cross_validate = false;
+  options.confusion_groups = kGroups;
+  const TableShape shape(2, 2, 2);
+  EstimateReport report;
+  const planner::ObservationTable table =
+      EstimateTable(w.clusters, {"a", "b"}, shape, options, &report);
+  EXPECT_EQ(table.confusion_groups(), kGroups);
+  EXPECT_EQ(table.confusable_weights(), report.confusable.weights);
+  EXPECT_EQ(table.provenance().at("fit.confusable_method"), "fit");
+  EXPECT_EQ(table.provenance().at("fit.confusable_tau"), "0.3");
+  EXPECT_EQ(table.provenance().at("fit.confusable_prior"), "20");
+  EXPECT_EQ(table.provenance().at("fit.confusable_pooled").rfind("a=", 0), 0u);
+  options.confusable.fit = false;
+  const planner::ObservationTable off =
+      EstimateTable(w.clusters, {"a", "b"}, shape, options, nullptr);
+  EXPECT_EQ(off.confusion_groups(), kGroups);
+  EXPECT_FALSE(off.has_confusion());
+  EXPECT_EQ(off.provenance().at("fit.confusable_method"), "off");
+  EXPECT_EQ(off.probabilities(), table.probabilities());
+  options.confusion_groups = {1};
+  EXPECT_THROW(EstimateTable(w.clusters, {"a", "b"}, shape, options, nullptr), InputError);
+}
+
+}  // namespace
+}  // namespace actsee::tables
