@@ -74,6 +74,17 @@ nlohmann::ordered_json TableArrays(const planner::ObservationTable& t,
           {"concentrations", concentrations}};
 }
 
+// eps(t, theta) as an array [type][theta] (docs/tables.md "Confusable poses").
+nlohmann::ordered_json ConfusableWeightsJson(const planner::ObservationTable& t) {
+  nlohmann::ordered_json weights = nlohmann::ordered_json::array();
+  for (int a = 0; a < t.num_types(); ++a) {
+    nlohmann::ordered_json per_theta = nlohmann::ordered_json::array();
+    for (int h = 0; h < t.theta_levels(); ++h) per_theta.push_back(t.ConfusableWeight(a, h));
+    weights.push_back(per_theta);
+  }
+  return weights;
+}
+
 // `version` is the file's own, as its header declares it (a 3.0 file says
 // 3.0), not the version this actsee writes.
 nlohmann::ordered_json TableJson(const std::string& path, const planner::ObservationTable& t,
@@ -95,7 +106,9 @@ nlohmann::ordered_json TableJson(const std::string& path, const planner::Observa
           {"probabilities", arrays["probabilities"]},
           {"not_seen", arrays["not_seen"]},
           {"counts", arrays["counts"]},
-          {"concentrations", arrays["concentrations"]}};
+          {"concentrations", arrays["concentrations"]},
+          {"confusion_groups", t.confusion_groups()},
+          {"confusable_weights", ConfusableWeightsJson(t)}};
 }
 
 // Mean of P(correct) over theta at cell c of type a.
@@ -128,17 +141,48 @@ void PrintConcentrations(const planner::ObservationTable& t) {
   }
 }
 
+// The confusion groups and eps(t, theta) of every grouped type, one row a
+// type, one column a theta level.
+void PrintConfusable(const planner::ObservationTable& t) {
+  int groups = 0;
+  for (std::uint8_t g : t.confusion_groups()) groups = std::max<int>(groups, g);
+  if (groups == 0) {
+    std::cout << "confusable poses: no confusion groups (every eps 0: every view is independent "
+                 "evidence)\n";
+    return;
+  }
+  std::cout << "confusable pose eps(t, theta): the share of objects of type t at theta whose "
+               "every view reads as the group's mean row\n";
+  std::string header = fmt::format("{:<16} {:>5}", "true type", "group");
+  for (int h = 0; h < t.theta_levels(); ++h)
+    header += fmt::format(" {:>7}", fmt::format("th{}", h));
+  std::cout << header << "\n";
+  for (int a = 0; a < t.num_types(); ++a) {
+    if (t.ConfusionGroup(a) == 0) continue;
+    std::string line = fmt::format("{:<16} {:>5}", t.type_names()[a], t.ConfusionGroup(a));
+    for (int h = 0; h < t.theta_levels(); ++h) {
+      line += fmt::format(" {:>7.4f}", t.ConfusableWeight(a, h));
+    }
+    std::cout << line << "\n";
+  }
+}
+
 // The format version the file declares, with a note when the file is older
-// than the look concentrations (3.1): the reader gives its rows a = 0.
+// than the look concentrations (3.1: the reader gives its rows a = 0) or
+// than the confusable weights (3.2: eps = 0).
 std::string VersionLine(const planner::TableFileVersion& version) {
   std::string line = fmt::format("format version {}.{}", version.major, version.minor);
-  const bool has_concentrations = version.major == table_format::kMajorVersion &&
-                                  version.minor >= table_format::kConcentrationsMinorVersion;
-  if (!has_concentrations) {
+  const bool current = version.major == table_format::kMajorVersion;
+  if (!current || version.minor < table_format::kConcentrationsMinorVersion) {
     line += fmt::format(
         ": no look concentrations (they came with {}.{}), so every row's a = 0 and repeated "
         "looks of a view carry no evidence; regenerate it with `actsee tables fit` to get them",
         table_format::kMajorVersion, table_format::kConcentrationsMinorVersion);
+  } else if (version.minor < table_format::kConfusionMinorVersion) {
+    line += fmt::format(
+        ": no confusable weights (they came with {}.{}), so every eps = 0 and the views of one "
+        "object are independent evidence; regenerate it with `actsee tables fit` to get them",
+        table_format::kMajorVersion, table_format::kConfusionMinorVersion);
   }
   return line;
 }
@@ -187,6 +231,7 @@ void PrintSummary(const std::string& path, const planner::ObservationTable& t,
                   : fmt::format("{} ({:.3f})", t.type_names()[worst], wrong[worst] / cells));
   }
   PrintConcentrations(t);
+  PrintConfusable(t);
 }
 
 struct ShowArgs {
@@ -226,7 +271,9 @@ void RunCompare(const CompareArgs& args) {
                           {"max_abs", x.max_abs},
                           {"mean_abs", x.mean_abs},
                           {"mean_kl", x.mean_kl},
-                          {"max_abs_concentration", x.max_abs_concentration}});
+                          {"max_abs_concentration", x.max_abs_concentration},
+                          {"max_abs_confusable", x.max_abs_confusable},
+                          {"confusable_theta", x.confusable_theta}});
     }
     nlohmann::ordered_json out = {{"a", args.a_path},
                                   {"b", args.b_path},
@@ -234,7 +281,10 @@ void RunCompare(const CompareArgs& args) {
                                    {{"max_abs", d.overall.max_abs},
                                     {"mean_abs", d.overall.mean_abs},
                                     {"mean_kl", d.overall.mean_kl},
-                                    {"max_abs_concentration", d.overall.max_abs_concentration}}},
+                                    {"max_abs_concentration", d.overall.max_abs_concentration},
+                                    {"max_abs_confusable", d.overall.max_abs_confusable}}},
+                                  {"confusable_where", d.confusable_where},
+                                  {"same_confusion_groups", d.same_confusion_groups},
                                   {"per_type", per_type}};
     std::cout << out.dump(2) << "\n";
     return;
@@ -250,6 +300,11 @@ void RunCompare(const CompareArgs& args) {
   };
   for (const tables::TypeDifference& x : d.per_type) std::cout << line(x);
   std::cout << line(d.overall);
+  std::cout << fmt::format(
+      "confusable weights: largest |eps_A-eps_B|: {:.5g}{}; confusion groups {}\n",
+      d.overall.max_abs_confusable,
+      d.confusable_where.empty() ? "" : " (" + d.confusable_where + ")",
+      d.same_confusion_groups ? "the same" : "differ");
 }
 
 struct SyntheticArgs {
@@ -306,8 +361,8 @@ CLI::Validator ConfusableCheck(double tables::ConfusableOptions::*field) {
 
 // The fit's confusable weights: per grouped type its pooled eps and its
 // largest, and how many the rows capped.
-void PrintConfusable(const planner::ObservationTable& t, const tables::EstimateReport& report,
-                     const tables::ConfusableOptions& options) {
+void PrintConfusableFit(const planner::ObservationTable& t, const tables::EstimateReport& report,
+                        const tables::ConfusableOptions& options) {
   if (!options.fit) {
     std::cout << "confusable poses: off (every eps 0)\n";
     return;
@@ -384,7 +439,7 @@ void RunFit(const FitArgs& args) {
             << (scenes == "0" ? std::string("across views")
                               : fmt::format("repeated looks at {} scenes", scenes))
             << "): " << pooled << "\n";
-  PrintConfusable(fit.table, report, options.confusable);
+  PrintConfusableFit(fit.table, report, options.confusable);
   std::cout << fmt::format("Ceres: {} ({} iterations)\n", report.fit.termination,
                            report.fit.iterations);
   if (!report.fit.converged) {
@@ -454,8 +509,9 @@ void AddTablesCommands(CLI::App& app) {
   show->add_flag(
       "--json", show_args->json,
       "print the whole table as JSON: dimensions, type names, provenance, "
-      "probabilities[t][theta][occl][t'], counts[t][theta][occl] and the look concentrations "
-      "concentrations[t][theta][occl]");
+      "probabilities[t][theta][occl][t'], counts[t][theta][occl], the look concentrations "
+      "concentrations[t][theta][occl], confusion_groups[t] and the confusable weights "
+      "confusable_weights[t][theta]");
   show->add_option("--png", show_args->png_path,
                    "also draw P(correct type) over theta x occlusion per true type");
   show->callback([show, show_args] { CheckOutputsApart(*show, {"--png"}), RunShow(*show_args); });
@@ -464,7 +520,7 @@ void AddTablesCommands(CLI::App& app) {
   CLI::App* compare = tables->add_subcommand(
       "compare",
       "max and mean absolute difference and mean KL divergence, per true type, and the largest "
-      "difference of the look concentrations");
+      "differences of the look concentrations and of the confusable weights (and where)");
   compare->add_option("a", compare_args->a_path, "first table (.ptab)")->required();
   compare->add_option("b", compare_args->b_path, "second table (.ptab)")->required();
   compare->add_flag("--json", compare_args->json, "print one JSON object on stdout");

@@ -1,5 +1,5 @@
 // Absolute and KL differences between two tables, and the largest
-// difference of their look concentrations.
+// differences of their look concentrations and confusable weights.
 #include "tables/table_compare.h"
 
 #include <fmt/format.h>
@@ -62,6 +62,19 @@ TableDifference CompareTables(const ObservationTable& a, const ObservationTable&
         sum_kl += kl;
       }
     }
+    for (int h = 0; h < a.theta_levels(); ++h) {
+      const double diff =
+          std::abs(static_cast<double>(a.ConfusableWeight(t, h)) - b.ConfusableWeight(t, h));
+      if (diff > d.max_abs_confusable) {
+        d.max_abs_confusable = diff;
+        d.confusable_theta = h;
+      }
+    }
+    if (d.max_abs_confusable > out.overall.max_abs_confusable) {
+      out.overall.max_abs_confusable = d.max_abs_confusable;
+      out.overall.confusable_theta = d.confusable_theta;
+      out.confusable_where = fmt::format("{} theta {}", d.type_name, d.confusable_theta);
+    }
     const double rows = static_cast<double>(a.theta_levels()) * a.cells(t);
     d.mean_abs = sum_abs / (rows * k);
     d.mean_kl = sum_kl / rows;
@@ -72,6 +85,7 @@ TableDifference CompareTables(const ObservationTable& a, const ObservationTable&
     all_kl += sum_kl;
     out.per_type.push_back(d);
   }
+  out.same_confusion_groups = a.confusion_groups() == b.confusion_groups();
   const double rows = static_cast<double>(a.num_rows());
   out.overall.mean_abs = all_abs / (rows * k);
   out.overall.mean_kl = all_kl / rows;

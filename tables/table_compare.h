@@ -16,15 +16,22 @@ struct TypeDifference {
   double mean_kl = 0.0;   // mean over rows of KL(a || b), nats
   // max |a - b| of the rows' look concentrations
   double max_abs_concentration = 0.0;
+  // max |a - b| of the confusable weights eps(t, theta), and the first theta
+  // level where it is (-1: the same weights everywhere)
+  double max_abs_confusable = 0.0;
+  int confusable_theta = -1;
 };
 
 struct TableDifference {
   std::vector<TypeDifference> per_type;
   TypeDifference overall;  // type_name "all"
+  // "yellow_blue theta 8": where overall.max_abs_confusable is ("": nowhere).
+  std::string confusable_where;
+  bool same_confusion_groups = true;
 };
 
 // Every row's outcomes are compared, "not seen" included, and its look
-// concentration. The KL divergence
+// concentration; every (type, theta)'s confusable weight, and the groups. The KL divergence
 // floors b at 1e-9 so that it stays finite where b has a zero that a does
 // not. @throws InputError when the dimensions, the type names or the cell
 // schemes differ (the message says which, naming the tables a_name and

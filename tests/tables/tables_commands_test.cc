@@ -44,7 +44,11 @@ TEST(TablesCommandsTest, SyntheticShowJsonCompareAndPng) {
   EXPECT_EQ(j["num_types"], 6);
   EXPECT_EQ(j["type_names"][1], "yellow_blue");
   EXPECT_EQ(j["provenance"]["kind"], "synthetic");
-  EXPECT_EQ(j["format_version"], "3.1");
+  EXPECT_EQ(j["format_version"], "3.2");
+  // The synthetic table has no confusion groups and every eps 0.
+  EXPECT_EQ(j["confusion_groups"], nlohmann::json::parse("[0, 0, 0, 0, 0, 0]"));
+  ASSERT_EQ(j["confusable_weights"].size(), 6u);
+  EXPECT_EQ(j["confusable_weights"][1], nlohmann::json(std::vector<double>(10, 0.0)));
   EXPECT_EQ(j["region_level_edges"], nlohmann::json::parse("[0.25, 0.5, 0.95]"));
   ASSERT_EQ(j["types"].size(), 6u);
   EXPECT_EQ(j["types"][0]["cell_scheme"], "whole");  // the synthetic table's cells
@@ -101,17 +105,20 @@ TEST(TablesCommandsTest, SyntheticShowJsonCompareAndPng) {
 
 // format_version is the version the file declares, not the one this actsee
 // writes: a 3.0 file (which the reader still reads) shows as 3.0, a 3.1 one
-// as 3.1, with the same table in both, in the JSON and in the text.
+// as 3.1 and a 3.2 one as 3.2, with the same table in all, in the JSON and
+// in the text.
 TEST(TablesCommandsTest, ShowJsonReportsTheFilesOwnFormatVersion) {
-  const std::string now = Temp("v31.ptab"), old = Temp("v30.ptab");
+  const std::string now = Temp("v32.ptab"), old = Temp("v30.ptab"), v31 = Temp("v31.ptab");
   ASSERT_EQ(RunActsee("tables synthetic --out " + now).exit_code, 0);
   const std::string bytes = ::actsee::testing::ReadFile(now);
-  ASSERT_EQ(static_cast<unsigned char>(bytes[8]), 3);  // this actsee writes 3.1
-  ASSERT_EQ(static_cast<unsigned char>(bytes[10]), 1);
+  ASSERT_EQ(static_cast<unsigned char>(bytes[8]), 3);  // this actsee writes 3.2
+  ASSERT_EQ(static_cast<unsigned char>(bytes[10]), 2);
   const actsee::planner::ObservationTable table = actsee::planner::ReadObservationTable(now);
   {
     std::ofstream out(old, std::ios::binary);
     out << ::actsee::testing::AsTableVersion30(bytes, table.num_rows());
+    std::ofstream out31(v31, std::ios::binary);
+    out31 << ::actsee::testing::AsTableVersion3(bytes, table.num_rows(), 1);
   }
   auto show = [](const std::string& path) {
     const Result r = RunActsee("tables show --json " + path);
@@ -119,8 +126,10 @@ TEST(TablesCommandsTest, ShowJsonReportsTheFilesOwnFormatVersion) {
     return nlohmann::json::parse(r.out);
   };
   const nlohmann::json j_now = show(now), j_old = show(old);
-  EXPECT_EQ(j_now["format_version"], "3.1");
+  EXPECT_EQ(j_now["format_version"], "3.2");
   EXPECT_EQ(j_old["format_version"], "3.0");
+  EXPECT_EQ(show(v31)["format_version"], "3.1");
+  EXPECT_EQ(show(v31)["confusable_weights"], j_now["confusable_weights"]);
   EXPECT_EQ(j_old["file"], old);
   EXPECT_EQ(j_old["probabilities"], j_now["probabilities"]);
   EXPECT_EQ(j_old["concentrations"], j_now["concentrations"]);  // the synthetic a = 0
@@ -136,13 +145,19 @@ TEST(TablesCommandsTest, ShowJsonReportsTheFilesOwnFormatVersion) {
             "tables fit` to get them")
       << text.out;
   EXPECT_EQ(text_now.exit_code, 0) << text_now.out;
-  EXPECT_NE(text_now.out.find("\nformat version 3.1\n"), std::string::npos) << text_now.out;
+  EXPECT_NE(text_now.out.find("\nformat version 3.2\n"), std::string::npos) << text_now.out;
   EXPECT_EQ(text_now.out.find("no look concentrations"), std::string::npos) << text_now.out;
+  const Result text31 = RunActsee("tables show " + v31);
+  EXPECT_NE(text31.out.find("\nformat version 3.1: no confusable weights (they came with 3.2), "
+                            "so every eps = 0"),
+            std::string::npos)
+      << text31.out;
   const Result compared = RunActsee("tables compare --json " + old + " " + now);
   ASSERT_EQ(compared.exit_code, 0) << compared.out;
   EXPECT_EQ(nlohmann::json::parse(compared.out)["overall"]["max_abs"].get<double>(), 0.0);
   std::remove(now.c_str());
   std::remove(old.c_str());
+  std::remove(v31.c_str());
 }
 
 // The text summary's columns line up under its header for both cell
@@ -175,6 +190,41 @@ TEST(TablesCommandsTest, ShowColumnsLineUpForBothCellSchemes) {
   }
   EXPECT_EQ(rows, 2) << shown.out;
   std::remove(path.c_str());
+}
+
+// A table with confusion: show prints its groups and eps (JSON: per type
+// and theta, the file's floats), compare the largest eps difference and
+// where it is.
+TEST(TablesCommandsTest, ShowAndCompareCarryTheConfusableWeights) {
+  const std::string a = Temp("conf_a.ptab"), b = Temp("conf_b.ptab");
+  actsee::planner::ObservationTable table({"pink_blue", "yellow_blue", "green_block"}, 2, 2);
+  table.SetConfusion({1, 1, 0}, {0.25f, 0.0f, 0.0f, 0.125f, 0.0f, 0.0f});
+  actsee::tables::WriteTableFile(a, table);
+  table.SetConfusion({1, 1, 0}, {0.25f, 0.0f, 0.0f, 0.5f, 0.0f, 0.0f});
+  actsee::tables::WriteTableFile(b, table);
+  const Result shown = RunActsee("tables show --json " + a);
+  ASSERT_EQ(shown.exit_code, 0) << shown.out;
+  const nlohmann::json j = nlohmann::json::parse(shown.out);
+  EXPECT_EQ(j["confusion_groups"], nlohmann::json::parse("[1, 1, 0]"));
+  EXPECT_EQ(j["confusable_weights"],
+            nlohmann::json::parse("[[0.25, 0.0], [0.0, 0.125], [0.0, 0.0]]"));
+  const Result text = RunActsee("tables show " + a);
+  EXPECT_NE(text.out.find("yellow_blue          1  0.0000  0.1250\n"), std::string::npos)
+      << text.out;
+  EXPECT_EQ(text.out.find("green_block          0"), std::string::npos) << text.out;
+  const Result compared = RunActsee("tables compare --json " + a + " " + b);
+  ASSERT_EQ(compared.exit_code, 0) << compared.out;
+  const nlohmann::json c = nlohmann::json::parse(compared.out);
+  EXPECT_EQ(c["overall"]["max_abs_confusable"].get<double>(), 0.375);
+  EXPECT_EQ(c["confusable_where"], "yellow_blue theta 1");
+  EXPECT_EQ(c["per_type"][0]["max_abs_confusable"].get<double>(), 0.0);
+  EXPECT_EQ(c["same_confusion_groups"], true);
+  const Result compared_text = RunActsee("tables compare " + a + " " + b);
+  EXPECT_NE(compared_text.out.find("largest |eps_A-eps_B|: 0.375 (yellow_blue theta 1)"),
+            std::string::npos)
+      << compared_text.out;
+  std::remove(a.c_str());
+  std::remove(b.c_str());
 }
 
 TEST(TablesCommandsTest, CorruptTableGivesOneLineAndExitOne) {
