@@ -360,7 +360,7 @@ CLI::Validator ConfusableCheck(double tables::ConfusableOptions::*field) {
 }
 
 // The fit's confusable weights: per grouped type its pooled eps and its
-// largest, and how many the rows capped.
+// largest, and which (type, theta) the cap lowered, from what to what.
 void PrintConfusableFit(const planner::ObservationTable& t, const tables::EstimateReport& report,
                         const tables::ConfusableOptions& options) {
   if (!options.fit) {
@@ -376,10 +376,23 @@ void PrintConfusableFit(const planner::ObservationTable& t, const tables::Estima
     line += fmt::format("{}{} {:.4g} (max {:.4g})", line.empty() ? "" : ", ", t.type_names()[a],
                         report.confusable.pooled[a], largest);
   }
+  std::string capped;
+  for (int a = 0; a < t.num_types(); ++a) {
+    for (int h = 0; h < t.theta_levels(); ++h) {
+      const std::size_t k = static_cast<std::size_t>(a) * t.theta_levels() + h;
+      if (t.ConfusionGroup(a) == 0 ||
+          !(report.confusable.uncapped[k] > report.confusable.caps[k])) {
+        continue;
+      }
+      capped += fmt::format("{}{} theta {} {:.3g} to {:.3g}", capped.empty() ? "" : ", ",
+                            t.type_names()[a], h, report.confusable.uncapped[k],
+                            report.confusable.caps[k]);
+    }
+  }
   std::cout << fmt::format(
-      "confusable pose eps pooled per grouped type: {}; {} of (type, theta) "
-      "capped\n",
-      line.empty() ? std::string("no group of two or more types") : line, report.confusable.capped);
+      "confusable pose eps pooled per grouped type: {}; {} of (type, theta) capped{}\n",
+      line.empty() ? std::string("no group of two or more types") : line, report.confusable.capped,
+      capped.empty() ? "" : " (eps before the cap to the cap: " + capped + ")");
 }
 
 void RunFit(const FitArgs& args) {

@@ -21,8 +21,18 @@ namespace {
 
 using nlohmann::json;
 
+// Whether the table holds confusion groups or weights (format 3.2), which a
+// shard then carries: a table without (every group and eps 0) hashes and
+// serialises as before they existed, so its shards merge with older ones.
+bool HasConfusionData(const planner::ObservationTable& table) {
+  for (std::uint8_t g : table.confusion_groups()) {
+    if (g != 0) return true;
+  }
+  return table.has_confusion();
+}
+
 // FNV-1a over the table's names, dimensions, cell schemes, probabilities and
-// counts.
+// counts, and its confusion groups and weights when it has any.
 std::string TableHash(const planner::ObservationTable& table) {
   std::uint64_t h = kFnv1aOffsetBasis;
   for (const std::string& name : table.type_names()) h = Fnv1a64(name.data(), name.size() + 1, h);
@@ -35,6 +45,11 @@ std::string TableHash(const planner::ObservationTable& table) {
   }
   h = Fnv1a64(table.probabilities().data(), table.probabilities().size() * sizeof(float), h);
   h = Fnv1a64(table.counts().data(), table.counts().size() * sizeof(std::uint32_t), h);
+  if (HasConfusionData(table)) {
+    h = Fnv1a64(table.confusion_groups().data(), table.confusion_groups().size(), h);
+    h = Fnv1a64(table.confusable_weights().data(),
+                table.confusable_weights().size() * sizeof(float), h);
+  }
   char text[17];
   std::snprintf(text, sizeof text, "%016" PRIx64, h);
   return text;
@@ -141,18 +156,25 @@ std::vector<LoopLook> LoopLooksOf(const json& j, const std::string& where) {
 
 // The table's content in a perception shard's settings, so that the merge
 // can check the first looks against it (its rows are what the loop table
-// check compares with): what TableHash covers, and the rows' concentrations.
+// check compares with): what TableHash covers, and the rows' concentrations;
+// the confusion groups and weights only when the table has any, so that
+// the shards of a table without stay as they were (read back as none).
 json TableContentJson(const planner::ObservationTable& table) {
   json schemes = json::array();
   for (const core::CellScheme scheme : table.schemes()) schemes.push_back(static_cast<int>(scheme));
-  return {{"types", table.type_names()},
-          {"schemes", schemes},
-          {"theta_levels", table.theta_levels()},
-          {"whole_levels", table.whole_levels()},
-          {"region_levels", table.region_levels()},
-          {"probabilities", table.probabilities()},
-          {"counts", table.counts()},
-          {"concentrations", table.concentrations()}};
+  json j = {{"types", table.type_names()},
+            {"schemes", schemes},
+            {"theta_levels", table.theta_levels()},
+            {"whole_levels", table.whole_levels()},
+            {"region_levels", table.region_levels()},
+            {"probabilities", table.probabilities()},
+            {"counts", table.counts()},
+            {"concentrations", table.concentrations()}};
+  if (HasConfusionData(table)) {
+    j["confusion_groups"] = table.confusion_groups();
+    j["confusable_weights"] = table.confusable_weights();
+  }
+  return j;
 }
 
 // The table of a perception shard's settings.loop_table, checked against
@@ -194,6 +216,10 @@ planner::ObservationTable TableContentOf(const json& settings, const std::string
           table.SetConcentration(t, theta, c, a[row]);
         }
       }
+    }
+    if (j.contains("confusion_groups") || j.contains("confusable_weights")) {
+      table.SetConfusion(j.at("confusion_groups").get<std::vector<std::uint8_t>>(),
+                         j.at("confusable_weights").get<std::vector<float>>());
     }
     if (TableHash(table) != settings.at("table_hash").get<std::string>())
       throw InputError(path + ": settings.loop_table: does not match settings.table_hash");

@@ -87,6 +87,15 @@ py::array_t<float> Concentrations(const PyTable& t, const py::object& type) {
   return out;
 }
 
+// [type, theta]: eps(t, theta), t-major as the table holds it.
+py::array_t<float> ConfusableWeights(const PyTable& t) {
+  const auto& tab = t.table;
+  const std::vector<py::ssize_t> shape = {tab.num_types(), tab.theta_levels()};
+  py::array_t<float> out(shape);
+  std::copy(tab.confusable_weights().begin(), tab.confusable_weights().end(), out.mutable_data());
+  return out;
+}
+
 std::vector<std::string> CellLabels(const PyTable& t, const py::object& type) {
   const int a = TypeIndex(t, type);
   std::vector<std::string> labels;
@@ -148,6 +157,18 @@ void BindTables(py::module_& m) {
       .def("concentrations", &Concentrations, py::arg("type"),
            "float32 array [theta, cell] of a true type: each row's look concentration a (0 in a "
            "table before format 3.1, and in the synthetic table)")
+      .def_property_readonly(
+          "confusion_groups",
+          [](const PyTable& t) {
+            return std::vector<int>(t.table.confusion_groups().begin(),
+                                    t.table.confusion_groups().end());
+          },
+          "per type, its confusion group (0: none; docs/tables.md \"Confusable poses\")")
+      .def_property_readonly(
+          "confusable_weights", &ConfusableWeights,
+          "float32 array [type, theta]: eps(t, theta), the share of objects of type t at theta "
+          "whose every view reads as their group's mean row (0 before format 3.2, and in the "
+          "synthetic table)")
       .def_property_readonly(
           "provenance", [](const PyTable& t) { return t.table.provenance(); },
           "free-form provenance: dataset identity, model hash, fit settings, tool version")

@@ -107,6 +107,8 @@ ConfusableFit FitConfusableWeights(const std::vector<CalibrationCluster>& cluste
   fit.expected.assign(cells, 0.0);
   fit.hit.assign(cells, 0.0);
   fit.samples.assign(cells, 0);
+  fit.uncapped.assign(cells, 0.0);
+  fit.caps.assign(cells, 0.0);
   fit.pooled.assign(n, 0.0);
   std::vector<double> q;
   for (const CalibrationCluster& c : clusters) {
@@ -154,6 +156,8 @@ ConfusableFit FitConfusableWeights(const std::vector<CalibrationCluster>& cluste
                     denominator
               : 0.0;
       const double cap = std::min(RowCap(table, groups, t, h), kMaxConfusableWeight);
+      fit.uncapped[k] = eps;
+      fit.caps[k] = cap;
       if (eps > cap) {
         eps = std::max(0.0, cap);
         ++fit.capped;
@@ -181,6 +185,18 @@ void AddConfusableProvenance(const ConfusableOptions& options, const ConfusableF
         fmt::format("{}{}={:.6g}", pooled.empty() ? "" : ",", table.type_names()[t], fit.pooled[t]);
   }
   p["fit.confusable_pooled"] = pooled;
+  // Each grouped type's eps before the cap, theta by theta: what the far
+  // views alone say where the rows' room capped it.
+  std::string uncapped;
+  for (int t = 0; t < table.num_types(); ++t) {
+    if (table.ConfusionGroup(t) == 0) continue;
+    uncapped += fmt::format("{}{}=", uncapped.empty() ? "" : ";", table.type_names()[t]);
+    for (int h = 0; h < table.theta_levels(); ++h) {
+      uncapped += fmt::format("{}{:.4g}", h == 0 ? "" : ",",
+                              fit.uncapped[static_cast<std::size_t>(t) * table.theta_levels() + h]);
+    }
+  }
+  p["fit.confusable_uncapped"] = uncapped;
 }
 
 }  // namespace actsee::tables

@@ -53,6 +53,9 @@ struct ConfusableFit {
   std::vector<float> weights;
   std::vector<double> far, expected, hit;
   std::vector<std::uint32_t> samples;
+  // Per (t, theta): eps before the cap, and the cap (the rows' room
+  // 0.999 min r / q, at most kMaxConfusableWeight; 0 for a type of no group).
+  std::vector<double> uncapped, caps;
   // Per type: its pooled eps (0 for a type of no group).
   std::vector<double> pooled;
   int capped = 0;  // (t, theta) whose eps the rows' room or kMaxConfusableWeight capped
@@ -80,8 +83,8 @@ ConfusableFit FitConfusableWeights(const std::vector<CalibrationCluster>& cluste
                                    const ConfusableOptions& options);
 
 // The provenance keys fit.confusable_*: method (fit or off), and for a fit
-// tau, clear_max, prior, capped and pooled (`name=eps,...` over the grouped
-// types).
+// tau, clear_max, prior, capped, pooled (`name=eps,...` over the grouped
+// types) and uncapped (`name=eps_0,...,eps_H-1;...`: eps before the cap).
 void AddConfusableProvenance(const ConfusableOptions& options, const ConfusableFit& fit,
                              const planner::ObservationTable& table,
                              std::map<std::string, std::string>* provenance);

@@ -154,6 +154,12 @@ def test_load_table_arrays(cli, tmp_path):
         assert numpy.array_equal(numpy.array(shown["probabilities"][a], dtype=numpy.float32), p[:, :, :n])
         assert numpy.array_equal(from_memory.probabilities(name), p)
         assert numpy.array_equal(from_memory.counts(name), t.counts(name))
+    # No confusion groups and every eps 0 (the synthetic table), as shown.
+    assert t.confusion_groups == shown["confusion_groups"] == [0] * n
+    eps = t.confusable_weights
+    assert eps.dtype == numpy.float32 and eps.shape == (n, t.theta_levels)
+    assert numpy.array_equal(eps, numpy.array(shown["confusable_weights"], dtype=numpy.float32))
+    assert not eps.any()
     with pytest.raises(actsee.Error, match="type 'purple' is not in the table"):
         t.probabilities("purple")
 

@@ -174,6 +174,10 @@ def test_fit_table_writes_the_cli_table_byte_for_byte(cli, toolkit, tmp_path):
     for name in table.type_names:
         assert numpy.array_equal(got["table"].probabilities(name), table.probabilities(name))
         assert numpy.array_equal(got["table"].concentrations(name), table.concentrations(name))
+    # The two-tone boxes are one confusion group; their eps fitted as the command line's.
+    assert table.confusion_groups == [1, 1, 0, 0, 0, 0]
+    assert table.provenance["fit.confusable_method"] == "fit"
+    assert numpy.array_equal(got["table"].confusable_weights, table.confusable_weights)
     # Without cross-validation, in memory only: the command line's --no-cross-validation.
     plain_cli = tmp_path / "plain.ptab"
     cli("tables", "fit", "--data", toolkit["test"], "--models", toolkit["models"], "--out", plain_cli,

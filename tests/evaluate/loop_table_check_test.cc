@@ -525,6 +525,37 @@ TEST(LoopTableCheck, PartOfTableOneAcrossThreadsAndShards) {
   EXPECT_EQ(
       by_name(TableOneFiles(MergeShards(dirs).result, "builtin:noisy")).at("loop_table_check.csv"),
       csv);
+
+  // A table with confusion groups and weights (format 3.2): its shards carry
+  // and hash them, the merge reads them back (SetConfusion's checks), and a
+  // changed weight no longer matches the hash; the shards of the table
+  // without (above) hold neither key, as before they existed.
+  EXPECT_EQ(texts[0].find("confusable_weights"), std::string::npos);
+  planner::ObservationTable confused = NoisyBoxTable();
+  std::vector<float> eps(static_cast<std::size_t>(confused.num_types()) * confused.theta_levels(),
+                         0.0f);
+  eps[static_cast<std::size_t>(kPinkBlue) * confused.theta_levels() + 3] = 0.125f;
+  std::vector<std::uint8_t> groups(confused.num_types(), 0);
+  groups[kPinkBlue] = groups[kYellowBlue] = 1;
+  confused.SetConfusion(groups, eps);
+  for (int i = 0; i < 3; ++i) {
+    options.shard = {i, 3};
+    std::ofstream(dirs[i] + "/shard.json")
+        << ShardJson(run(options), scenarios, "builtin:noisy", confused, {});
+  }
+  EXPECT_EQ(
+      by_name(TableOneFiles(MergeShards(dirs).result, "builtin:noisy")).at("loop_table_check.csv"),
+      csv);
+  for (std::size_t k = 0; k < dirs.size(); ++k) {
+    nlohmann::json doc = nlohmann::json::parse(read(dirs[k] + "/shard.json"));
+    nlohmann::json& table = doc.at("settings").at("loop_table");
+    EXPECT_EQ(table.at("confusion_groups").at(kYellowBlue), 1);
+    EXPECT_NE(doc.at("settings").at("table_hash"),
+              nlohmann::json::parse(texts[k]).at("settings").at("table_hash"));
+    table.at("confusable_weights").at(kPinkBlue * confused.theta_levels() + 3) = 0.0625;
+    std::ofstream(dirs[k] + "/shard.json") << doc.dump(1) << "\n";
+  }
+  refused("settings.loop_table: does not match settings.table_hash");
 }
 
 }  // namespace

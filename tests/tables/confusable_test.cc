@@ -142,6 +142,8 @@ TEST(ConfusableFit, TheCapKeepsEveryCleanRowNonNegative) {
   const ConfusableFit fit = FitConfusableWeights(w.clusters, w.table, kGroups, {});
   const double q_b = 0.5 * (w.table.Row(0, 0, 1)[1] + w.table.Row(1, 0, 1)[1]);
   EXPECT_NEAR(fit.weights[0], 0.999 * w.table.Row(0, 0, 1)[1] / q_b, 1e-6);
+  EXPECT_EQ(static_cast<float>(fit.caps[0]), fit.weights[0]);
+  EXPECT_NEAR(fit.uncapped[0], 0.05, 0.012);  // what cell 0's far views say
   EXPECT_GE(fit.capped, 1);
   planner::ObservationTable table = w.table;
   table.SetConfusion(kGroups, fit.weights);  // would throw above the cap
