@@ -74,6 +74,12 @@ extern "C" int LLVMFuzzerInitialize(int* argc, char*** argv) {
            actsee::tables::EncodeTable(actsee::planner::MakeSyntheticTable(*c, levels))});
     }
   }
+  // Format 3.2's section: the two two-tone boxes as one confusion group
+  // (their synthetic rows allow no weight above 0).
+  actsee::planner::ObservationTable boxes =
+      actsee::planner::MakeSyntheticTable(actsee::core::Catalog({all[0], all[1]}), 2);
+  boxes.SetConfusion({1, 1}, {0.0f, 0.0f, 0.0f, 0.0f});
+  seeds.push_back({"confusion-2-2", actsee::tables::EncodeTable(boxes)});
   actsee::fuzz::WriteSeedsIfNew(*argc, *argv, seeds);
   return 0;
 }

@@ -233,7 +233,7 @@ TEST(TableReaderTest, ReadsANewerMinorVersionAndSkipsItsExtension) {
   EXPECT_EQ(table.ConfusionGroup(1), 1);
   b.extension = Concentrations(kConcentrations) + Confusion({1, 1}, {0.25f});  // short of 3.2's
   ExpectError(b,
-              "extension length 24, expected at least 26 (the concentrations of the 4 rows, "
+              "extension length 22, expected at least 26 (the concentrations of the 4 rows, "
               "float32, then 2 confusion groups, u8, and 2 x 1 confusable weights, float32) in "
               "version 3.7");
 }

@@ -154,10 +154,12 @@ TEST_F(LookPairsFitTest, FitsTheLookConcentrationFromRepeatedLooks) {
   }
   EXPECT_NE(views.provenance().at("fit.concentration_pooled"),
             pairs.provenance().at("fit.concentration_pooled"));
-  // Every other provenance key is the same.
+  // Every other provenance key is the same, but for the confusable
+  // weights' outcomes, which the concentrations' Beta tails decide.
   auto rest = [](std::map<std::string, std::string> p) {
     for (const char* key : {"fit.concentration_method", "fit.concentration_look_pair_scenes",
-                            "fit.concentration_pooled"}) {
+                            "fit.concentration_pooled", "fit.confusable_pooled",
+                            "fit.confusable_uncapped", "fit.confusable_capped"}) {
       p.erase(key);
     }
     return p;

@@ -240,6 +240,10 @@ TEST_F(TablesFitCommandTest, TheFitDriverRefusesBadOptionsBeforeReading) {
   EXPECT_FALSE(o.IsValid(&why));
   EXPECT_EQ(why, "look_pair_scenes: must be >= 0, got -1");
   o.look_pair_scenes = 0;
+  o.confusable.tau = 0.0;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_EQ(why, "confusable tau: 0, expected in (0, 1)");
+  o.confusable.tau = 0.3;
   o.models_dir.clear();
   EXPECT_FALSE(o.IsValid(&why));
   EXPECT_EQ(why, "models: a model directory is required");
