@@ -302,6 +302,56 @@ TEST(TableFormatTest, AVersion31FileIsReadWithoutConfusion) {
   EXPECT_FALSE(read.has_confusion());
 }
 
+// The writer's bytes with one 3.2 value changed and the CRC made right
+// again: each refusal names the file, the field and the byte offset.
+TEST(TableFormatTest, CorruptConfusionValuesWithAValidCrcAreRefused) {
+  const ObservationTable table = CatalogTable();
+  const std::string bytes = EncodeTable(table);
+  const std::size_t rows = table.num_rows();
+  const std::size_t confusion_at = bytes.size() - 4 - rows * 4 * 8 - 6 - 4 * 60;
+  auto refused = [&](std::size_t at, const std::string& value) {
+    std::string corrupt = bytes.substr(0, bytes.size() - 4);
+    corrupt.replace(at, value.size(), value);
+    const std::uint32_t crc = Crc32(corrupt.data(), corrupt.size());
+    for (int i = 0; i < 4; ++i) corrupt.push_back(static_cast<char>((crc >> (8 * i)) & 0xFF));
+    try {
+      planner::ParseObservationTable(corrupt, "conf.ptab");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("read");
+  };
+  auto f32 = [](float f) {
+    std::string s(4, '\0');
+    std::memcpy(&s[0], &f, 4);
+    return s;
+  };
+  const std::size_t pink_blue_7 = confusion_at + 6 + 4 * 7;
+  EXPECT_EQ(refused(pink_blue_7, f32(std::nanf(""))),
+            "table file 'conf.ptab': confusable_weights[pink_blue][7] is NaN, expected finite and "
+            "in [0, 1) (at byte " +
+                std::to_string(pink_blue_7) + ")");
+  // pink_blue's rows allow eps up to min r / q = 0.25 / 0.5 (and 1.5 elsewhere): 0.75 is too
+  // much; orange_block has no group of two, so any eps is refused.
+  EXPECT_NE(refused(confusion_at + 6 + 4, f32(0.75f)).find("exceeds what its cell 0 allows"),
+            std::string::npos);
+  EXPECT_NE(refused(confusion_at + 6 + 4 * 20, f32(0.01f))
+                .find("confusable weight of orange_block at theta level 0 is 0.010000 but the type "
+                      "has no confusion group of two or more types (at byte " +
+                      std::to_string(confusion_at) + ")"),
+            std::string::npos);
+  EXPECT_NE(refused(confusion_at + 2, std::string("\x03", 1))
+                .find("confusion group of type 2 ('orange_block') is 3, expected 0, an earlier "
+                      "type's group or 2"),
+            std::string::npos);
+  // A third member of the two-tone boxes' group: pink_cylinder has whole cells, they regions.
+  EXPECT_NE(refused(confusion_at + 3, std::string("\x01", 1))
+                .find("confusion group 1 holds pink_blue and pink_cylinder of different cell "
+                      "schemes"),
+            std::string::npos);
+  EXPECT_EQ(refused(confusion_at + 6 + 4, f32(0.2f)), "read");  // within the rows' room
+}
+
 TEST(TableFormatTest, WriterRefusesGroupsOutOfTheFilesNumbering) {
   ObservationTable table({"a", "b", "c"}, 1, 1);
   table.SetConfusion({2, 2, 0}, {0.0f, 0.0f, 0.0f});  // SetConfusion takes any ids
