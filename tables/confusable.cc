@@ -45,7 +45,8 @@ std::vector<std::uint8_t> ConfusionGroupsOf(const std::vector<int>& shape_classe
 namespace {
 
 // The mass a row puts on the group's types other than t.
-double OthersMass(const float* row, const std::vector<std::uint8_t>& groups, int t) {
+template <typename Row>
+double OthersMass(const Row& row, const std::vector<std::uint8_t>& groups, int t) {
   double m = 0.0;
   for (int u = 0; u < static_cast<int>(groups.size()); ++u) {
     if (u != t && groups[u] == groups[t]) m += row[u];
@@ -67,21 +68,27 @@ void GroupMeanRow(const planner::ObservationTable& table, const std::vector<std:
   for (double& x : *q) x /= members;
 }
 
-// 0.999 min r(e) / q(e) over the cells of (t, theta) and the entries with
-// q(e) > 0: the largest eps whose clean rows are all >= 0, with room for
-// the float rounding of eps and the rows.
-double RowCap(const planner::ObservationTable& table, const std::vector<std::uint8_t>& groups,
-              int t, int theta) {
-  double cap = 1.0;
-  std::vector<double> q;
-  for (int c = 0; c < table.cells(t); ++c) {
-    GroupMeanRow(table, groups, t, theta, c, &q);
-    const float* row = table.Row(t, theta, c);
-    for (int e = 0; e < table.row_size(); ++e) {
-      if (q[e] > 0.0) cap = std::min(cap, row[e] / q[e]);
-    }
-  }
-  return 0.999 * cap;
+// One clear cell of a grouped type: its samples, far views and the shares
+// behind expected and hit.
+struct ClearCell {
+  std::size_t k = 0;  // (t, theta), t-major
+  int t = 0, theta = 0, cell = 0;
+  double samples = 0.0, far = 0.0;
+  double expected_share = 0.0;  // P(far) under the row's look Dirichlet
+};
+
+// P(far) of one view in the confused pose of `cell` at weight eps: the
+// confused row leans toward the row as ObservationTable::ConfusedShare says.
+double HitShare(const planner::ObservationTable& table, const std::vector<std::uint8_t>& groups,
+                const ClearCell& cell, double eps, double tau) {
+  std::vector<double> g;
+  GroupMeanRow(table, groups, cell.t, cell.theta, cell.cell, &g);
+  const float* row = table.Row(cell.t, cell.theta, cell.cell);
+  const double lambda =
+      planner::ObservationTable::ConfusedShare(row, g.data(), table.row_size(), eps);
+  const double m_q =
+      lambda * OthersMass(g, groups, cell.t) + (1.0 - lambda) * OthersMass(row, groups, cell.t);
+  return core::LookModelFarShare(table.Concentration(cell.t, cell.theta, cell.cell), m_q, tau);
 }
 
 }  // namespace
@@ -110,17 +117,22 @@ ConfusableFit FitConfusableWeights(const std::vector<CalibrationCluster>& cluste
   fit.uncapped.assign(cells, 0.0);
   fit.caps.assign(cells, 0.0);
   fit.pooled.assign(n, 0.0);
-  std::vector<double> q;
+  // The clear cells' sums, in sample order.
+  std::map<std::size_t, ClearCell> by_row;
   for (const CalibrationCluster& c : clusters) {
     const int t = c.true_type;
     if (c.merged || !grouped(t)) continue;
     const float* row = table.Row(t, c.theta_level, c.cell);
     const double m = OthersMass(row, groups, t);
     if (!(m < options.clear_max)) continue;
-    GroupMeanRow(table, groups, t, c.theta_level, c.cell, &q);
-    double m_q = 0.0;
-    for (int u = 0; u < n; ++u) {
-      if (u != t && groups[u] == groups[t]) m_q += q[u];
+    ClearCell& cell = by_row[table.RowIndex(t, c.theta_level, c.cell)];
+    if (cell.samples == 0.0) {
+      cell.k = static_cast<std::size_t>(t) * levels + c.theta_level;
+      cell.t = t;
+      cell.theta = c.theta_level;
+      cell.cell = c.cell;
+      cell.expected_share =
+          core::LookModelFarShare(table.Concentration(t, c.theta_level, c.cell), m, options.tau);
     }
     bool far = false;
     if (!c.missed) {
@@ -131,38 +143,52 @@ ConfusableFit FitConfusableWeights(const std::vector<CalibrationCluster>& cluste
       }
       far = others / sum > options.tau;
     }
-    const double a = table.Concentration(t, c.theta_level, c.cell);
-    const std::size_t k = static_cast<std::size_t>(t) * levels + c.theta_level;
-    fit.far[k] += far ? 1.0 : 0.0;
-    fit.expected[k] += core::LookModelFarShare(a, m, options.tau);
-    fit.hit[k] += core::LookModelFarShare(a, m_q, options.tau);
-    ++fit.samples[k];
+    cell.samples += 1.0;
+    cell.far += far ? 1.0 : 0.0;
+  }
+  for (const auto& [row, cell] : by_row) {
+    fit.far[cell.k] += cell.far;
+    fit.expected[cell.k] += cell.samples * cell.expected_share;
+    fit.samples[cell.k] += static_cast<std::uint32_t>(cell.samples);
+  }
+  // eps and the hits depend on each other (a clear cell's confused row
+  // leans toward its row the more, the larger eps): a fixed point from the
+  // hits of the full group mean (lambda = 1), kConfusableIterations rounds.
+  std::vector<double> eps(cells, 0.0);
+  for (int round = 0; round <= kConfusableIterations; ++round) {
+    std::fill(fit.hit.begin(), fit.hit.end(), 0.0);
+    for (const auto& [row, cell] : by_row) {
+      const double at = round == 0 ? 0.0 : eps[cell.k];
+      fit.hit[cell.k] += cell.samples * HitShare(table, groups, cell, at, options.tau);
+    }
+    for (int t = 0; t < n; ++t) {
+      if (!grouped(t)) continue;
+      double excess = 0.0, hits = 0.0;
+      for (int h = 0; h < levels; ++h) {
+        const std::size_t k = static_cast<std::size_t>(t) * levels + h;
+        excess += fit.far[k] - fit.expected[k];
+        hits += fit.hit[k];
+      }
+      fit.pooled[t] = hits > 0.0 ? std::max(0.0, excess) / hits : 0.0;
+      for (int h = 0; h < levels; ++h) {
+        const std::size_t k = static_cast<std::size_t>(t) * levels + h;
+        const double denominator = fit.hit[k] + options.prior;
+        fit.uncapped[k] =
+            denominator > 0.0
+                ? std::max(0.0, fit.far[k] - fit.expected[k] + options.prior * fit.pooled[t]) /
+                      denominator
+                : 0.0;
+        eps[k] = std::min(fit.uncapped[k], kMaxConfusableWeight);
+      }
+    }
   }
   for (int t = 0; t < n; ++t) {
     if (!grouped(t)) continue;
-    double excess = 0.0, hits = 0.0;
     for (int h = 0; h < levels; ++h) {
       const std::size_t k = static_cast<std::size_t>(t) * levels + h;
-      excess += fit.far[k] - fit.expected[k];
-      hits += fit.hit[k];
-    }
-    fit.pooled[t] = hits > 0.0 ? std::max(0.0, excess) / hits : 0.0;
-    for (int h = 0; h < levels; ++h) {
-      const std::size_t k = static_cast<std::size_t>(t) * levels + h;
-      const double denominator = fit.hit[k] + options.prior;
-      double eps =
-          denominator > 0.0
-              ? std::max(0.0, fit.far[k] - fit.expected[k] + options.prior * fit.pooled[t]) /
-                    denominator
-              : 0.0;
-      const double cap = std::min(RowCap(table, groups, t, h), kMaxConfusableWeight);
-      fit.uncapped[k] = eps;
-      fit.caps[k] = cap;
-      if (eps > cap) {
-        eps = std::max(0.0, cap);
-        ++fit.capped;
-      }
-      fit.weights[k] = static_cast<float>(eps);
+      fit.caps[k] = kMaxConfusableWeight;
+      if (fit.uncapped[k] > kMaxConfusableWeight) ++fit.capped;
+      fit.weights[k] = static_cast<float>(eps[k]);
     }
   }
   return fit;

@@ -24,6 +24,8 @@ namespace actsee::tables {
 // The largest confusable weight the fit writes (a type is in its clean pose
 // at least half the time).
 inline constexpr double kMaxConfusableWeight = 0.5;
+// Rounds of the fixed point between eps and the hits (FitConfusableWeights).
+inline constexpr int kConfusableIterations = 20;
 
 struct ConfusableOptions {
   // false (`tables fit --confusable off`): the groups are written and every
@@ -53,12 +55,12 @@ struct ConfusableFit {
   std::vector<float> weights;
   std::vector<double> far, expected, hit;
   std::vector<std::uint32_t> samples;
-  // Per (t, theta): eps before the cap, and the cap (the rows' room
-  // 0.999 min r / q, at most kMaxConfusableWeight; 0 for a type of no group).
+  // Per (t, theta): eps before the cap, and the cap (kMaxConfusableWeight;
+  // 0 for a type of no group).
   std::vector<double> uncapped, caps;
   // Per type: its pooled eps (0 for a type of no group).
   std::vector<double> pooled;
-  int capped = 0;  // (t, theta) whose eps the rows' room or kMaxConfusableWeight capped
+  int capped = 0;  // (t, theta) whose eps kMaxConfusableWeight capped
 };
 
 // For each type t of a group of two or more and each theta level, over the
@@ -68,13 +70,14 @@ struct ConfusableFit {
 //   far = [sum_u x(u) > tau],  expected = P(Beta(a m, a (1 - m)) > tau),
 //   hit = P(Beta(a m_q, a (1 - m_q)) > tau)
 // (core::LookModelFarShare: a the row's look concentration, m_q the same
-// mass in q; a = 0 is the look model's one-hot x, far with probability m
-// and m_q). E = sum (far - expected) and H = sum hit per (t, theta); t's
-// pooled eps_pool = max(0, sum_theta E) / sum_theta H and
-//   eps(t, theta) = max(0, E + m0 eps_pool) / (H + m0),
-// capped at 0.999 min r(e) / q(e) over the cells of (t, theta) and the
-// entries with q(e) > 0 (every clean row stays >= 0) and at
-// kMaxConfusableWeight. `table` holds the fitted rows and concentrations;
+// mass in the cell's confused row q = lambda g + (1 - lambda) r, g the
+// group's mean row and lambda ObservationTable::ConfusedShare at eps; a = 0
+// is the look model's one-hot x, far with probability m and m_q).
+// E = sum (far - expected) and H = sum hit per (t, theta); t's pooled
+// eps_pool = max(0, sum_theta E) / sum_theta H and
+//   eps(t, theta) = min(max(0, E + m0 eps_pool) / (H + m0), kMaxConfusableWeight),
+// H and eps iterated to a fixed point from lambda = 1 (kConfusableIterations
+// rounds). `table` holds the fitted rows and concentrations;
 // samples must be valid for its shape (ValidateClusters).
 // @throws InputError for invalid options or groups of the wrong size.
 ConfusableFit FitConfusableWeights(const std::vector<CalibrationCluster>& clusters,

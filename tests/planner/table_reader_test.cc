@@ -288,14 +288,23 @@ TEST(TableReaderTest, RejectsA32SectionOfTheWrongLengthOrBadGroupsOrWeights) {
   ExpectError(b, "confusable_weights[red][0] is 1.000000, expected finite and in [0, 1)");
   b.extension = Concentrations(kConcentrations) + Confusion({1, 1}, {-0.5f, 0.0f});
   ExpectError(b, "confusable_weights[red][0] is negative");
-  // SetConfusion's checks, in one line naming the file and the section: red's eps may be at
-  // most min r / q = 0.25 / 0.5625 (cell 0) and green's 0 (its cell 1 never reads red).
-  b.extension = Concentrations(kConcentrations) + Confusion({1, 1}, {0.5f, 0.0f});
-  ExpectError(b, "confusable weight of red at theta level 0 (0.500000) exceeds what its cell 0");
-  ExpectError(b, "(at byte " + std::to_string(groups_at) + ")");
-  b.extension = Concentrations(kConcentrations) + Confusion({1, 1}, {0.0f, 0.01f});
-  ExpectError(b, "confusable weight of green at theta level 0");
+  // Any eps in [0, 1) of a group of two is read: where a row is too clear
+  // for the group's mean (red's cell 0 at 0.5), the confused row leans
+  // toward it (ObservationTable::ConfusedShare) and the clean row stays >= 0.
+  b.extension = Concentrations(kConcentrations) + Confusion({1, 1}, {0.5f, 0.01f});
+  EXPECT_EQ(ErrorOf(b.Build()), "");
+  const ObservationTable leaning = ParseObservationTable(b.Build(), "t.ptab");
+  EXPECT_TRUE(leaning.has_confusion());
+  for (int u : {0, 1, kNotSeen}) {
+    EXPECT_GE(leaning.LatentProbability(0, 0, 0, u, false), 0.0) << u;
+    EXPECT_NEAR(0.5 * leaning.LatentProbability(0, 0, 0, u, false) +
+                    0.5 * leaning.LatentProbability(0, 0, 0, u, true),
+                leaning.Probability(0, 0, 0, u), 1e-6)
+        << u;
+  }
+  // SetConfusion's checks, in one line naming the file and the section.
   b.extension = Concentrations(kConcentrations) + Confusion({0, 1}, {0.0f, 0.01f});
+  ExpectError(b, "(at byte " + std::to_string(groups_at) + ")");
   ExpectError(b, "no confusion group of two or more types");
   // A group of one with eps 0 is a table without confusion.
   b.extension = Concentrations(kConcentrations) + Confusion({0, 1}, {0.0f, 0.0f});

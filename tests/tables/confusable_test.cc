@@ -135,20 +135,28 @@ TEST(ConfusableFit, DataWithoutConfusionGiveWeightsNearZero) {
   EXPECT_EQ(none.samples, std::vector<std::uint32_t>(4, 0u));
 }
 
-// Cell 1 of a reads b a thousandth of the time, so eps q <= r there caps
-// eps at 0.999 * 0.001 / q(b), whatever cell 0's far views say.
-TEST(ConfusableFit, TheCapKeepsEveryCleanRowNonNegative) {
+// Cell 1 of a reads b a thousandth of the time, too clear for the group's
+// full mean at eps 0.05: its confused row leans toward the row
+// (ObservationTable::ConfusedShare), so cell 1 no longer caps eps and cell
+// 0's far views still say 0.05; every clean row stays >= 0.
+TEST(ConfusableFit, ARowTooClearForTheGroupMeanDoesNotCapTheWeight) {
   const World w = MakeWorld(13, {0.05, 0.0}, 2000, {0.989, 0.001, 0.01});
   const ConfusableFit fit = FitConfusableWeights(w.clusters, w.table, kGroups, {});
-  const double q_b = 0.5 * (w.table.Row(0, 0, 1)[1] + w.table.Row(1, 0, 1)[1]);
-  EXPECT_NEAR(fit.weights[0], 0.999 * w.table.Row(0, 0, 1)[1] / q_b, 1e-6);
-  EXPECT_EQ(static_cast<float>(fit.caps[0]), fit.weights[0]);
-  EXPECT_NEAR(fit.uncapped[0], 0.05, 0.012);  // what cell 0's far views say
-  EXPECT_GE(fit.capped, 1);
+  EXPECT_NEAR(fit.weights[0], 0.05, 0.012);
+  EXPECT_EQ(fit.capped, 0);
+  EXPECT_EQ(fit.caps[0], kMaxConfusableWeight);
   planner::ObservationTable table = w.table;
-  table.SetConfusion(kGroups, fit.weights);  // would throw above the cap
-  for (int e = 0; e < 3; ++e)
-    EXPECT_GE(table.LatentProbability(0, 0, 1, e == 2 ? -2 : e, false), 0.0);
+  table.SetConfusion(kGroups, fit.weights);
+  for (int e = 0; e < 3; ++e) {
+    const int u = e == 2 ? planner::kNotSeen : e;
+    EXPECT_GE(table.LatentProbability(0, 0, 1, u, false), 0.0);
+    EXPECT_NEAR((1 - fit.weights[0]) * table.LatentProbability(0, 0, 1, u, false) +
+                    fit.weights[0] * table.LatentProbability(0, 0, 1, u, true),
+                table.Probability(0, 0, 1, u), 1e-6);
+  }
+  // Cell 1's confused row reads b at most r(b) / eps, far below the mean's.
+  EXPECT_LE(table.LatentProbability(0, 0, 1, 1, true),
+            table.Row(0, 0, 1)[1] / fit.weights[0] + 1e-6);
 }
 
 // Only clear cells count: with clear_max below a's mass on b (0.044 at

@@ -331,10 +331,10 @@ TEST(TableFormatTest, CorruptConfusionValuesWithAValidCrcAreRefused) {
             "table file 'conf.ptab': confusable_weights[pink_blue][7] is NaN, expected finite and "
             "in [0, 1) (at byte " +
                 std::to_string(pink_blue_7) + ")");
-  // pink_blue's rows allow eps up to min r / q = 0.25 / 0.5 (and 1.5 elsewhere): 0.75 is too
-  // much; orange_block has no group of two, so any eps is refused.
-  EXPECT_NE(refused(confusion_at + 6 + 4, f32(0.75f)).find("exceeds what its cell 0 allows"),
-            std::string::npos);
+  // Any eps in [0, 1) of pink_blue is read (its confused row leans toward a
+  // row too clear for the group's mean); orange_block has no group of two,
+  // so any eps is refused.
+  EXPECT_EQ(refused(confusion_at + 6 + 4, f32(0.75f)), "read");
   EXPECT_NE(refused(confusion_at + 6 + 4 * 20, f32(0.01f))
                 .find("confusable weight of orange_block at theta level 0 is 0.010000 but the type "
                       "has no confusion group of two or more types (at byte " +

@@ -154,12 +154,12 @@ TEST_F(TablesFitCommandTest, ConfusableOffWritesZeroWeightsAndBadNumbersAreRefus
   EXPECT_FALSE(b.has_confusion());
   EXPECT_EQ(b.provenance().at("fit.confusable_method"), "off");
   EXPECT_EQ(a.provenance().at("fit.confusable_prior"), "0");
-  for (const std::string& bad :
-       {"--confusable-tau 1", "--confusable-tau 0", "--confusable-clear-max 1.5",
-        "--confusable-prior -2", "--confusable maybe"}) {
+  for (const char* bad : {"--confusable-tau 1", "--confusable-tau 0", "--confusable-clear-max 1.5",
+                          "--confusable-prior -2", "--confusable maybe"}) {
     const Result refused = RunActsee(args + " --out " + off + " " + bad);
     EXPECT_EQ(refused.exit_code, 2) << bad << ": " << refused.out;
-    EXPECT_NE(refused.out.find(bad.substr(0, bad.find(' ')) + ":"), std::string::npos)
+    const std::string flag(bad);
+    EXPECT_NE(refused.out.find(flag.substr(0, flag.find(' ')) + ":"), std::string::npos)
         << refused.out;
   }
 }
