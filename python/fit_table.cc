@@ -3,6 +3,7 @@
 // pipeline run, so the table file holds the same bytes.
 #include <pybind11/stl.h>
 
+#include <string>
 #include <vector>
 
 #include "core/error.h"
@@ -29,8 +30,9 @@ py::object CrossValidationDict(const tables::EstimateReport& report, bool asked)
 
 py::dict FitTable(const py::object& data, const py::object& models, const py::object& out,
                   std::uint64_t seed, int folds, bool tie_cylinder_theta, bool cross_validation,
-                  std::int64_t look_pair_scenes, int threads, const py::object& catalog,
-                  const py::object& shelf) {
+                  std::int64_t look_pair_scenes, int threads, const std::string& confusable,
+                  double confusable_tau, double confusable_clear_max, double confusable_prior,
+                  const py::object& catalog, const py::object& shelf) {
   tables::FitDriverOptions o;
   o.data_path = PathArgument(data, "data");
   o.models_dir = PathArgument(models, "models");
@@ -41,6 +43,13 @@ py::dict FitTable(const py::object& data, const py::object& models, const py::ob
   o.cross_validate = cross_validation;
   o.look_pair_scenes = look_pair_scenes;
   o.threads = threads;
+  if (confusable != "fit" && confusable != "off") {
+    throw InputError("confusable: '" + confusable + "', expected 'fit' or 'off'");
+  }
+  o.confusable.fit = confusable == "fit";
+  o.confusable.tau = confusable_tau;
+  o.confusable.clear_max = confusable_clear_max;
+  o.confusable.prior = confusable_prior;
   CheckOptions(o);
   const World world = LoadWorld(catalog, shelf);
   std::vector<NamedPath> inputs = {{"data", o.data_path}, {"models", o.models_dir}};
@@ -75,6 +84,9 @@ void BindTableFit(py::module_& m) {
       py::arg("seed") = 1, py::arg("folds") = 5, py::arg("tie_cylinder_theta") = false,
       py::arg("cross_validation") = true,
       py::arg("look_pair_scenes") = tables::kDefaultLookPairScenes, py::arg("threads") = 1,
+      py::arg("confusable") = "fit", py::arg("confusable_tau") = tables::ConfusableOptions{}.tau,
+      py::arg("confusable_clear_max") = tables::ConfusableOptions{}.clear_max,
+      py::arg("confusable_prior") = tables::ConfusableOptions{}.prior,
       py::arg("catalog") = py::none(), py::arg("shelf") = py::none(),
       "`actsee tables fit --data DATA --models MODELS --out OUT` without the shell: fits\n"
       "p(t' | t, theta, cell) from a calibration dataset (never the SVM's training set) with the\n"
@@ -83,7 +95,9 @@ void BindTableFit(py::module_& m) {
       "--no-cross-validation), and writes the same table file, byte for byte (out=None: not\n"
       "written). tie_cylinder_theta=True is --tie-cylinder-theta; look_pair_scenes and threads\n"
       "are --look-pair-scenes (the look concentration from two fresh renders of the calibration\n"
-      "run's first N scenes; 0: across views, without re-rendering) and --threads. Returns\n"
+      "run's first N scenes; 0: across views, without re-rendering) and --threads;\n"
+      "confusable ('fit' or 'off'), confusable_tau, confusable_clear_max and confusable_prior\n"
+      "are --confusable, --confusable-tau, --confusable-clear-max and --confusable-prior. Returns\n"
       "{'out', 'clusters',\n"
       "'missed_objects', 'clusters_used', 'merged_left_out', 'cross_validation' (None, or "
       "'folds',\n"

@@ -115,6 +115,10 @@ def test_confusion_bad_input(cli, toolkit, tmp_path):
     assert not (tmp_path / "r2").exists()
     with pytest.raises(actsee.Error, match="^look_pair_scenes: must be >= 0, got -1$"):
         actsee.fit_table(toolkit["test"], toolkit["models"], tmp_path / "c.ptab", look_pair_scenes=-1)
+    with pytest.raises(actsee.Error, match="^confusable: 'maybe', expected 'fit' or 'off'$"):
+        actsee.fit_table(toolkit["test"], toolkit["models"], tmp_path / "c.ptab", confusable="maybe")
+    with pytest.raises(actsee.Error, match="^confusable tau: 1, expected in \\(0, 1\\)$"):
+        actsee.fit_table(toolkit["test"], toolkit["models"], tmp_path / "c.ptab", confusable_tau=1.0)
     with pytest.raises(actsee.Error, match="out is the same file as the input"):
         actsee.confusion(toolkit["test"], toolkit["models"], toolkit["test"])
     with pytest.raises(actsee.Error, match="^bootstrap: must be between 1 and 100000, got 0$"):
@@ -197,6 +201,20 @@ def test_fit_table_writes_the_cli_table_byte_for_byte(cli, toolkit, tmp_path):
                               look_pair_scenes=0, threads=2)
     assert across["table"].provenance == actsee.load_table(across_cli).provenance
     assert across["table"].provenance["fit.concentration_method"] == "across_views"
+    # confusable="off" and the confusable_* numbers are --confusable off and --confusable-*.
+    off_cli, tuned_cli = tmp_path / "off.ptab", tmp_path / "tuned.ptab"
+    cli("tables", "fit", "--data", toolkit["test"], "--models", toolkit["models"], "--out", off_cli,
+        "--no-cross-validation", "--confusable", "off")
+    off = actsee.fit_table(toolkit["test"], toolkit["models"], None, cross_validation=False, confusable="off")
+    assert off["table"].provenance == actsee.load_table(off_cli).provenance
+    assert not numpy.any(off["table"].confusable_weights)
+    cli("tables", "fit", "--data", toolkit["test"], "--models", toolkit["models"], "--out", tuned_cli,
+        "--no-cross-validation", "--confusable-tau", 0.4, "--confusable-clear-max", 0.2, "--confusable-prior", 5)
+    tuned = actsee.fit_table(toolkit["test"], toolkit["models"], None, cross_validation=False, confusable_tau=0.4,
+                             confusable_clear_max=0.2, confusable_prior=5)
+    assert tuned["table"].provenance == actsee.load_table(tuned_cli).provenance
+    assert tuned["table"].provenance["fit.confusable_prior"] == "5"
+    assert numpy.array_equal(tuned["table"].confusable_weights, actsee.load_table(tuned_cli).confusable_weights)
 
 
 def test_fit_table_bad_input(cli, toolkit, tmp_path):
