@@ -389,6 +389,12 @@ void PrintConfusableFit(const planner::ObservationTable& t, const tables::Estima
                             report.confusable.caps[k]);
     }
   }
+  int significant = 0;
+  for (std::uint8_t x : report.confusable.significant) significant += x;
+  std::cout << fmt::format(
+      "confusable pose: {} of (type, theta) hold more far views than their rows expect "
+      "(alpha {}, family-wise); eps 0 elsewhere\n",
+      significant, options.alpha);
   std::cout << fmt::format(
       "confusable pose eps pooled per grouped type: {}; {} of (type, theta) capped{}\n",
       line.empty() ? std::string("no group of two or more types") : line, report.confusable.capped,
@@ -511,6 +517,11 @@ void AddTablesCommands(CLI::App& app) {
                   "m0: each theta's eps is shrunk toward its type's pooled eps by m0 confused "
                   "views' worth of far views (default 20, >= 0)")
       ->check(ConfusableCheck(&tables::ConfusableOptions::prior));
+  fit->add_option("--confusable-alpha", fit_args->confusable_options.alpha,
+                  "eps(t, theta) is fitted only where the far views exceed what the row expects "
+                  "at this family-wise level (Bonferroni over the (type, theta) tested, Poisson "
+                  "tail), 0 elsewhere (default 0.05, in (0, 1]; 1: no test)")
+      ->check(ConfusableCheck(&tables::ConfusableOptions::alpha));
   RequireAtLeast(*fit, 0, {"--look-pair-scenes"});
   fit_args->world.AddTo(*fit);
   fit->callback([fit, fit_args] { CheckOutputsApart(*fit, {"--out"}), RunFit(*fit_args); });

@@ -23,7 +23,32 @@ bool ConfusableOptions::IsValid(std::string* why) const {
   if (!(std::isfinite(prior) && prior >= 0.0)) {
     return bad(fmt::format("prior: {}, expected finite and >= 0", prior));
   }
+  if (!(alpha > 0.0 && alpha <= 1.0))
+    return bad(fmt::format("alpha: {}, expected in (0, 1]", alpha));
   return true;
+}
+
+double PoissonUpperTail(double k, double mean) {
+  const double need = std::ceil(k - 1e-9);
+  if (need <= 0.0) return 1.0;
+  if (!(mean > 0.0)) return 0.0;
+  auto term = [mean](double j) {
+    return std::exp(-mean + j * std::log(mean) - std::lgamma(j + 1.0));
+  };
+  if (need <= mean) {
+    // 1 - sum_{j < need} of the terms: the tail is not small.
+    double below = 0.0;
+    for (double j = 0.0; j < need; j += 1.0) below += term(j);
+    return std::min(1.0, std::max(0.0, 1.0 - below));
+  }
+  // The tail summed directly (no cancellation): terms fall off past the mean.
+  double tail = 0.0;
+  for (double j = need;; j += 1.0) {
+    const double x = term(j);
+    tail += x;
+    if (x < 1e-17 * tail || j > need + 10000.0) break;
+  }
+  return std::min(1.0, tail);
 }
 
 std::vector<std::uint8_t> ConfusionGroupsOf(const std::vector<int>& shape_classes) {
@@ -151,6 +176,16 @@ ConfusableFit FitConfusableWeights(const std::vector<CalibrationCluster>& cluste
     fit.expected[cell.k] += cell.samples * cell.expected_share;
     fit.samples[cell.k] += static_cast<std::uint32_t>(cell.samples);
   }
+  // The test: which (t, theta) hold more far views than the row expects.
+  int tested = 0;
+  for (std::size_t k = 0; k < cells; ++k) tested += fit.samples[k] > 0 ? 1 : 0;
+  fit.p_values.assign(cells, 1.0);
+  fit.significant.assign(cells, 0);
+  for (std::size_t k = 0; k < cells; ++k) {
+    if (fit.samples[k] == 0) continue;
+    fit.p_values[k] = PoissonUpperTail(fit.far[k], fit.expected[k]);
+    fit.significant[k] = options.alpha >= 1.0 || fit.p_values[k] < options.alpha / tested ? 1 : 0;
+  }
   // eps and the hits depend on each other (a clear cell's confused row
   // leans toward its row the more, the larger eps): a fixed point from the
   // hits of the full group mean (lambda = 1), kConfusableIterations rounds.
@@ -178,7 +213,7 @@ ConfusableFit FitConfusableWeights(const std::vector<CalibrationCluster>& cluste
                 ? std::max(0.0, fit.far[k] - fit.expected[k] + options.prior * fit.pooled[t]) /
                       denominator
                 : 0.0;
-        eps[k] = std::min(fit.uncapped[k], kMaxConfusableWeight);
+        eps[k] = fit.significant[k] ? std::min(fit.uncapped[k], kMaxConfusableWeight) : 0.0;
       }
     }
   }
@@ -187,7 +222,7 @@ ConfusableFit FitConfusableWeights(const std::vector<CalibrationCluster>& cluste
     for (int h = 0; h < levels; ++h) {
       const std::size_t k = static_cast<std::size_t>(t) * levels + h;
       fit.caps[k] = kMaxConfusableWeight;
-      if (fit.uncapped[k] > kMaxConfusableWeight) ++fit.capped;
+      if (fit.significant[k] && fit.uncapped[k] > kMaxConfusableWeight) ++fit.capped;
       fit.weights[k] = static_cast<float>(eps[k]);
     }
   }
@@ -203,6 +238,10 @@ void AddConfusableProvenance(const ConfusableOptions& options, const ConfusableF
   p["fit.confusable_tau"] = fmt::format("{}", options.tau);
   p["fit.confusable_clear_max"] = fmt::format("{}", options.clear_max);
   p["fit.confusable_prior"] = fmt::format("{}", options.prior);
+  p["fit.confusable_alpha"] = fmt::format("{}", options.alpha);
+  int significant = 0;
+  for (std::uint8_t x : fit.significant) significant += x;
+  p["fit.confusable_significant"] = std::to_string(significant);
   p["fit.confusable_capped"] = std::to_string(fit.capped);
   std::string pooled;
   for (int t = 0; t < table.num_types(); ++t) {
@@ -223,6 +262,17 @@ void AddConfusableProvenance(const ConfusableOptions& options, const ConfusableF
     }
   }
   p["fit.confusable_uncapped"] = uncapped;
+  // Each grouped type's p-values of the far-view test, theta by theta.
+  std::string p_values;
+  for (int t = 0; t < table.num_types(); ++t) {
+    if (table.ConfusionGroup(t) == 0) continue;
+    p_values += fmt::format("{}{}=", p_values.empty() ? "" : ";", table.type_names()[t]);
+    for (int h = 0; h < table.theta_levels(); ++h) {
+      p_values += fmt::format("{}{:.3g}", h == 0 ? "" : ",",
+                              fit.p_values[static_cast<std::size_t>(t) * table.theta_levels() + h]);
+    }
+  }
+  p["fit.confusable_p"] = p_values;
 }
 
 }  // namespace actsee::tables

@@ -39,6 +39,11 @@ struct ConfusableOptions {
   // (the far views expected if every view were confused; about m0 clusters
   // where a confused view is far almost surely).
   double prior = 20.0;
+  // alpha: a (t, theta)'s eps is fitted only where its far views exceed
+  // what the row expects at this family-wise level (Bonferroni over the
+  // grouped (t, theta) with samples; the Poisson tail of the far count
+  // given the expected); elsewhere eps is 0. 1: no test.
+  double alpha = 0.05;
   bool IsValid(std::string* why) const;  // names the violated field
 };
 
@@ -55,6 +60,10 @@ struct ConfusableFit {
   std::vector<float> weights;
   std::vector<double> far, expected, hit;
   std::vector<std::uint32_t> samples;
+  // Per (t, theta): P(N >= far) for N ~ Poisson(expected), and whether it
+  // is below alpha / (the grouped (t, theta) with samples): eps is 0 where not.
+  std::vector<double> p_values;
+  std::vector<std::uint8_t> significant;
   // Per (t, theta): eps before the cap, and the cap (kMaxConfusableWeight;
   // 0 for a type of no group).
   std::vector<double> uncapped, caps;
@@ -75,7 +84,9 @@ struct ConfusableFit {
 // is the look model's one-hot x, far with probability m and m_q).
 // E = sum (far - expected) and H = sum hit per (t, theta); t's pooled
 // eps_pool = max(0, sum_theta E) / sum_theta H and
-//   eps(t, theta) = min(max(0, E + m0 eps_pool) / (H + m0), kMaxConfusableWeight),
+//   eps(t, theta) = min(max(0, E + m0 eps_pool) / (H + m0), kMaxConfusableWeight)
+// where the far views exceed the expected at the family-wise level alpha
+// (ConfusableOptions::alpha), and 0 elsewhere,
 // H and eps iterated to a fixed point from lambda = 1 (kConfusableIterations
 // rounds). `table` holds the fitted rows and concentrations;
 // samples must be valid for its shape (ValidateClusters).
@@ -86,10 +97,17 @@ ConfusableFit FitConfusableWeights(const std::vector<CalibrationCluster>& cluste
                                    const ConfusableOptions& options);
 
 // The provenance keys fit.confusable_*: method (fit or off), and for a fit
-// tau, clear_max, prior, capped, pooled (`name=eps,...` over the grouped
-// types) and uncapped (`name=eps_0,...,eps_H-1;...`: eps before the cap).
+// tau, clear_max, prior, alpha, significant (how many (t, theta)), capped, pooled (`name=eps,...`
+// over the grouped types) and uncapped (`name=eps_0,...,eps_H-1;...`: eps before the cap).
 void AddConfusableProvenance(const ConfusableOptions& options, const ConfusableFit& fit,
                              const planner::ObservationTable& table,
                              std::map<std::string, std::string>* provenance);
+
+}  // namespace actsee::tables
+
+namespace actsee::tables {
+
+// P(N >= k) for N ~ Poisson(mean): 1 for k <= 0.
+double PoissonUpperTail(double k, double mean);
 
 }  // namespace actsee::tables

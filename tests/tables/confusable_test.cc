@@ -125,6 +125,44 @@ TEST(ConfusableFit, RecoversTheWeightOfTheConfusedViews) {
   EXPECT_TRUE(table.has_confusion());
 }
 
+TEST(ConfusableFit, PoissonUpperTailAgainstClosedForms) {
+  EXPECT_EQ(PoissonUpperTail(0, 3.0), 1.0);
+  EXPECT_NEAR(PoissonUpperTail(1, 2.0), 1.0 - std::exp(-2.0), 1e-12);
+  EXPECT_NEAR(PoissonUpperTail(3, 0.5), 1.0 - std::exp(-0.5) * (1 + 0.5 + 0.125), 1e-12);
+  EXPECT_EQ(PoissonUpperTail(2, 0.0), 0.0);
+  EXPECT_LT(PoissonUpperTail(40, 2.0), 1e-30);
+  EXPECT_GT(PoissonUpperTail(40, 2.0), 0.0);
+  EXPECT_NEAR(PoissonUpperTail(4, 1.0) / PoissonUpperTail(5, 1.0),
+              1 + (1.0 / 24) / PoissonUpperTail(5, 1.0) * std::exp(-1.0), 1e-9);
+}
+
+// A weight whose far views are not significant is 0. eps 0.003 at theta 0
+// over 500 views gives a few far views where the row expects almost none:
+// p 0.0045, below 0.05 / 4 (the (t, theta) tested) but not below 0.01 / 4;
+// eps 0.05 is significant at either level. alpha = 1 tests nothing.
+TEST(ConfusableFit, OnlySignificantFarViewsGiveAWeight) {
+  const World w = MakeWorld(16, {0.003, 0.05}, 500);
+  const ConfusableFit fit = FitConfusableWeights(w.clusters, w.table, kGroups, {});
+  EXPECT_NEAR(fit.p_values[0], PoissonUpperTail(fit.far[0], fit.expected[0]), 1e-15);
+  EXPECT_EQ(fit.significant[0], 1) << fit.p_values[0];
+  EXPECT_GT(fit.weights[0], 0.0f);
+  ConfusableOptions strict;
+  strict.alpha = 0.01;
+  const ConfusableFit gated = FitConfusableWeights(w.clusters, w.table, kGroups, strict);
+  EXPECT_EQ(gated.significant[0], 0) << gated.p_values[0];
+  EXPECT_EQ(gated.weights[0], 0.0f);
+  EXPECT_EQ(gated.significant[1], 1) << gated.p_values[1];
+  EXPECT_NEAR(gated.weights[1], 0.05, 0.02);
+  EXPECT_EQ(gated.weights[2], 0.0f);  // b: no far views beyond its row's
+  ConfusableOptions untested;
+  untested.alpha = 1.0;
+  const ConfusableFit all = FitConfusableWeights(w.clusters, w.table, kGroups, untested);
+  EXPECT_EQ(all.weights[0], fit.weights[0]);
+  ConfusableOptions bad;
+  bad.alpha = 0.0;
+  EXPECT_FALSE(bad.IsValid(nullptr));
+}
+
 TEST(ConfusableFit, DataWithoutConfusionGiveWeightsNearZero) {
   const World w = MakeWorld(12, {0.0, 0.0}, 4000);
   const ConfusableFit fit = FitConfusableWeights(w.clusters, w.table, kGroups, {});

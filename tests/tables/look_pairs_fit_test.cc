@@ -157,9 +157,10 @@ TEST_F(LookPairsFitTest, FitsTheLookConcentrationFromRepeatedLooks) {
   // Every other provenance key is the same, but for the confusable
   // weights' outcomes, which the concentrations' Beta tails decide.
   auto rest = [](std::map<std::string, std::string> p) {
-    for (const char* key : {"fit.concentration_method", "fit.concentration_look_pair_scenes",
-                            "fit.concentration_pooled", "fit.confusable_pooled",
-                            "fit.confusable_uncapped", "fit.confusable_capped"}) {
+    for (const char* key :
+         {"fit.concentration_method", "fit.concentration_look_pair_scenes",
+          "fit.concentration_pooled", "fit.confusable_pooled", "fit.confusable_uncapped",
+          "fit.confusable_capped", "fit.confusable_p", "fit.confusable_significant"}) {
       p.erase(key);
     }
     return p;
