@@ -21,6 +21,7 @@
 #include "core/table_format.h"
 #include "planner/synthetic_table.h"
 #include "planner/table_reader.h"
+#include "tables/confusable.h"
 #include "tables/fit_driver.h"
 #include "tables/table_compare.h"
 #include "tables/table_file.h"
@@ -141,32 +142,6 @@ void PrintConcentrations(const planner::ObservationTable& t) {
   }
 }
 
-// The confusion groups and eps(t, theta) of every grouped type, one row a
-// type, one column a theta level.
-void PrintConfusable(const planner::ObservationTable& t) {
-  int groups = 0;
-  for (std::uint8_t g : t.confusion_groups()) groups = std::max<int>(groups, g);
-  if (groups == 0) {
-    std::cout << "confusable poses: no confusion groups (every eps 0: every view is independent "
-                 "evidence)\n";
-    return;
-  }
-  std::cout << "confusable pose eps(t, theta): the share of objects of type t at theta whose "
-               "every view reads as the group's mean row\n";
-  std::string header = fmt::format("{:<16} {:>5}", "true type", "group");
-  for (int h = 0; h < t.theta_levels(); ++h)
-    header += fmt::format(" {:>7}", fmt::format("th{}", h));
-  std::cout << header << "\n";
-  for (int a = 0; a < t.num_types(); ++a) {
-    if (t.ConfusionGroup(a) == 0) continue;
-    std::string line = fmt::format("{:<16} {:>5}", t.type_names()[a], t.ConfusionGroup(a));
-    for (int h = 0; h < t.theta_levels(); ++h) {
-      line += fmt::format(" {:>7.4f}", t.ConfusableWeight(a, h));
-    }
-    std::cout << line << "\n";
-  }
-}
-
 // The format version the file declares, with a note when the file is older
 // than the look concentrations (3.1: the reader gives its rows a = 0) or
 // than the confusable weights (3.2: eps = 0).
@@ -231,7 +206,7 @@ void PrintSummary(const std::string& path, const planner::ObservationTable& t,
                   : fmt::format("{} ({:.3f})", t.type_names()[worst], wrong[worst] / cells));
   }
   PrintConcentrations(t);
-  PrintConfusable(t);
+  std::cout << tables::ConfusableTableText(t);
 }
 
 struct ShowArgs {

@@ -1,5 +1,6 @@
 # actsee::pipeline: the stage runner (provenance, atomic output directories,
-# scale presets, report). actsee::pipeline_stages: the real stages of
+# scale presets, report); the presets hold the tables fit's confusable
+# options, hence actsee::tables. actsee::pipeline_stages: the real stages of
 # `actsee pipeline`, on top of every other stage's library.
 actsee_add_library(pipeline SOURCES
   content_hash.cc
@@ -7,7 +8,7 @@ actsee_add_library(pipeline SOURCES
   provenance.cc
   report.cc
   stage_runner.cc
-  PUBLIC actsee::core
+  PUBLIC actsee::core actsee::tables
   PRIVATE actsee::core_yaml actsee::planner nlohmann_json::nlohmann_json fmt::fmt)
 
 actsee_add_library(pipeline_stages SOURCES

@@ -1,6 +1,8 @@
 // Strict reading of configs/pipeline.yaml with core/yaml/yaml_fields.h.
 #include "pipeline/pipeline_config.h"
 
+#include <utility>
+
 #include "core/error.h"
 #include "core/yaml/yaml_fields.h"
 #include "planner/object_search.h"
@@ -9,6 +11,30 @@ namespace actsee::pipeline {
 namespace {
 
 constexpr int kMaxScenes = 10000000;
+
+// The optional confusable keys of one scale; each number is checked by the
+// one rule, tables::ConfusableOptions::IsValid, on that field alone.
+void ParseConfusable(const yaml::Field& s, tables::ConfusableOptions* out) {
+  if (s.Has("confusable")) {  // absent: fit
+    const yaml::Field f = s.Child("confusable");
+    const std::string method = f.AsString();
+    if (method != "fit" && method != "off") f.Fail("expected fit or off, got '" + method + "'");
+    out->fit = method == "fit";
+  }
+  const std::pair<const char*, double tables::ConfusableOptions::*> numbers[] = {
+      {"confusable_tau", &tables::ConfusableOptions::tau},
+      {"confusable_clear_max", &tables::ConfusableOptions::clear_max},
+      {"confusable_prior", &tables::ConfusableOptions::prior}};
+  for (const auto& [key, field] : numbers) {
+    if (!s.Has(key)) continue;
+    const yaml::Field f = s.Child(key);
+    tables::ConfusableOptions alone;
+    alone.*field = f.AsDouble();
+    std::string why;
+    if (!alone.IsValid(&why)) f.Fail("out of range (" + why + ")");
+    out->*field = alone.*field;
+  }
+}
 
 PipelineConfig Parse(const yaml::Field& root) {
   root.ExpectMap({"seeds", "scales"});
@@ -34,8 +60,8 @@ PipelineConfig Parse(const yaml::Field& root) {
     const yaml::Field s = scales.Child(name);
     s.ExpectMap({"train_scenes", "calibration_scenes", "test_scenes", "svm_search_samples",
                  "svm_fine_grid", "table_cross_validation", "look_pair_scenes", "runs",
-                 "perception_runs", "despot_trials", "despot_scenarios", "target_prior",
-                 "discount"});
+                 "perception_runs", "despot_trials", "despot_scenarios", "target_prior", "discount",
+                 "confusable", "confusable_tau", "confusable_clear_max", "confusable_prior"});
     ScaleSettings v;
     v.train_scenes = s.Child("train_scenes").AsIntInRange(2, kMaxScenes);
     v.calibration_scenes = s.Child("calibration_scenes").AsIntInRange(2, kMaxScenes);
@@ -68,6 +94,7 @@ PipelineConfig Parse(const yaml::Field& root) {
             g.node().Scalar());
       }
     }
+    ParseConfusable(s, &v.confusable);
     config.scales[name] = v;
   }
   if (config.scales.empty()) scales.Fail("expected at least one scale");

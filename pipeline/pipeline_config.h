@@ -8,6 +8,8 @@
 #include <optional>
 #include <string>
 
+#include "tables/confusable.h"
+
 namespace actsee::pipeline {
 
 struct ScaleSettings {
@@ -32,6 +34,11 @@ struct ScaleSettings {
   // The benchmark stages' discount (planner::ObjectSearchOptions::discount),
   // in (0, 1); absent in the file: the paper's 0.95.
   std::optional<double> discount;
+  // The tables-fit stage's confusable-pose weights (tables fit --confusable,
+  // --confusable-tau, --confusable-clear-max, --confusable-prior; keys
+  // confusable: fit|off, confusable_tau, confusable_clear_max,
+  // confusable_prior); each absent key: tables::ConfusableOptions{}.
+  tables::ConfusableOptions confusable;
 };
 
 struct PipelineConfig {

@@ -25,6 +25,7 @@
 #include "pipeline/pipeline_config.h"
 #include "pipeline/report.h"
 #include "planner/table_reader.h"
+#include "tables/confusable.h"
 #include "tables/fit_driver.h"
 #include "tables/table_file.h"
 #include "tables/table_picture.h"
@@ -129,6 +130,7 @@ Stage TablesStage(const Context& c) {
   s.settings = {{"cross_validation", c.scale.table_cross_validation ? "true" : "false"},
                 {"seed", std::to_string(c.config.calibration_seed)},
                 {"look_pair_scenes", std::to_string(c.scale.look_pair_scenes)}};
+  AddConfusableSettings(c.scale.confusable, &s.settings);
   s.run = [&c](const StageContext& sc) {
     // The driver `actsee tables fit` runs, on the run directory's files,
     // which the provenance names relative to it.
@@ -141,6 +143,7 @@ Stage TablesStage(const Context& c) {
     fo.seed = c.config.calibration_seed;
     fo.cross_validate = c.scale.table_cross_validation;
     fo.look_pair_scenes = c.scale.look_pair_scenes;
+    fo.confusable = c.scale.confusable;
     fo.threads = c.options.threads;
     fo.look_pair_progress = [&sc](std::int64_t done, std::int64_t total) {
       sc.progress(0.05 + 0.05 * static_cast<double>(done) / static_cast<double>(total),
@@ -191,10 +194,11 @@ Stage TablesStage(const Context& c) {
     WriteFileAtomically(
         Join(sc.out_dir, "summary.md"),
         fmt::format(
-            "Observation table fitted on {} calibration clusters ({} merged left out){}.\n\n{}\n",
+            "Observation table fitted on {} calibration clusters ({} merged left out){}.\n\n{}\n\n"
+            "```\n{}```\n",
             report.clusters_used, report.merged_left_out,
             fo.cross_validate ? ", prior strengths chosen by cross-validation over scenes" : "",
-            verdict));
+            verdict, tables::ConfusableTableText(table)));
   };
   return s;
 }
@@ -352,6 +356,16 @@ evaluate::TableOneOptions BenchmarkOptions(const PipelineConfig& config, const S
   o.discount = scale.discount.value_or(core::kDiscount);
   o.mode = perception ? "perception" : "table";
   return o;
+}
+
+void AddConfusableSettings(const tables::ConfusableOptions& options,
+                           std::map<std::string, std::string>* settings) {
+  auto& s = *settings;
+  s["confusable"] = options.fit ? "fit" : "off";
+  if (!options.fit) return;  // off: the numbers change nothing
+  s["confusable_tau"] = fmt::format("{}", options.tau);
+  s["confusable_clear_max"] = fmt::format("{}", options.clear_max);
+  s["confusable_prior"] = fmt::format("{}", options.prior);
 }
 
 std::map<std::string, std::string> BenchmarkSettings(const PipelineConfig& config,

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
+#include <string>
 
 #include "core/error.h"
 #include "core/look_tail.h"
@@ -223,6 +225,68 @@ void AddConfusableProvenance(const ConfusableOptions& options, const ConfusableF
     }
   }
   p["fit.confusable_uncapped"] = uncapped;
+}
+
+namespace {
+
+// The value of `name` in the provenance list "name=value,name=value,...".
+std::string ListValue(const std::string& list, const std::string& name) {
+  std::size_t begin = 0;
+  while (begin <= list.size()) {
+    const std::size_t end = std::min(list.find(',', begin), list.size());
+    const std::string item = list.substr(begin, end - begin);
+    if (item.rfind(name + "=", 0) == 0) return item.substr(name.size() + 1);
+    begin = end + 1;
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string ConfusableTableText(const planner::ObservationTable& t) {
+  int groups = 0;
+  for (std::uint8_t g : t.confusion_groups()) groups = std::max<int>(groups, g);
+  if (groups == 0) {
+    return "confusable poses: no confusion groups (every eps 0: every view is independent "
+           "evidence)\n";
+  }
+  const std::map<std::string, std::string>& p = t.provenance();
+  const auto at = [&p](const char* key) {
+    const auto it = p.find(key);
+    return it == p.end() ? std::string() : it->second;
+  };
+  std::string out;
+  if (at("fit.confusable_method") == "off") {
+    out += "confusable poses: fitted with --confusable off (every eps 0)\n";
+  }
+  out +=
+      "confusable pose eps(t, theta): the share of objects of type t at theta whose every view "
+      "reads as the group's mean row\n";
+  out += fmt::format("{:<16} {:>5}", "true type", "group");
+  for (int h = 0; h < t.theta_levels(); ++h) out += fmt::format(" {:>7}", fmt::format("th{}", h));
+  out += fmt::format(" {:>7}\n", "pooled");
+  const std::string pooled = at("fit.confusable_pooled");
+  for (int a = 0; a < t.num_types(); ++a) {
+    if (t.ConfusionGroup(a) == 0) continue;
+    out += fmt::format("{:<16} {:>5}", t.type_names()[a], t.ConfusionGroup(a));
+    for (int h = 0; h < t.theta_levels(); ++h)
+      out += fmt::format(" {:>7.4f}", t.ConfusableWeight(a, h));
+    const std::string value = ListValue(pooled, t.type_names()[a]);
+    std::string shown = "-";
+    if (!value.empty()) {
+      try {
+        shown = fmt::format("{:.4f}", std::stod(value));
+      } catch (const std::exception&) {
+        shown = value;  // as the file says
+      }
+    }
+    out += fmt::format(" {:>7}\n", shown);
+  }
+  const std::string capped = at("fit.confusable_capped");
+  if (!capped.empty()) {
+    out += fmt::format("{} of (type, theta) capped at eps = {}\n", capped, kMaxConfusableWeight);
+  }
+  return out;
 }
 
 }  // namespace actsee::tables

@@ -92,4 +92,13 @@ void AddConfusableProvenance(const ConfusableOptions& options, const ConfusableF
                              const planner::ObservationTable& table,
                              std::map<std::string, std::string>* provenance);
 
+// The eps table of `actsee tables show` and the pipeline's tables-fit
+// summary, lines of fixed-width text: per grouped type its group,
+// eps(t, theta) at each theta level and its pooled eps, then the (type,
+// theta) the cap lowered, both from the provenance the fit wrote
+// (fit.confusable_pooled, fit.confusable_capped; "-" and no count line
+// where the table lacks them). One line for a table without groups, one
+// more for a fit with --confusable off.
+std::string ConfusableTableText(const planner::ObservationTable& table);
+
 }  // namespace actsee::tables

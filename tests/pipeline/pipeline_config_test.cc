@@ -6,6 +6,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "core/error.h"
 
@@ -28,6 +31,10 @@ void ExpectSame(const ScaleSettings& a, const ScaleSettings& b) {
   EXPECT_EQ(a.despot_scenarios, b.despot_scenarios);
   EXPECT_EQ(a.target_prior, b.target_prior);
   EXPECT_EQ(a.discount, b.discount);
+  EXPECT_EQ(a.confusable.fit, b.confusable.fit);
+  EXPECT_EQ(a.confusable.tau, b.confusable.tau);
+  EXPECT_EQ(a.confusable.clear_max, b.confusable.clear_max);
+  EXPECT_EQ(a.confusable.prior, b.confusable.prior);
 }
 
 TEST(PipelineConfigTest, ShippedFileEqualsBuiltIn) {
@@ -125,6 +132,51 @@ TEST(PipelineConfigTest, DiscountIsOptionalAndChecked) {
     EXPECT_EQ(error.find('\n'), std::string::npos) << error;
   }
   EXPECT_NE(ErrorOf(kSeeds + kScale + "    discount: 1\n").find("strictly between 0 and 1"),
+            std::string::npos);
+}
+
+// The tables fit's confusable options: each key optional, defaulting to
+// tables::ConfusableOptions{}, each number checked by its IsValid.
+TEST(PipelineConfigTest, ConfusableKeysAreOptionalAndChecked) {
+  const tables::ConfusableOptions defaults;
+  const tables::ConfusableOptions none = ScaleOf(Load(kSeeds + kScale), "s").confusable;
+  EXPECT_TRUE(none.fit);
+  EXPECT_EQ(none.tau, defaults.tau);
+  EXPECT_EQ(none.clear_max, defaults.clear_max);
+  EXPECT_EQ(none.prior, defaults.prior);
+  const tables::ConfusableOptions set =
+      ScaleOf(Load(kSeeds + kScale +
+                   "    confusable: off\n    confusable_tau: 0.4\n    confusable_clear_max: 1\n"
+                   "    confusable_prior: 0\n"),
+              "s")
+          .confusable;
+  EXPECT_FALSE(set.fit);
+  EXPECT_EQ(set.tau, 0.4);
+  EXPECT_EQ(set.clear_max, 1.0);
+  EXPECT_EQ(set.prior, 0.0);
+  EXPECT_TRUE(ScaleOf(Load(kSeeds + kScale + "    confusable: fit\n"), "s").confusable.fit);
+  // The shipped presets leave every key at its default.
+  for (const char* name : {"smoke", "default", "paper"}) {
+    const tables::ConfusableOptions o = ScaleOf(DefaultPipelineConfig(), name).confusable;
+    EXPECT_TRUE(o.fit && o.tau == defaults.tau && o.clear_max == defaults.clear_max &&
+                o.prior == defaults.prior)
+        << name;
+  }
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"confusable", "on"},          {"confusable", "true"},          {"confusable", "[fit]"},
+      {"confusable_tau", "0"},       {"confusable_tau", "1"},         {"confusable_tau", "abc"},
+      {"confusable_clear_max", "0"}, {"confusable_clear_max", "1.5"}, {"confusable_prior", "-1"},
+      {"confusable_prior", ".inf"},  {"confusable_prior", "[1]"}};
+  for (const auto& [key, value] : bad) {
+    const std::string error = ErrorOf(kSeeds + kScale + "    " + key + ": " + value + "\n");
+    // One line naming the file and the key.
+    EXPECT_NE(error.find(ConfigFile().string()), std::string::npos) << key << ": " << error;
+    EXPECT_NE(error.find("scales.s." + key + ":"), std::string::npos) << key << ": " << error;
+    EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+  }
+  EXPECT_NE(ErrorOf(kSeeds + kScale + "    confusable_tau: 1\n").find("expected in (0, 1)"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(kSeeds + kScale + "    confusable: on\n").find("expected fit or off"),
             std::string::npos);
 }
 
