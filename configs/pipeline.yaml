@@ -3,6 +3,13 @@
 # share a scene. Changing a value here makes the stages that use it stale.
 # target_prior: the benchmark stages' belief prior P(target type), a number
 # strictly between 0 and 1; null (or no key): uniform over each shape class.
+# discount (optional): the benchmark stages' gamma in (0, 1); no key: 0.95.
+# The tables fit's confusable-pose weights (tables fit --confusable*,
+# docs/tables.md "Confusable poses"), each optional, here with its default:
+#   confusable: fit            # or off: the groups with every eps 0
+#   confusable_tau: 0.3        # a view is far above this mass, in (0, 1)
+#   confusable_clear_max: 0.15 # a cell is clear below this mass, in (0, 1]
+#   confusable_prior: 20       # m0, the shrinkage toward the pooled eps, >= 0
 seeds:
   train: 1101
   calibration: 2202

@@ -6,7 +6,7 @@ actsee_add_test(pipeline_plan_json_test SOURCES plan_json_test.cc
 # `actsee pipeline --scale smoke` end to end (a few minutes on two cores: see
 # docs/pipeline.md for the measured time and the label it carries).
 actsee_add_test(pipeline_smoke_test SOURCES pipeline_smoke_test.cc
-  LIBS nlohmann_json::nlohmann_json GTest::gmock LABELS integration)
+  LIBS actsee::planner nlohmann_json::nlohmann_json GTest::gmock LABELS integration)
 add_dependencies(pipeline_smoke_test actsee)
 # Case 1 with perception in the loop on a small seeded pipeline: DESPOT
 # declares "none" in no run (about a minute and a half on two cores).

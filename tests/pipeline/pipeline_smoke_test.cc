@@ -3,7 +3,8 @@
 // with another thread count makes the same data, models, table and Table I,
 // the evaluate stages' reports are `actsee evaluate`'s bytes, and a second
 // run skips every stage; a changed scenario folder re-runs only the
-// benchmark stages.
+// benchmark stages; a changed confusable key re-runs the tables fit and the
+// stages after it.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -17,6 +18,8 @@
 #include <utility>
 #include <vector>
 
+#include "planner/observation_table.h"
+#include "planner/table_reader.h"
 #include "tests/support/temp_dir.h"
 
 namespace actsee {
@@ -294,6 +297,61 @@ TEST(PipelineSmoke, EndToEndThenUpToDate) {
   EXPECT_EQ(Count(log3, "up to date, skipped"), 8) << log3;
   EXPECT_EQ(ParseJson(r / "benchmark/table/table1.json").at("scenarios").size(), 3u);
   EXPECT_EQ(ParseJson(r / "benchmark/perception/table1.json").at("scenarios").size(), 3u);
+
+  // The fitted table's eps table is in the stage's summary and the report:
+  // per grouped type eps at each theta, pooled, and the capped count.
+  const std::string summary = testing::ReadFile((r / "tables/summary.md").string());
+  EXPECT_THAT(summary, HasSubstr("confusable pose eps(t, theta)")) << summary;
+  EXPECT_THAT(summary, HasSubstr("pooled\n")) << summary;
+  EXPECT_THAT(summary, HasSubstr("\npink_blue ")) << summary;
+  EXPECT_THAT(summary, HasSubstr(" of (type, theta) capped at eps = 0.5\n")) << summary;
+  EXPECT_THAT(testing::ReadFile((r / "report.md").string()),
+              HasSubstr("confusable pose eps(t, theta)"));
+  EXPECT_EQ(ParseJson(r / "tables/provenance.json").at("settings").at("confusable"), "fit");
+
+  // A tuned confusable key reruns the tables fit and the stages that read
+  // its table, and is recorded in both provenances; `confusable: off` too,
+  // and its table has every eps 0. (One table-sampled run, no perception
+  // stage, to keep the test short.)
+  std::string config = testing::ReadFile(std::string(ACTSEE_SOURCE_DIR) + "/configs/pipeline.yaml");
+  const std::string runs = "    runs: 5\n    perception_runs: 2\n";
+  const std::string tau = "    confusable_tau: 0.35\n";
+  config.replace(config.find(runs), runs.size(), "    runs: 1\n    perception_runs: 0\n" + tau);
+  const std::string tuned = dir.Write("tuned.yaml", config);
+  ASSERT_EQ(RunActsee(args + " --config " + tuned, dir.File("log4")), 0)
+      << testing::ReadFile(dir.File("log4"));
+  const std::string log4 = testing::ReadFile(dir.File("log4"));
+  EXPECT_THAT(log4,
+              HasSubstr("[tables-fit] running: setting 'confusable_tau' changed: 0.3 -> 0.35"))
+      << log4;
+  EXPECT_THAT(log4, HasSubstr("[evaluate-tables] running: input 'table' changed")) << log4;
+  EXPECT_THAT(log4, HasSubstr("[benchmark-table] running:")) << log4;
+  EXPECT_EQ(Count(log4, "] running:"), 3) << log4;
+  EXPECT_EQ(Count(log4, "up to date, skipped"), 6) << log4;
+  EXPECT_EQ(ParseJson(r / "tables/provenance.json").at("settings").at("confusable_tau"), "0.35");
+  const planner::ObservationTable tuned_table =
+      planner::ReadObservationTable((r / "tables/table.ptab").string());
+  EXPECT_EQ(tuned_table.provenance().at("fit.confusable_tau"), "0.35");
+
+  config.replace(config.find(tau), tau.size(), "    confusable: off\n");
+  const std::string off = dir.Write("off.yaml", config);
+  ASSERT_EQ(RunActsee(args + " --config " + off, dir.File("log5")), 0)
+      << testing::ReadFile(dir.File("log5"));
+  const std::string log5 = testing::ReadFile(dir.File("log5"));
+  EXPECT_THAT(log5, HasSubstr("[tables-fit] running: setting 'confusable' changed: fit -> off"))
+      << log5;
+  EXPECT_EQ(Count(log5, "] running:"), 3) << log5;
+  const nlohmann::json settings = ParseJson(r / "tables/provenance.json").at("settings");
+  EXPECT_EQ(settings.at("confusable"), "off");
+  EXPECT_FALSE(settings.contains("confusable_tau"));
+  const planner::ObservationTable off_table =
+      planner::ReadObservationTable((r / "tables/table.ptab").string());
+  EXPECT_EQ(off_table.provenance().at("fit.confusable_method"), "off");
+  EXPECT_FALSE(off_table.has_confusion());
+  // The groups are still written: pink_blue and yellow_blue share a shape.
+  EXPECT_NE(off_table.ConfusionGroup(0), 0);
+  EXPECT_THAT(testing::ReadFile((r / "tables/summary.md").string()),
+              HasSubstr("fitted with --confusable off (every eps 0)"));
 }
 
 TEST(PipelineSmoke, BadScaleIsOneLineExitOne) {
