@@ -230,5 +230,36 @@ TEST(ConfusableFit, EstimateTableSetsTheWeightsAndTheirProvenance) {
   EXPECT_THROW(EstimateTable(w.clusters, {"a", "b"}, shape, options, nullptr), InputError);
 }
 
+// The one eps table (tables show, the pipeline's tables-fit summary): a row
+// per grouped type with eps at each theta and the pooled eps, both read from
+// the table, the capped count from the provenance; "-" where it is absent.
+TEST(ConfusableFit, TableTextShowsEachGroupedTypeAndThePooledWeight) {
+  planner::ObservationTable table({"a", "b", "c"}, 2, 2);
+  EXPECT_EQ(ConfusableTableText(table),
+            "confusable poses: no confusion groups (every eps 0: every view is independent "
+            "evidence)\n");
+  table.SetConfusion({1, 1, 0}, {0.05f, 0.125f, 0.0f, 0.0f, 0.0f, 0.0f});
+  const std::string bare = ConfusableTableText(table);
+  EXPECT_NE(bare.find("\na                    1  0.0500  0.1250       -\n"), std::string::npos)
+      << bare;
+  EXPECT_NE(bare.find("\nb                    1  0.0000  0.0000       -\n"), std::string::npos)
+      << bare;
+  EXPECT_EQ(bare.find("\nc "), std::string::npos) << bare;  // in no group
+  EXPECT_EQ(bare.find("capped"), std::string::npos) << bare;
+  table.provenance()["fit.confusable_method"] = "fit";
+  table.provenance()["fit.confusable_pooled"] = "a=0.0875,b=0";
+  table.provenance()["fit.confusable_capped"] = "1";
+  const std::string fitted = ConfusableTableText(table);
+  EXPECT_NE(fitted.find("th1  pooled\n"), std::string::npos) << fitted;
+  EXPECT_NE(fitted.find("\na                    1  0.0500  0.1250  0.0875\n"), std::string::npos)
+      << fitted;
+  EXPECT_NE(fitted.find("\nb                    1  0.0000  0.0000  0.0000\n"), std::string::npos)
+      << fitted;
+  EXPECT_NE(fitted.find("\n1 of (type, theta) capped at eps = 0.5\n"), std::string::npos) << fitted;
+  table.provenance()["fit.confusable_method"] = "off";
+  EXPECT_EQ(ConfusableTableText(table).rfind("confusable poses: fitted with --confusable off", 0),
+            0u);
+}
+
 }  // namespace
 }  // namespace actsee::tables

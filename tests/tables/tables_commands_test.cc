@@ -209,7 +209,8 @@ TEST(TablesCommandsTest, ShowAndCompareCarryTheConfusableWeights) {
   EXPECT_EQ(j["confusable_weights"],
             nlohmann::json::parse("[[0.25, 0.0], [0.0, 0.125], [0.0, 0.0]]"));
   const Result text = RunActsee("tables show " + a);
-  EXPECT_NE(text.out.find("yellow_blue          1  0.0000  0.1250\n"), std::string::npos)
+  // No fit wrote this table, so its provenance has no pooled eps ("-").
+  EXPECT_NE(text.out.find("yellow_blue          1  0.0000  0.1250       -\n"), std::string::npos)
       << text.out;
   EXPECT_EQ(text.out.find("green_block          0"), std::string::npos) << text.out;
   const Result compared = RunActsee("tables compare --json " + a + " " + b);
