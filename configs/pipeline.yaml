@@ -10,6 +10,7 @@
 #   confusable_tau: 0.3        # a view is far above this mass, in (0, 1)
 #   confusable_clear_max: 0.15 # a cell is clear below this mass, in (0, 1]
 #   confusable_prior: 20       # m0, the shrinkage toward the pooled eps, >= 0
+#   confusable_alpha: 0.05     # eps only where the far views are significant, in (0, 1]
 seeds:
   train: 1101
   calibration: 2202

@@ -24,7 +24,8 @@ void ParseConfusable(const yaml::Field& s, tables::ConfusableOptions* out) {
   const std::pair<const char*, double tables::ConfusableOptions::*> numbers[] = {
       {"confusable_tau", &tables::ConfusableOptions::tau},
       {"confusable_clear_max", &tables::ConfusableOptions::clear_max},
-      {"confusable_prior", &tables::ConfusableOptions::prior}};
+      {"confusable_prior", &tables::ConfusableOptions::prior},
+      {"confusable_alpha", &tables::ConfusableOptions::alpha}};
   for (const auto& [key, field] : numbers) {
     if (!s.Has(key)) continue;
     const yaml::Field f = s.Child(key);
@@ -61,7 +62,8 @@ PipelineConfig Parse(const yaml::Field& root) {
     s.ExpectMap({"train_scenes", "calibration_scenes", "test_scenes", "svm_search_samples",
                  "svm_fine_grid", "table_cross_validation", "look_pair_scenes", "runs",
                  "perception_runs", "despot_trials", "despot_scenarios", "target_prior", "discount",
-                 "confusable", "confusable_tau", "confusable_clear_max", "confusable_prior"});
+                 "confusable", "confusable_tau", "confusable_clear_max", "confusable_prior",
+                 "confusable_alpha"});
     ScaleSettings v;
     v.train_scenes = s.Child("train_scenes").AsIntInRange(2, kMaxScenes);
     v.calibration_scenes = s.Child("calibration_scenes").AsIntInRange(2, kMaxScenes);

@@ -37,7 +37,7 @@ struct ScaleSettings {
   // The tables-fit stage's confusable-pose weights (tables fit --confusable,
   // --confusable-tau, --confusable-clear-max, --confusable-prior; keys
   // confusable: fit|off, confusable_tau, confusable_clear_max,
-  // confusable_prior); each absent key: tables::ConfusableOptions{}.
+  // confusable_prior, confusable_alpha); each absent key: tables::ConfusableOptions{}.
   tables::ConfusableOptions confusable;
 };
 

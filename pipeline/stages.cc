@@ -366,6 +366,7 @@ void AddConfusableSettings(const tables::ConfusableOptions& options,
   s["confusable_tau"] = fmt::format("{}", options.tau);
   s["confusable_clear_max"] = fmt::format("{}", options.clear_max);
   s["confusable_prior"] = fmt::format("{}", options.prior);
+  s["confusable_alpha"] = fmt::format("{}", options.alpha);
 }
 
 std::map<std::string, std::string> BenchmarkSettings(const PipelineConfig& config,

@@ -51,7 +51,7 @@ std::map<std::string, std::string> BenchmarkSettings(const PipelineConfig& confi
 // The tables-fit stage's settings of the confusable options, in every run
 // (a run directory from before them reruns the stage, whose fit they
 // changed): confusable (fit or off) and, for fit, confusable_tau,
-// confusable_clear_max and confusable_prior. A changed one reruns the
+// confusable_clear_max, confusable_prior and confusable_alpha. A changed one reruns the
 // stage; its table's bytes change with them, so every stage after it too.
 void AddConfusableSettings(const tables::ConfusableOptions& options,
                            std::map<std::string, std::string>* settings);

@@ -46,6 +46,7 @@ def fit_table(data: _Path, models: _Path, out: Optional[_Path], *, seed: int = .
               tie_cylinder_theta: bool = ..., cross_validation: bool = ..., look_pair_scenes: int = ...,
               threads: int = ..., confusable: str = ..., confusable_tau: float = ...,
               confusable_clear_max: float = ..., confusable_prior: float = ...,
+              confusable_alpha: float = ...,
               catalog: Optional[_Path] = ..., shelf: Optional[_Path] = ...) -> Dict[str, Any]:
     """`actsee tables fit`: the same table file at `out` (None: not written); returns 'out', 'clusters',
     'missed_objects', 'clusters_used', 'merged_left_out', 'cross_validation', 'termination',

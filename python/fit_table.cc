@@ -32,7 +32,7 @@ py::dict FitTable(const py::object& data, const py::object& models, const py::ob
                   std::uint64_t seed, int folds, bool tie_cylinder_theta, bool cross_validation,
                   std::int64_t look_pair_scenes, int threads, const std::string& confusable,
                   double confusable_tau, double confusable_clear_max, double confusable_prior,
-                  const py::object& catalog, const py::object& shelf) {
+                  double confusable_alpha, const py::object& catalog, const py::object& shelf) {
   tables::FitDriverOptions o;
   o.data_path = PathArgument(data, "data");
   o.models_dir = PathArgument(models, "models");
@@ -50,6 +50,7 @@ py::dict FitTable(const py::object& data, const py::object& models, const py::ob
   o.confusable.tau = confusable_tau;
   o.confusable.clear_max = confusable_clear_max;
   o.confusable.prior = confusable_prior;
+  o.confusable.alpha = confusable_alpha;
   CheckOptions(o);
   const World world = LoadWorld(catalog, shelf);
   std::vector<NamedPath> inputs = {{"data", o.data_path}, {"models", o.models_dir}};
@@ -87,6 +88,7 @@ void BindTableFit(py::module_& m) {
       py::arg("confusable") = "fit", py::arg("confusable_tau") = tables::ConfusableOptions{}.tau,
       py::arg("confusable_clear_max") = tables::ConfusableOptions{}.clear_max,
       py::arg("confusable_prior") = tables::ConfusableOptions{}.prior,
+      py::arg("confusable_alpha") = tables::ConfusableOptions{}.alpha,
       py::arg("catalog") = py::none(), py::arg("shelf") = py::none(),
       "`actsee tables fit --data DATA --models MODELS --out OUT` without the shell: fits\n"
       "p(t' | t, theta, cell) from a calibration dataset (never the SVM's training set) with the\n"
@@ -96,8 +98,8 @@ void BindTableFit(py::module_& m) {
       "written). tie_cylinder_theta=True is --tie-cylinder-theta; look_pair_scenes and threads\n"
       "are --look-pair-scenes (the look concentration from two fresh renders of the calibration\n"
       "run's first N scenes; 0: across views, without re-rendering) and --threads;\n"
-      "confusable ('fit' or 'off'), confusable_tau, confusable_clear_max and confusable_prior\n"
-      "are --confusable, --confusable-tau, --confusable-clear-max and --confusable-prior. Returns\n"
+      "confusable ('fit' or 'off'), confusable_tau, confusable_clear_max, confusable_prior\n"
+      "and confusable_alpha are the command line's --confusable*. Returns\n"
       "{'out', 'clusters',\n"
       "'missed_objects', 'clusters_used', 'merged_left_out', 'cross_validation' (None, or "
       "'folds',\n"

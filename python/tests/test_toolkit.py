@@ -209,9 +209,10 @@ def test_fit_table_writes_the_cli_table_byte_for_byte(cli, toolkit, tmp_path):
     assert off["table"].provenance == actsee.load_table(off_cli).provenance
     assert not numpy.any(off["table"].confusable_weights)
     cli("tables", "fit", "--data", toolkit["test"], "--models", toolkit["models"], "--out", tuned_cli,
-        "--no-cross-validation", "--confusable-tau", 0.4, "--confusable-clear-max", 0.2, "--confusable-prior", 5)
+        "--no-cross-validation", "--confusable-tau", 0.4, "--confusable-clear-max", 0.2, "--confusable-prior", 5,
+        "--confusable-alpha", 0.5)
     tuned = actsee.fit_table(toolkit["test"], toolkit["models"], None, cross_validation=False, confusable_tau=0.4,
-                             confusable_clear_max=0.2, confusable_prior=5)
+                             confusable_clear_max=0.2, confusable_prior=5, confusable_alpha=0.5)
     assert tuned["table"].provenance == actsee.load_table(tuned_cli).provenance
     assert tuned["table"].provenance["fit.confusable_prior"] == "5"
     assert numpy.array_equal(tuned["table"].confusable_weights, actsee.load_table(tuned_cli).confusable_weights)

@@ -35,6 +35,7 @@ void ExpectSame(const ScaleSettings& a, const ScaleSettings& b) {
   EXPECT_EQ(a.confusable.tau, b.confusable.tau);
   EXPECT_EQ(a.confusable.clear_max, b.confusable.clear_max);
   EXPECT_EQ(a.confusable.prior, b.confusable.prior);
+  EXPECT_EQ(a.confusable.alpha, b.confusable.alpha);
 }
 
 TEST(PipelineConfigTest, ShippedFileEqualsBuiltIn) {
@@ -147,26 +148,29 @@ TEST(PipelineConfigTest, ConfusableKeysAreOptionalAndChecked) {
   const tables::ConfusableOptions set =
       ScaleOf(Load(kSeeds + kScale +
                    "    confusable: off\n    confusable_tau: 0.4\n    confusable_clear_max: 1\n"
-                   "    confusable_prior: 0\n"),
+                   "    confusable_prior: 0\n    confusable_alpha: 1\n"),
               "s")
           .confusable;
   EXPECT_FALSE(set.fit);
   EXPECT_EQ(set.tau, 0.4);
   EXPECT_EQ(set.clear_max, 1.0);
   EXPECT_EQ(set.prior, 0.0);
+  EXPECT_EQ(set.alpha, 1.0);
+  EXPECT_EQ(none.alpha, defaults.alpha);
   EXPECT_TRUE(ScaleOf(Load(kSeeds + kScale + "    confusable: fit\n"), "s").confusable.fit);
   // The shipped presets leave every key at its default.
   for (const char* name : {"smoke", "default", "paper"}) {
     const tables::ConfusableOptions o = ScaleOf(DefaultPipelineConfig(), name).confusable;
     EXPECT_TRUE(o.fit && o.tau == defaults.tau && o.clear_max == defaults.clear_max &&
-                o.prior == defaults.prior)
+                o.prior == defaults.prior && o.alpha == defaults.alpha)
         << name;
   }
   const std::vector<std::pair<std::string, std::string>> bad = {
       {"confusable", "on"},          {"confusable", "true"},          {"confusable", "[fit]"},
       {"confusable_tau", "0"},       {"confusable_tau", "1"},         {"confusable_tau", "abc"},
       {"confusable_clear_max", "0"}, {"confusable_clear_max", "1.5"}, {"confusable_prior", "-1"},
-      {"confusable_prior", ".inf"},  {"confusable_prior", "[1]"}};
+      {"confusable_prior", ".inf"},  {"confusable_prior", "[1]"},     {"confusable_alpha", "0"},
+      {"confusable_alpha", "1.5"}};
   for (const auto& [key, value] : bad) {
     const std::string error = ErrorOf(kSeeds + kScale + "    " + key + ": " + value + "\n");
     // One line naming the file and the key.
