@@ -15,12 +15,14 @@ StepObservation TableObservationSource::Observe(const ObjectSearchModel& model,
   if (!drawn_) {
     drawn_ = true;
     if (model.table().has_confusion()) {
-      // One uniform per object, on or off the shelf, so that the stream
-      // after it does not depend on the draws.
+      // One uniform per object whose eps > 0, on or off the shelf: how many
+      // are drawn depends on the scene and the table, not on the draws, and
+      // an episode with no such object consumes the stream as a table
+      // without confusion does (the same readings, to the byte).
       confused_.assign(world.num_objects, 0);
       for (int o = 0; o < world.num_objects; ++o) {
         const double eps = model.ConfusableWeight(world, o, world.objects[o].type);
-        confused_[o] = unit(rng) < eps ? 1 : 0;
+        if (eps > 0.0) confused_[o] = unit(rng) < eps ? 1 : 0;
       }
     }
   }

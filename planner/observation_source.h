@@ -61,7 +61,8 @@ class ObservationSource {
 // which classifies each look once). Where the table has confusion
 // (ObservationTable::has_confusion) the first look after BeginEpisode
 // first draws each object's confusable-pose latent z, 1 with probability
-// eps(type, theta), one uniform of `rng` per object, and every reading of
+// eps(type, theta), one uniform of `rng` per object whose eps > 0 (an
+// episode with none plays to the byte as without confusion), and every reading of
 // the episode comes from the object's latent row (docs/planner.md
 // "Confusable poses"); `world`'s own `confused` is not read. A table
 // without confusion draws nothing more. A robot loop's simulated camera

@@ -436,6 +436,9 @@ TEST(ConfusablePose, NoConfusionPlansToTheByte) {
   EXPECT_GT(plain.size(), 6u);
   EXPECT_EQ(trace(WithoutConfusion(base), false), plain);
   EXPECT_EQ(trace(elsewhere, true), trace(base, true));
+  // The table-sampled world draws z only for objects whose eps > 0: none
+  // here, so its episode too is the one without confusion, to the byte.
+  EXPECT_EQ(trace(elsewhere, false), plain);
 }
 
 // Seeded DESPOT episodes in the table-sampled world on random scenes, the
