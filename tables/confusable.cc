@@ -118,33 +118,17 @@ double HitShare(const planner::ObservationTable& table, const std::vector<std::u
   return core::LookModelFarShare(table.Concentration(cell.t, cell.theta, cell.cell), m_q, tau);
 }
 
-}  // namespace
-
-ConfusableFit FitConfusableWeights(const std::vector<CalibrationCluster>& clusters,
-                                   const planner::ObservationTable& table,
-                                   const std::vector<std::uint8_t>& groups,
-                                   const ConfusableOptions& options) {
-  std::string why;
-  if (!options.IsValid(&why)) throw InputError("table fit: confusable options: " + why);
+// The clear cells of the grouped types (`grouped`: a group of two or more)
+// and their samples' sums, by row, in sample order.
+std::map<std::size_t, ClearCell> ClearCellsOf(const std::vector<CalibrationCluster>& clusters,
+                                              const planner::ObservationTable& table,
+                                              const std::vector<std::uint8_t>& groups,
+                                              const ConfusableOptions& options) {
   const int n = table.num_types();
   const int levels = table.theta_levels();
-  if (static_cast<int>(groups.size()) != n) {
-    throw InputError(fmt::format("table fit: {} confusion groups for {} types", groups.size(), n));
-  }
   std::vector<int> members(256, 0);
   for (std::uint8_t g : groups) ++members[g];
   auto grouped = [&](int t) { return groups[t] != 0 && members[groups[t]] >= 2; };
-  const std::size_t cells = static_cast<std::size_t>(n) * levels;
-  ConfusableFit fit;
-  fit.weights.assign(cells, 0.0f);
-  fit.far.assign(cells, 0.0);
-  fit.expected.assign(cells, 0.0);
-  fit.hit.assign(cells, 0.0);
-  fit.samples.assign(cells, 0);
-  fit.uncapped.assign(cells, 0.0);
-  fit.caps.assign(cells, 0.0);
-  fit.pooled.assign(n, 0.0);
-  // The clear cells' sums, in sample order.
   std::map<std::size_t, ClearCell> by_row;
   for (const CalibrationCluster& c : clusters) {
     const int t = c.true_type;
@@ -173,21 +157,58 @@ ConfusableFit FitConfusableWeights(const std::vector<CalibrationCluster>& cluste
     cell.samples += 1.0;
     cell.far += far ? 1.0 : 0.0;
   }
+  return by_row;
+}
+
+// The test: which (t, theta) hold more far views than the row expects,
+// P(N >= far) for N ~ Poisson(expected) below alpha / (the (t, theta) tested).
+void TestFarViews(double alpha, ConfusableFit* fit) {
+  const std::size_t cells = fit->samples.size();
+  int tested = 0;
+  for (std::size_t k = 0; k < cells; ++k) tested += fit->samples[k] > 0 ? 1 : 0;
+  fit->p_values.assign(cells, 1.0);
+  fit->significant.assign(cells, 0);
+  for (std::size_t k = 0; k < cells; ++k) {
+    if (fit->samples[k] == 0) continue;
+    fit->p_values[k] = PoissonUpperTail(fit->far[k], fit->expected[k]);
+    fit->significant[k] = alpha >= 1.0 || fit->p_values[k] < alpha / tested ? 1 : 0;
+  }
+}
+
+}  // namespace
+
+ConfusableFit FitConfusableWeights(const std::vector<CalibrationCluster>& clusters,
+                                   const planner::ObservationTable& table,
+                                   const std::vector<std::uint8_t>& groups,
+                                   const ConfusableOptions& options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw InputError("table fit: confusable options: " + why);
+  const int n = table.num_types();
+  const int levels = table.theta_levels();
+  if (static_cast<int>(groups.size()) != n) {
+    throw InputError(fmt::format("table fit: {} confusion groups for {} types", groups.size(), n));
+  }
+  std::vector<int> members(256, 0);
+  for (std::uint8_t g : groups) ++members[g];
+  auto grouped = [&](int t) { return groups[t] != 0 && members[groups[t]] >= 2; };
+  const std::size_t cells = static_cast<std::size_t>(n) * levels;
+  ConfusableFit fit;
+  fit.weights.assign(cells, 0.0f);
+  fit.far.assign(cells, 0.0);
+  fit.expected.assign(cells, 0.0);
+  fit.hit.assign(cells, 0.0);
+  fit.samples.assign(cells, 0);
+  fit.uncapped.assign(cells, 0.0);
+  fit.caps.assign(cells, 0.0);
+  fit.pooled.assign(n, 0.0);
+  // The clear cells' sums, in sample order.
+  const std::map<std::size_t, ClearCell> by_row = ClearCellsOf(clusters, table, groups, options);
   for (const auto& [row, cell] : by_row) {
     fit.far[cell.k] += cell.far;
     fit.expected[cell.k] += cell.samples * cell.expected_share;
     fit.samples[cell.k] += static_cast<std::uint32_t>(cell.samples);
   }
-  // The test: which (t, theta) hold more far views than the row expects.
-  int tested = 0;
-  for (std::size_t k = 0; k < cells; ++k) tested += fit.samples[k] > 0 ? 1 : 0;
-  fit.p_values.assign(cells, 1.0);
-  fit.significant.assign(cells, 0);
-  for (std::size_t k = 0; k < cells; ++k) {
-    if (fit.samples[k] == 0) continue;
-    fit.p_values[k] = PoissonUpperTail(fit.far[k], fit.expected[k]);
-    fit.significant[k] = options.alpha >= 1.0 || fit.p_values[k] < options.alpha / tested ? 1 : 0;
-  }
+  TestFarViews(options.alpha, &fit);
   // eps and the hits depend on each other (a clear cell's confused row
   // leans toward its row the more, the larger eps): a fixed point from the
   // hits of the full group mean (lambda = 1), kConfusableIterations rounds.
