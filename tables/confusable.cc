@@ -252,6 +252,27 @@ ConfusableFit FitConfusableWeights(const std::vector<CalibrationCluster>& cluste
   return fit;
 }
 
+namespace {
+
+// `name=x_0,...,x_H-1;...` over the grouped types of a (t, theta) vector,
+// each value in `format`.
+std::string PerTheta(const planner::ObservationTable& table, const std::vector<double>& values,
+                     const char* format) {
+  std::string out;
+  for (int t = 0; t < table.num_types(); ++t) {
+    if (table.ConfusionGroup(t) == 0) continue;
+    out += fmt::format("{}{}=", out.empty() ? "" : ";", table.type_names()[t]);
+    for (int h = 0; h < table.theta_levels(); ++h) {
+      out += (h == 0 ? "" : ",") +
+             fmt::format(fmt::runtime(format),
+                         values[static_cast<std::size_t>(t) * table.theta_levels() + h]);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 void AddConfusableProvenance(const ConfusableOptions& options, const ConfusableFit& fit,
                              const planner::ObservationTable& table,
                              std::map<std::string, std::string>* provenance) {
@@ -273,29 +294,10 @@ void AddConfusableProvenance(const ConfusableOptions& options, const ConfusableF
         fmt::format("{}{}={:.6g}", pooled.empty() ? "" : ",", table.type_names()[t], fit.pooled[t]);
   }
   p["fit.confusable_pooled"] = pooled;
-  // Each grouped type's eps before the cap, theta by theta: what the far
-  // views alone say where the rows' room capped it.
-  std::string uncapped;
-  for (int t = 0; t < table.num_types(); ++t) {
-    if (table.ConfusionGroup(t) == 0) continue;
-    uncapped += fmt::format("{}{}=", uncapped.empty() ? "" : ";", table.type_names()[t]);
-    for (int h = 0; h < table.theta_levels(); ++h) {
-      uncapped += fmt::format("{}{:.4g}", h == 0 ? "" : ",",
-                              fit.uncapped[static_cast<std::size_t>(t) * table.theta_levels() + h]);
-    }
-  }
-  p["fit.confusable_uncapped"] = uncapped;
-  // Each grouped type's p-values of the far-view test, theta by theta.
-  std::string p_values;
-  for (int t = 0; t < table.num_types(); ++t) {
-    if (table.ConfusionGroup(t) == 0) continue;
-    p_values += fmt::format("{}{}=", p_values.empty() ? "" : ";", table.type_names()[t]);
-    for (int h = 0; h < table.theta_levels(); ++h) {
-      p_values += fmt::format("{}{:.3g}", h == 0 ? "" : ",",
-                              fit.p_values[static_cast<std::size_t>(t) * table.theta_levels() + h]);
-    }
-  }
-  p["fit.confusable_p"] = p_values;
+  // Each grouped type's eps before the cap and the far-view test's p,
+  // theta by theta.
+  p["fit.confusable_uncapped"] = PerTheta(table, fit.uncapped, "{:.4g}");
+  p["fit.confusable_p"] = PerTheta(table, fit.p_values, "{:.3g}");
 }
 
 namespace {
