@@ -349,7 +349,7 @@ TEST(TableFormatTest, CorruptConfusionValuesWithAValidCrcAreRefused) {
                 .find("confusion group 1 holds pink_blue and pink_cylinder of different cell "
                       "schemes"),
             std::string::npos);
-  EXPECT_EQ(refused(confusion_at + 6 + 4, f32(0.2f)), "read");  // within the rows' room
+  EXPECT_EQ(refused(confusion_at + 6 + 4, f32(0.2f)), "read");
 }
 
 TEST(TableFormatTest, WriterRefusesGroupsOutOfTheFilesNumbering) {
