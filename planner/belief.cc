@@ -183,7 +183,7 @@ SearchState TypeBelief::MostLikely(const SearchState& geometry) const {
       if (Probability(o, t) > Probability(o, best)) best = t;
     }
     s.objects[o].type = static_cast<std::int8_t>(best);
-    s.objects[o].confused = JointProbability(o, best, true) > JointProbability(o, best, false);
+    s.objects[o].confused = LikelierConfused(o, best);
   }
   return s;
 }

@@ -60,6 +60,12 @@ class TypeBelief {
   double JointProbability(int object, int type, bool confused) const {
     return joint_.at(object).at(2 * static_cast<std::size_t>(type) + (confused ? 1 : 0));
   }
+  // The likelier latent of object o were its type t: 1 when P(t, z = 1) >
+  // P(t, z = 0), else 0 (a tie, and always where the table has no
+  // confusion); what a state that stands for the belief gives z.
+  std::uint8_t LikelierConfused(int object, int type) const {
+    return JointProbability(object, type, true) > JointProbability(object, type, false) ? 1 : 0;
+  }
   // P(object o is in its confusable pose, z = 1), over its types.
   double ConfusedProbability(int object) const;
   // P(object o is the target); 0 for objects no longer on the shelf.

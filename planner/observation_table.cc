@@ -139,6 +139,20 @@ int SampleRow(const double* row, int n, double u) {
 
 }  // namespace
 
+void ObservationTable::GroupMeanRow(const std::vector<std::uint8_t>& groups, int t_true, int theta,
+                                    int cell, double* out) const {
+  const int n = row_size();
+  std::fill(out, out + n, 0.0);
+  int members = 0;
+  for (int u = 0; u < num_types(); ++u) {
+    if (groups.at(t_true) == 0 ? u != t_true : groups.at(u) != groups.at(t_true)) continue;
+    ++members;
+    const float* other = Row(u, theta, cell);
+    for (int e = 0; e < n; ++e) out[e] += other[e];
+  }
+  for (int e = 0; e < n; ++e) out[e] /= members;
+}
+
 double ObservationTable::ConfusedShare(const float* row, const double* group_mean, int n,
                                        double eps) {
   // c(e) = r(e) + eps lambda (r(e) - g(e)) / (1 - eps) >= 0 wherever
@@ -203,16 +217,7 @@ void ObservationTable::SetConfusion(std::vector<std::uint8_t> groups, std::vecto
         double* q = &confused_rows_[r * n];
         double* clean = &clean_rows_[r * n];
         const float* row = Row(t, k, c);
-        int in_group = 0;
-        for (int u = 0; u < num_types(); ++u) {
-          if (confusion_groups_[t] == 0 ? u != t : confusion_groups_[u] != confusion_groups_[t]) {
-            continue;
-          }
-          ++in_group;
-          const float* other = Row(u, k, c);
-          for (int e = 0; e < n; ++e) q[e] += other[e];
-        }
-        for (int e = 0; e < n; ++e) q[e] /= in_group;
+        GroupMeanRow(confusion_groups_, t, k, c, q);
         // The confused row leans toward the row itself as far as the clean
         // row's floor needs (ConfusedShare), so the mixture stays r.
         const double share = ConfusedShare(row, q, n, eps);

@@ -125,6 +125,12 @@ class ObservationTable {
   // never gives it there, so a look that reads it says the pose is the
   // confusable one. The fit uses it too (tables/).
   static double ConfusedShare(const float* row, const double* group_mean, int n, double eps);
+  // g at (theta, cell) for type t under `groups` (one id per type, as
+  // SetConfusion takes them): the mean of the rows of t's group's types,
+  // t's own row for group 0; row_size() entries into `out`. SetConfusion
+  // and the fit (tables/) use it before the groups are set.
+  void GroupMeanRow(const std::vector<std::uint8_t>& groups, int t_true, int theta, int cell,
+                    double* out) const;
   // p(observed | t, theta, cell) in the confused (q) or the clean (c) pose;
   // Probability itself for a type whose eps(t, theta) is 0.
   double LatentProbability(int t_true, int theta, int cell, int observed, bool confused) const;

@@ -96,12 +96,6 @@ namespace {
 bool IsDeclaration(const SearchAction& a) {
   return a.kind == ActionKind::kDeclareFind || a.kind == ActionKind::kDeclareNone;
 }
-// The likelier confusable-pose latent of object o given type t (0 on a tie,
-// and always 0 where the table has no confusion), for a state that stands
-// in for a scenario with o's type set to t.
-std::uint8_t LikelierConfused(const TypeBelief& belief, int o, int t) {
-  return belief.JointProbability(o, t, true) > belief.JointProbability(o, t, false) ? 1 : 0;
-}
 }  // namespace
 
 SearchAction DespotPolicy::Act(const TypeBelief& belief, const SearchState& geometry, int step) {
@@ -139,7 +133,7 @@ SearchAction DespotPolicy::Act(const TypeBelief& belief, const SearchState& geom
         }
         if (best_type >= 0 && belief.Probability(a.object, best_type) > 0.0) {
           other.objects[a.object].type = static_cast<std::int8_t>(best_type);
-          other.objects[a.object].confused = LikelierConfused(belief, a.object, best_type);
+          other.objects[a.object].confused = belief.LikelierConfused(a.object, best_type);
         }
       } else {
         int best_object = -1;
@@ -152,7 +146,7 @@ SearchAction DespotPolicy::Act(const TypeBelief& belief, const SearchState& geom
         }
         if (best_object >= 0 && belief.TargetProbability(best_object) > 0.0) {
           other.objects[best_object].type = static_cast<std::int8_t>(target);
-          other.objects[best_object].confused = LikelierConfused(belief, best_object, target);
+          other.objects[best_object].confused = belief.LikelierConfused(best_object, target);
         }
       }
       particles.back() = other;

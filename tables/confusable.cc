@@ -81,20 +81,6 @@ double OthersMass(const Row& row, const std::vector<std::uint8_t>& groups, int t
   return m;
 }
 
-// The group's mean row q at (theta, cell) into `q` (row_size() entries).
-void GroupMeanRow(const planner::ObservationTable& table, const std::vector<std::uint8_t>& groups,
-                  int t, int theta, int cell, std::vector<double>* q) {
-  q->assign(table.row_size(), 0.0);
-  int members = 0;
-  for (int u = 0; u < table.num_types(); ++u) {
-    if (groups[u] != groups[t]) continue;
-    ++members;
-    const float* row = table.Row(u, theta, cell);
-    for (int e = 0; e < table.row_size(); ++e) (*q)[e] += row[e];
-  }
-  for (double& x : *q) x /= members;
-}
-
 // One clear cell of a grouped type: its samples, far views and the shares
 // behind expected and hit.
 struct ClearCell {
@@ -108,8 +94,8 @@ struct ClearCell {
 // confused row leans toward the row as ObservationTable::ConfusedShare says.
 double HitShare(const planner::ObservationTable& table, const std::vector<std::uint8_t>& groups,
                 const ClearCell& cell, double eps, double tau) {
-  std::vector<double> g;
-  GroupMeanRow(table, groups, cell.t, cell.theta, cell.cell, &g);
+  std::vector<double> g(table.row_size());
+  table.GroupMeanRow(groups, cell.t, cell.theta, cell.cell, g.data());
   const float* row = table.Row(cell.t, cell.theta, cell.cell);
   const double lambda =
       planner::ObservationTable::ConfusedShare(row, g.data(), table.row_size(), eps);
