@@ -8,9 +8,12 @@
 // particles; DESPOT planning with the latent and tracing it; and a table
 // without confusion (or with it only where no object stands) planning to
 // the byte as before, seeded episodes pinned to the planner before the
-// latent.
+// latent; and the posterior over z calibrated over episodes of the world the
+// table describes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -515,6 +518,73 @@ TEST(ConfusablePose, DespotPlansWithTheLatentAndTracesIt) {
     EXPECT_EQ(t.look.world_confused, r.first_look.world_confused);  // one z per episode
     EXPECT_EQ(t.look.p_confused.size(), 3u);
   }
+}
+
+// The belief's posterior over z and over the type is the exact posterior of
+// the world the table describes, so over many episodes of that world it is
+// calibrated: after three looks at the box (a view, a second view, and a
+// repeat of it at a = 2), with its type drawn from the belief's prior and its
+// z by the table-sampled world, sum(z - P(z = 1)) lies within four standard
+// deviations, sqrt(sum P (1 - P)), in each fifth of [0, 1] and overall, and
+// so does sum([pink_blue] - P(pink_blue)). The posterior also knows more than
+// the prior (a lower Brier score). A belief that fuses the same readings
+// with the wrong eps (0.05 for both boxes) fails the same check.
+TEST(ConfusablePose, TheLatentsPosteriorIsCalibratedInTheTablesWorld) {
+  const ObjectSearchModel model = ConfusableBoxModel(kEpsPb, kEpsYb, 2.0f);
+  const ObjectSearchModel wrong = ConfusableBoxModel(0.05f, 0.05f, 2.0f);
+  const std::vector<SearchState> looks = {HiddenBox(2, 1), HiddenBox(2, 3), HiddenBox(3, 3)};
+  struct Tally {
+    double sum = 0.0, var = 0.0;
+    void Add(int truth, double p) {
+      sum += truth - p;
+      var += p * (1.0 - p);
+    }
+    bool Calibrated() const { return std::abs(sum) <= 4.0 * std::sqrt(var) + 1e-9; }
+  };
+  std::array<Tally, 5> z_bins{}, wrong_bins{};
+  Tally z_all, wrong_all, type_all;
+  double brier_posterior = 0.0, brier_prior = 0.0;
+  TableObservationSource source;
+  std::mt19937_64 rng(77);
+  std::bernoulli_distribution coin(0.5);  // the belief's prior over the box's two types
+  const int episodes = 4000;
+  std::array<int, 3> outcomes_fused{};
+  for (int e = 0; e < episodes; ++e) {
+    const bool is_pb = coin(rng);
+    source.BeginEpisode();
+    TypeBelief belief(model, looks[0]), wrong_belief(wrong, looks[0]);
+    for (std::size_t k = 0; k < looks.size(); ++k) {
+      SearchState world = looks[k];
+      world.objects[0].type = static_cast<std::int8_t>(is_pb ? kPinkBlue : kYellowBlue);
+      const StepObservation seen = source.Observe(model, world, static_cast<int>(k), rng);
+      std::vector<LookOutcome> outcomes;
+      belief.Update(looks[k], seen.readings, &outcomes);
+      wrong_belief.Update(looks[k], seen.readings);
+      if (outcomes[0] == LookOutcome::kFused || outcomes[0] == LookOutcome::kFusedAgain) {
+        ++outcomes_fused[k];
+      }
+    }
+    ASSERT_EQ(source.confused().size(), 3u);
+    const int z = source.confused()[0];
+    const double p = belief.ConfusedProbability(0), pw = wrong_belief.ConfusedProbability(0);
+    z_bins[std::min(4, static_cast<int>(p * 5.0))].Add(z, p);
+    wrong_bins[std::min(4, static_cast<int>(pw * 5.0))].Add(z, pw);
+    z_all.Add(z, p);
+    wrong_all.Add(z, pw);
+    type_all.Add(is_pb ? 1 : 0, belief.Probability(0, kPinkBlue));
+    const double prior = 0.5 * kEpsPb + 0.5 * kEpsYb;
+    brier_posterior += (z - p) * (z - p);
+    brier_prior += (z - prior) * (z - prior);
+  }
+  // Every look fused: two fresh views and a repeat the look model weighs.
+  EXPECT_EQ(outcomes_fused, (std::array<int, 3>{episodes, episodes, episodes}));
+  for (int b = 0; b < 5; ++b)
+    EXPECT_TRUE(z_bins[b].Calibrated()) << "bin " << b << ": " << z_bins[b].sum;
+  EXPECT_TRUE(z_all.Calibrated()) << z_all.sum << " against sd " << std::sqrt(z_all.var);
+  EXPECT_TRUE(type_all.Calibrated()) << type_all.sum << " against sd " << std::sqrt(type_all.var);
+  EXPECT_LT(brier_posterior, 0.9 * brier_prior);
+  EXPECT_FALSE(wrong_all.Calibrated())
+      << wrong_all.sum << " against sd " << std::sqrt(wrong_all.var);
 }
 
 }  // namespace
