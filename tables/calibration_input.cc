@@ -56,6 +56,23 @@ void CheckRegionLevels(const std::string& path, const std::string& group,
 
 }  // namespace
 
+models::ColourSvm LoadCalibrationSvm(const std::string& models_dir, const datagen::Dataset& data,
+                                     models::ModelProvenance* model) {
+  models::ColourSvm svm = models::ColourSvm::Load(models_dir, data.clusters.spec, model);
+  models::CheckNotTrainingData(data, *model, "SVM",
+                               "calibrate on a separate dataset (a calibration split), never the "
+                               "training set");
+  if (!data.type_names.empty() && data.type_names != model->type_names) {
+    throw InputError(fmt::format("{}: the dataset's type names differ from the model's in {}",
+                                 data.path, models_dir));
+  }
+  if (!svm.has_probability()) {
+    throw InputError(
+        fmt::format("{}: the SVM was trained without probability estimates", models_dir));
+  }
+  return svm;
+}
+
 void CheckRegionCellsCamera(const datagen::Dataset& calibration, const core::Catalog& catalog) {
   bool regions = false;
   for (const core::ObjectType& t : catalog.types()) {

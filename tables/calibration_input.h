@@ -1,7 +1,7 @@
 // The bridge from a calibration dataset and the colour SVM to the plain
-// clusters the estimation takes (tables/soft_counts.h), with the guard that
-// keeps a dataset of another camera's region cells out of the table (the
-// SVM's own training data is kept out by models::CheckNotTrainingData).
+// clusters the estimation takes (tables/soft_counts.h), with the guards that
+// keep the SVM's own training data (LoadCalibrationSvm) and a dataset of
+// another camera's region cells out of the table.
 #pragma once
 
 #include <string>
@@ -9,9 +9,22 @@
 
 #include "core/catalog.h"
 #include "datagen/dataset.h"
+#include "models/colour_svm.h"
+#include "models/model_provenance.h"
 #include "tables/soft_counts.h"
 
 namespace actsee::tables {
+
+// The colour SVM of `models_dir` that classifies the calibration set `data`
+// (tables fit, bench/tables/bearing_probe), its provenance in `model`:
+// ColourSvm::Load with the data's feature spec, then the checks that the two
+// belong together. @throws InputError naming data.path when `data` is the
+// SVM's training set (models::CheckNotTrainingData: the same file, or an
+// equal content hash) or when the dataset's type names (where it records
+// any) differ from the model's; naming `models_dir` when the SVM has no
+// probability estimates.
+models::ColourSvm LoadCalibrationSvm(const std::string& models_dir, const datagen::Dataset& data,
+                                     models::ModelProvenance* model);
 
 // @throws InputError naming the file and /@camera_json when the catalog has
 // a two-colour type and the dataset was rendered by a camera whose pose is

@@ -17,22 +17,11 @@
 namespace actsee::tables {
 namespace {
 
-// The colour SVM of `options.models_dir`, checked against the dataset and
-// the catalog; its provenance in `model`.
+// The colour SVM of `options.models_dir`, checked against the dataset
+// (LoadCalibrationSvm) and the catalog; its provenance in `model`.
 models::ColourSvm LoadCheckedSvm(const FitDriverOptions& options, const datagen::Dataset& data,
                                  const core::Catalog& catalog, models::ModelProvenance* model) {
-  models::ColourSvm svm = models::ColourSvm::Load(options.models_dir, data.clusters.spec, model);
-  models::CheckNotTrainingData(data, *model, "SVM",
-                               "calibrate on a separate dataset (a calibration split), never the "
-                               "training set");
-  if (!data.type_names.empty() && data.type_names != model->type_names) {
-    throw InputError(fmt::format("{}: the dataset's type names differ from the model's in {}",
-                                 options.data_path, options.models_dir));
-  }
-  if (!svm.has_probability()) {
-    throw InputError(
-        fmt::format("{}: the SVM was trained without probability estimates", options.models_dir));
-  }
+  models::ColourSvm svm = LoadCalibrationSvm(options.models_dir, data, model);
   CheckRegionCellsCamera(data, catalog);
   if (model->type_names != catalog.Names()) {
     throw InputError(

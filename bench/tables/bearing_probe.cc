@@ -6,6 +6,8 @@
 // mean probability of the other two-tone type and its excess over the
 // cluster's own (type, theta, cell) group mean, with SD / sqrt(n); also
 // pooled over --thetas and over the other levels. /missed has no position.
+// The SVM's own training set is refused (tables::LoadCalibrationSvm), as
+// `tables fit` refuses it: its clusters would show the fit, not the confusion.
 // Usage: bearing_probe --data CALIB.h5 --models DIR [--bands 2,13] [--thetas 7,8]
 #include <algorithm>
 #include <cmath>
@@ -23,6 +25,7 @@
 #include "datagen/dataset.h"
 #include "datagen/world_json.h"
 #include "models/colour_svm.h"
+#include "tables/calibration_input.h"
 
 namespace {
 
@@ -179,12 +182,8 @@ int main(int argc, char** argv) try {
   const Args args = ParseArgs(argc, argv);
   const dg::Dataset data = dg::ReadDataset(args.data);
   const dg::ClusterTable& c = data.clusters;
-  actsee::models::ModelProvenance model;
-  const auto svm = actsee::models::ColourSvm::Load(args.models, c.spec, &model);
-  if (model.type_names != data.type_names) {
-    Fail(args.models + ": the model's types are not the dataset's (" + args.data + ")");
-  }
-  if (!svm.has_probability()) Fail(args.models + ": the SVM has no probability estimates");
+  actsee::models::ModelProvenance model;  // refuses the SVM's training set, as tables fit does
+  const auto svm = actsee::tables::LoadCalibrationSvm(args.models, data, &model);
   const actsee::core::Shelf shelf =
       dg::ShelfFromJson(data.shelf_json, args.data + ": /@shelf_json");
   if (args.band_tops.back() >= shelf.cells_y - 1) {

@@ -20,6 +20,15 @@ actsee_add_test(look_pairs_fit_test SOURCES look_pairs_fit_test.cc
 add_dependencies(tables_commands_test actsee)
 add_dependencies(tables_fit_command_test actsee)
 add_dependencies(look_pairs_fit_test actsee)
+# bench/tables/bearing_probe on a tiny dataset and SVM: only where benchmarks
+# are built (the asan preset builds none).
+if(ACTSEE_BUILD_BENCHMARKS)
+  actsee_add_test(bearing_probe_test SOURCES bearing_probe_test.cc
+    LIBS actsee::datagen actsee::models nlohmann_json::nlohmann_json LABELS integration)
+  target_compile_definitions(bearing_probe_test PRIVATE
+    ACTSEE_BEARING_PROBE="$<TARGET_FILE:bearing_probe>")
+  add_dependencies(bearing_probe_test bearing_probe)
+endif()
 # The blue-only views read alike through the whole chain (a minute of CPU).
 actsee_add_test(blue_only_ratio_test SOURCES blue_only_ratio_test.cc
   LIBS actsee::datagen actsee::models LABELS slow)

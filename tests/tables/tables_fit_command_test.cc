@@ -23,9 +23,11 @@
 #include "datagen/dataset.h"
 #include "models/colour_svm.h"
 #include "planner/table_reader.h"
+#include "tables/calibration_input.h"
 #include "tables/fit_driver.h"
 #include "tests/models/synthetic.h"
 #include "tests/support/dataset_builder.h"
+#include "tests/support/error_of.h"
 #include "tests/support/run_actsee.h"
 #include "tests/support/temp_dir.h"
 
@@ -280,6 +282,24 @@ TEST_F(TablesFitCommandTest, RefusesTheSvmsTrainingSet) {
   EXPECT_EQ(copied.exit_code, 1);
   EXPECT_NE(copied.out.find("equals the SVM's training data"), std::string::npos) << copied.out;
   EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(TablesFitCommandTest, TheCalibrationSvmLoaderRefusesTheTrainingSet) {
+  // tables::LoadCalibrationSvm: the one loader of the SVM for a calibration
+  // set, which tables fit and bench/tables/bearing_probe call.
+  actsee::models::ModelProvenance model;
+  const std::string refused = actsee::testing::ErrorOf([&] {
+    actsee::tables::LoadCalibrationSvm(models_, actsee::datagen::ReadDataset(train_path_), &model);
+  });
+  EXPECT_EQ(refused, train_path_ +
+                         ": this is the file the SVM was trained on (training_data.path " +
+                         train_path_ +
+                         "); calibrate on a separate dataset (a calibration split), never the "
+                         "training set");
+  const auto svm = actsee::tables::LoadCalibrationSvm(
+      models_, actsee::datagen::ReadDataset(calib_path_), &model);
+  EXPECT_TRUE(svm.has_probability());
+  EXPECT_EQ(model.training_data.path, train_path_);
 }
 
 TEST_F(TablesFitCommandTest, RefusesToReRenderADatasetWithoutADatagenRun) {
