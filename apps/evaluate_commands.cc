@@ -1,6 +1,7 @@
 // `actsee evaluate confusion|position|tables`: the three dataset reports on a
 // held-out test set, and `actsee benchmark`: the paper's Table I over the
 // scenario files (docs/evaluate.md lists every file they write).
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -70,7 +71,12 @@ struct BenchmarkArgs {
   std::string discount;            // --discount; empty: 0.95 (ParseDiscount)
   PerceptionPlanArgs perception;   // --perception models/ (apps/perception_plan.h)
   std::string shard;               // "I/N", empty: all
+  // The --loop-check-* flags given (options.loop_check holds their values):
+  // refused without --perception, whose runs alone are checked.
+  std::vector<std::string> loop_check_flags;
 };
+
+constexpr const char* kLoopCheckFlags[] = {"--loop-check-min-views", "--loop-check-far-threshold"};
 
 struct BenchmarkMergeArgs {
   std::string out_dir;
@@ -139,6 +145,11 @@ void RunBenchmark(const BenchmarkArgs& args) {
     pictures = pipeline::PerceptionPictures(setup);
   } else {
     RefusePerceptionFlags(args.perception);
+    for (const std::string& flag : args.loop_check_flags) {
+      throw InputError(flag +
+                       ": needs --perception models/ (the table is checked on the "
+                       "classifier's looks)");
+    }
   }
   core::ProgressLine line("benchmark", "episodes", &std::cerr, ::isatty(STDERR_FILENO) != 0);
   const evaluate::TableOneResult result = evaluate::RunTableOne(
@@ -289,6 +300,15 @@ void AddBenchmarkCommands(CLI::App& app) {
                    "(default 100; 0: none)")
       ->check(CLI::Range(0, 1000000));
   AddPerceptionOptions(*benchmark, bench->perception, true);
+  const evaluate::LoopTableCheckOptions loop_defaults;
+  benchmark->add_option("--loop-check-min-views", bench->options.loop_check.min_views,
+                        "with --perception: loop_table_check.csv checks a table row seen in at "
+                        "least this many first looks, >= 1 (default " +
+                            std::to_string(loop_defaults.min_views) + ")");
+  benchmark->add_option("--loop-check-far-threshold", bench->options.loop_check.far_threshold,
+                        "with --perception: a first look is far from its row when it gives the "
+                        "row's worst wrong outcome more than this, in (0, 1) (default " +
+                            fmt::format("{:g}", loop_defaults.far_threshold) + ")");
   bench->world.AddTo(*benchmark);
   // Usage errors (exit 2) as in `actsee plan`, before anything runs.
   RequireAtLeast(*benchmark, 1, {"--runs", "--trials", "--time-ms", "--max-nodes"});
@@ -316,6 +336,9 @@ void AddBenchmarkCommands(CLI::App& app) {
       if (value->empty()) throw CLI::RequiredError(flag);
     }
     CheckOutputsApart(*benchmark, {"--out"});
+    for (const char* flag : kLoopCheckFlags) {
+      if (benchmark->count(flag) > 0) bench->loop_check_flags.push_back(flag);
+    }
     RunBenchmark(*bench);
   });
 }

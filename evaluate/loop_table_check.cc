@@ -274,6 +274,17 @@ bool LoopTableCheckOptions::IsValid(std::string* why) const {
   return true;
 }
 
+nlohmann::json LoopCheckJson(const LoopTableCheckOptions& options) {
+  return {{"min_views", options.min_views}, {"far_threshold", options.far_threshold}};
+}
+
+LoopTableCheckOptions LoopCheckOptionsOf(const nlohmann::json& j) {
+  LoopTableCheckOptions o;
+  o.min_views = j.at("min_views").get<int>();
+  o.far_threshold = j.at("far_threshold").get<double>();
+  return o;
+}
+
 std::vector<LoopTableCheck> ComputeLoopTableChecks(const planner::ObservationTable& table,
                                                    const std::vector<std::string>& planners,
                                                    const std::vector<LoopLookRun>& runs,

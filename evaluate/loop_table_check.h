@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstddef>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,13 @@ struct LoopTableCheckOptions {
   double far_threshold = 0.3;
   bool IsValid(std::string* why) const;
 };
+
+// The options as table1.json's settings.loop_check and a shard's options
+// record them ({"min_views", "far_threshold"}), and their reader, which
+// `actsee benchmark merge` uses. @throws nlohmann::json::exception for a
+// missing or mistyped key (the caller names the file).
+nlohmann::json LoopCheckJson(const LoopTableCheckOptions& options);
+LoopTableCheckOptions LoopCheckOptionsOf(const nlohmann::json& j);
 
 // One table row (or one true type, pooled over all its views) checked.
 struct LoopTableRow {

@@ -118,6 +118,13 @@ bool TableOneOptions::IsValid(std::string* why) const {
     *why = "--discount: must be in (0, 1), got " + std::to_string(discount);
     return false;
   }
+  std::string loop_why;  // "min_views: ...": the flag is --loop-check-min-views
+  if (!loop_check.IsValid(&loop_why)) {
+    std::string field = loop_why.substr(0, loop_why.find(':'));
+    std::replace(field.begin(), field.end(), '_', '-');
+    *why = "--loop-check-" + field + loop_why.substr(field.size());
+    return false;
+  }
   if (shard.count < 1 || shard.index < 0 || shard.index >= shard.count) {
     *why = "--shard: expected I/N with 0 <= I < N (0-based), got " + std::to_string(shard.index) +
            "/" + std::to_string(shard.count);

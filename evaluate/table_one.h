@@ -66,6 +66,10 @@ struct TableOneOptions {
   double discount = core::kDiscount;
   // "table" or "perception": what the observation source is, for the files.
   std::string mode = "table";
+  // In perception mode: the table checked against the loop's first looks
+  // (loop_table_check.csv; `actsee benchmark --loop-check-min-views`,
+  // `--loop-check-far-threshold`).
+  LoopTableCheckOptions loop_check;
   // Run only shard `index` of `count` (0-based, as datagen's) of the bounds and the
   // (planner, scenario, run) cells: evaluate/table_one_shards.h.
   Shard shard;

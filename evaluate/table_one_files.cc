@@ -196,6 +196,7 @@ std::string TableOneJson(const TableOneResult& result, const std::vector<Scenari
       {"planners", o.planners},
       {"seeds",
        "run r: SplitMix64(seed * 1000003 + r), as actsee plan, the same for every planner"}};
+  if (o.mode == "perception") j["settings"]["loop_check"] = LoopCheckJson(o.loop_check);
   j["scenarios"] = nlohmann::json::array();
   for (std::size_t index = 0; index < all.size(); ++index) {
     const ScenarioResult& s = all[index];
@@ -468,9 +469,9 @@ std::vector<ReportFile> TableOneFiles(const TableOneResult& result, const std::s
       }
     }
     const std::vector<LoopTableCheck> checks =
-        ComputeLoopTableChecks(*result.table, o.planners, looks);
+        ComputeLoopTableChecks(*result.table, o.planners, looks, o.loop_check);
     files.push_back({"loop_table_check.csv", LoopTableCheckCsv(*result.table, checks)});
-    files[0].bytes += LoopTableCheckMarkdown(*result.table, checks);
+    files[0].bytes += LoopTableCheckMarkdown(*result.table, checks, o.loop_check);
   }
   return files;
 }

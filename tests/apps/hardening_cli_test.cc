@@ -147,6 +147,35 @@ TEST_F(HardeningCli, OutOfRangeOptionsAreUsageErrorsWithShortMessages) {
                 "is a directory, expected a file");
 }
 
+// The loop's table check (loop_table_check.csv) by the options' own rule:
+// a bad value is one line naming the flag and the value, exit 1, before
+// anything is read or written; a good one without --perception, whose runs
+// alone are checked, is refused too.
+TEST_F(HardeningCli, TheLoopCheckFlagsAreCheckedAndNeedPerception) {
+  const std::string benchmark = "benchmark --table builtin:synthetic --scenarios " + kSource +
+                                "/scenarios --runs 1 --out " + dir_.File("b") + " --perception " +
+                                dir_.File("no-models");
+  for (const auto& [bad, expected] : std::vector<std::pair<std::string, std::string>>{
+           {"--loop-check-min-views 0", "--loop-check-min-views: expected >= 1, got 0"},
+           {"--loop-check-min-views -3", "--loop-check-min-views: expected >= 1, got -3"},
+           {"--loop-check-far-threshold 0",
+            "--loop-check-far-threshold: expected in (0, 1), got 0"},
+           {"--loop-check-far-threshold 1",
+            "--loop-check-far-threshold: expected in (0, 1), got 1"},
+           {"--loop-check-far-threshold nan",
+            "--loop-check-far-threshold: expected in (0, 1), got nan"}}) {
+    ExpectRefused(RunActsee(benchmark + " " + bad), 1, "actsee: " + expected + "\n");
+  }
+  ExpectRefused(RunActsee(benchmark + " --loop-check-min-views x"), 2, "--loop-check-min-views");
+  const std::string table_only = "benchmark --table builtin:synthetic --scenarios " + kSource +
+                                 "/scenarios --runs 1 --out " + dir_.File("b");
+  for (const char* flag : {"--loop-check-min-views 3", "--loop-check-far-threshold 0.5"}) {
+    const std::string name = std::string(flag).substr(0, std::string(flag).find(' '));
+    ExpectRefused(RunActsee(table_only + " " + flag), 1, name + ": needs --perception models/");
+  }
+  EXPECT_FALSE(fs::exists(dir_.File("b")));
+}
+
 // One parser (core/shard.h) behind both commands' --shard: the same text
 // refused with the same line, as a usage error, and nothing written.
 TEST_F(HardeningCli, BadShardsAreTheSameUsageErrorInDatagenAndBenchmark) {

@@ -27,4 +27,5 @@ actsee_add_test(evaluate_table_one_shards_test SOURCES table_one_shards_test.cc
 add_dependencies(evaluate_table_one_shards_test actsee)
 actsee_add_test(evaluate_loop_table_check_test SOURCES loop_table_check_test.cc
   LIBS actsee::evaluate nlohmann_json::nlohmann_json)
-actsee_add_test(evaluate_loop_table_far_test SOURCES loop_table_far_test.cc LIBS actsee::evaluate)
+actsee_add_test(evaluate_loop_table_far_test SOURCES loop_table_far_test.cc
+  LIBS actsee::evaluate nlohmann_json::nlohmann_json)

@@ -1,16 +1,28 @@
 // Tests of the far-view columns of evaluate/loop_table_check.h: a
 // hand-built row whose far views are counted by hand, and the summary line
-// (the Beta tail itself: tests/core/look_tail_test.cc).
+// (the Beta tail itself: tests/core/look_tail_test.cc); Table I's own
+// options of the check (TableOneOptions::loop_check), used, recorded and
+// carried through shards.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "core/error.h"
 #include "evaluate/loop_table_check.h"
+#include "evaluate/table_one.h"
+#include "evaluate/table_one_shards.h"
+#include "tests/evaluate/loop_source.h"
+#include "tests/evaluate/scenarios.h"
 #include "tests/planner/test_world.h"
+#include "tests/support/temp_dir.h"
 
 namespace actsee::evaluate {
 namespace {
@@ -111,6 +123,94 @@ TEST(LoopTableFar, NoConcentrationIsOneHot) {
   std::getline(empty, line);
   std::getline(empty, line);
   EXPECT_EQ(line.substr(line.size() - 7), ",0,0,0,") << line;
+}
+
+// Column `name` of the CSV's data lines that start with `prefix`.
+std::vector<std::string> Column(const std::string& csv, const std::string& name,
+                                const std::string& prefix = "") {
+  std::istringstream in(csv);
+  std::string line, cell;
+  std::getline(in, line);
+  std::istringstream header(line);
+  int at = 0;
+  while (std::getline(header, cell, ',') && cell != name) ++at;
+  std::vector<std::string> out;
+  while (std::getline(in, line)) {
+    if (line.rfind(prefix, 0) != 0) continue;
+    std::istringstream row(line);
+    for (int k = 0; k <= at; ++k) std::getline(row, cell, ',');
+    out.push_back(cell);
+  }
+  return out;
+}
+
+// `actsee benchmark --loop-check-min-views/--loop-check-far-threshold`: the
+// harness's options reach loop_table_check.csv and the section of table1.md,
+// table1.json records them, and shards carry them to `benchmark merge`.
+TEST(LoopTableFar, TableOneUsesRecordsAndShardsItsOptions) {
+  const std::vector<TableOneScenario> scenarios = testing::HiddenAndOpenScenarios();
+  TableOneOptions options;
+  options.mode = "perception";
+  options.planners = {"greedy"};
+  options.runs = 3;
+  options.threads = 1;
+  const auto files = [&](const TableOneOptions& o) {
+    const TableOneResult result =
+        RunTableOne(core::Catalog::Default(), core::Shelf{}, planner::testing::NoisyBoxTable(),
+                    scenarios, o, {}, [](const planner::ObjectSearchModel&) {
+                      return std::make_unique<testing::RowVectorSource>();
+                    });
+    std::map<std::string, std::string> m;
+    for (const ReportFile& f : TableOneFiles(result, "builtin:noisy")) m[f.name] = f.bytes;
+    return m;
+  };
+  const auto defaults = files(options);
+  options.loop_check.far_threshold = 0.05;  // below the boxes' 0.1 of each other
+  options.loop_check.min_views = 1000;      // no row has so many
+  const auto changed = files(options);
+  const std::string& before = defaults.at("loop_table_check.csv");
+  const std::string& after = changed.at("loop_table_check.csv");
+  // Each view of a box reads the other box with the row's 0.1: far at 0.05,
+  // not at 0.3; rows of 10 views are checked by default, none of 1000.
+  ASSERT_FALSE(Column(before, "far_threshold").empty());
+  for (const std::string& t : Column(before, "far_threshold")) EXPECT_EQ(t, "0.3");
+  for (const std::string& t : Column(after, "far_threshold")) EXPECT_EQ(t, "0.05");
+  EXPECT_FALSE(Column(before, "views", "greedy,row,").empty()) << before;
+  EXPECT_TRUE(Column(after, "views", "greedy,row,").empty()) << after;
+  EXPECT_EQ(Column(after, "views", "all,type,"), Column(before, "views", "all,type,"));
+  const std::string pink = "all,type,pink_blue,";
+  ASSERT_EQ(Column(after, "loop_far", pink).size(), 1u) << after;
+  EXPECT_EQ(Column(before, "loop_far", pink), std::vector<std::string>{"0"});
+  EXPECT_EQ(Column(after, "loop_far", pink), Column(after, "views", pink));  // every view far
+  EXPECT_NE(changed.at("table1.md").find("rows with at least 1000 views checked"),
+            std::string::npos);
+  const nlohmann::json settings = nlohmann::json::parse(changed.at("table1.json")).at("settings");
+  EXPECT_EQ(settings.at("loop_check"),
+            nlohmann::json({{"min_views", 1000}, {"far_threshold", 0.05}}));
+  EXPECT_EQ(nlohmann::json::parse(defaults.at("table1.json")).at("settings").at("loop_check"),
+            nlohmann::json({{"min_views", 10}, {"far_threshold", 0.3}}));
+
+  // Two shards merged: the same file as the unsharded run.
+  actsee::testing::TempDir dir;
+  std::vector<std::string> dirs;
+  for (int i = 0; i < 2; ++i) {
+    options.shard = {i, 2};
+    dirs.push_back(dir.File("s" + std::to_string(i)));
+    std::filesystem::create_directories(dirs.back());
+    std::ofstream(dirs.back() + "/shard.json")
+        << ShardJson(RunTableOne(core::Catalog::Default(), core::Shelf{},
+                                 planner::testing::NoisyBoxTable(), scenarios, options, {},
+                                 [](const planner::ObjectSearchModel&) {
+                                   return std::make_unique<testing::RowVectorSource>();
+                                 }),
+                     scenarios, "builtin:noisy", planner::testing::NoisyBoxTable(), {});
+  }
+  const MergedShards merged = MergeShards(dirs);
+  EXPECT_EQ(merged.result.options.loop_check.far_threshold, 0.05);
+  EXPECT_EQ(merged.result.options.loop_check.min_views, 1000);
+  for (const ReportFile& f : TableOneFiles(merged.result, merged.table_path)) {
+    if (f.name == "loop_table_check.csv") EXPECT_EQ(f.bytes, after);
+  }
 }
 
 }  // namespace
