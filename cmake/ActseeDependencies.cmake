@@ -16,12 +16,14 @@ find_package(PCL REQUIRED COMPONENTS common search kdtree filters sample_consens
 # Ceres 2.1 (glog is silenced where it is used).
 find_package(Ceres REQUIRED)
 
-# HDF5 (the serial C library) and libsvm ship no CMake targets:
-# actsee::hdf5, actsee::libsvm and actsee::libsvm_static are made in
+# HDF5 (the serial C library), libsvm and cmark-gfm (report.html's Markdown,
+# pipeline/ only) ship no CMake targets: actsee::hdf5, actsee::libsvm,
+# actsee::libsvm_static and actsee::cmark_gfm are made in
 # ActseeImportedTargets.cmake, which the installed package uses too.
 include(ActseeImportedTargets)
 actsee_import_hdf5(REQUIRED)
 actsee_import_libsvm(REQUIRED)
+actsee_import_cmark_gfm(REQUIRED)
 
 if(ACTSEE_BUILD_TESTS)
   find_package(GTest REQUIRED)

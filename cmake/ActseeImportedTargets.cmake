@@ -1,12 +1,16 @@
-# The imported targets actsee makes for the two dependencies that ship no
-# CMake targets of their own: HDF5 (FindHDF5's variables) and libsvm (a bare
-# library and header). One definition of each, used by the build
-# (ActseeDependencies.cmake) and installed with the package, where the
-# datagen and models components re-create them in the consumer.
+# The imported targets actsee makes for the dependencies that ship no CMake
+# targets of their own: HDF5 (FindHDF5's variables), libsvm (a bare library
+# and header) and cmark-gfm (Debian's libcmark-gfm-dev has a pkg-config file
+# for the core library only, libcmark-gfm-extensions-dev none). One
+# definition of each, used by the build (ActseeDependencies.cmake) and
+# installed with the package, where the datagen, models and pipeline
+# components re-create them in the consumer.
 #   actsee_import_hdf5([REQUIRED])    -> actsee::hdf5: the serial C library (actsee uses
 #                                        HDF5's C API only, not libhdf5_cpp)
 #   actsee_import_libsvm([REQUIRED])  -> actsee::libsvm (shared) and actsee::libsvm_static
 #                                        (libsvm.a, where the system has it)
+#   actsee_import_cmark_gfm([REQUIRED]) -> actsee::cmark_gfm: GitHub-flavoured Markdown to
+#                                        HTML with its core extensions (tables)
 # Without REQUIRED a missing dependency leaves the target undefined.
 
 # Without the C language enabled FindHDF5 stops the configure with a
@@ -44,6 +48,24 @@ macro(actsee_import_libsvm)
       add_library(actsee::libsvm_static STATIC IMPORTED)
       set_target_properties(actsee::libsvm_static PROPERTIES IMPORTED_LOCATION ${ACTSEE_LIBSVM_STATIC})
       target_include_directories(actsee::libsvm_static SYSTEM INTERFACE ${LIBSVM_INCLUDE_DIR})
+    endif()
+  endif()
+endmacro()
+
+macro(actsee_import_cmark_gfm)
+  if(NOT TARGET actsee::cmark_gfm)
+    find_path(CMARK_GFM_INCLUDE_DIR cmark-gfm.h ${ARGN})
+    find_path(CMARK_GFM_EXTENSIONS_INCLUDE_DIR cmark-gfm-core-extensions.h ${ARGN})
+    find_library(CMARK_GFM_LIBRARY NAMES cmark-gfm ${ARGN})
+    find_library(CMARK_GFM_EXTENSIONS_LIBRARY NAMES cmark-gfm-extensions ${ARGN})
+    if(CMARK_GFM_INCLUDE_DIR AND CMARK_GFM_EXTENSIONS_INCLUDE_DIR AND CMARK_GFM_LIBRARY
+       AND CMARK_GFM_EXTENSIONS_LIBRARY)
+      add_library(actsee::cmark_gfm INTERFACE IMPORTED)
+      target_include_directories(actsee::cmark_gfm SYSTEM INTERFACE ${CMARK_GFM_INCLUDE_DIR}
+                                 ${CMARK_GFM_EXTENSIONS_INCLUDE_DIR})
+      # The extensions library calls into the core one: it comes first.
+      target_link_libraries(actsee::cmark_gfm INTERFACE ${CMARK_GFM_EXTENSIONS_LIBRARY}
+                            ${CMARK_GFM_LIBRARY})
     endif()
   endif()
 endmacro()

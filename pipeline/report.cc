@@ -1,14 +1,21 @@
-// report.md / report.html: the stage list with links to every output file.
+// report.md / report.html: the stage list with links to every output file,
+// and each stage's summary (Markdown as it is in report.md, rendered to HTML
+// by cmark-gfm in report.html).
 #include "pipeline/report.h"
 
+#include <cmark-gfm-core-extensions.h>
+#include <cmark-gfm.h>
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <memory>
+#include <mutex>
 #include <sstream>
 
 #include "core/atomic_file.h"
+#include "core/error.h"
 #include "pipeline/provenance.h"
 
 namespace actsee::pipeline {
@@ -64,6 +71,45 @@ std::string Escape(const std::string& text) {
   return out;
 }
 
+// cmark-gfm keeps its syntax extensions in one process-wide registry, which
+// cmark_gfm_core_extensions_ensure_registered fills without a lock: once.
+void RegisterMarkdownExtensions() {
+  static std::once_flag once;
+  std::call_once(once, [] { cmark_gfm_core_extensions_ensure_registered(); });
+}
+
+// A stage's summary.md as HTML: GitHub-flavoured Markdown with its tables,
+// rendered in cmark's safe mode (raw HTML becomes a comment, javascript: and
+// other unsafe links lose their target; invalid UTF-8 becomes U+FFFD), its
+// headings two levels down (at most <h6>) so that they sit under the stage's
+// <h2>.
+std::string SummaryHtml(const std::string& markdown) {
+  RegisterMarkdownExtensions();
+  constexpr int kOptions = CMARK_OPT_VALIDATE_UTF8;  // and not CMARK_OPT_UNSAFE
+  const std::unique_ptr<cmark_parser, decltype(&cmark_parser_free)> parser(
+      cmark_parser_new(kOptions), &cmark_parser_free);
+  cmark_syntax_extension* table = cmark_find_syntax_extension("table");
+  ACTSEE_DEMAND(parser != nullptr && table != nullptr &&
+                    cmark_parser_attach_syntax_extension(parser.get(), table) != 0,
+                "cmark-gfm: no parser with the table extension");
+  cmark_parser_feed(parser.get(), markdown.data(), markdown.size());
+  const std::unique_ptr<cmark_node, decltype(&cmark_node_free)> document(
+      cmark_parser_finish(parser.get()), &cmark_node_free);
+  cmark_iter* it = cmark_iter_new(document.get());
+  for (cmark_event_type event; (event = cmark_iter_next(it)) != CMARK_EVENT_DONE;) {
+    cmark_node* node = cmark_iter_get_node(it);
+    if (event == CMARK_EVENT_ENTER && cmark_node_get_type(node) == CMARK_NODE_HEADING) {
+      cmark_node_set_heading_level(node, std::min(6, cmark_node_get_heading_level(node) + 2));
+    }
+  }
+  cmark_iter_free(it);
+  char* html =
+      cmark_render_html(document.get(), kOptions, cmark_parser_get_syntax_extensions(parser.get()));
+  const std::string out(html);
+  cmark_get_default_mem_allocator()->free(html);
+  return out;
+}
+
 std::string Status(const StageReport& s) {
   if (s.ran) return fmt::format("ran in {:.1f} s ({})", s.seconds, s.reason);
   return fmt::format("up to date (made in {:.1f} s)", s.recorded_seconds);
@@ -115,7 +161,7 @@ std::string ReportHtml(const std::string& run_dir, const ReportInfo& info,
   for (const StageReport& s : stages) {
     html << "<h2>" << Escape(s.name) << "</h2>\n";
     const std::string summary = (fs::path(s.output_dir) / kSummaryFile).string();
-    if (fs::exists(summary)) html << "<pre>" << Escape(ReadText(summary)) << "</pre>\n";
+    if (fs::exists(summary)) html << SummaryHtml(ReadText(summary));
     html << "<ul>\n";
     for (const std::string& file : FilesOf(run_dir, s.output_dir)) {
       html << "<li><a href=\"" << Escape(file) << "\">" << Escape(file) << "</a>";

@@ -1,6 +1,7 @@
 # Tests of the pipeline (pipeline/), mirroring its files.
 actsee_add_test(pipeline_stage_runner_test SOURCES stage_runner_test.cc LIBS actsee::pipeline)
 actsee_add_test(pipeline_config_test SOURCES pipeline_config_test.cc LIBS actsee::pipeline)
+actsee_add_test(pipeline_report_test SOURCES report_test.cc LIBS actsee::pipeline)
 actsee_add_test(pipeline_plan_json_test SOURCES plan_json_test.cc
   LIBS actsee::pipeline_stages actsee::planner nlohmann_json::nlohmann_json)
 # `actsee pipeline --scale smoke` end to end (a few minutes on two cores: see
