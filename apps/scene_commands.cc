@@ -114,7 +114,8 @@ void RunRandom(const RandomArgs& args) {
   if (args.index != 0) description += ", index " + std::to_string(args.index);
   if (args.objects.empty()) {
     // The call evaluate/table_one.cc's RandomScenarios makes for scene `index`
-    // of `benchmark --seed`, with its default target.
+    // of `benchmark --seed`, with its default target (--target excludes
+    // --index).
     scene = core::RandomScene(catalog, shelf, args.seed, args.index, options);
   } else {
     std::size_t used = 0;
@@ -172,16 +173,22 @@ void AddSceneCommands(CLI::App& app) {
   AddSeedOption(*random, random_args->seed, "seed of the scene (default 1)");
   CLI::Option* index = random->add_option(
       "--index", random_args->index,
-      "scene I of the seed's stream (default 0): with the default target, random scene I of "
-      "`actsee benchmark --seed S` (the random<I> rows of table1_runs.csv)");
+      "scene I of the seed's stream (default 0): random scene I of `actsee benchmark --seed S` "
+      "on the same --catalog and --shelf (the random<I> rows of table1_runs.csv), target "
+      "included; not with --objects or --target");
   RequireAtLeast(*random, 0, {"--index"});
   random
       ->add_option("--objects", random_args->objects,
                    "number of objects, 1 to 8 (default: drawn uniformly from 2 to 8)")
       ->excludes(index);
-  random->add_option("--target", random_args->target,
-                     "target type (default: the first type of the catalog's first two-tone pair, "
-                     "pink_blue in the default catalog; the first type when there is none)");
+  // The benchmark's random scenes always take the default target: a scene
+  // with another one is no scene of Table I, so --index refuses it.
+  random
+      ->add_option("--target", random_args->target,
+                   "target type (default: the first type of the catalog's first two-tone pair, "
+                   "pink_blue in the default catalog; the first type when there is none); not "
+                   "with --index, whose scene is the benchmark's, with its default target")
+      ->excludes(index);
   random->add_option("--out", random_args->out_path,
                      "scene file to write (default: standard output)");
   random_args->world.AddTo(*random);

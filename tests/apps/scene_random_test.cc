@@ -1,6 +1,7 @@
 // `actsee scene random`: the scene it writes loads with the scene loader and
-// passes `actsee scene check`; same seed, same bytes; a bad object count is
-// one line on stderr and exit 1.
+// passes `actsee scene check`; same seed, same bytes; `--index I` is Table
+// I's random scene I (evaluate::RandomScenarios), target included, and
+// refuses a --target; a bad object count is one line on stderr and exit 1.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -11,6 +12,7 @@
 #include "core/scene.h"
 #include "core/shelf.h"
 #include "core/yaml/world_files.h"
+#include "evaluate/table_one.h"
 #include "tests/support/run_actsee.h"
 #include "tests/support/temp_dir.h"
 
@@ -23,6 +25,27 @@ int Lines(const std::string& text) {
   int n = 0;
   for (char c : text) n += c == '\n';
   return n;
+}
+
+// A catalog whose two-tone pair (red_green, cyan_green) is named otherwise
+// and is not first.
+std::string WriteOtherPairCatalog(const testing::TempDir& dir) {
+  const std::string catalog_path = dir.File("catalog.yaml");
+  {
+    std::ofstream out(catalog_path);
+    out << "types:\n"
+           "  - {name: grey_drum, shape: cylinder, diameter_cm: 5, height_cm: 9,"
+           " colours: [{region: all, rgb: [128, 128, 128]}]}\n"
+           "  - {name: orange_brick, shape: box, length_cm: 6, width_cm: 10, height_cm: 10,"
+           " colours: [{region: all, rgb: [240, 130, 30]}]}\n"
+           "  - {name: red_green, shape: box, length_cm: 4, width_cm: 6, height_cm: 12,"
+           " colours: [{region: negative_y, rgb: [200, 20, 20]}, {region: positive_y, rgb: [20, "
+           "200, 20]}]}\n"
+           "  - {name: cyan_green, shape: box, length_cm: 4, width_cm: 6, height_cm: 12,"
+           " colours: [{region: negative_y, rgb: [20, 200, 200]}, {region: positive_y, rgb: [20, "
+           "200, 20]}]}\n";
+  }
+  return catalog_path;
 }
 
 TEST(SceneRandom, WritesValidScenesOfTheAskedSize) {
@@ -60,21 +83,7 @@ TEST(SceneRandom, WritesValidScenesOfTheAskedSize) {
 // first type.
 TEST(SceneRandom, TheDefaultTargetIsTheCatalogsFirstTwoTonePairWhateverItsNames) {
   testing::TempDir dir;
-  const std::string catalog_path = dir.File("catalog.yaml");
-  {
-    std::ofstream out(catalog_path);
-    out << "types:\n"
-           "  - {name: grey_drum, shape: cylinder, diameter_cm: 5, height_cm: 9,"
-           " colours: [{region: all, rgb: [128, 128, 128]}]}\n"
-           "  - {name: orange_brick, shape: box, length_cm: 6, width_cm: 10, height_cm: 10,"
-           " colours: [{region: all, rgb: [240, 130, 30]}]}\n"
-           "  - {name: red_green, shape: box, length_cm: 4, width_cm: 6, height_cm: 12,"
-           " colours: [{region: negative_y, rgb: [200, 20, 20]}, {region: positive_y, rgb: [20, "
-           "200, 20]}]}\n"
-           "  - {name: cyan_green, shape: box, length_cm: 4, width_cm: 6, height_cm: 12,"
-           " colours: [{region: negative_y, rgb: [20, 200, 200]}, {region: positive_y, rgb: [20, "
-           "200, 20]}]}\n";
-  }
+  const std::string catalog_path = WriteOtherPairCatalog(dir);
   const std::string file = dir.File("scene.yaml");
   const auto r = RunActseeMerged("scene random --seed 3 --objects 3 --catalog " + catalog_path +
                                  " --out " + file);
@@ -114,12 +123,54 @@ TEST(SceneRandom, IndexZeroIsTheDefaultAndAnotherIndexAnotherScene) {
             plain.out.substr(plain.out.find("objects:")));
 }
 
+// `scene random --seed S --index I` is random scene I of `actsee benchmark
+// --seed S` (the harness's evaluate::RandomScenarios), on the default
+// catalog and on one whose default target is another type: the same
+// objects, poses and target, so `actsee plan --scenario` on the file runs
+// the benchmark's scene (tests/evaluate/replay_test.cc replays its rows).
+TEST(SceneRandom, IndexIsTheBenchmarksRandomScene) {
+  testing::TempDir dir;
+  const std::string other = WriteOtherPairCatalog(dir);
+  for (const std::string& catalog_path : {std::string(), other}) {
+    const core::Catalog catalog =
+        catalog_path.empty() ? core::Catalog::Default() : yaml::LoadCatalog(catalog_path);
+    const core::Shelf shelf;
+    const std::vector<evaluate::TableOneScenario> benchmark =
+        evaluate::RandomScenarios(catalog, shelf, 11, 4);
+    for (const int i : {0, 3}) {
+      const std::string file = dir.File("r" + std::to_string(i) + ".yaml");
+      const auto r =
+          RunActseeMerged("scene random --seed 11 --index " + std::to_string(i) + " --out " + file +
+                          (catalog_path.empty() ? std::string() : " --catalog " + catalog_path));
+      ASSERT_EQ(r.exit_code, 0) << r.out;
+      const core::Scene scene = yaml::LoadScene(file, catalog, shelf);
+      const core::Scene& expected = benchmark[static_cast<std::size_t>(i)].scene;
+      const std::string what = catalog_path + " index " + std::to_string(i);
+      EXPECT_EQ(scene.target_type, expected.target_type) << what;
+      ASSERT_EQ(scene.objects.size(), expected.objects.size()) << what;
+      for (std::size_t k = 0; k < scene.objects.size(); ++k) {
+        EXPECT_EQ(scene.objects[k].type, expected.objects[k].type) << what << " object " << k;
+        EXPECT_EQ(scene.objects[k].pose.i, expected.objects[k].pose.i) << what << " object " << k;
+        EXPECT_EQ(scene.objects[k].pose.j, expected.objects[k].pose.j) << what << " object " << k;
+        EXPECT_EQ(scene.objects[k].pose.k, expected.objects[k].pose.k) << what << " object " << k;
+      }
+    }
+    // Each catalog's own default target, which the benchmark takes.
+    EXPECT_EQ(catalog.type(benchmark[0].scene.target_type).name,
+              catalog_path.empty() ? "pink_blue" : "red_green");
+  }
+}
+
 // A bad --index, or --index with --objects (a count fixes its own stream of
-// attempts, not scene I), is a usage error: one line naming the flag, exit 2.
+// attempts, not scene I) or with --target (the benchmark's random scenes
+// take the default target, so a scene with another is none of them), is a
+// usage error: one line naming the flag, exit 2.
 TEST(SceneRandom, BadIndexIsOneLineAndExitTwo) {
   for (const std::string& flags :
        {std::string("--index -1"), std::string("--index x"), std::string("--index 1.5"),
-        std::string("--index 99999999999"), std::string("--index 1 --objects 3")}) {
+        std::string("--index 99999999999"), std::string("--index 1 --objects 3"),
+        std::string("--index 1 --target yellow_blue"),
+        std::string("--target pink_blue --index 0")}) {
     const auto r = RunActseeMerged("scene random --seed 1 " + flags);
     EXPECT_EQ(r.exit_code, 2) << flags << ": " << r.out;
     EXPECT_EQ(Lines(r.out), 1) << flags << ": " << r.out;
