@@ -145,8 +145,8 @@ void RunBenchmark(const BenchmarkArgs& args) {
     pictures = pipeline::PerceptionPictures(setup);
   } else {
     RefusePerceptionFlags(args.perception);
-    for (const std::string& flag : args.loop_check_flags) {
-      throw InputError(flag +
+    if (!args.loop_check_flags.empty()) {
+      throw InputError(args.loop_check_flags.front() +
                        ": needs --perception models/ (the table is checked on the "
                        "classifier's looks)");
     }
