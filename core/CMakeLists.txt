@@ -14,6 +14,7 @@ actsee_add_library(core SOURCES
   progress.cc
   region_occlusion.cc
   random_scene.cc
+  rewards.cc
   scene.cc
   shard.cc
   shelf.cc

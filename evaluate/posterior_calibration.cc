@@ -185,11 +185,11 @@ void AddEpisode(const planner::ObjectSearchModel& model, const planner::EpisodeR
     if (a.kind == planner::ActionKind::kDeclareFind && a.object >= 0 &&
         a.object < static_cast<int>(step.p_target_before.size())) {
       records->declarations.push_back(
-          {false, step.p_target_before[a.object], step.reward == core::kRewardFindCorrect});
+          {false, step.p_target_before[a.object], model.IsRightFind(world, a)});
     } else if (a.kind == planner::ActionKind::kDeclareNone) {
       double none = 1.0;
       for (double p : step.p_target_before) none *= 1.0 - p;
-      records->declarations.push_back({true, none, step.reward == core::kRewardNoneCorrect});
+      records->declarations.push_back({true, none, !model.HasTarget(world)});
     }
   }
 }

@@ -60,12 +60,12 @@ std::array<double, core::kMaxObjects> TypeBelief::TargetProbabilities() const {
 double TypeBelief::DeclarationValue(const SearchState& geometry, const SearchAction& action) const {
   if (action.kind == ActionKind::kDeclareNone) {
     const double none = NoTargetProbability();
-    return none * core::kRewardNoneCorrect + (1.0 - none) * core::kRewardNoneWrong;
+    return none * model_->rewards().none_correct + (1.0 - none) * model_->rewards().none_wrong;
   }
   if (action.kind != ActionKind::kDeclareFind) return std::numeric_limits<double>::quiet_NaN();
-  if (!model_->IsMovable(geometry, action.object)) return core::kRewardInvalid;
+  if (!model_->IsMovable(geometry, action.object)) return model_->rewards().invalid;
   const double p = TargetProbability(action.object);
-  return p * core::kRewardFindCorrect + (1.0 - p) * core::kRewardFindWrong;
+  return p * model_->rewards().find_correct + (1.0 - p) * model_->rewards().find_wrong;
 }
 
 const char* LookOutcomeName(LookOutcome outcome) {

@@ -25,6 +25,16 @@
 // objects commute); a later arrival no better for every possible value of
 // the rest (between the 2-cycle or DECLARE_NONE below and the bound above)
 // is not searched again.
+//
+// Under other rewards (ObjectSearchOptions::rewards, valid as
+// core::Rewards::IsValid says) the costs above are the rewards' (200 is
+// -move_outside, a cell -move_inside_per_cell, 10 find_correct) and the
+// argument stands on their signs: moves cost >= 0, find_correct >= 0 is the
+// best reward a plan can end with, so declaring a graspable target now
+// beats anything later. DECLARE_NONE after moves of total cost
+// C >= c (1 - gamma^k) / (1 - gamma) is worth -C + gamma^k none_wrong,
+// which is at most max(none_wrong, M) for any none_wrong: none_wrong now is
+// offered at every node, M is in the bound.
 #include "planner/clairvoyant.h"
 
 #include <algorithm>
@@ -151,14 +161,14 @@ struct Search {
       return;
     }
     const int target = GraspableTarget(s);
-    if (target >= 0) {  // +10 now beats anything later (at most -3 + gamma 10)
+    if (target >= 0) {  // find_correct now beats anything later (at most gamma find_correct)
       path.push_back(DeclareFind(target));
-      Offer(value + discount * core::kRewardFindCorrect, path, false);
+      Offer(value + discount * model.rewards().find_correct, path, false);
       path.pop_back();
       return;
     }
     path.push_back(DeclareNone());
-    Offer(value + discount * core::kRewardNoneWrong, path, false);
+    Offer(value + discount * model.rewards().none_wrong, path, false);
     path.pop_back();
     const double find = FindBound(s);
     const double stall_bound = StallBound(s);
@@ -189,10 +199,10 @@ struct Search {
     for (const Child& c : children)
       any_inside = any_inside || c.action.kind == ActionKind::kMoveInside;
     // Bounds on the optimal value F of the rest from s.
-    const double f_high =
-        std::max(find, any_inside ? stall_bound : core::kRewardMoveOutside + gamma * stall_bound);
+    const double f_high = std::max(
+        find, any_inside ? stall_bound : model.rewards().move_outside + gamma * stall_bound);
     const double f_low =
-        std::max(core::kRewardNoneWrong, cycle ? cycle->reward / (1.0 - gamma) : -1e300);
+        std::max(model.rewards().none_wrong, cycle ? cycle->reward / (1.0 - gamma) : -1e300);
     if (value + discount * f_high <= best.value) return;
     // Dominance: an earlier arrival at s in this pass, no deeper, whose
     // value + discount * F is at least ours for every F in [f_low, f_high]
@@ -207,7 +217,7 @@ struct Search {
     if (seen.size() < 8 && arrivals.size() < max_states) seen.push_back({value, discount, depth});
     for (Child& c : children) {
       const double below = GraspableTarget(c.state) >= 0
-                               ? core::kRewardFindCorrect
+                               ? model.rewards().find_correct
                                : std::max(FindBound(c.state), StallBound(c.state));
       c.bound = value + discount * (c.reward + gamma * below);
     }
@@ -232,7 +242,7 @@ ClairvoyantResult ClairvoyantValue(const ObjectSearchModel& model, const SearchS
                                    const ClairvoyantOptions& options) {
   if (!model.HasTarget(truth)) {
     ClairvoyantResult r;
-    r.value = r.upper = core::kRewardNoneCorrect;
+    r.value = r.upper = model.rewards().none_correct;
     r.plan = {DeclareNone()};
     r.nodes = 1;
     return r;

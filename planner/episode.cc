@@ -58,12 +58,15 @@ void CountSearch(const SearchPolicy& policy, EpisodeResult* result, TraceStep* r
   record->search_status = SearchStatusName(*status);
 }
 
-// The end of a declaration `action` whose reward was `reward` (Apply).
-EpisodeEnd DeclarationEnd(const SearchAction& action, double reward) {
+// The end of a declaration `action` played in `world` (before it): by the
+// action and the world, not by its reward, so that any rewards classify
+// alike.
+EpisodeEnd DeclarationEnd(const ObjectSearchModel& model, const SearchState& world,
+                          const SearchAction& action) {
   if (action.kind == ActionKind::kDeclareFind) {
-    return reward == core::kRewardFindCorrect ? EpisodeEnd::kFound : EpisodeEnd::kFoundWrong;
+    return model.IsRightFind(world, action) ? EpisodeEnd::kFound : EpisodeEnd::kFoundWrong;
   }
-  return reward == core::kRewardNoneCorrect ? EpisodeEnd::kNoneRight : EpisodeEnd::kNoneWrong;
+  return model.HasTarget(world) ? EpisodeEnd::kNoneWrong : EpisodeEnd::kNoneRight;
 }
 
 constexpr const char* kEndNames[kEpisodeEndCount] = {"found",      "none_right", "wrong_find",
@@ -135,7 +138,7 @@ EpisodeResult RunEpisode(const ObjectSearchModel& model, const SearchState& trut
     discount *= model.discount();
     record.reward = reward;
     if (terminal) {
-      result.end = DeclarationEnd(action, reward);
+      result.end = DeclarationEnd(model, world, action);
       if (options.record_trace) {
         record.p_target = TargetProbabilities(belief);
         result.trace.push_back(std::move(record));

@@ -68,6 +68,8 @@ void ObjectSearchModel::CheckLimits() const {
         "needs gamma < 1), got " +
         std::to_string(options_.discount));
   }
+  std::string why;
+  if (!options_.rewards.IsValid(&why)) throw InputError("planner options: rewards: " + why);
   if (!IsValidTargetPrior(options_.target_prior)) {
     throw InputError("planner options: target_prior must be in (0, 1), got " +
                      std::to_string(*options_.target_prior));
@@ -189,8 +191,8 @@ void ObjectSearchModel::BuildMoveCosts() {
   const std::size_t cells = static_cast<std::size_t>(shelf_.cells_x) * shelf_.cells_y;
   for (int along_x = 0; along_x < 2; ++along_x) {
     cheapest_move_[along_x].assign(num_shapes_,
-                                   std::vector<double>(cells, -core::kRewardMoveOutside));
-    cheapest_of_shape_[along_x].assign(num_shapes_, -core::kRewardMoveOutside);
+                                   std::vector<double>(cells, -options_.rewards.move_outside));
+    cheapest_of_shape_[along_x].assign(num_shapes_, -options_.rewards.move_outside);
     for (int shape = 0; shape < num_shapes_; ++shape) {
       const std::vector<std::uint8_t>& fits = inside_[shape];
       for (int i = 0; i < shelf_.cells_x; ++i) {
@@ -201,8 +203,8 @@ void ObjectSearchModel::BuildMoveCosts() {
             for (int j2 = 0; j2 < shelf_.cells_y; ++j2) {
               if ((i2 == i && j2 == j) || (!along_x && j2 == j)) continue;
               if (!fits[static_cast<std::size_t>(i2) * shelf_.cells_y + j2]) continue;
-              c = std::min<double>(
-                  c, core::MoveInsideCostCells({i, j, 0}, {i2, j2, 0}, shelf_.cells_x));
+              c = std::min<double>(c, -options_.rewards.MoveInside(core::MoveInsideCostCells(
+                                          {i, j, 0}, {i2, j2, 0}, shelf_.cells_x)));
             }
           }
           if (fits[static_cast<std::size_t>(i) * shelf_.cells_y + j]) {

@@ -84,6 +84,11 @@ struct ObjectSearchOptions {
   // the paper's 0.95 (core::kDiscount). In (0, 1): 1 is not allowed, since
   // the bound on moving forever, -cheapest / (1 - gamma), needs gamma < 1.
   double discount = core::kDiscount;
+  // The problem's rewards: Apply, the bounds, the clairvoyant bound, the
+  // belief's declaration values and the default policy all read these.
+  // Default the paper's (core::Rewards); valid: Rewards::IsValid (the
+  // model's constructor throws InputError otherwise).
+  core::Rewards rewards;
 };
 
 // The one rule for a target prior (ObjectSearchOptions::target_prior): none
@@ -132,6 +137,8 @@ class ObjectSearchModel {
   const ObjectSearchOptions& options() const { return options_; }
   // The problem's discount gamma (ObjectSearchOptions::discount).
   double discount() const { return options_.discount; }
+  // The problem's rewards (ObjectSearchOptions::rewards).
+  const core::Rewards& rewards() const { return options_.rewards; }
   int target_type() const { return target_type_; }
 
   // The state of a scene; @throws InputError if a type is not in the table.
@@ -154,6 +161,10 @@ class ObjectSearchModel {
   // overlapping it on the back plane); 0 for an object off the shelf.
   std::uint32_t OccluderMask(const SearchState& s, int object) const;
   bool HasTarget(const SearchState& s) const;
+  // Whether DECLARE_FIND `a` in `s` is right: the object exists, can be
+  // grasped and is of the target type (Apply's find_correct; the episode's
+  // end reads this, not the reward).
+  bool IsRightFind(const SearchState& s, const SearchAction& a) const;
   // The key of object o's view in s (ViewMemory): a hash of its pose and
   // of its hidden profile, the part of its back-plane rectangle that the
   // objects in front hide (OccluderMask), as spans of one height; 0 for an

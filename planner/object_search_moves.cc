@@ -183,7 +183,8 @@ void ObjectSearchModel::AddMovesInside(const SearchState& s, const double* befor
       after[o].y_max_cm = y + p.half_y;
       MoveEffect e;
       e.action = MoveInside(o, i, j);
-      e.reward = -core::MoveInsideCostCells({m.i, m.j, m.k}, {i, j, m.k}, shelf_.cells_x);
+      e.reward = options_.rewards.MoveInside(
+          core::MoveInsideCostCells({m.i, m.j, m.k}, {i, j, m.k}, shelf_.cells_x));
       e.occludes = p.occludes;
       // Only objects the moved one hid before or hides now can change.
       const std::uint32_t hides_now = behind & p.overlap[j];
@@ -205,7 +206,7 @@ void ObjectSearchModel::AddMoveOutside(const SearchState& s, const double* befor
   const int o = p.object;
   MoveEffect out;
   out.action = MoveOutside(o);
-  out.reward = core::kRewardMoveOutside;
+  out.reward = options_.rewards.move_outside;
   out.occludes = p.occludes;
   out.views = static_cast<std::uint8_t>((1u << o) | p.occludes);
   for (int q = 0; q < s.num_objects; ++q) {

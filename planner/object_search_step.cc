@@ -8,49 +8,56 @@
 namespace actsee::planner {
 
 bool ObjectSearchModel::Apply(SearchState& s, const SearchAction& a, double* reward) const {
+  const core::Rewards& r = options_.rewards;
   const bool exists = a.object >= 0 && a.object < s.num_objects && s.objects[a.object].present;
   switch (a.kind) {
     case ActionKind::kMoveInside: {
       if (!exists || !IsMovable(s, a.object)) {
-        *reward = core::kRewardInvalid;
+        *reward = r.invalid;
         return false;
       }
       TrackedObject& m = s.objects[a.object];
       if (m.i == a.i && m.j == a.j) {
-        *reward = core::kRewardSamePlace;
+        *reward = r.same_place;
         return false;
       }
       if (Collides(s, a.object, a.i, a.j)) {
-        *reward = core::kRewardInvalid;
+        *reward = r.invalid;
         return false;
       }
-      *reward = -core::MoveInsideCostCells({m.i, m.j, m.k}, {a.i, a.j, m.k}, shelf_.cells_x);
+      *reward =
+          r.MoveInside(core::MoveInsideCostCells({m.i, m.j, m.k}, {a.i, a.j, m.k}, shelf_.cells_x));
       m.i = a.i;
       m.j = a.j;
       return false;
     }
     case ActionKind::kMoveOutside:
       if (!exists || !IsMovable(s, a.object)) {
-        *reward = core::kRewardInvalid;
+        *reward = r.invalid;
         return false;
       }
       s.objects[a.object].present = false;
-      *reward = core::kRewardMoveOutside;
+      *reward = r.move_outside;
       return false;
     case ActionKind::kDeclareFind:
       if (!exists || !IsMovable(s, a.object)) {
-        *reward = core::kRewardInvalid;
+        *reward = r.invalid;
       } else {
-        *reward = s.objects[a.object].type == target_type_ ? core::kRewardFindCorrect
-                                                           : core::kRewardFindWrong;
+        *reward = IsRightFind(s, a) ? r.find_correct : r.find_wrong;
       }
       return true;
     case ActionKind::kDeclareNone:
-      *reward = HasTarget(s) ? core::kRewardNoneWrong : core::kRewardNoneCorrect;
+      *reward = HasTarget(s) ? r.none_wrong : r.none_correct;
       return true;
   }
-  *reward = core::kRewardInvalid;
+  *reward = r.invalid;
   return false;
+}
+
+bool ObjectSearchModel::IsRightFind(const SearchState& s, const SearchAction& a) const {
+  return a.kind == ActionKind::kDeclareFind && a.object >= 0 && a.object < s.num_objects &&
+         s.objects[a.object].present && IsMovable(s, a.object) &&
+         s.objects[a.object].type == target_type_;
 }
 
 double ObjectSearchModel::Reward(const SearchState& s, const SearchAction& a) const {

@@ -118,8 +118,8 @@ SearchAction DespotPolicy::Act(const TypeBelief& belief, const SearchState& geom
     // belief does not, the likeliest disagreeing state stands in for one
     // scenario and DESPOT plans again, so that its moves get values.
     const SearchAction& a = last_.action;
-    const double sure =
-        a.kind == ActionKind::kDeclareFind ? core::kRewardFindCorrect : core::kRewardNoneCorrect;
+    const double sure = a.kind == ActionKind::kDeclareFind ? model_.rewards().find_correct
+                                                           : model_.rewards().none_correct;
     if (belief.DeclarationValue(geometry, a) < sure - 1e-12) {
       SearchState other = particles.back();
       const int target = model_.target_type();

@@ -53,6 +53,8 @@ bool RobotPlannerOptions::IsValid(std::string* why) const {
                 "got " +
                     std::to_string(discount));
   }
+  std::string rewards_why;
+  if (!rewards.IsValid(&rewards_why)) return Fail(why, "rewards: " + rewards_why);
   return true;
 }
 
@@ -61,6 +63,7 @@ ObjectSearchOptions ToModelOptions(const RobotPlannerOptions& o) {
   m.max_expanded_moves = o.expand;
   m.target_prior = o.target_prior;
   m.discount = o.discount;
+  m.rewards = o.rewards;
   return m;
 }
 

@@ -54,6 +54,9 @@ struct RobotPlannerOptions {
   // The problem's discount (ObjectSearchOptions::discount), in (0, 1); DESPOT
   // searches with it.
   double discount = core::kDiscount;
+  // The problem's rewards (ObjectSearchOptions::rewards), the paper's by
+  // default; valid: core::Rewards::IsValid.
+  core::Rewards rewards;
   std::uint64_t seed = 1;
   // Why the options are not valid, naming the field; false when they are not.
   bool IsValid(std::string* why) const;
@@ -63,7 +66,7 @@ struct RobotPlannerOptions {
 // budget, K, depth, rollout and discount, and its node pools.
 PolicyOptions ToPolicyOptions(const RobotPlannerOptions& options);
 // The model's options for `options`: its expansion rule, the belief's prior
-// and the discount.
+// the discount and the rewards.
 ObjectSearchOptions ToModelOptions(const RobotPlannerOptions& options);
 // The DESPOT options a planner of `options` searches with (pools sized:
 // EffectiveDespotOptions).
