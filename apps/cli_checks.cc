@@ -12,6 +12,7 @@
 
 #include "core/error.h"
 #include "core/output_paths.h"
+#include "core/yaml/rewards_file.h"
 #include "planner/object_search.h"
 #include "planner/registry.h"
 
@@ -222,6 +223,18 @@ void AddDiscountOption(CLI::App& cmd, std::string& text) {
                 "the problem's discount gamma, in (0, 1): the discounted reward, the bounds, "
                 "the clairvoyant bound and DESPOT's search all use it (default 0.95, the "
                 "paper's)");
+}
+
+core::Rewards ParseRewards(const std::string& path) {
+  return path.empty() ? core::Rewards::Paper() : yaml::LoadRewards(path);
+}
+
+void AddRewardsOption(CLI::App& cmd, std::string& path) {
+  cmd.add_option("--rewards", path,
+                 "YAML mapping of the problem's rewards to change, any of invalid, same_place, "
+                 "move_outside, move_inside_per_cell, find_correct, find_wrong, none_wrong, "
+                 "none_correct (the rest the paper's: -10000, -20, -200, -1 per cell, 10, "
+                 "-10000, -250, 10; docs/planner.md, \"Rewards\")");
 }
 
 }  // namespace actsee::apps

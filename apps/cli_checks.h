@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "core/rewards.h"
 #include "core/shard.h"
 
 namespace actsee::apps {
@@ -78,5 +79,13 @@ double ParseDiscount(const std::string& text);
 // Adds --discount to cmd, into text (ParseDiscount reads it): a value
 // outside (0, 1) is a usage error (exit 2) naming the option.
 void AddDiscountOption(CLI::App& cmd, std::string& text);
+
+// The problem's rewards of --rewards FILE (plan, benchmark): empty gives
+// the paper's; else the file's (yaml::LoadRewards: a YAML mapping of any
+// subset of core::Rewards' fields). @throws InputError naming the file and
+// the key.
+core::Rewards ParseRewards(const std::string& path);
+// Adds --rewards to cmd, into path (ParseRewards reads it).
+void AddRewardsOption(CLI::App& cmd, std::string& path);
 
 }  // namespace actsee::apps

@@ -69,6 +69,7 @@ struct BenchmarkArgs {
   int scenarios_k = 0, depth = 0;  // 0: the registry's default
   std::string target_prior;        // --target-prior; empty: uniform (ParseTargetPrior)
   std::string discount;            // --discount; empty: 0.95 (ParseDiscount)
+  std::string rewards;             // --rewards FILE; empty: the paper's (ParseRewards)
   PerceptionPlanArgs perception;   // --perception models/ (apps/perception_plan.h)
   std::string shard;               // "I/N", empty: all
   // The --loop-check-* flags given (options.loop_check holds their values):
@@ -118,6 +119,7 @@ void RunBenchmark(const BenchmarkArgs& args) {
   if (args.depth > 0) despot.max_depth = args.depth;
   options.target_prior = ParseTargetPrior(args.target_prior);
   options.discount = ParseDiscount(args.discount);
+  options.rewards = ParseRewards(args.rewards);
   options.shard = CheckedShard(args.shard);
   std::string why;
   if (!options.IsValid(&why)) throw InputError(why);
@@ -168,8 +170,11 @@ void RunBenchmark(const BenchmarkArgs& args) {
   std::cout << "benchmark (" << options.mode << "): " << files << " scenarios + "
             << args.random_scenes << " random scenes x " << options.planners.size()
             << " planners x " << options.runs << " runs"
-            << (options.shard.count > 1 ? "; shard " + args.shard : std::string()) << "; wrote "
-            << args.out_dir << "\n";
+            << (options.shard.count > 1 ? "; shard " + args.shard : std::string())
+            << (options.rewards == core::Rewards::Paper()
+                    ? std::string()
+                    : "; rewards " + options.rewards.Describe())
+            << "; wrote " << args.out_dir << "\n";
 }
 
 void RunBenchmarkMerge(const BenchmarkMergeArgs& args) {
@@ -294,6 +299,7 @@ void AddBenchmarkCommands(CLI::App& app) {
       ->check(CLI::Range(1, 100000));
   AddTargetPriorOption(*benchmark, bench->target_prior);
   AddDiscountOption(*benchmark, bench->discount);
+  AddRewardsOption(*benchmark, bench->rewards);
   benchmark
       ->add_option("--random-scenes", bench->random_scenes,
                    "seeded random scenes, one run each, pooled into one column "

@@ -49,6 +49,7 @@ struct PlanArgs {
   int step_cap = 30;
   std::string target_prior;  // --target-prior; empty: uniform (ParseTargetPrior)
   std::string discount;      // --discount; empty: 0.95 (ParseDiscount)
+  std::string rewards;       // --rewards FILE; empty: the paper's (ParseRewards)
   bool json = false;
   std::string trace_path;
   PerceptionPlanArgs perception;  // --perception models/ (apps/perception_plan.h)
@@ -80,6 +81,7 @@ planner::RobotPlannerOptions PlannerOptionsOf(const PlanArgs& args) {
   planner_options.expand = args.expand;
   planner_options.target_prior = ParseTargetPrior(args.target_prior);
   planner_options.discount = ParseDiscount(args.discount);
+  planner_options.rewards = ParseRewards(args.rewards);
   planner_options.seed = args.seed;
   if (!args.trials.empty() && !args.time_ms.empty()) {
     throw InputError("--trials and --time-ms: give one budget, not both");
@@ -106,8 +108,10 @@ void PrintSummary(const PlanArgs& args, const planner::PlanRunsSummary& s,
   std::cout << fmt::format("{} on {}: {} runs{}\n", args.planner, args.scenario, args.runs,
                            s.episode_seed ? fmt::format(", episode seed {}", *s.episode_seed) : "");
   std::cout << fmt::format(
-      "  mean discounted reward {:.2f} (std {:.2f}; discount {}), success rate {:.2f}\n",
-      s.mean_discounted_reward, s.std_discounted_reward, s.discount, s.success_rate);
+      "  mean discounted reward {:.2f} (std {:.2f}; discount {}{}), success rate {:.2f}\n",
+      s.mean_discounted_reward, s.std_discounted_reward, s.discount,
+      s.rewards == core::Rewards::Paper() ? "" : "; rewards " + s.rewards.Describe(),
+      s.success_rate);
   std::cout << fmt::format(
       "  mean steps {:.2f}, planning {:.2f} ms per step, step cap hit {} times\n", s.mean_steps,
       s.mean_planning_ms_per_step, s.step_cap_hits);
@@ -220,6 +224,7 @@ void AddPlanCommands(CLI::App& app) {
   plan->add_option("--step-cap", args->step_cap, "steps after which a run is cut off (default 30)");
   AddTargetPriorOption(*plan, args->target_prior);
   AddDiscountOption(*plan, args->discount);
+  AddRewardsOption(*plan, args->rewards);
   plan->add_flag("--json", args->json, "print one JSON object on stdout");
   plan->add_option(
       "--trace", args->trace_path,

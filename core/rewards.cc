@@ -8,9 +8,9 @@
 namespace actsee::core {
 namespace {
 
-// "field (value) must be <relation>", into *why.
+// "field must be <relation>, got <value>", into *why.
 bool Refuse(std::string* why, const char* field, double value, const std::string& relation) {
-  if (why) *why = std::string(field) + " (" + ShownNumber(value) + ") must be " + relation;
+  if (why) *why = std::string(field) + " must be " + relation + ", got " + ShownNumber(value);
   return false;
 }
 

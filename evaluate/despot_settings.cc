@@ -4,6 +4,9 @@
 
 #include <chrono>
 #include <cmath>
+#include <string>
+
+#include "core/error.h"
 
 namespace actsee::evaluate {
 
@@ -44,6 +47,22 @@ planner::PolicyOptions PolicyOptionsOf(const nlohmann::json& j) {
         std::chrono::microseconds(std::llround(j.at("ms_per_step").get<double>() * 1000.0));
   }
   return o;
+}
+
+nlohmann::json RewardsJson(const core::Rewards& rewards) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const core::RewardField& f : core::kRewardFields) j[f.name] = rewards.*f.member;
+  return j;
+}
+
+core::Rewards RewardsOfJson(const nlohmann::json& j) {
+  core::Rewards rewards;
+  for (const core::RewardField& f : core::kRewardFields) {
+    if (j.contains(f.name)) rewards.*f.member = j.at(f.name).get<double>();
+  }
+  std::string why;
+  if (!rewards.IsValid(&why)) throw InputError("rewards: " + why);
+  return rewards;
 }
 
 }  // namespace actsee::evaluate

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/rewards.h"
 #include "planner/despot_types.h"
 #include "planner/registry.h"
 
@@ -24,5 +25,13 @@ nlohmann::json DespotSettingsJson(const planner::DespotOptions& effective);
 // `discount`). @throws nlohmann::json::exception for a missing or
 // mistyped key (the caller names the file).
 planner::PolicyOptions PolicyOptionsOf(const nlohmann::json& despot);
+
+// The problem's rewards as the files record them, every field by name
+// (written only when they are not the paper's, so that the files of the
+// paper's rewards are those written before rewards could change), and its
+// reader: a field absent is the paper's. @throws nlohmann::json::exception
+// for a mistyped value, InputError for invalid rewards.
+nlohmann::json RewardsJson(const core::Rewards& rewards);
+core::Rewards RewardsOfJson(const nlohmann::json& rewards);
 
 }  // namespace actsee::evaluate

@@ -118,6 +118,11 @@ bool TableOneOptions::IsValid(std::string* why) const {
     *why = "--discount: must be in (0, 1), got " + std::to_string(discount);
     return false;
   }
+  std::string rewards_why;
+  if (!rewards.IsValid(&rewards_why)) {
+    *why = "--rewards: " + rewards_why;
+    return false;
+  }
   std::string loop_why;  // "min_views: ...": the flag is --loop-check-min-views
   if (!loop_check.IsValid(&loop_why)) {
     std::string field = loop_why.substr(0, loop_why.find(':'));
@@ -158,6 +163,7 @@ std::unique_ptr<planner::ObjectSearchModel> ModelOf(const core::Catalog& catalog
   planner::ObjectSearchOptions model_options;
   model_options.target_prior = options.target_prior;
   model_options.discount = options.discount;
+  model_options.rewards = options.rewards;
   try {
     return std::make_unique<planner::ObjectSearchModel>(catalog, shelf, table, sc.scene.target_type,
                                                         model_options);

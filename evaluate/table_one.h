@@ -64,6 +64,9 @@ struct TableOneOptions {
   // The problem's discount (planner::ObjectSearchOptions::discount: the
   // discounted reward, the bounds and DESPOT's search), in (0, 1).
   double discount = core::kDiscount;
+  // The problem's rewards (planner::ObjectSearchOptions::rewards), the
+  // paper's by default; recorded (table1.json, shards) only when changed.
+  core::Rewards rewards;
   // "table" or "perception": what the observation source is, for the files.
   std::string mode = "table";
   // In perception mode: the table checked against the loop's first looks

@@ -196,6 +196,7 @@ std::string TableOneJson(const TableOneResult& result, const std::vector<Scenari
       {"planners", o.planners},
       {"seeds",
        "run r: SplitMix64(seed * 1000003 + r), as actsee plan, the same for every planner"}};
+  if (o.rewards != core::Rewards::Paper()) j["settings"]["rewards"] = RewardsJson(o.rewards);
   if (o.mode == "perception") j["settings"]["loop_check"] = LoopCheckJson(o.loop_check);
   j["scenarios"] = nlohmann::json::array();
   for (std::size_t index = 0; index < all.size(); ++index) {
@@ -339,7 +340,9 @@ std::string TableOneMarkdown(const TableOneOptions& o, const std::vector<Scenari
      << " (run r has the same seeds for every planner); DESPOT K = " << despot.num_scenarios
      << ", depth " << despot.max_depth << ", " << BudgetText(despot) << ", node pools "
      << despot.max_value_nodes << "; step cap " << o.step_cap << "; discount "
-     << fmt::format("{:g}", o.discount) << "; type prior "
+     << fmt::format("{:g}", o.discount)
+     << (o.rewards == core::Rewards::Paper() ? "" : "; rewards " + o.rewards.Describe())
+     << "; type prior "
      << (o.target_prior
              ? fmt::format("P(target type) {:g} for each object that could be the target",
                            *o.target_prior)

@@ -66,6 +66,8 @@ json OptionsJson(const TableOneOptions& o) {
   // Only when set, so that shards written before the prior existed still
   // merge with shards of the uniform prior.
   if (o.target_prior) j["target_prior"] = *o.target_prior;
+  // Likewise only when not the paper's (shards written before them).
+  if (o.rewards != core::Rewards::Paper()) j["rewards"] = RewardsJson(o.rewards);
   // Only in perception mode, the one that checks the table in the loop.
   if (o.mode == "perception") j["loop_check"] = LoopCheckJson(o.loop_check);
   return j;
@@ -81,6 +83,7 @@ TableOneOptions OptionsOf(const json& j) {
   o.discount = j.value("discount", core::kDiscount);  // shards written before it: 0.95
   o.policy = PolicyOptionsOf(j.at("despot"));
   if (j.contains("target_prior")) o.target_prior = j.at("target_prior").get<double>();
+  if (j.contains("rewards")) o.rewards = RewardsOfJson(j.at("rewards"));
   if (j.contains("loop_check")) o.loop_check = LoopCheckOptionsOf(j.at("loop_check"));
   return o;
 }

@@ -117,6 +117,7 @@ std::string PlanJson(const std::string& planner_name, const std::string& scenari
       {"target_prior",
        s.target_prior ? nlohmann::ordered_json(*s.target_prior) : nlohmann::ordered_json()},
       {"discount", s.discount}};
+  if (s.rewards != core::Rewards::Paper()) out["rewards"] = evaluate::RewardsJson(s.rewards);
   if (s.episode_seed) out["episode_seed"] = *s.episode_seed;
   if (s.is_despot) out["despot"] = evaluate::DespotSettingsJson(s.despot);
   if (perception != nullptr) out["perception"] = PerceptionJson(*perception);

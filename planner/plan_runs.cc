@@ -90,6 +90,7 @@ PlanRunsSummary RunPlanRuns(const core::Catalog& catalog, const core::Shelf& she
   summary.is_despot = is_despot;
   summary.target_prior = planner.target_prior;
   summary.discount = model.discount();
+  summary.rewards = model.rewards();
   summary.episode_seed = options.episode_seed;
   return summary;
 }

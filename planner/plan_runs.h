@@ -52,6 +52,7 @@ struct PlanRunsSummary : EpisodeStats {
   DespotOptions despot;                // what DESPOT searched with (pools sized), when is_despot
   std::optional<double> target_prior;  // the belief's prior (absent: uniform)
   double discount = core::kDiscount;   // the problem's (ObjectSearchOptions::discount)
+  core::Rewards rewards;               // the problem's (ObjectSearchOptions::rewards)
   std::optional<std::uint64_t> episode_seed;  // PlanRunsOptions::episode_seed, when given
   ClairvoyantResult clairvoyant;              // filtered: the planners' own moves
   ClairvoyantResult clairvoyant_unfiltered;   // every move
