@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "core/error.h"
+#include "core/yaml/rewards_file.h"
 #include "core/yaml/yaml_fields.h"
 #include "planner/object_search.h"
 
@@ -62,8 +63,8 @@ PipelineConfig Parse(const yaml::Field& root) {
     s.ExpectMap({"train_scenes", "calibration_scenes", "test_scenes", "svm_search_samples",
                  "svm_fine_grid", "table_cross_validation", "look_pair_scenes", "runs",
                  "perception_runs", "despot_trials", "despot_scenarios", "target_prior", "discount",
-                 "confusable", "confusable_tau", "confusable_clear_max", "confusable_prior",
-                 "confusable_alpha"});
+                 "rewards", "confusable", "confusable_tau", "confusable_clear_max",
+                 "confusable_prior", "confusable_alpha"});
     ScaleSettings v;
     v.train_scenes = s.Child("train_scenes").AsIntInRange(2, kMaxScenes);
     v.calibration_scenes = s.Child("calibration_scenes").AsIntInRange(2, kMaxScenes);
@@ -96,6 +97,7 @@ PipelineConfig Parse(const yaml::Field& root) {
             g.node().Scalar());
       }
     }
+    if (s.Has("rewards")) v.rewards = yaml::RewardsOf(s.Child("rewards"));  // absent: the paper's
     ParseConfusable(s, &v.confusable);
     config.scales[name] = v;
   }

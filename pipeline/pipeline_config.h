@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "core/rewards.h"
 #include "tables/confusable.h"
 
 namespace actsee::pipeline {
@@ -34,6 +35,10 @@ struct ScaleSettings {
   // The benchmark stages' discount (planner::ObjectSearchOptions::discount),
   // in (0, 1); absent in the file: the paper's 0.95.
   std::optional<double> discount;
+  // The benchmark stages' rewards (planner::ObjectSearchOptions::rewards):
+  // key rewards, a mapping of any of core::Rewards' fields
+  // (yaml::RewardsOf); absent in the file: the paper's.
+  std::optional<core::Rewards> rewards;
   // The tables-fit stage's confusable-pose weights (tables fit --confusable,
   // --confusable-tau, --confusable-clear-max, --confusable-prior; keys
   // confusable: fit|off, confusable_tau, confusable_clear_max,

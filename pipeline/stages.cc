@@ -354,6 +354,7 @@ evaluate::TableOneOptions BenchmarkOptions(const PipelineConfig& config, const S
   o.policy.despot.num_scenarios = scale.despot_scenarios;
   o.target_prior = scale.target_prior;
   o.discount = scale.discount.value_or(core::kDiscount);
+  o.rewards = scale.rewards.value_or(core::Rewards::Paper());
   o.mode = perception ? "perception" : "table";
   return o;
 }
@@ -379,6 +380,10 @@ std::map<std::string, std::string> BenchmarkSettings(const PipelineConfig& confi
   // Only when set: a config without it keeps the records of earlier runs.
   if (scale.target_prior) settings["target_prior"] = fmt::format("{}", *scale.target_prior);
   if (scale.discount) settings["discount"] = fmt::format("{}", *scale.discount);
+  // Only when not the paper's, named as the text reports name them: a change
+  // reruns the benchmark stages, the paper's values keep earlier records.
+  if (scale.rewards && *scale.rewards != core::Rewards::Paper())
+    settings["rewards"] = scale.rewards->Describe();
   return settings;
 }
 

@@ -126,7 +126,7 @@ class Planner:
                  trials: Optional[int] = ..., time_ms: Optional[int] = ..., scenarios: int = ..., depth: int = ...,
                  rollout: int = ..., expand: int = ..., max_nodes: Optional[int] = ..., seed: int = ...,
                  target_prior: Optional[float] = ..., discount: Optional[float] = ...,
-                 catalog: Optional[_Path] = ...,
+                 rewards: Optional[Dict[str, float]] = ..., catalog: Optional[_Path] = ...,
                  shelf: Optional[_Path] = ...) -> None: ...
     def new_belief(self, readings: Optional[Sequence[_Reading]] = ...) -> Belief: ...
     def observe(self, belief: Belief, readings: Sequence[_Reading]) -> None: ...
@@ -146,7 +146,8 @@ def plan(table: Union[Table, _Path], scenario: _Path, planner: str = ..., *, run
          perception: Optional[_Path] = ..., datagen_config: Optional[_Path] = ...,
          on_segmentation_failure: Optional[str] = ..., pictures: Optional[_Path] = ...,
          camera: Optional[_Path] = ..., target_prior: Optional[float] = ...,
-         discount: Optional[float] = ..., episode_seed: Optional[int] = ...) -> Dict[str, Any]: ...
+         discount: Optional[float] = ..., rewards: Optional[Dict[str, float]] = ...,
+         episode_seed: Optional[int] = ...) -> Dict[str, Any]: ...
 
 def load_dataset(path: _Path) -> Dict[str, Any]:
     """An actsee dataset through datagen's checked reader: 'clusters', 'scenes' and 'missed' (dicts

@@ -48,11 +48,43 @@ PyTable TableArgument(const py::object& table, const World& world) {
                  argument};
 }
 
+// The rewards of a `rewards` dict: any of core::kRewardFields' names, each a
+// number, the rest the paper's (None: the paper's). @throws InputError
+// naming the key.
+core::Rewards RewardsArgument(const py::object& rewards) {
+  core::Rewards r;
+  if (rewards.is_none()) return r;
+  if (!py::isinstance<py::dict>(rewards)) {
+    throw InputError("rewards: expected a dict of reward names to numbers, got " +
+                     py::str(py::repr(rewards)).cast<std::string>());
+  }
+  std::string names;
+  for (const core::RewardField& f : core::kRewardFields)
+    names += std::string(names.empty() ? "" : ", ") + f.name;
+  for (const auto& item : rewards.cast<py::dict>()) {
+    const std::string key = py::str(item.first).cast<std::string>();
+    const core::RewardField* field = nullptr;
+    for (const core::RewardField& f : core::kRewardFields) {
+      if (py::isinstance<py::str>(item.first) && key == f.name) field = &f;
+    }
+    if (field == nullptr)
+      throw InputError("rewards: unknown key '" + key + "' (expected one of: " + names + ")");
+    const py::handle value = item.second;
+    if (py::isinstance<py::bool_>(value) ||
+        !(py::isinstance<py::float_>(value) || py::isinstance<py::int_>(value))) {
+      throw InputError("rewards." + key + ": must be a number, got " +
+                       py::str(py::repr(value)).cast<std::string>());
+    }
+    r.*field->member = value.cast<double>();
+  }
+  return r;
+}
+
 planner::RobotPlannerOptions Options(const std::string& name, const py::object& trials,
                                      const py::object& time_ms, int scenarios, int depth,
                                      int rollout, int expand, const py::object& max_nodes,
                                      std::uint64_t seed, const py::object& target_prior,
-                                     const py::object& discount) {
+                                     const py::object& discount, const py::object& rewards) {
   if (!trials.is_none() && !time_ms.is_none())
     throw InputError("trials and time_ms: give one budget, not both");
   planner::RobotPlannerOptions o;
@@ -79,6 +111,7 @@ planner::RobotPlannerOptions Options(const std::string& name, const py::object& 
     }
     o.discount = discount.cast<double>();
   }
+  o.rewards = RewardsArgument(rewards);
   CheckOptions(o);
   return o;
 }
@@ -248,11 +281,11 @@ std::unique_ptr<PyPlanner> NewPlanner(const py::object& table, const py::object&
                                       const py::object& time_ms, int scenarios, int depth,
                                       int rollout, int expand, const py::object& max_nodes,
                                       std::uint64_t seed, const py::object& target_prior,
-                                      const py::object& discount, const py::object& catalog,
-                                      const py::object& shelf) {
+                                      const py::object& discount, const py::object& rewards,
+                                      const py::object& catalog, const py::object& shelf) {
   const planner::RobotPlannerOptions options =
       Options(name, trials, time_ms, scenarios, depth, rollout, expand, max_nodes, seed,
-              target_prior, discount);
+              target_prior, discount, rewards);
   PyScene s = SceneArgument(scene, LoadWorld(catalog, shelf), core::kPlannerMarginCm);
   PyTable t = TableArgument(table, s.world);
   auto p = std::make_unique<PyPlanner>();
@@ -273,7 +306,8 @@ void BindPlannerClass(py::module_& m) {
            py::arg("scenarios") = 100, py::arg("depth") = 20, py::arg("rollout") = 3,
            py::arg("expand") = 0, py::arg("max_nodes") = py::none(), py::arg("seed") = 1,
            py::arg("target_prior") = py::none(), py::arg("discount") = py::none(),
-           py::arg("catalog") = py::none(), py::arg("shelf") = py::none(),
+           py::arg("rewards") = py::none(), py::arg("catalog") = py::none(),
+           py::arg("shelf") = py::none(),
            "table: a Table, a path or 'builtin:synthetic'; scene: a Scene, a path or a dict "
            "holding the\n"
            "perceived poses (checked with the planner's 2 cm margin); planner: 'despot', 'greedy' "
@@ -285,7 +319,12 @@ void BindPlannerClass(py::module_& m) {
            "not fit the scene's types. target_prior: the belief's prior P(target type) for\n"
            "each object that could be the target, in (0, 1) (default None: uniform over each "
            "shape class).\n"
-           "discount: the problem's discount gamma, in (0, 1) (default None: the paper's 0.95).")
+           "discount: the problem's discount gamma, in (0, 1) (default None: the paper's 0.95).\n"
+           "rewards: a dict of the rewards to change (keys as `--rewards`' file: invalid, "
+           "same_place,\n"
+           "move_outside, move_inside_per_cell, find_correct, find_wrong, none_wrong, "
+           "none_correct;\n"
+           "default None: the paper's).")
       .def(
           "new_belief",
           [](const PyPlanner& p, const py::object& readings) {
@@ -398,7 +437,8 @@ py::dict Plan(const py::object& table, const py::object& scenario, const std::st
               const py::object& shelf, const py::object& perception,
               const py::object& datagen_config, const py::object& on_segmentation_failure,
               const py::object& pictures, const py::object& camera, const py::object& target_prior,
-              const py::object& discount, const py::object& episode_seed) {
+              const py::object& discount, const py::object& rewards,
+              const py::object& episode_seed) {
   // As `actsee plan --episode-seed`: one run, a table1_runs.csv row's seed,
   // instead of seed; runs defaults to 100, or to 1 with an episode seed.
   if (!episode_seed.is_none() && !seed_arg.is_none()) {
@@ -409,7 +449,7 @@ py::dict Plan(const py::object& table, const py::object& scenario, const std::st
       runs_arg.is_none() ? (episode_seed.is_none() ? 100 : 1) : py::cast<int>(runs_arg);
   const planner::RobotPlannerOptions options =
       Options(name, trials, time_ms, scenarios, depth, rollout, expand, max_nodes, seed,
-              target_prior, discount);
+              target_prior, discount, rewards);
   planner::PlanRunsOptions runs_options = RunsOptions(runs, seed, step_cap, trace);
   if (!episode_seed.is_none()) {
     runs_options.episode_seed = py::cast<std::uint64_t>(episode_seed);
@@ -456,7 +496,8 @@ void BindPlan(py::module_& m) {
       py::arg("perception") = py::none(), py::arg("datagen_config") = py::none(),
       py::arg("on_segmentation_failure") = py::none(), py::arg("pictures") = py::none(),
       py::arg("camera") = py::none(), py::arg("target_prior") = py::none(),
-      py::arg("discount") = py::none(), py::arg("episode_seed") = py::none(),
+      py::arg("discount") = py::none(), py::arg("rewards") = py::none(),
+      py::arg("episode_seed") = py::none(),
       "`actsee plan --json` without the shell: the same keys and, for the same arguments and a "
       "trial\n"
       "budget, the same numbers. table: a Table, a path or 'builtin:synthetic'; scenario: a scene "
@@ -473,7 +514,10 @@ void BindPlan(py::module_& m) {
       "pictures: a folder for one PNG per run.\n"
       "episode_seed=E replays one run, the table1_runs.csv row whose seed is E, as "
       "`--episode-seed E`\n"
-      "(runs then defaults to 1; seed is not given with it).");
+      "(runs then defaults to 1; seed is not given with it).\n"
+      "rewards: a dict of the rewards to change, as `--rewards` FILE's keys (the 'rewards' key "
+      "of the\n"
+      "result lists all of them when any is not the paper's).");
 }
 
 }  // namespace

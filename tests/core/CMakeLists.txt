@@ -1,10 +1,10 @@
 actsee_add_test(core_test
   SOURCES occlusion_test.cc region_occlusion_test.cc collision_test.cc camera_test.cc catalog_test.cc random_scene_test.cc
     progress_test.cc fnv1a_test.cc atomic_file_test.cc output_paths_test.cc splitmix64_test.cc parallel_for_test.cc shard_test.cc
-    look_tail_test.cc
+    look_tail_test.cc rewards_test.cc
   LIBS actsee::core GTest::gmock)
 actsee_add_test(core_yaml_test
-  SOURCES yaml/world_files_test.cc yaml/yaml_fields_test.cc
+  SOURCES yaml/world_files_test.cc yaml/yaml_fields_test.cc yaml/rewards_file_test.cc
   LIBS actsee::core_yaml GTest::gmock)
 
 # core/ and planner/ must build with the standard library and Eigen alone

@@ -169,6 +169,42 @@ TEST_F(Shards, TheDiscountIsASettingAndItsDefaultIsThePapers) {
             testing::ReadFile(dir_.File("default/table1.md")));
 }
 
+TEST_F(Shards, TheRewardsAreASettingAndTheirDefaultIsThePapers) {
+  // Without --rewards no file records them (the files of the paper's
+  // rewards are those written before they could change); with a file, the
+  // settings list them, table1.md names the changed one, and a shard of
+  // them does not merge with shards of the paper's.
+  const std::string file = dir_.Write("rewards.yaml", "none_wrong: -1000\n");
+  ASSERT_EQ(Benchmark("--threads 1", "rdefault").exit_code, 0);
+  ASSERT_EQ(Benchmark("--threads 1 --rewards " + file, "rchanged").exit_code, 0);
+  const nlohmann::json plain =
+      nlohmann::json::parse(testing::ReadFile(dir_.File("rdefault/table1.json")));
+  EXPECT_FALSE(plain.at("settings").contains("rewards"));
+  EXPECT_EQ(testing::ReadFile(dir_.File("rdefault/table1.md")).find("rewards none_wrong"),
+            std::string::npos);
+  const nlohmann::json changed =
+      nlohmann::json::parse(testing::ReadFile(dir_.File("rchanged/table1.json")));
+  EXPECT_EQ(changed.at("settings").at("rewards").at("none_wrong"), -1000.0);
+  EXPECT_EQ(changed.at("settings").at("rewards").at("move_outside"), -200.0);
+  EXPECT_NE(testing::ReadFile(dir_.File("rchanged/table1.md"))
+                .find("; discount 0.95; rewards none_wrong -1000; "),
+            std::string::npos);
+  ASSERT_EQ(Benchmark("--shard 0/2", "rp0").exit_code, 0);
+  ASSERT_EQ(Benchmark("--shard 1/2 --rewards " + file, "rr1").exit_code, 0);
+  const nlohmann::json shard =
+      nlohmann::json::parse(testing::ReadFile(dir_.File("rr1/shard.json")));
+  EXPECT_EQ(shard.at("settings").at("options").at("rewards").at("none_wrong"), -1000.0);
+  ExpectOneLine(Merge(dir_.File("rp0") + " " + dir_.File("rr1"), "rmixed"), 1, "(options.rewards)");
+  ASSERT_EQ(Benchmark("--shard 0/2 --rewards " + file, "rr0").exit_code, 0);
+  ASSERT_EQ(Merge(dir_.File("rr0") + " " + dir_.File("rr1"), "rmerged").exit_code, 0);
+  EXPECT_EQ(nlohmann::json::parse(testing::ReadFile(dir_.File("rmerged/table1.json")))
+                .at("settings")
+                .at("rewards"),
+            changed.at("settings").at("rewards"));
+  ExpectOneLine(Benchmark("--rewards " + dir_.Write("bad.yaml", "find_wrong: x\n"), "rbad"), 1,
+                "bad.yaml:1: find_wrong: expected a finite number");
+}
+
 TEST_F(Shards, BadArgumentsAreOneLine) {
   // A bad --shard is a usage error (exit 2), as datagen's (core/shard.h).
   ExpectOneLine(Benchmark("--shard 2/2", "a"), 2, "--shard: expected I/N with 0 <= I < N");

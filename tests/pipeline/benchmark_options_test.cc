@@ -42,7 +42,8 @@ TEST(BenchmarkOptionsTest, WithoutATargetPriorTheSettingsAreTheEarlierOnes) {
   for (bool perception : {false, true}) {
     const evaluate::TableOneOptions o = BenchmarkOptions(config, smoke, perception, 2);
     EXPECT_FALSE(o.target_prior.has_value());
-    EXPECT_EQ(o.discount, 0.95);  // unset: the paper's, and no setting of its own
+    EXPECT_EQ(o.discount, 0.95);                   // unset: the paper's, and no setting of its own
+    EXPECT_EQ(o.rewards, core::Rewards::Paper());  // likewise
     EXPECT_EQ(o.runs, perception ? smoke.perception_runs : smoke.runs);
     EXPECT_EQ(o.mode, perception ? "perception" : "table");
     EXPECT_EQ(o.threads, 2);
@@ -112,6 +113,31 @@ TEST(BenchmarkOptionsTest, ASetDiscountReachesTheOptionsAndTheSettings) {
     EXPECT_EQ(BenchmarkSettings(config, ScaleOf(config, "smoke"), perception).at("discount"),
               "0.99");
   }
+}
+
+TEST(BenchmarkOptionsTest, SetRewardsReachTheOptionsAndTheSettings) {
+  testing::TempDir dir;
+  std::string yaml = Shipped();
+  const std::string key = "target_prior: null\n";
+  const std::size_t at = yaml.find(key);  // the first scale's: smoke
+  ASSERT_NE(at, std::string::npos);
+  yaml.insert(at + key.size(), "    rewards:\n      none_wrong: -1000\n");
+  const PipelineConfig config = LoadPipelineConfig(dir.Write("pipeline.yaml", yaml));
+  EXPECT_FALSE(ScaleOf(config, "default").rewards.has_value());
+  for (bool perception : {false, true}) {
+    const evaluate::TableOneOptions o =
+        BenchmarkOptions(config, ScaleOf(config, "smoke"), perception, 1);
+    EXPECT_EQ(o.rewards.none_wrong, -1000.0);
+    EXPECT_EQ(o.rewards.find_wrong, core::kRewardFindWrong);
+    EXPECT_EQ(BenchmarkSettings(config, ScaleOf(config, "smoke"), perception).at("rewards"),
+              "none_wrong -1000");
+  }
+  // The paper's values written out are the paper's rewards: no setting, so
+  // earlier records stand.
+  std::string same = Shipped();
+  same.insert(same.find(key) + key.size(), "    rewards:\n      none_wrong: -250\n");
+  const PipelineConfig paper = LoadPipelineConfig(dir.Write("paper.yaml", same));
+  EXPECT_EQ(BenchmarkSettings(paper, ScaleOf(paper, "smoke"), false).count("rewards"), 0u);
 }
 
 }  // namespace

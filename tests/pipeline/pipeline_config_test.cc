@@ -31,6 +31,7 @@ void ExpectSame(const ScaleSettings& a, const ScaleSettings& b) {
   EXPECT_EQ(a.despot_scenarios, b.despot_scenarios);
   EXPECT_EQ(a.target_prior, b.target_prior);
   EXPECT_EQ(a.discount, b.discount);
+  EXPECT_EQ(a.rewards, b.rewards);
   EXPECT_EQ(a.confusable.fit, b.confusable.fit);
   EXPECT_EQ(a.confusable.tau, b.confusable.tau);
   EXPECT_EQ(a.confusable.clear_max, b.confusable.clear_max);
@@ -133,6 +134,32 @@ TEST(PipelineConfigTest, DiscountIsOptionalAndChecked) {
     EXPECT_EQ(error.find('\n'), std::string::npos) << error;
   }
   EXPECT_NE(ErrorOf(kSeeds + kScale + "    discount: 1\n").find("strictly between 0 and 1"),
+            std::string::npos);
+}
+
+TEST(PipelineConfigTest, RewardsAreOptionalAndChecked) {
+  EXPECT_FALSE(ScaleOf(Load(kSeeds + kScale), "s").rewards.has_value());  // the paper's
+  const ScaleSettings s =
+      ScaleOf(Load(kSeeds + kScale + "    rewards:\n      none_wrong: -1000\n"), "s");
+  ASSERT_TRUE(s.rewards.has_value());
+  EXPECT_EQ(s.rewards->none_wrong, -1000.0);
+  EXPECT_EQ(s.rewards->move_outside, core::kRewardMoveOutside);  // the rest the paper's
+  // Each bad key or value: one line naming the file and the key.
+  const std::pair<const char*, const char*> bad[] = {
+      {"      bogus: 1\n", "scales.s.rewards"},
+      {"      none_wrong: abc\n", "scales.s.rewards.none_wrong"},
+      {"      none_wrong: 50\n", "scales.s.rewards.none_wrong"},
+      {"      move_outside: 5\n", "scales.s.rewards.move_outside"},
+      {"      find_wrong: -20000\n", "scales.s.rewards"}};  // invalid must be <= find_wrong
+  for (const auto& [line, key] : bad) {
+    const std::string error = ErrorOf(kSeeds + kScale + "    rewards:\n" + line);
+    EXPECT_NE(error.find(ConfigFile().string()), std::string::npos) << line << ": " << error;
+    EXPECT_NE(error.find(key), std::string::npos) << line << ": " << error;
+    EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+  }
+  EXPECT_NE(ErrorOf(kSeeds + kScale + "    rewards:\n      bogus: 1\n").find("bogus"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(kSeeds + kScale + "    rewards: 3\n").find("expected a map"),
             std::string::npos);
 }
 

@@ -27,38 +27,53 @@ core::Scene LoadCase(int n) {
 }
 
 // Every sequence of at most `depth` filtered moves, then the find (or
-// DECLARE_NONE), pruned only by "even +10 now could not beat the best".
+// DECLARE_NONE), pruned only by "even find_correct now could not beat the
+// best"; the model's rewards and discount.
 void Exhaustive(const ObjectSearchModel& model, const SearchState& s, int depth, double value,
                 double discount, double* best) {
+  const core::Rewards& rewards = model.rewards();
+  const double gamma = model.discount();
   for (int o = 0; o < s.num_objects; ++o) {
     if (s.objects[o].present && s.objects[o].type == model.target_type() && model.IsMovable(s, o)) {
-      *best = std::max(*best, value + discount * 10.0);
+      *best = std::max(*best, value + discount * rewards.find_correct);
       return;
     }
   }
-  *best = std::max(*best, value + discount * -250.0);
-  if (depth == 0 || value + discount * 0.95 * 10.0 <= *best) return;
+  *best = std::max(*best, value + discount * rewards.none_wrong);
+  if (depth == 0 || value + discount * gamma * rewards.find_correct <= *best) return;
   const std::vector<MoveEffect> moves =
       model.FeasibleMoves(s).ToVector();  // a copy: the memo is reused below
   for (const MoveEffect& m : moves) {
     SearchState next = s;
     double reward = 0.0;
     model.Apply(next, m.action, &reward);
-    Exhaustive(model, next, depth - 1, value + discount * reward, discount * 0.95, best);
+    Exhaustive(model, next, depth - 1, value + discount * reward, discount * gamma, best);
   }
 }
 
 TEST(Clairvoyant, AgreesWithAnExhaustiveSearchOnTheCases) {
-  const ObjectSearchModel model = MakeModel();
-  for (int n : {2, 3, 4, 6, 7, 8}) {
-    const SearchState s = model.FromScene(LoadCase(n));
-    const ClairvoyantResult r = ClairvoyantValue(model, s);
-    ASSERT_TRUE(r.exact) << "case " << n;
-    ASSERT_LE(r.plan.size(), 4u) << "case "
-                                 << n;  // at most 3 moves: the exhaustive search reaches it
-    double best = -std::numeric_limits<double>::infinity();
-    Exhaustive(model, s, 3, 0.0, 1.0, &best);
-    EXPECT_NEAR(r.value, best, 1e-9) << "case " << n;
+  // With the paper's rewards and with others (a cheaper MOVE_OUTSIDE, a
+  // dearer wrong "none" and wrong find, a dearer cell): the search's bounds
+  // read the model's rewards.
+  core::Rewards other;
+  other.none_wrong = -1000.0;
+  other.move_outside = -100.0;
+  other.find_wrong = -1000.0;
+  other.move_inside_per_cell = -2.0;
+  ASSERT_TRUE(other.IsValid());
+  for (const core::Rewards& rewards : {core::Rewards::Paper(), other}) {
+    ObjectSearchOptions options;
+    options.rewards = rewards;
+    const ObjectSearchModel model = MakeModel(options);
+    for (int n : {2, 3, 4, 6, 7, 8}) {
+      const SearchState s = model.FromScene(LoadCase(n));
+      const ClairvoyantResult r = ClairvoyantValue(model, s);
+      ASSERT_TRUE(r.exact) << "case " << n << ", " << rewards.Describe();
+      ASSERT_LE(r.plan.size(), 4u) << "case " << n << ", " << rewards.Describe();  // <= 3 moves
+      double best = -std::numeric_limits<double>::infinity();
+      Exhaustive(model, s, 3, 0.0, 1.0, &best);
+      EXPECT_NEAR(r.value, best, 1e-9) << "case " << n << ", " << rewards.Describe();
+    }
   }
 }
 

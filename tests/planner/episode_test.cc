@@ -55,8 +55,11 @@ SearchState OpenWorld() {
   return MakeState({{kPinkBlue, {1, 8, 0}}, {kPinkCylinder, {10, 12, 0}}, {kGreen, {5, 2, 0}}});
 }
 
-EpisodeResult RunScripted(const SearchState& world, SearchAction action, int step_cap = 30) {
-  const ObjectSearchModel model = MakeModel();
+EpisodeResult RunScripted(const SearchState& world, SearchAction action, int step_cap = 30,
+                          const core::Rewards& rewards = {}) {
+  ObjectSearchOptions model_options;
+  model_options.rewards = rewards;
+  const ObjectSearchModel model = MakeModel(model_options);
   Scripted policy(action);
   EpisodeOptions options;
   options.step_cap = step_cap;
@@ -92,6 +95,43 @@ TEST(EpisodeEnd, EachDeclarationEndsItsOwnWay) {
     EXPECT_FALSE(r->step_cap_hit());
     EXPECT_FALSE(r->ended_by_source());
   }
+}
+
+TEST(EpisodeEnd, DeclarationsEndByTheWorldUnderOtherRewards) {
+  // The end is the action's and the world's, not its reward's: with every
+  // declaration's reward changed (none_correct equal to the paper's
+  // find_correct, find_correct to 30), each still ends its own way and
+  // collects the model's reward.
+  core::Rewards r;
+  r.find_correct = 30.0;
+  r.find_wrong = -500.0;
+  r.none_wrong = -1000.0;
+  r.none_correct = 10.0;
+  ASSERT_TRUE(r.IsValid());
+  const SearchState open = OpenWorld();
+  const SearchState absent = MakeState({{kYellowBlue, {1, 8, 0}}, {kGreen, {5, 2, 0}}});
+  const EpisodeResult found = RunScripted(open, DeclareFind(0), 30, r);
+  EXPECT_EQ(found.end, EpisodeEnd::kFound);
+  EXPECT_EQ(found.discounted_reward, 30.0);
+  const EpisodeResult wrong = RunScripted(open, DeclareFind(2), 30, r);
+  EXPECT_EQ(wrong.end, EpisodeEnd::kFoundWrong);
+  EXPECT_EQ(wrong.discounted_reward, -500.0);
+  const EpisodeResult none_wrong = RunScripted(open, DeclareNone(), 30, r);
+  EXPECT_EQ(none_wrong.end, EpisodeEnd::kNoneWrong);
+  EXPECT_EQ(none_wrong.discounted_reward, -1000.0);
+  const EpisodeResult none_right = RunScripted(absent, DeclareNone(), 30, r);
+  EXPECT_EQ(none_right.end, EpisodeEnd::kNoneRight);
+  EXPECT_EQ(none_right.discounted_reward, 10.0);
+  // A find of an object that does not exist is wrong whatever invalid is.
+  EXPECT_EQ(RunScripted(open, DeclareFind(5), 30, r).end, EpisodeEnd::kFoundWrong);
+  // find_correct equal to none_correct: a reward comparison could not tell them apart.
+  core::Rewards same;
+  same.none_correct = same.find_correct = 10.0;
+  same.find_wrong = same.none_wrong = -250.0;
+  ASSERT_TRUE(same.IsValid());
+  EXPECT_EQ(RunScripted(open, DeclareFind(2), 30, same).end, EpisodeEnd::kFoundWrong);
+  EXPECT_EQ(RunScripted(open, DeclareNone(), 30, same).end, EpisodeEnd::kNoneWrong);
+  EXPECT_EQ(RunScripted(absent, DeclareNone(), 30, same).end, EpisodeEnd::kNoneRight);
 }
 
 TEST(EpisodeEnd, TheStepCapAndTheSourceEndARunWithoutADeclaration) {

@@ -9,6 +9,7 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "tests/support/temp_dir.h"
 
@@ -126,6 +127,52 @@ TEST(PlanCommand, DiscountIsTheProblemsAndIsReported) {
   EXPECT_NE(half_text.out.find("mean discounted reward -3.00 (std 0.00; discount 0.5)"),
             std::string::npos)
       << half_text.out;
+}
+
+TEST(PlanCommand, RewardsFileChangesTheRewardsAndIsReported) {
+  const ::actsee::testing::TempDir dir;
+  const std::string base =
+      "plan --table builtin:synthetic --scenario " + kCase2 + " --planner greedy --runs 3 --seed 2";
+  const std::string dear = dir.Write("dear.yaml", "move_inside_per_cell: -2\n");
+  const std::string paper = dir.Write("paper.yaml", "none_wrong: -250\nfind_correct: 10\n");
+  const CliResult plain = Actsee(base + " --json"),
+                  same = Actsee(base + " --json --rewards " + paper);
+  const CliResult twice = Actsee(base + " --json --rewards " + dear);
+  for (const CliResult* r : {&plain, &same, &twice}) ASSERT_EQ(r->exit_code, 0) << r->out;
+  // The paper's values written out are the default, to the byte: no "rewards" key.
+  EXPECT_EQ(WithoutPlanningTime(plain.out), WithoutPlanningTime(same.out));
+  EXPECT_EQ(plain.out.find("\"rewards\""), std::string::npos) << plain.out;
+  // Greedy's 8-cell move at 2 a cell, then the find: -16 + 0.95 10 = -6.5,
+  // the clairvoyant bound's too; every field is recorded.
+  for (const char* key : {"\"mean_discounted_reward\":-6.5", "\"clairvoyant_value\":-6.5",
+                          "\"move_inside_per_cell\":-2.0", "\"none_wrong\":-250.0"})
+    EXPECT_NE(twice.out.find(key), std::string::npos) << key << " in " << twice.out;
+  // The text summary names the changed one beside the discount.
+  const CliResult text = Actsee(base + " --rewards " + dear);
+  EXPECT_NE(text.out.find("mean discounted reward -6.50 (std 0.00; discount 0.95; rewards "
+                          "move_inside_per_cell -2)"),
+            std::string::npos)
+      << text.out;
+  // Each bad file: one line naming the file and the key, exit 1.
+  const std::pair<std::string, std::string> bad[] = {
+      {"bogus: 1\n", "bogus: unknown key"},
+      {"none_wrong: abc\n", "none_wrong: expected a finite number"},
+      {"none_wrong: 20\n", "none_wrong: must be < none_correct (10), got 20"},
+      {"find_correct: -1\n", "find_correct: must be >= 0"},
+      {"move_outside: 5\n", "move_outside: must be <= 0"},
+      {"- 1\n", "expected a map"}};
+  int n = 0;
+  for (const auto& [yaml, message] : bad) {
+    const std::string file = dir.Write("bad" + std::to_string(n++) + ".yaml", yaml);
+    const CliResult r = Actsee(base + " --rewards " + file);
+    EXPECT_EQ(r.exit_code, 1) << yaml << r.out;
+    EXPECT_NE(r.out.find(file), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(message), std::string::npos) << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  }
+  const CliResult missing = Actsee(base + " --rewards " + dir.File("missing.yaml"));
+  EXPECT_EQ(missing.exit_code, 1) << missing.out;
+  EXPECT_NE(missing.out.find("missing.yaml"), std::string::npos) << missing.out;
 }
 
 TEST(PlanCommand, BadInputIsOneLineAndExitOne) {

@@ -148,6 +148,34 @@ TEST(Scenarios, Case6DeclaresNoneBelowPTargetOf077AndGoesOutsideAbove) {
   }
 }
 
+TEST(Scenarios, Case6ThresholdMovesWithTheRewards) {
+  // With none_wrong -1000 a wrong "none" costs four times the paper's:
+  // DECLARE_NONE is worth 10 - 1010 P, the outside route still -190.5, so
+  // the threshold falls to P = 200.5 / 1010 = 0.199. DESPOT goes outside
+  // at 0.44 (where the paper's rewards declare none) and still declares
+  // none at 0.1.
+  for (const double q : {0.1, 0.44}) {
+    ObjectSearchOptions options;
+    options.target_prior = q;
+    options.rewards.none_wrong = -1000.0;
+    const ObjectSearchModel model = MakeModel(options);
+    const SearchState s = model.FromScene(LoadCase(6));
+    const TypeBelief belief(model, s);
+    ASSERT_NEAR(belief.TargetProbability(0), q, 1e-12);
+    const SearchState geometry = belief.MostLikely(s);
+    EXPECT_NEAR(belief.DeclarationValue(geometry, DeclareNone()), 10.0 - 1010.0 * q, 1e-9);
+    DespotOptions budget = SmallBudget();
+    budget.num_scenarios = 200;  // the benchmark's K
+    DespotPolicy despot(model, budget, 6);
+    const SearchAction a = despot.Act(belief, geometry, 0);
+    if (q < 0.199) {
+      EXPECT_EQ(a, DeclareNone()) << "P(target) " << q << ": " << ActionName(a);
+    } else {
+      EXPECT_EQ(a, MoveOutside(1)) << "P(target) " << q << ": " << ActionName(a);
+    }
+  }
+}
+
 TEST(Scenarios, Case8DespotMakesRoomInsteadOfTakingTheBlockOutside) {
   // The cylinder's move that makes room has little utility; expanding every
   // feasible move, DESPOT finds it. The box may be a yellow_blue (P = 1/6
@@ -243,6 +271,73 @@ TEST(Bounds, BracketTheClairvoyantValueOnEveryCase) {
       EXPECT_LE(model.ParticleLowerBound(s), r.value + 1e-9) << "case " << n << " at " << gamma;
       EXPECT_GE(model.ParticleUpperBound(s), r.value - 1e-9) << "case " << n << " at " << gamma;
     }
+  }
+}
+
+TEST(Bounds, BracketTheClairvoyantValueUnderOtherRewards) {
+  // Valid rewards other than the paper's: a wrong "none" and a wrong find
+  // at -1000, MOVE_OUTSIDE at -100; and a dearer cell with a dearer find.
+  core::Rewards a;
+  a.none_wrong = -1000.0;
+  a.move_outside = -100.0;
+  a.find_wrong = -1000.0;
+  core::Rewards b;
+  b.move_inside_per_cell = -5.0;
+  b.same_place = -50.0;
+  b.find_correct = 100.0;
+  b.none_correct = 0.0;
+  b.none_wrong = -20.0;
+  for (const core::Rewards& rewards : {a, b}) {
+    ASSERT_TRUE(rewards.IsValid()) << rewards.Describe();
+    for (UpperBoundKind kind : {UpperBoundKind::kAdmissible}) {
+      ObjectSearchOptions options;
+      options.rewards = rewards;
+      options.upper_bound = kind;
+      const ObjectSearchModel model = testing::MakeModel(options);
+      for (int n : BoundCases()) {
+        const SearchState s = model.FromScene(LoadCase(n));
+        const ClairvoyantResult r = ClairvoyantValue(model, s);
+        EXPECT_TRUE(r.exact) << "case " << n << ", " << rewards.Describe();
+        EXPECT_LE(model.ParticleLowerBound(s), r.value + 1e-9)
+            << "case " << n << ", " << rewards.Describe();
+        EXPECT_GE(model.ParticleUpperBound(s), r.value - 1e-9)
+            << "case " << n << ", " << rewards.Describe();
+      }
+    }
+  }
+}
+
+TEST(Bounds, FollowTheModelsRewards) {
+  // The hidden target's bounds of FollowTheModelsDiscount, at 2 a cell and
+  // find_correct 50: each term is the model's.
+  ObjectSearchOptions options;
+  options.rewards.move_inside_per_cell = -2.0;
+  options.rewards.find_correct = 50.0;
+  const ObjectSearchModel model = testing::MakeModel(options);
+  const SearchState s = testing::HiddenTarget();
+  EXPECT_DOUBLE_EQ(model.FindValueBound(s, false, false), -12.0 + 0.95 * 50.0);
+  EXPECT_DOUBLE_EQ(model.ParticleLowerBound(s), -16.0 + 0.95 * 50.0);
+  EXPECT_DOUBLE_EQ(ClairvoyantValue(model, s).value, -16.0 + 0.95 * 50.0);
+  // No target on the particle: none_correct.
+  ObjectSearchOptions none;
+  none.rewards.none_correct = 3.0;
+  const ObjectSearchModel three = testing::MakeModel(none);
+  const SearchState absent = MakeState({{kYellowBlue, {1, 8, 0}}, {kGreen, {5, 2, 0}}});
+  EXPECT_EQ(three.ParticleUpperBound(absent), 3.0);
+  EXPECT_EQ(three.ParticleLowerBound(absent), 3.0);
+  EXPECT_EQ(ClairvoyantValue(three, absent).value, 3.0);
+}
+
+TEST(Bounds, TheModelRefusesInvalidRewards) {
+  ObjectSearchOptions options;
+  options.rewards.none_wrong = 20.0;  // above none_correct
+  try {
+    testing::MakeModel(options);
+    ADD_FAILURE() << "none_wrong 20 accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("rewards: none_wrong must be < none_correct"),
+              std::string::npos)
+        << e.what();
   }
 }
 
