@@ -102,12 +102,12 @@ def test_plan_discount_equals_cli(cli, scenario):
 
 def test_plan_rewards_equals_cli(cli, scenario, tmp_path):
     rewards = tmp_path / "rewards.yaml"
-    rewards.write_text("none_wrong: -1000\nmove_outside: -100\n")
+    rewards.write_text("none_wrong: -1000\nmove_inside_per_cell: -2\n")
     expected = cli.json("plan", "--table", "builtin:synthetic", "--scenario", scenario(4), "--planner",
                         "despot", "--runs", 3, "--seed", 7, "--trials", 30, "--rewards", rewards, "--json")
     got = actsee.plan("builtin:synthetic", scenario(4), "despot", runs=3, seed=7, trials=30,
-                      rewards={"none_wrong": -1000, "move_outside": -100.0})
-    assert got["rewards"]["none_wrong"] == -1000 and got["rewards"]["move_outside"] == -100
+                      rewards={"none_wrong": -1000, "move_inside_per_cell": -2.0})
+    assert got["rewards"]["none_wrong"] == -1000 and got["rewards"]["move_inside_per_cell"] == -2
     assert got["rewards"]["find_correct"] == 10
     assert without_timing(got) == without_timing(expected)
     # None, {} and the paper's values are the paper's rewards: no "rewards" key, as the
@@ -117,7 +117,7 @@ def test_plan_rewards_equals_cli(cli, scenario, tmp_path):
     assert without_timing(default) == without_timing(
         actsee.plan("builtin:synthetic", scenario(4), "despot", runs=3, seed=7, trials=30, rewards={}))
     assert default["clairvoyant_value"] != got["clairvoyant_value"]
-    cheap = actsee.Planner("builtin:synthetic", scenario(4), trials=30, rewards={"move_outside": -100})
+    cheap = actsee.Planner("builtin:synthetic", scenario(4), trials=30, rewards={"move_inside_per_cell": -2})
     paper = actsee.Planner("builtin:synthetic", scenario(4), trials=30)
     assert cheap.act(cheap.new_belief()).root_upper != paper.act(paper.new_belief()).root_upper
     for bad, key in (({"bogus": 1}, "bogus"), ({"none_wrong": "x"}, "none_wrong"),
