@@ -246,7 +246,8 @@ void AddReportCommands(CLI::App& app) {
   });
 }
 
-// `actsee benchmark` (Table I) and `actsee benchmark merge`.
+// `actsee benchmark` (Table I) and `actsee benchmark merge`. Over 100 lines: one
+// statement per flag, in --help's order, which a split would only scatter.
 void AddBenchmarkCommands(CLI::App& app) {
   auto bench = std::make_shared<BenchmarkArgs>();
   CLI::App* benchmark =
