@@ -3,6 +3,7 @@
 #include "pipeline/pipeline_config.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -64,7 +65,14 @@ TEST(PipelineConfigTest, UnknownScaleListsKnownOnes) {
   }
 }
 
-fs::path ConfigFile() { return fs::temp_directory_path() / "actsee_pipeline_config_test.yaml"; }
+// One file per test and process: ctest runs the tests of this file at once,
+// and other worktrees' builds may run them too.
+fs::path ConfigFile() {
+  return fs::temp_directory_path() /
+         ("actsee_pipeline_config_test_" +
+          std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+          std::to_string(::getpid()) + ".yaml");
+}
 
 std::string ErrorOf(const std::string& yaml) {
   const fs::path p = ConfigFile();
