@@ -9,6 +9,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/error.h"
@@ -202,6 +203,45 @@ TEST(PosteriorObjects, ViewsFromATraceByHand) {
     EXPECT_EQ(pair.object, static_cast<int>(k % 2)) << k;
     EXPECT_EQ(pair.views, views[k / 2][k % 2]) << k;
     EXPECT_EQ(pair.target, k % 2 == 0) << k;
+  }
+}
+
+// A declaration is right or wrong by the world before it, not by its
+// reward: under other rewards, and with each step's reward left at 0, the
+// records say which declarations were right.
+TEST(PosteriorObjects, DeclarationsAreJudgedByTheWorld) {
+  using namespace planner::testing;  // NOLINT: the fixtures' names
+  planner::ObjectSearchOptions options;
+  options.rewards.find_correct = 30.0;
+  options.rewards.none_wrong = -1000.0;
+  const planner::ObjectSearchModel model = MakeModel(options);
+  const planner::SearchState with =
+      MakeState({{kPinkBlue, {5, 3, 0}}, {kYellowBlue, {5, 12, 0}}, {kGreen, {9, 8, 0}}});
+  const planner::SearchState without =
+      MakeState({{kYellowBlue, {5, 3, 0}}, {kYellowBlue, {5, 12, 0}}, {kGreen, {9, 8, 0}}});
+  ASSERT_TRUE(model.IsMovable(with, 0));
+  ASSERT_TRUE(model.IsMovable(with, 1));
+  planner::EpisodeResult e;
+  const std::pair<planner::SearchState, planner::SearchAction> steps[] = {
+      {with, planner::DeclareFind(0)},
+      {with, planner::DeclareFind(1)},
+      {with, planner::DeclareNone()},
+      {without, planner::DeclareNone()}};
+  for (const auto& [world, action] : steps) {
+    planner::TraceStep step;
+    step.world_before = world;
+    step.p_target_before = {0.6, 0.3, 0.0};
+    step.action = action;
+    step.reward = 0.0;
+    e.trace.push_back(step);
+  }
+  PosteriorRecords records;
+  AddEpisode(model, e, &records);
+  ASSERT_EQ(records.declarations.size(), 4u);
+  const bool none[4] = {false, false, true, true}, correct[4] = {true, false, false, true};
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_EQ(records.declarations[k].none, none[k]) << k;
+    EXPECT_EQ(records.declarations[k].correct, correct[k]) << k;
   }
 }
 

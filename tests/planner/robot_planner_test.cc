@@ -162,6 +162,17 @@ TEST(RobotPlannerTest, TheModelsDiscountIsTheSearchs) {
   EXPECT_EQ(MakePlanner(Despot(5, 1)).despot_options().discount, 0.95);
 }
 
+TEST(RobotPlannerTest, TheRewardsAreTheModels) {
+  RobotPlannerOptions o = Despot(5, 1);
+  o.rewards.none_wrong = -1000.0;
+  const RobotPlanner p = MakePlanner(o);
+  EXPECT_EQ(p.model().rewards().none_wrong, -1000.0);
+  EXPECT_EQ(p.model().rewards().find_correct, core::kRewardFindCorrect);
+  EXPECT_EQ(MakePlanner(Despot(5, 1)).model().rewards(), core::Rewards::Paper());
+  o.rewards.none_wrong = 50.0;  // above none_correct
+  ExpectInputError([&] { MakePlanner(o); }, "rewards: none_wrong must be < none_correct");
+}
+
 TEST(RobotPlannerTest, SceneAndTableMustFit) {
   core::Scene off = Case2();
   off.objects[0].pose.i = 30;
