@@ -36,6 +36,18 @@ PipelineConfig WithSmokePrior(const testing::TempDir& dir, const std::string& va
   return LoadPipelineConfig(dir.Write("pipeline.yaml", yaml));
 }
 
+// configs/pipeline.yaml with `lines` added to the smoke scale (after its
+// target_prior), written to dir/name.
+PipelineConfig WithSmokeLines(const testing::TempDir& dir, const std::string& lines,
+                              const std::string& name = "pipeline.yaml") {
+  std::string yaml = Shipped();
+  const std::string key = "target_prior: null\n";
+  const std::size_t at = yaml.find(key);  // the first scale's: smoke
+  EXPECT_NE(at, std::string::npos);
+  yaml.insert(at + key.size(), lines);
+  return LoadPipelineConfig(dir.Write(name, yaml));
+}
+
 TEST(BenchmarkOptionsTest, WithoutATargetPriorTheSettingsAreTheEarlierOnes) {
   const PipelineConfig config = DefaultPipelineConfig();
   const ScaleSettings& smoke = ScaleOf(config, "smoke");
@@ -99,12 +111,7 @@ TEST(BenchmarkOptionsTest, ASetTargetPriorReachesTheOptionsTheSettingsAndTableOn
 
 TEST(BenchmarkOptionsTest, ASetDiscountReachesTheOptionsAndTheSettings) {
   testing::TempDir dir;
-  std::string yaml = Shipped();
-  const std::string key = "target_prior: null\n";
-  const std::size_t at = yaml.find(key);  // the first scale's: smoke
-  ASSERT_NE(at, std::string::npos);
-  yaml.insert(at + key.size(), "    discount: 0.99\n");
-  const PipelineConfig config = LoadPipelineConfig(dir.Write("pipeline.yaml", yaml));
+  const PipelineConfig config = WithSmokeLines(dir, "    discount: 0.99\n");
   EXPECT_FALSE(ScaleOf(config, "default").discount.has_value());
   for (bool perception : {false, true}) {
     const evaluate::TableOneOptions o =
@@ -117,12 +124,7 @@ TEST(BenchmarkOptionsTest, ASetDiscountReachesTheOptionsAndTheSettings) {
 
 TEST(BenchmarkOptionsTest, SetRewardsReachTheOptionsAndTheSettings) {
   testing::TempDir dir;
-  std::string yaml = Shipped();
-  const std::string key = "target_prior: null\n";
-  const std::size_t at = yaml.find(key);  // the first scale's: smoke
-  ASSERT_NE(at, std::string::npos);
-  yaml.insert(at + key.size(), "    rewards:\n      none_wrong: -1000\n");
-  const PipelineConfig config = LoadPipelineConfig(dir.Write("pipeline.yaml", yaml));
+  const PipelineConfig config = WithSmokeLines(dir, "    rewards:\n      none_wrong: -1000\n");
   EXPECT_FALSE(ScaleOf(config, "default").rewards.has_value());
   for (bool perception : {false, true}) {
     const evaluate::TableOneOptions o =
@@ -134,9 +136,8 @@ TEST(BenchmarkOptionsTest, SetRewardsReachTheOptionsAndTheSettings) {
   }
   // The paper's values written out are the paper's rewards: no setting, so
   // earlier records stand.
-  std::string same = Shipped();
-  same.insert(same.find(key) + key.size(), "    rewards:\n      none_wrong: -250\n");
-  const PipelineConfig paper = LoadPipelineConfig(dir.Write("paper.yaml", same));
+  const PipelineConfig paper =
+      WithSmokeLines(dir, "    rewards:\n      none_wrong: -250\n", "paper.yaml");
   EXPECT_EQ(BenchmarkSettings(paper, ScaleOf(paper, "smoke"), false).count("rewards"), 0u);
 }
 

@@ -119,33 +119,41 @@ TEST(Scenarios, Case6EveryPlannerTakesTheOrangeBlockOutside) {
   }
 }
 
+// DESPOT's first action on case 6's full shelf under `rewards`, with the
+// box's P(target) set to q by the prior, before any look: DECLARE_NONE
+// (worth none_correct - (none_correct - none_wrong) q) below `threshold`,
+// the P where it equals the outside route's value, and MOVE_OUTSIDE above.
+void ExpectCase6Choice(const core::Rewards& rewards, double q, double threshold) {
+  ObjectSearchOptions options;
+  options.target_prior = q;
+  options.rewards = rewards;
+  const ObjectSearchModel model = MakeModel(options);
+  const SearchState s = model.FromScene(LoadCase(6));
+  const TypeBelief belief(model, s);
+  ASSERT_NEAR(belief.TargetProbability(0), q, 1e-12);
+  const SearchState geometry = belief.MostLikely(s);
+  EXPECT_NEAR(belief.DeclarationValue(geometry, DeclareNone()),
+              rewards.none_correct - (rewards.none_correct - rewards.none_wrong) * q, 1e-9);
+  DespotOptions budget = SmallBudget();
+  budget.num_scenarios = 200;  // the benchmark's K
+  DespotPolicy despot(model, budget, 6);
+  const SearchAction a = despot.Act(belief, geometry, 0);
+  if (q < threshold) {
+    EXPECT_EQ(a, DeclareNone()) << "P(target) " << q << ": " << ActionName(a);
+  } else {
+    EXPECT_EQ(a, MoveOutside(1)) << "P(target) " << q << ": " << ActionName(a);
+  }
+}
+
 TEST(Scenarios, Case6DeclaresNoneBelowPTargetOf077AndGoesOutsideAbove) {
   // On case 6's full shelf the only further look is a MOVE_OUTSIDE (-200,
   // then a find or a right "none", 0.95 x 10 either way: -190.5), so
   // DECLARE_NONE (10 - 260 P) is the model's optimum below P(target) =
   // 200.5 / 260 = 0.771: the threshold behind case 6's rare failures with
   // perception in the loop (docs/decisions-planner.md, "Case 6 at 500
-  // runs"). The box's P(target) is set by the prior, before any look: 0.76
-  // is where the purple_cup reading of that entry left it under q = 0.8.
-  for (const double q : {0.76, 0.78}) {
-    ObjectSearchOptions options;
-    options.target_prior = q;
-    const ObjectSearchModel model = MakeModel(options);
-    const SearchState s = model.FromScene(LoadCase(6));
-    const TypeBelief belief(model, s);
-    ASSERT_NEAR(belief.TargetProbability(0), q, 1e-12);
-    const SearchState geometry = belief.MostLikely(s);
-    EXPECT_NEAR(belief.DeclarationValue(geometry, DeclareNone()), 10.0 - 260.0 * q, 1e-9);
-    DespotOptions budget = SmallBudget();
-    budget.num_scenarios = 200;  // the benchmark's K
-    DespotPolicy despot(model, budget, 6);
-    const SearchAction a = despot.Act(belief, geometry, 0);
-    if (q < 0.771) {
-      EXPECT_EQ(a, DeclareNone()) << "P(target) " << q << ": " << ActionName(a);
-    } else {
-      EXPECT_EQ(a, MoveOutside(1)) << "P(target) " << q << ": " << ActionName(a);
-    }
-  }
+  // runs"). 0.76 is where the purple_cup reading of that entry left the
+  // box under q = 0.8.
+  for (const double q : {0.76, 0.78}) ExpectCase6Choice(core::Rewards::Paper(), q, 0.771);
 }
 
 TEST(Scenarios, Case6ThresholdMovesWithTheRewards) {
@@ -154,26 +162,9 @@ TEST(Scenarios, Case6ThresholdMovesWithTheRewards) {
   // the threshold falls to P = 200.5 / 1010 = 0.199. DESPOT goes outside
   // at 0.44 (where the paper's rewards declare none) and still declares
   // none at 0.1.
-  for (const double q : {0.1, 0.44}) {
-    ObjectSearchOptions options;
-    options.target_prior = q;
-    options.rewards.none_wrong = -1000.0;
-    const ObjectSearchModel model = MakeModel(options);
-    const SearchState s = model.FromScene(LoadCase(6));
-    const TypeBelief belief(model, s);
-    ASSERT_NEAR(belief.TargetProbability(0), q, 1e-12);
-    const SearchState geometry = belief.MostLikely(s);
-    EXPECT_NEAR(belief.DeclarationValue(geometry, DeclareNone()), 10.0 - 1010.0 * q, 1e-9);
-    DespotOptions budget = SmallBudget();
-    budget.num_scenarios = 200;  // the benchmark's K
-    DespotPolicy despot(model, budget, 6);
-    const SearchAction a = despot.Act(belief, geometry, 0);
-    if (q < 0.199) {
-      EXPECT_EQ(a, DeclareNone()) << "P(target) " << q << ": " << ActionName(a);
-    } else {
-      EXPECT_EQ(a, MoveOutside(1)) << "P(target) " << q << ": " << ActionName(a);
-    }
-  }
+  core::Rewards rewards;
+  rewards.none_wrong = -1000.0;
+  for (const double q : {0.1, 0.44}) ExpectCase6Choice(rewards, q, 0.199);
 }
 
 TEST(Scenarios, Case8DespotMakesRoomInsteadOfTakingTheBlockOutside) {
